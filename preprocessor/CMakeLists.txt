@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: MIT
+# Filled by the preprocessor issue.

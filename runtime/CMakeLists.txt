@@ -1,0 +1,26 @@
+# SPDX-License-Identifier: MIT
+# loamap_format: the pack format and Result, std only (no GL, no Draco). Shared by the
+# runtime and the preprocessor so the format is defined once (Filament's filabridge).
+add_library(loamap_format
+    src/pack/Result.cpp
+)
+add_library(loamap::format ALIAS loamap_format)
+target_include_directories(loamap_format PUBLIC include)
+target_link_libraries(loamap_format PUBLIC tl::expected)
+loamap_apply_policy(loamap_format)
+
+# loamap_runtime: what apps embed. GLES3, GLM, Draco (decoder) and tinygltf only.
+add_library(loamap_runtime
+    src/gl/GlCheck.cpp
+    src/gl/Objects.cpp
+    src/render/Camera.cpp
+    src/render/Renderer.cpp
+    src/scene/Mesh.cpp
+    src/scene/TestScenes.cpp
+)
+add_library(loamap::runtime ALIAS loamap_runtime)
+target_include_directories(loamap_runtime PUBLIC include PRIVATE src)
+target_link_libraries(loamap_runtime
+    PUBLIC loamap_format glm::glm
+    PRIVATE loamap_shaders PkgConfig::GLESV2 draco::draco TinyGLTF::TinyGLTF Threads::Threads)
+loamap_apply_policy(loamap_runtime)

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace loamap {
+
+/**
+ * A perspective camera in the local ENU frame (x east, y north, z up, metres).
+ * Pure math: no GL. `projectToPixel` is the model the render tests check pixels against.
+ */
+struct Camera {
+    glm::dvec3 eyeEnu{0.0, -100.0, 100.0};
+    glm::dvec3 targetEnu{0.0, 0.0, 0.0};
+    glm::dvec3 upEnu{0.0, 0.0, 1.0};
+    double fovYDeg = 45.0; ///< vertical field of view
+    double nearM = 1.0;
+    double farM = 100000.0;
+
+    /**
+     * Orbit camera: looks at `targetEnu` from `distanceM` metres. `pitchDeg` 0 looks
+     * horizontally, 90 straight down; `headingDeg` 0 looks north, clockwise. Near and far
+     * planes scale with the distance.
+     */
+    static Camera lookAt(glm::dvec3 targetEnu, double distanceM, double pitchDeg,
+                         double headingDeg);
+
+    /** Unit view direction. */
+    glm::dvec3 forward() const;
+    glm::dmat4 view() const;
+    glm::dmat4 projection(double aspect) const;
+    /** projection(aspect) * view(). */
+    glm::dmat4 viewProjection(double aspect) const;
+
+    /**
+     * Window coordinates of `pointEnu` for a `width` x `height` viewport: x to the right
+     * from the left edge, y downwards from the top edge, in pixels (pixel centres at .5);
+     * z is the NDC depth. Points behind the camera give w <= 0 and are returned with z > 1.
+     */
+    glm::dvec3 projectToPixel(glm::dvec3 pointEnu, int width, int height) const;
+};
+
+} // namespace loamap

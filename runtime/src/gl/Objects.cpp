@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+#include "Objects.h"
+
+#include "GlCheck.h"
+
+#include <vector>
+
+namespace loamap::gl {
+
+namespace {
+
+GLuint genOne(void (*gen)(GLsizei, GLuint*)) {
+    GLuint id = 0;
+    gen(1, &id);
+    return id;
+}
+
+} // namespace
+
+Buffer::Buffer(GLenum target) : Handle(genOne(glGenBuffers), true), mTarget(target) {}
+
+void Buffer::bind() const { glBindBuffer(mTarget, id()); }
+
+void Buffer::setData(const void* data, std::size_t bytes, GLenum usage) {
+    bind();
+    glBufferData(mTarget, static_cast<GLsizeiptr>(bytes), data, usage);
+    LOAMAP_GL_CHECK("glBufferData");
+    mSize = bytes;
+}
+
+void Buffer::setSubData(std::size_t offset, const void* data, std::size_t bytes) {
+    bind();
+    glBufferSubData(mTarget, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+    LOAMAP_GL_CHECK("glBufferSubData");
+}
+
+VertexArray::VertexArray() : Handle(genOne(glGenVertexArrays), true) {}
+
+void VertexArray::bind() const { glBindVertexArray(id()); }
+
+void VertexArray::attribute(const Buffer& buffer, GLuint location, GLint components, GLenum type,
+                            bool normalized, GLsizei stride, std::size_t offset) {
+    bind();
+    buffer.bind();
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, components, type, normalized ? GL_TRUE : GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offset));
+    LOAMAP_GL_CHECK("glVertexAttribPointer");
+}
+
+void VertexArray::attributeInt(const Buffer& buffer, GLuint location, GLint components,
+                               GLenum type, GLsizei stride, std::size_t offset) {
+    bind();
+    buffer.bind();
+    glEnableVertexAttribArray(location);
+    glVertexAttribIPointer(location, components, type, stride,
+                           reinterpret_cast<const void*>(offset));
+    LOAMAP_GL_CHECK("glVertexAttribIPointer");
+}
+
+Texture::Texture() : Handle(genOne(glGenTextures), true) {}
+
+void Texture::bind(GLuint unit) const {
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_2D, id());
+}
+
+void Texture::image2D(GLint internalFormat, GLsizei width, GLsizei height, GLenum format,
+                      GLenum type, const void* pixels) {
+    bind(0);
+    glTexImage2D(GL_TEXTURE_2D, 0, internalFormat, width, height, 0, format, type, pixels);
+    LOAMAP_GL_CHECK("glTexImage2D");
+}
+
+void Texture::setFilter(GLenum minFilter, GLenum magFilter) {
+    bind(0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(minFilter));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(magFilter));
+}
+
+void Texture::setWrap(GLenum wrapS, GLenum wrapT) {
+    bind(0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrapS));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrapT));
+}
+
+Renderbuffer::Renderbuffer(GLenum internalFormat, GLsizei width, GLsizei height)
+    : Handle(genOne(glGenRenderbuffers), true) {
+    glBindRenderbuffer(GL_RENDERBUFFER, id());
+    glRenderbufferStorage(GL_RENDERBUFFER, internalFormat, width, height);
+    LOAMAP_GL_CHECK("glRenderbufferStorage");
+}
+
+Framebuffer::Framebuffer() : Handle(genOne(glGenFramebuffers), true) {}
+
+void Framebuffer::bind(GLenum target) const { glBindFramebuffer(target, id()); }
+
+void Framebuffer::attach(GLenum attachment, const Renderbuffer& rb) {
+    bind();
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb.id());
+}
+
+void Framebuffer::attach(GLenum attachment, const Texture& tex) {
+    bind();
+    glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, tex.id(), 0);
+}
+
+Result<void> Framebuffer::checkComplete() const {
+    bind();
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status == GL_FRAMEBUFFER_COMPLETE) return {};
+    return fail(ErrorCode::Environment,
+                "framebuffer incomplete (status 0x" + std::to_string(status) + ")");
+}
+
+namespace {
+
+std::string infoLog(GLuint object, bool isProgram) {
+    GLint length = 0;
+    if (isProgram) glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+    else glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+    if (length <= 0) return {};
+    std::vector<char> log(static_cast<std::size_t>(length) + 1, '\0');
+    if (isProgram) glGetProgramInfoLog(object, length, nullptr, log.data());
+    else glGetShaderInfoLog(object, length, nullptr, log.data());
+    return log.data();
+}
+
+Result<GLuint> compile(std::string_view program, GLenum stage, std::string_view source) {
+    GLuint shader = glCreateShader(stage);
+    if (shader == 0) return fail(ErrorCode::Environment, "glCreateShader failed (no GL context?)");
+    const char* text = source.data();
+    GLint length = static_cast<GLint>(source.size());
+    glShaderSource(shader, 1, &text, &length);
+    glCompileShader(shader);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        std::string log = infoLog(shader, false);
+        glDeleteShader(shader);
+        return fail(ErrorCode::Shader, std::string("shader program '") + std::string(program) +
+                                           "': " + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                                           " stage failed to compile:\n" + log);
+    }
+    return shader;
+}
+
+} // namespace
+
+Result<Program> Program::build(std::string_view name, std::string_view vertexSource,
+                               std::string_view fragmentSource) {
+    auto vs = compile(name, GL_VERTEX_SHADER, vertexSource);
+    if (!vs) return tl::unexpected(vs.error());
+    auto fs = compile(name, GL_FRAGMENT_SHADER, fragmentSource);
+    if (!fs) {
+        glDeleteShader(*vs);
+        return tl::unexpected(fs.error());
+    }
+    GLuint id = glCreateProgram();
+    glAttachShader(id, *vs);
+    glAttachShader(id, *fs);
+    glLinkProgram(id);
+    glDeleteShader(*vs);
+    glDeleteShader(*fs);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(id, GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        std::string log = infoLog(id, true);
+        glDeleteProgram(id);
+        return fail(ErrorCode::Shader,
+                    "shader program '" + std::string(name) + "' failed to link:\n" + log);
+    }
+    return Program(id, std::string(name));
+}
+
+void Program::use() const { glUseProgram(id()); }
+
+GLint Program::uniform(const char* name) const {
+    auto it = mUniforms.find(name);
+    if (it != mUniforms.end()) return it->second;
+    GLint loc = glGetUniformLocation(id(), name);
+    mUniforms.emplace(name, loc);
+    return loc;
+}
+
+GLuint Program::uniformBlock(const char* name) const { return glGetUniformBlockIndex(id(), name); }
+
+} // namespace loamap::gl

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: MIT
+// RAII wrappers for the GL objects loamap uses. This folder is the only code in the runtime
+// that creates or deletes GL objects (STYLE.md section 5).
+#pragma once
+
+#include "Handle.h"
+
+#include <loamap/Result.h>
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+
+namespace loamap::gl {
+
+struct BufferDeleter { static void destroy(GLuint id) noexcept { glDeleteBuffers(1, &id); } };
+struct VertexArrayDeleter { static void destroy(GLuint id) noexcept { glDeleteVertexArrays(1, &id); } };
+struct TextureDeleter { static void destroy(GLuint id) noexcept { glDeleteTextures(1, &id); } };
+struct FramebufferDeleter { static void destroy(GLuint id) noexcept { glDeleteFramebuffers(1, &id); } };
+struct RenderbufferDeleter { static void destroy(GLuint id) noexcept { glDeleteRenderbuffers(1, &id); } };
+struct ProgramDeleter { static void destroy(GLuint id) noexcept { glDeleteProgram(id); } };
+
+/** A buffer object bound to one target (GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER, ...). */
+class Buffer : public Handle<BufferDeleter> {
+public:
+    using Handle::Handle;
+    explicit Buffer(GLenum target);
+    static Buffer wrap(GLuint id, GLenum target) { return Buffer(id, target, false); }
+
+    void bind() const;
+    /** Replaces the whole store with `bytes` bytes from `data` (may be null). */
+    void setData(const void* data, std::size_t bytes, GLenum usage = GL_STATIC_DRAW);
+    /** Writes `bytes` bytes at `offset`; the range must lie inside the current store. */
+    void setSubData(std::size_t offset, const void* data, std::size_t bytes);
+    std::size_t size() const noexcept { return mSize; }
+    GLenum target() const noexcept { return mTarget; }
+
+private:
+    Buffer(GLuint id, GLenum target, bool owned) : Handle(id, owned), mTarget(target) {}
+    GLenum mTarget = GL_ARRAY_BUFFER;
+    std::size_t mSize = 0;
+};
+
+/** A vertex array object. */
+class VertexArray : public Handle<VertexArrayDeleter> {
+public:
+    using Handle::Handle;
+    VertexArray();
+    void bind() const;
+    /** Float attribute `location` from the bound GL_ARRAY_BUFFER `buffer`. */
+    void attribute(const Buffer& buffer, GLuint location, GLint components, GLenum type,
+                   bool normalized, GLsizei stride, std::size_t offset);
+    /** Integer attribute (glVertexAttribIPointer). */
+    void attributeInt(const Buffer& buffer, GLuint location, GLint components, GLenum type,
+                      GLsizei stride, std::size_t offset);
+};
+
+/** A 2D texture. */
+class Texture : public Handle<TextureDeleter> {
+public:
+    using Handle::Handle;
+    Texture();
+    void bind(GLuint unit) const;
+    /** Allocates level 0 with `internalFormat` and uploads `pixels` (may be null). */
+    void image2D(GLint internalFormat, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                 const void* pixels);
+    void setFilter(GLenum minFilter, GLenum magFilter);
+    void setWrap(GLenum wrapS, GLenum wrapT);
+};
+
+/** A renderbuffer (depth or colour attachment storage). */
+class Renderbuffer : public Handle<RenderbufferDeleter> {
+public:
+    using Handle::Handle;
+    Renderbuffer(GLenum internalFormat, GLsizei width, GLsizei height);
+};
+
+/** A framebuffer object. `wrap()` adopts an app's FBO without owning it. */
+class Framebuffer : public Handle<FramebufferDeleter> {
+public:
+    using Handle::Handle;
+    Framebuffer();
+    static Framebuffer wrap(GLuint id) { return Framebuffer(id, false); }
+    void bind(GLenum target = GL_FRAMEBUFFER) const;
+    void attach(GLenum attachment, const Renderbuffer& rb);
+    void attach(GLenum attachment, const Texture& tex);
+    /** Ok, or an Environment error naming the incomplete status. */
+    Result<void> checkComplete() const;
+
+private:
+    Framebuffer(GLuint id, bool owned) : Handle(id, owned) {}
+};
+
+/** A linked program with a uniform-location cache. */
+class Program : public Handle<ProgramDeleter> {
+public:
+    using Handle::Handle;
+    /**
+     * Compiles and links. On failure the Shader error carries `name`, the stage and the
+     * driver's log.
+     */
+    static Result<Program> build(std::string_view name, std::string_view vertexSource,
+                                 std::string_view fragmentSource);
+    void use() const;
+    /** Location of a uniform, -1 when inactive (cached per name). */
+    GLint uniform(const char* name) const;
+    /** Index of a uniform block, GL_INVALID_INDEX when absent. */
+    GLuint uniformBlock(const char* name) const;
+    const std::string& name() const noexcept { return mName; }
+
+private:
+    Program(GLuint id, std::string name) : Handle(id, true), mName(std::move(name)) {}
+    std::string mName;
+    mutable std::unordered_map<std::string, GLint> mUniforms;
+};
+
+} // namespace loamap::gl

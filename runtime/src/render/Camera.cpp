@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#include <loamap/Camera.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace loamap {
+
+Camera Camera::lookAt(glm::dvec3 targetEnu, double distanceM, double pitchDeg, double headingDeg) {
+    const double pitch = glm::radians(std::clamp(pitchDeg, -89.9, 90.0));
+    const double heading = glm::radians(headingDeg);
+    const glm::dvec3 forward(std::sin(heading) * std::cos(pitch), std::cos(heading) * std::cos(pitch),
+                             -std::sin(pitch));
+    // Right vector from the heading alone, so a straight-down view (pitch 90) keeps a
+    // well-defined "up" on screen: the heading direction.
+    const glm::dvec3 right(std::cos(heading), -std::sin(heading), 0.0);
+    Camera c;
+    c.targetEnu = targetEnu;
+    c.eyeEnu = targetEnu - forward * distanceM;
+    c.upEnu = glm::normalize(glm::cross(right, forward));
+    // A near plane at 1/1000 of the distance keeps depth precision in a 24-bit buffer.
+    c.nearM = std::max(0.1, distanceM * 1e-3);
+    c.farM = std::max(1000.0, distanceM * 20.0);
+    return c;
+}
+
+glm::dvec3 Camera::forward() const { return glm::normalize(targetEnu - eyeEnu); }
+
+glm::dmat4 Camera::view() const { return glm::lookAt(eyeEnu, targetEnu, upEnu); }
+
+glm::dmat4 Camera::projection(double aspect) const {
+    return glm::perspective(glm::radians(fovYDeg), aspect, nearM, farM);
+}
+
+glm::dmat4 Camera::viewProjection(double aspect) const { return projection(aspect) * view(); }
+
+glm::dvec3 Camera::projectToPixel(glm::dvec3 pointEnu, int width, int height) const {
+    const glm::dvec4 clip =
+        viewProjection(static_cast<double>(width) / height) * glm::dvec4(pointEnu, 1.0);
+    if (clip.w <= 0.0) return {0.0, 0.0, 2.0};
+    const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+    return {(ndc.x * 0.5 + 0.5) * width, (0.5 - ndc.y * 0.5) * height, ndc.z};
+}
+
+} // namespace loamap

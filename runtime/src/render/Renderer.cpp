@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+#include <loamap/Renderer.h>
+
+#include "gl/GlCheck.h"
+#include "gl/Interface.h"
+#include "gl/Objects.h"
+
+#include <loamap/shaders/mesh.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace loamap {
+
+namespace {
+
+struct GpuMesh {
+    gl::Buffer vertices{GL_ARRAY_BUFFER};
+    gl::Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
+    gl::VertexArray vao;
+    GLsizei indexCount = 0;
+    glm::dvec3 originEnu{0.0};
+};
+
+} // namespace
+
+struct Renderer::Impl {
+    gl::Program mesh{gl::NoCreate};
+    std::vector<GpuMesh> meshes;
+    LightSettings light;
+    RenderStats stats;
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : mImpl(std::move(impl)) {}
+Renderer::~Renderer() = default;
+
+Result<std::unique_ptr<Renderer>> Renderer::create() {
+    auto impl = std::make_unique<Impl>();
+    auto program = gl::Program::build(shaders::mesh::kName, shaders::mesh::kVertex,
+                                      shaders::mesh::kFragment);
+    if (!program) return tl::unexpected(program.error());
+    impl->mesh = std::move(*program);
+    return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+std::uint32_t Renderer::addMesh(const MeshData& mesh, glm::dvec3 originEnu) {
+    GpuMesh& g = mImpl->meshes.emplace_back();
+    g.originEnu = originEnu;
+    g.indexCount = static_cast<GLsizei>(mesh.indices.size());
+    g.vao.bind();
+    g.vertices.setData(mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex));
+    constexpr auto stride = static_cast<GLsizei>(sizeof(Vertex));
+    g.vao.attribute(g.vertices, gl::kAttrPosition, 3, GL_FLOAT, false, stride,
+                    offsetof(Vertex, position));
+    g.vao.attribute(g.vertices, gl::kAttrNormal, 3, GL_FLOAT, false, stride,
+                    offsetof(Vertex, normal));
+    g.vao.attribute(g.vertices, gl::kAttrColor, 4, GL_UNSIGNED_BYTE, true, stride,
+                    offsetof(Vertex, color));
+    g.indices.setData(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t));
+    glBindVertexArray(0);
+    return static_cast<std::uint32_t>(mImpl->meshes.size() - 1);
+}
+
+void Renderer::clearMeshes() { mImpl->meshes.clear(); }
+
+void Renderer::setLight(const LightSettings& light) { mImpl->light = light; }
+
+void Renderer::render(const Camera& camera, int width, int height) {
+    Impl& d = *mImpl;
+    d.stats = {};
+    const glm::vec4 c = d.light.clearColor;
+    glViewport(0, 0, width, height);
+    glClearColor(c.r, c.g, c.b, c.a);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+
+    d.mesh.use();
+    // Matrices are built in double on the CPU and rounded to float once for the GPU.
+    const glm::dmat4 viewProj = camera.viewProjection(static_cast<double>(width) / height);
+    glUniformMatrix4fv(d.mesh.uniform("u_viewProj"), 1, GL_FALSE,
+                       glm::value_ptr(glm::mat4(viewProj)));
+    glUniform3fv(d.mesh.uniform("u_lightDirEnu"), 1,
+                 glm::value_ptr(glm::normalize(d.light.towardsLightEnu)));
+    glUniform1f(d.mesh.uniform("u_ambient"), d.light.ambient);
+    const GLint modelLoc = d.mesh.uniform("u_model");
+    for (const GpuMesh& m : d.meshes) {
+        const glm::mat4 model(glm::translate(glm::dmat4(1.0), m.originEnu));
+        glUniformMatrix4fv(modelLoc, 1, GL_FALSE, glm::value_ptr(model));
+        m.vao.bind();
+        glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
+        d.stats.drawCalls++;
+        d.stats.triangles += static_cast<std::uint64_t>(m.indexCount / 3);
+        d.stats.gpuBytes += m.vertices.size() + m.indices.size();
+    }
+    glBindVertexArray(0);
+    LOAMAP_GL_CHECK("Renderer::render");
+}
+
+const RenderStats& Renderer::stats() const noexcept { return mImpl->stats; }
+
+} // namespace loamap

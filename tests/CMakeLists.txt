@@ -1,0 +1,60 @@
+# SPDX-License-Identifier: MIT
+include(GoogleTest)
+
+# Unit tests: no GL context needed (ctest -L unit).
+add_executable(loamap_unit_tests
+    unit/ArgsTest.cpp
+    unit/CameraTest.cpp
+    unit/MeshTest.cpp
+    unit/ShaderInterfaceTest.cpp
+)
+target_include_directories(loamap_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime/src
+                                                     ${CMAKE_SOURCE_DIR}/shaders_es)
+target_link_libraries(loamap_unit_tests PRIVATE loamap_runtime loamap_tools_common
+                                                PkgConfig::GLESV2 GTest::gtest_main)
+loamap_apply_policy(loamap_unit_tests)
+gtest_discover_tests(loamap_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
+
+# GL and render tests: need an EGL context (Mesa llvmpipe through EGL surfaceless in CI).
+add_executable(loamap_gl_tests
+    gl/EglContextGLTest.cpp
+    gl/ShaderProgramsGLTest.cpp
+    render/BoxRenderGLTest.cpp
+    render/RenderHarness.cpp
+)
+target_include_directories(loamap_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                   ${CMAKE_SOURCE_DIR}/runtime/src)
+target_compile_definitions(loamap_gl_tests PRIVATE
+    LOAMAP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+target_link_libraries(loamap_gl_tests PRIVATE loamap_runtime loamap_tools_common loamap_shaders
+                                              PkgConfig::GLESV2 GTest::gtest_main)
+loamap_apply_policy(loamap_gl_tests)
+gtest_discover_tests(loamap_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
+
+# A deliberately broken shader must fail the shader pipeline with glslangValidator's message.
+add_test(NAME shader_pipeline_rejects_broken_shader
+    COMMAND ${CMAKE_COMMAND} -DNAME=broken -DVERT=broken.vert -DFRAG=broken.frag
+            -DSRC_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/shaders
+            -DOUT_DIR=${CMAKE_BINARY_DIR}/test-output/broken-shader
+            -DGLSLANG=${GLSLANG_VALIDATOR} -P ${LOAMAP_EMBED_SCRIPT})
+set_tests_properties(shader_pipeline_rejects_broken_shader PROPERTIES
+    LABELS unit
+    PASS_REGULAR_EXPRESSION "glslangValidator rejected broken.frag.*undeclared_color")
+
+# The tools run end to end.
+add_test(NAME loamap_render_box
+    COMMAND loamap-render box --width 160 --height 120 -o ${CMAKE_BINARY_DIR}/test-output/cli_box.png)
+set_tests_properties(loamap_render_box PROPERTIES LABELS gl)
+add_test(NAME loamap_render_rejects_bad_args COMMAND loamap-render box --width abc -o x.png)
+set_tests_properties(loamap_render_rejects_bad_args PROPERTIES LABELS unit WILL_FAIL TRUE)
+
+# Each EGL platform, forced: it either renders or fails with a message naming that platform
+# (never a crash). Which one works depends on the machine: llvmpipe CI has surfaceless only.
+foreach(platform device surfaceless pbuffer)
+    add_test(NAME egl_platform_${platform}
+        COMMAND loamap-render box --width 32 --height 32 -o ${CMAKE_BINARY_DIR}/test-output/egl_${platform}.png)
+    set_tests_properties(egl_platform_${platform} PROPERTIES
+        LABELS gl ENVIRONMENT LOAMAP_EGL_PLATFORM=${platform}
+        PASS_REGULAR_EXPRESSION "via EGL ${platform}[)]|\n  ${platform}: ")
+endforeach()

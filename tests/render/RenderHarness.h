@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// Render-test harness: one shared headless context per test binary and golden comparison.
+#pragma once
+
+#include "common/Headless.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace loamap::test {
+
+/**
+ * The process-wide headless context + renderer (created on first use, never destroyed:
+ * tearing EGL down from a static destructor races Mesa's own atexit handlers).
+ * Fails the calling test when no context can be made.
+ */
+tools::Headless* sharedHeadless(int width, int height);
+
+struct GoldenTolerance {
+    /** Largest |actual - golden| per channel that still counts as equal. */
+    int perChannel = 0;
+    /** How many pixels may exceed perChannel before the test fails. */
+    int maxDifferingPixels = 0;
+};
+
+/**
+ * Compares `actual` to tests/golden/<name>.png. With UPDATE_GOLDEN=1 in the environment the
+ * golden is (re)written instead and the check passes. On failure writes
+ * <build>/test-output/<name>.actual.png and <name>.diff.png (differing pixels in red).
+ */
+::testing::AssertionResult matchesGolden(const std::string& name, const tools::Image& actual,
+                                         GoldenTolerance tolerance);
+
+/** Writes `image` to <build>/test-output/<name>.png (for looking at, not compared). */
+void saveOutput(const std::string& name, const tools::Image& image);
+
+} // namespace loamap::test

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+// shaders_es/interface.h (C/GLSL common subset) and the C++ enums must agree.
+#include "gl/Interface.h"
+
+#include <interface.h>
+
+#include <gtest/gtest.h>
+
+TEST(ShaderInterfaceTest, AttributeLocationsMatch) {
+    EXPECT_EQ(loamap::gl::kAttrPosition, LOAMAP_ATTR_POSITION);
+    EXPECT_EQ(loamap::gl::kAttrNormal, LOAMAP_ATTR_NORMAL);
+    EXPECT_EQ(loamap::gl::kAttrColor, LOAMAP_ATTR_COLOR);
+    EXPECT_EQ(loamap::gl::kAttrFeature, LOAMAP_ATTR_FEATURE);
+}
+
+TEST(ShaderInterfaceTest, UniformBlockBindingsMatch) {
+    EXPECT_EQ(loamap::gl::kUboFrame, LOAMAP_UBO_FRAME);
+}

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// The headless render path shared by loamap-render, loamap-bench and the render tests.
+#pragma once
+
+#include "Png.h"
+
+#include <loamap/Camera.h>
+#include <loamap/Renderer.h>
+#include <loamap/platform/EglContext.h>
+
+#include <memory>
+
+namespace loamap::tools {
+
+/** An EGL context with an offscreen target plus a Renderer on it. */
+struct Headless {
+    platform::EglContext context;
+    std::unique_ptr<Renderer> renderer;
+
+    /** Creates both; `width` x `height` is the offscreen target size. */
+    static Result<Headless> create(int width, int height);
+
+    /** Renders one frame with `camera` into the offscreen target and reads it back. */
+    Image renderFrame(const Camera& camera);
+};
+
+} // namespace loamap::tools
