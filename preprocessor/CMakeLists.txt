@@ -1,2 +1,34 @@
 # SPDX-License-Identifier: MIT
-# Filled by the preprocessor issue.
+# CGAL lives only here, in an OBJECT library, so its slow templates compile once.
+add_library(loamap_prep_cgal OBJECT src/cgal/Cgal.cpp)
+target_link_libraries(loamap_prep_cgal PRIVATE CGAL::CGAL glm::glm loamap_format)
+loamap_apply_policy(loamap_prep_cgal)
+
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+
+add_library(loamap_preprocessor STATIC
+    src/cells.cpp
+    src/clip.cpp
+    src/generalize.cpp
+    src/geometry.cpp
+    src/io/LocalFrame.cpp
+    src/io/OsmReader.cpp
+    src/landmarks.cpp
+    src/pipeline.cpp
+    src/scene.cpp
+    src/tiles.cpp
+    $<TARGET_OBJECTS:loamap_prep_cgal>
+)
+add_library(loamap::preprocessor ALIAS loamap_preprocessor)
+target_include_directories(loamap_preprocessor PUBLIC src ${OSMIUM_INCLUDE_DIR})
+target_link_libraries(loamap_preprocessor
+    PUBLIC loamap_format glm::glm
+    PRIVATE CGAL::CGAL PkgConfig::GEOGRAPHICLIB PkgConfig::POLYCLIPPING draco::draco TinyGLTF::TinyGLTF
+            ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT ${LZ4_LIBRARY} Threads::Threads)
+loamap_apply_policy(loamap_preprocessor)
+
+add_executable(loamap-pack src/main.cpp)
+target_link_libraries(loamap-pack PRIVATE loamap_preprocessor loamap_tools_args)
+loamap_apply_policy(loamap-pack)
+# GCC 12 reports a false stringop-overread inside libosmium's inlined builder code.
+set_source_files_properties(src/io/OsmReader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-stringop-overread")

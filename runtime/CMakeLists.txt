@@ -2,6 +2,9 @@
 # loamap_format: the pack format and Result, std only (no GL, no Draco). Shared by the
 # runtime and the preprocessor so the format is defined once (Filament's filabridge).
 add_library(loamap_format
+    src/pack/Crc32.cpp
+    src/pack/PackReader.cpp
+    src/pack/PackWriter.cpp
     src/pack/Result.cpp
 )
 add_library(loamap::format ALIAS loamap_format)
@@ -16,6 +19,7 @@ add_library(loamap_runtime
     src/render/Camera.cpp
     src/render/Renderer.cpp
     src/scene/Mesh.cpp
+    src/scene/TileDecoder.cpp
     src/scene/TestScenes.cpp
 )
 add_library(loamap::runtime ALIAS loamap_runtime)

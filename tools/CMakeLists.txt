@@ -1,12 +1,16 @@
 # SPDX-License-Identifier: MIT
 # Shared helpers for the tools and tests: PNG IO, argument parsing, the headless path.
+add_library(loamap_tools_args STATIC common/Args.cpp)
+target_include_directories(loamap_tools_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(loamap_tools_args PUBLIC loamap_format)
+loamap_apply_policy(loamap_tools_args)
+
 add_library(loamap_tools_common STATIC
-    common/Args.cpp
     common/Headless.cpp
     common/Png.cpp
 )
 target_include_directories(loamap_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(loamap_tools_common PUBLIC loamap_runtime loamap_platform PRIVATE PkgConfig::STB)
+target_link_libraries(loamap_tools_common PUBLIC loamap_tools_args loamap_runtime loamap_platform PRIVATE PkgConfig::STB)
 loamap_apply_policy(loamap_tools_common)
 
 add_executable(loamap-render loamap-render/main.cpp)

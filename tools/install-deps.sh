@@ -17,7 +17,7 @@ packages=(
     libosmium2-dev libprotozero-dev zlib1g-dev libbz2-dev libexpat1-dev liblz4-dev
     libgdal-dev
     # Errors, tests, benchmarks, shader validation.
-    libexpected-dev libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
+    libexpected-dev libpolyclipping-dev libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
 )
 # Node.js runs the Khronos glTF validator (npm package gltf-validator) in tests. Some images
 # ship a Node.js of their own (with npm inside); only fall back to Debian's when none is there.

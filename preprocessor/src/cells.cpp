@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: MIT
+// Cells (thesis 3.3–3.5): the plane partitioned by the infrastructure network, minus the
+// buffered infrastructure and the (slightly buffered) open areas, cleaned by a
+// morphological opening.
+//
+// Deviation from the design card: the thesis builds a CGAL Arrangement_2 of the linework and
+// subtracts buffers from each bounded face. The faces minus the buffers are exactly the
+// connected components of (bounding box − ⊕ lines − ⊕ areas), so we compute that directly
+// with Clipper's integer polygon clipping: one robust pass, no per-face exact arithmetic,
+// and dead-end roads inside a face notch it just as the per-face subtraction would.
+#include "clip.h"
+#include "model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace loamap::prep {
+
+std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Settings& s) {
+    const auto& b = data.boundsM;
+    Polygon box;
+    box.outer = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
+    if (minWeight > kMaxWeight) return {box}; // the whole area
+
+    std::vector<std::vector<glm::dvec2>> lines;
+    std::vector<double> widths;
+    for (const Road& r : data.roads) {
+        if (r.weight < minWeight) continue;
+        lines.push_back(r.line);
+        widths.push_back(s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)]);
+    }
+    std::vector<Polygon> cut = clip::bufferLines(lines, widths);
+    std::vector<Polygon> open;
+    for (const Area& a : data.areas) open.push_back(a.polygon);
+    if (!open.empty()) {
+        std::vector<Polygon> grown = clip::offset(open, s.areaBufferM);
+        cut.insert(cut.end(), grown.begin(), grown.end());
+    }
+    std::vector<Polygon> cells = clip::difference({box}, cut);
+    cells = clip::opening(cells, s.openingRadiusM);
+    // Deterministic order: by centroid, south-west first.
+    std::vector<std::pair<glm::dvec2, std::size_t>> keys;
+    for (std::size_t i = 0; i < cells.size(); ++i) keys.emplace_back(centroid(cells[i]), i);
+    std::sort(keys.begin(), keys.end(), [](const auto& x, const auto& y) {
+        return x.first.y != y.first.y ? x.first.y < y.first.y : x.first.x < y.first.x;
+    });
+    std::vector<Polygon> sorted;
+    sorted.reserve(cells.size());
+    for (const auto& k : keys)
+        if (area(cells[k.second]) > 1.0) sorted.push_back(std::move(cells[k.second]));
+    return sorted;
+}
+
+namespace {
+
+// Uniform grid over polygon bounding boxes for candidate lookup.
+struct Grid {
+    double x0 = 0, y0 = 0, cell = 50.0;
+    int nx = 1, ny = 1;
+    std::vector<std::vector<std::uint32_t>> bins;
+
+    explicit Grid(const std::vector<Polygon>& polys) {
+        double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+        for (const Polygon& p : polys) {
+            auto b = bounds(p);
+            lo[0] = std::min(lo[0], b[0]), lo[1] = std::min(lo[1], b[1]);
+            hi[0] = std::max(hi[0], b[2]), hi[1] = std::max(hi[1], b[3]);
+        }
+        if (polys.empty()) return;
+        x0 = lo[0], y0 = lo[1];
+        const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+        cell = std::max(10.0, extent / 256.0);
+        nx = std::max(1, int(std::ceil((hi[0] - lo[0]) / cell)) + 1);
+        ny = std::max(1, int(std::ceil((hi[1] - lo[1]) / cell)) + 1);
+        bins.resize(std::size_t(nx) * ny);
+        for (std::uint32_t i = 0; i < polys.size(); ++i) {
+            auto b = bounds(polys[i]);
+            forEach(b, [&](std::vector<std::uint32_t>& bin) { bin.push_back(i); });
+        }
+    }
+    template <typename F> void forEach(const std::array<double, 4>& b, F&& f) {
+        const int i0 = std::clamp(int((b[0] - x0) / cell), 0, nx - 1), i1 = std::clamp(int((b[2] - x0) / cell), 0, nx - 1);
+        const int j0 = std::clamp(int((b[1] - y0) / cell), 0, ny - 1), j1 = std::clamp(int((b[3] - y0) / cell), 0, ny - 1);
+        for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i) f(bins[std::size_t(j) * nx + i]);
+    }
+};
+
+bool overlaps(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+    return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
+}
+
+} // namespace
+
+std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon>& items,
+                                                        const std::vector<Polygon>& cells) {
+    std::vector<std::optional<std::uint32_t>> out(items.size());
+    if (cells.empty()) return out;
+    Grid grid(cells);
+    std::vector<std::array<double, 4>> cellBounds;
+    for (const Polygon& c : cells) cellBounds.push_back(bounds(c));
+    // Independent per item: split across both cores.
+    auto work = [&](std::size_t begin, std::size_t end) {
+        std::vector<std::uint32_t> candidates;
+        for (std::size_t i = begin; i < end; ++i) {
+            const auto b = bounds(items[i]);
+            candidates.clear();
+            grid.forEach(b, [&](std::vector<std::uint32_t>& bin) {
+                candidates.insert(candidates.end(), bin.begin(), bin.end());
+            });
+            std::sort(candidates.begin(), candidates.end());
+            candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+            double best = 0.0;
+            for (std::uint32_t c : candidates) {
+                if (!overlaps(b, cellBounds[c])) continue;
+                const double a = clip::intersectionArea(items[i], cells[c]);
+                if (a > best) best = a, out[i] = c; // ties keep the lower index: deterministic
+            }
+        }
+    };
+    const std::size_t n = items.size();
+    const std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), 8);
+    if (n < 256 || threads < 2) {
+        work(0, n);
+    } else {
+        std::vector<std::thread> pool;
+        for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work, n * t / threads, n * (t + 1) / threads);
+        for (auto& th : pool) th.join();
+    }
+    return out;
+}
+
+} // namespace loamap::prep

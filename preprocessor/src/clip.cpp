@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+#include "clip.h"
+
+#include <polyclipping/clipper.hpp>
+
+#include <cmath>
+
+namespace loamap::prep::clip {
+
+namespace cl = ClipperLib;
+
+namespace {
+
+constexpr double kScale = 100.0; // centimetres: well inside Clipper's 2^62 range for cities
+// Round joins approximated to 5 cm: smooth at street scale, few vertices.
+constexpr double kArcTolerance = 0.05 * kScale;
+
+cl::Path toPath(const Ring& r) {
+    cl::Path p;
+    p.reserve(r.size());
+    for (const auto& v : r) p.emplace_back(cl::cInt(std::llround(v.x * kScale)), cl::cInt(std::llround(v.y * kScale)));
+    return p;
+}
+
+Ring toRing(const cl::Path& p) {
+    Ring r;
+    r.reserve(p.size());
+    for (const auto& v : p) r.emplace_back(double(v.X) / kScale, double(v.Y) / kScale);
+    return r;
+}
+
+cl::Paths toPaths(const std::vector<Polygon>& polys) {
+    cl::Paths out;
+    for (const Polygon& p : polys) {
+        out.push_back(toPath(p.outer));
+        for (const Ring& h : p.holes) out.push_back(toPath(h));
+    }
+    return out;
+}
+
+void collect(const cl::PolyNode* node, std::vector<Polygon>& out) {
+    for (const cl::PolyNode* outer : node->Childs) {
+        if (outer->IsHole()) continue;
+        Polygon p;
+        p.outer = toRing(outer->Contour);
+        if (signedArea(p.outer) < 0) std::reverse(p.outer.begin(), p.outer.end());
+        for (const cl::PolyNode* hole : outer->Childs) {
+            Ring h = toRing(hole->Contour);
+            if (signedArea(h) > 0) std::reverse(h.begin(), h.end());
+            p.holes.push_back(std::move(h));
+            collect(hole, out); // islands inside holes
+        }
+        if (p.outer.size() >= 3) out.push_back(std::move(p));
+    }
+}
+
+std::vector<Polygon> fromTree(const cl::PolyTree& tree) {
+    std::vector<Polygon> out;
+    collect(&tree, out);
+    return out;
+}
+
+std::vector<Polygon> boolean(cl::ClipType type, const cl::Paths& a, const cl::Paths& b) {
+    cl::Clipper c;
+    c.AddPaths(a, cl::ptSubject, true);
+    c.AddPaths(b, cl::ptClip, true);
+    cl::PolyTree tree;
+    c.Execute(type, tree, cl::pftNonZero, cl::pftNonZero);
+    return fromTree(tree);
+}
+
+} // namespace
+
+std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>>& lines,
+                                 const std::vector<double>& halfWidthsM) {
+    // Group by width: one ClipperOffset per width, then one union of everything.
+    std::map<long long, cl::Paths> byWidth;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (lines[i].size() < 2) continue;
+        byWidth[std::llround(halfWidthsM[i] * kScale)].push_back(toPath(lines[i]));
+    }
+    cl::Paths all;
+    for (auto& [w, paths] : byWidth) {
+        cl::ClipperOffset o(2.0, kArcTolerance);
+        o.AddPaths(paths, cl::jtRound, cl::etOpenRound);
+        cl::Paths solution;
+        o.Execute(solution, double(w));
+        all.insert(all.end(), solution.begin(), solution.end());
+    }
+    return boolean(cl::ctUnion, all, {});
+}
+
+std::vector<Polygon> offset(const std::vector<Polygon>& polygons, double deltaM) {
+    cl::ClipperOffset o(2.0, kArcTolerance);
+    o.AddPaths(toPaths(polygons), cl::jtRound, cl::etClosedPolygon);
+    cl::PolyTree tree;
+    o.Execute(tree, deltaM * kScale);
+    return fromTree(tree);
+}
+
+std::vector<Polygon> difference(const std::vector<Polygon>& a, const std::vector<Polygon>& b) {
+    return boolean(cl::ctDifference, toPaths(a), toPaths(b));
+}
+
+std::vector<Polygon> intersection(const std::vector<Polygon>& a, const std::vector<Polygon>& b) {
+    return boolean(cl::ctIntersection, toPaths(a), toPaths(b));
+}
+
+std::vector<Polygon> unite(const std::vector<Polygon>& a) { return boolean(cl::ctUnion, toPaths(a), {}); }
+
+std::vector<Polygon> opening(const std::vector<Polygon>& a, double r) { return offset(offset(a, -r), r); }
+
+std::vector<Polygon> closing(const std::vector<Polygon>& a, double r) { return offset(offset(a, r), -r); }
+
+double intersectionArea(const Polygon& a, const Polygon& b) {
+    double s = 0.0;
+    for (const Polygon& p : intersection({a}, {b})) s += area(p);
+    return s;
+}
+
+} // namespace loamap::prep::clip

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// Polygon buffering and Boolean operations (Clipper 6, Debian's libpolyclipping-dev), in
+// integer centimetres. Clipper is robust on the degenerate input real OSM data brings
+// (touching rings, spikes, repeated points), which exact CGAL Boolean ops would handle too
+// but at a far higher cost per cell.
+#pragma once
+
+#include "model.h"
+
+#include <vector>
+
+namespace loamap::prep::clip {
+
+/** Union of `lines` each buffered by its own half-width (round caps and joins). */
+std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>>& lines,
+                                 const std::vector<double>& halfWidthsM);
+/** Union of `polygons` offset by `deltaM` (negative shrinks). */
+std::vector<Polygon> offset(const std::vector<Polygon>& polygons, double deltaM);
+/** a minus b. */
+std::vector<Polygon> difference(const std::vector<Polygon>& a, const std::vector<Polygon>& b);
+/** a intersected with b. */
+std::vector<Polygon> intersection(const std::vector<Polygon>& a, const std::vector<Polygon>& b);
+/** Union. */
+std::vector<Polygon> unite(const std::vector<Polygon>& a);
+/** Erosion then dilation by r: removes parts thinner than 2r. */
+std::vector<Polygon> opening(const std::vector<Polygon>& a, double r);
+/** Dilation then erosion by r: bridges gaps narrower than 2r. */
+std::vector<Polygon> closing(const std::vector<Polygon>& a, double r);
+/** Area of a ∩ b without building the full result structure. */
+double intersectionArea(const Polygon& a, const Polygon& b);
+
+} // namespace loamap::prep::clip

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: MIT
+// LOAs (thesis 3.6–3.8): cells per road-weight threshold, buildings mapped bottom-up with
+// aggregated statistics N = sum h a, D = sum a, and the sparse-cell rule.
+#include "clip.h"
+#include "model.h"
+
+#include <algorithm>
+#include <future>
+#include <set>
+
+namespace loamap::prep {
+
+namespace {
+
+std::vector<int> weightThresholds(const OsmData& data) {
+    std::set<int> w;
+    for (const Road& r : data.roads)
+        if (r.weight >= 1) w.insert(r.weight);
+    std::vector<int> out(w.begin(), w.end());
+    out.push_back(kMaxWeight + 1); // the whole area
+    return out;
+}
+
+} // namespace
+
+Generalization generalize(const OsmData& data, const Settings& s) {
+    Generalization g;
+    const std::vector<int> thresholds = weightThresholds(data);
+
+    // Cells of each LOA are independent: compute them concurrently.
+    std::vector<std::future<std::vector<Polygon>>> jobs;
+    for (int w : thresholds)
+        jobs.push_back(std::async(std::launch::async, [&data, &s, w] { return computeCells(data, w, s); }));
+    std::vector<std::vector<Polygon>> cells;
+    for (auto& j : jobs) cells.push_back(j.get());
+
+    std::vector<Polygon> footprints;
+    for (const Building& b : data.buildings) footprints.push_back(b.footprint);
+    g.buildingCell = assignToCells(footprints, cells[0]);
+
+    g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
+    buildLandmarkHierarchy(data, g.landmarks, s);
+    g.landmarkOf.assign(data.buildings.size(), -1);
+    for (std::size_t i = 0; i < g.landmarks.size(); ++i) g.landmarkOf[g.landmarks[i].building] = std::int32_t(i);
+
+    // Members per cell, LOA1 from the buildings, higher LOAs through the parent relation.
+    std::vector<std::vector<std::vector<std::uint32_t>>> members(thresholds.size());
+    members[0].resize(cells[0].size());
+    for (std::uint32_t i = 0; i < data.buildings.size(); ++i)
+        if (g.buildingCell[i] && g.landmarkOf[i] < 0) members[0][*g.buildingCell[i]].push_back(i);
+
+    g.cellLoas.resize(thresholds.size());
+    for (std::size_t k = 0; k < thresholds.size(); ++k) {
+        LoaLevel& loa = g.cellLoas[k];
+        loa.minWeight = thresholds[k];
+        loa.cells.resize(cells[k].size());
+        if (k > 0) {
+            // Bottom-up: children of LOA k-1 map to the LOA k cell they overlap most.
+            const auto parentOf = assignToCells(cells[k - 1], cells[k]);
+            members[k].resize(cells[k].size());
+            for (std::size_t c = 0; c < parentOf.size(); ++c) {
+                if (!parentOf[c]) continue;
+                g.cellLoas[k - 1].cells[c].parent = *parentOf[c];
+                auto& dst = members[k][*parentOf[c]];
+                dst.insert(dst.end(), members[k - 1][c].begin(), members[k - 1][c].end());
+            }
+        }
+        // Landmarks shown at this LOA (level >= LOA-1, thesis: level i goes with LOA i+1)
+        // are cut out of the blocks with a small buffer.
+        std::vector<Polygon> cutouts;
+        for (const LandmarkInfo& l : g.landmarks)
+            if (l.level + 1 >= k + 1) cutouts.push_back(data.buildings[l.building].footprint);
+        cutouts = clip::offset(cutouts, s.landmarkBufferM);
+
+        double vBuildings = 0.0, vBefore = 0.0, vAfter = 0.0;
+        for (std::size_t c = 0; c < cells[k].size(); ++c) {
+            Cell& cell = loa.cells[c];
+            cell.cellAreaM2 = area(cells[k][c]);
+            std::vector<Polygon> memberShapes;
+            for (std::uint32_t bi : members[k][c]) {
+                const Building& b = data.buildings[bi];
+                cell.sumHA += b.heightM * b.areaM2;
+                cell.sumA += b.areaM2;
+                cell.sumH2A += b.heightM * b.heightM * b.areaM2;
+                memberShapes.push_back(b.footprint);
+            }
+            if (cell.sumA <= 0.0) continue; // nothing built: no block (never filled)
+            vBuildings += cell.sumHA;
+            vBefore += cell.mean() * cell.cellAreaM2;
+            std::vector<Polygon> shape = {cells[k][c]};
+            if (cell.sumA / cell.cellAreaM2 < s.builtUpThreshold) {
+                // Beyond the thesis: a sparse cell becomes the closing of its buildings
+                // (bridging gaps up to 2r, r growing with the LOA), clipped to the cell.
+                cell.sparse = true;
+                const double r = s.closingRadiusM * double(k + 1);
+                shape = clip::intersection(clip::closing(memberShapes, r), shape);
+            }
+            if (!cutouts.empty()) shape = clip::difference(shape, cutouts);
+            double shapeArea = 0.0;
+            for (const Polygon& p : shape) shapeArea += area(p);
+            vAfter += cell.mean() * shapeArea;
+            cell.shape = std::move(shape);
+        }
+        if (vBuildings > 0) {
+            loa.volumeErrorBefore = std::abs(vBefore - vBuildings) / vBuildings;
+            loa.volumeErrorAfter = std::abs(vAfter - vBuildings) / vBuildings;
+        }
+    }
+    return g;
+}
+
+} // namespace loamap::prep

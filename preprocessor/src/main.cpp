@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: MIT
+// loamap-pack: OSM (+ later DEM) -> .loapack. The single place that prints and sets the exit code.
+#include "pipeline.h"
+
+#include "common/Args.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using namespace loamap;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: loamap-pack INPUT.osm.pbf -o OUT.loapack [options]\n"
+    "  --bbox LON0,LAT0,LON1,LAT1   clip to a geographic box\n"
+    "  --k K                        landmark threshold |h - mean| > K sigma (1.5)\n"
+    "  --opening-radius M           morphological opening radius (3)\n"
+    "  --built-up-threshold R       sparse-cell rule threshold (0.15)\n"
+    "  --closing-radius M           closing radius for sparse cells (8, grows per LOA)\n"
+    "  --default-height M           height when a building has no tags (9)\n"
+    "  --landmarks-file FILE        extra landmark OSM ids, one per line (w123 / r45 / 123)\n"
+    "  --legible-px PX              d_start: projected height on a 1080 px, 45 deg view (48)\n"
+    "  --max-tile-triangles N       quadtree split threshold (60000)\n"
+    "  --quantization BITS          Draco position bits (14)\n"
+    "  --report FILE.json           write the summary as JSON\n";
+
+Result<std::vector<std::int64_t>> readIdList(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return fail(ErrorCode::Io, "cannot open landmark id list", path);
+    std::vector<std::int64_t> ids;
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        ++n;
+        if (line.empty() || line[0] == '#') continue;
+        std::int64_t sign = 1;
+        std::size_t at = 0;
+        if (line[0] == 'w') at = 1;
+        if (line[0] == 'r') at = 1, sign = -1;
+        char* end = nullptr;
+        long long v = std::strtoll(line.c_str() + at, &end, 10);
+        if (end == line.c_str() + at || v <= 0)
+            return fail(ErrorCode::BadFormat, "line " + std::to_string(n) + ": not an OSM id", path);
+        ids.push_back(sign * v);
+    }
+    return ids;
+}
+
+Result<int> run(int argc, char** argv) {
+    auto args = tools::Args::parse(argc, argv,
+                                   {"output", "bbox", "k", "opening-radius", "built-up-threshold", "closing-radius",
+                                    "default-height", "landmarks-file", "legible-px", "max-tile-triangles",
+                                    "quantization", "report"},
+                                   {"help", "quiet"});
+    if (!args) return tl::unexpected(args.error());
+    if (args->has("help")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    if (args->positionals().size() != 1) return fail(ErrorCode::InvalidArgument, std::string("expected one input file\n") + kUsage);
+    auto output = args->get("output");
+    if (!output || output->empty()) return fail(ErrorCode::InvalidArgument, "missing -o OUT.loapack");
+    prep::Settings s;
+    auto num = [&](const char* name, double& field, double lo, double hi) -> Result<void> {
+        auto v = args->number(name, field);
+        if (!v) return tl::unexpected(v.error());
+        if (*v < lo || *v > hi)
+            return fail(ErrorCode::InvalidArgument, std::string("--") + name + " out of range");
+        field = *v;
+        return {};
+    };
+    for (auto r : {num("k", s.landmarkK, 0.0, 100.0), num("opening-radius", s.openingRadiusM, 0.0, 100.0),
+                   num("built-up-threshold", s.builtUpThreshold, 0.0, 1.0),
+                   num("closing-radius", s.closingRadiusM, 0.0, 500.0),
+                   num("default-height", s.defaultHeightM, 1.0, 1000.0), num("legible-px", s.legiblePx, 1.0, 10000.0)})
+        if (!r) return tl::unexpected(r.error());
+    auto tris = args->integer("max-tile-triangles", int(s.maxTileTriangles));
+    auto bits = args->integer("quantization", s.quantizationBits);
+    if (!tris || *tris < 1000) return fail(ErrorCode::InvalidArgument, "--max-tile-triangles must be >= 1000");
+    if (!bits || *bits < 8 || *bits > 24) return fail(ErrorCode::InvalidArgument, "--quantization must be 8..24");
+    s.maxTileTriangles = std::uint32_t(*tris);
+    s.quantizationBits = *bits;
+    if (args->has("bbox")) {
+        auto b = args->numbers("bbox", 4);
+        if (!b) return tl::unexpected(b.error());
+        if (!((*b)[0] < (*b)[2] && (*b)[1] < (*b)[3])) return fail(ErrorCode::InvalidArgument, "--bbox must be LON0,LAT0,LON1,LAT1 with LON0<LON1, LAT0<LAT1");
+        s.bboxDeg = std::array<double, 4>{(*b)[0], (*b)[1], (*b)[2], (*b)[3]};
+    }
+    if (auto f = args->get("landmarks-file")) {
+        auto ids = readIdList(*f);
+        if (!ids) return tl::unexpected(ids.error());
+        s.extraLandmarkIds = std::move(*ids);
+    }
+    const bool quiet = args->has("quiet");
+    const auto start = std::chrono::steady_clock::now();
+    auto progress = [&](const std::string& stage) {
+        if (!quiet) {
+            const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::fprintf(stderr, "[%6.2f s] %s ...\n", t, stage.c_str());
+        }
+    };
+    auto report = prep::buildPack(args->positionals()[0], *output, s, progress);
+    if (!report) return tl::unexpected(report.error());
+    const prep::PackReport& r = *report;
+    std::fprintf(stderr, "loamap-pack: %s -> %s\n", args->positionals()[0].c_str(), output->c_str());
+    std::fprintf(stderr, "  buildings read %llu (footprints %zu), defaulted heights %llu\n",
+                 (unsigned long long)r.read.buildingsRead, r.buildings, (unsigned long long)r.read.buildingsDefaultedHeight);
+    for (const auto& [why, n] : r.read.skipped) std::fprintf(stderr, "  skipped: %s: %llu\n", why.c_str(), (unsigned long long)n);
+    for (std::size_t k = 0; k < r.itemsPerLoa.size(); ++k) {
+        if (k == 0) {
+            std::fprintf(stderr, "  LOA0: %u buildings\n", r.itemsPerLoa[0]);
+            continue;
+        }
+        std::fprintf(stderr, "  LOA%zu: %u blocks, %.1f buildings/block, volume error %.3f -> %.3f (sparse rule)\n", k,
+                     r.cellsPerLoa[k - 1], r.buildingsPerCell[k - 1], r.volumeErrorBefore[k - 1], r.volumeErrorAfter[k - 1]);
+    }
+    for (std::size_t l = 0; l < r.landmarksPerLevel.size(); ++l)
+        std::fprintf(stderr, "  landmarks at level >= %zu: %u\n", l, r.landmarksPerLevel[l]);
+    std::fprintf(stderr, "  %u tiles, %.2f MiB\n", r.tiles, double(r.bytes) / (1 << 20));
+    for (const auto& st : r.stages) std::fprintf(stderr, "  %-34s %7.2f s\n", st.name.c_str(), st.seconds);
+    if (auto path = args->get("report")) {
+        std::ofstream out(*path + ".tmp");
+        out << r.toJson();
+        out.close();
+        if (!out || std::rename((*path + ".tmp").c_str(), path->c_str()) != 0)
+            return fail(ErrorCode::Io, "cannot write report", *path);
+    }
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    auto r = run(argc, argv);
+    if (!r) {
+        std::fprintf(stderr, "loamap-pack: error: %s\n", r.error().describe().c_str());
+        return 1;
+    }
+    return *r;
+}

@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: MIT
+// Plain data and the stage functions of loamap-pack (gltfpack's pattern: one header of
+// structs, one .cpp per stage). Math is glm::dvec2 in local ENU metres.
+#pragma once
+
+#include <loamap/Result.h>
+#include <loamap/pack/Manifest.h>
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace loamap::prep {
+
+using Ring = std::vector<glm::dvec2>; ///< closed implicitly (last != first)
+
+/** Outer ring counter-clockwise, holes clockwise. */
+struct Polygon {
+    Ring outer;
+    std::vector<Ring> holes;
+};
+
+double signedArea(const Ring& ring);
+double area(const Polygon& polygon);
+/** Area-weighted centroid of the outer ring minus holes. */
+glm::dvec2 centroid(const Polygon& polygon);
+std::array<double, 4> bounds(const Polygon& polygon);
+
+struct Building {
+    std::int64_t osmId = 0; ///< way id, or -relation id
+    Polygon footprint;
+    double heightM = 0.0; ///< top above ground
+    double baseM = 0.0;   ///< bottom above ground (min_height)
+    bool heightDefaulted = false;
+    bool taggedLandmark = false; ///< place of worship, tower, castle, historic, attraction, wikidata
+    int tagClass = 0;            ///< 0 none, 1 local tag, 2 city-wide (attraction, wikidata)
+    std::string name;
+    double areaM2 = 0.0;
+    glm::dvec2 centroidM{0.0};
+};
+
+/** Infrastructure weight (thesis Table 3.1); barriers (rail, water, coast) get kMaxWeight. */
+inline constexpr int kMaxWeight = 6;
+
+struct Road {
+    std::int64_t osmId = 0;
+    std::vector<glm::dvec2> line;
+    int weight = 0;
+    std::uint8_t styleClass = 0; ///< 0..5 highway weight, 6 rail, 7 waterway, 8 coastline
+};
+
+enum class AreaClass : std::uint8_t { Water = 0, Green = 1, Wood = 2 };
+
+struct Area {
+    std::int64_t osmId = 0;
+    Polygon polygon;
+    AreaClass cls = AreaClass::Green;
+};
+
+struct ReadStats {
+    std::uint64_t buildingsRead = 0;
+    std::uint64_t buildingsDefaultedHeight = 0;
+    std::map<std::string, std::uint64_t> skipped; ///< reason -> count
+    std::uint64_t roads = 0;
+    std::uint64_t areas = 0;
+};
+
+struct OsmData {
+    double originLatDeg = 0.0;
+    double originLonDeg = 0.0;
+    std::array<double, 4> boundsM{}; ///< x0, y0, x1, y1
+    std::vector<Building> buildings;
+    std::vector<Road> roads;
+    std::vector<Area> areas;
+    ReadStats stats;
+};
+
+struct Settings {
+    std::optional<std::array<double, 4>> bboxDeg; ///< lon0, lat0, lon1, lat1
+    double defaultHeightM = 9.0;
+    double levelHeightM = 3.0;
+    /** Buffer half-width per road weight 0..5, then rail, waterway, coastline. */
+    std::array<double, 9> halfWidthM{2.0, 4.0, 5.0, 6.0, 8.0, 12.0, 4.0, 5.0, 1.0};
+    double areaBufferM = 1.0;    ///< "slightly buffered" non-building areas
+    double openingRadiusM = 3.0; ///< removes slivers thinner than 2r
+    double builtUpThreshold = 0.15;
+    double closingRadiusM = 8.0;
+    double landmarkK = 1.5;
+    double landmarkBufferM = 2.0;
+    double legiblePx = 48.0;
+    double viewHeightPx = 1080.0;
+    double fovYDeg = 45.0;
+    std::vector<std::int64_t> extraLandmarkIds; ///< from --landmarks-file
+    std::uint32_t maxTileTriangles = 60000;
+    int quantizationBits = 14;
+    int threads = 2;
+};
+
+/** A generalized cell: its footprint(s), the buildings it aggregates and their statistics. */
+struct Cell {
+    std::vector<Polygon> shape; ///< the block geometry (cell, or closing of buildings)
+    double cellAreaM2 = 0.0;
+    double sumHA = 0.0;  ///< N = sum h_i a_i
+    double sumA = 0.0;   ///< D = sum a_i
+    double sumH2A = 0.0; ///< sum h_i^2 a_i, for the variance
+    bool sparse = false; ///< replaced by the closing of its buildings
+    std::uint32_t parent = 0xFFFFFFFFu; ///< index of the cell it generalizes to (next LOA)
+    std::uint32_t featureId = 0;
+    double mean() const { return sumA > 0 ? sumHA / sumA : 0.0; }
+    double sigma() const;
+};
+
+struct LoaLevel {
+    int minWeight = 0;        ///< roads of at least this weight bound the cells
+    std::vector<Cell> cells;
+    double volumeErrorBefore = 0.0; ///< |V_block - V_buildings| / V_buildings, whole-cell blocks
+    double volumeErrorAfter = 0.0;  ///< ... with the sparse-cell rule
+};
+
+struct LandmarkInfo {
+    std::size_t building = 0; ///< index into OsmData::buildings
+    std::uint32_t level = 0;
+    double weight = 0.0;
+    int weightClass = 0;
+    double radiusM = 0.0;
+    double dStartM = 0.0;
+    double dEndM = 0.0;
+};
+
+// ---- stages ------------------------------------------------------------------------------
+
+/** Reads buildings, roads and areas from an OSM PBF/XML file (libosmium). */
+Result<OsmData> readOsm(const std::string& path, const Settings& settings);
+
+/** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
+std::optional<double> parseHeightM(const std::string& text);
+
+/** Cells bounded by the roads of weight >= minWeight (bbox minus buffered lines and areas,
+ *  then morphological opening). */
+std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Settings& settings);
+
+/** Index of the polygon in `cells` that overlaps `footprint` most; nullopt when none does. */
+std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon>& items,
+                                                        const std::vector<Polygon>& cells);
+
+/** Local landmarks (height outliers within their LOA1 cell) plus tagged ones. */
+std::vector<LandmarkInfo> detectLandmarks(const OsmData& data, const std::vector<Polygon>& cells,
+                                          const std::vector<std::optional<std::uint32_t>>& cellOf,
+                                          const Settings& settings);
+
+/** Delaunay voting hierarchy; fills level, weight class and visibility interval. */
+void buildLandmarkHierarchy(const OsmData& data, std::vector<LandmarkInfo>& landmarks,
+                            const Settings& settings);
+
+/** d_end per weight class (thesis Table 4.1): 2, 5, 10, 30, 100 km, infinity. */
+double visibilityEndM(int weightClass);
+
+} // namespace loamap::prep
+
+namespace loamap::prep {
+
+/** The result of cell-based generalization over all LOAs. */
+struct Generalization {
+    /** cellLoas[k] is LOA k+1 (LOA0 is the buildings themselves). The last is the whole area. */
+    std::vector<LoaLevel> cellLoas;
+    std::vector<std::optional<std::uint32_t>> buildingCell; ///< LOA1 cell per building
+    std::vector<LandmarkInfo> landmarks;
+    std::vector<std::int32_t> landmarkOf; ///< per building: index into landmarks or -1
+};
+
+/** Runs cells, aggregation, the sparse-cell rule and landmarks for every LOA. */
+Generalization generalize(const OsmData& data, const Settings& settings);
+
+} // namespace loamap::prep

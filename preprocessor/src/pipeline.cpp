@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: MIT
+#include "pipeline.h"
+
+#include <loamap/pack/PackWriter.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace loamap::prep {
+
+namespace {
+
+class Timer {
+public:
+    Timer(std::vector<StageTime>& out, const Progress& p, std::string name) : mOut(out), mName(std::move(name)) {
+        if (p) p(mName);
+    }
+    ~Timer() {
+        mOut.push_back({mName, std::chrono::duration<double>(std::chrono::steady_clock::now() - mStart).count()});
+    }
+
+private:
+    std::vector<StageTime>& mOut;
+    std::string mName;
+    std::chrono::steady_clock::time_point mStart = std::chrono::steady_clock::now();
+};
+
+// Validity ranges per LOA (camera distance, metres): LOA k is fully shown between
+// 250·2^(k-1)… and blends over a quarter of its range into the next; LOA0 from 0.
+std::array<float, 4> rangeFor(std::size_t k, std::size_t count) {
+    auto edge = [](std::size_t i) { return i == 0 ? 0.0f : 300.0f * std::pow(2.2f, float(i - 1)); };
+    const float start = edge(k), end = k + 1 == count ? 1e7f : edge(k + 1);
+    const float blend = 0.25f * (end - start);
+    const float dStart = k == 0 ? 0.0f : start - 0.25f * (start - edge(k - 1));
+    return {dStart, start, k + 1 == count ? end : end - blend, end};
+}
+
+} // namespace
+
+Result<BuiltPack> buildPackFromData(OsmData data, const Settings& s, const Progress& progress) {
+    BuiltPack out;
+    PackReport& rep = out.report;
+    rep.read = data.stats;
+    rep.buildings = data.buildings.size();
+    Generalization g;
+    {
+        Timer t(rep.stages, progress, "cells, aggregation and landmarks");
+        g = generalize(data, s);
+    }
+    Scene scene;
+    {
+        Timer t(rep.stages, progress, "geometry");
+        scene = buildScene(data, g, s);
+    }
+    TileSet tiles;
+    {
+        Timer t(rep.stages, progress, "tiles (Draco + glTF)");
+        for (std::uint32_t loa = 0; loa < scene.items.size(); ++loa) {
+            pack::LoaInfo info;
+            info.index = loa;
+            info.itemCount = scene.loaItemCounts[loa];
+            info.rangeM = rangeFor(loa, scene.items.size());
+            info.firstTile = static_cast<std::uint32_t>(tiles.entries.size());
+            if (auto r = tileLoa(scene.items[loa], loa, data.boundsM, s, tiles); !r) return tl::unexpected(r.error());
+            info.tileCount = static_cast<std::uint32_t>(tiles.entries.size()) - info.firstTile;
+            out.manifest.loas.push_back(info);
+        }
+    }
+    out.manifest.origin.latDeg = data.originLatDeg;
+    out.manifest.origin.lonDeg = data.originLonDeg;
+    out.manifest.origin.boundsM = data.boundsM;
+    out.manifest.tiles = std::move(tiles.entries);
+    out.manifest.features = std::move(scene.features);
+    out.manifest.landmarks = std::move(scene.landmarks);
+    out.blobs = std::move(tiles.blobs);
+
+    rep.tiles = static_cast<std::uint32_t>(out.blobs.size());
+    for (const auto& b : out.blobs) rep.bytes += b.size();
+    rep.itemsPerLoa = scene.loaItemCounts;
+    for (const LoaLevel& l : g.cellLoas) {
+        std::uint32_t blocks = 0;
+        for (const Cell& c : l.cells) blocks += c.shape.empty() ? 0 : 1;
+        rep.cellsPerLoa.push_back(blocks);
+        rep.buildingsPerCell.push_back(blocks ? double(data.buildings.size()) / blocks : 0.0);
+        rep.volumeErrorBefore.push_back(l.volumeErrorBefore);
+        rep.volumeErrorAfter.push_back(l.volumeErrorAfter);
+    }
+    for (const LandmarkInfo& l : g.landmarks) {
+        if (rep.landmarksPerLevel.size() <= l.level) rep.landmarksPerLevel.resize(l.level + 1, 0);
+        for (std::uint32_t k = 0; k <= l.level; ++k) rep.landmarksPerLevel[k]++;
+    }
+    return out;
+}
+
+Result<PackReport> buildPack(const std::string& input, const std::string& output, const Settings& s,
+                             const Progress& progress) {
+    std::vector<StageTime> readTime;
+    OsmData data;
+    {
+        Timer t(readTime, progress, "read OSM");
+        auto d = readOsm(input, s);
+        if (!d) return tl::unexpected(d.error());
+        data = std::move(*d);
+    }
+    auto built = buildPackFromData(std::move(data), s, progress);
+    if (!built) return tl::unexpected(built.error());
+    {
+        Timer t(built->report.stages, progress, "write pack");
+        if (auto w = pack::writePack(output, built->manifest, built->blobs); !w) return tl::unexpected(w.error());
+    }
+    built->report.stages.insert(built->report.stages.begin(), readTime.begin(), readTime.end());
+    return built->report;
+}
+
+namespace {
+template <typename T> std::string jsonArray(const std::vector<T>& v) {
+    std::ostringstream o;
+    o << "[";
+    for (std::size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << v[i];
+    o << "]";
+    return o.str();
+}
+std::string jsonString(const std::string& s) {
+    std::string o = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') o += '\\', o += c;
+        else if (static_cast<unsigned char>(c) < 0x20) o += ' ';
+        else o += c;
+    }
+    return o + "\"";
+}
+} // namespace
+
+std::string PackReport::toJson() const {
+    std::ostringstream o;
+    o << "{\n  \"buildings_read\": " << read.buildingsRead << ",\n  \"buildings\": " << buildings
+      << ",\n  \"defaulted_heights\": " << read.buildingsDefaultedHeight << ",\n  \"skipped\": {";
+    bool first = true;
+    for (const auto& [why, n] : read.skipped) o << (first ? "" : ", ") << jsonString(why) << ": " << n, first = false;
+    o << "},\n  \"roads\": " << read.roads << ",\n  \"areas\": " << read.areas
+      << ",\n  \"items_per_loa\": " << jsonArray(itemsPerLoa) << ",\n  \"cells_per_loa\": " << jsonArray(cellsPerLoa)
+      << ",\n  \"buildings_per_cell\": " << jsonArray(buildingsPerCell)
+      << ",\n  \"volume_error_before\": " << jsonArray(volumeErrorBefore)
+      << ",\n  \"volume_error_after\": " << jsonArray(volumeErrorAfter)
+      << ",\n  \"landmarks_per_level\": " << jsonArray(landmarksPerLevel) << ",\n  \"tiles\": " << tiles
+      << ",\n  \"tile_bytes\": " << bytes << ",\n  \"stages_s\": {";
+    for (std::size_t i = 0; i < stages.size(); ++i) o << (i ? ", " : "") << jsonString(stages[i].name) << ": " << stages[i].seconds;
+    o << "}\n}\n";
+    return o.str();
+}
+
+} // namespace loamap::prep

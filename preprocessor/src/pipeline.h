@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "model.h"
+#include "scene.h"
+#include "tiles.h"
+
+#include <functional>
+#include <string>
+
+namespace loamap::prep {
+
+struct StageTime {
+    std::string name;
+    double seconds = 0.0;
+};
+
+/** Everything loamap-pack reports (stderr summary and --report JSON). */
+struct PackReport {
+    ReadStats read;
+    std::vector<std::uint32_t> cellsPerLoa;      ///< LOA1.. (blocks with geometry)
+    std::vector<std::uint32_t> itemsPerLoa;      ///< LOA0..
+    std::vector<double> buildingsPerCell;        ///< mean, per cell LOA
+    std::vector<double> volumeErrorBefore, volumeErrorAfter;
+    std::vector<std::uint32_t> landmarksPerLevel;
+    std::vector<StageTime> stages;
+    std::uint32_t tiles = 0;
+    std::uint64_t bytes = 0;
+    std::size_t buildings = 0;
+    std::string toJson() const;
+};
+
+using Progress = std::function<void(const std::string& stage)>;
+
+/** Reads `input`, generalizes and writes the pack to `output` (temp file + rename). */
+Result<PackReport> buildPack(const std::string& input, const std::string& output, const Settings& settings,
+                             const Progress& progress);
+
+/** The pack in memory (for tests): manifest and blobs. */
+struct BuiltPack {
+    pack::Manifest manifest;
+    std::vector<std::vector<std::uint8_t>> blobs;
+    PackReport report;
+};
+Result<BuiltPack> buildPackFromData(OsmData data, const Settings& settings, const Progress& progress);
+
+} // namespace loamap::prep

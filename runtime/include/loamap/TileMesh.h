@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <loamap/Result.h>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace loamap {
+
+/** A decoded city or terrain tile: indexed triangles with a feature id per vertex. */
+struct TileMesh {
+    std::vector<glm::vec3> positions; ///< local ENU metres (z up)
+    std::vector<glm::vec3> normals;
+    std::vector<std::uint32_t> featureIds;
+    std::vector<std::uint32_t> indices;
+};
+
+/**
+ * Decodes a tile blob: a glTF 2.0 binary whose single primitive uses
+ * KHR_draco_mesh_compression with POSITION, NORMAL and _FEATURE_ID_0. Every offset, count and
+ * index is checked; malformed bytes give a BadFormat error, never a crash.
+ * Thread rules: safe to call concurrently (no GL).
+ */
+Result<TileMesh> decodeTile(std::span<const std::uint8_t> glb);
+
+} // namespace loamap

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+// THE loamap pack format (.loapack). Layout only, no logic. docs/pack-format.md is the prose
+// twin. PackReader reads and PackWriter writes exactly these definitions.
+//
+// Bump rule: any change to a byte layout, a section's meaning or a limit that a reader must
+// know about increments kFormatVersion, updates docs/pack-format.md and the golden blob in
+// tests/unit/PackFormatTest.cpp in the same commit. Readers reject other versions.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace loamap::pack {
+
+inline constexpr char kMagic[8] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', '\0'};
+inline constexpr std::uint32_t kFormatVersion = 1;
+
+/** Builds a little-endian FourCC, e.g. fourcc("LOAS"). */
+constexpr std::uint32_t fourcc(const char (&s)[5]) {
+    return std::uint32_t(std::uint8_t(s[0])) | std::uint32_t(std::uint8_t(s[1])) << 8 |
+           std::uint32_t(std::uint8_t(s[2])) << 16 | std::uint32_t(std::uint8_t(s[3])) << 24;
+}
+
+// ---- File header: fixed 64 bytes at offset 0, all little-endian -------------------------
+//  0  u8[8]  magic
+//  8  u32    format version
+// 12  u32    header size (64)
+// 16  u64    file size in bytes
+// 24  u64    manifest offset
+// 32  u64    manifest size
+// 40  u32    CRC-32 of the manifest bytes
+// 44  u32    flags (0)
+// 48  u64    blob area offset (tile offsets are relative to it)
+// 56  u32    CRC-32 of header bytes 0..55
+// 60  u32    reserved (0)
+inline constexpr std::size_t kHeaderSize = 64;
+
+// ---- Manifest: a sequence of sections ---------------------------------------------------
+// Each section: u32 FourCC id, u32 record count, u64 payload byte size, then the payload.
+// Records of one section have the fixed size below; readers check size == count * record.
+// Unknown section ids are skipped (forward compatible within one version).
+inline constexpr std::size_t kSectionHeaderSize = 16;
+
+/** Origin and extent. One record:
+ *  0 f64 lat, 8 f64 lon, 16 f64 height (WGS84, degrees / metres: the ENU origin),
+ *  24 f64[4] bounds x0, y0, x1, y1 (local metres). */
+inline constexpr std::uint32_t kSectionOrigin = fourcc("ORIG");
+inline constexpr std::size_t kOriginRecordSize = 56;
+
+/** Levels of abstraction. Per record:
+ *  0 u32 index, 4 u32 item count, 8 f32[4] range d_start, d_fullStart, d_fullEnd, d_end (m),
+ *  24 u32 first tile index, 28 u32 tile count. */
+inline constexpr std::uint32_t kSectionLoas = fourcc("LOAS");
+inline constexpr std::size_t kLoaRecordSize = 32;
+
+/** Tile index. Per record:
+ *  0 u32 loa (kTerrainLoa for terrain tiles), 4 u32 quadtree level, 8 u32 x, 12 u32 y,
+ *  16 f32[6] bounds min x,y,z max x,y,z (local metres), 40 u64 blob offset, 48 u64 blob size,
+ *  56 u32 CRC-32 of the blob, 60 u32 triangle count. Blobs are glTF 2.0 binaries (.glb) with
+ *  KHR_draco_mesh_compression. */
+inline constexpr std::uint32_t kSectionTiles = fourcc("TILE");
+inline constexpr std::size_t kTileRecordSize = 64;
+inline constexpr std::uint32_t kTerrainLoa = 0xFFFFFFFFu;
+
+/** What a feature is (styling and picking). */
+enum class FeatureKind : std::uint8_t {
+    Building = 0, ///< LOA0 building from its own footprint
+    Block = 1,    ///< generalized cell block
+    Landmark = 2, ///< landmark building (kept on every LOA)
+    Road = 3,
+    Water = 4,
+    Green = 5, ///< grass, park, meadow, cemetery...
+    Wood = 6,  ///< forest, wood: fuzzy extruded volume
+    Terrain = 7,
+    Ground = 8, ///< the whole-area slab of the coarsest LOA
+};
+inline constexpr std::uint8_t kFeatureKindCount = 9;
+
+/** Feature table (thesis Table 4.2, once per feature instead of per vertex). Per record:
+ *  0 u32 id (the feature id in tiles' _FEATURE_ID_0 and in picking; ids start at 1),
+ *  4 u8 kind, 5 u8 loa, 6 u8 flags (bit 0: landmark), 7 u8 style class (road class, area
+ *  class), 8 u32 generalizes-to id (0 = none), 12 u32 landmark index (0xFFFFFFFF = none),
+ *  16 f32[4] footprint bounds x0, y0, x1, y1 (local metres), 32 f32 base height (m),
+ *  36 f32 height (m, top above the base plane), 40 f32 height spread sigma (m). */
+inline constexpr std::uint32_t kSectionFeatures = fourcc("FEAT");
+inline constexpr std::size_t kFeatureRecordSize = 44;
+inline constexpr std::uint8_t kFeatureFlagLandmark = 1;
+inline constexpr std::uint32_t kNoLandmark = 0xFFFFFFFFu;
+
+/** Landmark table. Per record:
+ *  0 u32 feature id, 4 u32 hierarchy level, 8 i64 OSM id (ways positive, relations
+ *  negative), 16 u32 name offset, 20 u32 name length (UTF-8 in the string section),
+ *  24 f32[2] centroid (local metres), 32 f32 footprint radius (m), 36 f32 height (m),
+ *  40 f32 weight, 44 f32 d_start (m), 48 f32 d_end (m, +inf allowed), 52 u32 reserved. */
+inline constexpr std::uint32_t kSectionLandmarks = fourcc("LMRK");
+inline constexpr std::size_t kLandmarkRecordSize = 56;
+
+/** String bytes (UTF-8, not terminated); record size 1. */
+inline constexpr std::uint32_t kSectionStrings = fourcc("STRS");
+
+/** Terrain summary (0 or 1 record): 0 f32 min m, 4 f32 max m, 8 f32[4] bounds x0,y0,x1,y1,
+ *  24 u32 tile count, 28 u32 reserved. */
+inline constexpr std::uint32_t kSectionTerrain = fourcc("TERR");
+inline constexpr std::size_t kTerrainRecordSize = 32;
+
+// ---- Limits (a reader rejects anything larger before allocating) ------------------------
+inline constexpr std::uint32_t kMaxLoas = 16;
+inline constexpr std::uint32_t kMaxTiles = 1u << 20;
+inline constexpr std::uint32_t kMaxFeatures = 1u << 24; // ids are 24-bit in the id buffer
+inline constexpr std::uint32_t kMaxLandmarks = 1u << 16;
+inline constexpr std::uint64_t kMaxManifestBytes = 1ull << 30;
+
+} // namespace loamap::pack

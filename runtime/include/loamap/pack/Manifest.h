@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// In-memory form of a pack's manifest (what Format.h lays out in bytes).
+#pragma once
+
+#include <loamap/pack/Format.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace loamap::pack {
+
+struct Origin {
+    double latDeg = 0.0;
+    double lonDeg = 0.0;
+    double heightM = 0.0;
+    std::array<double, 4> boundsM{}; ///< x0, y0, x1, y1 in local metres
+};
+
+struct LoaInfo {
+    std::uint32_t index = 0;
+    std::uint32_t itemCount = 0;
+    /** d_start, d_fullStart, d_fullEnd, d_end in metres (camera to object). */
+    std::array<float, 4> rangeM{};
+    std::uint32_t firstTile = 0;
+    std::uint32_t tileCount = 0;
+};
+
+struct TileEntry {
+    std::uint32_t loa = 0; ///< kTerrainLoa for terrain
+    std::uint32_t level = 0;
+    std::uint32_t x = 0;
+    std::uint32_t y = 0;
+    std::array<float, 6> boundsM{}; ///< min x,y,z, max x,y,z
+    std::uint64_t offset = 0;       ///< relative to the blob area
+    std::uint64_t size = 0;
+    std::uint32_t crc32 = 0;
+    std::uint32_t triangleCount = 0;
+};
+
+struct Feature {
+    std::uint32_t id = 0;
+    FeatureKind kind = FeatureKind::Block;
+    std::uint8_t loa = 0;
+    std::uint8_t flags = 0;
+    std::uint8_t styleClass = 0;
+    std::uint32_t generalizesTo = 0;
+    std::uint32_t landmarkIndex = kNoLandmark;
+    std::array<float, 4> boundsM{}; ///< footprint x0, y0, x1, y1
+    float baseM = 0.0f;
+    float heightM = 0.0f;
+    float sigmaM = 0.0f;
+};
+
+struct Landmark {
+    std::uint32_t featureId = 0;
+    std::uint32_t level = 0;
+    std::int64_t osmId = 0; ///< ways positive, relations negative
+    std::string name;
+    std::array<float, 2> centroidM{};
+    float radiusM = 0.0f;
+    float heightM = 0.0f;
+    float weight = 0.0f;
+    float dStartM = 0.0f;
+    float dEndM = 0.0f;
+};
+
+struct TerrainInfo {
+    bool present = false;
+    float minM = 0.0f;
+    float maxM = 0.0f;
+    std::array<float, 4> boundsM{};
+    std::uint32_t tileCount = 0;
+};
+
+struct Manifest {
+    Origin origin;
+    std::vector<LoaInfo> loas;
+    std::vector<TileEntry> tiles;
+    std::vector<Feature> features; ///< sorted by id
+    std::vector<Landmark> landmarks;
+    TerrainInfo terrain;
+};
+
+/** IEEE CRC-32 (zlib's polynomial) of `size` bytes. */
+std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t seed = 0) noexcept;
+
+} // namespace loamap::pack

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <loamap/Result.h>
+#include <loamap/pack/Manifest.h>
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace loamap::pack {
+
+/**
+ * A pack opened for reading: the validated manifest plus access to tile blobs.
+ * Every offset, size and count is validated before use; nothing here reads out of bounds or
+ * throws, whatever the bytes are (packs come from the network).
+ * Thread rules: const methods may be called from any thread concurrently.
+ */
+class PackReader {
+public:
+    /** Opens `path` (memory-mapped). Errors name the file and the problem. */
+    static Result<PackReader> open(const std::string& path);
+    /** Parses a pack held in memory (copied). `name` is used in messages. */
+    static Result<PackReader> fromBytes(std::vector<std::uint8_t> bytes, std::string name = "<memory>");
+
+    PackReader(PackReader&&) noexcept;
+    PackReader& operator=(PackReader&&) noexcept;
+    ~PackReader();
+
+    const Manifest& manifest() const noexcept { return mManifest; }
+    const std::string& path() const noexcept { return mPath; }
+
+    /**
+     * The bytes of tile `index` after checking its CRC-32. The span lives as long as the
+     * reader. Checksum errors name the tile.
+     */
+    Result<std::span<const std::uint8_t>> tileBlob(std::size_t index) const;
+
+private:
+    struct Storage;
+    PackReader(std::unique_ptr<Storage> storage, Manifest manifest, std::string path);
+    static Result<PackReader> parse(std::unique_ptr<Storage> storage, std::string path);
+    std::unique_ptr<Storage> mStorage;
+    Manifest mManifest;
+    std::string mPath;
+};
+
+} // namespace loamap::pack

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: MIT
+#include <loamap/pack/PackWriter.h>
+
+#include "Bytes.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace loamap::pack {
+
+namespace {
+
+// Writes one section: header with count and payload size, then `writeRecords`.
+template <typename F>
+void section(ByteWriter& w, std::uint32_t id, std::size_t count, F&& writeRecords) {
+    w.put<std::uint32_t>(id);
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(count));
+    const std::size_t sizeAt = w.size();
+    w.put<std::uint64_t>(0);
+    const std::size_t start = w.size();
+    writeRecords();
+    w.patch<std::uint64_t>(sizeAt, static_cast<std::uint64_t>(w.size() - start));
+}
+
+template <typename T, std::size_t N> void putArray(ByteWriter& w, const std::array<T, N>& a) {
+    for (T v : a) w.put<T>(v);
+}
+
+std::vector<std::uint8_t> serializeManifest(const Manifest& m) {
+    ByteWriter w;
+    section(w, kSectionOrigin, 1, [&] {
+        w.put<double>(m.origin.latDeg);
+        w.put<double>(m.origin.lonDeg);
+        w.put<double>(m.origin.heightM);
+        putArray(w, m.origin.boundsM);
+    });
+    section(w, kSectionLoas, m.loas.size(), [&] {
+        for (const LoaInfo& l : m.loas) {
+            w.put<std::uint32_t>(l.index);
+            w.put<std::uint32_t>(l.itemCount);
+            putArray(w, l.rangeM);
+            w.put<std::uint32_t>(l.firstTile);
+            w.put<std::uint32_t>(l.tileCount);
+        }
+    });
+    section(w, kSectionTiles, m.tiles.size(), [&] {
+        for (const TileEntry& t : m.tiles) {
+            w.put<std::uint32_t>(t.loa);
+            w.put<std::uint32_t>(t.level);
+            w.put<std::uint32_t>(t.x);
+            w.put<std::uint32_t>(t.y);
+            putArray(w, t.boundsM);
+            w.put<std::uint64_t>(t.offset);
+            w.put<std::uint64_t>(t.size);
+            w.put<std::uint32_t>(t.crc32);
+            w.put<std::uint32_t>(t.triangleCount);
+        }
+    });
+    section(w, kSectionFeatures, m.features.size(), [&] {
+        for (const Feature& f : m.features) {
+            w.put<std::uint32_t>(f.id);
+            w.put<std::uint8_t>(static_cast<std::uint8_t>(f.kind));
+            w.put<std::uint8_t>(f.loa);
+            w.put<std::uint8_t>(f.flags);
+            w.put<std::uint8_t>(f.styleClass);
+            w.put<std::uint32_t>(f.generalizesTo);
+            w.put<std::uint32_t>(f.landmarkIndex);
+            putArray(w, f.boundsM);
+            w.put<float>(f.baseM);
+            w.put<float>(f.heightM);
+            w.put<float>(f.sigmaM);
+        }
+    });
+    std::string strings;
+    section(w, kSectionLandmarks, m.landmarks.size(), [&] {
+        for (const Landmark& l : m.landmarks) {
+            w.put<std::uint32_t>(l.featureId);
+            w.put<std::uint32_t>(l.level);
+            w.put<std::int64_t>(l.osmId);
+            w.put<std::uint32_t>(static_cast<std::uint32_t>(strings.size()));
+            w.put<std::uint32_t>(static_cast<std::uint32_t>(l.name.size()));
+            strings += l.name;
+            putArray(w, l.centroidM);
+            w.put<float>(l.radiusM);
+            w.put<float>(l.heightM);
+            w.put<float>(l.weight);
+            w.put<float>(l.dStartM);
+            w.put<float>(l.dEndM);
+            w.put<std::uint32_t>(0);
+        }
+    });
+    section(w, kSectionStrings, strings.size(), [&] { w.putBytes(strings.data(), strings.size()); });
+    section(w, kSectionTerrain, m.terrain.present ? 1 : 0, [&] {
+        if (!m.terrain.present) return;
+        w.put<float>(m.terrain.minM);
+        w.put<float>(m.terrain.maxM);
+        putArray(w, m.terrain.boundsM);
+        w.put<std::uint32_t>(m.terrain.tileCount);
+        w.put<std::uint32_t>(0);
+    });
+    return std::move(w.bytes());
+}
+
+} // namespace
+
+Result<std::vector<std::uint8_t>> serializePack(Manifest m,
+                                                const std::vector<std::vector<std::uint8_t>>& blobs) {
+    if (blobs.size() != m.tiles.size())
+        return fail(ErrorCode::InvalidArgument, "tile count and blob count differ");
+    if (m.loas.size() > kMaxLoas || m.tiles.size() > kMaxTiles || m.features.size() > kMaxFeatures ||
+        m.landmarks.size() > kMaxLandmarks)
+        return fail(ErrorCode::InvalidArgument, "pack exceeds a format limit (LOAs, tiles, features or landmarks)");
+    std::uint64_t offset = 0;
+    for (std::size_t i = 0; i < blobs.size(); ++i) {
+        m.tiles[i].offset = offset;
+        m.tiles[i].size = blobs[i].size();
+        m.tiles[i].crc32 = crc32(blobs[i].data(), blobs[i].size());
+        offset += blobs[i].size();
+    }
+    const std::vector<std::uint8_t> manifest = serializeManifest(m);
+    ByteWriter w;
+    w.putBytes(kMagic, sizeof kMagic);
+    w.put<std::uint32_t>(kFormatVersion);
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(kHeaderSize));
+    const std::uint64_t manifestOffset = kHeaderSize;
+    const std::uint64_t blobsOffset = manifestOffset + manifest.size();
+    w.put<std::uint64_t>(blobsOffset + offset); // file size
+    w.put<std::uint64_t>(manifestOffset);
+    w.put<std::uint64_t>(manifest.size());
+    w.put<std::uint32_t>(crc32(manifest.data(), manifest.size()));
+    w.put<std::uint32_t>(0); // flags
+    w.put<std::uint64_t>(blobsOffset);
+    w.put<std::uint32_t>(crc32(w.bytes().data(), w.size()));
+    w.put<std::uint32_t>(0);
+    w.putBytes(manifest.data(), manifest.size());
+    for (const auto& b : blobs) w.putBytes(b.data(), b.size());
+    return std::move(w.bytes());
+}
+
+Result<void> writePack(const std::string& path, const Manifest& manifest,
+                       const std::vector<std::vector<std::uint8_t>>& blobs) {
+    auto bytes = serializePack(manifest, blobs);
+    if (!bytes) {
+        bytes.error().path = path;
+        return tl::unexpected(bytes.error());
+    }
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) return fail(ErrorCode::Io, "cannot create temp file " + tmp, path);
+        out.write(reinterpret_cast<const char*>(bytes->data()), static_cast<std::streamsize>(bytes->size()));
+        out.flush();
+        if (!out) {
+            out.close();
+            std::remove(tmp.c_str());
+            return fail(ErrorCode::Io, "write failed (disk full?)", path);
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::remove(tmp.c_str());
+        return fail(ErrorCode::Io, "cannot rename " + tmp + ": " + ec.message(), path);
+    }
+    return {};
+}
+
+} // namespace loamap::pack
