@@ -58,3 +58,38 @@ foreach(platform device surfaceless pbuffer)
         LABELS gl ENVIRONMENT LOAMAP_EGL_PLATFORM=${platform}
         PASS_REGULAR_EXPRESSION "via EGL ${platform}[)]|\n  ${platform}: ")
 endforeach()
+
+# Preprocessor and pack-format tests (no GL).
+add_executable(loamap_prep_tests
+    unit/GeneralizeTest.cpp
+    unit/PackFormatTest.cpp
+    unit/RealCityTest.cpp
+)
+target_compile_definitions(loamap_prep_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(loamap_prep_tests PRIVATE loamap_preprocessor loamap_runtime GTest::gtest_main)
+loamap_apply_policy(loamap_prep_tests)
+gtest_discover_tests(loamap_prep_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
+
+# End to end on the bundled sample city: pack, verify every tile, extract, glTF-validate, render.
+set(sample_pack ${CMAKE_BINARY_DIR}/test-output/monaco.loapack)
+add_test(NAME pack_monaco COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
+                                  -o ${sample_pack} --report ${CMAKE_BINARY_DIR}/test-output/monaco-report.json)
+set_tests_properties(pack_monaco PROPERTIES LABELS unit FIXTURES_SETUP sample_pack)
+add_test(NAME inspect_verify_monaco COMMAND loamap-inspect ${sample_pack} --verify
+                                            --extract ${CMAKE_BINARY_DIR}/test-output/monaco-glb)
+set_tests_properties(inspect_verify_monaco PROPERTIES LABELS unit FIXTURES_REQUIRED sample_pack
+                                                      FIXTURES_SETUP sample_glb)
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+    add_test(NAME gltf_validator_monaco_tiles
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gltf-validate/validate.js
+                     ${CMAKE_BINARY_DIR}/test-output/monaco-glb)
+    set_tests_properties(gltf_validator_monaco_tiles PROPERTIES LABELS unit FIXTURES_REQUIRED sample_glb
+                                                               SKIP_RETURN_CODE 77)
+endif()
+add_test(NAME render_monaco_loa1 COMMAND loamap-render ${sample_pack} --loa 1 --pitch 60 --width 320 --height 240
+                                         -o ${CMAKE_BINARY_DIR}/test-output/monaco_loa1.png)
+set_tests_properties(render_monaco_loa1 PROPERTIES LABELS gl FIXTURES_REQUIRED sample_pack)
+add_test(NAME pack_rejects_non_osm COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/shaders/broken.frag
+                                           -o ${CMAKE_BINARY_DIR}/test-output/never.loapack)
+set_tests_properties(pack_rejects_non_osm PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "broken.frag: cannot read as OSM")

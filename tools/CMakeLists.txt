@@ -7,6 +7,7 @@ loamap_apply_policy(loamap_tools_args)
 
 add_library(loamap_tools_common STATIC
     common/Headless.cpp
+    common/PackScene.cpp
     common/Png.cpp
 )
 target_include_directories(loamap_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -16,3 +17,7 @@ loamap_apply_policy(loamap_tools_common)
 add_executable(loamap-render loamap-render/main.cpp)
 target_link_libraries(loamap-render PRIVATE loamap_tools_common)
 loamap_apply_policy(loamap-render)
+
+add_executable(loamap-inspect loamap-inspect/main.cpp)
+target_link_libraries(loamap-inspect PRIVATE loamap_tools_args loamap_runtime)
+loamap_apply_policy(loamap-inspect)

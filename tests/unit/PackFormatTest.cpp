@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: MIT
+#include <loamap/pack/PackReader.h>
+#include <loamap/pack/PackWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+using namespace loamap;
+using namespace loamap::pack;
+
+namespace {
+
+Manifest tinyManifest() {
+    Manifest m;
+    m.origin = {43.7, 7.4, 0.0, {-10, -20, 30, 40}};
+    m.loas = {{0, 2, {0, 0, 225, 300}, 0, 1}, {1, 1, {225, 300, 570, 660}, 1, 1}};
+    m.tiles.resize(2);
+    m.tiles[1].loa = 1;
+    Feature a;
+    a.id = 1;
+    a.kind = FeatureKind::Landmark;
+    a.flags = kFeatureFlagLandmark;
+    a.landmarkIndex = 0;
+    a.heightM = 80;
+    Feature b;
+    b.id = 2;
+    b.kind = FeatureKind::Block;
+    b.loa = 1;
+    b.heightM = 12.5f;
+    b.sigmaM = 3.0f;
+    m.features = {a, b};
+    Landmark l;
+    l.featureId = 1;
+    l.level = 2;
+    l.osmId = -42;
+    l.name = "Tour Odéon";
+    l.heightM = 80;
+    l.dStartM = 100;
+    l.dEndM = std::numeric_limits<float>::infinity();
+    m.landmarks = {l};
+    return m;
+}
+
+std::vector<std::vector<std::uint8_t>> tinyBlobs() { return {{1, 2, 3, 4}, {5, 6, 7}}; }
+
+std::vector<std::uint8_t> tinyPack() { return *serializePack(tinyManifest(), tinyBlobs()); }
+
+ErrorCode rejectCode(std::vector<std::uint8_t> bytes) {
+    auto r = PackReader::fromBytes(std::move(bytes), "test.loapack");
+    EXPECT_FALSE(r);
+    if (r) return ErrorCode::Internal;
+    EXPECT_EQ(r.error().path, "test.loapack");
+    return r.error().code;
+}
+
+// Recomputes the header CRC after a deliberate header edit.
+void fixHeaderCrc(std::vector<std::uint8_t>& p) {
+    const std::uint32_t c = crc32(p.data(), 56);
+    std::memcpy(p.data() + 56, &c, 4);
+}
+
+} // namespace
+
+TEST(PackFormatTest, HostIsLittleEndian) {
+    const std::uint32_t one = 1;
+    std::uint8_t b;
+    std::memcpy(&b, &one, 1);
+    EXPECT_EQ(b, 1) << "the pack writer stores fields with memcpy: little-endian hosts only";
+}
+
+TEST(PackFormatTest, Crc32MatchesKnownValue) {
+    EXPECT_EQ(crc32("123456789", 9), 0xCBF43926u); // the standard check value
+}
+
+TEST(PackFormatTest, GoldenHeaderBytes) {
+    const auto p = tinyPack();
+    ASSERT_GE(p.size(), kHeaderSize);
+    const std::uint8_t expected[16] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', 0, 1, 0, 0, 0, 64, 0, 0, 0};
+    EXPECT_EQ(std::memcmp(p.data(), expected, 16), 0);
+    std::uint64_t fileSize = 0;
+    std::memcpy(&fileSize, p.data() + 16, 8);
+    EXPECT_EQ(fileSize, p.size());
+    // Pins the whole layout: a format change must bump the version and this value together.
+    EXPECT_EQ(p.size(), 64u + (16 + 56) + (16 + 64) + (16 + 128) + (16 + 88) + (16 + 56) + (16 + 11) + 16 + 7);
+}
+
+TEST(PackFormatTest, RoundTripsEveryField) {
+    auto r = PackReader::fromBytes(tinyPack());
+    ASSERT_TRUE(r) << r.error().describe();
+    const Manifest& m = r->manifest();
+    EXPECT_DOUBLE_EQ(m.origin.latDeg, 43.7);
+    EXPECT_EQ(m.origin.boundsM[3], 40.0);
+    ASSERT_EQ(m.loas.size(), 2u);
+    EXPECT_EQ(m.loas[1].rangeM[3], 660.0f);
+    ASSERT_EQ(m.features.size(), 2u);
+    EXPECT_EQ(m.features[1].kind, FeatureKind::Block);
+    EXPECT_EQ(m.features[1].sigmaM, 3.0f);
+    ASSERT_EQ(m.landmarks.size(), 1u);
+    EXPECT_EQ(m.landmarks[0].name, "Tour Odéon");
+    EXPECT_EQ(m.landmarks[0].osmId, -42);
+    EXPECT_TRUE(std::isinf(m.landmarks[0].dEndM));
+    auto blob = r->tileBlob(1);
+    ASSERT_TRUE(blob);
+    ASSERT_EQ(blob->size(), 3u);
+    EXPECT_EQ((*blob)[2], 7);
+    EXPECT_FALSE(m.terrain.present);
+}
+
+TEST(PackFormatTest, SerializationIsDeterministic) { EXPECT_EQ(tinyPack(), tinyPack()); }
+
+TEST(PackFormatTest, RejectsTruncatedFilesAtEveryLength) {
+    const auto p = tinyPack();
+    for (std::size_t n = 0; n < p.size(); ++n) {
+        auto r = PackReader::fromBytes(std::vector<std::uint8_t>(p.begin(), p.begin() + long(n)), "t");
+        ASSERT_FALSE(r) << "accepted a pack cut at " << n << " bytes";
+    }
+    EXPECT_EQ(rejectCode({p.begin(), p.begin() + 40}), ErrorCode::Truncated);
+    EXPECT_EQ(rejectCode({p.begin(), p.end() - 1}), ErrorCode::Truncated);
+}
+
+TEST(PackFormatTest, RejectsBadMagic) {
+    auto p = tinyPack();
+    p[0] = 'X';
+    EXPECT_EQ(rejectCode(p), ErrorCode::BadFormat);
+}
+
+TEST(PackFormatTest, RejectsFutureVersion) {
+    auto p = tinyPack();
+    p[8] = 2;
+    fixHeaderCrc(p);
+    EXPECT_EQ(rejectCode(p), ErrorCode::Version);
+}
+
+TEST(PackFormatTest, RejectsOffsetsPastTheEnd) {
+    auto p = tinyPack();
+    const std::uint64_t huge = 1ull << 40;
+    std::memcpy(p.data() + 32, &huge, 8); // manifest size
+    fixHeaderCrc(p);
+    EXPECT_EQ(rejectCode(p), ErrorCode::BadFormat);
+}
+
+TEST(PackFormatTest, RejectsManifestAndTileChecksumErrors) {
+    auto p = tinyPack();
+    p[64 + 20] ^= 0xFF; // inside the origin record
+    EXPECT_EQ(rejectCode(p), ErrorCode::Checksum);
+
+    auto q = tinyPack();
+    q[q.size() - 1] ^= 0xFF; // last byte of the second tile blob
+    auto r = PackReader::fromBytes(q, "q");
+    ASSERT_TRUE(r); // the manifest is fine ...
+    EXPECT_TRUE(r->tileBlob(0));
+    auto bad = r->tileBlob(1); // ... the damaged tile alone is reported
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error().code, ErrorCode::Checksum);
+    EXPECT_NE(bad.error().message.find("tile 1"), std::string::npos);
+}
+
+TEST(PackFormatTest, SurvivesRandomBytesAndBitFlips) {
+    std::mt19937 rng(1234);
+    for (int i = 0; i < 300; ++i) {
+        std::vector<std::uint8_t> junk(rng() % 400);
+        for (auto& b : junk) b = std::uint8_t(rng());
+        EXPECT_FALSE(PackReader::fromBytes(junk));
+    }
+    const auto p = tinyPack();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        auto q = p;
+        q[i] ^= 0x5A;
+        auto r = PackReader::fromBytes(q); // must not crash; may fail or report a bad tile
+        if (r)
+            for (std::size_t t = 0; t < r->manifest().tiles.size(); ++t) (void)r->tileBlob(t);
+    }
+}
+
+TEST(PackFormatTest, OpenReportsMissingFile) {
+    auto r = PackReader::open("/nonexistent/x.loapack");
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, ErrorCode::Io);
+    EXPECT_NE(r.error().describe().find("/nonexistent/x.loapack"), std::string::npos);
+}

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: MIT
+// The real sample cities (tests/data/osm, © OpenStreetMap contributors, ODbL).
+#include "pipeline.h"
+
+#include <loamap/TileMesh.h>
+#include <loamap/pack/PackReader.h>
+#include <loamap/pack/PackWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+using namespace loamap;
+using namespace loamap::prep;
+
+namespace {
+
+struct City {
+    OsmData data;
+    BuiltPack pack;
+    std::vector<std::uint8_t> bytes;
+};
+
+const City& city(const std::string& file) {
+    static std::map<std::string, City> cache;
+    auto it = cache.find(file);
+    if (it != cache.end()) return it->second;
+    City c;
+    auto d = readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/" + file, Settings{});
+    EXPECT_TRUE(d) << d.error().describe();
+    if (d) {
+        c.data = *d;
+        auto b = buildPackFromData(*d, Settings{}, {});
+        EXPECT_TRUE(b) << b.error().describe();
+        if (b) {
+            c.pack = std::move(*b);
+            c.bytes = *pack::serializePack(c.pack.manifest, c.pack.blobs);
+        }
+    }
+    return cache.emplace(file, std::move(c)).first->second;
+}
+
+void checkCity(const City& c) {
+    auto reader = pack::PackReader::fromBytes(c.bytes);
+    ASSERT_TRUE(reader) << reader.error().describe();
+    const pack::Manifest& m = reader->manifest();
+    ASSERT_GE(m.loas.size(), 4u);
+    // Every LOA non-empty and coarser than the one below.
+    for (std::size_t k = 0; k < m.loas.size(); ++k) {
+        EXPECT_GT(m.loas[k].itemCount, 0u) << "LOA" << k;
+        EXPECT_GT(m.loas[k].tileCount, 0u) << "LOA" << k;
+        if (k > 0) {
+            EXPECT_LE(m.loas[k].itemCount, m.loas[k - 1].itemCount) << "LOA" << k;
+        }
+    }
+    EXPECT_LT(m.loas[1].itemCount, m.loas[0].itemCount / 4);
+    // Landmarks on at least two hierarchy levels.
+    std::set<std::uint32_t> levels;
+    for (const auto& l : m.landmarks) levels.insert(l.level);
+    EXPECT_GE(levels.size(), 2u);
+    // Every tile decodes, and only refers to known features.
+    std::set<std::uint32_t> ids;
+    for (const auto& f : m.features) ids.insert(f.id);
+    for (std::size_t t = 0; t < m.tiles.size(); ++t) {
+        auto blob = reader->tileBlob(t);
+        ASSERT_TRUE(blob);
+        auto tile = decodeTile(*blob);
+        ASSERT_TRUE(tile) << "tile " << t << ": " << tile.error().message;
+        EXPECT_EQ(tile->indices.size() / 3, m.tiles[t].triangleCount);
+        for (std::uint32_t id : tile->featureIds) ASSERT_TRUE(ids.count(id));
+    }
+    // The sparse-cell rule never makes the volume error worse, and helps on LOA1, where the
+    // harbour and coast cells are sparse. (A dense whole-area LOA may not trigger it.)
+    const auto& rep = c.pack.report;
+    for (std::size_t k = 0; k < rep.volumeErrorAfter.size(); ++k)
+        EXPECT_LE(rep.volumeErrorAfter[k], rep.volumeErrorBefore[k] + 1e-9) << "LOA" << k + 1;
+    EXPECT_LT(rep.volumeErrorAfter[0], rep.volumeErrorBefore[0]);
+}
+
+} // namespace
+
+TEST(RealCityTest, MonacoPacksAndRoundTrips) {
+    const City& c = city("monaco-latest.osm.pbf");
+    // 1,183 ways + 24 relations tagged building in the extract (shared/data README).
+    EXPECT_EQ(c.data.stats.buildingsRead, 1207u);
+    EXPECT_GT(c.data.stats.buildingsDefaultedHeight, 1000u); // only ~9 % carry height tags
+    checkCity(c);
+    // The tallest towers (L'Annonciade, Le Millefiori: 111 m) are landmarks.
+    bool tall = false;
+    for (const auto& l : c.pack.manifest.landmarks) tall = tall || l.heightM >= 100.0f;
+    EXPECT_TRUE(tall);
+}
+
+TEST(RealCityTest, HelsinkiHardClipSkipsMissingNodes) {
+    const City& c = city("Helsinki.osm.pbf");
+    EXPECT_GT(c.data.stats.buildingsRead, 300u);
+    std::uint64_t skipped = 0;
+    for (const auto& [why, n] : c.data.stats.skipped) skipped += n;
+    EXPECT_GT(skipped, 0u) << "the clip leaves ways with missing nodes; they must be counted";
+    checkCity(c);
+}
+
+TEST(RealCityTest, PackIsByteIdenticalForIdenticalInput) {
+    const City& c = city("monaco-latest.osm.pbf");
+    auto again = buildPackFromData(c.data, Settings{}, {});
+    ASSERT_TRUE(again);
+    EXPECT_EQ(*pack::serializePack(again->manifest, again->blobs), c.bytes);
+}
+
+TEST(RealCityTest, BadInputGivesClearErrors) {
+    auto missing = readOsm("/nonexistent.osm.pbf", Settings{});
+    ASSERT_FALSE(missing);
+    EXPECT_NE(missing.error().describe().find("/nonexistent.osm.pbf"), std::string::npos);
+    auto notOsm = readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/shaders/broken.frag", Settings{});
+    ASSERT_FALSE(notOsm);
+    EXPECT_EQ(notOsm.error().code, ErrorCode::BadFormat);
+}
