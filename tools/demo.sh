@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The demo command: installs what is missing, builds (Release) and renders pictures into
-# demo-output/. Until the preprocessor lands it renders the built-in box scene.
+# The demo command: installs what is missing, builds (Release), packs the bundled sample city
+# (Monaco, © OpenStreetMap contributors, ODbL) and renders it into demo-output/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -10,13 +10,25 @@ bash tools/install-deps.sh
 build="${BUILD_DIR:-build}"
 out="$root/demo-output"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build "$build" -j "$(nproc)" --target loamap-render
+cmake --build "$build" -j "$(nproc)" --target loamap-pack loamap-render loamap-inspect
 mkdir -p "$out"
 
+pack="$out/monaco.loapack"
+"$build/preprocessor/loamap-pack" tests/data/osm/monaco-latest.osm.pbf -o "$pack" --report "$out/monaco-report.json"
+"$build/tools/loamap-inspect" "$pack" --verify
+
 render="$build/tools/loamap-render"
-"$render" box --width 1024 --height 768 --distance 150 --pitch 35 --heading 30 -o "$out/box.png"
-"$render" box --width 1024 --height 768 --distance 200 --pitch 90 --heading 0 -o "$out/box_top.png"
+loas=$("$build/tools/loamap-inspect" "$pack" --json | grep -c '"index"')
+# One overview per level of abstraction (LOA0 = the buildings themselves).
+for ((k = 0; k < loas; k++)); do
+    "$render" "$pack" --loa "$k" --width 1280 --height 960 --pitch 55 --heading 20 -o "$out/monaco_loa$k.png"
+done
+# Close-ups of the harbour at LOA0 and LOA1.
+"$render" "$pack" --loa 0 --look-at 0,0 --distance 900 --pitch 40 --heading 20 -o "$out/monaco_close_loa0.png"
+"$render" "$pack" --loa 1 --look-at 0,0 --distance 900 --pitch 40 --heading 20 -o "$out/monaco_close_loa1.png"
+"$render" box --width 640 --height 480 -o "$out/box.png"
 
 echo
-echo "demo: pictures are in $out:"
-ls -1 "$out"/*.png
+echo "demo: the pack, its report and the pictures are in $out:"
+ls -1 "$out"
+echo "Map data © OpenStreetMap contributors, ODbL 1.0."

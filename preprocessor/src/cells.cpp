@@ -87,6 +87,31 @@ struct Grid {
     }
 };
 
+bool insideRing(const Ring& r, glm::dvec2 p) {
+    bool in = false;
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+        if ((r[i].y > p.y) != (r[j].y > p.y) &&
+            p.x < (r[j].x - r[i].x) * (p.y - r[i].y) / (r[j].y - r[i].y) + r[i].x)
+            in = !in;
+    }
+    return in;
+}
+
+bool insidePolygon(const Polygon& poly, glm::dvec2 p) {
+    if (!insideRing(poly.outer, p)) return false;
+    for (const Ring& h : poly.holes)
+        if (insideRing(h, p)) return false;
+    return true;
+}
+
+bool contains(const Polygon& outer, const std::array<double, 4>& ob, const Polygon& item,
+              const std::array<double, 4>& ib) {
+    if (ib[0] < ob[0] || ib[1] < ob[1] || ib[2] > ob[2] || ib[3] > ob[3]) return false;
+    for (const auto& v : item.outer)
+        if (!insidePolygon(outer, v)) return false;
+    return true;
+}
+
 bool overlaps(const std::array<double, 4>& a, const std::array<double, 4>& b) {
     return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
 }
@@ -111,6 +136,18 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
             });
             std::sort(candidates.begin(), candidates.end());
             candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+            // Fast path: an item whose vertices all lie inside one cell belongs to it (the
+            // common case); only items straddling cells pay for polygon intersection. A vertex
+            // test can miss a cell edge passing between vertices, a sub-metre error here.
+            bool done = false;
+            for (std::uint32_t c : candidates) {
+                if (overlaps(b, cellBounds[c]) && contains(cells[c], cellBounds[c], items[i], b)) {
+                    out[i] = c;
+                    done = true;
+                    break;
+                }
+            }
+            if (done) continue;
             double best = 0.0;
             for (std::uint32_t c : candidates) {
                 if (!overlaps(b, cellBounds[c])) continue;

@@ -90,9 +90,9 @@ std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>>& lin
     return boolean(cl::ctUnion, all, {});
 }
 
-std::vector<Polygon> offset(const std::vector<Polygon>& polygons, double deltaM) {
+std::vector<Polygon> offset(const std::vector<Polygon>& polygons, double deltaM, bool round) {
     cl::ClipperOffset o(2.0, kArcTolerance);
-    o.AddPaths(toPaths(polygons), cl::jtRound, cl::etClosedPolygon);
+    o.AddPaths(toPaths(polygons), round ? cl::jtRound : cl::jtMiter, cl::etClosedPolygon);
     cl::PolyTree tree;
     o.Execute(tree, deltaM * kScale);
     return fromTree(tree);
@@ -110,7 +110,9 @@ std::vector<Polygon> unite(const std::vector<Polygon>& a) { return boolean(cl::c
 
 std::vector<Polygon> opening(const std::vector<Polygon>& a, double r) { return offset(offset(a, -r), r); }
 
-std::vector<Polygon> closing(const std::vector<Polygon>& a, double r) { return offset(offset(a, r), -r); }
+std::vector<Polygon> closing(const std::vector<Polygon>& a, double r) {
+    return offset(offset(a, r, false), -r, false);
+}
 
 double intersectionArea(const Polygon& a, const Polygon& b) {
     double s = 0.0;

@@ -45,6 +45,7 @@ Generalization generalize(const OsmData& data, const Settings& s) {
 
     // Members per cell, LOA1 from the buildings, higher LOAs through the parent relation.
     std::vector<std::vector<std::vector<std::uint32_t>>> members(thresholds.size());
+    std::vector<std::vector<std::vector<std::uint32_t>>> children(thresholds.size());
     members[0].resize(cells[0].size());
     for (std::uint32_t i = 0; i < data.buildings.size(); ++i)
         if (g.buildingCell[i] && g.landmarkOf[i] < 0) members[0][*g.buildingCell[i]].push_back(i);
@@ -58,8 +59,10 @@ Generalization generalize(const OsmData& data, const Settings& s) {
             // Bottom-up: children of LOA k-1 map to the LOA k cell they overlap most.
             const auto parentOf = assignToCells(cells[k - 1], cells[k]);
             members[k].resize(cells[k].size());
+            children[k].resize(cells[k].size());
             for (std::size_t c = 0; c < parentOf.size(); ++c) {
                 if (!parentOf[c]) continue;
+                children[k][*parentOf[c]].push_back(static_cast<std::uint32_t>(c));
                 g.cellLoas[k - 1].cells[c].parent = *parentOf[c];
                 auto& dst = members[k][*parentOf[c]];
                 dst.insert(dst.end(), members[k - 1][c].begin(), members[k - 1][c].end());
@@ -76,13 +79,11 @@ Generalization generalize(const OsmData& data, const Settings& s) {
         for (std::size_t c = 0; c < cells[k].size(); ++c) {
             Cell& cell = loa.cells[c];
             cell.cellAreaM2 = area(cells[k][c]);
-            std::vector<Polygon> memberShapes;
             for (std::uint32_t bi : members[k][c]) {
                 const Building& b = data.buildings[bi];
                 cell.sumHA += b.heightM * b.areaM2;
                 cell.sumA += b.areaM2;
                 cell.sumH2A += b.heightM * b.heightM * b.areaM2;
-                memberShapes.push_back(b.footprint);
             }
             if (cell.sumA <= 0.0) continue; // nothing built: no block (never filled)
             vBuildings += cell.sumHA;
@@ -93,6 +94,18 @@ Generalization generalize(const OsmData& data, const Settings& s) {
                 // (bridging gaps up to 2r, r growing with the LOA), clipped to the cell.
                 cell.sparse = true;
                 const double r = s.closingRadiusM * double(k + 1);
+                // LOA1 closes the footprints; higher LOAs close their children's blocks,
+                // which already hold the smaller closings: far fewer polygons, same result
+                // up to the children's cell boundaries.
+                std::vector<Polygon> memberShapes;
+                if (k == 0) {
+                    for (std::uint32_t bi : members[0][c]) memberShapes.push_back(data.buildings[bi].footprint);
+                } else {
+                    for (std::uint32_t child : children[k][c]) {
+                        const auto& cs = g.cellLoas[k - 1].cells[child].shape;
+                        memberShapes.insert(memberShapes.end(), cs.begin(), cs.end());
+                    }
+                }
                 shape = clip::intersection(clip::closing(memberShapes, r), shape);
             }
             if (!cutouts.empty()) shape = clip::difference(shape, cutouts);
