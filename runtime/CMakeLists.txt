@@ -3,6 +3,7 @@
 # runtime and the preprocessor so the format is defined once (Filament's filabridge).
 add_library(loamap_format
     src/pack/Crc32.cpp
+    src/pack/FileIo.cpp
     src/pack/PackReader.cpp
     src/pack/PackWriter.cpp
     src/pack/Result.cpp

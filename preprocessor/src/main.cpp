@@ -3,6 +3,9 @@
 #include "pipeline.h"
 
 #include "common/Args.h"
+#include "common/Main.h"
+
+#include <loamap/FileIo.h>
 
 #include <chrono>
 #include <cstdio>
@@ -122,22 +125,13 @@ Result<int> run(int argc, char** argv) {
     std::fprintf(stderr, "  %u tiles, %.2f MiB\n", r.tiles, double(r.bytes) / (1 << 20));
     for (const auto& st : r.stages) std::fprintf(stderr, "  %-34s %7.2f s\n", st.name.c_str(), st.seconds);
     if (auto path = args->get("report")) {
-        std::ofstream out(*path + ".tmp");
-        out << r.toJson();
-        out.close();
-        if (!out || std::rename((*path + ".tmp").c_str(), path->c_str()) != 0)
-            return fail(ErrorCode::Io, "cannot write report", *path);
+        const std::string json = r.toJson();
+        auto w = writeFileAtomically(*path, {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
+        if (!w) return tl::unexpected(w.error());
     }
     return 0;
 }
 
 } // namespace
 
-int main(int argc, char** argv) {
-    auto r = run(argc, argv);
-    if (!r) {
-        std::fprintf(stderr, "loamap-pack: error: %s\n", r.error().describe().c_str());
-        return 1;
-    }
-    return *r;
-}
+int main(int argc, char** argv) { return tools::runTool("loamap-pack", run, argc, argv); }

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "Png.h"
 
+#include <loamap/FileIo.h>
+
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <system_error>
 
 namespace loamap::tools {
 
@@ -14,19 +13,14 @@ Result<void> writePng(const std::string& path, const Image& image) {
     if (image.width <= 0 || image.height <= 0 ||
         image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
         return fail(ErrorCode::InvalidArgument, "image has inconsistent size", path);
-    const std::string tmp = path + ".tmp";
-    if (!stbi_write_png(tmp.c_str(), image.width, image.height, 4, image.rgba.data(),
-                        image.width * 4)) {
-        std::remove(tmp.c_str());
-        return fail(ErrorCode::Io, "cannot write PNG", path);
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::remove(tmp.c_str());
-        return fail(ErrorCode::Io, "cannot rename temp file: " + ec.message(), path);
-    }
-    return {};
+    std::vector<std::uint8_t> png;
+    auto append = [](void* ctx, void* data, int size) {
+        auto* out = static_cast<std::vector<std::uint8_t>*>(ctx);
+        out->insert(out->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+    };
+    if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+        return fail(ErrorCode::Io, "cannot encode PNG", path);
+    return writeFileAtomically(path, png);
 }
 
 Result<Image> readPng(const std::string& path) {

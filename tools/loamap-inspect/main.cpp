@@ -2,6 +2,7 @@
 // loamap-inspect PACK [--json] [--verify] [--extract DIR]: manifest summary, machine-readable
 // manifest (docs/pack-format.md), full checksum + decode verification, .glb extraction.
 #include "common/Args.h"
+#include "common/Main.h"
 
 #include <loamap/TileMesh.h>
 #include <loamap/pack/PackReader.h>
@@ -135,11 +136,4 @@ Result<int> run(int argc, char** argv) {
 
 } // namespace
 
-int main(int argc, char** argv) {
-    auto r = run(argc, argv);
-    if (!r) {
-        std::fprintf(stderr, "loamap-inspect: error: %s\n", r.error().describe().c_str());
-        return 1;
-    }
-    return *r;
-}
+int main(int argc, char** argv) { return tools::runTool("loamap-inspect", run, argc, argv); }

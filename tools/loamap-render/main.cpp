@@ -2,6 +2,7 @@
 // loamap-render: headless snapshots through the same path as the render tests.
 #include "common/Args.h"
 #include "common/Headless.h"
+#include "common/Main.h"
 #include "common/PackScene.h"
 
 #include <loamap/TestScenes.h>
@@ -22,7 +23,7 @@ constexpr const char* kUsage =
     "  --look-at local metres (x east, y north); --distance metres from camera to it\n"
     "  --pitch   0 = horizontal, 90 = straight down; --heading 0 = north, clockwise\n";
 
-Result<void> run(int argc, char** argv) {
+Result<int> run(int argc, char** argv) {
     auto args = tools::Args::parse(argc, argv,
                                    {"output", "width", "height", "look-at", "distance", "pitch",
                                     "heading", "loa"},
@@ -30,7 +31,7 @@ Result<void> run(int argc, char** argv) {
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
-        return {};
+        return 0;
     }
     if (args->positionals().size() != 1)
         return fail(ErrorCode::InvalidArgument, "expected one scene or pack\n" + std::string(kUsage));
@@ -83,22 +84,15 @@ Result<void> run(int argc, char** argv) {
     headless->renderer->addMesh(mesh);
     const Camera camera = Camera::lookAt(target, *distance, *pitch, *heading);
     tools::Image image = headless->renderFrame(camera);
-    if (auto w = tools::writePng(*output, image); !w) return w;
+    if (auto w = tools::writePng(*output, image); !w) return tl::unexpected(w.error());
     if (badTiles > 0)
         return fail(ErrorCode::Checksum, std::to_string(badTiles) + " tile(s) failed validation and were skipped", scene);
     std::fprintf(stderr, "loamap-render: %s (%dx%d, %s via EGL %s) -> %s\n", scene.c_str(), *width,
                  *height, headless->context.rendererString().c_str(),
                  platform::eglPlatformName(headless->context.platform()), output->c_str());
-    return {};
+    return 0;
 }
 
 } // namespace
 
-int main(int argc, char** argv) {
-    auto r = run(argc, argv);
-    if (!r) {
-        std::fprintf(stderr, "loamap-render: error: %s\n", r.error().describe().c_str());
-        return 1;
-    }
-    return 0;
-}
+int main(int argc, char** argv) { return tools::runTool("loamap-render", run, argc, argv); }

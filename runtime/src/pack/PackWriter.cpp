@@ -3,9 +3,8 @@
 
 #include "Bytes.h"
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <loamap/FileIo.h>
+
 
 namespace loamap::pack {
 
@@ -145,25 +144,7 @@ Result<void> writePack(const std::string& path, const Manifest& manifest,
         bytes.error().path = path;
         return tl::unexpected(bytes.error());
     }
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) return fail(ErrorCode::Io, "cannot create temp file " + tmp, path);
-        out.write(reinterpret_cast<const char*>(bytes->data()), static_cast<std::streamsize>(bytes->size()));
-        out.flush();
-        if (!out) {
-            out.close();
-            std::remove(tmp.c_str());
-            return fail(ErrorCode::Io, "write failed (disk full?)", path);
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::remove(tmp.c_str());
-        return fail(ErrorCode::Io, "cannot rename " + tmp + ": " + ec.message(), path);
-    }
-    return {};
+    return writeFileAtomically(path, *bytes);
 }
 
 } // namespace loamap::pack
