@@ -104,14 +104,6 @@ bool insidePolygon(const Polygon& poly, glm::dvec2 p) {
     return true;
 }
 
-bool contains(const Polygon& outer, const std::array<double, 4>& ob, const Polygon& item,
-              const std::array<double, 4>& ib) {
-    if (ib[0] < ob[0] || ib[1] < ob[1] || ib[2] > ob[2] || ib[3] > ob[3]) return false;
-    for (const auto& v : item.outer)
-        if (!insidePolygon(outer, v)) return false;
-    return true;
-}
-
 bool overlaps(const std::array<double, 4>& a, const std::array<double, 4>& b) {
     return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
 }
@@ -128,6 +120,7 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
     // Independent per item: split across both cores.
     auto work = [&](std::size_t begin, std::size_t end) {
         std::vector<std::uint32_t> candidates;
+        std::vector<int> votes;
         for (std::size_t i = begin; i < end; ++i) {
             const auto b = bounds(items[i]);
             candidates.clear();
@@ -136,18 +129,34 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
             });
             std::sort(candidates.begin(), candidates.end());
             candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-            // Fast path: an item whose vertices all lie inside one cell belongs to it (the
-            // common case); only items straddling cells pay for polygon intersection. A vertex
-            // test can miss a cell edge passing between vertices, a sub-metre error here.
-            bool done = false;
-            for (std::uint32_t c : candidates) {
-                if (overlaps(b, cellBounds[c]) && contains(cells[c], cellBounds[c], items[i], b)) {
-                    out[i] = c;
-                    done = true;
-                    break;
+            // Fast path: vote with the item's vertices (at most 64, evenly spread). When one
+            // cell holds at least 80 % of the vertices that lie in any cell, it is the cell of
+            // largest overlap up to a sliver; the remaining vertices lie in road buffers. Only
+            // items split between cells pay for exact polygon intersection, which costs
+            // O(cell vertices) per call and dominated the 23k-building Monaco run.
+            const Ring& ring = items[i].outer;
+            const std::size_t step = std::max<std::size_t>(1, ring.size() / 64);
+            votes.assign(candidates.size(), 0);
+            int total = 0;
+            for (std::size_t v = 0; v < ring.size(); v += step) {
+                for (std::size_t k = 0; k < candidates.size(); ++k) {
+                    const auto& cb = cellBounds[candidates[k]];
+                    const glm::dvec2 p = ring[v];
+                    if (p.x < cb[0] || p.x > cb[2] || p.y < cb[1] || p.y > cb[3]) continue;
+                    if (insidePolygon(cells[candidates[k]], p)) {
+                        ++votes[k];
+                        ++total;
+                        break; // cells do not overlap
+                    }
                 }
             }
-            if (done) continue;
+            if (total > 0) {
+                const auto top = std::max_element(votes.begin(), votes.end());
+                if (*top * 5 >= total * 4) {
+                    out[i] = candidates[std::size_t(top - votes.begin())];
+                    continue;
+                }
+            }
             double best = 0.0;
             for (std::uint32_t c : candidates) {
                 if (!overlaps(b, cellBounds[c])) continue;

@@ -114,9 +114,54 @@ std::vector<Polygon> closing(const std::vector<Polygon>& a, double r) {
     return offset(offset(a, r, false), -r, false);
 }
 
+namespace {
+
+// Sutherland–Hodgman clip of one ring against an axis-aligned box. For a concave ring the
+// result may hold zero-width bridges along the box edges; they add no area under the
+// non-zero fill rule, so the Boolean op that follows is still exact.
+Ring clipRingToBox(const Ring& ring, const std::array<double, 4>& box) {
+    Ring cur = ring, next;
+    for (int side = 0; side < 4 && !cur.empty(); ++side) {
+        auto inside = [&](glm::dvec2 p) {
+            switch (side) {
+            case 0: return p.x >= box[0];
+            case 1: return p.y >= box[1];
+            case 2: return p.x <= box[2];
+            default: return p.y <= box[3];
+            }
+        };
+        auto cross = [&](glm::dvec2 p, glm::dvec2 q) {
+            const int axis = side % 2;
+            const double edge = box[side];
+            const double t = (edge - p[axis]) / (q[axis] - p[axis]);
+            return p + (q - p) * t;
+        };
+        next.clear();
+        for (std::size_t i = 0, n = cur.size(); i < n; ++i) {
+            const glm::dvec2 p = cur[i], q = cur[(i + 1) % n];
+            const bool pin = inside(p), qin = inside(q);
+            if (pin) next.push_back(p);
+            if (pin != qin) next.push_back(cross(p, q));
+        }
+        std::swap(cur, next);
+    }
+    return cur.size() >= 3 ? cur : Ring{};
+}
+
+} // namespace
+
 double intersectionArea(const Polygon& a, const Polygon& b) {
+    // Cut b down to a's neighbourhood first: cells can carry thousands of vertices, and
+    // Clipper's sweep costs O(all vertices) per call.
+    auto box = bounds(a);
+    box = {box[0] - 1.0, box[1] - 1.0, box[2] + 1.0, box[3] + 1.0};
+    Polygon local;
+    local.outer = clipRingToBox(b.outer, box);
+    if (local.outer.empty()) return 0.0;
+    for (const Ring& h : b.holes)
+        if (Ring r = clipRingToBox(h, box); !r.empty()) local.holes.push_back(std::move(r));
     double s = 0.0;
-    for (const Polygon& p : intersection({a}, {b})) s += area(p);
+    for (const Polygon& p : intersection({a}, {local})) s += area(p);
     return s;
 }
 
