@@ -93,3 +93,11 @@ set_tests_properties(render_monaco_loa1 PROPERTIES LABELS gl FIXTURES_REQUIRED s
 add_test(NAME pack_rejects_non_osm COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/shaders/broken.frag
                                            -o ${CMAKE_BINARY_DIR}/test-output/never.loapack)
 set_tests_properties(pack_rejects_non_osm PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "broken.frag: cannot read as OSM")
+
+# Benchmarks (Google Benchmark): report, never assert. Not run by ctest except a smoke run.
+add_executable(loamap-bench bench/PackBench.cpp)
+target_link_libraries(loamap-bench PRIVATE loamap_preprocessor benchmark::benchmark)
+loamap_apply_policy(loamap-bench)
+add_test(NAME bench_smoke COMMAND loamap-bench --pack-only ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/Helsinki.osm.pbf
+                                  --benchmark_filter=pack/read_osm)
+set_tests_properties(bench_smoke PROPERTIES LABELS unit)
