@@ -23,7 +23,10 @@ std::vector<int> weightThresholds(const OsmData& data) {
 
 } // namespace
 
-Generalization generalize(const OsmData& data, const Settings& s) {
+Generalization generalize(const OsmData& data, const Settings& s, const std::function<void(double)>& onProgress) {
+    auto report = [&](double f) {
+        if (onProgress) onProgress(f);
+    };
     Generalization g;
     const std::vector<int> thresholds = weightThresholds(data);
 
@@ -33,6 +36,7 @@ Generalization generalize(const OsmData& data, const Settings& s) {
         jobs.push_back(std::async(std::launch::async, [&data, &s, w] { return computeCells(data, w, s); }));
     std::vector<std::vector<Polygon>> cells;
     for (auto& j : jobs) cells.push_back(j.get());
+    report(0.3); // cells take about a third of this stage on the sample cities
 
     std::vector<Polygon> footprints;
     for (const Building& b : data.buildings) footprints.push_back(b.footprint);
@@ -114,6 +118,7 @@ Generalization generalize(const OsmData& data, const Settings& s) {
             vAfter += cell.mean() * shapeArea;
             cell.shape = std::move(shape);
         }
+        report(0.3 + 0.7 * double(k + 1) / double(thresholds.size()));
         if (vBuildings > 0) {
             loa.volumeErrorBefore = std::abs(vBefore - vBuildings) / vBuildings;
             loa.volumeErrorAfter = std::abs(vAfter - vBuildings) / vBuildings;

@@ -7,6 +7,8 @@
 
 #include <loamap/FileIo.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -99,10 +101,17 @@ Result<int> run(int argc, char** argv) {
     }
     const bool quiet = args->has("quiet");
     const auto start = std::chrono::steady_clock::now();
-    auto progress = [&](const std::string& stage) {
-        if (!quiet) {
-            const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::fprintf(stderr, "[%6.2f s] %s ...\n", t, stage.c_str());
+    // Stage lines with elapsed time; on a terminal, long stages also draw a bar in place.
+    const bool tty = isatty(fileno(stderr)) != 0;
+    auto progress = [&](const std::string& stage, double fraction) {
+        if (quiet) return;
+        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (fraction <= 0.0) {
+            std::fprintf(stderr, "%s[%6.2f s] %s ...\n", tty ? "\r\033[K" : "", t, stage.c_str());
+        } else if (tty) {
+            const int filled = static_cast<int>(fraction * 30.0 + 0.5);
+            std::fprintf(stderr, "\r  [%-30s] %3.0f %%", std::string(std::size_t(filled), '#').c_str(), fraction * 100.0);
+            if (fraction >= 1.0) std::fputc('\n', stderr);
         }
     };
     auto report = prep::buildPack(args->positionals()[0], *output, s, progress);

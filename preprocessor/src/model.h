@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -174,6 +175,7 @@ struct Generalization {
 };
 
 /** Runs cells, aggregation, the sparse-cell rule and landmarks for every LOA. */
-Generalization generalize(const OsmData& data, const Settings& settings);
+Generalization generalize(const OsmData& data, const Settings& settings,
+                          const std::function<void(double)>& onProgress = {});
 
 } // namespace loamap::prep

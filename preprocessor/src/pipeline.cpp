@@ -14,7 +14,7 @@ namespace {
 class Timer {
 public:
     Timer(std::vector<StageTime>& out, const Progress& p, std::string name) : mOut(out), mName(std::move(name)) {
-        if (p) p(mName);
+        if (p) p(mName, 0.0);
     }
     ~Timer() {
         mOut.push_back({mName, std::chrono::duration<double>(std::chrono::steady_clock::now() - mStart).count()});
@@ -45,8 +45,11 @@ Result<BuiltPack> buildPackFromData(OsmData data, const Settings& s, const Progr
     rep.buildings = data.buildings.size();
     Generalization g;
     {
-        Timer t(rep.stages, progress, "cells, aggregation and landmarks");
-        g = generalize(data, s);
+        const std::string stage = "cells, aggregation and landmarks";
+        Timer t(rep.stages, progress, stage);
+        g = generalize(data, s, [&](double f) {
+            if (progress) progress(stage, f);
+        });
     }
     Scene scene;
     {
@@ -64,6 +67,7 @@ Result<BuiltPack> buildPackFromData(OsmData data, const Settings& s, const Progr
             info.firstTile = static_cast<std::uint32_t>(tiles.entries.size());
             if (auto r = tileLoa(scene.items[loa], loa, data.boundsM, s, tiles); !r) return tl::unexpected(r.error());
             info.tileCount = static_cast<std::uint32_t>(tiles.entries.size()) - info.firstTile;
+            if (progress) progress("tiles (Draco + glTF)", double(loa + 1) / double(scene.items.size()));
             out.manifest.loas.push_back(info);
         }
     }

@@ -30,7 +30,9 @@ struct PackReport {
     std::string toJson() const;
 };
 
-using Progress = std::function<void(const std::string& stage)>;
+/** Progress of a stage: called with fraction 0 when it starts, then with fractions in (0, 1]
+ *  on long stages (drawn as a bar by loamap-pack). */
+using Progress = std::function<void(const std::string& stage, double fraction)>;
 
 /** Reads `input`, generalizes and writes the pack to `output` (temp file + rename). */
 Result<PackReport> buildPack(const std::string& input, const std::string& output, const Settings& settings,
