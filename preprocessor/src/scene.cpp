@@ -128,6 +128,7 @@ Scene buildScene(const OsmData& data, const Generalization& g, const Settings& s
         pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Landmark, 0, &b.footprint);
         f.flags = pack::kFeatureFlagLandmark;
         f.landmarkIndex = static_cast<std::uint32_t>(i);
+        f.lastLoa = static_cast<std::uint8_t>(std::min<std::size_t>(loaCount - 1, l.level + 1));
         f.baseM = float(b.baseM);
         f.heightM = float(b.heightM);
         landmarkFeature[i] = f.id;
@@ -161,6 +162,7 @@ Scene buildScene(const OsmData& data, const Generalization& g, const Settings& s
             const Cell& cell = level.cells[c];
             if (cell.shape.empty()) continue;
             pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Block, k + 1, nullptr);
+            f.lastLoa = static_cast<std::uint8_t>(k + 1);
             unionBounds(f, cell.shape);
             f.heightM = float(cell.mean());
             f.sigmaM = float(cell.sigma());
@@ -206,6 +208,8 @@ Scene buildScene(const OsmData& data, const Generalization& g, const Settings& s
         pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Road, 0, nullptr);
         unionBounds(f, ribbon);
         f.styleClass = r.styleClass;
+        for (std::size_t loa = 1; loa < loaCount; ++loa)
+            if (r.weight >= g.cellLoas[loa - 1].minWeight) f.lastLoa = static_cast<std::uint8_t>(loa);
         sc.features.push_back(f);
         ItemMesh mesh;
         mesh.featureId = f.id;
@@ -226,6 +230,7 @@ Scene buildScene(const OsmData& data, const Generalization& g, const Settings& s
                                                      : pack::FeatureKind::Green;
         pack::Feature f = makeFeature(nextId++, kind, 0, &a.polygon);
         f.styleClass = static_cast<std::uint8_t>(a.cls);
+        f.lastLoa = static_cast<std::uint8_t>(loaCount - 1);
         ItemMesh mesh;
         mesh.featureId = f.id;
         if (a.cls == AreaClass::Wood) fuzzyWood(mesh, a.polygon);

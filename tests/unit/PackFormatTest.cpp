@@ -28,6 +28,7 @@ Manifest tinyManifest() {
     b.id = 2;
     b.kind = FeatureKind::Block;
     b.loa = 1;
+    b.lastLoa = 1;
     b.heightM = 12.5f;
     b.sigmaM = 3.0f;
     m.features = {a, b};
@@ -77,13 +78,13 @@ TEST(PackFormatTest, Crc32MatchesKnownValue) {
 TEST(PackFormatTest, GoldenHeaderBytes) {
     const auto p = tinyPack();
     ASSERT_GE(p.size(), kHeaderSize);
-    const std::uint8_t expected[16] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', 0, 1, 0, 0, 0, 64, 0, 0, 0};
+    const std::uint8_t expected[16] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', 0, 2, 0, 0, 0, 64, 0, 0, 0};
     EXPECT_EQ(std::memcmp(p.data(), expected, 16), 0);
     std::uint64_t fileSize = 0;
     std::memcpy(&fileSize, p.data() + 16, 8);
     EXPECT_EQ(fileSize, p.size());
     // Pins the whole layout: a format change must bump the version and this value together.
-    EXPECT_EQ(p.size(), 64u + (16 + 56) + (16 + 64) + (16 + 128) + (16 + 88) + (16 + 56) + (16 + 11) + 16 + 7);
+    EXPECT_EQ(p.size(), 64u + (16 + 56) + (16 + 64) + (16 + 128) + (16 + 96) + (16 + 56) + (16 + 11) + 16 + 7);
 }
 
 TEST(PackFormatTest, RoundTripsEveryField) {
@@ -128,7 +129,7 @@ TEST(PackFormatTest, RejectsBadMagic) {
 
 TEST(PackFormatTest, RejectsFutureVersion) {
     auto p = tinyPack();
-    p[8] = 2;
+    p[8] = 3;
     fixHeaderCrc(p);
     EXPECT_EQ(rejectCode(p), ErrorCode::Version);
 }
@@ -172,6 +173,14 @@ TEST(PackFormatTest, SurvivesRandomBytesAndBitFlips) {
         if (r)
             for (std::size_t t = 0; t < r->manifest().tiles.size(); ++t) (void)r->tileBlob(t);
     }
+}
+
+TEST(PackFormatTest, RejectsFeatureWithLastLoaBeforeItsLoa) {
+    Manifest m = tinyManifest();
+    m.features[1].lastLoa = 0; // the block lives on LOA 1
+    auto r = PackReader::fromBytes(*serializePack(m, tinyBlobs()));
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, ErrorCode::BadFormat);
 }
 
 TEST(PackFormatTest, OpenReportsMissingFile) {

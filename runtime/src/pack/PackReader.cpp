@@ -272,12 +272,15 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
             f.baseM = s.get<float>();
             f.heightM = s.get<float>();
             f.sigmaM = s.get<float>();
+            f.lastLoa = s.get<std::uint8_t>();
+            s.take(3);
             if (f.id == 0 || f.id <= previous || f.id >= kMaxFeatures)
                 return bad(ErrorCode::BadFormat, "feature ids must be unique, ascending and 1..2^24-1");
             previous = f.id;
             if (kind >= kFeatureKindCount) return bad(ErrorCode::BadFormat, "unknown feature kind " + std::to_string(kind));
             f.kind = static_cast<FeatureKind>(kind);
-            if (f.loa >= std::max<std::size_t>(m.loas.size(), 1))
+            if (f.loa >= std::max<std::size_t>(m.loas.size(), 1) || f.lastLoa < f.loa ||
+                f.lastLoa >= std::max<std::size_t>(m.loas.size(), 1))
                 return bad(ErrorCode::BadFormat, "feature " + std::to_string(f.id) + " refers to a missing LOA");
             if (f.landmarkIndex != kNoLandmark && f.landmarkIndex >= m.landmarks.size())
                 return bad(ErrorCode::BadFormat, "feature " + std::to_string(f.id) + " refers to a missing landmark");

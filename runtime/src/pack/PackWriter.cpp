@@ -69,6 +69,9 @@ std::vector<std::uint8_t> serializeManifest(const Manifest& m) {
             w.put<float>(f.baseM);
             w.put<float>(f.heightM);
             w.put<float>(f.sigmaM);
+            w.put<std::uint8_t>(f.lastLoa);
+            w.put<std::uint8_t>(0);
+            w.put<std::uint16_t>(0);
         }
     });
     std::string strings;

@@ -13,7 +13,7 @@
 namespace loamap::pack {
 
 inline constexpr char kMagic[8] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', '\0'};
-inline constexpr std::uint32_t kFormatVersion = 1;
+inline constexpr std::uint32_t kFormatVersion = 2; // 2: FEAT gained lastLoa
 
 /** Builds a little-endian FourCC, e.g. fourcc("LOAS"). */
 constexpr std::uint32_t fourcc(const char (&s)[5]) {
@@ -81,9 +81,11 @@ inline constexpr std::uint8_t kFeatureKindCount = 9;
  *  4 u8 kind, 5 u8 loa, 6 u8 flags (bit 0: landmark), 7 u8 style class (road class, area
  *  class), 8 u32 generalizes-to id (0 = none), 12 u32 landmark index (0xFFFFFFFF = none),
  *  16 f32[4] footprint bounds x0, y0, x1, y1 (local metres), 32 f32 base height (m),
- *  36 f32 height (m, top above the base plane), 40 f32 height spread sigma (m). */
+ *  36 f32 height (m, top above the base plane), 40 f32 height spread sigma (m),
+ *  44 u8 last LOA whose tiles hold the feature (== loa for blocks and buildings; roads,
+ *  areas and landmarks span several LOAs and are drawn once, from one of them), 45 u8[3] 0. */
 inline constexpr std::uint32_t kSectionFeatures = fourcc("FEAT");
-inline constexpr std::size_t kFeatureRecordSize = 44;
+inline constexpr std::size_t kFeatureRecordSize = 48;
 inline constexpr std::uint8_t kFeatureFlagLandmark = 1;
 inline constexpr std::uint32_t kNoLandmark = 0xFFFFFFFFu;
 

@@ -51,6 +51,7 @@ struct Feature {
     float baseM = 0.0f;
     float heightM = 0.0f;
     float sigmaM = 0.0f;
+    std::uint8_t lastLoa = 0; ///< last LOA whose tiles hold this feature
 };
 
 struct Landmark {
