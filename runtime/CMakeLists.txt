@@ -18,8 +18,10 @@ add_library(loamap_runtime
     src/gl/GlCheck.cpp
     src/gl/Objects.cpp
     src/render/Camera.cpp
+    src/render/MapRenderer.cpp
     src/render/Renderer.cpp
     src/scene/Mesh.cpp
+    src/scene/TileCache.cpp
     src/scene/TileDecoder.cpp
     src/scene/TestScenes.cpp
 )

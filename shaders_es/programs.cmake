@@ -1,3 +1,5 @@
 # SPDX-License-Identifier: MIT
 # The shader manifest: program name -> vertex and fragment sources (paths relative to here).
 loamap_shader_program(NAME mesh VERT mesh.vert FRAG mesh.frag)
+loamap_shader_program(NAME map VERT map.vert FRAG map.frag)
+loamap_shader_program(NAME map_ids VERT map.vert FRAG map_ids.frag)

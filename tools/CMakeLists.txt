@@ -7,7 +7,7 @@ loamap_apply_policy(loamap_tools_args)
 
 add_library(loamap_tools_common STATIC
     common/Headless.cpp
-    common/PackScene.cpp
+    common/ViewArgs.cpp
     common/Png.cpp
 )
 target_include_directories(loamap_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -38,3 +38,16 @@ TEST(CameraTest, PointBehindCameraIsFlagged) {
     const Camera c = Camera::lookAt(glm::dvec3(0.0), 100.0, 0.0, 0.0);
     EXPECT_GT(c.projectToPixel(glm::dvec3(0.0, -500.0, 0.0), 100, 100).z, 1.0);
 }
+
+TEST(CameraTest, OrbitZoomTiltKeepTargetAndRoundTripParameters) {
+    const Camera c = Camera::lookAt(glm::dvec3(10.0, -5.0, 0.0), 400.0, 35.0, 20.0);
+    EXPECT_NEAR(c.distanceM(), 400.0, 1e-9);
+    EXPECT_NEAR(c.pitchDeg(), 35.0, 1e-9);
+    EXPECT_NEAR(c.headingDeg(), 20.0, 1e-9);
+    const Camera o = c.orbit(90.0);
+    EXPECT_NEAR(o.headingDeg(), 110.0, 1e-9);
+    EXPECT_NEAR(glm::distance(o.targetEnu, c.targetEnu), 0.0, 1e-12);
+    EXPECT_NEAR(c.zoom(0.5).distanceM(), 200.0, 1e-9);
+    EXPECT_NEAR(c.tilt(100.0).pitchDeg(), 90.0, 1e-6);
+    EXPECT_NEAR(Camera::lookAt(glm::dvec3(0.0), 100.0, 90.0, 45.0).headingDeg(), 45.0, 1e-6);
+}

@@ -3,93 +3,138 @@
 #include "common/Args.h"
 #include "common/Headless.h"
 #include "common/Main.h"
-#include "common/PackScene.h"
+#include "common/ViewArgs.h"
 
+#include <loamap/MapRenderer.h>
 #include <loamap/TestScenes.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <optional>
+#include <fstream>
+#include <sstream>
 
 using namespace loamap;
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: loamap-render SCENE -o out.png [--width W] [--height H]\n"
-    "                     [--look-at X,Y] [--distance M] [--pitch DEG] [--heading DEG]\n"
-    "  SCENE     a built-in scene name (box) or a .loapack file\n"
-    "  --loa N   which level of abstraction of a pack to draw (0 = buildings)\n"
-    "  --look-at local metres (x east, y north); --distance metres from camera to it\n"
-    "  --pitch   0 = horizontal, 90 = straight down; --heading 0 = north, clockwise\n";
+    "usage: loamap-render (PACK.loapack | box) -o out.png [--width W] [--height H]\n"
+    "         [--look-at X,Y] [--distance M] [--pitch DEG] [--heading DEG]\n"
+    "         [--transition alpha|vertical] [--snap] [--loa N] [--ids ids.png]\n"
+    "         [--path FILE|orbit] [--frames N]\n"
+    "  X,Y are local metres (x east, y north) as in loamap-inspect --json; --distance is metres\n"
+    "  from the camera to the look-at point; --pitch 0 = horizontal, 90 = straight down;\n"
+    "  --heading 0 = north, clockwise. Defaults frame the whole pack.\n"
+    "  --loa N     draw only LOA N at every distance (0 = the buildings)\n"
+    "  --ids F     also write the id buffer: RGB = 24-bit feature id (R high byte), 0 = nothing\n"
+    "  --path F    fly-through: F holds one 'X Y DISTANCE PITCH HEADING' per line ('orbit':\n"
+    "              --frames views around the look-at point); writes OUT_0000.png, ...\n";
+
+// Parses a camera path file, or generates an orbit.
+Result<std::vector<Camera>> cameraPath(const std::string& spec, const Camera& base, int frames) {
+    std::vector<Camera> path;
+    if (spec == "orbit") {
+        for (int i = 0; i < frames; ++i) path.push_back(base.orbit(360.0 * i / frames));
+        return path;
+    }
+    std::ifstream in(spec);
+    if (!in) return fail(ErrorCode::Io, "cannot open camera path", spec);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        ++n;
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream ss(line);
+        double x, y, d, p, h;
+        if (!(ss >> x >> y >> d >> p >> h) || d <= 0)
+            return fail(ErrorCode::BadFormat, "line " + std::to_string(n) + ": expected X Y DISTANCE PITCH HEADING", spec);
+        path.push_back(Camera::lookAt(glm::dvec3(x, y, 0.0), d, p, h));
+    }
+    if (path.empty()) return fail(ErrorCode::BadFormat, "no camera positions", spec);
+    return path;
+}
+
+std::string numbered(const std::string& output, int i) {
+    const auto dot = output.rfind(".png");
+    const std::string stem = dot == std::string::npos ? output : output.substr(0, dot);
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "_%04d.png", i);
+    return stem + buf;
+}
 
 Result<int> run(int argc, char** argv) {
-    auto args = tools::Args::parse(argc, argv,
-                                   {"output", "width", "height", "look-at", "distance", "pitch",
-                                    "heading", "loa"},
-                                   {"help"});
+    auto args = tools::Args::parse(argc, argv, tools::withViewOptions({"output", "ids", "path", "frames"}),
+                                   tools::withViewFlags({"help"}));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
         return 0;
     }
     if (args->positionals().size() != 1)
-        return fail(ErrorCode::InvalidArgument, "expected one scene or pack\n" + std::string(kUsage));
+        return fail(ErrorCode::InvalidArgument, "expected one pack or built-in scene\n" + std::string(kUsage));
     auto output = args->get("output");
     if (!output || output->empty()) return fail(ErrorCode::InvalidArgument, "missing -o out.png");
-    auto width = args->integer("width", 1024);
-    auto height = args->integer("height", 768);
-    const std::string& scene = args->positionals()[0];
-    const bool isPack = scene.size() > 8 && scene.ends_with(".loapack");
-    std::optional<pack::PackReader> reader;
-    glm::dvec3 frameTarget(0.0);
-    double frameDistance = 150.0;
-    if (isPack) {
-        auto r = pack::PackReader::open(scene);
+    const std::string& input = args->positionals()[0];
+
+    MeshData builtin;
+    std::shared_ptr<const pack::PackReader> pack;
+    if (!scenes::builtinScene(input, builtin)) {
+        auto r = pack::PackReader::open(input);
         if (!r) return tl::unexpected(r.error());
-        reader.emplace(std::move(*r));
-        const auto& b = reader->manifest().origin.boundsM;
-        frameTarget = glm::dvec3(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0);
-        frameDistance = 1.1 * std::max(b[2] - b[0], b[3] - b[1]);
+        pack = std::make_shared<const pack::PackReader>(std::move(*r));
     }
-    auto distance = args->number("distance", frameDistance);
-    auto pitch = args->number("pitch", 35.0);
-    auto heading = args->number("heading", 30.0);
-    for (const auto* r : {&distance, &pitch, &heading})
-        if (!*r) return tl::unexpected(r->error());
-    if (!width) return tl::unexpected(width.error());
-    if (!height) return tl::unexpected(height.error());
-    if (*distance <= 0) return fail(ErrorCode::InvalidArgument, "--distance must be positive");
-    glm::dvec3 target = frameTarget;
-    if (args->has("look-at")) {
-        auto xy = args->numbers("look-at", 2);
-        if (!xy) return tl::unexpected(xy.error());
-        target = glm::dvec3((*xy)[0], (*xy)[1], 0.0);
-    }
+    auto view = tools::parseView(*args, pack ? &pack->manifest() : nullptr);
+    if (!view) return tl::unexpected(view.error());
 
-    MeshData mesh;
-    int badTiles = 0;
-    if (isPack) {
-        auto loa = args->integer("loa", 0);
-        if (!loa || *loa < 0) return fail(ErrorCode::InvalidArgument, "--loa must be a non-negative integer");
-        auto m = tools::loadPackLoa(*reader, std::uint32_t(*loa), badTiles);
-        if (!m) return tl::unexpected(m.error());
-        mesh = std::move(*m);
-    } else if (!scenes::builtinScene(scene, mesh))
-        return fail(ErrorCode::InvalidArgument, "not a built-in scene (packs come with the runtime issue)",
-                    scene);
-
-    auto headless = tools::Headless::create(*width, *height);
+    auto headless = tools::Headless::create(view->width, view->height);
     if (!headless) return tl::unexpected(headless.error());
-    headless->renderer->addMesh(mesh);
-    const Camera camera = Camera::lookAt(target, *distance, *pitch, *heading);
-    tools::Image image = headless->renderFrame(camera);
-    if (auto w = tools::writePng(*output, image); !w) return tl::unexpected(w.error());
+    std::vector<Camera> cameras = {view->camera};
+    if (auto spec = args->get("path")) {
+        auto frames = args->integer("frames", 36);
+        if (!frames || *frames < 1 || *frames > 100000) return fail(ErrorCode::InvalidArgument, "--frames must be 1..100000");
+        auto p = cameraPath(*spec, view->camera, *frames);
+        if (!p) return tl::unexpected(p.error());
+        cameras = std::move(*p);
+    }
+
+    int badTiles = 0;
+    std::unique_ptr<MapRenderer> map;
+    if (pack) {
+        auto m = MapRenderer::create(pack, view->options);
+        if (!m) return tl::unexpected(m.error());
+        map = std::move(*m);
+        map->setTileErrorCallback([&](std::uint32_t, const Error& e) {
+            std::fprintf(stderr, "loamap-render: skipping bad tile: %s\n", e.describe().c_str());
+            ++badTiles;
+        });
+    } else {
+        headless->renderer->addMesh(builtin);
+    }
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+        const std::string out = cameras.size() > 1 ? numbered(*output, int(i)) : *output;
+        tools::Image image;
+        if (map) {
+            map->setCamera(cameras[i]);
+            headless->context.bindTarget();
+            map->renderComplete(view->width, view->height);
+            image = {view->width, view->height, headless->context.readRgba()};
+        } else {
+            image = headless->renderFrame(cameras[i]);
+        }
+        if (auto w = tools::writePng(out, image); !w) return tl::unexpected(w.error());
+        if (i == 0 || i + 1 == cameras.size())
+            std::fprintf(stderr, "loamap-render: %s (%dx%d, %s via EGL %s) -> %s\n", input.c_str(), view->width, view->height,
+                         headless->context.rendererString().c_str(), platform::eglPlatformName(headless->context.platform()),
+                         out.c_str());
+    }
+    if (auto ids = args->get("ids")) {
+        if (!map) return fail(ErrorCode::InvalidArgument, "--ids needs a pack");
+        map->setCamera(cameras.front());
+        tools::Image image{view->width, view->height, map->renderIds(view->width, view->height)};
+        if (auto w = tools::writePng(*ids, image); !w) return tl::unexpected(w.error());
+    }
     if (badTiles > 0)
-        return fail(ErrorCode::Checksum, std::to_string(badTiles) + " tile(s) failed validation and were skipped", scene);
-    std::fprintf(stderr, "loamap-render: %s (%dx%d, %s via EGL %s) -> %s\n", scene.c_str(), *width,
-                 *height, headless->context.rendererString().c_str(),
-                 platform::eglPlatformName(headless->context.platform()), output->c_str());
+        return fail(ErrorCode::Checksum, std::to_string(badTiles) + " tile(s) failed validation and were skipped", input);
     return 0;
 }
 

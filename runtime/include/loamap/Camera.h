@@ -25,6 +25,16 @@ struct Camera {
     static Camera lookAt(glm::dvec3 targetEnu, double distanceM, double pitchDeg,
                          double headingDeg);
 
+    /** Orbit parameters of this camera (inverse of lookAt): distance eye-target, pitch and
+     *  heading in degrees with lookAt()'s conventions. */
+    double distanceM() const;
+    double pitchDeg() const;
+    double headingDeg() const;
+    /** Camera helpers for apps: each returns a new camera about the same target. */
+    Camera orbit(double deltaHeadingDeg) const;   ///< turn around the target
+    Camera zoom(double factor) const;             ///< distance * factor (factor > 0)
+    Camera tilt(double deltaPitchDeg) const;      ///< pitch + delta, clamped to [0, 90]
+
     /** Unit view direction. */
     glm::dvec3 forward() const;
     glm::dmat4 view() const;

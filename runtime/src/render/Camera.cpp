@@ -26,6 +26,39 @@ Camera Camera::lookAt(glm::dvec3 targetEnu, double distanceM, double pitchDeg, d
     return c;
 }
 
+double Camera::distanceM() const { return glm::distance(eyeEnu, targetEnu); }
+
+double Camera::pitchDeg() const {
+    const glm::dvec3 f = forward();
+    return glm::degrees(std::asin(std::clamp(-f.z, -1.0, 1.0)));
+}
+
+double Camera::headingDeg() const {
+    const glm::dvec3 f = forward();
+    // Straight down the heading lives in the up vector (lookAt keeps it on screen-up).
+    const glm::dvec2 h = std::hypot(f.x, f.y) > 1e-9 ? glm::dvec2(f.x, f.y) : glm::dvec2(upEnu.x, upEnu.y);
+    double deg = glm::degrees(std::atan2(h.x, h.y));
+    return deg < 0.0 ? deg + 360.0 : deg;
+}
+
+Camera Camera::orbit(double d) const {
+    Camera c = lookAt(targetEnu, distanceM(), pitchDeg(), headingDeg() + d);
+    c.fovYDeg = fovYDeg;
+    return c;
+}
+
+Camera Camera::zoom(double factor) const {
+    Camera c = lookAt(targetEnu, distanceM() * std::max(factor, 1e-6), pitchDeg(), headingDeg());
+    c.fovYDeg = fovYDeg;
+    return c;
+}
+
+Camera Camera::tilt(double d) const {
+    Camera c = lookAt(targetEnu, distanceM(), std::clamp(pitchDeg() + d, 0.0, 90.0), headingDeg());
+    c.fovYDeg = fovYDeg;
+    return c;
+}
+
 glm::dvec3 Camera::forward() const { return glm::normalize(targetEnu - eyeEnu); }
 
 glm::dmat4 Camera::view() const { return glm::lookAt(eyeEnu, targetEnu, upEnu); }

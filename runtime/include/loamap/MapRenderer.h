@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <loamap/Camera.h>
+#include <loamap/Result.h>
+#include <loamap/pack/PackReader.h>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace loamap {
+
+/** How LOAs hand over inside their overlap (thesis 3.9.3). */
+enum class TransitionMode {
+    Alpha,    ///< transparency blending, alpha = contribution
+    Vertical, ///< appearing items grow from the ground, disappearing ones shrink to their parent
+};
+
+struct MapOptions {
+    TransitionMode transition = TransitionMode::Alpha;
+    /** Show only the dominant LOA (no blending); apps set it when the camera stops. */
+    bool snap = false;
+    /** Per-LOA validity ranges (d_start, d_fullStart, d_fullEnd, d_end) replacing the pack's;
+     *  empty keeps the pack's. Must hold one range per LOA when set. */
+    std::vector<std::array<float, 4>> loaRangeOverrides;
+    std::size_t gpuBudgetBytes = 256u << 20; ///< vertex + index buffers of resident tiles
+    std::size_t cpuBudgetBytes = 128u << 20; ///< decoded tiles waiting for upload
+    int decodeThreads = 1;                    ///< worker threads decoding Draco tiles
+    int maxUploadsPerFrame = 8;
+    glm::vec3 towardsLightEnu{-0.4f, -0.6f, 0.7f};
+    float ambient = 0.4f;
+    glm::vec4 clearColor{0.92f, 0.94f, 0.96f, 1.0f};
+};
+
+struct FrameStats {
+    std::uint32_t drawCalls = 0;
+    std::uint64_t triangles = 0;
+    std::uint32_t tilesNeeded = 0;   ///< in view and in an active LOA range
+    std::uint32_t tilesResident = 0; ///< of those, on the GPU and drawn
+    std::uint32_t tilesFailed = 0;   ///< tiles that failed validation (ever)
+    std::size_t gpuBytes = 0;
+    std::size_t cpuBytes = 0;
+    bool complete = false; ///< every needed tile was drawn
+};
+
+/**
+ * Renders a pack multi-scale into the framebuffer that is bound when render() is called.
+ * The application owns the GL ES 3 context and the framebuffer.
+ *
+ * Tiles are decoded (Draco) on worker threads and uploaded on the render thread, cached in
+ * GPU memory within `gpuBudgetBytes` (least recently used evicted), culled per tile by the
+ * view frustum and the LOA ranges. A tile that fails validation is reported through the
+ * callback and skipped; the rest keeps rendering.
+ *
+ * Thread rules: every method must be called on the thread whose GL context is current.
+ */
+class MapRenderer {
+public:
+    using TileErrorCallback = std::function<void(std::uint32_t tileIndex, const Error& error)>;
+
+    static Result<std::unique_ptr<MapRenderer>> create(std::shared_ptr<const pack::PackReader> pack,
+                                                       const MapOptions& options = {});
+    ~MapRenderer();
+    MapRenderer(const MapRenderer&) = delete;
+    MapRenderer& operator=(const MapRenderer&) = delete;
+
+    /** Fails (InvalidArgument) on range overrides of the wrong count or order. */
+    Result<void> setOptions(const MapOptions& options);
+    const MapOptions& options() const noexcept;
+    void setCamera(const Camera& camera);
+    const Camera& camera() const noexcept;
+    void setTileErrorCallback(TileErrorCallback callback);
+
+    /** Requests what the view needs, uploads what has been decoded, and draws one frame into
+     *  the bound framebuffer's `width` x `height` viewport. */
+    FrameStats render(int width, int height);
+
+    /** Renders frames until every needed tile is drawn (headless snapshots), at most
+     *  `maxFrames`; returns the last frame's stats. */
+    FrameStats renderComplete(int width, int height, int maxFrames = 2000);
+
+    /** Feature id under pixel (x right, y down from the top), 0 = nothing. Renders the id pass
+     *  for the current camera into an internal framebuffer when needed. */
+    std::uint32_t pick(int x, int y, int width, int height);
+
+    /** The whole id buffer, RGBA8 rows top-down, RGB = 24-bit id (R high byte). Draws the
+     *  id pass with every needed tile (like renderComplete). */
+    std::vector<std::uint8_t> renderIds(int width, int height);
+
+    /** The range in use for LOA `loa` (override or pack). */
+    std::array<float, 4> loaRange(std::uint32_t loa) const;
+    /** contribution(d) for a range: the CPU twin of loaContribution() in the shader. */
+    static float contribution(const std::array<float, 4>& range, float distanceM);
+
+    const pack::Manifest& manifest() const noexcept;
+
+private:
+    struct Impl;
+    explicit MapRenderer(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> mImpl;
+};
+
+} // namespace loamap

@@ -1,0 +1,367 @@
+// SPDX-License-Identifier: MIT
+#include <loamap/MapRenderer.h>
+
+#include "gl/GlCheck.h"
+#include "gl/Objects.h"
+#include "scene/TileCache.h"
+
+#include <loamap/shaders/map.h>
+#include <loamap/shaders/map_ids.h>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+namespace loamap {
+
+namespace {
+
+constexpr int kFeatureTexWidth = 2048; // two texels per feature: 1024 features per row
+constexpr int kMaxLoas = 16;           // LOAMAP_MAX_LOAS in loa_transition.glsl
+
+struct Plane {
+    glm::dvec3 n;
+    double d;
+};
+
+// Frustum planes from a view-projection matrix (Gribb/Hartmann), pointing inwards.
+std::array<Plane, 6> frustumPlanes(const glm::dmat4& m) {
+    std::array<Plane, 6> p;
+    const glm::dvec4 r0(m[0][0], m[1][0], m[2][0], m[3][0]), r1(m[0][1], m[1][1], m[2][1], m[3][1]),
+        r2(m[0][2], m[1][2], m[2][2], m[3][2]), r3(m[0][3], m[1][3], m[2][3], m[3][3]);
+    const glm::dvec4 rows[6] = {r3 + r0, r3 - r0, r3 + r1, r3 - r1, r3 + r2, r3 - r2};
+    for (int i = 0; i < 6; ++i) {
+        const double len = glm::length(glm::dvec3(rows[i]));
+        p[i] = {glm::dvec3(rows[i]) / len, rows[i].w / len};
+    }
+    return p;
+}
+
+bool boxInFrustum(const std::array<Plane, 6>& planes, const std::array<float, 6>& b) {
+    for (const Plane& pl : planes) {
+        const glm::dvec3 positive(pl.n.x >= 0 ? b[3] : b[0], pl.n.y >= 0 ? b[4] : b[1], pl.n.z >= 0 ? b[5] : b[2]);
+        if (glm::dot(pl.n, positive) + pl.d < 0) return false;
+    }
+    return true;
+}
+
+glm::u8vec4 rgb(int r, int g, int b) { return {r, g, b, 255}; }
+
+} // namespace
+
+float MapRenderer::contribution(const std::array<float, 4>& r, float d) {
+    if (d < r[0] || d > r[3]) return 0.0f;
+    if (d < r[1]) return (d - r[0]) / std::max(r[1] - r[0], 1e-3f);
+    if (d <= r[2]) return 1.0f;
+    return (r[3] - d) / std::max(r[3] - r[2], 1e-3f);
+}
+
+struct MapRenderer::Impl {
+    std::shared_ptr<const pack::PackReader> pack;
+    MapOptions options;
+    Camera camera;
+    gl::Program program{gl::NoCreate};
+    gl::Program idProgram{gl::NoCreate};
+    gl::Texture features{gl::NoCreate};
+    std::unique_ptr<TileCache> cache;
+    std::uint64_t frame = 0;
+    // Id pass target.
+    gl::Framebuffer idFbo{gl::NoCreate};
+    gl::Renderbuffer idColor{gl::NoCreate};
+    gl::Renderbuffer idDepth{gl::NoCreate};
+    int idWidth = 0, idHeight = 0;
+
+    std::array<float, 4> range(std::uint32_t loa) const {
+        if (!options.loaRangeOverrides.empty()) return options.loaRangeOverrides[loa];
+        return pack->manifest().loas[loa].rangeM;
+    }
+
+    void uploadFeatures() {
+        const auto& fs = pack->manifest().features;
+        const std::uint32_t maxId = fs.empty() ? 0 : fs.back().id;
+        const int texels = int(maxId + 1) * 2;
+        const int rows = std::max(1, (texels + kFeatureTexWidth - 1) / kFeatureTexWidth);
+        std::vector<float> data(std::size_t(rows) * kFeatureTexWidth * 4, 0.0f);
+        auto heightOf = [&](std::uint32_t id) -> float {
+            auto it = std::lower_bound(fs.begin(), fs.end(), id, [](const pack::Feature& f, std::uint32_t v) { return f.id < v; });
+            return (it != fs.end() && it->id == id) ? it->heightM : 0.0f;
+        };
+        for (const pack::Feature& f : fs) {
+            float* a = &data[std::size_t(f.id) * 8];
+            a[0] = 0.5f * (f.boundsM[0] + f.boundsM[2]);
+            a[1] = 0.5f * (f.boundsM[1] + f.boundsM[3]);
+            a[2] = f.heightM;
+            a[3] = f.generalizesTo ? heightOf(f.generalizesTo) : 0.0f;
+            a[4] = float(f.kind);
+            a[5] = float(f.loa);
+            a[6] = float(f.lastLoa);
+            a[7] = float(f.styleClass);
+        }
+        features = gl::Texture();
+        features.image2D(GL_RGBA32F, kFeatureTexWidth, rows, GL_RGBA, GL_FLOAT, data.data());
+        features.setFilter(GL_NEAREST, GL_NEAREST);
+        features.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    }
+
+    void setUniforms(const gl::Program& p, int width, int height) {
+        p.use();
+        const glm::dmat4 vp = camera.viewProjection(double(width) / height);
+        glUniformMatrix4fv(p.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(glm::mat4(vp)));
+        glUniform3fv(p.uniform("u_eyeEnu"), 1, glm::value_ptr(glm::vec3(camera.eyeEnu)));
+        const auto& loas = pack->manifest().loas;
+        std::vector<float> ranges(kMaxLoas * 4, 0.0f);
+        for (std::size_t k = 0; k < loas.size() && k < kMaxLoas; ++k) {
+            auto r = range(std::uint32_t(k));
+            std::copy(r.begin(), r.end(), ranges.begin() + long(k * 4));
+        }
+        glUniform4fv(p.uniform("u_loaRange"), kMaxLoas, ranges.data());
+        glUniform1i(p.uniform("u_loaCount"), int(loas.size()));
+        glUniform1i(p.uniform("u_transition"), options.transition == TransitionMode::Vertical ? 1 : 0);
+        glUniform1i(p.uniform("u_snap"), options.snap ? 1 : 0);
+        glUniform1i(p.uniform("u_features"), 0);
+        features.bind(0);
+        glUniform3fv(p.uniform("u_lightDirEnu"), 1, glm::value_ptr(glm::normalize(options.towardsLightEnu)));
+        glUniform1f(p.uniform("u_ambient"), options.ambient);
+        // Style (thesis-like tourist-map palette): by feature kind, roads by class.
+        const glm::u8vec4 kinds[9] = {rgb(226, 214, 196), rgb(222, 206, 182), rgb(196, 84, 64),
+                                      rgb(252, 252, 248), rgb(140, 185, 225), rgb(176, 214, 150),
+                                      rgb(110, 160, 100), rgb(200, 190, 160), rgb(235, 232, 224)};
+        const glm::u8vec4 roads[9] = {rgb(250, 250, 250), rgb(252, 252, 248), rgb(252, 248, 230),
+                                      rgb(252, 240, 200), rgb(250, 215, 120), rgb(240, 160, 90),
+                                      rgb(150, 150, 160), rgb(120, 170, 220), rgb(140, 185, 225)};
+        float kc[36], rc[36];
+        for (int i = 0; i < 9; ++i)
+            for (int c = 0; c < 4; ++c) kc[i * 4 + c] = kinds[i][c] / 255.0f, rc[i * 4 + c] = roads[i][c] / 255.0f;
+        glUniform4fv(p.uniform("u_kindColor"), 9, kc);
+        glUniform4fv(p.uniform("u_roadColor"), 9, rc);
+    }
+
+    struct Visible {
+        std::uint32_t tile;
+        double minD, maxD;
+        const GpuTile* gpu;
+    };
+
+    // Tiles in the frustum whose distance interval meets their LOA's range.
+    std::vector<Visible> collect(int width, int height, FrameStats& st) {
+        const auto& m = pack->manifest();
+        const auto planes = frustumPlanes(camera.viewProjection(double(width) / height));
+        std::vector<Visible> out;
+        for (std::uint32_t i = 0; i < m.tiles.size(); ++i) {
+            const pack::TileEntry& t = m.tiles[i];
+            if (t.loa == pack::kTerrainLoa || t.loa >= m.loas.size()) continue;
+            if (!boxInFrustum(planes, t.boundsM)) continue;
+            // Feature distances are measured to ground centres inside the tile's footprint.
+            const glm::dvec3 e = camera.eyeEnu;
+            const glm::dvec3 nearest(std::clamp(e.x, double(t.boundsM[0]), double(t.boundsM[3])),
+                                     std::clamp(e.y, double(t.boundsM[1]), double(t.boundsM[4])), 0.0);
+            const double far = std::hypot(std::max(std::abs(e.x - t.boundsM[0]), std::abs(e.x - t.boundsM[3])),
+                                          std::max(std::abs(e.y - t.boundsM[1]), std::abs(e.y - t.boundsM[4])), e.z);
+            const double near = glm::distance(e, nearest);
+            const auto r = range(t.loa);
+            if (far < r[0] || near > r[3]) continue;
+            if (cache->hasFailed(i)) continue;
+            ++st.tilesNeeded;
+            const GpuTile* g = cache->request(i, frame);
+            if (g) out.push_back({i, near, far, g});
+        }
+        return out;
+    }
+
+    void draw(const gl::Program& p, const std::vector<Visible>& tiles, FrameStats& st) {
+        const GLint tileLoa = p.uniform("u_tileLoa");
+        for (const Visible& v : tiles) {
+            glUniform1i(tileLoa, int(pack->manifest().tiles[v.tile].loa));
+            v.gpu->vao.bind();
+            glDrawElements(GL_TRIANGLES, v.gpu->indexCount, GL_UNSIGNED_INT, nullptr);
+            st.drawCalls++;
+            st.triangles += std::uint64_t(v.gpu->indexCount / 3);
+        }
+        glBindVertexArray(0);
+    }
+
+    FrameStats frameCommon(int width, int height, std::vector<Visible>& tiles) {
+        FrameStats st;
+        ++frame;
+        cache->uploadPending(frame, options.maxUploadsPerFrame);
+        tiles = collect(width, height, st);
+        st.tilesResident = std::uint32_t(tiles.size());
+        st.tilesFailed = cache->failedCount();
+        st.gpuBytes = cache->gpuBytes();
+        st.cpuBytes = cache->cpuBytes();
+        st.complete = st.tilesResident == st.tilesNeeded;
+        return st;
+    }
+
+    FrameStats renderColour(int width, int height) {
+        std::vector<Visible> tiles;
+        FrameStats st = frameCommon(width, height, tiles);
+        const glm::vec4 c = options.clearColor;
+        glViewport(0, 0, width, height);
+        glClearColor(c.r, c.g, c.b, c.a);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LEQUAL);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        setUniforms(program, width, height);
+        // Pass 1: everything at full contribution, opaque, front to back (early depth reject).
+        std::sort(tiles.begin(), tiles.end(), [](const Visible& a, const Visible& b) { return a.minD < b.minD; });
+        glUniform1i(program.uniform("u_blendPass"), 0);
+        glDisable(GL_BLEND);
+        draw(program, tiles, st);
+        // Pass 2: translucent fragments of LOAs in transition, back to front, no depth writes,
+        // so fading items blend over the opaque scene. Only tiles whose distance interval
+        // meets a blend zone of their LOA take part.
+        if (options.transition == TransitionMode::Alpha && !options.snap) {
+            std::vector<Visible> blending;
+            for (const Visible& v : tiles) {
+                const auto r = range(pack->manifest().tiles[v.tile].loa);
+                const bool rising = v.maxD >= r[0] && v.minD <= r[1] && r[1] > r[0];
+                const bool falling = v.maxD >= r[2] && v.minD <= r[3] && r[3] > r[2];
+                if (rising || falling) blending.push_back(v);
+            }
+            std::sort(blending.begin(), blending.end(), [](const Visible& a, const Visible& b) { return a.maxD > b.maxD; });
+            glUniform1i(program.uniform("u_blendPass"), 1);
+            glEnable(GL_BLEND);
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);
+            draw(program, blending, st);
+            glDepthMask(GL_TRUE);
+            glDisable(GL_BLEND);
+        }
+        LOAMAP_GL_CHECK("MapRenderer::render");
+        return st;
+    }
+
+    void ensureIdTarget(int width, int height) {
+        if (idWidth == width && idHeight == height && idFbo) return;
+        idFbo = gl::Framebuffer();
+        idColor = gl::Renderbuffer(GL_RGBA8, width, height);
+        idDepth = gl::Renderbuffer(GL_DEPTH_COMPONENT24, width, height);
+        idFbo.attach(GL_COLOR_ATTACHMENT0, idColor);
+        idFbo.attach(GL_DEPTH_ATTACHMENT, idDepth);
+        idWidth = width;
+        idHeight = height;
+    }
+
+    // Draws the id pass into the internal target; restores the caller's framebuffer.
+    void renderIdPass(int width, int height, bool waitForTiles) {
+        GLint previous = 0;
+        glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+        ensureIdTarget(width, height);
+        for (int i = 0; i < 2000; ++i) {
+            std::vector<Visible> tiles;
+            FrameStats st = frameCommon(width, height, tiles);
+            idFbo.bind();
+            glViewport(0, 0, width, height);
+            glClearColor(0, 0, 0, 0);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_LEQUAL);
+            glEnable(GL_CULL_FACE);
+            glDisable(GL_BLEND);
+            setUniforms(idProgram, width, height);
+            draw(idProgram, tiles, st);
+            if (!waitForTiles || st.complete) break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+    }
+};
+
+MapRenderer::MapRenderer(std::unique_ptr<Impl> impl) : mImpl(std::move(impl)) {}
+MapRenderer::~MapRenderer() = default;
+
+Result<std::unique_ptr<MapRenderer>> MapRenderer::create(std::shared_ptr<const pack::PackReader> pack,
+                                                         const MapOptions& options) {
+    if (!pack) return fail(ErrorCode::InvalidArgument, "no pack");
+    if (pack->manifest().loas.size() > kMaxLoas) return fail(ErrorCode::Unsupported, "more than 16 LOAs", pack->path());
+    auto impl = std::make_unique<Impl>();
+    impl->pack = std::move(pack);
+    auto p = gl::Program::build(shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment);
+    if (!p) return tl::unexpected(p.error());
+    impl->program = std::move(*p);
+    auto q = gl::Program::build(shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment);
+    if (!q) return tl::unexpected(q.error());
+    impl->idProgram = std::move(*q);
+    impl->uploadFeatures();
+    impl->cache = std::make_unique<TileCache>(impl->pack, options.decodeThreads);
+    std::unique_ptr<MapRenderer> r(new MapRenderer(std::move(impl)));
+    if (auto s = r->setOptions(options); !s) return tl::unexpected(s.error());
+    // Default camera frames the whole pack.
+    const auto& b = r->mImpl->pack->manifest().origin.boundsM;
+    r->mImpl->camera = Camera::lookAt(glm::dvec3(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0),
+                                      1.1 * std::max(b[2] - b[0], b[3] - b[1]), 50.0, 0.0);
+    return r;
+}
+
+Result<void> MapRenderer::setOptions(const MapOptions& o) {
+    const std::size_t n = mImpl->pack->manifest().loas.size();
+    if (!o.loaRangeOverrides.empty()) {
+        if (o.loaRangeOverrides.size() != n)
+            return fail(ErrorCode::InvalidArgument, "LOA range overrides: " + std::to_string(n) + " ranges needed");
+        for (const auto& r : o.loaRangeOverrides)
+            if (!(r[0] <= r[1] && r[1] <= r[2] && r[2] <= r[3]))
+                return fail(ErrorCode::InvalidArgument, "LOA range overrides must be ordered d_start <= ... <= d_end");
+    }
+    if (o.decodeThreads < 1 || o.maxUploadsPerFrame < 1) return fail(ErrorCode::InvalidArgument, "thread and upload counts must be >= 1");
+    mImpl->options = o;
+    mImpl->cache->setBudgets(o.gpuBudgetBytes, o.cpuBudgetBytes);
+    return {};
+}
+
+const MapOptions& MapRenderer::options() const noexcept { return mImpl->options; }
+void MapRenderer::setCamera(const Camera& camera) { mImpl->camera = camera; }
+const Camera& MapRenderer::camera() const noexcept { return mImpl->camera; }
+void MapRenderer::setTileErrorCallback(TileErrorCallback cb) { mImpl->cache->setErrorCallback(std::move(cb)); }
+const pack::Manifest& MapRenderer::manifest() const noexcept { return mImpl->pack->manifest(); }
+std::array<float, 4> MapRenderer::loaRange(std::uint32_t loa) const { return mImpl->range(loa); }
+
+FrameStats MapRenderer::render(int width, int height) { return mImpl->renderColour(width, height); }
+
+FrameStats MapRenderer::renderComplete(int width, int height, int maxFrames) {
+    FrameStats st;
+    GLint fbo = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fbo);
+    for (int i = 0; i < maxFrames; ++i) {
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(fbo));
+        st = render(width, height);
+        if (st.complete && !mImpl->cache->busy()) break;
+        if (!st.complete) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return st;
+}
+
+std::uint32_t MapRenderer::pick(int x, int y, int width, int height) {
+    if (x < 0 || y < 0 || x >= width || y >= height) return 0;
+    mImpl->renderIdPass(width, height, true);
+    GLint previous = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+    mImpl->idFbo.bind(GL_READ_FRAMEBUFFER);
+    std::uint8_t px[4] = {0, 0, 0, 0};
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, height - 1 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+    return (std::uint32_t(px[0]) << 16) | (std::uint32_t(px[1]) << 8) | px[2];
+}
+
+std::vector<std::uint8_t> MapRenderer::renderIds(int width, int height) {
+    mImpl->renderIdPass(width, height, true);
+    GLint previous = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+    mImpl->idFbo.bind(GL_READ_FRAMEBUFFER);
+    std::vector<std::uint8_t> px(std::size_t(width) * height * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+    const std::size_t row = std::size_t(width) * 4;
+    std::vector<std::uint8_t> flipped(px.size());
+    for (int r = 0; r < height; ++r) std::copy_n(px.data() + std::size_t(height - 1 - r) * row, row, flipped.data() + std::size_t(r) * row);
+    return flipped;
+}
+
+} // namespace loamap

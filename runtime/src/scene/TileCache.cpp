@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: MIT
+#include "TileCache.h"
+
+#include "gl/GlCheck.h"
+#include "gl/Interface.h"
+
+#include <loamap/TileMesh.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace loamap {
+
+namespace {
+
+std::int8_t packNormal(float v) { return static_cast<std::int8_t>(std::lround(std::clamp(v, -1.0f, 1.0f) * 127.0f)); }
+
+Result<DecodedTile> decode(const pack::PackReader& pack, std::uint32_t index) {
+    auto blob = pack.tileBlob(index);
+    if (!blob) return tl::unexpected(blob.error());
+    auto mesh = decodeTile(*blob);
+    if (!mesh) {
+        Error e = mesh.error();
+        e.message = "tile " + std::to_string(index) + ": " + e.message;
+        e.path = pack.path();
+        return tl::unexpected(e);
+    }
+    DecodedTile t;
+    t.vertices.resize(mesh->positions.size());
+    for (std::size_t i = 0; i < t.vertices.size(); ++i) {
+        TileVertex& v = t.vertices[i];
+        for (int c = 0; c < 3; ++c) v.position[c] = mesh->positions[i][c], v.normal[c] = packNormal(mesh->normals[i][c]);
+        v.normal[3] = 0;
+        v.featureId = mesh->featureIds[i];
+    }
+    t.indices = std::move(mesh->indices);
+    return t;
+}
+
+} // namespace
+
+TileCache::TileCache(std::shared_ptr<const pack::PackReader> pack, int threads) : mPack(std::move(pack)) {
+    const std::size_t n = mPack->manifest().tiles.size();
+    mState.assign(n, State::Absent);
+    mLastUsed.assign(n, 0);
+    mGpu.resize(n);
+    for (int i = 0; i < std::max(1, threads); ++i) mThreads.emplace_back([this] { worker(); });
+}
+
+TileCache::~TileCache() {
+    {
+        std::lock_guard lock(mMutex);
+        mStop = true;
+    }
+    mWake.notify_all();
+    for (auto& t : mThreads) t.join();
+}
+
+void TileCache::setBudgets(std::size_t gpuBytes, std::size_t cpuBytes) {
+    mGpuBudget = gpuBytes;
+    mCpuBudget = cpuBytes;
+}
+
+void TileCache::worker() {
+    for (;;) {
+        std::uint32_t tile = 0;
+        {
+            std::unique_lock lock(mMutex);
+            mWake.wait(lock, [this] { return mStop || !mQueue.empty(); });
+            if (mStop) return;
+            tile = mQueue.front();
+            mQueue.pop_front();
+            ++mRunning;
+        }
+        Result<DecodedTile> result = decode(*mPack, tile);
+        std::lock_guard lock(mMutex);
+        --mRunning;
+        const std::size_t bytes = result ? result->bytes() : 0;
+        mDoneBytes += bytes;
+        mDone.emplace_back(tile, std::move(result));
+    }
+}
+
+const GpuTile* TileCache::request(std::uint32_t tile, std::uint64_t frame) {
+    mLastUsed[tile] = frame;
+    switch (mState[tile]) {
+    case State::Resident: return mGpu[tile].get();
+    case State::Absent: {
+        mState[tile] = State::Queued;
+        {
+            std::lock_guard lock(mMutex);
+            mQueue.push_back(tile);
+        }
+        mWake.notify_one();
+        return nullptr;
+    }
+    default: return nullptr;
+    }
+}
+
+std::size_t TileCache::cpuBytes() const {
+    std::lock_guard lock(mMutex);
+    return mDoneBytes;
+}
+
+bool TileCache::busy() const {
+    std::lock_guard lock(mMutex);
+    return !mQueue.empty() || mRunning > 0 || !mDone.empty();
+}
+
+void TileCache::evictFor(std::size_t bytes, std::uint64_t frame) {
+    while (mGpuBytes + bytes > mGpuBudget) {
+        // Least recently used resident tile that this frame does not need.
+        std::uint32_t victim = 0;
+        std::uint64_t oldest = frame;
+        for (std::uint32_t i = 0; i < mState.size(); ++i)
+            if (mState[i] == State::Resident && mLastUsed[i] < oldest) oldest = mLastUsed[i], victim = i + 1;
+        if (victim == 0) return;
+        --victim;
+        mGpuBytes -= mGpu[victim]->bytes;
+        mGpu[victim].reset(); // GL names freed here, on the render thread
+        mState[victim] = State::Absent;
+    }
+}
+
+void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
+    std::vector<std::pair<std::uint32_t, Result<DecodedTile>>> done;
+    {
+        std::lock_guard lock(mMutex);
+        // Take at most maxUploads; the rest wait (their bytes count against the CPU budget).
+        const std::size_t take = std::min<std::size_t>(mDone.size(), std::size_t(std::max(1, maxUploads)));
+        done.assign(std::make_move_iterator(mDone.begin()), std::make_move_iterator(mDone.begin() + long(take)));
+        mDone.erase(mDone.begin(), mDone.begin() + long(take));
+        for (auto& [t, r] : done) mDoneBytes -= r ? r->bytes() : 0;
+        // Over the CPU budget: drop the newest waiting results; they are decoded again later.
+        while (mDoneBytes > mCpuBudget && !mDone.empty()) {
+            auto& [t, r] = mDone.back();
+            mDoneBytes -= r ? r->bytes() : 0;
+            mState[t] = State::Absent;
+            mDone.pop_back();
+        }
+    }
+    for (auto& [tile, result] : done) {
+        if (!result) {
+            mState[tile] = State::Failed;
+            ++mFailed;
+            if (mOnError) mOnError(tile, result.error());
+            continue;
+        }
+        const std::size_t bytes = result->bytes();
+        if (bytes > mGpuBudget || bytes > mCpuBudget) {
+            mState[tile] = State::TooBig;
+            ++mFailed;
+            if (mOnError)
+                mOnError(tile, Error{ErrorCode::Unsupported, "tile " + std::to_string(tile) + " (" + std::to_string(bytes) +
+                                                                 " bytes) exceeds the memory budget", mPack->path()});
+            continue;
+        }
+        evictFor(bytes, frame);
+        if (mGpuBytes + bytes > mGpuBudget) {
+            mState[tile] = State::Absent; // everything resident is needed now; retry later
+            continue;
+        }
+        auto gpu = std::make_unique<GpuTile>();
+        gpu->vao.bind();
+        gpu->vertices.setData(result->vertices.data(), result->vertices.size() * sizeof(TileVertex));
+        constexpr auto stride = static_cast<GLsizei>(sizeof(TileVertex));
+        gpu->vao.attribute(gpu->vertices, gl::kAttrPosition, 3, GL_FLOAT, false, stride, offsetof(TileVertex, position));
+        gpu->vao.attribute(gpu->vertices, gl::kAttrNormal, 3, GL_BYTE, true, stride, offsetof(TileVertex, normal));
+        gpu->vao.attributeInt(gpu->vertices, gl::kAttrFeature, 1, GL_UNSIGNED_INT, stride, offsetof(TileVertex, featureId));
+        gpu->indices.setData(result->indices.data(), result->indices.size() * sizeof(std::uint32_t));
+        glBindVertexArray(0);
+        gpu->indexCount = static_cast<GLsizei>(result->indices.size());
+        gpu->bytes = bytes;
+        mGpuBytes += bytes;
+        mGpu[tile] = std::move(gpu);
+        mState[tile] = State::Resident;
+    }
+}
+
+} // namespace loamap

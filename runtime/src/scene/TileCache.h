@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// Tile residency: decode on worker threads, upload on the render thread, LRU eviction within a
+// GPU budget, a CPU budget for decoded tiles waiting for upload.
+#pragma once
+
+#include "gl/Objects.h"
+
+#include <loamap/Result.h>
+#include <loamap/pack/PackReader.h>
+
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace loamap {
+
+/** GPU vertex layout of a tile: 20 bytes. */
+struct TileVertex {
+    float position[3];
+    std::int8_t normal[4]; ///< xyz normalized, w = 0
+    std::uint32_t featureId;
+};
+static_assert(sizeof(TileVertex) == 20);
+
+/** A tile decoded on a worker, ready to upload. */
+struct DecodedTile {
+    std::vector<TileVertex> vertices;
+    std::vector<std::uint32_t> indices;
+    std::size_t bytes() const { return vertices.size() * sizeof(TileVertex) + indices.size() * 4; }
+};
+
+struct GpuTile {
+    gl::Buffer vertices{GL_ARRAY_BUFFER};
+    gl::Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
+    gl::VertexArray vao;
+    GLsizei indexCount = 0;
+    std::size_t bytes = 0;
+};
+
+class TileCache {
+public:
+    using ErrorCallback = std::function<void(std::uint32_t, const Error&)>;
+
+    TileCache(std::shared_ptr<const pack::PackReader> pack, int threads);
+    ~TileCache();
+
+    void setBudgets(std::size_t gpuBytes, std::size_t cpuBytes);
+    void setErrorCallback(ErrorCallback cb) { mOnError = std::move(cb); }
+
+    /** Marks `tile` as needed this frame; queues its decode when not resident. Returns the
+     *  GPU tile when resident. Render thread only. */
+    const GpuTile* request(std::uint32_t tile, std::uint64_t frame);
+
+    /** Uploads up to `maxUploads` decoded tiles (evicting LRU tiles not used in `frame`). */
+    void uploadPending(std::uint64_t frame, int maxUploads);
+
+    std::size_t gpuBytes() const { return mGpuBytes; }
+    std::size_t cpuBytes() const;
+    std::uint32_t failedCount() const { return mFailed; }
+    bool hasFailed(std::uint32_t tile) const { return mState[tile] == State::Failed; }
+    /** True while decodes are queued or running. */
+    bool busy() const;
+
+private:
+    enum class State : std::uint8_t { Absent, Queued, Decoded, Resident, Failed, TooBig };
+    void worker();
+    void evictFor(std::size_t bytes, std::uint64_t frame);
+
+    std::shared_ptr<const pack::PackReader> mPack;
+    std::vector<State> mState;
+    std::vector<std::uint64_t> mLastUsed;
+    std::vector<std::unique_ptr<GpuTile>> mGpu;
+    std::size_t mGpuBytes = 0;
+    std::size_t mGpuBudget = 256u << 20;
+    std::size_t mCpuBudget = 128u << 20;
+    std::uint32_t mFailed = 0;
+    ErrorCallback mOnError;
+
+    // Shared with workers.
+    mutable std::mutex mMutex;
+    std::condition_variable mWake;
+    std::deque<std::uint32_t> mQueue;
+    std::vector<std::pair<std::uint32_t, Result<DecodedTile>>> mDone;
+    std::size_t mDoneBytes = 0;
+    int mRunning = 0;
+    bool mStop = false;
+    std::vector<std::thread> mThreads;
+};
+
+} // namespace loamap

@@ -1,0 +1,16 @@
+#version 300 es
+precision mediump float;
+#include "chunks/lighting.glsl"
+
+uniform int u_blendPass; // 0: opaque fragments only, 1: translucent fragments only
+
+in vec3 v_normalEnu;
+flat in vec4 v_color;
+flat in highp uint v_featureId;
+out vec4 o_color;
+
+void main() {
+    bool opaque = v_color.a >= 0.999;
+    if ((u_blendPass == 0) != opaque) discard;
+    o_color = vec4(loamapLight(v_normalEnu, v_color.rgb), v_color.a);
+}

@@ -1,0 +1,39 @@
+#version 300 es
+#include "interface.h"
+// Pack tiles: the vertex stage is the deformation chain LOA transition -> landmark
+// enhancement -> non-linear projection, each in its own chunk with its own uniforms.
+precision highp float;
+precision highp int;
+
+layout(location = LOAMAP_ATTR_POSITION) in vec3 a_position;
+layout(location = LOAMAP_ATTR_NORMAL) in vec3 a_normal;
+layout(location = LOAMAP_ATTR_FEATURE) in uint a_featureId;
+
+uniform mat4 u_viewProj;
+uniform vec3 u_eyeEnu;
+uniform vec4 u_kindColor[9];  // by feature kind
+uniform vec4 u_roadColor[9];  // by road style class
+
+#include "chunks/feature.glsl"
+#include "chunks/loa_transition.glsl"
+#include "chunks/landmark_enhancement.glsl"
+#include "chunks/projection.glsl"
+
+out vec3 v_normalEnu;
+flat out vec4 v_color;
+flat out uint v_featureId;
+
+void main() {
+    Feature f = loadFeature(a_featureId);
+    LoaState s = loaTransition(a_position, f, u_eyeEnu);
+    v_featureId = a_featureId;
+    v_normalEnu = a_normal;
+    vec4 colour = f.kind == 3 ? u_roadColor[clamp(f.styleClass, 0, 8)] : u_kindColor[clamp(f.kind, 0, 8)];
+    v_color = vec4(colour.rgb, colour.a * s.alpha);
+    if (s.alpha <= 0.0) {
+        gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled
+        return;
+    }
+    vec3 p = nonLinearProject(landmarkEnhance(s.positionEnu, f));
+    gl_Position = u_viewProj * vec4(p, 1.0);
+}

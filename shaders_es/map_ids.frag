@@ -1,0 +1,16 @@
+#version 300 es
+// Id pass for picking: RGB = the 24-bit feature id (R the high byte), A = 1. Translucent
+// fragments below half contribution are skipped, so the id buffer shows the dominant LOA.
+precision highp float;
+precision highp int;
+
+in vec3 v_normalEnu;
+flat in vec4 v_color;
+flat in uint v_featureId;
+out vec4 o_id;
+
+void main() {
+    if (v_color.a < 0.5) discard;
+    uint id = v_featureId;
+    o_id = vec4(float((id >> 16) & 255u), float((id >> 8) & 255u), float(id & 255u), 255.0) / 255.0;
+}

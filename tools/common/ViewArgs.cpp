@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#include "ViewArgs.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace loamap::tools {
+
+std::set<std::string> withViewOptions(std::set<std::string> v) {
+    v.insert({"width", "height", "look-at", "distance", "pitch", "heading", "transition", "loa"});
+    return v;
+}
+
+std::set<std::string> withViewFlags(std::set<std::string> f) {
+    f.insert("snap");
+    return f;
+}
+
+Result<View> parseView(const Args& args, const pack::Manifest* m) {
+    View v;
+    auto width = args.integer("width", 1024);
+    auto height = args.integer("height", 768);
+    if (!width) return tl::unexpected(width.error());
+    if (!height) return tl::unexpected(height.error());
+    if (*width < 1 || *height < 1 || *width > 16384 || *height > 16384)
+        return fail(ErrorCode::InvalidArgument, "--width/--height must be 1..16384");
+    v.width = *width;
+    v.height = *height;
+    glm::dvec3 target(0.0);
+    double frameDistance = 150.0;
+    if (m) {
+        const auto& b = m->origin.boundsM;
+        target = glm::dvec3(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0);
+        frameDistance = 1.1 * std::max(b[2] - b[0], b[3] - b[1]);
+    }
+    if (args.has("look-at")) {
+        auto xy = args.numbers("look-at", 2);
+        if (!xy) return tl::unexpected(xy.error());
+        target = glm::dvec3((*xy)[0], (*xy)[1], 0.0);
+    }
+    auto distance = args.number("distance", frameDistance);
+    auto pitch = args.number("pitch", m ? 50.0 : 35.0);
+    auto heading = args.number("heading", m ? 0.0 : 30.0);
+    for (const auto* r : {&distance, &pitch, &heading})
+        if (!*r) return tl::unexpected(r->error());
+    if (*distance <= 0) return fail(ErrorCode::InvalidArgument, "--distance must be positive");
+    if (*pitch < 0 || *pitch > 90) return fail(ErrorCode::InvalidArgument, "--pitch must be 0..90");
+    v.camera = Camera::lookAt(target, *distance, *pitch, *heading);
+    if (auto t = args.get("transition")) {
+        if (*t == "alpha") v.options.transition = TransitionMode::Alpha;
+        else if (*t == "vertical") v.options.transition = TransitionMode::Vertical;
+        else return fail(ErrorCode::InvalidArgument, "--transition must be alpha or vertical");
+    }
+    v.options.snap = args.has("snap");
+    if (args.has("loa")) {
+        auto loa = args.integer("loa", 0);
+        if (!loa) return tl::unexpected(loa.error());
+        if (!m || *loa < 0 || std::size_t(*loa) >= m->loas.size())
+            return fail(ErrorCode::InvalidArgument, "--loa out of range for this pack");
+        // One LOA at every distance: its range covers everything, the others nothing.
+        const float inf = std::numeric_limits<float>::max();
+        v.options.loaRangeOverrides.assign(m->loas.size(), {inf, inf, inf, inf});
+        v.options.loaRangeOverrides[std::size_t(*loa)] = {0.0f, 0.0f, inf, inf};
+    }
+    return v;
+}
+
+} // namespace loamap::tools
