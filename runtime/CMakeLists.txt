@@ -20,6 +20,8 @@ add_library(loamap_runtime
     src/render/Camera.cpp
     src/render/MapRenderer.cpp
     src/render/Renderer.cpp
+    src/capi/loamap_c.cpp
+    src/scene/Geodesy.cpp
     src/scene/Mesh.cpp
     src/scene/TileCache.cpp
     src/scene/TileDecoder.cpp

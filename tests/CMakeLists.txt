@@ -17,20 +17,25 @@ gtest_discover_tests(loamap_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS
 
 # GL and render tests: need an EGL context (Mesa llvmpipe through EGL surfaceless in CI).
 add_executable(loamap_gl_tests
+    gl/CApiGLTest.cpp
     gl/EglContextGLTest.cpp
     gl/ShaderProgramsGLTest.cpp
+    gl/capi_c_check.c
     render/BoxRenderGLTest.cpp
+    render/MapRenderGLTest.cpp
     render/RenderHarness.cpp
 )
 target_include_directories(loamap_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                    ${CMAKE_SOURCE_DIR}/runtime/src)
 target_compile_definitions(loamap_gl_tests PRIVATE
     LOAMAP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-    LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-target_link_libraries(loamap_gl_tests PRIVATE loamap_runtime loamap_tools_common loamap_shaders
+    LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+    LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    LOAMAP_SAMPLE_PACK="${CMAKE_BINARY_DIR}/test-output/monaco.loapack")
+target_link_libraries(loamap_gl_tests PRIVATE loamap_runtime loamap_tools_common loamap_shaders loamap_preprocessor
                                               PkgConfig::GLESV2 GTest::gtest_main)
 loamap_apply_policy(loamap_gl_tests)
-gtest_discover_tests(loamap_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
+gtest_discover_tests(loamap_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl FIXTURES_REQUIRED sample_pack)
 
 # A deliberately broken shader must fail the shader pipeline with glslangValidator's message.
 add_test(NAME shader_pipeline_rejects_broken_shader

@@ -25,6 +25,9 @@ struct Camera {
     static Camera lookAt(glm::dvec3 targetEnu, double distanceM, double pitchDeg,
                          double headingDeg);
 
+    /** A camera standing at `eyeEnu`, looking along pitch/heading (lookAt's conventions). */
+    static Camera fromEye(glm::dvec3 eyeEnu, double pitchDeg, double headingDeg);
+
     /** Orbit parameters of this camera (inverse of lookAt): distance eye-target, pitch and
      *  heading in degrees with lookAt()'s conventions. */
     double distanceM() const;

@@ -26,6 +26,18 @@ Camera Camera::lookAt(glm::dvec3 targetEnu, double distanceM, double pitchDeg, d
     return c;
 }
 
+Camera Camera::fromEye(glm::dvec3 eyeEnu, double pitchDeg, double headingDeg) {
+    // Same orientation as lookAt, with the target 100 m ahead; planes sized by the height.
+    Camera c = lookAt(glm::dvec3(0.0), 100.0, pitchDeg, headingDeg);
+    const glm::dvec3 f = c.forward();
+    c.eyeEnu = eyeEnu;
+    c.targetEnu = eyeEnu + f * 100.0;
+    const double h = std::max(10.0, std::abs(eyeEnu.z));
+    c.nearM = std::max(0.1, h * 1e-3);
+    c.farM = std::max(1000.0, h * 50.0);
+    return c;
+}
+
 double Camera::distanceM() const { return glm::distance(eyeEnu, targetEnu); }
 
 double Camera::pitchDeg() const {

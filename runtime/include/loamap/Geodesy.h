@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace loamap {
+
+/**
+ * WGS84 geodetic (degrees, metres above the ellipsoid) to local ENU metres about an origin,
+ * through ECEF. The runtime's own few lines (it may not link GeographicLib); a test checks
+ * them against GeographicLib's LocalCartesian to 1 mm.
+ */
+glm::dvec3 geodeticToEnu(double originLatDeg, double originLonDeg, double originHeightM, double latDeg,
+                         double lonDeg, double heightM);
+
+} // namespace loamap

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// The C API end to end (the header is also compiled as C by capi_c_check.c).
+#include "render/RenderHarness.h"
+
+#include <loamap/loamap.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+extern "C" int loamap_c_header_check(void);
+
+TEST(CApiGLTest, HeaderCompilesAsC) { EXPECT_EQ(loamap_c_header_check(), 0); }
+
+TEST(CApiGLTest, OpenRenderPickDestroy) {
+    constexpr int W = 128, H = 96;
+    loamap::tools::Headless* h = loamap::test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    loamap_pack* pack = nullptr;
+    EXPECT_EQ(loamap_pack_open("/nonexistent.loapack", &pack), LOAMAP_ERROR_IO);
+    EXPECT_EQ(pack, nullptr);
+    EXPECT_NE(std::string(loamap_last_error()).find("/nonexistent.loapack"), std::string::npos);
+
+    ASSERT_EQ(loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack), LOAMAP_OK) << loamap_last_error();
+    uint32_t loas = 0;
+    double lat = 0, lon = 0;
+    ASSERT_EQ(loamap_pack_info(pack, &loas, &lat, &lon), LOAMAP_OK);
+    EXPECT_GE(loas, 4u);
+    EXPECT_NEAR(lat, 43.74, 0.05);
+    loamap_renderer* r = nullptr;
+    ASSERT_EQ(loamap_renderer_create(pack, &r), LOAMAP_OK) << loamap_last_error();
+    loamap_pack_destroy(pack); // the renderer keeps what it needs
+
+    EXPECT_EQ(loamap_set_camera_look_at(r, 0, 0, -5, 45, 0), LOAMAP_ERROR_INVALID_ARGUMENT);
+    ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 600, 60, 0), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_transition(r, LOAMAP_TRANSITION_VERTICAL), LOAMAP_OK);
+    h->context.bindTarget();
+    int complete = 0;
+    for (int i = 0; i < 5000 && !complete; ++i) {
+        ASSERT_EQ(loamap_render(r, W, H, &complete), LOAMAP_OK);
+        if (!complete) std::this_thread::sleep_for(std::chrono::milliseconds(1)); // tiles decode on a worker
+    }
+    EXPECT_EQ(complete, 1);
+    uint32_t id = 12345;
+    ASSERT_EQ(loamap_pick(r, W / 2, H / 2, W, H, &id), LOAMAP_OK);
+    EXPECT_NE(id, 0u); // the city centre is under the look-at point
+    ASSERT_EQ(loamap_pick(r, W / 2, 0, W, H, &id), LOAMAP_OK);
+
+    // Geodetic camera: 500 m above the pack origin looking down gives the same centre.
+    ASSERT_EQ(loamap_set_camera_geodetic(r, lat, lon, 500.0, 90.0, 0.0), LOAMAP_OK);
+    ASSERT_EQ(loamap_pick(r, W / 2, H / 2, W, H, &id), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_camera_geodetic(r, 95.0, lon, 500.0, 90.0, 0.0), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_render(nullptr, W, H, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
+    loamap_renderer_destroy(r);
+}

@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: MIT
+// The pack renderer on the real sample pack (Monaco, © OpenStreetMap contributors) and on
+// small synthetic packs with known answers.
+#include "RenderHarness.h"
+
+#include "pipeline.h"
+
+#include <loamap/MapRenderer.h>
+#include <loamap/pack/PackWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <chrono>
+#include <cstring>
+#include <thread>
+#include <limits>
+#include <map>
+
+using namespace loamap;
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::max();
+
+std::shared_ptr<const pack::PackReader> packFrom(prep::OsmData data, prep::Settings s = {}) {
+    auto built = prep::buildPackFromData(std::move(data), s, {});
+    EXPECT_TRUE(built) << built.error().describe();
+    auto bytes = pack::serializePack(built->manifest, built->blobs);
+    auto reader = pack::PackReader::fromBytes(*bytes, "synthetic.loapack");
+    EXPECT_TRUE(reader) << reader.error().describe();
+    return std::make_shared<const pack::PackReader>(std::move(*reader));
+}
+
+std::shared_ptr<const pack::PackReader> monacoWith(std::uint32_t maxTileTriangles) {
+    auto d = prep::readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/monaco-latest.osm.pbf", {});
+    EXPECT_TRUE(d);
+    prep::Settings s;
+    s.maxTileTriangles = maxTileTriangles;
+    return packFrom(std::move(*d), s);
+}
+
+const std::shared_ptr<const pack::PackReader>& monaco() {
+    static std::shared_ptr<const pack::PackReader> p = monacoWith(prep::Settings{}.maxTileTriangles);
+    return p;
+}
+
+// One 40 x 40 m, 30 m building in the middle of a 200 m square without roads: LOA0 is the
+// building, LOA1 (the whole area) a 200 m block of the same mean height.
+std::shared_ptr<const pack::PackReader> squarePack() {
+    prep::OsmData d;
+    d.boundsM = {0, 0, 200, 200};
+    prep::Building b;
+    b.osmId = 1;
+    b.footprint.outer = {{80, 80}, {120, 80}, {120, 120}, {80, 120}};
+    b.heightM = 30;
+    b.areaM2 = prep::area(b.footprint);
+    b.centroidM = prep::centroid(b.footprint);
+    d.buildings.push_back(b);
+    prep::Settings s;
+    s.builtUpThreshold = 0.0; // keep the whole-cell block
+    s.openingRadiusM = 0.0;
+    return packFrom(std::move(d), s);
+}
+
+std::uint32_t idAt(const std::vector<std::uint8_t>& ids, int w, int x, int y) {
+    const std::uint8_t* p = ids.data() + (std::size_t(y) * w + x) * 4;
+    return (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
+}
+
+const pack::Feature* feature(const pack::Manifest& m, std::uint32_t id) {
+    auto it = std::lower_bound(m.features.begin(), m.features.end(), id,
+                               [](const pack::Feature& f, std::uint32_t v) { return f.id < v; });
+    return it != m.features.end() && it->id == id ? &*it : nullptr;
+}
+
+} // namespace
+
+TEST(MapRenderGLTest, ContributionMatchesTheRangeDefinition) {
+    const std::array<float, 4> r{100, 200, 400, 600};
+    EXPECT_EQ(MapRenderer::contribution(r, 50), 0.0f);
+    EXPECT_FLOAT_EQ(MapRenderer::contribution(r, 150), 0.5f);
+    EXPECT_EQ(MapRenderer::contribution(r, 300), 1.0f);
+    EXPECT_FLOAT_EQ(MapRenderer::contribution(r, 550), 0.25f);
+    EXPECT_EQ(MapRenderer::contribution(r, 700), 0.0f);
+}
+
+TEST(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
+    constexpr int W = 160, H = 120;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    auto map = MapRenderer::create(monaco());
+    ASSERT_TRUE(map) << map.error().describe();
+    const auto& m = (*map)->manifest();
+    for (std::uint32_t loa : {0u, 2u, 3u}) {
+        const auto r = (*map)->loaRange(loa);
+        const double d = 0.5 * (r[1] + r[2]); // middle of the full range
+        (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), d, 60.0, 0.0));
+        const auto ids = (*map)->renderIds(W, H);
+        // Buildings and blocks near the image centre (objects at about distance d).
+        std::map<int, int> votes;
+        for (int y = H * 2 / 5; y < H * 3 / 5; ++y)
+            for (int x = W * 2 / 5; x < W * 3 / 5; ++x)
+                if (const pack::Feature* f = feature(m, idAt(ids, W, x, y)))
+                    if (f->kind == pack::FeatureKind::Building || f->kind == pack::FeatureKind::Block) votes[f->loa]++;
+        ASSERT_FALSE(votes.empty()) << "no buildings or blocks near the centre at LOA" << loa;
+        auto best = std::max_element(votes.begin(), votes.end(), [](auto a, auto b) { return a.second < b.second; });
+        EXPECT_EQ(best->first, int(loa)) << "distance " << d;
+        for (const auto& [l, n] : votes) EXPECT_TRUE(l == int(loa) || l == int(loa) + 1 || l + 1 == int(loa)) << l;
+    }
+}
+
+TEST(MapRenderGLTest, VerticalMovementPutsTheBlockTopAtThePredictedRow) {
+    constexpr int W = 320, H = 240;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    auto pack = squarePack();
+    ASSERT_EQ(pack->manifest().loas.size(), 2u);
+    MapOptions o;
+    o.transition = TransitionMode::Vertical;
+    const double D = 700.0; // camera to the block's centre, which is the look-at point
+    for (float c : {0.25f, 0.5f, 0.8f}) {
+        // LOA1 rises over [D - 200c, D + 200(1-c)]: contribution exactly c at D.
+        o.loaRangeOverrides = {{kInf, kInf, kInf, kInf}, {float(D - 200.0 * c), float(D + 200.0 * (1 - c)), kInf, kInf}};
+        auto map = MapRenderer::create(pack, o);
+        ASSERT_TRUE(map);
+        const Camera cam = Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), D, 30.0, 0.0);
+        (*map)->setCamera(cam);
+        const auto ids = (*map)->renderIds(W, H);
+        int top = -1;
+        for (int y = 0; y < H && top < 0; ++y)
+            if (idAt(ids, W, W / 2, y) != 0) top = y;
+        ASSERT_GE(top, 0);
+        const double height = 30.0 * c; // appearing items grow from the ground
+        const glm::dvec3 edge = cam.projectToPixel(glm::dvec3(100.0, 200.0, height), W, H);
+        EXPECT_NEAR(top, std::ceil(edge.y - 0.5), 1.0) << "c = " << c;
+    }
+}
+
+TEST(MapRenderGLTest, AlphaBlendingMixesTwoLoasInTheOverlap) {
+    constexpr int W = 160, H = 120;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    auto pack = squarePack();
+    const double D = 600.0;
+    const Camera cam = Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), D, 60.0, 0.0);
+    auto renderWith = [&](std::vector<std::array<float, 4>> ranges) {
+        MapOptions o;
+        o.loaRangeOverrides = std::move(ranges);
+        auto map = MapRenderer::create(pack, o);
+        EXPECT_TRUE(map);
+        (*map)->setCamera(cam);
+        h->context.bindTarget();
+        (*map)->renderComplete(W, H);
+        return h->context.readRgba();
+    };
+    const auto onlyBlock = renderWith({{kInf, kInf, kInf, kInf}, {0, 0, kInf, kInf}});
+    const auto nothing = renderWith({{kInf, kInf, kInf, kInf}, {kInf, kInf, kInf, kInf}});
+    // LOA0 falls and LOA1 rises over [D-100, D+100]: both at 0.5 for objects at distance D.
+    const auto mixed = renderWith({{0, 0, float(D - 100), float(D + 100)}, {float(D - 100), float(D + 100), kInf, kInf}});
+    // A pixel on the block's roof away from the LOA0 building: half block over background.
+    const int x = W / 2 + 15, y = H / 2; // ~60 m east of the centre: roof, not the building
+    const std::size_t i = (std::size_t(y) * W + x) * 4;
+    ASSERT_NE(onlyBlock[i], nothing[i]) << "test pixel is not on the block";
+    for (int ch = 0; ch < 3; ++ch)
+        EXPECT_NEAR(mixed[i + ch], 0.5 * (onlyBlock[i + ch] + nothing[i + ch]), 3.0) << "channel " << ch;
+}
+
+TEST(MapRenderGLTest, MemoryBudgetIsNeverExceeded) {
+    constexpr int W = 160, H = 120;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    MapOptions o;
+    o.gpuBudgetBytes = 1u << 20;
+    o.cpuBudgetBytes = 1u << 20;
+    // Small tiles (<= 4000 triangles, ~240 kB each): many tiles, a budget that holds a few.
+    auto small = monacoWith(4000);
+    ASSERT_GT(small->manifest().tiles.size(), 30u);
+    auto map = MapRenderer::create(small, o);
+    ASSERT_TRUE(map);
+    std::size_t maxGpu = 0, maxCpu = 0;
+    std::uint32_t drawn = 0;
+    for (int step = 0; step < 24; ++step) {
+        // Fly over the city, in and out, so tiles come and go.
+        const double d = 200.0 + 300.0 * (step % 6);
+        (*map)->setCamera(Camera::lookAt(glm::dvec3(-800.0 + 70.0 * step, -600.0 + 50.0 * step, 0.0), d, 50.0, 15.0 * step));
+        for (int f = 0; f < 5; ++f) {
+            h->context.bindTarget();
+            FrameStats st = (*map)->render(W, H);
+            maxGpu = std::max(maxGpu, st.gpuBytes);
+            maxCpu = std::max(maxCpu, st.cpuBytes);
+            drawn += st.tilesResident;
+            std::this_thread::sleep_for(std::chrono::milliseconds(4)); // frame time: workers decode
+        }
+    }
+    EXPECT_LE(maxGpu, o.gpuBudgetBytes);
+    EXPECT_LE(maxCpu, o.cpuBudgetBytes);
+    EXPECT_GT(maxGpu, 0u);
+    EXPECT_GT(drawn, 0u);
+}
+
+TEST(MapRenderGLTest, BadTileIsReportedAndSkippedWhileTheRestRenders) {
+    constexpr int W = 160, H = 120;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    // Rebuild the square pack with a damaged LOA1 tile blob.
+    auto good = squarePack();
+    pack::Manifest m = good->manifest();
+    std::vector<std::vector<std::uint8_t>> blobs;
+    for (std::size_t t = 0; t < m.tiles.size(); ++t) {
+        auto b = good->tileBlob(t);
+        blobs.emplace_back(b->begin(), b->end());
+    }
+    auto bytes = *pack::serializePack(m, blobs);
+    const auto& last = m.tiles.size() - 1; // the LOA1 tile
+    std::uint64_t blobsOffset = 0;
+    std::memcpy(&blobsOffset, bytes.data() + 48, 8);
+    std::uint64_t offset = 0;
+    for (std::size_t t = 0; t < last; ++t) offset += blobs[t].size();
+    bytes[blobsOffset + offset + 40] ^= 0xFF;
+    auto reader = std::make_shared<const pack::PackReader>(*pack::PackReader::fromBytes(bytes, "damaged.loapack"));
+    MapOptions o;
+    o.loaRangeOverrides = {{0, 0, kInf, kInf}, {0, 0, kInf, kInf}}; // both LOAs everywhere
+    auto map = MapRenderer::create(reader, o);
+    ASSERT_TRUE(map);
+    std::vector<std::string> errors;
+    (*map)->setTileErrorCallback([&](std::uint32_t, const Error& e) { errors.push_back(e.describe()); });
+    (*map)->setCamera(Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), 300.0, 60.0, 0.0));
+    const auto ids = (*map)->renderIds(W, H);
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_NE(errors[0].find("checksum"), std::string::npos) << errors[0];
+    EXPECT_NE(idAt(ids, W, W / 2, H / 2), 0u) << "the good LOA0 tile must still render";
+}
+
+TEST(MapRenderGLTest, PickReturnsTheLandmarkUnderTheCursor) {
+    constexpr int W = 200, H = 150;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    auto map = MapRenderer::create(monaco());
+    ASSERT_TRUE(map);
+    const auto& m = (*map)->manifest();
+    const pack::Landmark* tallest = &m.landmarks.front();
+    for (const auto& l : m.landmarks)
+        if (l.heightM > tallest->heightM) tallest = &l;
+    (*map)->setCamera(Camera::lookAt(glm::dvec3(tallest->centroidM[0], tallest->centroidM[1], tallest->heightM * 0.5), 150.0, 20.0, 0.0));
+    const std::uint32_t id = (*map)->pick(W / 2, H / 2, W, H);
+    EXPECT_EQ(id, tallest->featureId) << tallest->name;
+    EXPECT_EQ((*map)->pick(W / 2, 0, W, H), 0u); // sky
+    EXPECT_EQ((*map)->pick(-1, 5, W, H), 0u);    // outside the viewport
+}
+
+TEST(MapRenderGLTest, SamplePackMidViewMatchesGolden) {
+    constexpr int W = 320, H = 240;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    auto map = MapRenderer::create(monaco());
+    ASSERT_TRUE(map);
+    (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 700.0, 45.0, 20.0));
+    h->context.bindTarget();
+    const FrameStats st = (*map)->renderComplete(W, H);
+    EXPECT_TRUE(st.complete);
+    EXPECT_GT(st.drawCalls, 0u);
+    tools::Image img{W, H, h->context.readRgba()};
+    // Thin road ribbons and blended edges flip a few hundred pixels between CPU SIMD paths of
+    // llvmpipe; the analytic LOA/row/blend tests above carry the precise checks.
+    EXPECT_TRUE(test::matchesGolden("monaco_mid", img, {.perChannel = 8, .maxDifferingPixels = 400}));
+}
