@@ -13,7 +13,8 @@ target_include_directories(loamap_format PUBLIC include)
 target_link_libraries(loamap_format PUBLIC tl::expected)
 loamap_apply_policy(loamap_format)
 
-# loamap_runtime: what apps embed. GLES3, GLM, Draco (decoder) and tinygltf only.
+# loamap_runtime: what apps embed. GLES3, GLM, Draco (decoder) and nlohmann-json (header only,
+# the JSON parser tinygltf is built on; we parse tile glTF ourselves, see TileDecoder.cpp).
 add_library(loamap_runtime
     src/gl/GlCheck.cpp
     src/gl/Objects.cpp
@@ -31,5 +32,5 @@ add_library(loamap::runtime ALIAS loamap_runtime)
 target_include_directories(loamap_runtime PUBLIC include PRIVATE src)
 target_link_libraries(loamap_runtime
     PUBLIC loamap_format glm::glm
-    PRIVATE loamap_shaders PkgConfig::GLESV2 draco::draco TinyGLTF::TinyGLTF Threads::Threads)
+    PRIVATE loamap_shaders PkgConfig::GLESV2 draco::draco nlohmann_json::nlohmann_json Threads::Threads)
 loamap_apply_policy(loamap_runtime)

@@ -66,11 +66,15 @@ endforeach()
 
 # Preprocessor and pack-format tests (no GL).
 add_executable(loamap_prep_tests
+    fuzz/PackReaderFuzz.cpp
+    unit/FuzzReplayTest.cpp
     unit/GeneralizeTest.cpp
+    unit/GeodesyTest.cpp
     unit/PackFormatTest.cpp
     unit/RealCityTest.cpp
 )
-target_compile_definitions(loamap_prep_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(loamap_prep_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                     LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 target_link_libraries(loamap_prep_tests PRIVATE loamap_preprocessor loamap_runtime GTest::gtest_main)
 loamap_apply_policy(loamap_prep_tests)
 gtest_discover_tests(loamap_prep_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
@@ -100,9 +104,22 @@ add_test(NAME pack_rejects_non_osm COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DI
 set_tests_properties(pack_rejects_non_osm PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "broken.frag: cannot read as OSM")
 
 # Benchmarks (Google Benchmark): report, never assert. Not run by ctest except a smoke run.
-add_executable(loamap-bench bench/PackBench.cpp)
-target_link_libraries(loamap-bench PRIVATE loamap_preprocessor benchmark::benchmark)
+add_executable(loamap-bench bench/PackBench.cpp bench/FrameBench.cpp)
+target_include_directories(loamap-bench PRIVATE bench)
+target_link_libraries(loamap-bench PRIVATE loamap_preprocessor loamap_tools_common PkgConfig::GLESV2 benchmark::benchmark)
 loamap_apply_policy(loamap-bench)
 add_test(NAME bench_smoke COMMAND loamap-bench --pack-only ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/Helsinki.osm.pbf
                                   --benchmark_filter=pack/read_osm)
 set_tests_properties(bench_smoke PROPERTIES LABELS unit)
+add_test(NAME bench_frames_smoke COMMAND loamap-bench ${sample_pack} --frames 4 --width 160 --height 120)
+set_tests_properties(bench_frames_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED sample_pack
+                                                   PASS_REGULAR_EXPRESSION "\"frame_ms_median\": [0-9.]+")
+
+# libFuzzer (clang only): tools/test.sh builds this in build-fuzz/ and runs it for a bounded time.
+if(LOAMAP_FUZZ)
+    add_executable(loamap_pack_fuzz fuzz/PackReaderFuzz.cpp)
+    target_compile_options(loamap_pack_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(loamap_pack_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(loamap_pack_fuzz PRIVATE loamap_runtime)
+    loamap_apply_policy(loamap_pack_fuzz)
+endif()

@@ -18,6 +18,8 @@ packages=(
     libgdal-dev
     # Errors, tests, benchmarks, shader validation.
     libexpected-dev libpolyclipping-dev libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
+    # clang's libFuzzer for the bounded fuzz run of the pack reader in tools/test.sh.
+    clang libclang-rt-14-dev
 )
 # Node.js runs the Khronos glTF validator (npm package gltf-validator) in tests. Some images
 # ship a Node.js of their own (with npm inside); only fall back to Debian's when none is there.

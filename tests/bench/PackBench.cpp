@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: MIT
 // loamap-bench --pack-only INPUT.osm.pbf [--benchmark_* flags]: times each preprocessor stage
 // on a real OSM file with Google Benchmark and reports buildings per second. Never asserts.
+#include "FrameBench.h"
 #include "pipeline.h"
+
+#include "common/Main.h"
+#include "common/ViewArgs.h"
 
 #include <benchmark/benchmark.h>
 
@@ -77,9 +81,17 @@ int main(int argc, char** argv) {
         else if (argv[i][0] != '-' && input.empty()) input = argv[i];
         else rest.push_back(argv[i]);
     }
-    if (!packOnly || input.empty()) {
+    if (!packOnly) {
+        // Frame benchmark on a pack: our own arguments only.
+        return tools::runTool("loamap-bench", [](int c, char** v) -> Result<int> {
+            auto args = tools::Args::parse(c, v, bench::frameBenchOptions(), tools::withViewFlags({}));
+            if (!args) return tl::unexpected(args.error());
+            return bench::runFrameBench(*args);
+        }, argc, argv);
+    }
+    if (input.empty()) {
         std::fprintf(stderr, "usage: loamap-bench --pack-only INPUT.osm.pbf [--benchmark_format=json ...]\n"
-                             "       (frame benchmarks on a pack come with the runtime issue)\n");
+                             "       loamap-bench PACK.loapack [--frames N] [view options of loamap-render]\n");
         return 2;
     }
     auto data = readOsm(input, Settings{});

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+// loamap-bench PACK [--frames N] [view options]: headless frame benchmark; prints one JSON
+// object. Reports, never asserts.
+#include "FrameBench.h"
+
+#include "common/Headless.h"
+#include "common/ViewArgs.h"
+
+#include <loamap/MapRenderer.h>
+#include <loamap/TileMesh.h>
+
+#include <GLES3/gl3.h>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+namespace loamap::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+} // namespace
+
+Result<int> runFrameBench(const tools::Args& args) {
+    if (args.positionals().size() != 1) return fail(ErrorCode::InvalidArgument, "expected one pack");
+    auto reader = pack::PackReader::open(args.positionals()[0]);
+    if (!reader) return tl::unexpected(reader.error());
+    auto pack = std::make_shared<const pack::PackReader>(std::move(*reader));
+    auto view = tools::parseView(args, &pack->manifest());
+    if (!view) return tl::unexpected(view.error());
+    auto frames = args.integer("frames", 120);
+    if (!frames || *frames < 2) return fail(ErrorCode::InvalidArgument, "--frames must be >= 2");
+
+    // Decode throughput, single thread, every tile (what a worker does per tile).
+    const auto d0 = Clock::now();
+    std::size_t decoded = 0;
+    for (std::size_t t = 0; t < pack->manifest().tiles.size(); ++t) {
+        auto blob = pack->tileBlob(t);
+        if (blob && decodeTile(*blob)) ++decoded;
+    }
+    const double decodeMs = ms(Clock::now() - d0);
+
+    auto headless = tools::Headless::create(view->width, view->height);
+    if (!headless) return tl::unexpected(headless.error());
+    const auto t0 = Clock::now();
+    auto map = MapRenderer::create(pack, view->options);
+    if (!map) return tl::unexpected(map.error());
+    (*map)->setCamera(view->camera);
+    headless->context.bindTarget();
+    const FrameStats first = (*map)->renderComplete(view->width, view->height);
+    glFinish();
+    const double firstFrameMs = ms(Clock::now() - t0);
+
+    // The fixed path: one orbit around the look-at point, tiles streaming as needed.
+    std::vector<double> times;
+    FrameStats last;
+    for (int i = 0; i < *frames; ++i) {
+        (*map)->setCamera(view->camera.orbit(360.0 * i / *frames));
+        const auto f0 = Clock::now();
+        headless->context.bindTarget();
+        last = (*map)->render(view->width, view->height);
+        glFinish(); // llvmpipe renders at the flush: time the whole frame
+        times.push_back(ms(Clock::now() - f0));
+    }
+    std::vector<double> sorted = times;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    const double p95 = sorted[std::min(sorted.size() - 1, std::size_t(0.95 * double(sorted.size())))];
+    struct rusage ru {};
+    getrusage(RUSAGE_SELF, &ru);
+    std::printf("{\"pack\": \"%s\", \"width\": %d, \"height\": %d, \"frames\": %d, \"renderer\": \"%s\",\n"
+                " \"frame_ms_median\": %.3f, \"frame_ms_p95\": %.3f, \"first_frame_ms\": %.3f,\n"
+                " \"first_frame_complete\": %s, \"tiles_decoded_per_s\": %.1f, \"peak_rss_mb\": %.1f,\n"
+                " \"draw_calls\": %u, \"triangles\": %llu, \"gpu_mb\": %.2f}\n",
+                pack->path().c_str(), view->width, view->height, *frames, headless->context.rendererString().c_str(),
+                median, p95, firstFrameMs, first.complete ? "true" : "false",
+                decodeMs > 0 ? 1000.0 * double(decoded) / decodeMs : 0.0, double(ru.ru_maxrss) / 1024.0, last.drawCalls,
+                static_cast<unsigned long long>(last.triangles), double(last.gpuBytes) / (1 << 20));
+    return 0;
+}
+
+} // namespace loamap::bench
+
+namespace loamap::bench {
+std::set<std::string> frameBenchOptions() { return tools::withViewOptions({"frames"}); }
+} // namespace loamap::bench
