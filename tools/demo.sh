@@ -19,13 +19,21 @@ pack="$out/monaco.loapack"
 
 render="$build/tools/loamap-render"
 loas=$("$build/tools/loamap-inspect" "$pack" --json | grep -c '"index"')
-# One overview per level of abstraction (LOA0 = the buildings themselves).
+# 1. One overview per level of abstraction (LOA0 = the buildings themselves).
 for ((k = 0; k < loas; k++)); do
     "$render" "$pack" --loa "$k" --width 1280 --height 960 --pitch 55 --heading 20 -o "$out/monaco_loa$k.png"
 done
-# Close-ups of the harbour at LOA0 and LOA1.
-"$render" "$pack" --loa 0 --look-at 0,0 --distance 900 --pitch 40 --heading 20 -o "$out/monaco_close_loa0.png"
-"$render" "$pack" --loa 1 --look-at 0,0 --distance 900 --pitch 40 --heading 20 -o "$out/monaco_close_loa1.png"
+# 2. Multi-scale views: the LOA follows the camera distance; both transition modes.
+for mode in alpha vertical; do
+    "$render" "$pack" --look-at 0,0 --distance 300 --pitch 35 --heading 20 --transition $mode -o "$out/monaco_close_$mode.png"
+    "$render" "$pack" --look-at 0,0 --distance 1000 --pitch 45 --heading 20 --transition $mode -o "$out/monaco_mid_$mode.png"
+    "$render" "$pack" --look-at 0,0 --distance 3500 --pitch 55 --heading 20 --transition $mode -o "$out/monaco_far_$mode.png"
+done
+# 3. The id buffer of the mid view (RGB = feature id, as in loamap-inspect --json).
+"$render" "$pack" --look-at 0,0 --distance 1000 --pitch 45 --heading 20 -o "$out/monaco_mid_alpha.png" --ids "$out/monaco_mid_ids.png"
+# 4. A short fly-through: an orbit in 12 frames.
+mkdir -p "$out/orbit"
+"$render" "$pack" --look-at 0,0 --distance 900 --pitch 45 --path orbit --frames 12 --width 640 --height 480 -o "$out/orbit/frame.png"
 "$render" box --width 640 --height 480 -o "$out/box.png"
 
 echo

@@ -26,10 +26,11 @@ private:
     std::chrono::steady_clock::time_point mStart = std::chrono::steady_clock::now();
 };
 
-// Validity ranges per LOA (camera distance, metres): LOA k is fully shown between
-// 250·2^(k-1)… and blends over a quarter of its range into the next; LOA0 from 0.
+// Validity ranges per LOA (camera-to-object distance, metres): LOA k starts at
+// 600·2.2^(k-1) (LOA0 at 0, so a street-level or 500 m orbit view shows the buildings), and
+// hands over to the next LOA in the last quarter of its span.
 std::array<float, 4> rangeFor(std::size_t k, std::size_t count) {
-    auto edge = [](std::size_t i) { return i == 0 ? 0.0f : 300.0f * std::pow(2.2f, float(i - 1)); };
+    auto edge = [](std::size_t i) { return i == 0 ? 0.0f : 600.0f * std::pow(2.2f, float(i - 1)); };
     const float start = edge(k), end = k + 1 == count ? 1e7f : edge(k + 1);
     const float blend = 0.25f * (end - start);
     const float dStart = k == 0 ? 0.0f : start - 0.25f * (start - edge(k - 1));

@@ -57,6 +57,7 @@ TileCache::~TileCache() {
 }
 
 void TileCache::setBudgets(std::size_t gpuBytes, std::size_t cpuBytes) {
+    std::lock_guard lock(mMutex);
     mGpuBudget = gpuBytes;
     mCpuBudget = cpuBytes;
 }
@@ -76,7 +77,16 @@ void TileCache::worker() {
         std::lock_guard lock(mMutex);
         --mRunning;
         const std::size_t bytes = result ? result->bytes() : 0;
-        mDoneBytes += bytes;
+        if (bytes > mCpuBudget || bytes > mGpuBudget) {
+            result = fail(ErrorCode::Unsupported,
+                          "tile " + std::to_string(tile) + " (" + std::to_string(bytes) + " bytes) exceeds the memory budget",
+                          mPack->path());
+        } else if (mDoneBytes + bytes > mCpuBudget) {
+            mDropped.push_back(tile); // no room now: decoded again when asked for again
+            continue;
+        } else {
+            mDoneBytes += bytes;
+        }
         mDone.emplace_back(tile, std::move(result));
     }
 }
@@ -132,13 +142,9 @@ void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
         done.assign(std::make_move_iterator(mDone.begin()), std::make_move_iterator(mDone.begin() + long(take)));
         mDone.erase(mDone.begin(), mDone.begin() + long(take));
         for (auto& [t, r] : done) mDoneBytes -= r ? r->bytes() : 0;
-        // Over the CPU budget: drop the newest waiting results; they are decoded again later.
-        while (mDoneBytes > mCpuBudget && !mDone.empty()) {
-            auto& [t, r] = mDone.back();
-            mDoneBytes -= r ? r->bytes() : 0;
-            mState[t] = State::Absent;
-            mDone.pop_back();
-        }
+        // Decodes the workers could not keep within the CPU budget: ask again later.
+        for (std::uint32_t t : mDropped) mState[t] = State::Absent;
+        mDropped.clear();
     }
     for (auto& [tile, result] : done) {
         if (!result) {
@@ -148,14 +154,6 @@ void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
             continue;
         }
         const std::size_t bytes = result->bytes();
-        if (bytes > mGpuBudget || bytes > mCpuBudget) {
-            mState[tile] = State::TooBig;
-            ++mFailed;
-            if (mOnError)
-                mOnError(tile, Error{ErrorCode::Unsupported, "tile " + std::to_string(tile) + " (" + std::to_string(bytes) +
-                                                                 " bytes) exceeds the memory budget", mPack->path()});
-            continue;
-        }
         evictFor(bytes, frame);
         if (mGpuBytes + bytes > mGpuBudget) {
             mState[tile] = State::Absent; // everything resident is needed now; retry later

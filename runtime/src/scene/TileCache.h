@@ -66,7 +66,7 @@ public:
     bool busy() const;
 
 private:
-    enum class State : std::uint8_t { Absent, Queued, Decoded, Resident, Failed, TooBig };
+    enum class State : std::uint8_t { Absent, Queued, Resident, Failed };
     void worker();
     void evictFor(std::size_t bytes, std::uint64_t frame);
 
@@ -75,16 +75,17 @@ private:
     std::vector<std::uint64_t> mLastUsed;
     std::vector<std::unique_ptr<GpuTile>> mGpu;
     std::size_t mGpuBytes = 0;
-    std::size_t mGpuBudget = 256u << 20;
-    std::size_t mCpuBudget = 128u << 20;
     std::uint32_t mFailed = 0;
     ErrorCallback mOnError;
 
-    // Shared with workers.
+    // Shared with workers (under mMutex).
+    std::size_t mGpuBudget = 256u << 20;
+    std::size_t mCpuBudget = 128u << 20;
     mutable std::mutex mMutex;
     std::condition_variable mWake;
     std::deque<std::uint32_t> mQueue;
     std::vector<std::pair<std::uint32_t, Result<DecodedTile>>> mDone;
+    std::vector<std::uint32_t> mDropped;
     std::size_t mDoneBytes = 0;
     int mRunning = 0;
     bool mStop = false;
