@@ -13,6 +13,7 @@ uniform mat4 u_viewProj;
 uniform vec3 u_eyeEnu;
 uniform vec4 u_kindColor[9];  // by feature kind
 uniform vec4 u_roadColor[9];  // by road style class
+uniform int u_colourByHeight; // 1: buildings and blocks shade from light (low) to dark (80 m+)
 
 #include "chunks/feature.glsl"
 #include "chunks/loa_transition.glsl"
@@ -29,6 +30,8 @@ void main() {
     v_featureId = a_featureId;
     v_normalEnu = a_normal;
     vec4 colour = f.kind == 3 ? u_roadColor[clamp(f.styleClass, 0, 8)] : u_kindColor[clamp(f.kind, 0, 8)];
+    if (u_colourByHeight == 1 && (f.kind == 0 || f.kind == 1))
+        colour.rgb = mix(vec3(0.93, 0.89, 0.80), vec3(0.55, 0.45, 0.40), clamp(f.heightM / 80.0, 0.0, 1.0));
     v_color = vec4(colour.rgb, colour.a * s.alpha);
     if (s.alpha <= 0.0) {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled

@@ -265,3 +265,27 @@ TEST(MapRenderGLTest, SamplePackMidViewMatchesGolden) {
     // llvmpipe; the analytic LOA/row/blend tests above carry the precise checks.
     EXPECT_TRUE(test::matchesGolden("monaco_mid", img, {.perChannel = 8, .maxDifferingPixels = 400}));
 }
+
+TEST(MapRenderGLTest, ColourByHeightTintsBlocks) {
+    constexpr int W = 160, H = 120;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    auto pack = squarePack();
+    auto roofPixel = [&](bool byHeight) {
+        MapOptions o;
+        o.colourByHeight = byHeight;
+        o.loaRangeOverrides = {{kInf, kInf, kInf, kInf}, {0, 0, kInf, kInf}};
+        auto map = MapRenderer::create(pack, o);
+        EXPECT_TRUE(map);
+        (*map)->setCamera(Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), 500.0, 90.0, 0.0));
+        h->context.bindTarget();
+        (*map)->renderComplete(W, H);
+        const auto px = h->context.readRgba();
+        const std::size_t i = (std::size_t(H / 2) * W + W / 2) * 4;
+        return glm::ivec3(px[i], px[i + 1], px[i + 2]);
+    };
+    const glm::ivec3 flat = roofPixel(false), tinted = roofPixel(true);
+    // Straight down on the 30 m roof: lit by the same light, the tint (3/8 of the way to the
+    // dark end) changes the albedo, so the pixel differs clearly.
+    EXPECT_GT(std::abs(flat.r - tinted.r) + std::abs(flat.g - tinted.g) + std::abs(flat.b - tinted.b), 30);
+}

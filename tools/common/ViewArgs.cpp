@@ -12,7 +12,7 @@ std::set<std::string> withViewOptions(std::set<std::string> v) {
 }
 
 std::set<std::string> withViewFlags(std::set<std::string> f) {
-    f.insert("snap");
+    f.insert({"snap", "colour-by-height"});
     return f;
 }
 
@@ -52,6 +52,7 @@ Result<View> parseView(const Args& args, const pack::Manifest* m) {
         else return fail(ErrorCode::InvalidArgument, "--transition must be alpha or vertical");
     }
     v.options.snap = args.has("snap");
+    v.options.colourByHeight = args.has("colour-by-height");
     if (args.has("loa")) {
         auto loa = args.integer("loa", 0);
         if (!loa) return tl::unexpected(loa.error());

@@ -20,7 +20,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: loamap-render (PACK.loapack | box) -o out.png [--width W] [--height H]\n"
     "         [--look-at X,Y] [--distance M] [--pitch DEG] [--heading DEG]\n"
-    "         [--transition alpha|vertical] [--snap] [--loa N] [--ids ids.png]\n"
+    "         [--transition alpha|vertical] [--snap] [--colour-by-height] [--loa N]\n"
+    "         [--ids ids.png]\n"
     "         [--path FILE|orbit] [--frames N]\n"
     "  X,Y are local metres (x east, y north) as in loamap-inspect --json; --distance is metres\n"
     "  from the camera to the look-at point; --pitch 0 = horizontal, 90 = straight down;\n"

@@ -24,6 +24,8 @@ struct MapOptions {
     TransitionMode transition = TransitionMode::Alpha;
     /** Show only the dominant LOA (no blending); apps set it when the camera stops. */
     bool snap = false;
+    /** Shade buildings and blocks by height (light low, dark 80 m and up) instead of flat. */
+    bool colourByHeight = false;
     /** Per-LOA validity ranges (d_start, d_fullStart, d_fullEnd, d_end) replacing the pack's;
      *  empty keeps the pack's. Must hold one range per LOA when set. */
     std::vector<std::array<float, 4>> loaRangeOverrides;

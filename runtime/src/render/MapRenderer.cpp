@@ -121,6 +121,7 @@ struct MapRenderer::Impl {
         glUniform1i(p.uniform("u_loaCount"), int(loas.size()));
         glUniform1i(p.uniform("u_transition"), options.transition == TransitionMode::Vertical ? 1 : 0);
         glUniform1i(p.uniform("u_snap"), options.snap ? 1 : 0);
+        glUniform1i(p.uniform("u_colourByHeight"), options.colourByHeight ? 1 : 0);
         glUniform1i(p.uniform("u_features"), 0);
         features.bind(0);
         glUniform3fv(p.uniform("u_lightDirEnu"), 1, glm::value_ptr(glm::normalize(options.towardsLightEnu)));
