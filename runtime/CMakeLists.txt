@@ -19,6 +19,7 @@ add_library(loamap_runtime
     src/gl/GlCheck.cpp
     src/gl/Objects.cpp
     src/render/Camera.cpp
+    src/landmarks/Landmarks.cpp
     src/render/MapRenderer.cpp
     src/render/Renderer.cpp
     src/capi/loamap_c.cpp

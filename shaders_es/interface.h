@@ -11,5 +11,6 @@
 #define LOAMAP_ATTR_FEATURE 3
 
 #define LOAMAP_UBO_FRAME 0
+#define LOAMAP_UBO_LANDMARKS 1
 
 #endif

@@ -1,16 +1,20 @@
 #version 300 es
 precision mediump float;
 #include "chunks/lighting.glsl"
+#include "chunks/landmark_block.glsl"
 
 uniform int u_blendPass; // 0: opaque fragments only, 1: translucent fragments only
 
 in vec3 v_normalEnu;
+in highp vec3 v_positionEnu;
 flat in vec4 v_color;
 flat in highp uint v_featureId;
+flat in int v_kind;
 out vec4 o_color;
 
 void main() {
     bool opaque = v_color.a >= 0.999;
     if ((u_blendPass == 0) != opaque) discard;
+    if (v_kind == 1 && landmarkClips(v_positionEnu.xy)) discard;
     o_color = vec4(loamapLight(v_normalEnu, v_color.rgb), v_color.a);
 }

@@ -17,12 +17,15 @@ uniform int u_colourByHeight; // 1: buildings and blocks shade from light (low) 
 
 #include "chunks/feature.glsl"
 #include "chunks/loa_transition.glsl"
+#include "chunks/landmark_block.glsl"
 #include "chunks/landmark_enhancement.glsl"
 #include "chunks/projection.glsl"
 
 out vec3 v_normalEnu;
+out vec3 v_positionEnu;
 flat out vec4 v_color;
 flat out uint v_featureId;
+flat out int v_kind;
 
 void main() {
     Feature f = loadFeature(a_featureId);
@@ -37,6 +40,9 @@ void main() {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled
         return;
     }
-    vec3 p = nonLinearProject(landmarkEnhance(s.positionEnu, f));
+    v_kind = f.kind;
+    vec3 enhanced = landmarkEnhance(s.positionEnu, f, a_featureId);
+    v_positionEnu = enhanced;
+    vec3 p = nonLinearProject(enhanced);
     gl_Position = u_viewProj * vec4(p, 1.0);
 }

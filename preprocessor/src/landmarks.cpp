@@ -96,8 +96,12 @@ void buildLandmarkHierarchy(const OsmData& data, std::vector<LandmarkInfo>& lms,
         if (b.heightM >= 100.0) base = std::max(base, 2);
         l.weightClass = std::min(5, base + int(l.level));
         l.dEndM = visibilityEndM(l.weightClass);
-        // Projected height h_px = H * viewPx / (2 d tan(fov/2)) drops to legiblePx at d_start.
-        const double dLegible = b.heightM * s.viewHeightPx / (2.0 * tanHalf * s.legiblePx);
+        // Projected size = extent * viewPx / (2 d tan(fov/2)) drops to legiblePx at d_start.
+        // The extent is the larger of height and footprint diameter: a wide, low palace stays
+        // legible far longer than a slim tower of its height, and scaling it up from a
+        // height-only d_start would blow its footprint (and distortion zone) up to city size.
+        const double extent = std::max(b.heightM, 2.0 * l.radiusM);
+        const double dLegible = extent * s.viewHeightPx / (2.0 * tanHalf * s.legiblePx);
         l.dStartM = std::min(dLegible, 0.9 * l.dEndM);
     }
 }

@@ -89,7 +89,9 @@ TEST(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
     constexpr int W = 160, H = 120;
     tools::Headless* h = test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
-    auto map = MapRenderer::create(monaco());
+    MapOptions o;
+    o.landmarks = false; // blocks clipped around enhanced landmarks would skew the vote
+    auto map = MapRenderer::create(monaco(), o);
     ASSERT_TRUE(map) << map.error().describe();
     const auto& m = (*map)->manifest();
     for (std::uint32_t loa : {0u, 2u, 3u}) {

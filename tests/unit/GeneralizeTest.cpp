@@ -187,7 +187,8 @@ TEST(GeneralizeTest, LandmarkHierarchyVotingHandExample) {
     EXPECT_EQ(lms[0].dEndM, 2000.0);
     EXPECT_EQ(lms[4].dEndM, 5000.0);
     for (const auto& l : lms) EXPECT_LT(l.dStartM, l.dEndM);
-    // d_start: 90 m keeps 48 px on a 1080 px, 45 deg view up to 90*1080/(2 tan(22.5) 48).
+    // d_start: 90 m (taller than its 10 m footprint is wide) keeps 48 px on a 1080 px, 45 deg
+    // view up to 90*1080/(2 tan(22.5) 48).
     EXPECT_NEAR(lms[4].dStartM, std::min(90.0 * 1080.0 / (2.0 * std::tan(glm::radians(22.5)) * 48.0), 0.9 * 5000.0), 1e-6);
 }
 

@@ -15,4 +15,5 @@ TEST(ShaderInterfaceTest, AttributeLocationsMatch) {
 
 TEST(ShaderInterfaceTest, UniformBlockBindingsMatch) {
     EXPECT_EQ(loamap::gl::kUboFrame, LOAMAP_UBO_FRAME);
+    EXPECT_EQ(loamap::gl::kUboLandmarks, LOAMAP_UBO_LANDMARKS);
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <loamap/Camera.h>
+#include <loamap/Landmarks.h>
 #include <loamap/Result.h>
 #include <loamap/pack/PackReader.h>
 
@@ -32,6 +33,20 @@ struct MapOptions {
     std::size_t gpuBudgetBytes = 256u << 20; ///< vertex + index buffers of resident tiles
     std::size_t cpuBudgetBytes = 128u << 20; ///< decoded tiles waiting for upload
     int decodeThreads = 1;                    ///< worker threads decoding Draco tiles
+
+    // Landmark enhancement (thesis ch. 4).
+    bool landmarks = true;
+    int maxLandmarks = 16; ///< MaxLM: the most important landmarks in view (1..64)
+    /** Replaces every landmark's d_start (metres); unset keeps the pack's. */
+    std::optional<float> dStartOverrideM;
+    /** Blend half-width eps as a fraction of (d_end - d_start) (thesis: 0.1). */
+    float epsilonFraction = 0.1f;
+    float zeta = 2.0f;        ///< distortion zone radius zeta * s * r
+    bool clipBlocks = true;   ///< clip generalized blocks inside zones (else squeeze them)
+    float breathing = 0.0f;   ///< > 0: landmarks still grow a little when approached
+    float maxScale = 4.0f;    ///< cap on s, so a landmark far out never dwarfs the city
+    /** Largest change of a landmark's offset per frame, as a fraction of its s * r. */
+    float maxOffsetStep = 0.1f;
     int maxUploadsPerFrame = 8;
     glm::vec3 towardsLightEnu{-0.4f, -0.6f, 0.7f};
     float ambient = 0.4f;
@@ -47,6 +62,7 @@ struct FrameStats {
     std::size_t gpuBytes = 0;
     std::size_t cpuBytes = 0;
     bool complete = false; ///< every needed tile was drawn
+    std::uint32_t activeLandmarks = 0; ///< enhanced landmarks (s > 1) in the uniform block
 };
 
 /**
@@ -99,6 +115,9 @@ public:
     static float contribution(const std::array<float, 4>& range, float distanceM);
 
     const pack::Manifest& manifest() const noexcept;
+
+    /** The landmarks enhanced in the last frame (scale, displacement), most important first. */
+    const std::vector<LandmarkState>& activeLandmarks() const noexcept;
 
 private:
     struct Impl;

@@ -15,6 +15,7 @@ enum : GLuint {
 
 enum : GLuint {
     kUboFrame = 0,
+    kUboLandmarks = 1,
 };
 
 } // namespace loamap::gl

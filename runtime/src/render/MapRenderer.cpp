@@ -2,7 +2,9 @@
 #include <loamap/MapRenderer.h>
 
 #include "gl/GlCheck.h"
+#include "gl/Interface.h"
 #include "gl/Objects.h"
+#include "landmarks/LandmarkBlock.h"
 #include "scene/TileCache.h"
 
 #include <loamap/shaders/map.h>
@@ -13,6 +15,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <unordered_map>
 #include <thread>
 
 namespace loamap {
@@ -68,6 +72,12 @@ struct MapRenderer::Impl {
     gl::Texture features{gl::NoCreate};
     std::unique_ptr<TileCache> cache;
     std::uint64_t frame = 0;
+    // Landmark enhancement state.
+    gl::Buffer landmarkUbo{gl::NoCreate};
+    LandmarkBlock uploaded{};
+    bool uploadedValid = false;
+    std::vector<LandmarkState> active;
+    std::unordered_map<std::uint32_t, glm::vec2> lastOffsets;
     // Id pass target.
     gl::Framebuffer idFbo{gl::NoCreate};
     gl::Renderbuffer idColor{gl::NoCreate};
@@ -140,6 +150,68 @@ struct MapRenderer::Impl {
         glUniform4fv(p.uniform("u_roadColor"), 9, rc);
     }
 
+    // Per frame (thesis 4.4–4.5): scale factors, the MaxLM most important landmarks in view,
+    // displacement from last frame's offsets with a rate limit; the uniform block is uploaded
+    // only when it changes.
+    void updateLandmarks(int width, int height) {
+        std::vector<std::pair<float, LandmarkState>> candidates;
+        if (options.landmarks) {
+            const auto planes = frustumPlanes(camera.viewProjection(double(width) / height));
+            for (const pack::Landmark& l : pack->manifest().landmarks) {
+                const glm::dvec3 c(l.centroidM[0], l.centroidM[1], 0.0);
+                const float d = float(glm::distance(camera.eyeEnu, c));
+                const float dStart = options.dStartOverrideM ? *options.dStartOverrideM : l.dStartM;
+                const float dEnd = std::max(l.dEndM, dStart * 1.01f);
+                const float eps = std::isinf(dEnd) ? options.epsilonFraction * dStart
+                                                   : options.epsilonFraction * (dEnd - dStart);
+                const float s = std::min(landmarkScale(d, dStart, dEnd, eps, options.breathing), options.maxScale);
+                if (s <= 1.0001f) continue;
+                // In view: the scaled landmark's bounding box, grown by its zone.
+                const float zone = options.zeta * s * l.radiusM;
+                const std::array<float, 6> box{l.centroidM[0] - zone, l.centroidM[1] - zone, 0.0f,
+                                               l.centroidM[0] + zone, l.centroidM[1] + zone, l.heightM * s};
+                if (!boxInFrustum(planes, box)) continue;
+                LandmarkState st;
+                st.featureId = l.featureId;
+                st.centreEnu = glm::vec2(l.centroidM[0], l.centroidM[1]);
+                st.radiusM = l.radiusM;
+                st.scale = s;
+                auto it = lastOffsets.find(l.featureId);
+                if (it != lastOffsets.end()) st.offsetM = it->second;
+                candidates.emplace_back(l.weight, st);
+            }
+        }
+        std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        const std::size_t keep = std::min<std::size_t>(candidates.size(), std::size_t(std::clamp(options.maxLandmarks, 0, kMaxLandmarks)));
+        active.clear();
+        for (std::size_t i = 0; i < keep; ++i) active.push_back(candidates[i].second);
+        DisplacementSettings ds;
+        ds.zeta = options.zeta;
+        float minStep = 1e30f;
+        for (const auto& l : active) minStep = std::min(minStep, options.maxOffsetStep * l.scale * l.radiusM);
+        ds.maxStepM = active.empty() ? 0.0f : std::max(minStep, 0.01f);
+        resolveDisplacement(active, ds);
+        lastOffsets.clear();
+        for (const auto& l : active) lastOffsets[l.featureId] = l.offsetM;
+
+        LandmarkBlock b{};
+        for (std::size_t k = 0; k < active.size(); ++k) {
+            const LandmarkState& l = active[k];
+            const glm::vec2 c = l.centreEnu + l.offsetM;
+            b.centre[k][0] = c.x, b.centre[k][1] = c.y, b.centre[k][2] = l.radiusM, b.centre[k][3] = l.scale;
+            b.origin[k][0] = float(l.featureId), b.origin[k][1] = l.centreEnu.x, b.origin[k][2] = l.centreEnu.y;
+        }
+        b.count[0] = int(active.size());
+        b.count[1] = options.clipBlocks ? 1 : 0;
+        b.params[0] = options.zeta;
+        if (!uploadedValid || std::memcmp(&b, &uploaded, sizeof b) != 0) {
+            landmarkUbo.setData(&b, sizeof b, GL_DYNAMIC_DRAW);
+            uploaded = b;
+            uploadedValid = true;
+        }
+        glBindBufferBase(GL_UNIFORM_BUFFER, gl::kUboLandmarks, landmarkUbo.id());
+    }
+
     struct Visible {
         std::uint32_t tile;
         double minD, maxD;
@@ -188,6 +260,8 @@ struct MapRenderer::Impl {
         FrameStats st;
         ++frame;
         cache->uploadPending(frame, options.maxUploadsPerFrame);
+        updateLandmarks(width, height);
+        st.activeLandmarks = std::uint32_t(active.size());
         tiles = collect(width, height, st);
         st.tilesResident = std::uint32_t(tiles.size());
         st.tilesFailed = cache->failedCount();
@@ -289,6 +363,12 @@ Result<std::unique_ptr<MapRenderer>> MapRenderer::create(std::shared_ptr<const p
     auto q = gl::Program::build(shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment);
     if (!q) return tl::unexpected(q.error());
     impl->idProgram = std::move(*q);
+    for (const gl::Program* prog : {&impl->program, &impl->idProgram}) {
+        const GLuint block = prog->uniformBlock("LandmarkBlock");
+        if (block == GL_INVALID_INDEX) return fail(ErrorCode::Shader, "program lacks LandmarkBlock");
+        glUniformBlockBinding(prog->id(), block, gl::kUboLandmarks);
+    }
+    impl->landmarkUbo = gl::Buffer(GL_UNIFORM_BUFFER);
     impl->uploadFeatures();
     impl->cache = std::make_unique<TileCache>(impl->pack, options.decodeThreads);
     std::unique_ptr<MapRenderer> r(new MapRenderer(std::move(impl)));
@@ -310,6 +390,11 @@ Result<void> MapRenderer::setOptions(const MapOptions& o) {
                 return fail(ErrorCode::InvalidArgument, "LOA range overrides must be ordered d_start <= ... <= d_end");
     }
     if (o.decodeThreads < 1 || o.maxUploadsPerFrame < 1) return fail(ErrorCode::InvalidArgument, "thread and upload counts must be >= 1");
+    if (o.maxLandmarks < 0 || o.maxLandmarks > kMaxLandmarks)
+        return fail(ErrorCode::InvalidArgument, "maxLandmarks must be 0..64");
+    if (!(o.zeta > 1.0f) || !(o.epsilonFraction >= 0.0f && o.epsilonFraction <= 0.5f) || !(o.breathing >= 0.0f && o.breathing < 1.0f) ||
+        (o.dStartOverrideM && !(*o.dStartOverrideM > 0.0f)) || !(o.maxScale >= 1.0f))
+        return fail(ErrorCode::InvalidArgument, "landmark options: zeta > 1, epsilon 0..0.5, breathing 0..1, d_start > 0");
     mImpl->options = o;
     mImpl->cache->setBudgets(o.gpuBudgetBytes, o.cpuBudgetBytes);
     return {};
@@ -320,6 +405,7 @@ void MapRenderer::setCamera(const Camera& camera) { mImpl->camera = camera; }
 const Camera& MapRenderer::camera() const noexcept { return mImpl->camera; }
 void MapRenderer::setTileErrorCallback(TileErrorCallback cb) { mImpl->cache->setErrorCallback(std::move(cb)); }
 const pack::Manifest& MapRenderer::manifest() const noexcept { return mImpl->pack->manifest(); }
+const std::vector<LandmarkState>& MapRenderer::activeLandmarks() const noexcept { return mImpl->active; }
 std::array<float, 4> MapRenderer::loaRange(std::uint32_t loa) const { return mImpl->range(loa); }
 
 FrameStats MapRenderer::render(int width, int height) { return mImpl->renderColour(width, height); }
