@@ -10,11 +10,12 @@ in highp vec3 v_positionEnu;
 flat in vec4 v_color;
 flat in highp uint v_featureId;
 flat in int v_kind;
+flat in float v_clipCandidate;
 out vec4 o_color;
 
 void main() {
     bool opaque = v_color.a >= 0.999;
     if ((u_blendPass == 0) != opaque) discard;
-    if (v_kind == 1 && landmarkClips(v_positionEnu.xy)) discard;
+    if (v_kind == 1 && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
     o_color = vec4(loamapLight(v_normalEnu, v_color.rgb), v_color.a);
 }

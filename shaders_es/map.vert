@@ -17,7 +17,6 @@ uniform int u_colourByHeight; // 1: buildings and blocks shade from light (low) 
 
 #include "chunks/feature.glsl"
 #include "chunks/loa_transition.glsl"
-#include "chunks/landmark_block.glsl"
 #include "chunks/landmark_enhancement.glsl"
 #include "chunks/projection.glsl"
 
@@ -26,6 +25,7 @@ out vec3 v_positionEnu;
 flat out vec4 v_color;
 flat out uint v_featureId;
 flat out int v_kind;
+flat out float v_clipCandidate;
 
 void main() {
     Feature f = loadFeature(a_featureId);
@@ -41,7 +41,7 @@ void main() {
         return;
     }
     v_kind = f.kind;
-    vec3 enhanced = landmarkEnhance(s.positionEnu, f, a_featureId);
+    vec3 enhanced = landmarkEnhance(s.positionEnu, f, a_featureId, v_clipCandidate);
     v_positionEnu = enhanced;
     vec3 p = nonLinearProject(enhanced);
     gl_Position = u_viewProj * vec4(p, 1.0);

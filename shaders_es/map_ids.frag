@@ -10,11 +10,12 @@ in vec3 v_positionEnu;
 flat in vec4 v_color;
 flat in uint v_featureId;
 flat in int v_kind;
+flat in float v_clipCandidate;
 out vec4 o_id;
 
 void main() {
     if (v_color.a < 0.5) discard;
-    if (v_kind == 1 && landmarkClips(v_positionEnu.xy)) discard;
+    if (v_kind == 1 && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
     uint id = v_featureId;
     o_id = vec4(float((id >> 16) & 255u), float((id >> 8) & 255u), float(id & 255u), 255.0) / 255.0;
 }

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(loamap_unit_tests
     unit/ArgsTest.cpp
     unit/CameraTest.cpp
+    unit/LandmarksTest.cpp
     unit/MeshTest.cpp
     unit/ShaderInterfaceTest.cpp
 )
@@ -23,7 +24,9 @@ add_executable(loamap_gl_tests
     gl/capi_c_check.c
     render/BoxRenderGLTest.cpp
     render/MapRenderGLTest.cpp
+    render/LandmarkGLTest.cpp
     render/RenderHarness.cpp
+    render/TestPacks.cpp
 )
 target_include_directories(loamap_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                    ${CMAKE_SOURCE_DIR}/runtime/src)

@@ -1,10 +1,9 @@
-// Landmark data shared by the vertex and fragment stages (std140, binding LOAMAP_UBO_LANDMARKS;
-// mirror: runtime/src/landmarks/LandmarkBlock.h). Include-only chunk.
+// Distortion zones for the fragment stage (std140, binding LOAMAP_UBO_LANDMARKS; mirror:
+// runtime/src/landmarks/LandmarkBlock.h). Include-only chunk.
 #define LOAMAP_MAX_LANDMARKS 64
 
 layout(std140) uniform LandmarkBlock {
     highp vec4 u_lmCentre[LOAMAP_MAX_LANDMARKS]; // displaced centre x, y (ENU m), radius r, scale s
-    highp vec4 u_lmOrigin[LOAMAP_MAX_LANDMARKS]; // feature id, undisplaced centre x, y, 0
     highp ivec4 u_lmCount;                       // x: count, y: clip blocks in zones (1/0)
     highp vec4 u_lmParams;                       // x: zeta
 };

@@ -76,11 +76,12 @@ Result<int> runFrameBench(const tools::Args& args) {
     std::printf("{\"pack\": \"%s\", \"width\": %d, \"height\": %d, \"frames\": %d, \"renderer\": \"%s\",\n"
                 " \"frame_ms_median\": %.3f, \"frame_ms_p95\": %.3f, \"first_frame_ms\": %.3f,\n"
                 " \"first_frame_complete\": %s, \"tiles_decoded_per_s\": %.1f, \"peak_rss_mb\": %.1f,\n"
-                " \"draw_calls\": %u, \"triangles\": %llu, \"gpu_mb\": %.2f}\n",
+                " \"draw_calls\": %u, \"triangles\": %llu, \"gpu_mb\": %.2f, \"landmarks\": %s, \"active_landmarks\": %u}\n",
                 pack->path().c_str(), view->width, view->height, *frames, headless->context.rendererString().c_str(),
                 median, p95, firstFrameMs, first.complete ? "true" : "false",
                 decodeMs > 0 ? 1000.0 * double(decoded) / decodeMs : 0.0, double(ru.ru_maxrss) / 1024.0, last.drawCalls,
-                static_cast<unsigned long long>(last.triangles), double(last.gpuBytes) / (1 << 20));
+                static_cast<unsigned long long>(last.triangles), double(last.gpuBytes) / (1 << 20),
+                view->options.landmarks ? "true" : "false", last.activeLandmarks);
     return 0;
 }
 

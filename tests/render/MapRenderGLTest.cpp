@@ -2,6 +2,7 @@
 // The pack renderer on the real sample pack (Monaco, © OpenStreetMap contributors) and on
 // small synthetic packs with known answers.
 #include "RenderHarness.h"
+#include "TestPacks.h"
 
 #include "pipeline.h"
 
@@ -18,45 +19,20 @@
 #include <map>
 
 using namespace loamap;
+using test::monaco;
+using test::monacoWith;
+using test::packFrom;
 
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::max();
-
-std::shared_ptr<const pack::PackReader> packFrom(prep::OsmData data, prep::Settings s = {}) {
-    auto built = prep::buildPackFromData(std::move(data), s, {});
-    EXPECT_TRUE(built) << built.error().describe();
-    auto bytes = pack::serializePack(built->manifest, built->blobs);
-    auto reader = pack::PackReader::fromBytes(*bytes, "synthetic.loapack");
-    EXPECT_TRUE(reader) << reader.error().describe();
-    return std::make_shared<const pack::PackReader>(std::move(*reader));
-}
-
-std::shared_ptr<const pack::PackReader> monacoWith(std::uint32_t maxTileTriangles) {
-    auto d = prep::readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/monaco-latest.osm.pbf", {});
-    EXPECT_TRUE(d);
-    prep::Settings s;
-    s.maxTileTriangles = maxTileTriangles;
-    return packFrom(std::move(*d), s);
-}
-
-const std::shared_ptr<const pack::PackReader>& monaco() {
-    static std::shared_ptr<const pack::PackReader> p = monacoWith(prep::Settings{}.maxTileTriangles);
-    return p;
-}
 
 // One 40 x 40 m, 30 m building in the middle of a 200 m square without roads: LOA0 is the
 // building, LOA1 (the whole area) a 200 m block of the same mean height.
 std::shared_ptr<const pack::PackReader> squarePack() {
     prep::OsmData d;
     d.boundsM = {0, 0, 200, 200};
-    prep::Building b;
-    b.osmId = 1;
-    b.footprint.outer = {{80, 80}, {120, 80}, {120, 120}, {80, 120}};
-    b.heightM = 30;
-    b.areaM2 = prep::area(b.footprint);
-    b.centroidM = prep::centroid(b.footprint);
-    d.buildings.push_back(b);
+    d.buildings.push_back(test::rectBuilding(1, 80, 80, 120, 120, 30));
     prep::Settings s;
     s.builtUpThreshold = 0.0; // keep the whole-cell block
     s.openingRadiusM = 0.0;

@@ -7,7 +7,8 @@
 namespace loamap::tools {
 
 std::set<std::string> withViewOptions(std::set<std::string> v) {
-    v.insert({"width", "height", "look-at", "distance", "pitch", "heading", "transition", "loa"});
+    v.insert({"width", "height", "look-at", "distance", "pitch", "heading", "transition", "loa", "landmarks",
+              "d-start", "max-landmarks", "breathing", "clip-blocks"});
     return v;
 }
 
@@ -53,6 +54,26 @@ Result<View> parseView(const Args& args, const pack::Manifest* m) {
     }
     v.options.snap = args.has("snap");
     v.options.colourByHeight = args.has("colour-by-height");
+    if (auto lm = args.get("landmarks")) {
+        if (*lm != "on" && *lm != "off") return fail(ErrorCode::InvalidArgument, "--landmarks must be on or off");
+        v.options.landmarks = *lm == "on";
+    }
+    if (args.has("d-start")) {
+        auto ds = args.number("d-start", 0.0);
+        if (!ds) return tl::unexpected(ds.error());
+        if (*ds <= 0) return fail(ErrorCode::InvalidArgument, "--d-start must be positive");
+        v.options.dStartOverrideM = float(*ds);
+    }
+    if (auto cb = args.get("clip-blocks")) {
+        if (*cb != "on" && *cb != "off") return fail(ErrorCode::InvalidArgument, "--clip-blocks must be on or off");
+        v.options.clipBlocks = *cb == "on";
+    }
+    auto maxLm = args.integer("max-landmarks", v.options.maxLandmarks);
+    if (!maxLm || *maxLm < 0 || *maxLm > 64) return fail(ErrorCode::InvalidArgument, "--max-landmarks must be 0..64");
+    v.options.maxLandmarks = *maxLm;
+    auto breathing = args.number("breathing", 0.0);
+    if (!breathing || *breathing < 0 || *breathing >= 1) return fail(ErrorCode::InvalidArgument, "--breathing must be 0..1");
+    v.options.breathing = float(*breathing);
     if (args.has("loa")) {
         auto loa = args.integer("loa", 0);
         if (!loa) return tl::unexpected(loa.error());

@@ -17,7 +17,8 @@ struct View {
     MapOptions options;
 };
 
-/** Adds --width --height --look-at --distance --pitch --heading --transition --loa. */
+/** Adds --width --height --look-at --distance --pitch --heading --transition --loa
+ *  --landmarks on|off --d-start M --max-landmarks N --breathing B. */
 std::set<std::string> withViewOptions(std::set<std::string> valued);
 /** Adds --snap. */
 std::set<std::string> withViewFlags(std::set<std::string> flags);

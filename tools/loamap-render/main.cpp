@@ -21,6 +21,8 @@ constexpr const char* kUsage =
     "usage: loamap-render (PACK.loapack | box) -o out.png [--width W] [--height H]\n"
     "         [--look-at X,Y] [--distance M] [--pitch DEG] [--heading DEG]\n"
     "         [--transition alpha|vertical] [--snap] [--colour-by-height] [--loa N]\n"
+    "         [--landmarks on|off] [--d-start M] [--max-landmarks N] [--breathing B]\n"
+    "         [--clip-blocks on|off]\n"
     "         [--ids ids.png]\n"
     "         [--path FILE|orbit] [--frames N]\n"
     "  X,Y are local metres (x east, y north) as in loamap-inspect --json; --distance is metres\n"

@@ -18,7 +18,8 @@ float landmarkBlend(float a, float b, float t);
 /**
  * Scale factor s(d) of a landmark with visibility interval [dStart, dEnd] (thesis 4.4):
  * d / dStart inside (the landmark keeps the projected size it had at dStart), 1 outside,
- * joined by the cubic blend over [dStart - eps, dStart + eps] and [dEnd - eps, dEnd + eps].
+ * joined by the cubic blend over [dStart - eps, dStart + eps] and [dEnd - eps, dEnd + eps],
+ * and never below 1 (the thesis' start blend dips under 1 just before dStart).
  * `breathing` >= 0 (thesis future work) replaces d/dStart by (d/dStart)^(1 - breathing) so a
  * landmark still grows a little when approached; 0 is the thesis' formula.
  */

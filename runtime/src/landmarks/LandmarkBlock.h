@@ -10,10 +10,9 @@ inline constexpr int kMaxLandmarks = 64; // LOAMAP_MAX_LANDMARKS
 
 struct alignas(16) LandmarkBlock {
     float centre[kMaxLandmarks][4]; // offset 0:    displaced centre x, y, radius, scale
-    float origin[kMaxLandmarks][4]; // offset 1024: feature id, undisplaced centre x, y, 0
-    std::int32_t count[4];          // offset 2048: count, clip blocks
-    float params[4];                // offset 2064: zeta
+    std::int32_t count[4];          // offset 1024: count, clip blocks
+    float params[4];                // offset 1040: zeta
 };
-static_assert(sizeof(LandmarkBlock) == 2080, "std140 layout of LandmarkBlock");
+static_assert(sizeof(LandmarkBlock) == 1056, "std140 layout of LandmarkBlock");
 
 } // namespace loamap

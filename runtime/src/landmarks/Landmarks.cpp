@@ -20,8 +20,12 @@ float landmarkScale(float d, float dStart, float dEnd, float eps, float breathin
         const float ratio = x / dStart;
         return breathing > 0.0f ? std::pow(ratio, 1.0f - breathing) : ratio;
     };
+    // Below d_start the formula's target d/d_start is < 1, so blend(1, d/d_start, t) dips a
+    // little under 1 before rising: a landmark would shrink below its real size just before
+    // its interval. We keep the thesis' blend but never go below 1 (still continuous, and
+    // monotone from d_start - eps on).
     if (eps > 0.0f && d >= dStart - eps && d < dStart + eps)
-        return landmarkBlend(1.0f, inner(d), (d - (dStart - eps)) / (2.0f * eps));
+        return std::max(1.0f, landmarkBlend(1.0f, inner(d), (d - (dStart - eps)) / (2.0f * eps)));
     if (d >= dStart + eps && d < dEnd - eps) return inner(d);
     if (eps > 0.0f && d >= dEnd - eps && d < dEnd + eps)
         return landmarkBlend(inner(d), 1.0f, (d - (dEnd - eps)) / (2.0f * eps));

@@ -78,6 +78,19 @@ struct MapRenderer::Impl {
     bool uploadedValid = false;
     std::vector<LandmarkState> active;
     std::unordered_map<std::uint32_t, glm::vec2> lastOffsets;
+    // Per-feature deformation (translation x, y, scale, clip flag), one texel per id.
+    gl::Texture deformTex{gl::NoCreate};
+    std::vector<float> deform;
+    std::vector<std::uint32_t> touched; // ids not at identity
+    int deformRows = 1;
+    // Feature centres (bounds centres, as in the feature texture) and a grid over them.
+    std::vector<glm::vec2> centre;
+    std::vector<std::uint8_t> kind;
+    std::vector<std::array<float, 4>> bounds;
+    std::unordered_map<std::uint32_t, const pack::Landmark*> landmarkById;
+    float gridX0 = 0, gridY0 = 0, gridCell = 50.0f;
+    int gridW = 1, gridH = 1;
+    std::vector<std::vector<std::uint32_t>> grid;
     // Id pass target.
     gl::Framebuffer idFbo{gl::NoCreate};
     gl::Renderbuffer idColor{gl::NoCreate};
@@ -114,6 +127,112 @@ struct MapRenderer::Impl {
         features.image2D(GL_RGBA32F, kFeatureTexWidth, rows, GL_RGBA, GL_FLOAT, data.data());
         features.setFilter(GL_NEAREST, GL_NEAREST);
         features.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+
+        // Deformation texture (identity) and the centre grid for zone queries.
+        deformRows = std::max(1, int(maxId + 1 + kFeatureTexWidth - 1) / kFeatureTexWidth);
+        deform.assign(std::size_t(deformRows) * kFeatureTexWidth * 4, 0.0f);
+        for (std::size_t i = 0; i < deform.size(); i += 4) deform[i + 2] = 1.0f;
+        deformTex = gl::Texture();
+        deformTex.image2D(GL_RGBA32F, kFeatureTexWidth, deformRows, GL_RGBA, GL_FLOAT, deform.data());
+        deformTex.setFilter(GL_NEAREST, GL_NEAREST);
+        deformTex.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+        centre.assign(maxId + 1, glm::vec2(0.0f));
+        kind.assign(maxId + 1, 0xFF);
+        bounds.assign(maxId + 1, {0, 0, 0, 0});
+        const auto& b = pack->manifest().origin.boundsM;
+        gridX0 = float(b[0]), gridY0 = float(b[1]);
+        gridCell = std::max(25.0f, float(std::max(b[2] - b[0], b[3] - b[1])) / 256.0f);
+        gridW = std::max(1, int(float(b[2] - b[0]) / gridCell) + 1);
+        gridH = std::max(1, int(float(b[3] - b[1]) / gridCell) + 1);
+        grid.assign(std::size_t(gridW) * gridH, {});
+        for (const pack::Feature& f : fs) {
+            centre[f.id] = glm::vec2(0.5f * (f.boundsM[0] + f.boundsM[2]), 0.5f * (f.boundsM[1] + f.boundsM[3]));
+            kind[f.id] = std::uint8_t(f.kind);
+            bounds[f.id] = f.boundsM;
+            // Only objects that the squeeze moves (buildings, woods, blocks) need the grid.
+            if (f.kind != pack::FeatureKind::Building && f.kind != pack::FeatureKind::Wood && f.kind != pack::FeatureKind::Block)
+                continue;
+            const int gx = std::clamp(int((centre[f.id].x - gridX0) / gridCell), 0, gridW - 1);
+            const int gy = std::clamp(int((centre[f.id].y - gridY0) / gridCell), 0, gridH - 1);
+            grid[std::size_t(gy) * gridW + gx].push_back(f.id);
+        }
+        for (const pack::Landmark& l : pack->manifest().landmarks) landmarkById[l.featureId] = &l;
+    }
+
+    // Per-object transforms for this frame's active landmarks (thesis 4.5.2): landmarks scale
+    // about their centroid and move by their offset; buildings and woods whose centre lies in a
+    // zone move and shrink (translations averaged, scales multiplied over zones); blocks are
+    // flagged for clipping (or squeezed like buildings when clipping is off).
+    void updateDeformation() {
+        int rowLo = deformRows, rowHi = -1;
+        auto mark = [&](std::uint32_t id) {
+            rowLo = std::min(rowLo, int(id) / kFeatureTexWidth);
+            rowHi = std::max(rowHi, int(id) / kFeatureTexWidth);
+        };
+        for (std::uint32_t id : touched) {
+            float* t = &deform[std::size_t(id) * 4];
+            t[0] = t[1] = t[3] = 0.0f, t[2] = 1.0f;
+            mark(id);
+        }
+        touched.clear();
+        struct Acc {
+            glm::vec2 sum{0.0f};
+            float scale = 1.0f;
+            int hits = 0;
+            bool clip = false;
+        };
+        std::unordered_map<std::uint32_t, Acc> acc;
+        for (const LandmarkState& l : active) {
+            const glm::vec2 c = l.centreEnu + l.offsetM;
+            const float zone = options.zeta * l.scale * l.radiusM;
+            const int gx0 = std::clamp(int((c.x - zone - gridX0) / gridCell) - 1, 0, gridW - 1);
+            const int gx1 = std::clamp(int((c.x + zone - gridX0) / gridCell) + 1, 0, gridW - 1);
+            const int gy0 = std::clamp(int((c.y - zone - gridY0) / gridCell) - 1, 0, gridH - 1);
+            const int gy1 = std::clamp(int((c.y + zone - gridY0) / gridCell) + 1, 0, gridH - 1);
+            for (int gy = gy0; gy <= gy1; ++gy)
+                for (int gx = gx0; gx <= gx1; ++gx)
+                    for (std::uint32_t id : grid[std::size_t(gy) * gridW + gx]) {
+                        if (kind[id] == std::uint8_t(pack::FeatureKind::Block) && options.clipBlocks) {
+                            // A block whose bounds meet the zone may lose fragments to it.
+                            const auto& b = bounds[id];
+                            const glm::vec2 q(std::clamp(c.x, b[0], b[2]), std::clamp(c.y, b[1], b[3]));
+                            if (glm::distance(q, c) < zone) acc[id].clip = true;
+                            continue;
+                        }
+                        const Squeeze sq = landmarkSqueeze(centre[id] - c, l.radiusM, l.scale, options.zeta);
+                        if (!sq.inside) continue;
+                        Acc& a = acc[id];
+                        a.sum += sq.translationM;
+                        a.scale *= sq.scale;
+                        a.hits++;
+                    }
+        }
+        for (const auto& [id, a] : acc) {
+            float* t = &deform[std::size_t(id) * 4];
+            if (a.hits > 0) {
+                const glm::vec2 tr = a.sum / float(a.hits);
+                t[0] = tr.x, t[1] = tr.y, t[2] = a.scale;
+            }
+            t[3] = a.clip ? 1.0f : 0.0f;
+            touched.push_back(id);
+            mark(id);
+        }
+        for (const LandmarkState& l : active) {
+            // p' = C + T + s (p - C) with T = (c0 - C)(1 - s) + o: scaled about the centroid c0,
+            // though the shader scales about the feature centre C (its bounds centre).
+            const std::uint32_t id = l.featureId;
+            if (id >= centre.size()) continue;
+            const glm::vec2 tr = (l.centreEnu - centre[id]) * (1.0f - l.scale) + l.offsetM;
+            float* t = &deform[std::size_t(id) * 4];
+            t[0] = tr.x, t[1] = tr.y, t[2] = l.scale, t[3] = 0.0f;
+            touched.push_back(id);
+            mark(id);
+        }
+        if (rowHi >= rowLo) {
+            deformTex.bind(1);
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, rowLo, kFeatureTexWidth, rowHi - rowLo + 1, GL_RGBA, GL_FLOAT,
+                            &deform[std::size_t(rowLo) * kFeatureTexWidth * 4]);
+        }
     }
 
     void setUniforms(const gl::Program& p, int width, int height) {
@@ -134,6 +253,8 @@ struct MapRenderer::Impl {
         glUniform1i(p.uniform("u_colourByHeight"), options.colourByHeight ? 1 : 0);
         glUniform1i(p.uniform("u_features"), 0);
         features.bind(0);
+        glUniform1i(p.uniform("u_deform"), 1);
+        deformTex.bind(1);
         glUniform3fv(p.uniform("u_lightDirEnu"), 1, glm::value_ptr(glm::normalize(options.towardsLightEnu)));
         glUniform1f(p.uniform("u_ambient"), options.ambient);
         // Style (thesis-like tourist-map palette): by feature kind, roads by class.
@@ -194,12 +315,12 @@ struct MapRenderer::Impl {
         lastOffsets.clear();
         for (const auto& l : active) lastOffsets[l.featureId] = l.offsetM;
 
+        updateDeformation();
         LandmarkBlock b{};
         for (std::size_t k = 0; k < active.size(); ++k) {
             const LandmarkState& l = active[k];
             const glm::vec2 c = l.centreEnu + l.offsetM;
             b.centre[k][0] = c.x, b.centre[k][1] = c.y, b.centre[k][2] = l.radiusM, b.centre[k][3] = l.scale;
-            b.origin[k][0] = float(l.featureId), b.origin[k][1] = l.centreEnu.x, b.origin[k][2] = l.centreEnu.y;
         }
         b.count[0] = int(active.size());
         b.count[1] = options.clipBlocks ? 1 : 0;

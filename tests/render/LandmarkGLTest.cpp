@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: MIT
+// Landmark enhancement on the GPU: projected size, squeeze, frame-to-frame stability.
+#include "RenderHarness.h"
+#include "TestPacks.h"
+
+#include <loamap/MapRenderer.h>
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <map>
+
+using namespace loamap;
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::max();
+
+std::uint32_t idAt(const std::vector<std::uint8_t>& ids, int w, int x, int y) {
+    const std::uint8_t* p = ids.data() + (std::size_t(y) * w + x) * 4;
+    return (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
+}
+
+// Rows in column x showing `id`.
+int rowsOf(const std::vector<std::uint8_t>& ids, int w, int h, int x, std::uint32_t id) {
+    int n = 0;
+    for (int y = 0; y < h; ++y) n += idAt(ids, w, x, y) == id ? 1 : 0;
+    return n;
+}
+
+} // namespace
+
+TEST(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrinks) {
+    // 40 m tower (tagged: a landmark) and an identical ordinary building 1 km east.
+    prep::OsmData d;
+    d.boundsM = {0, 0, 2000, 1000};
+    prep::Building tower = test::rectBuilding(1, 495, 495, 505, 505, 40);
+    tower.taggedLandmark = true;
+    tower.tagClass = 1; // district: d_end 5 km
+    d.buildings = {tower, test::rectBuilding(2, 1495, 495, 1505, 505, 40)};
+    auto pack = test::packFrom(d);
+    const auto& m = pack->manifest();
+    ASSERT_EQ(m.landmarks.size(), 1u);
+    const pack::Landmark& lm = m.landmarks[0];
+    // d_start: 40 m is 48 px on a 1080 px, 45 deg view at 40*1080/(2 tan(22.5) 48) m.
+    EXPECT_NEAR(lm.dStartM, 40.0 * 1080.0 / (2.0 * std::tan(glm::radians(22.5)) * 48.0), 0.5);
+    EXPECT_EQ(lm.dEndM, 5000.0f);
+    std::uint32_t ordinaryId = 0;
+    for (const auto& f : m.features)
+        if (f.kind == pack::FeatureKind::Building) ordinaryId = f.id;
+    ASSERT_NE(ordinaryId, 0u);
+
+    // A tall, narrow view: 2000 px high makes the landmark ~89 px, so 3 % is ~2.7 px.
+    constexpr int W = 48, H = 2000;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    MapOptions o;
+    o.loaRangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}}; // buildings at every distance
+    o.maxScale = 10.0f;
+    auto map = MapRenderer::create(pack, o);
+    ASSERT_TRUE(map);
+    const float eps = 0.1f * (lm.dEndM - lm.dStartM);
+    std::vector<double> distances = {lm.dStartM + eps + 50.0, 2600.0, lm.dEndM - eps - 50.0};
+    std::vector<int> landmarkRows, ordinaryRows;
+    for (double dist : distances) {
+        (*map)->setCamera(Camera::lookAt(glm::dvec3(500.0, 500.0, 20.0), dist, 0.0, 0.0));
+        landmarkRows.push_back(rowsOf((*map)->renderIds(W, H), W, H, W / 2, lm.featureId));
+        (*map)->setCamera(Camera::lookAt(glm::dvec3(1500.0, 500.0, 20.0), dist, 0.0, 0.0));
+        ordinaryRows.push_back(rowsOf((*map)->renderIds(W, H), W, H, W / 2, ordinaryId));
+    }
+    for (std::size_t i = 0; i < distances.size(); ++i) {
+        SCOPED_TRACE(distances[i]);
+        EXPECT_NEAR(landmarkRows[i], landmarkRows[0], 0.03 * landmarkRows[0]);
+        // Ordinary: shrinks as 1/d (5 %: it is only ~30 px at the far end, so +-1 px of
+        // rasterisation is already 3 %).
+        EXPECT_NEAR(ordinaryRows[i] * distances[i], ordinaryRows[0] * distances[0], 0.05 * ordinaryRows[0] * distances[0]);
+    }
+    EXPECT_NEAR(landmarkRows[0], 48.0 * H / 1080.0, 0.05 * 48.0 * H / 1080.0); // the legible size
+}
+
+TEST(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
+    // A 20 m landmark among eight thin, very tall neighbours 18 m from its centre: scaled up
+    // without the squeeze, its footprint would reach under them and they would cover it.
+    prep::OsmData d;
+    d.boundsM = {0, 0, 400, 400};
+    prep::Building tower = test::rectBuilding(1, 190, 190, 210, 210, 40);
+    tower.taggedLandmark = true;
+    tower.tagClass = 1;
+    d.buildings.push_back(tower);
+    std::int64_t id = 2;
+    for (auto [dx, dy] : {std::pair{18.0, 0.0}, {-18.0, 0.0}, {0.0, 18.0}, {0.0, -18.0}, {13.0, 13.0}, {-13.0, 13.0}, {13.0, -13.0}, {-13.0, -13.0}})
+        d.buildings.push_back(test::rectBuilding(id++, 198 + dx, 198 + dy, 202 + dx, 202 + dy, 300));
+    prep::Settings s;
+    s.landmarkK = 100.0; // only the tagged tower is a landmark
+    auto pack = test::packFrom(d, s);
+    ASSERT_EQ(pack->manifest().landmarks.size(), 1u);
+    const std::uint32_t towerId = pack->manifest().landmarks[0].featureId;
+
+    constexpr int W = 300, H = 300;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    for (bool clip : {true, false}) {
+        MapOptions o;
+        o.loaRangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}};
+        o.dStartOverrideM = 200.0f;
+        o.clipBlocks = clip;
+        auto map = MapRenderer::create(pack, o);
+        ASSERT_TRUE(map);
+        const Camera cam = Camera::lookAt(glm::dvec3(200.0, 200.0, 0.0), 400.0, 90.0, 0.0);
+        (*map)->setCamera(cam);
+        const auto ids = (*map)->renderIds(W, H);
+        ASSERT_EQ((*map)->activeLandmarks().size(), 1u);
+        const LandmarkState& l = (*map)->activeLandmarks()[0];
+        EXPECT_GT(l.scale, 1.5f);
+        // The scaled roof (40 s m up, half-width 10 s m about the displaced centre), shrunk by
+        // 5 % so edge pixels whose coverage is a matter of rasterisation stay out.
+        const glm::vec2 c = l.centreEnu + l.offsetM;
+        const double half = 10.0 * l.scale * 0.95, top = 40.0 * l.scale;
+        const glm::dvec3 a = cam.projectToPixel(glm::dvec3(c.x - half, c.y - half, top), W, H);
+        const glm::dvec3 b = cam.projectToPixel(glm::dvec3(c.x + half, c.y + half, top), W, H);
+        int inside = 0, foreign = 0;
+        for (int y = int(std::ceil(std::min(a.y, b.y))); y < int(std::max(a.y, b.y)); ++y)
+            for (int x = int(std::ceil(std::min(a.x, b.x))); x < int(std::max(a.x, b.x)); ++x) {
+                ++inside;
+                if (idAt(ids, W, x, y) != towerId) ++foreign;
+            }
+        EXPECT_GT(inside, 400);
+        EXPECT_EQ(foreign, 0) << "clip blocks: " << clip;
+    }
+}
+
+TEST(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
+    constexpr int W = 160, H = 120;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    MapOptions o;
+    o.maxLandmarks = 64;
+    o.maxOffsetStep = 0.1f;
+    auto map = MapRenderer::create(test::monaco(), o);
+    ASSERT_TRUE(map);
+    std::map<std::uint32_t, LandmarkState> previous;
+    std::size_t compared = 0, displaced = 0;
+    for (int frame = 0; frame < 80; ++frame) {
+        // Zoom out from 300 m to 3 km while turning: scales and zones change every frame.
+        const double dist = 300.0 * std::pow(10.0, frame / 79.0);
+        (*map)->setCamera(Camera::lookAt(glm::dvec3(-200.0 + 5.0 * frame, 0.0, 0.0), dist, 50.0, 2.0 * frame));
+        h->context.bindTarget();
+        (*map)->render(W, H);
+        std::map<std::uint32_t, LandmarkState> now;
+        for (const LandmarkState& l : (*map)->activeLandmarks()) {
+            now[l.featureId] = l;
+            displaced += glm::length(l.offsetM) > 0.01f ? 1 : 0;
+            auto it = previous.find(l.featureId);
+            if (it == previous.end()) continue;
+            ++compared;
+            EXPECT_LE(glm::length(l.offsetM - it->second.offsetM), o.maxOffsetStep * l.scale * l.radiusM + 1e-3f)
+                << "landmark " << l.featureId << " frame " << frame;
+        }
+        previous = std::move(now);
+    }
+    EXPECT_GT(compared, 100u);
+    EXPECT_GT(displaced, 0u) << "the path should make some landmarks repel each other";
+}

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// Packs for GL tests: the real sample city and small synthetic ones, built in memory.
+#pragma once
+
+#include "pipeline.h"
+
+#include <loamap/pack/PackReader.h>
+
+#include <memory>
+
+namespace loamap::test {
+
+/** Runs the preprocessor on `data` and opens the result through the runtime reader. */
+std::shared_ptr<const pack::PackReader> packFrom(prep::OsmData data, prep::Settings settings = {});
+/** Monaco (tests/data/osm/monaco-latest.osm.pbf) packed with `maxTileTriangles`. */
+std::shared_ptr<const pack::PackReader> monacoWith(std::uint32_t maxTileTriangles);
+/** Monaco with default settings, built once per process. */
+const std::shared_ptr<const pack::PackReader>& monaco();
+/** A rectangular building with its derived fields filled. */
+prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1, double heightM);
+
+} // namespace loamap::test
