@@ -99,6 +99,28 @@ if(NODE_EXECUTABLE)
     set_tests_properties(gltf_validator_monaco_tiles PROPERTIES LABELS unit FIXTURES_REQUIRED sample_glb
                                                                SKIP_RETURN_CODE 77)
 endif()
+# Helsinki too (the hard clip): pack, verify, validate every tile.
+set(helsinki_pack ${CMAKE_BINARY_DIR}/test-output/helsinki.loapack)
+add_test(NAME pack_helsinki COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/Helsinki.osm.pbf -o ${helsinki_pack}
+                                    --half-widths 2,4,5,6,8,12,4,5,1)
+set_tests_properties(pack_helsinki PROPERTIES LABELS unit FIXTURES_SETUP helsinki_pack)
+add_test(NAME inspect_verify_helsinki COMMAND loamap-inspect ${helsinki_pack} --verify
+                                              --extract ${CMAKE_BINARY_DIR}/test-output/helsinki-glb)
+set_tests_properties(inspect_verify_helsinki PROPERTIES LABELS unit FIXTURES_REQUIRED helsinki_pack
+                                                        FIXTURES_SETUP helsinki_glb)
+if(NODE_EXECUTABLE)
+    add_test(NAME gltf_validator_helsinki_tiles
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gltf-validate/validate.js
+                     ${CMAKE_BINARY_DIR}/test-output/helsinki-glb)
+    set_tests_properties(gltf_validator_helsinki_tiles PROPERTIES LABELS unit FIXTURES_REQUIRED helsinki_glb
+                                                                  SKIP_RETURN_CODE 77)
+endif()
+# A landmark id list file (way ids as w123) is read and bad lines are rejected.
+file(WRITE ${CMAKE_BINARY_DIR}/test-output/bad-ids.txt "w12\nnot-an-id\n")
+add_test(NAME pack_rejects_bad_landmark_list
+         COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf -o ${CMAKE_BINARY_DIR}/test-output/never2.loapack
+                 --landmarks-file ${CMAKE_BINARY_DIR}/test-output/bad-ids.txt)
+set_tests_properties(pack_rejects_bad_landmark_list PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "bad-ids.txt: line 2: not an OSM id")
 add_test(NAME render_monaco_loa1 COMMAND loamap-render ${sample_pack} --loa 1 --pitch 60 --width 320 --height 240
                                          -o ${CMAKE_BINARY_DIR}/test-output/monaco_loa1.png)
 set_tests_properties(render_monaco_loa1 PROPERTIES LABELS gl FIXTURES_REQUIRED sample_pack)

@@ -30,6 +30,8 @@ constexpr const char* kUsage =
     "  --legible-px PX              d_start: projected height on a 1080 px, 45 deg view (48)\n"
     "  --max-tile-triangles N       quadtree split threshold (60000)\n"
     "  --quantization BITS          Draco position bits (14)\n"
+    "  --half-widths W0,...,W8      buffer half-widths (m) per road weight 0..5, rail,\n"
+    "                               waterway, coastline (2,4,5,6,8,12,4,5,1)\n"
     "  --report FILE.json           write the summary as JSON\n";
 
 Result<std::vector<std::int64_t>> readIdList(const std::string& path) {
@@ -58,7 +60,7 @@ Result<int> run(int argc, char** argv) {
     auto args = tools::Args::parse(argc, argv,
                                    {"output", "bbox", "k", "opening-radius", "built-up-threshold", "closing-radius",
                                     "default-height", "landmarks-file", "legible-px", "max-tile-triangles",
-                                    "quantization", "report"},
+                                    "quantization", "report", "half-widths"},
                                    {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
@@ -93,6 +95,14 @@ Result<int> run(int argc, char** argv) {
         if (!b) return tl::unexpected(b.error());
         if (!((*b)[0] < (*b)[2] && (*b)[1] < (*b)[3])) return fail(ErrorCode::InvalidArgument, "--bbox must be LON0,LAT0,LON1,LAT1 with LON0<LON1, LAT0<LAT1");
         s.bboxDeg = std::array<double, 4>{(*b)[0], (*b)[1], (*b)[2], (*b)[3]};
+    }
+    if (args->has("half-widths")) {
+        auto w = args->numbers("half-widths", s.halfWidthM.size());
+        if (!w) return tl::unexpected(w.error());
+        for (std::size_t i = 0; i < w->size(); ++i) {
+            if ((*w)[i] < 0.0 || (*w)[i] > 100.0) return fail(ErrorCode::InvalidArgument, "--half-widths must be 0..100 m");
+            s.halfWidthM[i] = (*w)[i];
+        }
     }
     if (auto f = args->get("landmarks-file")) {
         auto ids = readIdList(*f);

@@ -116,3 +116,42 @@ TEST(RealCityTest, BadInputGivesClearErrors) {
     ASSERT_FALSE(notOsm);
     EXPECT_EQ(notOsm.error().code, ErrorCode::BadFormat);
 }
+
+TEST(RealCityTest, BboxClipsToTheBox) {
+    Settings s;
+    s.bboxDeg = std::array<double, 4>{7.415, 43.728, 7.425, 43.738}; // Monaco-Ville and the port
+    auto d = readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/monaco-latest.osm.pbf", s);
+    ASSERT_TRUE(d) << d.error().describe();
+    const City& all = city("monaco-latest.osm.pbf");
+    EXPECT_GT(d->buildings.size(), 50u);
+    EXPECT_LT(d->buildings.size(), all.data.buildings.size() / 2);
+    EXPECT_GT(d->stats.skipped.at("buildings outside the bbox"), 0u);
+    // The pack area is the box (about 800 x 1100 m), not the extract.
+    EXPECT_LT(d->boundsM[2] - d->boundsM[0], 900.0);
+    EXPECT_LT(d->boundsM[3] - d->boundsM[1], 1200.0);
+    auto b = buildPackFromData(*d, s, {});
+    ASSERT_TRUE(b);
+    EXPECT_GE(b->manifest.loas.size(), 3u);
+}
+
+TEST(RealCityTest, ExtraLandmarkIdsAreHonoured) {
+    const City& c = city("monaco-latest.osm.pbf");
+    // Pick an ordinary building (not a landmark) and ask for it explicitly.
+    std::set<std::int64_t> already;
+    for (const auto& l : c.pack.manifest.landmarks) already.insert(l.osmId);
+    std::int64_t chosen = 0;
+    for (const auto& b : c.data.buildings)
+        if (!already.count(b.osmId)) {
+            chosen = b.osmId;
+            break;
+        }
+    ASSERT_NE(chosen, 0);
+    Settings s;
+    s.extraLandmarkIds = {chosen};
+    auto b = buildPackFromData(c.data, s, {});
+    ASSERT_TRUE(b);
+    bool found = false;
+    for (const auto& l : b->manifest.landmarks) found = found || l.osmId == chosen;
+    EXPECT_TRUE(found);
+    EXPECT_EQ(b->manifest.landmarks.size(), c.pack.manifest.landmarks.size() + 1);
+}
