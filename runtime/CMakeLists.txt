@@ -21,6 +21,7 @@ add_library(loamap_runtime
     src/render/Camera.cpp
     src/landmarks/Landmarks.cpp
     src/render/MapRenderer.cpp
+    src/render/NonLinearView.cpp
     src/render/Renderer.cpp
     src/capi/loamap_c.cpp
     src/scene/Geodesy.cpp

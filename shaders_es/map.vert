@@ -31,7 +31,7 @@ void main() {
     Feature f = loadFeature(a_featureId);
     LoaState s = loaTransition(a_position, f, u_eyeEnu);
     v_featureId = a_featureId;
-    v_normalEnu = a_normal;
+    vec3 normalEnu = a_normal;
     vec4 colour = f.kind == 3 ? u_roadColor[clamp(f.styleClass, 0, 8)] : u_kindColor[clamp(f.kind, 0, 8)];
     if (u_colourByHeight == 1 && (f.kind == 0 || f.kind == 1))
         colour.rgb = mix(vec3(0.93, 0.89, 0.80), vec3(0.55, 0.45, 0.40), clamp(f.heightM / 80.0, 0.0, 1.0));
@@ -43,6 +43,7 @@ void main() {
     v_kind = f.kind;
     vec3 enhanced = landmarkEnhance(s.positionEnu, f, a_featureId, v_clipCandidate);
     v_positionEnu = enhanced;
-    vec3 p = nonLinearProject(enhanced);
+    vec3 p = nonLinearProject(enhanced, normalEnu);
+    v_normalEnu = normalEnu;
     gl_Position = u_viewProj * vec4(p, 1.0);
 }

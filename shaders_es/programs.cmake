@@ -3,3 +3,4 @@
 loamap_shader_program(NAME mesh VERT mesh.vert FRAG mesh.frag)
 loamap_shader_program(NAME map VERT map.vert FRAG map.frag)
 loamap_shader_program(NAME map_ids VERT map.vert FRAG map_ids.frag)
+loamap_shader_program(NAME bend_probe VERT bend_probe.vert FRAG bend_probe.frag)

@@ -7,6 +7,7 @@ add_executable(loamap_unit_tests
     unit/CameraTest.cpp
     unit/LandmarksTest.cpp
     unit/MeshTest.cpp
+    unit/NonLinearViewTest.cpp
     unit/ShaderInterfaceTest.cpp
 )
 target_include_directories(loamap_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime/src
@@ -25,6 +26,7 @@ add_executable(loamap_gl_tests
     render/BoxRenderGLTest.cpp
     render/MapRenderGLTest.cpp
     render/LandmarkGLTest.cpp
+    render/NonLinearViewGLTest.cpp
     render/RenderHarness.cpp
     render/TestPacks.cpp
 )

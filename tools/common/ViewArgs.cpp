@@ -8,7 +8,8 @@ namespace loamap::tools {
 
 std::set<std::string> withViewOptions(std::set<std::string> v) {
     v.insert({"width", "height", "look-at", "distance", "pitch", "heading", "transition", "loa", "landmarks",
-              "d-start", "max-landmarks", "breathing", "clip-blocks"});
+              "d-start", "max-landmarks", "breathing", "clip-blocks", "view", "bend-angle",
+              "bend-radius", "focus-distance"});
     return v;
 }
 
@@ -67,6 +68,19 @@ Result<View> parseView(const Args& args, const pack::Manifest* m) {
     if (auto cb = args.get("clip-blocks")) {
         if (*cb != "on" && *cb != "off") return fail(ErrorCode::InvalidArgument, "--clip-blocks must be on or off");
         v.options.clipBlocks = *cb == "on";
+    }
+    if (auto view = args.get("view")) {
+        if (*view == "perspective") v.options.view = ViewMode::Perspective;
+        else if (*view == "birdseye") v.options.view = ViewMode::BirdsEye;
+        else if (*view == "pedestrian") v.options.view = ViewMode::Pedestrian;
+        else return fail(ErrorCode::InvalidArgument, "--view must be perspective, birdseye or pedestrian");
+    }
+    for (auto [name, field] : {std::pair{"bend-angle", &v.options.bendAngleDeg}, {"bend-radius", &v.options.bendRadiusM},
+                               {"focus-distance", &v.options.focusDistanceM}}) {
+        if (!args.has(name)) continue;
+        auto x = args.number(name, 0.0);
+        if (!x) return tl::unexpected(x.error());
+        *field = *x;
     }
     auto maxLm = args.integer("max-landmarks", v.options.maxLandmarks);
     if (!maxLm || *maxLm < 0 || *maxLm > 64) return fail(ErrorCode::InvalidArgument, "--max-landmarks must be 0..64");

@@ -3,6 +3,7 @@
 
 #include <loamap/Camera.h>
 #include <loamap/Landmarks.h>
+#include <loamap/NonLinearView.h>
 #include <loamap/Result.h>
 #include <loamap/pack/PackReader.h>
 
@@ -47,6 +48,14 @@ struct MapOptions {
     float maxScale = 4.0f;    ///< cap on s, so a landmark far out never dwarfs the city
     /** Largest change of a landmark's offset per frame, as a fraction of its s * r. */
     float maxOffsetStep = 0.1f;
+
+    // Non-linear views (thesis 4.5.3).
+    ViewMode view = ViewMode::Perspective;
+    std::optional<double> focusDistanceM; ///< s0; unset: ground distance to the look-at point
+    std::optional<double> bendRadiusM;    ///< R; unset: half the camera distance
+    std::optional<double> bendAngleDeg;   ///< α; unset: 60, faded by pitch
+    /** Seconds a change of `view` takes to animate (0: immediate). */
+    double viewTransitionSeconds = 0.4;
     int maxUploadsPerFrame = 8;
     glm::vec3 towardsLightEnu{-0.4f, -0.6f, 0.7f};
     float ambient = 0.4f;
@@ -118,6 +127,10 @@ public:
 
     /** The landmarks enhanced in the last frame (scale, displacement), most important first. */
     const std::vector<LandmarkState>& activeLandmarks() const noexcept;
+
+    /** The bend in effect for the current camera (mid-animation when switching modes); the
+     *  same one the shaders use. bendPoint(currentBend(), p) is where p is drawn. */
+    Bend currentBend() const;
 
 private:
     struct Impl;

@@ -61,6 +61,13 @@ loamap_status loamap_set_camera_geodetic(loamap_renderer* r, double lat_deg, dou
                                          double pitch_deg, double heading_deg);
 
 loamap_status loamap_set_transition(loamap_renderer* r, loamap_transition mode);
+
+typedef enum loamap_view { LOAMAP_VIEW_PERSPECTIVE = 0, LOAMAP_VIEW_BIRDSEYE = 1, LOAMAP_VIEW_PEDESTRIAN = 2 } loamap_view;
+/** Non-linear view mode; a change animates over `transition_s` seconds (0: immediate).
+ *  bend_angle_deg <= 0 keeps the preset (60 degrees, faded out by pitch). */
+loamap_status loamap_set_view(loamap_renderer* r, loamap_view mode, double bend_angle_deg, double transition_s);
+/** Landmark enhancement on (1) or off (0); max_landmarks 1..64 (0 keeps the current). */
+loamap_status loamap_set_landmarks(loamap_renderer* r, int enabled, int max_landmarks);
 loamap_status loamap_set_snap(loamap_renderer* r, int snap);
 loamap_status loamap_set_memory_budget(loamap_renderer* r, size_t gpu_bytes, size_t cpu_bytes);
 

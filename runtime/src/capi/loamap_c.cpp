@@ -5,6 +5,7 @@
 #include <loamap/loamap.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 struct loamap_pack {
@@ -153,6 +154,25 @@ loamap_status loamap_set_transition(loamap_renderer* r, loamap_transition mode) 
     if (mode != LOAMAP_TRANSITION_ALPHA && mode != LOAMAP_TRANSITION_VERTICAL) return invalid("unknown transition");
     return withOptions(r, [&](loamap::MapOptions& o) {
         o.transition = mode == LOAMAP_TRANSITION_VERTICAL ? loamap::TransitionMode::Vertical : loamap::TransitionMode::Alpha;
+    });
+}
+
+loamap_status loamap_set_view(loamap_renderer* r, loamap_view mode, double angle, double seconds) {
+    if (mode != LOAMAP_VIEW_PERSPECTIVE && mode != LOAMAP_VIEW_BIRDSEYE && mode != LOAMAP_VIEW_PEDESTRIAN)
+        return invalid("unknown view mode");
+    return withOptions(r, [&](loamap::MapOptions& o) {
+        o.view = mode == LOAMAP_VIEW_BIRDSEYE     ? loamap::ViewMode::BirdsEye
+                 : mode == LOAMAP_VIEW_PEDESTRIAN ? loamap::ViewMode::Pedestrian
+                                                  : loamap::ViewMode::Perspective;
+        o.bendAngleDeg = angle > 0.0 ? std::optional<double>(angle) : std::nullopt;
+        o.viewTransitionSeconds = seconds;
+    });
+}
+
+loamap_status loamap_set_landmarks(loamap_renderer* r, int enabled, int maxLandmarks) {
+    return withOptions(r, [&](loamap::MapOptions& o) {
+        o.landmarks = enabled != 0;
+        if (maxLandmarks > 0) o.maxLandmarks = maxLandmarks;
     });
 }
 

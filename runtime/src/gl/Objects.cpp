@@ -148,7 +148,7 @@ Result<GLuint> compile(std::string_view program, GLenum stage, std::string_view 
 } // namespace
 
 Result<Program> Program::build(std::string_view name, std::string_view vertexSource,
-                               std::string_view fragmentSource) {
+                               std::string_view fragmentSource, const std::vector<const char*>& feedbackVaryings) {
     auto vs = compile(name, GL_VERTEX_SHADER, vertexSource);
     if (!vs) return tl::unexpected(vs.error());
     auto fs = compile(name, GL_FRAGMENT_SHADER, fragmentSource);
@@ -159,6 +159,8 @@ Result<Program> Program::build(std::string_view name, std::string_view vertexSou
     GLuint id = glCreateProgram();
     glAttachShader(id, *vs);
     glAttachShader(id, *fs);
+    if (!feedbackVaryings.empty())
+        glTransformFeedbackVaryings(id, GLsizei(feedbackVaryings.size()), feedbackVaryings.data(), GL_INTERLEAVED_ATTRIBS);
     glLinkProgram(id);
     glDeleteShader(*vs);
     glDeleteShader(*fs);

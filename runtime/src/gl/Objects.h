@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
 
 namespace loamap::gl {
 
@@ -101,7 +102,8 @@ public:
      * driver's log.
      */
     static Result<Program> build(std::string_view name, std::string_view vertexSource,
-                                 std::string_view fragmentSource);
+                                 std::string_view fragmentSource,
+                                 const std::vector<const char*>& feedbackVaryings = {});
     void use() const;
     /** Location of a uniform, -1 when inactive (cached per name). */
     GLint uniform(const char* name) const;

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <unordered_map>
 #include <thread>
 
@@ -91,6 +92,30 @@ struct MapRenderer::Impl {
     float gridX0 = 0, gridY0 = 0, gridCell = 50.0f;
     int gridW = 1, gridH = 1;
     std::vector<std::vector<std::uint32_t>> grid;
+    // View mode animation: from `bendFrom` (captured when the mode changed) to the target.
+    Bend bendFrom;
+    std::chrono::steady_clock::time_point viewSwitch{};
+    bool animating = false;
+
+    Bend targetBend() const {
+        Bend b = bendFor(camera, options.view);
+        if (options.view != ViewMode::Perspective) {
+            if (options.focusDistanceM) b.s0M = *options.focusDistanceM;
+            if (options.bendRadiusM) b.radiusM = *options.bendRadiusM;
+            if (options.bendAngleDeg) b.angleRad = glm::radians(*options.bendAngleDeg);
+        }
+        return b;
+    }
+
+    Bend bend() const {
+        const Bend target = targetBend();
+        if (!animating || options.viewTransitionSeconds <= 0.0) return target;
+        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - viewSwitch).count() /
+                         options.viewTransitionSeconds;
+        if (t >= 1.0) return target;
+        const double smooth = t * t * (3.0 - 2.0 * t);
+        return mixBends(bendFrom, target, smooth);
+    }
     // Id pass target.
     gl::Framebuffer idFbo{gl::NoCreate};
     gl::Renderbuffer idColor{gl::NoCreate};
@@ -251,6 +276,11 @@ struct MapRenderer::Impl {
         glUniform1i(p.uniform("u_transition"), options.transition == TransitionMode::Vertical ? 1 : 0);
         glUniform1i(p.uniform("u_snap"), options.snap ? 1 : 0);
         glUniform1i(p.uniform("u_colourByHeight"), options.colourByHeight ? 1 : 0);
+        const Bend bd = bend();
+        glUniform1i(p.uniform("u_bendEnabled"), bd.active() ? 1 : 0);
+        glUniform3f(p.uniform("u_bendOrigin"), float(bd.originEnu.x), float(bd.originEnu.y), float(bd.originEnu.z));
+        glUniform3f(p.uniform("u_bendForward"), float(bd.forwardEnu.x), float(bd.forwardEnu.y), float(bd.forwardEnu.z));
+        glUniform4f(p.uniform("u_bendParams"), float(bd.s0M), float(bd.radiusM), float(bd.angleRad), float(bd.sigma));
         glUniform1i(p.uniform("u_features"), 0);
         features.bind(0);
         glUniform1i(p.uniform("u_deform"), 1);
@@ -333,6 +363,24 @@ struct MapRenderer::Impl {
         glBindBufferBase(GL_UNIFORM_BUFFER, gl::kUboLandmarks, landmarkUbo.id());
     }
 
+    // Frustum test of a tile's box after the bend: 18 points of the box (3 along each ground
+    // axis, bottom and top) bent, then their bounding box tested. The arc between samples
+    // bulges by at most R(1 - cos(dθ/2)), a few metres, which the box's slack absorbs.
+    static bool bentBoxInFrustum(const std::array<Plane, 6>& planes, const std::array<float, 6>& b, const Bend& bend) {
+        if (!bend.active()) return boxInFrustum(planes, b);
+        const float inf = std::numeric_limits<float>::infinity();
+        std::array<float, 6> out{inf, inf, inf, -inf, -inf, -inf};
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                for (int k = 0; k < 2; ++k) {
+                    const glm::dvec3 p(b[0] + (b[3] - b[0]) * i * 0.5, b[1] + (b[4] - b[1]) * j * 0.5, k ? b[5] : b[2]);
+                    const glm::dvec3 q = bendPoint(bend, p);
+                    for (int a = 0; a < 3; ++a) out[a] = std::min(out[a], float(q[a])), out[a + 3] = std::max(out[a + 3], float(q[a]));
+                }
+        for (int a = 0; a < 3; ++a) out[a] -= 5.0f, out[a + 3] += 5.0f;
+        return boxInFrustum(planes, out);
+    }
+
     struct Visible {
         std::uint32_t tile;
         double minD, maxD;
@@ -343,11 +391,12 @@ struct MapRenderer::Impl {
     std::vector<Visible> collect(int width, int height, FrameStats& st) {
         const auto& m = pack->manifest();
         const auto planes = frustumPlanes(camera.viewProjection(double(width) / height));
+        const Bend bd = bend();
         std::vector<Visible> out;
         for (std::uint32_t i = 0; i < m.tiles.size(); ++i) {
             const pack::TileEntry& t = m.tiles[i];
             if (t.loa == pack::kTerrainLoa || t.loa >= m.loas.size()) continue;
-            if (!boxInFrustum(planes, t.boundsM)) continue;
+            if (!bentBoxInFrustum(planes, t.boundsM, bd)) continue;
             // Feature distances are measured to ground centres inside the tile's footprint.
             const glm::dvec3 e = camera.eyeEnu;
             const glm::dvec3 nearest(std::clamp(e.x, double(t.boundsM[0]), double(t.boundsM[3])),
@@ -492,6 +541,7 @@ Result<std::unique_ptr<MapRenderer>> MapRenderer::create(std::shared_ptr<const p
     impl->landmarkUbo = gl::Buffer(GL_UNIFORM_BUFFER);
     impl->uploadFeatures();
     impl->cache = std::make_unique<TileCache>(impl->pack, options.decodeThreads);
+    impl->options.view = options.view; // the initial mode does not animate
     std::unique_ptr<MapRenderer> r(new MapRenderer(std::move(impl)));
     if (auto s = r->setOptions(options); !s) return tl::unexpected(s.error());
     // Default camera frames the whole pack.
@@ -511,6 +561,15 @@ Result<void> MapRenderer::setOptions(const MapOptions& o) {
                 return fail(ErrorCode::InvalidArgument, "LOA range overrides must be ordered d_start <= ... <= d_end");
     }
     if (o.decodeThreads < 1 || o.maxUploadsPerFrame < 1) return fail(ErrorCode::InvalidArgument, "thread and upload counts must be >= 1");
+    if ((o.focusDistanceM && !(*o.focusDistanceM >= 0.0)) || (o.bendRadiusM && !(*o.bendRadiusM > 1.0)) ||
+        (o.bendAngleDeg && !(*o.bendAngleDeg >= 0.0 && *o.bendAngleDeg <= 180.0)) || !(o.viewTransitionSeconds >= 0.0))
+        return fail(ErrorCode::InvalidArgument, "view options: focus >= 0, radius > 1 m, angle 0..180 deg, transition >= 0 s");
+    if (o.view != mImpl->options.view && mImpl->features) {
+        // Switching modes animates from the bend in effect now.
+        mImpl->bendFrom = mImpl->bend();
+        mImpl->viewSwitch = std::chrono::steady_clock::now();
+        mImpl->animating = true;
+    }
     if (o.maxLandmarks < 0 || o.maxLandmarks > kMaxLandmarks)
         return fail(ErrorCode::InvalidArgument, "maxLandmarks must be 0..64");
     if (!(o.zeta > 1.0f) || !(o.epsilonFraction >= 0.0f && o.epsilonFraction <= 0.5f) || !(o.breathing >= 0.0f && o.breathing < 1.0f) ||
@@ -527,6 +586,7 @@ const Camera& MapRenderer::camera() const noexcept { return mImpl->camera; }
 void MapRenderer::setTileErrorCallback(TileErrorCallback cb) { mImpl->cache->setErrorCallback(std::move(cb)); }
 const pack::Manifest& MapRenderer::manifest() const noexcept { return mImpl->pack->manifest(); }
 const std::vector<LandmarkState>& MapRenderer::activeLandmarks() const noexcept { return mImpl->active; }
+Bend MapRenderer::currentBend() const { return mImpl->bend(); }
 std::array<float, 4> MapRenderer::loaRange(std::uint32_t loa) const { return mImpl->range(loa); }
 
 FrameStats MapRenderer::render(int width, int height) { return mImpl->renderColour(width, height); }

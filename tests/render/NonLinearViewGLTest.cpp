@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: MIT
+// Non-linear views on the GPU: GLSL agrees with C++, bird's-eye rows, pedestrian foreshortening,
+// culling and picking with bent bounds.
+#include "RenderHarness.h"
+#include "TestPacks.h"
+
+#include "gl/Interface.h"
+#include "gl/Objects.h"
+
+#include <loamap/MapRenderer.h>
+#include <loamap/shaders/bend_probe.h>
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <limits>
+#include <random>
+
+using namespace loamap;
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::max();
+
+std::uint32_t idAt(const std::vector<std::uint8_t>& ids, int w, int x, int y) {
+    const std::uint8_t* p = ids.data() + (std::size_t(y) * w + x) * 4;
+    return (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
+}
+
+struct Extent {
+    int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1, pixels = 0;
+    int width() const { return x1 - x0 + 1; }
+    int height() const { return y1 - y0 + 1; }
+};
+
+Extent extentOf(const std::vector<std::uint8_t>& ids, int w, int h, std::uint32_t id) {
+    Extent e;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (idAt(ids, w, x, y) == id) {
+                e.x0 = std::min(e.x0, x), e.x1 = std::max(e.x1, x), e.y0 = std::min(e.y0, y), e.y1 = std::max(e.y1, y);
+                ++e.pixels;
+            }
+    return e;
+}
+
+// A tall tagged tower 1 km north of the origin, an 80 m flat square (water) about 1 km north
+// at x = 350, and a small building at the origin; every item in its own tile, so culling is
+// per item.
+std::shared_ptr<const pack::PackReader> viewPack() {
+    prep::OsmData d;
+    d.boundsM = {-400, -600, 400, 1400};
+    prep::Building tower = test::rectBuilding(1, -10, 990, 10, 1010, 80);
+    tower.taggedLandmark = true;
+    tower.tagClass = 2;
+    d.buildings = {tower, test::rectBuilding(2, -5, -5, 5, 5, 10)};
+    prep::Area water;
+    water.osmId = 3;
+    water.cls = prep::AreaClass::Water;
+    water.polygon.outer = {{310, 950}, {390, 950}, {390, 1030}, {310, 1030}};
+    d.boundsM[2] = 500;
+    d.areas.push_back(water);
+    prep::Settings s;
+    s.maxTileTriangles = 1;
+    return test::packFrom(d, s);
+}
+
+std::uint32_t featureOfKind(const pack::Manifest& m, pack::FeatureKind k) {
+    for (const auto& f : m.features)
+        if (f.kind == k) return f.id;
+    return 0;
+}
+
+MapOptions baseOptions(ViewMode view) {
+    MapOptions o;
+    o.view = view;
+    o.viewTransitionSeconds = 0.0;
+    o.loaRangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}};
+    return o;
+}
+
+} // namespace
+
+TEST(NonLinearViewGLTest, GlslBendAgreesWithCpp) {
+    tools::Headless* h = test::sharedHeadless(8, 8);
+    ASSERT_NE(h, nullptr);
+    auto prog = gl::Program::build(shaders::bend_probe::kName, shaders::bend_probe::kVertex, shaders::bend_probe::kFragment,
+                                   {"v_bent", "v_bentNormal"});
+    ASSERT_TRUE(prog) << prog.error().describe();
+    for (ViewMode mode : {ViewMode::BirdsEye, ViewMode::Pedestrian}) {
+        const Camera cam = Camera::lookAt(glm::dvec3(30.0, 40.0, 0.0), 600.0, 25.0, 35.0);
+        const Bend b = bendFor(cam, mode);
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<float> xy(-1500.0f, 1500.0f), z(0.0f, 120.0f);
+        std::vector<float> in; // position, normal
+        const int n = 2000;
+        for (int i = 0; i < n; ++i) {
+            const glm::vec3 nrm = glm::normalize(glm::vec3(xy(rng), xy(rng), std::abs(xy(rng)) + 1.0f));
+            for (float v : {xy(rng), xy(rng), z(rng), nrm.x, nrm.y, nrm.z}) in.push_back(v);
+        }
+        gl::Buffer src(GL_ARRAY_BUFFER);
+        gl::VertexArray vao;
+        src.setData(in.data(), in.size() * sizeof(float));
+        vao.attribute(src, gl::kAttrPosition, 3, GL_FLOAT, false, 24, 0);
+        vao.attribute(src, gl::kAttrNormal, 3, GL_FLOAT, false, 24, 12);
+        gl::Buffer out(GL_TRANSFORM_FEEDBACK_BUFFER);
+        out.setData(nullptr, std::size_t(n) * 6 * sizeof(float), GL_STATIC_READ);
+        prog->use();
+        glUniform1i(prog->uniform("u_bendEnabled"), 1);
+        glUniform3f(prog->uniform("u_bendOrigin"), float(b.originEnu.x), float(b.originEnu.y), float(b.originEnu.z));
+        glUniform3f(prog->uniform("u_bendForward"), float(b.forwardEnu.x), float(b.forwardEnu.y), float(b.forwardEnu.z));
+        glUniform4f(prog->uniform("u_bendParams"), float(b.s0M), float(b.radiusM), float(b.angleRad), float(b.sigma));
+        vao.bind();
+        glEnable(GL_RASTERIZER_DISCARD);
+        glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, out.id());
+        glBeginTransformFeedback(GL_POINTS);
+        glDrawArrays(GL_POINTS, 0, n);
+        glEndTransformFeedback();
+        glDisable(GL_RASTERIZER_DISCARD);
+        const auto* got = static_cast<const float*>(
+            glMapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(std::size_t(n) * 6 * sizeof(float)), GL_MAP_READ_BIT));
+        ASSERT_NE(got, nullptr);
+        double worst = 0.0, worstNormal = 0.0;
+        int bent = 0;
+        for (int i = 0; i < n; ++i) {
+            const glm::dvec3 p(in[i * 6], in[i * 6 + 1], in[i * 6 + 2]);
+            const glm::dvec3 want = bendPoint(b, p);
+            const glm::dvec3 wantN = bendNormal(b, p, glm::dvec3(in[i * 6 + 3], in[i * 6 + 4], in[i * 6 + 5]));
+            worst = std::max(worst, glm::distance(want, glm::dvec3(got[i * 6], got[i * 6 + 1], got[i * 6 + 2])));
+            worstNormal = std::max(worstNormal, glm::distance(wantN, glm::dvec3(got[i * 6 + 3], got[i * 6 + 4], got[i * 6 + 5])));
+            bent += glm::distance(want, p) > 1.0 ? 1 : 0;
+        }
+        glUnmapBuffer(GL_TRANSFORM_FEEDBACK_BUFFER);
+        glBindVertexArray(0);
+        EXPECT_GT(bent, n / 4);
+        // 1e-4 m is the bar; float32 at 1.5 km resolves 1.2e-4 m, so points this far
+        // need a little more: the bound is 1e-4 m plus two float ulps of the coordinates.
+        EXPECT_LT(worst, 1e-4 + 2.0 * 1500.0 * 1.2e-7) << (mode == ViewMode::BirdsEye ? "bird's-eye" : "pedestrian");
+        EXPECT_LT(worstNormal, 1e-5);
+    }
+}
+
+TEST(NonLinearViewGLTest, BirdsEyeShowsTheFarTowerWhereTheMathSaysAndPicksIt) {
+    constexpr int W = 320, H = 240;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    auto pack = viewPack();
+    const std::uint32_t towerId = pack->manifest().landmarks.at(0).featureId;
+    MapOptions o = baseOptions(ViewMode::BirdsEye);
+    auto map = MapRenderer::create(pack, o);
+    ASSERT_TRUE(map);
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0, 0.0, 0.0), 500.0, 50.0, 0.0);
+    (*map)->setCamera(cam);
+    const auto ids = (*map)->renderIds(W, H);
+    const Extent e = extentOf(ids, W, H, towerId);
+    ASSERT_GT(e.pixels, 20) << "the bent far tower must be visible";
+    // Prediction: the tower's top corners, enhanced as the renderer did, then bent.
+    const Bend b = (*map)->currentBend();
+    ASSERT_TRUE(b.active());
+    float s = 1.0f;
+    glm::vec2 off(0.0f), c0(0.0f, 1000.0f);
+    for (const auto& l : (*map)->activeLandmarks())
+        if (l.featureId == towerId) s = l.scale, off = l.offsetM, c0 = l.centreEnu;
+    double top = 1e9;
+    for (double dx : {-10.0, 10.0})
+        for (double dy : {-10.0, 10.0}) {
+            const glm::dvec3 corner(c0.x + off.x + s * dx, c0.y + off.y + s * dy, 80.0 * s);
+            top = std::min(top, cam.projectToPixel(bendPoint(b, corner), W, H).y);
+        }
+    EXPECT_NEAR(e.y0, std::ceil(top - 0.5), 2.0);
+    // In the upper part of the screen, as a skyline.
+    EXPECT_LT(e.y0, H / 2);
+    // Picking at the middle of what is drawn returns the tower.
+    EXPECT_EQ((*map)->pick((e.x0 + e.x1) / 2, (e.y0 + e.y1) / 2, W, H), towerId);
+}
+
+TEST(NonLinearViewGLTest, BentGeometryIsNotCulledAndPerspectiveDoesNotShowIt) {
+    constexpr int W = 320, H = 240;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    auto pack = viewPack();
+    const std::uint32_t towerId = pack->manifest().landmarks.at(0).featureId;
+    // Pitch 40: the top edge of the view looks 17.5 degrees down; the tower top, 1 km ahead,
+    // is only ~11 degrees down, so in perspective it is above the picture (its tile culled).
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 500.0, 40.0, 0.0);
+    auto persp = MapRenderer::create(pack, baseOptions(ViewMode::Perspective));
+    ASSERT_TRUE(persp);
+    (*persp)->setCamera(cam);
+    EXPECT_EQ(extentOf((*persp)->renderIds(W, H), W, H, towerId).pixels, 0) << "above the top edge in perspective";
+    auto bird = MapRenderer::create(pack, baseOptions(ViewMode::BirdsEye));
+    ASSERT_TRUE(bird);
+    (*bird)->setCamera(cam);
+    EXPECT_GT(extentOf((*bird)->renderIds(W, H), W, H, towerId).pixels, 50) << "bent into view, so not culled";
+}
+
+TEST(NonLinearViewGLTest, PedestrianShowsTheFarAreaFromAbove) {
+    constexpr int W = 320, H = 240;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    auto pack = viewPack();
+    const std::uint32_t waterId = featureOfKind(pack->manifest(), pack::FeatureKind::Water);
+    // Low, nearly horizontal view: the far square is a thin sliver in perspective.
+    const Camera cam = Camera::lookAt(glm::dvec3(350.0, 700.0, 0.0), 250.0, 10.0, 0.0);
+    double ratio[2] = {0, 0};
+    int i = 0;
+    for (ViewMode mode : {ViewMode::Perspective, ViewMode::Pedestrian}) {
+        MapOptions o = baseOptions(mode);
+        auto map = MapRenderer::create(pack, o);
+        ASSERT_TRUE(map);
+        (*map)->setCamera(cam);
+        const Extent e = extentOf((*map)->renderIds(W, H), W, H, waterId);
+        ASSERT_GT(e.pixels, 10);
+        ratio[i++] = double(e.height()) / e.width();
+    }
+    // A square seen from above has height/width ~1 on screen. In perspective it lies ~500 m
+    // ahead of an eye 43 m up: ~0.08. Pedestrian tilts it towards the camera near the end of
+    // the arc (45-60 degrees): ~0.65 predicted.
+    EXPECT_LT(ratio[0], 0.2);
+    EXPECT_GT(ratio[1], 0.5);
+    EXPECT_GT(ratio[1], 5.0 * ratio[0]);
+}
+
+TEST(NonLinearViewGLTest, SwitchingModesAnimates) {
+    tools::Headless* h = test::sharedHeadless(16, 16);
+    ASSERT_NE(h, nullptr);
+    MapOptions o = baseOptions(ViewMode::Perspective);
+    o.viewTransitionSeconds = 10.0; // long: the test samples the start of the animation
+    auto map = MapRenderer::create(viewPack(), o);
+    ASSERT_TRUE(map);
+    (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 500.0, 30.0, 0.0));
+    EXPECT_FALSE((*map)->currentBend().active());
+    o.view = ViewMode::BirdsEye;
+    ASSERT_TRUE((*map)->setOptions(o));
+    const double target = bendFor((*map)->camera(), ViewMode::BirdsEye).angleRad;
+    const double now = (*map)->currentBend().angleRad;
+    EXPECT_LT(now, 0.05 * target) << "a mode switch must not jump";
+}
