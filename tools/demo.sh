@@ -31,7 +31,11 @@ for mode in alpha vertical; do
 done
 # 3. The id buffer of the mid view (RGB = feature id, as in loamap-inspect --json).
 "$render" "$pack" --look-at 0,0 --distance 1000 --pitch 45 --heading 20 -o "$out/monaco_mid_alpha.png" --ids "$out/monaco_mid_ids.png"
-# 4. A short fly-through: an orbit in 12 frames.
+# 4. Non-linear views side by side: perspective | bird's-eye | pedestrian, with (top) and
+#    without (bottom) landmark enhancement.
+"$render" "$pack" --look-at 0,0 --distance 900 --pitch 35 --heading 20 --width 480 --height 360 --sheet -o "$out/monaco_views.png"
+"$render" "$pack" --look-at 0,0 --distance 700 --pitch 12 --heading 20 --width 480 --height 360 --sheet -o "$out/monaco_views_street.png"
+# 5. A short fly-through: an orbit in 12 frames.
 mkdir -p "$out/orbit"
 "$render" "$pack" --look-at 0,0 --distance 900 --pitch 45 --path orbit --frames 12 --width 640 --height 480 -o "$out/orbit/frame.png"
 "$render" box --width 640 --height 480 -o "$out/box.png"

@@ -31,6 +31,8 @@ constexpr const char* kUsage =
     "  --heading 0 = north, clockwise. Defaults frame the whole pack.\n"
     "  --loa N     draw only LOA N at every distance (0 = the buildings)\n"
     "  --ids F     also write the id buffer: RGB = 24-bit feature id (R high byte), 0 = nothing\n"
+    "  --sheet     one picture: perspective | bird's-eye | pedestrian (columns), landmark\n"
+    "              enhancement on (top row) and off (bottom row), each W x H\n"
     "  --path F    fly-through: F holds one 'X Y DISTANCE PITCH HEADING' per line ('orbit':\n"
     "              --frames views around the look-at point); writes OUT_0000.png, ...\n";
 
@@ -68,7 +70,7 @@ std::string numbered(const std::string& output, int i) {
 
 Result<int> run(int argc, char** argv) {
     auto args = tools::Args::parse(argc, argv, tools::withViewOptions({"output", "ids", "path", "frames"}),
-                                   tools::withViewFlags({"help"}));
+                                   tools::withViewFlags({"help", "sheet"}));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
@@ -113,6 +115,33 @@ Result<int> run(int argc, char** argv) {
         });
     } else {
         headless->renderer->addMesh(builtin);
+    }
+    if (args->has("sheet")) {
+        if (!map) return fail(ErrorCode::InvalidArgument, "--sheet needs a pack");
+        const int W = view->width, H = view->height;
+        tools::Image sheet{3 * W, 2 * H, std::vector<std::uint8_t>(std::size_t(6) * W * H * 4, 0)};
+        int col = 0;
+        for (ViewMode mode : {ViewMode::Perspective, ViewMode::BirdsEye, ViewMode::Pedestrian}) {
+            for (int row = 0; row < 2; ++row) {
+                MapOptions o = view->options;
+                o.view = mode;
+                o.viewTransitionSeconds = 0.0;
+                o.landmarks = row == 0;
+                auto m = MapRenderer::create(pack, o);
+                if (!m) return tl::unexpected(m.error());
+                (*m)->setCamera(cameras.front());
+                headless->context.bindTarget();
+                (*m)->renderComplete(W, H);
+                const auto px = headless->context.readRgba();
+                for (int y = 0; y < H; ++y)
+                    std::copy_n(px.data() + std::size_t(y) * W * 4, std::size_t(W) * 4,
+                                sheet.rgba.data() + (std::size_t(row * H + y) * 3 * W + std::size_t(col) * W) * 4);
+            }
+            ++col;
+        }
+        if (auto w = tools::writePng(*output, sheet); !w) return tl::unexpected(w.error());
+        std::fprintf(stderr, "loamap-render: view sheet -> %s\n", output->c_str());
+        return badTiles ? fail(ErrorCode::Checksum, "bad tiles were skipped", input) : Result<int>(0);
     }
     for (std::size_t i = 0; i < cameras.size(); ++i) {
         const std::string out = cameras.size() > 1 ? numbered(*output, int(i)) : *output;
