@@ -27,6 +27,7 @@ add_library(loamap_runtime
     src/scene/Geodesy.cpp
     src/scene/Mesh.cpp
     src/scene/TileCache.cpp
+    src/terrain/StepTessellator.cpp
     src/scene/TileDecoder.cpp
     src/scene/TestScenes.cpp
 )

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(loamap_unit_tests
     unit/ArgsTest.cpp
     unit/CameraTest.cpp
+    unit/IsocontourTest.cpp
     unit/LandmarksTest.cpp
     unit/MeshTest.cpp
     unit/NonLinearViewTest.cpp
@@ -12,6 +13,7 @@ add_executable(loamap_unit_tests
 )
 target_include_directories(loamap_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime/src
                                                      ${CMAKE_SOURCE_DIR}/shaders_es)
+target_compile_definitions(loamap_unit_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(loamap_unit_tests PRIVATE loamap_runtime loamap_tools_common
                                                 PkgConfig::GLESV2 GTest::gtest_main)
 loamap_apply_policy(loamap_unit_tests)

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: MIT
+#include <loamap/Isocontours.h>
+
+#include <algorithm>
+#include <cmath>
+#include <future>
+
+namespace loamap {
+
+double Isovalues::quantize(double z) const { return baseM + std::floor((z - baseM) / stepM) * stepM; }
+
+Isovalues isovaluesForLevels(double minM, double maxM, int levels) {
+    Isovalues iso;
+    iso.baseM = minM;
+    iso.stepM = std::max(1e-3, (maxM - minM) / std::max(1, levels));
+    return iso;
+}
+
+namespace {
+
+struct Builder {
+    std::span<const glm::vec3> p;
+    const Isovalues& iso;
+    SteppedMesh out;
+
+    // The point where edge (a, b) meets height l, computed from the lower-indexed vertex so
+    // both triangles sharing the edge get the same bits. A vertex exactly on the isovalue
+    // counts as above it (symbolic perturbation); to keep that topology in the geometry too,
+    // the crossing stays a hair (1e-3 of the edge) off the vertex. Otherwise two isoline
+    // strands touching at such a vertex would share one vertical wall edge four ways.
+    glm::vec3 crossing(std::uint32_t a, std::uint32_t b, double l) const {
+        if (a > b) std::swap(a, b);
+        const glm::dvec3 pa(p[a]), pb(p[b]);
+        const double dz = pb.z - pa.z;
+        constexpr double kOff = 1e-3;
+        const double t = dz != 0.0 ? std::clamp((l - pa.z) / dz, kOff, 1.0 - kOff) : 0.5;
+        const glm::dvec3 q = pa + (pb - pa) * t;
+        return glm::vec3(float(q.x), float(q.y), float(l));
+    }
+
+    static bool above(double z, double l) { return z >= l; } // on the isovalue counts as above
+
+    void emitTriangle(const StepVertex& a, const StepVertex& b, const StepVertex& c) {
+        const auto base = static_cast<std::uint32_t>(out.vertices.size());
+        out.vertices.push_back(a);
+        out.vertices.push_back(b);
+        out.vertices.push_back(c);
+        for (std::uint32_t i = 0; i < 3; ++i) out.indices.push_back(base + i);
+    }
+
+    void triangle(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+        const std::uint32_t v[3] = {i0, i1, i2};
+        const glm::vec3 P[3] = {p[i0], p[i1], p[i2]};
+        // Counter-clockwise from above, so treads face up (degenerate triangles add nothing).
+        const double orient = double(P[1].x - P[0].x) * (P[2].y - P[0].y) - double(P[1].y - P[0].y) * (P[2].x - P[0].x);
+        if (orient == 0.0) return;
+        const std::uint32_t* tri = v;
+        std::uint32_t flipped[3] = {i0, i2, i1};
+        if (orient < 0.0) tri = flipped;
+        const double z[3] = {p[tri[0]].z, p[tri[1]].z, p[tri[2]].z};
+        const double zmin = std::min({z[0], z[1], z[2]}), zmax = std::max({z[0], z[1], z[2]});
+        const double s = iso.stepM;
+        const long long k0 = std::llround(std::floor((zmin - iso.baseM) / s));
+        const long long k1 = std::llround(std::floor((zmax - iso.baseM) / s));
+        // Treads: band [l, l + s) of every level from q(zmin) to q(zmax).
+        for (long long k = k0; k <= k1; ++k) {
+            // Every isovalue comes from the same expression base + k s, so the same level gives
+            // the same bits in a tread, its neighbour band and the wall between them.
+            const double lo = iso.baseM + double(k) * s, hi = iso.baseM + double(k + 1) * s;
+            StepVertex poly[8];
+            int n = 0;
+            auto push = [&](glm::vec3 pos) {
+                if (n > 0 && poly[n - 1].positionEnu.x == pos.x && poly[n - 1].positionEnu.y == pos.y) return;
+                poly[n++] = StepVertex{pos, float(lo), glm::vec3(0, 0, 1)};
+            };
+            for (int e = 0; e < 3; ++e) {
+                const int a = e, b = (e + 1) % 3;
+                if (above(z[a], lo) && !above(z[a], hi)) push(p[tri[a]]);
+                // Crossings of lo and hi on a -> b, in the order met from a.
+                double ts[2];
+                double ls[2];
+                int m = 0;
+                for (double l : {lo, hi}) {
+                    if (above(z[a], l) != above(z[b], l)) {
+                        ts[m] = (l - z[a]) / (z[b] - z[a]);
+                        ls[m++] = l;
+                    }
+                }
+                if (m == 2 && ts[1] < ts[0]) std::swap(ts[0], ts[1]), std::swap(ls[0], ls[1]);
+                for (int q = 0; q < m; ++q) push(crossing(tri[a], tri[b], ls[q]));
+            }
+            if (n > 1 && poly[0].positionEnu.x == poly[n - 1].positionEnu.x && poly[0].positionEnu.y == poly[n - 1].positionEnu.y) --n;
+            if (n < 3) continue;
+            for (int q = 1; q + 1 < n; ++q) {
+                // Skip slivers of zero area (collinear points along an edge).
+                const glm::vec3 &A = poly[0].positionEnu, &B = poly[q].positionEnu, &C = poly[q + 1].positionEnu;
+                const double area = double(B.x - A.x) * (C.y - A.y) - double(B.y - A.y) * (C.x - A.x);
+                if (area == 0.0) continue;
+                emitTriangle(poly[0], poly[q], poly[q + 1]);
+                out.treadTriangles++;
+            }
+        }
+        // Walls: every isoline l with zmin < l <= zmax crosses two edges.
+        for (long long k = k0 + 1; k <= k1; ++k) {
+            const double l = iso.baseM + double(k) * s;
+            glm::vec3 pts[2];
+            int m = 0;
+            int lowEdge = -1;
+            for (int e = 0; e < 3 && m < 2; ++e) {
+                const int a = e, b = (e + 1) % 3;
+                if (above(z[a], l) != above(z[b], l)) {
+                    pts[m++] = crossing(tri[a], tri[b], l);
+                    if (lowEdge < 0) lowEdge = above(z[a], l) ? b : a;
+                }
+            }
+            if (m < 2 || (pts[0].x == pts[1].x && pts[0].y == pts[1].y)) continue;
+            // Face the wall towards the lower side (the vertex below the isoline).
+            glm::vec3 a = pts[0], b = pts[1];
+            const glm::vec2 dir(b.x - a.x, b.y - a.y);
+            glm::vec2 nrm = glm::normalize(glm::vec2(dir.y, -dir.x));
+            const glm::vec3 low = p[tri[lowEdge]];
+            if (glm::dot(nrm, glm::vec2(low.x - a.x, low.y - a.y)) < 0.0f) {
+                std::swap(a, b);
+                nrm = -nrm;
+            }
+            const float qLow = float(iso.baseM + double(k - 1) * s), qHigh = float(l);
+            const glm::vec3 n3(nrm, 0.0f);
+            // Quad a-b at the bottom, b-a at the top; wound so its front faces `nrm`.
+            const StepVertex a0{a, qLow, n3}, b0{b, qLow, n3}, b1{b, qHigh, n3}, a1{a, qHigh, n3};
+            emitTriangle(a0, b0, b1);
+            emitTriangle(a0, b1, a1);
+            out.wallTriangles += 2;
+        }
+    }
+};
+
+} // namespace
+
+SteppedMesh tessellateSteps(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
+                            const Isovalues& iso, int threads) {
+    const std::size_t triangles = indices.size() / 3;
+    const std::size_t parts = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1, std::max<std::size_t>(1, triangles / 4096));
+    auto run = [&](std::size_t begin, std::size_t end) {
+        Builder b{positions, iso, {}};
+        for (std::size_t t = begin; t < end; ++t) {
+            const std::uint32_t i0 = indices[t * 3], i1 = indices[t * 3 + 1], i2 = indices[t * 3 + 2];
+            if (i0 >= positions.size() || i1 >= positions.size() || i2 >= positions.size()) continue;
+            b.triangle(i0, i1, i2);
+        }
+        return std::move(b.out);
+    };
+    if (parts == 1) return run(0, triangles);
+    std::vector<std::future<SteppedMesh>> jobs;
+    for (std::size_t k = 0; k < parts; ++k)
+        jobs.push_back(std::async(std::launch::async, run, triangles * k / parts, triangles * (k + 1) / parts));
+    SteppedMesh all;
+    for (auto& j : jobs) {
+        SteppedMesh m = j.get();
+        const auto base = static_cast<std::uint32_t>(all.vertices.size());
+        all.vertices.insert(all.vertices.end(), m.vertices.begin(), m.vertices.end());
+        for (auto i : m.indices) all.indices.push_back(base + i);
+        all.treadTriangles += m.treadTriangles;
+        all.wallTriangles += m.wallTriangles;
+    }
+    return all;
+}
+
+} // namespace loamap
