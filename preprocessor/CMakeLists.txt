@@ -12,10 +12,12 @@ add_library(loamap_preprocessor STATIC
     src/generalize.cpp
     src/geometry.cpp
     src/io/LocalFrame.cpp
+    src/io/DemReader.cpp
     src/io/OsmReader.cpp
     src/landmarks.cpp
     src/pipeline.cpp
     src/scene.cpp
+    src/terrain.cpp
     src/tiles.cpp
     $<TARGET_OBJECTS:loamap_prep_cgal>
 )
@@ -23,7 +25,7 @@ add_library(loamap::preprocessor ALIAS loamap_preprocessor)
 target_include_directories(loamap_preprocessor PUBLIC src ${OSMIUM_INCLUDE_DIR})
 target_link_libraries(loamap_preprocessor
     PUBLIC loamap_format glm::glm
-    PRIVATE CGAL::CGAL PkgConfig::GEOGRAPHICLIB PkgConfig::POLYCLIPPING draco::draco TinyGLTF::TinyGLTF
+    PRIVATE CGAL::CGAL PkgConfig::GEOGRAPHICLIB PkgConfig::POLYCLIPPING GDAL::GDAL draco::draco TinyGLTF::TinyGLTF
             ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT ${LZ4_LIBRARY} Threads::Threads)
 loamap_apply_policy(loamap_preprocessor)
 

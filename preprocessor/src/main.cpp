@@ -19,7 +19,9 @@ using namespace loamap;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: loamap-pack INPUT.osm.pbf -o OUT.loapack [options]\n"
+    "usage: loamap-pack [INPUT.osm.pbf] [--dem DEM] -o OUT.loapack [options]\n"
+    "  --dem FILE                   terrain from a DEM (GeoTIFF, SRTM .hgt, ESRI ASCII, any CRS)\n"
+    "  --terrain-spacing M          terrain grid spacing in metres (30)\n"
     "  --bbox LON0,LAT0,LON1,LAT1   clip to a geographic box\n"
     "  --k K                        landmark threshold |h - mean| > K sigma (1.5)\n"
     "  --opening-radius M           morphological opening radius (3)\n"
@@ -60,14 +62,16 @@ Result<int> run(int argc, char** argv) {
     auto args = tools::Args::parse(argc, argv,
                                    {"output", "bbox", "k", "opening-radius", "built-up-threshold", "closing-radius",
                                     "default-height", "landmarks-file", "legible-px", "max-tile-triangles",
-                                    "quantization", "report", "half-widths"},
+                                    "quantization", "report", "half-widths", "dem", "terrain-spacing"},
                                    {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
         return 0;
     }
-    if (args->positionals().size() != 1) return fail(ErrorCode::InvalidArgument, std::string("expected one input file\n") + kUsage);
+    if (args->positionals().size() > 1 || (args->positionals().empty() && !args->has("dem")))
+        return fail(ErrorCode::InvalidArgument, std::string("expected one OSM file and/or --dem\n") + kUsage);
+    const std::string input = args->positionals().empty() ? std::string() : args->positionals()[0];
     auto output = args->get("output");
     if (!output || output->empty()) return fail(ErrorCode::InvalidArgument, "missing -o OUT.loapack");
     prep::Settings s;
@@ -104,6 +108,13 @@ Result<int> run(int argc, char** argv) {
             s.halfWidthM[i] = (*w)[i];
         }
     }
+    if (auto dem = args->get("dem")) s.demPath = *dem;
+    {
+        auto sp = args->number("terrain-spacing", s.terrainSpacingM);
+        if (!sp) return tl::unexpected(sp.error());
+        if (*sp < 1.0 || *sp > 10000.0) return fail(ErrorCode::InvalidArgument, "--terrain-spacing must be 1..10000 m");
+        s.terrainSpacingM = *sp;
+    }
     if (auto f = args->get("landmarks-file")) {
         auto ids = readIdList(*f);
         if (!ids) return tl::unexpected(ids.error());
@@ -124,10 +135,10 @@ Result<int> run(int argc, char** argv) {
             if (fraction >= 1.0) std::fputc('\n', stderr);
         }
     };
-    auto report = prep::buildPack(args->positionals()[0], *output, s, progress);
+    auto report = prep::buildPack(input, *output, s, progress);
     if (!report) return tl::unexpected(report.error());
     const prep::PackReport& r = *report;
-    std::fprintf(stderr, "loamap-pack: %s -> %s\n", args->positionals()[0].c_str(), output->c_str());
+    std::fprintf(stderr, "loamap-pack: %s -> %s\n", (input.empty() ? s.demPath : input).c_str(), output->c_str());
     std::fprintf(stderr, "  buildings read %llu (footprints %zu), defaulted heights %llu\n",
                  (unsigned long long)r.read.buildingsRead, r.buildings, (unsigned long long)r.read.buildingsDefaultedHeight);
     for (const auto& [why, n] : r.read.skipped) std::fprintf(stderr, "  skipped: %s: %llu\n", why.c_str(), (unsigned long long)n);
@@ -142,6 +153,8 @@ Result<int> run(int argc, char** argv) {
     for (std::size_t l = 0; l < r.landmarksPerLevel.size(); ++l)
         std::fprintf(stderr, "  landmarks at level >= %zu: %u\n", l, r.landmarksPerLevel[l]);
     std::fprintf(stderr, "  %u tiles, %.2f MiB\n", r.tiles, double(r.bytes) / (1 << 20));
+    if (r.terrainTiles)
+        std::fprintf(stderr, "  terrain: %u tiles, %zu void samples filled\n", r.terrainTiles, r.terrainVoidsFilled);
     for (const auto& st : r.stages) std::fprintf(stderr, "  %-34s %7.2f s\n", st.name.c_str(), st.seconds);
     if (auto path = args->get("report")) {
         const std::string json = r.toJson();

@@ -98,6 +98,8 @@ struct Settings {
     double fovYDeg = 45.0;
     std::vector<std::int64_t> extraLandmarkIds; ///< from --landmarks-file
     std::uint32_t maxTileTriangles = 60000;
+    std::string demPath;         ///< --dem: terrain from this DEM (empty: none)
+    double terrainSpacingM = 30.0;
     int quantizationBits = 14;
     int threads = 2;
 };

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline.h"
 
+#include "io/LocalFrame.h"
+#include "terrain.h"
+
 #include <loamap/pack/PackWriter.h>
 
 #include <chrono>
@@ -39,7 +42,9 @@ std::array<float, 4> rangeFor(std::size_t k, std::size_t count) {
 
 } // namespace
 
-Result<BuiltPack> buildPackFromData(OsmData data, const Settings& s, const Progress& progress) {
+namespace {
+
+Result<BuiltPack> buildPackImpl(OsmData data, const Settings& s, const Progress& progress, const TerrainGrid* terrain) {
     BuiltPack out;
     PackReport& rep = out.report;
     rep.read = data.stats;
@@ -56,6 +61,7 @@ Result<BuiltPack> buildPackFromData(OsmData data, const Settings& s, const Progr
     {
         Timer t(rep.stages, progress, "geometry");
         scene = buildScene(data, g, s);
+        if (terrain) drapeOnTerrain(scene, *terrain);
     }
     TileSet tiles;
     {
@@ -71,6 +77,30 @@ Result<BuiltPack> buildPackFromData(OsmData data, const Settings& s, const Progr
             if (progress) progress("tiles (Draco + glTF)", double(loa + 1) / double(scene.items.size()));
             out.manifest.loas.push_back(info);
         }
+    }
+    if (terrain) {
+        Timer t(rep.stages, progress, "terrain tiles");
+        const std::uint32_t next = scene.features.empty() ? 1 : scene.features.back().id + 1;
+        for (std::uint32_t k = 0; k < 2; ++k) {
+            pack::Feature f;
+            f.id = next + k;
+            f.kind = pack::FeatureKind::Terrain;
+            f.styleClass = std::uint8_t(k); // 1 = skirt
+            f.boundsM = {float(terrain->x0), float(terrain->y0), float(terrain->x0 + (terrain->nx - 1) * terrain->spacingM),
+                         float(terrain->y0 + (terrain->ny - 1) * terrain->spacingM)};
+            f.heightM = terrain->maxM;
+            f.baseM = terrain->minM;
+            scene.features.push_back(f);
+        }
+        auto added = tileTerrain(*terrain, next, next + 1, s, tiles);
+        if (!added) return tl::unexpected(added.error());
+        out.manifest.terrain.present = true;
+        out.manifest.terrain.minM = terrain->minM;
+        out.manifest.terrain.maxM = terrain->maxM;
+        out.manifest.terrain.boundsM = scene.features.back().boundsM;
+        out.manifest.terrain.tileCount = *added;
+        rep.terrainTiles = *added;
+        rep.terrainVoidsFilled = terrain->voidsFilled;
     }
     out.manifest.origin.latDeg = data.originLatDeg;
     out.manifest.origin.lonDeg = data.originLonDeg;
@@ -98,17 +128,55 @@ Result<BuiltPack> buildPackFromData(OsmData data, const Settings& s, const Progr
     return out;
 }
 
+} // namespace
+
+Result<BuiltPack> buildPackFromData(OsmData data, const Settings& s, const Progress& progress) {
+    return buildPackImpl(std::move(data), s, progress, nullptr);
+}
+
+Result<BuiltPack> buildPackWithTerrain(OsmData data, const Settings& s, const Progress& progress) {
+    if (s.demPath.empty()) return buildPackImpl(std::move(data), s, progress, nullptr);
+    std::vector<StageTime> times;
+    TerrainGrid grid;
+    {
+        Timer t(times, progress, "read DEM");
+        const LocalFrame frame(data.originLatDeg, data.originLonDeg);
+        auto g = readDem(s.demPath, frame, data.boundsM, s.terrainSpacingM);
+        if (!g) return tl::unexpected(g.error());
+        grid = std::move(*g);
+    }
+    auto built = buildPackImpl(std::move(data), s, progress, &grid);
+    if (built) built->report.stages.insert(built->report.stages.begin(), times.begin(), times.end());
+    return built;
+}
+
 Result<PackReport> buildPack(const std::string& input, const std::string& output, const Settings& s,
                              const Progress& progress) {
     std::vector<StageTime> readTime;
     OsmData data;
-    {
+    if (!input.empty()) {
         Timer t(readTime, progress, "read OSM");
         auto d = readOsm(input, s);
         if (!d) return tl::unexpected(d.error());
         data = std::move(*d);
+    } else {
+        // Terrain only: the area is the bbox, else the DEM's extent.
+        if (s.demPath.empty()) return fail(ErrorCode::InvalidArgument, "nothing to pack: give an OSM file and/or --dem");
+        std::array<double, 4> box{};
+        if (s.bboxDeg) {
+            box = *s.bboxDeg;
+        } else {
+            auto e = demExtentDeg(s.demPath);
+            if (!e) return tl::unexpected(e.error());
+            box = *e;
+        }
+        data.originLonDeg = 0.5 * (box[0] + box[2]);
+        data.originLatDeg = 0.5 * (box[1] + box[3]);
+        const LocalFrame frame(data.originLatDeg, data.originLonDeg);
+        const glm::dvec2 sw = frame.toLocal(box[0], box[1]), ne = frame.toLocal(box[2], box[3]);
+        data.boundsM = {sw.x, sw.y, ne.x, ne.y};
     }
-    auto built = buildPackFromData(std::move(data), s, progress);
+    auto built = buildPackWithTerrain(std::move(data), s, progress);
     if (!built) return tl::unexpected(built.error());
     {
         Timer t(built->report.stages, progress, "write pack");
@@ -149,7 +217,8 @@ std::string PackReport::toJson() const {
       << ",\n  \"volume_error_before\": " << jsonArray(volumeErrorBefore)
       << ",\n  \"volume_error_after\": " << jsonArray(volumeErrorAfter)
       << ",\n  \"landmarks_per_level\": " << jsonArray(landmarksPerLevel) << ",\n  \"tiles\": " << tiles
-      << ",\n  \"tile_bytes\": " << bytes << ",\n  \"stages_s\": {";
+      << ",\n  \"tile_bytes\": " << bytes << ",\n  \"terrain_tiles\": " << terrainTiles
+      << ",\n  \"terrain_voids_filled\": " << terrainVoidsFilled << ",\n  \"stages_s\": {";
     for (std::size_t i = 0; i < stages.size(); ++i) o << (i ? ", " : "") << jsonString(stages[i].name) << ": " << stages[i].seconds;
     o << "}\n}\n";
     return o.str();

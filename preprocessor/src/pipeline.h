@@ -27,6 +27,8 @@ struct PackReport {
     std::uint32_t tiles = 0;
     std::uint64_t bytes = 0;
     std::size_t buildings = 0;
+    std::uint32_t terrainTiles = 0;
+    std::size_t terrainVoidsFilled = 0;
     std::string toJson() const;
 };
 
@@ -45,5 +47,9 @@ struct BuiltPack {
     PackReport report;
 };
 Result<BuiltPack> buildPackFromData(OsmData data, const Settings& settings, const Progress& progress);
+
+/** Like buildPackFromData, with terrain from `settings.demPath` resampled over the data's
+ *  bounds (an empty OsmData with only boundsM and origin set gives a terrain-only pack). */
+Result<BuiltPack> buildPackWithTerrain(OsmData data, const Settings& settings, const Progress& progress);
 
 } // namespace loamap::prep

@@ -1,6 +1,6 @@
 // Per-feature data (thesis Table 4.2) from the feature texture: two RGBA32F texels per id.
 //   texel 2*id:   centre x, centre y (ENU m), own height (m), height of the generalized item
-//   texel 2*id+1: kind, LOA, last LOA, style class
+//   texel 2*id+1: kind + 16 LOA + 256 last LOA, style class, ground height (m), 0
 // Include-only chunk.
 uniform highp sampler2D u_features;
 
@@ -12,6 +12,7 @@ struct Feature {
     int loa;
     int lastLoa;
     int styleClass;
+    float groundM; // terrain height under the feature (0 without terrain)
 };
 
 Feature loadFeature(uint id) {
@@ -23,9 +24,11 @@ Feature loadFeature(uint id) {
     f.centreEnu = a.xy;
     f.heightM = a.z;
     f.parentHeightM = a.w;
-    f.kind = int(b.x + 0.5);
-    f.loa = int(b.y + 0.5);
-    f.lastLoa = int(b.z + 0.5);
-    f.styleClass = int(b.w + 0.5);
+    int kindLoa = int(b.x + 0.5); // ("packed" is reserved in GLSL ES)
+    f.kind = kindLoa % 16;
+    f.loa = (kindLoa / 16) % 16;
+    f.lastLoa = kindLoa / 256;
+    f.styleClass = int(b.y + 0.5);
+    f.groundM = b.z;
     return f;
 }

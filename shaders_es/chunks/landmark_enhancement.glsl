@@ -15,5 +15,5 @@ vec3 landmarkEnhance(vec3 positionEnu, Feature f, uint featureId, out float clip
     vec4 d = texelFetch(u_deform, ivec2(int(featureId) % width, int(featureId) / width), 0);
     clipCandidate = d.w;
     if (d.z == 1.0 && d.x == 0.0 && d.y == 0.0) return positionEnu;
-    return vec3(f.centreEnu + d.xy + (positionEnu.xy - f.centreEnu) * d.z, positionEnu.z * d.z);
+    return vec3(f.centreEnu + d.xy + (positionEnu.xy - f.centreEnu) * d.z, f.groundM + (positionEnu.z - f.groundM) * d.z);
 }

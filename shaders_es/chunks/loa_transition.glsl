@@ -60,7 +60,7 @@ LoaState loaTransition(vec3 positionEnu, Feature f, vec3 eyeEnu) {
         if (d < r.y) ratio = c;                                   // appearing: grow from the ground
         else if (d > r.z && f.heightM > 0.0)                      // disappearing: shrink to
             ratio = mix(f.parentHeightM, f.heightM, c) / f.heightM; // the generalized item
-        s.positionEnu.z = positionEnu.z * ratio;
+        s.positionEnu.z = f.groundM + (positionEnu.z - f.groundM) * ratio; // relative to the ground
         s.alpha = c > 0.0 ? 1.0 : 0.0;
     } else {
         s.alpha = c;

@@ -5,22 +5,15 @@
 #include "gl/Objects.h"
 #include "render/RenderHarness.h"
 
-#include <loamap/shaders/mesh.h>
+#include <loamap/shaders/all.h>
 
 #include <gtest/gtest.h>
 
 using namespace loamap;
 
 namespace {
-
-struct ProgramSource {
-    std::string_view name, vertex, fragment;
-};
-
-const ProgramSource kPrograms[] = {
-    {shaders::mesh::kName, shaders::mesh::kVertex, shaders::mesh::kFragment},
-};
-
+using shaders::ProgramSource;
+constexpr auto& kPrograms = shaders::kAllPrograms;
 } // namespace
 
 TEST(ShaderProgramsGLTest, AllProgramsCompileAndLink) {

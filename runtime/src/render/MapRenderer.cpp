@@ -143,10 +143,10 @@ struct MapRenderer::Impl {
             a[1] = 0.5f * (f.boundsM[1] + f.boundsM[3]);
             a[2] = f.heightM;
             a[3] = f.generalizesTo ? heightOf(f.generalizesTo) : 0.0f;
-            a[4] = float(f.kind);
-            a[5] = float(f.loa);
-            a[6] = float(f.lastLoa);
-            a[7] = float(f.styleClass);
+            a[4] = float(int(f.kind) + 16 * f.loa + 256 * f.lastLoa); // kinds and LOAs < 16
+            a[5] = float(f.styleClass);
+            a[6] = f.baseM; // ground height under the feature
+            a[7] = 0.0f;
         }
         features = gl::Texture();
         features.image2D(GL_RGBA32F, kFeatureTexWidth, rows, GL_RGBA, GL_FLOAT, data.data());
