@@ -29,6 +29,7 @@ add_executable(loamap_gl_tests
     render/MapRenderGLTest.cpp
     render/LandmarkGLTest.cpp
     render/NonLinearViewGLTest.cpp
+    render/TerrainGLTest.cpp
     render/RenderHarness.cpp
     render/TestPacks.cpp
 )
@@ -79,6 +80,7 @@ add_executable(loamap_prep_tests
     unit/GeodesyTest.cpp
     unit/PackFormatTest.cpp
     unit/RealCityTest.cpp
+    unit/TerrainPackTest.cpp
 )
 target_compile_definitions(loamap_prep_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                      LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")

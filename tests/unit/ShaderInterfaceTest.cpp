@@ -11,6 +11,8 @@ TEST(ShaderInterfaceTest, AttributeLocationsMatch) {
     EXPECT_EQ(loamap::gl::kAttrNormal, LOAMAP_ATTR_NORMAL);
     EXPECT_EQ(loamap::gl::kAttrColor, LOAMAP_ATTR_COLOR);
     EXPECT_EQ(loamap::gl::kAttrFeature, LOAMAP_ATTR_FEATURE);
+    EXPECT_EQ(loamap::gl::kAttrQuantized, LOAMAP_ATTR_QUANTIZED);
+    EXPECT_EQ(loamap::gl::kAttrStepNormal, LOAMAP_ATTR_STEP_NORMAL);
 }
 
 TEST(ShaderInterfaceTest, UniformBlockBindingsMatch) {

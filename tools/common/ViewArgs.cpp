@@ -9,7 +9,8 @@ namespace loamap::tools {
 std::set<std::string> withViewOptions(std::set<std::string> v) {
     v.insert({"width", "height", "look-at", "distance", "pitch", "heading", "transition", "loa", "landmarks",
               "d-start", "max-landmarks", "breathing", "clip-blocks", "view", "bend-angle",
-              "bend-radius", "focus-distance"});
+              "bend-radius", "focus-distance", "terrain", "levels", "step-m", "gamma", "terrain-style",
+              "gamma-mode", "lens", "index-every"});
     return v;
 }
 
@@ -81,6 +82,44 @@ Result<View> parseView(const Args& args, const pack::Manifest* m) {
         auto x = args.number(name, 0.0);
         if (!x) return tl::unexpected(x.error());
         *field = *x;
+    }
+    if (auto t = args.get("terrain")) {
+        if (*t != "smooth" && *t != "stepped") return fail(ErrorCode::InvalidArgument, "--terrain must be smooth or stepped");
+        v.options.terrain = *t == "stepped" ? TerrainMode::Stepped : TerrainMode::Smooth;
+    }
+    if (auto t = args.get("terrain-style")) {
+        if (*t == "shaded") v.options.terrainStyle = TerrainStyle::Shaded;
+        else if (*t == "hypsometric") v.options.terrainStyle = TerrainStyle::Hypsometric;
+        else if (*t == "tinted") v.options.terrainStyle = TerrainStyle::Tinted;
+        else if (*t == "tanaka") v.options.terrainStyle = TerrainStyle::Tanaka;
+        else return fail(ErrorCode::InvalidArgument, "--terrain-style must be shaded, hypsometric, tinted or tanaka");
+    }
+    if (auto t = args.get("gamma-mode")) {
+        if (*t == "global") v.options.gammaMode = GammaMode::Global;
+        else if (*t == "distance") v.options.gammaMode = GammaMode::Distance;
+        else if (*t == "lens") v.options.gammaMode = GammaMode::Lens;
+        else return fail(ErrorCode::InvalidArgument, "--gamma-mode must be global, distance or lens");
+    }
+    auto levels = args.integer("levels", v.options.terrainLevels);
+    if (!levels || *levels < 1 || *levels > 10000) return fail(ErrorCode::InvalidArgument, "--levels must be 1..10000");
+    v.options.terrainLevels = *levels;
+    auto every = args.integer("index-every", v.options.indexEvery);
+    if (!every || *every < 0) return fail(ErrorCode::InvalidArgument, "--index-every must be >= 0");
+    v.options.indexEvery = *every;
+    if (args.has("step-m")) {
+        auto st = args.number("step-m", 0.0);
+        if (!st || *st <= 0.01) return fail(ErrorCode::InvalidArgument, "--step-m must be > 0.01");
+        v.options.terrainStepM = *st;
+    }
+    auto gamma = args.number("gamma", v.options.gamma);
+    if (!gamma || *gamma < 0 || *gamma > 1) return fail(ErrorCode::InvalidArgument, "--gamma must be 0..1");
+    v.options.gamma = *gamma;
+    if (args.has("lens")) {
+        auto l = args.numbers("lens", 3);
+        if (!l) return tl::unexpected(l.error());
+        v.options.lensCentreEnu = glm::dvec2((*l)[0], (*l)[1]);
+        v.options.lensRadiusM = (*l)[2];
+        v.options.gammaMode = GammaMode::Lens;
     }
     auto maxLm = args.integer("max-landmarks", v.options.maxLandmarks);
     if (!maxLm || *maxLm < 0 || *maxLm > 64) return fail(ErrorCode::InvalidArgument, "--max-landmarks must be 0..64");

@@ -26,6 +26,7 @@ struct StepVertex {
     glm::vec3 positionEnu; ///< x, y and the original (smooth) height z at that point
     float quantizedM;      ///< height on the stepped surface
     glm::vec3 normal;      ///< of the stepped surface: up for treads, horizontal for walls
+    glm::vec3 smoothNormal; ///< of the input surface at that point (for γ < 1)
 };
 
 struct SteppedMesh {
@@ -48,6 +49,6 @@ struct SteppedMesh {
  * `threads` > 1 splits the triangles; the output does not depend on it.
  */
 SteppedMesh tessellateSteps(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
-                            const Isovalues& isovalues, int threads = 2);
+                            const Isovalues& isovalues, int threads = 2, std::span<const glm::vec3> normals = {});
 
 } // namespace loamap

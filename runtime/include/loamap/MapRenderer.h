@@ -16,6 +16,11 @@
 
 namespace loamap {
 
+enum class TerrainMode { Smooth, Stepped };
+enum class TerrainStyle { Shaded, Hypsometric, Tinted, Tanaka };
+/** Where γ (smooth 0 .. stepped 1) comes from. */
+enum class GammaMode { Global, Distance, Lens };
+
 /** How LOAs hand over inside their overlap (thesis 3.9.3). */
 enum class TransitionMode {
     Alpha,    ///< transparency blending, alpha = contribution
@@ -56,6 +61,23 @@ struct MapOptions {
     std::optional<double> bendAngleDeg;   ///< α; unset: 60, faded by pitch
     /** Seconds a change of `view` takes to animate (0: immediate). */
     double viewTransitionSeconds = 0.4;
+
+    // Terrain (thesis ch. 5).
+    TerrainMode terrain = TerrainMode::Smooth;
+    int terrainLevels = 10;             ///< isovalues: N levels over the terrain's range ...
+    std::optional<double> terrainStepM; ///< ... or every step metres (wins when set)
+    std::optional<double> isoBaseM;     ///< base height (default: the terrain minimum)
+    int indexEvery = 5;                 ///< every k-th isoline is an index contour (0: none)
+    TerrainStyle terrainStyle = TerrainStyle::Hypsometric;
+    GammaMode gammaMode = GammaMode::Global;
+    double gamma = 1.0;                          ///< global γ
+    double gammaNearM = 500.0, gammaFarM = 3000.0; ///< distance mode: smooth near, stepped far
+    glm::dvec2 lensCentreEnu{0.0};               ///< lens mode: stepped inside the lens
+    double lensRadiusM = 500.0;
+    double lensSoftnessM = 250.0;                 ///< width of the lens's soft edge
+    std::array<glm::vec3, 6> terrainRamp{{{0.36f, 0.55f, 0.36f}, {0.62f, 0.72f, 0.42f}, {0.86f, 0.82f, 0.55f},
+                                          {0.78f, 0.62f, 0.42f}, {0.66f, 0.56f, 0.50f}, {0.95f, 0.95f, 0.95f}}};
+    double terrainPixelError = 3.0; ///< LOD: refine while a cell covers more pixels than this
     int maxUploadsPerFrame = 8;
     glm::vec3 towardsLightEnu{-0.4f, -0.6f, 0.7f};
     float ambient = 0.4f;
@@ -72,6 +94,9 @@ struct FrameStats {
     std::size_t cpuBytes = 0;
     bool complete = false; ///< every needed tile was drawn
     std::uint32_t activeLandmarks = 0; ///< enhanced landmarks (s > 1) in the uniform block
+    std::uint32_t terrainTiles = 0;     ///< terrain tiles drawn
+    std::uint64_t terrainTriangles = 0;
+    double tessellationMs = 0.0;        ///< CPU step tessellation done this frame
 };
 
 /**

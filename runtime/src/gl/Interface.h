@@ -11,6 +11,8 @@ enum : GLuint {
     kAttrNormal = 1,
     kAttrColor = 2,
     kAttrFeature = 3,
+    kAttrQuantized = 4,
+    kAttrStepNormal = 5,
 };
 
 enum : GLuint {

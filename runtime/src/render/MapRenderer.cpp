@@ -7,8 +7,11 @@
 #include "landmarks/LandmarkBlock.h"
 #include "scene/TileCache.h"
 
+#include <loamap/Isocontours.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
+#include <loamap/shaders/terrain.h>
+#include <loamap/shaders/terrain_ids.h>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -17,6 +20,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <tuple>
 #include <unordered_map>
 #include <thread>
 
@@ -92,6 +97,199 @@ struct MapRenderer::Impl {
     float gridX0 = 0, gridY0 = 0, gridCell = 50.0f;
     int gridW = 1, gridH = 1;
     std::vector<std::vector<std::uint32_t>> grid;
+    // Terrain.
+    gl::Program terrainProgram{gl::NoCreate};
+    gl::Program terrainIdProgram{gl::NoCreate};
+    std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::uint32_t> terrainTile; // (level, x, y) -> tile
+    std::vector<std::uint32_t> terrainRoots;
+    std::uint32_t terrainMaxLevel = 0;
+    struct SteppedGpu {
+        gl::Buffer vertices{GL_ARRAY_BUFFER};
+        gl::Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
+        gl::VertexArray vao;
+        GLsizei indexCount = 0;
+        double base = 0.0, step = 0.0;
+        const GpuTile* source = nullptr;
+    };
+    std::unordered_map<std::uint32_t, std::unique_ptr<SteppedGpu>> stepped;
+    gl::Texture lensTex{gl::NoCreate};
+    std::array<double, 3> lensKey{-1e300, 0, 0};
+
+    Isovalues isovalues() const {
+        const auto& t = pack->manifest().terrain;
+        Isovalues iso = options.terrainStepM ? Isovalues{t.minM, *options.terrainStepM}
+                                             : isovaluesForLevels(t.minM, t.maxM, options.terrainLevels);
+        if (options.isoBaseM) iso.baseM = *options.isoBaseM;
+        return iso;
+    }
+
+    void indexTerrain() {
+        const auto& tiles = pack->manifest().tiles;
+        for (std::uint32_t i = 0; i < tiles.size(); ++i) {
+            if (tiles[i].loa != pack::kTerrainLoa) continue;
+            terrainTile[{tiles[i].level, tiles[i].x, tiles[i].y}] = i;
+            terrainMaxLevel = std::max(terrainMaxLevel, tiles[i].level);
+            if (tiles[i].level == 0) terrainRoots.push_back(i);
+        }
+    }
+
+    // Quadtree LOD: refine while a cell of the tile covers more than terrainPixelError
+    // pixels, and only once every child is resident (else draw the parent and ask for them).
+    void selectTerrain(std::uint32_t idx, const std::array<Plane, 6>& planes, const Bend& bd, int height,
+                       std::vector<const GpuTile*>& out, std::vector<std::uint32_t>& outIdx, FrameStats& st) {
+        const pack::TileEntry& t = pack->manifest().tiles[idx];
+        if (!bentBoxInFrustum(planes, t.boundsM, bd)) return;
+        const glm::dvec3 e = camera.eyeEnu;
+        const glm::dvec3 q(std::clamp(e.x, double(t.boundsM[0]), double(t.boundsM[3])),
+                           std::clamp(e.y, double(t.boundsM[1]), double(t.boundsM[4])),
+                           std::clamp(e.z, double(t.boundsM[2]), double(t.boundsM[5])));
+        const double dist = std::max(1.0, glm::distance(e, q));
+        const double cell = double(t.boundsM[3] - t.boundsM[0]) / 64.0;
+        const double px = cell * height / (2.0 * dist * std::tan(glm::radians(camera.fovYDeg) * 0.5));
+        if (px > options.terrainPixelError && t.level < terrainMaxLevel) {
+            std::vector<std::uint32_t> kids;
+            for (std::uint32_t k = 0; k < 4; ++k) {
+                auto it = terrainTile.find({t.level + 1, t.x * 2 + (k & 1), t.y * 2 + (k >> 1)});
+                if (it != terrainTile.end()) kids.push_back(it->second);
+            }
+            bool ready = !kids.empty();
+            for (std::uint32_t c : kids) ready = cache->request(c, frame) != nullptr && ready;
+            if (ready) {
+                for (std::uint32_t c : kids) selectTerrain(c, planes, bd, height, out, outIdx, st);
+                return;
+            }
+        }
+        ++st.tilesNeeded;
+        if (cache->hasFailed(idx)) return;
+        if (const GpuTile* g = cache->request(idx, frame)) {
+            out.push_back(g);
+            outIdx.push_back(idx);
+        }
+    }
+
+    const SteppedGpu* steppedFor(std::uint32_t idx, const GpuTile* g, FrameStats& st) {
+        const Isovalues iso = isovalues();
+        auto& slot = stepped[idx];
+        if (slot && slot->source == g && slot->base == iso.baseM && slot->step == iso.stepM) return slot.get();
+        const auto t0 = std::chrono::steady_clock::now();
+        const SteppedMesh m = tessellateSteps(g->cpuPositions, g->cpuIndices, iso, 2, g->cpuNormals);
+        st.tessellationMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        struct V {
+            float pos[3];
+            float quantized;
+            float normal[3];
+            float stepNormal[3];
+            std::uint32_t feature;
+        };
+        static_assert(sizeof(V) == 44);
+        const std::uint32_t feature = g->cpuFeatureIds.empty() ? 0 : g->cpuFeatureIds.front();
+        std::vector<V> vs(m.vertices.size());
+        for (std::size_t i = 0; i < vs.size(); ++i) {
+            const StepVertex& s = m.vertices[i];
+            vs[i] = {{s.positionEnu.x, s.positionEnu.y, s.positionEnu.z}, s.quantizedM,
+                     {s.smoothNormal.x, s.smoothNormal.y, s.smoothNormal.z}, {s.normal.x, s.normal.y, s.normal.z}, feature};
+        }
+        auto out = std::make_unique<SteppedGpu>();
+        out->vao.bind();
+        out->vertices.setData(vs.data(), vs.size() * sizeof(V));
+        out->vao.attribute(out->vertices, gl::kAttrPosition, 3, GL_FLOAT, false, sizeof(V), offsetof(V, pos));
+        out->vao.attribute(out->vertices, gl::kAttrQuantized, 1, GL_FLOAT, false, sizeof(V), offsetof(V, quantized));
+        out->vao.attribute(out->vertices, gl::kAttrNormal, 3, GL_FLOAT, false, sizeof(V), offsetof(V, normal));
+        out->vao.attribute(out->vertices, gl::kAttrStepNormal, 3, GL_FLOAT, false, sizeof(V), offsetof(V, stepNormal));
+        out->vao.attributeInt(out->vertices, gl::kAttrFeature, 1, GL_UNSIGNED_INT, sizeof(V), offsetof(V, feature));
+        out->indices.setData(m.indices.data(), m.indices.size() * sizeof(std::uint32_t));
+        glBindVertexArray(0);
+        out->indexCount = GLsizei(m.indices.size());
+        out->base = iso.baseM;
+        out->step = iso.stepM;
+        out->source = g;
+        slot = std::move(out);
+        return slot.get();
+    }
+
+    void updateLens() {
+        const std::array<double, 3> key{options.lensCentreEnu.x * 1e-3 + options.lensCentreEnu.y, options.lensRadiusM, options.lensSoftnessM};
+        if (key == lensKey && lensTex) return;
+        lensKey = key;
+        const auto& b = pack->manifest().terrain.boundsM;
+        constexpr int N = 256;
+        std::vector<std::uint8_t> px(N * N);
+        for (int j = 0; j < N; ++j)
+            for (int i = 0; i < N; ++i) {
+                const double x = b[0] + (b[2] - b[0]) * (i + 0.5) / N, y = b[1] + (b[3] - b[1]) * (j + 0.5) / N;
+                const double d = glm::distance(glm::dvec2(x, y), options.lensCentreEnu);
+                const double v = std::clamp((options.lensRadiusM + 0.5 * options.lensSoftnessM - d) /
+                                                std::max(options.lensSoftnessM, 1e-3), 0.0, 1.0);
+                px[std::size_t(j) * N + i] = std::uint8_t(std::lround(v * 255.0));
+            }
+        lensTex = gl::Texture();
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        lensTex.image2D(GL_R8, N, N, GL_RED, GL_UNSIGNED_BYTE, px.data());
+        lensTex.setFilter(GL_LINEAR, GL_LINEAR);
+        lensTex.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    }
+
+    void drawTerrain(const gl::Program& p, const std::vector<const GpuTile*>& tiles, const std::vector<std::uint32_t>& idx,
+                     int width, int height, FrameStats& st) {
+        if (tiles.empty()) return;
+        const auto& terr = pack->manifest().terrain;
+        const bool isStepped = options.terrain == TerrainMode::Stepped;
+        p.use();
+        const glm::dmat4 vp = camera.viewProjection(double(width) / height);
+        glUniformMatrix4fv(p.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(glm::mat4(vp)));
+        glUniform3fv(p.uniform("u_eyeEnu"), 1, glm::value_ptr(glm::vec3(camera.eyeEnu)));
+        glUniform1i(p.uniform("u_stepped"), isStepped ? 1 : 0);
+        glUniform1i(p.uniform("u_gammaMode"), int(options.gammaMode));
+        glUniform1f(p.uniform("u_gamma"), float(options.gamma));
+        glUniform2f(p.uniform("u_gammaRangeM"), float(options.gammaNearM), float(options.gammaFarM));
+        updateLens();
+        glUniform1i(p.uniform("u_lens"), 2);
+        lensTex.bind(2);
+        glUniform4f(p.uniform("u_lensBoundsM"), terr.boundsM[0], terr.boundsM[1], terr.boundsM[2], terr.boundsM[3]);
+        glUniform1i(p.uniform("u_terrainStyle"), int(options.terrainStyle));
+        std::array<float, 18> ramp{};
+        for (int i = 0; i < 6; ++i)
+            for (int c = 0; c < 3; ++c) ramp[std::size_t(i * 3 + c)] = options.terrainRamp[std::size_t(i)][c];
+        glUniform3fv(p.uniform("u_ramp"), 6, ramp.data());
+        glUniform2f(p.uniform("u_heightRangeM"), terr.minM, terr.maxM);
+        const Isovalues iso = isovalues();
+        glUniform2f(p.uniform("u_isoBaseStepM"), float(iso.baseM), float(iso.stepM));
+        glUniform1i(p.uniform("u_indexEvery"), options.indexEvery);
+        glUniform3fv(p.uniform("u_lightDirEnu"), 1, glm::value_ptr(glm::normalize(options.towardsLightEnu)));
+        glUniform1f(p.uniform("u_ambient"), options.ambient);
+        const Bend bd = bend();
+        glUniform1i(p.uniform("u_bendEnabled"), bd.active() ? 1 : 0);
+        glUniform3f(p.uniform("u_bendOrigin"), float(bd.originEnu.x), float(bd.originEnu.y), float(bd.originEnu.z));
+        glUniform3f(p.uniform("u_bendForward"), float(bd.forwardEnu.x), float(bd.forwardEnu.y), float(bd.forwardEnu.z));
+        glUniform4f(p.uniform("u_bendParams"), float(bd.s0M), float(bd.radiusM), float(bd.angleRad), float(bd.sigma));
+        glDisable(GL_CULL_FACE); // skirts and walls are seen from both sides at grazing angles
+        for (std::size_t i = 0; i < tiles.size(); ++i) {
+            GLsizei count = tiles[i]->indexCount;
+            if (isStepped) {
+                const SteppedGpu* s = steppedFor(idx[i], tiles[i], st);
+                s->vao.bind();
+                count = s->indexCount;
+            } else {
+                tiles[i]->vao.bind();
+                glVertexAttrib1f(gl::kAttrQuantized, 0.0f);
+                glVertexAttrib3f(gl::kAttrStepNormal, 0.0f, 0.0f, 1.0f);
+            }
+            glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+            st.drawCalls++;
+            st.terrainTiles++;
+            st.terrainTriangles += std::uint64_t(count / 3);
+            st.triangles += std::uint64_t(count / 3);
+        }
+        glBindVertexArray(0);
+        glEnable(GL_CULL_FACE);
+    }
+
+    struct TerrainSelection {
+        std::vector<const GpuTile*> tiles;
+        std::vector<std::uint32_t> idx;
+    };
+    TerrainSelection terrainSel;
+
     // View mode animation: from `bendFrom` (captured when the mode changed) to the target.
     Bend bendFrom;
     std::chrono::steady_clock::time_point viewSwitch{};
@@ -434,6 +632,15 @@ struct MapRenderer::Impl {
         st.activeLandmarks = std::uint32_t(active.size());
         tiles = collect(width, height, st);
         st.tilesResident = std::uint32_t(tiles.size());
+        terrainSel = {};
+        if (!terrainRoots.empty()) {
+            const auto planes = frustumPlanes(camera.viewProjection(double(width) / height));
+            const Bend bd = bend();
+            const std::uint32_t before = st.tilesNeeded;
+            for (std::uint32_t r : terrainRoots) selectTerrain(r, planes, bd, height, terrainSel.tiles, terrainSel.idx, st);
+            (void)before;
+            st.tilesResident += std::uint32_t(terrainSel.tiles.size());
+        }
         st.tilesFailed = cache->failedCount();
         st.gpuBytes = cache->gpuBytes();
         st.cpuBytes = cache->cpuBytes();
@@ -452,6 +659,7 @@ struct MapRenderer::Impl {
         glDepthFunc(GL_LEQUAL);
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
+        drawTerrain(terrainProgram, terrainSel.tiles, terrainSel.idx, width, height, st);
         setUniforms(program, width, height);
         // Pass 1: everything at full contribution, opaque, front to back (early depth reject).
         std::sort(tiles.begin(), tiles.end(), [](const Visible& a, const Visible& b) { return a.minD < b.minD; });
@@ -509,6 +717,7 @@ struct MapRenderer::Impl {
             glDepthFunc(GL_LEQUAL);
             glEnable(GL_CULL_FACE);
             glDisable(GL_BLEND);
+            drawTerrain(terrainIdProgram, terrainSel.tiles, terrainSel.idx, width, height, st);
             setUniforms(idProgram, width, height);
             draw(idProgram, tiles, st);
             if (!waitForTiles || st.complete) break;
@@ -539,6 +748,13 @@ Result<std::unique_ptr<MapRenderer>> MapRenderer::create(std::shared_ptr<const p
         glUniformBlockBinding(prog->id(), block, gl::kUboLandmarks);
     }
     impl->landmarkUbo = gl::Buffer(GL_UNIFORM_BUFFER);
+    auto tp = gl::Program::build(shaders::terrain::kName, shaders::terrain::kVertex, shaders::terrain::kFragment);
+    if (!tp) return tl::unexpected(tp.error());
+    impl->terrainProgram = std::move(*tp);
+    auto ti = gl::Program::build(shaders::terrain_ids::kName, shaders::terrain_ids::kVertex, shaders::terrain_ids::kFragment);
+    if (!ti) return tl::unexpected(ti.error());
+    impl->terrainIdProgram = std::move(*ti);
+    impl->indexTerrain();
     impl->uploadFeatures();
     impl->cache = std::make_unique<TileCache>(impl->pack, options.decodeThreads);
     impl->options.view = options.view; // the initial mode does not animate
@@ -570,6 +786,10 @@ Result<void> MapRenderer::setOptions(const MapOptions& o) {
         mImpl->viewSwitch = std::chrono::steady_clock::now();
         mImpl->animating = true;
     }
+    if (o.terrainLevels < 1 || o.terrainLevels > 10000 || (o.terrainStepM && !(*o.terrainStepM > 0.01)) ||
+        !(o.gamma >= 0.0 && o.gamma <= 1.0) || !(o.gammaFarM > o.gammaNearM) || !(o.lensRadiusM >= 0.0) ||
+        !(o.terrainPixelError > 0.1) || o.indexEvery < 0)
+        return fail(ErrorCode::InvalidArgument, "terrain options: levels 1..10000, step > 0.01 m, gamma 0..1, far > near");
     if (o.maxLandmarks < 0 || o.maxLandmarks > kMaxLandmarks)
         return fail(ErrorCode::InvalidArgument, "maxLandmarks must be 0..64");
     if (!(o.zeta > 1.0f) || !(o.epsilonFraction >= 0.0f && o.epsilonFraction <= 0.5f) || !(o.breathing >= 0.0f && o.breathing < 1.0f) ||

@@ -169,6 +169,14 @@ void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
         gpu->indices.setData(result->indices.data(), result->indices.size() * sizeof(std::uint32_t));
         glBindVertexArray(0);
         gpu->indexCount = static_cast<GLsizei>(result->indices.size());
+        if (mPack->manifest().tiles[tile].loa == pack::kTerrainLoa) {
+            for (const TileVertex& v : result->vertices) {
+                gpu->cpuPositions.emplace_back(v.position[0], v.position[1], v.position[2]);
+                gpu->cpuNormals.push_back(glm::normalize(glm::vec3(v.normal[0], v.normal[1], v.normal[2]) / 127.0f));
+                gpu->cpuFeatureIds.push_back(v.featureId);
+            }
+            gpu->cpuIndices = result->indices;
+        }
         gpu->bytes = bytes;
         mGpuBytes += bytes;
         mGpu[tile] = std::move(gpu);

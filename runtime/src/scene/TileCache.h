@@ -8,6 +8,8 @@
 #include <loamap/Result.h>
 #include <loamap/pack/PackReader.h>
 
+#include <glm/glm.hpp>
+
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -39,6 +41,11 @@ struct GpuTile {
     gl::VertexArray vao;
     GLsizei indexCount = 0;
     std::size_t bytes = 0;
+    // Terrain tiles keep their mesh on the CPU for the step tessellation.
+    std::vector<glm::vec3> cpuPositions;
+    std::vector<glm::vec3> cpuNormals;
+    std::vector<std::uint32_t> cpuIndices;
+    std::vector<std::uint32_t> cpuFeatureIds;
 };
 
 class TileCache {

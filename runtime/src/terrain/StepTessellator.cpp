@@ -20,8 +20,19 @@ namespace {
 
 struct Builder {
     std::span<const glm::vec3> p;
+    std::span<const glm::vec3> normals; // may be empty: face normals then
     const Isovalues& iso;
     SteppedMesh out;
+    glm::vec3 face{0, 0, 1};
+
+    glm::vec3 normalAt(std::uint32_t i) const { return normals.empty() ? face : normals[i]; }
+    glm::vec3 crossingNormal(std::uint32_t a, std::uint32_t b, double l) const {
+        if (normals.empty()) return face;
+        if (a > b) std::swap(a, b);
+        const double dz = double(p[b].z) - p[a].z;
+        const float t = float(dz != 0.0 ? std::clamp((l - p[a].z) / dz, 1e-3, 1.0 - 1e-3) : 0.5);
+        return glm::normalize(glm::mix(normals[a], normals[b], t));
+    }
 
     // The point where edge (a, b) meets height l, computed from the lower-indexed vertex so
     // both triangles sharing the edge get the same bits. A vertex exactly on the isovalue
@@ -54,6 +65,8 @@ struct Builder {
         // Counter-clockwise from above, so treads face up (degenerate triangles add nothing).
         const double orient = double(P[1].x - P[0].x) * (P[2].y - P[0].y) - double(P[1].y - P[0].y) * (P[2].x - P[0].x);
         if (orient == 0.0) return;
+        face = glm::normalize(glm::cross(P[1] - P[0], P[2] - P[0]));
+        if (face.z < 0.0f) face = -face;
         const std::uint32_t* tri = v;
         std::uint32_t flipped[3] = {i0, i2, i1};
         if (orient < 0.0) tri = flipped;
@@ -69,13 +82,13 @@ struct Builder {
             const double lo = iso.baseM + double(k) * s, hi = iso.baseM + double(k + 1) * s;
             StepVertex poly[8];
             int n = 0;
-            auto push = [&](glm::vec3 pos) {
+            auto push = [&](glm::vec3 pos, glm::vec3 smooth) {
                 if (n > 0 && poly[n - 1].positionEnu.x == pos.x && poly[n - 1].positionEnu.y == pos.y) return;
-                poly[n++] = StepVertex{pos, float(lo), glm::vec3(0, 0, 1)};
+                poly[n++] = StepVertex{pos, float(lo), glm::vec3(0, 0, 1), smooth};
             };
             for (int e = 0; e < 3; ++e) {
                 const int a = e, b = (e + 1) % 3;
-                if (above(z[a], lo) && !above(z[a], hi)) push(p[tri[a]]);
+                if (above(z[a], lo) && !above(z[a], hi)) push(p[tri[a]], normalAt(tri[a]));
                 // Crossings of lo and hi on a -> b, in the order met from a.
                 double ts[2];
                 double ls[2];
@@ -87,7 +100,7 @@ struct Builder {
                     }
                 }
                 if (m == 2 && ts[1] < ts[0]) std::swap(ts[0], ts[1]), std::swap(ls[0], ls[1]);
-                for (int q = 0; q < m; ++q) push(crossing(tri[a], tri[b], ls[q]));
+                for (int q = 0; q < m; ++q) push(crossing(tri[a], tri[b], ls[q]), crossingNormal(tri[a], tri[b], ls[q]));
             }
             if (n > 1 && poly[0].positionEnu.x == poly[n - 1].positionEnu.x && poly[0].positionEnu.y == poly[n - 1].positionEnu.y) --n;
             if (n < 3) continue;
@@ -104,11 +117,13 @@ struct Builder {
         for (long long k = k0 + 1; k <= k1; ++k) {
             const double l = iso.baseM + double(k) * s;
             glm::vec3 pts[2];
+            glm::vec3 sm[2];
             int m = 0;
             int lowEdge = -1;
             for (int e = 0; e < 3 && m < 2; ++e) {
                 const int a = e, b = (e + 1) % 3;
                 if (above(z[a], l) != above(z[b], l)) {
+                    sm[m] = crossingNormal(tri[a], tri[b], l);
                     pts[m++] = crossing(tri[a], tri[b], l);
                     if (lowEdge < 0) lowEdge = above(z[a], l) ? b : a;
                 }
@@ -116,17 +131,19 @@ struct Builder {
             if (m < 2 || (pts[0].x == pts[1].x && pts[0].y == pts[1].y)) continue;
             // Face the wall towards the lower side (the vertex below the isoline).
             glm::vec3 a = pts[0], b = pts[1];
+            glm::vec3 sa = sm[0], sb = sm[1];
             const glm::vec2 dir(b.x - a.x, b.y - a.y);
             glm::vec2 nrm = glm::normalize(glm::vec2(dir.y, -dir.x));
             const glm::vec3 low = p[tri[lowEdge]];
             if (glm::dot(nrm, glm::vec2(low.x - a.x, low.y - a.y)) < 0.0f) {
                 std::swap(a, b);
+                std::swap(sa, sb);
                 nrm = -nrm;
             }
             const float qLow = float(iso.baseM + double(k - 1) * s), qHigh = float(l);
             const glm::vec3 n3(nrm, 0.0f);
             // Quad a-b at the bottom, b-a at the top; wound so its front faces `nrm`.
-            const StepVertex a0{a, qLow, n3}, b0{b, qLow, n3}, b1{b, qHigh, n3}, a1{a, qHigh, n3};
+            const StepVertex a0{a, qLow, n3, sa}, b0{b, qLow, n3, sb}, b1{b, qHigh, n3, sb}, a1{a, qHigh, n3, sa};
             emitTriangle(a0, b0, b1);
             emitTriangle(a0, b1, a1);
             out.wallTriangles += 2;
@@ -137,11 +154,12 @@ struct Builder {
 } // namespace
 
 SteppedMesh tessellateSteps(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
-                            const Isovalues& iso, int threads) {
+                            const Isovalues& iso, int threads, std::span<const glm::vec3> normals) {
+    if (!normals.empty() && normals.size() != positions.size()) normals = {};
     const std::size_t triangles = indices.size() / 3;
     const std::size_t parts = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1, std::max<std::size_t>(1, triangles / 4096));
     auto run = [&](std::size_t begin, std::size_t end) {
-        Builder b{positions, iso, {}};
+        Builder b{positions, normals, iso, {}};
         for (std::size_t t = begin; t < end; ++t) {
             const std::uint32_t i0 = indices[t * 3], i1 = indices[t * 3 + 1], i2 = indices[t * 3 + 2];
             if (i0 >= positions.size() || i1 >= positions.size() || i2 >= positions.size()) continue;

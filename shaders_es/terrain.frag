@@ -1,0 +1,45 @@
+#version 300 es
+precision highp float;
+#include "chunks/lighting.glsl"
+
+// Styles: 0 shaded relief, 1 hypsometric tint, 2 tinted steps, 3 black-and-white Tanaka.
+uniform int u_terrainStyle;
+uniform vec3 u_ramp[6];       // colour ramp, low to high
+uniform vec2 u_heightRangeM;  // min, max of the terrain
+uniform vec2 u_isoBaseStepM;  // isovalue base and step
+uniform int u_indexEvery;     // every k-th isoline is an index contour (0: none)
+
+in vec3 v_normalEnu;
+in float v_heightM;
+in float v_levelM;
+flat in float v_flatLevelM;
+flat in highp uint v_featureId;
+in float v_wall;
+out vec4 o_color;
+
+vec3 ramp(float h) {
+    float t = clamp((h - u_heightRangeM.x) / max(u_heightRangeM.y - u_heightRangeM.x, 1.0), 0.0, 1.0) * 5.0;
+    int i = int(min(floor(t), 4.0));
+    return mix(u_ramp[i], u_ramp[i + 1], t - float(i));
+}
+
+void main() {
+    vec3 n = normalize(v_normalEnu);
+    vec3 colour;
+    if (u_terrainStyle == 0) {
+        colour = loamapLight(n, vec3(0.86));
+    } else if (u_terrainStyle == 1) {
+        colour = loamapLight(n, ramp(v_heightM));
+    } else if (u_terrainStyle == 2) {
+        colour = loamapLight(n, ramp(v_flatLevelM)) * (v_wall > 0.5 ? 0.8 : 1.0);
+    } else {
+        // Tanaka: treads mid grey; walls lit when facing the north-west light, black otherwise.
+        float facing = dot(normalize(n.xy + vec2(1e-6)), normalize(vec2(-1.0, 1.0)));
+        colour = v_wall > 0.5 ? vec3(mix(0.08, 0.97, step(0.0, facing))) : vec3(0.62);
+    }
+    if (u_indexEvery > 0 && v_wall > 0.5) {
+        float k = floor((v_flatLevelM - u_isoBaseStepM.x) / u_isoBaseStepM.y + 0.5);
+        if (mod(k, float(u_indexEvery)) < 0.5) colour *= 0.55; // index contours stand out
+    }
+    o_color = vec4(colour, 1.0);
+}

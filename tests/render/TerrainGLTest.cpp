@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: MIT
+// Terrain on the GPU: the stepped real DEM has no holes, gamma 0 is the smooth surface, a
+// golden per style.
+#include "RenderHarness.h"
+#include "TestPacks.h"
+
+#include "io/DemReader.h"
+
+#include <loamap/MapRenderer.h>
+#include <loamap/pack/PackWriter.h>
+
+#include <gtest/gtest.h>
+
+using namespace loamap;
+
+namespace {
+
+// Montserrat (SRTM3 N41E001), 8 x 6 km at 60 m: hilly, no city.
+const std::shared_ptr<const pack::PackReader>& montserrat() {
+    static std::shared_ptr<const pack::PackReader> p = [] {
+        prep::OsmData d;
+        d.originLatDeg = 41.60;
+        d.originLonDeg = 1.82;
+        d.boundsM = {-4000, -3000, 4000, 3000};
+        prep::Settings s;
+        s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
+        s.terrainSpacingM = 60.0;
+        auto built = prep::buildPackWithTerrain(d, s, {});
+        EXPECT_TRUE(built) << built.error().describe();
+        auto bytes = pack::serializePack(built->manifest, built->blobs);
+        return std::make_shared<const pack::PackReader>(*pack::PackReader::fromBytes(*bytes, "montserrat"));
+    }();
+    return p;
+}
+
+MapOptions stepped(int levels, TerrainStyle style) {
+    MapOptions o;
+    o.terrain = TerrainMode::Stepped;
+    o.terrainLevels = levels;
+    o.terrainStyle = style;
+    o.gamma = 1.0;
+    return o;
+}
+
+} // namespace
+
+TEST(TerrainGLTest, SteppedTopViewHasNoHolesAtAnyLevelCount) {
+    constexpr int W = 200, H = 160;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    const Camera top = Camera::lookAt(glm::dvec3(0.0), 9000.0, 90.0, 0.0); // the whole terrain in view
+    const auto& b = montserrat()->manifest().terrain.boundsM;
+    for (int levels : {10, 50, 150}) {
+        auto map = MapRenderer::create(montserrat(), stepped(levels, TerrainStyle::Tinted));
+        ASSERT_TRUE(map);
+        (*map)->setCamera(top);
+        const auto ids = (*map)->renderIds(W, H);
+        // Pixels whose centre is inside the terrain's projected rectangle (1 px margin).
+        const glm::dvec3 a = top.projectToPixel(glm::dvec3(b[0], b[1], 0.0), W, H);
+        const glm::dvec3 c = top.projectToPixel(glm::dvec3(b[2], b[3], 0.0), W, H);
+        int inside = 0, background = 0;
+        ASSERT_GT(std::min(a.x, c.x), 0.0);
+        ASSERT_LT(std::max(a.x, c.x), double(W));
+        ASSERT_GT(std::min(a.y, c.y), 0.0);
+        ASSERT_LT(std::max(a.y, c.y), double(H));
+        for (int y = int(std::min(a.y, c.y)) + 2; y < int(std::max(a.y, c.y)) - 1; ++y)
+            for (int x = int(std::min(a.x, c.x)) + 2; x < int(std::max(a.x, c.x)) - 1; ++x) {
+                ++inside;
+                const std::uint8_t* p = ids.data() + (std::size_t(y) * W + x) * 4;
+                if ((p[0] | p[1] | p[2]) == 0) ++background;
+            }
+        EXPECT_GT(inside, 8000) << levels;
+        EXPECT_EQ(background, 0) << levels << " levels: holes in the stepped terrain";
+    }
+}
+
+TEST(TerrainGLTest, GammaZeroMatchesTheSmoothRender) {
+    constexpr int W = 200, H = 150;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 6000.0, 40.0, 30.0);
+    auto render = [&](MapOptions o) {
+        auto map = MapRenderer::create(montserrat(), o);
+        EXPECT_TRUE(map);
+        (*map)->setCamera(cam);
+        h->context.bindTarget();
+        (*map)->renderComplete(W, H);
+        return tools::Image{W, H, h->context.readRgba()};
+    };
+    MapOptions smooth;
+    smooth.terrainStyle = TerrainStyle::Hypsometric;
+    MapOptions g0 = stepped(20, TerrainStyle::Hypsometric);
+    g0.gamma = 0.0;
+    const tools::Image a = render(smooth), b = render(g0), c = render(stepped(20, TerrainStyle::Hypsometric));
+    int differ = 0, differStepped = 0;
+    for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
+        int d = 0, e = 0;
+        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a.rgba[i + k]) - int(b.rgba[i + k]))),
+                                    e = std::max(e, std::abs(int(a.rgba[i + k]) - int(c.rgba[i + k])));
+        differ += d > 4 ? 1 : 0;
+        differStepped += e > 4 ? 1 : 0;
+    }
+    // The treads split the grid triangles, so a few edge pixels round differently and the
+    // interpolated normals differ slightly at tread corners: within 4/255 almost everywhere.
+    EXPECT_LT(differ, W * H / 200) << "gamma 0 must look like the smooth terrain";
+    EXPECT_GT(differStepped, W * H / 20) << "gamma 1 must not";
+}
+
+TEST(TerrainGLTest, GoldenPerStyle) {
+    constexpr int W = 240, H = 180;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 6500.0, 45.0, 20.0);
+    const std::pair<const char*, TerrainStyle> styles[] = {
+        {"terrain_shaded", TerrainStyle::Shaded}, {"terrain_hypsometric", TerrainStyle::Hypsometric},
+        {"terrain_tinted", TerrainStyle::Tinted}, {"terrain_tanaka", TerrainStyle::Tanaka}};
+    for (const auto& [name, style] : styles) {
+        auto map = MapRenderer::create(montserrat(), stepped(15, style));
+        ASSERT_TRUE(map);
+        (*map)->setCamera(cam);
+        h->context.bindTarget();
+        const FrameStats st = (*map)->renderComplete(W, H);
+        EXPECT_GT(st.terrainTriangles, 0u);
+        tools::Image img{W, H, h->context.readRgba()};
+        // Walls a pixel wide at grazing angles flip between SIMD paths of llvmpipe.
+        EXPECT_TRUE(test::matchesGolden(name, img, {.perChannel = 6, .maxDifferingPixels = 250})) << name;
+    }
+}
+
+TEST(TerrainGLTest, LensAndDistanceGamma) {
+    constexpr int W = 160, H = 120;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    // With a lens around the summit, pixels there change with the lens, far ones do not.
+    const Camera top = Camera::lookAt(glm::dvec3(0.0), 7000.0, 90.0, 0.0);
+    auto render = [&](MapOptions o) {
+        auto map = MapRenderer::create(montserrat(), o);
+        EXPECT_TRUE(map);
+        (*map)->setCamera(top);
+        h->context.bindTarget();
+        (*map)->renderComplete(W, H);
+        return h->context.readRgba();
+    };
+    MapOptions smooth = stepped(20, TerrainStyle::Tinted);
+    smooth.gamma = 0.0;
+    MapOptions lens = stepped(20, TerrainStyle::Tinted);
+    lens.gammaMode = GammaMode::Lens;
+    lens.lensCentreEnu = glm::dvec2(-2500.0, 0.0);
+    lens.lensRadiusM = 1200.0;
+    const auto a = render(smooth), b = render(lens);
+    auto changed = [&](double x, double y) {
+        const glm::dvec3 p = top.projectToPixel(glm::dvec3(x, y, 0.0), W, H);
+        int d = 0;
+        for (int dy = -3; dy <= 3; ++dy)
+            for (int dx = -3; dx <= 3; ++dx) {
+                const std::size_t i = (std::size_t(int(p.y) + dy) * W + std::size_t(int(p.x) + dx)) * 4;
+                for (int k = 0; k < 3; ++k) d += std::abs(int(a[i + k]) - int(b[i + k]));
+            }
+        return d;
+    };
+    EXPECT_EQ(changed(3000.0, 2000.0), 0) << "outside the lens stays smooth";
+    EXPECT_GT(changed(-2500.0, 0.0), 0) << "inside the lens is stepped";
+}
