@@ -6,6 +6,7 @@
 #include "common/Headless.h"
 #include "common/ViewArgs.h"
 
+#include <loamap/Isocontours.h>
 #include <loamap/MapRenderer.h>
 #include <loamap/TileMesh.h>
 
@@ -45,6 +46,26 @@ Result<int> runFrameBench(const tools::Args& args) {
     }
     const double decodeMs = ms(Clock::now() - d0);
 
+    // Step tessellation throughput over every terrain tile (output triangles per second).
+    double tessTrisPerS = 0.0;
+    if (pack->manifest().terrain.present) {
+        const auto& tr = pack->manifest().terrain;
+        const Isovalues iso = isovaluesForLevels(tr.minM, tr.maxM, view->options.terrainLevels);
+        std::size_t outTris = 0;
+        double ms = 0.0;
+        for (std::size_t t = 0; t < pack->manifest().tiles.size(); ++t) {
+            if (pack->manifest().tiles[t].loa != pack::kTerrainLoa) continue;
+            auto blob = pack->tileBlob(t);
+            auto mesh = blob ? decodeTile(*blob) : Result<TileMesh>(tl::unexpected(blob.error()));
+            if (!mesh) continue;
+            const auto s0 = Clock::now();
+            const SteppedMesh m = tessellateSteps(mesh->positions, mesh->indices, iso, 2, mesh->normals);
+            ms += std::chrono::duration<double, std::milli>(Clock::now() - s0).count();
+            outTris += m.indices.size() / 3;
+        }
+        tessTrisPerS = ms > 0 ? 1000.0 * double(outTris) / ms : 0.0;
+    }
+
     auto headless = tools::Headless::create(view->width, view->height);
     if (!headless) return tl::unexpected(headless.error());
     const auto t0 = Clock::now();
@@ -76,12 +97,16 @@ Result<int> runFrameBench(const tools::Args& args) {
     std::printf("{\"pack\": \"%s\", \"width\": %d, \"height\": %d, \"frames\": %d, \"renderer\": \"%s\",\n"
                 " \"frame_ms_median\": %.3f, \"frame_ms_p95\": %.3f, \"first_frame_ms\": %.3f,\n"
                 " \"first_frame_complete\": %s, \"tiles_decoded_per_s\": %.1f, \"peak_rss_mb\": %.1f,\n"
-                " \"draw_calls\": %u, \"triangles\": %llu, \"gpu_mb\": %.2f, \"landmarks\": %s, \"active_landmarks\": %u}\n",
+                " \"draw_calls\": %u, \"triangles\": %llu, \"gpu_mb\": %.2f, \"landmarks\": %s, \"active_landmarks\": %u,\n"
+                " \"terrain\": \"%s\", \"terrain_levels\": %d, \"terrain_triangles\": %llu, \"tessellation_tris_per_s\": %.0f,\n"
+                " \"tessellation_ms_first_frame\": %.2f}\n",
                 pack->path().c_str(), view->width, view->height, *frames, headless->context.rendererString().c_str(),
                 median, p95, firstFrameMs, first.complete ? "true" : "false",
                 decodeMs > 0 ? 1000.0 * double(decoded) / decodeMs : 0.0, double(ru.ru_maxrss) / 1024.0, last.drawCalls,
                 static_cast<unsigned long long>(last.triangles), double(last.gpuBytes) / (1 << 20),
-                view->options.landmarks ? "true" : "false", last.activeLandmarks);
+                view->options.landmarks ? "true" : "false", last.activeLandmarks,
+                view->options.terrain == TerrainMode::Stepped ? "stepped" : "smooth", view->options.terrainLevels,
+                static_cast<unsigned long long>(last.terrainTriangles), tessTrisPerS, first.tessellationMs);
     return 0;
 }
 

@@ -10,7 +10,7 @@ std::set<std::string> withViewOptions(std::set<std::string> v) {
     v.insert({"width", "height", "look-at", "distance", "pitch", "heading", "transition", "loa", "landmarks",
               "d-start", "max-landmarks", "breathing", "clip-blocks", "view", "bend-angle",
               "bend-radius", "focus-distance", "terrain", "levels", "step-m", "gamma", "terrain-style",
-              "gamma-mode", "lens", "index-every"});
+              "gamma-mode", "lens", "index-every", "terrain-error"});
     return v;
 }
 
@@ -111,6 +111,9 @@ Result<View> parseView(const Args& args, const pack::Manifest* m) {
         if (!st || *st <= 0.01) return fail(ErrorCode::InvalidArgument, "--step-m must be > 0.01");
         v.options.terrainStepM = *st;
     }
+    auto terrErr = args.number("terrain-error", v.options.terrainPixelError);
+    if (!terrErr || *terrErr <= 0.1) return fail(ErrorCode::InvalidArgument, "--terrain-error must be > 0.1 px");
+    v.options.terrainPixelError = *terrErr;
     auto gamma = args.number("gamma", v.options.gamma);
     if (!gamma || *gamma < 0 || *gamma > 1) return fail(ErrorCode::InvalidArgument, "--gamma must be 0..1");
     v.options.gamma = *gamma;
