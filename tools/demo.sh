@@ -38,6 +38,20 @@ done
 # 5. A short fly-through: an orbit in 12 frames.
 mkdir -p "$out/orbit"
 "$render" "$pack" --look-at 0,0 --distance 900 --pitch 45 --path orbit --frames 12 --width 640 --height 480 -o "$out/orbit/frame.png"
+# 6. Terrain: the sample city on its SRTM terrain, and Montserrat (Catalonia) as stepped
+#    isocontours in every style, plus a smooth/stepped lens.
+"$build/preprocessor/loamap-pack" tests/data/osm/monaco-latest.osm.pbf --dem tests/data/dem/N43E007.hgt \
+    -o "$out/monaco_terrain.loapack" --quiet
+"$render" "$out/monaco_terrain.loapack" --look-at 0,0 --distance 2500 --pitch 35 --heading 340 --terrain stepped \
+    --levels 12 --terrain-style tinted -o "$out/monaco_terrain_stepped.png"
+"$build/preprocessor/loamap-pack" --dem tests/data/dem/N41E001.hgt --bbox 1.70,41.50,1.95,41.70 \
+    --terrain-spacing 90 -o "$out/montserrat.loapack" --quiet
+for style in shaded hypsometric tinted tanaka; do
+    "$render" "$out/montserrat.loapack" --pitch 45 --heading 20 --terrain stepped --levels 15 \
+        --terrain-style $style -o "$out/montserrat_$style.png"
+done
+"$render" "$out/montserrat.loapack" --pitch 45 --heading 20 --terrain stepped --levels 20 --terrain-style hypsometric \
+    --lens 0,0,4000 -o "$out/montserrat_lens.png"
 "$render" box --width 640 --height 480 -o "$out/box.png"
 
 echo
