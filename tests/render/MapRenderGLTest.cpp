@@ -19,13 +19,14 @@
 #include <map>
 
 using namespace loamap;
+using test::idAt;
+using test::kInf;
 using test::monaco;
 using test::monacoWith;
 using test::packFrom;
 
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::max();
 
 // One 40 x 40 m, 30 m building in the middle of a 200 m square without roads: LOA0 is the
 // building, LOA1 (the whole area) a 200 m block of the same mean height.
@@ -39,10 +40,6 @@ std::shared_ptr<const pack::PackReader> squarePack() {
     return packFrom(std::move(d), s);
 }
 
-std::uint32_t idAt(const std::vector<std::uint8_t>& ids, int w, int x, int y) {
-    const std::uint8_t* p = ids.data() + (std::size_t(y) * w + x) * 4;
-    return (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
-}
 
 const pack::Feature* feature(const pack::Manifest& m, std::uint32_t id) {
     auto it = std::lower_bound(m.features.begin(), m.features.end(), id,

@@ -18,15 +18,12 @@
 #include <random>
 
 using namespace loamap;
+using test::idAt;
+using test::kInf;
 
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::max();
 
-std::uint32_t idAt(const std::vector<std::uint8_t>& ids, int w, int x, int y) {
-    const std::uint8_t* p = ids.data() + (std::size_t(y) * w + x) * 4;
-    return (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
-}
 
 struct Extent {
     int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1, pixels = 0;

@@ -33,6 +33,16 @@ const std::shared_ptr<const pack::PackReader>& montserrat() {
     return p;
 }
 
+// Renders the Montserrat pack in colour and reads it back.
+std::vector<std::uint8_t> renderTerrain(tools::Headless* h, const MapOptions& o, const Camera& cam, int w, int height) {
+    auto map = MapRenderer::create(montserrat(), o);
+    EXPECT_TRUE(map);
+    (*map)->setCamera(cam);
+    h->context.bindTarget();
+    (*map)->renderComplete(w, height);
+    return h->context.readRgba();
+}
+
 MapOptions stepped(int levels, TerrainStyle style) {
     MapOptions o;
     o.terrain = TerrainMode::Stepped;
@@ -79,14 +89,7 @@ TEST(TerrainGLTest, GammaZeroMatchesTheSmoothRender) {
     tools::Headless* h = test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
     const Camera cam = Camera::lookAt(glm::dvec3(0.0), 6000.0, 40.0, 30.0);
-    auto render = [&](MapOptions o) {
-        auto map = MapRenderer::create(montserrat(), o);
-        EXPECT_TRUE(map);
-        (*map)->setCamera(cam);
-        h->context.bindTarget();
-        (*map)->renderComplete(W, H);
-        return tools::Image{W, H, h->context.readRgba()};
-    };
+    auto render = [&](const MapOptions& o) { return tools::Image{W, H, renderTerrain(h, o, cam, W, H)}; };
     MapOptions smooth;
     smooth.terrainStyle = TerrainStyle::Hypsometric;
     MapOptions g0 = stepped(20, TerrainStyle::Hypsometric);
@@ -133,14 +136,7 @@ TEST(TerrainGLTest, LensAndDistanceGamma) {
     ASSERT_NE(h, nullptr);
     // With a lens around the summit, pixels there change with the lens, far ones do not.
     const Camera top = Camera::lookAt(glm::dvec3(0.0), 7000.0, 90.0, 0.0);
-    auto render = [&](MapOptions o) {
-        auto map = MapRenderer::create(montserrat(), o);
-        EXPECT_TRUE(map);
-        (*map)->setCamera(top);
-        h->context.bindTarget();
-        (*map)->renderComplete(W, H);
-        return h->context.readRgba();
-    };
+    auto render = [&](const MapOptions& o) { return renderTerrain(h, o, top, W, H); };
     MapOptions smooth = stepped(20, TerrainStyle::Tinted);
     smooth.gamma = 0.0;
     MapOptions lens = stepped(20, TerrainStyle::Tinted);

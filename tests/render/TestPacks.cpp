@@ -39,4 +39,9 @@ prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1,
     return b;
 }
 
+std::uint32_t idAt(const std::vector<std::uint8_t>& ids, int w, int x, int y) {
+    const std::uint8_t* p = ids.data() + (std::size_t(y) * w + x) * 4;
+    return (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
+}
+
 } // namespace loamap::test

@@ -6,7 +6,10 @@
 
 #include <loamap/pack/PackReader.h>
 
+#include <cstdint>
+#include <limits>
 #include <memory>
+#include <vector>
 
 namespace loamap::test {
 
@@ -18,5 +21,11 @@ std::shared_ptr<const pack::PackReader> monacoWith(std::uint32_t maxTileTriangle
 const std::shared_ptr<const pack::PackReader>& monaco();
 /** A rectangular building with its derived fields filled. */
 prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1, double heightM);
+
+/** The 24-bit feature id at pixel (x, y) of an id buffer (RGBA rows top-down, width w). */
+std::uint32_t idAt(const std::vector<std::uint8_t>& ids, int w, int x, int y);
+
+/** "No limit" in LOA range overrides. */
+inline constexpr float kInf = std::numeric_limits<float>::max();
 
 } // namespace loamap::test
