@@ -3,11 +3,12 @@
 // buffered infrastructure and the (slightly buffered) open areas, cleaned by a
 // morphological opening.
 //
-// Deviation from the design card: the thesis builds a CGAL Arrangement_2 of the linework and
-// subtracts buffers from each bounded face. The faces minus the buffers are exactly the
-// connected components of (bounding box − ⊕ lines − ⊕ areas), so we compute that directly
-// with Clipper's integer polygon clipping: one robust pass, no per-face exact arithmetic,
-// and dead-end roads inside a face notch it just as the per-face subtraction would.
+// As in the thesis, the cells start as the bounded faces of the CGAL Arrangement_2 of the
+// infrastructure linework, the outlines of the open areas and the bounding box; each face
+// minus the buffers (Clipper, integer centimetres) is cleaned by the opening. The union of
+// those pieces equals (box − ⊕lines − ⊕areas): Settings::cellsFromArrangement = false computes
+// that directly, skipping the exact arrangement (a test checks both agree).
+#include "cgal/Cgal.h"
 #include "clip.h"
 #include "model.h"
 
@@ -16,6 +17,37 @@
 #include <thread>
 
 namespace loamap::prep {
+
+namespace {
+
+bool insideRing(const Ring& r, glm::dvec2 p) {
+    bool in = false;
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+        if ((r[i].y > p.y) != (r[j].y > p.y) &&
+            p.x < (r[j].x - r[i].x) * (p.y - r[i].y) / (r[j].y - r[i].y) + r[i].x)
+            in = !in;
+    }
+    return in;
+}
+
+bool insidePolygon(const Polygon& poly, glm::dvec2 p) {
+    if (!insideRing(poly.outer, p)) return false;
+    for (const Ring& h : poly.holes)
+        if (insideRing(h, p)) return false;
+    return true;
+}
+
+// A point inside `poly`: its centroid when that is inside, else the centre of one of its
+// triangles (concave pieces along curved roads).
+glm::dvec2 interiorPoint(const Polygon& poly) {
+    const glm::dvec2 c = centroid(poly);
+    if (insidePolygon(poly, c)) return c;
+    const auto tris = cgal::triangulate(poly);
+    if (tris.empty()) return c;
+    return (tris[0][0] + tris[0][1] + tris[0][2]) / 3.0;
+}
+
+} // namespace
 
 std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Settings& s) {
     const auto& b = data.boundsM;
@@ -37,8 +69,37 @@ std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Sett
         std::vector<Polygon> grown = clip::offset(open, s.areaBufferM);
         cut.insert(cut.end(), grown.begin(), grown.end());
     }
+    // One Boolean pass for the geometry: subtracting the buffers face by face gives the same
+    // pieces (the buffers cover every face boundary), but costs O(faces × buffer vertices).
     std::vector<Polygon> cells = clip::difference({box}, cut);
     cells = clip::opening(cells, s.openingRadiusM);
+    if (s.cellsFromArrangement) {
+        // Each cell is the part of one arrangement face that the buffers leave: find its face
+        // (the faces of the road network are the thesis' cells before buffering). A piece in no
+        // face, or a face boundary not covered by a buffer, would be a bug in either step.
+        std::vector<std::vector<glm::dvec2>> linework = lines;
+        for (const Area& a : data.areas) {
+            std::vector<glm::dvec2> ring = a.polygon.outer;
+            if (!ring.empty()) ring.push_back(ring.front());
+            linework.push_back(std::move(ring));
+        }
+        const std::vector<Polygon> faces = cgal::arrangementFaces(linework, b);
+        std::vector<std::array<double, 4>> faceBounds;
+        for (const Polygon& f : faces) faceBounds.push_back(bounds(f));
+        std::vector<Polygon> kept;
+        for (Polygon& c : cells) {
+            const glm::dvec2 probe = interiorPoint(c);
+            for (std::size_t k = 0; k < faces.size(); ++k) {
+                const auto& fb = faceBounds[k];
+                if (probe.x < fb[0] || probe.x > fb[2] || probe.y < fb[1] || probe.y > fb[3]) continue;
+                if (insidePolygon(faces[k], probe)) {
+                    kept.push_back(std::move(c));
+                    break;
+                }
+            }
+        }
+        cells = std::move(kept);
+    }
     // Deterministic order: by centroid, south-west first.
     std::vector<std::pair<glm::dvec2, std::size_t>> keys;
     for (std::size_t i = 0; i < cells.size(); ++i) keys.emplace_back(centroid(cells[i]), i);
@@ -86,23 +147,6 @@ struct Grid {
             for (int i = i0; i <= i1; ++i) f(bins[std::size_t(j) * nx + i]);
     }
 };
-
-bool insideRing(const Ring& r, glm::dvec2 p) {
-    bool in = false;
-    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
-        if ((r[i].y > p.y) != (r[j].y > p.y) &&
-            p.x < (r[j].x - r[i].x) * (p.y - r[i].y) / (r[j].y - r[i].y) + r[i].x)
-            in = !in;
-    }
-    return in;
-}
-
-bool insidePolygon(const Polygon& poly, glm::dvec2 p) {
-    if (!insideRing(poly.outer, p)) return false;
-    for (const Ring& h : poly.holes)
-        if (insideRing(h, p)) return false;
-    return true;
-}
 
 bool overlaps(const std::array<double, 4>& a, const std::array<double, 4>& b) {
     return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];

@@ -89,6 +89,7 @@ struct Settings {
     std::array<double, 9> halfWidthM{2.0, 4.0, 5.0, 6.0, 8.0, 12.0, 4.0, 5.0, 1.0};
     double areaBufferM = 1.0;    ///< "slightly buffered" non-building areas
     double openingRadiusM = 3.0; ///< removes slivers thinner than 2r
+    bool cellsFromArrangement = true; ///< CGAL Arrangement_2 faces (false: one Clipper pass)
     double builtUpThreshold = 0.15;
     double closingRadiusM = 8.0;
     double landmarkK = 1.5;

@@ -235,3 +235,25 @@ TEST(GeneralizeTest, GridPackRoundTripsThroughTheRuntimeReader) {
             EXPECT_NE(f.generalizesTo, 0u);
         }
 }
+
+TEST(GeneralizeTest, ArrangementFacesGiveTheSameCellsAsTheDirectDifference) {
+    // The cells are the arrangement's bounded faces minus the buffers; computing the
+    // difference in one pass must give the same pieces.
+    OsmData d = grid();
+    Area park;
+    park.cls = AreaClass::Green;
+    park.polygon = rect(120, 120, 180, 180); // an open area inside block (1,1)
+    d.areas.push_back(park);
+    for (int w : {1, 3, 4}) {
+        Settings a = settings(), b = settings();
+        a.cellsFromArrangement = true;
+        b.cellsFromArrangement = false;
+        const auto ca = computeCells(d, w, a), cb = computeCells(d, w, b);
+        ASSERT_EQ(ca.size(), cb.size()) << w;
+        double areaA = 0, areaB = 0;
+        for (const auto& p : ca) areaA += area(p);
+        for (const auto& p : cb) areaB += area(p);
+        EXPECT_NEAR(areaA, areaB, 1e-6 * areaB) << w;
+    }
+    EXPECT_EQ(computeCells(d, 1, settings()).size(), 9u); // the park is a hole, not a new cell
+}

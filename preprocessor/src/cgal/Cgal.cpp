@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "Cgal.h"
 
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -37,6 +40,47 @@ std::vector<std::vector<std::uint32_t>> delaunayNeighbours(const std::vector<glm
     for (std::uint32_t i = 0; i < points.size(); ++i) {
         auto it = firstAt.find({points[i].x, points[i].y});
         if (it != firstAt.end() && it->second != i && out[i].empty()) out[i] = out[it->second];
+    }
+    return out;
+}
+
+std::vector<Polygon> arrangementFaces(const std::vector<std::vector<glm::dvec2>>& lines, const std::array<double, 4>& b) {
+    using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+    using Traits = CGAL::Arr_segment_traits_2<EK>;
+    using Arr = CGAL::Arrangement_2<Traits>;
+    std::vector<Traits::Curve_2> segments;
+    auto add = [&](glm::dvec2 p, glm::dvec2 q) {
+        if (p == q) return;
+        segments.emplace_back(EK::Point_2(p.x, p.y), EK::Point_2(q.x, q.y));
+    };
+    for (const auto& line : lines)
+        for (std::size_t i = 0; i + 1 < line.size(); ++i) add(line[i], line[i + 1]);
+    const glm::dvec2 c[4] = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
+    for (int i = 0; i < 4; ++i) add(c[i], c[(i + 1) % 4]);
+    Arr arr;
+    CGAL::insert(arr, segments.begin(), segments.end()); // sweep: all intersections at once
+    auto ring = [](Arr::Ccb_halfedge_const_circulator start) {
+        Ring r;
+        auto e = start;
+        do {
+            r.emplace_back(CGAL::to_double(e->source()->point().x()), CGAL::to_double(e->source()->point().y()));
+        } while (++e != start);
+        return r;
+    };
+    std::vector<Polygon> out;
+    for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+        if (f->is_unbounded() || !f->has_outer_ccb()) continue;
+        Polygon p;
+        p.outer = ring(f->outer_ccb());
+        const glm::dvec2 probe = centroid(p);
+        if (probe.x < b[0] || probe.x > b[2] || probe.y < b[1] || probe.y > b[3]) continue; // outside the box
+        if (signedArea(p.outer) < 0) std::reverse(p.outer.begin(), p.outer.end());
+        for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) {
+            Ring r = ring(*h);
+            if (signedArea(r) > 0) std::reverse(r.begin(), r.end());
+            p.holes.push_back(std::move(r));
+        }
+        out.push_back(std::move(p));
     }
     return out;
 }
