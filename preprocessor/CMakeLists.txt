@@ -3,6 +3,13 @@
 add_library(loamap_prep_cgal OBJECT src/cgal/Cgal.cpp)
 target_link_libraries(loamap_prep_cgal PRIVATE CGAL::CGAL glm::glm loamap_format)
 loamap_apply_policy(loamap_prep_cgal)
+if(LOAMAP_SANITIZE)
+    # CGAL's arrangement iterators static_cast halfedge/face handles before UBSan's vptr check
+    # can see the dynamic type ("downcast of address ... which does not point to an object of
+    # type 'Face'" inside CGAL/Arrangement_2_iterators.h): a false positive in CGAL's headers.
+    # As a source property: those flags come after the target's -fsanitize=undefined.
+    set_source_files_properties(src/cgal/Cgal.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+endif()
 
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 
