@@ -121,6 +121,29 @@ if(NODE_EXECUTABLE)
     set_tests_properties(gltf_validator_helsinki_tiles PROPERTIES LABELS unit FIXTURES_REQUIRED helsinki_glb
                                                                   SKIP_RETURN_CODE 77)
 endif()
+# The sample city on its SRTM terrain: terrain tiles verified and glTF-validated too.
+set(terrain_pack ${CMAKE_BINARY_DIR}/test-output/monaco-terrain.loapack)
+add_test(NAME pack_monaco_terrain COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
+                                          --dem ${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt -o ${terrain_pack})
+set_tests_properties(pack_monaco_terrain PROPERTIES LABELS unit FIXTURES_SETUP terrain_pack)
+add_test(NAME inspect_verify_monaco_terrain COMMAND loamap-inspect ${terrain_pack} --verify
+                                                    --extract ${CMAKE_BINARY_DIR}/test-output/monaco-terrain-glb)
+set_tests_properties(inspect_verify_monaco_terrain PROPERTIES LABELS unit FIXTURES_REQUIRED terrain_pack
+                                                              FIXTURES_SETUP terrain_glb)
+if(NODE_EXECUTABLE)
+    add_test(NAME gltf_validator_monaco_terrain_tiles
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gltf-validate/validate.js
+                     ${CMAKE_BINARY_DIR}/test-output/monaco-terrain-glb)
+    set_tests_properties(gltf_validator_monaco_terrain_tiles PROPERTIES LABELS unit FIXTURES_REQUIRED terrain_glb
+                                                                        SKIP_RETURN_CODE 77)
+endif()
+add_test(NAME render_monaco_terrain_stepped
+         COMMAND loamap-render ${terrain_pack} --terrain stepped --levels 12 --terrain-style tanaka --width 160
+                 --height 120 -o ${CMAKE_BINARY_DIR}/test-output/monaco_terrain_stepped.png)
+set_tests_properties(render_monaco_terrain_stepped PROPERTIES LABELS gl FIXTURES_REQUIRED terrain_pack)
+add_test(NAME pack_terrain_only COMMAND loamap-pack --dem ${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N41E001.hgt
+                                        --bbox 1.78,41.58,1.86,41.62 -o ${CMAKE_BINARY_DIR}/test-output/terrain-only.loapack)
+set_tests_properties(pack_terrain_only PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "terrain: [0-9]+ tiles")
 # A landmark id list file (way ids as w123) is read and bad lines are rejected.
 file(WRITE ${CMAKE_BINARY_DIR}/test-output/bad-ids.txt "w12\nnot-an-id\n")
 add_test(NAME pack_rejects_bad_landmark_list
