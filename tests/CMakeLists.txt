@@ -43,7 +43,7 @@ target_compile_definitions(loamap_gl_tests PRIVATE
 target_link_libraries(loamap_gl_tests PRIVATE loamap_runtime loamap_tools_common loamap_shaders loamap_preprocessor
                                               PkgConfig::GLESV2 GTest::gtest_main)
 loamap_apply_policy(loamap_gl_tests)
-gtest_discover_tests(loamap_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl FIXTURES_REQUIRED sample_pack)
+gtest_discover_tests(loamap_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
 
 # A deliberately broken shader must fail the shader pipeline with glslangValidator's message.
 add_test(NAME shader_pipeline_rejects_broken_shader
@@ -88,59 +88,36 @@ target_link_libraries(loamap_prep_tests PRIVATE loamap_preprocessor loamap_runti
 loamap_apply_policy(loamap_prep_tests)
 gtest_discover_tests(loamap_prep_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 
-# End to end on the bundled sample city: pack, verify every tile, extract, glTF-validate, render.
-set(sample_pack ${CMAKE_BINARY_DIR}/test-output/monaco.loapack)
-add_test(NAME pack_monaco COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
-                                  -o ${sample_pack} --report ${CMAKE_BINARY_DIR}/test-output/monaco-report.json)
-set_tests_properties(pack_monaco PROPERTIES LABELS unit FIXTURES_SETUP sample_pack)
-add_test(NAME inspect_verify_monaco COMMAND loamap-inspect ${sample_pack} --verify
-                                            --extract ${CMAKE_BINARY_DIR}/test-output/monaco-glb)
-set_tests_properties(inspect_verify_monaco PROPERTIES LABELS unit FIXTURES_REQUIRED sample_pack
-                                                      FIXTURES_SETUP sample_glb)
+# End to end on the real data: pack, loamap-inspect --verify --extract, then the Khronos glTF
+# validator over every extracted tile.
 find_program(NODE_EXECUTABLE node)
-if(NODE_EXECUTABLE)
-    add_test(NAME gltf_validator_monaco_tiles
-             COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gltf-validate/validate.js
-                     ${CMAKE_BINARY_DIR}/test-output/monaco-glb)
-    set_tests_properties(gltf_validator_monaco_tiles PROPERTIES LABELS unit FIXTURES_REQUIRED sample_glb
-                                                               SKIP_RETURN_CODE 77)
-endif()
-# Helsinki too (the hard clip): pack, verify, validate every tile.
-set(helsinki_pack ${CMAKE_BINARY_DIR}/test-output/helsinki.loapack)
-add_test(NAME pack_helsinki COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/Helsinki.osm.pbf -o ${helsinki_pack}
-                                    --half-widths 2,4,5,6,8,12,4,5,1)
-set_tests_properties(pack_helsinki PROPERTIES LABELS unit FIXTURES_SETUP helsinki_pack)
-add_test(NAME inspect_verify_helsinki COMMAND loamap-inspect ${helsinki_pack} --verify
-                                              --extract ${CMAKE_BINARY_DIR}/test-output/helsinki-glb)
-set_tests_properties(inspect_verify_helsinki PROPERTIES LABELS unit FIXTURES_REQUIRED helsinki_pack
-                                                        FIXTURES_SETUP helsinki_glb)
-if(NODE_EXECUTABLE)
-    add_test(NAME gltf_validator_helsinki_tiles
-             COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gltf-validate/validate.js
-                     ${CMAKE_BINARY_DIR}/test-output/helsinki-glb)
-    set_tests_properties(gltf_validator_helsinki_tiles PROPERTIES LABELS unit FIXTURES_REQUIRED helsinki_glb
-                                                                  SKIP_RETURN_CODE 77)
-endif()
-# The sample city on its SRTM terrain: terrain tiles verified and glTF-validated too.
+# loamap_pack_tests(<name> <loamap-pack args...>): defines the fixture <name>_pack.
+function(loamap_pack_tests name)
+    set(pack ${CMAKE_BINARY_DIR}/test-output/${name}.loapack)
+    set(glb ${CMAKE_BINARY_DIR}/test-output/${name}-glb)
+    add_test(NAME pack_${name} COMMAND loamap-pack ${ARGN} -o ${pack})
+    set_tests_properties(pack_${name} PROPERTIES LABELS unit FIXTURES_SETUP ${name}_pack)
+    add_test(NAME inspect_verify_${name} COMMAND loamap-inspect ${pack} --verify --extract ${glb})
+    set_tests_properties(inspect_verify_${name} PROPERTIES LABELS unit FIXTURES_REQUIRED ${name}_pack
+                                                           FIXTURES_SETUP ${name}_glb)
+    if(NODE_EXECUTABLE)
+        add_test(NAME gltf_validator_${name}_tiles
+                 COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gltf-validate/validate.js ${glb})
+        set_tests_properties(gltf_validator_${name}_tiles PROPERTIES LABELS unit FIXTURES_REQUIRED ${name}_glb
+                                                                     SKIP_RETURN_CODE 77)
+    endif()
+endfunction()
+set(sample_pack ${CMAKE_BINARY_DIR}/test-output/monaco.loapack)
+loamap_pack_tests(monaco ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
+                  --report ${CMAKE_BINARY_DIR}/test-output/monaco-report.json)
+loamap_pack_tests(helsinki ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/Helsinki.osm.pbf --half-widths 2,4,5,6,8,12,4,5,1)
 set(terrain_pack ${CMAKE_BINARY_DIR}/test-output/monaco-terrain.loapack)
-add_test(NAME pack_monaco_terrain COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
-                                          --dem ${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt -o ${terrain_pack})
-set_tests_properties(pack_monaco_terrain PROPERTIES LABELS unit FIXTURES_SETUP terrain_pack)
-add_test(NAME inspect_verify_monaco_terrain COMMAND loamap-inspect ${terrain_pack} --verify
-                                                    --extract ${CMAKE_BINARY_DIR}/test-output/monaco-terrain-glb)
-set_tests_properties(inspect_verify_monaco_terrain PROPERTIES LABELS unit FIXTURES_REQUIRED terrain_pack
-                                                              FIXTURES_SETUP terrain_glb)
-if(NODE_EXECUTABLE)
-    add_test(NAME gltf_validator_monaco_terrain_tiles
-             COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gltf-validate/validate.js
-                     ${CMAKE_BINARY_DIR}/test-output/monaco-terrain-glb)
-    set_tests_properties(gltf_validator_monaco_terrain_tiles PROPERTIES LABELS unit FIXTURES_REQUIRED terrain_glb
-                                                                        SKIP_RETURN_CODE 77)
-endif()
+loamap_pack_tests(monaco-terrain ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
+                  --dem ${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt)
 add_test(NAME render_monaco_terrain_stepped
          COMMAND loamap-render ${terrain_pack} --terrain stepped --levels 12 --terrain-style tanaka --width 160
                  --height 120 -o ${CMAKE_BINARY_DIR}/test-output/monaco_terrain_stepped.png)
-set_tests_properties(render_monaco_terrain_stepped PROPERTIES LABELS gl FIXTURES_REQUIRED terrain_pack)
+set_tests_properties(render_monaco_terrain_stepped PROPERTIES LABELS gl FIXTURES_REQUIRED monaco-terrain_pack)
 add_test(NAME pack_terrain_only COMMAND loamap-pack --dem ${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N41E001.hgt
                                         --bbox 1.78,41.58,1.86,41.62 -o ${CMAKE_BINARY_DIR}/test-output/terrain-only.loapack)
 set_tests_properties(pack_terrain_only PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "terrain: [0-9]+ tiles")
@@ -152,7 +129,7 @@ add_test(NAME pack_rejects_bad_landmark_list
 set_tests_properties(pack_rejects_bad_landmark_list PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "bad-ids.txt: line 2: not an OSM id")
 add_test(NAME render_monaco_loa1 COMMAND loamap-render ${sample_pack} --loa 1 --pitch 60 --width 320 --height 240
                                          -o ${CMAKE_BINARY_DIR}/test-output/monaco_loa1.png)
-set_tests_properties(render_monaco_loa1 PROPERTIES LABELS gl FIXTURES_REQUIRED sample_pack)
+set_tests_properties(render_monaco_loa1 PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
 add_test(NAME pack_rejects_non_osm COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/shaders/broken.frag
                                            -o ${CMAKE_BINARY_DIR}/test-output/never.loapack)
 set_tests_properties(pack_rejects_non_osm PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "broken.frag: cannot read as OSM")
@@ -166,7 +143,7 @@ add_test(NAME bench_smoke COMMAND loamap-bench --pack-only ${CMAKE_CURRENT_SOURC
                                   --benchmark_filter=pack/read_osm)
 set_tests_properties(bench_smoke PROPERTIES LABELS unit)
 add_test(NAME bench_frames_smoke COMMAND loamap-bench ${sample_pack} --frames 4 --width 160 --height 120)
-set_tests_properties(bench_frames_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED sample_pack
+set_tests_properties(bench_frames_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
                                                    PASS_REGULAR_EXPRESSION "\"frame_ms_median\": [0-9.]+")
 
 # libFuzzer (clang only): tools/test.sh builds this in build-fuzz/ and runs it for a bounded time.

@@ -17,6 +17,18 @@ GLuint genOne(void (*gen)(GLsizei, GLuint*)) {
 
 } // namespace
 
+void beginOpaqueFrame(int width, int height, const float c[4]) {
+    glViewport(0, 0, width, height);
+    glClearColor(c[0], c[1], c[2], c[3]);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glDisable(GL_BLEND);
+}
+
 Buffer::Buffer(GLenum target) : Handle(genOne(glGenBuffers), true), mTarget(target) {}
 
 void Buffer::bind() const { glBindBuffer(mTarget, id()); }

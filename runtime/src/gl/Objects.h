@@ -22,6 +22,14 @@ struct FramebufferDeleter { static void destroy(GLuint id) noexcept { glDeleteFr
 struct RenderbufferDeleter { static void destroy(GLuint id) noexcept { glDeleteRenderbuffers(1, &id); } };
 struct ProgramDeleter { static void destroy(GLuint id) noexcept { glDeleteProgram(id); } };
 
+/** Sets the viewport, clears colour (to `clear`) and depth, and sets the opaque-pass state:
+ *  depth test LEQUAL with writes, back faces culled, no blending. */
+void beginOpaqueFrame(int width, int height, const float clear[4]);
+template <typename Vec4> void beginOpaqueFrame(int width, int height, const Vec4& clear) {
+    const float c[4] = {clear[0], clear[1], clear[2], clear[3]};
+    beginOpaqueFrame(width, height, c);
+}
+
 /** A buffer object bound to one target (GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER, ...). */
 class Buffer : public Handle<BufferDeleter> {
 public:
@@ -110,6 +118,12 @@ public:
     /** Index of a uniform block, GL_INVALID_INDEX when absent. */
     GLuint uniformBlock(const char* name) const;
     const std::string& name() const noexcept { return mName; }
+    /** Exchanges the two programs (names, uniform caches). */
+    void swap(Program& other) noexcept {
+        std::swap(static_cast<Handle&>(*this), static_cast<Handle&>(other));
+        mName.swap(other.mName);
+        mUniforms.swap(other.mUniforms);
+    }
 
 private:
     Program(GLuint id, std::string name) : Handle(id, true), mName(std::move(name)) {}

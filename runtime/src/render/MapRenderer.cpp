@@ -651,14 +651,7 @@ struct MapRenderer::Impl {
     FrameStats renderColour(int width, int height) {
         std::vector<Visible> tiles;
         FrameStats st = frameCommon(width, height, tiles);
-        const glm::vec4 c = options.clearColor;
-        glViewport(0, 0, width, height);
-        glClearColor(c.r, c.g, c.b, c.a);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LEQUAL);
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
+        gl::beginOpaqueFrame(width, height, options.clearColor);
         drawTerrain(terrainProgram, terrainSel.tiles, terrainSel.idx, width, height, st);
         setUniforms(program, width, height);
         // Pass 1: everything at full contribution, opaque, front to back (early depth reject).
@@ -710,13 +703,7 @@ struct MapRenderer::Impl {
             std::vector<Visible> tiles;
             FrameStats st = frameCommon(width, height, tiles);
             idFbo.bind();
-            glViewport(0, 0, width, height);
-            glClearColor(0, 0, 0, 0);
-            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            glEnable(GL_DEPTH_TEST);
-            glDepthFunc(GL_LEQUAL);
-            glEnable(GL_CULL_FACE);
-            glDisable(GL_BLEND);
+            gl::beginOpaqueFrame(width, height, glm::vec4(0.0f)); // id 0 = nothing
             drawTerrain(terrainIdProgram, terrainSel.tiles, terrainSel.idx, width, height, st);
             setUniforms(idProgram, width, height);
             draw(idProgram, tiles, st);
@@ -736,24 +723,26 @@ Result<std::unique_ptr<MapRenderer>> MapRenderer::create(std::shared_ptr<const p
     if (pack->manifest().loas.size() > kMaxLoas) return fail(ErrorCode::Unsupported, "more than 16 LOAs", pack->path());
     auto impl = std::make_unique<Impl>();
     impl->pack = std::move(pack);
-    auto p = gl::Program::build(shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment);
-    if (!p) return tl::unexpected(p.error());
-    impl->program = std::move(*p);
-    auto q = gl::Program::build(shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment);
-    if (!q) return tl::unexpected(q.error());
-    impl->idProgram = std::move(*q);
+    const struct {
+        std::string_view name, vertex, fragment;
+        gl::Program* out;
+    } programs[] = {
+        {shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment, &impl->program},
+        {shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment, &impl->idProgram},
+        {shaders::terrain::kName, shaders::terrain::kVertex, shaders::terrain::kFragment, &impl->terrainProgram},
+        {shaders::terrain_ids::kName, shaders::terrain_ids::kVertex, shaders::terrain_ids::kFragment, &impl->terrainIdProgram},
+    };
+    for (const auto& pr : programs) {
+        Result<gl::Program> built = gl::Program::build(pr.name, pr.vertex, pr.fragment);
+        if (!built) return tl::unexpected(built.error());
+        pr.out->swap(*built);
+    }
     for (const gl::Program* prog : {&impl->program, &impl->idProgram}) {
         const GLuint block = prog->uniformBlock("LandmarkBlock");
         if (block == GL_INVALID_INDEX) return fail(ErrorCode::Shader, "program lacks LandmarkBlock");
         glUniformBlockBinding(prog->id(), block, gl::kUboLandmarks);
     }
     impl->landmarkUbo = gl::Buffer(GL_UNIFORM_BUFFER);
-    auto tp = gl::Program::build(shaders::terrain::kName, shaders::terrain::kVertex, shaders::terrain::kFragment);
-    if (!tp) return tl::unexpected(tp.error());
-    impl->terrainProgram = std::move(*tp);
-    auto ti = gl::Program::build(shaders::terrain_ids::kName, shaders::terrain_ids::kVertex, shaders::terrain_ids::kFragment);
-    if (!ti) return tl::unexpected(ti.error());
-    impl->terrainIdProgram = std::move(*ti);
     impl->indexTerrain();
     impl->uploadFeatures();
     impl->cache = std::make_unique<TileCache>(impl->pack, options.decodeThreads);

@@ -71,14 +71,7 @@ void Renderer::setLight(const LightSettings& light) { mImpl->light = light; }
 void Renderer::render(const Camera& camera, int width, int height) {
     Impl& d = *mImpl;
     d.stats = {};
-    const glm::vec4 c = d.light.clearColor;
-    glViewport(0, 0, width, height);
-    glClearColor(c.r, c.g, c.b, c.a);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
+    gl::beginOpaqueFrame(width, height, d.light.clearColor);
 
     d.mesh.use();
     // Matrices are built in double on the CPU and rounded to float once for the GPU.
