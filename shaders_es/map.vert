@@ -32,7 +32,13 @@ void main() {
     LoaState s = loaTransition(a_position, f, u_eyeEnu);
     v_featureId = a_featureId;
     vec3 normalEnu = a_normal;
-    vec4 colour = f.kind == 3 ? u_roadColor[clamp(f.styleClass, 0, 8)] : u_kindColor[clamp(f.kind, 0, 8)];
+    vec4 colour = u_kindColor[clamp(f.kind, 0, 8)];
+    if (f.kind == 3) {
+        // Style class 16 + c is the darker outline (casing) of road class c.
+        bool outline = f.styleClass >= 16;
+        colour = u_roadColor[clamp(outline ? f.styleClass - 16 : f.styleClass, 0, 8)];
+        if (outline) colour.rgb *= 0.62;
+    }
     if (u_colourByHeight == 1 && (f.kind == 0 || f.kind == 1))
         colour.rgb = mix(vec3(0.93, 0.89, 0.80), vec3(0.55, 0.45, 0.40), clamp(f.heightM / 80.0, 0.0, 1.0));
     v_color = vec4(colour.rgb, colour.a * s.alpha);

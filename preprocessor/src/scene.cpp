@@ -213,13 +213,28 @@ Scene buildScene(const OsmData& data, const Generalization& g, const Settings& s
         sc.features.push_back(f);
         ItemMesh mesh;
         mesh.featureId = f.id;
-        // Higher classes draw a little higher, so junctions show the major road on top.
-        const float z = 0.15f + 0.02f * float(r.styleClass);
+        // Higher classes draw a little higher, so junctions show the major road on top. The
+        // steps are wide enough for a 24-bit depth buffer at city distances (0.06 m resolution
+        // at 1 km with the camera's near plane at distance/1000).
+        const float z = 0.35f + 0.06f * float(r.styleClass);
         for (const Polygon& p : ribbon) flat(mesh, p, z);
         finishBounds(mesh);
+        // Outline (casing): a ribbon 1 m wider each side, just below the fill, darker: its own
+        // feature (style class 16 + class) so the shader can colour it without vertex data.
+        pack::Feature casing = f;
+        casing.id = nextId++;
+        casing.styleClass = static_cast<std::uint8_t>(pack::kRoadOutlineStyle + r.styleClass);
+        sc.features.push_back(casing);
+        ItemMesh outline;
+        outline.featureId = casing.id;
+        for (const Polygon& p : clip::bufferLines({r.line}, {w + 1.0})) flat(outline, p, z - 0.25f);
+        finishBounds(outline);
         for (std::size_t loa = 0; loa < loaCount; ++loa) {
             const int minWeight = loa == 0 ? 1 : g.cellLoas[loa - 1].minWeight;
-            if (r.weight >= minWeight) sc.items[loa].push_back(mesh);
+            if (r.weight >= minWeight) {
+                sc.items[loa].push_back(mesh);
+                if (!outline.indices.empty()) sc.items[loa].push_back(outline);
+            }
         }
     }
 

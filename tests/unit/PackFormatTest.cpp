@@ -78,7 +78,7 @@ TEST(PackFormatTest, Crc32MatchesKnownValue) {
 TEST(PackFormatTest, GoldenHeaderBytes) {
     const auto p = tinyPack();
     ASSERT_GE(p.size(), kHeaderSize);
-    const std::uint8_t expected[16] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', 0, 2, 0, 0, 0, 64, 0, 0, 0};
+    const std::uint8_t expected[16] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', 0, 3, 0, 0, 0, 64, 0, 0, 0};
     EXPECT_EQ(std::memcmp(p.data(), expected, 16), 0);
     std::uint64_t fileSize = 0;
     std::memcpy(&fileSize, p.data() + 16, 8);
@@ -129,7 +129,7 @@ TEST(PackFormatTest, RejectsBadMagic) {
 
 TEST(PackFormatTest, RejectsFutureVersion) {
     auto p = tinyPack();
-    p[8] = 3;
+    p[8] = 4;
     fixHeaderCrc(p);
     EXPECT_EQ(rejectCode(p), ErrorCode::Version);
 }

@@ -155,3 +155,15 @@ TEST(RealCityTest, ExtraLandmarkIdsAreHonoured) {
     EXPECT_TRUE(found);
     EXPECT_EQ(b->manifest.landmarks.size(), c.pack.manifest.landmarks.size() + 1);
 }
+
+TEST(RealCityTest, EveryRoadHasAnOutline) {
+    const City& c = city("monaco-latest.osm.pbf");
+    std::size_t fills = 0, outlines = 0;
+    for (const auto& f : c.pack.manifest.features) {
+        if (f.kind != pack::FeatureKind::Road) continue;
+        if (f.styleClass >= pack::kRoadOutlineStyle) ++outlines;
+        else ++fills;
+    }
+    EXPECT_GT(fills, 100u);
+    EXPECT_EQ(outlines, fills);
+}

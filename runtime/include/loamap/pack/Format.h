@@ -13,7 +13,7 @@
 namespace loamap::pack {
 
 inline constexpr char kMagic[8] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', '\0'};
-inline constexpr std::uint32_t kFormatVersion = 2; // 2: FEAT gained lastLoa
+inline constexpr std::uint32_t kFormatVersion = 3; // 2: FEAT.lastLoa; 3: road outline style classes
 
 /** Builds a little-endian FourCC, e.g. fourcc("LOAS"). */
 constexpr std::uint32_t fourcc(const char (&s)[5]) {
@@ -87,6 +87,8 @@ inline constexpr std::uint8_t kFeatureKindCount = 9;
 inline constexpr std::uint32_t kSectionFeatures = fourcc("FEAT");
 inline constexpr std::size_t kFeatureRecordSize = 48;
 inline constexpr std::uint8_t kFeatureFlagLandmark = 1;
+/** Road features with style class kRoadOutlineStyle + c are the outline (casing) of class c. */
+inline constexpr std::uint8_t kRoadOutlineStyle = 16;
 inline constexpr std::uint32_t kNoLandmark = 0xFFFFFFFFu;
 
 /** Landmark table. Per record:
