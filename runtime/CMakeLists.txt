@@ -16,19 +16,35 @@ loamap_apply_policy(loamap_format)
 # loamap_runtime: what apps embed. GLES3, GLM, Draco (decoder) and nlohmann-json (header only,
 # the JSON parser tinygltf is built on; we parse tile glTF ourselves, see TileDecoder.cpp).
 add_library(loamap_runtime
+    src/capi/loamap_c.cpp
+    src/gl/Draw.cpp
+    src/gl/Feedback.cpp
     src/gl/GlCheck.cpp
     src/gl/Objects.cpp
-    src/render/Camera.cpp
+    src/landmarks/DeformationTexture.cpp
+    src/landmarks/LandmarkFrame.cpp
     src/landmarks/Landmarks.cpp
+    src/loa/CityPass.cpp
+    src/loa/LoaSelection.cpp
+    src/render/Camera.cpp
+    src/render/Culling.cpp
+    src/render/FrameUniforms.cpp
+    src/render/IdPass.cpp
     src/render/MapRenderer.cpp
     src/render/NonLinearView.cpp
-    src/render/Renderer.cpp
-    src/capi/loamap_c.cpp
+    src/render/OptionsCheck.cpp
+    src/render/ViewAnimation.cpp
+    src/scene/FeatureTable.cpp
     src/scene/Geodesy.cpp
     src/scene/Mesh.cpp
     src/scene/TileCache.cpp
-    src/terrain/StepTessellator.cpp
     src/scene/TileDecoder.cpp
+    src/terrain/LensMask.cpp
+    src/terrain/SteppedTiles.cpp
+    src/terrain/StepTessellator.cpp
+    src/terrain/TerrainLod.cpp
+    src/terrain/TerrainPass.cpp
+    src/render/Renderer.cpp
     src/scene/TestScenes.cpp
 )
 add_library(loamap::runtime ALIAS loamap_runtime)

@@ -1,5 +1,6 @@
 #version 300 es
 precision mediump float;
+#include "interface.h"
 #include "chunks/lighting.glsl"
 #include "chunks/landmark_block.glsl"
 
@@ -16,6 +17,6 @@ out vec4 o_color;
 void main() {
     bool opaque = v_color.a >= 0.999;
     if ((u_blendPass == 0) != opaque) discard;
-    if (v_kind == 1 && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
+    if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
     o_color = vec4(loamapLight(v_normalEnu, v_color.rgb), v_color.a);
 }

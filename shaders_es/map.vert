@@ -4,16 +4,19 @@
 // enhancement -> non-linear projection, each in its own chunk with its own uniforms.
 precision highp float;
 precision highp int;
+#include "chunks/frame_block.glsl"
 
 layout(location = LOAMAP_ATTR_POSITION) in vec3 a_position;
 layout(location = LOAMAP_ATTR_NORMAL) in vec3 a_normal;
 layout(location = LOAMAP_ATTR_FEATURE) in uint a_featureId;
 
-uniform mat4 u_viewProj;
-uniform vec3 u_eyeEnu;
-uniform vec4 u_kindColor[9];  // by feature kind
-uniform vec4 u_roadColor[9];  // by road style class
-uniform int u_colourByHeight; // 1: buildings and blocks shade from light (low) to dark (80 m+)
+uniform vec4 u_kindColor[LOAMAP_KIND_COUNT];       // MapStyle: by feature kind
+uniform vec4 u_roadColor[LOAMAP_ROAD_CLASS_COUNT]; // MapStyle: by road style class
+uniform float u_outlineShade;                      // MapStyle: casing = road colour * this
+uniform int u_colourByHeight; // 1: buildings and blocks shade from u_heightLow to u_heightHigh
+uniform vec3 u_heightLow;
+uniform vec3 u_heightHigh;
+uniform float u_heightTopM;   // height that gets u_heightHigh
 
 #include "chunks/feature.glsl"
 #include "chunks/loa_transition.glsl"
@@ -32,15 +35,16 @@ void main() {
     LoaState s = loaTransition(a_position, f, u_eyeEnu);
     v_featureId = a_featureId;
     vec3 normalEnu = a_normal;
-    vec4 colour = u_kindColor[clamp(f.kind, 0, 8)];
-    if (f.kind == 3) {
-        // Style class 16 + c is the darker outline (casing) of road class c.
-        bool outline = f.styleClass >= 16;
-        colour = u_roadColor[clamp(outline ? f.styleClass - 16 : f.styleClass, 0, 8)];
-        if (outline) colour.rgb *= 0.62;
+    vec4 colour = u_kindColor[clamp(f.kind, 0, LOAMAP_KIND_COUNT - 1)];
+    if (f.kind == LOAMAP_KIND_ROAD) {
+        // Style class LOAMAP_ROAD_OUTLINE_STYLE + c is the darker outline (casing) of class c.
+        bool outline = f.styleClass >= LOAMAP_ROAD_OUTLINE_STYLE;
+        int cls = outline ? f.styleClass - LOAMAP_ROAD_OUTLINE_STYLE : f.styleClass;
+        colour = u_roadColor[clamp(cls, 0, LOAMAP_ROAD_CLASS_COUNT - 1)];
+        if (outline) colour.rgb *= u_outlineShade;
     }
-    if (u_colourByHeight == 1 && (f.kind == 0 || f.kind == 1))
-        colour.rgb = mix(vec3(0.93, 0.89, 0.80), vec3(0.55, 0.45, 0.40), clamp(f.heightM / 80.0, 0.0, 1.0));
+    if (u_colourByHeight == 1 && (f.kind == LOAMAP_KIND_BUILDING || f.kind == LOAMAP_KIND_BLOCK))
+        colour.rgb = mix(u_heightLow, u_heightHigh, clamp(f.heightM / u_heightTopM, 0.0, 1.0));
     v_color = vec4(colour.rgb, colour.a * s.alpha);
     if (s.alpha <= 0.0) {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled

@@ -3,6 +3,7 @@
 // fragments below half contribution are skipped, so the id buffer shows the dominant LOA.
 precision highp float;
 precision highp int;
+#include "interface.h"
 #include "chunks/landmark_block.glsl"
 
 in vec3 v_normalEnu;
@@ -15,7 +16,7 @@ out vec4 o_id;
 
 void main() {
     if (v_color.a < 0.5) discard;
-    if (v_kind == 1 && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
+    if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
     uint id = v_featureId;
     o_id = vec4(float((id >> 16) & 255u), float((id >> 8) & 255u), float(id & 255u), 255.0) / 255.0;
 }

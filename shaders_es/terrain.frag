@@ -1,10 +1,10 @@
 #version 300 es
 precision highp float;
+#include "interface.h"
 #include "chunks/lighting.glsl"
 
-// Styles: 0 shaded relief, 1 hypsometric tint, 2 tinted steps, 3 black-and-white Tanaka.
-uniform int u_terrainStyle;
-uniform vec3 u_ramp[6];       // colour ramp, low to high
+uniform int u_terrainStyle;   // LOAMAP_TERRAIN_*
+uniform vec3 u_ramp[LOAMAP_TERRAIN_RAMP_SIZE];       // colour ramp, low to high
 uniform vec2 u_heightRangeM;  // min, max of the terrain
 uniform vec2 u_isoBaseStepM;  // isovalue base and step
 uniform int u_indexEvery;     // every k-th isoline is an index contour (0: none)
@@ -18,19 +18,19 @@ in float v_wall;
 out vec4 o_color;
 
 vec3 ramp(float h) {
-    float t = clamp((h - u_heightRangeM.x) / max(u_heightRangeM.y - u_heightRangeM.x, 1.0), 0.0, 1.0) * 5.0;
-    int i = int(min(floor(t), 4.0));
+    float t = clamp((h - u_heightRangeM.x) / max(u_heightRangeM.y - u_heightRangeM.x, 1.0), 0.0, 1.0) * float(LOAMAP_TERRAIN_RAMP_SIZE - 1);
+    int i = int(min(floor(t), float(LOAMAP_TERRAIN_RAMP_SIZE - 2)));
     return mix(u_ramp[i], u_ramp[i + 1], t - float(i));
 }
 
 void main() {
     vec3 n = normalize(v_normalEnu);
     vec3 colour;
-    if (u_terrainStyle == 0) {
+    if (u_terrainStyle == LOAMAP_TERRAIN_SHADED) {
         colour = loamapLight(n, vec3(0.86));
-    } else if (u_terrainStyle == 1) {
+    } else if (u_terrainStyle == LOAMAP_TERRAIN_HYPSOMETRIC) {
         colour = loamapLight(n, ramp(v_heightM));
-    } else if (u_terrainStyle == 2) {
+    } else if (u_terrainStyle == LOAMAP_TERRAIN_TINTED) {
         colour = loamapLight(n, ramp(v_flatLevelM)) * (v_wall > 0.5 ? 0.8 : 1.0);
     } else {
         // Tanaka: treads mid grey; walls lit when facing the north-west light, black otherwise.

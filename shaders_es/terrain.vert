@@ -4,6 +4,7 @@
 // both heights per vertex: height = (1 - γ) z + γ z_q, normals likewise, no re-tessellation.
 precision highp float;
 precision highp int;
+#include "chunks/frame_block.glsl"
 
 layout(location = LOAMAP_ATTR_POSITION) in vec3 a_position;   // z = smooth height
 layout(location = LOAMAP_ATTR_NORMAL) in vec3 a_normal;       // smooth normal
@@ -11,10 +12,8 @@ layout(location = LOAMAP_ATTR_FEATURE) in uint a_featureId;
 layout(location = LOAMAP_ATTR_QUANTIZED) in float a_quantized; // stepped height (stepped mesh)
 layout(location = LOAMAP_ATTR_STEP_NORMAL) in vec3 a_stepNormal;
 
-uniform mat4 u_viewProj;
-uniform vec3 u_eyeEnu;
 uniform int u_stepped;       // 1: the stepped mesh is bound
-uniform int u_gammaMode;     // 0 global, 1 by camera distance, 2 lens texture
+uniform int u_gammaMode;     // LOAMAP_GAMMA_*
 uniform float u_gamma;
 uniform vec2 u_gammaRangeM;  // distance mode: smooth at x, stepped from y
 uniform highp sampler2D u_lens;
@@ -31,8 +30,8 @@ out float v_wall;
 
 float terrainGamma(vec3 p) {
     if (u_stepped == 0) return 0.0;
-    if (u_gammaMode == 1) return clamp((distance(u_eyeEnu, p) - u_gammaRangeM.x) / max(u_gammaRangeM.y - u_gammaRangeM.x, 1.0), 0.0, 1.0);
-    if (u_gammaMode == 2) {
+    if (u_gammaMode == LOAMAP_GAMMA_DISTANCE) return clamp((distance(u_eyeEnu, p) - u_gammaRangeM.x) / max(u_gammaRangeM.y - u_gammaRangeM.x, 1.0), 0.0, 1.0);
+    if (u_gammaMode == LOAMAP_GAMMA_LENS) {
         vec2 uv = (p.xy - u_lensBoundsM.xy) / (u_lensBoundsM.zw - u_lensBoundsM.xy);
         return textureLod(u_lens, uv, 0.0).r;
     }

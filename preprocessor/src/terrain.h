@@ -8,7 +8,7 @@
 
 namespace loamap::prep {
 
-inline constexpr int kTerrainTileCells = 64; ///< cells per tile side at every LOD
+inline constexpr int kTerrainTileCells = pack::kTerrainTileCells; ///< cells per tile side at every LOD
 
 /**
  * Appends terrain tiles (loa = kTerrainLoa, level = LOD, 0 = coarsest) to `out`: each tile

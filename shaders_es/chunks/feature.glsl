@@ -1,7 +1,7 @@
 // Per-feature data (thesis Table 4.2) from the feature texture: two RGBA32F texels per id.
 //   texel 2*id:   centre x, centre y (ENU m), own height (m), height of the generalized item
-//   texel 2*id+1: kind + 16 LOA + 256 last LOA, style class, ground height (m), 0
-// Include-only chunk.
+//   texel 2*id+1: kind + LOAMAP_PACK_LOA * LOA + LOAMAP_PACK_LAST_LOA * last LOA, style class, ground height (m), 0
+// Include-only chunk; needs interface.h.
 uniform highp sampler2D u_features;
 
 struct Feature {
@@ -25,9 +25,9 @@ Feature loadFeature(uint id) {
     f.heightM = a.z;
     f.parentHeightM = a.w;
     int kindLoa = int(b.x + 0.5); // ("packed" is reserved in GLSL ES)
-    f.kind = kindLoa % 16;
-    f.loa = (kindLoa / 16) % 16;
-    f.lastLoa = kindLoa / 256;
+    f.kind = kindLoa % LOAMAP_PACK_LOA;
+    f.loa = (kindLoa / LOAMAP_PACK_LOA) % (LOAMAP_PACK_LAST_LOA / LOAMAP_PACK_LOA);
+    f.lastLoa = kindLoa / LOAMAP_PACK_LAST_LOA;
     f.styleClass = int(b.y + 0.5);
     f.groundM = b.z;
     return f;

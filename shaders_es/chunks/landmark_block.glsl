@@ -1,6 +1,6 @@
 // Distortion zones for the fragment stage (std140, binding LOAMAP_UBO_LANDMARKS; mirror:
-// runtime/src/landmarks/LandmarkBlock.h). Include-only chunk.
-#define LOAMAP_MAX_LANDMARKS 64
+// gl::LandmarkBlock in runtime/src/gl/UniformBlocks.h). Include-only chunk.
+// Needs interface.h.
 
 layout(std140) uniform LandmarkBlock {
     highp vec4 u_lmCentre[LOAMAP_MAX_LANDMARKS]; // displaced centre x, y (ENU m), radius r, scale s

@@ -1,15 +1,16 @@
 // Deformation 1 of 3: LOA selection and transition (thesis 3.9.3). Include-only chunk.
 // contribution(d) rises linearly from d_start to d_fullStart, is 1 to d_fullEnd and falls to 0
 // at d_end; d is the distance from the camera to the object's ground centre.
-#define LOAMAP_MAX_LOAS 16
-#define LOAMAP_TRANSITION_ALPHA 0
-#define LOAMAP_TRANSITION_VERTICAL 1
-
-uniform vec4 u_loaRange[LOAMAP_MAX_LOAS]; // d_start, d_fullStart, d_fullEnd, d_end
-uniform int u_loaCount;
-uniform int u_transition; // LOAMAP_TRANSITION_*
-uniform int u_snap;       // 1: only the dominant LOA, no blending
-uniform int u_tileLoa;    // LOA of the tile being drawn
+// Needs interface.h. The ranges live in LoaBlock (std140, binding LOAMAP_UBO_LOA; mirror:
+// gl::LoaBlock in runtime/src/gl/UniformBlocks.h); the C++ twin of loaContribution is
+// loa::contribution (runtime/src/loa/LoaSelection.cpp), compared by transform feedback.
+layout(std140) uniform LoaBlock {
+    highp vec4 u_loaRange[LOAMAP_MAX_LOAS]; // d_start, d_fullStart, d_fullEnd, d_end
+    highp int u_loaCount;
+    highp int u_transition; // LOAMAP_LOA_TRANSITION_*
+    highp int u_snap;       // 1: only the dominant LOA, no blending
+};
+uniform int u_tileLoa; // LOA of the tile being drawn (per draw call)
 
 struct LoaState {
     vec3 positionEnu;
@@ -54,7 +55,7 @@ LoaState loaTransition(vec3 positionEnu, Feature f, vec3 eyeEnu) {
     }
     float c = loaContribution(u_loaRange[f.loa], d);
     if (u_snap == 1) c = (dom == f.loa) ? 1.0 : 0.0;
-    if (u_transition == LOAMAP_TRANSITION_VERTICAL) {
+    if (u_transition == LOAMAP_LOA_TRANSITION_VERTICAL) {
         vec4 r = u_loaRange[f.loa];
         float ratio = 1.0;
         if (d < r.y) ratio = c;                                   // appearing: grow from the ground

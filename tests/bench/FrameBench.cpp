@@ -50,7 +50,7 @@ Result<int> runFrameBench(const tools::Args& args) {
     double tessTrisPerS = 0.0;
     if (pack->manifest().terrain.present) {
         const auto& tr = pack->manifest().terrain;
-        const Isovalues iso = isovaluesForLevels(tr.minM, tr.maxM, view->options.terrainLevels);
+        const Isovalues iso = isovaluesForLevels(tr.minM, tr.maxM, view->options.terrain.levels);
         std::size_t outTris = 0;
         double ms = 0.0;
         for (std::size_t t = 0; t < pack->manifest().tiles.size(); ++t) {
@@ -104,8 +104,8 @@ Result<int> runFrameBench(const tools::Args& args) {
                 median, p95, firstFrameMs, first.complete ? "true" : "false",
                 decodeMs > 0 ? 1000.0 * double(decoded) / decodeMs : 0.0, double(ru.ru_maxrss) / 1024.0, last.drawCalls,
                 static_cast<unsigned long long>(last.triangles), double(last.gpuBytes) / (1 << 20),
-                view->options.landmarks ? "true" : "false", last.activeLandmarks,
-                view->options.terrain == TerrainMode::Stepped ? "stepped" : "smooth", view->options.terrainLevels,
+                view->options.landmarks.enabled ? "true" : "false", last.activeLandmarks,
+                view->options.terrain.mode == TerrainMode::Stepped ? "stepped" : "smooth", view->options.terrain.levels,
                 static_cast<unsigned long long>(last.terrainTriangles), tessTrisPerS, first.tessellationMs);
     return 0;
 }

@@ -3,6 +3,10 @@
 // shader reports the compiler's message with the program's name.
 #include "gl/Interface.h"
 #include "gl/Objects.h"
+#include "gl/Draw.h"
+#include "gl/UniformBlocks.h"
+
+#include <cstddef>
 #include "render/RenderHarness.h"
 
 #include <loamap/shaders/all.h>
@@ -31,8 +35,8 @@ TEST(ShaderProgramsGLTest, MeshProgramHasExpectedUniformsAndAttributes) {
     auto program =
         gl::Program::build(shaders::mesh::kName, shaders::mesh::kVertex, shaders::mesh::kFragment);
     ASSERT_TRUE(program);
-    for (const char* u : {"u_model", "u_viewProj", "u_lightDirEnu", "u_ambient"})
-        EXPECT_GE(program->uniform(u), 0) << u;
+    EXPECT_GE(program->uniform("u_model"), 0);
+    EXPECT_NE(program->uniformBlock("FrameBlock"), GL_INVALID_INDEX);
     EXPECT_EQ(glGetAttribLocation(program->id(), "a_position"), GLint(gl::kAttrPosition));
     EXPECT_EQ(glGetAttribLocation(program->id(), "a_normal"), GLint(gl::kAttrNormal));
     EXPECT_EQ(glGetAttribLocation(program->id(), "a_color"), GLint(gl::kAttrColor));
@@ -49,4 +53,46 @@ TEST(ShaderProgramsGLTest, BrokenShaderReportsCompilerLog) {
     EXPECT_NE(program.error().message.find("fragment"), std::string::npos);
     EXPECT_NE(program.error().message.find("undeclared_thing"), std::string::npos)
         << program.error().message;
+}
+
+// The driver's std140 offsets of every block member equal the C++ mirrors' offsetof, in every
+// program that declares the block, and every program's blocks attach to the shared bindings.
+TEST(ShaderProgramsGLTest, UniformBlockOffsetsMatchTheCppMirrors) {
+    ASSERT_NE(test::sharedHeadless(4, 4), nullptr);
+    struct Member {
+        const char* block;
+        const char* name;
+        std::size_t offset;
+    };
+    const Member members[] = {
+        {"FrameBlock", "u_viewProj", offsetof(gl::FrameBlock, viewProj)},
+        {"FrameBlock", "u_eyeEnu", offsetof(gl::FrameBlock, eyeEnu)},
+        {"FrameBlock", "u_lightDirEnu", offsetof(gl::FrameBlock, lightDirEnu)},
+        {"FrameBlock", "u_ambient", offsetof(gl::FrameBlock, ambient)},
+        {"LoaBlock", "u_loaRange[0]", offsetof(gl::LoaBlock, range)},
+        {"LoaBlock", "u_loaCount", offsetof(gl::LoaBlock, count)},
+        {"LoaBlock", "u_transition", offsetof(gl::LoaBlock, transition)},
+        {"LoaBlock", "u_snap", offsetof(gl::LoaBlock, snap)},
+        {"BendBlock", "u_bendEnabled", offsetof(gl::BendBlock, enabled)},
+        {"BendBlock", "u_bendOrigin", offsetof(gl::BendBlock, origin)},
+        {"BendBlock", "u_bendForward", offsetof(gl::BendBlock, forward)},
+        {"BendBlock", "u_bendParams", offsetof(gl::BendBlock, params)},
+        {"LandmarkBlock", "u_lmCentre[0]", offsetof(gl::LandmarkBlock, centre)},
+        {"LandmarkBlock", "u_lmCount", offsetof(gl::LandmarkBlock, count)},
+        {"LandmarkBlock", "u_lmParams", offsetof(gl::LandmarkBlock, params)},
+    };
+    int checked = 0;
+    for (const ProgramSource& p : kPrograms) {
+        auto program = gl::Program::build(p.name, p.vertex, p.fragment);
+        ASSERT_TRUE(program) << program.error().describe();
+        EXPECT_TRUE(gl::UniformBlocks::attach(*program)) << p.name;
+        for (const Member& m : members) {
+            if (program->uniformBlock(m.block) == GL_INVALID_INDEX) continue;
+            const GLint offset = program->uniformOffset(m.name);
+            if (offset < 0) continue; // member not active in this program
+            EXPECT_EQ(std::size_t(offset), m.offset) << p.name << " " << m.block << "." << m.name;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 20); // the map program alone uses most members
 }

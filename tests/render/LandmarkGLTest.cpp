@@ -52,8 +52,8 @@ TEST(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrinks)
     tools::Headless* h = test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
     MapOptions o;
-    o.loaRangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}}; // buildings at every distance
-    o.maxScale = 10.0f;
+    o.loa.rangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}}; // buildings at every distance
+    o.landmarks.maxScale = 10.0f;
     auto map = MapRenderer::create(pack, o);
     ASSERT_TRUE(map);
     const float eps = 0.1f * (lm.dEndM - lm.dStartM);
@@ -98,9 +98,9 @@ TEST(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
     ASSERT_NE(h, nullptr);
     for (bool clip : {true, false}) {
         MapOptions o;
-        o.loaRangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}};
-        o.dStartOverrideM = 200.0f;
-        o.clipBlocks = clip;
+        o.loa.rangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}};
+        o.landmarks.dStartOverrideM = 200.0f;
+        o.landmarks.clipBlocks = clip;
         auto map = MapRenderer::create(pack, o);
         ASSERT_TRUE(map);
         const Camera cam = Camera::lookAt(glm::dvec3(200.0, 200.0, 0.0), 400.0, 90.0, 0.0);
@@ -131,8 +131,8 @@ TEST(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
     tools::Headless* h = test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
     MapOptions o;
-    o.maxLandmarks = 64;
-    o.maxOffsetStep = 0.1f;
+    o.landmarks.maxLandmarks = 64;
+    o.landmarks.maxOffsetStep = 0.1f;
     auto map = MapRenderer::create(test::monaco(), o);
     ASSERT_TRUE(map);
     std::map<std::uint32_t, LandmarkState> previous;
@@ -150,7 +150,7 @@ TEST(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
             auto it = previous.find(l.featureId);
             if (it == previous.end()) continue;
             ++compared;
-            EXPECT_LE(glm::length(l.offsetM - it->second.offsetM), o.maxOffsetStep * l.scale * l.radiusM + 1e-3f)
+            EXPECT_LE(glm::length(l.offsetM - it->second.offsetM), o.landmarks.maxOffsetStep * l.scale * l.radiusM + 1e-3f)
                 << "landmark " << l.featureId << " frame " << frame;
         }
         previous = std::move(now);

@@ -63,7 +63,7 @@ TEST(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
     tools::Headless* h = test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
     MapOptions o;
-    o.landmarks = false; // blocks clipped around enhanced landmarks would skew the vote
+    o.landmarks.enabled = false; // blocks clipped around enhanced landmarks would skew the vote
     auto map = MapRenderer::create(monaco(), o);
     ASSERT_TRUE(map) << map.error().describe();
     const auto& m = (*map)->manifest();
@@ -92,11 +92,11 @@ TEST(MapRenderGLTest, VerticalMovementPutsTheBlockTopAtThePredictedRow) {
     auto pack = squarePack();
     ASSERT_EQ(pack->manifest().loas.size(), 2u);
     MapOptions o;
-    o.transition = TransitionMode::Vertical;
+    o.loa.transition = TransitionMode::Vertical;
     const double D = 700.0; // camera to the block's centre, which is the look-at point
     for (float c : {0.25f, 0.5f, 0.8f}) {
         // LOA1 rises over [D - 200c, D + 200(1-c)]: contribution exactly c at D.
-        o.loaRangeOverrides = {{kInf, kInf, kInf, kInf}, {float(D - 200.0 * c), float(D + 200.0 * (1 - c)), kInf, kInf}};
+        o.loa.rangeOverrides = {{kInf, kInf, kInf, kInf}, {float(D - 200.0 * c), float(D + 200.0 * (1 - c)), kInf, kInf}};
         auto map = MapRenderer::create(pack, o);
         ASSERT_TRUE(map);
         const Camera cam = Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), D, 30.0, 0.0);
@@ -121,7 +121,7 @@ TEST(MapRenderGLTest, AlphaBlendingMixesTwoLoasInTheOverlap) {
     const Camera cam = Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), D, 60.0, 0.0);
     auto renderWith = [&](std::vector<std::array<float, 4>> ranges) {
         MapOptions o;
-        o.loaRangeOverrides = std::move(ranges);
+        o.loa.rangeOverrides = std::move(ranges);
         auto map = MapRenderer::create(pack, o);
         EXPECT_TRUE(map);
         (*map)->setCamera(cam);
@@ -146,8 +146,8 @@ TEST(MapRenderGLTest, MemoryBudgetIsNeverExceeded) {
     tools::Headless* h = test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
     MapOptions o;
-    o.gpuBudgetBytes = 1u << 20;
-    o.cpuBudgetBytes = 1u << 20;
+    o.streaming.gpuBudgetBytes = 1u << 20;
+    o.streaming.cpuBudgetBytes = 1u << 20;
     // Small tiles (<= 4000 triangles, ~240 kB each): many tiles, a budget that holds a few.
     auto small = monacoWith(4000);
     ASSERT_GT(small->manifest().tiles.size(), 30u);
@@ -168,8 +168,8 @@ TEST(MapRenderGLTest, MemoryBudgetIsNeverExceeded) {
             std::this_thread::sleep_for(std::chrono::milliseconds(4)); // frame time: workers decode
         }
     }
-    EXPECT_LE(maxGpu, o.gpuBudgetBytes);
-    EXPECT_LE(maxCpu, o.cpuBudgetBytes);
+    EXPECT_LE(maxGpu, o.streaming.gpuBudgetBytes);
+    EXPECT_LE(maxCpu, o.streaming.cpuBudgetBytes);
     EXPECT_GT(maxGpu, 0u);
     EXPECT_GT(drawn, 0u);
 }
@@ -195,7 +195,7 @@ TEST(MapRenderGLTest, BadTileIsReportedAndSkippedWhileTheRestRenders) {
     bytes[blobsOffset + offset + 40] ^= 0xFF;
     auto reader = std::make_shared<const pack::PackReader>(*pack::PackReader::fromBytes(bytes, "damaged.loapack"));
     MapOptions o;
-    o.loaRangeOverrides = {{0, 0, kInf, kInf}, {0, 0, kInf, kInf}}; // both LOAs everywhere
+    o.loa.rangeOverrides = {{0, 0, kInf, kInf}, {0, 0, kInf, kInf}}; // both LOAs everywhere
     auto map = MapRenderer::create(reader, o);
     ASSERT_TRUE(map);
     std::vector<std::string> errors;
@@ -248,8 +248,8 @@ TEST(MapRenderGLTest, ColourByHeightTintsBlocks) {
     auto pack = squarePack();
     auto roofPixel = [&](bool byHeight) {
         MapOptions o;
-        o.colourByHeight = byHeight;
-        o.loaRangeOverrides = {{kInf, kInf, kInf, kInf}, {0, 0, kInf, kInf}};
+        o.style.colourByHeight = byHeight;
+        o.loa.rangeOverrides = {{kInf, kInf, kInf, kInf}, {0, 0, kInf, kInf}};
         auto map = MapRenderer::create(pack, o);
         EXPECT_TRUE(map);
         (*map)->setCamera(Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), 500.0, 90.0, 0.0));

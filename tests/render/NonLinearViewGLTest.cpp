@@ -4,15 +4,19 @@
 #include "RenderHarness.h"
 #include "TestPacks.h"
 
+#include "gl/Draw.h"
+#include "gl/Feedback.h"
 #include "gl/Interface.h"
 #include "gl/Objects.h"
+#include "loa/LoaSelection.h"
+#include "render/FrameUniforms.h"
 
 #include <loamap/MapRenderer.h>
 #include <loamap/shaders/bend_probe.h>
+#include <loamap/shaders/loa_probe.h>
 
 #include <gtest/gtest.h>
 
-#include <glm/gtc/type_ptr.hpp>
 
 #include <limits>
 #include <random>
@@ -71,9 +75,9 @@ std::uint32_t featureOfKind(const pack::Manifest& m, pack::FeatureKind k) {
 
 MapOptions baseOptions(ViewMode view) {
     MapOptions o;
-    o.view = view;
-    o.viewTransitionSeconds = 0.0;
-    o.loaRangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}};
+    o.view.mode = view;
+    o.view.transitionSeconds = 0.0;
+    o.loa.rangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}};
     return o;
 }
 
@@ -101,23 +105,12 @@ TEST(NonLinearViewGLTest, GlslBendAgreesWithCpp) {
         src.setData(in.data(), in.size() * sizeof(float));
         vao.attribute(src, gl::kAttrPosition, 3, GL_FLOAT, false, 24, 0);
         vao.attribute(src, gl::kAttrNormal, 3, GL_FLOAT, false, 24, 12);
-        gl::Buffer out(GL_TRANSFORM_FEEDBACK_BUFFER);
-        out.setData(nullptr, std::size_t(n) * 6 * sizeof(float), GL_STATIC_READ);
-        prog->use();
-        glUniform1i(prog->uniform("u_bendEnabled"), 1);
-        glUniform3f(prog->uniform("u_bendOrigin"), float(b.originEnu.x), float(b.originEnu.y), float(b.originEnu.z));
-        glUniform3f(prog->uniform("u_bendForward"), float(b.forwardEnu.x), float(b.forwardEnu.y), float(b.forwardEnu.z));
-        glUniform4f(prog->uniform("u_bendParams"), float(b.s0M), float(b.radiusM), float(b.angleRad), float(b.sigma));
-        vao.bind();
-        glEnable(GL_RASTERIZER_DISCARD);
-        glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, out.id());
-        glBeginTransformFeedback(GL_POINTS);
-        glDrawArrays(GL_POINTS, 0, n);
-        glEndTransformFeedback();
-        glDisable(GL_RASTERIZER_DISCARD);
-        const auto* got = static_cast<const float*>(
-            glMapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(std::size_t(n) * 6 * sizeof(float)), GL_MAP_READ_BIT));
-        ASSERT_NE(got, nullptr);
+        ASSERT_TRUE(gl::UniformBlocks::attach(*prog));
+        gl::UniformBlocks blocks;
+        blocks.setBend(bendBlock(b));
+        blocks.bind();
+        const std::vector<float> got = gl::captureFeedback(*prog, vao, n, 6);
+        ASSERT_EQ(got.size(), std::size_t(n) * 6);
         double worst = 0.0, worstNormal = 0.0;
         int bent = 0;
         for (int i = 0; i < n; ++i) {
@@ -128,8 +121,6 @@ TEST(NonLinearViewGLTest, GlslBendAgreesWithCpp) {
             worstNormal = std::max(worstNormal, glm::distance(wantN, glm::dvec3(got[i * 6 + 3], got[i * 6 + 4], got[i * 6 + 5])));
             bent += glm::distance(want, p) > 1.0 ? 1 : 0;
         }
-        glUnmapBuffer(GL_TRANSFORM_FEEDBACK_BUFFER);
-        glBindVertexArray(0);
         EXPECT_GT(bent, n / 4);
         // 1e-4 m is the bar; float32 at 1.5 km resolves 1.2e-4 m, so points this far
         // need a little more: the bound is 1e-4 m plus two float ulps of the coordinates.
@@ -222,14 +213,57 @@ TEST(NonLinearViewGLTest, SwitchingModesAnimates) {
     tools::Headless* h = test::sharedHeadless(16, 16);
     ASSERT_NE(h, nullptr);
     MapOptions o = baseOptions(ViewMode::Perspective);
-    o.viewTransitionSeconds = 10.0; // long: the test samples the start of the animation
+    o.view.transitionSeconds = 10.0; // long: the test samples the start of the animation
     auto map = MapRenderer::create(viewPack(), o);
     ASSERT_TRUE(map);
     (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 500.0, 30.0, 0.0));
     EXPECT_FALSE((*map)->currentBend().active());
-    o.view = ViewMode::BirdsEye;
+    o.view.mode = ViewMode::BirdsEye;
     ASSERT_TRUE((*map)->setOptions(o));
     const double target = bendFor((*map)->camera(), ViewMode::BirdsEye).angleRad;
     const double now = (*map)->currentBend().angleRad;
     EXPECT_LT(now, 0.05 * target) << "a mode switch must not jump";
+}
+
+// The GLSL LOA contribution (chunks/loa_transition.glsl) equals the C++ one, through the LOA
+// uniform block, on random distances around every edge of several ranges.
+TEST(NonLinearViewGLTest, GlslLoaContributionAgreesWithCpp) {
+    tools::Headless* h = test::sharedHeadless(8, 8);
+    ASSERT_NE(h, nullptr);
+    auto prog = gl::Program::build(shaders::loa_probe::kName, shaders::loa_probe::kVertex,
+                                   shaders::loa_probe::kFragment, {"v_contribution"});
+    ASSERT_TRUE(prog) << prog.error().describe();
+    ASSERT_TRUE(gl::UniformBlocks::attach(*prog));
+    const std::vector<loa::Range> ranges = {
+        {0, 0, 600, 900}, {600, 900, 1800, 2500}, {1800, 2500, 5000, 8000}, {100, 100, 100, 100}, {0, 0, kInf, kInf}};
+    gl::LoaBlock block{};
+    for (std::size_t k = 0; k < ranges.size(); ++k) std::copy(ranges[k].begin(), ranges[k].end(), block.range[k]);
+    block.count = int(ranges.size());
+    gl::UniformBlocks blocks;
+    blocks.setLoa(block);
+    blocks.bind();
+    std::mt19937 rng(7);
+    std::vector<float> in;
+    for (std::size_t k = 0; k < ranges.size(); ++k)
+        for (float edge : ranges[k]) {
+            if (std::isinf(edge)) edge = 1e6f;
+            std::uniform_real_distribution<float> near(std::max(0.0f, edge - 200.0f), edge + 200.0f);
+            for (int i = 0; i < 100; ++i) in.insert(in.end(), {near(rng), float(k), 0.0f});
+        }
+    const int n = int(in.size() / 3);
+    gl::Buffer src(GL_ARRAY_BUFFER);
+    gl::VertexArray vao;
+    src.setData(in.data(), in.size() * sizeof(float));
+    vao.attribute(src, gl::kAttrPosition, 3, GL_FLOAT, false, 12, 0);
+    const std::vector<float> got = gl::captureFeedback(*prog, vao, n, 1);
+    ASSERT_EQ(got.size(), std::size_t(n));
+    double worst = 0.0;
+    int partial = 0;
+    for (int i = 0; i < n; ++i) {
+        const float want = loa::contribution(ranges[std::size_t(in[std::size_t(i) * 3 + 1])], in[std::size_t(i) * 3]);
+        worst = std::max(worst, double(std::abs(want - got[std::size_t(i)])));
+        partial += want > 0.0f && want < 1.0f ? 1 : 0;
+    }
+    EXPECT_GT(partial, n / 10); // the samples reach into the blend zones
+    EXPECT_LT(worst, 1e-5);     // float division on both sides
 }

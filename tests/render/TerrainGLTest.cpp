@@ -45,10 +45,10 @@ std::vector<std::uint8_t> renderTerrain(tools::Headless* h, const MapOptions& o,
 
 MapOptions stepped(int levels, TerrainStyle style) {
     MapOptions o;
-    o.terrain = TerrainMode::Stepped;
-    o.terrainLevels = levels;
-    o.terrainStyle = style;
-    o.gamma = 1.0;
+    o.terrain.mode = TerrainMode::Stepped;
+    o.terrain.levels = levels;
+    o.terrain.style = style;
+    o.terrain.gamma = 1.0;
     return o;
 }
 
@@ -91,9 +91,9 @@ TEST(TerrainGLTest, GammaZeroMatchesTheSmoothRender) {
     const Camera cam = Camera::lookAt(glm::dvec3(0.0), 6000.0, 40.0, 30.0);
     auto render = [&](const MapOptions& o) { return tools::Image{W, H, renderTerrain(h, o, cam, W, H)}; };
     MapOptions smooth;
-    smooth.terrainStyle = TerrainStyle::Hypsometric;
+    smooth.terrain.style = TerrainStyle::Hypsometric;
     MapOptions g0 = stepped(20, TerrainStyle::Hypsometric);
-    g0.gamma = 0.0;
+    g0.terrain.gamma = 0.0;
     const tools::Image a = render(smooth), b = render(g0), c = render(stepped(20, TerrainStyle::Hypsometric));
     int differ = 0, differStepped = 0;
     for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
@@ -138,11 +138,11 @@ TEST(TerrainGLTest, LensAndDistanceGamma) {
     const Camera top = Camera::lookAt(glm::dvec3(0.0), 7000.0, 90.0, 0.0);
     auto render = [&](const MapOptions& o) { return renderTerrain(h, o, top, W, H); };
     MapOptions smooth = stepped(20, TerrainStyle::Tinted);
-    smooth.gamma = 0.0;
+    smooth.terrain.gamma = 0.0;
     MapOptions lens = stepped(20, TerrainStyle::Tinted);
-    lens.gammaMode = GammaMode::Lens;
-    lens.lensCentreEnu = glm::dvec2(-2500.0, 0.0);
-    lens.lensRadiusM = 1200.0;
+    lens.terrain.gammaMode = GammaMode::Lens;
+    lens.terrain.lensCentreEnu = glm::dvec2(-2500.0, 0.0);
+    lens.terrain.lensRadiusM = 1200.0;
     const auto a = render(smooth), b = render(lens);
     auto changed = [&](double x, double y) {
         const glm::dvec3 p = top.projectToPixel(glm::dvec3(x, y, 0.0), W, H);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ViewArgs.h"
 
+#include <loamap/Names.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -18,6 +20,28 @@ std::set<std::string> withViewFlags(std::set<std::string> f) {
     f.insert({"snap", "colour-by-height"});
     return f;
 }
+
+namespace {
+
+// --NAME value: one of the enum's names (loamap/Names.h).
+template <typename E> Result<void> parseEnum(const Args& args, const char* name, E& out) {
+    auto t = args.get(name);
+    if (!t) return {};
+    auto e = parseName<E>(*t);
+    if (!e) return fail(ErrorCode::InvalidArgument, std::string("--") + name + " must be " + nameList<E>());
+    out = *e;
+    return {};
+}
+
+Result<void> parseOnOff(const Args& args, const char* name, bool& out) {
+    auto t = args.get(name);
+    if (!t) return {};
+    if (*t != "on" && *t != "off") return fail(ErrorCode::InvalidArgument, std::string("--") + name + " must be on or off");
+    out = *t == "on";
+    return {};
+}
+
+} // namespace
 
 Result<View> parseView(const Args& args, const pack::Manifest* m) {
     View v;
@@ -49,87 +73,54 @@ Result<View> parseView(const Args& args, const pack::Manifest* m) {
     if (*distance <= 0) return fail(ErrorCode::InvalidArgument, "--distance must be positive");
     if (*pitch < 0 || *pitch > 90) return fail(ErrorCode::InvalidArgument, "--pitch must be 0..90");
     v.camera = Camera::lookAt(target, *distance, *pitch, *heading);
-    if (auto t = args.get("transition")) {
-        if (*t == "alpha") v.options.transition = TransitionMode::Alpha;
-        else if (*t == "vertical") v.options.transition = TransitionMode::Vertical;
-        else return fail(ErrorCode::InvalidArgument, "--transition must be alpha or vertical");
-    }
-    v.options.snap = args.has("snap");
-    v.options.colourByHeight = args.has("colour-by-height");
-    if (auto lm = args.get("landmarks")) {
-        if (*lm != "on" && *lm != "off") return fail(ErrorCode::InvalidArgument, "--landmarks must be on or off");
-        v.options.landmarks = *lm == "on";
-    }
-    if (args.has("d-start")) {
-        auto ds = args.number("d-start", 0.0);
-        if (!ds) return tl::unexpected(ds.error());
-        if (*ds <= 0) return fail(ErrorCode::InvalidArgument, "--d-start must be positive");
-        v.options.dStartOverrideM = float(*ds);
-    }
-    if (auto cb = args.get("clip-blocks")) {
-        if (*cb != "on" && *cb != "off") return fail(ErrorCode::InvalidArgument, "--clip-blocks must be on or off");
-        v.options.clipBlocks = *cb == "on";
-    }
-    if (auto view = args.get("view")) {
-        if (*view == "perspective") v.options.view = ViewMode::Perspective;
-        else if (*view == "birdseye") v.options.view = ViewMode::BirdsEye;
-        else if (*view == "pedestrian") v.options.view = ViewMode::Pedestrian;
-        else return fail(ErrorCode::InvalidArgument, "--view must be perspective, birdseye or pedestrian");
-    }
-    for (auto [name, field] : {std::pair{"bend-angle", &v.options.bendAngleDeg}, {"bend-radius", &v.options.bendRadiusM},
-                               {"focus-distance", &v.options.focusDistanceM}}) {
+    // Values are parsed here and validated in one place, MapRenderer::setOptions (the tool
+    // reports its message); only the syntax of each value is checked here.
+    MapOptions& o = v.options;
+    if (auto r = parseEnum(args, "transition", o.loa.transition); !r) return tl::unexpected(r.error());
+    if (auto r = parseEnum(args, "view", o.view.mode); !r) return tl::unexpected(r.error());
+    if (auto r = parseEnum(args, "terrain", o.terrain.mode); !r) return tl::unexpected(r.error());
+    if (auto r = parseEnum(args, "terrain-style", o.terrain.style); !r) return tl::unexpected(r.error());
+    if (auto r = parseEnum(args, "gamma-mode", o.terrain.gammaMode); !r) return tl::unexpected(r.error());
+    if (auto r = parseOnOff(args, "landmarks", o.landmarks.enabled); !r) return tl::unexpected(r.error());
+    if (auto r = parseOnOff(args, "clip-blocks", o.landmarks.clipBlocks); !r) return tl::unexpected(r.error());
+    o.loa.snap = args.has("snap");
+    o.style.colourByHeight = args.has("colour-by-height");
+    for (auto [name, field] : {std::pair{"bend-angle", &o.view.bendAngleDeg},
+                               {"bend-radius", &o.view.bendRadiusM},
+                               {"focus-distance", &o.view.focusDistanceM},
+                               {"step-m", &o.terrain.stepM}}) {
         if (!args.has(name)) continue;
         auto x = args.number(name, 0.0);
         if (!x) return tl::unexpected(x.error());
         *field = *x;
     }
-    if (auto t = args.get("terrain")) {
-        if (*t != "smooth" && *t != "stepped") return fail(ErrorCode::InvalidArgument, "--terrain must be smooth or stepped");
-        v.options.terrain = *t == "stepped" ? TerrainMode::Stepped : TerrainMode::Smooth;
+    if (args.has("d-start")) {
+        auto ds = args.number("d-start", 0.0);
+        if (!ds) return tl::unexpected(ds.error());
+        o.landmarks.dStartOverrideM = float(*ds);
     }
-    if (auto t = args.get("terrain-style")) {
-        if (*t == "shaded") v.options.terrainStyle = TerrainStyle::Shaded;
-        else if (*t == "hypsometric") v.options.terrainStyle = TerrainStyle::Hypsometric;
-        else if (*t == "tinted") v.options.terrainStyle = TerrainStyle::Tinted;
-        else if (*t == "tanaka") v.options.terrainStyle = TerrainStyle::Tanaka;
-        else return fail(ErrorCode::InvalidArgument, "--terrain-style must be shaded, hypsometric, tinted or tanaka");
+    for (auto [name, field] : {std::pair{"levels", &o.terrain.levels},
+                               {"index-every", &o.terrain.indexEvery},
+                               {"max-landmarks", &o.landmarks.maxLandmarks}}) {
+        auto x = args.integer(name, *field);
+        if (!x) return tl::unexpected(x.error());
+        *field = int(*x);
     }
-    if (auto t = args.get("gamma-mode")) {
-        if (*t == "global") v.options.gammaMode = GammaMode::Global;
-        else if (*t == "distance") v.options.gammaMode = GammaMode::Distance;
-        else if (*t == "lens") v.options.gammaMode = GammaMode::Lens;
-        else return fail(ErrorCode::InvalidArgument, "--gamma-mode must be global, distance or lens");
+    for (auto [name, field] : {std::pair{"terrain-error", &o.terrain.pixelError}, {"gamma", &o.terrain.gamma}}) {
+        auto x = args.number(name, *field);
+        if (!x) return tl::unexpected(x.error());
+        *field = *x;
     }
-    auto levels = args.integer("levels", v.options.terrainLevels);
-    if (!levels || *levels < 1 || *levels > 10000) return fail(ErrorCode::InvalidArgument, "--levels must be 1..10000");
-    v.options.terrainLevels = *levels;
-    auto every = args.integer("index-every", v.options.indexEvery);
-    if (!every || *every < 0) return fail(ErrorCode::InvalidArgument, "--index-every must be >= 0");
-    v.options.indexEvery = *every;
-    if (args.has("step-m")) {
-        auto st = args.number("step-m", 0.0);
-        if (!st || *st <= 0.01) return fail(ErrorCode::InvalidArgument, "--step-m must be > 0.01");
-        v.options.terrainStepM = *st;
-    }
-    auto terrErr = args.number("terrain-error", v.options.terrainPixelError);
-    if (!terrErr || *terrErr <= 0.1) return fail(ErrorCode::InvalidArgument, "--terrain-error must be > 0.1 px");
-    v.options.terrainPixelError = *terrErr;
-    auto gamma = args.number("gamma", v.options.gamma);
-    if (!gamma || *gamma < 0 || *gamma > 1) return fail(ErrorCode::InvalidArgument, "--gamma must be 0..1");
-    v.options.gamma = *gamma;
+    auto breathing = args.number("breathing", double(o.landmarks.breathing));
+    if (!breathing) return tl::unexpected(breathing.error());
+    o.landmarks.breathing = float(*breathing);
     if (args.has("lens")) {
         auto l = args.numbers("lens", 3);
         if (!l) return tl::unexpected(l.error());
-        v.options.lensCentreEnu = glm::dvec2((*l)[0], (*l)[1]);
-        v.options.lensRadiusM = (*l)[2];
-        v.options.gammaMode = GammaMode::Lens;
+        o.terrain.lensCentreEnu = glm::dvec2((*l)[0], (*l)[1]);
+        o.terrain.lensRadiusM = (*l)[2];
+        o.terrain.gammaMode = GammaMode::Lens;
     }
-    auto maxLm = args.integer("max-landmarks", v.options.maxLandmarks);
-    if (!maxLm || *maxLm < 0 || *maxLm > 64) return fail(ErrorCode::InvalidArgument, "--max-landmarks must be 0..64");
-    v.options.maxLandmarks = *maxLm;
-    auto breathing = args.number("breathing", 0.0);
-    if (!breathing || *breathing < 0 || *breathing >= 1) return fail(ErrorCode::InvalidArgument, "--breathing must be 0..1");
-    v.options.breathing = float(*breathing);
     if (args.has("loa")) {
         auto loa = args.integer("loa", 0);
         if (!loa) return tl::unexpected(loa.error());
@@ -137,8 +128,8 @@ Result<View> parseView(const Args& args, const pack::Manifest* m) {
             return fail(ErrorCode::InvalidArgument, "--loa out of range for this pack");
         // One LOA at every distance: its range covers everything, the others nothing.
         const float inf = std::numeric_limits<float>::max();
-        v.options.loaRangeOverrides.assign(m->loas.size(), {inf, inf, inf, inf});
-        v.options.loaRangeOverrides[std::size_t(*loa)] = {0.0f, 0.0f, inf, inf};
+        v.options.loa.rangeOverrides.assign(m->loas.size(), {inf, inf, inf, inf});
+        v.options.loa.rangeOverrides[std::size_t(*loa)] = {0.0f, 0.0f, inf, inf};
     }
     return v;
 }

@@ -127,9 +127,9 @@ Result<int> run(int argc, char** argv) {
         for (ViewMode mode : {ViewMode::Perspective, ViewMode::BirdsEye, ViewMode::Pedestrian}) {
             for (int row = 0; row < 2; ++row) {
                 MapOptions o = view->options;
-                o.view = mode;
-                o.viewTransitionSeconds = 0.0;
-                o.landmarks = row == 0;
+                o.view.mode = mode;
+                o.view.transitionSeconds = 0.0;
+                o.landmarks.enabled = row == 0;
                 auto m = MapRenderer::create(pack, o);
                 if (!m) return tl::unexpected(m.error());
                 (*m)->setCamera(cameras.front());

@@ -3,6 +3,7 @@
 
 #include <loamap/Camera.h>
 #include <loamap/Landmarks.h>
+#include <loamap/MapOptions.h>
 #include <loamap/NonLinearView.h>
 #include <loamap/Result.h>
 #include <loamap/pack/PackReader.h>
@@ -15,74 +16,6 @@
 #include <vector>
 
 namespace loamap {
-
-enum class TerrainMode { Smooth, Stepped };
-enum class TerrainStyle { Shaded, Hypsometric, Tinted, Tanaka };
-/** Where γ (smooth 0 .. stepped 1) comes from. */
-enum class GammaMode { Global, Distance, Lens };
-
-/** How LOAs hand over inside their overlap (thesis 3.9.3). */
-enum class TransitionMode {
-    Alpha,    ///< transparency blending, alpha = contribution
-    Vertical, ///< appearing items grow from the ground, disappearing ones shrink to their parent
-};
-
-struct MapOptions {
-    TransitionMode transition = TransitionMode::Alpha;
-    /** Show only the dominant LOA (no blending); apps set it when the camera stops. */
-    bool snap = false;
-    /** Shade buildings and blocks by height (light low, dark 80 m and up) instead of flat. */
-    bool colourByHeight = false;
-    /** Per-LOA validity ranges (d_start, d_fullStart, d_fullEnd, d_end) replacing the pack's;
-     *  empty keeps the pack's. Must hold one range per LOA when set. */
-    std::vector<std::array<float, 4>> loaRangeOverrides;
-    std::size_t gpuBudgetBytes = 256u << 20; ///< vertex + index buffers of resident tiles
-    std::size_t cpuBudgetBytes = 128u << 20; ///< decoded tiles waiting for upload
-    int decodeThreads = 1;                    ///< worker threads decoding Draco tiles
-
-    // Landmark enhancement (thesis ch. 4).
-    bool landmarks = true;
-    int maxLandmarks = 16; ///< MaxLM: the most important landmarks in view (1..64)
-    /** Replaces every landmark's d_start (metres); unset keeps the pack's. */
-    std::optional<float> dStartOverrideM;
-    /** Blend half-width eps as a fraction of (d_end - d_start) (thesis: 0.1). */
-    float epsilonFraction = 0.1f;
-    float zeta = 2.0f;        ///< distortion zone radius zeta * s * r
-    bool clipBlocks = true;   ///< clip generalized blocks inside zones (else squeeze them)
-    float breathing = 0.0f;   ///< > 0: landmarks still grow a little when approached
-    float maxScale = 4.0f;    ///< cap on s, so a landmark far out never dwarfs the city
-    /** Largest change of a landmark's offset per frame, as a fraction of its s * r. */
-    float maxOffsetStep = 0.1f;
-
-    // Non-linear views (thesis 4.5.3).
-    ViewMode view = ViewMode::Perspective;
-    std::optional<double> focusDistanceM; ///< s0; unset: ground distance to the look-at point
-    std::optional<double> bendRadiusM;    ///< R; unset: half the camera distance
-    std::optional<double> bendAngleDeg;   ///< α; unset: 60, faded by pitch
-    /** Seconds a change of `view` takes to animate (0: immediate). */
-    double viewTransitionSeconds = 0.4;
-
-    // Terrain (thesis ch. 5).
-    TerrainMode terrain = TerrainMode::Smooth;
-    int terrainLevels = 10;             ///< isovalues: N levels over the terrain's range ...
-    std::optional<double> terrainStepM; ///< ... or every step metres (wins when set)
-    std::optional<double> isoBaseM;     ///< base height (default: the terrain minimum)
-    int indexEvery = 5;                 ///< every k-th isoline is an index contour (0: none)
-    TerrainStyle terrainStyle = TerrainStyle::Hypsometric;
-    GammaMode gammaMode = GammaMode::Global;
-    double gamma = 1.0;                          ///< global γ
-    double gammaNearM = 500.0, gammaFarM = 3000.0; ///< distance mode: smooth near, stepped far
-    glm::dvec2 lensCentreEnu{0.0};               ///< lens mode: stepped inside the lens
-    double lensRadiusM = 500.0;
-    double lensSoftnessM = 250.0;                 ///< width of the lens's soft edge
-    std::array<glm::vec3, 6> terrainRamp{{{0.36f, 0.55f, 0.36f}, {0.62f, 0.72f, 0.42f}, {0.86f, 0.82f, 0.55f},
-                                          {0.78f, 0.62f, 0.42f}, {0.66f, 0.56f, 0.50f}, {0.95f, 0.95f, 0.95f}}};
-    double terrainPixelError = 3.0; ///< LOD: refine while a cell covers more pixels than this
-    int maxUploadsPerFrame = 8;
-    glm::vec3 towardsLightEnu{-0.4f, -0.6f, 0.7f};
-    float ambient = 0.4f;
-    glm::vec4 clearColor{0.92f, 0.94f, 0.96f, 1.0f};
-};
 
 struct FrameStats {
     std::uint32_t drawCalls = 0;
@@ -102,6 +35,14 @@ struct FrameStats {
 /**
  * Renders a pack multi-scale into the framebuffer that is bound when render() is called.
  * The application owns the GL ES 3 context and the framebuffer.
+ *
+ * A thin facade over one room per technique (docs/architecture.md): LOA selection and the city
+ * pass (loa/), landmark frame and deformation texture (landmarks/), terrain LOD, stepped tiles,
+ * lens and pass (terrain/), culling, view animation and the id pass (render/).
+ *
+ * Frame loop: update(camera, timeS) sets the camera and the clock that animations read; each
+ * render() advances the per-frame state (landmark selection and displacement) once and draws.
+ * An app that never calls update() gets a monotonic clock read at render().
  *
  * Tiles are decoded (Draco) on worker threads and uploaded on the render thread, cached in
  * GPU memory within `gpuBudgetBytes` (least recently used evicted), culled per tile by the
@@ -125,6 +66,9 @@ public:
     const MapOptions& options() const noexcept;
     void setCamera(const Camera& camera);
     const Camera& camera() const noexcept;
+    /** Sets the camera and the animation clock (seconds on any monotonic clock, never going
+     *  back). From the first call on, animations follow this clock only. */
+    void update(const Camera& camera, double timeS);
     void setTileErrorCallback(TileErrorCallback callback);
 
     /** Requests what the view needs, uploads what has been decoded, and draws one frame into
@@ -136,7 +80,8 @@ public:
     FrameStats renderComplete(int width, int height, int maxFrames = 2000);
 
     /** Feature id under pixel (x right, y down from the top), 0 = nothing. Renders the id pass
-     *  for the current camera into an internal framebuffer when needed. */
+     *  for the current camera into an internal framebuffer. Changes no animation state: the
+     *  landmarks keep the selection and displacement of the last rendered frame. */
     std::uint32_t pick(int x, int y, int width, int height);
 
     /** The whole id buffer, RGBA8 rows top-down, RGB = 24-bit id (R high byte). Draws the

@@ -61,14 +61,20 @@ template <typename F> loamap_status guarded(F&& f) {
     return LOAMAP_ERROR_INTERNAL;
 }
 
-// Applies a change to the renderer's options.
+// Applies a change to the renderer's options; MapRenderer::setOptions validates.
 template <typename F> loamap_status withOptions(loamap_renderer* r, F&& change) {
     if (!r) return invalid("renderer is NULL");
-    loamap::MapOptions o = r->map->options();
-    change(o);
-    auto s = r->map->setOptions(o);
-    return s ? LOAMAP_OK : failWith(s.error());
+    return guarded([&] {
+        loamap::MapOptions o = r->map->options();
+        change(o);
+        auto s = r->map->setOptions(o);
+        return s ? LOAMAP_OK : failWith(s.error());
+    });
 }
+
+// The C ABI's enums carry the C++ values.
+static_assert(int(LOAMAP_TRANSITION_ALPHA) == int(loamap::TransitionMode::Alpha) &&
+              int(LOAMAP_TRANSITION_VERTICAL) == int(loamap::TransitionMode::Vertical));
 
 } // namespace
 
@@ -119,8 +125,10 @@ loamap_status loamap_set_camera_look_at(loamap_renderer* r, double x, double y, 
     if (!(distance > 0.0) || !(pitch >= 0.0 && pitch <= 90.0) || !std::isfinite(x) || !std::isfinite(y) ||
         !std::isfinite(heading))
         return invalid("camera: distance must be > 0, pitch 0..90, all values finite");
-    r->map->setCamera(loamap::Camera::lookAt(glm::dvec3(x, y, 0.0), distance, pitch, heading));
-    return LOAMAP_OK;
+    return guarded([&] {
+        r->map->setCamera(loamap::Camera::lookAt(glm::dvec3(x, y, 0.0), distance, pitch, heading));
+        return LOAMAP_OK;
+    });
 }
 
 loamap_status loamap_set_camera_enu(loamap_renderer* r, const double eye[3], const double target[3]) {
@@ -134,8 +142,10 @@ loamap_status loamap_set_camera_enu(loamap_renderer* r, const double eye[3], con
     const double d = glm::length(f);
     c.nearM = std::max(0.1, d * 1e-3);
     c.farM = std::max(1000.0, d * 20.0);
-    r->map->setCamera(c);
-    return LOAMAP_OK;
+    return guarded([&] {
+        r->map->setCamera(c);
+        return LOAMAP_OK;
+    });
 }
 
 loamap_status loamap_set_camera_geodetic(loamap_renderer* r, double lat, double lon, double alt, double pitch,
@@ -146,14 +156,16 @@ loamap_status loamap_set_camera_geodetic(loamap_renderer* r, double lat, double 
         return invalid("camera: latitude/longitude/altitude/pitch out of range");
     const auto& o = r->origin;
     const glm::dvec3 eye = loamap::geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, lat, lon, alt);
-    r->map->setCamera(loamap::Camera::fromEye(eye, pitch, heading));
-    return LOAMAP_OK;
+    return guarded([&] {
+        r->map->setCamera(loamap::Camera::fromEye(eye, pitch, heading));
+        return LOAMAP_OK;
+    });
 }
 
 loamap_status loamap_set_transition(loamap_renderer* r, loamap_transition mode) {
     if (mode != LOAMAP_TRANSITION_ALPHA && mode != LOAMAP_TRANSITION_VERTICAL) return invalid("unknown transition");
     return withOptions(r, [&](loamap::MapOptions& o) {
-        o.transition = mode == LOAMAP_TRANSITION_VERTICAL ? loamap::TransitionMode::Vertical : loamap::TransitionMode::Alpha;
+        o.loa.transition = mode == LOAMAP_TRANSITION_VERTICAL ? loamap::TransitionMode::Vertical : loamap::TransitionMode::Alpha;
     });
 }
 
@@ -161,29 +173,29 @@ loamap_status loamap_set_view(loamap_renderer* r, loamap_view mode, double angle
     if (mode != LOAMAP_VIEW_PERSPECTIVE && mode != LOAMAP_VIEW_BIRDSEYE && mode != LOAMAP_VIEW_PEDESTRIAN)
         return invalid("unknown view mode");
     return withOptions(r, [&](loamap::MapOptions& o) {
-        o.view = mode == LOAMAP_VIEW_BIRDSEYE     ? loamap::ViewMode::BirdsEye
+        o.view.mode = mode == LOAMAP_VIEW_BIRDSEYE     ? loamap::ViewMode::BirdsEye
                  : mode == LOAMAP_VIEW_PEDESTRIAN ? loamap::ViewMode::Pedestrian
                                                   : loamap::ViewMode::Perspective;
-        o.bendAngleDeg = angle > 0.0 ? std::optional<double>(angle) : std::nullopt;
-        o.viewTransitionSeconds = seconds;
+        o.view.bendAngleDeg = angle > 0.0 ? std::optional<double>(angle) : std::nullopt;
+        o.view.transitionSeconds = seconds;
     });
 }
 
 loamap_status loamap_set_landmarks(loamap_renderer* r, int enabled, int maxLandmarks) {
     return withOptions(r, [&](loamap::MapOptions& o) {
-        o.landmarks = enabled != 0;
-        if (maxLandmarks > 0) o.maxLandmarks = maxLandmarks;
+        o.landmarks.enabled = enabled != 0;
+        if (maxLandmarks > 0) o.landmarks.maxLandmarks = maxLandmarks;
     });
 }
 
 loamap_status loamap_set_snap(loamap_renderer* r, int snap) {
-    return withOptions(r, [&](loamap::MapOptions& o) { o.snap = snap != 0; });
+    return withOptions(r, [&](loamap::MapOptions& o) { o.loa.snap = snap != 0; });
 }
 
 loamap_status loamap_set_memory_budget(loamap_renderer* r, size_t gpu, size_t cpu) {
     return withOptions(r, [&](loamap::MapOptions& o) {
-        o.gpuBudgetBytes = gpu;
-        o.cpuBudgetBytes = cpu;
+        o.streaming.gpuBudgetBytes = gpu;
+        o.streaming.cpuBudgetBytes = cpu;
     });
 }
 

@@ -1,23 +1,28 @@
 // SPDX-License-Identifier: MIT
-// C++ view of shaders_es/interface.h. ShaderInterfaceTest checks both agree.
+// C++ view of shaders_es/interface.h: the attribute locations and block binding points come
+// from that one file (written in the C/GLSL common subset), so they cannot drift.
 #pragma once
 
 #include "Gl.h"
 
+#include <interface.h>
+
 namespace loamap::gl {
 
 enum : GLuint {
-    kAttrPosition = 0,
-    kAttrNormal = 1,
-    kAttrColor = 2,
-    kAttrFeature = 3,
-    kAttrQuantized = 4,
-    kAttrStepNormal = 5,
+    kAttrPosition = LOAMAP_ATTR_POSITION,
+    kAttrNormal = LOAMAP_ATTR_NORMAL,
+    kAttrColor = LOAMAP_ATTR_COLOR,
+    kAttrFeature = LOAMAP_ATTR_FEATURE,
+    kAttrQuantized = LOAMAP_ATTR_QUANTIZED,
+    kAttrStepNormal = LOAMAP_ATTR_STEP_NORMAL,
 };
 
 enum : GLuint {
-    kUboFrame = 0,
-    kUboLandmarks = 1,
+    kUboFrame = LOAMAP_UBO_FRAME,
+    kUboLandmarks = LOAMAP_UBO_LANDMARKS,
+    kUboLoa = LOAMAP_UBO_LOA,
+    kUboBend = LOAMAP_UBO_BEND,
 };
 
 } // namespace loamap::gl

@@ -50,6 +50,8 @@ VertexArray::VertexArray() : Handle(genOne(glGenVertexArrays), true) {}
 
 void VertexArray::bind() const { glBindVertexArray(id()); }
 
+void VertexArray::unbind() { glBindVertexArray(0); }
+
 void VertexArray::attribute(const Buffer& buffer, GLuint location, GLint components, GLenum type,
                             bool normalized, GLsizei stride, std::size_t offset) {
     bind();
@@ -95,6 +97,15 @@ void Texture::setWrap(GLenum wrapS, GLenum wrapT) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrapS));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrapT));
 }
+
+void Texture::subImageRows(GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                           const void* pixels) {
+    bind(0);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y, width, height, format, type, pixels);
+    LOAMAP_GL_CHECK("glTexSubImage2D");
+}
+
+void Texture::setTightUnpacking() { glPixelStorei(GL_UNPACK_ALIGNMENT, 1); }
 
 Renderbuffer::Renderbuffer(GLenum internalFormat, GLsizei width, GLsizei height)
     : Handle(genOne(glGenRenderbuffers), true) {
@@ -195,6 +206,38 @@ GLint Program::uniform(const char* name) const {
     GLint loc = glGetUniformLocation(id(), name);
     mUniforms.emplace(name, loc);
     return loc;
+}
+
+void Program::set(const char* name, int value) const { glUniform1i(uniform(name), value); }
+void Program::set(const char* name, float value) const { glUniform1f(uniform(name), value); }
+void Program::set(const char* name, const glm::vec2& v) const { glUniform2f(uniform(name), v.x, v.y); }
+void Program::set(const char* name, const glm::vec3& v) const {
+    glUniform3f(uniform(name), v.x, v.y, v.z);
+}
+void Program::set(const char* name, const glm::vec4& v) const {
+    glUniform4f(uniform(name), v.x, v.y, v.z, v.w);
+}
+void Program::set(const char* name, const glm::mat4& m) const {
+    glUniformMatrix4fv(uniform(name), 1, GL_FALSE, &m[0][0]);
+}
+void Program::setVec3Array(const char* name, const float* values, int count) const {
+    glUniform3fv(uniform(name), count, values);
+}
+void Program::setVec4Array(const char* name, const float* values, int count) const {
+    glUniform4fv(uniform(name), count, values);
+}
+void Program::setTexture(const char* name, const Texture& texture, GLuint unit) const {
+    glUniform1i(uniform(name), GLint(unit));
+    texture.bind(unit);
+}
+
+GLint Program::uniformOffset(const char* name) const {
+    GLuint index = GL_INVALID_INDEX;
+    glGetUniformIndices(id(), 1, &name, &index);
+    if (index == GL_INVALID_INDEX) return -1;
+    GLint offset = -1;
+    glGetActiveUniformsiv(id(), 1, &index, GL_UNIFORM_OFFSET, &offset);
+    return offset;
 }
 
 GLuint Program::uniformBlock(const char* name) const { return glGetUniformBlockIndex(id(), name); }

@@ -7,6 +7,8 @@
 
 #include <loamap/Result.h>
 
+#include <glm/glm.hpp>
+
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -57,6 +59,8 @@ public:
     using Handle::Handle;
     VertexArray();
     void bind() const;
+    /** Binds no vertex array (so later buffer binds cannot change this one). */
+    static void unbind();
     /** Float attribute `location` from the bound GL_ARRAY_BUFFER `buffer`. */
     void attribute(const Buffer& buffer, GLuint location, GLint components, GLenum type,
                    bool normalized, GLsizei stride, std::size_t offset);
@@ -76,6 +80,11 @@ public:
                  const void* pixels);
     void setFilter(GLenum minFilter, GLenum magFilter);
     void setWrap(GLenum wrapS, GLenum wrapT);
+    /** Replaces rows [y, y + height) of level 0 (full width) from `pixels`. */
+    void subImageRows(GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                      const void* pixels);
+    /** Tightly packed rows for the next uploads (GL_UNPACK_ALIGNMENT 1). */
+    static void setTightUnpacking();
 };
 
 /** A renderbuffer (depth or colour attachment storage). */
@@ -115,6 +124,20 @@ public:
     void use() const;
     /** Location of a uniform, -1 when inactive (cached per name). */
     GLint uniform(const char* name) const;
+    /** Sets a uniform of the program in use (no-op when inactive). */
+    void set(const char* name, int value) const;
+    void set(const char* name, float value) const;
+    void set(const char* name, const glm::vec2& value) const;
+    void set(const char* name, const glm::vec3& value) const;
+    void set(const char* name, const glm::vec4& value) const;
+    void set(const char* name, const glm::mat4& value) const;
+    /** Arrays: `count` vec3 / vec4 from `values` (3 * count or 4 * count floats). */
+    void setVec3Array(const char* name, const float* values, int count) const;
+    void setVec4Array(const char* name, const float* values, int count) const;
+    /** Binds `texture` to `unit` and points sampler `name` at it. */
+    void setTexture(const char* name, const Texture& texture, GLuint unit) const;
+    /** Byte offset of uniform `name` inside its block, -1 when inactive or not in a block. */
+    GLint uniformOffset(const char* name) const;
     /** Index of a uniform block, GL_INVALID_INDEX when absent. */
     GLuint uniformBlock(const char* name) const;
     const std::string& name() const noexcept { return mName; }

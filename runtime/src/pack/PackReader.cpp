@@ -127,7 +127,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         return bad(ErrorCode::Version, "format version " + std::to_string(version) +
                                            ", this build reads version " + std::to_string(kFormatVersion));
     if (headerSize != kHeaderSize) return bad(ErrorCode::BadFormat, "unexpected header size");
-    if (crc32(file.data(), 56) != headerCrc) return bad(ErrorCode::Checksum, "header checksum mismatch");
+    if (crc32(file.data(), kHeaderCrcOffset) != headerCrc) return bad(ErrorCode::Checksum, "header checksum mismatch");
     if (fileSize > file.size())
         return bad(ErrorCode::Truncated, "file is " + std::to_string(file.size()) + " bytes, header says " +
                                              std::to_string(fileSize));
@@ -149,7 +149,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionTerrain, kTerrainRecordSize}};
     const std::map<std::uint32_t, std::uint32_t> maxCounts = {
         {kSectionOrigin, 1},          {kSectionLoas, kMaxLoas},          {kSectionTiles, kMaxTiles},
-        {kSectionFeatures, kMaxFeatures}, {kSectionLandmarks, kMaxLandmarks},
+        {kSectionFeatures, kMaxFeatures}, {kSectionLandmarks, kMaxLandmarkRecords},
         {kSectionStrings, 0xFFFFFFFFu}, {kSectionTerrain, 1}};
     std::map<std::uint32_t, SectionView> sections;
     ByteCursor c(manifestBytes);
@@ -305,7 +305,7 @@ Result<std::span<const std::uint8_t>> PackReader::tileBlob(std::size_t index) co
     const TileEntry& t = mManifest.tiles[index];
     const auto file = mStorage->bytes();
     std::uint64_t blobsOffset = 0;
-    std::memcpy(&blobsOffset, file.data() + 48, sizeof blobsOffset); // validated in parse()
+    std::memcpy(&blobsOffset, file.data() + kHeaderBlobOffset, sizeof blobsOffset); // validated in parse()
     auto blob = file.subspan(static_cast<std::size_t>(blobsOffset + t.offset), static_cast<std::size_t>(t.size));
     if (crc32(blob.data(), blob.size()) != t.crc32)
         return fail(ErrorCode::Checksum, "tile " + std::to_string(index) + " (LOA " + std::to_string(t.loa) +

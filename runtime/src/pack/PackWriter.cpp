@@ -5,6 +5,7 @@
 
 #include <loamap/FileIo.h>
 
+#include <cassert>
 
 namespace loamap::pack {
 
@@ -111,7 +112,7 @@ Result<std::vector<std::uint8_t>> serializePack(Manifest m,
     if (blobs.size() != m.tiles.size())
         return fail(ErrorCode::InvalidArgument, "tile count and blob count differ");
     if (m.loas.size() > kMaxLoas || m.tiles.size() > kMaxTiles || m.features.size() > kMaxFeatures ||
-        m.landmarks.size() > kMaxLandmarks)
+        m.landmarks.size() > kMaxLandmarkRecords)
         return fail(ErrorCode::InvalidArgument, "pack exceeds a format limit (LOAs, tiles, features or landmarks)");
     std::uint64_t offset = 0;
     for (std::size_t i = 0; i < blobs.size(); ++i) {
@@ -123,16 +124,27 @@ Result<std::vector<std::uint8_t>> serializePack(Manifest m,
     const std::vector<std::uint8_t> manifest = serializeManifest(m);
     ByteWriter w;
     w.putBytes(kMagic, sizeof kMagic);
+    // Each field lands at its Format.h offset (checked in debug builds).
+    const auto at = [&w](std::size_t field) { assert(w.size() == field); (void)field; };
+    at(kHeaderVersionOffset);
     w.put<std::uint32_t>(kFormatVersion);
+    at(kHeaderSizeOffset);
     w.put<std::uint32_t>(static_cast<std::uint32_t>(kHeaderSize));
     const std::uint64_t manifestOffset = kHeaderSize;
     const std::uint64_t blobsOffset = manifestOffset + manifest.size();
+    at(kHeaderFileSizeOffset);
     w.put<std::uint64_t>(blobsOffset + offset); // file size
+    at(kHeaderManifestOffset);
     w.put<std::uint64_t>(manifestOffset);
+    at(kHeaderManifestSizeOffset);
     w.put<std::uint64_t>(manifest.size());
+    at(kHeaderManifestCrcOffset);
     w.put<std::uint32_t>(crc32(manifest.data(), manifest.size()));
+    at(kHeaderFlagsOffset);
     w.put<std::uint32_t>(0); // flags
+    at(kHeaderBlobOffset);
     w.put<std::uint64_t>(blobsOffset);
+    at(kHeaderCrcOffset);
     w.put<std::uint32_t>(crc32(w.bytes().data(), w.size()));
     w.put<std::uint32_t>(0);
     w.putBytes(manifest.data(), manifest.size());

@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include <loamap/Renderer.h>
 
+#include "gl/Draw.h"
 #include "gl/GlCheck.h"
 #include "gl/Interface.h"
 #include "gl/Objects.h"
+#include "render/FrameUniforms.h"
 
 #include <loamap/shaders/mesh.h>
 
 #include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/type_ptr.hpp>
 
 #include <cstddef>
 #include <vector>
@@ -29,6 +30,7 @@ struct GpuMesh {
 
 struct Renderer::Impl {
     gl::Program mesh{gl::NoCreate};
+    gl::UniformBlocks blocks;
     std::vector<GpuMesh> meshes;
     LightSettings light;
     RenderStats stats;
@@ -42,6 +44,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
     auto program = gl::Program::build(shaders::mesh::kName, shaders::mesh::kVertex,
                                       shaders::mesh::kFragment);
     if (!program) return tl::unexpected(program.error());
+    if (auto ok = gl::UniformBlocks::attach(*program); !ok) return tl::unexpected(ok.error());
     impl->mesh = std::move(*program);
     return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
@@ -60,7 +63,7 @@ std::uint32_t Renderer::addMesh(const MeshData& mesh, glm::dvec3 originEnu) {
     g.vao.attribute(g.vertices, gl::kAttrColor, 4, GL_UNSIGNED_BYTE, true, stride,
                     offsetof(Vertex, color));
     g.indices.setData(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t));
-    glBindVertexArray(0);
+    gl::VertexArray::unbind();
     return static_cast<std::uint32_t>(mImpl->meshes.size() - 1);
 }
 
@@ -74,24 +77,18 @@ void Renderer::render(const Camera& camera, int width, int height) {
     gl::beginOpaqueFrame(width, height, d.light.clearColor);
 
     d.mesh.use();
-    // Matrices are built in double on the CPU and rounded to float once for the GPU.
-    const glm::dmat4 viewProj = camera.viewProjection(static_cast<double>(width) / height);
-    glUniformMatrix4fv(d.mesh.uniform("u_viewProj"), 1, GL_FALSE,
-                       glm::value_ptr(glm::mat4(viewProj)));
-    glUniform3fv(d.mesh.uniform("u_lightDirEnu"), 1,
-                 glm::value_ptr(glm::normalize(d.light.towardsLightEnu)));
-    glUniform1f(d.mesh.uniform("u_ambient"), d.light.ambient);
-    const GLint modelLoc = d.mesh.uniform("u_model");
+    MapStyle style;
+    style.towardsLightEnu = d.light.towardsLightEnu;
+    style.ambient = d.light.ambient;
+    d.blocks.setFrame(frameBlock(camera, static_cast<double>(width) / height, style));
+    d.blocks.bind();
     for (const GpuMesh& m : d.meshes) {
-        const glm::mat4 model(glm::translate(glm::dmat4(1.0), m.originEnu));
-        glUniformMatrix4fv(modelLoc, 1, GL_FALSE, glm::value_ptr(model));
-        m.vao.bind();
-        glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
+        d.mesh.set("u_model", glm::mat4(glm::translate(glm::dmat4(1.0), m.originEnu)));
+        gl::drawTriangles(m.vao, m.indexCount);
         d.stats.drawCalls++;
         d.stats.triangles += static_cast<std::uint64_t>(m.indexCount / 3);
         d.stats.gpuBytes += m.vertices.size() + m.indices.size();
     }
-    glBindVertexArray(0);
     LOAMAP_GL_CHECK("Renderer::render");
 }
 

@@ -167,7 +167,7 @@ void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
         gpu->vao.attribute(gpu->vertices, gl::kAttrNormal, 3, GL_BYTE, true, stride, offsetof(TileVertex, normal));
         gpu->vao.attributeInt(gpu->vertices, gl::kAttrFeature, 1, GL_UNSIGNED_INT, stride, offsetof(TileVertex, featureId));
         gpu->indices.setData(result->indices.data(), result->indices.size() * sizeof(std::uint32_t));
-        glBindVertexArray(0);
+        gl::VertexArray::unbind();
         gpu->indexCount = static_cast<GLsizei>(result->indices.size());
         if (mPack->manifest().tiles[tile].loa == pack::kTerrainLoa) {
             for (const TileVertex& v : result->vertices) {

@@ -57,6 +57,7 @@ public:
 
     void setBudgets(std::size_t gpuBytes, std::size_t cpuBytes);
     void setErrorCallback(ErrorCallback cb) { mOnError = std::move(cb); }
+    const ErrorCallback& errorCallback() const { return mOnError; }
 
     /** Marks `tile` as needed this frame; queues its decode when not resident. Returns the
      *  GPU tile when resident. Render thread only. */

@@ -34,6 +34,15 @@ constexpr std::uint32_t fourcc(const char (&s)[5]) {
 // 56  u32    CRC-32 of header bytes 0..55
 // 60  u32    reserved (0)
 inline constexpr std::size_t kHeaderSize = 64;
+inline constexpr std::size_t kHeaderVersionOffset = 8;
+inline constexpr std::size_t kHeaderSizeOffset = 12;
+inline constexpr std::size_t kHeaderFileSizeOffset = 16;
+inline constexpr std::size_t kHeaderManifestOffset = 24;
+inline constexpr std::size_t kHeaderManifestSizeOffset = 32;
+inline constexpr std::size_t kHeaderManifestCrcOffset = 40;
+inline constexpr std::size_t kHeaderFlagsOffset = 44;
+inline constexpr std::size_t kHeaderBlobOffset = 48;
+inline constexpr std::size_t kHeaderCrcOffset = 56; ///< CRC of bytes [0, kHeaderCrcOffset)
 
 // ---- Manifest: a sequence of sections ---------------------------------------------------
 // Each section: u32 FourCC id, u32 record count, u64 payload byte size, then the payload.
@@ -61,6 +70,17 @@ inline constexpr std::size_t kLoaRecordSize = 32;
 inline constexpr std::uint32_t kSectionTiles = fourcc("TILE");
 inline constexpr std::size_t kTileRecordSize = 64;
 inline constexpr std::uint32_t kTerrainLoa = 0xFFFFFFFFu;
+/** Grid cells per terrain tile side at every LOD (the runtime's pixel-error rule needs it). */
+inline constexpr int kTerrainTileCells = 64;
+
+// ---- Tile blobs: glTF 2.0 binary with one mesh primitive -------------------------------
+/** Attribute names of a tile primitive (vertex positions in local metres, unit normals, the
+ *  feature id as a float per vertex). */
+inline constexpr char kAttrPositionName[] = "POSITION";
+inline constexpr char kAttrNormalName[] = "NORMAL";
+inline constexpr char kAttrFeatureIdName[] = "_FEATURE_ID_0";
+/** Mesh codecs a tile may use, by glTF extension name. */
+inline constexpr char kCodecDracoExtension[] = "KHR_draco_mesh_compression";
 
 /** What a feature is (styling and picking). */
 enum class FeatureKind : std::uint8_t {
@@ -111,7 +131,7 @@ inline constexpr std::size_t kTerrainRecordSize = 32;
 inline constexpr std::uint32_t kMaxLoas = 16;
 inline constexpr std::uint32_t kMaxTiles = 1u << 20;
 inline constexpr std::uint32_t kMaxFeatures = 1u << 24; // ids are 24-bit in the id buffer
-inline constexpr std::uint32_t kMaxLandmarks = 1u << 16;
+inline constexpr std::uint32_t kMaxLandmarkRecords = 1u << 16; // landmark table rows (not the 64 enhanced at once)
 inline constexpr std::uint64_t kMaxManifestBytes = 1ull << 30;
 
 } // namespace loamap::pack

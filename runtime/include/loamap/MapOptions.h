@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+// The renderer's options, grouped by technique. MapRenderer::setOptions is the one place that
+// validates them; the CLI and the C API only parse and forward (names in loamap/Names.h).
+#pragma once
+
+#include <loamap/NonLinearView.h>
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace loamap {
+
+/** How LOAs hand over inside their overlap (thesis 3.9.3). Values = LOAMAP_LOA_TRANSITION_*. */
+enum class TransitionMode {
+    Alpha = 0,    ///< transparency blending, alpha = contribution
+    Vertical = 1, ///< appearing items grow from the ground, disappearing ones shrink to their parent
+};
+/** Terrain geometry: the smooth surface or stepped isocontours (thesis ch. 5). */
+enum class TerrainMode { Smooth, Stepped };
+/** Terrain colouring. Values = LOAMAP_TERRAIN_*. */
+enum class TerrainStyle { Shaded = 0, Hypsometric = 1, Tinted = 2, Tanaka = 3 };
+/** Where γ (smooth 0 .. stepped 1) comes from. Values = LOAMAP_GAMMA_*. */
+enum class GammaMode { Global = 0, Distance = 1, Lens = 2 };
+
+/** LOA selection and transitions (thesis 3.9.3). */
+struct LoaOptions {
+    TransitionMode transition = TransitionMode::Alpha;
+    /** Show only the dominant LOA (no blending); apps set it when the camera stops. */
+    bool snap = false;
+    /** Per-LOA validity ranges (d_start, d_fullStart, d_fullEnd, d_end) replacing the pack's;
+     *  empty keeps the pack's. Must hold one ordered range per LOA when set. */
+    std::vector<std::array<float, 4>> rangeOverrides;
+};
+
+/** Landmark enhancement (thesis ch. 4). */
+struct LandmarkOptions {
+    bool enabled = true;
+    int maxLandmarks = 16; ///< MaxLM: the most important landmarks in view (0..64)
+    /** Replaces every landmark's d_start (metres, > 0); unset keeps the pack's. */
+    std::optional<float> dStartOverrideM;
+    /** Blend half-width eps as a fraction of (d_end - d_start) (thesis: 0.1), 0..0.5. */
+    float epsilonFraction = 0.1f;
+    float zeta = 2.0f;      ///< distortion zone radius zeta * s * r (> 1)
+    bool clipBlocks = true; ///< clip generalized blocks inside zones (else squeeze them)
+    float breathing = 0.0f; ///< 0..1: > 0 lets landmarks still grow a little when approached
+    float maxScale = 4.0f;  ///< cap on s (>= 1), so a landmark far out never dwarfs the city
+    /** Largest change of a landmark's offset per frame, as a fraction of its s * r. */
+    float maxOffsetStep = 0.1f;
+};
+
+/** Non-linear views (thesis 4.5.3). */
+struct ViewOptions {
+    ViewMode mode = ViewMode::Perspective;
+    std::optional<double> focusDistanceM; ///< s0 (>= 0); unset: ground distance to the look-at
+    std::optional<double> bendRadiusM;    ///< R (> 1 m); unset: half the camera distance
+    std::optional<double> bendAngleDeg;   ///< α (0..180); unset: 60, faded by pitch
+    /** Seconds a change of `mode` takes to animate (>= 0; 0: immediate). */
+    double transitionSeconds = 0.4;
+};
+
+/** Terrain (thesis ch. 5). */
+struct TerrainOptions {
+    TerrainMode mode = TerrainMode::Smooth;
+    int levels = 10;             ///< isovalues: N levels (1..10000) over the terrain's range ...
+    std::optional<double> stepM; ///< ... or every step metres (> 0.01; wins when set)
+    std::optional<double> isoBaseM; ///< base height (default: the terrain minimum)
+    int indexEvery = 5;             ///< every k-th isoline is an index contour (0: none)
+    TerrainStyle style = TerrainStyle::Hypsometric;
+    GammaMode gammaMode = GammaMode::Global;
+    double gamma = 1.0;                            ///< global γ, 0..1
+    double gammaNearM = 500.0, gammaFarM = 3000.0; ///< distance mode: smooth near, stepped far
+    glm::dvec2 lensCentreEnu{0.0};                 ///< lens mode: stepped inside the lens
+    double lensRadiusM = 500.0;
+    double lensSoftnessM = 250.0; ///< width of the lens's soft edge
+    double pixelError = 3.0;      ///< LOD: refine while a cell covers more pixels than this
+};
+
+/** Tile streaming. */
+struct StreamingOptions {
+    std::size_t gpuBudgetBytes = 256u << 20; ///< vertex + index buffers of resident tiles
+    std::size_t cpuBudgetBytes = 128u << 20; ///< decoded tiles waiting for upload
+    /** Worker threads decoding tiles (>= 1). A change restarts the decoders (tiles reload). */
+    int decodeThreads = 1;
+    int maxUploadsPerFrame = 8; ///< >= 1
+};
+
+/** Colours and light: the palette is data, read by the passes (thesis-like tourist map). */
+struct MapStyle {
+    /** By pack::FeatureKind: building, block, landmark, road, water, green, wood, terrain,
+     *  ground (RGBA, 0..1). */
+    std::array<glm::vec4, 9> kindColours = rgb8({{{226, 214, 196}, {222, 206, 182}, {196, 84, 64},
+                                                 {252, 252, 248}, {140, 185, 225}, {176, 214, 150},
+                                                 {110, 160, 100}, {200, 190, 160}, {235, 232, 224}}});
+    /** Roads by style class (OSM class rank, 0 minor .. 8). */
+    std::array<glm::vec4, 9> roadColours = rgb8({{{250, 250, 250}, {252, 252, 248}, {252, 248, 230},
+                                                 {252, 240, 200}, {250, 215, 120}, {240, 160, 90},
+                                                 {150, 150, 160}, {120, 170, 220}, {140, 185, 225}}});
+    float outlineShade = 0.62f; ///< road outline (casing) colour = road colour * this
+    /** Shade buildings and blocks by height (heightLow at 0 m .. heightHigh at heightTopM). */
+    bool colourByHeight = false;
+    glm::vec3 heightLow{0.93f, 0.89f, 0.80f};
+    glm::vec3 heightHigh{0.55f, 0.45f, 0.40f};
+    float heightTopM = 80.0f;
+    /** Terrain colour ramp, low to high. */
+    std::array<glm::vec3, 6> terrainRamp{{{0.36f, 0.55f, 0.36f},
+                                          {0.62f, 0.72f, 0.42f},
+                                          {0.86f, 0.82f, 0.55f},
+                                          {0.78f, 0.62f, 0.42f},
+                                          {0.66f, 0.56f, 0.50f},
+                                          {0.95f, 0.95f, 0.95f}}};
+    glm::vec3 towardsLightEnu{-0.4f, -0.6f, 0.7f}; ///< normalised on use
+    float ambient = 0.4f;
+    glm::vec4 clearColor{0.92f, 0.94f, 0.96f, 1.0f};
+
+    /** Opaque colours from 8-bit RGB triples. */
+    static std::array<glm::vec4, 9> rgb8(const std::array<std::array<int, 3>, 9>& c) {
+        std::array<glm::vec4, 9> out{};
+        for (std::size_t i = 0; i < c.size(); ++i)
+            out[i] = glm::vec4(float(c[i][0]), float(c[i][1]), float(c[i][2]), 255.0f) / 255.0f;
+        return out;
+    }
+};
+
+struct MapOptions {
+    LoaOptions loa;
+    LandmarkOptions landmarks;
+    ViewOptions view;
+    TerrainOptions terrain;
+    StreamingOptions streaming;
+    MapStyle style;
+};
+
+} // namespace loamap

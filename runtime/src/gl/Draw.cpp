@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+#include "Draw.h"
+
+#include "GlCheck.h"
+
+#include <cstring>
+
+namespace loamap::gl {
+
+void drawTriangles(const VertexArray& vao, GLsizei indexCount) {
+    vao.bind();
+    glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+}
+
+void constantAttribute(GLuint location, float x) { glVertexAttrib1f(location, x); }
+
+void constantAttribute(GLuint location, float x, float y, float z) {
+    glVertexAttrib3f(location, x, y, z);
+}
+
+void setPassState(PassState state) {
+    glEnable(GL_DEPTH_TEST);
+    if (state == PassState::Translucent) {
+        glEnable(GL_BLEND);
+        // Straight alpha for colour; alpha accumulates as coverage.
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+    } else {
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+    }
+    if (state == PassState::TwoSided) glDisable(GL_CULL_FACE);
+    else glEnable(GL_CULL_FACE);
+}
+
+GLuint boundFramebuffer() {
+    GLint id = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &id);
+    return GLuint(id);
+}
+
+void bindFramebuffer(GLuint id) { glBindFramebuffer(GL_FRAMEBUFFER, id); }
+
+std::vector<std::uint8_t> readPixels(const Framebuffer& fbo, int x, int y, int width,
+                                     int height) {
+    const GLuint previous = boundFramebuffer();
+    fbo.bind(GL_READ_FRAMEBUFFER);
+    std::vector<std::uint8_t> px(std::size_t(width) * std::size_t(height) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    bindFramebuffer(previous);
+    return px;
+}
+
+UniformBlocks::UniformBlocks() = default;
+
+void UniformBlocks::upload(std::size_t slot, const void* data, std::size_t bytes) {
+    std::vector<std::uint8_t>& last = mLast[slot];
+    if (last.size() == bytes && std::memcmp(last.data(), data, bytes) == 0) return;
+    mBuffers[slot].setData(data, bytes, GL_DYNAMIC_DRAW);
+    last.assign(static_cast<const std::uint8_t*>(data),
+                static_cast<const std::uint8_t*>(data) + bytes);
+}
+
+void UniformBlocks::bind() const {
+    for (std::size_t i = 0; i < 4; ++i)
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBlocks[i].binding, mBuffers[i].id());
+}
+
+Result<void> UniformBlocks::attach(const Program& program) {
+    for (const BlockInfo& b : kBlocks) {
+        const GLuint index = program.uniformBlock(b.name);
+        if (index == GL_INVALID_INDEX) continue; // this program does not use the block
+        GLint size = 0;
+        glGetActiveUniformBlockiv(program.id(), index, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+        if (std::size_t(size) > b.size || std::size_t(size) + 16 <= b.size) // may omit tail padding
+            return fail(ErrorCode::Shader, "program '" + program.name() + "': " + b.name + " is " +
+                                               std::to_string(size) + " bytes, the C++ mirror " +
+                                               std::to_string(b.size));
+        glUniformBlockBinding(program.id(), index, b.binding);
+    }
+    return {};
+}
+
+} // namespace loamap::gl

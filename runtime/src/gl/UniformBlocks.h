@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+// C++ mirrors of the std140 uniform blocks shared by every program (shaders_es/chunks/
+// frame_block.glsl, loa_block.glsl, bend_block.glsl, landmark_block.glsl). Offsets are
+// static_asserted so a change on either side fails the build; ShaderProgramsGLTest checks the
+// driver's offsets against these.
+#pragma once
+
+#include "Interface.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace loamap::gl {
+
+/** FrameBlock: camera and light, uploaded once per frame. */
+struct alignas(16) FrameBlock {
+    float viewProj[16];   // offset 0:  mat4 u_viewProj (column-major)
+    float eyeEnu[3];      // offset 64: vec3 u_eyeEnu
+    float pad0;           // offset 76
+    float lightDirEnu[3]; // offset 80: vec3 u_lightDirEnu (unit, towards the light)
+    float ambient;        // offset 92: float u_ambient
+};
+static_assert(offsetof(FrameBlock, eyeEnu) == 64 && offsetof(FrameBlock, lightDirEnu) == 80 &&
+              offsetof(FrameBlock, ambient) == 92 && sizeof(FrameBlock) == 96);
+
+/** LoaBlock: LOA validity ranges and the transition mode. */
+struct alignas(16) LoaBlock {
+    float range[LOAMAP_MAX_LOAS][4]; // offset 0:   vec4 u_loaRange[16]
+    std::int32_t count;              // offset 256: int u_loaCount
+    std::int32_t transition;         // offset 260: int u_transition (LOAMAP_LOA_TRANSITION_*)
+    std::int32_t snap;               // offset 264: int u_snap
+    std::int32_t pad0;
+};
+static_assert(offsetof(LoaBlock, count) == 256 && offsetof(LoaBlock, transition) == 260 &&
+              offsetof(LoaBlock, snap) == 264 && sizeof(LoaBlock) == 272);
+
+/** BendBlock: the non-linear view's curve. */
+struct alignas(16) BendBlock {
+    std::int32_t enabled; // offset 0:  int u_bendEnabled
+    std::int32_t pad0[3];
+    float origin[3];  // offset 16: vec3 u_bendOrigin
+    float pad1;
+    float forward[3]; // offset 32: vec3 u_bendForward
+    float pad2;
+    float params[4];  // offset 48: vec4 u_bendParams (s0, R, alpha, sigma)
+};
+static_assert(offsetof(BendBlock, origin) == 16 && offsetof(BendBlock, forward) == 32 &&
+              offsetof(BendBlock, params) == 48 && sizeof(BendBlock) == 64);
+
+/** LandmarkBlock: distortion zones for the fragment stage. */
+struct alignas(16) LandmarkBlock {
+    float centre[LOAMAP_MAX_LANDMARKS][4]; // offset 0:    displaced centre x, y, radius, scale
+    std::int32_t count[4];                 // offset 1024: count, clip blocks
+    float params[4];                       // offset 1040: zeta
+};
+static_assert(offsetof(LandmarkBlock, count) == 1024 && offsetof(LandmarkBlock, params) == 1040 &&
+              sizeof(LandmarkBlock) == 1056);
+
+/** Name and binding point of each block, for binding and for the offset test. */
+struct BlockInfo {
+    const char* name;
+    GLuint binding;
+    std::size_t size;
+};
+inline constexpr BlockInfo kBlocks[] = {
+    {"FrameBlock", kUboFrame, sizeof(FrameBlock)},
+    {"LoaBlock", kUboLoa, sizeof(LoaBlock)},
+    {"BendBlock", kUboBend, sizeof(BendBlock)},
+    {"LandmarkBlock", kUboLandmarks, sizeof(LandmarkBlock)},
+};
+
+} // namespace loamap::gl

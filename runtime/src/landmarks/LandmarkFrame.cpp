@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#include "LandmarkFrame.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace loamap {
+
+void LandmarkFrame::evaluate(const std::vector<pack::Landmark>& landmarks, const LandmarkOptions& o,
+                             const glm::dvec3& eyeEnu, const Frustum& frustum, bool advance) {
+    std::vector<std::pair<float, LandmarkState>> candidates;
+    if (o.enabled) {
+        for (const pack::Landmark& l : landmarks) {
+            const glm::dvec3 c(l.centroidM[0], l.centroidM[1], 0.0);
+            const float d = float(glm::distance(eyeEnu, c));
+            const float dStart = o.dStartOverrideM ? *o.dStartOverrideM : l.dStartM;
+            const float dEnd = std::max(l.dEndM, dStart * 1.01f);
+            const float eps = std::isinf(dEnd) ? o.epsilonFraction * dStart : o.epsilonFraction * (dEnd - dStart);
+            const float s = std::min(landmarkScale(d, dStart, dEnd, eps, o.breathing), o.maxScale);
+            if (s <= 1.0001f) continue;
+            // In view: the scaled landmark's bounding box, grown by its zone.
+            const float zone = o.zeta * s * l.radiusM;
+            const std::array<float, 6> box{l.centroidM[0] - zone, l.centroidM[1] - zone, 0.0f,
+                                           l.centroidM[0] + zone, l.centroidM[1] + zone, l.heightM * s};
+            if (!boxInFrustum(frustum, box)) continue;
+            LandmarkState st;
+            st.featureId = l.featureId;
+            st.centreEnu = glm::vec2(l.centroidM[0], l.centroidM[1]);
+            st.radiusM = l.radiusM;
+            st.scale = s;
+            auto it = mLastOffsets.find(l.featureId);
+            if (it != mLastOffsets.end()) st.offsetM = it->second;
+            candidates.emplace_back(l.weight, st);
+        }
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    const std::size_t keep = std::min<std::size_t>(
+        candidates.size(), std::size_t(std::clamp(o.maxLandmarks, 0, LOAMAP_MAX_LANDMARKS)));
+    mActive.clear();
+    for (std::size_t i = 0; i < keep; ++i) mActive.push_back(candidates[i].second);
+    if (!advance) return;
+    DisplacementSettings ds;
+    ds.zeta = o.zeta;
+    float minStep = 1e30f;
+    for (const auto& l : mActive) minStep = std::min(minStep, o.maxOffsetStep * l.scale * l.radiusM);
+    ds.maxStepM = mActive.empty() ? 0.0f : std::max(minStep, 0.01f);
+    resolveDisplacement(mActive, ds);
+    mLastOffsets.clear();
+    for (const auto& l : mActive) mLastOffsets[l.featureId] = l.offsetM;
+}
+
+gl::LandmarkBlock LandmarkFrame::block(const LandmarkOptions& o) const {
+    gl::LandmarkBlock b{};
+    for (std::size_t k = 0; k < mActive.size(); ++k) {
+        const LandmarkState& l = mActive[k];
+        const glm::vec2 c = l.centreEnu + l.offsetM;
+        b.centre[k][0] = c.x, b.centre[k][1] = c.y, b.centre[k][2] = l.radiusM, b.centre[k][3] = l.scale;
+    }
+    b.count[0] = int(mActive.size());
+    b.count[1] = o.clipBlocks ? 1 : 0;
+    b.params[0] = o.zeta;
+    return b;
+}
+
+} // namespace loamap

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// Per-frame landmark state (thesis 4.4-4.5): scale factors, the MaxLM most important
+// landmarks in view, displacement carried from the last frame with a rate limit. Pure (no GL):
+// tested in tests/unit/LandmarkFrameTest.cpp.
+#pragma once
+
+#include "gl/UniformBlocks.h"
+#include "render/Culling.h"
+
+#include <loamap/Landmarks.h>
+#include <loamap/MapOptions.h>
+#include <loamap/pack/Manifest.h>
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace loamap {
+
+class LandmarkFrame {
+public:
+    /** Selects and scales the landmarks for a camera at `eyeEnu`. `advance`: a new frame, the
+     *  displacement moves on (rate-limited) from last frame's offsets; otherwise (picking) the
+     *  offsets of the last frame are used as they are and nothing is remembered. */
+    void evaluate(const std::vector<pack::Landmark>& landmarks, const LandmarkOptions& options,
+                  const glm::dvec3& eyeEnu, const Frustum& frustum, bool advance);
+
+    /** The landmarks enhanced this frame (s > 1), most important first. */
+    const std::vector<LandmarkState>& active() const noexcept { return mActive; }
+
+    /** This frame's distortion zones for the fragment stage. */
+    gl::LandmarkBlock block(const LandmarkOptions& options) const;
+
+private:
+    std::vector<LandmarkState> mActive;
+    std::unordered_map<std::uint32_t, glm::vec2> mLastOffsets;
+};
+
+} // namespace loamap

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// Draws the city tiles of the LOAs in view (thesis 3.9.3): an opaque pass front to back, then,
+// in the alpha transition, the translucent fragments of tiles in a blend zone back to front
+// without depth writes. The frame, LOA, bend and landmark blocks are bound by the caller.
+#pragma once
+
+#include "gl/Objects.h"
+#include "loa/LoaSelection.h"
+#include "scene/TileCache.h"
+
+#include <loamap/MapRenderer.h>
+
+#include <vector>
+
+namespace loamap {
+
+struct CityDraw {
+    std::uint32_t tile;
+    std::uint32_t loa;
+    double nearM, farM;
+    const GpuTile* gpu;
+};
+
+/** The textures and style every city program reads. */
+struct CityInputs {
+    const gl::Texture* features;
+    const gl::Texture* deform;
+    const MapStyle* style;
+};
+
+/** Sets the per-program uniforms of a city program (style, textures). */
+void setCityUniforms(const gl::Program& program, const CityInputs& inputs);
+
+/** Opaque pass then (alpha transition, not snapped) the translucent pass, into `stats`. */
+void drawCity(const gl::Program& program, std::vector<CityDraw> tiles, const pack::Manifest& manifest,
+              const LoaOptions& options, const CityInputs& inputs, FrameStats& stats);
+
+/** The id pass: every tile once, opaque (map_ids discards fragments below half alpha). */
+void drawCityIds(const gl::Program& program, const std::vector<CityDraw>& tiles, const CityInputs& inputs,
+                 FrameStats& stats);
+
+} // namespace loamap

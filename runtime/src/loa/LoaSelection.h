@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+// LOA selection (thesis 3.9.3): validity ranges, the contribution function (the C++ twin of
+// loaContribution() in shaders_es/chunks/loa_transition.glsl), which city tiles a view needs
+// and which of them take part in the translucent blend. Pure (no GL).
+#pragma once
+
+#include "render/Culling.h"
+
+#include <loamap/MapOptions.h>
+#include <loamap/pack/Manifest.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace loamap::loa {
+
+using Range = std::array<float, 4>; ///< d_start, d_fullStart, d_fullEnd, d_end (metres)
+
+/** 0 outside [d_start, d_end], rising linearly to 1 at d_fullStart, 1 to d_fullEnd, falling
+ *  to 0 at d_end. */
+float contribution(const Range& range, float distanceM);
+
+/** The range in use for `loa`: the override when `options` has them, else the pack's. */
+Range rangeOf(const pack::Manifest& manifest, const LoaOptions& options, std::uint32_t loa);
+
+/** Nearest and farthest distance from `eyeEnu` to the ground footprint of a tile box (feature
+ *  distances are measured to ground centres inside the footprint). */
+struct TileDistance {
+    double nearM, farM;
+};
+TileDistance tileDistance(const glm::dvec3& eyeEnu, const std::array<float, 6>& boundsM);
+
+/** A city tile the view needs, with its distance interval. */
+struct CityTile {
+    std::uint32_t tile;
+    double nearM, farM;
+};
+
+/** City (non-terrain) tiles in the frustum (bent when the bend is on) whose distance interval
+ *  meets their LOA's range, in tile order. */
+std::vector<CityTile> cityTilesInView(const pack::Manifest& manifest, const LoaOptions& options,
+                                      const glm::dvec3& eyeEnu, const Frustum& frustum,
+                                      const Bend& bend);
+
+/** True when a tile at [nearM, farM] meets the rising or falling blend zone of `range`: only
+ *  those tiles can hold translucent fragments in the alpha transition. */
+bool meetsBlendZone(const Range& range, double nearM, double farM);
+
+} // namespace loamap::loa

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// Draws the selected terrain tiles, smooth or stepped (thesis ch. 5), with the terrain
+// uniforms from TerrainOptions and MapStyle. The frame and bend blocks are bound by the caller.
+#pragma once
+
+#include "gl/Objects.h"
+#include "terrain/LensMask.h"
+#include "terrain/SteppedTiles.h"
+
+#include <loamap/Isocontours.h>
+#include <loamap/MapRenderer.h>
+
+#include <vector>
+
+namespace loamap {
+
+/** The isovalues the options ask for over the pack's terrain range. */
+Isovalues isovaluesFor(const pack::TerrainInfo& terrain, const TerrainOptions& options);
+
+class TerrainPass {
+public:
+    struct Tile {
+        std::uint32_t index;
+        const GpuTile* gpu;
+    };
+    /** Draws `tiles` with `program` (colour or id), adding to `stats`. */
+    void draw(const gl::Program& program, const std::vector<Tile>& tiles, const pack::TerrainInfo& terrain,
+              const TerrainOptions& options, const MapStyle& style, FrameStats& stats);
+    void releaseMeshes() { mStepped.clear(); }
+
+private:
+    SteppedTiles mStepped;
+    LensMask mLens;
+};
+
+} // namespace loamap
