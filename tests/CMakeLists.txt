@@ -9,11 +9,13 @@ add_executable(loamap_unit_tests
     unit/LandmarksTest.cpp
     unit/MeshTest.cpp
     unit/NonLinearViewTest.cpp
+    unit/RoomsTest.cpp
     unit/ShaderInterfaceTest.cpp
 )
 target_include_directories(loamap_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime/src
                                                      ${CMAKE_SOURCE_DIR}/shaders_es)
-target_compile_definitions(loamap_unit_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(loamap_unit_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                              LOAMAP_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders_es")
 target_link_libraries(loamap_unit_tests PRIVATE loamap_runtime loamap_tools_common
                                                 PkgConfig::GLESV2 GTest::gtest_main)
 loamap_apply_policy(loamap_unit_tests)

@@ -45,11 +45,21 @@ TEST(CApiGLTest, OpenRenderPickDestroy) {
     uint32_t id = 12345;
     ASSERT_EQ(loamap_pick(r, W / 2, H / 2, W, H, &id), LOAMAP_OK);
     EXPECT_NE(id, 0u); // the city centre is under the look-at point
-    ASSERT_EQ(loamap_pick(r, W / 2, 0, W, H, &id), LOAMAP_OK);
-
-    // Geodetic camera: 500 m above the pack origin looking down gives the same centre.
-    ASSERT_EQ(loamap_set_camera_geodetic(r, lat, lon, 500.0, 90.0, 0.0), LOAMAP_OK);
+    const uint32_t centre = id;
+    // Picking changes nothing: the same pixel gives the same id again, and outside the
+    // viewport there is nothing.
     ASSERT_EQ(loamap_pick(r, W / 2, H / 2, W, H, &id), LOAMAP_OK);
+    EXPECT_EQ(id, centre);
+    ASSERT_EQ(loamap_pick(r, W, H / 2, W, H, &id), LOAMAP_OK);
+    EXPECT_EQ(id, 0u);
+    EXPECT_EQ(loamap_pick(r, 0, 0, W, H, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
+
+    // Geodetic camera: 600 m above the pack origin looking straight down sees the ground point
+    // of the look-at camera, (0, 0), at its centre: a feature is there too.
+    ASSERT_EQ(loamap_set_camera_geodetic(r, lat, lon, 600.0, 90.0, 0.0), LOAMAP_OK);
+    id = 0;
+    ASSERT_EQ(loamap_pick(r, W / 2, H / 2, W, H, &id), LOAMAP_OK);
+    EXPECT_NE(id, 0u);
     EXPECT_EQ(loamap_set_camera_geodetic(r, 95.0, lon, 500.0, 90.0, 0.0), LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(loamap_render(nullptr, W, H, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
     loamap_renderer_destroy(r);

@@ -158,3 +158,42 @@ TEST(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
     EXPECT_GT(compared, 100u);
     EXPECT_GT(displaced, 0u) << "the path should make some landmarks repel each other";
 }
+
+// Picking between frames changes no animation state: a renderer that picks after every frame
+// moves its landmarks exactly as one that does not (and they do move, so this can fail).
+TEST(LandmarkGLTest, PickingDoesNotAdvanceTheLandmarkFrame) {
+    constexpr int W = 160, H = 120;
+    tools::Headless* h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    MapOptions o;
+    o.landmarks.maxLandmarks = 64;
+    o.landmarks.dStartOverrideM = 100.0f; // many enhanced landmarks: repulsion moves them
+    auto picked = MapRenderer::create(test::monaco(), o);
+    auto plain = MapRenderer::create(test::monaco(), o);
+    ASSERT_TRUE(picked && plain);
+    std::size_t moved = 0;
+    std::vector<LandmarkState> before;
+    for (int frame = 0; frame < 12; ++frame) {
+        const Camera cam = Camera::lookAt(glm::dvec3(-100.0 + 10.0 * frame, 0.0, 0.0), 1500.0, 50.0, 3.0 * frame);
+        for (auto* m : {&*picked, &*plain}) {
+            (*m)->setCamera(cam);
+            h->context.bindTarget();
+            (*m)->render(W, H);
+        }
+        const auto afterRender = (*picked)->activeLandmarks();
+        for (int i = 0; i < 3; ++i) (*picked)->pick(W / 2 + i, H / 2, W, H);
+        const auto& a = (*picked)->activeLandmarks();
+        const auto& b = (*plain)->activeLandmarks();
+        ASSERT_EQ(a.size(), b.size()) << "frame " << frame;
+        ASSERT_EQ(a.size(), afterRender.size());
+        for (std::size_t k = 0; k < a.size(); ++k) {
+            EXPECT_EQ(a[k].featureId, b[k].featureId);
+            EXPECT_EQ(a[k].offsetM, b[k].offsetM) << "frame " << frame << " landmark " << a[k].featureId;
+            EXPECT_EQ(a[k].offsetM, afterRender[k].offsetM) << "pick changed the shown state";
+        }
+        if (before.size() == b.size())
+            for (std::size_t k = 0; k < b.size(); ++k) moved += b[k].offsetM != before[k].offsetM ? 1 : 0;
+        before = b;
+    }
+    EXPECT_GT(moved, 0u) << "the landmarks should repel each other, or this test cannot fail";
+}

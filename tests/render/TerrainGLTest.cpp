@@ -156,4 +156,27 @@ TEST(TerrainGLTest, LensAndDistanceGamma) {
     };
     EXPECT_EQ(changed(3000.0, 2000.0), 0) << "outside the lens stays smooth";
     EXPECT_GT(changed(-2500.0, 0.0), 0) << "inside the lens is stepped";
+
+    // Distance mode: smooth nearer than gammaNearM, stepped beyond gammaFarM. From the top view
+    // the centre is at most 7000 m - min height away and the corner region at least
+    // sqrt(r^2 + (7000 m - max height)^2), whatever the DEM.
+    const auto& t = montserrat()->manifest().terrain;
+    MapOptions byDistance = stepped(20, TerrainStyle::Tinted);
+    byDistance.terrain.gammaMode = GammaMode::Distance;
+    byDistance.terrain.gammaNearM = 7000.0 - t.minM + 1.0;
+    byDistance.terrain.gammaFarM = std::hypot(std::hypot(3700.0, 2700.0), 7000.0 - t.maxM);
+    ASSERT_GT(byDistance.terrain.gammaFarM, byDistance.terrain.gammaNearM + 100.0);
+    const auto c = render(byDistance);
+    auto changedFromSmooth = [&](double x, double y) {
+        const glm::dvec3 p = top.projectToPixel(glm::dvec3(x, y, 0.0), W, H);
+        int d = 0;
+        for (int dy = -3; dy <= 3; ++dy)
+            for (int dx = -3; dx <= 3; ++dx) {
+                const std::size_t i = (std::size_t(int(p.y) + dy) * W + std::size_t(int(p.x) + dx)) * 4;
+                for (int k = 0; k < 3; ++k) d += std::abs(int(a[i + k]) - int(c[i + k]));
+            }
+        return d;
+    };
+    EXPECT_EQ(changedFromSmooth(0.0, 0.0), 0) << "near the camera stays smooth";
+    EXPECT_GT(changedFromSmooth(3700.0, 2700.0), 0) << "far from the camera is stepped";
 }
