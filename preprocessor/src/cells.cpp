@@ -12,9 +12,10 @@
 #include "clip.h"
 #include "model.h"
 
+#include <loamap/Parallel.h>
+
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 namespace loamap::prep {
 
@@ -42,14 +43,14 @@ bool insidePolygon(const Polygon& poly, glm::dvec2 p) {
 glm::dvec2 interiorPoint(const Polygon& poly) {
     const glm::dvec2 c = centroid(poly);
     if (insidePolygon(poly, c)) return c;
-    const auto tris = cgal::triangulate(poly);
-    if (tris.empty()) return c;
-    return (tris[0][0] + tris[0][1] + tris[0][2]) / 3.0;
+    const auto tris = cgal::triangulate(poly, "cell probe");
+    if (!tris || tris->empty()) return c; // the centroid is still a fair probe
+    return ((*tris)[0][0] + (*tris)[0][1] + (*tris)[0][2]) / 3.0;
 }
 
 } // namespace
 
-std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Settings& s) {
+std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Settings& s, std::string* warning) {
     const auto& b = data.boundsM;
     Polygon box;
     box.outer = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
@@ -83,7 +84,13 @@ std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Sett
             if (!ring.empty()) ring.push_back(ring.front());
             linework.push_back(std::move(ring));
         }
-        const std::vector<Polygon> faces = cgal::arrangementFaces(linework, b);
+        auto arranged = cgal::arrangementFaces(linework, b, "cells of road weight >= " + std::to_string(minWeight));
+        if (!arranged) {
+            // The one-pass difference gives the same cells (tested); keep it and say so.
+            if (warning) *warning = arranged.error().message + "; cells taken from the buffer difference";
+            return cells;
+        }
+        const std::vector<Polygon> faces = std::move(*arranged);
         std::vector<std::array<double, 4>> faceBounds;
         for (const Polygon& f : faces) faceBounds.push_back(bounds(f));
         std::vector<Polygon> kept;
@@ -155,7 +162,7 @@ bool overlaps(const std::array<double, 4>& a, const std::array<double, 4>& b) {
 } // namespace
 
 std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon>& items,
-                                                        const std::vector<Polygon>& cells) {
+                                                        const std::vector<Polygon>& cells, int threads) {
     std::vector<std::optional<std::uint32_t>> out(items.size());
     if (cells.empty()) return out;
     Grid grid(cells);
@@ -209,15 +216,9 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
             }
         }
     };
-    const std::size_t n = items.size();
-    const std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), 8);
-    if (n < 256 || threads < 2) {
-        work(0, n);
-    } else {
-        std::vector<std::thread> pool;
-        for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work, n * t / threads, n * (t + 1) / threads);
-        for (auto& th : pool) th.join();
-    }
+    // Chunks of 64 items: each item's answer depends only on itself (deterministic).
+    const std::size_t n = items.size(), chunk = 64, chunks = (n + chunk - 1) / chunk;
+    parallelFor(chunks, n < 256 ? 1 : threads, [&](std::size_t c) { work(c * chunk, std::min(n, (c + 1) * chunk)); });
     return out;
 }
 

@@ -5,7 +5,7 @@
 #include "model.h"
 
 #include <algorithm>
-#include <future>
+#include <loamap/Parallel.h>
 #include <set>
 
 namespace loamap::prep {
@@ -31,19 +31,22 @@ Generalization generalize(const OsmData& data, const Settings& s, const std::fun
     const std::vector<int> thresholds = weightThresholds(data);
 
     // Cells of each LOA are independent: compute them concurrently.
-    std::vector<std::future<std::vector<Polygon>>> jobs;
-    for (int w : thresholds)
-        jobs.push_back(std::async(std::launch::async, [&data, &s, w] { return computeCells(data, w, s); }));
-    std::vector<std::vector<Polygon>> cells;
-    for (auto& j : jobs) cells.push_back(j.get());
+    std::vector<std::vector<Polygon>> cells(thresholds.size());
+    std::vector<std::string> cellWarnings(thresholds.size());
+    parallelFor(thresholds.size(), resolveThreads(s.threads),
+                [&](std::size_t k) { cells[k] = computeCells(data, thresholds[k], s, &cellWarnings[k]); });
+    for (std::string& w : cellWarnings)
+        if (!w.empty()) g.warnings.push_back(std::move(w));
     report(0.3); // cells take about a third of this stage on the sample cities
 
     std::vector<Polygon> footprints;
     for (const Building& b : data.buildings) footprints.push_back(b.footprint);
-    g.buildingCell = assignToCells(footprints, cells[0]);
+    g.buildingCell = assignToCells(footprints, cells[0], resolveThreads(s.threads));
 
     g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
-    buildLandmarkHierarchy(data, g.landmarks, s);
+    std::string hierarchyWarning;
+    buildLandmarkHierarchy(data, g.landmarks, s, &hierarchyWarning);
+    if (!hierarchyWarning.empty()) g.warnings.push_back(std::move(hierarchyWarning));
     g.landmarkOf.assign(data.buildings.size(), -1);
     for (std::size_t i = 0; i < g.landmarks.size(); ++i) g.landmarkOf[g.landmarks[i].building] = std::int32_t(i);
 
@@ -61,7 +64,7 @@ Generalization generalize(const OsmData& data, const Settings& s, const std::fun
         loa.cells.resize(cells[k].size());
         if (k > 0) {
             // Bottom-up: children of LOA k-1 map to the LOA k cell they overlap most.
-            const auto parentOf = assignToCells(cells[k - 1], cells[k]);
+            const auto parentOf = assignToCells(cells[k - 1], cells[k], resolveThreads(s.threads));
             members[k].resize(cells[k].size());
             children[k].resize(cells[k].size());
             for (std::size_t c = 0; c < parentOf.size(); ++c) {

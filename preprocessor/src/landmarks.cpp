@@ -61,7 +61,8 @@ std::vector<LandmarkInfo> detectLandmarks(const OsmData& data, const std::vector
     return out;
 }
 
-void buildLandmarkHierarchy(const OsmData& data, std::vector<LandmarkInfo>& lms, const Settings& s) {
+void buildLandmarkHierarchy(const OsmData& data, std::vector<LandmarkInfo>& lms, const Settings& s,
+                            std::string* warning) {
     // Level 0 holds all; each round, every member votes for the most salient of itself and
     // its Delaunay neighbours; voted members form the next level. Stop when a round does not
     // shrink the set (or one is left).
@@ -71,7 +72,12 @@ void buildLandmarkHierarchy(const OsmData& data, std::vector<LandmarkInfo>& lms,
     while (current.size() > 1) {
         std::vector<glm::dvec2> pts;
         for (auto i : current) pts.push_back(data.buildings[lms[i].building].centroidM);
-        const auto nb = cgal::delaunayNeighbours(pts);
+        const auto voters = cgal::delaunayNeighbours(pts, "landmark hierarchy level " + std::to_string(level + 1));
+        if (!voters) {
+            if (warning) *warning = voters.error().message + "; the hierarchy stops at level " + std::to_string(level);
+            break;
+        }
+        const auto& nb = *voters;
         std::vector<bool> voted(current.size(), false);
         for (std::size_t k = 0; k < current.size(); ++k) {
             std::size_t best = k;

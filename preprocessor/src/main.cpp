@@ -34,6 +34,8 @@ constexpr const char* kUsage =
     "  --quantization BITS          Draco position bits (14)\n"
     "  --half-widths W0,...,W8      buffer half-widths (m) per road weight 0..5, rail,\n"
     "                               waterway, coastline (2,4,5,6,8,12,4,5,1)\n"
+    "  --threads N                  worker threads (default: the hardware's; the pack is\n"
+    "                               byte-identical for every N)\n"
     "  --report FILE.json           write the summary as JSON\n";
 
 Result<std::vector<std::int64_t>> readIdList(const std::string& path) {
@@ -62,7 +64,7 @@ Result<int> run(int argc, char** argv) {
     auto args = tools::Args::parse(argc, argv,
                                    {"output", "bbox", "k", "opening-radius", "built-up-threshold", "closing-radius",
                                     "default-height", "landmarks-file", "legible-px", "max-tile-triangles",
-                                    "quantization", "report", "half-widths", "dem", "terrain-spacing"},
+                                    "quantization", "report", "half-widths", "dem", "terrain-spacing", "threads"},
                                    {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
@@ -92,6 +94,9 @@ Result<int> run(int argc, char** argv) {
     auto bits = args->integer("quantization", s.quantizationBits);
     if (!tris || *tris < 1000) return fail(ErrorCode::InvalidArgument, "--max-tile-triangles must be >= 1000");
     if (!bits || *bits < 8 || *bits > 24) return fail(ErrorCode::InvalidArgument, "--quantization must be 8..24");
+    auto threads = args->integer("threads", 0);
+    if (!threads || *threads < 0 || *threads > 256) return fail(ErrorCode::InvalidArgument, "--threads must be 0..256");
+    s.threads = *threads;
     s.maxTileTriangles = std::uint32_t(*tris);
     s.quantizationBits = *bits;
     if (args->has("bbox")) {
@@ -155,6 +160,8 @@ Result<int> run(int argc, char** argv) {
     std::fprintf(stderr, "  %u tiles, %.2f MiB\n", r.tiles, double(r.bytes) / (1 << 20));
     if (r.terrainTiles)
         std::fprintf(stderr, "  terrain: %u tiles, %zu void samples filled\n", r.terrainTiles, r.terrainVoidsFilled);
+    if (r.failedPolygons) std::fprintf(stderr, "  faces CGAL could not triangulate: %u (walls kept)\n", r.failedPolygons);
+    for (const auto& w : r.warnings) std::fprintf(stderr, "  warning: %s\n", w.c_str());
     for (const auto& st : r.stages) std::fprintf(stderr, "  %-34s %7.2f s\n", st.name.c_str(), st.seconds);
     if (auto path = args->get("report")) {
         const std::string json = r.toJson();

@@ -102,7 +102,7 @@ struct Settings {
     std::string demPath;         ///< --dem: terrain from this DEM (empty: none)
     double terrainSpacingM = 30.0;
     int quantizationBits = 14;
-    int threads = 2;
+    int threads = 0; ///< worker threads (--threads); 0: the hardware's
 };
 
 /** A generalized cell: its footprint(s), the buildings it aggregates and their statistics. */
@@ -146,11 +146,14 @@ std::optional<double> parseHeightM(const std::string& text);
 
 /** Cells bounded by the roads of weight >= minWeight (bbox minus buffered lines and areas,
  *  then morphological opening). */
-std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Settings& settings);
+/** Cells bounded by the roads of weight >= minWeight. A CGAL failure in the arrangement keeps
+ *  the (equal) buffer-difference cells and writes a message to `warning` when given. */
+std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Settings& settings,
+                                  std::string* warning = nullptr);
 
 /** Index of the polygon in `cells` that overlaps `footprint` most; nullopt when none does. */
 std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon>& items,
-                                                        const std::vector<Polygon>& cells);
+                                                        const std::vector<Polygon>& cells, int threads = 1);
 
 /** Local landmarks (height outliers within their LOA1 cell) plus tagged ones. */
 std::vector<LandmarkInfo> detectLandmarks(const OsmData& data, const std::vector<Polygon>& cells,
@@ -158,8 +161,10 @@ std::vector<LandmarkInfo> detectLandmarks(const OsmData& data, const std::vector
                                           const Settings& settings);
 
 /** Delaunay voting hierarchy; fills level, weight class and visibility interval. */
+/** A CGAL failure stops the hierarchy at the level reached (every landmark keeps a valid
+ *  level and interval) and writes a message to `warning` when given. */
 void buildLandmarkHierarchy(const OsmData& data, std::vector<LandmarkInfo>& landmarks,
-                            const Settings& settings);
+                            const Settings& settings, std::string* warning = nullptr);
 
 /** d_end per weight class (thesis Table 4.1): 2, 5, 10, 30, 100 km, infinity. */
 double visibilityEndM(int weightClass);
@@ -175,6 +180,7 @@ struct Generalization {
     std::vector<std::optional<std::uint32_t>> buildingCell; ///< LOA1 cell per building
     std::vector<LandmarkInfo> landmarks;
     std::vector<std::int32_t> landmarkOf; ///< per building: index into landmarks or -1
+    std::vector<std::string> warnings;    ///< what was worked around (CGAL failures), for the report
 };
 
 /** Runs cells, aggregation, the sparse-cell rule and landmarks for every LOA. */

@@ -113,6 +113,9 @@ Result<BuiltPack> buildPackImpl(OsmData data, const Settings& s, const Progress&
     rep.tiles = static_cast<std::uint32_t>(out.blobs.size());
     for (const auto& b : out.blobs) rep.bytes += b.size();
     rep.itemsPerLoa = scene.loaItemCounts;
+    rep.failedPolygons = scene.failedPolygons;
+    rep.warnings = g.warnings;
+    rep.warnings.insert(rep.warnings.end(), scene.warnings.begin(), scene.warnings.end());
     for (const LoaLevel& l : g.cellLoas) {
         std::uint32_t blocks = 0;
         for (const Cell& c : l.cells) blocks += c.shape.empty() ? 0 : 1;
@@ -218,7 +221,10 @@ std::string PackReport::toJson() const {
       << ",\n  \"volume_error_after\": " << jsonArray(volumeErrorAfter)
       << ",\n  \"landmarks_per_level\": " << jsonArray(landmarksPerLevel) << ",\n  \"tiles\": " << tiles
       << ",\n  \"tile_bytes\": " << bytes << ",\n  \"terrain_tiles\": " << terrainTiles
-      << ",\n  \"terrain_voids_filled\": " << terrainVoidsFilled << ",\n  \"stages_s\": {";
+      << ",\n  \"terrain_voids_filled\": " << terrainVoidsFilled << ",\n  \"failed_polygons\": " << failedPolygons
+      << ",\n  \"warnings\": [";
+    for (std::size_t i = 0; i < warnings.size(); ++i) o << (i ? ", " : "") << jsonString(warnings[i]);
+    o << "],\n  \"stages_s\": {";
     for (std::size_t i = 0; i < stages.size(); ++i) o << (i ? ", " : "") << jsonString(stages[i].name) << ": " << stages[i].seconds;
     o << "}\n}\n";
     return o.str();

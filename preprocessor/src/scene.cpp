@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 namespace loamap::prep {
 
@@ -46,7 +47,12 @@ void walls(ItemMesh& m, const Ring& ring, float z0, float z1) {
 } // namespace
 
 void flat(ItemMesh& m, const Polygon& polygon, float z) {
-    for (const auto& t : cgal::triangulate(polygon))
+    const auto tris = cgal::triangulate(polygon, "feature " + std::to_string(m.featureId));
+    if (!tris) {
+        if (m.failedPolygons++ == 0) m.failure = tris.error().message;
+        return;
+    }
+    for (const auto& t : *tris)
         addTriangle(m, glm::vec3(float(t[0].x), float(t[0].y), z), glm::vec3(float(t[1].x), float(t[1].y), z),
                     glm::vec3(float(t[2].x), float(t[2].y), z), glm::vec3(0, 0, 1));
 }
@@ -54,7 +60,11 @@ void flat(ItemMesh& m, const Polygon& polygon, float z) {
 void extrude(ItemMesh& m, const Polygon& polygon, float baseM, float topM, bool withBottom) {
     flat(m, polygon, topM);
     if (withBottom) {
-        for (const auto& t : cgal::triangulate(polygon))
+        const auto tris = cgal::triangulate(polygon, "feature " + std::to_string(m.featureId));
+        if (!tris) {
+            if (m.failedPolygons++ == 0) m.failure = tris.error().message;
+        }
+        for (const auto& t : tris ? *tris : std::vector<std::array<glm::dvec2, 3>>{})
             addTriangle(m, glm::vec3(float(t[0].x), float(t[0].y), baseM), glm::vec3(float(t[2].x), float(t[2].y), baseM),
                         glm::vec3(float(t[1].x), float(t[1].y), baseM), glm::vec3(0, 0, -1));
     }
@@ -258,6 +268,14 @@ Scene buildScene(const OsmData& data, const Generalization& g, const Settings& s
     }
 
     std::sort(sc.features.begin(), sc.features.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
+    // Faces CGAL could not triangulate: counted once per feature (items repeat across LOAs).
+    std::set<std::uint32_t> failed;
+    for (const auto& loaItems : sc.items)
+        for (const ItemMesh& m : loaItems)
+            if (m.failedPolygons > 0 && failed.insert(m.featureId).second) {
+                sc.failedPolygons += m.failedPolygons;
+                if (sc.warnings.size() < 5) sc.warnings.push_back(m.failure);
+            }
     return sc;
 }
 

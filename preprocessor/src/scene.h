@@ -16,6 +16,8 @@ struct ItemMesh {
     std::vector<glm::vec3> normals;
     std::vector<std::uint32_t> indices;
     std::array<float, 6> boundsM{}; ///< min xyz, max xyz
+    std::uint32_t failedPolygons = 0; ///< faces whose triangulation CGAL rejected (walls kept)
+    std::string failure;              ///< the first such message
 };
 
 struct Scene {
@@ -24,6 +26,8 @@ struct Scene {
     /** items[loa]: meshes drawn at that LOA (LOA0 = buildings). */
     std::vector<std::vector<ItemMesh>> items;
     std::vector<std::uint32_t> loaItemCounts; ///< blocks or buildings per LOA (not roads/areas)
+    std::uint32_t failedPolygons = 0;         ///< summed over the items (see ItemMesh)
+    std::vector<std::string> warnings;        ///< the first few failure messages
 };
 
 /** Extrudes `polygon` between `baseM` and `topM`: walls facing out and a flat roof. */

@@ -7,7 +7,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
-#include <future>
+#include <loamap/Parallel.h>
 #include <limits>
 #include <sstream>
 
@@ -179,18 +179,11 @@ Result<void> tileLoa(const std::vector<ItemMesh>& items, std::uint32_t loa, cons
         std::uint32_t tris = 0;
     };
     std::vector<Encoded> encoded(leaves.size());
-    const std::size_t threads = std::max(1, s.threads);
-    for (std::size_t first = 0; first < leaves.size(); first += threads) {
-        std::vector<std::future<void>> batch;
-        for (std::size_t k = first; k < std::min(leaves.size(), first + threads); ++k) {
-            batch.push_back(std::async(std::launch::async, [&, k] {
-                std::vector<const ItemMesh*> ptrs;
-                for (auto i : leaves[k].items) ptrs.push_back(&items[i]);
-                encoded[k].blob = encodeGlb(ptrs, s.quantizationBits, encoded[k].tris);
-            }));
-        }
-        for (auto& f : batch) f.get();
-    }
+    parallelFor(leaves.size(), resolveThreads(s.threads), [&](std::size_t k) {
+        std::vector<const ItemMesh*> ptrs;
+        for (auto i : leaves[k].items) ptrs.push_back(&items[i]);
+        encoded[k].blob = encodeGlb(ptrs, s.quantizationBits, encoded[k].tris);
+    });
     for (std::size_t k = 0; k < leaves.size(); ++k) {
         Encoded& e = encoded[k];
         if (!e.blob) return tl::unexpected(e.blob.error());

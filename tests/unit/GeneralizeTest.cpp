@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Synthetic cities with known answers for the preprocessor stages.
+#include "cgal/Cgal.h"
 #include "clip.h"
 #include "model.h"
 #include "pipeline.h"
@@ -10,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <set>
 
 using namespace loamap;
@@ -256,4 +258,32 @@ TEST(GeneralizeTest, ArrangementFacesGiveTheSameCellsAsTheDirectDifference) {
         EXPECT_NEAR(areaA, areaB, 1e-6 * areaB) << w;
     }
     EXPECT_EQ(computeCells(d, 1, settings()).size(), 9u); // the park is a hole, not a new cell
+}
+
+// The CGAL door never lets a bad coordinate reach CGAL (its predicates trap on NaN: SIGFPE)
+// and names what it was working on; degenerate but finite input triangulates without a crash.
+TEST(CgalDoorTest, NonFiniteInputIsAnErrorNamingTheFeature) {
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    Polygon p;
+    p.outer = {{0, 0}, {nan, 0}, {1, 1}, {0, 1}};
+    auto t = cgal::triangulate(p, "feature 7");
+    ASSERT_FALSE(t);
+    EXPECT_EQ(t.error().message, "feature 7: non-finite coordinate");
+    p.outer = {{0, 0}, {1, 0}, {1, 1}};
+    p.holes = {{{0.2, 0.1}, {inf, 0.1}, {0.3, 0.2}}};
+    EXPECT_FALSE(cgal::triangulate(p, "hole"));
+    EXPECT_FALSE(cgal::arrangementFaces({{{0, 0}, {nan, 1}}}, {0, 0, 10, 10}, "cells"));
+    EXPECT_FALSE(cgal::delaunayNeighbours({{0, 0}, {1, inf}}, "landmarks"));
+    // Degenerate, finite: collinear, repeated and zero-area rings.
+    Polygon line;
+    line.outer = {{0, 0}, {1, 1}, {2, 2}, {1, 1}};
+    auto lt = cgal::triangulate(line, "collinear");
+    ASSERT_TRUE(lt);
+    EXPECT_TRUE(lt->empty());
+    auto d = cgal::delaunayNeighbours({{0, 0}, {0, 0}, {0, 0}}, "same point");
+    ASSERT_TRUE(d);
+    EXPECT_EQ(d->size(), 3u);
+    auto collinear = cgal::delaunayNeighbours({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, "collinear landmarks");
+    ASSERT_TRUE(collinear);
+    EXPECT_EQ((*collinear)[1], (std::vector<std::uint32_t>{0, 2})); // a chain: each sees its neighbours
 }

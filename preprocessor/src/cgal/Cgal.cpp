@@ -10,6 +10,7 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <cmath>
 #include <list>
 #include <map>
 
@@ -17,7 +18,9 @@ namespace loamap::prep::cgal {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-std::vector<std::vector<std::uint32_t>> delaunayNeighbours(const std::vector<glm::dvec2>& points) {
+namespace {
+
+std::vector<std::vector<std::uint32_t>> delaunayUnchecked(const std::vector<glm::dvec2>& points) {
     using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
     using Tds = CGAL::Triangulation_data_structure_2<Vb>;
     using Dt = CGAL::Delaunay_triangulation_2<K, Tds>;
@@ -44,7 +47,7 @@ std::vector<std::vector<std::uint32_t>> delaunayNeighbours(const std::vector<glm
     return out;
 }
 
-std::vector<Polygon> arrangementFaces(const std::vector<std::vector<glm::dvec2>>& lines, const std::array<double, 4>& b) {
+std::vector<Polygon> arrangementUnchecked(const std::vector<std::vector<glm::dvec2>>& lines, const std::array<double, 4>& b) {
     using EK = CGAL::Exact_predicates_exact_constructions_kernel;
     using Traits = CGAL::Arr_segment_traits_2<EK>;
     using Arr = CGAL::Arrangement_2<Traits>;
@@ -84,8 +87,6 @@ std::vector<Polygon> arrangementFaces(const std::vector<std::vector<glm::dvec2>>
     }
     return out;
 }
-
-namespace {
 
 struct FaceInfo {
     int nesting = -1;
@@ -136,12 +137,13 @@ void insertRing(Cdt& cdt, const Ring& ring) {
     }
 }
 
-} // namespace
-
-std::vector<std::array<glm::dvec2, 3>> triangulate(const Polygon& polygon) {
+std::vector<std::array<glm::dvec2, 3>> triangulateUnchecked(const Polygon& polygon) {
     Cdt cdt;
     insertRing(cdt, polygon.outer);
     for (const Ring& h : polygon.holes) insertRing(cdt, h);
+    // Collinear or repeated points leave a 0- or 1-dimensional triangulation without faces;
+    // walking its domains would follow invalid neighbours (a segfault, found by a test).
+    if (cdt.dimension() < 2) return {};
     markDomains(cdt);
     std::vector<std::array<glm::dvec2, 3>> out;
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
@@ -151,6 +153,54 @@ std::vector<std::array<glm::dvec2, 3>> triangulate(const Polygon& polygon) {
         out.push_back(t); // CGAL faces are counter-clockwise
     }
     return out;
+}
+
+// CGAL reports broken preconditions and failed assertions by throwing (CGAL::Failure_exception,
+// a std::logic_error); std::bad_alloc may come from any of them. Exceptions stop here.
+template <typename F> auto guarded(std::string_view what, F&& f) -> Result<decltype(f())> {
+    try {
+        return f();
+    } catch (const std::exception& e) {
+        return fail(ErrorCode::Internal, std::string(what) + ": CGAL failed: " + e.what());
+    } catch (...) {
+        return fail(ErrorCode::Internal, std::string(what) + ": CGAL failed");
+    }
+}
+
+bool finite(const std::vector<glm::dvec2>& pts) {
+    for (const glm::dvec2& p : pts)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+    return true;
+}
+
+// Non-finite coordinates are refused before CGAL sees them: its filtered predicates trap on
+// them (SIGFPE, seen with a NaN vertex), which no handler can turn into an error.
+Result<void> checkFinite(std::string_view what, const std::vector<glm::dvec2>& pts) {
+    if (finite(pts)) return {};
+    return fail(ErrorCode::BadFormat, std::string(what) + ": non-finite coordinate");
+}
+
+} // namespace
+
+Result<std::vector<std::vector<std::uint32_t>>> delaunayNeighbours(const std::vector<glm::dvec2>& points,
+                                                                   std::string_view what) {
+    if (auto ok = checkFinite(what, points); !ok) return tl::unexpected(ok.error());
+    return guarded(what, [&] { return delaunayUnchecked(points); });
+}
+
+Result<std::vector<Polygon>> arrangementFaces(const std::vector<std::vector<glm::dvec2>>& lines,
+                                              const std::array<double, 4>& boxM, std::string_view what) {
+    for (const auto& line : lines)
+        if (auto ok = checkFinite(what, line); !ok) return tl::unexpected(ok.error());
+    if (auto ok = checkFinite(what, {{boxM[0], boxM[1]}, {boxM[2], boxM[3]}}); !ok) return tl::unexpected(ok.error());
+    return guarded(what, [&] { return arrangementUnchecked(lines, boxM); });
+}
+
+Result<std::vector<std::array<glm::dvec2, 3>>> triangulate(const Polygon& polygon, std::string_view what) {
+    if (auto ok = checkFinite(what, polygon.outer); !ok) return tl::unexpected(ok.error());
+    for (const Ring& h : polygon.holes)
+        if (auto ok = checkFinite(what, h); !ok) return tl::unexpected(ok.error());
+    return guarded(what, [&] { return triangulateUnchecked(polygon); });
 }
 
 } // namespace loamap::prep::cgal

@@ -5,15 +5,23 @@
 
 #include "../model.h"
 
+#include <loamap/Result.h>
+
 #include <array>
+#include <string_view>
 #include <cstdint>
 #include <vector>
 
 namespace loamap::prep::cgal {
 
+// Every function catches what CGAL throws (precondition failures, assertion failures, memory)
+// and returns an Internal error whose message starts with `what` (the cell, LOA or feature the
+// caller works on), so one bad input never terminates the process.
+
 /** Delaunay neighbours of each point (CGAL Delaunay_triangulation_2). Duplicate points share
  *  the neighbours of the first copy. */
-std::vector<std::vector<std::uint32_t>> delaunayNeighbours(const std::vector<glm::dvec2>& points);
+Result<std::vector<std::vector<std::uint32_t>>> delaunayNeighbours(const std::vector<glm::dvec2>& points,
+                                                                   std::string_view what);
 
 /**
  * The bounded faces of the 2D arrangement (CGAL Arrangement_2, exact constructions) of the
@@ -21,10 +29,11 @@ std::vector<std::vector<std::uint32_t>> delaunayNeighbours(const std::vector<glm
  * holes clockwise. Dead-end segments inside a face (antennas) stay in its ring as zero-area
  * spikes; the buffer subtraction that follows removes them. Faces outside the box are dropped.
  */
-std::vector<Polygon> arrangementFaces(const std::vector<std::vector<glm::dvec2>>& lines, const std::array<double, 4>& boxM);
+Result<std::vector<Polygon>> arrangementFaces(const std::vector<std::vector<glm::dvec2>>& lines,
+                                              const std::array<double, 4>& boxM, std::string_view what);
 
 /** Triangulates a polygon with holes (constrained Delaunay, faces inside by nesting parity).
  *  Returns counter-clockwise triangles as vertex triples. */
-std::vector<std::array<glm::dvec2, 3>> triangulate(const Polygon& polygon);
+Result<std::vector<std::array<glm::dvec2, 3>>> triangulate(const Polygon& polygon, std::string_view what);
 
 } // namespace loamap::prep::cgal

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <loamap/Isocontours.h>
+#include <loamap/Parallel.h>
 
 #include <algorithm>
 #include <cmath>
@@ -168,12 +169,10 @@ SteppedMesh tessellateSteps(std::span<const glm::vec3> positions, std::span<cons
         return std::move(b.out);
     };
     if (parts == 1) return run(0, triangles);
-    std::vector<std::future<SteppedMesh>> jobs;
-    for (std::size_t k = 0; k < parts; ++k)
-        jobs.push_back(std::async(std::launch::async, run, triangles * k / parts, triangles * (k + 1) / parts));
+    std::vector<SteppedMesh> pieces(parts);
+    parallelFor(parts, int(parts), [&](std::size_t k) { pieces[k] = run(triangles * k / parts, triangles * (k + 1) / parts); });
     SteppedMesh all;
-    for (auto& j : jobs) {
-        SteppedMesh m = j.get();
+    for (SteppedMesh& m : pieces) {
         const auto base = static_cast<std::uint32_t>(all.vertices.size());
         all.vertices.insert(all.vertices.end(), m.vertices.begin(), m.vertices.end());
         for (auto i : m.indices) all.indices.push_back(base + i);
