@@ -21,6 +21,7 @@ add_library(loamap_preprocessor STATIC
     src/io/LocalFrame.cpp
     src/io/DemReader.cpp
     src/io/OsmReader.cpp
+    src/io/Readers.cpp
     src/landmarks.cpp
     src/pipeline.cpp
     src/scene.cpp

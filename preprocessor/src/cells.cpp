@@ -50,7 +50,7 @@ glm::dvec2 interiorPoint(const Polygon& poly) {
 
 } // namespace
 
-std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Settings& s, std::string* warning) {
+std::vector<Polygon> computeCells(const SourceData& data, int minWeight, const Settings& s, std::string* warning) {
     const auto& b = data.boundsM;
     Polygon box;
     box.outer = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};

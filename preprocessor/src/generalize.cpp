@@ -12,7 +12,7 @@ namespace loamap::prep {
 
 namespace {
 
-std::vector<int> weightThresholds(const OsmData& data) {
+std::vector<int> weightThresholds(const SourceData& data) {
     std::set<int> w;
     for (const Road& r : data.roads)
         if (r.weight >= 1) w.insert(r.weight);
@@ -23,7 +23,7 @@ std::vector<int> weightThresholds(const OsmData& data) {
 
 } // namespace
 
-Generalization generalize(const OsmData& data, const Settings& s, const std::function<void(double)>& onProgress) {
+Generalization generalize(const SourceData& data, const Settings& s, const std::function<void(double)>& onProgress) {
     auto report = [&](double f) {
         if (onProgress) onProgress(f);
     };

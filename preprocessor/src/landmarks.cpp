@@ -24,7 +24,7 @@ double visibilityEndM(int weightClass) {
     return kEnds[weightClass];
 }
 
-std::vector<LandmarkInfo> detectLandmarks(const OsmData& data, const std::vector<Polygon>& cells,
+std::vector<LandmarkInfo> detectLandmarks(const SourceData& data, const std::vector<Polygon>& cells,
                                           const std::vector<std::optional<std::uint32_t>>& cellOf,
                                           const Settings& s) {
     // Per-cell statistics of all buildings (the landmark test uses the cell as it was).
@@ -61,7 +61,7 @@ std::vector<LandmarkInfo> detectLandmarks(const OsmData& data, const std::vector
     return out;
 }
 
-void buildLandmarkHierarchy(const OsmData& data, std::vector<LandmarkInfo>& lms, const Settings& s,
+void buildLandmarkHierarchy(const SourceData& data, std::vector<LandmarkInfo>& lms, const Settings& s,
                             std::string* warning) {
     // Level 0 holds all; each round, every member votes for the most salient of itself and
     // its Delaunay neighbours; voted members form the next level. Stop when a round does not

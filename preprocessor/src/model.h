@@ -71,7 +71,10 @@ struct ReadStats {
     std::uint64_t areas = 0;
 };
 
-struct OsmData {
+/** What every input reader produces (OSM today; CityJSON next), in the pack's local frame:
+ *  the neutral input of the pipeline. A new format is one reader file plus one row in
+ *  io/Readers.cpp. */
+struct SourceData {
     double originLatDeg = 0.0;
     double originLonDeg = 0.0;
     std::array<double, 4> boundsM{}; ///< x0, y0, x1, y1
@@ -127,7 +130,7 @@ struct LoaLevel {
 };
 
 struct LandmarkInfo {
-    std::size_t building = 0; ///< index into OsmData::buildings
+    std::size_t building = 0; ///< index into SourceData::buildings
     std::uint32_t level = 0;
     double weight = 0.0;
     int weightClass = 0;
@@ -139,7 +142,8 @@ struct LandmarkInfo {
 // ---- stages ------------------------------------------------------------------------------
 
 /** Reads buildings, roads and areas from an OSM PBF/XML file (libosmium). */
-Result<OsmData> readOsm(const std::string& path, const Settings& settings);
+/** Reads an OSM file; `format` is libosmium's ("pbf", "xml", or "" to go by the file name). */
+Result<SourceData> readOsm(const std::string& path, const Settings& settings, const std::string& format = "");
 
 /** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
 std::optional<double> parseHeightM(const std::string& text);
@@ -148,7 +152,7 @@ std::optional<double> parseHeightM(const std::string& text);
  *  then morphological opening). */
 /** Cells bounded by the roads of weight >= minWeight. A CGAL failure in the arrangement keeps
  *  the (equal) buffer-difference cells and writes a message to `warning` when given. */
-std::vector<Polygon> computeCells(const OsmData& data, int minWeight, const Settings& settings,
+std::vector<Polygon> computeCells(const SourceData& data, int minWeight, const Settings& settings,
                                   std::string* warning = nullptr);
 
 /** Index of the polygon in `cells` that overlaps `footprint` most; nullopt when none does. */
@@ -156,14 +160,14 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
                                                         const std::vector<Polygon>& cells, int threads = 1);
 
 /** Local landmarks (height outliers within their LOA1 cell) plus tagged ones. */
-std::vector<LandmarkInfo> detectLandmarks(const OsmData& data, const std::vector<Polygon>& cells,
+std::vector<LandmarkInfo> detectLandmarks(const SourceData& data, const std::vector<Polygon>& cells,
                                           const std::vector<std::optional<std::uint32_t>>& cellOf,
                                           const Settings& settings);
 
 /** Delaunay voting hierarchy; fills level, weight class and visibility interval. */
 /** A CGAL failure stops the hierarchy at the level reached (every landmark keeps a valid
  *  level and interval) and writes a message to `warning` when given. */
-void buildLandmarkHierarchy(const OsmData& data, std::vector<LandmarkInfo>& landmarks,
+void buildLandmarkHierarchy(const SourceData& data, std::vector<LandmarkInfo>& landmarks,
                             const Settings& settings, std::string* warning = nullptr);
 
 /** d_end per weight class (thesis Table 4.1): 2, 5, 10, 30, 100 km, infinity. */
@@ -184,7 +188,7 @@ struct Generalization {
 };
 
 /** Runs cells, aggregation, the sparse-cell rule and landmarks for every LOA. */
-Generalization generalize(const OsmData& data, const Settings& settings,
+Generalization generalize(const SourceData& data, const Settings& settings,
                           const std::function<void(double)>& onProgress = {});
 
 } // namespace loamap::prep

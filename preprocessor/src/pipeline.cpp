@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline.h"
 
+#include "io/Readers.h"
+
 #include "io/LocalFrame.h"
 #include "terrain.h"
 
@@ -44,7 +46,7 @@ std::array<float, 4> rangeFor(std::size_t k, std::size_t count) {
 
 namespace {
 
-Result<BuiltPack> buildPackImpl(OsmData data, const Settings& s, const Progress& progress, const TerrainGrid* terrain) {
+Result<BuiltPack> buildPackImpl(SourceData data, const Settings& s, const Progress& progress, const TerrainGrid* terrain) {
     BuiltPack out;
     PackReport& rep = out.report;
     rep.read = data.stats;
@@ -133,11 +135,11 @@ Result<BuiltPack> buildPackImpl(OsmData data, const Settings& s, const Progress&
 
 } // namespace
 
-Result<BuiltPack> buildPackFromData(OsmData data, const Settings& s, const Progress& progress) {
+Result<BuiltPack> buildPackFromData(SourceData data, const Settings& s, const Progress& progress) {
     return buildPackImpl(std::move(data), s, progress, nullptr);
 }
 
-Result<BuiltPack> buildPackWithTerrain(OsmData data, const Settings& s, const Progress& progress) {
+Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings& s, const Progress& progress) {
     if (s.demPath.empty()) return buildPackImpl(std::move(data), s, progress, nullptr);
     std::vector<StageTime> times;
     TerrainGrid grid;
@@ -156,10 +158,10 @@ Result<BuiltPack> buildPackWithTerrain(OsmData data, const Settings& s, const Pr
 Result<PackReport> buildPack(const std::string& input, const std::string& output, const Settings& s,
                              const Progress& progress) {
     std::vector<StageTime> readTime;
-    OsmData data;
+    SourceData data;
     if (!input.empty()) {
-        Timer t(readTime, progress, "read OSM");
-        auto d = readOsm(input, s);
+        Timer t(readTime, progress, "read input");
+        auto d = readSource(input, s);
         if (!d) return tl::unexpected(d.error());
         data = std::move(*d);
     } else {

@@ -48,10 +48,10 @@ struct BuiltPack {
     std::vector<std::vector<std::uint8_t>> blobs;
     PackReport report;
 };
-Result<BuiltPack> buildPackFromData(OsmData data, const Settings& settings, const Progress& progress);
+Result<BuiltPack> buildPackFromData(SourceData data, const Settings& settings, const Progress& progress);
 
 /** Like buildPackFromData, with terrain from `settings.demPath` resampled over the data's
- *  bounds (an empty OsmData with only boundsM and origin set gives a terrain-only pack). */
-Result<BuiltPack> buildPackWithTerrain(OsmData data, const Settings& settings, const Progress& progress);
+ *  bounds (an empty SourceData with only boundsM and origin set gives a terrain-only pack). */
+Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings& settings, const Progress& progress);
 
 } // namespace loamap::prep

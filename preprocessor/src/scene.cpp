@@ -123,7 +123,7 @@ void unionBounds(pack::Feature& f, const std::vector<Polygon>& shapes) {
 
 } // namespace
 
-Scene buildScene(const OsmData& data, const Generalization& g, const Settings& s) {
+Scene buildScene(const SourceData& data, const Generalization& g, const Settings& s) {
     Scene sc;
     const std::size_t loaCount = g.cellLoas.size() + 1;
     sc.items.resize(loaCount);

@@ -35,6 +35,6 @@ void extrude(ItemMesh& mesh, const Polygon& polygon, float baseM, float topM, bo
 /** A flat polygon at height `z`, facing up. */
 void flat(ItemMesh& mesh, const Polygon& polygon, float z);
 
-Scene buildScene(const OsmData& data, const Generalization& g, const Settings& settings);
+Scene buildScene(const SourceData& data, const Generalization& g, const Settings& settings);
 
 } // namespace loamap::prep

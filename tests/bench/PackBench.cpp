@@ -22,7 +22,7 @@ namespace {
 
 struct Input {
     std::string path;
-    OsmData data;
+    SourceData data;
     Generalization generalization;
     Scene scene;
 };

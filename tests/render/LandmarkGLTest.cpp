@@ -29,7 +29,7 @@ int rowsOf(const std::vector<std::uint8_t>& ids, int w, int h, int x, std::uint3
 
 TEST(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrinks) {
     // 40 m tower (tagged: a landmark) and an identical ordinary building 1 km east.
-    prep::OsmData d;
+    prep::SourceData d;
     d.boundsM = {0, 0, 2000, 1000};
     prep::Building tower = test::rectBuilding(1, 495, 495, 505, 505, 40);
     tower.taggedLandmark = true;
@@ -78,7 +78,7 @@ TEST(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrinks)
 TEST(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
     // A 20 m landmark among eight thin, very tall neighbours 18 m from its centre: scaled up
     // without the squeeze, its footprint would reach under them and they would cover it.
-    prep::OsmData d;
+    prep::SourceData d;
     d.boundsM = {0, 0, 400, 400};
     prep::Building tower = test::rectBuilding(1, 190, 190, 210, 210, 40);
     tower.taggedLandmark = true;

@@ -31,7 +31,7 @@ namespace {
 // One 40 x 40 m, 30 m building in the middle of a 200 m square without roads: LOA0 is the
 // building, LOA1 (the whole area) a 200 m block of the same mean height.
 std::shared_ptr<const pack::PackReader> squarePack() {
-    prep::OsmData d;
+    prep::SourceData d;
     d.boundsM = {0, 0, 200, 200};
     d.buildings.push_back(test::rectBuilding(1, 80, 80, 120, 120, 30));
     prep::Settings s;

@@ -50,7 +50,7 @@ Extent extentOf(const std::vector<std::uint8_t>& ids, int w, int h, std::uint32_
 // at x = 350, and a small building at the origin; every item in its own tile, so culling is
 // per item.
 std::shared_ptr<const pack::PackReader> viewPack() {
-    prep::OsmData d;
+    prep::SourceData d;
     d.boundsM = {-400, -600, 400, 1400};
     prep::Building tower = test::rectBuilding(1, -10, 990, 10, 1010, 80);
     tower.taggedLandmark = true;

@@ -18,7 +18,7 @@ namespace {
 // Montserrat (SRTM3 N41E001), 8 x 6 km at 60 m: hilly, no city.
 const std::shared_ptr<const pack::PackReader>& montserrat() {
     static std::shared_ptr<const pack::PackReader> p = [] {
-        prep::OsmData d;
+        prep::SourceData d;
         d.originLatDeg = 41.60;
         d.originLonDeg = 1.82;
         d.boundsM = {-4000, -3000, 4000, 3000};

@@ -7,7 +7,7 @@
 
 namespace loamap::test {
 
-std::shared_ptr<const pack::PackReader> packFrom(prep::OsmData data, prep::Settings s) {
+std::shared_ptr<const pack::PackReader> packFrom(prep::SourceData data, prep::Settings s) {
     auto built = prep::buildPackFromData(std::move(data), s, {});
     EXPECT_TRUE(built) << built.error().describe();
     auto bytes = pack::serializePack(built->manifest, built->blobs);

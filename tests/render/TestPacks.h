@@ -14,7 +14,7 @@
 namespace loamap::test {
 
 /** Runs the preprocessor on `data` and opens the result through the runtime reader. */
-std::shared_ptr<const pack::PackReader> packFrom(prep::OsmData data, prep::Settings settings = {});
+std::shared_ptr<const pack::PackReader> packFrom(prep::SourceData data, prep::Settings settings = {});
 /** Monaco (tests/data/osm/monaco-latest.osm.pbf) packed with `maxTileTriangles`. */
 std::shared_ptr<const pack::PackReader> monacoWith(std::uint32_t maxTileTriangles);
 /** Monaco with default settings, built once per process. */

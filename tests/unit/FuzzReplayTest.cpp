@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
 TEST(FuzzReplayTest, MutatedPacksAndTilesNeverCrash) {
     using namespace loamap;
-    prep::OsmData d;
+    prep::SourceData d;
     d.boundsM = {0, 0, 100, 100};
     prep::Building b;
     b.osmId = 1;

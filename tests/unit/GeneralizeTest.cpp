@@ -39,8 +39,8 @@ Building building(std::int64_t id, double x, double y, double size, double h) {
 // (weight 3), the lines at 200 residential (1), the frame primary (4). Every block holds
 // four 20 m buildings of 10 m, except block (2,2) which stays empty and block (0,0) which
 // has a 60 m tower in the middle.
-OsmData grid() {
-    OsmData d;
+SourceData grid() {
+    SourceData d;
     d.boundsM = {0, 0, 300, 300};
     auto road = [&](glm::dvec2 a, glm::dvec2 b, int w) {
         Road r;
@@ -73,7 +73,7 @@ Settings settings() {
 } // namespace
 
 TEST(GeneralizeTest, GridGivesNineCellsAtLoa1) {
-    const OsmData d = grid();
+    const SourceData d = grid();
     const auto cells = computeCells(d, 1, settings());
     ASSERT_EQ(cells.size(), 9u);
     // Each cell is the 100 m block minus the half-widths of its bounding roads.
@@ -84,14 +84,14 @@ TEST(GeneralizeTest, GridGivesNineCellsAtLoa1) {
 }
 
 TEST(GeneralizeTest, DroppingMinorRoadsMergesCells) {
-    const OsmData d = grid();
+    const SourceData d = grid();
     EXPECT_EQ(computeCells(d, 2, settings()).size(), 4u); // residential lines gone
     EXPECT_EQ(computeCells(d, 4, settings()).size(), 1u); // only the frame
     EXPECT_EQ(computeCells(d, kMaxWeight + 1, settings()).size(), 1u); // the whole area
 }
 
 TEST(GeneralizeTest, OpeningRemovesSlivers) {
-    OsmData d = grid();
+    SourceData d = grid();
     Road r; // buffers [94,106] (secondary at 100) and [110,118] (residential at 114) leave a
             // 4 m sliver, thinner than 2r = 6 m
     r.line = {{114, -10}, {114, 310}};
@@ -108,7 +108,7 @@ TEST(GeneralizeTest, OpeningRemovesSlivers) {
 }
 
 TEST(GeneralizeTest, AreaWeightedMeanHeight) {
-    OsmData d;
+    SourceData d;
     d.boundsM = {0, 0, 100, 100};
     d.buildings = {building(1, 10, 10, 10, 10), building(2, 40, 40, 10 * std::sqrt(3.0), 20)};
     const Generalization g = generalize(d, settings());
@@ -121,7 +121,7 @@ TEST(GeneralizeTest, AreaWeightedMeanHeight) {
 }
 
 TEST(GeneralizeTest, TallTowerBecomesLandmarkAndIsCutOut) {
-    const OsmData d = grid();
+    const SourceData d = grid();
     const Generalization g = generalize(d, settings());
     ASSERT_EQ(g.landmarks.size(), 1u);
     const Building& tower = d.buildings[g.landmarks[0].building];
@@ -155,7 +155,7 @@ TEST(GeneralizeTest, SparseCellBecomesClosingOfItsBuildings) {
     Settings s = settings();
     s.builtUpThreshold = 0.15; // four 20x20 buildings in a ~90x90 cell: ratio ~0.2 → dense
     s.closingRadiusM = 4.0;
-    OsmData d;
+    SourceData d;
     d.boundsM = {0, 0, 200, 200};
     d.buildings = {building(1, 20, 20, 10, 12), building(2, 35, 20, 10, 12)}; // 200 m2 in 40000 m2
     const Generalization g = generalize(d, s);
@@ -176,7 +176,7 @@ TEST(GeneralizeTest, SparseCellBecomesClosingOfItsBuildings) {
 TEST(GeneralizeTest, LandmarkHierarchyVotingHandExample) {
     // Four corners of a square around a much more salient centre: every corner's Delaunay
     // neighbours include the centre, so only the centre is voted up; then it stands alone.
-    OsmData d;
+    SourceData d;
     d.boundsM = {0, 0, 400, 400};
     d.buildings = {building(1, 0, 0, 10, 20), building(2, 300, 0, 10, 21), building(3, 0, 300, 10, 22),
                    building(4, 300, 300, 10, 23), building(5, 150, 150, 10, 90)};
@@ -241,7 +241,7 @@ TEST(GeneralizeTest, GridPackRoundTripsThroughTheRuntimeReader) {
 TEST(GeneralizeTest, ArrangementFacesGiveTheSameCellsAsTheDirectDifference) {
     // The cells are the arrangement's bounded faces minus the buffers; computing the
     // difference in one pass must give the same pieces.
-    OsmData d = grid();
+    SourceData d = grid();
     Area park;
     park.cls = AreaClass::Green;
     park.polygon = rect(120, 120, 180, 180); // an open area inside block (1,1)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The real sample cities (tests/data/osm, © OpenStreetMap contributors, ODbL).
+#include "io/Readers.h"
 #include "pipeline.h"
 
 #include <loamap/TileMesh.h>
@@ -7,6 +8,9 @@
 #include <loamap/pack/PackWriter.h>
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include <map>
 #include <set>
@@ -17,7 +21,7 @@ using namespace loamap::prep;
 namespace {
 
 struct City {
-    OsmData data;
+    SourceData data;
     BuiltPack pack;
     std::vector<std::uint8_t> bytes;
 };
@@ -115,6 +119,38 @@ TEST(RealCityTest, BadInputGivesClearErrors) {
     auto notOsm = readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/shaders/broken.frag", Settings{});
     ASSERT_FALSE(notOsm);
     EXPECT_EQ(notOsm.error().code, ErrorCode::BadFormat);
+}
+
+// The reader registry picks the reader by content: an OSM XML file with a BOM named .txt is
+// read as OSM; an empty file and a non-OSM file get errors naming the file.
+TEST(RealCityTest, ReaderRegistryChoosesByContent) {
+    ASSERT_FALSE(sourceReaders().empty());
+    EXPECT_EQ(sourceReaders()[0].name, "osm");
+    const std::string dir = std::string(LOAMAP_TEST_OUTPUT_DIR) + "/readers";
+    std::filesystem::create_directories(dir);
+    auto write = [&](const std::string& name, const std::string& bytes) {
+        std::ofstream(dir + "/" + name, std::ios::binary) << bytes;
+        return dir + "/" + name;
+    };
+    const std::string xml = write("city.txt", "\xEF\xBB\xBF<?xml version='1.0'?>\n<osm version='0.6'>\n"
+                                              "<node id='1' lat='43.73' lon='7.42'/><node id='2' lat='43.7301' lon='7.42'/>"
+                                              "<node id='3' lat='43.7301' lon='7.4201'/>"
+                                              "<way id='10'><nd ref='1'/><nd ref='2'/><nd ref='3'/><nd ref='1'/>"
+                                              "<tag k='building' v='yes'/><tag k='height' v='12'/></way></osm>\n");
+    auto d = readSource(xml, Settings{});
+    ASSERT_TRUE(d) << d.error().describe();
+    EXPECT_EQ(d->buildings.size(), 1u);
+    auto pbf = readSource(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/Helsinki.osm.pbf", Settings{});
+    ASSERT_TRUE(pbf) << pbf.error().describe();
+    EXPECT_GT(pbf->buildings.size(), 100u);
+    auto empty = readSource(write("empty.osm", ""), Settings{});
+    ASSERT_FALSE(empty);
+    EXPECT_NE(empty.error().describe().find("empty.osm"), std::string::npos);
+    EXPECT_NE(empty.error().describe().find("empty"), std::string::npos);
+    auto text = readSource(write("notes.osm.pbf", "just some text, not a map\n"), Settings{});
+    ASSERT_FALSE(text);
+    EXPECT_EQ(text.error().code, ErrorCode::BadFormat);
+    EXPECT_NE(text.error().describe().find("notes.osm.pbf"), std::string::npos);
 }
 
 TEST(RealCityTest, BboxClipsToTheBox) {

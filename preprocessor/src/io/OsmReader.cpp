@@ -268,14 +268,14 @@ bool insideBbox(const std::array<double, 4>& b, glm::dvec2 lonLat) {
 
 } // namespace
 
-Result<OsmData> readOsm(const std::string& path, const Settings& settings) {
+Result<SourceData> readOsm(const std::string& path, const Settings& settings, const std::string& format) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return fail(ErrorCode::Io, "no such file", path);
     if (std::filesystem::file_size(path, ec) == 0) return fail(ErrorCode::BadFormat, "empty file", path);
 
     Collector collector(settings);
     try {
-        osmium::io::File file(path);
+        osmium::io::File file(path, format); // format "" = from the file name
         osmium::area::Assembler::config_type config;
         osmium::TagsFilter filter(false);
         for (const char* key : {"building", "landuse", "natural", "leisure", "waterway", "amenity"})
@@ -314,7 +314,7 @@ Result<OsmData> readOsm(const std::string& path, const Settings& settings) {
             for (const auto& ll : line) grow(ll);
     if (lo[0] > hi[0]) return fail(ErrorCode::BadFormat, "no buildings or roads found (inside the bbox)", path);
 
-    OsmData out;
+    SourceData out;
     out.originLatDeg = 0.5 * (lo[1] + hi[1]);
     out.originLonDeg = 0.5 * (lo[0] + hi[0]);
     const LocalFrame frame(out.originLatDeg, out.originLonDeg);
