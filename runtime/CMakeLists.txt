@@ -17,6 +17,9 @@ loamap_apply_policy(loamap_format)
 # the JSON parser tinygltf is built on; we parse tile glTF ourselves, see TileDecoder.cpp).
 add_library(loamap_runtime
     src/capi/loamap_c.cpp
+    src/codec/DracoDecoder.cpp
+    src/codec/GlbContainer.cpp
+    src/codec/MeshCodecs.cpp
     src/gl/Draw.cpp
     src/gl/Feedback.cpp
     src/gl/GlCheck.cpp
@@ -36,16 +39,12 @@ add_library(loamap_runtime
     src/render/ViewAnimation.cpp
     src/scene/FeatureTable.cpp
     src/scene/Geodesy.cpp
-    src/scene/Mesh.cpp
     src/scene/TileCache.cpp
-    src/scene/TileDecoder.cpp
     src/terrain/LensMask.cpp
     src/terrain/SteppedTiles.cpp
     src/terrain/StepTessellator.cpp
     src/terrain/TerrainLod.cpp
     src/terrain/TerrainPass.cpp
-    src/render/Renderer.cpp
-    src/scene/TestScenes.cpp
 )
 add_library(loamap::runtime ALIAS loamap_runtime)
 target_include_directories(loamap_runtime PUBLIC include PRIVATE src)
@@ -53,3 +52,11 @@ target_link_libraries(loamap_runtime
     PUBLIC loamap_format glm::glm
     PRIVATE loamap_shaders PkgConfig::GLESV2 draco::draco nlohmann_json::nlohmann_json Threads::Threads)
 loamap_apply_policy(loamap_runtime)
+
+# loamap_testing: what the in-tree tools and tests need beyond the app API (the minimal mesh
+# renderer, synthetic scenes, and the runtime's internal headers such as codec/TileCodec.h).
+# Not part of the phone runtime, never installed.
+add_library(loamap_testing STATIC testing/src/Mesh.cpp testing/src/MeshRenderer.cpp testing/src/TestScenes.cpp)
+target_include_directories(loamap_testing PUBLIC testing/include src)
+target_link_libraries(loamap_testing PUBLIC loamap_runtime PRIVATE loamap_shaders PkgConfig::GLESV2)
+loamap_apply_policy(loamap_testing)

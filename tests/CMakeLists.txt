@@ -86,7 +86,7 @@ add_executable(loamap_prep_tests
 )
 target_compile_definitions(loamap_prep_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                      LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-target_link_libraries(loamap_prep_tests PRIVATE loamap_preprocessor loamap_runtime GTest::gtest_main)
+target_link_libraries(loamap_prep_tests PRIVATE loamap_preprocessor loamap_testing GTest::gtest_main)
 loamap_apply_policy(loamap_prep_tests)
 gtest_discover_tests(loamap_prep_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 
@@ -153,6 +153,6 @@ if(LOAMAP_FUZZ)
     add_executable(loamap_pack_fuzz fuzz/PackReaderFuzz.cpp)
     target_compile_options(loamap_pack_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(loamap_pack_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(loamap_pack_fuzz PRIVATE loamap_runtime)
+    target_link_libraries(loamap_pack_fuzz PRIVATE loamap_testing)
     loamap_apply_policy(loamap_pack_fuzz)
 endif()

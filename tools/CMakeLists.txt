@@ -11,7 +11,7 @@ add_library(loamap_tools_common STATIC
     common/Png.cpp
 )
 target_include_directories(loamap_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(loamap_tools_common PUBLIC loamap_tools_args loamap_runtime loamap_platform PRIVATE PkgConfig::STB)
+target_link_libraries(loamap_tools_common PUBLIC loamap_tools_args loamap_testing loamap_platform PRIVATE PkgConfig::STB)
 loamap_apply_policy(loamap_tools_common)
 
 add_executable(loamap-render loamap-render/main.cpp)
@@ -19,5 +19,5 @@ target_link_libraries(loamap-render PRIVATE loamap_tools_common)
 loamap_apply_policy(loamap-render)
 
 add_executable(loamap-inspect loamap-inspect/main.cpp)
-target_link_libraries(loamap-inspect PRIVATE loamap_tools_args loamap_runtime)
+target_link_libraries(loamap-inspect PRIVATE loamap_tools_args loamap_testing)
 loamap_apply_policy(loamap-inspect)

@@ -8,7 +8,7 @@
 
 #include <loamap/Isocontours.h>
 #include <loamap/MapRenderer.h>
-#include <loamap/TileMesh.h>
+#include "codec/TileCodec.h"
 
 #include <GLES3/gl3.h>
 

@@ -2,7 +2,7 @@
 // libFuzzer target for everything the runtime reads from the network: the pack container
 // (header, manifest, sections) and tile blobs (glTF + Draco). The input is tried both as a
 // whole pack and as a bare tile, so tile decoding is reached without the CRC gate.
-#include <loamap/TileMesh.h>
+#include "codec/TileCodec.h"
 #include <loamap/pack/PackReader.h>
 
 #include <cstddef>

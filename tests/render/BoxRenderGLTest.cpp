@@ -2,7 +2,7 @@
 // First render test: a lit extruded box on a ground plane (golden + analytic).
 #include "RenderHarness.h"
 
-#include <loamap/TestScenes.h>
+#include <loamap/testing/TestScenes.h>
 
 #include <gtest/gtest.h>
 

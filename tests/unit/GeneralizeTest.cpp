@@ -5,7 +5,7 @@
 #include "model.h"
 #include "pipeline.h"
 
-#include <loamap/TileMesh.h>
+#include "codec/TileCodec.h"
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>
 

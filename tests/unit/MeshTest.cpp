@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include <loamap/Mesh.h>
-#include <loamap/TestScenes.h>
+#include <loamap/testing/Mesh.h>
+#include <loamap/testing/TestScenes.h>
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 #include "io/Readers.h"
 #include "pipeline.h"
 
-#include <loamap/TileMesh.h>
+#include "codec/TileCodec.h"
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>
 

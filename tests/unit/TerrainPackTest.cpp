@@ -4,7 +4,7 @@
 #include "io/DemReader.h"
 #include "pipeline.h"
 
-#include <loamap/TileMesh.h>
+#include "codec/TileCodec.h"
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>
 

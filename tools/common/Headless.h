@@ -5,7 +5,7 @@
 #include "Png.h"
 
 #include <loamap/Camera.h>
-#include <loamap/Renderer.h>
+#include <loamap/testing/MeshRenderer.h>
 #include <loamap/platform/EglContext.h>
 
 #include <memory>

@@ -4,7 +4,7 @@
 #include "common/Args.h"
 #include "common/Main.h"
 
-#include <loamap/TileMesh.h>
+#include "codec/TileCodec.h"
 #include <loamap/pack/PackReader.h>
 
 #include <cmath>

@@ -6,7 +6,7 @@
 #include "common/ViewArgs.h"
 
 #include <loamap/MapRenderer.h>
-#include <loamap/TestScenes.h>
+#include <loamap/testing/TestScenes.h>
 
 #include <algorithm>
 #include <cstdio>

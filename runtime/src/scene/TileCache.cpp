@@ -4,7 +4,7 @@
 #include "gl/GlCheck.h"
 #include "gl/Interface.h"
 
-#include <loamap/TileMesh.h>
+#include "codec/TileCodec.h"
 
 #include <algorithm>
 #include <cmath>

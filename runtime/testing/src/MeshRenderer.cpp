@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include <loamap/Renderer.h>
+#include <loamap/testing/MeshRenderer.h>
 
 #include "gl/Draw.h"
 #include "gl/GlCheck.h"

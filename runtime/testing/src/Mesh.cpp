@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include <loamap/Mesh.h>
+#include <loamap/testing/Mesh.h>
 
 namespace loamap {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <loamap/Mesh.h>
+#include <loamap/testing/Mesh.h>
 
 #include <string_view>
 

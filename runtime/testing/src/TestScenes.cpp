@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include <loamap/TestScenes.h>
+#include <loamap/testing/TestScenes.h>
 
 namespace loamap::scenes {
 

@@ -2,7 +2,7 @@
 #pragma once
 
 #include <loamap/Camera.h>
-#include <loamap/Mesh.h>
+#include <loamap/testing/Mesh.h>
 #include <loamap/Result.h>
 
 #include <cstdint>

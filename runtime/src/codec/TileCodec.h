@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The tile codec seam: a tile blob = a glTF container around one compressed mesh.
 #pragma once
 
 #include <loamap/Result.h>
@@ -20,9 +21,11 @@ struct TileMesh {
 };
 
 /**
- * Decodes a tile blob: a glTF 2.0 binary whose single primitive uses
- * KHR_draco_mesh_compression with POSITION, NORMAL and _FEATURE_ID_0. Every offset, count and
- * index is checked; malformed bytes give a BadFormat error, never a crash.
+ * Decodes a tile blob: a glTF 2.0 binary (codec/GlbContainer) whose single primitive is
+ * compressed by one of the registered mesh codecs (codec/MeshCodecs.cpp: today
+ * KHR_draco_mesh_compression), chosen from the primitive's extension, with POSITION, NORMAL
+ * and _FEATURE_ID_0. Every offset, count and index is checked; malformed bytes give a
+ * BadFormat error, never a crash.
  * Thread rules: safe to call concurrently (no GL).
  */
 Result<TileMesh> decodeTile(std::span<const std::uint8_t> glb);

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#include "MeshCodecs.h"
+
+#include <loamap/pack/Format.h>
+
+#include <array>
+
+namespace loamap {
+
+namespace {
+
+constexpr std::array<MeshDecoder, 1> kDecoders{{
+    {pack::kCodecDracoExtension, decodeDraco},
+}};
+
+} // namespace
+
+std::span<const MeshDecoder> meshDecoders() { return kDecoders; }
+
+Result<TileMesh> decodeTile(std::span<const std::uint8_t> bytes) {
+    auto glb = parseGlb(bytes);
+    if (!glb) return tl::unexpected(glb.error());
+    const auto exts = glb->primitive->find("extensions");
+    if (exts != glb->primitive->end() && exts->is_object())
+        for (const MeshDecoder& d : kDecoders)
+            if (auto e = exts->find(d.extension); e != exts->end() && e->is_object()) return d.decode(*glb, *e);
+    return fail(ErrorCode::BadFormat, "tile primitive uses no known mesh codec (KHR_draco_mesh_compression)");
+}
+
+} // namespace loamap

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+// Mesh codecs behind the tile-codec seam, chosen by the glTF extension on the primitive. A new
+// codec is one decoder file plus one row in MeshCodecs.cpp.
+#pragma once
+
+#include "GlbContainer.h"
+#include "TileCodec.h"
+
+#include <span>
+#include <string_view>
+
+namespace loamap {
+
+struct MeshDecoder {
+    std::string_view extension; ///< glTF extension name on the primitive
+    /** Decodes the primitive whose extension object is `ext`. */
+    Result<TileMesh> (*decode)(const GlbPrimitive& glb, const nlohmann::json& ext);
+};
+
+std::span<const MeshDecoder> meshDecoders();
+
+/** KHR_draco_mesh_compression (DracoDecoder.cpp). */
+Result<TileMesh> decodeDraco(const GlbPrimitive& glb, const nlohmann::json& ext);
+
+} // namespace loamap
