@@ -16,6 +16,9 @@ pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 add_library(loamap_preprocessor STATIC
     src/cells.cpp
     src/clip.cpp
+    src/codec/DracoEncoder.cpp
+    src/codec/GlbWriter.cpp
+    src/codec/MeshEncoders.cpp
     src/generalize.cpp
     src/geometry.cpp
     src/io/LocalFrame.cpp

@@ -113,6 +113,17 @@ set(sample_pack ${CMAKE_BINARY_DIR}/test-output/monaco.loapack)
 loamap_pack_tests(monaco ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
                   --report ${CMAKE_BINARY_DIR}/test-output/monaco-report.json)
 loamap_pack_tests(helsinki ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/Helsinki.osm.pbf --half-widths 2,4,5,6,8,12,4,5,1)
+# The pack is byte-identical for any thread count (the sample pack uses the hardware's).
+foreach(n 1 8)
+    add_test(NAME pack_monaco_threads_${n}
+             COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf --threads ${n}
+                     -o ${CMAKE_BINARY_DIR}/test-output/monaco-threads-${n}.loapack)
+    set_tests_properties(pack_monaco_threads_${n} PROPERTIES LABELS unit FIXTURES_SETUP monaco_threads_${n})
+    add_test(NAME pack_identical_with_${n}_threads
+             COMMAND ${CMAKE_COMMAND} -E compare_files ${sample_pack} ${CMAKE_BINARY_DIR}/test-output/monaco-threads-${n}.loapack)
+    set_tests_properties(pack_identical_with_${n}_threads PROPERTIES LABELS unit
+                         FIXTURES_REQUIRED "monaco_pack;monaco_threads_${n}")
+endforeach()
 set(terrain_pack ${CMAKE_BINARY_DIR}/test-output/monaco-terrain.loapack)
 loamap_pack_tests(monaco-terrain ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
                   --dem ${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt)

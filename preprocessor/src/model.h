@@ -105,6 +105,7 @@ struct Settings {
     std::string demPath;         ///< --dem: terrain from this DEM (empty: none)
     double terrainSpacingM = 30.0;
     int quantizationBits = 14;
+    std::string codec = "draco"; ///< tile mesh codec (codec/MeshEncoders.cpp)
     int threads = 0; ///< worker threads (--threads); 0: the hardware's
 };
 

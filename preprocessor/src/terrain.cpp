@@ -72,7 +72,7 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid& g, std::uint32_t terrainId,
                 strip(west, {-1, 0, 0});
                 strip(east, {1, 0, 0});
                 std::uint32_t tris = 0;
-                auto blob = encodeGlb({&m, &skirt}, s.quantizationBits, tris);
+                auto blob = encodeGlb({&m, &skirt}, s.quantizationBits, tris, s.codec);
                 if (!blob) return tl::unexpected(blob.error());
                 pack::TileEntry t;
                 t.loa = pack::kTerrainLoa;

@@ -1,131 +1,23 @@
 // SPDX-License-Identifier: MIT
 #include "tiles.h"
 
-#include <draco/compression/decode.h>
-#include <draco/compression/encode.h>
-#include <draco/mesh/mesh.h>
-#include <tiny_gltf.h>
+#include "codec/MeshEncoders.h"
+
+#include <loamap/Parallel.h>
 
 #include <algorithm>
-#include <loamap/Parallel.h>
 #include <limits>
-#include <sstream>
 
 namespace loamap::prep {
 
 Result<std::vector<std::uint8_t>> encodeGlb(const std::vector<const ItemMesh*>& items, int quantizationBits,
-                                            std::uint32_t& triangleCount) {
-    std::size_t points = 0, faces = 0;
-    for (const ItemMesh* m : items) points += m->positions.size(), faces += m->indices.size() / 3;
-    draco::Mesh mesh;
-    mesh.set_num_points(static_cast<std::uint32_t>(points));
-    auto addAttr = [&](draco::GeometryAttribute::Type type, int comps) {
-        draco::GeometryAttribute a;
-        a.Init(type, nullptr, static_cast<std::int8_t>(comps), draco::DT_FLOAT32, false, sizeof(float) * comps, 0);
-        return mesh.AddAttribute(a, true, static_cast<std::uint32_t>(points));
-    };
-    const int pos = addAttr(draco::GeometryAttribute::POSITION, 3);
-    const int nrm = addAttr(draco::GeometryAttribute::NORMAL, 3);
-    const int fid = addAttr(draco::GeometryAttribute::GENERIC, 1);
-    std::uint32_t base = 0;
-    for (const ItemMesh* m : items) {
-        const float id = static_cast<float>(m->featureId); // exact: ids are < 2^24
-        for (std::size_t i = 0; i < m->positions.size(); ++i) {
-            const draco::AttributeValueIndex v(base + static_cast<std::uint32_t>(i));
-            mesh.attribute(pos)->SetAttributeValue(v, &m->positions[i][0]);
-            mesh.attribute(nrm)->SetAttributeValue(v, &m->normals[i][0]);
-            mesh.attribute(fid)->SetAttributeValue(v, &id);
-        }
-        for (std::size_t t = 0; t + 2 < m->indices.size(); t += 3) {
-            draco::Mesh::Face f;
-            for (int c = 0; c < 3; ++c) f[c] = draco::PointIndex(base + m->indices[t + c]);
-            mesh.AddFace(f);
-        }
-        base += static_cast<std::uint32_t>(m->positions.size());
-    }
-    draco::Encoder encoder;
-    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, quantizationBits);
-    encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, 8);
-    encoder.SetSpeedOptions(5, 5);
-    draco::EncoderBuffer encoded;
-    if (auto st = encoder.EncodeMeshToBuffer(mesh, &encoded); !st.ok())
-        return fail(ErrorCode::Internal, std::string("Draco encode failed: ") + st.error_msg());
-
-    // Decode once: the glTF accessors must state the decoded point count and bounds (the
-    // edgebreaker may split non-manifold vertices), and this proves the tile decodes.
-    draco::DecoderBuffer db;
-    db.Init(encoded.data(), encoded.size());
-    draco::Decoder decoder;
-    auto decoded = decoder.DecodeMeshFromBuffer(&db);
-    if (!decoded.ok()) return fail(ErrorCode::Internal, "Draco round trip failed");
-    const draco::Mesh& dm = *decoded.value();
-    std::vector<double> lo(3, std::numeric_limits<double>::infinity()), hi(3, -std::numeric_limits<double>::infinity());
-    const draco::PointAttribute* dpos = dm.GetNamedAttribute(draco::GeometryAttribute::POSITION);
-    for (draco::PointIndex i(0); i < dm.num_points(); ++i) {
-        float v[3];
-        dpos->ConvertValue<float, 3>(dpos->mapped_index(i), v);
-        for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], double(v[c])), hi[c] = std::max(hi[c], double(v[c]));
-    }
-    triangleCount = dm.num_faces();
-
-    tinygltf::Model model;
-    model.asset.version = "2.0";
-    model.asset.generator = "loamap-pack";
-    tinygltf::Buffer buffer;
-    buffer.data.assign(encoded.data(), encoded.data() + encoded.size());
-    while (buffer.data.size() % 4) buffer.data.push_back(0);
-    model.buffers.push_back(buffer);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = 0;
-    view.byteLength = encoded.size();
-    model.bufferViews.push_back(view);
-    auto accessor = [&](int type, int componentType, std::size_t count) {
-        tinygltf::Accessor a;
-        a.bufferView = -1; // data lives in the Draco stream
-        a.type = type;
-        a.componentType = componentType;
-        a.count = count;
-        model.accessors.push_back(a);
-        return int(model.accessors.size() - 1);
-    };
-    const int aPos = accessor(TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, dm.num_points());
-    model.accessors[aPos].minValues = lo;
-    model.accessors[aPos].maxValues = hi;
-    const int aNrm = accessor(TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, dm.num_points());
-    const int aFid = accessor(TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_FLOAT, dm.num_points());
-    const int aIdx = accessor(TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, std::size_t(dm.num_faces()) * 3);
-    tinygltf::Primitive prim;
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    prim.indices = aIdx;
-    prim.attributes = {{"POSITION", aPos}, {"NORMAL", aNrm}, {"_FEATURE_ID_0", aFid}};
-    tinygltf::Value::Object dracoAttrs{
-        {"POSITION", tinygltf::Value(int(mesh.attribute(pos)->unique_id()))},
-        {"NORMAL", tinygltf::Value(int(mesh.attribute(nrm)->unique_id()))},
-        {"_FEATURE_ID_0", tinygltf::Value(int(mesh.attribute(fid)->unique_id()))}};
-    tinygltf::Value::Object ext{{"bufferView", tinygltf::Value(0)}, {"attributes", tinygltf::Value(dracoAttrs)}};
-    prim.extensions["KHR_draco_mesh_compression"] = tinygltf::Value(ext);
-    tinygltf::Mesh gm;
-    gm.primitives.push_back(prim);
-    model.meshes.push_back(gm);
-    tinygltf::Node node;
-    node.mesh = 0;
-    // ENU is z-up; glTF is y-up: (x, y, z) -> (x, z, -y), column-major.
-    node.matrix = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1};
-    model.nodes.push_back(node);
-    tinygltf::Scene scene;
-    scene.nodes = {0};
-    model.scenes.push_back(scene);
-    model.defaultScene = 0;
-    model.extensionsUsed = {"KHR_draco_mesh_compression"};
-    model.extensionsRequired = {"KHR_draco_mesh_compression"};
-
-    std::ostringstream out;
-    tinygltf::TinyGLTF writer;
-    if (!writer.WriteGltfSceneToStream(&model, out, false, true))
-        return fail(ErrorCode::Internal, "tinygltf could not write the tile");
-    const std::string s = out.str();
-    return std::vector<std::uint8_t>(s.begin(), s.end());
+                                            std::uint32_t& triangleCount, std::string_view codec) {
+    auto encoder = meshEncoder(codec);
+    if (!encoder) return tl::unexpected(encoder.error());
+    auto mesh = (*encoder)->encode(mergeItems(items), quantizationBits);
+    if (!mesh) return tl::unexpected(mesh.error());
+    triangleCount = mesh->triangles;
+    return writeTileGlb(*mesh);
 }
 
 namespace {
@@ -182,7 +74,7 @@ Result<void> tileLoa(const std::vector<ItemMesh>& items, std::uint32_t loa, cons
     parallelFor(leaves.size(), resolveThreads(s.threads), [&](std::size_t k) {
         std::vector<const ItemMesh*> ptrs;
         for (auto i : leaves[k].items) ptrs.push_back(&items[i]);
-        encoded[k].blob = encodeGlb(ptrs, s.quantizationBits, encoded[k].tris);
+        encoded[k].blob = encodeGlb(ptrs, s.quantizationBits, encoded[k].tris, s.codec);
     });
     for (std::size_t k = 0; k < leaves.size(); ++k) {
         Encoded& e = encoded[k];
