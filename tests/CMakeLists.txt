@@ -85,6 +85,7 @@ add_executable(loamap_prep_tests
     unit/TerrainPackTest.cpp
 )
 target_compile_definitions(loamap_prep_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                     LOAMAP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 target_link_libraries(loamap_prep_tests PRIVATE loamap_preprocessor loamap_testing GTest::gtest_main)
 loamap_apply_policy(loamap_prep_tests)

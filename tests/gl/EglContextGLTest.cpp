@@ -11,9 +11,10 @@
 
 using namespace loamap;
 
-TEST(EglContextGLTest, CreatesEs3ContextAndReadsBackClearColor) {
-    tools::Headless* h = test::sharedHeadless(8, 4);
-    ASSERT_NE(h, nullptr);
+class EglContextGLTest : public test::GlTest {};
+
+TEST_F(EglContextGLTest, CreatesEs3ContextAndReadsBackClearColor) {
+    tools::Headless* h = target(8, 4);
     EXPECT_GE(h->context.glesMajor(), 3);
     std::printf("EGL platform %s, %s, %s\n", platform::eglPlatformName(h->context.platform()),
                 h->context.versionString().c_str(), h->context.rendererString().c_str());
@@ -37,14 +38,13 @@ TEST(EglContextGLTest, CreatesEs3ContextAndReadsBackClearColor) {
     EXPECT_EQ(px[last + 3], 255);
 }
 
-TEST(EglContextGLTest, RejectsUnknownPlatformNameClearly) {
+TEST_F(EglContextGLTest, RejectsUnknownPlatformNameClearly) {
     EXPECT_FALSE(platform::parseEglPlatform("wayland").has_value());
     EXPECT_EQ(platform::parseEglPlatform("surfaceless"), platform::EglPlatform::Surfaceless);
 }
 
-TEST(EglContextGLTest, RejectsBadTargetSize) {
-    tools::Headless* h = test::sharedHeadless(8, 8);
-    ASSERT_NE(h, nullptr);
+TEST_F(EglContextGLTest, RejectsBadTargetSize) {
+    tools::Headless* h = target(8, 8);
     auto r = h->context.resizeTarget(0, 10);
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error().code, ErrorCode::InvalidArgument);

@@ -15,13 +15,15 @@
 
 using namespace loamap;
 
+class ShaderProgramsGLTest : public test::GlTest {};
+
 namespace {
 using shaders::ProgramSource;
 constexpr auto& kPrograms = shaders::kAllPrograms;
 } // namespace
 
-TEST(ShaderProgramsGLTest, AllProgramsCompileAndLink) {
-    ASSERT_NE(test::sharedHeadless(4, 4), nullptr);
+TEST_F(ShaderProgramsGLTest, AllProgramsCompileAndLink) {
+    target(4, 4);
     for (const ProgramSource& p : kPrograms) {
         EXPECT_TRUE(p.vertex.starts_with("#version 300 es\n")) << p.name;
         EXPECT_TRUE(p.fragment.starts_with("#version 300 es\n")) << p.name;
@@ -30,8 +32,8 @@ TEST(ShaderProgramsGLTest, AllProgramsCompileAndLink) {
     }
 }
 
-TEST(ShaderProgramsGLTest, MeshProgramHasExpectedUniformsAndAttributes) {
-    ASSERT_NE(test::sharedHeadless(4, 4), nullptr);
+TEST_F(ShaderProgramsGLTest, MeshProgramHasExpectedUniformsAndAttributes) {
+    target(4, 4);
     auto program =
         gl::Program::build(shaders::mesh::kName, shaders::mesh::kVertex, shaders::mesh::kFragment);
     ASSERT_TRUE(program);
@@ -42,8 +44,8 @@ TEST(ShaderProgramsGLTest, MeshProgramHasExpectedUniformsAndAttributes) {
     EXPECT_EQ(glGetAttribLocation(program->id(), "a_color"), GLint(gl::kAttrColor));
 }
 
-TEST(ShaderProgramsGLTest, BrokenShaderReportsCompilerLog) {
-    ASSERT_NE(test::sharedHeadless(4, 4), nullptr);
+TEST_F(ShaderProgramsGLTest, BrokenShaderReportsCompilerLog) {
+    target(4, 4);
     const char* broken = "#version 300 es\nprecision mediump float;\nout vec4 o;\n"
                          "void main() { o = vec4(undeclared_thing); }\n";
     auto program = gl::Program::build("broken_on_purpose", shaders::mesh::kVertex, broken);
@@ -57,8 +59,8 @@ TEST(ShaderProgramsGLTest, BrokenShaderReportsCompilerLog) {
 
 // The driver's std140 offsets of every block member equal the C++ mirrors' offsetof, in every
 // program that declares the block, and every program's blocks attach to the shared bindings.
-TEST(ShaderProgramsGLTest, UniformBlockOffsetsMatchTheCppMirrors) {
-    ASSERT_NE(test::sharedHeadless(4, 4), nullptr);
+TEST_F(ShaderProgramsGLTest, UniformBlockOffsetsMatchTheCppMirrors) {
+    target(4, 4);
     struct Member {
         const char* block;
         const char* name;

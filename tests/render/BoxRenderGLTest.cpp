@@ -10,6 +10,8 @@
 
 using namespace loamap;
 
+class BoxRenderGLTest : public test::GlTest {};
+
 namespace {
 
 constexpr int kWidth = 320;
@@ -20,9 +22,8 @@ bool isBoxPixel(const std::uint8_t* p) { return int(p[0]) - int(p[1]) > 30; }
 
 } // namespace
 
-TEST(BoxRenderGLTest, MatchesGoldenAndProjectedTopEdge) {
-    tools::Headless* h = test::sharedHeadless(kWidth, kHeight);
-    ASSERT_NE(h, nullptr);
+TEST_F(BoxRenderGLTest, MatchesGoldenAndProjectedTopEdge) {
+    tools::Headless* h = target(kWidth, kHeight);
     h->renderer->addMesh(scenes::boxOnGround());
     // Heading 0 looks north, so the box's far top edge is parallel to the image rows.
     const Camera camera = Camera::lookAt(glm::dvec3(0.0), 120.0, 30.0, 0.0);
@@ -56,12 +57,11 @@ TEST(BoxRenderGLTest, MatchesGoldenAndProjectedTopEdge) {
     EXPECT_TRUE(test::matchesGolden("box_on_ground", img, {.perChannel = 3, .maxDifferingPixels = 40}));
 }
 
-TEST(BoxRenderGLTest, GoldenComparisonCatchesAChange) {
+TEST_F(BoxRenderGLTest, GoldenComparisonCatchesAChange) {
     // The harness must fail when the picture changes: move the box and compare to the same
     // golden. (Skipped while regenerating goldens.)
     if (const char* u = std::getenv("UPDATE_GOLDEN"); u && std::string(u) == "1") GTEST_SKIP();
-    tools::Headless* h = test::sharedHeadless(kWidth, kHeight);
-    ASSERT_NE(h, nullptr);
+    tools::Headless* h = target(kWidth, kHeight);
     h->renderer->addMesh(scenes::boxOnGround(), glm::dvec3(15.0, 0.0, 0.0));
     tools::Image img = h->renderFrame(Camera::lookAt(glm::dvec3(0.0), 120.0, 30.0, 0.0));
     EXPECT_FALSE(test::matchesGolden("box_on_ground", img, {.perChannel = 3, .maxDifferingPixels = 40}));

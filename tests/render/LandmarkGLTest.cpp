@@ -11,6 +11,8 @@
 #include <map>
 
 using namespace loamap;
+
+class LandmarkGLTest : public test::GlTest {};
 using test::idAt;
 using test::kInf;
 
@@ -27,7 +29,7 @@ int rowsOf(const std::vector<std::uint8_t>& ids, int w, int h, int x, std::uint3
 
 } // namespace
 
-TEST(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrinks) {
+TEST_F(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrinks) {
     // 40 m tower (tagged: a landmark) and an identical ordinary building 1 km east.
     prep::SourceData d;
     d.boundsM = {0, 0, 2000, 1000};
@@ -49,8 +51,7 @@ TEST(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrinks)
 
     // A tall, narrow view: 2000 px high makes the landmark ~89 px, so 3 % is ~2.7 px.
     constexpr int W = 48, H = 2000;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    target(W, H);
     MapOptions o;
     o.loa.rangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}}; // buildings at every distance
     o.landmarks.maxScale = 10.0f;
@@ -75,7 +76,7 @@ TEST(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrinks)
     EXPECT_NEAR(landmarkRows[0], 48.0 * H / 1080.0, 0.05 * 48.0 * H / 1080.0); // the legible size
 }
 
-TEST(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
+TEST_F(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
     // A 20 m landmark among eight thin, very tall neighbours 18 m from its centre: scaled up
     // without the squeeze, its footprint would reach under them and they would cover it.
     prep::SourceData d;
@@ -94,8 +95,7 @@ TEST(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
     const std::uint32_t towerId = pack->manifest().landmarks[0].featureId;
 
     constexpr int W = 300, H = 300;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    target(W, H);
     for (bool clip : {true, false}) {
         MapOptions o;
         o.loa.rangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}};
@@ -126,10 +126,9 @@ TEST(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
     }
 }
 
-TEST(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
+TEST_F(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    tools::Headless* h = target(W, H);
     MapOptions o;
     o.landmarks.maxLandmarks = 64;
     o.landmarks.maxOffsetStep = 0.1f;
@@ -161,10 +160,9 @@ TEST(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
 
 // Picking between frames changes no animation state: a renderer that picks after every frame
 // moves its landmarks exactly as one that does not (and they do move, so this can fail).
-TEST(LandmarkGLTest, PickingDoesNotAdvanceTheLandmarkFrame) {
+TEST_F(LandmarkGLTest, PickingDoesNotAdvanceTheLandmarkFrame) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    tools::Headless* h = target(W, H);
     MapOptions o;
     o.landmarks.maxLandmarks = 64;
     o.landmarks.dStartOverrideM = 100.0f; // many enhanced landmarks: repulsion moves them

@@ -19,6 +19,8 @@
 #include <map>
 
 using namespace loamap;
+
+class MapRenderGLTest : public test::GlTest {};
 using test::idAt;
 using test::kInf;
 using test::monaco;
@@ -49,7 +51,7 @@ const pack::Feature* feature(const pack::Manifest& m, std::uint32_t id) {
 
 } // namespace
 
-TEST(MapRenderGLTest, ContributionMatchesTheRangeDefinition) {
+TEST_F(MapRenderGLTest, ContributionMatchesTheRangeDefinition) {
     const std::array<float, 4> r{100, 200, 400, 600};
     EXPECT_EQ(MapRenderer::contribution(r, 50), 0.0f);
     EXPECT_FLOAT_EQ(MapRenderer::contribution(r, 150), 0.5f);
@@ -58,10 +60,9 @@ TEST(MapRenderGLTest, ContributionMatchesTheRangeDefinition) {
     EXPECT_EQ(MapRenderer::contribution(r, 700), 0.0f);
 }
 
-TEST(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
+TEST_F(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    target(W, H);
     MapOptions o;
     o.landmarks.enabled = false; // blocks clipped around enhanced landmarks would skew the vote
     auto map = MapRenderer::create(monaco(), o);
@@ -85,10 +86,9 @@ TEST(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
     }
 }
 
-TEST(MapRenderGLTest, VerticalMovementPutsTheBlockTopAtThePredictedRow) {
+TEST_F(MapRenderGLTest, VerticalMovementPutsTheBlockTopAtThePredictedRow) {
     constexpr int W = 320, H = 240;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    target(W, H);
     auto pack = squarePack();
     ASSERT_EQ(pack->manifest().loas.size(), 2u);
     MapOptions o;
@@ -112,10 +112,9 @@ TEST(MapRenderGLTest, VerticalMovementPutsTheBlockTopAtThePredictedRow) {
     }
 }
 
-TEST(MapRenderGLTest, AlphaBlendingMixesTwoLoasInTheOverlap) {
+TEST_F(MapRenderGLTest, AlphaBlendingMixesTwoLoasInTheOverlap) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    tools::Headless* h = target(W, H);
     auto pack = squarePack();
     const double D = 600.0;
     const Camera cam = Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), D, 60.0, 0.0);
@@ -141,10 +140,9 @@ TEST(MapRenderGLTest, AlphaBlendingMixesTwoLoasInTheOverlap) {
         EXPECT_NEAR(mixed[i + ch], 0.5 * (onlyBlock[i + ch] + nothing[i + ch]), 3.0) << "channel " << ch;
 }
 
-TEST(MapRenderGLTest, MemoryBudgetIsNeverExceeded) {
+TEST_F(MapRenderGLTest, MemoryBudgetIsNeverExceeded) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    tools::Headless* h = target(W, H);
     MapOptions o;
     o.streaming.gpuBudgetBytes = 1u << 20;
     o.streaming.cpuBudgetBytes = 1u << 20;
@@ -174,10 +172,9 @@ TEST(MapRenderGLTest, MemoryBudgetIsNeverExceeded) {
     EXPECT_GT(drawn, 0u);
 }
 
-TEST(MapRenderGLTest, BadTileIsReportedAndSkippedWhileTheRestRenders) {
+TEST_F(MapRenderGLTest, BadTileIsReportedAndSkippedWhileTheRestRenders) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    target(W, H);
     // Rebuild the square pack with a damaged LOA1 tile blob.
     auto good = squarePack();
     pack::Manifest m = good->manifest();
@@ -207,10 +204,9 @@ TEST(MapRenderGLTest, BadTileIsReportedAndSkippedWhileTheRestRenders) {
     EXPECT_NE(idAt(ids, W, W / 2, H / 2), 0u) << "the good LOA0 tile must still render";
 }
 
-TEST(MapRenderGLTest, PickReturnsTheLandmarkUnderTheCursor) {
+TEST_F(MapRenderGLTest, PickReturnsTheLandmarkUnderTheCursor) {
     constexpr int W = 200, H = 150;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    target(W, H);
     auto map = MapRenderer::create(monaco());
     ASSERT_TRUE(map);
     const auto& m = (*map)->manifest();
@@ -224,10 +220,9 @@ TEST(MapRenderGLTest, PickReturnsTheLandmarkUnderTheCursor) {
     EXPECT_EQ((*map)->pick(-1, 5, W, H), 0u);    // outside the viewport
 }
 
-TEST(MapRenderGLTest, SamplePackMidViewMatchesGolden) {
+TEST_F(MapRenderGLTest, SamplePackMidViewMatchesGolden) {
     constexpr int W = 320, H = 240;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    tools::Headless* h = target(W, H);
     auto map = MapRenderer::create(monaco());
     ASSERT_TRUE(map);
     (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 700.0, 45.0, 20.0));
@@ -241,10 +236,9 @@ TEST(MapRenderGLTest, SamplePackMidViewMatchesGolden) {
     EXPECT_TRUE(test::matchesGolden("monaco_mid", img, {.perChannel = 8, .maxDifferingPixels = 400}));
 }
 
-TEST(MapRenderGLTest, ColourByHeightTintsBlocks) {
+TEST_F(MapRenderGLTest, ColourByHeightTintsBlocks) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    tools::Headless* h = target(W, H);
     auto pack = squarePack();
     auto roofPixel = [&](bool byHeight) {
         MapOptions o;

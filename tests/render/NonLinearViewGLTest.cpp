@@ -22,6 +22,8 @@
 #include <random>
 
 using namespace loamap;
+
+class NonLinearViewGLTest : public test::GlTest {};
 using test::idAt;
 using test::kInf;
 
@@ -83,9 +85,8 @@ MapOptions baseOptions(ViewMode view) {
 
 } // namespace
 
-TEST(NonLinearViewGLTest, GlslBendAgreesWithCpp) {
-    tools::Headless* h = test::sharedHeadless(8, 8);
-    ASSERT_NE(h, nullptr);
+TEST_F(NonLinearViewGLTest, GlslBendAgreesWithCpp) {
+    target(8, 8);
     auto prog = gl::Program::build(shaders::bend_probe::kName, shaders::bend_probe::kVertex, shaders::bend_probe::kFragment,
                                    {"v_bent", "v_bentNormal"});
     ASSERT_TRUE(prog) << prog.error().describe();
@@ -129,10 +130,9 @@ TEST(NonLinearViewGLTest, GlslBendAgreesWithCpp) {
     }
 }
 
-TEST(NonLinearViewGLTest, BirdsEyeShowsTheFarTowerWhereTheMathSaysAndPicksIt) {
+TEST_F(NonLinearViewGLTest, BirdsEyeShowsTheFarTowerWhereTheMathSaysAndPicksIt) {
     constexpr int W = 320, H = 240;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    target(W, H);
     auto pack = viewPack();
     const std::uint32_t towerId = pack->manifest().landmarks.at(0).featureId;
     MapOptions o = baseOptions(ViewMode::BirdsEye);
@@ -163,10 +163,9 @@ TEST(NonLinearViewGLTest, BirdsEyeShowsTheFarTowerWhereTheMathSaysAndPicksIt) {
     EXPECT_EQ((*map)->pick((e.x0 + e.x1) / 2, (e.y0 + e.y1) / 2, W, H), towerId);
 }
 
-TEST(NonLinearViewGLTest, BentGeometryIsNotCulledAndPerspectiveDoesNotShowIt) {
+TEST_F(NonLinearViewGLTest, BentGeometryIsNotCulledAndPerspectiveDoesNotShowIt) {
     constexpr int W = 320, H = 240;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    target(W, H);
     auto pack = viewPack();
     const std::uint32_t towerId = pack->manifest().landmarks.at(0).featureId;
     // Pitch 40: the top edge of the view looks 17.5 degrees down; the tower top, 1 km ahead,
@@ -182,10 +181,9 @@ TEST(NonLinearViewGLTest, BentGeometryIsNotCulledAndPerspectiveDoesNotShowIt) {
     EXPECT_GT(extentOf((*bird)->renderIds(W, H), W, H, towerId).pixels, 50) << "bent into view, so not culled";
 }
 
-TEST(NonLinearViewGLTest, PedestrianShowsTheFarAreaFromAbove) {
+TEST_F(NonLinearViewGLTest, PedestrianShowsTheFarAreaFromAbove) {
     constexpr int W = 320, H = 240;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    target(W, H);
     auto pack = viewPack();
     const std::uint32_t waterId = featureOfKind(pack->manifest(), pack::FeatureKind::Water);
     // Low, nearly horizontal view: the far square is a thin sliver in perspective.
@@ -209,9 +207,8 @@ TEST(NonLinearViewGLTest, PedestrianShowsTheFarAreaFromAbove) {
     EXPECT_GT(ratio[1], 5.0 * ratio[0]);
 }
 
-TEST(NonLinearViewGLTest, SwitchingModesAnimates) {
-    tools::Headless* h = test::sharedHeadless(16, 16);
-    ASSERT_NE(h, nullptr);
+TEST_F(NonLinearViewGLTest, SwitchingModesAnimates) {
+    target(16, 16);
     MapOptions o = baseOptions(ViewMode::Perspective);
     o.view.transitionSeconds = 10.0; // long: the test samples the start of the animation
     auto map = MapRenderer::create(viewPack(), o);
@@ -227,9 +224,8 @@ TEST(NonLinearViewGLTest, SwitchingModesAnimates) {
 
 // The GLSL LOA contribution (chunks/loa_transition.glsl) equals the C++ one, through the LOA
 // uniform block, on random distances around every edge of several ranges.
-TEST(NonLinearViewGLTest, GlslLoaContributionAgreesWithCpp) {
-    tools::Headless* h = test::sharedHeadless(8, 8);
-    ASSERT_NE(h, nullptr);
+TEST_F(NonLinearViewGLTest, GlslLoaContributionAgreesWithCpp) {
+    target(8, 8);
     auto prog = gl::Program::build(shaders::loa_probe::kName, shaders::loa_probe::kVertex,
                                    shaders::loa_probe::kFragment, {"v_contribution"});
     ASSERT_TRUE(prog) << prog.error().describe();

@@ -9,6 +9,13 @@ namespace loamap::test {
 
 namespace fs = std::filesystem;
 
+void GlTest::SetUp() { ASSERT_NE(sharedHeadless(64, 64), nullptr) << "no GL context"; }
+
+tools::Headless* GlTest::target(int width, int height) {
+    tools::Headless* h = sharedHeadless(width, height);
+    return h ? h : sharedHeadless(64, 64);
+}
+
 tools::Headless* sharedHeadless(int width, int height) {
     static tools::Headless* headless = [] () -> tools::Headless* {
         auto h = tools::Headless::create(64, 64);

@@ -17,6 +17,17 @@ namespace loamap::test {
  */
 tools::Headless* sharedHeadless(int width, int height);
 
+/**
+ * Base fixture of every GL test: SetUp fails the test (and skips its body) when no headless
+ * context can be made; target(w, h) sizes the shared context's target and returns it (never
+ * null once SetUp passed; a failed resize is reported as a failure).
+ */
+class GlTest : public ::testing::Test {
+protected:
+    void SetUp() override;
+    tools::Headless* target(int width, int height);
+};
+
 struct GoldenTolerance {
     /** Largest |actual - golden| per channel that still counts as equal. */
     int perChannel = 0;

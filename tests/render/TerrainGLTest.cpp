@@ -13,6 +13,8 @@
 
 using namespace loamap;
 
+class TerrainGLTest : public test::GlTest {};
+
 namespace {
 
 // Montserrat (SRTM3 N41E001), 8 x 6 km at 60 m: hilly, no city.
@@ -54,10 +56,9 @@ MapOptions stepped(int levels, TerrainStyle style) {
 
 } // namespace
 
-TEST(TerrainGLTest, SteppedTopViewHasNoHolesAtAnyLevelCount) {
+TEST_F(TerrainGLTest, SteppedTopViewHasNoHolesAtAnyLevelCount) {
     constexpr int W = 200, H = 160;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    target(W, H);
     const Camera top = Camera::lookAt(glm::dvec3(0.0), 9000.0, 90.0, 0.0); // the whole terrain in view
     const auto& b = montserrat()->manifest().terrain.boundsM;
     for (int levels : {10, 50, 150}) {
@@ -84,10 +85,9 @@ TEST(TerrainGLTest, SteppedTopViewHasNoHolesAtAnyLevelCount) {
     }
 }
 
-TEST(TerrainGLTest, GammaZeroMatchesTheSmoothRender) {
+TEST_F(TerrainGLTest, GammaZeroMatchesTheSmoothRender) {
     constexpr int W = 200, H = 150;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    tools::Headless* h = target(W, H);
     const Camera cam = Camera::lookAt(glm::dvec3(0.0), 6000.0, 40.0, 30.0);
     auto render = [&](const MapOptions& o) { return tools::Image{W, H, renderTerrain(h, o, cam, W, H)}; };
     MapOptions smooth;
@@ -109,10 +109,9 @@ TEST(TerrainGLTest, GammaZeroMatchesTheSmoothRender) {
     EXPECT_GT(differStepped, W * H / 20) << "gamma 1 must not";
 }
 
-TEST(TerrainGLTest, GoldenPerStyle) {
+TEST_F(TerrainGLTest, GoldenPerStyle) {
     constexpr int W = 240, H = 180;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    tools::Headless* h = target(W, H);
     const Camera cam = Camera::lookAt(glm::dvec3(0.0), 6500.0, 45.0, 20.0);
     const std::pair<const char*, TerrainStyle> styles[] = {
         {"terrain_shaded", TerrainStyle::Shaded}, {"terrain_hypsometric", TerrainStyle::Hypsometric},
@@ -130,10 +129,9 @@ TEST(TerrainGLTest, GoldenPerStyle) {
     }
 }
 
-TEST(TerrainGLTest, LensAndDistanceGamma) {
+TEST_F(TerrainGLTest, LensAndDistanceGamma) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = test::sharedHeadless(W, H);
-    ASSERT_NE(h, nullptr);
+    tools::Headless* h = target(W, H);
     // With a lens around the summit, pixels there change with the lens, far ones do not.
     const Camera top = Camera::lookAt(glm::dvec3(0.0), 7000.0, 90.0, 0.0);
     auto render = [&](const MapOptions& o) { return renderTerrain(h, o, top, W, H); };

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 using namespace loamap;
@@ -58,8 +61,8 @@ ErrorCode rejectCode(std::vector<std::uint8_t> bytes) {
 
 // Recomputes the header CRC after a deliberate header edit.
 void fixHeaderCrc(std::vector<std::uint8_t>& p) {
-    const std::uint32_t c = crc32(p.data(), 56);
-    std::memcpy(p.data() + 56, &c, 4);
+    const std::uint32_t c = crc32(p.data(), kHeaderCrcOffset);
+    std::memcpy(p.data() + kHeaderCrcOffset, &c, 4);
 }
 
 } // namespace
@@ -85,6 +88,27 @@ TEST(PackFormatTest, GoldenHeaderBytes) {
     EXPECT_EQ(fileSize, p.size());
     // Pins the whole layout: a format change must bump the version and this value together.
     EXPECT_EQ(p.size(), 64u + (16 + 56) + (16 + 64) + (16 + 128) + (16 + 96) + (16 + 56) + (16 + 11) + 16 + 7);
+}
+
+// The whole tiny pack, byte for byte, against tests/golden/tiny-v<version>.loapack: any change
+// to a layout, an order or a default shows here. A deliberate change bumps kFormatVersion,
+// updates docs/pack-format.md and regenerates the blob with UPDATE_GOLDEN=1.
+TEST(PackFormatTest, GoldenWholePackBytes) {
+    const auto p = tinyPack();
+    const std::string path = std::string(LOAMAP_GOLDEN_DIR) + "/tiny-v" + std::to_string(kFormatVersion) + ".loapack";
+    if (std::getenv("UPDATE_GOLDEN")) {
+        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(p.data()), std::streamsize(p.size()));
+        GTEST_SKIP() << "wrote " << path;
+    }
+    std::ifstream in(path, std::ios::binary);
+    ASSERT_TRUE(in) << path << " missing: a format version without its golden blob";
+    const std::vector<std::uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(golden.size(), p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) ASSERT_EQ(golden[i], p[i]) << "first difference at byte " << i;
+    // The golden blob reads back to the same manifest.
+    auto r = PackReader::fromBytes(golden, "golden");
+    ASSERT_TRUE(r) << r.error().describe();
+    EXPECT_EQ(r->manifest().landmarks.at(0).name, "Tour Odéon");
 }
 
 TEST(PackFormatTest, RoundTripsEveryField) {
