@@ -21,7 +21,7 @@ namespace loamap::prep {
 
 namespace {
 
-bool insideRing(const Ring& r, glm::dvec2 p) {
+bool insideRing(const Ring &r, glm::dvec2 p) {
     bool in = false;
     for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
         if ((r[i].y > p.y) != (r[j].y > p.y) &&
@@ -31,16 +31,16 @@ bool insideRing(const Ring& r, glm::dvec2 p) {
     return in;
 }
 
-bool insidePolygon(const Polygon& poly, glm::dvec2 p) {
+bool insidePolygon(const Polygon &poly, glm::dvec2 p) {
     if (!insideRing(poly.outer, p)) return false;
-    for (const Ring& h : poly.holes)
+    for (const Ring &h : poly.holes)
         if (insideRing(h, p)) return false;
     return true;
 }
 
 // A point inside `poly`: its centroid when that is inside, else the centre of one of its
 // triangles (concave pieces along curved roads).
-glm::dvec2 interiorPoint(const Polygon& poly) {
+glm::dvec2 interiorPoint(const Polygon &poly) {
     const glm::dvec2 c = centroid(poly);
     if (insidePolygon(poly, c)) return c;
     const auto tris = cgal::triangulate(poly, "cell probe");
@@ -50,22 +50,25 @@ glm::dvec2 interiorPoint(const Polygon& poly) {
 
 } // namespace
 
-std::vector<Polygon> computeCells(const SourceData& data, int minWeight, const Settings& s, std::string* warning) {
-    const auto& b = data.boundsM;
+std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &s,
+                                  std::string *warning) {
+    const auto &b = data.boundsM;
     Polygon box;
     box.outer = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
     if (minWeight > kMaxWeight) return {box}; // the whole area
 
     std::vector<std::vector<glm::dvec2>> lines;
     std::vector<double> widths;
-    for (const Road& r : data.roads) {
+    for (const Road &r : data.roads) {
         if (r.weight < minWeight) continue;
         lines.push_back(r.line);
-        widths.push_back(s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)]);
+        widths.push_back(
+            s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)]);
     }
     std::vector<Polygon> cut = clip::bufferLines(lines, widths);
     std::vector<Polygon> open;
-    for (const Area& a : data.areas) open.push_back(a.polygon);
+    for (const Area &a : data.areas)
+        open.push_back(a.polygon);
     if (!open.empty()) {
         std::vector<Polygon> grown = clip::offset(open, s.areaBufferM);
         cut.insert(cut.end(), grown.begin(), grown.end());
@@ -79,26 +82,30 @@ std::vector<Polygon> computeCells(const SourceData& data, int minWeight, const S
         // (the faces of the road network are the thesis' cells before buffering). A piece in no
         // face, or a face boundary not covered by a buffer, would be a bug in either step.
         std::vector<std::vector<glm::dvec2>> linework = lines;
-        for (const Area& a : data.areas) {
+        for (const Area &a : data.areas) {
             std::vector<glm::dvec2> ring = a.polygon.outer;
             if (!ring.empty()) ring.push_back(ring.front());
             linework.push_back(std::move(ring));
         }
-        auto arranged = cgal::arrangementFaces(linework, b, "cells of road weight >= " + std::to_string(minWeight));
+        auto arranged = cgal::arrangementFaces(
+            linework, b, "cells of road weight >= " + std::to_string(minWeight));
         if (!arranged) {
             // The one-pass difference gives the same cells (tested); keep it and say so.
-            if (warning) *warning = arranged.error().message + "; cells taken from the buffer difference";
+            if (warning)
+                *warning = arranged.error().message + "; cells taken from the buffer difference";
             return cells;
         }
         const std::vector<Polygon> faces = std::move(*arranged);
         std::vector<std::array<double, 4>> faceBounds;
-        for (const Polygon& f : faces) faceBounds.push_back(bounds(f));
+        for (const Polygon &f : faces)
+            faceBounds.push_back(bounds(f));
         std::vector<Polygon> kept;
-        for (Polygon& c : cells) {
+        for (Polygon &c : cells) {
             const glm::dvec2 probe = interiorPoint(c);
             for (std::size_t k = 0; k < faces.size(); ++k) {
-                const auto& fb = faceBounds[k];
-                if (probe.x < fb[0] || probe.x > fb[2] || probe.y < fb[1] || probe.y > fb[3]) continue;
+                const auto &fb = faceBounds[k];
+                if (probe.x < fb[0] || probe.x > fb[2] || probe.y < fb[1] || probe.y > fb[3])
+                    continue;
                 if (insidePolygon(faces[k], probe)) {
                     kept.push_back(std::move(c));
                     break;
@@ -109,13 +116,14 @@ std::vector<Polygon> computeCells(const SourceData& data, int minWeight, const S
     }
     // Deterministic order: by centroid, south-west first.
     std::vector<std::pair<glm::dvec2, std::size_t>> keys;
-    for (std::size_t i = 0; i < cells.size(); ++i) keys.emplace_back(centroid(cells[i]), i);
-    std::sort(keys.begin(), keys.end(), [](const auto& x, const auto& y) {
+    for (std::size_t i = 0; i < cells.size(); ++i)
+        keys.emplace_back(centroid(cells[i]), i);
+    std::sort(keys.begin(), keys.end(), [](const auto &x, const auto &y) {
         return x.first.y != y.first.y ? x.first.y < y.first.y : x.first.x < y.first.x;
     });
     std::vector<Polygon> sorted;
     sorted.reserve(cells.size());
-    for (const auto& k : keys)
+    for (const auto &k : keys)
         if (area(cells[k.second]) > 1.0) sorted.push_back(std::move(cells[k.second]));
     return sorted;
 }
@@ -128,9 +136,9 @@ struct Grid {
     int nx = 1, ny = 1;
     std::vector<std::vector<std::uint32_t>> bins;
 
-    explicit Grid(const std::vector<Polygon>& polys) {
+    explicit Grid(const std::vector<Polygon> &polys) {
         double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-        for (const Polygon& p : polys) {
+        for (const Polygon &p : polys) {
             auto b = bounds(p);
             lo[0] = std::min(lo[0], b[0]), lo[1] = std::min(lo[1], b[1]);
             hi[0] = std::max(hi[0], b[2]), hi[1] = std::max(hi[1], b[3]);
@@ -144,30 +152,34 @@ struct Grid {
         bins.resize(std::size_t(nx) * ny);
         for (std::uint32_t i = 0; i < polys.size(); ++i) {
             auto b = bounds(polys[i]);
-            forEach(b, [&](std::vector<std::uint32_t>& bin) { bin.push_back(i); });
+            forEach(b, [&](std::vector<std::uint32_t> &bin) { bin.push_back(i); });
         }
     }
-    template <typename F> void forEach(const std::array<double, 4>& b, F&& f) {
-        const int i0 = std::clamp(int((b[0] - x0) / cell), 0, nx - 1), i1 = std::clamp(int((b[2] - x0) / cell), 0, nx - 1);
-        const int j0 = std::clamp(int((b[1] - y0) / cell), 0, ny - 1), j1 = std::clamp(int((b[3] - y0) / cell), 0, ny - 1);
+    template <typename F> void forEach(const std::array<double, 4> &b, F &&f) {
+        const int i0 = std::clamp(int((b[0] - x0) / cell), 0, nx - 1),
+                  i1 = std::clamp(int((b[2] - x0) / cell), 0, nx - 1);
+        const int j0 = std::clamp(int((b[1] - y0) / cell), 0, ny - 1),
+                  j1 = std::clamp(int((b[3] - y0) / cell), 0, ny - 1);
         for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i) f(bins[std::size_t(j) * nx + i]);
+            for (int i = i0; i <= i1; ++i)
+                f(bins[std::size_t(j) * nx + i]);
     }
 };
 
-bool overlaps(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+bool overlaps(const std::array<double, 4> &a, const std::array<double, 4> &b) {
     return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
 }
 
 } // namespace
 
-std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon>& items,
-                                                        const std::vector<Polygon>& cells, int threads) {
+std::vector<std::optional<std::uint32_t>>
+assignToCells(const std::vector<Polygon> &items, const std::vector<Polygon> &cells, int threads) {
     std::vector<std::optional<std::uint32_t>> out(items.size());
     if (cells.empty()) return out;
     Grid grid(cells);
     std::vector<std::array<double, 4>> cellBounds;
-    for (const Polygon& c : cells) cellBounds.push_back(bounds(c));
+    for (const Polygon &c : cells)
+        cellBounds.push_back(bounds(c));
     // Independent per item: split across both cores.
     auto work = [&](std::size_t begin, std::size_t end) {
         std::vector<std::uint32_t> candidates;
@@ -175,7 +187,7 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
         for (std::size_t i = begin; i < end; ++i) {
             const auto b = bounds(items[i]);
             candidates.clear();
-            grid.forEach(b, [&](std::vector<std::uint32_t>& bin) {
+            grid.forEach(b, [&](std::vector<std::uint32_t> &bin) {
                 candidates.insert(candidates.end(), bin.begin(), bin.end());
             });
             std::sort(candidates.begin(), candidates.end());
@@ -185,13 +197,13 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
             // largest overlap up to a sliver; the remaining vertices lie in road buffers. Only
             // items split between cells pay for exact polygon intersection, which costs
             // O(cell vertices) per call and dominated the 23k-building Monaco run.
-            const Ring& ring = items[i].outer;
+            const Ring &ring = items[i].outer;
             const std::size_t step = std::max<std::size_t>(1, ring.size() / 64);
             votes.assign(candidates.size(), 0);
             int total = 0;
             for (std::size_t v = 0; v < ring.size(); v += step) {
                 for (std::size_t k = 0; k < candidates.size(); ++k) {
-                    const auto& cb = cellBounds[candidates[k]];
+                    const auto &cb = cellBounds[candidates[k]];
                     const glm::dvec2 p = ring[v];
                     if (p.x < cb[0] || p.x > cb[2] || p.y < cb[1] || p.y > cb[3]) continue;
                     if (insidePolygon(cells[candidates[k]], p)) {
@@ -218,7 +230,8 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
     };
     // Chunks of 64 items: each item's answer depends only on itself (deterministic).
     const std::size_t n = items.size(), chunk = 64, chunks = (n + chunk - 1) / chunk;
-    parallelFor(chunks, n < 256 ? 1 : threads, [&](std::size_t c) { work(c * chunk, std::min(n, (c + 1) * chunk)); });
+    parallelFor(chunks, n < 256 ? 1 : threads,
+                [&](std::size_t c) { work(c * chunk, std::min(n, (c + 1) * chunk)); });
     return out;
 }
 

@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "clip.h"
 
-#include <polyclipping/clipper.hpp>
-
 #include <cmath>
+#include <polyclipping/clipper.hpp>
 
 namespace loamap::prep::clip {
 
@@ -15,36 +14,39 @@ constexpr double kScale = 100.0; // centimetres: well inside Clipper's 2^62 rang
 // Round joins approximated to 5 cm: smooth at street scale, few vertices.
 constexpr double kArcTolerance = 0.05 * kScale;
 
-cl::Path toPath(const Ring& r) {
+cl::Path toPath(const Ring &r) {
     cl::Path p;
     p.reserve(r.size());
-    for (const auto& v : r) p.emplace_back(cl::cInt(std::llround(v.x * kScale)), cl::cInt(std::llround(v.y * kScale)));
+    for (const auto &v : r)
+        p.emplace_back(cl::cInt(std::llround(v.x * kScale)), cl::cInt(std::llround(v.y * kScale)));
     return p;
 }
 
-Ring toRing(const cl::Path& p) {
+Ring toRing(const cl::Path &p) {
     Ring r;
     r.reserve(p.size());
-    for (const auto& v : p) r.emplace_back(double(v.X) / kScale, double(v.Y) / kScale);
+    for (const auto &v : p)
+        r.emplace_back(double(v.X) / kScale, double(v.Y) / kScale);
     return r;
 }
 
-cl::Paths toPaths(const std::vector<Polygon>& polys) {
+cl::Paths toPaths(const std::vector<Polygon> &polys) {
     cl::Paths out;
-    for (const Polygon& p : polys) {
+    for (const Polygon &p : polys) {
         out.push_back(toPath(p.outer));
-        for (const Ring& h : p.holes) out.push_back(toPath(h));
+        for (const Ring &h : p.holes)
+            out.push_back(toPath(h));
     }
     return out;
 }
 
-void collect(const cl::PolyNode* node, std::vector<Polygon>& out) {
-    for (const cl::PolyNode* outer : node->Childs) {
+void collect(const cl::PolyNode *node, std::vector<Polygon> &out) {
+    for (const cl::PolyNode *outer : node->Childs) {
         if (outer->IsHole()) continue;
         Polygon p;
         p.outer = toRing(outer->Contour);
         if (signedArea(p.outer) < 0) std::reverse(p.outer.begin(), p.outer.end());
-        for (const cl::PolyNode* hole : outer->Childs) {
+        for (const cl::PolyNode *hole : outer->Childs) {
             Ring h = toRing(hole->Contour);
             if (signedArea(h) > 0) std::reverse(h.begin(), h.end());
             p.holes.push_back(std::move(h));
@@ -54,13 +56,13 @@ void collect(const cl::PolyNode* node, std::vector<Polygon>& out) {
     }
 }
 
-std::vector<Polygon> fromTree(const cl::PolyTree& tree) {
+std::vector<Polygon> fromTree(const cl::PolyTree &tree) {
     std::vector<Polygon> out;
     collect(&tree, out);
     return out;
 }
 
-std::vector<Polygon> boolean(cl::ClipType type, const cl::Paths& a, const cl::Paths& b) {
+std::vector<Polygon> boolean(cl::ClipType type, const cl::Paths &a, const cl::Paths &b) {
     cl::Clipper c;
     c.AddPaths(a, cl::ptSubject, true);
     c.AddPaths(b, cl::ptClip, true);
@@ -71,8 +73,8 @@ std::vector<Polygon> boolean(cl::ClipType type, const cl::Paths& a, const cl::Pa
 
 } // namespace
 
-std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>>& lines,
-                                 const std::vector<double>& halfWidthsM) {
+std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>> &lines,
+                                 const std::vector<double> &halfWidthsM) {
     // Group by width: one ClipperOffset per width, then one union of everything.
     std::map<long long, cl::Paths> byWidth;
     for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -80,7 +82,7 @@ std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>>& lin
         byWidth[std::llround(halfWidthsM[i] * kScale)].push_back(toPath(lines[i]));
     }
     cl::Paths all;
-    for (auto& [w, paths] : byWidth) {
+    for (auto &[w, paths] : byWidth) {
         cl::ClipperOffset o(2.0, kArcTolerance);
         o.AddPaths(paths, cl::jtRound, cl::etOpenRound);
         cl::Paths solution;
@@ -90,7 +92,7 @@ std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>>& lin
     return boolean(cl::ctUnion, all, {});
 }
 
-std::vector<Polygon> offset(const std::vector<Polygon>& polygons, double deltaM, bool round) {
+std::vector<Polygon> offset(const std::vector<Polygon> &polygons, double deltaM, bool round) {
     cl::ClipperOffset o(2.0, kArcTolerance);
     o.AddPaths(toPaths(polygons), round ? cl::jtRound : cl::jtMiter, cl::etClosedPolygon);
     cl::PolyTree tree;
@@ -98,19 +100,23 @@ std::vector<Polygon> offset(const std::vector<Polygon>& polygons, double deltaM,
     return fromTree(tree);
 }
 
-std::vector<Polygon> difference(const std::vector<Polygon>& a, const std::vector<Polygon>& b) {
+std::vector<Polygon> difference(const std::vector<Polygon> &a, const std::vector<Polygon> &b) {
     return boolean(cl::ctDifference, toPaths(a), toPaths(b));
 }
 
-std::vector<Polygon> intersection(const std::vector<Polygon>& a, const std::vector<Polygon>& b) {
+std::vector<Polygon> intersection(const std::vector<Polygon> &a, const std::vector<Polygon> &b) {
     return boolean(cl::ctIntersection, toPaths(a), toPaths(b));
 }
 
-std::vector<Polygon> unite(const std::vector<Polygon>& a) { return boolean(cl::ctUnion, toPaths(a), {}); }
+std::vector<Polygon> unite(const std::vector<Polygon> &a) {
+    return boolean(cl::ctUnion, toPaths(a), {});
+}
 
-std::vector<Polygon> opening(const std::vector<Polygon>& a, double r) { return offset(offset(a, -r), r); }
+std::vector<Polygon> opening(const std::vector<Polygon> &a, double r) {
+    return offset(offset(a, -r), r);
+}
 
-std::vector<Polygon> closing(const std::vector<Polygon>& a, double r) {
+std::vector<Polygon> closing(const std::vector<Polygon> &a, double r) {
     return offset(offset(a, r, false), -r, false);
 }
 
@@ -119,15 +125,19 @@ namespace {
 // Sutherland–Hodgman clip of one ring against an axis-aligned box. For a concave ring the
 // result may hold zero-width bridges along the box edges; they add no area under the
 // non-zero fill rule, so the Boolean op that follows is still exact.
-Ring clipRingToBox(const Ring& ring, const std::array<double, 4>& box) {
+Ring clipRingToBox(const Ring &ring, const std::array<double, 4> &box) {
     Ring cur = ring, next;
     for (int side = 0; side < 4 && !cur.empty(); ++side) {
         auto inside = [&](glm::dvec2 p) {
             switch (side) {
-            case 0: return p.x >= box[0];
-            case 1: return p.y >= box[1];
-            case 2: return p.x <= box[2];
-            default: return p.y <= box[3];
+            case 0:
+                return p.x >= box[0];
+            case 1:
+                return p.y >= box[1];
+            case 2:
+                return p.x <= box[2];
+            default:
+                return p.y <= box[3];
             }
         };
         auto cross = [&](glm::dvec2 p, glm::dvec2 q) {
@@ -150,7 +160,7 @@ Ring clipRingToBox(const Ring& ring, const std::array<double, 4>& box) {
 
 } // namespace
 
-double intersectionArea(const Polygon& a, const Polygon& b) {
+double intersectionArea(const Polygon &a, const Polygon &b) {
     // Cut b down to a's neighbourhood first: cells can carry thousands of vertices, and
     // Clipper's sweep costs O(all vertices) per call.
     auto box = bounds(a);
@@ -158,10 +168,11 @@ double intersectionArea(const Polygon& a, const Polygon& b) {
     Polygon local;
     local.outer = clipRingToBox(b.outer, box);
     if (local.outer.empty()) return 0.0;
-    for (const Ring& h : b.holes)
+    for (const Ring &h : b.holes)
         if (Ring r = clipRingToBox(h, box); !r.empty()) local.holes.push_back(std::move(r));
     double s = 0.0;
-    for (const Polygon& p : intersection({a}, {local})) s += area(p);
+    for (const Polygon &p : intersection({a}, {local}))
+        s += area(p);
     return s;
 }
 

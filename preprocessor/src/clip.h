@@ -12,23 +12,23 @@
 namespace loamap::prep::clip {
 
 /** Union of `lines` each buffered by its own half-width (round caps and joins). */
-std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>>& lines,
-                                 const std::vector<double>& halfWidthsM);
+std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>> &lines,
+                                 const std::vector<double> &halfWidthsM);
 /** Union of `polygons` offset by `deltaM` (negative shrinks); round or mitred corners. */
-std::vector<Polygon> offset(const std::vector<Polygon>& polygons, double deltaM, bool round = true);
+std::vector<Polygon> offset(const std::vector<Polygon> &polygons, double deltaM, bool round = true);
 /** a minus b. */
-std::vector<Polygon> difference(const std::vector<Polygon>& a, const std::vector<Polygon>& b);
+std::vector<Polygon> difference(const std::vector<Polygon> &a, const std::vector<Polygon> &b);
 /** a intersected with b. */
-std::vector<Polygon> intersection(const std::vector<Polygon>& a, const std::vector<Polygon>& b);
+std::vector<Polygon> intersection(const std::vector<Polygon> &a, const std::vector<Polygon> &b);
 /** Union. */
-std::vector<Polygon> unite(const std::vector<Polygon>& a);
+std::vector<Polygon> unite(const std::vector<Polygon> &a);
 /** Erosion then dilation by r: removes parts thinner than 2r. */
-std::vector<Polygon> opening(const std::vector<Polygon>& a, double r);
+std::vector<Polygon> opening(const std::vector<Polygon> &a, double r);
 /** Dilation then erosion by r: bridges gaps narrower than 2r. Mitred corners: building
  *  groups stay rectilinear, and round arcs would multiply the vertices Clipper must intersect
  *  (the round version took minutes on the 23k-building Monaco file). */
-std::vector<Polygon> closing(const std::vector<Polygon>& a, double r);
+std::vector<Polygon> closing(const std::vector<Polygon> &a, double r);
 /** Area of a ∩ b without building the full result structure. */
-double intersectionArea(const Polygon& a, const Polygon& b);
+double intersectionArea(const Polygon &a, const Polygon &b);
 
 } // namespace loamap::prep::clip

@@ -4,17 +4,18 @@
 #include "clip.h"
 #include "model.h"
 
-#include <algorithm>
 #include <loamap/Parallel.h>
+
+#include <algorithm>
 #include <set>
 
 namespace loamap::prep {
 
 namespace {
 
-std::vector<int> weightThresholds(const SourceData& data) {
+std::vector<int> weightThresholds(const SourceData &data) {
     std::set<int> w;
-    for (const Road& r : data.roads)
+    for (const Road &r : data.roads)
         if (r.weight >= 1) w.insert(r.weight);
     std::vector<int> out(w.begin(), w.end());
     out.push_back(kMaxWeight + 1); // the whole area
@@ -23,7 +24,8 @@ std::vector<int> weightThresholds(const SourceData& data) {
 
 } // namespace
 
-Generalization generalize(const SourceData& data, const Settings& s, const std::function<void(double)>& onProgress) {
+Generalization generalize(const SourceData &data, const Settings &s,
+                          const std::function<void(double)> &onProgress) {
     auto report = [&](double f) {
         if (onProgress) onProgress(f);
     };
@@ -33,14 +35,16 @@ Generalization generalize(const SourceData& data, const Settings& s, const std::
     // Cells of each LOA are independent: compute them concurrently.
     std::vector<std::vector<Polygon>> cells(thresholds.size());
     std::vector<std::string> cellWarnings(thresholds.size());
-    parallelFor(thresholds.size(), resolveThreads(s.threads),
-                [&](std::size_t k) { cells[k] = computeCells(data, thresholds[k], s, &cellWarnings[k]); });
-    for (std::string& w : cellWarnings)
+    parallelFor(thresholds.size(), resolveThreads(s.threads), [&](std::size_t k) {
+        cells[k] = computeCells(data, thresholds[k], s, &cellWarnings[k]);
+    });
+    for (std::string &w : cellWarnings)
         if (!w.empty()) g.warnings.push_back(std::move(w));
     report(0.3); // cells take about a third of this stage on the sample cities
 
     std::vector<Polygon> footprints;
-    for (const Building& b : data.buildings) footprints.push_back(b.footprint);
+    for (const Building &b : data.buildings)
+        footprints.push_back(b.footprint);
     g.buildingCell = assignToCells(footprints, cells[0], resolveThreads(s.threads));
 
     g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
@@ -48,7 +52,8 @@ Generalization generalize(const SourceData& data, const Settings& s, const std::
     buildLandmarkHierarchy(data, g.landmarks, s, &hierarchyWarning);
     if (!hierarchyWarning.empty()) g.warnings.push_back(std::move(hierarchyWarning));
     g.landmarkOf.assign(data.buildings.size(), -1);
-    for (std::size_t i = 0; i < g.landmarks.size(); ++i) g.landmarkOf[g.landmarks[i].building] = std::int32_t(i);
+    for (std::size_t i = 0; i < g.landmarks.size(); ++i)
+        g.landmarkOf[g.landmarks[i].building] = std::int32_t(i);
 
     // Members per cell, LOA1 from the buildings, higher LOAs through the parent relation.
     std::vector<std::vector<std::vector<std::uint32_t>>> members(thresholds.size());
@@ -59,7 +64,7 @@ Generalization generalize(const SourceData& data, const Settings& s, const std::
 
     g.cellLoas.resize(thresholds.size());
     for (std::size_t k = 0; k < thresholds.size(); ++k) {
-        LoaLevel& loa = g.cellLoas[k];
+        LoaLevel &loa = g.cellLoas[k];
         loa.minWeight = thresholds[k];
         loa.cells.resize(cells[k].size());
         if (k > 0) {
@@ -71,23 +76,23 @@ Generalization generalize(const SourceData& data, const Settings& s, const std::
                 if (!parentOf[c]) continue;
                 children[k][*parentOf[c]].push_back(static_cast<std::uint32_t>(c));
                 g.cellLoas[k - 1].cells[c].parent = *parentOf[c];
-                auto& dst = members[k][*parentOf[c]];
+                auto &dst = members[k][*parentOf[c]];
                 dst.insert(dst.end(), members[k - 1][c].begin(), members[k - 1][c].end());
             }
         }
         // Landmarks shown at this LOA (level >= LOA-1, thesis: level i goes with LOA i+1)
         // are cut out of the blocks with a small buffer.
         std::vector<Polygon> cutouts;
-        for (const LandmarkInfo& l : g.landmarks)
+        for (const LandmarkInfo &l : g.landmarks)
             if (l.level + 1 >= k + 1) cutouts.push_back(data.buildings[l.building].footprint);
         cutouts = clip::offset(cutouts, s.landmarkBufferM);
 
         double vBuildings = 0.0, vBefore = 0.0, vAfter = 0.0;
         for (std::size_t c = 0; c < cells[k].size(); ++c) {
-            Cell& cell = loa.cells[c];
+            Cell &cell = loa.cells[c];
             cell.cellAreaM2 = area(cells[k][c]);
             for (std::uint32_t bi : members[k][c]) {
-                const Building& b = data.buildings[bi];
+                const Building &b = data.buildings[bi];
                 cell.sumHA += b.heightM * b.areaM2;
                 cell.sumA += b.areaM2;
                 cell.sumH2A += b.heightM * b.heightM * b.areaM2;
@@ -106,10 +111,11 @@ Generalization generalize(const SourceData& data, const Settings& s, const std::
                 // up to the children's cell boundaries.
                 std::vector<Polygon> memberShapes;
                 if (k == 0) {
-                    for (std::uint32_t bi : members[0][c]) memberShapes.push_back(data.buildings[bi].footprint);
+                    for (std::uint32_t bi : members[0][c])
+                        memberShapes.push_back(data.buildings[bi].footprint);
                 } else {
                     for (std::uint32_t child : children[k][c]) {
-                        const auto& cs = g.cellLoas[k - 1].cells[child].shape;
+                        const auto &cs = g.cellLoas[k - 1].cells[child].shape;
                         memberShapes.insert(memberShapes.end(), cs.begin(), cs.end());
                     }
                 }
@@ -117,7 +123,8 @@ Generalization generalize(const SourceData& data, const Settings& s, const std::
             }
             if (!cutouts.empty()) shape = clip::difference(shape, cutouts);
             double shapeArea = 0.0;
-            for (const Polygon& p : shape) shapeArea += area(p);
+            for (const Polygon &p : shape)
+                shapeArea += area(p);
             vAfter += cell.mean() * shapeArea;
             cell.shape = std::move(shape);
         }

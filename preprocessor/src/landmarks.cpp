@@ -24,15 +24,15 @@ double visibilityEndM(int weightClass) {
     return kEnds[weightClass];
 }
 
-std::vector<LandmarkInfo> detectLandmarks(const SourceData& data, const std::vector<Polygon>& cells,
-                                          const std::vector<std::optional<std::uint32_t>>& cellOf,
-                                          const Settings& s) {
+std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vector<Polygon> &cells,
+                                          const std::vector<std::optional<std::uint32_t>> &cellOf,
+                                          const Settings &s) {
     // Per-cell statistics of all buildings (the landmark test uses the cell as it was).
     std::vector<Cell> stats(cells.size());
     for (std::size_t i = 0; i < data.buildings.size(); ++i) {
         if (!cellOf[i]) continue;
-        const Building& b = data.buildings[i];
-        Cell& c = stats[*cellOf[i]];
+        const Building &b = data.buildings[i];
+        Cell &c = stats[*cellOf[i]];
         c.sumHA += b.heightM * b.areaM2;
         c.sumA += b.areaM2;
         c.sumH2A += b.heightM * b.heightM * b.areaM2;
@@ -40,13 +40,14 @@ std::vector<LandmarkInfo> detectLandmarks(const SourceData& data, const std::vec
     const std::set<std::int64_t> extra(s.extraLandmarkIds.begin(), s.extraLandmarkIds.end());
     std::vector<LandmarkInfo> out;
     for (std::size_t i = 0; i < data.buildings.size(); ++i) {
-        const Building& b = data.buildings[i];
+        const Building &b = data.buildings[i];
         bool geometric = false;
         if (cellOf[i] && !b.heightDefaulted) {
-            const Cell& c = stats[*cellOf[i]];
+            const Cell &c = stats[*cellOf[i]];
             // |h - mean| > k sigma as the issue states, but only above the mean: a kiosk
             // among towers is an outlier too, yet nobody navigates by it.
-            geometric = c.sigma() > 0.0 && b.heightM > c.mean() && std::abs(b.heightM - c.mean()) > s.landmarkK * c.sigma();
+            geometric = c.sigma() > 0.0 && b.heightM > c.mean() &&
+                        std::abs(b.heightM - c.mean()) > s.landmarkK * c.sigma();
         }
         if (!geometric && !b.taggedLandmark && !extra.count(b.osmId)) continue;
         LandmarkInfo l;
@@ -54,36 +55,43 @@ std::vector<LandmarkInfo> detectLandmarks(const SourceData& data, const std::vec
         // Salience: height times footprint extent, tags double it per class.
         l.weight = b.heightM * std::sqrt(b.areaM2) * (1.0 + b.tagClass);
         double r = 0.0;
-        for (const auto& v : b.footprint.outer) r = std::max(r, glm::length(v - b.centroidM));
+        for (const auto &v : b.footprint.outer)
+            r = std::max(r, glm::length(v - b.centroidM));
         l.radiusM = r;
         out.push_back(l);
     }
     return out;
 }
 
-void buildLandmarkHierarchy(const SourceData& data, std::vector<LandmarkInfo>& lms, const Settings& s,
-                            std::string* warning) {
+void buildLandmarkHierarchy(const SourceData &data, std::vector<LandmarkInfo> &lms,
+                            const Settings &s, std::string *warning) {
     // Level 0 holds all; each round, every member votes for the most salient of itself and
     // its Delaunay neighbours; voted members form the next level. Stop when a round does not
     // shrink the set (or one is left).
     std::vector<std::uint32_t> current(lms.size());
-    for (std::uint32_t i = 0; i < lms.size(); ++i) current[i] = i;
+    for (std::uint32_t i = 0; i < lms.size(); ++i)
+        current[i] = i;
     std::uint32_t level = 0;
     while (current.size() > 1) {
         std::vector<glm::dvec2> pts;
-        for (auto i : current) pts.push_back(data.buildings[lms[i].building].centroidM);
-        const auto voters = cgal::delaunayNeighbours(pts, "landmark hierarchy level " + std::to_string(level + 1));
+        for (auto i : current)
+            pts.push_back(data.buildings[lms[i].building].centroidM);
+        const auto voters =
+            cgal::delaunayNeighbours(pts, "landmark hierarchy level " + std::to_string(level + 1));
         if (!voters) {
-            if (warning) *warning = voters.error().message + "; the hierarchy stops at level " + std::to_string(level);
+            if (warning)
+                *warning = voters.error().message + "; the hierarchy stops at level " +
+                           std::to_string(level);
             break;
         }
-        const auto& nb = *voters;
+        const auto &nb = *voters;
         std::vector<bool> voted(current.size(), false);
         for (std::size_t k = 0; k < current.size(); ++k) {
             std::size_t best = k;
             for (auto n : nb[k])
                 if (lms[current[n]].weight > lms[current[best]].weight ||
-                    (lms[current[n]].weight == lms[current[best]].weight && current[n] < current[best]))
+                    (lms[current[n]].weight == lms[current[best]].weight &&
+                     current[n] < current[best]))
                     best = n;
             voted[best] = true;
         }
@@ -92,12 +100,13 @@ void buildLandmarkHierarchy(const SourceData& data, std::vector<LandmarkInfo>& l
             if (voted[k]) next.push_back(current[k]);
         if (next.size() >= current.size()) break;
         ++level;
-        for (auto i : next) lms[i].level = level;
+        for (auto i : next)
+            lms[i].level = level;
         current = std::move(next);
     }
     const double tanHalf = std::tan(glm::radians(s.fovYDeg) * 0.5);
-    for (LandmarkInfo& l : lms) {
-        const Building& b = data.buildings[l.building];
+    for (LandmarkInfo &l : lms) {
+        const Building &b = data.buildings[l.building];
         int base = b.tagClass; // 0 neighbourhood, 1 district, 2 city
         if (b.heightM >= 100.0) base = std::max(base, 2);
         l.weightClass = std::min(5, base + int(l.level));

@@ -1,24 +1,23 @@
 // SPDX-License-Identifier: MIT
 // loamap-pack: OSM (+ later DEM) -> .loapack. The single place that prints and sets the exit code.
-#include "pipeline.h"
-
-#include "common/Args.h"
 #include "common/Main.h"
 
-#include <loamap/FileIo.h>
+#include "common/Args.h"
+#include "pipeline.h"
 
-#include <unistd.h>
+#include <loamap/FileIo.h>
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 using namespace loamap;
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char *kUsage =
     "usage: loamap-pack [INPUT.osm.pbf] [--dem DEM] -o OUT.loapack [options]\n"
     "  --dem FILE                   terrain from a DEM (GeoTIFF, SRTM .hgt, ESRI ASCII, any CRS)\n"
     "  --terrain-spacing M          terrain grid spacing in metres (30)\n"
@@ -38,7 +37,7 @@ constexpr const char* kUsage =
     "                               byte-identical for every N)\n"
     "  --report FILE.json           write the summary as JSON\n";
 
-Result<std::vector<std::int64_t>> readIdList(const std::string& path) {
+Result<std::vector<std::int64_t>> readIdList(const std::string &path) {
     std::ifstream in(path);
     if (!in) return fail(ErrorCode::Io, "cannot open landmark id list", path);
     std::vector<std::int64_t> ids;
@@ -51,20 +50,22 @@ Result<std::vector<std::int64_t>> readIdList(const std::string& path) {
         std::size_t at = 0;
         if (line[0] == 'w') at = 1;
         if (line[0] == 'r') at = 1, sign = -1;
-        char* end = nullptr;
+        char *end = nullptr;
         long long v = std::strtoll(line.c_str() + at, &end, 10);
         if (end == line.c_str() + at || v <= 0)
-            return fail(ErrorCode::BadFormat, "line " + std::to_string(n) + ": not an OSM id", path);
+            return fail(ErrorCode::BadFormat, "line " + std::to_string(n) + ": not an OSM id",
+                        path);
         ids.push_back(sign * v);
     }
     return ids;
 }
 
-Result<int> run(int argc, char** argv) {
+Result<int> run(int argc, char **argv) {
     auto args = tools::Args::parse(argc, argv,
-                                   {"output", "bbox", "k", "opening-radius", "built-up-threshold", "closing-radius",
-                                    "default-height", "landmarks-file", "legible-px", "max-tile-triangles",
-                                    "quantization", "report", "half-widths", "dem", "terrain-spacing", "threads"},
+                                   {"output", "bbox", "k", "opening-radius", "built-up-threshold",
+                                    "closing-radius", "default-height", "landmarks-file",
+                                    "legible-px", "max-tile-triangles", "quantization", "report",
+                                    "half-widths", "dem", "terrain-spacing", "threads"},
                                    {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
@@ -72,12 +73,14 @@ Result<int> run(int argc, char** argv) {
         return 0;
     }
     if (args->positionals().size() > 1 || (args->positionals().empty() && !args->has("dem")))
-        return fail(ErrorCode::InvalidArgument, std::string("expected one OSM file and/or --dem\n") + kUsage);
+        return fail(ErrorCode::InvalidArgument,
+                    std::string("expected one OSM file and/or --dem\n") + kUsage);
     const std::string input = args->positionals().empty() ? std::string() : args->positionals()[0];
     auto output = args->get("output");
-    if (!output || output->empty()) return fail(ErrorCode::InvalidArgument, "missing -o OUT.loapack");
+    if (!output || output->empty())
+        return fail(ErrorCode::InvalidArgument, "missing -o OUT.loapack");
     prep::Settings s;
-    auto num = [&](const char* name, double& field, double lo, double hi) -> Result<void> {
+    auto num = [&](const char *name, double &field, double lo, double hi) -> Result<void> {
         auto v = args->number(name, field);
         if (!v) return tl::unexpected(v.error());
         if (*v < lo || *v > hi)
@@ -85,31 +88,39 @@ Result<int> run(int argc, char** argv) {
         field = *v;
         return {};
     };
-    for (auto r : {num("k", s.landmarkK, 0.0, 100.0), num("opening-radius", s.openingRadiusM, 0.0, 100.0),
-                   num("built-up-threshold", s.builtUpThreshold, 0.0, 1.0),
-                   num("closing-radius", s.closingRadiusM, 0.0, 500.0),
-                   num("default-height", s.defaultHeightM, 1.0, 1000.0), num("legible-px", s.legiblePx, 1.0, 10000.0)})
+    for (auto r :
+         {num("k", s.landmarkK, 0.0, 100.0), num("opening-radius", s.openingRadiusM, 0.0, 100.0),
+          num("built-up-threshold", s.builtUpThreshold, 0.0, 1.0),
+          num("closing-radius", s.closingRadiusM, 0.0, 500.0),
+          num("default-height", s.defaultHeightM, 1.0, 1000.0),
+          num("legible-px", s.legiblePx, 1.0, 10000.0)})
         if (!r) return tl::unexpected(r.error());
     auto tris = args->integer("max-tile-triangles", int(s.maxTileTriangles));
     auto bits = args->integer("quantization", s.quantizationBits);
-    if (!tris || *tris < 1000) return fail(ErrorCode::InvalidArgument, "--max-tile-triangles must be >= 1000");
-    if (!bits || *bits < 8 || *bits > 24) return fail(ErrorCode::InvalidArgument, "--quantization must be 8..24");
+    if (!tris || *tris < 1000)
+        return fail(ErrorCode::InvalidArgument, "--max-tile-triangles must be >= 1000");
+    if (!bits || *bits < 8 || *bits > 24)
+        return fail(ErrorCode::InvalidArgument, "--quantization must be 8..24");
     auto threads = args->integer("threads", 0);
-    if (!threads || *threads < 0 || *threads > 256) return fail(ErrorCode::InvalidArgument, "--threads must be 0..256");
+    if (!threads || *threads < 0 || *threads > 256)
+        return fail(ErrorCode::InvalidArgument, "--threads must be 0..256");
     s.threads = *threads;
     s.maxTileTriangles = std::uint32_t(*tris);
     s.quantizationBits = *bits;
     if (args->has("bbox")) {
         auto b = args->numbers("bbox", 4);
         if (!b) return tl::unexpected(b.error());
-        if (!((*b)[0] < (*b)[2] && (*b)[1] < (*b)[3])) return fail(ErrorCode::InvalidArgument, "--bbox must be LON0,LAT0,LON1,LAT1 with LON0<LON1, LAT0<LAT1");
+        if (!((*b)[0] < (*b)[2] && (*b)[1] < (*b)[3]))
+            return fail(ErrorCode::InvalidArgument,
+                        "--bbox must be LON0,LAT0,LON1,LAT1 with LON0<LON1, LAT0<LAT1");
         s.bboxDeg = std::array<double, 4>{(*b)[0], (*b)[1], (*b)[2], (*b)[3]};
     }
     if (args->has("half-widths")) {
         auto w = args->numbers("half-widths", s.halfWidthM.size());
         if (!w) return tl::unexpected(w.error());
         for (std::size_t i = 0; i < w->size(); ++i) {
-            if ((*w)[i] < 0.0 || (*w)[i] > 100.0) return fail(ErrorCode::InvalidArgument, "--half-widths must be 0..100 m");
+            if ((*w)[i] < 0.0 || (*w)[i] > 100.0)
+                return fail(ErrorCode::InvalidArgument, "--half-widths must be 0..100 m");
             s.halfWidthM[i] = (*w)[i];
         }
     }
@@ -117,7 +128,8 @@ Result<int> run(int argc, char** argv) {
     {
         auto sp = args->number("terrain-spacing", s.terrainSpacingM);
         if (!sp) return tl::unexpected(sp.error());
-        if (*sp < 1.0 || *sp > 10000.0) return fail(ErrorCode::InvalidArgument, "--terrain-spacing must be 1..10000 m");
+        if (*sp < 1.0 || *sp > 10000.0)
+            return fail(ErrorCode::InvalidArgument, "--terrain-spacing must be 1..10000 m");
         s.terrainSpacingM = *sp;
     }
     if (auto f = args->get("landmarks-file")) {
@@ -129,43 +141,57 @@ Result<int> run(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     // Stage lines with elapsed time; on a terminal, long stages also draw a bar in place.
     const bool tty = isatty(fileno(stderr)) != 0;
-    auto progress = [&](const std::string& stage, double fraction) {
+    auto progress = [&](const std::string &stage, double fraction) {
         if (quiet) return;
-        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double t =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (fraction <= 0.0) {
             std::fprintf(stderr, "%s[%6.2f s] %s ...\n", tty ? "\r\033[K" : "", t, stage.c_str());
         } else if (tty) {
             const int filled = static_cast<int>(fraction * 30.0 + 0.5);
-            std::fprintf(stderr, "\r  [%-30s] %3.0f %%", std::string(std::size_t(filled), '#').c_str(), fraction * 100.0);
+            std::fprintf(stderr, "\r  [%-30s] %3.0f %%",
+                         std::string(std::size_t(filled), '#').c_str(), fraction * 100.0);
             if (fraction >= 1.0) std::fputc('\n', stderr);
         }
     };
     auto report = prep::buildPack(input, *output, s, progress);
     if (!report) return tl::unexpected(report.error());
-    const prep::PackReport& r = *report;
-    std::fprintf(stderr, "loamap-pack: %s -> %s\n", (input.empty() ? s.demPath : input).c_str(), output->c_str());
+    const prep::PackReport &r = *report;
+    std::fprintf(stderr, "loamap-pack: %s -> %s\n", (input.empty() ? s.demPath : input).c_str(),
+                 output->c_str());
     std::fprintf(stderr, "  buildings read %llu (footprints %zu), defaulted heights %llu\n",
-                 (unsigned long long)r.read.buildingsRead, r.buildings, (unsigned long long)r.read.buildingsDefaultedHeight);
-    for (const auto& [why, n] : r.read.skipped) std::fprintf(stderr, "  skipped: %s: %llu\n", why.c_str(), (unsigned long long)n);
+                 (unsigned long long)r.read.buildingsRead, r.buildings,
+                 (unsigned long long)r.read.buildingsDefaultedHeight);
+    for (const auto &[why, n] : r.read.skipped)
+        std::fprintf(stderr, "  skipped: %s: %llu\n", why.c_str(), (unsigned long long)n);
     for (std::size_t k = 0; k < r.itemsPerLoa.size(); ++k) {
         if (k == 0) {
             std::fprintf(stderr, "  LOA0: %u buildings\n", r.itemsPerLoa[0]);
             continue;
         }
-        std::fprintf(stderr, "  LOA%zu: %u blocks, %.1f buildings/block, volume error %.3f -> %.3f (sparse rule)\n", k,
-                     r.cellsPerLoa[k - 1], r.buildingsPerCell[k - 1], r.volumeErrorBefore[k - 1], r.volumeErrorAfter[k - 1]);
+        std::fprintf(
+            stderr,
+            "  LOA%zu: %u blocks, %.1f buildings/block, volume error %.3f -> %.3f (sparse rule)\n",
+            k, r.cellsPerLoa[k - 1], r.buildingsPerCell[k - 1], r.volumeErrorBefore[k - 1],
+            r.volumeErrorAfter[k - 1]);
     }
     for (std::size_t l = 0; l < r.landmarksPerLevel.size(); ++l)
         std::fprintf(stderr, "  landmarks at level >= %zu: %u\n", l, r.landmarksPerLevel[l]);
     std::fprintf(stderr, "  %u tiles, %.2f MiB\n", r.tiles, double(r.bytes) / (1 << 20));
     if (r.terrainTiles)
-        std::fprintf(stderr, "  terrain: %u tiles, %zu void samples filled\n", r.terrainTiles, r.terrainVoidsFilled);
-    if (r.failedPolygons) std::fprintf(stderr, "  faces CGAL could not triangulate: %u (walls kept)\n", r.failedPolygons);
-    for (const auto& w : r.warnings) std::fprintf(stderr, "  warning: %s\n", w.c_str());
-    for (const auto& st : r.stages) std::fprintf(stderr, "  %-34s %7.2f s\n", st.name.c_str(), st.seconds);
+        std::fprintf(stderr, "  terrain: %u tiles, %zu void samples filled\n", r.terrainTiles,
+                     r.terrainVoidsFilled);
+    if (r.failedPolygons)
+        std::fprintf(stderr, "  faces CGAL could not triangulate: %u (walls kept)\n",
+                     r.failedPolygons);
+    for (const auto &w : r.warnings)
+        std::fprintf(stderr, "  warning: %s\n", w.c_str());
+    for (const auto &st : r.stages)
+        std::fprintf(stderr, "  %-34s %7.2f s\n", st.name.c_str(), st.seconds);
     if (auto path = args->get("report")) {
         const std::string json = r.toJson();
-        auto w = writeFileAtomically(*path, {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
+        auto w = writeFileAtomically(
+            *path, {reinterpret_cast<const std::uint8_t *>(json.data()), json.size()});
         if (!w) return tl::unexpected(w.error());
     }
     return 0;
@@ -173,4 +199,4 @@ Result<int> run(int argc, char** argv) {
 
 } // namespace
 
-int main(int argc, char** argv) { return tools::runTool("loamap-pack", run, argc, argv); }
+int main(int argc, char **argv) { return tools::runTool("loamap-pack", run, argc, argv); }

@@ -26,11 +26,11 @@ struct Polygon {
     std::vector<Ring> holes;
 };
 
-double signedArea(const Ring& ring);
-double area(const Polygon& polygon);
+double signedArea(const Ring &ring);
+double area(const Polygon &polygon);
 /** Area-weighted centroid of the outer ring minus holes. */
-glm::dvec2 centroid(const Polygon& polygon);
-std::array<double, 4> bounds(const Polygon& polygon);
+glm::dvec2 centroid(const Polygon &polygon);
+std::array<double, 4> bounds(const Polygon &polygon);
 
 struct Building {
     std::int64_t osmId = 0; ///< way id, or -relation id
@@ -38,8 +38,9 @@ struct Building {
     double heightM = 0.0; ///< top above ground
     double baseM = 0.0;   ///< bottom above ground (min_height)
     bool heightDefaulted = false;
-    bool taggedLandmark = false; ///< place of worship, tower, castle, historic, attraction, wikidata
-    int tagClass = 0;            ///< 0 none, 1 local tag, 2 city-wide (attraction, wikidata)
+    bool taggedLandmark =
+        false;        ///< place of worship, tower, castle, historic, attraction, wikidata
+    int tagClass = 0; ///< 0 none, 1 local tag, 2 city-wide (attraction, wikidata)
     std::string name;
     double areaM2 = 0.0;
     glm::dvec2 centroidM{0.0};
@@ -90,8 +91,8 @@ struct Settings {
     double levelHeightM = 3.0;
     /** Buffer half-width per road weight 0..5, then rail, waterway, coastline. */
     std::array<double, 9> halfWidthM{2.0, 4.0, 5.0, 6.0, 8.0, 12.0, 4.0, 5.0, 1.0};
-    double areaBufferM = 1.0;    ///< "slightly buffered" non-building areas
-    double openingRadiusM = 3.0; ///< removes slivers thinner than 2r
+    double areaBufferM = 1.0;         ///< "slightly buffered" non-building areas
+    double openingRadiusM = 3.0;      ///< removes slivers thinner than 2r
     bool cellsFromArrangement = true; ///< CGAL Arrangement_2 faces (false: one Clipper pass)
     double builtUpThreshold = 0.15;
     double closingRadiusM = 8.0;
@@ -102,21 +103,21 @@ struct Settings {
     double fovYDeg = 45.0;
     std::vector<std::int64_t> extraLandmarkIds; ///< from --landmarks-file
     std::uint32_t maxTileTriangles = 60000;
-    std::string demPath;         ///< --dem: terrain from this DEM (empty: none)
+    std::string demPath; ///< --dem: terrain from this DEM (empty: none)
     double terrainSpacingM = 30.0;
     int quantizationBits = 14;
     std::string codec = "draco"; ///< tile mesh codec (codec/MeshEncoders.cpp)
-    int threads = 0; ///< worker threads (--threads); 0: the hardware's
+    int threads = 0;             ///< worker threads (--threads); 0: the hardware's
 };
 
 /** A generalized cell: its footprint(s), the buildings it aggregates and their statistics. */
 struct Cell {
     std::vector<Polygon> shape; ///< the block geometry (cell, or closing of buildings)
     double cellAreaM2 = 0.0;
-    double sumHA = 0.0;  ///< N = sum h_i a_i
-    double sumA = 0.0;   ///< D = sum a_i
-    double sumH2A = 0.0; ///< sum h_i^2 a_i, for the variance
-    bool sparse = false; ///< replaced by the closing of its buildings
+    double sumHA = 0.0;                 ///< N = sum h_i a_i
+    double sumA = 0.0;                  ///< D = sum a_i
+    double sumH2A = 0.0;                ///< sum h_i^2 a_i, for the variance
+    bool sparse = false;                ///< replaced by the closing of its buildings
     std::uint32_t parent = 0xFFFFFFFFu; ///< index of the cell it generalizes to (next LOA)
     std::uint32_t featureId = 0;
     double mean() const { return sumA > 0 ? sumHA / sumA : 0.0; }
@@ -124,7 +125,7 @@ struct Cell {
 };
 
 struct LoaLevel {
-    int minWeight = 0;        ///< roads of at least this weight bound the cells
+    int minWeight = 0; ///< roads of at least this weight bound the cells
     std::vector<Cell> cells;
     double volumeErrorBefore = 0.0; ///< |V_block - V_buildings| / V_buildings, whole-cell blocks
     double volumeErrorAfter = 0.0;  ///< ... with the sparse-cell rule
@@ -144,32 +145,34 @@ struct LandmarkInfo {
 
 /** Reads buildings, roads and areas from an OSM PBF/XML file (libosmium). */
 /** Reads an OSM file; `format` is libosmium's ("pbf", "xml", or "" to go by the file name). */
-Result<SourceData> readOsm(const std::string& path, const Settings& settings, const std::string& format = "");
+Result<SourceData> readOsm(const std::string &path, const Settings &settings,
+                           const std::string &format = "");
 
 /** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
-std::optional<double> parseHeightM(const std::string& text);
+std::optional<double> parseHeightM(const std::string &text);
 
 /** Cells bounded by the roads of weight >= minWeight (bbox minus buffered lines and areas,
  *  then morphological opening). */
 /** Cells bounded by the roads of weight >= minWeight. A CGAL failure in the arrangement keeps
  *  the (equal) buffer-difference cells and writes a message to `warning` when given. */
-std::vector<Polygon> computeCells(const SourceData& data, int minWeight, const Settings& settings,
-                                  std::string* warning = nullptr);
+std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &settings,
+                                  std::string *warning = nullptr);
 
 /** Index of the polygon in `cells` that overlaps `footprint` most; nullopt when none does. */
-std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon>& items,
-                                                        const std::vector<Polygon>& cells, int threads = 1);
+std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
+                                                        const std::vector<Polygon> &cells,
+                                                        int threads = 1);
 
 /** Local landmarks (height outliers within their LOA1 cell) plus tagged ones. */
-std::vector<LandmarkInfo> detectLandmarks(const SourceData& data, const std::vector<Polygon>& cells,
-                                          const std::vector<std::optional<std::uint32_t>>& cellOf,
-                                          const Settings& settings);
+std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vector<Polygon> &cells,
+                                          const std::vector<std::optional<std::uint32_t>> &cellOf,
+                                          const Settings &settings);
 
 /** Delaunay voting hierarchy; fills level, weight class and visibility interval. */
 /** A CGAL failure stops the hierarchy at the level reached (every landmark keeps a valid
  *  level and interval) and writes a message to `warning` when given. */
-void buildLandmarkHierarchy(const SourceData& data, std::vector<LandmarkInfo>& landmarks,
-                            const Settings& settings, std::string* warning = nullptr);
+void buildLandmarkHierarchy(const SourceData &data, std::vector<LandmarkInfo> &landmarks,
+                            const Settings &settings, std::string *warning = nullptr);
 
 /** d_end per weight class (thesis Table 4.1): 2, 5, 10, 30, 100 km, infinity. */
 double visibilityEndM(int weightClass);
@@ -185,11 +188,11 @@ struct Generalization {
     std::vector<std::optional<std::uint32_t>> buildingCell; ///< LOA1 cell per building
     std::vector<LandmarkInfo> landmarks;
     std::vector<std::int32_t> landmarkOf; ///< per building: index into landmarks or -1
-    std::vector<std::string> warnings;    ///< what was worked around (CGAL failures), for the report
+    std::vector<std::string> warnings; ///< what was worked around (CGAL failures), for the report
 };
 
 /** Runs cells, aggregation, the sparse-cell rule and landmarks for every LOA. */
-Generalization generalize(const SourceData& data, const Settings& settings,
-                          const std::function<void(double)>& onProgress = {});
+Generalization generalize(const SourceData &data, const Settings &settings,
+                          const std::function<void(double)> &onProgress = {});
 
 } // namespace loamap::prep

@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline.h"
 
-#include "io/Readers.h"
-
 #include "io/LocalFrame.h"
+#include "io/Readers.h"
 #include "terrain.h"
 
 #include <loamap/pack/PackWriter.h>
@@ -17,16 +16,19 @@ namespace loamap::prep {
 namespace {
 
 class Timer {
-public:
-    Timer(std::vector<StageTime>& out, const Progress& p, std::string name) : mOut(out), mName(std::move(name)) {
+  public:
+    Timer(std::vector<StageTime> &out, const Progress &p, std::string name)
+        : mOut(out), mName(std::move(name)) {
         if (p) p(mName, 0.0);
     }
     ~Timer() {
-        mOut.push_back({mName, std::chrono::duration<double>(std::chrono::steady_clock::now() - mStart).count()});
+        mOut.push_back(
+            {mName,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - mStart).count()});
     }
 
-private:
-    std::vector<StageTime>& mOut;
+  private:
+    std::vector<StageTime> &mOut;
     std::string mName;
     std::chrono::steady_clock::time_point mStart = std::chrono::steady_clock::now();
 };
@@ -46,9 +48,10 @@ std::array<float, 4> rangeFor(std::size_t k, std::size_t count) {
 
 namespace {
 
-Result<BuiltPack> buildPackImpl(SourceData data, const Settings& s, const Progress& progress, const TerrainGrid* terrain) {
+Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progress &progress,
+                                const TerrainGrid *terrain) {
     BuiltPack out;
-    PackReport& rep = out.report;
+    PackReport &rep = out.report;
     rep.read = data.stats;
     rep.buildings = data.buildings.size();
     Generalization g;
@@ -74,9 +77,11 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings& s, const Progre
             info.itemCount = scene.loaItemCounts[loa];
             info.rangeM = rangeFor(loa, scene.items.size());
             info.firstTile = static_cast<std::uint32_t>(tiles.entries.size());
-            if (auto r = tileLoa(scene.items[loa], loa, data.boundsM, s, tiles); !r) return tl::unexpected(r.error());
+            if (auto r = tileLoa(scene.items[loa], loa, data.boundsM, s, tiles); !r)
+                return tl::unexpected(r.error());
             info.tileCount = static_cast<std::uint32_t>(tiles.entries.size()) - info.firstTile;
-            if (progress) progress("tiles (Draco + glTF)", double(loa + 1) / double(scene.items.size()));
+            if (progress)
+                progress("tiles (Draco + glTF)", double(loa + 1) / double(scene.items.size()));
             out.manifest.loas.push_back(info);
         }
     }
@@ -88,7 +93,8 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings& s, const Progre
             f.id = next + k;
             f.kind = pack::FeatureKind::Terrain;
             f.styleClass = std::uint8_t(k); // 1 = skirt
-            f.boundsM = {float(terrain->x0), float(terrain->y0), float(terrain->x0 + (terrain->nx - 1) * terrain->spacingM),
+            f.boundsM = {float(terrain->x0), float(terrain->y0),
+                         float(terrain->x0 + (terrain->nx - 1) * terrain->spacingM),
                          float(terrain->y0 + (terrain->ny - 1) * terrain->spacingM)};
             f.heightM = terrain->maxM;
             f.baseM = terrain->minM;
@@ -113,33 +119,37 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings& s, const Progre
     out.blobs = std::move(tiles.blobs);
 
     rep.tiles = static_cast<std::uint32_t>(out.blobs.size());
-    for (const auto& b : out.blobs) rep.bytes += b.size();
+    for (const auto &b : out.blobs)
+        rep.bytes += b.size();
     rep.itemsPerLoa = scene.loaItemCounts;
     rep.failedPolygons = scene.failedPolygons;
     rep.warnings = g.warnings;
     rep.warnings.insert(rep.warnings.end(), scene.warnings.begin(), scene.warnings.end());
-    for (const LoaLevel& l : g.cellLoas) {
+    for (const LoaLevel &l : g.cellLoas) {
         std::uint32_t blocks = 0;
-        for (const Cell& c : l.cells) blocks += c.shape.empty() ? 0 : 1;
+        for (const Cell &c : l.cells)
+            blocks += c.shape.empty() ? 0 : 1;
         rep.cellsPerLoa.push_back(blocks);
         rep.buildingsPerCell.push_back(blocks ? double(data.buildings.size()) / blocks : 0.0);
         rep.volumeErrorBefore.push_back(l.volumeErrorBefore);
         rep.volumeErrorAfter.push_back(l.volumeErrorAfter);
     }
-    for (const LandmarkInfo& l : g.landmarks) {
+    for (const LandmarkInfo &l : g.landmarks) {
         if (rep.landmarksPerLevel.size() <= l.level) rep.landmarksPerLevel.resize(l.level + 1, 0);
-        for (std::uint32_t k = 0; k <= l.level; ++k) rep.landmarksPerLevel[k]++;
+        for (std::uint32_t k = 0; k <= l.level; ++k)
+            rep.landmarksPerLevel[k]++;
     }
     return out;
 }
 
 } // namespace
 
-Result<BuiltPack> buildPackFromData(SourceData data, const Settings& s, const Progress& progress) {
+Result<BuiltPack> buildPackFromData(SourceData data, const Settings &s, const Progress &progress) {
     return buildPackImpl(std::move(data), s, progress, nullptr);
 }
 
-Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings& s, const Progress& progress) {
+Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings &s,
+                                       const Progress &progress) {
     if (s.demPath.empty()) return buildPackImpl(std::move(data), s, progress, nullptr);
     std::vector<StageTime> times;
     TerrainGrid grid;
@@ -151,12 +161,13 @@ Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings& s, const
         grid = std::move(*g);
     }
     auto built = buildPackImpl(std::move(data), s, progress, &grid);
-    if (built) built->report.stages.insert(built->report.stages.begin(), times.begin(), times.end());
+    if (built)
+        built->report.stages.insert(built->report.stages.begin(), times.begin(), times.end());
     return built;
 }
 
-Result<PackReport> buildPack(const std::string& input, const std::string& output, const Settings& s,
-                             const Progress& progress) {
+Result<PackReport> buildPack(const std::string &input, const std::string &output, const Settings &s,
+                             const Progress &progress) {
     std::vector<StageTime> readTime;
     SourceData data;
     if (!input.empty()) {
@@ -166,7 +177,9 @@ Result<PackReport> buildPack(const std::string& input, const std::string& output
         data = std::move(*d);
     } else {
         // Terrain only: the area is the bbox, else the DEM's extent.
-        if (s.demPath.empty()) return fail(ErrorCode::InvalidArgument, "nothing to pack: give an OSM file and/or --dem");
+        if (s.demPath.empty())
+            return fail(ErrorCode::InvalidArgument,
+                        "nothing to pack: give an OSM file and/or --dem");
         std::array<double, 4> box{};
         if (s.bboxDeg) {
             box = *s.bboxDeg;
@@ -185,26 +198,31 @@ Result<PackReport> buildPack(const std::string& input, const std::string& output
     if (!built) return tl::unexpected(built.error());
     {
         Timer t(built->report.stages, progress, "write pack");
-        if (auto w = pack::writePack(output, built->manifest, built->blobs); !w) return tl::unexpected(w.error());
+        if (auto w = pack::writePack(output, built->manifest, built->blobs); !w)
+            return tl::unexpected(w.error());
     }
     built->report.stages.insert(built->report.stages.begin(), readTime.begin(), readTime.end());
     return built->report;
 }
 
 namespace {
-template <typename T> std::string jsonArray(const std::vector<T>& v) {
+template <typename T> std::string jsonArray(const std::vector<T> &v) {
     std::ostringstream o;
     o << "[";
-    for (std::size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << v[i];
+    for (std::size_t i = 0; i < v.size(); ++i)
+        o << (i ? ", " : "") << v[i];
     o << "]";
     return o.str();
 }
-std::string jsonString(const std::string& s) {
+std::string jsonString(const std::string &s) {
     std::string o = "\"";
     for (char c : s) {
-        if (c == '"' || c == '\\') o += '\\', o += c;
-        else if (static_cast<unsigned char>(c) < 0x20) o += ' ';
-        else o += c;
+        if (c == '"' || c == '\\')
+            o += '\\', o += c;
+        else if (static_cast<unsigned char>(c) < 0x20)
+            o += ' ';
+        else
+            o += c;
     }
     return o + "\"";
 }
@@ -215,19 +233,24 @@ std::string PackReport::toJson() const {
     o << "{\n  \"buildings_read\": " << read.buildingsRead << ",\n  \"buildings\": " << buildings
       << ",\n  \"defaulted_heights\": " << read.buildingsDefaultedHeight << ",\n  \"skipped\": {";
     bool first = true;
-    for (const auto& [why, n] : read.skipped) o << (first ? "" : ", ") << jsonString(why) << ": " << n, first = false;
+    for (const auto &[why, n] : read.skipped)
+        o << (first ? "" : ", ") << jsonString(why) << ": " << n, first = false;
     o << "},\n  \"roads\": " << read.roads << ",\n  \"areas\": " << read.areas
-      << ",\n  \"items_per_loa\": " << jsonArray(itemsPerLoa) << ",\n  \"cells_per_loa\": " << jsonArray(cellsPerLoa)
+      << ",\n  \"items_per_loa\": " << jsonArray(itemsPerLoa)
+      << ",\n  \"cells_per_loa\": " << jsonArray(cellsPerLoa)
       << ",\n  \"buildings_per_cell\": " << jsonArray(buildingsPerCell)
       << ",\n  \"volume_error_before\": " << jsonArray(volumeErrorBefore)
       << ",\n  \"volume_error_after\": " << jsonArray(volumeErrorAfter)
-      << ",\n  \"landmarks_per_level\": " << jsonArray(landmarksPerLevel) << ",\n  \"tiles\": " << tiles
-      << ",\n  \"tile_bytes\": " << bytes << ",\n  \"terrain_tiles\": " << terrainTiles
-      << ",\n  \"terrain_voids_filled\": " << terrainVoidsFilled << ",\n  \"failed_polygons\": " << failedPolygons
-      << ",\n  \"warnings\": [";
-    for (std::size_t i = 0; i < warnings.size(); ++i) o << (i ? ", " : "") << jsonString(warnings[i]);
+      << ",\n  \"landmarks_per_level\": " << jsonArray(landmarksPerLevel)
+      << ",\n  \"tiles\": " << tiles << ",\n  \"tile_bytes\": " << bytes
+      << ",\n  \"terrain_tiles\": " << terrainTiles
+      << ",\n  \"terrain_voids_filled\": " << terrainVoidsFilled
+      << ",\n  \"failed_polygons\": " << failedPolygons << ",\n  \"warnings\": [";
+    for (std::size_t i = 0; i < warnings.size(); ++i)
+        o << (i ? ", " : "") << jsonString(warnings[i]);
     o << "],\n  \"stages_s\": {";
-    for (std::size_t i = 0; i < stages.size(); ++i) o << (i ? ", " : "") << jsonString(stages[i].name) << ": " << stages[i].seconds;
+    for (std::size_t i = 0; i < stages.size(); ++i)
+        o << (i ? ", " : "") << jsonString(stages[i].name) << ": " << stages[i].seconds;
     o << "}\n}\n";
     return o.str();
 }

@@ -18,9 +18,9 @@ struct StageTime {
 /** Everything loamap-pack reports (stderr summary and --report JSON). */
 struct PackReport {
     ReadStats read;
-    std::vector<std::uint32_t> cellsPerLoa;      ///< LOA1.. (blocks with geometry)
-    std::vector<std::uint32_t> itemsPerLoa;      ///< LOA0..
-    std::vector<double> buildingsPerCell;        ///< mean, per cell LOA
+    std::vector<std::uint32_t> cellsPerLoa; ///< LOA1.. (blocks with geometry)
+    std::vector<std::uint32_t> itemsPerLoa; ///< LOA0..
+    std::vector<double> buildingsPerCell;   ///< mean, per cell LOA
     std::vector<double> volumeErrorBefore, volumeErrorAfter;
     std::vector<std::uint32_t> landmarksPerLevel;
     std::vector<StageTime> stages;
@@ -36,11 +36,11 @@ struct PackReport {
 
 /** Progress of a stage: called with fraction 0 when it starts, then with fractions in (0, 1]
  *  on long stages (drawn as a bar by loamap-pack). */
-using Progress = std::function<void(const std::string& stage, double fraction)>;
+using Progress = std::function<void(const std::string &stage, double fraction)>;
 
 /** Reads `input`, generalizes and writes the pack to `output` (temp file + rename). */
-Result<PackReport> buildPack(const std::string& input, const std::string& output, const Settings& settings,
-                             const Progress& progress);
+Result<PackReport> buildPack(const std::string &input, const std::string &output,
+                             const Settings &settings, const Progress &progress);
 
 /** The pack in memory (for tests): manifest and blobs. */
 struct BuiltPack {
@@ -48,10 +48,12 @@ struct BuiltPack {
     std::vector<std::vector<std::uint8_t>> blobs;
     PackReport report;
 };
-Result<BuiltPack> buildPackFromData(SourceData data, const Settings& settings, const Progress& progress);
+Result<BuiltPack> buildPackFromData(SourceData data, const Settings &settings,
+                                    const Progress &progress);
 
 /** Like buildPackFromData, with terrain from `settings.demPath` resampled over the data's
  *  bounds (an empty SourceData with only boundsM and origin set gives a terrain-only pack). */
-Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings& settings, const Progress& progress);
+Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings &settings,
+                                       const Progress &progress);
 
 } // namespace loamap::prep

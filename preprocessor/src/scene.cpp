@@ -13,21 +13,24 @@ namespace loamap::prep {
 
 namespace {
 
-void finishBounds(ItemMesh& m) {
+void finishBounds(ItemMesh &m) {
     const float inf = std::numeric_limits<float>::infinity();
     std::array<float, 6> b{inf, inf, inf, -inf, -inf, -inf};
-    for (const glm::vec3& p : m.positions)
-        for (int a = 0; a < 3; ++a) b[a] = std::min(b[a], p[a]), b[a + 3] = std::max(b[a + 3], p[a]);
+    for (const glm::vec3 &p : m.positions)
+        for (int a = 0; a < 3; ++a)
+            b[a] = std::min(b[a], p[a]), b[a + 3] = std::max(b[a + 3], p[a]);
     m.boundsM = b;
 }
 
-void addTriangle(ItemMesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 n) {
+void addTriangle(ItemMesh &m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 n) {
     const auto base = static_cast<std::uint32_t>(m.positions.size());
-    for (glm::vec3 p : {a, b, c}) m.positions.push_back(p), m.normals.push_back(n);
-    for (std::uint32_t i = 0; i < 3; ++i) m.indices.push_back(base + i);
+    for (glm::vec3 p : {a, b, c})
+        m.positions.push_back(p), m.normals.push_back(n);
+    for (std::uint32_t i = 0; i < 3; ++i)
+        m.indices.push_back(base + i);
 }
 
-void walls(ItemMesh& m, const Ring& ring, float z0, float z1) {
+void walls(ItemMesh &m, const Ring &ring, float z0, float z1) {
     // Outer rings are counter-clockwise and holes clockwise, so "right of the edge" is
     // always outside the solid: walls face out.
     for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
@@ -39,37 +42,42 @@ void walls(ItemMesh& m, const Ring& ring, float z0, float z1) {
         const glm::vec3 a(float(p.x), float(p.y), z0), b(float(q.x), float(q.y), z0);
         const glm::vec3 c(float(q.x), float(q.y), z1), e(float(p.x), float(p.y), z1);
         const auto base = static_cast<std::uint32_t>(m.positions.size());
-        for (glm::vec3 v : {a, b, c, e}) m.positions.push_back(v), m.normals.push_back(normal);
-        for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + k);
+        for (glm::vec3 v : {a, b, c, e})
+            m.positions.push_back(v), m.normals.push_back(normal);
+        for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u})
+            m.indices.push_back(base + k);
     }
 }
 
 } // namespace
 
-void flat(ItemMesh& m, const Polygon& polygon, float z) {
+void flat(ItemMesh &m, const Polygon &polygon, float z) {
     const auto tris = cgal::triangulate(polygon, "feature " + std::to_string(m.featureId));
     if (!tris) {
         if (m.failedPolygons++ == 0) m.failure = tris.error().message;
         return;
     }
-    for (const auto& t : *tris)
-        addTriangle(m, glm::vec3(float(t[0].x), float(t[0].y), z), glm::vec3(float(t[1].x), float(t[1].y), z),
+    for (const auto &t : *tris)
+        addTriangle(m, glm::vec3(float(t[0].x), float(t[0].y), z),
+                    glm::vec3(float(t[1].x), float(t[1].y), z),
                     glm::vec3(float(t[2].x), float(t[2].y), z), glm::vec3(0, 0, 1));
 }
 
-void extrude(ItemMesh& m, const Polygon& polygon, float baseM, float topM, bool withBottom) {
+void extrude(ItemMesh &m, const Polygon &polygon, float baseM, float topM, bool withBottom) {
     flat(m, polygon, topM);
     if (withBottom) {
         const auto tris = cgal::triangulate(polygon, "feature " + std::to_string(m.featureId));
         if (!tris) {
             if (m.failedPolygons++ == 0) m.failure = tris.error().message;
         }
-        for (const auto& t : tris ? *tris : std::vector<std::array<glm::dvec2, 3>>{})
-            addTriangle(m, glm::vec3(float(t[0].x), float(t[0].y), baseM), glm::vec3(float(t[2].x), float(t[2].y), baseM),
+        for (const auto &t : tris ? *tris : std::vector<std::array<glm::dvec2, 3>>{})
+            addTriangle(m, glm::vec3(float(t[0].x), float(t[0].y), baseM),
+                        glm::vec3(float(t[2].x), float(t[2].y), baseM),
                         glm::vec3(float(t[1].x), float(t[1].y), baseM), glm::vec3(0, 0, -1));
     }
     walls(m, polygon.outer, baseM, topM);
-    for (const Ring& h : polygon.holes) walls(m, h, baseM, topM);
+    for (const Ring &h : polygon.holes)
+        walls(m, h, baseM, topM);
 }
 
 namespace {
@@ -84,21 +92,23 @@ float noise(glm::vec2 p, std::uint32_t seed) {
 }
 
 // Woods: extruded to ~10 m with a roof whose vertices are jittered (2 m) by position.
-void fuzzyWood(ItemMesh& m, const Polygon& p) {
+void fuzzyWood(ItemMesh &m, const Polygon &p) {
     ItemMesh tmp;
     extrude(tmp, p, 0.0f, 10.0f);
     for (std::size_t i = 0; i < tmp.positions.size(); ++i) {
-        glm::vec3& v = tmp.positions[i];
+        glm::vec3 &v = tmp.positions[i];
         if (v.z > 5.0f) v.z = 8.0f + 4.0f * noise(glm::vec2(v.x, v.y), 0x5EEDu);
     }
     // Roof normals were up; jitter makes them approximate, which reads as foliage.
     const auto base = static_cast<std::uint32_t>(m.positions.size());
     m.positions.insert(m.positions.end(), tmp.positions.begin(), tmp.positions.end());
     m.normals.insert(m.normals.end(), tmp.normals.begin(), tmp.normals.end());
-    for (auto i : tmp.indices) m.indices.push_back(base + i);
+    for (auto i : tmp.indices)
+        m.indices.push_back(base + i);
 }
 
-pack::Feature makeFeature(std::uint32_t id, pack::FeatureKind kind, std::size_t loa, const Polygon* shape) {
+pack::Feature makeFeature(std::uint32_t id, pack::FeatureKind kind, std::size_t loa,
+                          const Polygon *shape) {
     pack::Feature f;
     f.id = id;
     f.kind = kind;
@@ -110,10 +120,10 @@ pack::Feature makeFeature(std::uint32_t id, pack::FeatureKind kind, std::size_t 
     return f;
 }
 
-void unionBounds(pack::Feature& f, const std::vector<Polygon>& shapes) {
+void unionBounds(pack::Feature &f, const std::vector<Polygon> &shapes) {
     const float inf = std::numeric_limits<float>::infinity();
     std::array<float, 4> u{inf, inf, -inf, -inf};
-    for (const Polygon& p : shapes) {
+    for (const Polygon &p : shapes) {
         auto b = bounds(p);
         u[0] = std::min(u[0], float(b[0])), u[1] = std::min(u[1], float(b[1]));
         u[2] = std::max(u[2], float(b[2])), u[3] = std::max(u[3], float(b[3]));
@@ -123,7 +133,7 @@ void unionBounds(pack::Feature& f, const std::vector<Polygon>& shapes) {
 
 } // namespace
 
-Scene buildScene(const SourceData& data, const Generalization& g, const Settings& s) {
+Scene buildScene(const SourceData &data, const Generalization &g, const Settings &s) {
     Scene sc;
     const std::size_t loaCount = g.cellLoas.size() + 1;
     sc.items.resize(loaCount);
@@ -133,8 +143,8 @@ Scene buildScene(const SourceData& data, const Generalization& g, const Settings
     // Landmarks first: one feature each, drawn on LOA0 and on every LOA its level reaches.
     std::vector<std::uint32_t> landmarkFeature(g.landmarks.size());
     for (std::size_t i = 0; i < g.landmarks.size(); ++i) {
-        const LandmarkInfo& l = g.landmarks[i];
-        const Building& b = data.buildings[l.building];
+        const LandmarkInfo &l = g.landmarks[i];
+        const Building &b = data.buildings[l.building];
         pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Landmark, 0, &b.footprint);
         f.flags = pack::kFeatureFlagLandmark;
         f.landmarkIndex = static_cast<std::uint32_t>(i);
@@ -166,10 +176,10 @@ Scene buildScene(const SourceData& data, const Generalization& g, const Settings
     // LOA1..n blocks, top-down ids so a child can refer to its parent's feature.
     std::vector<std::vector<std::uint32_t>> blockFeature(g.cellLoas.size());
     for (std::size_t k = g.cellLoas.size(); k-- > 0;) {
-        const LoaLevel& level = g.cellLoas[k];
+        const LoaLevel &level = g.cellLoas[k];
         blockFeature[k].assign(level.cells.size(), 0);
         for (std::size_t c = 0; c < level.cells.size(); ++c) {
-            const Cell& cell = level.cells[c];
+            const Cell &cell = level.cells[c];
             if (cell.shape.empty()) continue;
             pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Block, k + 1, nullptr);
             f.lastLoa = static_cast<std::uint8_t>(k + 1);
@@ -177,12 +187,14 @@ Scene buildScene(const SourceData& data, const Generalization& g, const Settings
             f.heightM = float(cell.mean());
             f.sigmaM = float(cell.sigma());
             f.styleClass = cell.sparse ? 1 : 0;
-            if (k + 1 < g.cellLoas.size() && cell.parent != 0xFFFFFFFFu) f.generalizesTo = blockFeature[k + 1][cell.parent];
+            if (k + 1 < g.cellLoas.size() && cell.parent != 0xFFFFFFFFu)
+                f.generalizesTo = blockFeature[k + 1][cell.parent];
             blockFeature[k][c] = f.id;
             sc.features.push_back(f);
             ItemMesh mesh;
             mesh.featureId = f.id;
-            for (const Polygon& p : cell.shape) extrude(mesh, p, 0.0f, float(cell.mean()));
+            for (const Polygon &p : cell.shape)
+                extrude(mesh, p, 0.0f, float(cell.mean()));
             finishBounds(mesh);
             sc.items[k + 1].push_back(std::move(mesh));
             sc.loaItemCounts[k + 1]++;
@@ -195,11 +207,12 @@ Scene buildScene(const SourceData& data, const Generalization& g, const Settings
             sc.loaItemCounts[0]++;
             continue;
         }
-        const Building& b = data.buildings[i];
+        const Building &b = data.buildings[i];
         pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Building, 0, &b.footprint);
         f.baseM = float(b.baseM);
         f.heightM = float(b.heightM);
-        if (g.buildingCell[i] && !g.cellLoas.empty()) f.generalizesTo = blockFeature[0][*g.buildingCell[i]];
+        if (g.buildingCell[i] && !g.cellLoas.empty())
+            f.generalizesTo = blockFeature[0][*g.buildingCell[i]];
         sc.features.push_back(f);
         ItemMesh mesh;
         mesh.featureId = f.id;
@@ -210,7 +223,7 @@ Scene buildScene(const SourceData& data, const Generalization& g, const Settings
     }
 
     // Roads: ribbons slightly above the ground; each LOA shows the roads that bound its cells.
-    for (const Road& r : data.roads) {
+    for (const Road &r : data.roads) {
         if (r.weight < 1) continue; // footways and service roads: not part of the abstract map
         const double w = s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)];
         const auto ribbon = clip::bufferLines({r.line}, {w});
@@ -219,7 +232,8 @@ Scene buildScene(const SourceData& data, const Generalization& g, const Settings
         unionBounds(f, ribbon);
         f.styleClass = r.styleClass;
         for (std::size_t loa = 1; loa < loaCount; ++loa)
-            if (r.weight >= g.cellLoas[loa - 1].minWeight) f.lastLoa = static_cast<std::uint8_t>(loa);
+            if (r.weight >= g.cellLoas[loa - 1].minWeight)
+                f.lastLoa = static_cast<std::uint8_t>(loa);
         sc.features.push_back(f);
         ItemMesh mesh;
         mesh.featureId = f.id;
@@ -227,7 +241,8 @@ Scene buildScene(const SourceData& data, const Generalization& g, const Settings
         // steps are wide enough for a 24-bit depth buffer at city distances (0.06 m resolution
         // at 1 km with the camera's near plane at distance/1000).
         const float z = 0.35f + 0.06f * float(r.styleClass);
-        for (const Polygon& p : ribbon) flat(mesh, p, z);
+        for (const Polygon &p : ribbon)
+            flat(mesh, p, z);
         finishBounds(mesh);
         // Outline (casing): a ribbon 1 m wider each side, just below the fill, darker: its own
         // feature (style class 16 + class) so the shader can colour it without vertex data.
@@ -237,7 +252,8 @@ Scene buildScene(const SourceData& data, const Generalization& g, const Settings
         sc.features.push_back(casing);
         ItemMesh outline;
         outline.featureId = casing.id;
-        for (const Polygon& p : clip::bufferLines({r.line}, {w + 1.0})) flat(outline, p, z - 0.25f);
+        for (const Polygon &p : clip::bufferLines({r.line}, {w + 1.0}))
+            flat(outline, p, z - 0.25f);
         finishBounds(outline);
         for (std::size_t loa = 0; loa < loaCount; ++loa) {
             const int minWeight = loa == 0 ? 1 : g.cellLoas[loa - 1].minWeight;
@@ -249,7 +265,7 @@ Scene buildScene(const SourceData& data, const Generalization& g, const Settings
     }
 
     // Open areas: flat water and green, fuzzy extruded woods; on every LOA.
-    for (const Area& a : data.areas) {
+    for (const Area &a : data.areas) {
         const auto kind = a.cls == AreaClass::Water  ? pack::FeatureKind::Water
                           : a.cls == AreaClass::Wood ? pack::FeatureKind::Wood
                                                      : pack::FeatureKind::Green;
@@ -258,20 +274,24 @@ Scene buildScene(const SourceData& data, const Generalization& g, const Settings
         f.lastLoa = static_cast<std::uint8_t>(loaCount - 1);
         ItemMesh mesh;
         mesh.featureId = f.id;
-        if (a.cls == AreaClass::Wood) fuzzyWood(mesh, a.polygon);
-        else flat(mesh, a.polygon, a.cls == AreaClass::Water ? 0.05f : 0.1f);
+        if (a.cls == AreaClass::Wood)
+            fuzzyWood(mesh, a.polygon);
+        else
+            flat(mesh, a.polygon, a.cls == AreaClass::Water ? 0.05f : 0.1f);
         if (mesh.indices.empty()) continue;
         if (a.cls == AreaClass::Wood) f.heightM = 12.0f;
         sc.features.push_back(f);
         finishBounds(mesh);
-        for (std::size_t loa = 0; loa < loaCount; ++loa) sc.items[loa].push_back(mesh);
+        for (std::size_t loa = 0; loa < loaCount; ++loa)
+            sc.items[loa].push_back(mesh);
     }
 
-    std::sort(sc.features.begin(), sc.features.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
+    std::sort(sc.features.begin(), sc.features.end(),
+              [](const auto &x, const auto &y) { return x.id < y.id; });
     // Faces CGAL could not triangulate: counted once per feature (items repeat across LOAs).
     std::set<std::uint32_t> failed;
-    for (const auto& loaItems : sc.items)
-        for (const ItemMesh& m : loaItems)
+    for (const auto &loaItems : sc.items)
+        for (const ItemMesh &m : loaItems)
             if (m.failedPolygons > 0 && failed.insert(m.featureId).second) {
                 sc.failedPolygons += m.failedPolygons;
                 if (sc.warnings.size() < 5) sc.warnings.push_back(m.failure);

@@ -15,7 +15,7 @@ struct ItemMesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<std::uint32_t> indices;
-    std::array<float, 6> boundsM{}; ///< min xyz, max xyz
+    std::array<float, 6> boundsM{};   ///< min xyz, max xyz
     std::uint32_t failedPolygons = 0; ///< faces whose triangulation CGAL rejected (walls kept)
     std::string failure;              ///< the first such message
 };
@@ -31,10 +31,11 @@ struct Scene {
 };
 
 /** Extrudes `polygon` between `baseM` and `topM`: walls facing out and a flat roof. */
-void extrude(ItemMesh& mesh, const Polygon& polygon, float baseM, float topM, bool withBottom = false);
+void extrude(ItemMesh &mesh, const Polygon &polygon, float baseM, float topM,
+             bool withBottom = false);
 /** A flat polygon at height `z`, facing up. */
-void flat(ItemMesh& mesh, const Polygon& polygon, float z);
+void flat(ItemMesh &mesh, const Polygon &polygon, float z);
 
-Scene buildScene(const SourceData& data, const Generalization& g, const Settings& settings);
+Scene buildScene(const SourceData &data, const Generalization &g, const Settings &settings);
 
 } // namespace loamap::prep

@@ -7,17 +7,21 @@
 
 namespace loamap::prep {
 
-Result<std::uint32_t> tileTerrain(const TerrainGrid& g, std::uint32_t terrainId, std::uint32_t skirtId, const Settings& s,
-                                  TileSet& out) {
+Result<std::uint32_t> tileTerrain(const TerrainGrid &g, std::uint32_t terrainId,
+                                  std::uint32_t skirtId, const Settings &s, TileSet &out) {
     const int cellsMax = std::max(g.nx, g.ny) - 1;
     int levels = 1;
-    while ((kTerrainTileCells << (levels - 1)) < cellsMax) ++levels;
+    while ((kTerrainTileCells << (levels - 1)) < cellsMax)
+        ++levels;
     std::uint32_t added = 0;
-    auto height = [&](int i, int j) { return g.at(std::clamp(i, 0, g.nx - 1), std::clamp(j, 0, g.ny - 1)); };
+    auto height = [&](int i, int j) {
+        return g.at(std::clamp(i, 0, g.nx - 1), std::clamp(j, 0, g.ny - 1));
+    };
     for (int level = 0; level < levels; ++level) {
         const int stride = 1 << (levels - 1 - level);
         const int span = kTerrainTileCells * stride; // nodes covered per tile (in full-res cells)
-        const int tilesX = std::max(1, (g.nx - 1 + span - 1) / span), tilesY = std::max(1, (g.ny - 1 + span - 1) / span);
+        const int tilesX = std::max(1, (g.nx - 1 + span - 1) / span),
+                  tilesY = std::max(1, (g.ny - 1 + span - 1) / span);
         for (int ty = 0; ty < tilesY; ++ty)
             for (int tx = 0; tx < tilesX; ++tx) {
                 ItemMesh m;
@@ -25,26 +29,34 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid& g, std::uint32_t terrainId,
                 const int i0 = tx * span, j0 = ty * span;
                 const int i1 = std::min(g.nx - 1, i0 + span), j1 = std::min(g.ny - 1, j0 + span);
                 std::vector<int> is, js;
-                for (int i = i0; i < i1; i += stride) is.push_back(i);
+                for (int i = i0; i < i1; i += stride)
+                    is.push_back(i);
                 is.push_back(i1);
-                for (int j = j0; j < j1; j += stride) js.push_back(j);
+                for (int j = j0; j < j1; j += stride)
+                    js.push_back(j);
                 js.push_back(j1);
                 const int w = int(is.size()), h = int(js.size());
                 for (int b = 0; b < h; ++b)
                     for (int a = 0; a < w; ++a) {
                         const int i = is[std::size_t(a)], j = js[std::size_t(b)];
                         const float z = g.at(i, j);
-                        m.positions.emplace_back(float(g.x0 + i * g.spacingM), float(g.y0 + j * g.spacingM), z);
+                        m.positions.emplace_back(float(g.x0 + i * g.spacingM),
+                                                 float(g.y0 + j * g.spacingM), z);
                         // Normal from the full-resolution grid at this LOD's spacing.
-                        const float dzdx = (height(i + stride, j) - height(i - stride, j)) / float(2.0 * stride * g.spacingM);
-                        const float dzdy = (height(i, j + stride) - height(i, j - stride)) / float(2.0 * stride * g.spacingM);
+                        const float dzdx = (height(i + stride, j) - height(i - stride, j)) /
+                                           float(2.0 * stride * g.spacingM);
+                        const float dzdy = (height(i, j + stride) - height(i, j - stride)) /
+                                           float(2.0 * stride * g.spacingM);
                         m.normals.push_back(glm::normalize(glm::vec3(-dzdx, -dzdy, 1.0f)));
                     }
                 for (int b = 0; b + 1 < h; ++b)
                     for (int a = 0; a + 1 < w; ++a) {
-                        const std::uint32_t p = std::uint32_t(b * w + a), q = p + 1, r = p + std::uint32_t(w), t = r + 1;
-                        if ((a + b) % 2) m.indices.insert(m.indices.end(), {p, q, t, p, t, r});
-                        else m.indices.insert(m.indices.end(), {p, q, r, q, t, r});
+                        const std::uint32_t p = std::uint32_t(b * w + a), q = p + 1,
+                                            r = p + std::uint32_t(w), t = r + 1;
+                        if ((a + b) % 2)
+                            m.indices.insert(m.indices.end(), {p, q, t, p, t, r});
+                        else
+                            m.indices.insert(m.indices.end(), {p, q, r, q, t, r});
                     }
                 // Skirts: along each border, a strip hanging 2 cells' worth below the edge.
                 ItemMesh skirt;
@@ -54,19 +66,28 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid& g, std::uint32_t terrainId,
                     for (std::size_t k = 0; k + 1 < border.size(); ++k) {
                         const glm::vec3 a = m.positions[border[k]], b = m.positions[border[k + 1]];
                         const auto base = std::uint32_t(skirt.positions.size());
-                        for (glm::vec3 v : {a, b, b - glm::vec3(0, 0, depth), a - glm::vec3(0, 0, depth)}) {
+                        for (glm::vec3 v :
+                             {a, b, b - glm::vec3(0, 0, depth), a - glm::vec3(0, 0, depth)}) {
                             skirt.positions.push_back(v);
                             skirt.normals.push_back(outward);
                         }
                         // Facing outward; the walk direction decides the winding.
                         const glm::vec3 n = glm::cross(b - a, glm::vec3(0, 0, -1));
-                        if (glm::dot(n, outward) >= 0) skirt.indices.insert(skirt.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-                        else skirt.indices.insert(skirt.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
+                        if (glm::dot(n, outward) >= 0)
+                            skirt.indices.insert(skirt.indices.end(), {base, base + 1, base + 2,
+                                                                       base, base + 2, base + 3});
+                        else
+                            skirt.indices.insert(skirt.indices.end(), {base, base + 2, base + 1,
+                                                                       base, base + 3, base + 2});
                     }
                 };
                 std::vector<std::uint32_t> south, north, west, east;
-                for (int a = 0; a < w; ++a) south.push_back(std::uint32_t(a)), north.push_back(std::uint32_t((h - 1) * w + a));
-                for (int b = 0; b < h; ++b) west.push_back(std::uint32_t(b * w)), east.push_back(std::uint32_t(b * w + w - 1));
+                for (int a = 0; a < w; ++a)
+                    south.push_back(std::uint32_t(a)),
+                        north.push_back(std::uint32_t((h - 1) * w + a));
+                for (int b = 0; b < h; ++b)
+                    west.push_back(std::uint32_t(b * w)),
+                        east.push_back(std::uint32_t(b * w + w - 1));
                 strip(south, {0, -1, 0});
                 strip(north, {0, 1, 0});
                 strip(west, {-1, 0, 0});
@@ -80,9 +101,11 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid& g, std::uint32_t terrainId,
                 t.x = std::uint32_t(tx);
                 t.y = std::uint32_t(ty);
                 float zmin = 1e30f, zmax = -1e30f;
-                for (const auto& p : m.positions) zmin = std::min(zmin, p.z), zmax = std::max(zmax, p.z);
-                t.boundsM = {float(g.x0 + i0 * g.spacingM), float(g.y0 + j0 * g.spacingM), zmin - depth,
-                             float(g.x0 + i1 * g.spacingM), float(g.y0 + j1 * g.spacingM), zmax};
+                for (const auto &p : m.positions)
+                    zmin = std::min(zmin, p.z), zmax = std::max(zmax, p.z);
+                t.boundsM = {
+                    float(g.x0 + i0 * g.spacingM), float(g.y0 + j0 * g.spacingM), zmin - depth,
+                    float(g.x0 + i1 * g.spacingM), float(g.y0 + j1 * g.spacingM), zmax};
                 t.triangleCount = tris;
                 out.entries.push_back(t);
                 out.blobs.push_back(std::move(*blob));
@@ -92,11 +115,12 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid& g, std::uint32_t terrainId,
     return added;
 }
 
-void drapeOnTerrain(Scene& sc, const TerrainGrid& g) {
+void drapeOnTerrain(Scene &sc, const TerrainGrid &g) {
     std::map<std::uint32_t, float> ground;
-    for (auto& f : sc.features) {
-        if (f.kind == pack::FeatureKind::Road || f.kind == pack::FeatureKind::Water || f.kind == pack::FeatureKind::Green ||
-            f.kind == pack::FeatureKind::Wood || f.kind == pack::FeatureKind::Terrain)
+    for (auto &f : sc.features) {
+        if (f.kind == pack::FeatureKind::Road || f.kind == pack::FeatureKind::Water ||
+            f.kind == pack::FeatureKind::Green || f.kind == pack::FeatureKind::Wood ||
+            f.kind == pack::FeatureKind::Terrain)
             continue;
         // The lowest ground under the footprint's bounds: nothing floats (a hillside building
         // is sunk into the slope rather than hanging over it).
@@ -108,17 +132,21 @@ void drapeOnTerrain(Scene& sc, const TerrainGrid& g) {
         ground[f.id] = lo;
         f.baseM = lo;
     }
-    for (auto& loa : sc.items)
-        for (ItemMesh& m : loa) {
+    for (auto &loa : sc.items)
+        for (ItemMesh &m : loa) {
             auto it = ground.find(m.featureId);
-            for (auto& p : m.positions) p.z += it != ground.end() ? it->second : g.sample(p.x, p.y);
+            for (auto &p : m.positions)
+                p.z += it != ground.end() ? it->second : g.sample(p.x, p.y);
             m.boundsM[2] = 1e30f, m.boundsM[5] = -1e30f;
-            for (const auto& p : m.positions) m.boundsM[2] = std::min(m.boundsM[2], p.z), m.boundsM[5] = std::max(m.boundsM[5], p.z);
+            for (const auto &p : m.positions)
+                m.boundsM[2] = std::min(m.boundsM[2], p.z),
+                m.boundsM[5] = std::max(m.boundsM[5], p.z);
         }
-    for (auto& f : sc.features)
+    for (auto &f : sc.features)
         if (!ground.count(f.id)) {
             // Draped features: their ground is the terrain at their centre.
-            f.baseM = g.sample(0.5 * (f.boundsM[0] + f.boundsM[2]), 0.5 * (f.boundsM[1] + f.boundsM[3]));
+            f.baseM =
+                g.sample(0.5 * (f.boundsM[0] + f.boundsM[2]), 0.5 * (f.boundsM[1] + f.boundsM[3]));
         }
 }
 

@@ -8,7 +8,8 @@
 
 namespace loamap::prep {
 
-inline constexpr int kTerrainTileCells = pack::kTerrainTileCells; ///< cells per tile side at every LOD
+inline constexpr int kTerrainTileCells =
+    pack::kTerrainTileCells; ///< cells per tile side at every LOD
 
 /**
  * Appends terrain tiles (loa = kTerrainLoa, level = LOD, 0 = coarsest) to `out`: each tile
@@ -16,12 +17,12 @@ inline constexpr int kTerrainTileCells = pack::kTerrainTileCells; ///< cells per
  * grid, and skirts (vertical strips 2 cells deep at the border, feature `skirtId`) so LODs
  * meet without visible cracks. Returns the number of tiles added.
  */
-Result<std::uint32_t> tileTerrain(const TerrainGrid& grid, std::uint32_t terrainId, std::uint32_t skirtId,
-                                  const Settings& settings, TileSet& out);
+Result<std::uint32_t> tileTerrain(const TerrainGrid &grid, std::uint32_t terrainId,
+                                  std::uint32_t skirtId, const Settings &settings, TileSet &out);
 
 /** Moves every item onto the terrain: buildings, blocks and landmarks by the lowest ground
  *  under their footprint, roads and areas vertex by vertex. Sets each feature's baseM to its
  *  ground height. */
-void drapeOnTerrain(Scene& scene, const TerrainGrid& grid);
+void drapeOnTerrain(Scene &scene, const TerrainGrid &grid);
 
 } // namespace loamap::prep

@@ -10,8 +10,9 @@
 
 namespace loamap::prep {
 
-Result<std::vector<std::uint8_t>> encodeGlb(const std::vector<const ItemMesh*>& items, int quantizationBits,
-                                            std::uint32_t& triangleCount, std::string_view codec) {
+Result<std::vector<std::uint8_t>> encodeGlb(const std::vector<const ItemMesh *> &items,
+                                            int quantizationBits, std::uint32_t &triangleCount,
+                                            std::string_view codec) {
     auto encoder = meshEncoder(codec);
     if (!encoder) return tl::unexpected(encoder.error());
     auto mesh = (*encoder)->encode(mergeItems(items), quantizationBits);
@@ -30,20 +31,22 @@ struct Node {
 
 } // namespace
 
-Result<void> tileLoa(const std::vector<ItemMesh>& items, std::uint32_t loa, const std::array<double, 4>& boundsM,
-                     const Settings& s, TileSet& out) {
+Result<void> tileLoa(const std::vector<ItemMesh> &items, std::uint32_t loa,
+                     const std::array<double, 4> &boundsM, const Settings &s, TileSet &out) {
     // Quadtree by item centre: each item lives in exactly one leaf (no splitting of meshes),
     // so a tile's bounds are the union of its items' bounds.
     std::vector<Node> leaves;
     std::vector<Node> stack;
     Node root{0, 0, 0, boundsM, {}};
-    for (std::uint32_t i = 0; i < items.size(); ++i) root.items.push_back(i);
+    for (std::uint32_t i = 0; i < items.size(); ++i)
+        root.items.push_back(i);
     stack.push_back(std::move(root));
     while (!stack.empty()) {
         Node n = std::move(stack.back());
         stack.pop_back();
         std::size_t tris = 0;
-        for (auto i : n.items) tris += items[i].indices.size() / 3;
+        for (auto i : n.items)
+            tris += items[i].indices.size() / 3;
         if (tris <= s.maxTileTriangles || n.items.size() <= 1 || n.level >= 12) {
             if (!n.items.empty()) leaves.push_back(std::move(n));
             continue;
@@ -52,17 +55,21 @@ Result<void> tileLoa(const std::vector<ItemMesh>& items, std::uint32_t loa, cons
         Node kids[4];
         for (int q = 0; q < 4; ++q) {
             const int qx = q & 1, qy = q >> 1;
-            kids[q] = Node{n.level + 1, n.x * 2 + qx, n.y * 2 + qy,
-                           {qx ? mx : n.b[0], qy ? my : n.b[1], qx ? n.b[2] : mx, qy ? n.b[3] : my}, {}};
+            kids[q] = Node{n.level + 1,
+                           n.x * 2 + qx,
+                           n.y * 2 + qy,
+                           {qx ? mx : n.b[0], qy ? my : n.b[1], qx ? n.b[2] : mx, qy ? n.b[3] : my},
+                           {}};
         }
         for (auto i : n.items) {
-            const auto& ib = items[i].boundsM;
+            const auto &ib = items[i].boundsM;
             const double cx = 0.5 * (ib[0] + ib[3]), cy = 0.5 * (ib[1] + ib[4]);
             kids[(cx >= mx ? 1 : 0) | (cy >= my ? 2 : 0)].items.push_back(i);
         }
-        for (int q = 3; q >= 0; --q) stack.push_back(std::move(kids[q]));
+        for (int q = 3; q >= 0; --q)
+            stack.push_back(std::move(kids[q]));
     }
-    std::sort(leaves.begin(), leaves.end(), [](const Node& a, const Node& b) {
+    std::sort(leaves.begin(), leaves.end(), [](const Node &a, const Node &b) {
         return std::tie(a.level, a.y, a.x) < std::tie(b.level, b.y, b.x);
     });
     // Encode tiles on both cores; results stay in leaf order (deterministic).
@@ -72,14 +79,15 @@ Result<void> tileLoa(const std::vector<ItemMesh>& items, std::uint32_t loa, cons
     };
     std::vector<Encoded> encoded(leaves.size());
     parallelFor(leaves.size(), resolveThreads(s.threads), [&](std::size_t k) {
-        std::vector<const ItemMesh*> ptrs;
-        for (auto i : leaves[k].items) ptrs.push_back(&items[i]);
+        std::vector<const ItemMesh *> ptrs;
+        for (auto i : leaves[k].items)
+            ptrs.push_back(&items[i]);
         encoded[k].blob = encodeGlb(ptrs, s.quantizationBits, encoded[k].tris, s.codec);
     });
     for (std::size_t k = 0; k < leaves.size(); ++k) {
-        Encoded& e = encoded[k];
+        Encoded &e = encoded[k];
         if (!e.blob) return tl::unexpected(e.blob.error());
-        const Node& n = leaves[k];
+        const Node &n = leaves[k];
         pack::TileEntry t;
         t.loa = loa;
         t.level = n.level;

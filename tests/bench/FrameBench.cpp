@@ -3,20 +3,19 @@
 // object. Reports, never asserts.
 #include "FrameBench.h"
 
+#include "codec/TileCodec.h"
 #include "common/Headless.h"
 #include "common/ViewArgs.h"
 
 #include <loamap/Isocontours.h>
 #include <loamap/MapRenderer.h>
-#include "codec/TileCodec.h"
 
 #include <GLES3/gl3.h>
-
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <sys/resource.h>
 
 namespace loamap::bench {
 
@@ -27,8 +26,9 @@ double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(
 
 } // namespace
 
-Result<int> runFrameBench(const tools::Args& args) {
-    if (args.positionals().size() != 1) return fail(ErrorCode::InvalidArgument, "expected one pack");
+Result<int> runFrameBench(const tools::Args &args) {
+    if (args.positionals().size() != 1)
+        return fail(ErrorCode::InvalidArgument, "expected one pack");
     auto reader = pack::PackReader::open(args.positionals()[0]);
     if (!reader) return tl::unexpected(reader.error());
     auto pack = std::make_shared<const pack::PackReader>(std::move(*reader));
@@ -49,7 +49,7 @@ Result<int> runFrameBench(const tools::Args& args) {
     // Step tessellation throughput over every terrain tile (output triangles per second).
     double tessTrisPerS = 0.0;
     if (pack->manifest().terrain.present) {
-        const auto& tr = pack->manifest().terrain;
+        const auto &tr = pack->manifest().terrain;
         const Isovalues iso = isovaluesForLevels(tr.minM, tr.maxM, view->options.terrain.levels);
         std::size_t outTris = 0;
         double ms = 0.0;
@@ -59,7 +59,8 @@ Result<int> runFrameBench(const tools::Args& args) {
             auto mesh = blob ? decodeTile(*blob) : Result<TileMesh>(tl::unexpected(blob.error()));
             if (!mesh) continue;
             const auto s0 = Clock::now();
-            const SteppedMesh m = tessellateSteps(mesh->positions, mesh->indices, iso, 2, mesh->normals);
+            const SteppedMesh m =
+                tessellateSteps(mesh->positions, mesh->indices, iso, 2, mesh->normals);
             ms += std::chrono::duration<double, std::milli>(Clock::now() - s0).count();
             outTris += m.indices.size() / 3;
         }
@@ -91,22 +92,28 @@ Result<int> runFrameBench(const tools::Args& args) {
     std::vector<double> sorted = times;
     std::sort(sorted.begin(), sorted.end());
     const double median = sorted[sorted.size() / 2];
-    const double p95 = sorted[std::min(sorted.size() - 1, std::size_t(0.95 * double(sorted.size())))];
+    const double p95 =
+        sorted[std::min(sorted.size() - 1, std::size_t(0.95 * double(sorted.size())))];
     struct rusage ru {};
     getrusage(RUSAGE_SELF, &ru);
-    std::printf("{\"pack\": \"%s\", \"width\": %d, \"height\": %d, \"frames\": %d, \"renderer\": \"%s\",\n"
-                " \"frame_ms_median\": %.3f, \"frame_ms_p95\": %.3f, \"first_frame_ms\": %.3f,\n"
-                " \"first_frame_complete\": %s, \"tiles_decoded_per_s\": %.1f, \"peak_rss_mb\": %.1f,\n"
-                " \"draw_calls\": %u, \"triangles\": %llu, \"gpu_mb\": %.2f, \"landmarks\": %s, \"active_landmarks\": %u,\n"
-                " \"terrain\": \"%s\", \"terrain_levels\": %d, \"terrain_triangles\": %llu, \"tessellation_tris_per_s\": %.0f,\n"
-                " \"tessellation_ms_first_frame\": %.2f}\n",
-                pack->path().c_str(), view->width, view->height, *frames, headless->context.rendererString().c_str(),
-                median, p95, firstFrameMs, first.complete ? "true" : "false",
-                decodeMs > 0 ? 1000.0 * double(decoded) / decodeMs : 0.0, double(ru.ru_maxrss) / 1024.0, last.drawCalls,
-                static_cast<unsigned long long>(last.triangles), double(last.gpuBytes) / (1 << 20),
-                view->options.landmarks.enabled ? "true" : "false", last.activeLandmarks,
-                view->options.terrain.mode == TerrainMode::Stepped ? "stepped" : "smooth", view->options.terrain.levels,
-                static_cast<unsigned long long>(last.terrainTriangles), tessTrisPerS, first.tessellationMs);
+    std::printf(
+        "{\"pack\": \"%s\", \"width\": %d, \"height\": %d, \"frames\": %d, \"renderer\": \"%s\",\n"
+        " \"frame_ms_median\": %.3f, \"frame_ms_p95\": %.3f, \"first_frame_ms\": %.3f,\n"
+        " \"first_frame_complete\": %s, \"tiles_decoded_per_s\": %.1f, \"peak_rss_mb\": %.1f,\n"
+        " \"draw_calls\": %u, \"triangles\": %llu, \"gpu_mb\": %.2f, \"landmarks\": %s, "
+        "\"active_landmarks\": %u,\n"
+        " \"terrain\": \"%s\", \"terrain_levels\": %d, \"terrain_triangles\": %llu, "
+        "\"tessellation_tris_per_s\": %.0f,\n"
+        " \"tessellation_ms_first_frame\": %.2f}\n",
+        pack->path().c_str(), view->width, view->height, *frames,
+        headless->context.rendererString().c_str(), median, p95, firstFrameMs,
+        first.complete ? "true" : "false", decodeMs > 0 ? 1000.0 * double(decoded) / decodeMs : 0.0,
+        double(ru.ru_maxrss) / 1024.0, last.drawCalls,
+        static_cast<unsigned long long>(last.triangles), double(last.gpuBytes) / (1 << 20),
+        view->options.landmarks.enabled ? "true" : "false", last.activeLandmarks,
+        view->options.terrain.mode == TerrainMode::Stepped ? "stepped" : "smooth",
+        view->options.terrain.levels, static_cast<unsigned long long>(last.terrainTriangles),
+        tessTrisPerS, first.tessellationMs);
     return 0;
 }
 

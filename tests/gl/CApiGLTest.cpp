@@ -15,9 +15,9 @@ TEST(CApiGLTest, HeaderCompilesAsC) { EXPECT_EQ(loamap_c_header_check(), 0); }
 
 TEST(CApiGLTest, OpenRenderPickDestroy) {
     constexpr int W = 128, H = 96;
-    loamap::tools::Headless* h = loamap::test::sharedHeadless(W, H);
+    loamap::tools::Headless *h = loamap::test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
-    loamap_pack* pack = nullptr;
+    loamap_pack *pack = nullptr;
     EXPECT_EQ(loamap_pack_open("/nonexistent.loapack", &pack), LOAMAP_ERROR_IO);
     EXPECT_EQ(pack, nullptr);
     EXPECT_NE(std::string(loamap_last_error()).find("/nonexistent.loapack"), std::string::npos);
@@ -28,7 +28,7 @@ TEST(CApiGLTest, OpenRenderPickDestroy) {
     ASSERT_EQ(loamap_pack_info(pack, &loas, &lat, &lon), LOAMAP_OK);
     EXPECT_GE(loas, 4u);
     EXPECT_NEAR(lat, 43.74, 0.05);
-    loamap_renderer* r = nullptr;
+    loamap_renderer *r = nullptr;
     ASSERT_EQ(loamap_renderer_create(pack, &r), LOAMAP_OK) << loamap_last_error();
     loamap_pack_destroy(pack); // the renderer keeps what it needs
 
@@ -39,7 +39,8 @@ TEST(CApiGLTest, OpenRenderPickDestroy) {
     int complete = 0;
     for (int i = 0; i < 5000 && !complete; ++i) {
         ASSERT_EQ(loamap_render(r, W, H, &complete), LOAMAP_OK);
-        if (!complete) std::this_thread::sleep_for(std::chrono::milliseconds(1)); // tiles decode on a worker
+        if (!complete)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1)); // tiles decode on a worker
     }
     EXPECT_EQ(complete, 1);
     uint32_t id = 12345;
@@ -60,7 +61,8 @@ TEST(CApiGLTest, OpenRenderPickDestroy) {
     id = 0;
     ASSERT_EQ(loamap_pick(r, W / 2, H / 2, W, H, &id), LOAMAP_OK);
     EXPECT_NE(id, 0u);
-    EXPECT_EQ(loamap_set_camera_geodetic(r, 95.0, lon, 500.0, 90.0, 0.0), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_set_camera_geodetic(r, 95.0, lon, 500.0, 90.0, 0.0),
+              LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(loamap_render(nullptr, W, H, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
     loamap_renderer_destroy(r);
 }

@@ -3,9 +3,8 @@
 
 #include <loamap/platform/EglContext.h>
 
-#include <gtest/gtest.h>
-
 #include <GLES3/gl3.h>
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 
@@ -14,7 +13,7 @@ using namespace loamap;
 class EglContextGLTest : public test::GlTest {};
 
 TEST_F(EglContextGLTest, CreatesEs3ContextAndReadsBackClearColor) {
-    tools::Headless* h = target(8, 4);
+    tools::Headless *h = target(8, 4);
     EXPECT_GE(h->context.glesMajor(), 3);
     std::printf("EGL platform %s, %s, %s\n", platform::eglPlatformName(h->context.platform()),
                 h->context.versionString().c_str(), h->context.rendererString().c_str());
@@ -44,7 +43,7 @@ TEST_F(EglContextGLTest, RejectsUnknownPlatformNameClearly) {
 }
 
 TEST_F(EglContextGLTest, RejectsBadTargetSize) {
-    tools::Headless* h = target(8, 8);
+    tools::Headless *h = target(8, 8);
     auto r = h->context.resizeTarget(0, 10);
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error().code, ErrorCode::InvalidArgument);

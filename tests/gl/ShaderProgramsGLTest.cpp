@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: MIT
 // Every embedded program compiles and links on the driver at hand (Mesa in CI), and a broken
 // shader reports the compiler's message with the program's name.
+#include "gl/Draw.h"
 #include "gl/Interface.h"
 #include "gl/Objects.h"
-#include "gl/Draw.h"
 #include "gl/UniformBlocks.h"
-
-#include <cstddef>
 #include "render/RenderHarness.h"
 
 #include <loamap/shaders/all.h>
 
 #include <gtest/gtest.h>
+
+#include <cstddef>
 
 using namespace loamap;
 
@@ -19,12 +19,12 @@ class ShaderProgramsGLTest : public test::GlTest {};
 
 namespace {
 using shaders::ProgramSource;
-constexpr auto& kPrograms = shaders::kAllPrograms;
+constexpr auto &kPrograms = shaders::kAllPrograms;
 } // namespace
 
 TEST_F(ShaderProgramsGLTest, AllProgramsCompileAndLink) {
     target(4, 4);
-    for (const ProgramSource& p : kPrograms) {
+    for (const ProgramSource &p : kPrograms) {
         EXPECT_TRUE(p.vertex.starts_with("#version 300 es\n")) << p.name;
         EXPECT_TRUE(p.fragment.starts_with("#version 300 es\n")) << p.name;
         auto program = gl::Program::build(p.name, p.vertex, p.fragment);
@@ -46,7 +46,7 @@ TEST_F(ShaderProgramsGLTest, MeshProgramHasExpectedUniformsAndAttributes) {
 
 TEST_F(ShaderProgramsGLTest, BrokenShaderReportsCompilerLog) {
     target(4, 4);
-    const char* broken = "#version 300 es\nprecision mediump float;\nout vec4 o;\n"
+    const char *broken = "#version 300 es\nprecision mediump float;\nout vec4 o;\n"
                          "void main() { o = vec4(undeclared_thing); }\n";
     auto program = gl::Program::build("broken_on_purpose", shaders::mesh::kVertex, broken);
     ASSERT_FALSE(program);
@@ -62,8 +62,8 @@ TEST_F(ShaderProgramsGLTest, BrokenShaderReportsCompilerLog) {
 TEST_F(ShaderProgramsGLTest, UniformBlockOffsetsMatchTheCppMirrors) {
     target(4, 4);
     struct Member {
-        const char* block;
-        const char* name;
+        const char *block;
+        const char *name;
         std::size_t offset;
     };
     const Member members[] = {
@@ -84,11 +84,11 @@ TEST_F(ShaderProgramsGLTest, UniformBlockOffsetsMatchTheCppMirrors) {
         {"LandmarkBlock", "u_lmParams", offsetof(gl::LandmarkBlock, params)},
     };
     int checked = 0;
-    for (const ProgramSource& p : kPrograms) {
+    for (const ProgramSource &p : kPrograms) {
         auto program = gl::Program::build(p.name, p.vertex, p.fragment);
         ASSERT_TRUE(program) << program.error().describe();
         EXPECT_TRUE(gl::UniformBlocks::attach(*program)) << p.name;
-        for (const Member& m : members) {
+        for (const Member &m : members) {
             if (program->uniformBlock(m.block) == GL_INVALID_INDEX) continue;
             const GLint offset = program->uniformOffset(m.name);
             if (offset < 0) continue; // member not active in this program

@@ -18,12 +18,12 @@ constexpr int kWidth = 320;
 constexpr int kHeight = 240;
 
 // The box is reddish (200,120,90); ground and sky are not, under any light in the scene.
-bool isBoxPixel(const std::uint8_t* p) { return int(p[0]) - int(p[1]) > 30; }
+bool isBoxPixel(const std::uint8_t *p) { return int(p[0]) - int(p[1]) > 30; }
 
 } // namespace
 
 TEST_F(BoxRenderGLTest, MatchesGoldenAndProjectedTopEdge) {
-    tools::Headless* h = target(kWidth, kHeight);
+    tools::Headless *h = target(kWidth, kHeight);
     h->renderer->addMesh(scenes::boxOnGround());
     // Heading 0 looks north, so the box's far top edge is parallel to the image rows.
     const Camera camera = Camera::lookAt(glm::dvec3(0.0), 120.0, 30.0, 0.0);
@@ -54,15 +54,17 @@ TEST_F(BoxRenderGLTest, MatchesGoldenAndProjectedTopEdge) {
     // Golden: llvmpipe is deterministic for one Mesa build; the tolerance absorbs rounding
     // differences between CPU SIMD paths (seen: +-2 on shaded faces) and a few edge pixels
     // whose coverage flips.
-    EXPECT_TRUE(test::matchesGolden("box_on_ground", img, {.perChannel = 3, .maxDifferingPixels = 40}));
+    EXPECT_TRUE(
+        test::matchesGolden("box_on_ground", img, {.perChannel = 3, .maxDifferingPixels = 40}));
 }
 
 TEST_F(BoxRenderGLTest, GoldenComparisonCatchesAChange) {
     // The harness must fail when the picture changes: move the box and compare to the same
     // golden. (Skipped while regenerating goldens.)
-    if (const char* u = std::getenv("UPDATE_GOLDEN"); u && std::string(u) == "1") GTEST_SKIP();
-    tools::Headless* h = target(kWidth, kHeight);
+    if (const char *u = std::getenv("UPDATE_GOLDEN"); u && std::string(u) == "1") GTEST_SKIP();
+    tools::Headless *h = target(kWidth, kHeight);
     h->renderer->addMesh(scenes::boxOnGround(), glm::dvec3(15.0, 0.0, 0.0));
     tools::Image img = h->renderFrame(Camera::lookAt(glm::dvec3(0.0), 120.0, 30.0, 0.0));
-    EXPECT_FALSE(test::matchesGolden("box_on_ground", img, {.perChannel = 3, .maxDifferingPixels = 40}));
+    EXPECT_FALSE(
+        test::matchesGolden("box_on_ground", img, {.perChannel = 3, .maxDifferingPixels = 40}));
 }

@@ -18,12 +18,11 @@ using test::kInf;
 
 namespace {
 
-
-
 // Rows in column x showing `id`.
-int rowsOf(const std::vector<std::uint8_t>& ids, int w, int h, int x, std::uint32_t id) {
+int rowsOf(const std::vector<std::uint8_t> &ids, int w, int h, int x, std::uint32_t id) {
     int n = 0;
-    for (int y = 0; y < h; ++y) n += idAt(ids, w, x, y) == id ? 1 : 0;
+    for (int y = 0; y < h; ++y)
+        n += idAt(ids, w, x, y) == id ? 1 : 0;
     return n;
 }
 
@@ -38,14 +37,14 @@ TEST_F(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrink
     tower.tagClass = 1; // district: d_end 5 km
     d.buildings = {tower, test::rectBuilding(2, 1495, 495, 1505, 505, 40)};
     auto pack = test::packFrom(d);
-    const auto& m = pack->manifest();
+    const auto &m = pack->manifest();
     ASSERT_EQ(m.landmarks.size(), 1u);
-    const pack::Landmark& lm = m.landmarks[0];
+    const pack::Landmark &lm = m.landmarks[0];
     // d_start: 40 m is 48 px on a 1080 px, 45 deg view at 40*1080/(2 tan(22.5) 48) m.
     EXPECT_NEAR(lm.dStartM, 40.0 * 1080.0 / (2.0 * std::tan(glm::radians(22.5)) * 48.0), 0.5);
     EXPECT_EQ(lm.dEndM, 5000.0f);
     std::uint32_t ordinaryId = 0;
-    for (const auto& f : m.features)
+    for (const auto &f : m.features)
         if (f.kind == pack::FeatureKind::Building) ordinaryId = f.id;
     ASSERT_NE(ordinaryId, 0u);
 
@@ -53,7 +52,8 @@ TEST_F(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrink
     constexpr int W = 48, H = 2000;
     target(W, H);
     MapOptions o;
-    o.loa.rangeOverrides = {{0, 0, kInf, kInf}, {kInf, kInf, kInf, kInf}}; // buildings at every distance
+    o.loa.rangeOverrides = {{0, 0, kInf, kInf},
+                            {kInf, kInf, kInf, kInf}}; // buildings at every distance
     o.landmarks.maxScale = 10.0f;
     auto map = MapRenderer::create(pack, o);
     ASSERT_TRUE(map);
@@ -71,7 +71,8 @@ TEST_F(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrink
         EXPECT_NEAR(landmarkRows[i], landmarkRows[0], 0.03 * landmarkRows[0]);
         // Ordinary: shrinks as 1/d (5 %: it is only ~30 px at the far end, so +-1 px of
         // rasterisation is already 3 %).
-        EXPECT_NEAR(ordinaryRows[i] * distances[i], ordinaryRows[0] * distances[0], 0.05 * ordinaryRows[0] * distances[0]);
+        EXPECT_NEAR(ordinaryRows[i] * distances[i], ordinaryRows[0] * distances[0],
+                    0.05 * ordinaryRows[0] * distances[0]);
     }
     EXPECT_NEAR(landmarkRows[0], 48.0 * H / 1080.0, 0.05 * 48.0 * H / 1080.0); // the legible size
 }
@@ -86,8 +87,16 @@ TEST_F(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
     tower.tagClass = 1;
     d.buildings.push_back(tower);
     std::int64_t id = 2;
-    for (auto [dx, dy] : {std::pair{18.0, 0.0}, {-18.0, 0.0}, {0.0, 18.0}, {0.0, -18.0}, {13.0, 13.0}, {-13.0, 13.0}, {13.0, -13.0}, {-13.0, -13.0}})
-        d.buildings.push_back(test::rectBuilding(id++, 198 + dx, 198 + dy, 202 + dx, 202 + dy, 300));
+    for (auto [dx, dy] : {std::pair{18.0, 0.0},
+                          {-18.0, 0.0},
+                          {0.0, 18.0},
+                          {0.0, -18.0},
+                          {13.0, 13.0},
+                          {-13.0, 13.0},
+                          {13.0, -13.0},
+                          {-13.0, -13.0}})
+        d.buildings.push_back(
+            test::rectBuilding(id++, 198 + dx, 198 + dy, 202 + dx, 202 + dy, 300));
     prep::Settings s;
     s.landmarkK = 100.0; // only the tagged tower is a landmark
     auto pack = test::packFrom(d, s);
@@ -107,7 +116,7 @@ TEST_F(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
         (*map)->setCamera(cam);
         const auto ids = (*map)->renderIds(W, H);
         ASSERT_EQ((*map)->activeLandmarks().size(), 1u);
-        const LandmarkState& l = (*map)->activeLandmarks()[0];
+        const LandmarkState &l = (*map)->activeLandmarks()[0];
         EXPECT_GT(l.scale, 1.5f);
         // The scaled roof (40 s m up, half-width 10 s m about the displaced centre), shrunk by
         // 5 % so edge pixels whose coverage is a matter of rasterisation stay out.
@@ -128,7 +137,7 @@ TEST_F(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
 
 TEST_F(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = target(W, H);
+    tools::Headless *h = target(W, H);
     MapOptions o;
     o.landmarks.maxLandmarks = 64;
     o.landmarks.maxOffsetStep = 0.1f;
@@ -139,17 +148,19 @@ TEST_F(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
     for (int frame = 0; frame < 80; ++frame) {
         // Zoom out from 300 m to 3 km while turning: scales and zones change every frame.
         const double dist = 300.0 * std::pow(10.0, frame / 79.0);
-        (*map)->setCamera(Camera::lookAt(glm::dvec3(-200.0 + 5.0 * frame, 0.0, 0.0), dist, 50.0, 2.0 * frame));
+        (*map)->setCamera(
+            Camera::lookAt(glm::dvec3(-200.0 + 5.0 * frame, 0.0, 0.0), dist, 50.0, 2.0 * frame));
         h->context.bindTarget();
         (*map)->render(W, H);
         std::map<std::uint32_t, LandmarkState> now;
-        for (const LandmarkState& l : (*map)->activeLandmarks()) {
+        for (const LandmarkState &l : (*map)->activeLandmarks()) {
             now[l.featureId] = l;
             displaced += glm::length(l.offsetM) > 0.01f ? 1 : 0;
             auto it = previous.find(l.featureId);
             if (it == previous.end()) continue;
             ++compared;
-            EXPECT_LE(glm::length(l.offsetM - it->second.offsetM), o.landmarks.maxOffsetStep * l.scale * l.radiusM + 1e-3f)
+            EXPECT_LE(glm::length(l.offsetM - it->second.offsetM),
+                      o.landmarks.maxOffsetStep * l.scale * l.radiusM + 1e-3f)
                 << "landmark " << l.featureId << " frame " << frame;
         }
         previous = std::move(now);
@@ -162,7 +173,7 @@ TEST_F(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
 // moves its landmarks exactly as one that does not (and they do move, so this can fail).
 TEST_F(LandmarkGLTest, PickingDoesNotAdvanceTheLandmarkFrame) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = target(W, H);
+    tools::Headless *h = target(W, H);
     MapOptions o;
     o.landmarks.maxLandmarks = 64;
     o.landmarks.dStartOverrideM = 100.0f; // many enhanced landmarks: repulsion moves them
@@ -172,25 +183,29 @@ TEST_F(LandmarkGLTest, PickingDoesNotAdvanceTheLandmarkFrame) {
     std::size_t moved = 0;
     std::vector<LandmarkState> before;
     for (int frame = 0; frame < 12; ++frame) {
-        const Camera cam = Camera::lookAt(glm::dvec3(-100.0 + 10.0 * frame, 0.0, 0.0), 1500.0, 50.0, 3.0 * frame);
-        for (auto* m : {&*picked, &*plain}) {
+        const Camera cam =
+            Camera::lookAt(glm::dvec3(-100.0 + 10.0 * frame, 0.0, 0.0), 1500.0, 50.0, 3.0 * frame);
+        for (auto *m : {&*picked, &*plain}) {
             (*m)->setCamera(cam);
             h->context.bindTarget();
             (*m)->render(W, H);
         }
         const auto afterRender = (*picked)->activeLandmarks();
-        for (int i = 0; i < 3; ++i) (*picked)->pick(W / 2 + i, H / 2, W, H);
-        const auto& a = (*picked)->activeLandmarks();
-        const auto& b = (*plain)->activeLandmarks();
+        for (int i = 0; i < 3; ++i)
+            (*picked)->pick(W / 2 + i, H / 2, W, H);
+        const auto &a = (*picked)->activeLandmarks();
+        const auto &b = (*plain)->activeLandmarks();
         ASSERT_EQ(a.size(), b.size()) << "frame " << frame;
         ASSERT_EQ(a.size(), afterRender.size());
         for (std::size_t k = 0; k < a.size(); ++k) {
             EXPECT_EQ(a[k].featureId, b[k].featureId);
-            EXPECT_EQ(a[k].offsetM, b[k].offsetM) << "frame " << frame << " landmark " << a[k].featureId;
+            EXPECT_EQ(a[k].offsetM, b[k].offsetM)
+                << "frame " << frame << " landmark " << a[k].featureId;
             EXPECT_EQ(a[k].offsetM, afterRender[k].offsetM) << "pick changed the shown state";
         }
         if (before.size() == b.size())
-            for (std::size_t k = 0; k < b.size(); ++k) moved += b[k].offsetM != before[k].offsetM ? 1 : 0;
+            for (std::size_t k = 0; k < b.size(); ++k)
+                moved += b[k].offsetM != before[k].offsetM ? 1 : 0;
         before = b;
     }
     EXPECT_GT(moved, 0u) << "the landmarks should repel each other, or this test cannot fail";

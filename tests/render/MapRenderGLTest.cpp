@@ -3,7 +3,6 @@
 // small synthetic packs with known answers.
 #include "RenderHarness.h"
 #include "TestPacks.h"
-
 #include "pipeline.h"
 
 #include <loamap/MapRenderer.h>
@@ -11,12 +10,12 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstring>
-#include <thread>
 #include <limits>
 #include <map>
+#include <thread>
 
 using namespace loamap;
 
@@ -28,7 +27,6 @@ using test::monacoWith;
 using test::packFrom;
 
 namespace {
-
 
 // One 40 x 40 m, 30 m building in the middle of a 200 m square without roads: LOA0 is the
 // building, LOA1 (the whole area) a 200 m block of the same mean height.
@@ -42,10 +40,9 @@ std::shared_ptr<const pack::PackReader> squarePack() {
     return packFrom(std::move(d), s);
 }
 
-
-const pack::Feature* feature(const pack::Manifest& m, std::uint32_t id) {
+const pack::Feature *feature(const pack::Manifest &m, std::uint32_t id) {
     auto it = std::lower_bound(m.features.begin(), m.features.end(), id,
-                               [](const pack::Feature& f, std::uint32_t v) { return f.id < v; });
+                               [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
     return it != m.features.end() && it->id == id ? &*it : nullptr;
 }
 
@@ -67,7 +64,7 @@ TEST_F(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
     o.landmarks.enabled = false; // blocks clipped around enhanced landmarks would skew the vote
     auto map = MapRenderer::create(monaco(), o);
     ASSERT_TRUE(map) << map.error().describe();
-    const auto& m = (*map)->manifest();
+    const auto &m = (*map)->manifest();
     for (std::uint32_t loa : {0u, 2u, 3u}) {
         const auto r = (*map)->loaRange(loa);
         const double d = 0.5 * (r[1] + r[2]); // middle of the full range
@@ -77,12 +74,16 @@ TEST_F(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
         std::map<int, int> votes;
         for (int y = H * 2 / 5; y < H * 3 / 5; ++y)
             for (int x = W * 2 / 5; x < W * 3 / 5; ++x)
-                if (const pack::Feature* f = feature(m, idAt(ids, W, x, y)))
-                    if (f->kind == pack::FeatureKind::Building || f->kind == pack::FeatureKind::Block) votes[f->loa]++;
+                if (const pack::Feature *f = feature(m, idAt(ids, W, x, y)))
+                    if (f->kind == pack::FeatureKind::Building ||
+                        f->kind == pack::FeatureKind::Block)
+                        votes[f->loa]++;
         ASSERT_FALSE(votes.empty()) << "no buildings or blocks near the centre at LOA" << loa;
-        auto best = std::max_element(votes.begin(), votes.end(), [](auto a, auto b) { return a.second < b.second; });
+        auto best = std::max_element(votes.begin(), votes.end(),
+                                     [](auto a, auto b) { return a.second < b.second; });
         EXPECT_EQ(best->first, int(loa)) << "distance " << d;
-        for (const auto& [l, n] : votes) EXPECT_TRUE(l == int(loa) || l == int(loa) + 1 || l + 1 == int(loa)) << l;
+        for (const auto &[l, n] : votes)
+            EXPECT_TRUE(l == int(loa) || l == int(loa) + 1 || l + 1 == int(loa)) << l;
     }
 }
 
@@ -96,7 +97,8 @@ TEST_F(MapRenderGLTest, VerticalMovementPutsTheBlockTopAtThePredictedRow) {
     const double D = 700.0; // camera to the block's centre, which is the look-at point
     for (float c : {0.25f, 0.5f, 0.8f}) {
         // LOA1 rises over [D - 200c, D + 200(1-c)]: contribution exactly c at D.
-        o.loa.rangeOverrides = {{kInf, kInf, kInf, kInf}, {float(D - 200.0 * c), float(D + 200.0 * (1 - c)), kInf, kInf}};
+        o.loa.rangeOverrides = {{kInf, kInf, kInf, kInf},
+                                {float(D - 200.0 * c), float(D + 200.0 * (1 - c)), kInf, kInf}};
         auto map = MapRenderer::create(pack, o);
         ASSERT_TRUE(map);
         const Camera cam = Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), D, 30.0, 0.0);
@@ -114,7 +116,7 @@ TEST_F(MapRenderGLTest, VerticalMovementPutsTheBlockTopAtThePredictedRow) {
 
 TEST_F(MapRenderGLTest, AlphaBlendingMixesTwoLoasInTheOverlap) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = target(W, H);
+    tools::Headless *h = target(W, H);
     auto pack = squarePack();
     const double D = 600.0;
     const Camera cam = Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), D, 60.0, 0.0);
@@ -131,18 +133,20 @@ TEST_F(MapRenderGLTest, AlphaBlendingMixesTwoLoasInTheOverlap) {
     const auto onlyBlock = renderWith({{kInf, kInf, kInf, kInf}, {0, 0, kInf, kInf}});
     const auto nothing = renderWith({{kInf, kInf, kInf, kInf}, {kInf, kInf, kInf, kInf}});
     // LOA0 falls and LOA1 rises over [D-100, D+100]: both at 0.5 for objects at distance D.
-    const auto mixed = renderWith({{0, 0, float(D - 100), float(D + 100)}, {float(D - 100), float(D + 100), kInf, kInf}});
+    const auto mixed = renderWith(
+        {{0, 0, float(D - 100), float(D + 100)}, {float(D - 100), float(D + 100), kInf, kInf}});
     // A pixel on the block's roof away from the LOA0 building: half block over background.
     const int x = W / 2 + 15, y = H / 2; // ~60 m east of the centre: roof, not the building
     const std::size_t i = (std::size_t(y) * W + x) * 4;
     ASSERT_NE(onlyBlock[i], nothing[i]) << "test pixel is not on the block";
     for (int ch = 0; ch < 3; ++ch)
-        EXPECT_NEAR(mixed[i + ch], 0.5 * (onlyBlock[i + ch] + nothing[i + ch]), 3.0) << "channel " << ch;
+        EXPECT_NEAR(mixed[i + ch], 0.5 * (onlyBlock[i + ch] + nothing[i + ch]), 3.0)
+            << "channel " << ch;
 }
 
 TEST_F(MapRenderGLTest, MemoryBudgetIsNeverExceeded) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = target(W, H);
+    tools::Headless *h = target(W, H);
     MapOptions o;
     o.streaming.gpuBudgetBytes = 1u << 20;
     o.streaming.cpuBudgetBytes = 1u << 20;
@@ -156,7 +160,8 @@ TEST_F(MapRenderGLTest, MemoryBudgetIsNeverExceeded) {
     for (int step = 0; step < 24; ++step) {
         // Fly over the city, in and out, so tiles come and go.
         const double d = 200.0 + 300.0 * (step % 6);
-        (*map)->setCamera(Camera::lookAt(glm::dvec3(-800.0 + 70.0 * step, -600.0 + 50.0 * step, 0.0), d, 50.0, 15.0 * step));
+        (*map)->setCamera(Camera::lookAt(
+            glm::dvec3(-800.0 + 70.0 * step, -600.0 + 50.0 * step, 0.0), d, 50.0, 15.0 * step));
         for (int f = 0; f < 5; ++f) {
             h->context.bindTarget();
             FrameStats st = (*map)->render(W, H);
@@ -184,19 +189,22 @@ TEST_F(MapRenderGLTest, BadTileIsReportedAndSkippedWhileTheRestRenders) {
         blobs.emplace_back(b->begin(), b->end());
     }
     auto bytes = *pack::serializePack(m, blobs);
-    const auto& last = m.tiles.size() - 1; // the LOA1 tile
+    const auto &last = m.tiles.size() - 1; // the LOA1 tile
     std::uint64_t blobsOffset = 0;
     std::memcpy(&blobsOffset, bytes.data() + 48, 8);
     std::uint64_t offset = 0;
-    for (std::size_t t = 0; t < last; ++t) offset += blobs[t].size();
+    for (std::size_t t = 0; t < last; ++t)
+        offset += blobs[t].size();
     bytes[blobsOffset + offset + 40] ^= 0xFF;
-    auto reader = std::make_shared<const pack::PackReader>(*pack::PackReader::fromBytes(bytes, "damaged.loapack"));
+    auto reader = std::make_shared<const pack::PackReader>(
+        *pack::PackReader::fromBytes(bytes, "damaged.loapack"));
     MapOptions o;
     o.loa.rangeOverrides = {{0, 0, kInf, kInf}, {0, 0, kInf, kInf}}; // both LOAs everywhere
     auto map = MapRenderer::create(reader, o);
     ASSERT_TRUE(map);
     std::vector<std::string> errors;
-    (*map)->setTileErrorCallback([&](std::uint32_t, const Error& e) { errors.push_back(e.describe()); });
+    (*map)->setTileErrorCallback(
+        [&](std::uint32_t, const Error &e) { errors.push_back(e.describe()); });
     (*map)->setCamera(Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), 300.0, 60.0, 0.0));
     const auto ids = (*map)->renderIds(W, H);
     ASSERT_EQ(errors.size(), 1u);
@@ -209,11 +217,13 @@ TEST_F(MapRenderGLTest, PickReturnsTheLandmarkUnderTheCursor) {
     target(W, H);
     auto map = MapRenderer::create(monaco());
     ASSERT_TRUE(map);
-    const auto& m = (*map)->manifest();
-    const pack::Landmark* tallest = &m.landmarks.front();
-    for (const auto& l : m.landmarks)
+    const auto &m = (*map)->manifest();
+    const pack::Landmark *tallest = &m.landmarks.front();
+    for (const auto &l : m.landmarks)
         if (l.heightM > tallest->heightM) tallest = &l;
-    (*map)->setCamera(Camera::lookAt(glm::dvec3(tallest->centroidM[0], tallest->centroidM[1], tallest->heightM * 0.5), 150.0, 20.0, 0.0));
+    (*map)->setCamera(Camera::lookAt(
+        glm::dvec3(tallest->centroidM[0], tallest->centroidM[1], tallest->heightM * 0.5), 150.0,
+        20.0, 0.0));
     const std::uint32_t id = (*map)->pick(W / 2, H / 2, W, H);
     EXPECT_EQ(id, tallest->featureId) << tallest->name;
     EXPECT_EQ((*map)->pick(W / 2, 0, W, H), 0u); // sky
@@ -222,7 +232,7 @@ TEST_F(MapRenderGLTest, PickReturnsTheLandmarkUnderTheCursor) {
 
 TEST_F(MapRenderGLTest, SamplePackMidViewMatchesGolden) {
     constexpr int W = 320, H = 240;
-    tools::Headless* h = target(W, H);
+    tools::Headless *h = target(W, H);
     auto map = MapRenderer::create(monaco());
     ASSERT_TRUE(map);
     (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 700.0, 45.0, 20.0));
@@ -233,12 +243,13 @@ TEST_F(MapRenderGLTest, SamplePackMidViewMatchesGolden) {
     tools::Image img{W, H, h->context.readRgba()};
     // Thin road ribbons and blended edges flip a few hundred pixels between CPU SIMD paths of
     // llvmpipe; the analytic LOA/row/blend tests above carry the precise checks.
-    EXPECT_TRUE(test::matchesGolden("monaco_mid", img, {.perChannel = 8, .maxDifferingPixels = 400}));
+    EXPECT_TRUE(
+        test::matchesGolden("monaco_mid", img, {.perChannel = 8, .maxDifferingPixels = 400}));
 }
 
 TEST_F(MapRenderGLTest, ColourByHeightTintsBlocks) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = target(W, H);
+    tools::Headless *h = target(W, H);
     auto pack = squarePack();
     auto roofPixel = [&](bool byHeight) {
         MapOptions o;
@@ -256,5 +267,7 @@ TEST_F(MapRenderGLTest, ColourByHeightTintsBlocks) {
     const glm::ivec3 flat = roofPixel(false), tinted = roofPixel(true);
     // Straight down on the 30 m roof: lit by the same light, the tint (3/8 of the way to the
     // dark end) changes the albedo, so the pixel differs clearly.
-    EXPECT_GT(std::abs(flat.r - tinted.r) + std::abs(flat.g - tinted.g) + std::abs(flat.b - tinted.b), 30);
+    EXPECT_GT(std::abs(flat.r - tinted.r) + std::abs(flat.g - tinted.g) +
+                  std::abs(flat.b - tinted.b),
+              30);
 }

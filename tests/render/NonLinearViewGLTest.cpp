@@ -3,7 +3,6 @@
 // culling and picking with bent bounds.
 #include "RenderHarness.h"
 #include "TestPacks.h"
-
 #include "gl/Draw.h"
 #include "gl/Feedback.h"
 #include "gl/Interface.h"
@@ -17,7 +16,6 @@
 
 #include <gtest/gtest.h>
 
-
 #include <limits>
 #include <random>
 
@@ -29,20 +27,19 @@ using test::kInf;
 
 namespace {
 
-
-
 struct Extent {
     int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1, pixels = 0;
     int width() const { return x1 - x0 + 1; }
     int height() const { return y1 - y0 + 1; }
 };
 
-Extent extentOf(const std::vector<std::uint8_t>& ids, int w, int h, std::uint32_t id) {
+Extent extentOf(const std::vector<std::uint8_t> &ids, int w, int h, std::uint32_t id) {
     Extent e;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             if (idAt(ids, w, x, y) == id) {
-                e.x0 = std::min(e.x0, x), e.x1 = std::max(e.x1, x), e.y0 = std::min(e.y0, y), e.y1 = std::max(e.y1, y);
+                e.x0 = std::min(e.x0, x), e.x1 = std::max(e.x1, x), e.y0 = std::min(e.y0, y),
+                e.y1 = std::max(e.y1, y);
                 ++e.pixels;
             }
     return e;
@@ -69,8 +66,8 @@ std::shared_ptr<const pack::PackReader> viewPack() {
     return test::packFrom(d, s);
 }
 
-std::uint32_t featureOfKind(const pack::Manifest& m, pack::FeatureKind k) {
-    for (const auto& f : m.features)
+std::uint32_t featureOfKind(const pack::Manifest &m, pack::FeatureKind k) {
+    for (const auto &f : m.features)
         if (f.kind == k) return f.id;
     return 0;
 }
@@ -87,8 +84,8 @@ MapOptions baseOptions(ViewMode view) {
 
 TEST_F(NonLinearViewGLTest, GlslBendAgreesWithCpp) {
     target(8, 8);
-    auto prog = gl::Program::build(shaders::bend_probe::kName, shaders::bend_probe::kVertex, shaders::bend_probe::kFragment,
-                                   {"v_bent", "v_bentNormal"});
+    auto prog = gl::Program::build(shaders::bend_probe::kName, shaders::bend_probe::kVertex,
+                                   shaders::bend_probe::kFragment, {"v_bent", "v_bentNormal"});
     ASSERT_TRUE(prog) << prog.error().describe();
     for (ViewMode mode : {ViewMode::BirdsEye, ViewMode::Pedestrian}) {
         const Camera cam = Camera::lookAt(glm::dvec3(30.0, 40.0, 0.0), 600.0, 25.0, 35.0);
@@ -98,8 +95,10 @@ TEST_F(NonLinearViewGLTest, GlslBendAgreesWithCpp) {
         std::vector<float> in; // position, normal
         const int n = 2000;
         for (int i = 0; i < n; ++i) {
-            const glm::vec3 nrm = glm::normalize(glm::vec3(xy(rng), xy(rng), std::abs(xy(rng)) + 1.0f));
-            for (float v : {xy(rng), xy(rng), z(rng), nrm.x, nrm.y, nrm.z}) in.push_back(v);
+            const glm::vec3 nrm =
+                glm::normalize(glm::vec3(xy(rng), xy(rng), std::abs(xy(rng)) + 1.0f));
+            for (float v : {xy(rng), xy(rng), z(rng), nrm.x, nrm.y, nrm.z})
+                in.push_back(v);
         }
         gl::Buffer src(GL_ARRAY_BUFFER);
         gl::VertexArray vao;
@@ -117,15 +116,20 @@ TEST_F(NonLinearViewGLTest, GlslBendAgreesWithCpp) {
         for (int i = 0; i < n; ++i) {
             const glm::dvec3 p(in[i * 6], in[i * 6 + 1], in[i * 6 + 2]);
             const glm::dvec3 want = bendPoint(b, p);
-            const glm::dvec3 wantN = bendNormal(b, p, glm::dvec3(in[i * 6 + 3], in[i * 6 + 4], in[i * 6 + 5]));
-            worst = std::max(worst, glm::distance(want, glm::dvec3(got[i * 6], got[i * 6 + 1], got[i * 6 + 2])));
-            worstNormal = std::max(worstNormal, glm::distance(wantN, glm::dvec3(got[i * 6 + 3], got[i * 6 + 4], got[i * 6 + 5])));
+            const glm::dvec3 wantN =
+                bendNormal(b, p, glm::dvec3(in[i * 6 + 3], in[i * 6 + 4], in[i * 6 + 5]));
+            worst = std::max(
+                worst, glm::distance(want, glm::dvec3(got[i * 6], got[i * 6 + 1], got[i * 6 + 2])));
+            worstNormal = std::max(
+                worstNormal,
+                glm::distance(wantN, glm::dvec3(got[i * 6 + 3], got[i * 6 + 4], got[i * 6 + 5])));
             bent += glm::distance(want, p) > 1.0 ? 1 : 0;
         }
         EXPECT_GT(bent, n / 4);
         // 1e-4 m is the bar; float32 at 1.5 km resolves 1.2e-4 m, so points this far
         // need a little more: the bound is 1e-4 m plus two float ulps of the coordinates.
-        EXPECT_LT(worst, 1e-4 + 2.0 * 1500.0 * 1.2e-7) << (mode == ViewMode::BirdsEye ? "bird's-eye" : "pedestrian");
+        EXPECT_LT(worst, 1e-4 + 2.0 * 1500.0 * 1.2e-7)
+            << (mode == ViewMode::BirdsEye ? "bird's-eye" : "pedestrian");
         EXPECT_LT(worstNormal, 1e-5);
     }
 }
@@ -148,7 +152,7 @@ TEST_F(NonLinearViewGLTest, BirdsEyeShowsTheFarTowerWhereTheMathSaysAndPicksIt) 
     ASSERT_TRUE(b.active());
     float s = 1.0f;
     glm::vec2 off(0.0f), c0(0.0f, 1000.0f);
-    for (const auto& l : (*map)->activeLandmarks())
+    for (const auto &l : (*map)->activeLandmarks())
         if (l.featureId == towerId) s = l.scale, off = l.offsetM, c0 = l.centreEnu;
     double top = 1e9;
     for (double dx : {-10.0, 10.0})
@@ -174,11 +178,13 @@ TEST_F(NonLinearViewGLTest, BentGeometryIsNotCulledAndPerspectiveDoesNotShowIt) 
     auto persp = MapRenderer::create(pack, baseOptions(ViewMode::Perspective));
     ASSERT_TRUE(persp);
     (*persp)->setCamera(cam);
-    EXPECT_EQ(extentOf((*persp)->renderIds(W, H), W, H, towerId).pixels, 0) << "above the top edge in perspective";
+    EXPECT_EQ(extentOf((*persp)->renderIds(W, H), W, H, towerId).pixels, 0)
+        << "above the top edge in perspective";
     auto bird = MapRenderer::create(pack, baseOptions(ViewMode::BirdsEye));
     ASSERT_TRUE(bird);
     (*bird)->setCamera(cam);
-    EXPECT_GT(extentOf((*bird)->renderIds(W, H), W, H, towerId).pixels, 50) << "bent into view, so not culled";
+    EXPECT_GT(extentOf((*bird)->renderIds(W, H), W, H, towerId).pixels, 50)
+        << "bent into view, so not culled";
 }
 
 TEST_F(NonLinearViewGLTest, PedestrianShowsTheFarAreaFromAbove) {
@@ -230,10 +236,14 @@ TEST_F(NonLinearViewGLTest, GlslLoaContributionAgreesWithCpp) {
                                    shaders::loa_probe::kFragment, {"v_contribution"});
     ASSERT_TRUE(prog) << prog.error().describe();
     ASSERT_TRUE(gl::UniformBlocks::attach(*prog));
-    const std::vector<loa::Range> ranges = {
-        {0, 0, 600, 900}, {600, 900, 1800, 2500}, {1800, 2500, 5000, 8000}, {100, 100, 100, 100}, {0, 0, kInf, kInf}};
+    const std::vector<loa::Range> ranges = {{0, 0, 600, 900},
+                                            {600, 900, 1800, 2500},
+                                            {1800, 2500, 5000, 8000},
+                                            {100, 100, 100, 100},
+                                            {0, 0, kInf, kInf}};
     gl::LoaBlock block{};
-    for (std::size_t k = 0; k < ranges.size(); ++k) std::copy(ranges[k].begin(), ranges[k].end(), block.range[k]);
+    for (std::size_t k = 0; k < ranges.size(); ++k)
+        std::copy(ranges[k].begin(), ranges[k].end(), block.range[k]);
     block.count = int(ranges.size());
     gl::UniformBlocks blocks;
     blocks.setLoa(block);
@@ -243,8 +253,10 @@ TEST_F(NonLinearViewGLTest, GlslLoaContributionAgreesWithCpp) {
     for (std::size_t k = 0; k < ranges.size(); ++k)
         for (float edge : ranges[k]) {
             if (std::isinf(edge)) edge = 1e6f;
-            std::uniform_real_distribution<float> near(std::max(0.0f, edge - 200.0f), edge + 200.0f);
-            for (int i = 0; i < 100; ++i) in.insert(in.end(), {near(rng), float(k), 0.0f});
+            std::uniform_real_distribution<float> near(std::max(0.0f, edge - 200.0f),
+                                                       edge + 200.0f);
+            for (int i = 0; i < 100; ++i)
+                in.insert(in.end(), {near(rng), float(k), 0.0f});
         }
     const int n = int(in.size() / 3);
     gl::Buffer src(GL_ARRAY_BUFFER);
@@ -256,7 +268,8 @@ TEST_F(NonLinearViewGLTest, GlslLoaContributionAgreesWithCpp) {
     double worst = 0.0;
     int partial = 0;
     for (int i = 0; i < n; ++i) {
-        const float want = loa::contribution(ranges[std::size_t(in[std::size_t(i) * 3 + 1])], in[std::size_t(i) * 3]);
+        const float want = loa::contribution(ranges[std::size_t(in[std::size_t(i) * 3 + 1])],
+                                             in[std::size_t(i) * 3]);
         worst = std::max(worst, double(std::abs(want - got[std::size_t(i)])));
         partial += want > 0.0f && want < 1.0f ? 1 : 0;
     }

@@ -11,13 +11,13 @@ namespace fs = std::filesystem;
 
 void GlTest::SetUp() { ASSERT_NE(sharedHeadless(64, 64), nullptr) << "no GL context"; }
 
-tools::Headless* GlTest::target(int width, int height) {
-    tools::Headless* h = sharedHeadless(width, height);
+tools::Headless *GlTest::target(int width, int height) {
+    tools::Headless *h = sharedHeadless(width, height);
     return h ? h : sharedHeadless(64, 64);
 }
 
-tools::Headless* sharedHeadless(int width, int height) {
-    static tools::Headless* headless = [] () -> tools::Headless* {
+tools::Headless *sharedHeadless(int width, int height) {
+    static tools::Headless *headless = []() -> tools::Headless * {
         auto h = tools::Headless::create(64, 64);
         if (!h) {
             ADD_FAILURE() << "no headless GL ES 3 context: " << h.error().describe();
@@ -47,14 +47,14 @@ fs::path outputDir() {
 
 } // namespace
 
-void saveOutput(const std::string& name, const tools::Image& image) {
+void saveOutput(const std::string &name, const tools::Image &image) {
     (void)tools::writePng((outputDir() / (name + ".png")).string(), image);
 }
 
-::testing::AssertionResult matchesGolden(const std::string& name, const tools::Image& actual,
+::testing::AssertionResult matchesGolden(const std::string &name, const tools::Image &actual,
                                          GoldenTolerance tolerance) {
     const fs::path golden = fs::path(LOAMAP_GOLDEN_DIR) / (name + ".png");
-    const char* update = std::getenv("UPDATE_GOLDEN");
+    const char *update = std::getenv("UPDATE_GOLDEN");
     if (update && std::string(update) == "1") {
         if (auto w = tools::writePng(golden.string(), actual); !w)
             return ::testing::AssertionFailure() << w.error().describe();
@@ -80,18 +80,21 @@ void saveOutput(const std::string& name, const tools::Image& image) {
     int worst = 0;
     for (int y = 0; y < actual.height; ++y) {
         for (int x = 0; x < actual.width; ++x) {
-            const std::uint8_t* a = actual.pixel(x, y);
-            const std::uint8_t* e = expected->pixel(x, y);
+            const std::uint8_t *a = actual.pixel(x, y);
+            const std::uint8_t *e = expected->pixel(x, y);
             int d = 0;
-            for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(a[c]) - int(e[c])));
+            for (int c = 0; c < 4; ++c)
+                d = std::max(d, std::abs(int(a[c]) - int(e[c])));
             worst = std::max(worst, d);
-            std::uint8_t* out = diff.rgba.data() + (static_cast<std::size_t>(y) * actual.width + x) * 4;
+            std::uint8_t *out =
+                diff.rgba.data() + (static_cast<std::size_t>(y) * actual.width + x) * 4;
             if (d > tolerance.perChannel) {
                 ++differing;
                 out[0] = 255, out[1] = 0, out[2] = 0, out[3] = 255;
             } else {
                 // Faded copy of the actual image, so the red marks have context.
-                for (int c = 0; c < 3; ++c) out[c] = static_cast<std::uint8_t>(128 + a[c] / 2);
+                for (int c = 0; c < 3; ++c)
+                    out[c] = static_cast<std::uint8_t>(128 + a[c] / 2);
                 out[3] = 255;
             }
         }
@@ -102,8 +105,8 @@ void saveOutput(const std::string& name, const tools::Image& image) {
         (void)tools::writePng(diffPath.string(), diff);
         return ::testing::AssertionFailure()
                << name << ": " << differing << " pixels differ by more than "
-               << tolerance.perChannel << " (allowed " << tolerance.maxDifferingPixels
-               << ", worst " << worst << "); see " << actualPath << " and " << diffPath;
+               << tolerance.perChannel << " (allowed " << tolerance.maxDifferingPixels << ", worst "
+               << worst << "); see " << actualPath << " and " << diffPath;
     }
     return ::testing::AssertionSuccess();
 }

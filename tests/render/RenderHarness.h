@@ -15,7 +15,7 @@ namespace loamap::test {
  * tearing EGL down from a static destructor races Mesa's own atexit handlers).
  * Fails the calling test when no context can be made.
  */
-tools::Headless* sharedHeadless(int width, int height);
+tools::Headless *sharedHeadless(int width, int height);
 
 /**
  * Base fixture of every GL test: SetUp fails the test (and skips its body) when no headless
@@ -23,9 +23,9 @@ tools::Headless* sharedHeadless(int width, int height);
  * null once SetUp passed; a failed resize is reported as a failure).
  */
 class GlTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override;
-    tools::Headless* target(int width, int height);
+    tools::Headless *target(int width, int height);
 };
 
 struct GoldenTolerance {
@@ -40,10 +40,10 @@ struct GoldenTolerance {
  * golden is (re)written instead and the check passes. On failure writes
  * <build>/test-output/<name>.actual.png and <name>.diff.png (differing pixels in red).
  */
-::testing::AssertionResult matchesGolden(const std::string& name, const tools::Image& actual,
+::testing::AssertionResult matchesGolden(const std::string &name, const tools::Image &actual,
                                          GoldenTolerance tolerance);
 
 /** Writes `image` to <build>/test-output/<name>.png (for looking at, not compared). */
-void saveOutput(const std::string& name, const tools::Image& image);
+void saveOutput(const std::string &name, const tools::Image &image);
 
 } // namespace loamap::test

@@ -3,7 +3,6 @@
 // golden per style.
 #include "RenderHarness.h"
 #include "TestPacks.h"
-
 #include "io/DemReader.h"
 
 #include <loamap/MapRenderer.h>
@@ -18,7 +17,7 @@ class TerrainGLTest : public test::GlTest {};
 namespace {
 
 // Montserrat (SRTM3 N41E001), 8 x 6 km at 60 m: hilly, no city.
-const std::shared_ptr<const pack::PackReader>& montserrat() {
+const std::shared_ptr<const pack::PackReader> &montserrat() {
     static std::shared_ptr<const pack::PackReader> p = [] {
         prep::SourceData d;
         d.originLatDeg = 41.60;
@@ -30,13 +29,15 @@ const std::shared_ptr<const pack::PackReader>& montserrat() {
         auto built = prep::buildPackWithTerrain(d, s, {});
         EXPECT_TRUE(built) << built.error().describe();
         auto bytes = pack::serializePack(built->manifest, built->blobs);
-        return std::make_shared<const pack::PackReader>(*pack::PackReader::fromBytes(*bytes, "montserrat"));
+        return std::make_shared<const pack::PackReader>(
+            *pack::PackReader::fromBytes(*bytes, "montserrat"));
     }();
     return p;
 }
 
 // Renders the Montserrat pack in colour and reads it back.
-std::vector<std::uint8_t> renderTerrain(tools::Headless* h, const MapOptions& o, const Camera& cam, int w, int height) {
+std::vector<std::uint8_t> renderTerrain(tools::Headless *h, const MapOptions &o, const Camera &cam,
+                                        int w, int height) {
     auto map = MapRenderer::create(montserrat(), o);
     EXPECT_TRUE(map);
     (*map)->setCamera(cam);
@@ -59,8 +60,9 @@ MapOptions stepped(int levels, TerrainStyle style) {
 TEST_F(TerrainGLTest, SteppedTopViewHasNoHolesAtAnyLevelCount) {
     constexpr int W = 200, H = 160;
     target(W, H);
-    const Camera top = Camera::lookAt(glm::dvec3(0.0), 9000.0, 90.0, 0.0); // the whole terrain in view
-    const auto& b = montserrat()->manifest().terrain.boundsM;
+    const Camera top =
+        Camera::lookAt(glm::dvec3(0.0), 9000.0, 90.0, 0.0); // the whole terrain in view
+    const auto &b = montserrat()->manifest().terrain.boundsM;
     for (int levels : {10, 50, 150}) {
         auto map = MapRenderer::create(montserrat(), stepped(levels, TerrainStyle::Tinted));
         ASSERT_TRUE(map);
@@ -77,7 +79,7 @@ TEST_F(TerrainGLTest, SteppedTopViewHasNoHolesAtAnyLevelCount) {
         for (int y = int(std::min(a.y, c.y)) + 2; y < int(std::max(a.y, c.y)) - 1; ++y)
             for (int x = int(std::min(a.x, c.x)) + 2; x < int(std::max(a.x, c.x)) - 1; ++x) {
                 ++inside;
-                const std::uint8_t* p = ids.data() + (std::size_t(y) * W + x) * 4;
+                const std::uint8_t *p = ids.data() + (std::size_t(y) * W + x) * 4;
                 if ((p[0] | p[1] | p[2]) == 0) ++background;
             }
         EXPECT_GT(inside, 8000) << levels;
@@ -87,19 +89,23 @@ TEST_F(TerrainGLTest, SteppedTopViewHasNoHolesAtAnyLevelCount) {
 
 TEST_F(TerrainGLTest, GammaZeroMatchesTheSmoothRender) {
     constexpr int W = 200, H = 150;
-    tools::Headless* h = target(W, H);
+    tools::Headless *h = target(W, H);
     const Camera cam = Camera::lookAt(glm::dvec3(0.0), 6000.0, 40.0, 30.0);
-    auto render = [&](const MapOptions& o) { return tools::Image{W, H, renderTerrain(h, o, cam, W, H)}; };
+    auto render = [&](const MapOptions &o) {
+        return tools::Image{W, H, renderTerrain(h, o, cam, W, H)};
+    };
     MapOptions smooth;
     smooth.terrain.style = TerrainStyle::Hypsometric;
     MapOptions g0 = stepped(20, TerrainStyle::Hypsometric);
     g0.terrain.gamma = 0.0;
-    const tools::Image a = render(smooth), b = render(g0), c = render(stepped(20, TerrainStyle::Hypsometric));
+    const tools::Image a = render(smooth), b = render(g0),
+                       c = render(stepped(20, TerrainStyle::Hypsometric));
     int differ = 0, differStepped = 0;
     for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
         int d = 0, e = 0;
-        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a.rgba[i + k]) - int(b.rgba[i + k]))),
-                                    e = std::max(e, std::abs(int(a.rgba[i + k]) - int(c.rgba[i + k])));
+        for (int k = 0; k < 3; ++k)
+            d = std::max(d, std::abs(int(a.rgba[i + k]) - int(b.rgba[i + k]))),
+            e = std::max(e, std::abs(int(a.rgba[i + k]) - int(c.rgba[i + k])));
         differ += d > 4 ? 1 : 0;
         differStepped += e > 4 ? 1 : 0;
     }
@@ -111,12 +117,14 @@ TEST_F(TerrainGLTest, GammaZeroMatchesTheSmoothRender) {
 
 TEST_F(TerrainGLTest, GoldenPerStyle) {
     constexpr int W = 240, H = 180;
-    tools::Headless* h = target(W, H);
+    tools::Headless *h = target(W, H);
     const Camera cam = Camera::lookAt(glm::dvec3(0.0), 6500.0, 45.0, 20.0);
-    const std::pair<const char*, TerrainStyle> styles[] = {
-        {"terrain_shaded", TerrainStyle::Shaded}, {"terrain_hypsometric", TerrainStyle::Hypsometric},
-        {"terrain_tinted", TerrainStyle::Tinted}, {"terrain_tanaka", TerrainStyle::Tanaka}};
-    for (const auto& [name, style] : styles) {
+    const std::pair<const char *, TerrainStyle> styles[] = {
+        {"terrain_shaded", TerrainStyle::Shaded},
+        {"terrain_hypsometric", TerrainStyle::Hypsometric},
+        {"terrain_tinted", TerrainStyle::Tinted},
+        {"terrain_tanaka", TerrainStyle::Tanaka}};
+    for (const auto &[name, style] : styles) {
         auto map = MapRenderer::create(montserrat(), stepped(15, style));
         ASSERT_TRUE(map);
         (*map)->setCamera(cam);
@@ -125,16 +133,17 @@ TEST_F(TerrainGLTest, GoldenPerStyle) {
         EXPECT_GT(st.terrainTriangles, 0u);
         tools::Image img{W, H, h->context.readRgba()};
         // Walls a pixel wide at grazing angles flip between SIMD paths of llvmpipe.
-        EXPECT_TRUE(test::matchesGolden(name, img, {.perChannel = 6, .maxDifferingPixels = 250})) << name;
+        EXPECT_TRUE(test::matchesGolden(name, img, {.perChannel = 6, .maxDifferingPixels = 250}))
+            << name;
     }
 }
 
 TEST_F(TerrainGLTest, LensAndDistanceGamma) {
     constexpr int W = 160, H = 120;
-    tools::Headless* h = target(W, H);
+    tools::Headless *h = target(W, H);
     // With a lens around the summit, pixels there change with the lens, far ones do not.
     const Camera top = Camera::lookAt(glm::dvec3(0.0), 7000.0, 90.0, 0.0);
-    auto render = [&](const MapOptions& o) { return renderTerrain(h, o, top, W, H); };
+    auto render = [&](const MapOptions &o) { return renderTerrain(h, o, top, W, H); };
     MapOptions smooth = stepped(20, TerrainStyle::Tinted);
     smooth.terrain.gamma = 0.0;
     MapOptions lens = stepped(20, TerrainStyle::Tinted);
@@ -147,8 +156,10 @@ TEST_F(TerrainGLTest, LensAndDistanceGamma) {
         int d = 0;
         for (int dy = -3; dy <= 3; ++dy)
             for (int dx = -3; dx <= 3; ++dx) {
-                const std::size_t i = (std::size_t(int(p.y) + dy) * W + std::size_t(int(p.x) + dx)) * 4;
-                for (int k = 0; k < 3; ++k) d += std::abs(int(a[i + k]) - int(b[i + k]));
+                const std::size_t i =
+                    (std::size_t(int(p.y) + dy) * W + std::size_t(int(p.x) + dx)) * 4;
+                for (int k = 0; k < 3; ++k)
+                    d += std::abs(int(a[i + k]) - int(b[i + k]));
             }
         return d;
     };
@@ -158,7 +169,7 @@ TEST_F(TerrainGLTest, LensAndDistanceGamma) {
     // Distance mode: smooth nearer than gammaNearM, stepped beyond gammaFarM. From the top view
     // the centre is at most 7000 m - min height away and the corner region at least
     // sqrt(r^2 + (7000 m - max height)^2), whatever the DEM.
-    const auto& t = montserrat()->manifest().terrain;
+    const auto &t = montserrat()->manifest().terrain;
     MapOptions byDistance = stepped(20, TerrainStyle::Tinted);
     byDistance.terrain.gammaMode = GammaMode::Distance;
     byDistance.terrain.gammaNearM = 7000.0 - t.minM + 1.0;
@@ -170,8 +181,10 @@ TEST_F(TerrainGLTest, LensAndDistanceGamma) {
         int d = 0;
         for (int dy = -3; dy <= 3; ++dy)
             for (int dx = -3; dx <= 3; ++dx) {
-                const std::size_t i = (std::size_t(int(p.y) + dy) * W + std::size_t(int(p.x) + dx)) * 4;
-                for (int k = 0; k < 3; ++k) d += std::abs(int(a[i + k]) - int(c[i + k]));
+                const std::size_t i =
+                    (std::size_t(int(p.y) + dy) * W + std::size_t(int(p.x) + dx)) * 4;
+                for (int k = 0; k < 3; ++k)
+                    d += std::abs(int(a[i + k]) - int(c[i + k]));
             }
         return d;
     };

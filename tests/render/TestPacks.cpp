@@ -24,12 +24,14 @@ std::shared_ptr<const pack::PackReader> monacoWith(std::uint32_t maxTileTriangle
     return packFrom(std::move(*d), s);
 }
 
-const std::shared_ptr<const pack::PackReader>& monaco() {
-    static std::shared_ptr<const pack::PackReader> p = monacoWith(prep::Settings{}.maxTileTriangles);
+const std::shared_ptr<const pack::PackReader> &monaco() {
+    static std::shared_ptr<const pack::PackReader> p =
+        monacoWith(prep::Settings{}.maxTileTriangles);
     return p;
 }
 
-prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1, double heightM) {
+prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1,
+                            double heightM) {
     prep::Building b;
     b.osmId = osmId;
     b.footprint.outer = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
@@ -39,8 +41,8 @@ prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1,
     return b;
 }
 
-std::uint32_t idAt(const std::vector<std::uint8_t>& ids, int w, int x, int y) {
-    const std::uint8_t* p = ids.data() + (std::size_t(y) * w + x) * 4;
+std::uint32_t idAt(const std::vector<std::uint8_t> &ids, int w, int x, int y) {
+    const std::uint8_t *p = ids.data() + (std::size_t(y) * w + x) * 4;
     return (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
 }
 

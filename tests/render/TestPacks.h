@@ -14,16 +14,18 @@
 namespace loamap::test {
 
 /** Runs the preprocessor on `data` and opens the result through the runtime reader. */
-std::shared_ptr<const pack::PackReader> packFrom(prep::SourceData data, prep::Settings settings = {});
+std::shared_ptr<const pack::PackReader> packFrom(prep::SourceData data,
+                                                 prep::Settings settings = {});
 /** Monaco (tests/data/osm/monaco-latest.osm.pbf) packed with `maxTileTriangles`. */
 std::shared_ptr<const pack::PackReader> monacoWith(std::uint32_t maxTileTriangles);
 /** Monaco with default settings, built once per process. */
-const std::shared_ptr<const pack::PackReader>& monaco();
+const std::shared_ptr<const pack::PackReader> &monaco();
 /** A rectangular building with its derived fields filled. */
-prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1, double heightM);
+prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1,
+                            double heightM);
 
 /** The 24-bit feature id at pixel (x, y) of an id buffer (RGBA rows top-down, width w). */
-std::uint32_t idAt(const std::vector<std::uint8_t>& ids, int w, int x, int y);
+std::uint32_t idAt(const std::vector<std::uint8_t> &ids, int w, int x, int y);
 
 /** "No limit" in LOA range overrides. */
 inline constexpr float kInf = std::numeric_limits<float>::max();

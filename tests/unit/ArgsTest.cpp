@@ -7,10 +7,11 @@ using loamap::tools::Args;
 
 namespace {
 loamap::Result<Args> parse(std::vector<std::string> words) {
-    std::vector<char*> argv;
+    std::vector<char *> argv;
     static std::string prog = "prog";
     argv.push_back(prog.data());
-    for (auto& w : words) argv.push_back(w.data());
+    for (auto &w : words)
+        argv.push_back(w.data());
     return Args::parse(static_cast<int>(argv.size()), argv.data(), {"width", "look-at", "output"},
                        {"ids"});
 }

@@ -12,7 +12,7 @@
 #include <fstream>
 #include <random>
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size);
 
 TEST(FuzzReplayTest, MutatedPacksAndTilesNeverCrash) {
     using namespace loamap;
@@ -28,24 +28,31 @@ TEST(FuzzReplayTest, MutatedPacksAndTilesNeverCrash) {
     auto built = prep::buildPackFromData(d, prep::Settings{}, {});
     ASSERT_TRUE(built);
     const auto pack = *pack::serializePack(built->manifest, built->blobs);
-    const auto& tile = built->blobs.front();
+    const auto &tile = built->blobs.front();
     ASSERT_EQ(LLVMFuzzerTestOneInput(pack.data(), pack.size()), 0);
     // Seeds for the libFuzzer run in tools/test.sh.
     const std::string seeds = std::string(LOAMAP_TEST_OUTPUT_DIR) + "/fuzz-seeds";
     std::filesystem::create_directories(seeds);
-    std::ofstream(seeds + "/tiny.loapack", std::ios::binary).write(reinterpret_cast<const char*>(pack.data()), long(pack.size()));
-    std::ofstream(seeds + "/tile.glb", std::ios::binary).write(reinterpret_cast<const char*>(tile.data()), long(tile.size()));
+    std::ofstream(seeds + "/tiny.loapack", std::ios::binary)
+        .write(reinterpret_cast<const char *>(pack.data()), long(pack.size()));
+    std::ofstream(seeds + "/tile.glb", std::ios::binary)
+        .write(reinterpret_cast<const char *>(tile.data()), long(tile.size()));
     std::mt19937 rng(7);
-    for (const auto* seed : {&pack, &tile}) {
+    for (const auto *seed : {&pack, &tile}) {
         for (int i = 0; i < 1500; ++i) {
             std::vector<std::uint8_t> m = *seed;
             const int edits = 1 + int(rng() % 8);
             for (int e = 0; e < edits; ++e) {
                 const std::size_t at = rng() % m.size();
                 switch (rng() % 3) {
-                case 0: m[at] = std::uint8_t(rng()); break;
-                case 1: m.resize(at + 1); break;
-                default: m.insert(m.begin() + long(at), std::uint8_t(rng()));
+                case 0:
+                    m[at] = std::uint8_t(rng());
+                    break;
+                case 1:
+                    m.resize(at + 1);
+                    break;
+                default:
+                    m.insert(m.begin() + long(at), std::uint8_t(rng()));
                 }
                 if (m.empty()) m.push_back(0);
             }

@@ -2,10 +2,10 @@
 // Synthetic cities with known answers for the preprocessor stages.
 #include "cgal/Cgal.h"
 #include "clip.h"
+#include "codec/TileCodec.h"
 #include "model.h"
 #include "pipeline.h"
 
-#include "codec/TileCodec.h"
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>
 
@@ -49,7 +49,8 @@ SourceData grid() {
         r.styleClass = std::uint8_t(w);
         d.roads.push_back(r);
     };
-    for (double v : {0.0, 300.0}) road({v, -10}, {v, 310}, 4), road({-10, v}, {310, v}, 4);
+    for (double v : {0.0, 300.0})
+        road({v, -10}, {v, 310}, 4), road({-10, v}, {310, v}, 4);
     road({100, -10}, {100, 310}, 3), road({-10, 100}, {310, 100}, 3);
     road({200, -10}, {200, 310}, 1), road({-10, 200}, {310, 200}, 1);
     std::int64_t id = 1;
@@ -77,7 +78,7 @@ TEST(GeneralizeTest, GridGivesNineCellsAtLoa1) {
     const auto cells = computeCells(d, 1, settings());
     ASSERT_EQ(cells.size(), 9u);
     // Each cell is the 100 m block minus the half-widths of its bounding roads.
-    for (const Polygon& c : cells) {
+    for (const Polygon &c : cells) {
         EXPECT_GT(area(c), 75.0 * 75.0);
         EXPECT_LT(area(c), 95.0 * 95.0);
     }
@@ -85,8 +86,8 @@ TEST(GeneralizeTest, GridGivesNineCellsAtLoa1) {
 
 TEST(GeneralizeTest, DroppingMinorRoadsMergesCells) {
     const SourceData d = grid();
-    EXPECT_EQ(computeCells(d, 2, settings()).size(), 4u); // residential lines gone
-    EXPECT_EQ(computeCells(d, 4, settings()).size(), 1u); // only the frame
+    EXPECT_EQ(computeCells(d, 2, settings()).size(), 4u);              // residential lines gone
+    EXPECT_EQ(computeCells(d, 4, settings()).size(), 1u);              // only the frame
     EXPECT_EQ(computeCells(d, kMaxWeight + 1, settings()).size(), 1u); // the whole area
 }
 
@@ -113,8 +114,8 @@ TEST(GeneralizeTest, AreaWeightedMeanHeight) {
     d.buildings = {building(1, 10, 10, 10, 10), building(2, 40, 40, 10 * std::sqrt(3.0), 20)};
     const Generalization g = generalize(d, settings());
     ASSERT_FALSE(g.cellLoas.empty());
-    const Cell& c = g.cellLoas[0].cells.at(0);
-    EXPECT_NEAR(c.sumA, 400.0, 1e-6); // D
+    const Cell &c = g.cellLoas[0].cells.at(0);
+    EXPECT_NEAR(c.sumA, 400.0, 1e-6);                // D
     EXPECT_NEAR(c.sumHA, 100 * 10 + 300 * 20, 1e-6); // N
     EXPECT_NEAR(c.mean(), 17.5, 1e-9);
     EXPECT_NEAR(c.sigma(), std::sqrt(0.25 * 0.75) * 10.0, 1e-9);
@@ -124,21 +125,22 @@ TEST(GeneralizeTest, TallTowerBecomesLandmarkAndIsCutOut) {
     const SourceData d = grid();
     const Generalization g = generalize(d, settings());
     ASSERT_EQ(g.landmarks.size(), 1u);
-    const Building& tower = d.buildings[g.landmarks[0].building];
+    const Building &tower = d.buildings[g.landmarks[0].building];
     EXPECT_EQ(tower.osmId, 1000);
     // Removed from the aggregate: block (0,0) keeps the 10 m mean of its four buildings.
-    const LoaLevel& loa1 = g.cellLoas[0];
-    const Cell& c00 = loa1.cells.at(0);
+    const LoaLevel &loa1 = g.cellLoas[0];
+    const Cell &c00 = loa1.cells.at(0);
     EXPECT_NEAR(c00.mean(), 10.0, 1e-9);
     // Cut out: the block shape no longer covers the tower footprint.
     double covered = 0.0;
-    for (const Polygon& p : c00.shape) covered += clip::intersectionArea(p, tower.footprint);
+    for (const Polygon &p : c00.shape)
+        covered += clip::intersectionArea(p, tower.footprint);
     EXPECT_NEAR(covered, 0.0, 1e-6);
 }
 
 TEST(GeneralizeTest, EmptyCellIsNotFilled) {
     const Generalization g = generalize(grid(), settings());
-    const LoaLevel& loa1 = g.cellLoas[0];
+    const LoaLevel &loa1 = g.cellLoas[0];
     ASSERT_EQ(loa1.cells.size(), 9u);
     const auto cells = computeCells(grid(), 1, settings());
     auto cellAt = [&](glm::dvec2 p) {
@@ -159,10 +161,11 @@ TEST(GeneralizeTest, SparseCellBecomesClosingOfItsBuildings) {
     d.boundsM = {0, 0, 200, 200};
     d.buildings = {building(1, 20, 20, 10, 12), building(2, 35, 20, 10, 12)}; // 200 m2 in 40000 m2
     const Generalization g = generalize(d, s);
-    const Cell& c = g.cellLoas[0].cells.at(0);
+    const Cell &c = g.cellLoas[0].cells.at(0);
     EXPECT_TRUE(c.sparse);
     double a = 0.0;
-    for (const Polygon& p : c.shape) a += area(p);
+    for (const Polygon &p : c.shape)
+        a += area(p);
     // Closing bridges the 5 m gap (< 2r = 8 m): at most the 25 x 10 m hull, less the notches
     // that round joins leave at the gap's ends; far more than the two footprints (200 m2).
     EXPECT_GT(a, 230.0);
@@ -178,20 +181,26 @@ TEST(GeneralizeTest, LandmarkHierarchyVotingHandExample) {
     // neighbours include the centre, so only the centre is voted up; then it stands alone.
     SourceData d;
     d.boundsM = {0, 0, 400, 400};
-    d.buildings = {building(1, 0, 0, 10, 20), building(2, 300, 0, 10, 21), building(3, 0, 300, 10, 22),
-                   building(4, 300, 300, 10, 23), building(5, 150, 150, 10, 90)};
+    d.buildings = {building(1, 0, 0, 10, 20), building(2, 300, 0, 10, 21),
+                   building(3, 0, 300, 10, 22), building(4, 300, 300, 10, 23),
+                   building(5, 150, 150, 10, 90)};
     std::vector<LandmarkInfo> lms(5);
-    for (std::size_t i = 0; i < 5; ++i) lms[i].building = i, lms[i].weight = d.buildings[i].heightM;
+    for (std::size_t i = 0; i < 5; ++i)
+        lms[i].building = i, lms[i].weight = d.buildings[i].heightM;
     buildLandmarkHierarchy(d, lms, Settings{});
-    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(lms[i].level, 0u) << i;
+    for (std::size_t i = 0; i < 4; ++i)
+        EXPECT_EQ(lms[i].level, 0u) << i;
     EXPECT_EQ(lms[4].level, 1u);
     // Visibility: d_end from the weight class raised by the level, d_start < d_end.
     EXPECT_EQ(lms[0].dEndM, 2000.0);
     EXPECT_EQ(lms[4].dEndM, 5000.0);
-    for (const auto& l : lms) EXPECT_LT(l.dStartM, l.dEndM);
+    for (const auto &l : lms)
+        EXPECT_LT(l.dStartM, l.dEndM);
     // d_start: 90 m (taller than its 10 m footprint is wide) keeps 48 px on a 1080 px, 45 deg
     // view up to 90*1080/(2 tan(22.5) 48).
-    EXPECT_NEAR(lms[4].dStartM, std::min(90.0 * 1080.0 / (2.0 * std::tan(glm::radians(22.5)) * 48.0), 0.9 * 5000.0), 1e-6);
+    EXPECT_NEAR(lms[4].dStartM,
+                std::min(90.0 * 1080.0 / (2.0 * std::tan(glm::radians(22.5)) * 48.0), 0.9 * 5000.0),
+                1e-6);
 }
 
 TEST(GeneralizeTest, HeightParsing) {
@@ -212,7 +221,7 @@ TEST(GeneralizeTest, GridPackRoundTripsThroughTheRuntimeReader) {
     ASSERT_TRUE(bytes);
     auto reader = pack::PackReader::fromBytes(*bytes);
     ASSERT_TRUE(reader) << reader.error().describe();
-    const auto& m = reader->manifest();
+    const auto &m = reader->manifest();
     // LOA0 buildings, LOA1 (w>=1), LOA2 (w>=3), LOA3 (w>=4), whole area.
     ASSERT_EQ(m.loas.size(), 5u);
     EXPECT_EQ(m.loas[0].itemCount, 33u);
@@ -227,12 +236,14 @@ TEST(GeneralizeTest, GridPackRoundTripsThroughTheRuntimeReader) {
         ASSERT_TRUE(tile) << tile.error().message;
         triangles += tile->indices.size() / 3;
         std::set<std::uint32_t> ids;
-        for (const auto& f : m.features) ids.insert(f.id);
-        for (std::uint32_t id : tile->featureIds) ASSERT_TRUE(ids.count(id)) << id;
+        for (const auto &f : m.features)
+            ids.insert(f.id);
+        for (std::uint32_t id : tile->featureIds)
+            ASSERT_TRUE(ids.count(id)) << id;
     }
     EXPECT_GT(triangles, 0u);
     // Every LOA1 block generalizes to an LOA2 block.
-    for (const auto& f : m.features)
+    for (const auto &f : m.features)
         if (f.kind == pack::FeatureKind::Block && f.loa == 1) {
             EXPECT_NE(f.generalizesTo, 0u);
         }
@@ -253,8 +264,10 @@ TEST(GeneralizeTest, ArrangementFacesGiveTheSameCellsAsTheDirectDifference) {
         const auto ca = computeCells(d, w, a), cb = computeCells(d, w, b);
         ASSERT_EQ(ca.size(), cb.size()) << w;
         double areaA = 0, areaB = 0;
-        for (const auto& p : ca) areaA += area(p);
-        for (const auto& p : cb) areaB += area(p);
+        for (const auto &p : ca)
+            areaA += area(p);
+        for (const auto &p : cb)
+            areaB += area(p);
         EXPECT_NEAR(areaA, areaB, 1e-6 * areaB) << w;
     }
     EXPECT_EQ(computeCells(d, 1, settings()).size(), 9u); // the park is a hole, not a new cell
@@ -263,7 +276,8 @@ TEST(GeneralizeTest, ArrangementFacesGiveTheSameCellsAsTheDirectDifference) {
 // The CGAL door never lets a bad coordinate reach CGAL (its predicates trap on NaN: SIGFPE)
 // and names what it was working on; degenerate but finite input triangulates without a crash.
 TEST(CgalDoorTest, NonFiniteInputIsAnErrorNamingTheFeature) {
-    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN(),
+                 inf = std::numeric_limits<double>::infinity();
     Polygon p;
     p.outer = {{0, 0}, {nan, 0}, {1, 1}, {0, 1}};
     auto t = cgal::triangulate(p, "feature 7");
@@ -283,7 +297,9 @@ TEST(CgalDoorTest, NonFiniteInputIsAnErrorNamingTheFeature) {
     auto d = cgal::delaunayNeighbours({{0, 0}, {0, 0}, {0, 0}}, "same point");
     ASSERT_TRUE(d);
     EXPECT_EQ(d->size(), 3u);
-    auto collinear = cgal::delaunayNeighbours({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, "collinear landmarks");
+    auto collinear =
+        cgal::delaunayNeighbours({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, "collinear landmarks");
     ASSERT_TRUE(collinear);
-    EXPECT_EQ((*collinear)[1], (std::vector<std::uint32_t>{0, 2})); // a chain: each sees its neighbours
+    EXPECT_EQ((*collinear)[1],
+              (std::vector<std::uint32_t>{0, 2})); // a chain: each sees its neighbours
 }

@@ -14,7 +14,8 @@ TEST(GeodesyTest, RuntimeEnuMatchesGeographicLib) {
         for (double dlon : {-0.07, 0.0, 0.021, 0.07})
             for (double h : {0.0, 150.0, 2000.0}) {
                 const glm::dvec3 a = frame.toLocal(lon0 + dlon, lat0 + dlat, h);
-                const glm::dvec3 b = loamap::geodeticToEnu(lat0, lon0, 0.0, lat0 + dlat, lon0 + dlon, h);
+                const glm::dvec3 b =
+                    loamap::geodeticToEnu(lat0, lon0, 0.0, lat0 + dlat, lon0 + dlon, h);
                 EXPECT_NEAR(glm::distance(a, b), 0.0, 1e-3) << dlat << " " << dlon << " " << h;
             }
 }

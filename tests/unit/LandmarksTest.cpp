@@ -20,14 +20,18 @@ TEST(LandmarksTest, ScaleIsContinuousAcrossEveryBoundary) {
     for (float d = 0.5f; d < 7000.0f; d += 0.5f) {
         const float s = landmarkScale(d, kStart, kEnd, kEps);
         // Steepest part: the end blend, 1.5 (dEnd/dStart - 1) / (2 eps) per metre, times 0.5 m.
-        EXPECT_LT(std::abs(s - previous), 0.5f * 1.5f * (kEnd / kStart - 1.0f) / (2.0f * kEps) + 1e-5f) << d;
+        EXPECT_LT(std::abs(s - previous),
+                  0.5f * 1.5f * (kEnd / kStart - 1.0f) / (2.0f * kEps) + 1e-5f)
+            << d;
         previous = s;
     }
 }
 
 TEST(LandmarksTest, ScaleIsDOverDStartInsideAndOneOutside) {
-    for (float d : {kStart + kEps, 2000.0f, 3333.0f, kEnd - kEps - 1.0f}) EXPECT_FLOAT_EQ(landmarkScale(d, kStart, kEnd, kEps), d / kStart);
-    for (float d : {0.0f, 100.0f, kStart - kEps - 1.0f, kEnd + kEps + 1.0f, 1e6f}) EXPECT_EQ(landmarkScale(d, kStart, kEnd, kEps), 1.0f);
+    for (float d : {kStart + kEps, 2000.0f, 3333.0f, kEnd - kEps - 1.0f})
+        EXPECT_FLOAT_EQ(landmarkScale(d, kStart, kEnd, kEps), d / kStart);
+    for (float d : {0.0f, 100.0f, kStart - kEps - 1.0f, kEnd + kEps + 1.0f, 1e6f})
+        EXPECT_EQ(landmarkScale(d, kStart, kEnd, kEps), 1.0f);
 }
 
 TEST(LandmarksTest, ScaleIsMonotoneWhereExpected) {
@@ -58,13 +62,14 @@ TEST(LandmarksTest, BreathingStillGrowsWhenApproached) {
 
 TEST(LandmarksTest, DisplacementSeparatesOverlappingAndLeavesDistantAlone) {
     std::vector<LandmarkState> lms(3);
-    lms[0] = {1, {0.0f, 0.0f}, 10.0f, 3.0f, {0.0f, 0.0f}};   // big
-    lms[1] = {2, {30.0f, 0.0f}, 10.0f, 1.5f, {0.0f, 0.0f}};  // overlaps: needs 2*(30+15) = 90 m
+    lms[0] = {1, {0.0f, 0.0f}, 10.0f, 3.0f, {0.0f, 0.0f}};    // big
+    lms[1] = {2, {30.0f, 0.0f}, 10.0f, 1.5f, {0.0f, 0.0f}};   // overlaps: needs 2*(30+15) = 90 m
     lms[2] = {3, {5000.0f, 0.0f}, 10.0f, 2.0f, {0.0f, 0.0f}}; // far away
     DisplacementSettings s;
     s.maxIterations = 200;
     resolveDisplacement(lms, s);
-    const float dist = glm::length((lms[1].centreEnu + lms[1].offsetM) - (lms[0].centreEnu + lms[0].offsetM));
+    const float dist =
+        glm::length((lms[1].centreEnu + lms[1].offsetM) - (lms[0].centreEnu + lms[0].offsetM));
     EXPECT_GE(dist, 90.0f - 0.5f);
     // Along the line between them, the larger-scaled one moving less (weights 1.5/4.5, 3/4.5).
     EXPECT_LT(lms[0].offsetM.x, 0.0f);
@@ -79,9 +84,11 @@ TEST(LandmarksTest, DisplacementChangeIsRateLimited) {
     DisplacementSettings s;
     s.maxStepM = 2.0f;
     resolveDisplacement(lms, s);
-    for (const auto& l : lms) EXPECT_LE(glm::length(l.offsetM), 2.0f + 1e-4f);
+    for (const auto &l : lms)
+        EXPECT_LE(glm::length(l.offsetM), 2.0f + 1e-4f);
     // Coincident centres still separate (a fixed direction instead of NaN).
-    for (const auto& l : lms) EXPECT_TRUE(std::isfinite(l.offsetM.x));
+    for (const auto &l : lms)
+        EXPECT_TRUE(std::isfinite(l.offsetM.x));
 }
 
 TEST(LandmarksTest, SqueezeMapsTheZoneOntoItselfContinuously) {

@@ -22,10 +22,11 @@ TEST(NonLinearViewTest, CurveIsC1AtBothJoints) {
     const Bend b = testBend(-1.0);
     for (double joint : {b.s0M, b.s0M + b.radiusM * b.angleRad}) {
         const double h = 1e-4;
-        const glm::dvec2 l = bendCurve(b, joint - h).c, m = bendCurve(b, joint).c, r = bendCurve(b, joint + h).c;
-        EXPECT_LT(glm::length(r - l), 2.0 * h * 1.0001) << joint;            // C0
+        const glm::dvec2 l = bendCurve(b, joint - h).c, m = bendCurve(b, joint).c,
+                         r = bendCurve(b, joint + h).c;
+        EXPECT_LT(glm::length(r - l), 2.0 * h * 1.0001) << joint; // C0
         const glm::dvec2 tl = (m - l) / h, tr = (r - m) / h;
-        EXPECT_LT(glm::length(tr - tl), 1e-3) << joint;                       // C1
+        EXPECT_LT(glm::length(tr - tl), 1e-3) << joint; // C1
         EXPECT_LT(glm::length(bendCurve(b, joint - h).n - bendCurve(b, joint + h).n), 1e-3);
     }
 }
@@ -61,8 +62,8 @@ TEST(NonLinearViewTest, SigmaFlipsTheBendAndHeightFollowsTheNormal) {
 
 TEST(NonLinearViewTest, BehindTheCameraAndInTheFocusSectionNothingMoves) {
     const Bend b = testBend(1.0);
-    for (glm::dvec3 p : {b.originEnu - b.forwardEnu * 50.0 + glm::dvec3(0, 0, 20), b.originEnu + b.forwardEnu * 299.0,
-                         b.originEnu + b.rightEnu() * 400.0})
+    for (glm::dvec3 p : {b.originEnu - b.forwardEnu * 50.0 + glm::dvec3(0, 0, 20),
+                         b.originEnu + b.forwardEnu * 299.0, b.originEnu + b.rightEnu() * 400.0})
         EXPECT_EQ(bendPoint(b, p), p);
 }
 

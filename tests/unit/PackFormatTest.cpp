@@ -60,7 +60,7 @@ ErrorCode rejectCode(std::vector<std::uint8_t> bytes) {
 }
 
 // Recomputes the header CRC after a deliberate header edit.
-void fixHeaderCrc(std::vector<std::uint8_t>& p) {
+void fixHeaderCrc(std::vector<std::uint8_t> &p) {
     const std::uint32_t c = crc32(p.data(), kHeaderCrcOffset);
     std::memcpy(p.data() + kHeaderCrcOffset, &c, 4);
 }
@@ -81,13 +81,15 @@ TEST(PackFormatTest, Crc32MatchesKnownValue) {
 TEST(PackFormatTest, GoldenHeaderBytes) {
     const auto p = tinyPack();
     ASSERT_GE(p.size(), kHeaderSize);
-    const std::uint8_t expected[16] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', 0, 3, 0, 0, 0, 64, 0, 0, 0};
+    const std::uint8_t expected[16] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', 0,
+                                       3,   0,   0,   0,   64,  0,   0,   0};
     EXPECT_EQ(std::memcmp(p.data(), expected, 16), 0);
     std::uint64_t fileSize = 0;
     std::memcpy(&fileSize, p.data() + 16, 8);
     EXPECT_EQ(fileSize, p.size());
     // Pins the whole layout: a format change must bump the version and this value together.
-    EXPECT_EQ(p.size(), 64u + (16 + 56) + (16 + 64) + (16 + 128) + (16 + 96) + (16 + 56) + (16 + 11) + 16 + 7);
+    EXPECT_EQ(p.size(), 64u + (16 + 56) + (16 + 64) + (16 + 128) + (16 + 96) + (16 + 56) +
+                            (16 + 11) + 16 + 7);
 }
 
 // The whole tiny pack, byte for byte, against tests/golden/tiny-v<version>.loapack: any change
@@ -95,16 +97,20 @@ TEST(PackFormatTest, GoldenHeaderBytes) {
 // updates docs/pack-format.md and regenerates the blob with UPDATE_GOLDEN=1.
 TEST(PackFormatTest, GoldenWholePackBytes) {
     const auto p = tinyPack();
-    const std::string path = std::string(LOAMAP_GOLDEN_DIR) + "/tiny-v" + std::to_string(kFormatVersion) + ".loapack";
+    const std::string path =
+        std::string(LOAMAP_GOLDEN_DIR) + "/tiny-v" + std::to_string(kFormatVersion) + ".loapack";
     if (std::getenv("UPDATE_GOLDEN")) {
-        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(p.data()), std::streamsize(p.size()));
+        std::ofstream(path, std::ios::binary)
+            .write(reinterpret_cast<const char *>(p.data()), std::streamsize(p.size()));
         GTEST_SKIP() << "wrote " << path;
     }
     std::ifstream in(path, std::ios::binary);
     ASSERT_TRUE(in) << path << " missing: a format version without its golden blob";
-    const std::vector<std::uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::vector<std::uint8_t> golden((std::istreambuf_iterator<char>(in)),
+                                           std::istreambuf_iterator<char>());
     ASSERT_EQ(golden.size(), p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) ASSERT_EQ(golden[i], p[i]) << "first difference at byte " << i;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        ASSERT_EQ(golden[i], p[i]) << "first difference at byte " << i;
     // The golden blob reads back to the same manifest.
     auto r = PackReader::fromBytes(golden, "golden");
     ASSERT_TRUE(r) << r.error().describe();
@@ -114,7 +120,7 @@ TEST(PackFormatTest, GoldenWholePackBytes) {
 TEST(PackFormatTest, RoundTripsEveryField) {
     auto r = PackReader::fromBytes(tinyPack());
     ASSERT_TRUE(r) << r.error().describe();
-    const Manifest& m = r->manifest();
+    const Manifest &m = r->manifest();
     EXPECT_DOUBLE_EQ(m.origin.latDeg, 43.7);
     EXPECT_EQ(m.origin.boundsM[3], 40.0);
     ASSERT_EQ(m.loas.size(), 2u);
@@ -138,7 +144,8 @@ TEST(PackFormatTest, SerializationIsDeterministic) { EXPECT_EQ(tinyPack(), tinyP
 TEST(PackFormatTest, RejectsTruncatedFilesAtEveryLength) {
     const auto p = tinyPack();
     for (std::size_t n = 0; n < p.size(); ++n) {
-        auto r = PackReader::fromBytes(std::vector<std::uint8_t>(p.begin(), p.begin() + long(n)), "t");
+        auto r =
+            PackReader::fromBytes(std::vector<std::uint8_t>(p.begin(), p.begin() + long(n)), "t");
         ASSERT_FALSE(r) << "accepted a pack cut at " << n << " bytes";
     }
     EXPECT_EQ(rejectCode({p.begin(), p.begin() + 40}), ErrorCode::Truncated);
@@ -186,7 +193,8 @@ TEST(PackFormatTest, SurvivesRandomBytesAndBitFlips) {
     std::mt19937 rng(1234);
     for (int i = 0; i < 300; ++i) {
         std::vector<std::uint8_t> junk(rng() % 400);
-        for (auto& b : junk) b = std::uint8_t(rng());
+        for (auto &b : junk)
+            b = std::uint8_t(rng());
         EXPECT_FALSE(PackReader::fromBytes(junk));
     }
     const auto p = tinyPack();
@@ -195,7 +203,8 @@ TEST(PackFormatTest, SurvivesRandomBytesAndBitFlips) {
         q[i] ^= 0x5A;
         auto r = PackReader::fromBytes(q); // must not crash; may fail or report a bad tile
         if (r)
-            for (std::size_t t = 0; t < r->manifest().tiles.size(); ++t) (void)r->tileBlob(t);
+            for (std::size_t t = 0; t < r->manifest().tiles.size(); ++t)
+                (void)r->tileBlob(t);
     }
 }
 

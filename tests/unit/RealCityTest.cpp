@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The real sample cities (tests/data/osm, © OpenStreetMap contributors, ODbL).
+#include "codec/TileCodec.h"
 #include "io/Readers.h"
 #include "pipeline.h"
 
-#include "codec/TileCodec.h"
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>
 
@@ -11,7 +11,6 @@
 
 #include <filesystem>
 #include <fstream>
-
 #include <map>
 #include <set>
 
@@ -26,7 +25,7 @@ struct City {
     std::vector<std::uint8_t> bytes;
 };
 
-const City& city(const std::string& file) {
+const City &city(const std::string &file) {
     static std::map<std::string, City> cache;
     auto it = cache.find(file);
     if (it != cache.end()) return it->second;
@@ -45,10 +44,10 @@ const City& city(const std::string& file) {
     return cache.emplace(file, std::move(c)).first->second;
 }
 
-void checkCity(const City& c) {
+void checkCity(const City &c) {
     auto reader = pack::PackReader::fromBytes(c.bytes);
     ASSERT_TRUE(reader) << reader.error().describe();
-    const pack::Manifest& m = reader->manifest();
+    const pack::Manifest &m = reader->manifest();
     ASSERT_GE(m.loas.size(), 4u);
     // Every LOA non-empty and coarser than the one below.
     for (std::size_t k = 0; k < m.loas.size(); ++k) {
@@ -61,22 +60,25 @@ void checkCity(const City& c) {
     EXPECT_LT(m.loas[1].itemCount, m.loas[0].itemCount / 4);
     // Landmarks on at least two hierarchy levels.
     std::set<std::uint32_t> levels;
-    for (const auto& l : m.landmarks) levels.insert(l.level);
+    for (const auto &l : m.landmarks)
+        levels.insert(l.level);
     EXPECT_GE(levels.size(), 2u);
     // Every tile decodes, and only refers to known features.
     std::set<std::uint32_t> ids;
-    for (const auto& f : m.features) ids.insert(f.id);
+    for (const auto &f : m.features)
+        ids.insert(f.id);
     for (std::size_t t = 0; t < m.tiles.size(); ++t) {
         auto blob = reader->tileBlob(t);
         ASSERT_TRUE(blob);
         auto tile = decodeTile(*blob);
         ASSERT_TRUE(tile) << "tile " << t << ": " << tile.error().message;
         EXPECT_EQ(tile->indices.size() / 3, m.tiles[t].triangleCount);
-        for (std::uint32_t id : tile->featureIds) ASSERT_TRUE(ids.count(id));
+        for (std::uint32_t id : tile->featureIds)
+            ASSERT_TRUE(ids.count(id));
     }
     // The sparse-cell rule never makes the volume error worse, and helps on LOA1, where the
     // harbour and coast cells are sparse. (A dense whole-area LOA may not trigger it.)
-    const auto& rep = c.pack.report;
+    const auto &rep = c.pack.report;
     for (std::size_t k = 0; k < rep.volumeErrorAfter.size(); ++k)
         EXPECT_LE(rep.volumeErrorAfter[k], rep.volumeErrorBefore[k] + 1e-9) << "LOA" << k + 1;
     EXPECT_LT(rep.volumeErrorAfter[0], rep.volumeErrorBefore[0]);
@@ -85,28 +87,30 @@ void checkCity(const City& c) {
 } // namespace
 
 TEST(RealCityTest, MonacoPacksAndRoundTrips) {
-    const City& c = city("monaco-latest.osm.pbf");
+    const City &c = city("monaco-latest.osm.pbf");
     // 1,183 ways + 24 relations tagged building in the extract (shared/data README).
     EXPECT_EQ(c.data.stats.buildingsRead, 1207u);
     EXPECT_GT(c.data.stats.buildingsDefaultedHeight, 1000u); // only ~9 % carry height tags
     checkCity(c);
     // The tallest towers (L'Annonciade, Le Millefiori: 111 m) are landmarks.
     bool tall = false;
-    for (const auto& l : c.pack.manifest.landmarks) tall = tall || l.heightM >= 100.0f;
+    for (const auto &l : c.pack.manifest.landmarks)
+        tall = tall || l.heightM >= 100.0f;
     EXPECT_TRUE(tall);
 }
 
 TEST(RealCityTest, HelsinkiHardClipSkipsMissingNodes) {
-    const City& c = city("Helsinki.osm.pbf");
+    const City &c = city("Helsinki.osm.pbf");
     EXPECT_GT(c.data.stats.buildingsRead, 300u);
     std::uint64_t skipped = 0;
-    for (const auto& [why, n] : c.data.stats.skipped) skipped += n;
+    for (const auto &[why, n] : c.data.stats.skipped)
+        skipped += n;
     EXPECT_GT(skipped, 0u) << "the clip leaves ways with missing nodes; they must be counted";
     checkCity(c);
 }
 
 TEST(RealCityTest, PackIsByteIdenticalForIdenticalInput) {
-    const City& c = city("monaco-latest.osm.pbf");
+    const City &c = city("monaco-latest.osm.pbf");
     auto again = buildPackFromData(c.data, Settings{}, {});
     ASSERT_TRUE(again);
     EXPECT_EQ(*pack::serializePack(again->manifest, again->blobs), c.bytes);
@@ -128,15 +132,16 @@ TEST(RealCityTest, ReaderRegistryChoosesByContent) {
     EXPECT_EQ(sourceReaders()[0].name, "osm");
     const std::string dir = std::string(LOAMAP_TEST_OUTPUT_DIR) + "/readers";
     std::filesystem::create_directories(dir);
-    auto write = [&](const std::string& name, const std::string& bytes) {
+    auto write = [&](const std::string &name, const std::string &bytes) {
         std::ofstream(dir + "/" + name, std::ios::binary) << bytes;
         return dir + "/" + name;
     };
-    const std::string xml = write("city.txt", "\xEF\xBB\xBF<?xml version='1.0'?>\n<osm version='0.6'>\n"
-                                              "<node id='1' lat='43.73' lon='7.42'/><node id='2' lat='43.7301' lon='7.42'/>"
-                                              "<node id='3' lat='43.7301' lon='7.4201'/>"
-                                              "<way id='10'><nd ref='1'/><nd ref='2'/><nd ref='3'/><nd ref='1'/>"
-                                              "<tag k='building' v='yes'/><tag k='height' v='12'/></way></osm>\n");
+    const std::string xml = write(
+        "city.txt", "\xEF\xBB\xBF<?xml version='1.0'?>\n<osm version='0.6'>\n"
+                    "<node id='1' lat='43.73' lon='7.42'/><node id='2' lat='43.7301' lon='7.42'/>"
+                    "<node id='3' lat='43.7301' lon='7.4201'/>"
+                    "<way id='10'><nd ref='1'/><nd ref='2'/><nd ref='3'/><nd ref='1'/>"
+                    "<tag k='building' v='yes'/><tag k='height' v='12'/></way></osm>\n");
     auto d = readSource(xml, Settings{});
     ASSERT_TRUE(d) << d.error().describe();
     EXPECT_EQ(d->buildings.size(), 1u);
@@ -158,7 +163,7 @@ TEST(RealCityTest, BboxClipsToTheBox) {
     s.bboxDeg = std::array<double, 4>{7.415, 43.728, 7.425, 43.738}; // Monaco-Ville and the port
     auto d = readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/monaco-latest.osm.pbf", s);
     ASSERT_TRUE(d) << d.error().describe();
-    const City& all = city("monaco-latest.osm.pbf");
+    const City &all = city("monaco-latest.osm.pbf");
     EXPECT_GT(d->buildings.size(), 50u);
     EXPECT_LT(d->buildings.size(), all.data.buildings.size() / 2);
     EXPECT_GT(d->stats.skipped.at("buildings outside the bbox"), 0u);
@@ -171,12 +176,13 @@ TEST(RealCityTest, BboxClipsToTheBox) {
 }
 
 TEST(RealCityTest, ExtraLandmarkIdsAreHonoured) {
-    const City& c = city("monaco-latest.osm.pbf");
+    const City &c = city("monaco-latest.osm.pbf");
     // Pick an ordinary building (not a landmark) and ask for it explicitly.
     std::set<std::int64_t> already;
-    for (const auto& l : c.pack.manifest.landmarks) already.insert(l.osmId);
+    for (const auto &l : c.pack.manifest.landmarks)
+        already.insert(l.osmId);
     std::int64_t chosen = 0;
-    for (const auto& b : c.data.buildings)
+    for (const auto &b : c.data.buildings)
         if (!already.count(b.osmId)) {
             chosen = b.osmId;
             break;
@@ -187,18 +193,21 @@ TEST(RealCityTest, ExtraLandmarkIdsAreHonoured) {
     auto b = buildPackFromData(c.data, s, {});
     ASSERT_TRUE(b);
     bool found = false;
-    for (const auto& l : b->manifest.landmarks) found = found || l.osmId == chosen;
+    for (const auto &l : b->manifest.landmarks)
+        found = found || l.osmId == chosen;
     EXPECT_TRUE(found);
     EXPECT_EQ(b->manifest.landmarks.size(), c.pack.manifest.landmarks.size() + 1);
 }
 
 TEST(RealCityTest, EveryRoadHasAnOutline) {
-    const City& c = city("monaco-latest.osm.pbf");
+    const City &c = city("monaco-latest.osm.pbf");
     std::size_t fills = 0, outlines = 0;
-    for (const auto& f : c.pack.manifest.features) {
+    for (const auto &f : c.pack.manifest.features) {
         if (f.kind != pack::FeatureKind::Road) continue;
-        if (f.styleClass >= pack::kRoadOutlineStyle) ++outlines;
-        else ++fills;
+        if (f.styleClass >= pack::kRoadOutlineStyle)
+            ++outlines;
+        else
+            ++fills;
     }
     EXPECT_GT(fills, 100u);
     EXPECT_EQ(outlines, fills);

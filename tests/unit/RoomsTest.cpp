@@ -20,14 +20,14 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-pack::TileEntry tile(std::uint32_t loa, std::array<float, 6> bounds, std::uint32_t level = 0, std::uint32_t x = 0,
-                     std::uint32_t y = 0) {
+pack::TileEntry tile(std::uint32_t loa, std::array<float, 6> bounds, std::uint32_t level = 0,
+                     std::uint32_t x = 0, std::uint32_t y = 0) {
     pack::TileEntry t;
     t.loa = loa, t.level = level, t.x = x, t.y = y, t.boundsM = bounds;
     return t;
 }
 
-Frustum frustumOf(const Camera& c) { return frustumPlanes(c.viewProjection(4.0 / 3.0)); }
+Frustum frustumOf(const Camera &c) { return frustumPlanes(c.viewProjection(4.0 / 3.0)); }
 
 } // namespace
 
@@ -84,10 +84,11 @@ TEST(LoaSelectionTest, TilesInViewMeetTheirLoaRange) {
     m.tiles = {tile(0, {-50, -50, 0, 50, 50, 20}), tile(1, {-50, -50, 0, 50, 50, 20}),
                tile(0, {-50, 2950, 0, 50, 3050, 20}), tile(1, {-50, 2950, 0, 50, 3050, 20}),
                tile(pack::kTerrainLoa, {-50, -50, 0, 50, 50, 20})};
-    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 300.0, 10.0, 0.0); // the far tiles are in view
+    const Camera cam =
+        Camera::lookAt(glm::dvec3(0.0), 300.0, 10.0, 0.0); // the far tiles are in view
     const auto tiles = loa::cityTilesInView(m, {}, cam.eyeEnu, frustumOf(cam), Bend{});
     std::set<std::uint32_t> ids;
-    for (const auto& t : tiles) {
+    for (const auto &t : tiles) {
         ids.insert(t.tile);
         EXPECT_LE(t.nearM, t.farM);
     }
@@ -105,8 +106,8 @@ TEST(ViewAnimationTest, SwitchEasesFromTheShownBendToTheTarget) {
     ASSERT_TRUE(target.active());
     ViewAnimation a;
     EXPECT_EQ(a.bendAt(target, 0.0, 0.4).angleRad, target.angleRad); // never started: the target
-    a.start(Bend{}, 10.0);                                             // from flat, at t = 10 s
-    EXPECT_NEAR(a.bendAt(target, 10.0, 0.4).angleRad, 0.0, 1e-12);    // no jump
+    a.start(Bend{}, 10.0);                                           // from flat, at t = 10 s
+    EXPECT_NEAR(a.bendAt(target, 10.0, 0.4).angleRad, 0.0, 1e-12);   // no jump
     const double mid = a.bendAt(target, 10.2, 0.4).angleRad;
     EXPECT_NEAR(mid, 0.5 * target.angleRad, 1e-9); // smoothstep(0.5) = 0.5
     EXPECT_LT(a.bendAt(target, 10.1, 0.4).angleRad, mid);
@@ -140,10 +141,13 @@ TEST(LandmarkFrameTest, SelectsByWeightAndOnlyAdvancingMovesOffsets) {
     EXPECT_GT(f.active()[0].scale, 1.0f);
     const auto offsetsAfterOne = f.active();
     // Picking (advance = false) repeats the last frame exactly and remembers nothing.
-    for (int i = 0; i < 3; ++i) f.evaluate(lms, o, cam.eyeEnu, frustumOf(cam), false);
-    for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(f.active()[k].offsetM, offsetsAfterOne[k].offsetM);
+    for (int i = 0; i < 3; ++i)
+        f.evaluate(lms, o, cam.eyeEnu, frustumOf(cam), false);
+    for (std::size_t k = 0; k < 2; ++k)
+        EXPECT_EQ(f.active()[k].offsetM, offsetsAfterOne[k].offsetM);
     f.evaluate(lms, o, cam.eyeEnu, frustumOf(cam), true);
-    EXPECT_GT(glm::distance(f.active()[0].offsetM, offsetsAfterOne[0].offsetM), 0.0f); // repulsion moves on
+    EXPECT_GT(glm::distance(f.active()[0].offsetM, offsetsAfterOne[0].offsetM),
+              0.0f); // repulsion moves on
     const gl::LandmarkBlock b = f.block(o);
     EXPECT_EQ(b.count[0], 2);
     EXPECT_FLOAT_EQ(b.centre[0][3], f.active()[0].scale);
@@ -157,7 +161,8 @@ TEST(TerrainLodTest, RefinesNearTheCameraOnlyWhenChildrenAreResident) {
     m.tiles.push_back(tile(pack::kTerrainLoa, {0, 0, 0, 1000, 1000, 100}, 0, 0, 0));
     for (std::uint32_t k = 0; k < 4; ++k) {
         const float x0 = 500.0f * float(k & 1), y0 = 500.0f * float(k >> 1);
-        m.tiles.push_back(tile(pack::kTerrainLoa, {x0, y0, 0, x0 + 500, y0 + 500, 100}, 1, k & 1, k >> 1));
+        m.tiles.push_back(
+            tile(pack::kTerrainLoa, {x0, y0, 0, x0 + 500, y0 + 500, 100}, 1, k & 1, k >> 1));
     }
     const TerrainLod lod(m);
     ASSERT_FALSE(lod.empty());
@@ -179,7 +184,8 @@ TEST(TerrainLodTest, RefinesNearTheCameraOnlyWhenChildrenAreResident) {
     sel = lod.select(view, request, failed);
     ASSERT_FALSE(sel.tiles.empty()); // the visible children (the camera sees child 1 at least)
     EXPECT_EQ(sel.tiles.front(), 1u);
-    for (std::uint32_t t : sel.tiles) EXPECT_NE(t, 0u) << "the parent is replaced by its children";
+    for (std::uint32_t t : sel.tiles)
+        EXPECT_NE(t, 0u) << "the parent is replaced by its children";
     EXPECT_EQ(sel.needed, std::uint32_t(sel.tiles.size()));
     // Far away, a cell covers less than the pixel error: the root alone.
     const Camera far = Camera::lookAt(glm::dvec3(500.0, 500.0, 0.0), 60000.0, 60.0, 0.0);
@@ -192,11 +198,11 @@ TEST(LensMaskTest, TexelsFollowTheLensAndDistinctLensesDiffer) {
     const std::array<float, 4> bounds{0, 0, 2560, 2560}; // 10 m per texel
     const auto px = lensTexels({{1280.0, 1280.0}, 500.0, 0.0}, bounds);
     ASSERT_EQ(px.size(), std::size_t(kLensTexels) * kLensTexels);
-    EXPECT_EQ(px[128 * kLensTexels + 128], 255); // centre
-    EXPECT_EQ(px[128 * kLensTexels + 128 + 60], 0); // 600 m east
+    EXPECT_EQ(px[128 * kLensTexels + 128], 255);      // centre
+    EXPECT_EQ(px[128 * kLensTexels + 128 + 60], 0);   // 600 m east
     EXPECT_EQ(px[128 * kLensTexels + 128 + 45], 255); // 450 m east
     // (1000, 0) and (0, 1) were one cache key before; they are different lenses.
-    EXPECT_NE(lensTexels({{1000.0, 0.0}, 300.0, 50.0}, bounds), lensTexels({{0.0, 1.0}, 300.0, 50.0}, bounds));
+    EXPECT_NE(lensTexels({{1000.0, 0.0}, 300.0, 50.0}, bounds),
+              lensTexels({{0.0, 1.0}, 300.0, 50.0}, bounds));
     EXPECT_FALSE((Lens{{1000.0, 0.0}, 300.0, 50.0} == Lens{{0.0, 1.0}, 300.0, 50.0}));
 }
-

@@ -9,12 +9,11 @@
 #include <loamap/Names.h>
 #include <loamap/pack/Format.h>
 
-#include <interface.h>
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <interface.h>
 #include <regex>
 #include <sstream>
 
@@ -74,8 +73,10 @@ TEST(ShaderInterfaceTest, ModesAndLimitsMatchTheCppEnums) {
               std::size_t(LOAMAP_MAX_LANDMARKS));
     EXPECT_EQ(int(pack::kMaxFeatures), 1 << LOAMAP_ID_BITS);
     // Every enum value has a name and the names parse back.
-    for (auto [e, n] : NameTable<TerrainStyle>::kNames) EXPECT_EQ(parseName<TerrainStyle>(n), e);
-    for (auto [e, n] : NameTable<ViewMode>::kNames) EXPECT_EQ(parseName<ViewMode>(n), e);
+    for (auto [e, n] : NameTable<TerrainStyle>::kNames)
+        EXPECT_EQ(parseName<TerrainStyle>(n), e);
+    for (auto [e, n] : NameTable<ViewMode>::kNames)
+        EXPECT_EQ(parseName<ViewMode>(n), e);
     EXPECT_EQ(nameList<GammaMode>(), "global, distance or lens");
     EXPECT_FALSE(parseName<TransitionMode>("sideways"));
 }
@@ -85,9 +86,10 @@ TEST(ShaderInterfaceTest, ModesAndLimitsMatchTheCppEnums) {
 TEST(ShaderInterfaceTest, NoShaderSpellsItsOwnVocabulary) {
     const std::filesystem::path dir = LOAMAP_SHADER_DIR;
     const std::regex define(R"(#define\s+(LOAMAP_\w+))");
-    const std::regex bare(R"((kind|styleClass|u_terrainStyle|u_gammaMode|u_transition)\s*==\s*[0-9])");
+    const std::regex bare(
+        R"((kind|styleClass|u_terrainStyle|u_gammaMode|u_transition)\s*==\s*[0-9])");
     int files = 0;
-    for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    for (const auto &e : std::filesystem::recursive_directory_iterator(dir)) {
         const auto ext = e.path().extension();
         if (ext != ".vert" && ext != ".frag" && ext != ".glsl") continue;
         ++files;

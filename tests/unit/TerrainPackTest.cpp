@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // DEM input (GDAL) and terrain in the pack, on the bundled SRTM tiles and small DEMs written
 // here in the other formats.
+#include "codec/TileCodec.h"
 #include "io/DemReader.h"
 #include "pipeline.h"
 
-#include "codec/TileCodec.h"
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>
 
@@ -17,7 +17,7 @@ using namespace loamap;
 using namespace loamap::prep;
 
 namespace {
-std::string dem(const char* name) { return std::string(LOAMAP_TEST_DATA_DIR) + "/dem/" + name; }
+std::string dem(const char *name) { return std::string(LOAMAP_TEST_DATA_DIR) + "/dem/" + name; }
 } // namespace
 
 TEST(TerrainPackTest, SrtmTileResamplesIntoTheLocalFrame) {
@@ -37,9 +37,11 @@ TEST(TerrainPackTest, VoidsAreFilledNotPits) {
     std::filesystem::create_directories(LOAMAP_TEST_OUTPUT_DIR);
     {
         std::ofstream out(path);
-        out << "ncols 20\nnrows 20\nxllcorner 7.40\nyllcorner 43.72\ncellsize 0.001\nNODATA_value -32768\n";
+        out << "ncols 20\nnrows 20\nxllcorner 7.40\nyllcorner 43.72\ncellsize 0.001\nNODATA_value "
+               "-32768\n";
         for (int j = 0; j < 20; ++j) {
-            for (int i = 0; i < 20; ++i) out << ((i > 6 && i < 11 && j > 5 && j < 12) ? -32768 : 100 + i * 5) << ' ';
+            for (int i = 0; i < 20; ++i)
+                out << ((i > 6 && i < 11 && j > 5 && j < 12) ? -32768 : 100 + i * 5) << ' ';
             out << '\n';
         }
     }
@@ -52,7 +54,8 @@ TEST(TerrainPackTest, VoidsAreFilledNotPits) {
 }
 
 TEST(TerrainPackTest, BadDemGivesAClearError) {
-    auto g = readDem(std::string(LOAMAP_TEST_DATA_DIR) + "/shaders/broken.frag", LocalFrame(0, 0), {0, 0, 100, 100}, 10);
+    auto g = readDem(std::string(LOAMAP_TEST_DATA_DIR) + "/shaders/broken.frag", LocalFrame(0, 0),
+                     {0, 0, 100, 100}, 10);
     ASSERT_FALSE(g);
     EXPECT_NE(g.error().describe().find("broken.frag"), std::string::npos);
     auto far = readDem(dem("N41E001.hgt"), LocalFrame(-30.0, 100.0), {0, 0, 100, 100}, 10);
@@ -67,15 +70,16 @@ TEST(TerrainPackTest, MonacoWithTerrainSitsOnTheGround) {
     ASSERT_TRUE(d);
     auto built = buildPackWithTerrain(*d, s, {});
     ASSERT_TRUE(built) << built.error().describe();
-    const pack::Manifest& m = built->manifest;
+    const pack::Manifest &m = built->manifest;
     ASSERT_TRUE(m.terrain.present);
     EXPECT_GT(m.terrain.tileCount, 0u);
     EXPECT_GT(m.terrain.maxM, 300.0f); // Monaco climbs to ~500 m behind the town
     EXPECT_LT(m.terrain.minM, 5.0f);   // the sea is 0
     // Buildings stand on the terrain: their ground heights vary with the hillside.
     float lo = 1e9f, hi = -1e9f;
-    for (const auto& f : m.features)
-        if (f.kind == pack::FeatureKind::Building) lo = std::min(lo, f.baseM), hi = std::max(hi, f.baseM);
+    for (const auto &f : m.features)
+        if (f.kind == pack::FeatureKind::Building)
+            lo = std::min(lo, f.baseM), hi = std::max(hi, f.baseM);
     EXPECT_GT(hi - lo, 50.0f);
     // Terrain tiles decode and round-trip.
     auto bytes = pack::serializePack(m, built->blobs);

@@ -8,8 +8,8 @@
 
 namespace loamap::tools {
 
-Result<Args> Args::parse(int argc, char** argv, const std::set<std::string>& valued,
-                         const std::set<std::string>& flags) {
+Result<Args> Args::parse(int argc, char **argv, const std::set<std::string> &valued,
+                         const std::set<std::string> &flags) {
     Args a;
     for (int i = 1; i < argc; ++i) {
         std::string s = argv[i];
@@ -37,7 +37,7 @@ Result<Args> Args::parse(int argc, char** argv, const std::set<std::string>& val
     return a;
 }
 
-std::optional<std::string> Args::get(const std::string& name) const {
+std::optional<std::string> Args::get(const std::string &name) const {
     auto it = mValues.find(name);
     if (it == mValues.end()) return std::nullopt;
     return it->second;
@@ -45,9 +45,9 @@ std::optional<std::string> Args::get(const std::string& name) const {
 
 namespace {
 
-Result<double> parseDouble(const std::string& name, const std::string& text) {
+Result<double> parseDouble(const std::string &name, const std::string &text) {
     errno = 0;
-    char* end = nullptr;
+    char *end = nullptr;
     double v = std::strtod(text.c_str(), &end);
     if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(v))
         return fail(ErrorCode::InvalidArgument, "--" + name + ": '" + text + "' is not a number");
@@ -56,13 +56,13 @@ Result<double> parseDouble(const std::string& name, const std::string& text) {
 
 } // namespace
 
-Result<double> Args::number(const std::string& name, double fallback) const {
+Result<double> Args::number(const std::string &name, double fallback) const {
     auto v = get(name);
     if (!v) return fallback;
     return parseDouble(name, *v);
 }
 
-Result<int> Args::integer(const std::string& name, int fallback) const {
+Result<int> Args::integer(const std::string &name, int fallback) const {
     auto v = number(name, fallback);
     if (!v) return tl::unexpected(v.error());
     if (*v != std::floor(*v) || std::fabs(*v) > 1e9)
@@ -70,7 +70,7 @@ Result<int> Args::integer(const std::string& name, int fallback) const {
     return static_cast<int>(*v);
 }
 
-Result<std::vector<double>> Args::numbers(const std::string& name, std::size_t count) const {
+Result<std::vector<double>> Args::numbers(const std::string &name, std::size_t count) const {
     auto v = get(name);
     if (!v) return fail(ErrorCode::InvalidArgument, "--" + name + " missing");
     std::vector<double> out;

@@ -14,7 +14,7 @@ Result<Headless> Headless::create(int width, int height) {
     return Headless{std::move(*context), std::move(*renderer)};
 }
 
-Image Headless::renderFrame(const Camera& camera) {
+Image Headless::renderFrame(const Camera &camera) {
     context.bindTarget();
     renderer->render(camera, context.width(), context.height());
     Image img;

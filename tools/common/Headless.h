@@ -5,8 +5,8 @@
 #include "Png.h"
 
 #include <loamap/Camera.h>
-#include <loamap/testing/MeshRenderer.h>
 #include <loamap/platform/EglContext.h>
+#include <loamap/testing/MeshRenderer.h>
 
 #include <memory>
 
@@ -21,7 +21,7 @@ struct Headless {
     static Result<Headless> create(int width, int height);
 
     /** Renders one frame with `camera` into the offscreen target and reads it back. */
-    Image renderFrame(const Camera& camera);
+    Image renderFrame(const Camera &camera);
 };
 
 } // namespace loamap::tools

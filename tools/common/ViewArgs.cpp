@@ -9,10 +9,12 @@
 namespace loamap::tools {
 
 std::set<std::string> withViewOptions(std::set<std::string> v) {
-    v.insert({"width", "height", "look-at", "distance", "pitch", "heading", "transition", "loa", "landmarks",
-              "d-start", "max-landmarks", "breathing", "clip-blocks", "view", "bend-angle",
-              "bend-radius", "focus-distance", "terrain", "levels", "step-m", "gamma", "terrain-style",
-              "gamma-mode", "lens", "index-every", "terrain-error"});
+    v.insert({"width",         "height",         "look-at",     "distance",  "pitch",
+              "heading",       "transition",     "loa",         "landmarks", "d-start",
+              "max-landmarks", "breathing",      "clip-blocks", "view",      "bend-angle",
+              "bend-radius",   "focus-distance", "terrain",     "levels",    "step-m",
+              "gamma",         "terrain-style",  "gamma-mode",  "lens",      "index-every",
+              "terrain-error"});
     return v;
 }
 
@@ -24,26 +26,29 @@ std::set<std::string> withViewFlags(std::set<std::string> f) {
 namespace {
 
 // --NAME value: one of the enum's names (loamap/Names.h).
-template <typename E> Result<void> parseEnum(const Args& args, const char* name, E& out) {
+template <typename E> Result<void> parseEnum(const Args &args, const char *name, E &out) {
     auto t = args.get(name);
     if (!t) return {};
     auto e = parseName<E>(*t);
-    if (!e) return fail(ErrorCode::InvalidArgument, std::string("--") + name + " must be " + nameList<E>());
+    if (!e)
+        return fail(ErrorCode::InvalidArgument,
+                    std::string("--") + name + " must be " + nameList<E>());
     out = *e;
     return {};
 }
 
-Result<void> parseOnOff(const Args& args, const char* name, bool& out) {
+Result<void> parseOnOff(const Args &args, const char *name, bool &out) {
     auto t = args.get(name);
     if (!t) return {};
-    if (*t != "on" && *t != "off") return fail(ErrorCode::InvalidArgument, std::string("--") + name + " must be on or off");
+    if (*t != "on" && *t != "off")
+        return fail(ErrorCode::InvalidArgument, std::string("--") + name + " must be on or off");
     out = *t == "on";
     return {};
 }
 
 } // namespace
 
-Result<View> parseView(const Args& args, const pack::Manifest* m) {
+Result<View> parseView(const Args &args, const pack::Manifest *m) {
     View v;
     auto width = args.integer("width", 1024);
     auto height = args.integer("height", 768);
@@ -56,7 +61,7 @@ Result<View> parseView(const Args& args, const pack::Manifest* m) {
     glm::dvec3 target(0.0);
     double frameDistance = 150.0;
     if (m) {
-        const auto& b = m->origin.boundsM;
+        const auto &b = m->origin.boundsM;
         target = glm::dvec3(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0);
         frameDistance = 1.1 * std::max(b[2] - b[0], b[3] - b[1]);
     }
@@ -68,21 +73,26 @@ Result<View> parseView(const Args& args, const pack::Manifest* m) {
     auto distance = args.number("distance", frameDistance);
     auto pitch = args.number("pitch", m ? 50.0 : 35.0);
     auto heading = args.number("heading", m ? 0.0 : 30.0);
-    for (const auto* r : {&distance, &pitch, &heading})
+    for (const auto *r : {&distance, &pitch, &heading})
         if (!*r) return tl::unexpected(r->error());
     if (*distance <= 0) return fail(ErrorCode::InvalidArgument, "--distance must be positive");
     if (*pitch < 0 || *pitch > 90) return fail(ErrorCode::InvalidArgument, "--pitch must be 0..90");
     v.camera = Camera::lookAt(target, *distance, *pitch, *heading);
     // Values are parsed here and validated in one place, MapRenderer::setOptions (the tool
     // reports its message); only the syntax of each value is checked here.
-    MapOptions& o = v.options;
-    if (auto r = parseEnum(args, "transition", o.loa.transition); !r) return tl::unexpected(r.error());
+    MapOptions &o = v.options;
+    if (auto r = parseEnum(args, "transition", o.loa.transition); !r)
+        return tl::unexpected(r.error());
     if (auto r = parseEnum(args, "view", o.view.mode); !r) return tl::unexpected(r.error());
     if (auto r = parseEnum(args, "terrain", o.terrain.mode); !r) return tl::unexpected(r.error());
-    if (auto r = parseEnum(args, "terrain-style", o.terrain.style); !r) return tl::unexpected(r.error());
-    if (auto r = parseEnum(args, "gamma-mode", o.terrain.gammaMode); !r) return tl::unexpected(r.error());
-    if (auto r = parseOnOff(args, "landmarks", o.landmarks.enabled); !r) return tl::unexpected(r.error());
-    if (auto r = parseOnOff(args, "clip-blocks", o.landmarks.clipBlocks); !r) return tl::unexpected(r.error());
+    if (auto r = parseEnum(args, "terrain-style", o.terrain.style); !r)
+        return tl::unexpected(r.error());
+    if (auto r = parseEnum(args, "gamma-mode", o.terrain.gammaMode); !r)
+        return tl::unexpected(r.error());
+    if (auto r = parseOnOff(args, "landmarks", o.landmarks.enabled); !r)
+        return tl::unexpected(r.error());
+    if (auto r = parseOnOff(args, "clip-blocks", o.landmarks.clipBlocks); !r)
+        return tl::unexpected(r.error());
     o.loa.snap = args.has("snap");
     o.style.colourByHeight = args.has("colour-by-height");
     for (auto [name, field] : {std::pair{"bend-angle", &o.view.bendAngleDeg},
@@ -106,7 +116,8 @@ Result<View> parseView(const Args& args, const pack::Manifest* m) {
         if (!x) return tl::unexpected(x.error());
         *field = int(*x);
     }
-    for (auto [name, field] : {std::pair{"terrain-error", &o.terrain.pixelError}, {"gamma", &o.terrain.gamma}}) {
+    for (auto [name, field] :
+         {std::pair{"terrain-error", &o.terrain.pixelError}, {"gamma", &o.terrain.gamma}}) {
         auto x = args.number(name, *field);
         if (!x) return tl::unexpected(x.error());
         *field = *x;

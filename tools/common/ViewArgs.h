@@ -24,6 +24,6 @@ std::set<std::string> withViewOptions(std::set<std::string> valued);
 std::set<std::string> withViewFlags(std::set<std::string> flags);
 
 /** Reads the view options; `manifest` (may be null) gives the default framing and LOA count. */
-Result<View> parseView(const Args& args, const pack::Manifest* manifest);
+Result<View> parseView(const Args &args, const pack::Manifest *manifest);
 
 } // namespace loamap::tools

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // loamap-inspect PACK [--json] [--verify] [--extract DIR]: manifest summary, machine-readable
 // manifest (docs/pack-format.md), full checksum + decode verification, .glb extraction.
-#include "common/Args.h"
 #include "common/Main.h"
 
 #include "codec/TileCodec.h"
+#include "common/Args.h"
+
 #include <loamap/pack/PackReader.h>
 
 #include <cmath>
@@ -24,61 +25,71 @@ std::string num(double v) {
     return buf;
 }
 
-std::string str(const std::string& s) {
+std::string str(const std::string &s) {
     std::string o = "\"";
     for (unsigned char c : s) {
-        if (c == '"' || c == '\\') o += '\\', o += char(c);
+        if (c == '"' || c == '\\')
+            o += '\\', o += char(c);
         else if (c < 0x20) {
             char b[8];
             std::snprintf(b, sizeof b, "\\u%04x", c);
             o += b;
-        } else o += char(c);
+        } else
+            o += char(c);
     }
     return o + "\"";
 }
 
-void printJson(const pack::Manifest& m) {
+void printJson(const pack::Manifest &m) {
     std::printf("{\n  \"format_version\": %u,\n", pack::kFormatVersion);
-    std::printf("  \"origin\": {\"lat\": %.9f, \"lon\": %.9f, \"height_m\": %s},\n", m.origin.latDeg, m.origin.lonDeg,
-                num(m.origin.heightM).c_str());
-    const auto& b = m.origin.boundsM;
-    std::printf("  \"bounds_m\": [%s, %s, %s, %s],\n", num(b[0]).c_str(), num(b[1]).c_str(), num(b[2]).c_str(), num(b[3]).c_str());
+    std::printf("  \"origin\": {\"lat\": %.9f, \"lon\": %.9f, \"height_m\": %s},\n",
+                m.origin.latDeg, m.origin.lonDeg, num(m.origin.heightM).c_str());
+    const auto &b = m.origin.boundsM;
+    std::printf("  \"bounds_m\": [%s, %s, %s, %s],\n", num(b[0]).c_str(), num(b[1]).c_str(),
+                num(b[2]).c_str(), num(b[3]).c_str());
     std::printf("  \"loas\": [");
     for (std::size_t i = 0; i < m.loas.size(); ++i) {
-        const auto& l = m.loas[i];
-        std::printf("%s\n    {\"index\": %u, \"items\": %u, \"range_m\": [%s, %s, %s, %s], \"tiles\": %u}", i ? "," : "", l.index,
-                    l.itemCount, num(l.rangeM[0]).c_str(), num(l.rangeM[1]).c_str(), num(l.rangeM[2]).c_str(),
-                    num(l.rangeM[3]).c_str(), l.tileCount);
+        const auto &l = m.loas[i];
+        std::printf(
+            "%s\n    {\"index\": %u, \"items\": %u, \"range_m\": [%s, %s, %s, %s], \"tiles\": %u}",
+            i ? "," : "", l.index, l.itemCount, num(l.rangeM[0]).c_str(), num(l.rangeM[1]).c_str(),
+            num(l.rangeM[2]).c_str(), num(l.rangeM[3]).c_str(), l.tileCount);
     }
     std::printf("\n  ],\n  \"features\": %zu,\n  \"landmarks\": [", m.features.size());
     for (std::size_t i = 0; i < m.landmarks.size(); ++i) {
-        const auto& l = m.landmarks[i];
-        std::printf("%s\n    {\"id\": %u, \"osm_id\": %lld, \"name\": %s, \"height_m\": %s, \"weight\": %s, \"level\": %u, "
-                    "\"d_start_m\": %s, \"d_end_m\": %s, \"centroid_m\": [%s, %s], \"radius_m\": %s}",
-                    i ? "," : "", l.featureId, static_cast<long long>(std::llabs(l.osmId)), str(l.name).c_str(),
-                    num(l.heightM).c_str(), num(l.weight).c_str(), l.level, num(l.dStartM).c_str(), num(l.dEndM).c_str(),
-                    num(l.centroidM[0]).c_str(), num(l.centroidM[1]).c_str(), num(l.radiusM).c_str());
+        const auto &l = m.landmarks[i];
+        std::printf(
+            "%s\n    {\"id\": %u, \"osm_id\": %lld, \"name\": %s, \"height_m\": %s, \"weight\": "
+            "%s, \"level\": %u, "
+            "\"d_start_m\": %s, \"d_end_m\": %s, \"centroid_m\": [%s, %s], \"radius_m\": %s}",
+            i ? "," : "", l.featureId, static_cast<long long>(std::llabs(l.osmId)),
+            str(l.name).c_str(), num(l.heightM).c_str(), num(l.weight).c_str(), l.level,
+            num(l.dStartM).c_str(), num(l.dEndM).c_str(), num(l.centroidM[0]).c_str(),
+            num(l.centroidM[1]).c_str(), num(l.radiusM).c_str());
     }
     std::printf("\n  ],\n  \"terrain\": ");
-    if (!m.terrain.present) std::printf("null\n}\n");
+    if (!m.terrain.present)
+        std::printf("null\n}\n");
     else {
-        const auto& t = m.terrain;
-        std::printf("{\"tiles\": %u, \"min_m\": %s, \"max_m\": %s, \"bounds_m\": [%s, %s, %s, %s]}\n}\n", t.tileCount,
-                    num(t.minM).c_str(), num(t.maxM).c_str(), num(t.boundsM[0]).c_str(), num(t.boundsM[1]).c_str(),
-                    num(t.boundsM[2]).c_str(), num(t.boundsM[3]).c_str());
+        const auto &t = m.terrain;
+        std::printf(
+            "{\"tiles\": %u, \"min_m\": %s, \"max_m\": %s, \"bounds_m\": [%s, %s, %s, %s]}\n}\n",
+            t.tileCount, num(t.minM).c_str(), num(t.maxM).c_str(), num(t.boundsM[0]).c_str(),
+            num(t.boundsM[1]).c_str(), num(t.boundsM[2]).c_str(), num(t.boundsM[3]).c_str());
     }
 }
 
-Result<int> run(int argc, char** argv) {
+Result<int> run(int argc, char **argv) {
     auto args = tools::Args::parse(argc, argv, {"extract"}, {"json", "verify", "help"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help") || args->positionals().size() != 1) {
-        std::fputs("usage: loamap-inspect PACK [--json] [--verify] [--extract DIR]\n", args->has("help") ? stdout : stderr);
+        std::fputs("usage: loamap-inspect PACK [--json] [--verify] [--extract DIR]\n",
+                   args->has("help") ? stdout : stderr);
         return args->has("help") ? 0 : 2;
     }
     auto reader = pack::PackReader::open(args->positionals()[0]);
     if (!reader) return tl::unexpected(reader.error());
-    const pack::Manifest& m = reader->manifest();
+    const pack::Manifest &m = reader->manifest();
     int problems = 0;
     if (args->has("verify") || args->has("extract")) {
         std::filesystem::path dir;
@@ -98,21 +109,26 @@ Result<int> run(int argc, char** argv) {
             if (args->has("verify")) {
                 auto tile = decodeTile(*blob);
                 if (!tile) {
-                    std::fprintf(stderr, "loamap-inspect: tile %zu: %s\n", i, tile.error().message.c_str());
+                    std::fprintf(stderr, "loamap-inspect: tile %zu: %s\n", i,
+                                 tile.error().message.c_str());
                     ++problems;
                 } else if (tile->indices.size() / 3 != m.tiles[i].triangleCount) {
-                    std::fprintf(stderr, "loamap-inspect: tile %zu: %zu triangles, index says %u\n", i,
-                                 tile->indices.size() / 3, m.tiles[i].triangleCount);
+                    std::fprintf(stderr, "loamap-inspect: tile %zu: %zu triangles, index says %u\n",
+                                 i, tile->indices.size() / 3, m.tiles[i].triangleCount);
                     ++problems;
                 }
             }
             if (!dir.empty()) {
-                const auto& t = m.tiles[i];
+                const auto &t = m.tiles[i];
                 char name[96];
-                if (t.loa == pack::kTerrainLoa) std::snprintf(name, sizeof name, "terrain_L%u_%u_%u.glb", t.level, t.x, t.y);
-                else std::snprintf(name, sizeof name, "loa%u_L%u_%u_%u.glb", t.loa, t.level, t.x, t.y);
+                if (t.loa == pack::kTerrainLoa)
+                    std::snprintf(name, sizeof name, "terrain_L%u_%u_%u.glb", t.level, t.x, t.y);
+                else
+                    std::snprintf(name, sizeof name, "loa%u_L%u_%u_%u.glb", t.loa, t.level, t.x,
+                                  t.y);
                 std::ofstream out(dir / name, std::ios::binary);
-                out.write(reinterpret_cast<const char*>(blob->data()), static_cast<std::streamsize>(blob->size()));
+                out.write(reinterpret_cast<const char *>(blob->data()),
+                          static_cast<std::streamsize>(blob->size()));
                 if (!out) return fail(ErrorCode::Io, "cannot write", (dir / name).string());
             }
         }
@@ -120,20 +136,22 @@ Result<int> run(int argc, char** argv) {
     if (args->has("json")) {
         printJson(m);
     } else {
-        std::printf("%s: loamap pack v%u, origin %.6f, %.6f\n", reader->path().c_str(), pack::kFormatVersion, m.origin.latDeg,
-                    m.origin.lonDeg);
-        for (const auto& l : m.loas)
-            std::printf("  LOA%u: %u items, %u tiles, range %.0f/%.0f/%.0f/%.0f m\n", l.index, l.itemCount, l.tileCount,
-                        l.rangeM[0], l.rangeM[1], l.rangeM[2], l.rangeM[3]);
-        std::printf("  %zu features, %zu landmarks, %zu tiles, terrain %s\n", m.features.size(), m.landmarks.size(),
-                    m.tiles.size(), m.terrain.present ? "yes" : "no");
+        std::printf("%s: loamap pack v%u, origin %.6f, %.6f\n", reader->path().c_str(),
+                    pack::kFormatVersion, m.origin.latDeg, m.origin.lonDeg);
+        for (const auto &l : m.loas)
+            std::printf("  LOA%u: %u items, %u tiles, range %.0f/%.0f/%.0f/%.0f m\n", l.index,
+                        l.itemCount, l.tileCount, l.rangeM[0], l.rangeM[1], l.rangeM[2],
+                        l.rangeM[3]);
+        std::printf("  %zu features, %zu landmarks, %zu tiles, terrain %s\n", m.features.size(),
+                    m.landmarks.size(), m.tiles.size(), m.terrain.present ? "yes" : "no");
     }
     if (args->has("verify")) {
-        std::fprintf(stderr, "loamap-inspect: verified %zu tiles, %d problem(s)\n", m.tiles.size(), problems);
+        std::fprintf(stderr, "loamap-inspect: verified %zu tiles, %d problem(s)\n", m.tiles.size(),
+                     problems);
     }
     return problems ? 1 : 0;
 }
 
 } // namespace
 
-int main(int argc, char** argv) { return tools::runTool("loamap-inspect", run, argc, argv); }
+int main(int argc, char **argv) { return tools::runTool("loamap-inspect", run, argc, argv); }

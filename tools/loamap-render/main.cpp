@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // loamap-render: headless snapshots through the same path as the render tests.
+#include "common/Main.h"
+
 #include "common/Args.h"
 #include "common/Headless.h"
-#include "common/Main.h"
 #include "common/ViewArgs.h"
 
 #include <loamap/MapRenderer.h>
@@ -17,7 +18,7 @@ using namespace loamap;
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char *kUsage =
     "usage: loamap-render (PACK.loapack | box) -o out.png [--width W] [--height H]\n"
     "         [--look-at X,Y] [--distance M] [--pitch DEG] [--heading DEG]\n"
     "         [--transition alpha|vertical] [--snap] [--colour-by-height] [--loa N]\n"
@@ -40,10 +41,11 @@ constexpr const char* kUsage =
     "              --frames views around the look-at point); writes OUT_0000.png, ...\n";
 
 // Parses a camera path file, or generates an orbit.
-Result<std::vector<Camera>> cameraPath(const std::string& spec, const Camera& base, int frames) {
+Result<std::vector<Camera>> cameraPath(const std::string &spec, const Camera &base, int frames) {
     std::vector<Camera> path;
     if (spec == "orbit") {
-        for (int i = 0; i < frames; ++i) path.push_back(base.orbit(360.0 * i / frames));
+        for (int i = 0; i < frames; ++i)
+            path.push_back(base.orbit(360.0 * i / frames));
         return path;
     }
     std::ifstream in(spec);
@@ -56,14 +58,16 @@ Result<std::vector<Camera>> cameraPath(const std::string& spec, const Camera& ba
         std::istringstream ss(line);
         double x, y, d, p, h;
         if (!(ss >> x >> y >> d >> p >> h) || d <= 0)
-            return fail(ErrorCode::BadFormat, "line " + std::to_string(n) + ": expected X Y DISTANCE PITCH HEADING", spec);
+            return fail(ErrorCode::BadFormat,
+                        "line " + std::to_string(n) + ": expected X Y DISTANCE PITCH HEADING",
+                        spec);
         path.push_back(Camera::lookAt(glm::dvec3(x, y, 0.0), d, p, h));
     }
     if (path.empty()) return fail(ErrorCode::BadFormat, "no camera positions", spec);
     return path;
 }
 
-std::string numbered(const std::string& output, int i) {
+std::string numbered(const std::string &output, int i) {
     const auto dot = output.rfind(".png");
     const std::string stem = dot == std::string::npos ? output : output.substr(0, dot);
     char buf[16];
@@ -71,19 +75,21 @@ std::string numbered(const std::string& output, int i) {
     return stem + buf;
 }
 
-Result<int> run(int argc, char** argv) {
-    auto args = tools::Args::parse(argc, argv, tools::withViewOptions({"output", "ids", "path", "frames"}),
-                                   tools::withViewFlags({"help", "sheet"}));
+Result<int> run(int argc, char **argv) {
+    auto args =
+        tools::Args::parse(argc, argv, tools::withViewOptions({"output", "ids", "path", "frames"}),
+                           tools::withViewFlags({"help", "sheet"}));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
         return 0;
     }
     if (args->positionals().size() != 1)
-        return fail(ErrorCode::InvalidArgument, "expected one pack or built-in scene\n" + std::string(kUsage));
+        return fail(ErrorCode::InvalidArgument,
+                    "expected one pack or built-in scene\n" + std::string(kUsage));
     auto output = args->get("output");
     if (!output || output->empty()) return fail(ErrorCode::InvalidArgument, "missing -o out.png");
-    const std::string& input = args->positionals()[0];
+    const std::string &input = args->positionals()[0];
 
     MeshData builtin;
     std::shared_ptr<const pack::PackReader> pack;
@@ -100,7 +106,8 @@ Result<int> run(int argc, char** argv) {
     std::vector<Camera> cameras = {view->camera};
     if (auto spec = args->get("path")) {
         auto frames = args->integer("frames", 36);
-        if (!frames || *frames < 1 || *frames > 100000) return fail(ErrorCode::InvalidArgument, "--frames must be 1..100000");
+        if (!frames || *frames < 1 || *frames > 100000)
+            return fail(ErrorCode::InvalidArgument, "--frames must be 1..100000");
         auto p = cameraPath(*spec, view->camera, *frames);
         if (!p) return tl::unexpected(p.error());
         cameras = std::move(*p);
@@ -112,7 +119,7 @@ Result<int> run(int argc, char** argv) {
         auto m = MapRenderer::create(pack, view->options);
         if (!m) return tl::unexpected(m.error());
         map = std::move(*m);
-        map->setTileErrorCallback([&](std::uint32_t, const Error& e) {
+        map->setTileErrorCallback([&](std::uint32_t, const Error &e) {
             std::fprintf(stderr, "loamap-render: skipping bad tile: %s\n", e.describe().c_str());
             ++badTiles;
         });
@@ -138,13 +145,15 @@ Result<int> run(int argc, char** argv) {
                 const auto px = headless->context.readRgba();
                 for (int y = 0; y < H; ++y)
                     std::copy_n(px.data() + std::size_t(y) * W * 4, std::size_t(W) * 4,
-                                sheet.rgba.data() + (std::size_t(row * H + y) * 3 * W + std::size_t(col) * W) * 4);
+                                sheet.rgba.data() +
+                                    (std::size_t(row * H + y) * 3 * W + std::size_t(col) * W) * 4);
             }
             ++col;
         }
         if (auto w = tools::writePng(*output, sheet); !w) return tl::unexpected(w.error());
         std::fprintf(stderr, "loamap-render: view sheet -> %s\n", output->c_str());
-        return badTiles ? fail(ErrorCode::Checksum, "bad tiles were skipped", input) : Result<int>(0);
+        return badTiles ? fail(ErrorCode::Checksum, "bad tiles were skipped", input)
+                        : Result<int>(0);
     }
     for (std::size_t i = 0; i < cameras.size(); ++i) {
         const std::string out = cameras.size() > 1 ? numbered(*output, int(i)) : *output;
@@ -159,9 +168,9 @@ Result<int> run(int argc, char** argv) {
         }
         if (auto w = tools::writePng(out, image); !w) return tl::unexpected(w.error());
         if (i == 0 || i + 1 == cameras.size())
-            std::fprintf(stderr, "loamap-render: %s (%dx%d, %s via EGL %s) -> %s\n", input.c_str(), view->width, view->height,
-                         headless->context.rendererString().c_str(), platform::eglPlatformName(headless->context.platform()),
-                         out.c_str());
+            std::fprintf(stderr, "loamap-render: %s (%dx%d, %s via EGL %s) -> %s\n", input.c_str(),
+                         view->width, view->height, headless->context.rendererString().c_str(),
+                         platform::eglPlatformName(headless->context.platform()), out.c_str());
     }
     if (auto ids = args->get("ids")) {
         if (!map) return fail(ErrorCode::InvalidArgument, "--ids needs a pack");
@@ -170,10 +179,12 @@ Result<int> run(int argc, char** argv) {
         if (auto w = tools::writePng(*ids, image); !w) return tl::unexpected(w.error());
     }
     if (badTiles > 0)
-        return fail(ErrorCode::Checksum, std::to_string(badTiles) + " tile(s) failed validation and were skipped", input);
+        return fail(ErrorCode::Checksum,
+                    std::to_string(badTiles) + " tile(s) failed validation and were skipped",
+                    input);
     return 0;
 }
 
 } // namespace
 
-int main(int argc, char** argv) { return tools::runTool("loamap-render", run, argc, argv); }
+int main(int argc, char **argv) { return tools::runTool("loamap-render", run, argc, argv); }

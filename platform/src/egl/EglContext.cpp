@@ -15,7 +15,7 @@ namespace loamap::platform {
 
 namespace {
 
-bool hasExtension(const char* list, std::string_view name) {
+bool hasExtension(const char *list, std::string_view name) {
     if (list == nullptr) return false;
     std::string_view all(list);
     std::size_t pos = 0;
@@ -30,17 +30,28 @@ bool hasExtension(const char* list, std::string_view name) {
 
 std::string eglErrorName(EGLint e) {
     switch (e) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
+    case EGL_SUCCESS:
+        return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+        return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+        return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+        return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+        return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+        return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+        return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+        return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+        return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+        return "EGL_BAD_PARAMETER";
+    case EGL_BAD_SURFACE:
+        return "EGL_BAD_SURFACE";
     default: {
         char buf[32];
         std::snprintf(buf, sizeof buf, "EGL error 0x%x", static_cast<unsigned>(e));
@@ -51,16 +62,19 @@ std::string eglErrorName(EGLint e) {
 
 } // namespace
 
-const char* eglPlatformName(EglPlatform platform) noexcept {
+const char *eglPlatformName(EglPlatform platform) noexcept {
     switch (platform) {
-    case EglPlatform::Device: return "device";
-    case EglPlatform::Surfaceless: return "surfaceless";
-    case EglPlatform::Pbuffer: return "pbuffer";
+    case EglPlatform::Device:
+        return "device";
+    case EglPlatform::Surfaceless:
+        return "surfaceless";
+    case EglPlatform::Pbuffer:
+        return "pbuffer";
     }
     return "unknown";
 }
 
-std::optional<EglPlatform> parseEglPlatform(const std::string& name) noexcept {
+std::optional<EglPlatform> parseEglPlatform(const std::string &name) noexcept {
     for (EglPlatform p : {EglPlatform::Device, EglPlatform::Surfaceless, EglPlatform::Pbuffer}) {
         if (name == eglPlatformName(p)) return p;
     }
@@ -109,8 +123,8 @@ namespace {
 using GetPlatformDisplay = PFNEGLGETPLATFORMDISPLAYEXTPROC;
 
 // Opens a display for `platform`; fills `why` when there is none.
-EGLDisplay openDisplay(EglPlatform platform, std::string& why) {
-    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+EGLDisplay openDisplay(EglPlatform platform, std::string &why) {
+    const char *client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     auto getPlatformDisplay =
         reinterpret_cast<GetPlatformDisplay>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     switch (platform) {
@@ -136,7 +150,8 @@ EGLDisplay openDisplay(EglPlatform platform, std::string& why) {
         // Prefer a hardware device: Mesa lists its software rasterizer as a device too
         // (EGL_MESA_device_software), and the surfaceless path covers that one.
         for (EGLint i = 0; i < count; ++i) {
-            const char* ext = queryDeviceString ? queryDeviceString(devices[i], EGL_EXTENSIONS) : "";
+            const char *ext =
+                queryDeviceString ? queryDeviceString(devices[i], EGL_EXTENSIONS) : "";
             if (hasExtension(ext, "EGL_MESA_device_software")) continue;
             EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
             if (d != EGL_NO_DISPLAY) return d;
@@ -150,7 +165,8 @@ EGLDisplay openDisplay(EglPlatform platform, std::string& why) {
             return EGL_NO_DISPLAY;
         }
         return getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    case EglPlatform::Pbuffer: return eglGetDisplay(EGL_DEFAULT_DISPLAY);
+    case EglPlatform::Pbuffer:
+        return eglGetDisplay(EGL_DEFAULT_DISPLAY);
     }
     return EGL_NO_DISPLAY;
 }
@@ -171,11 +187,22 @@ Result<std::unique_ptr<EglContext::Impl>> tryPlatform(EglPlatform platform) {
         return fail(ErrorCode::Environment, e);
     }
     if (!eglBindAPI(EGL_OPENGL_ES_API))
-        return fail(ErrorCode::Environment, "eglBindAPI(ES) failed: " + eglErrorName(eglGetError()));
+        return fail(ErrorCode::Environment,
+                    "eglBindAPI(ES) failed: " + eglErrorName(eglGetError()));
 
-    const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                                    EGL_OPENGL_ES3_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                                    EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_NONE};
+    const EGLint configAttribs[] = {EGL_SURFACE_TYPE,
+                                    EGL_PBUFFER_BIT,
+                                    EGL_RENDERABLE_TYPE,
+                                    EGL_OPENGL_ES3_BIT,
+                                    EGL_RED_SIZE,
+                                    8,
+                                    EGL_GREEN_SIZE,
+                                    8,
+                                    EGL_BLUE_SIZE,
+                                    8,
+                                    EGL_ALPHA_SIZE,
+                                    8,
+                                    EGL_NONE};
     EGLConfig config = nullptr;
     EGLint numConfigs = 0;
     if (!eglChooseConfig(impl->display, configAttribs, &config, 1, &numConfigs) || numConfigs == 0)
@@ -188,7 +215,7 @@ Result<std::unique_ptr<EglContext::Impl>> tryPlatform(EglPlatform platform) {
         return fail(ErrorCode::Environment,
                     "eglCreateContext(ES 3.0) failed: " + eglErrorName(eglGetError()));
 
-    const char* dispExt = eglQueryString(impl->display, EGL_EXTENSIONS);
+    const char *dispExt = eglQueryString(impl->display, EGL_EXTENSIONS);
     if (platform == EglPlatform::Pbuffer || !hasExtension(dispExt, "EGL_KHR_surfaceless_context")) {
         const EGLint pbAttribs[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
         impl->surface = eglCreatePbufferSurface(impl->display, config, pbAttribs);
@@ -197,26 +224,28 @@ Result<std::unique_ptr<EglContext::Impl>> tryPlatform(EglPlatform platform) {
                         "eglCreatePbufferSurface failed: " + eglErrorName(eglGetError()));
     }
     if (!eglMakeCurrent(impl->display, impl->surface, impl->surface, impl->context))
-        return fail(ErrorCode::Environment, "eglMakeCurrent failed: " + eglErrorName(eglGetError()));
+        return fail(ErrorCode::Environment,
+                    "eglMakeCurrent failed: " + eglErrorName(eglGetError()));
 
-    const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const char *version = reinterpret_cast<const char *>(glGetString(GL_VERSION));
+    const char *renderer = reinterpret_cast<const char *>(glGetString(GL_RENDERER));
     impl->version = version ? version : "";
     impl->renderer = renderer ? renderer : "";
     if (std::sscanf(impl->version.c_str(), "OpenGL ES %d.%d", &impl->major, &impl->minor) != 2 ||
         impl->major < 3)
-        return fail(ErrorCode::Environment, "context is not OpenGL ES 3.x: '" + impl->version + "'");
+        return fail(ErrorCode::Environment,
+                    "context is not OpenGL ES 3.x: '" + impl->version + "'");
     return impl;
 }
 
 } // namespace
 
-Result<EglContext> EglContext::create(const EglContextOptions& options) {
+Result<EglContext> EglContext::create(const EglContextOptions &options) {
     std::vector<EglPlatform> order = {EglPlatform::Device, EglPlatform::Surfaceless,
                                       EglPlatform::Pbuffer};
     if (options.platform) {
         order = {*options.platform};
-    } else if (const char* env = std::getenv("LOAMAP_EGL_PLATFORM"); env && *env) {
+    } else if (const char *env = std::getenv("LOAMAP_EGL_PLATFORM"); env && *env) {
         auto p = parseEglPlatform(env);
         if (!p)
             return fail(ErrorCode::InvalidArgument,
@@ -241,22 +270,23 @@ Result<EglContext> EglContext::create(const EglContextOptions& options) {
 }
 
 EglContext::EglContext(std::unique_ptr<Impl> impl) : mImpl(std::move(impl)) {}
-EglContext::EglContext(EglContext&&) noexcept = default;
-EglContext& EglContext::operator=(EglContext&&) noexcept = default;
+EglContext::EglContext(EglContext &&) noexcept = default;
+EglContext &EglContext::operator=(EglContext &&) noexcept = default;
 EglContext::~EglContext() = default;
 
 EglPlatform EglContext::platform() const noexcept { return mImpl->platform; }
 int EglContext::glesMajor() const noexcept { return mImpl->major; }
 int EglContext::glesMinor() const noexcept { return mImpl->minor; }
-const std::string& EglContext::versionString() const noexcept { return mImpl->version; }
-const std::string& EglContext::rendererString() const noexcept { return mImpl->renderer; }
+const std::string &EglContext::versionString() const noexcept { return mImpl->version; }
+const std::string &EglContext::rendererString() const noexcept { return mImpl->renderer; }
 unsigned EglContext::framebuffer() const noexcept { return mImpl->fbo; }
 int EglContext::width() const noexcept { return mImpl->width; }
 int EglContext::height() const noexcept { return mImpl->height; }
 
 Result<void> EglContext::makeCurrent() {
     if (!eglMakeCurrent(mImpl->display, mImpl->surface, mImpl->surface, mImpl->context))
-        return fail(ErrorCode::Environment, "eglMakeCurrent failed: " + eglErrorName(eglGetError()));
+        return fail(ErrorCode::Environment,
+                    "eglMakeCurrent failed: " + eglErrorName(eglGetError()));
     return {};
 }
 
@@ -264,7 +294,7 @@ Result<void> EglContext::resizeTarget(int width, int height) {
     if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
         return fail(ErrorCode::InvalidArgument, "target size " + std::to_string(width) + "x" +
                                                     std::to_string(height) + " out of range");
-    Impl& d = *mImpl;
+    Impl &d = *mImpl;
     d.destroyTarget();
     glGenFramebuffers(1, &d.fbo);
     glGenRenderbuffers(1, &d.color);
@@ -275,7 +305,8 @@ Result<void> EglContext::resizeTarget(int width, int height) {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, d.fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, d.color);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, d.depth);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              d.depth);
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         d.destroyTarget();
@@ -294,7 +325,7 @@ void EglContext::bindTarget() const {
 }
 
 std::vector<std::uint8_t> EglContext::readRgba() const {
-    const Impl& d = *mImpl;
+    const Impl &d = *mImpl;
     std::vector<std::uint8_t> pixels(static_cast<std::size_t>(d.width) * d.height * 4);
     if (pixels.empty()) return pixels;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, d.fbo);
@@ -304,8 +335,8 @@ std::vector<std::uint8_t> EglContext::readRgba() const {
     const std::size_t row = static_cast<std::size_t>(d.width) * 4;
     std::vector<std::uint8_t> tmp(row);
     for (int y = 0; y < d.height / 2; ++y) {
-        std::uint8_t* a = pixels.data() + static_cast<std::size_t>(y) * row;
-        std::uint8_t* b = pixels.data() + static_cast<std::size_t>(d.height - 1 - y) * row;
+        std::uint8_t *a = pixels.data() + static_cast<std::size_t>(y) * row;
+        std::uint8_t *b = pixels.data() + static_cast<std::size_t>(d.height - 1 - y) * row;
         std::memcpy(tmp.data(), a, row);
         std::memcpy(a, b, row);
         std::memcpy(b, tmp.data(), row);

@@ -4,8 +4,8 @@
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -20,12 +20,13 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 namespace {
 
-std::vector<std::vector<std::uint32_t>> delaunayUnchecked(const std::vector<glm::dvec2>& points) {
+std::vector<std::vector<std::uint32_t>> delaunayUnchecked(const std::vector<glm::dvec2> &points) {
     using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
     using Tds = CGAL::Triangulation_data_structure_2<Vb>;
     using Dt = CGAL::Delaunay_triangulation_2<K, Tds>;
     std::vector<std::pair<K::Point_2, std::uint32_t>> input;
-    for (std::uint32_t i = 0; i < points.size(); ++i) input.emplace_back(K::Point_2(points[i].x, points[i].y), i);
+    for (std::uint32_t i = 0; i < points.size(); ++i)
+        input.emplace_back(K::Point_2(points[i].x, points[i].y), i);
     Dt dt(input.begin(), input.end());
     std::vector<std::vector<std::uint32_t>> out(points.size());
     std::map<std::pair<double, double>, std::uint32_t> firstAt;
@@ -47,7 +48,8 @@ std::vector<std::vector<std::uint32_t>> delaunayUnchecked(const std::vector<glm:
     return out;
 }
 
-std::vector<Polygon> arrangementUnchecked(const std::vector<std::vector<glm::dvec2>>& lines, const std::array<double, 4>& b) {
+std::vector<Polygon> arrangementUnchecked(const std::vector<std::vector<glm::dvec2>> &lines,
+                                          const std::array<double, 4> &b) {
     using EK = CGAL::Exact_predicates_exact_constructions_kernel;
     using Traits = CGAL::Arr_segment_traits_2<EK>;
     using Arr = CGAL::Arrangement_2<Traits>;
@@ -56,17 +58,20 @@ std::vector<Polygon> arrangementUnchecked(const std::vector<std::vector<glm::dve
         if (p == q) return;
         segments.emplace_back(EK::Point_2(p.x, p.y), EK::Point_2(q.x, q.y));
     };
-    for (const auto& line : lines)
-        for (std::size_t i = 0; i + 1 < line.size(); ++i) add(line[i], line[i + 1]);
+    for (const auto &line : lines)
+        for (std::size_t i = 0; i + 1 < line.size(); ++i)
+            add(line[i], line[i + 1]);
     const glm::dvec2 c[4] = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
-    for (int i = 0; i < 4; ++i) add(c[i], c[(i + 1) % 4]);
+    for (int i = 0; i < 4; ++i)
+        add(c[i], c[(i + 1) % 4]);
     Arr arr;
     CGAL::insert(arr, segments.begin(), segments.end()); // sweep: all intersections at once
     auto ring = [](Arr::Ccb_halfedge_const_circulator start) {
         Ring r;
         auto e = start;
         do {
-            r.emplace_back(CGAL::to_double(e->source()->point().x()), CGAL::to_double(e->source()->point().y()));
+            r.emplace_back(CGAL::to_double(e->source()->point().x()),
+                           CGAL::to_double(e->source()->point().y()));
         } while (++e != start);
         return r;
     };
@@ -76,7 +81,8 @@ std::vector<Polygon> arrangementUnchecked(const std::vector<std::vector<glm::dve
         Polygon p;
         p.outer = ring(f->outer_ccb());
         const glm::dvec2 probe = centroid(p);
-        if (probe.x < b[0] || probe.x > b[2] || probe.y < b[1] || probe.y > b[3]) continue; // outside the box
+        if (probe.x < b[0] || probe.x > b[2] || probe.y < b[1] || probe.y > b[3])
+            continue; // outside the box
         if (signedArea(p.outer) < 0) std::reverse(p.outer.begin(), p.outer.end());
         for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) {
             Ring r = ring(*h);
@@ -99,7 +105,7 @@ using Tds2 = CGAL::Triangulation_data_structure_2<Vb2, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds2, CGAL::Exact_predicates_tag>;
 
 // Flood fill of nesting levels across constrained edges (the CGAL polygon-triangulation recipe).
-void markDomains(Cdt& cdt) {
+void markDomains(Cdt &cdt) {
     std::list<Cdt::Edge> border;
     auto flood = [&](Cdt::Face_handle start, int level) {
         std::list<Cdt::Face_handle> queue{start};
@@ -112,8 +118,10 @@ void markDomains(Cdt& cdt) {
                 Cdt::Edge e(f, i);
                 Cdt::Face_handle n = f->neighbor(i);
                 if (n->info().nesting == -1) {
-                    if (cdt.is_constrained(e)) border.push_back(e);
-                    else queue.push_back(n);
+                    if (cdt.is_constrained(e))
+                        border.push_back(e);
+                    else
+                        queue.push_back(n);
                 }
             }
         }
@@ -127,20 +135,22 @@ void markDomains(Cdt& cdt) {
     }
 }
 
-void insertRing(Cdt& cdt, const Ring& ring) {
+void insertRing(Cdt &cdt, const Ring &ring) {
     if (ring.size() < 3) return;
     std::vector<Cdt::Vertex_handle> vs;
-    for (const auto& p : ring) vs.push_back(cdt.insert(K::Point_2(p.x, p.y)));
+    for (const auto &p : ring)
+        vs.push_back(cdt.insert(K::Point_2(p.x, p.y)));
     for (std::size_t i = 0; i < vs.size(); ++i) {
         auto a = vs[i], b = vs[(i + 1) % vs.size()];
         if (a != b) cdt.insert_constraint(a, b);
     }
 }
 
-std::vector<std::array<glm::dvec2, 3>> triangulateUnchecked(const Polygon& polygon) {
+std::vector<std::array<glm::dvec2, 3>> triangulateUnchecked(const Polygon &polygon) {
     Cdt cdt;
     insertRing(cdt, polygon.outer);
-    for (const Ring& h : polygon.holes) insertRing(cdt, h);
+    for (const Ring &h : polygon.holes)
+        insertRing(cdt, h);
     // Collinear or repeated points leave a 0- or 1-dimensional triangulation without faces;
     // walking its domains would follow invalid neighbours (a segfault, found by a test).
     if (cdt.dimension() < 2) return {};
@@ -149,7 +159,8 @@ std::vector<std::array<glm::dvec2, 3>> triangulateUnchecked(const Polygon& polyg
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
         if (!f->info().inside()) continue;
         std::array<glm::dvec2, 3> t;
-        for (int i = 0; i < 3; ++i) t[i] = glm::dvec2(f->vertex(i)->point().x(), f->vertex(i)->point().y());
+        for (int i = 0; i < 3; ++i)
+            t[i] = glm::dvec2(f->vertex(i)->point().x(), f->vertex(i)->point().y());
         out.push_back(t); // CGAL faces are counter-clockwise
     }
     return out;
@@ -157,48 +168,51 @@ std::vector<std::array<glm::dvec2, 3>> triangulateUnchecked(const Polygon& polyg
 
 // CGAL reports broken preconditions and failed assertions by throwing (CGAL::Failure_exception,
 // a std::logic_error); std::bad_alloc may come from any of them. Exceptions stop here.
-template <typename F> auto guarded(std::string_view what, F&& f) -> Result<decltype(f())> {
+template <typename F> auto guarded(std::string_view what, F &&f) -> Result<decltype(f())> {
     try {
         return f();
-    } catch (const std::exception& e) {
+    } catch (const std::exception &e) {
         return fail(ErrorCode::Internal, std::string(what) + ": CGAL failed: " + e.what());
     } catch (...) {
         return fail(ErrorCode::Internal, std::string(what) + ": CGAL failed");
     }
 }
 
-bool finite(const std::vector<glm::dvec2>& pts) {
-    for (const glm::dvec2& p : pts)
+bool finite(const std::vector<glm::dvec2> &pts) {
+    for (const glm::dvec2 &p : pts)
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
     return true;
 }
 
 // Non-finite coordinates are refused before CGAL sees them: its filtered predicates trap on
 // them (SIGFPE, seen with a NaN vertex), which no handler can turn into an error.
-Result<void> checkFinite(std::string_view what, const std::vector<glm::dvec2>& pts) {
+Result<void> checkFinite(std::string_view what, const std::vector<glm::dvec2> &pts) {
     if (finite(pts)) return {};
     return fail(ErrorCode::BadFormat, std::string(what) + ": non-finite coordinate");
 }
 
 } // namespace
 
-Result<std::vector<std::vector<std::uint32_t>>> delaunayNeighbours(const std::vector<glm::dvec2>& points,
-                                                                   std::string_view what) {
+Result<std::vector<std::vector<std::uint32_t>>>
+delaunayNeighbours(const std::vector<glm::dvec2> &points, std::string_view what) {
     if (auto ok = checkFinite(what, points); !ok) return tl::unexpected(ok.error());
     return guarded(what, [&] { return delaunayUnchecked(points); });
 }
 
-Result<std::vector<Polygon>> arrangementFaces(const std::vector<std::vector<glm::dvec2>>& lines,
-                                              const std::array<double, 4>& boxM, std::string_view what) {
-    for (const auto& line : lines)
+Result<std::vector<Polygon>> arrangementFaces(const std::vector<std::vector<glm::dvec2>> &lines,
+                                              const std::array<double, 4> &boxM,
+                                              std::string_view what) {
+    for (const auto &line : lines)
         if (auto ok = checkFinite(what, line); !ok) return tl::unexpected(ok.error());
-    if (auto ok = checkFinite(what, {{boxM[0], boxM[1]}, {boxM[2], boxM[3]}}); !ok) return tl::unexpected(ok.error());
+    if (auto ok = checkFinite(what, {{boxM[0], boxM[1]}, {boxM[2], boxM[3]}}); !ok)
+        return tl::unexpected(ok.error());
     return guarded(what, [&] { return arrangementUnchecked(lines, boxM); });
 }
 
-Result<std::vector<std::array<glm::dvec2, 3>>> triangulate(const Polygon& polygon, std::string_view what) {
+Result<std::vector<std::array<glm::dvec2, 3>>> triangulate(const Polygon &polygon,
+                                                           std::string_view what) {
     if (auto ok = checkFinite(what, polygon.outer); !ok) return tl::unexpected(ok.error());
-    for (const Ring& h : polygon.holes)
+    for (const Ring &h : polygon.holes)
         if (auto ok = checkFinite(what, h); !ok) return tl::unexpected(ok.error());
     return guarded(what, [&] { return triangulateUnchecked(polygon); });
 }

@@ -13,13 +13,14 @@
 
 namespace loamap::prep {
 
-Result<EncodedMesh> encodeDraco(const TileGeometry& g, int quantizationBits) {
+Result<EncodedMesh> encodeDraco(const TileGeometry &g, int quantizationBits) {
     const auto points = static_cast<std::uint32_t>(g.positions.size());
     draco::Mesh mesh;
     mesh.set_num_points(points);
     auto addAttr = [&](draco::GeometryAttribute::Type type, int comps) {
         draco::GeometryAttribute a;
-        a.Init(type, nullptr, static_cast<std::int8_t>(comps), draco::DT_FLOAT32, false, sizeof(float) * comps, 0);
+        a.Init(type, nullptr, static_cast<std::int8_t>(comps), draco::DT_FLOAT32, false,
+               sizeof(float) * comps, 0);
         return mesh.AddAttribute(a, true, points);
     };
     const int pos = addAttr(draco::GeometryAttribute::POSITION, 3);
@@ -33,7 +34,8 @@ Result<EncodedMesh> encodeDraco(const TileGeometry& g, int quantizationBits) {
     }
     for (std::size_t t = 0; t + 2 < g.indices.size(); t += 3) {
         draco::Mesh::Face f;
-        for (int c = 0; c < 3; ++c) f[c] = draco::PointIndex(g.indices[t + std::size_t(c)]);
+        for (int c = 0; c < 3; ++c)
+            f[c] = draco::PointIndex(g.indices[t + std::size_t(c)]);
         mesh.AddFace(f);
     }
     draco::Encoder encoder;
@@ -51,16 +53,17 @@ Result<EncodedMesh> encodeDraco(const TileGeometry& g, int quantizationBits) {
     draco::Decoder decoder;
     auto decoded = decoder.DecodeMeshFromBuffer(&db);
     if (!decoded.ok()) return fail(ErrorCode::Internal, "Draco round trip failed");
-    const draco::Mesh& dm = *decoded.value();
+    const draco::Mesh &dm = *decoded.value();
     EncodedMesh out;
     out.minM.fill(std::numeric_limits<double>::infinity());
     out.maxM.fill(-std::numeric_limits<double>::infinity());
-    const draco::PointAttribute* dpos = dm.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+    const draco::PointAttribute *dpos = dm.GetNamedAttribute(draco::GeometryAttribute::POSITION);
     for (draco::PointIndex i(0); i < dm.num_points(); ++i) {
         float v[3];
         dpos->ConvertValue<float, 3>(dpos->mapped_index(i), v);
         for (std::size_t c = 0; c < 3; ++c)
-            out.minM[c] = std::min(out.minM[c], double(v[c])), out.maxM[c] = std::max(out.maxM[c], double(v[c]));
+            out.minM[c] = std::min(out.minM[c], double(v[c])),
+            out.maxM[c] = std::max(out.maxM[c], double(v[c]));
     }
     out.points = dm.num_points();
     out.triangles = dm.num_faces();

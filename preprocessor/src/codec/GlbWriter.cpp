@@ -10,13 +10,14 @@
 
 namespace loamap::prep {
 
-Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh& mesh) {
+Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh &mesh) {
     tinygltf::Model model;
     model.asset.version = "2.0";
     model.asset.generator = "loamap-pack";
     tinygltf::Buffer buffer;
     buffer.data = mesh.bytes;
-    while (buffer.data.size() % 4) buffer.data.push_back(0);
+    while (buffer.data.size() % 4)
+        buffer.data.push_back(0);
     model.buffers.push_back(buffer);
     tinygltf::BufferView view;
     view.buffer = 0;
@@ -37,14 +38,19 @@ Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh& mesh) {
     model.accessors[std::size_t(aPos)].maxValues = {mesh.maxM[0], mesh.maxM[1], mesh.maxM[2]};
     const int aNrm = accessor(TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, mesh.points);
     const int aFid = accessor(TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_FLOAT, mesh.points);
-    const int aIdx = accessor(TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, std::size_t(mesh.triangles) * 3);
+    const int aIdx = accessor(TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                              std::size_t(mesh.triangles) * 3);
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     prim.indices = aIdx;
-    prim.attributes = {{pack::kAttrPositionName, aPos}, {pack::kAttrNormalName, aNrm}, {pack::kAttrFeatureIdName, aFid}};
+    prim.attributes = {{pack::kAttrPositionName, aPos},
+                       {pack::kAttrNormalName, aNrm},
+                       {pack::kAttrFeatureIdName, aFid}};
     tinygltf::Value::Object ids;
-    for (const auto& [name, id] : mesh.attributeIds) ids[name] = tinygltf::Value(id);
-    tinygltf::Value::Object ext{{"bufferView", tinygltf::Value(0)}, {"attributes", tinygltf::Value(ids)}};
+    for (const auto &[name, id] : mesh.attributeIds)
+        ids[name] = tinygltf::Value(id);
+    tinygltf::Value::Object ext{{"bufferView", tinygltf::Value(0)},
+                                {"attributes", tinygltf::Value(ids)}};
     prim.extensions[mesh.extension] = tinygltf::Value(ext);
     tinygltf::Mesh gm;
     gm.primitives.push_back(prim);

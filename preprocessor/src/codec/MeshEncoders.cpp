@@ -13,26 +13,29 @@ constexpr std::array<MeshEncoder, 1> kEncoders{{
 
 } // namespace
 
-TileGeometry mergeItems(const std::vector<const ItemMesh*>& items) {
+TileGeometry mergeItems(const std::vector<const ItemMesh *> &items) {
     TileGeometry g;
-    for (const ItemMesh* m : items) {
+    for (const ItemMesh *m : items) {
         const auto base = static_cast<std::uint32_t>(g.positions.size());
         g.positions.insert(g.positions.end(), m->positions.begin(), m->positions.end());
         g.normals.insert(g.normals.end(), m->normals.begin(), m->normals.end());
-        g.featureIds.insert(g.featureIds.end(), m->positions.size(), static_cast<float>(m->featureId));
+        g.featureIds.insert(g.featureIds.end(), m->positions.size(),
+                            static_cast<float>(m->featureId));
         for (std::size_t t = 0; t + 2 < m->indices.size(); t += 3)
-            for (int c = 0; c < 3; ++c) g.indices.push_back(base + m->indices[t + std::size_t(c)]);
+            for (int c = 0; c < 3; ++c)
+                g.indices.push_back(base + m->indices[t + std::size_t(c)]);
     }
     return g;
 }
 
-Result<const MeshEncoder*> meshEncoder(std::string_view name) {
+Result<const MeshEncoder *> meshEncoder(std::string_view name) {
     std::string names;
-    for (const MeshEncoder& e : kEncoders) {
+    for (const MeshEncoder &e : kEncoders) {
         if (e.name == name) return &e;
         names += (names.empty() ? "" : ", ") + std::string(e.name);
     }
-    return fail(ErrorCode::InvalidArgument, "unknown tile codec '" + std::string(name) + "' (known: " + names + ")");
+    return fail(ErrorCode::InvalidArgument,
+                "unknown tile codec '" + std::string(name) + "' (known: " + names + ")");
 }
 
 } // namespace loamap::prep

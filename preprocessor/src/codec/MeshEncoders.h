@@ -22,30 +22,30 @@ struct TileGeometry {
     std::vector<float> featureIds; ///< one per vertex (exact: ids are < 2^24)
     std::vector<std::uint32_t> indices;
 };
-TileGeometry mergeItems(const std::vector<const ItemMesh*>& items);
+TileGeometry mergeItems(const std::vector<const ItemMesh *> &items);
 
 /** What an encoder hands the container: the compressed bytes and what the glTF must state
  *  about the decoded mesh (counts and bounds after the codec's own quantization). */
 struct EncodedMesh {
     std::vector<std::uint8_t> bytes;
-    std::string extension;                                   ///< glTF extension on the primitive
-    std::vector<std::pair<std::string, int>> attributeIds;   ///< glTF name -> codec attribute id
+    std::string extension;                                 ///< glTF extension on the primitive
+    std::vector<std::pair<std::string, int>> attributeIds; ///< glTF name -> codec attribute id
     std::uint32_t points = 0, triangles = 0;
     std::array<double, 3> minM{}, maxM{};
 };
 
 struct MeshEncoder {
     std::string_view name; ///< --codec value
-    Result<EncodedMesh> (*encode)(const TileGeometry& geometry, int quantizationBits);
+    Result<EncodedMesh> (*encode)(const TileGeometry &geometry, int quantizationBits);
 };
 
 /** The encoder named `name`; an InvalidArgument error listing the names otherwise. */
-Result<const MeshEncoder*> meshEncoder(std::string_view name);
+Result<const MeshEncoder *> meshEncoder(std::string_view name);
 
 /** KHR_draco_mesh_compression (DracoEncoder.cpp). */
-Result<EncodedMesh> encodeDraco(const TileGeometry& geometry, int quantizationBits);
+Result<EncodedMesh> encodeDraco(const TileGeometry &geometry, int quantizationBits);
 
 /** The glTF 2.0 binary around one encoded mesh (GlbWriter.cpp). */
-Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh& mesh);
+Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh &mesh);
 
 } // namespace loamap::prep

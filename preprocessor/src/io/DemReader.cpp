@@ -3,7 +3,6 @@
 #include "DemReader.h"
 
 #include <gdal_priv.h>
-#include <ogr_spatialref.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <ogr_spatialref.h>
 
 namespace loamap::prep {
 
@@ -34,11 +34,13 @@ struct Dataset {
     std::unique_ptr<OGRCoordinateTransformation> toWgs84;
 };
 
-Result<Dataset> open(const std::string& path) {
+Result<Dataset> open(const std::string &path) {
     registerOnce();
     Dataset d;
     d.ds.reset(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
-    if (!d.ds) return fail(ErrorCode::BadFormat, std::string("GDAL cannot read it as a raster: ") + CPLGetLastErrorMsg(), path);
+    if (!d.ds)
+        return fail(ErrorCode::BadFormat,
+                    std::string("GDAL cannot read it as a raster: ") + CPLGetLastErrorMsg(), path);
     if (d.ds->GetRasterCount() < 1) return fail(ErrorCode::BadFormat, "raster has no band", path);
     if (d.ds->GetGeoTransform(d.gt) != CE_None || d.gt[2] != 0.0 || d.gt[4] != 0.0)
         return fail(ErrorCode::Unsupported, "DEM needs a north-up geotransform", path);
@@ -46,27 +48,33 @@ Result<Dataset> open(const std::string& path) {
     d.h = d.ds->GetRasterYSize();
     if (d.w < 2 || d.h < 2 || std::int64_t(d.w) * d.h > (std::int64_t(1) << 28))
         return fail(ErrorCode::Unsupported, "DEM size out of range", path);
-    const OGRSpatialReference* srs = d.ds->GetSpatialRef();
+    const OGRSpatialReference *srs = d.ds->GetSpatialRef();
     OGRSpatialReference wgs84;
     wgs84.SetWellKnownGeogCS("WGS84");
     wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
     OGRSpatialReference target;
-    if (srs) target = *srs;
-    else target.SetWellKnownGeogCS("WGS84"); // .hgt without a CRS is geographic WGS84
+    if (srs)
+        target = *srs;
+    else
+        target.SetWellKnownGeogCS("WGS84"); // .hgt without a CRS is geographic WGS84
     target.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
     d.fromWgs84.reset(OGRCreateCoordinateTransformation(&wgs84, &target));
     d.toWgs84.reset(OGRCreateCoordinateTransformation(&target, &wgs84));
-    if (!d.fromWgs84 || !d.toWgs84) return fail(ErrorCode::Unsupported, "no transformation from WGS84 to the DEM's CRS", path);
-    GDALRasterBand* band = d.ds->GetRasterBand(1);
+    if (!d.fromWgs84 || !d.toWgs84)
+        return fail(ErrorCode::Unsupported, "no transformation from WGS84 to the DEM's CRS", path);
+    GDALRasterBand *band = d.ds->GetRasterBand(1);
     d.band.resize(std::size_t(d.w) * d.h);
-    if (band->RasterIO(GF_Read, 0, 0, d.w, d.h, d.band.data(), d.w, d.h, GDT_Float32, 0, 0) != CE_None)
-        return fail(ErrorCode::Io, std::string("cannot read the DEM band: ") + CPLGetLastErrorMsg(), path);
+    if (band->RasterIO(GF_Read, 0, 0, d.w, d.h, d.band.data(), d.w, d.h, GDT_Float32, 0, 0) !=
+        CE_None)
+        return fail(ErrorCode::Io, std::string("cannot read the DEM band: ") + CPLGetLastErrorMsg(),
+                    path);
     int hasNoData = 0;
     const double noData = band->GetNoDataValue(&hasNoData);
     d.valid.resize(d.band.size());
     for (std::size_t i = 0; i < d.band.size(); ++i) {
         const float v = d.band[i];
-        d.valid[i] = std::isfinite(v) && v > -1000.0f && !(hasNoData && double(v) == noData) && v < 10000.0f;
+        d.valid[i] =
+            std::isfinite(v) && v > -1000.0f && !(hasNoData && double(v) == noData) && v < 10000.0f;
     }
     return d;
 }
@@ -78,22 +86,23 @@ float TerrainGrid::sample(double x, double y) const {
     const double fy = std::clamp((y - y0) / spacingM, 0.0, double(ny - 1));
     const int i = std::min(int(fx), nx - 2), j = std::min(int(fy), ny - 2);
     const double tx = fx - i, ty = fy - j;
-    return float((1 - tx) * (1 - ty) * at(i, j) + tx * (1 - ty) * at(i + 1, j) + (1 - tx) * ty * at(i, j + 1) +
-                 tx * ty * at(i + 1, j + 1));
+    return float((1 - tx) * (1 - ty) * at(i, j) + tx * (1 - ty) * at(i + 1, j) +
+                 (1 - tx) * ty * at(i, j + 1) + tx * ty * at(i + 1, j + 1));
 }
 
-Result<std::array<double, 4>> demExtentDeg(const std::string& path) {
+Result<std::array<double, 4>> demExtentDeg(const std::string &path) {
     auto d = open(path);
     if (!d) return tl::unexpected(d.error());
     double xs[4] = {d->gt[0], d->gt[0] + d->w * d->gt[1], d->gt[0], d->gt[0] + d->w * d->gt[1]};
     double ys[4] = {d->gt[3], d->gt[3], d->gt[3] + d->h * d->gt[5], d->gt[3] + d->h * d->gt[5]};
-    if (!d->toWgs84->Transform(4, xs, ys)) return fail(ErrorCode::Unsupported, "cannot transform the DEM extent", path);
+    if (!d->toWgs84->Transform(4, xs, ys))
+        return fail(ErrorCode::Unsupported, "cannot transform the DEM extent", path);
     return std::array<double, 4>{*std::min_element(xs, xs + 4), *std::min_element(ys, ys + 4),
                                  *std::max_element(xs, xs + 4), *std::max_element(ys, ys + 4)};
 }
 
-Result<TerrainGrid> readDem(const std::string& path, const LocalFrame& frame, const std::array<double, 4>& b,
-                            double spacingM) {
+Result<TerrainGrid> readDem(const std::string &path, const LocalFrame &frame,
+                            const std::array<double, 4> &b, double spacingM) {
     auto d = open(path);
     if (!d) return tl::unexpected(d.error());
     TerrainGrid g;
@@ -103,7 +112,8 @@ Result<TerrainGrid> readDem(const std::string& path, const LocalFrame& frame, co
     g.nx = std::max(2, int(std::ceil((b[2] - b[0]) / spacingM)) + 1);
     g.ny = std::max(2, int(std::ceil((b[3] - b[1]) / spacingM)) + 1);
     if (std::int64_t(g.nx) * g.ny > (std::int64_t(1) << 26))
-        return fail(ErrorCode::InvalidArgument, "terrain grid too large; raise the spacing or clip with --bbox", path);
+        return fail(ErrorCode::InvalidArgument,
+                    "terrain grid too large; raise the spacing or clip with --bbox", path);
     g.heightsM.assign(std::size_t(g.nx) * g.ny, 0.0f);
     std::vector<std::uint8_t> known(g.heightsM.size(), 0);
     // Geodetic of every node, then the DEM CRS in one batch per row.
@@ -111,11 +121,13 @@ Result<TerrainGrid> readDem(const std::string& path, const LocalFrame& frame, co
     std::size_t outside = 0;
     for (int j = 0; j < g.ny; ++j) {
         for (int i = 0; i < g.nx; ++i) {
-            const glm::dvec3 geo = frame.toGeodetic(glm::dvec3(g.x0 + i * spacingM, g.y0 + j * spacingM, 0.0));
+            const glm::dvec3 geo =
+                frame.toGeodetic(glm::dvec3(g.x0 + i * spacingM, g.y0 + j * spacingM, 0.0));
             xs[std::size_t(i)] = geo.x, ys[std::size_t(i)] = geo.y;
         }
         if (!d->fromWgs84->Transform(g.nx, xs.data(), ys.data()))
-            return fail(ErrorCode::Unsupported, "cannot transform grid points into the DEM's CRS", path);
+            return fail(ErrorCode::Unsupported, "cannot transform grid points into the DEM's CRS",
+                        path);
         for (int i = 0; i < g.nx; ++i) {
             // Pixel-centre coordinates of the DEM (GDAL's geotransform addresses pixel corners).
             const double px = (xs[std::size_t(i)] - d->gt[0]) / d->gt[1] - 0.5;
@@ -124,7 +136,8 @@ Result<TerrainGrid> readDem(const std::string& path, const LocalFrame& frame, co
                 ++outside;
                 continue;
             }
-            const int ix = std::clamp(int(std::floor(px)), 0, d->w - 2), iy = std::clamp(int(std::floor(py)), 0, d->h - 2);
+            const int ix = std::clamp(int(std::floor(px)), 0, d->w - 2),
+                      iy = std::clamp(int(std::floor(py)), 0, d->h - 2);
             const double tx = std::clamp(px - ix, 0.0, 1.0), ty = std::clamp(py - iy, 0.0, 1.0);
             double sum = 0.0, wsum = 0.0;
             for (int k = 0; k < 4; ++k) {
@@ -141,12 +154,14 @@ Result<TerrainGrid> readDem(const std::string& path, const LocalFrame& frame, co
             }
         }
     }
-    if (outside == g.heightsM.size()) return fail(ErrorCode::InvalidArgument, "the DEM does not cover the area", path);
+    if (outside == g.heightsM.size())
+        return fail(ErrorCode::InvalidArgument, "the DEM does not cover the area", path);
     // Fill voids (and nodes outside the DEM) from the nearest known nodes: breadth-first.
     std::deque<std::size_t> queue;
     for (std::size_t k = 0; k < known.size(); ++k)
         if (known[k]) queue.push_back(k);
-    if (queue.empty()) return fail(ErrorCode::BadFormat, "the DEM has no valid samples in the area", path);
+    if (queue.empty())
+        return fail(ErrorCode::BadFormat, "the DEM has no valid samples in the area", path);
     while (!queue.empty()) {
         const std::size_t k = queue.front();
         queue.pop_front();

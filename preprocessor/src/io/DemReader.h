@@ -15,7 +15,7 @@ namespace loamap::prep {
 struct TerrainGrid {
     double x0 = 0.0, y0 = 0.0; ///< south-west node, local metres
     double spacingM = 30.0;
-    int nx = 0, ny = 0;        ///< nodes
+    int nx = 0, ny = 0;          ///< nodes
     std::vector<float> heightsM; ///< row-major, row 0 south
     float minM = 0.0f, maxM = 0.0f;
     std::size_t voidsFilled = 0;
@@ -32,10 +32,10 @@ struct TerrainGrid {
  * through `frame` (local -> WGS84) and the dataset's CRS. Voids (nodata, -32768) are filled
  * from the nearest valid neighbours, never left as pits.
  */
-Result<TerrainGrid> readDem(const std::string& path, const LocalFrame& frame, const std::array<double, 4>& boundsM,
-                            double spacingM);
+Result<TerrainGrid> readDem(const std::string &path, const LocalFrame &frame,
+                            const std::array<double, 4> &boundsM, double spacingM);
 
 /** The DEM's extent as WGS84 lon0, lat0, lon1, lat1 (for DEM-only packs). */
-Result<std::array<double, 4>> demExtentDeg(const std::string& path);
+Result<std::array<double, 4>> demExtentDeg(const std::string &path);
 
 } // namespace loamap::prep

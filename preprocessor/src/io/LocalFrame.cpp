@@ -13,7 +13,7 @@ struct LocalFrame::Impl {
 LocalFrame::LocalFrame(double latDeg, double lonDeg, double heightM)
     : mImpl(new Impl{GeographicLib::LocalCartesian(latDeg, lonDeg, heightM), heightM}) {}
 LocalFrame::~LocalFrame() = default;
-LocalFrame::LocalFrame(LocalFrame&&) noexcept = default;
+LocalFrame::LocalFrame(LocalFrame &&) noexcept = default;
 
 glm::dvec2 LocalFrame::toLocal(double lonDeg, double latDeg) const {
     return glm::dvec2(toLocal(lonDeg, latDeg, mImpl->h0));

@@ -9,17 +9,17 @@ namespace loamap::prep {
 
 /** Geodetic (WGS84) <-> local ENU metres about an origin (GeographicLib LocalCartesian). */
 class LocalFrame {
-public:
+  public:
     LocalFrame(double latDeg, double lonDeg, double heightM = 0.0);
     ~LocalFrame();
-    LocalFrame(LocalFrame&&) noexcept;
+    LocalFrame(LocalFrame &&) noexcept;
     /** East/north metres of a lon/lat on the ellipsoid at the origin's height. */
     glm::dvec2 toLocal(double lonDeg, double latDeg) const;
     glm::dvec3 toLocal(double lonDeg, double latDeg, double heightM) const;
     /** lon, lat, height of a local point. */
     glm::dvec3 toGeodetic(glm::dvec3 enu) const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> mImpl;
 };

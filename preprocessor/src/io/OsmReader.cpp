@@ -22,12 +22,13 @@
 
 namespace loamap::prep {
 
-std::optional<double> parseHeightM(const std::string& text) {
+std::optional<double> parseHeightM(const std::string &text) {
     std::string s = text;
     std::replace(s.begin(), s.end(), ',', '.');
-    const char* p = s.c_str();
-    while (*p == ' ') ++p;
-    char* end = nullptr;
+    const char *p = s.c_str();
+    while (*p == ' ')
+        ++p;
+    char *end = nullptr;
     double v = std::strtod(p, &end);
     if (end == p || !std::isfinite(v) || v < 0) return std::nullopt;
     std::string rest(end);
@@ -37,7 +38,7 @@ std::optional<double> parseHeightM(const std::string& text) {
     if (rest.size() >= 1 && rest[0] == '\'') { // 40' or 10'6"
         double inches = 0.0;
         if (rest.size() > 1) {
-            char* e2 = nullptr;
+            char *e2 = nullptr;
             inches = std::strtod(rest.c_str() + 1, &e2);
             if (e2 == rest.c_str() + 1 || std::string(e2) != "\"") return std::nullopt;
         }
@@ -61,20 +62,20 @@ struct RawBuilding {
     std::vector<GeoPolygon> parts; // multipolygons: each outer ring becomes one footprint
 };
 
-bool hasTag(const osmium::TagList& t, const char* key, const char* value = nullptr) {
-    const char* v = t.get_value_by_key(key);
+bool hasTag(const osmium::TagList &t, const char *key, const char *value = nullptr) {
+    const char *v = t.get_value_by_key(key);
     if (!v) return false;
     return value == nullptr || std::strcmp(v, value) == 0;
 }
 
-std::optional<AreaClass> areaClassOf(const osmium::TagList& t) {
-    const char* natural = t.get_value_by_key("natural");
-    const char* landuse = t.get_value_by_key("landuse");
-    const char* leisure = t.get_value_by_key("leisure");
-    const char* waterway = t.get_value_by_key("waterway");
-    auto is = [](const char* v, std::initializer_list<const char*> list) {
+std::optional<AreaClass> areaClassOf(const osmium::TagList &t) {
+    const char *natural = t.get_value_by_key("natural");
+    const char *landuse = t.get_value_by_key("landuse");
+    const char *leisure = t.get_value_by_key("leisure");
+    const char *waterway = t.get_value_by_key("waterway");
+    auto is = [](const char *v, std::initializer_list<const char *> list) {
         if (!v) return false;
-        for (const char* x : list)
+        for (const char *x : list)
             if (std::strcmp(v, x) == 0) return true;
         return false;
     };
@@ -92,10 +93,10 @@ std::optional<AreaClass> areaClassOf(const osmium::TagList& t) {
 }
 
 // Road weight and style class, or -1 when the way is not infrastructure that bounds cells.
-std::pair<int, int> roadClassOf(const osmium::TagList& t) {
+std::pair<int, int> roadClassOf(const osmium::TagList &t) {
     if (hasTag(t, "tunnel") && !hasTag(t, "tunnel", "no")) return {-1, 0};
     if (hasTag(t, "area", "yes")) return {-1, 0};
-    if (const char* h = t.get_value_by_key("highway")) {
+    if (const char *h = t.get_value_by_key("highway")) {
         std::string v = h;
         if (v.ends_with("_link")) v = v.substr(0, v.size() - 5);
         if (v == "motorway" || v == "trunk") return {5, 5};
@@ -105,11 +106,12 @@ std::pair<int, int> roadClassOf(const osmium::TagList& t) {
         if (v == "residential" || v == "unclassified" || v == "living_street") return {1, 1};
         return {0, 0};
     }
-    if (const char* r = t.get_value_by_key("railway")) {
-        if (std::strcmp(r, "rail") == 0 || std::strcmp(r, "light_rail") == 0) return {kMaxWeight, 6};
+    if (const char *r = t.get_value_by_key("railway")) {
+        if (std::strcmp(r, "rail") == 0 || std::strcmp(r, "light_rail") == 0)
+            return {kMaxWeight, 6};
         return {-1, 0};
     }
-    if (const char* w = t.get_value_by_key("waterway")) {
+    if (const char *w = t.get_value_by_key("waterway")) {
         if (std::strcmp(w, "river") == 0 || std::strcmp(w, "canal") == 0) return {kMaxWeight, 7};
         return {-1, 0};
     }
@@ -117,9 +119,9 @@ std::pair<int, int> roadClassOf(const osmium::TagList& t) {
     return {-1, 0};
 }
 
-int landmarkTagClass(const osmium::TagList& t) {
+int landmarkTagClass(const osmium::TagList &t) {
     if (hasTag(t, "tourism", "attraction") || hasTag(t, "wikidata")) return 2;
-    const char* b = t.get_value_by_key("building");
+    const char *b = t.get_value_by_key("building");
     const bool religiousBuilding =
         b && (std::strcmp(b, "church") == 0 || std::strcmp(b, "cathedral") == 0 ||
               std::strcmp(b, "chapel") == 0 || std::strcmp(b, "mosque") == 0 ||
@@ -132,8 +134,8 @@ int landmarkTagClass(const osmium::TagList& t) {
 }
 
 class Collector : public osmium::handler::Handler {
-public:
-    explicit Collector(const Settings& s) : mSettings(s) {}
+  public:
+    explicit Collector(const Settings &s) : mSettings(s) {}
 
     std::vector<RawBuilding> buildings;
     std::vector<std::pair<Road, std::vector<glm::dvec2>>> roads; // lon/lat line
@@ -141,8 +143,8 @@ public:
     ReadStats stats;
     std::uint64_t buildingCandidates = 0;
 
-    void way(const osmium::Way& w) {
-        const auto& tags = w.tags();
+    void way(const osmium::Way &w) {
+        const auto &tags = w.tags();
         if (isBuilding(tags) && w.is_closed()) ++buildingCandidates;
         auto [weight, style] = roadClassOf(tags);
         if (weight < 0) return;
@@ -159,7 +161,7 @@ public:
             }
             run.clear();
         };
-        for (const auto& n : w.nodes()) {
+        for (const auto &n : w.nodes()) {
             if (!n.location().valid()) {
                 missing = true;
                 flush();
@@ -171,19 +173,21 @@ public:
         if (missing) stats.skipped["road ways clipped at missing nodes"]++;
     }
 
-    void relation(const osmium::Relation& r) {
+    void relation(const osmium::Relation &r) {
         if (isBuilding(r.tags()) && hasTag(r.tags(), "type", "multipolygon")) ++buildingCandidates;
     }
 
-    void area(const osmium::Area& a) {
-        const auto& tags = a.tags();
+    void area(const osmium::Area &a) {
+        const auto &tags = a.tags();
         std::vector<GeoPolygon> polys;
-        for (const auto& outer : a.outer_rings()) {
+        for (const auto &outer : a.outer_rings()) {
             GeoPolygon gp;
-            for (const auto& nr : outer) gp.outer.lonLat.emplace_back(nr.location().lon(), nr.location().lat());
-            for (const auto& inner : a.inner_rings(outer)) {
+            for (const auto &nr : outer)
+                gp.outer.lonLat.emplace_back(nr.location().lon(), nr.location().lat());
+            for (const auto &inner : a.inner_rings(outer)) {
                 GeoRing h;
-                for (const auto& nr : inner) h.lonLat.emplace_back(nr.location().lon(), nr.location().lat());
+                for (const auto &nr : inner)
+                    h.lonLat.emplace_back(nr.location().lon(), nr.location().lat());
                 gp.holes.push_back(std::move(h));
             }
             polys.push_back(std::move(gp));
@@ -196,7 +200,7 @@ public:
             fillHeight(tags, rb.b);
             rb.b.tagClass = landmarkTagClass(tags);
             rb.b.taggedLandmark = rb.b.tagClass > 0;
-            if (const char* name = tags.get_value_by_key("name")) rb.b.name = name;
+            if (const char *name = tags.get_value_by_key("name")) rb.b.name = name;
             rb.parts = std::move(polys);
             buildings.push_back(std::move(rb));
             return;
@@ -209,27 +213,27 @@ public:
         }
     }
 
-    static bool isBuilding(const osmium::TagList& t) {
-        const char* b = t.get_value_by_key("building");
+    static bool isBuilding(const osmium::TagList &t) {
+        const char *b = t.get_value_by_key("building");
         return b && std::strcmp(b, "no") != 0;
     }
 
-private:
-    void fillHeight(const osmium::TagList& t, Building& b) {
+  private:
+    void fillHeight(const osmium::TagList &t, Building &b) {
         std::optional<double> h;
-        if (const char* v = t.get_value_by_key("height")) h = parseHeightM(v);
+        if (const char *v = t.get_value_by_key("height")) h = parseHeightM(v);
         if (!h) {
-            if (const char* v = t.get_value_by_key("building:levels")) {
+            if (const char *v = t.get_value_by_key("building:levels")) {
                 if (auto levels = parseHeightM(v)) {
                     h = *levels * mSettings.levelHeightM;
-                    if (const char* rh = t.get_value_by_key("roof:height"))
+                    if (const char *rh = t.get_value_by_key("roof:height"))
                         if (auto r = parseHeightM(rh)) *h += *r;
                 }
             }
         }
-        if (const char* v = t.get_value_by_key("min_height")) {
+        if (const char *v = t.get_value_by_key("min_height")) {
             if (auto m = parseHeightM(v)) b.baseM = *m;
-        } else if (const char* v2 = t.get_value_by_key("building:min_level")) {
+        } else if (const char *v2 = t.get_value_by_key("building:min_level")) {
             if (auto m = parseHeightM(v2)) b.baseM = *m * mSettings.levelHeightM;
         }
         if (!h || *h <= 0.0) {
@@ -239,22 +243,23 @@ private:
         b.heightM = std::max(*h, b.baseM + 0.5);
     }
 
-    const Settings& mSettings;
+    const Settings &mSettings;
 };
 
-Ring toLocalRing(const LocalFrame& f, const GeoRing& g) {
+Ring toLocalRing(const LocalFrame &f, const GeoRing &g) {
     Ring r;
     r.reserve(g.lonLat.size());
-    for (const auto& ll : g.lonLat) r.push_back(f.toLocal(ll.x, ll.y));
+    for (const auto &ll : g.lonLat)
+        r.push_back(f.toLocal(ll.x, ll.y));
     if (r.size() > 1 && r.front() == r.back()) r.pop_back();
     return r;
 }
 
-Polygon toLocalPolygon(const LocalFrame& f, const GeoPolygon& g) {
+Polygon toLocalPolygon(const LocalFrame &f, const GeoPolygon &g) {
     Polygon p;
     p.outer = toLocalRing(f, g.outer);
     if (signedArea(p.outer) < 0) std::reverse(p.outer.begin(), p.outer.end());
-    for (const auto& h : g.holes) {
+    for (const auto &h : g.holes) {
         Ring r = toLocalRing(f, h);
         if (signedArea(r) > 0) std::reverse(r.begin(), r.end());
         p.holes.push_back(std::move(r));
@@ -262,39 +267,43 @@ Polygon toLocalPolygon(const LocalFrame& f, const GeoPolygon& g) {
     return p;
 }
 
-bool insideBbox(const std::array<double, 4>& b, glm::dvec2 lonLat) {
+bool insideBbox(const std::array<double, 4> &b, glm::dvec2 lonLat) {
     return lonLat.x >= b[0] && lonLat.x <= b[2] && lonLat.y >= b[1] && lonLat.y <= b[3];
 }
 
 } // namespace
 
-Result<SourceData> readOsm(const std::string& path, const Settings& settings, const std::string& format) {
+Result<SourceData> readOsm(const std::string &path, const Settings &settings,
+                           const std::string &format) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return fail(ErrorCode::Io, "no such file", path);
-    if (std::filesystem::file_size(path, ec) == 0) return fail(ErrorCode::BadFormat, "empty file", path);
+    if (!std::filesystem::is_regular_file(path, ec))
+        return fail(ErrorCode::Io, "no such file", path);
+    if (std::filesystem::file_size(path, ec) == 0)
+        return fail(ErrorCode::BadFormat, "empty file", path);
 
     Collector collector(settings);
     try {
         osmium::io::File file(path, format); // format "" = from the file name
         osmium::area::Assembler::config_type config;
         osmium::TagsFilter filter(false);
-        for (const char* key : {"building", "landuse", "natural", "leisure", "waterway", "amenity"})
+        for (const char *key : {"building", "landuse", "natural", "leisure", "waterway", "amenity"})
             filter.add_rule(true, osmium::TagMatcher(key));
         osmium::area::MultipolygonManager<osmium::area::Assembler> manager(config, filter);
         osmium::relations::read_relations(file, manager);
 
-        using Index = osmium::index::map::FlexMem<osmium::unsigned_object_id_type, osmium::Location>;
+        using Index =
+            osmium::index::map::FlexMem<osmium::unsigned_object_id_type, osmium::Location>;
         Index index;
         osmium::handler::NodeLocationsForWays<Index> locations(index);
         locations.ignore_errors(); // missing nodes become invalid locations, handled per way
         osmium::io::Reader reader(file, osmium::osm_entity_bits::object);
         osmium::apply(reader, locations, collector,
-                      manager.handler([&collector](osmium::memory::Buffer&& buffer) {
+                      manager.handler([&collector](osmium::memory::Buffer &&buffer) {
                           osmium::apply(buffer, collector);
                       }));
         reader.close();
         osmium::apply(manager.read(), collector); // areas completed at the end
-    } catch (const std::exception& e) {
+    } catch (const std::exception &e) {
         return fail(ErrorCode::BadFormat, std::string("cannot read as OSM: ") + e.what(), path);
     }
 
@@ -306,13 +315,16 @@ Result<SourceData> readOsm(const std::string& path, const Settings& settings, co
         lo[0] = std::min(lo[0], ll.x), lo[1] = std::min(lo[1], ll.y);
         hi[0] = std::max(hi[0], ll.x), hi[1] = std::max(hi[1], ll.y);
     };
-    for (const auto& rb : collector.buildings)
-        for (const auto& p : rb.parts)
-            for (const auto& ll : p.outer.lonLat) grow(ll);
+    for (const auto &rb : collector.buildings)
+        for (const auto &p : rb.parts)
+            for (const auto &ll : p.outer.lonLat)
+                grow(ll);
     if (lo[0] > hi[0])
-        for (const auto& [r, line] : collector.roads)
-            for (const auto& ll : line) grow(ll);
-    if (lo[0] > hi[0]) return fail(ErrorCode::BadFormat, "no buildings or roads found (inside the bbox)", path);
+        for (const auto &[r, line] : collector.roads)
+            for (const auto &ll : line)
+                grow(ll);
+    if (lo[0] > hi[0])
+        return fail(ErrorCode::BadFormat, "no buildings or roads found (inside the bbox)", path);
 
     SourceData out;
     out.originLatDeg = 0.5 * (lo[1] + hi[1]);
@@ -320,10 +332,10 @@ Result<SourceData> readOsm(const std::string& path, const Settings& settings, co
     const LocalFrame frame(out.originLatDeg, out.originLonDeg);
     const glm::dvec2 sw = frame.toLocal(lo[0], lo[1]), ne = frame.toLocal(hi[0], hi[1]);
     constexpr double kMarginM = 30.0; // room for the outermost roads' buffers
-    out.boundsM = {std::floor(sw.x - kMarginM), std::floor(sw.y - kMarginM), std::ceil(ne.x + kMarginM),
-                   std::ceil(ne.y + kMarginM)};
+    out.boundsM = {std::floor(sw.x - kMarginM), std::floor(sw.y - kMarginM),
+                   std::ceil(ne.x + kMarginM), std::ceil(ne.y + kMarginM)};
     if (settings.bboxDeg) {
-        const auto& bb = *settings.bboxDeg;
+        const auto &bb = *settings.bboxDeg;
         const glm::dvec2 c0 = frame.toLocal(bb[0], bb[1]), c1 = frame.toLocal(bb[2], bb[3]);
         out.boundsM = {std::max(out.boundsM[0], c0.x), std::max(out.boundsM[1], c0.y),
                        std::min(out.boundsM[2], c1.x), std::min(out.boundsM[3], c1.y)};
@@ -332,18 +344,20 @@ Result<SourceData> readOsm(const std::string& path, const Settings& settings, co
 
     const std::uint64_t assembled = collector.buildings.size();
     if (collector.buildingCandidates > assembled)
-        out.stats.skipped["buildings with missing nodes or invalid rings"] += collector.buildingCandidates - assembled;
-    for (auto& rb : collector.buildings) {
+        out.stats.skipped["buildings with missing nodes or invalid rings"] +=
+            collector.buildingCandidates - assembled;
+    for (auto &rb : collector.buildings) {
         if (settings.bboxDeg) {
             bool any = false;
-            for (const auto& ll : rb.parts.front().outer.lonLat) any = any || insideBbox(*settings.bboxDeg, ll);
+            for (const auto &ll : rb.parts.front().outer.lonLat)
+                any = any || insideBbox(*settings.bboxDeg, ll);
             if (!any) {
                 out.stats.skipped["buildings outside the bbox"]++;
                 continue;
             }
         }
         std::size_t partIndex = 0;
-        for (const auto& gp : rb.parts) {
+        for (const auto &gp : rb.parts) {
             Building b = rb.b;
             b.footprint = toLocalPolygon(frame, gp);
             b.areaM2 = area(b.footprint);
@@ -358,17 +372,17 @@ Result<SourceData> readOsm(const std::string& path, const Settings& settings, co
         out.stats.buildingsRead++;
         if (rb.b.heightDefaulted) out.stats.buildingsDefaultedHeight++;
     }
-    for (auto& [r, line] : collector.roads) {
+    for (auto &[r, line] : collector.roads) {
         Road road = r;
         bool any = !settings.bboxDeg;
-        for (const auto& ll : line) {
+        for (const auto &ll : line) {
             road.line.push_back(frame.toLocal(ll.x, ll.y));
             any = any || insideBbox(*settings.bboxDeg, ll);
         }
         if (any) out.roads.push_back(std::move(road));
     }
-    for (auto& [ar, polys] : collector.areas) {
-        for (const auto& gp : polys) {
+    for (auto &[ar, polys] : collector.areas) {
+        for (const auto &gp : polys) {
             Area x = ar;
             x.polygon = toLocalPolygon(frame, gp);
             if (x.polygon.outer.size() >= 3) out.areas.push_back(std::move(x));
@@ -376,7 +390,7 @@ Result<SourceData> readOsm(const std::string& path, const Settings& settings, co
     }
     // Deterministic order regardless of input order.
     std::stable_sort(out.buildings.begin(), out.buildings.end(),
-                     [](const Building& x, const Building& y) { return x.osmId < y.osmId; });
+                     [](const Building &x, const Building &y) { return x.osmId < y.osmId; });
     out.stats.roads = out.roads.size();
     out.stats.areas = out.areas.size();
     return out;

@@ -23,7 +23,8 @@ bool endsWith(std::string_view s, std::string_view suffix) {
 // XML document (after an optional BOM) with an <osm element early on. libosmium also reads
 // bzip2/gzip XML, which only the extension names.
 bool sniffPbf(std::span<const std::uint8_t> head, std::string_view) {
-    return head.size() >= 16 && contains(head.first(std::min<std::size_t>(head.size(), 32)), "OSMHeader");
+    return head.size() >= 16 &&
+           contains(head.first(std::min<std::size_t>(head.size(), 32)), "OSMHeader");
 }
 
 bool sniffCompressedXml(std::span<const std::uint8_t>, std::string_view path) {
@@ -33,13 +34,21 @@ bool sniffCompressedXml(std::span<const std::uint8_t>, std::string_view path) {
 bool sniffXml(std::span<const std::uint8_t> head, std::string_view) {
     std::size_t at = 0;
     if (head.size() >= 3 && head[0] == 0xEF && head[1] == 0xBB && head[2] == 0xBF) at = 3;
-    while (at < head.size() && (head[at] == ' ' || head[at] == '\t' || head[at] == '\r' || head[at] == '\n')) ++at;
+    while (at < head.size() &&
+           (head[at] == ' ' || head[at] == '\t' || head[at] == '\r' || head[at] == '\n'))
+        ++at;
     return at < head.size() && head[at] == '<' && contains(head.subspan(at), "<osm");
 }
 
-Result<SourceData> readPbf(const std::string& path, const Settings& s) { return readOsm(path, s, "pbf"); }
-Result<SourceData> readXml(const std::string& path, const Settings& s) { return readOsm(path, s, "xml"); }
-Result<SourceData> readByName(const std::string& path, const Settings& s) { return readOsm(path, s, ""); }
+Result<SourceData> readPbf(const std::string &path, const Settings &s) {
+    return readOsm(path, s, "pbf");
+}
+Result<SourceData> readXml(const std::string &path, const Settings &s) {
+    return readOsm(path, s, "xml");
+}
+Result<SourceData> readByName(const std::string &path, const Settings &s) {
+    return readOsm(path, s, "");
+}
 
 constexpr std::array<SourceReader, 3> kReaders{{
     {"osm", "OpenStreetMap PBF", sniffPbf, readPbf},
@@ -51,18 +60,20 @@ constexpr std::array<SourceReader, 3> kReaders{{
 
 std::span<const SourceReader> sourceReaders() { return kReaders; }
 
-Result<SourceData> readSource(const std::string& path, const Settings& settings) {
+Result<SourceData> readSource(const std::string &path, const Settings &settings) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return fail(ErrorCode::Io, "cannot open input", path);
     std::vector<std::uint8_t> head(4096);
-    in.read(reinterpret_cast<char*>(head.data()), std::streamsize(head.size()));
+    in.read(reinterpret_cast<char *>(head.data()), std::streamsize(head.size()));
     head.resize(std::size_t(in.gcount()));
     if (head.empty()) return fail(ErrorCode::BadFormat, "input file is empty", path);
-    for (const SourceReader& r : kReaders)
+    for (const SourceReader &r : kReaders)
         if (r.sniff(head, path)) return r.read(path, settings);
     std::string formats;
-    for (const SourceReader& r : kReaders) formats += (formats.empty() ? "" : "; ") + std::string(r.description);
-    return fail(ErrorCode::BadFormat, "cannot read as OSM or any other input format (" + formats + ")", path);
+    for (const SourceReader &r : kReaders)
+        formats += (formats.empty() ? "" : "; ") + std::string(r.description);
+    return fail(ErrorCode::BadFormat,
+                "cannot read as OSM or any other input format (" + formats + ")", path);
 }
 
 } // namespace loamap::prep

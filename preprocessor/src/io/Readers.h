@@ -18,7 +18,7 @@ struct SourceReader {
     /** True when the file's first bytes (up to 4 KiB, fewer for short files) look like this
      *  format; `path` is for compressed containers that only the extension names. */
     bool (*sniff)(std::span<const std::uint8_t> head, std::string_view path);
-    Result<SourceData> (*read)(const std::string& path, const Settings& settings);
+    Result<SourceData> (*read)(const std::string &path, const Settings &settings);
 };
 
 /** Every registered reader, in the order they are tried. */
@@ -26,6 +26,6 @@ std::span<const SourceReader> sourceReaders();
 
 /** Reads `path` with the first reader whose sniff accepts it; an error naming the file and the
  *  formats tried when none does. */
-Result<SourceData> readSource(const std::string& path, const Settings& settings);
+Result<SourceData> readSource(const std::string &path, const Settings &settings);
 
 } // namespace loamap::prep

@@ -34,9 +34,9 @@ struct Camera {
     double pitchDeg() const;
     double headingDeg() const;
     /** Camera helpers for apps: each returns a new camera about the same target. */
-    Camera orbit(double deltaHeadingDeg) const;   ///< turn around the target
-    Camera zoom(double factor) const;             ///< distance * factor (factor > 0)
-    Camera tilt(double deltaPitchDeg) const;      ///< pitch + delta, clamped to [0, 90]
+    Camera orbit(double deltaHeadingDeg) const; ///< turn around the target
+    Camera zoom(double factor) const;           ///< distance * factor (factor > 0)
+    Camera tilt(double deltaPitchDeg) const;    ///< pitch + delta, clamped to [0, 90]
 
     /** Unit view direction. */
     glm::dvec3 forward() const;

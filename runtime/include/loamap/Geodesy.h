@@ -10,7 +10,7 @@ namespace loamap {
  * through ECEF. The runtime's own few lines (it may not link GeographicLib); a test checks
  * them against GeographicLib's LocalCartesian to 1 mm.
  */
-glm::dvec3 geodeticToEnu(double originLatDeg, double originLonDeg, double originHeightM, double latDeg,
-                         double lonDeg, double heightM);
+glm::dvec3 geodeticToEnu(double originLatDeg, double originLonDeg, double originHeightM,
+                         double latDeg, double lonDeg, double heightM);
 
 } // namespace loamap

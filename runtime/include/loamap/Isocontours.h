@@ -23,9 +23,9 @@ struct Isovalues {
 Isovalues isovaluesForLevels(double minM, double maxM, int levels);
 
 struct StepVertex {
-    glm::vec3 positionEnu; ///< x, y and the original (smooth) height z at that point
-    float quantizedM;      ///< height on the stepped surface
-    glm::vec3 normal;      ///< of the stepped surface: up for treads, horizontal for walls
+    glm::vec3 positionEnu;  ///< x, y and the original (smooth) height z at that point
+    float quantizedM;       ///< height on the stepped surface
+    glm::vec3 normal;       ///< of the stepped surface: up for treads, horizontal for walls
     glm::vec3 smoothNormal; ///< of the input surface at that point (for γ < 1)
 };
 
@@ -48,7 +48,8 @@ struct SteppedMesh {
  * height = (1 - γ) z + γ z_q interpolates smooth → stepped without re-tessellation.
  * `threads` > 1 splits the triangles; the output does not depend on it.
  */
-SteppedMesh tessellateSteps(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
-                            const Isovalues& isovalues, int threads = 2, std::span<const glm::vec3> normals = {});
+SteppedMesh tessellateSteps(std::span<const glm::vec3> positions,
+                            std::span<const std::uint32_t> indices, const Isovalues &isovalues,
+                            int threads = 2, std::span<const glm::vec3> normals = {});
 
 } // namespace loamap

@@ -23,7 +23,8 @@ float landmarkBlend(float a, float b, float t);
  * `breathing` >= 0 (thesis future work) replaces d/dStart by (d/dStart)^(1 - breathing) so a
  * landmark still grows a little when approached; 0 is the thesis' formula.
  */
-float landmarkScale(float distanceM, float dStartM, float dEndM, float epsM, float breathing = 0.0f);
+float landmarkScale(float distanceM, float dStartM, float dEndM, float epsM,
+                    float breathing = 0.0f);
 
 /** One enhanced landmark during displacement. */
 struct LandmarkState {
@@ -35,9 +36,9 @@ struct LandmarkState {
 };
 
 struct DisplacementSettings {
-    float zeta = 2.0f;          ///< distortion zone radius = zeta * s * r
+    float zeta = 2.0f; ///< distortion zone radius = zeta * s * r
     int maxIterations = 32;
-    float fraction = 0.5f;      ///< share of an overlap removed per iteration
+    float fraction = 0.5f; ///< share of an overlap removed per iteration
     /** Largest change of one offset per call (metres): no frame-to-frame jumps. <= 0: none. */
     float maxStepM = 0.0f;
 };
@@ -49,7 +50,8 @@ struct DisplacementSettings {
  * iteration, until no pair overlaps or maxIterations. Starts from the offsets in `landmarks`
  * (last frame's) and limits each offset's change to maxStepM. Returns the iterations used.
  */
-int resolveDisplacement(std::vector<LandmarkState>& landmarks, const DisplacementSettings& settings);
+int resolveDisplacement(std::vector<LandmarkState> &landmarks,
+                        const DisplacementSettings &settings);
 
 /**
  * The radial squeeze of a non-landmark object whose centre lies at `v` from a landmark's

@@ -16,8 +16,9 @@ namespace loamap {
 
 /** How LOAs hand over inside their overlap (thesis 3.9.3). Values = LOAMAP_LOA_TRANSITION_*. */
 enum class TransitionMode {
-    Alpha = 0,    ///< transparency blending, alpha = contribution
-    Vertical = 1, ///< appearing items grow from the ground, disappearing ones shrink to their parent
+    Alpha = 0, ///< transparency blending, alpha = contribution
+    Vertical =
+        1, ///< appearing items grow from the ground, disappearing ones shrink to their parent
 };
 /** Terrain geometry: the smooth surface or stepped isocontours (thesis ch. 5). */
 enum class TerrainMode { Smooth, Stepped };
@@ -65,8 +66,8 @@ struct ViewOptions {
 /** Terrain (thesis ch. 5). */
 struct TerrainOptions {
     TerrainMode mode = TerrainMode::Smooth;
-    int levels = 10;             ///< isovalues: N levels (1..10000) over the terrain's range ...
-    std::optional<double> stepM; ///< ... or every step metres (> 0.01; wins when set)
+    int levels = 10;                ///< isovalues: N levels (1..10000) over the terrain's range ...
+    std::optional<double> stepM;    ///< ... or every step metres (> 0.01; wins when set)
     std::optional<double> isoBaseM; ///< base height (default: the terrain minimum)
     int indexEvery = 5;             ///< every k-th isoline is an index contour (0: none)
     TerrainStyle style = TerrainStyle::Hypsometric;
@@ -92,13 +93,25 @@ struct StreamingOptions {
 struct MapStyle {
     /** By pack::FeatureKind: building, block, landmark, road, water, green, wood, terrain,
      *  ground (RGBA, 0..1). */
-    std::array<glm::vec4, 9> kindColours = rgb8({{{226, 214, 196}, {222, 206, 182}, {196, 84, 64},
-                                                 {252, 252, 248}, {140, 185, 225}, {176, 214, 150},
-                                                 {110, 160, 100}, {200, 190, 160}, {235, 232, 224}}});
+    std::array<glm::vec4, 9> kindColours = rgb8({{{226, 214, 196},
+                                                  {222, 206, 182},
+                                                  {196, 84, 64},
+                                                  {252, 252, 248},
+                                                  {140, 185, 225},
+                                                  {176, 214, 150},
+                                                  {110, 160, 100},
+                                                  {200, 190, 160},
+                                                  {235, 232, 224}}});
     /** Roads by style class (OSM class rank, 0 minor .. 8). */
-    std::array<glm::vec4, 9> roadColours = rgb8({{{250, 250, 250}, {252, 252, 248}, {252, 248, 230},
-                                                 {252, 240, 200}, {250, 215, 120}, {240, 160, 90},
-                                                 {150, 150, 160}, {120, 170, 220}, {140, 185, 225}}});
+    std::array<glm::vec4, 9> roadColours = rgb8({{{250, 250, 250},
+                                                  {252, 252, 248},
+                                                  {252, 248, 230},
+                                                  {252, 240, 200},
+                                                  {250, 215, 120},
+                                                  {240, 160, 90},
+                                                  {150, 150, 160},
+                                                  {120, 170, 220},
+                                                  {140, 185, 225}}});
     float outlineShade = 0.62f; ///< road outline (casing) colour = road colour * this
     /** Shade buildings and blocks by height (heightLow at 0 m .. heightHigh at heightTopM). */
     bool colourByHeight = false;
@@ -117,7 +130,7 @@ struct MapStyle {
     glm::vec4 clearColor{0.92f, 0.94f, 0.96f, 1.0f};
 
     /** Opaque colours from 8-bit RGB triples. */
-    static std::array<glm::vec4, 9> rgb8(const std::array<std::array<int, 3>, 9>& c) {
+    static std::array<glm::vec4, 9> rgb8(const std::array<std::array<int, 3>, 9> &c) {
         std::array<glm::vec4, 9> out{};
         for (std::size_t i = 0; i < c.size(); ++i)
             out[i] = glm::vec4(float(c[i][0]), float(c[i][1]), float(c[i][2]), 255.0f) / 255.0f;

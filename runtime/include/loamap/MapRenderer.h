@@ -25,11 +25,11 @@ struct FrameStats {
     std::uint32_t tilesFailed = 0;   ///< tiles that failed validation (ever)
     std::size_t gpuBytes = 0;
     std::size_t cpuBytes = 0;
-    bool complete = false; ///< every needed tile was drawn
+    bool complete = false;             ///< every needed tile was drawn
     std::uint32_t activeLandmarks = 0; ///< enhanced landmarks (s > 1) in the uniform block
-    std::uint32_t terrainTiles = 0;     ///< terrain tiles drawn
+    std::uint32_t terrainTiles = 0;    ///< terrain tiles drawn
     std::uint64_t terrainTriangles = 0;
-    double tessellationMs = 0.0;        ///< CPU step tessellation done this frame
+    double tessellationMs = 0.0; ///< CPU step tessellation done this frame
 };
 
 /**
@@ -52,23 +52,23 @@ struct FrameStats {
  * Thread rules: every method must be called on the thread whose GL context is current.
  */
 class MapRenderer {
-public:
-    using TileErrorCallback = std::function<void(std::uint32_t tileIndex, const Error& error)>;
+  public:
+    using TileErrorCallback = std::function<void(std::uint32_t tileIndex, const Error &error)>;
 
     static Result<std::unique_ptr<MapRenderer>> create(std::shared_ptr<const pack::PackReader> pack,
-                                                       const MapOptions& options = {});
+                                                       const MapOptions &options = {});
     ~MapRenderer();
-    MapRenderer(const MapRenderer&) = delete;
-    MapRenderer& operator=(const MapRenderer&) = delete;
+    MapRenderer(const MapRenderer &) = delete;
+    MapRenderer &operator=(const MapRenderer &) = delete;
 
     /** Fails (InvalidArgument) on range overrides of the wrong count or order. */
-    Result<void> setOptions(const MapOptions& options);
-    const MapOptions& options() const noexcept;
-    void setCamera(const Camera& camera);
-    const Camera& camera() const noexcept;
+    Result<void> setOptions(const MapOptions &options);
+    const MapOptions &options() const noexcept;
+    void setCamera(const Camera &camera);
+    const Camera &camera() const noexcept;
     /** Sets the camera and the animation clock (seconds on any monotonic clock, never going
      *  back). From the first call on, animations follow this clock only. */
-    void update(const Camera& camera, double timeS);
+    void update(const Camera &camera, double timeS);
     void setTileErrorCallback(TileErrorCallback callback);
 
     /** Requests what the view needs, uploads what has been decoded, and draws one frame into
@@ -91,18 +91,18 @@ public:
     /** The range in use for LOA `loa` (override or pack). */
     std::array<float, 4> loaRange(std::uint32_t loa) const;
     /** contribution(d) for a range: the CPU twin of loaContribution() in the shader. */
-    static float contribution(const std::array<float, 4>& range, float distanceM);
+    static float contribution(const std::array<float, 4> &range, float distanceM);
 
-    const pack::Manifest& manifest() const noexcept;
+    const pack::Manifest &manifest() const noexcept;
 
     /** The landmarks enhanced in the last frame (scale, displacement), most important first. */
-    const std::vector<LandmarkState>& activeLandmarks() const noexcept;
+    const std::vector<LandmarkState> &activeLandmarks() const noexcept;
 
     /** The bend in effect for the current camera (mid-animation when switching modes); the
      *  same one the shaders use. bendPoint(currentBend(), p) is where p is drawn. */
     Bend currentBend() const;
 
-private:
+  private:
     struct Impl;
     explicit MapRenderer(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> mImpl;

@@ -37,19 +37,21 @@ template <> struct NameTable<TerrainStyle> {
 };
 template <> struct NameTable<GammaMode> {
     static constexpr std::pair<GammaMode, std::string_view> kNames[] = {
-        {GammaMode::Global, "global"}, {GammaMode::Distance, "distance"}, {GammaMode::Lens, "lens"}};
+        {GammaMode::Global, "global"},
+        {GammaMode::Distance, "distance"},
+        {GammaMode::Lens, "lens"}};
 };
 
 /** The name of `value` ("" for a value outside the table). */
 template <typename E> constexpr std::string_view nameOf(E value) {
-    for (const auto& [e, name] : NameTable<E>::kNames)
+    for (const auto &[e, name] : NameTable<E>::kNames)
         if (e == value) return name;
     return {};
 }
 
 /** The value named `name`, or nothing. */
 template <typename E> constexpr std::optional<E> parseName(std::string_view name) {
-    for (const auto& [e, n] : NameTable<E>::kNames)
+    for (const auto &[e, n] : NameTable<E>::kNames)
         if (n == name) return e;
     return std::nullopt;
 }

@@ -19,12 +19,12 @@ enum class ViewMode {
 
 /** The curve's parameters and frame. */
 struct Bend {
-    glm::dvec3 originEnu{0.0};          ///< o: the camera's ground point (or a focus point)
+    glm::dvec3 originEnu{0.0};            ///< o: the camera's ground point (or a focus point)
     glm::dvec3 forwardEnu{0.0, 1.0, 0.0}; ///< f̂: camera forward flattened onto the ground
-    double s0M = 500.0;    ///< length of the flat focus section
-    double radiusM = 500.0; ///< R
-    double angleRad = 0.0;  ///< α, the bend angle (0 = no bend)
-    double sigma = -1.0;    ///< -1 bird's-eye, +1 pedestrian
+    double s0M = 500.0;                   ///< length of the flat focus section
+    double radiusM = 500.0;               ///< R
+    double angleRad = 0.0;                ///< α, the bend angle (0 = no bend)
+    double sigma = -1.0;                  ///< -1 bird's-eye, +1 pedestrian
 
     glm::dvec3 rightEnu() const; ///< r̂ = f̂ × û
     bool active() const { return angleRad > 1e-6; }
@@ -36,22 +36,22 @@ struct CurvePoint {
     glm::dvec2 n;
     double thetaRad; ///< bend angle reached at d (σ-free, 0..α)
 };
-CurvePoint bendCurve(const Bend& bend, double dM);
+CurvePoint bendCurve(const Bend &bend, double dM);
 
 /** p' = o + l r̂ + (C_x + h N_x) f̂ + (C_z + h N_z) û; points behind the origin (d < 0) and
  *  within the focus section are unchanged. */
-glm::dvec3 bendPoint(const Bend& bend, glm::dvec3 pointEnu);
+glm::dvec3 bendPoint(const Bend &bend, glm::dvec3 pointEnu);
 
 /** A shading normal rotated by σθ about r̂ with the ground under `pointEnu`. */
-glm::dvec3 bendNormal(const Bend& bend, glm::dvec3 pointEnu, glm::dvec3 normalEnu);
+glm::dvec3 bendNormal(const Bend &bend, glm::dvec3 pointEnu, glm::dvec3 normalEnu);
 
 /** Preset parameters for a camera and mode: o = the camera's ground point, s0 = the ground
  *  distance to the look-at point (the focus), α = 60° faded out as the view approaches
  *  straight down (a map view needs no bend); R = half the camera distance for bird's-eye, and
  *  for pedestrian the R that puts the end of the arc on the view's top edge. */
-Bend bendFor(const Camera& camera, ViewMode mode);
+Bend bendFor(const Camera &camera, ViewMode mode);
 
 /** Linear blend of two bends' scalar parameters (for animated mode switches). */
-Bend mixBends(const Bend& a, const Bend& b, double t);
+Bend mixBends(const Bend &a, const Bend &b, double t);
 
 } // namespace loamap

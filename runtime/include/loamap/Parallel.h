@@ -27,10 +27,11 @@ inline int resolveThreads(int requested) {
  * depend on the thread count. If any call throws, the remaining indices are skipped and the
  * first exception is rethrown here after every thread has stopped.
  */
-template <typename Fn> void parallelFor(std::size_t n, int threads, Fn&& fn) {
+template <typename Fn> void parallelFor(std::size_t n, int threads, Fn &&fn) {
     const std::size_t workers = std::min<std::size_t>(std::size_t(std::max(threads, 1)), n);
     if (workers <= 1) {
-        for (std::size_t i = 0; i < n; ++i) fn(i);
+        for (std::size_t i = 0; i < n; ++i)
+            fn(i);
         return;
     }
     std::atomic<std::size_t> next{0};
@@ -50,9 +51,11 @@ template <typename Fn> void parallelFor(std::size_t n, int threads, Fn&& fn) {
     };
     std::vector<std::thread> pool;
     pool.reserve(workers - 1);
-    for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(loop);
+    for (std::size_t t = 1; t < workers; ++t)
+        pool.emplace_back(loop);
     loop();
-    for (std::thread& t : pool) t.join();
+    for (std::thread &t : pool)
+        t.join();
     if (error) std::rethrow_exception(error);
 }
 

@@ -23,7 +23,7 @@ enum class ErrorCode {
 };
 
 /** Stable lower-case name of a code, for messages and JSON. */
-const char* errorCodeName(ErrorCode code) noexcept;
+const char *errorCodeName(ErrorCode code) noexcept;
 
 /**
  * An error for bad input or a failing environment (STYLE.md section 4): a code, a message

@@ -24,36 +24,46 @@ thread_local std::string tLastError;
 loamap_status statusOf(loamap::ErrorCode code) {
     using C = loamap::ErrorCode;
     switch (code) {
-    case C::Io: return LOAMAP_ERROR_IO;
-    case C::InvalidArgument: return LOAMAP_ERROR_INVALID_ARGUMENT;
-    case C::BadFormat: return LOAMAP_ERROR_BAD_FORMAT;
-    case C::Truncated: return LOAMAP_ERROR_TRUNCATED;
-    case C::Version: return LOAMAP_ERROR_VERSION;
-    case C::Checksum: return LOAMAP_ERROR_CHECKSUM;
-    case C::Environment: return LOAMAP_ERROR_ENVIRONMENT;
-    case C::Shader: return LOAMAP_ERROR_SHADER;
-    case C::Unsupported: return LOAMAP_ERROR_UNSUPPORTED;
-    case C::Internal: return LOAMAP_ERROR_INTERNAL;
+    case C::Io:
+        return LOAMAP_ERROR_IO;
+    case C::InvalidArgument:
+        return LOAMAP_ERROR_INVALID_ARGUMENT;
+    case C::BadFormat:
+        return LOAMAP_ERROR_BAD_FORMAT;
+    case C::Truncated:
+        return LOAMAP_ERROR_TRUNCATED;
+    case C::Version:
+        return LOAMAP_ERROR_VERSION;
+    case C::Checksum:
+        return LOAMAP_ERROR_CHECKSUM;
+    case C::Environment:
+        return LOAMAP_ERROR_ENVIRONMENT;
+    case C::Shader:
+        return LOAMAP_ERROR_SHADER;
+    case C::Unsupported:
+        return LOAMAP_ERROR_UNSUPPORTED;
+    case C::Internal:
+        return LOAMAP_ERROR_INTERNAL;
     }
     return LOAMAP_ERROR_INTERNAL;
 }
 
-loamap_status failWith(const loamap::Error& e) {
+loamap_status failWith(const loamap::Error &e) {
     tLastError = e.describe();
     return statusOf(e.code);
 }
 
-loamap_status invalid(const char* what) {
+loamap_status invalid(const char *what) {
     tLastError = what;
     return LOAMAP_ERROR_INVALID_ARGUMENT;
 }
 
 // Runs `f` and turns any escaping exception (allocation failure, say) into a status.
-template <typename F> loamap_status guarded(F&& f) {
+template <typename F> loamap_status guarded(F &&f) {
     try {
         tLastError.clear();
         return f();
-    } catch (const std::exception& e) {
+    } catch (const std::exception &e) {
         tLastError = std::string("internal error: ") + e.what();
     } catch (...) {
         tLastError = "internal error";
@@ -62,7 +72,7 @@ template <typename F> loamap_status guarded(F&& f) {
 }
 
 // Applies a change to the renderer's options; MapRenderer::setOptions validates.
-template <typename F> loamap_status withOptions(loamap_renderer* r, F&& change) {
+template <typename F> loamap_status withOptions(loamap_renderer *r, F &&change) {
     if (!r) return invalid("renderer is NULL");
     return guarded([&] {
         loamap::MapOptions o = r->map->options();
@@ -80,9 +90,9 @@ static_assert(int(LOAMAP_TRANSITION_ALPHA) == int(loamap::TransitionMode::Alpha)
 
 extern "C" {
 
-const char* loamap_last_error(void) { return tLastError.c_str(); }
+const char *loamap_last_error(void) { return tLastError.c_str(); }
 
-loamap_status loamap_pack_open(const char* path, loamap_pack** out) {
+loamap_status loamap_pack_open(const char *path, loamap_pack **out) {
     if (!out) return invalid("out is NULL");
     *out = nullptr;
     if (!path) return invalid("path is NULL");
@@ -94,18 +104,19 @@ loamap_status loamap_pack_open(const char* path, loamap_pack** out) {
     });
 }
 
-loamap_status loamap_pack_info(const loamap_pack* pack, uint32_t* loaCount, double* lat, double* lon) {
+loamap_status loamap_pack_info(const loamap_pack *pack, uint32_t *loaCount, double *lat,
+                               double *lon) {
     if (!pack) return invalid("pack is NULL");
-    const auto& m = pack->reader->manifest();
+    const auto &m = pack->reader->manifest();
     if (loaCount) *loaCount = static_cast<uint32_t>(m.loas.size());
     if (lat) *lat = m.origin.latDeg;
     if (lon) *lon = m.origin.lonDeg;
     return LOAMAP_OK;
 }
 
-void loamap_pack_destroy(loamap_pack* pack) { delete pack; }
+void loamap_pack_destroy(loamap_pack *pack) { delete pack; }
 
-loamap_status loamap_renderer_create(const loamap_pack* pack, loamap_renderer** out) {
+loamap_status loamap_renderer_create(const loamap_pack *pack, loamap_renderer **out) {
     if (!out) return invalid("out is NULL");
     *out = nullptr;
     if (!pack) return invalid("pack is NULL");
@@ -117,13 +128,13 @@ loamap_status loamap_renderer_create(const loamap_pack* pack, loamap_renderer** 
     });
 }
 
-void loamap_renderer_destroy(loamap_renderer* r) { delete r; }
+void loamap_renderer_destroy(loamap_renderer *r) { delete r; }
 
-loamap_status loamap_set_camera_look_at(loamap_renderer* r, double x, double y, double distance, double pitch,
-                                        double heading) {
+loamap_status loamap_set_camera_look_at(loamap_renderer *r, double x, double y, double distance,
+                                        double pitch, double heading) {
     if (!r) return invalid("renderer is NULL");
-    if (!(distance > 0.0) || !(pitch >= 0.0 && pitch <= 90.0) || !std::isfinite(x) || !std::isfinite(y) ||
-        !std::isfinite(heading))
+    if (!(distance > 0.0) || !(pitch >= 0.0 && pitch <= 90.0) || !std::isfinite(x) ||
+        !std::isfinite(y) || !std::isfinite(heading))
         return invalid("camera: distance must be > 0, pitch 0..90, all values finite");
     return guarded([&] {
         r->map->setCamera(loamap::Camera::lookAt(glm::dvec3(x, y, 0.0), distance, pitch, heading));
@@ -131,14 +142,17 @@ loamap_status loamap_set_camera_look_at(loamap_renderer* r, double x, double y, 
     });
 }
 
-loamap_status loamap_set_camera_enu(loamap_renderer* r, const double eye[3], const double target[3]) {
+loamap_status loamap_set_camera_enu(loamap_renderer *r, const double eye[3],
+                                    const double target[3]) {
     if (!r || !eye || !target) return invalid("NULL argument");
     loamap::Camera c;
     c.eyeEnu = glm::dvec3(eye[0], eye[1], eye[2]);
     c.targetEnu = glm::dvec3(target[0], target[1], target[2]);
     const glm::dvec3 f = c.targetEnu - c.eyeEnu;
-    if (!(glm::length(f) > 1e-6) || !std::isfinite(glm::length(f))) return invalid("eye and target coincide or are not finite");
-    if (std::abs(glm::normalize(f).z) > 0.9999) c.upEnu = glm::dvec3(0.0, 1.0, 0.0); // straight down: north up
+    if (!(glm::length(f) > 1e-6) || !std::isfinite(glm::length(f)))
+        return invalid("eye and target coincide or are not finite");
+    if (std::abs(glm::normalize(f).z) > 0.9999)
+        c.upEnu = glm::dvec3(0.0, 1.0, 0.0); // straight down: north up
     const double d = glm::length(f);
     c.nearM = std::max(0.1, d * 1e-3);
     c.farM = std::max(1000.0, d * 20.0);
@@ -148,13 +162,13 @@ loamap_status loamap_set_camera_enu(loamap_renderer* r, const double eye[3], con
     });
 }
 
-loamap_status loamap_set_camera_geodetic(loamap_renderer* r, double lat, double lon, double alt, double pitch,
-                                         double heading) {
+loamap_status loamap_set_camera_geodetic(loamap_renderer *r, double lat, double lon, double alt,
+                                         double pitch, double heading) {
     if (!r) return invalid("renderer is NULL");
-    if (!(std::abs(lat) <= 90.0) || !(std::abs(lon) <= 360.0) || !std::isfinite(alt) || !(pitch >= 0.0 && pitch <= 90.0) ||
-        !std::isfinite(heading))
+    if (!(std::abs(lat) <= 90.0) || !(std::abs(lon) <= 360.0) || !std::isfinite(alt) ||
+        !(pitch >= 0.0 && pitch <= 90.0) || !std::isfinite(heading))
         return invalid("camera: latitude/longitude/altitude/pitch out of range");
-    const auto& o = r->origin;
+    const auto &o = r->origin;
     const glm::dvec3 eye = loamap::geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, lat, lon, alt);
     return guarded([&] {
         r->map->setCamera(loamap::Camera::fromEye(eye, pitch, heading));
@@ -162,44 +176,47 @@ loamap_status loamap_set_camera_geodetic(loamap_renderer* r, double lat, double 
     });
 }
 
-loamap_status loamap_set_transition(loamap_renderer* r, loamap_transition mode) {
-    if (mode != LOAMAP_TRANSITION_ALPHA && mode != LOAMAP_TRANSITION_VERTICAL) return invalid("unknown transition");
-    return withOptions(r, [&](loamap::MapOptions& o) {
-        o.loa.transition = mode == LOAMAP_TRANSITION_VERTICAL ? loamap::TransitionMode::Vertical : loamap::TransitionMode::Alpha;
+loamap_status loamap_set_transition(loamap_renderer *r, loamap_transition mode) {
+    if (mode != LOAMAP_TRANSITION_ALPHA && mode != LOAMAP_TRANSITION_VERTICAL)
+        return invalid("unknown transition");
+    return withOptions(r, [&](loamap::MapOptions &o) {
+        o.loa.transition = mode == LOAMAP_TRANSITION_VERTICAL ? loamap::TransitionMode::Vertical
+                                                              : loamap::TransitionMode::Alpha;
     });
 }
 
-loamap_status loamap_set_view(loamap_renderer* r, loamap_view mode, double angle, double seconds) {
-    if (mode != LOAMAP_VIEW_PERSPECTIVE && mode != LOAMAP_VIEW_BIRDSEYE && mode != LOAMAP_VIEW_PEDESTRIAN)
+loamap_status loamap_set_view(loamap_renderer *r, loamap_view mode, double angle, double seconds) {
+    if (mode != LOAMAP_VIEW_PERSPECTIVE && mode != LOAMAP_VIEW_BIRDSEYE &&
+        mode != LOAMAP_VIEW_PEDESTRIAN)
         return invalid("unknown view mode");
-    return withOptions(r, [&](loamap::MapOptions& o) {
+    return withOptions(r, [&](loamap::MapOptions &o) {
         o.view.mode = mode == LOAMAP_VIEW_BIRDSEYE     ? loamap::ViewMode::BirdsEye
-                 : mode == LOAMAP_VIEW_PEDESTRIAN ? loamap::ViewMode::Pedestrian
-                                                  : loamap::ViewMode::Perspective;
+                      : mode == LOAMAP_VIEW_PEDESTRIAN ? loamap::ViewMode::Pedestrian
+                                                       : loamap::ViewMode::Perspective;
         o.view.bendAngleDeg = angle > 0.0 ? std::optional<double>(angle) : std::nullopt;
         o.view.transitionSeconds = seconds;
     });
 }
 
-loamap_status loamap_set_landmarks(loamap_renderer* r, int enabled, int maxLandmarks) {
-    return withOptions(r, [&](loamap::MapOptions& o) {
+loamap_status loamap_set_landmarks(loamap_renderer *r, int enabled, int maxLandmarks) {
+    return withOptions(r, [&](loamap::MapOptions &o) {
         o.landmarks.enabled = enabled != 0;
         if (maxLandmarks > 0) o.landmarks.maxLandmarks = maxLandmarks;
     });
 }
 
-loamap_status loamap_set_snap(loamap_renderer* r, int snap) {
-    return withOptions(r, [&](loamap::MapOptions& o) { o.loa.snap = snap != 0; });
+loamap_status loamap_set_snap(loamap_renderer *r, int snap) {
+    return withOptions(r, [&](loamap::MapOptions &o) { o.loa.snap = snap != 0; });
 }
 
-loamap_status loamap_set_memory_budget(loamap_renderer* r, size_t gpu, size_t cpu) {
-    return withOptions(r, [&](loamap::MapOptions& o) {
+loamap_status loamap_set_memory_budget(loamap_renderer *r, size_t gpu, size_t cpu) {
+    return withOptions(r, [&](loamap::MapOptions &o) {
         o.streaming.gpuBudgetBytes = gpu;
         o.streaming.cpuBudgetBytes = cpu;
     });
 }
 
-loamap_status loamap_render(loamap_renderer* r, int width, int height, int* complete) {
+loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete) {
     if (!r) return invalid("renderer is NULL");
     if (width <= 0 || height <= 0) return invalid("viewport size must be positive");
     return guarded([&] {
@@ -209,7 +226,7 @@ loamap_status loamap_render(loamap_renderer* r, int width, int height, int* comp
     });
 }
 
-loamap_status loamap_pick(loamap_renderer* r, int x, int y, int width, int height, uint32_t* id) {
+loamap_status loamap_pick(loamap_renderer *r, int x, int y, int width, int height, uint32_t *id) {
     if (!r || !id) return invalid("NULL argument");
     if (width <= 0 || height <= 0) return invalid("viewport size must be positive");
     return guarded([&] {

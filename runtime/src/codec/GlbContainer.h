@@ -7,17 +7,16 @@
 
 #include <loamap/Result.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <span>
 
 namespace loamap {
 
 struct GlbPrimitive {
-    nlohmann::json document;              ///< the whole glTF JSON
-    std::span<const std::uint8_t> binary; ///< the BIN chunk (may be empty)
-    const nlohmann::json* primitive = nullptr; ///< meshes[0].primitives[0], inside document
+    nlohmann::json document;                   ///< the whole glTF JSON
+    std::span<const std::uint8_t> binary;      ///< the BIN chunk (may be empty)
+    const nlohmann::json *primitive = nullptr; ///< meshes[0].primitives[0], inside document
 };
 
 /** Parses the container; checks the header, chunk bounds, and that there is exactly one mesh
@@ -25,9 +24,9 @@ struct GlbPrimitive {
 Result<GlbPrimitive> parseGlb(std::span<const std::uint8_t> glb);
 
 /** A non-negative integer member of a JSON object, or -1. */
-long long intMember(const nlohmann::json& object, const char* key);
+long long intMember(const nlohmann::json &object, const char *key);
 
 /** Bytes of bufferView `index` inside the binary chunk, bounds-checked. */
-Result<std::span<const std::uint8_t>> bufferViewBytes(const GlbPrimitive& glb, long long index);
+Result<std::span<const std::uint8_t>> bufferViewBytes(const GlbPrimitive &glb, long long index);
 
 } // namespace loamap

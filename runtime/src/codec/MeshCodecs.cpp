@@ -22,9 +22,11 @@ Result<TileMesh> decodeTile(std::span<const std::uint8_t> bytes) {
     if (!glb) return tl::unexpected(glb.error());
     const auto exts = glb->primitive->find("extensions");
     if (exts != glb->primitive->end() && exts->is_object())
-        for (const MeshDecoder& d : kDecoders)
-            if (auto e = exts->find(d.extension); e != exts->end() && e->is_object()) return d.decode(*glb, *e);
-    return fail(ErrorCode::BadFormat, "tile primitive uses no known mesh codec (KHR_draco_mesh_compression)");
+        for (const MeshDecoder &d : kDecoders)
+            if (auto e = exts->find(d.extension); e != exts->end() && e->is_object())
+                return d.decode(*glb, *e);
+    return fail(ErrorCode::BadFormat,
+                "tile primitive uses no known mesh codec (KHR_draco_mesh_compression)");
 }
 
 } // namespace loamap

@@ -14,12 +14,12 @@ namespace loamap {
 struct MeshDecoder {
     std::string_view extension; ///< glTF extension name on the primitive
     /** Decodes the primitive whose extension object is `ext`. */
-    Result<TileMesh> (*decode)(const GlbPrimitive& glb, const nlohmann::json& ext);
+    Result<TileMesh> (*decode)(const GlbPrimitive &glb, const nlohmann::json &ext);
 };
 
 std::span<const MeshDecoder> meshDecoders();
 
 /** KHR_draco_mesh_compression (DracoDecoder.cpp). */
-Result<TileMesh> decodeDraco(const GlbPrimitive& glb, const nlohmann::json& ext);
+Result<TileMesh> decodeDraco(const GlbPrimitive &glb, const nlohmann::json &ext);
 
 } // namespace loamap

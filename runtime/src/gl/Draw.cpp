@@ -7,7 +7,7 @@
 
 namespace loamap::gl {
 
-void drawTriangles(const VertexArray& vao, GLsizei indexCount) {
+void drawTriangles(const VertexArray &vao, GLsizei indexCount) {
     vao.bind();
     glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
@@ -30,8 +30,10 @@ void setPassState(PassState state) {
         glDisable(GL_BLEND);
         glDepthMask(GL_TRUE);
     }
-    if (state == PassState::TwoSided) glDisable(GL_CULL_FACE);
-    else glEnable(GL_CULL_FACE);
+    if (state == PassState::TwoSided)
+        glDisable(GL_CULL_FACE);
+    else
+        glEnable(GL_CULL_FACE);
 }
 
 GLuint boundFramebuffer() {
@@ -42,8 +44,7 @@ GLuint boundFramebuffer() {
 
 void bindFramebuffer(GLuint id) { glBindFramebuffer(GL_FRAMEBUFFER, id); }
 
-std::vector<std::uint8_t> readPixels(const Framebuffer& fbo, int x, int y, int width,
-                                     int height) {
+std::vector<std::uint8_t> readPixels(const Framebuffer &fbo, int x, int y, int width, int height) {
     const GLuint previous = boundFramebuffer();
     fbo.bind(GL_READ_FRAMEBUFFER);
     std::vector<std::uint8_t> px(std::size_t(width) * std::size_t(height) * 4);
@@ -55,12 +56,12 @@ std::vector<std::uint8_t> readPixels(const Framebuffer& fbo, int x, int y, int w
 
 UniformBlocks::UniformBlocks() = default;
 
-void UniformBlocks::upload(std::size_t slot, const void* data, std::size_t bytes) {
-    std::vector<std::uint8_t>& last = mLast[slot];
+void UniformBlocks::upload(std::size_t slot, const void *data, std::size_t bytes) {
+    std::vector<std::uint8_t> &last = mLast[slot];
     if (last.size() == bytes && std::memcmp(last.data(), data, bytes) == 0) return;
     mBuffers[slot].setData(data, bytes, GL_DYNAMIC_DRAW);
-    last.assign(static_cast<const std::uint8_t*>(data),
-                static_cast<const std::uint8_t*>(data) + bytes);
+    last.assign(static_cast<const std::uint8_t *>(data),
+                static_cast<const std::uint8_t *>(data) + bytes);
 }
 
 void UniformBlocks::bind() const {
@@ -68,8 +69,8 @@ void UniformBlocks::bind() const {
         glBindBufferBase(GL_UNIFORM_BUFFER, kBlocks[i].binding, mBuffers[i].id());
 }
 
-Result<void> UniformBlocks::attach(const Program& program) {
-    for (const BlockInfo& b : kBlocks) {
+Result<void> UniformBlocks::attach(const Program &program) {
+    for (const BlockInfo &b : kBlocks) {
         const GLuint index = program.uniformBlock(b.name);
         if (index == GL_INVALID_INDEX) continue; // this program does not use the block
         GLint size = 0;

@@ -12,7 +12,7 @@
 namespace loamap::gl {
 
 /** Draws `indexCount` 32-bit indexed triangles from `vao`; unbinds it afterwards. */
-void drawTriangles(const VertexArray& vao, GLsizei indexCount);
+void drawTriangles(const VertexArray &vao, GLsizei indexCount);
 
 /** Sets a constant value for an attribute that the bound VAO does not provide. */
 void constantAttribute(GLuint location, float x);
@@ -31,24 +31,24 @@ GLuint boundFramebuffer();
 void bindFramebuffer(GLuint id);
 
 /** Reads `width` x `height` RGBA8 pixels at (x, y) (GL's bottom-up rows) from `fbo`. */
-std::vector<std::uint8_t> readPixels(const Framebuffer& fbo, int x, int y, int width, int height);
+std::vector<std::uint8_t> readPixels(const Framebuffer &fbo, int x, int y, int width, int height);
 
 /** Owns the shared uniform blocks (frame, LOA, bend, landmarks): each is uploaded only when its
  *  bytes change and is bound to its binding point for every program. */
 class UniformBlocks {
-public:
+  public:
     UniformBlocks();
-    void setFrame(const FrameBlock& block) { upload(0, &block, sizeof block); }
-    void setLoa(const LoaBlock& block) { upload(1, &block, sizeof block); }
-    void setBend(const BendBlock& block) { upload(2, &block, sizeof block); }
-    void setLandmarks(const LandmarkBlock& block) { upload(3, &block, sizeof block); }
+    void setFrame(const FrameBlock &block) { upload(0, &block, sizeof block); }
+    void setLoa(const LoaBlock &block) { upload(1, &block, sizeof block); }
+    void setBend(const BendBlock &block) { upload(2, &block, sizeof block); }
+    void setLandmarks(const LandmarkBlock &block) { upload(3, &block, sizeof block); }
     /** Binds every block's buffer to its binding point. */
     void bind() const;
     /** Binds every block of `program` that it declares to the shared binding points. */
-    static Result<void> attach(const Program& program);
+    static Result<void> attach(const Program &program);
 
-private:
-    void upload(std::size_t slot, const void* data, std::size_t bytes);
+  private:
+    void upload(std::size_t slot, const void *data, std::size_t bytes);
     Buffer mBuffers[4]{Buffer(GL_UNIFORM_BUFFER), Buffer(GL_UNIFORM_BUFFER),
                        Buffer(GL_UNIFORM_BUFFER), Buffer(GL_UNIFORM_BUFFER)};
     std::vector<std::uint8_t> mLast[4];

@@ -11,6 +11,7 @@ namespace loamap::gl {
 
 /** Runs `program` (built with its feedback varyings, interleaved) over `count` points of `vao`;
  *  returns `floatsPerPoint` floats per point. */
-std::vector<float> captureFeedback(const Program& program, const VertexArray& vao, int count, int floatsPerPoint);
+std::vector<float> captureFeedback(const Program &program, const VertexArray &vao, int count,
+                                   int floatsPerPoint);
 
 } // namespace loamap::gl

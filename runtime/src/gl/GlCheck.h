@@ -6,10 +6,10 @@
 namespace loamap::gl {
 
 /** Name of a glGetError() value, e.g. "GL_INVALID_OPERATION". */
-const char* errorName(GLenum error) noexcept;
+const char *errorName(GLenum error) noexcept;
 
 /** Logs every pending GL error with `what` and `file:line`; returns true when there was one. */
-bool reportErrors(const char* what, const char* file, int line) noexcept;
+bool reportErrors(const char *what, const char *file, int line) noexcept;
 
 } // namespace loamap::gl
 

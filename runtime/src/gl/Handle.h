@@ -19,13 +19,13 @@ inline constexpr NoCreateT NoCreate{};
  * Must be created and destroyed on the thread that has the GL context current.
  */
 template <typename Deleter> class Handle {
-public:
+  public:
     explicit Handle(NoCreateT) noexcept {}
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-    Handle(Handle&& other) noexcept
+    Handle(const Handle &) = delete;
+    Handle &operator=(const Handle &) = delete;
+    Handle(Handle &&other) noexcept
         : mId(std::exchange(other.mId, 0)), mOwned(std::exchange(other.mOwned, false)) {}
-    Handle& operator=(Handle&& other) noexcept {
+    Handle &operator=(Handle &&other) noexcept {
         if (this != &other) {
             reset();
             mId = std::exchange(other.mId, 0);
@@ -44,7 +44,7 @@ public:
         return std::exchange(mId, 0);
     }
 
-protected:
+  protected:
     Handle(GLuint id, bool owned) noexcept : mId(id), mOwned(owned) {}
     void reset() noexcept {
         if (mId != 0 && mOwned) Deleter::destroy(mId);
@@ -52,7 +52,7 @@ protected:
         mOwned = false;
     }
 
-private:
+  private:
     GLuint mId = 0;
     bool mOwned = false;
 };

@@ -9,7 +9,7 @@ namespace loamap::gl {
 
 namespace {
 
-GLuint genOne(void (*gen)(GLsizei, GLuint*)) {
+GLuint genOne(void (*gen)(GLsizei, GLuint *)) {
     GLuint id = 0;
     gen(1, &id);
     return id;
@@ -33,14 +33,14 @@ Buffer::Buffer(GLenum target) : Handle(genOne(glGenBuffers), true), mTarget(targ
 
 void Buffer::bind() const { glBindBuffer(mTarget, id()); }
 
-void Buffer::setData(const void* data, std::size_t bytes, GLenum usage) {
+void Buffer::setData(const void *data, std::size_t bytes, GLenum usage) {
     bind();
     glBufferData(mTarget, static_cast<GLsizeiptr>(bytes), data, usage);
     LOAMAP_GL_CHECK("glBufferData");
     mSize = bytes;
 }
 
-void Buffer::setSubData(std::size_t offset, const void* data, std::size_t bytes) {
+void Buffer::setSubData(std::size_t offset, const void *data, std::size_t bytes) {
     bind();
     glBufferSubData(mTarget, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
     LOAMAP_GL_CHECK("glBufferSubData");
@@ -52,23 +52,23 @@ void VertexArray::bind() const { glBindVertexArray(id()); }
 
 void VertexArray::unbind() { glBindVertexArray(0); }
 
-void VertexArray::attribute(const Buffer& buffer, GLuint location, GLint components, GLenum type,
+void VertexArray::attribute(const Buffer &buffer, GLuint location, GLint components, GLenum type,
                             bool normalized, GLsizei stride, std::size_t offset) {
     bind();
     buffer.bind();
     glEnableVertexAttribArray(location);
     glVertexAttribPointer(location, components, type, normalized ? GL_TRUE : GL_FALSE, stride,
-                          reinterpret_cast<const void*>(offset));
+                          reinterpret_cast<const void *>(offset));
     LOAMAP_GL_CHECK("glVertexAttribPointer");
 }
 
-void VertexArray::attributeInt(const Buffer& buffer, GLuint location, GLint components,
-                               GLenum type, GLsizei stride, std::size_t offset) {
+void VertexArray::attributeInt(const Buffer &buffer, GLuint location, GLint components, GLenum type,
+                               GLsizei stride, std::size_t offset) {
     bind();
     buffer.bind();
     glEnableVertexAttribArray(location);
     glVertexAttribIPointer(location, components, type, stride,
-                           reinterpret_cast<const void*>(offset));
+                           reinterpret_cast<const void *>(offset));
     LOAMAP_GL_CHECK("glVertexAttribIPointer");
 }
 
@@ -80,7 +80,7 @@ void Texture::bind(GLuint unit) const {
 }
 
 void Texture::image2D(GLint internalFormat, GLsizei width, GLsizei height, GLenum format,
-                      GLenum type, const void* pixels) {
+                      GLenum type, const void *pixels) {
     bind(0);
     glTexImage2D(GL_TEXTURE_2D, 0, internalFormat, width, height, 0, format, type, pixels);
     LOAMAP_GL_CHECK("glTexImage2D");
@@ -99,7 +99,7 @@ void Texture::setWrap(GLenum wrapS, GLenum wrapT) {
 }
 
 void Texture::subImageRows(GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
-                           const void* pixels) {
+                           const void *pixels) {
     bind(0);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y, width, height, format, type, pixels);
     LOAMAP_GL_CHECK("glTexSubImage2D");
@@ -118,12 +118,12 @@ Framebuffer::Framebuffer() : Handle(genOne(glGenFramebuffers), true) {}
 
 void Framebuffer::bind(GLenum target) const { glBindFramebuffer(target, id()); }
 
-void Framebuffer::attach(GLenum attachment, const Renderbuffer& rb) {
+void Framebuffer::attach(GLenum attachment, const Renderbuffer &rb) {
     bind();
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb.id());
 }
 
-void Framebuffer::attach(GLenum attachment, const Texture& tex) {
+void Framebuffer::attach(GLenum attachment, const Texture &tex) {
     bind();
     glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, tex.id(), 0);
 }
@@ -140,19 +140,23 @@ namespace {
 
 std::string infoLog(GLuint object, bool isProgram) {
     GLint length = 0;
-    if (isProgram) glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
-    else glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+    if (isProgram)
+        glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+    else
+        glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
     if (length <= 0) return {};
     std::vector<char> log(static_cast<std::size_t>(length) + 1, '\0');
-    if (isProgram) glGetProgramInfoLog(object, length, nullptr, log.data());
-    else glGetShaderInfoLog(object, length, nullptr, log.data());
+    if (isProgram)
+        glGetProgramInfoLog(object, length, nullptr, log.data());
+    else
+        glGetShaderInfoLog(object, length, nullptr, log.data());
     return log.data();
 }
 
 Result<GLuint> compile(std::string_view program, GLenum stage, std::string_view source) {
     GLuint shader = glCreateShader(stage);
     if (shader == 0) return fail(ErrorCode::Environment, "glCreateShader failed (no GL context?)");
-    const char* text = source.data();
+    const char *text = source.data();
     GLint length = static_cast<GLint>(source.size());
     glShaderSource(shader, 1, &text, &length);
     glCompileShader(shader);
@@ -161,9 +165,10 @@ Result<GLuint> compile(std::string_view program, GLenum stage, std::string_view 
     if (ok != GL_TRUE) {
         std::string log = infoLog(shader, false);
         glDeleteShader(shader);
-        return fail(ErrorCode::Shader, std::string("shader program '") + std::string(program) +
-                                           "': " + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                                           " stage failed to compile:\n" + log);
+        return fail(ErrorCode::Shader,
+                    std::string("shader program '") + std::string(program) +
+                        "': " + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                        " stage failed to compile:\n" + log);
     }
     return shader;
 }
@@ -171,7 +176,8 @@ Result<GLuint> compile(std::string_view program, GLenum stage, std::string_view 
 } // namespace
 
 Result<Program> Program::build(std::string_view name, std::string_view vertexSource,
-                               std::string_view fragmentSource, const std::vector<const char*>& feedbackVaryings) {
+                               std::string_view fragmentSource,
+                               const std::vector<const char *> &feedbackVaryings) {
     auto vs = compile(name, GL_VERTEX_SHADER, vertexSource);
     if (!vs) return tl::unexpected(vs.error());
     auto fs = compile(name, GL_FRAGMENT_SHADER, fragmentSource);
@@ -183,7 +189,8 @@ Result<Program> Program::build(std::string_view name, std::string_view vertexSou
     glAttachShader(id, *vs);
     glAttachShader(id, *fs);
     if (!feedbackVaryings.empty())
-        glTransformFeedbackVaryings(id, GLsizei(feedbackVaryings.size()), feedbackVaryings.data(), GL_INTERLEAVED_ATTRIBS);
+        glTransformFeedbackVaryings(id, GLsizei(feedbackVaryings.size()), feedbackVaryings.data(),
+                                    GL_INTERLEAVED_ATTRIBS);
     glLinkProgram(id);
     glDeleteShader(*vs);
     glDeleteShader(*fs);
@@ -200,7 +207,7 @@ Result<Program> Program::build(std::string_view name, std::string_view vertexSou
 
 void Program::use() const { glUseProgram(id()); }
 
-GLint Program::uniform(const char* name) const {
+GLint Program::uniform(const char *name) const {
     auto it = mUniforms.find(name);
     if (it != mUniforms.end()) return it->second;
     GLint loc = glGetUniformLocation(id(), name);
@@ -208,30 +215,32 @@ GLint Program::uniform(const char* name) const {
     return loc;
 }
 
-void Program::set(const char* name, int value) const { glUniform1i(uniform(name), value); }
-void Program::set(const char* name, float value) const { glUniform1f(uniform(name), value); }
-void Program::set(const char* name, const glm::vec2& v) const { glUniform2f(uniform(name), v.x, v.y); }
-void Program::set(const char* name, const glm::vec3& v) const {
+void Program::set(const char *name, int value) const { glUniform1i(uniform(name), value); }
+void Program::set(const char *name, float value) const { glUniform1f(uniform(name), value); }
+void Program::set(const char *name, const glm::vec2 &v) const {
+    glUniform2f(uniform(name), v.x, v.y);
+}
+void Program::set(const char *name, const glm::vec3 &v) const {
     glUniform3f(uniform(name), v.x, v.y, v.z);
 }
-void Program::set(const char* name, const glm::vec4& v) const {
+void Program::set(const char *name, const glm::vec4 &v) const {
     glUniform4f(uniform(name), v.x, v.y, v.z, v.w);
 }
-void Program::set(const char* name, const glm::mat4& m) const {
+void Program::set(const char *name, const glm::mat4 &m) const {
     glUniformMatrix4fv(uniform(name), 1, GL_FALSE, &m[0][0]);
 }
-void Program::setVec3Array(const char* name, const float* values, int count) const {
+void Program::setVec3Array(const char *name, const float *values, int count) const {
     glUniform3fv(uniform(name), count, values);
 }
-void Program::setVec4Array(const char* name, const float* values, int count) const {
+void Program::setVec4Array(const char *name, const float *values, int count) const {
     glUniform4fv(uniform(name), count, values);
 }
-void Program::setTexture(const char* name, const Texture& texture, GLuint unit) const {
+void Program::setTexture(const char *name, const Texture &texture, GLuint unit) const {
     glUniform1i(uniform(name), GLint(unit));
     texture.bind(unit);
 }
 
-GLint Program::uniformOffset(const char* name) const {
+GLint Program::uniformOffset(const char *name) const {
     GLuint index = GL_INVALID_INDEX;
     glGetUniformIndices(id(), 1, &name, &index);
     if (index == GL_INVALID_INDEX) return -1;
@@ -240,6 +249,6 @@ GLint Program::uniformOffset(const char* name) const {
     return offset;
 }
 
-GLuint Program::uniformBlock(const char* name) const { return glGetUniformBlockIndex(id(), name); }
+GLuint Program::uniformBlock(const char *name) const { return glGetUniformBlockIndex(id(), name); }
 
 } // namespace loamap::gl

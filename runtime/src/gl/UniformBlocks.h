@@ -38,11 +38,11 @@ static_assert(offsetof(LoaBlock, count) == 256 && offsetof(LoaBlock, transition)
 struct alignas(16) BendBlock {
     std::int32_t enabled; // offset 0:  int u_bendEnabled
     std::int32_t pad0[3];
-    float origin[3];  // offset 16: vec3 u_bendOrigin
+    float origin[3]; // offset 16: vec3 u_bendOrigin
     float pad1;
     float forward[3]; // offset 32: vec3 u_bendForward
     float pad2;
-    float params[4];  // offset 48: vec4 u_bendParams (s0, R, alpha, sigma)
+    float params[4]; // offset 48: vec4 u_bendParams (s0, R, alpha, sigma)
 };
 static_assert(offsetof(BendBlock, origin) == 16 && offsetof(BendBlock, forward) == 32 &&
               offsetof(BendBlock, params) == 48 && sizeof(BendBlock) == 64);
@@ -58,7 +58,7 @@ static_assert(offsetof(LandmarkBlock, count) == 1024 && offsetof(LandmarkBlock, 
 
 /** Name and binding point of each block, for binding and for the offset test. */
 struct BlockInfo {
-    const char* name;
+    const char *name;
     GLuint binding;
     std::size_t size;
 };

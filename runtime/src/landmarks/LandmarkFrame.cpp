@@ -6,22 +6,24 @@
 
 namespace loamap {
 
-void LandmarkFrame::evaluate(const std::vector<pack::Landmark>& landmarks, const LandmarkOptions& o,
-                             const glm::dvec3& eyeEnu, const Frustum& frustum, bool advance) {
+void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const LandmarkOptions &o,
+                             const glm::dvec3 &eyeEnu, const Frustum &frustum, bool advance) {
     std::vector<std::pair<float, LandmarkState>> candidates;
     if (o.enabled) {
-        for (const pack::Landmark& l : landmarks) {
+        for (const pack::Landmark &l : landmarks) {
             const glm::dvec3 c(l.centroidM[0], l.centroidM[1], 0.0);
             const float d = float(glm::distance(eyeEnu, c));
             const float dStart = o.dStartOverrideM ? *o.dStartOverrideM : l.dStartM;
             const float dEnd = std::max(l.dEndM, dStart * 1.01f);
-            const float eps = std::isinf(dEnd) ? o.epsilonFraction * dStart : o.epsilonFraction * (dEnd - dStart);
+            const float eps =
+                std::isinf(dEnd) ? o.epsilonFraction * dStart : o.epsilonFraction * (dEnd - dStart);
             const float s = std::min(landmarkScale(d, dStart, dEnd, eps, o.breathing), o.maxScale);
             if (s <= 1.0001f) continue;
             // In view: the scaled landmark's bounding box, grown by its zone.
             const float zone = o.zeta * s * l.radiusM;
-            const std::array<float, 6> box{l.centroidM[0] - zone, l.centroidM[1] - zone, 0.0f,
-                                           l.centroidM[0] + zone, l.centroidM[1] + zone, l.heightM * s};
+            const std::array<float, 6> box{
+                l.centroidM[0] - zone, l.centroidM[1] - zone, 0.0f,
+                l.centroidM[0] + zone, l.centroidM[1] + zone, l.heightM * s};
             if (!boxInFrustum(frustum, box)) continue;
             LandmarkState st;
             st.featureId = l.featureId;
@@ -34,28 +36,32 @@ void LandmarkFrame::evaluate(const std::vector<pack::Landmark>& landmarks, const
         }
     }
     std::stable_sort(candidates.begin(), candidates.end(),
-                     [](const auto& a, const auto& b) { return a.first > b.first; });
+                     [](const auto &a, const auto &b) { return a.first > b.first; });
     const std::size_t keep = std::min<std::size_t>(
         candidates.size(), std::size_t(std::clamp(o.maxLandmarks, 0, LOAMAP_MAX_LANDMARKS)));
     mActive.clear();
-    for (std::size_t i = 0; i < keep; ++i) mActive.push_back(candidates[i].second);
+    for (std::size_t i = 0; i < keep; ++i)
+        mActive.push_back(candidates[i].second);
     if (!advance) return;
     DisplacementSettings ds;
     ds.zeta = o.zeta;
     float minStep = 1e30f;
-    for (const auto& l : mActive) minStep = std::min(minStep, o.maxOffsetStep * l.scale * l.radiusM);
+    for (const auto &l : mActive)
+        minStep = std::min(minStep, o.maxOffsetStep * l.scale * l.radiusM);
     ds.maxStepM = mActive.empty() ? 0.0f : std::max(minStep, 0.01f);
     resolveDisplacement(mActive, ds);
     mLastOffsets.clear();
-    for (const auto& l : mActive) mLastOffsets[l.featureId] = l.offsetM;
+    for (const auto &l : mActive)
+        mLastOffsets[l.featureId] = l.offsetM;
 }
 
-gl::LandmarkBlock LandmarkFrame::block(const LandmarkOptions& o) const {
+gl::LandmarkBlock LandmarkFrame::block(const LandmarkOptions &o) const {
     gl::LandmarkBlock b{};
     for (std::size_t k = 0; k < mActive.size(); ++k) {
-        const LandmarkState& l = mActive[k];
+        const LandmarkState &l = mActive[k];
         const glm::vec2 c = l.centreEnu + l.offsetM;
-        b.centre[k][0] = c.x, b.centre[k][1] = c.y, b.centre[k][2] = l.radiusM, b.centre[k][3] = l.scale;
+        b.centre[k][0] = c.x, b.centre[k][1] = c.y, b.centre[k][2] = l.radiusM,
+        b.centre[k][3] = l.scale;
     }
     b.count[0] = int(mActive.size());
     b.count[1] = o.clipBlocks ? 1 : 0;

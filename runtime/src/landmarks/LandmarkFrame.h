@@ -18,20 +18,20 @@
 namespace loamap {
 
 class LandmarkFrame {
-public:
+  public:
     /** Selects and scales the landmarks for a camera at `eyeEnu`. `advance`: a new frame, the
      *  displacement moves on (rate-limited) from last frame's offsets; otherwise (picking) the
      *  offsets of the last frame are used as they are and nothing is remembered. */
-    void evaluate(const std::vector<pack::Landmark>& landmarks, const LandmarkOptions& options,
-                  const glm::dvec3& eyeEnu, const Frustum& frustum, bool advance);
+    void evaluate(const std::vector<pack::Landmark> &landmarks, const LandmarkOptions &options,
+                  const glm::dvec3 &eyeEnu, const Frustum &frustum, bool advance);
 
     /** The landmarks enhanced this frame (s > 1), most important first. */
-    const std::vector<LandmarkState>& active() const noexcept { return mActive; }
+    const std::vector<LandmarkState> &active() const noexcept { return mActive; }
 
     /** This frame's distortion zones for the fragment stage. */
-    gl::LandmarkBlock block(const LandmarkOptions& options) const;
+    gl::LandmarkBlock block(const LandmarkOptions &options) const;
 
-private:
+  private:
     std::vector<LandmarkState> mActive;
     std::unordered_map<std::uint32_t, glm::vec2> mLastOffsets;
 };

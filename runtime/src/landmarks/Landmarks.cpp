@@ -33,10 +33,11 @@ float landmarkScale(float d, float dStart, float dEnd, float eps, float breathin
     return 1.0f;
 }
 
-int resolveDisplacement(std::vector<LandmarkState>& lms, const DisplacementSettings& s) {
+int resolveDisplacement(std::vector<LandmarkState> &lms, const DisplacementSettings &s) {
     const std::vector<glm::vec2> start = [&] {
         std::vector<glm::vec2> o;
-        for (const auto& l : lms) o.push_back(l.offsetM);
+        for (const auto &l : lms)
+            o.push_back(l.offsetM);
         return o;
     }();
     int it = 0;
@@ -44,8 +45,8 @@ int resolveDisplacement(std::vector<LandmarkState>& lms, const DisplacementSetti
         bool any = false;
         for (std::size_t i = 0; i < lms.size(); ++i) {
             for (std::size_t j = i + 1; j < lms.size(); ++j) {
-                LandmarkState& a = lms[i];
-                LandmarkState& b = lms[j];
+                LandmarkState &a = lms[i];
+                LandmarkState &b = lms[j];
                 const glm::vec2 pa = a.centreEnu + a.offsetM, pb = b.centreEnu + b.offsetM;
                 const float need = s.zeta * (a.scale * a.radiusM + b.scale * b.radiusM);
                 glm::vec2 d = pb - pa;

@@ -10,8 +10,8 @@ namespace loamap {
 
 namespace {
 
-void drawTiles(const gl::Program& p, const std::vector<CityDraw>& tiles, FrameStats& st) {
-    for (const CityDraw& v : tiles) {
+void drawTiles(const gl::Program &p, const std::vector<CityDraw> &tiles, FrameStats &st) {
+    for (const CityDraw &v : tiles) {
         p.set("u_tileLoa", int(v.loa));
         gl::drawTriangles(v.gpu->vao, v.gpu->indexCount);
         st.drawCalls++;
@@ -21,9 +21,9 @@ void drawTiles(const gl::Program& p, const std::vector<CityDraw>& tiles, FrameSt
 
 } // namespace
 
-void setCityUniforms(const gl::Program& p, const CityInputs& in) {
+void setCityUniforms(const gl::Program &p, const CityInputs &in) {
     p.use();
-    const MapStyle& s = *in.style;
+    const MapStyle &s = *in.style;
     p.set("u_colourByHeight", s.colourByHeight ? 1 : 0);
     p.set("u_heightLow", s.heightLow);
     p.set("u_heightHigh", s.heightHigh);
@@ -37,11 +37,12 @@ void setCityUniforms(const gl::Program& p, const CityInputs& in) {
     p.setTexture("u_deform", *in.deform, LOAMAP_TEX_DEFORM);
 }
 
-void drawCity(const gl::Program& p, std::vector<CityDraw> tiles, const pack::Manifest& m, const LoaOptions& o,
-              const CityInputs& in, FrameStats& st) {
+void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Manifest &m,
+              const LoaOptions &o, const CityInputs &in, FrameStats &st) {
     setCityUniforms(p, in);
     // Pass 1: everything at full contribution, opaque, front to back (early depth reject).
-    std::sort(tiles.begin(), tiles.end(), [](const CityDraw& a, const CityDraw& b) { return a.nearM < b.nearM; });
+    std::sort(tiles.begin(), tiles.end(),
+              [](const CityDraw &a, const CityDraw &b) { return a.nearM < b.nearM; });
     p.set("u_blendPass", 0);
     gl::setPassState(gl::PassState::Opaque);
     drawTiles(p, tiles, st);
@@ -50,10 +51,11 @@ void drawCity(const gl::Program& p, std::vector<CityDraw> tiles, const pack::Man
     // blend zone of their LOA take part.
     if (o.transition == TransitionMode::Alpha && !o.snap) {
         std::vector<CityDraw> blending;
-        for (const CityDraw& v : tiles)
-            if (loa::meetsBlendZone(loa::rangeOf(m, o, v.loa), v.nearM, v.farM)) blending.push_back(v);
+        for (const CityDraw &v : tiles)
+            if (loa::meetsBlendZone(loa::rangeOf(m, o, v.loa), v.nearM, v.farM))
+                blending.push_back(v);
         std::sort(blending.begin(), blending.end(),
-                  [](const CityDraw& a, const CityDraw& b) { return a.farM > b.farM; });
+                  [](const CityDraw &a, const CityDraw &b) { return a.farM > b.farM; });
         p.set("u_blendPass", 1);
         gl::setPassState(gl::PassState::Translucent);
         drawTiles(p, blending, st);
@@ -61,7 +63,8 @@ void drawCity(const gl::Program& p, std::vector<CityDraw> tiles, const pack::Man
     }
 }
 
-void drawCityIds(const gl::Program& p, const std::vector<CityDraw>& tiles, const CityInputs& in, FrameStats& st) {
+void drawCityIds(const gl::Program &p, const std::vector<CityDraw> &tiles, const CityInputs &in,
+                 FrameStats &st) {
     setCityUniforms(p, in);
     drawTiles(p, tiles, st);
 }

@@ -18,25 +18,26 @@ struct CityDraw {
     std::uint32_t tile;
     std::uint32_t loa;
     double nearM, farM;
-    const GpuTile* gpu;
+    const GpuTile *gpu;
 };
 
 /** The textures and style every city program reads. */
 struct CityInputs {
-    const gl::Texture* features;
-    const gl::Texture* deform;
-    const MapStyle* style;
+    const gl::Texture *features;
+    const gl::Texture *deform;
+    const MapStyle *style;
 };
 
 /** Sets the per-program uniforms of a city program (style, textures). */
-void setCityUniforms(const gl::Program& program, const CityInputs& inputs);
+void setCityUniforms(const gl::Program &program, const CityInputs &inputs);
 
 /** Opaque pass then (alpha transition, not snapped) the translucent pass, into `stats`. */
-void drawCity(const gl::Program& program, std::vector<CityDraw> tiles, const pack::Manifest& manifest,
-              const LoaOptions& options, const CityInputs& inputs, FrameStats& stats);
+void drawCity(const gl::Program &program, std::vector<CityDraw> tiles,
+              const pack::Manifest &manifest, const LoaOptions &options, const CityInputs &inputs,
+              FrameStats &stats);
 
 /** The id pass: every tile once, opaque (map_ids discards fragments below half alpha). */
-void drawCityIds(const gl::Program& program, const std::vector<CityDraw>& tiles, const CityInputs& inputs,
-                 FrameStats& stats);
+void drawCityIds(const gl::Program &program, const std::vector<CityDraw> &tiles,
+                 const CityInputs &inputs, FrameStats &stats);
 
 } // namespace loamap

@@ -19,17 +19,17 @@ using Range = std::array<float, 4>; ///< d_start, d_fullStart, d_fullEnd, d_end 
 
 /** 0 outside [d_start, d_end], rising linearly to 1 at d_fullStart, 1 to d_fullEnd, falling
  *  to 0 at d_end. */
-float contribution(const Range& range, float distanceM);
+float contribution(const Range &range, float distanceM);
 
 /** The range in use for `loa`: the override when `options` has them, else the pack's. */
-Range rangeOf(const pack::Manifest& manifest, const LoaOptions& options, std::uint32_t loa);
+Range rangeOf(const pack::Manifest &manifest, const LoaOptions &options, std::uint32_t loa);
 
 /** Nearest and farthest distance from `eyeEnu` to the ground footprint of a tile box (feature
  *  distances are measured to ground centres inside the footprint). */
 struct TileDistance {
     double nearM, farM;
 };
-TileDistance tileDistance(const glm::dvec3& eyeEnu, const std::array<float, 6>& boundsM);
+TileDistance tileDistance(const glm::dvec3 &eyeEnu, const std::array<float, 6> &boundsM);
 
 /** A city tile the view needs, with its distance interval. */
 struct CityTile {
@@ -39,12 +39,12 @@ struct CityTile {
 
 /** City (non-terrain) tiles in the frustum (bent when the bend is on) whose distance interval
  *  meets their LOA's range, in tile order. */
-std::vector<CityTile> cityTilesInView(const pack::Manifest& manifest, const LoaOptions& options,
-                                      const glm::dvec3& eyeEnu, const Frustum& frustum,
-                                      const Bend& bend);
+std::vector<CityTile> cityTilesInView(const pack::Manifest &manifest, const LoaOptions &options,
+                                      const glm::dvec3 &eyeEnu, const Frustum &frustum,
+                                      const Bend &bend);
 
 /** True when a tile at [nearM, farM] meets the rising or falling blend zone of `range`: only
  *  those tiles can hold translucent fragments in the alpha transition. */
-bool meetsBlendZone(const Range& range, double nearM, double farM);
+bool meetsBlendZone(const Range &range, double nearM, double farM);
 
 } // namespace loamap::loa

@@ -11,28 +11,31 @@
 namespace loamap::pack {
 
 class ByteWriter {
-public:
-    std::vector<std::uint8_t>& bytes() { return mBytes; }
+  public:
+    std::vector<std::uint8_t> &bytes() { return mBytes; }
     std::size_t size() const { return mBytes.size(); }
     template <typename T> void put(T value) {
         static_assert(std::is_trivially_copyable_v<T>);
         std::uint8_t raw[sizeof(T)];
-        std::memcpy(raw, &value, sizeof(T)); // little-endian hosts only (x86, ARM): checked in PackFormatTest
+        std::memcpy(raw, &value,
+                    sizeof(T)); // little-endian hosts only (x86, ARM): checked in PackFormatTest
         mBytes.insert(mBytes.end(), raw, raw + sizeof(T));
     }
-    void putBytes(const void* data, std::size_t n) {
-        const auto* p = static_cast<const std::uint8_t*>(data);
+    void putBytes(const void *data, std::size_t n) {
+        const auto *p = static_cast<const std::uint8_t *>(data);
         mBytes.insert(mBytes.end(), p, p + n);
     }
-    template <typename T> void patch(std::size_t at, T value) { std::memcpy(mBytes.data() + at, &value, sizeof(T)); }
+    template <typename T> void patch(std::size_t at, T value) {
+        std::memcpy(mBytes.data() + at, &value, sizeof(T));
+    }
 
-private:
+  private:
     std::vector<std::uint8_t> mBytes;
 };
 
 /** Reads fixed-width fields; after the first overrun every read fails and ok() is false. */
 class ByteCursor {
-public:
+  public:
     explicit ByteCursor(std::span<const std::uint8_t> bytes) : mBytes(bytes) {}
     bool ok() const { return mOk; }
     std::size_t remaining() const { return mOk ? mBytes.size() - mPos : 0; }
@@ -57,7 +60,7 @@ public:
         return s;
     }
 
-private:
+  private:
     std::span<const std::uint8_t> mBytes;
     std::size_t mPos = 0;
     bool mOk = true;

@@ -13,7 +13,8 @@ constexpr std::array<std::uint32_t, 256> makeTable() {
     std::array<std::uint32_t, 256> t{};
     for (std::uint32_t i = 0; i < 256; ++i) {
         std::uint32_t c = i;
-        for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+        for (int k = 0; k < 8; ++k)
+            c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
         t[i] = c;
     }
     return t;
@@ -22,10 +23,11 @@ constexpr auto kTable = makeTable();
 
 } // namespace
 
-std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t seed) noexcept {
+std::uint32_t crc32(const void *data, std::size_t size, std::uint32_t seed) noexcept {
     std::uint32_t c = seed ^ 0xFFFFFFFFu;
-    const auto* p = static_cast<const std::uint8_t*>(data);
-    for (std::size_t i = 0; i < size; ++i) c = kTable[(c ^ p[i]) & 0xFF] ^ (c >> 8);
+    const auto *p = static_cast<const std::uint8_t *>(data);
+    for (std::size_t i = 0; i < size; ++i)
+        c = kTable[(c ^ p[i]) & 0xFF] ^ (c >> 8);
     return c ^ 0xFFFFFFFFu;
 }
 

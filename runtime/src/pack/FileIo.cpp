@@ -7,12 +7,13 @@
 
 namespace loamap {
 
-Result<void> writeFileAtomically(const std::string& path, std::span<const std::uint8_t> bytes) {
+Result<void> writeFileAtomically(const std::string &path, std::span<const std::uint8_t> bytes) {
     const std::string tmp = path + ".tmp";
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) return fail(ErrorCode::Io, "cannot create temp file " + tmp, path);
-        out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+        out.write(reinterpret_cast<const char *>(bytes.data()),
+                  static_cast<std::streamsize>(bytes.size()));
         out.flush();
         if (!out) {
             out.close();

@@ -1,27 +1,26 @@
 // SPDX-License-Identifier: MIT
-#include <loamap/pack/PackReader.h>
-
 #include "Bytes.h"
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
+#include <loamap/pack/PackReader.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fcntl.h>
 #include <map>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace loamap::pack {
 
 struct PackReader::Storage {
     std::vector<std::uint8_t> owned;
-    void* mapped = nullptr;
+    void *mapped = nullptr;
     std::size_t mappedSize = 0;
 
     std::span<const std::uint8_t> bytes() const {
-        if (mapped) return {static_cast<const std::uint8_t*>(mapped), mappedSize};
+        if (mapped) return {static_cast<const std::uint8_t *>(mapped), mappedSize};
         return {owned.data(), owned.size()};
     }
     ~Storage() {
@@ -31,13 +30,14 @@ struct PackReader::Storage {
 
 PackReader::PackReader(std::unique_ptr<Storage> storage, Manifest manifest, std::string path)
     : mStorage(std::move(storage)), mManifest(std::move(manifest)), mPath(std::move(path)) {}
-PackReader::PackReader(PackReader&&) noexcept = default;
-PackReader& PackReader::operator=(PackReader&&) noexcept = default;
+PackReader::PackReader(PackReader &&) noexcept = default;
+PackReader &PackReader::operator=(PackReader &&) noexcept = default;
 PackReader::~PackReader() = default;
 
-Result<PackReader> PackReader::open(const std::string& path) {
+Result<PackReader> PackReader::open(const std::string &path) {
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return fail(ErrorCode::Io, std::string("cannot open: ") + std::strerror(errno), path);
+    if (fd < 0)
+        return fail(ErrorCode::Io, std::string("cannot open: ") + std::strerror(errno), path);
     struct stat st {};
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         ::close(fd);
@@ -46,13 +46,14 @@ Result<PackReader> PackReader::open(const std::string& path) {
     auto storage = std::make_unique<Storage>();
     const auto size = static_cast<std::size_t>(st.st_size);
     if (size > 0) {
-        void* p = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+        void *p = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
         if (p == MAP_FAILED) {
             // Fall back to reading (some file systems cannot map).
             storage->owned.resize(size);
             std::size_t got = 0;
             while (got < size) {
-                ssize_t n = ::pread(fd, storage->owned.data() + got, size - got, static_cast<off_t>(got));
+                ssize_t n =
+                    ::pread(fd, storage->owned.data() + got, size - got, static_cast<off_t>(got));
                 if (n <= 0) break;
                 got += static_cast<std::size_t>(n);
             }
@@ -79,9 +80,10 @@ struct SectionView {
     std::span<const std::uint8_t> payload;
 };
 
-template <typename T, std::size_t N> std::array<T, N> getArray(ByteCursor& c) {
+template <typename T, std::size_t N> std::array<T, N> getArray(ByteCursor &c) {
     std::array<T, N> a{};
-    for (T& v : a) v = c.get<T>();
+    for (T &v : a)
+        v = c.get<T>();
     return a;
 }
 
@@ -125,15 +127,18 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
     const auto headerCrc = h.get<std::uint32_t>();
     if (version != kFormatVersion)
         return bad(ErrorCode::Version, "format version " + std::to_string(version) +
-                                           ", this build reads version " + std::to_string(kFormatVersion));
+                                           ", this build reads version " +
+                                           std::to_string(kFormatVersion));
     if (headerSize != kHeaderSize) return bad(ErrorCode::BadFormat, "unexpected header size");
-    if (crc32(file.data(), kHeaderCrcOffset) != headerCrc) return bad(ErrorCode::Checksum, "header checksum mismatch");
+    if (crc32(file.data(), kHeaderCrcOffset) != headerCrc)
+        return bad(ErrorCode::Checksum, "header checksum mismatch");
     if (fileSize > file.size())
-        return bad(ErrorCode::Truncated, "file is " + std::to_string(file.size()) + " bytes, header says " +
-                                             std::to_string(fileSize));
-    if (fileSize < file.size()) return bad(ErrorCode::BadFormat, "trailing bytes after the declared end");
-    if (manifestOffset < kHeaderSize || manifestOffset > fileSize || manifestSize > fileSize - manifestOffset ||
-        manifestSize > kMaxManifestBytes)
+        return bad(ErrorCode::Truncated, "file is " + std::to_string(file.size()) +
+                                             " bytes, header says " + std::to_string(fileSize));
+    if (fileSize < file.size())
+        return bad(ErrorCode::BadFormat, "trailing bytes after the declared end");
+    if (manifestOffset < kHeaderSize || manifestOffset > fileSize ||
+        manifestSize > fileSize - manifestOffset || manifestSize > kMaxManifestBytes)
         return bad(ErrorCode::BadFormat, "manifest range lies outside the file");
     if (blobsOffset < manifestOffset + manifestSize || blobsOffset > fileSize)
         return bad(ErrorCode::BadFormat, "blob area offset lies outside the file");
@@ -143,31 +148,39 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
 
     // Sections.
     const std::map<std::uint32_t, std::size_t> recordSizes = {
-        {kSectionOrigin, kOriginRecordSize},     {kSectionLoas, kLoaRecordSize},
-        {kSectionTiles, kTileRecordSize},        {kSectionFeatures, kFeatureRecordSize},
+        {kSectionOrigin, kOriginRecordSize},      {kSectionLoas, kLoaRecordSize},
+        {kSectionTiles, kTileRecordSize},         {kSectionFeatures, kFeatureRecordSize},
         {kSectionLandmarks, kLandmarkRecordSize}, {kSectionStrings, 1},
         {kSectionTerrain, kTerrainRecordSize}};
     const std::map<std::uint32_t, std::uint32_t> maxCounts = {
-        {kSectionOrigin, 1},          {kSectionLoas, kMaxLoas},          {kSectionTiles, kMaxTiles},
-        {kSectionFeatures, kMaxFeatures}, {kSectionLandmarks, kMaxLandmarkRecords},
-        {kSectionStrings, 0xFFFFFFFFu}, {kSectionTerrain, 1}};
+        {kSectionOrigin, 1},
+        {kSectionLoas, kMaxLoas},
+        {kSectionTiles, kMaxTiles},
+        {kSectionFeatures, kMaxFeatures},
+        {kSectionLandmarks, kMaxLandmarkRecords},
+        {kSectionStrings, 0xFFFFFFFFu},
+        {kSectionTerrain, 1}};
     std::map<std::uint32_t, SectionView> sections;
     ByteCursor c(manifestBytes);
     while (c.remaining() > 0) {
-        if (c.remaining() < kSectionHeaderSize) return bad(ErrorCode::Truncated, "manifest ends inside a section header");
+        if (c.remaining() < kSectionHeaderSize)
+            return bad(ErrorCode::Truncated, "manifest ends inside a section header");
         const auto id = c.get<std::uint32_t>();
         const auto count = c.get<std::uint32_t>();
         const auto size = c.get<std::uint64_t>();
         if (size > c.remaining())
-            return bad(ErrorCode::Truncated, "section " + sectionName(id) + " runs past the manifest");
+            return bad(ErrorCode::Truncated,
+                       "section " + sectionName(id) + " runs past the manifest");
         auto payload = c.take(static_cast<std::size_t>(size));
         auto rs = recordSizes.find(id);
         if (rs == recordSizes.end()) continue; // unknown section: skip
         if (count > maxCounts.at(id))
-            return bad(ErrorCode::BadFormat, "section " + sectionName(id) + " has " + std::to_string(count) +
+            return bad(ErrorCode::BadFormat, "section " + sectionName(id) + " has " +
+                                                 std::to_string(count) +
                                                  " records, above the format limit");
         if (static_cast<std::uint64_t>(count) * rs->second != size)
-            return bad(ErrorCode::BadFormat, "section " + sectionName(id) + " size does not match its record count");
+            return bad(ErrorCode::BadFormat,
+                       "section " + sectionName(id) + " size does not match its record count");
         if (!sections.emplace(id, SectionView{count, payload}).second)
             return bad(ErrorCode::BadFormat, "section " + sectionName(id) + " appears twice");
     }
@@ -175,7 +188,8 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
                                    kSectionLandmarks, kSectionStrings})
         if (!sections.count(required))
             return bad(ErrorCode::BadFormat, "manifest lacks section " + sectionName(required));
-    if (sections[kSectionOrigin].count != 1) return bad(ErrorCode::BadFormat, "origin section must hold one record");
+    if (sections[kSectionOrigin].count != 1)
+        return bad(ErrorCode::BadFormat, "origin section must hold one record");
 
     Manifest m;
     {
@@ -189,10 +203,10 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
             return bad(ErrorCode::BadFormat, "origin latitude/longitude out of range");
     }
     {
-        const SectionView& v = sections[kSectionTiles];
+        const SectionView &v = sections[kSectionTiles];
         ByteCursor s(v.payload);
         m.tiles.resize(v.count);
-        for (TileEntry& t : m.tiles) {
+        for (TileEntry &t : m.tiles) {
             t.loa = s.get<std::uint32_t>();
             t.level = s.get<std::uint32_t>();
             t.x = s.get<std::uint32_t>();
@@ -209,40 +223,45 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         }
     }
     {
-        const SectionView& v = sections[kSectionLoas];
+        const SectionView &v = sections[kSectionLoas];
         ByteCursor s(v.payload);
         m.loas.resize(v.count);
-        for (LoaInfo& l : m.loas) {
+        for (LoaInfo &l : m.loas) {
             l.index = s.get<std::uint32_t>();
             l.itemCount = s.get<std::uint32_t>();
             l.rangeM = getArray<float, 4>(s);
             l.firstTile = s.get<std::uint32_t>();
             l.tileCount = s.get<std::uint32_t>();
             if (l.firstTile > m.tiles.size() || l.tileCount > m.tiles.size() - l.firstTile)
-                return bad(ErrorCode::BadFormat, "LOA " + std::to_string(l.index) + " tile range out of bounds");
-            const auto& r = l.rangeM;
+                return bad(ErrorCode::BadFormat,
+                           "LOA " + std::to_string(l.index) + " tile range out of bounds");
+            const auto &r = l.rangeM;
             if (std::isnan(r[0]) || std::isnan(r[1]) || std::isnan(r[2]) || std::isnan(r[3]) ||
                 !(r[0] <= r[1] && r[1] <= r[2] && r[2] <= r[3]))
-                return bad(ErrorCode::BadFormat, "LOA " + std::to_string(l.index) + " validity range is not ordered");
+                return bad(ErrorCode::BadFormat,
+                           "LOA " + std::to_string(l.index) + " validity range is not ordered");
         }
-        for (const TileEntry& t : m.tiles)
+        for (const TileEntry &t : m.tiles)
             if (t.loa != kTerrainLoa && t.loa >= m.loas.size())
-                return bad(ErrorCode::BadFormat, "tile refers to LOA " + std::to_string(t.loa) + " which does not exist");
+                return bad(ErrorCode::BadFormat,
+                           "tile refers to LOA " + std::to_string(t.loa) + " which does not exist");
     }
-    const SectionView& strings = sections[kSectionStrings];
+    const SectionView &strings = sections[kSectionStrings];
     {
-        const SectionView& v = sections[kSectionLandmarks];
+        const SectionView &v = sections[kSectionLandmarks];
         ByteCursor s(v.payload);
         m.landmarks.resize(v.count);
-        for (Landmark& l : m.landmarks) {
+        for (Landmark &l : m.landmarks) {
             l.featureId = s.get<std::uint32_t>();
             l.level = s.get<std::uint32_t>();
             l.osmId = s.get<std::int64_t>();
             const auto nameOffset = s.get<std::uint32_t>();
             const auto nameLength = s.get<std::uint32_t>();
-            if (nameOffset > strings.payload.size() || nameLength > strings.payload.size() - nameOffset)
+            if (nameOffset > strings.payload.size() ||
+                nameLength > strings.payload.size() - nameOffset)
                 return bad(ErrorCode::BadFormat, "landmark name lies outside the string section");
-            l.name.assign(reinterpret_cast<const char*>(strings.payload.data()) + nameOffset, nameLength);
+            l.name.assign(reinterpret_cast<const char *>(strings.payload.data()) + nameOffset,
+                          nameLength);
             l.centroidM = getArray<float, 2>(s);
             l.radiusM = s.get<float>();
             l.heightM = s.get<float>();
@@ -256,11 +275,11 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         }
     }
     {
-        const SectionView& v = sections[kSectionFeatures];
+        const SectionView &v = sections[kSectionFeatures];
         ByteCursor s(v.payload);
         m.features.resize(v.count);
         std::uint32_t previous = 0;
-        for (Feature& f : m.features) {
+        for (Feature &f : m.features) {
             f.id = s.get<std::uint32_t>();
             const auto kind = s.get<std::uint8_t>();
             f.loa = s.get<std::uint8_t>();
@@ -275,17 +294,23 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
             f.lastLoa = s.get<std::uint8_t>();
             s.take(3);
             if (f.id == 0 || f.id <= previous || f.id >= kMaxFeatures)
-                return bad(ErrorCode::BadFormat, "feature ids must be unique, ascending and 1..2^24-1");
+                return bad(ErrorCode::BadFormat,
+                           "feature ids must be unique, ascending and 1..2^24-1");
             previous = f.id;
-            if (kind >= kFeatureKindCount) return bad(ErrorCode::BadFormat, "unknown feature kind " + std::to_string(kind));
+            if (kind >= kFeatureKindCount)
+                return bad(ErrorCode::BadFormat, "unknown feature kind " + std::to_string(kind));
             f.kind = static_cast<FeatureKind>(kind);
             if (f.loa >= std::max<std::size_t>(m.loas.size(), 1) || f.lastLoa < f.loa ||
                 f.lastLoa >= std::max<std::size_t>(m.loas.size(), 1))
-                return bad(ErrorCode::BadFormat, "feature " + std::to_string(f.id) + " refers to a missing LOA");
+                return bad(ErrorCode::BadFormat,
+                           "feature " + std::to_string(f.id) + " refers to a missing LOA");
             if (f.landmarkIndex != kNoLandmark && f.landmarkIndex >= m.landmarks.size())
-                return bad(ErrorCode::BadFormat, "feature " + std::to_string(f.id) + " refers to a missing landmark");
-            if (!finite(f.boundsM) || !std::isfinite(f.baseM) || !std::isfinite(f.heightM) || !std::isfinite(f.sigmaM))
-                return bad(ErrorCode::BadFormat, "feature " + std::to_string(f.id) + " has non-finite numbers");
+                return bad(ErrorCode::BadFormat,
+                           "feature " + std::to_string(f.id) + " refers to a missing landmark");
+            if (!finite(f.boundsM) || !std::isfinite(f.baseM) || !std::isfinite(f.heightM) ||
+                !std::isfinite(f.sigmaM))
+                return bad(ErrorCode::BadFormat,
+                           "feature " + std::to_string(f.id) + " has non-finite numbers");
         }
     }
     if (auto it = sections.find(kSectionTerrain); it != sections.end() && it->second.count == 1) {
@@ -301,15 +326,20 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
 
 Result<std::span<const std::uint8_t>> PackReader::tileBlob(std::size_t index) const {
     if (index >= mManifest.tiles.size())
-        return fail(ErrorCode::InvalidArgument, "tile index " + std::to_string(index) + " out of range", mPath);
-    const TileEntry& t = mManifest.tiles[index];
+        return fail(ErrorCode::InvalidArgument,
+                    "tile index " + std::to_string(index) + " out of range", mPath);
+    const TileEntry &t = mManifest.tiles[index];
     const auto file = mStorage->bytes();
     std::uint64_t blobsOffset = 0;
-    std::memcpy(&blobsOffset, file.data() + kHeaderBlobOffset, sizeof blobsOffset); // validated in parse()
-    auto blob = file.subspan(static_cast<std::size_t>(blobsOffset + t.offset), static_cast<std::size_t>(t.size));
+    std::memcpy(&blobsOffset, file.data() + kHeaderBlobOffset,
+                sizeof blobsOffset); // validated in parse()
+    auto blob = file.subspan(static_cast<std::size_t>(blobsOffset + t.offset),
+                             static_cast<std::size_t>(t.size));
     if (crc32(blob.data(), blob.size()) != t.crc32)
-        return fail(ErrorCode::Checksum, "tile " + std::to_string(index) + " (LOA " + std::to_string(t.loa) +
-                                             ") checksum mismatch", mPath);
+        return fail(ErrorCode::Checksum,
+                    "tile " + std::to_string(index) + " (LOA " + std::to_string(t.loa) +
+                        ") checksum mismatch",
+                    mPath);
     return blob;
 }
 

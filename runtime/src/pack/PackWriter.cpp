@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
-#include <loamap/pack/PackWriter.h>
-
 #include "Bytes.h"
 
 #include <loamap/FileIo.h>
+#include <loamap/pack/PackWriter.h>
 
 #include <cassert>
 
@@ -13,7 +12,7 @@ namespace {
 
 // Writes one section: header with count and payload size, then `writeRecords`.
 template <typename F>
-void section(ByteWriter& w, std::uint32_t id, std::size_t count, F&& writeRecords) {
+void section(ByteWriter &w, std::uint32_t id, std::size_t count, F &&writeRecords) {
     w.put<std::uint32_t>(id);
     w.put<std::uint32_t>(static_cast<std::uint32_t>(count));
     const std::size_t sizeAt = w.size();
@@ -23,11 +22,12 @@ void section(ByteWriter& w, std::uint32_t id, std::size_t count, F&& writeRecord
     w.patch<std::uint64_t>(sizeAt, static_cast<std::uint64_t>(w.size() - start));
 }
 
-template <typename T, std::size_t N> void putArray(ByteWriter& w, const std::array<T, N>& a) {
-    for (T v : a) w.put<T>(v);
+template <typename T, std::size_t N> void putArray(ByteWriter &w, const std::array<T, N> &a) {
+    for (T v : a)
+        w.put<T>(v);
 }
 
-std::vector<std::uint8_t> serializeManifest(const Manifest& m) {
+std::vector<std::uint8_t> serializeManifest(const Manifest &m) {
     ByteWriter w;
     section(w, kSectionOrigin, 1, [&] {
         w.put<double>(m.origin.latDeg);
@@ -36,7 +36,7 @@ std::vector<std::uint8_t> serializeManifest(const Manifest& m) {
         putArray(w, m.origin.boundsM);
     });
     section(w, kSectionLoas, m.loas.size(), [&] {
-        for (const LoaInfo& l : m.loas) {
+        for (const LoaInfo &l : m.loas) {
             w.put<std::uint32_t>(l.index);
             w.put<std::uint32_t>(l.itemCount);
             putArray(w, l.rangeM);
@@ -45,7 +45,7 @@ std::vector<std::uint8_t> serializeManifest(const Manifest& m) {
         }
     });
     section(w, kSectionTiles, m.tiles.size(), [&] {
-        for (const TileEntry& t : m.tiles) {
+        for (const TileEntry &t : m.tiles) {
             w.put<std::uint32_t>(t.loa);
             w.put<std::uint32_t>(t.level);
             w.put<std::uint32_t>(t.x);
@@ -58,7 +58,7 @@ std::vector<std::uint8_t> serializeManifest(const Manifest& m) {
         }
     });
     section(w, kSectionFeatures, m.features.size(), [&] {
-        for (const Feature& f : m.features) {
+        for (const Feature &f : m.features) {
             w.put<std::uint32_t>(f.id);
             w.put<std::uint8_t>(static_cast<std::uint8_t>(f.kind));
             w.put<std::uint8_t>(f.loa);
@@ -77,7 +77,7 @@ std::vector<std::uint8_t> serializeManifest(const Manifest& m) {
     });
     std::string strings;
     section(w, kSectionLandmarks, m.landmarks.size(), [&] {
-        for (const Landmark& l : m.landmarks) {
+        for (const Landmark &l : m.landmarks) {
             w.put<std::uint32_t>(l.featureId);
             w.put<std::uint32_t>(l.level);
             w.put<std::int64_t>(l.osmId);
@@ -93,7 +93,8 @@ std::vector<std::uint8_t> serializeManifest(const Manifest& m) {
             w.put<std::uint32_t>(0);
         }
     });
-    section(w, kSectionStrings, strings.size(), [&] { w.putBytes(strings.data(), strings.size()); });
+    section(w, kSectionStrings, strings.size(),
+            [&] { w.putBytes(strings.data(), strings.size()); });
     section(w, kSectionTerrain, m.terrain.present ? 1 : 0, [&] {
         if (!m.terrain.present) return;
         w.put<float>(m.terrain.minM);
@@ -107,13 +108,14 @@ std::vector<std::uint8_t> serializeManifest(const Manifest& m) {
 
 } // namespace
 
-Result<std::vector<std::uint8_t>> serializePack(Manifest m,
-                                                const std::vector<std::vector<std::uint8_t>>& blobs) {
+Result<std::vector<std::uint8_t>>
+serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
     if (blobs.size() != m.tiles.size())
         return fail(ErrorCode::InvalidArgument, "tile count and blob count differ");
-    if (m.loas.size() > kMaxLoas || m.tiles.size() > kMaxTiles || m.features.size() > kMaxFeatures ||
-        m.landmarks.size() > kMaxLandmarkRecords)
-        return fail(ErrorCode::InvalidArgument, "pack exceeds a format limit (LOAs, tiles, features or landmarks)");
+    if (m.loas.size() > kMaxLoas || m.tiles.size() > kMaxTiles ||
+        m.features.size() > kMaxFeatures || m.landmarks.size() > kMaxLandmarkRecords)
+        return fail(ErrorCode::InvalidArgument,
+                    "pack exceeds a format limit (LOAs, tiles, features or landmarks)");
     std::uint64_t offset = 0;
     for (std::size_t i = 0; i < blobs.size(); ++i) {
         m.tiles[i].offset = offset;
@@ -125,7 +127,10 @@ Result<std::vector<std::uint8_t>> serializePack(Manifest m,
     ByteWriter w;
     w.putBytes(kMagic, sizeof kMagic);
     // Each field lands at its Format.h offset (checked in debug builds).
-    const auto at = [&w](std::size_t field) { assert(w.size() == field); (void)field; };
+    const auto at = [&w](std::size_t field) {
+        assert(w.size() == field);
+        (void)field;
+    };
     at(kHeaderVersionOffset);
     w.put<std::uint32_t>(kFormatVersion);
     at(kHeaderSizeOffset);
@@ -148,12 +153,13 @@ Result<std::vector<std::uint8_t>> serializePack(Manifest m,
     w.put<std::uint32_t>(crc32(w.bytes().data(), w.size()));
     w.put<std::uint32_t>(0);
     w.putBytes(manifest.data(), manifest.size());
-    for (const auto& b : blobs) w.putBytes(b.data(), b.size());
+    for (const auto &b : blobs)
+        w.putBytes(b.data(), b.size());
     return std::move(w.bytes());
 }
 
-Result<void> writePack(const std::string& path, const Manifest& manifest,
-                       const std::vector<std::vector<std::uint8_t>>& blobs) {
+Result<void> writePack(const std::string &path, const Manifest &manifest,
+                       const std::vector<std::vector<std::uint8_t>> &blobs) {
     auto bytes = serializePack(manifest, blobs);
     if (!bytes) {
         bytes.error().path = path;

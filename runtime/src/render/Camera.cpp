@@ -11,8 +11,8 @@ namespace loamap {
 Camera Camera::lookAt(glm::dvec3 targetEnu, double distanceM, double pitchDeg, double headingDeg) {
     const double pitch = glm::radians(std::clamp(pitchDeg, -89.9, 90.0));
     const double heading = glm::radians(headingDeg);
-    const glm::dvec3 forward(std::sin(heading) * std::cos(pitch), std::cos(heading) * std::cos(pitch),
-                             -std::sin(pitch));
+    const glm::dvec3 forward(std::sin(heading) * std::cos(pitch),
+                             std::cos(heading) * std::cos(pitch), -std::sin(pitch));
     // Right vector from the heading alone, so a straight-down view (pitch 90) keeps a
     // well-defined "up" on screen: the heading direction.
     const glm::dvec3 right(std::cos(heading), -std::sin(heading), 0.0);
@@ -48,7 +48,8 @@ double Camera::pitchDeg() const {
 double Camera::headingDeg() const {
     const glm::dvec3 f = forward();
     // Straight down the heading lives in the up vector (lookAt keeps it on screen-up).
-    const glm::dvec2 h = std::hypot(f.x, f.y) > 1e-9 ? glm::dvec2(f.x, f.y) : glm::dvec2(upEnu.x, upEnu.y);
+    const glm::dvec2 h =
+        std::hypot(f.x, f.y) > 1e-9 ? glm::dvec2(f.x, f.y) : glm::dvec2(upEnu.x, upEnu.y);
     double deg = glm::degrees(std::atan2(h.x, h.y));
     return deg < 0.0 ? deg + 360.0 : deg;
 }

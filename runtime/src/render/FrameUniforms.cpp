@@ -7,18 +7,19 @@
 
 namespace loamap {
 
-gl::FrameBlock frameBlock(const Camera& camera, double aspect, const MapStyle& style) {
+gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &style) {
     gl::FrameBlock b{};
     // Matrices are built in double on the CPU and rounded to float once for the GPU.
     const glm::mat4 vp(camera.viewProjection(aspect));
     std::copy_n(&vp[0][0], 16, b.viewProj);
     const glm::vec3 eye(camera.eyeEnu), light = glm::normalize(style.towardsLightEnu);
-    for (int i = 0; i < 3; ++i) b.eyeEnu[i] = eye[i], b.lightDirEnu[i] = light[i];
+    for (int i = 0; i < 3; ++i)
+        b.eyeEnu[i] = eye[i], b.lightDirEnu[i] = light[i];
     b.ambient = style.ambient;
     return b;
 }
 
-gl::LoaBlock loaBlock(const pack::Manifest& m, const LoaOptions& o) {
+gl::LoaBlock loaBlock(const pack::Manifest &m, const LoaOptions &o) {
     gl::LoaBlock b{};
     const std::size_t n = std::min<std::size_t>(m.loas.size(), LOAMAP_MAX_LOAS);
     for (std::size_t k = 0; k < n; ++k) {
@@ -31,10 +32,11 @@ gl::LoaBlock loaBlock(const pack::Manifest& m, const LoaOptions& o) {
     return b;
 }
 
-gl::BendBlock bendBlock(const Bend& bd) {
+gl::BendBlock bendBlock(const Bend &bd) {
     gl::BendBlock b{};
     b.enabled = bd.active() ? 1 : 0;
-    for (int i = 0; i < 3; ++i) b.origin[i] = float(bd.originEnu[i]), b.forward[i] = float(bd.forwardEnu[i]);
+    for (int i = 0; i < 3; ++i)
+        b.origin[i] = float(bd.originEnu[i]), b.forward[i] = float(bd.forwardEnu[i]);
     b.params[0] = float(bd.s0M), b.params[1] = float(bd.radiusM), b.params[2] = float(bd.angleRad);
     b.params[3] = float(bd.sigma);
     return b;

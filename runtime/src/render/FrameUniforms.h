@@ -10,8 +10,8 @@
 
 namespace loamap {
 
-gl::FrameBlock frameBlock(const Camera& camera, double aspect, const MapStyle& style);
-gl::LoaBlock loaBlock(const pack::Manifest& manifest, const LoaOptions& options);
-gl::BendBlock bendBlock(const Bend& bend);
+gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &style);
+gl::LoaBlock loaBlock(const pack::Manifest &manifest, const LoaOptions &options);
+gl::BendBlock bendBlock(const Bend &bend);
 
 } // namespace loamap

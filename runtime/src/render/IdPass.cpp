@@ -35,7 +35,8 @@ std::vector<std::uint8_t> IdPass::readAll() const {
     const std::size_t row = std::size_t(mWidth) * 4;
     std::vector<std::uint8_t> flipped(px.size());
     for (int r = 0; r < mHeight; ++r)
-        std::copy_n(px.data() + std::size_t(mHeight - 1 - r) * row, row, flipped.data() + std::size_t(r) * row);
+        std::copy_n(px.data() + std::size_t(mHeight - 1 - r) * row, row,
+                    flipped.data() + std::size_t(r) * row);
     return flipped;
 }
 

@@ -11,7 +11,7 @@
 namespace loamap {
 
 class IdPass {
-public:
+  public:
     /** Binds the target (resized to `width` x `height`) and clears it to id 0; returns the
      *  framebuffer that was bound, for end(). */
     GLuint begin(int width, int height);
@@ -21,7 +21,7 @@ public:
     /** The whole buffer, RGBA8 rows top-down. */
     std::vector<std::uint8_t> readAll() const;
 
-private:
+  private:
     gl::Framebuffer mFbo{gl::NoCreate};
     gl::Renderbuffer mColor{gl::NoCreate};
     gl::Renderbuffer mDepth{gl::NoCreate};
@@ -29,7 +29,7 @@ private:
 };
 
 /** Decodes an id-buffer pixel. */
-inline std::uint32_t decodeId(const std::uint8_t* rgba) {
+inline std::uint32_t decodeId(const std::uint8_t *rgba) {
     return (std::uint32_t(rgba[0]) << 16) | (std::uint32_t(rgba[1]) << 8) | rgba[2];
 }
 

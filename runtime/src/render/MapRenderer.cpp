@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The facade: owns one object per technique and runs them in frame order. Each technique
 // lives in its own file (docs/architecture.md); nothing here calls GL directly.
-#include <loamap/MapRenderer.h>
-
 #include "gl/Draw.h"
 #include "gl/GlCheck.h"
 #include "landmarks/DeformationTexture.h"
@@ -19,6 +17,7 @@
 #include "terrain/TerrainLod.h"
 #include "terrain/TerrainPass.h"
 
+#include <loamap/MapRenderer.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
 #include <loamap/shaders/terrain.h>
@@ -29,13 +28,16 @@
 
 namespace loamap {
 
-float MapRenderer::contribution(const std::array<float, 4>& r, float d) { return loa::contribution(r, d); }
+float MapRenderer::contribution(const std::array<float, 4> &r, float d) {
+    return loa::contribution(r, d);
+}
 
 struct MapRenderer::Impl {
     std::shared_ptr<const pack::PackReader> pack;
     MapOptions options;
     Camera camera;
-    gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate}, terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
+    gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate}, terrain{gl::NoCreate},
+        terrainIds{gl::NoCreate};
     gl::UniformBlocks blocks;
     std::unique_ptr<TileCache> cache;
     std::unique_ptr<FeatureTable> features;
@@ -55,7 +57,8 @@ struct MapRenderer::Impl {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - created).count();
     }
     Bend bend() const {
-        return viewAnimation.bendAt(targetBend(camera, options.view), now(), options.view.transitionSeconds);
+        return viewAnimation.bendAt(targetBend(camera, options.view), now(),
+                                    options.view.transitionSeconds);
     }
 
     struct Frame {
@@ -74,7 +77,7 @@ struct MapRenderer::Impl {
         const double aspect = double(width) / height;
         const Frustum frustum = frustumPlanes(camera.viewProjection(aspect));
         const Bend bd = bend();
-        const pack::Manifest& m = pack->manifest();
+        const pack::Manifest &m = pack->manifest();
         landmarks.evaluate(m.landmarks, options.landmarks, camera.eyeEnu, frustum, advance);
         deform->compute(landmarks.active(), *features, options.landmarks);
         deform->upload();
@@ -84,18 +87,22 @@ struct MapRenderer::Impl {
         blocks.setLandmarks(landmarks.block(options.landmarks));
         blocks.bind();
         f.stats.activeLandmarks = std::uint32_t(landmarks.active().size());
-        for (const loa::CityTile& t : loa::cityTilesInView(m, options.loa, camera.eyeEnu, frustum, bd)) {
+        for (const loa::CityTile &t :
+             loa::cityTilesInView(m, options.loa, camera.eyeEnu, frustum, bd)) {
             if (cache->hasFailed(t.tile)) continue;
             ++f.stats.tilesNeeded;
-            if (const GpuTile* g = cache->request(t.tile, frame)) f.city.push_back({t.tile, m.tiles[t.tile].loa, t.nearM, t.farM, g});
+            if (const GpuTile *g = cache->request(t.tile, frame))
+                f.city.push_back({t.tile, m.tiles[t.tile].loa, t.nearM, t.farM, g});
         }
         if (!terrainLod->empty()) {
-            const TerrainLod::View view{camera.eyeEnu, camera.fovYDeg, height, options.terrain.pixelError, &frustum, &bd};
+            const TerrainLod::View view{
+                camera.eyeEnu, camera.fovYDeg, height, options.terrain.pixelError, &frustum, &bd};
             const auto sel = terrainLod->select(
                 view, [&](std::uint32_t t) { return cache->request(t, frame) != nullptr; },
                 [&](std::uint32_t t) { return cache->hasFailed(t); });
             f.stats.tilesNeeded += sel.needed;
-            for (std::uint32_t t : sel.tiles) f.terrain.push_back({t, cache->request(t, frame)});
+            for (std::uint32_t t : sel.tiles)
+                f.terrain.push_back({t, cache->request(t, frame)});
         }
         f.stats.tilesResident = std::uint32_t(f.city.size() + f.terrain.size());
         f.stats.tilesFailed = cache->failedCount();
@@ -105,12 +112,15 @@ struct MapRenderer::Impl {
         return f;
     }
 
-    CityInputs cityInputs() const { return {&features->texture(), &deform->texture(), &options.style}; }
+    CityInputs cityInputs() const {
+        return {&features->texture(), &deform->texture(), &options.style};
+    }
 
     FrameStats renderColour(int width, int height) {
         Frame f = prepare(width, height, true);
         gl::beginOpaqueFrame(width, height, options.style.clearColor);
-        terrainPass.draw(terrain, f.terrain, pack->manifest().terrain, options.terrain, options.style, f.stats);
+        terrainPass.draw(terrain, f.terrain, pack->manifest().terrain, options.terrain,
+                         options.style, f.stats);
         drawCity(city, std::move(f.city), pack->manifest(), options.loa, cityInputs(), f.stats);
         LOAMAP_GL_CHECK("MapRenderer::render");
         return f.stats;
@@ -121,7 +131,8 @@ struct MapRenderer::Impl {
         for (int i = 0; i < 2000; ++i) {
             Frame f = prepare(width, height, false);
             const GLuint previous = idPass.begin(width, height);
-            terrainPass.draw(terrainIds, f.terrain, pack->manifest().terrain, options.terrain, options.style, f.stats);
+            terrainPass.draw(terrainIds, f.terrain, pack->manifest().terrain, options.terrain,
+                             options.style, f.stats);
             drawCityIds(cityIds, f.city, cityInputs(), f.stats);
             idPass.end(previous);
             if (f.stats.complete) break;
@@ -133,31 +144,34 @@ struct MapRenderer::Impl {
 MapRenderer::MapRenderer(std::unique_ptr<Impl> impl) : mImpl(std::move(impl)) {}
 MapRenderer::~MapRenderer() = default;
 
-Result<std::unique_ptr<MapRenderer>> MapRenderer::create(std::shared_ptr<const pack::PackReader> pack,
-                                                         const MapOptions& options) {
+Result<std::unique_ptr<MapRenderer>>
+MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptions &options) {
     if (!pack) return fail(ErrorCode::InvalidArgument, "no pack");
     if (pack->manifest().loas.size() > LOAMAP_MAX_LOAS)
         return fail(ErrorCode::Unsupported, "more than 16 LOAs", pack->path());
-    if (auto ok = validateOptions(options, pack->manifest().loas.size()); !ok) return tl::unexpected(ok.error());
+    if (auto ok = validateOptions(options, pack->manifest().loas.size()); !ok)
+        return tl::unexpected(ok.error());
     auto impl = std::make_unique<Impl>();
     impl->pack = std::move(pack);
     const struct {
         std::string_view name, vertex, fragment;
-        gl::Program* out;
+        gl::Program *out;
     } programs[] = {
         {shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment, &impl->city},
-        {shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment, &impl->cityIds},
-        {shaders::terrain::kName, shaders::terrain::kVertex, shaders::terrain::kFragment, &impl->terrain},
-        {shaders::terrain_ids::kName, shaders::terrain_ids::kVertex, shaders::terrain_ids::kFragment,
-         &impl->terrainIds},
+        {shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment,
+         &impl->cityIds},
+        {shaders::terrain::kName, shaders::terrain::kVertex, shaders::terrain::kFragment,
+         &impl->terrain},
+        {shaders::terrain_ids::kName, shaders::terrain_ids::kVertex,
+         shaders::terrain_ids::kFragment, &impl->terrainIds},
     };
-    for (const auto& pr : programs) {
+    for (const auto &pr : programs) {
         Result<gl::Program> built = gl::Program::build(pr.name, pr.vertex, pr.fragment);
         if (!built) return tl::unexpected(built.error());
         if (auto ok = gl::UniformBlocks::attach(*built); !ok) return tl::unexpected(ok.error());
         pr.out->swap(*built);
     }
-    const pack::Manifest& m = impl->pack->manifest();
+    const pack::Manifest &m = impl->pack->manifest();
     impl->features = std::make_unique<FeatureTable>(m);
     impl->features->upload(m);
     impl->deform = std::make_unique<DeformationTexture>(impl->features->idCount());
@@ -166,16 +180,17 @@ Result<std::unique_ptr<MapRenderer>> MapRenderer::create(std::shared_ptr<const p
     impl->options = options; // the initial view mode does not animate
     impl->cache->setBudgets(options.streaming.gpuBudgetBytes, options.streaming.cpuBudgetBytes);
     // Default camera frames the whole pack.
-    const auto& b = m.origin.boundsM;
+    const auto &b = m.origin.boundsM;
     impl->camera = Camera::lookAt(glm::dvec3(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0),
                                   1.1 * std::max(b[2] - b[0], b[3] - b[1]), 50.0, 0.0);
     return std::unique_ptr<MapRenderer>(new MapRenderer(std::move(impl)));
 }
 
-Result<void> MapRenderer::setOptions(const MapOptions& o) {
-    Impl& d = *mImpl;
+Result<void> MapRenderer::setOptions(const MapOptions &o) {
+    Impl &d = *mImpl;
     if (auto ok = validateOptions(o, d.pack->manifest().loas.size()); !ok) return ok;
-    if (o.view.mode != d.options.view.mode) d.viewAnimation.start(d.bend(), d.now()); // animate from what is shown
+    if (o.view.mode != d.options.view.mode)
+        d.viewAnimation.start(d.bend(), d.now()); // animate from what is shown
     if (o.streaming.decodeThreads != d.options.streaming.decodeThreads) {
         // New decoders: the stepped meshes point at tiles of the old cache.
         d.terrainPass.releaseMeshes();
@@ -188,16 +203,20 @@ Result<void> MapRenderer::setOptions(const MapOptions& o) {
     return {};
 }
 
-const MapOptions& MapRenderer::options() const noexcept { return mImpl->options; }
-void MapRenderer::setCamera(const Camera& camera) { mImpl->camera = camera; }
-const Camera& MapRenderer::camera() const noexcept { return mImpl->camera; }
-void MapRenderer::update(const Camera& camera, double timeS) {
+const MapOptions &MapRenderer::options() const noexcept { return mImpl->options; }
+void MapRenderer::setCamera(const Camera &camera) { mImpl->camera = camera; }
+const Camera &MapRenderer::camera() const noexcept { return mImpl->camera; }
+void MapRenderer::update(const Camera &camera, double timeS) {
     mImpl->camera = camera;
     mImpl->appTimeS = timeS;
 }
-void MapRenderer::setTileErrorCallback(TileErrorCallback cb) { mImpl->cache->setErrorCallback(std::move(cb)); }
-const pack::Manifest& MapRenderer::manifest() const noexcept { return mImpl->pack->manifest(); }
-const std::vector<LandmarkState>& MapRenderer::activeLandmarks() const noexcept { return mImpl->landmarks.active(); }
+void MapRenderer::setTileErrorCallback(TileErrorCallback cb) {
+    mImpl->cache->setErrorCallback(std::move(cb));
+}
+const pack::Manifest &MapRenderer::manifest() const noexcept { return mImpl->pack->manifest(); }
+const std::vector<LandmarkState> &MapRenderer::activeLandmarks() const noexcept {
+    return mImpl->landmarks.active();
+}
 Bend MapRenderer::currentBend() const { return mImpl->bend(); }
 std::array<float, 4> MapRenderer::loaRange(std::uint32_t loa) const {
     return loa::rangeOf(mImpl->pack->manifest(), mImpl->options.loa, loa);

@@ -8,7 +8,7 @@ namespace loamap {
 
 glm::dvec3 Bend::rightEnu() const { return glm::cross(forwardEnu, glm::dvec3(0.0, 0.0, 1.0)); }
 
-CurvePoint bendCurve(const Bend& b, double d) {
+CurvePoint bendCurve(const Bend &b, double d) {
     const double sigma = b.sigma < 0.0 ? -1.0 : 1.0;
     const double alpha = std::abs(b.angleRad);
     if (d <= b.s0M || alpha <= 1e-9) return {{d, 0.0}, {0.0, 1.0}, 0.0};
@@ -20,12 +20,14 @@ CurvePoint bendCurve(const Bend& b, double d) {
                 theta};
     }
     // Straight on at angle α from the arc's end: C¹ there, arc length still d.
-    const glm::dvec2 end(b.s0M + b.radiusM * std::sin(alpha), sigma * b.radiusM * (1.0 - std::cos(alpha)));
+    const glm::dvec2 end(b.s0M + b.radiusM * std::sin(alpha),
+                         sigma * b.radiusM * (1.0 - std::cos(alpha)));
     const glm::dvec2 tangent(std::cos(alpha), sigma * std::sin(alpha));
-    return {end + tangent * (d - b.s0M - length), {-sigma * std::sin(alpha), std::cos(alpha)}, alpha};
+    return {
+        end + tangent * (d - b.s0M - length), {-sigma * std::sin(alpha), std::cos(alpha)}, alpha};
 }
 
-glm::dvec3 bendPoint(const Bend& b, glm::dvec3 p) {
+glm::dvec3 bendPoint(const Bend &b, glm::dvec3 p) {
     if (!b.active()) return p;
     const glm::dvec3 rel = p - b.originEnu;
     const glm::dvec3 r = b.rightEnu();
@@ -36,7 +38,7 @@ glm::dvec3 bendPoint(const Bend& b, glm::dvec3 p) {
     return b.originEnu + l * r + fx * b.forwardEnu + glm::dvec3(0.0, 0.0, uz);
 }
 
-glm::dvec3 bendNormal(const Bend& b, glm::dvec3 p, glm::dvec3 n) {
+glm::dvec3 bendNormal(const Bend &b, glm::dvec3 p, glm::dvec3 n) {
     if (!b.active()) return n;
     const double d = glm::dot(p - b.originEnu, b.forwardEnu);
     if (d <= b.s0M) return n;
@@ -49,15 +51,18 @@ glm::dvec3 bendNormal(const Bend& b, glm::dvec3 p, glm::dvec3 n) {
     return nr * r + (c * nf - s * nu) * b.forwardEnu + glm::dvec3(0.0, 0.0, s * nf + c * nu);
 }
 
-Bend bendFor(const Camera& camera, ViewMode mode) {
+Bend bendFor(const Camera &camera, ViewMode mode) {
     Bend b;
     const glm::dvec3 f = camera.forward();
     glm::dvec2 flat(f.x, f.y);
-    if (glm::length(flat) < 1e-9) flat = glm::dvec2(camera.upEnu.x, camera.upEnu.y); // straight down
+    if (glm::length(flat) < 1e-9)
+        flat = glm::dvec2(camera.upEnu.x, camera.upEnu.y); // straight down
     flat = glm::normalize(flat);
     b.forwardEnu = glm::dvec3(flat, 0.0);
     b.originEnu = glm::dvec3(camera.eyeEnu.x, camera.eyeEnu.y, 0.0);
-    const double focus = std::max(10.0, glm::dot(glm::dvec3(camera.targetEnu.x, camera.targetEnu.y, 0.0) - b.originEnu, b.forwardEnu));
+    const double focus = std::max(
+        10.0, glm::dot(glm::dvec3(camera.targetEnu.x, camera.targetEnu.y, 0.0) - b.originEnu,
+                       b.forwardEnu));
     b.s0M = focus;
     if (mode == ViewMode::Perspective) {
         b.angleRad = 0.0;
@@ -83,10 +88,11 @@ Bend bendFor(const Camera& camera, ViewMode mode) {
     return b;
 }
 
-Bend mixBends(const Bend& a, const Bend& b, double t) {
+Bend mixBends(const Bend &a, const Bend &b, double t) {
     Bend m = b;
     // Signed angle σα blends, so switching bird's-eye <-> pedestrian passes through flat.
-    const double sa = (a.sigma < 0 ? -1.0 : 1.0) * a.angleRad, sb = (b.sigma < 0 ? -1.0 : 1.0) * b.angleRad;
+    const double sa = (a.sigma < 0 ? -1.0 : 1.0) * a.angleRad,
+                 sb = (b.sigma < 0 ? -1.0 : 1.0) * b.angleRad;
     const double s = sa + (sb - sa) * t;
     m.sigma = s < 0.0 ? -1.0 : 1.0;
     m.angleRad = std::abs(s);

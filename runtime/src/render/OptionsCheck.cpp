@@ -9,43 +9,49 @@ namespace loamap {
 
 namespace {
 
-Result<void> invalid(const std::string& what) { return fail(ErrorCode::InvalidArgument, what); }
+Result<void> invalid(const std::string &what) { return fail(ErrorCode::InvalidArgument, what); }
 
 } // namespace
 
-Result<void> validateOptions(const MapOptions& o, std::size_t n) {
-    const LoaOptions& loa = o.loa;
+Result<void> validateOptions(const MapOptions &o, std::size_t n) {
+    const LoaOptions &loa = o.loa;
     if (!loa.rangeOverrides.empty()) {
         if (loa.rangeOverrides.size() != n)
             return invalid("LOA range overrides: " + std::to_string(n) + " ranges needed");
-        for (const auto& r : loa.rangeOverrides)
+        for (const auto &r : loa.rangeOverrides)
             if (!(r[0] <= r[1] && r[1] <= r[2] && r[2] <= r[3]))
                 return invalid("LOA range overrides must be ordered d_start <= ... <= d_end");
     }
-    const StreamingOptions& s = o.streaming;
+    const StreamingOptions &s = o.streaming;
     if (s.decodeThreads < 1 || s.decodeThreads > 64 || s.maxUploadsPerFrame < 1)
         return invalid("streaming options: decode threads 1..64, uploads per frame >= 1");
-    const ViewOptions& v = o.view;
-    if ((v.focusDistanceM && !(*v.focusDistanceM >= 0.0)) || (v.bendRadiusM && !(*v.bendRadiusM > 1.0)) ||
+    const ViewOptions &v = o.view;
+    if ((v.focusDistanceM && !(*v.focusDistanceM >= 0.0)) ||
+        (v.bendRadiusM && !(*v.bendRadiusM > 1.0)) ||
         (v.bendAngleDeg && !(*v.bendAngleDeg >= 0.0 && *v.bendAngleDeg <= 180.0)) ||
         !(v.transitionSeconds >= 0.0))
-        return invalid("view options: focus distance >= 0, bend radius > 1 m, bend angle 0..180 deg, "
-                       "transition >= 0 s");
-    const TerrainOptions& t = o.terrain;
-    if (t.levels < 1 || t.levels > 10000) return invalid("terrain options: levels must be 1..10000");
+        return invalid(
+            "view options: focus distance >= 0, bend radius > 1 m, bend angle 0..180 deg, "
+            "transition >= 0 s");
+    const TerrainOptions &t = o.terrain;
+    if (t.levels < 1 || t.levels > 10000)
+        return invalid("terrain options: levels must be 1..10000");
     if (t.stepM && !(*t.stepM > 0.01)) return invalid("terrain options: step must be > 0.01 m");
     if (!(t.gamma >= 0.0 && t.gamma <= 1.0)) return invalid("terrain options: gamma must be 0..1");
-    if (!(t.gammaFarM > t.gammaNearM)) return invalid("terrain options: gamma far must exceed gamma near");
+    if (!(t.gammaFarM > t.gammaNearM))
+        return invalid("terrain options: gamma far must exceed gamma near");
     if (!(t.lensRadiusM >= 0.0) || !(t.lensSoftnessM >= 0.0))
         return invalid("terrain options: lens radius and softness must be >= 0");
     if (!(t.pixelError > 0.1)) return invalid("terrain options: pixel error must be > 0.1 px");
     if (t.indexEvery < 0) return invalid("terrain options: index contour spacing must be >= 0");
-    const LandmarkOptions& l = o.landmarks;
+    const LandmarkOptions &l = o.landmarks;
     if (l.maxLandmarks < 0 || l.maxLandmarks > LOAMAP_MAX_LANDMARKS)
-        return invalid("landmark options: max landmarks must be 0.." + std::to_string(LOAMAP_MAX_LANDMARKS));
+        return invalid("landmark options: max landmarks must be 0.." +
+                       std::to_string(LOAMAP_MAX_LANDMARKS));
     if (!(l.zeta > 1.0f) || !(l.epsilonFraction >= 0.0f && l.epsilonFraction <= 0.5f) ||
-        !(l.breathing >= 0.0f && l.breathing < 1.0f) || (l.dStartOverrideM && !(*l.dStartOverrideM > 0.0f)) ||
-        !(l.maxScale >= 1.0f) || !(l.maxOffsetStep > 0.0f))
+        !(l.breathing >= 0.0f && l.breathing < 1.0f) ||
+        (l.dStartOverrideM && !(*l.dStartOverrideM > 0.0f)) || !(l.maxScale >= 1.0f) ||
+        !(l.maxOffsetStep > 0.0f))
         return invalid("landmark options: zeta > 1, epsilon 0..0.5, breathing 0..1, d_start > 0, "
                        "max scale >= 1, offset step > 0");
     if (!(o.style.ambient >= 0.0f && o.style.ambient <= 1.0f) || !(o.style.heightTopM > 0.0f) ||

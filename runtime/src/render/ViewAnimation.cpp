@@ -5,7 +5,7 @@
 
 namespace loamap {
 
-Bend targetBend(const Camera& camera, const ViewOptions& v) {
+Bend targetBend(const Camera &camera, const ViewOptions &v) {
     Bend b = bendFor(camera, v.mode);
     if (v.mode != ViewMode::Perspective) {
         if (v.focusDistanceM) b.s0M = *v.focusDistanceM;
@@ -15,7 +15,7 @@ Bend targetBend(const Camera& camera, const ViewOptions& v) {
     return b;
 }
 
-void ViewAnimation::start(const Bend& from, double timeS) {
+void ViewAnimation::start(const Bend &from, double timeS) {
     mFrom = from;
     mStartS = timeS;
     mStarted = true;
@@ -25,7 +25,7 @@ bool ViewAnimation::running(double timeS, double seconds) const {
     return mStarted && seconds > 0.0 && timeS - mStartS < seconds;
 }
 
-Bend ViewAnimation::bendAt(const Bend& target, double timeS, double seconds) const {
+Bend ViewAnimation::bendAt(const Bend &target, double timeS, double seconds) const {
     if (!running(timeS, seconds)) return target;
     const double t = std::max(0.0, (timeS - mStartS) / seconds);
     const double smooth = t * t * (3.0 - 2.0 * t);

@@ -11,17 +11,17 @@
 namespace loamap {
 
 /** The bend a view mode asks for from `camera`, with the options' overrides applied. */
-Bend targetBend(const Camera& camera, const ViewOptions& view);
+Bend targetBend(const Camera &camera, const ViewOptions &view);
 
 class ViewAnimation {
-public:
+  public:
     /** Starts a switch at `timeS` from `from` (the bend shown at that moment). */
-    void start(const Bend& from, double timeS);
+    void start(const Bend &from, double timeS);
     /** The bend to draw at `timeS` for `target`; the target once `seconds` have passed. */
-    Bend bendAt(const Bend& target, double timeS, double seconds) const;
+    Bend bendAt(const Bend &target, double timeS, double seconds) const;
     bool running(double timeS, double seconds) const;
 
-private:
+  private:
     Bend mFrom;
     double mStartS = 0.0;
     bool mStarted = false;

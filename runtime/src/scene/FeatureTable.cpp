@@ -7,22 +7,23 @@
 
 namespace loamap {
 
-FeatureTexels featureTexels(const pack::Manifest& m) {
-    const auto& fs = m.features;
+FeatureTexels featureTexels(const pack::Manifest &m) {
+    const auto &fs = m.features;
     const std::uint32_t maxId = fs.empty() ? 0 : fs.back().id;
     const int texels = int(maxId + 1) * 2;
     FeatureTexels out;
     out.rows = std::max(1, (texels + LOAMAP_FEATURE_TEX_WIDTH - 1) / LOAMAP_FEATURE_TEX_WIDTH);
     out.rgba.assign(std::size_t(out.rows) * LOAMAP_FEATURE_TEX_WIDTH * 4, 0.0f);
     auto heightOf = [&](std::uint32_t id) -> float {
-        auto it = std::lower_bound(fs.begin(), fs.end(), id, [](const pack::Feature& f, std::uint32_t v) {
-            return f.id < v;
-        });
+        auto it =
+            std::lower_bound(fs.begin(), fs.end(), id,
+                             [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
         return (it != fs.end() && it->id == id) ? it->heightM : 0.0f;
     };
-    static_assert(pack::kMaxLoas * LOAMAP_PACK_LOA <= LOAMAP_PACK_LAST_LOA, "LOA packing overflows");
-    for (const pack::Feature& f : fs) {
-        float* a = &out.rgba[std::size_t(f.id) * 8];
+    static_assert(pack::kMaxLoas * LOAMAP_PACK_LOA <= LOAMAP_PACK_LAST_LOA,
+                  "LOA packing overflows");
+    for (const pack::Feature &f : fs) {
+        float *a = &out.rgba[std::size_t(f.id) * 8];
         a[0] = 0.5f * (f.boundsM[0] + f.boundsM[2]);
         a[1] = 0.5f * (f.boundsM[1] + f.boundsM[3]);
         a[2] = f.heightM;
@@ -35,21 +36,22 @@ FeatureTexels featureTexels(const pack::Manifest& m) {
     return out;
 }
 
-FeatureTable::FeatureTable(const pack::Manifest& m) {
-    const auto& fs = m.features;
+FeatureTable::FeatureTable(const pack::Manifest &m) {
+    const auto &fs = m.features;
     const std::uint32_t maxId = fs.empty() ? 0 : fs.back().id;
     mCentre.assign(maxId + 1, glm::vec2(0.0f));
     mKind.assign(maxId + 1, 0xFF);
     mBounds.assign(maxId + 1, {0, 0, 0, 0});
-    const auto& b = m.origin.boundsM;
+    const auto &b = m.origin.boundsM;
     mGridX0 = float(b[0]), mGridY0 = float(b[1]);
     // About 256 cells along the longer side, never finer than 25 m.
     mGridCell = std::max(25.0f, float(std::max(b[2] - b[0], b[3] - b[1])) / 256.0f);
     mGridW = std::max(1, int(float(b[2] - b[0]) / mGridCell) + 1);
     mGridH = std::max(1, int(float(b[3] - b[1]) / mGridCell) + 1);
     mGrid.assign(std::size_t(mGridW) * std::size_t(mGridH), {});
-    for (const pack::Feature& f : fs) {
-        mCentre[f.id] = glm::vec2(0.5f * (f.boundsM[0] + f.boundsM[2]), 0.5f * (f.boundsM[1] + f.boundsM[3]));
+    for (const pack::Feature &f : fs) {
+        mCentre[f.id] =
+            glm::vec2(0.5f * (f.boundsM[0] + f.boundsM[2]), 0.5f * (f.boundsM[1] + f.boundsM[3]));
         mKind[f.id] = std::uint8_t(f.kind);
         mBounds[f.id] = f.boundsM;
         // Only objects that the squeeze moves (buildings, woods, blocks) need the grid.
@@ -62,13 +64,18 @@ FeatureTable::FeatureTable(const pack::Manifest& m) {
     }
 }
 
-int FeatureTable::cellX(float x) const { return std::clamp(int((x - mGridX0) / mGridCell), 0, mGridW - 1); }
-int FeatureTable::cellY(float y) const { return std::clamp(int((y - mGridY0) / mGridCell), 0, mGridH - 1); }
+int FeatureTable::cellX(float x) const {
+    return std::clamp(int((x - mGridX0) / mGridCell), 0, mGridW - 1);
+}
+int FeatureTable::cellY(float y) const {
+    return std::clamp(int((y - mGridY0) / mGridCell), 0, mGridH - 1);
+}
 
-void FeatureTable::upload(const pack::Manifest& m) {
+void FeatureTable::upload(const pack::Manifest &m) {
     const FeatureTexels t = featureTexels(m);
     mTexture = gl::Texture();
-    mTexture.image2D(GL_RGBA32F, LOAMAP_FEATURE_TEX_WIDTH, t.rows, GL_RGBA, GL_FLOAT, t.rgba.data());
+    mTexture.image2D(GL_RGBA32F, LOAMAP_FEATURE_TEX_WIDTH, t.rows, GL_RGBA, GL_FLOAT,
+                     t.rgba.data());
     mTexture.setFilter(GL_NEAREST, GL_NEAREST);
     mTexture.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
 }

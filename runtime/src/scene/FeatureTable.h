@@ -21,35 +21,36 @@ struct FeatureTexels {
     std::vector<float> rgba;
     int rows = 1;
 };
-FeatureTexels featureTexels(const pack::Manifest& manifest);
+FeatureTexels featureTexels(const pack::Manifest &manifest);
 
 class FeatureTable {
-public:
-    explicit FeatureTable(const pack::Manifest& manifest);
+  public:
+    explicit FeatureTable(const pack::Manifest &manifest);
 
     /** One past the largest feature id. */
     std::uint32_t idCount() const noexcept { return std::uint32_t(mCentre.size()); }
     glm::vec2 centre(std::uint32_t id) const { return mCentre[id]; }
     std::uint8_t kind(std::uint32_t id) const { return mKind[id]; }
-    const std::array<float, 4>& bounds(std::uint32_t id) const { return mBounds[id]; }
+    const std::array<float, 4> &bounds(std::uint32_t id) const { return mBounds[id]; }
 
     /** Calls `fn(id)` for every squeezable feature (building, wood, block) whose centre lies in
      *  a grid cell that meets the square of half-size `radiusM` about `c` (a superset of the
      *  features whose centre is within `radiusM`). */
-    template <typename Fn> void forEachNear(glm::vec2 c, float radiusM, Fn&& fn) const {
+    template <typename Fn> void forEachNear(glm::vec2 c, float radiusM, Fn &&fn) const {
         const int gx0 = cellX(c.x - radiusM) - 1, gx1 = cellX(c.x + radiusM) + 1;
         const int gy0 = cellY(c.y - radiusM) - 1, gy1 = cellY(c.y + radiusM) + 1;
         for (int gy = std::max(gy0, 0); gy <= std::min(gy1, mGridH - 1); ++gy)
             for (int gx = std::max(gx0, 0); gx <= std::min(gx1, mGridW - 1); ++gx)
-                for (std::uint32_t id : mGrid[std::size_t(gy) * std::size_t(mGridW) + std::size_t(gx)])
+                for (std::uint32_t id :
+                     mGrid[std::size_t(gy) * std::size_t(mGridW) + std::size_t(gx)])
                     fn(id);
     }
 
     /** The feature texture (render thread). */
-    const gl::Texture& texture() const noexcept { return mTexture; }
-    void upload(const pack::Manifest& manifest);
+    const gl::Texture &texture() const noexcept { return mTexture; }
+    void upload(const pack::Manifest &manifest);
 
-private:
+  private:
     int cellX(float x) const;
     int cellY(float y) const;
 

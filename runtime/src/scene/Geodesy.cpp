@@ -7,9 +7,9 @@ namespace loamap {
 
 namespace {
 
-constexpr double kA = 6378137.0;             // WGS84 semi-major axis
-constexpr double kF = 1.0 / 298.257223563;   // flattening
-constexpr double kE2 = kF * (2.0 - kF);      // first eccentricity squared
+constexpr double kA = 6378137.0;           // WGS84 semi-major axis
+constexpr double kF = 1.0 / 298.257223563; // flattening
+constexpr double kE2 = kF * (2.0 - kF);    // first eccentricity squared
 
 glm::dvec3 toEcef(double latDeg, double lonDeg, double h) {
     const double lat = glm::radians(latDeg), lon = glm::radians(lonDeg);
@@ -24,7 +24,8 @@ glm::dvec3 geodeticToEnu(double lat0, double lon0, double h0, double lat, double
     const glm::dvec3 d = toEcef(lat, lon, h) - toEcef(lat0, lon0, h0);
     const double phi = glm::radians(lat0), lam = glm::radians(lon0);
     const double sp = std::sin(phi), cp = std::cos(phi), sl = std::sin(lam), cl = std::cos(lam);
-    return {-sl * d.x + cl * d.y, -sp * cl * d.x - sp * sl * d.y + cp * d.z, cp * cl * d.x + cp * sl * d.y + sp * d.z};
+    return {-sl * d.x + cl * d.y, -sp * cl * d.x - sp * sl * d.y + cp * d.z,
+            cp * cl * d.x + cp * sl * d.y + sp * d.z};
 }
 
 } // namespace loamap

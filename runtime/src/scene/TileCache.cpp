@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "TileCache.h"
 
+#include "codec/TileCodec.h"
 #include "gl/GlCheck.h"
 #include "gl/Interface.h"
-
-#include "codec/TileCodec.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +12,11 @@ namespace loamap {
 
 namespace {
 
-std::int8_t packNormal(float v) { return static_cast<std::int8_t>(std::lround(std::clamp(v, -1.0f, 1.0f) * 127.0f)); }
+std::int8_t packNormal(float v) {
+    return static_cast<std::int8_t>(std::lround(std::clamp(v, -1.0f, 1.0f) * 127.0f));
+}
 
-Result<DecodedTile> decode(const pack::PackReader& pack, std::uint32_t index) {
+Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index) {
     auto blob = pack.tileBlob(index);
     if (!blob) return tl::unexpected(blob.error());
     auto mesh = decodeTile(*blob);
@@ -28,8 +29,9 @@ Result<DecodedTile> decode(const pack::PackReader& pack, std::uint32_t index) {
     DecodedTile t;
     t.vertices.resize(mesh->positions.size());
     for (std::size_t i = 0; i < t.vertices.size(); ++i) {
-        TileVertex& v = t.vertices[i];
-        for (int c = 0; c < 3; ++c) v.position[c] = mesh->positions[i][c], v.normal[c] = packNormal(mesh->normals[i][c]);
+        TileVertex &v = t.vertices[i];
+        for (int c = 0; c < 3; ++c)
+            v.position[c] = mesh->positions[i][c], v.normal[c] = packNormal(mesh->normals[i][c]);
         v.normal[3] = 0;
         v.featureId = mesh->featureIds[i];
     }
@@ -39,12 +41,14 @@ Result<DecodedTile> decode(const pack::PackReader& pack, std::uint32_t index) {
 
 } // namespace
 
-TileCache::TileCache(std::shared_ptr<const pack::PackReader> pack, int threads) : mPack(std::move(pack)) {
+TileCache::TileCache(std::shared_ptr<const pack::PackReader> pack, int threads)
+    : mPack(std::move(pack)) {
     const std::size_t n = mPack->manifest().tiles.size();
     mState.assign(n, State::Absent);
     mLastUsed.assign(n, 0);
     mGpu.resize(n);
-    for (int i = 0; i < std::max(1, threads); ++i) mThreads.emplace_back([this] { worker(); });
+    for (int i = 0; i < std::max(1, threads); ++i)
+        mThreads.emplace_back([this] { worker(); });
 }
 
 TileCache::~TileCache() {
@@ -53,7 +57,8 @@ TileCache::~TileCache() {
         mStop = true;
     }
     mWake.notify_all();
-    for (auto& t : mThreads) t.join();
+    for (auto &t : mThreads)
+        t.join();
 }
 
 void TileCache::setBudgets(std::size_t gpuBytes, std::size_t cpuBytes) {
@@ -79,7 +84,8 @@ void TileCache::worker() {
         const std::size_t bytes = result ? result->bytes() : 0;
         if (bytes > mCpuBudget || bytes > mGpuBudget) {
             result = fail(ErrorCode::Unsupported,
-                          "tile " + std::to_string(tile) + " (" + std::to_string(bytes) + " bytes) exceeds the memory budget",
+                          "tile " + std::to_string(tile) + " (" + std::to_string(bytes) +
+                              " bytes) exceeds the memory budget",
                           mPack->path());
         } else if (mDoneBytes + bytes > mCpuBudget) {
             mDropped.push_back(tile); // no room now: decoded again when asked for again
@@ -91,10 +97,11 @@ void TileCache::worker() {
     }
 }
 
-const GpuTile* TileCache::request(std::uint32_t tile, std::uint64_t frame) {
+const GpuTile *TileCache::request(std::uint32_t tile, std::uint64_t frame) {
     mLastUsed[tile] = frame;
     switch (mState[tile]) {
-    case State::Resident: return mGpu[tile].get();
+    case State::Resident:
+        return mGpu[tile].get();
     case State::Absent: {
         mState[tile] = State::Queued;
         {
@@ -104,7 +111,8 @@ const GpuTile* TileCache::request(std::uint32_t tile, std::uint64_t frame) {
         mWake.notify_one();
         return nullptr;
     }
-    default: return nullptr;
+    default:
+        return nullptr;
     }
 }
 
@@ -124,7 +132,8 @@ void TileCache::evictFor(std::size_t bytes, std::uint64_t frame) {
         std::uint32_t victim = 0;
         std::uint64_t oldest = frame;
         for (std::uint32_t i = 0; i < mState.size(); ++i)
-            if (mState[i] == State::Resident && mLastUsed[i] < oldest) oldest = mLastUsed[i], victim = i + 1;
+            if (mState[i] == State::Resident && mLastUsed[i] < oldest)
+                oldest = mLastUsed[i], victim = i + 1;
         if (victim == 0) return;
         --victim;
         mGpuBytes -= mGpu[victim]->bytes;
@@ -138,15 +147,19 @@ void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
     {
         std::lock_guard lock(mMutex);
         // Take at most maxUploads; the rest wait (their bytes count against the CPU budget).
-        const std::size_t take = std::min<std::size_t>(mDone.size(), std::size_t(std::max(1, maxUploads)));
-        done.assign(std::make_move_iterator(mDone.begin()), std::make_move_iterator(mDone.begin() + long(take)));
+        const std::size_t take =
+            std::min<std::size_t>(mDone.size(), std::size_t(std::max(1, maxUploads)));
+        done.assign(std::make_move_iterator(mDone.begin()),
+                    std::make_move_iterator(mDone.begin() + long(take)));
         mDone.erase(mDone.begin(), mDone.begin() + long(take));
-        for (auto& [t, r] : done) mDoneBytes -= r ? r->bytes() : 0;
+        for (auto &[t, r] : done)
+            mDoneBytes -= r ? r->bytes() : 0;
         // Decodes the workers could not keep within the CPU budget: ask again later.
-        for (std::uint32_t t : mDropped) mState[t] = State::Absent;
+        for (std::uint32_t t : mDropped)
+            mState[t] = State::Absent;
         mDropped.clear();
     }
-    for (auto& [tile, result] : done) {
+    for (auto &[tile, result] : done) {
         if (!result) {
             mState[tile] = State::Failed;
             ++mFailed;
@@ -161,18 +174,24 @@ void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
         }
         auto gpu = std::make_unique<GpuTile>();
         gpu->vao.bind();
-        gpu->vertices.setData(result->vertices.data(), result->vertices.size() * sizeof(TileVertex));
+        gpu->vertices.setData(result->vertices.data(),
+                              result->vertices.size() * sizeof(TileVertex));
         constexpr auto stride = static_cast<GLsizei>(sizeof(TileVertex));
-        gpu->vao.attribute(gpu->vertices, gl::kAttrPosition, 3, GL_FLOAT, false, stride, offsetof(TileVertex, position));
-        gpu->vao.attribute(gpu->vertices, gl::kAttrNormal, 3, GL_BYTE, true, stride, offsetof(TileVertex, normal));
-        gpu->vao.attributeInt(gpu->vertices, gl::kAttrFeature, 1, GL_UNSIGNED_INT, stride, offsetof(TileVertex, featureId));
-        gpu->indices.setData(result->indices.data(), result->indices.size() * sizeof(std::uint32_t));
+        gpu->vao.attribute(gpu->vertices, gl::kAttrPosition, 3, GL_FLOAT, false, stride,
+                           offsetof(TileVertex, position));
+        gpu->vao.attribute(gpu->vertices, gl::kAttrNormal, 3, GL_BYTE, true, stride,
+                           offsetof(TileVertex, normal));
+        gpu->vao.attributeInt(gpu->vertices, gl::kAttrFeature, 1, GL_UNSIGNED_INT, stride,
+                              offsetof(TileVertex, featureId));
+        gpu->indices.setData(result->indices.data(),
+                             result->indices.size() * sizeof(std::uint32_t));
         gl::VertexArray::unbind();
         gpu->indexCount = static_cast<GLsizei>(result->indices.size());
         if (mPack->manifest().tiles[tile].loa == pack::kTerrainLoa) {
-            for (const TileVertex& v : result->vertices) {
+            for (const TileVertex &v : result->vertices) {
                 gpu->cpuPositions.emplace_back(v.position[0], v.position[1], v.position[2]);
-                gpu->cpuNormals.push_back(glm::normalize(glm::vec3(v.normal[0], v.normal[1], v.normal[2]) / 127.0f));
+                gpu->cpuNormals.push_back(
+                    glm::normalize(glm::vec3(v.normal[0], v.normal[1], v.normal[2]) / 127.0f));
                 gpu->cpuFeatureIds.push_back(v.featureId);
             }
             gpu->cpuIndices = result->indices;

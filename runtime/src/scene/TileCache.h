@@ -49,19 +49,19 @@ struct GpuTile {
 };
 
 class TileCache {
-public:
-    using ErrorCallback = std::function<void(std::uint32_t, const Error&)>;
+  public:
+    using ErrorCallback = std::function<void(std::uint32_t, const Error &)>;
 
     TileCache(std::shared_ptr<const pack::PackReader> pack, int threads);
     ~TileCache();
 
     void setBudgets(std::size_t gpuBytes, std::size_t cpuBytes);
     void setErrorCallback(ErrorCallback cb) { mOnError = std::move(cb); }
-    const ErrorCallback& errorCallback() const { return mOnError; }
+    const ErrorCallback &errorCallback() const { return mOnError; }
 
     /** Marks `tile` as needed this frame; queues its decode when not resident. Returns the
      *  GPU tile when resident. Render thread only. */
-    const GpuTile* request(std::uint32_t tile, std::uint64_t frame);
+    const GpuTile *request(std::uint32_t tile, std::uint64_t frame);
 
     /** Uploads up to `maxUploads` decoded tiles (evicting LRU tiles not used in `frame`). */
     void uploadPending(std::uint64_t frame, int maxUploads);
@@ -73,7 +73,7 @@ public:
     /** True while decodes are queued or running. */
     bool busy() const;
 
-private:
+  private:
     enum class State : std::uint8_t { Absent, Queued, Resident, Failed };
     void worker();
     void evictFor(std::size_t bytes, std::uint64_t frame);

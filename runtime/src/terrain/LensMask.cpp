@@ -6,21 +6,23 @@
 
 namespace loamap {
 
-std::vector<std::uint8_t> lensTexels(const Lens& lens, const std::array<float, 4>& b) {
+std::vector<std::uint8_t> lensTexels(const Lens &lens, const std::array<float, 4> &b) {
     constexpr int N = kLensTexels;
     std::vector<std::uint8_t> px(std::size_t(N) * N);
     for (int j = 0; j < N; ++j)
         for (int i = 0; i < N; ++i) {
-            const double x = b[0] + (b[2] - b[0]) * (i + 0.5) / N, y = b[1] + (b[3] - b[1]) * (j + 0.5) / N;
+            const double x = b[0] + (b[2] - b[0]) * (i + 0.5) / N,
+                         y = b[1] + (b[3] - b[1]) * (j + 0.5) / N;
             const double d = glm::distance(glm::dvec2(x, y), lens.centreEnu);
-            const double v = std::clamp(
-                (lens.radiusM + 0.5 * lens.softnessM - d) / std::max(lens.softnessM, 1e-3), 0.0, 1.0);
+            const double v = std::clamp((lens.radiusM + 0.5 * lens.softnessM - d) /
+                                            std::max(lens.softnessM, 1e-3),
+                                        0.0, 1.0);
             px[std::size_t(j) * N + std::size_t(i)] = std::uint8_t(std::lround(v * 255.0));
         }
     return px;
 }
 
-bool LensMask::update(const Lens& lens, const std::array<float, 4>& boundsM) {
+bool LensMask::update(const Lens &lens, const std::array<float, 4> &boundsM) {
     if (mTexture && lens == mLens && boundsM == mBounds) return false;
     mLens = lens;
     mBounds = boundsM;

@@ -18,22 +18,22 @@ struct Lens {
     glm::dvec2 centreEnu{0.0};
     double radiusM = 0.0;
     double softnessM = 0.0;
-    bool operator==(const Lens&) const = default;
+    bool operator==(const Lens &) const = default;
 };
 
 inline constexpr int kLensTexels = 256;
 
 /** kLensTexels² values, 255 inside the lens, 0 outside, a linear edge `softnessM` wide. */
-std::vector<std::uint8_t> lensTexels(const Lens& lens, const std::array<float, 4>& boundsM);
+std::vector<std::uint8_t> lensTexels(const Lens &lens, const std::array<float, 4> &boundsM);
 
 class LensMask {
-public:
+  public:
     /** Re-rasterizes only when the lens or the bounds differ from the last call; returns true
      *  when it did. */
-    bool update(const Lens& lens, const std::array<float, 4>& boundsM);
-    const gl::Texture& texture() const noexcept { return mTexture; }
+    bool update(const Lens &lens, const std::array<float, 4> &boundsM);
+    const gl::Texture &texture() const noexcept { return mTexture; }
 
-private:
+  private:
     Lens mLens;
     std::array<float, 4> mBounds{};
     gl::Texture mTexture{gl::NoCreate};

@@ -8,7 +8,9 @@
 
 namespace loamap {
 
-double Isovalues::quantize(double z) const { return baseM + std::floor((z - baseM) / stepM) * stepM; }
+double Isovalues::quantize(double z) const {
+    return baseM + std::floor((z - baseM) / stepM) * stepM;
+}
 
 Isovalues isovaluesForLevels(double minM, double maxM, int levels) {
     Isovalues iso;
@@ -22,7 +24,7 @@ namespace {
 struct Builder {
     std::span<const glm::vec3> p;
     std::span<const glm::vec3> normals; // may be empty: face normals then
-    const Isovalues& iso;
+    const Isovalues &iso;
     SteppedMesh out;
     glm::vec3 face{0, 0, 1};
 
@@ -52,23 +54,25 @@ struct Builder {
 
     static bool above(double z, double l) { return z >= l; } // on the isovalue counts as above
 
-    void emitTriangle(const StepVertex& a, const StepVertex& b, const StepVertex& c) {
+    void emitTriangle(const StepVertex &a, const StepVertex &b, const StepVertex &c) {
         const auto base = static_cast<std::uint32_t>(out.vertices.size());
         out.vertices.push_back(a);
         out.vertices.push_back(b);
         out.vertices.push_back(c);
-        for (std::uint32_t i = 0; i < 3; ++i) out.indices.push_back(base + i);
+        for (std::uint32_t i = 0; i < 3; ++i)
+            out.indices.push_back(base + i);
     }
 
     void triangle(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
         const std::uint32_t v[3] = {i0, i1, i2};
         const glm::vec3 P[3] = {p[i0], p[i1], p[i2]};
         // Counter-clockwise from above, so treads face up (degenerate triangles add nothing).
-        const double orient = double(P[1].x - P[0].x) * (P[2].y - P[0].y) - double(P[1].y - P[0].y) * (P[2].x - P[0].x);
+        const double orient = double(P[1].x - P[0].x) * (P[2].y - P[0].y) -
+                              double(P[1].y - P[0].y) * (P[2].x - P[0].x);
         if (orient == 0.0) return;
         face = glm::normalize(glm::cross(P[1] - P[0], P[2] - P[0]));
         if (face.z < 0.0f) face = -face;
-        const std::uint32_t* tri = v;
+        const std::uint32_t *tri = v;
         std::uint32_t flipped[3] = {i0, i2, i1};
         if (orient < 0.0) tri = flipped;
         const double z[3] = {p[tri[0]].z, p[tri[1]].z, p[tri[2]].z};
@@ -84,7 +88,9 @@ struct Builder {
             StepVertex poly[8];
             int n = 0;
             auto push = [&](glm::vec3 pos, glm::vec3 smooth) {
-                if (n > 0 && poly[n - 1].positionEnu.x == pos.x && poly[n - 1].positionEnu.y == pos.y) return;
+                if (n > 0 && poly[n - 1].positionEnu.x == pos.x &&
+                    poly[n - 1].positionEnu.y == pos.y)
+                    return;
                 poly[n++] = StepVertex{pos, float(lo), glm::vec3(0, 0, 1), smooth};
             };
             for (int e = 0; e < 3; ++e) {
@@ -101,14 +107,19 @@ struct Builder {
                     }
                 }
                 if (m == 2 && ts[1] < ts[0]) std::swap(ts[0], ts[1]), std::swap(ls[0], ls[1]);
-                for (int q = 0; q < m; ++q) push(crossing(tri[a], tri[b], ls[q]), crossingNormal(tri[a], tri[b], ls[q]));
+                for (int q = 0; q < m; ++q)
+                    push(crossing(tri[a], tri[b], ls[q]), crossingNormal(tri[a], tri[b], ls[q]));
             }
-            if (n > 1 && poly[0].positionEnu.x == poly[n - 1].positionEnu.x && poly[0].positionEnu.y == poly[n - 1].positionEnu.y) --n;
+            if (n > 1 && poly[0].positionEnu.x == poly[n - 1].positionEnu.x &&
+                poly[0].positionEnu.y == poly[n - 1].positionEnu.y)
+                --n;
             if (n < 3) continue;
             for (int q = 1; q + 1 < n; ++q) {
                 // Skip slivers of zero area (collinear points along an edge).
-                const glm::vec3 &A = poly[0].positionEnu, &B = poly[q].positionEnu, &C = poly[q + 1].positionEnu;
-                const double area = double(B.x - A.x) * (C.y - A.y) - double(B.y - A.y) * (C.x - A.x);
+                const glm::vec3 &A = poly[0].positionEnu, &B = poly[q].positionEnu,
+                                &C = poly[q + 1].positionEnu;
+                const double area =
+                    double(B.x - A.x) * (C.y - A.y) - double(B.y - A.y) * (C.x - A.x);
                 if (area == 0.0) continue;
                 emitTriangle(poly[0], poly[q], poly[q + 1]);
                 out.treadTriangles++;
@@ -144,7 +155,8 @@ struct Builder {
             const float qLow = float(iso.baseM + double(k - 1) * s), qHigh = float(l);
             const glm::vec3 n3(nrm, 0.0f);
             // Quad a-b at the bottom, b-a at the top; wound so its front faces `nrm`.
-            const StepVertex a0{a, qLow, n3, sa}, b0{b, qLow, n3, sb}, b1{b, qHigh, n3, sb}, a1{a, qHigh, n3, sa};
+            const StepVertex a0{a, qLow, n3, sa}, b0{b, qLow, n3, sb}, b1{b, qHigh, n3, sb},
+                a1{a, qHigh, n3, sa};
             emitTriangle(a0, b0, b1);
             emitTriangle(a0, b1, a1);
             out.wallTriangles += 2;
@@ -154,28 +166,35 @@ struct Builder {
 
 } // namespace
 
-SteppedMesh tessellateSteps(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
-                            const Isovalues& iso, int threads, std::span<const glm::vec3> normals) {
+SteppedMesh tessellateSteps(std::span<const glm::vec3> positions,
+                            std::span<const std::uint32_t> indices, const Isovalues &iso,
+                            int threads, std::span<const glm::vec3> normals) {
     if (!normals.empty() && normals.size() != positions.size()) normals = {};
     const std::size_t triangles = indices.size() / 3;
-    const std::size_t parts = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1, std::max<std::size_t>(1, triangles / 4096));
+    const std::size_t parts = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1,
+                                                      std::max<std::size_t>(1, triangles / 4096));
     auto run = [&](std::size_t begin, std::size_t end) {
         Builder b{positions, normals, iso, {}};
         for (std::size_t t = begin; t < end; ++t) {
-            const std::uint32_t i0 = indices[t * 3], i1 = indices[t * 3 + 1], i2 = indices[t * 3 + 2];
-            if (i0 >= positions.size() || i1 >= positions.size() || i2 >= positions.size()) continue;
+            const std::uint32_t i0 = indices[t * 3], i1 = indices[t * 3 + 1],
+                                i2 = indices[t * 3 + 2];
+            if (i0 >= positions.size() || i1 >= positions.size() || i2 >= positions.size())
+                continue;
             b.triangle(i0, i1, i2);
         }
         return std::move(b.out);
     };
     if (parts == 1) return run(0, triangles);
     std::vector<SteppedMesh> pieces(parts);
-    parallelFor(parts, int(parts), [&](std::size_t k) { pieces[k] = run(triangles * k / parts, triangles * (k + 1) / parts); });
+    parallelFor(parts, int(parts), [&](std::size_t k) {
+        pieces[k] = run(triangles * k / parts, triangles * (k + 1) / parts);
+    });
     SteppedMesh all;
-    for (SteppedMesh& m : pieces) {
+    for (SteppedMesh &m : pieces) {
         const auto base = static_cast<std::uint32_t>(all.vertices.size());
         all.vertices.insert(all.vertices.end(), m.vertices.begin(), m.vertices.end());
-        for (auto i : m.indices) all.indices.push_back(base + i);
+        for (auto i : m.indices)
+            all.indices.push_back(base + i);
         all.treadTriangles += m.treadTriangles;
         all.wallTriangles += m.wallTriangles;
     }

@@ -21,18 +21,20 @@ static_assert(sizeof(StepGpuVertex) == 44);
 
 } // namespace
 
-const SteppedTiles::Mesh& SteppedTiles::meshFor(std::uint32_t tile, const GpuTile& g, const Isovalues& iso,
-                                                double& tessellationMs) {
-    auto& slot = mMeshes[tile];
-    if (slot && slot->source == &g && slot->baseM == iso.baseM && slot->stepM == iso.stepM) return *slot;
+const SteppedTiles::Mesh &SteppedTiles::meshFor(std::uint32_t tile, const GpuTile &g,
+                                                const Isovalues &iso, double &tessellationMs) {
+    auto &slot = mMeshes[tile];
+    if (slot && slot->source == &g && slot->baseM == iso.baseM && slot->stepM == iso.stepM)
+        return *slot;
     // Tessellation time is a reported statistic, not control flow.
     const auto t0 = std::chrono::steady_clock::now();
     const SteppedMesh m = tessellateSteps(g.cpuPositions, g.cpuIndices, iso, 2, g.cpuNormals);
-    tessellationMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    tessellationMs +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const std::uint32_t feature = g.cpuFeatureIds.empty() ? 0 : g.cpuFeatureIds.front();
     std::vector<StepGpuVertex> vs(m.vertices.size());
     for (std::size_t i = 0; i < vs.size(); ++i) {
-        const StepVertex& s = m.vertices[i];
+        const StepVertex &s = m.vertices[i];
         vs[i] = {{s.positionEnu.x, s.positionEnu.y, s.positionEnu.z},
                  s.quantizedM,
                  {s.smoothNormal.x, s.smoothNormal.y, s.smoothNormal.z},
@@ -43,10 +45,12 @@ const SteppedTiles::Mesh& SteppedTiles::meshFor(std::uint32_t tile, const GpuTil
     out->vao.bind();
     out->vertices.setData(vs.data(), vs.size() * sizeof(StepGpuVertex));
     constexpr auto stride = GLsizei(sizeof(StepGpuVertex));
-    out->vao.attribute(out->vertices, gl::kAttrPosition, 3, GL_FLOAT, false, stride, offsetof(StepGpuVertex, pos));
+    out->vao.attribute(out->vertices, gl::kAttrPosition, 3, GL_FLOAT, false, stride,
+                       offsetof(StepGpuVertex, pos));
     out->vao.attribute(out->vertices, gl::kAttrQuantized, 1, GL_FLOAT, false, stride,
                        offsetof(StepGpuVertex, quantized));
-    out->vao.attribute(out->vertices, gl::kAttrNormal, 3, GL_FLOAT, false, stride, offsetof(StepGpuVertex, normal));
+    out->vao.attribute(out->vertices, gl::kAttrNormal, 3, GL_FLOAT, false, stride,
+                       offsetof(StepGpuVertex, normal));
     out->vao.attribute(out->vertices, gl::kAttrStepNormal, 3, GL_FLOAT, false, stride,
                        offsetof(StepGpuVertex, stepNormal));
     out->vao.attributeInt(out->vertices, gl::kAttrFeature, 1, GL_UNSIGNED_INT, stride,

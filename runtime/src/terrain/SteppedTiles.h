@@ -15,22 +15,23 @@
 namespace loamap {
 
 class SteppedTiles {
-public:
+  public:
     struct Mesh {
         gl::Buffer vertices{GL_ARRAY_BUFFER};
         gl::Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
         gl::VertexArray vao;
         GLsizei indexCount = 0;
         double baseM = 0.0, stepM = 0.0;
-        const GpuTile* source = nullptr;
+        const GpuTile *source = nullptr;
     };
     /** The stepped mesh of terrain tile `tile` (resident as `gpu`) for `iso`; tessellates when
      *  needed and adds the CPU time to `tessellationMs`. */
-    const Mesh& meshFor(std::uint32_t tile, const GpuTile& gpu, const Isovalues& iso, double& tessellationMs);
+    const Mesh &meshFor(std::uint32_t tile, const GpuTile &gpu, const Isovalues &iso,
+                        double &tessellationMs);
     /** Drops every mesh (the tiles they came from were released). */
     void clear() { mMeshes.clear(); }
 
-private:
+  private:
     std::unordered_map<std::uint32_t, std::unique_ptr<Mesh>> mMeshes;
 };
 

@@ -8,9 +8,9 @@
 
 namespace loamap {
 
-TerrainLod::TerrainLod(const pack::Manifest& m) : mManifest(m) {
+TerrainLod::TerrainLod(const pack::Manifest &m) : mManifest(m) {
     for (std::uint32_t i = 0; i < m.tiles.size(); ++i) {
-        const pack::TileEntry& t = m.tiles[i];
+        const pack::TileEntry &t = m.tiles[i];
         if (t.loa != pack::kTerrainLoa) continue;
         mTile[{t.level, t.x, t.y}] = i;
         mMaxLevel = std::max(mMaxLevel, t.level);
@@ -18,15 +18,17 @@ TerrainLod::TerrainLod(const pack::Manifest& m) : mManifest(m) {
     }
 }
 
-TerrainLod::Selection TerrainLod::select(const View& v, const Request& request, const Failed& failed) const {
+TerrainLod::Selection TerrainLod::select(const View &v, const Request &request,
+                                         const Failed &failed) const {
     Selection out;
-    for (std::uint32_t r : mRoots) visit(r, v, request, failed, out);
+    for (std::uint32_t r : mRoots)
+        visit(r, v, request, failed, out);
     return out;
 }
 
-void TerrainLod::visit(std::uint32_t idx, const View& v, const Request& request, const Failed& failed,
-                       Selection& out) const {
-    const pack::TileEntry& t = mManifest.tiles[idx];
+void TerrainLod::visit(std::uint32_t idx, const View &v, const Request &request,
+                       const Failed &failed, Selection &out) const {
+    const pack::TileEntry &t = mManifest.tiles[idx];
     if (!bentBoxInFrustum(*v.frustum, t.boundsM, *v.bend)) return;
     const glm::dvec3 e = v.eyeEnu;
     const glm::dvec3 q(std::clamp(e.x, double(t.boundsM[0]), double(t.boundsM[3])),
@@ -42,9 +44,11 @@ void TerrainLod::visit(std::uint32_t idx, const View& v, const Request& request,
             if (it != mTile.end()) kids.push_back(it->second);
         }
         bool ready = !kids.empty();
-        for (std::uint32_t c : kids) ready = request(c) && ready;
+        for (std::uint32_t c : kids)
+            ready = request(c) && ready;
         if (ready) {
-            for (std::uint32_t c : kids) visit(c, v, request, failed, out);
+            for (std::uint32_t c : kids)
+                visit(c, v, request, failed, out);
             return;
         }
     }

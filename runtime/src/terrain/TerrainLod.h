@@ -17,8 +17,8 @@
 namespace loamap {
 
 class TerrainLod {
-public:
-    explicit TerrainLod(const pack::Manifest& manifest);
+  public:
+    explicit TerrainLod(const pack::Manifest &manifest);
     bool empty() const noexcept { return mRoots.empty(); }
 
     struct View {
@@ -26,8 +26,8 @@ public:
         double fovYDeg;
         int heightPx;
         double pixelError;
-        const Frustum* frustum;
-        const Bend* bend;
+        const Frustum *frustum;
+        const Bend *bend;
     };
     /** Asks for a tile; true when it is resident (drawable now). */
     using Request = std::function<bool(std::uint32_t tile)>;
@@ -38,14 +38,15 @@ public:
         std::vector<std::uint32_t> tiles; ///< resident tiles to draw
         std::uint32_t needed = 0;         ///< tiles the view needs (drawn or not)
     };
-    Selection select(const View& view, const Request& request, const Failed& failed) const;
+    Selection select(const View &view, const Request &request, const Failed &failed) const;
 
-private:
-    void visit(std::uint32_t tile, const View& v, const Request& request, const Failed& failed,
-               Selection& out) const;
+  private:
+    void visit(std::uint32_t tile, const View &v, const Request &request, const Failed &failed,
+               Selection &out) const;
 
-    const pack::Manifest& mManifest;
-    std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::uint32_t> mTile; // (level, x, y)
+    const pack::Manifest &mManifest;
+    std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::uint32_t>
+        mTile; // (level, x, y)
     std::vector<std::uint32_t> mRoots;
     std::uint32_t mMaxLevel = 0;
 };

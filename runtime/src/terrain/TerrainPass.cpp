@@ -6,14 +6,16 @@
 
 namespace loamap {
 
-Isovalues isovaluesFor(const pack::TerrainInfo& t, const TerrainOptions& o) {
-    Isovalues iso = o.stepM ? Isovalues{t.minM, *o.stepM} : isovaluesForLevels(t.minM, t.maxM, o.levels);
+Isovalues isovaluesFor(const pack::TerrainInfo &t, const TerrainOptions &o) {
+    Isovalues iso =
+        o.stepM ? Isovalues{t.minM, *o.stepM} : isovaluesForLevels(t.minM, t.maxM, o.levels);
     if (o.isoBaseM) iso.baseM = *o.isoBaseM;
     return iso;
 }
 
-void TerrainPass::draw(const gl::Program& p, const std::vector<Tile>& tiles, const pack::TerrainInfo& terr,
-                       const TerrainOptions& o, const MapStyle& style, FrameStats& st) {
+void TerrainPass::draw(const gl::Program &p, const std::vector<Tile> &tiles,
+                       const pack::TerrainInfo &terr, const TerrainOptions &o,
+                       const MapStyle &style, FrameStats &st) {
     if (tiles.empty()) return;
     const bool isStepped = o.mode == TerrainMode::Stepped;
     const Isovalues iso = isovaluesFor(terr, o);
@@ -24,17 +26,19 @@ void TerrainPass::draw(const gl::Program& p, const std::vector<Tile>& tiles, con
     p.set("u_gammaRangeM", glm::vec2(float(o.gammaNearM), float(o.gammaFarM)));
     mLens.update({o.lensCentreEnu, o.lensRadiusM, o.lensSoftnessM}, terr.boundsM);
     p.setTexture("u_lens", mLens.texture(), LOAMAP_TEX_LENS);
-    p.set("u_lensBoundsM", glm::vec4(terr.boundsM[0], terr.boundsM[1], terr.boundsM[2], terr.boundsM[3]));
+    p.set("u_lensBoundsM",
+          glm::vec4(terr.boundsM[0], terr.boundsM[1], terr.boundsM[2], terr.boundsM[3]));
     p.set("u_terrainStyle", int(o.style));
     p.setVec3Array("u_ramp", &style.terrainRamp[0].x, int(style.terrainRamp.size()));
     p.set("u_heightRangeM", glm::vec2(terr.minM, terr.maxM));
     p.set("u_isoBaseStepM", glm::vec2(float(iso.baseM), float(iso.stepM)));
     p.set("u_indexEvery", o.indexEvery);
-    gl::setPassState(gl::PassState::TwoSided); // skirts and walls are seen from both sides at grazing angles
-    for (const Tile& t : tiles) {
+    gl::setPassState(
+        gl::PassState::TwoSided); // skirts and walls are seen from both sides at grazing angles
+    for (const Tile &t : tiles) {
         GLsizei count = t.gpu->indexCount;
         if (isStepped) {
-            const SteppedTiles::Mesh& s = mStepped.meshFor(t.index, *t.gpu, iso, st.tessellationMs);
+            const SteppedTiles::Mesh &s = mStepped.meshFor(t.index, *t.gpu, iso, st.tessellationMs);
             count = s.indexCount;
             gl::drawTriangles(s.vao, count);
         } else {

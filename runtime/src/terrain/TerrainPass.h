@@ -15,20 +15,21 @@
 namespace loamap {
 
 /** The isovalues the options ask for over the pack's terrain range. */
-Isovalues isovaluesFor(const pack::TerrainInfo& terrain, const TerrainOptions& options);
+Isovalues isovaluesFor(const pack::TerrainInfo &terrain, const TerrainOptions &options);
 
 class TerrainPass {
-public:
+  public:
     struct Tile {
         std::uint32_t index;
-        const GpuTile* gpu;
+        const GpuTile *gpu;
     };
     /** Draws `tiles` with `program` (colour or id), adding to `stats`. */
-    void draw(const gl::Program& program, const std::vector<Tile>& tiles, const pack::TerrainInfo& terrain,
-              const TerrainOptions& options, const MapStyle& style, FrameStats& stats);
+    void draw(const gl::Program &program, const std::vector<Tile> &tiles,
+              const pack::TerrainInfo &terrain, const TerrainOptions &options,
+              const MapStyle &style, FrameStats &stats);
     void releaseMeshes() { mStepped.clear(); }
 
-private:
+  private:
     SteppedTiles mStepped;
     LensMask mLens;
 };

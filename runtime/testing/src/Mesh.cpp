@@ -3,21 +3,24 @@
 
 namespace loamap {
 
-void MeshData::append(const MeshData& other) {
+void MeshData::append(const MeshData &other) {
     const auto base = static_cast<std::uint32_t>(vertices.size());
     vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
     indices.reserve(indices.size() + other.indices.size());
-    for (std::uint32_t i : other.indices) indices.push_back(base + i);
+    for (std::uint32_t i : other.indices)
+        indices.push_back(base + i);
 }
 
 namespace {
 
 // Adds quad a-b-c-d (counter-clockwise seen from the side `normal` points to).
-void addQuad(MeshData& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 normal,
+void addQuad(MeshData &m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 normal,
              glm::u8vec4 color) {
     const auto base = static_cast<std::uint32_t>(m.vertices.size());
-    for (glm::vec3 p : {a, b, c, d}) m.vertices.push_back({p, normal, color});
-    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
+    for (glm::vec3 p : {a, b, c, d})
+        m.vertices.push_back({p, normal, color});
+    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
+        m.indices.push_back(base + i);
 }
 
 } // namespace

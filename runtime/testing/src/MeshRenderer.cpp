@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: MIT
-#include <loamap/testing/MeshRenderer.h>
-
 #include "gl/Draw.h"
 #include "gl/GlCheck.h"
 #include "gl/Interface.h"
@@ -8,6 +6,7 @@
 #include "render/FrameUniforms.h"
 
 #include <loamap/shaders/mesh.h>
+#include <loamap/testing/MeshRenderer.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -41,16 +40,16 @@ Renderer::~Renderer() = default;
 
 Result<std::unique_ptr<Renderer>> Renderer::create() {
     auto impl = std::make_unique<Impl>();
-    auto program = gl::Program::build(shaders::mesh::kName, shaders::mesh::kVertex,
-                                      shaders::mesh::kFragment);
+    auto program =
+        gl::Program::build(shaders::mesh::kName, shaders::mesh::kVertex, shaders::mesh::kFragment);
     if (!program) return tl::unexpected(program.error());
     if (auto ok = gl::UniformBlocks::attach(*program); !ok) return tl::unexpected(ok.error());
     impl->mesh = std::move(*program);
     return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 
-std::uint32_t Renderer::addMesh(const MeshData& mesh, glm::dvec3 originEnu) {
-    GpuMesh& g = mImpl->meshes.emplace_back();
+std::uint32_t Renderer::addMesh(const MeshData &mesh, glm::dvec3 originEnu) {
+    GpuMesh &g = mImpl->meshes.emplace_back();
     g.originEnu = originEnu;
     g.indexCount = static_cast<GLsizei>(mesh.indices.size());
     g.vao.bind();
@@ -69,10 +68,10 @@ std::uint32_t Renderer::addMesh(const MeshData& mesh, glm::dvec3 originEnu) {
 
 void Renderer::clearMeshes() { mImpl->meshes.clear(); }
 
-void Renderer::setLight(const LightSettings& light) { mImpl->light = light; }
+void Renderer::setLight(const LightSettings &light) { mImpl->light = light; }
 
-void Renderer::render(const Camera& camera, int width, int height) {
-    Impl& d = *mImpl;
+void Renderer::render(const Camera &camera, int width, int height) {
+    Impl &d = *mImpl;
     d.stats = {};
     gl::beginOpaqueFrame(width, height, d.light.clearColor);
 
@@ -82,7 +81,7 @@ void Renderer::render(const Camera& camera, int width, int height) {
     style.ambient = d.light.ambient;
     d.blocks.setFrame(frameBlock(camera, static_cast<double>(width) / height, style));
     d.blocks.bind();
-    for (const GpuMesh& m : d.meshes) {
+    for (const GpuMesh &m : d.meshes) {
         d.mesh.set("u_model", glm::mat4(glm::translate(glm::dmat4(1.0), m.originEnu)));
         gl::drawTriangles(m.vao, m.indexCount);
         d.stats.drawCalls++;
@@ -92,6 +91,6 @@ void Renderer::render(const Camera& camera, int width, int height) {
     LOAMAP_GL_CHECK("Renderer::render");
 }
 
-const RenderStats& Renderer::stats() const noexcept { return mImpl->stats; }
+const RenderStats &Renderer::stats() const noexcept { return mImpl->stats; }
 
 } // namespace loamap

@@ -11,7 +11,7 @@ MeshData boxOnGround() {
     return m;
 }
 
-bool builtinScene(std::string_view name, MeshData& out) {
+bool builtinScene(std::string_view name, MeshData &out) {
     if (name == "box") {
         out = boxOnGround();
         return true;

@@ -19,10 +19,10 @@ enum class EglPlatform {
 };
 
 /** "device", "surfaceless" or "pbuffer". */
-const char* eglPlatformName(EglPlatform platform) noexcept;
+const char *eglPlatformName(EglPlatform platform) noexcept;
 
 /** Parses a name from eglPlatformName(); nullopt for anything else. */
-std::optional<EglPlatform> parseEglPlatform(const std::string& name) noexcept;
+std::optional<EglPlatform> parseEglPlatform(const std::string &name) noexcept;
 
 struct EglContextOptions {
     /** Try only this platform. Unset: the environment variable LOAMAP_EGL_PLATFORM, else
@@ -41,15 +41,15 @@ struct EglContextOptions {
  * time: destroying it terminates its EGL display.
  */
 class EglContext {
-public:
+  public:
     /**
      * Creates the context, tries the platforms in order and requests ES 3.0. Fails with an
      * Environment error listing what each platform reported when none works.
      */
-    static Result<EglContext> create(const EglContextOptions& options = {});
+    static Result<EglContext> create(const EglContextOptions &options = {});
 
-    EglContext(EglContext&&) noexcept;
-    EglContext& operator=(EglContext&&) noexcept;
+    EglContext(EglContext &&) noexcept;
+    EglContext &operator=(EglContext &&) noexcept;
     ~EglContext();
 
     EglPlatform platform() const noexcept;
@@ -57,8 +57,8 @@ public:
     int glesMajor() const noexcept;
     int glesMinor() const noexcept;
     /** GL_VERSION and GL_RENDERER strings, for logs. */
-    const std::string& versionString() const noexcept;
-    const std::string& rendererString() const noexcept;
+    const std::string &versionString() const noexcept;
+    const std::string &rendererString() const noexcept;
 
     /** Makes the context current on this thread again. */
     Result<void> makeCurrent();
@@ -81,7 +81,7 @@ public:
     /** Opaque EGL state (defined in EglContext.cpp). */
     struct Impl;
 
-private:
+  private:
     explicit EglContext(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> mImpl;
 };

@@ -131,7 +131,8 @@ inline constexpr std::size_t kTerrainRecordSize = 32;
 inline constexpr std::uint32_t kMaxLoas = 16;
 inline constexpr std::uint32_t kMaxTiles = 1u << 20;
 inline constexpr std::uint32_t kMaxFeatures = 1u << 24; // ids are 24-bit in the id buffer
-inline constexpr std::uint32_t kMaxLandmarkRecords = 1u << 16; // landmark table rows (not the 64 enhanced at once)
+inline constexpr std::uint32_t kMaxLandmarkRecords =
+    1u << 16; // landmark table rows (not the 64 enhanced at once)
 inline constexpr std::uint64_t kMaxManifestBytes = 1ull << 30;
 
 } // namespace loamap::pack

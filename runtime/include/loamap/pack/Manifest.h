@@ -85,6 +85,6 @@ struct Manifest {
 };
 
 /** IEEE CRC-32 (zlib's polynomial) of `size` bytes. */
-std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t seed = 0) noexcept;
+std::uint32_t crc32(const void *data, std::size_t size, std::uint32_t seed = 0) noexcept;
 
 } // namespace loamap::pack

@@ -19,18 +19,19 @@ namespace loamap::pack {
  * Thread rules: const methods may be called from any thread concurrently.
  */
 class PackReader {
-public:
+  public:
     /** Opens `path` (memory-mapped). Errors name the file and the problem. */
-    static Result<PackReader> open(const std::string& path);
+    static Result<PackReader> open(const std::string &path);
     /** Parses a pack held in memory (copied). `name` is used in messages. */
-    static Result<PackReader> fromBytes(std::vector<std::uint8_t> bytes, std::string name = "<memory>");
+    static Result<PackReader> fromBytes(std::vector<std::uint8_t> bytes,
+                                        std::string name = "<memory>");
 
-    PackReader(PackReader&&) noexcept;
-    PackReader& operator=(PackReader&&) noexcept;
+    PackReader(PackReader &&) noexcept;
+    PackReader &operator=(PackReader &&) noexcept;
     ~PackReader();
 
-    const Manifest& manifest() const noexcept { return mManifest; }
-    const std::string& path() const noexcept { return mPath; }
+    const Manifest &manifest() const noexcept { return mManifest; }
+    const std::string &path() const noexcept { return mPath; }
 
     /**
      * The bytes of tile `index` after checking its CRC-32. The span lives as long as the
@@ -38,7 +39,7 @@ public:
      */
     Result<std::span<const std::uint8_t>> tileBlob(std::size_t index) const;
 
-private:
+  private:
     struct Storage;
     PackReader(std::unique_ptr<Storage> storage, Manifest manifest, std::string path);
     static Result<PackReader> parse(std::unique_ptr<Storage> storage, std::string path);

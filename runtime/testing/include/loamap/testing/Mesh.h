@@ -22,7 +22,7 @@ struct MeshData {
     std::vector<std::uint32_t> indices;
 
     /** Appends `other`, offsetting its indices. */
-    void append(const MeshData& other);
+    void append(const MeshData &other);
     std::size_t triangleCount() const noexcept { return indices.size() / 3; }
 };
 

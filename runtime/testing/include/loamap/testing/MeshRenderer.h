@@ -2,8 +2,8 @@
 #pragma once
 
 #include <loamap/Camera.h>
-#include <loamap/testing/Mesh.h>
 #include <loamap/Result.h>
+#include <loamap/testing/Mesh.h>
 
 #include <cstdint>
 #include <memory>
@@ -31,26 +31,26 @@ struct RenderStats {
  * The application owns the context and the framebuffer.
  */
 class Renderer {
-public:
+  public:
     /** Compiles the programs. Fails with a Shader or Environment error (with the log). */
     static Result<std::unique_ptr<Renderer>> create();
     ~Renderer();
-    Renderer(const Renderer&) = delete;
-    Renderer& operator=(const Renderer&) = delete;
+    Renderer(const Renderer &) = delete;
+    Renderer &operator=(const Renderer &) = delete;
 
     /** Uploads a mesh placed at `originEnu`; returns its handle. */
-    std::uint32_t addMesh(const MeshData& mesh, glm::dvec3 originEnu = glm::dvec3(0.0));
+    std::uint32_t addMesh(const MeshData &mesh, glm::dvec3 originEnu = glm::dvec3(0.0));
     /** Drops every mesh. */
     void clearMeshes();
 
-    void setLight(const LightSettings& light);
+    void setLight(const LightSettings &light);
 
     /** Clears and draws all meshes into the bound framebuffer's `width` x `height` viewport. */
-    void render(const Camera& camera, int width, int height);
+    void render(const Camera &camera, int width, int height);
 
-    const RenderStats& stats() const noexcept;
+    const RenderStats &stats() const noexcept;
 
-private:
+  private:
     struct Impl;
     explicit Renderer(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> mImpl;

@@ -16,6 +16,6 @@ inline constexpr float kBoxHeightM = 30.0f;
 MeshData boxOnGround();
 
 /** Looks up a built-in scene by name ("box"); false when there is none. */
-bool builtinScene(std::string_view name, MeshData& out);
+bool builtinScene(std::string_view name, MeshData &out);
 
 } // namespace loamap::scenes
