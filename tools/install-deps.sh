@@ -20,6 +20,8 @@ packages=(
     libexpected-dev libpolyclipping-dev libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
     # clang's libFuzzer for the bounded fuzz run of the pack reader in tools/test.sh.
     clang libclang-rt-14-dev
+    # The style gate (tools/check-style.sh, first step of tools/test.sh).
+    clang-format-14
 )
 # Node.js runs the Khronos glTF validator (npm package gltf-validator) in tests. Some images
 # ship a Node.js of their own (with npm inside); only fall back to Debian's when none is there.

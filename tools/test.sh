@@ -9,6 +9,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash tools/install-deps.sh
+bash tools/check-style.sh
 
 jobs="$(nproc)"
 build="${BUILD_DIR:-build}"
