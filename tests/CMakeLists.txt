@@ -80,6 +80,7 @@ add_executable(loamap_prep_tests
     unit/FuzzReplayTest.cpp
     unit/GeneralizeTest.cpp
     unit/GeodesyTest.cpp
+    unit/HostileOsmTest.cpp
     unit/PackFormatTest.cpp
     unit/RealCityTest.cpp
     unit/TerrainPackTest.cpp

@@ -164,6 +164,8 @@ Result<int> run(int argc, char **argv) {
                  (unsigned long long)r.read.buildingsDefaultedHeight);
     for (const auto &[why, n] : r.read.skipped)
         std::fprintf(stderr, "  skipped: %s: %llu\n", why.c_str(), (unsigned long long)n);
+    for (const auto &[why, n] : r.read.repaired)
+        std::fprintf(stderr, "  repaired: %s: %llu\n", why.c_str(), (unsigned long long)n);
     for (std::size_t k = 0; k < r.itemsPerLoa.size(); ++k) {
         if (k == 0) {
             std::fprintf(stderr, "  LOA0: %u buildings\n", r.itemsPerLoa[0]);

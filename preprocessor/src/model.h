@@ -67,7 +67,8 @@ struct Area {
 struct ReadStats {
     std::uint64_t buildingsRead = 0;
     std::uint64_t buildingsDefaultedHeight = 0;
-    std::map<std::string, std::uint64_t> skipped; ///< reason -> count
+    std::map<std::string, std::uint64_t> skipped;  ///< reason -> count
+    std::map<std::string, std::uint64_t> repaired; ///< tag values replaced -> count (kept features)
     std::uint64_t roads = 0;
     std::uint64_t areas = 0;
 };
@@ -88,6 +89,9 @@ struct SourceData {
 struct Settings {
     std::optional<std::array<double, 4>> bboxDeg; ///< lon0, lat0, lon1, lat1
     double defaultHeightM = 9.0;
+    /** Heights above this are vandalism or typos (the tallest building on Earth is 828 m): the
+     *  tag is ignored and the height defaulted, counted in the report. */
+    double maxHeightM = 1000.0;
     double levelHeightM = 3.0;
     /** Buffer half-width per road weight 0..5, then rail, waterway, coastline. */
     std::array<double, 9> halfWidthM{2.0, 4.0, 5.0, 6.0, 8.0, 12.0, 4.0, 5.0, 1.0};

@@ -54,6 +54,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     PackReport &rep = out.report;
     rep.read = data.stats;
     rep.buildings = data.buildings.size();
+    rep.maxHeightM = s.maxHeightM;
     Generalization g;
     {
         const std::string stage = "cells, aggregation and landmarks";
@@ -235,8 +236,12 @@ std::string PackReport::toJson() const {
     bool first = true;
     for (const auto &[why, n] : read.skipped)
         o << (first ? "" : ", ") << jsonString(why) << ": " << n, first = false;
-    o << "},\n  \"roads\": " << read.roads << ",\n  \"areas\": " << read.areas
-      << ",\n  \"items_per_loa\": " << jsonArray(itemsPerLoa)
+    o << "},\n  \"repaired\": {";
+    first = true;
+    for (const auto &[why, n] : read.repaired)
+        o << (first ? "" : ", ") << jsonString(why) << ": " << n, first = false;
+    o << "},\n  \"max_height_m\": " << maxHeightM << ",\n  \"roads\": " << read.roads
+      << ",\n  \"areas\": " << read.areas << ",\n  \"items_per_loa\": " << jsonArray(itemsPerLoa)
       << ",\n  \"cells_per_loa\": " << jsonArray(cellsPerLoa)
       << ",\n  \"buildings_per_cell\": " << jsonArray(buildingsPerCell)
       << ",\n  \"volume_error_before\": " << jsonArray(volumeErrorBefore)

@@ -219,28 +219,47 @@ class Collector : public osmium::handler::Handler {
     }
 
   private:
+    // A plausible height (0 < h <= maxHeightM) or nothing; an implausible one is counted.
+    std::optional<double> plausible(std::optional<double> h, const char *what) {
+        if (h && *h > mSettings.maxHeightM) {
+            stats.repaired[std::string(what) + " above " +
+                           std::to_string(int(mSettings.maxHeightM)) + " m ignored"]++;
+            return std::nullopt;
+        }
+        return h;
+    }
+
     void fillHeight(const osmium::TagList &t, Building &b) {
         std::optional<double> h;
-        if (const char *v = t.get_value_by_key("height")) h = parseHeightM(v);
+        if (const char *v = t.get_value_by_key("height")) h = plausible(parseHeightM(v), "height");
         if (!h) {
             if (const char *v = t.get_value_by_key("building:levels")) {
                 if (auto levels = parseHeightM(v)) {
                     h = *levels * mSettings.levelHeightM;
                     if (const char *rh = t.get_value_by_key("roof:height"))
                         if (auto r = parseHeightM(rh)) *h += *r;
+                    h = plausible(h, "building:levels");
                 }
             }
         }
+        std::optional<double> base;
         if (const char *v = t.get_value_by_key("min_height")) {
-            if (auto m = parseHeightM(v)) b.baseM = *m;
+            base = plausible(parseHeightM(v), "min_height");
         } else if (const char *v2 = t.get_value_by_key("building:min_level")) {
-            if (auto m = parseHeightM(v2)) b.baseM = *m * mSettings.levelHeightM;
+            if (auto m = parseHeightM(v2))
+                base = plausible(*m * mSettings.levelHeightM, "building:min_level");
         }
         if (!h || *h <= 0.0) {
             h = mSettings.defaultHeightM;
             b.heightDefaulted = true;
         }
-        b.heightM = std::max(*h, b.baseM + 0.5);
+        if (base && *base >= *h) {
+            // A base at or above the top: a part floating on nothing; stand it on the ground.
+            stats.repaired["min_height at or above height ignored"]++;
+            base.reset();
+        }
+        b.baseM = base.value_or(0.0);
+        b.heightM = *h;
     }
 
     const Settings &mSettings;
@@ -325,10 +344,35 @@ Result<SourceData> readOsm(const std::string &path, const Settings &settings,
                 grow(ll);
     if (lo[0] > hi[0])
         return fail(ErrorCode::BadFormat, "no buildings or roads found (inside the bbox)", path);
+    bool unwrapped = false;
+    if (hi[0] - lo[0] > 180.0) {
+        // Data on both sides of the antimeridian: measure the extent with western longitudes
+        // shifted by 360 degrees, so the frame sits at 180 degrees and not on the far side of
+        // the Earth (the local frame converts through ECEF, so any longitude is fine after).
+        double wlo = 1e9, whi = -1e9;
+        auto unwrap = [&](glm::dvec2 ll) {
+            if (settings.bboxDeg && !insideBbox(*settings.bboxDeg, ll)) return;
+            const double x = ll.x < 0.0 ? ll.x + 360.0 : ll.x;
+            wlo = std::min(wlo, x), whi = std::max(whi, x);
+        };
+        for (const auto &rb : collector.buildings)
+            for (const auto &p : rb.parts)
+                for (const auto &ll : p.outer.lonLat)
+                    unwrap(ll);
+        if (collector.buildings.empty())
+            for (const auto &[r, line] : collector.roads)
+                for (const auto &ll : line)
+                    unwrap(ll);
+        if (whi - wlo < hi[0] - lo[0]) {
+            lo[0] = wlo, hi[0] = whi;
+            unwrapped = true;
+        }
+    }
 
     SourceData out;
     out.originLatDeg = 0.5 * (lo[1] + hi[1]);
     out.originLonDeg = 0.5 * (lo[0] + hi[0]);
+    if (out.originLonDeg >= 180.0) out.originLonDeg -= 360.0;
     const LocalFrame frame(out.originLatDeg, out.originLonDeg);
     const glm::dvec2 sw = frame.toLocal(lo[0], lo[1]), ne = frame.toLocal(hi[0], hi[1]);
     constexpr double kMarginM = 30.0; // room for the outermost roads' buffers
@@ -341,6 +385,7 @@ Result<SourceData> readOsm(const std::string &path, const Settings &settings,
                        std::min(out.boundsM[2], c1.x), std::min(out.boundsM[3], c1.y)};
     }
     out.stats = collector.stats;
+    if (unwrapped) out.stats.repaired["extent across the antimeridian (longitudes unwrapped)"]++;
 
     const std::uint64_t assembled = collector.buildings.size();
     if (collector.buildingCandidates > assembled)
