@@ -2,7 +2,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(loamap VERSION 0.1.0 LANGUAGES C CXX)
 
-option(LOAMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(LOAMAP_SANITIZE OFF CACHE STRING
+    "Sanitizers: OFF, address (ASan + UBSan; ON means the same) or thread (TSan)")
 option(LOAMAP_WERROR "Treat warnings in loamap's own code as errors (CI turns this on)" OFF)
 option(LOAMAP_BUILD_TESTS "Build the tests" ON)
 option(LOAMAP_FUZZ "Build libFuzzer targets (needs clang)" OFF)

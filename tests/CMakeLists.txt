@@ -9,6 +9,7 @@ add_executable(loamap_unit_tests
     unit/LandmarksTest.cpp
     unit/MeshTest.cpp
     unit/NonLinearViewTest.cpp
+    unit/ParallelTest.cpp
     unit/RoomsTest.cpp
     unit/ShaderInterfaceTest.cpp
 )
@@ -123,7 +124,7 @@ foreach(n 1 8)
     set_tests_properties(pack_monaco_threads_${n} PROPERTIES LABELS unit FIXTURES_SETUP monaco_threads_${n})
     add_test(NAME pack_identical_with_${n}_threads
              COMMAND ${CMAKE_COMMAND} -E compare_files ${sample_pack} ${CMAKE_BINARY_DIR}/test-output/monaco-threads-${n}.loapack)
-    set_tests_properties(pack_identical_with_${n}_threads PROPERTIES LABELS unit
+    set_tests_properties(pack_identical_with_${n}_threads PROPERTIES LABELS "unit;threads"
                          FIXTURES_REQUIRED "monaco_pack;monaco_threads_${n}")
 endforeach()
 set(terrain_pack ${CMAKE_BINARY_DIR}/test-output/monaco-terrain.loapack)
@@ -161,6 +162,24 @@ add_test(NAME bench_frames_smoke COMMAND loamap-bench ${sample_pack} --frames 4 
 set_tests_properties(bench_frames_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
                                                    PASS_REGULAR_EXPRESSION "\"frame_ms_median\": [0-9.]+")
 
+# The soak: a random camera walk with small budgets and mode switches (tools/test.sh runs a
+# longer one; `loamap-soak PACK --frames 10000` is the full soak).
+add_executable(loamap-soak bench/Soak.cpp)
+target_link_libraries(loamap-soak PRIVATE loamap_tools_common PkgConfig::GLESV2)
+loamap_apply_policy(loamap-soak)
+add_test(NAME soak_short COMMAND loamap-soak ${sample_pack} --frames 150 --gpu-mib 16 --cpu-mib 8)
+set_tests_properties(soak_short PROPERTIES LABELS "gl;threads" FIXTURES_REQUIRED monaco_pack)
+
+# The threaded parts, as their own entries so the TSan build (tools/test.sh) runs just these:
+# parallelFor, the step tessellation's thread independence, the decode workers, the packer's
+# stages at several thread counts.
+add_test(NAME threads_unit COMMAND loamap_unit_tests --gtest_filter=ParallelTest.*:IsocontourTest.OutputDoesNotDependOnThreadCount)
+add_test(NAME threads_gl COMMAND loamap_gl_tests
+         --gtest_filter=MapRenderGLTest.MemoryBudgetIsNeverExceeded:MapRenderGLTest.DecodeThreadsChangeRestartsTheDecoders)
+add_test(NAME threads_prep COMMAND loamap_prep_tests --gtest_filter=RealCityTest.PackIsByteIdenticalForIdenticalInput:RealCityTest.MonacoPacksAndRoundTrips:GeneralizeTest.ArrangementFaces*)
+set_tests_properties(threads_unit threads_prep PROPERTIES LABELS threads)
+set_tests_properties(threads_gl PROPERTIES LABELS "gl;threads" FIXTURES_REQUIRED monaco_pack)
+
 # libFuzzer (clang only): tools/test.sh builds this in build-fuzz/ and runs it for a bounded time.
 if(LOAMAP_FUZZ)
     add_executable(loamap_pack_fuzz fuzz/PackReaderFuzz.cpp)
@@ -168,4 +187,18 @@ if(LOAMAP_FUZZ)
     target_link_options(loamap_pack_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(loamap_pack_fuzz PRIVATE loamap_testing)
     loamap_apply_policy(loamap_pack_fuzz)
+    # The preprocessor's readers: OSM (libosmium, then the whole pipeline on small inputs) and
+    # DEM (GDAL in-memory files).
+    foreach(target osm dem)
+        if(target STREQUAL "osm")
+            set(src fuzz/OsmReaderFuzz.cpp)
+        else()
+            set(src fuzz/DemReaderFuzz.cpp)
+        endif()
+        add_executable(loamap_${target}_fuzz ${src})
+        target_compile_options(loamap_${target}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+        target_link_options(loamap_${target}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+        target_link_libraries(loamap_${target}_fuzz PRIVATE loamap_preprocessor GDAL::GDAL)
+        loamap_apply_policy(loamap_${target}_fuzz)
+    endforeach()
 endif()

@@ -1,10 +1,17 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The test command: installs what is missing, builds (Release, warnings as errors) and runs
-# every test with ctest. Exits non-zero on any failure.
-#   BUILD_DIR=...         build folder (default: build)
-#   LOAMAP_SANITIZE=1     also build and run the tests under ASan+UBSan (build-asan/)
-#   LOAMAP_FUZZ_SECONDS=N libFuzzer run of the pack reader after the tests (default 30; 0 skips)
+# The test command (CI runs exactly this): installs what is missing, checks the style, then
+#   1. Release build (warnings as errors) and every test with ctest;
+#   2. ASan + UBSan build and every test with ctest (leak checking on, reviewed suppressions in
+#      tools/sanitizers/lsan.supp);
+#   3. TSan build of the threaded parts (tile decode workers, step tessellation, parallelFor in
+#      the preprocessor stages) and their tests;
+#   4. bounded libFuzzer runs of every reader: pack + tiles, OSM, DEM (clang);
+#   5. the short soak of the runtime.
+# Prints the seconds each part took; exits non-zero on any failure.
+#   BUILD_DIR=...           Release build folder (default: build; the others get -asan, -tsan, -fuzz)
+#   LOAMAP_SANITIZE=0       skip parts 2 and 3 (default 1)
+#   LOAMAP_FUZZ_SECONDS=N   seconds per fuzz target (default 30; 0 skips part 4)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -13,29 +20,78 @@ bash tools/check-style.sh
 
 jobs="$(nproc)"
 build="${BUILD_DIR:-build}"
-
-run_suite() { # <build dir> <extra cmake args...>
-    local dir="$1"; shift
-    cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLOAMAP_WERROR=ON "$@"
-    cmake --build "$dir" -j "$jobs"
-    (cd "$dir" && ctest --output-on-failure -j "$jobs")
+start=$(date +%s)
+timings=()
+part_start=$start
+part_done() { # <name>
+    local now
+    now=$(date +%s)
+    timings+=("$1: $((now - part_start)) s")
+    echo "tools/test.sh: $1 done in $((now - part_start)) s"
+    part_start=$now
 }
 
-start=$(date +%s)
-run_suite "$build"
+configure_build() { # <build dir> <cmake args...>
+    local dir="$1"; shift
+    cmake -S . -B "$dir" -G Ninja -DLOAMAP_WERROR=ON "$@"
+}
+
+# 1. Release.
+configure_build "$build" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j "$jobs"
+(cd "$build" && ctest --output-on-failure -j "$jobs")
+part_done "release build + tests"
+
+if [[ "${LOAMAP_SANITIZE:-1}" == "1" ]]; then
+    # 2. ASan + UBSan, every test. Leaks are checked; tools/sanitizers/lsan.supp lists the
+    # third-party leaks (Mesa, EGL) that are not ours, each with its reason.
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0"
+    export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+    configure_build "$build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOAMAP_SANITIZE=address
+    cmake --build "$build-asan" -j "$jobs"
+    (cd "$build-asan" && ctest --output-on-failure -j "$jobs")
+    unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
+    part_done "asan+ubsan build + tests"
+
+    # 3. TSan over the threaded parts only (GL tests run Mesa's own uninstrumented threads).
+    export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tools/sanitizers/tsan.supp"
+    configure_build "$build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOAMAP_SANITIZE=thread
+    cmake --build "$build-tsan" -j "$jobs" --target loamap_unit_tests loamap_prep_tests loamap_gl_tests loamap-pack
+    (cd "$build-tsan" && ctest --output-on-failure -j "$jobs" -L threads)
+    unset TSAN_OPTIONS
+    part_done "tsan build + threaded tests"
+fi
+
 fuzz_seconds="${LOAMAP_FUZZ_SECONDS:-30}"
 if [[ "$fuzz_seconds" -gt 0 ]] && command -v clang++ >/dev/null 2>&1; then
-    # Bounded fuzzing of everything the runtime reads from a pack (clang + libFuzzer, ASan,
-    # UBSan). Seeds come from the test run; a crash fails the script and leaves crash-* files.
+    # 4. Bounded fuzzing of every reader (clang + libFuzzer, ASan, UBSan). Seeds: the packs the
+    # tests wrote and tests/data/fuzz/. A crash fails the script and leaves crash-* files.
     CC=clang CXX=clang++ cmake -S . -B "${build}-fuzz" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOAMAP_FUZZ=ON
-    cmake --build "${build}-fuzz" -j "$jobs" --target loamap_pack_fuzz
-    corpus="$(mktemp -d)"
-    cp "$build"/test-output/fuzz-seeds/* "$corpus"/
-    (cd "${build}-fuzz" && ./tests/loamap_pack_fuzz -max_total_time="$fuzz_seconds" -rss_limit_mb=4096 "$corpus" 2>&1 | tail -3)
-    rm -rf "$corpus"
-    echo "tools/test.sh: fuzzed the pack reader for $fuzz_seconds s without a crash"
+    cmake --build "${build}-fuzz" -j "$jobs" --target loamap_pack_fuzz loamap_osm_fuzz loamap_dem_fuzz
+    for target in pack osm dem; do
+        corpus="$(mktemp -d)"
+        case "$target" in
+        pack) cp "$build"/test-output/fuzz-seeds/* "$corpus"/ ;;
+        *) cp tests/data/fuzz/"$target"/* "$corpus"/ ;;
+        esac
+        # -timeout: one input may take at most 20 s (a hang is a finding, too).
+        (cd "${build}-fuzz" && ./tests/loamap_${target}_fuzz -max_total_time="$fuzz_seconds" -timeout=20 \
+            -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 "$corpus" 2>&1 |
+            grep -E "stat::number_of_executed_units|Done|ERROR|SUMMARY" || true)
+        if ls "${build}-fuzz"/crash-* "${build}-fuzz"/timeout-* >/dev/null 2>&1; then
+            echo "tools/test.sh: loamap_${target}_fuzz found a crash or hang (see ${build}-fuzz/)" >&2
+            exit 1
+        fi
+        rm -rf "$corpus"
+        echo "tools/test.sh: fuzzed the $target reader for $fuzz_seconds s without a crash"
+    done
+    part_done "fuzz build + 3 targets"
 fi
-if [[ "${LOAMAP_SANITIZE:-0}" == "1" ]]; then
-    ASAN_OPTIONS=detect_leaks=0 run_suite "${build}-asan" -DLOAMAP_SANITIZE=ON
-fi
-echo "tools/test.sh: all tests passed in $(( $(date +%s) - start )) s"
+
+# 5. Short soak: random camera walk with small budgets, mode switches, GL error checks.
+"$build"/tests/loamap-soak "$build"/test-output/monaco.loapack --frames 1000 --gpu-mib 16 --cpu-mib 8
+part_done "soak (1000 frames)"
+
+echo "tools/test.sh: parts: ${timings[*]}"
+echo "tools/test.sh: all tests passed in $(($(date +%s) - start)) s"

@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -151,6 +152,10 @@ struct LandmarkInfo {
 /** Reads an OSM file; `format` is libosmium's ("pbf", "xml", or "" to go by the file name). */
 Result<SourceData> readOsm(const std::string &path, const Settings &settings,
                            const std::string &format = "");
+/** The same reader over bytes in memory (`format` "pbf" or "xml"; `name` for messages): the
+ *  code path loamap-pack uses, for the fuzz target. */
+Result<SourceData> readOsmBuffer(std::span<const std::uint8_t> bytes, const std::string &format,
+                                 const Settings &settings, const std::string &name);
 
 /** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
 std::optional<double> parseHeightM(const std::string &text);

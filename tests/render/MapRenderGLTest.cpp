@@ -271,3 +271,30 @@ TEST_F(MapRenderGLTest, ColourByHeightTintsBlocks) {
                   std::abs(flat.b - tinted.b),
               30);
 }
+
+// Changing the decode thread count restarts the workers (it used to be accepted and ignored):
+// the picture with 3 workers, then 1, then 2 is the same, and the renderer keeps streaming.
+TEST_F(MapRenderGLTest, DecodeThreadsChangeRestartsTheDecoders) {
+    constexpr int W = 160, H = 120;
+    tools::Headless *h = target(W, H);
+    MapOptions o;
+    o.streaming.decodeThreads = 3;
+    auto map = MapRenderer::create(test::monaco(), o);
+    ASSERT_TRUE(map);
+    (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 900.0, 50.0, 20.0));
+    std::vector<std::vector<std::uint8_t>> images;
+    for (int threads : {3, 1, 2}) {
+        o.streaming.decodeThreads = threads;
+        ASSERT_TRUE((*map)->setOptions(o));
+        EXPECT_EQ((*map)->options().streaming.decodeThreads, threads);
+        h->context.bindTarget();
+        const FrameStats st = (*map)->renderComplete(W, H);
+        EXPECT_TRUE(st.complete);
+        EXPECT_GT(st.triangles, 1000u);
+        images.push_back(h->context.readRgba());
+    }
+    EXPECT_EQ(images[0], images[1]);
+    EXPECT_EQ(images[0], images[2]);
+    o.streaming.decodeThreads = 0;
+    EXPECT_FALSE((*map)->setOptions(o)) << "0 decode threads is refused";
+}

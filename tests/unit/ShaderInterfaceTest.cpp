@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <interface.h>
-#include <regex>
 #include <sstream>
 
 using namespace loamap;
@@ -82,24 +82,41 @@ TEST(ShaderInterfaceTest, ModesAndLimitsMatchTheCppEnums) {
 }
 
 // No shader defines a LOAMAP_ constant of its own (include guards aside), and no shader
-// compares a kind, style or mode with a bare number.
+// compares a kind, style or mode with a bare number. (Plain string scanning: std::regex trips
+// GCC 12's -Wmaybe-uninitialized under the sanitizer flags.)
 TEST(ShaderInterfaceTest, NoShaderSpellsItsOwnVocabulary) {
     const std::filesystem::path dir = LOAMAP_SHADER_DIR;
-    const std::regex define(R"(#define\s+(LOAMAP_\w+))");
-    const std::regex bare(
-        R"((kind|styleClass|u_terrainStyle|u_gammaMode|u_transition)\s*==\s*[0-9])");
     int files = 0;
     for (const auto &e : std::filesystem::recursive_directory_iterator(dir)) {
         const auto ext = e.path().extension();
         if (ext != ".vert" && ext != ".frag" && ext != ".glsl") continue;
         ++files;
         std::ifstream in(e.path());
-        std::stringstream ss;
-        ss << in.rdbuf();
-        const std::string text = ss.str();
-        for (std::sregex_iterator it(text.begin(), text.end(), define), end; it != end; ++it)
-            EXPECT_TRUE((*it)[1].str().ends_with("_GLSL")) << e.path() << " defines " << (*it)[1];
-        EXPECT_FALSE(std::regex_search(text, bare)) << e.path() << " compares with a bare number";
+        std::string line;
+        while (std::getline(in, line)) {
+            std::istringstream words(line);
+            std::string first, name;
+            words >> first >> name;
+            if (first == "#define" && name.starts_with("LOAMAP_")) {
+                EXPECT_TRUE(name.ends_with("_GLSL")) << e.path() << " defines " << name;
+            }
+            for (const char *subject :
+                 {"kind", "styleClass", "u_terrainStyle", "u_gammaMode", "u_transition"}) {
+                for (std::size_t at = line.find(subject); at != std::string::npos;
+                     at = line.find(subject, at + 1)) {
+                    std::size_t k = at + std::string_view(subject).size();
+                    while (k < line.size() && line[k] == ' ')
+                        ++k;
+                    if (line.compare(k, 2, "==") != 0) continue;
+                    k += 2;
+                    while (k < line.size() && line[k] == ' ')
+                        ++k;
+                    EXPECT_FALSE(k < line.size() &&
+                                 std::isdigit(static_cast<unsigned char>(line[k])))
+                        << e.path() << " compares " << subject << " with a bare number: " << line;
+                }
+            }
+        }
     }
     EXPECT_GT(files, 10);
 }

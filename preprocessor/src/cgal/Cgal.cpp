@@ -1,4 +1,12 @@
 // SPDX-License-Identifier: MIT
+// GCC 12 with the sanitizer flags reports -Wmaybe-uninitialized inside std::pair as inlined
+// from CGAL/Epic_converter.h (a false positive in third-party code: the pair is fully built
+// before use). The warning comes from the optimizer on inlined code, so a push/pop around the
+// CGAL includes does not reach it; it is silenced for this one translation unit, which holds
+// nothing but CGAL calls, before any header is read. -Werror stays on everywhere.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "Cgal.h"
 
 #include <CGAL/Arr_segment_traits_2.h>

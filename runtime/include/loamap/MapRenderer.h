@@ -29,7 +29,9 @@ struct FrameStats {
     std::uint32_t activeLandmarks = 0; ///< enhanced landmarks (s > 1) in the uniform block
     std::uint32_t terrainTiles = 0;    ///< terrain tiles drawn
     std::uint64_t terrainTriangles = 0;
-    double tessellationMs = 0.0; ///< CPU step tessellation done this frame
+    double tessellationMs = 0.0;    ///< CPU step tessellation done this frame
+    std::uint64_t tilesEvicted = 0; ///< since creation: tiles dropped to stay in the GPU budget
+    std::uint64_t tilesDecoded = 0; ///< since creation: decodes finished (re-decodes count)
 };
 
 /**

@@ -108,6 +108,8 @@ struct MapRenderer::Impl {
         f.stats.tilesFailed = cache->failedCount();
         f.stats.gpuBytes = cache->gpuBytes();
         f.stats.cpuBytes = cache->cpuBytes();
+        f.stats.tilesEvicted = cache->evictedCount();
+        f.stats.tilesDecoded = cache->decodedCount();
         f.stats.complete = f.stats.tilesResident == f.stats.tilesNeeded;
         return f;
     }

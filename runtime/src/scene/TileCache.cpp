@@ -81,6 +81,7 @@ void TileCache::worker() {
         Result<DecodedTile> result = decode(*mPack, tile);
         std::lock_guard lock(mMutex);
         --mRunning;
+        ++mDecoded;
         const std::size_t bytes = result ? result->bytes() : 0;
         if (bytes > mCpuBudget || bytes > mGpuBudget) {
             result = fail(ErrorCode::Unsupported,
@@ -126,6 +127,11 @@ bool TileCache::busy() const {
     return !mQueue.empty() || mRunning > 0 || !mDone.empty();
 }
 
+std::uint64_t TileCache::decodedCount() const {
+    std::lock_guard lock(mMutex);
+    return mDecoded;
+}
+
 void TileCache::evictFor(std::size_t bytes, std::uint64_t frame) {
     while (mGpuBytes + bytes > mGpuBudget) {
         // Least recently used resident tile that this frame does not need.
@@ -139,6 +145,7 @@ void TileCache::evictFor(std::size_t bytes, std::uint64_t frame) {
         mGpuBytes -= mGpu[victim]->bytes;
         mGpu[victim].reset(); // GL names freed here, on the render thread
         mState[victim] = State::Absent;
+        ++mEvicted;
     }
 }
 

@@ -69,6 +69,10 @@ class TileCache {
     std::size_t gpuBytes() const { return mGpuBytes; }
     std::size_t cpuBytes() const;
     std::uint32_t failedCount() const { return mFailed; }
+    /** Tiles evicted from the GPU so far (render thread). */
+    std::uint64_t evictedCount() const { return mEvicted; }
+    /** Tile decodes finished so far (any thread). */
+    std::uint64_t decodedCount() const;
     bool hasFailed(std::uint32_t tile) const { return mState[tile] == State::Failed; }
     /** True while decodes are queued or running. */
     bool busy() const;
@@ -84,6 +88,8 @@ class TileCache {
     std::vector<std::unique_ptr<GpuTile>> mGpu;
     std::size_t mGpuBytes = 0;
     std::uint32_t mFailed = 0;
+    std::uint64_t mEvicted = 0;
+    std::uint64_t mDecoded = 0; // under mMutex
     ErrorCallback mOnError;
 
     // Shared with workers (under mMutex).

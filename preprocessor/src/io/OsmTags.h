@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// How OSM tags map to loamap's classes: road weight and style class (thesis Table 3.1), open
+// area classes, landmark tags, and height values with units.
+#pragma once
+
+#include "../model.h"
+
+#include <osmium/osm/tag.hpp>
+
+#include <utility>
+
+namespace loamap::prep {
+
+bool hasTag(const osmium::TagList &t, const char *key, const char *value = nullptr);
+/** Water, wood or green for area tags; nothing for other areas. */
+std::optional<AreaClass> areaClassOf(const osmium::TagList &t);
+/** Road weight and style class, or weight -1 when the way does not bound cells. */
+std::pair<int, int> roadClassOf(const osmium::TagList &t);
+/** 2: attraction / wikidata, 1: worship, historic, tower, museum..., 0: none. */
+int landmarkTagClass(const osmium::TagList &t);
+
+} // namespace loamap::prep
