@@ -67,8 +67,9 @@ Result<int> runFrameBench(const tools::Args &args) {
         tessTrisPerS = ms > 0 ? 1000.0 * double(outTris) / ms : 0.0;
     }
 
-    auto headless = tools::Headless::create(view->width, view->height);
-    if (!headless) return tl::unexpected(headless.error());
+    auto made = tools::Headless::forProcess(view->width, view->height);
+    if (!made) return tl::unexpected(made.error());
+    tools::Headless *headless = *made;
     const auto t0 = Clock::now();
     auto map = MapRenderer::create(pack, view->options);
     if (!map) return tl::unexpected(map.error());

@@ -51,8 +51,9 @@ Result<int> run(int argc, char **argv) {
     auto reader = pack::PackReader::open(args->positionals()[0]);
     if (!reader) return tl::unexpected(reader.error());
     auto pack = std::make_shared<const pack::PackReader>(std::move(*reader));
-    auto headless = tools::Headless::create(*width, *height);
-    if (!headless) return tl::unexpected(headless.error());
+    auto made = tools::Headless::forProcess(*width, *height);
+    if (!made) return tl::unexpected(made.error());
+    tools::Headless *headless = *made;
     MapOptions o;
     o.streaming.gpuBudgetBytes = std::size_t(*gpuMiB) << 20;
     o.streaming.cpuBudgetBytes = std::size_t(*cpuMiB) << 20;

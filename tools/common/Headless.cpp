@@ -3,6 +3,19 @@
 
 namespace loamap::tools {
 
+namespace {
+Headless *gProcessHeadless = nullptr; // reachable to the end, so leak checkers see it in use
+} // namespace
+
+Result<Headless *> Headless::forProcess(int width, int height) {
+    if (gProcessHeadless)
+        return fail(ErrorCode::InvalidArgument, "one process-lifetime context per process");
+    auto h = create(width, height);
+    if (!h) return tl::unexpected(h.error());
+    gProcessHeadless = new Headless(std::move(*h)); // process lifetime, on purpose (see the header)
+    return gProcessHeadless;
+}
+
 Result<Headless> Headless::create(int width, int height) {
     platform::EglContextOptions options;
     options.width = width;

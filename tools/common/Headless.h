@@ -19,6 +19,10 @@ struct Headless {
 
     /** Creates both; `width` x `height` is the offscreen target size. */
     static Result<Headless> create(int width, int height);
+    /** A context for the rest of the process, never torn down: the tools render until they
+     *  exit, and tearing EGL down just before exit frees nothing the OS would not, while Mesa's
+     *  teardown leaves blocks that LeakSanitizer cannot attribute (the ASan part of CI). */
+    static Result<Headless *> forProcess(int width, int height);
 
     /** Renders one frame with `camera` into the offscreen target and reads it back. */
     Image renderFrame(const Camera &camera);

@@ -101,8 +101,9 @@ Result<int> run(int argc, char **argv) {
     auto view = tools::parseView(*args, pack ? &pack->manifest() : nullptr);
     if (!view) return tl::unexpected(view.error());
 
-    auto headless = tools::Headless::create(view->width, view->height);
-    if (!headless) return tl::unexpected(headless.error());
+    auto made = tools::Headless::forProcess(view->width, view->height);
+    if (!made) return tl::unexpected(made.error());
+    tools::Headless *headless = *made;
     std::vector<Camera> cameras = {view->camera};
     if (auto spec = args->get("path")) {
         auto frames = args->integer("frames", 36);
