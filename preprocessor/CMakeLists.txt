@@ -3,7 +3,7 @@
 add_library(loamap_prep_cgal OBJECT src/cgal/Cgal.cpp)
 target_link_libraries(loamap_prep_cgal PRIVATE CGAL::CGAL glm::glm loamap_format)
 loamap_apply_policy(loamap_prep_cgal)
-if(LOAMAP_SANITIZE_ADDRESS)
+if(LOAMAP_SANITIZE_ADDRESS OR LOAMAP_FUZZ)
     # CGAL's arrangement iterators static_cast halfedge/face handles before UBSan's vptr check
     # can see the dynamic type ("downcast of address ... which does not point to an object of
     # type 'Face'" inside CGAL/Arrangement_2_iterators.h): a false positive in CGAL's headers.

@@ -75,9 +75,14 @@ if [[ "$fuzz_seconds" -gt 0 ]] && command -v clang++ >/dev/null 2>&1; then
         pack) cp "$build"/test-output/fuzz-seeds/* "$corpus"/ ;;
         *) cp tests/data/fuzz/"$target"/* "$corpus"/ ;;
         esac
-        # -timeout: one input may take at most 20 s (a hang is a finding, too).
-        (cd "${build}-fuzz" && ./tests/loamap_${target}_fuzz -max_total_time="$fuzz_seconds" -timeout=20 \
-            -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 "$corpus" 2>&1 |
+        # -timeout: one input may take at most 20 s (a hang is a finding, too). The pack seeds
+        # are whole packs (MBs: no length cap); the reader seeds are small files. UBSan halts,
+        # so undefined behaviour is a crash like any other.
+        max_len=""
+        [[ "$target" != pack ]] && max_len="-max_len=65536"
+        (cd "${build}-fuzz" && UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+            ./tests/loamap_${target}_fuzz -max_total_time="$fuzz_seconds" -timeout=20 \
+            -rss_limit_mb=4096 $max_len -print_final_stats=1 "$corpus" 2>&1 |
             grep -E "stat::number_of_executed_units|Done|ERROR|SUMMARY" || true)
         if ls "${build}-fuzz"/crash-* "${build}-fuzz"/timeout-* >/dev/null 2>&1; then
             echo "tools/test.sh: loamap_${target}_fuzz found a crash or hang (see ${build}-fuzz/)" >&2

@@ -44,6 +44,12 @@ Result<Dataset> open(const std::string &path) {
     if (d.ds->GetRasterCount() < 1) return fail(ErrorCode::BadFormat, "raster has no band", path);
     if (d.ds->GetGeoTransform(d.gt) != CE_None || d.gt[2] != 0.0 || d.gt[4] != 0.0)
         return fail(ErrorCode::Unsupported, "DEM needs a north-up geotransform", path);
+    // A zero or non-finite pixel size makes every pixel coordinate NaN (found by the DEM fuzz
+    // target: the NaN then reached an int conversion).
+    for (int k : {0, 1, 3, 5})
+        if (!std::isfinite(d.gt[k]) || ((k == 1 || k == 5) && d.gt[k] == 0.0))
+            return fail(ErrorCode::BadFormat,
+                        "DEM geotransform is degenerate (zero or non-finite pixel size)", path);
     d.w = d.ds->GetRasterXSize();
     d.h = d.ds->GetRasterYSize();
     if (d.w < 2 || d.h < 2 || std::int64_t(d.w) * d.h > (std::int64_t(1) << 28))
@@ -132,7 +138,8 @@ Result<TerrainGrid> readDem(const std::string &path, const LocalFrame &frame,
             // Pixel-centre coordinates of the DEM (GDAL's geotransform addresses pixel corners).
             const double px = (xs[std::size_t(i)] - d->gt[0]) / d->gt[1] - 0.5;
             const double py = (ys[std::size_t(i)] - d->gt[3]) / d->gt[5] - 0.5;
-            if (px < -0.5 || py < -0.5 || px > d->w - 0.5 || py > d->h - 0.5) {
+            // Written so that NaN (a point the CRS transform could not place) counts as outside.
+            if (!(px >= -0.5 && py >= -0.5 && px <= d->w - 0.5 && py <= d->h - 0.5)) {
                 ++outside;
                 continue;
             }

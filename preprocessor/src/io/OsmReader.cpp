@@ -51,7 +51,9 @@ class Collector : public osmium::handler::Handler {
     void way(const osmium::Way &w) {
         const auto &tags = w.tags();
         if (isBuilding(tags) && w.is_closed()) ++buildingCandidates;
-        auto [weight, style] = roadClassOf(tags);
+        const std::pair<int, int> roadClass =
+            roadClassOf(tags); // no structured binding: clang 14 cannot capture one
+        const int weight = roadClass.first, style = roadClass.second;
         if (weight < 0) return;
         // Split at missing nodes: a hard clip leaves runs of valid locations.
         std::vector<glm::dvec2> run;
