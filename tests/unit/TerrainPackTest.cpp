@@ -96,3 +96,19 @@ TEST(TerrainPackTest, MonacoWithTerrainSitsOnTheGround) {
     }
     EXPECT_EQ(terrainTiles, m.terrain.tileCount);
 }
+
+// Regression for the DEM fuzz target's finding: a grid whose pixel size is 0 made every pixel
+// coordinate NaN, which reached an int conversion (undefined behaviour). Now a clear error.
+TEST(TerrainPackTest, DegenerateGeotransformIsRefused) {
+    const std::string path = std::string(LOAMAP_TEST_OUTPUT_DIR) + "/zero-cell.asc";
+    std::filesystem::create_directories(LOAMAP_TEST_OUTPUT_DIR);
+    {
+        std::ofstream out(path);
+        out << "ncols 3\nnrows 3\nxllcorner 7.40\nyllcorner 43.72\ncellsize 0\n1 2 3\n4 5 6\n7 8 "
+               "9\n";
+    }
+    auto g = readDem(path, LocalFrame(43.72, 7.40), {-100, -100, 100, 100}, 20.0);
+    ASSERT_FALSE(g);
+    EXPECT_NE(g.error().describe().find("zero-cell.asc"), std::string::npos);
+    EXPECT_NE(g.error().message.find("degenerate"), std::string::npos) << g.error().message;
+}
