@@ -33,6 +33,7 @@ add_library(loamap_runtime
     src/render/Culling.cpp
     src/render/FrameUniforms.cpp
     src/render/IdPass.cpp
+    src/render/MapPrograms.cpp
     src/render/MapRenderer.cpp
     src/render/NonLinearView.cpp
     src/render/OptionsCheck.cpp

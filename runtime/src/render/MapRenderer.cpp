@@ -10,6 +10,7 @@
 #include "render/Culling.h"
 #include "render/FrameUniforms.h"
 #include "render/IdPass.h"
+#include "render/MapPrograms.h"
 #include "render/OptionsCheck.h"
 #include "render/ViewAnimation.h"
 #include "scene/FeatureTable.h"
@@ -18,10 +19,6 @@
 #include "terrain/TerrainPass.h"
 
 #include <loamap/MapRenderer.h>
-#include <loamap/shaders/map.h>
-#include <loamap/shaders/map_ids.h>
-#include <loamap/shaders/terrain.h>
-#include <loamap/shaders/terrain_ids.h>
 
 #include <chrono>
 #include <thread>
@@ -36,8 +33,7 @@ struct MapRenderer::Impl {
     std::shared_ptr<const pack::PackReader> pack;
     MapOptions options;
     Camera camera;
-    gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate}, terrain{gl::NoCreate},
-        terrainIds{gl::NoCreate};
+    MapPrograms programs;
     gl::UniformBlocks blocks;
     std::unique_ptr<TileCache> cache;
     std::unique_ptr<FeatureTable> features;
@@ -121,9 +117,10 @@ struct MapRenderer::Impl {
     FrameStats renderColour(int width, int height) {
         Frame f = prepare(width, height, true);
         gl::beginOpaqueFrame(width, height, options.style.clearColor);
-        terrainPass.draw(terrain, f.terrain, pack->manifest().terrain, options.terrain,
+        terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                          options.style, f.stats);
-        drawCity(city, std::move(f.city), pack->manifest(), options.loa, cityInputs(), f.stats);
+        drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa, cityInputs(),
+                 f.stats);
         LOAMAP_GL_CHECK("MapRenderer::render");
         return f.stats;
     }
@@ -133,9 +130,9 @@ struct MapRenderer::Impl {
         for (int i = 0; i < 2000; ++i) {
             Frame f = prepare(width, height, false);
             const GLuint previous = idPass.begin(width, height);
-            terrainPass.draw(terrainIds, f.terrain, pack->manifest().terrain, options.terrain,
-                             options.style, f.stats);
-            drawCityIds(cityIds, f.city, cityInputs(), f.stats);
+            terrainPass.draw(programs.terrainIds, f.terrain, pack->manifest().terrain,
+                             options.terrain, options.style, f.stats);
+            drawCityIds(programs.cityIds, f.city, cityInputs(), f.stats);
             idPass.end(previous);
             if (f.stats.complete) break;
             std::this_thread::sleep_for(std::chrono::milliseconds(1)); // workers decode
@@ -155,24 +152,9 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
         return tl::unexpected(ok.error());
     auto impl = std::make_unique<Impl>();
     impl->pack = std::move(pack);
-    const struct {
-        std::string_view name, vertex, fragment;
-        gl::Program *out;
-    } programs[] = {
-        {shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment, &impl->city},
-        {shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment,
-         &impl->cityIds},
-        {shaders::terrain::kName, shaders::terrain::kVertex, shaders::terrain::kFragment,
-         &impl->terrain},
-        {shaders::terrain_ids::kName, shaders::terrain_ids::kVertex,
-         shaders::terrain_ids::kFragment, &impl->terrainIds},
-    };
-    for (const auto &pr : programs) {
-        Result<gl::Program> built = gl::Program::build(pr.name, pr.vertex, pr.fragment);
-        if (!built) return tl::unexpected(built.error());
-        if (auto ok = gl::UniformBlocks::attach(*built); !ok) return tl::unexpected(ok.error());
-        pr.out->swap(*built);
-    }
+    auto programs = MapPrograms::build();
+    if (!programs) return tl::unexpected(programs.error());
+    impl->programs = std::move(*programs);
     const pack::Manifest &m = impl->pack->manifest();
     impl->features = std::make_unique<FeatureTable>(m);
     impl->features->upload(m);

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#include "MapPrograms.h"
+
+#include "gl/Draw.h"
+
+#include <loamap/shaders/map.h>
+#include <loamap/shaders/map_ids.h>
+#include <loamap/shaders/terrain.h>
+#include <loamap/shaders/terrain_ids.h>
+
+namespace loamap {
+
+Result<MapPrograms> MapPrograms::build() {
+    MapPrograms out;
+    const struct {
+        std::string_view name, vertex, fragment;
+        gl::Program *program;
+    } table[] = {
+        {shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment, &out.city},
+        {shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment,
+         &out.cityIds},
+        {shaders::terrain::kName, shaders::terrain::kVertex, shaders::terrain::kFragment,
+         &out.terrain},
+        {shaders::terrain_ids::kName, shaders::terrain_ids::kVertex,
+         shaders::terrain_ids::kFragment, &out.terrainIds},
+    };
+    for (const auto &row : table) {
+        Result<gl::Program> built = gl::Program::build(row.name, row.vertex, row.fragment);
+        if (!built) return tl::unexpected(built.error());
+        if (auto ok = gl::UniformBlocks::attach(*built); !ok) return tl::unexpected(ok.error());
+        row.program->swap(*built);
+    }
+    return out;
+}
+
+} // namespace loamap

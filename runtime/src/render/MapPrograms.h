@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+// The four programs the map draws with (city and terrain, colour and id), built from the
+// embedded shaders and attached to the shared uniform blocks.
+#pragma once
+
+#include "gl/Objects.h"
+
+#include <loamap/Result.h>
+
+namespace loamap {
+
+struct MapPrograms {
+    gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate};
+    gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
+
+    /** Compiles and links all four; a Shader error names the program and carries the log. */
+    static Result<MapPrograms> build();
+};
+
+} // namespace loamap
