@@ -151,7 +151,9 @@ TEST_F(TerrainGLTest, LensAndDistanceGamma) {
     lens.terrain.lensCentreEnu = glm::dvec2(-2500.0, 0.0);
     lens.terrain.lensRadiusM = 1200.0;
     const auto a = render(smooth), b = render(lens);
-    auto changed = [&](double x, double y) {
+    // Summed RGB difference of two renders in the 7x7 pixels around ground point (x, y).
+    auto changed = [&](const std::vector<std::uint8_t> &x0, const std::vector<std::uint8_t> &x1,
+                       double x, double y) {
         const glm::dvec3 p = top.projectToPixel(glm::dvec3(x, y, 0.0), W, H);
         int d = 0;
         for (int dy = -3; dy <= 3; ++dy)
@@ -159,12 +161,12 @@ TEST_F(TerrainGLTest, LensAndDistanceGamma) {
                 const std::size_t i =
                     (std::size_t(int(p.y) + dy) * W + std::size_t(int(p.x) + dx)) * 4;
                 for (int k = 0; k < 3; ++k)
-                    d += std::abs(int(a[i + k]) - int(b[i + k]));
+                    d += std::abs(int(x0[i + k]) - int(x1[i + k]));
             }
         return d;
     };
-    EXPECT_EQ(changed(3000.0, 2000.0), 0) << "outside the lens stays smooth";
-    EXPECT_GT(changed(-2500.0, 0.0), 0) << "inside the lens is stepped";
+    EXPECT_EQ(changed(a, b, 3000.0, 2000.0), 0) << "outside the lens stays smooth";
+    EXPECT_GT(changed(a, b, -2500.0, 0.0), 0) << "inside the lens is stepped";
 
     // Distance mode: smooth nearer than gammaNearM, stepped beyond gammaFarM. From the top view
     // the centre is at most 7000 m - min height away and the corner region at least
@@ -176,18 +178,6 @@ TEST_F(TerrainGLTest, LensAndDistanceGamma) {
     byDistance.terrain.gammaFarM = std::hypot(std::hypot(3700.0, 2700.0), 7000.0 - t.maxM);
     ASSERT_GT(byDistance.terrain.gammaFarM, byDistance.terrain.gammaNearM + 100.0);
     const auto c = render(byDistance);
-    auto changedFromSmooth = [&](double x, double y) {
-        const glm::dvec3 p = top.projectToPixel(glm::dvec3(x, y, 0.0), W, H);
-        int d = 0;
-        for (int dy = -3; dy <= 3; ++dy)
-            for (int dx = -3; dx <= 3; ++dx) {
-                const std::size_t i =
-                    (std::size_t(int(p.y) + dy) * W + std::size_t(int(p.x) + dx)) * 4;
-                for (int k = 0; k < 3; ++k)
-                    d += std::abs(int(a[i + k]) - int(c[i + k]));
-            }
-        return d;
-    };
-    EXPECT_EQ(changedFromSmooth(0.0, 0.0), 0) << "near the camera stays smooth";
-    EXPECT_GT(changedFromSmooth(3700.0, 2700.0), 0) << "far from the camera is stepped";
+    EXPECT_EQ(changed(a, c, 0.0, 0.0), 0) << "near the camera stays smooth";
+    EXPECT_GT(changed(a, c, 3700.0, 2700.0), 0) << "far from the camera is stepped";
 }
