@@ -279,6 +279,9 @@ TEST_F(MapRenderGLTest, DecodeThreadsChangeRestartsTheDecoders) {
     tools::Headless *h = target(W, H);
     MapOptions o;
     o.streaming.decodeThreads = 3;
+    // Landmark displacement moves a little every frame, and how many frames renderComplete
+    // needs depends on decode timing: without landmarks the picture depends on the tiles only.
+    o.landmarks.enabled = false;
     auto map = MapRenderer::create(test::monaco(), o);
     ASSERT_TRUE(map);
     (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 900.0, 50.0, 20.0));
