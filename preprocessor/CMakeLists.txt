@@ -19,6 +19,7 @@ add_library(loamap_preprocessor STATIC
     src/codec/DracoEncoder.cpp
     src/codec/GlbWriter.cpp
     src/codec/MeshEncoders.cpp
+    src/codec/PrismEncoder.cpp
     src/generalize.cpp
     src/geometry.cpp
     src/io/LocalFrame.cpp

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: MIT
-# loamap_format: the pack format and Result, std only (no GL, no Draco). Shared by the
+# loamap_format: the pack format and Result, std + zlib only (no GL, no Draco). Shared by the
 # runtime and the preprocessor so the format is defined once (Filament's filabridge).
 add_library(loamap_format
     src/pack/Crc32.cpp
+    src/pack/Deflate.cpp
     src/pack/FileIo.cpp
     src/pack/PackReader.cpp
     src/pack/PackWriter.cpp
@@ -10,7 +11,7 @@ add_library(loamap_format
 )
 add_library(loamap::format ALIAS loamap_format)
 target_include_directories(loamap_format PUBLIC include)
-target_link_libraries(loamap_format PUBLIC tl::expected)
+target_link_libraries(loamap_format PUBLIC tl::expected PRIVATE ZLIB::ZLIB)
 loamap_apply_policy(loamap_format)
 
 # loamap_runtime: what apps embed. GLES3, GLM, Draco (decoder) and nlohmann-json (header only,
@@ -20,6 +21,7 @@ add_library(loamap_runtime
     src/codec/DracoDecoder.cpp
     src/codec/GlbContainer.cpp
     src/codec/MeshCodecs.cpp
+    src/codec/PrismDecoder.cpp
     src/gl/Draw.cpp
     src/gl/Feedback.cpp
     src/gl/GlCheck.cpp

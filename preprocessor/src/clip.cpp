@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "clip.h"
 
+#include <algorithm>
 #include <cmath>
 #include <polyclipping/clipper.hpp>
 
@@ -74,7 +75,7 @@ std::vector<Polygon> boolean(cl::ClipType type, const cl::Paths &a, const cl::Pa
 } // namespace
 
 std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>> &lines,
-                                 const std::vector<double> &halfWidthsM) {
+                                 const std::vector<double> &halfWidthsM, double arcToleranceM) {
     // Group by width: one ClipperOffset per width, then one union of everything.
     std::map<long long, cl::Paths> byWidth;
     for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -83,7 +84,7 @@ std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>> &lin
     }
     cl::Paths all;
     for (auto &[w, paths] : byWidth) {
-        cl::ClipperOffset o(2.0, kArcTolerance);
+        cl::ClipperOffset o(2.0, std::max(kArcTolerance, arcToleranceM * kScale));
         o.AddPaths(paths, cl::jtRound, cl::etOpenRound);
         cl::Paths solution;
         o.Execute(solution, double(w));
@@ -110,6 +111,21 @@ std::vector<Polygon> intersection(const std::vector<Polygon> &a, const std::vect
 
 std::vector<Polygon> unite(const std::vector<Polygon> &a) {
     return boolean(cl::ctUnion, toPaths(a), {});
+}
+
+std::vector<Polygon> simplify(const std::vector<Polygon> &polygons, double toleranceM) {
+    cl::Paths paths;
+    const double minArea = toleranceM * toleranceM;
+    for (const Polygon &p : polygons) {
+        auto add = [&](const Ring &r) {
+            Ring s = simplifyRing(r, toleranceM);
+            if (s.size() >= 3 && std::abs(signedArea(s)) >= minArea) paths.push_back(toPath(s));
+        };
+        add(p.outer);
+        for (const Ring &h : p.holes)
+            add(h);
+    }
+    return boolean(cl::ctUnion, paths, {});
 }
 
 std::vector<Polygon> opening(const std::vector<Polygon> &a, double r) {

@@ -13,7 +13,11 @@ namespace loamap::prep::clip {
 
 /** Union of `lines` each buffered by its own half-width (round caps and joins). */
 std::vector<Polygon> bufferLines(const std::vector<std::vector<glm::dvec2>> &lines,
-                                 const std::vector<double> &halfWidthsM);
+                                 const std::vector<double> &halfWidthsM,
+                                 double arcToleranceM = 0.05);
+/** Each ring simplified (Douglas–Peucker, `toleranceM`), rings smaller than the tolerance
+ *  dropped, then a union that removes the self-intersections simplification may cause. */
+std::vector<Polygon> simplify(const std::vector<Polygon> &polygons, double toleranceM);
 /** Union of `polygons` offset by `deltaM` (negative shrinks); round or mitred corners. */
 std::vector<Polygon> offset(const std::vector<Polygon> &polygons, double deltaM, bool round = true);
 /** a minus b. */

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "model.h"
 
+#include <algorithm>
+
 #include <limits>
 
 namespace loamap::prep {
@@ -59,6 +61,66 @@ std::array<double, 4> bounds(const Polygon &p) {
         b[2] = std::max(b[2], v.x), b[3] = std::max(b[3], v.y);
     }
     return b;
+}
+
+namespace {
+
+double segmentDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+    const glm::dvec2 ab = b - a;
+    const double len2 = glm::dot(ab, ab);
+    const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (a + t * ab));
+}
+
+// Marks the vertices of [first, last] that Douglas–Peucker keeps (iterative: long lines).
+void douglasPeucker(const std::vector<glm::dvec2> &pts, std::size_t first, std::size_t last,
+                    double tol, std::vector<bool> &keep) {
+    std::vector<std::pair<std::size_t, std::size_t>> stack{{first, last}};
+    while (!stack.empty()) {
+        const auto [a, b] = stack.back();
+        stack.pop_back();
+        double worst = -1.0;
+        std::size_t at = a;
+        for (std::size_t i = a + 1; i < b; ++i)
+            if (const double d = segmentDistance(pts[i], pts[a], pts[b]); d > worst)
+                worst = d, at = i;
+        if (worst > tol) {
+            keep[at] = true;
+            stack.push_back({a, at});
+            stack.push_back({at, b});
+        }
+    }
+}
+
+} // namespace
+
+std::vector<glm::dvec2> simplifyLine(const std::vector<glm::dvec2> &line, double tol) {
+    if (line.size() <= 2 || tol <= 0.0) return line;
+    std::vector<bool> keep(line.size(), false);
+    keep.front() = keep.back() = true;
+    douglasPeucker(line, 0, line.size() - 1, tol, keep);
+    std::vector<glm::dvec2> out;
+    for (std::size_t i = 0; i < line.size(); ++i)
+        if (keep[i]) out.push_back(line[i]);
+    return out;
+}
+
+Ring simplifyRing(const Ring &ring, double tol) {
+    if (ring.size() <= 3 || tol <= 0.0) return ring;
+    // Split at vertex 0 and the vertex farthest from it: two open lines.
+    std::size_t far = 0;
+    for (std::size_t i = 1; i < ring.size(); ++i)
+        if (glm::distance(ring[i], ring[0]) > glm::distance(ring[far], ring[0])) far = i;
+    std::vector<glm::dvec2> closed(ring.begin(), ring.end());
+    closed.push_back(ring[0]);
+    std::vector<bool> keep(closed.size(), false);
+    keep[0] = keep[far] = keep.back() = true;
+    douglasPeucker(closed, 0, far, tol, keep);
+    douglasPeucker(closed, far, closed.size() - 1, tol, keep);
+    Ring out;
+    for (std::size_t i = 0; i + 1 < closed.size(); ++i)
+        if (keep[i]) out.push_back(closed[i]);
+    return out;
 }
 
 } // namespace loamap::prep

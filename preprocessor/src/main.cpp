@@ -31,6 +31,10 @@ constexpr const char *kUsage =
     "  --legible-px PX              d_start: projected height on a 1080 px, 45 deg view (48)\n"
     "  --max-tile-triangles N       quadtree split threshold (60000)\n"
     "  --quantization BITS          Draco position bits (14)\n"
+    "  --codec draco                mesh codec of terrain tiles (and of city tiles with\n"
+    "                               --city-geometry mesh)\n"
+    "  --city-geometry prisms|mesh  city tiles as 2.5D prisms extruded on load (default) or as\n"
+    "                               meshes in the mesh codec\n"
     "  --half-widths W0,...,W8      buffer half-widths (m) per road weight 0..5, rail,\n"
     "                               waterway, coastline (2,4,5,6,8,12,4,5,1)\n"
     "  --threads N                  worker threads (default: the hardware's; the pack is\n"
@@ -65,7 +69,8 @@ Result<int> run(int argc, char **argv) {
                                    {"output", "bbox", "k", "opening-radius", "built-up-threshold",
                                     "closing-radius", "default-height", "landmarks-file",
                                     "legible-px", "max-tile-triangles", "quantization", "report",
-                                    "half-widths", "dem", "terrain-spacing", "threads"},
+                                    "half-widths", "dem", "terrain-spacing", "threads", "codec",
+                                    "city-geometry"},
                                    {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
@@ -107,6 +112,12 @@ Result<int> run(int argc, char **argv) {
     s.threads = *threads;
     s.maxTileTriangles = std::uint32_t(*tris);
     s.quantizationBits = *bits;
+    if (auto c = args->get("codec")) s.codec = *c;
+    if (auto g = args->get("city-geometry")) {
+        if (*g != "prisms" && *g != "mesh")
+            return fail(ErrorCode::InvalidArgument, "--city-geometry must be prisms or mesh");
+        s.prisms = *g == "prisms";
+    }
     if (args->has("bbox")) {
         auto b = args->numbers("bbox", 4);
         if (!b) return tl::unexpected(b.error());
@@ -179,6 +190,11 @@ Result<int> run(int argc, char **argv) {
     }
     for (std::size_t l = 0; l < r.landmarksPerLevel.size(); ++l)
         std::fprintf(stderr, "  landmarks at level >= %zu: %u\n", l, r.landmarksPerLevel[l]);
+    for (std::size_t k = 0; k < r.perLoa.size(); ++k)
+        std::fprintf(stderr, "  LOA%zu view: %llu items, %llu triangles, %.1f KiB (%.1f KiB stored here)\n",
+                     k, (unsigned long long)r.perLoa[k].items,
+                     (unsigned long long)r.perLoa[k].triangles, double(r.perLoa[k].bytes) / 1024.0,
+                     double(r.perLoa[k].storedBytes) / 1024.0);
     std::fprintf(stderr, "  %u tiles, %.2f MiB\n", r.tiles, double(r.bytes) / (1 << 20));
     if (r.terrainTiles)
         std::fprintf(stderr, "  terrain: %u tiles, %zu void samples filled\n", r.terrainTiles,

@@ -32,6 +32,10 @@ double area(const Polygon &polygon);
 /** Area-weighted centroid of the outer ring minus holes. */
 glm::dvec2 centroid(const Polygon &polygon);
 std::array<double, 4> bounds(const Polygon &polygon);
+/** Douglas–Peucker: the vertices of `line` that keep it within `toleranceM`; ends kept. */
+std::vector<glm::dvec2> simplifyLine(const std::vector<glm::dvec2> &line, double toleranceM);
+/** The same for a closed ring (split at its two mutually farthest-apart vertices). */
+Ring simplifyRing(const Ring &ring, double toleranceM);
 
 struct Building {
     std::int64_t osmId = 0; ///< way id, or -relation id
@@ -55,6 +59,7 @@ struct Road {
     std::vector<glm::dvec2> line;
     int weight = 0;
     std::uint8_t styleClass = 0; ///< 0..5 highway weight, 6 rail, 7 waterway, 8 coastline
+    std::string name;
 };
 
 enum class AreaClass : std::uint8_t { Water = 0, Green = 1, Wood = 2 };
@@ -63,6 +68,7 @@ struct Area {
     std::int64_t osmId = 0;
     Polygon polygon;
     AreaClass cls = AreaClass::Green;
+    std::string name;
 };
 
 struct ReadStats {
@@ -111,7 +117,10 @@ struct Settings {
     std::string demPath; ///< --dem: terrain from this DEM (empty: none)
     double terrainSpacingM = 30.0;
     int quantizationBits = 14;
-    std::string codec = "draco"; ///< tile mesh codec (codec/MeshEncoders.cpp)
+    std::string codec = "draco"; ///< mesh codec of terrain (and of city tiles without prisms)
+    bool prisms = true;          ///< city tiles as LOAMAP_prisms (false: meshes, --city-geometry)
+    double prismQuantumM = 0.05; ///< LOAMAP_prisms plan quantum
+    double prismQuantumZM = 0.01; ///< LOAMAP_prisms height quantum
     int threads = 0;             ///< worker threads (--threads); 0: the hardware's
 };
 

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace loamap::prep {
@@ -32,17 +33,6 @@ class Timer {
     std::string mName;
     std::chrono::steady_clock::time_point mStart = std::chrono::steady_clock::now();
 };
-
-// Validity ranges per LOA (camera-to-object distance, metres): LOA k starts at
-// 600·2.2^(k-1) (LOA0 at 0, so a street-level or 500 m orbit view shows the buildings), and
-// hands over to the next LOA in the last quarter of its span.
-std::array<float, 4> rangeFor(std::size_t k, std::size_t count) {
-    auto edge = [](std::size_t i) { return i == 0 ? 0.0f : 600.0f * std::pow(2.2f, float(i - 1)); };
-    const float start = edge(k), end = k + 1 == count ? 1e7f : edge(k + 1);
-    const float blend = 0.25f * (end - start);
-    const float dStart = k == 0 ? 0.0f : start - 0.25f * (start - edge(k - 1));
-    return {dStart, start, k + 1 == count ? end : end - blend, end};
-}
 
 } // namespace
 
@@ -72,19 +62,38 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     TileSet tiles;
     {
         Timer t(rep.stages, progress, "tiles (Draco + glTF)");
-        for (std::uint32_t loa = 0; loa < scene.items.size(); ++loa) {
+        // Each item once, in the tiles of its LOA span; spans in (first, last) order, so each
+        // LOA's record lists the tiles that start at it.
+        std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<const ItemMesh *>> spans;
+        for (const ItemMesh &m : scene.items)
+            spans[{m.firstLoa, m.lastLoa}].push_back(&m);
+        for (std::uint32_t loa = 0; loa < scene.loaCount; ++loa) {
             pack::LoaInfo info;
             info.index = loa;
             info.itemCount = scene.loaItemCounts[loa];
-            info.rangeM = rangeFor(loa, scene.items.size());
+            info.rangeM = loaRange(loa, scene.loaCount);
             info.firstTile = static_cast<std::uint32_t>(tiles.entries.size());
-            if (auto r = tileLoa(scene.items[loa], loa, data.boundsM, s, tiles); !r)
-                return tl::unexpected(r.error());
+            for (const auto &[span, items] : spans) {
+                if (span.first != loa) continue;
+                if (auto r = tileSpan(items, span.first, span.second, data.boundsM, s, tiles); !r)
+                    return tl::unexpected(r.error());
+            }
             info.tileCount = static_cast<std::uint32_t>(tiles.entries.size()) - info.firstTile;
             if (progress)
-                progress("tiles (Draco + glTF)", double(loa + 1) / double(scene.items.size()));
+                progress("tiles (Draco + glTF)", double(loa + 1) / double(scene.loaCount));
             out.manifest.loas.push_back(info);
         }
+        // What a view at each LOA draws and downloads.
+        rep.perLoa.assign(scene.loaCount, {});
+        for (const ItemMesh &m : scene.items)
+            for (std::uint32_t k = m.firstLoa; k <= m.lastLoa && k < scene.loaCount; ++k)
+                rep.perLoa[k].items++;
+        for (std::size_t i = 0; i < tiles.entries.size(); ++i)
+            for (std::uint32_t k = tiles.entries[i].loa; k <= tiles.entries[i].lastLoa; ++k) {
+                rep.perLoa[k].triangles += tiles.entries[i].triangleCount;
+                rep.perLoa[k].bytes += tiles.blobs[i].size();
+                if (k == tiles.entries[i].loa) rep.perLoa[k].storedBytes += tiles.blobs[i].size();
+            }
     }
     if (terrain) {
         Timer t(rep.stages, progress, "terrain tiles");
@@ -247,6 +256,12 @@ std::string PackReport::toJson() const {
       << ",\n  \"volume_error_before\": " << jsonArray(volumeErrorBefore)
       << ",\n  \"volume_error_after\": " << jsonArray(volumeErrorAfter)
       << ",\n  \"landmarks_per_level\": " << jsonArray(landmarksPerLevel)
+      << ",\n  \"per_loa\": [";
+    for (std::size_t k = 0; k < perLoa.size(); ++k)
+        o << (k ? ", " : "") << "{\"items\": " << perLoa[k].items
+          << ", \"triangles\": " << perLoa[k].triangles << ", \"bytes\": " << perLoa[k].bytes
+          << ", \"stored_bytes\": " << perLoa[k].storedBytes << "}";
+    o << "]"
       << ",\n  \"tiles\": " << tiles << ",\n  \"tile_bytes\": " << bytes
       << ",\n  \"terrain_tiles\": " << terrainTiles
       << ",\n  \"terrain_voids_filled\": " << terrainVoidsFilled

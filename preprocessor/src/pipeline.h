@@ -23,6 +23,12 @@ struct PackReport {
     std::vector<double> buildingsPerCell;   ///< mean, per cell LOA
     std::vector<double> volumeErrorBefore, volumeErrorAfter;
     std::vector<std::uint32_t> landmarksPerLevel;
+    /** What a view at each LOA draws: items, triangles, tile bytes (shared tiles counted in
+     *  every LOA of their span), and the bytes of the tiles that start at it. */
+    struct LoaCost {
+        std::uint64_t items = 0, triangles = 0, bytes = 0, storedBytes = 0;
+    };
+    std::vector<LoaCost> perLoa;
     std::vector<StageTime> stages;
     std::uint32_t tiles = 0;
     std::uint64_t bytes = 0;

@@ -4,6 +4,8 @@
 #include "cgal/Cgal.h"
 #include "clip.h"
 
+#include <loamap/pack/Prisms.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -51,60 +53,62 @@ void walls(ItemMesh &m, const Ring &ring, float z0, float z1) {
 
 } // namespace
 
-void flat(ItemMesh &m, const Polygon &polygon, float z) {
-    const auto tris = cgal::triangulate(polygon, "feature " + std::to_string(m.featureId));
+namespace {
+
+std::vector<std::array<glm::dvec2, 3>> capOf(ItemMesh &m, const Polygon &polygon) {
+    auto tris = cgal::triangulate(polygon, "feature " + std::to_string(m.featureId));
     if (!tris) {
         if (m.failedPolygons++ == 0) m.failure = tris.error().message;
-        return;
+        return {};
     }
-    for (const auto &t : *tris)
-        addTriangle(m, glm::vec3(float(t[0].x), float(t[0].y), z),
-                    glm::vec3(float(t[1].x), float(t[1].y), z),
-                    glm::vec3(float(t[2].x), float(t[2].y), z), glm::vec3(0, 0, 1));
+    return std::move(*tris);
+}
+
+void addCap(ItemMesh &m, const std::vector<std::array<glm::dvec2, 3>> &cap, float z, bool up) {
+    for (const auto &t : cap) {
+        const glm::vec3 a(float(t[0].x), float(t[0].y), z), b(float(t[1].x), float(t[1].y), z),
+            c(float(t[2].x), float(t[2].y), z);
+        if (up)
+            addTriangle(m, a, b, c, glm::vec3(0, 0, 1));
+        else
+            addTriangle(m, a, c, b, glm::vec3(0, 0, -1));
+    }
+}
+
+} // namespace
+
+void flat(ItemMesh &m, const Polygon &polygon, float z) {
+    PrismPart part{polygon, z, z, pack::kPrismCap, capOf(m, polygon)};
+    addCap(m, part.cap, z, true);
+    m.prisms.push_back(std::move(part));
 }
 
 void extrude(ItemMesh &m, const Polygon &polygon, float baseM, float topM, bool withBottom) {
-    flat(m, polygon, topM);
-    if (withBottom) {
-        const auto tris = cgal::triangulate(polygon, "feature " + std::to_string(m.featureId));
-        if (!tris) {
-            if (m.failedPolygons++ == 0) m.failure = tris.error().message;
-        }
-        for (const auto &t : tris ? *tris : std::vector<std::array<glm::dvec2, 3>>{})
-            addTriangle(m, glm::vec3(float(t[0].x), float(t[0].y), baseM),
-                        glm::vec3(float(t[2].x), float(t[2].y), baseM),
-                        glm::vec3(float(t[1].x), float(t[1].y), baseM), glm::vec3(0, 0, -1));
-    }
+    PrismPart part{polygon, baseM, topM,
+                   std::uint8_t(pack::kPrismCap | pack::kPrismWalls |
+                                (withBottom ? pack::kPrismBottom : 0)),
+                   capOf(m, polygon)};
+    addCap(m, part.cap, topM, true);
+    if (withBottom) addCap(m, part.cap, baseM, false);
     walls(m, polygon.outer, baseM, topM);
     for (const Ring &h : polygon.holes)
         walls(m, h, baseM, topM);
+    m.prisms.push_back(std::move(part));
 }
 
 namespace {
 
-// Deterministic hash noise in [0, 1) for the fuzzy woods (seeded by position, so output does
-// not depend on run or thread order).
-float noise(glm::vec2 p, std::uint32_t seed) {
-    std::uint32_t h = seed ^ (std::uint32_t(std::lround(p.x * 10.0f)) * 0x9E3779B1u) ^
-                      (std::uint32_t(std::lround(p.y * 10.0f)) * 0x85EBCA77u);
-    h ^= h >> 15, h *= 0x2C1B3C6Du, h ^= h >> 12, h *= 0x297A2D39u, h ^= h >> 15;
-    return float(h & 0xFFFFFF) / float(0x1000000);
-}
-
-// Woods: extruded to ~10 m with a roof whose vertices are jittered (2 m) by position.
+// Woods: extruded to 10 m with a roof whose vertices are raised to 8..12 m by a hash of their
+// position (pack::prismNoise, the function the runtime's decoder uses too).
 void fuzzyWood(ItemMesh &m, const Polygon &p) {
-    ItemMesh tmp;
-    extrude(tmp, p, 0.0f, 10.0f);
-    for (std::size_t i = 0; i < tmp.positions.size(); ++i) {
-        glm::vec3 &v = tmp.positions[i];
-        if (v.z > 5.0f) v.z = 8.0f + 4.0f * noise(glm::vec2(v.x, v.y), 0x5EEDu);
+    const std::size_t first = m.positions.size();
+    extrude(m, p, 0.0f, 10.0f);
+    m.prisms.back().flags |= pack::kPrismFuzzy;
+    for (std::size_t i = first; i < m.positions.size(); ++i) {
+        glm::vec3 &v = m.positions[i];
+        if (v.z > 5.0f) v.z = 10.0f * (0.8f + 0.4f * pack::prismNoise(v.x, v.y));
     }
-    // Roof normals were up; jitter makes them approximate, which reads as foliage.
-    const auto base = static_cast<std::uint32_t>(m.positions.size());
-    m.positions.insert(m.positions.end(), tmp.positions.begin(), tmp.positions.end());
-    m.normals.insert(m.normals.end(), tmp.normals.begin(), tmp.normals.end());
-    for (auto i : tmp.indices)
-        m.indices.push_back(base + i);
+    // Roof normals stay up; the jitter makes them approximate, which reads as foliage.
 }
 
 pack::Feature makeFeature(std::uint32_t id, pack::FeatureKind kind, std::size_t loa,
@@ -121,6 +125,7 @@ pack::Feature makeFeature(std::uint32_t id, pack::FeatureKind kind, std::size_t 
 }
 
 void unionBounds(pack::Feature &f, const std::vector<Polygon> &shapes) {
+    if (shapes.empty()) return;
     const float inf = std::numeric_limits<float>::infinity();
     std::array<float, 4> u{inf, inf, -inf, -inf};
     for (const Polygon &p : shapes) {
@@ -133,15 +138,101 @@ void unionBounds(pack::Feature &f, const std::vector<Polygon> &shapes) {
 
 } // namespace
 
+std::array<float, 4> loaRange(std::size_t k, std::size_t count) {
+    // LOA k starts at 600·2.2^(k-1) (LOA0 at 0, so a street-level or 500 m orbit view shows the
+    // buildings) and hands over to the next LOA in the last quarter of its span.
+    auto edge = [](std::size_t i) { return i == 0 ? 0.0f : 600.0f * std::pow(2.2f, float(i - 1)); };
+    const float start = edge(k), end = k + 1 == count ? 1e7f : edge(k + 1);
+    const float blend = 0.25f * (end - start);
+    const float dStart = k == 0 ? 0.0f : start - 0.25f * (start - edge(k - 1));
+    return {dStart, start, k + 1 == count ? end : end - blend, end};
+}
+
+double pixelSizeM(double d, const Settings &s) {
+    return 2.0 * d * std::tan(0.5 * s.fovYDeg * 3.14159265358979323846 / 180.0) / s.viewHeightPx;
+}
+
+namespace {
+
+// An LOA's geometry tolerance: one pixel at its d_start, never finer than Clipper's 5 cm arcs.
+double toleranceOf(std::size_t k, std::size_t count, const Settings &s) {
+    return std::max(0.05, pixelSizeM(loaRange(k, count)[0], s));
+}
+
+// A coarser LOA gets its own stored version of a road or area only when its simplification
+// keeps fewer than this share of the current version's vertices; otherwise it shares it.
+constexpr double kNewVersionShare = 0.7;
+// Areas smaller than this many pixels (a square of 4 x 4) at an LOA's d_start leave it.
+constexpr double kMinAreaPx2 = 16.0;
+// Woods are fuzzy volumes while their 10 m stand is at least this tall on screen at the LOA's
+// d_start; flat beyond.
+constexpr double kFuzzyMinPx = 8.0;
+constexpr float kWoodHeightM = 10.0f;
+
+std::size_t vertexCount(const std::vector<Polygon> &ps) {
+    std::size_t n = 0;
+    for (const Polygon &p : ps) {
+        n += p.outer.size();
+        for (const Ring &h : p.holes)
+            n += h.size();
+    }
+    return n;
+}
+
+bool inside(const std::array<double, 4> &b, const std::array<double, 4> &box) {
+    return b[0] >= box[0] && b[1] >= box[1] && b[2] <= box[2] && b[3] <= box[3];
+}
+
+// `shapes` clipped to the pack's extent (cheap when they lie inside).
+std::vector<Polygon> clipToExtent(std::vector<Polygon> shapes, const std::array<double, 4> &box) {
+    bool all = true;
+    for (const Polygon &p : shapes)
+        all = all && inside(bounds(p), box);
+    if (all) return shapes;
+    const Polygon rect{{{box[0], box[1]}, {box[2], box[1]}, {box[2], box[3]}, {box[0], box[3]}},
+                       {}};
+    return clip::intersection(shapes, {rect});
+}
+
+struct Version {
+    std::size_t first = 0, last = 0;
+    std::vector<Polygon> shape;
+    bool fuzzy = false;
+};
+
+// Appends the version of LOA k, or extends the previous one when k is not much simpler.
+void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<Polygon> shape,
+                bool fuzzy = false) {
+    if (!versions.empty() && versions.back().last + 1 == k && versions.back().fuzzy == fuzzy &&
+        double(vertexCount(shape)) > kNewVersionShare * double(vertexCount(versions.back().shape))) {
+        versions.back().last = k;
+        return;
+    }
+    versions.push_back({k, k, std::move(shape), fuzzy});
+}
+
+ItemMesh itemFor(std::uint32_t id, std::size_t first, std::size_t last) {
+    ItemMesh m;
+    m.featureId = id;
+    m.firstLoa = static_cast<std::uint8_t>(first);
+    m.lastLoa = static_cast<std::uint8_t>(last);
+    return m;
+}
+
+} // namespace
+
 Scene buildScene(const SourceData &data, const Generalization &g, const Settings &s) {
     Scene sc;
     const std::size_t loaCount = g.cellLoas.size() + 1;
-    sc.items.resize(loaCount);
+    sc.loaCount = loaCount;
     sc.loaItemCounts.assign(loaCount, 0);
     std::uint32_t nextId = 1;
+    auto emit = [&](ItemMesh &&m) {
+        finishBounds(m);
+        if (!m.indices.empty() || !m.prisms.empty()) sc.items.push_back(std::move(m));
+    };
 
-    // Landmarks first: one feature each, drawn on LOA0 and on every LOA its level reaches.
-    std::vector<std::uint32_t> landmarkFeature(g.landmarks.size());
+    // Landmarks first: one feature each, stored once for LOA0 and every LOA its level reaches.
     for (std::size_t i = 0; i < g.landmarks.size(); ++i) {
         const LandmarkInfo &l = g.landmarks[i];
         const Building &b = data.buildings[l.building];
@@ -151,7 +242,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         f.lastLoa = static_cast<std::uint8_t>(std::min<std::size_t>(loaCount - 1, l.level + 1));
         f.baseM = float(b.baseM);
         f.heightM = float(b.heightM);
-        landmarkFeature[i] = f.id;
+        f.osmId = b.osmId;
+        f.name = b.name;
         sc.features.push_back(f);
         pack::Landmark lm;
         lm.featureId = f.id;
@@ -165,18 +257,17 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         lm.dStartM = float(l.dStartM);
         lm.dEndM = float(l.dEndM);
         sc.landmarks.push_back(lm);
-        ItemMesh mesh;
-        mesh.featureId = f.id;
+        ItemMesh mesh = itemFor(f.id, 0, f.lastLoa);
         extrude(mesh, b.footprint, float(b.baseM), float(b.heightM), b.baseM > 0.0);
-        finishBounds(mesh);
-        for (std::size_t loa = 0; loa < loaCount; ++loa)
-            if (loa == 0 || l.level + 1 >= loa) sc.items[loa].push_back(mesh);
+        emit(std::move(mesh));
     }
 
-    // LOA1..n blocks, top-down ids so a child can refer to its parent's feature.
+    // LOA1..n blocks, top-down ids so a child can refer to its parent's feature; each block's
+    // outline simplified to its LOA's tolerance.
     std::vector<std::vector<std::uint32_t>> blockFeature(g.cellLoas.size());
     for (std::size_t k = g.cellLoas.size(); k-- > 0;) {
         const LoaLevel &level = g.cellLoas[k];
+        const double tol = toleranceOf(k + 1, loaCount, s);
         blockFeature[k].assign(level.cells.size(), 0);
         for (std::size_t c = 0; c < level.cells.size(); ++c) {
             const Cell &cell = level.cells[c];
@@ -191,111 +282,127 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 f.generalizesTo = blockFeature[k + 1][cell.parent];
             blockFeature[k][c] = f.id;
             sc.features.push_back(f);
-            ItemMesh mesh;
-            mesh.featureId = f.id;
-            for (const Polygon &p : cell.shape)
+            std::vector<Polygon> shape = clip::simplify(cell.shape, tol);
+            if (shape.empty()) shape = cell.shape;
+            ItemMesh mesh = itemFor(f.id, k + 1, k + 1);
+            for (const Polygon &p : shape)
                 extrude(mesh, p, 0.0f, float(cell.mean()));
-            finishBounds(mesh);
-            sc.items[k + 1].push_back(std::move(mesh));
+            emit(std::move(mesh));
             sc.loaItemCounts[k + 1]++;
         }
     }
 
     // LOA0: every (non-landmark) building from its own footprint.
     for (std::size_t i = 0; i < data.buildings.size(); ++i) {
-        if (g.landmarkOf[i] >= 0) {
-            sc.loaItemCounts[0]++;
-            continue;
-        }
+        sc.loaItemCounts[0]++;
+        if (g.landmarkOf[i] >= 0) continue;
         const Building &b = data.buildings[i];
         pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Building, 0, &b.footprint);
         f.baseM = float(b.baseM);
         f.heightM = float(b.heightM);
+        f.osmId = b.osmId;
+        f.name = b.name;
         if (g.buildingCell[i] && !g.cellLoas.empty())
             f.generalizesTo = blockFeature[0][*g.buildingCell[i]];
         sc.features.push_back(f);
-        ItemMesh mesh;
-        mesh.featureId = f.id;
+        ItemMesh mesh = itemFor(f.id, 0, 0);
         extrude(mesh, b.footprint, float(b.baseM), float(b.heightM), b.baseM > 0.0);
-        finishBounds(mesh);
-        sc.items[0].push_back(std::move(mesh));
-        sc.loaItemCounts[0]++;
+        emit(std::move(mesh));
     }
 
-    // Roads: ribbons slightly above the ground; each LOA shows the roads that bound its cells.
+    // Roads: ribbons slightly above the ground, on the LOAs whose cells they bound; centre line
+    // simplified and joins rounded to each LOA's tolerance, a new version only where that
+    // saves vertices.
     for (const Road &r : data.roads) {
         if (r.weight < 1) continue; // footways and service roads: not part of the abstract map
         const double w = s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)];
-        const auto ribbon = clip::bufferLines({r.line}, {w});
-        if (ribbon.empty()) continue;
-        pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Road, 0, nullptr);
-        unionBounds(f, ribbon);
-        f.styleClass = r.styleClass;
+        std::size_t last = 0;
         for (std::size_t loa = 1; loa < loaCount; ++loa)
-            if (r.weight >= g.cellLoas[loa - 1].minWeight)
-                f.lastLoa = static_cast<std::uint8_t>(loa);
-        sc.features.push_back(f);
-        ItemMesh mesh;
-        mesh.featureId = f.id;
+            if (r.weight >= g.cellLoas[loa - 1].minWeight) last = loa;
+        std::vector<Version> versions;
+        for (std::size_t k = 0; k <= last; ++k) {
+            const double tol = toleranceOf(k, loaCount, s);
+            auto fill = clipToExtent(clip::bufferLines({simplifyLine(r.line, tol)}, {w}, tol),
+                                     data.boundsM);
+            if (fill.empty()) break;
+            addVersion(versions, k, std::move(fill));
+        }
         // Higher classes draw a little higher, so junctions show the major road on top. The
         // steps are wide enough for a 24-bit depth buffer at city distances (0.06 m resolution
         // at 1 km with the camera's near plane at distance/1000).
         const float z = 0.35f + 0.06f * float(r.styleClass);
-        for (const Polygon &p : ribbon)
-            flat(mesh, p, z);
-        finishBounds(mesh);
-        // Outline (casing): a ribbon 1 m wider each side, just below the fill, darker: its own
-        // feature (style class 16 + class) so the shader can colour it without vertex data.
-        pack::Feature casing = f;
-        casing.id = nextId++;
-        casing.styleClass = static_cast<std::uint8_t>(pack::kRoadOutlineStyle + r.styleClass);
-        sc.features.push_back(casing);
-        ItemMesh outline;
-        outline.featureId = casing.id;
-        for (const Polygon &p : clip::bufferLines({r.line}, {w + 1.0}))
-            flat(outline, p, z - 0.25f);
-        finishBounds(outline);
-        for (std::size_t loa = 0; loa < loaCount; ++loa) {
-            const int minWeight = loa == 0 ? 1 : g.cellLoas[loa - 1].minWeight;
-            if (r.weight >= minWeight) {
-                sc.items[loa].push_back(mesh);
-                if (!outline.indices.empty()) sc.items[loa].push_back(outline);
-            }
+        for (const Version &v : versions) {
+            pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Road, v.first, nullptr);
+            unionBounds(f, v.shape);
+            f.styleClass = r.styleClass;
+            f.lastLoa = static_cast<std::uint8_t>(v.last);
+            f.osmId = r.osmId;
+            f.name = r.name;
+            sc.features.push_back(f);
+            ItemMesh mesh = itemFor(f.id, v.first, v.last);
+            for (const Polygon &p : v.shape)
+                flat(mesh, p, z);
+            emit(std::move(mesh));
+            // Outline (casing): a ribbon 1 m wider each side, just below the fill, darker: its
+            // own feature (style class 16 + class) so the shader colours it without vertex data.
+            pack::Feature casing = f;
+            casing.id = nextId++;
+            casing.styleClass = static_cast<std::uint8_t>(pack::kRoadOutlineStyle + r.styleClass);
+            sc.features.push_back(casing);
+            const double tol = toleranceOf(v.first, loaCount, s);
+            ItemMesh outline = itemFor(casing.id, v.first, v.last);
+            for (const Polygon &p : clipToExtent(
+                     clip::bufferLines({simplifyLine(r.line, tol)}, {w + 1.0}, tol), data.boundsM))
+                flat(outline, p, z - 0.25f);
+            emit(std::move(outline));
         }
     }
 
-    // Open areas: flat water and green, fuzzy extruded woods; on every LOA.
+    // Open areas: flat water and green, woods as fuzzy volumes while they read as such; clipped
+    // to the extent, simplified per LOA, small ones leave the coarser LOAs.
     for (const Area &a : data.areas) {
         const auto kind = a.cls == AreaClass::Water  ? pack::FeatureKind::Water
                           : a.cls == AreaClass::Wood ? pack::FeatureKind::Wood
                                                      : pack::FeatureKind::Green;
-        pack::Feature f = makeFeature(nextId++, kind, 0, &a.polygon);
-        f.styleClass = static_cast<std::uint8_t>(a.cls);
-        f.lastLoa = static_cast<std::uint8_t>(loaCount - 1);
-        ItemMesh mesh;
-        mesh.featureId = f.id;
-        if (a.cls == AreaClass::Wood)
-            fuzzyWood(mesh, a.polygon);
-        else
-            flat(mesh, a.polygon, a.cls == AreaClass::Water ? 0.05f : 0.1f);
-        if (mesh.indices.empty()) continue;
-        if (a.cls == AreaClass::Wood) f.heightM = 12.0f;
-        sc.features.push_back(f);
-        finishBounds(mesh);
-        for (std::size_t loa = 0; loa < loaCount; ++loa)
-            sc.items[loa].push_back(mesh);
+        const std::vector<Polygon> clipped = clipToExtent({a.polygon}, data.boundsM);
+        std::vector<Version> versions;
+        for (std::size_t k = 0; k < loaCount && !clipped.empty(); ++k) {
+            const double tol = toleranceOf(k, loaCount, s), px = pixelSizeM(loaRange(k, loaCount)[0], s);
+            std::vector<Polygon> shape = k == 0 ? clipped : clip::simplify(clipped, tol);
+            if (k > 0)
+                std::erase_if(shape, [&](const Polygon &p) { return area(p) < kMinAreaPx2 * px * px; });
+            if (shape.empty()) break;
+            const bool fuzzy = a.cls == AreaClass::Wood && kWoodHeightM >= kFuzzyMinPx * px;
+            addVersion(versions, k, std::move(shape), fuzzy);
+        }
+        for (const Version &v : versions) {
+            pack::Feature f = makeFeature(nextId++, kind, v.first, nullptr);
+            unionBounds(f, v.shape);
+            f.styleClass = static_cast<std::uint8_t>(a.cls);
+            f.lastLoa = static_cast<std::uint8_t>(v.last);
+            f.osmId = a.osmId;
+            f.name = a.name;
+            ItemMesh mesh = itemFor(f.id, v.first, v.last);
+            for (const Polygon &p : v.shape)
+                if (v.fuzzy)
+                    fuzzyWood(mesh, p);
+                else
+                    flat(mesh, p, a.cls == AreaClass::Water ? 0.05f : 0.1f);
+            if (mesh.indices.empty()) continue;
+            if (v.fuzzy) f.heightM = 12.0f;
+            sc.features.push_back(f);
+            emit(std::move(mesh));
+        }
     }
 
     std::sort(sc.features.begin(), sc.features.end(),
               [](const auto &x, const auto &y) { return x.id < y.id; });
-    // Faces CGAL could not triangulate: counted once per feature (items repeat across LOAs).
-    std::set<std::uint32_t> failed;
-    for (const auto &loaItems : sc.items)
-        for (const ItemMesh &m : loaItems)
-            if (m.failedPolygons > 0 && failed.insert(m.featureId).second) {
-                sc.failedPolygons += m.failedPolygons;
-                if (sc.warnings.size() < 5) sc.warnings.push_back(m.failure);
-            }
+    // Faces CGAL could not triangulate (each item is stored once).
+    for (const ItemMesh &m : sc.items)
+        if (m.failedPolygons > 0) {
+            sc.failedPolygons += m.failedPolygons;
+            if (sc.warnings.size() < 5) sc.warnings.push_back(m.failure);
+        }
     return sc;
 }
 

@@ -9,9 +9,21 @@
 
 namespace loamap::prep {
 
-/** Triangles of one feature, positions in local ENU metres (float: a city is < 50 km). */
+/** One 2.5D part of an item: a polygon between two heights, and its cap triangulation (the
+ *  LOAMAP_prisms codec stores this instead of triangles; pack::kPrism* flags). */
+struct PrismPart {
+    Polygon polygon;
+    float baseM = 0.0f, topM = 0.0f;
+    std::uint8_t flags = 0;
+    std::vector<std::array<glm::dvec2, 3>> cap; ///< CGAL's triangles of the polygon
+};
+
+/** Triangles of one feature, positions in local ENU metres (float: a city is < 50 km), and
+ *  the same item as prism parts. */
 struct ItemMesh {
     std::uint32_t featureId = 0;
+    std::uint8_t firstLoa = 0, lastLoa = 0; ///< the LOAs whose views draw this item
+    std::vector<PrismPart> prisms; ///< the item as 2.5D parts (cleared when draped)
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<std::uint32_t> indices;
@@ -23,8 +35,9 @@ struct ItemMesh {
 struct Scene {
     std::vector<pack::Feature> features; ///< sorted by id
     std::vector<pack::Landmark> landmarks;
-    /** items[loa]: meshes drawn at that LOA (LOA0 = buildings). */
-    std::vector<std::vector<ItemMesh>> items;
+    /** Every item once, with the LOA span that draws it (LOA0 = buildings). */
+    std::vector<ItemMesh> items;
+    std::size_t loaCount = 0;
     std::vector<std::uint32_t> loaItemCounts; ///< blocks or buildings per LOA (not roads/areas)
     std::uint32_t failedPolygons = 0;         ///< summed over the items (see ItemMesh)
     std::vector<std::string> warnings;        ///< the first few failure messages
@@ -35,6 +48,12 @@ void extrude(ItemMesh &mesh, const Polygon &polygon, float baseM, float topM,
              bool withBottom = false);
 /** A flat polygon at height `z`, facing up. */
 void flat(ItemMesh &mesh, const Polygon &polygon, float z);
+
+/** Validity range (d_start, d_fullStart, d_fullEnd, d_end, metres) of LOA k of `count`. */
+std::array<float, 4> loaRange(std::size_t k, std::size_t count);
+/** Size of one pixel (m) at distance `d` on the reference view (settings' height, field of
+ *  view): the tolerance an LOA's geometry is simplified to. */
+double pixelSizeM(double distanceM, const Settings &settings);
 
 Scene buildScene(const SourceData &data, const Generalization &g, const Settings &settings);
 

@@ -96,7 +96,7 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid &g, std::uint32_t terrainId,
                 auto blob = encodeGlb({&m, &skirt}, s.quantizationBits, tris, s.codec);
                 if (!blob) return tl::unexpected(blob.error());
                 pack::TileEntry t;
-                t.loa = pack::kTerrainLoa;
+                t.loa = t.lastLoa = pack::kTerrainLoa;
                 t.level = std::uint32_t(level);
                 t.x = std::uint32_t(tx);
                 t.y = std::uint32_t(ty);
@@ -132,16 +132,20 @@ void drapeOnTerrain(Scene &sc, const TerrainGrid &g) {
         ground[f.id] = lo;
         f.baseM = lo;
     }
-    for (auto &loa : sc.items)
-        for (ItemMesh &m : loa) {
-            auto it = ground.find(m.featureId);
-            for (auto &p : m.positions)
-                p.z += it != ground.end() ? it->second : g.sample(p.x, p.y);
-            m.boundsM[2] = 1e30f, m.boundsM[5] = -1e30f;
-            for (const auto &p : m.positions)
-                m.boundsM[2] = std::min(m.boundsM[2], p.z),
-                m.boundsM[5] = std::max(m.boundsM[5], p.z);
+    for (ItemMesh &m : sc.items) {
+        auto it = ground.find(m.featureId);
+        for (auto &p : m.positions)
+            p.z += it != ground.end() ? it->second : g.sample(p.x, p.y);
+        if (it != ground.end()) {
+            for (PrismPart &part : m.prisms) // a constant lift keeps it a prism
+                part.baseM += it->second, part.topM += it->second;
+        } else {
+            m.prisms.clear(); // draped vertex by vertex: stored as a mesh
         }
+        m.boundsM[2] = 1e30f, m.boundsM[5] = -1e30f;
+        for (const auto &p : m.positions)
+            m.boundsM[2] = std::min(m.boundsM[2], p.z), m.boundsM[5] = std::max(m.boundsM[5], p.z);
+    }
     for (auto &f : sc.features)
         if (!ground.count(f.id)) {
             // Draped features: their ground is the terrain at their centre.

@@ -31,8 +31,16 @@ struct Node {
 
 } // namespace
 
-Result<void> tileLoa(const std::vector<ItemMesh> &items, std::uint32_t loa,
-                     const std::array<double, 4> &boundsM, const Settings &s, TileSet &out) {
+Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32_t loa,
+                      std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
+                      const Settings &s, TileSet &out) {
+    struct ItemRef {
+        const ItemMesh *m;
+        const ItemMesh *operator->() const { return m; }
+    };
+    std::vector<ItemRef> items;
+    for (const ItemMesh *m : itemPtrs)
+        items.push_back({m});
     // Quadtree by item centre: each item lives in exactly one leaf (no splitting of meshes),
     // so a tile's bounds are the union of its items' bounds.
     std::vector<Node> leaves;
@@ -46,7 +54,7 @@ Result<void> tileLoa(const std::vector<ItemMesh> &items, std::uint32_t loa,
         stack.pop_back();
         std::size_t tris = 0;
         for (auto i : n.items)
-            tris += items[i].indices.size() / 3;
+            tris += items[i]->indices.size() / 3;
         if (tris <= s.maxTileTriangles || n.items.size() <= 1 || n.level >= 12) {
             if (!n.items.empty()) leaves.push_back(std::move(n));
             continue;
@@ -62,7 +70,7 @@ Result<void> tileLoa(const std::vector<ItemMesh> &items, std::uint32_t loa,
                            {}};
         }
         for (auto i : n.items) {
-            const auto &ib = items[i].boundsM;
+            const auto &ib = items[i]->boundsM;
             const double cx = 0.5 * (ib[0] + ib[3]), cy = 0.5 * (ib[1] + ib[4]);
             kids[(cx >= mx ? 1 : 0) | (cy >= my ? 2 : 0)].items.push_back(i);
         }
@@ -81,8 +89,18 @@ Result<void> tileLoa(const std::vector<ItemMesh> &items, std::uint32_t loa,
     parallelFor(leaves.size(), resolveThreads(s.threads), [&](std::size_t k) {
         std::vector<const ItemMesh *> ptrs;
         for (auto i : leaves[k].items)
-            ptrs.push_back(&items[i]);
-        encoded[k].blob = encodeGlb(ptrs, s.quantizationBits, encoded[k].tris, s.codec);
+            ptrs.push_back(items[i].m);
+        if (s.prisms) {
+            auto mesh = encodePrisms(ptrs, s.prismQuantumM, s.prismQuantumZM);
+            if (!mesh) {
+                encoded[k].blob = tl::unexpected(mesh.error());
+                return;
+            }
+            encoded[k].tris = mesh->triangles;
+            encoded[k].blob = writeTileGlb(*mesh);
+        } else {
+            encoded[k].blob = encodeGlb(ptrs, s.quantizationBits, encoded[k].tris, s.codec);
+        }
     });
     for (std::size_t k = 0; k < leaves.size(); ++k) {
         Encoded &e = encoded[k];
@@ -90,6 +108,7 @@ Result<void> tileLoa(const std::vector<ItemMesh> &items, std::uint32_t loa,
         const Node &n = leaves[k];
         pack::TileEntry t;
         t.loa = loa;
+        t.lastLoa = lastLoa;
         t.level = n.level;
         t.x = n.x;
         t.y = n.y;
@@ -97,8 +116,8 @@ Result<void> tileLoa(const std::vector<ItemMesh> &items, std::uint32_t loa,
         t.boundsM = {inf, inf, inf, -inf, -inf, -inf};
         for (auto i : n.items)
             for (int a = 0; a < 3; ++a)
-                t.boundsM[a] = std::min(t.boundsM[a], items[i].boundsM[a]),
-                t.boundsM[a + 3] = std::max(t.boundsM[a + 3], items[i].boundsM[a + 3]);
+                t.boundsM[a] = std::min(t.boundsM[a], items[i]->boundsM[a]),
+                t.boundsM[a + 3] = std::max(t.boundsM[a + 3], items[i]->boundsM[a + 3]);
         t.triangleCount = e.tris;
         out.entries.push_back(t);
         out.blobs.push_back(std::move(*e.blob));

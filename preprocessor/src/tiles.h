@@ -20,8 +20,10 @@ struct TileSet {
     std::vector<std::vector<std::uint8_t>> blobs;
 };
 
-/** Quadtree tiling of one LOA's items (split until a tile holds <= maxTriangles). */
-Result<void> tileLoa(const std::vector<ItemMesh> &items, std::uint32_t loa,
-                     const std::array<double, 4> &boundsM, const Settings &settings, TileSet &out);
+/** Quadtree tiling of the items that the LOAs firstLoa..lastLoa share (split until a tile
+ *  holds <= maxTriangles), city tiles as LOAMAP_prisms unless settings say meshes. */
+Result<void> tileSpan(const std::vector<const ItemMesh *> &items, std::uint32_t firstLoa,
+                      std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
+                      const Settings &settings, TileSet &out);
 
 } // namespace loamap::prep

@@ -10,8 +10,6 @@ layout(std140) uniform LoaBlock {
     highp int u_transition; // LOAMAP_LOA_TRANSITION_*
     highp int u_snap;       // 1: only the dominant LOA, no blending
 };
-uniform int u_tileLoa; // LOA of the tile being drawn (per draw call)
-
 struct LoaState {
     vec3 positionEnu;
     float alpha; // 0 = not drawn
@@ -39,18 +37,25 @@ int dominantLoa(float d) {
     return best;
 }
 
+// A feature stored once for the LOAs loa..lastLoa (a road, an area, a landmark: pack format
+// v4): the sum of their contributions (adjacent ranges cross-fade to a sum of 1), so it is
+// opaque wherever one of its LOAs is fully shown and fades with the first and the last.
+float spanContribution(int first, int last, float d) {
+    float c = 0.0;
+    for (int i = 0; i < LOAMAP_MAX_LOAS; ++i)
+        if (i >= first && i <= last) c += loaContribution(u_loaRange[i], d);
+    return min(c, 1.0);
+}
+
 LoaState loaTransition(vec3 positionEnu, Feature f, vec3 eyeEnu) {
     LoaState s;
     s.positionEnu = positionEnu;
     float d = distance(eyeEnu, vec3(f.centreEnu, 0.0));
     int dom = dominantLoa(d);
-    if (f.lastLoa > f.loa) {
-        // Shared by several LOAs (roads, areas, landmarks): drawn once, from the tile of
-        // min(dominant, last); fades with its last LOA beyond that.
-        int from = min(dom, f.lastLoa);
-        s.alpha = (u_tileLoa != from) ? 0.0
-                  : (dom <= f.lastLoa ? 1.0 : loaContribution(u_loaRange[f.lastLoa], d));
-        if (u_snap == 1 && dom > f.lastLoa) s.alpha = 0.0;
+    if (f.kind != LOAMAP_KIND_BUILDING && f.kind != LOAMAP_KIND_BLOCK) {
+        // Flat or shared features fade (no vertical growth).
+        s.alpha = u_snap == 1 ? ((dom >= f.loa && dom <= f.lastLoa) ? 1.0 : 0.0)
+                              : spanContribution(f.loa, f.lastLoa, d);
         return s;
     }
     float c = loaContribution(u_loaRange[f.loa], d);

@@ -60,8 +60,11 @@ void BM_Geometry(benchmark::State &state) {
 void BM_Tiles(benchmark::State &state) {
     for (auto _ : state) {
         TileSet tiles;
-        for (std::uint32_t loa = 0; loa < gInput->scene.items.size(); ++loa)
-            (void)tileLoa(gInput->scene.items[loa], loa, gInput->data.boundsM, Settings{}, tiles);
+        std::vector<const ItemMesh *> items;
+        for (const ItemMesh &m : gInput->scene.items)
+            items.push_back(&m);
+        // One span for all: the codec and quadtree cost (the pack groups by span first).
+        (void)tileSpan(items, 0, 0, gInput->data.boundsM, Settings{}, tiles);
         benchmark::DoNotOptimize(tiles.blobs.data());
     }
     setBuildings(state);

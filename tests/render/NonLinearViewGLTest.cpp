@@ -228,7 +228,8 @@ TEST_F(NonLinearViewGLTest, SwitchingModesAnimates) {
     EXPECT_LT(now, 0.05 * target) << "a mode switch must not jump";
 }
 
-// The GLSL LOA contribution (chunks/loa_transition.glsl) equals the C++ one, through the LOA
+// The GLSL LOA contribution of single LOAs and of LOA spans (chunks/loa_transition.glsl)
+// equals the C++ one, through the LOA
 // uniform block, on random distances around every edge of several ranges.
 TEST_F(NonLinearViewGLTest, GlslLoaContributionAgreesWithCpp) {
     target(8, 8);
@@ -255,8 +256,11 @@ TEST_F(NonLinearViewGLTest, GlslLoaContributionAgreesWithCpp) {
             if (std::isinf(edge)) edge = 1e6f;
             std::uniform_real_distribution<float> near(std::max(0.0f, edge - 200.0f),
                                                        edge + 200.0f);
-            for (int i = 0; i < 100; ++i)
-                in.insert(in.end(), {near(rng), float(k), 0.0f});
+            for (int i = 0; i < 100; ++i) {
+                in.insert(in.end(), {near(rng), float(k), float(k)});
+                const float last = float(std::min(k + 1 + std::size_t(i % 3), ranges.size() - 1));
+                in.insert(in.end(), {near(rng), float(k), last}); // shared features (spans)
+            }
         }
     const int n = int(in.size() / 3);
     gl::Buffer src(GL_ARRAY_BUFFER);
@@ -268,8 +272,9 @@ TEST_F(NonLinearViewGLTest, GlslLoaContributionAgreesWithCpp) {
     double worst = 0.0;
     int partial = 0;
     for (int i = 0; i < n; ++i) {
-        const float want = loa::contribution(ranges[std::size_t(in[std::size_t(i) * 3 + 1])],
-                                             in[std::size_t(i) * 3]);
+        const float *p = &in[std::size_t(i) * 3];
+        const float want =
+            loa::spanContribution(ranges, std::uint32_t(p[1]), std::uint32_t(p[2]), p[0]);
         worst = std::max(worst, double(std::abs(want - got[std::size_t(i)])));
         partial += want > 0.0f && want < 1.0f ? 1 : 0;
     }

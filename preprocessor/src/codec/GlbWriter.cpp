@@ -10,6 +10,19 @@
 
 namespace loamap::prep {
 
+namespace {
+
+Result<std::vector<std::uint8_t>> serialize(tinygltf::Model &model) {
+    std::ostringstream out;
+    tinygltf::TinyGLTF writer;
+    if (!writer.WriteGltfSceneToStream(&model, out, false, true))
+        return fail(ErrorCode::Internal, "tinygltf could not write the tile");
+    const std::string s = out.str();
+    return std::vector<std::uint8_t>(s.begin(), s.end());
+}
+
+} // namespace
+
 Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh &mesh) {
     tinygltf::Model model;
     model.asset.version = "2.0";
@@ -24,6 +37,20 @@ Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh &mesh) {
     view.byteOffset = 0;
     view.byteLength = mesh.bytes.size();
     model.bufferViews.push_back(view);
+    if (mesh.extension == pack::kCodecPrismExtension) {
+        // Rings and heights, not triangles: no accessors (loamap-inspect --extract writes the
+        // extruded triangles as plain glTF).
+        tinygltf::Primitive prim;
+        prim.mode = TINYGLTF_MODE_TRIANGLES;
+        prim.extensions[mesh.extension] =
+            tinygltf::Value(tinygltf::Value::Object{{"bufferView", tinygltf::Value(0)}});
+        tinygltf::Mesh gm;
+        gm.primitives.push_back(prim);
+        model.meshes.push_back(gm);
+        model.extensionsUsed = {mesh.extension};
+        model.extensionsRequired = {mesh.extension};
+        return serialize(model);
+    }
     auto accessor = [&](int type, int componentType, std::size_t count) {
         tinygltf::Accessor a;
         a.bufferView = -1; // data lives in the compressed stream
@@ -66,13 +93,7 @@ Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh &mesh) {
     model.defaultScene = 0;
     model.extensionsUsed = {mesh.extension};
     model.extensionsRequired = {mesh.extension};
-
-    std::ostringstream out;
-    tinygltf::TinyGLTF writer;
-    if (!writer.WriteGltfSceneToStream(&model, out, false, true))
-        return fail(ErrorCode::Internal, "tinygltf could not write the tile");
-    const std::string s = out.str();
-    return std::vector<std::uint8_t>(s.begin(), s.end());
+    return serialize(model);
 }
 
 } // namespace loamap::prep

@@ -45,6 +45,11 @@ Result<const MeshEncoder *> meshEncoder(std::string_view name);
 /** KHR_draco_mesh_compression (DracoEncoder.cpp). */
 Result<EncodedMesh> encodeDraco(const TileGeometry &geometry, int quantizationBits);
 
+/** LOAMAP_prisms (PrismEncoder.cpp): the items as 2.5D parts, quantized to the given steps;
+ *  items without prism parts go as meshes. */
+Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, double quantumXyM,
+                                 double quantumZM);
+
 /** The glTF 2.0 binary around one encoded mesh (GlbWriter.cpp). */
 Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh &mesh);
 

@@ -62,6 +62,7 @@ class Collector : public osmium::handler::Handler {
             if (run.size() >= 2) {
                 Road r;
                 r.osmId = w.id();
+                if (const char *name = w.tags().get_value_by_key("name")) r.name = name;
                 r.weight = weight;
                 r.styleClass = static_cast<std::uint8_t>(style);
                 roads.emplace_back(std::move(r), run);
@@ -115,6 +116,7 @@ class Collector : public osmium::handler::Handler {
         if (auto cls = areaClassOf(tags)) {
             Area ar;
             ar.osmId = osmId;
+            if (const char *name = tags.get_value_by_key("name")) ar.name = name;
             ar.cls = *cls;
             areas.emplace_back(std::move(ar), std::move(polys));
         }

@@ -9,7 +9,8 @@ namespace loamap {
 
 namespace {
 
-constexpr std::array<MeshDecoder, 1> kDecoders{{
+constexpr std::array<MeshDecoder, 2> kDecoders{{
+    {pack::kCodecPrismExtension, decodePrisms},
     {pack::kCodecDracoExtension, decodeDraco},
 }};
 
@@ -26,7 +27,7 @@ Result<TileMesh> decodeTile(std::span<const std::uint8_t> bytes) {
             if (auto e = exts->find(d.extension); e != exts->end() && e->is_object())
                 return d.decode(*glb, *e);
     return fail(ErrorCode::BadFormat,
-                "tile primitive uses no known mesh codec (KHR_draco_mesh_compression)");
+                "tile primitive uses no known mesh codec (LOAMAP_prisms, KHR_draco_mesh_compression)");
 }
 
 } // namespace loamap

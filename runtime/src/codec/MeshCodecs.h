@@ -19,6 +19,9 @@ struct MeshDecoder {
 
 std::span<const MeshDecoder> meshDecoders();
 
+/** LOAMAP_prisms: 2.5D items extruded on load (PrismDecoder.cpp). */
+Result<TileMesh> decodePrisms(const GlbPrimitive &glb, const nlohmann::json &ext);
+
 /** KHR_draco_mesh_compression (DracoDecoder.cpp). */
 Result<TileMesh> decodeDraco(const GlbPrimitive &glb, const nlohmann::json &ext);
 

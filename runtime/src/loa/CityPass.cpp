@@ -10,9 +10,8 @@ namespace loamap {
 
 namespace {
 
-void drawTiles(const gl::Program &p, const std::vector<CityDraw> &tiles, FrameStats &st) {
+void drawTiles(const std::vector<CityDraw> &tiles, FrameStats &st) {
     for (const CityDraw &v : tiles) {
-        p.set("u_tileLoa", int(v.loa));
         gl::drawTriangles(v.gpu->vao, v.gpu->indexCount);
         st.drawCalls++;
         st.triangles += std::uint64_t(v.gpu->indexCount / 3);
@@ -45,20 +44,20 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
               [](const CityDraw &a, const CityDraw &b) { return a.nearM < b.nearM; });
     p.set("u_blendPass", 0);
     gl::setPassState(gl::PassState::Opaque);
-    drawTiles(p, tiles, st);
+    drawTiles(tiles, st);
     // Pass 2: translucent fragments of LOAs in transition, back to front, no depth writes, so
     // fading items blend over the opaque scene. Only tiles whose distance interval meets a
     // blend zone of their LOA take part.
     if (o.transition == TransitionMode::Alpha && !o.snap) {
         std::vector<CityDraw> blending;
         for (const CityDraw &v : tiles)
-            if (loa::meetsBlendZone(loa::rangeOf(m, o, v.loa), v.nearM, v.farM))
+            if (loa::spanMeetsBlendZone(m, o, v.loa, v.lastLoa, v.nearM, v.farM))
                 blending.push_back(v);
         std::sort(blending.begin(), blending.end(),
                   [](const CityDraw &a, const CityDraw &b) { return a.farM > b.farM; });
         p.set("u_blendPass", 1);
         gl::setPassState(gl::PassState::Translucent);
-        drawTiles(p, blending, st);
+        drawTiles(blending, st);
         gl::setPassState(gl::PassState::Opaque);
     }
 }
@@ -66,7 +65,7 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
 void drawCityIds(const gl::Program &p, const std::vector<CityDraw> &tiles, const CityInputs &in,
                  FrameStats &st) {
     setCityUniforms(p, in);
-    drawTiles(p, tiles, st);
+    drawTiles(tiles, st);
 }
 
 } // namespace loamap

@@ -16,7 +16,7 @@ namespace loamap {
 
 struct CityDraw {
     std::uint32_t tile;
-    std::uint32_t loa;
+    std::uint32_t loa, lastLoa; ///< the tile's LOA span
     double nearM, farM;
     const GpuTile *gpu;
 };

@@ -3,14 +3,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace loamap::loa {
+
+namespace {
+constexpr float kNoEdge = std::numeric_limits<float>::infinity();
+} // namespace
 
 float contribution(const Range &r, float d) {
     if (d < r[0] || d > r[3]) return 0.0f;
     if (d < r[1]) return (d - r[0]) / std::max(r[1] - r[0], 1e-3f);
     if (d <= r[2]) return 1.0f;
     return (r[3] - d) / std::max(r[3] - r[2], 1e-3f);
+}
+
+float spanContribution(std::span<const Range> ranges, std::uint32_t first, std::uint32_t last,
+                       float d) {
+    float c = 0.0f;
+    for (std::uint32_t i = first; i <= last && i < ranges.size(); ++i)
+        c += contribution(ranges[i], d);
+    return std::min(c, 1.0f);
 }
 
 Range rangeOf(const pack::Manifest &m, const LoaOptions &o, std::uint32_t loa) {
@@ -32,12 +45,15 @@ std::vector<CityTile> cityTilesInView(const pack::Manifest &m, const LoaOptions 
     std::vector<CityTile> out;
     for (std::uint32_t i = 0; i < m.tiles.size(); ++i) {
         const pack::TileEntry &t = m.tiles[i];
-        if (t.loa == pack::kTerrainLoa || t.loa >= m.loas.size()) continue;
+        if (t.loa == pack::kTerrainLoa || t.lastLoa >= m.loas.size()) continue;
         if (!bentBoxInFrustum(frustum, t.boundsM, bend)) continue;
         const TileDistance d = tileDistance(eyeEnu, t.boundsM);
-        const Range r = rangeOf(m, o, t.loa);
-        if (d.farM < r[0] || d.nearM > r[3]) continue;
-        out.push_back({i, d.nearM, d.farM});
+        bool meets = false;
+        for (std::uint32_t k = t.loa; k <= t.lastLoa && !meets; ++k) {
+            const Range r = rangeOf(m, o, k);
+            meets = d.farM >= r[0] && d.nearM <= r[3];
+        }
+        if (meets) out.push_back({i, d.nearM, d.farM});
     }
     return out;
 }
@@ -46,6 +62,14 @@ bool meetsBlendZone(const Range &r, double nearM, double farM) {
     const bool rising = farM >= r[0] && nearM <= r[1] && r[1] > r[0];
     const bool falling = farM >= r[2] && nearM <= r[3] && r[3] > r[2];
     return rising || falling;
+}
+
+bool spanMeetsBlendZone(const pack::Manifest &m, const LoaOptions &o, std::uint32_t first,
+                        std::uint32_t last, double nearM, double farM) {
+    if (first == last) return meetsBlendZone(rangeOf(m, o, first), nearM, farM);
+    const Range a = rangeOf(m, o, first), b = rangeOf(m, o, last);
+    return meetsBlendZone({a[0], a[1], kNoEdge, kNoEdge}, nearM, farM) ||
+           meetsBlendZone({kNoEdge, kNoEdge, b[2], b[3]}, nearM, farM);
 }
 
 } // namespace loamap::loa

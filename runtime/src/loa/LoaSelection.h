@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace loamap::loa {
@@ -20,6 +21,11 @@ using Range = std::array<float, 4>; ///< d_start, d_fullStart, d_fullEnd, d_end 
 /** 0 outside [d_start, d_end], rising linearly to 1 at d_fullStart, 1 to d_fullEnd, falling
  *  to 0 at d_end. */
 float contribution(const Range &range, float distanceM);
+
+/** A feature or tile shared by the LOAs first..last: the sum of their contributions, at most 1
+ *  (the twin of spanContribution() in loa_transition.glsl). */
+float spanContribution(std::span<const Range> ranges, std::uint32_t first, std::uint32_t last,
+                       float distanceM);
 
 /** The range in use for `loa`: the override when `options` has them, else the pack's. */
 Range rangeOf(const pack::Manifest &manifest, const LoaOptions &options, std::uint32_t loa);
@@ -38,7 +44,7 @@ struct CityTile {
 };
 
 /** City (non-terrain) tiles in the frustum (bent when the bend is on) whose distance interval
- *  meets their LOA's range, in tile order. */
+ *  meets the range of an LOA of their span, in tile order. */
 std::vector<CityTile> cityTilesInView(const pack::Manifest &manifest, const LoaOptions &options,
                                       const glm::dvec3 &eyeEnu, const Frustum &frustum,
                                       const Bend &bend);
@@ -46,5 +52,9 @@ std::vector<CityTile> cityTilesInView(const pack::Manifest &manifest, const LoaO
 /** True when a tile at [nearM, farM] meets the rising or falling blend zone of `range`: only
  *  those tiles can hold translucent fragments in the alpha transition. */
 bool meetsBlendZone(const Range &range, double nearM, double farM);
+/** The same for a tile shared by `first..last`: the rising zone of the first, the falling zone
+ *  of the last (inside the span the contributions sum to 1). */
+bool spanMeetsBlendZone(const pack::Manifest &manifest, const LoaOptions &options,
+                        std::uint32_t first, std::uint32_t last, double nearM, double farM);
 
 } // namespace loamap::loa

@@ -16,10 +16,12 @@ class ByteWriter {
     std::size_t size() const { return mBytes.size(); }
     template <typename T> void put(T value) {
         static_assert(std::is_trivially_copyable_v<T>);
-        std::uint8_t raw[sizeof(T)];
-        std::memcpy(raw, &value,
-                    sizeof(T)); // little-endian hosts only (x86, ARM): checked in PackFormatTest
-        mBytes.insert(mBytes.end(), raw, raw + sizeof(T));
+        // Little-endian hosts only (x86, ARM): checked in PackFormatTest. resize + memcpy, not
+        // insert: GCC 12 warns falsely (stringop-overflow) on an inlined insert into a fresh
+        // vector.
+        const std::size_t at = mBytes.size();
+        mBytes.resize(at + sizeof(T));
+        std::memcpy(mBytes.data() + at, &value, sizeof(T));
     }
     void putBytes(const void *data, std::size_t n) {
         const auto *p = static_cast<const std::uint8_t *>(data);

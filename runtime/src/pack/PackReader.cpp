@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "Bytes.h"
 
+#include <loamap/pack/Deflate.h>
 #include <loamap/pack/PackReader.h>
 
 #include <algorithm>
@@ -122,13 +123,15 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
     const auto manifestOffset = h.get<std::uint64_t>();
     const auto manifestSize = h.get<std::uint64_t>();
     const auto manifestCrc = h.get<std::uint32_t>();
-    h.get<std::uint32_t>(); // flags
+    const auto flags = h.get<std::uint32_t>();
     const auto blobsOffset = h.get<std::uint64_t>();
     const auto headerCrc = h.get<std::uint32_t>();
+    const auto inflatedSize = h.get<std::uint32_t>();
     if (version != kFormatVersion)
-        return bad(ErrorCode::Version, "format version " + std::to_string(version) +
-                                           ", this build reads version " +
-                                           std::to_string(kFormatVersion));
+        return bad(ErrorCode::Version,
+                   "pack format v" + std::to_string(version) + ", this build reads v" +
+                       std::to_string(kFormatVersion) +
+                       (version < kFormatVersion ? ": rebuild the pack with loamap-pack" : ""));
     if (headerSize != kHeaderSize) return bad(ErrorCode::BadFormat, "unexpected header size");
     if (crc32(file.data(), kHeaderCrcOffset) != headerCrc)
         return bad(ErrorCode::Checksum, "header checksum mismatch");
@@ -142,9 +145,22 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         return bad(ErrorCode::BadFormat, "manifest range lies outside the file");
     if (blobsOffset < manifestOffset + manifestSize || blobsOffset > fileSize)
         return bad(ErrorCode::BadFormat, "blob area offset lies outside the file");
-    const auto manifestBytes = file.subspan(manifestOffset, manifestSize);
-    if (crc32(manifestBytes.data(), manifestBytes.size()) != manifestCrc)
+    const auto storedManifest = file.subspan(manifestOffset, manifestSize);
+    if (crc32(storedManifest.data(), storedManifest.size()) != manifestCrc)
         return bad(ErrorCode::Checksum, "manifest checksum mismatch");
+    if (flags & ~kHeaderFlagManifestDeflated)
+        return bad(ErrorCode::BadFormat, "unknown header flags");
+    std::vector<std::uint8_t> inflated;
+    if (flags & kHeaderFlagManifestDeflated) {
+        if (inflatedSize > kMaxManifestBytes)
+            return bad(ErrorCode::BadFormat, "inflated manifest size above the format limit");
+        auto z = inflateBytes(storedManifest, inflatedSize);
+        if (!z) return bad(ErrorCode::BadFormat, "manifest: " + z.error().message);
+        inflated = std::move(*z);
+    }
+    const std::span<const std::uint8_t> manifestBytes =
+        (flags & kHeaderFlagManifestDeflated) ? std::span<const std::uint8_t>(inflated)
+                                              : storedManifest;
 
     // Sections.
     const std::map<std::uint32_t, std::size_t> recordSizes = {
@@ -216,6 +232,8 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
             t.size = s.get<std::uint64_t>();
             t.crc32 = s.get<std::uint32_t>();
             t.triangleCount = s.get<std::uint32_t>();
+            t.lastLoa = s.get<std::uint32_t>();
+            s.get<std::uint32_t>(); // reserved
             const std::uint64_t area = fileSize - blobsOffset;
             if (t.offset > area || t.size > area - t.offset)
                 return bad(ErrorCode::BadFormat, "tile blob range lies outside the file");
@@ -242,9 +260,11 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
                            "LOA " + std::to_string(l.index) + " validity range is not ordered");
         }
         for (const TileEntry &t : m.tiles)
-            if (t.loa != kTerrainLoa && t.loa >= m.loas.size())
-                return bad(ErrorCode::BadFormat,
-                           "tile refers to LOA " + std::to_string(t.loa) + " which does not exist");
+            if ((t.loa != kTerrainLoa || t.lastLoa != kTerrainLoa) &&
+                (t.loa >= m.loas.size() || t.lastLoa >= m.loas.size() || t.lastLoa < t.loa))
+                return bad(ErrorCode::BadFormat, "tile refers to LOAs " + std::to_string(t.loa) +
+                                                     ".." + std::to_string(t.lastLoa) +
+                                                     ", not a span of the pack's LOAs");
     }
     const SectionView &strings = sections[kSectionStrings];
     {
@@ -293,6 +313,15 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
             f.sigmaM = s.get<float>();
             f.lastLoa = s.get<std::uint8_t>();
             s.take(3);
+            f.osmId = s.get<std::int64_t>();
+            const auto nameOffset = s.get<std::uint32_t>();
+            const auto nameLength = s.get<std::uint32_t>();
+            if (nameOffset > strings.payload.size() ||
+                nameLength > strings.payload.size() - nameOffset)
+                return bad(ErrorCode::BadFormat,
+                           "feature " + std::to_string(f.id) + " name lies outside the strings");
+            f.name.assign(reinterpret_cast<const char *>(strings.payload.data()) + nameOffset,
+                          nameLength);
             if (f.id == 0 || f.id <= previous || f.id >= kMaxFeatures)
                 return bad(ErrorCode::BadFormat,
                            "feature ids must be unique, ascending and 1..2^24-1");

@@ -2,6 +2,7 @@
 #include "Bytes.h"
 
 #include <loamap/FileIo.h>
+#include <loamap/pack/Deflate.h>
 #include <loamap/pack/PackWriter.h>
 
 #include <cassert>
@@ -55,8 +56,11 @@ std::vector<std::uint8_t> serializeManifest(const Manifest &m) {
             w.put<std::uint64_t>(t.size);
             w.put<std::uint32_t>(t.crc32);
             w.put<std::uint32_t>(t.triangleCount);
+            w.put<std::uint32_t>(t.lastLoa);
+            w.put<std::uint32_t>(0);
         }
     });
+    std::string strings;
     section(w, kSectionFeatures, m.features.size(), [&] {
         for (const Feature &f : m.features) {
             w.put<std::uint32_t>(f.id);
@@ -73,9 +77,12 @@ std::vector<std::uint8_t> serializeManifest(const Manifest &m) {
             w.put<std::uint8_t>(f.lastLoa);
             w.put<std::uint8_t>(0);
             w.put<std::uint16_t>(0);
+            w.put<std::int64_t>(f.osmId);
+            w.put<std::uint32_t>(static_cast<std::uint32_t>(strings.size()));
+            w.put<std::uint32_t>(static_cast<std::uint32_t>(f.name.size()));
+            strings += f.name;
         }
     });
-    std::string strings;
     section(w, kSectionLandmarks, m.landmarks.size(), [&] {
         for (const Landmark &l : m.landmarks) {
             w.put<std::uint32_t>(l.featureId);
@@ -123,7 +130,10 @@ serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
         m.tiles[i].crc32 = crc32(blobs[i].data(), blobs[i].size());
         offset += blobs[i].size();
     }
-    const std::vector<std::uint8_t> manifest = serializeManifest(m);
+    const std::vector<std::uint8_t> plain = serializeManifest(m);
+    const std::vector<std::uint8_t> manifest = deflateBytes(plain);
+    if (manifest.empty() || plain.size() > kMaxManifestBytes)
+        return fail(ErrorCode::InvalidArgument, "manifest too large to compress");
     ByteWriter w;
     w.putBytes(kMagic, sizeof kMagic);
     // Each field lands at its Format.h offset (checked in debug builds).
@@ -146,12 +156,13 @@ serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
     at(kHeaderManifestCrcOffset);
     w.put<std::uint32_t>(crc32(manifest.data(), manifest.size()));
     at(kHeaderFlagsOffset);
-    w.put<std::uint32_t>(0); // flags
+    w.put<std::uint32_t>(kHeaderFlagManifestDeflated);
     at(kHeaderBlobOffset);
     w.put<std::uint64_t>(blobsOffset);
     at(kHeaderCrcOffset);
     w.put<std::uint32_t>(crc32(w.bytes().data(), w.size()));
-    w.put<std::uint32_t>(0);
+    at(kHeaderInflatedOffset);
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(plain.size()));
     w.putBytes(manifest.data(), manifest.size());
     for (const auto &b : blobs)
         w.putBytes(b.data(), b.size());

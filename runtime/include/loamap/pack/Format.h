@@ -13,7 +13,9 @@
 namespace loamap::pack {
 
 inline constexpr char kMagic[8] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', '\0'};
-inline constexpr std::uint32_t kFormatVersion = 3; // 2: FEAT.lastLoa; 3: road outline style classes
+/** 2: FEAT.lastLoa; 3: road outline style classes; 4: tiles span LOAs (each thing stored
+ *  once), LOAMAP_prisms city tiles, KHR_draco / EXT_meshopt mesh tiles. */
+inline constexpr std::uint32_t kFormatVersion = 4;
 
 /** Builds a little-endian FourCC, e.g. fourcc("LOAS"). */
 constexpr std::uint32_t fourcc(const char (&s)[5]) {
@@ -29,10 +31,10 @@ constexpr std::uint32_t fourcc(const char (&s)[5]) {
 // 24  u64    manifest offset
 // 32  u64    manifest size
 // 40  u32    CRC-32 of the manifest bytes
-// 44  u32    flags (0)
+// 44  u32    flags (kHeaderFlagManifestDeflated)
 // 48  u64    blob area offset (tile offsets are relative to it)
 // 56  u32    CRC-32 of header bytes 0..55
-// 60  u32    reserved (0)
+// 60  u32    inflated manifest size (with kHeaderFlagManifestDeflated; else 0)
 inline constexpr std::size_t kHeaderSize = 64;
 inline constexpr std::size_t kHeaderVersionOffset = 8;
 inline constexpr std::size_t kHeaderSizeOffset = 12;
@@ -43,6 +45,10 @@ inline constexpr std::size_t kHeaderManifestCrcOffset = 40;
 inline constexpr std::size_t kHeaderFlagsOffset = 44;
 inline constexpr std::size_t kHeaderBlobOffset = 48;
 inline constexpr std::size_t kHeaderCrcOffset = 56; ///< CRC of bytes [0, kHeaderCrcOffset)
+inline constexpr std::size_t kHeaderInflatedOffset = 60;
+/** The manifest bytes are a zlib stream (its CRC is over the stored bytes); inflated they are
+ *  the sections below. */
+inline constexpr std::uint32_t kHeaderFlagManifestDeflated = 1;
 
 // ---- Manifest: a sequence of sections ---------------------------------------------------
 // Each section: u32 FourCC id, u32 record count, u64 payload byte size, then the payload.
@@ -63,12 +69,16 @@ inline constexpr std::uint32_t kSectionLoas = fourcc("LOAS");
 inline constexpr std::size_t kLoaRecordSize = 32;
 
 /** Tile index. Per record:
- *  0 u32 loa (kTerrainLoa for terrain tiles), 4 u32 quadtree level, 8 u32 x, 12 u32 y,
+ *  0 u32 loa (first LOA whose views draw the tile; kTerrainLoa for terrain tiles),
+ *  4 u32 quadtree level, 8 u32 x, 12 u32 y,
  *  16 f32[6] bounds min x,y,z max x,y,z (local metres), 40 u64 blob offset, 48 u64 blob size,
- *  56 u32 CRC-32 of the blob, 60 u32 triangle count. Blobs are glTF 2.0 binaries (.glb) with
- *  KHR_draco_mesh_compression. */
+ *  56 u32 CRC-32 of the blob, 60 u32 triangle count (after decoding),
+ *  64 u32 last LOA whose views draw the tile (>= loa; kTerrainLoa for terrain), 68 u32 0.
+ *  A feature that several LOAs show unchanged (a landmark, a major road, a lake) is stored once,
+ *  in a tile whose span [loa, last LOA] covers them. Tiles are sorted by (loa, last LOA).
+ *  Blobs are glTF 2.0 binaries (.glb), one primitive compressed by one of the codecs below. */
 inline constexpr std::uint32_t kSectionTiles = fourcc("TILE");
-inline constexpr std::size_t kTileRecordSize = 64;
+inline constexpr std::size_t kTileRecordSize = 72;
 inline constexpr std::uint32_t kTerrainLoa = 0xFFFFFFFFu;
 /** Grid cells per terrain tile side at every LOD (the runtime's pixel-error rule needs it). */
 inline constexpr int kTerrainTileCells = 64;
@@ -81,6 +91,37 @@ inline constexpr char kAttrNormalName[] = "NORMAL";
 inline constexpr char kAttrFeatureIdName[] = "_FEATURE_ID_0";
 /** Mesh codecs a tile may use, by glTF extension name. */
 inline constexpr char kCodecDracoExtension[] = "KHR_draco_mesh_compression";
+inline constexpr char kCodecMeshoptExtension[] = "EXT_meshopt_compression";
+/** 2.5D city geometry, extruded on load (the layout below). */
+inline constexpr char kCodecPrismExtension[] = "LOAMAP_prisms";
+
+// ---- LOAMAP_prisms: rings and heights instead of triangles -------------------------------
+// The primitive's extension object is {"bufferView": i}; the view holds u32 magic "LPRM",
+// u32 inflated size, then a zlib stream. Inflated, all integers are LEB128 varints ("v";
+// "z": zigzag-signed), coordinates integers in units of the quanta:
+//   v quantum xy (micrometres), v quantum z (micrometres), v item count, then per item:
+//   z feature id delta (from the previous item; the first from 0), u8 item type.
+//   Prism (type & 3 == 0, flags in bits 2..6 kPrism*): z base, v top - base,
+//     v ring count (first outer, counter-clockwise; then holes, clockwise), per ring v vertex
+//     count; vertices as z dx, z dy from the previous vertex (across rings and items, from
+//     (0, 0)); unless kPrismFan: v cap triangle count, 3 v indices per triangle into the
+//     item's vertices in ring order. Decoded: the cap at the top (normal +z), with kPrismBottom
+//     the reversed cap at the base (-z), with kPrismWalls a quad per ring edge (outward
+//     normal), with kPrismFuzzy the top vertices raised to base + (top - base) *
+//     (0.8 + 0.4 * prismNoise(x, y)) (woods).
+//   Mesh (type & 3 == 1, draped or otherwise non-prism items): v vertex count, per vertex
+//     z dx, z dy, z dz from the previous vertex and i8[3] normal * 127, v triangle count,
+//     3 z index deltas (from the previous index) per triangle.
+inline constexpr std::uint32_t kPrismMagic = 0x4D52504C; // "LPRM"
+inline constexpr std::uint8_t kPrismTypePrism = 0;
+inline constexpr std::uint8_t kPrismTypeMesh = 1;
+inline constexpr std::uint8_t kPrismCap = 1u << 2;
+inline constexpr std::uint8_t kPrismBottom = 1u << 3;
+inline constexpr std::uint8_t kPrismWalls = 1u << 4;
+inline constexpr std::uint8_t kPrismFuzzy = 1u << 5;
+inline constexpr std::uint8_t kPrismFan = 1u << 6; ///< cap = fan from vertex 0 (convex ring)
+inline constexpr std::uint64_t kMaxPrismInflatedBytes = 1ull << 28;
+inline constexpr std::uint32_t kMaxTileVertices = 1u << 26;
 
 /** What a feature is (styling and picking). */
 enum class FeatureKind : std::uint8_t {
@@ -103,9 +144,11 @@ inline constexpr std::uint8_t kFeatureKindCount = 9;
  *  16 f32[4] footprint bounds x0, y0, x1, y1 (local metres), 32 f32 base height (m),
  *  36 f32 height (m, top above the base plane), 40 f32 height spread sigma (m),
  *  44 u8 last LOA whose tiles hold the feature (== loa for blocks and buildings; roads,
- *  areas and landmarks span several LOAs and are drawn once, from one of them), 45 u8[3] 0. */
+ *  areas and landmarks span several LOAs and are stored once, in a tile of that span),
+ *  45 u8[3] 0, 48 i64 OSM id (0: none), 56 u32 name offset, 60 u32 name length (UTF-8 in the
+ *  string section). */
 inline constexpr std::uint32_t kSectionFeatures = fourcc("FEAT");
-inline constexpr std::size_t kFeatureRecordSize = 48;
+inline constexpr std::size_t kFeatureRecordSize = 64;
 inline constexpr std::uint8_t kFeatureFlagLandmark = 1;
 /** Road features with style class kRoadOutlineStyle + c are the outline (casing) of class c. */
 inline constexpr std::uint8_t kRoadOutlineStyle = 16;

@@ -37,6 +37,7 @@ struct TileEntry {
     std::uint64_t size = 0;
     std::uint32_t crc32 = 0;
     std::uint32_t triangleCount = 0;
+    std::uint32_t lastLoa = 0; ///< last LOA drawing the tile (== loa unless shared)
 };
 
 struct Feature {
@@ -52,6 +53,8 @@ struct Feature {
     float heightM = 0.0f;
     float sigmaM = 0.0f;
     std::uint8_t lastLoa = 0; ///< last LOA whose tiles hold this feature
+    std::int64_t osmId = 0;   ///< source object (ways positive, relations negative; 0: none)
+    std::string name;         ///< OSM name, UTF-8 (may be empty)
 };
 
 struct Landmark {

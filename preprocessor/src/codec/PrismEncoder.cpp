@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: MIT
+// LOAMAP_prisms (layout in Format.h): each item as rings and heights, its cap triangulation as
+// indices (none for convex rings: a fan), deflated. Items that are not prisms (draped on
+// terrain) or whose triangulation does not map back to their quantized rings go as meshes.
+#include "MeshEncoders.h"
+
+#include <loamap/pack/Deflate.h>
+#include <loamap/pack/Format.h>
+#include <loamap/pack/Varint.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <optional>
+
+namespace loamap::prep {
+
+namespace {
+
+struct Quantized {
+    std::vector<std::vector<std::array<std::int64_t, 2>>> rings;
+    std::vector<std::uint32_t> cap; ///< empty with fan
+    bool fan = false;
+};
+
+// True when the single ring turns left everywhere and once around (a convex polygon).
+bool convex(const std::vector<std::array<std::int64_t, 2>> &r) {
+    double turning = 0.0;
+    for (std::size_t i = 0, n = r.size(); i < n; ++i) {
+        const auto &a = r[i], &b = r[(i + 1) % n], &c = r[(i + 2) % n];
+        const double ux = double(b[0] - a[0]), uy = double(b[1] - a[1]);
+        const double vx = double(c[0] - b[0]), vy = double(c[1] - b[1]);
+        const double cross = ux * vy - uy * vx;
+        if (cross < 0.0) return false;
+        if (ux == 0.0 && uy == 0.0) continue;
+        if (vx == 0.0 && vy == 0.0) continue;
+        turning += std::atan2(cross, ux * vx + uy * vy);
+    }
+    return std::abs(turning - 2.0 * 3.14159265358979323846) < 1e-3;
+}
+
+std::optional<Quantized> quantize(const PrismPart &part, double q) {
+    Quantized out;
+    std::map<std::pair<double, double>, std::uint32_t> index;
+    std::uint32_t n = 0;
+    auto add = [&](const Ring &ring) {
+        auto &r = out.rings.emplace_back();
+        for (const glm::dvec2 &p : ring) {
+            r.push_back({std::llround(p.x / q), std::llround(p.y / q)});
+            index.emplace(std::make_pair(p.x, p.y), n++);
+        }
+    };
+    add(part.polygon.outer);
+    for (const Ring &h : part.polygon.holes)
+        add(h);
+    for (const auto &r : out.rings)
+        if (r.size() < 3) return std::nullopt;
+    if (out.rings.size() == 1 && convex(out.rings[0])) {
+        out.fan = true;
+        return out;
+    }
+    for (const auto &t : part.cap)
+        for (const glm::dvec2 &p : t) {
+            auto it = index.find({p.x, p.y});
+            if (it == index.end()) return std::nullopt; // a point CGAL constructed
+            out.cap.push_back(it->second);
+        }
+    return out;
+}
+
+struct Stream {
+    pack::VarintWriter w;
+    std::int64_t x = 0, y = 0, z = 0;
+    std::uint32_t id = 0, items = 0, triangles = 0, points = 0;
+    double qxy, qz;
+
+    void begin(std::uint32_t featureId, std::uint8_t type) {
+        w.z(std::int64_t(featureId) - std::int64_t(id));
+        id = featureId;
+        w.u8(type);
+        ++items;
+    }
+
+    void prism(std::uint32_t featureId, const PrismPart &part, const Quantized &qp) {
+        std::uint8_t flags = part.flags & std::uint8_t(pack::kPrismCap | pack::kPrismBottom |
+                                                       pack::kPrismWalls | pack::kPrismFuzzy);
+        if (qp.fan) flags |= pack::kPrismFan;
+        begin(featureId, std::uint8_t(pack::kPrismTypePrism | flags));
+        const std::int64_t base = std::llround(part.baseM / qz);
+        const std::int64_t rise = std::max<std::int64_t>(0, std::llround((part.topM - part.baseM) / qz));
+        w.z(base);
+        w.v(std::uint64_t(rise));
+        w.v(qp.rings.size());
+        for (const auto &r : qp.rings)
+            w.v(r.size());
+        std::uint32_t n = 0, walls = 0;
+        for (const auto &r : qp.rings) {
+            for (std::size_t i = 0; i < r.size(); ++i) {
+                w.z(r[i][0] - x), w.z(r[i][1] - y);
+                x = r[i][0], y = r[i][1];
+                const auto &nx = r[(i + 1) % r.size()];
+                walls += (nx[0] != r[i][0] || nx[1] != r[i][1]) ? 1 : 0;
+            }
+            n += std::uint32_t(r.size());
+        }
+        std::uint32_t capTris = qp.fan ? std::uint32_t(qp.rings[0].size() - 2)
+                                       : std::uint32_t(qp.cap.size() / 3);
+        if (!qp.fan) {
+            w.v(capTris);
+            for (std::uint32_t k : qp.cap)
+                w.v(k);
+        }
+        const std::uint32_t capCount = ((flags & pack::kPrismCap) ? 1 : 0) + ((flags & pack::kPrismBottom) ? 1 : 0);
+        triangles += capTris * capCount + ((flags & pack::kPrismWalls) ? 2 * walls : 0);
+        points += n * capCount + ((flags & pack::kPrismWalls) ? 4 * walls : 0);
+    }
+
+    void mesh(const ItemMesh &m) {
+        begin(m.featureId, pack::kPrismTypeMesh);
+        w.v(m.positions.size());
+        for (std::size_t i = 0; i < m.positions.size(); ++i) {
+            const glm::vec3 p = m.positions[i];
+            const std::int64_t qx = std::llround(p.x / qxy), qy = std::llround(p.y / qxy),
+                               qzz = std::llround(p.z / qz);
+            w.z(qx - x), w.z(qy - y), w.z(qzz - z);
+            x = qx, y = qy, z = qzz;
+            for (int c = 0; c < 3; ++c)
+                w.u8(std::uint8_t(std::int8_t(std::lround(std::clamp(m.normals[i][c], -1.0f, 1.0f) * 127.0f))));
+        }
+        w.v(m.indices.size() / 3);
+        std::int64_t prev = 0;
+        for (std::size_t k = 0; k < m.indices.size() / 3 * 3; ++k) {
+            w.z(std::int64_t(m.indices[k]) - prev);
+            prev = m.indices[k];
+        }
+        triangles += std::uint32_t(m.indices.size() / 3);
+        points += std::uint32_t(m.positions.size());
+    }
+};
+
+} // namespace
+
+Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, double quantumXyM,
+                                 double quantumZM) {
+    Stream s;
+    s.qxy = quantumXyM, s.qz = quantumZM;
+    for (const ItemMesh *m : items) {
+        std::vector<std::optional<Quantized>> parts;
+        bool ok = !m->prisms.empty();
+        for (const PrismPart &p : m->prisms) {
+            parts.push_back(quantize(p, quantumXyM));
+            ok = ok && parts.back().has_value();
+        }
+        if (!ok) {
+            if (!m->indices.empty()) s.mesh(*m);
+            continue;
+        }
+        for (std::size_t i = 0; i < parts.size(); ++i)
+            s.prism(m->featureId, m->prisms[i], *parts[i]);
+    }
+    pack::VarintWriter head;
+    head.v(std::uint64_t(std::llround(quantumXyM * 1e6)));
+    head.v(std::uint64_t(std::llround(quantumZM * 1e6)));
+    head.v(s.items);
+    std::vector<std::uint8_t> plain = std::move(head.bytes());
+    plain.insert(plain.end(), s.w.bytes().begin(), s.w.bytes().end());
+    if (plain.size() > pack::kMaxPrismInflatedBytes)
+        return fail(ErrorCode::InvalidArgument, "tile too large for LOAMAP_prisms");
+    const std::vector<std::uint8_t> z = pack::deflateBytes(plain);
+    EncodedMesh out;
+    out.extension = pack::kCodecPrismExtension;
+    out.bytes.resize(8);
+    const std::uint32_t magic = pack::kPrismMagic, size = std::uint32_t(plain.size());
+    std::memcpy(out.bytes.data(), &magic, 4);
+    std::memcpy(out.bytes.data() + 4, &size, 4);
+    out.bytes.insert(out.bytes.end(), z.begin(), z.end());
+    out.points = s.points;
+    out.triangles = s.triangles;
+    return out;
+}
+
+} // namespace loamap::prep

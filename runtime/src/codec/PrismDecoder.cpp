@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT
+// LOAMAP_prisms (layout in Format.h): rings and heights, extruded here, in the decode workers.
+#include "MeshCodecs.h"
+
+#include <loamap/pack/Deflate.h>
+#include <loamap/pack/Format.h>
+#include <loamap/pack/Prisms.h>
+#include <loamap/pack/Varint.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace loamap {
+
+namespace {
+
+constexpr std::int64_t kMaxCoordinate = std::int64_t(1) << 40; // in quanta: far beyond a city
+
+class Extruder {
+  public:
+    Extruder(pack::VarintReader &r, TileMesh &out) : mIn(r), mOut(out) {}
+
+    Result<void> run() {
+        const double qxy = double(mIn.v()) * 1e-6, qz = double(mIn.v()) * 1e-6;
+        const std::uint64_t items = mIn.v();
+        if (mIn.failed() || !(qxy > 0.0) || !(qz > 0.0) || qxy > 1000.0 || qz > 1000.0)
+            return bad("prism tile header is invalid");
+        if (items > mIn.remaining()) return bad("prism tile claims more items than its bytes");
+        mQxy = qxy, mQz = qz;
+        std::int64_t id = 0;
+        for (std::uint64_t i = 0; i < items; ++i) {
+            id += mIn.z();
+            if (id <= 0 || id >= std::int64_t(pack::kMaxFeatures))
+                return bad("prism item feature id out of the 24-bit range");
+            mId = std::uint32_t(id);
+            const std::uint8_t type = mIn.u8();
+            auto r = (type & 3) == pack::kPrismTypePrism ? prism(type)
+                     : (type & 3) == pack::kPrismTypeMesh ? mesh()
+                                                           : bad("unknown prism item type");
+            if (!r) return r;
+            if (mIn.failed()) return bad("prism tile ends inside an item");
+            if (mOut.positions.size() > pack::kMaxTileVertices)
+                return bad("prism tile decodes to too many vertices");
+        }
+        if (mIn.remaining() != 0) return bad("prism tile has trailing bytes");
+        return {};
+    }
+
+  private:
+    static Result<void> bad(const char *what) { return fail(ErrorCode::BadFormat, what); }
+
+    bool step(std::int64_t &c) {
+        c += mIn.z();
+        return c > -kMaxCoordinate && c < kMaxCoordinate;
+    }
+
+    std::uint32_t vertex(glm::vec3 p, glm::vec3 n) {
+        mOut.positions.push_back(p);
+        mOut.normals.push_back(n);
+        mOut.featureIds.push_back(mId);
+        return std::uint32_t(mOut.positions.size() - 1);
+    }
+
+    Result<void> prism(std::uint8_t flags) {
+        const float base = float(double(mIn.z()) * mQz);
+        const float top = base + float(double(mIn.v()) * mQz);
+        const std::uint64_t rings = mIn.v();
+        if (mIn.failed() || rings == 0 || rings > mIn.remaining())
+            return bad("prism item ring count is invalid");
+        std::vector<std::uint32_t> counts(rings);
+        std::uint64_t total = 0;
+        for (auto &c : counts) {
+            const std::uint64_t n = mIn.v();
+            if (n < 3 || n > mIn.remaining()) return bad("prism ring vertex count is invalid");
+            c = std::uint32_t(n);
+            total += n;
+        }
+        if (total > mIn.remaining() / 2) // every vertex takes at least two bytes
+            return bad("prism item claims more vertices than its bytes");
+        std::vector<glm::vec2> v(total);
+        for (glm::vec2 &p : v) {
+            if (!step(mX) || !step(mY)) return bad("prism vertex out of range");
+            p = glm::vec2(float(double(mX) * mQxy), float(double(mY) * mQxy));
+        }
+        const bool fuzzy = flags & pack::kPrismFuzzy;
+        auto topZ = [&](glm::vec2 p) {
+            return fuzzy ? base + (top - base) * (0.8f + 0.4f * pack::prismNoise(p.x, p.y)) : top;
+        };
+        std::vector<std::uint32_t> cap;
+        if (flags & pack::kPrismFan) {
+            for (std::uint32_t i = 1; i + 1 < counts[0]; ++i)
+                cap.insert(cap.end(), {0u, i, i + 1});
+        } else {
+            const std::uint64_t t = mIn.v();
+            if (t > mIn.remaining() / 3) return bad("prism cap claims more triangles than bytes");
+            cap.resize(t * 3);
+            for (auto &k : cap) {
+                const std::uint64_t idx = mIn.v();
+                if (idx >= total) return bad("prism cap index out of range");
+                k = std::uint32_t(idx);
+            }
+        }
+        if (flags & pack::kPrismCap) {
+            const auto first = std::uint32_t(mOut.positions.size());
+            for (glm::vec2 p : v)
+                vertex(glm::vec3(p, topZ(p)), glm::vec3(0, 0, 1));
+            for (std::uint32_t k : cap)
+                mOut.indices.push_back(first + k);
+        }
+        if (flags & pack::kPrismBottom) {
+            const auto first = std::uint32_t(mOut.positions.size());
+            for (glm::vec2 p : v)
+                vertex(glm::vec3(p, base), glm::vec3(0, 0, -1));
+            for (std::size_t t = 0; t + 2 < cap.size(); t += 3)
+                mOut.indices.insert(mOut.indices.end(),
+                                    {first + cap[t], first + cap[t + 2], first + cap[t + 1]});
+        }
+        if (flags & pack::kPrismWalls) {
+            std::size_t at = 0;
+            for (std::uint32_t n : counts) {
+                for (std::uint32_t i = 0; i < n; ++i) {
+                    const glm::vec2 p = v[at + i], q = v[at + (i + 1) % n];
+                    const glm::vec2 d = q - p;
+                    const float len = std::sqrt(d.x * d.x + d.y * d.y);
+                    if (len < 1e-6f) continue;
+                    const glm::vec3 normal(d.y / len, -d.x / len, 0.0f);
+                    const std::uint32_t a = vertex(glm::vec3(p, base), normal);
+                    vertex(glm::vec3(q, base), normal);
+                    vertex(glm::vec3(q, topZ(q)), normal);
+                    vertex(glm::vec3(p, topZ(p)), normal);
+                    mOut.indices.insert(mOut.indices.end(), {a, a + 1, a + 2, a, a + 2, a + 3});
+                }
+                at += n;
+            }
+        }
+        return {};
+    }
+
+    Result<void> mesh() {
+        const std::uint64_t n = mIn.v();
+        if (n > mIn.remaining() / 6) return bad("prism mesh claims more vertices than bytes");
+        const auto first = std::uint32_t(mOut.positions.size());
+        for (std::uint64_t i = 0; i < n; ++i) {
+            if (!step(mX) || !step(mY) || !step(mZ)) return bad("prism mesh vertex out of range");
+            glm::vec3 normal;
+            for (int c = 0; c < 3; ++c)
+                normal[c] = float(std::int8_t(mIn.u8())) / 127.0f;
+            vertex(glm::vec3(float(double(mX) * mQxy), float(double(mY) * mQxy),
+                             float(double(mZ) * mQz)),
+                   normal);
+        }
+        const std::uint64_t t = mIn.v();
+        if (t > mIn.remaining() / 3) return bad("prism mesh claims more triangles than bytes");
+        std::int64_t index = 0;
+        for (std::uint64_t k = 0; k < t * 3; ++k) {
+            index += mIn.z();
+            if (index < 0 || std::uint64_t(index) >= n) return bad("prism mesh index out of range");
+            mOut.indices.push_back(first + std::uint32_t(index));
+        }
+        return {};
+    }
+
+    pack::VarintReader &mIn;
+    TileMesh &mOut;
+    double mQxy = 1.0, mQz = 1.0;
+    std::int64_t mX = 0, mY = 0, mZ = 0;
+    std::uint32_t mId = 0;
+};
+
+} // namespace
+
+Result<TileMesh> decodePrisms(const GlbPrimitive &glb, const nlohmann::json &ext) {
+    auto bytes = bufferViewBytes(glb, intMember(ext, "bufferView"));
+    if (!bytes) return fail(ErrorCode::BadFormat, "prisms " + bytes.error().message);
+    std::uint32_t magic = 0, size = 0;
+    if (bytes->size() < 8) return fail(ErrorCode::BadFormat, "prism stream is truncated");
+    std::memcpy(&magic, bytes->data(), 4);
+    std::memcpy(&size, bytes->data() + 4, 4);
+    if (magic != pack::kPrismMagic) return fail(ErrorCode::BadFormat, "prism stream bad magic");
+    if (size > pack::kMaxPrismInflatedBytes)
+        return fail(ErrorCode::BadFormat, "prism stream is implausibly large");
+    auto plain = pack::inflateBytes(bytes->subspan(8), size);
+    if (!plain) return fail(ErrorCode::BadFormat, "prism stream: " + plain.error().message);
+    TileMesh out;
+    pack::VarintReader reader(*plain);
+    if (auto r = Extruder(reader, out).run(); !r) return tl::unexpected(r.error());
+    return out;
+}
+
+} // namespace loamap
