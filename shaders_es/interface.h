@@ -49,6 +49,11 @@
 
 /* Feature texture packing: kind + LOAMAP_PACK_LOA * loa + LOAMAP_PACK_LAST_LOA * last LOA. */
 #define LOAMAP_PACK_LOA 16
+/* Feature flags (texel 2*id+1, w; pack::kFeatureFlag*): a finer / coarser version of the same
+ * road or area is stored for the neighbouring LOAs: this one cuts in / out where the dominant
+ * LOA changes instead of fading (simplified to a pixel, the swap is not visible). */
+#define LOAMAP_FEATURE_FLAG_FINER 2
+#define LOAMAP_FEATURE_FLAG_COARSER 4
 #define LOAMAP_PACK_LAST_LOA 256
 
 /* LOA transitions (loamap::TransitionMode; the C API spells them LOAMAP_TRANSITION_*). */

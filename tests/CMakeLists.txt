@@ -102,9 +102,12 @@ function(loamap_pack_tests name)
     set(glb ${CMAKE_BINARY_DIR}/test-output/${name}-glb)
     add_test(NAME pack_${name} COMMAND loamap-pack ${ARGN} -o ${pack})
     set_tests_properties(pack_${name} PROPERTIES LABELS unit FIXTURES_SETUP ${name}_pack)
+    # A fresh directory: tiles of an earlier build must not reach the validator.
+    add_test(NAME clean_glb_${name} COMMAND ${CMAKE_COMMAND} -E rm -rf ${glb})
+    set_tests_properties(clean_glb_${name} PROPERTIES LABELS unit FIXTURES_SETUP ${name}_clean)
     add_test(NAME inspect_verify_${name} COMMAND loamap-inspect ${pack} --verify --extract ${glb})
-    set_tests_properties(inspect_verify_${name} PROPERTIES LABELS unit FIXTURES_REQUIRED ${name}_pack
-                                                           FIXTURES_SETUP ${name}_glb)
+    set_tests_properties(inspect_verify_${name} PROPERTIES LABELS unit
+                         FIXTURES_REQUIRED "${name}_pack;${name}_clean" FIXTURES_SETUP ${name}_glb)
     if(NODE_EXECUTABLE)
         add_test(NAME gltf_validator_${name}_tiles
                  COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gltf-validate/validate.js ${glb})

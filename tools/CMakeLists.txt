@@ -18,6 +18,6 @@ add_executable(loamap-render loamap-render/main.cpp)
 target_link_libraries(loamap-render PRIVATE loamap_tools_common)
 loamap_apply_policy(loamap-render)
 
-add_executable(loamap-inspect loamap-inspect/main.cpp)
-target_link_libraries(loamap-inspect PRIVATE loamap_tools_args loamap_testing)
+add_executable(loamap-inspect loamap-inspect/main.cpp loamap-inspect/PlainGlb.cpp)
+target_link_libraries(loamap-inspect PRIVATE loamap_tools_args loamap_testing nlohmann_json::nlohmann_json)
 loamap_apply_policy(loamap-inspect)

@@ -84,10 +84,10 @@ void flat(ItemMesh &m, const Polygon &polygon, float z) {
 }
 
 void extrude(ItemMesh &m, const Polygon &polygon, float baseM, float topM, bool withBottom) {
-    PrismPart part{polygon, baseM, topM,
-                   std::uint8_t(pack::kPrismCap | pack::kPrismWalls |
-                                (withBottom ? pack::kPrismBottom : 0)),
-                   capOf(m, polygon)};
+    PrismPart part{
+        polygon, baseM, topM,
+        std::uint8_t(pack::kPrismCap | pack::kPrismWalls | (withBottom ? pack::kPrismBottom : 0)),
+        capOf(m, polygon)};
     addCap(m, part.cap, topM, true);
     if (withBottom) addCap(m, part.cap, baseM, false);
     walls(m, polygon.outer, baseM, topM);
@@ -204,11 +204,17 @@ struct Version {
 void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<Polygon> shape,
                 bool fuzzy = false) {
     if (!versions.empty() && versions.back().last + 1 == k && versions.back().fuzzy == fuzzy &&
-        double(vertexCount(shape)) > kNewVersionShare * double(vertexCount(versions.back().shape))) {
+        double(vertexCount(shape)) >
+            kNewVersionShare * double(vertexCount(versions.back().shape))) {
         versions.back().last = k;
         return;
     }
     versions.push_back({k, k, std::move(shape), fuzzy});
+}
+
+std::uint8_t versionFlags(const std::vector<Version> &all, const Version &v) {
+    return std::uint8_t((&v != &all.front() ? pack::kFeatureFlagFinerVersion : 0) |
+                        (&v != &all.back() ? pack::kFeatureFlagCoarserVersion : 0));
 }
 
 ItemMesh itemFor(std::uint32_t id, std::size_t first, std::size_t last) {
@@ -333,6 +339,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         const float z = 0.35f + 0.06f * float(r.styleClass);
         for (const Version &v : versions) {
             pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Road, v.first, nullptr);
+            f.flags = versionFlags(versions, v);
             unionBounds(f, v.shape);
             f.styleClass = r.styleClass;
             f.lastLoa = static_cast<std::uint8_t>(v.last);
@@ -367,16 +374,19 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         const std::vector<Polygon> clipped = clipToExtent({a.polygon}, data.boundsM);
         std::vector<Version> versions;
         for (std::size_t k = 0; k < loaCount && !clipped.empty(); ++k) {
-            const double tol = toleranceOf(k, loaCount, s), px = pixelSizeM(loaRange(k, loaCount)[0], s);
+            const double tol = toleranceOf(k, loaCount, s),
+                         px = pixelSizeM(loaRange(k, loaCount)[0], s);
             std::vector<Polygon> shape = k == 0 ? clipped : clip::simplify(clipped, tol);
             if (k > 0)
-                std::erase_if(shape, [&](const Polygon &p) { return area(p) < kMinAreaPx2 * px * px; });
+                std::erase_if(shape,
+                              [&](const Polygon &p) { return area(p) < kMinAreaPx2 * px * px; });
             if (shape.empty()) break;
             const bool fuzzy = a.cls == AreaClass::Wood && kWoodHeightM >= kFuzzyMinPx * px;
             addVersion(versions, k, std::move(shape), fuzzy);
         }
         for (const Version &v : versions) {
             pack::Feature f = makeFeature(nextId++, kind, v.first, nullptr);
+            f.flags = versionFlags(versions, v);
             unionBounds(f, v.shape);
             f.styleClass = static_cast<std::uint8_t>(a.cls);
             f.lastLoa = static_cast<std::uint8_t>(v.last);

@@ -1,6 +1,7 @@
 // Per-feature data (thesis Table 4.2) from the feature texture: two RGBA32F texels per id.
 //   texel 2*id:   centre x, centre y (ENU m), own height (m), height of the generalized item
-//   texel 2*id+1: kind + LOAMAP_PACK_LOA * LOA + LOAMAP_PACK_LAST_LOA * last LOA, style class, ground height (m), 0
+//   texel 2*id+1: kind + LOAMAP_PACK_LOA * LOA + LOAMAP_PACK_LAST_LOA * last LOA, style class,
+//                 ground height (m), flags (LOAMAP_FEATURE_FLAG_*)
 // Include-only chunk; needs interface.h.
 uniform highp sampler2D u_features;
 
@@ -13,6 +14,7 @@ struct Feature {
     int lastLoa;
     int styleClass;
     float groundM; // terrain height under the feature (0 without terrain)
+    int flags;
 };
 
 Feature loadFeature(uint id) {
@@ -30,5 +32,6 @@ Feature loadFeature(uint id) {
     f.lastLoa = kindLoa / LOAMAP_PACK_LAST_LOA;
     f.styleClass = int(b.y + 0.5);
     f.groundM = b.z;
+    f.flags = int(b.w + 0.5);
     return f;
 }

@@ -53,9 +53,16 @@ LoaState loaTransition(vec3 positionEnu, Feature f, vec3 eyeEnu) {
     float d = distance(eyeEnu, vec3(f.centreEnu, 0.0));
     int dom = dominantLoa(d);
     if (f.kind != LOAMAP_KIND_BUILDING && f.kind != LOAMAP_KIND_BLOCK) {
-        // Flat or shared features fade (no vertical growth).
-        s.alpha = u_snap == 1 ? ((dom >= f.loa && dom <= f.lastLoa) ? 1.0 : 0.0)
-                              : spanContribution(f.loa, f.lastLoa, d);
+        // Flat or shared features fade (no vertical growth), except towards a neighbouring
+        // version of themselves: that swap happens where the dominant LOA changes.
+        bool finer = (f.flags & LOAMAP_FEATURE_FLAG_FINER) != 0;
+        bool coarser = (f.flags & LOAMAP_FEATURE_FLAG_COARSER) != 0;
+        if (u_snap == 1)
+            s.alpha = (dom >= f.loa && dom <= f.lastLoa) ? 1.0 : 0.0;
+        else if (dom < f.loa && finer || dom > f.lastLoa && coarser)
+            s.alpha = 0.0;
+        else
+            s.alpha = spanContribution(finer ? 0 : f.loa, coarser ? u_loaCount - 1 : f.lastLoa, d);
         return s;
     }
     float c = loaContribution(u_loaRange[f.loa], d);

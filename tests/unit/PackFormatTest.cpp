@@ -20,13 +20,16 @@ Manifest tinyManifest() {
     m.origin = {43.7, 7.4, 0.0, {-10, -20, 30, 40}};
     m.loas = {{0, 2, {0, 0, 225, 300}, 0, 1}, {1, 1, {225, 300, 570, 660}, 1, 1}};
     m.tiles.resize(2);
-    m.tiles[1].loa = 1;
+    m.tiles[1].loa = m.tiles[1].lastLoa = 1;
     Feature a;
     a.id = 1;
     a.kind = FeatureKind::Landmark;
     a.flags = kFeatureFlagLandmark;
     a.landmarkIndex = 0;
     a.heightM = 80;
+    a.lastLoa = 1;
+    a.osmId = -42;
+    a.name = "Tour";
     Feature b;
     b.id = 2;
     b.kind = FeatureKind::Block;
@@ -82,14 +85,19 @@ TEST(PackFormatTest, GoldenHeaderBytes) {
     const auto p = tinyPack();
     ASSERT_GE(p.size(), kHeaderSize);
     const std::uint8_t expected[16] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', 0,
-                                       3,   0,   0,   0,   64,  0,   0,   0};
+                                       4,   0,   0,   0,   64,  0,   0,   0};
     EXPECT_EQ(std::memcmp(p.data(), expected, 16), 0);
     std::uint64_t fileSize = 0;
     std::memcpy(&fileSize, p.data() + 16, 8);
     EXPECT_EQ(fileSize, p.size());
-    // Pins the whole layout: a format change must bump the version and this value together.
-    EXPECT_EQ(p.size(), 64u + (16 + 56) + (16 + 64) + (16 + 128) + (16 + 96) + (16 + 56) +
-                            (16 + 11) + 16 + 7);
+    // Pins the whole layout: a format change must bump the version and this value together
+    // (the manifest is deflated; the header keeps its inflated size).
+    std::uint32_t flags = 0, inflated = 0;
+    std::memcpy(&flags, p.data() + kHeaderFlagsOffset, 4);
+    std::memcpy(&inflated, p.data() + kHeaderInflatedOffset, 4);
+    EXPECT_EQ(flags, kHeaderFlagManifestDeflated);
+    EXPECT_EQ(inflated,
+              (16 + 56) + (16 + 64) + (16 + 144) + (16 + 128) + (16 + 56) + (16 + 4 + 11) + 16);
 }
 
 // The whole tiny pack, byte for byte, against tests/golden/tiny-v<version>.loapack: any change
@@ -128,6 +136,10 @@ TEST(PackFormatTest, RoundTripsEveryField) {
     ASSERT_EQ(m.features.size(), 2u);
     EXPECT_EQ(m.features[1].kind, FeatureKind::Block);
     EXPECT_EQ(m.features[1].sigmaM, 3.0f);
+    EXPECT_EQ(m.features[0].osmId, -42);
+    EXPECT_EQ(m.features[0].name, "Tour");
+    EXPECT_EQ(m.features[0].lastLoa, 1);
+    EXPECT_EQ(m.tiles[1].lastLoa, 1u);
     ASSERT_EQ(m.landmarks.size(), 1u);
     EXPECT_EQ(m.landmarks[0].name, "Tour Odéon");
     EXPECT_EQ(m.landmarks[0].osmId, -42);
@@ -160,9 +172,45 @@ TEST(PackFormatTest, RejectsBadMagic) {
 
 TEST(PackFormatTest, RejectsFutureVersion) {
     auto p = tinyPack();
-    p[8] = 4;
+    p[8] = std::uint8_t(kFormatVersion + 1);
     fixHeaderCrc(p);
     EXPECT_EQ(rejectCode(p), ErrorCode::Version);
+}
+
+TEST(PackFormatTest, OldVersionSaysRebuild) {
+    auto p = tinyPack();
+    p[8] = 3;
+    fixHeaderCrc(p);
+    auto r = PackReader::fromBytes(p, "old.loapack");
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, ErrorCode::Version);
+    EXPECT_NE(r.error().message.find("pack format v3"), std::string::npos);
+    EXPECT_NE(r.error().message.find("rebuild the pack with loamap-pack"), std::string::npos);
+}
+
+TEST(PackFormatTest, TileSpansMustLieInsideThePacksLoas) {
+    for (auto [loa, last] : {std::pair{1u, 0u}, std::pair{0u, 2u}}) {
+        Manifest m = tinyManifest();
+        m.tiles[1].loa = loa, m.tiles[1].lastLoa = last;
+        auto r = PackReader::fromBytes(*serializePack(m, tinyBlobs()), "span");
+        ASSERT_FALSE(r) << loa << ".." << last;
+        EXPECT_NE(r.error().message.find("not a span"), std::string::npos);
+    }
+}
+
+TEST(PackFormatTest, CorruptDeflatedManifestIsRejected) {
+    // A manifest whose CRC matches but whose zlib stream is damaged (a writer bug or a forged
+    // pack): the inflate check reports it, never a crash.
+    auto p = tinyPack();
+    std::uint64_t size = 0;
+    std::memcpy(&size, p.data() + kHeaderManifestSizeOffset, 8);
+    p[64 + size / 2] ^= 0x5A;
+    const std::uint32_t c = crc32(p.data() + 64, size);
+    std::memcpy(p.data() + kHeaderManifestCrcOffset, &c, 4);
+    fixHeaderCrc(p);
+    auto r = PackReader::fromBytes(p, "z");
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, ErrorCode::BadFormat);
 }
 
 TEST(PackFormatTest, RejectsOffsetsPastTheEnd) {

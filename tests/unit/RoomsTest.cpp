@@ -23,7 +23,7 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 pack::TileEntry tile(std::uint32_t loa, std::array<float, 6> bounds, std::uint32_t level = 0,
                      std::uint32_t x = 0, std::uint32_t y = 0) {
     pack::TileEntry t;
-    t.loa = loa, t.level = level, t.x = x, t.y = y, t.boundsM = bounds;
+    t.loa = t.lastLoa = loa, t.level = level, t.x = x, t.y = y, t.boundsM = bounds;
     return t;
 }
 

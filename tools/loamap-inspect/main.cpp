@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
-// loamap-inspect PACK [--json] [--verify] [--extract DIR]: manifest summary, machine-readable
-// manifest (docs/pack-format.md), full checksum + decode verification, .glb extraction.
+// loamap-inspect PACK [--json] [--features] [--verify] [--extract DIR]: manifest summary,
+// machine-readable manifest and feature list (docs/pack-format.md), full checksum + decode
+// verification, .glb extraction (LOAMAP_prisms tiles extruded into plain glTF).
 #include "common/Main.h"
 
+#include "PlainGlb.h"
+#include "codec/GlbContainer.h"
 #include "codec/TileCodec.h"
 #include "common/Args.h"
 
@@ -79,11 +82,61 @@ void printJson(const pack::Manifest &m) {
     }
 }
 
+const char *kindName(const pack::Feature &f) {
+    switch (f.kind) {
+    case pack::FeatureKind::Building:
+        return "building";
+    case pack::FeatureKind::Block:
+        return "block";
+    case pack::FeatureKind::Landmark:
+        return "landmark";
+    case pack::FeatureKind::Road:
+        return f.styleClass >= pack::kRoadOutlineStyle ? "road_outline" : "road";
+    case pack::FeatureKind::Water:
+        return "water";
+    case pack::FeatureKind::Green:
+        return "area";
+    case pack::FeatureKind::Wood:
+        return "wood";
+    case pack::FeatureKind::Terrain:
+        return "terrain";
+    case pack::FeatureKind::Ground:
+        return "ground";
+    }
+    return "unknown";
+}
+
+// One object per feature: the id the runtime and the id buffer use, its source and extent.
+void printFeatures(const pack::Manifest &m) {
+    std::printf("[");
+    for (std::size_t i = 0; i < m.features.size(); ++i) {
+        const pack::Feature &f = m.features[i];
+        const auto &b = f.boundsM;
+        std::printf("%s\n  {\"id\": %u, \"osm_id\": %lld, \"kind\": \"%s\", \"loa\": %u, "
+                    "\"last_loa\": %u, \"centroid_m\": [%s, %s], \"bbox_m\": [%s, %s, %s, %s], "
+                    "\"height_m\": %s, \"name\": %s}",
+                    i ? "," : "", f.id, static_cast<long long>(f.osmId), kindName(f), f.loa,
+                    f.lastLoa, num(0.5 * (b[0] + b[2])).c_str(), num(0.5 * (b[1] + b[3])).c_str(),
+                    num(b[0]).c_str(), num(b[1]).c_str(), num(b[2]).c_str(), num(b[3]).c_str(),
+                    num(f.heightM).c_str(), str(f.name).c_str());
+    }
+    std::printf("\n]\n");
+}
+
+// True for tiles in loamap's own LOAMAP_prisms codec (extracted as plain glTF).
+bool isPrismTile(std::span<const std::uint8_t> blob) {
+    auto glb = parseGlb(blob);
+    if (!glb) return false;
+    const auto exts = glb->primitive->find("extensions");
+    return exts != glb->primitive->end() && exts->is_object() &&
+           exts->contains(pack::kCodecPrismExtension);
+}
+
 Result<int> run(int argc, char **argv) {
-    auto args = tools::Args::parse(argc, argv, {"extract"}, {"json", "verify", "help"});
+    auto args = tools::Args::parse(argc, argv, {"extract"}, {"json", "features", "verify", "help"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help") || args->positionals().size() != 1) {
-        std::fputs("usage: loamap-inspect PACK [--json] [--verify] [--extract DIR]\n",
+        std::fputs("usage: loamap-inspect PACK [--json] [--features] [--verify] [--extract DIR]\n",
                    args->has("help") ? stdout : stderr);
         return args->has("help") ? 0 : 2;
     }
@@ -124,16 +177,30 @@ Result<int> run(int argc, char **argv) {
                 if (t.loa == pack::kTerrainLoa)
                     std::snprintf(name, sizeof name, "terrain_L%u_%u_%u.glb", t.level, t.x, t.y);
                 else
-                    std::snprintf(name, sizeof name, "loa%u_L%u_%u_%u.glb", t.loa, t.level, t.x,
-                                  t.y);
+                    std::snprintf(name, sizeof name, "loa%u-%u_L%u_%u_%u.glb", t.loa, t.lastLoa,
+                                  t.level, t.x, t.y);
+                std::vector<std::uint8_t> plain;
+                if (isPrismTile(*blob)) {
+                    auto tile = decodeTile(*blob);
+                    if (!tile) {
+                        std::fprintf(stderr, "loamap-inspect: tile %zu: %s\n", i,
+                                     tile.error().message.c_str());
+                        ++problems;
+                        continue;
+                    }
+                    plain = tools::plainGlb(*tile);
+                }
+                const std::span<const std::uint8_t> bytes = plain.empty() ? *blob : plain;
                 std::ofstream out(dir / name, std::ios::binary);
-                out.write(reinterpret_cast<const char *>(blob->data()),
-                          static_cast<std::streamsize>(blob->size()));
+                out.write(reinterpret_cast<const char *>(bytes.data()),
+                          static_cast<std::streamsize>(bytes.size()));
                 if (!out) return fail(ErrorCode::Io, "cannot write", (dir / name).string());
             }
         }
     }
-    if (args->has("json")) {
+    if (args->has("features")) {
+        printFeatures(m);
+    } else if (args->has("json")) {
         printJson(m);
     } else {
         std::printf("%s: loamap pack v%u, origin %.6f, %.6f\n", reader->path().c_str(),

@@ -34,9 +34,9 @@ class Extruder {
                 return bad("prism item feature id out of the 24-bit range");
             mId = std::uint32_t(id);
             const std::uint8_t type = mIn.u8();
-            auto r = (type & 3) == pack::kPrismTypePrism ? prism(type)
+            auto r = (type & 3) == pack::kPrismTypePrism  ? prism(type)
                      : (type & 3) == pack::kPrismTypeMesh ? mesh()
-                                                           : bad("unknown prism item type");
+                                                          : bad("unknown prism item type");
             if (!r) return r;
             if (mIn.failed()) return bad("prism tile ends inside an item");
             if (mOut.positions.size() > pack::kMaxTileVertices)
@@ -144,7 +144,9 @@ class Extruder {
             if (!step(mX) || !step(mY) || !step(mZ)) return bad("prism mesh vertex out of range");
             glm::vec3 normal;
             for (int c = 0; c < 3; ++c)
-                normal[c] = float(std::int8_t(mIn.u8())) / 127.0f;
+                normal[c] = float(std::int8_t(mIn.u8()));
+            const float len = std::sqrt(glm::dot(normal, normal));
+            normal = len > 0.0f ? normal / len : glm::vec3(0, 0, 1);
             vertex(glm::vec3(float(double(mX) * mQxy), float(double(mY) * mQxy),
                              float(double(mZ) * mQz)),
                    normal);

@@ -20,6 +20,8 @@ FeatureTexels featureTexels(const pack::Manifest &m) {
                              [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
         return (it != fs.end() && it->id == id) ? it->heightM : 0.0f;
     };
+    static_assert(pack::kFeatureFlagFinerVersion == LOAMAP_FEATURE_FLAG_FINER &&
+                  pack::kFeatureFlagCoarserVersion == LOAMAP_FEATURE_FLAG_COARSER);
     static_assert(pack::kMaxLoas * LOAMAP_PACK_LOA <= LOAMAP_PACK_LAST_LOA,
                   "LOA packing overflows");
     for (const pack::Feature &f : fs) {
@@ -31,7 +33,7 @@ FeatureTexels featureTexels(const pack::Manifest &m) {
         a[4] = float(int(f.kind) + LOAMAP_PACK_LOA * f.loa + LOAMAP_PACK_LAST_LOA * f.lastLoa);
         a[5] = float(f.styleClass);
         a[6] = f.baseM; // ground height under the feature
-        a[7] = 0.0f;
+        a[7] = float(f.flags);
     }
     return out;
 }

@@ -150,6 +150,10 @@ inline constexpr std::uint8_t kFeatureKindCount = 9;
 inline constexpr std::uint32_t kSectionFeatures = fourcc("FEAT");
 inline constexpr std::size_t kFeatureRecordSize = 64;
 inline constexpr std::uint8_t kFeatureFlagLandmark = 1;
+/** A finer version of the same source object is stored for the LOAs before `loa`. */
+inline constexpr std::uint8_t kFeatureFlagFinerVersion = 2;
+/** A coarser version of the same source object is stored for the LOAs after `last LOA`. */
+inline constexpr std::uint8_t kFeatureFlagCoarserVersion = 4;
 /** Road features with style class kRoadOutlineStyle + c are the outline (casing) of class c. */
 inline constexpr std::uint8_t kRoadOutlineStyle = 16;
 inline constexpr std::uint32_t kNoLandmark = 0xFFFFFFFFu;
