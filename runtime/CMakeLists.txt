@@ -4,6 +4,8 @@
 add_library(loamap_format
     src/pack/Crc32.cpp
     src/pack/Deflate.cpp
+    src/pack/EarClip.cpp
+    src/pack/FeatureColumns.cpp
     src/pack/FileIo.cpp
     src/pack/PackReader.cpp
     src/pack/PackWriter.cpp

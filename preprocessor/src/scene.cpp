@@ -217,6 +217,37 @@ std::uint8_t versionFlags(const std::vector<Version> &all, const Version &v) {
                         (&v != &all.back() ? pack::kFeatureFlagCoarserVersion : 0));
 }
 
+// Morton (Z-order) key of a point in the extent: features numbered in this order are near
+// their id neighbours, so the pack's id, bounds and vertex deltas stay small.
+std::uint64_t mortonKey(glm::dvec2 p, const std::array<double, 4> &box) {
+    auto cell = [](double v, double lo, double hi) {
+        const double t = hi > lo ? (v - lo) / (hi - lo) : 0.0;
+        return std::uint32_t(std::clamp(t, 0.0, 1.0) * 65535.0);
+    };
+    const std::uint32_t x = cell(p.x, box[0], box[2]), y = cell(p.y, box[1], box[3]);
+    std::uint64_t key = 0;
+    for (int b = 15; b >= 0; --b)
+        key = (key << 2) | (((y >> b) & 1u) << 1) | ((x >> b) & 1u);
+    return key;
+}
+
+template <typename T, typename Centre>
+std::vector<std::size_t> spatialOrder(const std::vector<T> &items, const std::array<double, 4> &box,
+                                      Centre centre) {
+    std::vector<std::pair<std::uint64_t, std::size_t>> keyed(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i)
+        keyed[i] = {mortonKey(centre(items[i]), box), i};
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::size_t> order(items.size());
+    for (std::size_t i = 0; i < keyed.size(); ++i)
+        order[i] = keyed[i].second;
+    return order;
+}
+
+glm::dvec2 boxCentre(const std::array<double, 4> &b) {
+    return {0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])};
+}
+
 ItemMesh itemFor(std::uint32_t id, std::size_t first, std::size_t last) {
     ItemMesh m;
     m.featureId = id;
@@ -298,8 +329,9 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         }
     }
 
-    // LOA0: every (non-landmark) building from its own footprint.
-    for (std::size_t i = 0; i < data.buildings.size(); ++i) {
+    // LOA0: every (non-landmark) building from its own footprint, in spatial order.
+    for (const std::size_t i : spatialOrder(data.buildings, data.boundsM,
+                                            [](const Building &b) { return b.centroidM; })) {
         sc.loaItemCounts[0]++;
         if (g.landmarkOf[i] >= 0) continue;
         const Building &b = data.buildings[i];
@@ -319,7 +351,10 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     // Roads: ribbons slightly above the ground, on the LOAs whose cells they bound; centre line
     // simplified and joins rounded to each LOA's tolerance, a new version only where that
     // saves vertices.
-    for (const Road &r : data.roads) {
+    for (const std::size_t ri : spatialOrder(data.roads, data.boundsM, [](const Road &r) {
+             return r.line.empty() ? glm::dvec2(0.0) : 0.5 * (r.line.front() + r.line.back());
+         })) {
+        const Road &r = data.roads[ri];
         if (r.weight < 1) continue; // footways and service roads: not part of the abstract map
         const double w = s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)];
         std::size_t last = 0;
@@ -367,7 +402,10 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
 
     // Open areas: flat water and green, woods as fuzzy volumes while they read as such; clipped
     // to the extent, simplified per LOA, small ones leave the coarser LOAs.
-    for (const Area &a : data.areas) {
+    for (const std::size_t ai : spatialOrder(data.areas, data.boundsM, [](const Area &x) {
+             return boxCentre(bounds(x.polygon));
+         })) {
+        const Area &a = data.areas[ai];
         const auto kind = a.cls == AreaClass::Water  ? pack::FeatureKind::Water
                           : a.cls == AreaClass::Wood ? pack::FeatureKind::Wood
                                                      : pack::FeatureKind::Green;

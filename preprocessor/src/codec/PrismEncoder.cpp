@@ -5,6 +5,7 @@
 #include "MeshEncoders.h"
 
 #include <loamap/pack/Deflate.h>
+#include <loamap/pack/EarClip.h>
 #include <loamap/pack/Format.h>
 #include <loamap/pack/Varint.h>
 
@@ -19,8 +20,8 @@ namespace {
 
 struct Quantized {
     std::vector<std::vector<std::array<std::int64_t, 2>>> rings;
-    std::vector<std::uint32_t> cap; ///< empty with fan
-    bool fan = false;
+    std::vector<std::uint32_t> cap; ///< explicit indices, or earClip's (not stored) with ears
+    bool fan = false, ears = false;
 };
 
 // True when the single ring turns left everywhere and once around (a convex polygon).
@@ -59,6 +60,15 @@ std::optional<Quantized> quantize(const PrismPart &part, double q) {
         out.fan = true;
         return out;
     }
+    if (out.rings.size() == 1) {
+        // The decoder can clip this ring itself: checked here, exactly, before it is trusted.
+        std::vector<std::uint32_t> ears = pack::earClip(out.rings[0]);
+        if (!ears.empty() && pack::coversRing(out.rings[0], ears)) {
+            out.cap = std::move(ears);
+            out.ears = true;
+            return out;
+        }
+    }
     for (const auto &t : part.cap)
         for (const glm::dvec2 &p : t) {
             auto it = index.find({p.x, p.y});
@@ -85,6 +95,7 @@ struct Stream {
         std::uint8_t flags = part.flags & std::uint8_t(pack::kPrismCap | pack::kPrismBottom |
                                                        pack::kPrismWalls | pack::kPrismFuzzy);
         if (qp.fan) flags |= pack::kPrismFan;
+        if (qp.ears) flags |= pack::kPrismEars;
         begin(featureId, std::uint8_t(pack::kPrismTypePrism | flags));
         const std::int64_t base = std::llround(part.baseM / qz);
         const std::int64_t rise = std::max<std::int64_t>(0, std::llround((part.topM - part.baseM) / qz));
@@ -105,7 +116,7 @@ struct Stream {
         }
         std::uint32_t capTris = qp.fan ? std::uint32_t(qp.rings[0].size() - 2)
                                        : std::uint32_t(qp.cap.size() / 3);
-        if (!qp.fan) {
+        if (!qp.fan && !qp.ears) {
             w.v(capTris);
             for (std::uint32_t k : qp.cap)
                 w.v(k);
@@ -169,11 +180,10 @@ Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, dou
     const std::vector<std::uint8_t> z = pack::deflateBytes(plain);
     EncodedMesh out;
     out.extension = pack::kCodecPrismExtension;
-    out.bytes.resize(8);
-    const std::uint32_t magic = pack::kPrismMagic, size = std::uint32_t(plain.size());
-    std::memcpy(out.bytes.data(), &magic, 4);
-    std::memcpy(out.bytes.data() + 4, &size, 4);
-    out.bytes.insert(out.bytes.end(), z.begin(), z.end());
+    const std::uint32_t head32[2] = {pack::kPrismMagic, std::uint32_t(plain.size())};
+    out.bytes.resize(8 + z.size());
+    std::memcpy(out.bytes.data(), head32, 8);
+    std::memcpy(out.bytes.data() + 8, z.data(), z.size());
     out.points = s.points;
     out.triangles = s.triangles;
     return out;

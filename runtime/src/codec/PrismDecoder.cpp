@@ -3,6 +3,7 @@
 #include "MeshCodecs.h"
 
 #include <loamap/pack/Deflate.h>
+#include <loamap/pack/EarClip.h>
 #include <loamap/pack/Format.h>
 #include <loamap/pack/Prisms.h>
 #include <loamap/pack/Varint.h>
@@ -78,16 +79,21 @@ class Extruder {
         if (total > mIn.remaining() / 2) // every vertex takes at least two bytes
             return bad("prism item claims more vertices than its bytes");
         std::vector<glm::vec2> v(total);
-        for (glm::vec2 &p : v) {
+        std::vector<pack::IntPoint> ints(total);
+        for (std::size_t k = 0; k < total; ++k) {
             if (!step(mX) || !step(mY)) return bad("prism vertex out of range");
-            p = glm::vec2(float(double(mX) * mQxy), float(double(mY) * mQxy));
+            ints[k] = {mX, mY};
+            v[k] = glm::vec2(float(double(mX) * mQxy), float(double(mY) * mQxy));
         }
         const bool fuzzy = flags & pack::kPrismFuzzy;
         auto topZ = [&](glm::vec2 p) {
             return fuzzy ? base + (top - base) * (0.8f + 0.4f * pack::prismNoise(p.x, p.y)) : top;
         };
         std::vector<std::uint32_t> cap;
-        if (flags & pack::kPrismFan) {
+        if (flags & pack::kPrismEars) {
+            // Checked by the writer; a forged ring that does not clip gets no cap.
+            cap = pack::earClip(std::span(ints).first(counts[0]));
+        } else if (flags & pack::kPrismFan) {
             for (std::uint32_t i = 1; i + 1 < counts[0]; ++i)
                 cap.insert(cap.end(), {0u, i, i + 1});
         } else {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "Bytes.h"
+#include "FeatureColumns.h"
 
 #include <loamap/pack/Deflate.h>
 #include <loamap/pack/PackReader.h>
@@ -165,7 +166,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
     // Sections.
     const std::map<std::uint32_t, std::size_t> recordSizes = {
         {kSectionOrigin, kOriginRecordSize},      {kSectionLoas, kLoaRecordSize},
-        {kSectionTiles, kTileRecordSize},         {kSectionFeatures, kFeatureRecordSize},
+        {kSectionTiles, kTileRecordSize},         {kSectionFeatures, 0},
         {kSectionLandmarks, kLandmarkRecordSize}, {kSectionStrings, 1},
         {kSectionTerrain, kTerrainRecordSize}};
     const std::map<std::uint32_t, std::uint32_t> maxCounts = {
@@ -194,7 +195,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
             return bad(ErrorCode::BadFormat, "section " + sectionName(id) + " has " +
                                                  std::to_string(count) +
                                                  " records, above the format limit");
-        if (static_cast<std::uint64_t>(count) * rs->second != size)
+        if (rs->second != 0 && static_cast<std::uint64_t>(count) * rs->second != size)
             return bad(ErrorCode::BadFormat,
                        "section " + sectionName(id) + " size does not match its record count");
         if (!sections.emplace(id, SectionView{count, payload}).second)
@@ -296,39 +297,15 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
     }
     {
         const SectionView &v = sections[kSectionFeatures];
-        ByteCursor s(v.payload);
-        m.features.resize(v.count);
+        auto features = decodeFeatureColumns(v.payload, v.count, strings.payload);
+        if (!features) return bad(features.error().code, features.error().message);
+        m.features = std::move(*features);
         std::uint32_t previous = 0;
         for (Feature &f : m.features) {
-            f.id = s.get<std::uint32_t>();
-            const auto kind = s.get<std::uint8_t>();
-            f.loa = s.get<std::uint8_t>();
-            f.flags = s.get<std::uint8_t>();
-            f.styleClass = s.get<std::uint8_t>();
-            f.generalizesTo = s.get<std::uint32_t>();
-            f.landmarkIndex = s.get<std::uint32_t>();
-            f.boundsM = getArray<float, 4>(s);
-            f.baseM = s.get<float>();
-            f.heightM = s.get<float>();
-            f.sigmaM = s.get<float>();
-            f.lastLoa = s.get<std::uint8_t>();
-            s.take(3);
-            f.osmId = s.get<std::int64_t>();
-            const auto nameOffset = s.get<std::uint32_t>();
-            const auto nameLength = s.get<std::uint32_t>();
-            if (nameOffset > strings.payload.size() ||
-                nameLength > strings.payload.size() - nameOffset)
-                return bad(ErrorCode::BadFormat,
-                           "feature " + std::to_string(f.id) + " name lies outside the strings");
-            f.name.assign(reinterpret_cast<const char *>(strings.payload.data()) + nameOffset,
-                          nameLength);
             if (f.id == 0 || f.id <= previous || f.id >= kMaxFeatures)
                 return bad(ErrorCode::BadFormat,
                            "feature ids must be unique, ascending and 1..2^24-1");
             previous = f.id;
-            if (kind >= kFeatureKindCount)
-                return bad(ErrorCode::BadFormat, "unknown feature kind " + std::to_string(kind));
-            f.kind = static_cast<FeatureKind>(kind);
             if (f.loa >= std::max<std::size_t>(m.loas.size(), 1) || f.lastLoa < f.loa ||
                 f.lastLoa >= std::max<std::size_t>(m.loas.size(), 1))
                 return bad(ErrorCode::BadFormat,

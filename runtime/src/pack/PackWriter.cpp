@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "Bytes.h"
+#include "FeatureColumns.h"
 
 #include <loamap/FileIo.h>
 #include <loamap/pack/Deflate.h>
@@ -62,26 +63,8 @@ std::vector<std::uint8_t> serializeManifest(const Manifest &m) {
     });
     std::string strings;
     section(w, kSectionFeatures, m.features.size(), [&] {
-        for (const Feature &f : m.features) {
-            w.put<std::uint32_t>(f.id);
-            w.put<std::uint8_t>(static_cast<std::uint8_t>(f.kind));
-            w.put<std::uint8_t>(f.loa);
-            w.put<std::uint8_t>(f.flags);
-            w.put<std::uint8_t>(f.styleClass);
-            w.put<std::uint32_t>(f.generalizesTo);
-            w.put<std::uint32_t>(f.landmarkIndex);
-            putArray(w, f.boundsM);
-            w.put<float>(f.baseM);
-            w.put<float>(f.heightM);
-            w.put<float>(f.sigmaM);
-            w.put<std::uint8_t>(f.lastLoa);
-            w.put<std::uint8_t>(0);
-            w.put<std::uint16_t>(0);
-            w.put<std::int64_t>(f.osmId);
-            w.put<std::uint32_t>(static_cast<std::uint32_t>(strings.size()));
-            w.put<std::uint32_t>(static_cast<std::uint32_t>(f.name.size()));
-            strings += f.name;
-        }
+        const auto columns = encodeFeatureColumns(m.features, strings);
+        w.putBytes(columns.data(), columns.size());
     });
     section(w, kSectionLandmarks, m.landmarks.size(), [&] {
         for (const Landmark &l : m.landmarks) {

@@ -105,7 +105,8 @@ inline constexpr char kCodecPrismExtension[] = "LOAMAP_prisms";
 //     v ring count (first outer, counter-clockwise; then holes, clockwise), per ring v vertex
 //     count; vertices as z dx, z dy from the previous vertex (across rings and items, from
 //     (0, 0)); unless kPrismFan: v cap triangle count, 3 v indices per triangle into the
-//     item's vertices in ring order. Decoded: the cap at the top (normal +z), with kPrismBottom
+//     item's vertices in ring order (none with kPrismEars either: earClip of the one ring,
+//     EarClip.h, on the integer coordinates). Decoded: the cap at the top (normal +z), with kPrismBottom
 //     the reversed cap at the base (-z), with kPrismWalls a quad per ring edge (outward
 //     normal), with kPrismFuzzy the top vertices raised to base + (top - base) *
 //     (0.8 + 0.4 * prismNoise(x, y)) (woods).
@@ -120,6 +121,8 @@ inline constexpr std::uint8_t kPrismBottom = 1u << 3;
 inline constexpr std::uint8_t kPrismWalls = 1u << 4;
 inline constexpr std::uint8_t kPrismFuzzy = 1u << 5;
 inline constexpr std::uint8_t kPrismFan = 1u << 6; ///< cap = fan from vertex 0 (convex ring)
+/** Cap = pack::earClip of the single ring (EarClip.h; the writer checked it covers the ring). */
+inline constexpr std::uint8_t kPrismEars = 1u << 7;
 inline constexpr std::uint64_t kMaxPrismInflatedBytes = 1ull << 28;
 inline constexpr std::uint32_t kMaxTileVertices = 1u << 26;
 
@@ -137,18 +140,22 @@ enum class FeatureKind : std::uint8_t {
 };
 inline constexpr std::uint8_t kFeatureKindCount = 9;
 
-/** Feature table (thesis Table 4.2, once per feature instead of per vertex). Per record:
- *  0 u32 id (the feature id in tiles' _FEATURE_ID_0 and in picking; ids start at 1),
- *  4 u8 kind, 5 u8 loa, 6 u8 flags (bit 0: landmark), 7 u8 style class (road class, area
- *  class), 8 u32 generalizes-to id (0 = none), 12 u32 landmark index (0xFFFFFFFF = none),
- *  16 f32[4] footprint bounds x0, y0, x1, y1 (local metres), 32 f32 base height (m),
- *  36 f32 height (m, top above the base plane), 40 f32 height spread sigma (m),
- *  44 u8 last LOA whose tiles hold the feature (== loa for blocks and buildings; roads,
- *  areas and landmarks span several LOAs and are stored once, in a tile of that span),
- *  45 u8[3] 0, 48 i64 OSM id (0: none), 56 u32 name offset, 60 u32 name length (UTF-8 in the
- *  string section). */
+/** Feature table (thesis Table 4.2, once per feature instead of per vertex). Record count =
+ *  feature count; the payload is columns, each over all features in id order, of LEB128
+ *  varints (v; z: zigzag-signed) and bytes (u8):
+ *  v id delta (from the previous id; ids start at 1 and ascend; the id in tiles and picking),
+ *  u8 kind, u8 loa, u8 last LOA whose tiles hold the feature (== loa for blocks and
+ *  buildings; roads, areas and landmarks span several LOAs and are stored once, in a tile of
+ *  that span), u8 flags (kFeatureFlag*), u8 style class (road class, area class),
+ *  v generalizes-to (0 = none, else zigzag(target - id) + 1), v landmark index + 1 (0 = none),
+ *  footprint bounds on the kFeatureBoundsQuantumM grid: z x0, z y0 (deltas from the previous
+ *  feature's), v width, v height; z base height, z height (top above the base plane),
+ *  z height spread sigma, all in kFeatureHeightQuantumM; z OSM id delta (ways positive,
+ *  relations negative, 0 none); v name length (UTF-8, the names in feature order at the start
+ *  of the string section). */
 inline constexpr std::uint32_t kSectionFeatures = fourcc("FEAT");
-inline constexpr std::size_t kFeatureRecordSize = 64;
+inline constexpr double kFeatureBoundsQuantumM = 0.05;
+inline constexpr double kFeatureHeightQuantumM = 0.01;
 inline constexpr std::uint8_t kFeatureFlagLandmark = 1;
 /** A finer version of the same source object is stored for the LOAs before `loa`. */
 inline constexpr std::uint8_t kFeatureFlagFinerVersion = 2;

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+// Ear clipping of one simple ring in integer coordinates: the cap triangulation that the
+// LOAMAP_prisms decoder computes instead of reading it (kPrismEars). Exact int64 arithmetic,
+// so the preprocessor, which checks the result before it sets the flag, and every runtime get
+// the same triangles. Hand-written: Debian 12 packages no C++ polygon triangulator small
+// enough for the runtime (mapbox/earcut.hpp is not packaged); CGAL stays in the preprocessor.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace loamap::pack {
+
+using IntPoint = std::array<std::int64_t, 2>;
+
+/** Rings above this many vertices are not ear-clipped (O(n^2)): their caps are stored. */
+inline constexpr std::size_t kMaxEarClipVertices = 256;
+
+/** Triangles (index triples into `ring`, counter-clockwise) of a counter-clockwise ring;
+ *  collinear vertices are dropped without a triangle. Empty when the ring is too large or
+ *  clipping gets stuck (a self-intersecting ring). */
+std::vector<std::uint32_t> earClip(std::span<const IntPoint> ring);
+
+/** True when `triangles` are all counter-clockwise and their areas sum exactly to the ring's:
+ *  the check the preprocessor makes before it trusts earClip for a ring. */
+bool coversRing(std::span<const IntPoint> ring, std::span<const std::uint32_t> triangles);
+
+} // namespace loamap::pack

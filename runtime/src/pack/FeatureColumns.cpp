@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+#include "FeatureColumns.h"
+
+#include <loamap/pack/Varint.h>
+
+#include <cmath>
+
+namespace loamap::pack {
+
+namespace {
+
+constexpr double kBoundsQuantum = kFeatureBoundsQuantumM;
+constexpr double kHeightQuantum = kFeatureHeightQuantumM;
+
+std::int64_t heightQ(float v) { return std::llround(double(v) / kHeightQuantum); }
+
+} // namespace
+
+std::vector<std::uint8_t> encodeFeatureColumns(const std::vector<Feature> &fs,
+                                               std::string &strings) {
+    VarintWriter w;
+    std::uint32_t prevId = 0;
+    for (const Feature &f : fs)
+        w.v(f.id - prevId), prevId = f.id;
+    for (const Feature &f : fs)
+        w.u8(std::uint8_t(f.kind));
+    for (const Feature &f : fs)
+        w.u8(f.loa);
+    for (const Feature &f : fs)
+        w.u8(f.lastLoa);
+    for (const Feature &f : fs)
+        w.u8(f.flags);
+    for (const Feature &f : fs)
+        w.u8(f.styleClass);
+    for (const Feature &f : fs)
+        w.v(f.generalizesTo ? zigzag(std::int64_t(f.generalizesTo) - std::int64_t(f.id)) + 1 : 0);
+    for (const Feature &f : fs)
+        w.v(f.landmarkIndex == kNoLandmark ? 0 : std::uint64_t(f.landmarkIndex) + 1);
+    // Bounds widened to the quantum grid (they still contain the feature).
+    std::int64_t px = 0, py = 0;
+    for (const Feature &f : fs) {
+        const std::int64_t x0 = std::int64_t(std::floor(f.boundsM[0] / kBoundsQuantum)),
+                           y0 = std::int64_t(std::floor(f.boundsM[1] / kBoundsQuantum));
+        const std::int64_t x1 = std::int64_t(std::ceil(f.boundsM[2] / kBoundsQuantum)),
+                           y1 = std::int64_t(std::ceil(f.boundsM[3] / kBoundsQuantum));
+        w.z(x0 - px), w.z(y0 - py);
+        w.v(std::uint64_t(std::max<std::int64_t>(0, x1 - x0)));
+        w.v(std::uint64_t(std::max<std::int64_t>(0, y1 - y0)));
+        px = x0, py = y0;
+    }
+    for (const Feature &f : fs)
+        w.z(heightQ(f.baseM));
+    for (const Feature &f : fs)
+        w.z(heightQ(f.heightM));
+    for (const Feature &f : fs)
+        w.z(heightQ(f.sigmaM));
+    std::int64_t prevOsm = 0;
+    for (const Feature &f : fs)
+        w.z(f.osmId - prevOsm), prevOsm = f.osmId;
+    for (const Feature &f : fs) {
+        w.v(f.name.size());
+        strings += f.name;
+    }
+    return std::move(w.bytes());
+}
+
+Result<std::vector<Feature>> decodeFeatureColumns(std::span<const std::uint8_t> payload,
+                                                  std::uint32_t count,
+                                                  std::span<const std::uint8_t> strings) {
+    if (count > payload.size()) // every feature takes at least a byte per column
+        return fail(ErrorCode::BadFormat, "feature section shorter than its record count");
+    VarintReader r(payload);
+    std::vector<Feature> fs(count);
+    std::uint64_t id = 0;
+    for (Feature &f : fs) {
+        id += r.v();
+        if (id >= kMaxFeatures) return fail(ErrorCode::BadFormat, "feature id out of range");
+        f.id = std::uint32_t(id);
+    }
+    for (Feature &f : fs) {
+        const std::uint8_t kind = r.u8();
+        if (kind >= kFeatureKindCount)
+            return fail(ErrorCode::BadFormat, "unknown feature kind " + std::to_string(kind));
+        f.kind = FeatureKind(kind);
+    }
+    for (Feature &f : fs)
+        f.loa = r.u8();
+    for (Feature &f : fs)
+        f.lastLoa = r.u8();
+    for (Feature &f : fs)
+        f.flags = r.u8();
+    for (Feature &f : fs)
+        f.styleClass = r.u8();
+    for (Feature &f : fs) {
+        const std::uint64_t g = r.v();
+        const std::int64_t target = g ? std::int64_t(f.id) + unzigzag(g - 1) : 0;
+        if (target < 0 || target >= std::int64_t(kMaxFeatures))
+            return fail(ErrorCode::BadFormat, "generalizes-to id out of range");
+        f.generalizesTo = std::uint32_t(target);
+    }
+    for (Feature &f : fs) {
+        const std::uint64_t l = r.v();
+        if (l > kMaxLandmarkRecords) return fail(ErrorCode::BadFormat, "landmark index out of range");
+        f.landmarkIndex = l ? std::uint32_t(l - 1) : kNoLandmark;
+    }
+    std::int64_t px = 0, py = 0;
+    constexpr std::int64_t kLimit = std::int64_t(1) << 40;
+    for (Feature &f : fs) {
+        px += r.z(), py += r.z();
+        const std::uint64_t w = r.v(), h = r.v();
+        if (px < -kLimit || px > kLimit || py < -kLimit || py > kLimit || w > std::uint64_t(kLimit) ||
+            h > std::uint64_t(kLimit))
+            return fail(ErrorCode::BadFormat, "feature bounds out of range");
+        f.boundsM = {float(double(px) * kBoundsQuantum), float(double(py) * kBoundsQuantum),
+                     float(double(px + std::int64_t(w)) * kBoundsQuantum),
+                     float(double(py + std::int64_t(h)) * kBoundsQuantum)};
+    }
+    for (float Feature::*field : {&Feature::baseM, &Feature::heightM, &Feature::sigmaM})
+        for (Feature &f : fs)
+            f.*field = float(double(r.z()) * kHeightQuantum);
+    std::int64_t osm = 0;
+    for (Feature &f : fs)
+        f.osmId = (osm += r.z());
+    std::size_t at = 0;
+    for (Feature &f : fs) {
+        const std::uint64_t n = r.v();
+        if (n > strings.size() - at)
+            return fail(ErrorCode::BadFormat,
+                        "feature " + std::to_string(f.id) + " name lies outside the strings");
+        f.name.assign(reinterpret_cast<const char *>(strings.data()) + at, std::size_t(n));
+        at += std::size_t(n);
+    }
+    if (r.failed()) return fail(ErrorCode::Truncated, "feature section ends early");
+    if (r.remaining() != 0) return fail(ErrorCode::BadFormat, "feature section has trailing bytes");
+    return fs;
+}
+
+} // namespace loamap::pack

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+// The FEAT section of format v4 (layout in Format.h): the feature table as columns of varints,
+// which the deflated manifest then compresses well (ids, kinds and LOAs repeat; bounds and
+// OSM ids are small deltas in the writer's spatial order).
+#pragma once
+
+#include <loamap/Result.h>
+#include <loamap/pack/Manifest.h>
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace loamap::pack {
+
+/** Encodes `features` and appends their names to `strings` (names first in STRS). */
+std::vector<std::uint8_t> encodeFeatureColumns(const std::vector<Feature> &features,
+                                               std::string &strings);
+
+/** Decodes `count` features; names are read from `strings` in feature order. Checks the
+ *  bytes only (PackReader checks ids, LOAs and references). */
+Result<std::vector<Feature>> decodeFeatureColumns(std::span<const std::uint8_t> payload,
+                                                  std::uint32_t count,
+                                                  std::span<const std::uint8_t> strings);
+
+} // namespace loamap::pack
