@@ -96,8 +96,10 @@ TEST(PackFormatTest, GoldenHeaderBytes) {
     std::memcpy(&flags, p.data() + kHeaderFlagsOffset, 4);
     std::memcpy(&inflated, p.data() + kHeaderInflatedOffset, 4);
     EXPECT_EQ(flags, kHeaderFlagManifestDeflated);
+    // ORIG, LOAS (2 x 32), TILE (2 x 72), FEAT (37 bytes of varint columns for two features),
+    // LMRK, STRS (feature names first), TERR.
     EXPECT_EQ(inflated,
-              (16 + 56) + (16 + 64) + (16 + 144) + (16 + 128) + (16 + 56) + (16 + 4 + 11) + 16);
+              (16 + 56) + (16 + 64) + (16 + 144) + (16 + 37) + (16 + 56) + (16 + 4 + 11) + 16);
 }
 
 // The whole tiny pack, byte for byte, against tests/golden/tiny-v<version>.loapack: any change
