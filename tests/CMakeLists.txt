@@ -78,6 +78,7 @@ endforeach()
 # Preprocessor and pack-format tests (no GL).
 add_executable(loamap_prep_tests
     fuzz/PackReaderFuzz.cpp
+    unit/CompactPackTest.cpp
     unit/FuzzReplayTest.cpp
     unit/GeneralizeTest.cpp
     unit/GeodesyTest.cpp
@@ -108,6 +109,10 @@ function(loamap_pack_tests name)
     add_test(NAME inspect_verify_${name} COMMAND loamap-inspect ${pack} --verify --extract ${glb})
     set_tests_properties(inspect_verify_${name} PROPERTIES LABELS unit
                          FIXTURES_REQUIRED "${name}_pack;${name}_clean" FIXTURES_SETUP ${name}_glb)
+    # The feature list: one JSON object per feature, with the keys docs/pack-format.md names.
+    add_test(NAME inspect_features_${name} COMMAND loamap-inspect ${pack} --features)
+    set_tests_properties(inspect_features_${name} PROPERTIES LABELS unit FIXTURES_REQUIRED ${name}_pack
+        PASS_REGULAR_EXPRESSION "\"id\": [0-9]+, \"osm_id\": -?[0-9]+, \"kind\": \"[a-z_]+\", \"loa\": [0-9]+, \"last_loa\": [0-9]+, \"centroid_m\": \\[[^]]+\\], \"bbox_m\": \\[[^]]+\\], \"height_m\": [-0-9.e]+, \"name\": \"")
     if(NODE_EXECUTABLE)
         add_test(NAME gltf_validator_${name}_tiles
                  COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gltf-validate/validate.js ${glb})

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // libFuzzer target for everything the runtime reads from the network: the pack container
-// (header, manifest, sections) and tile blobs (glTF + Draco). The input is tried both as a
-// whole pack and as a bare tile, so tile decoding is reached without the CRC gate.
+// (header, deflated manifest, sections, feature columns) and tile blobs (glTF + Draco or
+// LOAMAP_prisms). The input is tried as a whole pack, as a bare tile and as an inflated prism
+// stream, so tile decoding is reached without the CRC and zlib gates.
 #include "codec/TileCodec.h"
 
 #include <loamap/pack/PackReader.h>
@@ -18,5 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             if (auto blob = reader->tileBlob(t)) (void)loamap::decodeTile(*blob);
     }
     (void)loamap::decodeTile({data, size});
+    (void)loamap::decodePrismStream({data, size}); // the compact geometry behind the inflate
+
     return 0;
 }

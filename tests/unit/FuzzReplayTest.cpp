@@ -2,12 +2,16 @@
 // Runs the fuzz entry point (tests/fuzz/PackReaderFuzz.cpp) on deterministic mutations of a
 // real pack and a real tile in the normal build, so every CI run covers the reject paths even
 // where clang's libFuzzer is not used.
+#include "codec/GlbContainer.h"
+#include "codec/TileCodec.h"
 #include "pipeline.h"
 
+#include <loamap/pack/Deflate.h>
 #include <loamap/pack/PackWriter.h>
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -25,6 +29,18 @@ TEST(FuzzReplayTest, MutatedPacksAndTilesNeverCrash) {
     b.areaM2 = prep::area(b.footprint);
     b.centroidM = prep::centroid(b.footprint);
     d.buildings.push_back(b);
+    // A concave one (ear-clipped on load) and one with a courtyard (stored cap indices).
+    b.osmId = 2;
+    b.footprint.outer = {{5, 5}, {30, 5}, {30, 30}, {20, 30}, {20, 15}, {5, 15}};
+    b.areaM2 = prep::area(b.footprint);
+    b.centroidM = prep::centroid(b.footprint);
+    d.buildings.push_back(b);
+    b.osmId = 3;
+    b.footprint.outer = {{70, 70}, {95, 70}, {95, 95}, {70, 95}};
+    b.footprint.holes = {{{78, 78}, {78, 88}, {88, 88}, {88, 78}}};
+    b.areaM2 = prep::area(b.footprint);
+    b.centroidM = prep::centroid(b.footprint);
+    d.buildings.push_back(b);
     auto built = prep::buildPackFromData(d, prep::Settings{}, {});
     ASSERT_TRUE(built);
     const auto pack = *pack::serializePack(built->manifest, built->blobs);
@@ -37,8 +53,19 @@ TEST(FuzzReplayTest, MutatedPacksAndTilesNeverCrash) {
         .write(reinterpret_cast<const char *>(pack.data()), long(pack.size()));
     std::ofstream(seeds + "/tile.glb", std::ios::binary)
         .write(reinterpret_cast<const char *>(tile.data()), long(tile.size()));
+    // The inflated LOAMAP_prisms stream of the tile: mutations reach the varint layer.
+    auto glb = parseGlb(tile);
+    ASSERT_TRUE(glb);
+    auto view = bufferViewBytes(*glb, 0);
+    ASSERT_TRUE(view);
+    std::uint32_t plainSize = 0;
+    std::memcpy(&plainSize, view->data() + 4, 4);
+    const auto stream = *pack::inflateBytes(view->subspan(8), plainSize);
+    ASSERT_TRUE(decodePrismStream(stream));
+    std::ofstream(seeds + "/prisms.bin", std::ios::binary)
+        .write(reinterpret_cast<const char *>(stream.data()), long(stream.size()));
     std::mt19937 rng(7);
-    for (const auto *seed : {&pack, &tile}) {
+    for (const auto *seed : {&pack, &tile, &stream}) {
         for (int i = 0; i < 1500; ++i) {
             std::vector<std::uint8_t> m = *seed;
             const int edits = 1 + int(rng() % 8);

@@ -189,8 +189,12 @@ Result<TileMesh> decodePrisms(const GlbPrimitive &glb, const nlohmann::json &ext
         return fail(ErrorCode::BadFormat, "prism stream is implausibly large");
     auto plain = pack::inflateBytes(bytes->subspan(8), size);
     if (!plain) return fail(ErrorCode::BadFormat, "prism stream: " + plain.error().message);
+    return decodePrismStream(*plain);
+}
+
+Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> plain) {
     TileMesh out;
-    pack::VarintReader reader(*plain);
+    pack::VarintReader reader(plain);
     if (auto r = Extruder(reader, out).run(); !r) return tl::unexpected(r.error());
     return out;
 }

@@ -30,4 +30,7 @@ struct TileMesh {
  */
 Result<TileMesh> decodeTile(std::span<const std::uint8_t> glb);
 
+/** The inflated LOAMAP_prisms stream alone (Format.h), for tests and the fuzz target. */
+Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> inflated);
+
 } // namespace loamap

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <loamap/pack/EarClip.h>
 
+#include <map>
+
 namespace loamap::pack {
 
 namespace {
@@ -41,7 +43,8 @@ std::vector<std::uint32_t> earClip(std::span<const IntPoint> ring) {
             ear = !inside(p, ring[a], ring[b], ring[c]);
         }
         if (turn == 0 || ear) {
-            if (ear) out.insert(out.end(), {a, b, c});
+            out.insert(out.end(), {a, b, c}); // collinear: a zero-area triangle keeps the edges
+
             next[a] = c, prev[c] = a;
             --remaining;
             i = c;
@@ -51,12 +54,33 @@ std::vector<std::uint32_t> earClip(std::span<const IntPoint> ring) {
         i = next[i];
         if (++stuck > remaining) return {}; // no ear left: not a simple ring
     }
-    if (cross(ring[prev[i]], ring[i], ring[next[i]]) > 0) out.insert(out.end(), {prev[i], i, next[i]});
+    if (cross(ring[prev[i]], ring[i], ring[next[i]]) >= 0)
+        out.insert(out.end(), {prev[i], i, next[i]});
     return out;
 }
 
 bool coversRing(std::span<const IntPoint> ring, std::span<const std::uint32_t> triangles) {
+    // A proof, not a heuristic: no triangle is clockwise, their boundaries add up (interior
+    // edges cancel) to exactly the ring's edges, and their areas to its area; then every point
+    // inside is covered once and nothing outside is.
     if (triangles.size() % 3 != 0) return false;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+    auto addEdge = [&](std::uint32_t i, std::uint32_t j) {
+        if (auto it = edges.find({j, i}); it != edges.end()) {
+            if (--it->second == 0) edges.erase(it);
+        } else {
+            edges[{i, j}]++;
+        }
+    };
+    for (std::size_t t = 0; t < triangles.size(); t += 3)
+        for (int k = 0; k < 3; ++k)
+            addEdge(triangles[t + std::size_t(k)], triangles[t + std::size_t((k + 1) % 3)]);
+    const std::size_t n = ring.size();
+    if (edges.size() != n) return false;
+    for (std::size_t i = 0; i < n; ++i) {
+        auto it = edges.find({std::uint32_t(i), std::uint32_t((i + 1) % n)});
+        if (it == edges.end() || it->second != 1) return false;
+    }
     std::int64_t area = 0, sum = 0;
     for (std::size_t i = 1; i + 1 < ring.size(); ++i)
         area += cross(ring[0], ring[i], ring[i + 1]);
@@ -65,7 +89,7 @@ bool coversRing(std::span<const IntPoint> ring, std::span<const std::uint32_t> t
             if (triangles[t + std::size_t(k)] >= ring.size()) return false;
         const std::int64_t a =
             cross(ring[triangles[t]], ring[triangles[t + 1]], ring[triangles[t + 2]]);
-        if (a <= 0) return false;
+        if (a < 0) return false;
         sum += a;
     }
     return area > 0 && sum == area;

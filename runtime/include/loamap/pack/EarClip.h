@@ -19,12 +19,13 @@ using IntPoint = std::array<std::int64_t, 2>;
 inline constexpr std::size_t kMaxEarClipVertices = 256;
 
 /** Triangles (index triples into `ring`, counter-clockwise) of a counter-clockwise ring;
- *  collinear vertices are dropped without a triangle. Empty when the ring is too large or
+ *  a collinear vertex goes with a zero-area triangle. Empty when the ring is too large or
  *  clipping gets stuck (a self-intersecting ring). */
 std::vector<std::uint32_t> earClip(std::span<const IntPoint> ring);
 
-/** True when `triangles` are all counter-clockwise and their areas sum exactly to the ring's:
- *  the check the preprocessor makes before it trusts earClip for a ring. */
+/** True when `triangles` triangulate the ring exactly: none clockwise, their edges sum to the
+ *  ring's boundary and their areas to its area. The preprocessor's check before it trusts
+ *  earClip for a ring. */
 bool coversRing(std::span<const IntPoint> ring, std::span<const std::uint32_t> triangles);
 
 } // namespace loamap::pack

@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: MIT
+// Pack format v4's compact geometry (issue 11): ear clipping, LOAMAP_prisms round trips, each
+// item stored once, areas clipped to the extent, coarser LOAs holding fewer triangles, on
+// synthetic shapes and on both bundled cities (© OpenStreetMap contributors, ODbL).
+#include "codec/MeshEncoders.h"
+#include "codec/TileCodec.h"
+#include "io/Readers.h"
+#include "pipeline.h"
+
+#include <loamap/pack/EarClip.h>
+#include <loamap/pack/PackReader.h>
+#include <loamap/pack/PackWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+using namespace loamap;
+using namespace loamap::prep;
+
+namespace {
+
+double triangleArea(const TileMesh &m, std::size_t t, bool up) {
+    const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                    c = m.positions[m.indices[t + 2]];
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    return 0.5 * double(up ? n.z : -n.z);
+}
+
+// Area of the faces whose normal points up (caps) and down (bottoms), signed by winding.
+std::pair<double, double> capAreas(const TileMesh &m) {
+    double up = 0.0, down = 0.0;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+        const float nz = m.normals[m.indices[t]].z;
+        if (nz > 0.5f) up += triangleArea(m, t, true);
+        if (nz < -0.5f) down += triangleArea(m, t, false);
+    }
+    return {up, down};
+}
+
+TileMesh roundTrip(const std::vector<const ItemMesh *> &items) {
+    auto enc = encodePrisms(items, 0.05, 0.01);
+    EXPECT_TRUE(enc);
+    auto glb = writeTileGlb(*enc);
+    EXPECT_TRUE(glb);
+    auto mesh = decodeTile(*glb);
+    EXPECT_TRUE(mesh) << mesh.error().message;
+    EXPECT_EQ(mesh->indices.size() / 3, enc->triangles);
+    return *mesh;
+}
+
+struct City {
+    BuiltPack pack;
+    std::vector<TileMesh> tiles;
+};
+
+const City &city(const std::string &file) {
+    static std::map<std::string, City> cache;
+    if (auto it = cache.find(file); it != cache.end()) return it->second;
+    City c;
+    auto d = readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/" + file, Settings{});
+    EXPECT_TRUE(d);
+    auto b = buildPackFromData(*d, Settings{}, {});
+    EXPECT_TRUE(b);
+    c.pack = std::move(*b);
+    for (const auto &blob : c.pack.blobs)
+        c.tiles.push_back(*decodeTile(blob));
+    return cache.emplace(file, std::move(c)).first->second;
+}
+
+} // namespace
+
+TEST(EarClipTest, ClipsConvexConcaveAndCollinearRings) {
+    using pack::IntPoint;
+    const std::vector<IntPoint> square = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+    auto t = pack::earClip(square);
+    EXPECT_EQ(t.size(), 6u);
+    EXPECT_TRUE(pack::coversRing(square, t));
+    const std::vector<IntPoint> ell = {{0, 0}, {30, 0}, {30, 10}, {10, 10}, {10, 30}, {0, 30}};
+    t = pack::earClip(ell);
+    EXPECT_EQ(t.size(), 12u);
+    EXPECT_TRUE(pack::coversRing(ell, t));
+    // A vertex in the middle of an edge.
+    const std::vector<IntPoint> mid = {{0, 0}, {5, 0}, {10, 0}, {10, 10}, {0, 10}};
+    t = pack::earClip(mid);
+    EXPECT_TRUE(pack::coversRing(mid, t));
+    EXPECT_EQ(t.size(), 9u);
+    // A bow tie (self-intersecting) is never accepted as covered.
+    const std::vector<IntPoint> bow = {{0, 0}, {10, 10}, {10, 0}, {0, 10}};
+    EXPECT_FALSE(pack::coversRing(bow, pack::earClip(bow)));
+    // Wrong triangulations of the right area: one triangle twice; two overlapping ones.
+    EXPECT_FALSE(pack::coversRing(square, std::vector<std::uint32_t>{0, 1, 2, 0, 1, 2}));
+    EXPECT_FALSE(pack::coversRing(square, std::vector<std::uint32_t>{0, 1, 2, 1, 2, 3}));
+}
+
+TEST(CompactPackTest, PrismsRoundTripCapsWallsBottomsAndCourtyards) {
+    ItemMesh convex, concave, courtyard, floating;
+    convex.featureId = 1, concave.featureId = 2, courtyard.featureId = 3, floating.featureId = 4;
+    extrude(convex, Polygon{{{0, 0}, {10, 0}, {10, 8}, {0, 8}}, {}}, 0.0f, 12.0f);
+    extrude(concave, Polygon{{{20, 0}, {50, 0}, {50, 10}, {30, 10}, {30, 30}, {20, 30}}, {}}, 0.0f,
+            9.0f);
+    extrude(
+        courtyard,
+        Polygon{{{60, 0}, {90, 0}, {90, 30}, {60, 30}}, {{{70, 10}, {70, 20}, {80, 20}, {80, 10}}}},
+        0.0f, 15.0f);
+    extrude(floating, Polygon{{{0, 40}, {10, 40}, {10, 50}, {0, 50}}, {}}, 5.0f, 20.0f, true);
+    const TileMesh m = roundTrip({&convex, &concave, &courtyard, &floating});
+    const auto [up, down] = capAreas(m);
+    EXPECT_NEAR(up, 80.0 + 500.0 + 800.0 + 100.0, 1e-3); // every cap counter-clockwise, once
+    EXPECT_NEAR(down, 100.0, 1e-3);                      // the floating one's bottom
+    // Walls: 4 + 6 + 8 + 4 edges, two triangles each, all normals horizontal and unit.
+    std::size_t walls = 0;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+        const glm::vec3 n = m.normals[m.indices[t]];
+        EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
+        walls += std::abs(n.z) < 1e-6f ? 1 : 0;
+    }
+    EXPECT_EQ(walls, 2u * (4 + 6 + 8 + 4));
+    float top = 0.0f, bottom = 100.0f;
+    for (std::size_t i = 0; i < m.positions.size(); ++i)
+        if (m.featureIds[i] == 4)
+            top = std::max(top, m.positions[i].z), bottom = std::min(bottom, m.positions[i].z);
+    EXPECT_FLOAT_EQ(top, 20.0f);
+    EXPECT_FLOAT_EQ(bottom, 5.0f);
+}
+
+TEST(CompactPackTest, CorruptPrismStreamsAreRejected) {
+    ItemMesh a;
+    a.featureId = 7;
+    extrude(a, Polygon{{{0, 0}, {10, 0}, {10, 10}, {5, 4}, {0, 10}}, {}}, 0.0f, 10.0f);
+    auto enc = encodePrisms({&a}, 0.05, 0.01);
+    ASSERT_TRUE(enc);
+    auto glb = *writeTileGlb(*enc);
+    // Cut anywhere: an error, never a crash.
+    for (std::size_t n = 0; n < glb.size(); n += 7)
+        EXPECT_FALSE(decodeTile(std::span(glb).first(n))) << n;
+    EXPECT_FALSE(
+        decodePrismStream(std::vector<std::uint8_t>{0x01, 0x01, 0x05})); // 5 items, 0 bytes
+    EXPECT_FALSE(decodePrismStream(std::vector<std::uint8_t>{0x00, 0x01, 0x00})); // zero quantum
+}
+
+TEST(CompactPackTest, EveryItemIsStoredOnceAndLoasGetCheaper) {
+    for (const char *file : {"monaco-latest.osm.pbf", "Helsinki.osm.pbf"}) {
+        const City &c = city(file);
+        const pack::Manifest &m = c.pack.manifest;
+        // A feature's geometry lives in exactly one tile, whose span is the feature's.
+        std::map<std::uint32_t, std::size_t> tileOf;
+        std::map<std::uint32_t, const pack::Feature *> byId;
+        for (const auto &f : m.features)
+            byId[f.id] = &f;
+        for (std::size_t t = 0; t < c.tiles.size(); ++t) {
+            std::set<std::uint32_t> ids(c.tiles[t].featureIds.begin(), c.tiles[t].featureIds.end());
+            for (std::uint32_t id : ids) {
+                EXPECT_TRUE(tileOf.emplace(id, t).second) << file << ": feature " << id << " twice";
+                const pack::Feature &f = *byId.at(id);
+                EXPECT_EQ(f.loa, m.tiles[t].loa) << file << " feature " << id;
+                EXPECT_EQ(f.lastLoa, m.tiles[t].lastLoa) << file << " feature " << id;
+            }
+        }
+        // Triangles drawn per LOA: the coarsest <= 5 % of LOA0, LOA2 and up <= half of it.
+        const auto &per = c.pack.report.perLoa;
+        ASSERT_EQ(per.size(), m.loas.size());
+        EXPECT_LE(per.back().triangles, per[0].triangles / 20) << file;
+        for (std::size_t k = 2; k < per.size(); ++k)
+            EXPECT_LE(per[k].triangles, per[0].triangles / 2) << file << " LOA" << k;
+        // Versions of one road chain without gaps or overlaps, flagged at their joins.
+        std::map<std::pair<std::int64_t, std::uint8_t>, std::vector<const pack::Feature *>> roads;
+        for (const auto &f : m.features)
+            if (f.kind == pack::FeatureKind::Road) roads[{f.osmId, f.styleClass}].push_back(&f);
+        std::size_t chained = 0;
+        for (const auto &[key, vs] : roads) {
+            bool split = false;
+            for (std::size_t i = 1; i < vs.size(); ++i)
+                if (vs[i]->loa == vs[i - 1]->lastLoa + 1) {
+                    split = true;
+                    EXPECT_TRUE(vs[i - 1]->flags & pack::kFeatureFlagCoarserVersion);
+                    EXPECT_TRUE(vs[i]->flags & pack::kFeatureFlagFinerVersion);
+                }
+            chained += split ? 1 : 0;
+        }
+        EXPECT_GT(chained, 0u) << file << ": no road got a simpler version";
+        // Nothing hangs off the pack's extent (areas and roads are clipped to it).
+        const auto &ob = m.origin.boundsM;
+        for (const auto &t : m.tiles) {
+            EXPECT_GE(t.boundsM[0], ob[0] - 0.1) << file;
+            EXPECT_GE(t.boundsM[1], ob[1] - 0.1) << file;
+            EXPECT_LE(t.boundsM[3], ob[2] + 0.1) << file;
+            EXPECT_LE(t.boundsM[4], ob[3] + 0.1) << file;
+        }
+    }
+}
+
+TEST(CompactPackTest, LargeAreasAreClippedAndSmallOnesLeaveCoarseLoas) {
+    SourceData d;
+    d.boundsM = {0, 0, 400, 400};
+    for (int i = 0; i < 40; ++i) { // a few buildings so that there are several LOAs
+        Building b;
+        b.osmId = i + 1;
+        const double x = 20 + (i % 8) * 45, y = 20 + (i / 8) * 70;
+        b.footprint.outer = {{x, y}, {x + 20, y}, {x + 20, y + 30}, {x, y + 30}};
+        b.heightM = 10 + i % 5;
+        b.areaM2 = area(b.footprint);
+        b.centroidM = centroid(b.footprint);
+        d.buildings.push_back(b);
+    }
+    Area forest; // a relation ten times the extent
+    forest.osmId = -1;
+    forest.cls = AreaClass::Wood;
+    forest.polygon.outer = {{-2000, -2000}, {2400, -2000}, {2400, 2400}, {-2000, 2400}};
+    Area pond; // 1 x 1 m: under 4 x 4 pixels from LOA1 on
+    pond.osmId = 2;
+    pond.cls = AreaClass::Water;
+    pond.polygon.outer = {{200, 390}, {201, 390}, {201, 391}, {200, 391}};
+    d.areas = {forest, pond};
+    auto b = buildPackFromData(d, Settings{}, {});
+    ASSERT_TRUE(b);
+    for (const auto &f : b->manifest.features) {
+        if (f.kind == pack::FeatureKind::Wood || f.kind == pack::FeatureKind::Green) {
+            EXPECT_GE(f.boundsM[0], -0.1f);
+            EXPECT_LE(f.boundsM[2], 400.1f);
+        }
+        if (f.kind == pack::FeatureKind::Water) {
+            EXPECT_LT(f.lastLoa, b->manifest.loas.size() - 1);
+        }
+    }
+}
+
+// Woods are fuzzy volumes (12 m) on the near LOAs and flat far, on the sample city's forests.
+TEST(CompactPackTest, WoodsTurnFlatOnFarLoas) {
+    const City &c = city("monaco-latest.osm.pbf");
+    std::map<std::int64_t, std::set<float>> heights;
+    for (const auto &f : c.pack.manifest.features)
+        if (f.kind == pack::FeatureKind::Wood) heights[f.osmId].insert(f.heightM);
+    ASSERT_FALSE(heights.empty());
+    for (const auto &[id, hs] : heights)
+        EXPECT_EQ(hs, (std::set<float>{0.0f, 12.0f})) << "wood " << id;
+}
