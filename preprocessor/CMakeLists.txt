@@ -14,6 +14,7 @@ endif()
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 
 add_library(loamap_preprocessor STATIC
+    src/abstraction.cpp
     src/cells.cpp
     src/clip.cpp
     src/codec/DracoEncoder.cpp

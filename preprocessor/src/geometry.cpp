@@ -2,7 +2,6 @@
 #include "model.h"
 
 #include <algorithm>
-
 #include <limits>
 
 namespace loamap::prep {

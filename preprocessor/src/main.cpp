@@ -65,13 +65,12 @@ Result<std::vector<std::int64_t>> readIdList(const std::string &path) {
 }
 
 Result<int> run(int argc, char **argv) {
-    auto args = tools::Args::parse(argc, argv,
-                                   {"output", "bbox", "k", "opening-radius", "built-up-threshold",
-                                    "closing-radius", "default-height", "landmarks-file",
-                                    "legible-px", "max-tile-triangles", "quantization", "report",
-                                    "half-widths", "dem", "terrain-spacing", "threads", "codec",
-                                    "city-geometry"},
-                                   {"help", "quiet"});
+    auto args = tools::Args::parse(
+        argc, argv,
+        {"output", "bbox", "k", "opening-radius", "built-up-threshold", "closing-radius",
+         "default-height", "landmarks-file", "legible-px", "max-tile-triangles", "quantization",
+         "report", "half-widths", "dem", "terrain-spacing", "threads", "codec", "city-geometry"},
+        {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
@@ -191,10 +190,10 @@ Result<int> run(int argc, char **argv) {
     for (std::size_t l = 0; l < r.landmarksPerLevel.size(); ++l)
         std::fprintf(stderr, "  landmarks at level >= %zu: %u\n", l, r.landmarksPerLevel[l]);
     for (std::size_t k = 0; k < r.perLoa.size(); ++k)
-        std::fprintf(stderr, "  LOA%zu view: %llu items, %llu triangles, %.1f KiB (%.1f KiB stored here)\n",
-                     k, (unsigned long long)r.perLoa[k].items,
-                     (unsigned long long)r.perLoa[k].triangles, double(r.perLoa[k].bytes) / 1024.0,
-                     double(r.perLoa[k].storedBytes) / 1024.0);
+        std::fprintf(
+            stderr, "  LOA%zu view: %llu items, %llu triangles, %.1f KiB (%.1f KiB stored here)\n",
+            k, (unsigned long long)r.perLoa[k].items, (unsigned long long)r.perLoa[k].triangles,
+            double(r.perLoa[k].bytes) / 1024.0, double(r.perLoa[k].storedBytes) / 1024.0);
     std::fprintf(stderr, "  %u tiles, %.2f MiB\n", r.tiles, double(r.bytes) / (1 << 20));
     if (r.terrainTiles)
         std::fprintf(stderr, "  terrain: %u tiles, %zu void samples filled\n", r.terrainTiles,

@@ -117,11 +117,11 @@ struct Settings {
     std::string demPath; ///< --dem: terrain from this DEM (empty: none)
     double terrainSpacingM = 30.0;
     int quantizationBits = 14;
-    std::string codec = "draco"; ///< mesh codec of terrain (and of city tiles without prisms)
-    bool prisms = true;          ///< city tiles as LOAMAP_prisms (false: meshes, --city-geometry)
-    double prismQuantumM = 0.05; ///< LOAMAP_prisms plan quantum
+    std::string codec = "draco";  ///< mesh codec of terrain (and of city tiles without prisms)
+    bool prisms = true;           ///< city tiles as LOAMAP_prisms (false: meshes, --city-geometry)
+    double prismQuantumM = 0.05;  ///< LOAMAP_prisms plan quantum
     double prismQuantumZM = 0.01; ///< LOAMAP_prisms height quantum
-    int threads = 0;             ///< worker threads (--threads); 0: the hardware's
+    int threads = 0;              ///< worker threads (--threads); 0: the hardware's
 };
 
 /** A generalized cell: its footprint(s), the buildings it aggregates and their statistics. */

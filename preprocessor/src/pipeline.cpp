@@ -255,8 +255,7 @@ std::string PackReport::toJson() const {
       << ",\n  \"buildings_per_cell\": " << jsonArray(buildingsPerCell)
       << ",\n  \"volume_error_before\": " << jsonArray(volumeErrorBefore)
       << ",\n  \"volume_error_after\": " << jsonArray(volumeErrorAfter)
-      << ",\n  \"landmarks_per_level\": " << jsonArray(landmarksPerLevel)
-      << ",\n  \"per_loa\": [";
+      << ",\n  \"landmarks_per_level\": " << jsonArray(landmarksPerLevel) << ",\n  \"per_loa\": [";
     for (std::size_t k = 0; k < perLoa.size(); ++k)
         o << (k ? ", " : "") << "{\"items\": " << perLoa[k].items
           << ", \"triangles\": " << perLoa[k].triangles << ", \"bytes\": " << perLoa[k].bytes

@@ -23,7 +23,7 @@ struct PrismPart {
 struct ItemMesh {
     std::uint32_t featureId = 0;
     std::uint8_t firstLoa = 0, lastLoa = 0; ///< the LOAs whose views draw this item
-    std::vector<PrismPart> prisms; ///< the item as 2.5D parts (cleared when draped)
+    std::vector<PrismPart> prisms;          ///< the item as 2.5D parts (cleared when draped)
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<std::uint32_t> indices;

@@ -98,7 +98,8 @@ struct Stream {
         if (qp.ears) flags |= pack::kPrismEars;
         begin(featureId, std::uint8_t(pack::kPrismTypePrism | flags));
         const std::int64_t base = std::llround(part.baseM / qz);
-        const std::int64_t rise = std::max<std::int64_t>(0, std::llround((part.topM - part.baseM) / qz));
+        const std::int64_t rise =
+            std::max<std::int64_t>(0, std::llround((part.topM - part.baseM) / qz));
         w.z(base);
         w.v(std::uint64_t(rise));
         w.v(qp.rings.size());
@@ -114,14 +115,15 @@ struct Stream {
             }
             n += std::uint32_t(r.size());
         }
-        std::uint32_t capTris = qp.fan ? std::uint32_t(qp.rings[0].size() - 2)
-                                       : std::uint32_t(qp.cap.size() / 3);
+        std::uint32_t capTris =
+            qp.fan ? std::uint32_t(qp.rings[0].size() - 2) : std::uint32_t(qp.cap.size() / 3);
         if (!qp.fan && !qp.ears) {
             w.v(capTris);
             for (std::uint32_t k : qp.cap)
                 w.v(k);
         }
-        const std::uint32_t capCount = ((flags & pack::kPrismCap) ? 1 : 0) + ((flags & pack::kPrismBottom) ? 1 : 0);
+        const std::uint32_t capCount =
+            ((flags & pack::kPrismCap) ? 1 : 0) + ((flags & pack::kPrismBottom) ? 1 : 0);
         triangles += capTris * capCount + ((flags & pack::kPrismWalls) ? 2 * walls : 0);
         points += n * capCount + ((flags & pack::kPrismWalls) ? 4 * walls : 0);
     }
@@ -136,7 +138,8 @@ struct Stream {
             w.z(qx - x), w.z(qy - y), w.z(qzz - z);
             x = qx, y = qy, z = qzz;
             for (int c = 0; c < 3; ++c)
-                w.u8(std::uint8_t(std::int8_t(std::lround(std::clamp(m.normals[i][c], -1.0f, 1.0f) * 127.0f))));
+                w.u8(std::uint8_t(
+                    std::int8_t(std::lround(std::clamp(m.normals[i][c], -1.0f, 1.0f) * 127.0f))));
         }
         w.v(m.indices.size() / 3);
         std::int64_t prev = 0;

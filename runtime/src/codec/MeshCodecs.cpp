@@ -26,8 +26,9 @@ Result<TileMesh> decodeTile(std::span<const std::uint8_t> bytes) {
         for (const MeshDecoder &d : kDecoders)
             if (auto e = exts->find(d.extension); e != exts->end() && e->is_object())
                 return d.decode(*glb, *e);
-    return fail(ErrorCode::BadFormat,
-                "tile primitive uses no known mesh codec (LOAMAP_prisms, KHR_draco_mesh_compression)");
+    return fail(
+        ErrorCode::BadFormat,
+        "tile primitive uses no known mesh codec (LOAMAP_prisms, KHR_draco_mesh_compression)");
 }
 
 } // namespace loamap

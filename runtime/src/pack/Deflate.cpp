@@ -1,17 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include <loamap/pack/Deflate.h>
 
-#include <zlib.h>
-
 #include <limits>
+#include <zlib.h>
 
 namespace loamap::pack {
 
 std::vector<std::uint8_t> deflateBytes(std::span<const std::uint8_t> bytes) {
     uLongf size = compressBound(uLong(bytes.size()));
     std::vector<std::uint8_t> out(size);
-    if (compress2(out.data(), &size, bytes.data(), uLong(bytes.size()), Z_BEST_COMPRESSION) !=
-        Z_OK)
+    if (compress2(out.data(), &size, bytes.data(), uLong(bytes.size()), Z_BEST_COMPRESSION) != Z_OK)
         return {}; // only on out-of-memory
     out.resize(size);
     return out;

@@ -100,7 +100,8 @@ Result<std::vector<Feature>> decodeFeatureColumns(std::span<const std::uint8_t> 
     }
     for (Feature &f : fs) {
         const std::uint64_t l = r.v();
-        if (l > kMaxLandmarkRecords) return fail(ErrorCode::BadFormat, "landmark index out of range");
+        if (l > kMaxLandmarkRecords)
+            return fail(ErrorCode::BadFormat, "landmark index out of range");
         f.landmarkIndex = l ? std::uint32_t(l - 1) : kNoLandmark;
     }
     std::int64_t px = 0, py = 0;
@@ -108,8 +109,8 @@ Result<std::vector<Feature>> decodeFeatureColumns(std::span<const std::uint8_t> 
     for (Feature &f : fs) {
         px += r.z(), py += r.z();
         const std::uint64_t w = r.v(), h = r.v();
-        if (px < -kLimit || px > kLimit || py < -kLimit || py > kLimit || w > std::uint64_t(kLimit) ||
-            h > std::uint64_t(kLimit))
+        if (px < -kLimit || px > kLimit || py < -kLimit || py > kLimit ||
+            w > std::uint64_t(kLimit) || h > std::uint64_t(kLimit))
             return fail(ErrorCode::BadFormat, "feature bounds out of range");
         f.boundsM = {float(double(px) * kBoundsQuantum), float(double(py) * kBoundsQuantum),
                      float(double(px + std::int64_t(w)) * kBoundsQuantum),

@@ -88,7 +88,8 @@ struct MapRenderer::Impl {
             if (cache->hasFailed(t.tile)) continue;
             ++f.stats.tilesNeeded;
             if (const GpuTile *g = cache->request(t.tile, frame))
-                f.city.push_back({t.tile, m.tiles[t.tile].loa, m.tiles[t.tile].lastLoa, t.nearM, t.farM, g});
+                f.city.push_back(
+                    {t.tile, m.tiles[t.tile].loa, m.tiles[t.tile].lastLoa, t.nearM, t.farM, g});
         }
         if (!terrainLod->empty()) {
             const TerrainLod::View view{

@@ -106,10 +106,10 @@ inline constexpr char kCodecPrismExtension[] = "LOAMAP_prisms";
 //     count; vertices as z dx, z dy from the previous vertex (across rings and items, from
 //     (0, 0)); unless kPrismFan: v cap triangle count, 3 v indices per triangle into the
 //     item's vertices in ring order (none with kPrismEars either: earClip of the one ring,
-//     EarClip.h, on the integer coordinates). Decoded: the cap at the top (normal +z), with kPrismBottom
-//     the reversed cap at the base (-z), with kPrismWalls a quad per ring edge (outward
-//     normal), with kPrismFuzzy the top vertices raised to base + (top - base) *
-//     (0.8 + 0.4 * prismNoise(x, y)) (woods).
+//     EarClip.h, on the integer coordinates). Decoded: the cap at the top (normal +z), with
+//     kPrismBottom the reversed cap at the base (-z), with kPrismWalls a quad per ring edge
+//     (outward normal), with kPrismFuzzy the top vertices raised to base + (top - base) * (0.8 +
+//     0.4 * prismNoise(x, y)) (woods).
 //   Mesh (type & 3 == 1, draped or otherwise non-prism items): v vertex count, per vertex
 //     z dx, z dy, z dz from the previous vertex and i8[3] normal * 127, v triangle count,
 //     3 z index deltas (from the previous index) per triangle.
