@@ -20,6 +20,7 @@ add_library(loamap_preprocessor STATIC
     src/codec/DracoEncoder.cpp
     src/codec/GlbWriter.cpp
     src/codec/MeshEncoders.cpp
+    src/codec/MeshoptEncoder.cpp
     src/codec/PrismEncoder.cpp
     src/generalize.cpp
     src/geometry.cpp
@@ -39,7 +40,8 @@ add_library(loamap::preprocessor ALIAS loamap_preprocessor)
 target_include_directories(loamap_preprocessor PUBLIC src ${OSMIUM_INCLUDE_DIR})
 target_link_libraries(loamap_preprocessor
     PUBLIC loamap_format glm::glm
-    PRIVATE CGAL::CGAL PkgConfig::GEOGRAPHICLIB PkgConfig::POLYCLIPPING GDAL::GDAL draco::draco TinyGLTF::TinyGLTF
+    PRIVATE CGAL::CGAL PkgConfig::GEOGRAPHICLIB PkgConfig::POLYCLIPPING GDAL::GDAL draco::draco meshoptimizer::meshoptimizer
+            nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
             ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT ${LZ4_LIBRARY} Threads::Threads)
 loamap_apply_policy(loamap_preprocessor)
 

@@ -23,6 +23,7 @@ add_library(loamap_runtime
     src/codec/DracoDecoder.cpp
     src/codec/GlbContainer.cpp
     src/codec/MeshCodecs.cpp
+    src/codec/MeshoptDecoder.cpp
     src/codec/PrismDecoder.cpp
     src/gl/Draw.cpp
     src/gl/Feedback.cpp
@@ -55,7 +56,7 @@ add_library(loamap::runtime ALIAS loamap_runtime)
 target_include_directories(loamap_runtime PUBLIC include PRIVATE src)
 target_link_libraries(loamap_runtime
     PUBLIC loamap_format glm::glm
-    PRIVATE loamap_shaders PkgConfig::GLESV2 draco::draco nlohmann_json::nlohmann_json Threads::Threads)
+    PRIVATE loamap_shaders PkgConfig::GLESV2 draco::draco meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json Threads::Threads)
 loamap_apply_policy(loamap_runtime)
 
 # loamap_testing: what the in-tree tools and tests need beyond the app API (the minimal mesh

@@ -24,6 +24,7 @@ Result<std::vector<std::uint8_t>> serialize(tinygltf::Model &model) {
 } // namespace
 
 Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh &mesh) {
+    if (mesh.completeGlb) return mesh.bytes;
     tinygltf::Model model;
     model.asset.version = "2.0";
     model.asset.generator = "loamap-pack";

@@ -7,8 +7,9 @@ namespace loamap::prep {
 
 namespace {
 
-constexpr std::array<MeshEncoder, 1> kEncoders{{
+constexpr std::array<MeshEncoder, 2> kEncoders{{
     {"draco", encodeDraco},
+    {"meshopt", encodeMeshopt},
 }};
 
 } // namespace

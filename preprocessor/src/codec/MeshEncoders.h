@@ -32,6 +32,7 @@ struct EncodedMesh {
     std::vector<std::pair<std::string, int>> attributeIds; ///< glTF name -> codec attribute id
     std::uint32_t points = 0, triangles = 0;
     std::array<double, 3> minM{}, maxM{};
+    bool completeGlb = false; ///< `bytes` is already the whole glTF binary (meshopt)
 };
 
 struct MeshEncoder {
@@ -41,6 +42,9 @@ struct MeshEncoder {
 
 /** The encoder named `name`; an InvalidArgument error listing the names otherwise. */
 Result<const MeshEncoder *> meshEncoder(std::string_view name);
+
+/** EXT_meshopt_compression + KHR_mesh_quantization (MeshoptEncoder.cpp). */
+Result<EncodedMesh> encodeMeshopt(const TileGeometry &geometry, int quantizationBits);
 
 /** KHR_draco_mesh_compression (DracoEncoder.cpp). */
 Result<EncodedMesh> encodeDraco(const TileGeometry &geometry, int quantizationBits);

@@ -26,9 +26,13 @@ Result<TileMesh> decodeTile(std::span<const std::uint8_t> bytes) {
         for (const MeshDecoder &d : kDecoders)
             if (auto e = exts->find(d.extension); e != exts->end() && e->is_object())
                 return d.decode(*glb, *e);
-    return fail(
-        ErrorCode::BadFormat,
-        "tile primitive uses no known mesh codec (LOAMAP_prisms, KHR_draco_mesh_compression)");
+    if (auto used = glb->document.find("extensionsUsed");
+        used != glb->document.end() && used->is_array())
+        for (const auto &name : *used)
+            if (name.is_string() && name.get<std::string>() == pack::kCodecMeshoptExtension)
+                return decodeMeshopt(*glb);
+    return fail(ErrorCode::BadFormat, "tile primitive uses no known mesh codec (LOAMAP_prisms, "
+                                      "KHR_draco_mesh_compression, EXT_meshopt_compression)");
 }
 
 } // namespace loamap
