@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <sys/resource.h>
 
 namespace loamap::bench {
@@ -39,12 +40,16 @@ Result<int> runFrameBench(const tools::Args &args) {
 
     // Decode throughput, single thread, every tile (what a worker does per tile).
     const auto d0 = Clock::now();
-    std::size_t decoded = 0;
+    std::size_t decoded = 0, decodedTris = 0, blobBytes = 0;
     for (std::size_t t = 0; t < pack->manifest().tiles.size(); ++t) {
         auto blob = pack->tileBlob(t);
-        if (blob && decodeTile(*blob)) ++decoded;
+        if (!blob) continue;
+        blobBytes += blob->size();
+        if (auto mesh = decodeTile(*blob)) ++decoded, decodedTris += mesh->indices.size() / 3;
     }
     const double decodeMs = ms(Clock::now() - d0);
+    const double decodeS = std::max(decodeMs, 1e-6) / 1000.0;
+    const auto packBytes = std::filesystem::file_size(pack->path());
 
     // Step tessellation throughput over every terrain tile (output triangles per second).
     double tessTrisPerS = 0.0;
@@ -105,7 +110,8 @@ Result<int> runFrameBench(const tools::Args &args) {
         "\"active_landmarks\": %u,\n"
         " \"terrain\": \"%s\", \"terrain_levels\": %d, \"terrain_triangles\": %llu, "
         "\"tessellation_tris_per_s\": %.0f,\n"
-        " \"tessellation_ms_first_frame\": %.2f}\n",
+        " \"tessellation_ms_first_frame\": %.2f,\n"
+        " \"pack_bytes\": %llu, \"decode_triangles_per_s\": %.0f, \"decode_mb_per_s\": %.2f}\n",
         pack->path().c_str(), view->width, view->height, *frames,
         headless->context.rendererString().c_str(), median, p95, firstFrameMs,
         first.complete ? "true" : "false", decodeMs > 0 ? 1000.0 * double(decoded) / decodeMs : 0.0,
@@ -114,7 +120,8 @@ Result<int> runFrameBench(const tools::Args &args) {
         view->options.landmarks.enabled ? "true" : "false", last.activeLandmarks,
         view->options.terrain.mode == TerrainMode::Stepped ? "stepped" : "smooth",
         view->options.terrain.levels, static_cast<unsigned long long>(last.terrainTriangles),
-        tessTrisPerS, first.tessellationMs);
+        tessTrisPerS, first.tessellationMs, static_cast<unsigned long long>(packBytes),
+        double(decodedTris) / decodeS, double(blobBytes) / (1 << 20) / decodeS);
     return 0;
 }
 
