@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // loamap-bench --pack-only INPUT.osm.pbf [--benchmark_* flags]: times each preprocessor stage
-// on a real OSM file with Google Benchmark and reports buildings per second. Never asserts.
+// on a real OSM file with Google Benchmark and reports buildings per second;
+// --sparse-copies N compares pack time per building with N copies spread over hundreds of km.
+// Never asserts.
 #include "FrameBench.h"
 #include "common/Main.h"
 #include "common/ViewArgs.h"
@@ -8,10 +10,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <string>
+#include <sys/resource.h>
 #include <vector>
 
 using namespace loamap;
@@ -76,6 +82,93 @@ void BM_WholePack(benchmark::State &state) {
     setBuildings(state);
 }
 
+// A sparse extent built from real data: `copies` copies of the city, 50..200 km apart along a
+// line (deterministic spacing), each inside a coastline ring 2 km outside its extent. The
+// cost of packing should follow the buildings, not the empty sea between them.
+// `coast` false leaves the sea open (hard-clipped coastlines: one cell spans the extent).
+SourceData sparseCopies(const SourceData &city, int copies, bool coast) {
+    SourceData out = city;
+    out.buildings.clear(), out.roads.clear(), out.areas.clear();
+    const auto &b = city.boundsM;
+    double x = 0.0;
+    for (int k = 0; k < copies; ++k) {
+        const glm::dvec2 off(x, 0.3 * x);
+        for (Building bd : city.buildings) {
+            for (auto &p : bd.footprint.outer)
+                p += off;
+            for (auto &h : bd.footprint.holes)
+                for (auto &p : h)
+                    p += off;
+            bd.centroidM += off;
+            bd.osmId += std::int64_t(k) << 40;
+            out.buildings.push_back(std::move(bd));
+        }
+        for (Road r : city.roads) {
+            for (auto &p : r.line)
+                p += off;
+            out.roads.push_back(std::move(r));
+        }
+        for (Area a : city.areas) {
+            for (auto &p : a.polygon.outer)
+                p += off;
+            for (auto &h : a.polygon.holes)
+                for (auto &p : h)
+                    p += off;
+            out.areas.push_back(std::move(a));
+        }
+        Road ring;
+        ring.weight = kMaxWeight, ring.styleClass = 8;
+        const double m = 2000.0;
+        ring.line = {{b[0] - m, b[1] - m},
+                     {b[2] + m, b[1] - m},
+                     {b[2] + m, b[3] + m},
+                     {b[0] - m, b[3] + m},
+                     {b[0] - m, b[1] - m}};
+        for (auto &p : ring.line)
+            p += off;
+        if (coast) out.roads.push_back(ring);
+        out.boundsM[2] = std::max(out.boundsM[2], b[2] + off.x + m);
+        out.boundsM[3] = std::max(out.boundsM[3], b[3] + off.y + m);
+        x += 50000.0 + 150000.0 * double((k * 7) % 4) / 3.0; // 50, 100, 150, 200 km
+    }
+    out.boundsM[0] = std::min(out.boundsM[0], b[0] - 2000.0);
+    out.boundsM[1] = std::min(out.boundsM[1], b[1] - 2000.0);
+    return out;
+}
+
+double seconds(const std::function<void()> &f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Pack time per building of the city and of its sparse copies, in one run; one JSON object.
+int sparseBench(const SourceData &city, int copies, bool coast) {
+    const SourceData sparse = sparseCopies(city, copies, coast);
+    double dense = 0.0, spread = 0.0;
+    Result<BuiltPack> a = tl::unexpected(Error{}), b = tl::unexpected(Error{});
+    dense = seconds([&] { a = buildPackFromData(city, Settings{}, {}); });
+    spread = seconds([&] { b = buildPackFromData(sparse, Settings{}, {}); });
+    if (!a || !b) return 1;
+    struct rusage ru {};
+    getrusage(RUSAGE_SELF, &ru);
+    const double perA = dense / double(city.buildings.size()),
+                 perB = spread / double(sparse.buildings.size());
+    std::printf("{\"buildings\": %zu, \"sparse_buildings\": %zu, \"copies\": %d, "
+                "\"extent_km\": %.0f,\n \"pack_s\": %.3f, \"sparse_pack_s\": %.3f, "
+                "\"ms_per_building\": %.4f, \"sparse_ms_per_building\": %.4f, "
+                "\"ratio\": %.2f, \"peak_rss_mb\": %.1f, \"coast\": %s,\n \"sparse_stages_s\": {",
+                city.buildings.size(), sparse.buildings.size(), copies,
+                (sparse.boundsM[2] - sparse.boundsM[0]) / 1000.0, dense, spread, 1000.0 * perA,
+                1000.0 * perB, perB / perA, double(ru.ru_maxrss) / 1024.0,
+                coast ? "true" : "false");
+    for (std::size_t i = 0; i < b->report.stages.size(); ++i)
+        std::printf("%s\"%s\": %.3f", i ? ", " : "", b->report.stages[i].name.c_str(),
+                    b->report.stages[i].seconds);
+    std::printf("}}\n");
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
@@ -83,9 +176,15 @@ int main(int argc, char **argv) {
     std::vector<char *> rest = {argv[0]};
     std::string input;
     bool packOnly = false;
+    int copies = 0;
+    bool coast = true;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--pack-only") == 0)
             packOnly = true;
+        else if (std::strcmp(argv[i], "--sparse-copies") == 0 && i + 1 < argc)
+            copies = std::max(1, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--open-sea") == 0)
+            coast = false;
         else if (argv[i][0] != '-' && input.empty())
             input = argv[i];
         else
@@ -107,6 +206,7 @@ int main(int argc, char **argv) {
         std::fprintf(
             stderr,
             "usage: loamap-bench --pack-only INPUT.osm.pbf [--benchmark_format=json ...]\n"
+            "       loamap-bench --pack-only INPUT.osm.pbf --sparse-copies N [--open-sea]\n"
             "       loamap-bench PACK.loapack [--frames N] [view options of loamap-render]\n");
         return 2;
     }
@@ -115,6 +215,7 @@ int main(int argc, char **argv) {
         std::fprintf(stderr, "loamap-bench: error: %s\n", data.error().describe().c_str());
         return 1;
     }
+    if (copies > 0) return sparseBench(*data, copies, coast);
     auto in = std::make_unique<Input>();
     in->path = input;
     in->data = std::move(*data);
