@@ -49,6 +49,12 @@
 
 /* Feature texture packing: kind + LOAMAP_PACK_LOA * loa + LOAMAP_PACK_LAST_LOA * last LOA. */
 #define LOAMAP_PACK_LOA 16
+/* City pass of a draw (u_blendPass): everything (the id pass), the opaque features only, the
+ * translucent ones only. A feature's alpha is one value (from its centre), so the vertex
+ * shader culls a whole feature that belongs to the other pass before any fragment runs. */
+#define LOAMAP_PASS_ALL 0
+#define LOAMAP_PASS_OPAQUE 1
+#define LOAMAP_PASS_TRANSLUCENT 2
 /* Feature flags (texel 2*id+1, w; pack::kFeatureFlag*): a finer / coarser version of the same
  * road or area is stored for the neighbouring LOAs: this one cuts in / out where the dominant
  * LOA changes instead of fading (simplified to a pixel, the swap is not visible). */

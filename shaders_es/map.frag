@@ -4,7 +4,7 @@ precision mediump float;
 #include "chunks/lighting.glsl"
 #include "chunks/landmark_block.glsl"
 
-uniform int u_blendPass; // 0: opaque fragments only, 1: translucent fragments only
+uniform mediump int u_blendPass; // LOAMAP_PASS_*
 
 in vec3 v_normalEnu;
 in highp vec3 v_positionEnu;
@@ -16,7 +16,9 @@ out vec4 o_color;
 
 void main() {
     bool opaque = v_color.a >= 0.999;
-    if ((u_blendPass == 0) != opaque) discard;
+    if (u_blendPass == LOAMAP_PASS_OPAQUE && !opaque ||
+        u_blendPass == LOAMAP_PASS_TRANSLUCENT && opaque)
+        discard;
     if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
     o_color = vec4(loamapLight(v_normalEnu, v_color.rgb), v_color.a);
 }

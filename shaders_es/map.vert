@@ -17,6 +17,7 @@ uniform int u_colourByHeight; // 1: buildings and blocks shade from u_heightLow 
 uniform vec3 u_heightLow;
 uniform vec3 u_heightHigh;
 uniform float u_heightTopM;   // height that gets u_heightHigh
+uniform mediump int u_blendPass; // LOAMAP_PASS_*: the other pass's features are culled here
 
 #include "chunks/feature.glsl"
 #include "chunks/loa_transition.glsl"
@@ -46,7 +47,9 @@ void main() {
     if (u_colourByHeight == 1 && (f.kind == LOAMAP_KIND_BUILDING || f.kind == LOAMAP_KIND_BLOCK))
         colour.rgb = mix(u_heightLow, u_heightHigh, clamp(f.heightM / u_heightTopM, 0.0, 1.0));
     v_color = vec4(colour.rgb, colour.a * s.alpha);
-    if (s.alpha <= 0.0) {
+    bool opaque = v_color.a >= 0.999;
+    if (s.alpha <= 0.0 || u_blendPass == LOAMAP_PASS_OPAQUE && !opaque ||
+        u_blendPass == LOAMAP_PASS_TRANSLUCENT && opaque) {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled
         return;
     }

@@ -8,6 +8,8 @@
 #include "common/ViewArgs.h"
 #include "pipeline.h"
 
+#include <loamap/pack/PackWriter.h>
+
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -169,6 +171,52 @@ int sparseBench(const SourceData &city, int copies, bool coast) {
     return 0;
 }
 
+// A dense synthetic street grid (Manhattan-like): 24 x 24 blocks of 80 x 60 m between
+// residential streets, a primary avenue every fourth street, eight buildings of 12..40 m per
+// block and 60 towers of 150..300 m spread over the grid. What the frame benchmark of the
+// cross-fade and of landmark enhancement needs beside the bundled city.
+SourceData gridCity() {
+    SourceData d;
+    d.originLatDeg = 40.75, d.originLonDeg = -73.98;
+    const int n = 24;
+    const double bw = 80.0, bh = 60.0, street = 16.0;
+    const double w = n * (bw + street), h = n * (bh + street);
+    d.boundsM = {-30.0, -30.0, w + 30.0, h + 30.0};
+    std::uint32_t rng = 12345;
+    auto next = [&] { return (rng = rng * 1664525u + 1013904223u) >> 8; };
+    std::int64_t id = 1;
+    for (int i = 0; i <= n; ++i) {
+        Road a, b;
+        a.osmId = id++, b.osmId = id++;
+        a.weight = b.weight = i % 4 == 0 ? 4 : 1;
+        a.styleClass = b.styleClass = std::uint8_t(a.weight);
+        const double x = i * (bw + street) - street / 2, y = i * (bh + street) - street / 2;
+        a.line = {{x, -street}, {x, h}};
+        b.line = {{-street, y}, {w, y}};
+        d.roads.push_back(a), d.roads.push_back(b);
+    }
+    int towers = 0;
+    for (int bx = 0; bx < n; ++bx)
+        for (int by = 0; by < n; ++by)
+            for (int k = 0; k < 8; ++k) {
+                const double x0 = bx * (bw + street) + (k % 4) * bw / 4 + 1,
+                             y0 = by * (bh + street) + (k / 4) * bh / 2 + 1;
+                Building b;
+                b.osmId = id++;
+                b.footprint.outer = {{x0, y0},
+                                     {x0 + bw / 4 - 2, y0},
+                                     {x0 + bw / 4 - 2, y0 + bh / 2 - 2},
+                                     {x0, y0 + bh / 2 - 2}};
+                const bool tower = towers < 60 && (bx * 7 + by * 13 + k) % 77 == 0;
+                b.heightM = tower ? 150.0 + double(next() % 150) : 12.0 + double(next() % 28);
+                towers += tower ? 1 : 0;
+                b.areaM2 = area(b.footprint);
+                b.centroidM = centroid(b.footprint);
+                d.buildings.push_back(b);
+            }
+    return d;
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
@@ -185,7 +233,15 @@ int main(int argc, char **argv) {
             copies = std::max(1, std::atoi(argv[++i]));
         else if (std::strcmp(argv[i], "--open-sea") == 0)
             coast = false;
-        else if (argv[i][0] != '-' && input.empty())
+        else if (std::strcmp(argv[i], "--grid-city") == 0 && i + 1 < argc) {
+            auto built = buildPackFromData(gridCity(), Settings{}, {});
+            if (!built) return 1;
+            if (auto w = pack::writePack(argv[i + 1], built->manifest, built->blobs); !w) return 1;
+            std::fprintf(stderr, "loamap-bench: wrote %s (%zu buildings, %zu landmarks)\n",
+                         argv[i + 1], gridCity().buildings.size(),
+                         built->manifest.landmarks.size());
+            return 0;
+        } else if (argv[i][0] != '-' && input.empty())
             input = argv[i];
         else
             rest.push_back(argv[i]);
@@ -207,6 +263,7 @@ int main(int argc, char **argv) {
             stderr,
             "usage: loamap-bench --pack-only INPUT.osm.pbf [--benchmark_format=json ...]\n"
             "       loamap-bench --pack-only INPUT.osm.pbf --sparse-copies N [--open-sea]\n"
+            "       loamap-bench --grid-city OUT.loapack   (dense synthetic street grid)\n"
             "       loamap-bench PACK.loapack [--frames N] [view options of loamap-render]\n");
         return 2;
     }

@@ -42,7 +42,7 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
     // Pass 1: everything at full contribution, opaque, front to back (early depth reject).
     std::sort(tiles.begin(), tiles.end(),
               [](const CityDraw &a, const CityDraw &b) { return a.nearM < b.nearM; });
-    p.set("u_blendPass", 0);
+    p.set("u_blendPass", LOAMAP_PASS_OPAQUE);
     gl::setPassState(gl::PassState::Opaque);
     drawTiles(tiles, st);
     // Pass 2: translucent fragments of LOAs in transition, back to front, no depth writes, so
@@ -55,7 +55,7 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
                 blending.push_back(v);
         std::sort(blending.begin(), blending.end(),
                   [](const CityDraw &a, const CityDraw &b) { return a.farM > b.farM; });
-        p.set("u_blendPass", 1);
+        p.set("u_blendPass", LOAMAP_PASS_TRANSLUCENT);
         gl::setPassState(gl::PassState::Translucent);
         drawTiles(blending, st);
         gl::setPassState(gl::PassState::Opaque);
@@ -65,6 +65,7 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
 void drawCityIds(const gl::Program &p, const std::vector<CityDraw> &tiles, const CityInputs &in,
                  FrameStats &st) {
     setCityUniforms(p, in);
+    p.set("u_blendPass", LOAMAP_PASS_ALL);
     drawTiles(tiles, st);
 }
 
