@@ -66,3 +66,24 @@ echo
 echo "Sparse extent (copies of the sample city 50-200 km apart):"
 "$build/tests/loamap-bench" --pack-only tests/data/osm/monaco-latest.osm.pbf --sparse-copies 6
 "$build/tests/loamap-bench" --pack-only tests/data/osm/monaco-latest.osm.pbf --sparse-copies 6 --open-sea
+
+echo
+echo "Frame ratios in one run (median ms over an orbit, 1024x768): cross-fade / snapped, landmarks on / off."
+"$build/tests/loamap-bench" --grid-city "$out/grid.loapack"
+frame() { "$build/tests/loamap-bench" "$@" --frames 40 | tr -d '\n' | sed -E 's/.*"frame_ms_median": ([0-9.]+).*/\1/'; }
+for spec in "grid:$out/grid.loapack:1150,900" "monaco-latest:$out/monaco-latest.loapack:0,0" "monaco:$out/monaco.loapack:0,0"; do
+    IFS=: read -r name pack at <<<"$spec"
+    [[ -f "$pack" ]] || continue
+    # Three interleaved rounds, medians: llvmpipe frame times move by +-20 % on 2 cores.
+    fs=() ss=() os=()
+    for round in 1 2 3; do
+        fs+=("$(frame "$pack" --look-at "$at" --distance 700 --pitch 45)")
+        ss+=("$(frame "$pack" --look-at "$at" --distance 700 --pitch 45 --snap)")
+        os+=("$(frame "$pack" --look-at "$at" --distance 700 --pitch 45 --landmarks off)")
+    done
+    median() { printf '%s\n' "$@" | sort -g | sed -n 2p; }
+    fade=$(median "${fs[@]}") snap=$(median "${ss[@]}") off=$(median "${os[@]}")
+    awk -v n="$name" -v f="$fade" -v s="$snap" -v o="$off" 'BEGIN {
+        printf "%s: cross-fade %.1f ms, snapped %.1f ms (%.2fx); landmarks off %.1f ms (enhancement %.2fx)\n",
+            n, f, s, f / s, o, f / o }'
+done
