@@ -84,6 +84,14 @@ void BM_WholePack(benchmark::State &state) {
     setBuildings(state);
 }
 
+void shift(Polygon &polygon, glm::dvec2 offset) {
+    for (auto &p : polygon.outer)
+        p += offset;
+    for (auto &h : polygon.holes)
+        for (auto &p : h)
+            p += offset;
+}
+
 // A sparse extent built from real data: `copies` copies of the city, 50..200 km apart along a
 // line (deterministic spacing), each inside a coastline ring 2 km outside its extent. The
 // cost of packing should follow the buildings, not the empty sea between them.
@@ -96,11 +104,7 @@ SourceData sparseCopies(const SourceData &city, int copies, bool coast) {
     for (int k = 0; k < copies; ++k) {
         const glm::dvec2 off(x, 0.3 * x);
         for (Building bd : city.buildings) {
-            for (auto &p : bd.footprint.outer)
-                p += off;
-            for (auto &h : bd.footprint.holes)
-                for (auto &p : h)
-                    p += off;
+            shift(bd.footprint, off);
             bd.centroidM += off;
             bd.osmId += std::int64_t(k) << 40;
             out.buildings.push_back(std::move(bd));
@@ -111,11 +115,7 @@ SourceData sparseCopies(const SourceData &city, int copies, bool coast) {
             out.roads.push_back(std::move(r));
         }
         for (Area a : city.areas) {
-            for (auto &p : a.polygon.outer)
-                p += off;
-            for (auto &h : a.polygon.holes)
-                for (auto &p : h)
-                    p += off;
+            shift(a.polygon, off);
             out.areas.push_back(std::move(a));
         }
         Road ring;
