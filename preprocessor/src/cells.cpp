@@ -31,6 +31,73 @@ bool insideRing(const Ring &r, glm::dvec2 p) {
     return in;
 }
 
+// A polygon's edges bucketed by horizontal bands, so a point test visits the edges of one band
+// instead of all of them: the same crossing rule per ring as insideRing, so the same answers.
+// Large cells (thousands of vertices along curved roads) made point tests dominate the
+// assignment of buildings to cells.
+class BandedPolygon {
+  public:
+    explicit BandedPolygon(const Polygon &poly) {
+        mRings.push_back(&poly.outer);
+        for (const Ring &h : poly.holes)
+            mRings.push_back(&h);
+        double lo = 1e300, hi = -1e300;
+        std::size_t edges = 0;
+        for (const Ring *r : mRings) {
+            for (const auto &v : *r)
+                lo = std::min(lo, v.y), hi = std::max(hi, v.y);
+            edges += r->size();
+        }
+        mY0 = lo;
+        mBands.resize(std::clamp<std::size_t>(edges / 8, 1, 4096));
+        mStep = std::max((hi - lo) / double(mBands.size()), 1e-9);
+        for (std::uint32_t k = 0; k < mRings.size(); ++k) {
+            const Ring &r = *mRings[k];
+            for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+                const auto [a, b] = std::minmax(r[i].y, r[j].y);
+                for (std::size_t band = bandOf(a); band <= bandOf(b); ++band)
+                    mBands[band].push_back({k, std::uint32_t(i), std::uint32_t(j)});
+            }
+        }
+    }
+    bool contains(glm::dvec2 p) const {
+        if (p.y < mY0 || mRings.front()->empty()) return false;
+        const std::size_t band = bandOf(p.y);
+        if (band >= mBands.size()) return false;
+        std::uint64_t parity = 0; // bit k: inside ring k (rings beyond 64 fall back below)
+        std::vector<bool> many;
+        if (mRings.size() > 64) many.assign(mRings.size(), false);
+        for (const Edge &e : mBands[band]) {
+            const Ring &r = *mRings[e.ring];
+            const glm::dvec2 a = r[e.i], b = r[e.j];
+            if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) {
+                if (many.empty())
+                    parity ^= std::uint64_t(1) << e.ring;
+                else
+                    many[e.ring] = !many[e.ring];
+            }
+        }
+        auto in = [&](std::size_t k) {
+            return many.empty() ? bool((parity >> k) & 1) : bool(many[k]);
+        };
+        if (!in(0)) return false;
+        for (std::size_t k = 1; k < mRings.size(); ++k)
+            if (in(k)) return false;
+        return true;
+    }
+
+  private:
+    struct Edge {
+        std::uint32_t ring, i, j;
+    };
+    std::size_t bandOf(double y) const {
+        return std::min(mBands.size() - 1, std::size_t(std::max(0.0, (y - mY0) / mStep)));
+    }
+    std::vector<const Ring *> mRings;
+    std::vector<std::vector<Edge>> mBands;
+    double mY0 = 0.0, mStep = 1.0;
+};
+
 bool insidePolygon(const Polygon &poly, glm::dvec2 p) {
     if (!insideRing(poly.outer, p)) return false;
     for (const Ring &h : poly.holes)
@@ -178,8 +245,10 @@ assignToCells(const std::vector<Polygon> &items, const std::vector<Polygon> &cel
     if (cells.empty()) return out;
     Grid grid(cells);
     std::vector<std::array<double, 4>> cellBounds;
+    std::vector<BandedPolygon> banded;
+    banded.reserve(cells.size());
     for (const Polygon &c : cells)
-        cellBounds.push_back(bounds(c));
+        cellBounds.push_back(bounds(c)), banded.emplace_back(c);
     // Independent per item: split across both cores.
     auto work = [&](std::size_t begin, std::size_t end) {
         std::vector<std::uint32_t> candidates;
@@ -206,7 +275,7 @@ assignToCells(const std::vector<Polygon> &items, const std::vector<Polygon> &cel
                     const auto &cb = cellBounds[candidates[k]];
                     const glm::dvec2 p = ring[v];
                     if (p.x < cb[0] || p.x > cb[2] || p.y < cb[1] || p.y > cb[3]) continue;
-                    if (insidePolygon(cells[candidates[k]], p)) {
+                    if (banded[candidates[k]].contains(p)) {
                         ++votes[k];
                         ++total;
                         break; // cells do not overlap
