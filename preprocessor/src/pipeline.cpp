@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline.h"
 
+#include "abstraction.h"
 #include "io/LocalFrame.h"
 #include "io/Readers.h"
 #include "terrain.h"
@@ -75,7 +76,12 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
             info.firstTile = static_cast<std::uint32_t>(tiles.entries.size());
             for (const auto &[span, items] : spans) {
                 if (span.first != loa) continue;
-                if (auto r = tileSpan(items, span.first, span.second, data.boundsM, s, tiles); !r)
+                // Plan quantum: a quarter of the first LOA's pixel tolerance (5 cm at LOA0).
+                const double quantum =
+                    std::max(s.prismQuantumM, 0.25 * toleranceOf(span.first, scene.loaCount, s));
+                if (auto r = tileSpan(items, span.first, span.second, data.boundsM, s, tiles,
+                                      std::round(quantum * 1e6) / 1e6);
+                    !r)
                     return tl::unexpected(r.error());
             }
             info.tileCount = static_cast<std::uint32_t>(tiles.entries.size()) - info.firstTile;

@@ -277,7 +277,13 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             ItemMesh mesh = itemFor(f.id, v.first, v.last);
             for (const Polygon &p : v.shape)
                 flat(mesh, p, z);
-            emit(std::move(mesh));
+            for (PrismPart &part : mesh.prisms)
+                part.outlined = true;
+            finishBounds(mesh);
+            for (int a = 0; a < 2; ++a) // the derived casing reaches 1 m further
+                mesh.boundsM[a] -= pack::kPrismOutlineWidthM,
+                    mesh.boundsM[a + 3] += pack::kPrismOutlineWidthM;
+            if (!mesh.indices.empty()) sc.items.push_back(std::move(mesh));
             // Outline (casing): a ribbon 1 m wider each side, just below the fill, darker: its
             // own feature (style class 16 + class) so the shader colours it without vertex data.
             pack::Feature casing = f;
@@ -286,9 +292,10 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             sc.features.push_back(casing);
             const double tol = toleranceOf(v.first, loaCount, s);
             ItemMesh outline = itemFor(casing.id, v.first, v.last);
+            outline.casingOf = f.id;
             for (const Polygon &p : clipToExtent(
                      clip::bufferLines({simplifyLine(r.line, tol)}, {w + 1.0}, tol), data.boundsM))
-                flat(outline, p, z - 0.25f);
+                flat(outline, p, z - pack::kPrismOutlineDropM);
             emit(std::move(outline));
         }
     }

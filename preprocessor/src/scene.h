@@ -16,6 +16,7 @@ struct PrismPart {
     float baseM = 0.0f, topM = 0.0f;
     std::uint8_t flags = 0;
     std::vector<std::array<glm::dvec2, 3>> cap; ///< CGAL's triangles of the polygon
+    bool outlined = false; ///< the decoder derives the casing (feature id + 1) from this part
 };
 
 /** Triangles of one feature, positions in local ENU metres (float: a city is < 50 km), and
@@ -24,6 +25,9 @@ struct ItemMesh {
     std::uint32_t featureId = 0;
     std::uint8_t firstLoa = 0, lastLoa = 0; ///< the LOAs whose views draw this item
     std::vector<PrismPart> prisms;          ///< the item as 2.5D parts (cleared when draped)
+    /** A road casing: the fill's feature id. The prism codec derives it from the fill and
+     *  skips this item (the mesh codecs and draped roads store it). */
+    std::uint32_t casingOf = 0;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<std::uint32_t> indices;

@@ -33,7 +33,7 @@ struct Node {
 
 Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32_t loa,
                       std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
-                      const Settings &s, TileSet &out) {
+                      const Settings &s, TileSet &out, double planQuantumM) {
     struct ItemRef {
         const ItemMesh *m;
         const ItemMesh *operator->() const { return m; }
@@ -91,7 +91,7 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32
         for (auto i : leaves[k].items)
             ptrs.push_back(items[i].m);
         if (s.prisms) {
-            auto mesh = encodePrisms(ptrs, s.prismQuantumM, s.prismQuantumZM);
+            auto mesh = encodePrisms(ptrs, planQuantumM, s.prismQuantumZM);
             if (!mesh) {
                 encoded[k].blob = tl::unexpected(mesh.error());
                 return;

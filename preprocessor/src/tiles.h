@@ -21,9 +21,10 @@ struct TileSet {
 };
 
 /** Quadtree tiling of the items that the LOAs firstLoa..lastLoa share (split until a tile
- *  holds <= maxTriangles), city tiles as LOAMAP_prisms unless settings say meshes. */
+ *  holds <= maxTriangles), city tiles as LOAMAP_prisms on a `planQuantumM` grid unless
+ *  settings say meshes. */
 Result<void> tileSpan(const std::vector<const ItemMesh *> &items, std::uint32_t firstLoa,
                       std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
-                      const Settings &settings, TileSet &out);
+                      const Settings &settings, TileSet &out, double planQuantumM = 0.05);
 
 } // namespace loamap::prep

@@ -4,8 +4,9 @@
 // a long random camera walk over a pack with small memory budgets; view, terrain and
 // transition modes switch every few hundred frames. Prints one JSON object (peak and final
 // RSS, tiles evicted and re-decoded, the largest budget use) and exits non-zero when a budget
-// was exceeded, a GL error was raised, or RSS grew by more than 10 % after the first 500
-// frames (or a third of the run, when shorter). A check, not a timing: no clock is asserted.
+// was exceeded, a GL error was raised, or RSS grew after the first 500 frames (or a third of
+// the run, when shorter) by more than 10 % plus the two budgets (memory the budgets bound is
+// not a leak). A check, not a timing: no clock is asserted.
 #include "common/Args.h"
 #include "common/Headless.h"
 #include "common/Main.h"
@@ -117,7 +118,12 @@ Result<int> run(int argc, char **argv) {
         if (f == warm) rssWarm = rss;
     }
     const double rssEnd = rssMiB();
-    const bool rssOk = warm >= 0 && rssEnd <= rssWarm * 1.10;
+    // Growth beyond what the budgets allow is a leak. Tiles that the walk first needs after the
+    // warm-up frame (more of them when the machine is loaded and decodes lag) may add up to the
+    // GPU budget (llvmpipe's GPU memory is host memory) plus the CPU budget: not a leak. A
+    // leak of 50 KB a frame still exceeds that within this run.
+    const double allowed = rssWarm * 1.10 + double(*gpuMiB + *cpuMiB);
+    const bool rssOk = warm >= 0 && rssEnd <= allowed;
     std::printf(
         "{\"frames\": %d, \"gpu_budget_mib\": %d, \"cpu_budget_mib\": %d, \"max_gpu_mib\": %.2f, "
         "\"max_cpu_mib\": %.2f, \"frames_over_budget\": %zu, \"gl_errors\": %zu, \"bad_tiles\": "
@@ -130,10 +136,10 @@ Result<int> run(int argc, char **argv) {
         (unsigned long long)last.tilesDecoded, rssWarm, rssPeak, rssEnd,
         rssWarm > 0 ? rssEnd / rssWarm - 1.0 : 0.0);
     if (overBudget || glErrors || bad || !rssOk) {
-        std::fprintf(stderr, "loamap-soak: FAILED (%s%s%s%s)\n",
-                     overBudget ? "budget exceeded " : "", glErrors ? "GL errors " : "",
-                     bad ? "bad tiles " : "",
-                     rssOk ? "" : (warm < 0 ? "no complete frame" : "RSS grew over 10 %"));
+        std::fprintf(
+            stderr, "loamap-soak: FAILED (%s%s%s%s)\n", overBudget ? "budget exceeded " : "",
+            glErrors ? "GL errors " : "", bad ? "bad tiles " : "",
+            rssOk ? "" : (warm < 0 ? "no complete frame" : "RSS grew beyond 10 % + the budgets"));
         return 1;
     }
     return 0;

@@ -126,6 +126,26 @@ TEST(CompactPackTest, PrismsRoundTripCapsWallsBottomsAndCourtyards) {
     EXPECT_FLOAT_EQ(bottom, 5.0f);
 }
 
+// A road's casing is derived on load: the fill offset outward by 1 m, mitred, 0.25 m lower,
+// with feature id + 1; a 10 x 4 m fill gives a 12 x 6 m casing.
+TEST(CompactPackTest, RoadCasingIsDerivedFromItsFill) {
+    ItemMesh fill;
+    fill.featureId = 10;
+    flat(fill, Polygon{{{0, 0}, {10, 0}, {10, 4}, {0, 4}}, {}}, 0.5f);
+    fill.prisms[0].outlined = true;
+    const TileMesh m = roundTrip({&fill});
+    double fillArea = 0.0, casingArea = 0.0;
+    float casingZ = 0.0f;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+        const std::uint32_t id = m.featureIds[m.indices[t]];
+        (id == 10 ? fillArea : casingArea) += triangleArea(m, t, true);
+        if (id == 11) casingZ = m.positions[m.indices[t]].z;
+    }
+    EXPECT_NEAR(fillArea, 40.0, 1e-3);
+    EXPECT_NEAR(casingArea, 72.0, 1e-3);
+    EXPECT_FLOAT_EQ(casingZ, 0.25f);
+}
+
 TEST(CompactPackTest, CorruptPrismStreamsAreRejected) {
     ItemMesh a;
     a.featureId = 7;
@@ -181,13 +201,15 @@ TEST(CompactPackTest, EveryItemIsStoredOnceAndLoasGetCheaper) {
             chained += split ? 1 : 0;
         }
         EXPECT_GT(chained, 0u) << file << ": no road got a simpler version";
-        // Nothing hangs off the pack's extent (areas and roads are clipped to it).
+        // Nothing hangs off the pack's extent (areas and roads are clipped to it; a road's
+        // derived casing may reach its 1 m width beyond).
         const auto &ob = m.origin.boundsM;
+        const double slack = pack::kPrismOutlineWidthM + 0.1;
         for (const auto &t : m.tiles) {
-            EXPECT_GE(t.boundsM[0], ob[0] - 0.1) << file;
-            EXPECT_GE(t.boundsM[1], ob[1] - 0.1) << file;
-            EXPECT_LE(t.boundsM[3], ob[2] + 0.1) << file;
-            EXPECT_LE(t.boundsM[4], ob[3] + 0.1) << file;
+            EXPECT_GE(t.boundsM[0], ob[0] - slack) << file;
+            EXPECT_GE(t.boundsM[1], ob[1] - slack) << file;
+            EXPECT_LE(t.boundsM[3], ob[2] + slack) << file;
+            EXPECT_LE(t.boundsM[4], ob[3] + slack) << file;
         }
     }
 }

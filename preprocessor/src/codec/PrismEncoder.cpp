@@ -92,11 +92,12 @@ struct Stream {
     }
 
     void prism(std::uint32_t featureId, const PrismPart &part, const Quantized &qp) {
+        const std::uint8_t type = part.outlined ? pack::kPrismTypeOutlined : pack::kPrismTypePrism;
         std::uint8_t flags = part.flags & std::uint8_t(pack::kPrismCap | pack::kPrismBottom |
                                                        pack::kPrismWalls | pack::kPrismFuzzy);
         if (qp.fan) flags |= pack::kPrismFan;
         if (qp.ears) flags |= pack::kPrismEars;
-        begin(featureId, std::uint8_t(pack::kPrismTypePrism | flags));
+        begin(featureId, std::uint8_t(type | flags));
         const std::int64_t base = std::llround(part.baseM / qz);
         const std::int64_t rise =
             std::max<std::int64_t>(0, std::llround((part.topM - part.baseM) / qz));
@@ -124,8 +125,9 @@ struct Stream {
         }
         const std::uint32_t capCount =
             ((flags & pack::kPrismCap) ? 1 : 0) + ((flags & pack::kPrismBottom) ? 1 : 0);
-        triangles += capTris * capCount + ((flags & pack::kPrismWalls) ? 2 * walls : 0);
-        points += n * capCount + ((flags & pack::kPrismWalls) ? 4 * walls : 0);
+        const std::uint32_t caps = capCount + (part.outlined ? 1 : 0);
+        triangles += capTris * caps + ((flags & pack::kPrismWalls) ? 2 * walls : 0);
+        points += n * caps + ((flags & pack::kPrismWalls) ? 4 * walls : 0);
     }
 
     void mesh(const ItemMesh &m) {
@@ -159,6 +161,7 @@ Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, dou
     Stream s;
     s.qxy = quantumXyM, s.qz = quantumZM;
     for (const ItemMesh *m : items) {
+        if (m->casingOf != 0 && !m->prisms.empty()) continue; // derived from its road's fill
         std::vector<std::optional<Quantized>> parts;
         bool ok = !m->prisms.empty();
         for (const PrismPart &p : m->prisms) {

@@ -30,14 +30,20 @@ class Extruder {
         mQxy = qxy, mQz = qz;
         std::int64_t id = 0;
         for (std::uint64_t i = 0; i < items; ++i) {
-            id += mIn.z();
+            const std::int64_t delta = mIn.z();
+            if (delta <= -std::int64_t(pack::kMaxFeatures) ||
+                delta >= std::int64_t(pack::kMaxFeatures))
+                return bad("prism item feature id out of the 24-bit range");
+            id += delta;
             if (id <= 0 || id >= std::int64_t(pack::kMaxFeatures))
                 return bad("prism item feature id out of the 24-bit range");
             mId = std::uint32_t(id);
             const std::uint8_t type = mIn.u8();
-            auto r = (type & 3) == pack::kPrismTypePrism  ? prism(type)
-                     : (type & 3) == pack::kPrismTypeMesh ? mesh()
-                                                          : bad("unknown prism item type");
+            const int kind = type & 3;
+            auto r = kind == pack::kPrismTypePrism      ? prism(type, false)
+                     : kind == pack::kPrismTypeOutlined ? prism(type, true)
+                     : kind == pack::kPrismTypeMesh     ? mesh()
+                                                        : bad("unknown prism item type");
             if (!r) return r;
             if (mIn.failed()) return bad("prism tile ends inside an item");
             if (mOut.positions.size() > pack::kMaxTileVertices)
@@ -50,8 +56,12 @@ class Extruder {
   private:
     static Result<void> bad(const char *what) { return fail(ErrorCode::BadFormat, what); }
 
+    // Adds a delta to a running coordinate, refusing anything that would leave +-2^40 (so no
+    // addition can overflow, whatever the bytes say).
     bool step(std::int64_t &c) {
-        c += mIn.z();
+        const std::int64_t d = mIn.z();
+        if (d <= -2 * kMaxCoordinate || d >= 2 * kMaxCoordinate) return false;
+        c += d;
         return c > -kMaxCoordinate && c < kMaxCoordinate;
     }
 
@@ -62,7 +72,40 @@ class Extruder {
         return std::uint32_t(mOut.positions.size() - 1);
     }
 
-    Result<void> prism(std::uint8_t flags) {
+    // The outline (casing) of a flat part, feature id + 1: each ring offset outward (right of
+    // its edges: outside for counter-clockwise outers and clockwise holes), mitred.
+    void outline(const std::vector<glm::vec2> &v, const std::vector<std::uint32_t> &counts,
+                 const std::vector<std::uint32_t> &cap, float z) {
+        const auto first = std::uint32_t(mOut.positions.size());
+        auto right = [](glm::vec2 d) {
+            const float len = std::sqrt(d.x * d.x + d.y * d.y);
+            return len > 0.0f ? glm::vec2(d.y, -d.x) / len : glm::vec2(0.0f);
+        };
+        std::size_t at = 0;
+        for (std::uint32_t n : counts) {
+            for (std::uint32_t i = 0; i < n; ++i) {
+                // The nearest distinct neighbours (quantized rings may repeat a point).
+                const glm::vec2 p = v[at + i];
+                glm::vec2 a = p, b = p;
+                for (std::uint32_t k = 1; k < n && a == p; ++k)
+                    a = v[at + (i + n - k) % n];
+                for (std::uint32_t k = 1; k < n && b == p; ++k)
+                    b = v[at + (i + k) % n];
+                const glm::vec2 n1 = right(p - a), n2 = right(b - p);
+                const glm::vec2 m = n1 + n2;
+                const float along = glm::dot(m, n1);
+                const glm::vec2 miter = along > 0.25f ? m / along : n1; // at most ~2.8 widths
+                vertex(glm::vec3(p + pack::kPrismOutlineWidthM * miter, z), glm::vec3(0, 0, 1));
+            }
+            at += n;
+        }
+        for (std::size_t k = first; k < mOut.featureIds.size(); ++k)
+            mOut.featureIds[k] = std::min(mId + 1, pack::kMaxFeatures - 1);
+        for (std::uint32_t k : cap)
+            mOut.indices.push_back(first + k);
+    }
+
+    Result<void> prism(std::uint8_t flags, bool outlined) {
         const float base = float(double(mIn.z()) * mQz);
         const float top = base + float(double(mIn.v()) * mQz);
         const std::uint64_t rings = mIn.v();
@@ -106,6 +149,7 @@ class Extruder {
                 k = std::uint32_t(idx);
             }
         }
+        if (outlined) outline(v, counts, cap, top - pack::kPrismOutlineDropM);
         if (flags & pack::kPrismCap) {
             const auto first = std::uint32_t(mOut.positions.size());
             for (glm::vec2 p : v)
@@ -161,7 +205,10 @@ class Extruder {
         if (t > mIn.remaining() / 3) return bad("prism mesh claims more triangles than bytes");
         std::int64_t index = 0;
         for (std::uint64_t k = 0; k < t * 3; ++k) {
-            index += mIn.z();
+            const std::int64_t delta = mIn.z();
+            if (delta <= -std::int64_t(n) || delta >= std::int64_t(n))
+                return bad("prism mesh index out of range");
+            index += delta;
             if (index < 0 || std::uint64_t(index) >= n) return bad("prism mesh index out of range");
             mOut.indices.push_back(first + std::uint32_t(index));
         }

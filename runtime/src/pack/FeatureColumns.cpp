@@ -54,9 +54,9 @@ std::vector<std::uint8_t> encodeFeatureColumns(const std::vector<Feature> &fs,
         w.z(heightQ(f.heightM));
     for (const Feature &f : fs)
         w.z(heightQ(f.sigmaM));
-    std::int64_t prevOsm = 0;
+    std::uint64_t prevOsm = 0; // deltas wrap (defined for unsigned); the reader wraps back
     for (const Feature &f : fs)
-        w.z(f.osmId - prevOsm), prevOsm = f.osmId;
+        w.z(std::int64_t(std::uint64_t(f.osmId) - prevOsm)), prevOsm = std::uint64_t(f.osmId);
     for (const Feature &f : fs) {
         w.v(f.name.size());
         strings += f.name;
@@ -93,7 +93,10 @@ Result<std::vector<Feature>> decodeFeatureColumns(std::span<const std::uint8_t> 
         f.styleClass = r.u8();
     for (Feature &f : fs) {
         const std::uint64_t g = r.v();
-        const std::int64_t target = g ? std::int64_t(f.id) + unzigzag(g - 1) : 0;
+        const std::int64_t delta = g ? unzigzag(g - 1) : 0;
+        if (delta <= -std::int64_t(kMaxFeatures) || delta >= std::int64_t(kMaxFeatures))
+            return fail(ErrorCode::BadFormat, "generalizes-to id out of range");
+        const std::int64_t target = g ? std::int64_t(f.id) + delta : 0;
         if (target < 0 || target >= std::int64_t(kMaxFeatures))
             return fail(ErrorCode::BadFormat, "generalizes-to id out of range");
         f.generalizesTo = std::uint32_t(target);
@@ -107,7 +110,11 @@ Result<std::vector<Feature>> decodeFeatureColumns(std::span<const std::uint8_t> 
     std::int64_t px = 0, py = 0;
     constexpr std::int64_t kLimit = std::int64_t(1) << 40;
     for (Feature &f : fs) {
-        px += r.z(), py += r.z();
+        // Deltas checked before they are added: no overflow, whatever the bytes say.
+        const std::int64_t dx = r.z(), dy = r.z();
+        if (dx < -2 * kLimit || dx > 2 * kLimit || dy < -2 * kLimit || dy > 2 * kLimit)
+            return fail(ErrorCode::BadFormat, "feature bounds out of range");
+        px += dx, py += dy;
         const std::uint64_t w = r.v(), h = r.v();
         if (px < -kLimit || px > kLimit || py < -kLimit || py > kLimit ||
             w > std::uint64_t(kLimit) || h > std::uint64_t(kLimit))
@@ -119,9 +126,9 @@ Result<std::vector<Feature>> decodeFeatureColumns(std::span<const std::uint8_t> 
     for (float Feature::*field : {&Feature::baseM, &Feature::heightM, &Feature::sigmaM})
         for (Feature &f : fs)
             f.*field = float(double(r.z()) * kHeightQuantum);
-    std::int64_t osm = 0;
+    std::uint64_t osm = 0; // wraps like the writer's deltas (defined for unsigned)
     for (Feature &f : fs)
-        f.osmId = (osm += r.z());
+        f.osmId = std::int64_t(osm += std::uint64_t(r.z()));
     std::size_t at = 0;
     for (Feature &f : fs) {
         const std::uint64_t n = r.v();

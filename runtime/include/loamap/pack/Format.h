@@ -110,12 +110,19 @@ inline constexpr char kCodecPrismExtension[] = "LOAMAP_prisms";
 //     kPrismBottom the reversed cap at the base (-z), with kPrismWalls a quad per ring edge
 //     (outward normal), with kPrismFuzzy the top vertices raised to base + (top - base) * (0.8 +
 //     0.4 * prismNoise(x, y)) (woods).
+//   Outlined prism (type & 3 == 2): a prism, then its derived outline (kPrismTypeOutlined).
 //   Mesh (type & 3 == 1, draped or otherwise non-prism items): v vertex count, per vertex
 //     z dx, z dy, z dz from the previous vertex and i8[3] normal * 127, v triangle count,
 //     3 z index deltas (from the previous index) per triangle.
 inline constexpr std::uint32_t kPrismMagic = 0x4D52504C; // "LPRM"
 inline constexpr std::uint8_t kPrismTypePrism = 0;
 inline constexpr std::uint8_t kPrismTypeMesh = 1;
+/** A flat prism (a road) whose outline (casing) the decoder derives: the rings offset outward
+ *  by kPrismOutlineWidthM (mitred; a turn sharper than ~140° is not mitred), kPrismOutlineDropM
+ * below the cap, with the cap's triangulation and feature id + 1. */
+inline constexpr std::uint8_t kPrismTypeOutlined = 2;
+inline constexpr float kPrismOutlineWidthM = 1.0f;
+inline constexpr float kPrismOutlineDropM = 0.25f;
 inline constexpr std::uint8_t kPrismCap = 1u << 2;
 inline constexpr std::uint8_t kPrismBottom = 1u << 3;
 inline constexpr std::uint8_t kPrismWalls = 1u << 4;
