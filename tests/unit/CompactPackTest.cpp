@@ -160,17 +160,24 @@ TEST(CompactPackTest, CorruptPrismStreamsAreRejected) {
         decodePrismStream(std::vector<std::uint8_t>{0x01, 0x01, 0x05})); // 5 items, 0 bytes
     EXPECT_FALSE(decodePrismStream(std::vector<std::uint8_t>{0x00, 0x01, 0x00})); // zero quantum
     // Deltas near 2^63 (a fuzz finding: the running sums overflowed): rejected, no overflow.
-    // One prism item (id 1, type 0, base 0, rise 0, one ring of 3) whose x deltas are huge.
-    std::vector<std::uint8_t> huge = {0x01, 0x01, 0x01, 0x02, 0x00, 0x00, 0x00, 0x01, 0x03};
+    // Header (quanta 1 um, one item, 6 structure bytes, 30 x bytes), then one prism item (id 1,
+    // type 0, base 0, rise 0, one ring of 3) whose x and y deltas are all about 2^62.
     const std::vector<std::uint8_t> big = {0xFE, 0xFF, 0xFF, 0xFF, 0xFF,
                                            0xFF, 0xFF, 0xFF, 0xFF, 0x01};
+    std::vector<std::uint8_t> huge = {0x01, 0x01, 0x01, 0x06, 30,  0x02,
+                                      0x00, 0x00, 0x00, 0x01, 0x03};
     for (int k = 0; k < 6; ++k)
         huge.insert(huge.end(), big.begin(), big.end());
-    EXPECT_FALSE(decodePrismStream(huge));
-    std::vector<std::uint8_t> hugeId = {0x01, 0x01, 0x01};
+    auto r = decodePrismStream(huge);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("vertex out of range"), std::string::npos)
+        << r.error().message;
+    std::vector<std::uint8_t> hugeId = {0x01, 0x01, 0x01, 11, 0x00};
     hugeId.insert(hugeId.end(), big.begin(), big.end());
     hugeId.push_back(0x00);
-    EXPECT_FALSE(decodePrismStream(hugeId));
+    r = decodePrismStream(hugeId);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("24-bit"), std::string::npos) << r.error().message;
 }
 
 TEST(CompactPackTest, EveryItemIsStoredOnceAndLoasGetCheaper) {

@@ -79,7 +79,7 @@ std::optional<Quantized> quantize(const PrismPart &part, double q) {
 }
 
 struct Stream {
-    pack::VarintWriter w;
+    pack::VarintWriter w, wx, wy; // structure, x deltas, y deltas (columns deflate better)
     std::int64_t x = 0, y = 0, z = 0;
     std::uint32_t id = 0, items = 0, triangles = 0, points = 0;
     double qxy, qz;
@@ -109,7 +109,7 @@ struct Stream {
         std::uint32_t n = 0, walls = 0;
         for (const auto &r : qp.rings) {
             for (std::size_t i = 0; i < r.size(); ++i) {
-                w.z(r[i][0] - x), w.z(r[i][1] - y);
+                wx.z(r[i][0] - x), wy.z(r[i][1] - y);
                 x = r[i][0], y = r[i][1];
                 const auto &nx = r[(i + 1) % r.size()];
                 walls += (nx[0] != r[i][0] || nx[1] != r[i][1]) ? 1 : 0;
@@ -137,7 +137,7 @@ struct Stream {
             const glm::vec3 p = m.positions[i];
             const std::int64_t qx = std::llround(p.x / qxy), qy = std::llround(p.y / qxy),
                                qzz = std::llround(p.z / qz);
-            w.z(qx - x), w.z(qy - y), w.z(qzz - z);
+            wx.z(qx - x), wy.z(qy - y), w.z(qzz - z);
             x = qx, y = qy, z = qzz;
             for (int c = 0; c < 3; ++c)
                 w.u8(std::uint8_t(
@@ -179,8 +179,11 @@ Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, dou
     head.v(std::uint64_t(std::llround(quantumXyM * 1e6)));
     head.v(std::uint64_t(std::llround(quantumZM * 1e6)));
     head.v(s.items);
+    head.v(s.w.bytes().size());
+    head.v(s.wx.bytes().size());
     std::vector<std::uint8_t> plain = std::move(head.bytes());
-    plain.insert(plain.end(), s.w.bytes().begin(), s.w.bytes().end());
+    for (auto *col : {&s.w, &s.wx, &s.wy})
+        plain.insert(plain.end(), col->bytes().begin(), col->bytes().end());
     if (plain.size() > pack::kMaxPrismInflatedBytes)
         return fail(ErrorCode::InvalidArgument, "tile too large for LOAMAP_prisms");
     const std::vector<std::uint8_t> z = pack::deflateBytes(plain);

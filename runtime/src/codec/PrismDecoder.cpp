@@ -19,12 +19,12 @@ constexpr std::int64_t kMaxCoordinate = std::int64_t(1) << 40; // in quanta: far
 
 class Extruder {
   public:
-    Extruder(pack::VarintReader &r, TileMesh &out) : mIn(r), mOut(out) {}
+    Extruder(pack::VarintReader &meta, pack::VarintReader &xs, pack::VarintReader &ys,
+             TileMesh &out)
+        : mIn(meta), mXs(xs), mYs(ys), mOut(out) {}
 
-    Result<void> run() {
-        const double qxy = double(mIn.v()) * 1e-6, qz = double(mIn.v()) * 1e-6;
-        const std::uint64_t items = mIn.v();
-        if (mIn.failed() || !(qxy > 0.0) || !(qz > 0.0) || qxy > 1000.0 || qz > 1000.0)
+    Result<void> run(double qxy, double qz, std::uint64_t items) {
+        if (!(qxy > 0.0) || !(qz > 0.0) || qxy > 1000.0 || qz > 1000.0)
             return bad("prism tile header is invalid");
         if (items > mIn.remaining()) return bad("prism tile claims more items than its bytes");
         mQxy = qxy, mQz = qz;
@@ -45,11 +45,13 @@ class Extruder {
                      : kind == pack::kPrismTypeMesh     ? mesh()
                                                         : bad("unknown prism item type");
             if (!r) return r;
-            if (mIn.failed()) return bad("prism tile ends inside an item");
+            if (mIn.failed() || mXs.failed() || mYs.failed())
+                return bad("prism tile ends inside an item");
             if (mOut.positions.size() > pack::kMaxTileVertices)
                 return bad("prism tile decodes to too many vertices");
         }
-        if (mIn.remaining() != 0) return bad("prism tile has trailing bytes");
+        if (mIn.remaining() != 0 || mXs.remaining() != 0 || mYs.remaining() != 0)
+            return bad("prism tile has trailing bytes");
         return {};
     }
 
@@ -58,8 +60,8 @@ class Extruder {
 
     // Adds a delta to a running coordinate, refusing anything that would leave +-2^40 (so no
     // addition can overflow, whatever the bytes say).
-    bool step(std::int64_t &c) {
-        const std::int64_t d = mIn.z();
+    static bool step(pack::VarintReader &in, std::int64_t &c) {
+        const std::int64_t d = in.z();
         if (d <= -2 * kMaxCoordinate || d >= 2 * kMaxCoordinate) return false;
         c += d;
         return c > -kMaxCoordinate && c < kMaxCoordinate;
@@ -115,16 +117,16 @@ class Extruder {
         std::uint64_t total = 0;
         for (auto &c : counts) {
             const std::uint64_t n = mIn.v();
-            if (n < 3 || n > mIn.remaining()) return bad("prism ring vertex count is invalid");
+            if (n < 3 || n > mXs.remaining()) return bad("prism ring vertex count is invalid");
             c = std::uint32_t(n);
             total += n;
         }
-        if (total > mIn.remaining() / 2) // every vertex takes at least two bytes
+        if (total > mXs.remaining() || total > mYs.remaining()) // a byte per coordinate at least
             return bad("prism item claims more vertices than its bytes");
         std::vector<glm::vec2> v(total);
         std::vector<pack::IntPoint> ints(total);
         for (std::size_t k = 0; k < total; ++k) {
-            if (!step(mX) || !step(mY)) return bad("prism vertex out of range");
+            if (!step(mXs, mX) || !step(mYs, mY)) return bad("prism vertex out of range");
             ints[k] = {mX, mY};
             v[k] = glm::vec2(float(double(mX) * mQxy), float(double(mY) * mQxy));
         }
@@ -188,10 +190,12 @@ class Extruder {
 
     Result<void> mesh() {
         const std::uint64_t n = mIn.v();
-        if (n > mIn.remaining() / 6) return bad("prism mesh claims more vertices than bytes");
+        if (n > mIn.remaining() / 4 || n > mXs.remaining() || n > mYs.remaining())
+            return bad("prism mesh claims more vertices than bytes");
         const auto first = std::uint32_t(mOut.positions.size());
         for (std::uint64_t i = 0; i < n; ++i) {
-            if (!step(mX) || !step(mY) || !step(mZ)) return bad("prism mesh vertex out of range");
+            if (!step(mXs, mX) || !step(mYs, mY) || !step(mIn, mZ))
+                return bad("prism mesh vertex out of range");
             glm::vec3 normal;
             for (int c = 0; c < 3; ++c)
                 normal[c] = float(std::int8_t(mIn.u8()));
@@ -215,7 +219,7 @@ class Extruder {
         return {};
     }
 
-    pack::VarintReader &mIn;
+    pack::VarintReader &mIn, &mXs, &mYs; // structure, x deltas, y deltas
     TileMesh &mOut;
     double mQxy = 1.0, mQz = 1.0;
     std::int64_t mX = 0, mY = 0, mZ = 0;
@@ -240,9 +244,18 @@ Result<TileMesh> decodePrisms(const GlbPrimitive &glb, const nlohmann::json &ext
 }
 
 Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> plain) {
+    pack::VarintReader head(plain);
+    const double qxy = double(head.v()) * 1e-6, qz = double(head.v()) * 1e-6;
+    const std::uint64_t items = head.v(), metaBytes = head.v(), xBytes = head.v();
+    const std::size_t at = plain.size() - head.remaining();
+    if (head.failed() || metaBytes > head.remaining() || xBytes > head.remaining() - metaBytes)
+        return fail(ErrorCode::BadFormat, "prism tile header is invalid");
+    pack::VarintReader meta(plain.subspan(at, metaBytes));
+    pack::VarintReader xs(plain.subspan(at + metaBytes, xBytes));
+    pack::VarintReader ys(plain.subspan(at + metaBytes + xBytes));
     TileMesh out;
-    pack::VarintReader reader(plain);
-    if (auto r = Extruder(reader, out).run(); !r) return tl::unexpected(r.error());
+    if (auto r = Extruder(meta, xs, ys, out).run(qxy, qz, items); !r)
+        return tl::unexpected(r.error());
     return out;
 }
 

@@ -99,7 +99,10 @@ inline constexpr char kCodecPrismExtension[] = "LOAMAP_prisms";
 // The primitive's extension object is {"bufferView": i}; the view holds u32 magic "LPRM",
 // u32 inflated size, then a zlib stream. Inflated, all integers are LEB128 varints ("v";
 // "z": zigzag-signed), coordinates integers in units of the quanta:
-//   v quantum xy (micrometres), v quantum z (micrometres), v item count, then per item:
+//   v quantum xy (micrometres), v quantum z (micrometres), v item count, v byte size of the
+//   structure column, v byte size of the x column; then three columns: structure, x deltas,
+//   y deltas (every "z dx" below goes to the x column, every "z dy" to the y column, all else
+//   to the structure column, in item order). Per item:
 //   z feature id delta (from the previous item; the first from 0), u8 item type.
 //   Prism (type & 3 == 0, flags in bits 2..6 kPrism*): z base, v top - base,
 //     v ring count (first outer, counter-clockwise; then holes, clockwise), per ring v vertex
