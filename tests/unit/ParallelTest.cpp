@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 using loamap::parallelFor;
@@ -31,10 +33,21 @@ TEST(ParallelTest, EveryIndexRunsOnceForAnyThreadCount) {
 TEST(ParallelTest, TheFirstExceptionReachesTheCallerAndStopsTheRest) {
     for (int threads : {1, 4}) {
         std::atomic<int> ran{0};
+        std::atomic<bool> thrown{false};
         try {
+            // Later items wait for the throw and then take a millisecond each, so the other
+            // workers cannot drain all 10000 indices while the failing one unwinds (they did
+            // on a loaded CI machine when every item was free).
             parallelFor(10000, threads, [&](std::size_t i) {
                 ran++;
-                if (i == 10) throw std::runtime_error("item 10 failed");
+                if (i == 10) {
+                    thrown = true;
+                    throw std::runtime_error("item 10 failed");
+                }
+                if (i < 10) return;
+                while (!thrown)
+                    std::this_thread::yield();
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
             });
             FAIL() << "no exception";
         } catch (const std::runtime_error &e) {
