@@ -129,7 +129,16 @@ std::vector<Polygon> simplify(const std::vector<Polygon> &polygons, double toler
 }
 
 std::vector<Polygon> opening(const std::vector<Polygon> &a, double r) {
-    return offset(offset(a, -r), r);
+    // The opening of disjoint polygons is the union of their openings, and each lies inside
+    // its polygon, so they stay disjoint: one polygon at a time keeps Clipper's scanbeams
+    // narrow (one sweep over a whole city intersects every edge list with every other).
+    std::vector<Polygon> out;
+    for (const Polygon &p : a) {
+        std::vector<Polygon> opened = offset(offset({p}, -r), r);
+        out.insert(out.end(), std::make_move_iterator(opened.begin()),
+                   std::make_move_iterator(opened.end()));
+    }
+    return out;
 }
 
 std::vector<Polygon> closing(const std::vector<Polygon> &a, double r) {

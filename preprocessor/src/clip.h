@@ -26,7 +26,8 @@ std::vector<Polygon> difference(const std::vector<Polygon> &a, const std::vector
 std::vector<Polygon> intersection(const std::vector<Polygon> &a, const std::vector<Polygon> &b);
 /** Union. */
 std::vector<Polygon> unite(const std::vector<Polygon> &a);
-/** Erosion then dilation by r: removes parts thinner than 2r. */
+/** Erosion then dilation by r: removes parts thinner than 2r. `a` must be disjoint polygons
+ *  (the pieces of one Boolean result): each is opened on its own. */
 std::vector<Polygon> opening(const std::vector<Polygon> &a, double r);
 /** Dilation then erosion by r: bridges gaps narrower than 2r. Mitred corners: building
  *  groups stay rectilinear, and round arcs would multiply the vertices Clipper must intersect

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 // LOAs (thesis 3.6–3.8): cells per road-weight threshold, buildings mapped bottom-up with
 // aggregated statistics N = sum h a, D = sum a, and the sparse-cell rule.
+#include "abstraction.h"
 #include "clip.h"
 #include "model.h"
 
 #include <loamap/Parallel.h>
 
 #include <algorithm>
+#include <array>
 #include <set>
 
 namespace loamap::prep {
@@ -87,8 +89,12 @@ Generalization generalize(const SourceData &data, const Settings &s,
             if (l.level + 1 >= k + 1) cutouts.push_back(data.buildings[l.building].footprint);
         cutouts = clip::offset(cutouts, s.landmarkBufferM);
 
-        double vBuildings = 0.0, vBefore = 0.0, vAfter = 0.0;
-        for (std::size_t c = 0; c < cells[k].size(); ++c) {
+        // Cells of one LOA are independent (they read only the finer LOA): shape them
+        // concurrently, each into its own slot, and sum the volumes in cell order.
+        const std::size_t loaCount = thresholds.size() + 1;
+        const double tol = toleranceOf(k + 1, loaCount, s);
+        std::vector<std::array<double, 3>> volumes(cells[k].size(), {0.0, 0.0, 0.0});
+        parallelFor(cells[k].size(), resolveThreads(s.threads), [&](std::size_t c) {
             Cell &cell = loa.cells[c];
             cell.cellAreaM2 = area(cells[k][c]);
             for (std::uint32_t bi : members[k][c]) {
@@ -97,9 +103,7 @@ Generalization generalize(const SourceData &data, const Settings &s,
                 cell.sumA += b.areaM2;
                 cell.sumH2A += b.heightM * b.heightM * b.areaM2;
             }
-            if (cell.sumA <= 0.0) continue; // nothing built: no block (never filled)
-            vBuildings += cell.sumHA;
-            vBefore += cell.mean() * cell.cellAreaM2;
+            if (cell.sumA <= 0.0) return; // nothing built: no block (never filled)
             std::vector<Polygon> shape = {cells[k][c]};
             if (cell.sumA / cell.cellAreaM2 < s.builtUpThreshold) {
                 // Beyond the thesis: a sparse cell becomes the closing of its buildings
@@ -108,7 +112,9 @@ Generalization generalize(const SourceData &data, const Settings &s,
                 const double r = s.closingRadiusM * double(k + 1);
                 // LOA1 closes the footprints; higher LOAs close their children's blocks,
                 // which already hold the smaller closings: far fewer polygons, same result
-                // up to the children's cell boundaries.
+                // up to the children's cell boundaries. The children are first simplified to
+                // half this LOA's pixel (the block is simplified to one pixel afterwards):
+                // their finer vertices only multiply the intersections of the offsets.
                 std::vector<Polygon> memberShapes;
                 if (k == 0) {
                     for (std::uint32_t bi : members[0][c])
@@ -118,6 +124,7 @@ Generalization generalize(const SourceData &data, const Settings &s,
                         const auto &cs = g.cellLoas[k - 1].cells[child].shape;
                         memberShapes.insert(memberShapes.end(), cs.begin(), cs.end());
                     }
+                    memberShapes = clip::simplify(memberShapes, 0.5 * tol);
                 }
                 shape = clip::intersection(clip::closing(memberShapes, r), shape);
             }
@@ -125,8 +132,14 @@ Generalization generalize(const SourceData &data, const Settings &s,
             double shapeArea = 0.0;
             for (const Polygon &p : shape)
                 shapeArea += area(p);
-            vAfter += cell.mean() * shapeArea;
+            volumes[c] = {cell.sumHA, cell.mean() * cell.cellAreaM2, cell.mean() * shapeArea};
             cell.shape = std::move(shape);
+        });
+        double vBuildings = 0.0, vBefore = 0.0, vAfter = 0.0;
+        for (const auto &v : volumes) {
+            vBuildings += v[0];
+            vBefore += v[1];
+            vAfter += v[2];
         }
         report(0.3 + 0.7 * double(k + 1) / double(thresholds.size()));
         if (vBuildings > 0) {
