@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(loamap_unit_tests
     unit/ArgsTest.cpp
     unit/CameraTest.cpp
+    unit/FeatureRangesTest.cpp
     unit/IsocontourTest.cpp
     unit/LandmarksTest.cpp
     unit/MeshTest.cpp
@@ -29,6 +30,7 @@ add_executable(loamap_gl_tests
     gl/ShaderProgramsGLTest.cpp
     gl/capi_c_check.c
     render/BoxRenderGLTest.cpp
+    render/FeatureRangesGLTest.cpp
     render/MapRenderGLTest.cpp
     render/LandmarkGLTest.cpp
     render/NonLinearViewGLTest.cpp

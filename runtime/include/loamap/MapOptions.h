@@ -35,6 +35,9 @@ struct LoaOptions {
     /** Per-LOA validity ranges (d_start, d_fullStart, d_fullEnd, d_end) replacing the pack's;
      *  empty keeps the pack's. Must hold one ordered range per LOA when set. */
     std::vector<std::array<float, 4>> rangeOverrides;
+    /** Each pass draws only the index ranges of the features it shows (weighed on the CPU as
+     *  the vertex stage will); false draws whole tiles and lets the vertex stage cull. */
+    bool featureRanges = true;
 };
 
 /** Landmark enhancement (thesis ch. 4). */

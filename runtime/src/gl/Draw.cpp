@@ -13,6 +13,13 @@ void drawTriangles(const VertexArray &vao, GLsizei indexCount) {
     glBindVertexArray(0);
 }
 
+void drawBoundRange(GLsizei indexCount, std::size_t firstIndex) {
+    glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void *>(firstIndex * sizeof(std::uint32_t)));
+}
+
+void unbindVertexArray() { glBindVertexArray(0); }
+
 void constantAttribute(GLuint location, float x) { glVertexAttrib1f(location, x); }
 
 void constantAttribute(GLuint location, float x, float y, float z) {

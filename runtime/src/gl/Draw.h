@@ -14,6 +14,18 @@ namespace loamap::gl {
 /** Draws `indexCount` 32-bit indexed triangles from `vao`; unbinds it afterwards. */
 void drawTriangles(const VertexArray &vao, GLsizei indexCount);
 
+/** Draws indices [firstIndex, firstIndex + indexCount) of the bound VAO as triangles. */
+void drawBoundRange(GLsizei indexCount, std::size_t firstIndex);
+void unbindVertexArray();
+/** Draws the index ranges (first, count) of `vao`'s 32-bit indexed triangles, in order. */
+template <typename Range>
+void drawTriangleRanges(const VertexArray &vao, const std::vector<Range> &ranges) {
+    vao.bind();
+    for (const Range &r : ranges)
+        drawBoundRange(GLsizei(r.count), std::size_t(r.first));
+    unbindVertexArray();
+}
+
 /** Sets a constant value for an attribute that the bound VAO does not provide. */
 void constantAttribute(GLuint location, float x);
 void constantAttribute(GLuint location, float x, float y, float z);

@@ -18,6 +18,37 @@ void drawTiles(const std::vector<CityDraw> &tiles, FrameStats &st) {
     }
 }
 
+// A tile and, when its features are weighed, the ranges of the pass drawing it.
+struct RangedDraw {
+    const CityDraw *tile;
+    const std::vector<loa::IndexRange> *ranges; // null: the whole tile
+};
+
+void drawRanged(const std::vector<RangedDraw> &draws, FrameStats &st) {
+    for (const RangedDraw &d : draws) {
+        if (!d.ranges) {
+            gl::drawTriangles(d.tile->gpu->vao, d.tile->gpu->indexCount);
+            st.drawCalls++;
+            st.triangles += std::uint64_t(d.tile->gpu->indexCount / 3);
+            continue;
+        }
+        if (d.ranges->empty()) continue;
+        gl::drawTriangleRanges(d.tile->gpu->vao, *d.ranges);
+        st.drawCalls += std::uint32_t(d.ranges->size());
+        for (const loa::IndexRange &r : *d.ranges)
+            st.triangles += r.count / 3;
+    }
+}
+
+bool hasTranslucentColours(const MapStyle &s) {
+    bool any = false;
+    for (const glm::vec4 &c : s.kindColours)
+        any = any || c.a < 0.999f;
+    for (const glm::vec4 &c : s.roadColours)
+        any = any || c.a < 0.999f;
+    return any;
+}
+
 } // namespace
 
 void setCityUniforms(const gl::Program &p, const CityInputs &in) {
@@ -37,27 +68,47 @@ void setCityUniforms(const gl::Program &p, const CityInputs &in) {
 }
 
 void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Manifest &m,
-              const LoaOptions &o, const CityInputs &in, FrameStats &st) {
+              const LoaOptions &o, const CityInputs &in, const CityWeights &w, FrameStats &st) {
     setCityUniforms(p, in);
-    // Pass 1: everything at full contribution, opaque, front to back (early depth reject).
     std::sort(tiles.begin(), tiles.end(),
               [](const CityDraw &a, const CityDraw &b) { return a.nearM < b.nearM; });
+    // Each feature's alpha as the vertex stage will weigh it, and the ranges of each pass.
+    std::vector<loa::Range> ranges;
+    for (std::uint32_t k = 0; k < m.loas.size() && k < LOAMAP_MAX_LOAS; ++k)
+        ranges.push_back(loa::rangeOf(m, o, k));
+    const bool translucentColours = hasTranslucentColours(*in.style);
+    auto alphaOf = [&](std::uint32_t id) {
+        if (id >= w.features->idCount()) return 1.0f; // unknown: both passes, the shader decides
+        const glm::vec2 c = w.features->centre(id);
+        const float d = float(glm::distance(w.eyeEnu, glm::dvec3(c.x, c.y, 0.0)));
+        return loa::featureAlpha(ranges, w.features->span(id), d, o.snap, o.transition);
+    };
+    std::vector<loa::PassRanges> passes(tiles.size());
+    std::vector<RangedDraw> opaque, blending;
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+        const bool ranged = w.features && o.featureRanges && !tiles[i].gpu->runs.empty();
+        if (ranged) loa::passRanges(tiles[i].gpu->runs, alphaOf, translucentColours, passes[i]);
+        opaque.push_back({&tiles[i], ranged ? &passes[i].opaque : nullptr});
+        blending.push_back({&tiles[i], ranged ? &passes[i].translucent : nullptr});
+    }
+    // Pass 1: everything at full contribution, opaque, front to back (early depth reject).
     p.set("u_blendPass", LOAMAP_PASS_OPAQUE);
     gl::setPassState(gl::PassState::Opaque);
-    drawTiles(tiles, st);
+    drawRanged(opaque, st);
     // Pass 2: translucent fragments of LOAs in transition, back to front, no depth writes, so
     // fading items blend over the opaque scene. Only tiles whose distance interval meets a
-    // blend zone of their LOA take part.
+    // blend zone of their LOA take part, and of those only the fading features' ranges.
     if (o.transition == TransitionMode::Alpha && !o.snap) {
-        std::vector<CityDraw> blending;
-        for (const CityDraw &v : tiles)
-            if (loa::spanMeetsBlendZone(m, o, v.loa, v.lastLoa, v.nearM, v.farM))
-                blending.push_back(v);
-        std::sort(blending.begin(), blending.end(),
-                  [](const CityDraw &a, const CityDraw &b) { return a.farM > b.farM; });
+        std::erase_if(blending, [&](const RangedDraw &d) {
+            return !loa::spanMeetsBlendZone(m, o, d.tile->loa, d.tile->lastLoa, d.tile->nearM,
+                                            d.tile->farM);
+        });
+        std::sort(blending.begin(), blending.end(), [](const RangedDraw &a, const RangedDraw &b) {
+            return a.tile->farM > b.tile->farM;
+        });
         p.set("u_blendPass", LOAMAP_PASS_TRANSLUCENT);
         gl::setPassState(gl::PassState::Translucent);
-        drawTiles(blending, st);
+        drawRanged(blending, st);
         gl::setPassState(gl::PassState::Opaque);
     }
 }

@@ -6,6 +6,7 @@
 
 #include "gl/Objects.h"
 #include "loa/LoaSelection.h"
+#include "scene/FeatureTable.h"
 #include "scene/TileCache.h"
 
 #include <loamap/MapRenderer.h>
@@ -28,13 +29,20 @@ struct CityInputs {
     const MapStyle *style;
 };
 
+/** How the city's features are weighed this frame, so that each pass draws only the index
+ *  ranges of the features it shows (loa/FeatureRanges.h). */
+struct CityWeights {
+    const FeatureTable *features = nullptr; ///< null: whole tiles, the vertex stage culls
+    glm::dvec3 eyeEnu{0.0};
+};
+
 /** Sets the per-program uniforms of a city program (style, textures). */
 void setCityUniforms(const gl::Program &program, const CityInputs &inputs);
 
 /** Opaque pass then (alpha transition, not snapped) the translucent pass, into `stats`. */
 void drawCity(const gl::Program &program, std::vector<CityDraw> tiles,
               const pack::Manifest &manifest, const LoaOptions &options, const CityInputs &inputs,
-              FrameStats &stats);
+              const CityWeights &weights, FrameStats &stats);
 
 /** The id pass: every tile once, opaque (map_ids discards fragments below half alpha). */
 void drawCityIds(const gl::Program &program, const std::vector<CityDraw> &tiles,

@@ -26,6 +26,34 @@ float spanContribution(std::span<const Range> ranges, std::uint32_t first, std::
     return std::min(c, 1.0f);
 }
 
+std::uint32_t dominantLoa(std::span<const Range> ranges, float d) {
+    std::uint32_t best = 0;
+    float bestC = -1.0f;
+    for (std::uint32_t i = 0; i < ranges.size(); ++i) {
+        const float c = contribution(ranges[i], d);
+        if (c > bestC + 1e-6f) bestC = c, best = i;
+    }
+    return best;
+}
+
+float featureAlpha(std::span<const Range> ranges, const FeatureSpan &f, float d, bool snap,
+                   TransitionMode transition) {
+    const std::uint32_t dom = dominantLoa(ranges, d);
+    if (f.kind != pack::FeatureKind::Building && f.kind != pack::FeatureKind::Block) {
+        const bool finer = (f.flags & pack::kFeatureFlagFinerVersion) != 0;
+        const bool coarser = (f.flags & pack::kFeatureFlagCoarserVersion) != 0;
+        if (snap) return dom >= f.loa && dom <= f.lastLoa ? 1.0f : 0.0f;
+        if ((dom < f.loa && finer) || (dom > f.lastLoa && coarser)) return 0.0f;
+        const std::uint32_t last = coarser ? std::uint32_t(ranges.size()) - 1 : f.lastLoa;
+        return spanContribution(ranges, finer ? 0 : f.loa, last, d);
+    }
+    if (f.loa >= ranges.size()) return 0.0f;
+    float c = contribution(ranges[f.loa], d);
+    if (snap) c = dom == f.loa ? 1.0f : 0.0f;
+    if (transition == TransitionMode::Vertical) return c > 0.0f ? 1.0f : 0.0f;
+    return c;
+}
+
 Range rangeOf(const pack::Manifest &m, const LoaOptions &o, std::uint32_t loa) {
     if (!o.rangeOverrides.empty() && loa < o.rangeOverrides.size()) return o.rangeOverrides[loa];
     return m.loas[loa].rangeM;

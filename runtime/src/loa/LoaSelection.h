@@ -27,6 +27,21 @@ float contribution(const Range &range, float distanceM);
 float spanContribution(std::span<const Range> ranges, std::uint32_t first, std::uint32_t last,
                        float distanceM);
 
+/** The LOA with the largest contribution at d, ties to the finer one (twin of dominantLoa()). */
+std::uint32_t dominantLoa(std::span<const Range> ranges, float distanceM);
+
+/** What the vertex stage weighs a feature by. */
+struct FeatureSpan {
+    pack::FeatureKind kind = pack::FeatureKind::Block;
+    std::uint8_t loa = 0, lastLoa = 0, flags = 0;
+};
+
+/** The alpha loaTransition() in loa_transition.glsl gives a feature at ground distance d:
+ *  its LOA's contribution (buildings, blocks) or its span's, 0 or 1 when snapped and in the
+ *  vertical transition, 0 beyond a neighbouring version of itself. */
+float featureAlpha(std::span<const Range> ranges, const FeatureSpan &feature, float distanceM,
+                   bool snap, TransitionMode transition);
+
 /** The range in use for `loa`: the override when `options` has them, else the pack's. */
 Range rangeOf(const pack::Manifest &manifest, const LoaOptions &options, std::uint32_t loa);
 

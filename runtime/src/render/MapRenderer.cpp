@@ -121,7 +121,7 @@ struct MapRenderer::Impl {
         terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                          options.style, f.stats);
         drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa, cityInputs(),
-                 f.stats);
+                 {features.get(), camera.eyeEnu}, f.stats);
         LOAMAP_GL_CHECK("MapRenderer::render");
         return f.stats;
     }

@@ -44,6 +44,7 @@ FeatureTable::FeatureTable(const pack::Manifest &m) {
     mCentre.assign(maxId + 1, glm::vec2(0.0f));
     mKind.assign(maxId + 1, 0xFF);
     mBounds.assign(maxId + 1, {0, 0, 0, 0});
+    mSpan.assign(maxId + 1, {});
     const auto &b = m.origin.boundsM;
     mGridX0 = float(b[0]), mGridY0 = float(b[1]);
     // About 256 cells along the longer side, never finer than 25 m.
@@ -56,6 +57,7 @@ FeatureTable::FeatureTable(const pack::Manifest &m) {
             glm::vec2(0.5f * (f.boundsM[0] + f.boundsM[2]), 0.5f * (f.boundsM[1] + f.boundsM[3]));
         mKind[f.id] = std::uint8_t(f.kind);
         mBounds[f.id] = f.boundsM;
+        mSpan[f.id] = {f.kind, f.loa, f.lastLoa, f.flags};
         // Only objects that the squeeze moves (buildings, woods, blocks) need the grid.
         if (f.kind != pack::FeatureKind::Building && f.kind != pack::FeatureKind::Wood &&
             f.kind != pack::FeatureKind::Block)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gl/Objects.h"
+#include "loa/LoaSelection.h"
 
 #include <loamap/pack/Manifest.h>
 
@@ -32,6 +33,8 @@ class FeatureTable {
     glm::vec2 centre(std::uint32_t id) const { return mCentre[id]; }
     std::uint8_t kind(std::uint32_t id) const { return mKind[id]; }
     const std::array<float, 4> &bounds(std::uint32_t id) const { return mBounds[id]; }
+    /** Kind, LOA span and flags: what the vertex stage weighs the feature by. */
+    const loa::FeatureSpan &span(std::uint32_t id) const { return mSpan[id]; }
 
     /** Calls `fn(id)` for every squeezable feature (building, wood, block) whose centre lies in
      *  a grid cell that meets the square of half-size `radiusM` about `c` (a superset of the
@@ -57,6 +60,7 @@ class FeatureTable {
     std::vector<glm::vec2> mCentre;
     std::vector<std::uint8_t> mKind;
     std::vector<std::array<float, 4>> mBounds;
+    std::vector<loa::FeatureSpan> mSpan;
     float mGridX0 = 0, mGridY0 = 0, mGridCell = 50.0f;
     int mGridW = 1, mGridH = 1;
     std::vector<std::vector<std::uint32_t>> mGrid;

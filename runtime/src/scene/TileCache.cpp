@@ -36,6 +36,10 @@ Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index) {
         v.featureId = mesh->featureIds[i];
     }
     t.indices = std::move(mesh->indices);
+    if (pack.manifest().tiles[index].loa != pack::kTerrainLoa)
+        t.runs = loa::featureRuns(t.indices, [&](std::uint32_t v) {
+            return v < t.vertices.size() ? t.vertices[v].featureId : 0xFFFFFFFFu;
+        });
     return t;
 }
 
@@ -194,6 +198,7 @@ void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
                              result->indices.size() * sizeof(std::uint32_t));
         gl::VertexArray::unbind();
         gpu->indexCount = static_cast<GLsizei>(result->indices.size());
+        gpu->runs = std::move(result->runs);
         if (mPack->manifest().tiles[tile].loa == pack::kTerrainLoa) {
             for (const TileVertex &v : result->vertices) {
                 gpu->cpuPositions.emplace_back(v.position[0], v.position[1], v.position[2]);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gl/Objects.h"
+#include "loa/FeatureRanges.h"
 
 #include <loamap/Result.h>
 #include <loamap/pack/PackReader.h>
@@ -32,7 +33,11 @@ static_assert(sizeof(TileVertex) == 20);
 struct DecodedTile {
     std::vector<TileVertex> vertices;
     std::vector<std::uint32_t> indices;
-    std::size_t bytes() const { return vertices.size() * sizeof(TileVertex) + indices.size() * 4; }
+    std::vector<loa::FeatureRun> runs; ///< empty: draw the tile whole
+    std::size_t bytes() const {
+        return vertices.size() * sizeof(TileVertex) + indices.size() * 4 +
+               runs.size() * sizeof(loa::FeatureRun);
+    }
 };
 
 struct GpuTile {
@@ -40,6 +45,7 @@ struct GpuTile {
     gl::Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
     gl::VertexArray vao;
     GLsizei indexCount = 0;
+    std::vector<loa::FeatureRun> runs; ///< per-feature index ranges (empty: draw it whole)
     std::size_t bytes = 0;
     // Terrain tiles keep their mesh on the CPU for the step tessellation.
     std::vector<glm::vec3> cpuPositions;
