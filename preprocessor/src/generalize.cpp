@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <set>
 
 namespace loamap::prep {
@@ -21,6 +22,26 @@ std::vector<int> weightThresholds(const SourceData &data) {
         if (r.weight >= 1) w.insert(r.weight);
     std::vector<int> out(w.begin(), w.end());
     out.push_back(kMaxWeight + 1); // the whole area
+    return out;
+}
+
+// Each ring simplified to `tol`; an outline that would collapse is kept as it is (a small
+// child must not vanish from its parent's closing), a collapsing hole is dropped.
+std::vector<Polygon> simplifiedOrKept(const std::vector<Polygon> &shapes, double tol) {
+    std::vector<Polygon> out;
+    out.reserve(shapes.size());
+    for (const Polygon &p : shapes) {
+        Polygon q;
+        q.outer = simplifyRing(p.outer, tol);
+        if (q.outer.size() < 3 ||
+            std::abs(signedArea(q.outer)) < 0.5 * std::abs(signedArea(p.outer)))
+            q.outer = p.outer;
+        for (const Ring &h : p.holes) {
+            Ring sh = simplifyRing(h, tol);
+            if (sh.size() >= 3) q.holes.push_back(std::move(sh));
+        }
+        out.push_back(std::move(q));
+    }
     return out;
 }
 
@@ -124,7 +145,7 @@ Generalization generalize(const SourceData &data, const Settings &s,
                         const auto &cs = g.cellLoas[k - 1].cells[child].shape;
                         memberShapes.insert(memberShapes.end(), cs.begin(), cs.end());
                     }
-                    memberShapes = clip::simplify(memberShapes, 0.5 * tol);
+                    memberShapes = simplifiedOrKept(memberShapes, 0.5 * tol);
                 }
                 shape = clip::intersection(clip::closing(memberShapes, r), shape);
             }
