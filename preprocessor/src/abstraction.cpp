@@ -18,6 +18,16 @@ std::array<float, 4> loaRange(std::size_t k, std::size_t count) {
     return {dStart, start, k + 1 == count ? end : end - blend, end};
 }
 
+std::uint32_t landmarkLastLoa(const LandmarkInfo &l, std::size_t count) {
+    const auto last = std::uint32_t(count == 0 ? 0 : count - 1);
+    if (!std::isfinite(l.dEndM)) return last;
+    const double reach = l.dEndM + 0.5 * std::max(0.0, l.dEndM - l.dStartM);
+    std::uint32_t k = std::min(last, l.level + 1);
+    while (k < last && loaRange(k, count)[2] < reach)
+        ++k;
+    return k;
+}
+
 double pixelSizeM(double d, const Settings &s) {
     return 2.0 * d * std::tan(0.5 * s.fovYDeg * 3.14159265358979323846 / 180.0) / s.viewHeightPx;
 }

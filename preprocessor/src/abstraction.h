@@ -16,6 +16,12 @@ namespace loamap::prep {
  *  arcs. */
 double toleranceOf(std::size_t loa, std::size_t loaCount, const Settings &settings);
 
+/** The last LOA a landmark is stored for: its level + 1, or the first LOA fully shown beyond
+ *  d_end plus the widest end blend the runtime allows (half the interval), so the landmark
+ *  stays drawn, and scaled, over its whole interval whatever LOA is current (issue 12);
+ *  the last LOA for an endless interval. */
+std::uint32_t landmarkLastLoa(const LandmarkInfo &landmark, std::size_t loaCount);
+
 /** A coarser LOA gets its own stored version of a road or area only when its simplification
  *  keeps fewer than this share of the current version's vertices; otherwise it shares it. */
 inline constexpr double kNewVersionShare = 0.7;

@@ -74,6 +74,8 @@ Generalization generalize(const SourceData &data, const Settings &s,
     std::string hierarchyWarning;
     buildLandmarkHierarchy(data, g.landmarks, s, &hierarchyWarning);
     if (!hierarchyWarning.empty()) g.warnings.push_back(std::move(hierarchyWarning));
+    for (LandmarkInfo &l : g.landmarks)
+        l.lastLoa = landmarkLastLoa(l, thresholds.size() + 1);
     g.landmarkOf.assign(data.buildings.size(), -1);
     for (std::size_t i = 0; i < g.landmarks.size(); ++i)
         g.landmarkOf[g.landmarks[i].building] = std::int32_t(i);
@@ -103,11 +105,11 @@ Generalization generalize(const SourceData &data, const Settings &s,
                 dst.insert(dst.end(), members[k - 1][c].begin(), members[k - 1][c].end());
             }
         }
-        // Landmarks shown at this LOA (level >= LOA-1, thesis: level i goes with LOA i+1)
-        // are cut out of the blocks with a small buffer.
+        // Landmarks shown at this LOA (thesis: level i goes with LOA i+1; here every LOA up to
+        // the landmark's d_end) are cut out of the blocks with a small buffer.
         std::vector<Polygon> cutouts;
         for (const LandmarkInfo &l : g.landmarks)
-            if (l.level + 1 >= k + 1) cutouts.push_back(data.buildings[l.building].footprint);
+            if (l.lastLoa >= k + 1) cutouts.push_back(data.buildings[l.building].footprint);
         cutouts = clip::offset(cutouts, s.landmarkBufferM);
 
         // Cells of one LOA are independent (they read only the finer LOA): shape them

@@ -153,6 +153,9 @@ struct LandmarkInfo {
     double radiusM = 0.0;
     double dStartM = 0.0;
     double dEndM = 0.0;
+    /** The last LOA whose tiles hold it: at least level + 1, and far enough that the landmark
+     *  is drawn over its whole [d_start, d_end] and end blend (landmarkLastLoa()). */
+    std::uint32_t lastLoa = 0;
 };
 
 // ---- stages ------------------------------------------------------------------------------

@@ -162,14 +162,14 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         if (!m.indices.empty() || !m.prisms.empty()) sc.items.push_back(std::move(m));
     };
 
-    // Landmarks first: one feature each, stored once for LOA0 and every LOA its level reaches.
+    // Landmarks first: one feature each, stored once for LOA0 and every LOA until its d_end.
     for (std::size_t i = 0; i < g.landmarks.size(); ++i) {
         const LandmarkInfo &l = g.landmarks[i];
         const Building &b = data.buildings[l.building];
         pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Landmark, 0, &b.footprint);
         f.flags = pack::kFeatureFlagLandmark;
         f.landmarkIndex = static_cast<std::uint32_t>(i);
-        f.lastLoa = static_cast<std::uint8_t>(std::min<std::size_t>(loaCount - 1, l.level + 1));
+        f.lastLoa = static_cast<std::uint8_t>(std::min<std::size_t>(loaCount - 1, l.lastLoa));
         f.baseM = float(b.baseM);
         f.heightM = float(b.heightM);
         f.osmId = b.osmId;

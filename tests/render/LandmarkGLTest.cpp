@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <map>
 
@@ -26,7 +27,72 @@ int rowsOf(const std::vector<std::uint8_t> &ids, int w, int h, int x, std::uint3
     return n;
 }
 
+// Rows of the id buffer showing `id` anywhere: the projected height of a feature.
+int rowsWith(const std::vector<std::uint8_t> &ids, int w, int h, std::uint32_t id) {
+    int n = 0;
+    for (int y = 0; y < h; ++y) {
+        bool hit = false;
+        for (int x = 0; x < w && !hit; ++x)
+            hit = idAt(ids, w, x, y) == id;
+        n += hit ? 1 : 0;
+    }
+    return n;
+}
+
 } // namespace
+
+TEST_F(LandmarkGLTest, TallestRealLandmarkKeepsItsSizeOverItsWholeInterval) {
+    // The sample's tallest landmark with the pack's own LOA ranges: drawn and scaled at 20 %
+    // and 60 % of its interval, whatever LOA is current there (it used to vanish with LOA
+    // level + 1, long before d_end), and shrinking as 1/d without enhancement.
+    const auto &pack = test::monaco();
+    const pack::Manifest &m = pack->manifest();
+    const pack::Landmark *tallest = nullptr;
+    for (const pack::Landmark &l : m.landmarks) {
+        // Every landmark is stored for the LOAs until its d_end plus the widest end blend.
+        const std::uint8_t last = m.features[l.featureId - m.features.front().id].lastLoa;
+        if (last + 1u < m.loas.size()) {
+            EXPECT_GE(m.loas[last].rangeM[2], l.dEndM + 0.5f * (l.dEndM - l.dStartM))
+                << "landmark " << l.featureId;
+        }
+        if (std::isfinite(l.dEndM) && (!tallest || l.heightM > tallest->heightM)) tallest = &l;
+    }
+    ASSERT_NE(tallest, nullptr);
+    const double span = tallest->dEndM - tallest->dStartM;
+    const double d1 = tallest->dStartM + 0.2 * span, d2 = tallest->dStartM + 0.6 * span;
+    // Look from the landmark towards the others, so that no other scaled landmark stands
+    // between it and the camera.
+    glm::dvec2 others(0.0);
+    for (const pack::Landmark &l : m.landmarks)
+        others += glm::dvec2(l.centroidM[0], l.centroidM[1]) / double(m.landmarks.size());
+    const glm::dvec2 toOthers = others - glm::dvec2(tallest->centroidM[0], tallest->centroidM[1]);
+    const double heading = glm::degrees(std::atan2(toOthers.x, toOthers.y));
+    constexpr int W = 400, H = 2000;
+    target(W, H);
+    auto rowsAt = [&](bool enhance, double dist) {
+        MapOptions o;
+        o.landmarks.enabled = enhance;
+        auto map = MapRenderer::create(pack, o);
+        EXPECT_TRUE(map);
+        const glm::dvec3 at(tallest->centroidM[0], tallest->centroidM[1], 0.0);
+        (*map)->setCamera(Camera::lookAt(at, dist, 20.0, heading));
+        for (int i = 0; i < 30; ++i) // the displacement settles
+            (*map)->render(W, H);
+        return rowsWith((*map)->renderIds(W, H), W, H, tallest->featureId);
+    };
+    SCOPED_TRACE("landmark " + std::to_string(tallest->featureId) + ", " +
+                 std::to_string(tallest->heightM) + " m, d " + std::to_string(d1) + " / " +
+                 std::to_string(d2) + " m");
+    const int near = rowsAt(true, d1), far = rowsAt(true, d2);
+    ASSERT_GT(near, 40) << "the landmark is not on screen at its legible size: " << near;
+    EXPECT_NEAR(far, near, 0.05 * near) << "constant projected height over the interval";
+    // Without enhancement: 1/d between d_start and the first test distance (at 60 % it is
+    // below a pixel wide).
+    const int startOff = rowsAt(false, tallest->dStartM), nearOff = rowsAt(false, d1);
+    const double expected = tallest->dStartM / d1;
+    ASSERT_GT(nearOff, 0) << "without enhancement it is still drawn, only smaller";
+    EXPECT_NEAR(double(nearOff) / startOff, expected, 0.1 * expected + 1.0 / startOff);
+}
 
 TEST_F(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrinks) {
     // 40 m tower (tagged: a landmark) and an identical ordinary building 1 km east.

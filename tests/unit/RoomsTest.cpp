@@ -156,6 +156,28 @@ TEST(LandmarkFrameTest, SelectsByWeightAndOnlyAdvancingMovesOffsets) {
     EXPECT_TRUE(f.active().empty());
 }
 
+TEST(LandmarkFrameTest, NoScaleCapByDefaultAndACapWhenAsked) {
+    // One landmark (d_start 200 m, d_end 5 km) seen from 2 km: s = d / d_start = 10, which the
+    // old silent cap of 4 cut; maxScale = 4 still caps it when an app asks.
+    std::vector<pack::Landmark> lms(1);
+    lms[0].featureId = 1;
+    lms[0].radiusM = 10.0f;
+    lms[0].heightM = 30.0f;
+    lms[0].weight = 1.0f;
+    lms[0].dStartM = 200.0f;
+    lms[0].dEndM = 5000.0f;
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 2000.0, 90.0, 0.0); // d = 2000 m
+    LandmarkOptions o;
+    LandmarkFrame f;
+    f.evaluate(lms, o, cam.eyeEnu, frustumOf(cam), true);
+    ASSERT_EQ(f.active().size(), 1u);
+    EXPECT_NEAR(f.active()[0].scale, 10.0f, 1e-3f);
+    o.maxScale = 4.0f;
+    f.evaluate(lms, o, cam.eyeEnu, frustumOf(cam), true);
+    ASSERT_EQ(f.active().size(), 1u);
+    EXPECT_FLOAT_EQ(f.active()[0].scale, 4.0f);
+}
+
 TEST(TerrainLodTest, RefinesNearTheCameraOnlyWhenChildrenAreResident) {
     pack::Manifest m;
     m.tiles.push_back(tile(pack::kTerrainLoa, {0, 0, 0, 1000, 1000, 100}, 0, 0, 0));

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -51,7 +52,10 @@ struct LandmarkOptions {
     float zeta = 2.0f;      ///< distortion zone radius zeta * s * r (> 1)
     bool clipBlocks = true; ///< clip generalized blocks inside zones (else squeeze them)
     float breathing = 0.0f; ///< 0..1: > 0 lets landmarks still grow a little when approached
-    float maxScale = 4.0f;  ///< cap on s (>= 1), so a landmark far out never dwarfs the city
+    /** Cap on s (>= 1). None by default: d_end bounds s as in the thesis (s <= d_end / d_start),
+     *  and an endless top landmark keeps its projected size at any distance. A finite cap
+     *  lets landmarks shrink as 1 / d beyond cap * d_start. */
+    float maxScale = std::numeric_limits<float>::infinity();
     /** Largest change of a landmark's offset per frame, as a fraction of its s * r. */
     float maxOffsetStep = 0.1f;
 };

@@ -11,7 +11,11 @@ void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const
     std::vector<std::pair<float, LandmarkState>> candidates;
     if (o.enabled) {
         for (const pack::Landmark &l : landmarks) {
-            const glm::dvec3 c(l.centroidM[0], l.centroidM[1], 0.0);
+            // The distance to where the landmark is drawn: its centroid moved by last frame's
+            // displacement, so that a landmark pushed along the view keeps its projected size.
+            auto last = mLastOffsets.find(l.featureId);
+            const glm::vec2 offset = last != mLastOffsets.end() ? last->second : glm::vec2(0.0f);
+            const glm::dvec3 c(l.centroidM[0] + offset.x, l.centroidM[1] + offset.y, 0.0);
             const float d = float(glm::distance(eyeEnu, c));
             const float dStart = o.dStartOverrideM ? *o.dStartOverrideM : l.dStartM;
             const float dEnd = std::max(l.dEndM, dStart * 1.01f);
@@ -30,8 +34,7 @@ void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const
             st.centreEnu = glm::vec2(l.centroidM[0], l.centroidM[1]);
             st.radiusM = l.radiusM;
             st.scale = s;
-            auto it = mLastOffsets.find(l.featureId);
-            if (it != mLastOffsets.end()) st.offsetM = it->second;
+            st.offsetM = offset;
             candidates.emplace_back(l.weight, st);
         }
     }
