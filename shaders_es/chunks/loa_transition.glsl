@@ -1,6 +1,7 @@
 // Deformation 1 of 3: LOA selection and transition (thesis 3.9.3). Include-only chunk.
 // contribution(d) rises linearly from d_start to d_fullStart, is 1 to d_fullEnd and falls to 0
-// at d_end; d is the distance from the camera to the object's ground centre.
+// at d_end; d is the distance from the camera to the object's ground centre (its centre at
+// its ground height: on a 1,000 m plateau too).
 // Needs interface.h. The ranges live in LoaBlock (std140, binding LOAMAP_UBO_LOA; mirror:
 // gl::LoaBlock in runtime/src/gl/UniformBlocks.h); the C++ twin of loaContribution is
 // loa::contribution (runtime/src/loa/LoaSelection.cpp), compared by transform feedback.
@@ -50,7 +51,7 @@ float spanContribution(int first, int last, float d) {
 LoaState loaTransition(vec3 positionEnu, Feature f, vec3 eyeEnu) {
     LoaState s;
     s.positionEnu = positionEnu;
-    float d = distance(eyeEnu, vec3(f.centreEnu, 0.0));
+    float d = distance(eyeEnu, vec3(f.centreEnu, f.groundM)); // to its ground, not to height 0
     int dom = dominantLoa(d);
     if (f.kind != LOAMAP_KIND_BUILDING && f.kind != LOAMAP_KIND_BLOCK) {
         // Flat or shared features fade (no vertical growth), except towards a neighbouring

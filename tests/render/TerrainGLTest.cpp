@@ -181,3 +181,54 @@ TEST_F(TerrainGLTest, LensAndDistanceGamma) {
     EXPECT_EQ(changed(a, c, 0.0, 0.0), 0) << "near the camera stays smooth";
     EXPECT_GT(changed(a, c, 3700.0, 2700.0), 0) << "far from the camera is stepped";
 }
+
+TEST_F(TerrainGLTest, LoaDistancesAreMeasuredToTheGroundNotToSeaLevel) {
+    // Buildings scattered over Montserrat; the one on the highest ground (~1 km up) seen from
+    // 300 m above it is in LOA0's range (d_end 600 m) only when distances are measured to its
+    // ground: measured to height 0 it would be ~1.3 km away, where LOA1's block stands instead.
+    prep::SourceData d;
+    d.originLatDeg = 41.60;
+    d.originLonDeg = 1.82;
+    d.boundsM = {-4000, -3000, 4000, 3000};
+    std::int64_t osm = 1;
+    for (double x = -3500; x <= 3500; x += 1000)
+        for (double y = -2500; y <= 2500; y += 1000, ++osm)
+            d.buildings.push_back(test::rectBuilding(osm, x - 15, y - 15, x + 15, y + 15, 20));
+    prep::Settings s;
+    s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
+    s.terrainSpacingM = 60.0;
+    auto built = prep::buildPackWithTerrain(d, s, {});
+    ASSERT_TRUE(built) << built.error().describe();
+    auto bytes = pack::serializePack(built->manifest, built->blobs);
+    ASSERT_TRUE(bytes);
+    auto pack = std::make_shared<const pack::PackReader>(
+        *pack::PackReader::fromBytes(*bytes, "montserrat-buildings"));
+    const pack::Manifest &m = pack->manifest();
+    const pack::Feature *high = nullptr;
+    for (const pack::Feature &f : m.features)
+        if (f.kind == pack::FeatureKind::Building && (!high || f.baseM > high->baseM)) high = &f;
+    ASSERT_NE(high, nullptr);
+    ASSERT_GT(high->baseM, 900.0f) << "no building on high ground";
+    const glm::dvec3 at(0.5 * (high->boundsM[0] + high->boundsM[2]),
+                        0.5 * (high->boundsM[1] + high->boundsM[3]), high->baseM);
+    constexpr int W = 64, H = 64;
+    tools::Headless *h = target(W, H);
+    MapOptions o;
+    o.landmarks.enabled = false;
+    auto map = MapRenderer::create(pack, o);
+    ASSERT_TRUE(map);
+    (*map)->setCamera(Camera::lookAt(at, 300.0, 90.0, 0.0));
+    const auto ids = (*map)->renderIds(W, H);
+    EXPECT_EQ(test::idAt(ids, W, W / 2, H / 2), high->id) << "the building (LOA0), not its block";
+    // In the LOA0/1 blend zone on that hill the per-feature draw ranges, weighed on the CPU
+    // with the same ground distances, draw exactly what whole tiles draw.
+    (*map)->setCamera(Camera::lookAt(at, 520.0, 60.0, 0.0));
+    auto colour = [&](bool ranges) {
+        o.loa.featureRanges = ranges;
+        EXPECT_TRUE((*map)->setOptions(o));
+        h->context.bindTarget();
+        (*map)->renderComplete(W, H);
+        return h->context.readRgba();
+    };
+    EXPECT_EQ(colour(true), colour(false));
+}

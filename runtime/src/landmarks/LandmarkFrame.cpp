@@ -7,15 +7,18 @@
 namespace loamap {
 
 void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const LandmarkOptions &o,
-                             const glm::dvec3 &eyeEnu, const Frustum &frustum, bool advance) {
+                             const glm::dvec3 &eyeEnu, const Frustum &frustum, bool advance,
+                             std::span<const float> groundM) {
     std::vector<std::pair<float, LandmarkState>> candidates;
     if (o.enabled) {
-        for (const pack::Landmark &l : landmarks) {
+        for (std::size_t i = 0; i < landmarks.size(); ++i) {
+            const pack::Landmark &l = landmarks[i];
+            const float ground = i < groundM.size() ? groundM[i] : 0.0f;
             // The distance to where the landmark is drawn: its centroid moved by last frame's
             // displacement, so that a landmark pushed along the view keeps its projected size.
             auto last = mLastOffsets.find(l.featureId);
             const glm::vec2 offset = last != mLastOffsets.end() ? last->second : glm::vec2(0.0f);
-            const glm::dvec3 c(l.centroidM[0] + offset.x, l.centroidM[1] + offset.y, 0.0);
+            const glm::dvec3 c(l.centroidM[0] + offset.x, l.centroidM[1] + offset.y, ground);
             const float d = float(glm::distance(eyeEnu, c));
             const float dStart = o.dStartOverrideM ? *o.dStartOverrideM : l.dStartM;
             const float dEnd = std::max(l.dEndM, dStart * 1.01f);
@@ -26,8 +29,8 @@ void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const
             // In view: the scaled landmark's bounding box, grown by its zone.
             const float zone = o.zeta * s * l.radiusM;
             const std::array<float, 6> box{
-                l.centroidM[0] - zone, l.centroidM[1] - zone, 0.0f,
-                l.centroidM[0] + zone, l.centroidM[1] + zone, l.heightM * s};
+                l.centroidM[0] - zone, l.centroidM[1] - zone, ground,
+                l.centroidM[0] + zone, l.centroidM[1] + zone, ground + l.heightM * s};
             if (!boxInFrustum(frustum, box)) continue;
             LandmarkState st;
             st.featureId = l.featureId;

@@ -12,6 +12,7 @@
 #include <loamap/pack/Manifest.h>
 
 #include <cstdint>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -21,9 +22,11 @@ class LandmarkFrame {
   public:
     /** Selects and scales the landmarks for a camera at `eyeEnu`. `advance`: a new frame, the
      *  displacement moves on (rate-limited) from last frame's offsets; otherwise (picking) the
-     *  offsets of the last frame are used as they are and nothing is remembered. */
+     *  offsets of the last frame are used as they are and nothing is remembered. `groundM`:
+     *  the ground height under each landmark (empty: 0), which distances are measured to. */
     void evaluate(const std::vector<pack::Landmark> &landmarks, const LandmarkOptions &options,
-                  const glm::dvec3 &eyeEnu, const Frustum &frustum, bool advance);
+                  const glm::dvec3 &eyeEnu, const Frustum &frustum, bool advance,
+                  std::span<const float> groundM = {});
 
     /** The landmarks enhanced this frame (s > 1), most important first. */
     const std::vector<LandmarkState> &active() const noexcept { return mActive; }

@@ -80,7 +80,8 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
     auto alphaOf = [&](std::uint32_t id) {
         if (id >= w.features->idCount()) return 1.0f; // unknown: both passes, the shader decides
         const glm::vec2 c = w.features->centre(id);
-        const float d = float(glm::distance(w.eyeEnu, glm::dvec3(c.x, c.y, 0.0)));
+        const float d =
+            float(glm::distance(w.eyeEnu, glm::dvec3(c.x, c.y, w.features->ground(id))));
         return loa::featureAlpha(ranges, w.features->span(id), d, o.snap, o.transition);
     };
     std::vector<loa::PassRanges> passes(tiles.size());

@@ -60,10 +60,13 @@ Range rangeOf(const pack::Manifest &m, const LoaOptions &o, std::uint32_t loa) {
 }
 
 TileDistance tileDistance(const glm::dvec3 &e, const std::array<float, 6> &b) {
+    // Feature grounds lie between the box's floor and top (draped or lifted onto terrain).
     const glm::dvec3 nearest(std::clamp(e.x, double(b[0]), double(b[3])),
-                             std::clamp(e.y, double(b[1]), double(b[4])), 0.0);
+                             std::clamp(e.y, double(b[1]), double(b[4])),
+                             std::clamp(e.z, double(std::min(b[2], b[5])), double(b[5])));
     const double far = std::hypot(std::max(std::abs(e.x - b[0]), std::abs(e.x - b[3])),
-                                  std::max(std::abs(e.y - b[1]), std::abs(e.y - b[4])), e.z);
+                                  std::max(std::abs(e.y - b[1]), std::abs(e.y - b[4])),
+                                  std::max(std::abs(e.z - b[2]), std::abs(e.z - b[5])));
     return {glm::distance(e, nearest), far};
 }
 

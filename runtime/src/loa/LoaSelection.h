@@ -45,8 +45,8 @@ float featureAlpha(std::span<const Range> ranges, const FeatureSpan &feature, fl
 /** The range in use for `loa`: the override when `options` has them, else the pack's. */
 Range rangeOf(const pack::Manifest &manifest, const LoaOptions &options, std::uint32_t loa);
 
-/** Nearest and farthest distance from `eyeEnu` to the ground footprint of a tile box (feature
- *  distances are measured to ground centres inside the footprint). */
+/** Nearest and farthest distance from `eyeEnu` to a tile box (feature distances are measured
+ *  to ground centres, which lie inside the box). */
 struct TileDistance {
     double nearM, farM;
 };

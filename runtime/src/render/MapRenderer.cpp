@@ -40,6 +40,7 @@ struct MapRenderer::Impl {
     std::unique_ptr<DeformationTexture> deform;
     std::unique_ptr<TerrainLod> terrainLod;
     LandmarkFrame landmarks;
+    std::vector<float> landmarkGround; // ground height under each landmark (pack order)
     TerrainPass terrainPass;
     ViewAnimation viewAnimation;
     IdPass idPass;
@@ -74,7 +75,8 @@ struct MapRenderer::Impl {
         const Frustum frustum = frustumPlanes(camera.viewProjection(aspect));
         const Bend bd = bend();
         const pack::Manifest &m = pack->manifest();
-        landmarks.evaluate(m.landmarks, options.landmarks, camera.eyeEnu, frustum, advance);
+        landmarks.evaluate(m.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
+                           landmarkGround);
         deform->compute(landmarks.active(), *features, options.landmarks);
         deform->upload();
         blocks.setFrame(frameBlock(camera, aspect, options.style));
@@ -158,6 +160,9 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
     impl->programs = std::move(*programs);
     const pack::Manifest &m = impl->pack->manifest();
     impl->features = std::make_unique<FeatureTable>(m);
+    for (const pack::Landmark &l : m.landmarks)
+        impl->landmarkGround.push_back(
+            l.featureId < impl->features->idCount() ? impl->features->ground(l.featureId) : 0.0f);
     impl->features->upload(m);
     impl->deform = std::make_unique<DeformationTexture>(impl->features->idCount());
     impl->terrainLod = std::make_unique<TerrainLod>(m);

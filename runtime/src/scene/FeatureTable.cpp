@@ -45,6 +45,7 @@ FeatureTable::FeatureTable(const pack::Manifest &m) {
     mKind.assign(maxId + 1, 0xFF);
     mBounds.assign(maxId + 1, {0, 0, 0, 0});
     mSpan.assign(maxId + 1, {});
+    mGround.assign(maxId + 1, 0.0f);
     const auto &b = m.origin.boundsM;
     mGridX0 = float(b[0]), mGridY0 = float(b[1]);
     // About 256 cells along the longer side, never finer than 25 m.
@@ -58,6 +59,7 @@ FeatureTable::FeatureTable(const pack::Manifest &m) {
         mKind[f.id] = std::uint8_t(f.kind);
         mBounds[f.id] = f.boundsM;
         mSpan[f.id] = {f.kind, f.loa, f.lastLoa, f.flags};
+        mGround[f.id] = f.baseM;
         // Only objects that the squeeze moves (buildings, woods, blocks) need the grid.
         if (f.kind != pack::FeatureKind::Building && f.kind != pack::FeatureKind::Wood &&
             f.kind != pack::FeatureKind::Block)

@@ -35,6 +35,8 @@ class FeatureTable {
     const std::array<float, 4> &bounds(std::uint32_t id) const { return mBounds[id]; }
     /** Kind, LOA span and flags: what the vertex stage weighs the feature by. */
     const loa::FeatureSpan &span(std::uint32_t id) const { return mSpan[id]; }
+    /** Ground height under the feature (m; 0 without terrain). */
+    float ground(std::uint32_t id) const { return mGround[id]; }
 
     /** Calls `fn(id)` for every squeezable feature (building, wood, block) whose centre lies in
      *  a grid cell that meets the square of half-size `radiusM` about `c` (a superset of the
@@ -61,6 +63,7 @@ class FeatureTable {
     std::vector<std::uint8_t> mKind;
     std::vector<std::array<float, 4>> mBounds;
     std::vector<loa::FeatureSpan> mSpan;
+    std::vector<float> mGround;
     float mGridX0 = 0, mGridY0 = 0, mGridCell = 50.0f;
     int mGridW = 1, mGridH = 1;
     std::vector<std::vector<std::uint32_t>> mGrid;
