@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -300,4 +301,70 @@ TEST_F(MapRenderGLTest, DecodeThreadsChangeRestartsTheDecoders) {
     EXPECT_EQ(images[0], images[2]);
     o.streaming.decodeThreads = 0;
     EXPECT_FALSE((*map)->setOptions(o)) << "0 decode threads is refused";
+}
+
+TEST_F(MapRenderGLTest, VerticalTransitionFadesSharedFeaturesInsteadOfPopping) {
+    // The longest real road of the sample whose last version ends with the first such LOA (it
+    // is not drawn coarser), seen from straight above while the camera flies out through that LOA's
+    // falling zone in 1 % steps, vertical transition, everything but roads invisible. Its mean
+    // ink (difference from the clear colour over its own pixels) must never drop by more than
+    // a fifth of its largest value in one step: before, it vanished in one frame.
+    const auto &pack = monaco();
+    const pack::Manifest &m = pack->manifest();
+    const pack::Feature *road = nullptr;
+    auto size = [](const pack::Feature &f) {
+        return std::hypot(f.boundsM[2] - f.boundsM[0], f.boundsM[3] - f.boundsM[1]);
+    };
+    for (const pack::Feature &f : m.features)
+        if (f.kind == pack::FeatureKind::Road && !(f.flags & pack::kFeatureFlagCoarserVersion) &&
+            f.lastLoa >= 1 && f.lastLoa + 1u < m.loas.size() &&
+            (!road || f.lastLoa < road->lastLoa ||
+             (f.lastLoa == road->lastLoa && size(f) > size(*road))))
+            road = &f;
+    ASSERT_NE(road, nullptr);
+    const glm::dvec3 c(0.5 * (road->boundsM[0] + road->boundsM[2]),
+                       0.5 * (road->boundsM[1] + road->boundsM[3]), 0.0);
+    const auto zone = m.loas[road->lastLoa].rangeM; // falls over [zone[2], zone[3]]
+    constexpr int W = 400, H = 400;
+    tools::Headless *h = target(W, H);
+    MapOptions o;
+    o.loa.transition = TransitionMode::Vertical;
+    o.landmarks.enabled = false;
+    for (std::size_t k = 0; k < o.style.kindColours.size(); ++k)
+        if (k != std::size_t(pack::FeatureKind::Road)) o.style.kindColours[k].a = 0.0f;
+    MapOptions shown = o; // the road's last LOA held to infinity: its pixels in the id pass
+    for (std::uint32_t k = 0; k < m.loas.size(); ++k)
+        shown.loa.rangeOverrides.push_back(m.loas[k].rangeM);
+    shown.loa.rangeOverrides[road->lastLoa][2] = shown.loa.rangeOverrides[road->lastLoa][3] = 1e7f;
+    auto map = MapRenderer::create(pack, o);
+    ASSERT_TRUE(map);
+    const glm::vec4 bg = o.style.clearColor * 255.0f;
+    std::vector<double> ink;
+    for (double d = 0.97 * zone[2]; d < 1.03 * zone[3]; d *= 1.01) {
+        (*map)->setCamera(Camera::lookAt(c, d, 90.0, 0.0));
+        ASSERT_TRUE((*map)->setOptions(shown));
+        const auto ids = (*map)->renderIds(W, H);
+        ASSERT_TRUE((*map)->setOptions(o));
+        h->context.bindTarget();
+        (*map)->renderComplete(W, H);
+        const auto px = h->context.readRgba();
+        double sum = 0.0;
+        int n = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                if (idAt(ids, W, x, y) != road->id) continue;
+                const std::size_t i = (std::size_t(y) * W + x) * 4;
+                sum += std::abs(px[i] - bg.r) + std::abs(px[i + 1] - bg.g) +
+                       std::abs(px[i + 2] - bg.b);
+                ++n;
+            }
+        ASSERT_GT(n, 20) << "the road is not in view at " << d << " m";
+        ink.push_back(sum / n);
+    }
+    // The ink first rises (the darker casing shows through the fading fill), then falls.
+    const double most = *std::max_element(ink.begin(), ink.end());
+    ASSERT_GT(ink.front(), 10.0);
+    EXPECT_LT(ink.back(), 0.1 * most) << "the road never faded out";
+    for (std::size_t i = 1; i < ink.size(); ++i)
+        EXPECT_LT(ink[i - 1] - ink[i], 0.2 * most) << "step " << i << " of " << ink.size();
 }

@@ -98,8 +98,10 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
     drawRanged(opaque, st);
     // Pass 2: translucent fragments of LOAs in transition, back to front, no depth writes, so
     // fading items blend over the opaque scene. Only tiles whose distance interval meets a
-    // blend zone of their LOA take part, and of those only the fading features' ranges.
-    if (o.transition == TransitionMode::Alpha && !o.snap) {
+    // blend zone of their LOA take part, and of those only the fading features' ranges. In
+    // the vertical transition buildings and blocks grow and sink (alpha 0 or 1), but shared
+    // features (roads, areas, landmarks) still fade here rather than pop.
+    if (!o.snap) {
         std::erase_if(blending, [&](const RangedDraw &d) {
             return !loa::spanMeetsBlendZone(m, o, d.tile->loa, d.tile->lastLoa, d.tile->nearM,
                                             d.tile->farM);
