@@ -34,6 +34,7 @@ add_library(loamap_runtime
     src/landmarks/Landmarks.cpp
     src/loa/CityPass.cpp
     src/loa/LoaSelection.cpp
+    src/loa/SnapAnimation.cpp
     src/render/Camera.cpp
     src/render/Culling.cpp
     src/render/FrameUniforms.cpp

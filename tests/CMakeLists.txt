@@ -34,6 +34,7 @@ add_executable(loamap_gl_tests
     render/MapRenderGLTest.cpp
     render/LandmarkGLTest.cpp
     render/NonLinearViewGLTest.cpp
+    render/SnapGLTest.cpp
     render/TerrainGLTest.cpp
     render/RenderHarness.cpp
     render/TestPacks.cpp

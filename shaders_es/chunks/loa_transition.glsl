@@ -9,7 +9,7 @@ layout(std140) uniform LoaBlock {
     highp vec4 u_loaRange[LOAMAP_MAX_LOAS]; // d_start, d_fullStart, d_fullEnd, d_end
     highp int u_loaCount;
     highp int u_transition; // LOAMAP_LOA_TRANSITION_*
-    highp int u_snap;       // 1: only the dominant LOA, no blending
+    highp float u_snap;     // 0: cross-fade .. 1: only the dominant LOA (eased at rest)
 };
 struct LoaState {
     vec3 positionEnu;
@@ -58,16 +58,15 @@ LoaState loaTransition(vec3 positionEnu, Feature f, vec3 eyeEnu) {
         // version of themselves: that swap happens where the dominant LOA changes.
         bool finer = (f.flags & LOAMAP_FEATURE_FLAG_FINER) != 0;
         bool coarser = (f.flags & LOAMAP_FEATURE_FLAG_COARSER) != 0;
-        if (u_snap == 1)
-            s.alpha = (dom >= f.loa && dom <= f.lastLoa) ? 1.0 : 0.0;
-        else if (dom < f.loa && finer || dom > f.lastLoa && coarser)
-            s.alpha = 0.0;
-        else
-            s.alpha = spanContribution(finer ? 0 : f.loa, coarser ? u_loaCount - 1 : f.lastLoa, d);
+        float snapped = (dom >= f.loa && dom <= f.lastLoa) ? 1.0 : 0.0;
+        float fading = (dom < f.loa && finer || dom > f.lastLoa && coarser)
+                           ? 0.0
+                           : spanContribution(finer ? 0 : f.loa, coarser ? u_loaCount - 1 : f.lastLoa, d);
+        s.alpha = mix(fading, snapped, u_snap);
         return s;
     }
     float c = loaContribution(u_loaRange[f.loa], d);
-    if (u_snap == 1) c = (dom == f.loa) ? 1.0 : 0.0;
+    c = mix(c, dom == f.loa ? 1.0 : 0.0, u_snap); // the snap eases to the dominant LOA
     if (u_transition == LOAMAP_LOA_TRANSITION_VERTICAL) {
         vec4 r = u_loaRange[f.loa];
         float ratio = 1.0;

@@ -4,6 +4,7 @@
 #include "loa/FeatureRanges.h"
 
 #include "loa/LoaSelection.h"
+#include "loa/SnapAnimation.h"
 
 #include <gtest/gtest.h>
 
@@ -55,24 +56,27 @@ TEST(FeatureRangesTest, AlphaTwinsTheVertexStage) {
     const std::vector<loa::Range> r = {
         {0, 0, 400, 600}, {400, 600, 1000, 1400}, {1000, 1400, kInf, kInf}};
     const loa::FeatureSpan building{pack::FeatureKind::Building, 0, 0, 0};
-    EXPECT_EQ(loa::featureAlpha(r, building, 300, false, TransitionMode::Alpha), 1.0f);
-    EXPECT_FLOAT_EQ(loa::featureAlpha(r, building, 500, false, TransitionMode::Alpha), 0.5f);
-    EXPECT_EQ(loa::featureAlpha(r, building, 500, false, TransitionMode::Vertical), 1.0f);
-    EXPECT_EQ(loa::featureAlpha(r, building, 700, false, TransitionMode::Alpha), 0.0f);
+    EXPECT_EQ(loa::featureAlpha(r, building, 300, 0.0f, TransitionMode::Alpha), 1.0f);
+    EXPECT_FLOAT_EQ(loa::featureAlpha(r, building, 500, 0.0f, TransitionMode::Alpha), 0.5f);
+    EXPECT_EQ(loa::featureAlpha(r, building, 500, 0.0f, TransitionMode::Vertical), 1.0f);
+    EXPECT_EQ(loa::featureAlpha(r, building, 700, 0.0f, TransitionMode::Alpha), 0.0f);
     // Snapped: the dominant LOA only (ties go to the finer one).
     EXPECT_EQ(loa::dominantLoa(r, 500), 0u);
     EXPECT_EQ(loa::dominantLoa(r, 501), 1u);
-    EXPECT_EQ(loa::featureAlpha(r, building, 450, true, TransitionMode::Alpha), 1.0f);
-    EXPECT_EQ(loa::featureAlpha(r, building, 550, true, TransitionMode::Alpha), 0.0f);
+    EXPECT_EQ(loa::featureAlpha(r, building, 450, 1.0f, TransitionMode::Alpha), 1.0f);
+    EXPECT_EQ(loa::featureAlpha(r, building, 550, 1.0f, TransitionMode::Alpha), 0.0f);
+    // Half way through the snap at rest: half way from the cross-fade to the dominant LOA.
+    EXPECT_FLOAT_EQ(loa::featureAlpha(r, building, 500, 0.5f, TransitionMode::Alpha), 0.75f);
+    EXPECT_FLOAT_EQ(loa::featureAlpha(r, building, 550, 0.5f, TransitionMode::Alpha), 0.125f);
     // A road stored once for LOA0..1: opaque across the inner transition, fading with LOA1.
     const loa::FeatureSpan road{pack::FeatureKind::Road, 0, 1, 0};
-    EXPECT_EQ(loa::featureAlpha(r, road, 500, false, TransitionMode::Alpha), 1.0f);
-    EXPECT_FLOAT_EQ(loa::featureAlpha(r, road, 1200, false, TransitionMode::Alpha), 0.5f);
+    EXPECT_EQ(loa::featureAlpha(r, road, 500, 0.0f, TransitionMode::Alpha), 1.0f);
+    EXPECT_FLOAT_EQ(loa::featureAlpha(r, road, 1200, 0.0f, TransitionMode::Alpha), 0.5f);
     // A coarser version exists: this one stops where LOA2 dominates, with no fade.
     const loa::FeatureSpan finerRoad{pack::FeatureKind::Road, 0, 1,
                                      pack::kFeatureFlagCoarserVersion};
-    EXPECT_EQ(loa::featureAlpha(r, finerRoad, 1150, false, TransitionMode::Alpha), 1.0f);
-    EXPECT_EQ(loa::featureAlpha(r, finerRoad, 1250, false, TransitionMode::Alpha), 0.0f);
+    EXPECT_EQ(loa::featureAlpha(r, finerRoad, 1150, 0.0f, TransitionMode::Alpha), 1.0f);
+    EXPECT_EQ(loa::featureAlpha(r, finerRoad, 1250, 0.0f, TransitionMode::Alpha), 0.0f);
 }
 
 TEST(FeatureRangesTest, PassesGetTheirFeaturesAndNeighboursMerge) {
@@ -99,4 +103,43 @@ TEST(FeatureRangesTest, PassesGetTheirFeaturesAndNeighboursMerge) {
     loa::passRanges(runs, alphaOf, true, p);
     ASSERT_EQ(p.translucent.size(), 1u);
     EXPECT_EQ(p.translucent[0].count, 21u);
+}
+
+TEST(SnapAnimationTest, EasesToTheDominantLoaOnlyAfterTheCameraRests) {
+    loa::SnapAnimation a;
+    LoaOptions o; // still: < 0.5 % of the distance per frame for 0.3 s, then a 0.5 s ease
+    const double dist = 1000.0;
+    glm::dvec3 eye(0.0, 0.0, 1000.0);
+    double t = 0.0;
+    const double frame = 1.0 / 30.0;
+    // Flying: 10 m a frame (1 %) keeps the cross-fade.
+    for (int i = 0; i < 30; ++i, t += frame, eye.x += 10.0)
+        EXPECT_EQ(a.advance(eye, dist, t, o), 0.0f);
+    // At rest: nothing for 0.3 s, then a monotone ease to 1 within 0.5 s more, no jumps.
+    float last = 0.0f;
+    double reached = -1.0;
+    const double restStart = t - frame;
+    for (int i = 0; i < 60; ++i, t += frame) {
+        const float s = a.advance(eye, dist, t, o);
+        if (t - restStart < 0.3 - 1e-9) {
+            EXPECT_EQ(s, 0.0f) << t;
+        }
+        EXPECT_GE(s, last);
+        EXPECT_LT(s - last, 0.2f) << "a jump at " << t;
+        if (s == 1.0f && reached < 0.0) reached = t - restStart;
+        last = s;
+    }
+    EXPECT_NEAR(reached, 0.8, 2 * frame) << "rest 0.3 s + ease 0.5 s";
+    // Drifting by 0.1 % of the distance a frame still counts as rest.
+    eye.x += 1.0;
+    EXPECT_EQ(a.advance(eye, dist, t, o), 1.0f);
+    // Moving again eases back (twice as fast), without a jump.
+    t += frame;
+    eye.x += 20.0;
+    const float back = a.advance(eye, dist, t, o);
+    EXPECT_LT(back, 1.0f);
+    EXPECT_GT(back, 0.8f);
+    for (int i = 0; i < 20; ++i, t += frame, eye.x += 20.0)
+        last = a.advance(eye, dist, t, o);
+    EXPECT_EQ(last, 0.0f);
 }

@@ -31,8 +31,15 @@ enum class GammaMode { Global = 0, Distance = 1, Lens = 2 };
 /** LOA selection and transitions (thesis 3.9.3). */
 struct LoaOptions {
     TransitionMode transition = TransitionMode::Alpha;
-    /** Show only the dominant LOA (no blending); apps set it when the camera stops. */
+    /** Show only the dominant LOA (no blending), at once. */
     bool snap = false;
+    /** Ease to the dominant LOA when the camera rests, back to the cross-fade when it moves
+     *  (thesis 3.9.3). Runs on the app's clock only (MapRenderer::update()), so renders
+     *  driven without it stay as they are. */
+    bool snapAtRest = true;
+    float restSpeedFraction = 0.005f; ///< still: the eye moves < this * distance per frame
+    float restSeconds = 0.3f;         ///< ... for this long before the snap starts
+    float snapSeconds = 0.5f;         ///< the ease to the dominant LOA (back: half of it)
     /** Per-LOA validity ranges (d_start, d_fullStart, d_fullEnd, d_end) replacing the pack's;
      *  empty keeps the pack's. Must hold one ordered range per LOA when set. */
     std::vector<std::array<float, 4>> rangeOverrides;

@@ -28,7 +28,7 @@ struct alignas(16) LoaBlock {
     float range[LOAMAP_MAX_LOAS][4]; // offset 0:   vec4 u_loaRange[16]
     std::int32_t count;              // offset 256: int u_loaCount
     std::int32_t transition;         // offset 260: int u_transition (LOAMAP_LOA_TRANSITION_*)
-    std::int32_t snap;               // offset 264: int u_snap
+    float snap;                      // offset 264: float u_snap (0 cross-fade .. 1 snapped)
     std::int32_t pad0;
 };
 static_assert(offsetof(LoaBlock, count) == 256 && offsetof(LoaBlock, transition) == 260 &&

@@ -82,7 +82,7 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
         const glm::vec2 c = w.features->centre(id);
         const float d =
             float(glm::distance(w.eyeEnu, glm::dvec3(c.x, c.y, w.features->ground(id))));
-        return loa::featureAlpha(ranges, w.features->span(id), d, o.snap, o.transition);
+        return loa::featureAlpha(ranges, w.features->span(id), d, w.snap, o.transition);
     };
     std::vector<loa::PassRanges> passes(tiles.size());
     std::vector<RangedDraw> opaque, blending;
@@ -101,7 +101,7 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
     // blend zone of their LOA take part, and of those only the fading features' ranges. In
     // the vertical transition buildings and blocks grow and sink (alpha 0 or 1), but shared
     // features (roads, areas, landmarks) still fade here rather than pop.
-    if (!o.snap) {
+    if (w.snap < 1.0f) {
         std::erase_if(blending, [&](const RangedDraw &d) {
             return !loa::spanMeetsBlendZone(m, o, d.tile->loa, d.tile->lastLoa, d.tile->nearM,
                                             d.tile->farM);

@@ -34,6 +34,7 @@ struct CityInputs {
 struct CityWeights {
     const FeatureTable *features = nullptr; ///< null: whole tiles, the vertex stage culls
     glm::dvec3 eyeEnu{0.0};
+    float snap = 0.0f; ///< 0 cross-fade .. 1 only the dominant LOA
 };
 
 /** Sets the per-program uniforms of a city program (style, textures). */

@@ -36,20 +36,22 @@ std::uint32_t dominantLoa(std::span<const Range> ranges, float d) {
     return best;
 }
 
-float featureAlpha(std::span<const Range> ranges, const FeatureSpan &f, float d, bool snap,
+float featureAlpha(std::span<const Range> ranges, const FeatureSpan &f, float d, float snap,
                    TransitionMode transition) {
     const std::uint32_t dom = dominantLoa(ranges, d);
     if (f.kind != pack::FeatureKind::Building && f.kind != pack::FeatureKind::Block) {
         const bool finer = (f.flags & pack::kFeatureFlagFinerVersion) != 0;
         const bool coarser = (f.flags & pack::kFeatureFlagCoarserVersion) != 0;
-        if (snap) return dom >= f.loa && dom <= f.lastLoa ? 1.0f : 0.0f;
-        if ((dom < f.loa && finer) || (dom > f.lastLoa && coarser)) return 0.0f;
+        const float snapped = dom >= f.loa && dom <= f.lastLoa ? 1.0f : 0.0f;
         const std::uint32_t last = coarser ? std::uint32_t(ranges.size()) - 1 : f.lastLoa;
-        return spanContribution(ranges, finer ? 0 : f.loa, last, d);
+        const float fading = (dom < f.loa && finer) || (dom > f.lastLoa && coarser)
+                                 ? 0.0f
+                                 : spanContribution(ranges, finer ? 0 : f.loa, last, d);
+        return glm::mix(fading, snapped, snap);
     }
     if (f.loa >= ranges.size()) return 0.0f;
     float c = contribution(ranges[f.loa], d);
-    if (snap) c = dom == f.loa ? 1.0f : 0.0f;
+    c = glm::mix(c, dom == f.loa ? 1.0f : 0.0f, snap);
     if (transition == TransitionMode::Vertical) return c > 0.0f ? 1.0f : 0.0f;
     return c;
 }

@@ -37,10 +37,11 @@ struct FeatureSpan {
 };
 
 /** The alpha loaTransition() in loa_transition.glsl gives a feature at ground distance d:
- *  its LOA's contribution (buildings, blocks) or its span's, 0 or 1 when snapped and in the
- *  vertical transition, 0 beyond a neighbouring version of itself. */
+ *  its LOA's contribution (buildings, blocks) or its span's, eased by `snap` (0..1) towards 1
+ *  for the dominant LOA and 0 for the others; 0 or 1 in the vertical transition, 0 beyond a
+ *  neighbouring version of itself. */
 float featureAlpha(std::span<const Range> ranges, const FeatureSpan &feature, float distanceM,
-                   bool snap, TransitionMode transition);
+                   float snap, TransitionMode transition);
 
 /** The range in use for `loa`: the override when `options` has them, else the pack's. */
 Range rangeOf(const pack::Manifest &manifest, const LoaOptions &options, std::uint32_t loa);

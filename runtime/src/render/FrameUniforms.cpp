@@ -19,7 +19,7 @@ gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &s
     return b;
 }
 
-gl::LoaBlock loaBlock(const pack::Manifest &m, const LoaOptions &o) {
+gl::LoaBlock loaBlock(const pack::Manifest &m, const LoaOptions &o, float snap) {
     gl::LoaBlock b{};
     const std::size_t n = std::min<std::size_t>(m.loas.size(), LOAMAP_MAX_LOAS);
     for (std::size_t k = 0; k < n; ++k) {
@@ -28,7 +28,7 @@ gl::LoaBlock loaBlock(const pack::Manifest &m, const LoaOptions &o) {
     }
     b.count = int(m.loas.size());
     b.transition = int(o.transition);
-    b.snap = o.snap ? 1 : 0;
+    b.snap = snap;
     return b;
 }
 

@@ -11,7 +11,8 @@
 namespace loamap {
 
 gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &style);
-gl::LoaBlock loaBlock(const pack::Manifest &manifest, const LoaOptions &options);
+/** `snap`: 0 cross-fade .. 1 only the dominant LOA (options.snap, or the snap at rest). */
+gl::LoaBlock loaBlock(const pack::Manifest &manifest, const LoaOptions &options, float snap);
 gl::BendBlock bendBlock(const Bend &bend);
 
 } // namespace loamap

@@ -7,6 +7,7 @@
 #include "landmarks/LandmarkFrame.h"
 #include "loa/CityPass.h"
 #include "loa/LoaSelection.h"
+#include "loa/SnapAnimation.h"
 #include "render/Culling.h"
 #include "render/FrameUniforms.h"
 #include "render/IdPass.h"
@@ -40,6 +41,8 @@ struct MapRenderer::Impl {
     std::unique_ptr<DeformationTexture> deform;
     std::unique_ptr<TerrainLod> terrainLod;
     LandmarkFrame landmarks;
+    loa::SnapAnimation snapAnimation;
+    float snap = 0.0f;                 // this frame's snap amount (picking repeats it)
     std::vector<float> landmarkGround; // ground height under each landmark (pack order)
     TerrainPass terrainPass;
     ViewAnimation viewAnimation;
@@ -59,6 +62,7 @@ struct MapRenderer::Impl {
     }
 
     struct Frame {
+        float snap = 0.0f; // 0 cross-fade .. 1 only the dominant LOA
         std::vector<CityDraw> city;
         std::vector<TerrainPass::Tile> terrain;
         FrameStats stats;
@@ -80,7 +84,15 @@ struct MapRenderer::Impl {
         deform->compute(landmarks.active(), *features, options.landmarks);
         deform->upload();
         blocks.setFrame(frameBlock(camera, aspect, options.style));
-        blocks.setLoa(loaBlock(m, options.loa));
+        if (advance) {
+            const bool atRest = options.loa.snapAtRest && appTimeS;
+            snap = options.loa.snap ? 1.0f
+                   : atRest ? snapAnimation.advance(camera.eyeEnu, camera.distanceM(), *appTimeS,
+                                                    options.loa)
+                            : 0.0f;
+        }
+        f.snap = snap;
+        blocks.setLoa(loaBlock(m, options.loa, snap));
         blocks.setBend(bendBlock(bd));
         blocks.setLandmarks(landmarks.block(options.landmarks));
         blocks.bind();
@@ -123,7 +135,7 @@ struct MapRenderer::Impl {
         terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                          options.style, f.stats);
         drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa, cityInputs(),
-                 {features.get(), camera.eyeEnu}, f.stats);
+                 {features.get(), camera.eyeEnu, f.snap}, f.stats);
         LOAMAP_GL_CHECK("MapRenderer::render");
         return f.stats;
     }
