@@ -53,6 +53,11 @@ done
 "$render" "$out/montserrat.loapack" --pitch 45 --heading 20 --terrain stepped --levels 20 --terrain-style hypsometric \
     --lens 0,0,4000 -o "$out/montserrat_lens.png"
 "$render" box --width 640 --height 480 -o "$out/box.png"
+# 7. The tallest landmark flying out from d_start / 2 to past its d_end: it keeps its size on
+#    screen over its whole interval while the city around it generalizes and shrinks.
+mkdir -p "$out/landmark_flyout"
+"$render" "$pack" --path landmark --frames 8 --pitch 20 --heading 200 --width 480 --height 360 \
+    -o "$out/landmark_flyout/frame.png"
 
 echo
 echo "demo: the pack, its report and the pictures are in $out:"

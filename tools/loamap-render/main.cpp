@@ -10,6 +10,7 @@
 #include <loamap/testing/TestScenes.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -38,14 +39,36 @@ constexpr const char *kUsage =
     "  --sheet     one picture: perspective | bird's-eye | pedestrian (columns), landmark\n"
     "              enhancement on (top row) and off (bottom row), each W x H\n"
     "  --path F    fly-through: F holds one 'X Y DISTANCE PITCH HEADING' per line ('orbit':\n"
-    "              --frames views around the look-at point); writes OUT_0000.png, ...\n";
+    "              --frames views around the look-at point; 'landmark': flying out from the\n"
+    "              tallest landmark with a finite interval, d_start / 2 to 1.2 d_end, at the\n"
+    "              given pitch and heading); writes OUT_0000.png, ...\n";
 
-// Parses a camera path file, or generates an orbit.
-Result<std::vector<Camera>> cameraPath(const std::string &spec, const Camera &base, int frames) {
+// Parses a camera path file, or generates an orbit or a landmark fly-out.
+Result<std::vector<Camera>> cameraPath(const std::string &spec, const Camera &base, int frames,
+                                       const pack::Manifest *manifest) {
     std::vector<Camera> path;
     if (spec == "orbit") {
         for (int i = 0; i < frames; ++i)
             path.push_back(base.orbit(360.0 * i / frames));
+        return path;
+    }
+    if (spec == "landmark") {
+        if (!manifest) return fail(ErrorCode::InvalidArgument, "--path landmark needs a pack");
+        const pack::Landmark *tallest = nullptr;
+        for (const pack::Landmark &l : manifest->landmarks)
+            if (std::isfinite(l.dEndM) && l.dEndM > l.dStartM && l.dStartM > 0.0f &&
+                (!tallest || l.heightM > tallest->heightM))
+                tallest = &l;
+        if (!tallest)
+            return fail(ErrorCode::InvalidArgument,
+                        "--path landmark: no landmark with an interval");
+        const double d0 = 0.5 * tallest->dStartM, d1 = 1.2 * tallest->dEndM;
+        const glm::dvec3 at(tallest->centroidM[0], tallest->centroidM[1], 0.0);
+        for (int i = 0; i < frames; ++i) {
+            const double t = frames > 1 ? double(i) / (frames - 1) : 0.0;
+            path.push_back(
+                Camera::lookAt(at, d0 * std::pow(d1 / d0, t), base.pitchDeg(), base.headingDeg()));
+        }
         return path;
     }
     std::ifstream in(spec);
@@ -109,7 +132,7 @@ Result<int> run(int argc, char **argv) {
         auto frames = args->integer("frames", 36);
         if (!frames || *frames < 1 || *frames > 100000)
             return fail(ErrorCode::InvalidArgument, "--frames must be 1..100000");
-        auto p = cameraPath(*spec, view->camera, *frames);
+        auto p = cameraPath(*spec, view->camera, *frames, pack ? &pack->manifest() : nullptr);
         if (!p) return tl::unexpected(p.error());
         cameras = std::move(*p);
     }
