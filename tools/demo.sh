@@ -35,6 +35,7 @@ done
 #    without (bottom) landmark enhancement.
 "$render" "$pack" --look-at 0,0 --distance 900 --pitch 35 --heading 20 --width 480 --height 360 --sheet -o "$out/monaco_views.png"
 "$render" "$pack" --look-at 0,0 --distance 700 --pitch 12 --heading 20 --width 480 --height 360 --sheet -o "$out/monaco_views_street.png"
+"$render" "$pack" --look-at 0,0 --distance 400 --pitch 85 --heading 20 --width 480 --height 360 --sheet -o "$out/monaco_views_above.png"
 # 5. A short fly-through: an orbit in 12 frames.
 mkdir -p "$out/orbit"
 "$render" "$pack" --look-at 0,0 --distance 900 --pitch 45 --path orbit --frames 12 --width 640 --height 480 -o "$out/orbit/frame.png"

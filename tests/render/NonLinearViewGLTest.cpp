@@ -16,8 +16,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
+#include <set>
 
 using namespace loamap;
 
@@ -88,7 +90,9 @@ TEST_F(NonLinearViewGLTest, GlslBendAgreesWithCpp) {
                                    shaders::bend_probe::kFragment, {"v_bent", "v_bentNormal"});
     ASSERT_TRUE(prog) << prog.error().describe();
     for (ViewMode mode : {ViewMode::BirdsEye, ViewMode::Pedestrian}) {
-        const Camera cam = Camera::lookAt(glm::dvec3(30.0, 40.0, 0.0), 600.0, 25.0, 35.0);
+        // Each view at its use: bird's-eye looking down, pedestrian from a low camera.
+        const double pitch = mode == ViewMode::BirdsEye ? 45.0 : 25.0;
+        const Camera cam = Camera::lookAt(glm::dvec3(30.0, 40.0, 0.0), 600.0, pitch, 35.0);
         const Bend b = bendFor(cam, mode);
         std::mt19937 rng(3);
         std::uniform_real_distribution<float> xy(-1500.0f, 1500.0f), z(0.0f, 120.0f);
@@ -280,4 +284,72 @@ TEST_F(NonLinearViewGLTest, GlslLoaContributionAgreesWithCpp) {
     }
     EXPECT_GT(partial, n / 10); // the samples reach into the blend zones
     EXPECT_LT(worst, 1e-5);     // float division on both sides
+}
+
+namespace {
+
+// Distinct feature ids in an id buffer, and whether the top tenth of rows holds both sky
+// (id 0) and a building, block or landmark.
+struct ViewCensus {
+    std::size_t features = 0;
+    bool topSky = false, topCity = false;
+};
+
+ViewCensus census(const pack::Manifest &m, const std::vector<std::uint8_t> &ids, int w, int h) {
+    std::set<std::uint32_t> seen;
+    ViewCensus c;
+    auto solid = [&](std::uint32_t id) {
+        auto it =
+            std::lower_bound(m.features.begin(), m.features.end(), id,
+                             [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
+        return it != m.features.end() && it->id == id &&
+               (it->kind == pack::FeatureKind::Building || it->kind == pack::FeatureKind::Block ||
+                it->kind == pack::FeatureKind::Landmark);
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::uint32_t id = idAt(ids, w, x, y);
+            if (id) seen.insert(id);
+            if (y < h / 10) {
+                c.topSky = c.topSky || id == 0;
+                c.topCity = c.topCity || (id && solid(id));
+            }
+        }
+    c.features = seen.size();
+    return c;
+}
+
+ViewCensus censusOf(ViewMode mode, const Camera &cam, int w, int h) {
+    MapOptions o;
+    o.view.mode = mode;
+    o.view.transitionSeconds = 0.0;
+    auto map = MapRenderer::create(test::monaco(), o);
+    EXPECT_TRUE(map);
+    (*map)->setCamera(cam);
+    return census(test::monaco()->manifest(), (*map)->renderIds(w, h), w, h);
+}
+
+} // namespace
+
+TEST_F(NonLinearViewGLTest, BirdsEyeFromAboveShowsTheFarCitysSilhouette) {
+    // Thesis Fig. 4.14: a 2D-like view below, the city's silhouette against the sky above.
+    constexpr int W = 320, H = 240;
+    target(W, H);
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 400.0, 85.0, 20.0);
+    const ViewCensus flat = censusOf(ViewMode::Perspective, cam, W, H);
+    const ViewCensus bird = censusOf(ViewMode::BirdsEye, cam, W, H);
+    EXPECT_GE(double(bird.features), 1.2 * double(flat.features))
+        << bird.features << " vs " << flat.features << " features in perspective";
+    EXPECT_TRUE(bird.topSky) << "no sky in the top rows";
+    EXPECT_TRUE(bird.topCity) << "no building silhouette in the top rows";
+}
+
+TEST_F(NonLinearViewGLTest, PedestrianFromALowCameraShowsTheFarCityFromAbove) {
+    constexpr int W = 320, H = 240;
+    target(W, H);
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 300.0, 8.0, 20.0);
+    const ViewCensus flat = censusOf(ViewMode::Perspective, cam, W, H);
+    const ViewCensus walk = censusOf(ViewMode::Pedestrian, cam, W, H);
+    EXPECT_GE(double(walk.features), 1.2 * double(flat.features))
+        << walk.features << " vs " << flat.features << " features in perspective";
 }

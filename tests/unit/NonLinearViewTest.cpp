@@ -70,7 +70,10 @@ TEST(NonLinearViewTest, BehindTheCameraAndInTheFocusSectionNothingMoves) {
 TEST(NonLinearViewTest, PresetsFadeWithPitchAndModeSwitchPassesThroughFlat) {
     const Camera low = Camera::lookAt(glm::dvec3(0.0), 500.0, 20.0, 0.0);
     const Camera top = Camera::lookAt(glm::dvec3(0.0), 500.0, 90.0, 0.0);
-    EXPECT_NEAR(bendFor(low, ViewMode::BirdsEye).angleRad, glm::radians(60.0), 1e-9);
+    // Bird's-eye bends by the pitch less a fifth of the field of view (the horizon sits a fifth
+    // of the view below the top edge), so a top view gets a horizon too.
+    EXPECT_NEAR(bendFor(low, ViewMode::BirdsEye).angleRad, glm::radians(20.0 - 9.0), 1e-9);
+    EXPECT_NEAR(bendFor(top, ViewMode::BirdsEye).angleRad, glm::radians(90.0 - 9.0), 1e-9);
     // Pedestrian: the arc's end sits on the top edge of the view.
     const Camera street = Camera::lookAt(glm::dvec3(0.0), 250.0, 10.0, 0.0);
     const Bend ped = bendFor(street, ViewMode::Pedestrian);
@@ -83,8 +86,9 @@ TEST(NonLinearViewTest, PresetsFadeWithPitchAndModeSwitchPassesThroughFlat) {
     const Bend a = bendFor(low, ViewMode::BirdsEye), b = bendFor(low, ViewMode::Pedestrian);
     EXPECT_NEAR(mixBends(a, b, 0.0).angleRad, a.angleRad, 1e-12);
     EXPECT_NEAR(mixBends(a, b, 1.0).angleRad, b.angleRad, 1e-12);
-    // Half way: sigma*alpha = (-60 + 60) / 2 = 0: the switch passes through the flat view.
-    EXPECT_NEAR(mixBends(a, b, 0.5).angleRad, 0.0, 1e-9);
-    EXPECT_NEAR(mixBends(a, b, 0.25).angleRad, glm::radians(30.0), 1e-9);
-    EXPECT_EQ(mixBends(a, b, 0.25).sigma, -1.0);
+    // sigma*alpha blends from -11 to +60 deg: the switch passes through the flat view.
+    const double flatAt = 11.0 / 71.0;
+    EXPECT_NEAR(mixBends(a, b, flatAt).angleRad, 0.0, 1e-9);
+    EXPECT_NEAR(mixBends(a, b, 0.5 * flatAt).angleRad, glm::radians(5.5), 1e-9);
+    EXPECT_EQ(mixBends(a, b, 0.5 * flatAt).sigma, -1.0);
 }

@@ -51,6 +51,12 @@ glm::dvec3 bendNormal(const Bend &b, glm::dvec3 p, glm::dvec3 n) {
     return nr * r + (c * nf - s * nu) * b.forwardEnu + glm::dvec3(0.0, 0.0, s * nf + c * nu);
 }
 
+namespace {
+// The bird's-eye horizon (the far ground's tangent, at depression alpha) sits this share of
+// the field of view below the top edge: alpha = pitch - share * fov.
+constexpr double kBirdsEyeHorizonShare = 0.2;
+} // namespace
+
 Bend bendFor(const Camera &camera, ViewMode mode) {
     Bend b;
     const glm::dvec3 f = camera.forward();
@@ -70,12 +76,19 @@ Bend bendFor(const Camera &camera, ViewMode mode) {
     }
     b.sigma = mode == ViewMode::BirdsEye ? -1.0 : 1.0;
     const double pitch = std::clamp(camera.pitchDeg(), 0.0, 90.0);
-    // Fade the bend out as the view approaches straight down (pitch 90): a map needs none.
-    b.angleRad = glm::radians(60.0) * std::clamp((90.0 - pitch) / 60.0, 0.0, 1.0);
     if (mode == ViewMode::BirdsEye) {
+        // Bird's-eye is for a camera looking down (thesis Fig. 4.14): the ground bends away by
+        // a little less than the pitch, so a horizon appears a fifth of the view below the top
+        // edge with the far city standing side-on on it — its silhouette against the sky —
+        // while the ground never turns its back to the camera (the old 60 deg bend did at
+        // pitch 45 and faded out towards a top view, which got no horizon at all).
+        b.angleRad = glm::radians(std::max(0.0, pitch - kBirdsEyeHorizonShare * camera.fovYDeg));
         b.radiusM = std::max(50.0, 0.5 * camera.distanceM());
         return b;
     }
+    // Pedestrian is for a low camera: the bend fades out as the view approaches straight
+    // down (pitch 90), where a map needs none.
+    b.angleRad = glm::radians(60.0) * std::clamp((90.0 - pitch) / 60.0, 0.0, 1.0);
     // Pedestrian: choose R so that the end of the arc (tilted by α towards the camera) lands on
     // the top edge of the view: then the bent-up far area fills the upper screen, seen nearly
     // from above, instead of rising out of the picture. Elevation of the arc end from the eye
