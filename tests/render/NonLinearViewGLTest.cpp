@@ -331,25 +331,28 @@ ViewCensus censusOf(ViewMode mode, const Camera &cam, int w, int h) {
 
 } // namespace
 
+// The bent view's census from `cam`, checked to show >= 1.2x the features of perspective.
+ViewCensus showsMoreThanPerspective(ViewMode mode, const Camera &cam) {
+    constexpr int W = 320, H = 240;
+    const ViewCensus flat = censusOf(ViewMode::Perspective, cam, W, H);
+    const ViewCensus bent = censusOf(mode, cam, W, H);
+    EXPECT_GE(double(bent.features), 1.2 * double(flat.features))
+        << bent.features << " vs " << flat.features << " features in perspective";
+    return bent;
+}
+
 TEST_F(NonLinearViewGLTest, BirdsEyeFromAboveShowsTheFarCitysSilhouette) {
     // Thesis Fig. 4.14: a 2D-like view below, the city's silhouette against the sky above.
-    constexpr int W = 320, H = 240;
-    target(W, H);
-    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 400.0, 85.0, 20.0);
-    const ViewCensus flat = censusOf(ViewMode::Perspective, cam, W, H);
-    const ViewCensus bird = censusOf(ViewMode::BirdsEye, cam, W, H);
-    EXPECT_GE(double(bird.features), 1.2 * double(flat.features))
-        << bird.features << " vs " << flat.features << " features in perspective";
+    target(320, 240);
+    const ViewCensus bird = showsMoreThanPerspective(
+        ViewMode::BirdsEye, Camera::lookAt(glm::dvec3(0.0), 400.0, 85.0, 20.0));
     EXPECT_TRUE(bird.topSky) << "no sky in the top rows";
     EXPECT_TRUE(bird.topCity) << "no building silhouette in the top rows";
 }
 
 TEST_F(NonLinearViewGLTest, PedestrianFromALowCameraShowsTheFarCityFromAbove) {
-    constexpr int W = 320, H = 240;
-    target(W, H);
-    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 300.0, 8.0, 20.0);
-    const ViewCensus flat = censusOf(ViewMode::Perspective, cam, W, H);
-    const ViewCensus walk = censusOf(ViewMode::Pedestrian, cam, W, H);
-    EXPECT_GE(double(walk.features), 1.2 * double(flat.features))
-        << walk.features << " vs " << flat.features << " features in perspective";
+    // A 3D perspective below, the far city bent up into a top view above.
+    target(320, 240);
+    showsMoreThanPerspective(ViewMode::Pedestrian,
+                             Camera::lookAt(glm::dvec3(0.0), 300.0, 8.0, 20.0));
 }

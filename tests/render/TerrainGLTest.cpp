@@ -16,22 +16,29 @@ class TerrainGLTest : public test::GlTest {};
 
 namespace {
 
-// Montserrat (SRTM3 N41E001), 8 x 6 km at 60 m: hilly, no city.
+// Montserrat (SRTM3 N41E001), 8 x 6 km at 60 m, with `buildings` on it (null on failure).
+std::shared_ptr<const pack::PackReader> montserratWith(std::vector<prep::Building> buildings,
+                                                       const std::string &name) {
+    prep::SourceData d;
+    d.originLatDeg = 41.60;
+    d.originLonDeg = 1.82;
+    d.boundsM = {-4000, -3000, 4000, 3000};
+    d.buildings = std::move(buildings);
+    prep::Settings s;
+    s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
+    s.terrainSpacingM = 60.0;
+    auto built = prep::buildPackWithTerrain(d, s, {});
+    EXPECT_TRUE(built) << built.error().describe();
+    if (!built) return nullptr;
+    auto bytes = pack::serializePack(built->manifest, built->blobs);
+    EXPECT_TRUE(bytes);
+    if (!bytes) return nullptr;
+    return std::make_shared<const pack::PackReader>(*pack::PackReader::fromBytes(*bytes, name));
+}
+
+// Montserrat alone: hilly, no city.
 const std::shared_ptr<const pack::PackReader> &montserrat() {
-    static std::shared_ptr<const pack::PackReader> p = [] {
-        prep::SourceData d;
-        d.originLatDeg = 41.60;
-        d.originLonDeg = 1.82;
-        d.boundsM = {-4000, -3000, 4000, 3000};
-        prep::Settings s;
-        s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
-        s.terrainSpacingM = 60.0;
-        auto built = prep::buildPackWithTerrain(d, s, {});
-        EXPECT_TRUE(built) << built.error().describe();
-        auto bytes = pack::serializePack(built->manifest, built->blobs);
-        return std::make_shared<const pack::PackReader>(
-            *pack::PackReader::fromBytes(*bytes, "montserrat"));
-    }();
+    static std::shared_ptr<const pack::PackReader> p = montserratWith({}, "montserrat");
     return p;
 }
 
@@ -186,23 +193,13 @@ TEST_F(TerrainGLTest, LoaDistancesAreMeasuredToTheGroundNotToSeaLevel) {
     // Buildings scattered over Montserrat; the one on the highest ground (~1 km up) seen from
     // 300 m above it is in LOA0's range (d_end 600 m) only when distances are measured to its
     // ground: measured to height 0 it would be ~1.3 km away, where LOA1's block stands instead.
-    prep::SourceData d;
-    d.originLatDeg = 41.60;
-    d.originLonDeg = 1.82;
-    d.boundsM = {-4000, -3000, 4000, 3000};
+    std::vector<prep::Building> buildings;
     std::int64_t osm = 1;
     for (double x = -3500; x <= 3500; x += 1000)
         for (double y = -2500; y <= 2500; y += 1000, ++osm)
-            d.buildings.push_back(test::rectBuilding(osm, x - 15, y - 15, x + 15, y + 15, 20));
-    prep::Settings s;
-    s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
-    s.terrainSpacingM = 60.0;
-    auto built = prep::buildPackWithTerrain(d, s, {});
-    ASSERT_TRUE(built) << built.error().describe();
-    auto bytes = pack::serializePack(built->manifest, built->blobs);
-    ASSERT_TRUE(bytes);
-    auto pack = std::make_shared<const pack::PackReader>(
-        *pack::PackReader::fromBytes(*bytes, "montserrat-buildings"));
+            buildings.push_back(test::rectBuilding(osm, x - 15, y - 15, x + 15, y + 15, 20));
+    auto pack = montserratWith(std::move(buildings), "montserrat-buildings");
+    ASSERT_TRUE(pack);
     const pack::Manifest &m = pack->manifest();
     const pack::Feature *high = nullptr;
     for (const pack::Feature &f : m.features)
