@@ -20,5 +20,5 @@ void main() {
         u_blendPass == LOAMAP_PASS_TRANSLUCENT && opaque)
         discard;
     if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
-    o_color = vec4(loamapLight(v_normalEnu, v_color.rgb), v_color.a);
+    o_color = vec4(loamapFog(loamapLight(v_normalEnu, v_color.rgb), v_positionEnu), v_color.a);
 }

@@ -8,5 +8,14 @@ layout(std140) uniform FrameBlock {
     highp vec3 u_eyeEnu;
     highp vec3 u_lightDirEnu; // unit vector towards the light, ENU
     highp float u_ambient;    // ambient term in [0, 1]
+    highp vec4 u_fog;         // rgb: fog colour (the sky's horizon), a: distance (m, 0 = none)
 };
+
+// Distance fog of the bent views: clear up to D = u_fog.a, then the far city fades into the
+// horizon's colour (63 % at 2 D).
+vec3 loamapFog(vec3 colour, highp vec3 positionEnu) {
+    if (u_fog.a <= 0.0) return colour;
+    highp float x = max(distance(positionEnu, u_eyeEnu) / u_fog.a - 1.0, 0.0);
+    return mix(colour, u_fog.rgb, 1.0 - exp(-x * x));
+}
 #endif

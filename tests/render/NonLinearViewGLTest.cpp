@@ -356,3 +356,61 @@ TEST_F(NonLinearViewGLTest, PedestrianFromALowCameraShowsTheFarCityFromAbove) {
     showsMoreThanPerspective(ViewMode::Pedestrian,
                              Camera::lookAt(glm::dvec3(0.0), 300.0, 8.0, 20.0));
 }
+
+TEST_F(NonLinearViewGLTest, BentViewsHaveASkyAndFogPerspectiveKeepsItsBackground) {
+    constexpr int W = 240, H = 180;
+    tools::Headless *h = target(W, H);
+    auto render = [&](ViewMode mode, const Camera &cam, float fog) {
+        MapOptions o;
+        o.view.mode = mode;
+        o.view.transitionSeconds = 0.0;
+        o.landmarks.enabled = false;
+        o.style.fogDistanceFactor = fog;
+        auto map = MapRenderer::create(test::monaco(), o);
+        EXPECT_TRUE(map);
+        (*map)->setCamera(cam);
+        h->context.bindTarget();
+        (*map)->renderComplete(W, H);
+        return std::make_pair(h->context.readRgba(), (*map)->renderIds(W, H));
+    };
+    const MapStyle style;
+    auto isClear = [&](const std::uint8_t *p) {
+        return std::abs(p[0] - style.clearColor.r * 255.0f) < 2.0f &&
+               std::abs(p[2] - style.clearColor.b * 255.0f) < 2.0f;
+    };
+    // From above: the bird's-eye top row shows sky (blue above the horizon colour) wherever no
+    // feature stands; perspective shows the map's background there.
+    const Camera above = Camera::lookAt(glm::dvec3(0.0), 400.0, 85.0, 20.0);
+    for (ViewMode mode : {ViewMode::BirdsEye, ViewMode::Perspective}) {
+        const auto [px, ids] = render(mode, above, 1.5f);
+        int sky = 0, empty = 0;
+        for (int x = 0; x < W; ++x) {
+            if (idAt(ids, W, x, 0) != 0) continue;
+            ++empty;
+            const std::uint8_t *p = &px[std::size_t(x) * 4];
+            sky += !isClear(p) && p[2] > p[0] + 20 ? 1 : 0;
+        }
+        if (mode == ViewMode::BirdsEye) {
+            EXPECT_GT(empty, W / 4) << "no sky pixels in the top row";
+            EXPECT_EQ(sky, empty) << "the bird's-eye top row is not sky";
+        } else {
+            EXPECT_EQ(sky, 0) << "perspective got a sky";
+        }
+    }
+    // Fog: in the bird's-eye from 900 m the far city (upper rows) fades towards the horizon
+    // colour while the near rows keep their colours.
+    const Camera mid = Camera::lookAt(glm::dvec3(0.0), 900.0, 35.0, 20.0);
+    const auto withFog = render(ViewMode::BirdsEye, mid, 1.5f).first;
+    const auto noFog = render(ViewMode::BirdsEye, mid, 0.0f).first;
+    auto rowsDiff = [&](int y0, int y1) {
+        double sum = 0.0;
+        for (int y = y0; y < y1; ++y)
+            for (int x = 0; x < W * 4; ++x)
+                sum += std::abs(int(withFog[std::size_t(y) * W * 4 + x]) -
+                                int(noFog[std::size_t(y) * W * 4 + x]));
+        return sum / double((y1 - y0) * W * 4);
+    };
+    const double nearRows = rowsDiff(H * 3 / 4, H), farRows = rowsDiff(H / 4, H / 2);
+    EXPECT_LT(nearRows, 2.0) << "fog on the near city";
+    EXPECT_GT(farRows, 2.0 * nearRows + 0.5) << "no fog on the far city";
+}

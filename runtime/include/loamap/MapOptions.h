@@ -142,6 +142,12 @@ struct MapStyle {
     glm::vec3 towardsLightEnu{-0.4f, -0.6f, 0.7f}; ///< normalised on use
     float ambient = 0.4f;
     glm::vec4 clearColor{0.92f, 0.94f, 0.96f, 1.0f};
+    /** The sky of the bent views (above their horizon): horizon to zenith, and the colour the
+     *  far city fades into: no fog within D = fogDistanceFactor camera distances, 63 % at 2 D
+     *  (0: no fog). */
+    glm::vec4 skyHorizon{0.90f, 0.93f, 0.96f, 1.0f};
+    glm::vec4 skyZenith{0.55f, 0.70f, 0.88f, 1.0f};
+    float fogDistanceFactor = 1.5f;
 
     /** Opaque colours from 8-bit RGB triples. */
     static std::array<glm::vec4, 9> rgb8(const std::array<std::array<int, 3>, 9> &c) {

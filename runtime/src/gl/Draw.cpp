@@ -26,7 +26,20 @@ void constantAttribute(GLuint location, float x, float y, float z) {
     glVertexAttrib3f(location, x, y, z);
 }
 
+void drawFullScreenTriangle(const VertexArray &vao) {
+    vao.bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+}
+
 void setPassState(PassState state) {
+    if (state == PassState::Background) {
+        glDisable(GL_DEPTH_TEST);
+        glDepthMask(GL_FALSE);
+        glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE);
+        return;
+    }
     glEnable(GL_DEPTH_TEST);
     if (state == PassState::Translucent) {
         glEnable(GL_BLEND);

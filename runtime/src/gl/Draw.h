@@ -26,6 +26,9 @@ void drawTriangleRanges(const VertexArray &vao, const std::vector<Range> &ranges
     unbindVertexArray();
 }
 
+/** Draws one full-screen triangle (vertex ids 0..2, no attributes) with `vao` bound. */
+void drawFullScreenTriangle(const VertexArray &vao);
+
 /** Sets a constant value for an attribute that the bound VAO does not provide. */
 void constantAttribute(GLuint location, float x);
 void constantAttribute(GLuint location, float x, float y, float z);
@@ -35,6 +38,7 @@ enum class PassState {
     Opaque,      ///< depth test and writes, back faces culled, no blending
     Translucent, ///< depth test without writes, straight alpha blending, back faces culled
     TwoSided,    ///< as Opaque, no face culling (terrain skirts and walls)
+    Background,  ///< no depth test or writes, no blending (the sky behind everything)
 };
 void setPassState(PassState state);
 

@@ -19,9 +19,11 @@ struct alignas(16) FrameBlock {
     float pad0;           // offset 76
     float lightDirEnu[3]; // offset 80: vec3 u_lightDirEnu (unit, towards the light)
     float ambient;        // offset 92: float u_ambient
+    float fog[4];         // offset 96: vec4 u_fog (rgb colour, a: distance in m, 0 = none)
 };
 static_assert(offsetof(FrameBlock, eyeEnu) == 64 && offsetof(FrameBlock, lightDirEnu) == 80 &&
-              offsetof(FrameBlock, ambient) == 92 && sizeof(FrameBlock) == 96);
+              offsetof(FrameBlock, ambient) == 92 && offsetof(FrameBlock, fog) == 96 &&
+              sizeof(FrameBlock) == 112);
 
 /** LoaBlock: LOA validity ranges and the transition mode. */
 struct alignas(16) LoaBlock {

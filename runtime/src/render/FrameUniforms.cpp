@@ -7,7 +7,8 @@
 
 namespace loamap {
 
-gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &style) {
+gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &style,
+                          const Bend &bend) {
     gl::FrameBlock b{};
     // Matrices are built in double on the CPU and rounded to float once for the GPU.
     const glm::mat4 vp(camera.viewProjection(aspect));
@@ -16,6 +17,9 @@ gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &s
     for (int i = 0; i < 3; ++i)
         b.eyeEnu[i] = eye[i], b.lightDirEnu[i] = light[i];
     b.ambient = style.ambient;
+    for (int i = 0; i < 3; ++i)
+        b.fog[i] = style.skyHorizon[i];
+    b.fog[3] = bend.active() ? float(style.fogDistanceFactor * camera.distanceM()) : 0.0f;
     return b;
 }
 

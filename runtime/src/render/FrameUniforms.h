@@ -10,7 +10,9 @@
 
 namespace loamap {
 
-gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &style);
+/** Camera, light and, while `bend` is on, the distance fog of the bent views. */
+gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &style,
+                          const Bend &bend);
 /** `snap`: 0 cross-fade .. 1 only the dominant LOA (options.snap, or the snap at rest). */
 gl::LoaBlock loaBlock(const pack::Manifest &manifest, const LoaOptions &options, float snap);
 gl::BendBlock bendBlock(const Bend &bend);

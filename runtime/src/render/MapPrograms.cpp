@@ -5,6 +5,7 @@
 
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
+#include <loamap/shaders/sky.h>
 #include <loamap/shaders/terrain.h>
 #include <loamap/shaders/terrain_ids.h>
 
@@ -23,6 +24,7 @@ Result<MapPrograms> MapPrograms::build() {
          &out.terrain},
         {shaders::terrain_ids::kName, shaders::terrain_ids::kVertex,
          shaders::terrain_ids::kFragment, &out.terrainIds},
+        {shaders::sky::kName, shaders::sky::kVertex, shaders::sky::kFragment, &out.sky},
     };
     for (const auto &row : table) {
         Result<gl::Program> built = gl::Program::build(row.name, row.vertex, row.fragment);

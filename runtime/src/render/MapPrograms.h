@@ -12,8 +12,9 @@ namespace loamap {
 struct MapPrograms {
     gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate};
     gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
+    gl::Program sky{gl::NoCreate};
 
-    /** Compiles and links all four; a Shader error names the program and carries the log. */
+    /** Compiles and links them all; a Shader error names the program and carries the log. */
     static Result<MapPrograms> build();
 };
 

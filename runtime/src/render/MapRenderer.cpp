@@ -47,6 +47,7 @@ struct MapRenderer::Impl {
     TerrainPass terrainPass;
     ViewAnimation viewAnimation;
     IdPass idPass;
+    gl::VertexArray skyVao; // no attributes: the sky triangle comes from gl_VertexID
     std::uint64_t frame = 0;
     // The clock: update()'s time once an app drives it, else a monotonic clock.
     std::optional<double> appTimeS;
@@ -83,7 +84,7 @@ struct MapRenderer::Impl {
                            landmarkGround);
         deform->compute(landmarks.active(), *features, options.landmarks);
         deform->upload();
-        blocks.setFrame(frameBlock(camera, aspect, options.style));
+        blocks.setFrame(frameBlock(camera, aspect, options.style, bd));
         if (advance) {
             const bool atRest = options.loa.snapAtRest && appTimeS;
             snap = options.loa.snap ? 1.0f
@@ -125,6 +126,25 @@ struct MapRenderer::Impl {
         return f;
     }
 
+    // The bent views' sky above their horizon, behind everything: bird's-eye rays above the
+    // far ground's slope (elevation -alpha) never meet it; pedestrian rays above the horizontal
+    // see the sky wherever the bent-up city does not stand in front.
+    void drawSky(int width, int height) {
+        const Bend bd = bend();
+        if (!bd.active()) return;
+        const MapStyle &s = options.style;
+        programs.sky.use();
+        programs.sky.set("u_invViewProj",
+                         glm::mat4(glm::inverse(camera.viewProjection(double(width) / height))));
+        programs.sky.set("u_horizonSin", float(std::sin(std::min(0.0, bd.sigma * bd.angleRad))));
+        programs.sky.set("u_skyHorizon", s.skyHorizon);
+        programs.sky.set("u_skyZenith", s.skyZenith);
+        programs.sky.set("u_clear", s.clearColor);
+        gl::setPassState(gl::PassState::Background);
+        gl::drawFullScreenTriangle(skyVao);
+        gl::setPassState(gl::PassState::Opaque);
+    }
+
     CityInputs cityInputs() const {
         return {&features->texture(), &deform->texture(), &options.style};
     }
@@ -132,6 +152,7 @@ struct MapRenderer::Impl {
     FrameStats renderColour(int width, int height) {
         Frame f = prepare(width, height, true);
         gl::beginOpaqueFrame(width, height, options.style.clearColor);
+        drawSky(width, height);
         terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                          options.style, f.stats);
         drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa, cityInputs(),

@@ -79,7 +79,7 @@ void Renderer::render(const Camera &camera, int width, int height) {
     MapStyle style;
     style.towardsLightEnu = d.light.towardsLightEnu;
     style.ambient = d.light.ambient;
-    d.blocks.setFrame(frameBlock(camera, static_cast<double>(width) / height, style));
+    d.blocks.setFrame(frameBlock(camera, static_cast<double>(width) / height, style, Bend{}));
     d.blocks.bind();
     for (const GpuMesh &m : d.meshes) {
         d.mesh.set("u_model", glm::mat4(glm::translate(glm::dmat4(1.0), m.originEnu)));
