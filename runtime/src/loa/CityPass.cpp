@@ -10,12 +10,10 @@ namespace loamap {
 
 namespace {
 
-void drawTiles(const std::vector<CityDraw> &tiles, FrameStats &st) {
-    for (const CityDraw &v : tiles) {
-        gl::drawTriangles(v.gpu->vao, v.gpu->indexCount);
-        st.drawCalls++;
-        st.triangles += std::uint64_t(v.gpu->indexCount / 3);
-    }
+void drawWhole(const CityDraw &v, FrameStats &st) {
+    gl::drawTriangles(v.gpu->vao, v.gpu->indexCount);
+    st.drawCalls++;
+    st.triangles += std::uint64_t(v.gpu->indexCount / 3);
 }
 
 // A tile and, when its features are weighed, the ranges of the pass drawing it.
@@ -27,9 +25,7 @@ struct RangedDraw {
 void drawRanged(const std::vector<RangedDraw> &draws, FrameStats &st) {
     for (const RangedDraw &d : draws) {
         if (!d.ranges) {
-            gl::drawTriangles(d.tile->gpu->vao, d.tile->gpu->indexCount);
-            st.drawCalls++;
-            st.triangles += std::uint64_t(d.tile->gpu->indexCount / 3);
+            drawWhole(*d.tile, st);
             continue;
         }
         if (d.ranges->empty()) continue;
@@ -120,7 +116,8 @@ void drawCityIds(const gl::Program &p, const std::vector<CityDraw> &tiles, const
                  FrameStats &st) {
     setCityUniforms(p, in);
     p.set("u_blendPass", LOAMAP_PASS_ALL);
-    drawTiles(tiles, st);
+    for (const CityDraw &v : tiles)
+        drawWhole(v, st);
 }
 
 } // namespace loamap

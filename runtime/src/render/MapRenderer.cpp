@@ -64,6 +64,7 @@ struct MapRenderer::Impl {
 
     struct Frame {
         float snap = 0.0f; // 0 cross-fade .. 1 only the dominant LOA
+        Bend bend;         // the bend every pass of this frame uses
         std::vector<CityDraw> city;
         std::vector<TerrainPass::Tile> terrain;
         FrameStats stats;
@@ -78,7 +79,7 @@ struct MapRenderer::Impl {
         cache->uploadPending(frame, options.streaming.maxUploadsPerFrame);
         const double aspect = double(width) / height;
         const Frustum frustum = frustumPlanes(camera.viewProjection(aspect));
-        const Bend bd = bend();
+        const Bend bd = f.bend = bend();
         const pack::Manifest &m = pack->manifest();
         landmarks.evaluate(m.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
                            landmarkGround);
@@ -129,8 +130,7 @@ struct MapRenderer::Impl {
     // The bent views' sky above their horizon, behind everything: bird's-eye rays above the
     // far ground's slope (elevation -alpha) never meet it; pedestrian rays above the horizontal
     // see the sky wherever the bent-up city does not stand in front.
-    void drawSky(int width, int height) {
-        const Bend bd = bend();
+    void drawSky(const Bend &bd, int width, int height) {
         if (!bd.active()) return;
         const MapStyle &s = options.style;
         programs.sky.use();
@@ -152,7 +152,7 @@ struct MapRenderer::Impl {
     FrameStats renderColour(int width, int height) {
         Frame f = prepare(width, height, true);
         gl::beginOpaqueFrame(width, height, options.style.clearColor);
-        drawSky(width, height);
+        drawSky(f.bend, width, height);
         terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                          options.style, f.stats);
         drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa, cityInputs(),
