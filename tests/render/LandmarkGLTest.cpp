@@ -268,6 +268,7 @@ TEST_F(LandmarkGLTest, PickingDoesNotAdvanceTheLandmarkFrame) {
             EXPECT_EQ(a[k].offsetM, b[k].offsetM)
                 << "frame " << frame << " landmark " << a[k].featureId;
             EXPECT_EQ(a[k].offsetM, afterRender[k].offsetM) << "pick changed the shown state";
+            EXPECT_EQ(a[k].scale, afterRender[k].scale) << "pick scaled from other distances";
         }
         if (before.size() == b.size())
             for (std::size_t k = 0; k < b.size(); ++k)

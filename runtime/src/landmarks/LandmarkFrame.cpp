@@ -6,6 +6,13 @@
 
 namespace loamap {
 
+namespace {
+glm::vec2 offsetIn(const std::unordered_map<std::uint32_t, glm::vec2> &offsets, std::uint32_t id) {
+    auto it = offsets.find(id);
+    return it != offsets.end() ? it->second : glm::vec2(0.0f);
+}
+} // namespace
+
 void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const LandmarkOptions &o,
                              const glm::dvec3 &eyeEnu, const Frustum &frustum, bool advance,
                              std::span<const float> groundM) {
@@ -15,10 +22,11 @@ void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const
             const pack::Landmark &l = landmarks[i];
             const float ground = i < groundM.size() ? groundM[i] : 0.0f;
             // The distance to where the landmark is drawn: its centroid moved by last frame's
-            // displacement, so that a landmark pushed along the view keeps its projected size.
-            auto last = mLastOffsets.find(l.featureId);
-            const glm::vec2 offset = last != mLastOffsets.end() ? last->second : glm::vec2(0.0f);
-            const glm::dvec3 c(l.centroidM[0] + offset.x, l.centroidM[1] + offset.y, ground);
+            // displacement, so that a landmark pushed along the view keeps its projected size
+            // (picking measures from the offsets the shown frame measured from).
+            const glm::vec2 offset = offsetIn(mLastOffsets, l.featureId);
+            const glm::vec2 measured = advance ? offset : offsetIn(mMeasuredFrom, l.featureId);
+            const glm::dvec3 c(l.centroidM[0] + measured.x, l.centroidM[1] + measured.y, ground);
             const float d = float(glm::distance(eyeEnu, c));
             const float dStart = o.dStartOverrideM ? *o.dStartOverrideM : l.dStartM;
             const float dEnd = std::max(l.dEndM, dStart * 1.01f);
@@ -56,6 +64,7 @@ void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const
         minStep = std::min(minStep, o.maxOffsetStep * l.scale * l.radiusM);
     ds.maxStepM = mActive.empty() ? 0.0f : std::max(minStep, 0.01f);
     resolveDisplacement(mActive, ds);
+    mMeasuredFrom = mLastOffsets;
     mLastOffsets.clear();
     for (const auto &l : mActive)
         mLastOffsets[l.featureId] = l.offsetM;

@@ -37,6 +37,7 @@ class LandmarkFrame {
   private:
     std::vector<LandmarkState> mActive;
     std::unordered_map<std::uint32_t, glm::vec2> mLastOffsets;
+    std::unordered_map<std::uint32_t, glm::vec2> mMeasuredFrom; // the last frame's distances
 };
 
 } // namespace loamap
