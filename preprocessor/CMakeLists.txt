@@ -17,6 +17,7 @@ add_library(loamap_preprocessor STATIC
     src/abstraction.cpp
     src/cells.cpp
     src/clip.cpp
+    src/coast.cpp
     src/codec/DracoEncoder.cpp
     src/codec/GlbWriter.cpp
     src/codec/MeshEncoders.cpp

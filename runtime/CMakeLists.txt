@@ -38,6 +38,7 @@ add_library(loamap_runtime
     src/render/Camera.cpp
     src/render/Culling.cpp
     src/render/FrameUniforms.cpp
+    src/render/GroundPass.cpp
     src/render/IdPass.cpp
     src/render/MapPrograms.cpp
     src/render/MapRenderer.cpp

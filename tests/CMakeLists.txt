@@ -31,6 +31,7 @@ add_executable(loamap_gl_tests
     gl/capi_c_check.c
     render/BoxRenderGLTest.cpp
     render/FeatureRangesGLTest.cpp
+    render/GroundGLTest.cpp
     render/MapRenderGLTest.cpp
     render/LandmarkGLTest.cpp
     render/NonLinearViewGLTest.cpp
@@ -81,6 +82,7 @@ endforeach()
 # Preprocessor and pack-format tests (no GL).
 add_executable(loamap_prep_tests
     fuzz/PackReaderFuzz.cpp
+    unit/CoastTest.cpp
     unit/CompactPackTest.cpp
     unit/FuzzReplayTest.cpp
     unit/GeneralizeTest.cpp

@@ -52,6 +52,24 @@ glm::dvec2 centroid(const Polygon &p) {
     return m / (6.0 * a);
 }
 
+namespace {
+bool inRing(const Ring &r, glm::dvec2 p) {
+    bool in = false;
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++)
+        if ((r[i].y > p.y) != (r[j].y > p.y) &&
+            p.x < (r[j].x - r[i].x) * (p.y - r[i].y) / (r[j].y - r[i].y) + r[i].x)
+            in = !in;
+    return in;
+}
+} // namespace
+
+bool contains(const Polygon &poly, glm::dvec2 p) {
+    if (poly.outer.size() < 3 || !inRing(poly.outer, p)) return false;
+    for (const Ring &h : poly.holes)
+        if (h.size() >= 3 && inRing(h, p)) return false;
+    return true;
+}
+
 std::array<double, 4> bounds(const Polygon &p) {
     const double inf = std::numeric_limits<double>::infinity();
     std::array<double, 4> b{inf, inf, -inf, -inf};

@@ -32,6 +32,8 @@ double area(const Polygon &polygon);
 /** Area-weighted centroid of the outer ring minus holes. */
 glm::dvec2 centroid(const Polygon &polygon);
 std::array<double, 4> bounds(const Polygon &polygon);
+/** Whether `p` lies inside the outer ring and in no hole (even-odd crossings). */
+bool contains(const Polygon &polygon, glm::dvec2 p);
 /** Douglas–Peucker: the vertices of `line` that keep it within `toleranceM`; ends kept. */
 std::vector<glm::dvec2> simplifyLine(const std::vector<glm::dvec2> &line, double toleranceM);
 /** The same for a closed ring (split at its two mutually farthest-apart vertices). */
@@ -60,7 +62,10 @@ struct Road {
     int weight = 0;
     std::uint8_t styleClass = 0; ///< 0..5 highway weight, 6 rail, 7 waterway, 8 coastline
     std::string name;
+    bool drawn = true; ///< false: a cell barrier only (a coastline whose sea is drawn)
 };
+
+inline constexpr std::uint8_t kCoastlineStyle = 8;
 
 enum class AreaClass : std::uint8_t { Water = 0, Green = 1, Wood = 2 };
 
@@ -168,6 +173,15 @@ Result<SourceData> readOsm(const std::string &path, const Settings &settings,
  *  code path loamap-pack uses, for the fuzz target. */
 Result<SourceData> readOsmBuffer(std::span<const std::uint8_t> bytes, const std::string &format,
                                  const Settings &settings, const std::string &name);
+
+/** The sea: the faces of the extent cut by the coastlines (styleClass 8) that lie on their
+ *  water side (right of the way). Open ends inside the extent (an extract's cut) are joined
+ *  to its nearest edge. Empty without coastlines or when they split nothing. */
+struct SeaStats {
+    double longestJoinM = 0.0;      ///< the longest join of an open coastline end to the edge
+    std::size_t undecidedFaces = 0; ///< faces with as many water as land votes (kept as land)
+};
+std::vector<Polygon> seaFromCoastline(const SourceData &data, SeaStats *stats = nullptr);
 
 /** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
 std::optional<double> parseHeightM(const std::string &text);

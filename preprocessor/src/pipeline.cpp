@@ -46,6 +46,16 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     rep.read = data.stats;
     rep.buildings = data.buildings.size();
     rep.maxHeightM = s.maxHeightM;
+    {
+        Timer t(rep.stages, progress, "sea from coastlines");
+        std::vector<Polygon> sea = seaFromCoastline(data);
+        rep.seaPolygons = std::uint32_t(sea.size());
+        for (Polygon &p : sea)
+            data.areas.push_back({0, std::move(p), AreaClass::Water, ""});
+        if (!sea.empty()) // the sea's edge draws the coast: the line stays a cell barrier only
+            for (Road &r : data.roads)
+                if (r.styleClass == kCoastlineStyle) r.drawn = false;
+    }
     Generalization g;
     {
         const std::string stage = "cells, aggregation and landmarks";
@@ -268,7 +278,7 @@ std::string PackReport::toJson() const {
           << ", \"stored_bytes\": " << perLoa[k].storedBytes << "}";
     o << "]"
       << ",\n  \"tiles\": " << tiles << ",\n  \"tile_bytes\": " << bytes
-      << ",\n  \"terrain_tiles\": " << terrainTiles
+      << ",\n  \"terrain_tiles\": " << terrainTiles << ",\n  \"sea_polygons\": " << seaPolygons
       << ",\n  \"terrain_voids_filled\": " << terrainVoidsFilled
       << ",\n  \"failed_polygons\": " << failedPolygons << ",\n  \"warnings\": [";
     for (std::size_t i = 0; i < warnings.size(); ++i)

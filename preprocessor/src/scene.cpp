@@ -248,7 +248,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
              return r.line.empty() ? glm::dvec2(0.0) : 0.5 * (r.line.front() + r.line.back());
          })) {
         const Road &r = data.roads[ri];
-        if (r.weight < 1) continue; // footways and service roads: not part of the abstract map
+        if (r.weight < 1 || !r.drawn)
+            continue; // footways and service roads: not part of the abstract map
         const double w = s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)];
         std::size_t last = 0;
         for (std::size_t loa = 1; loa < loaCount; ++loa)

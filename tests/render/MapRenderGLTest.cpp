@@ -330,6 +330,7 @@ TEST_F(MapRenderGLTest, VerticalTransitionFadesSharedFeaturesInsteadOfPopping) {
     MapOptions o;
     o.loa.transition = TransitionMode::Vertical;
     o.landmarks.enabled = false;
+    o.style.ground = false; // ink is measured against the clear colour
     for (std::size_t k = 0; k < o.style.kindColours.size(); ++k)
         if (k != std::size_t(pack::FeatureKind::Road)) o.style.kindColours[k].a = 0.0f;
     MapOptions shown = o; // the road's last LOA held to infinity: its pixels in the id pass

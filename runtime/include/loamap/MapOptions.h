@@ -148,6 +148,9 @@ struct MapStyle {
     glm::vec4 skyHorizon{0.90f, 0.93f, 0.96f, 1.0f};
     glm::vec4 skyZenith{0.55f, 0.70f, 0.88f, 1.0f};
     float fogDistanceFactor = 1.5f;
+    /** Draw the ground (kind colour 8) under a pack without terrain, over the pack's extent,
+     *  so gaps between blocks and landmark squeeze zones show ground, not the clear colour. */
+    bool ground = true;
 
     /** Opaque colours from 8-bit RGB triples. */
     static std::array<glm::vec4, 9> rgb8(const std::array<std::array<int, 3>, 9> &c) {

@@ -3,6 +3,7 @@
 
 #include "gl/Draw.h"
 
+#include <loamap/shaders/ground.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
 #include <loamap/shaders/sky.h>
@@ -25,6 +26,7 @@ Result<MapPrograms> MapPrograms::build() {
         {shaders::terrain_ids::kName, shaders::terrain_ids::kVertex,
          shaders::terrain_ids::kFragment, &out.terrainIds},
         {shaders::sky::kName, shaders::sky::kVertex, shaders::sky::kFragment, &out.sky},
+        {shaders::ground::kName, shaders::ground::kVertex, shaders::ground::kFragment, &out.ground},
     };
     for (const auto &row : table) {
         Result<gl::Program> built = gl::Program::build(row.name, row.vertex, row.fragment);

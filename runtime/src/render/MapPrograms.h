@@ -12,7 +12,7 @@ namespace loamap {
 struct MapPrograms {
     gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate};
     gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
-    gl::Program sky{gl::NoCreate};
+    gl::Program sky{gl::NoCreate}, ground{gl::NoCreate};
 
     /** Compiles and links them all; a Shader error names the program and carries the log. */
     static Result<MapPrograms> build();

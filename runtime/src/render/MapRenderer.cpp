@@ -10,6 +10,7 @@
 #include "loa/SnapAnimation.h"
 #include "render/Culling.h"
 #include "render/FrameUniforms.h"
+#include "render/GroundPass.h"
 #include "render/IdPass.h"
 #include "render/MapPrograms.h"
 #include "render/OptionsCheck.h"
@@ -45,6 +46,7 @@ struct MapRenderer::Impl {
     float snap = 0.0f;                 // this frame's snap amount (picking repeats it)
     std::vector<float> landmarkGround; // ground height under each landmark (pack order)
     TerrainPass terrainPass;
+    std::unique_ptr<GroundPass> ground; // packs without terrain
     ViewAnimation viewAnimation;
     IdPass idPass;
     gl::VertexArray skyVao; // no attributes: the sky triangle comes from gl_VertexID
@@ -153,6 +155,12 @@ struct MapRenderer::Impl {
         Frame f = prepare(width, height, true);
         gl::beginOpaqueFrame(width, height, options.style.clearColor);
         drawSky(f.bend, width, height);
+        if (ground && options.style.ground) {
+            const std::uint64_t n = ground->draw(
+                programs.ground, options.style.kindColours[std::size_t(pack::FeatureKind::Ground)]);
+            f.stats.drawCalls++;
+            f.stats.triangles += n;
+        }
         terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                          options.style, f.stats);
         drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa, cityInputs(),
@@ -199,6 +207,7 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
     impl->features->upload(m);
     impl->deform = std::make_unique<DeformationTexture>(impl->features->idCount());
     impl->terrainLod = std::make_unique<TerrainLod>(m);
+    if (impl->terrainLod->empty()) impl->ground = std::make_unique<GroundPass>(m.origin.boundsM);
     impl->cache = std::make_unique<TileCache>(impl->pack, options.streaming.decodeThreads);
     impl->options = options; // the initial view mode does not animate
     impl->cache->setBudgets(options.streaming.gpuBudgetBytes, options.streaming.cpuBudgetBytes);
