@@ -31,6 +31,7 @@ add_executable(loamap_gl_tests
     gl/capi_c_check.c
     render/BoxRenderGLTest.cpp
     render/FeatureRangesGLTest.cpp
+    render/FramingGLTest.cpp
     render/GroundGLTest.cpp
     render/MapRenderGLTest.cpp
     render/LandmarkGLTest.cpp

@@ -8,19 +8,38 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace loamap::prep {
 
+/** The validity range (d_start, d_fullStart, d_fullEnd, d_end) of LOA k: shown fully from
+ *  its edge, handing over to the next LOA in the last quarter of its span. */
+std::array<float, 4> loaRange(const LoaScale &scale, std::size_t k);
+
+/** The fixed table of earlier packs: LOA k takes over at 600 m x 2.2^(k-1). */
+LoaScale fixedLoaScale(std::size_t loaCount);
+
+/** LOA ranges from the data (issue 12; the thesis: "set automatically"). LOA k hands over to
+ *  LOA k+1 at the distance where its typical element shrinks to `loaLegiblePx` on the reference
+ *  view (viewHeightPx, fovYDeg): for LOA0 the median building footprint (square root of its
+ *  area), for a cell LOA the cell a typical square metre of building lies in (the
+ *  building-area-weighted median of the cells' square-root areas). Each LOA is kept over at
+ *  least a factor 1.5 of distance. `cellOf[k][b]`: building b's cell at cell LOA k (LOA k+1).
+ *  Settings::loaEdgesM, when set, wins. */
+LoaScale loaScaleFromData(const SourceData &data, const std::vector<std::vector<Polygon>> &cells,
+                          const std::vector<std::vector<std::optional<std::uint32_t>>> &cellOf,
+                          const Settings &settings);
+
 /** An LOA's geometry tolerance: one pixel at its d_start, never finer than Clipper's 5 cm
  *  arcs. */
-double toleranceOf(std::size_t loa, std::size_t loaCount, const Settings &settings);
+double toleranceOf(const LoaScale &scale, std::size_t loa, const Settings &settings);
 
 /** The last LOA a landmark is stored for: its level + 1, or the first LOA fully shown beyond
  *  d_end plus the widest end blend the runtime allows (half the interval), so the landmark
  *  stays drawn, and scaled, over its whole interval whatever LOA is current (issue 12);
  *  the last LOA for an endless interval. */
-std::uint32_t landmarkLastLoa(const LandmarkInfo &landmark, std::size_t loaCount);
+std::uint32_t landmarkLastLoa(const LandmarkInfo &landmark, const LoaScale &scale);
 
 /** A coarser LOA gets its own stored version of a road or area only when its simplification
  *  keeps fewer than this share of the current version's vertices; otherwise it shares it. */

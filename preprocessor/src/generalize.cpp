@@ -69,13 +69,25 @@ Generalization generalize(const SourceData &data, const Settings &s,
     for (const Building &b : data.buildings)
         footprints.push_back(b.footprint);
     g.buildingCell = assignToCells(footprints, cells[0], resolveThreads(s.threads));
+    // Each LOA's cells map to the coarser LOA's cell they overlap most (bottom-up), and each
+    // building to its cell at every LOA: the LOA ranges come from these cells.
+    std::vector<std::vector<std::optional<std::uint32_t>>> parentOf(thresholds.size());
+    std::vector<std::vector<std::optional<std::uint32_t>>> cellOf(thresholds.size());
+    cellOf[0] = g.buildingCell;
+    for (std::size_t k = 1; k < thresholds.size(); ++k) {
+        parentOf[k] = assignToCells(cells[k - 1], cells[k], resolveThreads(s.threads));
+        cellOf[k].resize(data.buildings.size());
+        for (std::size_t b = 0; b < data.buildings.size(); ++b)
+            if (cellOf[k - 1][b]) cellOf[k][b] = parentOf[k][*cellOf[k - 1][b]];
+    }
+    g.scale = loaScaleFromData(data, cells, cellOf, s);
 
     g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
     std::string hierarchyWarning;
     buildLandmarkHierarchy(data, g.landmarks, s, &hierarchyWarning);
     if (!hierarchyWarning.empty()) g.warnings.push_back(std::move(hierarchyWarning));
     for (LandmarkInfo &l : g.landmarks)
-        l.lastLoa = landmarkLastLoa(l, thresholds.size() + 1);
+        l.lastLoa = landmarkLastLoa(l, g.scale);
     g.landmarkOf.assign(data.buildings.size(), -1);
     for (std::size_t i = 0; i < g.landmarks.size(); ++i)
         g.landmarkOf[g.landmarks[i].building] = std::int32_t(i);
@@ -94,14 +106,13 @@ Generalization generalize(const SourceData &data, const Settings &s,
         loa.cells.resize(cells[k].size());
         if (k > 0) {
             // Bottom-up: children of LOA k-1 map to the LOA k cell they overlap most.
-            const auto parentOf = assignToCells(cells[k - 1], cells[k], resolveThreads(s.threads));
             members[k].resize(cells[k].size());
             children[k].resize(cells[k].size());
-            for (std::size_t c = 0; c < parentOf.size(); ++c) {
-                if (!parentOf[c]) continue;
-                children[k][*parentOf[c]].push_back(static_cast<std::uint32_t>(c));
-                g.cellLoas[k - 1].cells[c].parent = *parentOf[c];
-                auto &dst = members[k][*parentOf[c]];
+            for (std::size_t c = 0; c < parentOf[k].size(); ++c) {
+                if (!parentOf[k][c]) continue;
+                children[k][*parentOf[k][c]].push_back(static_cast<std::uint32_t>(c));
+                g.cellLoas[k - 1].cells[c].parent = *parentOf[k][c];
+                auto &dst = members[k][*parentOf[k][c]];
                 dst.insert(dst.end(), members[k - 1][c].begin(), members[k - 1][c].end());
             }
         }
@@ -114,8 +125,7 @@ Generalization generalize(const SourceData &data, const Settings &s,
 
         // Cells of one LOA are independent (they read only the finer LOA): shape them
         // concurrently, each into its own slot, and sum the volumes in cell order.
-        const std::size_t loaCount = thresholds.size() + 1;
-        const double tol = toleranceOf(k + 1, loaCount, s);
+        const double tol = toleranceOf(g.scale, k + 1, s);
         std::vector<std::array<double, 3>> volumes(cells[k].size(), {0.0, 0.0, 0.0});
         parallelFor(cells[k].size(), resolveThreads(s.threads), [&](std::size_t c) {
             Cell &cell = loa.cells[c];

@@ -28,7 +28,11 @@ constexpr const char *kUsage =
     "  --closing-radius M           closing radius for sparse cells (8, grows per LOA)\n"
     "  --default-height M           height when a building has no tags (9)\n"
     "  --landmarks-file FILE        extra landmark OSM ids, one per line (w123 / r45 / 123)\n"
-    "  --legible-px PX              d_start: projected height on a 1080 px, 45 deg view (48)\n"
+    "  --legible-px PX              d_start: projected height on a 1080 px, 45 deg view (48);\n"
+    "  --loa-legible-px PX          an LOA hands over where its typical building or cell\n"
+    "                               shrinks below this on that view (24)\n"
+    "  --loa-ranges D1,D2,...       distances (m) at which LOA 1, 2, ... take over (default:\n"
+    "                               from the data; a shorter list goes on by x2.2)\n"
     "  --max-tile-triangles N       quadtree split threshold (60000)\n"
     "  --quantization BITS          Draco position bits (14)\n"
     "  --codec draco                mesh codec of terrain tiles (and of city tiles with\n"
@@ -65,12 +69,28 @@ Result<std::vector<std::int64_t>> readIdList(const std::string &path) {
 }
 
 Result<int> run(int argc, char **argv) {
-    auto args = tools::Args::parse(
-        argc, argv,
-        {"output", "bbox", "k", "opening-radius", "built-up-threshold", "closing-radius",
-         "default-height", "landmarks-file", "legible-px", "max-tile-triangles", "quantization",
-         "report", "half-widths", "dem", "terrain-spacing", "threads", "codec", "city-geometry"},
-        {"help", "quiet"});
+    auto args = tools::Args::parse(argc, argv,
+                                   {"output",
+                                    "bbox",
+                                    "k",
+                                    "opening-radius",
+                                    "built-up-threshold",
+                                    "closing-radius",
+                                    "default-height",
+                                    "landmarks-file",
+                                    "legible-px",
+                                    "max-tile-triangles",
+                                    "quantization",
+                                    "report",
+                                    "half-widths",
+                                    "dem",
+                                    "terrain-spacing",
+                                    "threads",
+                                    "codec",
+                                    "city-geometry",
+                                    "loa-ranges",
+                                    "loa-legible-px"},
+                                   {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
@@ -97,7 +117,8 @@ Result<int> run(int argc, char **argv) {
           num("built-up-threshold", s.builtUpThreshold, 0.0, 1.0),
           num("closing-radius", s.closingRadiusM, 0.0, 500.0),
           num("default-height", s.defaultHeightM, 1.0, 1000.0),
-          num("legible-px", s.legiblePx, 1.0, 10000.0)})
+          num("legible-px", s.legiblePx, 1.0, 10000.0),
+          num("loa-legible-px", s.loaLegiblePx, 1.0, 10000.0)})
         if (!r) return tl::unexpected(r.error());
     auto tris = args->integer("max-tile-triangles", int(s.maxTileTriangles));
     auto bits = args->integer("quantization", s.quantizationBits);
@@ -124,6 +145,22 @@ Result<int> run(int argc, char **argv) {
             return fail(ErrorCode::InvalidArgument,
                         "--bbox must be LON0,LAT0,LON1,LAT1 with LON0<LON1, LAT0<LAT1");
         s.bboxDeg = std::array<double, 4>{(*b)[0], (*b)[1], (*b)[2], (*b)[3]};
+    }
+    if (auto r = args->get("loa-ranges")) {
+        double previous = 0.0;
+        for (std::size_t at = 0; at <= r->size();) {
+            const std::size_t comma = std::min(r->find(',', at), r->size());
+            const std::string item = r->substr(at, comma - at);
+            char *end = nullptr;
+            const double d = std::strtod(item.c_str(), &end);
+            if (item.empty() || *end != '\0' || !(d > previous) || d > 1e7)
+                return fail(
+                    ErrorCode::InvalidArgument,
+                    "--loa-ranges must be increasing distances in metres (0 < D1 < D2 ...)");
+            s.loaEdgesM.push_back(d);
+            previous = d;
+            at = comma + 1;
+        }
     }
     if (args->has("half-widths")) {
         auto w = args->numbers("half-widths", s.halfWidthM.size());
@@ -178,14 +215,16 @@ Result<int> run(int argc, char **argv) {
         std::fprintf(stderr, "  repaired: %s: %llu\n", why.c_str(), (unsigned long long)n);
     for (std::size_t k = 0; k < r.itemsPerLoa.size(); ++k) {
         if (k == 0) {
-            std::fprintf(stderr, "  LOA0: %u buildings\n", r.itemsPerLoa[0]);
+            std::fprintf(stderr, "  LOA0: %u buildings (typical %.0f m)\n", r.itemsPerLoa[0],
+                         r.loaTypicalSizeM.empty() ? 0.0 : r.loaTypicalSizeM[0]);
             continue;
         }
         std::fprintf(
             stderr,
-            "  LOA%zu: %u blocks, %.1f buildings/block, volume error %.3f -> %.3f (sparse rule)\n",
-            k, r.cellsPerLoa[k - 1], r.buildingsPerCell[k - 1], r.volumeErrorBefore[k - 1],
-            r.volumeErrorAfter[k - 1]);
+            "  LOA%zu: from %.0f m, %u blocks, %.1f buildings/block, volume error %.3f -> %.3f "
+            "(sparse rule)\n",
+            k, k < r.loaEdgesM.size() ? r.loaEdgesM[k] : 0.0, r.cellsPerLoa[k - 1],
+            r.buildingsPerCell[k - 1], r.volumeErrorBefore[k - 1], r.volumeErrorAfter[k - 1]);
     }
     for (std::size_t l = 0; l < r.landmarksPerLevel.size(); ++l)
         std::fprintf(stderr, "  landmarks at level >= %zu: %u\n", l, r.landmarksPerLevel[l]);

@@ -114,10 +114,17 @@ struct Settings {
     double closingRadiusM = 8.0;
     double landmarkK = 1.5;
     double landmarkBufferM = 2.0;
-    double legiblePx = 48.0;
+    double legiblePx = 48.0; ///< a landmark's d_start: where it would shrink below this
+    /** An LOA hands over to the next where its typical element shrinks below this on the
+     *  reference view: half a landmark's legible size, since plain buildings and blocks are
+     *  not enlarged and stay readable smaller (loaScaleFromData). */
+    double loaLegiblePx = 24.0;
     double viewHeightPx = 1080.0;
     double fovYDeg = 45.0;
     std::vector<std::int64_t> extraLandmarkIds; ///< from --landmarks-file
+    /** --loa-ranges: the distances (m) at which LOA 1, 2, ... take over; empty: derived from
+     *  the data. Increasing; a shorter list goes on by x2.2. */
+    std::vector<double> loaEdgesM;
     std::uint32_t maxTileTriangles = 60000;
     std::string demPath; ///< --dem: terrain from this DEM (empty: none)
     double terrainSpacingM = 30.0;
@@ -217,7 +224,18 @@ double visibilityEndM(int weightClass);
 namespace loamap::prep {
 
 /** The result of cell-based generalization over all LOAs. */
+/** Where each LOA starts: edgesM[k] is the camera distance at which LOA k takes over (0 for
+ *  LOA0). Derived from the data (loaScaleFromData) unless --loa-ranges sets it. */
+struct LoaScale {
+    std::vector<double> edgesM;
+    /** The typical size (m) each LOA's ranges came from: median building, then per cell LOA
+     *  the building-area-weighted median cell (0 for the fixed table). */
+    std::vector<double> typicalSizeM;
+    std::size_t count() const { return edgesM.size(); }
+};
+
 struct Generalization {
+    LoaScale scale;
     /** cellLoas[k] is LOA k+1 (LOA0 is the buildings themselves). The last is the whole area. */
     std::vector<LoaLevel> cellLoas;
     std::vector<std::optional<std::uint32_t>> buildingCell; ///< LOA1 cell per building

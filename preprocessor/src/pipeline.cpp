@@ -82,13 +82,13 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
             pack::LoaInfo info;
             info.index = loa;
             info.itemCount = scene.loaItemCounts[loa];
-            info.rangeM = loaRange(loa, scene.loaCount);
+            info.rangeM = loaRange(scene.scale, loa);
             info.firstTile = static_cast<std::uint32_t>(tiles.entries.size());
             for (const auto &[span, items] : spans) {
                 if (span.first != loa) continue;
                 // Plan quantum: a quarter of the first LOA's pixel tolerance (5 cm at LOA0).
                 const double quantum =
-                    std::max(s.prismQuantumM, 0.25 * toleranceOf(span.first, scene.loaCount, s));
+                    std::max(s.prismQuantumM, 0.25 * toleranceOf(scene.scale, span.first, s));
                 if (auto r = tileSpan(items, span.first, span.second, data.boundsM, s, tiles,
                                       std::round(quantum * 1e6) / 1e6);
                     !r)
@@ -150,6 +150,8 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     rep.itemsPerLoa = scene.loaItemCounts;
     rep.failedPolygons = scene.failedPolygons;
     rep.warnings = g.warnings;
+    rep.loaEdgesM = g.scale.edgesM;
+    rep.loaTypicalSizeM = g.scale.typicalSizeM;
     rep.warnings.insert(rep.warnings.end(), scene.warnings.begin(), scene.warnings.end());
     for (const LoaLevel &l : g.cellLoas) {
         std::uint32_t blocks = 0;
@@ -268,6 +270,8 @@ std::string PackReport::toJson() const {
     o << "},\n  \"max_height_m\": " << maxHeightM << ",\n  \"roads\": " << read.roads
       << ",\n  \"areas\": " << read.areas << ",\n  \"items_per_loa\": " << jsonArray(itemsPerLoa)
       << ",\n  \"cells_per_loa\": " << jsonArray(cellsPerLoa)
+      << ",\n  \"loa_edges_m\": " << jsonArray(loaEdgesM)
+      << ",\n  \"loa_typical_size_m\": " << jsonArray(loaTypicalSizeM)
       << ",\n  \"buildings_per_cell\": " << jsonArray(buildingsPerCell)
       << ",\n  \"volume_error_before\": " << jsonArray(volumeErrorBefore)
       << ",\n  \"volume_error_after\": " << jsonArray(volumeErrorAfter)

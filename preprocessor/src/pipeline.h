@@ -35,10 +35,12 @@ struct PackReport {
     std::size_t buildings = 0;
     std::uint32_t terrainTiles = 0;
     std::size_t terrainVoidsFilled = 0;
-    std::uint32_t seaPolygons = 0;     ///< sea faces made from coastlines (water areas)
-    double maxHeightM = 0.0;           ///< the plausibility bound heights were checked against
-    std::uint32_t failedPolygons = 0;  ///< faces CGAL could not triangulate (walls kept)
-    std::vector<std::string> warnings; ///< what was worked around, one line each
+    std::vector<double> loaEdgesM;       ///< where each LOA takes over (LoaScale)
+    std::vector<double> loaTypicalSizeM; ///< the typical element each edge came from
+    std::uint32_t seaPolygons = 0;       ///< sea faces made from coastlines (water areas)
+    double maxHeightM = 0.0;             ///< the plausibility bound heights were checked against
+    std::uint32_t failedPolygons = 0;    ///< faces CGAL could not triangulate (walls kept)
+    std::vector<std::string> warnings;   ///< what was worked around, one line each
     std::string toJson() const;
 };
 

@@ -155,6 +155,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     Scene sc;
     const std::size_t loaCount = g.cellLoas.size() + 1;
     sc.loaCount = loaCount;
+    sc.scale = g.scale;
     sc.loaItemCounts.assign(loaCount, 0);
     std::uint32_t nextId = 1;
     auto emit = [&](ItemMesh &&m) {
@@ -197,7 +198,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     std::vector<std::vector<std::uint32_t>> blockFeature(g.cellLoas.size());
     for (std::size_t k = g.cellLoas.size(); k-- > 0;) {
         const LoaLevel &level = g.cellLoas[k];
-        const double tol = toleranceOf(k + 1, loaCount, s);
+        const double tol = toleranceOf(g.scale, k + 1, s);
         blockFeature[k].assign(level.cells.size(), 0);
         for (std::size_t c = 0; c < level.cells.size(); ++c) {
             const Cell &cell = level.cells[c];
@@ -256,7 +257,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             if (r.weight >= g.cellLoas[loa - 1].minWeight) last = loa;
         std::vector<Version> versions;
         for (std::size_t k = 0; k <= last; ++k) {
-            const double tol = toleranceOf(k, loaCount, s);
+            const double tol = toleranceOf(g.scale, k, s);
             auto fill = clipToExtent(clip::bufferLines({simplifyLine(r.line, tol)}, {w}, tol),
                                      data.boundsM);
             if (fill.empty()) break;
@@ -291,7 +292,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             casing.id = nextId++;
             casing.styleClass = static_cast<std::uint8_t>(pack::kRoadOutlineStyle + r.styleClass);
             sc.features.push_back(casing);
-            const double tol = toleranceOf(v.first, loaCount, s);
+            const double tol = toleranceOf(g.scale, v.first, s);
             ItemMesh outline = itemFor(casing.id, v.first, v.last);
             outline.casingOf = f.id;
             for (const Polygon &p : clipToExtent(
@@ -313,8 +314,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         const std::vector<Polygon> clipped = clipToExtent({a.polygon}, data.boundsM);
         std::vector<Version> versions;
         for (std::size_t k = 0; k < loaCount && !clipped.empty(); ++k) {
-            const double tol = toleranceOf(k, loaCount, s),
-                         px = pixelSizeM(loaRange(k, loaCount)[0], s);
+            const double tol = toleranceOf(g.scale, k, s),
+                         px = pixelSizeM(loaRange(g.scale, k)[0], s);
             std::vector<Polygon> shape = k == 0 ? clipped : clip::simplify(clipped, tol);
             if (k > 0)
                 std::erase_if(shape,

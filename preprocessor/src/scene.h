@@ -42,6 +42,7 @@ struct Scene {
     /** Every item once, with the LOA span that draws it (LOA0 = buildings). */
     std::vector<ItemMesh> items;
     std::size_t loaCount = 0;
+    LoaScale scale;                           ///< where each LOA starts (from Generalization)
     std::vector<std::uint32_t> loaItemCounts; ///< blocks or buildings per LOA (not roads/areas)
     std::uint32_t failedPolygons = 0;         ///< summed over the items (see ItemMesh)
     std::vector<std::string> warnings;        ///< the first few failure messages
@@ -53,8 +54,6 @@ void extrude(ItemMesh &mesh, const Polygon &polygon, float baseM, float topM,
 /** A flat polygon at height `z`, facing up. */
 void flat(ItemMesh &mesh, const Polygon &polygon, float z);
 
-/** Validity range (d_start, d_fullStart, d_fullEnd, d_end, metres) of LOA k of `count`. */
-std::array<float, 4> loaRange(std::size_t k, std::size_t count);
 /** Size of one pixel (m) at distance `d` on the reference view (settings' height, field of
  *  view): the tolerance an LOA's geometry is simplified to. */
 double pixelSizeM(double distanceM, const Settings &settings);

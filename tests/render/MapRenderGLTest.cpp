@@ -47,6 +47,19 @@ const pack::Feature *feature(const pack::Manifest &m, std::uint32_t id) {
     return it != m.features.end() && it->id == id ? &*it : nullptr;
 }
 
+// The fixed LOA table of earlier packs (LOA k from 600 m x 2.2^(k-1)), as range overrides: a
+// test of the transition mechanics keeps the distances it was written for.
+std::vector<std::array<float, 4>> fixedRanges(std::size_t count) {
+    auto edge = [](std::size_t i) { return i == 0 ? 0.0f : 600.0f * std::pow(2.2f, float(i - 1)); };
+    std::vector<std::array<float, 4>> out;
+    for (std::size_t k = 0; k < count; ++k) {
+        const float start = edge(k), end = k + 1 == count ? 1e7f : edge(k + 1);
+        const float dStart = k == 0 ? 0.0f : start - 0.25f * (start - edge(k - 1));
+        out.push_back({dStart, start, k + 1 == count ? end : end - 0.25f * (end - start), end});
+    }
+    return out;
+}
+
 } // namespace
 
 TEST_F(MapRenderGLTest, ContributionMatchesTheRangeDefinition) {
@@ -66,9 +79,11 @@ TEST_F(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
     auto map = MapRenderer::create(monaco(), o);
     ASSERT_TRUE(map) << map.error().describe();
     const auto &m = (*map)->manifest();
-    for (std::uint32_t loa : {0u, 2u, 3u}) {
+    for (std::uint32_t loa : {0u, 1u, 2u}) {
         const auto r = (*map)->loaRange(loa);
-        const double d = 0.5 * (r[1] + r[2]); // middle of the full range
+        // LOA0: the middle of its full range; coarser LOAs (whose ranges come from the data and
+        // reach far): just past their full start, where the city still fills the centre.
+        const double d = loa == 0 ? 0.5 * (r[1] + r[2]) : r[1] + 0.1 * (r[2] - r[1]);
         (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), d, 60.0, 0.0));
         const auto ids = (*map)->renderIds(W, H);
         // Buildings and blocks near the image centre (objects at about distance d).
@@ -324,18 +339,18 @@ TEST_F(MapRenderGLTest, VerticalTransitionFadesSharedFeaturesInsteadOfPopping) {
     ASSERT_NE(road, nullptr);
     const glm::dvec3 c(0.5 * (road->boundsM[0] + road->boundsM[2]),
                        0.5 * (road->boundsM[1] + road->boundsM[3]), 0.0);
-    const auto zone = m.loas[road->lastLoa].rangeM; // falls over [zone[2], zone[3]]
+    const auto ranges = fixedRanges(m.loas.size()); // where the road is many pixels wide
+    const auto zone = ranges[road->lastLoa];        // falls over [zone[2], zone[3]]
     constexpr int W = 400, H = 400;
     tools::Headless *h = target(W, H);
     MapOptions o;
     o.loa.transition = TransitionMode::Vertical;
     o.landmarks.enabled = false;
     o.style.ground = false; // ink is measured against the clear colour
+    o.loa.rangeOverrides = ranges;
     for (std::size_t k = 0; k < o.style.kindColours.size(); ++k)
         if (k != std::size_t(pack::FeatureKind::Road)) o.style.kindColours[k].a = 0.0f;
     MapOptions shown = o; // the road's last LOA held to infinity: its pixels in the id pass
-    for (std::uint32_t k = 0; k < m.loas.size(); ++k)
-        shown.loa.rangeOverrides.push_back(m.loas[k].rangeM);
     shown.loa.rangeOverrides[road->lastLoa][2] = shown.loa.rangeOverrides[road->lastLoa][3] = 1e7f;
     auto map = MapRenderer::create(pack, o);
     ASSERT_TRUE(map);

@@ -271,10 +271,22 @@ TEST(CompactPackTest, LargeAreasAreClippedAndSmallOnesLeaveCoarseLoas) {
 // Woods are fuzzy volumes (12 m) on the near LOAs and flat far, on the sample city's forests.
 TEST(CompactPackTest, WoodsTurnFlatOnFarLoas) {
     const City &c = city("monaco-latest.osm.pbf");
-    std::map<std::int64_t, std::set<float>> heights;
+    // Per wood: its versions' (first LOA, height): fuzzy (12 m) first, flat (0) beyond. A
+    // small wood may leave before its flat LOAs; the larger ones flatten.
+    std::map<std::int64_t, std::map<int, float>> versions;
     for (const auto &f : c.pack.manifest.features)
-        if (f.kind == pack::FeatureKind::Wood) heights[f.osmId].insert(f.heightM);
-    ASSERT_FALSE(heights.empty());
-    for (const auto &[id, hs] : heights)
-        EXPECT_EQ(hs, (std::set<float>{0.0f, 12.0f})) << "wood " << id;
+        if (f.kind == pack::FeatureKind::Wood) versions[f.osmId][f.loa] = f.heightM;
+    ASSERT_FALSE(versions.empty());
+    int flattened = 0;
+    for (const auto &[id, vs] : versions) {
+        bool flat = false;
+        for (const auto &[loa, h] : vs) {
+            EXPECT_TRUE(h == 0.0f || h == 12.0f) << "wood " << id;
+            EXPECT_FALSE(flat && h != 0.0f) << "wood " << id << " fuzzy again at LOA" << loa;
+            flat = flat || h == 0.0f;
+        }
+        EXPECT_EQ(vs.begin()->second, 12.0f) << "wood " << id << " is flat at its finest LOA";
+        flattened += flat;
+    }
+    EXPECT_GT(flattened, 0);
 }

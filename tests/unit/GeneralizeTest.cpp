@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <set>
 
@@ -302,4 +303,39 @@ TEST(CgalDoorTest, NonFiniteInputIsAnErrorNamingTheFeature) {
     ASSERT_TRUE(collinear);
     EXPECT_EQ((*collinear)[1],
               (std::vector<std::uint32_t>{0, 2})); // a chain: each sees its neighbours
+}
+
+// Issue 12: LOA ranges from the data. LOA0 hands over where the median building (20 m) shrinks
+// to legiblePx on the reference view, LOA1 where its typical cell (85..95 m) does; each LOA
+// lasts at least a factor 1.5; --loa-ranges wins.
+TEST(GeneralizeTest, LoaRangesComeFromTheTypicalBuildingAndCell) {
+    const SourceData d = grid();
+    Settings s = settings();
+    const double perM =
+        s.viewHeightPx / (2.0 * std::tan(0.5 * s.fovYDeg * M_PI / 180.0) * s.loaLegiblePx);
+    const Generalization g = generalize(d, s);
+    ASSERT_EQ(g.scale.count(), g.cellLoas.size() + 1);
+    EXPECT_EQ(g.scale.edgesM[0], 0.0);
+    EXPECT_NEAR(g.scale.edgesM[1], 20.0 * perM, 1.0);
+    EXPECT_GT(g.scale.edgesM[2], 80.0 * perM);
+    EXPECT_LT(g.scale.edgesM[2], 95.0 * perM);
+    for (std::size_t k = 2; k < g.scale.count(); ++k)
+        EXPECT_GE(g.scale.edgesM[k], 1.5 * g.scale.edgesM[k - 1] - 1e-9) << k;
+    // A stricter legibility (twice the pixels) hands over at half the distance.
+    Settings strict = s;
+    strict.loaLegiblePx = 2.0 * s.loaLegiblePx;
+    EXPECT_NEAR(generalize(d, strict).scale.edgesM[1], 0.5 * g.scale.edgesM[1], 1.0);
+    // The pack's LOA records carry these ranges.
+    auto built = buildPackFromData(d, s, {});
+    ASSERT_TRUE(built);
+    EXPECT_NEAR(built->manifest.loas[1].rangeM[1], g.scale.edgesM[1], 0.5);
+    EXPECT_NEAR(built->manifest.loas[1].rangeM[3], g.scale.edgesM[2], 0.5);
+    Settings fixed = s;
+    fixed.loaEdgesM = {100.0, 300.0};
+    const LoaScale f = generalize(d, fixed).scale;
+    EXPECT_EQ(f.edgesM[1], 100.0);
+    EXPECT_EQ(f.edgesM[2], 300.0);
+    if (f.count() > 3) {
+        EXPECT_NEAR(f.edgesM[3], 660.0, 1e-9);
+    }
 }
