@@ -10,10 +10,11 @@ add_library(loamap_format
     src/pack/PackReader.cpp
     src/pack/PackWriter.cpp
     src/pack/Result.cpp
+    src/pack/WoodCanopy.cpp
 )
 add_library(loamap::format ALIAS loamap_format)
 target_include_directories(loamap_format PUBLIC include)
-target_link_libraries(loamap_format PUBLIC tl::expected PRIVATE ZLIB::ZLIB)
+target_link_libraries(loamap_format PUBLIC tl::expected glm::glm PRIVATE ZLIB::ZLIB)
 loamap_apply_policy(loamap_format)
 
 # loamap_runtime: what apps embed. GLES3, GLM, Draco (decoder) and nlohmann-json (header only,

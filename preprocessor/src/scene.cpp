@@ -303,7 +303,20 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     }
 
     // Open areas: flat water and green, woods as fuzzy volumes while they read as such; clipped
-    // to the extent, simplified per LOA, small ones leave the coarser LOAs.
+    // to the extent, simplified per LOA, small ones leave the coarser LOAs. Water (lakes,
+    // rivers, the sea) is cut out of woods (thesis 3.8.2): no tree stands in it.
+    std::vector<std::pair<std::array<double, 4>, const Polygon *>> waters;
+    for (const Area &a : data.areas)
+        if (a.cls == AreaClass::Water) waters.emplace_back(bounds(a.polygon), &a.polygon);
+    const auto withoutWater = [&](std::vector<Polygon> wood) {
+        std::vector<Polygon> cut;
+        for (const Polygon &p : wood) {
+            const auto b = bounds(p);
+            for (const auto &[wb, w] : waters)
+                if (wb[0] < b[2] && wb[2] > b[0] && wb[1] < b[3] && wb[3] > b[1]) cut.push_back(*w);
+        }
+        return cut.empty() ? wood : clip::difference(wood, cut);
+    };
     for (const std::size_t ai : spatialOrder(data.areas, data.boundsM, [](const Area &x) {
              return boxCentre(bounds(x.polygon));
          })) {
@@ -311,7 +324,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         const auto kind = a.cls == AreaClass::Water  ? pack::FeatureKind::Water
                           : a.cls == AreaClass::Wood ? pack::FeatureKind::Wood
                                                      : pack::FeatureKind::Green;
-        const std::vector<Polygon> clipped = clipToExtent({a.polygon}, data.boundsM);
+        std::vector<Polygon> clipped = clipToExtent({a.polygon}, data.boundsM);
+        if (a.cls == AreaClass::Wood) clipped = withoutWater(std::move(clipped));
         std::vector<Version> versions;
         for (std::size_t k = 0; k < loaCount && !clipped.empty(); ++k) {
             const double tol = toleranceOf(g.scale, k, s),

@@ -10,6 +10,7 @@
 #include <loamap/pack/EarClip.h>
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>
+#include <loamap/pack/WoodCanopy.h>
 
 #include <gtest/gtest.h>
 
@@ -289,4 +290,95 @@ TEST(CompactPackTest, WoodsTurnFlatOnFarLoas) {
         flattened += flat;
     }
     EXPECT_GT(flattened, 0);
+}
+
+// Issue 12, thesis 3.8.2: a wood is decoded as a canopy over inserted interior points with
+// perturbed heights and an outline with inserted, outward-jittered points; deterministic, no
+// cracks (its canopy covers the footprint once) and no folded triangles.
+TEST(CompactPackTest, WoodsGetAJitteredOutlineAndABumpyCanopy) {
+    ItemMesh wood;
+    wood.featureId = 7;
+    const Polygon p{{{0, 0}, {200, 0}, {200, 120}, {0, 120}},
+                    {{{80, 40}, {80, 80}, {120, 80}, {120, 40}}}};
+    extrude(wood, p, 0.0f, 10.0f);
+    wood.prisms.back().flags |= pack::kPrismFuzzy;
+    const TileMesh m = roundTrip({&wood}); // also checks the writer's triangle count
+    EXPECT_EQ(roundTrip({&wood}).positions, m.positions) << "not deterministic";
+    const float spacing = pack::canopySpacingM(200.0f * 120.0f);
+    double canopy = 0.0;
+    std::set<std::pair<float, float>> interior;
+    float zMin = 1e9f, zMax = -1e9f, jitter = 0.0f;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+        const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                        c = m.positions[m.indices[t + 2]];
+        const float up = 0.5f * ((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+        if (std::abs(m.normals[m.indices[t]].z) < 1e-6f) { // a wall: its top edge's offset
+            for (const glm::vec3 &q : {a, b, c}) {
+                const float out = std::max({-q.x, q.x - 200.0f, -q.y, q.y - 120.0f});
+                jitter = std::max(jitter, out);
+            }
+            continue;
+        }
+        EXPECT_GT(up, 0.0f) << "a canopy triangle is folded";
+        canopy += up;
+        for (const glm::vec3 &q : {a, b, c}) {
+            zMin = std::min(zMin, q.z), zMax = std::max(zMax, q.z);
+            if (q.x > 1 && q.x < 199 && q.y > 1 && q.y < 119 &&
+                !(q.x > 79 && q.x < 121 && q.y > 39 && q.y < 81))
+                interior.insert({q.x, q.y});
+        }
+    }
+    const double footprint = 200.0 * 120.0 - 40.0 * 40.0;
+    EXPECT_GE(canopy, footprint - 1.0);  // no cracks
+    EXPECT_LE(canopy, footprint * 1.05); // nothing twice; the jitter adds a little
+    EXPECT_GT(interior.size(), footprint / (4.0 * spacing * spacing)); // interior points
+    EXPECT_GE(zMin, 8.0f - 1e-3f);
+    EXPECT_LE(zMax, 12.0f + 1e-3f);
+    EXPECT_GT(zMax - zMin, 2.0f); // perturbed, not a flat roof
+    EXPECT_GT(jitter, 0.1f);      // outline points moved out
+    EXPECT_LE(jitter, 0.2f * spacing + 1e-3f);
+}
+
+// Water is cut out of woods (thesis 3.8.2): a river across a wood leaves no tree in it.
+TEST(CompactPackTest, WaterIsCutOutOfWoods) {
+    SourceData d;
+    d.boundsM = {0, 0, 300, 300};
+    Building b;
+    b.osmId = 1;
+    b.footprint.outer = {{250, 250}, {270, 250}, {270, 270}, {250, 270}};
+    b.heightM = 10;
+    b.areaM2 = area(b.footprint);
+    b.centroidM = centroid(b.footprint);
+    d.buildings.push_back(b);
+    Area wood, river;
+    wood.osmId = 1, wood.cls = AreaClass::Wood;
+    wood.polygon = Polygon{{{20, 20}, {220, 20}, {220, 220}, {20, 220}}, {}};
+    river.osmId = 2, river.cls = AreaClass::Water;
+    river.polygon = Polygon{{{100, 0}, {140, 0}, {140, 300}, {100, 300}}, {}};
+    d.areas = {wood, river};
+    auto built = buildPackFromData(d, {}, {});
+    ASSERT_TRUE(built) << built.error().describe();
+    std::set<std::uint32_t> woods;
+    for (const auto &f : built->manifest.features)
+        if (f.kind == pack::FeatureKind::Wood) woods.insert(f.id);
+    ASSERT_FALSE(woods.empty());
+    // The outline's jitter moves points out by at most a fifth of the canopy spacing (of the
+    // larger piece, 200 x 100 m).
+    const float margin = 0.2f * pack::canopySpacingM(200.0f * 100.0f) + 0.01f;
+    double inRiver = 0.0, total = 0.0;
+    for (const auto &blob : built->blobs) {
+        auto tile = decodeTile(blob);
+        ASSERT_TRUE(tile);
+        for (std::size_t t = 0; t < tile->indices.size(); t += 3) {
+            if (!woods.count(tile->featureIds[tile->indices[t]])) continue;
+            const glm::vec3 c =
+                (tile->positions[tile->indices[t]] + tile->positions[tile->indices[t + 1]] +
+                 tile->positions[tile->indices[t + 2]]) /
+                3.0f;
+            total += 1.0;
+            inRiver += c.x > 100 + margin && c.x < 140 - margin ? 1.0 : 0.0;
+        }
+    }
+    EXPECT_GT(total, 0.0);
+    EXPECT_EQ(inRiver, 0.0);
 }

@@ -8,6 +8,7 @@
 #include <loamap/pack/EarClip.h>
 #include <loamap/pack/Format.h>
 #include <loamap/pack/Varint.h>
+#include <loamap/pack/WoodCanopy.h>
 
 #include <cmath>
 #include <cstring>
@@ -126,8 +127,36 @@ struct Stream {
         const std::uint32_t capCount =
             ((flags & pack::kPrismCap) ? 1 : 0) + ((flags & pack::kPrismBottom) ? 1 : 0);
         const std::uint32_t caps = capCount + (part.outlined ? 1 : 0);
+        if ((flags & pack::kPrismFuzzy) && (flags & pack::kPrismCap)) {
+            // A wood: the decoder grows its canopy (pack::woodCanopy) from the same floats.
+            const pack::WoodMesh wood = canopyOf(qp);
+            triangles += std::uint32_t(wood.indices.size() / 3);
+            points += std::uint32_t(wood.positions.size());
+            return;
+        }
         triangles += capTris * caps + ((flags & pack::kPrismWalls) ? 2 * walls : 0);
         points += n * caps + ((flags & pack::kPrismWalls) ? 4 * walls : 0);
+    }
+
+    // The wood the decoder will make: its coordinates exactly as it computes them (the stored
+    // quantum is in micrometres), its cap as it finds it.
+    pack::WoodMesh canopyOf(const Quantized &qp) const {
+        const double q = double(std::llround(qxy * 1e6)) * 1e-6;
+        std::vector<glm::vec2> v;
+        std::vector<std::uint32_t> counts, cap;
+        for (const auto &r : qp.rings) {
+            for (const auto &p : r)
+                v.emplace_back(float(double(p[0]) * q), float(double(p[1]) * q));
+            counts.push_back(std::uint32_t(r.size()));
+        }
+        if (qp.fan)
+            for (std::uint32_t i = 1; i + 1 < counts[0]; ++i)
+                cap.insert(cap.end(), {0u, i, i + 1});
+        else
+            cap = qp.cap;
+        pack::WoodMesh wood;
+        pack::woodCanopy(v, counts, cap, 0.0f, 1.0f, wood);
+        return wood;
     }
 
     void mesh(const ItemMesh &m) {

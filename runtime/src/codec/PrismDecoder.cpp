@@ -7,6 +7,7 @@
 #include <loamap/pack/Format.h>
 #include <loamap/pack/Prisms.h>
 #include <loamap/pack/Varint.h>
+#include <loamap/pack/WoodCanopy.h>
 
 #include <cmath>
 #include <cstring>
@@ -152,6 +153,18 @@ class Extruder {
             }
         }
         if (outlined) outline(v, counts, cap, top - pack::kPrismOutlineDropM);
+        if (fuzzy && (flags & pack::kPrismCap)) { // a wood: canopy and walls (3.8.2)
+            pack::WoodMesh wood;
+            pack::woodCanopy(v, counts, cap, base, top, wood);
+            const auto first = std::uint32_t(mOut.positions.size());
+            mOut.positions.insert(mOut.positions.end(), wood.positions.begin(),
+                                  wood.positions.end());
+            mOut.normals.insert(mOut.normals.end(), wood.normals.begin(), wood.normals.end());
+            mOut.featureIds.resize(mOut.positions.size(), mId);
+            for (std::uint32_t k : wood.indices)
+                mOut.indices.push_back(first + k);
+            return {};
+        }
         if (flags & pack::kPrismCap) {
             const auto first = std::uint32_t(mOut.positions.size());
             for (glm::vec2 p : v)
