@@ -49,6 +49,7 @@ add_library(loamap_runtime
     src/scene/FeatureTable.cpp
     src/scene/Geodesy.cpp
     src/scene/TileCache.cpp
+    src/terrain/DrapeTexture.cpp
     src/terrain/LensMask.cpp
     src/terrain/SteppedTiles.cpp
     src/terrain/StepTessellator.cpp

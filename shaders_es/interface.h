@@ -24,6 +24,7 @@
 #define LOAMAP_TEX_FEATURES 0
 #define LOAMAP_TEX_DEFORM 1
 #define LOAMAP_TEX_LENS 2
+#define LOAMAP_TEX_DRAPE 3
 
 /* Limits. */
 #define LOAMAP_MAX_LOAS 16      /* pack::kMaxLoas */

@@ -18,6 +18,8 @@ uniform vec3 u_heightLow;
 uniform vec3 u_heightHigh;
 uniform float u_heightTopM;   // height that gets u_heightHigh
 uniform mediump int u_blendPass; // LOAMAP_PASS_*: the other pass's features are culled here
+uniform int u_kindMask;          // bit k: features of kind k are drawn (stepped terrain: the
+                                 // draped kinds go into the drape texture, the rest stand)
 
 #include "chunks/feature.glsl"
 #include "chunks/loa_transition.glsl"
@@ -48,7 +50,8 @@ void main() {
         colour.rgb = mix(u_heightLow, u_heightHigh, clamp(f.heightM / u_heightTopM, 0.0, 1.0));
     v_color = vec4(colour.rgb, colour.a * s.alpha);
     bool opaque = v_color.a >= 0.999;
-    if (s.alpha <= 0.0 || u_blendPass == LOAMAP_PASS_OPAQUE && !opaque ||
+    if (s.alpha <= 0.0 || (u_kindMask & (1 << clamp(f.kind, 0, 30))) == 0 ||
+        u_blendPass == LOAMAP_PASS_OPAQUE && !opaque ||
         u_blendPass == LOAMAP_PASS_TRANSLUCENT && opaque) {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled
         return;

@@ -8,6 +8,9 @@ uniform vec3 u_ramp[LOAMAP_TERRAIN_RAMP_SIZE];       // colour ramp, low to high
 uniform vec2 u_heightRangeM;  // min, max of the terrain
 uniform vec2 u_isoBaseStepM;  // isovalue base and step
 uniform int u_indexEvery;     // every k-th isoline is an index contour (0: none)
+uniform int u_drape;          // 1: roads and areas come from the drape texture
+uniform sampler2D u_drapeTex; // their top view: colour premultiplied, coverage in alpha
+uniform vec4 u_drapeBoundsM;  // x0, y0, x1, y1 it covers
 
 in vec3 v_normalEnu;
 in float v_heightM;
@@ -15,6 +18,7 @@ in float v_levelM;
 flat in float v_flatLevelM;
 flat in highp uint v_featureId;
 in float v_wall;
+in vec2 v_groundXY;
 out vec4 o_color;
 
 vec3 ramp(float h) {
@@ -40,6 +44,14 @@ void main() {
     if (u_indexEvery > 0 && v_wall > 0.5) {
         float k = floor((v_flatLevelM - u_isoBaseStepM.x) / u_isoBaseStepM.y + 0.5);
         if (mod(k, float(u_indexEvery)) < 0.5) colour *= 0.55; // index contours stand out
+    }
+    if (u_drape == 1) {
+        // The map lies on the surface that is drawn: treads and risers alike (issue 12).
+        vec2 uv = (v_groundXY - u_drapeBoundsM.xy) / (u_drapeBoundsM.zw - u_drapeBoundsM.xy);
+        if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
+            vec4 d = texture(u_drapeTex, uv);
+            colour = colour * (1.0 - d.a) + d.rgb * (v_wall > 0.5 ? 0.8 : 1.0); // premultiplied
+        }
     }
     o_color = vec4(colour, 1.0);
 }

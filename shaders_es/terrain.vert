@@ -22,6 +22,7 @@ uniform vec4 u_lensBoundsM;  // x0, y0, x1, y1 of the lens texture on the ground
 #include "chunks/projection.glsl"
 
 out vec3 v_normalEnu;
+out vec2 v_groundXY; // unbent plan position: where the drape texture is sampled
 out float v_heightM;
 out float v_levelM;
 flat out float v_flatLevelM; // tread level, or a wall's top (provoking = last vertex)
@@ -48,6 +49,7 @@ void main() {
     v_flatLevelM = zq;
     v_wall = u_stepped == 1 ? 1.0 - step(0.5, a_stepNormal.z) : 0.0;
     v_featureId = a_featureId;
+    v_groundXY = a_position.xy;
     vec3 bent = nonLinearProject(p, n);
     v_normalEnu = n;
     gl_Position = u_viewProj * vec4(bent, 1.0);

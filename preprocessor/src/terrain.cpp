@@ -115,6 +115,62 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid &g, std::uint32_t terrainId,
     return added;
 }
 
+namespace {
+
+// Splits every triangle edge longer than `maxM` in plan at its midpoint, pass after pass (the
+// decision is the edge's own, so neighbours agree: no cracks), so that a draped road or area
+// follows the terrain between its vertices instead of tunnelling through a hill on a long
+// straight edge. Stops at 8 passes or when the mesh has grown 64-fold.
+void splitLongEdges(ItemMesh &m, double maxM) {
+    const std::size_t limit = 64 * m.indices.size();
+    const float max2 = float(maxM * maxM);
+    for (int pass = 0; pass < 8 && m.indices.size() < limit; ++pass) {
+        std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mids;
+        auto isLong = [&](std::uint32_t a, std::uint32_t b) {
+            const glm::vec2 d = glm::vec2(m.positions[a]) - glm::vec2(m.positions[b]);
+            return glm::dot(d, d) > max2;
+        };
+        auto mid = [&](std::uint32_t a, std::uint32_t b) {
+            const auto k = a < b ? std::pair{a, b} : std::pair{b, a};
+            if (auto it = mids.find(k); it != mids.end()) return it->second;
+            const auto i = std::uint32_t(m.positions.size());
+            m.positions.push_back(0.5f * (m.positions[k.first] + m.positions[k.second]));
+            m.normals.push_back(glm::normalize(m.normals[k.first] + m.normals[k.second]));
+            mids.emplace(k, i);
+            return i;
+        };
+        std::vector<std::uint32_t> next;
+        bool split = false;
+        for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+            const std::uint32_t c[3] = {m.indices[t], m.indices[t + 1], m.indices[t + 2]};
+            const bool l[3] = {isLong(c[0], c[1]), isLong(c[1], c[2]), isLong(c[2], c[0])};
+            const int n = int(l[0]) + int(l[1]) + int(l[2]);
+            split = split || n > 0;
+            if (n == 0) {
+                next.insert(next.end(), c, c + 3);
+            } else if (n == 3) {
+                const std::uint32_t ab = mid(c[0], c[1]), bc = mid(c[1], c[2]),
+                                    ca = mid(c[2], c[0]);
+                next.insert(next.end(), {c[0], ab, ca, ab, c[1], bc, ca, bc, c[2], ab, bc, ca});
+            } else {
+                const int r = n == 1 ? (l[0] ? 0 : l[1] ? 1 : 2) : (!l[2] ? 0 : !l[0] ? 1 : 2);
+                const std::uint32_t a = c[r], b = c[(r + 1) % 3], d = c[(r + 2) % 3];
+                const std::uint32_t ab = mid(a, b);
+                if (n == 1) {
+                    next.insert(next.end(), {a, ab, d, ab, b, d});
+                } else {
+                    const std::uint32_t bc = mid(b, d);
+                    next.insert(next.end(), {ab, b, bc, a, ab, bc, a, bc, d});
+                }
+            }
+        }
+        m.indices.swap(next);
+        if (!split) break;
+    }
+}
+
+} // namespace
+
 void drapeOnTerrain(Scene &sc, const TerrainGrid &g) {
     std::map<std::uint32_t, float> ground;
     for (auto &f : sc.features) {
@@ -134,6 +190,9 @@ void drapeOnTerrain(Scene &sc, const TerrainGrid &g) {
     }
     for (ItemMesh &m : sc.items) {
         auto it = ground.find(m.featureId);
+        if (it == ground.end())
+            splitLongEdges(m, g.spacingM); // draped: vertices at least
+                                           // every grid cell
         for (auto &p : m.positions)
             p.z += it != ground.end() ? it->second : g.sample(p.x, p.y);
         if (it != ground.end()) {

@@ -4,7 +4,9 @@
 #include "RenderHarness.h"
 #include "TestPacks.h"
 #include "io/DemReader.h"
+#include "io/LocalFrame.h"
 
+#include <loamap/Isocontours.h>
 #include <loamap/MapRenderer.h>
 #include <loamap/pack/PackWriter.h>
 
@@ -27,6 +29,7 @@ std::shared_ptr<const pack::PackReader> montserratWith(std::vector<prep::Buildin
     prep::Settings s;
     s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
     s.terrainSpacingM = 60.0;
+    s.loaEdgesM = {600.0}; // the fixed table (then x2.2) the distances below were chosen for
     auto built = prep::buildPackWithTerrain(d, s, {});
     EXPECT_TRUE(built) << built.error().describe();
     if (!built) return nullptr;
@@ -228,4 +231,107 @@ TEST_F(TerrainGLTest, LoaDistancesAreMeasuredToTheGroundNotToSeaLevel) {
         return h->context.readRgba();
     };
     EXPECT_EQ(colour(true), colour(false));
+}
+
+// Stepped terrain and the city (issue 12): roads lie on the surface that is drawn. A straight
+// 24 m road across Montserrat (y = 0), seen from 1 km straight above a point 250 m south of it:
+// a point's row depends on its height, so each column's road centre tells which surface the
+// road lies on: draped as geometry it follows the smooth surface through (and over) the treads;
+// painted through the drape texture it follows the treads, at gamma 1 and 0.5.
+TEST_F(TerrainGLTest, RoadsLieOnTheSteppedSurfaceThatIsDrawn) {
+    prep::SourceData d;
+    d.originLatDeg = 41.60;
+    d.originLonDeg = 1.82;
+    d.boundsM = {-4000, -3000, 4000, 3000};
+    prep::Road road;
+    for (double x = -3900; x <= 3900; x += 20) // draped vertex by vertex: a vertex every 20 m
+        road.line.push_back({x, 0.0});
+    road.weight = 5;
+    road.styleClass = 5;
+    d.roads.push_back(road);
+    prep::Settings s;
+    s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
+    s.terrainSpacingM = 60.0;
+    auto grid = prep::readDem(s.demPath, prep::LocalFrame(d.originLatDeg, d.originLonDeg),
+                              d.boundsM, s.terrainSpacingM);
+    ASSERT_TRUE(grid) << grid.error().describe();
+    auto built = prep::buildPackWithTerrain(d, s, {});
+    ASSERT_TRUE(built) << built.error().describe();
+    auto bytes = pack::serializePack(built->manifest, built->blobs);
+    ASSERT_TRUE(bytes);
+    auto pack = std::make_shared<const pack::PackReader>(
+        *pack::PackReader::fromBytes(*bytes, "montserrat-road"));
+    constexpr int W = 640, H = 480, kLevels = 12;
+    tools::Headless *h = target(W, H);
+    double zMean = 0.0; // the road's mean height in view
+    for (double x = -600; x <= 600; x += 10)
+        zMean += grid->sample(x, 0.0) / 121.0;
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0, -250.0, zMean), 1000.0, 90.0, 0.0);
+    const glm::dmat4 vp = cam.viewProjection(double(W) / H);
+    const Isovalues iso =
+        isovaluesForLevels(built->manifest.terrain.minM, built->manifest.terrain.maxM, kLevels);
+    // Predicted centre row per column for a road at height z(x) (NaN: not seen).
+    auto predict = [&](double gamma) {
+        std::vector<double> row(W, std::nan(""));
+        for (double x = -3000; x <= 3000; x += 0.5) {
+            const double hs = grid->sample(x, 0.0);
+            const double z = (1.0 - gamma) * hs + gamma * iso.quantize(hs);
+            const glm::dvec4 c = vp * glm::dvec4(x, 0.0, z, 1.0);
+            const int col = int(std::floor((c.x / c.w * 0.5 + 0.5) * W));
+            if (col >= 0 && col < W) row[col] = (0.5 - c.y / c.w * 0.5) * H;
+        }
+        return row;
+    };
+    auto observed = [&](const MapOptions &base) {
+        MapOptions o = base;
+        o.landmarks.enabled = false;
+        o.style.outlineShade = 1.0f;
+        for (glm::vec4 &c : o.style.roadColours)
+            c = glm::vec4(1.0f, 0.0f, 1.0f, 1.0f);
+        auto map = MapRenderer::create(pack, o);
+        EXPECT_TRUE(map);
+        (*map)->setCamera(cam);
+        h->context.bindTarget();
+        (*map)->renderComplete(W, H);
+        const auto px = h->context.readRgba();
+        std::vector<double> row(W, std::nan(""));
+        for (int x = 0; x < W; ++x) {
+            double sum = 0.0;
+            int n = 0;
+            for (int y = 0; y < H; ++y) {
+                const std::uint8_t *p = &px[(std::size_t(y) * W + x) * 4]; // rows top-down
+                if (p[0] > 110 && p[2] > 110 && p[1] < 60) sum += y, ++n;
+            }
+            if (n > 0) row[x] = sum / n;
+        }
+        return row;
+    };
+    // Share of the columns where the two surfaces are >= 2 px apart at which the road is
+    // within 1 px of where `surface` puts it.
+    auto share = [&](const std::vector<double> &seen, const std::vector<double> &surface,
+                     const std::vector<double> &other) {
+        int n = 0, hit = 0;
+        for (int x = 0; x < W; ++x) {
+            if (std::isnan(surface[x]) || std::isnan(other[x]) ||
+                std::abs(surface[x] - other[x]) < 2.0)
+                continue;
+            ++n;
+            hit += !std::isnan(seen[x]) && std::abs(seen[x] - surface[x]) <= 1.0;
+        }
+        EXPECT_GT(n, W / 10) << "too few columns tell the surfaces apart";
+        return n ? double(hit) / n : 0.0;
+    };
+    const auto smooth = predict(0.0);
+    for (const double gamma : {1.0, 0.5}) {
+        SCOPED_TRACE(gamma);
+        MapOptions o = stepped(kLevels, TerrainStyle::Tinted);
+        o.terrain.gamma = gamma;
+        const auto steps = predict(gamma);
+        const auto painted = observed(o);
+        EXPECT_GT(share(painted, steps, smooth), 0.8) << "the road is not on the steps";
+        o.terrain.drape = false; // the control: geometry draped on the smooth surface
+        const auto cut = observed(o);
+        EXPECT_LT(share(cut, steps, smooth), 0.3);
+        EXPECT_GT(share(cut, smooth, steps), 0.5); // where the treads do not hide it
+    }
 }

@@ -14,7 +14,7 @@ std::set<std::string> withViewOptions(std::set<std::string> v) {
               "max-landmarks", "breathing",      "clip-blocks", "view",      "bend-angle",
               "bend-radius",   "focus-distance", "terrain",     "levels",    "step-m",
               "gamma",         "terrain-style",  "gamma-mode",  "lens",      "index-every",
-              "terrain-error"});
+              "terrain-error", "drape"});
     return v;
 }
 
@@ -91,6 +91,7 @@ Result<View> parseView(const Args &args, const pack::Manifest *m) {
         return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "landmarks", o.landmarks.enabled); !r)
         return tl::unexpected(r.error());
+    if (auto r = parseOnOff(args, "drape", o.terrain.drape); !r) return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "clip-blocks", o.landmarks.clipBlocks); !r)
         return tl::unexpected(r.error());
     o.loa.snap = args.has("snap");

@@ -92,6 +92,9 @@ struct TerrainOptions {
     double lensRadiusM = 500.0;
     double lensSoftnessM = 250.0; ///< width of the lens's soft edge
     double pixelError = 3.0;      ///< LOD: refine while a cell covers more pixels than this
+    /** Stepped mode: roads and areas are painted on the surface that is drawn (a top view of
+     *  them, sampled by the terrain shader) instead of draped on the smooth one. */
+    bool drape = true;
 };
 
 /** Tile streaming. */

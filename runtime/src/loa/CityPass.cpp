@@ -61,6 +61,7 @@ void setCityUniforms(const gl::Program &p, const CityInputs &in) {
     p.setVec4Array("u_roadColor", &s.roadColours[0].x, LOAMAP_ROAD_CLASS_COUNT);
     p.setTexture("u_features", *in.features, LOAMAP_TEX_FEATURES);
     p.setTexture("u_deform", *in.deform, LOAMAP_TEX_DEFORM);
+    p.set("u_kindMask", int(in.kindMask & 0x7FFFFFFFu));
 }
 
 void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Manifest &m,

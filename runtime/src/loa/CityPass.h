@@ -27,6 +27,7 @@ struct CityInputs {
     const gl::Texture *features;
     const gl::Texture *deform;
     const MapStyle *style;
+    std::uint32_t kindMask = ~0u; ///< bit k: draw features of kind k
 };
 
 /** How the city's features are weighed this frame, so that each pass draws only the index

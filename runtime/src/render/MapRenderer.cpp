@@ -17,6 +17,7 @@
 #include "render/ViewAnimation.h"
 #include "scene/FeatureTable.h"
 #include "scene/TileCache.h"
+#include "terrain/DrapeTexture.h"
 #include "terrain/TerrainLod.h"
 #include "terrain/TerrainPass.h"
 
@@ -46,6 +47,7 @@ struct MapRenderer::Impl {
     float snap = 0.0f;                 // this frame's snap amount (picking repeats it)
     std::vector<float> landmarkGround; // ground height under each landmark (pack order)
     TerrainPass terrainPass;
+    DrapeTexture drape;                 // stepped terrain: roads and areas from above
     std::unique_ptr<GroundPass> ground; // packs without terrain
     ViewAnimation viewAnimation;
     IdPass idPass;
@@ -147,12 +149,51 @@ struct MapRenderer::Impl {
         gl::setPassState(gl::PassState::Opaque);
     }
 
-    CityInputs cityInputs() const {
-        return {&features->texture(), &deform->texture(), &options.style};
+    CityInputs cityInputs(std::uint32_t kinds = ~0u) const {
+        return {&features->texture(), &deform->texture(), &options.style, kinds};
+    }
+
+    // Stepped terrain: the draped kinds of the city tiles in view, from straight above, into
+    // the drape texture (same LOA weights, no bend, no fog), for the terrain shader to paint.
+    void renderDrape(const Frame &f) {
+        const pack::Manifest &m = pack->manifest();
+        const auto &tb = m.terrain.boundsM;
+        std::array<double, 4> region{tb[0], tb[1], tb[2], tb[3]};
+        if (!f.city.empty()) {
+            std::array<double, 4> u{1e300, 1e300, -1e300, -1e300};
+            for (const CityDraw &c : f.city) {
+                const auto &t = m.tiles[c.tile];
+                u = {std::min(u[0], double(t.boundsM[0])), std::min(u[1], double(t.boundsM[1])),
+                     std::max(u[2], double(t.boundsM[3])), std::max(u[3], double(t.boundsM[4]))};
+            }
+            region = {std::max(region[0], u[0]), std::max(region[1], u[1]),
+                      std::min(region[2], u[2]), std::min(region[3], u[3])};
+        }
+        if (!(region[2] > region[0] && region[3] > region[1])) return;
+        gl::FrameBlock fb = frameBlock(camera, 1.0, options.style, Bend{});
+        const glm::mat4 vp(
+            drapeViewProjection(region, m.terrain.minM - 50.0, m.terrain.maxM + 100.0));
+        std::copy_n(&vp[0][0], 16, fb.viewProj);
+        blocks.setFrame(fb);
+        blocks.setBend(bendBlock(Bend{}));
+        blocks.bind();
+        FrameStats ignored;
+        drape.render(region, [&] {
+            drawCity(programs.city, f.city, m, options.loa, cityInputs(drapedKinds()),
+                     {features.get(), camera.eyeEnu, f.snap}, ignored);
+        });
+        blocks.setBend(bendBlock(f.bend)); // the caller restores the frame block
     }
 
     FrameStats renderColour(int width, int height) {
         Frame f = prepare(width, height, true);
+        const bool draping = options.terrain.drape &&
+                             options.terrain.mode == TerrainMode::Stepped && !f.terrain.empty();
+        if (draping) {
+            renderDrape(f);
+            blocks.setFrame(frameBlock(camera, double(width) / height, options.style, f.bend));
+            blocks.bind();
+        }
         gl::beginOpaqueFrame(width, height, options.style.clearColor);
         drawSky(f.bend, width, height);
         if (ground && options.style.ground) {
@@ -162,8 +203,9 @@ struct MapRenderer::Impl {
             f.stats.triangles += n;
         }
         terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
-                         options.style, f.stats);
-        drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa, cityInputs(),
+                         options.style, f.stats, draping ? &drape : nullptr);
+        drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa,
+                 cityInputs(draping ? ~drapedKinds() : ~0u),
                  {features.get(), camera.eyeEnu, f.snap}, f.stats);
         LOAMAP_GL_CHECK("MapRenderer::render");
         return f.stats;

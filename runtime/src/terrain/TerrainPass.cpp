@@ -15,7 +15,7 @@ Isovalues isovaluesFor(const pack::TerrainInfo &t, const TerrainOptions &o) {
 
 void TerrainPass::draw(const gl::Program &p, const std::vector<Tile> &tiles,
                        const pack::TerrainInfo &terr, const TerrainOptions &o,
-                       const MapStyle &style, FrameStats &st) {
+                       const MapStyle &style, FrameStats &st, const DrapeTexture *drape) {
     if (tiles.empty()) return;
     const bool isStepped = o.mode == TerrainMode::Stepped;
     const Isovalues iso = isovaluesFor(terr, o);
@@ -33,6 +33,12 @@ void TerrainPass::draw(const gl::Program &p, const std::vector<Tile> &tiles,
     p.set("u_heightRangeM", glm::vec2(terr.minM, terr.maxM));
     p.set("u_isoBaseStepM", glm::vec2(float(iso.baseM), float(iso.stepM)));
     p.set("u_indexEvery", o.indexEvery);
+    p.set("u_drape", drape ? 1 : 0);
+    if (drape) {
+        const auto &r = drape->regionM();
+        p.setTexture("u_drapeTex", drape->texture(), LOAMAP_TEX_DRAPE);
+        p.set("u_drapeBoundsM", glm::vec4(float(r[0]), float(r[1]), float(r[2]), float(r[3])));
+    }
     gl::setPassState(
         gl::PassState::TwoSided); // skirts and walls are seen from both sides at grazing angles
     for (const Tile &t : tiles) {

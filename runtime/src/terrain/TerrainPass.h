@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gl/Objects.h"
+#include "terrain/DrapeTexture.h"
 #include "terrain/LensMask.h"
 #include "terrain/SteppedTiles.h"
 
@@ -23,10 +24,11 @@ class TerrainPass {
         std::uint32_t index;
         const GpuTile *gpu;
     };
-    /** Draws `tiles` with `program` (colour or id), adding to `stats`. */
+    /** Draws `tiles` with `program` (colour or id), adding to `stats`; `drape`, when given,
+     *  is painted on the surface. */
     void draw(const gl::Program &program, const std::vector<Tile> &tiles,
               const pack::TerrainInfo &terrain, const TerrainOptions &options,
-              const MapStyle &style, FrameStats &stats);
+              const MapStyle &style, FrameStats &stats, const DrapeTexture *drape = nullptr);
     void releaseMeshes() { mStepped.clear(); }
 
   private:
