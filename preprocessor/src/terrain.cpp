@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace loamap::prep {
 
@@ -188,11 +189,13 @@ void drapeOnTerrain(Scene &sc, const TerrainGrid &g) {
         ground[f.id] = lo;
         f.baseM = lo;
     }
+    std::set<std::uint32_t> water;
+    for (const auto &f : sc.features)
+        if (f.kind == pack::FeatureKind::Water) water.insert(f.id);
     for (ItemMesh &m : sc.items) {
         auto it = ground.find(m.featureId);
-        if (it == ground.end())
-            splitLongEdges(m, g.spacingM); // draped: vertices at least
-                                           // every grid cell
+        // Draped: vertices at least every grid cell; not water, which lies flat anyway.
+        if (it == ground.end() && !water.count(m.featureId)) splitLongEdges(m, g.spacingM);
         for (auto &p : m.positions)
             p.z += it != ground.end() ? it->second : g.sample(p.x, p.y);
         if (it != ground.end()) {
