@@ -111,8 +111,9 @@ inline constexpr char kCodecPrismExtension[] = "LOAMAP_prisms";
 //     item's vertices in ring order (none with kPrismEars either: earClip of the one ring,
 //     EarClip.h, on the integer coordinates). Decoded: the cap at the top (normal +z), with
 //     kPrismBottom the reversed cap at the base (-z), with kPrismWalls a quad per ring edge
-//     (outward normal), with kPrismFuzzy the top vertices raised to base + (top - base) * (0.8 +
-//     0.4 * prismNoise(x, y)) (woods).
+//     (outward normal). With kPrismFuzzy and kPrismCap (a wood) instead: the canopy and walls
+//     of pack::woodCanopy (WoodCanopy.h) over the rings and that cap, heights base + (top -
+//     base) * (0.8 + 0.4 * prismNoise(x, y)); the tile's triangle count includes them.
 //   Outlined prism (type & 3 == 2): a prism, then its derived outline (kPrismTypeOutlined).
 //   Mesh (type & 3 == 1, draped or otherwise non-prism items): v vertex count, per vertex
 //     z dx, z dy, z dz from the previous vertex and i8[3] normal * 127, v triangle count,
