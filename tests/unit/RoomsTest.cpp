@@ -4,7 +4,9 @@
 #include "landmarks/LandmarkFrame.h"
 #include "loa/LoaSelection.h"
 #include "render/Culling.h"
+#include "render/GroundPass.h"
 #include "render/ViewAnimation.h"
+#include "terrain/DrapeTexture.h"
 #include "terrain/LensMask.h"
 #include "terrain/TerrainLod.h"
 
@@ -227,4 +229,46 @@ TEST(LensMaskTest, TexelsFollowTheLensAndDistinctLensesDiffer) {
     EXPECT_NE(lensTexels({{1000.0, 0.0}, 300.0, 50.0}, bounds),
               lensTexels({{0.0, 1.0}, 300.0, 50.0}, bounds));
     EXPECT_FALSE((Lens{{1000.0, 0.0}, 300.0, 50.0} == Lens{{0.0, 1.0}, 300.0, 50.0}));
+}
+
+// The drape texture's top view: the region's corners land on the texture's corners (x east to
+// the right, y north up) and higher ground is nearer (smaller depth), so the road above an
+// area wins the depth test.
+TEST(DrapeTextureTest, TopViewMapsTheRegionOntoTheTexture) {
+    const std::array<double, 4> r{-300.0, 100.0, 500.0, 900.0};
+    const glm::dmat4 vp = drapeViewProjection(r, 50.0, 1200.0);
+    auto ndc = [&](double x, double y, double z) {
+        const glm::dvec4 c = vp * glm::dvec4(x, y, z, 1.0);
+        return glm::dvec3(c) / c.w;
+    };
+    for (const double z : {50.0, 600.0, 1200.0}) {
+        EXPECT_NEAR(ndc(r[0], r[1], z).x, -1.0, 1e-9);
+        EXPECT_NEAR(ndc(r[0], r[1], z).y, -1.0, 1e-9);
+        EXPECT_NEAR(ndc(r[2], r[3], z).x, 1.0, 1e-9);
+        EXPECT_NEAR(ndc(r[2], r[3], z).y, 1.0, 1e-9);
+        EXPECT_GT(ndc(0, 500, z).z, -1.0);
+        EXPECT_LT(ndc(0, 500, z).z, 1.0);
+    }
+    EXPECT_LT(ndc(0, 500, 600.4).z, ndc(0, 500, 600.0).z);
+}
+
+// The ground grid covers the extent exactly, counter-clockwise from above, with cells of
+// about 20 m (8..128 per side).
+TEST(GroundPassTest, GridCoversTheExtent) {
+    const std::array<double, 4> b{-1000.0, -500.0, 1000.0, 700.0};
+    EXPECT_EQ(groundCells(b), 100);
+    EXPECT_EQ(groundCells({0, 0, 10, 10}), 8);
+    EXPECT_EQ(groundCells({0, 0, 1e5, 1e5}), 128);
+    const GroundGrid g = groundGrid(b, 4);
+    ASSERT_EQ(g.positions.size(), 25u);
+    ASSERT_EQ(g.indices.size(), 4u * 4u * 6u);
+    double area = 0.0;
+    for (std::size_t t = 0; t < g.indices.size(); t += 3) {
+        const glm::vec3 a = g.positions[g.indices[t]], p = g.positions[g.indices[t + 1]],
+                        c = g.positions[g.indices[t + 2]];
+        const double up = 0.5 * ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y));
+        EXPECT_GT(up, 0.0);
+        area += up;
+    }
+    EXPECT_NEAR(area, 2000.0 * 1200.0, 1.0);
 }
