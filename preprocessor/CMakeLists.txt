@@ -31,6 +31,7 @@ add_library(loamap_preprocessor STATIC
     src/io/OsmTags.cpp
     src/io/Readers.cpp
     src/landmarks.cpp
+    src/network.cpp
     src/pipeline.cpp
     src/scene.cpp
     src/terrain.cpp

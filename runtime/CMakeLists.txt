@@ -10,6 +10,7 @@ add_library(loamap_format
     src/pack/PackReader.cpp
     src/pack/PackWriter.cpp
     src/pack/Result.cpp
+    src/pack/RoadColumns.cpp
     src/pack/WoodCanopy.cpp
 )
 add_library(loamap::format ALIAS loamap_format)
@@ -46,6 +47,7 @@ add_library(loamap_runtime
     src/render/NonLinearView.cpp
     src/render/OptionsCheck.cpp
     src/render/ViewAnimation.cpp
+    src/route/Router.cpp
     src/scene/FeatureTable.cpp
     src/scene/Geodesy.cpp
     src/scene/TileCache.cpp
@@ -60,7 +62,7 @@ add_library(loamap::runtime ALIAS loamap_runtime)
 target_include_directories(loamap_runtime PUBLIC include PRIVATE src)
 target_link_libraries(loamap_runtime
     PUBLIC loamap_format glm::glm
-    PRIVATE loamap_shaders PkgConfig::GLESV2 draco::draco meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json Threads::Threads)
+    PRIVATE loamap_shaders PkgConfig::GLESV2 draco::draco meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json Threads::Threads Boost::headers)
 loamap_apply_policy(loamap_runtime)
 
 # loamap_testing: what the in-tree tools and tests need beyond the app API (the minimal mesh

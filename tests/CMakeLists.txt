@@ -91,12 +91,15 @@ add_executable(loamap_prep_tests
     unit/HostileOsmTest.cpp
     unit/PackFormatTest.cpp
     unit/RealCityTest.cpp
+    unit/RoadNetworkTest.cpp
+    unit/RouteTest.cpp
     unit/TerrainPackTest.cpp
 )
 target_compile_definitions(loamap_prep_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                      LOAMAP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 target_link_libraries(loamap_prep_tests PRIVATE loamap_preprocessor loamap_testing GTest::gtest_main)
+target_include_directories(loamap_prep_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime/src)
 loamap_apply_policy(loamap_prep_tests)
 gtest_discover_tests(loamap_prep_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 

@@ -62,7 +62,9 @@ struct Road {
     int weight = 0;
     std::uint8_t styleClass = 0; ///< 0..5 highway weight, 6 rail, 7 waterway, 8 coastline
     std::string name;
-    bool drawn = true; ///< false: a cell barrier only (a coastline whose sea is drawn)
+    bool drawn = true;      ///< false: a cell barrier only (a coastline whose sea is drawn)
+    std::string ref;        ///< OSM ref (road number)
+    std::int8_t oneway = 0; ///< 1 along the line only, -1 against it, 0 both ways
 };
 
 inline constexpr std::uint8_t kCoastlineStyle = 8;
@@ -189,6 +191,11 @@ struct SeaStats {
     std::size_t undecidedFaces = 0; ///< faces with as many water as land votes (kept as land)
 };
 std::vector<Polygon> seaFromCoastline(const SourceData &data, SeaStats *stats = nullptr);
+
+/** The pack's road network: the highways (style class 0..5) cut to the extent, junctions
+ *  where ways share a node, each with the LOAs that draw its features (`features`). */
+pack::RoadNetwork buildRoadNetwork(const SourceData &data,
+                                   const std::vector<pack::Feature> &features);
 
 /** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
 std::optional<double> parseHeightM(const std::string &text);

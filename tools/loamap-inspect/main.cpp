@@ -70,7 +70,11 @@ void printJson(const pack::Manifest &m) {
             num(l.dStartM).c_str(), num(l.dEndM).c_str(), num(l.centroidM[0]).c_str(),
             num(l.centroidM[1]).c_str(), num(l.radiusM).c_str());
     }
-    std::printf("\n  ],\n  \"terrain\": ");
+    const pack::RoadSummary rs = pack::summarizeRoads(m.roads);
+    std::printf("\n  ],\n  \"roads\": {\"count\": %zu, \"named\": %zu, \"junctions\": %zu, "
+                "\"nodes\": %zu, \"length_m\": %s},",
+                rs.roads, rs.named, rs.junctions, m.roads.nodesM.size(), num(rs.lengthM).c_str());
+    std::printf("\n  \"terrain\": ");
     if (!m.terrain.present)
         std::printf("null\n}\n");
     else {
@@ -211,6 +215,9 @@ Result<int> run(int argc, char **argv) {
                         l.rangeM[3]);
         std::printf("  %zu features, %zu landmarks, %zu tiles, terrain %s\n", m.features.size(),
                     m.landmarks.size(), m.tiles.size(), m.terrain.present ? "yes" : "no");
+        const pack::RoadSummary rs = pack::summarizeRoads(m.roads);
+        std::printf("  road network: %zu roads (%zu named), %zu junctions, %.1f km\n", rs.roads,
+                    rs.named, rs.junctions, rs.lengthM / 1000.0);
     }
     if (args->has("verify")) {
         std::fprintf(stderr, "loamap-inspect: verified %zu tiles, %d problem(s)\n", m.tiles.size(),

@@ -6,7 +6,10 @@
 #include "common/Headless.h"
 #include "common/ViewArgs.h"
 
+#include <loamap/FileIo.h>
+#include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>
+#include <loamap/Route.h>
 #include <loamap/testing/TestScenes.h>
 
 #include <algorithm>
@@ -99,10 +102,49 @@ std::string numbered(const std::string &output, int i) {
     return stem + buf;
 }
 
+// --route-from LAT,LON --route-to LAT,LON [--walk] [--route-json FILE]: the shortest route on
+// the pack's road network, written as {"length_m", "points_m"} in the pack's ENU metres.
+Result<void> routeFromArgs(const tools::Args &args, const pack::PackReader &pack) {
+    if (!args.has("route-from") || !args.has("route-to"))
+        return fail(ErrorCode::InvalidArgument, "--route-from and --route-to go together");
+    const pack::Origin &o = pack.manifest().origin;
+    glm::dvec2 ends[2];
+    for (int e = 0; e < 2; ++e) {
+        auto ll = args.numbers(e == 0 ? "route-from" : "route-to", 2);
+        if (!ll) return tl::unexpected(ll.error());
+        if (std::abs((*ll)[0]) > 90.0 || std::abs((*ll)[1]) > 180.0)
+            return fail(ErrorCode::InvalidArgument, "route ends are LAT,LON in degrees");
+        ends[e] =
+            glm::dvec2(geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, (*ll)[0], (*ll)[1], o.heightM));
+    }
+    RouteOptions ro;
+    ro.mode = args.has("walk") ? TravelMode::Walk : TravelMode::Car;
+    auto route = shortestRoute(pack.manifest().roads, ends[0], ends[1], ro);
+    if (!route) return tl::unexpected(route.error());
+    std::fprintf(stderr, "loamap-render: route %.0f m, %zu points (%s)\n", route->lengthM,
+                 route->pointsM.size(), args.has("walk") ? "walking" : "driving");
+    if (auto path = args.get("route-json")) {
+        std::string json = "{\"length_m\": " + std::to_string(route->lengthM) + ", \"points_m\": [";
+        for (std::size_t i = 0; i < route->pointsM.size(); ++i) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%s[%.2f, %.2f]", i ? ", " : "", route->pointsM[i].x,
+                          route->pointsM[i].y);
+            json += buf;
+        }
+        json += "]}\n";
+        if (auto w = writeFileAtomically(
+                *path, std::span(reinterpret_cast<const std::uint8_t *>(json.data()), json.size()));
+            !w)
+            return tl::unexpected(w.error());
+    }
+    return {};
+}
+
 Result<int> run(int argc, char **argv) {
-    auto args =
-        tools::Args::parse(argc, argv, tools::withViewOptions({"output", "ids", "path", "frames"}),
-                           tools::withViewFlags({"help", "sheet"}));
+    auto args = tools::Args::parse(argc, argv,
+                                   tools::withViewOptions({"output", "ids", "path", "frames",
+                                                           "route-from", "route-to", "route-json"}),
+                                   tools::withViewFlags({"help", "sheet", "walk"}));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
@@ -121,6 +163,10 @@ Result<int> run(int argc, char **argv) {
         auto r = pack::PackReader::open(input);
         if (!r) return tl::unexpected(r.error());
         pack = std::make_shared<const pack::PackReader>(std::move(*r));
+    }
+    if (args->has("route-from") || args->has("route-to")) {
+        if (!pack) return fail(ErrorCode::InvalidArgument, "a route needs a pack");
+        if (auto r = routeFromArgs(*args, *pack); !r) return tl::unexpected(r.error());
     }
     auto view = tools::parseView(*args, pack ? &pack->manifest() : nullptr);
     if (!view) return tl::unexpected(view.error());

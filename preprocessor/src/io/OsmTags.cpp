@@ -91,6 +91,18 @@ std::pair<int, int> roadClassOf(const osmium::TagList &t) {
     return {-1, 0};
 }
 
+int onewayOf(const osmium::TagList &t) {
+    if (const char *o = t.get_value_by_key("oneway")) {
+        const std::string v = o;
+        if (v == "yes" || v == "true" || v == "1") return 1;
+        if (v == "-1" || v == "reverse") return -1;
+        return 0; // no, false, 0, alternating, reversible...: both ways as far as we know
+    }
+    if (hasTag(t, "junction", "roundabout") || hasTag(t, "junction", "circular")) return 1;
+    if (hasTag(t, "highway", "motorway") || hasTag(t, "highway", "motorway_link")) return 1;
+    return 0;
+}
+
 int landmarkTagClass(const osmium::TagList &t) {
     if (hasTag(t, "tourism", "attraction") || hasTag(t, "wikidata")) return 2;
     const char *b = t.get_value_by_key("building");

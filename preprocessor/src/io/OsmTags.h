@@ -16,6 +16,9 @@ bool hasTag(const osmium::TagList &t, const char *key, const char *value = nullp
 std::optional<AreaClass> areaClassOf(const osmium::TagList &t);
 /** Road weight and style class, or weight -1 when the way does not bound cells. */
 std::pair<int, int> roadClassOf(const osmium::TagList &t);
+/** Driving direction of a highway: 1 along the way only, -1 against it, 0 both. `oneway`
+ *  wins; without it roundabouts and motorways are one-way along the way. */
+int onewayOf(const osmium::TagList &t);
 /** 2: attraction / wikidata, 1: worship, historic, tower, museum..., 0: none. */
 int landmarkTagClass(const osmium::TagList &t);
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "Bytes.h"
 #include "FeatureColumns.h"
+#include "RoadColumns.h"
 
 #include <loamap/pack/Deflate.h>
 #include <loamap/pack/PackReader.h>
@@ -168,7 +169,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionOrigin, kOriginRecordSize},      {kSectionLoas, kLoaRecordSize},
         {kSectionTiles, kTileRecordSize},         {kSectionFeatures, 0},
         {kSectionLandmarks, kLandmarkRecordSize}, {kSectionStrings, 1},
-        {kSectionTerrain, kTerrainRecordSize}};
+        {kSectionTerrain, kTerrainRecordSize},    {kSectionRoads, 0}};
     const std::map<std::uint32_t, std::uint32_t> maxCounts = {
         {kSectionOrigin, 1},
         {kSectionLoas, kMaxLoas},
@@ -176,7 +177,8 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionFeatures, kMaxFeatures},
         {kSectionLandmarks, kMaxLandmarkRecords},
         {kSectionStrings, 0xFFFFFFFFu},
-        {kSectionTerrain, 1}};
+        {kSectionTerrain, 1},
+        {kSectionRoads, kMaxRoads}};
     std::map<std::uint32_t, SectionView> sections;
     ByteCursor c(manifestBytes);
     while (c.remaining() > 0) {
@@ -326,6 +328,15 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         m.terrain.maxM = s.get<float>();
         m.terrain.boundsM = getArray<float, 4>(s);
         m.terrain.tileCount = s.get<std::uint32_t>();
+    }
+    if (auto it = sections.find(kSectionRoads); it != sections.end()) {
+        auto roads = decodeRoadNetwork(it->second.payload, it->second.count);
+        if (!roads) return bad(roads.error().code, roads.error().message);
+        for (const NetworkRoad &r : roads->roads)
+            if (r.firstLoa != kRoadNotDrawn &&
+                (r.firstLoa > r.lastLoa || r.lastLoa >= m.loas.size()))
+                return bad(ErrorCode::BadFormat, "road network: a road's LOAs are out of range");
+        m.roads = std::move(*roads);
     }
     return PackReader(std::move(storage), std::move(m), std::move(path));
 }

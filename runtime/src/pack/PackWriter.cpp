@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "Bytes.h"
 #include "FeatureColumns.h"
+#include "RoadColumns.h"
 
 #include <loamap/FileIo.h>
 #include <loamap/pack/Deflate.h>
@@ -85,6 +86,11 @@ std::vector<std::uint8_t> serializeManifest(const Manifest &m) {
     });
     section(w, kSectionStrings, strings.size(),
             [&] { w.putBytes(strings.data(), strings.size()); });
+    if (!m.roads.empty())
+        section(w, kSectionRoads, m.roads.roads.size(), [&] {
+            const auto bytes = encodeRoadNetwork(m.roads);
+            w.putBytes(bytes.data(), bytes.size());
+        });
     section(w, kSectionTerrain, m.terrain.present ? 1 : 0, [&] {
         if (!m.terrain.present) return;
         w.put<float>(m.terrain.minM);
@@ -103,9 +109,10 @@ serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
     if (blobs.size() != m.tiles.size())
         return fail(ErrorCode::InvalidArgument, "tile count and blob count differ");
     if (m.loas.size() > kMaxLoas || m.tiles.size() > kMaxTiles ||
-        m.features.size() > kMaxFeatures || m.landmarks.size() > kMaxLandmarkRecords)
+        m.features.size() > kMaxFeatures || m.landmarks.size() > kMaxLandmarkRecords ||
+        m.roads.roads.size() > kMaxRoads || m.roads.nodesM.size() > kMaxRoadNodes)
         return fail(ErrorCode::InvalidArgument,
-                    "pack exceeds a format limit (LOAs, tiles, features or landmarks)");
+                    "pack exceeds a format limit (LOAs, tiles, features, landmarks or roads)");
     std::uint64_t offset = 0;
     for (std::size_t i = 0; i < blobs.size(); ++i) {
         m.tiles[i].offset = offset;

@@ -192,6 +192,22 @@ inline constexpr std::uint32_t kSectionStrings = fourcc("STRS");
 inline constexpr std::uint32_t kSectionTerrain = fourcc("TERR");
 inline constexpr std::size_t kTerrainRecordSize = 32;
 
+/** Road network (optional; issue 13): the centrelines of the OSM highways, with junctions as
+ *  shared nodes. Count = roads; payload varints (LEB128, z = zigzag): v node count; per node
+ *  z dx, z dy from the previous node (kRoadQuantumM; node 0 from (0, 0)); then per road:
+ *  z OSM way id delta (from the previous road's), u8 class (highway weight 0..5), u8 flags
+ *  (kRoadFlagOneway*), u8 first LOA, u8 last LOA (first 0xFF: not drawn), v name length +
+ *  UTF-8 bytes, v ref length + bytes, v point count (>= 2), then the node indices: the first
+ *  as v, each next as z delta from the one before. */
+inline constexpr std::uint32_t kSectionRoads = fourcc("ROAD");
+inline constexpr double kRoadQuantumM = 0.1;
+inline constexpr std::uint8_t kRoadFlagOnewayForward = 1;  ///< drive along the points only
+inline constexpr std::uint8_t kRoadFlagOnewayBackward = 2; ///< drive against them only
+inline constexpr std::uint8_t kRoadNotDrawn = 0xFF;
+inline constexpr std::uint32_t kMaxRoads = 1u << 22;
+inline constexpr std::uint32_t kMaxRoadNodes = 1u << 26;
+inline constexpr std::uint32_t kMaxRoadText = 1024; ///< bytes of a name or ref
+
 // ---- Limits (a reader rejects anything larger before allocating) ------------------------
 inline constexpr std::uint32_t kMaxLoas = 16;
 inline constexpr std::uint32_t kMaxTiles = 1u << 20;

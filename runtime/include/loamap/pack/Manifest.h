@@ -70,6 +70,31 @@ struct Landmark {
     float dEndM = 0.0f;
 };
 
+/** One road of the network: an OSM highway's centreline through the network's nodes. */
+struct NetworkRoad {
+    std::int64_t osmId = 0;
+    std::uint8_t roadClass = 0; ///< highway weight 0 (paths, service) .. 5 (motorway)
+    std::uint8_t flags = 0;     ///< kRoadFlagOneway*
+    std::uint8_t firstLoa = kRoadNotDrawn, lastLoa = 0; ///< the LOAs that draw it
+    std::string name, ref;
+    std::vector<std::uint32_t> nodes; ///< indices into RoadNetwork::nodesM, along the way
+};
+
+/** The road network (ROAD section): nodes several roads share are their junctions. */
+struct RoadNetwork {
+    std::vector<std::array<float, 2>> nodesM; ///< local metres (kRoadQuantumM grid)
+    std::vector<NetworkRoad> roads;
+    bool empty() const noexcept { return roads.empty(); }
+};
+
+/** Counts for reports: roads, those with a name, junctions (nodes on two or more roads) and
+ *  the total centreline length. */
+struct RoadSummary {
+    std::size_t roads = 0, named = 0, junctions = 0;
+    double lengthM = 0.0;
+};
+RoadSummary summarizeRoads(const RoadNetwork &network);
+
 struct TerrainInfo {
     bool present = false;
     float minM = 0.0f;
@@ -85,6 +110,7 @@ struct Manifest {
     std::vector<Feature> features; ///< sorted by id
     std::vector<Landmark> landmarks;
     TerrainInfo terrain;
+    RoadNetwork roads; ///< empty in packs without the ROAD section
 };
 
 /** IEEE CRC-32 (zlib's polynomial) of `size` bytes. */
