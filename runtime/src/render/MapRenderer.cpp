@@ -188,7 +188,8 @@ struct MapRenderer::Impl {
     FrameStats renderColour(int width, int height) {
         Frame f = prepare(width, height, true);
         const bool draping = options.terrain.drape &&
-                             options.terrain.mode == TerrainMode::Stepped && !f.terrain.empty();
+                             options.terrain.mode == TerrainMode::Stepped && !f.terrain.empty() &&
+                             !f.city.empty(); // terrain alone: nothing to drape
         if (draping) {
             renderDrape(f);
             blocks.setFrame(frameBlock(camera, double(width) / height, options.style, f.bend));
