@@ -34,6 +34,8 @@ add_library(loamap_runtime
     src/landmarks/DeformationTexture.cpp
     src/landmarks/LandmarkFrame.cpp
     src/landmarks/Landmarks.cpp
+    src/lens/LensField.cpp
+    src/lens/LensStack.cpp
     src/loa/CityPass.cpp
     src/loa/LoaSelection.cpp
     src/loa/SnapAnimation.cpp
@@ -47,6 +49,8 @@ add_library(loamap_runtime
     src/render/NonLinearView.cpp
     src/render/OptionsCheck.cpp
     src/render/ViewAnimation.cpp
+    src/route/RouteGeometry.cpp
+    src/route/RoutePass.cpp
     src/route/Router.cpp
     src/scene/FeatureTable.cpp
     src/scene/Geodesy.cpp

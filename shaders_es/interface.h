@@ -19,17 +19,21 @@
 #define LOAMAP_UBO_LANDMARKS 1
 #define LOAMAP_UBO_LOA 2
 #define LOAMAP_UBO_BEND 3
+#define LOAMAP_UBO_LENS 4
 
 /* Texture units. */
 #define LOAMAP_TEX_FEATURES 0
 #define LOAMAP_TEX_DEFORM 1
 #define LOAMAP_TEX_LENS 2
 #define LOAMAP_TEX_DRAPE 3
+#define LOAMAP_TEX_LENS_FIELDS 4
 
 /* Limits. */
 #define LOAMAP_MAX_LOAS 16      /* pack::kMaxLoas */
 #define LOAMAP_MAX_LANDMARKS 64 /* landmarks enhanced at once (MaxLM upper bound) */
 #define LOAMAP_FEATURE_TEX_WIDTH 2048
+#define LOAMAP_MAX_LENSES 8          /* loamap::kMaxLenses */
+#define LOAMAP_LENS_FIELD_TEXELS 256 /* a lens field's side (lens/LensField.h) */
 
 /* Feature kinds (pack::FeatureKind). */
 #define LOAMAP_KIND_BUILDING 0
@@ -56,7 +60,7 @@
 #define LOAMAP_PASS_ALL 0
 #define LOAMAP_PASS_OPAQUE 1
 #define LOAMAP_PASS_TRANSLUCENT 2
-/* Feature flags (texel 2*id+1, w; pack::kFeatureFlag*): a finer / coarser version of the same
+/* Feature flags (texel 3*id+1, w; pack::kFeatureFlag*): a finer / coarser version of the same
  * road or area is stored for the neighbouring LOAs: this one cuts in / out where the dominant
  * LOA changes instead of fading (simplified to a pixel, the swap is not visible). */
 #define LOAMAP_FEATURE_FLAG_FINER 2

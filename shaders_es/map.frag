@@ -3,6 +3,7 @@ precision mediump float;
 #include "interface.h"
 #include "chunks/lighting.glsl"
 #include "chunks/landmark_block.glsl"
+#include "chunks/lens.glsl"
 
 uniform mediump int u_blendPass; // LOAMAP_PASS_*
 
@@ -12,13 +13,19 @@ flat in vec4 v_color;
 flat in highp uint v_featureId;
 flat in int v_kind;
 flat in float v_clipCandidate;
+flat in highp vec3 v_lens;
 out vec4 o_color;
 
 void main() {
-    bool opaque = v_color.a >= 0.999;
+    vec4 colour = v_color;
+    if (v_lens.z >= 0.0) { // lenses cut per fragment
+        colour.a = v_lens.x * lensFragmentAlpha(v_lens.y, int(v_lens.z + 0.5), v_positionEnu.xy);
+        if (colour.a <= 0.0) discard;
+    }
+    bool opaque = colour.a >= 0.999;
     if (u_blendPass == LOAMAP_PASS_OPAQUE && !opaque ||
         u_blendPass == LOAMAP_PASS_TRANSLUCENT && opaque)
         discard;
     if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
-    o_color = vec4(loamapFog(loamapLight(v_normalEnu, v_color.rgb), v_positionEnu), v_color.a);
+    o_color = vec4(loamapFog(loamapLight(v_normalEnu, colour.rgb), v_positionEnu), colour.a);
 }

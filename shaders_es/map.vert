@@ -32,10 +32,11 @@ flat out vec4 v_color;
 flat out uint v_featureId;
 flat out int v_kind;
 flat out float v_clipCandidate;
+flat out vec3 v_lens; // per fragment lenses: colour alpha, distance alpha, lens membership (-1: none)
 
 void main() {
     Feature f = loadFeature(a_featureId);
-    LoaState s = loaTransition(a_position, f, u_eyeEnu);
+    LoaState s = loaTransition(a_position, f, u_loaReference.xyz);
     v_featureId = a_featureId;
     vec3 normalEnu = a_normal;
     vec4 colour = u_kindColor[clamp(f.kind, 0, LOAMAP_KIND_COUNT - 1)];
@@ -49,10 +50,12 @@ void main() {
     if (u_colourByHeight == 1 && (f.kind == LOAMAP_KIND_BUILDING || f.kind == LOAMAP_KIND_BLOCK))
         colour.rgb = mix(u_heightLow, u_heightHigh, clamp(f.heightM / u_heightTopM, 0.0, 1.0));
     v_color = vec4(colour.rgb, colour.a * s.alpha);
+    v_lens = vec3(colour.a, s.alphaDist, float(s.lensMember));
     bool opaque = v_color.a >= 0.999;
+    bool passDecided = s.lensMember < 0; // else each fragment finds its pass
     if (s.alpha <= 0.0 || (u_kindMask & (1 << clamp(f.kind, 0, 30))) == 0 ||
-        u_blendPass == LOAMAP_PASS_OPAQUE && !opaque ||
-        u_blendPass == LOAMAP_PASS_TRANSLUCENT && opaque) {
+        passDecided && u_blendPass == LOAMAP_PASS_OPAQUE && !opaque ||
+        passDecided && u_blendPass == LOAMAP_PASS_TRANSLUCENT && opaque) {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled
         return;
     }

@@ -5,6 +5,7 @@ precision highp float;
 precision highp int;
 #include "interface.h"
 #include "chunks/landmark_block.glsl"
+#include "chunks/lens.glsl"
 
 in vec3 v_normalEnu;
 in vec3 v_positionEnu;
@@ -12,10 +13,14 @@ flat in vec4 v_color;
 flat in uint v_featureId;
 flat in int v_kind;
 flat in float v_clipCandidate;
+flat in vec3 v_lens;
 out vec4 o_id;
 
 void main() {
-    if (v_color.a < 0.5) discard;
+    float alpha = v_color.a;
+    if (v_lens.z >= 0.0) // lenses cut per fragment
+        alpha = v_lens.x * lensFragmentAlpha(v_lens.y, int(v_lens.z + 0.5), v_positionEnu.xy);
+    if (alpha < 0.5) discard;
     if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
     uint id = v_featureId;
     o_id = vec4(float((id >> 16) & 255u), float((id >> 8) & 255u), float(id & 255u), 255.0) / 255.0;

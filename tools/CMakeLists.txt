@@ -8,6 +8,7 @@ loamap_apply_policy(loamap_tools_args)
 add_library(loamap_tools_common STATIC
     common/Headless.cpp
     common/ViewArgs.cpp
+    common/RouteArgs.cpp
     common/Png.cpp
 )
 target_include_directories(loamap_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -193,9 +193,12 @@ struct SeaStats {
 std::vector<Polygon> seaFromCoastline(const SourceData &data, SeaStats *stats = nullptr);
 
 /** The pack's road network: the highways (style class 0..5) cut to the extent, junctions
- *  where ways share a node, each with the LOAs that draw its features (`features`). */
+ *  where ways share a node, each with the LOAs that draw its features (`features`), and the
+ *  ground under each node when there is `terrain`. */
+struct TerrainGrid;
 pack::RoadNetwork buildRoadNetwork(const SourceData &data,
-                                   const std::vector<pack::Feature> &features);
+                                   const std::vector<pack::Feature> &features,
+                                   const TerrainGrid *terrain = nullptr);
 
 /** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
 std::optional<double> parseHeightM(const std::string &text);

@@ -3,6 +3,7 @@
 // through nodes shared where ways share an OSM node (their projected coordinates are equal),
 // with class, name, ref, one-way and the LOAs that draw it.
 #include "abstraction.h"
+#include "io/DemReader.h"
 #include "model.h"
 
 #include <loamap/pack/Format.h>
@@ -20,7 +21,8 @@ bool inside(const std::array<double, 4> &b, glm::dvec2 p) {
 } // namespace
 
 pack::RoadNetwork buildRoadNetwork(const SourceData &data,
-                                   const std::vector<pack::Feature> &features) {
+                                   const std::vector<pack::Feature> &features,
+                                   const TerrainGrid *terrain) {
     std::map<std::int64_t, std::pair<int, int>> loas; // OSM way -> first, last LOA drawn
     for (const pack::Feature &f : features)
         if (f.kind == pack::FeatureKind::Road && f.styleClass < pack::kRoadOutlineStyle &&
@@ -74,6 +76,9 @@ pack::RoadNetwork buildRoadNetwork(const SourceData &data,
         }
         flush();
     }
+    if (terrain)
+        for (const auto &p : net.nodesM)
+            net.nodeHeightsM.push_back(float(terrain->sample(p[0], p[1])));
     return net;
 }
 

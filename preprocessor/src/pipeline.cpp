@@ -140,7 +140,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     out.manifest.origin.lonDeg = data.originLonDeg;
     out.manifest.origin.boundsM = data.boundsM;
     out.manifest.tiles = std::move(tiles.entries);
-    out.manifest.roads = buildRoadNetwork(data, scene.features);
+    out.manifest.roads = buildRoadNetwork(data, scene.features, terrain);
     out.manifest.features = std::move(scene.features);
     out.manifest.landmarks = std::move(scene.landmarks);
     out.blobs = std::move(tiles.blobs);

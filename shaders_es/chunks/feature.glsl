@@ -1,7 +1,9 @@
-// Per-feature data (thesis Table 4.2) from the feature texture: two RGBA32F texels per id.
-//   texel 2*id:   centre x, centre y (ENU m), own height (m), height of the generalized item
-//   texel 2*id+1: kind + LOAMAP_PACK_LOA * LOA + LOAMAP_PACK_LAST_LOA * last LOA, style class,
+// Per-feature data (thesis Table 4.2) from the feature texture: three RGBA32F texels per id.
+//   texel 3*id:   centre x, centre y (ENU m), own height (m), height of the generalized item
+//   texel 3*id+1: kind + LOAMAP_PACK_LOA * LOA + LOAMAP_PACK_LAST_LOA * last LOA, style class,
 //                 ground height (m), flags (LOAMAP_FEATURE_FLAG_*)
+//   texel 3*id+2: generalizes-to (id + 1, 0: none), half width of the footprint's bounds (m),
+//                 that parent's LOA, half height of the bounds (m)
 // Include-only chunk; needs interface.h.
 uniform highp sampler2D u_features;
 
@@ -15,13 +17,22 @@ struct Feature {
     int styleClass;
     float groundM; // terrain height under the feature (0 without terrain)
     int flags;
+    int parentId; // generalizes-to, -1: none
+    vec2 halfSizeM; // of the footprint's bounds
+    float radiusM;  // half their diagonal
+    int parentLoa;
 };
 
-Feature loadFeature(uint id) {
-    int texel = int(id) * 2;
+vec4 featureTexel(int texel) {
     int width = textureSize(u_features, 0).x;
-    vec4 a = texelFetch(u_features, ivec2(texel % width, texel / width), 0);
-    vec4 b = texelFetch(u_features, ivec2((texel + 1) % width, (texel + 1) / width), 0);
+    return texelFetch(u_features, ivec2(texel % width, texel / width), 0);
+}
+
+Feature loadFeature(uint id) {
+    int texel = int(id) * 3;
+    vec4 a = featureTexel(texel);
+    vec4 b = featureTexel(texel + 1);
+    vec4 c = featureTexel(texel + 2);
     Feature f;
     f.centreEnu = a.xy;
     f.heightM = a.z;
@@ -33,5 +44,9 @@ Feature loadFeature(uint id) {
     f.styleClass = int(b.y + 0.5);
     f.groundM = b.z;
     f.flags = int(b.w + 0.5);
+    f.parentId = int(c.x + 0.5) - 1;
+    f.halfSizeM = c.yw;
+    f.radiusM = length(c.yw);
+    f.parentLoa = int(c.z + 0.5);
     return f;
 }

@@ -1,7 +1,8 @@
-// Deformation 1 of 3: LOA selection and transition (thesis 3.9.3). Include-only chunk.
+// Deformation 1 of 3: LOA selection and transition (thesis 3.9.3), then the generalization
+// lenses (thesis 3.9.2). Include-only chunk.
 // contribution(d) rises linearly from d_start to d_fullStart, is 1 to d_fullEnd and falls to 0
-// at d_end; d is the distance from the camera to the object's ground centre (its centre at
-// its ground height: on a 1,000 m plateau too).
+// at d_end; d is the distance from the reference (the eye, or the focus point: LodReference)
+// to the object's ground centre (its centre at its ground height: on a 1,000 m plateau too).
 // Needs interface.h. The ranges live in LoaBlock (std140, binding LOAMAP_UBO_LOA; mirror:
 // gl::LoaBlock in runtime/src/gl/UniformBlocks.h); the C++ twin of loaContribution is
 // loa::contribution (runtime/src/loa/LoaSelection.cpp), compared by transform feedback.
@@ -10,10 +11,14 @@ layout(std140) uniform LoaBlock {
     highp int u_loaCount;
     highp int u_transition; // LOAMAP_LOA_TRANSITION_*
     highp float u_snap;     // 0: cross-fade .. 1: only the dominant LOA (eased at rest)
+    highp vec4 u_loaReference; // xyz: where LOA distances are measured from
 };
+#include "chunks/lens.glsl"
 struct LoaState {
     vec3 positionEnu;
-    float alpha; // 0 = not drawn
+    float alpha; // 0 = not drawn (per fragment lenses: the most any fragment can get)
+    float alphaDist; // the distance's alpha, before the lenses
+    int lensMember;  // per fragment lenses: bit i when lens i shows this feature's LOA, else -1
 };
 
 float loaContribution(vec4 r, float d) {
@@ -48,10 +53,101 @@ float spanContribution(int first, int last, float d) {
     return min(c, 1.0);
 }
 
-LoaState loaTransition(vec3 positionEnu, Feature f, vec3 eyeEnu) {
+// The footprint box (centre, half size) of the feature's ancestor at LOA `level` along the
+// generalizes-to relation; the feature's own when it is at or above `level` or has none.
+vec4 ancestorBox(Feature f, int level) {
+    vec4 box = vec4(f.centreEnu, f.halfSizeM);
+    int loa = f.loa, parent = f.parentId, parentLoa = f.parentLoa;
+    for (int k = 0; k < LOAMAP_MAX_LOAS; ++k) {
+        if (loa >= level || parent < 0 || parentLoa <= loa) break;
+        vec4 a = featureTexel(parent * 3);
+        vec4 c = featureTexel(parent * 3 + 2);
+        box = vec4(a.xy, c.yw);
+        loa = parentLoa;
+        parent = int(c.x + 0.5) - 1;
+        parentLoa = int(c.z + 0.5);
+    }
+    return box;
+}
+
+// Lens i's weight for a whole box: 1 when the box may touch the shape. The distance is
+// 1-Lipschitz, so each quarter of the box is within its centre's distance minus its half
+// diagonal; four samples halve the slack of one at the centre.
+float lensBoxWeight(int i, vec4 box) {
+    vec2 q = 0.5 * box.zw;
+    float d = min(min(lensDistance(i, box.xy + vec2(-q.x, -q.y)), lensDistance(i, box.xy + vec2(q.x, -q.y))),
+                  min(lensDistance(i, box.xy + vec2(-q.x, q.y)), lensDistance(i, box.xy + vec2(q.x, q.y))));
+    float s = d - length(q);
+    float soft = u_lensShape[i].z;
+    if (soft <= 0.0) return s <= 0.0 ? 1.0 : 0.0;
+    return clamp(1.0 - s / soft, 0.0, 1.0);
+}
+
+// Bit i: lens i's LOA is one this feature shows (buildings and blocks their own LOA, shared
+// features any of their span).
+int lensMembership(Feature f, bool ownLoaOnly) {
+    int member = 0;
+    for (int i = 0; i < LOAMAP_MAX_LENSES; ++i) {
+        if (i >= u_lensCount.x) break;
+        int l = int(u_lensShape[i].y + 0.5);
+        if (ownLoaOnly ? l == f.loa : l >= f.loa && l <= f.lastLoa) member |= 1 << i;
+    }
+    return member;
+}
+
+// Per feature (LensCut::Feature): lens i weighs the whole feature by the footprint box of its
+// ancestor at the coarser of the distance's dominant LOA and the lens' LOA, so a block and the
+// buildings it generalizes make one decision: where the block goes out its buildings come in,
+// and no building is cut. Shared features (roads, areas) are judged by their centre, a
+// landmark by its own box.
+float lensFeatureAlpha(float alphaDist, Feature f, int dom, int member, bool blockLike) {
+    float taken = 0.0, shown = 0.0;
+    for (int i = 0; i < LOAMAP_MAX_LENSES; ++i) {
+        if (i >= u_lensCount.x) break;
+        int l = int(u_lensShape[i].y + 0.5);
+        float w = blockLike ? lensBoxWeight(i, ancestorBox(f, max(dom, l)))
+                  : f.kind == LOAMAP_KIND_LANDMARK ? lensBoxWeight(i, vec4(f.centreEnu, f.halfSizeM))
+                                                   : lensWeight(i, f.centreEnu, 0.0);
+        w *= 1.0 - taken;
+        if ((member & (1 << i)) != 0) shown += w;
+        taken += w;
+    }
+    return alphaDist * (1.0 - taken) + shown;
+}
+
+// Per fragment (LensCut::Fragment): bit i when lens i reaches some fragment of the feature
+// (its own disc touches the lens or its soft edge).
+int lensesTouching(Feature f) {
+    int touching = 0;
+    for (int i = 0; i < LOAMAP_MAX_LENSES; ++i) {
+        if (i >= u_lensCount.x) break;
+        if (lensWeight(i, f.centreEnu, f.radiusM) > 0.0) touching |= 1 << i;
+    }
+    return touching;
+}
+
+// The lenses over a feature whose distance alpha is `alpha`: the alpha to draw it with.
+void applyLenses(inout LoaState s, Feature f, int dom, bool blockLike) {
+    s.alphaDist = s.alpha;
+    s.lensMember = -1;
+    if (u_lensCount.x == 0) return;
+    int member = lensMembership(f, blockLike);
+    if (u_lensCount.y == 1) { // per fragment: the fragment stage weighs, the vertex stage culls
+        int touching = lensesTouching(f);
+        if (touching == 0) return; // no lens reaches it: the distance decides, as without lenses
+        s.lensMember = member;
+        if ((member & touching) != 0) s.alpha = 1.0; // some fragments may be shown in full
+        return;
+    }
+    s.alpha = lensFeatureAlpha(s.alpha, f, dom, member, blockLike);
+}
+
+LoaState loaTransition(vec3 positionEnu, Feature f, vec3 referenceEnu) {
     LoaState s;
     s.positionEnu = positionEnu;
-    float d = distance(eyeEnu, vec3(f.centreEnu, f.groundM)); // to its ground, not to height 0
+    s.alphaDist = 0.0;
+    s.lensMember = -1;
+    float d = distance(referenceEnu, vec3(f.centreEnu, f.groundM)); // to its ground, not height 0
     int dom = dominantLoa(d);
     if (f.kind != LOAMAP_KIND_BUILDING && f.kind != LOAMAP_KIND_BLOCK) {
         // Flat or shared features fade (no vertical growth), except towards a neighbouring
@@ -63,11 +159,15 @@ LoaState loaTransition(vec3 positionEnu, Feature f, vec3 eyeEnu) {
                            ? 0.0
                            : spanContribution(finer ? 0 : f.loa, coarser ? u_loaCount - 1 : f.lastLoa, d);
         s.alpha = mix(fading, snapped, u_snap);
+        applyLenses(s, f, dom, false);
         return s;
     }
     float c = loaContribution(u_loaRange[f.loa], d);
     c = mix(c, dom == f.loa ? 1.0 : 0.0, u_snap); // the snap eases to the dominant LOA
-    if (u_transition == LOAMAP_LOA_TRANSITION_VERTICAL) {
+    s.alpha = c;
+    applyLenses(s, f, dom, true);
+    if (s.lensMember < 0) c = s.alpha; // per feature: the lenses decide what grows or sinks
+    if (u_transition == LOAMAP_LOA_TRANSITION_VERTICAL && s.lensMember < 0) {
         vec4 r = u_loaRange[f.loa];
         float ratio = 1.0;
         if (d < r.y) ratio = c;                                   // appearing: grow from the ground
@@ -75,8 +175,6 @@ LoaState loaTransition(vec3 positionEnu, Feature f, vec3 eyeEnu) {
             ratio = mix(f.parentHeightM, f.heightM, c) / f.heightM; // the generalized item
         s.positionEnu.z = f.groundM + (positionEnu.z - f.groundM) * ratio; // relative to the ground
         s.alpha = c > 0.0 ? 1.0 : 0.0;
-    } else {
-        s.alpha = c;
     }
     return s;
 }

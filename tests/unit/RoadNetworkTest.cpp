@@ -77,6 +77,15 @@ TEST(RoadNetworkTest, RoundTripsEveryField) {
     EXPECT_EQ(s.named, 2u);
     EXPECT_EQ(s.junctions, 1u); // node 1, on all three
     EXPECT_NEAR(s.lengthM, 180.0 + 90.0 + std::hypot(20.0, 50.0), 0.1);
+    EXPECT_TRUE(n.nodeHeightsM.empty()); // no terrain: no height column
+    // With terrain, the ground under each node comes back to 5 cm.
+    Manifest hilly = crossroads();
+    hilly.roads.nodeHeightsM = {12.0f, 37.46f, 120.0f, -3.2f, 900.0f};
+    auto h = reread(hilly);
+    ASSERT_TRUE(h);
+    ASSERT_EQ(h->manifest().roads.nodeHeightsM.size(), 5u);
+    for (std::size_t i = 0; i < 5; ++i)
+        EXPECT_NEAR(h->manifest().roads.nodeHeightsM[i], hilly.roads.nodeHeightsM[i], 0.05);
     // A pack without roads has no ROAD section and reads back empty.
     Manifest bare = crossroads();
     bare.roads = {};

@@ -9,12 +9,13 @@
 namespace loamap::tools {
 
 std::set<std::string> withViewOptions(std::set<std::string> v) {
-    v.insert({"width",         "height",         "look-at",     "distance",  "pitch",
-              "heading",       "transition",     "loa",         "landmarks", "d-start",
-              "max-landmarks", "breathing",      "clip-blocks", "view",      "bend-angle",
-              "bend-radius",   "focus-distance", "terrain",     "levels",    "step-m",
-              "gamma",         "terrain-style",  "gamma-mode",  "lens",      "index-every",
-              "terrain-error", "drape"});
+    v.insert({"width",         "height",         "look-at",       "distance",  "pitch",
+              "heading",       "transition",     "loa",           "landmarks", "d-start",
+              "max-landmarks", "breathing",      "clip-blocks",   "view",      "bend-angle",
+              "bend-radius",   "focus-distance", "terrain",       "levels",    "step-m",
+              "gamma",         "terrain-style",  "gamma-mode",    "lens",      "index-every",
+              "terrain-error", "drape",          "lod-reference", "lens-cut",  "corridor-m",
+              "corridor"});
     return v;
 }
 
@@ -92,6 +93,16 @@ Result<View> parseView(const Args &args, const pack::Manifest *m) {
     if (auto r = parseOnOff(args, "landmarks", o.landmarks.enabled); !r)
         return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "drape", o.terrain.drape); !r) return tl::unexpected(r.error());
+    if (auto r = parseEnum(args, "lod-reference", o.loa.reference); !r)
+        return tl::unexpected(r.error());
+    if (auto r = parseEnum(args, "lens-cut", o.loa.lensCut); !r) return tl::unexpected(r.error());
+    if (auto r = parseOnOff(args, "corridor", o.route.corridor); !r)
+        return tl::unexpected(r.error());
+    if (args.has("corridor-m")) {
+        auto c = args.number("corridor-m", 0.0);
+        if (!c) return tl::unexpected(c.error());
+        o.route.corridorHalfWidthM = *c;
+    }
     if (auto r = parseOnOff(args, "clip-blocks", o.landmarks.clipBlocks); !r)
         return tl::unexpected(r.error());
     o.loa.snap = args.has("snap");

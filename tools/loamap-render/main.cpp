@@ -4,6 +4,7 @@
 
 #include "common/Args.h"
 #include "common/Headless.h"
+#include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
 
 #include <loamap/FileIo.h>
@@ -34,6 +35,10 @@ constexpr const char *kUsage =
     "         [--gamma-mode global|distance|lens] [--lens X,Y,R] [--index-every K]\n"
     "         [--terrain-style shaded|hypsometric|tinted|tanaka]\n"
     "         [--ids ids.png]\n"
+    "         [--route FILE.geojson | --route-from LAT,LON --route-to LAT,LON [--walk]]\n"
+    "         [--route-json FILE] [--corridor on|off] [--corridor-m M]\n"
+    "         [--detail-lens X,Y,R[,LOA]] [--camera-lens R] [--lens-soft M]\n"
+    "         [--lens-cut feature|fragment] [--lod-reference eye|focus]\n"
     "         [--path FILE|orbit] [--frames N]\n"
     "  X,Y are local metres (x east, y north) as in loamap-inspect --json; --distance is metres\n"
     "  from the camera to the look-at point; --pitch 0 = horizontal, 90 = straight down;\n"
@@ -42,6 +47,13 @@ constexpr const char *kUsage =
     "  --ids F     also write the id buffer: RGB = 24-bit feature id (R high byte), 0 = nothing\n"
     "  --sheet     one picture: perspective | bird's-eye | pedestrian (columns), landmark\n"
     "              enhancement on (top row) and off (bottom row), each W x H\n"
+    "  --route F   draw the GeoJSON LineString (lon, lat) in F as the route, with its corridor\n"
+    "              (LOA0 within --corridor-m, 40 m, of it) and a destination lens (80 m)\n"
+    "  --route-from/--route-to  the shortest route on the pack's roads (by car, one-way\n"
+    "              respected; --walk ignores one-way and takes paths), drawn the same way\n"
+    "  --detail-lens X,Y,R[,LOA]  LOA (0) within R m of X,Y; --camera-lens R: LOA0 within R m\n"
+    "              of the look-at point; --lens-soft M: their soft edge\n"
+    "  --lod-reference focus  LOA distances from the look-at point instead of the eye\n"
     "  --path F    fly-through: F holds one 'X Y DISTANCE PITCH HEADING' per line ('orbit':\n"
     "              --frames views around the look-at point; 'landmark': flying out from the\n"
     "              tallest landmark with a finite interval, d_start / 2 to 1.2 d_end, at the\n"
@@ -102,49 +114,11 @@ std::string numbered(const std::string &output, int i) {
     return stem + buf;
 }
 
-// --route-from LAT,LON --route-to LAT,LON [--walk] [--route-json FILE]: the shortest route on
-// the pack's road network, written as {"length_m", "points_m"} in the pack's ENU metres.
-Result<void> routeFromArgs(const tools::Args &args, const pack::PackReader &pack) {
-    if (!args.has("route-from") || !args.has("route-to"))
-        return fail(ErrorCode::InvalidArgument, "--route-from and --route-to go together");
-    const pack::Origin &o = pack.manifest().origin;
-    glm::dvec2 ends[2];
-    for (int e = 0; e < 2; ++e) {
-        auto ll = args.numbers(e == 0 ? "route-from" : "route-to", 2);
-        if (!ll) return tl::unexpected(ll.error());
-        if (std::abs((*ll)[0]) > 90.0 || std::abs((*ll)[1]) > 180.0)
-            return fail(ErrorCode::InvalidArgument, "route ends are LAT,LON in degrees");
-        ends[e] =
-            glm::dvec2(geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, (*ll)[0], (*ll)[1], o.heightM));
-    }
-    RouteOptions ro;
-    ro.mode = args.has("walk") ? TravelMode::Walk : TravelMode::Car;
-    auto route = shortestRoute(pack.manifest().roads, ends[0], ends[1], ro);
-    if (!route) return tl::unexpected(route.error());
-    std::fprintf(stderr, "loamap-render: route %.0f m, %zu points (%s)\n", route->lengthM,
-                 route->pointsM.size(), args.has("walk") ? "walking" : "driving");
-    if (auto path = args.get("route-json")) {
-        std::string json = "{\"length_m\": " + std::to_string(route->lengthM) + ", \"points_m\": [";
-        for (std::size_t i = 0; i < route->pointsM.size(); ++i) {
-            char buf[64];
-            std::snprintf(buf, sizeof buf, "%s[%.2f, %.2f]", i ? ", " : "", route->pointsM[i].x,
-                          route->pointsM[i].y);
-            json += buf;
-        }
-        json += "]}\n";
-        if (auto w = writeFileAtomically(
-                *path, std::span(reinterpret_cast<const std::uint8_t *>(json.data()), json.size()));
-            !w)
-            return tl::unexpected(w.error());
-    }
-    return {};
-}
-
 Result<int> run(int argc, char **argv) {
-    auto args = tools::Args::parse(argc, argv,
-                                   tools::withViewOptions({"output", "ids", "path", "frames",
-                                                           "route-from", "route-to", "route-json"}),
-                                   tools::withViewFlags({"help", "sheet", "walk"}));
+    auto args = tools::Args::parse(
+        argc, argv,
+        tools::withRouteOptions(tools::withViewOptions({"output", "ids", "path", "frames"})),
+        tools::withRouteFlags(tools::withViewFlags({"help", "sheet"})));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
@@ -164,9 +138,14 @@ Result<int> run(int argc, char **argv) {
         if (!r) return tl::unexpected(r.error());
         pack = std::make_shared<const pack::PackReader>(std::move(*r));
     }
-    if (args->has("route-from") || args->has("route-to")) {
-        if (!pack) return fail(ErrorCode::InvalidArgument, "a route needs a pack");
-        if (auto r = routeFromArgs(*args, *pack); !r) return tl::unexpected(r.error());
+    std::optional<Route> route;
+    for (const char *name : {"route", "route-from", "route-to", "detail-lens", "camera-lens"})
+        if (args->has(name) && !pack)
+            return fail(ErrorCode::InvalidArgument, std::string("--") + name + " needs a pack");
+    if (pack) {
+        auto r = tools::routeFromArgs(*args, *pack);
+        if (!r) return tl::unexpected(r.error());
+        route = std::move(*r);
     }
     auto view = tools::parseView(*args, pack ? &pack->manifest() : nullptr);
     if (!view) return tl::unexpected(view.error());
@@ -190,6 +169,8 @@ Result<int> run(int argc, char **argv) {
         auto m = MapRenderer::create(pack, view->options);
         if (!m) return tl::unexpected(m.error());
         map = std::move(*m);
+        if (auto ok = tools::applyRouteAndLenses(*args, route, *map); !ok)
+            return tl::unexpected(ok.error());
         map->setTileErrorCallback([&](std::uint32_t, const Error &e) {
             std::fprintf(stderr, "loamap-render: skipping bad tile: %s\n", e.describe().c_str());
             ++badTiles;
@@ -210,6 +191,8 @@ Result<int> run(int argc, char **argv) {
                 o.landmarks.enabled = row == 0;
                 auto m = MapRenderer::create(pack, o);
                 if (!m) return tl::unexpected(m.error());
+                if (auto ok = tools::applyRouteAndLenses(*args, route, **m); !ok)
+                    return tl::unexpected(ok.error());
                 (*m)->setCamera(cameras.front());
                 headless->context.bindTarget();
                 (*m)->renderComplete(W, H);

@@ -3,6 +3,7 @@
 // validates them; the CLI and the C API only parse and forward (names in loamap/Names.h).
 #pragma once
 
+#include <loamap/Lenses.h>
 #include <loamap/NonLinearView.h>
 
 #include <glm/glm.hpp>
@@ -25,6 +26,11 @@ enum class TransitionMode {
 enum class TerrainMode { Smooth, Stepped };
 /** Terrain colouring. Values = LOAMAP_TERRAIN_*. */
 enum class TerrainStyle { Shaded = 0, Hypsometric = 1, Tinted = 2, Tanaka = 3 };
+/** Where LOA distances are measured from (thesis 3.9.3: "relative to a given focus center"). */
+enum class LodReference {
+    Eye,   ///< the camera
+    Focus, ///< LoaOptions::focusEnu, else the camera's look-at: detail stays around the focus
+};
 /** Where γ (smooth 0 .. stepped 1) comes from. Values = LOAMAP_GAMMA_*. */
 enum class GammaMode { Global = 0, Distance = 1, Lens = 2 };
 
@@ -46,6 +52,17 @@ struct LoaOptions {
     /** Each pass draws only the index ranges of the features it shows (weighed on the CPU as
      *  the vertex stage will); false draws whole tiles and lets the vertex stage cull. */
     bool featureRanges = true;
+    LodReference reference = LodReference::Eye;
+    std::optional<glm::dvec3> focusEnu; ///< Focus: e.g. the car's GPS position (local metres)
+    /** How lens edges cut (Lenses.h): whole features (default) or fragment by fragment. */
+    LensCut lensCut = LensCut::Feature;
+};
+
+/** A task's say on one landmark (thesis 4.1): replaces what the pack holds for it. */
+struct LandmarkOverride {
+    std::uint32_t landmark = 0; ///< index in the pack's landmark table
+    bool enabled = true;        ///< false: never enhanced
+    std::optional<float> weight, dStartM, dEndM;
 };
 
 /** Landmark enhancement (thesis ch. 4). */
@@ -65,6 +82,26 @@ struct LandmarkOptions {
     float maxScale = std::numeric_limits<float>::infinity();
     /** Largest change of a landmark's offset per frame, as a fraction of its s * r. */
     float maxOffsetStep = 0.1f;
+    /** Per-landmark weight, interval and switch (later entries for the same landmark win). */
+    std::vector<LandmarkOverride> overrides;
+    /** With a route: landmarks within this distance (m) of its turns and ends rank above all
+     *  others before the MaxLM selection (thesis 4.1: landmarks at decision points). 0: off. */
+    float routeTurnBoostM = 150.0f;
+};
+
+/** The route overlay and its lenses (MapRenderer::setRoute; thesis 3.8.3, 3.9.2). */
+struct RouteOverlayOptions {
+    glm::vec4 colour{0.13f, 0.42f, 0.95f, 1.0f};
+    float widthPx = 7.0f;     ///< ribbon width on screen
+    float minWidthM = 6.0f;   ///< ... and never narrower than this on the ground
+    float hiddenAlpha = 0.5f; ///< where buildings or blocks stand in front of it
+    float liftM = 1.0f;       ///< above the ground it follows
+    bool corridor = true;     ///< the corridor and destination lenses
+    double corridorHalfWidthM = 40.0;
+    double destinationRadiusM = 80.0;
+    std::uint32_t corridorLoa = 0;
+    double corridorSoftM = 0.0;
+    int corridorPriority = 1000; ///< above other lenses
 };
 
 /** Non-linear views (thesis 4.5.3). */
@@ -171,6 +208,7 @@ struct MapOptions {
     TerrainOptions terrain;
     StreamingOptions streaming;
     MapStyle style;
+    RouteOverlayOptions route;
 };
 
 } // namespace loamap

@@ -3,6 +3,7 @@
 
 #include <loamap/Camera.h>
 #include <loamap/Landmarks.h>
+#include <loamap/Lenses.h>
 #include <loamap/MapOptions.h>
 #include <loamap/NonLinearView.h>
 #include <loamap/Result.h>
@@ -99,6 +100,30 @@ class MapRenderer {
 
     /** The landmarks enhanced in the last frame (scale, displacement), most important first. */
     const std::vector<LandmarkState> &activeLandmarks() const noexcept;
+
+    /** Draws `pointsM` (local metres, the pack's frame) as the route overlay, on the ground
+     *  the road network gives, and (RouteOverlayOptions::corridor) adds its corridor lens
+     *  (the line buffered to corridorHalfWidthM, LOA corridorLoa, above other lenses) and a
+     *  destination lens (a circle at the last point). Replaces any route. InvalidArgument
+     *  for fewer than 2 points, a point that is not finite or one farther than 1 km outside
+     *  the pack. */
+    Result<void> setRoute(const std::vector<glm::dvec2> &pointsM);
+    void clearRoute();
+    /** The route set, as given (empty: none). */
+    const std::vector<glm::dvec2> &route() const noexcept;
+
+    /** Generalization lenses (Lenses.h): at most kMaxLenses, the route's included. Moving
+     *  a lens (offsetM, anchor) or changing its LOA, priority or edge is cheap; a new shape
+     *  re-rasterizes its distance field once. InvalidArgument names the problem. */
+    Result<LensId> addLens(const GeneralizationLens &lens);
+    Result<void> updateLens(LensId id, const GeneralizationLens &lens);
+    /** False when there is no such lens. */
+    bool removeLens(LensId id);
+    std::size_t lensCount() const noexcept;
+
+    /** Where LOA distances are measured from this frame: the eye, or (LodReference::Focus)
+     *  the focus point or look-at. */
+    glm::dvec3 loaReference() const;
 
     /** The bend in effect for the current camera (mid-animation when switching modes); the
      *  same one the shaders use. bendPoint(currentBend(), p) is where p is drawn. */

@@ -42,6 +42,15 @@ template <> struct NameTable<GammaMode> {
         {GammaMode::Lens, "lens"}};
 };
 
+template <> struct NameTable<LodReference> {
+    static constexpr std::pair<LodReference, std::string_view> kNames[] = {
+        {LodReference::Eye, "eye"}, {LodReference::Focus, "focus"}};
+};
+template <> struct NameTable<LensCut> {
+    static constexpr std::pair<LensCut, std::string_view> kNames[] = {
+        {LensCut::Feature, "feature"}, {LensCut::Fragment, "fragment"}};
+};
+
 /** The name of `value` ("" for a value outside the table). */
 template <typename E> constexpr std::string_view nameOf(E value) {
     for (const auto &[e, name] : NameTable<E>::kNames)

@@ -41,6 +41,14 @@ void setPassState(PassState state) {
         return;
     }
     glEnable(GL_DEPTH_TEST);
+    glDepthFunc(state == PassState::OverlayBehind ? GL_GREATER : GL_LEQUAL);
+    if (state == PassState::OverlayInFront || state == PassState::OverlayBehind) {
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+        glDisable(GL_CULL_FACE);
+        return;
+    }
     if (state == PassState::Translucent) {
         glEnable(GL_BLEND);
         // Straight alpha for colour; alpha accumulates as coverage.
@@ -74,7 +82,14 @@ std::vector<std::uint8_t> readPixels(const Framebuffer &fbo, int x, int y, int w
     return px;
 }
 
-UniformBlocks::UniformBlocks() = default;
+UniformBlocks::UniformBlocks() {
+    // Every block starts zeroed (no lenses, no landmarks): a program may read a block that
+    // this frame never set, and a buffer without storage would fail the draw.
+    for (std::size_t i = 0; i < std::size(kBlocks); ++i) {
+        const std::vector<std::uint8_t> zeros(kBlocks[i].size, 0);
+        upload(i, zeros.data(), zeros.size());
+    }
+}
 
 void UniformBlocks::upload(std::size_t slot, const void *data, std::size_t bytes) {
     std::vector<std::uint8_t> &last = mLast[slot];
@@ -85,7 +100,7 @@ void UniformBlocks::upload(std::size_t slot, const void *data, std::size_t bytes
 }
 
 void UniformBlocks::bind() const {
-    for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t i = 0; i < std::size(kBlocks); ++i)
         glBindBufferBase(GL_UNIFORM_BUFFER, kBlocks[i].binding, mBuffers[i].id());
 }
 

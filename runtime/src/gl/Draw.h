@@ -39,6 +39,10 @@ enum class PassState {
     Translucent, ///< depth test without writes, straight alpha blending, back faces culled
     TwoSided,    ///< as Opaque, no face culling (terrain skirts and walls)
     Background,  ///< no depth test or writes, no blending (the sky behind everything)
+    /** Overlays (the route): blended, two-sided, no depth writes; drawn where they are in
+     *  front (depth <=), then where something stands in front of them (depth >). */
+    OverlayInFront,
+    OverlayBehind,
 };
 void setPassState(PassState state);
 
@@ -58,6 +62,7 @@ class UniformBlocks {
     void setLoa(const LoaBlock &block) { upload(1, &block, sizeof block); }
     void setBend(const BendBlock &block) { upload(2, &block, sizeof block); }
     void setLandmarks(const LandmarkBlock &block) { upload(3, &block, sizeof block); }
+    void setLenses(const LensBlock &block) { upload(4, &block, sizeof block); }
     /** Binds every block's buffer to its binding point. */
     void bind() const;
     /** Binds every block of `program` that it declares to the shared binding points. */
@@ -65,9 +70,10 @@ class UniformBlocks {
 
   private:
     void upload(std::size_t slot, const void *data, std::size_t bytes);
-    Buffer mBuffers[4]{Buffer(GL_UNIFORM_BUFFER), Buffer(GL_UNIFORM_BUFFER),
-                       Buffer(GL_UNIFORM_BUFFER), Buffer(GL_UNIFORM_BUFFER)};
-    std::vector<std::uint8_t> mLast[4];
+    Buffer mBuffers[5]{Buffer(GL_UNIFORM_BUFFER), Buffer(GL_UNIFORM_BUFFER),
+                       Buffer(GL_UNIFORM_BUFFER), Buffer(GL_UNIFORM_BUFFER),
+                       Buffer(GL_UNIFORM_BUFFER)};
+    std::vector<std::uint8_t> mLast[5];
 };
 
 } // namespace loamap::gl

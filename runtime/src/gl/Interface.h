@@ -23,6 +23,7 @@ enum : GLuint {
     kUboLandmarks = LOAMAP_UBO_LANDMARKS,
     kUboLoa = LOAMAP_UBO_LOA,
     kUboBend = LOAMAP_UBO_BEND,
+    kUboLens = LOAMAP_UBO_LENS,
 };
 
 } // namespace loamap::gl

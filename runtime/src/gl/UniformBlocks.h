@@ -32,9 +32,11 @@ struct alignas(16) LoaBlock {
     std::int32_t transition;         // offset 260: int u_transition (LOAMAP_LOA_TRANSITION_*)
     float snap;                      // offset 264: float u_snap (0 cross-fade .. 1 snapped)
     std::int32_t pad0;
+    float reference[4]; // offset 272: vec4 u_loaReference (xyz: where distances start from)
 };
 static_assert(offsetof(LoaBlock, count) == 256 && offsetof(LoaBlock, transition) == 260 &&
-              offsetof(LoaBlock, snap) == 264 && sizeof(LoaBlock) == 272);
+              offsetof(LoaBlock, snap) == 264 && offsetof(LoaBlock, reference) == 272 &&
+              sizeof(LoaBlock) == 288);
 
 /** BendBlock: the non-linear view's curve. */
 struct alignas(16) BendBlock {
@@ -58,6 +60,16 @@ struct alignas(16) LandmarkBlock {
 static_assert(offsetof(LandmarkBlock, count) == 1024 && offsetof(LandmarkBlock, params) == 1040 &&
               sizeof(LandmarkBlock) == 1056);
 
+/** LensBlock: the generalization lenses, highest priority first. */
+struct alignas(16) LensBlock {
+    float shape[LOAMAP_MAX_LENSES][4]; // offset 0:   kind (0 circle, 1 field), LOA, soft, radius
+    float place[LOAMAP_MAX_LENSES][4]; // offset 128: translation x, y, field slot, 0
+    float rect[LOAMAP_MAX_LENSES][4];  // offset 256: field rectangle x0, y0, x1, y1
+    std::int32_t count[4];             // offset 384: lenses, 1 when cut per fragment
+};
+static_assert(offsetof(LensBlock, place) == 128 && offsetof(LensBlock, rect) == 256 &&
+              offsetof(LensBlock, count) == 384 && sizeof(LensBlock) == 400);
+
 /** Name and binding point of each block, for binding and for the offset test. */
 struct BlockInfo {
     const char *name;
@@ -69,6 +81,7 @@ inline constexpr BlockInfo kBlocks[] = {
     {"LoaBlock", kUboLoa, sizeof(LoaBlock)},
     {"BendBlock", kUboBend, sizeof(BendBlock)},
     {"LandmarkBlock", kUboLandmarks, sizeof(LandmarkBlock)},
+    {"LensBlock", kUboLens, sizeof(LensBlock)},
 };
 
 } // namespace loamap::gl

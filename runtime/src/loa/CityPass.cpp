@@ -62,6 +62,7 @@ void setCityUniforms(const gl::Program &p, const CityInputs &in) {
     p.setTexture("u_features", *in.features, LOAMAP_TEX_FEATURES);
     p.setTexture("u_deform", *in.deform, LOAMAP_TEX_DEFORM);
     p.set("u_kindMask", int(in.kindMask & 0x7FFFFFFFu));
+    if (in.lensFields) p.setTexture("u_lensFields", *in.lensFields, LOAMAP_TEX_LENS_FIELDS);
 }
 
 void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Manifest &m,
@@ -84,7 +85,8 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
     std::vector<loa::PassRanges> passes(tiles.size());
     std::vector<RangedDraw> opaque, blending;
     for (std::size_t i = 0; i < tiles.size(); ++i) {
-        const bool ranged = w.features && o.featureRanges && !tiles[i].gpu->runs.empty();
+        const bool lensed = loa::tileMeetsRegions(m.tiles[tiles[i].tile].boundsM, w.lenses);
+        const bool ranged = w.features && o.featureRanges && !tiles[i].gpu->runs.empty() && !lensed;
         if (ranged) loa::passRanges(tiles[i].gpu->runs, alphaOf, translucentColours, passes[i]);
         opaque.push_back({&tiles[i], ranged ? &passes[i].opaque : nullptr});
         blending.push_back({&tiles[i], ranged ? &passes[i].translucent : nullptr});
@@ -101,7 +103,8 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
     if (w.snap < 1.0f) {
         std::erase_if(blending, [&](const RangedDraw &d) {
             return !loa::spanMeetsBlendZone(m, o, d.tile->loa, d.tile->lastLoa, d.tile->nearM,
-                                            d.tile->farM);
+                                            d.tile->farM) &&
+                   !loa::tileMeetsRegions(m.tiles[d.tile->tile].boundsM, w.lenses);
         });
         std::sort(blending.begin(), blending.end(), [](const RangedDraw &a, const RangedDraw &b) {
             return a.tile->farM > b.tile->farM;

@@ -27,15 +27,19 @@ struct CityInputs {
     const gl::Texture *features;
     const gl::Texture *deform;
     const MapStyle *style;
-    std::uint32_t kindMask = ~0u; ///< bit k: draw features of kind k
+    std::uint32_t kindMask = ~0u;            ///< bit k: draw features of kind k
+    const gl::Texture *lensFields = nullptr; ///< the lenses' distance fields (lens/LensStack.h)
 };
 
 /** How the city's features are weighed this frame, so that each pass draws only the index
  *  ranges of the features it shows (loa/FeatureRanges.h). */
 struct CityWeights {
     const FeatureTable *features = nullptr; ///< null: whole tiles, the vertex stage culls
-    glm::dvec3 eyeEnu{0.0};
-    float snap = 0.0f; ///< 0 cross-fade .. 1 only the dominant LOA
+    glm::dvec3 eyeEnu{0.0}; ///< where LOA distances are measured from (eye or focus)
+    float snap = 0.0f;      ///< 0 cross-fade .. 1 only the dominant LOA
+    /** Lens regions: tiles meeting one are drawn whole in both passes (the vertex stage
+     *  weighs the lenses). */
+    std::span<const loa::LensRegion> lenses;
 };
 
 /** Sets the per-program uniforms of a city program (style, textures). */

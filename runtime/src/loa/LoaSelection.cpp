@@ -72,9 +72,21 @@ TileDistance tileDistance(const glm::dvec3 &e, const std::array<float, 6> &b) {
     return {glm::distance(e, nearest), far};
 }
 
+namespace {
+bool boxesMeet(const std::array<float, 6> &t, const std::array<double, 4> &r) {
+    return t[0] <= r[2] && t[3] >= r[0] && t[1] <= r[3] && t[4] >= r[1];
+}
+} // namespace
+
+bool tileMeetsRegions(const std::array<float, 6> &t, std::span<const LensRegion> regions) {
+    for (const LensRegion &r : regions)
+        if (boxesMeet(t, r.boundsM)) return true;
+    return false;
+}
+
 std::vector<CityTile> cityTilesInView(const pack::Manifest &m, const LoaOptions &o,
                                       const glm::dvec3 &eyeEnu, const Frustum &frustum,
-                                      const Bend &bend) {
+                                      const Bend &bend, std::span<const LensRegion> lenses) {
     std::vector<CityTile> out;
     for (std::uint32_t i = 0; i < m.tiles.size(); ++i) {
         const pack::TileEntry &t = m.tiles[i];
@@ -86,6 +98,9 @@ std::vector<CityTile> cityTilesInView(const pack::Manifest &m, const LoaOptions 
             const Range r = rangeOf(m, o, k);
             meets = d.farM >= r[0] && d.nearM <= r[3];
         }
+        for (const LensRegion &l : lenses)
+            meets =
+                meets || (l.loa >= t.loa && l.loa <= t.lastLoa && boxesMeet(t.boundsM, l.boundsM));
         if (meets) out.push_back({i, d.nearM, d.farM});
     }
     return out;

@@ -59,11 +59,21 @@ struct CityTile {
     double nearM, farM;
 };
 
+/** Where a generalization lens shows `loa` (xy bounds x0, y0, x1, y1, world frame). */
+struct LensRegion {
+    std::array<double, 4> boundsM;
+    std::uint32_t loa;
+};
+
+/** True when the tile's xy bounds meet one of `regions` (any LOA). */
+bool tileMeetsRegions(const std::array<float, 6> &tileBoundsM, std::span<const LensRegion> regions);
+
 /** City (non-terrain) tiles in the frustum (bent when the bend is on) whose distance interval
- *  meets the range of an LOA of their span, in tile order. */
+ *  (from `referenceEnu`: the eye, or the focus) meets the range of an LOA of their span, or
+ *  that a lens region showing an LOA of their span meets, in tile order. */
 std::vector<CityTile> cityTilesInView(const pack::Manifest &manifest, const LoaOptions &options,
-                                      const glm::dvec3 &eyeEnu, const Frustum &frustum,
-                                      const Bend &bend);
+                                      const glm::dvec3 &referenceEnu, const Frustum &frustum,
+                                      const Bend &bend, std::span<const LensRegion> lenses = {});
 
 /** True when a tile at [nearM, farM] meets the rising or falling blend zone of `range`: only
  *  those tiles can hold translucent fragments in the alpha transition. */

@@ -59,11 +59,19 @@ RoadSummary summarizeRoads(const RoadNetwork &n) {
 std::vector<std::uint8_t> encodeRoadNetwork(const RoadNetwork &n) {
     VarintWriter w;
     w.v(n.nodesM.size());
+    const bool heights = !n.nodeHeightsM.empty() && n.nodeHeightsM.size() == n.nodesM.size();
+    w.u8(heights ? 1 : 0);
     std::int64_t x = 0, y = 0;
     for (const auto &p : n.nodesM) {
         const std::int64_t qx = quantize(p[0]), qy = quantize(p[1]);
         w.z(qx - x), w.z(qy - y);
         x = qx, y = qy;
+    }
+    std::int64_t z = 0;
+    for (std::size_t i = 0; heights && i < n.nodeHeightsM.size(); ++i) {
+        const std::int64_t qz = quantize(n.nodeHeightsM[i]);
+        w.z(qz - z);
+        z = qz;
     }
     std::int64_t osm = 0;
     for (const NetworkRoad &r : n.roads) {
@@ -99,6 +107,8 @@ Result<RoadNetwork> decodeRoadNetwork(std::span<const std::uint8_t> payload, std
     if (r.failed() || nodes > kMaxRoadNodes || nodes > r.remaining() / 2)
         return bad("node count is invalid");
     if (count > kMaxRoads || count > r.remaining() / 7) return bad("road count is invalid");
+    const std::uint8_t heights = r.u8();
+    if (heights > 1) return bad("unknown node height flag");
     out.nodesM.resize(std::size_t(nodes));
     std::int64_t x = 0, y = 0;
     for (auto &p : out.nodesM) {
@@ -109,6 +119,18 @@ Result<RoadNetwork> decodeRoadNetwork(std::span<const std::uint8_t> payload, std
         if (!within(x, kMaxCoordinate) || !within(y, kMaxCoordinate))
             return bad("node out of range");
         p = {float(double(x) * kRoadQuantumM), float(double(y) * kRoadQuantumM)};
+    }
+    if (heights) {
+        constexpr std::int64_t kMaxHeight = 200000; // quanta: 20 km
+        out.nodeHeightsM.resize(std::size_t(nodes));
+        std::int64_t z = 0;
+        for (float &h : out.nodeHeightsM) {
+            const std::int64_t dz = r.z();
+            if (!within(dz, 2 * kMaxHeight)) return bad("node height out of range");
+            z += dz;
+            if (!within(z, kMaxHeight)) return bad("node height out of range");
+            h = float(double(z) * kRoadQuantumM);
+        }
     }
     out.roads.resize(count);
     std::int64_t osm = 0;

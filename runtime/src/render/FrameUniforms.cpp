@@ -23,7 +23,8 @@ gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &s
     return b;
 }
 
-gl::LoaBlock loaBlock(const pack::Manifest &m, const LoaOptions &o, float snap) {
+gl::LoaBlock loaBlock(const pack::Manifest &m, const LoaOptions &o, float snap,
+                      const glm::dvec3 &referenceEnu) {
     gl::LoaBlock b{};
     const std::size_t n = std::min<std::size_t>(m.loas.size(), LOAMAP_MAX_LOAS);
     for (std::size_t k = 0; k < n; ++k) {
@@ -33,6 +34,8 @@ gl::LoaBlock loaBlock(const pack::Manifest &m, const LoaOptions &o, float snap) 
     b.count = int(m.loas.size());
     b.transition = int(o.transition);
     b.snap = snap;
+    for (int i = 0; i < 3; ++i)
+        b.reference[i] = float(referenceEnu[i]);
     return b;
 }
 

@@ -6,6 +6,7 @@
 #include <loamap/shaders/ground.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
+#include <loamap/shaders/route.h>
 #include <loamap/shaders/sky.h>
 #include <loamap/shaders/terrain.h>
 #include <loamap/shaders/terrain_ids.h>
@@ -27,6 +28,7 @@ Result<MapPrograms> MapPrograms::build() {
          shaders::terrain_ids::kFragment, &out.terrainIds},
         {shaders::sky::kName, shaders::sky::kVertex, shaders::sky::kFragment, &out.sky},
         {shaders::ground::kName, shaders::ground::kVertex, shaders::ground::kFragment, &out.ground},
+        {shaders::route::kName, shaders::route::kVertex, shaders::route::kFragment, &out.route},
     };
     for (const auto &row : table) {
         Result<gl::Program> built = gl::Program::build(row.name, row.vertex, row.fragment);

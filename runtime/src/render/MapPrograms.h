@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The four programs the map draws with (city and terrain, colour and id), built from the
-// embedded shaders and attached to the shared uniform blocks.
+// The programs the map draws with (city and terrain, colour and id; sky, ground, route), built
+// from the embedded shaders and attached to the shared uniform blocks.
 #pragma once
 
 #include "gl/Objects.h"
@@ -12,7 +12,7 @@ namespace loamap {
 struct MapPrograms {
     gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate};
     gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
-    gl::Program sky{gl::NoCreate}, ground{gl::NoCreate};
+    gl::Program sky{gl::NoCreate}, ground{gl::NoCreate}, route{gl::NoCreate};
 
     /** Compiles and links them all; a Shader error names the program and carries the log. */
     static Result<MapPrograms> build();

@@ -5,6 +5,7 @@
 #include "gl/GlCheck.h"
 #include "landmarks/DeformationTexture.h"
 #include "landmarks/LandmarkFrame.h"
+#include "lens/LensStack.h"
 #include "loa/CityPass.h"
 #include "loa/LoaSelection.h"
 #include "loa/SnapAnimation.h"
@@ -15,6 +16,8 @@
 #include "render/MapPrograms.h"
 #include "render/OptionsCheck.h"
 #include "render/ViewAnimation.h"
+#include "route/RouteGeometry.h"
+#include "route/RoutePass.h"
 #include "scene/FeatureTable.h"
 #include "scene/TileCache.h"
 #include "terrain/DrapeTexture.h"
@@ -51,6 +54,14 @@ struct MapRenderer::Impl {
     std::unique_ptr<GroundPass> ground; // packs without terrain
     ViewAnimation viewAnimation;
     IdPass idPass;
+    std::unique_ptr<LensStack> lenses;
+    RoutePass routePass;
+    std::vector<glm::dvec2> routePoints, routeTurnPoints;
+    LensId corridorLens = 0, destinationLens = 0; // 0: none
+    // The landmark table the frame selects from: the pack's with the task's overrides and
+    // the route's boosts (refreshLandmarks()), and the ground under each.
+    std::vector<pack::Landmark> landmarkTable;
+    std::vector<float> landmarkTableGround;
     gl::VertexArray skyVao; // no attributes: the sky triangle comes from gl_VertexID
     std::uint64_t frame = 0;
     // The clock: update()'s time once an app drives it, else a monotonic clock.
@@ -66,9 +77,79 @@ struct MapRenderer::Impl {
                                     options.view.transitionSeconds);
     }
 
+    glm::dvec3 reference() const {
+        if (options.loa.reference == LodReference::Eye) return camera.eyeEnu;
+        return options.loa.focusEnu ? *options.loa.focusEnu : camera.targetEnu;
+    }
+
+    // Landmarks (thesis 4.1, task-adaptive): overrides replace the pack's weight and interval
+    // or switch a landmark off; with a route, those near its turns and ends rank first.
+    void refreshLandmarks() {
+        const pack::Manifest &m = pack->manifest();
+        landmarkTable = m.landmarks;
+        std::vector<bool> enabled(m.landmarks.size(), true);
+        for (const LandmarkOverride &v : options.landmarks.overrides) {
+            if (v.landmark >= landmarkTable.size()) continue; // validated before
+            pack::Landmark &l = landmarkTable[v.landmark];
+            enabled[v.landmark] = v.enabled;
+            if (v.weight) l.weight = *v.weight;
+            if (v.dStartM) l.dStartM = *v.dStartM;
+            if (v.dEndM) l.dEndM = *v.dEndM;
+        }
+        const double reach = options.landmarks.routeTurnBoostM;
+        if (reach > 0.0 && !routeTurnPoints.empty()) {
+            float top = 0.0f;
+            for (const pack::Landmark &l : landmarkTable)
+                top = std::max(top, std::abs(l.weight));
+            for (pack::Landmark &l : landmarkTable) {
+                const glm::dvec2 c(l.centroidM[0], l.centroidM[1]);
+                bool near = false;
+                for (const glm::dvec2 &t : routeTurnPoints)
+                    near = near || glm::distance(c, t) <= reach + l.radiusM;
+                if (near) l.weight += 2.0f * top + 1.0f; // above every other, order kept
+            }
+        }
+        landmarkTableGround.clear();
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < landmarkTable.size(); ++i) {
+            if (!enabled[i]) continue;
+            landmarkTableGround.push_back(landmarkGround[i]);
+            landmarkTable[kept++] = landmarkTable[i];
+        }
+        landmarkTable.resize(kept);
+    }
+
+    // The route's corridor and destination lenses, after a new route or new route options.
+    Result<void> refreshCorridor() {
+        if (corridorLens) lenses->remove(corridorLens), corridorLens = 0;
+        if (destinationLens) lenses->remove(destinationLens), destinationLens = 0;
+        const RouteOverlayOptions &r = options.route;
+        if (routePoints.size() < 2 || !r.corridor) return {};
+        GeneralizationLens corridor;
+        corridor.shape = LensShape::Polyline;
+        corridor.pointsM = routePoints;
+        corridor.radiusM = r.corridorHalfWidthM;
+        corridor.loa = r.corridorLoa;
+        corridor.priority = r.corridorPriority;
+        corridor.softM = r.corridorSoftM;
+        GeneralizationLens destination = corridor;
+        destination.shape = LensShape::Circle;
+        destination.pointsM.clear();
+        destination.centreM = routePoints.back();
+        destination.radiusM = r.destinationRadiusM;
+        auto a = lenses->add(corridor);
+        if (!a) return tl::unexpected(a.error());
+        corridorLens = *a;
+        auto b = lenses->add(destination);
+        if (!b) return tl::unexpected(b.error());
+        destinationLens = *b;
+        return {};
+    }
+
     struct Frame {
-        float snap = 0.0f; // 0 cross-fade .. 1 only the dominant LOA
-        Bend bend;         // the bend every pass of this frame uses
+        float snap = 0.0f;                   // 0 cross-fade .. 1 only the dominant LOA
+        Bend bend;                           // the bend every pass of this frame uses
+        std::vector<loa::LensRegion> lenses; // where lenses change what is drawn
         std::vector<CityDraw> city;
         std::vector<TerrainPass::Tile> terrain;
         FrameStats stats;
@@ -85,8 +166,13 @@ struct MapRenderer::Impl {
         const Frustum frustum = frustumPlanes(camera.viewProjection(aspect));
         const Bend bd = f.bend = bend();
         const pack::Manifest &m = pack->manifest();
-        landmarks.evaluate(m.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
-                           landmarkGround);
+        const glm::dvec3 ref = reference();
+        const glm::dvec2 lookAt(camera.targetEnu);
+        f.lenses = lenses->regions(lookAt);
+        lensFields = &lenses->fields();
+        blocks.setLenses(lenses->block(lookAt, options.loa.lensCut == LensCut::Fragment));
+        landmarks.evaluate(landmarkTable, options.landmarks, camera.eyeEnu, frustum, advance,
+                           landmarkTableGround);
         deform->compute(landmarks.active(), *features, options.landmarks);
         deform->upload();
         blocks.setFrame(frameBlock(camera, aspect, options.style, bd));
@@ -98,13 +184,13 @@ struct MapRenderer::Impl {
                             : 0.0f;
         }
         f.snap = snap;
-        blocks.setLoa(loaBlock(m, options.loa, snap));
+        blocks.setLoa(loaBlock(m, options.loa, snap, ref));
         blocks.setBend(bendBlock(bd));
         blocks.setLandmarks(landmarks.block(options.landmarks));
         blocks.bind();
         f.stats.activeLandmarks = std::uint32_t(landmarks.active().size());
         for (const loa::CityTile &t :
-             loa::cityTilesInView(m, options.loa, camera.eyeEnu, frustum, bd)) {
+             loa::cityTilesInView(m, options.loa, ref, frustum, bd, f.lenses)) {
             if (cache->hasFailed(t.tile)) continue;
             ++f.stats.tilesNeeded;
             if (const GpuTile *g = cache->request(t.tile, frame))
@@ -149,8 +235,9 @@ struct MapRenderer::Impl {
         gl::setPassState(gl::PassState::Opaque);
     }
 
+    const gl::Texture *lensFields = nullptr; // this frame's, from prepare()
     CityInputs cityInputs(std::uint32_t kinds = ~0u) const {
-        return {&features->texture(), &deform->texture(), &options.style, kinds};
+        return {&features->texture(), &deform->texture(), &options.style, kinds, lensFields};
     }
 
     // Stepped terrain: the draped kinds of the city tiles in view, from straight above, into
@@ -180,7 +267,7 @@ struct MapRenderer::Impl {
         FrameStats ignored;
         drape.render(region, [&] {
             drawCity(programs.city, f.city, m, options.loa, cityInputs(drapedKinds()),
-                     {features.get(), camera.eyeEnu, f.snap}, ignored);
+                     {features.get(), reference(), f.snap, f.lenses}, ignored);
         });
         blocks.setBend(bendBlock(f.bend)); // the caller restores the frame block
     }
@@ -207,7 +294,11 @@ struct MapRenderer::Impl {
                          options.style, f.stats, draping ? &drape : nullptr);
         drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa,
                  cityInputs(draping ? ~drapedKinds() : ~0u),
-                 {features.get(), camera.eyeEnu, f.snap}, f.stats);
+                 {features.get(), reference(), f.snap, f.lenses}, f.stats);
+        if (!routePass.empty()) {
+            f.stats.triangles += routePass.draw(programs.route, camera, height, options.route);
+            f.stats.drawCalls += 2;
+        }
         LOAMAP_GL_CHECK("MapRenderer::render");
         return f.stats;
     }
@@ -235,7 +326,9 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
     if (!pack) return fail(ErrorCode::InvalidArgument, "no pack");
     if (pack->manifest().loas.size() > LOAMAP_MAX_LOAS)
         return fail(ErrorCode::Unsupported, "more than 16 LOAs", pack->path());
-    if (auto ok = validateOptions(options, pack->manifest().loas.size()); !ok)
+    if (auto ok = validateOptions(options, pack->manifest().loas.size(),
+                                  pack->manifest().landmarks.size());
+        !ok)
         return tl::unexpected(ok.error());
     auto impl = std::make_unique<Impl>();
     impl->pack = std::move(pack);
@@ -252,7 +345,15 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
     impl->terrainLod = std::make_unique<TerrainLod>(m);
     if (impl->terrainLod->empty()) impl->ground = std::make_unique<GroundPass>(m.origin.boundsM);
     impl->cache = std::make_unique<TileCache>(impl->pack, options.streaming.decodeThreads);
+    // A lens decision reads a block's footprint disc: fields reach that far beyond a shape.
+    double margin = 0.0;
+    for (const pack::Feature &f : m.features)
+        if (f.kind == pack::FeatureKind::Block)
+            margin = std::max(margin, 0.5 * std::hypot(double(f.boundsM[2] - f.boundsM[0]),
+                                                       double(f.boundsM[3] - f.boundsM[1])));
+    impl->lenses = std::make_unique<LensStack>(m.loas.size(), margin);
     impl->options = options; // the initial view mode does not animate
+    impl->refreshLandmarks();
     impl->cache->setBudgets(options.streaming.gpuBudgetBytes, options.streaming.cpuBudgetBytes);
     // Default camera frames the whole pack.
     const auto &b = m.origin.boundsM;
@@ -263,7 +364,10 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
 
 Result<void> MapRenderer::setOptions(const MapOptions &o) {
     Impl &d = *mImpl;
-    if (auto ok = validateOptions(o, d.pack->manifest().loas.size()); !ok) return ok;
+    if (auto ok =
+            validateOptions(o, d.pack->manifest().loas.size(), d.pack->manifest().landmarks.size());
+        !ok)
+        return ok;
     if (o.view.mode != d.options.view.mode)
         d.viewAnimation.start(d.bend(), d.now()); // animate from what is shown
     if (o.streaming.decodeThreads != d.options.streaming.decodeThreads) {
@@ -273,10 +377,61 @@ Result<void> MapRenderer::setOptions(const MapOptions &o) {
         d.cache = std::make_unique<TileCache>(d.pack, o.streaming.decodeThreads);
         d.cache->setErrorCallback(std::move(callback));
     }
+    const bool routeChanged = o.route.corridor != d.options.route.corridor ||
+                              o.route.corridorHalfWidthM != d.options.route.corridorHalfWidthM ||
+                              o.route.destinationRadiusM != d.options.route.destinationRadiusM ||
+                              o.route.corridorLoa != d.options.route.corridorLoa ||
+                              o.route.corridorSoftM != d.options.route.corridorSoftM ||
+                              o.route.corridorPriority != d.options.route.corridorPriority;
     d.options = o;
     d.cache->setBudgets(o.streaming.gpuBudgetBytes, o.streaming.cpuBudgetBytes);
+    d.refreshLandmarks();
+    if (routeChanged) return d.refreshCorridor();
     return {};
 }
+
+Result<void> MapRenderer::setRoute(const std::vector<glm::dvec2> &pointsM) {
+    Impl &d = *mImpl;
+    const pack::Manifest &m = d.pack->manifest();
+    if (const std::string why = routeProblem(pointsM, m.origin); !why.empty())
+        return fail(ErrorCode::InvalidArgument, why);
+    d.routePoints = pointsM;
+    d.routeTurnPoints = routeTurns(pointsM);
+    // Points every 20 m follow the ground and the bend between the route's own points.
+    d.routePass.set(routeOnGround(pointsM, m.roads, 20.0));
+    d.refreshLandmarks();
+    if (auto ok = d.refreshCorridor(); !ok) {
+        clearRoute();
+        return ok;
+    }
+    return {};
+}
+
+void MapRenderer::clearRoute() {
+    Impl &d = *mImpl;
+    d.routePoints.clear();
+    d.routeTurnPoints.clear();
+    d.routePass.clear();
+    (void)d.refreshCorridor(); // removes the corridor lenses
+    d.refreshLandmarks();
+}
+
+const std::vector<glm::dvec2> &MapRenderer::route() const noexcept { return mImpl->routePoints; }
+
+Result<LensId> MapRenderer::addLens(const GeneralizationLens &lens) {
+    return mImpl->lenses->add(lens);
+}
+Result<void> MapRenderer::updateLens(LensId id, const GeneralizationLens &lens) {
+    return mImpl->lenses->update(id, lens);
+}
+bool MapRenderer::removeLens(LensId id) {
+    Impl &d = *mImpl;
+    if (id == d.corridorLens) d.corridorLens = 0;
+    if (id == d.destinationLens) d.destinationLens = 0;
+    return d.lenses->remove(id);
+}
+std::size_t MapRenderer::lensCount() const noexcept { return mImpl->lenses->size(); }
+glm::dvec3 MapRenderer::loaReference() const { return mImpl->reference(); }
 
 const MapOptions &MapRenderer::options() const noexcept { return mImpl->options; }
 void MapRenderer::setCamera(const Camera &camera) { mImpl->camera = camera; }

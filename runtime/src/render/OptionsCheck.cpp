@@ -3,6 +3,7 @@
 
 #include "gl/Interface.h"
 
+#include <cmath>
 #include <string>
 
 namespace loamap {
@@ -13,7 +14,7 @@ Result<void> invalid(const std::string &what) { return fail(ErrorCode::InvalidAr
 
 } // namespace
 
-Result<void> validateOptions(const MapOptions &o, std::size_t n) {
+Result<void> validateOptions(const MapOptions &o, std::size_t n, std::size_t landmarkCount) {
     const LoaOptions &loa = o.loa;
     if (!loa.rangeOverrides.empty()) {
         if (loa.rangeOverrides.size() != n)
@@ -22,6 +23,17 @@ Result<void> validateOptions(const MapOptions &o, std::size_t n) {
             if (!(r[0] <= r[1] && r[1] <= r[2] && r[2] <= r[3]))
                 return invalid("LOA range overrides must be ordered d_start <= ... <= d_end");
     }
+    if (loa.focusEnu && !(std::isfinite(loa.focusEnu->x) && std::isfinite(loa.focusEnu->y) &&
+                          std::isfinite(loa.focusEnu->z)))
+        return invalid("LOA options: the focus point must be finite");
+    const RouteOverlayOptions &r = o.route;
+    if (!(r.widthPx > 0.0f && r.widthPx < 256.0f) || !(r.minWidthM >= 0.0f) ||
+        !(r.hiddenAlpha >= 0.0f && r.hiddenAlpha <= 1.0f) || !std::isfinite(r.liftM) ||
+        !(r.corridorHalfWidthM > 0.0) || !(r.destinationRadiusM > 0.0) ||
+        !(r.corridorSoftM >= 0.0) || r.corridorLoa >= n)
+        return invalid("route options: width 0..256 px, minimum width >= 0 m, hidden alpha 0..1, "
+                       "corridor half-width and destination radius > 0 m, soft edge >= 0 m, "
+                       "corridor LOA in the pack");
     const StreamingOptions &s = o.streaming;
     if (s.decodeThreads < 1 || s.decodeThreads > 64 || s.maxUploadsPerFrame < 1)
         return invalid("streaming options: decode threads 1..64, uploads per frame >= 1");
@@ -54,6 +66,17 @@ Result<void> validateOptions(const MapOptions &o, std::size_t n) {
         !(l.maxOffsetStep > 0.0f))
         return invalid("landmark options: zeta > 1, epsilon 0..0.5, breathing 0..1, d_start > 0, "
                        "max scale >= 1, offset step > 0");
+    if (!(l.routeTurnBoostM >= 0.0f))
+        return invalid("landmark options: route boost must be >= 0 m");
+    for (const LandmarkOverride &ov : l.overrides) {
+        if (ov.landmark >= landmarkCount)
+            return invalid("landmark override: no landmark " + std::to_string(ov.landmark) +
+                           " (the pack has " + std::to_string(landmarkCount) + ")");
+        if ((ov.weight && !std::isfinite(*ov.weight)) || (ov.dStartM && !(*ov.dStartM > 0.0f)) ||
+            (ov.dEndM && !(*ov.dEndM > (ov.dStartM ? *ov.dStartM : 0.0f))))
+            return invalid("landmark override " + std::to_string(ov.landmark) +
+                           ": finite weight, d_start > 0, d_end > d_start");
+    }
     if (!(o.style.ambient >= 0.0f && o.style.ambient <= 1.0f) || !(o.style.heightTopM > 0.0f) ||
         !(glm::length(o.style.towardsLightEnu) > 0.0f))
         return invalid("style: ambient 0..1, height ramp top > 0 m, a non-zero light direction");

@@ -11,6 +11,7 @@
 namespace loamap {
 
 /** Ok, or InvalidArgument naming the option group and the accepted values. */
-Result<void> validateOptions(const MapOptions &options, std::size_t loaCount);
+Result<void> validateOptions(const MapOptions &options, std::size_t loaCount,
+                             std::size_t landmarkCount);
 
 } // namespace loamap

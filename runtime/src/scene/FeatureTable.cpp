@@ -10,22 +10,24 @@ namespace loamap {
 FeatureTexels featureTexels(const pack::Manifest &m) {
     const auto &fs = m.features;
     const std::uint32_t maxId = fs.empty() ? 0 : fs.back().id;
-    const int texels = int(maxId + 1) * 2;
+    const int texels = int(maxId + 1) * 3;
     FeatureTexels out;
     out.rows = std::max(1, (texels + LOAMAP_FEATURE_TEX_WIDTH - 1) / LOAMAP_FEATURE_TEX_WIDTH);
     out.rgba.assign(std::size_t(out.rows) * LOAMAP_FEATURE_TEX_WIDTH * 4, 0.0f);
-    auto heightOf = [&](std::uint32_t id) -> float {
+    auto find = [&](std::uint32_t id) -> const pack::Feature * {
         auto it =
             std::lower_bound(fs.begin(), fs.end(), id,
                              [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
-        return (it != fs.end() && it->id == id) ? it->heightM : 0.0f;
+        return (it != fs.end() && it->id == id) ? &*it : nullptr;
     };
+    auto heightOf = [&](std::uint32_t id) { return find(id) ? find(id)->heightM : 0.0f; };
+    auto loaOf = [&](std::uint32_t id) { return find(id) ? find(id)->loa : 0; };
     static_assert(pack::kFeatureFlagFinerVersion == LOAMAP_FEATURE_FLAG_FINER &&
                   pack::kFeatureFlagCoarserVersion == LOAMAP_FEATURE_FLAG_COARSER);
     static_assert(pack::kMaxLoas * LOAMAP_PACK_LOA <= LOAMAP_PACK_LAST_LOA,
                   "LOA packing overflows");
     for (const pack::Feature &f : fs) {
-        float *a = &out.rgba[std::size_t(f.id) * 8];
+        float *a = &out.rgba[std::size_t(f.id) * 12];
         a[0] = 0.5f * (f.boundsM[0] + f.boundsM[2]);
         a[1] = 0.5f * (f.boundsM[1] + f.boundsM[3]);
         a[2] = f.heightM;
@@ -34,6 +36,10 @@ FeatureTexels featureTexels(const pack::Manifest &m) {
         a[5] = float(f.styleClass);
         a[6] = f.baseM; // ground height under the feature
         a[7] = float(f.flags);
+        a[8] = f.generalizesTo ? float(f.generalizesTo + 1) : 0.0f; // ids < 2^24: exact
+        a[9] = 0.5f * (f.boundsM[2] - f.boundsM[0]);
+        a[10] = f.generalizesTo ? float(loaOf(f.generalizesTo)) : 0.0f;
+        a[11] = 0.5f * (f.boundsM[3] - f.boundsM[1]);
     }
     return out;
 }

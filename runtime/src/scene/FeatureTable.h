@@ -16,7 +16,7 @@
 
 namespace loamap {
 
-/** Texels of the feature texture: two RGBA32F texels per id (layout in chunks/feature.glsl),
+/** Texels of the feature texture: three RGBA32F texels per id (layout in chunks/feature.glsl),
  *  `rows` rows of LOAMAP_FEATURE_TEX_WIDTH texels. */
 struct FeatureTexels {
     std::vector<float> rgba;

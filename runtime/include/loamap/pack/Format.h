@@ -193,8 +193,10 @@ inline constexpr std::uint32_t kSectionTerrain = fourcc("TERR");
 inline constexpr std::size_t kTerrainRecordSize = 32;
 
 /** Road network (optional; issue 13): the centrelines of the OSM highways, with junctions as
- *  shared nodes. Count = roads; payload varints (LEB128, z = zigzag): v node count; per node
- *  z dx, z dy from the previous node (kRoadQuantumM; node 0 from (0, 0)); then per road:
+ *  shared nodes. Count = roads; payload varints (LEB128, z = zigzag): v node count; u8 1 when
+ *  node heights follow (else 0); per node z dx, z dy from the previous node (kRoadQuantumM;
+ *  node 0 from (0, 0)); with heights, per node z dz (kRoadQuantumM, the ground under it, from
+ *  the previous node's; node 0 from 0); then per road:
  *  z OSM way id delta (from the previous road's), u8 class (highway weight 0..5), u8 flags
  *  (kRoadFlagOneway*), u8 first LOA, u8 last LOA (first 0xFF: not drawn), v name length +
  *  UTF-8 bytes, v ref length + bytes, v point count (>= 2), then the node indices: the first

@@ -83,6 +83,8 @@ struct NetworkRoad {
 /** The road network (ROAD section): nodes several roads share are their junctions. */
 struct RoadNetwork {
     std::vector<std::array<float, 2>> nodesM; ///< local metres (kRoadQuantumM grid)
+    /** Ground height under each node (m), one per node; empty: no terrain (ground at 0). */
+    std::vector<float> nodeHeightsM;
     std::vector<NetworkRoad> roads;
     bool empty() const noexcept { return roads.empty(); }
 };

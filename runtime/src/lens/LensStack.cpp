@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: MIT
+#include "LensStack.h"
+
+#include "gl/Interface.h"
+
+#include <algorithm>
+
+namespace loamap {
+
+namespace {
+
+static_assert(kMaxLenses == LOAMAP_MAX_LENSES && kLensFieldTexels == LOAMAP_LENS_FIELD_TEXELS);
+
+// The field depends on these only; the rest of a lens is uniforms.
+bool sameShape(const GeneralizationLens &a, const GeneralizationLens &b) {
+    return a.shape == b.shape && a.centreM == b.centreM && a.radiusM == b.radiusM &&
+           a.pointsM == b.pointsM && a.softM == b.softM;
+}
+
+} // namespace
+
+LensStack::LensStack(std::size_t loaCount, double marginM)
+    : mLoaCount(loaCount), mMarginM(std::max(marginM, 0.0)) {
+    const std::vector<float> zeros(std::size_t(kLensFieldTexels) * kLensFieldTexels * kMaxLenses,
+                                   1e4f);
+    gl::Texture::setTightUnpacking();
+    mTexture.image2D(GL_R16F, kLensFieldTexels, kLensFieldTexels * GLsizei(kMaxLenses), GL_RED,
+                     GL_FLOAT, zeros.data());
+    mTexture.setFilter(GL_LINEAR, GL_LINEAR); // R16F is filterable in ES 3.0
+    mTexture.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+}
+
+Result<void> LensStack::place(Entry &e, const GeneralizationLens &lens, const Entry *old) {
+    if (const std::string why = lensProblem(lens, mLoaCount); !why.empty())
+        return fail(ErrorCode::InvalidArgument, why);
+    const bool field = lens.shape != LensShape::Circle;
+    e.lens = lens;
+    e.slot = old ? old->slot : -1;
+    if (!field) {
+        e.slot = -1, e.field = {}, e.dirty = false;
+        return {};
+    }
+    if (old && old->slot >= 0 && sameShape(old->lens, lens)) {
+        e.field = old->field, e.dirty = old->dirty;
+        return {};
+    }
+    if (e.slot < 0) {
+        std::array<bool, kMaxLenses> used{};
+        for (const auto &[id, other] : mLenses)
+            if (other.slot >= 0 && &other != old) used[std::size_t(other.slot)] = true;
+        e.slot = int(std::find(used.begin(), used.end(), false) - used.begin());
+    }
+    e.field = lensField(lens, mMarginM + lens.softM);
+    e.dirty = true;
+    return {};
+}
+
+Result<LensId> LensStack::add(const GeneralizationLens &lens) {
+    if (mLenses.size() >= kMaxLenses)
+        return fail(ErrorCode::InvalidArgument,
+                    "at most " + std::to_string(kMaxLenses) + " lenses at once");
+    Entry e;
+    if (auto ok = place(e, lens, nullptr); !ok) return tl::unexpected(ok.error());
+    const LensId id = mNext++;
+    mLenses.emplace(id, std::move(e));
+    return id;
+}
+
+Result<void> LensStack::update(LensId id, const GeneralizationLens &lens) {
+    auto it = mLenses.find(id);
+    if (it == mLenses.end())
+        return fail(ErrorCode::InvalidArgument, "no lens " + std::to_string(id));
+    Entry e;
+    if (auto ok = place(e, lens, &it->second); !ok) return ok;
+    it->second = std::move(e);
+    return {};
+}
+
+bool LensStack::remove(LensId id) { return mLenses.erase(id) > 0; }
+
+const GeneralizationLens *LensStack::find(LensId id) const {
+    auto it = mLenses.find(id);
+    return it == mLenses.end() ? nullptr : &it->second.lens;
+}
+
+glm::dvec2 LensStack::translation(const GeneralizationLens &l, glm::dvec2 lookAtM) const {
+    return l.offsetM + (l.anchor == LensAnchor::LookAt ? lookAtM : glm::dvec2(0.0));
+}
+
+gl::LensBlock LensStack::block(glm::dvec2 lookAtM, bool perFragment) const {
+    std::vector<std::pair<LensId, const Entry *>> order;
+    for (const auto &[id, e] : mLenses)
+        order.emplace_back(id, &e);
+    std::stable_sort(order.begin(), order.end(), [](const auto &a, const auto &b) {
+        return a.second->lens.priority > b.second->lens.priority;
+    });
+    gl::LensBlock b{};
+    for (std::size_t i = 0; i < order.size() && i < kMaxLenses; ++i) {
+        const Entry &e = *order[i].second;
+        const GeneralizationLens &l = e.lens;
+        const glm::dvec2 t = translation(l, lookAtM);
+        const bool circle = l.shape == LensShape::Circle;
+        // A circle is analytic about its translated centre.
+        const glm::dvec2 place = circle ? t + l.centreM : t;
+        b.shape[i][0] = circle ? 0.0f : 1.0f;
+        b.shape[i][1] = float(l.loa);
+        b.shape[i][2] = float(l.softM);
+        b.shape[i][3] = float(l.radiusM);
+        b.place[i][0] = float(place.x), b.place[i][1] = float(place.y);
+        b.place[i][2] = float(std::max(e.slot, 0));
+        for (int k = 0; k < 4; ++k)
+            b.rect[i][k] = circle ? 0.0f : float(e.field.rectM[std::size_t(k)]);
+    }
+    b.count[0] = int(std::min(order.size(), kMaxLenses));
+    b.count[1] = perFragment ? 1 : 0;
+    return b;
+}
+
+const gl::Texture &LensStack::fields() {
+    for (auto &[id, e] : mLenses) {
+        if (!e.dirty || e.slot < 0) continue;
+        gl::Texture::setTightUnpacking();
+        mTexture.subImageRows(e.slot * kLensFieldTexels, kLensFieldTexels, kLensFieldTexels, GL_RED,
+                              GL_FLOAT, e.field.distancesM.data());
+        e.dirty = false;
+    }
+    return mTexture;
+}
+
+std::vector<LensStack::Region> LensStack::regions(glm::dvec2 lookAtM) const {
+    std::vector<Region> out;
+    for (const auto &[id, e] : mLenses) {
+        const auto b = shapeBounds(e.lens);
+        const glm::dvec2 t = translation(e.lens, lookAtM);
+        const double grow = e.lens.softM + 2.0 * mMarginM;
+        out.push_back({{b[0] + t.x - grow, b[1] + t.y - grow, b[2] + t.x + grow, b[3] + t.y + grow},
+                       e.lens.loa});
+    }
+    return out;
+}
+
+} // namespace loamap

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// The renderer's generalization lenses (issue 13): ids, priority order, the field texture
+// (one slot of kLensFieldTexels rows per polygon or polyline lens, re-rasterized only when its
+// shape changes: moving a lens or changing its LOA, priority or anchor is a uniform update),
+// the LensBlock of each frame, and the regions whose tiles the lenses need.
+#pragma once
+
+#include "gl/Objects.h"
+#include "gl/UniformBlocks.h"
+#include "lens/LensField.h"
+#include "loa/LoaSelection.h"
+
+#include <loamap/Lenses.h>
+#include <loamap/Result.h>
+
+#include <array>
+#include <map>
+#include <vector>
+
+namespace loamap {
+
+class LensStack {
+  public:
+    /** Needs a current GL context (allocates the field texture). `marginM`: how far beyond a
+     *  shape a decision may reach (the largest footprint radius of the pack's blocks). */
+    LensStack(std::size_t loaCount, double marginM);
+
+    /** InvalidArgument (with the reason) for a lens that cannot be drawn or a full stack. */
+    Result<LensId> add(const GeneralizationLens &lens);
+    Result<void> update(LensId id, const GeneralizationLens &lens);
+    /** False when there is no such lens. */
+    bool remove(LensId id);
+    std::size_t size() const noexcept { return mLenses.size(); }
+    const GeneralizationLens *find(LensId id) const;
+
+    /** The frame's block: lenses by priority (highest first, then by id), those anchored at
+     *  the look-at moved there. */
+    gl::LensBlock block(glm::dvec2 lookAtM, bool perFragment) const;
+    /** The field texture, with every changed field uploaded (render thread). */
+    const gl::Texture &fields();
+
+    /** Where each lens may change what is drawn (world frame: shape bounds grown by its soft
+     *  edge and twice the margin: a building follows its block's disc), with its LOA. */
+    using Region = loa::LensRegion;
+    std::vector<Region> regions(glm::dvec2 lookAtM) const;
+
+  private:
+    struct Entry {
+        GeneralizationLens lens;
+        LensField field; // polygons and polylines
+        int slot = -1;
+        bool dirty = false;
+    };
+    Result<void> place(Entry &entry, const GeneralizationLens &lens, const Entry *old);
+    glm::dvec2 translation(const GeneralizationLens &lens, glm::dvec2 lookAtM) const;
+
+    std::size_t mLoaCount;
+    double mMarginM;
+    std::map<LensId, Entry> mLenses;
+    LensId mNext = 1;
+    gl::Texture mTexture;
+};
+
+} // namespace loamap

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+#include "RoutePass.h"
+
+#include "gl/Draw.h"
+#include "gl/Interface.h"
+
+#include <cmath>
+
+namespace loamap {
+
+RouteRibbon routeRibbon(std::span<const glm::dvec3> p) {
+    RouteRibbon r;
+    if (p.size() < 2) return r;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const glm::vec3 here(p[i]), before(p[i > 0 ? i - 1 : i]),
+            after(p[i + 1 < p.size() ? i + 1 : i]);
+        r.vertices.push_back({here, before, after, -1.0f});
+        r.vertices.push_back({here, before, after, +1.0f});
+    }
+    for (std::uint32_t i = 0; i + 1 < p.size(); ++i) {
+        const std::uint32_t a = 2 * i, b = 2 * i + 1, c = 2 * i + 2, d = 2 * i + 3;
+        r.indices.insert(r.indices.end(), {a, b, d, a, d, c});
+    }
+    return r;
+}
+
+void RoutePass::set(std::span<const glm::dvec3> pointsEnu) {
+    const RouteRibbon r = routeRibbon(pointsEnu);
+    using V = RouteRibbon::Vertex;
+    mVao.bind();
+    mVertices.setData(r.vertices.data(), r.vertices.size() * sizeof(V));
+    mVao.attribute(mVertices, gl::kAttrPosition, 3, GL_FLOAT, false, sizeof(V), offsetof(V, point));
+    mVao.attribute(mVertices, gl::kAttrNormal, 3, GL_FLOAT, false, sizeof(V),
+                   offsetof(V, previous));
+    mVao.attribute(mVertices, gl::kAttrColor, 3, GL_FLOAT, false, sizeof(V), offsetof(V, next));
+    mVao.attribute(mVertices, gl::kAttrStepNormal, 1, GL_FLOAT, false, sizeof(V),
+                   offsetof(V, side));
+    mIndices.setData(r.indices.data(), r.indices.size() * sizeof(std::uint32_t));
+    gl::VertexArray::unbind();
+    mIndexCount = GLsizei(r.indices.size());
+}
+
+void RoutePass::clear() { mIndexCount = 0; }
+
+std::uint64_t RoutePass::draw(const gl::Program &program, const Camera &camera, int height,
+                              const RouteOverlayOptions &o) const {
+    if (mIndexCount == 0) return 0;
+    program.use();
+    program.set("u_colour", o.colour);
+    program.set("u_widthPx", o.widthPx);
+    program.set("u_minWidthM", o.minWidthM);
+    program.set("u_metresPerPxAt1M",
+                float(2.0 * std::tan(glm::radians(camera.fovYDeg) * 0.5) / std::max(height, 1)));
+    program.set("u_liftM", o.liftM);
+    program.set("u_alpha", 1.0f);
+    gl::setPassState(gl::PassState::OverlayInFront);
+    gl::drawTriangles(mVao, mIndexCount);
+    program.set("u_alpha", o.hiddenAlpha);
+    gl::setPassState(gl::PassState::OverlayBehind);
+    gl::drawTriangles(mVao, mIndexCount);
+    gl::setPassState(gl::PassState::Opaque);
+    return 2 * std::uint64_t(mIndexCount / 3);
+}
+
+} // namespace loamap

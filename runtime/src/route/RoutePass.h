@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// The route overlay that abstraction cannot hide (thesis 3.8.3, issue 13): a ribbon drawn
+// after the city, in full colour where it is in front (depth <=) and at `hiddenAlpha` where a
+// building or block stands before it (depth >), so the route reads through every LOA, view
+// and terrain. The frame and bend blocks are bound by the caller.
+#pragma once
+
+#include "gl/Objects.h"
+
+#include <loamap/Camera.h>
+#include <loamap/MapOptions.h>
+
+#include <glm/glm.hpp>
+
+#include <span>
+#include <vector>
+
+namespace loamap {
+
+/** The ribbon's vertices: two per route point (left, right), and its triangle indices. */
+struct RouteRibbon {
+    struct Vertex {
+        glm::vec3 point, previous, next;
+        float side;
+    };
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;
+};
+RouteRibbon routeRibbon(std::span<const glm::dvec3> pointsEnu);
+
+class RoutePass {
+  public:
+    /** Uploads the ribbon of `pointsEnu` (ground points, lifted by the options when drawn). */
+    void set(std::span<const glm::dvec3> pointsEnu);
+    void clear();
+    bool empty() const noexcept { return mIndexCount == 0; }
+    /** Both draws; returns the triangles drawn. */
+    std::uint64_t draw(const gl::Program &program, const Camera &camera, int viewportHeight,
+                       const RouteOverlayOptions &options) const;
+
+  private:
+    gl::Buffer mVertices{GL_ARRAY_BUFFER};
+    gl::Buffer mIndices{GL_ELEMENT_ARRAY_BUFFER};
+    gl::VertexArray mVao;
+    GLsizei mIndexCount = 0;
+};
+
+} // namespace loamap

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+#include "RouteArgs.h"
+
+#include <loamap/FileIo.h>
+#include <loamap/Geodesy.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace loamap::tools {
+
+std::set<std::string> withRouteOptions(std::set<std::string> v) {
+    v.insert({"route", "route-from", "route-to", "route-json", "detail-lens", "camera-lens",
+              "lens-soft"});
+    return v;
+}
+
+std::set<std::string> withRouteFlags(std::set<std::string> f) {
+    f.insert("walk");
+    return f;
+}
+
+namespace {
+
+Result<void> writeRouteJson(const std::string &path, const Route &route) {
+    std::string json = "{\"length_m\": " + std::to_string(route.lengthM) + ", \"points_m\": [";
+    for (std::size_t i = 0; i < route.pointsM.size(); ++i) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s[%.2f, %.2f]", i ? ", " : "", route.pointsM[i].x,
+                      route.pointsM[i].y);
+        json += buf;
+    }
+    json += "]}\n";
+    return writeFileAtomically(
+        path, std::span(reinterpret_cast<const std::uint8_t *>(json.data()), json.size()));
+}
+
+} // namespace
+
+Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::PackReader &pack) {
+    const bool between = args.has("route-from") || args.has("route-to");
+    if (args.has("route") && between)
+        return fail(ErrorCode::InvalidArgument,
+                    "--route and --route-from/--route-to exclude each other");
+    Route route;
+    if (auto file = args.get("route")) {
+        std::ifstream in(*file, std::ios::binary);
+        if (!in) return fail(ErrorCode::Io, "cannot open the route file", *file);
+        std::ostringstream text;
+        text << in.rdbuf();
+        if (text.str().size() > (std::size_t(64) << 20))
+            return fail(ErrorCode::InvalidArgument, "route file is larger than 64 MB", *file);
+        auto pts = routeFromGeoJson(text.str(), pack.manifest().origin, *file);
+        if (!pts) return tl::unexpected(pts.error());
+        route.pointsM = std::move(*pts);
+        route.lengthM = polylineLength(route.pointsM);
+    } else if (between) {
+        if (!args.has("route-from") || !args.has("route-to"))
+            return fail(ErrorCode::InvalidArgument, "--route-from and --route-to go together");
+        const pack::Origin &o = pack.manifest().origin;
+        glm::dvec2 ends[2];
+        for (int e = 0; e < 2; ++e) {
+            auto ll = args.numbers(e == 0 ? "route-from" : "route-to", 2);
+            if (!ll) return tl::unexpected(ll.error());
+            if (std::abs((*ll)[0]) > 90.0 || std::abs((*ll)[1]) > 180.0)
+                return fail(ErrorCode::InvalidArgument, "route ends are LAT,LON in degrees");
+            ends[e] = glm::dvec2(
+                geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, (*ll)[0], (*ll)[1], o.heightM));
+        }
+        RouteOptions ro;
+        ro.mode = args.has("walk") ? TravelMode::Walk : TravelMode::Car;
+        auto r = shortestRoute(pack.manifest().roads, ends[0], ends[1], ro);
+        if (!r) return tl::unexpected(r.error());
+        route = std::move(*r);
+        std::fprintf(stderr, "route: %.0f m, %zu points (%s)\n", route.lengthM,
+                     route.pointsM.size(), args.has("walk") ? "walking" : "driving");
+    } else {
+        if (args.has("route-json"))
+            return fail(ErrorCode::InvalidArgument, "--route-json needs a route");
+        return std::optional<Route>{};
+    }
+    if (auto path = args.get("route-json"))
+        if (auto w = writeRouteJson(*path, route); !w) return tl::unexpected(w.error());
+    return std::optional<Route>(std::move(route));
+}
+
+Result<void> applyRouteAndLenses(const Args &args, const std::optional<Route> &route,
+                                 MapRenderer &map) {
+    if (route)
+        if (auto ok = map.setRoute(route->pointsM); !ok) return ok;
+    auto soft = args.number("lens-soft", 0.0);
+    if (!soft) return tl::unexpected(soft.error());
+    if (args.has("detail-lens")) {
+        const auto text = *args.get("detail-lens");
+        const bool withLoa = std::count(text.begin(), text.end(), ',') == 3;
+        auto v = args.numbers("detail-lens", withLoa ? 4 : 3);
+        if (!v) return tl::unexpected(v.error());
+        GeneralizationLens l;
+        l.centreM = {(*v)[0], (*v)[1]};
+        l.radiusM = (*v)[2];
+        if (withLoa) {
+            if (!((*v)[3] >= 0.0 && (*v)[3] < 256.0 && (*v)[3] == std::floor((*v)[3])))
+                return fail(ErrorCode::InvalidArgument, "--detail-lens: the LOA is a whole number");
+            l.loa = std::uint32_t((*v)[3]);
+        }
+        l.softM = *soft;
+        l.priority = 10;
+        if (auto id = map.addLens(l); !id)
+            return fail(ErrorCode::InvalidArgument, "--detail-lens: " + id.error().message);
+    }
+    if (args.has("camera-lens")) {
+        auto r = args.number("camera-lens", 0.0);
+        if (!r) return tl::unexpected(r.error());
+        GeneralizationLens l;
+        l.anchor = LensAnchor::LookAt;
+        l.radiusM = *r;
+        l.softM = *soft;
+        if (auto id = map.addLens(l); !id)
+            return fail(ErrorCode::InvalidArgument, "--camera-lens: " + id.error().message);
+    }
+    return {};
+}
+
+} // namespace loamap::tools

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// The route and lens options shared by loamap-render and loamap-bench (issue 13).
+#pragma once
+
+#include "Args.h"
+
+#include <loamap/MapRenderer.h>
+#include <loamap/Route.h>
+#include <loamap/pack/PackReader.h>
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace loamap::tools {
+
+/** Adds --route FILE --route-from LAT,LON --route-to LAT,LON --route-json FILE
+ *  --detail-lens X,Y,R[,LOA] --camera-lens R --lens-soft M. */
+std::set<std::string> withRouteOptions(std::set<std::string> valued);
+/** Adds --walk. */
+std::set<std::string> withRouteFlags(std::set<std::string> flags);
+
+/** The route the arguments ask for, if any: a GeoJSON LineString (--route) or the shortest
+ *  path on the pack's network (--route-from/--route-to, --walk), written to --route-json as
+ *  {"length_m", "points_m"} in the pack's ENU metres. Errors name the problem. */
+Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::PackReader &pack);
+
+/** Sets the route and adds the lenses the arguments ask for on `map`. */
+Result<void> applyRouteAndLenses(const Args &args, const std::optional<Route> &route,
+                                 MapRenderer &map);
+
+} // namespace loamap::tools
