@@ -33,6 +33,7 @@ add_library(loamap_runtime
     src/gl/Objects.cpp
     src/landmarks/DeformationTexture.cpp
     src/landmarks/LandmarkFrame.cpp
+    src/landmarks/LandmarkTable.cpp
     src/landmarks/Landmarks.cpp
     src/lens/LensField.cpp
     src/lens/LensStack.cpp
@@ -50,6 +51,7 @@ add_library(loamap_runtime
     src/render/OptionsCheck.cpp
     src/render/ViewAnimation.cpp
     src/route/RouteGeometry.cpp
+    src/route/RouteOverlay.cpp
     src/route/RoutePass.cpp
     src/route/Router.cpp
     src/scene/FeatureTable.cpp

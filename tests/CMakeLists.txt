@@ -8,6 +8,7 @@ add_executable(loamap_unit_tests
     unit/FeatureRangesTest.cpp
     unit/IsocontourTest.cpp
     unit/LandmarksTest.cpp
+    unit/LensRouteTest.cpp
     unit/MeshTest.cpp
     unit/NonLinearViewTest.cpp
     unit/ParallelTest.cpp
@@ -34,6 +35,7 @@ add_executable(loamap_gl_tests
     render/FramingGLTest.cpp
     render/GroundGLTest.cpp
     render/MapRenderGLTest.cpp
+    render/RouteLensGLTest.cpp
     render/LandmarkGLTest.cpp
     render/NonLinearViewGLTest.cpp
     render/SnapGLTest.cpp

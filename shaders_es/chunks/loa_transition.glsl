@@ -71,12 +71,14 @@ vec4 ancestorBox(Feature f, int level) {
 }
 
 // Lens i's weight for a whole box: 1 when the box may touch the shape. The distance is
-// 1-Lipschitz, so each quarter of the box is within its centre's distance minus its half
-// diagonal; four samples halve the slack of one at the centre.
+// 1-Lipschitz, so each ninth of the box lies within its centre's distance minus its half
+// diagonal: 3 x 3 samples leave a third of the slack of one at the centre.
 float lensBoxWeight(int i, vec4 box) {
-    vec2 q = 0.5 * box.zw;
-    float d = min(min(lensDistance(i, box.xy + vec2(-q.x, -q.y)), lensDistance(i, box.xy + vec2(q.x, -q.y))),
-                  min(lensDistance(i, box.xy + vec2(-q.x, q.y)), lensDistance(i, box.xy + vec2(q.x, q.y))));
+    vec2 q = box.zw / 3.0; // half size of a ninth
+    float d = 1e30;
+    for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x)
+            d = min(d, lensDistance(i, box.xy + 2.0 * q * vec2(float(x), float(y))));
     float s = d - length(q);
     float soft = u_lensShape[i].z;
     if (soft <= 0.0) return s <= 0.0 ? 1.0 : 0.0;

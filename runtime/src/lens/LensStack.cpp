@@ -123,6 +123,7 @@ const gl::Texture &LensStack::fields() {
         mTexture.subImageRows(e.slot * kLensFieldTexels, kLensFieldTexels, kLensFieldTexels, GL_RED,
                               GL_FLOAT, e.field.distancesM.data());
         e.dirty = false;
+        ++mUploads;
     }
     return mTexture;
 }

@@ -38,6 +38,8 @@ class LensStack {
     gl::LensBlock block(glm::dvec2 lookAtM, bool perFragment) const;
     /** The field texture, with every changed field uploaded (render thread). */
     const gl::Texture &fields();
+    /** Fields uploaded so far (a moved lens uploads none). */
+    std::size_t uploads() const noexcept { return mUploads; }
 
     /** Where each lens may change what is drawn (world frame: shape bounds grown by its soft
      *  edge and twice the margin: a building follows its block's disc), with its LOA. */
@@ -59,6 +61,7 @@ class LensStack {
     std::map<LensId, Entry> mLenses;
     LensId mNext = 1;
     gl::Texture mTexture;
+    std::size_t mUploads = 0;
 };
 
 } // namespace loamap

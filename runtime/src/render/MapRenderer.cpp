@@ -5,6 +5,7 @@
 #include "gl/GlCheck.h"
 #include "landmarks/DeformationTexture.h"
 #include "landmarks/LandmarkFrame.h"
+#include "landmarks/LandmarkTable.h"
 #include "lens/LensStack.h"
 #include "loa/CityPass.h"
 #include "loa/LoaSelection.h"
@@ -16,8 +17,7 @@
 #include "render/MapPrograms.h"
 #include "render/OptionsCheck.h"
 #include "render/ViewAnimation.h"
-#include "route/RouteGeometry.h"
-#include "route/RoutePass.h"
+#include "route/RouteOverlay.h"
 #include "scene/FeatureTable.h"
 #include "scene/TileCache.h"
 #include "terrain/DrapeTexture.h"
@@ -25,6 +25,7 @@
 #include "terrain/TerrainPass.h"
 
 #include <loamap/MapRenderer.h>
+#include <loamap/Route.h>
 
 #include <chrono>
 #include <thread>
@@ -55,13 +56,8 @@ struct MapRenderer::Impl {
     ViewAnimation viewAnimation;
     IdPass idPass;
     std::unique_ptr<LensStack> lenses;
-    RoutePass routePass;
-    std::vector<glm::dvec2> routePoints, routeTurnPoints;
-    LensId corridorLens = 0, destinationLens = 0; // 0: none
-    // The landmark table the frame selects from: the pack's with the task's overrides and
-    // the route's boosts (refreshLandmarks()), and the ground under each.
-    std::vector<pack::Landmark> landmarkTable;
-    std::vector<float> landmarkTableGround;
+    RouteOverlay route;
+    LandmarkTable table;    // what the frame selects landmarks from (task-adaptive)
     gl::VertexArray skyVao; // no attributes: the sky triangle comes from gl_VertexID
     std::uint64_t frame = 0;
     // The clock: update()'s time once an app drives it, else a monotonic clock.
@@ -82,68 +78,9 @@ struct MapRenderer::Impl {
         return options.loa.focusEnu ? *options.loa.focusEnu : camera.targetEnu;
     }
 
-    // Landmarks (thesis 4.1, task-adaptive): overrides replace the pack's weight and interval
-    // or switch a landmark off; with a route, those near its turns and ends rank first.
     void refreshLandmarks() {
-        const pack::Manifest &m = pack->manifest();
-        landmarkTable = m.landmarks;
-        std::vector<bool> enabled(m.landmarks.size(), true);
-        for (const LandmarkOverride &v : options.landmarks.overrides) {
-            if (v.landmark >= landmarkTable.size()) continue; // validated before
-            pack::Landmark &l = landmarkTable[v.landmark];
-            enabled[v.landmark] = v.enabled;
-            if (v.weight) l.weight = *v.weight;
-            if (v.dStartM) l.dStartM = *v.dStartM;
-            if (v.dEndM) l.dEndM = *v.dEndM;
-        }
-        const double reach = options.landmarks.routeTurnBoostM;
-        if (reach > 0.0 && !routeTurnPoints.empty()) {
-            float top = 0.0f;
-            for (const pack::Landmark &l : landmarkTable)
-                top = std::max(top, std::abs(l.weight));
-            for (pack::Landmark &l : landmarkTable) {
-                const glm::dvec2 c(l.centroidM[0], l.centroidM[1]);
-                bool near = false;
-                for (const glm::dvec2 &t : routeTurnPoints)
-                    near = near || glm::distance(c, t) <= reach + l.radiusM;
-                if (near) l.weight += 2.0f * top + 1.0f; // above every other, order kept
-            }
-        }
-        landmarkTableGround.clear();
-        std::size_t kept = 0;
-        for (std::size_t i = 0; i < landmarkTable.size(); ++i) {
-            if (!enabled[i]) continue;
-            landmarkTableGround.push_back(landmarkGround[i]);
-            landmarkTable[kept++] = landmarkTable[i];
-        }
-        landmarkTable.resize(kept);
-    }
-
-    // The route's corridor and destination lenses, after a new route or new route options.
-    Result<void> refreshCorridor() {
-        if (corridorLens) lenses->remove(corridorLens), corridorLens = 0;
-        if (destinationLens) lenses->remove(destinationLens), destinationLens = 0;
-        const RouteOverlayOptions &r = options.route;
-        if (routePoints.size() < 2 || !r.corridor) return {};
-        GeneralizationLens corridor;
-        corridor.shape = LensShape::Polyline;
-        corridor.pointsM = routePoints;
-        corridor.radiusM = r.corridorHalfWidthM;
-        corridor.loa = r.corridorLoa;
-        corridor.priority = r.corridorPriority;
-        corridor.softM = r.corridorSoftM;
-        GeneralizationLens destination = corridor;
-        destination.shape = LensShape::Circle;
-        destination.pointsM.clear();
-        destination.centreM = routePoints.back();
-        destination.radiusM = r.destinationRadiusM;
-        auto a = lenses->add(corridor);
-        if (!a) return tl::unexpected(a.error());
-        corridorLens = *a;
-        auto b = lenses->add(destination);
-        if (!b) return tl::unexpected(b.error());
-        destinationLens = *b;
-        return {};
+        table = taskLandmarks(pack->manifest().landmarks, landmarkGround, options.landmarks,
+                              route.turns());
     }
 
     struct Frame {
@@ -171,8 +108,8 @@ struct MapRenderer::Impl {
         f.lenses = lenses->regions(lookAt);
         lensFields = &lenses->fields();
         blocks.setLenses(lenses->block(lookAt, options.loa.lensCut == LensCut::Fragment));
-        landmarks.evaluate(landmarkTable, options.landmarks, camera.eyeEnu, frustum, advance,
-                           landmarkTableGround);
+        landmarks.evaluate(table.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
+                           table.groundM);
         deform->compute(landmarks.active(), *features, options.landmarks);
         deform->upload();
         blocks.setFrame(frameBlock(camera, aspect, options.style, bd));
@@ -295,8 +232,8 @@ struct MapRenderer::Impl {
         drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa,
                  cityInputs(draping ? ~drapedKinds() : ~0u),
                  {features.get(), reference(), f.snap, f.lenses}, f.stats);
-        if (!routePass.empty()) {
-            f.stats.triangles += routePass.draw(programs.route, camera, height, options.route);
+        if (!route.pass().empty()) {
+            f.stats.triangles += route.pass().draw(programs.route, camera, height, options.route);
             f.stats.drawCalls += 2;
         }
         LOAMAP_GL_CHECK("MapRenderer::render");
@@ -386,7 +323,7 @@ Result<void> MapRenderer::setOptions(const MapOptions &o) {
     d.options = o;
     d.cache->setBudgets(o.streaming.gpuBudgetBytes, o.streaming.cpuBudgetBytes);
     d.refreshLandmarks();
-    if (routeChanged) return d.refreshCorridor();
+    if (routeChanged) return d.route.refreshLenses(o.route, *d.lenses);
     return {};
 }
 
@@ -395,28 +332,17 @@ Result<void> MapRenderer::setRoute(const std::vector<glm::dvec2> &pointsM) {
     const pack::Manifest &m = d.pack->manifest();
     if (const std::string why = routeProblem(pointsM, m.origin); !why.empty())
         return fail(ErrorCode::InvalidArgument, why);
-    d.routePoints = pointsM;
-    d.routeTurnPoints = routeTurns(pointsM);
-    // Points every 20 m follow the ground and the bend between the route's own points.
-    d.routePass.set(routeOnGround(pointsM, m.roads, 20.0));
+    auto ok = d.route.set(pointsM, m.roads, d.options.route, *d.lenses);
     d.refreshLandmarks();
-    if (auto ok = d.refreshCorridor(); !ok) {
-        clearRoute();
-        return ok;
-    }
-    return {};
+    return ok;
 }
 
 void MapRenderer::clearRoute() {
-    Impl &d = *mImpl;
-    d.routePoints.clear();
-    d.routeTurnPoints.clear();
-    d.routePass.clear();
-    (void)d.refreshCorridor(); // removes the corridor lenses
-    d.refreshLandmarks();
+    mImpl->route.clear(*mImpl->lenses);
+    mImpl->refreshLandmarks();
 }
 
-const std::vector<glm::dvec2> &MapRenderer::route() const noexcept { return mImpl->routePoints; }
+const std::vector<glm::dvec2> &MapRenderer::route() const noexcept { return mImpl->route.points(); }
 
 Result<LensId> MapRenderer::addLens(const GeneralizationLens &lens) {
     return mImpl->lenses->add(lens);
@@ -425,10 +351,8 @@ Result<void> MapRenderer::updateLens(LensId id, const GeneralizationLens &lens) 
     return mImpl->lenses->update(id, lens);
 }
 bool MapRenderer::removeLens(LensId id) {
-    Impl &d = *mImpl;
-    if (id == d.corridorLens) d.corridorLens = 0;
-    if (id == d.destinationLens) d.destinationLens = 0;
-    return d.lenses->remove(id);
+    mImpl->route.forgetLens(id);
+    return mImpl->lenses->remove(id);
 }
 std::size_t MapRenderer::lensCount() const noexcept { return mImpl->lenses->size(); }
 glm::dvec3 MapRenderer::loaReference() const { return mImpl->reference(); }

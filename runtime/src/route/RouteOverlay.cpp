@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#include "RouteOverlay.h"
+
+#include "route/RouteGeometry.h"
+
+namespace loamap {
+
+Result<void> RouteOverlay::set(const std::vector<glm::dvec2> &pointsM,
+                               const pack::RoadNetwork &network, const RouteOverlayOptions &o,
+                               LensStack &lenses) {
+    mPoints = pointsM;
+    mTurns = routeTurns(pointsM);
+    // A point every 20 m follows the ground and the bend between the route's own points.
+    mPass.set(routeOnGround(pointsM, network, 20.0));
+    if (auto ok = refreshLenses(o, lenses); !ok) {
+        clear(lenses);
+        return ok;
+    }
+    return {};
+}
+
+void RouteOverlay::clear(LensStack &lenses) {
+    mPoints.clear();
+    mTurns.clear();
+    mPass.clear();
+    (void)refreshLenses({}, lenses); // no points: only removes the lenses
+}
+
+void RouteOverlay::forgetLens(LensId id) {
+    if (id == mCorridor) mCorridor = 0;
+    if (id == mDestination) mDestination = 0;
+}
+
+Result<void> RouteOverlay::refreshLenses(const RouteOverlayOptions &o, LensStack &lenses) {
+    if (mCorridor) lenses.remove(mCorridor), mCorridor = 0;
+    if (mDestination) lenses.remove(mDestination), mDestination = 0;
+    if (mPoints.size() < 2 || !o.corridor) return {};
+    GeneralizationLens corridor;
+    corridor.shape = LensShape::Polyline;
+    corridor.pointsM = mPoints;
+    corridor.radiusM = o.corridorHalfWidthM;
+    corridor.loa = o.corridorLoa;
+    corridor.priority = o.corridorPriority;
+    corridor.softM = o.corridorSoftM;
+    GeneralizationLens destination = corridor;
+    destination.shape = LensShape::Circle;
+    destination.pointsM.clear();
+    destination.centreM = mPoints.back();
+    destination.radiusM = o.destinationRadiusM;
+    auto a = lenses.add(corridor);
+    if (!a) return tl::unexpected(a.error());
+    mCorridor = *a;
+    auto b = lenses.add(destination);
+    if (!b) return tl::unexpected(b.error());
+    mDestination = *b;
+    return {};
+}
+
+} // namespace loamap

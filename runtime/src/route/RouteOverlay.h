@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// A route set on the renderer (issue 13): its points and turns, the ribbon that draws it and
+// the corridor and destination lenses it adds to the lens stack.
+#pragma once
+
+#include "lens/LensStack.h"
+#include "route/RoutePass.h"
+
+#include <loamap/MapOptions.h>
+#include <loamap/pack/Manifest.h>
+
+#include <vector>
+
+namespace loamap {
+
+class RouteOverlay {
+  public:
+    /** Replaces the route (points already checked) and its lenses. */
+    Result<void> set(const std::vector<glm::dvec2> &pointsM, const pack::RoadNetwork &network,
+                     const RouteOverlayOptions &options, LensStack &lenses);
+    void clear(LensStack &lenses);
+    /** Re-makes the corridor and destination lenses for new options. */
+    Result<void> refreshLenses(const RouteOverlayOptions &options, LensStack &lenses);
+    /** The app removed one of the route's lenses itself. */
+    void forgetLens(LensId id);
+
+    const std::vector<glm::dvec2> &points() const noexcept { return mPoints; }
+    const std::vector<glm::dvec2> &turns() const noexcept { return mTurns; }
+    const RoutePass &pass() const noexcept { return mPass; }
+
+  private:
+    std::vector<glm::dvec2> mPoints, mTurns;
+    RoutePass mPass;
+    LensId mCorridor = 0, mDestination = 0; // 0: none
+};
+
+} // namespace loamap
