@@ -37,6 +37,7 @@ add_library(loamap_runtime
     src/landmarks/Landmarks.cpp
     src/lens/LensField.cpp
     src/lens/LensStack.cpp
+    src/lens/LensWeights.cpp
     src/loa/CityPass.cpp
     src/loa/LoaSelection.cpp
     src/loa/SnapAnimation.cpp

@@ -74,13 +74,16 @@ vec4 ancestorBox(Feature f, int level) {
 // 1-Lipschitz, so each ninth of the box lies within its centre's distance minus its half
 // diagonal: 3 x 3 samples leave a third of the slack of one at the centre.
 float lensBoxWeight(int i, vec4 box) {
+    // Far from the lens (most features): the centre alone shows that no point of the box is
+    // within the soft edge, and the nine samples would say 0 too.
+    float soft = u_lensShape[i].z;
+    if (lensDistance(i, box.xy) - length(box.zw) > soft) return 0.0;
     vec2 q = box.zw / 3.0; // half size of a ninth
     float d = 1e30;
     for (int y = -1; y <= 1; ++y)
         for (int x = -1; x <= 1; ++x)
             d = min(d, lensDistance(i, box.xy + 2.0 * q * vec2(float(x), float(y))));
     float s = d - length(q);
-    float soft = u_lensShape[i].z;
     if (soft <= 0.0) return s <= 0.0 ? 1.0 : 0.0;
     return clamp(1.0 - s / soft, 0.0, 1.0);
 }

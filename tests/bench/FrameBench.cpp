@@ -5,6 +5,7 @@
 
 #include "codec/TileCodec.h"
 #include "common/Headless.h"
+#include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
 
 #include <loamap/Isocontours.h>
@@ -27,6 +28,56 @@ double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(
 
 } // namespace
 
+// With a route: the same orbit drawn by two renderers, one with the route, its corridor and
+// destination lenses (and any lenses asked for), one without, frames interleaved so both
+// see the same machine state; prints both medians and their ratio.
+Result<int> runRouteBench(const tools::Args &args, std::shared_ptr<const pack::PackReader> pack,
+                          const tools::View &view, int frames, const Route &route) {
+    auto made = tools::Headless::forProcess(view.width, view.height);
+    if (!made) return tl::unexpected(made.error());
+    tools::Headless *headless = *made;
+    std::unique_ptr<MapRenderer> maps[2];
+    for (int k = 0; k < 2; ++k) {
+        auto m = MapRenderer::create(pack, view.options);
+        if (!m) return tl::unexpected(m.error());
+        maps[k] = std::move(*m);
+        if (k == 0)
+            if (auto ok = tools::applyRouteAndLenses(args, route, *maps[k]); !ok)
+                return tl::unexpected(ok.error());
+    }
+    std::vector<double> times[2];
+    FrameStats last[2];
+    for (int i = -1; i < frames; ++i)
+        for (int k = 0; k < 2; ++k) {
+            maps[k]->setCamera(view.camera.orbit(360.0 * std::max(i, 0) / frames));
+            headless->context.bindTarget();
+            if (i < 0) { // warm: every tile either needs, uploaded
+                maps[k]->renderComplete(view.width, view.height);
+                continue;
+            }
+            const auto f0 = Clock::now();
+            last[k] = maps[k]->render(view.width, view.height);
+            glFinish();
+            times[k].push_back(ms(Clock::now() - f0));
+        }
+    double median[2];
+    for (int k = 0; k < 2; ++k) {
+        std::sort(times[k].begin(), times[k].end());
+        median[k] = times[k][times[k].size() / 2];
+    }
+    std::printf("{\"pack\": \"%s\", \"width\": %d, \"height\": %d, \"frames\": %d, "
+                "\"renderer\": \"%s\",\n \"route_length_m\": %.0f, \"route_points\": %zu, "
+                "\"lenses\": %zu,\n \"frame_ms_median_route\": %.3f, "
+                "\"frame_ms_median_no_route\": %.3f, \"route_frame_ratio\": %.3f,\n"
+                " \"triangles_route\": %llu, \"triangles_no_route\": %llu}\n",
+                pack->path().c_str(), view.width, view.height, frames,
+                headless->context.rendererString().c_str(), route.lengthM, route.pointsM.size(),
+                maps[0]->lensCount(), median[0], median[1], median[0] / median[1],
+                static_cast<unsigned long long>(last[0].triangles),
+                static_cast<unsigned long long>(last[1].triangles));
+    return 0;
+}
+
 Result<int> runFrameBench(const tools::Args &args) {
     if (args.positionals().size() != 1)
         return fail(ErrorCode::InvalidArgument, "expected one pack");
@@ -37,6 +88,9 @@ Result<int> runFrameBench(const tools::Args &args) {
     if (!view) return tl::unexpected(view.error());
     auto frames = args.integer("frames", 120);
     if (!frames || *frames < 2) return fail(ErrorCode::InvalidArgument, "--frames must be >= 2");
+    auto route = tools::routeFromArgs(args, *pack);
+    if (!route) return tl::unexpected(route.error());
+    if (*route) return runRouteBench(args, pack, *view, int(*frames), **route);
 
     // Decode throughput, single thread, every tile (what a worker does per tile).
     const auto d0 = Clock::now();
@@ -128,5 +182,7 @@ Result<int> runFrameBench(const tools::Args &args) {
 } // namespace loamap::bench
 
 namespace loamap::bench {
-std::set<std::string> frameBenchOptions() { return tools::withViewOptions({"frames"}); }
+std::set<std::string> frameBenchOptions() {
+    return tools::withRouteOptions(tools::withViewOptions({"frames"}));
+}
 } // namespace loamap::bench

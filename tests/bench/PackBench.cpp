@@ -5,6 +5,7 @@
 // Never asserts.
 #include "FrameBench.h"
 #include "common/Main.h"
+#include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
 #include "pipeline.h"
 
@@ -251,8 +252,8 @@ int main(int argc, char **argv) {
         return tools::runTool(
             "loamap-bench",
             [](int c, char **v) -> Result<int> {
-                auto args =
-                    tools::Args::parse(c, v, bench::frameBenchOptions(), tools::withViewFlags({}));
+                auto args = tools::Args::parse(c, v, bench::frameBenchOptions(),
+                                               tools::withRouteFlags(tools::withViewFlags({})));
                 if (!args) return tl::unexpected(args.error());
                 return bench::runFrameBench(*args);
             },
@@ -264,7 +265,10 @@ int main(int argc, char **argv) {
             "usage: loamap-bench --pack-only INPUT.osm.pbf [--benchmark_format=json ...]\n"
             "       loamap-bench --pack-only INPUT.osm.pbf --sparse-copies N [--open-sea]\n"
             "       loamap-bench --grid-city OUT.loapack   (dense synthetic street grid)\n"
-            "       loamap-bench PACK.loapack [--frames N] [view options of loamap-render]\n");
+            "       loamap-bench PACK.loapack [--frames N] [view options of loamap-render]\n"
+            "       loamap-bench PACK.loapack --route FILE | --route-from LAT,LON --route-to "
+            "LAT,LON\n"
+            "            (frame time with the route and its corridor against without, one run)\n");
         return 2;
     }
     auto data = readOsm(input, Settings{});

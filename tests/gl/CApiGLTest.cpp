@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <string>
 #include <thread>
 
 extern "C" int loamap_c_header_check(void);
@@ -64,5 +66,71 @@ TEST(CApiGLTest, OpenRenderPickDestroy) {
     EXPECT_EQ(loamap_set_camera_geodetic(r, 95.0, lon, 500.0, 90.0, 0.0),
               LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(loamap_render(nullptr, W, H, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
+    loamap_renderer_destroy(r);
+}
+
+TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
+    constexpr int W = 128, H = 96;
+    ASSERT_NE(loamap::test::sharedHeadless(W, H), nullptr);
+    loamap_pack *pack = nullptr;
+    ASSERT_EQ(loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack), LOAMAP_OK) << loamap_last_error();
+    loamap_renderer *r = nullptr;
+    ASSERT_EQ(loamap_renderer_create(pack, &r), LOAMAP_OK) << loamap_last_error();
+    loamap_pack_destroy(pack);
+    // The built-in router, by car, across the city; then errors leave the route unchanged.
+    double length = 0.0;
+    ASSERT_EQ(loamap_route_between(r, 43.7330, 7.4190, 43.7440, 7.4290, 0, &length), LOAMAP_OK)
+        << loamap_last_error();
+    EXPECT_GT(length, 1500.0);
+    EXPECT_LT(length, 3000.0);
+    EXPECT_EQ(loamap_route_between(r, 43.70, 7.30, 43.7440, 7.4290, 0, nullptr),
+              LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(loamap_last_error()).find("from the nearest usable road"),
+              std::string::npos)
+        << loamap_last_error();
+    // An external router's geometry by latitude/longitude.
+    const double line[] = {43.7330, 7.4190, 43.7384, 7.4246, 43.7440, 7.4290};
+    EXPECT_EQ(loamap_set_route(r, line, 3), LOAMAP_OK) << loamap_last_error();
+    EXPECT_EQ(loamap_set_route(r, line, 1), LOAMAP_ERROR_INVALID_ARGUMENT);
+    const double far[] = {43.7330, 7.4190, 44.5, 7.4290};
+    EXPECT_EQ(loamap_set_route(r, far, 2), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(loamap_last_error()).find("outside the pack"), std::string::npos);
+    EXPECT_EQ(loamap_set_route(r, nullptr, 2), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_set_corridor(r, 1, 60.0), LOAMAP_OK);
+    // Lenses: add, move, remove; a bad one is refused with its reason.
+    const double ring[] = {0, 0, 200, 0, 200, 200};
+    loamap_lens lens{LOAMAP_LENS_POLYGON, 0, 0, 0, 0, ring, 3, 0, 0, 0, 5, 20.0};
+    uint32_t id = 0;
+    ASSERT_EQ(loamap_add_lens(r, &lens, &id), LOAMAP_OK) << loamap_last_error();
+    lens.offset_x = 100.0;
+    EXPECT_EQ(loamap_update_lens(r, id, &lens), LOAMAP_OK);
+    lens.loa = 99;
+    EXPECT_EQ(loamap_update_lens(r, id, &lens), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(loamap_last_error()).find("LOA 99"), std::string::npos);
+    lens.shape = static_cast<loamap_lens_shape>(7);
+    EXPECT_EQ(loamap_add_lens(r, &lens, &id), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_remove_lens(r, id), LOAMAP_OK);
+    EXPECT_EQ(loamap_remove_lens(r, id), LOAMAP_ERROR_INVALID_ARGUMENT);
+    loamap_lens camera{LOAMAP_LENS_CIRCLE, 1, 0, 0, 150.0, nullptr, 0, 0, 0, 0, 0, 0.0};
+    EXPECT_EQ(loamap_add_lens(r, &camera, &id), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_lens_cut(r, 1), LOAMAP_OK);
+    const double gps[] = {100.0, 50.0, 0.0};
+    EXPECT_EQ(loamap_set_lod_reference(r, LOAMAP_LOD_FOCUS, gps), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_lod_reference(r, static_cast<loamap_lod_reference>(5), nullptr),
+              LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_set_landmark(r, 0, 0, NAN, NAN, NAN), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_landmark(r, 1, 1, 5.0, 300.0, 2000.0), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_landmark(r, 1000000, 1, NAN, NAN, NAN), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_set_landmark(r, 1, 1, NAN, 300.0, 100.0), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_set_route_boost(r, 150.0), LOAMAP_OK);
+    // All of it renders.
+    ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 2000, 60, 0), LOAMAP_OK);
+    int complete = 0;
+    for (int i = 0; i < 5000 && !complete; ++i) {
+        ASSERT_EQ(loamap_render(r, W, H, &complete), LOAMAP_OK);
+        if (!complete) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    EXPECT_EQ(complete, 1);
+    EXPECT_EQ(loamap_clear_route(r), LOAMAP_OK);
     loamap_renderer_destroy(r);
 }

@@ -80,6 +80,69 @@ loamap_status loamap_set_landmarks(loamap_renderer *r, int enabled, int max_land
 loamap_status loamap_set_snap(loamap_renderer *r, int snap);
 loamap_status loamap_set_memory_budget(loamap_renderer *r, size_t gpu_bytes, size_t cpu_bytes);
 
+/* Navigation focus (issue 13). Local metres are the pack's ENU frame (x east, y north), as
+ * in loamap-inspect --json. */
+
+/** Draws a route given as `count` (>= 2) latitude/longitude pairs (degrees, WGS84:
+ *  lat_lon[2i], lat_lon[2i+1]), e.g. an external router's geometry, with its corridor and
+ *  destination lenses. Replaces any route. INVALID_ARGUMENT (see loamap_last_error) for
+ *  fewer than 2 points, a value out of range, or a point more than 1 km outside the pack. */
+loamap_status loamap_set_route(loamap_renderer *r, const double *lat_lon, size_t count);
+/** The same with local metres: xy[2i], xy[2i+1]. */
+loamap_status loamap_set_route_enu(loamap_renderer *r, const double *xy, size_t count);
+/** The shortest route on the pack's road network between two points (degrees), by car
+ *  (one-way respected) or on foot (`walk` 1), set as the route. *length_m (may be NULL)
+ *  receives its length. INVALID_ARGUMENT when an end is more than 500 m from a usable road or
+ *  no path joins them; the route is then unchanged. */
+loamap_status loamap_route_between(loamap_renderer *r, double from_lat, double from_lon,
+                                   double to_lat, double to_lon, int walk, double *length_m);
+loamap_status loamap_clear_route(loamap_renderer *r);
+/** The route corridor: on (1) or off (0), its half-width in metres (<= 0 keeps it). */
+loamap_status loamap_set_corridor(loamap_renderer *r, int enabled, double half_width_m);
+
+typedef enum loamap_lens_shape {
+    LOAMAP_LENS_CIRCLE = 0,  /* centre, radius */
+    LOAMAP_LENS_POLYGON = 1, /* points (a ring) */
+    LOAMAP_LENS_POLYLINE = 2 /* points buffered to radius on each side */
+} loamap_lens_shape;
+
+/** A generalization lens: where `loa` replaces the LOA the distance picks. */
+typedef struct loamap_lens {
+    loamap_lens_shape shape;
+    int follow_look_at;        /* 1: the shape is relative to the camera's look-at point */
+    double centre_x, centre_y; /* circle centre (local metres) */
+    double radius_m;           /* circle radius / polyline half-width */
+    const double *points_xy;   /* polygon / polyline: point_count x, y pairs (copied) */
+    size_t point_count;
+    double offset_x, offset_y; /* moves the whole shape (cheap: no re-rasterization) */
+    uint32_t loa;
+    int priority;  /* overlapping lenses: the higher wins (the route corridor is 1000) */
+    double soft_m; /* soft edge width, 0 = hard */
+} loamap_lens;
+
+/** Adds a lens (at most 8, the route's included); *id receives its id. */
+loamap_status loamap_add_lens(loamap_renderer *r, const loamap_lens *lens, uint32_t *id);
+loamap_status loamap_update_lens(loamap_renderer *r, uint32_t id, const loamap_lens *lens);
+loamap_status loamap_remove_lens(loamap_renderer *r, uint32_t id);
+/** Lens edges cut whole features (0, default: buildings follow their block) or fragments (1). */
+loamap_status loamap_set_lens_cut(loamap_renderer *r, int per_fragment);
+
+typedef enum loamap_lod_reference {
+    LOAMAP_LOD_EYE = 0,  /* LOA distances from the camera */
+    LOAMAP_LOD_FOCUS = 1 /* from the focus point: detail stays around it whatever the pitch */
+} loamap_lod_reference;
+/** Where LOA distances are measured from; focus_xyz (local metres, may be NULL: the camera's
+ *  look-at) is e.g. the car's GPS position. */
+loamap_status loamap_set_lod_reference(loamap_renderer *r, loamap_lod_reference reference,
+                                       const double *focus_xyz);
+
+/** Task-adaptive landmarks: landmark `index` (loamap-inspect --json's landmark order) on or
+ *  off, and its weight, d_start and d_end (NAN keeps the pack's value). Landmarks near the
+ *  route's turns rank first unless `route_boost_m` (set with loamap_set_route_boost) is 0. */
+loamap_status loamap_set_landmark(loamap_renderer *r, uint32_t index, int enabled, double weight,
+                                  double d_start_m, double d_end_m);
+loamap_status loamap_set_route_boost(loamap_renderer *r, double route_boost_m);
+
 /** Draws one frame into the bound framebuffer. *complete (may be NULL) is 1 when every
  *  needed tile was drawn; keep calling render while it is 0 (tiles stream in). */
 loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete);

@@ -2,11 +2,13 @@
 // The C API: a thin shell over MapRenderer. Nothing throws across it.
 #include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>
+#include <loamap/Route.h>
 #include <loamap/loamap.h>
 
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 struct loamap_pack {
     std::shared_ptr<const loamap::pack::PackReader> reader;
@@ -214,6 +216,159 @@ loamap_status loamap_set_memory_budget(loamap_renderer *r, size_t gpu, size_t cp
         o.streaming.gpuBudgetBytes = gpu;
         o.streaming.cpuBudgetBytes = cpu;
     });
+}
+
+loamap_status loamap_set_route_enu(loamap_renderer *r, const double *xy, size_t count) {
+    if (!r || (!xy && count > 0)) return invalid("NULL argument");
+    return guarded([&] {
+        std::vector<glm::dvec2> pts;
+        for (size_t i = 0; i < count; ++i)
+            pts.emplace_back(xy[2 * i], xy[2 * i + 1]);
+        auto ok = r->map->setRoute(pts);
+        return ok ? LOAMAP_OK : failWith(ok.error());
+    });
+}
+
+loamap_status loamap_set_route(loamap_renderer *r, const double *latLon, size_t count) {
+    if (!r || (!latLon && count > 0)) return invalid("NULL argument");
+    std::vector<double> xy;
+    const auto &o = r->origin;
+    for (size_t i = 0; i < count; ++i) {
+        const double lat = latLon[2 * i], lon = latLon[2 * i + 1];
+        if (!(std::abs(lat) <= 90.0) || !(std::abs(lon) <= 180.0))
+            return invalid(
+                ("route point " + std::to_string(i) + ": latitude -90..90 and longitude -180..180")
+                    .c_str());
+        const glm::dvec3 e =
+            loamap::geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, lat, lon, o.heightM);
+        xy.push_back(e.x), xy.push_back(e.y);
+    }
+    return loamap_set_route_enu(r, xy.data(), count);
+}
+
+loamap_status loamap_route_between(loamap_renderer *r, double fromLat, double fromLon, double toLat,
+                                   double toLon, int walk, double *lengthM) {
+    if (!r) return invalid("renderer is NULL");
+    for (double v : {fromLat, toLat})
+        if (!(std::abs(v) <= 90.0)) return invalid("route ends: latitude -90..90");
+    for (double v : {fromLon, toLon})
+        if (!(std::abs(v) <= 180.0)) return invalid("route ends: longitude -180..180");
+    return guarded([&] {
+        const auto &o = r->origin;
+        const auto enu = [&](double lat, double lon) {
+            return glm::dvec2(
+                loamap::geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, lat, lon, o.heightM));
+        };
+        loamap::RouteOptions ro;
+        ro.mode = walk ? loamap::TravelMode::Walk : loamap::TravelMode::Car;
+        auto route = loamap::shortestRoute(r->map->manifest().roads, enu(fromLat, fromLon),
+                                           enu(toLat, toLon), ro);
+        if (!route) return failWith(route.error());
+        if (auto ok = r->map->setRoute(route->pointsM); !ok) return failWith(ok.error());
+        if (lengthM) *lengthM = route->lengthM;
+        return LOAMAP_OK;
+    });
+}
+
+loamap_status loamap_clear_route(loamap_renderer *r) {
+    if (!r) return invalid("renderer is NULL");
+    return guarded([&] {
+        r->map->clearRoute();
+        return LOAMAP_OK;
+    });
+}
+
+loamap_status loamap_set_corridor(loamap_renderer *r, int enabled, double halfWidthM) {
+    return withOptions(r, [&](loamap::MapOptions &o) {
+        o.route.corridor = enabled != 0;
+        if (halfWidthM > 0.0) o.route.corridorHalfWidthM = halfWidthM;
+    });
+}
+
+namespace {
+loamap::GeneralizationLens lensOf(const loamap_lens &l) {
+    loamap::GeneralizationLens g;
+    g.shape = l.shape == LOAMAP_LENS_POLYGON    ? loamap::LensShape::Polygon
+              : l.shape == LOAMAP_LENS_POLYLINE ? loamap::LensShape::Polyline
+                                                : loamap::LensShape::Circle;
+    g.anchor = l.follow_look_at ? loamap::LensAnchor::LookAt : loamap::LensAnchor::World;
+    g.centreM = {l.centre_x, l.centre_y};
+    g.radiusM = l.radius_m;
+    for (size_t i = 0; l.points_xy && i < l.point_count; ++i)
+        g.pointsM.emplace_back(l.points_xy[2 * i], l.points_xy[2 * i + 1]);
+    g.offsetM = {l.offset_x, l.offset_y};
+    g.loa = l.loa;
+    g.priority = l.priority;
+    g.softM = l.soft_m;
+    return g;
+}
+bool knownShape(const loamap_lens &l) {
+    return (l.shape == LOAMAP_LENS_CIRCLE || l.shape == LOAMAP_LENS_POLYGON ||
+            l.shape == LOAMAP_LENS_POLYLINE) &&
+           (l.points_xy || l.point_count == 0);
+}
+} // namespace
+
+loamap_status loamap_add_lens(loamap_renderer *r, const loamap_lens *lens, uint32_t *id) {
+    if (!r || !lens || !id) return invalid("NULL argument");
+    if (!knownShape(*lens)) return invalid("lens: unknown shape or NULL points");
+    return guarded([&] {
+        auto added = r->map->addLens(lensOf(*lens));
+        if (!added) return failWith(added.error());
+        *id = *added;
+        return LOAMAP_OK;
+    });
+}
+
+loamap_status loamap_update_lens(loamap_renderer *r, uint32_t id, const loamap_lens *lens) {
+    if (!r || !lens) return invalid("NULL argument");
+    if (!knownShape(*lens)) return invalid("lens: unknown shape or NULL points");
+    return guarded([&] {
+        auto ok = r->map->updateLens(id, lensOf(*lens));
+        return ok ? LOAMAP_OK : failWith(ok.error());
+    });
+}
+
+loamap_status loamap_remove_lens(loamap_renderer *r, uint32_t id) {
+    if (!r) return invalid("renderer is NULL");
+    return guarded([&] { return r->map->removeLens(id) ? LOAMAP_OK : invalid("no such lens"); });
+}
+
+loamap_status loamap_set_lens_cut(loamap_renderer *r, int perFragment) {
+    return withOptions(r, [&](loamap::MapOptions &o) {
+        o.loa.lensCut = perFragment ? loamap::LensCut::Fragment : loamap::LensCut::Feature;
+    });
+}
+
+loamap_status loamap_set_lod_reference(loamap_renderer *r, loamap_lod_reference ref,
+                                       const double *focus) {
+    if (ref != LOAMAP_LOD_EYE && ref != LOAMAP_LOD_FOCUS) return invalid("unknown LOD reference");
+    return withOptions(r, [&](loamap::MapOptions &o) {
+        o.loa.reference =
+            ref == LOAMAP_LOD_FOCUS ? loamap::LodReference::Focus : loamap::LodReference::Eye;
+        o.loa.focusEnu =
+            focus ? std::optional(glm::dvec3(focus[0], focus[1], focus[2])) : std::nullopt;
+    });
+}
+
+loamap_status loamap_set_landmark(loamap_renderer *r, uint32_t index, int enabled, double weight,
+                                  double dStart, double dEnd) {
+    return withOptions(r, [&](loamap::MapOptions &o) {
+        loamap::LandmarkOverride v;
+        v.landmark = index;
+        v.enabled = enabled != 0;
+        if (!std::isnan(weight)) v.weight = float(weight);
+        if (!std::isnan(dStart)) v.dStartM = float(dStart);
+        if (!std::isnan(dEnd)) v.dEndM = float(dEnd);
+        std::erase_if(o.landmarks.overrides,
+                      [&](const loamap::LandmarkOverride &x) { return x.landmark == index; });
+        o.landmarks.overrides.push_back(v);
+    });
+}
+
+loamap_status loamap_set_route_boost(loamap_renderer *r, double boostM) {
+    return withOptions(r,
+                       [&](loamap::MapOptions &o) { o.landmarks.routeTurnBoostM = float(boostM); });
 }
 
 loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete) {

@@ -87,29 +87,47 @@ glm::dvec2 LensStack::translation(const GeneralizationLens &l, glm::dvec2 lookAt
     return l.offsetM + (l.anchor == LensAnchor::LookAt ? lookAtM : glm::dvec2(0.0));
 }
 
-gl::LensBlock LensStack::block(glm::dvec2 lookAtM, bool perFragment) const {
-    std::vector<std::pair<LensId, const Entry *>> order;
+double LensStack::Placed::distance(glm::dvec2 p) const {
+    if (circle) return glm::distance(p, placeM) - radiusM;
+    return fieldDistance(*field, p - placeM);
+}
+
+std::vector<LensStack::Placed> LensStack::placed(glm::dvec2 lookAtM) const {
+    std::vector<std::pair<const GeneralizationLens *, const Entry *>> order;
     for (const auto &[id, e] : mLenses)
-        order.emplace_back(id, &e);
+        order.emplace_back(&e.lens, &e);
     std::stable_sort(order.begin(), order.end(), [](const auto &a, const auto &b) {
-        return a.second->lens.priority > b.second->lens.priority;
+        return a.first->priority > b.first->priority;
     });
+    std::vector<Placed> out;
+    for (const auto &[l, e] : order) {
+        Placed p;
+        p.circle = l->shape == LensShape::Circle;
+        p.loa = l->loa;
+        p.softM = l->softM;
+        p.radiusM = l->radiusM;
+        const glm::dvec2 t = translation(*l, lookAtM);
+        p.placeM = p.circle ? t + l->centreM : t; // a circle is analytic about its centre
+        p.field = p.circle ? nullptr : &e->field;
+        p.slot = std::max(e->slot, 0);
+        out.push_back(p);
+    }
+    return out;
+}
+
+gl::LensBlock LensStack::block(glm::dvec2 lookAtM, bool perFragment) const {
+    const std::vector<Placed> order = placed(lookAtM);
     gl::LensBlock b{};
     for (std::size_t i = 0; i < order.size() && i < kMaxLenses; ++i) {
-        const Entry &e = *order[i].second;
-        const GeneralizationLens &l = e.lens;
-        const glm::dvec2 t = translation(l, lookAtM);
-        const bool circle = l.shape == LensShape::Circle;
-        // A circle is analytic about its translated centre.
-        const glm::dvec2 place = circle ? t + l.centreM : t;
-        b.shape[i][0] = circle ? 0.0f : 1.0f;
+        const Placed &l = order[i];
+        b.shape[i][0] = l.circle ? 0.0f : 1.0f;
         b.shape[i][1] = float(l.loa);
         b.shape[i][2] = float(l.softM);
         b.shape[i][3] = float(l.radiusM);
-        b.place[i][0] = float(place.x), b.place[i][1] = float(place.y);
-        b.place[i][2] = float(std::max(e.slot, 0));
+        b.place[i][0] = float(l.placeM.x), b.place[i][1] = float(l.placeM.y);
+        b.place[i][2] = float(l.slot);
         for (int k = 0; k < 4; ++k)
-            b.rect[i][k] = circle ? 0.0f : float(e.field.rectM[std::size_t(k)]);
+            b.rect[i][k] = l.circle ? 0.0f : float(l.field->rectM[std::size_t(k)]);
     }
     b.count[0] = int(std::min(order.size(), kMaxLenses));
     b.count[1] = perFragment ? 1 : 0;

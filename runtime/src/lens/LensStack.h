@@ -33,8 +33,21 @@ class LensStack {
     std::size_t size() const noexcept { return mLenses.size(); }
     const GeneralizationLens *find(LensId id) const;
 
-    /** The frame's block: lenses by priority (highest first, then by id), those anchored at
-     *  the look-at moved there. */
+    /** A lens as the shaders see it this frame. */
+    struct Placed {
+        bool circle = true;
+        std::uint32_t loa = 0;
+        double softM = 0.0, radiusM = 0.0;
+        glm::dvec2 placeM{0.0};           ///< circle centre, or the field's translation
+        const LensField *field = nullptr; ///< polygons and polylines
+        int slot = 0;
+        /** Signed distance from `p` (world): the twin of lensDistance() in lens.glsl. */
+        double distance(glm::dvec2 p) const;
+    };
+    /** The lenses by priority (highest first, then by id), those anchored at the look-at
+     *  moved there: the order of the block and of the CPU twin. */
+    std::vector<Placed> placed(glm::dvec2 lookAtM) const;
+    /** The frame's block (the same order). */
     gl::LensBlock block(glm::dvec2 lookAtM, bool perFragment) const;
     /** The field texture, with every changed field uploaded (render thread). */
     const gl::Texture &fields();

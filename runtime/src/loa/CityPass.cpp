@@ -80,13 +80,25 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
         const glm::vec2 c = w.features->centre(id);
         const float d =
             float(glm::distance(w.eyeEnu, glm::dvec3(c.x, c.y, w.features->ground(id))));
-        return loa::featureAlpha(ranges, w.features->span(id), d, w.snap, o.transition);
+        const loa::FeatureSpan &span = w.features->span(id);
+        if (!w.lensWeights || w.lensWeights->empty())
+            return loa::featureAlpha(ranges, span, d, w.snap, o.transition);
+        // As the shaders: the lenses weigh the contribution, the vertical transition then
+        // shows a building or block whole or not at all.
+        bool ambiguous = false;
+        float a = loa::featureAlpha(ranges, span, d, w.snap, TransitionMode::Alpha);
+        a = w.lensWeights->alpha(id, a, loa::dominantLoa(ranges, d), ambiguous);
+        const bool block =
+            span.kind == pack::FeatureKind::Building || span.kind == pack::FeatureKind::Block;
+        if (o.transition == TransitionMode::Vertical && block) a = a > 0.0f ? 1.0f : 0.0f;
+        return ambiguous ? 0.999f : a; // near a lens edge: both passes, the shader decides
     };
     std::vector<loa::PassRanges> passes(tiles.size());
     std::vector<RangedDraw> opaque, blending;
     for (std::size_t i = 0; i < tiles.size(); ++i) {
         const bool lensed = loa::tileMeetsRegions(m.tiles[tiles[i].tile].boundsM, w.lenses);
-        const bool ranged = w.features && o.featureRanges && !tiles[i].gpu->runs.empty() && !lensed;
+        const bool ranged = w.features && o.featureRanges && !tiles[i].gpu->runs.empty() &&
+                            (!lensed || w.lensWeights);
         if (ranged) loa::passRanges(tiles[i].gpu->runs, alphaOf, translucentColours, passes[i]);
         opaque.push_back({&tiles[i], ranged ? &passes[i].opaque : nullptr});
         blending.push_back({&tiles[i], ranged ? &passes[i].translucent : nullptr});

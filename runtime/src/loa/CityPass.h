@@ -5,6 +5,7 @@
 #pragma once
 
 #include "gl/Objects.h"
+#include "lens/LensWeights.h"
 #include "loa/LoaSelection.h"
 #include "scene/FeatureTable.h"
 #include "scene/TileCache.h"
@@ -37,9 +38,10 @@ struct CityWeights {
     const FeatureTable *features = nullptr; ///< null: whole tiles, the vertex stage culls
     glm::dvec3 eyeEnu{0.0}; ///< where LOA distances are measured from (eye or focus)
     float snap = 0.0f;      ///< 0 cross-fade .. 1 only the dominant LOA
-    /** Lens regions: tiles meeting one are drawn whole in both passes (the vertex stage
-     *  weighs the lenses). */
+    /** Lens regions: tiles meeting one take part in the translucent pass, and are drawn
+     *  whole in both passes unless `lensWeights` weighs the lenses per feature on the CPU. */
     std::span<const loa::LensRegion> lenses;
+    LensWeights *lensWeights = nullptr; ///< lenses cut per feature: the CPU twin
 };
 
 /** Sets the per-program uniforms of a city program (style, textures). */

@@ -84,9 +84,10 @@ struct MapRenderer::Impl {
     }
 
     struct Frame {
-        float snap = 0.0f;                   // 0 cross-fade .. 1 only the dominant LOA
-        Bend bend;                           // the bend every pass of this frame uses
-        std::vector<loa::LensRegion> lenses; // where lenses change what is drawn
+        float snap = 0.0f;                      // 0 cross-fade .. 1 only the dominant LOA
+        Bend bend;                              // the bend every pass of this frame uses
+        std::vector<loa::LensRegion> lenses;    // where lenses change what is drawn
+        std::optional<LensWeights> lensWeights; // per-feature cuts: the CPU twin
         std::vector<CityDraw> city;
         std::vector<TerrainPass::Tile> terrain;
         FrameStats stats;
@@ -106,6 +107,8 @@ struct MapRenderer::Impl {
         const glm::dvec3 ref = reference();
         const glm::dvec2 lookAt(camera.targetEnu);
         f.lenses = lenses->regions(lookAt);
+        if (options.loa.lensCut == LensCut::Feature && lenses->size() > 0)
+            f.lensWeights.emplace(lenses->placed(lookAt), *features);
         lensFields = &lenses->fields();
         blocks.setLenses(lenses->block(lookAt, options.loa.lensCut == LensCut::Fragment));
         landmarks.evaluate(table.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
@@ -179,7 +182,7 @@ struct MapRenderer::Impl {
 
     // Stepped terrain: the draped kinds of the city tiles in view, from straight above, into
     // the drape texture (same LOA weights, no bend, no fog), for the terrain shader to paint.
-    void renderDrape(const Frame &f) {
+    void renderDrape(Frame &f) {
         const pack::Manifest &m = pack->manifest();
         const auto &tb = m.terrain.boundsM;
         std::array<double, 4> region{tb[0], tb[1], tb[2], tb[3]};
@@ -204,7 +207,9 @@ struct MapRenderer::Impl {
         FrameStats ignored;
         drape.render(region, [&] {
             drawCity(programs.city, f.city, m, options.loa, cityInputs(drapedKinds()),
-                     {features.get(), reference(), f.snap, f.lenses}, ignored);
+                     {features.get(), reference(), f.snap, f.lenses,
+                      f.lensWeights ? &*f.lensWeights : nullptr},
+                     ignored);
         });
         blocks.setBend(bendBlock(f.bend)); // the caller restores the frame block
     }
@@ -231,7 +236,9 @@ struct MapRenderer::Impl {
                          options.style, f.stats, draping ? &drape : nullptr);
         drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa,
                  cityInputs(draping ? ~drapedKinds() : ~0u),
-                 {features.get(), reference(), f.snap, f.lenses}, f.stats);
+                 {features.get(), reference(), f.snap, f.lenses,
+                  f.lensWeights ? &*f.lensWeights : nullptr},
+                 f.stats);
         if (!route.pass().empty()) {
             f.stats.triangles += route.pass().draw(programs.route, camera, height, options.route);
             f.stats.drawCalls += 2;

@@ -36,7 +36,9 @@ FeatureTexels featureTexels(const pack::Manifest &m) {
         a[5] = float(f.styleClass);
         a[6] = f.baseM; // ground height under the feature
         a[7] = float(f.flags);
-        a[8] = f.generalizesTo ? float(f.generalizesTo + 1) : 0.0f; // ids < 2^24: exact
+        // Only to a feature that exists (a pack from the network may say anything).
+        const bool parent = f.generalizesTo && find(f.generalizesTo);
+        a[8] = parent ? float(f.generalizesTo + 1) : 0.0f; // ids < 2^24: exact
         a[9] = 0.5f * (f.boundsM[2] - f.boundsM[0]);
         a[10] = f.generalizesTo ? float(loaOf(f.generalizesTo)) : 0.0f;
         a[11] = 0.5f * (f.boundsM[3] - f.boundsM[1]);
@@ -52,6 +54,7 @@ FeatureTable::FeatureTable(const pack::Manifest &m) {
     mBounds.assign(maxId + 1, {0, 0, 0, 0});
     mSpan.assign(maxId + 1, {});
     mGround.assign(maxId + 1, 0.0f);
+    mParent.assign(maxId + 1, kNoParent);
     const auto &b = m.origin.boundsM;
     mGridX0 = float(b[0]), mGridY0 = float(b[1]);
     // About 256 cells along the longer side, never finer than 25 m.
@@ -66,6 +69,8 @@ FeatureTable::FeatureTable(const pack::Manifest &m) {
         mBounds[f.id] = f.boundsM;
         mSpan[f.id] = {f.kind, f.loa, f.lastLoa, f.flags};
         mGround[f.id] = f.baseM;
+        if (f.generalizesTo && f.generalizesTo <= maxId && f.generalizesTo != f.id)
+            mParent[f.id] = f.generalizesTo;
         // Only objects that the squeeze moves (buildings, woods, blocks) need the grid.
         if (f.kind != pack::FeatureKind::Building && f.kind != pack::FeatureKind::Wood &&
             f.kind != pack::FeatureKind::Block)

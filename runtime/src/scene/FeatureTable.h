@@ -37,6 +37,9 @@ class FeatureTable {
     const loa::FeatureSpan &span(std::uint32_t id) const { return mSpan[id]; }
     /** Ground height under the feature (m; 0 without terrain). */
     float ground(std::uint32_t id) const { return mGround[id]; }
+    /** The feature it generalizes to (its block), or kNoParent. */
+    static constexpr std::uint32_t kNoParent = ~0u;
+    std::uint32_t parent(std::uint32_t id) const { return mParent[id]; }
 
     /** Calls `fn(id)` for every squeezable feature (building, wood, block) whose centre lies in
      *  a grid cell that meets the square of half-size `radiusM` about `c` (a superset of the
@@ -64,6 +67,7 @@ class FeatureTable {
     std::vector<std::array<float, 4>> mBounds;
     std::vector<loa::FeatureSpan> mSpan;
     std::vector<float> mGround;
+    std::vector<std::uint32_t> mParent;
     float mGridX0 = 0, mGridY0 = 0, mGridCell = 50.0f;
     int mGridW = 1, mGridH = 1;
     std::vector<std::vector<std::uint32_t>> mGrid;
