@@ -39,6 +39,7 @@ add_library(loamap_runtime
     src/lens/LensStack.cpp
     src/lens/LensWeights.cpp
     src/loa/CityPass.cpp
+    src/loa/FeatureStatePass.cpp
     src/loa/LoaSelection.cpp
     src/loa/SnapAnimation.cpp
     src/render/Camera.cpp

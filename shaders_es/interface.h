@@ -27,6 +27,7 @@
 #define LOAMAP_TEX_LENS 2
 #define LOAMAP_TEX_DRAPE 3
 #define LOAMAP_TEX_LENS_FIELDS 4
+#define LOAMAP_TEX_FEATURE_STATE 5
 
 /* Limits. */
 #define LOAMAP_MAX_LOAS 16      /* pack::kMaxLoas */

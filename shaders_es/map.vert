@@ -23,6 +23,7 @@ uniform int u_kindMask;          // bit k: features of kind k are drawn (stepped
 
 #include "chunks/feature.glsl"
 #include "chunks/loa_transition.glsl"
+#include "chunks/feature_state.glsl"
 #include "chunks/landmark_enhancement.glsl"
 #include "chunks/projection.glsl"
 
@@ -36,7 +37,8 @@ flat out vec3 v_lens; // per fragment lenses: colour alpha, distance alpha, lens
 
 void main() {
     Feature f = loadFeature(a_featureId);
-    LoaState s = loaTransition(a_position, f, u_loaReference.xyz);
+    LoaState s = loadFeatureState(a_featureId);
+    s.positionEnu = loaPosition(a_position, f, s, u_loaReference.xyz);
     v_featureId = a_featureId;
     vec3 normalEnu = a_normal;
     vec4 colour = u_kindColor[clamp(f.kind, 0, LOAMAP_KIND_COUNT - 1)];

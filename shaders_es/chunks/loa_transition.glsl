@@ -14,11 +14,16 @@ layout(std140) uniform LoaBlock {
     highp vec4 u_loaReference; // xyz: where LOA distances are measured from
 };
 #include "chunks/lens.glsl"
+// Everything the LOA choice decides about a feature is the same for all its vertices, so it is
+// computed once per feature and frame (feature_state.frag, into the feature-state texture)
+// and the vertex stage only reads it (chunks/feature_state.glsl).
 struct LoaState {
     vec3 positionEnu;
     float alpha; // 0 = not drawn (per fragment lenses: the most any fragment can get)
     float alphaDist; // the distance's alpha, before the lenses
     int lensMember;  // per fragment lenses: bit i when lens i shows this feature's LOA, else -1
+    float contribution; // buildings and blocks: their LOA's share after the lenses (vertical
+                        // transition: how far they have grown or sunk)
 };
 
 float loaContribution(vec4 r, float d) {
@@ -147,11 +152,14 @@ void applyLenses(inout LoaState s, Feature f, int dom, bool blockLike) {
     s.alpha = lensFeatureAlpha(s.alpha, f, dom, member, blockLike);
 }
 
-LoaState loaTransition(vec3 positionEnu, Feature f, vec3 referenceEnu) {
+// The per-feature state: alpha (and its parts), from the distance of the feature's ground
+// centre to the reference and the lenses over it.
+LoaState featureLoaState(Feature f, vec3 referenceEnu) {
     LoaState s;
-    s.positionEnu = positionEnu;
+    s.positionEnu = vec3(0.0);
     s.alphaDist = 0.0;
     s.lensMember = -1;
+    s.contribution = 0.0;
     float d = distance(referenceEnu, vec3(f.centreEnu, f.groundM)); // to its ground, not height 0
     int dom = dominantLoa(d);
     if (f.kind != LOAMAP_KIND_BUILDING && f.kind != LOAMAP_KIND_BLOCK) {
@@ -168,18 +176,27 @@ LoaState loaTransition(vec3 positionEnu, Feature f, vec3 referenceEnu) {
         return s;
     }
     float c = loaContribution(u_loaRange[f.loa], d);
-    c = mix(c, dom == f.loa ? 1.0 : 0.0, u_snap); // the snap eases to the dominant LOA
-    s.alpha = c;
+    s.alpha = mix(c, dom == f.loa ? 1.0 : 0.0, u_snap); // the snap eases to the dominant LOA
     applyLenses(s, f, dom, true);
-    if (s.lensMember < 0) c = s.alpha; // per feature: the lenses decide what grows or sinks
-    if (u_transition == LOAMAP_LOA_TRANSITION_VERTICAL && s.lensMember < 0) {
-        vec4 r = u_loaRange[f.loa];
-        float ratio = 1.0;
-        if (d < r.y) ratio = c;                                   // appearing: grow from the ground
-        else if (d > r.z && f.heightM > 0.0)                      // disappearing: shrink to
-            ratio = mix(f.parentHeightM, f.heightM, c) / f.heightM; // the generalized item
-        s.positionEnu.z = f.groundM + (positionEnu.z - f.groundM) * ratio; // relative to the ground
-        s.alpha = c > 0.0 ? 1.0 : 0.0;
-    }
+    s.contribution = s.lensMember < 0 ? s.alpha : s.alphaDist;
+    // The vertical transition shows a building or block whole (it grows or sinks instead).
+    if (u_transition == LOAMAP_LOA_TRANSITION_VERTICAL && s.lensMember < 0)
+        s.alpha = s.contribution > 0.0 ? 1.0 : 0.0;
     return s;
+}
+
+// The vertical transition's growth (thesis 3.9.3), per vertex: appearing items grow from the
+// ground, disappearing ones shrink to the height of the item they generalize to.
+vec3 loaPosition(vec3 positionEnu, Feature f, LoaState s, vec3 referenceEnu) {
+    if (u_transition != LOAMAP_LOA_TRANSITION_VERTICAL || s.lensMember >= 0 ||
+        f.kind != LOAMAP_KIND_BUILDING && f.kind != LOAMAP_KIND_BLOCK)
+        return positionEnu;
+    float d = distance(referenceEnu, vec3(f.centreEnu, f.groundM));
+    vec4 r = u_loaRange[f.loa];
+    float c = s.contribution;
+    float ratio = 1.0;
+    if (d < r.y) ratio = c;                                   // appearing: grow from the ground
+    else if (d > r.z && f.heightM > 0.0)                      // disappearing: shrink to
+        ratio = mix(f.parentHeightM, f.heightM, c) / f.heightM; // the generalized item
+    return vec3(positionEnu.xy, f.groundM + (positionEnu.z - f.groundM) * ratio);
 }

@@ -64,6 +64,21 @@ void setPassState(PassState state) {
         glEnable(GL_CULL_FACE);
 }
 
+Viewport currentViewport() {
+    GLint v[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_VIEWPORT, v);
+    return {v[0], v[1], v[2], v[3]};
+}
+
+void setViewport(const Viewport &v) { glViewport(v.x, v.y, v.width, v.height); }
+
+void setPlainWriteState() {
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_CULL_FACE);
+}
+
 GLuint boundFramebuffer() {
     GLint id = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &id);

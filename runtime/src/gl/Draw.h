@@ -46,6 +46,15 @@ enum class PassState {
 };
 void setPassState(PassState state);
 
+/** The viewport, to restore after an internal pass. */
+struct Viewport {
+    GLint x = 0, y = 0, width = 0, height = 0;
+};
+Viewport currentViewport();
+void setViewport(const Viewport &viewport);
+/** Blending, depth and culling off: a pass that writes every fragment it covers. */
+void setPlainWriteState();
+
 /** The framebuffer bound now (the app's, say), to restore after an internal pass. */
 GLuint boundFramebuffer();
 void bindFramebuffer(GLuint id);

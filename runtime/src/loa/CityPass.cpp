@@ -63,6 +63,7 @@ void setCityUniforms(const gl::Program &p, const CityInputs &in) {
     p.setTexture("u_deform", *in.deform, LOAMAP_TEX_DEFORM);
     p.set("u_kindMask", int(in.kindMask & 0x7FFFFFFFu));
     if (in.lensFields) p.setTexture("u_lensFields", *in.lensFields, LOAMAP_TEX_LENS_FIELDS);
+    if (in.featureState) p.setTexture("u_featureState", *in.featureState, LOAMAP_TEX_FEATURE_STATE);
 }
 
 void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Manifest &m,

@@ -28,8 +28,9 @@ struct CityInputs {
     const gl::Texture *features;
     const gl::Texture *deform;
     const MapStyle *style;
-    std::uint32_t kindMask = ~0u;            ///< bit k: draw features of kind k
-    const gl::Texture *lensFields = nullptr; ///< the lenses' distance fields (lens/LensStack.h)
+    std::uint32_t kindMask = ~0u;              ///< bit k: draw features of kind k
+    const gl::Texture *lensFields = nullptr;   ///< the lenses' distance fields (lens/LensStack.h)
+    const gl::Texture *featureState = nullptr; ///< this frame's LOA state (FeatureStatePass)
 };
 
 /** How the city's features are weighed this frame, so that each pass draws only the index

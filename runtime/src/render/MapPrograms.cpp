@@ -3,6 +3,7 @@
 
 #include "gl/Draw.h"
 
+#include <loamap/shaders/feature_state.h>
 #include <loamap/shaders/ground.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
@@ -29,6 +30,8 @@ Result<MapPrograms> MapPrograms::build() {
         {shaders::sky::kName, shaders::sky::kVertex, shaders::sky::kFragment, &out.sky},
         {shaders::ground::kName, shaders::ground::kVertex, shaders::ground::kFragment, &out.ground},
         {shaders::route::kName, shaders::route::kVertex, shaders::route::kFragment, &out.route},
+        {shaders::feature_state::kName, shaders::feature_state::kVertex,
+         shaders::feature_state::kFragment, &out.featureState},
     };
     for (const auto &row : table) {
         Result<gl::Program> built = gl::Program::build(row.name, row.vertex, row.fragment);

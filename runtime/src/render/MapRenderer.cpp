@@ -8,6 +8,7 @@
 #include "landmarks/LandmarkTable.h"
 #include "lens/LensStack.h"
 #include "loa/CityPass.h"
+#include "loa/FeatureStatePass.h"
 #include "loa/LoaSelection.h"
 #include "loa/SnapAnimation.h"
 #include "render/Culling.h"
@@ -56,6 +57,7 @@ struct MapRenderer::Impl {
     ViewAnimation viewAnimation;
     IdPass idPass;
     std::unique_ptr<LensStack> lenses;
+    std::unique_ptr<FeatureStatePass> featureState;
     RouteOverlay route;
     LandmarkTable table;    // what the frame selects landmarks from (task-adaptive)
     gl::VertexArray skyVao; // no attributes: the sky triangle comes from gl_VertexID
@@ -128,6 +130,7 @@ struct MapRenderer::Impl {
         blocks.setBend(bendBlock(bd));
         blocks.setLandmarks(landmarks.block(options.landmarks));
         blocks.bind();
+        featureState->update(programs.featureState, features->texture(), *lensFields);
         f.stats.activeLandmarks = std::uint32_t(landmarks.active().size());
         for (const loa::CityTile &t :
              loa::cityTilesInView(m, options.loa, ref, frustum, bd, f.lenses)) {
@@ -177,7 +180,8 @@ struct MapRenderer::Impl {
 
     const gl::Texture *lensFields = nullptr; // this frame's, from prepare()
     CityInputs cityInputs(std::uint32_t kinds = ~0u) const {
-        return {&features->texture(), &deform->texture(), &options.style, kinds, lensFields};
+        return {&features->texture(), &deform->texture(),      &options.style, kinds,
+                lensFields,           &featureState->texture()};
     }
 
     // Stepped terrain: the draped kinds of the city tiles in view, from straight above, into
@@ -296,6 +300,7 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
             margin = std::max(margin, 0.5 * std::hypot(double(f.boundsM[2] - f.boundsM[0]),
                                                        double(f.boundsM[3] - f.boundsM[1])));
     impl->lenses = std::make_unique<LensStack>(m.loas.size(), margin);
+    impl->featureState = std::make_unique<FeatureStatePass>(impl->features->idCount());
     impl->options = options; // the initial view mode does not animate
     impl->refreshLandmarks();
     impl->cache->setBudgets(options.streaming.gpuBudgetBytes, options.streaming.cpuBudgetBytes);
