@@ -24,7 +24,6 @@ class LensWeights {
      *  at a distance where `dominantLoa` dominates. */
     float alpha(std::uint32_t id, float alphaDist, std::uint32_t dominantLoa, bool &ambiguous);
 
-
     /** `id`'s ancestor at LOA `level` along generalizes-to (itself when it is at or above
      *  `level` or has none): the twin of ancestorBox(). */
     std::uint32_t ancestor(std::uint32_t id, std::uint32_t level) const;
