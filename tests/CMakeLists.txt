@@ -168,6 +168,29 @@ set_tests_properties(render_monaco_loa1 PROPERTIES LABELS gl FIXTURES_REQUIRED m
 add_test(NAME pack_rejects_non_osm COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/shaders/broken.frag
                                            -o ${CMAKE_BINARY_DIR}/test-output/never.loapack)
 set_tests_properties(pack_rejects_non_osm PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "broken.frag: cannot read as OSM")
+# Routes and lenses end to end (issue 13): a route across the sample with its corridor and a
+# camera lens renders; a malformed GeoJSON and a far route end are errors naming the problem.
+add_test(NAME render_monaco_route
+         COMMAND loamap-render ${sample_pack} --route-from 43.7330,7.4190 --route-to 43.7440,7.4290
+                 --route-json ${CMAKE_BINARY_DIR}/test-output/route.json --camera-lens 200
+                 --distance 2500 --pitch 60 --width 320 --height 240 -o ${CMAKE_BINARY_DIR}/test-output/monaco_route.png)
+set_tests_properties(render_monaco_route PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                                                    PASS_REGULAR_EXPRESSION "route: [0-9]+ m, [0-9]+ points [(]driving[)]")
+add_test(NAME render_monaco_geojson_route
+         COMMAND loamap-render ${sample_pack} --route ${CMAKE_SOURCE_DIR}/examples/monaco-route.geojson
+                 --view birdseye --width 320 --height 240 -o ${CMAKE_BINARY_DIR}/test-output/monaco_geojson_route.png)
+set_tests_properties(render_monaco_geojson_route PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
+file(WRITE ${CMAKE_BINARY_DIR}/test-output/bad-route.geojson "{\"type\": \"LineString\", \"coordinates\": [[7.42, 43.73]")
+add_test(NAME render_rejects_malformed_geojson
+         COMMAND loamap-render ${sample_pack} --route ${CMAKE_BINARY_DIR}/test-output/bad-route.geojson
+                 -o ${CMAKE_BINARY_DIR}/test-output/never.png)
+set_tests_properties(render_rejects_malformed_geojson PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                     PASS_REGULAR_EXPRESSION "bad-route.geojson: GeoJSON route: not valid JSON")
+add_test(NAME render_rejects_far_route_end
+         COMMAND loamap-render ${sample_pack} --route-from 43.70,7.30 --route-to 43.7440,7.4290
+                 -o ${CMAKE_BINARY_DIR}/test-output/never.png)
+set_tests_properties(render_rejects_far_route_end PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                     PASS_REGULAR_EXPRESSION "route start is [0-9]+ m from the nearest usable road [(]limit 500 m[)]")
 
 # Benchmarks (Google Benchmark): report, never assert. Not run by ctest except a smoke run.
 add_executable(loamap-bench bench/PackBench.cpp bench/FrameBench.cpp)
@@ -180,6 +203,10 @@ set_tests_properties(bench_smoke PROPERTIES LABELS unit)
 add_test(NAME bench_frames_smoke COMMAND loamap-bench ${sample_pack} --frames 4 --width 160 --height 120)
 set_tests_properties(bench_frames_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
                                                    PASS_REGULAR_EXPRESSION "\"frame_ms_median\": [0-9.]+")
+add_test(NAME bench_route_smoke COMMAND loamap-bench ${sample_pack} --frames 4 --width 160 --height 120
+                                        --route-from 43.7330,7.4190 --route-to 43.7440,7.4290)
+set_tests_properties(bench_route_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                                                  PASS_REGULAR_EXPRESSION "\"route_frame_ratio\": [0-9.]+")
 
 # The soak: a random camera walk with small budgets and mode switches (tools/test.sh runs a
 # longer one; `loamap-soak PACK --frames 10000` is the full soak).

@@ -59,6 +59,23 @@ done
 mkdir -p "$out/landmark_flyout"
 "$render" "$pack" --path landmark --frames 8 --pitch 20 --heading 200 --width 480 --height 360 \
     -o "$out/landmark_flyout/frame.png"
+# 8. Navigation focus: a car route across the city from far away, drawn over every LOA, with
+#    its corridor (LOA0 buildings along the route amid the blocks) and without; an external
+#    router's GeoJSON line in the bird's-eye view; a camera lens (detail around the look-at)
+#    and LOA distances from the focus; the route on the stepped terrain.
+route="--route-from 43.7330,7.4190 --route-to 43.7440,7.4290"
+"$render" "$pack" $route --route-json "$out/monaco_route.json" --distance 3500 --pitch 55 --heading 20 \
+    --width 1280 --height 960 -o "$out/monaco_route_far.png"
+"$render" "$pack" $route --corridor off --distance 3500 --pitch 55 --heading 20 --width 1280 --height 960 \
+    -o "$out/monaco_route_far_no_corridor.png"
+"$render" "$pack" --route examples/monaco-route.geojson --look-at -200,-150 --distance 1200 --pitch 35 \
+    --heading 20 --view birdseye -o "$out/monaco_route_birdseye.png"
+"$render" "$pack" --look-at -200,-150 --distance 1800 --pitch 40 --heading 20 --camera-lens 250 --lens-soft 60 \
+    -o "$out/monaco_camera_lens.png"
+"$render" "$pack" --look-at -200,-150 --distance 2500 --pitch 25 --heading 20 --lod-reference focus \
+    -o "$out/monaco_focus_distance.png"
+"$render" "$out/monaco_terrain.loapack" $route --look-at -300,-200 --distance 1500 --pitch 35 --heading 20 \
+    --terrain stepped --levels 12 -o "$out/monaco_terrain_route.png"
 
 echo
 echo "demo: the pack, its report and the pictures are in $out:"
