@@ -166,4 +166,13 @@ class Program : public Handle<ProgramDeleter> {
     mutable std::unordered_map<std::string, GLint> mUniforms;
 };
 
+/** A vertex array with its vertex and 32-bit index buffers: the small meshes a pass owns
+ *  (the ground grid, the route ribbon). */
+struct IndexedMesh {
+    Buffer vertices{GL_ARRAY_BUFFER};
+    Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
+    VertexArray vao;
+    GLsizei indexCount = 0;
+};
+
 } // namespace loamap::gl

@@ -31,22 +31,23 @@ GroundGrid groundGrid(const std::array<double, 4> &b, int cells) {
 
 GroundPass::GroundPass(const std::array<double, 4> &boundsM) {
     const GroundGrid g = groundGrid(boundsM, groundCells(boundsM));
-    mVao.bind();
-    mVertices.setData(g.positions.data(), g.positions.size() * sizeof(glm::vec3));
-    mVao.attribute(mVertices, gl::kAttrPosition, 3, GL_FLOAT, false, sizeof(glm::vec3), 0);
-    mIndices.setData(g.indices.data(), g.indices.size() * sizeof(std::uint32_t));
+    mMesh.vao.bind();
+    mMesh.vertices.setData(g.positions.data(), g.positions.size() * sizeof(glm::vec3));
+    mMesh.vao.attribute(mMesh.vertices, gl::kAttrPosition, 3, GL_FLOAT, false, sizeof(glm::vec3),
+                        0);
+    mMesh.indices.setData(g.indices.data(), g.indices.size() * sizeof(std::uint32_t));
     gl::VertexArray::unbind();
-    mIndexCount = GLsizei(g.indices.size());
+    mMesh.indexCount = GLsizei(g.indices.size());
 }
 
 std::uint64_t GroundPass::draw(const gl::Program &program, const glm::vec4 &colour) const {
-    if (mIndexCount == 0) return 0;
+    if (mMesh.indexCount == 0) return 0;
     program.use();
     program.set("u_colour", colour);
     gl::setPassState(gl::PassState::Background);
-    gl::drawTriangles(mVao, mIndexCount);
+    gl::drawTriangles(mMesh.vao, mMesh.indexCount);
     gl::setPassState(gl::PassState::Opaque);
-    return std::uint64_t(mIndexCount / 3);
+    return std::uint64_t(mMesh.indexCount / 3);
 }
 
 } // namespace loamap

@@ -33,10 +33,7 @@ class GroundPass {
     std::uint64_t draw(const gl::Program &program, const glm::vec4 &colour) const;
 
   private:
-    gl::Buffer mVertices{GL_ARRAY_BUFFER};
-    gl::Buffer mIndices{GL_ELEMENT_ARRAY_BUFFER};
-    gl::VertexArray mVao;
-    GLsizei mIndexCount = 0;
+    gl::IndexedMesh mMesh;
 };
 
 } // namespace loamap

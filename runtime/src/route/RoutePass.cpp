@@ -27,24 +27,26 @@ RouteRibbon routeRibbon(std::span<const glm::dvec3> p) {
 void RoutePass::set(std::span<const glm::dvec3> pointsEnu) {
     const RouteRibbon r = routeRibbon(pointsEnu);
     using V = RouteRibbon::Vertex;
-    mVao.bind();
-    mVertices.setData(r.vertices.data(), r.vertices.size() * sizeof(V));
-    mVao.attribute(mVertices, gl::kAttrPosition, 3, GL_FLOAT, false, sizeof(V), offsetof(V, point));
-    mVao.attribute(mVertices, gl::kAttrNormal, 3, GL_FLOAT, false, sizeof(V),
-                   offsetof(V, previous));
-    mVao.attribute(mVertices, gl::kAttrColor, 3, GL_FLOAT, false, sizeof(V), offsetof(V, next));
-    mVao.attribute(mVertices, gl::kAttrStepNormal, 1, GL_FLOAT, false, sizeof(V),
-                   offsetof(V, side));
-    mIndices.setData(r.indices.data(), r.indices.size() * sizeof(std::uint32_t));
+    mMesh.vao.bind();
+    mMesh.vertices.setData(r.vertices.data(), r.vertices.size() * sizeof(V));
+    mMesh.vao.attribute(mMesh.vertices, gl::kAttrPosition, 3, GL_FLOAT, false, sizeof(V),
+                        offsetof(V, point));
+    mMesh.vao.attribute(mMesh.vertices, gl::kAttrNormal, 3, GL_FLOAT, false, sizeof(V),
+                        offsetof(V, previous));
+    mMesh.vao.attribute(mMesh.vertices, gl::kAttrColor, 3, GL_FLOAT, false, sizeof(V),
+                        offsetof(V, next));
+    mMesh.vao.attribute(mMesh.vertices, gl::kAttrStepNormal, 1, GL_FLOAT, false, sizeof(V),
+                        offsetof(V, side));
+    mMesh.indices.setData(r.indices.data(), r.indices.size() * sizeof(std::uint32_t));
     gl::VertexArray::unbind();
-    mIndexCount = GLsizei(r.indices.size());
+    mMesh.indexCount = GLsizei(r.indices.size());
 }
 
-void RoutePass::clear() { mIndexCount = 0; }
+void RoutePass::clear() { mMesh.indexCount = 0; }
 
 std::uint64_t RoutePass::draw(const gl::Program &program, const Camera &camera, int height,
                               const RouteOverlayOptions &o) const {
-    if (mIndexCount == 0) return 0;
+    if (mMesh.indexCount == 0) return 0;
     program.use();
     program.set("u_colour", o.colour);
     program.set("u_widthPx", o.widthPx);
@@ -54,12 +56,12 @@ std::uint64_t RoutePass::draw(const gl::Program &program, const Camera &camera, 
     program.set("u_liftM", o.liftM);
     program.set("u_alpha", 1.0f);
     gl::setPassState(gl::PassState::OverlayInFront);
-    gl::drawTriangles(mVao, mIndexCount);
+    gl::drawTriangles(mMesh.vao, mMesh.indexCount);
     program.set("u_alpha", o.hiddenAlpha);
     gl::setPassState(gl::PassState::OverlayBehind);
-    gl::drawTriangles(mVao, mIndexCount);
+    gl::drawTriangles(mMesh.vao, mMesh.indexCount);
     gl::setPassState(gl::PassState::Opaque);
-    return 2 * std::uint64_t(mIndexCount / 3);
+    return 2 * std::uint64_t(mMesh.indexCount / 3);
 }
 
 } // namespace loamap

@@ -33,16 +33,13 @@ class RoutePass {
     /** Uploads the ribbon of `pointsEnu` (ground points, lifted by the options when drawn). */
     void set(std::span<const glm::dvec3> pointsEnu);
     void clear();
-    bool empty() const noexcept { return mIndexCount == 0; }
+    bool empty() const noexcept { return mMesh.indexCount == 0; }
     /** Both draws; returns the triangles drawn. */
     std::uint64_t draw(const gl::Program &program, const Camera &camera, int viewportHeight,
                        const RouteOverlayOptions &options) const;
 
   private:
-    gl::Buffer mVertices{GL_ARRAY_BUFFER};
-    gl::Buffer mIndices{GL_ELEMENT_ARRAY_BUFFER};
-    gl::VertexArray mVao;
-    GLsizei mIndexCount = 0;
+    gl::IndexedMesh mMesh;
 };
 
 } // namespace loamap
