@@ -12,6 +12,10 @@ if(LOAMAP_SANITIZE_ADDRESS OR LOAMAP_FUZZ)
 endif()
 
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+# Label text (issue 14): shaped and rasterized here, never in the runtime.
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
+pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
 
 add_library(loamap_preprocessor STATIC
     src/abstraction.cpp
@@ -35,6 +39,8 @@ add_library(loamap_preprocessor STATIC
     src/pipeline.cpp
     src/scene.cpp
     src/terrain.cpp
+    src/text/Labels.cpp
+    src/text/Shaper.cpp
     src/tiles.cpp
     $<TARGET_OBJECTS:loamap_prep_cgal>
 )
@@ -42,7 +48,7 @@ add_library(loamap::preprocessor ALIAS loamap_preprocessor)
 target_include_directories(loamap_preprocessor PUBLIC src ${OSMIUM_INCLUDE_DIR})
 target_link_libraries(loamap_preprocessor
     PUBLIC loamap_format glm::glm
-    PRIVATE CGAL::CGAL PkgConfig::GEOGRAPHICLIB PkgConfig::POLYCLIPPING GDAL::GDAL draco::draco meshoptimizer::meshoptimizer
+    PRIVATE CGAL::CGAL PkgConfig::GEOGRAPHICLIB PkgConfig::POLYCLIPPING PkgConfig::FREETYPE PkgConfig::HARFBUZZ PkgConfig::FRIBIDI GDAL::GDAL draco::draco meshoptimizer::meshoptimizer
             nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
             ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT ${LZ4_LIBRARY} Threads::Threads)
 loamap_apply_policy(loamap_preprocessor)

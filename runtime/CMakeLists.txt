@@ -7,6 +7,7 @@ add_library(loamap_format
     src/pack/EarClip.cpp
     src/pack/FeatureColumns.cpp
     src/pack/FileIo.cpp
+    src/pack/LabelColumns.cpp
     src/pack/PackReader.cpp
     src/pack/PackWriter.cpp
     src/pack/Result.cpp
@@ -31,6 +32,8 @@ add_library(loamap_runtime
     src/gl/Feedback.cpp
     src/gl/GlCheck.cpp
     src/gl/Objects.cpp
+    src/labels/LabelPass.cpp
+    src/labels/LabelPlacer.cpp
     src/landmarks/DeformationTexture.cpp
     src/landmarks/LandmarkFrame.cpp
     src/landmarks/LandmarkTable.cpp

@@ -91,6 +91,7 @@ add_executable(loamap_prep_tests
     unit/GeneralizeTest.cpp
     unit/GeodesyTest.cpp
     unit/HostileOsmTest.cpp
+    unit/LabelTextTest.cpp
     unit/PackFormatTest.cpp
     unit/RealCityTest.cpp
     unit/RoadNetworkTest.cpp

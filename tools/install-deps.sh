@@ -16,6 +16,9 @@ packages=(
     libgeographiclib-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
     libosmium2-dev libprotozero-dev zlib1g-dev libbz2-dev libexpat1-dev liblz4-dev
     libgdal-dev
+    # Label text, shaped and rasterized offline (preprocessor only): HarfBuzz, FriBidi,
+    # FreeType (its SDF renderer) and two fonts (DejaVu Sans, GNU FreeSans as the fallback).
+    libharfbuzz-dev libfribidi-dev libfreetype-dev fonts-dejavu-core fonts-freefont-ttf
     # Errors, tests, benchmarks, shader validation.
     libexpected-dev libpolyclipping-dev libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
     # clang's libFuzzer for the bounded fuzz run of the pack reader in tools/test.sh.

@@ -43,6 +43,10 @@ constexpr const char *kUsage =
     "                               waterway, coastline (2,4,5,6,8,12,4,5,1)\n"
     "  --threads N                  worker threads (default: the hardware's; the pack is\n"
     "                               byte-identical for every N)\n"
+    "  --labels on|off              label candidates and their glyph atlas (on): street,\n"
+    "                               landmark, place and water names, shaped offline\n"
+    "  --font FILE                  label font (DejaVu Sans Bold); --fallback-font FILE for\n"
+    "                               the characters it lacks (GNU FreeSans)\n"
     "  --report FILE.json           write the summary as JSON\n";
 
 Result<std::vector<std::int64_t>> readIdList(const std::string &path) {
@@ -89,7 +93,10 @@ Result<int> run(int argc, char **argv) {
                                     "codec",
                                     "city-geometry",
                                     "loa-ranges",
-                                    "loa-legible-px"},
+                                    "loa-legible-px",
+                                    "labels",
+                                    "font",
+                                    "fallback-font"},
                                    {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
@@ -133,6 +140,13 @@ Result<int> run(int argc, char **argv) {
     s.maxTileTriangles = std::uint32_t(*tris);
     s.quantizationBits = *bits;
     if (auto c = args->get("codec")) s.codec = *c;
+    if (auto l = args->get("labels")) {
+        if (*l != "on" && *l != "off")
+            return fail(ErrorCode::InvalidArgument, "--labels must be on or off");
+        s.labels = *l == "on";
+    }
+    if (auto f = args->get("font")) s.labelFont = *f;
+    if (auto f = args->get("fallback-font")) s.labelFallbackFont = *f;
     if (auto g = args->get("city-geometry")) {
         if (*g != "prisms" && *g != "mesh")
             return fail(ErrorCode::InvalidArgument, "--city-geometry must be prisms or mesh");
@@ -234,6 +248,13 @@ Result<int> run(int argc, char **argv) {
             k, (unsigned long long)r.perLoa[k].items, (unsigned long long)r.perLoa[k].triangles,
             double(r.perLoa[k].bytes) / 1024.0, double(r.perLoa[k].storedBytes) / 1024.0);
     std::fprintf(stderr, "  %u tiles, %.2f MiB\n", r.tiles, double(r.bytes) / (1 << 20));
+    if (r.atlasGlyphs)
+        std::fprintf(stderr,
+                     "  labels: %u streets, %u landmarks, %u places, %u waters; %u glyphs "
+                     "(%u from the fallback font, %u in no font); %u names cut, %u cleaned\n",
+                     r.labelsPerKind[0], r.labelsPerKind[1], r.labelsPerKind[2], r.labelsPerKind[3],
+                     r.atlasGlyphs, r.fallbackGlyphs, r.missingGlyphs, r.labelsCut,
+                     r.labelsCleaned);
     if (r.terrainTiles)
         std::fprintf(stderr, "  terrain: %u tiles, %zu void samples filled\n", r.terrainTiles,
                      r.terrainVoidsFilled);

@@ -15,6 +15,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace loamap::prep {
@@ -78,6 +79,18 @@ struct Area {
     std::string name;
 };
 
+/** A named place (OSM node with `place=*` and `name`), for place labels. */
+struct Place {
+    std::int64_t osmId = 0;
+    glm::dvec2 pointM{0.0};
+    std::string name;
+    std::uint8_t rank =
+        0; ///< 5 city, 4 town, 3 suburb/village, 2 quarter, 1 neighbourhood, 0 other
+};
+
+/** The rank of an OSM `place` value (Place::rank). */
+std::uint8_t placeRank(std::string_view value);
+
 struct ReadStats {
     std::uint64_t buildingsRead = 0;
     std::uint64_t buildingsDefaultedHeight = 0;
@@ -97,6 +110,7 @@ struct SourceData {
     std::vector<Building> buildings;
     std::vector<Road> roads;
     std::vector<Area> areas;
+    std::vector<Place> places;
     ReadStats stats;
 };
 
@@ -131,11 +145,14 @@ struct Settings {
     std::string demPath; ///< --dem: terrain from this DEM (empty: none)
     double terrainSpacingM = 30.0;
     int quantizationBits = 14;
-    std::string codec = "draco";  ///< mesh codec of terrain (and of city tiles without prisms)
-    bool prisms = true;           ///< city tiles as LOAMAP_prisms (false: meshes, --city-geometry)
-    double prismQuantumM = 0.05;  ///< LOAMAP_prisms plan quantum
-    double prismQuantumZM = 0.01; ///< LOAMAP_prisms height quantum
-    int threads = 0;              ///< worker threads (--threads); 0: the hardware's
+    std::string codec = "draco";   ///< mesh codec of terrain (and of city tiles without prisms)
+    bool prisms = true;            ///< city tiles as LOAMAP_prisms (false: meshes, --city-geometry)
+    double prismQuantumM = 0.05;   ///< LOAMAP_prisms plan quantum
+    double prismQuantumZM = 0.01;  ///< LOAMAP_prisms height quantum
+    int threads = 0;               ///< worker threads (--threads); 0: the hardware's
+    bool labels = true;            ///< label candidates and their glyphs (--labels off)
+    std::string labelFont;         ///< --font; empty: DejaVu Sans Bold
+    std::string labelFallbackFont; ///< --fallback-font; empty: GNU FreeSans
 };
 
 /** A generalized cell: its footprint(s), the buildings it aggregates and their statistics. */

@@ -5,6 +5,7 @@
 #include "io/LocalFrame.h"
 #include "io/Readers.h"
 #include "terrain.h"
+#include "text/Labels.h"
 
 #include <loamap/pack/PackWriter.h>
 
@@ -142,6 +143,20 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     out.manifest.tiles = std::move(tiles.entries);
     out.manifest.roads = buildRoadNetwork(data, scene.features, terrain);
     out.manifest.features = std::move(scene.features);
+    if (s.labels) {
+        Timer t(rep.stages, progress, "labels (shaping, glyph atlas)");
+        auto labels = buildLabels(data, scene.landmarks, s, terrain);
+        if (!labels) return tl::unexpected(labels.error());
+        for (const pack::Label &l : labels->labels)
+            rep.labelsPerKind[std::size_t(l.kind)]++;
+        rep.atlasGlyphs = std::uint32_t(labels->atlas.glyphs.size());
+        rep.labelsCut = std::uint32_t(labels->stats.cut);
+        rep.labelsCleaned = std::uint32_t(labels->stats.cleaned);
+        rep.fallbackGlyphs = std::uint32_t(labels->stats.fallbackGlyphs);
+        rep.missingGlyphs = std::uint32_t(labels->stats.missingGlyphs);
+        out.manifest.labels = std::move(labels->labels);
+        out.manifest.glyphs = std::move(labels->atlas);
+    }
     out.manifest.landmarks = std::move(scene.landmarks);
     out.blobs = std::move(tiles.blobs);
 
@@ -285,6 +300,12 @@ std::string PackReport::toJson() const {
       << ",\n  \"tiles\": " << tiles << ",\n  \"tile_bytes\": " << bytes
       << ",\n  \"terrain_tiles\": " << terrainTiles << ",\n  \"sea_polygons\": " << seaPolygons
       << ",\n  \"terrain_voids_filled\": " << terrainVoidsFilled
+      << ",\n  \"labels\": {\"road\": " << labelsPerKind[0]
+      << ", \"landmark\": " << labelsPerKind[1] << ", \"place\": " << labelsPerKind[2]
+      << ", \"water\": " << labelsPerKind[3] << ", \"atlas_glyphs\": " << atlasGlyphs
+      << ", \"cut\": " << labelsCut << ", \"cleaned\": " << labelsCleaned
+      << ", \"fallback_glyphs\": " << fallbackGlyphs << ", \"missing_glyphs\": " << missingGlyphs
+      << "}"
       << ",\n  \"failed_polygons\": " << failedPolygons << ",\n  \"warnings\": [";
     for (std::size_t i = 0; i < warnings.size(); ++i)
         o << (i ? ", " : "") << jsonString(warnings[i]);

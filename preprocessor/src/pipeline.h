@@ -5,6 +5,7 @@
 #include "scene.h"
 #include "tiles.h"
 
+#include <array>
 #include <functional>
 #include <string>
 
@@ -38,9 +39,14 @@ struct PackReport {
     std::vector<double> loaEdgesM;       ///< where each LOA takes over (LoaScale)
     std::vector<double> loaTypicalSizeM; ///< the typical element each edge came from
     std::uint32_t seaPolygons = 0;       ///< sea faces made from coastlines (water areas)
-    double maxHeightM = 0.0;             ///< the plausibility bound heights were checked against
-    std::uint32_t failedPolygons = 0;    ///< faces CGAL could not triangulate (walls kept)
-    std::vector<std::string> warnings;   ///< what was worked around, one line each
+    /** Labels (issue 14): candidates by kind (road, landmark, place, water), glyphs in the
+     *  atlas, strings cut or cleaned, glyphs from the fallback font, glyphs in no font. */
+    std::array<std::uint32_t, 4> labelsPerKind{};
+    std::uint32_t atlasGlyphs = 0;
+    std::uint32_t labelsCut = 0, labelsCleaned = 0, fallbackGlyphs = 0, missingGlyphs = 0;
+    double maxHeightM = 0.0;           ///< the plausibility bound heights were checked against
+    std::uint32_t failedPolygons = 0;  ///< faces CGAL could not triangulate (walls kept)
+    std::vector<std::string> warnings; ///< what was worked around, one line each
     std::string toJson() const;
 };
 

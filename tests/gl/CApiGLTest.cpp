@@ -107,7 +107,7 @@ TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
     lens.loa = 99;
     EXPECT_EQ(loamap_update_lens(r, id, &lens), LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_NE(std::string(loamap_last_error()).find("LOA 99"), std::string::npos);
-    lens.shape = static_cast<loamap_lens_shape>(7);
+    lens.shape = 7;
     EXPECT_EQ(loamap_add_lens(r, &lens, &id), LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(loamap_remove_lens(r, id), LOAMAP_OK);
     EXPECT_EQ(loamap_remove_lens(r, id), LOAMAP_ERROR_INVALID_ARGUMENT);
@@ -116,8 +116,7 @@ TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
     EXPECT_EQ(loamap_set_lens_cut(r, 1), LOAMAP_OK);
     const double gps[] = {100.0, 50.0, 0.0};
     EXPECT_EQ(loamap_set_lod_reference(r, LOAMAP_LOD_FOCUS, gps), LOAMAP_OK);
-    EXPECT_EQ(loamap_set_lod_reference(r, static_cast<loamap_lod_reference>(5), nullptr),
-              LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_set_lod_reference(r, 5, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(loamap_set_landmark(r, 0, 0, NAN, NAN, NAN), LOAMAP_OK);
     EXPECT_EQ(loamap_set_landmark(r, 1, 1, 5.0, 300.0, 2000.0), LOAMAP_OK);
     EXPECT_EQ(loamap_set_landmark(r, 1000000, 1, NAN, NAN, NAN), LOAMAP_ERROR_INVALID_ARGUMENT);

@@ -249,7 +249,9 @@ TEST_F(MapRenderGLTest, PickReturnsTheLandmarkUnderTheCursor) {
 TEST_F(MapRenderGLTest, SamplePackMidViewMatchesGolden) {
     constexpr int W = 320, H = 240;
     tools::Headless *h = target(W, H);
-    auto map = MapRenderer::create(monaco());
+    MapOptions o;
+    o.labels.enabled = false; // the city itself (LabelGLTest covers the names)
+    auto map = MapRenderer::create(monaco(), o);
     ASSERT_TRUE(map);
     (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 700.0, 45.0, 20.0));
     h->context.bindTarget();
@@ -344,6 +346,7 @@ TEST_F(MapRenderGLTest, VerticalTransitionFadesSharedFeaturesInsteadOfPopping) {
     constexpr int W = 400, H = 400;
     tools::Headless *h = target(W, H);
     MapOptions o;
+    o.labels.enabled = false; // the ink measured is the city's
     o.loa.transition = TransitionMode::Vertical;
     o.landmarks.enabled = false;
     o.style.ground = false; // ink is measured against the clear colour

@@ -9,13 +9,13 @@
 namespace loamap::tools {
 
 std::set<std::string> withViewOptions(std::set<std::string> v) {
-    v.insert({"width",         "height",         "look-at",       "distance",  "pitch",
-              "heading",       "transition",     "loa",           "landmarks", "d-start",
-              "max-landmarks", "breathing",      "clip-blocks",   "view",      "bend-angle",
-              "bend-radius",   "focus-distance", "terrain",       "levels",    "step-m",
-              "gamma",         "terrain-style",  "gamma-mode",    "lens",      "index-every",
-              "terrain-error", "drape",          "lod-reference", "lens-cut",  "corridor-m",
-              "corridor"});
+    v.insert({"width",         "height",         "look-at",       "distance",   "pitch",
+              "heading",       "transition",     "loa",           "landmarks",  "d-start",
+              "max-landmarks", "breathing",      "clip-blocks",   "view",       "bend-angle",
+              "bend-radius",   "focus-distance", "terrain",       "levels",     "step-m",
+              "gamma",         "terrain-style",  "gamma-mode",    "lens",       "index-every",
+              "terrain-error", "drape",          "lod-reference", "lens-cut",   "corridor-m",
+              "corridor",      "labels",         "label-size",    "pixel-ratio"});
     return v;
 }
 
@@ -98,6 +98,13 @@ Result<View> parseView(const Args &args, const pack::Manifest *m) {
     if (auto r = parseEnum(args, "lens-cut", o.loa.lensCut); !r) return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "corridor", o.route.corridor); !r)
         return tl::unexpected(r.error());
+    if (auto r = parseOnOff(args, "labels", o.labels.enabled); !r) return tl::unexpected(r.error());
+    for (auto [name, field] :
+         {std::pair{"label-size", &o.labels.sizePx}, {"pixel-ratio", &o.labels.devicePixelRatio}}) {
+        auto x = args.number(name, double(*field));
+        if (!x) return tl::unexpected(x.error());
+        *field = float(*x);
+    }
     if (args.has("corridor-m")) {
         auto c = args.number("corridor-m", 0.0);
         if (!c) return tl::unexpected(c.error());

@@ -39,6 +39,7 @@ constexpr const char *kUsage =
     "         [--route-json FILE] [--corridor on|off] [--corridor-m M]\n"
     "         [--detail-lens X,Y,R[,LOA]] [--camera-lens R] [--lens-soft M]\n"
     "         [--lens-cut feature|fragment] [--lod-reference eye|focus]\n"
+    "         [--labels on|off] [--label-size PX] [--pixel-ratio R] [--labels-json FILE]\n"
     "         [--path FILE|orbit] [--frames N]\n"
     "  X,Y are local metres (x east, y north) as in loamap-inspect --json; --distance is metres\n"
     "  from the camera to the look-at point; --pitch 0 = horizontal, 90 = straight down;\n"
@@ -106,6 +107,34 @@ Result<std::vector<Camera>> cameraPath(const std::string &spec, const Camera &ba
     return path;
 }
 
+// The labels of the last frame: [{"text", "kind", "bbox_px", "glyphs_px"}, ...], y down.
+Result<void> writeLabelsJson(const std::string &path, const std::vector<DrawnLabel> &labels) {
+    static const char *kinds[] = {"road", "landmark", "place", "water"};
+    std::string json = "[";
+    auto box = [](const std::array<float, 4> &b) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "[%.1f, %.1f, %.1f, %.1f]", b[0], b[1], b[2], b[3]);
+        return std::string(buf);
+    };
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        const DrawnLabel &l = labels[i];
+        std::string text;
+        for (char c : l.text) {
+            if (c == '"' || c == '\\') text += '\\';
+            if (std::uint8_t(c) >= 0x20) text += c;
+        }
+        json += std::string(i ? ",\n " : "\n ") + "{\"text\": \"" + text + "\", \"kind\": \"" +
+                kinds[std::size_t(l.kind) & 3] + "\", \"opacity\": " + std::to_string(l.opacity) +
+                ", \"bbox_px\": " + box(l.bboxPx) + ", \"glyphs_px\": [";
+        for (std::size_t g = 0; g < l.glyphsPx.size(); ++g)
+            json += (g ? ", " : "") + box(l.glyphsPx[g]);
+        json += "]}";
+    }
+    json += "\n]\n";
+    return writeFileAtomically(
+        path, std::span(reinterpret_cast<const std::uint8_t *>(json.data()), json.size()));
+}
+
 std::string numbered(const std::string &output, int i) {
     const auto dot = output.rfind(".png");
     const std::string stem = dot == std::string::npos ? output : output.substr(0, dot);
@@ -115,10 +144,10 @@ std::string numbered(const std::string &output, int i) {
 }
 
 Result<int> run(int argc, char **argv) {
-    auto args = tools::Args::parse(
-        argc, argv,
-        tools::withRouteOptions(tools::withViewOptions({"output", "ids", "path", "frames"})),
-        tools::withRouteFlags(tools::withViewFlags({"help", "sheet"})));
+    auto args = tools::Args::parse(argc, argv,
+                                   tools::withRouteOptions(tools::withViewOptions(
+                                       {"output", "ids", "path", "frames", "labels-json"})),
+                                   tools::withRouteFlags(tools::withViewFlags({"help", "sheet"})));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
@@ -225,6 +254,11 @@ Result<int> run(int argc, char **argv) {
             std::fprintf(stderr, "loamap-render: %s (%dx%d, %s via EGL %s) -> %s\n", input.c_str(),
                          view->width, view->height, headless->context.rendererString().c_str(),
                          platform::eglPlatformName(headless->context.platform()), out.c_str());
+    }
+    if (auto path = args->get("labels-json")) {
+        if (!map) return fail(ErrorCode::InvalidArgument, "--labels-json needs a pack");
+        if (auto w = writeLabelsJson(*path, map->drawnLabels()); !w)
+            return tl::unexpected(w.error());
     }
     if (auto ids = args->get("ids")) {
         if (!map) return fail(ErrorCode::InvalidArgument, "--ids needs a pack");

@@ -45,8 +45,20 @@ class Collector : public osmium::handler::Handler {
     std::vector<RawBuilding> buildings;
     std::vector<std::pair<Road, std::vector<glm::dvec2>>> roads; // lon/lat line
     std::vector<std::pair<Area, std::vector<GeoPolygon>>> areas;
+    std::vector<std::pair<Place, glm::dvec2>> places; // lon/lat
     ReadStats stats;
     std::uint64_t buildingCandidates = 0;
+
+    void node(const osmium::Node &n) {
+        const char *place = n.tags().get_value_by_key("place");
+        const char *name = place ? n.tags().get_value_by_key("name") : nullptr;
+        if (!name || !*name || !n.location().valid()) return;
+        Place p;
+        p.osmId = n.id();
+        p.name = name;
+        p.rank = placeRank(place);
+        places.emplace_back(std::move(p), glm::dvec2(n.location().lon(), n.location().lat()));
+    }
 
     void way(const osmium::Way &w) {
         const auto &tags = w.tags();
@@ -339,6 +351,12 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
             x.polygon = toLocalPolygon(frame, gp);
             if (x.polygon.outer.size() >= 3) out.areas.push_back(std::move(x));
         }
+    }
+    for (auto &[pl, ll] : collector.places) {
+        if (settings.bboxDeg && !insideBbox(*settings.bboxDeg, ll)) continue;
+        Place x = pl;
+        x.pointM = frame.toLocal(ll.x, ll.y);
+        out.places.push_back(std::move(x));
     }
     // Deterministic order regardless of input order.
     std::stable_sort(out.buildings.begin(), out.buildings.end(),

@@ -117,4 +117,13 @@ int landmarkTagClass(const osmium::TagList &t) {
     return 0;
 }
 
+std::uint8_t placeRank(std::string_view v) {
+    if (v == "city") return 5;
+    if (v == "town") return 4;
+    if (v == "suburb" || v == "village" || v == "borough") return 3;
+    if (v == "quarter" || v == "hamlet") return 2;
+    if (v == "neighbourhood" || v == "locality" || v == "square") return 1;
+    return 0;
+}
+
 } // namespace loamap::prep

@@ -201,6 +201,21 @@ struct MapStyle {
     }
 };
 
+/** Names on the map (issue 14): shaped offline, placed every frame in screen space. */
+struct LabelOptions {
+    bool enabled = true;
+    float sizePx = 14.0f;          ///< glyph em size on screen (CSS pixels; >= 12 legible)
+    float devicePixelRatio = 1.0f; ///< pixels per CSS pixel of the framebuffer
+    glm::vec4 fill{0.16f, 0.16f, 0.20f, 1.0f};
+    glm::vec4 halo{1.0f, 1.0f, 1.0f, 0.92f};
+    float haloPx = 2.0f;      ///< outline width (CSS px)
+    float fadeSeconds = 0.3f; ///< fade in and out on the app's clock (none without update())
+    float repeatPx = 250.0f;  ///< a long road's label every this many CSS px
+    float maxTurnDeg = 45.0f; ///< a road label's summed turn within a glyph's window
+    float gridPx = 25.0f;     ///< the collision grid's cell
+    float paddingPx = 2.0f;   ///< kept free around every glyph
+};
+
 struct MapOptions {
     LoaOptions loa;
     LandmarkOptions landmarks;
@@ -209,6 +224,7 @@ struct MapOptions {
     StreamingOptions streaming;
     MapStyle style;
     RouteOverlayOptions route;
+    LabelOptions labels;
 };
 
 } // namespace loamap

@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace loamap {
@@ -30,9 +31,21 @@ struct FrameStats {
     std::uint32_t activeLandmarks = 0; ///< enhanced landmarks (s > 1) in the uniform block
     std::uint32_t terrainTiles = 0;    ///< terrain tiles drawn
     std::uint64_t terrainTriangles = 0;
-    double tessellationMs = 0.0;    ///< CPU step tessellation done this frame
-    std::uint64_t tilesEvicted = 0; ///< since creation: tiles dropped to stay in the GPU budget
-    std::uint64_t tilesDecoded = 0; ///< since creation: decodes finished (re-decodes count)
+    double tessellationMs = 0.0;       ///< CPU step tessellation done this frame
+    std::uint64_t tilesEvicted = 0;    ///< since creation: tiles dropped to stay in the GPU budget
+    std::uint64_t tilesDecoded = 0;    ///< since creation: decodes finished (re-decodes count)
+    std::uint32_t labelsDrawn = 0;     ///< labels drawn (fading ones included)
+    std::uint32_t labelCandidates = 0; ///< labels with a position on screen
+    double labelPlacementMs = 0.0;     ///< CPU time of this frame's label placement
+};
+
+/** A label drawn in the last frame (issue 14): window pixels, y down. */
+struct DrawnLabel {
+    std::string text;
+    pack::LabelKind kind = pack::LabelKind::Road;
+    std::array<float, 4> bboxPx{};
+    std::vector<std::array<float, 4>> glyphsPx; ///< one box per drawn glyph
+    float opacity = 1.0f;
 };
 
 /**
@@ -124,6 +137,9 @@ class MapRenderer {
     /** Where LOA distances are measured from this frame: the eye, or (LodReference::Focus)
      *  the focus point or look-at. */
     glm::dvec3 loaReference() const;
+
+    /** The labels drawn in the last rendered frame. */
+    std::vector<DrawnLabel> drawnLabels() const;
 
     /** The bend in effect for the current camera (mid-animation when switching modes); the
      *  same one the shaders use. bendPoint(currentBend(), p) is where p is drawn. */

@@ -108,7 +108,7 @@ typedef enum loamap_lens_shape {
 
 /** A generalization lens: where `loa` replaces the LOA the distance picks. */
 typedef struct loamap_lens {
-    loamap_lens_shape shape;
+    int shape;                 /* a loamap_lens_shape (an int: hosts may pass anything) */
     int follow_look_at;        /* 1: the shape is relative to the camera's look-at point */
     double centre_x, centre_y; /* circle centre (local metres) */
     double radius_m;           /* circle radius / polyline half-width */
@@ -133,7 +133,7 @@ typedef enum loamap_lod_reference {
 } loamap_lod_reference;
 /** Where LOA distances are measured from; focus_xyz (local metres, may be NULL: the camera's
  *  look-at) is e.g. the car's GPS position. */
-loamap_status loamap_set_lod_reference(loamap_renderer *r, loamap_lod_reference reference,
+loamap_status loamap_set_lod_reference(loamap_renderer *r, int reference /* loamap_lod_reference */,
                                        const double *focus_xyz);
 
 /** Task-adaptive landmarks: landmark `index` (loamap-inspect --json's landmark order) on or

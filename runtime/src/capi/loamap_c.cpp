@@ -340,8 +340,7 @@ loamap_status loamap_set_lens_cut(loamap_renderer *r, int perFragment) {
     });
 }
 
-loamap_status loamap_set_lod_reference(loamap_renderer *r, loamap_lod_reference ref,
-                                       const double *focus) {
+loamap_status loamap_set_lod_reference(loamap_renderer *r, int ref, const double *focus) {
     if (ref != LOAMAP_LOD_EYE && ref != LOAMAP_LOD_FOCUS) return invalid("unknown LOD reference");
     return withOptions(r, [&](loamap::MapOptions &o) {
         o.loa.reference =

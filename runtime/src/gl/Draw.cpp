@@ -33,6 +33,14 @@ void drawFullScreenTriangle(const VertexArray &vao) {
 }
 
 void setPassState(PassState state) {
+    if (state == PassState::Overlay2D) {
+        glDisable(GL_DEPTH_TEST);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glDisable(GL_CULL_FACE);
+        return;
+    }
     if (state == PassState::Background) {
         glDisable(GL_DEPTH_TEST);
         glDepthMask(GL_FALSE);

@@ -43,6 +43,7 @@ enum class PassState {
      *  front (depth <=), then where something stands in front of them (depth >). */
     OverlayInFront,
     OverlayBehind,
+    Overlay2D, ///< screen-space overlays (labels): blended, no depth test or writes, two-sided
 };
 void setPassState(PassState state);
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "Bytes.h"
 #include "FeatureColumns.h"
+#include "LabelColumns.h"
 #include "RoadColumns.h"
 
 #include <loamap/pack/Deflate.h>
@@ -166,10 +167,16 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
 
     // Sections.
     const std::map<std::uint32_t, std::size_t> recordSizes = {
-        {kSectionOrigin, kOriginRecordSize},      {kSectionLoas, kLoaRecordSize},
-        {kSectionTiles, kTileRecordSize},         {kSectionFeatures, 0},
-        {kSectionLandmarks, kLandmarkRecordSize}, {kSectionStrings, 1},
-        {kSectionTerrain, kTerrainRecordSize},    {kSectionRoads, 0}};
+        {kSectionOrigin, kOriginRecordSize},
+        {kSectionLoas, kLoaRecordSize},
+        {kSectionTiles, kTileRecordSize},
+        {kSectionFeatures, 0},
+        {kSectionLandmarks, kLandmarkRecordSize},
+        {kSectionStrings, 1},
+        {kSectionTerrain, kTerrainRecordSize},
+        {kSectionRoads, 0},
+        {kSectionLabels, 0},
+        {kSectionGlyphs, 0}};
     const std::map<std::uint32_t, std::uint32_t> maxCounts = {
         {kSectionOrigin, 1},
         {kSectionLoas, kMaxLoas},
@@ -178,7 +185,9 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionLandmarks, kMaxLandmarkRecords},
         {kSectionStrings, 0xFFFFFFFFu},
         {kSectionTerrain, 1},
-        {kSectionRoads, kMaxRoads}};
+        {kSectionRoads, kMaxRoads},
+        {kSectionLabels, kMaxLabels},
+        {kSectionGlyphs, kMaxAtlasGlyphs}};
     std::map<std::uint32_t, SectionView> sections;
     ByteCursor c(manifestBytes);
     while (c.remaining() > 0) {
@@ -337,6 +346,20 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
                 (r.firstLoa > r.lastLoa || r.lastLoa >= m.loas.size()))
                 return bad(ErrorCode::BadFormat, "road network: a road's LOAs are out of range");
         m.roads = std::move(*roads);
+    }
+    if (auto it = sections.find(kSectionGlyphs); it != sections.end()) {
+        auto atlas = decodeGlyphAtlas(it->second.payload, it->second.count);
+        if (!atlas) return bad(atlas.error().code, atlas.error().message);
+        m.glyphs = std::move(*atlas);
+    }
+    if (auto it = sections.find(kSectionLabels); it != sections.end()) {
+        auto labels = decodeLabels(it->second.payload, it->second.count, m.glyphs.glyphs.size());
+        if (!labels) return bad(labels.error().code, labels.error().message);
+        for (const Label &l : *labels)
+            if (l.featureId != kNoLabelFeature &&
+                (m.features.empty() || l.featureId > m.features.back().id))
+                return bad(ErrorCode::BadFormat, "labels: a label's feature is not in the pack");
+        m.labels = std::move(*labels);
     }
     return PackReader(std::move(storage), std::move(m), std::move(path));
 }

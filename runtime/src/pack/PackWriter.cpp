@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "Bytes.h"
 #include "FeatureColumns.h"
+#include "LabelColumns.h"
 #include "RoadColumns.h"
 
 #include <loamap/FileIo.h>
@@ -91,6 +92,16 @@ std::vector<std::uint8_t> serializeManifest(const Manifest &m) {
             const auto bytes = encodeRoadNetwork(m.roads);
             w.putBytes(bytes.data(), bytes.size());
         });
+    if (!m.labels.empty()) {
+        section(w, kSectionGlyphs, m.glyphs.glyphs.size(), [&] {
+            const auto bytes = encodeGlyphAtlas(m.glyphs);
+            w.putBytes(bytes.data(), bytes.size());
+        });
+        section(w, kSectionLabels, m.labels.size(), [&] {
+            const auto bytes = encodeLabels(m.labels);
+            w.putBytes(bytes.data(), bytes.size());
+        });
+    }
     section(w, kSectionTerrain, m.terrain.present ? 1 : 0, [&] {
         if (!m.terrain.present) return;
         w.put<float>(m.terrain.minM);
@@ -110,7 +121,8 @@ serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
         return fail(ErrorCode::InvalidArgument, "tile count and blob count differ");
     if (m.loas.size() > kMaxLoas || m.tiles.size() > kMaxTiles ||
         m.features.size() > kMaxFeatures || m.landmarks.size() > kMaxLandmarkRecords ||
-        m.roads.roads.size() > kMaxRoads || m.roads.nodesM.size() > kMaxRoadNodes)
+        m.roads.roads.size() > kMaxRoads || m.roads.nodesM.size() > kMaxRoadNodes ||
+        m.labels.size() > kMaxLabels || m.glyphs.glyphs.size() > kMaxAtlasGlyphs)
         return fail(ErrorCode::InvalidArgument,
                     "pack exceeds a format limit (LOAs, tiles, features, landmarks or roads)");
     std::uint64_t offset = 0;

@@ -5,6 +5,7 @@
 
 #include <loamap/shaders/feature_state.h>
 #include <loamap/shaders/ground.h>
+#include <loamap/shaders/label.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
 #include <loamap/shaders/route.h>
@@ -32,6 +33,7 @@ Result<MapPrograms> MapPrograms::build() {
         {shaders::route::kName, shaders::route::kVertex, shaders::route::kFragment, &out.route},
         {shaders::feature_state::kName, shaders::feature_state::kVertex,
          shaders::feature_state::kFragment, &out.featureState},
+        {shaders::label::kName, shaders::label::kVertex, shaders::label::kFragment, &out.label},
     };
     for (const auto &row : table) {
         Result<gl::Program> built = gl::Program::build(row.name, row.vertex, row.fragment);

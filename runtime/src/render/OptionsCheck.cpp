@@ -34,6 +34,15 @@ Result<void> validateOptions(const MapOptions &o, std::size_t n, std::size_t lan
         return invalid("route options: width 0..256 px, minimum width >= 0 m, hidden alpha 0..1, "
                        "corridor half-width and destination radius > 0 m, soft edge >= 0 m, "
                        "corridor LOA in the pack");
+    const LabelOptions &lb = o.labels;
+    if (!(lb.sizePx >= 4.0f && lb.sizePx <= 128.0f) ||
+        !(lb.devicePixelRatio >= 0.25f && lb.devicePixelRatio <= 8.0f) ||
+        !(lb.haloPx >= 0.0f && lb.haloPx <= 16.0f) || !(lb.fadeSeconds >= 0.0f) ||
+        !(lb.repeatPx >= 50.0f) || !(lb.maxTurnDeg > 0.0f && lb.maxTurnDeg <= 180.0f) ||
+        !(lb.gridPx >= 4.0f) || !(lb.paddingPx >= 0.0f))
+        return invalid("label options: size 4..128 px, pixel ratio 0.25..8, halo 0..16 px, "
+                       "fade >= 0 s, repeat >= 50 px, turn 0..180 deg, grid >= 4 px, "
+                       "padding >= 0 px");
     const StreamingOptions &s = o.streaming;
     if (s.decodeThreads < 1 || s.decodeThreads > 64 || s.maxUploadsPerFrame < 1)
         return invalid("streaming options: decode threads 1..64, uploads per frame >= 1");

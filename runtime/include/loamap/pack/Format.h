@@ -210,6 +210,25 @@ inline constexpr std::uint32_t kMaxRoads = 1u << 22;
 inline constexpr std::uint32_t kMaxRoadNodes = 1u << 26;
 inline constexpr std::uint32_t kMaxRoadText = 1024; ///< bytes of a name or ref
 
+/** Labels (optional; issue 14): text shaped offline. Count = labels; payload varints: per
+ *  label u8 kind (LabelKind), u8 rank, v feature id + 1 (0: none), v text length + UTF-8
+ *  (<= kMaxLabelText), v glyph count (<= kMaxLabelGlyphs), per glyph v atlas glyph, z x, z y
+ *  (1/16 px at the atlas' emPx, x from the previous glyph's), v advance (1/16 px), v point
+ *  count (1..kMaxLabelPoints), points z dx, z dy, z dz (kRoadQuantumM, from the previous
+ *  point; the first from 0). */
+inline constexpr std::uint32_t kSectionLabels = fourcc("LABL");
+/** The glyph atlas the labels use (0 or 1 section, count = glyphs): varints v width,
+ *  v height (<= kMaxAtlasSide), v emPx * 16, v spreadPx * 16, per glyph v x, v y, v width,
+ *  v height, z left, z top; then width * height bytes (R8, row 0 at the top). */
+inline constexpr std::uint32_t kSectionGlyphs = fourcc("GLYP");
+inline constexpr std::uint32_t kNoLabelFeature = 0xFFFFFFFFu;
+inline constexpr std::uint32_t kMaxLabels = 1u << 20;
+inline constexpr std::uint32_t kMaxLabelText = 1024;
+inline constexpr std::uint32_t kMaxLabelGlyphs = 256;
+inline constexpr std::uint32_t kMaxLabelPoints = 1u << 16;
+inline constexpr std::uint32_t kMaxAtlasSide = 4096;
+inline constexpr std::uint32_t kMaxAtlasGlyphs = 1u << 16;
+
 // ---- Limits (a reader rejects anything larger before allocating) ------------------------
 inline constexpr std::uint32_t kMaxLoas = 16;
 inline constexpr std::uint32_t kMaxTiles = 1u << 20;

@@ -97,6 +97,43 @@ struct RoadSummary {
 };
 RoadSummary summarizeRoads(const RoadNetwork &network);
 
+/** Label kinds (issue 14). */
+enum class LabelKind : std::uint8_t { Road = 0, Landmark = 1, Place = 2, Water = 3 };
+
+/** One glyph of a shaped label: its atlas glyph and its pen position (atlas pixels at
+ *  GlyphAtlas::emPx, x along the baseline from the label's start, y up). */
+struct LabelGlyph {
+    std::uint16_t glyph = 0;
+    float xPx = 0.0f, yPx = 0.0f;
+};
+
+/** A label candidate: text shaped offline, in visual order, and where it goes. */
+struct Label {
+    LabelKind kind = LabelKind::Road;
+    std::uint8_t rank = 0;                     ///< road class, landmark level, place rank
+    std::uint32_t featureId = kNoLabelFeature; ///< landmark labels: the landmark's feature
+    std::string text;                          ///< UTF-8, as read (cleaned, maybe cut)
+    std::vector<LabelGlyph> glyphs;
+    float advancePx = 0.0f; ///< the run's length at emPx
+    /** Road labels: the centreline (local metres, z the ground); others: one point. */
+    std::vector<std::array<float, 3>> pointsM;
+};
+
+struct GlyphInfo {
+    std::uint16_t x = 0, y = 0, width = 0, height = 0; ///< rectangle in the atlas
+    std::int16_t left = 0, top = 0; ///< bitmap's top-left from the pen position (y up)
+};
+
+/** Signed-distance glyph atlas (R8, row 0 at the top): 128 is the outline, spreadPx the
+ *  distance that maps to 0 / 255. */
+struct GlyphAtlas {
+    std::uint32_t width = 0, height = 0;
+    float emPx = 0.0f, spreadPx = 0.0f;
+    std::vector<GlyphInfo> glyphs;
+    std::vector<std::uint8_t> pixels;
+    bool empty() const noexcept { return glyphs.empty(); }
+};
+
 struct TerrainInfo {
     bool present = false;
     float minM = 0.0f;
@@ -112,7 +149,9 @@ struct Manifest {
     std::vector<Feature> features; ///< sorted by id
     std::vector<Landmark> landmarks;
     TerrainInfo terrain;
-    RoadNetwork roads; ///< empty in packs without the ROAD section
+    RoadNetwork roads;         ///< empty in packs without the ROAD section
+    std::vector<Label> labels; ///< empty in packs without the LABL section
+    GlyphAtlas glyphs;         ///< the glyphs the labels use (GLYP)
 };
 
 /** IEEE CRC-32 (zlib's polynomial) of `size` bytes. */

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: MIT
+#include "Labels.h"
+
+#include "../io/DemReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace loamap::prep {
+
+namespace {
+
+constexpr double kJoinM = 0.5; // ends closer than this are one junction
+
+// Chains lines end to end (reversing where needed) into as few polylines as possible.
+std::vector<std::vector<glm::dvec2>> chain(std::vector<std::vector<glm::dvec2>> lines) {
+    std::vector<std::vector<glm::dvec2>> out;
+    std::vector<bool> used(lines.size(), false);
+    auto near = [](glm::dvec2 a, glm::dvec2 b) { return glm::distance(a, b) < kJoinM; };
+    for (std::size_t s = 0; s < lines.size(); ++s) {
+        if (used[s]) continue;
+        used[s] = true;
+        std::vector<glm::dvec2> c = lines[s];
+        for (bool grew = true; grew;) {
+            grew = false;
+            for (std::size_t k = 0; k < lines.size(); ++k) {
+                if (used[k]) continue;
+                std::vector<glm::dvec2> &l = lines[k];
+                if (near(c.back(), l.front())) {
+                    c.insert(c.end(), l.begin() + 1, l.end());
+                } else if (near(c.back(), l.back())) {
+                    c.insert(c.end(), l.rbegin() + 1, l.rend());
+                } else if (near(c.front(), l.back())) {
+                    c.insert(c.begin(), l.begin(), l.end() - 1);
+                } else if (near(c.front(), l.front())) {
+                    c.insert(c.begin(), l.rbegin(), l.rend() - 1);
+                } else {
+                    continue;
+                }
+                used[k] = true;
+                grew = true;
+            }
+        }
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+float groundAt(const TerrainGrid *t, glm::dvec2 p) { return t ? t->sample(p.x, p.y) : 0.0f; }
+
+} // namespace
+
+Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Landmark> &landmarks,
+                             const Settings &s, const TerrainGrid *terrain) {
+    auto shaper =
+        Shaper::open(s.labelFont.empty() ? defaultLabelFont() : s.labelFont,
+                     s.labelFallbackFont.empty() ? defaultFallbackFont() : s.labelFallbackFont);
+    if (!shaper) return tl::unexpected(shaper.error());
+    LabelSet out;
+    auto add = [&](pack::Label l, const std::string &text) {
+        ShapedText t = shaper->shape(text);
+        if (t.glyphs.empty()) return; // nothing drawable (all controls, or in no font)
+        l.text = std::move(t.text);
+        l.glyphs = std::move(t.glyphs);
+        l.advancePx = t.advancePx;
+        out.labels.push_back(std::move(l));
+    };
+    // Streets: the drawn highways of one text, chained; the class is the highest of them.
+    std::map<std::string, std::pair<int, std::vector<std::vector<glm::dvec2>>>> streets;
+    for (const Road &r : data.roads) {
+        if (r.styleClass > 5 || !r.drawn || r.line.size() < 2) continue;
+        const std::string &text = r.name.empty() ? r.ref : r.name;
+        if (text.empty()) continue;
+        auto &e = streets[text];
+        e.first = std::max(e.first, r.weight);
+        e.second.push_back(r.line);
+    }
+    for (auto &[text, e] : streets)
+        for (const auto &line : chain(std::move(e.second))) {
+            pack::Label l;
+            l.kind = pack::LabelKind::Road;
+            l.rank = std::uint8_t(std::clamp(e.first, 0, 5));
+            for (const glm::dvec2 &p : line)
+                l.pointsM.push_back({float(p.x), float(p.y), groundAt(terrain, p)});
+            add(std::move(l), text);
+        }
+    for (const pack::Landmark &lm : landmarks) {
+        if (lm.name.empty()) continue;
+        pack::Label l;
+        l.kind = pack::LabelKind::Landmark;
+        l.rank = std::uint8_t(std::min<std::uint32_t>(lm.level, 255));
+        l.featureId = lm.featureId;
+        const glm::dvec2 c(lm.centroidM[0], lm.centroidM[1]);
+        l.pointsM.push_back({float(c.x), float(c.y), groundAt(terrain, c) + lm.heightM});
+        add(std::move(l), lm.name);
+    }
+    for (const Place &p : data.places) {
+        pack::Label l;
+        l.kind = pack::LabelKind::Place;
+        l.rank = p.rank;
+        l.pointsM.push_back({float(p.pointM.x), float(p.pointM.y), groundAt(terrain, p.pointM)});
+        add(std::move(l), p.name);
+    }
+    // Water: one label per name, at the centroid of its largest polygon.
+    std::map<std::string, std::pair<double, glm::dvec2>> waters;
+    for (const Area &a : data.areas) {
+        if (a.cls != AreaClass::Water || a.name.empty()) continue;
+        const double area = std::abs(signedArea(a.polygon.outer));
+        auto [it, added] = waters.try_emplace(a.name, area, centroid(a.polygon));
+        if (!added && area > it->second.first) it->second = {area, centroid(a.polygon)};
+    }
+    for (const auto &[name, w] : waters) {
+        pack::Label l;
+        l.kind = pack::LabelKind::Water;
+        l.pointsM.push_back({float(w.second.x), float(w.second.y), groundAt(terrain, w.second)});
+        add(std::move(l), name);
+    }
+    out.atlas = shaper->atlas();
+    out.stats = shaper->stats();
+    return out;
+}
+
+} // namespace loamap::prep

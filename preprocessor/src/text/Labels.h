@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// Label candidates (issue 14): street names along their streets (ways of one name chained
+// end to end), landmark names, place names and water names, each shaped with its glyphs.
+#pragma once
+
+#include "../model.h"
+#include "Shaper.h"
+
+#include <loamap/pack/Manifest.h>
+
+namespace loamap::prep {
+
+struct TerrainGrid;
+
+struct LabelSet {
+    std::vector<pack::Label> labels;
+    pack::GlyphAtlas atlas;
+    ShapeStats stats;
+};
+
+/** Road centrelines take the way's `name`, else its `ref`; ways of one text that share an end
+ *  are chained. Landmarks carry their feature id; water names sit at the largest polygon of
+ *  each name. Heights from `terrain` when given. Errors: a font that cannot be opened. */
+Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Landmark> &landmarks,
+                             const Settings &settings, const TerrainGrid *terrain);
+
+} // namespace loamap::prep

@@ -1,0 +1,247 @@
+// SPDX-License-Identifier: MIT
+#include "Shaper.h"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include FT_MODULE_H
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fribidi.h>
+#include <hb-ft.h>
+#include <hb.h>
+#include <map>
+
+namespace loamap::prep {
+
+namespace {
+
+struct Bitmap {
+    int width = 0, height = 0, left = 0, top = 0;
+    std::vector<std::uint8_t> pixels;
+};
+
+// UTF-8 to code points; invalid sequences and control characters are dropped (`cleaned`).
+std::vector<std::uint32_t> decode(std::string_view s, bool &cleaned) {
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < s.size();) {
+        const auto b = std::uint8_t(s[i]);
+        int n = b < 0x80 ? 1 : (b >> 5) == 6 ? 2 : (b >> 4) == 14 ? 3 : (b >> 3) == 30 ? 4 : 0;
+        std::uint32_t cp = n == 1 ? b : n == 2 ? b & 0x1F : n == 3 ? b & 0x0F : b & 0x07;
+        bool ok = n > 0 && i + std::size_t(n) <= s.size();
+        for (int k = 1; ok && k < n; ++k) {
+            const auto c = std::uint8_t(s[i + std::size_t(k)]);
+            ok = (c >> 6) == 2;
+            cp = (cp << 6) | (c & 0x3F);
+        }
+        ok = ok && cp <= 0x10FFFF && !(cp >= 0xD800 && cp <= 0xDFFF);
+        i += ok ? std::size_t(n) : 1;
+        const bool control = cp < 0x20 || (cp >= 0x7F && cp < 0xA0) || cp == 0x2028 || cp == 0x2029;
+        if (!ok || control) {
+            cleaned = true;
+            if (ok && (cp == '\t' || cp == '\n' || cp == '\r')) out.push_back(' ');
+            continue;
+        }
+        out.push_back(cp);
+    }
+    // Collapse spaces, trim.
+    std::vector<std::uint32_t> t;
+    for (std::uint32_t c : out)
+        if (!(c == ' ' && (t.empty() || t.back() == ' '))) t.push_back(c);
+    while (!t.empty() && t.back() == ' ')
+        t.pop_back();
+    return t;
+}
+
+std::string encode(const std::vector<std::uint32_t> &cps) {
+    std::string s;
+    for (std::uint32_t c : cps) {
+        if (c < 0x80) {
+            s += char(c);
+        } else if (c < 0x800) {
+            s += char(0xC0 | (c >> 6)), s += char(0x80 | (c & 0x3F));
+        } else if (c < 0x10000) {
+            s += char(0xE0 | (c >> 12)), s += char(0x80 | ((c >> 6) & 0x3F)),
+                s += char(0x80 | (c & 0x3F));
+        } else {
+            s += char(0xF0 | (c >> 18)), s += char(0x80 | ((c >> 12) & 0x3F)),
+                s += char(0x80 | ((c >> 6) & 0x3F)), s += char(0x80 | (c & 0x3F));
+        }
+    }
+    return s;
+}
+
+} // namespace
+
+struct Shaper::Impl {
+    FT_Library library = nullptr;
+    FT_Face faces[2] = {nullptr, nullptr};
+    hb_font_t *fonts[2] = {nullptr, nullptr};
+    float emPx = 32.0f, spreadPx = 6.0f;
+    std::map<std::pair<int, unsigned>, std::uint16_t> glyphIndex; // (font, glyph) -> atlas
+    std::vector<Bitmap> bitmaps;
+    ShapeStats stats;
+
+    ~Impl() {
+        for (int f = 0; f < 2; ++f) {
+            if (fonts[f]) hb_font_destroy(fonts[f]);
+            if (faces[f]) FT_Done_Face(faces[f]);
+        }
+        if (library) FT_Done_FreeType(library);
+    }
+
+    std::uint16_t glyph(int font, unsigned id) {
+        auto [it, added] = glyphIndex.try_emplace({font, id}, std::uint16_t(bitmaps.size()));
+        if (!added) return it->second;
+        Bitmap b;
+        FT_Face face = faces[font];
+        if (FT_Load_Glyph(face, id, FT_LOAD_DEFAULT) == 0 &&
+            FT_Render_Glyph(face->glyph, FT_RENDER_MODE_SDF) == 0) {
+            const FT_Bitmap &bm = face->glyph->bitmap;
+            b.width = int(bm.width), b.height = int(bm.rows);
+            b.left = face->glyph->bitmap_left, b.top = face->glyph->bitmap_top;
+            b.pixels.resize(std::size_t(b.width) * std::size_t(b.height));
+            for (int y = 0; y < b.height; ++y)
+                for (int x = 0; x < b.width; ++x)
+                    b.pixels[std::size_t(y * b.width + x)] =
+                        bm.buffer[std::ptrdiff_t(y) * bm.pitch + x];
+        }
+        bitmaps.push_back(std::move(b)); // a space has an empty bitmap
+        return it->second;
+    }
+};
+
+Shaper::Shaper(std::unique_ptr<Impl> impl) : mImpl(std::move(impl)) {}
+Shaper::~Shaper() = default;
+Shaper::Shaper(Shaper &&) noexcept = default;
+Shaper &Shaper::operator=(Shaper &&) noexcept = default;
+
+std::string defaultLabelFont() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"; }
+std::string defaultFallbackFont() { return "/usr/share/fonts/truetype/freefont/FreeSans.ttf"; }
+
+Result<Shaper> Shaper::open(const std::string &primary, const std::string &fallback, float emPx,
+                            float spreadPx) {
+    auto impl = std::make_unique<Impl>();
+    impl->emPx = emPx, impl->spreadPx = spreadPx;
+    if (FT_Init_FreeType(&impl->library) != 0)
+        return fail(ErrorCode::Environment, "cannot initialise FreeType");
+    FT_Int spread = FT_Int(spreadPx);
+    FT_Property_Set(impl->library, "sdf", "spread", &spread);
+    const std::string paths[2] = {primary, fallback};
+    for (int f = 0; f < 2; ++f) {
+        if (paths[f].empty()) continue;
+        if (!std::filesystem::exists(paths[f]))
+            return fail(ErrorCode::Io,
+                        "font not found (install fonts-dejavu-core and "
+                        "fonts-freefont-ttf, or pass --font)",
+                        paths[f]);
+        if (FT_New_Face(impl->library, paths[f].c_str(), 0, &impl->faces[f]) != 0)
+            return fail(ErrorCode::BadFormat, "cannot read as a font", paths[f]);
+        FT_Set_Pixel_Sizes(impl->faces[f], 0, FT_UInt(std::lround(emPx)));
+        impl->fonts[f] = hb_ft_font_create_referenced(impl->faces[f]);
+    }
+    return Shaper(std::move(impl));
+}
+
+ShapedText Shaper::shape(std::string_view utf8) {
+    Impl &d = *mImpl;
+    ShapedText out;
+    d.stats.strings++;
+    bool cleaned = false;
+    std::vector<std::uint32_t> cps = decode(utf8, cleaned);
+    d.stats.cleaned += cleaned ? 1 : 0;
+    if (cps.size() > kMaxLabelCodepoints) {
+        cps.resize(kMaxLabelCodepoints);
+        while (!cps.empty() && cps.back() == ' ')
+            cps.pop_back();
+        d.stats.cut++;
+    }
+    out.text = encode(cps);
+    if (cps.empty()) return out;
+    // Visual order (right-to-left runs reversed, Arabic joined into presentation forms).
+    std::vector<FriBidiChar> logical(cps.begin(), cps.end()), visual(cps.size() + 1, 0);
+    FriBidiParType base = FRIBIDI_PAR_ON;
+    if (!fribidi_log2vis(logical.data(), FriBidiStrIndex(logical.size()), &base, visual.data(),
+                         nullptr, nullptr, nullptr))
+        visual.assign(logical.begin(), logical.end());
+    visual.resize(cps.size());
+    // Runs of one font: the primary where it has the character, else the fallback.
+    auto fontOf = [&](std::uint32_t cp) {
+        for (int f = 0; f < 2; ++f)
+            if (d.faces[f] && FT_Get_Char_Index(d.faces[f], cp) != 0) return f;
+        return -1;
+    };
+    double pen = 0.0;
+    std::size_t i = 0;
+    while (i < visual.size()) {
+        const int font = fontOf(visual[i]);
+        std::size_t j = i + 1;
+        while (j < visual.size() && fontOf(visual[j]) == font)
+            ++j;
+        if (font < 0) { // in neither font: left out
+            d.stats.missingGlyphs += j - i;
+            i = j;
+            continue;
+        }
+        if (font == 1) d.stats.fallbackGlyphs += j - i;
+        hb_buffer_t *buf = hb_buffer_create();
+        hb_buffer_add_utf32(buf, visual.data() + i, int(j - i), 0, int(j - i));
+        hb_buffer_guess_segment_properties(buf);
+        hb_buffer_set_direction(buf, HB_DIRECTION_LTR); // already in visual order
+        hb_shape(d.fonts[font], buf, nullptr, 0);
+        unsigned n = 0;
+        const hb_glyph_info_t *info = hb_buffer_get_glyph_infos(buf, &n);
+        const hb_glyph_position_t *pos = hb_buffer_get_glyph_positions(buf, &n);
+        for (unsigned k = 0; k < n && out.glyphs.size() < pack::kMaxLabelGlyphs; ++k) {
+            pack::LabelGlyph g;
+            g.glyph = d.glyph(font, info[k].codepoint);
+            g.xPx = float(pen + pos[k].x_offset / 64.0);
+            g.yPx = float(pos[k].y_offset / 64.0);
+            out.glyphs.push_back(g);
+            pen += pos[k].x_advance / 64.0;
+        }
+        hb_buffer_destroy(buf);
+        i = j;
+    }
+    out.advancePx = float(pen);
+    return out;
+}
+
+pack::GlyphAtlas Shaper::atlas() const {
+    const Impl &d = *mImpl;
+    pack::GlyphAtlas a;
+    a.emPx = d.emPx, a.spreadPx = d.spreadPx;
+    if (d.bitmaps.empty()) return a;
+    // Shelves, tallest glyphs first, in a 1024-wide atlas.
+    constexpr int kWidth = 1024, kPad = 1;
+    std::vector<std::size_t> order(d.bitmaps.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+        return d.bitmaps[x].height > d.bitmaps[y].height;
+    });
+    a.glyphs.resize(d.bitmaps.size());
+    int x = 0, y = 0, shelf = 0;
+    for (std::size_t i : order) {
+        const Bitmap &b = d.bitmaps[i];
+        if (x + b.width + kPad > kWidth) x = 0, y += shelf + kPad, shelf = 0;
+        a.glyphs[i] = {std::uint16_t(x),        std::uint16_t(y),     std::uint16_t(b.width),
+                       std::uint16_t(b.height), std::int16_t(b.left), std::int16_t(b.top)};
+        x += b.width + kPad;
+        shelf = std::max(shelf, b.height);
+    }
+    a.width = kWidth;
+    a.height = std::uint32_t(std::max(4, (y + shelf + 3) / 4 * 4));
+    a.pixels.assign(std::size_t(a.width) * a.height, 0);
+    for (std::size_t i = 0; i < d.bitmaps.size(); ++i) {
+        const Bitmap &b = d.bitmaps[i];
+        for (int r = 0; r < b.height; ++r)
+            std::copy_n(b.pixels.data() + std::size_t(r) * std::size_t(b.width), b.width,
+                        a.pixels.data() + std::size_t(a.glyphs[i].y + r) * a.width + a.glyphs[i].x);
+    }
+    return a;
+}
+
+const ShapeStats &Shaper::stats() const noexcept { return mImpl->stats; }
+
+} // namespace loamap::prep

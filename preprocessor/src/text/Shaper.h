@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+// Label text, shaped offline (issue 14): UTF-8 cleaned (control characters dropped, cut at
+// kMaxLabelCodepoints), put in visual order (FriBidi: right-to-left runs reversed, Arabic
+// joined), shaped (HarfBuzz) with a primary font and, for characters it lacks, a fallback;
+// each glyph used is rasterized once as a signed distance field (FreeType's SDF renderer) into
+// one atlas. The runtime needs none of these libraries: it reads the pack's glyph runs.
+#pragma once
+
+#include <loamap/Result.h>
+#include <loamap/pack/Manifest.h>
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace loamap::prep {
+
+inline constexpr std::size_t kMaxLabelCodepoints = 64;
+
+struct ShapeStats {
+    std::size_t strings = 0;
+    std::size_t cut = 0;     ///< longer than kMaxLabelCodepoints
+    std::size_t cleaned = 0; ///< control characters or invalid UTF-8 removed
+    std::size_t fallbackGlyphs = 0;
+    std::size_t missingGlyphs = 0; ///< in neither font: left out
+};
+
+struct ShapedText {
+    std::string text; ///< the cleaned UTF-8
+    std::vector<pack::LabelGlyph> glyphs;
+    float advancePx = 0.0f;
+};
+
+class Shaper {
+  public:
+    /** Opens the fonts (fallback may be empty); errors name the font file. */
+    static Result<Shaper> open(const std::string &primaryFont, const std::string &fallbackFont,
+                               float emPx = 32.0f, float spreadPx = 6.0f);
+    ~Shaper();
+    Shaper(Shaper &&) noexcept;
+    Shaper &operator=(Shaper &&) noexcept;
+
+    ShapedText shape(std::string_view utf8);
+    /** The atlas of every glyph shaped so far (packed now). */
+    pack::GlyphAtlas atlas() const;
+    const ShapeStats &stats() const noexcept;
+
+  private:
+    struct Impl;
+    explicit Shaper(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> mImpl;
+};
+
+/** The fonts installed by tools/install-deps.sh: DejaVu Sans Bold, then GNU FreeSans. */
+std::string defaultLabelFont();
+std::string defaultFallbackFont();
+
+} // namespace loamap::prep
