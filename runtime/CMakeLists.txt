@@ -32,6 +32,7 @@ add_library(loamap_runtime
     src/gl/Feedback.cpp
     src/gl/GlCheck.cpp
     src/gl/Objects.cpp
+    src/labels/LabelLayer.cpp
     src/labels/LabelPass.cpp
     src/labels/LabelPlacer.cpp
     src/landmarks/DeformationTexture.cpp

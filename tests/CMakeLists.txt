@@ -37,6 +37,7 @@ add_executable(loamap_gl_tests
     render/MapRenderGLTest.cpp
     render/RouteLensGLTest.cpp
     render/LandmarkGLTest.cpp
+    render/LabelGLTest.cpp
     render/NonLinearViewGLTest.cpp
     render/SnapGLTest.cpp
     render/TerrainGLTest.cpp
@@ -204,6 +205,13 @@ set_tests_properties(bench_smoke PROPERTIES LABELS unit)
 add_test(NAME bench_frames_smoke COMMAND loamap-bench ${sample_pack} --frames 4 --width 160 --height 120)
 set_tests_properties(bench_frames_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
                                                    PASS_REGULAR_EXPRESSION "\"frame_ms_median\": [0-9.]+")
+add_test(NAME bench_labels_smoke COMMAND loamap-bench ${sample_pack} --frames 4 --width 160 --height 120 --labels on)
+set_tests_properties(bench_labels_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                                                   PASS_REGULAR_EXPRESSION "\"label_frame_ratio\": [0-9.]+")
+add_test(NAME render_monaco_labels
+         COMMAND loamap-render ${sample_pack} --distance 900 --pitch 40 --width 320 --height 240 --labels on
+                 --labels-json ${CMAKE_BINARY_DIR}/test-output/labels.json -o ${CMAKE_BINARY_DIR}/test-output/monaco_labels.png)
+set_tests_properties(render_monaco_labels PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
 add_test(NAME bench_route_smoke COMMAND loamap-bench ${sample_pack} --frames 4 --width 160 --height 120
                                         --route-from 43.7330,7.4190 --route-to 43.7440,7.4290)
 set_tests_properties(bench_route_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack

@@ -78,6 +78,59 @@ Result<int> runRouteBench(const tools::Args &args, std::shared_ptr<const pack::P
     return 0;
 }
 
+// --labels on: the same orbit by two renderers, labels on and off, frames interleaved; prints
+// both medians, their ratio and the label placement's CPU time per frame.
+Result<int> runLabelBench(std::shared_ptr<const pack::PackReader> pack, const tools::View &view,
+                          int frames) {
+    auto made = tools::Headless::forProcess(view.width, view.height);
+    if (!made) return tl::unexpected(made.error());
+    tools::Headless *headless = *made;
+    std::unique_ptr<MapRenderer> maps[2];
+    for (int k = 0; k < 2; ++k) {
+        MapOptions o = view.options;
+        o.labels.enabled = k == 0;
+        auto m = MapRenderer::create(pack, o);
+        if (!m) return tl::unexpected(m.error());
+        maps[k] = std::move(*m);
+    }
+    std::vector<double> times[2], placement;
+    std::vector<std::uint32_t> candidates, drawn;
+    for (int i = -1; i < frames; ++i)
+        for (int k = 0; k < 2; ++k) {
+            maps[k]->setCamera(view.camera.orbit(360.0 * std::max(i, 0) / frames));
+            headless->context.bindTarget();
+            if (i < 0) {
+                maps[k]->renderComplete(view.width, view.height);
+                continue;
+            }
+            const auto f0 = Clock::now();
+            const FrameStats st = maps[k]->render(view.width, view.height);
+            glFinish();
+            times[k].push_back(ms(Clock::now() - f0));
+            if (k == 0)
+                placement.push_back(st.labelPlacementMs), candidates.push_back(st.labelCandidates),
+                    drawn.push_back(st.labelsDrawn);
+        }
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    auto medianU = [](std::vector<std::uint32_t> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    const double on = median(times[0]), off = median(times[1]);
+    std::printf("{\"pack\": \"%s\", \"width\": %d, \"height\": %d, \"frames\": %d, "
+                "\"renderer\": \"%s\",\n \"labels_in_pack\": %zu, \"label_candidates\": %u, "
+                "\"labels_drawn\": %u,\n \"frame_ms_median_labels\": %.3f, "
+                "\"frame_ms_median_no_labels\": %.3f, \"label_frame_ratio\": %.3f,\n"
+                " \"label_placement_ms_median\": %.3f}\n",
+                pack->path().c_str(), view.width, view.height, frames,
+                headless->context.rendererString().c_str(), pack->manifest().labels.size(),
+                medianU(candidates), medianU(drawn), on, off, on / off, median(placement));
+    return 0;
+}
+
 Result<int> runFrameBench(const tools::Args &args) {
     if (args.positionals().size() != 1)
         return fail(ErrorCode::InvalidArgument, "expected one pack");
@@ -91,6 +144,8 @@ Result<int> runFrameBench(const tools::Args &args) {
     auto route = tools::routeFromArgs(args, *pack);
     if (!route) return tl::unexpected(route.error());
     if (*route) return runRouteBench(args, pack, *view, int(*frames), **route);
+    if (args.get("labels") == std::optional<std::string>("on"))
+        return runLabelBench(pack, *view, int(*frames));
 
     // Decode throughput, single thread, every tile (what a worker does per tile).
     const auto d0 = Clock::now();

@@ -268,7 +268,8 @@ int main(int argc, char **argv) {
             "       loamap-bench PACK.loapack [--frames N] [view options of loamap-render]\n"
             "       loamap-bench PACK.loapack --route FILE | --route-from LAT,LON --route-to "
             "LAT,LON\n"
-            "            (frame time with the route and its corridor against without, one run)\n");
+            "            (frame time with the route and its corridor against without, one run)\n"
+            "       loamap-bench PACK.loapack --labels on   (labels on against off, one run)\n");
         return 2;
     }
     auto data = readOsm(input, Settings{});

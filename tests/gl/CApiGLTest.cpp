@@ -122,6 +122,9 @@ TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
     EXPECT_EQ(loamap_set_landmark(r, 1000000, 1, NAN, NAN, NAN), LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(loamap_set_landmark(r, 1, 1, NAN, 300.0, 100.0), LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(loamap_set_route_boost(r, 150.0), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_labels(r, 1, 16.0, 2.0), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_labels(r, 1, 1000.0, 0.0), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(loamap_last_error()).find("label options"), std::string::npos);
     // All of it renders.
     ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 2000, 60, 0), LOAMAP_OK);
     int complete = 0;

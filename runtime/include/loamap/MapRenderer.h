@@ -41,6 +41,7 @@ struct FrameStats {
 
 /** A label drawn in the last frame (issue 14): window pixels, y down. */
 struct DrawnLabel {
+    std::uint32_t label = 0; ///< index in the manifest's labels
     std::string text;
     pack::LabelKind kind = pack::LabelKind::Road;
     std::array<float, 4> bboxPx{};

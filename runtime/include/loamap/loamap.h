@@ -143,6 +143,11 @@ loamap_status loamap_set_landmark(loamap_renderer *r, uint32_t index, int enable
                                   double d_start_m, double d_end_m);
 loamap_status loamap_set_route_boost(loamap_renderer *r, double route_boost_m);
 
+/** Labels (issue 14): on (1) or off (0); glyph size in CSS pixels (<= 0 keeps it, 14 by
+ *  default) and the framebuffer's device pixel ratio (<= 0 keeps it). */
+loamap_status loamap_set_labels(loamap_renderer *r, int enabled, double size_px,
+                                double device_pixel_ratio);
+
 /** Draws one frame into the bound framebuffer. *complete (may be NULL) is 1 when every
  *  needed tile was drawn; keep calling render while it is 0 (tiles stream in). */
 loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete);

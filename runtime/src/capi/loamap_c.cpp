@@ -370,6 +370,14 @@ loamap_status loamap_set_route_boost(loamap_renderer *r, double boostM) {
                        [&](loamap::MapOptions &o) { o.landmarks.routeTurnBoostM = float(boostM); });
 }
 
+loamap_status loamap_set_labels(loamap_renderer *r, int enabled, double sizePx, double ratio) {
+    return withOptions(r, [&](loamap::MapOptions &o) {
+        o.labels.enabled = enabled != 0;
+        if (sizePx > 0.0) o.labels.sizePx = float(sizePx);
+        if (ratio > 0.0) o.labels.devicePixelRatio = float(ratio);
+    });
+}
+
 loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete) {
     if (!r) return invalid("renderer is NULL");
     if (width <= 0 || height <= 0) return invalid("viewport size must be positive");

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 
 namespace loamap {
 
@@ -74,13 +75,7 @@ struct Path {
     }
 };
 
-// A candidate's glyphs and boxes (not yet checked against others).
-struct Layout {
-    std::vector<PlacedGlyph> glyphs;
-    std::vector<std::array<float, 4>> boxes; // padded: what collides
-    std::vector<std::array<float, 4>> tight; // the glyphs' own bounds
-    std::array<float, 4> bbox{1e30f, 1e30f, -1e30f, -1e30f};
-};
+using Layout = LabelLayout;
 
 void addGlyph(Layout &out, const pack::GlyphInfo &g, glm::vec2 centre, float angle, float scale,
               std::uint16_t index, float pad) {
@@ -234,10 +229,29 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
         if (x.rank != y.rank) return x.rank > y.rank;
         return x.advancePx > y.advancePx;
     });
+    // Fades on the app's clock; without one, placed labels show at once.
+    const float dt = timeS && mLastTimeS ? float(std::max(0.0, *timeS - *mLastTimeS)) : 0.0f;
+    mLastTimeS = timeS;
+    const float step = !timeS ? 1.0f : o.fadeSeconds > 0.0f ? dt / o.fadeSeconds : 1.0f;
+    // A label moving towards the frame's edge starts fading out a fade's travel before it
+    // would cross it, so it is gone, not cut, when it gets there.
+    std::unordered_map<std::uint32_t, std::array<float, 4>> seen;
+    for (std::uint32_t i : order)
+        seen[i] = layouts[i].front().bbox;
+    auto leaving = [&](std::uint32_t i, const Layout &lay) {
+        auto it = mSeen.find(i);
+        if (!timeS || dt <= 0.0f || it == mSeen.end() || &lay != &layouts[i].front()) return false;
+        const float k = o.fadeSeconds / dt;
+        std::array<float, 4> ahead = lay.bbox;
+        for (std::size_t c = 0; c < 4; ++c)
+            ahead[c] += (lay.bbox[c] - it->second[c]) * k;
+        return !inFrame(ahead);
+    };
     CollisionGrid grid(width, height, o.gridPx * dpr);
     std::unordered_map<std::uint32_t, std::vector<const Layout *>> placed;
-    for (std::uint32_t i : order)
+    for (std::uint32_t i : order) {
         for (const Layout &lay : layouts[i]) {
+            if (leaving(i, lay)) continue;
             bool ok = true;
             for (const auto &b : lay.boxes)
                 ok = ok && grid.free(b);
@@ -246,36 +260,38 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
                 grid.insert(b);
             placed[i].push_back(&lay);
         }
-
-    // Fades on the app's clock; without one, placed labels show at once.
-    const float dt = timeS && mLastTimeS ? float(std::max(0.0, *timeS - *mLastTimeS)) : 0.0f;
-    mLastTimeS = timeS;
-    const float step = !timeS ? 1.0f : o.fadeSeconds > 0.0f ? dt / o.fadeSeconds : 1.0f;
+    }
     std::unordered_map<std::uint32_t, float> next;
     for (const auto &[i, lays] : placed) {
         auto it = mOpacity.find(i);
         next[i] = std::min(1.0f, (it != mOpacity.end() ? it->second : 0.0f) + step);
     }
-    // Fading out: drawn where they would be (never over a placed label), until transparent.
+    // Fading out: drawn where they are now (or, off their geometry this frame, where they were
+    // last), over whatever is there, until transparent; never outside the frame.
+    std::unordered_map<std::uint32_t, Layout> stale;
     for (const auto &[i, op] : mOpacity) {
         if (placed.count(i) || !timeS) continue;
         const float v = op - step;
-        if (v <= 0.0f || layouts[i].empty()) continue;
-        bool ok = true;
-        for (const auto &b : layouts[i].front().boxes)
-            ok = ok && grid.free(b);
-        if (!ok) continue;
-        for (const auto &b : layouts[i].front().boxes)
-            grid.insert(b);
+        if (v <= 0.0f) continue;
+        const Layout *lay = nullptr;
+        if (!layouts[i].empty())
+            lay = &layouts[i].front();
+        else if (auto it = mLast.find(i); it != mLast.end())
+            lay = &(stale[i] = it->second);
+        if (!lay || !inFrame(lay->bbox)) continue;
         next[i] = v;
-        placed[i].push_back(&layouts[i].front());
+        placed[i].push_back(lay);
+        order.push_back(i);
     }
     mOpacity = std::move(next);
+    std::unordered_map<std::uint32_t, Layout> last;
+    std::set<std::uint32_t> emitted;
     for (std::uint32_t i : order) {
         auto it = placed.find(i);
-        if (it == placed.end()) continue;
+        if (it == placed.end() || !emitted.insert(i).second) continue;
         const float op = mOpacity[i];
         if (op <= 0.0f) continue;
+        last[i] = *it->second.front();
         for (const Layout *lay : it->second) {
             PlacedLabel pl;
             pl.label = i, pl.bboxPx = lay->bbox, pl.opacity = op;
@@ -288,6 +304,8 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
             frame.labels.push_back(std::move(pl));
         }
     }
+    mLast = std::move(last);
+    mSeen = std::move(seen);
     frame.placementMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return frame;

@@ -38,6 +38,13 @@ struct PlacedLabel {
     float opacity = 1.0f;
 };
 
+/** One placement of a label: its glyphs, their padded boxes (what collides) and their own. */
+struct LabelLayout {
+    std::vector<PlacedGlyph> glyphs;
+    std::vector<std::array<float, 4>> boxes, tight;
+    std::array<float, 4> bbox{1e30f, 1e30f, -1e30f, -1e30f};
+};
+
 struct LabelFrame {
     std::vector<PlacedGlyph> glyphs;
     std::vector<PlacedLabel> labels;
@@ -61,6 +68,8 @@ class LabelPlacer {
     const pack::Manifest &mManifest;
     std::unordered_map<std::uint32_t, float> mOpacity; // labels shown or fading
     std::optional<double> mLastTimeS;
+    std::unordered_map<std::uint32_t, LabelLayout> mLast; // last drawn, by label
+    std::unordered_map<std::uint32_t, std::array<float, 4>> mSeen; // last frame's first bbox
 };
 
 } // namespace loamap

@@ -3,8 +3,7 @@
 // lives in its own file (docs/architecture.md); nothing here calls GL directly.
 #include "gl/Draw.h"
 #include "gl/GlCheck.h"
-#include "labels/LabelPass.h"
-#include "labels/LabelPlacer.h"
+#include "labels/LabelLayer.h"
 #include "landmarks/DeformationTexture.h"
 #include "landmarks/LandmarkFrame.h"
 #include "landmarks/LandmarkTable.h"
@@ -60,9 +59,7 @@ struct MapRenderer::Impl {
     IdPass idPass;
     std::unique_ptr<LensStack> lenses;
     std::unique_ptr<FeatureStatePass> featureState;
-    std::unique_ptr<LabelPlacer> labelPlacer;
-    std::unique_ptr<LabelPass> labelPass;
-    LabelFrame labelFrame; // the last frame's
+    std::unique_ptr<LabelLayer> labels;
     RouteOverlay route;
     LandmarkTable table;    // what the frame selects landmarks from (task-adaptive)
     gl::VertexArray skyVao; // no attributes: the sky triangle comes from gl_VertexID
@@ -252,31 +249,10 @@ struct MapRenderer::Impl {
             f.stats.triangles += route.pass().draw(programs.route, camera, height, options.route);
             f.stats.drawCalls += 2;
         }
-        drawLabels(f, width, height);
+        labels->draw(programs.label, camera, f.bend, width, height, options.labels, appTimeS,
+                     landmarks.active(), f.stats); // last, in screen space
         LOAMAP_GL_CHECK("MapRenderer::render");
         return f.stats;
-    }
-
-    // Labels last, in screen space, where the deformation chain put their features: the bend
-    // for roads and points, the landmark frame for landmark names.
-    void drawLabels(Frame &f, int width, int height) {
-        const Bend bd = f.bend;
-        const ProjectFn project = [&](const glm::dvec3 &p, glm::dvec2 &px) {
-            const glm::dvec3 w = camera.projectToPixel(bendPoint(bd, p), width, height);
-            if (!(w.z >= -1.0 && w.z <= 1.0)) return false;
-            px = glm::dvec2(w.x, w.y);
-            return true;
-        };
-        labelFrame = labelPlacer->place(project, width, height, options.labels, appTimeS,
-                                        landmarks.active());
-        f.stats.labelsDrawn = std::uint32_t(labelFrame.labels.size());
-        f.stats.labelCandidates = std::uint32_t(labelFrame.candidates);
-        f.stats.labelPlacementMs = labelFrame.placementMs;
-        if (const std::uint64_t n =
-                labelPass->draw(programs.label, labelFrame.glyphs, width, height, options.labels)) {
-            f.stats.triangles += n;
-            f.stats.drawCalls++;
-        }
     }
 
     // Draws the id pass into the internal target, waiting for every needed tile.
@@ -329,8 +305,7 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
                                                        double(f.boundsM[3] - f.boundsM[1])));
     impl->lenses = std::make_unique<LensStack>(m.loas.size(), margin);
     impl->featureState = std::make_unique<FeatureStatePass>(impl->features->idCount());
-    impl->labelPlacer = std::make_unique<LabelPlacer>(m);
-    impl->labelPass = std::make_unique<LabelPass>(m.glyphs);
+    impl->labels = std::make_unique<LabelLayer>(m);
     impl->options = options; // the initial view mode does not animate
     impl->refreshLandmarks();
     impl->cache->setBudgets(options.streaming.gpuBudgetBytes, options.streaming.cpuBudgetBytes);
@@ -414,14 +389,7 @@ const std::vector<LandmarkState> &MapRenderer::activeLandmarks() const noexcept 
     return mImpl->landmarks.active();
 }
 Bend MapRenderer::currentBend() const { return mImpl->bend(); }
-std::vector<DrawnLabel> MapRenderer::drawnLabels() const {
-    std::vector<DrawnLabel> out;
-    const auto &labels = mImpl->pack->manifest().labels;
-    for (const PlacedLabel &p : mImpl->labelFrame.labels)
-        out.push_back(
-            {labels[p.label].text, labels[p.label].kind, p.bboxPx, p.glyphBoxesPx, p.opacity});
-    return out;
-}
+std::vector<DrawnLabel> MapRenderer::drawnLabels() const { return mImpl->labels->drawn(); }
 std::array<float, 4> MapRenderer::loaRange(std::uint32_t loa) const {
     return loa::rangeOf(mImpl->pack->manifest(), mImpl->options.loa, loa);
 }

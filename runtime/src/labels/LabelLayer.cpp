@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+#include "LabelLayer.h"
+
+namespace loamap {
+
+void LabelLayer::draw(const gl::Program &program, const Camera &camera, const Bend &bend, int width,
+                      int height, const LabelOptions &options, std::optional<double> timeS,
+                      std::span<const LandmarkState> landmarks, FrameStats &stats) {
+    const ProjectFn project = [&](const glm::dvec3 &p, glm::dvec2 &px) {
+        const glm::dvec3 w = camera.projectToPixel(bendPoint(bend, p), width, height);
+        if (!(w.z >= -1.0 && w.z <= 1.0)) return false; // behind the camera or beyond far
+        px = glm::dvec2(w.x, w.y);
+        return true;
+    };
+    mFrame = mPlacer.place(project, width, height, options, timeS, landmarks);
+    stats.labelsDrawn = std::uint32_t(mFrame.labels.size());
+    stats.labelCandidates = std::uint32_t(mFrame.candidates);
+    stats.labelPlacementMs = mFrame.placementMs;
+    if (const std::uint64_t n = mPass.draw(program, mFrame.glyphs, width, height, options)) {
+        stats.triangles += n;
+        stats.drawCalls++;
+    }
+}
+
+std::vector<DrawnLabel> LabelLayer::drawn() const {
+    std::vector<DrawnLabel> out;
+    for (const PlacedLabel &p : mFrame.labels) {
+        const pack::Label &l = mManifest.labels[p.label];
+        out.push_back({p.label, l.text, l.kind, p.bboxPx, p.glyphBoxesPx, p.opacity});
+    }
+    return out;
+}
+
+} // namespace loamap

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+// The renderer's labels (issue 14): placement after the deformation chain (the bend for roads
+// and points, the landmark frame for landmark names) and the SDF pass, last in the frame.
+#pragma once
+
+#include "labels/LabelPass.h"
+#include "labels/LabelPlacer.h"
+
+#include <loamap/Camera.h>
+#include <loamap/MapRenderer.h>
+
+namespace loamap {
+
+class LabelLayer {
+  public:
+    explicit LabelLayer(const pack::Manifest &manifest)
+        : mManifest(manifest), mPlacer(manifest), mPass(manifest.glyphs) {}
+    /** Places and draws this frame's labels into `stats`. */
+    void draw(const gl::Program &program, const Camera &camera, const Bend &bend, int width,
+              int height, const LabelOptions &options, std::optional<double> timeS,
+              std::span<const LandmarkState> landmarks, FrameStats &stats);
+    std::vector<DrawnLabel> drawn() const;
+
+  private:
+    const pack::Manifest &mManifest;
+    LabelPlacer mPlacer;
+    LabelPass mPass;
+    LabelFrame mFrame;
+};
+
+} // namespace loamap

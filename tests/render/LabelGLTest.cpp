@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: MIT
+// Labels on the map (issue 14): on the bundled cities (OSM names, no overlaps, in the frame,
+// upright, really drawn), a synthetic curved road (glyphs on the curve and its tangent), fades
+// over a slow pan (no blinking), and anchors through the bend and the landmark frame.
+#include "RenderHarness.h"
+#include "TestPacks.h"
+#include "labels/LabelPlacer.h"
+#include "model.h"
+
+#include <loamap/MapRenderer.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+using namespace loamap;
+
+class LabelGLTest : public test::GlTest {};
+
+namespace {
+
+constexpr int W = 800, H = 600;
+
+bool overlap(const std::array<float, 4> &a, const std::array<float, 4> &b) {
+    return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+}
+
+void checkCity(const std::shared_ptr<const pack::PackReader> &pack,
+               const std::set<std::string> &names, const Camera &cam, tools::Headless *h) {
+    std::vector<std::uint8_t> px[2];
+    std::vector<DrawnLabel> drawn;
+    for (int on = 0; on < 2; ++on) {
+        MapOptions o;
+        o.labels.enabled = on == 1;
+        auto map = MapRenderer::create(pack, o);
+        ASSERT_TRUE(map);
+        (*map)->setCamera(cam);
+        h->context.bindTarget();
+        (*map)->renderComplete(W, H);
+        px[on] = h->context.readRgba();
+        if (on) drawn = (*map)->drawnLabels();
+    }
+    int roads = 0;
+    ASSERT_GE(drawn.size(), 8u);
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+        const DrawnLabel &l = drawn[i];
+        if (l.kind == pack::LabelKind::Road) {
+            ++roads;
+            EXPECT_TRUE(names.count(l.text)) << "'" << l.text << "' is no OSM street name or ref";
+        }
+        int differing = 0, inside = 0;
+        for (const auto &g : l.glyphsPx) {
+            EXPECT_TRUE(g[0] >= 0 && g[1] >= 0 && g[2] <= W && g[3] <= H) << l.text;
+            for (int y = int(g[1]); y < int(g[3]); ++y)
+                for (int x = int(g[0]); x < int(g[2]); ++x, ++inside) {
+                    const std::size_t k = (std::size_t(y) * W + x) * 4;
+                    differing +=
+                        std::abs(px[0][k] - px[1][k]) + std::abs(px[0][k + 1] - px[1][k + 1]) > 40;
+                }
+            // No glyph of one label overlaps a glyph of another.
+            for (std::size_t j = i + 1; j < drawn.size(); ++j)
+                for (const auto &o : drawn[j].glyphsPx)
+                    EXPECT_FALSE(overlap(g, o)) << l.text << " / " << drawn[j].text;
+        }
+        EXPECT_GT(differing, inside / 10) << "'" << l.text << "' is not drawn";
+    }
+    EXPECT_GE(roads, 3);
+}
+
+} // namespace
+
+TEST_F(LabelGLTest, OnTheBundledCitiesLabelsAreNamesNeverOverlapAndAreDrawn) {
+    tools::Headless *h = target(W, H);
+    for (const char *city : {"monaco-latest.osm.pbf", "Helsinki.osm.pbf"}) {
+        auto data = prep::readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/" + city, {});
+        ASSERT_TRUE(data);
+        std::set<std::string> names;
+        for (const prep::Road &r : data->roads)
+            names.insert(r.name.empty() ? r.ref : r.name);
+        const auto &b = data->boundsM;
+        const glm::dvec3 centre(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0);
+        const auto pack = std::string(city) == "monaco-latest.osm.pbf"
+                              ? test::monaco()
+                              : test::packFrom(std::move(*data));
+        checkCity(pack, names,
+                  Camera::lookAt(std::string(city) == "Helsinki.osm.pbf" ? centre : glm::dvec3(0.0),
+                                 900.0, 40.0, 20.0),
+                  h);
+    }
+}
+
+TEST(LabelPlacerTest, GlyphsFollowACurvedRoadOnItsTangentAndStayUpright) {
+    // A synthetic pack: one road label along a quarter circle of radius 200 m, glyph bitmaps
+    // centred a third of an em above their baseline (so their centres sit on the road).
+    pack::Manifest m;
+    m.glyphs.width = 64, m.glyphs.height = 64, m.glyphs.emPx = 32, m.glyphs.spreadPx = 6;
+    m.glyphs.glyphs = {{0, 0, 16, 20, 0, std::int16_t(std::lround(0.33 * 32 + 10))}};
+    m.glyphs.pixels.assign(64 * 64, 255);
+    pack::Label l;
+    l.kind = pack::LabelKind::Road;
+    l.text = "xxxxxx";
+    for (int i = 0; i < 6; ++i)
+        l.glyphs.push_back({0, float(18 * i), 0.0f});
+    l.advancePx = 6 * 18;
+    const glm::dvec2 c(300.0, 300.0);
+    for (int i = 0; i <= 60;
+         ++i) { // from the west point anticlockwise? no: clockwise, over the top
+        const double a = glm::radians(180.0 - 90.0 * i / 60.0);
+        l.pointsM.push_back({float(c.x + 200 * std::cos(a)), float(c.y - 200 * std::sin(a)), 0.0f});
+    }
+    m.labels = {l};
+    LabelPlacer placer(m);
+    LabelOptions o;
+    o.sizePx = 32.0f; // scale 1: a glyph is 16 x 20 px
+    const ProjectFn identity = [](const glm::dvec3 &p, glm::dvec2 &px) {
+        px = glm::dvec2(p.x, p.y);
+        return true;
+    };
+    const LabelFrame f = placer.place(identity, 800, 600, o, std::nullopt, {});
+    ASSERT_EQ(f.labels.size(), 1u);
+    ASSERT_EQ(f.glyphs.size(), 6u);
+    for (const PlacedGlyph &g : f.glyphs) {
+        const glm::dvec2 v = glm::dvec2(g.centrePx) - c;
+        EXPECT_NEAR(glm::length(v), 200.0, 1.0) << "off the curve";
+        // The tangent of a circle at v is v turned by 90 degrees; upright: pointing right.
+        glm::dvec2 t(-v.y, v.x);
+        if (t.x < 0) t = -t;
+        const double want = std::atan2(t.y, t.x);
+        EXPECT_NEAR(std::remainder(g.angleRad - want, 2 * M_PI), 0.0, glm::radians(1.5));
+        EXPECT_GE(std::cos(g.angleRad), 0.0); // upright
+    }
+    // Drawn right to left (reversed points) it places the same glyphs: still upright.
+    std::reverse(m.labels[0].pointsM.begin(), m.labels[0].pointsM.end());
+    LabelPlacer back(m);
+    const LabelFrame r = back.place(identity, 800, 600, o, std::nullopt, {});
+    ASSERT_EQ(r.glyphs.size(), 6u);
+    for (std::size_t i = 0; i < 6; ++i)
+        EXPECT_NEAR(glm::distance(r.glyphs[i].centrePx, f.glyphs[i].centrePx), 0.0f, 1.0f);
+    // A hairpin (turning 180 degrees under the text) is rejected.
+    m.labels[0].pointsM = {{100, 100, 0}, {160, 100, 0}, {162, 104, 0}, {100, 108, 0}};
+    LabelPlacer hairpin(m);
+    EXPECT_TRUE(hairpin.place(identity, 800, 600, o, std::nullopt, {}).labels.empty());
+}
+
+TEST_F(LabelGLTest, ASlowPanFadesLabelsWithoutBlinking) {
+    target(W, H);
+    auto map = MapRenderer::create(test::monaco());
+    ASSERT_TRUE(map);
+    const LabelOptions o;
+    std::map<std::uint32_t, std::vector<float>> opacity; // by label, one value a frame
+    const int frames = 60;
+    for (int i = 0; i < frames; ++i) {
+        const double t = i / 30.0; // 30 fps
+        (*map)->update(Camera::lookAt(glm::dvec3(-300.0 + 8.0 * i, -100.0, 0.0), 900.0, 40.0, 20.0),
+                       t);
+        if (i == 0)
+            (*map)->renderComplete(W, H);
+        else
+            (*map)->render(W, H);
+        std::map<std::uint32_t, float> now;
+        for (const DrawnLabel &l : (*map)->drawnLabels())
+            now[l.label] = l.opacity;
+        for (auto &[text, v] : opacity)
+            v.push_back(now.count(text) ? now[text] : 0.0f);
+        for (const auto &[text, op] : now)
+            if (!opacity.count(text))
+                opacity[text] = std::vector<float>(std::size_t(i), 0.0f),
+                opacity[text].push_back(op);
+    }
+    ASSERT_GT(opacity.size(), 5u);
+    const float step = (1.0f / 30.0f) / o.fadeSeconds + 1e-3f;
+    for (const auto &[text, v] : opacity) {
+        int rises = 0;
+        for (std::size_t k = 1; k < v.size(); ++k) {
+            EXPECT_LE(std::abs(v[k] - v[k - 1]), step) << text << " frame " << k;
+            rises += v[k] > 0.0f && v[k - 1] == 0.0f;
+        }
+        EXPECT_LE(rises, 1) << text << " went visible, hidden and visible again";
+    }
+}
+
+TEST_F(LabelGLTest, LandmarkLabelsFollowTheBendAndTheLandmarkFrame) {
+    target(W, H);
+    for (ViewMode mode : {ViewMode::Perspective, ViewMode::BirdsEye}) {
+        MapOptions o;
+        o.view.mode = mode;
+        o.view.transitionSeconds = 0.0;
+        auto map = MapRenderer::create(test::monaco(), o);
+        ASSERT_TRUE(map);
+        const Camera cam = Camera::lookAt(glm::dvec3(0.0), 1500.0, 35.0, 20.0);
+        (*map)->setCamera(cam);
+        (*map)->renderComplete(W, H);
+        const pack::Manifest &m = (*map)->manifest();
+        std::map<std::string, glm::dvec2> expected;
+        for (const LandmarkState &st : (*map)->activeLandmarks())
+            for (const pack::Label &l : m.labels)
+                if (l.kind == pack::LabelKind::Landmark && l.featureId == st.featureId) {
+                    const auto f =
+                        std::find_if(m.features.begin(), m.features.end(),
+                                     [&](const pack::Feature &x) { return x.id == st.featureId; });
+                    ASSERT_NE(f, m.features.end());
+                    const glm::dvec3 top(
+                        st.centreEnu.x + st.offsetM.x, st.centreEnu.y + st.offsetM.y,
+                        double(l.pointsM[0][2]) - f->heightM + f->heightM * st.scale);
+                    expected[l.text] =
+                        glm::dvec2(cam.projectToPixel(bendPoint((*map)->currentBend(), top), W, H));
+                }
+        int checked = 0;
+        for (const DrawnLabel &l : (*map)->drawnLabels()) {
+            auto it = expected.find(l.text);
+            if (l.kind != pack::LabelKind::Landmark || it == expected.end()) continue;
+            ++checked;
+            EXPECT_NEAR(0.5 * (l.bboxPx[0] + l.bboxPx[2]), it->second.x, 2.0) << l.text;
+            EXPECT_LT(l.bboxPx[3], it->second.y + 2.0) << l.text << " sits above its landmark";
+            EXPECT_GT(l.bboxPx[3], it->second.y - 40.0) << l.text;
+        }
+        EXPECT_GE(checked, 2) << int(mode);
+    }
+}
