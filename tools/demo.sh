@@ -76,6 +76,12 @@ route="--route-from 43.7330,7.4190 --route-to 43.7440,7.4290"
     -o "$out/monaco_focus_distance.png"
 "$render" "$out/monaco_terrain.loapack" $route --look-at -300,-200 --distance 1500 --pitch 35 --heading 20 \
     --terrain stepped --levels 12 -o "$out/monaco_terrain_route.png"
+# 9. Names on the map: street names along their streets, landmark, place and water names, in
+#    the three views (and the labels drawn as JSON).
+for v in perspective birdseye pedestrian; do
+    "$render" "$pack" --look-at 0,0 --distance 900 --pitch 40 --heading 20 --view $v --width 1280 --height 960 \
+        --labels on --labels-json "$out/monaco_labels_$v.json" -o "$out/monaco_labels_$v.png"
+done
 
 echo
 echo "demo: the pack, its report and the pictures are in $out:"

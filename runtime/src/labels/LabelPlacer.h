@@ -68,7 +68,7 @@ class LabelPlacer {
     const pack::Manifest &mManifest;
     std::unordered_map<std::uint32_t, float> mOpacity; // labels shown or fading
     std::optional<double> mLastTimeS;
-    std::unordered_map<std::uint32_t, LabelLayout> mLast; // last drawn, by label
+    std::unordered_map<std::uint32_t, LabelLayout> mLast;          // last drawn, by label
     std::unordered_map<std::uint32_t, std::array<float, 4>> mSeen; // last frame's first bbox
 };
 
