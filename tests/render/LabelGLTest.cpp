@@ -219,3 +219,39 @@ TEST_F(LabelGLTest, LandmarkLabelsFollowTheBendAndTheLandmarkFrame) {
         EXPECT_GE(checked, 2) << int(mode);
     }
 }
+
+TEST(LabelPlacerTest, TheRoutesStreetsRankFirst) {
+    // Two streets crossing where their labels would meet: the major one wins, unless the route
+    // follows the minor one.
+    pack::Manifest m;
+    m.glyphs.width = 64, m.glyphs.height = 64, m.glyphs.emPx = 32, m.glyphs.spreadPx = 6;
+    m.glyphs.glyphs = {{0, 0, 16, 20, 0, 20}};
+    m.glyphs.pixels.assign(64 * 64, 255);
+    auto street = [](std::uint8_t rank, glm::vec2 a, glm::vec2 b) {
+        pack::Label l;
+        l.kind = pack::LabelKind::Road, l.rank = rank, l.text = "xxxx", l.advancePx = 72;
+        for (int i = 0; i < 4; ++i)
+            l.glyphs.push_back({0, float(18 * i), 0.0f});
+        l.pointsM = {{a.x, a.y, 0}, {b.x, b.y, 0}};
+        return l;
+    };
+    m.labels = {street(5, {200, 300}, {400, 300}), street(1, {300, 200}, {300, 400})};
+    LabelPlacer placer(m);
+    LabelOptions o;
+    o.sizePx = 32.0f;
+    const ProjectFn identity = [](const glm::dvec3 &p, glm::dvec2 &px) {
+        px = glm::dvec2(p.x, p.y);
+        return true;
+    };
+    LabelFrame f = placer.place(identity, 800, 600, o, std::nullopt, {});
+    ASSERT_EQ(f.labels.size(), 1u);
+    EXPECT_EQ(f.labels[0].label, 0u);
+    const std::vector<glm::dvec2> route = {{300, 150}, {300, 450}};
+    LabelPlacer routed(m);
+    routed.setRoute(route);
+    EXPECT_TRUE(routed.onRoute(1));
+    EXPECT_FALSE(routed.onRoute(0));
+    f = routed.place(identity, 800, 600, o, std::nullopt, {});
+    ASSERT_EQ(f.labels.size(), 1u);
+    EXPECT_EQ(f.labels[0].label, 1u);
+}

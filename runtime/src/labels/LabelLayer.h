@@ -20,6 +20,7 @@ class LabelLayer {
               int height, const LabelOptions &options, std::optional<double> timeS,
               std::span<const LandmarkState> landmarks, FrameStats &stats);
     std::vector<DrawnLabel> drawn() const;
+    void setRoute(std::span<const glm::dvec2> routeM) { mPlacer.setRoute(routeM); }
 
   private:
     const pack::Manifest &mManifest;

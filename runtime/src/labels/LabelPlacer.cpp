@@ -102,6 +102,30 @@ glm::vec2 bitmapCentre(const pack::GlyphInfo &g) {
 
 LabelPlacer::LabelPlacer(const pack::Manifest &m) : mManifest(m) {}
 
+void LabelPlacer::setRoute(std::span<const glm::dvec2> route) {
+    constexpr double kNearM = 25.0;
+    mOnRoute.assign(mManifest.labels.size(), false);
+    if (route.size() < 2) return;
+    auto near = [&](glm::dvec2 p) {
+        for (std::size_t i = 0; i + 1 < route.size(); ++i) {
+            const glm::dvec2 d = route[i + 1] - route[i];
+            const double len2 = glm::dot(d, d);
+            const double t =
+                len2 > 0 ? std::clamp(glm::dot(p - route[i], d) / len2, 0.0, 1.0) : 0.0;
+            if (glm::distance(p, route[i] + t * d) <= kNearM) return true;
+        }
+        return false;
+    };
+    for (std::size_t i = 0; i < mManifest.labels.size(); ++i) {
+        const pack::Label &l = mManifest.labels[i];
+        if (l.kind != pack::LabelKind::Road || l.pointsM.size() < 2) continue;
+        std::size_t n = 0;
+        for (const auto &q : l.pointsM)
+            n += near(glm::dvec2(q[0], q[1]));
+        mOnRoute[i] = 2 * n >= l.pointsM.size();
+    }
+}
+
 LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
                               const LabelOptions &o, std::optional<double> timeS,
                               std::span<const LandmarkState> landmarks) {
@@ -224,6 +248,7 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
         const bool sa = mOpacity.count(a) > 0, sb = mOpacity.count(b) > 0;
         if (sa != sb) return sa;
+        if (onRoute(a) != onRoute(b)) return onRoute(a); // the route's streets first
         const pack::Label &x = labels[a], &y = labels[b];
         if (kindRank(x.kind) != kindRank(y.kind)) return kindRank(x.kind) < kindRank(y.kind);
         if (x.rank != y.rank) return x.rank > y.rank;

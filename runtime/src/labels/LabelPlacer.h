@@ -64,12 +64,18 @@ class LabelPlacer {
     LabelFrame place(const ProjectFn &project, int width, int height, const LabelOptions &options,
                      std::optional<double> timeS, std::span<const LandmarkState> landmarks);
 
+    /** Road labels along `routeM` (local metres) rank first (after the labels shown); empty
+     *  clears them. A road label is on the route when half its points lie within 25 m of it. */
+    void setRoute(std::span<const glm::dvec2> routeM);
+    bool onRoute(std::uint32_t label) const { return label < mOnRoute.size() && mOnRoute[label]; }
+
   private:
     const pack::Manifest &mManifest;
     std::unordered_map<std::uint32_t, float> mOpacity; // labels shown or fading
     std::optional<double> mLastTimeS;
     std::unordered_map<std::uint32_t, LabelLayout> mLast;          // last drawn, by label
     std::unordered_map<std::uint32_t, std::array<float, 4>> mSeen; // last frame's first bbox
+    std::vector<bool> mOnRoute;                                    // by label
 };
 
 } // namespace loamap

@@ -351,12 +351,14 @@ Result<void> MapRenderer::setRoute(const std::vector<glm::dvec2> &pointsM) {
         return fail(ErrorCode::InvalidArgument, why);
     auto ok = d.route.set(pointsM, m.roads, d.options.route, *d.lenses);
     d.refreshLandmarks();
+    d.labels->setRoute(d.route.points());
     return ok;
 }
 
 void MapRenderer::clearRoute() {
     mImpl->route.clear(*mImpl->lenses);
     mImpl->refreshLandmarks();
+    mImpl->labels->setRoute({});
 }
 
 const std::vector<glm::dvec2> &MapRenderer::route() const noexcept { return mImpl->route.points(); }
