@@ -148,7 +148,8 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
         auto labels = buildLabels(data, scene.landmarks, s, terrain);
         if (!labels) return tl::unexpected(labels.error());
         for (const pack::Label &l : labels->labels)
-            rep.labelsPerKind[std::size_t(l.kind)]++;
+            if (std::size_t(l.kind) < rep.labelsPerKind.size())
+                rep.labelsPerKind[std::size_t(l.kind)]++;
         rep.atlasGlyphs = std::uint32_t(labels->atlas.glyphs.size());
         rep.labelsCut = std::uint32_t(labels->stats.cut);
         rep.labelsCleaned = std::uint32_t(labels->stats.cleaned);

@@ -6,8 +6,11 @@
 #include "TestPacks.h"
 #include "labels/LabelPlacer.h"
 #include "model.h"
+#include "pipeline.h"
 
+#include <loamap/Isocontours.h>
 #include <loamap/MapRenderer.h>
+#include <loamap/pack/PackWriter.h>
 
 #include <gtest/gtest.h>
 
@@ -254,4 +257,44 @@ TEST(LabelPlacerTest, TheRoutesStreetsRankFirst) {
     f = routed.place(identity, 800, 600, o, std::nullopt, {});
     ASSERT_EQ(f.labels.size(), 1u);
     EXPECT_EQ(f.labels[0].label, 1u);
+}
+
+TEST_F(LabelGLTest, IndexContoursOfSteppedTerrainCarryTheirAltitudes) {
+    // Montserrat's DEM alone: stepped terrain with index contours every 5th level.
+    prep::Settings s;
+    s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
+    s.terrainSpacingM = 90.0;
+    prep::SourceData area;
+    area.originLatDeg = 41.6, area.originLonDeg = 1.82;
+    area.boundsM = {-4000, -4000, 4000, 4000};
+    auto built = prep::buildPackWithTerrain(std::move(area), s, {});
+    ASSERT_TRUE(built) << built.error().describe();
+    auto bytes = pack::serializePack(built->manifest, built->blobs);
+    ASSERT_TRUE(bytes);
+    auto reader = pack::PackReader::fromBytes(*bytes);
+    ASSERT_TRUE(reader);
+    MapOptions o;
+    o.terrain.mode = TerrainMode::Stepped;
+    o.terrain.levels = 20;
+    auto map = MapRenderer::create(std::make_shared<const pack::PackReader>(std::move(*reader)), o);
+    ASSERT_TRUE(map);
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0, 0.0, 700.0), 9000.0, 50.0, 20.0);
+    (*map)->setCamera(cam);
+    (*map)->renderComplete(W, H);
+    const pack::TerrainInfo &t = (*map)->manifest().terrain;
+    const Isovalues iso = isovaluesForLevels(t.minM, t.maxM, 20);
+    int contours = 0;
+    for (const DrawnLabel &l : (*map)->drawnLabels()) {
+        if (l.kind != pack::LabelKind::Contour) continue;
+        ++contours;
+        // "<value> m" with an index isovalue: base + k * 5 steps.
+        ASSERT_GT(l.text.size(), 2u);
+        EXPECT_EQ(l.text.substr(l.text.size() - 2), " m");
+        const double v = std::stod(l.text);
+        const double k = (v - iso.baseM) / (5.0 * iso.stepM);
+        EXPECT_NEAR(k, std::round(k), 0.5 / (5.0 * iso.stepM) + 1e-6) << l.text;
+        for (const auto &g : l.glyphsPx)
+            EXPECT_TRUE(g[0] >= 0 && g[1] >= 0 && g[2] <= W && g[3] <= H);
+    }
+    EXPECT_GE(contours, 3);
 }

@@ -48,7 +48,9 @@ const std::shared_ptr<const pack::PackReader> &montserrat() {
 // Renders the Montserrat pack in colour and reads it back.
 std::vector<std::uint8_t> renderTerrain(tools::Headless *h, const MapOptions &o, const Camera &cam,
                                         int w, int height) {
-    auto map = MapRenderer::create(montserrat(), o);
+    MapOptions surface = o;
+    surface.labels.enabled = false; // the surface itself (LabelGLTest covers altitude labels)
+    auto map = MapRenderer::create(montserrat(), surface);
     EXPECT_TRUE(map);
     (*map)->setCamera(cam);
     h->context.bindTarget();
@@ -135,7 +137,9 @@ TEST_F(TerrainGLTest, GoldenPerStyle) {
         {"terrain_tinted", TerrainStyle::Tinted},
         {"terrain_tanaka", TerrainStyle::Tanaka}};
     for (const auto &[name, style] : styles) {
-        auto map = MapRenderer::create(montserrat(), stepped(15, style));
+        MapOptions o = stepped(15, style);
+        o.labels.enabled = false; // the goldens are the surface's
+        auto map = MapRenderer::create(montserrat(), o);
         ASSERT_TRUE(map);
         (*map)->setCamera(cam);
         h->context.bindTarget();

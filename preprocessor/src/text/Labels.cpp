@@ -116,6 +116,21 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
         l.pointsM.push_back({float(w.second.x), float(w.second.y), groundAt(terrain, w.second)});
         add(std::move(l), name);
     }
+    // The template of altitude labels on index contours (the runtime composes "120 m" from
+    // it): one glyph per character, so positions map back to characters.
+    {
+        const std::string digits = "-0123456789 m";
+        ShapedText t = shaper->shape(digits);
+        if (t.glyphs.size() == digits.size()) {
+            pack::Label l;
+            l.kind = pack::LabelKind::Contour;
+            l.text = t.text;
+            l.glyphs = std::move(t.glyphs);
+            l.advancePx = t.advancePx;
+            l.pointsM = {{0.0f, 0.0f, 0.0f}};
+            out.labels.push_back(std::move(l));
+        }
+    }
     out.atlas = shaper->atlas();
     out.stats = shaper->stats();
     return out;

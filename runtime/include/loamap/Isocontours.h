@@ -52,4 +52,18 @@ SteppedMesh tessellateSteps(std::span<const glm::vec3> positions,
                             std::span<const std::uint32_t> indices, const Isovalues &isovalues,
                             int threads = 2, std::span<const glm::vec3> normals = {});
 
+/** A point on an index isoline, for its altitude label. */
+struct ContourAnchor {
+    glm::vec3 pointEnu; ///< on the isoline (z = its value)
+    float valueM;
+};
+
+/** Points on the index isolines (every `indexEvery`-th isovalue, counted from the base) of a
+ *  height-field mesh: the midpoints of the isoline's pieces, at most one per value in every
+ *  `spacingM` square, in triangle order (so the same mesh gives the same anchors). */
+std::vector<ContourAnchor> indexContourAnchors(std::span<const glm::vec3> positions,
+                                               std::span<const std::uint32_t> indices,
+                                               const Isovalues &isovalues, int indexEvery,
+                                               double spacingM);
+
 } // namespace loamap

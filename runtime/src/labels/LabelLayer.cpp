@@ -5,14 +5,15 @@ namespace loamap {
 
 void LabelLayer::draw(const gl::Program &program, const Camera &camera, const Bend &bend, int width,
                       int height, const LabelOptions &options, std::optional<double> timeS,
-                      std::span<const LandmarkState> landmarks, FrameStats &stats) {
+                      std::span<const LandmarkState> landmarks,
+                      std::span<const ContourLabelAnchor> contours, FrameStats &stats) {
     const ProjectFn project = [&](const glm::dvec3 &p, glm::dvec2 &px) {
         const glm::dvec3 w = camera.projectToPixel(bendPoint(bend, p), width, height);
         if (!(w.z >= -1.0 && w.z <= 1.0)) return false; // behind the camera or beyond far
         px = glm::dvec2(w.x, w.y);
         return true;
     };
-    mFrame = mPlacer.place(project, width, height, options, timeS, landmarks);
+    mFrame = mPlacer.place(project, width, height, options, timeS, landmarks, contours);
     stats.labelsDrawn = std::uint32_t(mFrame.labels.size());
     stats.labelCandidates = std::uint32_t(mFrame.candidates);
     stats.labelPlacementMs = mFrame.placementMs;
@@ -24,10 +25,8 @@ void LabelLayer::draw(const gl::Program &program, const Camera &camera, const Be
 
 std::vector<DrawnLabel> LabelLayer::drawn() const {
     std::vector<DrawnLabel> out;
-    for (const PlacedLabel &p : mFrame.labels) {
-        const pack::Label &l = mManifest.labels[p.label];
-        out.push_back({p.label, l.text, l.kind, p.bboxPx, p.glyphBoxesPx, p.opacity});
-    }
+    for (const PlacedLabel &p : mFrame.labels)
+        out.push_back({p.label, p.text, p.kind, p.bboxPx, p.glyphBoxesPx, p.opacity});
     return out;
 }
 

@@ -18,7 +18,8 @@ class LabelLayer {
     /** Places and draws this frame's labels into `stats`. */
     void draw(const gl::Program &program, const Camera &camera, const Bend &bend, int width,
               int height, const LabelOptions &options, std::optional<double> timeS,
-              std::span<const LandmarkState> landmarks, FrameStats &stats);
+              std::span<const LandmarkState> landmarks,
+              std::span<const ContourLabelAnchor> contours, FrameStats &stats);
     std::vector<DrawnLabel> drawn() const;
     void setRoute(std::span<const glm::dvec2> routeM) { mPlacer.setRoute(routeM); }
 

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <set>
 
 namespace loamap {
 
@@ -100,7 +99,15 @@ glm::vec2 bitmapCentre(const pack::GlyphInfo &g) {
 
 } // namespace
 
-LabelPlacer::LabelPlacer(const pack::Manifest &m) : mManifest(m) {}
+LabelPlacer::LabelPlacer(const pack::Manifest &m) : mManifest(m) {
+    for (const pack::Label &l : m.labels) {
+        if (l.kind != pack::LabelKind::Contour || l.glyphs.size() != l.text.size()) continue;
+        for (std::size_t i = 0; i < l.glyphs.size(); ++i) {
+            const float next = i + 1 < l.glyphs.size() ? l.glyphs[i + 1].xPx : l.advancePx;
+            mDigits[l.text[i]] = {l.glyphs[i].glyph, next - l.glyphs[i].xPx};
+        }
+    }
+}
 
 void LabelPlacer::setRoute(std::span<const glm::dvec2> route) {
     constexpr double kNearM = 25.0;
@@ -128,7 +135,8 @@ void LabelPlacer::setRoute(std::span<const glm::dvec2> route) {
 
 LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
                               const LabelOptions &o, std::optional<double> timeS,
-                              std::span<const LandmarkState> landmarks) {
+                              std::span<const LandmarkState> landmarks,
+                              std::span<const ContourLabelAnchor> contours) {
     const auto t0 = std::chrono::steady_clock::now();
     LabelFrame frame;
     const auto &labels = mManifest.labels;
@@ -145,13 +153,50 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
     for (const LandmarkState &l : landmarks)
         enhanced[l.featureId] = &l;
 
-    // Every candidate's layouts this frame (a long road has several), by label.
-    std::vector<std::vector<Layout>> layouts(labels.size());
+    // Altitude labels on index contours, from the pack's digit template ("-0123456789 m").
+    std::vector<pack::Label> dynamic;
+    std::vector<std::uint32_t> dynamicIds;
+    for (const ContourLabelAnchor &c : contours) {
+        pack::Label l;
+        l.kind = pack::LabelKind::Contour;
+        l.text = std::to_string(long(std::lround(c.valueM))) + " m";
+        float pen = 0.0f;
+        bool ok = !mDigits.empty();
+        for (char ch : l.text) {
+            auto it = mDigits.find(ch);
+            if (it == mDigits.end()) {
+                ok = false;
+                break;
+            }
+            l.glyphs.push_back({it->second.first, pen, 0.0f});
+            pen += it->second.second;
+        }
+        if (!ok) continue;
+        l.advancePx = pen;
+        l.pointsM = {{c.pointEnu.x, c.pointEnu.y, c.pointEnu.z}};
+        dynamic.push_back(std::move(l));
+        dynamicIds.push_back(0x80000000u | c.id);
+    }
+    // Slots: the pack's labels (not the template), then this frame's altitude labels; ids are
+    // what fades remember them by.
+    std::vector<const pack::Label *> slots;
+    std::vector<std::uint32_t> ids;
+    for (std::uint32_t i = 0; i < labels.size(); ++i)
+        if (labels[i].kind != pack::LabelKind::Contour)
+            slots.push_back(&labels[i]), ids.push_back(i);
+    for (std::size_t k = 0; k < dynamic.size(); ++k)
+        slots.push_back(&dynamic[k]), ids.push_back(dynamicIds[k]);
+
+    // Every candidate's layouts this frame (a long road has several), by slot.
+    std::vector<std::vector<Layout>> layouts(slots.size());
     auto inFrame = [&](const std::array<float, 4> &b) {
         return b[0] >= 0.0f && b[1] >= 0.0f && b[2] <= float(width) && b[3] <= float(height);
     };
-    for (std::size_t li = 0; li < labels.size(); ++li) {
-        const pack::Label &l = labels[li];
+    auto stamp = [&](Layout &out, std::size_t li) {
+        out.id = ids[li], out.kind = slots[li]->kind, out.text = slots[li]->text;
+    };
+    for (std::size_t li = 0; li < slots.size(); ++li) {
+        const pack::Label &l = *slots[li];
         if (l.kind == pack::LabelKind::Road) {
             Path path;
             for (const auto &q : l.pointsM) {
@@ -200,6 +245,7 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
                     const float rise = (g.yPx + bc.y - 0.33f * atlas.emPx) * scale;
                     addGlyph(out, gi, p + up * rise, std::atan2(tan.y, tan.x), scale, g.glyph, pad);
                 }
+                stamp(out, li);
                 if (ok && inFrame(out.bbox)) layouts[li].push_back(std::move(out));
             }
             continue;
@@ -231,25 +277,36 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
             addGlyph(out, gi, origin + glm::vec2((g.xPx + bc.x) * scale, -(g.yPx + bc.y) * scale),
                      0.0f, scale, g.glyph, pad);
         }
+        stamp(out, li);
         if (inFrame(out.bbox)) layouts[li].push_back(std::move(out));
     }
 
-    // Priority order: shown last frame, then kind (landmark, place, road, water), rank, length.
+    // Priority order: shown last frame, the route's streets, then kind (landmark, place, road,
+    // water, altitude), rank, length.
     std::vector<std::uint32_t> order;
-    for (std::uint32_t i = 0; i < labels.size(); ++i)
+    for (std::uint32_t i = 0; i < slots.size(); ++i)
         if (!layouts[i].empty()) order.push_back(i);
     frame.candidates = order.size();
     auto kindRank = [](pack::LabelKind k) {
-        return k == pack::LabelKind::Landmark ? 0
-               : k == pack::LabelKind::Place  ? 1
-               : k == pack::LabelKind::Road   ? 2
-                                              : 3;
+        switch (k) {
+        case pack::LabelKind::Landmark:
+            return 0;
+        case pack::LabelKind::Place:
+            return 1;
+        case pack::LabelKind::Road:
+            return 2;
+        case pack::LabelKind::Water:
+            return 3;
+        case pack::LabelKind::Contour:
+            return 4;
+        }
+        return 5;
     };
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        const bool sa = mOpacity.count(a) > 0, sb = mOpacity.count(b) > 0;
+        const bool sa = mOpacity.count(ids[a]) > 0, sb = mOpacity.count(ids[b]) > 0;
         if (sa != sb) return sa;
-        if (onRoute(a) != onRoute(b)) return onRoute(a); // the route's streets first
-        const pack::Label &x = labels[a], &y = labels[b];
+        if (onRoute(ids[a]) != onRoute(ids[b])) return onRoute(ids[a]); // the route's streets
+        const pack::Label &x = *slots[a], &y = *slots[b];
         if (kindRank(x.kind) != kindRank(y.kind)) return kindRank(x.kind) < kindRank(y.kind);
         if (x.rank != y.rank) return x.rank > y.rank;
         return x.advancePx > y.advancePx;
@@ -261,10 +318,11 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
     // A label moving towards the frame's edge starts fading out a fade's travel before it
     // would cross it, so it is gone, not cut, when it gets there.
     std::unordered_map<std::uint32_t, std::array<float, 4>> seen;
+    std::unordered_map<std::uint32_t, std::uint32_t> slotOf;
     for (std::uint32_t i : order)
-        seen[i] = layouts[i].front().bbox;
+        seen[ids[i]] = layouts[i].front().bbox, slotOf[ids[i]] = i;
     auto leaving = [&](std::uint32_t i, const Layout &lay) {
-        auto it = mSeen.find(i);
+        auto it = mSeen.find(ids[i]);
         if (!timeS || dt <= 0.0f || it == mSeen.end() || &lay != &layouts[i].front()) return false;
         const float k = o.fadeSeconds / dt;
         std::array<float, 4> ahead = lay.bbox;
@@ -273,8 +331,11 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
         return !inFrame(ahead);
     };
     CollisionGrid grid(width, height, o.gridPx * dpr);
-    std::unordered_map<std::uint32_t, std::vector<const Layout *>> placed;
+    // What is drawn, in priority order: (id, layouts).
+    std::vector<std::pair<std::uint32_t, std::vector<const Layout *>>> drawn;
+    std::unordered_map<std::uint32_t, float> next;
     for (std::uint32_t i : order) {
+        std::vector<const Layout *> lays;
         for (const Layout &lay : layouts[i]) {
             if (leaving(i, lay)) continue;
             bool ok = true;
@@ -283,43 +344,39 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
             if (!ok) continue;
             for (const auto &b : lay.boxes)
                 grid.insert(b);
-            placed[i].push_back(&lay);
+            lays.push_back(&lay);
         }
-    }
-    std::unordered_map<std::uint32_t, float> next;
-    for (const auto &[i, lays] : placed) {
-        auto it = mOpacity.find(i);
-        next[i] = std::min(1.0f, (it != mOpacity.end() ? it->second : 0.0f) + step);
+        if (lays.empty()) continue;
+        auto it = mOpacity.find(ids[i]);
+        next[ids[i]] = std::min(1.0f, (it != mOpacity.end() ? it->second : 0.0f) + step);
+        drawn.emplace_back(ids[i], std::move(lays));
     }
     // Fading out: drawn where they are now (or, off their geometry this frame, where they were
     // last), over whatever is there, until transparent; never outside the frame.
     std::unordered_map<std::uint32_t, Layout> stale;
-    for (const auto &[i, op] : mOpacity) {
-        if (placed.count(i) || !timeS) continue;
+    for (const auto &[id, op] : mOpacity) {
+        if (next.count(id) || !timeS) continue;
         const float v = op - step;
         if (v <= 0.0f) continue;
         const Layout *lay = nullptr;
-        if (!layouts[i].empty())
-            lay = &layouts[i].front();
-        else if (auto it = mLast.find(i); it != mLast.end())
-            lay = &(stale[i] = it->second);
+        if (auto sl = slotOf.find(id); sl != slotOf.end())
+            lay = &layouts[sl->second].front();
+        else if (auto it = mLast.find(id); it != mLast.end())
+            lay = &(stale[id] = it->second);
         if (!lay || !inFrame(lay->bbox)) continue;
-        next[i] = v;
-        placed[i].push_back(lay);
-        order.push_back(i);
+        next[id] = v;
+        drawn.push_back({id, {lay}});
     }
     mOpacity = std::move(next);
     std::unordered_map<std::uint32_t, Layout> last;
-    std::set<std::uint32_t> emitted;
-    for (std::uint32_t i : order) {
-        auto it = placed.find(i);
-        if (it == placed.end() || !emitted.insert(i).second) continue;
-        const float op = mOpacity[i];
+    for (const auto &[id, lays] : drawn) {
+        const float op = mOpacity[id];
         if (op <= 0.0f) continue;
-        last[i] = *it->second.front();
-        for (const Layout *lay : it->second) {
+        last[id] = *lays.front();
+        for (const Layout *lay : lays) {
             PlacedLabel pl;
-            pl.label = i, pl.bboxPx = lay->bbox, pl.opacity = op;
+            pl.label = id, pl.kind = lay->kind, pl.text = lay->text;
+            pl.bboxPx = lay->bbox, pl.opacity = op;
             for (const PlacedGlyph &g : lay->glyphs) {
                 PlacedGlyph d = g;
                 d.opacity = op;

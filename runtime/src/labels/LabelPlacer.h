@@ -16,6 +16,7 @@
 #include <array>
 #include <functional>
 #include <span>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -31,8 +32,18 @@ struct PlacedGlyph {
     float opacity = 1.0f;
 };
 
+/** A point on an index contour of the stepped terrain, to be labelled with its altitude. */
+struct ContourLabelAnchor {
+    std::uint32_t id = 0; ///< stable across frames (tile and anchor)
+    glm::vec3 pointEnu{0.0f};
+    float valueM = 0.0f;
+};
+
 struct PlacedLabel {
-    std::uint32_t label = 0;       ///< index in the manifest's labels
+    /** Index in the manifest's labels; contour labels: 0x80000000 | their anchor's id. */
+    std::uint32_t label = 0;
+    pack::LabelKind kind = pack::LabelKind::Road;
+    std::string text;
     std::array<float, 4> bboxPx{}; ///< x0, y0, x1, y1 (y down)
     std::vector<std::array<float, 4>> glyphBoxesPx;
     float opacity = 1.0f;
@@ -40,6 +51,9 @@ struct PlacedLabel {
 
 /** One placement of a label: its glyphs, their padded boxes (what collides) and their own. */
 struct LabelLayout {
+    std::uint32_t id = 0;
+    pack::LabelKind kind = pack::LabelKind::Road;
+    std::string text;
     std::vector<PlacedGlyph> glyphs;
     std::vector<std::array<float, 4>> boxes, tight;
     std::array<float, 4> bbox{1e30f, 1e30f, -1e30f, -1e30f};
@@ -62,7 +76,8 @@ class LabelPlacer {
     /** Places this frame's labels. `timeS`: the app's clock (fades), or nothing: placed
      *  labels show at once and dropped ones vanish. `landmarks`: this frame's enhanced ones. */
     LabelFrame place(const ProjectFn &project, int width, int height, const LabelOptions &options,
-                     std::optional<double> timeS, std::span<const LandmarkState> landmarks);
+                     std::optional<double> timeS, std::span<const LandmarkState> landmarks,
+                     std::span<const ContourLabelAnchor> contours = {});
 
     /** Road labels along `routeM` (local metres) rank first (after the labels shown); empty
      *  clears them. A road label is on the route when half its points lie within 25 m of it. */
@@ -76,6 +91,8 @@ class LabelPlacer {
     std::unordered_map<std::uint32_t, LabelLayout> mLast;          // last drawn, by label
     std::unordered_map<std::uint32_t, std::array<float, 4>> mSeen; // last frame's first bbox
     std::vector<bool> mOnRoute;                                    // by label
+    // The pack's digit template (a LabelKind::Contour label): glyph and advance by character.
+    std::unordered_map<char, std::pair<std::uint16_t, float>> mDigits;
 };
 
 } // namespace loamap

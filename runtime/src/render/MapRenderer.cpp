@@ -250,7 +250,8 @@ struct MapRenderer::Impl {
             f.stats.drawCalls += 2;
         }
         labels->draw(programs.label, camera, f.bend, width, height, options.labels, appTimeS,
-                     landmarks.active(), f.stats); // last, in screen space
+                     landmarks.active(), terrainPass.contourAnchors(),
+                     f.stats); // last, in screen space
         LOAMAP_GL_CHECK("MapRenderer::render");
         return f.stats;
     }

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <set>
+#include <tuple>
 
 namespace loamap {
 
@@ -199,6 +201,43 @@ SteppedMesh tessellateSteps(std::span<const glm::vec3> positions,
         all.wallTriangles += m.wallTriangles;
     }
     return all;
+}
+
+std::vector<ContourAnchor> indexContourAnchors(std::span<const glm::vec3> pos,
+                                               std::span<const std::uint32_t> idx,
+                                               const Isovalues &iso, int indexEvery,
+                                               double spacingM) {
+    std::vector<ContourAnchor> out;
+    if (indexEvery <= 0 || !(iso.stepM > 0.0) || !(spacingM > 0.0)) return out;
+    const double every = iso.stepM * indexEvery;
+    std::set<std::tuple<long, long, long>> taken; // (value, cell x, cell y)
+    for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+        if (idx[t] >= pos.size() || idx[t + 1] >= pos.size() || idx[t + 2] >= pos.size()) continue;
+        const glm::vec3 v[3] = {pos[idx[t]], pos[idx[t + 1]], pos[idx[t + 2]]};
+        const double lo = std::min({v[0].z, v[1].z, v[2].z}),
+                     hi = std::max({v[0].z, v[1].z, v[2].z});
+        for (double k = std::ceil((lo - iso.baseM) / every); iso.baseM + k * every < hi; ++k) {
+            const double value = iso.baseM + k * every;
+            if (value <= lo) continue;
+            // The isoline crosses two of the triangle's edges: its piece's midpoint.
+            glm::dvec2 ends[2];
+            int n = 0;
+            for (int e = 0; e < 3 && n < 2; ++e) {
+                const glm::vec3 a = v[e], b = v[(e + 1) % 3];
+                if ((a.z < value) == (b.z < value)) continue;
+                const double f = (value - a.z) / (double(b.z) - a.z);
+                ends[n++] = glm::dvec2(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y));
+            }
+            if (n < 2) continue;
+            const glm::dvec2 m = 0.5 * (ends[0] + ends[1]);
+            const auto key =
+                std::make_tuple(long(std::lround(value * 100.0)), long(std::floor(m.x / spacingM)),
+                                long(std::floor(m.y / spacingM)));
+            if (!taken.insert(key).second) continue;
+            out.push_back({glm::vec3(float(m.x), float(m.y), float(value)), float(value)});
+        }
+    }
+    return out;
 }
 
 } // namespace loamap

@@ -3,6 +3,7 @@
 
 #include "gl/Interface.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 
@@ -22,9 +23,11 @@ static_assert(sizeof(StepGpuVertex) == 44);
 } // namespace
 
 const SteppedTiles::Mesh &SteppedTiles::meshFor(std::uint32_t tile, const GpuTile &g,
-                                                const Isovalues &iso, double &tessellationMs) {
+                                                const Isovalues &iso, int indexEvery,
+                                                double &tessellationMs) {
     auto &slot = mMeshes[tile];
-    if (slot && slot->source == &g && slot->baseM == iso.baseM && slot->stepM == iso.stepM)
+    if (slot && slot->source == &g && slot->baseM == iso.baseM && slot->stepM == iso.stepM &&
+        slot->indexEvery == indexEvery)
         return *slot;
     // Tessellation time is a reported statistic, not control flow.
     const auto t0 = std::chrono::steady_clock::now();
@@ -60,7 +63,14 @@ const SteppedTiles::Mesh &SteppedTiles::meshFor(std::uint32_t tile, const GpuTil
     out->indexCount = GLsizei(m.indices.size());
     out->baseM = iso.baseM;
     out->stepM = iso.stepM;
+    out->indexEvery = indexEvery;
     out->source = &g;
+    // Altitude label anchors: about three per tile side and index value.
+    float x0 = 1e30f, x1 = -1e30f;
+    for (const glm::vec3 &p : g.cpuPositions)
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+    out->anchors = indexContourAnchors(g.cpuPositions, g.cpuIndices, iso, indexEvery,
+                                       std::max(double(x1 - x0) / 3.0, 1.0));
     slot = std::move(out);
     return *slot;
 }

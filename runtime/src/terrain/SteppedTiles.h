@@ -22,12 +22,14 @@ class SteppedTiles {
         gl::VertexArray vao;
         GLsizei indexCount = 0;
         double baseM = 0.0, stepM = 0.0;
+        int indexEvery = 0;
         const GpuTile *source = nullptr;
+        std::vector<ContourAnchor> anchors; ///< where its index contours get altitude labels
     };
     /** The stepped mesh of terrain tile `tile` (resident as `gpu`) for `iso`; tessellates when
      *  needed and adds the CPU time to `tessellationMs`. */
     const Mesh &meshFor(std::uint32_t tile, const GpuTile &gpu, const Isovalues &iso,
-                        double &tessellationMs);
+                        int indexEvery, double &tessellationMs);
     /** Drops every mesh (the tiles they came from were released). */
     void clear() { mMeshes.clear(); }
 

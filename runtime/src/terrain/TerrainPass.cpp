@@ -16,6 +16,7 @@ Isovalues isovaluesFor(const pack::TerrainInfo &t, const TerrainOptions &o) {
 void TerrainPass::draw(const gl::Program &p, const std::vector<Tile> &tiles,
                        const pack::TerrainInfo &terr, const TerrainOptions &o,
                        const MapStyle &style, FrameStats &st, const DrapeTexture *drape) {
+    mAnchors.clear();
     if (tiles.empty()) return;
     const bool isStepped = o.mode == TerrainMode::Stepped;
     const Isovalues iso = isovaluesFor(terr, o);
@@ -44,8 +45,12 @@ void TerrainPass::draw(const gl::Program &p, const std::vector<Tile> &tiles,
     for (const Tile &t : tiles) {
         GLsizei count = t.gpu->indexCount;
         if (isStepped) {
-            const SteppedTiles::Mesh &s = mStepped.meshFor(t.index, *t.gpu, iso, st.tessellationMs);
+            const SteppedTiles::Mesh &s =
+                mStepped.meshFor(t.index, *t.gpu, iso, o.indexEvery, st.tessellationMs);
             count = s.indexCount;
+            for (std::size_t k = 0; k < s.anchors.size() && k < 4096; ++k)
+                mAnchors.push_back({(t.index << 12) | std::uint32_t(k), s.anchors[k].pointEnu,
+                                    s.anchors[k].valueM});
             gl::drawTriangles(s.vao, count);
         } else {
             t.gpu->vao.bind();

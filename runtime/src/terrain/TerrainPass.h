@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gl/Objects.h"
+#include "labels/LabelPlacer.h"
 #include "terrain/DrapeTexture.h"
 #include "terrain/LensMask.h"
 #include "terrain/SteppedTiles.h"
@@ -30,9 +31,12 @@ class TerrainPass {
               const pack::TerrainInfo &terrain, const TerrainOptions &options,
               const MapStyle &style, FrameStats &stats, const DrapeTexture *drape = nullptr);
     void releaseMeshes() { mStepped.clear(); }
+    /** The altitude label anchors of the stepped tiles drawn last (ids: tile and anchor). */
+    const std::vector<ContourLabelAnchor> &contourAnchors() const noexcept { return mAnchors; }
 
   private:
     SteppedTiles mStepped;
+    std::vector<ContourLabelAnchor> mAnchors;
     LensMask mLens;
 };
 

@@ -98,7 +98,15 @@ struct RoadSummary {
 RoadSummary summarizeRoads(const RoadNetwork &network);
 
 /** Label kinds (issue 14). */
-enum class LabelKind : std::uint8_t { Road = 0, Landmark = 1, Place = 2, Water = 3 };
+enum class LabelKind : std::uint8_t {
+    Road = 0,
+    Landmark = 1,
+    Place = 2,
+    Water = 3,
+    /** In a pack: the template of altitude labels ("-0123456789 m" shaped, one glyph per
+     *  character); at run time: an altitude on an index contour. */
+    Contour = 4,
+};
 
 /** One glyph of a shaped label: its atlas glyph and its pen position (atlas pixels at
  *  GlyphAtlas::emPx, x along the baseline from the label's start, y up). */
