@@ -334,6 +334,16 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
     // What is drawn, in priority order: (id, layouts).
     std::vector<std::pair<std::uint32_t, std::vector<const Layout *>>> drawn;
     std::unordered_map<std::uint32_t, float> next;
+    // Altitudes repeat along a contour: one of a value per repeat distance on screen.
+    std::unordered_map<std::string, std::vector<glm::vec2>> altitudes;
+    auto crowded = [&](const Layout &lay) {
+        if (lay.kind != pack::LabelKind::Contour) return false;
+        const glm::vec2 c(0.5f * (lay.bbox[0] + lay.bbox[2]), 0.5f * (lay.bbox[1] + lay.bbox[3]));
+        for (const glm::vec2 &o2 : altitudes[lay.text])
+            if (glm::distance(c, o2) < repeat) return true;
+        altitudes[lay.text].push_back(c);
+        return false;
+    };
     for (std::uint32_t i : order) {
         std::vector<const Layout *> lays;
         for (const Layout &lay : layouts[i]) {
@@ -341,7 +351,7 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
             bool ok = true;
             for (const auto &b : lay.boxes)
                 ok = ok && grid.free(b);
-            if (!ok) continue;
+            if (!ok || crowded(lay)) continue;
             for (const auto &b : lay.boxes)
                 grid.insert(b);
             lays.push_back(&lay);
