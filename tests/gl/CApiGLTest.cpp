@@ -125,6 +125,12 @@ TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
     EXPECT_EQ(loamap_set_labels(r, 1, 16.0, 2.0), LOAMAP_OK);
     EXPECT_EQ(loamap_set_labels(r, 1, 1000.0, 0.0), LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_NE(std::string(loamap_last_error()).find("label options"), std::string::npos);
+    const float ink[4] = {0.1f, 0.1f, 0.4f, 1.0f}, paper[4] = {1.0f, 1.0f, 0.9f, 0.8f};
+    EXPECT_EQ(loamap_set_label_style(r, ink, paper, 3.0), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_label_style(r, nullptr, nullptr, -1.0), LOAMAP_OK);
+    const float bad[4] = {2.0f, 0.0f, 0.0f, 1.0f};
+    EXPECT_EQ(loamap_set_label_style(r, bad, nullptr, 1.0), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_set_label_style(r, nullptr, nullptr, 50.0), LOAMAP_ERROR_INVALID_ARGUMENT);
     // All of it renders.
     ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 2000, 60, 0), LOAMAP_OK);
     int complete = 0;

@@ -148,6 +148,11 @@ loamap_status loamap_set_route_boost(loamap_renderer *r, double route_boost_m);
 loamap_status loamap_set_labels(loamap_renderer *r, int enabled, double size_px,
                                 double device_pixel_ratio);
 
+/** The label style: fill and halo colours (RGBA, 0..1; NULL keeps each) and the halo width in
+ *  CSS pixels (< 0 keeps it). */
+loamap_status loamap_set_label_style(loamap_renderer *r, const float *fill_rgba,
+                                     const float *halo_rgba, double halo_px);
+
 /** Draws one frame into the bound framebuffer. *complete (may be NULL) is 1 when every
  *  needed tile was drawn; keep calling render while it is 0 (tiles stream in). */
 loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete);

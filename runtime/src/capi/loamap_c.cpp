@@ -378,6 +378,18 @@ loamap_status loamap_set_labels(loamap_renderer *r, int enabled, double sizePx, 
     });
 }
 
+loamap_status loamap_set_label_style(loamap_renderer *r, const float *fill, const float *halo,
+                                     double haloPx) {
+    for (const float *c : {fill, halo})
+        for (int i = 0; c && i < 4; ++i)
+            if (!(c[i] >= 0.0f && c[i] <= 1.0f)) return invalid("label colours are RGBA in 0..1");
+    return withOptions(r, [&](loamap::MapOptions &o) {
+        if (fill) o.labels.fill = glm::vec4(fill[0], fill[1], fill[2], fill[3]);
+        if (halo) o.labels.halo = glm::vec4(halo[0], halo[1], halo[2], halo[3]);
+        if (haloPx >= 0.0) o.labels.haloPx = float(haloPx);
+    });
+}
+
 loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete) {
     if (!r) return invalid("renderer is NULL");
     if (width <= 0 || height <= 0) return invalid("viewport size must be positive");
