@@ -23,7 +23,10 @@ loamap_apply_policy(loamap_format)
 # the JSON parser tinygltf is built on; we parse tile glTF ourselves, see TileDecoder.cpp).
 add_library(loamap_runtime
     src/capi/loamap_c.cpp
+    src/capi/loamap_frame.cpp
     src/codec/DracoDecoder.cpp
+    src/control/CameraController.cpp
+    src/control/RendererProbe.cpp
     src/codec/GlbContainer.cpp
     src/codec/MeshCodecs.cpp
     src/codec/MeshoptDecoder.cpp

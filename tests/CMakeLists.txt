@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests: no GL context needed (ctest -L unit).
 add_executable(loamap_unit_tests
     unit/ArgsTest.cpp
+    unit/CameraControllerTest.cpp
     unit/CameraTest.cpp
     unit/FeatureRangesTest.cpp
     unit/IsocontourTest.cpp

@@ -19,6 +19,8 @@ packages=(
     # Label text, shaped and rasterized offline (preprocessor only): HarfBuzz, FriBidi,
     # FreeType (its SDF renderer) and two fonts (DejaVu Sans, GNU FreeSans as the fallback).
     libharfbuzz-dev libfribidi-dev libfreetype-dev fonts-dejavu-core fonts-freefont-ttf
+    # The kiosk viewer (tools/loamap-view) and the embedding example: SDL2 windows and input.
+    libsdl2-dev
     # Errors, tests, benchmarks, shader validation.
     libexpected-dev libpolyclipping-dev libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
     # clang's libFuzzer for the bounded fuzz run of the pack reader in tools/test.sh.

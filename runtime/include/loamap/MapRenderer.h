@@ -2,6 +2,7 @@
 #pragma once
 
 #include <loamap/Camera.h>
+#include <loamap/CameraController.h>
 #include <loamap/Landmarks.h>
 #include <loamap/Lenses.h>
 #include <loamap/MapOptions.h>
@@ -37,6 +38,9 @@ struct FrameStats {
     std::uint32_t labelsDrawn = 0;     ///< labels drawn (fading ones included)
     std::uint32_t labelCandidates = 0; ///< labels with a position on screen
     double labelPlacementMs = 0.0;     ///< CPU time of this frame's label placement
+    /** Nothing left to animate or load: while the camera and options stay as they are, the
+     *  next frame would look the same (needsFrame() is false). */
+    bool settled = false;
 };
 
 /** A label drawn in the last frame (issue 14): window pixels, y down. */
@@ -91,6 +95,16 @@ class MapRenderer {
     /** Requests what the view needs, uploads what has been decoded, and draws one frame into
      *  the bound framebuffer's `width` x `height` viewport. */
     FrameStats render(int width, int height);
+
+    /** Render on demand: true when the camera, the options, the route or a lens changed since
+     *  the last render(), or that frame was not settled (tiles loading, a view switch, snap,
+     *  label fade or landmark displacement in progress). An idle map needs no frames. */
+    bool needsFrame() const noexcept;
+
+    /** The scene as CameraController gestures see it: points drawn through the view mode's
+     *  bend, the surface under a pixel from the id pass (a building's box, else the ground of
+     *  the road network's node heights). Lives as long as the renderer. */
+    ViewProbe &viewProbe();
 
     /** Renders frames until every needed tile is drawn (headless snapshots), at most
      *  `maxFrames`; returns the last frame's stats. */

@@ -2,8 +2,21 @@
 /*
  * loamap C API: for Java/Kotlin (JNI), Swift and other hosts. Nothing throws across it; every
  * call returns a status, and loamap_last_error() gives the message of the last failure on the
- * calling thread. The application owns the GL ES 3 context and the framebuffer: renderer
- * calls must run on the thread whose context is current, and draw into the bound framebuffer.
+ * calling thread. The application owns the GL ES 3 context and the framebuffer.
+ *
+ * Thread rules:
+ *  - A loamap_renderer belongs to one thread, the one whose GL ES 3 context is current when it
+ *    is created: every call taking it (gestures and loamap_update included) runs there, and
+ *    loamap_render draws into the framebuffer bound on that thread. Post input events to that
+ *    thread (Android: GLSurfaceView.queueEvent; iOS: the GLKView/MTKView delegate's thread).
+ *  - A loamap_pack may be opened on any thread and handed over; it is read-only once open, and
+ *    several renderers (one per context) may share it. Destroy it after its renderers.
+ *  - loamap_last_error() is per thread. The renderer's own worker threads decode tiles and
+ *    never call into the app: the C API has no callbacks.
+ *
+ * Frame loop (docs/embedding.md): on input, call the gesture functions; then once per display
+ * refresh call loamap_update(r, dt) and, only when it returns 1, loamap_render_frame(r). An idle
+ * map returns 0 and draws nothing.
  */
 #ifndef LOAMAP_H
 #define LOAMAP_H
@@ -152,6 +165,46 @@ loamap_status loamap_set_labels(loamap_renderer *r, int enabled, double size_px,
  *  CSS pixels (< 0 keeps it). */
 loamap_status loamap_set_label_style(loamap_renderer *r, const float *fill_rgba,
                                      const float *halo_rgba, double halo_px);
+
+/* ---- Frame loop and gestures (issue 15) ------------------------------------------------
+ * Pixels are the framebuffer's (x right, y down from the top left), the same as loamap_render's
+ * width and height; on a high-density screen multiply the toolkit's points by pixel_ratio. */
+
+/** The framebuffer's size in pixels and its device pixel ratio (labels scale with it). */
+loamap_status loamap_resize(loamap_renderer *r, int width_px, int height_px, double pixel_ratio);
+
+/** Advances the app clock by dt_s seconds and every animation with it (flights, flings, tours,
+ *  view switches, landmark displacement, label fades, the snap at rest). Returns 1 when a frame
+ *  should be drawn (something moved, changed or is still loading), 0 when the map is idle (or
+ *  on a NULL renderer or a negative dt). */
+int loamap_update(loamap_renderer *r, double dt_s);
+/** What the last loamap_update returned, without advancing the clock. */
+int loamap_needs_frame(const loamap_renderer *r);
+/** loamap_render at the size given to loamap_resize. */
+loamap_status loamap_render_frame(loamap_renderer *r, int *complete);
+
+/** One-finger or mouse pan: the ground point (roof, terrain) under the finger stays under it,
+ *  in every view mode. pan_end flings when the finger was moving as it lifted. */
+loamap_status loamap_pan_begin(loamap_renderer *r, double x_px, double y_px);
+loamap_status loamap_pan_move(loamap_renderer *r, double x_px, double y_px);
+loamap_status loamap_pan_end(loamap_renderer *r);
+/** Distance / factor (> 1 zooms in) keeping the point under (x, y) where it is: wheel, pinch. */
+loamap_status loamap_zoom_at(loamap_renderer *r, double x_px, double y_px, double factor);
+/** Turns (heading, clockwise) and tilts (pitch) about the look-at point. */
+loamap_status loamap_rotate(loamap_renderer *r, double delta_heading_deg);
+loamap_status loamap_tilt(loamap_renderer *r, double delta_pitch_deg);
+/** Eases to a look-at view over `seconds` (a long flight rises on the way). */
+loamap_status loamap_fly_to(loamap_renderer *r, double x_m, double y_m, double distance_m,
+                            double pitch_deg, double heading_deg, double seconds);
+/** Stops a fling or flight. */
+loamap_status loamap_stop_animation(loamap_renderer *r);
+/** The controller's view: look-at (local metres), distance, pitch, heading. NULLs skipped. */
+loamap_status loamap_get_view(const loamap_renderer *r, double *x_m, double *y_m,
+                              double *distance_m, double *pitch_deg, double *heading_deg);
+/** Gesture limits (defaults: distance 1 m .. 1000 km, pitch 0 .. 90). */
+loamap_status loamap_set_camera_limits(loamap_renderer *r, double min_distance_m,
+                                       double max_distance_m, double min_pitch_deg,
+                                       double max_pitch_deg);
 
 /** Draws one frame into the bound framebuffer. *complete (may be NULL) is 1 when every
  *  needed tile was drawn; keep calling render while it is 0 (tiles stream in). */

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The C API: a thin shell over MapRenderer. Nothing throws across it.
+#include "capi/CApi.h"
+
 #include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>
 #include <loamap/Route.h>
@@ -10,85 +12,7 @@
 #include <string>
 #include <vector>
 
-struct loamap_pack {
-    std::shared_ptr<const loamap::pack::PackReader> reader;
-};
-
-struct loamap_renderer {
-    std::unique_ptr<loamap::MapRenderer> map;
-    loamap::pack::Origin origin;
-};
-
-namespace {
-
-thread_local std::string tLastError;
-
-loamap_status statusOf(loamap::ErrorCode code) {
-    using C = loamap::ErrorCode;
-    switch (code) {
-    case C::Io:
-        return LOAMAP_ERROR_IO;
-    case C::InvalidArgument:
-        return LOAMAP_ERROR_INVALID_ARGUMENT;
-    case C::BadFormat:
-        return LOAMAP_ERROR_BAD_FORMAT;
-    case C::Truncated:
-        return LOAMAP_ERROR_TRUNCATED;
-    case C::Version:
-        return LOAMAP_ERROR_VERSION;
-    case C::Checksum:
-        return LOAMAP_ERROR_CHECKSUM;
-    case C::Environment:
-        return LOAMAP_ERROR_ENVIRONMENT;
-    case C::Shader:
-        return LOAMAP_ERROR_SHADER;
-    case C::Unsupported:
-        return LOAMAP_ERROR_UNSUPPORTED;
-    case C::Internal:
-        return LOAMAP_ERROR_INTERNAL;
-    }
-    return LOAMAP_ERROR_INTERNAL;
-}
-
-loamap_status failWith(const loamap::Error &e) {
-    tLastError = e.describe();
-    return statusOf(e.code);
-}
-
-loamap_status invalid(const char *what) {
-    tLastError = what;
-    return LOAMAP_ERROR_INVALID_ARGUMENT;
-}
-
-// Runs `f` and turns any escaping exception (allocation failure, say) into a status.
-template <typename F> loamap_status guarded(F &&f) {
-    try {
-        tLastError.clear();
-        return f();
-    } catch (const std::exception &e) {
-        tLastError = std::string("internal error: ") + e.what();
-    } catch (...) {
-        tLastError = "internal error";
-    }
-    return LOAMAP_ERROR_INTERNAL;
-}
-
-// Applies a change to the renderer's options; MapRenderer::setOptions validates.
-template <typename F> loamap_status withOptions(loamap_renderer *r, F &&change) {
-    if (!r) return invalid("renderer is NULL");
-    return guarded([&] {
-        loamap::MapOptions o = r->map->options();
-        change(o);
-        auto s = r->map->setOptions(o);
-        return s ? LOAMAP_OK : failWith(s.error());
-    });
-}
-
-// The C ABI's enums carry the C++ values.
-static_assert(int(LOAMAP_TRANSITION_ALPHA) == int(loamap::TransitionMode::Alpha) &&
-              int(LOAMAP_TRANSITION_VERTICAL) == int(loamap::TransitionMode::Vertical));
-
-} // namespace
+using namespace loamap_capi;
 
 extern "C" {
 
@@ -125,7 +49,18 @@ loamap_status loamap_renderer_create(const loamap_pack *pack, loamap_renderer **
     return guarded([&] {
         auto m = loamap::MapRenderer::create(pack->reader);
         if (!m) return failWith(m.error());
-        *out = new loamap_renderer{std::move(*m), pack->reader->manifest().origin};
+        auto r = std::make_unique<loamap_renderer>();
+        r->map = std::move(*m);
+        r->origin = pack->reader->manifest().origin;
+        loamap::CameraLimits limits; // permissive: an app narrows them
+        limits.minDistanceM = 1.0;
+        limits.maxDistanceM = 1e6;
+        limits.minPitchDeg = 0.0;
+        r->controller.setLimits(limits);
+        applyCamera(r.get(), r->map->camera());
+        r->controller.setHome(r->controller.view());
+        r->controller.setProbe(&r->map->viewProbe());
+        *out = r.release();
         return LOAMAP_OK;
     });
 }
@@ -139,7 +74,7 @@ loamap_status loamap_set_camera_look_at(loamap_renderer *r, double x, double y, 
         !std::isfinite(y) || !std::isfinite(heading))
         return invalid("camera: distance must be > 0, pitch 0..90, all values finite");
     return guarded([&] {
-        r->map->setCamera(loamap::Camera::lookAt(glm::dvec3(x, y, 0.0), distance, pitch, heading));
+        applyCamera(r, loamap::Camera::lookAt(glm::dvec3(x, y, 0.0), distance, pitch, heading));
         return LOAMAP_OK;
     });
 }
@@ -159,7 +94,7 @@ loamap_status loamap_set_camera_enu(loamap_renderer *r, const double eye[3],
     c.nearM = std::max(0.1, d * 1e-3);
     c.farM = std::max(1000.0, d * 20.0);
     return guarded([&] {
-        r->map->setCamera(c);
+        applyCamera(r, c);
         return LOAMAP_OK;
     });
 }
@@ -173,7 +108,7 @@ loamap_status loamap_set_camera_geodetic(loamap_renderer *r, double lat, double 
     const auto &o = r->origin;
     const glm::dvec3 eye = loamap::geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, lat, lon, alt);
     return guarded([&] {
-        r->map->setCamera(loamap::Camera::fromEye(eye, pitch, heading));
+        applyCamera(r, loamap::Camera::fromEye(eye, pitch, heading));
         return LOAMAP_OK;
     });
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "LabelLayer.h"
 
+#include <algorithm>
+
 namespace loamap {
 
 void LabelLayer::draw(const gl::Program &program, const Camera &camera, const Bend &bend, int width,
@@ -28,6 +30,11 @@ std::vector<DrawnLabel> LabelLayer::drawn() const {
     for (const PlacedLabel &p : mFrame.labels)
         out.push_back({p.label, p.text, p.kind, p.bboxPx, p.glyphBoxesPx, p.opacity});
     return out;
+}
+
+bool LabelLayer::settled() const {
+    return std::all_of(mFrame.labels.begin(), mFrame.labels.end(),
+                       [](const PlacedLabel &p) { return p.opacity >= 0.999f; });
 }
 
 } // namespace loamap

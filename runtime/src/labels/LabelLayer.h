@@ -21,6 +21,8 @@ class LabelLayer {
               std::span<const LandmarkState> landmarks,
               std::span<const ContourLabelAnchor> contours, FrameStats &stats);
     std::vector<DrawnLabel> drawn() const;
+    /** No label of the last frame is fading in or out. */
+    bool settled() const;
     void setRoute(std::span<const glm::dvec2> routeM) { mPlacer.setRoute(routeM); }
 
   private:

@@ -22,6 +22,8 @@ class SnapAnimation {
                   const LoaOptions &options);
     /** The amount of the last frame (picking repeats it). */
     float amount() const noexcept;
+    /** At rest: fully snapped, nothing left to animate while the camera stays still. */
+    bool settled() const noexcept { return mProgress >= 1.0f; }
 
   private:
     std::optional<glm::dvec3> mLastEye;

@@ -62,6 +62,21 @@ double groundAt(const pack::RoadNetwork &n, const NodeGrid &grid, glm::dvec2 p, 
 
 } // namespace
 
+struct NetworkGround::Grid : NodeGrid {
+    using NodeGrid::NodeGrid;
+};
+
+NetworkGround::NetworkGround(const pack::RoadNetwork &n, double reachM)
+    : mNetwork(n), mReachM(reachM) {
+    if (!n.nodeHeightsM.empty() && n.nodeHeightsM.size() == n.nodesM.size())
+        mGrid = std::make_unique<Grid>(n, std::max(reachM, 1.0));
+}
+NetworkGround::~NetworkGround() = default;
+
+double NetworkGround::at(glm::dvec2 p) const {
+    return mGrid ? groundAt(mNetwork, *mGrid, p, mReachM) : 0.0;
+}
+
 double polylineLength(std::span<const glm::dvec2> pts) {
     double l = 0.0;
     for (std::size_t i = 1; i < pts.size(); ++i)
@@ -82,10 +97,9 @@ std::vector<glm::dvec3> routeOnGround(std::span<const glm::dvec2> pts, const pac
         dense.push_back(pts[i]);
     }
     std::vector<glm::dvec3> out;
-    const bool heights = !n.nodeHeightsM.empty() && n.nodeHeightsM.size() == n.nodesM.size();
-    const NodeGrid grid(heights ? n : pack::RoadNetwork{}, std::max(reachM, 1.0));
+    const NetworkGround ground(n, reachM);
     for (const glm::dvec2 &p : dense)
-        out.emplace_back(p, heights ? groundAt(n, grid, p, reachM) : 0.0);
+        out.emplace_back(p, ground.at(p));
     return out;
 }
 

@@ -9,11 +9,29 @@
 
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <span>
 #include <string_view>
 #include <vector>
 
 namespace loamap {
+
+/** The ground height the network's nodes give at a point: inverse-distance weights of the
+ *  nodes within `reachM`, else the nearest node; 0 without node heights. Keeps `network`. */
+class NetworkGround {
+  public:
+    explicit NetworkGround(const pack::RoadNetwork &network, double reachM = 60.0);
+    ~NetworkGround();
+    NetworkGround(const NetworkGround &) = delete;
+    NetworkGround &operator=(const NetworkGround &) = delete;
+    double at(glm::dvec2 pointM) const;
+
+  private:
+    struct Grid;
+    const pack::RoadNetwork &mNetwork;
+    double mReachM;
+    std::unique_ptr<Grid> mGrid; // null without node heights
+};
 
 /** `pointsM` with points added so no segment is longer than `stepM` (> 0), each at the ground
  *  height the network's nodes give (inverse-distance weights of the nearest nodes within

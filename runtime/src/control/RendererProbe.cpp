@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+#include "control/RendererProbe.h"
+
+#include "render/ViewAnimation.h"
+#include "route/RouteGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace loamap {
+
+namespace {
+
+// Entry height of the ray through `px` into the box, or none when it misses.
+std::optional<double> rayBoxHeight(const Camera &c, glm::dvec2 px, glm::ivec2 vp, glm::dvec3 lo,
+                                   glm::dvec3 hi) {
+    const auto far = rayOnPlane(c, px, vp, lo.z);
+    if (!far) return std::nullopt;
+    const glm::dvec3 o = c.eyeEnu, d = *far - c.eyeEnu;
+    double t0 = 0.0, t1 = 1.0;
+    for (int a = 0; a < 3; ++a) {
+        if (std::abs(d[a]) < 1e-12) {
+            if (o[a] < lo[a] || o[a] > hi[a]) return std::nullopt;
+            continue;
+        }
+        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+        if (t0 > t1) return std::nullopt;
+    }
+    return o.z + d.z * t0;
+}
+
+class RendererProbe final : public ViewProbe {
+  public:
+    explicit RendererProbe(MapRenderer &map) : mMap(&map), mGround(map.manifest().roads) {}
+
+    glm::dvec3 toScreen(const Camera &c, glm::dvec3 p, glm::ivec2 vp) const override {
+        return c.projectToPixel(bendPoint(targetBend(c, mMap->options().view), p), vp.x, vp.y);
+    }
+
+    std::optional<glm::dvec3> surfaceAt(const Camera &c, glm::dvec2 px,
+                                        glm::ivec2 vp) const override {
+        const Camera saved = mMap->camera();
+        mMap->setCamera(c);
+        const std::uint32_t id = mMap->pick(int(px.x), int(px.y), vp.x, vp.y);
+        mMap->setCamera(saved);
+        double z = groundUnder(c, px, vp);
+        if (const auto box = boxOf(id)) {
+            const auto hit = rayBoxHeight(c, px, vp, box->first, box->second);
+            z = hit ? *hit : 0.5 * (box->first.z + box->second.z);
+        }
+        return solveOnPlane(*this, c, px, vp, z);
+    }
+
+  private:
+    // The ground height under the pixel: the ray's hit, lifted to the ground, three times.
+    double groundUnder(const Camera &c, glm::dvec2 px, glm::ivec2 vp) const {
+        double z = 0.0;
+        for (int i = 0; i < 3; ++i)
+            if (const auto p = rayOnPlane(c, px, vp, z)) z = mGround.at(glm::dvec2(*p));
+        return z;
+    }
+
+    // The drawn box of a building, block or landmark (scaled and moved when enhanced).
+    std::optional<std::pair<glm::dvec3, glm::dvec3>> boxOf(std::uint32_t id) const {
+        const auto &fs = mMap->manifest().features;
+        const auto it =
+            std::lower_bound(fs.begin(), fs.end(), id,
+                             [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
+        if (id == 0 || it == fs.end() || it->id != id || !(it->heightM > 0.0f)) return std::nullopt;
+        using K = pack::FeatureKind;
+        if (it->kind != K::Building && it->kind != K::Block && it->kind != K::Landmark)
+            return std::nullopt;
+        const auto &b = it->boundsM;
+        glm::dvec3 lo(b[0], b[1], it->baseM), hi(b[2], b[3], it->baseM + it->heightM);
+        for (const LandmarkState &l : mMap->activeLandmarks())
+            if (l.featureId == id) {
+                const glm::dvec3 c(0.5 * (lo + hi).x + l.offsetM.x, 0.5 * (lo + hi).y + l.offsetM.y,
+                                   lo.z);
+                const glm::dvec3 half(0.5 * (hi - lo).x * l.scale, 0.5 * (hi - lo).y * l.scale,
+                                      0.0);
+                return std::pair{c - half,
+                                 glm::dvec3(glm::dvec2(c + half), lo.z + (hi.z - lo.z) * l.scale)};
+            }
+        return std::pair{lo, hi};
+    }
+
+    MapRenderer *mMap;
+    NetworkGround mGround;
+};
+
+} // namespace
+
+std::unique_ptr<ViewProbe> makeRendererProbe(MapRenderer &map) {
+    return std::make_unique<RendererProbe>(map);
+}
+
+} // namespace loamap
