@@ -28,6 +28,7 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(GLESV2 REQUIRED IMPORTED_TARGET glesv2)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2) # loamap-view and the embedding example
 find_package(Boost 1.74 REQUIRED) # Boost.Graph (header-only): routes in the runtime
 find_package(CGAL REQUIRED)
 find_package(GDAL REQUIRED)

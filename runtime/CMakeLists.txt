@@ -55,6 +55,7 @@ add_library(loamap_runtime
     src/render/GroundPass.cpp
     src/render/IdPass.cpp
     src/render/MapPrograms.cpp
+    src/render/MapGround.cpp
     src/render/MapRenderer.cpp
     src/render/NonLinearView.cpp
     src/render/OptionsCheck.cpp

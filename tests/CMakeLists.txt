@@ -42,6 +42,7 @@ add_executable(loamap_gl_tests
     render/NonLinearViewGLTest.cpp
     render/SnapGLTest.cpp
     render/TerrainGLTest.cpp
+    render/ViewerGLTest.cpp
     render/RenderHarness.cpp
     render/TestPacks.cpp
 )
@@ -52,7 +53,7 @@ target_compile_definitions(loamap_gl_tests PRIVATE
     LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
     LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     LOAMAP_SAMPLE_PACK="${CMAKE_BINARY_DIR}/test-output/monaco.loapack")
-target_link_libraries(loamap_gl_tests PRIVATE loamap_runtime loamap_tools_common loamap_shaders loamap_preprocessor
+target_link_libraries(loamap_gl_tests PRIVATE loamap_runtime loamap_tools_common loamap_view_core loamap_shaders loamap_preprocessor
                                               PkgConfig::GLESV2 GTest::gtest_main)
 loamap_apply_policy(loamap_gl_tests)
 gtest_discover_tests(loamap_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)

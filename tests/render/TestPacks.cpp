@@ -30,6 +30,24 @@ const std::shared_ptr<const pack::PackReader> &monaco() {
     return p;
 }
 
+std::shared_ptr<const pack::PackReader> monacoWithTerrain() {
+    static std::shared_ptr<const pack::PackReader> p = [] {
+        auto d =
+            prep::readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/monaco-latest.osm.pbf", {});
+        EXPECT_TRUE(d);
+        prep::Settings s;
+        s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N43E007.hgt";
+        auto built = prep::buildPackWithTerrain(std::move(*d), s, {});
+        EXPECT_TRUE(built) << built.error().describe();
+        if (!built) return std::shared_ptr<const pack::PackReader>();
+        auto bytes = pack::serializePack(built->manifest, built->blobs);
+        auto reader = pack::PackReader::fromBytes(*bytes, "monaco-terrain.loapack");
+        EXPECT_TRUE(reader) << reader.error().describe();
+        return std::make_shared<const pack::PackReader>(std::move(*reader));
+    }();
+    return p;
+}
+
 prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1,
                             double heightM) {
     prep::Building b;

@@ -20,6 +20,8 @@ std::shared_ptr<const pack::PackReader> packFrom(prep::SourceData data,
 std::shared_ptr<const pack::PackReader> monacoWith(std::uint32_t maxTileTriangles);
 /** Monaco with default settings, built once per process. */
 const std::shared_ptr<const pack::PackReader> &monaco();
+/** Monaco with its DEM (tests/data/dem/N43E007.hgt), built once per process. */
+std::shared_ptr<const pack::PackReader> monacoWithTerrain();
 /** A rectangular building with its derived fields filled. */
 prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1,
                             double heightM);

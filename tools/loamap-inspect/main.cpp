@@ -9,6 +9,7 @@
 #include "codec/TileCodec.h"
 #include "common/Args.h"
 
+#include <loamap/Names.h>
 #include <loamap/pack/PackReader.h>
 
 #include <cmath>
@@ -86,30 +87,6 @@ void printJson(const pack::Manifest &m) {
     }
 }
 
-const char *kindName(const pack::Feature &f) {
-    switch (f.kind) {
-    case pack::FeatureKind::Building:
-        return "building";
-    case pack::FeatureKind::Block:
-        return "block";
-    case pack::FeatureKind::Landmark:
-        return "landmark";
-    case pack::FeatureKind::Road:
-        return f.styleClass >= pack::kRoadOutlineStyle ? "road_outline" : "road";
-    case pack::FeatureKind::Water:
-        return "water";
-    case pack::FeatureKind::Green:
-        return "area";
-    case pack::FeatureKind::Wood:
-        return "wood";
-    case pack::FeatureKind::Terrain:
-        return "terrain";
-    case pack::FeatureKind::Ground:
-        return "ground";
-    }
-    return "unknown";
-}
-
 // One object per feature: the id the runtime and the id buffer use, its source and extent.
 void printFeatures(const pack::Manifest &m) {
     std::printf("[");
@@ -119,8 +96,9 @@ void printFeatures(const pack::Manifest &m) {
         std::printf("%s\n  {\"id\": %u, \"osm_id\": %lld, \"kind\": \"%s\", \"loa\": %u, "
                     "\"last_loa\": %u, \"centroid_m\": [%s, %s], \"bbox_m\": [%s, %s, %s, %s], "
                     "\"height_m\": %s, \"name\": %s}",
-                    i ? "," : "", f.id, static_cast<long long>(f.osmId), kindName(f), f.loa,
-                    f.lastLoa, num(0.5 * (b[0] + b[2])).c_str(), num(0.5 * (b[1] + b[3])).c_str(),
+                    i ? "," : "", f.id, static_cast<long long>(f.osmId),
+                    std::string(featureKindName(f)).c_str(), f.loa, f.lastLoa,
+                    num(0.5 * (b[0] + b[2])).c_str(), num(0.5 * (b[1] + b[3])).c_str(),
                     num(b[0]).c_str(), num(b[1]).c_str(), num(b[2]).c_str(), num(b[3]).c_str(),
                     num(f.heightM).c_str(), str(f.name).c_str());
     }

@@ -106,6 +106,10 @@ class MapRenderer {
      *  the road network's node heights). Lives as long as the renderer. */
     ViewProbe &viewProbe();
 
+    /** The height of the ground drawn at `pointM` (local metres): the terrain tiles of the last
+     *  frame (their triangles), else the road network's node heights, else 0. */
+    double groundHeight(glm::dvec2 pointM) const;
+
     /** Renders frames until every needed tile is drawn (headless snapshots), at most
      *  `maxFrames`; returns the last frame's stats. */
     FrameStats renderComplete(int width, int height, int maxFrames = 2000);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <loamap/MapOptions.h>
+#include <loamap/pack/Manifest.h>
 
 #include <optional>
 #include <string>
@@ -50,6 +51,31 @@ template <> struct NameTable<LensCut> {
     static constexpr std::pair<LensCut, std::string_view> kNames[] = {
         {LensCut::Feature, "feature"}, {LensCut::Fragment, "fragment"}};
 };
+
+/** A feature's kind as loamap-inspect and loamap-view print it ("building", "road", ...). */
+inline std::string_view featureKindName(const pack::Feature &f) {
+    switch (f.kind) {
+    case pack::FeatureKind::Building:
+        return "building";
+    case pack::FeatureKind::Block:
+        return "block";
+    case pack::FeatureKind::Landmark:
+        return "landmark";
+    case pack::FeatureKind::Road:
+        return f.styleClass >= pack::kRoadOutlineStyle ? "road_outline" : "road";
+    case pack::FeatureKind::Water:
+        return "water";
+    case pack::FeatureKind::Green:
+        return "area";
+    case pack::FeatureKind::Wood:
+        return "wood";
+    case pack::FeatureKind::Terrain:
+        return "terrain";
+    case pack::FeatureKind::Ground:
+        return "ground";
+    }
+    return "unknown";
+}
 
 /** The name of `value` ("" for a value outside the table). */
 template <typename E> constexpr std::string_view nameOf(E value) {

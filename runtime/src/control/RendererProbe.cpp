@@ -2,7 +2,6 @@
 #include "control/RendererProbe.h"
 
 #include "render/ViewAnimation.h"
-#include "route/RouteGeometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,7 +33,7 @@ std::optional<double> rayBoxHeight(const Camera &c, glm::dvec2 px, glm::ivec2 vp
 
 class RendererProbe final : public ViewProbe {
   public:
-    explicit RendererProbe(MapRenderer &map) : mMap(&map), mGround(map.manifest().roads) {}
+    explicit RendererProbe(MapRenderer &map) : mMap(&map) {}
 
     glm::dvec3 toScreen(const Camera &c, glm::dvec3 p, glm::ivec2 vp) const override {
         return c.projectToPixel(bendPoint(targetBend(c, mMap->options().view), p), vp.x, vp.y);
@@ -55,12 +54,30 @@ class RendererProbe final : public ViewProbe {
     }
 
   private:
-    // The ground height under the pixel: the ray's hit, lifted to the ground, three times.
+    // The height where the ray through the pixel meets the ground: marched down from the
+    // highest ground the pack has, then bisected (the unbent ray; solveOnPlane bends it).
     double groundUnder(const Camera &c, glm::dvec2 px, glm::ivec2 vp) const {
-        double z = 0.0;
-        for (int i = 0; i < 3; ++i)
-            if (const auto p = rayOnPlane(c, px, vp, z)) z = mGround.at(glm::dvec2(*p));
-        return z;
+        const pack::TerrainInfo &t = mMap->manifest().terrain;
+        const bool terrain = t.maxM > t.minM;
+        const double top = terrain ? t.maxM + 1.0 : 0.0, bottom = terrain ? t.minM - 1.0 : 0.0;
+        if (!terrain)
+            return mMap->groundHeight(glm::dvec2(rayOnPlane(c, px, vp, 0.0).value_or(c.targetEnu)));
+        const auto a = rayOnPlane(c, px, vp, top), b = rayOnPlane(c, px, vp, bottom);
+        if (!a || !b) return mMap->groundHeight(glm::dvec2(c.targetEnu));
+        auto above = [&](double s) {
+            const glm::dvec3 p = glm::mix(*a, *b, s);
+            return p.z > mMap->groundHeight(glm::dvec2(p));
+        };
+        double lo = 0.0, hi = 1.0;
+        constexpr int kSteps = 48;
+        for (int i = 1; i <= kSteps; ++i)
+            if (!above(double(i) / kSteps)) {
+                lo = double(i - 1) / kSteps, hi = double(i) / kSteps;
+                break;
+            }
+        for (int i = 0; i < 12; ++i)
+            (above(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+        return glm::mix(*a, *b, hi).z;
     }
 
     // The drawn box of a building, block or landmark (scaled and moved when enhanced).
@@ -88,7 +105,6 @@ class RendererProbe final : public ViewProbe {
     }
 
     MapRenderer *mMap;
-    NetworkGround mGround;
 };
 
 } // namespace

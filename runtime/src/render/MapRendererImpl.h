@@ -21,6 +21,7 @@
 #include "render/MapPrograms.h"
 #include "render/OptionsCheck.h"
 #include "render/ViewAnimation.h"
+#include "route/RouteGeometry.h"
 #include "route/RouteOverlay.h"
 #include "scene/FeatureTable.h"
 #include "scene/TileCache.h"
@@ -72,7 +73,9 @@ struct MapRenderer::Impl {
     bool dirty = true;
     bool lastSettled = false;
     std::vector<LandmarkState> lastActive;
-    std::unique_ptr<ViewProbe> probe; // made on first use (control/RendererProbe)
+    std::unique_ptr<ViewProbe> probe;       // made on first use (control/RendererProbe)
+    std::vector<std::uint32_t> lastTerrain; // terrain tiles of the last frame (groundHeight)
+    mutable std::unique_ptr<NetworkGround> networkGround; // without terrain: the nodes' heights
 
     double now() const {
         if (appTimeS) return *appTimeS;
@@ -157,6 +160,11 @@ struct MapRenderer::Impl {
             f.stats.tilesNeeded += sel.needed;
             for (std::uint32_t t : sel.tiles)
                 f.terrain.push_back({t, cache->request(t, frame)});
+            if (advance) {
+                lastTerrain.clear();
+                for (const TerrainPass::Tile &t : f.terrain)
+                    lastTerrain.push_back(t.index);
+            }
         }
         f.stats.tilesResident = std::uint32_t(f.city.size() + f.terrain.size());
         f.stats.tilesFailed = cache->failedCount();

@@ -69,6 +69,11 @@ class TileCache {
      *  GPU tile when resident. Render thread only. */
     const GpuTile *request(std::uint32_t tile, std::uint64_t frame);
 
+    /** The GPU tile when resident, else null; changes nothing (no use mark, no decode). */
+    const GpuTile *resident(std::uint32_t tile) const {
+        return tile < mState.size() && mState[tile] == State::Resident ? mGpu[tile].get() : nullptr;
+    }
+
     /** Uploads up to `maxUploads` decoded tiles (evicting LRU tiles not used in `frame`). */
     void uploadPending(std::uint64_t frame, int maxUploads);
 

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+// The viewer's heads-up text (--hud): a few lines in the top-left corner on a dark panel,
+// drawn with stb_easy_font's quads (Debian libstb-dev) by one small GLES 3.0 program. A tool
+// feature only: map labels come shaped from the pack, never through this.
+#pragma once
+
+#include <loamap/Result.h>
+
+#include <memory>
+#include <string>
+
+namespace loamap::view {
+
+class Hud {
+  public:
+    static Result<std::unique_ptr<Hud>> create();
+    ~Hud();
+    Hud(const Hud &) = delete;
+    Hud &operator=(const Hud &) = delete;
+    /** Draws `text` ('\n' separates lines) over the bound framebuffer, `scale` x the font's
+     *  7 px glyph height. */
+    void draw(const std::string &text, int width, int height, float scale);
+
+  private:
+    Hud() = default;
+    unsigned mProgram = 0, mVao = 0, mVbo = 0;
+    int mViewportLoc = -1, mColourLoc = -1;
+};
+
+} // namespace loamap::view
