@@ -37,7 +37,8 @@ loamap_status loamap_resize(loamap_renderer *r, int width, int height, double pi
     r->width = width;
     r->height = height;
     r->controller.setViewport(width, height);
-    return withOptions(r, [&](loamap::MapOptions &o) { o.labels.devicePixelRatio = float(pixel_ratio); });
+    return withOptions(
+        r, [&](loamap::MapOptions &o) { o.labels.devicePixelRatio = float(pixel_ratio); });
 }
 
 int loamap_update(loamap_renderer *r, double dt_s) {
