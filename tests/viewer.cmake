@@ -1,0 +1,27 @@
+# SPDX-License-Identifier: MIT
+# loamap-view from the command line (issue 15): a scripted headless session, and bad input.
+# add_failure_test(NAME REGEX ARGS...): the command (loamap-view ARGS) must fail with REGEX.
+function(add_view_failure_test name regex)
+    list(JOIN ARGN "|" joined)
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:loamap-view>|${joined}" "-DREGEX=${regex}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
+endfunction()
+add_test(NAME view_headless_session
+         COMMAND loamap-view ${sample_pack} --headless --hud
+                 --script ${CMAKE_SOURCE_DIR}/examples/kiosk-session.script
+                 --dump ${CMAKE_BINARY_DIR}/test-output/view-session
+                 --stats ${CMAKE_BINARY_DIR}/test-output/view-session/stats.json)
+set_tests_properties(view_headless_session PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                     PASS_REGULAR_EXPRESSION "\"frames\": [1-9][0-9]*, \"frame_ms_median\"")
+add_view_failure_test(view_rejects_unknown_script_command "bad.script:3: unknown command 'jump'"
+                      ${sample_pack} --headless --script ${CMAKE_CURRENT_SOURCE_DIR}/data/view/bad.script)
+add_view_failure_test(view_rejects_corrupt_pack "loamap-view: error: .*broken.frag: "
+                      ${CMAKE_CURRENT_SOURCE_DIR}/data/shaders/broken.frag --headless
+                      --script ${CMAKE_SOURCE_DIR}/examples/kiosk-session.script)
+# No display server: the window cannot open, and the viewer says so (SDL's X11 driver without
+# DISPLAY: the same on any machine).
+add_view_failure_test(view_without_display_fails_clearly "cannot open a display" ${sample_pack})
+set_tests_properties(view_without_display_fails_clearly PROPERTIES
+                     ENVIRONMENT "SDL_VIDEODRIVER=x11;DISPLAY=;WAYLAND_DISPLAY=")
