@@ -15,8 +15,11 @@ add_library(loamap_format
     src/pack/WoodCanopy.cpp
 )
 add_library(loamap::format ALIAS loamap_format)
-target_include_directories(loamap_format PUBLIC include)
+target_include_directories(loamap_format PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:include>)
 target_link_libraries(loamap_format PUBLIC tl::expected glm::glm PRIVATE ZLIB::ZLIB)
+# Position-independent: the shared libloamap.so is linked from these archives.
+set_target_properties(loamap_format PROPERTIES POSITION_INDEPENDENT_CODE ON)
 loamap_apply_policy(loamap_format)
 
 # loamap_runtime: what apps embed. GLES3, GLM, Draco (decoder) and nlohmann-json (header only,
@@ -24,6 +27,7 @@ loamap_apply_policy(loamap_format)
 add_library(loamap_runtime
     src/capi/loamap_c.cpp
     src/capi/loamap_frame.cpp
+    src/capi/loamap_version.cpp
     src/codec/DracoDecoder.cpp
     src/control/CameraController.cpp
     src/control/RendererProbe.cpp
@@ -75,11 +79,18 @@ add_library(loamap_runtime
     src/terrain/TerrainPass.cpp
 )
 add_library(loamap::runtime ALIAS loamap_runtime)
-target_include_directories(loamap_runtime PUBLIC include PRIVATE src)
+target_include_directories(loamap_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:include>
+                                          PRIVATE src)
+# Header-only and generated inputs are build-only: an installed static library needs none.
 target_link_libraries(loamap_runtime
     PUBLIC loamap_format glm::glm
-    PRIVATE loamap_shaders PkgConfig::GLESV2 draco::draco meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json Threads::Threads Boost::headers)
+    PRIVATE $<BUILD_INTERFACE:loamap_shaders> PkgConfig::GLESV2 draco::draco meshoptimizer::meshoptimizer
+            $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads $<BUILD_INTERFACE:Boost::headers>)
+set_target_properties(loamap_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON OUTPUT_NAME loamap)
 loamap_apply_policy(loamap_runtime)
+set_source_files_properties(src/capi/loamap_version.cpp PROPERTIES
+    COMPILE_DEFINITIONS LOAMAP_VERSION_STRING="${PROJECT_VERSION}")
 
 # loamap_testing: what the in-tree tools and tests need beyond the app API (the minimal mesh
 # renderer, synthetic scenes, and the runtime's internal headers such as codec/TileCodec.h).

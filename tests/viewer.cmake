@@ -25,3 +25,15 @@ add_view_failure_test(view_rejects_corrupt_pack "loamap-view: error: .*broken.fr
 add_view_failure_test(view_without_display_fails_clearly "cannot open a display" ${sample_pack})
 set_tests_properties(view_without_display_fails_clearly PROPERTIES
                      ENVIRONMENT "SDL_VIDEODRIVER=x11;DISPLAY=;WAYLAND_DISPLAY=")
+
+# The install as an app sees it (C example against the installed package, static C++ link,
+# pkg-config, exports). Not in sanitizer or fuzz builds: an app built without the sanitizer
+# runtime cannot link their instrumented libraries.
+if(NOT LOAMAP_SANITIZE AND NOT LOAMAP_FUZZ)
+    add_test(NAME install_and_embed
+             COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_SOURCE_DIR}
+                     -DWORK=${CMAKE_BINARY_DIR}/test-output/install -DPACK=${sample_pack}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/InstallAndEmbed.cmake)
+    set_tests_properties(install_and_embed PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                         RUN_SERIAL TRUE)
+endif()

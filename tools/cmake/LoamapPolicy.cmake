@@ -26,7 +26,7 @@ endif()
 function(loamap_apply_policy target)
     set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF CXX_STANDARD 20
                                                CXX_STANDARD_REQUIRED ON)
-    target_link_libraries(${target} PRIVATE loamap_options)
+    target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:loamap_options>)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
         target_compile_options(${target} PRIVATE -Wshadow=local)

@@ -52,6 +52,8 @@ typedef enum loamap_transition {
 
 /** Message of the last failed call on this thread ("" when none). Valid until the next call. */
 const char *loamap_last_error(void);
+/** The library's version, "MAJOR.MINOR.PATCH". */
+const char *loamap_version(void);
 
 /** Opens and validates a pack. *out receives the handle (NULL on failure). */
 loamap_status loamap_pack_open(const char *path, loamap_pack **out);

@@ -1,0 +1,44 @@
+# SPDX-License-Identifier: MIT
+# What `cmake --install` puts in a prefix (issue 15), for apps that link loamap like any other
+# library: the public headers; libloamap.so (the C API only: versioned soname, nothing but
+# loamap_* exported); the static libloamap.a with the whole C++ API; a CMake package
+# (find_package(loamap) -> loamap::runtime, the shared C API, and loamap::runtime_static) and
+# loamap.pc for pkg-config.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# The shared library: the static archives linked whole, behind a version script that keeps
+# only the C API's symbols (C++ internals, Draco and meshoptimizer stay hidden).
+file(WRITE ${CMAKE_BINARY_DIR}/loamap_shared.c "/* Every object comes from libloamap.a. */\ntypedef int loamap_shared_unit;\n")
+add_library(loamap_shared SHARED ${CMAKE_BINARY_DIR}/loamap_shared.c)
+target_link_libraries(loamap_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,loamap_runtime>")
+target_include_directories(loamap_shared INTERFACE $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/runtime/include>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set(loamap_version_script ${CMAKE_SOURCE_DIR}/tools/cmake/loamap.map)
+target_link_options(loamap_shared PRIVATE "LINKER:--version-script=${loamap_version_script}")
+if(NOT LOAMAP_SANITIZE AND NOT LOAMAP_FUZZ) # sanitizer runtimes resolve at the executable
+    target_link_options(loamap_shared PRIVATE "LINKER:--no-undefined")
+endif()
+set_target_properties(loamap_shared PROPERTIES
+    OUTPUT_NAME loamap VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+    LINK_DEPENDS ${loamap_version_script} LINKER_LANGUAGE CXX)
+loamap_apply_policy(loamap_shared)
+add_library(loamap::runtime_shared ALIAS loamap_shared)
+
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/runtime/include/loamap
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(TARGETS loamap_shared EXPORT loamapTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_COMPONENT Development)
+install(TARGETS loamap_runtime loamap_format EXPORT loamapTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT loamapTargets NAMESPACE loamap::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/loamap)
+configure_package_config_file(${CMAKE_SOURCE_DIR}/tools/cmake/loamapConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/loamapConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/loamap)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/loamapConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/loamapConfig.cmake ${CMAKE_BINARY_DIR}/loamapConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/loamap)
+configure_file(${CMAKE_SOURCE_DIR}/tools/cmake/loamap.pc.in ${CMAKE_BINARY_DIR}/loamap.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/loamap.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
