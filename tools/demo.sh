@@ -10,7 +10,7 @@ bash tools/install-deps.sh
 build="${BUILD_DIR:-build}"
 out="$root/demo-output"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build "$build" -j "$(nproc)" --target loamap-pack loamap-render loamap-inspect
+cmake --build "$build" -j "$(nproc)" --target loamap-pack loamap-render loamap-inspect loamap-view
 mkdir -p "$out"
 
 pack="$out/monaco.loapack"
@@ -82,6 +82,12 @@ for v in perspective birdseye pedestrian; do
     "$render" "$pack" --look-at 0,0 --distance 900 --pitch 40 --heading 20 --view $v --width 1280 --height 960 \
         --labels on --labels-json "$out/monaco_labels_$v.json" -o "$out/monaco_labels_$v.png"
 done
+# 10. The kiosk viewer, scripted and headless: pan, zoom, turn, the three views, home, a pick
+#     (each shot: NAME.png with the HUD, NAME-ids.png, NAME.json with the view and the pick).
+#     On a machine with a display, `build/tools/loamap-view demo-output/monaco.loapack --hud`
+#     opens the interactive window; `--kiosk --idle-tour 30` is the kiosk.
+"$build"/tools/loamap-view "$pack" --headless --hud --script examples/kiosk-session.script \
+    --dump "$out/viewer_session" --stats "$out/viewer_session/stats.json"
 
 echo
 echo "demo: the pack, its report and the pictures are in $out:"

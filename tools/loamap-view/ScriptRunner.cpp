@@ -5,8 +5,6 @@
 
 #include <loamap/FileIo.h>
 
-#include <GLES3/gl3.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -35,8 +33,7 @@ FrameTimes frameTimes(const Viewer &v) {
 void scriptFrame(Viewer &v, platform::EglContext &ctx) {
     if (!v.advance(kScriptFrameS)) return;
     ctx.bindTarget();
-    v.render();
-    glFinish();
+    v.render(true);
 }
 
 Result<void> writeShot(Viewer &v, platform::EglContext &ctx, const std::string &dir,
@@ -55,7 +52,7 @@ Result<void> writeShot(Viewer &v, platform::EglContext &ctx, const std::string &
 
 Result<void> runScript(Viewer &v, platform::EglContext &ctx,
                        const std::vector<ScriptCommand> &script, const std::string &file,
-                       const std::string &dump) {
+                       const std::string &dump, std::vector<WaitStat> *waits) {
     if (!dump.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(dump, ec);
@@ -103,10 +100,13 @@ Result<void> runScript(Viewer &v, platform::EglContext &ctx,
             v.pointerDown({n[0], n[1]});
             v.pointerUp({n[0], n[1]});
             break;
-        case Op::Wait:
+        case Op::Wait: {
+            const std::uint64_t before = v.framesRendered();
             for (long i = 0, frames = std::lround(n[0] / 1000.0 / kScriptFrameS); i < frames; ++i)
                 scriptFrame(v, ctx);
+            if (waits) waits->push_back({c.line, n[0], v.framesRendered() - before});
             continue; // the wait was the frames
+        }
         case Op::Shot:
             if (dump.empty())
                 return fail(ErrorCode::InvalidArgument, "shot needs --dump DIR", where);

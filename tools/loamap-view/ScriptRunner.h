@@ -17,8 +17,7 @@ namespace loamap::view {
 inline constexpr double kScriptFrameS = 1.0 / 60.0;
 
 /** One simulated frame: advances the viewer's clock by kScriptFrameS and draws into the
- *  context's target only when the map needs a frame (finishing the GPU's work, so frame times
- *  include it). */
+ *  context's target only when the map needs a frame (frame times include the GPU's work). */
 void scriptFrame(Viewer &viewer, platform::EglContext &context);
 
 /** Writes DIR/NAME.png (the complete frame, HUD included), NAME-ids.png and NAME.json. */
@@ -28,9 +27,15 @@ Result<void> writeShot(Viewer &viewer, platform::EglContext &context, const std:
 /** Runs `script` (from `file`, for errors); shots go to `dumpDir` (created; "" refuses
  *  shots). Every input command is followed by one frame; `drag` by one per step; `wait MS`
  *  is MS of frames. */
+struct WaitStat {
+    int line = 0;
+    double ms = 0.0;
+    std::uint64_t frames = 0; ///< frames drawn during the wait (0: the map was idle)
+};
+
 Result<void> runScript(Viewer &viewer, platform::EglContext &context,
                        const std::vector<ScriptCommand> &script, const std::string &file,
-                       const std::string &dumpDir);
+                       const std::string &dumpDir, std::vector<WaitStat> *waits = nullptr);
 
 struct FrameTimes {
     double medianMs = 0.0;

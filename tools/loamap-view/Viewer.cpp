@@ -3,6 +3,8 @@
 
 #include <loamap/Names.h>
 
+#include <GLES3/gl3.h>
+
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -225,10 +227,11 @@ bool Viewer::advance(double dtS) {
     return mMap->needsFrame() || mController.moving();
 }
 
-FrameStats Viewer::render() {
+FrameStats Viewer::render(bool finish) {
     const auto t0 = std::chrono::steady_clock::now();
     FrameStats st = mMap->render(mWidth, mHeight);
     drawHud();
+    if (finish) glFinish();
     mFrameMs.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     return st;

@@ -58,8 +58,9 @@ class Viewer {
     /** Advances the viewer's clock by `dtS`: gestures' animations, kiosk timers, the map's
      *  animations. True when a frame should be drawn. */
     bool advance(double dtS);
-    /** Draws one frame (and the HUD) into the bound framebuffer; records its time. */
-    FrameStats render();
+    /** Draws one frame (and the HUD) into the bound framebuffer; records its time, up to the
+     *  GPU's end of the frame when `finish` (headless: no swap to wait for). */
+    FrameStats render(bool finish = false);
     /** Draws the HUD (with --hud) over the bound framebuffer. */
     void drawHud();
 

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 using namespace loamap;
 
@@ -48,14 +49,21 @@ Result<int> runHeadless(view::Viewer &v, platform::EglContext &ctx, const tools:
     if (!scriptPath) return fail(ErrorCode::InvalidArgument, "--headless needs --script FILE");
     auto script = view::loadScript(*scriptPath);
     if (!script) return tl::unexpected(script.error());
-    if (auto ok = view::runScript(v, ctx, *script, *scriptPath, args.get("dump").value_or("")); !ok)
+    std::vector<view::WaitStat> waits;
+    if (auto ok =
+            view::runScript(v, ctx, *script, *scriptPath, args.get("dump").value_or(""), &waits);
+        !ok)
         return tl::unexpected(ok.error());
     const view::FrameTimes t = view::frameTimes(v);
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "{\"frames\": %llu, \"frame_ms_median\": %.3f, \"frame_ms_p95\": %.3f}\n",
-                  static_cast<unsigned long long>(v.framesRendered()), t.medianMs, t.p95Ms);
-    std::printf("loamap-view: %s", buf);
+    std::ostringstream json;
+    json << "{\"frames\": " << v.framesRendered() << ", \"frame_ms_median\": " << t.medianMs
+         << ", \"frame_ms_p95\": " << t.p95Ms << ", \"waits\": [";
+    for (std::size_t i = 0; i < waits.size(); ++i)
+        json << (i ? ", " : "") << "{\"line\": " << waits[i].line << ", \"ms\": " << waits[i].ms
+             << ", \"frames\": " << waits[i].frames << "}";
+    json << "]}\n";
+    const std::string buf = json.str();
+    std::printf("loamap-view: %s", buf.c_str());
     if (const auto stats = args.get("stats"))
         if (auto ok = view::writeText(*stats, buf); !ok) return tl::unexpected(ok.error());
     return 0;
