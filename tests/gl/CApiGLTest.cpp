@@ -8,8 +8,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <fcntl.h>
+#include <fstream>
 #include <string>
 #include <thread>
+#include <unistd.h>
 
 extern "C" int loamap_c_header_check(void);
 
@@ -141,4 +144,100 @@ TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
     EXPECT_EQ(complete, 1);
     EXPECT_EQ(loamap_clear_route(r), LOAMAP_OK);
     loamap_renderer_destroy(r);
+}
+
+// The frame loop (issue 15): render on demand, gestures, the view, limits; and a pack opened
+// from a range of a larger file (the Android APK path).
+TEST(CApiGLTest, FrameLoopRendersOnDemandAndGesturesMoveTheView) {
+    constexpr int W = 160, H = 120;
+    loamap::tools::Headless *h = loamap::test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    loamap_pack *pack = nullptr;
+    ASSERT_EQ(loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack), LOAMAP_OK) << loamap_last_error();
+    loamap_renderer *r = nullptr;
+    ASSERT_EQ(loamap_renderer_create(pack, &r), LOAMAP_OK) << loamap_last_error();
+    EXPECT_EQ(loamap_pan_begin(r, 10, 10), LOAMAP_ERROR_INVALID_ARGUMENT); // before resize
+    EXPECT_EQ(loamap_render_frame(r, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_resize(r, W, H, 0.0), LOAMAP_ERROR_INVALID_ARGUMENT);
+    ASSERT_EQ(loamap_resize(r, W, H, 1.0), LOAMAP_OK);
+    ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 800, 50, 0), LOAMAP_OK);
+    EXPECT_EQ(loamap_update(nullptr, 0.1), 0);
+    EXPECT_EQ(loamap_update(r, -1.0), 0);
+    // Draw while asked to; it comes to rest within 10 s of app time.
+    int frames = 0;
+    h->context.bindTarget();
+    for (int i = 0; i < 600 && loamap_update(r, 1.0 / 60.0); ++i) {
+        ASSERT_EQ(loamap_render_frame(r, nullptr), LOAMAP_OK);
+        ++frames;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1)); // tiles decode on a worker
+    }
+    EXPECT_GT(frames, 0);
+    EXPECT_EQ(loamap_update(r, 1.0 / 60.0), 0) << "the map never came to rest";
+    EXPECT_EQ(loamap_needs_frame(r), 0);
+    // A pan moves the look-at and asks for frames again.
+    double x0 = 0, y0 = 0, d0 = 0;
+    ASSERT_EQ(loamap_get_view(r, &x0, &y0, &d0, nullptr, nullptr), LOAMAP_OK);
+    ASSERT_EQ(loamap_pan_begin(r, W / 2.0, H / 2.0), LOAMAP_OK);
+    ASSERT_EQ(loamap_pan_move(r, W / 2.0 + 30, H / 2.0), LOAMAP_OK);
+    EXPECT_EQ(loamap_update(r, 1.0 / 60.0), 1);
+    ASSERT_EQ(loamap_pan_end(r), LOAMAP_OK);
+    double x1 = 0, y1 = 0;
+    ASSERT_EQ(loamap_get_view(r, &x1, &y1, nullptr, nullptr, nullptr), LOAMAP_OK);
+    EXPECT_LT(x1, x0 - 5.0); // dragging right moves the map right: the look-at goes west
+    EXPECT_EQ(loamap_zoom_at(r, W / 2.0, H / 2.0, 2.0), LOAMAP_OK);
+    double d1 = 0, pitch = 0, heading = 0;
+    ASSERT_EQ(loamap_get_view(r, nullptr, nullptr, &d1, &pitch, &heading), LOAMAP_OK);
+    EXPECT_NEAR(d1, d0 / 2.0, 1e-6 * d0);
+    EXPECT_EQ(loamap_zoom_at(r, 0, 0, 0.0), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_rotate(r, 30.0), LOAMAP_OK);
+    EXPECT_EQ(loamap_tilt(r, 100.0), LOAMAP_OK);
+    ASSERT_EQ(loamap_get_view(r, nullptr, nullptr, nullptr, &pitch, &heading), LOAMAP_OK);
+    EXPECT_DOUBLE_EQ(pitch, 90.0);
+    EXPECT_NEAR(heading, 30.0, 1e-9);
+    EXPECT_EQ(loamap_set_camera_limits(r, 100.0, 50.0, 0.0, 90.0), LOAMAP_ERROR_INVALID_ARGUMENT);
+    ASSERT_EQ(loamap_set_camera_limits(r, 500.0, 5000.0, 20.0, 70.0), LOAMAP_OK);
+    ASSERT_EQ(loamap_get_view(r, nullptr, nullptr, &d1, &pitch, nullptr), LOAMAP_OK);
+    EXPECT_DOUBLE_EQ(d1, 500.0);
+    EXPECT_DOUBLE_EQ(pitch, 70.0);
+    // A flight animates: frames until it lands, then rest.
+    ASSERT_EQ(loamap_fly_to(r, 300, 200, 1500, 45, 90, 1.0), LOAMAP_OK);
+    EXPECT_EQ(loamap_fly_to(r, 0, 0, -1, 45, 0, 1.0), LOAMAP_ERROR_INVALID_ARGUMENT);
+    for (int i = 0; i < 70; ++i)
+        EXPECT_EQ(loamap_update(r, 1.0 / 60.0), 1) << i;
+    double x2 = 0, y2 = 0;
+    ASSERT_EQ(loamap_get_view(r, &x2, &y2, &d1, nullptr, &heading), LOAMAP_OK);
+    EXPECT_NEAR(x2, 300.0, 1e-6);
+    EXPECT_NEAR(d1, 1500.0, 1e-6);
+    EXPECT_EQ(loamap_stop_animation(r), LOAMAP_OK);
+    loamap_renderer_destroy(r);
+    loamap_pack_destroy(pack);
+}
+
+TEST(CApiGLTest, APackOpensFromARangeOfALargerFile) {
+    std::ifstream in(LOAMAP_SAMPLE_PACK, std::ios::binary);
+    ASSERT_TRUE(in);
+    const std::string packBytes((std::istreambuf_iterator<char>(in)), {});
+    const std::string path = std::string(LOAMAP_TEST_OUTPUT_DIR) + "/apk-like.bin";
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << std::string(5001, 'x') << packBytes << std::string(100, 'y');
+    }
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    ASSERT_GE(fd, 0);
+    loamap_pack *pack = nullptr;
+    ASSERT_EQ(loamap_pack_open_fd(fd, 5001, int64_t(packBytes.size()), "apk-like", &pack),
+              LOAMAP_OK)
+        << loamap_last_error();
+    uint32_t loas = 0;
+    ASSERT_EQ(loamap_pack_info(pack, &loas, nullptr, nullptr), LOAMAP_OK);
+    EXPECT_GE(loas, 4u);
+    loamap_pack_destroy(pack);
+    EXPECT_NE(loamap_pack_open_fd(fd, 5000, int64_t(packBytes.size()), "apk-like", &pack),
+              LOAMAP_OK); // one byte off: not a pack
+    EXPECT_EQ(pack, nullptr);
+    EXPECT_EQ(loamap_pack_open_fd(fd, 5001, int64_t(packBytes.size()) + 200, "apk-like", &pack),
+              LOAMAP_ERROR_IO);
+    EXPECT_NE(std::string(loamap_last_error()).find("outside the file"), std::string::npos);
+    EXPECT_EQ(loamap_pack_open_fd(-1, 0, 10, nullptr, &pack), LOAMAP_ERROR_INVALID_ARGUMENT);
+    ::close(fd);
 }

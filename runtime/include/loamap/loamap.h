@@ -57,6 +57,11 @@ const char *loamap_version(void);
 
 /** Opens and validates a pack. *out receives the handle (NULL on failure). */
 loamap_status loamap_pack_open(const char *path, loamap_pack **out);
+/** Maps `length` bytes at `offset` of the open file `fd` as a pack: Android keeps the pack
+ *  uncompressed in the APK and passes AAsset_openFileDescriptor64's fd, start and length. The
+ *  fd may be closed after the call. `name` (may be NULL) is used in messages. */
+loamap_status loamap_pack_open_fd(int fd, int64_t offset, int64_t length, const char *name,
+                                  loamap_pack **out);
 /** Number of LOAs and the pack origin (WGS84 degrees). Any out pointer may be NULL. */
 loamap_status loamap_pack_info(const loamap_pack *pack, uint32_t *loa_count, double *origin_lat,
                                double *origin_lon);

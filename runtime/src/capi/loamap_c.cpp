@@ -30,6 +30,20 @@ loamap_status loamap_pack_open(const char *path, loamap_pack **out) {
     });
 }
 
+loamap_status loamap_pack_open_fd(int fd, int64_t offset, int64_t length, const char *name,
+                                  loamap_pack **out) {
+    if (!out) return invalid("out is NULL");
+    *out = nullptr;
+    if (fd < 0 || offset < 0 || length < 0) return invalid("fd, offset and length must be >= 0");
+    return guarded([&] {
+        auto r = loamap::pack::PackReader::openFd(fd, std::uint64_t(offset), std::uint64_t(length),
+                                                  name ? name : "pack (fd)");
+        if (!r) return failWith(r.error());
+        *out = new loamap_pack{std::make_shared<const loamap::pack::PackReader>(std::move(*r))};
+        return LOAMAP_OK;
+    });
+}
+
 loamap_status loamap_pack_info(const loamap_pack *pack, uint32_t *loaCount, double *lat,
                                double *lon) {
     if (!pack) return invalid("pack is NULL");

@@ -20,11 +20,13 @@ namespace loamap::pack {
 
 struct PackReader::Storage {
     std::vector<std::uint8_t> owned;
-    void *mapped = nullptr;
+    void *mapped = nullptr; // page-aligned start of the mapping
     std::size_t mappedSize = 0;
+    std::size_t offset = 0; // where the pack starts in the mapping
+    std::size_t length = 0;
 
     std::span<const std::uint8_t> bytes() const {
-        if (mapped) return {static_cast<const std::uint8_t *>(mapped), mappedSize};
+        if (mapped) return {static_cast<const std::uint8_t *>(mapped) + offset, length};
         return {owned.data(), owned.size()};
     }
     ~Storage() {
@@ -47,28 +49,49 @@ Result<PackReader> PackReader::open(const std::string &path) {
         ::close(fd);
         return fail(ErrorCode::Io, "not a regular file", path);
     }
+    auto r = openFd(fd, 0, static_cast<std::uint64_t>(st.st_size), path);
+    ::close(fd);
+    return r;
+}
+
+Result<PackReader> PackReader::openFd(int fd, std::uint64_t offset, std::uint64_t length,
+                                      std::string name) {
+    struct stat st {};
+    if (fd < 0 || fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
+        return fail(ErrorCode::Io, "not an open regular file", name);
+    const auto fileSize = static_cast<std::uint64_t>(st.st_size);
+    if (offset > fileSize || length > fileSize - offset)
+        return fail(ErrorCode::Io,
+                    "range " + std::to_string(offset) + "+" + std::to_string(length) +
+                        " is outside the file (" + std::to_string(fileSize) + " bytes)",
+                    name);
     auto storage = std::make_unique<Storage>();
-    const auto size = static_cast<std::size_t>(st.st_size);
+    const auto size = static_cast<std::size_t>(length);
     if (size > 0) {
-        void *p = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+        // mmap wants a page-aligned file offset: map from the page holding the pack's start.
+        const auto page = static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+        const std::uint64_t base = offset / page * page;
+        const auto delta = static_cast<std::size_t>(offset - base);
+        void *p = mmap(nullptr, size + delta, PROT_READ, MAP_PRIVATE, fd, static_cast<off_t>(base));
         if (p == MAP_FAILED) {
             // Fall back to reading (some file systems cannot map).
             storage->owned.resize(size);
             std::size_t got = 0;
             while (got < size) {
-                ssize_t n =
-                    ::pread(fd, storage->owned.data() + got, size - got, static_cast<off_t>(got));
+                ssize_t n = ::pread(fd, storage->owned.data() + got, size - got,
+                                    static_cast<off_t>(offset + got));
                 if (n <= 0) break;
                 got += static_cast<std::size_t>(n);
             }
             storage->owned.resize(got);
         } else {
             storage->mapped = p;
-            storage->mappedSize = size;
+            storage->mappedSize = size + delta;
+            storage->offset = delta;
+            storage->length = size;
         }
     }
-    ::close(fd);
-    return parse(std::move(storage), path);
+    return parse(std::move(storage), std::move(name));
 }
 
 Result<PackReader> PackReader::fromBytes(std::vector<std::uint8_t> bytes, std::string name) {

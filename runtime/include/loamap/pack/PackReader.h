@@ -22,6 +22,11 @@ class PackReader {
   public:
     /** Opens `path` (memory-mapped). Errors name the file and the problem. */
     static Result<PackReader> open(const std::string &path);
+    /** Maps `length` bytes at `offset` of the open file `fd` (not closed, not needed after
+     *  the call): a pack stored uncompressed inside another file, as in an Android APK
+     *  (AAsset_openFileDescriptor64). `name` is used in messages. */
+    static Result<PackReader> openFd(int fd, std::uint64_t offset, std::uint64_t length,
+                                     std::string name);
     /** Parses a pack held in memory (copied). `name` is used in messages. */
     static Result<PackReader> fromBytes(std::vector<std::uint8_t> bytes,
                                         std::string name = "<memory>");
