@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 using namespace loamap;
@@ -80,6 +81,7 @@ std::string keyName(const SDL_Keysym &k) {
 Result<int> runWindow(view::Viewer &v, platform::SdlWindow &window) {
     v.onFullscreen = [&] { window.setFullscreen(!window.fullscreen()); };
     int fingers = 0;
+    double lastGestureY = -1.0; // the two-finger centre's last height (0..1; < 0: none)
     Uint64 last = SDL_GetPerformanceCounter();
     auto resize = [&] {
         int w = 0, h = 0;
@@ -112,6 +114,7 @@ Result<int> runWindow(view::Viewer &v, platform::SdlWindow &window) {
                 break;
             case SDL_FINGERUP:
                 fingers = std::max(0, fingers - 1);
+                lastGestureY = -1.0;
                 break;
             case SDL_MULTIGESTURE:
                 if (e.mgesture.numFingers == 2) {
@@ -120,6 +123,12 @@ Result<int> runWindow(view::Viewer &v, platform::SdlWindow &window) {
                     if (std::abs(e.mgesture.dDist) > 1e-4) v.pinch(c, 1.0 + 3.0 * e.mgesture.dDist);
                     if (std::abs(e.mgesture.dTheta) > 1e-4)
                         v.twist(-e.mgesture.dTheta * 180.0 / 3.14159265358979);
+                    // Both fingers moving up or down together (no pinch, no turn): tilt, 90° per
+                    // screen height.
+                    if (lastGestureY >= 0.0 && std::abs(e.mgesture.dDist) < 2e-3 &&
+                        std::abs(e.mgesture.dTheta) < 2e-3)
+                        v.tilt((lastGestureY - e.mgesture.y) * 90.0);
+                    lastGestureY = e.mgesture.y;
                 }
                 break;
             case SDL_MOUSEBUTTONDOWN:
