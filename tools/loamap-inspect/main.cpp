@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// loamap-inspect PACK [--json] [--features] [--verify] [--extract DIR]: manifest summary,
-// machine-readable manifest and feature list (docs/pack-format.md), full checksum + decode
+// loamap-inspect PACK [--json] [--features] [--labels] [--verify] [--extract DIR]: manifest
+// summary, machine-readable manifest and feature list (docs/pack-format.md), full checksum + decode
 // verification, .glb extraction (LOAMAP_prisms tiles extruded into plain glTF).
 #include "common/Main.h"
 
@@ -105,6 +105,23 @@ void printFeatures(const pack::Manifest &m) {
     std::printf("\n]\n");
 }
 
+// One object per label candidate: its text, kind, rank, feature and where it is anchored.
+void printLabels(const pack::Manifest &m) {
+    std::printf("[");
+    for (std::size_t i = 0; i < m.labels.size(); ++i) {
+        const pack::Label &l = m.labels[i];
+        const auto p = l.pointsM.empty() ? std::array<float, 3>{} : l.pointsM.front();
+        std::printf("%s\n  {\"text\": %s, \"kind\": \"%s\", \"rank\": %u, \"feature\": %s, "
+                    "\"glyphs\": %zu, \"points\": %zu, \"first_point_m\": [%s, %s, %s]}",
+                    i ? "," : "", str(l.text).c_str(), std::string(nameOf(l.kind)).c_str(), l.rank,
+                    l.featureId == pack::kNoLabelFeature ? "null"
+                                                         : std::to_string(l.featureId).c_str(),
+                    l.glyphs.size(), l.pointsM.size(), num(p[0]).c_str(), num(p[1]).c_str(),
+                    num(p[2]).c_str());
+    }
+    std::printf("\n]\n");
+}
+
 // True for tiles in loamap's own LOAMAP_prisms codec (extracted as plain glTF).
 bool isPrismTile(std::span<const std::uint8_t> blob) {
     auto glb = parseGlb(blob);
@@ -115,10 +132,12 @@ bool isPrismTile(std::span<const std::uint8_t> blob) {
 }
 
 Result<int> run(int argc, char **argv) {
-    auto args = tools::Args::parse(argc, argv, {"extract"}, {"json", "features", "verify", "help"});
+    auto args = tools::Args::parse(argc, argv, {"extract"},
+                                   {"json", "features", "labels", "verify", "help"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help") || args->positionals().size() != 1) {
-        std::fputs("usage: loamap-inspect PACK [--json] [--features] [--verify] [--extract DIR]\n",
+        std::fputs("usage: loamap-inspect PACK [--json] [--features] [--labels] [--verify] "
+                   "[--extract DIR]\n",
                    args->has("help") ? stdout : stderr);
         return args->has("help") ? 0 : 2;
     }
@@ -182,6 +201,8 @@ Result<int> run(int argc, char **argv) {
     }
     if (args->has("features")) {
         printFeatures(m);
+    } else if (args->has("labels")) {
+        printLabels(m);
     } else if (args->has("json")) {
         printJson(m);
     } else {

@@ -10,6 +10,7 @@
 #include <loamap/FileIo.h>
 #include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>
+#include <loamap/Names.h>
 #include <loamap/Route.h>
 #include <loamap/testing/TestScenes.h>
 
@@ -109,7 +110,6 @@ Result<std::vector<Camera>> cameraPath(const std::string &spec, const Camera &ba
 
 // The labels of the last frame: [{"text", "kind", "bbox_px", "glyphs_px"}, ...], y down.
 Result<void> writeLabelsJson(const std::string &path, const std::vector<DrawnLabel> &labels) {
-    static const char *kinds[] = {"road", "landmark", "place", "water", "contour"};
     std::string json = "[";
     auto box = [](const std::array<float, 4> &b) {
         char buf[96];
@@ -124,7 +124,7 @@ Result<void> writeLabelsJson(const std::string &path, const std::vector<DrawnLab
             if (std::uint8_t(c) >= 0x20) text += c;
         }
         json += std::string(i ? ",\n " : "\n ") + "{\"text\": \"" + text + "\", \"kind\": \"" +
-                kinds[std::min<std::size_t>(std::size_t(l.kind), 4)] +
+                std::string(nameOf(l.kind)) +
                 "\", \"opacity\": " + std::to_string(l.opacity) +
                 ", \"bbox_px\": " + box(l.bboxPx) + ", \"glyphs_px\": [";
         for (std::size_t g = 0; g < l.glyphsPx.size(); ++g)

@@ -52,6 +52,15 @@ template <> struct NameTable<LensCut> {
         {LensCut::Feature, "feature"}, {LensCut::Fragment, "fragment"}};
 };
 
+template <> struct NameTable<pack::LabelKind> {
+    static constexpr std::pair<pack::LabelKind, std::string_view> kNames[] = {
+        {pack::LabelKind::Road, "road"},
+        {pack::LabelKind::Landmark, "landmark"},
+        {pack::LabelKind::Place, "place"},
+        {pack::LabelKind::Water, "water"},
+        {pack::LabelKind::Contour, "contour"}};
+};
+
 /** A feature's kind as loamap-inspect and loamap-view print it ("building", "road", ...). */
 inline std::string_view featureKindName(const pack::Feature &f) {
     switch (f.kind) {

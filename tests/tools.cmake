@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# loamap-view from the command line (issue 15): a scripted headless session, and bad input.
+# The command-line tools of issues 14 and 15: loamap-view (a scripted headless session, bad
+# input, the install as an app sees it) and loamap-inspect --labels.
 # add_failure_test(NAME REGEX ARGS...): the command (loamap-view ARGS) must fail with REGEX.
 function(add_view_failure_test name regex)
     list(JOIN ARGN "|" joined)
@@ -37,3 +38,8 @@ if(NOT LOAMAP_SANITIZE AND NOT LOAMAP_FUZZ)
     set_tests_properties(install_and_embed PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
                          RUN_SERIAL TRUE)
 endif()
+
+# loamap-inspect --labels (issue 14): the label candidates of the sample pack, street names first.
+add_test(NAME inspect_labels_monaco COMMAND loamap-inspect ${sample_pack} --labels)
+set_tests_properties(inspect_labels_monaco PROPERTIES LABELS unit FIXTURES_REQUIRED monaco_pack
+    PASS_REGULAR_EXPRESSION "\"text\": \"[^\"]+\", \"kind\": \"road\", \"rank\": [0-9]+, \"feature\": null, \"glyphs\": [1-9][0-9]*, \"points\": [2-9]")
