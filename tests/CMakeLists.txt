@@ -197,7 +197,7 @@ set_tests_properties(render_rejects_far_route_end PROPERTIES LABELS gl FIXTURES_
                      PASS_REGULAR_EXPRESSION "route start is [0-9]+ m from the nearest usable road [(]limit 500 m[)]")
 
 # Benchmarks (Google Benchmark): report, never assert. Not run by ctest except a smoke run.
-add_executable(loamap-bench bench/PackBench.cpp bench/FrameBench.cpp)
+add_executable(loamap-bench bench/PackBench.cpp bench/FrameBench.cpp bench/LabelBench.cpp)
 target_include_directories(loamap-bench PRIVATE bench)
 target_link_libraries(loamap-bench PRIVATE loamap_preprocessor loamap_tools_common PkgConfig::GLESV2 benchmark::benchmark)
 loamap_apply_policy(loamap-bench)

@@ -43,3 +43,6 @@ endif()
 add_test(NAME inspect_labels_monaco COMMAND loamap-inspect ${sample_pack} --labels)
 set_tests_properties(inspect_labels_monaco PROPERTIES LABELS unit FIXTURES_REQUIRED monaco_pack
     PASS_REGULAR_EXPRESSION "\"text\": \"[^\"]+\", \"kind\": \"road\", \"rank\": [0-9]+, \"feature\": null, \"glyphs\": [1-9][0-9]*, \"points\": [2-9]")
+add_test(NAME bench_label_placement_smoke COMMAND loamap-bench --label-placement 50)
+set_tests_properties(bench_label_placement_smoke PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "\"label_candidates_on_screen_max\": [1-9][0-9]*, .*\"placement_ms_median\"")

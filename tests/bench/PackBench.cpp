@@ -4,6 +4,7 @@
 // --sparse-copies N compares pack time per building with N copies spread over hundreds of km.
 // Never asserts.
 #include "FrameBench.h"
+#include "LabelBench.h"
 #include "common/Main.h"
 #include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
@@ -234,6 +235,8 @@ int main(int argc, char **argv) {
             copies = std::max(1, std::atoi(argv[++i]));
         else if (std::strcmp(argv[i], "--open-sea") == 0)
             coast = false;
+        else if (std::strcmp(argv[i], "--label-placement") == 0 && i + 1 < argc)
+            return bench::runLabelPlacementBench(std::max(1, std::atoi(argv[i + 1])));
         else if (std::strcmp(argv[i], "--grid-city") == 0 && i + 1 < argc) {
             auto built = buildPackFromData(gridCity(), Settings{}, {});
             if (!built) return 1;
@@ -269,7 +272,8 @@ int main(int argc, char **argv) {
             "       loamap-bench PACK.loapack --route FILE | --route-from LAT,LON --route-to "
             "LAT,LON\n"
             "            (frame time with the route and its corridor against without, one run)\n"
-            "       loamap-bench PACK.loapack --labels on   (labels on against off, one run)\n");
+            "       loamap-bench PACK.loapack --labels on   (labels on against off, one run)\n"
+            "       loamap-bench --label-placement N   (placement CPU time, N candidates)\n");
         return 2;
     }
     auto data = readOsm(input, Settings{});

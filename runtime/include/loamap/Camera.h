@@ -51,6 +51,9 @@ struct Camera {
      * z is the NDC depth. Points behind the camera give w <= 0 and are returned with z > 1.
      */
     glm::dvec3 projectToPixel(glm::dvec3 pointEnu, int width, int height) const;
+    /** projectToPixel with a viewProjection() computed once (many points a frame). */
+    static glm::dvec3 projectWith(const glm::dmat4 &viewProjection, glm::dvec3 pointEnu, int width,
+                                  int height);
 };
 
 } // namespace loamap

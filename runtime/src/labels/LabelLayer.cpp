@@ -9,8 +9,9 @@ void LabelLayer::draw(const gl::Program &program, const Camera &camera, const Be
                       int height, const LabelOptions &options, std::optional<double> timeS,
                       std::span<const LandmarkState> landmarks,
                       std::span<const ContourLabelAnchor> contours, FrameStats &stats) {
+    const glm::dmat4 vp = camera.viewProjection(double(width) / height); // once a frame
     const ProjectFn project = [&](const glm::dvec3 &p, glm::dvec2 &px) {
-        const glm::dvec3 w = camera.projectToPixel(bendPoint(bend, p), width, height);
+        const glm::dvec3 w = Camera::projectWith(vp, bendPoint(bend, p), width, height);
         if (!(w.z >= -1.0 && w.z <= 1.0)) return false; // behind the camera or beyond far
         px = glm::dvec2(w.x, w.y);
         return true;

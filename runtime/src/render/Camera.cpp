@@ -83,8 +83,12 @@ glm::dmat4 Camera::projection(double aspect) const {
 glm::dmat4 Camera::viewProjection(double aspect) const { return projection(aspect) * view(); }
 
 glm::dvec3 Camera::projectToPixel(glm::dvec3 pointEnu, int width, int height) const {
-    const glm::dvec4 clip =
-        viewProjection(static_cast<double>(width) / height) * glm::dvec4(pointEnu, 1.0);
+    return projectWith(viewProjection(static_cast<double>(width) / height), pointEnu, width,
+                       height);
+}
+
+glm::dvec3 Camera::projectWith(const glm::dmat4 &vp, glm::dvec3 pointEnu, int width, int height) {
+    const glm::dvec4 clip = vp * glm::dvec4(pointEnu, 1.0);
     if (clip.w <= 0.0) return {0.0, 0.0, 2.0};
     const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
     return {(ndc.x * 0.5 + 0.5) * width, (0.5 - ndc.y * 0.5) * height, ndc.z};
