@@ -52,6 +52,19 @@ void checkCity(const std::shared_ptr<const pack::PackReader> &pack,
         if (l.kind == pack::LabelKind::Road) {
             ++roads;
             EXPECT_TRUE(names.count(l.text)) << "'" << l.text << "' is no OSM street name or ref";
+            // Upright: every glyph's baseline within 90° of +x, and the glyphs follow each
+            // other along it (read left to right, never mirrored or reversed).
+            ASSERT_EQ(l.glyphAnglesDeg.size(), l.glyphsPx.size()) << l.text;
+            for (std::size_t g = 0; g < l.glyphAnglesDeg.size(); ++g) {
+                const float a = glm::radians(l.glyphAnglesDeg[g]);
+                EXPECT_GE(std::cos(a), -1e-3f) << l.text << " glyph " << g << " upside down";
+                if (g == 0) continue;
+                const auto &p = l.glyphsPx[g - 1], &q = l.glyphsPx[g];
+                const glm::vec2 step(0.5f * (q[0] + q[2] - p[0] - p[2]),
+                                     0.5f * (q[1] + q[3] - p[1] - p[3]));
+                EXPECT_GT(glm::dot(step, glm::vec2(std::cos(a), std::sin(a))), 0.0f)
+                    << l.text << " glyph " << g << " goes backwards";
+            }
         }
         int differing = 0, inside = 0;
         for (const auto &g : l.glyphsPx) {

@@ -108,7 +108,8 @@ Result<std::vector<Camera>> cameraPath(const std::string &spec, const Camera &ba
     return path;
 }
 
-// The labels of the last frame: [{"text", "kind", "bbox_px", "glyphs_px"}, ...], y down.
+// The labels of the last frame: [{"text", "kind", "opacity", "bbox_px", "glyphs_px",
+// "angles_deg"}, ...], pixels, y down; angles of each glyph's baseline from +x.
 Result<void> writeLabelsJson(const std::string &path, const std::vector<DrawnLabel> &labels) {
     std::string json = "[";
     auto box = [](const std::array<float, 4> &b) {
@@ -124,11 +125,16 @@ Result<void> writeLabelsJson(const std::string &path, const std::vector<DrawnLab
             if (std::uint8_t(c) >= 0x20) text += c;
         }
         json += std::string(i ? ",\n " : "\n ") + "{\"text\": \"" + text + "\", \"kind\": \"" +
-                std::string(nameOf(l.kind)) +
-                "\", \"opacity\": " + std::to_string(l.opacity) +
+                std::string(nameOf(l.kind)) + "\", \"opacity\": " + std::to_string(l.opacity) +
                 ", \"bbox_px\": " + box(l.bboxPx) + ", \"glyphs_px\": [";
         for (std::size_t g = 0; g < l.glyphsPx.size(); ++g)
             json += (g ? ", " : "") + box(l.glyphsPx[g]);
+        json += "], \"angles_deg\": [";
+        for (std::size_t g = 0; g < l.glyphAnglesDeg.size(); ++g) {
+            char a[32];
+            std::snprintf(a, sizeof a, "%s%.1f", g ? ", " : "", l.glyphAnglesDeg[g]);
+            json += a;
+        }
         json += "]}";
     }
     json += "\n]\n";

@@ -50,6 +50,8 @@ struct DrawnLabel {
     pack::LabelKind kind = pack::LabelKind::Road;
     std::array<float, 4> bboxPx{};
     std::vector<std::array<float, 4>> glyphsPx; ///< one box per drawn glyph
+    /** Each glyph's baseline angle from +x in degrees (y down; upright: within ±90). */
+    std::vector<float> glyphAnglesDeg;
     float opacity = 1.0f;
 };
 

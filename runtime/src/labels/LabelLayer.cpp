@@ -28,8 +28,12 @@ void LabelLayer::draw(const gl::Program &program, const Camera &camera, const Be
 
 std::vector<DrawnLabel> LabelLayer::drawn() const {
     std::vector<DrawnLabel> out;
-    for (const PlacedLabel &p : mFrame.labels)
-        out.push_back({p.label, p.text, p.kind, p.bboxPx, p.glyphBoxesPx, p.opacity});
+    for (const PlacedLabel &p : mFrame.labels) {
+        DrawnLabel d{p.label, p.text, p.kind, p.bboxPx, p.glyphBoxesPx, {}, p.opacity};
+        for (float a : p.glyphAnglesRad)
+            d.glyphAnglesDeg.push_back(a * 57.29577951308232f);
+        out.push_back(std::move(d));
+    }
     return out;
 }
 

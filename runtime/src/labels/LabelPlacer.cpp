@@ -87,6 +87,7 @@ void addGlyph(Layout &out, const pack::GlyphInfo &g, glm::vec2 centre, float ang
     if (g.width > 0 && g.height > 0) {
         out.boxes.push_back(b);
         out.tight.push_back({b[0] + pad, b[1] + pad, b[2] - pad, b[3] - pad});
+        out.tightAngles.push_back(angle);
     }
     out.bbox = {std::min(out.bbox[0], b[0]), std::min(out.bbox[1], b[1]),
                 std::max(out.bbox[2], b[2]), std::max(out.bbox[3], b[3])};
@@ -393,6 +394,7 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
                 frame.glyphs.push_back(d);
             }
             pl.glyphBoxesPx = lay->tight;
+            pl.glyphAnglesRad = lay->tightAngles;
             frame.labels.push_back(std::move(pl));
         }
     }

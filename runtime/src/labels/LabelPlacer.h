@@ -46,6 +46,7 @@ struct PlacedLabel {
     std::string text;
     std::array<float, 4> bboxPx{}; ///< x0, y0, x1, y1 (y down)
     std::vector<std::array<float, 4>> glyphBoxesPx;
+    std::vector<float> glyphAnglesRad; ///< each glyph's baseline from +x (y down); |a| <= 90°
     float opacity = 1.0f;
 };
 
@@ -55,7 +56,8 @@ struct LabelLayout {
     pack::LabelKind kind = pack::LabelKind::Road;
     std::string text;
     std::vector<PlacedGlyph> glyphs;
-    std::vector<std::array<float, 4>> boxes, tight;
+    std::vector<std::array<float, 4>> boxes, tight; ///< of the glyphs with a bitmap
+    std::vector<float> tightAngles;                 ///< their angles
     std::array<float, 4> bbox{1e30f, 1e30f, -1e30f, -1e30f};
 };
 
