@@ -11,8 +11,8 @@
 #include <loamap/loamap.h>
 
 #include <GLES3/gl3.h>
-#include <SDL.h>
 
+#include <SDL.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -47,10 +47,9 @@ int main(int argc, char **argv) {
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 0);
     SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
-    SDL_Window *window = SDL_CreateWindow("loamap", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
-                                          640, 480,
-                                          SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE |
-                                              SDL_WINDOW_ALLOW_HIGHDPI);
+    SDL_Window *window =
+        SDL_CreateWindow("loamap", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, 640, 480,
+                         SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
     SDL_GLContext gl = window ? SDL_GL_CreateContext(window) : NULL;
     if (!gl) return fail("no GL ES 3 window", SDL_GetError());
 
@@ -58,7 +57,8 @@ int main(int argc, char **argv) {
     loamap_pack *pack = NULL;
     loamap_renderer *map = NULL;
     if (loamap_pack_open(argv[1], &pack) != LOAMAP_OK) return fail(argv[1], loamap_last_error());
-    if (loamap_renderer_create(pack, &map) != LOAMAP_OK) return fail("renderer", loamap_last_error());
+    if (loamap_renderer_create(pack, &map) != LOAMAP_OK)
+        return fail("renderer", loamap_last_error());
     loamap_set_camera_limits(map, 50.0, 20000.0, 10.0, 90.0);
 
     int w = 0, h = 0, winW = 0, winH = 0;
@@ -93,7 +93,8 @@ int main(int argc, char **argv) {
         if (out && step > 2000) return fail(out, "the map never came to rest");
         SDL_Event e;
         /* Render on demand: an idle map sleeps here instead of drawing. */
-        int got = out || loamap_needs_frame(map) ? SDL_PollEvent(&e) : SDL_WaitEventTimeout(&e, 250);
+        int got =
+            out || loamap_needs_frame(map) ? SDL_PollEvent(&e) : SDL_WaitEventTimeout(&e, 250);
         for (; got; got = SDL_PollEvent(&e)) {
             if (e.type == SDL_QUIT || (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_ESCAPE))
                 running = 0;
