@@ -41,8 +41,19 @@ TEST(FuzzReplayTest, MutatedPacksAndTilesNeverCrash) {
     b.areaM2 = prep::area(b.footprint);
     b.centroidM = prep::centroid(b.footprint);
     d.buildings.push_back(b);
+    // A named street and a place: the seed carries the LABL and GLYP sections (and ROAD).
+    prep::Road r;
+    r.osmId = 10;
+    r.line = {{0, 50}, {35, 50}, {65, 52}, {100, 50}};
+    r.weight = 1;
+    r.styleClass = 1;
+    r.name = "Rue Émile-Zola";
+    d.roads.push_back(r);
+    d.places.push_back({11, {50, 20}, "Quartier", 2});
     auto built = prep::buildPackFromData(d, prep::Settings{}, {});
     ASSERT_TRUE(built);
+    ASSERT_FALSE(built->manifest.labels.empty());
+    ASSERT_FALSE(built->manifest.glyphs.glyphs.empty());
     const auto pack = *pack::serializePack(built->manifest, built->blobs);
     const auto &tile = built->blobs.front();
     ASSERT_EQ(LLVMFuzzerTestOneInput(pack.data(), pack.size()), 0);
