@@ -237,6 +237,21 @@ TEST_F(ViewerGLTest, AnIdleKioskToursItsLandmarksAndATouchStopsIt) {
     EXPECT_TRUE(v->controller().touring());
 }
 
+TEST_F(ViewerGLTest, AfterHomeAfterSecondsIdleTheKioskFliesHome) {
+    view::ViewerOptions vo;
+    vo.homeAfterS = 2.0;
+    const OrbitView home{{0.0, 0.0, 0.0}, 1200.0, 45.0, 0.0};
+    auto v = viewer(test::monaco(), home, {}, vo);
+    ASSERT_TRUE(v);
+    run(*v, "wait 300\ndrag 240 180 140 200 10\nwheel 240 180 2\nrotate 240 180 40\nwait 1500");
+    EXPECT_GT(glm::distance(v->controller().view().lookAtM, home.lookAtM), 20.0);
+    run(*v, "wait 3000"); // idle for 2 s, then a 1.5 s flight
+    EXPECT_LT(glm::distance(v->controller().view().lookAtM, home.lookAtM), 1e-6);
+    EXPECT_NEAR(v->controller().view().distanceM, home.distanceM, 1e-6);
+    EXPECT_NEAR(v->controller().view().headingDeg, 0.0, 1e-6);
+    EXPECT_FALSE(v->controller().moving());
+}
+
 TEST_F(ViewerGLTest, AFlingDecaysAndAnIdleMinuteDrawsNoFrame) {
     MapOptions o;
     o.labels.enabled = false;
