@@ -39,6 +39,8 @@ TEST(CApiGLTest, OpenRenderPickDestroy) {
 
     EXPECT_EQ(loamap_set_camera_look_at(r, 0, 0, -5, 45, 0), LOAMAP_ERROR_INVALID_ARGUMENT);
     ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 600, 60, 0), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_transition(r, 7), LOAMAP_ERROR_INVALID_ARGUMENT); // not UB: refused
+    EXPECT_EQ(loamap_set_view(r, -1, 0.0, 0.0), LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(loamap_set_transition(r, LOAMAP_TRANSITION_VERTICAL), LOAMAP_OK);
     h->context.bindTarget();
     int complete = 0;

@@ -84,7 +84,8 @@ loamap_status loamap_set_camera_enu(loamap_renderer *r, const double eye_m[3],
 loamap_status loamap_set_camera_geodetic(loamap_renderer *r, double lat_deg, double lon_deg,
                                          double alt_m, double pitch_deg, double heading_deg);
 
-loamap_status loamap_set_transition(loamap_renderer *r, loamap_transition mode);
+/** `mode`: a loamap_transition (an int: a host may pass anything; others are refused). */
+loamap_status loamap_set_transition(loamap_renderer *r, int mode);
 
 typedef enum loamap_view {
     LOAMAP_VIEW_PERSPECTIVE = 0,
@@ -93,7 +94,8 @@ typedef enum loamap_view {
 } loamap_view;
 /** Non-linear view mode; a change animates over `transition_s` seconds (0: immediate).
  *  bend_angle_deg <= 0 keeps the preset (60 degrees, faded out by pitch). */
-loamap_status loamap_set_view(loamap_renderer *r, loamap_view mode, double bend_angle_deg,
+/** `mode`: a loamap_view (an int, like loamap_set_transition's). */
+loamap_status loamap_set_view(loamap_renderer *r, int mode, double bend_angle_deg,
                               double transition_s);
 /** Landmark enhancement on (1) or off (0); max_landmarks 1..64 (0 keeps the current). */
 loamap_status loamap_set_landmarks(loamap_renderer *r, int enabled, int max_landmarks);

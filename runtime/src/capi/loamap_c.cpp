@@ -127,7 +127,7 @@ loamap_status loamap_set_camera_geodetic(loamap_renderer *r, double lat, double 
     });
 }
 
-loamap_status loamap_set_transition(loamap_renderer *r, loamap_transition mode) {
+loamap_status loamap_set_transition(loamap_renderer *r, int mode) {
     if (mode != LOAMAP_TRANSITION_ALPHA && mode != LOAMAP_TRANSITION_VERTICAL)
         return invalid("unknown transition");
     return withOptions(r, [&](loamap::MapOptions &o) {
@@ -136,7 +136,7 @@ loamap_status loamap_set_transition(loamap_renderer *r, loamap_transition mode) 
     });
 }
 
-loamap_status loamap_set_view(loamap_renderer *r, loamap_view mode, double angle, double seconds) {
+loamap_status loamap_set_view(loamap_renderer *r, int mode, double angle, double seconds) {
     if (mode != LOAMAP_VIEW_PERSPECTIVE && mode != LOAMAP_VIEW_BIRDSEYE &&
         mode != LOAMAP_VIEW_PEDESTRIAN)
         return invalid("unknown view mode");
