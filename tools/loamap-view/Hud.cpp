@@ -87,7 +87,16 @@ void Hud::draw(const std::string &text, int width, int height, float scale) {
     if (text.empty()) return;
     // stb_easy_font: 4 vertices (x, y, z, rgba8) per quad; two triangles each, in pixels.
     std::vector<char> quads(text.size() * 300 + 1024);
-    std::vector<char> mutableText(text.begin(), text.end());
+    // stb_easy_font indexes its table by byte - 32 unchecked: only printable ASCII may reach it.
+    // Each other UTF-8 code point becomes one '?' (continuation bytes are dropped).
+    std::vector<char> mutableText;
+    for (char ch : text) {
+        const auto u = static_cast<unsigned char>(ch);
+        if (ch == '\n' || (u >= 32 && u < 127))
+            mutableText.push_back(ch);
+        else if (u < 0x80 || u >= 0xC0)
+            mutableText.push_back('?');
+    }
     mutableText.push_back('\0');
     const int n = stb_easy_font_print(0.0f, 0.0f, mutableText.data(), nullptr, quads.data(),
                                       int(quads.size()));

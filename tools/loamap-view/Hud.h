@@ -17,8 +17,8 @@ class Hud {
     ~Hud();
     Hud(const Hud &) = delete;
     Hud &operator=(const Hud &) = delete;
-    /** Draws `text` ('\n' separates lines) over the bound framebuffer, `scale` x the font's
-     *  7 px glyph height. */
+    /** Draws `text` (UTF-8, '\n' separates lines; characters outside printable ASCII show as
+     *  '?') over the bound framebuffer, `scale` x the font's 7 px glyph height. */
     void draw(const std::string &text, int width, int height, float scale);
 
   private:
