@@ -15,7 +15,22 @@ add_test(NAME view_headless_session
                  --dump ${CMAKE_BINARY_DIR}/test-output/view-session
                  --stats ${CMAKE_BINARY_DIR}/test-output/view-session/stats.json)
 set_tests_properties(view_headless_session PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                     FIXTURES_SETUP view_headless
                      PASS_REGULAR_EXPRESSION "\"frames\": [1-9][0-9]*, \"frame_ms_median\"")
+# The same session in a window, its input as SDL events (SDL's offscreen driver: GLES on EGL
+# without a display), then both runs' shots compared.
+add_test(NAME view_window_session
+         COMMAND loamap-view ${sample_pack} --hud --width 800 --height 600
+                 --script ${CMAKE_SOURCE_DIR}/examples/kiosk-session.script
+                 --dump ${CMAKE_BINARY_DIR}/test-output/view-window)
+set_tests_properties(view_window_session PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                     FIXTURES_SETUP view_window ENVIRONMENT SDL_VIDEODRIVER=offscreen)
+add_test(NAME view_window_matches_headless
+         COMMAND ${CMAKE_COMMAND} -DA=${CMAKE_BINARY_DIR}/test-output/view-window
+                 -DB=${CMAKE_BINARY_DIR}/test-output/view-session
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CompareShots.cmake)
+set_tests_properties(view_window_matches_headless PROPERTIES LABELS gl
+                     FIXTURES_REQUIRED "view_headless;view_window")
 add_view_failure_test(view_rejects_unknown_script_command "bad.script:3: unknown command 'jump'"
                       ${sample_pack} --headless --script ${CMAKE_CURRENT_SOURCE_DIR}/data/view/bad.script)
 add_view_failure_test(view_rejects_corrupt_pack "loamap-view: error: .*broken.frag: "

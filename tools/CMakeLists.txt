@@ -29,6 +29,6 @@ target_include_directories(loamap_view_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/l
 target_link_libraries(loamap_view_core PUBLIC loamap_runtime loamap_tools_common PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::GLESV2)
 loamap_apply_policy(loamap_view_core)
 
-add_executable(loamap-view loamap-view/main.cpp)
+add_executable(loamap-view loamap-view/main.cpp loamap-view/Window.cpp)
 target_link_libraries(loamap-view PRIVATE loamap_view_core loamap_tools_common loamap_platform_sdl PkgConfig::GLESV2 PkgConfig::SDL2)
 loamap_apply_policy(loamap-view)

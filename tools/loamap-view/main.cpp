@@ -6,6 +6,7 @@
 #include "Script.h"
 #include "ScriptRunner.h"
 #include "Viewer.h"
+#include "Window.h"
 #include "common/Args.h"
 #include "common/Headless.h"
 #include "common/Png.h"
@@ -67,95 +68,6 @@ Result<int> runHeadless(view::Viewer &v, platform::EglContext &ctx, const tools:
     std::printf("loamap-view: %s", buf.c_str());
     if (const auto stats = args.get("stats"))
         if (auto ok = view::writeText(*stats, buf); !ok) return tl::unexpected(ok.error());
-    return 0;
-}
-
-// SDL key names to the viewer's.
-std::string keyName(const SDL_Keysym &k) {
-    if (k.sym == SDLK_ESCAPE) return "esc";
-    if (k.sym == SDLK_PLUS || k.sym == SDLK_KP_PLUS || k.sym == SDLK_EQUALS) return "+";
-    if (k.sym == SDLK_MINUS || k.sym == SDLK_KP_MINUS) return "-";
-    return SDL_GetKeyName(k.sym);
-}
-
-Result<int> runWindow(view::Viewer &v, platform::SdlWindow &window) {
-    v.onFullscreen = [&] { window.setFullscreen(!window.fullscreen()); };
-    int fingers = 0;
-    double lastGestureY = -1.0; // the two-finger centre's last height (0..1; < 0: none)
-    Uint64 last = SDL_GetPerformanceCounter();
-    auto resize = [&] {
-        int w = 0, h = 0;
-        window.drawableSize(w, h);
-        v.resize(w, h, window.pixelRatio());
-    };
-    resize();
-    const double ratio = window.pixelRatio(); // window points to framebuffer pixels
-    while (!v.quitRequested()) {
-        const Uint64 now = SDL_GetPerformanceCounter();
-        const double dt = double(now - last) / double(SDL_GetPerformanceFrequency());
-        last = now;
-        if (v.advance(dt)) {
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            v.render();
-            window.swap();
-        }
-        SDL_Event e;
-        // Render on demand: an idle map sleeps in the event wait (10 Hz for the kiosk timers).
-        bool got = v.advance(0.0) ? SDL_PollEvent(&e) : SDL_WaitEventTimeout(&e, 100);
-        for (; got; got = SDL_PollEvent(&e)) {
-            switch (e.type) {
-            case SDL_QUIT:
-                return 0;
-            case SDL_WINDOWEVENT:
-                if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED) resize();
-                break;
-            case SDL_FINGERDOWN:
-                ++fingers;
-                break;
-            case SDL_FINGERUP:
-                fingers = std::max(0, fingers - 1);
-                lastGestureY = -1.0;
-                break;
-            case SDL_MULTIGESTURE:
-                if (e.mgesture.numFingers == 2) {
-                    const glm::dvec2 c(e.mgesture.x * v.width(), e.mgesture.y * v.height());
-                    v.pointerUp(c); // the first finger's pan ends: two fingers now
-                    if (std::abs(e.mgesture.dDist) > 1e-4) v.pinch(c, 1.0 + 3.0 * e.mgesture.dDist);
-                    if (std::abs(e.mgesture.dTheta) > 1e-4)
-                        v.twist(-e.mgesture.dTheta * 180.0 / 3.14159265358979);
-                    // Both fingers moving up or down together (no pinch, no turn): tilt, 90° per
-                    // screen height.
-                    if (lastGestureY >= 0.0 && std::abs(e.mgesture.dDist) < 2e-3 &&
-                        std::abs(e.mgesture.dTheta) < 2e-3)
-                        v.tilt((lastGestureY - e.mgesture.y) * 90.0);
-                    lastGestureY = e.mgesture.y;
-                }
-                break;
-            case SDL_MOUSEBUTTONDOWN:
-                if (fingers < 2)
-                    v.pointerDown({e.button.x * ratio, e.button.y * ratio},
-                                  e.button.button == SDL_BUTTON_RIGHT);
-                break;
-            case SDL_MOUSEMOTION:
-                if (fingers < 2) v.pointerMove({e.motion.x * ratio, e.motion.y * ratio});
-                break;
-            case SDL_MOUSEBUTTONUP:
-                v.pointerUp({e.button.x * ratio, e.button.y * ratio});
-                break;
-            case SDL_MOUSEWHEEL: {
-                int x = 0, y = 0;
-                SDL_GetMouseState(&x, &y);
-                v.wheel({x * ratio, y * ratio}, e.wheel.preciseY);
-                break;
-            }
-            case SDL_KEYDOWN:
-                v.key(keyName(e.key.keysym));
-                break;
-            default:
-                break;
-            }
-        }
-    }
     return 0;
 }
 
@@ -224,7 +136,12 @@ Result<int> run(int argc, char **argv) {
         viewer.resize(view->width, view->height, 1.0);
         return runHeadless(viewer, *ctx, *args);
     }
-    return runWindow(viewer, *window);
+    if (const auto path = args->get("script")) { // a scripted window (SDL offscreen in CI)
+        auto script = view::loadScript(*path);
+        if (!script) return failShown(script.error());
+        return view::runWindow(viewer, *window, &*script, *path, args->get("dump").value_or(""));
+    }
+    return view::runWindow(viewer, *window);
 }
 
 } // namespace
