@@ -42,9 +42,7 @@ std::shared_ptr<const pack::PackReader> squarePack() {
 }
 
 const pack::Feature *feature(const pack::Manifest &m, std::uint32_t id) {
-    auto it = std::lower_bound(m.features.begin(), m.features.end(), id,
-                               [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
-    return it != m.features.end() && it->id == id ? &*it : nullptr;
+    return pack::findFeature(m, id);
 }
 
 // The fixed LOA table of earlier packs (LOA k from 600 m x 2.2^(k-1)), as range overrides: a

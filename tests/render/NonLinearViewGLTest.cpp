@@ -299,10 +299,8 @@ ViewCensus census(const pack::Manifest &m, const std::vector<std::uint8_t> &ids,
     std::set<std::uint32_t> seen;
     ViewCensus c;
     auto solid = [&](std::uint32_t id) {
-        auto it =
-            std::lower_bound(m.features.begin(), m.features.end(), id,
-                             [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
-        return it != m.features.end() && it->id == id &&
+        const pack::Feature *it = pack::findFeature(m, id);
+        return it &&
                (it->kind == pack::FeatureKind::Building || it->kind == pack::FeatureKind::Block ||
                 it->kind == pack::FeatureKind::Landmark);
     };

@@ -28,10 +28,8 @@ bool related(const pack::Manifest &m, std::uint32_t a, std::uint32_t b) {
     auto up = [&](std::uint32_t from, std::uint32_t to) {
         for (int i = 0; i < 32 && from != 0; ++i) {
             if (from == to) return true;
-            const auto it =
-                std::lower_bound(m.features.begin(), m.features.end(), from,
-                                 [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
-            if (it == m.features.end() || it->id != from) return false;
+            const pack::Feature *it = pack::findFeature(m, from);
+            if (!it) return false;
             from = it->generalizesTo;
         }
         return false;

@@ -126,11 +126,7 @@ const PickResult &Viewer::click(glm::dvec2 px) {
     mMap->setCamera(mController.camera());
     PickResult r;
     r.id = mMap->pick(int(px.x), int(px.y), mWidth, mHeight);
-    const auto &fs = mMap->manifest().features;
-    const auto it =
-        std::lower_bound(fs.begin(), fs.end(), r.id,
-                         [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
-    if (r.id != 0 && it != fs.end() && it->id == r.id) {
+    if (const pack::Feature *it = pack::findFeature(mMap->manifest(), r.id); r.id != 0 && it) {
         r.name = it->name;
         r.kind = std::string(featureKindName(*it));
         r.osmId = it->osmId;
@@ -195,11 +191,8 @@ std::vector<OrbitView> Viewer::tourStops() const {
         const pack::Landmark &l = **nearest;
         at = glm::dvec2(l.centroidM[0], l.centroidM[1]);
         const double d = std::max(300.0, 6.0 * l.radiusM + 3.0 * l.heightM);
-        const auto &fs = mMap->manifest().features;
-        const auto f =
-            std::lower_bound(fs.begin(), fs.end(), l.featureId,
-                             [](const pack::Feature &x, std::uint32_t v) { return x.id < v; });
-        const double ground = f != fs.end() && f->id == l.featureId ? f->baseM : 0.0;
+        const pack::Feature *f = pack::findFeature(mMap->manifest(), l.featureId);
+        const double ground = f ? f->baseM : 0.0;
         stops.push_back({glm::dvec3(at, ground), d, 35.0, 0.0});
         ls.erase(nearest);
     }

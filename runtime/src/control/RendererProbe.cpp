@@ -82,11 +82,8 @@ class RendererProbe final : public ViewProbe {
 
     // The drawn box of a building, block or landmark (scaled and moved when enhanced).
     std::optional<std::pair<glm::dvec3, glm::dvec3>> boxOf(std::uint32_t id) const {
-        const auto &fs = mMap->manifest().features;
-        const auto it =
-            std::lower_bound(fs.begin(), fs.end(), id,
-                             [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
-        if (id == 0 || it == fs.end() || it->id != id || !(it->heightM > 0.0f)) return std::nullopt;
+        const pack::Feature *it = pack::findFeature(mMap->manifest(), id);
+        if (id == 0 || !it || !(it->heightM > 0.0f)) return std::nullopt;
         using K = pack::FeatureKind;
         if (it->kind != K::Building && it->kind != K::Block && it->kind != K::Landmark)
             return std::nullopt;

@@ -14,12 +14,7 @@ FeatureTexels featureTexels(const pack::Manifest &m) {
     FeatureTexels out;
     out.rows = std::max(1, (texels + LOAMAP_FEATURE_TEX_WIDTH - 1) / LOAMAP_FEATURE_TEX_WIDTH);
     out.rgba.assign(std::size_t(out.rows) * LOAMAP_FEATURE_TEX_WIDTH * 4, 0.0f);
-    auto find = [&](std::uint32_t id) -> const pack::Feature * {
-        auto it =
-            std::lower_bound(fs.begin(), fs.end(), id,
-                             [](const pack::Feature &f, std::uint32_t v) { return f.id < v; });
-        return (it != fs.end() && it->id == id) ? &*it : nullptr;
-    };
+    auto find = [&](std::uint32_t id) { return pack::findFeature(m, id); };
     auto heightOf = [&](std::uint32_t id) { return find(id) ? find(id)->heightM : 0.0f; };
     auto loaOf = [&](std::uint32_t id) { return find(id) ? find(id)->loa : 0; };
     static_assert(pack::kFeatureFlagFinerVersion == LOAMAP_FEATURE_FLAG_FINER &&

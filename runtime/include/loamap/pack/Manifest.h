@@ -4,6 +4,7 @@
 
 #include <loamap/pack/Format.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -161,6 +162,13 @@ struct Manifest {
     std::vector<Label> labels; ///< empty in packs without the LABL section
     GlyphAtlas glyphs;         ///< the glyphs the labels use (GLYP)
 };
+
+/** The feature with `id` (features are sorted by id), or null. */
+inline const Feature *findFeature(const Manifest &m, std::uint32_t id) {
+    const auto it = std::lower_bound(m.features.begin(), m.features.end(), id,
+                                     [](const Feature &f, std::uint32_t v) { return f.id < v; });
+    return it != m.features.end() && it->id == id ? &*it : nullptr;
+}
 
 /** IEEE CRC-32 (zlib's polynomial) of `size` bytes. */
 std::uint32_t crc32(const void *data, std::size_t size, std::uint32_t seed = 0) noexcept;
