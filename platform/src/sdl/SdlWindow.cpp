@@ -8,11 +8,12 @@ namespace loamap::platform {
 struct SdlWindow::Sdl {
     SDL_Window *window = nullptr;
     SDL_GLContext context = nullptr;
-    ~Sdl() {
-        if (context) SDL_GL_DeleteContext(context);
-        if (window) SDL_DestroyWindow(window);
-        SDL_QuitSubSystem(SDL_INIT_VIDEO);
-    }
+    // Window, context and video subsystem live until the process exits (one window a
+    // process, like Headless::forProcess): destroying the last GL window makes SDL unload the
+    // EGL and GLES libraries it opened, and their process-lifetime allocations would then look
+    // like leaks from an unknown module to LeakSanitizer (the ASan part of CI), not Mesa's.
+    // The OS frees them at exit.
+    ~Sdl() = default;
 };
 
 Result<std::unique_ptr<SdlWindow>> SdlWindow::create(const SdlWindowOptions &o) {

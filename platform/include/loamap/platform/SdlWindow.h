@@ -24,6 +24,8 @@ struct SdlWindowOptions {
  * display cannot be opened (no X11/Wayland server, no GLES 3 through EGL).
  *
  * Thread rules: create, draw and destroy on one thread, the one that polls SDL's events.
+ * One window a process: destroying the object leaves SDL's window and context to the process
+ * exit (see SdlWindow.cpp).
  */
 class SdlWindow {
   public:
