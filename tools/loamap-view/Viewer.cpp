@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "Viewer.h"
 
-#include <loamap/Names.h>
+#include "gl/Draw.h"
 
-#include <GLES3/gl3.h>
+#include <loamap/Names.h>
 
 #include <algorithm>
 #include <cctype>
@@ -224,7 +224,7 @@ FrameStats Viewer::render(bool finish) {
     const auto t0 = std::chrono::steady_clock::now();
     FrameStats st = mMap->render(mWidth, mHeight);
     drawHud();
-    if (finish) glFinish();
+    if (finish) gl::finish();
     mFrameMs.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     return st;

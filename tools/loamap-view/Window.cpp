@@ -3,8 +3,7 @@
 
 #include "ScriptRunner.h"
 #include "common/Png.h"
-
-#include <GLES3/gl3.h>
+#include "gl/Draw.h"
 
 #include <SDL.h>
 #include <algorithm>
@@ -155,15 +154,10 @@ Result<std::deque<SDL_Event>> eventsOf(const ScriptCommand &c, const Viewer &v, 
 
 Result<void> windowShot(Viewer &v, const std::string &dir, const std::string &name) {
     const int w = v.width(), h = v.height();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl::bindFramebuffer(0);
     v.map().renderComplete(w, h);
     v.drawHud();
-    tools::Image colour{w, h, std::vector<std::uint8_t>(std::size_t(w) * h * 4)};
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, colour.rgba.data());
-    for (int y = 0; y < h / 2; ++y) // GL rows are bottom-up
-        std::swap_ranges(colour.rgba.begin() + std::ptrdiff_t(y) * w * 4,
-                         colour.rgba.begin() + std::ptrdiff_t(y + 1) * w * 4,
-                         colour.rgba.begin() + std::ptrdiff_t(h - 1 - y) * w * 4);
+    const tools::Image colour{w, h, gl::readBoundTopDown(w, h)};
     const tools::Image ids{w, h, v.map().renderIds(w, h)};
     const std::string base = (std::filesystem::path(dir) / name).string();
     if (auto ok = tools::writePng(base + ".png", colour); !ok) return ok;
@@ -238,7 +232,7 @@ Result<int> runWindow(Viewer &v, platform::SdlWindow &window,
             handle(v, e, in, ratio);
         }
         if (v.advance(dt)) {
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            gl::bindFramebuffer(0);
             v.render(script != nullptr);
             window.swap();
         }

@@ -3,6 +3,7 @@
 
 #include "GlCheck.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace loamap::gl {
@@ -94,6 +95,20 @@ GLuint boundFramebuffer() {
 }
 
 void bindFramebuffer(GLuint id) { glBindFramebuffer(GL_FRAMEBUFFER, id); }
+
+void finish() { glFinish(); }
+
+std::vector<std::uint8_t> readBoundTopDown(int width, int height) {
+    const std::size_t row = std::size_t(width) * 4;
+    std::vector<std::uint8_t> px(row * std::size_t(height));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    for (int y = 0; y < height / 2; ++y) // GL rows are bottom-up
+        std::swap_ranges(px.begin() + std::ptrdiff_t(y * row),
+                         px.begin() + std::ptrdiff_t((y + 1) * row),
+                         px.begin() + std::ptrdiff_t((height - 1 - y) * row));
+    return px;
+}
 
 std::vector<std::uint8_t> readPixels(const Framebuffer &fbo, int x, int y, int width, int height) {
     const GLuint previous = boundFramebuffer();

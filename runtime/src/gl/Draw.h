@@ -60,6 +60,11 @@ void setPlainWriteState();
 GLuint boundFramebuffer();
 void bindFramebuffer(GLuint id);
 
+/** Waits until every GL command issued has finished (frame timing). */
+void finish();
+/** The bound framebuffer's `width` x `height` RGBA8 pixels, rows top-down (window shots). */
+std::vector<std::uint8_t> readBoundTopDown(int width, int height);
+
 /** Reads `width` x `height` RGBA8 pixels at (x, y) (GL's bottom-up rows) from `fbo`. */
 std::vector<std::uint8_t> readPixels(const Framebuffer &fbo, int x, int y, int width, int height);
 
