@@ -27,6 +27,7 @@ add_library(loamap_preprocessor STATIC
     src/codec/MeshEncoders.cpp
     src/codec/MeshoptEncoder.cpp
     src/codec/PrismEncoder.cpp
+    src/features.cpp
     src/generalize.cpp
     src/geometry.cpp
     src/io/LocalFrame.cpp
@@ -38,6 +39,7 @@ add_library(loamap_preprocessor STATIC
     src/network.cpp
     src/pipeline.cpp
     src/scene.cpp
+    src/split/Split.cpp
     src/terrain.cpp
     src/text/Labels.cpp
     src/text/Shaper.cpp

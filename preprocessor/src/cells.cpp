@@ -8,9 +8,11 @@
 // minus the buffers (Clipper, integer centimetres) is cleaned by the opening. The union of
 // those pieces equals (box − ⊕lines − ⊕areas): Settings::cellsFromArrangement = false computes
 // that directly, skipping the exact arrangement (a test checks both agree).
+#include "abstraction.h"
 #include "cgal/Cgal.h"
 #include "clip.h"
 #include "model.h"
+#include "split/Split.h"
 
 #include <loamap/Parallel.h>
 
@@ -219,17 +221,20 @@ struct Grid {
         bins.resize(std::size_t(nx) * ny);
         for (std::uint32_t i = 0; i < polys.size(); ++i) {
             auto b = bounds(polys[i]);
-            forEach(b, [&](std::vector<std::uint32_t> &bin) { bin.push_back(i); });
+            forEachIndex(b, [&](std::size_t at) { bins[at].push_back(i); });
         }
     }
-    template <typename F> void forEach(const std::array<double, 4> &b, F &&f) {
+    template <typename F> void forEach(const std::array<double, 4> &b, F &&f) const {
+        forEachIndex(b, [&](std::size_t at) { f(bins[at]); });
+    }
+    template <typename F> void forEachIndex(const std::array<double, 4> &b, F &&f) const {
         const int i0 = std::clamp(int((b[0] - x0) / cell), 0, nx - 1),
                   i1 = std::clamp(int((b[2] - x0) / cell), 0, nx - 1);
         const int j0 = std::clamp(int((b[1] - y0) / cell), 0, ny - 1),
                   j1 = std::clamp(int((b[3] - y0) / cell), 0, ny - 1);
         for (int j = j0; j <= j1; ++j)
             for (int i = i0; i <= i1; ++i)
-                f(bins[std::size_t(j) * nx + i]);
+                f(std::size_t(j) * nx + i);
     }
 };
 
@@ -239,69 +244,87 @@ bool overlaps(const std::array<double, 4> &a, const std::array<double, 4> &b) {
 
 } // namespace
 
-std::vector<std::optional<std::uint32_t>>
-assignToCells(const std::vector<Polygon> &items, const std::vector<Polygon> &cells, int threads) {
-    std::vector<std::optional<std::uint32_t>> out(items.size());
-    if (cells.empty()) return out;
-    Grid grid(cells);
+struct CellLocator::Impl {
+    const std::vector<Polygon> &cells;
+    Grid grid;
     std::vector<std::array<double, 4>> cellBounds;
     std::vector<BandedPolygon> banded;
-    banded.reserve(cells.size());
-    for (const Polygon &c : cells)
-        cellBounds.push_back(bounds(c)), banded.emplace_back(c);
-    // Independent per item: split across both cores.
-    auto work = [&](std::size_t begin, std::size_t end) {
-        std::vector<std::uint32_t> candidates;
-        std::vector<int> votes;
-        for (std::size_t i = begin; i < end; ++i) {
-            const auto b = bounds(items[i]);
-            candidates.clear();
-            grid.forEach(b, [&](std::vector<std::uint32_t> &bin) {
-                candidates.insert(candidates.end(), bin.begin(), bin.end());
-            });
-            std::sort(candidates.begin(), candidates.end());
-            candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-            // Fast path: vote with the item's vertices (at most 64, evenly spread). When one
-            // cell holds at least 80 % of the vertices that lie in any cell, it is the cell of
-            // largest overlap up to a sliver; the remaining vertices lie in road buffers. Only
-            // items split between cells pay for exact polygon intersection, which costs
-            // O(cell vertices) per call and dominated the 23k-building Monaco run.
-            const Ring &ring = items[i].outer;
-            const std::size_t step = std::max<std::size_t>(1, ring.size() / 64);
-            votes.assign(candidates.size(), 0);
-            int total = 0;
-            for (std::size_t v = 0; v < ring.size(); v += step) {
-                for (std::size_t k = 0; k < candidates.size(); ++k) {
-                    const auto &cb = cellBounds[candidates[k]];
-                    const glm::dvec2 p = ring[v];
-                    if (p.x < cb[0] || p.x > cb[2] || p.y < cb[1] || p.y > cb[3]) continue;
-                    if (banded[candidates[k]].contains(p)) {
-                        ++votes[k];
-                        ++total;
-                        break; // cells do not overlap
-                    }
-                }
-            }
-            if (total > 0) {
-                const auto top = std::max_element(votes.begin(), votes.end());
-                if (*top * 5 >= total * 4) {
-                    out[i] = candidates[std::size_t(top - votes.begin())];
-                    continue;
-                }
-            }
-            double best = 0.0;
-            for (std::uint32_t c : candidates) {
-                if (!overlaps(b, cellBounds[c])) continue;
-                const double a = clip::intersectionArea(items[i], cells[c]);
-                if (a > best) best = a, out[i] = c; // ties keep the lower index: deterministic
+    explicit Impl(const std::vector<Polygon> &c) : cells(c), grid(c) {
+        banded.reserve(cells.size());
+        for (const Polygon &p : cells)
+            cellBounds.push_back(bounds(p)), banded.emplace_back(p);
+    }
+};
+
+CellLocator::CellLocator(const std::vector<Polygon> &cells)
+    : mImpl(std::make_unique<Impl>(cells)) {}
+CellLocator::~CellLocator() = default;
+
+std::optional<std::uint32_t> CellLocator::locate(const Polygon &item) const {
+    const Impl &m = *mImpl;
+    if (m.cells.empty()) return std::nullopt;
+    const auto b = bounds(item);
+    std::vector<std::uint32_t> candidates;
+    m.grid.forEach(b, [&](const std::vector<std::uint32_t> &bin) {
+        candidates.insert(candidates.end(), bin.begin(), bin.end());
+    });
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    // Fast path: vote with the item's vertices (at most 64, evenly spread). When one cell holds
+    // at least 80 % of the vertices that lie in any cell, it is the cell of largest overlap up
+    // to a sliver; the remaining vertices lie in road buffers. Only items split between cells
+    // pay for exact polygon intersection, which costs O(cell vertices) per call and dominated
+    // the 23k-building Monaco run.
+    const Ring &ring = item.outer;
+    const std::size_t step = std::max<std::size_t>(1, ring.size() / 64);
+    std::vector<int> votes(candidates.size(), 0);
+    int total = 0;
+    for (std::size_t v = 0; v < ring.size(); v += step) {
+        for (std::size_t k = 0; k < candidates.size(); ++k) {
+            const auto &cb = m.cellBounds[candidates[k]];
+            const glm::dvec2 p = ring[v];
+            if (p.x < cb[0] || p.x > cb[2] || p.y < cb[1] || p.y > cb[3]) continue;
+            if (m.banded[candidates[k]].contains(p)) {
+                ++votes[k];
+                ++total;
+                break; // cells do not overlap
             }
         }
-    };
-    // Chunks of 64 items: each item's answer depends only on itself (deterministic).
-    const std::size_t n = items.size(), chunk = 64, chunks = (n + chunk - 1) / chunk;
-    parallelFor(chunks, n < 256 ? 1 : threads,
-                [&](std::size_t c) { work(c * chunk, std::min(n, (c + 1) * chunk)); });
-    return out;
+    }
+    if (total > 0) {
+        const auto top = std::max_element(votes.begin(), votes.end());
+        if (*top * 5 >= total * 4) return candidates[std::size_t(top - votes.begin())];
+    }
+    std::optional<std::uint32_t> best;
+    double bestArea = 0.0;
+    for (std::uint32_t c : candidates) {
+        if (!overlaps(b, m.cellBounds[c])) continue;
+        const double a = clip::intersectionArea(item, m.cells[c]);
+        if (a > bestArea) bestArea = a, best = c; // ties keep the lower index: deterministic
+    }
+    return best;
+}
+
+std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
+                                                        const std::vector<Polygon> &cells,
+                                                        int threads, const Split &split,
+                                                        const ShardGrid &grid) {
+    const CellLocator locator(cells);
+    // Each item's answer depends only on itself: any owner, any thread gives the same.
+    return mapOwned<std::optional<std::uint32_t>>(
+        split, items.size(),
+        [&](std::size_t i) { return grid.ownerOfPoint(boxCentre(bounds(items[i]))); },
+        items.size() < 256 ? 1 : threads, [&](std::size_t i) { return locator.locate(items[i]); });
+}
+
+} // namespace loamap::prep
+
+namespace loamap::prep {
+
+std::vector<std::optional<std::uint32_t>>
+assignToCells(const std::vector<Polygon> &items, const std::vector<Polygon> &cells, int threads) {
+    return assignToCells(items, cells, threads, Split::local(),
+                         ShardGrid(std::array<double, 4>{0.0, 0.0, 1.0, 1.0}, 0, 1));
 }
 
 } // namespace loamap::prep

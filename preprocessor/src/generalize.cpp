@@ -4,6 +4,7 @@
 #include "abstraction.h"
 #include "clip.h"
 #include "model.h"
+#include "split/Split.h"
 
 #include <loamap/Parallel.h>
 
@@ -45,9 +46,75 @@ std::vector<Polygon> simplifiedOrKept(const std::vector<Polygon> &shapes, double
     return out;
 }
 
+// The cells of one threshold, as they travel between ranks.
+struct ThresholdCells {
+    std::vector<Polygon> cells;
+    std::string warning;
+};
+void write(wire::Writer &w, const ThresholdCells &t) {
+    wire::write(w, t.cells);
+    w.str(t.warning);
+}
+bool read(wire::Reader &r, ThresholdCells &t) { return wire::read(r, t.cells) && r.str(t.warning); }
+
+// A shaped cell and its volumes (buildings, whole cell, shaped block), as they travel.
+struct ShapedCell {
+    Cell cell;
+    std::array<double, 3> volumes{};
+};
+void write(wire::Writer &w, const ShapedCell &c) {
+    wire::write(w, c.cell.shape);
+    w.pod(c.cell.cellAreaM2), w.pod(c.cell.sumHA), w.pod(c.cell.sumA), w.pod(c.cell.sumH2A);
+    w.pod(std::uint8_t(c.cell.sparse));
+    w.pod(c.volumes);
+}
+bool read(wire::Reader &r, ShapedCell &c) {
+    std::uint8_t sparse = 0;
+    const bool ok = wire::read(r, c.cell.shape) && r.pod(c.cell.cellAreaM2) &&
+                    r.pod(c.cell.sumHA) && r.pod(c.cell.sumA) && r.pod(c.cell.sumH2A) &&
+                    r.pod(sparse) && r.pod(c.volumes);
+    c.cell.sparse = sparse != 0;
+    return ok;
+}
+
+// A threshold's cells cannot be split by shard (a coarse cell spans many), so each threshold
+// is one job: dealt largest first to the least loaded rank, its cost estimated by the vertices
+// of its linework. A pure function of the data and the rank count.
+std::vector<int> thresholdOwners(const SourceData &data, const std::vector<int> &thresholds,
+                                 int ranks) {
+    std::vector<double> cost(thresholds.size(), 0.0);
+    double areaVertices = 0.0;
+    for (const Area &a : data.areas)
+        areaVertices += double(a.polygon.outer.size());
+    for (std::size_t k = 0; k < thresholds.size(); ++k) {
+        if (thresholds[k] > kMaxWeight) continue; // the whole area: nothing to compute
+        cost[k] = areaVertices;
+        for (const Road &r : data.roads)
+            if (r.weight >= thresholds[k]) cost[k] += double(r.line.size());
+    }
+    std::vector<std::size_t> order(thresholds.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+        order[k] = k;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+    std::vector<double> load(std::size_t(std::max(ranks, 1)), 0.0);
+    std::vector<int> owner(thresholds.size(), 0);
+    for (std::size_t k : order) {
+        const auto least = std::min_element(load.begin(), load.end());
+        owner[k] = int(least - load.begin());
+        *least += cost[k];
+    }
+    return owner;
+}
+
 } // namespace
 
 Generalization generalize(const SourceData &data, const Settings &s,
+                          const std::function<void(double)> &onProgress) {
+    return generalize(data, s, Split::local(), onProgress);
+}
+
+Generalization generalize(const SourceData &data, const Settings &s, const Split &split,
                           const std::function<void(double)> &onProgress) {
     auto report = [&](double f) {
         if (onProgress) onProgress(f);
@@ -55,27 +122,38 @@ Generalization generalize(const SourceData &data, const Settings &s,
     Generalization g;
     const std::vector<int> thresholds = weightThresholds(data);
 
+    const ShardGrid shards(data, split.size());
+    const int threads = resolveThreads(s.threads);
+
     // Cells of each LOA are independent: compute them concurrently.
+    const std::vector<int> owners = thresholdOwners(data, thresholds, split.size());
     std::vector<std::vector<Polygon>> cells(thresholds.size());
-    std::vector<std::string> cellWarnings(thresholds.size());
-    parallelFor(thresholds.size(), resolveThreads(s.threads), [&](std::size_t k) {
-        cells[k] = computeCells(data, thresholds[k], s, &cellWarnings[k]);
-    });
-    for (std::string &w : cellWarnings)
-        if (!w.empty()) g.warnings.push_back(std::move(w));
+    {
+        auto computed = mapOwned<ThresholdCells>(
+            split, thresholds.size(), [&](std::size_t k) { return owners[k]; }, threads,
+            [&](std::size_t k) {
+                ThresholdCells t;
+                t.cells = computeCells(data, thresholds[k], s, &t.warning);
+                return t;
+            });
+        for (std::size_t k = 0; k < computed.size(); ++k) {
+            cells[k] = std::move(computed[k].cells);
+            if (!computed[k].warning.empty()) g.warnings.push_back(std::move(computed[k].warning));
+        }
+    }
     report(0.3); // cells take about a third of this stage on the sample cities
 
     std::vector<Polygon> footprints;
     for (const Building &b : data.buildings)
         footprints.push_back(b.footprint);
-    g.buildingCell = assignToCells(footprints, cells[0], resolveThreads(s.threads));
+    g.buildingCell = assignToCells(footprints, cells[0], threads, split, shards);
     // Each LOA's cells map to the coarser LOA's cell they overlap most (bottom-up), and each
     // building to its cell at every LOA: the LOA ranges come from these cells.
     std::vector<std::vector<std::optional<std::uint32_t>>> parentOf(thresholds.size());
     std::vector<std::vector<std::optional<std::uint32_t>>> cellOf(thresholds.size());
     cellOf[0] = g.buildingCell;
     for (std::size_t k = 1; k < thresholds.size(); ++k) {
-        parentOf[k] = assignToCells(cells[k - 1], cells[k], resolveThreads(s.threads));
+        parentOf[k] = assignToCells(cells[k - 1], cells[k], threads, split, shards);
         cellOf[k].resize(data.buildings.size());
         for (std::size_t b = 0; b < data.buildings.size(); ++b)
             if (cellOf[k - 1][b]) cellOf[k][b] = parentOf[k][*cellOf[k - 1][b]];
@@ -126,53 +204,60 @@ Generalization generalize(const SourceData &data, const Settings &s,
         // Cells of one LOA are independent (they read only the finer LOA): shape them
         // concurrently, each into its own slot, and sum the volumes in cell order.
         const double tol = toleranceOf(g.scale, k + 1, s);
-        std::vector<std::array<double, 3>> volumes(cells[k].size(), {0.0, 0.0, 0.0});
-        parallelFor(cells[k].size(), resolveThreads(s.threads), [&](std::size_t c) {
-            Cell &cell = loa.cells[c];
-            cell.cellAreaM2 = area(cells[k][c]);
-            for (std::uint32_t bi : members[k][c]) {
-                const Building &b = data.buildings[bi];
-                cell.sumHA += b.heightM * b.areaM2;
-                cell.sumA += b.areaM2;
-                cell.sumH2A += b.heightM * b.heightM * b.areaM2;
-            }
-            if (cell.sumA <= 0.0) return; // nothing built: no block (never filled)
-            std::vector<Polygon> shape = {cells[k][c]};
-            if (cell.sumA / cell.cellAreaM2 < s.builtUpThreshold) {
-                // Beyond the thesis: a sparse cell becomes the closing of its buildings
-                // (bridging gaps up to 2r, r growing with the LOA), clipped to the cell.
-                cell.sparse = true;
-                const double r = s.closingRadiusM * double(k + 1);
-                // LOA1 closes the footprints; higher LOAs close their children's blocks,
-                // which already hold the smaller closings: far fewer polygons, same result
-                // up to the children's cell boundaries. The children are first simplified to
-                // half this LOA's pixel (the block is simplified to one pixel afterwards):
-                // their finer vertices only multiply the intersections of the offsets.
-                std::vector<Polygon> memberShapes;
-                if (k == 0) {
-                    for (std::uint32_t bi : members[0][c])
-                        memberShapes.push_back(data.buildings[bi].footprint);
-                } else {
-                    for (std::uint32_t child : children[k][c]) {
-                        const auto &cs = g.cellLoas[k - 1].cells[child].shape;
-                        memberShapes.insert(memberShapes.end(), cs.begin(), cs.end());
-                    }
-                    memberShapes = simplifiedOrKept(memberShapes, 0.5 * tol);
+        // Each on the rank that owns its box centre.
+        auto shaped = mapOwned<ShapedCell>(
+            split, cells[k].size(),
+            [&](std::size_t c) { return shards.ownerOfPoint(boxCentre(bounds(cells[k][c]))); },
+            threads,
+            [&](std::size_t c) {
+                ShapedCell out;
+                Cell &cell = out.cell;
+                cell.cellAreaM2 = area(cells[k][c]);
+                for (std::uint32_t bi : members[k][c]) {
+                    const Building &b = data.buildings[bi];
+                    cell.sumHA += b.heightM * b.areaM2;
+                    cell.sumA += b.areaM2;
+                    cell.sumH2A += b.heightM * b.heightM * b.areaM2;
                 }
-                shape = clip::intersection(clip::closing(memberShapes, r), shape);
-            }
-            if (!cutouts.empty()) shape = clip::difference(shape, cutouts);
-            double shapeArea = 0.0;
-            for (const Polygon &p : shape)
-                shapeArea += area(p);
-            volumes[c] = {cell.sumHA, cell.mean() * cell.cellAreaM2, cell.mean() * shapeArea};
-            cell.shape = std::move(shape);
-        });
+                if (cell.sumA <= 0.0) return out; // nothing built: no block (never filled)
+                std::vector<Polygon> shape = {cells[k][c]};
+                if (cell.sumA / cell.cellAreaM2 < s.builtUpThreshold) {
+                    // Beyond the thesis: a sparse cell becomes the closing of its buildings
+                    // (bridging gaps up to 2r, r growing with the LOA), clipped to the cell.
+                    cell.sparse = true;
+                    const double r = s.closingRadiusM * double(k + 1);
+                    // LOA1 closes the footprints; higher LOAs close their children's blocks,
+                    // which already hold the smaller closings: far fewer polygons, same result
+                    // up to the children's cell boundaries. The children are first simplified to
+                    // half this LOA's pixel (the block is simplified to one pixel afterwards):
+                    // their finer vertices only multiply the intersections of the offsets.
+                    std::vector<Polygon> memberShapes;
+                    if (k == 0) {
+                        for (std::uint32_t bi : members[0][c])
+                            memberShapes.push_back(data.buildings[bi].footprint);
+                    } else {
+                        for (std::uint32_t child : children[k][c]) {
+                            const auto &cs = g.cellLoas[k - 1].cells[child].shape;
+                            memberShapes.insert(memberShapes.end(), cs.begin(), cs.end());
+                        }
+                        memberShapes = simplifiedOrKept(memberShapes, 0.5 * tol);
+                    }
+                    shape = clip::intersection(clip::closing(memberShapes, r), shape);
+                }
+                if (!cutouts.empty()) shape = clip::difference(shape, cutouts);
+                double shapeArea = 0.0;
+                for (const Polygon &p : shape)
+                    shapeArea += area(p);
+                out.volumes = {cell.sumHA, cell.mean() * cell.cellAreaM2, cell.mean() * shapeArea};
+                cell.shape = std::move(shape);
+                return out;
+            });
         double vBuildings = 0.0, vBefore = 0.0, vAfter = 0.0;
-        for (const auto &v : volumes) {
-            vBuildings += v[0];
-            vBefore += v[1];
-            vAfter += v[2];
+        for (std::size_t c = 0; c < shaped.size(); ++c) {
+            vBuildings += shaped[c].volumes[0];
+            vBefore += shaped[c].volumes[1];
+            vAfter += shaped[c].volumes[2];
+            loa.cells[c] = std::move(shaped[c].cell);
         }
         report(0.3 + 0.7 * double(k + 1) / double(thresholds.size()));
         if (vBuildings > 0) {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -227,7 +228,29 @@ std::optional<double> parseHeightM(const std::string &text);
 std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &settings,
                                   std::string *warning = nullptr);
 
-/** Index of the polygon in `cells` that overlaps `footprint` most; nullopt when none does. */
+/** Which of `cells` an item overlaps most: built once over the cells (a grid of their boxes,
+ *  banded point tests), then asked concurrently. `cells` must outlive it. */
+class CellLocator {
+  public:
+    explicit CellLocator(const std::vector<Polygon> &cells);
+    ~CellLocator();
+    /** Index of the cell that overlaps `item` most; nullopt when none does. */
+    std::optional<std::uint32_t> locate(const Polygon &item) const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> mImpl;
+};
+
+class Split;
+class ShardGrid;
+/** CellLocator::locate for every item, on `threads` threads, each item on the rank that owns
+ *  the shard of its box centre (split/Split.h). */
+std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
+                                                        const std::vector<Polygon> &cells,
+                                                        int threads, const Split &split,
+                                                        const ShardGrid &shards);
+/** The same in one process. */
 std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
                                                         const std::vector<Polygon> &cells,
                                                         int threads = 1);
@@ -273,6 +296,10 @@ struct Generalization {
 
 /** Runs cells, aggregation, the sparse-cell rule and landmarks for every LOA. */
 Generalization generalize(const SourceData &data, const Settings &settings,
+                          const std::function<void(double)> &onProgress = {});
+/** The same, its maps shared by the ranks of `split` (split/Split.h): the result is the one
+ *  process's on every rank. */
+Generalization generalize(const SourceData &data, const Settings &settings, const Split &split,
                           const std::function<void(double)> &onProgress = {});
 
 } // namespace loamap::prep

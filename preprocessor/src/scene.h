@@ -53,11 +53,22 @@ void extrude(ItemMesh &mesh, const Polygon &polygon, float baseM, float topM,
              bool withBottom = false);
 /** A flat polygon at height `z`, facing up. */
 void flat(ItemMesh &mesh, const Polygon &polygon, float z);
+/** A wood as a fuzzy volume: extruded to 10 m, roof vertices raised to 8..12 m by
+ *  pack::prismNoise of their position (what the runtime's decoder does too). */
+void fuzzyWood(ItemMesh &mesh, const Polygon &polygon);
+/** Sets mesh.boundsM from its positions. */
+void finishBounds(ItemMesh &mesh);
 
 /** Size of one pixel (m) at distance `d` on the reference view (settings' height, field of
  *  view): the tolerance an LOA's geometry is simplified to. */
 double pixelSizeM(double distanceM, const Settings &settings);
 
+/** The feature table and every feature's geometry (features.cpp). */
 Scene buildScene(const SourceData &data, const Generalization &g, const Settings &settings);
+class Split;
+/** The same, each feature's geometry made on the rank that owns its shard (split/Split.h): the
+ *  scene is the one process's on every rank. */
+Scene buildScene(const SourceData &data, const Generalization &g, const Settings &settings,
+                 const Split &split);
 
 } // namespace loamap::prep

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+#include "split/Split.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace loamap::prep {
+
+namespace {
+
+class LocalSplit final : public Split {
+  public:
+    int rank() const override { return 0; }
+    int size() const override { return 1; }
+    std::vector<std::vector<std::uint8_t>>
+    allGather(std::vector<std::uint8_t> mine) const override {
+        std::vector<std::vector<std::uint8_t>> all;
+        all.push_back(std::move(mine));
+        return all;
+    }
+};
+
+std::uint32_t spreadBits(std::uint32_t v) {
+    v &= 0xFFFF;
+    v = (v | (v << 8)) & 0x00FF00FF;
+    v = (v | (v << 4)) & 0x0F0F0F0F;
+    v = (v | (v << 2)) & 0x33333333;
+    v = (v | (v << 1)) & 0x55555555;
+    return v;
+}
+
+std::array<double, 4> buildingExtent(const SourceData &data) {
+    if (data.buildings.empty()) return data.boundsM;
+    std::array<double, 4> e{1e300, 1e300, -1e300, -1e300};
+    for (const Building &b : data.buildings) {
+        e[0] = std::min(e[0], b.centroidM.x), e[1] = std::min(e[1], b.centroidM.y);
+        e[2] = std::max(e[2], b.centroidM.x), e[3] = std::max(e[3], b.centroidM.y);
+    }
+    return e;
+}
+
+int levelFor(int ranks) {
+    int level = 5;
+    // 4^level / 16 blocks, at least 8 per rank.
+    while (level < 15 && (std::uint64_t(1) << (2 * level)) / 16 < 8 * std::uint64_t(ranks))
+        ++level;
+    return level;
+}
+
+} // namespace
+
+const Split &Split::local() {
+    static const LocalSplit one;
+    return one;
+}
+
+ShardGrid::ShardGrid(const SourceData &data, int ranks)
+    : ShardGrid(buildingExtent(data), levelFor(std::max(ranks, 1)), ranks) {}
+
+ShardGrid::ShardGrid(const std::array<double, 4> &extentM, int level, int ranks)
+    : mExtent(extentM), mLevel(std::clamp(level, 0, 15)), mRanks(std::max(ranks, 1)) {}
+
+std::uint32_t ShardGrid::shardOf(glm::dvec2 p) const {
+    const int side = 1 << mLevel;
+    auto cell = [&](double v, double lo, double hi) {
+        if (!(hi > lo)) return 0;
+        const double t = std::floor((v - lo) / (hi - lo) * side);
+        return int(std::clamp(t, 0.0, double(side - 1)));
+    };
+    const int i = cell(p.x, mExtent[0], mExtent[2]), j = cell(p.y, mExtent[1], mExtent[3]);
+    return spreadBits(std::uint32_t(i)) | (spreadBits(std::uint32_t(j)) << 1);
+}
+
+} // namespace loamap::prep

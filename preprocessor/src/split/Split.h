@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: MIT
+// Where a pack's work runs (issue 16): one process, or the ranks of an MPI job
+// (loamap-pack-mpi, mpi/MpiSplit.cpp). The pipeline is written once against this interface.
+//
+// Every stage that is a map over independent items (cells of a road-weight threshold, the
+// buildings to assign to cells, the cells to shape, the features to mesh, the tiles to encode)
+// runs through mapOwned(): each item has one owner rank, given by a pure function of its shard
+// (the quadtree tile of its representative point) and the rank count; the owner computes it
+// with the same function the single process calls, and every rank then holds every result.
+// So the state after each stage, and the pack rank 0 writes from it, is the single process's
+// for any rank count: byte-identical by construction, not by tolerance.
+#pragma once
+
+#include "model.h"
+#include "split/Wire.h"
+
+#include <loamap/Parallel.h>
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace loamap::prep {
+
+class Split {
+  public:
+    virtual ~Split() = default;
+    virtual int rank() const = 0;
+    virtual int size() const = 0;
+    /** Every rank's `mine`, in rank order, on every rank. Collective: every rank calls it, in
+     *  the same order. Throws std::runtime_error when the transport fails. */
+    virtual std::vector<std::vector<std::uint8_t>>
+    allGather(std::vector<std::uint8_t> mine) const = 0;
+    /** One process: rank 0 of 1, nothing to exchange. */
+    static const Split &local();
+};
+
+/**
+ * Shards: the quadtree tiles of one level over the building extent (the box of the building
+ * centroids; the data's bounds without buildings). A point outside the extent belongs to the
+ * nearest edge tile. Tiles are numbered in Morton order; blocks of 4 x 4 neighbouring tiles are
+ * dealt to the ranks in turn, which keeps a rank's shards together (its buffer small) and
+ * spreads a dense centre over every rank.
+ */
+class ShardGrid {
+  public:
+    /** The level grows with the rank count so every rank gets at least 8 blocks: level 5
+     *  (1,024 tiles) up to 8 ranks. */
+    ShardGrid(const SourceData &data, int ranks);
+    ShardGrid(const std::array<double, 4> &extentM, int level, int ranks);
+    int level() const { return mLevel; }
+    std::uint32_t shardOf(glm::dvec2 pointM) const;
+    int ownerOf(std::uint32_t shard) const { return int((shard >> 4) % std::uint32_t(mRanks)); }
+    int ownerOfPoint(glm::dvec2 pointM) const { return ownerOf(shardOf(pointM)); }
+    const std::array<double, 4> &extentM() const { return mExtent; }
+
+  private:
+    std::array<double, 4> mExtent{};
+    int mLevel = 5, mRanks = 1;
+};
+
+/** How many ranks each item of a map was computed on, for the report. */
+struct SplitLoad {
+    std::vector<std::uint64_t> itemsPerRank;
+};
+
+/**
+ * out[i] = fn(i) for every i in [0, n). Rank r calls fn only for the i with owner(i) == r, on
+ * `threads` threads; then the results travel (wire::write / wire::read of T) so every rank
+ * holds all n. One process calls fn for every i without copying. fn must be a pure function of
+ * i and of state every rank holds alike. Throws std::runtime_error if a rank's bytes do not
+ * decode (a transport fault, never a data error: those travel inside T).
+ */
+template <typename T, typename Owner, typename Fn>
+std::vector<T> mapOwned(const Split &split, std::size_t n, Owner &&owner, int threads, Fn &&fn,
+                        SplitLoad *load = nullptr) {
+    std::vector<T> out(n);
+    if (split.size() <= 1) {
+        parallelFor(n, threads, [&](std::size_t i) { out[i] = fn(i); });
+        if (load) load->itemsPerRank = {std::uint64_t(n)};
+        return out;
+    }
+    std::vector<std::size_t> mine;
+    for (std::size_t i = 0; i < n; ++i)
+        if (owner(i) == split.rank()) mine.push_back(i);
+    parallelFor(mine.size(), threads, [&](std::size_t k) { out[mine[k]] = fn(mine[k]); });
+    using wire::read, wire::write; // and, by argument-dependent lookup, those beside T
+    wire::Writer w;
+    w.pod(std::uint64_t(mine.size()));
+    for (std::size_t i : mine) {
+        w.pod(std::uint64_t(i));
+        write(w, out[i]);
+    }
+    const auto all = split.allGather(std::move(w.bytes()));
+    if (load) load->itemsPerRank.assign(all.size(), 0);
+    for (std::size_t r = 0; r < all.size(); ++r) {
+        if (int(r) == split.rank()) {
+            if (load) load->itemsPerRank[r] = mine.size();
+            continue;
+        }
+        wire::Reader rd(all[r]);
+        std::uint64_t count = 0;
+        rd.pod(count);
+        for (std::uint64_t k = 0; k < count && rd.ok(); ++k) {
+            std::uint64_t i = n;
+            if (!rd.pod(i) || i >= n || owner(std::size_t(i)) != int(r) || !read(rd, out[i])) break;
+        }
+        if (!rd.ok() || !rd.done())
+            throw std::runtime_error("rank " + std::to_string(r) +
+                                     " sent results that do not decode");
+        if (load) load->itemsPerRank[r] = count;
+    }
+    return out;
+}
+
+} // namespace loamap::prep
