@@ -55,8 +55,13 @@ target_link_libraries(loamap_preprocessor
             ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT ${LZ4_LIBRARY} Threads::Threads)
 loamap_apply_policy(loamap_preprocessor)
 
+# The command line both loamap-pack and loamap-pack-mpi parse and print.
+add_library(loamap_pack_cli STATIC src/cli/PackCommand.cpp)
+target_link_libraries(loamap_pack_cli PUBLIC loamap_preprocessor loamap_tools_args)
+loamap_apply_policy(loamap_pack_cli)
+
 add_executable(loamap-pack src/main.cpp)
-target_link_libraries(loamap-pack PRIVATE loamap_preprocessor loamap_tools_args)
+target_link_libraries(loamap-pack PRIVATE loamap_pack_cli)
 loamap_apply_policy(loamap-pack)
 # GCC 12 reports a false stringop-overread inside libosmium's inlined builder code.
 set_source_files_properties(src/io/OsmReader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-stringop-overread")

@@ -41,7 +41,7 @@ class Timer {
 namespace {
 
 Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progress &progress,
-                                const TerrainGrid *terrain) {
+                                const TerrainGrid *terrain, const Split &split) {
     BuiltPack out;
     PackReport &rep = out.report;
     rep.read = data.stats;
@@ -61,17 +61,18 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     {
         const std::string stage = "cells, aggregation and landmarks";
         Timer t(rep.stages, progress, stage);
-        g = generalize(data, s, [&](double f) {
+        g = generalize(data, s, split, [&](double f) {
             if (progress) progress(stage, f);
         });
     }
     Scene scene;
     {
         Timer t(rep.stages, progress, "geometry");
-        scene = buildScene(data, g, s);
+        scene = buildScene(data, g, s, split);
         if (terrain) drapeOnTerrain(scene, *terrain);
     }
     TileSet tiles;
+    const ShardGrid shards(data, split.size());
     {
         Timer t(rep.stages, progress, "tiles (Draco + glTF)");
         // Each item once, in the tiles of its LOA span; spans in (first, last) order, so each
@@ -91,7 +92,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
                 const double quantum =
                     std::max(s.prismQuantumM, 0.25 * toleranceOf(scene.scale, span.first, s));
                 if (auto r = tileSpan(items, span.first, span.second, data.boundsM, s, tiles,
-                                      std::round(quantum * 1e6) / 1e6);
+                                      std::round(quantum * 1e6) / 1e6, split, shards);
                     !r)
                     return tl::unexpected(r.error());
             }
@@ -189,13 +190,14 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
 
 } // namespace
 
-Result<BuiltPack> buildPackFromData(SourceData data, const Settings &s, const Progress &progress) {
-    return buildPackImpl(std::move(data), s, progress, nullptr);
+Result<BuiltPack> buildPackFromData(SourceData data, const Settings &s, const Progress &progress,
+                                    const Split &split) {
+    return buildPackImpl(std::move(data), s, progress, nullptr, split);
 }
 
-Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings &s,
-                                       const Progress &progress) {
-    if (s.demPath.empty()) return buildPackImpl(std::move(data), s, progress, nullptr);
+Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings &s, const Progress &progress,
+                                       const Split &split) {
+    if (s.demPath.empty()) return buildPackImpl(std::move(data), s, progress, nullptr, split);
     std::vector<StageTime> times;
     TerrainGrid grid;
     {
@@ -205,14 +207,14 @@ Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings &s,
         if (!g) return tl::unexpected(g.error());
         grid = std::move(*g);
     }
-    auto built = buildPackImpl(std::move(data), s, progress, &grid);
+    auto built = buildPackImpl(std::move(data), s, progress, &grid, split);
     if (built)
         built->report.stages.insert(built->report.stages.begin(), times.begin(), times.end());
     return built;
 }
 
 Result<PackReport> buildPack(const std::string &input, const std::string &output, const Settings &s,
-                             const Progress &progress) {
+                             const Progress &progress, const Split &split) {
     std::vector<StageTime> readTime;
     SourceData data;
     if (!input.empty()) {
@@ -239,9 +241,9 @@ Result<PackReport> buildPack(const std::string &input, const std::string &output
         const glm::dvec2 sw = frame.toLocal(box[0], box[1]), ne = frame.toLocal(box[2], box[3]);
         data.boundsM = {sw.x, sw.y, ne.x, ne.y};
     }
-    auto built = buildPackWithTerrain(std::move(data), s, progress);
+    auto built = buildPackWithTerrain(std::move(data), s, progress, split);
     if (!built) return tl::unexpected(built.error());
-    {
+    if (split.rank() == 0) { // the others hold the same pack
         Timer t(built->report.stages, progress, "write pack");
         if (auto w = pack::writePack(output, built->manifest, built->blobs); !w)
             return tl::unexpected(w.error());

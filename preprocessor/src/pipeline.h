@@ -3,6 +3,7 @@
 
 #include "model.h"
 #include "scene.h"
+#include "split/Split.h"
 #include "tiles.h"
 
 #include <array>
@@ -54,9 +55,12 @@ struct PackReport {
  *  on long stages (drawn as a bar by loamap-pack). */
 using Progress = std::function<void(const std::string &stage, double fraction)>;
 
-/** Reads `input`, generalizes and writes the pack to `output` (temp file + rename). */
+/** Reads `input`, generalizes and writes the pack to `output` (temp file + rename). With the
+ *  ranks of an MPI job as `split`, every rank calls it alike and rank 0 writes the pack: the
+ *  same bytes as one process. */
 Result<PackReport> buildPack(const std::string &input, const std::string &output,
-                             const Settings &settings, const Progress &progress);
+                             const Settings &settings, const Progress &progress,
+                             const Split &split = Split::local());
 
 /** The pack in memory (for tests): manifest and blobs. */
 struct BuiltPack {
@@ -65,11 +69,12 @@ struct BuiltPack {
     PackReport report;
 };
 Result<BuiltPack> buildPackFromData(SourceData data, const Settings &settings,
-                                    const Progress &progress);
+                                    const Progress &progress, const Split &split = Split::local());
 
 /** Like buildPackFromData, with terrain from `settings.demPath` resampled over the data's
  *  bounds (an empty SourceData with only boundsM and origin set gives a terrain-only pack). */
 Result<BuiltPack> buildPackWithTerrain(SourceData data, const Settings &settings,
-                                       const Progress &progress);
+                                       const Progress &progress,
+                                       const Split &split = Split::local());
 
 } // namespace loamap::prep

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "tiles.h"
 
+#include "abstraction.h"
 #include "codec/MeshEncoders.h"
+#include "split/Split.h"
 
 #include <loamap/Parallel.h>
 
@@ -29,11 +31,40 @@ struct Node {
     std::vector<std::uint32_t> items;
 };
 
+// One encoded tile (or why it failed), as it travels between ranks.
+struct Encoded {
+    bool ok = false;
+    Error error;
+    std::vector<std::uint8_t> blob;
+    std::uint32_t tris = 0;
+};
+void write(wire::Writer &w, const Encoded &e) {
+    w.pod(std::uint8_t(e.ok)), w.pod(e.error.code);
+    w.str(e.error.message), w.str(e.error.path);
+    w.pods(e.blob);
+    w.pod(e.tris);
+}
+bool read(wire::Reader &r, Encoded &e) {
+    std::uint8_t ok = 0;
+    const bool good = r.pod(ok) && r.pod(e.error.code) && r.str(e.error.message) &&
+                      r.str(e.error.path) && r.pods(e.blob) && r.pod(e.tris);
+    e.ok = ok != 0;
+    return good;
+}
+
 } // namespace
 
 Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32_t loa,
                       std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
                       const Settings &s, TileSet &out, double planQuantumM) {
+    return tileSpan(itemPtrs, loa, lastLoa, boundsM, s, out, planQuantumM, Split::local(),
+                    ShardGrid(boundsM, 0, 1));
+}
+
+Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32_t loa,
+                      std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
+                      const Settings &s, TileSet &out, double planQuantumM, const Split &split,
+                      const ShardGrid &shards) {
     struct ItemRef {
         const ItemMesh *m;
         const ItemMesh *operator->() const { return m; }
@@ -80,31 +111,40 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32
     std::sort(leaves.begin(), leaves.end(), [](const Node &a, const Node &b) {
         return std::tie(a.level, a.y, a.x) < std::tie(b.level, b.y, b.x);
     });
-    // Encode tiles on both cores; results stay in leaf order (deterministic).
-    struct Encoded {
-        Result<std::vector<std::uint8_t>> blob;
-        std::uint32_t tris = 0;
-    };
-    std::vector<Encoded> encoded(leaves.size());
-    parallelFor(leaves.size(), resolveThreads(s.threads), [&](std::size_t k) {
-        std::vector<const ItemMesh *> ptrs;
-        for (auto i : leaves[k].items)
-            ptrs.push_back(items[i].m);
-        if (s.prisms) {
-            auto mesh = encodePrisms(ptrs, planQuantumM, s.prismQuantumZM);
-            if (!mesh) {
-                encoded[k].blob = tl::unexpected(mesh.error());
-                return;
+    // Encode tiles on every core of every rank (each leaf on the owner of its centre); results
+    // stay in leaf order (deterministic).
+    std::vector<Encoded> encoded = mapOwned<Encoded>(
+        split, leaves.size(),
+        [&](std::size_t k) { return shards.ownerOfPoint(boxCentre(leaves[k].b)); },
+        resolveThreads(s.threads),
+        [&](std::size_t k) {
+            Encoded e;
+            std::vector<const ItemMesh *> ptrs;
+            for (auto i : leaves[k].items)
+                ptrs.push_back(items[i].m);
+            Result<std::vector<std::uint8_t>> blob;
+            if (s.prisms) {
+                auto mesh = encodePrisms(ptrs, planQuantumM, s.prismQuantumZM);
+                if (!mesh) {
+                    e.error = mesh.error();
+                    return e;
+                }
+                e.tris = mesh->triangles;
+                blob = writeTileGlb(*mesh);
+            } else {
+                blob = encodeGlb(ptrs, s.quantizationBits, e.tris, s.codec);
             }
-            encoded[k].tris = mesh->triangles;
-            encoded[k].blob = writeTileGlb(*mesh);
-        } else {
-            encoded[k].blob = encodeGlb(ptrs, s.quantizationBits, encoded[k].tris, s.codec);
-        }
-    });
+            if (!blob) {
+                e.error = blob.error();
+                return e;
+            }
+            e.ok = true;
+            e.blob = std::move(*blob);
+            return e;
+        });
     for (std::size_t k = 0; k < leaves.size(); ++k) {
         Encoded &e = encoded[k];
-        if (!e.blob) return tl::unexpected(e.blob.error());
+        if (!e.ok) return tl::unexpected(e.error);
         const Node &n = leaves[k];
         pack::TileEntry t;
         t.loa = loa;
@@ -120,7 +160,7 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32
                 t.boundsM[a + 3] = std::max(t.boundsM[a + 3], items[i]->boundsM[a + 3]);
         t.triangleCount = e.tris;
         out.entries.push_back(t);
-        out.blobs.push_back(std::move(*e.blob));
+        out.blobs.push_back(std::move(e.blob));
     }
     return {};
 }
