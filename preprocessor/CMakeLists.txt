@@ -65,3 +65,17 @@ target_link_libraries(loamap-pack PRIVATE loamap_pack_cli)
 loamap_apply_policy(loamap-pack)
 # GCC 12 reports a false stringop-overread inside libosmium's inlined builder code.
 set_source_files_properties(src/io/OsmReader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-stringop-overread")
+
+# loamap-pack-mpi (issue 16): the same pipeline on the ranks of an MPI job. Built when OpenMPI
+# is installed (tools/install-deps.sh) and not in sanitizer or fuzz builds: OpenMPI's own
+# allocations and threads are not clean under ASan/TSan; the split logic those builds check
+# runs in-process (tests/unit/SplitTest.cpp).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND AND NOT LOAMAP_SANITIZE AND NOT LOAMAP_FUZZ)
+    add_executable(loamap-pack-mpi src/mpi/main.cpp src/mpi/MpiSplit.cpp)
+    target_link_libraries(loamap-pack-mpi PRIVATE loamap_pack_cli MPI::MPI_CXX)
+    loamap_apply_policy(loamap-pack-mpi)
+    set(LOAMAP_HAVE_MPI ON PARENT_SCOPE)
+else()
+    set(LOAMAP_HAVE_MPI OFF PARENT_SCOPE)
+endif()

@@ -7,6 +7,7 @@
 #include "abstraction.h"
 #include "clip.h"
 #include "scene.h"
+#include "split/SceneWire.h"
 #include "split/Split.h"
 
 #include <algorithm>
@@ -40,7 +41,7 @@ std::array<float, 4> unionBounds(const std::vector<Polygon> &shapes) {
     return u;
 }
 
-// The geometry of one feature, before it has an id.
+// The geometry of one feature, before it has an id. Other ranks receive its summary only.
 struct Piece {
     std::array<float, 4> boundsM{};
     std::uint8_t first = 0, last = 0, flags = 0;
@@ -49,38 +50,14 @@ struct Piece {
     ItemMesh casing; ///< roads: the outline ribbon
 };
 
-void write(wire::Writer &w, const ItemMesh &m) {
-    w.pod(std::uint64_t(m.prisms.size()));
-    for (const PrismPart &p : m.prisms) {
-        wire::write(w, p.polygon);
-        w.pod(p.baseM), w.pod(p.topM), w.pod(p.flags), w.pod(std::uint8_t(p.outlined));
-        w.pods(p.cap);
-    }
-    w.pods(m.positions), w.pods(m.normals), w.pods(m.indices);
-    w.pod(m.boundsM), w.pod(m.failedPolygons);
-    w.str(m.failure);
-}
-bool read(wire::Reader &r, ItemMesh &m) {
-    std::uint64_t parts = 0;
-    if (!r.pod(parts) || parts > (1u << 30)) return false;
-    m.prisms.resize(parts);
-    for (PrismPart &p : m.prisms) {
-        std::uint8_t outlined = 0;
-        if (!wire::read(r, p.polygon) || !r.pod(p.baseM) || !r.pod(p.topM) || !r.pod(p.flags) ||
-            !r.pod(outlined) || !r.pods(p.cap))
-            return false;
-        p.outlined = outlined != 0;
-    }
-    return r.pods(m.positions) && r.pods(m.normals) && r.pods(m.indices) && r.pod(m.boundsM) &&
-           r.pod(m.failedPolygons) && r.str(m.failure);
-}
 void write(wire::Writer &w, const std::vector<Piece> &pieces) {
     w.pod(std::uint64_t(pieces.size()));
     for (const Piece &p : pieces) {
         w.pod(p.boundsM), w.pod(p.first), w.pod(p.last), w.pod(p.flags);
         w.pod(std::uint8_t(p.fuzzy));
-        write(w, p.mesh);
-        write(w, p.casing);
+        // The geometry stays with its maker, which encodes or sends it at the tile stage.
+        wire::writeSummary(w, p.mesh);
+        wire::writeSummary(w, p.casing);
     }
 }
 bool read(wire::Reader &r, std::vector<Piece> &pieces) {
@@ -90,7 +67,7 @@ bool read(wire::Reader &r, std::vector<Piece> &pieces) {
     for (Piece &p : pieces) {
         std::uint8_t fuzzy = 0;
         if (!r.pod(p.boundsM) || !r.pod(p.first) || !r.pod(p.last) || !r.pod(p.flags) ||
-            !r.pod(fuzzy) || !read(r, p.mesh) || !read(r, p.casing))
+            !r.pod(fuzzy) || !wire::readSummary(r, p.mesh, 0) || !wire::readSummary(r, p.casing, 0))
             return false;
         p.fuzzy = fuzzy != 0;
     }
@@ -291,10 +268,15 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             return {};
         });
 
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+        if (const int maker = shards.ownerOfPoint(jobs[j].at); maker != split.rank())
+            for (Piece &p : pieces[j])
+                p.mesh.remote.rank = p.casing.remote.rank = maker;
+
     // Ids, references and counts, in job order.
     std::uint32_t nextId = 1;
     auto emit = [&](ItemMesh &&m) {
-        if (!m.indices.empty() || !m.prisms.empty()) sc.items.push_back(std::move(m));
+        if (m.hasIndices() || m.hasPrisms()) sc.items.push_back(std::move(m));
     };
     std::vector<std::vector<std::uint32_t>> blockFeature(g.cellLoas.size());
     for (std::size_t k = 0; k < g.cellLoas.size(); ++k)
@@ -378,7 +360,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 f.name = r.name;
                 sc.features.push_back(f);
                 place(p.mesh, f.id, p.first, p.last);
-                if (!p.mesh.indices.empty()) sc.items.push_back(std::move(p.mesh));
+                if (p.mesh.hasIndices()) sc.items.push_back(std::move(p.mesh));
                 pack::Feature casing = f;
                 casing.id = nextId++;
                 casing.styleClass =
@@ -403,7 +385,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 f.lastLoa = p.last;
                 f.osmId = a.osmId;
                 f.name = a.name;
-                if (p.mesh.indices.empty()) continue;
+                if (!p.mesh.hasIndices()) continue;
                 if (p.fuzzy) f.heightM = 12.0f;
                 sc.features.push_back(f);
                 place(p.mesh, f.id, p.first, p.last);
@@ -423,6 +405,32 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             if (sc.warnings.size() < 5) sc.warnings.push_back(m.failure);
         }
     return sc;
+}
+
+} // namespace loamap::prep
+
+namespace loamap::prep {
+
+void shareItemSummaries(Scene &sc, const Split &split) {
+    if (split.size() <= 1) return;
+    wire::Writer w;
+    for (std::size_t i = 0; i < sc.items.size(); ++i)
+        if (!sc.items[i].isRemote()) {
+            w.pod(std::uint64_t(i));
+            wire::writeSummary(w, sc.items[i]);
+        }
+    const auto all = split.allGather(std::move(w.bytes()));
+    for (std::size_t r = 0; r < all.size(); ++r) {
+        if (int(r) == split.rank()) continue;
+        wire::Reader rd(all[r]);
+        while (rd.ok() && !rd.done()) {
+            std::uint64_t i = sc.items.size();
+            if (!rd.pod(i) || i >= sc.items.size() || sc.items[i].remote.rank != int(r) ||
+                !wire::readSummary(rd, sc.items[i], int(r)))
+                throw std::runtime_error("rank " + std::to_string(r) +
+                                         " sent item summaries that do not decode");
+        }
+    }
 }
 
 } // namespace loamap::prep

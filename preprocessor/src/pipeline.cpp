@@ -69,10 +69,12 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     {
         Timer t(rep.stages, progress, "geometry");
         scene = buildScene(data, g, s, split);
-        if (terrain) drapeOnTerrain(scene, *terrain);
+        if (terrain) {
+            drapeOnTerrain(scene, *terrain);
+            shareItemSummaries(scene, split);
+        }
     }
     TileSet tiles;
-    const ShardGrid shards(data, split.size());
     {
         Timer t(rep.stages, progress, "tiles (Draco + glTF)");
         // Each item once, in the tiles of its LOA span; spans in (first, last) order, so each
@@ -92,7 +94,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
                 const double quantum =
                     std::max(s.prismQuantumM, 0.25 * toleranceOf(scene.scale, span.first, s));
                 if (auto r = tileSpan(items, span.first, span.second, data.boundsM, s, tiles,
-                                      std::round(quantum * 1e6) / 1e6, split, shards);
+                                      std::round(quantum * 1e6) / 1e6, split);
                     !r)
                     return tl::unexpected(r.error());
             }

@@ -34,6 +34,17 @@ struct ItemMesh {
     std::array<float, 6> boundsM{};   ///< min xyz, max xyz
     std::uint32_t failedPolygons = 0; ///< faces whose triangulation CGAL rejected (walls kept)
     std::string failure;              ///< the first such message
+    /** Made on another rank of the split (split/Split.h): this copy holds no geometry, only
+     *  the ids, boundsM, the failure counts and these summaries of the maker's copy. */
+    struct Remote {
+        int rank = -1; ///< the maker; -1: the geometry is here
+        std::uint32_t triangles = 0;
+        bool hasIndices = false, hasPrisms = false;
+    } remote;
+    bool isRemote() const { return remote.rank >= 0; }
+    std::size_t triangleCount() const { return isRemote() ? remote.triangles : indices.size() / 3; }
+    bool hasIndices() const { return isRemote() ? remote.hasIndices : !indices.empty(); }
+    bool hasPrisms() const { return isRemote() ? remote.hasPrisms : !prisms.empty(); }
 };
 
 struct Scene {
@@ -63,9 +74,13 @@ void finishBounds(ItemMesh &mesh);
  *  view): the tolerance an LOA's geometry is simplified to. */
 double pixelSizeM(double distanceM, const Settings &settings);
 
+class Split;
+/** After the makers changed their items (draping): every rank's remote copies take the makers'
+ *  new summaries (triangles, bounds). Collective; nothing to do in one process. */
+void shareItemSummaries(Scene &scene, const Split &split);
+
 /** The feature table and every feature's geometry (features.cpp). */
 Scene buildScene(const SourceData &data, const Generalization &g, const Settings &settings);
-class Split;
 /** The same, each feature's geometry made on the rank that owns its shard (split/Split.h): the
  *  scene is the one process's on every rank. */
 Scene buildScene(const SourceData &data, const Generalization &g, const Settings &settings,

@@ -193,6 +193,7 @@ void drapeOnTerrain(Scene &sc, const TerrainGrid &g) {
     for (const auto &f : sc.features)
         if (f.kind == pack::FeatureKind::Water) water.insert(f.id);
     for (ItemMesh &m : sc.items) {
+        if (m.isRemote()) continue; // its maker drapes it (shareItemSummaries then)
         auto it = ground.find(m.featureId);
         // Draped: vertices at least every grid cell; not water, which lies flat anyway.
         if (it == ground.end() && !water.count(m.featureId)) splitLongEdges(m, g.spacingM);

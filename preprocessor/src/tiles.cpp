@@ -3,12 +3,15 @@
 
 #include "abstraction.h"
 #include "codec/MeshEncoders.h"
+#include "split/SceneWire.h"
 #include "split/Split.h"
 
 #include <loamap/Parallel.h>
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <unordered_map>
 
 namespace loamap::prep {
 
@@ -57,14 +60,12 @@ bool read(wire::Reader &r, Encoded &e) {
 Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32_t loa,
                       std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
                       const Settings &s, TileSet &out, double planQuantumM) {
-    return tileSpan(itemPtrs, loa, lastLoa, boundsM, s, out, planQuantumM, Split::local(),
-                    ShardGrid(boundsM, 0, 1));
+    return tileSpan(itemPtrs, loa, lastLoa, boundsM, s, out, planQuantumM, Split::local());
 }
 
 Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32_t loa,
                       std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
-                      const Settings &s, TileSet &out, double planQuantumM, const Split &split,
-                      const ShardGrid &shards) {
+                      const Settings &s, TileSet &out, double planQuantumM, const Split &split) {
     struct ItemRef {
         const ItemMesh *m;
         const ItemMesh *operator->() const { return m; }
@@ -85,7 +86,7 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32
         stack.pop_back();
         std::size_t tris = 0;
         for (auto i : n.items)
-            tris += items[i]->indices.size() / 3;
+            tris += items[i]->triangleCount();
         if (tris <= s.maxTileTriangles || n.items.size() <= 1 || n.level >= 12) {
             if (!n.items.empty()) leaves.push_back(std::move(n));
             continue;
@@ -111,17 +112,51 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32
     std::sort(leaves.begin(), leaves.end(), [](const Node &a, const Node &b) {
         return std::tie(a.level, a.y, a.x) < std::tie(b.level, b.y, b.x);
     });
-    // Encode tiles on every core of every rank (each leaf on the owner of its centre); results
-    // stay in leaf order (deterministic).
+    // Each tile is encoded by the rank that made most of its triangles (ties: the lower rank);
+    // the others send it the geometry of their items in it. Results stay in leaf order.
+    std::vector<int> leafOwner(leaves.size(), 0);
+    std::unordered_map<std::uint32_t, ItemMesh> borrowed;
+    if (split.size() > 1) {
+        const auto maker = [&](std::uint32_t i) {
+            return items[i]->isRemote() ? items[i]->remote.rank : split.rank();
+        };
+        std::vector<wire::Writer> outgoing(std::size_t(split.size()));
+        for (std::size_t k = 0; k < leaves.size(); ++k) {
+            std::vector<std::uint64_t> made(std::size_t(split.size()), 0);
+            for (auto i : leaves[k].items)
+                made[std::size_t(maker(i))] += items[i]->triangleCount() + 1;
+            leafOwner[k] = int(std::max_element(made.begin(), made.end()) - made.begin());
+            if (leafOwner[k] == split.rank()) continue;
+            for (auto i : leaves[k].items)
+                if (maker(i) == split.rank()) {
+                    outgoing[std::size_t(leafOwner[k])].pod(i);
+                    wire::write(outgoing[std::size_t(leafOwner[k])], *items[i].m);
+                }
+        }
+        std::vector<std::vector<std::uint8_t>> perRank;
+        for (wire::Writer &w : outgoing)
+            perRank.push_back(std::move(w.bytes()));
+        const auto incoming = split.allToAll(std::move(perRank));
+        for (std::size_t r = 0; r < incoming.size(); ++r) {
+            wire::Reader rd(incoming[r]);
+            while (rd.ok() && !rd.done()) {
+                std::uint32_t i = 0;
+                ItemMesh m;
+                if (!rd.pod(i) || i >= items.size() || maker(i) != int(r) || !wire::read(rd, m))
+                    throw std::runtime_error("rank " + std::to_string(r) +
+                                             " sent tile geometry that does not decode");
+                borrowed[i] = std::move(m);
+            }
+        }
+    }
     std::vector<Encoded> encoded = mapOwned<Encoded>(
-        split, leaves.size(),
-        [&](std::size_t k) { return shards.ownerOfPoint(boxCentre(leaves[k].b)); },
+        split, leaves.size(), [&](std::size_t k) { return leafOwner[k]; },
         resolveThreads(s.threads),
         [&](std::size_t k) {
             Encoded e;
             std::vector<const ItemMesh *> ptrs;
             for (auto i : leaves[k].items)
-                ptrs.push_back(items[i].m);
+                ptrs.push_back(items[i]->isRemote() ? &borrowed.at(i) : items[i].m);
             Result<std::vector<std::uint8_t>> blob;
             if (s.prisms) {
                 auto mesh = encodePrisms(ptrs, planQuantumM, s.prismQuantumZM);

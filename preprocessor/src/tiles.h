@@ -27,12 +27,11 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &items, std::uint32_t 
                       std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
                       const Settings &settings, TileSet &out, double planQuantumM = 0.05);
 class Split;
-class ShardGrid;
-/** The same, each tile encoded on the rank that owns the shard of its centre (split/Split.h):
- *  `out` is the one process's on every rank. */
+/** The same, each tile encoded on the rank that made most of its triangles, the others sending
+ *  it their items' geometry (split/Split.h): `out` is the one process's on every rank. */
 Result<void> tileSpan(const std::vector<const ItemMesh *> &items, std::uint32_t firstLoa,
                       std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
                       const Settings &settings, TileSet &out, double planQuantumM,
-                      const Split &split, const ShardGrid &shards);
+                      const Split &split);
 
 } // namespace loamap::prep

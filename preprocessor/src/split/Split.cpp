@@ -18,6 +18,11 @@ class LocalSplit final : public Split {
         all.push_back(std::move(mine));
         return all;
     }
+    std::vector<std::vector<std::uint8_t>>
+    allToAll(std::vector<std::vector<std::uint8_t>> perRank) const override {
+        perRank.resize(1);
+        return perRank;
+    }
 };
 
 std::uint32_t spreadBits(std::uint32_t v) {

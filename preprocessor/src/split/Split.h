@@ -33,6 +33,10 @@ class Split {
      *  the same order. Throws std::runtime_error when the transport fails. */
     virtual std::vector<std::vector<std::uint8_t>>
     allGather(std::vector<std::uint8_t> mine) const = 0;
+    /** perRank[r] goes to rank r (perRank has size() entries); returns what each rank sent to
+     *  this one, in rank order. Collective, like allGather. */
+    virtual std::vector<std::vector<std::uint8_t>>
+    allToAll(std::vector<std::vector<std::uint8_t>> perRank) const = 0;
     /** One process: rank 0 of 1, nothing to exchange. */
     static const Split &local();
 };

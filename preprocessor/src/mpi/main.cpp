@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// loamap-pack-mpi (issue 16): loamap-pack's options and output on the ranks of an MPI job,
+//   mpirun -np N loamap-pack-mpi city.osm.pbf -o city.loapack
+// Every rank reads the input and runs the same pipeline; each map stage's items are computed by
+// their owner rank and shared (split/Split.h); rank 0 writes the pack, byte-identical to
+// loamap-pack's.
+#include "cli/PackCommand.h"
+#include "mpi/MpiSplit.h"
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <optional>
+#include <sys/resource.h>
+#include <thread>
+
+using namespace loamap;
+
+namespace {
+
+constexpr const char *kTool = "loamap-pack-mpi";
+
+// A rank that fails alone would leave the others waiting in the next exchange: it ends the job
+// (MPI_Abort; mpirun exits non-zero). Rank 0 never writes the pack before every stage is done,
+// so no partial pack is left. Most failures (bad input, bad options) happen on every rank at
+// once: the other ranks wait a moment so that rank 0's message is the one the user reads and
+// its abort ends them quietly.
+[[noreturn]] void failRank(const prep::MpiSplit &split, const std::string &message) {
+    if (split.rank() != 0) std::this_thread::sleep_for(std::chrono::seconds(2));
+    if (split.rank() == 0)
+        std::fprintf(stderr, "%s: error: %s\n", kTool, message.c_str());
+    else
+        std::fprintf(stderr, "%s: rank %d: error: %s\n", kTool, split.rank(), message.c_str());
+    std::fflush(stderr);
+    split.abort(1);
+}
+
+double peakRssMiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_maxrss) / 1024.0; // kilobytes on Linux
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+    std::optional<prep::MpiSplit> split;
+    try {
+        split.emplace(&argc, &argv);
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "%s: error: cannot start MPI: %s\n", kTool, e.what());
+        return 1;
+    }
+    auto cmd = prep::parsePackCommand(argc, argv, kTool);
+    if (!cmd) failRank(*split, cmd.error().describe());
+    if (cmd->help) {
+        if (split->rank() == 0) std::fputs(cmd->usage.c_str(), stdout);
+        return 0;
+    }
+    // --threads 0: the node's cores shared by the ranks on it.
+    if (cmd->settings.threads == 0)
+        cmd->settings.threads = std::max(1, int(std::max(1u, std::thread::hardware_concurrency())) /
+                                                split->ranksOnNode());
+    Result<int> code = 1;
+    try {
+        code = prep::runPack(*cmd, *split, kTool);
+    } catch (const std::exception &e) {
+        failRank(*split, e.what());
+    }
+    if (!code) failRank(*split, code.error().describe());
+    const std::vector<double> rss = split->gatherValue(peakRssMiB());
+    if (split->rank() == 0) {
+        std::fprintf(stderr, "  %d ranks, %d threads each; peak RSS per rank (MiB):", split->size(),
+                     cmd->settings.threads);
+        for (double r : rss)
+            std::fprintf(stderr, " %.0f", r);
+        std::fputc('\n', stderr);
+    }
+    return *code;
+}
