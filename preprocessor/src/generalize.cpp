@@ -204,11 +204,24 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         // Cells of one LOA are independent (they read only the finer LOA): shape them
         // concurrently, each into its own slot, and sum the volumes in cell order.
         const double tol = toleranceOf(g.scale, k + 1, s);
-        // Each on the rank that owns its box centre.
+        // Each on the rank that owns its box centre, the shards balanced by what the cells cost:
+        // the vertices of the cell and of what a sparse cell closes.
+        std::vector<glm::dvec2> at(cells[k].size());
+        std::vector<double> cost(cells[k].size());
+        for (std::size_t c = 0; c < cells[k].size(); ++c) {
+            at[c] = boxCentre(bounds(cells[k][c]));
+            cost[c] = double(cells[k][c].outer.size());
+            if (k == 0)
+                for (std::uint32_t bi : members[0][c])
+                    cost[c] += double(data.buildings[bi].footprint.outer.size());
+            else
+                for (std::uint32_t child : children[k][c])
+                    for (const Polygon &p : g.cellLoas[k - 1].cells[child].shape)
+                        cost[c] += double(p.outer.size());
+        }
+        const std::vector<int> owner = shards.balance(at, cost);
         auto shaped = mapOwned<ShapedCell>(
-            split, cells[k].size(),
-            [&](std::size_t c) { return shards.ownerOfPoint(boxCentre(bounds(cells[k][c]))); },
-            threads,
+            split, cells[k].size(), [&](std::size_t c) { return owner[c]; }, threads,
             [&](std::size_t c) {
                 ShapedCell out;
                 Cell &cell = out.cell;
