@@ -99,6 +99,7 @@ add_executable(loamap_prep_tests
     unit/RealCityTest.cpp
     unit/RoadNetworkTest.cpp
     unit/RouteTest.cpp
+    unit/SplitTest.cpp
     unit/TerrainPackTest.cpp
 )
 target_compile_definitions(loamap_prep_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -260,3 +261,31 @@ if(LOAMAP_FUZZ)
     endforeach()
 endif()
 include(tools.cmake)
+
+# loamap-pack-mpi (issue 16): 2 and 3 ranks give loamap-pack's bytes on the bundled cities (with
+# terrain, and with mesh tiles); bad input and a lost rank fail without leaving a pack.
+if(LOAMAP_HAVE_MPI)
+    set(mpi_script -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DPACK=$<TARGET_FILE:loamap-pack>
+                   -DPACK_MPI=$<TARGET_FILE:loamap-pack-mpi>)
+    set(osm ${CMAKE_CURRENT_SOURCE_DIR}/data/osm)
+    function(loamap_mpi_test name np args)
+        add_test(NAME mpi_${name}_np${np}
+                 COMMAND ${CMAKE_COMMAND} ${mpi_script} -DNP=${np} "-DARGS=${args}" ${ARGN}
+                         -DOUT=${CMAKE_BINARY_DIR}/test-output/mpi-${name}-np${np}
+                         -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/MpiPack.cmake)
+        set_tests_properties(mpi_${name}_np${np} PROPERTIES LABELS "unit;mpi" TIMEOUT 300)
+    endfunction()
+    foreach(np 2 3)
+        loamap_mpi_test(monaco ${np} "${osm}/monaco-latest.osm.pbf" -DMODE=match)
+        loamap_mpi_test(helsinki ${np} "${osm}/Helsinki.osm.pbf" -DMODE=match)
+    endforeach()
+    loamap_mpi_test(monaco_terrain 3
+                    "${osm}/monaco-latest.osm.pbf|--dem|${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt"
+                    -DMODE=match)
+    loamap_mpi_test(helsinki_mesh 2 "${osm}/Helsinki.osm.pbf|--city-geometry|mesh|--threads|1"
+                    -DMODE=match)
+    loamap_mpi_test(rejects_non_osm 2 "${CMAKE_CURRENT_SOURCE_DIR}/data/shaders/broken.frag"
+                    -DMODE=fail "-DREGEX=broken.frag: cannot read as OSM")
+    loamap_mpi_test(lost_rank 3 "${osm}/monaco-latest.osm.pbf" -DMODE=fail -DFAIL_RANK=1
+                    "-DREGEX=rank 1: LOAMAP_MPI_FAIL_RANK")
+endif()

@@ -2,6 +2,8 @@
 #include "mpi/MpiSplit.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <mpi.h>
 #include <stdexcept>
 #include <string>
@@ -43,6 +45,15 @@ void MpiSplit::abort(int code) const {
 }
 
 std::vector<std::vector<std::uint8_t>> MpiSplit::allGather(std::vector<std::uint8_t> mine) const {
+    // Fault injection for the test that a lost rank ends the run without a pack: the rank named
+    // by LOAMAP_MPI_FAIL_RANK dies at its third exchange, as a crashed or killed node would.
+    static int exchanges = 0;
+    if (const char *fail = std::getenv("LOAMAP_MPI_FAIL_RANK");
+        fail && std::atoi(fail) == mRank && ++exchanges == 3) {
+        std::fprintf(stderr, "loamap-pack-mpi: rank %d: LOAMAP_MPI_FAIL_RANK: exiting\n", mRank);
+        std::fflush(stderr);
+        std::_Exit(3);
+    }
     // Sizes first, then the bytes in rounds of at most kPiece per rank: MPI counts and
     // displacements are int, so one round's total stays below INT_MAX.
     const std::uint64_t kPiece = std::max<std::uint64_t>(

@@ -1,0 +1,52 @@
+# SPDX-License-Identifier: MIT
+# loamap-pack-mpi end to end (issue 16), run by ctest:
+#   cmake -DMPIEXEC=mpirun -DNP=2 -DPACK=loamap-pack -DPACK_MPI=loamap-pack-mpi
+#         -DARGS="in.osm.pbf|--dem|x.hgt" -DOUT=dir -DMODE=match|fail [-DREGEX=...]
+#         [-DFAIL_RANK=r] -P MpiPack.cmake
+# match: the pack of NP ranks is byte-identical to loamap-pack's on the same input and options.
+# fail:  the run exits non-zero, prints REGEX, and leaves no pack and no temporary file.
+# Root-safe: OpenMPI refuses root unless told (CI runs as root); shared-memory transport
+# without single-copy (containers forbid the ptrace it needs); more ranks than cores allowed.
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
+set(ENV{OMPI_MCA_btl_vader_single_copy_mechanism} none)
+set(ENV{OMPI_MCA_rmaps_base_oversubscribe} 1)
+if(DEFINED FAIL_RANK)
+    set(ENV{LOAMAP_MPI_FAIL_RANK} ${FAIL_RANK})
+endif()
+string(REPLACE "|" ";" args "${ARGS}")
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+set(mpi_pack ${OUT}/np${NP}.loapack)
+execute_process(COMMAND ${MPIEXEC} -n ${NP} ${PACK_MPI} ${args} -o ${mpi_pack}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(MODE STREQUAL "fail")
+    if(rc EQUAL 0)
+        message(FATAL_ERROR "expected a non-zero exit, got 0")
+    endif()
+    if(NOT "${out}${err}" MATCHES "${REGEX}")
+        message(FATAL_ERROR "output does not match '${REGEX}'")
+    endif()
+    file(GLOB left ${OUT}/*)
+    if(left)
+        message(FATAL_ERROR "a failed run left files behind: ${left}")
+    endif()
+    return()
+endif()
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${PACK_MPI} on ${NP} ranks failed (${rc})")
+endif()
+set(one_pack ${OUT}/one.loapack)
+execute_process(COMMAND ${PACK} ${args} -o ${one_pack} --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${PACK} failed (${rc}): ${err}")
+endif()
+file(SIZE ${one_pack} one_size)
+file(SIZE ${mpi_pack} mpi_size)
+file(SHA256 ${one_pack} one_hash)
+file(SHA256 ${mpi_pack} mpi_hash)
+message("loamap-pack: ${one_size} B ${one_hash}\n${NP} ranks:    ${mpi_size} B ${mpi_hash}")
+if(NOT one_hash STREQUAL mpi_hash)
+    message(FATAL_ERROR "the pack of ${NP} ranks differs from loamap-pack's")
+endif()
