@@ -279,6 +279,8 @@ if(LOAMAP_HAVE_MPI)
         loamap_mpi_test(monaco ${np} "${osm}/monaco-latest.osm.pbf" -DMODE=match)
         loamap_mpi_test(helsinki ${np} "${osm}/Helsinki.osm.pbf" -DMODE=match)
     endforeach()
+    # 23k buildings (the osrm extract): most cells, blocks and tiles cross rank boundaries.
+    loamap_mpi_test(monaco_osrm 2 "${osm}/monaco.osm.pbf" -DMODE=match)
     loamap_mpi_test(monaco_terrain 3
                     "${osm}/monaco-latest.osm.pbf|--dem|${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt"
                     -DMODE=match)

@@ -21,6 +21,8 @@ packages=(
     libharfbuzz-dev libfribidi-dev libfreetype-dev fonts-dejavu-core fonts-freefont-ttf
     # The kiosk viewer (tools/loamap-view) and the embedding example: SDL2 windows and input.
     libsdl2-dev
+    # loamap-pack-mpi (scale-out over MPI ranks): OpenMPI's mpirun and headers.
+    openmpi-bin libopenmpi-dev
     # Errors, tests, benchmarks, shader validation.
     libexpected-dev libpolyclipping-dev libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
     # clang's libFuzzer for the bounded fuzz run of the pack reader in tools/test.sh.

@@ -119,13 +119,20 @@ glm::dvec2 interiorPoint(const Polygon &poly) {
 
 } // namespace
 
-std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &s,
-                                  std::string *warning) {
+namespace {
+
+Polygon extentBox(const SourceData &data) {
     const auto &b = data.boundsM;
     Polygon box;
     box.outer = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
-    if (minWeight > kMaxWeight) return {box}; // the whole area
+    return box;
+}
 
+} // namespace
+
+std::vector<Polygon> cellPieces(const SourceData &data, int minWeight, const Settings &s) {
+    const Polygon box = extentBox(data);
+    if (minWeight > kMaxWeight) return {box}; // the whole area
     std::vector<std::vector<glm::dvec2>> lines;
     std::vector<double> widths;
     for (const Road &r : data.roads) {
@@ -145,37 +152,45 @@ std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const S
     // One Boolean pass for the geometry: subtracting the buffers face by face gives the same
     // pieces (the buffers cover every face boundary), but costs O(faces × buffer vertices).
     std::vector<Polygon> cells = clip::difference({box}, cut);
-    cells = clip::opening(cells, s.openingRadiusM);
-    if (s.cellsFromArrangement) {
+    return clip::opening(cells, s.openingRadiusM);
+}
+
+Result<std::vector<Polygon>> cellFaces(const SourceData &data, int minWeight) {
+    if (minWeight > kMaxWeight) return std::vector<Polygon>{extentBox(data)};
+    std::vector<std::vector<glm::dvec2>> linework;
+    for (const Road &r : data.roads)
+        if (r.weight >= minWeight) linework.push_back(r.line);
+    for (const Area &a : data.areas) {
+        std::vector<glm::dvec2> ring = a.polygon.outer;
+        if (!ring.empty()) ring.push_back(ring.front());
+        linework.push_back(std::move(ring));
+    }
+    return cgal::arrangementFaces(linework, data.boundsM,
+                                  "cells of road weight >= " + std::to_string(minWeight));
+}
+
+std::vector<Polygon> cellsInFaces(std::vector<Polygon> cells,
+                                  const Result<std::vector<Polygon>> *faces, std::string *warning) {
+    if (faces && !*faces) {
+        // The one-pass difference gives the same cells (tested); keep it and say so.
+        if (warning) *warning = faces->error().message + "; cells taken from the buffer difference";
+        return cells;
+    }
+    if (faces) {
         // Each cell is the part of one arrangement face that the buffers leave: find its face
         // (the faces of the road network are the thesis' cells before buffering). A piece in no
         // face, or a face boundary not covered by a buffer, would be a bug in either step.
-        std::vector<std::vector<glm::dvec2>> linework = lines;
-        for (const Area &a : data.areas) {
-            std::vector<glm::dvec2> ring = a.polygon.outer;
-            if (!ring.empty()) ring.push_back(ring.front());
-            linework.push_back(std::move(ring));
-        }
-        auto arranged = cgal::arrangementFaces(
-            linework, b, "cells of road weight >= " + std::to_string(minWeight));
-        if (!arranged) {
-            // The one-pass difference gives the same cells (tested); keep it and say so.
-            if (warning)
-                *warning = arranged.error().message + "; cells taken from the buffer difference";
-            return cells;
-        }
-        const std::vector<Polygon> faces = std::move(*arranged);
         std::vector<std::array<double, 4>> faceBounds;
-        for (const Polygon &f : faces)
+        for (const Polygon &f : **faces)
             faceBounds.push_back(bounds(f));
         std::vector<Polygon> kept;
         for (Polygon &c : cells) {
             const glm::dvec2 probe = interiorPoint(c);
-            for (std::size_t k = 0; k < faces.size(); ++k) {
+            for (std::size_t k = 0; k < (*faces)->size(); ++k) {
                 const auto &fb = faceBounds[k];
                 if (probe.x < fb[0] || probe.x > fb[2] || probe.y < fb[1] || probe.y > fb[3])
                     continue;
-                if (insidePolygon(faces[k], probe)) {
+                if (insidePolygon((**faces)[k], probe)) {
                     kept.push_back(std::move(c));
                     break;
                 }
@@ -195,6 +210,15 @@ std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const S
     for (const auto &k : keys)
         if (area(cells[k.second]) > 1.0) sorted.push_back(std::move(cells[k.second]));
     return sorted;
+}
+
+std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &s,
+                                  std::string *warning) {
+    std::vector<Polygon> pieces = cellPieces(data, minWeight, s);
+    if (minWeight > kMaxWeight) return pieces; // the whole area
+    if (!s.cellsFromArrangement) return cellsInFaces(std::move(pieces), nullptr, warning);
+    const auto faces = cellFaces(data, minWeight);
+    return cellsInFaces(std::move(pieces), &faces, warning);
 }
 
 namespace {

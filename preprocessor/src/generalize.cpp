@@ -46,16 +46,33 @@ std::vector<Polygon> simplifiedOrKept(const std::vector<Polygon> &shapes, double
     return out;
 }
 
-// The cells of one threshold, as they travel between ranks.
-struct ThresholdCells {
-    std::vector<Polygon> cells;
-    std::string warning;
+// One step of a threshold's cells (the buffer difference, or the arrangement's faces), as it
+// travels between ranks.
+struct CellStep {
+    Result<std::vector<Polygon>> polygons = std::vector<Polygon>{};
 };
-void write(wire::Writer &w, const ThresholdCells &t) {
-    wire::write(w, t.cells);
-    w.str(t.warning);
+void write(wire::Writer &w, const CellStep &t) {
+    w.pod(std::uint8_t(t.polygons ? 1 : 0));
+    if (t.polygons)
+        wire::write(w, *t.polygons);
+    else
+        w.str(t.polygons.error().message);
 }
-bool read(wire::Reader &r, ThresholdCells &t) { return wire::read(r, t.cells) && r.str(t.warning); }
+bool read(wire::Reader &r, CellStep &t) {
+    std::uint8_t ok = 0;
+    if (!r.pod(ok)) return false;
+    if (ok) {
+        std::vector<Polygon> p;
+        if (!wire::read(r, p)) return false;
+        t.polygons = std::move(p);
+        return true;
+    }
+    Error e;
+    e.code = ErrorCode::Internal;
+    if (!r.str(e.message)) return false;
+    t.polygons = tl::unexpected(std::move(e));
+    return true;
+}
 
 // A shaped cell and its volumes (buildings, whole cell, shaped block), as they travel.
 struct ShapedCell {
@@ -78,31 +95,36 @@ bool read(wire::Reader &r, ShapedCell &c) {
 }
 
 // A threshold's cells cannot be split by shard (a coarse cell spans many), so each threshold
-// is one job: dealt largest first to the least loaded rank, its cost estimated by the vertices
-// of its linework. A pure function of the data and the rank count.
-std::vector<int> thresholdOwners(const SourceData &data, const std::vector<int> &thresholds,
-                                 int ranks) {
-    std::vector<double> cost(thresholds.size(), 0.0);
+// is two jobs, the buffer difference (Clipper) and the arrangement's faces (CGAL), dealt
+// largest first to the least loaded rank. Both cost about the vertices of the linework; the
+// faces about 0.45 as much (measured on the three bundled cities: 0.3 to 0.6, CGAL's sweep
+// against Clipper's offsets, opening and difference). A pure function of the data and the
+// rank count.
+std::vector<int> cellStepOwners(const SourceData &data, const std::vector<int> &thresholds,
+                                int ranks) {
+    std::vector<double> cost(2 * thresholds.size(), 0.0);
     double areaVertices = 0.0;
     for (const Area &a : data.areas)
         areaVertices += double(a.polygon.outer.size());
     for (std::size_t k = 0; k < thresholds.size(); ++k) {
         if (thresholds[k] > kMaxWeight) continue; // the whole area: nothing to compute
-        cost[k] = areaVertices;
+        double v = areaVertices;
         for (const Road &r : data.roads)
-            if (r.weight >= thresholds[k]) cost[k] += double(r.line.size());
+            if (r.weight >= thresholds[k]) v += double(r.line.size());
+        cost[2 * k] = v;
+        cost[2 * k + 1] = 0.45 * v;
     }
-    std::vector<std::size_t> order(thresholds.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-        order[k] = k;
+    std::vector<std::size_t> order(cost.size());
+    for (std::size_t j = 0; j < order.size(); ++j)
+        order[j] = j;
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
     std::vector<double> load(std::size_t(std::max(ranks, 1)), 0.0);
-    std::vector<int> owner(thresholds.size(), 0);
-    for (std::size_t k : order) {
+    std::vector<int> owner(cost.size(), 0);
+    for (std::size_t j : order) {
         const auto least = std::min_element(load.begin(), load.end());
-        owner[k] = int(least - load.begin());
-        *least += cost[k];
+        owner[j] = int(least - load.begin());
+        *least += cost[j];
     }
     return owner;
 }
@@ -125,21 +147,35 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     const ShardGrid shards(data, split.size());
     const int threads = resolveThreads(s.threads);
 
-    // Cells of each LOA are independent: compute them concurrently.
-    const std::vector<int> owners = thresholdOwners(data, thresholds, split.size());
+    // Cells of each LOA are independent: compute their two steps concurrently, then keep the
+    // pieces that lie in a face.
+    const std::vector<int> owners = cellStepOwners(data, thresholds, split.size());
     std::vector<std::vector<Polygon>> cells(thresholds.size());
     {
-        auto computed = mapOwned<ThresholdCells>(
-            split, thresholds.size(), [&](std::size_t k) { return owners[k]; }, threads,
-            [&](std::size_t k) {
-                ThresholdCells t;
-                t.cells = computeCells(data, thresholds[k], s, &t.warning);
+        auto steps = mapOwned<CellStep>(
+            split, 2 * thresholds.size(), [&](std::size_t j) { return owners[j]; }, threads,
+            [&](std::size_t j) {
+                CellStep t;
+                const int w = thresholds[j / 2];
+                if (j % 2 == 0)
+                    t.polygons = cellPieces(data, w, s);
+                else if (s.cellsFromArrangement && w <= kMaxWeight)
+                    t.polygons = cellFaces(data, w);
                 return t;
             });
-        for (std::size_t k = 0; k < computed.size(); ++k) {
-            cells[k] = std::move(computed[k].cells);
-            if (!computed[k].warning.empty()) g.warnings.push_back(std::move(computed[k].warning));
-        }
+        std::vector<std::string> cellWarnings(thresholds.size());
+        parallelFor(thresholds.size(), threads, [&](std::size_t k) {
+            std::vector<Polygon> pieces = std::move(*steps[2 * k].polygons);
+            if (thresholds[k] > kMaxWeight)
+                cells[k] = std::move(pieces); // the whole area
+            else
+                cells[k] =
+                    cellsInFaces(std::move(pieces),
+                                 s.cellsFromArrangement ? &steps[2 * k + 1].polygons : nullptr,
+                                 &cellWarnings[k]);
+        });
+        for (std::string &w : cellWarnings)
+            if (!w.empty()) g.warnings.push_back(std::move(w));
     }
     report(0.3); // cells take about a third of this stage on the sample cities
 
@@ -205,19 +241,24 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         // concurrently, each into its own slot, and sum the volumes in cell order.
         const double tol = toleranceOf(g.scale, k + 1, s);
         // Each on the rank that owns its box centre, the shards balanced by what the cells cost:
-        // the vertices of the cell and of what a sparse cell closes.
+        // the vertices of the cell, and for a sparse cell those of what it closes (the offsets
+        // of thousands of footprints dwarf everything else).
         std::vector<glm::dvec2> at(cells[k].size());
         std::vector<double> cost(cells[k].size());
         for (std::size_t c = 0; c < cells[k].size(); ++c) {
             at[c] = boxCentre(bounds(cells[k][c]));
             cost[c] = double(cells[k][c].outer.size());
-            if (k == 0)
-                for (std::uint32_t bi : members[0][c])
-                    cost[c] += double(data.buildings[bi].footprint.outer.size());
-            else
+            double builtM2 = 0.0, closed = 0.0;
+            for (std::uint32_t bi : members[k][c]) {
+                builtM2 += data.buildings[bi].areaM2;
+                if (k == 0) closed += double(data.buildings[bi].footprint.outer.size());
+            }
+            if (k > 0)
                 for (std::uint32_t child : children[k][c])
                     for (const Polygon &p : g.cellLoas[k - 1].cells[child].shape)
-                        cost[c] += double(p.outer.size());
+                        closed += double(p.outer.size());
+            if (builtM2 > 0.0 && builtM2 < s.builtUpThreshold * area(cells[k][c]))
+                cost[c] += closed;
         }
         const std::vector<int> owner = shards.balance(at, cost);
         auto shaped = mapOwned<ShapedCell>(

@@ -227,6 +227,15 @@ std::optional<double> parseHeightM(const std::string &text);
  *  the (equal) buffer-difference cells and writes a message to `warning` when given. */
 std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &settings,
                                   std::string *warning = nullptr);
+/** computeCells in its three steps, so the first two can run apart: the buffer difference
+ *  cleaned by the opening; the faces of the CGAL arrangement of the linework (an error when
+ *  CGAL fails); the pieces that lie in a face (all of them when `faces` is null, and with a
+ *  message in `warning` when it holds an error), ordered by centroid. */
+std::vector<Polygon> cellPieces(const SourceData &data, int minWeight, const Settings &settings);
+Result<std::vector<Polygon>> cellFaces(const SourceData &data, int minWeight);
+std::vector<Polygon> cellsInFaces(std::vector<Polygon> pieces,
+                                  const Result<std::vector<Polygon>> *faces,
+                                  std::string *warning = nullptr);
 
 /** Which of `cells` an item overlaps most: built once over the cells (a grid of their boxes,
  *  banded point tests), then asked concurrently. `cells` must outlive it. */

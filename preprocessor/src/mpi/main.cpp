@@ -69,12 +69,19 @@ int main(int argc, char **argv) {
     }
     if (!code) failRank(*split, code.error().describe());
     const std::vector<double> rss = split->gatherValue(peakRssMiB());
+    const std::vector<double> compute = split->gatherValue(split->times().computeS);
+    const std::vector<double> exchange = split->gatherValue(split->times().exchangeS);
     if (split->rank() == 0) {
         std::fprintf(stderr, "  %d ranks, %d threads each; peak RSS per rank (MiB):", split->size(),
                      cmd->settings.threads);
         for (double r : rss)
             std::fprintf(stderr, " %.0f", r);
         std::fputc('\n', stderr);
+        // Load balance: each rank's time on its own items, and in exchanges (mostly waiting for
+        // the slowest rank).
+        for (int r = 0; r < split->size(); ++r)
+            std::fprintf(stderr, "  rank %d: %.2f s on its items, %.2f s exchanging\n", r,
+                         compute[std::size_t(r)], exchange[std::size_t(r)]);
     }
     return *code;
 }

@@ -17,6 +17,7 @@
 #include <loamap/Parallel.h>
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -39,6 +40,19 @@ class Split {
     allToAll(std::vector<std::vector<std::uint8_t>> perRank) const = 0;
     /** One process: rank 0 of 1, nothing to exchange. */
     static const Split &local();
+
+    /** Where this rank's time in mapOwned went: computing its items, and in the exchange
+     *  (waiting for the slowest rank included). For the load report of loamap-pack-mpi. */
+    struct Times {
+        double computeS = 0.0, exchangeS = 0.0;
+    };
+    Times times() const { return mTimes; }
+    void addTimes(double computeS, double exchangeS) const {
+        mTimes.computeS += computeS, mTimes.exchangeS += exchangeS;
+    }
+
+  private:
+    mutable Times mTimes; // touched only by the thread that calls the collectives
 };
 
 /**
@@ -92,10 +106,12 @@ std::vector<T> mapOwned(const Split &split, std::size_t n, Owner &&owner, int th
         if (load) load->itemsPerRank = {std::uint64_t(n)};
         return out;
     }
+    const auto start = std::chrono::steady_clock::now();
     std::vector<std::size_t> mine;
     for (std::size_t i = 0; i < n; ++i)
         if (owner(i) == split.rank()) mine.push_back(i);
     parallelFor(mine.size(), threads, [&](std::size_t k) { out[mine[k]] = fn(mine[k]); });
+    const auto computed = std::chrono::steady_clock::now();
     using wire::read, wire::write; // and, by argument-dependent lookup, those beside T
     wire::Writer w;
     w.pod(std::uint64_t(mine.size()));
@@ -122,6 +138,9 @@ std::vector<T> mapOwned(const Split &split, std::size_t n, Owner &&owner, int th
                                      " sent results that do not decode");
         if (load) load->itemsPerRank[r] = count;
     }
+    split.addTimes(
+        std::chrono::duration<double>(computed - start).count(),
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - computed).count());
     return out;
 }
 

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Scale-out benchmark (issue 16): loamap-pack-mpi on 1 and 2 ranks, one thread each, on the
+# 23k-building Monaco extract; wall time (median of REPEAT runs, mpirun included), the ratio
+# of 2 ranks to 1, peak RSS per rank, buildings per second per rank, and a projection to a
+# country. Checks that every pack is byte-identical to loamap-pack's. Asserts nothing else.
+#
+#   tools/bench-mpi.sh [OSM.pbf] [REPEAT]   (default: tests/data/osm/monaco.osm.pbf, 5)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+build="$(realpath -m "${BUILD_DIR:-build}")"
+out="$(realpath -m "${OUT_DIR:-$build/bench-mpi}")"
+input="${1:-tests/data/osm/monaco.osm.pbf}"
+repeat="${2:-5}"
+mkdir -p "$out"
+cmake --build "$build" --target loamap-pack loamap-pack-mpi >/dev/null
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1
+
+"$build/preprocessor/loamap-pack" "$input" --threads 1 -o "$out/one.loapack" --quiet \
+    --report "$out/report.json" 2>/dev/null
+buildings=$(grep -o '"buildings": [0-9]*' "$out/report.json" | grep -o '[0-9]*$')
+
+# run NP: wall seconds of one mpirun; leaves the summary in $out/np$NP.log
+run() {
+    local np=$1 t0 t1
+    t0=$(date +%s.%N)
+    mpirun -n "$np" "$build/preprocessor/loamap-pack-mpi" "$input" --threads 1 \
+        -o "$out/np$np.loapack" --quiet 2>"$out/np$np.log"
+    t1=$(date +%s.%N)
+    cmp -s "$out/np$np.loapack" "$out/one.loapack" ||
+        { echo "bench-mpi: $np ranks: the pack differs from loamap-pack's" >&2; exit 1; }
+    awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }'
+}
+median() { tr ' ' '\n' | grep . | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+
+declare -A times wall
+for ((i = 0; i < repeat; ++i)); do
+    # Alternate the rank counts run by run so drift on a shared machine hits both alike.
+    for np in 1 2; do times[$np]+="$(run "$np") "; done
+done
+for np in 1 2; do
+    wall[$np]=$(echo "${times[$np]}" | median)
+    echo "bench-mpi: $np rank(s): ${times[$np]% } s -> median ${wall[$np]} s" >&2
+done
+rss1=$(grep -o 'peak RSS per rank (MiB): .*' "$out/np1.log" | cut -d: -f2)
+rss2=$(grep -o 'peak RSS per rank (MiB): .*' "$out/np2.log" | cut -d: -f2)
+cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
+
+awk -v n="$buildings" -v w1="${wall[1]}" -v w2="${wall[2]}" -v r1="$rss1" -v r2="$rss2" \
+    -v input="$input" -v cpu="$cpu" -v cores="$(nproc)" -v rep="$repeat" 'BEGIN {
+    split(r2, m, " "); peak2 = m[1] > m[2] ? m[1] : m[2];
+    bps1 = n / w1; bps2 = n / w2 / 2;
+    printf "| input | buildings | 1 rank | 2 ranks | ratio | peak RSS per rank (1 / 2 ranks) | buildings/s per rank (1 / 2 ranks) |\n";
+    printf "|---|---|---|---|---|---|---|\n";
+    printf "| %s | %d | %.2f s | %.2f s | %.2f | %s MiB /%s MiB | %.0f / %.0f |\n",
+           input, n, w1, w2, w2 / w1, r1, r2, bps1, bps2;
+    printf "\nMedian of %d runs each, --threads 1, mpirun included; %d cores (%s).\n", rep, cores, cpu;
+    # A country: 10 million buildings (the Netherlands has ~10 M, France ~50 M in OSM).
+    c = 10e6;
+    printf "Projection to %.0f M buildings at the 2-rank rate: %.1f h on 2 ranks, %.1f h on 64 ranks\n",
+           c / 1e6, c / (bps2 * 2) / 3600, c / (bps2 * 64) / 3600;
+    printf "(if the rate per rank held: the stages that do not split, below, bound it), and\n";
+    printf "%.1f GiB per rank: every rank still holds the whole input (%.1f KiB per building here).\n",
+           peak2 * c / n / 1024, peak2 * 1024 / n;
+}'
