@@ -175,7 +175,7 @@ TEST(SplitTest, ShardsAreAPureFunctionOfTheTile) {
     // Blocks of 4 x 4 shards stay on one rank; the ranks take blocks in turn.
     for (std::uint32_t s = 0; s < 1024; ++s)
         EXPECT_EQ(grid.ownerOf(s), int((s / 16) % 3));
-    // Balanced by cost: the costly block alone on one rank.
+    // Balanced by cost: the costly shard alone on one rank.
     const std::vector<glm::dvec2> at{{10, 10}, {900, 900}, {800, 900}, {900, 800}};
     const std::vector<int> owner = grid.balance(at, {100.0, 1.0, 1.0, 1.0});
     EXPECT_EQ(owner[0], 0);

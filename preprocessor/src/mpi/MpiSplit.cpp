@@ -2,11 +2,13 @@
 #include "mpi/MpiSplit.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <mpi.h>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace loamap::prep {
 
@@ -18,6 +20,21 @@ void check(int code, const char *what) {
     int length = 0;
     MPI_Error_string(code, text, &length);
     throw std::runtime_error(std::string(what) + ": " + std::string(text, std::size_t(length)));
+}
+
+// Waits for a request without spinning: a rank that finished its items early would otherwise
+// busy-poll inside the collective, and on cores that share a physical core (hyperthreads, most
+// cloud vCPUs) that slows the rank still computing (measured here: 30 to 40 % on the slowest
+// rank). Backs off from 20 us to 1 ms between tests.
+void waitPolitely(MPI_Request &request, const char *what) {
+    auto pause = std::chrono::microseconds(20);
+    for (;;) {
+        int done = 0;
+        check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), what);
+        if (done) return;
+        std::this_thread::sleep_for(pause);
+        pause = std::min(pause * 2, std::chrono::microseconds(1000));
+    }
 }
 
 } // namespace
@@ -60,8 +77,11 @@ std::vector<std::vector<std::uint8_t>> MpiSplit::allGather(std::vector<std::uint
         1, std::min<std::uint64_t>(std::uint64_t(1) << 30, 0x7FFFFFFFull / std::uint64_t(mSize)));
     std::vector<std::uint64_t> sizes(static_cast<std::size_t>(mSize), 0);
     const std::uint64_t mySize = mine.size();
-    check(MPI_Allgather(&mySize, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD),
-          "MPI_Allgather");
+    MPI_Request request;
+    check(MPI_Iallgather(&mySize, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD,
+                         &request),
+          "MPI_Iallgather");
+    waitPolitely(request, "MPI_Iallgather");
     std::vector<std::vector<std::uint8_t>> all(static_cast<std::size_t>(mSize));
     std::uint64_t largest = 0;
     for (int r = 0; r < mSize; ++r) {
@@ -100,9 +120,11 @@ MpiSplit::allToAll(std::vector<std::vector<std::uint8_t>> perRank) const {
     std::vector<std::uint64_t> sendSizes(n), recvSizes(n);
     for (std::size_t r = 0; r < n; ++r)
         sendSizes[r] = perRank[r].size();
-    check(MPI_Alltoall(sendSizes.data(), 1, MPI_UINT64_T, recvSizes.data(), 1, MPI_UINT64_T,
-                       MPI_COMM_WORLD),
-          "MPI_Alltoall");
+    MPI_Request request;
+    check(MPI_Ialltoall(sendSizes.data(), 1, MPI_UINT64_T, recvSizes.data(), 1, MPI_UINT64_T,
+                        MPI_COMM_WORLD, &request),
+          "MPI_Ialltoall");
+    waitPolitely(request, "MPI_Ialltoall");
     std::vector<std::vector<std::uint8_t>> got(n);
     std::uint64_t largest = 0;
     for (std::size_t r = 0; r < n; ++r) {
@@ -143,8 +165,11 @@ MpiSplit::allToAll(std::vector<std::vector<std::uint8_t>> perRank) const {
 
 std::vector<double> MpiSplit::gatherValue(double value) const {
     std::vector<double> all(static_cast<std::size_t>(mSize), 0.0);
-    check(MPI_Allgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, MPI_COMM_WORLD),
-          "MPI_Allgather");
+    MPI_Request request;
+    check(
+        MPI_Iallgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, MPI_COMM_WORLD, &request),
+        "MPI_Iallgather");
+    waitPolitely(request, "MPI_Iallgather");
     return all;
 }
 

@@ -81,27 +81,27 @@ std::vector<int> ShardGrid::balance(const std::vector<glm::dvec2> &points,
                                     const std::vector<double> &costs) const {
     std::vector<int> owner(points.size(), 0);
     if (mRanks <= 1) return owner;
-    std::map<std::uint32_t, double> blockCost;
-    std::vector<std::uint32_t> blockOf(points.size());
+    std::map<std::uint32_t, double> shardCost;
+    std::vector<std::uint32_t> costShard(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
-        blockOf[i] = shardOf(points[i]) >> 4;
-        blockCost[blockOf[i]] += i < costs.size() ? costs[i] : 1.0;
+        costShard[i] = shardOf(points[i]);
+        shardCost[costShard[i]] += i < costs.size() ? costs[i] : 1.0;
     }
     std::vector<std::pair<double, std::uint32_t>> order;
-    for (const auto &[block, cost] : blockCost)
-        order.emplace_back(cost, block);
+    for (const auto &[shard, cost] : shardCost)
+        order.emplace_back(cost, shard);
     std::sort(order.begin(), order.end(), [](const auto &a, const auto &b) {
         return a.first != b.first ? a.first > b.first : a.second < b.second;
     });
     std::vector<double> load(std::size_t(mRanks), 0.0);
     std::map<std::uint32_t, int> rankOf;
-    for (const auto &[cost, block] : order) {
+    for (const auto &[cost, shard] : order) {
         const auto least = std::min_element(load.begin(), load.end());
-        rankOf[block] = int(least - load.begin());
+        rankOf[shard] = int(least - load.begin());
         *least += cost;
     }
     for (std::size_t i = 0; i < points.size(); ++i)
-        owner[i] = rankOf[blockOf[i]];
+        owner[i] = rankOf[costShard[i]];
     return owner;
 }
 

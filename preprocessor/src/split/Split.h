@@ -73,9 +73,9 @@ class ShardGrid {
     int ownerOf(std::uint32_t shard) const { return int((shard >> 4) % std::uint32_t(mRanks)); }
     int ownerOfPoint(glm::dvec2 pointM) const { return ownerOf(shardOf(pointM)); }
     /** Owners for one stage whose items cost unevenly (a sparse cell closing thousands of
-     *  footprints next to cells of ten): the blocks of 4 x 4 shards are dealt by the summed
-     *  `costs` of their items (at `points`), largest first to the least loaded rank. A pure
-     *  function of the shards, the costs and the rank count; a block stays on one rank. */
+     *  footprints next to cells of ten): the shards are dealt by the summed `costs` of their
+     *  items (at `points`), largest first to the least loaded rank. A pure function of the
+     *  shards, the costs and the rank count; a shard stays on one rank. */
     std::vector<int> balance(const std::vector<glm::dvec2> &points,
                              const std::vector<double> &costs) const;
     const std::array<double, 4> &extentM() const { return mExtent; }
