@@ -230,11 +230,11 @@ set_tests_properties(soak_short PROPERTIES LABELS "gl;threads" FIXTURES_REQUIRED
 
 # The threaded parts, as their own entries so the TSan build (tools/test.sh) runs just these:
 # parallelFor, the step tessellation's thread independence, the decode workers, the packer's
-# stages at several thread counts.
+# stages at several thread counts, the work split with ranks as threads (SplitTest).
 add_test(NAME threads_unit COMMAND loamap_unit_tests --gtest_filter=ParallelTest.*:IsocontourTest.OutputDoesNotDependOnThreadCount)
 add_test(NAME threads_gl COMMAND loamap_gl_tests
          --gtest_filter=MapRenderGLTest.MemoryBudgetIsNeverExceeded:MapRenderGLTest.DecodeThreadsChangeRestartsTheDecoders)
-add_test(NAME threads_prep COMMAND loamap_prep_tests --gtest_filter=RealCityTest.PackIsByteIdenticalForIdenticalInput:RealCityTest.MonacoPacksAndRoundTrips:GeneralizeTest.ArrangementFaces*)
+add_test(NAME threads_prep COMMAND loamap_prep_tests --gtest_filter=RealCityTest.PackIsByteIdenticalForIdenticalInput:RealCityTest.MonacoPacksAndRoundTrips:GeneralizeTest.ArrangementFaces*:SplitTest.*)
 set_tests_properties(threads_unit threads_prep PROPERTIES LABELS threads)
 set_tests_properties(threads_gl PROPERTIES LABELS "gl;threads" FIXTURES_REQUIRED monaco_pack)
 

@@ -57,11 +57,14 @@ awk -v n="$buildings" -v w1="${wall[1]}" -v w2="${wall[2]}" -v r1="$rss1" -v r2=
     printf "| %s | %d | %.2f s | %.2f s | %.2f | %s MiB /%s MiB | %.0f / %.0f |\n",
            input, n, w1, w2, w2 / w1, r1, r2, bps1, bps2;
     printf "\nMedian of %d runs each, --threads 1, mpirun included; %d cores (%s).\n", rep, cores, cpu;
-    # A country: 10 million buildings (the Netherlands has ~10 M, France ~50 M in OSM).
-    c = 10e6;
-    printf "Projection to %.0f M buildings at the 2-rank rate: %.1f h on 2 ranks, %.1f h on 64 ranks\n",
-           c / 1e6, c / (bps2 * 2) / 3600, c / (bps2 * 64) / 3600;
-    printf "(if the rate per rank held: the stages that do not split, below, bound it), and\n";
-    printf "%.1f GiB per rank: every rank still holds the whole input (%.1f KiB per building here).\n",
-           peak2 * c / n / 1024, peak2 * 1024 / n;
+    # A country: 10 million buildings (about the Netherlands in OSM). Time: the rate of one rank,
+    # then the Amdahl law with the share of the time of one process that is not split (15 %
+    # from the profile in docs/scale-out.md), as if the stages scaled like here.
+    c = 10e6; t1 = c / bps1 / 3600; serial = 0.15;
+    printf "Projection to %.0f M buildings: %.1f h on 1 rank; %.1f h on 2, %.1f h on 8, %.1f h on 64 ranks\n",
+           c / 1e6, t1, t1 * (serial + (1 - serial) / 2), t1 * (serial + (1 - serial) / 8),
+           t1 * (serial + (1 - serial) / 64);
+    printf "(the unsplit 15 %% caps the speed-up near %.1fx), and %.1f GiB per rank: every rank\n",
+           1 / serial, peak2 * c / n / 1024;
+    printf "still holds the whole input (%.1f KiB per building here).\n", peak2 * 1024 / n;
 }'
