@@ -50,7 +50,11 @@ if [[ "${LOAMAP_SANITIZE:-1}" == "1" ]]; then
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     configure_build "$build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOAMAP_SANITIZE=address
     cmake --build "$build-asan" -j "$jobs"
-    (cd "$build-asan" && ctest --output-on-failure -j "$jobs")
+    # A failed test runs once more: LeakSanitizer's tracer itself sometimes crashes at exit
+    # ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error") while Mesa's
+    # llvmpipe threads wind down, after the test passed (2 of 94 GL tests once, at 32a1c16 on
+    # a loaded machine). A real leak or error fails both runs.
+    (cd "$build-asan" && ctest --output-on-failure -j "$jobs" --repeat until-pass:2)
     unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
     part_done "asan+ubsan build + tests"
 
