@@ -52,7 +52,7 @@ if [[ "${LOAMAP_SANITIZE:-1}" == "1" ]]; then
     cmake --build "$build-asan" -j "$jobs"
     # A failed test runs once more: LeakSanitizer's tracer itself sometimes crashes at exit
     # ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error") while Mesa's
-    # llvmpipe threads wind down, after the test passed (2 of 94 GL tests once, at 32a1c16 on
+    # llvmpipe threads wind down, after the test passed (2 of 94 GL tests once, at 46e9ec9 on
     # a loaded machine). A real leak or error fails both runs.
     (cd "$build-asan" && ctest --output-on-failure -j "$jobs" --repeat until-pass:2)
     unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
