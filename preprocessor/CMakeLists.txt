@@ -31,6 +31,7 @@ add_library(loamap_preprocessor STATIC
     src/generalize.cpp
     src/geometry.cpp
     src/io/LocalFrame.cpp
+    src/io/CityJsonReader.cpp
     src/io/DemReader.cpp
     src/io/OsmReader.cpp
     src/io/OsmTags.cpp

@@ -88,6 +88,7 @@ endforeach()
 # Preprocessor and pack-format tests (no GL).
 add_executable(loamap_prep_tests
     fuzz/PackReaderFuzz.cpp
+    unit/CityJsonTest.cpp
     unit/CoastTest.cpp
     unit/CompactPackTest.cpp
     unit/FuzzReplayTest.cpp
@@ -151,6 +152,9 @@ foreach(n 1 8)
     set_tests_properties(pack_identical_with_${n}_threads PROPERTIES LABELS "unit;threads"
                          FIXTURES_REQUIRED "monaco_pack;monaco_threads_${n}")
 endforeach()
+# CityJSON (issue 18): LoD1 Delft with roads and land use, LoD2 Zürich with building parts.
+loamap_pack_tests(delft ${CMAKE_CURRENT_SOURCE_DIR}/data/cityjson/delft.json)
+loamap_pack_tests(zurich ${CMAKE_CURRENT_SOURCE_DIR}/data/cityjson/zurich_subset_lod2.json)
 set(terrain_pack ${CMAKE_BINARY_DIR}/test-output/monaco-terrain.loapack)
 loamap_pack_tests(monaco-terrain ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
                   --dem ${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt)
@@ -245,11 +249,13 @@ if(LOAMAP_FUZZ)
     target_link_options(loamap_pack_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(loamap_pack_fuzz PRIVATE loamap_testing)
     loamap_apply_policy(loamap_pack_fuzz)
-    # The preprocessor's readers: OSM (libosmium, then the whole pipeline on small inputs) and
-    # DEM (GDAL in-memory files).
-    foreach(target osm dem)
+    # The preprocessor's readers: OSM (libosmium, then the whole pipeline on small inputs),
+    # DEM (GDAL in-memory files) and CityJSON (then the pipeline on small inputs).
+    foreach(target osm dem cityjson)
         if(target STREQUAL "osm")
             set(src fuzz/OsmReaderFuzz.cpp)
+        elseif(target STREQUAL "cityjson")
+            set(src fuzz/CityJsonReaderFuzz.cpp)
         else()
             set(src fuzz/DemReaderFuzz.cpp)
         endif()

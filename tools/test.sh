@@ -68,8 +68,8 @@ if [[ "$fuzz_seconds" -gt 0 ]] && command -v clang++ >/dev/null 2>&1; then
     # 4. Bounded fuzzing of every reader (clang + libFuzzer, ASan, UBSan). Seeds: the packs the
     # tests wrote and tests/data/fuzz/. A crash fails the script and leaves crash-* files.
     CC=clang CXX=clang++ cmake -S . -B "${build}-fuzz" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOAMAP_FUZZ=ON
-    cmake --build "${build}-fuzz" -j "$jobs" --target loamap_pack_fuzz loamap_osm_fuzz loamap_dem_fuzz
-    for target in pack osm dem; do
+    cmake --build "${build}-fuzz" -j "$jobs" --target loamap_pack_fuzz loamap_osm_fuzz loamap_dem_fuzz loamap_cityjson_fuzz
+    for target in pack osm dem cityjson; do
         corpus="$(mktemp -d)"
         case "$target" in
         pack) cp "$build"/test-output/fuzz-seeds/* "$corpus"/ ;;
@@ -91,7 +91,7 @@ if [[ "$fuzz_seconds" -gt 0 ]] && command -v clang++ >/dev/null 2>&1; then
         rm -rf "$corpus"
         echo "tools/test.sh: fuzzed the $target reader for $fuzz_seconds s without a crash"
     done
-    part_done "fuzz build + 3 targets"
+    part_done "fuzz build + 4 targets"
 fi
 
 # 5. Short soak: random camera walk with small budgets, mode switches, GL error checks.

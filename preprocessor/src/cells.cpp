@@ -145,6 +145,8 @@ std::vector<Polygon> cellPieces(const SourceData &data, int minWeight, const Set
     std::vector<Polygon> open;
     for (const Area &a : data.areas)
         open.push_back(a.polygon);
+    if (minWeight <= 1) // road surfaces of a 3D model bound the finest cells
+        open.insert(open.end(), data.barriers.begin(), data.barriers.end());
     if (!open.empty()) {
         std::vector<Polygon> grown = clip::offset(open, s.areaBufferM);
         cut.insert(cut.end(), grown.begin(), grown.end());
@@ -165,6 +167,12 @@ Result<std::vector<Polygon>> cellFaces(const SourceData &data, int minWeight) {
         if (!ring.empty()) ring.push_back(ring.front());
         linework.push_back(std::move(ring));
     }
+    if (minWeight <= 1)
+        for (const Polygon &p : data.barriers) {
+            std::vector<glm::dvec2> ring = p.outer;
+            if (!ring.empty()) ring.push_back(ring.front());
+            linework.push_back(std::move(ring));
+        }
     return cgal::arrangementFaces(linework, data.boundsM,
                                   "cells of road weight >= " + std::to_string(minWeight));
 }

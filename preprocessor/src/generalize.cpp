@@ -21,6 +21,7 @@ std::vector<int> weightThresholds(const SourceData &data) {
     std::set<int> w;
     for (const Road &r : data.roads)
         if (r.weight >= 1) w.insert(r.weight);
+    if (!data.barriers.empty()) w.insert(1); // road surfaces bound the finest cells
     std::vector<int> out(w.begin(), w.end());
     out.push_back(kMaxWeight + 1); // the whole area
     return out;

@@ -112,6 +112,9 @@ struct SourceData {
     std::vector<Road> roads;
     std::vector<Area> areas;
     std::vector<Place> places;
+    /** Surfaces that bound cells at the finest road weight (1) but are not drawn: the road and
+     *  square surfaces of a 3D city model, which has no centrelines (CityJSON). */
+    std::vector<Polygon> barriers;
     ReadStats stats;
 };
 
@@ -154,6 +157,8 @@ struct Settings {
     bool labels = true;            ///< label candidates and their glyphs (--labels off)
     std::string labelFont;         ///< --font; empty: DejaVu Sans Bold
     std::string labelFallbackFont; ///< --fallback-font; empty: GNU FreeSans
+    std::string crs; ///< --crs EPSG:<code>: the CRS of a CityJSON file without (or over) its own
+    std::string lod; ///< --lod: the CityJSON LoD to read ("1", "2", "2.2"); empty: the highest
 };
 
 /** A generalized cell: its footprint(s), the buildings it aggregates and their statistics. */

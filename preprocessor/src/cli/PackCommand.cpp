@@ -15,7 +15,7 @@ namespace loamap::prep {
 namespace {
 
 constexpr const char *kUsageTail =
-    " [INPUT.osm.pbf] [--dem DEM] -o OUT.loapack [options]\n"
+    " [INPUT.osm.pbf | INPUT.city.json] [--dem DEM] -o OUT.loapack [options]\n"
     "  --dem FILE                   terrain from a DEM (GeoTIFF, SRTM .hgt, ESRI ASCII, any CRS)\n"
     "  --terrain-spacing M          terrain grid spacing in metres (30)\n"
     "  --bbox LON0,LAT0,LON1,LAT1   clip to a geographic box\n"
@@ -44,6 +44,8 @@ constexpr const char *kUsageTail =
     "                               landmark, place and water names, shaped offline\n"
     "  --font FILE                  label font (DejaVu Sans Bold); --fallback-font FILE for\n"
     "                               the characters it lacks (GNU FreeSans)\n"
+    "  --crs EPSG:CODE              CityJSON: the CRS when the file names none (or another)\n"
+    "  --lod L                      CityJSON: the LoD to read (1, 2, 2.2; default: the highest)\n"
     "  --report FILE.json           write the summary as JSON\n";
 
 std::string usage(const char *tool) { return std::string("usage: ") + tool + kUsageTail; }
@@ -97,7 +99,9 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
                                     "loa-legible-px",
                                     "labels",
                                     "font",
-                                    "fallback-font"},
+                                    "fallback-font",
+                                    "crs",
+                                    "lod"},
                                    {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
@@ -151,6 +155,8 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
             return fail(ErrorCode::InvalidArgument, "--labels must be on or off");
         s.labels = *l == "on";
     }
+    if (auto c = args->get("crs")) s.crs = *c;
+    if (auto l = args->get("lod")) s.lod = *l;
     if (auto f = args->get("font")) s.labelFont = *f;
     if (auto f = args->get("fallback-font")) s.labelFallbackFont = *f;
     if (auto g = args->get("city-geometry")) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "Readers.h"
 
+#include "io/CityJsonReader.h"
+
 #include <algorithm>
 #include <array>
 #include <cstring>
@@ -40,6 +42,26 @@ bool sniffXml(std::span<const std::uint8_t> head, std::string_view) {
     return at < head.size() && head[at] == '<' && contains(head.subspan(at), "<osm");
 }
 
+// CityJSON: a JSON object (after an optional BOM) with "type": "CityJSON" or "CityObjects" in
+// its first bytes (writers that sort keys put the objects first).
+bool sniffCityJson(std::span<const std::uint8_t> head, std::string_view) {
+    std::size_t at = 0;
+    if (head.size() >= 3 && head[0] == 0xEF && head[1] == 0xBB && head[2] == 0xBF) at = 3;
+    while (at < head.size() &&
+           (head[at] == ' ' || head[at] == '\t' || head[at] == '\r' || head[at] == '\n'))
+        ++at;
+    return at < head.size() && head[at] == '{' &&
+           (contains(head.subspan(at), "\"CityJSON\"") ||
+            contains(head.subspan(at), "\"CityObjects\"")); // keys in any order
+}
+
+Result<SourceData> readCityJsonFile(const std::string &path, const Settings &s) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return fail(ErrorCode::Io, "cannot open input", path);
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+    return readCityJsonBuffer(bytes, s, path);
+}
+
 Result<SourceData> readPbf(const std::string &path, const Settings &s) {
     return readOsm(path, s, "pbf");
 }
@@ -50,10 +72,11 @@ Result<SourceData> readByName(const std::string &path, const Settings &s) {
     return readOsm(path, s, "");
 }
 
-constexpr std::array<SourceReader, 3> kReaders{{
+constexpr std::array<SourceReader, 4> kReaders{{
     {"osm", "OpenStreetMap PBF", sniffPbf, readPbf},
     {"osm", "OpenStreetMap XML", sniffXml, readXml},
     {"osm", "OpenStreetMap XML, bzip2 or gzip (.osm.bz2, .osm.gz)", sniffCompressedXml, readByName},
+    {"cityjson", "CityJSON 1.1 or 2.0", sniffCityJson, readCityJsonFile},
 }};
 
 } // namespace

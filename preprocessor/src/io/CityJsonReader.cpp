@@ -1,0 +1,385 @@
+// SPDX-License-Identifier: MIT
+// CityJSON 1.1 / 2.0 (issue 18): buildings from their LoD1/LoD2 geometry, roads and squares as
+// cell barriers, land use, plant cover and water as areas. Vertices are integers scaled and
+// translated by `transform`, in the CRS of metadata.referenceSystem (or --crs), reprojected to
+// WGS84 by GDAL/OGR (PROJ) and then into the pack's local frame like OSM.
+//
+// A building's footprint is the union of its surfaces projected on the ground (the ground
+// surface of a solid, the plan of its roofs for a LoD2 multi-surface), its height the highest
+// vertex minus the lowest (roof top - ground); the parts of one building (BuildingPart with
+// `parents`) are one building: the union of the parts' footprints, lowest ground, highest top.
+#include "io/CityJsonReader.h"
+
+#include "clip.h"
+#include "io/LocalFrame.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <cpl_error.h>
+#include <ogr_spatialref.h>
+#include <regex>
+
+namespace loamap::prep {
+
+namespace {
+
+using nlohmann::json;
+
+// "https://www.opengis.net/def/crs/EPSG/0/7415", "urn:ogc:def:crs:EPSG::2056", "EPSG:2056".
+std::optional<int> epsgCode(const std::string &text) {
+    static const std::regex kPattern(R"(EPSG(?:/0/|::|:)(\d+))", std::regex::icase);
+    std::smatch m;
+    if (!std::regex_search(text, m, kPattern)) return std::nullopt;
+    return std::stoi(m[1].str());
+}
+
+struct Transform {
+    std::array<double, 3> scale{1, 1, 1}, translate{0, 0, 0};
+};
+
+// The geometry of the highest LoD present (or `wanted`), as rings of vertex indices.
+struct Surfaces {
+    std::vector<std::vector<std::uint32_t>> rings; ///< outer rings of the surfaces
+    std::string lod;
+    bool found = false;
+};
+
+double lodValue(const json &g) {
+    if (!g.contains("lod")) return -1.0;
+    const json &l = g["lod"];
+    if (l.is_number()) return l.get<double>();
+    if (l.is_string()) {
+        try {
+            return std::stod(l.get<std::string>());
+        } catch (...) {
+            return -1.0;
+        }
+    }
+    return -1.0;
+}
+
+std::string lodText(const json &g) {
+    const json &l = g["lod"];
+    return l.is_string() ? l.get<std::string>() : l.dump();
+}
+
+// Appends the first ring of each surface of `boundaries` at `depth` (MultiSurface: 1, Solid:
+// 2, MultiSolid: 3) to `out`; false when the nesting is not arrays of indices.
+bool collectRings(const json &b, int depth, std::vector<std::vector<std::uint32_t>> &out,
+                  std::size_t vertexCount, std::uint64_t &badIndices) {
+    if (!b.is_array()) return false;
+    if (depth > 1) {
+        for (const json &inner : b)
+            if (!collectRings(inner, depth - 1, out, vertexCount, badIndices)) return false;
+        return true;
+    }
+    for (const json &surface : b) {
+        if (!surface.is_array() || surface.empty() || !surface[0].is_array()) return false;
+        std::vector<std::uint32_t> ring;
+        bool ok = true;
+        for (const json &i : surface[0]) {
+            if (!i.is_number_unsigned() || i.get<std::uint64_t>() >= vertexCount) {
+                ok = false;
+                break;
+            }
+            ring.push_back(std::uint32_t(i.get<std::uint64_t>()));
+        }
+        if (!ok) {
+            badIndices++;
+            continue;
+        }
+        if (ring.size() >= 3) out.push_back(std::move(ring));
+    }
+    return true;
+}
+
+Surfaces surfacesOf(const json &object, const std::string &wanted, std::size_t vertexCount,
+                    std::uint64_t &badIndices) {
+    Surfaces s;
+    if (!object.contains("geometry") || !object["geometry"].is_array()) return s;
+    const json *best = nullptr;
+    double bestLod = -2.0;
+    for (const json &g : object["geometry"]) {
+        if (!g.is_object() || !g.contains("boundaries") || !g.contains("type")) continue;
+        if (!wanted.empty()) {
+            if (g.contains("lod") && lodText(g) == wanted) best = &g;
+            continue;
+        }
+        if (const double l = lodValue(g); l > bestLod) bestLod = l, best = &g;
+    }
+    if (!best) return s;
+    const std::string type = (*best)["type"].is_string() ? (*best)["type"].get<std::string>() : "";
+    const int depth = type == "MultiSurface" || type == "CompositeSurface" ? 1
+                      : type == "Solid"                                    ? 2
+                      : type == "MultiSolid" || type == "CompositeSolid"   ? 3
+                                                                           : 0;
+    if (depth == 0) return s;
+    if (!collectRings((*best)["boundaries"], depth, s.rings, vertexCount, badIndices)) {
+        s.rings.clear();
+        return s;
+    }
+    s.lod = best->contains("lod") ? lodText(*best) : "";
+    s.found = true;
+    return s;
+}
+
+struct Projected {
+    std::vector<Polygon> plan; ///< the surfaces on the ground, each counter-clockwise
+    double zMin = 1e300, zMax = -1e300;
+};
+
+} // namespace
+
+Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const Settings &settings,
+                                      const std::string &name) {
+    json doc = json::parse(bytes.begin(), bytes.end(), nullptr, false);
+    if (doc.is_discarded() || !doc.is_object())
+        return fail(ErrorCode::BadFormat, "CityJSON: not valid JSON", name);
+    if (!doc.contains("type") || doc["type"] != "CityJSON")
+        return fail(ErrorCode::BadFormat, "CityJSON: \"type\" is not \"CityJSON\"", name);
+    const std::string version = doc.contains("version") && doc["version"].is_string()
+                                    ? doc["version"].get<std::string>()
+                                    : std::string();
+    if (version != "1.1" && version != "2.0")
+        return fail(ErrorCode::Unsupported,
+                    "CityJSON version \"" + version + "\" is not supported (1.1 and 2.0 are)",
+                    name);
+    if (!doc.contains("vertices") || !doc["vertices"].is_array())
+        return fail(ErrorCode::BadFormat, "CityJSON: no \"vertices\" array", name);
+    if (!doc.contains("transform") || !doc["transform"].is_object())
+        return fail(ErrorCode::BadFormat, "CityJSON: no \"transform\" (required since 1.1)", name);
+    if (!doc.contains("CityObjects") || !doc["CityObjects"].is_object())
+        return fail(ErrorCode::BadFormat, "CityJSON: no \"CityObjects\"", name);
+    Transform tf;
+    {
+        const json &t = doc["transform"];
+        for (int a = 0; a < 3; ++a) {
+            if (!t.contains("scale") || !t["scale"].is_array() || t["scale"].size() != 3 ||
+                !t["scale"][a].is_number() || !t.contains("translate") ||
+                !t["translate"].is_array() || t["translate"].size() != 3 ||
+                !t["translate"][a].is_number())
+                return fail(ErrorCode::BadFormat,
+                            "CityJSON: \"transform\" needs scale and translate of 3 numbers", name);
+            tf.scale[std::size_t(a)] = t["scale"][a].get<double>();
+            tf.translate[std::size_t(a)] = t["translate"][a].get<double>();
+        }
+    }
+
+    // The CRS: --crs wins, else metadata.referenceSystem.
+    std::optional<int> epsg;
+    if (!settings.crs.empty()) {
+        epsg = epsgCode(settings.crs);
+        if (!epsg)
+            return fail(ErrorCode::InvalidArgument, "--crs must be EPSG:<code>", settings.crs);
+    } else if (doc.contains("metadata") && doc["metadata"].is_object() &&
+               doc["metadata"].contains("referenceSystem") &&
+               doc["metadata"]["referenceSystem"].is_string()) {
+        epsg = epsgCode(doc["metadata"]["referenceSystem"].get<std::string>());
+    }
+    if (!epsg)
+        return fail(ErrorCode::BadFormat,
+                    "CityJSON: no CRS in metadata.referenceSystem; give --crs EPSG:<code>", name);
+    OGRSpatialReference source, wgs84;
+    CPLPushErrorHandler(CPLQuietErrorHandler); // the error below says it, once
+    const OGRErr imported = source.importFromEPSG(*epsg);
+    CPLPopErrorHandler();
+    if (imported != OGRERR_NONE)
+        return fail(ErrorCode::Unsupported, "CityJSON: unknown CRS EPSG:" + std::to_string(*epsg),
+                    name);
+    source.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    wgs84.SetWellKnownGeogCS("WGS84");
+    wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    std::unique_ptr<OGRCoordinateTransformation> toWgs84(
+        OGRCreateCoordinateTransformation(&source, &wgs84));
+    if (!toWgs84)
+        return fail(ErrorCode::Unsupported,
+                    "CityJSON: no transformation from EPSG:" + std::to_string(*epsg) + " to WGS84",
+                    name);
+
+    // Vertices: integers, scaled and translated; then lon/lat.
+    const json &jv = doc["vertices"];
+    std::vector<glm::dvec3> crs(jv.size());
+    for (std::size_t i = 0; i < jv.size(); ++i) {
+        const json &v = jv[i];
+        if (!v.is_array() || v.size() != 3 || !v[0].is_number_integer() ||
+            !v[1].is_number_integer() || !v[2].is_number_integer())
+            return fail(ErrorCode::BadFormat,
+                        "CityJSON: vertex " + std::to_string(i) + " is not 3 integers", name);
+        for (int a = 0; a < 3; ++a)
+            crs[i][a] = double(v[std::size_t(a)].get<std::int64_t>()) * tf.scale[std::size_t(a)] +
+                        tf.translate[std::size_t(a)];
+    }
+    std::vector<double> xs(crs.size()), ys(crs.size());
+    for (std::size_t i = 0; i < crs.size(); ++i)
+        xs[i] = crs[i].x, ys[i] = crs[i].y;
+    std::vector<int> ok(crs.size(), 0);
+    if (!crs.empty() && !toWgs84->Transform(crs.size(), xs.data(), ys.data(), nullptr, ok.data()))
+        return fail(ErrorCode::BadFormat,
+                    "CityJSON: vertices outside EPSG:" + std::to_string(*epsg) + "'s area", name);
+
+    SourceData out;
+    std::uint64_t badIndices = 0;
+    const std::string wantedLod = settings.lod;
+    // Buildings first, to place the frame at their centre as the OSM reader does.
+    struct Raw {
+        std::string id;
+        std::vector<std::vector<std::uint32_t>> rings;
+        std::string lod;
+        std::string name;
+    };
+    std::vector<Raw> buildings;
+    struct RawArea {
+        AreaClass cls;
+        bool barrier;
+        std::vector<std::vector<std::uint32_t>> rings;
+    };
+    std::vector<RawArea> areas;
+    std::map<std::string, std::size_t> buildingIndex;
+    for (const auto &[id, object] : doc["CityObjects"].items()) {
+        if (!object.is_object() || !object.contains("type") || !object["type"].is_string())
+            continue;
+        const std::string type = object["type"].get<std::string>();
+        if (type == "Building" || type == "BuildingPart") {
+            Surfaces s = surfacesOf(object, wantedLod, crs.size(), badIndices);
+            std::string parent;
+            if (type == "BuildingPart" && object.contains("parents") &&
+                object["parents"].is_array() && !object["parents"].empty() &&
+                object["parents"][0].is_string())
+                parent = object["parents"][0].get<std::string>();
+            std::string nm;
+            if (object.contains("attributes") && object["attributes"].is_object() &&
+                object["attributes"].contains("name") && object["attributes"]["name"].is_string())
+                nm = object["attributes"]["name"].get<std::string>();
+            const std::string key = parent.empty() ? id : parent;
+            auto [it, inserted] = buildingIndex.try_emplace(key, buildings.size());
+            if (inserted) buildings.push_back({key, {}, "", ""});
+            Raw &b = buildings[it->second];
+            b.rings.insert(b.rings.end(), s.rings.begin(), s.rings.end());
+            if (!s.lod.empty() && s.lod > b.lod) b.lod = s.lod;
+            if (!nm.empty()) b.name = nm;
+            continue;
+        }
+        const bool barrier = type == "Road" || type == "TransportationSquare" || type == "Railway";
+        std::optional<AreaClass> cls;
+        if (type == "WaterBody") cls = AreaClass::Water;
+        if (type == "PlantCover" || type == "LandUse") cls = AreaClass::Green;
+        if (!barrier && !cls) continue;
+        Surfaces s = surfacesOf(object, "", crs.size(), badIndices);
+        if (!s.found) continue;
+        areas.push_back({cls.value_or(AreaClass::Green), barrier, std::move(s.rings)});
+    }
+
+    // The frame: the centre of the buildings' vertices (of everything without buildings).
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    auto grow = [&](std::uint32_t i) {
+        if (!ok[i]) return;
+        lo[0] = std::min(lo[0], xs[i]), hi[0] = std::max(hi[0], xs[i]);
+        lo[1] = std::min(lo[1], ys[i]), hi[1] = std::max(hi[1], ys[i]);
+    };
+    for (const Raw &b : buildings)
+        for (const auto &r : b.rings)
+            for (std::uint32_t i : r)
+                grow(i);
+    if (lo[0] > hi[0])
+        for (const RawArea &a : areas)
+            for (const auto &r : a.rings)
+                for (std::uint32_t i : r)
+                    grow(i);
+    if (lo[0] > hi[0]) return fail(ErrorCode::BadFormat, "CityJSON: no buildings or areas", name);
+    out.originLonDeg = 0.5 * (lo[0] + hi[0]);
+    out.originLatDeg = 0.5 * (lo[1] + hi[1]);
+    const LocalFrame frame(out.originLatDeg, out.originLonDeg);
+    std::vector<glm::dvec2> local(crs.size());
+    for (std::size_t i = 0; i < crs.size(); ++i)
+        if (ok[i]) local[i] = frame.toLocal(xs[i], ys[i]);
+
+    // Each surface projected on the ground; vertical walls vanish in the union.
+    auto project = [&](const std::vector<std::vector<std::uint32_t>> &rings) {
+        Projected p;
+        for (const auto &r : rings) {
+            Polygon poly;
+            bool good = true;
+            for (std::uint32_t i : r) {
+                if (!ok[i]) {
+                    good = false;
+                    break;
+                }
+                poly.outer.push_back(local[i]);
+                p.zMin = std::min(p.zMin, crs[i].z), p.zMax = std::max(p.zMax, crs[i].z);
+            }
+            if (!good || std::abs(signedArea(poly.outer)) < 0.01) continue; // walls, slivers
+            if (signedArea(poly.outer) < 0) std::reverse(poly.outer.begin(), poly.outer.end());
+            p.plan.push_back(std::move(poly));
+        }
+        p.plan = clip::unite(p.plan);
+        return p;
+    };
+
+    std::map<std::string, std::uint64_t> lods;
+    for (const Raw &raw : buildings) {
+        out.stats.buildingsRead++;
+        if (raw.rings.empty()) {
+            out.stats.skipped["CityJSON buildings without geometry"]++;
+            continue;
+        }
+        Projected p = project(raw.rings);
+        const double heightM = p.zMax - p.zMin;
+        if (p.plan.empty() || !(heightM > 0.0) || heightM > settings.maxHeightM) {
+            out.stats.skipped["CityJSON buildings with no footprint or height"]++;
+            continue;
+        }
+        lods["LoD" + raw.lod]++;
+        for (Polygon &fp : p.plan) { // a building in pieces: one footprint each
+            Building b;
+            b.footprint = std::move(fp);
+            b.areaM2 = area(b.footprint);
+            if (b.areaM2 < 1.0) continue;
+            b.heightM = heightM;
+            b.name = raw.name;
+            b.centroidM = centroid(b.footprint);
+            out.buildings.push_back(std::move(b));
+        }
+    }
+    for (const auto &[lod, n] : lods)
+        out.stats.repaired["CityJSON buildings from " + lod + " (height = top - ground)"] += n;
+    if (badIndices)
+        out.stats.skipped["CityJSON surfaces with vertex indices out of range"] += badIndices;
+
+    for (const RawArea &a : areas) {
+        for (Polygon &poly : project(a.rings).plan) {
+            if (a.barrier) {
+                out.barriers.push_back(std::move(poly));
+            } else {
+                Area x;
+                x.polygon = std::move(poly);
+                x.cls = a.cls;
+                out.areas.push_back(std::move(x));
+            }
+        }
+    }
+
+    // Bounds: everything read, with the OSM reader's margin.
+    double b0 = 1e300, b1 = 1e300, b2 = -1e300, b3 = -1e300;
+    auto box = [&](const Polygon &p) {
+        const auto bb = bounds(p);
+        b0 = std::min(b0, bb[0]), b1 = std::min(b1, bb[1]);
+        b2 = std::max(b2, bb[2]), b3 = std::max(b3, bb[3]);
+    };
+    for (const Building &b : out.buildings)
+        box(b.footprint);
+    for (const Area &a : out.areas)
+        box(a.polygon);
+    for (const Polygon &p : out.barriers)
+        box(p);
+    if (b0 > b2) return fail(ErrorCode::BadFormat, "CityJSON: nothing with a footprint", name);
+    constexpr double kMarginM = 30.0;
+    out.boundsM = {std::floor(b0 - kMarginM), std::floor(b1 - kMarginM), std::ceil(b2 + kMarginM),
+                   std::ceil(b3 + kMarginM)};
+    out.stats.areas = out.areas.size();
+    return out;
+}
+
+} // namespace loamap::prep

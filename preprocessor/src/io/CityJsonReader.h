@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// CityJSON 1.1 / 2.0 input (issue 18): buildings from their LoD1/LoD2 geometry, roads as cell
+// barriers, land use, plant cover and water as areas, in the pack's local frame.
+#pragma once
+
+#include "../model.h"
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+namespace loamap::prep {
+
+/** Reads a CityJSON document from `bytes` (`name` for messages). Settings::crs overrides
+ *  metadata.referenceSystem (a file without one is an error naming --crs); Settings::lod picks
+ *  the LoD (default: the highest each object has). Broken objects are skipped and counted in
+ *  ReadStats; a document that is not CityJSON 1.1/2.0, lacks vertices or transform, or has an
+ *  unknown CRS is an error. */
+Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const Settings &settings,
+                                      const std::string &name);
+
+} // namespace loamap::prep
