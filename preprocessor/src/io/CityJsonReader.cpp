@@ -15,10 +15,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cpl_error.h>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <cpl_error.h>
 #include <ogr_spatialref.h>
 #include <regex>
 
