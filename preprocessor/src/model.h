@@ -159,6 +159,7 @@ struct Settings {
     std::string labelFallbackFont; ///< --fallback-font; empty: GNU FreeSans
     std::string crs; ///< --crs EPSG:<code>: the CRS of a CityJSON file without (or over) its own
     std::string lod; ///< --lod: the CityJSON LoD to read ("1", "2", "2.2"); empty: the highest
+    std::string osmLinework; ///< --osm FILE: roads and areas for a 3D model without them
 };
 
 /** A generalized cell: its footprint(s), the buildings it aggregates and their statistics. */

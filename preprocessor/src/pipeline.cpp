@@ -223,6 +223,8 @@ Result<PackReport> buildPack(const std::string &input, const std::string &output
         Timer t(readTime, progress, "read input");
         auto d = readSource(input, s);
         if (!d) return tl::unexpected(d.error());
+        if (!s.osmLinework.empty())
+            if (auto l = addOsmLinework(*d, s.osmLinework, s); !l) return tl::unexpected(l.error());
         data = std::move(*d);
     } else {
         // Terrain only: the area is the bbox, else the DEM's extent.

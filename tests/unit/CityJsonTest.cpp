@@ -11,6 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 using namespace loamap;
@@ -167,4 +170,39 @@ TEST(CityJsonTest, BadDocumentsAreClearErrorsOrCountedSkips) {
     doc = box(155000.0, 463000.0, 7415);
     doc["vertices"][2] = {1.5, "x", 0};
     expectError(read(doc), "vertex 2 is not 3 integers");
+}
+
+TEST(CityJsonTest, OsmLineworkLandsInTheModelsFrame) {
+    // A residential square of 41 x 44 m around the Amersfoort box, and a road 50 km away.
+    const double lat = 52.15517440, lon = 5.38720621, dLat = 0.0002, dLon = 0.0003;
+    std::string osm = "<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6'>\n";
+    const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int i = 0; i < 4; ++i)
+        osm += "<node id='" + std::to_string(i + 1) + "' version='1' lat='" +
+               std::to_string(lat + corners[i][1] * dLat) + "' lon='" +
+               std::to_string(lon + corners[i][0] * dLon) + "'/>\n";
+    osm += "<node id='10' version='1' lat='52.6' lon='5.4'/><node id='11' version='1' lat='52.6' "
+           "lon='5.41'/>\n";
+    osm += "<way id='100' version='1'><nd ref='1'/><nd ref='2'/><nd ref='3'/><nd ref='4'/><nd "
+           "ref='1'/><tag k='highway' v='residential'/><tag k='name' v='Ring'/></way>\n";
+    osm += "<way id='101' version='1'><nd ref='10'/><nd ref='11'/><tag k='highway' "
+           "v='residential'/></way>\n</osm>\n";
+    const std::string dir = std::string(LOAMAP_TEST_OUTPUT_DIR);
+    std::filesystem::create_directories(dir);
+    const std::string osmPath = dir + "/linework.osm";
+    std::ofstream(osmPath) << osm;
+    auto d = read(box(155000.0, 463000.0, 7415));
+    ASSERT_TRUE(d) << d.error().describe();
+    ASSERT_TRUE(d->roads.empty());
+    ASSERT_TRUE(addOsmLinework(*d, osmPath, settings()));
+    ASSERT_EQ(d->roads.size(), 1u); // the far road does not reach the model
+    EXPECT_EQ(d->roads[0].name, "Ring");
+    // Its south-west corner, 0.0003 deg west and 0.0002 deg south of the box's centre.
+    const glm::dvec2 sw = d->roads[0].line[0], c = d->buildings[0].centroidM;
+    EXPECT_NEAR(sw.x - c.x, -0.0003 * 111320.0 * std::cos(lat * M_PI / 180.0), 1.0);
+    EXPECT_NEAR(sw.y - c.y, -0.0002 * 111250.0, 1.0);
+    auto built = buildPackFromData(*d, settings(), {});
+    ASSERT_TRUE(built) << built.error().describe();
+    ASSERT_GE(built->report.cellsPerLoa.size(), 2u); // the ring's cell, then the whole area
+    EXPECT_GE(built->report.cellsPerLoa[0], 1u);
 }

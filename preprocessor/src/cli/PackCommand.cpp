@@ -46,6 +46,8 @@ constexpr const char *kUsageTail =
     "                               the characters it lacks (GNU FreeSans)\n"
     "  --crs EPSG:CODE              CityJSON: the CRS when the file names none (or another)\n"
     "  --lod L                      CityJSON: the LoD to read (1, 2, 2.2; default: the highest)\n"
+    "  --osm FILE.osm.pbf           CityJSON: roads, areas and places from OSM (the model has "
+    "none)\n"
     "  --report FILE.json           write the summary as JSON\n";
 
 std::string usage(const char *tool) { return std::string("usage: ") + tool + kUsageTail; }
@@ -101,7 +103,8 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
                                     "font",
                                     "fallback-font",
                                     "crs",
-                                    "lod"},
+                                    "lod",
+                                    "osm"},
                                    {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
@@ -157,6 +160,7 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
     }
     if (auto c = args->get("crs")) s.crs = *c;
     if (auto l = args->get("lod")) s.lod = *l;
+    if (auto o = args->get("osm")) s.osmLinework = *o;
     if (auto f = args->get("font")) s.labelFont = *f;
     if (auto f = args->get("fallback-font")) s.labelFallbackFont = *f;
     if (auto g = args->get("city-geometry")) {

@@ -2,6 +2,7 @@
 #include "Readers.h"
 
 #include "io/CityJsonReader.h"
+#include "io/LocalFrame.h"
 
 #include <algorithm>
 #include <array>
@@ -97,6 +98,56 @@ Result<SourceData> readSource(const std::string &path, const Settings &settings)
         formats += (formats.empty() ? "" : "; ") + std::string(r.description);
     return fail(ErrorCode::BadFormat,
                 "cannot read as OSM or any other input format (" + formats + ")", path);
+}
+
+Result<void> addOsmLinework(SourceData &data, const std::string &path, const Settings &settings) {
+    Settings s = settings;
+    s.bboxDeg.reset(); // the model's extent decides, below
+    auto osm = readOsm(path, s, "");
+    if (!osm) return tl::unexpected(osm.error());
+    const LocalFrame from(osm->originLatDeg, osm->originLonDeg);
+    const LocalFrame to(data.originLatDeg, data.originLonDeg);
+    auto move = [&](glm::dvec2 p) {
+        const glm::dvec3 g = from.toGeodetic({p.x, p.y, 0.0});
+        return to.toLocal(g.x, g.y);
+    };
+    const auto &b = data.boundsM;
+    auto inside = [&](glm::dvec2 p) {
+        return p.x >= b[0] && p.x <= b[2] && p.y >= b[1] && p.y <= b[3];
+    };
+    std::uint64_t roads = 0, areas = 0;
+    for (Road r : osm->roads) {
+        bool reaches = false;
+        for (glm::dvec2 &p : r.line) {
+            p = move(p);
+            reaches = reaches || inside(p);
+        }
+        if (!reaches) continue;
+        data.roads.push_back(std::move(r));
+        ++roads;
+    }
+    for (Area a : osm->areas) {
+        bool reaches = false;
+        for (glm::dvec2 &p : a.polygon.outer) {
+            p = move(p);
+            reaches = reaches || inside(p);
+        }
+        for (Ring &h : a.polygon.holes)
+            for (glm::dvec2 &p : h)
+                p = move(p);
+        if (!reaches) continue;
+        data.areas.push_back(std::move(a));
+        ++areas;
+    }
+    for (Place p : osm->places) {
+        p.pointM = move(p.pointM);
+        if (inside(p.pointM)) data.places.push_back(std::move(p));
+    }
+    data.stats.roads += roads;
+    data.stats.areas += areas;
+    data.stats.repaired["roads from --osm (in the model's frame)"] += roads;
+    data.stats.repaired["areas from --osm (in the model's frame)"] += areas;
+    return {};
 }
 
 } // namespace loamap::prep
