@@ -89,6 +89,16 @@ Piece one(ItemMesh &&mesh) {
     return p;
 }
 
+// A version's piece before its geometry: bounds, version flags, LOA span.
+Piece pieceOf(const std::vector<Version> &versions, const Version &v) {
+    Piece p;
+    p.boundsM = unionBounds(v.shape);
+    p.flags = versionFlags(versions, v);
+    p.first = std::uint8_t(v.first), p.last = std::uint8_t(v.last);
+    p.fuzzy = v.fuzzy;
+    return p;
+}
+
 // Roads: ribbons slightly above the ground, on the LOAs whose cells they bound; centre line
 // simplified and joins rounded to each LOA's tolerance, a new version only where that saves
 // vertices.
@@ -112,10 +122,7 @@ std::vector<Piece> roadPieces(const Road &r, const Generalization &g, const Sour
     const float z = 0.35f + 0.06f * float(r.styleClass);
     std::vector<Piece> out;
     for (const Version &v : versions) {
-        Piece p;
-        p.boundsM = unionBounds(v.shape);
-        p.flags = versionFlags(versions, v);
-        p.first = std::uint8_t(v.first), p.last = std::uint8_t(v.last);
+        Piece p = pieceOf(versions, v);
         for (const Polygon &poly : v.shape)
             flat(p.mesh, poly, z);
         for (PrismPart &part : p.mesh.prisms)
@@ -165,11 +172,7 @@ areaPieces(const Area &a, const Generalization &g, const SourceData &data, const
     }
     std::vector<Piece> out;
     for (const Version &v : versions) {
-        Piece p;
-        p.boundsM = unionBounds(v.shape);
-        p.flags = versionFlags(versions, v);
-        p.first = std::uint8_t(v.first), p.last = std::uint8_t(v.last);
-        p.fuzzy = v.fuzzy;
+        Piece p = pieceOf(versions, v);
         for (const Polygon &poly : v.shape)
             if (v.fuzzy)
                 fuzzyWood(p.mesh, poly);

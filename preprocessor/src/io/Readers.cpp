@@ -34,23 +34,25 @@ bool sniffCompressedXml(std::span<const std::uint8_t>, std::string_view path) {
     return endsWith(path, ".osm.bz2") || endsWith(path, ".osm.gz");
 }
 
-bool sniffXml(std::span<const std::uint8_t> head, std::string_view) {
+// The first byte after an optional UTF-8 BOM and white space.
+std::size_t textStart(std::span<const std::uint8_t> head) {
     std::size_t at = 0;
     if (head.size() >= 3 && head[0] == 0xEF && head[1] == 0xBB && head[2] == 0xBF) at = 3;
     while (at < head.size() &&
            (head[at] == ' ' || head[at] == '\t' || head[at] == '\r' || head[at] == '\n'))
         ++at;
+    return at;
+}
+
+bool sniffXml(std::span<const std::uint8_t> head, std::string_view) {
+    const std::size_t at = textStart(head);
     return at < head.size() && head[at] == '<' && contains(head.subspan(at), "<osm");
 }
 
 // CityJSON: a JSON object (after an optional BOM) with "type": "CityJSON" or "CityObjects" in
 // its first bytes (writers that sort keys put the objects first).
 bool sniffCityJson(std::span<const std::uint8_t> head, std::string_view) {
-    std::size_t at = 0;
-    if (head.size() >= 3 && head[0] == 0xEF && head[1] == 0xBB && head[2] == 0xBF) at = 3;
-    while (at < head.size() &&
-           (head[at] == ' ' || head[at] == '\t' || head[at] == '\r' || head[at] == '\n'))
-        ++at;
+    const std::size_t at = textStart(head);
     return at < head.size() && head[at] == '{' &&
            (contains(head.subspan(at), "\"CityJSON\"") ||
             contains(head.subspan(at), "\"CityObjects\"")); // keys in any order
