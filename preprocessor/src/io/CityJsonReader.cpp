@@ -14,13 +14,14 @@
 #include "io/LocalFrame.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cpl_error.h>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <ogr_spatialref.h>
-#include <regex>
 
 namespace loamap::prep {
 
@@ -28,12 +29,27 @@ namespace {
 
 using nlohmann::json;
 
-// "https://www.opengis.net/def/crs/EPSG/0/7415", "urn:ogc:def:crs:EPSG::2056", "EPSG:2056".
+// "https://www.opengis.net/def/crs/EPSG/0/7415", "urn:ogc:def:crs:EPSG::2056", "EPSG:2056":
+// the digits after the last of "EPSG/0/", "EPSG::" or "EPSG:". (No std::regex: GCC 12 warns
+// falsely inside it under -O2 with the sanitizers, and -Werror makes that fatal.)
 std::optional<int> epsgCode(const std::string &text) {
-    static const std::regex kPattern(R"(EPSG(?:/0/|::|:)(\d+))", std::regex::icase);
-    std::smatch m;
-    if (!std::regex_search(text, m, kPattern)) return std::nullopt;
-    return std::stoi(m[1].str());
+    std::string upper = text;
+    for (char &c : upper)
+        c = char(std::toupper(static_cast<unsigned char>(c)));
+    const std::size_t at = upper.rfind("EPSG");
+    if (at == std::string::npos) return std::nullopt;
+    std::size_t i = at + 4;
+    for (const char *sep : {"/0/", "::", ":"})
+        if (upper.compare(i, std::strlen(sep), sep) == 0) {
+            i += std::strlen(sep);
+            break;
+        }
+    int code = 0, digits = 0;
+    for (; i < upper.size() && std::isdigit(static_cast<unsigned char>(upper[i])) && digits < 9;
+         ++i, ++digits)
+        code = code * 10 + (upper[i] - '0');
+    if (digits == 0) return std::nullopt;
+    return code;
 }
 
 struct Transform {
