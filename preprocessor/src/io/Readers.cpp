@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "Readers.h"
 
+#include "io/CityJsonReader.h"
+#include "io/LocalFrame.h"
+
 #include <algorithm>
 #include <array>
 #include <cstring>
@@ -31,13 +34,35 @@ bool sniffCompressedXml(std::span<const std::uint8_t>, std::string_view path) {
     return endsWith(path, ".osm.bz2") || endsWith(path, ".osm.gz");
 }
 
-bool sniffXml(std::span<const std::uint8_t> head, std::string_view) {
+// The first byte after an optional UTF-8 BOM and white space.
+std::size_t textStart(std::span<const std::uint8_t> head) {
     std::size_t at = 0;
     if (head.size() >= 3 && head[0] == 0xEF && head[1] == 0xBB && head[2] == 0xBF) at = 3;
     while (at < head.size() &&
            (head[at] == ' ' || head[at] == '\t' || head[at] == '\r' || head[at] == '\n'))
         ++at;
+    return at;
+}
+
+bool sniffXml(std::span<const std::uint8_t> head, std::string_view) {
+    const std::size_t at = textStart(head);
     return at < head.size() && head[at] == '<' && contains(head.subspan(at), "<osm");
+}
+
+// CityJSON: a JSON object (after an optional BOM) with "type": "CityJSON" or "CityObjects" in
+// its first bytes (writers that sort keys put the objects first).
+bool sniffCityJson(std::span<const std::uint8_t> head, std::string_view) {
+    const std::size_t at = textStart(head);
+    return at < head.size() && head[at] == '{' &&
+           (contains(head.subspan(at), "\"CityJSON\"") ||
+            contains(head.subspan(at), "\"CityObjects\"")); // keys in any order
+}
+
+Result<SourceData> readCityJsonFile(const std::string &path, const Settings &s) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return fail(ErrorCode::Io, "cannot open input", path);
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+    return readCityJsonBuffer(bytes, s, path);
 }
 
 Result<SourceData> readPbf(const std::string &path, const Settings &s) {
@@ -50,10 +75,11 @@ Result<SourceData> readByName(const std::string &path, const Settings &s) {
     return readOsm(path, s, "");
 }
 
-constexpr std::array<SourceReader, 3> kReaders{{
+constexpr std::array<SourceReader, 4> kReaders{{
     {"osm", "OpenStreetMap PBF", sniffPbf, readPbf},
     {"osm", "OpenStreetMap XML", sniffXml, readXml},
     {"osm", "OpenStreetMap XML, bzip2 or gzip (.osm.bz2, .osm.gz)", sniffCompressedXml, readByName},
+    {"cityjson", "CityJSON 1.1 or 2.0", sniffCityJson, readCityJsonFile},
 }};
 
 } // namespace
@@ -74,6 +100,56 @@ Result<SourceData> readSource(const std::string &path, const Settings &settings)
         formats += (formats.empty() ? "" : "; ") + std::string(r.description);
     return fail(ErrorCode::BadFormat,
                 "cannot read as OSM or any other input format (" + formats + ")", path);
+}
+
+Result<void> addOsmLinework(SourceData &data, const std::string &path, const Settings &settings) {
+    Settings s = settings;
+    s.bboxDeg.reset(); // the model's extent decides, below
+    auto osm = readOsm(path, s, "");
+    if (!osm) return tl::unexpected(osm.error());
+    const LocalFrame from(osm->originLatDeg, osm->originLonDeg);
+    const LocalFrame to(data.originLatDeg, data.originLonDeg);
+    auto move = [&](glm::dvec2 p) {
+        const glm::dvec3 g = from.toGeodetic({p.x, p.y, 0.0});
+        return to.toLocal(g.x, g.y);
+    };
+    const auto &b = data.boundsM;
+    auto inside = [&](glm::dvec2 p) {
+        return p.x >= b[0] && p.x <= b[2] && p.y >= b[1] && p.y <= b[3];
+    };
+    std::uint64_t roads = 0, areas = 0;
+    for (Road r : osm->roads) {
+        bool reaches = false;
+        for (glm::dvec2 &p : r.line) {
+            p = move(p);
+            reaches = reaches || inside(p);
+        }
+        if (!reaches) continue;
+        data.roads.push_back(std::move(r));
+        ++roads;
+    }
+    for (Area a : osm->areas) {
+        bool reaches = false;
+        for (glm::dvec2 &p : a.polygon.outer) {
+            p = move(p);
+            reaches = reaches || inside(p);
+        }
+        for (Ring &h : a.polygon.holes)
+            for (glm::dvec2 &p : h)
+                p = move(p);
+        if (!reaches) continue;
+        data.areas.push_back(std::move(a));
+        ++areas;
+    }
+    for (Place p : osm->places) {
+        p.pointM = move(p.pointM);
+        if (inside(p.pointM)) data.places.push_back(std::move(p));
+    }
+    data.stats.roads += roads;
+    data.stats.areas += areas;
+    data.stats.repaired["roads from --osm (in the model's frame)"] += roads;
+    data.stats.repaired["areas from --osm (in the model's frame)"] += areas;
+    return {};
 }
 
 } // namespace loamap::prep
