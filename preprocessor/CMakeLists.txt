@@ -32,6 +32,7 @@ add_library(loamap_preprocessor STATIC
     src/geometry.cpp
     src/io/LocalFrame.cpp
     src/io/CityJsonReader.cpp
+    src/io/SurfaceMesh.cpp
     src/io/DemReader.cpp
     src/io/OsmReader.cpp
     src/io/OsmTags.cpp

@@ -38,6 +38,7 @@ add_executable(loamap_gl_tests
     render/MapRenderGLTest.cpp
     render/RouteLensGLTest.cpp
     render/LandmarkGLTest.cpp
+    render/ModelLandmarkGLTest.cpp
     render/LabelGLTest.cpp
     render/NonLinearViewGLTest.cpp
     render/SnapGLTest.cpp

@@ -184,6 +184,20 @@ areaPieces(const Area &a, const Generalization &g, const SourceData &data, const
     return out;
 }
 
+// A building from a 3D city model drawn as its own mesh (--model-geometry) instead of its
+// extruded footprint.
+bool keepsModelMesh(const Building &b, bool landmark, const Settings &s) {
+    using G = Settings::ModelGeometry;
+    return b.mesh && (s.modelGeometry == G::All || (landmark && s.modelGeometry == G::Landmarks));
+}
+
+// Where a building's feature comes from (the FSRC section).
+void setSource(pack::Feature &f, const Building &b, bool landmark, const Settings &s) {
+    f.source = b.source;
+    f.lodTenths = b.lodTenths;
+    f.modelMesh = keepsModelMesh(b, landmark, s);
+}
+
 void place(ItemMesh &m, std::uint32_t id, std::size_t first, std::size_t last) {
     m.featureId = id;
     m.firstLoa = static_cast<std::uint8_t>(first);
@@ -250,7 +264,15 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                     data.buildings[job.kind == Job::Kind::Landmark ? g.landmarks[job.index].building
                                                                    : job.index];
                 if (job.kind == Job::Kind::Building && g.landmarkOf[job.index] >= 0) return {};
-                extrude(mesh, b.footprint, float(b.baseM), float(b.heightM), b.baseM > 0.0);
+                if (keepsModelMesh(b, job.kind == Job::Kind::Landmark, s)) {
+                    mesh.positions = b.mesh->positions;
+                    mesh.normals = b.mesh->normals;
+                    mesh.indices = b.mesh->indices;
+                    for (glm::vec3 &p : mesh.positions)
+                        p.z += float(b.baseM);
+                } else {
+                    extrude(mesh, b.footprint, float(b.baseM), float(b.heightM), b.baseM > 0.0);
+                }
                 return {one(std::move(mesh))};
             }
             case Job::Kind::Block: {
@@ -276,7 +298,13 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             for (Piece &p : pieces[j])
                 p.mesh.remote.rank = p.casing.remote.rank = maker;
 
-    // Ids, references and counts, in job order.
+    // Ids, references and counts, in job order. Blocks come from the buildings' source (when
+    // they all share one).
+    std::uint8_t blockSource = pack::kFeatureSourceOsm;
+    if (!data.buildings.empty() &&
+        std::all_of(data.buildings.begin(), data.buildings.end(),
+                    [&](const Building &b) { return b.source == data.buildings[0].source; }))
+        blockSource = data.buildings[0].source;
     std::uint32_t nextId = 1;
     auto emit = [&](ItemMesh &&m) {
         if (m.hasIndices() || m.hasPrisms()) sc.items.push_back(std::move(m));
@@ -299,6 +327,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             f.heightM = float(b.heightM);
             f.osmId = b.osmId;
             f.name = b.name;
+            setSource(f, b, true, s);
             sc.features.push_back(f);
             pack::Landmark lm;
             lm.featureId = f.id;
@@ -325,6 +354,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             f.heightM = float(cell.mean());
             f.sigmaM = float(cell.sigma());
             f.styleClass = cell.sparse ? 1 : 0;
+            f.source = blockSource;
             if (k + 1 < g.cellLoas.size() && cell.parent != 0xFFFFFFFFu)
                 f.generalizesTo = blockFeature[k + 1][cell.parent];
             blockFeature[k][job.index] = f.id;
@@ -344,6 +374,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             f.heightM = float(b.heightM);
             f.osmId = b.osmId;
             f.name = b.name;
+            setSource(f, b, false, s);
             if (g.buildingCell[job.index] && !g.cellLoas.empty())
                 f.generalizesTo = blockFeature[0][*g.buildingCell[job.index]];
             sc.features.push_back(f);
@@ -388,6 +419,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 f.lastLoa = p.last;
                 f.osmId = a.osmId;
                 f.name = a.name;
+                f.source = a.source;
                 if (!p.mesh.hasIndices()) continue;
                 if (p.fuzzy) f.heightM = 12.0f;
                 sc.features.push_back(f);

@@ -41,6 +41,14 @@ std::vector<glm::dvec2> simplifyLine(const std::vector<glm::dvec2> &line, double
 /** The same for a closed ring (split at its two mutually farthest-apart vertices). */
 Ring simplifyRing(const Ring &ring, double toleranceM);
 
+/** The surfaces of a building from a 3D city model (CityJSON LoD2 roofs and parts),
+ *  triangulated: local ENU metres, z above the building's ground, flat normals per surface,
+ *  counter-clockwise seen from outside. Shared: copies of a Building share one mesh. */
+struct ModelMesh {
+    std::vector<glm::vec3> positions, normals;
+    std::vector<std::uint32_t> indices;
+};
+
 struct Building {
     std::int64_t osmId = 0; ///< way id, or -relation id
     Polygon footprint;
@@ -53,6 +61,9 @@ struct Building {
     std::string name;
     double areaM2 = 0.0;
     glm::dvec2 centroidM{0.0};
+    std::uint8_t source = pack::kFeatureSourceOsm; ///< pack::kFeatureSource*
+    std::uint8_t lodTenths = 0;            ///< the 3D model's LoD x 10 (22: LoD2.2); 0 from OSM
+    std::shared_ptr<const ModelMesh> mesh; ///< the model's own geometry; null: footprint only
 };
 
 /** Infrastructure weight (thesis Table 3.1); barriers (rail, water, coast) get kMaxWeight. */
@@ -78,6 +89,7 @@ struct Area {
     Polygon polygon;
     AreaClass cls = AreaClass::Green;
     std::string name;
+    std::uint8_t source = pack::kFeatureSourceOsm;
 };
 
 /** A named place (OSM node with `place=*` and `name`), for place labels. */
@@ -160,6 +172,13 @@ struct Settings {
     std::string crs; ///< --crs EPSG:<code>: the CRS of a CityJSON file without (or over) its own
     std::string lod; ///< --lod: the CityJSON LoD to read ("1", "2", "2.2"); empty: the highest
     std::string osmLinework; ///< --osm FILE: roads and areas for a 3D model without them
+    /** --model-geometry: which buildings of a 3D city model keep their own mesh (the rest are
+     *  extruded footprints; blocks stay blocks). */
+    enum class ModelGeometry : std::uint8_t {
+        None,
+        Landmarks,
+        All
+    } modelGeometry = ModelGeometry::Landmarks;
 };
 
 /** A generalized cell: its footprint(s), the buildings it aggregates and their statistics. */

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "TestPacks.h"
 
+#include "io/SurfaceMesh.h"
+
 #include <loamap/pack/PackWriter.h>
 
 #include <gtest/gtest.h>
@@ -46,6 +48,27 @@ std::shared_ptr<const pack::PackReader> monacoWithTerrain() {
         return std::make_shared<const pack::PackReader>(std::move(*reader));
     }();
     return p;
+}
+
+prep::Building gabledBuilding(std::int64_t id, double cx, double cy, double width, double length,
+                              double eaveM, double ridgeM) {
+    const double x0 = cx - 0.5 * width, x1 = cx + 0.5 * width;
+    const double y0 = cy - 0.5 * length, y1 = cy + 0.5 * length;
+    const std::vector<glm::dvec3> v = {
+        {x0, y0, 0},     {x1, y0, 0},     {x1, y1, 0},     {x0, y1, 0},      {x0, y0, eaveM},
+        {x1, y0, eaveM}, {x1, y1, eaveM}, {x0, y1, eaveM}, {cx, y0, ridgeM}, {cx, y1, ridgeM}};
+    // Floor, gables (south, north), walls (east, west), roofs (east, west); outward.
+    const std::vector<prep::SurfaceRings> solid = {
+        {{0, 3, 2, 1}}, {{0, 1, 5, 8, 4}}, {{2, 3, 7, 9, 6}}, {{1, 2, 6, 5}},
+        {{3, 0, 4, 7}}, {{5, 6, 9, 8}},    {{7, 4, 8, 9}}};
+    prep::SurfaceMeshStats stats;
+    prep::Building b = rectBuilding(id, x0, y0, x1, y1, ridgeM);
+    b.mesh = prep::meshOfSurfaces(v, {solid}, 0.0, stats);
+    b.source = pack::kFeatureSourceCityJson;
+    b.lodTenths = 22;
+    EXPECT_TRUE(b.mesh);
+    EXPECT_EQ(stats.failed, 0u);
+    return b;
 }
 
 prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1,

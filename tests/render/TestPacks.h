@@ -26,6 +26,13 @@ std::shared_ptr<const pack::PackReader> monacoWithTerrain();
 prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1,
                             double heightM);
 
+/** A gabled house as a 3D city model gives it (its CityJSON solid through the reader's
+ *  triangulation, io/SurfaceMesh.h): `width` across (x) and `length` along the ridge (y),
+ *  centred on (cx, cy), walls to `eaveM`, the ridge at `ridgeM`. The footprint and height are
+ *  the box's, so without its mesh it is the extruded footprint. */
+prep::Building gabledBuilding(std::int64_t id, double cx, double cy, double width, double length,
+                              double eaveM, double ridgeM);
+
 /** The 24-bit feature id at pixel (x, y) of an id buffer (RGBA rows top-down, width w). */
 std::uint32_t idAt(const std::vector<std::uint8_t> &ids, int w, int x, int y);
 

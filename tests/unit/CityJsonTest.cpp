@@ -8,6 +8,9 @@
 #include "model.h"
 #include "pipeline.h"
 
+#include <loamap/pack/PackReader.h>
+#include <loamap/pack/PackWriter.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -53,6 +56,33 @@ nlohmann::json box(double x, double y, int epsg) {
                                       {{1, 2, 6, 5}},
                                       {{2, 3, 7, 6}},
                                       {{3, 0, 4, 7}}}}}}}}};
+    return doc;
+}
+
+// A gabled house, 10 m across (x), 20 m along its ridge (y), walls 10 m, ridge 16 m, as an
+// LoD2 solid centred on (x, y); `flip` writes every ring the wrong way round.
+nlohmann::json gabled(double x, double y, bool flip = false) {
+    nlohmann::json doc = box(x, y, 7415);
+    doc["vertices"] = {{-5000, -10000, 0},   {5000, -10000, 0},      {5000, 10000, 0},
+                       {-5000, 10000, 0},    {-5000, -10000, 10000}, {5000, -10000, 10000},
+                       {5000, 10000, 10000}, {-5000, 10000, 10000},  {0, -10000, 16000},
+                       {0, 10000, 16000}};
+    std::vector<std::vector<int>> rings = {{0, 3, 2, 1}, {0, 1, 5, 8, 4}, {2, 3, 7, 9, 6},
+                                           {1, 2, 6, 5}, {3, 0, 4, 7},    {5, 6, 9, 8},
+                                           {7, 4, 8, 9}};
+    nlohmann::json shell = nlohmann::json::array();
+    for (auto r : rings) {
+        if (flip) std::reverse(r.begin(), r.end());
+        nlohmann::json surface = nlohmann::json::array();
+        surface.push_back(r);
+        shell.push_back(surface);
+    }
+    nlohmann::json solid = nlohmann::json::array();
+    solid.push_back(shell);
+    nlohmann::json geometry = {{"type", "Solid"}, {"lod", "2.2"}};
+    geometry["boundaries"] = solid;
+    doc["CityObjects"]["b1"]["geometry"] = nlohmann::json::array();
+    doc["CityObjects"]["b1"]["geometry"].push_back(geometry);
     return doc;
 }
 
@@ -205,4 +235,107 @@ TEST(CityJsonTest, OsmLineworkLandsInTheModelsFrame) {
     ASSERT_TRUE(built) << built.error().describe();
     ASSERT_GE(built->report.cellsPerLoa.size(), 2u); // the ring's cell, then the whole area
     EXPECT_GE(built->report.cellsPerLoa[0], 1u);
+}
+
+TEST(CityJsonTest, Lod2BuildingKeepsItsRoofAsAnOutwardMesh) {
+    for (bool flip : {false, true}) {
+        SCOPED_TRACE(flip ? "rings written clockwise" : "rings as CityJSON wants them");
+        auto d = read(gabled(155000.0, 463000.0, flip));
+        ASSERT_TRUE(d) << d.error().describe();
+        ASSERT_EQ(d->buildings.size(), 1u);
+        const Building &b = d->buildings[0];
+        EXPECT_NEAR(b.heightM, 16.0, 1e-6);
+        EXPECT_NEAR(b.areaM2, 200.0, 0.5);
+        EXPECT_EQ(b.lodTenths, 22);
+        EXPECT_EQ(b.source, pack::kFeatureSourceCityJson);
+        ASSERT_TRUE(b.mesh);
+        const ModelMesh &m = *b.mesh;
+        ASSERT_EQ(m.positions.size(), m.normals.size());
+        // Floor left out: 2 gables (3 triangles each), 2 walls and 2 roofs (2 each).
+        EXPECT_EQ(m.indices.size() / 3, 14u);
+        const glm::dvec3 centre(b.centroidM, 8.0);
+        double volume = 0.0, ridgeX = 0.0, top = 0.0;
+        for (std::size_t k = 0; k < m.indices.size(); k += 3) {
+            const glm::dvec3 a(m.positions[m.indices[k]]), bb(m.positions[m.indices[k + 1]]),
+                c(m.positions[m.indices[k + 2]]);
+            const glm::dvec3 n = glm::cross(bb - a, c - a);
+            // Convex: every face looks away from the centre, and its normal agrees.
+            EXPECT_GT(glm::dot(n, (a + bb + c) / 3.0 - centre), 0.0) << "triangle " << k / 3;
+            EXPECT_GT(glm::dot(n, glm::dvec3(m.normals[m.indices[k]])), 0.0);
+            const glm::dvec3 o(b.centroidM, 0.0);
+            volume += glm::dot(a - o, glm::cross(bb - o, c - o)) / 6.0;
+        }
+        for (const glm::vec3 &p : m.positions)
+            if (p.z > top) top = p.z, ridgeX = p.x;
+        EXPECT_NEAR(top, 16.0, 1e-3);
+        EXPECT_NEAR(ridgeX, b.centroidM.x, 0.01) << "the ridge runs over the middle";
+        EXPECT_NEAR(volume, 10 * 20 * 10 + 0.5 * 10 * 6 * 20, 1.0);
+    }
+    // --model-geometry none: footprints only.
+    Settings s = settings();
+    s.modelGeometry = Settings::ModelGeometry::None;
+    auto d = read(gabled(155000.0, 463000.0), s);
+    ASSERT_TRUE(d);
+    EXPECT_FALSE(d->buildings.at(0).mesh);
+}
+
+TEST(CityJsonTest, BadSurfacesAreCountedAndLeftOutOfTheMesh) {
+    nlohmann::json doc = gabled(155000.0, 463000.0);
+    auto &v = doc["vertices"];
+    const int n = int(v.size());
+    v.push_back({-5000, -10000, 20000}); // n: a bow tie over the west wall's corners
+    v.push_back({3000, 0, 12000});       // n + 1: bends the east roof by 0.4 m
+    auto &shell = doc["CityObjects"]["b1"]["geometry"][0]["boundaries"][0];
+    shell.push_back(nlohmann::json::array({nlohmann::json::array({3, n, 0, 7})})); // crosses itself
+    shell[5] = nlohmann::json::array(
+        {nlohmann::json::array({5, 6, 9, n + 1, 8})}); // east roof, not planar
+    shell.push_back(nlohmann::json::array({nlohmann::json::array({4, 4, 4})})); // no area
+    auto d = read(doc);
+    ASSERT_TRUE(d) << d.error().describe();
+    ASSERT_EQ(d->buildings.size(), 1u);
+    ASSERT_TRUE(d->buildings[0].mesh);
+    EXPECT_EQ(d->stats.skipped.at(
+                  "CityJSON surfaces degenerate or self-intersecting (left out of meshes)"),
+              2u);
+    EXPECT_EQ(d->stats.repaired.at(
+                  "CityJSON surfaces non-planar by > 0.1 m (triangulated in their plane)"),
+              1u);
+}
+
+TEST(CityJsonTest, ZurichLandmarksArePackedAsTheirOwnMeshes) {
+    auto d = readSource(kDir + "zurich_subset_lod2.json", settings());
+    ASSERT_TRUE(d) << d.error().describe();
+    for (const Building &b : d->buildings)
+        EXPECT_TRUE(b.mesh) << "every LoD2 building has its mesh";
+    for (auto mode : {Settings::ModelGeometry::Landmarks, Settings::ModelGeometry::All,
+                      Settings::ModelGeometry::None}) {
+        Settings s = settings();
+        s.modelGeometry = mode;
+        auto built = buildPackFromData(*d, s, {});
+        ASSERT_TRUE(built) << built.error().describe();
+        auto bytes = pack::serializePack(built->manifest, built->blobs);
+        ASSERT_TRUE(bytes);
+        auto reader = pack::PackReader::fromBytes(*bytes, "zurich.loapack");
+        ASSERT_TRUE(reader) << reader.error().describe();
+        std::size_t landmarks = 0, buildings = 0, meshes = 0;
+        for (const pack::Feature &f : reader->manifest().features) {
+            if (f.kind == pack::FeatureKind::Landmark) landmarks++;
+            if (f.kind == pack::FeatureKind::Building) buildings++;
+            if (f.kind == pack::FeatureKind::Landmark || f.kind == pack::FeatureKind::Building ||
+                f.kind == pack::FeatureKind::Block) {
+                EXPECT_EQ(f.source, pack::kFeatureSourceCityJson) << "feature " << f.id;
+            }
+            if (f.kind != pack::FeatureKind::Block && f.source == pack::kFeatureSourceCityJson &&
+                f.kind != pack::FeatureKind::Green && f.kind != pack::FeatureKind::Water) {
+                EXPECT_EQ(f.lodTenths, 20) << "feature " << f.id;
+            }
+            meshes += f.modelMesh ? 1 : 0;
+        }
+        ASSERT_GT(landmarks, 0u);
+        const std::size_t expected = mode == Settings::ModelGeometry::None ? 0
+                                     : mode == Settings::ModelGeometry::Landmarks
+                                         ? landmarks
+                                         : landmarks + buildings;
+        EXPECT_EQ(meshes, expected);
+    }
 }

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: MIT
+#include "pack/FeatureColumns.h"
+
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>
 
@@ -271,4 +273,37 @@ TEST(PackFormatTest, OpenReportsMissingFile) {
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error().code, ErrorCode::Io);
     EXPECT_NE(r.error().describe().find("/nonexistent/x.loapack"), std::string::npos);
+}
+
+TEST(PackFormatTest, FeatureSourcesRoundTripAndAreChecked) {
+    Manifest m = tinyManifest();
+    // An OSM-only pack has no FSRC section: its bytes are the golden ones above.
+    EXPECT_EQ(serializePack(m, tinyBlobs())->size(), tinyPack().size());
+    m.features[0].source = kFeatureSourceCityJson;
+    m.features[0].lodTenths = 22;
+    m.features[0].modelMesh = true;
+    m.features[1].source = kFeatureSourceCityJson;
+    auto r = PackReader::fromBytes(*serializePack(m, tinyBlobs()));
+    ASSERT_TRUE(r) << r.error().describe();
+    const auto &f = r->manifest().features;
+    EXPECT_EQ(f[0].source, kFeatureSourceCityJson);
+    EXPECT_EQ(f[0].lodTenths, 22);
+    EXPECT_TRUE(f[0].modelMesh);
+    EXPECT_EQ(f[1].source, kFeatureSourceCityJson);
+    EXPECT_EQ(f[1].lodTenths, 0);
+    EXPECT_FALSE(f[1].modelMesh);
+
+    // The section's records, checked against the table.
+    auto decode = [&](std::vector<std::uint8_t> bytes, std::uint32_t count) {
+        std::vector<Feature> fs = m.features;
+        return decodeFeatureSources(bytes, count, fs);
+    };
+    EXPECT_TRUE(decode({1, 1, 22, 1, 1, 1, 0, 0}, 2));
+    EXPECT_FALSE(decode({3, 1, 22, 1}, 1)) << "no feature 3";
+    EXPECT_FALSE(decode({2, 1, 0, 0, 0, 1, 0, 0}, 2)) << "ids must ascend";
+    EXPECT_FALSE(decode({1, 7, 0, 0}, 1)) << "unknown source";
+    EXPECT_FALSE(decode({1, 1, 0, 2}, 1)) << "unknown geometry";
+    EXPECT_FALSE(decode({1, 1, 0}, 1)) << "truncated";
+    EXPECT_FALSE(decode({1, 1, 0, 0, 9}, 1)) << "trailing bytes";
+    EXPECT_FALSE(decode({1, 1, 0, 0}, 5)) << "count above the bytes";
 }

@@ -87,7 +87,19 @@ void printJson(const pack::Manifest &m) {
     }
 }
 
-// One object per feature: the id the runtime and the id buffer use, its source and extent.
+// A 3D model's LoD from tenths: 22 -> "2.2", 20 -> "2".
+std::string lodName(std::uint8_t tenths) {
+    char text[8];
+    if (tenths % 10)
+        std::snprintf(text, sizeof text, "%u.%u", unsigned(tenths / 10), unsigned(tenths % 10));
+    else
+        std::snprintf(text, sizeof text, "%u", unsigned(tenths / 10));
+    return text;
+}
+
+// One object per feature: the id the runtime and the id buffer use, its source and extent;
+// `source` (osm, cityjson), the 3D model's `lod` and whether it is drawn as the model's own
+// mesh or extruded (`geometry`) from the FSRC section.
 void printFeatures(const pack::Manifest &m) {
     std::printf("[");
     for (std::size_t i = 0; i < m.features.size(); ++i) {
@@ -95,12 +107,16 @@ void printFeatures(const pack::Manifest &m) {
         const auto &b = f.boundsM;
         std::printf("%s\n  {\"id\": %u, \"osm_id\": %lld, \"kind\": \"%s\", \"loa\": %u, "
                     "\"last_loa\": %u, \"centroid_m\": [%s, %s], \"bbox_m\": [%s, %s, %s, %s], "
-                    "\"height_m\": %s, \"name\": %s}",
+                    "\"height_m\": %s, \"name\": %s, \"source\": \"%s\", \"lod\": %s, "
+                    "\"geometry\": \"%s\"}",
                     i ? "," : "", f.id, static_cast<long long>(f.osmId),
                     std::string(featureKindName(f)).c_str(), f.loa, f.lastLoa,
                     num(0.5 * (b[0] + b[2])).c_str(), num(0.5 * (b[1] + b[3])).c_str(),
                     num(b[0]).c_str(), num(b[1]).c_str(), num(b[2]).c_str(), num(b[3]).c_str(),
-                    num(f.heightM).c_str(), str(f.name).c_str());
+                    num(f.heightM).c_str(), str(f.name).c_str(),
+                    f.source == pack::kFeatureSourceCityJson ? "cityjson" : "osm",
+                    f.lodTenths ? str(lodName(f.lodTenths)).c_str() : "null",
+                    f.modelMesh ? "model" : "extruded");
     }
     std::printf("\n]\n");
 }

@@ -48,6 +48,9 @@ constexpr const char *kUsageTail =
     "  --lod L                      CityJSON: the LoD to read (1, 2, 2.2; default: the highest)\n"
     "  --osm FILE.osm.pbf           CityJSON: roads, areas and places from OSM (the model has "
     "none)\n"
+    "  --model-geometry none|landmarks|all\n"
+    "                               CityJSON: the buildings that keep their own mesh (roofs,\n"
+    "                               parts) instead of an extruded footprint (landmarks)\n"
     "  --report FILE.json           write the summary as JSON\n";
 
 std::string usage(const char *tool) { return std::string("usage: ") + tool + kUsageTail; }
@@ -104,7 +107,8 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
                                     "fallback-font",
                                     "crs",
                                     "lod",
-                                    "osm"},
+                                    "osm",
+                                    "model-geometry"},
                                    {"help", "quiet"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
@@ -161,6 +165,13 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
     if (auto c = args->get("crs")) s.crs = *c;
     if (auto l = args->get("lod")) s.lod = *l;
     if (auto o = args->get("osm")) s.osmLinework = *o;
+    if (auto g = args->get("model-geometry")) {
+        using G = prep::Settings::ModelGeometry;
+        if (*g != "none" && *g != "landmarks" && *g != "all")
+            return fail(ErrorCode::InvalidArgument,
+                        "--model-geometry must be none, landmarks or all");
+        s.modelGeometry = *g == "none" ? G::None : *g == "all" ? G::All : G::Landmarks;
+    }
     if (auto f = args->get("font")) s.labelFont = *f;
     if (auto f = args->get("fallback-font")) s.labelFallbackFont = *f;
     if (auto g = args->get("city-geometry")) {

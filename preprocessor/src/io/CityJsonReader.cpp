@@ -12,6 +12,7 @@
 
 #include "clip.h"
 #include "io/LocalFrame.h"
+#include "io/SurfaceMesh.h"
 
 #include <algorithm>
 #include <cctype>
@@ -56,12 +57,28 @@ struct Transform {
     std::array<double, 3> scale{1, 1, 1}, translate{0, 0, 0};
 };
 
-// The geometry of the highest LoD present (or `wanted`), as rings of vertex indices.
+// The geometry of the highest LoD present (or `wanted`), as surfaces of vertex indices.
 struct Surfaces {
-    std::vector<std::vector<std::uint32_t>> rings; ///< outer rings of the surfaces
+    std::vector<SurfaceRings> surfaces; ///< each: outer ring, then holes
     std::string lod;
     bool found = false;
+    std::vector<std::vector<std::uint32_t>> outerRings() const {
+        std::vector<std::vector<std::uint32_t>> out;
+        for (const SurfaceRings &r : surfaces)
+            out.push_back(r[0]);
+        return out;
+    }
 };
+
+// "2.2" -> 22, "1" -> 10: the LoD in tenths (FSRC); 0 when it is not a number.
+std::uint8_t lodTenths(const std::string &lod) {
+    try {
+        const double v = std::stod(lod);
+        return v > 0.0 && v < 25.0 ? std::uint8_t(std::lround(v * 10.0)) : 0;
+    } catch (...) {
+        return 0;
+    }
+}
 
 double lodValue(const json &g) {
     if (!g.contains("lod")) return -1.0;
@@ -82,10 +99,11 @@ std::string lodText(const json &g) {
     return l.is_string() ? l.get<std::string>() : l.dump();
 }
 
-// Appends the first ring of each surface of `boundaries` at `depth` (MultiSurface: 1, Solid:
-// 2, MultiSolid: 3) to `out`; false when the nesting is not arrays of indices.
-bool collectRings(const json &b, int depth, std::vector<std::vector<std::uint32_t>> &out,
-                  std::size_t vertexCount, std::uint64_t &badIndices) {
+// Appends each surface of `boundaries` at `depth` (MultiSurface: 1, Solid: 2, MultiSolid: 3)
+// to `out`; false when the nesting is not arrays of indices. A surface with an index out of
+// range is counted and left out.
+bool collectRings(const json &b, int depth, std::vector<SurfaceRings> &out, std::size_t vertexCount,
+                  std::uint64_t &badIndices) {
     if (!b.is_array()) return false;
     if (depth > 1) {
         for (const json &inner : b)
@@ -94,20 +112,26 @@ bool collectRings(const json &b, int depth, std::vector<std::vector<std::uint32_
     }
     for (const json &surface : b) {
         if (!surface.is_array() || surface.empty() || !surface[0].is_array()) return false;
-        std::vector<std::uint32_t> ring;
+        SurfaceRings rings;
         bool ok = true;
-        for (const json &i : surface[0]) {
-            if (!i.is_number_unsigned() || i.get<std::uint64_t>() >= vertexCount) {
-                ok = false;
-                break;
+        for (const json &r : surface) {
+            if (!r.is_array()) return false;
+            std::vector<std::uint32_t> ring;
+            for (const json &i : r) {
+                if (!i.is_number_unsigned() || i.get<std::uint64_t>() >= vertexCount) {
+                    ok = false;
+                    break;
+                }
+                ring.push_back(std::uint32_t(i.get<std::uint64_t>()));
             }
-            ring.push_back(std::uint32_t(i.get<std::uint64_t>()));
+            if (!ok) break;
+            if (ring.size() >= 3 || rings.empty()) rings.push_back(std::move(ring));
         }
         if (!ok) {
             badIndices++;
             continue;
         }
-        if (ring.size() >= 3) out.push_back(std::move(ring));
+        if (rings[0].size() >= 3) out.push_back(std::move(rings));
     }
     return true;
 }
@@ -133,8 +157,8 @@ Surfaces surfacesOf(const json &object, const std::string &wanted, std::size_t v
                       : type == "MultiSolid" || type == "CompositeSolid"   ? 3
                                                                            : 0;
     if (depth == 0) return s;
-    if (!collectRings((*best)["boundaries"], depth, s.rings, vertexCount, badIndices)) {
-        s.rings.clear();
+    if (!collectRings((*best)["boundaries"], depth, s.surfaces, vertexCount, badIndices)) {
+        s.surfaces.clear();
         return s;
     }
     s.lod = best->contains("lod") ? lodText(*best) : "";
@@ -242,7 +266,8 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
     // Buildings first, to place the frame at their centre as the OSM reader does.
     struct Raw {
         std::string id;
-        std::vector<std::vector<std::uint32_t>> rings;
+        std::vector<std::vector<std::uint32_t>> rings; ///< outer rings, for the footprint
+        std::vector<std::vector<SurfaceRings>> parts;  ///< every surface, per part
         std::string lod;
         std::string name;
     };
@@ -271,9 +296,11 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
                 nm = object["attributes"]["name"].get<std::string>();
             const std::string key = parent.empty() ? id : parent;
             auto [it, inserted] = buildingIndex.try_emplace(key, buildings.size());
-            if (inserted) buildings.push_back({key, {}, "", ""});
+            if (inserted) buildings.push_back({key, {}, {}, "", ""});
             Raw &b = buildings[it->second];
-            b.rings.insert(b.rings.end(), s.rings.begin(), s.rings.end());
+            const auto outer = s.outerRings();
+            b.rings.insert(b.rings.end(), outer.begin(), outer.end());
+            if (!s.surfaces.empty()) b.parts.push_back(std::move(s.surfaces));
             if (!s.lod.empty() && s.lod > b.lod) b.lod = s.lod;
             if (!nm.empty()) b.name = nm;
             continue;
@@ -285,7 +312,7 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
         if (!barrier && !cls) continue;
         Surfaces s = surfacesOf(object, "", crs.size(), badIndices);
         if (!s.found) continue;
-        areas.push_back({cls.value_or(AreaClass::Green), barrier, std::move(s.rings)});
+        areas.push_back({cls.value_or(AreaClass::Green), barrier, s.outerRings()});
     }
 
     // The frame: the centre of the buildings' vertices (of everything without buildings).
@@ -311,6 +338,13 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
     std::vector<glm::dvec2> local(crs.size());
     for (std::size_t i = 0; i < crs.size(); ++i)
         if (ok[i]) local[i] = frame.toLocal(xs[i], ys[i]);
+    // For meshes: local x, y and the CRS height; NaN where reprojection failed (the surfaces
+    // with such a vertex fail to triangulate and are counted).
+    std::vector<glm::dvec3> local3(crs.size(), glm::dvec3(std::nan("")));
+    for (std::size_t i = 0; i < crs.size(); ++i)
+        if (ok[i]) local3[i] = glm::dvec3(local[i], crs[i].z);
+    const bool meshes = settings.modelGeometry != Settings::ModelGeometry::None;
+    SurfaceMeshStats meshStats;
 
     // Each surface projected on the ground; vertical walls vanish in the union.
     auto project = [&](const std::vector<std::vector<std::uint32_t>> &rings) {
@@ -348,6 +382,8 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
             continue;
         }
         lods["LoD" + raw.lod]++;
+        std::shared_ptr<const ModelMesh> mesh;
+        if (meshes) mesh = meshOfSurfaces(local3, raw.parts, p.zMin, meshStats);
         for (Polygon &fp : p.plan) { // a building in pieces: one footprint each
             Building b;
             b.footprint = std::move(fp);
@@ -356,6 +392,9 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
             b.heightM = heightM;
             b.name = raw.name;
             b.centroidM = centroid(b.footprint);
+            b.source = pack::kFeatureSourceCityJson;
+            b.lodTenths = lodTenths(raw.lod);
+            if (mesh) b.mesh = p.plan.size() == 1 ? mesh : meshOver(*mesh, b.footprint, 0.05);
             out.buildings.push_back(std::move(b));
         }
     }
@@ -363,6 +402,14 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
         out.stats.repaired["CityJSON buildings from " + lod + " (height = top - ground)"] += n;
     if (badIndices)
         out.stats.skipped["CityJSON surfaces with vertex indices out of range"] += badIndices;
+    if (meshStats.failed)
+        out.stats
+            .skipped["CityJSON surfaces degenerate or self-intersecting (left out of meshes)"] +=
+            meshStats.failed;
+    if (meshStats.nonPlanar)
+        out.stats
+            .repaired["CityJSON surfaces non-planar by > 0.1 m (triangulated in their plane)"] +=
+            meshStats.nonPlanar;
 
     for (const RawArea &a : areas) {
         for (Polygon &poly : project(a.rings).plan) {
@@ -372,6 +419,7 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
                 Area x;
                 x.polygon = std::move(poly);
                 x.cls = a.cls;
+                x.source = pack::kFeatureSourceCityJson;
                 out.areas.push_back(std::move(x));
             }
         }

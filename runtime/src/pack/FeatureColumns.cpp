@@ -3,6 +3,7 @@
 
 #include <loamap/pack/Varint.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace loamap::pack {
@@ -141,6 +142,49 @@ Result<std::vector<Feature>> decodeFeatureColumns(std::span<const std::uint8_t> 
     if (r.failed()) return fail(ErrorCode::Truncated, "feature section ends early");
     if (r.remaining() != 0) return fail(ErrorCode::BadFormat, "feature section has trailing bytes");
     return fs;
+}
+
+std::vector<std::uint8_t> encodeFeatureSources(const std::vector<Feature> &fs,
+                                               std::uint32_t &count) {
+    VarintWriter w;
+    std::uint32_t prevId = 0;
+    count = 0;
+    for (const Feature &f : fs) {
+        if (f.source == kFeatureSourceOsm && f.lodTenths == 0 && !f.modelMesh) continue;
+        w.v(f.id - prevId), prevId = f.id;
+        w.u8(f.source), w.u8(f.lodTenths), w.u8(f.modelMesh ? 1 : 0);
+        ++count;
+    }
+    return std::move(w.bytes());
+}
+
+Result<void> decodeFeatureSources(std::span<const std::uint8_t> payload, std::uint32_t count,
+                                  std::vector<Feature> &fs) {
+    if (count > payload.size() / 4) // each record takes at least 4 bytes
+        return fail(ErrorCode::BadFormat, "feature source section shorter than its record count");
+    VarintReader r(payload);
+    std::uint64_t id = 0;
+    auto at = fs.begin();
+    for (std::uint32_t i = 0; i < count; ++i) {
+        const std::uint64_t delta = r.v();
+        if ((i > 0 && delta == 0) || delta >= kMaxFeatures || id + delta >= kMaxFeatures)
+            return fail(ErrorCode::BadFormat, "feature source ids must ascend within 1..2^24-1");
+        id += delta;
+        at = std::lower_bound(at, fs.end(), id,
+                              [](const Feature &f, std::uint64_t x) { return f.id < x; });
+        if (at == fs.end() || at->id != id)
+            return fail(ErrorCode::BadFormat, "feature source names feature " + std::to_string(id) +
+                                                  ", which is not in the table");
+        const std::uint8_t source = r.u8(), lod = r.u8(), geometry = r.u8();
+        if (source >= kFeatureSourceCount || geometry > 1)
+            return fail(ErrorCode::BadFormat,
+                        "feature " + std::to_string(id) + " has an unknown source");
+        at->source = source, at->lodTenths = lod, at->modelMesh = geometry == 1;
+    }
+    if (r.failed()) return fail(ErrorCode::Truncated, "feature source section ends early");
+    if (r.remaining() != 0)
+        return fail(ErrorCode::BadFormat, "feature source section has trailing bytes");
+    return {};
 }
 
 } // namespace loamap::pack

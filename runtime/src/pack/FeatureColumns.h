@@ -23,4 +23,14 @@ Result<std::vector<Feature>> decodeFeatureColumns(std::span<const std::uint8_t> 
                                                   std::uint32_t count,
                                                   std::span<const std::uint8_t> strings);
 
+/** The FSRC section's records (Format.h) for the features not from OSM or not extruded;
+ *  `count` receives their number (0: leave the section out). */
+std::vector<std::uint8_t> encodeFeatureSources(const std::vector<Feature> &features,
+                                               std::uint32_t &count);
+
+/** Sets source, LoD and geometry of the features `count` records name (`features` sorted by
+ *  id); an id that is not a feature, ids out of order or an unknown source fail. */
+Result<void> decodeFeatureSources(std::span<const std::uint8_t> payload, std::uint32_t count,
+                                  std::vector<Feature> &features);
+
 } // namespace loamap::pack

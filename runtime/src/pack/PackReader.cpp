@@ -194,6 +194,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionLoas, kLoaRecordSize},
         {kSectionTiles, kTileRecordSize},
         {kSectionFeatures, 0},
+        {kSectionFeatureSources, 0},
         {kSectionLandmarks, kLandmarkRecordSize},
         {kSectionStrings, 1},
         {kSectionTerrain, kTerrainRecordSize},
@@ -205,6 +206,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionLoas, kMaxLoas},
         {kSectionTiles, kMaxTiles},
         {kSectionFeatures, kMaxFeatures},
+        {kSectionFeatureSources, kMaxFeatures},
         {kSectionLandmarks, kMaxLandmarkRecords},
         {kSectionStrings, 0xFFFFFFFFu},
         {kSectionTerrain, 1},
@@ -352,6 +354,10 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
                 return bad(ErrorCode::BadFormat,
                            "feature " + std::to_string(f.id) + " has non-finite numbers");
         }
+        if (auto it = sections.find(kSectionFeatureSources); it != sections.end())
+            if (auto ok = decodeFeatureSources(it->second.payload, it->second.count, m.features);
+                !ok)
+                return bad(ok.error().code, ok.error().message);
     }
     if (auto it = sections.find(kSectionTerrain); it != sections.end() && it->second.count == 1) {
         ByteCursor s(it->second.payload);

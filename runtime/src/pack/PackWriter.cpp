@@ -68,6 +68,11 @@ std::vector<std::uint8_t> serializeManifest(const Manifest &m) {
         const auto columns = encodeFeatureColumns(m.features, strings);
         w.putBytes(columns.data(), columns.size());
     });
+    std::uint32_t sourceCount = 0;
+    const auto sources = encodeFeatureSources(m.features, sourceCount);
+    if (sourceCount > 0)
+        section(w, kSectionFeatureSources, sourceCount,
+                [&] { w.putBytes(sources.data(), sources.size()); });
     section(w, kSectionLandmarks, m.landmarks.size(), [&] {
         for (const Landmark &l : m.landmarks) {
             w.put<std::uint32_t>(l.featureId);

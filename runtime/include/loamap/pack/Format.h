@@ -176,6 +176,17 @@ inline constexpr std::uint8_t kFeatureFlagCoarserVersion = 4;
 inline constexpr std::uint8_t kRoadOutlineStyle = 16;
 inline constexpr std::uint32_t kNoLandmark = 0xFFFFFFFFu;
 
+/** Feature sources (optional; added within v4: older readers skip it, and a pack without it
+ *  is all OSM). Count = the features not from OSM or not extruded; payload varints per
+ *  record, in ascending id order: v id delta (from the previous record's id, the first from
+ *  0), u8 source (kFeatureSource*), u8 LoD x 10 of the 3D model (22: LoD2.2; 0 none),
+ *  u8 geometry (0 extruded footprint or generalized, 1 the model's own mesh). Written only
+ *  when it has records. */
+inline constexpr std::uint32_t kSectionFeatureSources = fourcc("FSRC");
+inline constexpr std::uint8_t kFeatureSourceOsm = 0;
+inline constexpr std::uint8_t kFeatureSourceCityJson = 1;
+inline constexpr std::uint8_t kFeatureSourceCount = 2;
+
 /** Landmark table. Per record:
  *  0 u32 feature id, 4 u32 hierarchy level, 8 i64 OSM id (ways positive, relations
  *  negative), 16 u32 name offset, 20 u32 name length (UTF-8 in the string section),

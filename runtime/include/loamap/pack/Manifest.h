@@ -56,6 +56,9 @@ struct Feature {
     std::uint8_t lastLoa = 0; ///< last LOA whose tiles hold this feature
     std::int64_t osmId = 0;   ///< source object (ways positive, relations negative; 0: none)
     std::string name;         ///< OSM name, UTF-8 (may be empty)
+    std::uint8_t source = kFeatureSourceOsm; ///< where it comes from (FSRC section)
+    std::uint8_t lodTenths = 0; ///< a 3D model's LoD x 10 (22: LoD2.2); 0: none (OSM, blocks)
+    bool modelMesh = false;     ///< stored as the 3D model's own mesh, not extruded
 };
 
 struct Landmark {
