@@ -130,7 +130,7 @@ function(loamap_pack_tests name)
     # The feature list: one JSON object per feature, with the keys docs/pack-format.md names.
     add_test(NAME inspect_features_${name} COMMAND loamap-inspect ${pack} --features)
     set_tests_properties(inspect_features_${name} PROPERTIES LABELS unit FIXTURES_REQUIRED ${name}_pack
-        PASS_REGULAR_EXPRESSION "\"id\": [0-9]+, \"osm_id\": -?[0-9]+, \"kind\": \"[a-z_]+\", \"loa\": [0-9]+, \"last_loa\": [0-9]+, \"centroid_m\": \\[[^]]+\\], \"bbox_m\": \\[[^]]+\\], \"height_m\": [-0-9.e]+, \"name\": \"")
+        PASS_REGULAR_EXPRESSION "\"id\": [0-9]+, \"osm_id\": -?[0-9]+, \"kind\": \"[a-z_]+\", \"loa\": [0-9]+, \"last_loa\": [0-9]+, \"centroid_m\": \\[[^]]+\\], \"bbox_m\": \\[[^]]+\\], \"height_m\": [-0-9.e]+, \"name\": \"[^\"]*\", \"source\": \"(osm|cityjson)\", \"lod\": (null|\"[0-9.]+\"), \"geometry\": \"(model|extruded)\"}")
     if(NODE_EXECUTABLE)
         add_test(NAME gltf_validator_${name}_tiles
                  COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gltf-validate/validate.js ${glb})
@@ -156,6 +156,14 @@ endforeach()
 # CityJSON (issue 18): LoD1 Delft with roads and land use, LoD2 Zürich with building parts.
 loamap_pack_tests(delft ${CMAKE_CURRENT_SOURCE_DIR}/data/cityjson/delft.json)
 loamap_pack_tests(zurich ${CMAKE_CURRENT_SOURCE_DIR}/data/cityjson/zurich_subset_lod2.json)
+# Every building as its own LoD2 mesh, in Draco tiles: the validator sees the model's meshes.
+loamap_pack_tests(zurich-all ${CMAKE_CURRENT_SOURCE_DIR}/data/cityjson/zurich_subset_lod2.json
+                  --model-geometry all --city-geometry mesh)
+# Its landmarks say where they come from.
+add_test(NAME inspect_features_zurich_sources
+         COMMAND loamap-inspect ${CMAKE_BINARY_DIR}/test-output/zurich.loapack --features)
+set_tests_properties(inspect_features_zurich_sources PROPERTIES LABELS unit FIXTURES_REQUIRED zurich_pack
+    PASS_REGULAR_EXPRESSION "\"kind\": \"landmark\"[^}]*\"source\": \"cityjson\", \"lod\": \"2\", \"geometry\": \"model\"")
 set(terrain_pack ${CMAKE_BINARY_DIR}/test-output/monaco-terrain.loapack)
 loamap_pack_tests(monaco-terrain ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
                   --dem ${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt)
@@ -290,6 +298,9 @@ if(LOAMAP_HAVE_MPI)
     loamap_mpi_test(monaco_osrm 2 "${osm}/monaco.osm.pbf" -DMODE=match)
     loamap_mpi_test(monaco_terrain 3
                     "${osm}/monaco-latest.osm.pbf|--dem|${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt"
+                    -DMODE=match)
+    loamap_mpi_test(zurich_all 2
+                    "${CMAKE_CURRENT_SOURCE_DIR}/data/cityjson/zurich_subset_lod2.json|--model-geometry|all"
                     -DMODE=match)
     loamap_mpi_test(helsinki_mesh 2 "${osm}/Helsinki.osm.pbf|--city-geometry|mesh|--threads|1"
                     -DMODE=match)

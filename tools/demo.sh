@@ -88,8 +88,16 @@ done
 #     opens the interactive window; `--kiosk --idle-tour 30` is the kiosk.
 "$build"/tools/loamap-view "$pack" --headless --hud --script examples/kiosk-session.script \
     --dump "$out/viewer_session" --stats "$out/viewer_session/stats.json"
+# 11. A 3D city model as input (CityJSON LoD2, Stadt Zürich): its tallest landmark with its own
+#     roofs and parts, and the same building as its extruded footprint (--model-geometry none).
+for g in landmarks none; do
+    "$build/preprocessor/loamap-pack" tests/data/cityjson/zurich_subset_lod2.json -o "$out/zurich_$g.loapack" \
+        --model-geometry "$g" --labels off >/dev/null
+    "$render" "$out/zurich_$g.loapack" --look-at -2570.9,-908.4 --distance 160 --pitch 40 --heading 120 \
+        --landmarks off --width 640 --height 480 -o "$out/zurich_landmark_$g.png"
+done
 
 echo
 echo "demo: the pack, its report and the pictures are in $out:"
 ls -1 "$out"
-echo "Map data © OpenStreetMap contributors, ODbL 1.0."
+echo "Map data © OpenStreetMap contributors, ODbL 1.0; Zürich LoD2: Stadt Zürich (tests/data/ATTRIBUTION)."
