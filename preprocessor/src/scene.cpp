@@ -4,6 +4,8 @@
 #include "abstraction.h"
 #include "cgal/Cgal.h"
 #include "clip.h"
+#include "split/SceneWire.h"
+#include "split/Split.h"
 
 #include <loamap/pack/Prisms.h>
 
@@ -108,6 +110,28 @@ void fuzzyWood(ItemMesh &m, const Polygon &p) {
         if (v.z > 5.0f) v.z = 10.0f * (0.8f + 0.4f * pack::prismNoise(v.x, v.y));
     }
     // Roof normals stay up; the jitter makes them approximate, which reads as foliage.
+}
+
+void shareItemSummaries(Scene &sc, const Split &split) {
+    if (split.size() <= 1) return;
+    wire::Writer w;
+    for (std::size_t i = 0; i < sc.items.size(); ++i)
+        if (!sc.items[i].isRemote()) {
+            w.pod(std::uint64_t(i));
+            wire::writeSummary(w, sc.items[i]);
+        }
+    const auto all = split.allGather(std::move(w.bytes()));
+    for (std::size_t r = 0; r < all.size(); ++r) {
+        if (int(r) == split.rank()) continue;
+        wire::Reader rd(all[r]);
+        while (rd.ok() && !rd.done()) {
+            std::uint64_t i = sc.items.size();
+            if (!rd.pod(i) || i >= sc.items.size() || sc.items[i].remote.rank != int(r) ||
+                !wire::readSummary(rd, sc.items[i], int(r)))
+                throw std::runtime_error("rank " + std::to_string(r) +
+                                         " sent item summaries that do not decode");
+        }
+    }
 }
 
 } // namespace loamap::prep
