@@ -28,9 +28,11 @@ add_library(loamap_preprocessor STATIC
     src/codec/MeshoptEncoder.cpp
     src/codec/PrismEncoder.cpp
     src/features.cpp
+    src/linework.cpp
     src/generalize.cpp
     src/geometry.cpp
     src/io/LocalFrame.cpp
+    src/io/CityJsonGeometry.cpp
     src/io/CityJsonReader.cpp
     src/io/SurfaceMesh.cpp
     src/io/DemReader.cpp

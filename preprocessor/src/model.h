@@ -82,7 +82,9 @@ struct Road {
 
 inline constexpr std::uint8_t kCoastlineStyle = 8;
 
-enum class AreaClass : std::uint8_t { Water = 0, Green = 1, Wood = 2 };
+/** Road: a road surface of a 3D city model (CityJSON), drawn flat as a road of
+ *  Area::roadStyle on the LOAs whose cells it bounds. */
+enum class AreaClass : std::uint8_t { Water = 0, Green = 1, Wood = 2, Road = 3 };
 
 struct Area {
     std::int64_t osmId = 0;
@@ -90,6 +92,7 @@ struct Area {
     AreaClass cls = AreaClass::Green;
     std::string name;
     std::uint8_t source = pack::kFeatureSourceOsm;
+    std::uint8_t roadStyle = 1; ///< AreaClass::Road: the road style class (1 minor .. 6 rail)
 };
 
 /** A named place (OSM node with `place=*` and `name`), for place labels. */

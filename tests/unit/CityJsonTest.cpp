@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 using namespace loamap;
 using namespace loamap::prep;
@@ -110,12 +111,25 @@ TEST(CityJsonTest, DelftLod1PacksWithItsRoadsAsCellBoundaries) {
     EXPECT_NEAR(lo, 0.73, 0.01);
     EXPECT_NEAR(hi, 8.29, 0.01);
     EXPECT_GT(d->barriers.size(), 50u); // 143 road objects, some in several pieces
-    EXPECT_GT(d->areas.size(), 100u);   // land use, plant cover, water
+    // Plant cover, water and the road surfaces (drawn as roads); the 81 LandUse objects are
+    // all paving and yards (3D BGT "erf", "open/gesloten verharding", "onverhard"): not green,
+    // they stay in their cells.
+    std::size_t green = 0, roads = 0, water = 0;
+    for (const Area &a : d->areas) {
+        green += a.cls == AreaClass::Green ? 1 : 0;
+        roads += a.cls == AreaClass::Road ? 1 : 0;
+        water += a.cls == AreaClass::Water ? 1 : 0;
+    }
+    EXPECT_EQ(roads, d->barriers.size());
+    EXPECT_GE(green, 126u); // 126 PlantCover "groenvoorziening", some in several pieces
+    EXPECT_GE(water, 3u);
+    EXPECT_EQ(d->stats.skipped.at("CityJSON LandUse not vegetation (left in its cell)"), 81u);
     auto built = buildPackFromData(*d, settings(), {});
     ASSERT_TRUE(built) << built.error().describe();
     // LOAs coarsen: the road surfaces bound LOA1's cells, LOA2 is the whole area.
     ASSERT_GE(built->report.cellsPerLoa.size(), 2u);
-    EXPECT_GT(built->report.cellsPerLoa[0], 5u);
+    EXPECT_GT(built->report.cellsPerLoa[0], 1u);
+    EXPECT_LT(built->report.cellsPerLoa[0], 40u);
     EXPECT_EQ(built->report.cellsPerLoa.back(), 1u);
     EXPECT_GT(built->report.landmarksPerLevel.at(0), 0u);
 }
@@ -325,8 +339,7 @@ TEST(CityJsonTest, ZurichLandmarksArePackedAsTheirOwnMeshes) {
                 f.kind == pack::FeatureKind::Block) {
                 EXPECT_EQ(f.source, pack::kFeatureSourceCityJson) << "feature " << f.id;
             }
-            if (f.kind != pack::FeatureKind::Block && f.source == pack::kFeatureSourceCityJson &&
-                f.kind != pack::FeatureKind::Green && f.kind != pack::FeatureKind::Water) {
+            if (f.kind == pack::FeatureKind::Landmark || f.kind == pack::FeatureKind::Building) {
                 EXPECT_EQ(f.lodTenths, 20) << "feature " << f.id;
             }
             meshes += f.modelMesh ? 1 : 0;
@@ -338,4 +351,45 @@ TEST(CityJsonTest, ZurichLandmarksArePackedAsTheirOwnMeshes) {
                                          : landmarks + buildings;
         EXPECT_EQ(meshes, expected);
     }
+}
+
+TEST(CityJsonTest, LandUseIsGreenOnlyWhenItsAttributesSayVegetation) {
+    // Four 20 x 20 m squares beside the box, each a MultiSurface with its attributes.
+    nlohmann::json doc = box(155000.0, 463000.0, 7415);
+    auto &v = doc["vertices"];
+    const std::vector<std::tuple<std::string, std::string, std::string, AreaClass>> cases = {
+        {"LandUse", "class", "Park", AreaClass::Green},
+        {"LandUse", "function", "forest", AreaClass::Wood},
+        {"LandUse", "bgt_fysiekvoorkomen", "gesloten verharding", AreaClass::Road}, // not drawn
+        {"PlantCover", "class", "bos", AreaClass::Wood},
+        {"PlantCover", "class", "groenvoorziening", AreaClass::Green},
+        {"Road", "function", "rijbaan lokale weg", AreaClass::Road}};
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const int base = int(v.size()), x = 20000 + 25000 * int(i);
+        for (auto [dx, dy] : {std::pair{0, 0}, {20000, 0}, {20000, 20000}, {0, 20000}})
+            v.push_back({x + dx, dy, 0});
+        nlohmann::json geometry = {{"type", "MultiSurface"}, {"lod", "1"}};
+        geometry["boundaries"] = nlohmann::json::array(
+            {nlohmann::json::array({nlohmann::json::array({base, base + 1, base + 2, base + 3})})});
+        nlohmann::json object = {{"type", std::get<0>(cases[i])}};
+        object["attributes"][std::get<1>(cases[i])] = std::get<2>(cases[i]);
+        object["geometry"] = nlohmann::json::array({geometry});
+        std::string key = "a";
+        key += std::to_string(i); // (GCC 12 -Wrestrict misfires on "a" + string)
+        doc["CityObjects"][key] = object;
+    }
+    auto d = read(doc);
+    ASSERT_TRUE(d) << d.error().describe();
+    // The paved land use is left out; the road is a barrier and a drawn road surface.
+    ASSERT_EQ(d->areas.size(), cases.size() - 1);
+    EXPECT_EQ(d->stats.skipped.at("CityJSON LandUse not vegetation (left in its cell)"), 1u);
+    EXPECT_EQ(d->barriers.size(), 1u);
+    std::vector<AreaClass> expected;
+    for (const auto &c : cases)
+        if (std::get<2>(c) != "gesloten verharding") expected.push_back(std::get<3>(c));
+    std::vector<AreaClass> got;
+    for (const Area &a : d->areas)
+        got.push_back(a.cls);
+    EXPECT_EQ(got, expected);
+    EXPECT_EQ(d->areas.back().roadStyle, 1);
 }

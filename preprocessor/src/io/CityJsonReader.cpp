@@ -11,6 +11,7 @@
 #include "io/CityJsonReader.h"
 
 #include "clip.h"
+#include "io/CityJsonGeometry.h"
 #include "io/LocalFrame.h"
 #include "io/SurfaceMesh.h"
 
@@ -28,6 +29,9 @@ namespace loamap::prep {
 
 namespace {
 
+using cityjson::lodTenths;
+using cityjson::Surfaces;
+using cityjson::surfacesOf;
 using nlohmann::json;
 
 // "https://www.opengis.net/def/crs/EPSG/0/7415", "urn:ogc:def:crs:EPSG::2056", "EPSG:2056":
@@ -57,113 +61,39 @@ struct Transform {
     std::array<double, 3> scale{1, 1, 1}, translate{0, 0, 0};
 };
 
-// The geometry of the highest LoD present (or `wanted`), as surfaces of vertex indices.
-struct Surfaces {
-    std::vector<SurfaceRings> surfaces; ///< each: outer ring, then holes
-    std::string lod;
-    bool found = false;
-    std::vector<std::vector<std::uint32_t>> outerRings() const {
-        std::vector<std::vector<std::uint32_t>> out;
-        for (const SurfaceRings &r : surfaces)
-            out.push_back(r[0]);
-        return out;
+// The string values of an object's attributes (class, function, usage, and whatever else a
+// producer writes there: 3D BGT's bgt_fysiekvoorkomen), lower-case, space-separated.
+std::string attributeText(const json &object) {
+    std::string text;
+    if (!object.contains("attributes") || !object["attributes"].is_object()) return text;
+    for (const auto &[key, value] : object["attributes"].items()) {
+        if (!value.is_string()) continue;
+        for (char c : value.get<std::string>())
+            text += char(std::tolower(static_cast<unsigned char>(c)));
+        text += ' ';
     }
-};
-
-// "2.2" -> 22, "1" -> 10: the LoD in tenths (FSRC); 0 when it is not a number.
-std::uint8_t lodTenths(const std::string &lod) {
-    try {
-        const double v = std::stod(lod);
-        return v > 0.0 && v < 25.0 ? std::uint8_t(std::lround(v * 10.0)) : 0;
-    } catch (...) {
-        return 0;
-    }
+    return text;
 }
 
-double lodValue(const json &g) {
-    if (!g.contains("lod")) return -1.0;
-    const json &l = g["lod"];
-    if (l.is_number()) return l.get<double>();
-    if (l.is_string()) {
-        try {
-            return std::stod(l.get<std::string>());
-        } catch (...) {
-            return -1.0;
-        }
-    }
-    return -1.0;
+bool mentions(const std::string &text, std::initializer_list<const char *> words) {
+    for (const char *w : words)
+        if (text.find(w) != std::string::npos) return true;
+    return false;
 }
 
-std::string lodText(const json &g) {
-    const json &l = g["lod"];
-    return l.is_string() ? l.get<std::string>() : l.dump();
-}
-
-// Appends each surface of `boundaries` at `depth` (MultiSurface: 1, Solid: 2, MultiSolid: 3)
-// to `out`; false when the nesting is not arrays of indices. A surface with an index out of
-// range is counted and left out.
-bool collectRings(const json &b, int depth, std::vector<SurfaceRings> &out, std::size_t vertexCount,
-                  std::uint64_t &badIndices) {
-    if (!b.is_array()) return false;
-    if (depth > 1) {
-        for (const json &inner : b)
-            if (!collectRings(inner, depth - 1, out, vertexCount, badIndices)) return false;
-        return true;
-    }
-    for (const json &surface : b) {
-        if (!surface.is_array() || surface.empty() || !surface[0].is_array()) return false;
-        SurfaceRings rings;
-        bool ok = true;
-        for (const json &r : surface) {
-            if (!r.is_array()) return false;
-            std::vector<std::uint32_t> ring;
-            for (const json &i : r) {
-                if (!i.is_number_unsigned() || i.get<std::uint64_t>() >= vertexCount) {
-                    ok = false;
-                    break;
-                }
-                ring.push_back(std::uint32_t(i.get<std::uint64_t>()));
-            }
-            if (!ok) break;
-            if (ring.size() >= 3 || rings.empty()) rings.push_back(std::move(ring));
-        }
-        if (!ok) {
-            badIndices++;
-            continue;
-        }
-        if (rings[0].size() >= 3) out.push_back(std::move(rings));
-    }
-    return true;
-}
-
-Surfaces surfacesOf(const json &object, const std::string &wanted, std::size_t vertexCount,
-                    std::uint64_t &badIndices) {
-    Surfaces s;
-    if (!object.contains("geometry") || !object["geometry"].is_array()) return s;
-    const json *best = nullptr;
-    double bestLod = -2.0;
-    for (const json &g : object["geometry"]) {
-        if (!g.is_object() || !g.contains("boundaries") || !g.contains("type")) continue;
-        if (!wanted.empty()) {
-            if (g.contains("lod") && lodText(g) == wanted) best = &g;
-            continue;
-        }
-        if (const double l = lodValue(g); l > bestLod) bestLod = l, best = &g;
-    }
-    if (!best) return s;
-    const std::string type = (*best)["type"].is_string() ? (*best)["type"].get<std::string>() : "";
-    const int depth = type == "MultiSurface" || type == "CompositeSurface" ? 1
-                      : type == "Solid"                                    ? 2
-                      : type == "MultiSolid" || type == "CompositeSolid"   ? 3
-                                                                           : 0;
-    if (depth == 0) return s;
-    if (!collectRings((*best)["boundaries"], depth, s.surfaces, vertexCount, badIndices)) {
-        s.surfaces.clear();
-        return s;
-    }
-    s.lod = best->contains("lod") ? lodText(*best) : "";
-    s.found = true;
-    return s;
+// Land use is any use of the ground (CityGML): only vegetation is drawn, as green or wood;
+// paving and yards stay in their cells like OSM's residential land use. Words in the
+// languages of the open 3D city models (English, Dutch, German, French).
+std::optional<AreaClass> landClass(const std::string &type, const std::string &text) {
+    const bool wood = mentions(text, {"forest", "wood", "bos", "wald", "forêt", "bois"});
+    if (type == "PlantCover") return wood ? AreaClass::Wood : AreaClass::Green;
+    if (wood) return AreaClass::Wood;
+    if (mentions(text,
+                 {"grass",    "gras",     "park",  "garden",   "tuin",    "groen",    "green",
+                  "meadow",   "wiese",    "weide", "cemetery", "begraaf", "friedhof", "cimeti",
+                  "agricult", "landbouw", "akker", "acker",    "vegetat", "jardin",   "pelouse"}))
+        return AreaClass::Green;
+    return std::nullopt;
 }
 
 struct Projected {
@@ -275,6 +205,7 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
     struct RawArea {
         AreaClass cls;
         bool barrier;
+        std::uint8_t roadStyle; ///< barriers: the road style class they are drawn in
         std::vector<std::vector<std::uint32_t>> rings;
     };
     std::vector<RawArea> areas;
@@ -308,11 +239,16 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
         const bool barrier = type == "Road" || type == "TransportationSquare" || type == "Railway";
         std::optional<AreaClass> cls;
         if (type == "WaterBody") cls = AreaClass::Water;
-        if (type == "PlantCover" || type == "LandUse") cls = AreaClass::Green;
-        if (!barrier && !cls) continue;
+        if (type == "PlantCover" || type == "LandUse") {
+            cls = landClass(type, attributeText(object));
+            if (!cls) out.stats.skipped["CityJSON LandUse not vegetation (left in its cell)"]++;
+        }
+        if (barrier) cls = AreaClass::Road;
+        if (!cls) continue;
         Surfaces s = surfacesOf(object, "", crs.size(), badIndices);
         if (!s.found) continue;
-        areas.push_back({cls.value_or(AreaClass::Green), barrier, s.outerRings()});
+        areas.push_back(
+            {*cls, barrier, type == "Railway" ? std::uint8_t(6) : std::uint8_t(1), s.outerRings()});
     }
 
     // The frame: the centre of the buildings' vertices (of everything without buildings).
@@ -413,15 +349,14 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
 
     for (const RawArea &a : areas) {
         for (Polygon &poly : project(a.rings).plan) {
-            if (a.barrier) {
-                out.barriers.push_back(std::move(poly));
-            } else {
-                Area x;
-                x.polygon = std::move(poly);
-                x.cls = a.cls;
-                x.source = pack::kFeatureSourceCityJson;
-                out.areas.push_back(std::move(x));
-            }
+            // Road surfaces bound the finest cells and are drawn as roads.
+            if (a.barrier) out.barriers.push_back(poly);
+            Area x;
+            x.polygon = std::move(poly);
+            x.cls = a.cls;
+            x.roadStyle = a.roadStyle;
+            x.source = pack::kFeatureSourceCityJson;
+            out.areas.push_back(std::move(x));
         }
     }
 

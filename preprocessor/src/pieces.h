@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+// The geometry of one feature before it has an id (features.cpp), and the versions of roads and
+// areas per LOA that make it (linework.cpp).
+#pragma once
+
+#include "scene.h"
+#include "split/Wire.h"
+
+#include <array>
+#include <utility>
+#include <vector>
+
+namespace loamap::prep {
+
+// The geometry of one feature, before it has an id. Other ranks receive its summary only.
+struct Piece {
+    std::array<float, 4> boundsM{};
+    std::uint8_t first = 0, last = 0, flags = 0;
+    bool fuzzy = false;
+    ItemMesh mesh;
+    ItemMesh casing; ///< roads: the outline ribbon
+};
+
+void write(wire::Writer &w, const std::vector<Piece> &pieces);
+bool read(wire::Reader &r, std::vector<Piece> &pieces);
+
+/** The bounding box of `shapes` (x0, y0, x1, y1). */
+std::array<float, 4> unionBounds(const std::vector<Polygon> &shapes);
+
+/** Roads: ribbons slightly above the ground, on the LOAs whose cells they bound; centre line
+ *  simplified and joins rounded to each LOA's tolerance, a new version only where that saves
+ *  vertices. */
+std::vector<Piece> roadPieces(const Road &r, const Generalization &g, const SourceData &data,
+                              const Settings &s, std::size_t loaCount);
+
+/** Open areas: flat water and green, woods as fuzzy volumes while they read as such, road
+ *  surfaces of 3D models on the LOAs whose cells they bound; clipped to the extent, simplified
+ *  per LOA, small ones leave the coarser LOAs. Water (`waters`: lakes, rivers, the sea, with
+ *  their boxes) is cut out of woods (thesis 3.8.2): no tree stands in it. */
+std::vector<Piece>
+areaPieces(const Area &a, const Generalization &g, const SourceData &data, const Settings &s,
+           std::size_t loaCount,
+           const std::vector<std::pair<std::array<double, 4>, const Polygon *>> &waters);
+
+} // namespace loamap::prep
