@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "Hud.h"
 
-#include <GLES3/gl3.h>
+#include "gl/Draw.h"
+
+#include <glm/glm.hpp>
 
 #include <cstring>
 #include <vector>
@@ -37,50 +39,22 @@ out vec4 o_colour;
 void main() { o_colour = u_colour; }
 )";
 
-GLuint compile(GLenum type, const char *source, std::string &log) {
-    const GLuint s = glCreateShader(type);
-    glShaderSource(s, 1, &source, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char buf[1024] = {};
-        glGetShaderInfoLog(s, sizeof buf, nullptr, buf);
-        log = buf;
-        glDeleteShader(s);
-        return 0;
-    }
-    return s;
-}
-
 } // namespace
 
-Result<std::unique_ptr<Hud>> Hud::create() {
-    std::unique_ptr<Hud> h(new Hud());
-    std::string log;
-    const GLuint vs = compile(GL_VERTEX_SHADER, kVertex, log);
-    const GLuint fs = vs ? compile(GL_FRAGMENT_SHADER, kFragment, log) : 0;
-    if (!vs || !fs) return fail(ErrorCode::Shader, "HUD shader: " + log);
-    h->mProgram = glCreateProgram();
-    glAttachShader(h->mProgram, vs);
-    glAttachShader(h->mProgram, fs);
-    glLinkProgram(h->mProgram);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(h->mProgram, GL_LINK_STATUS, &ok);
-    if (!ok) return fail(ErrorCode::Shader, "HUD program does not link");
-    h->mViewportLoc = glGetUniformLocation(h->mProgram, "u_viewport");
-    h->mColourLoc = glGetUniformLocation(h->mProgram, "u_colour");
-    glGenVertexArrays(1, &h->mVao);
-    glGenBuffers(1, &h->mVbo);
-    return h;
-}
+struct Hud::Gl {
+    explicit Gl(gl::Program p) : program(std::move(p)) {}
+    gl::Program program;
+    gl::VertexArray vao;
+    gl::Buffer vertices{GL_ARRAY_BUFFER};
+};
 
-Hud::~Hud() {
-    if (mVbo) glDeleteBuffers(1, &mVbo);
-    if (mVao) glDeleteVertexArrays(1, &mVao);
-    if (mProgram) glDeleteProgram(mProgram);
+Hud::Hud(std::unique_ptr<Gl> g) : mGl(std::move(g)) {}
+Hud::~Hud() = default;
+
+Result<std::unique_ptr<Hud>> Hud::create() {
+    auto program = gl::Program::build("hud", kVertex, kFragment);
+    if (!program) return tl::unexpected(program.error());
+    return std::unique_ptr<Hud>(new Hud(std::make_unique<Gl>(std::move(*program))));
 }
 
 void Hud::draw(const std::string &text, int width, int height, float scale) {
@@ -115,26 +89,20 @@ void Hud::draw(const std::string &text, int width, int height, float scale) {
         for (int k : {0, 1, 2, 0, 2, 3})
             tris.insert(tris.end(), {v[k][0], v[k][1]});
     }
-    glViewport(0, 0, width, height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glUseProgram(mProgram);
-    glUniform2f(mViewportLoc, float(width), float(height));
-    glBindVertexArray(mVao);
-    glBindBuffer(GL_ARRAY_BUFFER, mVbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(tris.size() * sizeof(float)), tris.data(),
-                 GL_STREAM_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glUniform4f(mColourLoc, 0.05f, 0.07f, 0.1f, 0.72f);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
-    glUniform4f(mColourLoc, 1.0f, 1.0f, 1.0f, 1.0f);
-    glDrawArrays(GL_TRIANGLES, 6, GLsizei(tris.size() / 2 - 6));
-    glBindVertexArray(0);
-    glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);
+    gl::setViewport({0, 0, width, height});
+    gl::setPassState(gl::PassState::Overlay2D);
+    Gl &g = *mGl;
+    g.program.use();
+    g.program.set("u_viewport", glm::vec2(float(width), float(height)));
+    g.vertices.setData(tris.data(), tris.size() * sizeof(float), GL_STREAM_DRAW);
+    g.vao.bind();
+    g.vao.attribute(g.vertices, 0, 2, GL_FLOAT, false, 0, 0);
+    gl::VertexArray::unbind();
+    g.program.set("u_colour", glm::vec4(0.05f, 0.07f, 0.1f, 0.72f));
+    gl::drawArrays(g.vao, 0, 6);
+    g.program.set("u_colour", glm::vec4(1.0f));
+    gl::drawArrays(g.vao, 6, GLsizei(tris.size() / 2 - 6));
+    gl::setPassState(gl::PassState::Opaque);
 }
 
 } // namespace loamap::view

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The viewer's heads-up text (--hud): a few lines in the top-left corner on a dark panel,
-// drawn with stb_easy_font's quads (Debian libstb-dev) by one small GLES 3.0 program. A tool
+// drawn with stb_easy_font's quads (Debian libstb-dev) by one small GLES 3.0 program, through
+// the runtime's gl/ objects like every other draw. A tool
 // feature only: map labels come shaped from the pack, never through this.
 #pragma once
 
@@ -22,9 +23,9 @@ class Hud {
     void draw(const std::string &text, int width, int height, float scale);
 
   private:
-    Hud() = default;
-    unsigned mProgram = 0, mVao = 0, mVbo = 0;
-    int mViewportLoc = -1, mColourLoc = -1;
+    struct Gl; ///< the program and buffers (runtime/src/gl objects)
+    explicit Hud(std::unique_ptr<Gl> gl);
+    std::unique_ptr<Gl> mGl;
 };
 
 } // namespace loamap::view

@@ -27,6 +27,12 @@ void constantAttribute(GLuint location, float x, float y, float z) {
     glVertexAttrib3f(location, x, y, z);
 }
 
+void drawArrays(const VertexArray &vao, GLint first, GLsizei count) {
+    vao.bind();
+    glDrawArrays(GL_TRIANGLES, first, count);
+    glBindVertexArray(0);
+}
+
 void drawFullScreenTriangle(const VertexArray &vao) {
     vao.bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -26,6 +26,9 @@ void drawTriangleRanges(const VertexArray &vao, const std::vector<Range> &ranges
     unbindVertexArray();
 }
 
+/** Draws vertices [first, first + count) of `vao` as triangles, without indices. */
+void drawArrays(const VertexArray &vao, GLint first, GLsizei count);
+
 /** Draws one full-screen triangle (vertex ids 0..2, no attributes) with `vao` bound. */
 void drawFullScreenTriangle(const VertexArray &vao);
 
