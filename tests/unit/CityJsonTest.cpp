@@ -303,7 +303,13 @@ TEST(CityJsonTest, BadSurfacesAreCountedAndLeftOutOfTheMesh) {
     shell.push_back(nlohmann::json::array({nlohmann::json::array({3, n, 0, 7})})); // crosses itself
     shell[5] = nlohmann::json::array(
         {nlohmann::json::array({5, 6, 9, n + 1, 8})}); // east roof, not planar
-    shell.push_back(nlohmann::json::array({nlohmann::json::array({4, 4, 4})})); // no area
+    // No area:
+    shell.push_back(nlohmann::json::array({nlohmann::json::array({4, 4, 4})}));
+    // A vertex written twice and a ring closed by its first vertex, as real files do:
+    // triangulated all the same.
+    shell[4] = nlohmann::json::array({nlohmann::json::array({3, 0, 0, 4, 7, 3})});
+    shell[6] = nlohmann::json::array({nlohmann::json::array({7, 4, 8, 9, 9})});
+
     auto d = read(doc);
     ASSERT_TRUE(d) << d.error().describe();
     ASSERT_EQ(d->buildings.size(), 1u);
@@ -314,6 +320,8 @@ TEST(CityJsonTest, BadSurfacesAreCountedAndLeftOutOfTheMesh) {
     EXPECT_EQ(d->stats.repaired.at(
                   "CityJSON surfaces non-planar by > 0.1 m (triangulated in their plane)"),
               1u);
+    // The gable's 14 triangles, one more for the bent roof's fifth vertex.
+    EXPECT_EQ(d->buildings[0].mesh->indices.size() / 3, 15u);
 }
 
 TEST(CityJsonTest, ZurichLandmarksArePackedAsTheirOwnMeshes) {

@@ -32,7 +32,22 @@ struct Triangulated {
 // One surface in the plane it lies in: the axis the normal points along most is dropped, the
 // rings triangulated in the other two, the corners found back by their projected position.
 std::optional<Triangulated> triangulateSurface(std::span<const glm::dvec3> v,
-                                               const SurfaceRings &rings, bool &nonPlanar) {
+                                               const SurfaceRings &given, bool &nonPlanar) {
+    // Repeated vertices (a ring closed by its first vertex, a vertex written twice: common in
+    // real files) are dropped first; a ring left with fewer than 3 is dropped (an outer one
+    // leaves no surface).
+    SurfaceRings rings;
+    for (const auto &r : given) {
+        std::vector<std::uint32_t> ring;
+        for (std::uint32_t i : r)
+            if (ring.empty() || v[i] != v[ring.back()]) ring.push_back(i);
+        while (ring.size() > 1 && v[ring.back()] == v[ring.front()])
+            ring.pop_back();
+        if (ring.size() >= 3)
+            rings.push_back(std::move(ring));
+        else if (rings.empty())
+            return std::nullopt;
+    }
     const glm::dvec3 n = newell(v, rings[0]);
     const double len = glm::length(n);
     if (!(len > 1e-6)) return std::nullopt; // no area: a line or a point
