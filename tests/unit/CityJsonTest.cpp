@@ -369,6 +369,7 @@ TEST(CityJsonTest, LandUseIsGreenOnlyWhenItsAttributesSayVegetation) {
         {"LandUse", "class", "Park", AreaClass::Green},
         {"LandUse", "function", "forest", AreaClass::Wood},
         {"LandUse", "bgt_fysiekvoorkomen", "gesloten verharding", AreaClass::Road}, // not drawn
+        {"LandUse", "class", "parking", AreaClass::Road}, // not drawn: not a park
         {"PlantCover", "class", "bos", AreaClass::Wood},
         {"PlantCover", "class", "groenvoorziening", AreaClass::Green},
         {"Road", "function", "rijbaan lokale weg", AreaClass::Road}};
@@ -389,12 +390,13 @@ TEST(CityJsonTest, LandUseIsGreenOnlyWhenItsAttributesSayVegetation) {
     auto d = read(doc);
     ASSERT_TRUE(d) << d.error().describe();
     // The paved land use is left out; the road is a barrier and a drawn road surface.
-    ASSERT_EQ(d->areas.size(), cases.size() - 1);
-    EXPECT_EQ(d->stats.skipped.at("CityJSON LandUse not vegetation (left in its cell)"), 1u);
+    ASSERT_EQ(d->areas.size(), cases.size() - 2);
+    EXPECT_EQ(d->stats.skipped.at("CityJSON LandUse not vegetation (left in its cell)"), 2u);
     EXPECT_EQ(d->barriers.size(), 1u);
     std::vector<AreaClass> expected;
     for (const auto &c : cases)
-        if (std::get<2>(c) != "gesloten verharding") expected.push_back(std::get<3>(c));
+        if (std::get<0>(c) != "LandUse" || std::get<3>(c) != AreaClass::Road)
+            expected.push_back(std::get<3>(c));
     std::vector<AreaClass> got;
     for (const Area &a : d->areas)
         got.push_back(a.cls);

@@ -24,6 +24,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <ogr_spatialref.h>
+#include <string_view>
 
 namespace loamap::prep {
 
@@ -75,9 +76,23 @@ std::string attributeText(const json &object) {
     return text;
 }
 
-bool mentions(const std::string &text, std::initializer_list<const char *> words) {
-    for (const char *w : words)
-        if (text.find(w) != std::string::npos) return true;
+// Whether a word of `text` starts with one of `stems` ("groen" finds "groenvoorziening"); a
+// stem ending in '$' must be the whole word ("park$": not "parking").
+bool mentions(const std::string &text, std::initializer_list<const char *> stems) {
+    std::size_t at = 0;
+    while (at < text.size()) {
+        std::size_t end = at;
+        while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) ||
+                                     static_cast<unsigned char>(text[end]) >= 0x80))
+            ++end;
+        const std::string_view word(text.data() + at, end - at);
+        for (std::string_view stem : stems) {
+            const bool whole = !stem.empty() && stem.back() == '$';
+            if (whole) stem.remove_suffix(1);
+            if (whole ? word == stem : word.substr(0, stem.size()) == stem) return true;
+        }
+        at = end + 1;
+    }
     return false;
 }
 
@@ -89,7 +104,7 @@ std::optional<AreaClass> landClass(const std::string &type, const std::string &t
     if (type == "PlantCover") return wood ? AreaClass::Wood : AreaClass::Green;
     if (wood) return AreaClass::Wood;
     if (mentions(text,
-                 {"grass",    "gras",     "park",  "garden",   "tuin",    "groen",    "green",
+                 {"grass",    "gras",     "park$", "garden",   "tuin",    "groen",    "green",
                   "meadow",   "wiese",    "weide", "cemetery", "begraaf", "friedhof", "cimeti",
                   "agricult", "landbouw", "akker", "acker",    "vegetat", "jardin",   "pelouse"}))
         return AreaClass::Green;
