@@ -39,11 +39,12 @@ struct Job {
     glm::dvec2 at{0.0};    ///< the point whose shard owns the job
 };
 
-Piece one(ItemMesh &&mesh) {
+// One piece of `mesh`, moved in (a braced list would copy it).
+std::vector<Piece> one(ItemMesh &&mesh) {
     finishBounds(mesh);
-    Piece p;
-    p.mesh = std::move(mesh);
-    return p;
+    std::vector<Piece> pieces(1);
+    pieces[0].mesh = std::move(mesh);
+    return pieces;
 }
 
 // A building from a 3D city model drawn as its own mesh (--model-geometry) instead of its
@@ -135,7 +136,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 } else {
                     extrude(mesh, b.footprint, float(b.baseM), float(b.heightM), b.baseM > 0.0);
                 }
-                return {one(std::move(mesh))};
+                return one(std::move(mesh));
             }
             case Job::Kind::Block: {
                 // Each block's outline simplified to its LOA's tolerance.
@@ -145,7 +146,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 if (shape.empty()) shape = cell.shape;
                 for (const Polygon &p : shape)
                     extrude(mesh, p, 0.0f, float(cell.mean()));
-                return {one(std::move(mesh))};
+                return one(std::move(mesh));
             }
             case Job::Kind::Road:
                 return roadPieces(data.roads[job.index], g, data, s, loaCount);

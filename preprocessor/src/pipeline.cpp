@@ -144,7 +144,10 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     out.manifest.origin.lonDeg = data.originLonDeg;
     out.manifest.origin.boundsM = data.boundsM;
     out.manifest.tiles = std::move(tiles.entries);
-    out.manifest.roads = buildRoadNetwork(data, scene.features, terrain);
+    {
+        Timer t(rep.stages, progress, "road network");
+        out.manifest.roads = buildRoadNetwork(data, scene.features, terrain);
+    }
     out.manifest.features = std::move(scene.features);
     if (s.labels) {
         Timer t(rep.stages, progress, "labels (shaping, glyph atlas)");

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <optional>
 #include <sys/resource.h>
@@ -82,6 +83,18 @@ int main(int argc, char **argv) {
         for (int r = 0; r < split->size(); ++r)
             std::fprintf(stderr, "  rank %d: %.2f s on its items, %.2f s exchanging\n", r,
                          compute[std::size_t(r)], exchange[std::size_t(r)]);
+    }
+    // LOAMAP_SPLIT_TRACE=1: each map stage's compute seconds per rank, in call order.
+    if (const char *trace = std::getenv("LOAMAP_SPLIT_TRACE"); trace && *trace == '1') {
+        const auto &calls = split->callTimes();
+        for (std::size_t c = 0; c < calls.size(); ++c) {
+            const std::vector<double> t = split->gatherValue(calls[c].computeS);
+            if (split->rank() != 0) continue;
+            std::fprintf(stderr, "  map %zu: compute per rank (s):", c);
+            for (double v : t)
+                std::fprintf(stderr, " %.3f", v);
+            std::fputc('\n', stderr);
+        }
     }
     return *code;
 }

@@ -47,12 +47,17 @@ class Split {
         double computeS = 0.0, exchangeS = 0.0;
     };
     Times times() const { return mTimes; }
+    /** Each mapOwned call's times, in call order (the same order on every rank): where the
+     *  load is uneven (loamap-pack-mpi --split-trace). */
+    const std::vector<Times> &callTimes() const { return mCalls; }
     void addTimes(double computeS, double exchangeS) const {
         mTimes.computeS += computeS, mTimes.exchangeS += exchangeS;
+        mCalls.push_back({computeS, exchangeS});
     }
 
   private:
     mutable Times mTimes; // touched only by the thread that calls the collectives
+    mutable std::vector<Times> mCalls;
 };
 
 /**
