@@ -44,19 +44,41 @@ for np in 1 2; do
     wall[$np]=$(echo "${times[$np]}" | median)
     echo "bench-mpi: $np rank(s): ${times[$np]% } s -> median ${wall[$np]} s" >&2
 done
-rss1=$(grep -o 'peak RSS per rank (MiB): .*' "$out/np1.log" | cut -d: -f2)
-rss2=$(grep -o 'peak RSS per rank (MiB): .*' "$out/np2.log" | cut -d: -f2)
+# Memory: one more run on 3 and 4 ranks (oversubscribed: RSS does not care), the largest rank's
+# peak fitted as fixed + replicated + split / N, the process's own floor from a 160-building
+# city. The replicated part is what every rank holds whatever N (the input, the cells, the
+# summaries); the split part is what the ranks share out (the meshes of their items).
+for np in 3 4; do run "$np" >/dev/null; done
+floor=$(mpirun -n 1 "$build/preprocessor/loamap-pack-mpi" tests/data/cityjson/delft.json \
+    --threads 1 -o "$out/floor.loapack" --quiet 2>&1 | grep -o 'peak RSS per rank (MiB): .*' |
+    cut -d: -f2)
+peaks=""
+for np in 1 2 3 4; do
+    p=$(grep -o 'peak RSS per rank (MiB): .*' "$out/np$np.log" | cut -d: -f2)
+    peaks+="$np:$(echo "$p" | tr ' ' '\n' | grep . | sort -g | tail -1) "
+    eval "rss$np=\"\$p\""
+done
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 
 awk -v n="$buildings" -v w1="${wall[1]}" -v w2="${wall[2]}" -v r1="$rss1" -v r2="$rss2" \
+    -v r3="$rss3" -v r4="$rss4" -v peaks="$peaks" -v floor="$floor" \
     -v input="$input" -v cpu="$cpu" -v cores="$(nproc)" -v rep="$repeat" 'BEGIN {
-    split(r2, m, " "); peak2 = m[1] > m[2] ? m[1] : m[2];
     bps1 = n / w1; bps2 = n / w2 / 2;
-    printf "| input | buildings | 1 rank | 2 ranks | ratio | peak RSS per rank (1 / 2 ranks) | buildings/s per rank (1 / 2 ranks) |\n";
-    printf "|---|---|---|---|---|---|---|\n";
-    printf "| %s | %d | %.2f s | %.2f s | %.2f | %s MiB /%s MiB | %.0f / %.0f |\n",
-           input, n, w1, w2, w2 / w1, r1, r2, bps1, bps2;
+    printf "| input | buildings | 1 rank | 2 ranks | ratio | buildings/s per rank (1 / 2 ranks) |\n";
+    printf "|---|---|---|---|---|---|\n";
+    printf "| %s | %d | %.2f s | %.2f s | %.2f | %.0f / %.0f |\n",
+           input, n, w1, w2, w2 / w1, bps1, bps2;
     printf "\nMedian of %d runs each, --threads 1, mpirun included; %d cores (%s).\n", rep, cores, cpu;
+    printf "Peak RSS per rank (MiB): 1 rank%s; 2 ranks%s; 3 ranks%s; 4 ranks%s; a process on a 160-building city%s.\n",
+           r1, r2, r3, r4, floor;
+    # Least squares of the largest rank peak against 1/N: peak = a + b / N.
+    k = split(peaks, pts, " "); sx = sy = sxx = sxy = 0;
+    for (i = 1; i <= k; ++i) { split(pts[i], q, ":"); x = 1 / q[1]; y = q[2];
+        sx += x; sy += y; sxx += x * x; sxy += x * y; }
+    b = (k * sxy - sx * sy) / (k * sxx - sx * sx); a = (sy - b * sx) / k;
+    rep_kib = (a - floor) * 1024 / n; split_kib = b * 1024 / n;
+    printf "Fit: peak = %.0f + %.0f / N MiB: %.0f MiB the process itself, %.1f KiB per building held by every rank, %.1f KiB per building shared out.\n",
+           a, b, floor, rep_kib, split_kib;
     # A country: 10 million buildings (about the Netherlands in OSM). Time: the rate of one rank,
     # then the Amdahl law with the share of the time of one process that is not split (15 %
     # from the profile in docs/scale-out.md), as if the stages scaled like here.
@@ -64,7 +86,8 @@ awk -v n="$buildings" -v w1="${wall[1]}" -v w2="${wall[2]}" -v r1="$rss1" -v r2=
     printf "Projection to %.0f M buildings: %.1f h on 1 rank; %.1f h on 2, %.1f h on 8, %.1f h on 64 ranks\n",
            c / 1e6, t1, t1 * (serial + (1 - serial) / 2), t1 * (serial + (1 - serial) / 8),
            t1 * (serial + (1 - serial) / 64);
-    printf "(the unsplit 15 %% caps the speed-up near %.1fx), and %.1f GiB per rank: every rank\n",
-           1 / serial, peak2 * c / n / 1024;
-    printf "still holds the whole input (%.1f KiB per building here).\n", peak2 * 1024 / n;
+    printf "(the unsplit 15 %% caps the speed-up near %.1fx); memory per rank %.0f GiB on 1, %.0f on 8, %.0f on 64 ranks\n",
+           1 / serial, (floor + (a - floor + b) * c / n) / 1024, (floor + (a - floor + b / 8) * c / n) / 1024,
+           (floor + (a - floor + b / 64) * c / n) / 1024;
+    printf "(the replicated input is the floor: sharding it is what is left of issue 16).\n";
 }'
