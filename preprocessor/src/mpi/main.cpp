@@ -89,10 +89,12 @@ int main(int argc, char **argv) {
         const auto &calls = split->callTimes();
         for (std::size_t c = 0; c < calls.size(); ++c) {
             const std::vector<double> t = split->gatherValue(calls[c].computeS);
+            const std::vector<double> x = split->gatherValue(calls[c].exchangeS);
+            const std::vector<double> d = split->gatherValue(calls[c].decodeS);
             if (split->rank() != 0) continue;
-            std::fprintf(stderr, "  map %zu: compute per rank (s):", c);
-            for (double v : t)
-                std::fprintf(stderr, " %.3f", v);
+            std::fprintf(stderr, "  map %zu: compute / exchange (of it decoding) per rank (s):", c);
+            for (std::size_t r = 0; r < t.size(); ++r)
+                std::fprintf(stderr, " %.3f / %.3f (%.3f)", t[r], x[r], d[r]);
             std::fputc('\n', stderr);
         }
     }

@@ -45,14 +45,15 @@ class Split {
      *  (waiting for the slowest rank included). For the load report of loamap-pack-mpi. */
     struct Times {
         double computeS = 0.0, exchangeS = 0.0;
+        double decodeS = 0.0; ///< of exchangeS: reading the other ranks' results
     };
     Times times() const { return mTimes; }
     /** Each mapOwned call's times, in call order (the same order on every rank): where the
      *  load is uneven (loamap-pack-mpi --split-trace). */
     const std::vector<Times> &callTimes() const { return mCalls; }
-    void addTimes(double computeS, double exchangeS) const {
-        mTimes.computeS += computeS, mTimes.exchangeS += exchangeS;
-        mCalls.push_back({computeS, exchangeS});
+    void addTimes(double computeS, double exchangeS, double decodeS = 0.0) const {
+        mTimes.computeS += computeS, mTimes.exchangeS += exchangeS, mTimes.decodeS += decodeS;
+        mCalls.push_back({computeS, exchangeS, decodeS});
     }
 
   private:
@@ -125,6 +126,7 @@ std::vector<T> mapOwned(const Split &split, std::size_t n, Owner &&owner, int th
         write(w, out[i]);
     }
     const auto all = split.allGather(std::move(w.bytes()));
+    const auto gathered = std::chrono::steady_clock::now();
     if (load) load->itemsPerRank.assign(all.size(), 0);
     for (std::size_t r = 0; r < all.size(); ++r) {
         if (int(r) == split.rank()) {
@@ -143,9 +145,10 @@ std::vector<T> mapOwned(const Split &split, std::size_t n, Owner &&owner, int th
                                      " sent results that do not decode");
         if (load) load->itemsPerRank[r] = count;
     }
-    split.addTimes(
-        std::chrono::duration<double>(computed - start).count(),
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - computed).count());
+    const auto end = std::chrono::steady_clock::now();
+    split.addTimes(std::chrono::duration<double>(computed - start).count(),
+                   std::chrono::duration<double>(end - computed).count(),
+                   std::chrono::duration<double>(end - gathered).count());
     return out;
 }
 
