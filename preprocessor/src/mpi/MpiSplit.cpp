@@ -37,6 +37,21 @@ void waitPolitely(MPI_Request &request, const char *what) {
     }
 }
 
+// waitPolitely for a set of requests (MPI_Testall).
+void waitAllPolitely(std::vector<MPI_Request> &requests, const char *what) {
+    auto pause = std::chrono::microseconds(20);
+    for (;;) {
+        int done = 0;
+        check(MPI_Testall(int(requests.size()), requests.data(), &done, MPI_STATUSES_IGNORE), what);
+        if (done) return;
+        std::this_thread::sleep_for(pause);
+        pause = std::min(pause * 2, std::chrono::microseconds(1000));
+    }
+}
+
+// MPI counts are int: messages travel in pieces of at most 1 GiB.
+constexpr std::uint64_t kPiece = std::uint64_t(1) << 30;
+
 } // namespace
 
 MpiSplit::MpiSplit(int *argc, char ***argv) {
@@ -71,10 +86,9 @@ std::vector<std::vector<std::uint8_t>> MpiSplit::allGather(std::vector<std::uint
         std::fflush(stderr);
         std::_Exit(3);
     }
-    // Sizes first, then the bytes in rounds of at most kPiece per rank: MPI counts and
-    // displacements are int, so one round's total stays below INT_MAX.
-    const std::uint64_t kPiece = std::max<std::uint64_t>(
-        1, std::min<std::uint64_t>(std::uint64_t(1) << 30, 0x7FFFFFFFull / std::uint64_t(mSize)));
+    // Sizes first (where the ranks wait for each other), then every rank's bytes broadcast
+    // straight into their slot, in pieces of at most kPiece: no staging copy, so an exchange
+    // holds each result once.
     std::vector<std::uint64_t> sizes(static_cast<std::size_t>(mSize), 0);
     const std::uint64_t mySize = mine.size();
     MPI_Request request;
@@ -83,33 +97,19 @@ std::vector<std::vector<std::uint8_t>> MpiSplit::allGather(std::vector<std::uint
           "MPI_Iallgather");
     waitPolitely(request, "MPI_Iallgather");
     std::vector<std::vector<std::uint8_t>> all(static_cast<std::size_t>(mSize));
-    std::uint64_t largest = 0;
-    for (int r = 0; r < mSize; ++r) {
-        all[std::size_t(r)].resize(sizes[std::size_t(r)]);
-        largest = std::max(largest, sizes[std::size_t(r)]);
-    }
-    std::vector<int> counts(static_cast<std::size_t>(mSize)),
-        displs(static_cast<std::size_t>(mSize));
-    std::vector<std::uint8_t> round;
-    for (std::uint64_t at = 0; at < largest; at += kPiece) {
-        int total = 0;
-        for (int r = 0; r < mSize; ++r) {
-            const std::uint64_t s = sizes[std::size_t(r)];
-            counts[std::size_t(r)] = int(s > at ? std::min(kPiece, s - at) : 0);
-            displs[std::size_t(r)] = total;
-            total += counts[std::size_t(r)];
-        }
-        round.resize(std::size_t(total));
-        const int myCount = counts[std::size_t(mRank)];
-        check(MPI_Allgatherv(myCount ? mine.data() + at : nullptr, myCount, MPI_BYTE, round.data(),
-                             counts.data(), displs.data(), MPI_BYTE, MPI_COMM_WORLD),
-              "MPI_Allgatherv");
-        for (int r = 0; r < mSize; ++r)
-            if (counts[std::size_t(r)])
-                std::copy_n(round.data() + displs[std::size_t(r)], counts[std::size_t(r)],
-                            all[std::size_t(r)].data() + at);
-    }
     all[std::size_t(mRank)] = std::move(mine);
+    std::vector<MPI_Request> requests;
+    for (int r = 0; r < mSize; ++r) {
+        std::vector<std::uint8_t> &slot = all[std::size_t(r)];
+        slot.resize(sizes[std::size_t(r)]);
+        for (std::uint64_t at = 0; at < slot.size(); at += kPiece) {
+            requests.emplace_back();
+            check(MPI_Ibcast(slot.data() + at, int(std::min(kPiece, slot.size() - at)), MPI_BYTE, r,
+                             MPI_COMM_WORLD, &requests.back()),
+                  "MPI_Ibcast");
+        }
+    }
+    waitAllPolitely(requests, "MPI_Ibcast");
     return all;
 }
 
@@ -125,41 +125,32 @@ MpiSplit::allToAll(std::vector<std::vector<std::uint8_t>> perRank) const {
                         MPI_COMM_WORLD, &request),
           "MPI_Ialltoall");
     waitPolitely(request, "MPI_Ialltoall");
+    // Point to point, from each outgoing buffer straight into each incoming one, in pieces of
+    // at most kPiece (the piece index is the tag).
     std::vector<std::vector<std::uint8_t>> got(n);
-    std::uint64_t largest = 0;
+    got[std::size_t(mRank)] = std::move(perRank[std::size_t(mRank)]);
+    std::vector<MPI_Request> requests;
     for (std::size_t r = 0; r < n; ++r) {
+        if (int(r) == mRank) continue;
         got[r].resize(recvSizes[r]);
-        largest = std::max({largest, recvSizes[r], sendSizes[r]});
-    }
-    // Every rank must run the same number of rounds: agree on the largest message.
-    check(MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_UINT64_T, MPI_MAX, MPI_COMM_WORLD),
-          "MPI_Allreduce");
-    const std::uint64_t piece = std::max<std::uint64_t>(
-        1, std::min<std::uint64_t>(std::uint64_t(1) << 30, 0x7FFFFFFFull / std::uint64_t(n)));
-    std::vector<int> sendCounts(n), sendDispls(n), recvCounts(n), recvDispls(n);
-    std::vector<std::uint8_t> sendRound, recvRound;
-    for (std::uint64_t at = 0; at < largest; at += piece) {
-        int sendTotal = 0, recvTotal = 0;
-        for (std::size_t r = 0; r < n; ++r) {
-            sendCounts[r] = int(sendSizes[r] > at ? std::min(piece, sendSizes[r] - at) : 0);
-            recvCounts[r] = int(recvSizes[r] > at ? std::min(piece, recvSizes[r] - at) : 0);
-            sendDispls[r] = sendTotal, recvDispls[r] = recvTotal;
-            sendTotal += sendCounts[r], recvTotal += recvCounts[r];
+        for (std::uint64_t at = 0, piece = 0; at < got[r].size(); at += kPiece, ++piece) {
+            requests.emplace_back();
+            check(MPI_Irecv(got[r].data() + at, int(std::min(kPiece, got[r].size() - at)), MPI_BYTE,
+                            int(r), int(piece), MPI_COMM_WORLD, &requests.back()),
+                  "MPI_Irecv");
         }
-        sendRound.resize(std::size_t(sendTotal));
-        recvRound.resize(std::size_t(recvTotal));
-        for (std::size_t r = 0; r < n; ++r)
-            if (sendCounts[r])
-                std::copy_n(perRank[r].data() + at, sendCounts[r],
-                            sendRound.data() + sendDispls[r]);
-        check(MPI_Alltoallv(sendRound.data(), sendCounts.data(), sendDispls.data(), MPI_BYTE,
-                            recvRound.data(), recvCounts.data(), recvDispls.data(), MPI_BYTE,
-                            MPI_COMM_WORLD),
-              "MPI_Alltoallv");
-        for (std::size_t r = 0; r < n; ++r)
-            if (recvCounts[r])
-                std::copy_n(recvRound.data() + recvDispls[r], recvCounts[r], got[r].data() + at);
     }
+    for (std::size_t r = 0; r < n; ++r) {
+        if (int(r) == mRank) continue;
+        const std::vector<std::uint8_t> &out = perRank[r];
+        for (std::uint64_t at = 0, piece = 0; at < out.size(); at += kPiece, ++piece) {
+            requests.emplace_back();
+            check(MPI_Isend(out.data() + at, int(std::min(kPiece, out.size() - at)), MPI_BYTE,
+                            int(r), int(piece), MPI_COMM_WORLD, &requests.back()),
+                  "MPI_Isend");
+        }
+    }
+    waitAllPolitely(requests, "MPI_Isend/MPI_Irecv");
     return got;
 }
 

@@ -18,9 +18,11 @@ class MpiSplit final : public Split {
 
     int rank() const override { return mRank; }
     int size() const override { return mSize; }
-    /** MPI_Allgatherv in rounds that keep its int counts below INT_MAX. */
+    /** The sizes by MPI_Iallgather, then each rank's bytes by MPI_Ibcast straight into their
+     *  slot, in pieces of at most 1 GiB (int counts). */
     std::vector<std::vector<std::uint8_t>> allGather(std::vector<std::uint8_t> mine) const override;
-    /** MPI_Alltoallv, in rounds like allGather. */
+    /** The sizes by MPI_Ialltoall, then point to point (MPI_Isend/MPI_Irecv) between the
+     *  buffers, in pieces like allGather. */
     std::vector<std::vector<std::uint8_t>>
     allToAll(std::vector<std::vector<std::uint8_t>> perRank) const override;
     /** Ranks on this node (MPI_COMM_TYPE_SHARED): the default thread count divides the cores. */
