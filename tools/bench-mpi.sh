@@ -44,6 +44,18 @@ for np in 1 2; do
     wall[$np]=$(echo "${times[$np]}" | median)
     echo "bench-mpi: $np rank(s): ${times[$np]% } s -> median ${wall[$np]} s" >&2
 done
+# What mpirun, MPI_Init and MPI_Finalize cost alone (loamap-pack-mpi --help): in both times.
+declare -A start
+for np in 1 2; do
+    s=""
+    for ((i = 0; i < repeat; ++i)); do
+        t0=$(date +%s.%N)
+        mpirun -n "$np" "$build/preprocessor/loamap-pack-mpi" --help >/dev/null 2>&1
+        t1=$(date +%s.%N)
+        s+="$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }') "
+    done
+    start[$np]=$(echo "$s" | median)
+done
 # Memory: one more run on 3 and 4 ranks (oversubscribed: RSS does not care), the largest rank's
 # peak fitted as fixed + replicated + split / N, the process's own floor from a 160-building
 # city. The replicated part is what every rank holds whatever N (the input, the cells, the
@@ -62,6 +74,7 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 
 awk -v n="$buildings" -v w1="${wall[1]}" -v w2="${wall[2]}" -v r1="$rss1" -v r2="$rss2" \
     -v r3="$rss3" -v r4="$rss4" -v peaks="$peaks" -v floor="$floor" \
+    -v s1="${start[1]}" -v s2="${start[2]}" \
     -v input="$input" -v cpu="$cpu" -v cores="$(nproc)" -v rep="$repeat" 'BEGIN {
     bps1 = n / w1; bps2 = n / w2 / 2;
     printf "| input | buildings | 1 rank | 2 ranks | ratio | buildings/s per rank (1 / 2 ranks) |\n";
@@ -69,6 +82,8 @@ awk -v n="$buildings" -v w1="${wall[1]}" -v w2="${wall[2]}" -v r1="$rss1" -v r2=
     printf "| %s | %d | %.2f s | %.2f s | %.2f | %.0f / %.0f |\n",
            input, n, w1, w2, w2 / w1, bps1, bps2;
     printf "\nMedian of %d runs each, --threads 1, mpirun included; %d cores (%s).\n", rep, cores, cpu;
+    printf "mpirun with MPI_Init and MPI_Finalize alone: %.2f s on 1 rank, %.2f s on 2 (in both times; without it the ratio is %.2f).\n",
+           s1, s2, (w2 - s2) / (w1 - s1);
     printf "Peak RSS per rank (MiB): 1 rank%s; 2 ranks%s; 3 ranks%s; 4 ranks%s; a process on a 160-building city%s.\n",
            r1, r2, r3, r4, floor;
     # Least squares of the largest rank peak against 1/N: peak = a + b / N.
