@@ -37,16 +37,11 @@ void waitPolitely(MPI_Request &request, const char *what) {
     }
 }
 
-// waitPolitely for a set of requests (MPI_Testall).
-void waitAllPolitely(std::vector<MPI_Request> &requests, const char *what) {
-    auto pause = std::chrono::microseconds(20);
-    for (;;) {
-        int done = 0;
-        check(MPI_Testall(int(requests.size()), requests.data(), &done, MPI_STATUSES_IGNORE), what);
-        if (done) return;
-        std::this_thread::sleep_for(pause);
-        pause = std::min(pause * 2, std::chrono::microseconds(1000));
-    }
+// The bytes of an exchange, once every rank is in it (after the sizes): MPI_Waitall, which
+// keeps the transfers progressing (a rank that sleeps between tests stalls them: measured
+// 0.17 s slower over a pack of the 23k extract).
+void waitAll(std::vector<MPI_Request> &requests, const char *what) {
+    check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), what);
 }
 
 // MPI counts are int: messages travel in pieces of at most 1 GiB.
@@ -109,7 +104,7 @@ std::vector<std::vector<std::uint8_t>> MpiSplit::allGather(std::vector<std::uint
                   "MPI_Ibcast");
         }
     }
-    waitAllPolitely(requests, "MPI_Ibcast");
+    waitAll(requests, "MPI_Ibcast");
     return all;
 }
 
@@ -150,7 +145,7 @@ MpiSplit::allToAll(std::vector<std::vector<std::uint8_t>> perRank) const {
                   "MPI_Isend");
         }
     }
-    waitAllPolitely(requests, "MPI_Isend/MPI_Irecv");
+    waitAll(requests, "MPI_Isend/MPI_Irecv");
     return got;
 }
 
