@@ -39,12 +39,30 @@ struct Job {
     glm::dvec2 at{0.0};    ///< the point whose shard owns the job
 };
 
-// One piece of `mesh`, moved in (a braced list would copy it).
+// A mesh's vectors trimmed to their size: meshes grow by push_back, and their spare capacity,
+// kept until the tiles are encoded, was a tenth of a pack's peak RSS (205 against 184 MiB on
+// the 23k extract).
+void trim(ItemMesh &mesh) {
+    mesh.positions.shrink_to_fit(), mesh.normals.shrink_to_fit(), mesh.indices.shrink_to_fit();
+    for (PrismPart &p : mesh.prisms) {
+        p.polygon.outer.shrink_to_fit(), p.cap.shrink_to_fit();
+        for (Ring &h : p.polygon.holes)
+            h.shrink_to_fit();
+    }
+    mesh.prisms.shrink_to_fit();
+}
+
+std::vector<Piece> trimmed(std::vector<Piece> pieces) {
+    for (Piece &p : pieces)
+        trim(p.mesh), trim(p.casing);
+    return pieces;
+}
+
 std::vector<Piece> one(ItemMesh &&mesh) {
     finishBounds(mesh);
     std::vector<Piece> pieces(1);
     pieces[0].mesh = std::move(mesh);
-    return pieces;
+    return trimmed(std::move(pieces));
 }
 
 // A building from a 3D city model drawn as its own mesh (--model-geometry) instead of its
@@ -149,9 +167,9 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 return one(std::move(mesh));
             }
             case Job::Kind::Road:
-                return roadPieces(data.roads[job.index], g, data, s, loaCount);
+                return trimmed(roadPieces(data.roads[job.index], g, data, s, loaCount));
             case Job::Kind::Area:
-                return areaPieces(data.areas[job.index], g, data, s, loaCount, waters);
+                return trimmed(areaPieces(data.areas[job.index], g, data, s, loaCount, waters));
             }
             return {};
         });
