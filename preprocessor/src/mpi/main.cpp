@@ -84,7 +84,7 @@ int main(int argc, char **argv) {
             std::fprintf(stderr, "  rank %d: %.2f s on its items, %.2f s exchanging\n", r,
                          compute[std::size_t(r)], exchange[std::size_t(r)]);
     }
-    // LOAMAP_SPLIT_TRACE=1: each map stage's compute seconds per rank, in call order.
+    // LOAMAP_SPLIT_TRACE=1: each map stage's compute and exchange seconds per rank, in call order.
     if (const char *trace = std::getenv("LOAMAP_SPLIT_TRACE"); trace && *trace == '1') {
         const auto &calls = split->callTimes();
         for (std::size_t c = 0; c < calls.size(); ++c) {

@@ -49,7 +49,7 @@ class Split {
     };
     Times times() const { return mTimes; }
     /** Each mapOwned call's times, in call order (the same order on every rank): where the
-     *  load is uneven (loamap-pack-mpi --split-trace). */
+     *  load is uneven (loamap-pack-mpi with LOAMAP_SPLIT_TRACE=1). */
     const std::vector<Times> &callTimes() const { return mCalls; }
     void addTimes(double computeS, double exchangeS, double decodeS = 0.0) const {
         mTimes.computeS += computeS, mTimes.exchangeS += exchangeS, mTimes.decodeS += decodeS;
