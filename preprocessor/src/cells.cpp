@@ -131,6 +131,13 @@ Polygon extentBox(const SourceData &data) {
 } // namespace
 
 std::vector<Polygon> cellPieces(const SourceData &data, int minWeight, const Settings &s) {
+    std::vector<Polygon> cells = cellPiecesBeforeOpening(data, minWeight, s);
+    if (minWeight > kMaxWeight) return cells; // the whole area
+    return clip::opening(cells, s.openingRadiusM);
+}
+
+std::vector<Polygon> cellPiecesBeforeOpening(const SourceData &data, int minWeight,
+                                             const Settings &s) {
     const Polygon box = extentBox(data);
     if (minWeight > kMaxWeight) return {box}; // the whole area
     std::vector<std::vector<glm::dvec2>> lines;
@@ -153,8 +160,7 @@ std::vector<Polygon> cellPieces(const SourceData &data, int minWeight, const Set
     }
     // One Boolean pass for the geometry: subtracting the buffers face by face gives the same
     // pieces (the buffers cover every face boundary), but costs O(faces × buffer vertices).
-    std::vector<Polygon> cells = clip::difference({box}, cut);
-    return clip::opening(cells, s.openingRadiusM);
+    return clip::difference({box}, cut);
 }
 
 Result<std::vector<Polygon>> cellFaces(const SourceData &data, int minWeight) {

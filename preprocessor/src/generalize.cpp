@@ -97,37 +97,57 @@ bool read(wire::Reader &r, ShapedCell &c) {
 
 // A threshold's cells cannot be split by shard (a coarse cell spans many), so each threshold
 // is two jobs, the buffer difference (Clipper) and the arrangement's faces (CGAL), dealt
-// largest first to the least loaded rank. Both cost about the vertices of the linework; the
-// faces about 0.45 as much (measured on the three bundled cities: 0.3 to 0.6, CGAL's sweep
-// against Clipper's offsets, opening and difference). A pure function of the data and the
-// rank count.
-std::vector<int> cellStepOwners(const SourceData &data, const std::vector<int> &thresholds,
-                                int ranks) {
+// shared out costliest first (mapShared); the opening of the pieces is a map of its own (one
+// job per piece). The estimated costs, in road-line vertices: the difference costs those of the
+// roads it buffers and 0.3 per area vertex (the area offsets), the faces 0.37 per road and 0.7 per
+// area vertex (every threshold's arrangement holds the area rings). Fitted on the 23k-building
+// Monaco extract, where they predict each job within 0.05 s of 0.05–0.28 s.
+std::vector<double> cellStepCosts(const SourceData &data, const std::vector<int> &thresholds) {
     std::vector<double> cost(2 * thresholds.size(), 0.0);
     double areaVertices = 0.0;
     for (const Area &a : data.areas)
         areaVertices += double(a.polygon.outer.size());
     for (std::size_t k = 0; k < thresholds.size(); ++k) {
         if (thresholds[k] > kMaxWeight) continue; // the whole area: nothing to compute
-        double v = areaVertices;
+        double roadVertices = 0.0;
         for (const Road &r : data.roads)
-            if (r.weight >= thresholds[k]) v += double(r.line.size());
-        cost[2 * k] = v;
-        cost[2 * k + 1] = 0.45 * v;
+            if (r.weight >= thresholds[k]) roadVertices += double(r.line.size());
+        cost[2 * k] = roadVertices + 0.3 * areaVertices;
+        cost[2 * k + 1] = 0.37 * roadVertices + 0.7 * areaVertices;
     }
-    std::vector<std::size_t> order(cost.size());
-    for (std::size_t j = 0; j < order.size(); ++j)
-        order[j] = j;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
-    std::vector<double> load(std::size_t(std::max(ranks, 1)), 0.0);
-    std::vector<int> owner(cost.size(), 0);
-    for (std::size_t j : order) {
-        const auto least = std::min_element(load.begin(), load.end());
-        owner[j] = int(least - load.begin());
-        *least += cost[j];
+    return cost;
+}
+
+// Every threshold's pieces opened one at a time: the opening is a third to a half of a
+// threshold's work and works on one piece at a time (clip::opening), so the pieces of every
+// threshold make one map whose largest job is one piece, not one threshold. Returns each
+// threshold's opened pieces, in the order clip::opening gives them.
+std::vector<std::vector<Polygon>> openPieces(std::vector<std::vector<Polygon>> pieces,
+                                             const std::vector<int> &thresholds, const Settings &s,
+                                             const Split &split, int threads) {
+    std::vector<std::pair<std::size_t, std::size_t>> jobs; // (threshold, piece)
+    std::vector<double> cost;
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+        if (thresholds[k] > kMaxWeight) continue; // the whole area: never opened
+        for (std::size_t i = 0; i < pieces[k].size(); ++i) {
+            double n = double(pieces[k][i].outer.size());
+            for (const Ring &h : pieces[k][i].holes)
+                n += double(h.size());
+            jobs.emplace_back(k, i);
+            cost.push_back(n * std::log2(2.0 + n)); // offsets sweep: n log n
+        }
     }
-    return owner;
+    std::vector<std::vector<Polygon>> opened =
+        mapShared<std::vector<Polygon>>(split, cost, threads, [&](std::size_t j) {
+            return clip::opening({pieces[jobs[j].first][jobs[j].second]}, s.openingRadiusM);
+        });
+    std::vector<std::vector<Polygon>> out(pieces.size());
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+        if (thresholds[k] > kMaxWeight) out[k] = std::move(pieces[k]);
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+        for (Polygon &p : opened[j])
+            out[jobs[j].first].push_back(std::move(p));
+    return out;
 }
 
 } // namespace
@@ -148,30 +168,31 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     const ShardGrid shards(data, split.size());
     const int threads = resolveThreads(s.threads);
 
-    // Cells of each LOA are independent: compute their two steps concurrently, then keep the
-    // pieces that lie in a face.
-    const std::vector<int> owners = cellStepOwners(data, thresholds, split.size());
+    // Cells of each LOA are independent: compute their two steps concurrently, open the
+    // pieces, then keep the pieces that lie in a face.
     std::vector<std::vector<Polygon>> cells(thresholds.size());
     {
-        auto steps = mapOwned<CellStep>(
-            split, 2 * thresholds.size(), [&](std::size_t j) { return owners[j]; }, threads,
-            [&](std::size_t j) {
-                CellStep t;
-                const int w = thresholds[j / 2];
-                if (j % 2 == 0)
-                    t.polygons = cellPieces(data, w, s);
-                else if (s.cellsFromArrangement && w <= kMaxWeight)
-                    t.polygons = cellFaces(data, w);
-                return t;
-            });
+        auto steps = mapShared<CellStep>(split, cellStepCosts(data, thresholds), threads,
+                                         [&](std::size_t j) {
+                                             CellStep t;
+                                             const int w = thresholds[j / 2];
+                                             if (j % 2 == 0)
+                                                 t.polygons = cellPiecesBeforeOpening(data, w, s);
+                                             else if (s.cellsFromArrangement && w <= kMaxWeight)
+                                                 t.polygons = cellFaces(data, w);
+                                             return t;
+                                         });
+        std::vector<std::vector<Polygon>> pieces(thresholds.size());
+        for (std::size_t k = 0; k < thresholds.size(); ++k)
+            pieces[k] = std::move(*steps[2 * k].polygons);
+        pieces = openPieces(std::move(pieces), thresholds, s, split, threads);
         std::vector<std::string> cellWarnings(thresholds.size());
         parallelFor(thresholds.size(), threads, [&](std::size_t k) {
-            std::vector<Polygon> pieces = std::move(*steps[2 * k].polygons);
             if (thresholds[k] > kMaxWeight)
-                cells[k] = std::move(pieces); // the whole area
+                cells[k] = std::move(pieces[k]); // the whole area
             else
                 cells[k] =
-                    cellsInFaces(std::move(pieces),
+                    cellsInFaces(std::move(pieces[k]),
                                  s.cellsFromArrangement ? &steps[2 * k + 1].polygons : nullptr,
                                  &cellWarnings[k]);
         });
@@ -244,14 +265,12 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         // Cells of one LOA are independent (they read only the finer LOA): shape them
         // concurrently, each into its own slot, and sum the volumes in cell order.
         const double tol = toleranceOf(g.scale, k + 1, s);
-        // Each on the rank that owns its box centre, the shards balanced by what the cells cost:
-        // the vertices of the cell, and for a sparse cell those of what it closes (the offsets
-        // of thousands of footprints dwarf everything else: on the 23k-building Monaco extract
-        // one cell takes 0.41 s of the 0.71 s of LOA1).
-        std::vector<glm::dvec2> at(cells[k].size());
+        // Shared out costliest first (mapShared) by what the cells cost: the vertices of the
+        // cell, and for a sparse cell those of what it closes (the offsets of thousands of
+        // footprints dwarf everything else: on the 23k-building Monaco extract one cell takes
+        // 0.41 s of the 0.71 s of LOA1).
         std::vector<double> cost(cells[k].size());
         for (std::size_t c = 0; c < cells[k].size(); ++c) {
-            at[c] = boxCentre(bounds(cells[k][c]));
             cost[c] = double(cells[k][c].outer.size());
             double builtM2 = 0.0, closed = 0.0;
             for (std::uint32_t bi : members[k][c]) {
@@ -266,66 +285,63 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
             if (builtM2 > 0.0 && builtM2 < s.builtUpThreshold * area(cells[k][c]))
                 cost[c] += closed * std::log2(2.0 + closed);
         }
-        const std::vector<int> owner = shards.balance(at, cost);
-        auto shaped = mapOwned<ShapedCell>(
-            split, cells[k].size(), [&](std::size_t c) { return owner[c]; }, threads,
-            [&](std::size_t c) {
-                ShapedCell out;
-                Cell &cell = out.cell;
-                cell.cellAreaM2 = area(cells[k][c]);
-                for (std::uint32_t bi : members[k][c]) {
-                    const Building &b = data.buildings[bi];
-                    cell.sumHA += b.heightM * b.areaM2;
-                    cell.sumA += b.areaM2;
-                    cell.sumH2A += b.heightM * b.heightM * b.areaM2;
-                }
-                if (cell.sumA <= 0.0) return out; // nothing built: no block (never filled)
-                std::vector<Polygon> shape = {cells[k][c]};
-                if (cell.sumA / cell.cellAreaM2 < s.builtUpThreshold) {
-                    // Beyond the thesis: a sparse cell becomes the closing of its buildings
-                    // (bridging gaps up to 2r, r growing with the LOA), clipped to the cell.
-                    cell.sparse = true;
-                    const double r = s.closingRadiusM * double(k + 1);
-                    // LOA1 closes the footprints; higher LOAs close their children's blocks,
-                    // which already hold the smaller closings: far fewer polygons, same result
-                    // up to the children's cell boundaries. The children are first simplified to
-                    // half this LOA's pixel (the block is simplified to one pixel afterwards):
-                    // their finer vertices only multiply the intersections of the offsets.
-                    std::vector<Polygon> memberShapes;
-                    if (k == 0) {
-                        for (std::uint32_t bi : members[0][c])
-                            memberShapes.push_back(data.buildings[bi].footprint);
-                    } else {
-                        for (std::uint32_t child : children[k][c]) {
-                            const auto &cs = g.cellLoas[k - 1].cells[child].shape;
-                            memberShapes.insert(memberShapes.end(), cs.begin(), cs.end());
-                        }
-                        memberShapes = simplifiedOrKept(memberShapes, 0.5 * tol);
+        auto shaped = mapShared<ShapedCell>(split, cost, threads, [&](std::size_t c) {
+            ShapedCell out;
+            Cell &cell = out.cell;
+            cell.cellAreaM2 = area(cells[k][c]);
+            for (std::uint32_t bi : members[k][c]) {
+                const Building &b = data.buildings[bi];
+                cell.sumHA += b.heightM * b.areaM2;
+                cell.sumA += b.areaM2;
+                cell.sumH2A += b.heightM * b.heightM * b.areaM2;
+            }
+            if (cell.sumA <= 0.0) return out; // nothing built: no block (never filled)
+            std::vector<Polygon> shape = {cells[k][c]};
+            if (cell.sumA / cell.cellAreaM2 < s.builtUpThreshold) {
+                // Beyond the thesis: a sparse cell becomes the closing of its buildings
+                // (bridging gaps up to 2r, r growing with the LOA), clipped to the cell.
+                cell.sparse = true;
+                const double r = s.closingRadiusM * double(k + 1);
+                // LOA1 closes the footprints; higher LOAs close their children's blocks,
+                // which already hold the smaller closings: far fewer polygons, same result
+                // up to the children's cell boundaries. The children are first simplified to
+                // half this LOA's pixel (the block is simplified to one pixel afterwards):
+                // their finer vertices only multiply the intersections of the offsets.
+                std::vector<Polygon> memberShapes;
+                if (k == 0) {
+                    for (std::uint32_t bi : members[0][c])
+                        memberShapes.push_back(data.buildings[bi].footprint);
+                } else {
+                    for (std::uint32_t child : children[k][c]) {
+                        const auto &cs = g.cellLoas[k - 1].cells[child].shape;
+                        memberShapes.insert(memberShapes.end(), cs.begin(), cs.end());
                     }
-                    shape = clip::intersection(clip::closing(memberShapes, r), shape);
+                    memberShapes = simplifiedOrKept(memberShapes, 0.5 * tol);
                 }
-                // Only the cutouts that reach this block: each cell would otherwise pay for every
-                // landmark of the city (O(cells x landmarks)).
-                std::vector<Polygon> near;
-                std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
-                for (const Polygon &p : shape) {
-                    const auto b = bounds(p);
-                    box = {std::min(box[0], b[0]), std::min(box[1], b[1]), std::max(box[2], b[2]),
-                           std::max(box[3], b[3])};
-                }
-                for (std::size_t i = 0; i < cutouts.size(); ++i) {
-                    const auto &b = cutoutBounds[i];
-                    if (b[0] <= box[2] && box[0] <= b[2] && b[1] <= box[3] && box[1] <= b[3])
-                        near.push_back(cutouts[i]);
-                }
-                if (!near.empty()) shape = clip::difference(shape, near);
-                double shapeArea = 0.0;
-                for (const Polygon &p : shape)
-                    shapeArea += area(p);
-                out.volumes = {cell.sumHA, cell.mean() * cell.cellAreaM2, cell.mean() * shapeArea};
-                cell.shape = std::move(shape);
-                return out;
-            });
+                shape = clip::intersection(clip::closing(memberShapes, r), shape);
+            }
+            // Only the cutouts that reach this block: each cell would otherwise pay for every
+            // landmark of the city (O(cells x landmarks)).
+            std::vector<Polygon> near;
+            std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
+            for (const Polygon &p : shape) {
+                const auto b = bounds(p);
+                box = {std::min(box[0], b[0]), std::min(box[1], b[1]), std::max(box[2], b[2]),
+                       std::max(box[3], b[3])};
+            }
+            for (std::size_t i = 0; i < cutouts.size(); ++i) {
+                const auto &b = cutoutBounds[i];
+                if (b[0] <= box[2] && box[0] <= b[2] && b[1] <= box[3] && box[1] <= b[3])
+                    near.push_back(cutouts[i]);
+            }
+            if (!near.empty()) shape = clip::difference(shape, near);
+            double shapeArea = 0.0;
+            for (const Polygon &p : shape)
+                shapeArea += area(p);
+            out.volumes = {cell.sumHA, cell.mean() * cell.cellAreaM2, cell.mean() * shapeArea};
+            cell.shape = std::move(shape);
+            return out;
+        });
         double vBuildings = 0.0, vBefore = 0.0, vAfter = 0.0;
         for (std::size_t c = 0; c < shaped.size(); ++c) {
             vBuildings += shaped[c].volumes[0];

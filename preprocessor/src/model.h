@@ -260,6 +260,10 @@ std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const S
  *  CGAL fails); the pieces that lie in a face (all of them when `faces` is null, and with a
  *  message in `warning` when it holds an error), ordered by centroid. */
 std::vector<Polygon> cellPieces(const SourceData &data, int minWeight, const Settings &settings);
+/** cellPieces before the opening, which works on one piece at a time (clip::opening), so a
+ *  threshold's pieces can be opened apart: the whole area above kMaxWeight, never opened. */
+std::vector<Polygon> cellPiecesBeforeOpening(const SourceData &data, int minWeight,
+                                             const Settings &settings);
 Result<std::vector<Polygon>> cellFaces(const SourceData &data, int minWeight);
 std::vector<Polygon> cellsInFaces(std::vector<Polygon> pieces,
                                   const Result<std::vector<Polygon>> *faces,

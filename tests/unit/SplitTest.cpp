@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <barrier>
 #include <filesystem>
 #include <fstream>
@@ -30,14 +32,35 @@ namespace {
 class ThreadSplit final : public Split {
   public:
     struct Shared {
-        explicit Shared(int n) : ranks(n), sync(n), table(std::size_t(n)) {}
+        /** `groupOf` empty: every rank a group of its own (the default Split). */
+        explicit Shared(int n, std::vector<int> groupOf = {})
+            : ranks(n), sync(n), table(std::size_t(n)), groupOf(std::move(groupOf)),
+              counters(std::size_t(n)) {}
         int ranks;
         std::barrier<> sync;
         std::vector<std::vector<std::vector<std::uint8_t>>> table; // [from][to]
+        std::vector<int> groupOf;
+        std::vector<std::atomic<std::uint64_t>> counters; // one per group
     };
     ThreadSplit(Shared &shared, int rank) : mShared(shared), mRank(rank) {}
     int rank() const override { return mRank; }
     int size() const override { return mShared.ranks; }
+    int groups() const override {
+        return mShared.groupOf.empty()
+                   ? size()
+                   : *std::max_element(mShared.groupOf.begin(), mShared.groupOf.end()) + 1;
+    }
+    int groupOf(int rank) const override {
+        return mShared.groupOf.empty() ? rank : mShared.groupOf[std::size_t(rank)];
+    }
+    void startShared() const override {
+        mShared.sync.arrive_and_wait();
+        mShared.counters[std::size_t(groupOf(mRank))] = 0; // every rank of the group stores 0
+        mShared.sync.arrive_and_wait();
+    }
+    std::uint64_t takeShared() const override {
+        return mShared.counters[std::size_t(groupOf(mRank))]++;
+    }
     std::vector<std::vector<std::uint8_t>>
     allGather(std::vector<std::uint8_t> mine) const override {
         std::vector<std::vector<std::uint8_t>> perRank(static_cast<std::size_t>(size()), mine);
@@ -60,9 +83,12 @@ class ThreadSplit final : public Split {
     int mRank;
 };
 
-// Runs fn(split) on `ranks` threads; returns each rank's result.
-template <typename T> std::vector<T> onRanks(int ranks, const std::function<T(const Split &)> &fn) {
-    ThreadSplit::Shared shared(ranks);
+// Runs fn(split) on `ranks` threads (in the groups `groupOf`, default one each); returns each
+// rank's result.
+template <typename T>
+std::vector<T> onRanks(int ranks, const std::function<T(const Split &)> &fn,
+                       std::vector<int> groupOf = {}) {
+    ThreadSplit::Shared shared(ranks, std::move(groupOf));
     std::vector<T> out(static_cast<std::size_t>(ranks));
     std::vector<std::thread> threads;
     for (int r = 0; r < ranks; ++r)
@@ -265,4 +291,58 @@ TEST(SplitTest, StraddlingCityPackIsByteIdenticalOnAnyRankCount) {
         for (int r = 1; r < ranks; ++r)
             EXPECT_EQ(all[std::size_t(r)], std::vector<std::uint8_t>{1});
     }
+}
+
+TEST(SplitTest, SharedWorkIsMadeOnceAndHeldByEveryRank) {
+    // 40 items of uneven cost, 4 ranks: every rank its own group (a static deal), or two
+    // groups of two that take from one counter each. Every item is made exactly once, every
+    // rank holds every result, and within a group the ranks take costliest first.
+    std::vector<double> costs(40);
+    for (std::size_t i = 0; i < costs.size(); ++i)
+        costs[i] = double((i * 37) % 11) + (i == 7 ? 100.0 : 0.0);
+    for (const std::vector<int> &groups : {std::vector<int>{}, std::vector<int>{0, 0, 1, 1}}) {
+        std::vector<std::atomic<int>> made(costs.size());
+        const auto values = onRanks<std::vector<std::vector<Polygon>>>(
+            4,
+            [&](const Split &split) {
+                SplitLoad load;
+                auto v = mapShared<std::vector<Polygon>>(
+                    split, costs, 2,
+                    [&](std::size_t i) {
+                        made[i]++;
+                        return std::vector<Polygon>(i % 3 + 1, rect(0, 0, double(i), 2));
+                    },
+                    &load);
+                std::uint64_t total = 0;
+                for (std::uint64_t n : load.itemsPerRank)
+                    total += n;
+                EXPECT_EQ(total, costs.size());
+                return v;
+            },
+            groups);
+        for (std::size_t i = 0; i < costs.size(); ++i)
+            EXPECT_EQ(made[i].load(), 1) << "item " << i;
+        for (const auto &v : values) {
+            ASSERT_EQ(v.size(), costs.size());
+            for (std::size_t i = 0; i < costs.size(); ++i) {
+                ASSERT_EQ(v[i].size(), i % 3 + 1);
+                EXPECT_EQ(v[i][0].outer[1].x, double(i));
+            }
+        }
+    }
+    // One process: every item, in its slot.
+    std::vector<int> calls(costs.size(), 0);
+    const auto one = mapShared<std::vector<Polygon>>(Split::local(), costs, 1, [&](std::size_t i) {
+        calls[i]++;
+        return std::vector<Polygon>(1, rect(0, 0, double(i), 1));
+    });
+    for (std::size_t i = 0; i < costs.size(); ++i)
+        EXPECT_TRUE(calls[i] == 1 && one[i][0].outer[1].x == double(i)) << "item " << i;
+}
+
+TEST(SplitTest, CostliestItemsAreDealtFirst) {
+    // Largest first to the least loaded rank; ties to the earlier item and the lower rank.
+    EXPECT_EQ(dealLargestFirst({5, 1, 4, 1, 3}, 2), (std::vector<int>{0, 0, 1, 0, 1}));
+    EXPECT_EQ(dealLargestFirst({1, 1, 1}, 3), (std::vector<int>{0, 1, 2}));
+    EXPECT_EQ(dealLargestFirst({2, 2}, 1), (std::vector<int>{0, 0}));
 }

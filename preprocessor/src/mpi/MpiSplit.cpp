@@ -49,6 +49,13 @@ constexpr std::uint64_t kPiece = std::uint64_t(1) << 30;
 
 } // namespace
 
+struct MpiSplit::Node {
+    MPI_Comm comm = MPI_COMM_NULL;
+    MPI_Win window = MPI_WIN_NULL;
+    int rank = 0;
+    std::uint64_t *counter = nullptr; // in node rank 0's part of the window
+};
+
 MpiSplit::MpiSplit(int *argc, char ***argv) {
     int provided = 0;
     check(MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
@@ -56,15 +63,85 @@ MpiSplit::MpiSplit(int *argc, char ***argv) {
     MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
     MPI_Comm_rank(MPI_COMM_WORLD, &mRank);
     MPI_Comm_size(MPI_COMM_WORLD, &mSize);
-    MPI_Comm node;
-    if (MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, mRank, MPI_INFO_NULL, &node) ==
-        MPI_SUCCESS) {
-        MPI_Comm_size(node, &mNodeRanks);
-        MPI_Comm_free(&node);
+    mGroupOf.resize(std::size_t(mSize));
+    for (int r = 0; r < mSize; ++r)
+        mGroupOf[std::size_t(r)] = r;
+    auto node = std::make_unique<Node>();
+    if (MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, mRank, MPI_INFO_NULL,
+                            &node->comm) != MPI_SUCCESS)
+        return;
+    MPI_Comm_size(node->comm, &mNodeRanks);
+    MPI_Comm_rank(node->comm, &node->rank);
+    // The node's counter: 8 bytes in node rank 0's part of a shared window. Whether every rank
+    // made its window is agreed on, so the ranks share work all together or not at all.
+    void *base = nullptr;
+    int made = MPI_Win_allocate_shared(node->rank == 0 ? 64 : 0, 1, MPI_INFO_NULL, node->comm,
+                                       &base, &node->window) == MPI_SUCCESS;
+    if (made) {
+        MPI_Aint bytes = 0;
+        int unit = 0;
+        void *at = nullptr;
+        made = MPI_Win_shared_query(node->window, 0, &bytes, &unit, &at) == MPI_SUCCESS &&
+               bytes >= 8 && at;
+        node->counter = static_cast<std::uint64_t *>(at);
+        made = made && MPI_Win_lock_all(MPI_MODE_NOCHECK, node->window) == MPI_SUCCESS;
     }
+    int all = 0;
+    MPI_Allreduce(&made, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    // Nodes are numbered in the order of their lowest rank (node rank 0: split by world rank).
+    int leader = node->rank == 0 ? mRank : -1;
+    MPI_Bcast(&leader, 1, MPI_INT, 0, node->comm);
+    std::vector<int> leaders(std::size_t(mSize), 0);
+    MPI_Allgather(&leader, 1, MPI_INT, leaders.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    if (!all) {
+        if (made) MPI_Win_unlock_all(node->window);
+        if (node->window != MPI_WIN_NULL) MPI_Win_free(&node->window);
+        MPI_Comm_free(&node->comm);
+        return;
+    }
+    std::vector<int> sorted = leaders;
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    for (int r = 0; r < mSize; ++r)
+        mGroupOf[std::size_t(r)] =
+            int(std::lower_bound(sorted.begin(), sorted.end(), leaders[std::size_t(r)]) -
+                sorted.begin());
+    mNode = std::move(node);
 }
 
-MpiSplit::~MpiSplit() { MPI_Finalize(); }
+MpiSplit::~MpiSplit() {
+    if (mNode) {
+        MPI_Win_unlock_all(mNode->window);
+        MPI_Win_free(&mNode->window);
+        MPI_Comm_free(&mNode->comm);
+    }
+    MPI_Finalize();
+}
+
+int MpiSplit::groups() const {
+    return mGroupOf.empty() ? mSize : *std::max_element(mGroupOf.begin(), mGroupOf.end()) + 1;
+}
+
+int MpiSplit::groupOf(int rank) const {
+    return rank >= 0 && rank < mSize ? mGroupOf[std::size_t(rank)] : rank;
+}
+
+void MpiSplit::startShared() const {
+    if (!mNode) return Split::startShared();
+    // Every rank of the node has left the last map's counter: each finished taking before it
+    // joined that map's exchange, and node rank 0 is past it. So: reset, then meet.
+    if (mNode->rank == 0) __atomic_store_n(mNode->counter, std::uint64_t(0), __ATOMIC_SEQ_CST);
+    check(MPI_Win_sync(mNode->window), "MPI_Win_sync");
+    MPI_Request request;
+    check(MPI_Ibarrier(mNode->comm, &request), "MPI_Ibarrier");
+    waitPolitely(request, "MPI_Ibarrier");
+    check(MPI_Win_sync(mNode->window), "MPI_Win_sync");
+}
+
+std::uint64_t MpiSplit::takeShared() const {
+    if (!mNode) return Split::takeShared();
+    return __atomic_fetch_add(mNode->counter, std::uint64_t(1), __ATOMIC_RELAXED);
+}
 
 void MpiSplit::abort(int code) const {
     MPI_Abort(MPI_COMM_WORLD, code);

@@ -5,6 +5,8 @@
 #include "split/Split.h"
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 namespace loamap::prep {
 
@@ -27,6 +29,13 @@ class MpiSplit final : public Split {
     allToAll(std::vector<std::vector<std::uint8_t>> perRank) const override;
     /** Ranks on this node (MPI_COMM_TYPE_SHARED): the default thread count divides the cores. */
     int ranksOnNode() const { return mNodeRanks; }
+    /** A node's ranks share work: their counter lives in a shared-memory window
+     *  (MPI_Win_allocate_shared) and is taken with an atomic add, no MPI call, from any thread.
+     *  Where the window cannot be made, every rank is a group of its own. */
+    int groups() const override;
+    int groupOf(int rank) const override;
+    void startShared() const override;
+    std::uint64_t takeShared() const override;
     /** Ends every rank of the job with `code` (MPI_Abort). */
     [[noreturn]] void abort(int code) const;
     /** Each rank's value, on every rank. */
@@ -34,6 +43,9 @@ class MpiSplit final : public Split {
 
   private:
     int mRank = 0, mSize = 1, mNodeRanks = 1;
+    struct Node; ///< this node's communicator and the window of its counter (<mpi.h> types)
+    std::unique_ptr<Node> mNode; ///< null: no sharing
+    std::vector<int> mGroupOf;   ///< each rank's node, numbered in the order of their lowest rank
 };
 
 } // namespace loamap::prep

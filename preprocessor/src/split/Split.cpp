@@ -77,29 +77,40 @@ std::uint32_t ShardGrid::shardOf(glm::dvec2 p) const {
     return spreadBits(std::uint32_t(i)) | (spreadBits(std::uint32_t(j)) << 1);
 }
 
+std::vector<int> dealLargestFirst(const std::vector<double> &costs, int ranks) {
+    std::vector<std::size_t> order(costs.size());
+    for (std::size_t j = 0; j < order.size(); ++j)
+        order[j] = j;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
+    std::vector<double> load(std::size_t(std::max(ranks, 1)), 0.0);
+    std::vector<int> owner(costs.size(), 0);
+    for (std::size_t j : order) {
+        const auto least = std::min_element(load.begin(), load.end());
+        owner[j] = int(least - load.begin());
+        *least += costs[j];
+    }
+    return owner;
+}
+
 std::vector<int> ShardGrid::balance(const std::vector<glm::dvec2> &points,
                                     const std::vector<double> &costs) const {
     std::vector<int> owner(points.size(), 0);
     if (mRanks <= 1) return owner;
-    std::map<std::uint32_t, double> shardCost;
+    std::map<std::uint32_t, double> shardCost; // in shard order: ties go to the lower shard
     std::vector<std::uint32_t> costShard(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
         costShard[i] = shardOf(points[i]);
         shardCost[costShard[i]] += i < costs.size() ? costs[i] : 1.0;
     }
-    std::vector<std::pair<double, std::uint32_t>> order;
-    for (const auto &[shard, cost] : shardCost)
-        order.emplace_back(cost, shard);
-    std::sort(order.begin(), order.end(), [](const auto &a, const auto &b) {
-        return a.first != b.first ? a.first > b.first : a.second < b.second;
-    });
-    std::vector<double> load(std::size_t(mRanks), 0.0);
+    std::vector<std::uint32_t> shards;
+    std::vector<double> cost;
+    for (const auto &[shard, c] : shardCost)
+        shards.push_back(shard), cost.push_back(c);
+    const std::vector<int> dealt = dealLargestFirst(cost, mRanks);
     std::map<std::uint32_t, int> rankOf;
-    for (const auto &[cost, shard] : order) {
-        const auto least = std::min_element(load.begin(), load.end());
-        rankOf[shard] = int(least - load.begin());
-        *least += cost;
-    }
+    for (std::size_t k = 0; k < shards.size(); ++k)
+        rankOf[shards[k]] = dealt[k];
     for (std::size_t i = 0; i < points.size(); ++i)
         owner[i] = rankOf[costShard[i]];
     return owner;

@@ -16,7 +16,9 @@
 
 #include <loamap/Parallel.h>
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <stdexcept>
@@ -41,6 +43,17 @@ class Split {
     /** One process: rank 0 of 1, nothing to exchange. */
     static const Split &local();
 
+    /** Work sharing (mapShared): the ranks of one group take the items of a map from one
+     *  counter. loamap-pack-mpi makes each node a group (a counter in shared memory); by
+     *  default every rank is a group of its own, which makes mapShared a static deal. */
+    virtual int groups() const { return size(); }
+    virtual int groupOf(int rank) const { return rank; }
+    /** Collective over every rank: this group's counter back to 0, before any rank of the
+     *  group takes from it. */
+    virtual void startShared() const { mLocalCounter = 0; }
+    /** The counter's value, then one more: safe from any thread of this rank. */
+    virtual std::uint64_t takeShared() const { return mLocalCounter++; }
+
     /** Where this rank's time in mapOwned went: computing its items, and in the exchange
      *  (waiting for the slowest rank included). For the load report of loamap-pack-mpi. */
     struct Times {
@@ -59,6 +72,7 @@ class Split {
   private:
     mutable Times mTimes; // touched only by the thread that calls the collectives
     mutable std::vector<Times> mCalls;
+    mutable std::atomic<std::uint64_t> mLocalCounter{0};
 };
 
 /**
@@ -91,10 +105,72 @@ class ShardGrid {
     int mLevel = 5, mRanks = 1;
 };
 
+/** Owners for items of uneven, estimated cost that need no locality: largest first to the
+ *  least loaded rank (ties: the earlier item, the lower rank). A pure function of the costs and
+ *  the rank count. */
+std::vector<int> dealLargestFirst(const std::vector<double> &costs, int ranks);
+
 /** How many ranks each item of a map was computed on, for the report. */
 struct SplitLoad {
     std::vector<std::uint64_t> itemsPerRank;
 };
+
+namespace detail {
+
+/** The exchange of a map: this rank's results (the indices `mine`) go to every rank, and the
+ *  others' arrive in `out`. `madeBy(i, r)` says whether rank r may have made item i; each
+ *  item must arrive once, from such a rank, and every item must be made somewhere. */
+template <typename T, typename MadeBy>
+void exchangeResults(const Split &split, std::vector<T> &out, const std::vector<std::size_t> &mine,
+                     MadeBy &&madeBy, std::chrono::steady_clock::time_point start,
+                     SplitLoad *load) {
+    const std::size_t n = out.size();
+    const auto computed = std::chrono::steady_clock::now();
+    using wire::read, wire::write; // and, by argument-dependent lookup, those beside T
+    wire::Writer w;
+    w.pod(std::uint64_t(mine.size()));
+    for (std::size_t i : mine) {
+        w.pod(std::uint64_t(i));
+        write(w, out[i]);
+    }
+    const auto all = split.allGather(std::move(w.bytes()));
+    const auto gathered = std::chrono::steady_clock::now();
+    if (load) load->itemsPerRank.assign(all.size(), 0);
+    std::vector<bool> seen(n, false);
+    for (std::size_t i : mine)
+        seen[i] = true;
+    std::size_t made = mine.size();
+    for (std::size_t r = 0; r < all.size(); ++r) {
+        if (int(r) == split.rank()) {
+            if (load) load->itemsPerRank[r] = mine.size();
+            continue;
+        }
+        wire::Reader rd(all[r]);
+        std::uint64_t count = 0;
+        rd.pod(count);
+        for (std::uint64_t k = 0; k < count && rd.ok(); ++k) {
+            std::uint64_t i = n;
+            if (!rd.pod(i) || i >= n || seen[i] || !madeBy(std::size_t(i), int(r)) ||
+                !read(rd, out[i]))
+                break;
+            seen[i] = true;
+            ++made;
+        }
+        if (!rd.ok() || !rd.done())
+            throw std::runtime_error("rank " + std::to_string(r) +
+                                     " sent results that do not decode");
+        if (load) load->itemsPerRank[r] = count;
+    }
+    if (made != n)
+        throw std::runtime_error("a map's exchange holds " + std::to_string(made) + " of " +
+                                 std::to_string(n) + " results");
+    const auto end = std::chrono::steady_clock::now();
+    split.addTimes(std::chrono::duration<double>(computed - start).count(),
+                   std::chrono::duration<double>(end - computed).count(),
+                   std::chrono::duration<double>(end - gathered).count());
+}
+
+} // namespace detail
 
 /**
  * out[i] = fn(i) for every i in [0, n). Rank r calls fn only for the i with owner(i) == r, on
@@ -117,38 +193,52 @@ std::vector<T> mapOwned(const Split &split, std::size_t n, Owner &&owner, int th
     for (std::size_t i = 0; i < n; ++i)
         if (owner(i) == split.rank()) mine.push_back(i);
     parallelFor(mine.size(), threads, [&](std::size_t k) { out[mine[k]] = fn(mine[k]); });
-    const auto computed = std::chrono::steady_clock::now();
-    using wire::read, wire::write; // and, by argument-dependent lookup, those beside T
-    wire::Writer w;
-    w.pod(std::uint64_t(mine.size()));
-    for (std::size_t i : mine) {
-        w.pod(std::uint64_t(i));
-        write(w, out[i]);
+    detail::exchangeResults(
+        split, out, mine, [&](std::size_t i, int r) { return owner(i) == r; }, start, load);
+    return out;
+}
+
+/**
+ * mapOwned for items that need no locality and whose costs are only estimates (a threshold's
+ * cells, a cell's block): the items are dealt to the groups by `costs` (dealLargestFirst),
+ * and the ranks of a group take theirs costliest first from the group's counter, each as soon
+ * as it is free. A rank slowed by a noisy neighbour, or holding an item dearer than its
+ * estimate, simply takes fewer. Who made an item changes nothing but the time: the results are
+ * those of fn, so the output is the same for any rank count, as with mapOwned.
+ */
+template <typename T, typename Fn>
+std::vector<T> mapShared(const Split &split, const std::vector<double> &costs, int threads, Fn &&fn,
+                         SplitLoad *load = nullptr) {
+    const std::size_t n = costs.size();
+    std::vector<T> out(n);
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<int> group = dealLargestFirst(costs, split.size() <= 1 ? 1 : split.groups());
+    std::vector<std::size_t> queue; // this group's items, costliest first
+    for (std::size_t i = 0; i < n; ++i)
+        if (split.size() <= 1 || group[i] == split.groupOf(split.rank())) queue.push_back(i);
+    std::stable_sort(queue.begin(), queue.end(),
+                     [&](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
+    if (split.size() <= 1) {
+        parallelFor(n, threads, [&](std::size_t k) { out[queue[k]] = fn(queue[k]); });
+        if (load) load->itemsPerRank = {std::uint64_t(n)};
+        return out;
     }
-    const auto all = split.allGather(std::move(w.bytes()));
-    const auto gathered = std::chrono::steady_clock::now();
-    if (load) load->itemsPerRank.assign(all.size(), 0);
-    for (std::size_t r = 0; r < all.size(); ++r) {
-        if (int(r) == split.rank()) {
-            if (load) load->itemsPerRank[r] = mine.size();
-            continue;
+    split.startShared();
+    const std::size_t workers = std::size_t(std::max(threads, 1));
+    std::vector<std::vector<std::size_t>> took(workers);
+    parallelFor(workers, threads, [&](std::size_t t) {
+        for (std::uint64_t k = split.takeShared(); k < queue.size(); k = split.takeShared()) {
+            out[queue[k]] = fn(queue[k]);
+            took[t].push_back(queue[k]);
         }
-        wire::Reader rd(all[r]);
-        std::uint64_t count = 0;
-        rd.pod(count);
-        for (std::uint64_t k = 0; k < count && rd.ok(); ++k) {
-            std::uint64_t i = n;
-            if (!rd.pod(i) || i >= n || owner(std::size_t(i)) != int(r) || !read(rd, out[i])) break;
-        }
-        if (!rd.ok() || !rd.done())
-            throw std::runtime_error("rank " + std::to_string(r) +
-                                     " sent results that do not decode");
-        if (load) load->itemsPerRank[r] = count;
-    }
-    const auto end = std::chrono::steady_clock::now();
-    split.addTimes(std::chrono::duration<double>(computed - start).count(),
-                   std::chrono::duration<double>(end - computed).count(),
-                   std::chrono::duration<double>(end - gathered).count());
+    });
+    std::vector<std::size_t> mine;
+    for (const auto &t : took)
+        mine.insert(mine.end(), t.begin(), t.end());
+    std::sort(mine.begin(), mine.end());
+    detail::exchangeResults(
+        split, out, mine, [&](std::size_t i, int r) { return group[i] == split.groupOf(r); }, start,
+        load);
     return out;
 }
 
