@@ -345,14 +345,16 @@ std::optional<std::uint32_t> CellLocator::locate(const Polygon &item) const {
 
 std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
                                                         const std::vector<Polygon> &cells,
-                                                        int threads, const Split &split,
-                                                        const ShardGrid &grid) {
+                                                        int threads, const Split &split) {
     const CellLocator locator(cells);
-    // Each item's answer depends only on itself: any owner, any thread gives the same.
-    return mapOwned<std::optional<std::uint32_t>>(
-        split, items.size(),
-        [&](std::size_t i) { return grid.ownerOfPoint(boxCentre(bounds(items[i]))); },
-        items.size() < 256 ? 1 : threads, [&](std::size_t i) { return locator.locate(items[i]); });
+    // Each item's answer depends only on itself: any rank, any thread gives the same. The
+    // answers travel; nothing stays with its maker, so no locality to keep.
+    std::vector<double> cost(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i)
+        cost[i] = double(items[i].outer.size());
+    return mapShared<std::optional<std::uint32_t>>(
+        split, cost, items.size() < 256 ? 1 : threads,
+        [&](std::size_t i) { return locator.locate(items[i]); });
 }
 
 } // namespace loamap::prep
@@ -361,8 +363,7 @@ namespace loamap::prep {
 
 std::vector<std::optional<std::uint32_t>>
 assignToCells(const std::vector<Polygon> &items, const std::vector<Polygon> &cells, int threads) {
-    return assignToCells(items, cells, threads, Split::local(),
-                         ShardGrid(std::array<double, 4>{0.0, 0.0, 1.0, 1.0}, 0, 1));
+    return assignToCells(items, cells, threads, Split::local());
 }
 
 } // namespace loamap::prep

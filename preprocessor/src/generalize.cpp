@@ -165,7 +165,6 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     Generalization g;
     const std::vector<int> thresholds = weightThresholds(data);
 
-    const ShardGrid shards(data, split.size());
     const int threads = resolveThreads(s.threads);
 
     // Cells of each LOA are independent: compute their two steps concurrently, open the
@@ -204,14 +203,14 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     std::vector<Polygon> footprints;
     for (const Building &b : data.buildings)
         footprints.push_back(b.footprint);
-    g.buildingCell = assignToCells(footprints, cells[0], threads, split, shards);
+    g.buildingCell = assignToCells(footprints, cells[0], threads, split);
     // Each LOA's cells map to the coarser LOA's cell they overlap most (bottom-up), and each
     // building to its cell at every LOA: the LOA ranges come from these cells.
     std::vector<std::vector<std::optional<std::uint32_t>>> parentOf(thresholds.size());
     std::vector<std::vector<std::optional<std::uint32_t>>> cellOf(thresholds.size());
     cellOf[0] = g.buildingCell;
     for (std::size_t k = 1; k < thresholds.size(); ++k) {
-        parentOf[k] = assignToCells(cells[k - 1], cells[k], threads, split, shards);
+        parentOf[k] = assignToCells(cells[k - 1], cells[k], threads, split);
         cellOf[k].resize(data.buildings.size());
         for (std::size_t b = 0; b < data.buildings.size(); ++b)
             if (cellOf[k - 1][b]) cellOf[k][b] = parentOf[k][*cellOf[k - 1][b]];

@@ -284,13 +284,11 @@ class CellLocator {
 };
 
 class Split;
-class ShardGrid;
-/** CellLocator::locate for every item, on `threads` threads, each item on the rank that owns
- *  the shard of its box centre (split/Split.h). */
+/** CellLocator::locate for every item, on `threads` threads, the items shared out among the
+ *  ranks by their vertices (mapShared, split/Split.h). */
 std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
                                                         const std::vector<Polygon> &cells,
-                                                        int threads, const Split &split,
-                                                        const ShardGrid &shards);
+                                                        int threads, const Split &split);
 /** The same in one process. */
 std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
                                                         const std::vector<Polygon> &cells,
