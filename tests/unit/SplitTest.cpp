@@ -283,11 +283,20 @@ TEST(SplitTest, StraddlingCityPackIsByteIdenticalOnAnyRankCount) {
     };
     const std::vector<std::uint8_t> one = packBytes(Split::local(), "one.loapack");
     ASSERT_GT(one.size(), 1000u);
-    for (int ranks : {2, 3}) {
-        const auto all = onRanks<std::vector<std::uint8_t>>(ranks, [&](const Split &split) {
-            return packBytes(split, "ranks" + std::to_string(ranks) + ".loapack");
-        });
-        EXPECT_TRUE(all[0] == one) << ranks << " ranks: the pack differs from one process's";
+    // Every rank a group of its own, and ranks that share work (a node of two, as
+    // loamap-pack-mpi makes them): the shared maps too.
+    const std::vector<std::pair<int, std::vector<int>>> runs{
+        {2, {}}, {3, {}}, {2, {0, 0}}, {3, {0, 0, 1}}};
+    for (const auto &[ranks, groups] : runs) {
+        const auto all = onRanks<std::vector<std::uint8_t>>(
+            ranks,
+            [&](const Split &split) {
+                return packBytes(split, "ranks" + std::to_string(ranks) + "g" +
+                                            std::to_string(groups.size()) + ".loapack");
+            },
+            groups);
+        EXPECT_TRUE(all[0] == one) << ranks << " ranks in " << (groups.empty() ? ranks : 2)
+                                   << " groups: the pack differs from one process's";
         for (int r = 1; r < ranks; ++r)
             EXPECT_EQ(all[std::size_t(r)], std::vector<std::uint8_t>{1});
     }
