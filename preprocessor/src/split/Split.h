@@ -3,12 +3,14 @@
 // (loamap-pack-mpi, mpi/MpiSplit.cpp). The pipeline is written once against this interface.
 //
 // Every stage that is a map over independent items (cells of a road-weight threshold, the
-// buildings to assign to cells, the cells to shape, the features to mesh, the tiles to encode)
-// runs through mapOwned(): each item has one owner rank, given by a pure function of its shard
-// (the quadtree tile of its representative point) and the rank count; the owner computes it
-// with the same function the single process calls, and every rank then holds every result.
-// So the state after each stage, and the pack rank 0 writes from it, is the single process's
-// for any rank count: byte-identical by construction, not by tolerance.
+// pieces to open, the buildings to assign to cells, the cells to shape, the features to mesh,
+// the tiles to encode) runs through mapOwned() or mapShared(). In mapOwned each item has one
+// owner rank, given by a pure function of its shard (the quadtree tile of its representative
+// point) and the rank count; in mapShared the ranks of a node take the items from one counter.
+// Either way the maker computes an item with the same function the single process calls, and
+// every rank then holds every result. So the state after each stage, and the pack rank 0
+// writes from it, is the single process's for any rank count: byte-identical by construction,
+// not by tolerance.
 #pragma once
 
 #include "model.h"
