@@ -186,6 +186,22 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         std::all_of(data.buildings.begin(), data.buildings.end(),
                     [&](const Building &b) { return b.source == data.buildings[0].source; }))
         blockSource = data.buildings[0].source;
+    // Every rank holds every item and feature (remote items as summaries): reserved exactly,
+    // since growth by doubling would leave up to half of either unused at the peak.
+    std::size_t itemCount = 0, featureCount = 0;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        if (jobs[j].kind == Job::Kind::Block || jobs[j].kind == Job::Kind::Landmark ||
+            (jobs[j].kind == Job::Kind::Building && g.landmarkOf[jobs[j].index] < 0))
+            ++featureCount;
+        for (const Piece &p : pieces[j]) {
+            itemCount += (p.mesh.hasIndices() || p.mesh.hasPrisms()) +
+                         (p.casing.hasIndices() || p.casing.hasPrisms());
+            if (jobs[j].kind == Job::Kind::Road) featureCount += 2;
+            if (jobs[j].kind == Job::Kind::Area && p.mesh.hasIndices()) ++featureCount;
+        }
+    }
+    sc.items.reserve(itemCount);
+    sc.features.reserve(featureCount + 2); // + the terrain's two (pipeline.cpp)
     std::uint32_t nextId = 1;
     auto emit = [&](ItemMesh &&m) {
         if (m.hasIndices() || m.hasPrisms()) sc.items.push_back(std::move(m));
@@ -312,6 +328,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             break;
         }
         }
+        std::vector<Piece>().swap(pieces[j]); // its meshes moved to the items: free the shells
     }
 
     std::sort(sc.features.begin(), sc.features.end(),

@@ -200,10 +200,13 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     }
     report(0.3); // cells take about a third of this stage on the sample cities
 
-    std::vector<Polygon> footprints;
-    for (const Building &b : data.buildings)
-        footprints.push_back(b.footprint);
-    g.buildingCell = assignToCells(footprints, cells[0], threads, split);
+    {
+        std::vector<Polygon> footprints;
+        footprints.reserve(data.buildings.size());
+        for (const Building &b : data.buildings)
+            footprints.push_back(b.footprint);
+        g.buildingCell = assignToCells(footprints, cells[0], threads, split);
+    }
     // Each LOA's cells map to the coarser LOA's cell they overlap most (bottom-up), and each
     // building to its cell at every LOA: the LOA ranges come from these cells.
     std::vector<std::vector<std::optional<std::uint32_t>>> parentOf(thresholds.size());

@@ -79,8 +79,8 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
         Timer t(rep.stages, progress, "tiles (Draco + glTF)");
         // Each item once, in the tiles of its LOA span; spans in (first, last) order, so each
         // LOA's record lists the tiles that start at it.
-        std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<const ItemMesh *>> spans;
-        for (const ItemMesh &m : scene.items)
+        std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<ItemMesh *>> spans;
+        for (ItemMesh &m : scene.items)
             spans[{m.firstLoa, m.lastLoa}].push_back(&m);
         for (std::uint32_t loa = 0; loa < scene.loaCount; ++loa) {
             pack::LoaInfo info;

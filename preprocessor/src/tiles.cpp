@@ -57,15 +57,48 @@ bool read(wire::Reader &r, Encoded &e) {
 
 } // namespace
 
-Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32_t loa,
-                      std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
-                      const Settings &s, TileSet &out, double planQuantumM) {
-    return tileSpan(itemPtrs, loa, lastLoa, boundsM, s, out, planQuantumM, Split::local());
+namespace {
+
+// An item's geometry once it is in its tile: nothing reads it after that (every item lies in one
+// tile of one span), and on a split the last tiles would otherwise be encoded on top of every
+// mesh of the city and its travelling copies.
+void release(ItemMesh &m) {
+    std::vector<PrismPart>().swap(m.prisms);
+    std::vector<glm::vec3>().swap(m.positions);
+    std::vector<glm::vec3>().swap(m.normals);
+    std::vector<std::uint32_t>().swap(m.indices);
 }
+
+Result<void> tileSpanImpl(const std::vector<const ItemMesh *> &itemPtrs,
+                          const std::vector<ItemMesh *> *owned, std::uint32_t loa,
+                          std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
+                          const Settings &s, TileSet &out, double planQuantumM, const Split &split);
+
+} // namespace
 
 Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32_t loa,
                       std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
+                      const Settings &s, TileSet &out, double planQuantumM) {
+    return tileSpanImpl(itemPtrs, nullptr, loa, lastLoa, boundsM, s, out, planQuantumM,
+                        Split::local());
+}
+
+Result<void> tileSpan(const std::vector<ItemMesh *> &itemPtrs, std::uint32_t loa,
+                      std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
                       const Settings &s, TileSet &out, double planQuantumM, const Split &split) {
+    const std::vector<const ItemMesh *> view(itemPtrs.begin(), itemPtrs.end());
+    return tileSpanImpl(view, &itemPtrs, loa, lastLoa, boundsM, s, out, planQuantumM, split);
+}
+
+namespace {
+
+// `owned`: the same items, mutable, whose geometry is released once encoded or sent (null:
+// kept).
+Result<void> tileSpanImpl(const std::vector<const ItemMesh *> &itemPtrs,
+                          const std::vector<ItemMesh *> *owned, std::uint32_t loa,
+                          std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
+                          const Settings &s, TileSet &out, double planQuantumM,
+                          const Split &split) {
     struct ItemRef {
         const ItemMesh *m;
         const ItemMesh *operator->() const { return m; }
@@ -131,12 +164,13 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32
                 if (maker(i) == split.rank()) {
                     outgoing[std::size_t(leafOwner[k])].pod(i);
                     wire::write(outgoing[std::size_t(leafOwner[k])], *items[i].m);
+                    if (owned) release(*(*owned)[i]); // it travels as bytes now
                 }
         }
         std::vector<std::vector<std::uint8_t>> perRank;
         for (wire::Writer &w : outgoing)
             perRank.push_back(std::move(w.bytes()));
-        const auto incoming = split.allToAll(std::move(perRank));
+        auto incoming = split.allToAll(std::move(perRank));
         for (std::size_t r = 0; r < incoming.size(); ++r) {
             wire::Reader rd(incoming[r]);
             while (rd.ok() && !rd.done()) {
@@ -147,6 +181,7 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32
                                              " sent tile geometry that does not decode");
                 borrowed[i] = std::move(m);
             }
+            std::vector<std::uint8_t>().swap(incoming[r]); // decoded: the bytes are spare
         }
     }
     std::vector<Encoded> encoded = mapOwned<Encoded>(
@@ -175,6 +210,9 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32
             }
             e.ok = true;
             e.blob = std::move(*blob);
+            if (owned) // each item is in one leaf: the tasks release disjoint items
+                for (auto i : leaves[k].items)
+                    release(items[i]->isRemote() ? borrowed.at(i) : *(*owned)[i]);
             return e;
         });
     for (std::size_t k = 0; k < leaves.size(); ++k) {
@@ -199,5 +237,7 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &itemPtrs, std::uint32
     }
     return {};
 }
+
+} // namespace
 
 } // namespace loamap::prep

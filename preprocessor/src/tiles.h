@@ -28,8 +28,9 @@ Result<void> tileSpan(const std::vector<const ItemMesh *> &items, std::uint32_t 
                       const Settings &settings, TileSet &out, double planQuantumM = 0.05);
 class Split;
 /** The same, each tile encoded on the rank that made most of its triangles, the others sending
- *  it their items' geometry (split/Split.h): `out` is the one process's on every rank. */
-Result<void> tileSpan(const std::vector<const ItemMesh *> &items, std::uint32_t firstLoa,
+ *  it their items' geometry (split/Split.h): `out` is the one process's on every rank. Each
+ *  item's geometry is released once it is encoded or sent (its ids, bounds and LOA span stay). */
+Result<void> tileSpan(const std::vector<ItemMesh *> &items, std::uint32_t firstLoa,
                       std::uint32_t lastLoa, const std::array<double, 4> &boundsM,
                       const Settings &settings, TileSet &out, double planQuantumM,
                       const Split &split);

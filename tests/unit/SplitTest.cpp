@@ -8,6 +8,7 @@
 
 #include "model.h"
 #include "pipeline.h"
+#include "tiles.h"
 
 #include <loamap/pack/PackWriter.h>
 
@@ -201,11 +202,6 @@ TEST(SplitTest, ShardsAreAPureFunctionOfTheTile) {
     // Blocks of 4 x 4 shards stay on one rank; the ranks take blocks in turn.
     for (std::uint32_t s = 0; s < 1024; ++s)
         EXPECT_EQ(grid.ownerOf(s), int((s / 16) % 3));
-    // Balanced by cost: the costly shard alone on one rank.
-    const std::vector<glm::dvec2> at{{10, 10}, {900, 900}, {800, 900}, {900, 800}};
-    const std::vector<int> owner = grid.balance(at, {100.0, 1.0, 1.0, 1.0});
-    EXPECT_EQ(owner[0], 0);
-    EXPECT_NE(owner[1], 0);
     // More ranks: a finer level, so each still gets blocks.
     EXPECT_EQ(ShardGrid(straddlingCity(), 8).level(), 5);
     EXPECT_GT(ShardGrid(straddlingCity(), 64).level(), 5);
@@ -354,4 +350,46 @@ TEST(SplitTest, CostliestItemsAreDealtFirst) {
     EXPECT_EQ(dealLargestFirst({5, 1, 4, 1, 3}, 2), (std::vector<int>{0, 0, 1, 0, 1}));
     EXPECT_EQ(dealLargestFirst({1, 1, 1}, 3), (std::vector<int>{0, 1, 2}));
     EXPECT_EQ(dealLargestFirst({2, 2}, 1), (std::vector<int>{0, 0}));
+}
+
+// Tiling frees what it has encoded or sent (on every rank the last tiles would otherwise be
+// encoded on top of every mesh of the city), and the tiles stay those of the const overload,
+// which keeps the meshes.
+TEST(SplitTest, TilingReleasesEachItemsGeometryOnceEncodedOrSent) {
+    const SourceData data = straddlingCity();
+    Settings s = settings();
+    s.maxTileTriangles = 300; // many tiles, so that ranks send each other items
+    const Generalization g = generalize(data, s);
+    const Scene scene = buildScene(data, g, s);
+    std::vector<const ItemMesh *> view;
+    std::size_t before = 0;
+    for (const ItemMesh &m : scene.items) {
+        view.push_back(&m);
+        before += m.positions.size() + m.prisms.size();
+    }
+    ASSERT_GT(before, 0u);
+    TileSet kept;
+    ASSERT_TRUE(tileSpan(view, 0, 0, data.boundsM, s, kept));
+    ASSERT_GT(kept.blobs.size(), 6u);
+    using Run = std::pair<std::vector<std::vector<std::uint8_t>>, std::size_t>;
+    for (const int ranks : {1, 2, 3}) {
+        const auto runs = onRanks<Run>(ranks, [&](const Split &split) -> Run {
+            Scene mine = buildScene(data, g, s, split); // remote items are summaries here
+            std::vector<ItemMesh *> items;
+            for (ItemMesh &m : mine.items)
+                items.push_back(&m);
+            TileSet tiles;
+            if (!tileSpan(items, 0, 0, data.boundsM, s, tiles, 0.05, split)) return {};
+            std::size_t left = 0;
+            for (const ItemMesh &m : mine.items)
+                left += m.positions.size() + m.normals.size() + m.indices.size() + m.prisms.size();
+            return {std::move(tiles.blobs), left};
+        });
+        for (int r = 0; r < ranks; ++r) {
+            EXPECT_TRUE(runs[std::size_t(r)].first == kept.blobs)
+                << "rank " << r << " of " << ranks << ": the tiles differ";
+            EXPECT_EQ(runs[std::size_t(r)].second, 0u)
+                << "rank " << r << " of " << ranks << " still holds geometry after tiling";
+        }
+    }
 }

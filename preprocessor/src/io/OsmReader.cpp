@@ -363,6 +363,8 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
                      [](const Building &x, const Building &y) { return x.osmId < y.osmId; });
     out.stats.roads = out.roads.size();
     out.stats.areas = out.areas.size();
+    // Held to the end of the pack, on every rank of a split: no spare capacity.
+    out.buildings.shrink_to_fit(), out.roads.shrink_to_fit(), out.areas.shrink_to_fit();
     return out;
 }
 

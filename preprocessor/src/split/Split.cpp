@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace loamap::prep {
 
@@ -90,29 +89,6 @@ std::vector<int> dealLargestFirst(const std::vector<double> &costs, int ranks) {
         owner[j] = int(least - load.begin());
         *least += costs[j];
     }
-    return owner;
-}
-
-std::vector<int> ShardGrid::balance(const std::vector<glm::dvec2> &points,
-                                    const std::vector<double> &costs) const {
-    std::vector<int> owner(points.size(), 0);
-    if (mRanks <= 1) return owner;
-    std::map<std::uint32_t, double> shardCost; // in shard order: ties go to the lower shard
-    std::vector<std::uint32_t> costShard(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        costShard[i] = shardOf(points[i]);
-        shardCost[costShard[i]] += i < costs.size() ? costs[i] : 1.0;
-    }
-    std::vector<std::uint32_t> shards;
-    std::vector<double> cost;
-    for (const auto &[shard, c] : shardCost)
-        shards.push_back(shard), cost.push_back(c);
-    const std::vector<int> dealt = dealLargestFirst(cost, mRanks);
-    std::map<std::uint32_t, int> rankOf;
-    for (std::size_t k = 0; k < shards.size(); ++k)
-        rankOf[shards[k]] = dealt[k];
-    for (std::size_t i = 0; i < points.size(); ++i)
-        owner[i] = rankOf[costShard[i]];
     return owner;
 }
 

@@ -81,8 +81,8 @@ class Split {
  * Shards: the quadtree tiles of one level over the building extent (the box of the building
  * centroids; the data's bounds without buildings). A point outside the extent belongs to the
  * nearest edge tile. Tiles are numbered in Morton order; blocks of 4 x 4 neighbouring tiles are
- * dealt to the ranks in turn (ownerOf), or by cost (balance), which keeps a rank's shards
- * together (its buffer small) and spreads a dense centre over every rank.
+ * dealt to the ranks in turn (ownerOf), which keeps a rank's shards together and spreads a
+ * dense centre over every rank.
  */
 class ShardGrid {
   public:
@@ -94,12 +94,6 @@ class ShardGrid {
     std::uint32_t shardOf(glm::dvec2 pointM) const;
     int ownerOf(std::uint32_t shard) const { return int((shard >> 4) % std::uint32_t(mRanks)); }
     int ownerOfPoint(glm::dvec2 pointM) const { return ownerOf(shardOf(pointM)); }
-    /** Owners for one stage whose items cost unevenly (a sparse cell closing thousands of
-     *  footprints next to cells of ten): the shards are dealt by the summed `costs` of their
-     *  items (at `points`), largest first to the least loaded rank. A pure function of the
-     *  shards, the costs and the rank count; a shard stays on one rank. */
-    std::vector<int> balance(const std::vector<glm::dvec2> &points,
-                             const std::vector<double> &costs) const;
     const std::array<double, 4> &extentM() const { return mExtent; }
 
   private:
