@@ -151,7 +151,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     out.manifest.features = std::move(scene.features);
     if (s.labels) {
         Timer t(rep.stages, progress, "labels (shaping, glyph atlas)");
-        auto labels = buildLabels(data, scene.landmarks, s, terrain);
+        auto labels = buildLabels(data, scene.landmarks, s, terrain, split);
         if (!labels) return tl::unexpected(labels.error());
         for (const pack::Label &l : labels->labels)
             if (std::size_t(l.kind) < rep.labelsPerKind.size())

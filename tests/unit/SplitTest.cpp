@@ -8,6 +8,7 @@
 
 #include "model.h"
 #include "pipeline.h"
+#include "text/Shaper.h"
 #include "tiles.h"
 
 #include <loamap/pack/PackWriter.h>
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <atomic>
 #include <barrier>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -392,4 +394,33 @@ TEST(SplitTest, TilingReleasesEachItemsGeometryOnceEncodedOrSent) {
                 << "rank " << r << " of " << ranks << " still holds geometry after tiling";
         }
     }
+}
+
+// The glyphs of the labels are rasterized shared out (ranks, and threads with fonts of their
+// own): every rank gets the atlas one thread makes.
+TEST(SplitTest, GlyphsRasterizedSharedOutGiveTheOneThreadAtlas) {
+    const std::vector<std::string> texts{"Boulevard des Moulins", "Монако", "Piazza 1234",
+                                         "Straße 7", "Théâtre"};
+    auto atlasOf = [&](const Split &split, int threads) -> pack::GlyphAtlas {
+        auto shaper = Shaper::open(defaultLabelFont(), defaultFallbackFont());
+        if (!shaper) return {};
+        for (const std::string &t : texts)
+            (void)shaper->shape(t);
+        return shaper->atlas(split, threads);
+    };
+    const pack::GlyphAtlas one = atlasOf(Split::local(), 1);
+    ASSERT_GT(one.glyphs.size(), 30u);
+    auto same = [](const pack::GlyphAtlas &a, const pack::GlyphAtlas &b) {
+        if (a.width != b.width || a.height != b.height || a.pixels != b.pixels ||
+            a.glyphs.size() != b.glyphs.size())
+            return false;
+        for (std::size_t i = 0; i < a.glyphs.size(); ++i)
+            if (std::memcmp(&a.glyphs[i], &b.glyphs[i], sizeof(pack::GlyphInfo)) != 0) return false;
+        return true;
+    };
+    EXPECT_TRUE(same(atlasOf(Split::local(), 3), one)) << "three threads";
+    for (const auto &groups : {std::vector<int>{}, std::vector<int>{0, 0}})
+        for (const pack::GlyphAtlas &a : onRanks<pack::GlyphAtlas>(
+                 2, [&](const Split &split) { return atlasOf(split, 2); }, groups))
+            EXPECT_TRUE(same(a, one)) << "two ranks in " << (groups.empty() ? 2 : 1) << " groups";
 }

@@ -2,6 +2,7 @@
 #include "Labels.h"
 
 #include "../io/DemReader.h"
+#include "../split/Split.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,7 +53,7 @@ float groundAt(const TerrainGrid *t, glm::dvec2 p) { return t ? t->sample(p.x, p
 } // namespace
 
 Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Landmark> &landmarks,
-                             const Settings &s, const TerrainGrid *terrain) {
+                             const Settings &s, const TerrainGrid *terrain, const Split &split) {
     auto shaper =
         Shaper::open(s.labelFont.empty() ? defaultLabelFont() : s.labelFont,
                      s.labelFallbackFont.empty() ? defaultFallbackFont() : s.labelFallbackFont);
@@ -131,7 +132,7 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
             out.labels.push_back(std::move(l));
         }
     }
-    out.atlas = shaper->atlas();
+    out.atlas = shaper->atlas(split, resolveThreads(s.threads));
     out.stats = shaper->stats();
     return out;
 }

@@ -20,8 +20,10 @@ struct LabelSet {
 
 /** Road centrelines take the way's `name`, else its `ref`; ways of one text that share an end
  *  are chained. Landmarks carry their feature id; water names sit at the largest polygon of
- *  each name. Heights from `terrain` when given. Errors: a font that cannot be opened. */
+ *  each name. Heights from `terrain` when given. The glyphs are rasterized shared out over
+ *  `split` (Shaper::atlas). Errors: a font that cannot be opened. */
 Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Landmark> &landmarks,
-                             const Settings &settings, const TerrainGrid *terrain);
+                             const Settings &settings, const TerrainGrid *terrain,
+                             const Split &split);
 
 } // namespace loamap::prep

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "Shaper.h"
 
+#include "split/Split.h"
+
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include FT_MODULE_H
@@ -11,6 +13,8 @@
 #include <hb-ft.h>
 #include <hb.h>
 #include <map>
+#include <mutex>
+#include <stdexcept>
 
 namespace loamap::prep {
 
@@ -20,6 +24,60 @@ struct Bitmap {
     int width = 0, height = 0, left = 0, top = 0;
     std::vector<std::uint8_t> pixels;
 };
+void write(wire::Writer &w, const Bitmap &b) {
+    w.pod(b.width), w.pod(b.height), w.pod(b.left), w.pod(b.top);
+    w.pods(b.pixels);
+}
+bool read(wire::Reader &r, Bitmap &b) {
+    return r.pod(b.width) && r.pod(b.height) && r.pod(b.left) && r.pod(b.top) && r.pods(b.pixels) &&
+           b.width >= 0 && b.height >= 0 &&
+           b.pixels.size() == std::size_t(b.width) * std::size_t(b.height);
+}
+
+// One FreeType library with the label fonts at their size. A library and its faces serve one
+// thread at a time, so each thread that rasterizes takes a set of its own.
+struct FontSet {
+    FT_Library library = nullptr;
+    FT_Face faces[2] = {nullptr, nullptr};
+    FontSet() = default;
+    FontSet(const FontSet &) = delete;
+    FontSet &operator=(const FontSet &) = delete;
+    ~FontSet() {
+        for (FT_Face f : faces)
+            if (f) FT_Done_Face(f);
+        if (library) FT_Done_FreeType(library);
+    }
+    // Empty where a font was given but does not open (Shaper::open reports why).
+    bool open(const std::string (&paths)[2], float emPx, float spreadPx) {
+        if (FT_Init_FreeType(&library) != 0) return false;
+        FT_Int spread = FT_Int(spreadPx);
+        FT_Property_Set(library, "sdf", "spread", &spread);
+        for (int f = 0; f < 2; ++f) {
+            if (paths[f].empty()) continue;
+            if (FT_New_Face(library, paths[f].c_str(), 0, &faces[f]) != 0) return false;
+            FT_Set_Pixel_Sizes(faces[f], 0, FT_UInt(std::lround(emPx)));
+        }
+        return true;
+    }
+};
+
+// Glyph `id` of `face` as a signed distance field (FreeType's SDF renderer); a space or a
+// glyph that does not render is an empty bitmap.
+Bitmap rasterize(FT_Face face, unsigned id) {
+    Bitmap b;
+    if (FT_Load_Glyph(face, id, FT_LOAD_DEFAULT) == 0 &&
+        FT_Render_Glyph(face->glyph, FT_RENDER_MODE_SDF) == 0) {
+        const FT_Bitmap &bm = face->glyph->bitmap;
+        b.width = int(bm.width), b.height = int(bm.rows);
+        b.left = face->glyph->bitmap_left, b.top = face->glyph->bitmap_top;
+        b.pixels.resize(std::size_t(b.width) * std::size_t(b.height));
+        for (int y = 0; y < b.height; ++y)
+            for (int x = 0; x < b.width; ++x)
+                b.pixels[std::size_t(y * b.width + x)] =
+                    bm.buffer[std::ptrdiff_t(y) * bm.pitch + x];
+    }
+    return b;
+}
 
 // UTF-8 to code points; invalid sequences and control characters are dropped (`cleaned`).
 std::vector<std::uint32_t> decode(std::string_view s, bool &cleaned) {
@@ -74,39 +132,22 @@ std::string encode(const std::vector<std::uint32_t> &cps) {
 } // namespace
 
 struct Shaper::Impl {
-    FT_Library library = nullptr;
-    FT_Face faces[2] = {nullptr, nullptr};
+    FontSet fontSet; ///< the faces HarfBuzz shapes with
     hb_font_t *fonts[2] = {nullptr, nullptr};
+    std::string paths[2];
     float emPx = 32.0f, spreadPx = 6.0f;
     std::map<std::pair<int, unsigned>, std::uint16_t> glyphIndex; // (font, glyph) -> atlas
-    std::vector<Bitmap> bitmaps;
+    std::vector<std::pair<int, unsigned>> glyphs; ///< in atlas order, rasterized by atlas()
     ShapeStats stats;
 
     ~Impl() {
-        for (int f = 0; f < 2; ++f) {
-            if (fonts[f]) hb_font_destroy(fonts[f]);
-            if (faces[f]) FT_Done_Face(faces[f]);
-        }
-        if (library) FT_Done_FreeType(library);
+        for (hb_font_t *f : fonts)
+            if (f) hb_font_destroy(f);
     }
 
     std::uint16_t glyph(int font, unsigned id) {
-        auto [it, added] = glyphIndex.try_emplace({font, id}, std::uint16_t(bitmaps.size()));
-        if (!added) return it->second;
-        Bitmap b;
-        FT_Face face = faces[font];
-        if (FT_Load_Glyph(face, id, FT_LOAD_DEFAULT) == 0 &&
-            FT_Render_Glyph(face->glyph, FT_RENDER_MODE_SDF) == 0) {
-            const FT_Bitmap &bm = face->glyph->bitmap;
-            b.width = int(bm.width), b.height = int(bm.rows);
-            b.left = face->glyph->bitmap_left, b.top = face->glyph->bitmap_top;
-            b.pixels.resize(std::size_t(b.width) * std::size_t(b.height));
-            for (int y = 0; y < b.height; ++y)
-                for (int x = 0; x < b.width; ++x)
-                    b.pixels[std::size_t(y * b.width + x)] =
-                        bm.buffer[std::ptrdiff_t(y) * bm.pitch + x];
-        }
-        bitmaps.push_back(std::move(b)); // a space has an empty bitmap
+        auto [it, added] = glyphIndex.try_emplace({font, id}, std::uint16_t(glyphs.size()));
+        if (added) glyphs.emplace_back(font, id);
         return it->second;
     }
 };
@@ -123,23 +164,22 @@ Result<Shaper> Shaper::open(const std::string &primary, const std::string &fallb
                             float spreadPx) {
     auto impl = std::make_unique<Impl>();
     impl->emPx = emPx, impl->spreadPx = spreadPx;
-    if (FT_Init_FreeType(&impl->library) != 0)
-        return fail(ErrorCode::Environment, "cannot initialise FreeType");
-    FT_Int spread = FT_Int(spreadPx);
-    FT_Property_Set(impl->library, "sdf", "spread", &spread);
-    const std::string paths[2] = {primary, fallback};
-    for (int f = 0; f < 2; ++f) {
-        if (paths[f].empty()) continue;
-        if (!std::filesystem::exists(paths[f]))
+    impl->paths[0] = primary, impl->paths[1] = fallback;
+    for (const std::string &path : impl->paths)
+        if (!path.empty() && !std::filesystem::exists(path))
             return fail(ErrorCode::Io,
                         "font not found (install fonts-dejavu-core and "
                         "fonts-freefont-ttf, or pass --font)",
-                        paths[f]);
-        if (FT_New_Face(impl->library, paths[f].c_str(), 0, &impl->faces[f]) != 0)
-            return fail(ErrorCode::BadFormat, "cannot read as a font", paths[f]);
-        FT_Set_Pixel_Sizes(impl->faces[f], 0, FT_UInt(std::lround(emPx)));
-        impl->fonts[f] = hb_ft_font_create_referenced(impl->faces[f]);
+                        path);
+    if (!impl->fontSet.open(impl->paths, emPx, spreadPx)) {
+        if (!impl->fontSet.library)
+            return fail(ErrorCode::Environment, "cannot initialise FreeType");
+        const int bad = impl->fontSet.faces[0] || impl->paths[0].empty() ? 1 : 0;
+        return fail(ErrorCode::BadFormat, "cannot read as a font", impl->paths[bad]);
     }
+    for (int f = 0; f < 2; ++f)
+        if (impl->fontSet.faces[f])
+            impl->fonts[f] = hb_ft_font_create_referenced(impl->fontSet.faces[f]);
     return Shaper(std::move(impl));
 }
 
@@ -168,7 +208,7 @@ ShapedText Shaper::shape(std::string_view utf8) {
     // Runs of one font: the primary where it has the character, else the fallback.
     auto fontOf = [&](std::uint32_t cp) {
         for (int f = 0; f < 2; ++f)
-            if (d.faces[f] && FT_Get_Char_Index(d.faces[f], cp) != 0) return f;
+            if (d.fontSet.faces[f] && FT_Get_Char_Index(d.fontSet.faces[f], cp) != 0) return f;
         return -1;
     };
     double pen = 0.0;
@@ -207,23 +247,57 @@ ShapedText Shaper::shape(std::string_view utf8) {
     return out;
 }
 
-pack::GlyphAtlas Shaper::atlas() const {
+pack::GlyphAtlas Shaper::atlas(const Split &split, int threads) const {
     const Impl &d = *mImpl;
     pack::GlyphAtlas a;
     a.emPx = d.emPx, a.spreadPx = d.spreadPx;
-    if (d.bitmaps.empty()) return a;
+    if (d.glyphs.empty()) return a;
+    // The SDF renderer is nearly all of the labels' time (a few ms a glyph), and each glyph
+    // is independent: shared out, every thread with fonts of its own (the shaping faces
+    // serve the first).
+    std::mutex poolMutex;
+    std::vector<std::unique_ptr<FontSet>> pool;
+    bool shapingFacesTaken = false;
+    const std::vector<Bitmap> bitmaps = mapShared<Bitmap>(
+        split, std::vector<double>(d.glyphs.size(), 1.0), threads, [&](std::size_t i) {
+            const auto [font, id] = d.glyphs[i];
+            std::unique_ptr<FontSet> own;
+            {
+                std::lock_guard<std::mutex> lock(poolMutex);
+                if (!shapingFacesTaken) {
+                    shapingFacesTaken = true;
+                } else if (!pool.empty()) {
+                    own = std::move(pool.back());
+                    pool.pop_back();
+                } else {
+                    own = std::make_unique<FontSet>();
+                    if (!own->open(d.paths, d.emPx, d.spreadPx)) // they opened for the shaping
+                        throw std::runtime_error("cannot open the label fonts again (" +
+                                                 d.paths[0] + ", " + d.paths[1] + ")");
+                }
+            }
+            const FontSet &set = own ? *own : d.fontSet;
+            Bitmap b;
+            if (set.faces[font]) b = rasterize(set.faces[font], id);
+            std::lock_guard<std::mutex> lock(poolMutex);
+            if (own)
+                pool.push_back(std::move(own));
+            else
+                shapingFacesTaken = false;
+            return b;
+        });
     // Shelves, tallest glyphs first, in a 1024-wide atlas.
     constexpr int kWidth = 1024, kPad = 1;
-    std::vector<std::size_t> order(d.bitmaps.size());
+    std::vector<std::size_t> order(bitmaps.size());
     for (std::size_t i = 0; i < order.size(); ++i)
         order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-        return d.bitmaps[x].height > d.bitmaps[y].height;
+        return bitmaps[x].height > bitmaps[y].height;
     });
-    a.glyphs.resize(d.bitmaps.size());
+    a.glyphs.resize(bitmaps.size());
     int x = 0, y = 0, shelf = 0;
     for (std::size_t i : order) {
-        const Bitmap &b = d.bitmaps[i];
+        const Bitmap &b = bitmaps[i];
         if (x + b.width + kPad > kWidth) x = 0, y += shelf + kPad, shelf = 0;
         a.glyphs[i] = {std::uint16_t(x),        std::uint16_t(y),     std::uint16_t(b.width),
                        std::uint16_t(b.height), std::int16_t(b.left), std::int16_t(b.top)};
@@ -233,14 +307,16 @@ pack::GlyphAtlas Shaper::atlas() const {
     a.width = kWidth;
     a.height = std::uint32_t(std::max(4, (y + shelf + 3) / 4 * 4));
     a.pixels.assign(std::size_t(a.width) * a.height, 0);
-    for (std::size_t i = 0; i < d.bitmaps.size(); ++i) {
-        const Bitmap &b = d.bitmaps[i];
+    for (std::size_t i = 0; i < bitmaps.size(); ++i) {
+        const Bitmap &b = bitmaps[i];
         for (int r = 0; r < b.height; ++r)
             std::copy_n(b.pixels.data() + std::size_t(r) * std::size_t(b.width), b.width,
                         a.pixels.data() + std::size_t(a.glyphs[i].y + r) * a.width + a.glyphs[i].x);
     }
     return a;
 }
+
+pack::GlyphAtlas Shaper::atlas() const { return atlas(Split::local(), 1); }
 
 const ShapeStats &Shaper::stats() const noexcept { return mImpl->stats; }
 

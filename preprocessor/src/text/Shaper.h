@@ -15,6 +15,8 @@
 
 namespace loamap::prep {
 
+class Split;
+
 inline constexpr std::size_t kMaxLabelCodepoints = 64;
 
 struct ShapeStats {
@@ -41,8 +43,11 @@ class Shaper {
     Shaper &operator=(Shaper &&) noexcept;
 
     ShapedText shape(std::string_view utf8);
-    /** The atlas of every glyph shaped so far (packed now). */
-    pack::GlyphAtlas atlas() const;
+    /** The atlas of every glyph shaped so far, each rasterized now (the work shared out over
+     *  `split` and `threads`: every rank gets the same atlas) and packed. */
+    pack::GlyphAtlas atlas(const Split &split, int threads) const;
+    pack::GlyphAtlas atlas() const; ///< in one thread
+
     const ShapeStats &stats() const noexcept;
 
   private:
