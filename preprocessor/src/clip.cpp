@@ -145,6 +145,51 @@ std::vector<Polygon> closing(const std::vector<Polygon> &a, double r) {
     return offset(offset(a, r, false), -r, false);
 }
 
+std::vector<std::vector<std::size_t>> closingGroups(const std::vector<std::array<double, 4>> &boxes,
+                                                    double r) {
+    const std::size_t n = boxes.size();
+    // Union-find over a sweep in x: only boxes whose x ranges come within `reach` can join.
+    const double reach = 4.0 * r + 0.1; // + 10 cm: Clipper's centimetre grid
+    std::vector<std::size_t> parent(n);
+    for (std::size_t i = 0; i < n; ++i)
+        parent[i] = i;
+    auto root = [&](std::size_t i) {
+        while (parent[i] != i)
+            i = parent[i] = parent[parent[i]];
+        return i;
+    };
+    std::vector<std::size_t> byX(n);
+    for (std::size_t i = 0; i < n; ++i)
+        byX[i] = i;
+    std::sort(byX.begin(), byX.end(), [&](std::size_t a, std::size_t b) {
+        return boxes[a][0] < boxes[b][0] || (boxes[a][0] == boxes[b][0] && a < b);
+    });
+    std::vector<std::size_t> active; // boxes whose x range may still reach the next one
+    for (const std::size_t i : byX) {
+        const auto &b = boxes[i];
+        std::size_t kept = 0;
+        for (const std::size_t j : active) {
+            const auto &a = boxes[j];
+            if (a[2] + reach < b[0]) continue; // every later box starts further right
+            active[kept++] = j;
+            // Any two points of the boxes are at least the larger axis gap apart.
+            const double gap = std::max({b[0] - a[2], a[0] - b[2], b[1] - a[3], a[1] - b[3]});
+            if (gap <= reach) parent[root(i)] = root(j);
+        }
+        active.resize(kept);
+        active.push_back(i);
+    }
+    std::vector<std::vector<std::size_t>> groups;
+    constexpr std::size_t kNone = ~std::size_t(0);
+    std::vector<std::size_t> groupOf(n, kNone);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t &g = groupOf[root(i)];
+        if (g == kNone) g = groups.size(), groups.emplace_back();
+        groups[g].push_back(i);
+    }
+    return groups;
+}
+
 namespace {
 
 // Sutherland–Hodgman clip of one ring against an axis-aligned box. For a concave ring the
@@ -185,16 +230,22 @@ Ring clipRingToBox(const Ring &ring, const std::array<double, 4> &box) {
 
 } // namespace
 
+Polygon cutToBox(const Polygon &p, const std::array<double, 4> &box) {
+    Polygon local;
+    local.outer = clipRingToBox(p.outer, box);
+    if (local.outer.empty()) return local;
+    for (const Ring &h : p.holes)
+        if (Ring r = clipRingToBox(h, box); !r.empty()) local.holes.push_back(std::move(r));
+    return local;
+}
+
 double intersectionArea(const Polygon &a, const Polygon &b) {
     // Cut b down to a's neighbourhood first: cells can carry thousands of vertices, and
     // Clipper's sweep costs O(all vertices) per call.
     auto box = bounds(a);
     box = {box[0] - 1.0, box[1] - 1.0, box[2] + 1.0, box[3] + 1.0};
-    Polygon local;
-    local.outer = clipRingToBox(b.outer, box);
+    const Polygon local = cutToBox(b, box);
     if (local.outer.empty()) return 0.0;
-    for (const Ring &h : b.holes)
-        if (Ring r = clipRingToBox(h, box); !r.empty()) local.holes.push_back(std::move(r));
     double s = 0.0;
     for (const Polygon &p : intersection({a}, {local}))
         s += area(p);

@@ -33,6 +33,19 @@ std::vector<Polygon> opening(const std::vector<Polygon> &a, double r);
  *  groups stay rectilinear, and round arcs would multiply the vertices Clipper must intersect
  *  (the round version took minutes on the 23k-building Monaco file). */
 std::vector<Polygon> closing(const std::vector<Polygon> &a, double r);
+/** The polygons with bounding boxes `boxes` in groups whose closings by r cannot meet: boxes
+ *  more than 4r apart (a mitred dilation reaches at most 2r, Clipper's miter limit) are in
+ *  different groups unless a chain of nearer boxes joins them. The closing of all is the
+ *  union of the groups' closings, which are disjoint, and far cheaper: Clipper's offset is
+ *  superlinear in the polygons of one call (4,457 footprints of one Monaco cell: 0.41 s at
+ *  once, a quarter of that in groups). Each group in ascending order; the groups by their
+ *  first index. */
+std::vector<std::vector<std::size_t>> closingGroups(const std::vector<std::array<double, 4>> &boxes,
+                                                    double r);
+/** `p` cut to `box` (Sutherland–Hodgman; a concave ring may keep zero-width bridges on the
+ *  box's edges, which add no area): its intersection with anything inside the box is p's, at
+ *  the cost of the vertices near it. Empty outer ring: p misses the box. */
+Polygon cutToBox(const Polygon &p, const std::array<double, 4> &box);
 /** Area of a ∩ b without building the full result structure. */
 double intersectionArea(const Polygon &a, const Polygon &b);
 

@@ -75,24 +75,22 @@ bool read(wire::Reader &r, CellStep &t) {
     return true;
 }
 
-// A shaped cell and its volumes (buildings, whole cell, shaped block), as they travel.
-struct ShapedCell {
-    Cell cell;
-    std::array<double, 3> volumes{};
+// The block of one part of a cell (mapShared below), as it travels.
+struct PartShape {
+    std::vector<Polygon> shape;
 };
-void write(wire::Writer &w, const ShapedCell &c) {
-    wire::write(w, c.cell.shape);
-    w.pod(c.cell.cellAreaM2), w.pod(c.cell.sumHA), w.pod(c.cell.sumA), w.pod(c.cell.sumH2A);
-    w.pod(std::uint8_t(c.cell.sparse));
-    w.pod(c.volumes);
-}
-bool read(wire::Reader &r, ShapedCell &c) {
-    std::uint8_t sparse = 0;
-    const bool ok = wire::read(r, c.cell.shape) && r.pod(c.cell.cellAreaM2) &&
-                    r.pod(c.cell.sumHA) && r.pod(c.cell.sumA) && r.pod(c.cell.sumH2A) &&
-                    r.pod(sparse) && r.pod(c.volumes);
-    c.cell.sparse = sparse != 0;
-    return ok;
+void write(wire::Writer &w, const PartShape &p) { wire::write(w, p.shape); }
+bool read(wire::Reader &r, PartShape &p) { return wire::read(r, p.shape); }
+
+// The box of `shapes` (x0, y0, x1, y1); inverted when there are none.
+std::array<double, 4> unionBox(const std::vector<Polygon> &shapes) {
+    std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
+    for (const Polygon &p : shapes) {
+        const auto b = bounds(p);
+        box = {std::min(box[0], b[0]), std::min(box[1], b[1]), std::max(box[2], b[2]),
+               std::max(box[3], b[3])};
+    }
+    return box;
 }
 
 // A threshold's cells cannot be split by shard (a coarse cell spans many), so each threshold
@@ -264,32 +262,27 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         for (const Polygon &p : cutouts)
             cutoutBounds.push_back(bounds(p));
 
-        // Cells of one LOA are independent (they read only the finer LOA): shape them
-        // concurrently, each into its own slot, and sum the volumes in cell order.
+        // Every cell's statistics (cheap: on every rank), then its block. A dense cell's block
+        // is the cell. Beyond the thesis, a sparse cell's is the closing of its buildings
+        // (bridging gaps up to 2r, r growing with the LOA), clipped to the cell. LOA1 closes the
+        // footprints; higher LOAs close their children's blocks, which already hold the smaller
+        // closings: far fewer polygons, same result up to the children's cell boundaries. The
+        // children are first simplified to half this LOA's pixel (the block is simplified to one
+        // pixel afterwards): their finer vertices only multiply the intersections of the offsets.
         const double tol = toleranceOf(g.scale, k + 1, s);
-        // Shared out costliest first (mapShared) by what the cells cost: the vertices of the
-        // cell, and for a sparse cell those of what it closes (the offsets of thousands of
-        // footprints dwarf everything else: on the 23k-building Monaco extract one cell takes
-        // 0.41 s of the 0.71 s of LOA1).
-        std::vector<double> cost(cells[k].size());
+        const double r = s.closingRadiusM * double(k + 1);
+        // The parts to shape: a dense cell is one, a sparse cell one per group of the shapes it
+        // closes whose closings cannot meet (clip::closingGroups). Clipper's offsets cost
+        // superlinearly in the polygons of one call, so the groups are cheaper in total, and
+        // they are what a sparse cell of thousands of footprints needs to be shared out.
+        struct Part {
+            std::size_t cell;
+            std::vector<const Polygon *> closes; ///< empty: the whole cell
+        };
+        std::vector<Part> parts;
+        std::vector<double> cost; // mapShared deals the parts costliest first
         for (std::size_t c = 0; c < cells[k].size(); ++c) {
-            cost[c] = double(cells[k][c].outer.size());
-            double builtM2 = 0.0, closed = 0.0;
-            for (std::uint32_t bi : members[k][c]) {
-                builtM2 += data.buildings[bi].areaM2;
-                if (k == 0) closed += double(data.buildings[bi].footprint.outer.size());
-            }
-            if (k > 0)
-                for (std::uint32_t child : children[k][c])
-                    for (const Polygon &p : g.cellLoas[k - 1].cells[child].shape)
-                        closed += double(p.outer.size());
-            // Offsets and unions sweep: n log n in the closed vertices.
-            if (builtM2 > 0.0 && builtM2 < s.builtUpThreshold * area(cells[k][c]))
-                cost[c] += closed * std::log2(2.0 + closed);
-        }
-        auto shaped = mapShared<ShapedCell>(split, cost, threads, [&](std::size_t c) {
-            ShapedCell out;
-            Cell &cell = out.cell;
+            Cell &cell = loa.cells[c];
             cell.cellAreaM2 = area(cells[k][c]);
             for (std::uint32_t bi : members[k][c]) {
                 const Building &b = data.buildings[bi];
@@ -297,59 +290,80 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
                 cell.sumA += b.areaM2;
                 cell.sumH2A += b.heightM * b.heightM * b.areaM2;
             }
-            if (cell.sumA <= 0.0) return out; // nothing built: no block (never filled)
-            std::vector<Polygon> shape = {cells[k][c]};
-            if (cell.sumA / cell.cellAreaM2 < s.builtUpThreshold) {
-                // Beyond the thesis: a sparse cell becomes the closing of its buildings
-                // (bridging gaps up to 2r, r growing with the LOA), clipped to the cell.
-                cell.sparse = true;
-                const double r = s.closingRadiusM * double(k + 1);
-                // LOA1 closes the footprints; higher LOAs close their children's blocks,
-                // which already hold the smaller closings: far fewer polygons, same result
-                // up to the children's cell boundaries. The children are first simplified to
-                // half this LOA's pixel (the block is simplified to one pixel afterwards):
-                // their finer vertices only multiply the intersections of the offsets.
-                std::vector<Polygon> memberShapes;
-                if (k == 0) {
-                    for (std::uint32_t bi : members[0][c])
-                        memberShapes.push_back(data.buildings[bi].footprint);
-                } else {
-                    for (std::uint32_t child : children[k][c]) {
-                        const auto &cs = g.cellLoas[k - 1].cells[child].shape;
-                        memberShapes.insert(memberShapes.end(), cs.begin(), cs.end());
-                    }
-                    memberShapes = simplifiedOrKept(memberShapes, 0.5 * tol);
+            if (cell.sumA <= 0.0) continue; // nothing built: no block (never filled)
+            const double cellCost = double(cells[k][c].outer.size());
+            if (cell.sumA / cell.cellAreaM2 >= s.builtUpThreshold) {
+                parts.push_back({c, {}});
+                cost.push_back(cellCost);
+                continue;
+            }
+            cell.sparse = true;
+            std::vector<const Polygon *> shapes;
+            if (k == 0)
+                for (std::uint32_t bi : members[0][c])
+                    shapes.push_back(&data.buildings[bi].footprint);
+            else
+                for (std::uint32_t child : children[k][c])
+                    for (const Polygon &p : g.cellLoas[k - 1].cells[child].shape)
+                        shapes.push_back(&p);
+            // Boxes before simplification: they hold the simplified rings, so the groups can
+            // only be coarser than needed, never too fine.
+            std::vector<std::array<double, 4>> boxes;
+            for (const Polygon *p : shapes)
+                boxes.push_back(bounds(*p));
+            for (const std::vector<std::size_t> &group : clip::closingGroups(boxes, r)) {
+                Part part{c, {}};
+                double closed = 0.0;
+                for (const std::size_t i : group) {
+                    part.closes.push_back(shapes[i]);
+                    closed += double(shapes[i]->outer.size());
                 }
-                shape = clip::intersection(clip::closing(memberShapes, r), shape);
+                parts.push_back(std::move(part));
+                cost.push_back(closed * std::log2(2.0 + closed)); // offsets sweep: n log n
             }
-            // Only the cutouts that reach this block: each cell would otherwise pay for every
-            // landmark of the city (O(cells x landmarks)).
+        }
+        auto shaped = mapShared<PartShape>(split, cost, threads, [&](std::size_t j) {
+            const Part &part = parts[j];
+            std::vector<Polygon> shape = {cells[k][part.cell]};
+            if (!part.closes.empty()) {
+                std::vector<Polygon> closes;
+                for (const Polygon *p : part.closes)
+                    closes.push_back(*p);
+                if (k > 0) closes = simplifiedOrKept(closes, 0.5 * tol);
+                const std::vector<Polygon> closed = clip::closing(closes, r);
+                // The cell only near this group (a metre beyond it): a coarse cell carries
+                // thousands of vertices, and each group would pay for all of them.
+                auto box = unionBox(closed);
+                box = {box[0] - 1.0, box[1] - 1.0, box[2] + 1.0, box[3] + 1.0};
+                const Polygon near = clip::cutToBox(cells[k][part.cell], box);
+                shape = near.outer.empty() ? std::vector<Polygon>{}
+                                           : clip::intersection(closed, {near});
+            }
+            // Only the cutouts that reach this block: each part would otherwise pay for every
+            // landmark of the city (O(parts x landmarks)).
             std::vector<Polygon> near;
-            std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
-            for (const Polygon &p : shape) {
-                const auto b = bounds(p);
-                box = {std::min(box[0], b[0]), std::min(box[1], b[1]), std::max(box[2], b[2]),
-                       std::max(box[3], b[3])};
-            }
+            const std::array<double, 4> box = unionBox(shape);
             for (std::size_t i = 0; i < cutouts.size(); ++i) {
                 const auto &b = cutoutBounds[i];
                 if (b[0] <= box[2] && box[0] <= b[2] && b[1] <= box[3] && box[1] <= b[3])
                     near.push_back(cutouts[i]);
             }
             if (!near.empty()) shape = clip::difference(shape, near);
-            double shapeArea = 0.0;
-            for (const Polygon &p : shape)
-                shapeArea += area(p);
-            out.volumes = {cell.sumHA, cell.mean() * cell.cellAreaM2, cell.mean() * shapeArea};
-            cell.shape = std::move(shape);
-            return out;
+            return PartShape{std::move(shape)};
         });
+        // A cell's block: its parts' blocks in part order (disjoint: no union needed).
+        for (std::size_t j = 0; j < parts.size(); ++j)
+            for (Polygon &p : shaped[j].shape)
+                loa.cells[parts[j].cell].shape.push_back(std::move(p));
         double vBuildings = 0.0, vBefore = 0.0, vAfter = 0.0;
-        for (std::size_t c = 0; c < shaped.size(); ++c) {
-            vBuildings += shaped[c].volumes[0];
-            vBefore += shaped[c].volumes[1];
-            vAfter += shaped[c].volumes[2];
-            loa.cells[c] = std::move(shaped[c].cell);
+        for (const Cell &cell : loa.cells) {
+            if (cell.sumA <= 0.0) continue;
+            double shapeArea = 0.0;
+            for (const Polygon &p : cell.shape)
+                shapeArea += area(p);
+            vBuildings += cell.sumHA;
+            vBefore += cell.mean() * cell.cellAreaM2;
+            vAfter += cell.mean() * shapeArea;
         }
         report(0.3 + 0.7 * double(k + 1) / double(thresholds.size()));
         if (vBuildings > 0) {

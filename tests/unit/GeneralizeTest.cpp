@@ -339,3 +339,69 @@ TEST(GeneralizeTest, LoaRangesComeFromTheTypicalBuildingAndCell) {
         EXPECT_NEAR(f.edgesM[3], 660.0, 1e-9);
     }
 }
+
+// A sparse cell's closing is made in groups whose closings cannot meet: boxes within 4r (a
+// mitred dilation reaches 2r) join, a chain of them too; farther ones stay apart.
+TEST(GeneralizeTest, ClosingGroupsJoinWhatCanMeetAndNothingElse) {
+    const double r = 8.0; // 4r = 32 m
+    const std::vector<std::array<double, 4>> boxes{
+        {0, 0, 10, 10},    // 0
+        {75, 0, 85, 10},   // 2: 35 m right of 1
+        {30, 20, 40, 30},  // 1: 20 m right of 0 (and 10 m up)
+        {200, 0, 210, 10}, // 3: far
+        {40, 60, 50, 70},  // 4: 30 m above 1
+    };
+    const auto groups = clip::closingGroups(boxes, r);
+    ASSERT_EQ(groups.size(), 3u);
+    EXPECT_EQ(groups[0], (std::vector<std::size_t>{0, 2, 4}));
+    EXPECT_EQ(groups[1], (std::vector<std::size_t>{1}));
+    EXPECT_EQ(groups[2], (std::vector<std::size_t>{3}));
+    EXPECT_TRUE(clip::closingGroups({}, r).empty());
+}
+
+// On real footprints the groups' closings are the closing of all, area for area, and there
+// are many of them (what makes a sparse cell of thousands of footprints cheap to close and
+// possible to share out).
+TEST(GeneralizeTest, ClosingInGroupsIsTheClosingOfAll) {
+    auto data = readOsm(LOAMAP_TEST_DATA_DIR "/osm/monaco-latest.osm.pbf", Settings{});
+    ASSERT_TRUE(data) << data.error().message;
+    ASSERT_GT(data->buildings.size(), 1000u);
+    // The buildings of the western third: one dense, irregular patch.
+    double x0 = 1e300, x1 = -1e300;
+    for (const Building &b : data->buildings)
+        x0 = std::min(x0, b.centroidM.x), x1 = std::max(x1, b.centroidM.x);
+    std::vector<Polygon> footprints;
+    std::vector<std::array<double, 4>> boxes;
+    for (const Building &b : data->buildings)
+        if (b.centroidM.x < x0 + (x1 - x0) / 3.0) {
+            footprints.push_back(b.footprint);
+            boxes.push_back(bounds(b.footprint));
+        }
+    ASSERT_GT(footprints.size(), 300u);
+    auto areaOf = [](const std::vector<Polygon> &ps) {
+        double a = 0.0;
+        for (const Polygon &p : ps)
+            a += area(p);
+        return a;
+    };
+    for (const double r : {4.0, 8.0}) { // LOA1 closes with 8 m
+        const auto groups = clip::closingGroups(boxes, r);
+        EXPECT_GT(groups.size(), 1u) << "r " << r;
+        std::size_t members = 0;
+        double inGroups = 0.0;
+        std::size_t polygons = 0;
+        for (const auto &group : groups) {
+            std::vector<Polygon> some;
+            for (const std::size_t i : group)
+                some.push_back(footprints[i]);
+            members += group.size();
+            const auto closed = clip::closing(some, r);
+            inGroups += areaOf(closed);
+            polygons += closed.size();
+        }
+        EXPECT_EQ(members, footprints.size());
+        const auto all = clip::closing(footprints, r);
+        EXPECT_NEAR(inGroups, areaOf(all), 1e-6 * areaOf(all)) << "r " << r;
+        EXPECT_EQ(polygons, all.size()) << "r " << r;
+    }
+}
