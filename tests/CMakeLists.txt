@@ -101,6 +101,7 @@ add_executable(loamap_prep_tests
     unit/RealCityTest.cpp
     unit/RoadNetworkTest.cpp
     unit/RouteTest.cpp
+    unit/SplitShardTest.cpp
     unit/SplitTest.cpp
     unit/TerrainPackTest.cpp
 )

@@ -357,6 +357,18 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
         [&](std::size_t i) { return locator.locate(items[i]); });
 }
 
+std::vector<std::optional<std::uint32_t>> assignBuildingsToCells(const SourceData &data,
+                                                                 const std::vector<Polygon> &cells,
+                                                                 int threads, const Split &split) {
+    const CellLocator locator(cells);
+    const ShardGrid shards(data, split.size());
+    return mapOwned<std::optional<std::uint32_t>>(
+        split, data.buildings.size(),
+        [&](std::size_t i) { return shards.ownerOfPoint(data.buildings[i].centroidM); },
+        data.buildings.size() < 256 ? 1 : threads,
+        [&](std::size_t i) { return locator.locate(data.buildings[i].footprint); });
+}
+
 } // namespace loamap::prep
 
 namespace loamap::prep {

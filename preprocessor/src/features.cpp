@@ -69,7 +69,8 @@ std::vector<Piece> one(ItemMesh &&mesh) {
 // extruded footprint.
 bool keepsModelMesh(const Building &b, bool landmark, const Settings &s) {
     using G = Settings::ModelGeometry;
-    return b.mesh && (s.modelGeometry == G::All || (landmark && s.modelGeometry == G::Landmarks));
+    return hasModelMesh(b) &&
+           (s.modelGeometry == G::All || (landmark && s.modelGeometry == G::Landmarks));
 }
 
 // Where a building's feature comes from (the FSRC section).
@@ -216,7 +217,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             // One feature each, stored once for LOA0 and every LOA until its d_end.
             const LandmarkInfo &l = g.landmarks[job.index];
             const Building &b = data.buildings[l.building];
-            pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Landmark, 0, &b.footprint);
+            pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Landmark, 0, nullptr);
+            f.boundsM = footprintBox(b);
             f.flags = pack::kFeatureFlagLandmark;
             f.landmarkIndex = static_cast<std::uint32_t>(job.index);
             f.lastLoa = static_cast<std::uint8_t>(std::min<std::size_t>(loaCount - 1, l.lastLoa));
@@ -266,7 +268,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             sc.loaItemCounts[0]++;
             if (g.landmarkOf[job.index] >= 0) break;
             const Building &b = data.buildings[job.index];
-            pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Building, 0, &b.footprint);
+            pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Building, 0, nullptr);
+            f.boundsM = footprintBox(b);
             f.baseM = float(b.baseM);
             f.heightM = float(b.heightM);
             f.osmId = b.osmId;

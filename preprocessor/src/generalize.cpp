@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <set>
+#include <unordered_map>
 
 namespace loamap::prep {
 
@@ -81,6 +82,18 @@ struct PartShape {
 };
 void write(wire::Writer &w, const PartShape &p) { wire::write(w, p.shape); }
 bool read(wire::Reader &r, PartShape &p) { return wire::read(r, p.shape); }
+
+// A landmark's footprint and radius, from the rank that holds it to every rank.
+struct LandmarkShape {
+    Polygon footprint;
+    double radiusM = 0.0;
+};
+void write(wire::Writer &w, const LandmarkShape &l) {
+    wire::write(w, l.footprint), w.pod(l.radiusM);
+}
+bool read(wire::Reader &r, LandmarkShape &l) {
+    return wire::read(r, l.footprint) && r.pod(l.radiusM);
+}
 
 // The box of `shapes` (x0, y0, x1, y1); inverted when there are none.
 std::array<double, 4> unionBox(const std::vector<Polygon> &shapes) {
@@ -198,13 +211,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     }
     report(0.3); // cells take about a third of this stage on the sample cities
 
-    {
-        std::vector<Polygon> footprints;
-        footprints.reserve(data.buildings.size());
-        for (const Building &b : data.buildings)
-            footprints.push_back(b.footprint);
-        g.buildingCell = assignToCells(footprints, cells[0], threads, split);
-    }
+    g.buildingCell = assignBuildingsToCells(data, cells[0], threads, split);
     // Each LOA's cells map to the coarser LOA's cell they overlap most (bottom-up), and each
     // building to its cell at every LOA: the LOA ranges come from these cells.
     std::vector<std::vector<std::optional<std::uint32_t>>> parentOf(thresholds.size());
@@ -219,6 +226,26 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     g.scale = loaScaleFromData(data, cells, cellOf, s);
 
     g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
+    // The landmarks' footprints are cut out of the blocks on every rank, and their radii set
+    // d_start: the ranks that hold them send them (after keepOwnShards, no other does).
+    std::vector<Polygon> landmarkFootprints(g.landmarks.size());
+    {
+        const ShardGrid shards(data, split.size());
+        auto shapes = mapOwned<LandmarkShape>(
+            split, g.landmarks.size(),
+            [&](std::size_t i) {
+                return shards.ownerOfPoint(data.buildings[g.landmarks[i].building].centroidM);
+            },
+            1,
+            [&](std::size_t i) {
+                return LandmarkShape{data.buildings[g.landmarks[i].building].footprint,
+                                     g.landmarks[i].radiusM};
+            });
+        for (std::size_t i = 0; i < shapes.size(); ++i) {
+            g.landmarks[i].radiusM = shapes[i].radiusM;
+            landmarkFootprints[i] = std::move(shapes[i].footprint);
+        }
+    }
     std::string hierarchyWarning;
     buildLandmarkHierarchy(data, g.landmarks, s, &hierarchyWarning);
     if (!hierarchyWarning.empty()) g.warnings.push_back(std::move(hierarchyWarning));
@@ -255,8 +282,8 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         // Landmarks shown at this LOA (thesis: level i goes with LOA i+1; here every LOA up to
         // the landmark's d_end) are cut out of the blocks with a small buffer.
         std::vector<Polygon> cutouts;
-        for (const LandmarkInfo &l : g.landmarks)
-            if (l.lastLoa >= k + 1) cutouts.push_back(data.buildings[l.building].footprint);
+        for (std::size_t i = 0; i < g.landmarks.size(); ++i)
+            if (g.landmarks[i].lastLoa >= k + 1) cutouts.push_back(landmarkFootprints[i]);
         cutouts = clip::offset(cutouts, s.landmarkBufferM);
         std::vector<std::array<double, 4>> cutoutBounds;
         for (const Polygon &p : cutouts)
@@ -277,10 +304,12 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         // they are what a sparse cell of thousands of footprints needs to be shared out.
         struct Part {
             std::size_t cell;
-            std::vector<const Polygon *> closes; ///< empty: the whole cell
+            bool whole = false;                   ///< a dense cell: the block is the cell
+            std::vector<const Polygon *> closes;  ///< what to close (LOA1: where made)
+            std::vector<std::uint32_t> buildings; ///< LOA1: the footprints closed
         };
         std::vector<Part> parts;
-        std::vector<double> cost; // mapShared deals the parts costliest first
+        std::vector<double> cost; // the parts are dealt costliest first
         for (std::size_t c = 0; c < cells[k].size(); ++c) {
             Cell &cell = loa.cells[c];
             cell.cellAreaM2 = area(cells[k][c]);
@@ -291,41 +320,68 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
                 cell.sumH2A += b.heightM * b.heightM * b.areaM2;
             }
             if (cell.sumA <= 0.0) continue; // nothing built: no block (never filled)
-            const double cellCost = double(cells[k][c].outer.size());
             if (cell.sumA / cell.cellAreaM2 >= s.builtUpThreshold) {
-                parts.push_back({c, {}});
-                cost.push_back(cellCost);
+                parts.push_back({c, true, {}, {}});
+                cost.push_back(double(cells[k][c].outer.size()));
                 continue;
             }
             cell.sparse = true;
+            // What it closes and their boxes (before simplification: they hold the simplified
+            // rings, so the groups can only be coarser than needed, never too fine) and sizes.
+            // LOA1 closes footprints, which a rank of a split may not hold: their summaries.
             std::vector<const Polygon *> shapes;
+            std::vector<std::array<double, 4>> boxes;
+            std::vector<double> vertices;
             if (k == 0)
-                for (std::uint32_t bi : members[0][c])
-                    shapes.push_back(&data.buildings[bi].footprint);
+                for (std::uint32_t bi : members[0][c]) {
+                    const auto b = footprintBox(data.buildings[bi]);
+                    boxes.push_back({b[0], b[1], b[2], b[3]});
+                    vertices.push_back(double(footprintVertices(data.buildings[bi])));
+                }
             else
                 for (std::uint32_t child : children[k][c])
-                    for (const Polygon &p : g.cellLoas[k - 1].cells[child].shape)
+                    for (const Polygon &p : g.cellLoas[k - 1].cells[child].shape) {
                         shapes.push_back(&p);
-            // Boxes before simplification: they hold the simplified rings, so the groups can
-            // only be coarser than needed, never too fine.
-            std::vector<std::array<double, 4>> boxes;
-            for (const Polygon *p : shapes)
-                boxes.push_back(bounds(*p));
+                        boxes.push_back(bounds(p));
+                        vertices.push_back(double(p.outer.size()));
+                    }
             for (const std::vector<std::size_t> &group : clip::closingGroups(boxes, r)) {
-                Part part{c, {}};
+                Part part{c, false, {}, {}};
                 double closed = 0.0;
                 for (const std::size_t i : group) {
-                    part.closes.push_back(shapes[i]);
-                    closed += double(shapes[i]->outer.size());
+                    if (k == 0)
+                        part.buildings.push_back(members[0][c][i]);
+                    else
+                        part.closes.push_back(shapes[i]);
+                    closed += vertices[i];
                 }
                 parts.push_back(std::move(part));
                 cost.push_back(closed * std::log2(2.0 + closed)); // offsets sweep: n log n
             }
         }
-        auto shaped = mapShared<PartShape>(split, cost, threads, [&](std::size_t j) {
+        // LOA1 on a split: each part made by the rank it is dealt to, which the ranks holding
+        // its footprints send them to (lendFootprints). Coarser LOAs close blocks every rank
+        // holds, so any rank of a node may take their parts from the node's counter.
+        std::vector<int> maker;
+        std::unordered_map<std::uint32_t, Polygon> lent;
+        if (k == 0) {
+            if (split.size() > 1) {
+                maker = dealLargestFirst(cost, split.size());
+                std::vector<std::vector<std::uint32_t>> needs(parts.size());
+                for (std::size_t j = 0; j < parts.size(); ++j)
+                    needs[j] = parts[j].buildings;
+                lent = lendFootprints(data, needs, maker, split);
+            }
+            for (std::size_t j = 0; j < parts.size(); ++j)
+                if (maker.empty() || maker[j] == split.rank())
+                    for (std::uint32_t bi : parts[j].buildings)
+                        parts[j].closes.push_back(
+                            data.buildings[bi].away ? &lent.at(bi) : &data.buildings[bi].footprint);
+        }
+        const auto shapePart = [&](std::size_t j) {
             const Part &part = parts[j];
             std::vector<Polygon> shape = {cells[k][part.cell]};
-            if (!part.closes.empty()) {
+            if (!part.whole) {
                 std::vector<Polygon> closes;
                 for (const Polygon *p : part.closes)
                     closes.push_back(*p);
@@ -350,7 +406,12 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
             }
             if (!near.empty()) shape = clip::difference(shape, near);
             return PartShape{std::move(shape)};
-        });
+        };
+        auto shaped = maker.empty()
+                          ? mapShared<PartShape>(split, cost, threads, shapePart)
+                          : mapOwned<PartShape>(
+                                split, parts.size(), [&](std::size_t j) { return maker[j]; },
+                                threads, shapePart);
         // A cell's block: its parts' blocks in part order (disjoint: no union needed).
         for (std::size_t j = 0; j < parts.size(); ++j)
             for (Polygon &p : shaped[j].shape)

@@ -80,6 +80,12 @@ std::array<double, 4> bounds(const Polygon &p) {
     return b;
 }
 
+std::array<float, 4> footprintBox(const Building &b) {
+    if (b.away) return b.awayBoxM;
+    const auto d = bounds(b.footprint);
+    return {float(d[0]), float(d[1]), float(d[2]), float(d[3])};
+}
+
 namespace {
 
 double segmentDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {

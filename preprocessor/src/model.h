@@ -62,9 +62,26 @@ struct Building {
     double areaM2 = 0.0;
     glm::dvec2 centroidM{0.0};
     std::uint8_t source = pack::kFeatureSourceOsm; ///< pack::kFeatureSource*
-    std::uint8_t lodTenths = 0;            ///< the 3D model's LoD x 10 (22: LoD2.2); 0 from OSM
+    std::uint8_t lodTenths = 0; ///< the 3D model's LoD x 10 (22: LoD2.2); 0 from OSM
+    /** Dropped on this rank of a split (keepOwnShards, split/Split.h): another rank owns the
+     *  building's shard and holds its footprint and mesh. What every rank still needs of them
+     *  is kept: the footprint's box and outer ring's vertex count, and whether there is a
+     *  model mesh. */
+    bool away = false, awayMesh = false;
+    std::uint32_t awayVertices = 0;
     std::shared_ptr<const ModelMesh> mesh; ///< the model's own geometry; null: footprint only
+    std::array<float, 4> awayBoxM{};
 };
+
+/** The box of a building's footprint (x0, y0, x1, y1) in float: from the footprint where this
+ *  rank holds it, else the box kept when it was dropped. The same on every rank. */
+std::array<float, 4> footprintBox(const Building &b);
+/** The vertices of the footprint's outer ring, held here or not. */
+inline std::size_t footprintVertices(const Building &b) {
+    return b.away ? b.awayVertices : b.footprint.outer.size();
+}
+/** Whether the building has a model mesh, held here or not. */
+inline bool hasModelMesh(const Building &b) { return b.mesh != nullptr || b.awayMesh; }
 
 /** Infrastructure weight (thesis Table 3.1); barriers (rail, water, coast) get kMaxWeight. */
 inline constexpr int kMaxWeight = 6;
@@ -289,6 +306,11 @@ class Split;
 std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
                                                         const std::vector<Polygon> &cells,
                                                         int threads, const Split &split);
+/** Each building's cell (as assignToCells of its footprint), found on the rank that owns the
+ *  building's shard: after keepOwnShards the only one holding the footprint. */
+std::vector<std::optional<std::uint32_t>> assignBuildingsToCells(const SourceData &data,
+                                                                 const std::vector<Polygon> &cells,
+                                                                 int threads, const Split &split);
 /** The same in one process. */
 std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
                                                         const std::vector<Polygon> &cells,

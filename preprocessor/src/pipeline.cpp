@@ -47,6 +47,8 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     rep.read = data.stats;
     rep.buildings = data.buildings.size();
     rep.maxHeightM = s.maxHeightM;
+    // Each rank of a split keeps its shards' footprints only (split/Split.h).
+    keepOwnShards(data, split);
     {
         Timer t(rep.stages, progress, "sea from coastlines");
         std::vector<Polygon> sea = seaFromCoastline(data);

@@ -72,11 +72,19 @@ int main(int argc, char **argv) {
     const std::vector<double> rss = split->gatherValue(peakRssMiB());
     const std::vector<double> compute = split->gatherValue(split->times().computeS);
     const std::vector<double> exchange = split->gatherValue(split->times().exchangeS);
+    const std::vector<double> own = split->gatherValue(double(split->held().own));
+    const std::vector<double> lent = split->gatherValue(double(split->held().lent));
     if (split->rank() == 0) {
         std::fprintf(stderr, "  %d ranks, %d threads each; peak RSS per rank (MiB):", split->size(),
                      cmd->settings.threads);
         for (double r : rss)
             std::fprintf(stderr, " %.0f", r);
+        std::fputc('\n', stderr);
+        // Input sharding: each rank's own footprints, and those lent to it to close its parts.
+        std::fprintf(stderr, "  footprints held per rank (own + lent, of %llu):",
+                     static_cast<unsigned long long>(split->held().buildings));
+        for (std::size_t r = 0; r < own.size(); ++r)
+            std::fprintf(stderr, " %.0f + %.0f", own[r], lent[r]);
         std::fputc('\n', stderr);
         // Load balance: each rank's time on its own items, and in exchanges (mostly waiting for
         // the slowest rank).

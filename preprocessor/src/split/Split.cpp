@@ -76,6 +76,81 @@ std::uint32_t ShardGrid::shardOf(glm::dvec2 p) const {
     return spreadBits(std::uint32_t(i)) | (spreadBits(std::uint32_t(j)) << 1);
 }
 
+std::size_t keepOwnShards(SourceData &data, const Split &split) {
+    if (split.size() <= 1) return data.buildings.size();
+    const ShardGrid shards(data, split.size());
+    std::size_t kept = 0;
+    for (Building &b : data.buildings) {
+        if (b.away || shards.ownerOfPoint(b.centroidM) == split.rank()) {
+            kept += b.away ? 0 : 1;
+            continue;
+        }
+        b.awayBoxM = footprintBox(b);
+        b.awayVertices = std::uint32_t(b.footprint.outer.size());
+        b.awayMesh = b.mesh != nullptr;
+        b.away = true;
+        b.footprint = Polygon{}; // frees both rings
+        b.mesh.reset();
+    }
+    split.addHeld(data.buildings.size(), kept, 0);
+    return kept;
+}
+
+std::unordered_map<std::uint32_t, Polygon>
+lendFootprints(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &needs,
+               const std::vector<int> &maker, const Split &split) {
+    std::unordered_map<std::uint32_t, Polygon> lent;
+    if (split.size() <= 1) return lent;
+    const ShardGrid shards(data, split.size());
+    const int me = split.rank();
+    std::vector<std::vector<std::uint32_t>> send(std::size_t(split.size()));
+    std::vector<std::uint32_t> want;
+    for (std::size_t j = 0; j < needs.size() && j < maker.size(); ++j)
+        for (const std::uint32_t bi : needs[j]) {
+            const Building &b = data.buildings[bi];
+            if (maker[j] == me) {
+                if (b.away) want.push_back(bi);
+            } else if (!b.away && shards.ownerOfPoint(b.centroidM) == me) {
+                send[std::size_t(maker[j])].push_back(bi);
+            }
+        }
+    std::vector<std::vector<std::uint8_t>> bytes(send.size());
+    for (std::size_t r = 0; r < send.size(); ++r) {
+        std::sort(send[r].begin(), send[r].end());
+        send[r].erase(std::unique(send[r].begin(), send[r].end()), send[r].end());
+        wire::Writer w;
+        w.pod(std::uint64_t(send[r].size()));
+        for (const std::uint32_t bi : send[r]) {
+            w.pod(bi);
+            wire::write(w, data.buildings[bi].footprint);
+        }
+        bytes[r] = std::move(w.bytes());
+    }
+    const auto got = split.allToAll(std::move(bytes));
+    for (std::size_t r = 0; r < got.size(); ++r) {
+        if (int(r) == me) continue;
+        wire::Reader rd(got[r]);
+        std::uint64_t count = 0;
+        rd.pod(count);
+        for (std::uint64_t k = 0; k < count && rd.ok(); ++k) {
+            std::uint32_t bi = 0;
+            Polygon p;
+            if (!rd.pod(bi) || bi >= data.buildings.size() || !wire::read(rd, p)) break;
+            if (data.buildings[bi].away) lent[bi] = std::move(p);
+        }
+        if (!rd.ok() || !rd.done())
+            throw std::runtime_error("rank " + std::to_string(r) +
+                                     " sent footprints that do not decode");
+    }
+    for (const std::uint32_t bi : want)
+        if (!lent.count(bi))
+            throw std::runtime_error("the footprint of building " +
+                                     std::to_string(data.buildings[bi].osmId) +
+                                     " did not arrive from the rank owning its shard");
+    split.addHeld(0, 0, lent.size());
+    return lent;
+}
+
 std::vector<int> dealLargestFirst(const std::vector<double> &costs, int ranks) {
     std::vector<std::size_t> order(costs.size());
     for (std::size_t j = 0; j < order.size(); ++j)

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace loamap::prep {
@@ -71,7 +72,18 @@ class Split {
         mCalls.push_back({computeS, exchangeS, decodeS});
     }
 
+    /** What this rank held of the buildings' footprints: its own (keepOwnShards) and those
+     *  lent to it (lendFootprints), of all buildings. For the load report. */
+    struct Held {
+        std::uint64_t buildings = 0, own = 0, lent = 0;
+    };
+    Held held() const { return mHeld; }
+    void addHeld(std::uint64_t buildings, std::uint64_t own, std::uint64_t lent) const {
+        mHeld.buildings += buildings, mHeld.own += own, mHeld.lent += lent;
+    }
+
   private:
+    mutable Held mHeld;
     mutable Times mTimes; // touched only by the thread that calls the collectives
     mutable std::vector<Times> mCalls;
     mutable std::atomic<std::uint64_t> mLocalCounter{0};
@@ -100,6 +112,25 @@ class ShardGrid {
     std::array<double, 4> mExtent{};
     int mLevel = 5, mRanks = 1;
 };
+
+/**
+ * Input sharding: every rank reads the whole input, then keeps the footprints and model meshes
+ * of the buildings whose shard it owns (ShardGrid of `data` and the rank count, by centroid)
+ * and drops the others' (Building::away), keeping what every rank still needs of them. The
+ * owner is the rank that assigns the building to its cell and meshes it; the few footprints
+ * others need travel (landmarks to every rank, a sparse cell's to the rank closing it). Nothing
+ * to do in one process. Returns how many footprints this rank kept.
+ */
+std::size_t keepOwnShards(SourceData &data, const Split &split);
+
+/** Footprints to the ranks that close them: item j (a part of a sparse cell) needs the
+ *  footprints of the buildings `needs[j]` and is made on rank `maker[j]`. The owner of each
+ *  building's shard sends its footprint to every other maker that needs it (one allToAll).
+ *  Returns those this rank needs and does not hold (Building::away), by building. Collective;
+ *  throws std::runtime_error when one does not arrive. */
+std::unordered_map<std::uint32_t, Polygon>
+lendFootprints(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &needs,
+               const std::vector<int> &maker, const Split &split);
 
 /** Owners for items of uneven, estimated cost that need no locality: largest first to the
  *  least loaded rank (ties: the earlier item, the lower rank). A pure function of the costs and

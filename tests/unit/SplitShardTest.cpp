@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+// Input sharding (issue 16): each rank keeps its own shards' footprints, and those it needs to
+// close a sparse cell's part arrive from their owners.
+#include "SplitHarness.h"
+#include "split/Split.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+using namespace loamap;
+using namespace loamap::prep;
+using namespace loamap::splittest;
+
+namespace {
+
+struct Kept {
+    SourceData data;
+    std::size_t kept = 0;
+    std::unordered_map<std::uint32_t, Polygon> lent;
+};
+
+} // namespace
+
+TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
+    const SourceData city = straddlingCity();
+    const std::size_t n = city.buildings.size();
+    ASSERT_GT(n, 500u);
+    // Item 0 closes every building on rank 1; item 1 the first ten on rank 2; item 2 the
+    // first ten again on rank 1 (each footprint travels once per rank).
+    std::vector<std::vector<std::uint32_t>> needs(3);
+    for (std::uint32_t i = 0; i < n; ++i)
+        needs[0].push_back(i);
+    for (std::uint32_t i = 0; i < 10; ++i)
+        needs[1].push_back(i), needs[2].push_back(i);
+    const std::vector<int> maker{1, 2, 1};
+    const auto ranks = onRanks<Kept>(3, [&](const Split &split) {
+        Kept k;
+        k.data = city;
+        k.kept = keepOwnShards(k.data, split);
+        k.lent = lendFootprints(k.data, needs, maker, split);
+        return k;
+    });
+    std::size_t total = 0;
+    for (const Kept &k : ranks)
+        total += k.kept;
+    EXPECT_EQ(total, n);
+    const ShardGrid shards(city, 3);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Building &original = city.buildings[i];
+        int holders = 0;
+        for (int r = 0; r < 3; ++r) {
+            const Building &b = ranks[std::size_t(r)].data.buildings[i];
+            // What every rank keeps is the same whoever holds the footprint.
+            EXPECT_EQ(footprintBox(b), footprintBox(original));
+            EXPECT_EQ(footprintVertices(b), original.footprint.outer.size());
+            if (b.away) {
+                EXPECT_TRUE(b.footprint.outer.empty());
+                continue;
+            }
+            ++holders;
+            EXPECT_EQ(shards.ownerOfPoint(b.centroidM), r) << "building " << i;
+            EXPECT_EQ(b.footprint.outer, original.footprint.outer);
+        }
+        EXPECT_EQ(holders, 1) << "building " << i;
+    }
+    // Rank 1 closes everything: it receives exactly the footprints it lacks, as they were.
+    EXPECT_EQ(ranks[1].lent.size(), n - ranks[1].kept);
+    for (const auto &[i, p] : ranks[1].lent) {
+        EXPECT_TRUE(ranks[1].data.buildings[i].away);
+        EXPECT_EQ(p.outer, city.buildings[i].footprint.outer);
+    }
+    std::size_t lacking = 0;
+    for (std::uint32_t i = 0; i < 10; ++i)
+        lacking += ranks[2].data.buildings[i].away ? 1 : 0;
+    EXPECT_EQ(ranks[2].lent.size(), lacking);
+    EXPECT_TRUE(ranks[0].lent.empty()) << "rank 0 closes nothing";
+}
+
+TEST(SplitTest, AFootprintThatDoesNotArriveIsAnError) {
+    const SourceData city = straddlingCity();
+    std::vector<std::vector<std::uint32_t>> needs(1);
+    for (std::uint32_t i = 0; i < city.buildings.size(); ++i)
+        needs[0].push_back(i);
+    // Rank 0 has lost its own footprints too (every building away): rank 1 misses them and
+    // says which; the collective itself completes on every rank.
+    const auto errors = onRanks<std::string>(2, [&](const Split &split) {
+        SourceData d = city;
+        keepOwnShards(d, split);
+        if (split.rank() == 0)
+            for (Building &b : d.buildings)
+                b.away = true;
+        try {
+            lendFootprints(d, needs, {1}, split);
+        } catch (const std::runtime_error &e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    });
+    EXPECT_EQ(errors[0], "");
+    EXPECT_NE(errors[1].find("did not arrive"), std::string::npos) << errors[1];
+}
