@@ -43,13 +43,14 @@ struct Job {
 // kept until the tiles are encoded, was a tenth of a pack's peak RSS (205 against 184 MiB on
 // the 23k extract).
 void trim(ItemMesh &mesh) {
-    mesh.positions.shrink_to_fit(), mesh.normals.shrink_to_fit(), mesh.indices.shrink_to_fit();
-    for (PrismPart &p : mesh.prisms) {
+    mesh.geo().positions.shrink_to_fit(), mesh.geo().normals.shrink_to_fit(),
+        mesh.geo().indices.shrink_to_fit();
+    for (PrismPart &p : mesh.geo().prisms) {
         p.polygon.outer.shrink_to_fit(), p.cap.shrink_to_fit();
         for (Ring &h : p.polygon.holes)
             h.shrink_to_fit();
     }
-    mesh.prisms.shrink_to_fit();
+    mesh.geo().prisms.shrink_to_fit();
 }
 
 std::vector<Piece> trimmed(std::vector<Piece> pieces) {
@@ -92,6 +93,17 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     return buildScene(data, g, s, Split::local());
 }
 
+void releaseBlockShapes(Generalization &g, const SourceData &data, const Split &split, bool all) {
+    const ShardGrid shards(data, split.size());
+    for (LoaLevel &loa : g.cellLoas)
+        for (Cell &cell : loa.cells) {
+            const auto &b = cell.blockBoxM; // the point that owns the block's job (buildScene)
+            if (all || (cell.block && shards.ownerOfPoint({0.5 * (b[0] + b[2]),
+                                                           0.5 * (b[1] + b[3])}) != split.rank()))
+                std::vector<Polygon>().swap(cell.shape);
+        }
+}
+
 Scene buildScene(const SourceData &data, const Generalization &g, const Settings &s,
                  const Split &split) {
     Scene sc;
@@ -108,8 +120,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             {Job::Kind::Landmark, i, 0, data.buildings[g.landmarks[i].building].centroidM});
     for (std::size_t k = g.cellLoas.size(); k-- > 0;)
         for (std::size_t c = 0; c < g.cellLoas[k].cells.size(); ++c)
-            if (const Cell &cell = g.cellLoas[k].cells[c]; !cell.shape.empty()) {
-                const auto b = unionBounds(cell.shape);
+            if (const Cell &cell = g.cellLoas[k].cells[c]; cell.block) {
+                const auto &b = cell.blockBoxM;
                 jobs.push_back(
                     {Job::Kind::Block, c, k, {0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])}});
             }
@@ -147,10 +159,10 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                                                                    : job.index];
                 if (job.kind == Job::Kind::Building && g.landmarkOf[job.index] >= 0) return {};
                 if (keepsModelMesh(b, job.kind == Job::Kind::Landmark, s)) {
-                    mesh.positions = b.mesh->positions;
-                    mesh.normals = b.mesh->normals;
-                    mesh.indices = b.mesh->indices;
-                    for (glm::vec3 &p : mesh.positions)
+                    mesh.geo().positions = b.mesh->positions;
+                    mesh.geo().normals = b.mesh->normals;
+                    mesh.geo().indices = b.mesh->indices;
+                    for (glm::vec3 &p : mesh.geo().positions)
                         p.z += float(b.baseM);
                 } else {
                     extrude(mesh, b.footprint, float(b.baseM), float(b.heightM), b.baseM > 0.0);
@@ -249,7 +261,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             const Cell &cell = g.cellLoas[k].cells[job.index];
             pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Block, k + 1, nullptr);
             f.lastLoa = static_cast<std::uint8_t>(k + 1);
-            f.boundsM = unionBounds(cell.shape);
+            f.boundsM = cell.blockBoxM;
             f.heightM = float(cell.mean());
             f.sigmaM = float(cell.sigma());
             f.styleClass = cell.sparse ? 1 : 0;
@@ -340,7 +352,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     for (const ItemMesh &m : sc.items)
         if (m.failedPolygons > 0) {
             sc.failedPolygons += m.failedPolygons;
-            if (sc.warnings.size() < 5) sc.warnings.push_back(m.failure);
+            if (sc.warnings.size() < 5) sc.warnings.push_back(m.geo().failure);
         }
     return sc;
 }

@@ -4,6 +4,7 @@
 #include "abstraction.h"
 #include "clip.h"
 #include "model.h"
+#include "pieces.h"
 #include "split/Split.h"
 
 #include <loamap/Parallel.h>
@@ -416,6 +417,8 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         for (std::size_t j = 0; j < parts.size(); ++j)
             for (Polygon &p : shaped[j].shape)
                 loa.cells[parts[j].cell].shape.push_back(std::move(p));
+        for (Cell &cell : loa.cells)
+            if ((cell.block = !cell.shape.empty())) cell.blockBoxM = unionBounds(cell.shape);
         double vBuildings = 0.0, vBefore = 0.0, vAfter = 0.0;
         for (const Cell &cell : loa.cells) {
             if (cell.sumA <= 0.0) continue;

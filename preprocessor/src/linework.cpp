@@ -86,7 +86,7 @@ std::vector<Piece> roadPieces(const Road &r, const Generalization &g, const Sour
         Piece p = pieceOf(versions, v);
         for (const Polygon &poly : v.shape)
             flat(p.mesh, poly, z);
-        for (PrismPart &part : p.mesh.prisms)
+        for (PrismPart &part : p.mesh.geo().prisms)
             part.outlined = true;
         finishBounds(p.mesh);
         for (int a = 0; a < 2; ++a) // the derived casing reaches 1 m further

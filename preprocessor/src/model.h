@@ -204,6 +204,10 @@ struct Settings {
 /** A generalized cell: its footprint(s), the buildings it aggregates and their statistics. */
 struct Cell {
     std::vector<Polygon> shape; ///< the block geometry (cell, or closing of buildings)
+    /** Whether there is a block, and its box (x0, y0, x1, y1): kept when the shape is released
+     *  once the block is meshed (releaseBlockShapes). */
+    bool block = false;
+    std::array<float, 4> blockBoxM{};
     double cellAreaM2 = 0.0;
     double sumHA = 0.0;                 ///< N = sum h_i a_i
     double sumA = 0.0;                  ///< D = sum a_i

@@ -66,11 +66,13 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
         g = generalize(data, s, split, [&](double f) {
             if (progress) progress(stage, f);
         });
+        if (split.size() > 1) releaseBlockShapes(g, data, split, false); // others mesh them
     }
     Scene scene;
     {
         Timer t(rep.stages, progress, "geometry");
         scene = buildScene(data, g, s, split);
+        releaseBlockShapes(g, data, split, true); // meshed
         if (terrain) {
             drapeOnTerrain(scene, *terrain);
             shareItemSummaries(scene, split);
@@ -181,7 +183,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     for (const LoaLevel &l : g.cellLoas) {
         std::uint32_t blocks = 0;
         for (const Cell &c : l.cells)
-            blocks += c.shape.empty() ? 0 : 1;
+            blocks += c.block ? 1 : 0;
         rep.cellsPerLoa.push_back(blocks);
         rep.buildingsPerCell.push_back(blocks ? double(data.buildings.size()) / blocks : 0.0);
         rep.volumeErrorBefore.push_back(l.volumeErrorBefore);

@@ -16,10 +16,22 @@
 
 namespace loamap::prep {
 
+const ItemGeometry ItemMesh::kNoGeometry{};
+
+ItemMesh::ItemMesh(const ItemMesh &o)
+    : featureId(o.featureId), firstLoa(o.firstLoa), lastLoa(o.lastLoa), casingOf(o.casingOf),
+      boundsM(o.boundsM), failedPolygons(o.failedPolygons), remote(o.remote),
+      mGeo(o.mGeo ? std::make_unique<ItemGeometry>(*o.mGeo) : nullptr) {}
+
+ItemMesh &ItemMesh::operator=(const ItemMesh &o) {
+    if (this != &o) *this = ItemMesh(o);
+    return *this;
+}
+
 void finishBounds(ItemMesh &m) {
     const float inf = std::numeric_limits<float>::infinity();
     std::array<float, 6> b{inf, inf, inf, -inf, -inf, -inf};
-    for (const glm::vec3 &p : m.positions)
+    for (const glm::vec3 &p : m.geo().positions)
         for (int a = 0; a < 3; ++a)
             b[a] = std::min(b[a], p[a]), b[a + 3] = std::max(b[a + 3], p[a]);
     m.boundsM = b;
@@ -28,11 +40,11 @@ void finishBounds(ItemMesh &m) {
 namespace {
 
 void addTriangle(ItemMesh &m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 n) {
-    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    const auto base = static_cast<std::uint32_t>(m.geo().positions.size());
     for (glm::vec3 p : {a, b, c})
-        m.positions.push_back(p), m.normals.push_back(n);
+        m.geo().positions.push_back(p), m.geo().normals.push_back(n);
     for (std::uint32_t i = 0; i < 3; ++i)
-        m.indices.push_back(base + i);
+        m.geo().indices.push_back(base + i);
 }
 
 void walls(ItemMesh &m, const Ring &ring, float z0, float z1) {
@@ -46,11 +58,11 @@ void walls(ItemMesh &m, const Ring &ring, float z0, float z1) {
         const glm::vec3 normal(float(d.y / len), float(-d.x / len), 0.0f);
         const glm::vec3 a(float(p.x), float(p.y), z0), b(float(q.x), float(q.y), z0);
         const glm::vec3 c(float(q.x), float(q.y), z1), e(float(p.x), float(p.y), z1);
-        const auto base = static_cast<std::uint32_t>(m.positions.size());
+        const auto base = static_cast<std::uint32_t>(m.geo().positions.size());
         for (glm::vec3 v : {a, b, c, e})
-            m.positions.push_back(v), m.normals.push_back(normal);
+            m.geo().positions.push_back(v), m.geo().normals.push_back(normal);
         for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u})
-            m.indices.push_back(base + k);
+            m.geo().indices.push_back(base + k);
     }
 }
 
@@ -61,7 +73,7 @@ namespace {
 std::vector<std::array<glm::dvec2, 3>> capOf(ItemMesh &m, const Polygon &polygon) {
     auto tris = cgal::triangulate(polygon, "feature " + std::to_string(m.featureId));
     if (!tris) {
-        if (m.failedPolygons++ == 0) m.failure = tris.error().message;
+        if (m.failedPolygons++ == 0) m.geo().failure = tris.error().message;
         return {};
     }
     return std::move(*tris);
@@ -83,7 +95,7 @@ void addCap(ItemMesh &m, const std::vector<std::array<glm::dvec2, 3>> &cap, floa
 void flat(ItemMesh &m, const Polygon &polygon, float z) {
     PrismPart part{polygon, z, z, pack::kPrismCap, capOf(m, polygon)};
     addCap(m, part.cap, z, true);
-    m.prisms.push_back(std::move(part));
+    m.geo().prisms.push_back(std::move(part));
 }
 
 void extrude(ItemMesh &m, const Polygon &polygon, float baseM, float topM, bool withBottom) {
@@ -96,17 +108,17 @@ void extrude(ItemMesh &m, const Polygon &polygon, float baseM, float topM, bool 
     walls(m, polygon.outer, baseM, topM);
     for (const Ring &h : polygon.holes)
         walls(m, h, baseM, topM);
-    m.prisms.push_back(std::move(part));
+    m.geo().prisms.push_back(std::move(part));
 }
 
 // Woods: extruded to 10 m with a roof whose vertices are raised to 8..12 m by a hash of their
 // position (pack::prismNoise, the function the runtime's decoder uses too).
 void fuzzyWood(ItemMesh &m, const Polygon &p) {
-    const std::size_t first = m.positions.size();
+    const std::size_t first = m.geo().positions.size();
     extrude(m, p, 0.0f, 10.0f);
-    m.prisms.back().flags |= pack::kPrismFuzzy;
-    for (std::size_t i = first; i < m.positions.size(); ++i) {
-        glm::vec3 &v = m.positions[i];
+    m.geo().prisms.back().flags |= pack::kPrismFuzzy;
+    for (std::size_t i = first; i < m.geo().positions.size(); ++i) {
+        glm::vec3 &v = m.geo().positions[i];
         if (v.z > 5.0f) v.z = 10.0f * (0.8f + 0.4f * pack::prismNoise(v.x, v.y));
     }
     // Roof normals stay up; the jitter makes them approximate, which reads as foliage.

@@ -7,6 +7,10 @@
 
 #include <loamap/pack/Manifest.h>
 
+#include <memory>
+#include <string>
+#include <vector>
+
 namespace loamap::prep {
 
 /** One 2.5D part of an item: a polygon between two heights, and its cap triangulation (the
@@ -19,21 +23,27 @@ struct PrismPart {
     bool outlined = false; ///< the decoder derives the casing (feature id + 1) from this part
 };
 
-/** Triangles of one feature, positions in local ENU metres (float: a city is < 50 km), and
- *  the same item as prism parts. */
-struct ItemMesh {
-    std::uint32_t featureId = 0;
-    std::uint8_t firstLoa = 0, lastLoa = 0; ///< the LOAs whose views draw this item
-    std::vector<PrismPart> prisms;          ///< the item as 2.5D parts (cleared when draped)
-    /** A road casing: the fill's feature id. The prism codec derives it from the fill and
-     *  skips this item (the mesh codecs and draped roads store it). */
-    std::uint32_t casingOf = 0;
+/** An item's geometry (ItemMesh::geo): triangles with positions in local ENU metres (float: a
+ *  city is < 50 km), and the same item as prism parts. */
+struct ItemGeometry {
+    std::vector<PrismPart> prisms; ///< the item as 2.5D parts (cleared when draped)
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<std::uint32_t> indices;
+    std::string failure; ///< the first face CGAL rejected (see ItemMesh::failedPolygons)
+};
+
+/** One feature's item: ids, LOA span and bounds, which every rank of a split holds, and the
+ *  geometry, which only its maker does: behind a pointer, so the other ranks' copies are 64
+ *  bytes instead of 192 (they hold every item of the city). */
+struct ItemMesh {
+    std::uint32_t featureId = 0;
+    std::uint8_t firstLoa = 0, lastLoa = 0; ///< the LOAs whose views draw this item
+    /** A road casing: the fill's feature id. The prism codec derives it from the fill and
+     *  skips this item (the mesh codecs and draped roads store it). */
+    std::uint32_t casingOf = 0;
     std::array<float, 6> boundsM{};   ///< min xyz, max xyz
     std::uint32_t failedPolygons = 0; ///< faces whose triangulation CGAL rejected (walls kept)
-    std::string failure;              ///< the first such message
     /** Made on another rank of the split (split/Split.h): this copy holds no geometry, only
      *  the ids, boundsM, the failure counts and these summaries of the maker's copy. */
     struct Remote {
@@ -41,10 +51,34 @@ struct ItemMesh {
         std::uint32_t triangles = 0;
         bool hasIndices = false, hasPrisms = false;
     } remote;
+
+    ItemMesh() = default;
+    ItemMesh(const ItemMesh &o);
+    ItemMesh &operator=(const ItemMesh &o);
+    ItemMesh(ItemMesh &&) noexcept = default;
+    ItemMesh &operator=(ItemMesh &&) noexcept = default;
+    ~ItemMesh() = default;
+
+    /** The geometry, made empty on first use. */
+    ItemGeometry &geo() {
+        if (!mGeo) mGeo = std::make_unique<ItemGeometry>();
+        return *mGeo;
+    }
+    /** The geometry; an empty one where there is none (a remote copy, a released item). */
+    const ItemGeometry &geo() const { return mGeo ? *mGeo : kNoGeometry; }
+    /** Frees the geometry (once encoded in its tile, or sent). */
+    void release() { mGeo.reset(); }
+
     bool isRemote() const { return remote.rank >= 0; }
-    std::size_t triangleCount() const { return isRemote() ? remote.triangles : indices.size() / 3; }
-    bool hasIndices() const { return isRemote() ? remote.hasIndices : !indices.empty(); }
-    bool hasPrisms() const { return isRemote() ? remote.hasPrisms : !prisms.empty(); }
+    std::size_t triangleCount() const {
+        return isRemote() ? remote.triangles : geo().indices.size() / 3;
+    }
+    bool hasIndices() const { return isRemote() ? remote.hasIndices : !geo().indices.empty(); }
+    bool hasPrisms() const { return isRemote() ? remote.hasPrisms : !geo().prisms.empty(); }
+
+  private:
+    static const ItemGeometry kNoGeometry;
+    std::unique_ptr<ItemGeometry> mGeo;
 };
 
 struct Scene {
@@ -78,6 +112,10 @@ class Split;
 /** After the makers changed their items (draping): every rank's remote copies take the makers'
  *  new summaries (triangles, bounds). Collective; nothing to do in one process. */
 void shareItemSummaries(Scene &scene, const Split &split);
+
+/** Frees the blocks' shapes (Cell::block and blockBoxM stay): `all` once they are meshed,
+ *  else those another rank of `split` meshes (buildScene), before it does. */
+void releaseBlockShapes(Generalization &g, const SourceData &data, const Split &split, bool all);
 
 /** The feature table and every feature's geometry (features.cpp). */
 Scene buildScene(const SourceData &data, const Generalization &g, const Settings &settings);

@@ -41,23 +41,23 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid &g, std::uint32_t terrainId,
                     for (int a = 0; a < w; ++a) {
                         const int i = is[std::size_t(a)], j = js[std::size_t(b)];
                         const float z = g.at(i, j);
-                        m.positions.emplace_back(float(g.x0 + i * g.spacingM),
-                                                 float(g.y0 + j * g.spacingM), z);
+                        m.geo().positions.emplace_back(float(g.x0 + i * g.spacingM),
+                                                       float(g.y0 + j * g.spacingM), z);
                         // Normal from the full-resolution grid at this LOD's spacing.
                         const float dzdx = (height(i + stride, j) - height(i - stride, j)) /
                                            float(2.0 * stride * g.spacingM);
                         const float dzdy = (height(i, j + stride) - height(i, j - stride)) /
                                            float(2.0 * stride * g.spacingM);
-                        m.normals.push_back(glm::normalize(glm::vec3(-dzdx, -dzdy, 1.0f)));
+                        m.geo().normals.push_back(glm::normalize(glm::vec3(-dzdx, -dzdy, 1.0f)));
                     }
                 for (int b = 0; b + 1 < h; ++b)
                     for (int a = 0; a + 1 < w; ++a) {
                         const std::uint32_t p = std::uint32_t(b * w + a), q = p + 1,
                                             r = p + std::uint32_t(w), t = r + 1;
                         if ((a + b) % 2)
-                            m.indices.insert(m.indices.end(), {p, q, t, p, t, r});
+                            m.geo().indices.insert(m.geo().indices.end(), {p, q, t, p, t, r});
                         else
-                            m.indices.insert(m.indices.end(), {p, q, r, q, t, r});
+                            m.geo().indices.insert(m.geo().indices.end(), {p, q, r, q, t, r});
                     }
                 // Skirts: along each border, a strip hanging 2 cells' worth below the edge.
                 ItemMesh skirt;
@@ -65,21 +65,24 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid &g, std::uint32_t terrainId,
                 const float depth = float(std::max(5.0, 2.0 * stride * g.spacingM * 0.25));
                 auto strip = [&](std::vector<std::uint32_t> border, glm::vec3 outward) {
                     for (std::size_t k = 0; k + 1 < border.size(); ++k) {
-                        const glm::vec3 a = m.positions[border[k]], b = m.positions[border[k + 1]];
-                        const auto base = std::uint32_t(skirt.positions.size());
+                        const glm::vec3 a = m.geo().positions[border[k]],
+                                        b = m.geo().positions[border[k + 1]];
+                        const auto base = std::uint32_t(skirt.geo().positions.size());
                         for (glm::vec3 v :
                              {a, b, b - glm::vec3(0, 0, depth), a - glm::vec3(0, 0, depth)}) {
-                            skirt.positions.push_back(v);
-                            skirt.normals.push_back(outward);
+                            skirt.geo().positions.push_back(v);
+                            skirt.geo().normals.push_back(outward);
                         }
                         // Facing outward; the walk direction decides the winding.
                         const glm::vec3 n = glm::cross(b - a, glm::vec3(0, 0, -1));
                         if (glm::dot(n, outward) >= 0)
-                            skirt.indices.insert(skirt.indices.end(), {base, base + 1, base + 2,
-                                                                       base, base + 2, base + 3});
+                            skirt.geo().indices.insert(
+                                skirt.geo().indices.end(),
+                                {base, base + 1, base + 2, base, base + 2, base + 3});
                         else
-                            skirt.indices.insert(skirt.indices.end(), {base, base + 2, base + 1,
-                                                                       base, base + 3, base + 2});
+                            skirt.geo().indices.insert(
+                                skirt.geo().indices.end(),
+                                {base, base + 2, base + 1, base, base + 3, base + 2});
                     }
                 };
                 std::vector<std::uint32_t> south, north, west, east;
@@ -102,7 +105,7 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid &g, std::uint32_t terrainId,
                 t.x = std::uint32_t(tx);
                 t.y = std::uint32_t(ty);
                 float zmin = 1e30f, zmax = -1e30f;
-                for (const auto &p : m.positions)
+                for (const auto &p : m.geo().positions)
                     zmin = std::min(zmin, p.z), zmax = std::max(zmax, p.z);
                 t.boundsM = {
                     float(g.x0 + i0 * g.spacingM), float(g.y0 + j0 * g.spacingM), zmin - depth,
@@ -123,27 +126,30 @@ namespace {
 // follows the terrain between its vertices instead of tunnelling through a hill on a long
 // straight edge. Stops at 8 passes or when the mesh has grown 64-fold.
 void splitLongEdges(ItemMesh &m, double maxM) {
-    const std::size_t limit = 64 * m.indices.size();
+    const std::size_t limit = 64 * m.geo().indices.size();
     const float max2 = float(maxM * maxM);
-    for (int pass = 0; pass < 8 && m.indices.size() < limit; ++pass) {
+    for (int pass = 0; pass < 8 && m.geo().indices.size() < limit; ++pass) {
         std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mids;
         auto isLong = [&](std::uint32_t a, std::uint32_t b) {
-            const glm::vec2 d = glm::vec2(m.positions[a]) - glm::vec2(m.positions[b]);
+            const glm::vec2 d = glm::vec2(m.geo().positions[a]) - glm::vec2(m.geo().positions[b]);
             return glm::dot(d, d) > max2;
         };
         auto mid = [&](std::uint32_t a, std::uint32_t b) {
             const auto k = a < b ? std::pair{a, b} : std::pair{b, a};
             if (auto it = mids.find(k); it != mids.end()) return it->second;
-            const auto i = std::uint32_t(m.positions.size());
-            m.positions.push_back(0.5f * (m.positions[k.first] + m.positions[k.second]));
-            m.normals.push_back(glm::normalize(m.normals[k.first] + m.normals[k.second]));
+            const auto i = std::uint32_t(m.geo().positions.size());
+            m.geo().positions.push_back(0.5f *
+                                        (m.geo().positions[k.first] + m.geo().positions[k.second]));
+            m.geo().normals.push_back(
+                glm::normalize(m.geo().normals[k.first] + m.geo().normals[k.second]));
             mids.emplace(k, i);
             return i;
         };
         std::vector<std::uint32_t> next;
         bool split = false;
-        for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-            const std::uint32_t c[3] = {m.indices[t], m.indices[t + 1], m.indices[t + 2]};
+        for (std::size_t t = 0; t + 2 < m.geo().indices.size(); t += 3) {
+            const std::uint32_t c[3] = {m.geo().indices[t], m.geo().indices[t + 1],
+                                        m.geo().indices[t + 2]};
             const bool l[3] = {isLong(c[0], c[1]), isLong(c[1], c[2]), isLong(c[2], c[0])};
             const int n = int(l[0]) + int(l[1]) + int(l[2]);
             split = split || n > 0;
@@ -165,7 +171,7 @@ void splitLongEdges(ItemMesh &m, double maxM) {
                 }
             }
         }
-        m.indices.swap(next);
+        m.geo().indices.swap(next);
         if (!split) break;
     }
 }
@@ -197,16 +203,16 @@ void drapeOnTerrain(Scene &sc, const TerrainGrid &g) {
         auto it = ground.find(m.featureId);
         // Draped: vertices at least every grid cell; not water, which lies flat anyway.
         if (it == ground.end() && !water.count(m.featureId)) splitLongEdges(m, g.spacingM);
-        for (auto &p : m.positions)
+        for (auto &p : m.geo().positions)
             p.z += it != ground.end() ? it->second : g.sample(p.x, p.y);
         if (it != ground.end()) {
-            for (PrismPart &part : m.prisms) // a constant lift keeps it a prism
+            for (PrismPart &part : m.geo().prisms) // a constant lift keeps it a prism
                 part.baseM += it->second, part.topM += it->second;
         } else {
-            m.prisms.clear(); // draped vertex by vertex: stored as a mesh
+            m.geo().prisms.clear(); // draped vertex by vertex: stored as a mesh
         }
         m.boundsM[2] = 1e30f, m.boundsM[5] = -1e30f;
-        for (const auto &p : m.positions)
+        for (const auto &p : m.geo().positions)
             m.boundsM[2] = std::min(m.boundsM[2], p.z), m.boundsM[5] = std::max(m.boundsM[5], p.z);
     }
     for (auto &f : sc.features)

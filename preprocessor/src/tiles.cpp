@@ -62,12 +62,7 @@ namespace {
 // An item's geometry once it is in its tile: nothing reads it after that (every item lies in one
 // tile of one span), and on a split the last tiles would otherwise be encoded on top of every
 // mesh of the city and its travelling copies.
-void release(ItemMesh &m) {
-    std::vector<PrismPart>().swap(m.prisms);
-    std::vector<glm::vec3>().swap(m.positions);
-    std::vector<glm::vec3>().swap(m.normals);
-    std::vector<std::uint32_t>().swap(m.indices);
-}
+void release(ItemMesh &m) { m.release(); }
 
 Result<void> tileSpanImpl(const std::vector<const ItemMesh *> &itemPtrs,
                           const std::vector<ItemMesh *> *owned, std::uint32_t loa,

@@ -133,7 +133,7 @@ TEST(CompactPackTest, RoadCasingIsDerivedFromItsFill) {
     ItemMesh fill;
     fill.featureId = 10;
     flat(fill, Polygon{{{0, 0}, {10, 0}, {10, 4}, {0, 4}}, {}}, 0.5f);
-    fill.prisms[0].outlined = true;
+    fill.geo().prisms[0].outlined = true;
     const TileMesh m = roundTrip({&fill});
     double fillArea = 0.0, casingArea = 0.0;
     float casingZ = 0.0f;
@@ -301,7 +301,7 @@ TEST(CompactPackTest, WoodsGetAJitteredOutlineAndABumpyCanopy) {
     const Polygon p{{{0, 0}, {200, 0}, {200, 120}, {0, 120}},
                     {{{80, 40}, {80, 80}, {120, 80}, {120, 40}}}};
     extrude(wood, p, 0.0f, 10.0f);
-    wood.prisms.back().flags |= pack::kPrismFuzzy;
+    wood.geo().prisms.back().flags |= pack::kPrismFuzzy;
     const TileMesh m = roundTrip({&wood}); // also checks the writer's triangle count
     EXPECT_EQ(roundTrip({&wood}).positions, m.positions) << "not deterministic";
     const float spacing = pack::canopySpacingM(200.0f * 120.0f);

@@ -210,7 +210,7 @@ TEST(SplitTest, TilingReleasesEachItemsGeometryOnceEncodedOrSent) {
     std::size_t before = 0;
     for (const ItemMesh &m : scene.items) {
         view.push_back(&m);
-        before += m.positions.size() + m.prisms.size();
+        before += m.geo().positions.size() + m.geo().prisms.size();
     }
     ASSERT_GT(before, 0u);
     TileSet kept;
@@ -227,7 +227,8 @@ TEST(SplitTest, TilingReleasesEachItemsGeometryOnceEncodedOrSent) {
             if (!tileSpan(items, 0, 0, data.boundsM, s, tiles, 0.05, split)) return {};
             std::size_t left = 0;
             for (const ItemMesh &m : mine.items)
-                left += m.positions.size() + m.normals.size() + m.indices.size() + m.prisms.size();
+                left += m.geo().positions.size() + m.geo().normals.size() + m.geo().indices.size() +
+                        m.geo().prisms.size();
             return {std::move(tiles.blobs), left};
         });
         for (int r = 0; r < ranks; ++r) {

@@ -18,13 +18,13 @@ TileGeometry mergeItems(const std::vector<const ItemMesh *> &items) {
     TileGeometry g;
     for (const ItemMesh *m : items) {
         const auto base = static_cast<std::uint32_t>(g.positions.size());
-        g.positions.insert(g.positions.end(), m->positions.begin(), m->positions.end());
-        g.normals.insert(g.normals.end(), m->normals.begin(), m->normals.end());
-        g.featureIds.insert(g.featureIds.end(), m->positions.size(),
+        g.positions.insert(g.positions.end(), m->geo().positions.begin(), m->geo().positions.end());
+        g.normals.insert(g.normals.end(), m->geo().normals.begin(), m->geo().normals.end());
+        g.featureIds.insert(g.featureIds.end(), m->geo().positions.size(),
                             static_cast<float>(m->featureId));
-        for (std::size_t t = 0; t + 2 < m->indices.size(); t += 3)
+        for (std::size_t t = 0; t + 2 < m->geo().indices.size(); t += 3)
             for (int c = 0; c < 3; ++c)
-                g.indices.push_back(base + m->indices[t + std::size_t(c)]);
+                g.indices.push_back(base + m->geo().indices[t + std::size_t(c)]);
     }
     return g;
 }

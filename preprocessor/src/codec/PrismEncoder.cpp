@@ -161,25 +161,25 @@ struct Stream {
 
     void mesh(const ItemMesh &m) {
         begin(m.featureId, pack::kPrismTypeMesh);
-        w.v(m.positions.size());
-        for (std::size_t i = 0; i < m.positions.size(); ++i) {
-            const glm::vec3 p = m.positions[i];
+        w.v(m.geo().positions.size());
+        for (std::size_t i = 0; i < m.geo().positions.size(); ++i) {
+            const glm::vec3 p = m.geo().positions[i];
             const std::int64_t qx = std::llround(p.x / qxy), qy = std::llround(p.y / qxy),
                                qzz = std::llround(p.z / qz);
             wx.z(qx - x), wy.z(qy - y), w.z(qzz - z);
             x = qx, y = qy, z = qzz;
             for (int c = 0; c < 3; ++c)
-                w.u8(std::uint8_t(
-                    std::int8_t(std::lround(std::clamp(m.normals[i][c], -1.0f, 1.0f) * 127.0f))));
+                w.u8(std::uint8_t(std::int8_t(
+                    std::lround(std::clamp(m.geo().normals[i][c], -1.0f, 1.0f) * 127.0f))));
         }
-        w.v(m.indices.size() / 3);
+        w.v(m.geo().indices.size() / 3);
         std::int64_t prev = 0;
-        for (std::size_t k = 0; k < m.indices.size() / 3 * 3; ++k) {
-            w.z(std::int64_t(m.indices[k]) - prev);
-            prev = m.indices[k];
+        for (std::size_t k = 0; k < m.geo().indices.size() / 3 * 3; ++k) {
+            w.z(std::int64_t(m.geo().indices[k]) - prev);
+            prev = m.geo().indices[k];
         }
-        triangles += std::uint32_t(m.indices.size() / 3);
-        points += std::uint32_t(m.positions.size());
+        triangles += std::uint32_t(m.geo().indices.size() / 3);
+        points += std::uint32_t(m.geo().positions.size());
     }
 };
 
@@ -190,19 +190,19 @@ Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, dou
     Stream s;
     s.qxy = quantumXyM, s.qz = quantumZM;
     for (const ItemMesh *m : items) {
-        if (m->casingOf != 0 && !m->prisms.empty()) continue; // derived from its road's fill
+        if (m->casingOf != 0 && !m->geo().prisms.empty()) continue; // derived from its road's fill
         std::vector<std::optional<Quantized>> parts;
-        bool ok = !m->prisms.empty();
-        for (const PrismPart &p : m->prisms) {
+        bool ok = !m->geo().prisms.empty();
+        for (const PrismPart &p : m->geo().prisms) {
             parts.push_back(quantize(p, quantumXyM));
             ok = ok && parts.back().has_value();
         }
         if (!ok) {
-            if (!m->indices.empty()) s.mesh(*m);
+            if (!m->geo().indices.empty()) s.mesh(*m);
             continue;
         }
         for (std::size_t i = 0; i < parts.size(); ++i)
-            s.prism(m->featureId, m->prisms[i], *parts[i]);
+            s.prism(m->featureId, m->geo().prisms[i], *parts[i]);
     }
     pack::VarintWriter head;
     head.v(std::uint64_t(std::llround(quantumXyM * 1e6)));

@@ -10,31 +10,31 @@ namespace loamap::prep::wire {
 
 inline void write(Writer &w, const ItemMesh &m) {
     w.pod(m.featureId), w.pod(m.firstLoa), w.pod(m.lastLoa), w.pod(m.casingOf);
-    w.pod(std::uint64_t(m.prisms.size()));
-    for (const PrismPart &p : m.prisms) {
+    w.pod(std::uint64_t(m.geo().prisms.size()));
+    for (const PrismPart &p : m.geo().prisms) {
         write(w, p.polygon);
         w.pod(p.baseM), w.pod(p.topM), w.pod(p.flags), w.pod(std::uint8_t(p.outlined));
         w.pods(p.cap);
     }
-    w.pods(m.positions), w.pods(m.normals), w.pods(m.indices);
+    w.pods(m.geo().positions), w.pods(m.geo().normals), w.pods(m.geo().indices);
     w.pod(m.boundsM), w.pod(m.failedPolygons);
-    w.str(m.failure);
+    w.str(m.geo().failure);
 }
 inline bool read(Reader &r, ItemMesh &m) {
     std::uint64_t parts = 0;
     if (!r.pod(m.featureId) || !r.pod(m.firstLoa) || !r.pod(m.lastLoa) || !r.pod(m.casingOf) ||
         !r.pod(parts) || parts > (1u << 30))
         return false;
-    m.prisms.resize(parts);
-    for (PrismPart &p : m.prisms) {
+    m.geo().prisms.resize(parts);
+    for (PrismPart &p : m.geo().prisms) {
         std::uint8_t outlined = 0;
         if (!read(r, p.polygon) || !r.pod(p.baseM) || !r.pod(p.topM) || !r.pod(p.flags) ||
             !r.pod(outlined) || !r.pods(p.cap))
             return false;
         p.outlined = outlined != 0;
     }
-    return r.pods(m.positions) && r.pods(m.normals) && r.pods(m.indices) && r.pod(m.boundsM) &&
-           r.pod(m.failedPolygons) && r.str(m.failure);
+    return r.pods(m.geo().positions) && r.pods(m.geo().normals) && r.pods(m.geo().indices) &&
+           r.pod(m.boundsM) && r.pod(m.failedPolygons) && r.str(m.geo().failure);
 }
 
 /** What a remote copy keeps: bounds, failure counts and the geometry's summary. */
@@ -42,17 +42,19 @@ inline void writeSummary(Writer &w, const ItemMesh &m) {
     w.pod(std::uint32_t(m.triangleCount()));
     w.pod(std::uint8_t((m.hasIndices() ? 1 : 0) | (m.hasPrisms() ? 2 : 0)));
     w.pod(m.boundsM), w.pod(m.failedPolygons);
-    w.str(m.failure);
+    w.str(m.geo().failure);
 }
 /** Reads a summary into `m` as a remote copy made by `rank`. */
 inline bool readSummary(Reader &r, ItemMesh &m, int rank) {
     std::uint8_t has = 0;
+    std::string failure;
     const bool ok = r.pod(m.remote.triangles) && r.pod(has) && r.pod(m.boundsM) &&
-                    r.pod(m.failedPolygons) && r.str(m.failure);
+                    r.pod(m.failedPolygons) && r.str(failure);
     m.remote.rank = rank;
     m.remote.hasIndices = (has & 1) != 0;
     m.remote.hasPrisms = (has & 2) != 0;
-    m.positions.clear(), m.normals.clear(), m.indices.clear(), m.prisms.clear();
+    m.release(); // a remote copy holds no geometry, but the failure message when there is one
+    if (!failure.empty()) m.geo().failure = std::move(failure);
     return ok;
 }
 
