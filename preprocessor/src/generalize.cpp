@@ -360,21 +360,21 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
                 cost.push_back(closed * std::log2(2.0 + closed)); // offsets sweep: n log n
             }
         }
-        // LOA1 on a split: each part made by the rank it is dealt to, which the ranks holding
-        // its footprints send them to (lendFootprints). Coarser LOAs close blocks every rank
-        // holds, so any rank of a node may take their parts from the node's counter.
-        std::vector<int> maker;
+        // LOA1 on a split: the ranks of the node each part is dealt to (as mapShared deals
+        // it) get the footprints they lack from the ranks that hold them (lendFootprints).
+        // Coarser LOAs close blocks every rank holds.
         std::unordered_map<std::uint32_t, Polygon> lent;
         if (k == 0) {
+            std::vector<int> group;
             if (split.size() > 1) {
-                maker = dealLargestFirst(cost, split.size());
+                group = dealLargestFirst(cost, split.groups());
                 std::vector<std::vector<std::uint32_t>> needs(parts.size());
                 for (std::size_t j = 0; j < parts.size(); ++j)
                     needs[j] = parts[j].buildings;
-                lent = lendFootprints(data, needs, maker, split);
+                lent = lendFootprints(data, needs, group, split);
             }
             for (std::size_t j = 0; j < parts.size(); ++j)
-                if (maker.empty() || maker[j] == split.rank())
+                if (group.empty() || group[j] == split.groupOf(split.rank()))
                     for (std::uint32_t bi : parts[j].buildings)
                         parts[j].closes.push_back(
                             data.buildings[bi].away ? &lent.at(bi) : &data.buildings[bi].footprint);
@@ -408,11 +408,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
             if (!near.empty()) shape = clip::difference(shape, near);
             return PartShape{std::move(shape)};
         };
-        auto shaped = maker.empty()
-                          ? mapShared<PartShape>(split, cost, threads, shapePart)
-                          : mapOwned<PartShape>(
-                                split, parts.size(), [&](std::size_t j) { return maker[j]; },
-                                threads, shapePart);
+        auto shaped = mapShared<PartShape>(split, cost, threads, shapePart);
         // A cell's block: its parts' blocks in part order (disjoint: no union needed).
         for (std::size_t j = 0; j < parts.size(); ++j)
             for (Polygon &p : shaped[j].shape)

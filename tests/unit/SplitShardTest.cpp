@@ -26,19 +26,19 @@ TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
     const SourceData city = straddlingCity();
     const std::size_t n = city.buildings.size();
     ASSERT_GT(n, 500u);
-    // Item 0 closes every building on rank 1; item 1 the first ten on rank 2; item 2 the
-    // first ten again on rank 1 (each footprint travels once per rank).
+    // Every rank a node of its own: item 0 closes every building on rank 1; item 1 the first
+    // ten on rank 2; item 2 the first ten again on rank 1 (each footprint travels once per rank).
     std::vector<std::vector<std::uint32_t>> needs(3);
     for (std::uint32_t i = 0; i < n; ++i)
         needs[0].push_back(i);
     for (std::uint32_t i = 0; i < 10; ++i)
         needs[1].push_back(i), needs[2].push_back(i);
-    const std::vector<int> maker{1, 2, 1};
+    const std::vector<int> group{1, 2, 1};
     const auto ranks = onRanks<Kept>(3, [&](const Split &split) {
         Kept k;
         k.data = city;
         k.kept = keepOwnShards(k.data, split);
-        k.lent = lendFootprints(k.data, needs, maker, split);
+        k.lent = lendFootprints(k.data, needs, group, split);
         return k;
     });
     std::size_t total = 0;
@@ -75,6 +75,32 @@ TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
         lacking += ranks[2].data.buildings[i].away ? 1 : 0;
     EXPECT_EQ(ranks[2].lent.size(), lacking);
     EXPECT_TRUE(ranks[0].lent.empty()) << "rank 0 closes nothing";
+}
+
+TEST(SplitTest, FootprintsAreLentToEveryRankOfTheNodeThatClosesThem) {
+    // Ranks 0 and 1 share a node (group 0), rank 2 is alone: a part dealt to node 0 may be
+    // taken by either of its ranks, so both get what they lack.
+    const SourceData city = straddlingCity();
+    std::vector<std::vector<std::uint32_t>> needs(2);
+    for (std::uint32_t i = 0; i < 40; ++i)
+        needs[i % 2].push_back(i);
+    const auto ranks = onRanks<Kept>(3,
+                                     [&](const Split &split) {
+                                         Kept k;
+                                         k.data = city;
+                                         k.kept = keepOwnShards(k.data, split);
+                                         k.lent = lendFootprints(k.data, needs, {0, 1}, split);
+                                         return k;
+                                     },
+                                     {0, 0, 1});
+    for (int r = 0; r < 3; ++r) {
+        std::size_t lacking = 0;
+        for (const std::uint32_t i : needs[r < 2 ? 0 : 1])
+            lacking += ranks[std::size_t(r)].data.buildings[i].away ? 1 : 0;
+        EXPECT_EQ(ranks[std::size_t(r)].lent.size(), lacking) << "rank " << r;
+        for (const auto &[i, p] : ranks[std::size_t(r)].lent)
+            EXPECT_EQ(p.outer, city.buildings[i].footprint.outer);
+    }
 }
 
 TEST(SplitTest, AFootprintThatDoesNotArriveIsAnError) {

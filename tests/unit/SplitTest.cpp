@@ -38,9 +38,21 @@ TEST(SplitTest, ShardsAreAPureFunctionOfTheTile) {
     EXPECT_EQ(grid.shardOf({5000, 5000}), 1023u);
     EXPECT_EQ(grid.shardOf({40, 0}), 1u);
     EXPECT_EQ(grid.shardOf({0, 40}), 2u);
-    // Blocks of 4 x 4 shards stay on one rank; the ranks take blocks in turn.
+    // Without buildings every tile weighs alike: three equal runs in Morton order.
     for (std::uint32_t s = 0; s < 1024; ++s)
-        EXPECT_EQ(grid.ownerOf(s), int((s / 16) % 3));
+        EXPECT_EQ(grid.ownerOf(s), int((s + 0.5) / 1024.0 * 3.0));
+    // With them, runs of equal building counts, to within the fullest tile.
+    const SourceData city = straddlingCity();
+    const ShardGrid byCount(city, 3);
+    std::vector<std::size_t> perTile(1024, 0), perRank(3, 0);
+    for (const Building &b : city.buildings)
+        perTile[byCount.shardOf(b.centroidM)]++,
+            perRank[std::size_t(byCount.ownerOfPoint(b.centroidM))]++;
+    const std::size_t fullest = *std::max_element(perTile.begin(), perTile.end());
+    for (std::size_t r = 0; r < 3; ++r)
+        EXPECT_NEAR(double(perRank[r]), city.buildings.size() / 3.0, double(fullest)) << r;
+    for (std::uint32_t s = 1; s < 1024; ++s)
+        EXPECT_LE(byCount.ownerOf(s - 1), byCount.ownerOf(s)) << "one run each";
     // More ranks: a finer level, so each still gets blocks.
     EXPECT_EQ(ShardGrid(straddlingCity(), 8).level(), 5);
     EXPECT_GT(ShardGrid(straddlingCity(), 64).level(), 5);

@@ -46,7 +46,7 @@ std::array<double, 4> buildingExtent(const SourceData &data) {
 
 int levelFor(int ranks) {
     int level = 5;
-    // 4^level / 16 blocks, at least 8 per rank.
+    // 4^level tiles, at least 128 per rank: a rank's run ends within a tile of its share.
     while (level < 15 && (std::uint64_t(1) << (2 * level)) / 16 < 8 * std::uint64_t(ranks))
         ++level;
     return level;
@@ -60,10 +60,37 @@ const Split &Split::local() {
 }
 
 ShardGrid::ShardGrid(const SourceData &data, int ranks)
-    : ShardGrid(buildingExtent(data), levelFor(std::max(ranks, 1)), ranks) {}
+    : mExtent(buildingExtent(data)), mLevel(levelFor(std::max(ranks, 1))),
+      mRanks(std::max(ranks, 1)) {
+    std::vector<double> weight(std::size_t(1) << (2 * mLevel), 0.0);
+    if (mRanks > 1)
+        for (const Building &b : data.buildings)
+            weight[shardOf(b.centroidM)] += 1.0;
+    deal(weight);
+}
 
 ShardGrid::ShardGrid(const std::array<double, 4> &extentM, int level, int ranks)
-    : mExtent(extentM), mLevel(std::clamp(level, 0, 15)), mRanks(std::max(ranks, 1)) {}
+    : mExtent(extentM), mLevel(std::clamp(level, 0, 15)), mRanks(std::max(ranks, 1)) {
+    deal({});
+}
+
+void ShardGrid::deal(const std::vector<double> &weight) {
+    const std::size_t n = std::size_t(1) << (2 * mLevel);
+    mOwner.assign(n, 0);
+    if (mRanks <= 1) return;
+    double total = 0.0;
+    for (const double w : weight)
+        total += w;
+    const bool even = !(total > 0.0) || weight.size() != n;
+    if (even) total = double(n);
+    // Tile s goes to the rank whose share of the total holds the middle of its weight.
+    double before = 0.0;
+    for (std::size_t s = 0; s < n; ++s) {
+        const double w = even ? 1.0 : weight[s];
+        mOwner[s] = std::min(mRanks - 1, int((before + 0.5 * w) / total * mRanks));
+        before += w;
+    }
+}
 
 std::uint32_t ShardGrid::shardOf(glm::dvec2 p) const {
     const int side = 1 << mLevel;
@@ -98,22 +125,28 @@ std::size_t keepOwnShards(SourceData &data, const Split &split) {
 
 std::unordered_map<std::uint32_t, Polygon>
 lendFootprints(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &needs,
-               const std::vector<int> &maker, const Split &split) {
+               const std::vector<int> &group, const Split &split) {
     std::unordered_map<std::uint32_t, Polygon> lent;
     if (split.size() <= 1) return lent;
     const ShardGrid shards(data, split.size());
     const int me = split.rank();
+    std::vector<std::vector<int>> ranksOf(std::size_t(split.groups()));
+    for (int r = 0; r < split.size(); ++r)
+        ranksOf[std::size_t(split.groupOf(r))].push_back(r);
     std::vector<std::vector<std::uint32_t>> send(std::size_t(split.size()));
     std::vector<std::uint32_t> want;
-    for (std::size_t j = 0; j < needs.size() && j < maker.size(); ++j)
+    for (std::size_t j = 0; j < needs.size() && j < group.size(); ++j) {
+        if (group[j] < 0 || group[j] >= split.groups()) continue;
         for (const std::uint32_t bi : needs[j]) {
             const Building &b = data.buildings[bi];
-            if (maker[j] == me) {
-                if (b.away) want.push_back(bi);
-            } else if (!b.away && shards.ownerOfPoint(b.centroidM) == me) {
-                send[std::size_t(maker[j])].push_back(bi);
-            }
+            const bool mine = !b.away && shards.ownerOfPoint(b.centroidM) == me;
+            for (const int r : ranksOf[std::size_t(group[j])])
+                if (r == me && b.away)
+                    want.push_back(bi);
+                else if (r != me && mine)
+                    send[std::size_t(r)].push_back(bi);
         }
+    }
     std::vector<std::vector<std::uint8_t>> bytes(send.size());
     for (std::size_t r = 0; r < send.size(); ++r) {
         std::sort(send[r].begin(), send[r].end());

@@ -92,9 +92,11 @@ class Split {
 /**
  * Shards: the quadtree tiles of one level over the building extent (the box of the building
  * centroids; the data's bounds without buildings). A point outside the extent belongs to the
- * nearest edge tile. Tiles are numbered in Morton order; blocks of 4 x 4 neighbouring tiles are
- * dealt to the ranks in turn (ownerOf), which keeps a rank's shards together and spreads a
- * dense centre over every rank.
+ * nearest edge tile. Tiles are numbered in Morton order, and each rank owns one run of them in
+ * that order, the runs holding as many buildings each as the tiles allow (ownerOf): the owner
+ * is a pure function of the tile id and of each tile's building count, which every rank counts
+ * from the same input. A rank's shards are thus one compact region (a Z-order curve's run), and
+ * its share of the buildings, which it meshes and holds the footprints of, is 1/N.
  */
 class ShardGrid {
   public:
@@ -104,13 +106,18 @@ class ShardGrid {
     ShardGrid(const std::array<double, 4> &extentM, int level, int ranks);
     int level() const { return mLevel; }
     std::uint32_t shardOf(glm::dvec2 pointM) const;
-    int ownerOf(std::uint32_t shard) const { return int((shard >> 4) % std::uint32_t(mRanks)); }
+    int ownerOf(std::uint32_t shard) const {
+        return shard < mOwner.size() ? mOwner[shard] : mRanks - 1;
+    }
     int ownerOfPoint(glm::dvec2 pointM) const { return ownerOf(shardOf(pointM)); }
     const std::array<double, 4> &extentM() const { return mExtent; }
 
   private:
+    /** The runs: `weight` per tile (building counts; none: every tile alike). */
+    void deal(const std::vector<double> &weight);
     std::array<double, 4> mExtent{};
     int mLevel = 5, mRanks = 1;
+    std::vector<int> mOwner; ///< per tile
 };
 
 /**
@@ -124,13 +131,14 @@ class ShardGrid {
 std::size_t keepOwnShards(SourceData &data, const Split &split);
 
 /** Footprints to the ranks that close them: item j (a part of a sparse cell) needs the
- *  footprints of the buildings `needs[j]` and is made on rank `maker[j]`. The owner of each
- *  building's shard sends its footprint to every other maker that needs it (one allToAll).
- *  Returns those this rank needs and does not hold (Building::away), by building. Collective;
- *  throws std::runtime_error when one does not arrive. */
+ *  footprints of the buildings `needs[j]` and is made by a rank of group `group[j]` (whichever
+ *  takes it from the group's counter: mapShared). The owner of each building's shard sends its
+ *  footprint to every other rank of the groups that need it (one allToAll). Returns those this
+ *  rank needs and does not hold (Building::away), by building. Collective; throws
+ *  std::runtime_error when one does not arrive. */
 std::unordered_map<std::uint32_t, Polygon>
 lendFootprints(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &needs,
-               const std::vector<int> &maker, const Split &split);
+               const std::vector<int> &group, const Split &split);
 
 /** Owners for items of uneven, estimated cost that need no locality: largest first to the
  *  least loaded rank (ties: the earlier item, the lower rank). A pure function of the costs and
