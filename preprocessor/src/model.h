@@ -74,7 +74,9 @@ struct Building {
 };
 
 /** The box of a building's footprint (x0, y0, x1, y1) in float: from the footprint where this
- *  rank holds it, else the box kept when it was dropped. The same on every rank. */
+ *  rank holds it, else the box kept when it was dropped. The same on every rank. Float is
+ *  within 3 cm of the footprint 1,000 km from the origin, inside the 0.1 m slack of
+ *  clip::closingGroups. */
 std::array<float, 4> footprintBox(const Building &b);
 /** The vertices of the footprint's outer ring, held here or not. */
 inline std::size_t footprintVertices(const Building &b) {
