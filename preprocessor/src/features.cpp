@@ -19,15 +19,12 @@ namespace loamap::prep {
 namespace {
 
 pack::Feature makeFeature(std::uint32_t id, pack::FeatureKind kind, std::size_t loa,
-                          const Polygon *shape) {
+                          const std::array<float, 4> &boundsM) {
     pack::Feature f;
     f.id = id;
     f.kind = kind;
     f.loa = static_cast<std::uint8_t>(loa);
-    if (shape) {
-        auto b = bounds(*shape);
-        f.boundsM = {float(b[0]), float(b[1]), float(b[2]), float(b[3])};
-    }
+    f.boundsM = boundsM;
     return f;
 }
 
@@ -229,8 +226,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             // One feature each, stored once for LOA0 and every LOA until its d_end.
             const LandmarkInfo &l = g.landmarks[job.index];
             const Building &b = data.buildings[l.building];
-            pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Landmark, 0, nullptr);
-            f.boundsM = footprintBox(b);
+            pack::Feature f =
+                makeFeature(nextId++, pack::FeatureKind::Landmark, 0, footprintBox(b));
             f.flags = pack::kFeatureFlagLandmark;
             f.landmarkIndex = static_cast<std::uint32_t>(job.index);
             f.lastLoa = static_cast<std::uint8_t>(std::min<std::size_t>(loaCount - 1, l.lastLoa));
@@ -259,9 +256,9 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         case Job::Kind::Block: {
             const std::size_t k = job.level;
             const Cell &cell = g.cellLoas[k].cells[job.index];
-            pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Block, k + 1, nullptr);
+            pack::Feature f =
+                makeFeature(nextId++, pack::FeatureKind::Block, k + 1, cell.blockBoxM);
             f.lastLoa = static_cast<std::uint8_t>(k + 1);
-            f.boundsM = cell.blockBoxM;
             f.heightM = float(cell.mean());
             f.sigmaM = float(cell.sigma());
             f.styleClass = cell.sparse ? 1 : 0;
@@ -280,8 +277,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             sc.loaItemCounts[0]++;
             if (g.landmarkOf[job.index] >= 0) break;
             const Building &b = data.buildings[job.index];
-            pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Building, 0, nullptr);
-            f.boundsM = footprintBox(b);
+            pack::Feature f =
+                makeFeature(nextId++, pack::FeatureKind::Building, 0, footprintBox(b));
             f.baseM = float(b.baseM);
             f.heightM = float(b.heightM);
             f.osmId = b.osmId;
@@ -297,9 +294,9 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         case Job::Kind::Road: {
             const Road &r = data.roads[job.index];
             for (Piece &p : pieces[j]) {
-                pack::Feature f = makeFeature(nextId++, pack::FeatureKind::Road, p.first, nullptr);
+                pack::Feature f =
+                    makeFeature(nextId++, pack::FeatureKind::Road, p.first, p.boundsM);
                 f.flags = p.flags;
-                f.boundsM = p.boundsM;
                 f.styleClass = r.styleClass;
                 f.lastLoa = p.last;
                 f.osmId = r.osmId;
@@ -325,9 +322,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                               : a.cls == AreaClass::Road ? pack::FeatureKind::Road
                                                          : pack::FeatureKind::Green;
             for (Piece &p : pieces[j]) {
-                pack::Feature f = makeFeature(nextId++, kind, p.first, nullptr);
+                pack::Feature f = makeFeature(nextId++, kind, p.first, p.boundsM);
                 f.flags = p.flags;
-                f.boundsM = p.boundsM;
                 f.styleClass =
                     a.cls == AreaClass::Road ? a.roadStyle : static_cast<std::uint8_t>(a.cls);
                 f.lastLoa = p.last;

@@ -59,10 +59,9 @@ bool read(wire::Reader &r, Encoded &e) {
 
 namespace {
 
-// An item's geometry once it is in its tile: nothing reads it after that (every item lies in one
-// tile of one span), and on a split the last tiles would otherwise be encoded on top of every
-// mesh of the city and its travelling copies.
-void release(ItemMesh &m) { m.release(); }
+// An item's geometry is released (ItemMesh::release) once it is in its tile: nothing reads it
+// after that (every item lies in one tile of one span), and on a split the last tiles would
+// otherwise be encoded on top of every mesh of the city and its travelling copies.
 
 Result<void> tileSpanImpl(const std::vector<const ItemMesh *> &itemPtrs,
                           const std::vector<ItemMesh *> *owned, std::uint32_t loa,
@@ -159,7 +158,7 @@ Result<void> tileSpanImpl(const std::vector<const ItemMesh *> &itemPtrs,
                 if (maker(i) == split.rank()) {
                     outgoing[std::size_t(leafOwner[k])].pod(i);
                     wire::write(outgoing[std::size_t(leafOwner[k])], *items[i].m);
-                    if (owned) release(*(*owned)[i]); // it travels as bytes now
+                    if (owned) (*owned)[i]->release(); // it travels as bytes now
                 }
         }
         std::vector<std::vector<std::uint8_t>> perRank;
@@ -207,7 +206,7 @@ Result<void> tileSpanImpl(const std::vector<const ItemMesh *> &itemPtrs,
             e.blob = std::move(*blob);
             if (owned) // each item is in one leaf: the tasks release disjoint items
                 for (auto i : leaves[k].items)
-                    release(items[i]->isRemote() ? borrowed.at(i) : *(*owned)[i]);
+                    (items[i]->isRemote() ? borrowed.at(i) : *(*owned)[i]).release();
             return e;
         });
     for (std::size_t k = 0; k < leaves.size(); ++k) {
