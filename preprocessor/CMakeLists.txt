@@ -20,6 +20,7 @@ pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
 add_library(loamap_preprocessor STATIC
     src/abstraction.cpp
     src/cells.cpp
+    src/cellwindows.cpp
     src/clip.cpp
     src/coast.cpp
     src/codec/DracoEncoder.cpp
@@ -45,6 +46,7 @@ add_library(loamap_preprocessor STATIC
     src/scene.cpp
     src/split/Split.cpp
     src/terrain.cpp
+    src/thresholdcells.cpp
     src/text/Labels.cpp
     src/text/Shaper.cpp
     src/tiles.cpp

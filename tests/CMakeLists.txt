@@ -91,6 +91,7 @@ add_executable(loamap_prep_tests
     fuzz/PackReaderFuzz.cpp
     unit/CityJsonTest.cpp
     unit/CoastTest.cpp
+    unit/CellWindowsTest.cpp
     unit/CompactPackTest.cpp
     unit/FuzzReplayTest.cpp
     unit/GeneralizeTest.cpp
@@ -212,7 +213,8 @@ set_tests_properties(render_rejects_far_route_end PROPERTIES LABELS gl FIXTURES_
                      PASS_REGULAR_EXPRESSION "route start is [0-9]+ m from the nearest usable road [(]limit 500 m[)]")
 
 # Benchmarks (Google Benchmark): report, never assert. Not run by ctest except a smoke run.
-add_executable(loamap-bench bench/PackBench.cpp bench/FrameBench.cpp bench/LabelBench.cpp)
+add_executable(loamap-bench bench/PackBench.cpp bench/FrameBench.cpp bench/LabelBench.cpp
+                            bench/CellWindowBench.cpp)
 target_include_directories(loamap-bench PRIVATE bench)
 target_link_libraries(loamap-bench PRIVATE loamap_preprocessor loamap_tools_common PkgConfig::GLESV2 benchmark::benchmark)
 loamap_apply_policy(loamap-bench)
@@ -297,6 +299,12 @@ if(LOAMAP_HAVE_MPI)
     endforeach()
     # 23k buildings (the osrm extract): most cells, blocks and tiles cross rank boundaries.
     loamap_mpi_test(monaco_osrm 2 "${osm}/monaco.osm.pbf" -DMODE=match)
+    # Cells in windows (cellwindows.h): a small budget puts the finest thresholds in 4^3 to 4^4
+    # windows, computed on every rank, and faces escalate to every level.
+    loamap_mpi_test(monaco_windows 3 "${osm}/monaco-latest.osm.pbf|--cell-window-vertices|500"
+                    -DMODE=match)
+    loamap_mpi_test(monaco_osrm_windows 2 "${osm}/monaco.osm.pbf|--cell-window-vertices|2000"
+                    -DMODE=match)
     loamap_mpi_test(monaco_terrain 3
                     "${osm}/monaco-latest.osm.pbf|--dem|${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt"
                     -DMODE=match)

@@ -9,6 +9,7 @@
 // those pieces equals (box − ⊕lines − ⊕areas): Settings::cellsFromArrangement = false computes
 // that directly, skipping the exact arrangement (a test checks both agree).
 #include "abstraction.h"
+#include "cellwindows.h"
 #include "cgal/Cgal.h"
 #include "clip.h"
 #include "model.h"
@@ -100,6 +101,8 @@ class BandedPolygon {
     double mY0 = 0.0, mStep = 1.0;
 };
 
+} // namespace
+
 bool insidePolygon(const Polygon &poly, glm::dvec2 p) {
     if (!insideRing(poly.outer, p)) return false;
     for (const Ring &h : poly.holes)
@@ -107,8 +110,7 @@ bool insidePolygon(const Polygon &poly, glm::dvec2 p) {
     return true;
 }
 
-// A point inside `poly`: its centroid when that is inside, else the centre of one of its
-// triangles (concave pieces along curved roads).
+// Concave pieces along curved roads have their centroid outside.
 glm::dvec2 interiorPoint(const Polygon &poly) {
     const glm::dvec2 c = centroid(poly);
     if (insidePolygon(poly, c)) return c;
@@ -116,8 +118,6 @@ glm::dvec2 interiorPoint(const Polygon &poly) {
     if (!tris || tris->empty()) return c; // the centroid is still a fair probe
     return ((*tris)[0][0] + (*tris)[0][1] + (*tris)[0][2]) / 3.0;
 }
-
-} // namespace
 
 namespace {
 
@@ -228,11 +228,11 @@ std::vector<Polygon> cellsInFaces(std::vector<Polygon> cells,
 
 std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &s,
                                   std::string *warning) {
-    std::vector<Polygon> pieces = cellPieces(data, minWeight, s);
-    if (minWeight > kMaxWeight) return pieces; // the whole area
-    if (!s.cellsFromArrangement) return cellsInFaces(std::move(pieces), nullptr, warning);
-    const auto faces = cellFaces(data, minWeight);
-    return cellsInFaces(std::move(pieces), &faces, warning);
+    std::vector<std::string> warnings;
+    std::vector<std::vector<Polygon>> cells =
+        thresholdCells(data, {minWeight}, s, Split::local(), resolveThreads(s.threads), &warnings);
+    if (warning && !warnings.empty()) *warning = warnings.front();
+    return std::move(cells[0]);
 }
 
 namespace {

@@ -2,6 +2,7 @@
 // LOAs (thesis 3.6–3.8): cells per road-weight threshold, buildings mapped bottom-up with
 // aggregated statistics N = sum h a, D = sum a, and the sparse-cell rule.
 #include "abstraction.h"
+#include "cellwindows.h"
 #include "clip.h"
 #include "model.h"
 #include "pieces.h"
@@ -49,34 +50,6 @@ std::vector<Polygon> simplifiedOrKept(const std::vector<Polygon> &shapes, double
     return out;
 }
 
-// One step of a threshold's cells (the buffer difference, or the arrangement's faces), as it
-// travels between ranks.
-struct CellStep {
-    Result<std::vector<Polygon>> polygons = std::vector<Polygon>{};
-};
-void write(wire::Writer &w, const CellStep &t) {
-    w.pod(std::uint8_t(t.polygons ? 1 : 0));
-    if (t.polygons)
-        wire::write(w, *t.polygons);
-    else
-        w.str(t.polygons.error().message);
-}
-bool read(wire::Reader &r, CellStep &t) {
-    std::uint8_t ok = 0;
-    if (!r.pod(ok)) return false;
-    if (ok) {
-        std::vector<Polygon> p;
-        if (!wire::read(r, p)) return false;
-        t.polygons = std::move(p);
-        return true;
-    }
-    Error e;
-    e.code = ErrorCode::Internal;
-    if (!r.str(e.message)) return false;
-    t.polygons = tl::unexpected(std::move(e));
-    return true;
-}
-
 // The block of one part of a cell (mapShared below), as it travels.
 struct PartShape {
     std::vector<Polygon> shape;
@@ -107,61 +80,6 @@ std::array<double, 4> unionBox(const std::vector<Polygon> &shapes) {
     return box;
 }
 
-// A threshold's cells cannot be split by shard (a coarse cell spans many), so each threshold
-// is two jobs, the buffer difference (Clipper) and the arrangement's faces (CGAL), dealt
-// shared out costliest first (mapShared); the opening of the pieces is a map of its own (one
-// job per piece). The estimated costs, in road-line vertices: the difference costs those of the
-// roads it buffers and 0.3 per area vertex (the area offsets), the faces 0.37 per road and 0.7 per
-// area vertex (every threshold's arrangement holds the area rings). Fitted on the 23k-building
-// Monaco extract, where they predict each job within 0.05 s of 0.05–0.28 s.
-std::vector<double> cellStepCosts(const SourceData &data, const std::vector<int> &thresholds) {
-    std::vector<double> cost(2 * thresholds.size(), 0.0);
-    double areaVertices = 0.0;
-    for (const Area &a : data.areas)
-        areaVertices += double(a.polygon.outer.size());
-    for (std::size_t k = 0; k < thresholds.size(); ++k) {
-        if (thresholds[k] > kMaxWeight) continue; // the whole area: nothing to compute
-        double roadVertices = 0.0;
-        for (const Road &r : data.roads)
-            if (r.weight >= thresholds[k]) roadVertices += double(r.line.size());
-        cost[2 * k] = roadVertices + 0.3 * areaVertices;
-        cost[2 * k + 1] = 0.37 * roadVertices + 0.7 * areaVertices;
-    }
-    return cost;
-}
-
-// Every threshold's pieces opened one at a time: the opening is a third to a half of a
-// threshold's work and works on one piece at a time (clip::opening), so the pieces of every
-// threshold make one map whose largest job is one piece, not one threshold. Returns each
-// threshold's opened pieces, in the order clip::opening gives them.
-std::vector<std::vector<Polygon>> openPieces(std::vector<std::vector<Polygon>> pieces,
-                                             const std::vector<int> &thresholds, const Settings &s,
-                                             const Split &split, int threads) {
-    std::vector<std::pair<std::size_t, std::size_t>> jobs; // (threshold, piece)
-    std::vector<double> cost;
-    for (std::size_t k = 0; k < pieces.size(); ++k) {
-        if (thresholds[k] > kMaxWeight) continue; // the whole area: never opened
-        for (std::size_t i = 0; i < pieces[k].size(); ++i) {
-            double n = double(pieces[k][i].outer.size());
-            for (const Ring &h : pieces[k][i].holes)
-                n += double(h.size());
-            jobs.emplace_back(k, i);
-            cost.push_back(n * std::log2(2.0 + n)); // offsets sweep: n log n
-        }
-    }
-    std::vector<std::vector<Polygon>> opened =
-        mapShared<std::vector<Polygon>>(split, cost, threads, [&](std::size_t j) {
-            return clip::opening({pieces[jobs[j].first][jobs[j].second]}, s.openingRadiusM);
-        });
-    std::vector<std::vector<Polygon>> out(pieces.size());
-    for (std::size_t k = 0; k < pieces.size(); ++k)
-        if (thresholds[k] > kMaxWeight) out[k] = std::move(pieces[k]);
-    for (std::size_t j = 0; j < jobs.size(); ++j)
-        for (Polygon &p : opened[j])
-            out[jobs[j].first].push_back(std::move(p));
-    return out;
-}
-
 } // namespace
 
 Generalization generalize(const SourceData &data, const Settings &s,
@@ -179,37 +97,9 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
 
     const int threads = resolveThreads(s.threads);
 
-    // Cells of each LOA are independent: compute their two steps concurrently, open the
-    // pieces, then keep the pieces that lie in a face.
-    std::vector<std::vector<Polygon>> cells(thresholds.size());
-    {
-        auto steps = mapShared<CellStep>(split, cellStepCosts(data, thresholds), threads,
-                                         [&](std::size_t j) {
-                                             CellStep t;
-                                             const int w = thresholds[j / 2];
-                                             if (j % 2 == 0)
-                                                 t.polygons = cellPiecesBeforeOpening(data, w, s);
-                                             else if (s.cellsFromArrangement && w <= kMaxWeight)
-                                                 t.polygons = cellFaces(data, w);
-                                             return t;
-                                         });
-        std::vector<std::vector<Polygon>> pieces(thresholds.size());
-        for (std::size_t k = 0; k < thresholds.size(); ++k)
-            pieces[k] = std::move(*steps[2 * k].polygons);
-        pieces = openPieces(std::move(pieces), thresholds, s, split, threads);
-        std::vector<std::string> cellWarnings(thresholds.size());
-        parallelFor(thresholds.size(), threads, [&](std::size_t k) {
-            if (thresholds[k] > kMaxWeight)
-                cells[k] = std::move(pieces[k]); // the whole area
-            else
-                cells[k] =
-                    cellsInFaces(std::move(pieces[k]),
-                                 s.cellsFromArrangement ? &steps[2 * k + 1].polygons : nullptr,
-                                 &cellWarnings[k]);
-        });
-        for (std::string &w : cellWarnings)
-            if (!w.empty()) g.warnings.push_back(std::move(w));
-    }
+    // Cells of each LOA are independent: computed together (cellwindows.h).
+    const std::vector<std::vector<Polygon>> cells =
+        thresholdCells(data, thresholds, s, split, threads, &g.warnings);
     report(0.3); // cells take about a third of this stage on the sample cities
 
     g.buildingCell = assignBuildingsToCells(data, cells[0], threads, split);

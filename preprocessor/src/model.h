@@ -164,6 +164,9 @@ struct Settings {
     double areaBufferM = 1.0;         ///< "slightly buffered" non-building areas
     double openingRadiusM = 3.0;      ///< removes slivers thinner than 2r
     bool cellsFromArrangement = true; ///< CGAL Arrangement_2 faces (false: one Clipper pass)
+    /** --cell-window-vertices: a threshold whose linework holds more vertices is computed in
+     *  windows of about this many (cellwindows.h); 0: always over the whole extent. */
+    std::uint32_t cellWindowVertices = 100000;
     double builtUpThreshold = 0.15;
     double closingRadiusM = 8.0;
     double landmarkK = 1.5;

@@ -3,6 +3,7 @@
 // on a real OSM file with Google Benchmark and reports buildings per second;
 // --sparse-copies N compares pack time per building with N copies spread over hundreds of km.
 // Never asserts.
+#include "CellWindowBench.h"
 #include "FrameBench.h"
 #include "LabelBench.h"
 #include "common/Main.h"
@@ -226,13 +227,20 @@ int main(int argc, char **argv) {
     std::vector<char *> rest = {argv[0]};
     std::string input;
     bool packOnly = false;
-    int copies = 0;
+    int copies = 0, windowCopies = 0, threads = 1;
+    std::uint32_t windowVertices = Settings{}.cellWindowVertices;
     bool coast = true;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--pack-only") == 0)
             packOnly = true;
         else if (std::strcmp(argv[i], "--sparse-copies") == 0 && i + 1 < argc)
             copies = std::max(1, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--cell-windows") == 0 && i + 1 < argc)
+            windowCopies = std::max(1, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--cell-window-vertices") == 0 && i + 1 < argc)
+            windowVertices = std::uint32_t(std::max(0, std::atoi(argv[++i])));
+        else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc && windowCopies > 0)
+            threads = std::max(1, std::atoi(argv[++i]));
         else if (std::strcmp(argv[i], "--open-sea") == 0)
             coast = false;
         else if (std::strcmp(argv[i], "--label-placement") == 0 && i + 1 < argc)
@@ -250,7 +258,7 @@ int main(int argc, char **argv) {
         else
             rest.push_back(argv[i]);
     }
-    if (!packOnly) {
+    if (!packOnly && windowCopies == 0) {
         // Frame benchmark on a pack: our own arguments only.
         return tools::runTool(
             "loamap-bench",
@@ -273,7 +281,9 @@ int main(int argc, char **argv) {
             "LAT,LON\n"
             "            (frame time with the route and its corridor against without, one run)\n"
             "       loamap-bench PACK.loapack --labels on   (labels on against off, one run)\n"
-            "       loamap-bench --label-placement N   (placement CPU time, N candidates)\n");
+            "       loamap-bench --label-placement N   (placement CPU time, N candidates)\n"
+            "       loamap-bench --cell-windows K INPUT.osm.pbf [--cell-window-vertices N]\n"
+            "            [--threads T]   (finest cells of K x K copies of the roads, one run)\n");
         return 2;
     }
     auto data = readOsm(input, Settings{});
@@ -282,6 +292,8 @@ int main(int argc, char **argv) {
         return 1;
     }
     if (copies > 0) return sparseBench(*data, copies, coast);
+    if (windowCopies > 0)
+        return bench::runCellWindowBench(*data, windowCopies, windowVertices, threads);
     auto in = std::make_unique<Input>();
     in->path = input;
     in->data = std::move(*data);

@@ -38,6 +38,8 @@ constexpr const char *kUsageTail =
     "                               meshes in the mesh codec\n"
     "  --half-widths W0,...,W8      buffer half-widths (m) per road weight 0..5, rail,\n"
     "                               waterway, coastline (2,4,5,6,8,12,4,5,1)\n"
+    "  --cell-window-vertices N     cells of a road class with more linework vertices are\n"
+    "                               computed in windows of about N (100000; 0: never)\n"
     "  --threads N                  worker threads (default: the hardware's; the pack is\n"
     "                               byte-identical for every N)\n"
     "  --labels on|off              label candidates and their glyph atlas (on): street,\n"
@@ -98,6 +100,7 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
                                     "dem",
                                     "terrain-spacing",
                                     "threads",
+                                    "cell-window-vertices",
                                     "codec",
                                     "city-geometry",
                                     "loa-ranges",
@@ -154,6 +157,10 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
     if (!threads || *threads < 0 || *threads > 256)
         return fail(ErrorCode::InvalidArgument, "--threads must be 0..256");
     s.threads = *threads;
+    auto windowVertices = args->integer("cell-window-vertices", int(s.cellWindowVertices));
+    if (!windowVertices || *windowVertices < 0 || (*windowVertices > 0 && *windowVertices < 100))
+        return fail(ErrorCode::InvalidArgument, "--cell-window-vertices must be 0 or >= 100");
+    s.cellWindowVertices = std::uint32_t(*windowVertices);
     s.maxTileTriangles = std::uint32_t(*tris);
     s.quantizationBits = *bits;
     if (auto c = args->get("codec")) s.codec = *c;

@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: MIT
+// Every road-weight threshold's cells (thesis 3.3–3.5), and the windows a threshold with many
+// roads is computed in (issue 16).
+//
+// A threshold's cells are the pieces of (extent − buffered roads − buffered areas), each in one
+// face of the arrangement of the linework. Computed over the whole extent, the finest
+// threshold is one Clipper pass and one CGAL arrangement over every road: for a country, more
+// than one machine's memory, and one job however many ranks. So a threshold whose linework
+// exceeds Settings::cellWindowVertices is computed in windows: the tiles of a quadtree level
+// over the extent (the level where a tile's share is within the budget), each grown by a
+// margin of an eighth of a tile, each one job holding only the linework that reaches it.
+//
+// A face of the whole arrangement that lies inside a window is a face of the window's
+// arrangement too, with the same exact vertices (the roads that reach it are all there), and
+// the pieces inside it are the same pieces (up to Clipper's rounding, a centimetre). So:
+//  * a window's face "holds" when its box lies inside the window (a millimetre inside the
+//    sides that are not the extent's); a face cut by the window does not;
+//  * a face that holds in some window is emitted, with its pieces, by one window only: of the
+//    windows computed, those of the first round where one holds it, the lowest tile. Every
+//    window decides alone and agrees, since the face's box is the same wherever it holds (its
+//    vertices are rounded from their exact values, cgal::arrangementFacesRoundedExactly);
+//  * a finest window with a piece in a face that does not hold starts a chain at a point of
+//    that piece: the next round's window of the point is computed (CellWindows: the same
+//    level's grid shifted by a third of a tile, then the next level up), and so on while the
+//    point's face does not hold there. The last round is the extent itself, where every face holds,
+//    so every piece is emitted exactly once, and a face is computed in the first window that can
+//    hold it: a park 600 m across in a 50 m street grid needs one window of 800 m, not the extent.
+// The windows, the rounds and the rule depend on the data and the settings only, never on the
+// rank or thread count: loamap-pack computes the same windows, and the pack stays
+// byte-identical for any split. A threshold within the budget is one window, the extent: the
+// cells as before windows (the bundled cities at the default budget).
+#pragma once
+
+#include "model.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace loamap::prep {
+
+class Split;
+
+/** A point inside `poly`: its centroid when inside, else the centre of one of its triangles. */
+glm::dvec2 interiorPoint(const Polygon &poly);
+/** Even-odd point test against the outer ring and the holes. */
+bool insidePolygon(const Polygon &poly, glm::dvec2 p);
+
+/** The windows of a threshold, in rounds. Round 0 is the finest level L: 2^L x 2^L tiles over
+ *  the extent. Rounds 1 and 2 are the same level's grid shifted by a third and two thirds of a
+ *  tile (diagonally; one more tile per side, the edge ones cut), rounds 3..5 level L-1 the same
+ *  way, and so on; the last round, 3L, is level 0: the extent itself. A box smaller than a third
+ *  of a tile crosses the lines of at most one of a level's three grids in each direction, so a
+ *  tile of one of them holds it: no line stays a tile boundary round after round (the
+ *  quadtree's midlines would, up to the extent). Tiles are numbered row by row from the
+ *  south-west; a window is its tile grown by an eighth of a tile of its level on each side,
+ *  cut to the extent. */
+class CellWindows {
+  public:
+    CellWindows(const std::array<double, 4> &extentM, int finest);
+    int finest() const { return mFinest; }
+    int rounds() const { return 3 * mFinest + 1; }
+    int levelOf(int round) const;
+    int shiftOf(int round) const; ///< in thirds of a tile
+    std::uint32_t perSide(int round) const;
+    std::uint32_t tiles(int round) const { return perSide(round) * perSide(round); }
+    std::array<double, 4> tile(int round, std::uint32_t t) const;
+    std::array<double, 4> window(int round, std::uint32_t t) const;
+    std::uint32_t tileOf(int round, glm::dvec2 p) const;
+    /** Whether a face with box `faceM` holds in window (round, t): inside it, a millimetre
+     *  inside each side that is not the extent's. */
+    bool holds(int round, std::uint32_t t, const std::array<double, 4> &faceM) const;
+    /** Whether window (round, t) emits the face with box `faceM`: among the computed windows
+     *  (`computed[round][tile]`, rounds 0..round final), those of the first round where one
+     *  holds it, the lowest tile. */
+    bool emits(int round, std::uint32_t t, const std::array<double, 4> &faceM,
+               const std::vector<std::vector<std::uint8_t>> &computed) const;
+
+  private:
+    std::array<double, 4> mExtent;
+    int mFinest = 0;
+};
+
+/** The finest window level of the cells of road weight >= minWeight: the least level where
+ *  the linework (road, area and barrier vertices) per tile is within
+ *  Settings::cellWindowVertices, at most 8; 0 (one window, the extent) when that is 0, without
+ *  the arrangement (Settings::cellsFromArrangement), and above kMaxWeight. */
+int cellWindowLevel(const SourceData &data, int minWeight, const Settings &settings);
+
+/** One threshold's linework, each line with the box its buffer reaches (built once: a window
+ *  takes the lines whose box meets it). Points into `data`. */
+struct WindowLinework {
+    std::vector<const std::vector<glm::dvec2> *> roads;
+    std::vector<double> halfWidthM;
+    std::vector<std::array<double, 4>> roadBox;
+    std::vector<const Polygon *> open; ///< areas, and barriers at the finest threshold
+    std::vector<std::array<double, 4>> openBox;
+};
+WindowLinework windowLinework(const SourceData &data, int minWeight, const Settings &settings);
+
+/** A window's answer: the pieces (before the opening) of the faces it emits, the points whose
+ *  next round's windows must be computed (a point inside a piece of each face that goes on
+ *  beyond this window), and CGAL's message when its arrangement failed. */
+struct WindowCells {
+    std::vector<Polygon> pieces;
+    std::vector<glm::dvec2> next;
+    std::string error;
+};
+/** Window (round, t) of the cells of road weight >= minWeight: its buffer difference and its
+ *  arrangement over the linework that reaches it, each piece in its face. In round 0 every
+ *  piece of a face that does not hold starts a chain at its probe point; later windows are
+ *  computed for the chains' points that reached their tile (`requests`) and pass on those
+ *  whose face still does not hold. */
+WindowCells cellsOfWindow(const WindowLinework &linework, const Settings &settings,
+                          const CellWindows &windows, int round, std::uint32_t t,
+                          const std::vector<std::vector<std::uint8_t>> &computed,
+                          const std::vector<glm::dvec2> &requests, int minWeight);
+
+/** Any window's estimated cost in O(1): the linework vertices per finest tile (by the centre
+ *  of each line's box), summed over the tiles it covers. */
+class WindowCost {
+  public:
+    WindowCost(const WindowLinework &linework, const CellWindows &windows);
+    double of(int round, std::uint32_t t) const;
+
+  private:
+    const CellWindows &mWin;
+    std::uint32_t mN = 1;
+    std::vector<double> mSum;
+};
+
+/** The cells of every threshold (computeCells of each), the work shared out on `split`: the
+ *  thresholds within the budget as two jobs each (the buffer difference and the faces), the
+ *  others window by window, level by level; then every piece opened on its own. Warnings (an
+ *  arrangement CGAL could not build: cells from the difference) go to `warnings`. */
+std::vector<std::vector<Polygon>> thresholdCells(const SourceData &data,
+                                                 const std::vector<int> &thresholds,
+                                                 const Settings &settings, const Split &split,
+                                                 int threads, std::vector<std::string> *warnings);
+
+/** What thresholdCells did with one threshold's windows, for tests and the report. */
+struct WindowStats {
+    std::vector<std::uint32_t> computedPerRound; ///< windows computed in round 0..3 x finest
+};
+/** thresholdCells of one threshold in one process, with the windows' statistics. */
+std::vector<Polygon> windowedCells(const SourceData &data, int minWeight, const Settings &settings,
+                                   WindowStats *stats = nullptr);
+
+} // namespace loamap::prep

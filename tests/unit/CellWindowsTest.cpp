@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: MIT
+// Cells in windows (issue 16, cellwindows.h): every face emitted by one window, and the cells
+// the same as over the whole extent, on the bundled cities and on synthetic ones with faces
+// larger than their windows; the same on any number of ranks.
+#include "cellwindows.h"
+
+#include "SplitHarness.h"
+#include "model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace loamap;
+using namespace loamap::prep;
+using namespace loamap::splittest;
+
+namespace {
+
+// Each cell of `b` matched to the cell of `a` nearest its centroid: the count, the largest
+// centroid distance and the largest relative area difference.
+struct Match {
+    std::size_t unmatched = 0;
+    double maxCentroidM = 0.0, maxAreaShare = 0.0;
+};
+Match match(const std::vector<Polygon> &a, const std::vector<Polygon> &b) {
+    Match m;
+    std::vector<glm::dvec2> ca;
+    for (const Polygon &p : a)
+        ca.push_back(centroid(p));
+    std::vector<bool> used(a.size(), false);
+    for (const Polygon &p : b) {
+        const glm::dvec2 c = centroid(p);
+        std::size_t best = a.size();
+        double bestD = 1e300;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const double d = glm::length(ca[i] - c);
+            if (!used[i] && d < bestD) bestD = d, best = i;
+        }
+        if (best == a.size() || bestD > 1.0) {
+            ++m.unmatched;
+            continue;
+        }
+        used[best] = true;
+        m.maxCentroidM = std::max(m.maxCentroidM, bestD);
+        m.maxAreaShare = std::max(m.maxAreaShare, std::abs(area(a[best]) - area(p)) / area(p));
+    }
+    return m;
+}
+
+std::size_t finestVertices(const SourceData &d) {
+    std::size_t v = 0;
+    for (const Road &r : d.roads)
+        v += r.line.size();
+    for (const Area &a : d.areas)
+        v += a.polygon.outer.size();
+    return v;
+}
+
+} // namespace
+
+// Random face boxes against random sets of computed windows (the first and last rounds
+// always): each box is emitted by exactly one computed window, one that holds it.
+TEST(CellWindowsTest, EveryFaceIsEmittedByExactlyOneWindowThatHoldsIt) {
+    const CellWindows win({-300.0, 100.0, 1300.0, 900.0}, 3);
+    ASSERT_EQ(win.rounds(), 10);
+    std::uint64_t seed = 7;
+    auto rnd = [&] {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return double(seed >> 11) / double(1ull << 53);
+    };
+    for (int trial = 0; trial < 20; ++trial) {
+        std::vector<std::vector<std::uint8_t>> computed(std::size_t(win.rounds()));
+        for (int r = 0; r < win.rounds(); ++r) {
+            computed[r].resize(win.tiles(r));
+            for (auto &c : computed[r])
+                c = r == 0 || r + 1 == win.rounds() || rnd() < 0.5;
+        }
+        for (int f = 0; f < 200; ++f) {
+            const double w = 1600.0 * std::pow(rnd(), 3.0), h = 800.0 * std::pow(rnd(), 3.0);
+            const double x = -300.0 + (1600.0 - w) * rnd(), y = 100.0 + (800.0 - h) * rnd();
+            const std::array<double, 4> box{x, y, x + w, y + h};
+            int emitted = 0;
+            for (int r = 0; r < win.rounds(); ++r)
+                for (std::uint32_t t = 0; t < win.tiles(r); ++t)
+                    if (computed[r][t] && win.holds(r, t, box) && win.emits(r, t, box, computed))
+                        ++emitted;
+            EXPECT_EQ(emitted, 1) << "box " << x << " " << y << " " << w << " x " << h;
+        }
+    }
+    // The grids: round 0 the finest level's 8 x 8 tiles, rounds 1 and 2 shifted by a third and
+    // two thirds of a tile (9 x 9, the edge tiles cut), the last round the extent.
+    EXPECT_EQ(win.tiles(0), 64u);
+    EXPECT_EQ(win.tiles(1), 81u);
+    EXPECT_EQ(win.tiles(3), 16u);
+    EXPECT_EQ(win.tiles(9), 1u);
+    EXPECT_EQ(win.tile(0, 63)[2], 1300.0);
+    EXPECT_DOUBLE_EQ(win.tile(1, 1)[0], -300.0 + 200.0 * (2.0 / 3.0));
+    EXPECT_DOUBLE_EQ(win.tile(2, 0)[2], -300.0 + 200.0 / 3.0);
+    EXPECT_EQ(win.tile(1, 8)[2], 1300.0);
+    EXPECT_DOUBLE_EQ(win.window(3, 5)[0], win.tile(3, 5)[0] - 50.0);
+    EXPECT_EQ(win.window(3, 0)[0], -300.0);
+    EXPECT_EQ(win.tileOf(1, {-300.0 + 200.0 * (2.0 / 3.0) + 1.0, 101.0}), 1u);
+    // A box a third of a tile wide on a line of round 0 lies inside a tile of round 1 or 2.
+    for (double at : {-100.0, 100.0, 500.0})
+        for (double y : {300.0, 500.0}) {
+            const std::array<double, 4> box{at - 30.0, y - 30.0, at + 30.0, y + 30.0};
+            bool some = false;
+            for (int r : {1, 2})
+                some = some || win.holds(r, win.tileOf(r, {at, y}), box);
+            EXPECT_TRUE(some) << at << " " << y;
+        }
+}
+
+// The bundled cities: the finest threshold's cells in 4^3 windows (or more) are the cells over
+// the whole extent, to Clipper's rounding (a centimetre), and windows above the finest level
+// were needed (blocks larger than an eighth of a tile).
+TEST(CellWindowsTest, WindowedCellsOfTheBundledCitiesAreTheWholeExtentsCells) {
+    for (const char *name : {"monaco-latest.osm.pbf", "Helsinki.osm.pbf", "monaco.osm.pbf"}) {
+        SCOPED_TRACE(name);
+        auto data = readOsm(std::string(LOAMAP_TEST_DATA_DIR "/osm/") + name, Settings{});
+        ASSERT_TRUE(data) << data.error().message;
+        Settings whole, windows;
+        whole.cellWindowVertices = 0;
+        windows.cellWindowVertices = std::uint32_t(finestVertices(*data) / 50);
+        ASSERT_GE(cellWindowLevel(*data, 1, windows), 3);
+        ASSERT_EQ(cellWindowLevel(*data, 1, whole), 0);
+        WindowStats stats;
+        const auto a = computeCells(*data, 1, whole);
+        const auto b = windowedCells(*data, 1, windows, &stats);
+        ASSERT_GT(a.size(), 20u);
+        EXPECT_EQ(a.size(), b.size());
+        const Match m = match(a, b);
+        EXPECT_EQ(m.unmatched, 0u);
+        EXPECT_LT(m.maxCentroidM, 0.05);
+        EXPECT_LT(m.maxAreaShare, 1e-3);
+        const std::vector<std::uint32_t> &per = stats.computedPerRound;
+        ASSERT_GE(per.size(), 10u);
+        const int finest = int(per.size() - 1) / 3;
+        EXPECT_EQ(per.front(), 1u << (2 * finest)); // every finest window
+        std::uint32_t later = 0;
+        for (std::size_t r = 1; r < per.size(); ++r)
+            later += per[r];
+        EXPECT_GT(later, 0u); // blocks larger than an eighth of a tile went on
+        std::string perRound;
+        for (std::uint32_t c : per)
+            perRound += " " + std::to_string(c);
+        std::printf("%s: %zu cells, windows per round%s, centroids within %.4f m, areas %.2e\n",
+                    name, b.size(), perRound.c_str(), m.maxCentroidM, m.maxAreaShare);
+    }
+}
+
+// A park of 600 x 600 m in the middle of a 50 m street grid: at level 3 a tile is 200 m, and
+// the park's face crosses the midlines of the extent, which bound a tile at every level but 0;
+// the grid of level 1 shifted by a third of a tile (800 m) holds it, so the extent itself is
+// never computed. Every block and the park are the whole extent's cells.
+TEST(CellWindowsTest, AFaceAcrossTheExtentsMidlinesNeedsNoWindowAsLargeAsTheExtent) {
+    SourceData d;
+    d.boundsM = {0, 0, 1600, 1600};
+    std::int64_t id = 1;
+    for (int i = 0; i <= 32; ++i) {
+        const double v = 50.0 * i;
+        auto road = [&](std::vector<glm::dvec2> line) {
+            Road r;
+            r.osmId = id++;
+            r.line = std::move(line);
+            r.weight = 1;
+            r.styleClass = 1;
+            d.roads.push_back(std::move(r));
+        };
+        if (v <= 500.0 || v >= 1100.0) {
+            road({{v, 0}, {v, 1600}});
+            road({{0, v}, {1600, v}});
+        } else { // interrupted by the park
+            road({{v, 0}, {v, 500}}), road({{v, 1100}, {v, 1600}});
+            road({{0, v}, {500, v}}), road({{1100, v}, {1600, v}});
+        }
+    }
+    Area pond;
+    pond.osmId = id++;
+    pond.polygon = rect(700, 700, 760, 740); // inside the park: a hole of its cell
+    pond.cls = AreaClass::Water;
+    d.areas.push_back(pond);
+    Settings whole, windows;
+    whole.cellWindowVertices = 0;
+    windows.cellWindowVertices = std::uint32_t(finestVertices(d) / 40);
+    ASSERT_EQ(cellWindowLevel(d, 1, windows), 3);
+    WindowStats stats;
+    const auto a = computeCells(d, 1, whole);
+    const auto b = windowedCells(d, 1, windows, &stats);
+    EXPECT_EQ(a.size(), 32u * 32u - 12u * 12u + 1u); // the blocks and the park
+    EXPECT_EQ(a.size(), b.size());
+    const Match m = match(a, b);
+    EXPECT_EQ(m.unmatched, 0u);
+    EXPECT_LT(m.maxCentroidM, 0.05);
+    const std::vector<std::uint32_t> &per = stats.computedPerRound;
+    ASSERT_EQ(per.size(), 10u);
+    EXPECT_EQ(per[0], 64u);
+    EXPECT_GT(per[7], 0u); // level 1 shifted by a third: the park
+    EXPECT_EQ(per[8], 0u);
+    EXPECT_EQ(per[9], 0u); // never the extent
+    std::size_t withHole = 0;
+    for (const Polygon &p : b)
+        withHole += p.holes.size();
+    EXPECT_EQ(withHole, 1u);
+}
+
+// On 3 ranks (threads standing in for them), each rank computes some windows and receives the
+// others': every rank ends with the one-process cells, polygon for polygon.
+TEST(SplitTest, WindowedCellsAreTheSameOnEveryRankCount) {
+    const SourceData d = straddlingCity();
+    Settings s;
+    s.threads = 1;
+    s.cellWindowVertices = std::uint32_t(finestVertices(d) / 30);
+    const std::vector<int> thresholds{1, 3, kMaxWeight + 1};
+    ASSERT_GE(cellWindowLevel(d, 1, s), 2);
+    const auto local = thresholdCells(d, thresholds, s, Split::local(), 2, nullptr);
+    const auto ranks = onRanks<std::vector<std::vector<Polygon>>>(
+        3, [&](const Split &split) { return thresholdCells(d, thresholds, s, split, 1, nullptr); });
+    for (const auto &r : ranks) {
+        ASSERT_EQ(r.size(), local.size());
+        for (std::size_t k = 0; k < local.size(); ++k)
+            EXPECT_TRUE(samePolygons(r[k], local[k])) << "threshold " << thresholds[k];
+    }
+}
