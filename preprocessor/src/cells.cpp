@@ -130,12 +130,6 @@ Polygon extentBox(const SourceData &data) {
 
 } // namespace
 
-std::vector<Polygon> cellPieces(const SourceData &data, int minWeight, const Settings &s) {
-    std::vector<Polygon> cells = cellPiecesBeforeOpening(data, minWeight, s);
-    if (minWeight > kMaxWeight) return cells; // the whole area
-    return clip::opening(cells, s.openingRadiusM);
-}
-
 std::vector<Polygon> cellPiecesBeforeOpening(const SourceData &data, int minWeight,
                                              const Settings &s) {
     const Polygon box = extentBox(data);

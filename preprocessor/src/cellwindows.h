@@ -11,20 +11,23 @@
 // margin of an eighth of a tile, each one job holding only the linework that reaches it.
 //
 // A face of the whole arrangement that lies inside a window is a face of the window's
-// arrangement too, with the same exact vertices (the roads that reach it are all there), and
-// the pieces inside it are the same pieces (up to Clipper's rounding, a centimetre). So:
+// arrangement too, with the same vertices (CGAL's constructions are exact, and the roads that
+// reach it are all there), and the pieces inside it are the same pieces (up to Clipper's
+// rounding, a centimetre). So:
 //  * a window's face "holds" when its box lies inside the window (a millimetre inside the
 //    sides that are not the extent's); a face cut by the window does not;
 //  * a face that holds in some window is emitted, with its pieces, by one window only: of the
 //    windows computed, those of the first round where one holds it, the lowest tile. Every
-//    window decides alone and agrees, since the face's box is the same wherever it holds (its
-//    vertices are rounded from their exact values, cgal::arrangementFacesRoundedExactly);
+//    window decides alone from the face's box, and they agree: two windows' boxes of one face
+//    differ at most by the rounding of an exact vertex to a double, which matters only for a
+//    face within that rounding of a window's millimetre line;
 //  * a finest window with a piece in a face that does not hold starts a chain at a point of
 //    that piece: the next round's window of the point is computed (CellWindows: the same
 //    level's grid shifted by a third of a tile, then the next level up), and so on while the
-//    point's face does not hold there. The last round is the extent itself, where every face holds,
-//    so every piece is emitted exactly once, and a face is computed in the first window that can
-//    hold it: a park 600 m across in a 50 m street grid needs one window of 800 m, not the extent.
+//    point's face does not hold there. The last round is the extent itself, where every face
+//    holds, so every piece is emitted exactly once, and a face is computed in the first window
+//    that can hold it: a park 600 m across in a 50 m street grid needs one window of 800 m, not
+//    the extent. Such a later window cuts the buffers out of its emitted faces' boxes only.
 // The windows, the rounds and the rule depend on the data and the settings only, never on the
 // rank or thread count: loamap-pack computes the same windows, and the pack stays
 // byte-identical for any split. A threshold within the budget is one window, the extent: the
@@ -130,6 +133,11 @@ class WindowCost {
     std::vector<double> mSum;
 };
 
+/** What thresholdCells did with one threshold's windows, for tests and the report. */
+struct WindowStats {
+    std::vector<std::uint32_t> computedPerRound; ///< windows computed in round 0..3 x finest
+};
+
 /** The cells of every threshold (computeCells of each), the work shared out on `split`: the
  *  thresholds within the budget as two jobs each (the buffer difference and the faces), the
  *  others window by window, level by level; then every piece opened on its own. Warnings (an
@@ -137,12 +145,9 @@ class WindowCost {
 std::vector<std::vector<Polygon>> thresholdCells(const SourceData &data,
                                                  const std::vector<int> &thresholds,
                                                  const Settings &settings, const Split &split,
-                                                 int threads, std::vector<std::string> *warnings);
+                                                 int threads, std::vector<std::string> *warnings,
+                                                 std::vector<WindowStats> *stats = nullptr);
 
-/** What thresholdCells did with one threshold's windows, for tests and the report. */
-struct WindowStats {
-    std::vector<std::uint32_t> computedPerRound; ///< windows computed in round 0..3 x finest
-};
 /** thresholdCells of one threshold in one process, with the windows' statistics. */
 std::vector<Polygon> windowedCells(const SourceData &data, int minWeight, const Settings &settings,
                                    WindowStats *stats = nullptr);

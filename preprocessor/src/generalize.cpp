@@ -98,8 +98,9 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     const int threads = resolveThreads(s.threads);
 
     // Cells of each LOA are independent: computed together (cellwindows.h).
+    std::vector<WindowStats> windows;
     const std::vector<std::vector<Polygon>> cells =
-        thresholdCells(data, thresholds, s, split, threads, &g.warnings);
+        thresholdCells(data, thresholds, s, split, threads, &g.warnings, &windows);
     report(0.3); // cells take about a third of this stage on the sample cities
 
     g.buildingCell = assignBuildingsToCells(data, cells[0], threads, split);
@@ -157,6 +158,8 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     for (std::size_t k = 0; k < thresholds.size(); ++k) {
         LoaLevel &loa = g.cellLoas[k];
         loa.minWeight = thresholds[k];
+        for (std::uint32_t c : windows[k].computedPerRound)
+            loa.cellWindows += c;
         loa.cells.resize(cells[k].size());
         if (k > 0) {
             // Bottom-up: children of LOA k-1 map to the LOA k cell they overlap most.

@@ -229,6 +229,7 @@ struct LoaLevel {
     std::vector<Cell> cells;
     double volumeErrorBefore = 0.0; ///< |V_block - V_buildings| / V_buildings, whole-cell blocks
     double volumeErrorAfter = 0.0;  ///< ... with the sparse-cell rule
+    std::uint32_t cellWindows = 0;  ///< windows its cells were computed in (0: the extent)
 };
 
 struct LandmarkInfo {
@@ -276,18 +277,17 @@ pack::RoadNetwork buildRoadNetwork(const SourceData &data,
 std::optional<double> parseHeightM(const std::string &text);
 
 /** Cells bounded by the roads of weight >= minWeight (bbox minus buffered lines and areas,
- *  then morphological opening). */
-/** Cells bounded by the roads of weight >= minWeight. A CGAL failure in the arrangement keeps
- *  the (equal) buffer-difference cells and writes a message to `warning` when given. */
+ *  each piece in a face of the arrangement, then morphological opening): over the whole
+ *  extent, or in windows beyond Settings::cellWindowVertices (cellwindows.h). A CGAL failure in
+ *  the arrangement keeps the (equal) buffer-difference cells and writes a message to `warning`
+ *  when given. */
 std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &settings,
                                   std::string *warning = nullptr);
-/** computeCells in its three steps, so the first two can run apart: the buffer difference
- *  cleaned by the opening; the faces of the CGAL arrangement of the linework (an error when
- *  CGAL fails); the pieces that lie in a face (all of them when `faces` is null, and with a
- *  message in `warning` when it holds an error), ordered by centroid. */
-std::vector<Polygon> cellPieces(const SourceData &data, int minWeight, const Settings &settings);
-/** cellPieces before the opening, which works on one piece at a time (clip::opening), so a
- *  threshold's pieces can be opened apart: the whole area above kMaxWeight, never opened. */
+/** computeCells over the whole extent in its three steps, so they can run apart: the buffer
+ *  difference before the opening, which works on one piece at a time (clip::opening; the whole
+ *  area above kMaxWeight, never opened); the faces of the CGAL arrangement of the linework (an
+ *  error when CGAL fails); the opened pieces that lie in a face (all of them when `faces` is
+ *  null, and with a message in `warning` when it holds an error), ordered by centroid. */
 std::vector<Polygon> cellPiecesBeforeOpening(const SourceData &data, int minWeight,
                                              const Settings &settings);
 Result<std::vector<Polygon>> cellFaces(const SourceData &data, int minWeight);

@@ -188,6 +188,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
         rep.buildingsPerCell.push_back(blocks ? double(data.buildings.size()) / blocks : 0.0);
         rep.volumeErrorBefore.push_back(l.volumeErrorBefore);
         rep.volumeErrorAfter.push_back(l.volumeErrorAfter);
+        rep.cellWindowsPerLoa.push_back(l.cellWindows);
     }
     for (const LandmarkInfo &l : g.landmarks) {
         if (rep.landmarksPerLevel.size() <= l.level) rep.landmarksPerLevel.resize(l.level + 1, 0);
@@ -305,6 +306,7 @@ std::string PackReport::toJson() const {
       << ",\n  \"buildings_per_cell\": " << jsonArray(buildingsPerCell)
       << ",\n  \"volume_error_before\": " << jsonArray(volumeErrorBefore)
       << ",\n  \"volume_error_after\": " << jsonArray(volumeErrorAfter)
+      << ",\n  \"cell_windows_per_loa\": " << jsonArray(cellWindowsPerLoa)
       << ",\n  \"landmarks_per_level\": " << jsonArray(landmarksPerLevel) << ",\n  \"per_loa\": [";
     for (std::size_t k = 0; k < perLoa.size(); ++k)
         o << (k ? ", " : "") << "{\"items\": " << perLoa[k].items

@@ -24,6 +24,7 @@ struct PackReport {
     std::vector<std::uint32_t> itemsPerLoa; ///< LOA0..
     std::vector<double> buildingsPerCell;   ///< mean, per cell LOA
     std::vector<double> volumeErrorBefore, volumeErrorAfter;
+    std::vector<std::uint32_t> cellWindowsPerLoa; ///< per cell LOA; 0: over the whole extent
     std::vector<std::uint32_t> landmarksPerLevel;
     /** What a view at each LOA draws: items, triangles, tile bytes (shared tiles counted in
      *  every LOA of their span), and the bytes of the tiles that start at it. */

@@ -241,9 +241,12 @@ std::vector<std::vector<Polygon>> cellsWithStats(const SourceData &data,
 std::vector<std::vector<Polygon>> thresholdCells(const SourceData &data,
                                                  const std::vector<int> &thresholds,
                                                  const Settings &s, const Split &split, int threads,
-                                                 std::vector<std::string> *warnings) {
-    std::vector<WindowStats> stats;
-    return cellsWithStats(data, thresholds, s, split, threads, warnings, stats);
+                                                 std::vector<std::string> *warnings,
+                                                 std::vector<WindowStats> *stats) {
+    std::vector<WindowStats> all;
+    auto cells = cellsWithStats(data, thresholds, s, split, threads, warnings, all);
+    if (stats) *stats = std::move(all);
+    return cells;
 }
 
 std::vector<Polygon> windowedCells(const SourceData &data, int minWeight, const Settings &s,

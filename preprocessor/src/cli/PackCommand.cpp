@@ -278,12 +278,15 @@ Result<int> runPack(const PackCommand &cmd, const prep::Split &split, const char
                          r.loaTypicalSizeM.empty() ? 0.0 : r.loaTypicalSizeM[0]);
             continue;
         }
+        const std::uint32_t windows =
+            k - 1 < r.cellWindowsPerLoa.size() ? r.cellWindowsPerLoa[k - 1] : 0;
         std::fprintf(
             stderr,
             "  LOA%zu: from %.0f m, %u blocks, %.1f buildings/block, volume error %.3f -> %.3f "
-            "(sparse rule)\n",
+            "(sparse rule)%s\n",
             k, k < r.loaEdgesM.size() ? r.loaEdgesM[k] : 0.0, r.cellsPerLoa[k - 1],
-            r.buildingsPerCell[k - 1], r.volumeErrorBefore[k - 1], r.volumeErrorAfter[k - 1]);
+            r.buildingsPerCell[k - 1], r.volumeErrorBefore[k - 1], r.volumeErrorAfter[k - 1],
+            windows ? (", cells in " + std::to_string(windows) + " windows").c_str() : "");
     }
     for (std::size_t l = 0; l < r.landmarksPerLevel.size(); ++l)
         std::fprintf(stderr, "  landmarks at level >= %zu: %u\n", l, r.landmarksPerLevel[l]);
