@@ -22,9 +22,14 @@ constexpr int kMaxLevel = 8;           ///< 65,536 windows
 CellWindows::CellWindows(const std::array<double, 4> &extentM, int finest)
     : mExtent(extentM), mFinest(std::clamp(finest, 0, kMaxLevel)) {}
 
-int CellWindows::levelOf(int round) const { return round >= 3 * mFinest ? 0 : mFinest - round / 3; }
+int CellWindows::levelOf(int round) const {
+    if (round <= 0) return mFinest;
+    return round + 1 >= rounds() ? 0 : mFinest - 1 - (round - 1) / 3;
+}
 
-int CellWindows::shiftOf(int round) const { return round >= 3 * mFinest ? 0 : round % 3; }
+int CellWindows::shiftOf(int round) const {
+    return round <= 0 || round + 1 >= rounds() ? 0 : (round - 1) % 3;
+}
 
 std::uint32_t CellWindows::perSide(int round) const {
     return (std::uint32_t(1) << levelOf(round)) + (shiftOf(round) > 0 ? 1 : 0);

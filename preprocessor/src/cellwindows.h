@@ -51,10 +51,12 @@ glm::dvec2 interiorPoint(const Polygon &poly);
 bool insidePolygon(const Polygon &poly, glm::dvec2 p);
 
 /** The windows of a threshold, in rounds. Round 0 is the finest level L: 2^L x 2^L tiles over
- *  the extent. Rounds 1 and 2 are the same level's grid shifted by a third and two thirds of a
- *  tile (diagonally; one more tile per side, the edge ones cut), rounds 3..5 level L-1 the same
- *  way, and so on; the last round, 3L, is level 0: the extent itself. A box smaller than a third
- *  of a tile crosses the lines of at most one of a level's three grids in each direction, so a
+ *  the extent. Round 1 is level L-1, rounds 2 and 3 its grid shifted by a third and two thirds
+ *  of a tile (diagonally; one more tile per side, the edge ones cut), rounds 4..6 level L-2 the
+ *  same way, and so on; the last round, 3L-2, is level 0: the extent itself. (Level L has no
+ *  shifted rounds: they would compute nearly every finest tile again for the faces a little
+ *  larger than a margin, which level L-1's quarter as many windows hold too.) A box smaller than a
+ * third of a tile crosses the lines of at most one of a level's three grids in each direction, so a
  *  tile of one of them holds it: no line stays a tile boundary round after round (the
  *  quadtree's midlines would, up to the extent). Tiles are numbered row by row from the
  *  south-west; a window is its tile grown by an eighth of a tile of its level on each side,
@@ -63,7 +65,7 @@ class CellWindows {
   public:
     CellWindows(const std::array<double, 4> &extentM, int finest);
     int finest() const { return mFinest; }
-    int rounds() const { return 3 * mFinest + 1; }
+    int rounds() const { return mFinest == 0 ? 1 : 3 * mFinest - 1; }
     int levelOf(int round) const;
     int shiftOf(int round) const; ///< in thirds of a tile
     std::uint32_t perSide(int round) const;

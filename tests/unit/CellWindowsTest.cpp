@@ -63,7 +63,7 @@ std::size_t finestVertices(const SourceData &d) {
 // always): each box is emitted by exactly one computed window, one that holds it.
 TEST(CellWindowsTest, EveryFaceIsEmittedByExactlyOneWindowThatHoldsIt) {
     const CellWindows win({-300.0, 100.0, 1300.0, 900.0}, 3);
-    ASSERT_EQ(win.rounds(), 10);
+    ASSERT_EQ(win.rounds(), 8);
     std::uint64_t seed = 7;
     auto rnd = [&] {
         seed = seed * 6364136223846793005ull + 1442695040888963407ull;
@@ -88,25 +88,28 @@ TEST(CellWindowsTest, EveryFaceIsEmittedByExactlyOneWindowThatHoldsIt) {
             EXPECT_EQ(emitted, 1) << "box " << x << " " << y << " " << w << " x " << h;
         }
     }
-    // The grids: round 0 the finest level's 8 x 8 tiles, rounds 1 and 2 shifted by a third and
-    // two thirds of a tile (9 x 9, the edge tiles cut), the last round the extent.
+    // The grids: round 0 the finest level's 8 x 8 tiles, round 1 level 2's 4 x 4, rounds 2
+    // and 3 level 2 shifted by a third and two thirds of a tile (5 x 5, the edge tiles cut),
+    // the last round the extent.
     EXPECT_EQ(win.tiles(0), 64u);
-    EXPECT_EQ(win.tiles(1), 81u);
-    EXPECT_EQ(win.tiles(3), 16u);
-    EXPECT_EQ(win.tiles(9), 1u);
+    EXPECT_EQ(win.tiles(1), 16u);
+    EXPECT_EQ(win.tiles(2), 25u);
+    EXPECT_EQ(win.tiles(4), 4u);
+    EXPECT_EQ(win.tiles(7), 1u);
     EXPECT_EQ(win.tile(0, 63)[2], 1300.0);
-    EXPECT_DOUBLE_EQ(win.tile(1, 1)[0], -300.0 + 200.0 * (2.0 / 3.0));
-    EXPECT_DOUBLE_EQ(win.tile(2, 0)[2], -300.0 + 200.0 / 3.0);
-    EXPECT_EQ(win.tile(1, 8)[2], 1300.0);
-    EXPECT_DOUBLE_EQ(win.window(3, 5)[0], win.tile(3, 5)[0] - 50.0);
-    EXPECT_EQ(win.window(3, 0)[0], -300.0);
-    EXPECT_EQ(win.tileOf(1, {-300.0 + 200.0 * (2.0 / 3.0) + 1.0, 101.0}), 1u);
-    // A box a third of a tile wide on a line of round 0 lies inside a tile of round 1 or 2.
-    for (double at : {-100.0, 100.0, 500.0})
+    EXPECT_NEAR(win.tile(2, 1)[0], -300.0 + 400.0 * (2.0 / 3.0), 1e-9);
+    EXPECT_NEAR(win.tile(3, 0)[2], -300.0 + 400.0 / 3.0, 1e-9);
+    EXPECT_EQ(win.tile(2, 4)[2], 1300.0);
+    EXPECT_DOUBLE_EQ(win.window(1, 5)[0], win.tile(1, 5)[0] - 50.0);
+    EXPECT_EQ(win.window(1, 0)[0], -300.0);
+    EXPECT_EQ(win.tileOf(2, {-300.0 + 400.0 * (2.0 / 3.0) + 1.0, 101.0}), 1u);
+    // A box a third of a tile wide on a line of level 2 lies inside a tile of round 2 or 3.
+    for (double at : {100.0, 500.0, 900.0})
         for (double y : {300.0, 500.0}) {
             const std::array<double, 4> box{at - 30.0, y - 30.0, at + 30.0, y + 30.0};
+            EXPECT_FALSE(win.holds(1, win.tileOf(1, {at, y}), box));
             bool some = false;
-            for (int r : {1, 2})
+            for (int r : {2, 3})
                 some = some || win.holds(r, win.tileOf(r, {at, y}), box);
             EXPECT_TRUE(some) << at << " " << y;
         }
@@ -135,8 +138,8 @@ TEST(CellWindowsTest, WindowedCellsOfTheBundledCitiesAreTheWholeExtentsCells) {
         EXPECT_LT(m.maxCentroidM, 0.05);
         EXPECT_LT(m.maxAreaShare, 1e-3);
         const std::vector<std::uint32_t> &per = stats.computedPerRound;
-        ASSERT_GE(per.size(), 10u);
-        const int finest = int(per.size() - 1) / 3;
+        ASSERT_GE(per.size(), 8u);
+        const int finest = int(per.size() + 1) / 3;
         EXPECT_EQ(per.front(), 1u << (2 * finest)); // every finest window
         std::uint32_t later = 0;
         for (std::size_t r = 1; r < per.size(); ++r)
@@ -152,8 +155,8 @@ TEST(CellWindowsTest, WindowedCellsOfTheBundledCitiesAreTheWholeExtentsCells) {
 
 // A park of 600 x 600 m in the middle of a 50 m street grid: at level 3 a tile is 200 m, and
 // the park's face crosses the midlines of the extent, which bound a tile at every level but 0;
-// the grid of level 1 shifted by a third of a tile (800 m) holds it, so the extent itself is
-// never computed. Every block and the park are the whole extent's cells.
+// the grid of level 1 shifted by a third of a tile (800 m; round 5) holds it, so the extent
+// itself is never computed. Every block and the park are the whole extent's cells.
 TEST(CellWindowsTest, AFaceAcrossTheExtentsMidlinesNeedsNoWindowAsLargeAsTheExtent) {
     SourceData d;
     d.boundsM = {0, 0, 1600, 1600};
@@ -194,11 +197,11 @@ TEST(CellWindowsTest, AFaceAcrossTheExtentsMidlinesNeedsNoWindowAsLargeAsTheExte
     EXPECT_EQ(m.unmatched, 0u);
     EXPECT_LT(m.maxCentroidM, 0.05);
     const std::vector<std::uint32_t> &per = stats.computedPerRound;
-    ASSERT_EQ(per.size(), 10u);
+    ASSERT_EQ(per.size(), 8u);
     EXPECT_EQ(per[0], 64u);
-    EXPECT_GT(per[7], 0u); // level 1 shifted by a third: the park
-    EXPECT_EQ(per[8], 0u);
-    EXPECT_EQ(per[9], 0u); // never the extent
+    EXPECT_GT(per[5], 0u); // level 1 shifted by a third: the park
+    EXPECT_EQ(per[6], 0u);
+    EXPECT_EQ(per[7], 0u); // never the extent
     std::size_t withHole = 0;
     for (const Polygon &p : b)
         withHole += p.holes.size();
