@@ -24,18 +24,8 @@ namespace loamap::prep {
 
 namespace {
 
-bool insideRing(const Ring &r, glm::dvec2 p) {
-    bool in = false;
-    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
-        if ((r[i].y > p.y) != (r[j].y > p.y) &&
-            p.x < (r[j].x - r[i].x) * (p.y - r[i].y) / (r[j].y - r[i].y) + r[i].x)
-            in = !in;
-    }
-    return in;
-}
-
 // A polygon's edges bucketed by horizontal bands, so a point test visits the edges of one band
-// instead of all of them: the same crossing rule per ring as insideRing, so the same answers.
+// instead of all of them: the same crossing rule per ring as contains(), so the same answers.
 // Large cells (thousands of vertices along curved roads) made point tests dominate the
 // assignment of buildings to cells.
 class BandedPolygon {
@@ -103,17 +93,10 @@ class BandedPolygon {
 
 } // namespace
 
-bool insidePolygon(const Polygon &poly, glm::dvec2 p) {
-    if (!insideRing(poly.outer, p)) return false;
-    for (const Ring &h : poly.holes)
-        if (insideRing(h, p)) return false;
-    return true;
-}
-
 // Concave pieces along curved roads have their centroid outside.
 glm::dvec2 interiorPoint(const Polygon &poly) {
     const glm::dvec2 c = centroid(poly);
-    if (insidePolygon(poly, c)) return c;
+    if (contains(poly, c)) return c;
     const auto tris = cgal::triangulate(poly, "cell probe");
     if (!tris || tris->empty()) return c; // the centroid is still a fair probe
     return ((*tris)[0][0] + (*tris)[0][1] + (*tris)[0][2]) / 3.0;
@@ -198,7 +181,7 @@ std::vector<Polygon> cellsInFaces(std::vector<Polygon> cells,
                 const auto &fb = faceBounds[k];
                 if (probe.x < fb[0] || probe.x > fb[2] || probe.y < fb[1] || probe.y > fb[3])
                     continue;
-                if (insidePolygon((**faces)[k], probe)) {
+                if (contains((**faces)[k], probe)) {
                     kept.push_back(std::move(c));
                     break;
                 }
@@ -270,10 +253,6 @@ struct Grid {
     }
 };
 
-bool overlaps(const std::array<double, 4> &a, const std::array<double, 4> &b) {
-    return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
-}
-
 } // namespace
 
 struct CellLocator::Impl {
@@ -330,7 +309,7 @@ std::optional<std::uint32_t> CellLocator::locate(const Polygon &item) const {
     std::optional<std::uint32_t> best;
     double bestArea = 0.0;
     for (std::uint32_t c : candidates) {
-        if (!overlaps(b, m.cellBounds[c])) continue;
+        if (!boxesMeet(b, m.cellBounds[c])) continue;
         const double a = clip::intersectionArea(item, m.cells[c]);
         if (a > bestArea) bestArea = a, best = c; // ties keep the lower index: deterministic
     }

@@ -170,14 +170,6 @@ WindowLinework windowLinework(const SourceData &data, int minWeight, const Setti
 
 namespace {
 
-bool meets(const std::array<double, 4> &a, const std::array<double, 4> &b) {
-    return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
-}
-
-} // namespace
-
-namespace {
-
 Polygon boxPolygon(const std::array<double, 4> &b) {
     Polygon p;
     p.outer = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
@@ -189,7 +181,7 @@ std::vector<Polygon> differenceIn(const WindowLinework &lw, const Settings &s,
                                   const std::vector<std::array<double, 4>> &boxes) {
     auto near = [&](const std::array<double, 4> &b) {
         for (const auto &box : boxes)
-            if (meets(b, box)) return true;
+            if (boxesMeet(b, box)) return true;
         return false;
     };
     std::vector<std::vector<glm::dvec2>> lines;
@@ -219,9 +211,9 @@ WindowCells cellsOfWindow(const WindowLinework &lw, const Settings &s, const Cel
     const std::array<double, 4> w = win.window(round, t);
     std::vector<std::vector<glm::dvec2>> linework;
     for (std::size_t k = 0; k < lw.roads.size(); ++k)
-        if (meets(lw.roadBox[k], w)) linework.push_back(*lw.roads[k]);
+        if (boxesMeet(lw.roadBox[k], w)) linework.push_back(*lw.roads[k]);
     for (std::size_t k = 0; k < lw.open.size(); ++k)
-        if (meets(lw.openBox[k], w)) {
+        if (boxesMeet(lw.openBox[k], w)) {
             std::vector<glm::dvec2> ring = lw.open[k]->outer;
             ring.push_back(ring.front());
             linework.push_back(std::move(ring));
@@ -243,7 +235,7 @@ WindowCells cellsOfWindow(const WindowLinework &lw, const Settings &s, const Cel
         for (std::size_t k = 0; k < faces->size(); ++k) {
             const auto &fb = faceBox[k];
             if (p.x < fb[0] || p.x > fb[2] || p.y < fb[1] || p.y > fb[3]) continue;
-            if (insidePolygon((*faces)[k], p)) return k;
+            if (contains((*faces)[k], p)) return k;
         }
         return std::nullopt;
     };

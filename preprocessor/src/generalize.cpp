@@ -295,8 +295,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
             const std::array<double, 4> box = unionBox(shape);
             for (std::size_t i = 0; i < cutouts.size(); ++i) {
                 const auto &b = cutoutBounds[i];
-                if (b[0] <= box[2] && box[0] <= b[2] && b[1] <= box[3] && box[1] <= b[3])
-                    near.push_back(cutouts[i]);
+                if (boxesMeet(b, box)) near.push_back(cutouts[i]);
             }
             if (!near.empty()) shape = clip::difference(shape, near);
             return PartShape{std::move(shape)};

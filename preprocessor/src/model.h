@@ -34,6 +34,10 @@ double area(const Polygon &polygon);
 /** Area-weighted centroid of the outer ring minus holes. */
 glm::dvec2 centroid(const Polygon &polygon);
 std::array<double, 4> bounds(const Polygon &polygon);
+/** Whether two boxes (x0, y0, x1, y1) meet (touching counts). */
+inline bool boxesMeet(const std::array<double, 4> &a, const std::array<double, 4> &b) {
+    return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
+}
 /** Whether `p` lies inside the outer ring and in no hole (even-odd crossings). */
 bool contains(const Polygon &polygon, glm::dvec2 p);
 /** Douglas–Peucker: the vertices of `line` that keep it within `toleranceM`; ends kept. */
