@@ -140,8 +140,52 @@ std::array<double, 4> grown(std::array<double, 4> b, double by) {
 
 } // namespace
 
-WindowLinework windowLinework(const SourceData &data, int minWeight, const Settings &s) {
+BoxIndex::BoxIndex(std::vector<std::array<double, 4>> boxes, const CellWindows &grid)
+    : mBoxes(std::move(boxes)), mGrid(&grid), mN(grid.perSide(0)) {
+    // Each box in every finest tile its box covers (clamped to the extent): counted, then
+    // filled, in box order, so each tile's list is ascending.
+    const std::size_t tiles = std::size_t(mN) * mN;
+    mStart.assign(tiles + 1, 0);
+    auto forTiles = [&](const std::array<double, 4> &b, auto &&f) {
+        const std::uint32_t lo = grid.tileOf(0, {b[0], b[1]}), hi = grid.tileOf(0, {b[2], b[3]});
+        for (std::uint32_t j = lo / mN; j <= hi / mN; ++j)
+            for (std::uint32_t i = lo % mN; i <= hi % mN; ++i)
+                f(std::size_t(j) * mN + i);
+    };
+    for (const auto &b : mBoxes)
+        forTiles(b, [&](std::size_t t) { ++mStart[t + 1]; });
+    for (std::size_t t = 0; t < tiles; ++t)
+        mStart[t + 1] += mStart[t];
+    mEntries.resize(mStart[tiles]);
+    std::vector<std::uint32_t> fill(mStart.begin(), mStart.end() - 1);
+    for (std::uint32_t k = 0; k < mBoxes.size(); ++k)
+        forTiles(mBoxes[k], [&](std::size_t t) { mEntries[fill[t]++] = k; });
+}
+
+std::vector<std::uint32_t> BoxIndex::meeting(const std::array<double, 4> &q) const {
+    std::vector<std::uint32_t> out;
+    if (!mGrid) return out;
+    // A box that meets q is listed in every tile its box covers; it is taken in one only: the
+    // tile of the lower-left corner of the two boxes' intersection, which both cover.
+    const std::uint32_t lo = mGrid->tileOf(0, {q[0], q[1]}), hi = mGrid->tileOf(0, {q[2], q[3]});
+    for (std::uint32_t j = lo / mN; j <= hi / mN; ++j)
+        for (std::uint32_t i = lo % mN; i <= hi % mN; ++i) {
+            const std::uint32_t t = j * mN + i;
+            for (std::uint32_t e = mStart[t]; e < mStart[t + 1]; ++e) {
+                const auto &b = mBoxes[mEntries[e]];
+                if (boxesMeet(b, q) &&
+                    mGrid->tileOf(0, {std::max(b[0], q[0]), std::max(b[1], q[1])}) == t)
+                    out.push_back(mEntries[e]);
+            }
+        }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+WindowLinework windowLinework(const SourceData &data, int minWeight, const Settings &s,
+                              const CellWindows &grid) {
     WindowLinework lw;
+    std::vector<std::array<double, 4>> roadBox, openBox;
     constexpr double kSlackM = 1.0; // beyond the buffers' reach: arcs, rounding
     for (const Road &r : data.roads) {
         if (r.weight < minWeight || r.line.empty()) continue;
@@ -153,18 +197,20 @@ WindowLinework windowLinework(const SourceData &data, int minWeight, const Setti
                    std::max(box[3], v.y)};
         lw.roads.push_back(&r.line);
         lw.halfWidthM.push_back(hw);
-        lw.roadBox.push_back(grown(box, hw + kSlackM));
+        roadBox.push_back(grown(box, hw + kSlackM));
     }
     auto addOpen = [&](const Polygon &p) {
         if (p.outer.empty()) return;
         lw.open.push_back(&p);
-        lw.openBox.push_back(grown(bounds(p), s.areaBufferM + kSlackM));
+        openBox.push_back(grown(bounds(p), s.areaBufferM + kSlackM));
     };
     for (const Area &a : data.areas)
         addOpen(a.polygon);
     if (minWeight <= 1)
         for (const Polygon &p : data.barriers)
             addOpen(p);
+    lw.roadBoxes = BoxIndex(std::move(roadBox), grid);
+    lw.openBoxes = BoxIndex(std::move(openBox), grid);
     return lw;
 }
 
@@ -179,18 +225,23 @@ Polygon boxPolygon(const std::array<double, 4> &b) {
 // (the boxes − the buffered linework that meets them), in one Clipper pass.
 std::vector<Polygon> differenceIn(const WindowLinework &lw, const Settings &s,
                                   const std::vector<std::array<double, 4>> &boxes) {
-    auto near = [&](const std::array<double, 4> &b) {
-        for (const auto &box : boxes)
-            if (boxesMeet(b, box)) return true;
-        return false;
+    auto near = [&](const BoxIndex &index) {
+        std::vector<std::uint32_t> all;
+        for (const auto &box : boxes) {
+            const std::vector<std::uint32_t> some = index.meeting(box);
+            all.insert(all.end(), some.begin(), some.end());
+        }
+        std::sort(all.begin(), all.end());
+        all.erase(std::unique(all.begin(), all.end()), all.end());
+        return all;
     };
     std::vector<std::vector<glm::dvec2>> lines;
     std::vector<double> widths;
     std::vector<Polygon> open;
-    for (std::size_t k = 0; k < lw.roads.size(); ++k)
-        if (near(lw.roadBox[k])) lines.push_back(*lw.roads[k]), widths.push_back(lw.halfWidthM[k]);
-    for (std::size_t k = 0; k < lw.open.size(); ++k)
-        if (near(lw.openBox[k])) open.push_back(*lw.open[k]);
+    for (const std::uint32_t k : near(lw.roadBoxes))
+        lines.push_back(*lw.roads[k]), widths.push_back(lw.halfWidthM[k]);
+    for (const std::uint32_t k : near(lw.openBoxes))
+        open.push_back(*lw.open[k]);
     std::vector<Polygon> cut = clip::bufferLines(lines, widths);
     if (!open.empty()) {
         std::vector<Polygon> offset = clip::offset(open, s.areaBufferM);
@@ -210,14 +261,13 @@ WindowCells cellsOfWindow(const WindowLinework &lw, const Settings &s, const Cel
                           const std::vector<glm::dvec2> &requests, int minWeight) {
     const std::array<double, 4> w = win.window(round, t);
     std::vector<std::vector<glm::dvec2>> linework;
-    for (std::size_t k = 0; k < lw.roads.size(); ++k)
-        if (boxesMeet(lw.roadBox[k], w)) linework.push_back(*lw.roads[k]);
-    for (std::size_t k = 0; k < lw.open.size(); ++k)
-        if (boxesMeet(lw.openBox[k], w)) {
-            std::vector<glm::dvec2> ring = lw.open[k]->outer;
-            ring.push_back(ring.front());
-            linework.push_back(std::move(ring));
-        }
+    for (const std::uint32_t k : lw.roadBoxes.meeting(w))
+        linework.push_back(*lw.roads[k]);
+    for (const std::uint32_t k : lw.openBoxes.meeting(w)) {
+        std::vector<glm::dvec2> ring = lw.open[k]->outer;
+        ring.push_back(ring.front());
+        linework.push_back(std::move(ring));
+    }
     WindowCells out;
     const auto faces =
         cgal::arrangementFaces(linework, w,
@@ -291,9 +341,9 @@ WindowCost::WindowCost(const WindowLinework &lw, const CellWindows &win) : mWin(
         mSum[std::size_t(t / mN + 1) * (mN + 1) + t % mN + 1] += v;
     };
     for (std::size_t k = 0; k < lw.roads.size(); ++k)
-        add(lw.roadBox[k], double(lw.roads[k]->size()));
+        add(lw.roadBoxes.box(k), double(lw.roads[k]->size()));
     for (std::size_t k = 0; k < lw.open.size(); ++k)
-        add(lw.openBox[k], double(lw.open[k]->outer.size()));
+        add(lw.openBoxes.box(k), double(lw.open[k]->outer.size()));
     for (std::uint32_t j = 1; j <= mN; ++j)
         for (std::uint32_t i = 1; i <= mN; ++i)
             mSum[j * (mN + 1) + i] += mSum[(j - 1) * (mN + 1) + i] + mSum[j * (mN + 1) + i - 1] -

@@ -91,16 +91,37 @@ class CellWindows {
  *  the arrangement (Settings::cellsFromArrangement), and above kMaxWeight. */
 int cellWindowLevel(const SourceData &data, int minWeight, const Settings &settings);
 
+/** Boxes bucketed by the finest tiles of a CellWindows grid they meet (compressed rows), so a
+ *  window finds the boxes that meet it among those of the tiles it covers, not among all: a
+ *  country's windows times its lines would be about 10^9 box tests. */
+class BoxIndex {
+  public:
+    BoxIndex() = default;
+    BoxIndex(std::vector<std::array<double, 4>> boxes, const CellWindows &grid);
+    std::size_t size() const { return mBoxes.size(); }
+    const std::array<double, 4> &box(std::size_t k) const { return mBoxes[k]; }
+    /** The indices of the boxes that meet `box`, ascending, each once. */
+    std::vector<std::uint32_t> meeting(const std::array<double, 4> &box) const;
+
+  private:
+    std::vector<std::array<double, 4>> mBoxes;
+    const CellWindows *mGrid = nullptr;
+    std::uint32_t mN = 0;                        ///< finest tiles per side
+    std::vector<std::uint32_t> mStart, mEntries; ///< tile t's boxes: [mStart[t], mStart[t + 1])
+};
+
 /** One threshold's linework, each line with the box its buffer reaches (built once: a window
- *  takes the lines whose box meets it). Points into `data`. */
+ *  takes the lines whose box meets it, through the indices). Points into `data`. */
 struct WindowLinework {
     std::vector<const std::vector<glm::dvec2> *> roads;
     std::vector<double> halfWidthM;
-    std::vector<std::array<double, 4>> roadBox;
+    BoxIndex roadBoxes;                ///< each road's box, over the grid's finest tiles
     std::vector<const Polygon *> open; ///< areas, and barriers at the finest threshold
-    std::vector<std::array<double, 4>> openBox;
+    BoxIndex openBoxes;
 };
-WindowLinework windowLinework(const SourceData &data, int minWeight, const Settings &settings);
+/** The linework of weight >= minWeight, indexed on `grid` (which it must not outlive). */
+WindowLinework windowLinework(const SourceData &data, int minWeight, const Settings &settings,
+                              const CellWindows &grid);
 
 /** A window's answer: the pieces (before the opening) of the faces it emits, the points whose
  *  next round's windows must be computed (a point inside a piece of each face that goes on

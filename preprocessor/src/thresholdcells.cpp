@@ -91,7 +91,7 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
     for (std::size_t k = 0; k < n; ++k) {
         if (finest[k] == 0) continue;
         grids[k] = std::make_unique<CellWindows>(data.boundsM, finest[k]);
-        lw[k] = windowLinework(data, thresholds[k], s);
+        lw[k] = windowLinework(data, thresholds[k], s, *grids[k]);
         counts[k] = std::make_unique<WindowCost>(lw[k], *grids[k]);
         const int kRounds = grids[k]->rounds();
         computed[k].resize(std::size_t(kRounds));

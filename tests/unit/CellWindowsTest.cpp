@@ -118,6 +118,42 @@ TEST(CellWindowsTest, EveryFaceIsEmittedByExactlyOneWindowThatHoldsIt) {
 // The bundled cities: the finest threshold's cells in 4^3 windows (or more) are the cells over
 // the whole extent, to Clipper's rounding (a centimetre), and windows above the finest level
 // were needed (blocks larger than an eighth of a tile).
+// The index gives exactly the boxes a scan of all would, ascending and each once: boxes
+// inside one tile, across many, across the whole extent, beyond it, and degenerate ones.
+TEST(CellWindowsTest, TheBoxIndexFindsWhatAScanOfEveryBoxFinds) {
+    const CellWindows win({-300.0, 100.0, 1300.0, 900.0}, 4);
+    std::uint64_t state = 12345;
+    auto uniform = [&](double lo, double hi) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return lo + (hi - lo) * double(state >> 11) * 0x1.0p-53;
+    };
+    auto randomBox = [&]() {
+        const double size = std::pow(10.0, uniform(-3.0, 3.3)); // a millimetre to past the extent
+        const double x = uniform(-500.0, 1500.0), y = uniform(-100.0, 1100.0);
+        return std::array<double, 4>{x, y, x + size * uniform(0.0, 1.0),
+                                     y + size * uniform(0.0, 1.0)};
+    };
+    std::vector<std::array<double, 4>> boxes;
+    for (int k = 0; k < 3000; ++k)
+        boxes.push_back(randomBox());
+    boxes.push_back({-300.0, 100.0, 1300.0, 900.0}); // the extent
+    boxes.push_back({500.0, 500.0, 500.0, 500.0});   // a point on a tile corner
+    boxes.push_back({-1e4, -1e4, -9e3, -9e3});       // far outside
+    const BoxIndex index(boxes, win);
+    ASSERT_EQ(index.size(), boxes.size());
+    std::size_t found = 0;
+    for (int q = 0; q < 400; ++q) {
+        const std::array<double, 4> box =
+            q < 300 ? randomBox() : win.window(0, std::uint32_t(q - 300));
+        std::vector<std::uint32_t> expected;
+        for (std::uint32_t k = 0; k < boxes.size(); ++k)
+            if (boxesMeet(boxes[k], box)) expected.push_back(k);
+        ASSERT_EQ(index.meeting(box), expected) << "query " << q;
+        found += expected.size();
+    }
+    EXPECT_GT(found, 10000u); // the queries do meet boxes
+}
+
 TEST(CellWindowsTest, WindowedCellsOfTheBundledCitiesAreTheWholeExtentsCells) {
     for (const char *name : {"monaco-latest.osm.pbf", "Helsinki.osm.pbf", "monaco.osm.pbf"}) {
         SCOPED_TRACE(name);
