@@ -196,10 +196,17 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         std::all_of(data.buildings.begin(), data.buildings.end(),
                     [&](const Building &b) { return b.source == data.buildings[0].source; }))
         blockSource = data.buildings[0].source;
-    // Every rank holds every item and feature (remote items as summaries): reserved exactly,
-    // since growth by doubling would leave up to half of either unused at the peak.
+    // Every rank holds every item (remote items as summaries). The feature table is the pack's:
+    // rank 0 writes it and keeps all of it; another rank keeps the features of the jobs it made
+    // (draping reads their footprints' boxes), and every rank numbers them alike. Both are
+    // reserved exactly, since growth by doubling would leave up to half unused at the peak.
+    std::vector<std::uint8_t> keeps(jobs.size(), 1);
+    if (split.rank() != 0)
+        for (std::size_t j = 0; j < jobs.size(); ++j)
+            keeps[j] = shards.ownerOfPoint(jobs[j].at) == split.rank();
     std::size_t itemCount = 0, featureCount = 0;
     for (std::size_t j = 0; j < jobs.size(); ++j) {
+        const std::size_t before = featureCount;
         if (jobs[j].kind == Job::Kind::Block || jobs[j].kind == Job::Kind::Landmark ||
             (jobs[j].kind == Job::Kind::Building && g.landmarkOf[jobs[j].index] < 0))
             ++featureCount;
@@ -209,17 +216,23 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             if (jobs[j].kind == Job::Kind::Road) featureCount += 2;
             if (jobs[j].kind == Job::Kind::Area && p.mesh.hasIndices()) ++featureCount;
         }
+        if (!keeps[j]) featureCount = before;
     }
     sc.items.reserve(itemCount);
     sc.features.reserve(featureCount + 2); // + the terrain's two (pipeline.cpp)
     std::uint32_t nextId = 1;
+    std::size_t j = 0; // the job being numbered
+    auto addFeature = [&](const pack::Feature &f) {
+        sc.nextFeatureId = f.id + 1; // ids rise in job order
+        if (keeps[j]) sc.features.push_back(f);
+    };
     auto emit = [&](ItemMesh &&m) {
         if (m.hasIndices() || m.hasPrisms()) sc.items.push_back(std::move(m));
     };
     std::vector<std::vector<std::uint32_t>> blockFeature(g.cellLoas.size());
     for (std::size_t k = 0; k < g.cellLoas.size(); ++k)
         blockFeature[k].assign(g.cellLoas[k].cells.size(), 0);
-    for (std::size_t j = 0; j < jobs.size(); ++j) {
+    for (; j < jobs.size(); ++j) {
         const Job &job = jobs[j];
         switch (job.kind) {
         case Job::Kind::Landmark: {
@@ -236,7 +249,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             f.osmId = b.osmId;
             f.name = b.name;
             setSource(f, b, true, s);
-            sc.features.push_back(f);
+            addFeature(f);
             pack::Landmark lm;
             lm.featureId = f.id;
             lm.level = l.level;
@@ -266,7 +279,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             if (k + 1 < g.cellLoas.size() && cell.parent != 0xFFFFFFFFu)
                 f.generalizesTo = blockFeature[k + 1][cell.parent];
             blockFeature[k][job.index] = f.id;
-            sc.features.push_back(f);
+            addFeature(f);
             place(pieces[j][0].mesh, f.id, k + 1, k + 1);
             emit(std::move(pieces[j][0].mesh));
             sc.loaItemCounts[k + 1]++;
@@ -286,7 +299,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             setSource(f, b, false, s);
             if (g.buildingCell[job.index] && !g.cellLoas.empty())
                 f.generalizesTo = blockFeature[0][*g.buildingCell[job.index]];
-            sc.features.push_back(f);
+            addFeature(f);
             place(pieces[j][0].mesh, f.id, 0, 0);
             emit(std::move(pieces[j][0].mesh));
             break;
@@ -301,14 +314,14 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 f.lastLoa = p.last;
                 f.osmId = r.osmId;
                 f.name = r.name;
-                sc.features.push_back(f);
+                addFeature(f);
                 place(p.mesh, f.id, p.first, p.last);
                 if (p.mesh.hasIndices()) sc.items.push_back(std::move(p.mesh));
                 pack::Feature casing = f;
                 casing.id = nextId++;
                 casing.styleClass =
                     static_cast<std::uint8_t>(pack::kRoadOutlineStyle + r.styleClass);
-                sc.features.push_back(casing);
+                addFeature(casing);
                 place(p.casing, casing.id, p.first, p.last);
                 p.casing.casingOf = f.id;
                 emit(std::move(p.casing));
@@ -332,7 +345,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 f.source = a.source;
                 if (!p.mesh.hasIndices()) continue;
                 if (p.fuzzy) f.heightM = 12.0f;
-                sc.features.push_back(f);
+                addFeature(f);
                 place(p.mesh, f.id, p.first, p.last);
                 emit(std::move(p.mesh));
             }

@@ -121,15 +121,17 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     }
     if (terrain) {
         Timer t(rep.stages, progress, "terrain tiles");
-        const std::uint32_t next = scene.features.empty() ? 1 : scene.features.back().id + 1;
+        const std::uint32_t next = scene.nextFeatureId;
+        const std::array<float, 4> box = {
+            float(terrain->x0), float(terrain->y0),
+            float(terrain->x0 + (terrain->nx - 1) * terrain->spacingM),
+            float(terrain->y0 + (terrain->ny - 1) * terrain->spacingM)};
         for (std::uint32_t k = 0; k < 2; ++k) {
             pack::Feature f;
             f.id = next + k;
             f.kind = pack::FeatureKind::Terrain;
             f.styleClass = std::uint8_t(k); // 1 = skirt
-            f.boundsM = {float(terrain->x0), float(terrain->y0),
-                         float(terrain->x0 + (terrain->nx - 1) * terrain->spacingM),
-                         float(terrain->y0 + (terrain->ny - 1) * terrain->spacingM)};
+            f.boundsM = box;
             f.heightM = terrain->maxM;
             f.baseM = terrain->minM;
             scene.features.push_back(f);
@@ -139,7 +141,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
         out.manifest.terrain.present = true;
         out.manifest.terrain.minM = terrain->minM;
         out.manifest.terrain.maxM = terrain->maxM;
-        out.manifest.terrain.boundsM = scene.features.back().boundsM;
+        out.manifest.terrain.boundsM = box;
         out.manifest.terrain.tileCount = *added;
         rep.terrainTiles = *added;
         rep.terrainVoidsFilled = terrain->voidsFilled;
@@ -148,7 +150,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     out.manifest.origin.lonDeg = data.originLonDeg;
     out.manifest.origin.boundsM = data.boundsM;
     out.manifest.tiles = std::move(tiles.entries);
-    {
+    if (split.rank() == 0) { // it writes the pack, and holds the whole feature table
         Timer t(rep.stages, progress, "road network");
         out.manifest.roads = buildRoadNetwork(data, scene.features, terrain);
     }

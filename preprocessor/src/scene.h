@@ -82,7 +82,10 @@ struct ItemMesh {
 };
 
 struct Scene {
-    std::vector<pack::Feature> features; ///< sorted by id
+    /** Sorted by id. All of them on rank 0 of a split (it writes the pack), and on another rank
+     *  those of the jobs it made (buildScene). */
+    std::vector<pack::Feature> features;
+    std::uint32_t nextFeatureId = 1; ///< one past the last feature's id, on every rank
     std::vector<pack::Landmark> landmarks;
     /** Every item once, with the LOA span that draws it (LOA0 = buildings). */
     std::vector<ItemMesh> items;
