@@ -93,6 +93,7 @@ add_executable(loamap_prep_tests
     unit/CoastTest.cpp
     unit/CellWindowsTest.cpp
     unit/CompactPackTest.cpp
+    unit/LeftOutTrianglesTest.cpp
     unit/FuzzReplayTest.cpp
     unit/GeneralizeTest.cpp
     unit/GeodesyTest.cpp

@@ -48,6 +48,7 @@ void trim(ItemMesh &mesh) {
             h.shrink_to_fit();
     }
     mesh.geo().prisms.shrink_to_fit();
+    leaveOutTriangles(mesh.geo()); // made again where a codec needs them
 }
 
 std::vector<Piece> trimmed(std::vector<Piece> pieces) {

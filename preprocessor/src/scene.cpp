@@ -79,6 +79,15 @@ std::vector<std::array<glm::dvec2, 3>> capOf(ItemMesh &m, const Polygon &polygon
     return std::move(*tris);
 }
 
+// A wood's roof (the vertices from `first` above 5 m) raised to 8..12 m by pack::prismNoise.
+// Roof normals stay up; the jitter makes them approximate, which reads as foliage.
+void fuzzyRoof(ItemMesh &m, std::size_t first) {
+    for (std::size_t i = first; i < m.geo().positions.size(); ++i) {
+        glm::vec3 &v = m.geo().positions[i];
+        if (v.z > 5.0f) v.z = 10.0f * (0.8f + 0.4f * pack::prismNoise(v.x, v.y));
+    }
+}
+
 void addCap(ItemMesh &m, const std::vector<std::array<glm::dvec2, 3>> &cap, float z, bool up) {
     for (const auto &t : cap) {
         const glm::vec3 a(float(t[0].x), float(t[0].y), z), b(float(t[1].x), float(t[1].y), z),
@@ -117,11 +126,58 @@ void fuzzyWood(ItemMesh &m, const Polygon &p) {
     const std::size_t first = m.geo().positions.size();
     extrude(m, p, 0.0f, 10.0f);
     m.geo().prisms.back().flags |= pack::kPrismFuzzy;
-    for (std::size_t i = first; i < m.geo().positions.size(); ++i) {
-        glm::vec3 &v = m.geo().positions[i];
-        if (v.z > 5.0f) v.z = 10.0f * (0.8f + 0.4f * pack::prismNoise(v.x, v.y));
+    fuzzyRoof(m, first);
+}
+
+namespace {
+
+// The triangles extrude, flat or fuzzyWood made of `part`, in their order.
+void trianglesOf(ItemMesh &m, const PrismPart &part) {
+    const std::size_t first = m.geo().positions.size();
+    if (part.flags & pack::kPrismCap) addCap(m, part.cap, part.topM, true);
+    if (part.flags & pack::kPrismBottom) addCap(m, part.cap, part.baseM, false);
+    if (part.flags & pack::kPrismWalls) {
+        walls(m, part.polygon.outer, part.baseM, part.topM);
+        for (const Ring &h : part.polygon.holes)
+            walls(m, h, part.baseM, part.topM);
     }
-    // Roof normals stay up; the jitter makes them approximate, which reads as foliage.
+    if (part.flags & pack::kPrismFuzzy) fuzzyRoof(m, first);
+}
+
+} // namespace
+
+void leaveOutTriangles(ItemGeometry &geo) {
+    if (geo.trianglesLeftOut || geo.prisms.empty() || geo.indices.empty()) return;
+    ItemMesh made;
+    for (const PrismPart &part : geo.prisms)
+        trianglesOf(made, part);
+    if (made.geo().positions != geo.positions || made.geo().normals != geo.normals ||
+        made.geo().indices != geo.indices)
+        return; // not (only) the prisms' triangles: kept
+    geo.leftOutTriangles = std::uint32_t(geo.indices.size() / 3);
+    geo.trianglesLeftOut = true;
+    std::vector<glm::vec3>().swap(geo.positions);
+    std::vector<glm::vec3>().swap(geo.normals);
+    std::vector<std::uint32_t>().swap(geo.indices);
+}
+
+void putBackTriangles(ItemGeometry &geo) {
+    if (!geo.trianglesLeftOut) return;
+    ItemMesh made;
+    for (const PrismPart &part : geo.prisms)
+        trianglesOf(made, part);
+    geo.positions = std::move(made.geo().positions);
+    geo.normals = std::move(made.geo().normals);
+    geo.indices = std::move(made.geo().indices);
+    geo.trianglesLeftOut = false;
+    geo.leftOutTriangles = 0;
+}
+
+const ItemMesh &withTriangles(const ItemMesh &m, ItemMesh &scratch) {
+    if (!m.geo().trianglesLeftOut) return m;
+    scratch = m;
+    putBackTriangles(scratch.geo());
+    return scratch;
 }
 
 void shareItemSummaries(Scene &sc, const Split &split) {

@@ -31,7 +31,20 @@ struct ItemGeometry {
     std::vector<glm::vec3> normals;
     std::vector<std::uint32_t> indices;
     std::string failure; ///< the first face CGAL rejected (see ItemMesh::failedPolygons)
+    /** The triangles are left out (positions, normals and indices empty): the prisms make them
+     *  again, exactly (leaveOutTriangles), where a codec needs them (withTriangles). */
+    bool trianglesLeftOut = false;
+    std::uint32_t leftOutTriangles = 0; ///< how many they are
 };
+
+/** Leaves out the triangles of `geo` when its prisms make them again exactly: the same
+ *  positions, normals and indices, in order, as extrude, flat and fuzzyWood made them (checked
+ *  by making them). The prism codec stores the prisms, so an item's triangles, about 40 % of a
+ *  pack's peak heap, are then made only for the few parts that do not quantize, and for the
+ *  mesh codecs one tile at a time. */
+void leaveOutTriangles(ItemGeometry &geo);
+/** Puts back the triangles left out (nothing to do otherwise). */
+void putBackTriangles(ItemGeometry &geo);
 
 /** One feature's item: ids, LOA span and bounds, which every rank of a split holds, and the
  *  geometry, which only its maker does: behind a pointer, so the other ranks' copies are 64
@@ -71,9 +84,15 @@ struct ItemMesh {
 
     bool isRemote() const { return remote.rank >= 0; }
     std::size_t triangleCount() const {
-        return isRemote() ? remote.triangles : geo().indices.size() / 3;
+        return isRemote()               ? remote.triangles
+               : geo().trianglesLeftOut ? geo().leftOutTriangles
+                                        : geo().indices.size() / 3;
     }
-    bool hasIndices() const { return isRemote() ? remote.hasIndices : !geo().indices.empty(); }
+    bool hasIndices() const {
+        return isRemote()               ? remote.hasIndices
+               : geo().trianglesLeftOut ? geo().leftOutTriangles > 0
+                                        : !geo().indices.empty();
+    }
     bool hasPrisms() const { return isRemote() ? remote.hasPrisms : !geo().prisms.empty(); }
 
   private:
@@ -95,6 +114,9 @@ struct Scene {
     std::uint32_t failedPolygons = 0;         ///< summed over the items (see ItemMesh)
     std::vector<std::string> warnings;        ///< the first few failure messages
 };
+
+/** `m` itself, or where its triangles are left out, a copy in `scratch` with them put back. */
+const ItemMesh &withTriangles(const ItemMesh &m, ItemMesh &scratch);
 
 /** Extrudes `polygon` between `baseM` and `topM`: walls facing out and a flat roof. */
 void extrude(ItemMesh &mesh, const Polygon &polygon, float baseM, float topM,

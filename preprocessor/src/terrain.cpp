@@ -201,6 +201,18 @@ void drapeOnTerrain(Scene &sc, const TerrainGrid &g) {
     for (ItemMesh &m : sc.items) {
         if (m.isRemote()) continue; // its maker drapes it (shareItemSummaries then)
         auto it = ground.find(m.featureId);
+        if (it != ground.end() && m.geo().trianglesLeftOut) {
+            // Lifted as a whole: its prisms make the lifted triangles (the same float sums).
+            for (PrismPart &part : m.geo().prisms)
+                part.baseM += it->second, part.topM += it->second;
+            ItemMesh scratch;
+            m.boundsM[2] = 1e30f, m.boundsM[5] = -1e30f;
+            for (const auto &p : withTriangles(m, scratch).geo().positions)
+                m.boundsM[2] = std::min(m.boundsM[2], p.z),
+                m.boundsM[5] = std::max(m.boundsM[5], p.z);
+            continue;
+        }
+        putBackTriangles(m.geo()); // draped vertex by vertex
         // Draped: vertices at least every grid cell; not water, which lies flat anyway.
         if (it == ground.end() && !water.count(m.featureId)) splitLongEdges(m, g.spacingM);
         for (auto &p : m.geo().positions)

@@ -16,7 +16,9 @@ constexpr std::array<MeshEncoder, 2> kEncoders{{
 
 TileGeometry mergeItems(const std::vector<const ItemMesh *> &items) {
     TileGeometry g;
-    for (const ItemMesh *m : items) {
+    for (const ItemMesh *item : items) {
+        ItemMesh scratch;
+        const ItemMesh *m = &withTriangles(*item, scratch);
         const auto base = static_cast<std::uint32_t>(g.positions.size());
         g.positions.insert(g.positions.end(), m->geo().positions.begin(), m->geo().positions.end());
         g.normals.insert(g.normals.end(), m->geo().normals.begin(), m->geo().normals.end());

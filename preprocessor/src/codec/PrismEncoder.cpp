@@ -198,7 +198,8 @@ Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, dou
             ok = ok && parts.back().has_value();
         }
         if (!ok) {
-            if (!m->geo().indices.empty()) s.mesh(*m);
+            ItemMesh scratch;
+            if (m->hasIndices()) s.mesh(withTriangles(*m, scratch));
             continue;
         }
         for (std::size_t i = 0; i < parts.size(); ++i)

@@ -17,6 +17,7 @@ inline void write(Writer &w, const ItemMesh &m) {
         w.pods(p.cap);
     }
     w.pods(m.geo().positions), w.pods(m.geo().normals), w.pods(m.geo().indices);
+    w.pod(std::uint8_t(m.geo().trianglesLeftOut)), w.pod(m.geo().leftOutTriangles);
     w.pod(m.boundsM), w.pod(m.failedPolygons);
     w.str(m.geo().failure);
 }
@@ -33,8 +34,12 @@ inline bool read(Reader &r, ItemMesh &m) {
             return false;
         p.outlined = outlined != 0;
     }
-    return r.pods(m.geo().positions) && r.pods(m.geo().normals) && r.pods(m.geo().indices) &&
-           r.pod(m.boundsM) && r.pod(m.failedPolygons) && r.str(m.geo().failure);
+    std::uint8_t leftOut = 0;
+    const bool ok = r.pods(m.geo().positions) && r.pods(m.geo().normals) &&
+                    r.pods(m.geo().indices) && r.pod(leftOut) && r.pod(m.geo().leftOutTriangles) &&
+                    r.pod(m.boundsM) && r.pod(m.failedPolygons) && r.str(m.geo().failure);
+    m.geo().trianglesLeftOut = leftOut != 0;
+    return ok;
 }
 
 /** What a remote copy keeps: bounds, failure counts and the geometry's summary. */
