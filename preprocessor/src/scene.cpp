@@ -144,13 +144,19 @@ void trianglesOf(ItemMesh &m, const PrismPart &part) {
     if (part.flags & pack::kPrismFuzzy) fuzzyRoof(m, first);
 }
 
+// The triangles the prisms of `geo` make, in part order.
+ItemMesh trianglesOfPrisms(const ItemGeometry &geo) {
+    ItemMesh made;
+    for (const PrismPart &part : geo.prisms)
+        trianglesOf(made, part);
+    return made;
+}
+
 } // namespace
 
 void leaveOutTriangles(ItemGeometry &geo) {
     if (geo.trianglesLeftOut || geo.prisms.empty() || geo.indices.empty()) return;
-    ItemMesh made;
-    for (const PrismPart &part : geo.prisms)
-        trianglesOf(made, part);
+    ItemMesh made = trianglesOfPrisms(geo);
     if (made.geo().positions != geo.positions || made.geo().normals != geo.normals ||
         made.geo().indices != geo.indices)
         return; // not (only) the prisms' triangles: kept
@@ -163,9 +169,7 @@ void leaveOutTriangles(ItemGeometry &geo) {
 
 void putBackTriangles(ItemGeometry &geo) {
     if (!geo.trianglesLeftOut) return;
-    ItemMesh made;
-    for (const PrismPart &part : geo.prisms)
-        trianglesOf(made, part);
+    ItemMesh made = trianglesOfPrisms(geo);
     geo.positions = std::move(made.geo().positions);
     geo.normals = std::move(made.geo().normals);
     geo.indices = std::move(made.geo().indices);
@@ -175,8 +179,10 @@ void putBackTriangles(ItemGeometry &geo) {
 
 const ItemMesh &withTriangles(const ItemMesh &m, ItemMesh &scratch) {
     if (!m.geo().trianglesLeftOut) return m;
-    scratch = m;
-    putBackTriangles(scratch.geo());
+    scratch = trianglesOfPrisms(m.geo());
+    scratch.featureId = m.featureId, scratch.firstLoa = m.firstLoa, scratch.lastLoa = m.lastLoa;
+    scratch.casingOf = m.casingOf, scratch.boundsM = m.boundsM;
+    scratch.failedPolygons = m.failedPolygons;
     return scratch;
 }
 

@@ -88,11 +88,7 @@ struct ItemMesh {
                : geo().trianglesLeftOut ? geo().leftOutTriangles
                                         : geo().indices.size() / 3;
     }
-    bool hasIndices() const {
-        return isRemote()               ? remote.hasIndices
-               : geo().trianglesLeftOut ? geo().leftOutTriangles > 0
-                                        : !geo().indices.empty();
-    }
+    bool hasIndices() const { return isRemote() ? remote.hasIndices : triangleCount() > 0; }
     bool hasPrisms() const { return isRemote() ? remote.hasPrisms : !geo().prisms.empty(); }
 
   private:
@@ -115,7 +111,8 @@ struct Scene {
     std::vector<std::string> warnings;        ///< the first few failure messages
 };
 
-/** `m` itself, or where its triangles are left out, a copy in `scratch` with them put back. */
+/** `m` itself, or where its triangles are left out, a copy in `scratch` of its ids, bounds and
+ *  triangles (not its prisms: what the mesh codecs and the bounds read). */
 const ItemMesh &withTriangles(const ItemMesh &m, ItemMesh &scratch);
 
 /** Extrudes `polygon` between `baseM` and `topM`: walls facing out and a flat roof. */
