@@ -339,7 +339,7 @@ std::vector<std::optional<std::uint32_t>> assignBuildingsToCells(const SourceDat
         split, data.buildings.size(),
         [&](std::size_t i) { return shards.ownerOfPoint(data.buildings[i].centroidM); },
         data.buildings.size() < 256 ? 1 : threads,
-        [&](std::size_t i) { return locator.locate(data.buildings[i].footprint); });
+        [&](std::size_t i) { return locator.locate(data.buildings[i].footprint()); });
 }
 
 } // namespace loamap::prep

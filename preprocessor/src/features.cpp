@@ -52,8 +52,10 @@ void trim(ItemMesh &mesh) {
 }
 
 std::vector<Piece> trimmed(std::vector<Piece> pieces) {
-    for (Piece &p : pieces)
-        trim(p.mesh), trim(p.casing);
+    for (Piece &p : pieces) {
+        trim(p.mesh);
+        if (p.casingIfAny()) trim(p.casing());
+    }
     return pieces;
 }
 
@@ -113,6 +115,17 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     // The jobs in id order: landmarks, blocks top-down (a child refers to its parent's
     // feature), buildings, roads and areas in spatial order.
     std::vector<Job> jobs;
+    {
+        // Reserved exactly, as the item and feature tables below: growth by doubling would
+        // leave up to half unused at the peak, on every rank.
+        std::size_t n = g.landmarks.size() + data.buildings.size() + data.areas.size();
+        for (const LoaLevel &loa : g.cellLoas)
+            for (const Cell &cell : loa.cells)
+                n += cell.block ? 1 : 0;
+        for (const Road &r : data.roads)
+            n += r.weight >= 1 && r.drawn ? 1 : 0;
+        jobs.reserve(n);
+    }
     for (std::size_t i = 0; i < g.landmarks.size(); ++i)
         jobs.push_back(
             {Job::Kind::Landmark, i, 0, data.buildings[g.landmarks[i].building].centroidM});
@@ -157,13 +170,13 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                                                                    : job.index];
                 if (job.kind == Job::Kind::Building && g.landmarkOf[job.index] >= 0) return {};
                 if (keepsModelMesh(b, job.kind == Job::Kind::Landmark, s)) {
-                    mesh.geo().positions = b.mesh->positions;
-                    mesh.geo().normals = b.mesh->normals;
-                    mesh.geo().indices = b.mesh->indices;
+                    mesh.geo().positions = b.mesh()->positions;
+                    mesh.geo().normals = b.mesh()->normals;
+                    mesh.geo().indices = b.mesh()->indices;
                     for (glm::vec3 &p : mesh.geo().positions)
                         p.z += float(b.baseM);
                 } else {
-                    extrude(mesh, b.footprint, float(b.baseM), float(b.heightM), b.baseM > 0.0);
+                    extrude(mesh, b.footprint(), float(b.baseM), float(b.heightM), b.baseM > 0.0);
                 }
                 return one(std::move(mesh));
             }
@@ -187,8 +200,10 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
 
     for (std::size_t j = 0; j < jobs.size(); ++j)
         if (const int maker = shards.ownerOfPoint(jobs[j].at); maker != split.rank())
-            for (Piece &p : pieces[j])
-                p.mesh.remote.rank = p.casing.remote.rank = maker;
+            for (Piece &p : pieces[j]) {
+                p.mesh.remote.rank = maker;
+                if (p.casingIfAny()) p.casing().remote.rank = maker;
+            }
 
     // Ids, references and counts, in job order. Blocks come from the buildings' source (when
     // they all share one).
@@ -213,7 +228,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             ++featureCount;
         for (const Piece &p : pieces[j]) {
             itemCount += (p.mesh.hasIndices() || p.mesh.hasPrisms()) +
-                         (p.casing.hasIndices() || p.casing.hasPrisms());
+                         (p.casingIfAny() &&
+                          (p.casingIfAny()->hasIndices() || p.casingIfAny()->hasPrisms()));
             if (jobs[j].kind == Job::Kind::Road) featureCount += 2;
             if (jobs[j].kind == Job::Kind::Area && p.mesh.hasIndices()) ++featureCount;
         }
@@ -248,14 +264,14 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             f.baseM = float(b.baseM);
             f.heightM = float(b.heightM);
             f.osmId = b.osmId;
-            f.name = b.name;
+            f.name = l.name;
             setSource(f, b, true, s);
             addFeature(f);
             pack::Landmark lm;
             lm.featureId = f.id;
             lm.level = l.level;
             lm.osmId = b.osmId;
-            lm.name = b.name;
+            lm.name = l.name;
             lm.centroidM = {float(b.centroidM.x), float(b.centroidM.y)};
             lm.radiusM = float(l.radiusM);
             lm.heightM = float(b.heightM);
@@ -296,7 +312,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             f.baseM = float(b.baseM);
             f.heightM = float(b.heightM);
             f.osmId = b.osmId;
-            f.name = b.name;
+            f.name = b.name();
             setSource(f, b, false, s);
             if (g.buildingCell[job.index] && !g.cellLoas.empty())
                 f.generalizesTo = blockFeature[0][*g.buildingCell[job.index]];
@@ -323,9 +339,9 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 casing.styleClass =
                     static_cast<std::uint8_t>(pack::kRoadOutlineStyle + r.styleClass);
                 addFeature(casing);
-                place(p.casing, casing.id, p.first, p.last);
-                p.casing.casingOf = f.id;
-                emit(std::move(p.casing));
+                place(p.casing(), casing.id, p.first, p.last);
+                p.casing().casingOf = f.id;
+                emit(std::move(p.casing()));
             }
             break;
         }

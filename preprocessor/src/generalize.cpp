@@ -57,16 +57,17 @@ struct PartShape {
 void write(wire::Writer &w, const PartShape &p) { wire::write(w, p.shape); }
 bool read(wire::Reader &r, PartShape &p) { return wire::read(r, p.shape); }
 
-// A landmark's footprint and radius, from the rank that holds it to every rank.
+// A landmark's footprint, radius and name, from the rank that holds it to every rank.
 struct LandmarkShape {
     Polygon footprint;
     double radiusM = 0.0;
+    std::string name;
 };
 void write(wire::Writer &w, const LandmarkShape &l) {
-    wire::write(w, l.footprint), w.pod(l.radiusM);
+    wire::write(w, l.footprint), w.pod(l.radiusM), w.str(l.name);
 }
 bool read(wire::Reader &r, LandmarkShape &l) {
-    return wire::read(r, l.footprint) && r.pod(l.radiusM);
+    return wire::read(r, l.footprint) && r.pod(l.radiusM) && r.str(l.name);
 }
 
 // The box of `shapes` (x0, y0, x1, y1); inverted when there are none.
@@ -130,11 +131,12 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
             },
             1,
             [&](std::size_t i) {
-                return LandmarkShape{data.buildings[g.landmarks[i].building].footprint,
-                                     g.landmarks[i].radiusM};
+                const Building &b = data.buildings[g.landmarks[i].building];
+                return LandmarkShape{b.footprint(), g.landmarks[i].radiusM, b.name()};
             });
         for (std::size_t i = 0; i < shapes.size(); ++i) {
             g.landmarks[i].radiusM = shapes[i].radiusM;
+            g.landmarks[i].name = std::move(shapes[i].name);
             landmarkFootprints[i] = std::move(shapes[i].footprint);
         }
     }
@@ -269,8 +271,9 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
             for (std::size_t j = 0; j < parts.size(); ++j)
                 if (group.empty() || group[j] == split.groupOf(split.rank()))
                     for (std::uint32_t bi : parts[j].buildings)
-                        parts[j].closes.push_back(
-                            data.buildings[bi].away ? &lent.at(bi) : &data.buildings[bi].footprint);
+                        parts[j].closes.push_back(data.buildings[bi].away
+                                                      ? &lent.at(bi)
+                                                      : &data.buildings[bi].footprint());
         }
         const auto shapePart = [&](std::size_t j) {
             const Part &part = parts[j];

@@ -55,7 +55,7 @@ std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vec
         // Salience: height times footprint extent, tags double it per class.
         l.weight = b.heightM * std::sqrt(b.areaM2) * (1.0 + b.tagClass);
         double r = 0.0;
-        for (const auto &v : b.footprint.outer)
+        for (const auto &v : b.footprint().outer)
             r = std::max(r, glm::length(v - b.centroidM));
         l.radiusM = r;
         out.push_back(l);

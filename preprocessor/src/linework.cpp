@@ -29,7 +29,8 @@ void write(wire::Writer &w, const std::vector<Piece> &pieces) {
         w.pod(std::uint8_t(p.fuzzy));
         // The geometry stays with its maker, which encodes or sends it at the tile stage.
         wire::writeSummary(w, p.mesh);
-        wire::writeSummary(w, p.casing);
+        w.pod(std::uint8_t(p.casingIfAny() != nullptr));
+        if (p.casingIfAny()) wire::writeSummary(w, *p.casingIfAny());
     }
 }
 bool read(wire::Reader &r, std::vector<Piece> &pieces) {
@@ -37,9 +38,10 @@ bool read(wire::Reader &r, std::vector<Piece> &pieces) {
     if (!r.pod(n) || n > (1u << 20)) return false;
     pieces.resize(n);
     for (Piece &p : pieces) {
-        std::uint8_t fuzzy = 0;
+        std::uint8_t fuzzy = 0, casing = 0;
         if (!r.pod(p.boundsM) || !r.pod(p.first) || !r.pod(p.last) || !r.pod(p.flags) ||
-            !r.pod(fuzzy) || !wire::readSummary(r, p.mesh, 0) || !wire::readSummary(r, p.casing, 0))
+            !r.pod(fuzzy) || !wire::readSummary(r, p.mesh, 0) || !r.pod(casing) ||
+            (casing && !wire::readSummary(r, p.casing(), 0)))
             return false;
         p.fuzzy = fuzzy != 0;
     }
@@ -97,8 +99,8 @@ std::vector<Piece> roadPieces(const Road &r, const Generalization &g, const Sour
         const double tol = toleranceOf(g.scale, v.first, s);
         for (const Polygon &poly : clipToExtent(
                  clip::bufferLines({simplifyLine(r.line, tol)}, {w + 1.0}, tol), data.boundsM))
-            flat(p.casing, poly, z - pack::kPrismOutlineDropM);
-        finishBounds(p.casing);
+            flat(p.casing(), poly, z - pack::kPrismOutlineDropM);
+        finishBounds(p.casing());
         out.push_back(std::move(p));
     }
     return out;

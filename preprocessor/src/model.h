@@ -53,41 +53,93 @@ struct ModelMesh {
     std::vector<std::uint32_t> indices;
 };
 
-struct Building {
-    std::int64_t osmId = 0; ///< way id, or -relation id
-    Polygon footprint;
-    double heightM = 0.0; ///< top above ground
-    double baseM = 0.0;   ///< bottom above ground (min_height)
-    bool heightDefaulted = false;
-    bool taggedLandmark =
-        false;        ///< place of worship, tower, castle, historic, attraction, wikidata
-    int tagClass = 0; ///< 0 none, 1 local tag, 2 city-wide (attraction, wikidata)
-    std::string name;
-    double areaM2 = 0.0;
-    glm::dvec2 centroidM{0.0};
-    std::uint8_t source = pack::kFeatureSourceOsm; ///< pack::kFeatureSource*
-    std::uint8_t lodTenths = 0; ///< the 3D model's LoD x 10 (22: LoD2.2); 0 from OSM
-    /** Dropped on this rank of a split (keepOwnShards, split/Split.h): another rank owns the
-     *  building's shard and holds its footprint and mesh. What every rank still needs of them
-     *  is kept: the footprint's box and outer ring's vertex count, and whether there is a
-     *  model mesh. */
-    bool away = false, awayMesh = false;
-    std::uint32_t awayVertices = 0;
-    std::shared_ptr<const ModelMesh> mesh; ///< the model's own geometry; null: footprint only
-    std::array<float, 4> awayBoxM{};
+/** A value on the heap, or none, that copies with its owner (a Building's detail). */
+template <class T> class HeapValue {
+  public:
+    HeapValue() = default;
+    HeapValue(const HeapValue &o) : mValue(o.mValue ? std::make_unique<T>(*o.mValue) : nullptr) {}
+    HeapValue(HeapValue &&) noexcept = default;
+    HeapValue &operator=(const HeapValue &o) {
+        if (this != &o) mValue = o.mValue ? std::make_unique<T>(*o.mValue) : nullptr;
+        return *this;
+    }
+    HeapValue &operator=(HeapValue &&) noexcept = default;
+    ~HeapValue() = default;
+    const T *get() const { return mValue.get(); }
+    T &make() {
+        if (!mValue) mValue = std::make_unique<T>();
+        return *mValue;
+    }
+    void reset() { mValue.reset(); }
+
+  private:
+    std::unique_ptr<T> mValue;
 };
 
-/** The box of a building's footprint (x0, y0, x1, y1) in float: from the footprint where this
- *  rank holds it, else the box kept when it was dropped. The same on every rank. Float is
- *  within 3 cm of the footprint 1,000 km from the origin, inside the 0.1 m slack of
- *  clip::closingGroups. */
-std::array<float, 4> footprintBox(const Building &b);
+/** A building. Its record (heights, area, centroid, tags, the footprint's box and vertex
+ *  count) is on every rank of a split; its footprint, model mesh and name are its detail,
+ *  which only the rank that owns its shard keeps (keepOwnShards, split/Split.h; rank 0 also
+ *  keeps the names, since it writes every feature). 88 bytes without the detail. */
+struct Building {
+    std::int64_t osmId = 0; ///< way id, or -relation id
+    double heightM = 0.0;   ///< top above ground
+    double baseM = 0.0;     ///< bottom above ground (min_height)
+    double areaM2 = 0.0;
+    glm::dvec2 centroidM{0.0};
+    int tagClass = 0; ///< 0 none, 1 local tag, 2 city-wide (attraction, wikidata)
+    bool heightDefaulted = false;
+    bool taggedLandmark =
+        false; ///< place of worship, tower, castle, historic, attraction, wikidata
+    std::uint8_t source = pack::kFeatureSourceOsm; ///< pack::kFeatureSource*
+    std::uint8_t lodTenths = 0; ///< the 3D model's LoD x 10 (22: LoD2.2); 0 from OSM
+    /** Dropped on this rank of a split (keepOwnShards): another rank owns the building's
+     *  shard and holds its footprint and mesh. */
+    bool away = false;
+
+    /** The footprint; empty where away. */
+    const Polygon &footprint() const { return mDetail.get() ? mDetail.get()->footprint : kNone; }
+    /** Sets the footprint, and with it the box and vertex count every rank keeps. */
+    void setFootprint(Polygon footprint);
+    /** The box of the footprint (x0, y0, x1, y1) in float, held here or not. Float is within
+     *  3 cm of the footprint 1,000 km from the origin, inside the 0.1 m slack of
+     *  clip::closingGroups. */
+    std::array<float, 4> boxM() const { return mBoxM; }
+    /** The vertices of the footprint's outer ring, held here or not. */
+    std::uint32_t footprintVertices() const { return mVertices; }
+    /** The model's own geometry; null: footprint only, or away. */
+    const std::shared_ptr<const ModelMesh> &mesh() const {
+        return mDetail.get() ? mDetail.get()->mesh : kNoMesh;
+    }
+    void setMesh(std::shared_ptr<const ModelMesh> mesh);
+    /** Whether the building has a model mesh, held here or not. */
+    bool hasModelMesh() const { return mHasMesh; }
+    /** The name; empty where not kept. */
+    const std::string &name() const { return mDetail.get() ? mDetail.get()->name : kNoName; }
+    void setName(std::string name);
+    /** Drops the footprint and mesh, and the name unless `keepName` (keepOwnShards). */
+    void goAway(bool keepName);
+
+  private:
+    struct Detail {
+        Polygon footprint;
+        std::shared_ptr<const ModelMesh> mesh;
+        std::string name;
+    };
+    static const Polygon kNone;
+    static const std::shared_ptr<const ModelMesh> kNoMesh;
+    static const std::string kNoName;
+    bool mHasMesh = false;
+    std::array<float, 4> mBoxM{};
+    std::uint32_t mVertices = 0;
+    HeapValue<Detail> mDetail;
+};
+
+/** The box of a building's footprint (Building::boxM). */
+inline std::array<float, 4> footprintBox(const Building &b) { return b.boxM(); }
 /** The vertices of the footprint's outer ring, held here or not. */
-inline std::size_t footprintVertices(const Building &b) {
-    return b.away ? b.awayVertices : b.footprint.outer.size();
-}
+inline std::size_t footprintVertices(const Building &b) { return b.footprintVertices(); }
 /** Whether the building has a model mesh, held here or not. */
-inline bool hasModelMesh(const Building &b) { return b.mesh != nullptr || b.awayMesh; }
+inline bool hasModelMesh(const Building &b) { return b.hasModelMesh(); }
 
 /** Infrastructure weight (thesis Table 3.1); barriers (rail, water, coast) get kMaxWeight. */
 inline constexpr int kMaxWeight = 6;
@@ -244,6 +296,7 @@ struct LandmarkInfo {
     double radiusM = 0.0;
     double dStartM = 0.0;
     double dEndM = 0.0;
+    std::string name; ///< the building's (from the rank that holds it: Building::name)
     /** The last LOA whose tiles hold it: at least level + 1, and far enough that the landmark
      *  is drawn over its whole [d_start, d_end] and end blend (landmarkLastLoa()). */
     std::uint32_t lastLoa = 0;

@@ -7,6 +7,7 @@
 #include "split/Wire.h"
 
 #include <array>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -18,7 +19,17 @@ struct Piece {
     std::uint8_t first = 0, last = 0, flags = 0;
     bool fuzzy = false;
     ItemMesh mesh;
-    ItemMesh casing; ///< roads: the outline ribbon
+    /** Roads: the outline ribbon, made on first use. The others have none: an empty one on
+     *  every building's piece, on every rank, was 64 bytes each (and its summary on the wire). */
+    ItemMesh &casing() {
+        if (!mCasing) mCasing = std::make_unique<ItemMesh>();
+        return *mCasing;
+    }
+    /** The casing; null where there is none. */
+    const ItemMesh *casingIfAny() const { return mCasing.get(); }
+
+  private:
+    std::unique_ptr<ItemMesh> mCasing;
 };
 
 void write(wire::Writer &w, const std::vector<Piece> &pieces);

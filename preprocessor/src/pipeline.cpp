@@ -136,7 +136,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
             f.baseM = terrain->minM;
             scene.features.push_back(f);
         }
-        auto added = tileTerrain(*terrain, next, next + 1, s, tiles);
+        auto added = tileTerrain(*terrain, next, next + 1, s, tiles, split);
         if (!added) return tl::unexpected(added.error());
         out.manifest.terrain.present = true;
         out.manifest.terrain.minM = terrain->minM;

@@ -34,23 +34,19 @@ struct Node {
     std::vector<std::uint32_t> items;
 };
 
-// One encoded tile (or why it failed), as it travels between ranks.
+// Whether a tile encoded (or why not) and its triangles, as it travels to every rank; its
+// bytes travel to rank 0 only (gatherTilesToWriter).
 struct Encoded {
     bool ok = false;
     Error error;
-    std::vector<std::uint8_t> blob;
     std::uint32_t tris = 0;
 };
 void write(wire::Writer &w, const Encoded &e) {
-    w.pod(std::uint8_t(e.ok)), w.pod(e.error.code);
-    w.str(e.error.message), w.str(e.error.path);
-    w.pods(e.blob);
-    w.pod(e.tris);
+    w.pod(std::uint8_t(e.ok)), wire::write(w, e.error), w.pod(e.tris);
 }
 bool read(wire::Reader &r, Encoded &e) {
     std::uint8_t ok = 0;
-    const bool good = r.pod(ok) && r.pod(e.error.code) && r.str(e.error.message) &&
-                      r.str(e.error.path) && r.pods(e.blob) && r.pod(e.tris);
+    const bool good = r.pod(ok) && wire::read(r, e.error) && r.pod(e.tris);
     e.ok = ok != 0;
     return good;
 }
@@ -82,6 +78,44 @@ Result<void> tileSpan(const std::vector<ItemMesh *> &itemPtrs, std::uint32_t loa
                       const Settings &s, TileSet &out, double planQuantumM, const Split &split) {
     const std::vector<const ItemMesh *> view(itemPtrs.begin(), itemPtrs.end());
     return tileSpanImpl(view, &itemPtrs, loa, lastLoa, boundsM, s, out, planQuantumM, split);
+}
+
+void gatherTilesToWriter(std::vector<std::vector<std::uint8_t>> &blobs,
+                         const std::vector<int> &encoder, const Split &split) {
+    std::vector<std::vector<std::uint8_t>> perRank(std::size_t(split.size()));
+    if (split.rank() != 0) {
+        wire::Writer w;
+        std::size_t total = 0; // reserved: growth by doubling would hold up to twice the bytes
+        for (std::size_t k = 0; k < blobs.size(); ++k)
+            if (encoder[k] == split.rank()) total += 2 * sizeof(std::uint64_t) + blobs[k].size();
+        w.bytes().reserve(total);
+        for (std::size_t k = 0; k < blobs.size(); ++k)
+            if (encoder[k] == split.rank()) {
+                w.pod(std::uint64_t(k)), w.pods(blobs[k]);
+                std::vector<std::uint8_t>().swap(blobs[k]); // it travels as bytes now
+            }
+        perRank[0] = std::move(w.bytes());
+    }
+    auto incoming = split.allToAll(std::move(perRank));
+    if (split.rank() != 0) return;
+    std::size_t arrived = 0, expected = 0;
+    for (std::size_t k = 0; k < blobs.size(); ++k)
+        expected += encoder[k] != 0 ? 1 : 0;
+    for (std::size_t r = 1; r < incoming.size(); ++r) {
+        wire::Reader rd(incoming[r]);
+        while (rd.ok() && !rd.done()) {
+            std::uint64_t k = blobs.size();
+            if (!rd.pod(k) || k >= blobs.size() || encoder[k] != int(r) || !blobs[k].empty() ||
+                !rd.pods(blobs[k]) || blobs[k].empty())
+                throw std::runtime_error("rank " + std::to_string(r) +
+                                         " sent tile bytes that do not decode");
+            ++arrived;
+        }
+        std::vector<std::uint8_t>().swap(incoming[r]); // decoded: the bytes are spare
+    }
+    if (arrived != expected)
+        throw std::runtime_error("rank 0 received " + std::to_string(arrived) + " of " +
+                                 std::to_string(expected) + " tiles from the other ranks");
 }
 
 namespace {
@@ -178,6 +212,9 @@ Result<void> tileSpanImpl(const std::vector<const ItemMesh *> &itemPtrs,
             std::vector<std::uint8_t>().swap(incoming[r]); // decoded: the bytes are spare
         }
     }
+    // Every rank gets each tile's summary (whether it encoded, its triangles); the bytes go to
+    // rank 0 only, which writes the pack: on every rank they would be the whole pack again.
+    std::vector<std::vector<std::uint8_t>> blobs(leaves.size());
     std::vector<Encoded> encoded = mapOwned<Encoded>(
         split, leaves.size(), [&](std::size_t k) { return leafOwner[k]; },
         resolveThreads(s.threads),
@@ -203,15 +240,17 @@ Result<void> tileSpanImpl(const std::vector<const ItemMesh *> &itemPtrs,
                 return e;
             }
             e.ok = true;
-            e.blob = std::move(*blob);
+            blobs[k] = std::move(*blob);
             if (owned) // each item is in one leaf: the tasks release disjoint items
                 for (auto i : leaves[k].items)
                     (items[i]->isRemote() ? borrowed.at(i) : *(*owned)[i]).release();
             return e;
         });
+    for (const Encoded &e : encoded)
+        if (!e.ok) return tl::unexpected(e.error); // on every rank alike
+    if (split.size() > 1) gatherTilesToWriter(blobs, leafOwner, split);
     for (std::size_t k = 0; k < leaves.size(); ++k) {
-        Encoded &e = encoded[k];
-        if (!e.ok) return tl::unexpected(e.error);
+        const Encoded &e = encoded[k];
         const Node &n = leaves[k];
         pack::TileEntry t;
         t.loa = loa;
@@ -227,7 +266,7 @@ Result<void> tileSpanImpl(const std::vector<const ItemMesh *> &itemPtrs,
                 t.boundsM[a + 3] = std::max(t.boundsM[a + 3], items[i]->boundsM[a + 3]);
         t.triangleCount = e.tris;
         out.entries.push_back(t);
-        out.blobs.push_back(std::move(e.blob));
+        out.blobs.push_back(std::move(blobs[k]));
     }
     return {};
 }

@@ -107,7 +107,9 @@ SourceData sparseCopies(const SourceData &city, int copies, bool coast) {
     for (int k = 0; k < copies; ++k) {
         const glm::dvec2 off(x, 0.3 * x);
         for (Building bd : city.buildings) {
-            shift(bd.footprint, off);
+            Polygon footprint = bd.footprint();
+            shift(footprint, off);
+            bd.setFootprint(std::move(footprint));
             bd.centroidM += off;
             bd.osmId += std::int64_t(k) << 40;
             out.buildings.push_back(std::move(bd));
@@ -206,15 +208,16 @@ SourceData gridCity() {
                              y0 = by * (bh + street) + (k / 4) * bh / 2 + 1;
                 Building b;
                 b.osmId = id++;
-                b.footprint.outer = {{x0, y0},
-                                     {x0 + bw / 4 - 2, y0},
-                                     {x0 + bw / 4 - 2, y0 + bh / 2 - 2},
-                                     {x0, y0 + bh / 2 - 2}};
+                b.setFootprint({{{x0, y0},
+                                 {x0 + bw / 4 - 2, y0},
+                                 {x0 + bw / 4 - 2, y0 + bh / 2 - 2},
+                                 {x0, y0 + bh / 2 - 2}},
+                                {}});
                 const bool tower = towers < 60 && (bx * 7 + by * 13 + k) % 77 == 0;
                 b.heightM = tower ? 150.0 + double(next() % 150) : 12.0 + double(next() % 28);
                 towers += tower ? 1 : 0;
-                b.areaM2 = area(b.footprint);
-                b.centroidM = centroid(b.footprint);
+                b.areaM2 = area(b.footprint());
+                b.centroidM = centroid(b.footprint());
                 d.buildings.push_back(b);
             }
     return d;

@@ -27,7 +27,7 @@ prep::SourceData city(bool withMesh) {
     prep::Building hall = test::gabledBuilding(1, 500, 500, 10, 20, 20, 32);
     hall.taggedLandmark = true;
     hall.tagClass = 1; // district: d_end 5 km
-    if (!withMesh) hall.mesh.reset();
+    if (!withMesh) hall.setMesh(nullptr);
     d.buildings = {hall, test::rectBuilding(2, 1495, 495, 1505, 505, 12)};
     return d;
 }

@@ -63,10 +63,10 @@ prep::Building gabledBuilding(std::int64_t id, double cx, double cy, double widt
         {{3, 0, 4, 7}}, {{5, 6, 9, 8}},    {{7, 4, 8, 9}}};
     prep::SurfaceMeshStats stats;
     prep::Building b = rectBuilding(id, x0, y0, x1, y1, ridgeM);
-    b.mesh = prep::meshOfSurfaces(v, {solid}, 0.0, stats);
+    b.setMesh(prep::meshOfSurfaces(v, {solid}, 0.0, stats));
     b.source = pack::kFeatureSourceCityJson;
     b.lodTenths = 22;
-    EXPECT_TRUE(b.mesh);
+    EXPECT_TRUE(b.mesh());
     EXPECT_EQ(stats.failed, 0u);
     return b;
 }
@@ -75,10 +75,10 @@ prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1,
                             double heightM) {
     prep::Building b;
     b.osmId = osmId;
-    b.footprint.outer = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    b.setFootprint({{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}});
     b.heightM = heightM;
-    b.areaM2 = prep::area(b.footprint);
-    b.centroidM = prep::centroid(b.footprint);
+    b.areaM2 = prep::area(b.footprint());
+    b.centroidM = prep::centroid(b.footprint());
     return b;
 }
 

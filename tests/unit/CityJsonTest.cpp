@@ -262,8 +262,8 @@ TEST(CityJsonTest, Lod2BuildingKeepsItsRoofAsAnOutwardMesh) {
         EXPECT_NEAR(b.areaM2, 200.0, 0.5);
         EXPECT_EQ(b.lodTenths, 22);
         EXPECT_EQ(b.source, pack::kFeatureSourceCityJson);
-        ASSERT_TRUE(b.mesh);
-        const ModelMesh &m = *b.mesh;
+        ASSERT_TRUE(b.mesh());
+        const ModelMesh &m = *b.mesh();
         ASSERT_EQ(m.positions.size(), m.normals.size());
         // Floor left out: 2 gables (3 triangles each), 2 walls and 2 roofs (2 each).
         EXPECT_EQ(m.indices.size() / 3, 14u);
@@ -290,7 +290,7 @@ TEST(CityJsonTest, Lod2BuildingKeepsItsRoofAsAnOutwardMesh) {
     s.modelGeometry = Settings::ModelGeometry::None;
     auto d = read(gabled(155000.0, 463000.0), s);
     ASSERT_TRUE(d);
-    EXPECT_FALSE(d->buildings.at(0).mesh);
+    EXPECT_FALSE(d->buildings.at(0).mesh());
 }
 
 TEST(CityJsonTest, BadSurfacesAreCountedAndLeftOutOfTheMesh) {
@@ -313,7 +313,7 @@ TEST(CityJsonTest, BadSurfacesAreCountedAndLeftOutOfTheMesh) {
     auto d = read(doc);
     ASSERT_TRUE(d) << d.error().describe();
     ASSERT_EQ(d->buildings.size(), 1u);
-    ASSERT_TRUE(d->buildings[0].mesh);
+    ASSERT_TRUE(d->buildings[0].mesh());
     EXPECT_EQ(d->stats.skipped.at(
                   "CityJSON surfaces degenerate or self-intersecting (left out of meshes)"),
               2u);
@@ -321,14 +321,14 @@ TEST(CityJsonTest, BadSurfacesAreCountedAndLeftOutOfTheMesh) {
                   "CityJSON surfaces non-planar by > 0.1 m (triangulated in their plane)"),
               1u);
     // The gable's 14 triangles, one more for the bent roof's fifth vertex.
-    EXPECT_EQ(d->buildings[0].mesh->indices.size() / 3, 15u);
+    EXPECT_EQ(d->buildings[0].mesh()->indices.size() / 3, 15u);
 }
 
 TEST(CityJsonTest, ZurichLandmarksArePackedAsTheirOwnMeshes) {
     auto d = readSource(kDir + "zurich_subset_lod2.json", settings());
     ASSERT_TRUE(d) << d.error().describe();
     for (const Building &b : d->buildings)
-        EXPECT_TRUE(b.mesh) << "every LoD2 building has its mesh";
+        EXPECT_TRUE(b.mesh()) << "every LoD2 building has its mesh";
     for (auto mode : {Settings::ModelGeometry::Landmarks, Settings::ModelGeometry::All,
                       Settings::ModelGeometry::None}) {
         Settings s = settings();

@@ -241,10 +241,10 @@ TEST(CompactPackTest, LargeAreasAreClippedAndSmallOnesLeaveCoarseLoas) {
         Building b;
         b.osmId = i + 1;
         const double x = 20 + (i % 8) * 45, y = 20 + (i / 8) * 70;
-        b.footprint.outer = {{x, y}, {x + 20, y}, {x + 20, y + 30}, {x, y + 30}};
+        b.setFootprint({{{x, y}, {x + 20, y}, {x + 20, y + 30}, {x, y + 30}}, {}});
         b.heightM = 10 + i % 5;
-        b.areaM2 = area(b.footprint);
-        b.centroidM = centroid(b.footprint);
+        b.areaM2 = area(b.footprint());
+        b.centroidM = centroid(b.footprint());
         d.buildings.push_back(b);
     }
     Area forest; // a relation ten times the extent
@@ -345,10 +345,10 @@ TEST(CompactPackTest, WaterIsCutOutOfWoods) {
     d.boundsM = {0, 0, 300, 300};
     Building b;
     b.osmId = 1;
-    b.footprint.outer = {{250, 250}, {270, 250}, {270, 270}, {250, 270}};
+    b.setFootprint({{{250, 250}, {270, 250}, {270, 270}, {250, 270}}, {}});
     b.heightM = 10;
-    b.areaM2 = area(b.footprint);
-    b.centroidM = centroid(b.footprint);
+    b.areaM2 = area(b.footprint());
+    b.centroidM = centroid(b.footprint());
     d.buildings.push_back(b);
     Area wood, river;
     wood.osmId = 1, wood.cls = AreaClass::Wood;

@@ -24,22 +24,22 @@ TEST(FuzzReplayTest, MutatedPacksAndTilesNeverCrash) {
     d.boundsM = {0, 0, 100, 100};
     prep::Building b;
     b.osmId = 1;
-    b.footprint.outer = {{40, 40}, {60, 40}, {60, 60}, {40, 60}};
+    b.setFootprint({{{40, 40}, {60, 40}, {60, 60}, {40, 60}}, {}});
     b.heightM = 20;
-    b.areaM2 = prep::area(b.footprint);
-    b.centroidM = prep::centroid(b.footprint);
+    b.areaM2 = prep::area(b.footprint());
+    b.centroidM = prep::centroid(b.footprint());
     d.buildings.push_back(b);
     // A concave one (ear-clipped on load) and one with a courtyard (stored cap indices).
     b.osmId = 2;
-    b.footprint.outer = {{5, 5}, {30, 5}, {30, 30}, {20, 30}, {20, 15}, {5, 15}};
-    b.areaM2 = prep::area(b.footprint);
-    b.centroidM = prep::centroid(b.footprint);
+    b.setFootprint({{{5, 5}, {30, 5}, {30, 30}, {20, 30}, {20, 15}, {5, 15}}, {}});
+    b.areaM2 = prep::area(b.footprint());
+    b.centroidM = prep::centroid(b.footprint());
     d.buildings.push_back(b);
     b.osmId = 3;
-    b.footprint.outer = {{70, 70}, {95, 70}, {95, 95}, {70, 95}};
-    b.footprint.holes = {{{78, 78}, {78, 88}, {88, 88}, {88, 78}}};
-    b.areaM2 = prep::area(b.footprint);
-    b.centroidM = prep::centroid(b.footprint);
+    b.setFootprint(
+        {{{70, 70}, {95, 70}, {95, 95}, {70, 95}}, {{{78, 78}, {78, 88}, {88, 88}, {88, 78}}}});
+    b.areaM2 = prep::area(b.footprint());
+    b.centroidM = prep::centroid(b.footprint());
     d.buildings.push_back(b);
     // A named street and a place: the seed carries the LABL and GLYP sections (and ROAD).
     prep::Road r;

@@ -29,10 +29,10 @@ Polygon rect(double x0, double y0, double x1, double y1) {
 Building building(std::int64_t id, double x, double y, double size, double h) {
     Building b;
     b.osmId = id;
-    b.footprint = rect(x, y, x + size, y + size);
+    b.setFootprint(rect(x, y, x + size, y + size));
     b.heightM = h;
-    b.areaM2 = area(b.footprint);
-    b.centroidM = centroid(b.footprint);
+    b.areaM2 = area(b.footprint());
+    b.centroidM = centroid(b.footprint());
     return b;
 }
 
@@ -135,7 +135,7 @@ TEST(GeneralizeTest, TallTowerBecomesLandmarkAndIsCutOut) {
     // Cut out: the block shape no longer covers the tower footprint.
     double covered = 0.0;
     for (const Polygon &p : c00.shape)
-        covered += clip::intersectionArea(p, tower.footprint);
+        covered += clip::intersectionArea(p, tower.footprint());
     EXPECT_NEAR(covered, 0.0, 1e-6);
 }
 
@@ -374,8 +374,8 @@ TEST(GeneralizeTest, ClosingInGroupsIsTheClosingOfAll) {
     std::vector<std::array<double, 4>> boxes;
     for (const Building &b : data->buildings)
         if (b.centroidM.x < x0 + (x1 - x0) / 3.0) {
-            footprints.push_back(b.footprint);
-            boxes.push_back(bounds(b.footprint));
+            footprints.push_back(b.footprint());
+            boxes.push_back(bounds(b.footprint()));
         }
     ASSERT_GT(footprints.size(), 300u);
     auto areaOf = [](const std::vector<Polygon> &ps) {

@@ -146,12 +146,12 @@ inline SourceData straddlingCity() {
                 const double bx = x + 12 + 26 * (k % 3), by = y + 15 + 40 * (k / 3);
                 Building b;
                 b.osmId = 100000 + id++;
-                b.footprint = rect(bx, by, bx + 18 + 4 * rnd(), by + 22 + 6 * rnd());
+                b.setFootprint(rect(bx, by, bx + 18 + 4 * rnd(), by + 22 + 6 * rnd()));
                 b.heightM = 8 + 10 * rnd();
                 if ((i + 12 * j) % 5 == 0 && k == 4) b.heightM = 60 + 40 * rnd(); // towers
-                b.areaM2 = area(b.footprint);
-                b.centroidM = centroid(b.footprint);
-                if (b.heightM > 60) b.name = "Tower " + std::to_string(b.osmId);
+                b.areaM2 = area(b.footprint());
+                b.centroidM = centroid(b.footprint());
+                if (b.heightM > 60) b.setName("Tower " + std::to_string(b.osmId));
                 d.buildings.push_back(b);
             }
         }

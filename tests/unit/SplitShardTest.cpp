@@ -3,9 +3,12 @@
 // close a sparse cell's part arrive from their owners.
 #include "SplitHarness.h"
 #include "split/Split.h"
+#include "terrain.h"
+#include "tiles.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 using namespace loamap;
@@ -46,6 +49,7 @@ TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
         total += k.kept;
     EXPECT_EQ(total, n);
     const ShardGrid shards(city, 3);
+    std::size_t named = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const Building &original = city.buildings[i];
         int holders = 0;
@@ -53,22 +57,32 @@ TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
             const Building &b = ranks[std::size_t(r)].data.buildings[i];
             // What every rank keeps is the same whoever holds the footprint.
             EXPECT_EQ(footprintBox(b), footprintBox(original));
-            EXPECT_EQ(footprintVertices(b), original.footprint.outer.size());
+            EXPECT_EQ(footprintVertices(b), original.footprint().outer.size());
+            EXPECT_EQ(b.heightM, original.heightM);
+            EXPECT_EQ(b.osmId, original.osmId);
+            EXPECT_EQ(hasModelMesh(b), hasModelMesh(original));
             if (b.away) {
-                EXPECT_TRUE(b.footprint.outer.empty());
+                EXPECT_TRUE(b.footprint().outer.empty());
+                // The name stays with the writer only (rank 0 writes every feature).
+                EXPECT_EQ(b.name(), r == 0 ? original.name() : "") << "rank " << r;
                 continue;
             }
             ++holders;
             EXPECT_EQ(shards.ownerOfPoint(b.centroidM), r) << "building " << i;
-            EXPECT_EQ(b.footprint.outer, original.footprint.outer);
+            EXPECT_EQ(b.footprint().outer, original.footprint().outer);
+            EXPECT_EQ(b.name(), original.name());
         }
         EXPECT_EQ(holders, 1) << "building " << i;
+        named += original.name().empty() ? 0 : 1;
     }
+    EXPECT_GT(named, 5u) << "the city's towers are named";
+    // What every rank keeps of a building it does not hold: the record, not the detail.
+    EXPECT_LE(sizeof(Building), 88u);
     // Rank 1 closes everything: it receives exactly the footprints it lacks, as they were.
     EXPECT_EQ(ranks[1].lent.size(), n - ranks[1].kept);
     for (const auto &[i, p] : ranks[1].lent) {
         EXPECT_TRUE(ranks[1].data.buildings[i].away);
-        EXPECT_EQ(p.outer, city.buildings[i].footprint.outer);
+        EXPECT_EQ(p.outer, city.buildings[i].footprint().outer);
     }
     std::size_t lacking = 0;
     for (std::uint32_t i = 0; i < 10; ++i)
@@ -99,7 +113,7 @@ TEST(SplitTest, FootprintsAreLentToEveryRankOfTheNodeThatClosesThem) {
             lacking += ranks[std::size_t(r)].data.buildings[i].away ? 1 : 0;
         EXPECT_EQ(ranks[std::size_t(r)].lent.size(), lacking) << "rank " << r;
         for (const auto &[i, p] : ranks[std::size_t(r)].lent)
-            EXPECT_EQ(p.outer, city.buildings[i].footprint.outer);
+            EXPECT_EQ(p.outer, city.buildings[i].footprint().outer);
     }
 }
 
@@ -125,4 +139,81 @@ TEST(SplitTest, AFootprintThatDoesNotArriveIsAnError) {
     });
     EXPECT_EQ(errors[0], "");
     EXPECT_NE(errors[1].find("did not arrive"), std::string::npos) << errors[1];
+}
+
+// Each tile's bytes go from the rank that encoded it to rank 0, which writes the pack; the
+// others are left without them (on every rank they would be the whole pack again).
+TEST(SplitTest, TileBytesGoToTheWriterOnly) {
+    const std::vector<int> encoder{1, 2, 0, 1, 2};
+    auto blobOf = [](std::size_t k) { return std::vector<std::uint8_t>(3 + k, std::uint8_t(k)); };
+    const auto held = onRanks<std::vector<std::vector<std::uint8_t>>>(3, [&](const Split &split) {
+        std::vector<std::vector<std::uint8_t>> blobs(encoder.size());
+        for (std::size_t k = 0; k < encoder.size(); ++k)
+            if (encoder[k] == split.rank()) blobs[k] = blobOf(k);
+        gatherTilesToWriter(blobs, encoder, split);
+        return blobs;
+    });
+    for (std::size_t k = 0; k < encoder.size(); ++k) {
+        EXPECT_EQ(held[0][k], blobOf(k)) << "tile " << k;
+        EXPECT_TRUE(held[1][k].empty() && held[2][k].empty()) << "tile " << k;
+    }
+    // A tile that arrives empty is an error on rank 0; the collective completes everywhere.
+    const auto errors = onRanks<std::string>(3, [&](const Split &split) {
+        std::vector<std::vector<std::uint8_t>> blobs(encoder.size());
+        for (std::size_t k = 0; k < encoder.size(); ++k)
+            if (encoder[k] == split.rank() && k != 4) blobs[k] = blobOf(k);
+        try {
+            gatherTilesToWriter(blobs, encoder, split);
+        } catch (const std::runtime_error &e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    });
+    EXPECT_NE(errors[0].find("rank 2 sent tile bytes that do not decode"), std::string::npos)
+        << errors[0];
+    EXPECT_EQ(errors[1], "");
+    EXPECT_EQ(errors[2], "");
+}
+
+// Terrain tiles are made on threads and dealt to the ranks: the one thread's tiles on rank 0,
+// the same entries without bytes elsewhere.
+TEST(SplitTest, TerrainTilesAreTheSameOnAnyThreadAndRankCount) {
+    TerrainGrid grid;
+    grid.nx = 300, grid.ny = 200, grid.spacingM = 10.0; // 4 LODs: 1 + 2 + 6 + 20 tiles
+    for (int j = 0; j < grid.ny; ++j)
+        for (int i = 0; i < grid.nx; ++i)
+            grid.heightsM.push_back(float(40.0 * std::sin(i * 0.05) * std::cos(j * 0.03)));
+    grid.minM = -40.0f, grid.maxM = 40.0f;
+    Settings s;
+    s.threads = 1;
+    TileSet one;
+    ASSERT_TRUE(tileTerrain(grid, 7, 8, s, one, Split::local()));
+    ASSERT_EQ(one.entries.size(), 29u);
+    auto same = [&](const TileSet &t, bool bytes, const std::string &what) {
+        ASSERT_EQ(t.entries.size(), one.entries.size()) << what;
+        for (std::size_t k = 0; k < one.entries.size(); ++k) {
+            EXPECT_EQ(t.entries[k].level, one.entries[k].level) << what;
+            EXPECT_EQ(t.entries[k].x, one.entries[k].x) << what;
+            EXPECT_EQ(t.entries[k].y, one.entries[k].y) << what;
+            EXPECT_EQ(t.entries[k].boundsM, one.entries[k].boundsM) << what;
+            EXPECT_EQ(t.entries[k].triangleCount, one.entries[k].triangleCount) << what;
+            EXPECT_EQ(t.entries[k].loa, pack::kTerrainLoa) << what;
+            if (bytes)
+                EXPECT_EQ(t.blobs[k], one.blobs[k]) << what << ", tile " << k;
+            else
+                EXPECT_TRUE(t.blobs[k].empty()) << what << ", tile " << k;
+        }
+    };
+    s.threads = 3;
+    TileSet threaded;
+    ASSERT_TRUE(tileTerrain(grid, 7, 8, s, threaded, Split::local()));
+    same(threaded, true, "3 threads");
+    s.threads = 1;
+    const auto ranks = onRanks<TileSet>(3, [&](const Split &split) {
+        TileSet t;
+        if (!tileTerrain(grid, 7, 8, s, t, split)) return TileSet{};
+        return t;
+    });
+    for (int r = 0; r < 3; ++r)
+        same(ranks[std::size_t(r)], r == 0, "rank " + std::to_string(r) + " of 3");
 }

@@ -244,8 +244,14 @@ TEST(SplitTest, TilingReleasesEachItemsGeometryOnceEncodedOrSent) {
             return {std::move(tiles.blobs), left};
         });
         for (int r = 0; r < ranks; ++r) {
-            EXPECT_TRUE(runs[std::size_t(r)].first == kept.blobs)
-                << "rank " << r << " of " << ranks << ": the tiles differ";
+            // Rank 0 writes the pack and holds every tile's bytes; the others none.
+            if (r == 0) {
+                EXPECT_TRUE(runs[0].first == kept.blobs) << ranks << " ranks: the tiles differ";
+            }
+            ASSERT_EQ(runs[std::size_t(r)].first.size(), kept.blobs.size());
+            for (std::size_t k = 0; r > 0 && k < kept.blobs.size(); ++k)
+                EXPECT_TRUE(runs[std::size_t(r)].first[k].empty())
+                    << "rank " << r << " of " << ranks << " holds tile " << k;
             EXPECT_EQ(runs[std::size_t(r)].second, 0u)
                 << "rank " << r << " of " << ranks << " still holds geometry after tiling";
         }

@@ -337,15 +337,15 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
         if (meshes) mesh = meshOfSurfaces(local3, raw.parts, p.zMin, meshStats);
         for (Polygon &fp : p.plan) { // a building in pieces: one footprint each
             Building b;
-            b.footprint = std::move(fp);
-            b.areaM2 = area(b.footprint);
+            b.setFootprint(std::move(fp));
+            b.areaM2 = area(b.footprint());
             if (b.areaM2 < 1.0) continue;
             b.heightM = heightM;
-            b.name = raw.name;
-            b.centroidM = centroid(b.footprint);
+            b.setName(raw.name);
+            b.centroidM = centroid(b.footprint());
             b.source = pack::kFeatureSourceCityJson;
             b.lodTenths = lodTenths(raw.lod);
-            if (mesh) b.mesh = p.plan.size() == 1 ? mesh : meshOver(*mesh, b.footprint, 0.05);
+            if (mesh) b.setMesh(p.plan.size() == 1 ? mesh : meshOver(*mesh, b.footprint(), 0.05));
             out.buildings.push_back(std::move(b));
         }
     }
@@ -383,7 +383,7 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
         b2 = std::max(b2, bb[2]), b3 = std::max(b3, bb[3]);
     };
     for (const Building &b : out.buildings)
-        box(b.footprint);
+        box(b.footprint());
     for (const Area &a : out.areas)
         box(a.polygon);
     for (const Polygon &p : out.barriers)

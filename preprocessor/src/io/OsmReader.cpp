@@ -122,7 +122,7 @@ class Collector : public osmium::handler::Handler {
             fillHeight(tags, rb.b);
             rb.b.tagClass = landmarkTagClass(tags);
             rb.b.taggedLandmark = rb.b.tagClass > 0;
-            if (const char *name = tags.get_value_by_key("name")) rb.b.name = name;
+            if (const char *name = tags.get_value_by_key("name")) rb.b.setName(name);
             rb.parts = std::move(polys);
             buildings.push_back(std::move(rb));
             return;
@@ -323,13 +323,13 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
         std::size_t partIndex = 0;
         for (const auto &gp : rb.parts) {
             Building b = rb.b;
-            b.footprint = toLocalPolygon(frame, gp);
-            b.areaM2 = area(b.footprint);
-            if (b.footprint.outer.size() < 3 || b.areaM2 < 1.0) {
+            b.setFootprint(toLocalPolygon(frame, gp));
+            b.areaM2 = area(b.footprint());
+            if (b.footprint().outer.size() < 3 || b.areaM2 < 1.0) {
                 out.stats.skipped["building rings under 1 m2 or degenerate"]++;
                 continue;
             }
-            b.centroidM = centroid(b.footprint);
+            b.centroidM = centroid(b.footprint());
             if (partIndex++ > 0) b.taggedLandmark = false, b.tagClass = 0; // tag once per relation
             out.buildings.push_back(std::move(b));
         }

@@ -112,12 +112,7 @@ std::size_t keepOwnShards(SourceData &data, const Split &split) {
             kept += b.away ? 0 : 1;
             continue;
         }
-        b.awayBoxM = footprintBox(b);
-        b.awayVertices = std::uint32_t(b.footprint.outer.size());
-        b.awayMesh = b.mesh != nullptr;
-        b.away = true;
-        b.footprint = Polygon{}; // frees both rings
-        b.mesh.reset();
+        b.goAway(split.rank() == 0); // rank 0 writes every feature, with its name
     }
     split.addHeld(data.buildings.size(), kept, 0);
     return kept;
@@ -155,7 +150,7 @@ lendFootprints(const SourceData &data, const std::vector<std::vector<std::uint32
         w.pod(std::uint64_t(send[r].size()));
         for (const std::uint32_t bi : send[r]) {
             w.pod(bi);
-            wire::write(w, data.buildings[bi].footprint);
+            wire::write(w, data.buildings[bi].footprint());
         }
         bytes[r] = std::move(w.bytes());
     }

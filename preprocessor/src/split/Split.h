@@ -123,7 +123,8 @@ class ShardGrid {
 /**
  * Input sharding: every rank reads the whole input, then keeps the footprints and model meshes
  * of the buildings whose shard it owns (ShardGrid of `data` and the rank count, by centroid)
- * and drops the others' (Building::away), keeping what every rank still needs of them. The
+ * and drops the others' detail (Building::away: footprint, mesh, and the name except on rank 0,
+ * which writes every feature), keeping the record every rank still needs of them. The
  * owner is the rank that assigns the building to its cell and meshes it; the few footprints
  * others need travel (landmarks to every rank, a sparse cell's to the rank closing it). Nothing
  * to do in one process. Returns how many footprints this rank kept.
@@ -168,7 +169,11 @@ void exchangeResults(const Split &split, std::vector<T> &out, const std::vector<
         w.pod(std::uint64_t(i));
         write(w, out[i]);
     }
-    const auto all = split.allGather(std::move(w.bytes()));
+    // Exact: the spare capacity of growth by doubling (up to half) would be held through the
+    // exchange. Each rank's bytes are freed as soon as they are decoded, this rank's at once.
+    w.bytes().shrink_to_fit();
+    auto all = split.allGather(std::move(w.bytes()));
+    std::vector<std::uint8_t>().swap(all[std::size_t(split.rank())]);
     const auto gathered = std::chrono::steady_clock::now();
     if (load) load->itemsPerRank.assign(all.size(), 0);
     std::vector<bool> seen(n, false);
@@ -194,6 +199,7 @@ void exchangeResults(const Split &split, std::vector<T> &out, const std::vector<
         if (!rd.ok() || !rd.done())
             throw std::runtime_error("rank " + std::to_string(r) +
                                      " sent results that do not decode");
+        std::vector<std::uint8_t>().swap(all[r]);
         if (load) load->itemsPerRank[r] = count;
     }
     if (made != n)

@@ -104,6 +104,9 @@ inline bool read(Reader &r, std::vector<Polygon> &ps) {
         if (!read(r, p)) return false;
     return true;
 }
+/** A stage's error, as it travels inside a result (a data error, not a transport fault). */
+inline void write(Writer &w, const Error &e) { w.pod(e.code), w.str(e.message), w.str(e.path); }
+inline bool read(Reader &r, Error &e) { return r.pod(e.code) && r.str(e.message) && r.str(e.path); }
 inline void write(Writer &w, const std::optional<std::uint32_t> &v) {
     w.pod(std::uint8_t(v ? 1 : 0));
     w.pod(v.value_or(0));
