@@ -201,8 +201,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     for (std::size_t j = 0; j < jobs.size(); ++j)
         if (const int maker = shards.ownerOfPoint(jobs[j].at); maker != split.rank())
             for (Piece &p : pieces[j]) {
-                p.mesh.remote.rank = maker;
-                if (p.casingIfAny()) p.casing().remote.rank = maker;
+                p.mesh.remote.rank = std::int16_t(maker); // < ItemMesh::kMaxRanks (main)
+                if (p.casingIfAny()) p.casing().remote.rank = std::int16_t(maker);
             }
 
     // Ids, references and counts, in job order. Blocks come from the buildings' source (when

@@ -47,7 +47,7 @@ void leaveOutTriangles(ItemGeometry &geo);
 void putBackTriangles(ItemGeometry &geo);
 
 /** One feature's item: ids, LOA span and bounds, which every rank of a split holds, and the
- *  geometry, which only its maker does: behind a pointer, so the other ranks' copies are 64
+ *  geometry, which only its maker does: behind a pointer, so the other ranks' copies are 56
  *  bytes instead of 192 (they hold every item of the city). */
 struct ItemMesh {
     std::uint32_t featureId = 0;
@@ -60,10 +60,13 @@ struct ItemMesh {
     /** Made on another rank of the split (split/Split.h): this copy holds no geometry, only
      *  the ids, boundsM, the failure counts and these summaries of the maker's copy. */
     struct Remote {
-        int rank = -1; ///< the maker; -1: the geometry is here
-        std::uint32_t triangles = 0;
-        bool hasIndices = false, hasPrisms = false;
+        std::uint32_t triangles = 0; ///< and so whether it has indices
+        std::int16_t rank = -1;      ///< the maker; -1: the geometry is here (kMaxRanks)
+        bool hasPrisms = false;
     } remote;
+    /** The most ranks a split may have: Remote::rank is 16 bits, which keeps a remote copy at
+     *  56 bytes (64 with an int). Every rank reads the whole input, so far fewer make sense. */
+    static constexpr int kMaxRanks = 32767;
 
     ItemMesh() = default;
     ItemMesh(const ItemMesh &o);
@@ -88,13 +91,14 @@ struct ItemMesh {
                : geo().trianglesLeftOut ? geo().leftOutTriangles
                                         : geo().indices.size() / 3;
     }
-    bool hasIndices() const { return isRemote() ? remote.hasIndices : triangleCount() > 0; }
+    bool hasIndices() const { return triangleCount() > 0; }
     bool hasPrisms() const { return isRemote() ? remote.hasPrisms : !geo().prisms.empty(); }
 
   private:
     static const ItemGeometry kNoGeometry;
     std::unique_ptr<ItemGeometry> mGeo;
 };
+static_assert(sizeof(void *) != 8 || sizeof(ItemMesh) == 56, "a remote copy is 56 bytes");
 
 struct Scene {
     /** Sorted by id. All of them on rank 0 of a split (it writes the pack), and on another rank

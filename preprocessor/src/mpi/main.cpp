@@ -6,12 +6,14 @@
 // loamap-pack's.
 #include "cli/PackCommand.h"
 #include "mpi/MpiSplit.h"
+#include "scene.h"
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <optional>
+#include <string>
 #include <sys/resource.h>
 #include <thread>
 
@@ -52,6 +54,10 @@ int main(int argc, char **argv) {
         std::fprintf(stderr, "%s: error: cannot start MPI: %s\n", kTool, e.what());
         return 1;
     }
+    if (split->size() > prep::ItemMesh::kMaxRanks)
+        failRank(*split, "at most " + std::to_string(prep::ItemMesh::kMaxRanks) +
+                             " ranks (an item's maker is 16 bits), not " +
+                             std::to_string(split->size()));
     auto cmd = prep::parsePackCommand(argc, argv, kTool);
     if (!cmd) failRank(*split, cmd.error().describe());
     if (cmd->help) {

@@ -45,7 +45,7 @@ inline bool read(Reader &r, ItemMesh &m) {
 /** What a remote copy keeps: bounds, failure counts and the geometry's summary. */
 inline void writeSummary(Writer &w, const ItemMesh &m) {
     w.pod(std::uint32_t(m.triangleCount()));
-    w.pod(std::uint8_t((m.hasIndices() ? 1 : 0) | (m.hasPrisms() ? 2 : 0)));
+    w.pod(std::uint8_t(m.hasPrisms() ? 1 : 0)); // and whether it has indices: triangles > 0
     w.pod(m.boundsM), w.pod(m.failedPolygons);
     w.str(m.geo().failure);
 }
@@ -55,9 +55,8 @@ inline bool readSummary(Reader &r, ItemMesh &m, int rank) {
     std::string failure;
     const bool ok = r.pod(m.remote.triangles) && r.pod(has) && r.pod(m.boundsM) &&
                     r.pod(m.failedPolygons) && r.str(failure);
-    m.remote.rank = rank;
-    m.remote.hasIndices = (has & 1) != 0;
-    m.remote.hasPrisms = (has & 2) != 0;
+    m.remote.rank = std::int16_t(rank); // < ItemMesh::kMaxRanks: checked by the split
+    m.remote.hasPrisms = (has & 1) != 0;
     m.release(); // a remote copy holds no geometry, but the failure message when there is one
     if (!failure.empty()) m.geo().failure = std::move(failure);
     return ok;
