@@ -79,22 +79,23 @@ template <class T> class HeapValue {
 /** A building. Its record (heights, area, centroid, tags, the footprint's box and vertex
  *  count) is on every rank of a split; its footprint, model mesh and name are its detail,
  *  which only the rank that owns its shard keeps (keepOwnShards, split/Split.h; rank 0 also
- *  keeps the names, since it writes every feature). 88 bytes without the detail. */
+ *  keeps the names, since it writes every feature). 80 bytes without the detail. */
 struct Building {
     std::int64_t osmId = 0; ///< way id, or -relation id
     double heightM = 0.0;   ///< top above ground
     double baseM = 0.0;     ///< bottom above ground (min_height)
     double areaM2 = 0.0;
     glm::dvec2 centroidM{0.0};
-    int tagClass = 0; ///< 0 none, 1 local tag, 2 city-wide (attraction, wikidata)
-    bool heightDefaulted = false;
-    bool taggedLandmark =
-        false; ///< place of worship, tower, castle, historic, attraction, wikidata
     std::uint8_t source = pack::kFeatureSourceOsm; ///< pack::kFeatureSource*
     std::uint8_t lodTenths = 0; ///< the 3D model's LoD x 10 (22: LoD2.2); 0 from OSM
+    // Bits, so that the record is 80 bytes, not 88 (every rank holds every building's).
+    std::uint8_t tagClass : 2 = 0; ///< 0 none, 1 local tag, 2 city-wide (attraction, wikidata)
+    bool heightDefaulted : 1 = false;
+    bool taggedLandmark : 1 =
+        false; ///< place of worship, tower, castle, historic, attraction, wikidata
     /** Dropped on this rank of a split (keepOwnShards): another rank owns the building's
      *  shard and holds its footprint and mesh. */
-    bool away = false;
+    bool away : 1 = false;
 
     /** The footprint; empty where away. */
     const Polygon &footprint() const { return mDetail.get() ? mDetail.get()->footprint : kNone; }
@@ -133,6 +134,7 @@ struct Building {
     std::uint32_t mVertices = 0;
     HeapValue<Detail> mDetail;
 };
+static_assert(sizeof(void *) != 8 || sizeof(Building) == 80, "a building's record is 80 bytes");
 
 /** The box of a building's footprint (Building::boxM). */
 inline std::array<float, 4> footprintBox(const Building &b) { return b.boxM(); }

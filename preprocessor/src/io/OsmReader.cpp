@@ -120,7 +120,7 @@ class Collector : public osmium::handler::Handler {
             RawBuilding rb;
             rb.b.osmId = osmId;
             fillHeight(tags, rb.b);
-            rb.b.tagClass = landmarkTagClass(tags);
+            rb.b.tagClass = std::uint8_t(landmarkTagClass(tags)); // 0..2
             rb.b.taggedLandmark = rb.b.tagClass > 0;
             if (const char *name = tags.get_value_by_key("name")) rb.b.setName(name);
             rb.parts = std::move(polys);
