@@ -31,6 +31,7 @@ struct Piece {
   private:
     std::unique_ptr<ItemMesh> mCasing;
 };
+static_assert(sizeof(void *) != 8 || sizeof(Piece) == 88, "a travelling piece is 88 bytes");
 
 void write(wire::Writer &w, const std::vector<Piece> &pieces);
 bool read(wire::Reader &r, std::vector<Piece> &pieces);
