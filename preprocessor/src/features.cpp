@@ -115,6 +115,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     // The jobs in id order: landmarks, blocks top-down (a child refers to its parent's
     // feature), buildings, roads and areas in spatial order.
     std::vector<Job> jobs;
+    const auto onMap = [](const Road &r) { return r.weight >= 1 && r.drawn; }; // not footways
     {
         // Reserved exactly, as the item and feature tables below: growth by doubling would
         // leave up to half unused at the peak, on every rank.
@@ -123,7 +124,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             for (const Cell &cell : loa.cells)
                 n += cell.block ? 1 : 0;
         for (const Road &r : data.roads)
-            n += r.weight >= 1 && r.drawn ? 1 : 0;
+            n += onMap(r) ? 1 : 0;
         jobs.reserve(n);
     }
     for (std::size_t i = 0; i < g.landmarks.size(); ++i)
@@ -144,7 +145,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     };
     for (const std::size_t ri : spatialOrder(data.roads, data.boundsM, roadMiddle)) {
         const Road &r = data.roads[ri];
-        if (r.weight < 1 || !r.drawn) continue; // footways, service roads: not on the map
+        if (!onMap(r)) continue; // footways, service roads
         jobs.push_back({Job::Kind::Road, ri, 0, roadMiddle(r)});
     }
     for (const std::size_t ai : spatialOrder(
@@ -221,15 +222,16 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         for (std::size_t j = 0; j < jobs.size(); ++j)
             keeps[j] = shards.ownerOfPoint(jobs[j].at) == split.rank();
     std::size_t itemCount = 0, featureCount = 0;
+    const auto drawsSomething = [](const ItemMesh *m) {
+        return m && (m->hasIndices() || m->hasPrisms());
+    };
     for (std::size_t j = 0; j < jobs.size(); ++j) {
         const std::size_t before = featureCount;
         if (jobs[j].kind == Job::Kind::Block || jobs[j].kind == Job::Kind::Landmark ||
             (jobs[j].kind == Job::Kind::Building && g.landmarkOf[jobs[j].index] < 0))
             ++featureCount;
         for (const Piece &p : pieces[j]) {
-            itemCount += (p.mesh.hasIndices() || p.mesh.hasPrisms()) +
-                         (p.casingIfAny() &&
-                          (p.casingIfAny()->hasIndices() || p.casingIfAny()->hasPrisms()));
+            itemCount += drawsSomething(&p.mesh) + drawsSomething(p.casingIfAny());
             if (jobs[j].kind == Job::Kind::Road) featureCount += 2;
             if (jobs[j].kind == Job::Kind::Area && p.mesh.hasIndices()) ++featureCount;
         }
