@@ -53,7 +53,8 @@ struct ModelMesh {
     std::vector<std::uint32_t> indices;
 };
 
-/** A value on the heap, or none, that copies with its owner (a Building's detail). */
+/** A value on the heap, or none, that copies with its owner (a Building's detail, an item's
+ *  geometry). */
 template <class T> class HeapValue {
   public:
     HeapValue() = default;

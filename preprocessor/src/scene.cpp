@@ -18,16 +18,6 @@ namespace loamap::prep {
 
 const ItemGeometry ItemMesh::kNoGeometry{};
 
-ItemMesh::ItemMesh(const ItemMesh &o)
-    : featureId(o.featureId), firstLoa(o.firstLoa), lastLoa(o.lastLoa), casingOf(o.casingOf),
-      boundsM(o.boundsM), failedPolygons(o.failedPolygons), remote(o.remote),
-      mGeo(o.mGeo ? std::make_unique<ItemGeometry>(*o.mGeo) : nullptr) {}
-
-ItemMesh &ItemMesh::operator=(const ItemMesh &o) {
-    if (this != &o) *this = ItemMesh(o);
-    return *this;
-}
-
 void finishBounds(ItemMesh &m) {
     const float inf = std::numeric_limits<float>::infinity();
     std::array<float, 6> b{inf, inf, inf, -inf, -inf, -inf};

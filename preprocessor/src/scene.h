@@ -68,20 +68,10 @@ struct ItemMesh {
      *  56 bytes (64 with an int). Every rank reads the whole input, so far fewer make sense. */
     static constexpr int kMaxRanks = 32767;
 
-    ItemMesh() = default;
-    ItemMesh(const ItemMesh &o);
-    ItemMesh &operator=(const ItemMesh &o);
-    ItemMesh(ItemMesh &&) noexcept = default;
-    ItemMesh &operator=(ItemMesh &&) noexcept = default;
-    ~ItemMesh() = default;
-
     /** The geometry, made empty on first use. */
-    ItemGeometry &geo() {
-        if (!mGeo) mGeo = std::make_unique<ItemGeometry>();
-        return *mGeo;
-    }
+    ItemGeometry &geo() { return mGeo.make(); }
     /** The geometry; an empty one where there is none (a remote copy, a released item). */
-    const ItemGeometry &geo() const { return mGeo ? *mGeo : kNoGeometry; }
+    const ItemGeometry &geo() const { return mGeo.get() ? *mGeo.get() : kNoGeometry; }
     /** Frees the geometry (once encoded in its tile, or sent). */
     void release() { mGeo.reset(); }
 
@@ -96,7 +86,7 @@ struct ItemMesh {
 
   private:
     static const ItemGeometry kNoGeometry;
-    std::unique_ptr<ItemGeometry> mGeo;
+    HeapValue<ItemGeometry> mGeo; ///< copies with the item
 };
 static_assert(sizeof(void *) != 8 || sizeof(ItemMesh) == 56, "a remote copy is 56 bytes");
 
