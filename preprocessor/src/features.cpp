@@ -213,10 +213,11 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         std::all_of(data.buildings.begin(), data.buildings.end(),
                     [&](const Building &b) { return b.source == data.buildings[0].source; }))
         blockSource = data.buildings[0].source;
-    // Every rank holds every item (remote items as summaries). The feature table is the pack's:
-    // rank 0 writes it and keeps all of it; another rank keeps the features of the jobs it made
-    // (draping reads their footprints' boxes), and every rank numbers them alike. Both are
-    // reserved exactly, since growth by doubling would leave up to half unused at the peak.
+    // The feature and item tables are the pack's: rank 0 writes the one and plans the tiles
+    // from the other, so it keeps all of both (another rank's items as summaries); another rank
+    // keeps the features and items of the jobs it made (draping reads their footprints' boxes),
+    // and every rank numbers them alike. Both are reserved exactly, since growth by doubling
+    // would leave up to half unused at the peak.
     std::vector<std::uint8_t> keeps(jobs.size(), 1);
     if (split.rank() != 0)
         for (std::size_t j = 0; j < jobs.size(); ++j)
@@ -230,12 +231,13 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         if (jobs[j].kind == Job::Kind::Block || jobs[j].kind == Job::Kind::Landmark ||
             (jobs[j].kind == Job::Kind::Building && g.landmarkOf[jobs[j].index] < 0))
             ++featureCount;
+        const std::size_t itemsBefore = itemCount;
         for (const Piece &p : pieces[j]) {
             itemCount += drawsSomething(&p.mesh) + drawsSomething(p.casingIfAny());
             if (jobs[j].kind == Job::Kind::Road) featureCount += 2;
             if (jobs[j].kind == Job::Kind::Area && p.mesh.hasIndices()) ++featureCount;
         }
-        if (!keeps[j]) featureCount = before;
+        if (!keeps[j]) featureCount = before, itemCount = itemsBefore;
     }
     sc.items.reserve(itemCount);
     sc.features.reserve(featureCount + 2); // + the terrain's two (pipeline.cpp)
@@ -246,7 +248,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         if (keeps[j]) sc.features.push_back(f);
     };
     auto emit = [&](ItemMesh &&m) {
-        if (m.hasIndices() || m.hasPrisms()) sc.items.push_back(std::move(m));
+        if (keeps[j] && (m.hasIndices() || m.hasPrisms())) sc.items.push_back(std::move(m));
     };
     std::vector<std::vector<std::uint32_t>> blockFeature(g.cellLoas.size());
     for (std::size_t k = 0; k < g.cellLoas.size(); ++k)
@@ -335,7 +337,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 f.name = r.name;
                 addFeature(f);
                 place(p.mesh, f.id, p.first, p.last);
-                if (p.mesh.hasIndices()) sc.items.push_back(std::move(p.mesh));
+                if (p.mesh.hasIndices() && keeps[j]) sc.items.push_back(std::move(p.mesh));
                 pack::Feature casing = f;
                 casing.id = nextId++;
                 casing.styleClass =

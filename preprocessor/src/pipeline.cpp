@@ -4,6 +4,7 @@
 #include "abstraction.h"
 #include "io/LocalFrame.h"
 #include "io/Readers.h"
+#include "split/Split.h"
 #include "terrain.h"
 #include "text/Labels.h"
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 namespace loamap::prep {
 
@@ -35,6 +37,29 @@ class Timer {
     std::string mName;
     std::chrono::steady_clock::time_point mStart = std::chrono::steady_clock::now();
 };
+
+using Spans = std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<ItemMesh *>>;
+
+// Rank 0 holds every item and so every LOA span; another rank holds its own items only, and
+// takes part in the tiling of each span (collective) with those it has, perhaps none.
+void spansOfRank0(Spans &spans, const Split &split) {
+    if (split.size() <= 1) return;
+    wire::Writer w;
+    if (split.rank() == 0)
+        for (const auto &entry : spans)
+            w.pod(entry.first.first), w.pod(entry.first.second);
+    const auto all = split.allGather(std::move(w.bytes()));
+    wire::Reader rd(all[0]);
+    while (rd.ok() && !rd.done()) {
+        std::uint32_t first = 0, last = 0;
+        if (!rd.pod(first) || !rd.pod(last))
+            throw std::runtime_error("rank 0 sent LOA spans that do not decode");
+        spans[{first, last}]; // empty where this rank made none of its items
+    }
+    if (spans.size() * 2 * sizeof(std::uint32_t) != all[0].size())
+        throw std::runtime_error("rank " + std::to_string(split.rank()) +
+                                 " holds items of a LOA span rank 0 does not");
+}
 
 } // namespace
 
@@ -83,9 +108,10 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
         Timer t(rep.stages, progress, "tiles (Draco + glTF)");
         // Each item once, in the tiles of its LOA span; spans in (first, last) order, so each
         // LOA's record lists the tiles that start at it.
-        std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<ItemMesh *>> spans;
+        Spans spans;
         for (ItemMesh &m : scene.items)
             spans[{m.firstLoa, m.lastLoa}].push_back(&m);
+        spansOfRank0(spans, split); // a span may hold no item another rank made
         for (std::uint32_t loa = 0; loa < scene.loaCount; ++loa) {
             pack::LoaInfo info;
             info.index = loa;
@@ -107,7 +133,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
                 progress("tiles (Draco + glTF)", double(loa + 1) / double(scene.loaCount));
             out.manifest.loas.push_back(info);
         }
-        // What a view at each LOA draws and downloads.
+        // What a view at each LOA draws and downloads (rank 0 holds every item).
         rep.perLoa.assign(scene.loaCount, {});
         for (const ItemMesh &m : scene.items)
             for (std::uint32_t k = m.firstLoa; k <= m.lastLoa && k < scene.loaCount; ++k)

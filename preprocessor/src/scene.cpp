@@ -178,23 +178,33 @@ const ItemMesh &withTriangles(const ItemMesh &m, ItemMesh &scratch) {
 
 void shareItemSummaries(Scene &sc, const Split &split) {
     if (split.size() <= 1) return;
-    wire::Writer w;
-    for (std::size_t i = 0; i < sc.items.size(); ++i)
-        if (!sc.items[i].isRemote()) {
-            w.pod(std::uint64_t(i));
-            wire::writeSummary(w, sc.items[i]);
+    // Rank 0 alone holds the other ranks' items (it plans the tiles): the summaries go there,
+    // each named by its feature id (an item's own; the tables are in id order).
+    std::vector<std::vector<std::uint8_t>> perRank(std::size_t(split.size()));
+    if (split.rank() != 0) {
+        wire::Writer w;
+        for (const ItemMesh &m : sc.items) {
+            w.pod(m.featureId);
+            wire::writeSummary(w, m);
         }
-    const auto all = split.allGather(std::move(w.bytes()));
-    for (std::size_t r = 0; r < all.size(); ++r) {
-        if (int(r) == split.rank()) continue;
-        wire::Reader rd(all[r]);
+        perRank[0] = std::move(w.bytes());
+    }
+    auto incoming = split.allToAll(std::move(perRank));
+    if (split.rank() != 0) return;
+    for (std::size_t r = 1; r < incoming.size(); ++r) {
+        wire::Reader rd(incoming[r]);
         while (rd.ok() && !rd.done()) {
-            std::uint64_t i = sc.items.size();
-            if (!rd.pod(i) || i >= sc.items.size() || sc.items[i].remote.rank != int(r) ||
-                !wire::readSummary(rd, sc.items[i], int(r)))
+            std::uint32_t id = 0;
+            const bool read = rd.pod(id);
+            const auto it = std::lower_bound(
+                sc.items.begin(), sc.items.end(), id,
+                [](const ItemMesh &m, std::uint32_t x) { return m.featureId < x; });
+            if (!read || it == sc.items.end() || it->featureId != id || it->remote.rank != int(r) ||
+                !wire::readSummary(rd, *it, int(r)))
                 throw std::runtime_error("rank " + std::to_string(r) +
                                          " sent item summaries that do not decode");
         }
+        std::vector<std::uint8_t>().swap(incoming[r]); // decoded: the bytes are spare
     }
 }
 

@@ -46,9 +46,9 @@ void leaveOutTriangles(ItemGeometry &geo);
 /** Puts back the triangles left out (nothing to do otherwise). */
 void putBackTriangles(ItemGeometry &geo);
 
-/** One feature's item: ids, LOA span and bounds, which every rank of a split holds, and the
- *  geometry, which only its maker does: behind a pointer, so the other ranks' copies are 56
- *  bytes instead of 192 (they hold every item of the city). */
+/** One feature's item: ids, LOA span and bounds, and the geometry, which only its maker holds:
+ *  behind a pointer, so the copies rank 0 of a split holds of the other ranks' items are 56
+ *  bytes instead of 192 (it holds every item of the city: it plans the tiles). */
 struct ItemMesh {
     std::uint32_t featureId = 0;
     std::uint8_t firstLoa = 0, lastLoa = 0; ///< the LOAs whose views draw this item
@@ -96,7 +96,9 @@ struct Scene {
     std::vector<pack::Feature> features;
     std::uint32_t nextFeatureId = 1; ///< one past the last feature's id, on every rank
     std::vector<pack::Landmark> landmarks;
-    /** Every item once, with the LOA span that draws it (LOA0 = buildings). */
+    /** Every item once, with the LOA span that draws it (LOA0 = buildings), in feature id
+     *  order (each item has a feature of its own). All of them on rank 0 of a split, the other
+     *  ranks' as summaries (it plans the tiles); on another rank those it made (buildScene). */
     std::vector<ItemMesh> items;
     std::size_t loaCount = 0;
     LoaScale scale;                           ///< where each LOA starts (from Generalization)
@@ -125,8 +127,10 @@ void finishBounds(ItemMesh &mesh);
 double pixelSizeM(double distanceM, const Settings &settings);
 
 class Split;
-/** After the makers changed their items (draping): every rank's remote copies take the makers'
- *  new summaries (triangles, bounds). Collective; nothing to do in one process. */
+/** After the makers changed their items (draping): rank 0's remote copies take the makers'
+ *  new summaries (triangles, bounds). Collective; nothing to do in one process. Throws
+ *  std::runtime_error on rank 0 when a summary does not decode or names an item of another
+ *  maker. */
 void shareItemSummaries(Scene &scene, const Split &split);
 
 /** Frees the blocks' shapes (Cell::block and blockBoxM stay): `all` once they are meshed,
@@ -135,8 +139,10 @@ void releaseBlockShapes(Generalization &g, const SourceData &data, const Split &
 
 /** The feature table and every feature's geometry (features.cpp). */
 Scene buildScene(const SourceData &data, const Generalization &g, const Settings &settings);
-/** The same, each feature's geometry made on the rank that owns its shard (split/Split.h): the
- *  scene is the one process's on every rank. */
+/** The same, each feature's geometry made on the rank that owns its shard (split/Split.h): on
+ *  rank 0 the scene is the one process's (the other ranks' items as summaries), on another rank
+ *  its part of it (features and items of the jobs it made; the landmarks, counts and ids as
+ *  the one process's). */
 Scene buildScene(const SourceData &data, const Generalization &g, const Settings &settings,
                  const Split &split);
 

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -216,4 +217,62 @@ TEST(SplitTest, TerrainTilesAreTheSameOnAnyThreadAndRankCount) {
     });
     for (int r = 0; r < 3; ++r)
         same(ranks[std::size_t(r)], r == 0, "rank " + std::to_string(r) + " of 3");
+}
+
+// The item table is whole on rank 0, which plans the tiles (the other ranks' items as
+// summaries); another rank holds the items it made and no copy of the others'. Their makers'
+// new summaries (draping) reach rank 0.
+TEST(SplitTest, TheItemTableIsWholeOnRankZeroOnly) {
+    const SourceData data = straddlingCity();
+    const Settings s = settings();
+    const Generalization g = generalize(data, s);
+    const Scene one = buildScene(data, g, s);
+    ASSERT_GT(one.items.size(), 500u);
+    struct Held {
+        std::vector<std::uint32_t> ids;
+        std::vector<int> makers; ///< -1: made here
+        std::vector<float> tops; ///< boundsM[5] after shareItemSummaries
+        std::size_t withGeometry = 0;
+    };
+    const auto ranks = onRanks<Held>(3, [&](const Split &split) {
+        Scene mine = buildScene(data, g, s, split);
+        Held h;
+        for (ItemMesh &m : mine.items) {
+            if (!m.isRemote()) m.boundsM[5] += 1000.0f * float(split.rank() + 1); // "draped"
+            h.withGeometry += m.geo().positions.empty() && m.geo().prisms.empty() ? 0 : 1;
+        }
+        shareItemSummaries(mine, split);
+        for (const ItemMesh &m : mine.items) {
+            h.ids.push_back(m.featureId);
+            h.makers.push_back(m.remote.rank);
+            h.tops.push_back(m.boundsM[5]);
+        }
+        return h;
+    });
+    std::vector<std::uint32_t> ids;
+    for (const ItemMesh &m : one.items)
+        ids.push_back(m.featureId);
+    ASSERT_TRUE(std::is_sorted(ids.begin(), ids.end()));
+    EXPECT_EQ(ranks[0].ids, ids) << "rank 0 holds every item, in feature id order";
+    std::vector<std::size_t> made(3, 0);
+    for (std::size_t i = 0; i < ids.size() && ranks[0].ids == ids; ++i) {
+        const int maker = ranks[0].makers[i] < 0 ? 0 : ranks[0].makers[i];
+        ASSERT_TRUE(maker >= 0 && maker < 3);
+        ++made[std::size_t(maker)];
+        EXPECT_EQ(ranks[0].tops[i], one.items[i].boundsM[5] + 1000.0f * float(maker + 1))
+            << "item " << ids[i] << " of rank " << maker << ": its summary did not reach rank 0";
+    }
+    EXPECT_EQ(ranks[0].withGeometry, made[0]) << "rank 0 holds geometry of the others' items";
+    for (int r = 1; r < 3; ++r) {
+        const Held &h = ranks[std::size_t(r)];
+        EXPECT_GT(h.ids.size(), 100u) << "rank " << r;
+        std::vector<std::uint32_t> its;
+        for (std::size_t i = 0; i < ranks[0].ids.size(); ++i)
+            if (ranks[0].makers[i] == r) its.push_back(ranks[0].ids[i]);
+        EXPECT_EQ(h.ids, its) << "rank " << r << " holds others' items, or not all its own";
+        EXPECT_EQ(h.withGeometry, h.ids.size()) << "rank " << r;
+        EXPECT_TRUE(std::all_of(h.makers.begin(), h.makers.end(), [](int m) { return m < 0; }))
+            << "rank " << r << " holds a remote copy";
+        EXPECT_TRUE(std::is_sorted(h.ids.begin(), h.ids.end())) << "rank " << r;
+    }
 }

@@ -228,10 +228,14 @@ TEST(SplitTest, TilingReleasesEachItemsGeometryOnceEncodedOrSent) {
     TileSet kept;
     ASSERT_TRUE(tileSpan(view, 0, 0, data.boundsM, s, kept));
     ASSERT_GT(kept.blobs.size(), 6u);
-    using Run = std::pair<std::vector<std::vector<std::uint8_t>>, std::size_t>;
+    struct Run {
+        std::vector<std::vector<std::uint8_t>> blobs;
+        std::size_t left = 0;
+        std::vector<pack::TileEntry> entries;
+    };
     for (const int ranks : {1, 2, 3}) {
         const auto runs = onRanks<Run>(ranks, [&](const Split &split) -> Run {
-            Scene mine = buildScene(data, g, s, split); // remote items are summaries here
+            Scene mine = buildScene(data, g, s, split); // rank 0: the others' as summaries
             std::vector<ItemMesh *> items;
             for (ItemMesh &m : mine.items)
                 items.push_back(&m);
@@ -241,18 +245,27 @@ TEST(SplitTest, TilingReleasesEachItemsGeometryOnceEncodedOrSent) {
             for (const ItemMesh &m : mine.items)
                 left += m.geo().positions.size() + m.geo().normals.size() + m.geo().indices.size() +
                         m.geo().prisms.size();
-            return {std::move(tiles.blobs), left};
+            return {std::move(tiles.blobs), left, std::move(tiles.entries)};
         });
         for (int r = 0; r < ranks; ++r) {
             // Rank 0 writes the pack and holds every tile's bytes; the others none.
+            const Run &run = runs[std::size_t(r)];
             if (r == 0) {
-                EXPECT_TRUE(runs[0].first == kept.blobs) << ranks << " ranks: the tiles differ";
+                EXPECT_TRUE(run.blobs == kept.blobs) << ranks << " ranks: the tiles differ";
             }
-            ASSERT_EQ(runs[std::size_t(r)].first.size(), kept.blobs.size());
+            ASSERT_EQ(run.blobs.size(), kept.blobs.size());
             for (std::size_t k = 0; r > 0 && k < kept.blobs.size(); ++k)
-                EXPECT_TRUE(runs[std::size_t(r)].first[k].empty())
+                EXPECT_TRUE(run.blobs[k].empty())
                     << "rank " << r << " of " << ranks << " holds tile " << k;
-            EXPECT_EQ(runs[std::size_t(r)].second, 0u)
+            // Rank 0 plans the tiles: every rank gets the same entries as one process.
+            ASSERT_EQ(run.entries.size(), kept.entries.size());
+            for (std::size_t k = 0; k < kept.entries.size(); ++k) {
+                const pack::TileEntry &a = run.entries[k], &b = kept.entries[k];
+                EXPECT_TRUE(a.level == b.level && a.x == b.x && a.y == b.y &&
+                            a.boundsM == b.boundsM && a.triangleCount == b.triangleCount)
+                    << "rank " << r << " of " << ranks << ": entry " << k;
+            }
+            EXPECT_EQ(run.left, 0u)
                 << "rank " << r << " of " << ranks << " still holds geometry after tiling";
         }
     }
