@@ -157,7 +157,18 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         if (a.cls == AreaClass::Water) waters.emplace_back(bounds(a.polygon), &a.polygon);
 
     const ShardGrid shards(data, split.size());
-    std::vector<std::vector<Piece>> pieces = mapOwned<std::vector<Piece>>(
+    // The pieces go to rank 0 (it writes the features and plans the tiles); to every other
+    // rank only how many features each job makes, by which they all number them alike.
+    const auto featuresOf = [&](std::size_t j, const std::vector<Piece> &made) {
+        std::uint32_t n = 0;
+        for (const Piece &p : made)
+            n += jobs[j].kind == Job::Kind::Road   ? 2
+                 : jobs[j].kind != Job::Kind::Area ? 1
+                 : p.mesh.hasIndices()             ? 1
+                                                   : 0;
+        return n;
+    };
+    auto [pieces, featureCounts] = mapOwnedToWriter<std::vector<Piece>, std::uint32_t>(
         split, jobs.size(), [&](std::size_t j) { return shards.ownerOfPoint(jobs[j].at); },
         resolveThreads(s.threads),
         [&](std::size_t j) -> std::vector<Piece> {
@@ -197,7 +208,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 return trimmed(areaPieces(data.areas[job.index], g, data, s, loaCount, waters));
             }
             return {};
-        });
+        },
+        featuresOf);
 
     for (std::size_t j = 0; j < jobs.size(); ++j)
         if (const int maker = shards.ownerOfPoint(jobs[j].at); maker != split.rank())
@@ -216,8 +228,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     // The feature and item tables are the pack's: rank 0 writes the one and plans the tiles
     // from the other, so it keeps all of both (another rank's items as summaries); another rank
     // keeps the features and items of the jobs it made (draping reads their footprints' boxes),
-    // and every rank numbers them alike. Both are reserved exactly, since growth by doubling
-    // would leave up to half unused at the peak.
+    // the only pieces it holds, and every rank numbers them alike. Both are reserved exactly,
+    // since growth by doubling would leave up to half unused at the peak.
     std::vector<std::uint8_t> keeps(jobs.size(), 1);
     if (split.rank() != 0)
         for (std::size_t j = 0; j < jobs.size(); ++j)
@@ -244,11 +256,16 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     std::uint32_t nextId = 1;
     std::size_t j = 0; // the job being numbered
     auto addFeature = [&](const pack::Feature &f) {
-        sc.nextFeatureId = f.id + 1; // ids rise in job order
         if (keeps[j]) sc.features.push_back(f);
     };
     auto emit = [&](ItemMesh &&m) {
         if (keeps[j] && (m.hasIndices() || m.hasPrisms())) sc.items.push_back(std::move(m));
+    };
+    // A landmark's, block's or building's one item, where this rank holds the job's pieces.
+    auto emitFirst = [&](std::uint32_t id, std::size_t first, std::size_t last) {
+        if (!keeps[j]) return;
+        place(pieces[j][0].mesh, id, first, last);
+        emit(std::move(pieces[j][0].mesh));
     };
     std::vector<std::vector<std::uint32_t>> blockFeature(g.cellLoas.size());
     for (std::size_t k = 0; k < g.cellLoas.size(); ++k)
@@ -283,8 +300,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             lm.dStartM = float(l.dStartM);
             lm.dEndM = float(l.dEndM);
             sc.landmarks.push_back(lm);
-            place(pieces[j][0].mesh, f.id, 0, f.lastLoa);
-            emit(std::move(pieces[j][0].mesh));
+            emitFirst(f.id, 0, f.lastLoa);
             break;
         }
         case Job::Kind::Block: {
@@ -301,8 +317,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 f.generalizesTo = blockFeature[k + 1][cell.parent];
             blockFeature[k][job.index] = f.id;
             addFeature(f);
-            place(pieces[j][0].mesh, f.id, k + 1, k + 1);
-            emit(std::move(pieces[j][0].mesh));
+            emitFirst(f.id, k + 1, k + 1);
             sc.loaItemCounts[k + 1]++;
             break;
         }
@@ -321,11 +336,14 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             if (g.buildingCell[job.index] && !g.cellLoas.empty())
                 f.generalizesTo = blockFeature[0][*g.buildingCell[job.index]];
             addFeature(f);
-            place(pieces[j][0].mesh, f.id, 0, 0);
-            emit(std::move(pieces[j][0].mesh));
+            emitFirst(f.id, 0, 0);
             break;
         }
         case Job::Kind::Road: {
+            if (!keeps[j]) { // another rank's: numbered from its count
+                nextId += featureCounts[j];
+                break;
+            }
             const Road &r = data.roads[job.index];
             for (Piece &p : pieces[j]) {
                 pack::Feature f =
@@ -350,6 +368,10 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             break;
         }
         case Job::Kind::Area: {
+            if (!keeps[j]) {
+                nextId += featureCounts[j];
+                break;
+            }
             const Area &a = data.areas[job.index];
             const auto kind = a.cls == AreaClass::Water  ? pack::FeatureKind::Water
                               : a.cls == AreaClass::Wood ? pack::FeatureKind::Wood
@@ -375,6 +397,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         }
         std::vector<Piece>().swap(pieces[j]); // its meshes moved to the items: free the shells
     }
+    sc.nextFeatureId = nextId; // ids rise in job order
 
     std::sort(sc.features.begin(), sc.features.end(),
               [](const auto &x, const auto &y) { return x.id < y.id; });

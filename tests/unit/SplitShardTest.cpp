@@ -233,6 +233,8 @@ TEST(SplitTest, TheItemTableIsWholeOnRankZeroOnly) {
         std::vector<int> makers; ///< -1: made here
         std::vector<float> tops; ///< boundsM[5] after shareItemSummaries
         std::size_t withGeometry = 0;
+        std::uint32_t nextFeatureId = 0;
+        std::vector<std::uint32_t> loaItemCounts, landmarkFeatures, featureIds;
     };
     const auto ranks = onRanks<Held>(3, [&](const Split &split) {
         Scene mine = buildScene(data, g, s, split);
@@ -242,6 +244,11 @@ TEST(SplitTest, TheItemTableIsWholeOnRankZeroOnly) {
             h.withGeometry += m.geo().positions.empty() && m.geo().prisms.empty() ? 0 : 1;
         }
         shareItemSummaries(mine, split);
+        h.nextFeatureId = mine.nextFeatureId, h.loaItemCounts = mine.loaItemCounts;
+        for (const pack::Landmark &l : mine.landmarks)
+            h.landmarkFeatures.push_back(l.featureId);
+        for (const pack::Feature &f : mine.features)
+            h.featureIds.push_back(f.id);
         for (const ItemMesh &m : mine.items) {
             h.ids.push_back(m.featureId);
             h.makers.push_back(m.remote.rank);
@@ -263,6 +270,21 @@ TEST(SplitTest, TheItemTableIsWholeOnRankZeroOnly) {
             << "item " << ids[i] << " of rank " << maker << ": its summary did not reach rank 0";
     }
     EXPECT_EQ(ranks[0].withGeometry, made[0]) << "rank 0 holds geometry of the others' items";
+    // Every rank numbers the features alike, from the others' counts (not their pieces).
+    std::vector<std::uint32_t> landmarkFeatures, featureIds;
+    for (const pack::Landmark &l : one.landmarks)
+        landmarkFeatures.push_back(l.featureId);
+    for (const pack::Feature &f : one.features)
+        featureIds.push_back(f.id);
+    EXPECT_EQ(ranks[0].featureIds, featureIds);
+    for (const Held &h : ranks) {
+        EXPECT_EQ(h.nextFeatureId, one.nextFeatureId);
+        EXPECT_EQ(h.loaItemCounts, one.loaItemCounts);
+        EXPECT_EQ(h.landmarkFeatures, landmarkFeatures);
+        // Each item's feature is among the rank's (another rank's: those of its own jobs).
+        EXPECT_TRUE(
+            std::includes(h.featureIds.begin(), h.featureIds.end(), h.ids.begin(), h.ids.end()));
+    }
     for (int r = 1; r < 3; ++r) {
         const Held &h = ranks[std::size_t(r)];
         EXPECT_GT(h.ids.size(), 100u) << "rank " << r;

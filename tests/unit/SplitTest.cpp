@@ -76,6 +76,36 @@ TEST(SplitTest, EveryRankHoldsEveryResult) {
     }
 }
 
+// Results only the writer needs: rank 0 holds every one, another rank its own; the summaries
+// are on every rank, in one process too.
+TEST(SplitTest, TheWriterHoldsEveryResultAndEveryRankEverySummary) {
+    using Held = std::pair<std::vector<std::vector<Polygon>>, std::vector<std::uint32_t>>;
+    const auto owner = [](std::size_t i) { return int((i * 7) % 3); };
+    auto map = [&](const Split &split) {
+        return mapOwnedToWriter<std::vector<Polygon>, std::uint32_t>(
+            split, 20, owner, 2,
+            [](std::size_t i) { return std::vector<Polygon>(i % 3 + 1, rect(0, 0, double(i), 2)); },
+            [](std::size_t i, const std::vector<Polygon> &v) {
+                return std::uint32_t(10 * i + v.size());
+            });
+    };
+    std::vector<Held> runs = onRanks<Held>(3, map);
+    runs.push_back(map(Split::local())); // as rank 0
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        const auto &[values, sums] = runs[r];
+        ASSERT_EQ(values.size(), 20u);
+        ASSERT_EQ(sums.size(), 20u);
+        for (std::size_t i = 0; i < 20; ++i) {
+            EXPECT_EQ(sums[i], 10 * i + i % 3 + 1) << "rank " << r << ", item " << i;
+            const bool held = r == 0 || r == 3 || owner(i) == int(r);
+            ASSERT_EQ(values[i].size(), held ? i % 3 + 1 : 0u) << "rank " << r << ", item " << i;
+            if (held) {
+                EXPECT_EQ(values[i][0].outer[1].x, double(i));
+            }
+        }
+    }
+}
+
 TEST(SplitTest, StraddlingCityGivesTheSameCellsLandmarksAndHierarchyOnAnyRankCount) {
     const SourceData data = straddlingCity();
     const Generalization one = generalize(data, settings());

@@ -8,7 +8,8 @@
 // owner rank, given by a pure function of its shard (the quadtree tile of its representative
 // point) and the rank count; in mapShared the ranks of a node take the items from one counter.
 // Either way the maker computes an item with the same function the single process calls, and
-// every rank then holds every result. So the state after each stage, and the pack rank 0
+// every rank then holds every result (mapOwnedToWriter: rank 0 every result, the others a
+// summary of each). So the state after each stage, and the pack rank 0
 // writes from it, is the single process's for any rank count: byte-identical by construction,
 // not by tolerance.
 #pragma once
@@ -26,6 +27,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace loamap::prep {
@@ -237,6 +239,101 @@ std::vector<T> mapOwned(const Split &split, std::size_t n, Owner &&owner, int th
     detail::exchangeResults(
         split, out, mine, [&](std::size_t i, int r) { return owner(i) == r; }, start, load);
     return out;
+}
+
+/**
+ * mapOwned for results that only rank 0 needs whole (it writes the pack): each rank's results
+ * travel to rank 0 alone, and of every result only `summarize(i, result)`, a small trivially
+ * copyable S, travels to every rank. Returns the results (all n on rank 0; elsewhere this
+ * rank's own, the others default) and every item's summary on every rank. In one process:
+ * mapOwned, summarized. Throws std::runtime_error as mapOwned does.
+ */
+template <typename T, typename S, typename Owner, typename Fn, typename Summarize>
+std::pair<std::vector<T>, std::vector<S>> mapOwnedToWriter(const Split &split, std::size_t n,
+                                                           Owner &&owner, int threads, Fn &&fn,
+                                                           Summarize &&summarize) {
+    std::pair<std::vector<T>, std::vector<S>> res{std::vector<T>(n), std::vector<S>(n)};
+    std::vector<T> &out = res.first;
+    std::vector<S> &sums = res.second;
+    if (split.size() <= 1) {
+        parallelFor(n, threads,
+                    [&](std::size_t i) { out[i] = fn(i), sums[i] = summarize(i, out[i]); });
+        return res;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::size_t> mine;
+    for (std::size_t i = 0; i < n; ++i)
+        if (owner(i) == split.rank()) mine.push_back(i);
+    parallelFor(mine.size(), threads, [&](std::size_t k) {
+        out[mine[k]] = fn(mine[k]), sums[mine[k]] = summarize(mine[k], out[mine[k]]);
+    });
+    const auto computed = std::chrono::steady_clock::now();
+    using wire::read, wire::write; // and, by argument-dependent lookup, those beside T
+    // The summaries to every rank.
+    wire::Writer ws;
+    for (std::size_t i : mine)
+        ws.pod(std::uint64_t(i)), ws.pod(sums[i]);
+    auto all = split.allGather(std::move(ws.bytes()));
+    std::vector<bool> seen(n, false);
+    for (std::size_t i : mine)
+        seen[i] = true;
+    std::size_t made = mine.size();
+    const auto bad = [](std::size_t r) {
+        throw std::runtime_error("rank " + std::to_string(r) + " sent results that do not decode");
+    };
+    for (std::size_t r = 0; r < all.size(); ++r) {
+        if (int(r) == split.rank()) continue;
+        wire::Reader rd(all[r]);
+        while (rd.ok() && !rd.done()) {
+            std::uint64_t i = n;
+            if (!rd.pod(i) || i >= n || seen[i] || owner(std::size_t(i)) != int(r) ||
+                !rd.pod(sums[i]))
+                bad(r);
+            seen[i] = true;
+            ++made;
+        }
+        std::vector<std::uint8_t>().swap(all[r]);
+    }
+    if (made != n)
+        throw std::runtime_error("a map's exchange holds " + std::to_string(made) + " of " +
+                                 std::to_string(n) + " results");
+    // The results to rank 0.
+    std::vector<std::vector<std::uint8_t>> perRank(std::size_t(split.size()));
+    if (split.rank() != 0) {
+        wire::Writer w;
+        for (std::size_t i : mine)
+            w.pod(std::uint64_t(i)), write(w, out[i]);
+        w.bytes().shrink_to_fit(); // exact, as in exchangeResults
+        perRank[0] = std::move(w.bytes());
+    }
+    auto incoming = split.allToAll(std::move(perRank));
+    const auto gathered = std::chrono::steady_clock::now();
+    if (split.rank() == 0) {
+        std::vector<bool> arrived(n, false);
+        std::size_t got = mine.size();
+        for (std::size_t i : mine)
+            arrived[i] = true;
+        for (std::size_t r = 1; r < incoming.size(); ++r) {
+            wire::Reader rd(incoming[r]);
+            while (rd.ok() && !rd.done()) {
+                std::uint64_t i = n;
+                if (!rd.pod(i) || i >= n || arrived[i] || owner(std::size_t(i)) != int(r) ||
+                    !read(rd, out[i]))
+                    bad(r);
+                arrived[i] = true;
+                ++got;
+            }
+            std::vector<std::uint8_t>().swap(incoming[r]);
+        }
+        if (got != n)
+            throw std::runtime_error("rank 0 received " + std::to_string(got) + " of " +
+                                     std::to_string(n) + " results");
+    }
+    const auto end = std::chrono::steady_clock::now();
+    split.addTimes(std::chrono::duration<double>(computed - start).count(),
+                   std::chrono::duration<double>(end - computed).count(),
+                   std::chrono::duration<double>(end - gathered).count());
+    return res;
 }
 
 /**
