@@ -117,6 +117,9 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
             if (cellOf[k - 1][b]) cellOf[k][b] = parentOf[k][*cellOf[k - 1][b]];
     }
     g.scale = loaScaleFromData(data, cells, cellOf, s);
+    // Only the scale reads the coarser LOAs' cell of each building (8 bytes per building and
+    // LOA, on every rank): the members below come through the parent relation.
+    std::vector<std::vector<std::optional<std::uint32_t>>>().swap(cellOf);
 
     g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
     // The landmarks' footprints are cut out of the blocks on every rank, and their radii set
@@ -174,6 +177,10 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
                 auto &dst = members[k][*parentOf[k][c]];
                 dst.insert(dst.end(), members[k - 1][c].begin(), members[k - 1][c].end());
             }
+            // Each LOA's members are every building again (4 bytes each, on every rank): one
+            // LOA's at a time.
+            std::vector<std::vector<std::uint32_t>>().swap(members[k - 1]);
+            std::vector<std::optional<std::uint32_t>>().swap(parentOf[k]);
         }
         // Landmarks shown at this LOA (thesis: level i goes with LOA i+1; here every LOA up to
         // the landmark's d_end) are cut out of the blocks with a small buffer.
