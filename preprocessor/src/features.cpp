@@ -28,13 +28,15 @@ pack::Feature makeFeature(std::uint32_t id, pack::FeatureKind kind, std::size_t 
     return f;
 }
 
-// One source object whose geometry is one job.
+// One source object whose geometry is one job. Every rank lists every job (the ids follow
+// their order): 8 bytes each, not 40 with the point its maker was found from.
 struct Job {
     enum class Kind : std::uint8_t { Landmark, Block, Building, Road, Area } kind;
-    std::size_t index = 0; ///< into landmarks, buildings, roads or areas; the cell for blocks
-    std::size_t level = 0; ///< blocks: the cell LOA (LOA k + 1)
-    glm::dvec2 at{0.0};    ///< the point whose shard owns the job
+    std::uint8_t level = 0;  ///< blocks: the cell LOA (LOA k + 1)
+    std::int16_t maker = 0;  ///< the rank owning the shard of the job's point (ItemMesh::kMaxRanks)
+    std::uint32_t index = 0; ///< into landmarks, buildings, roads or areas; the cell for blocks
 };
+static_assert(sizeof(Job) == 8, "a job is 8 bytes");
 
 // A mesh's vectors trimmed to their size: meshes grow by push_back, and their spare capacity,
 // kept until the tiles are encoded, was a tenth of a pack's peak RSS (205 against 184 MiB on
@@ -115,6 +117,13 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     // The jobs in id order: landmarks, blocks top-down (a child refers to its parent's
     // feature), buildings, roads and areas in spatial order.
     std::vector<Job> jobs;
+    const ShardGrid shards(data, split.size());
+    const auto makeJob = [&](Job::Kind kind, std::size_t index, std::size_t level, glm::dvec2 at) {
+        return Job{
+            kind, static_cast<std::uint8_t>(level),
+            static_cast<std::int16_t>(shards.ownerOfPoint(at)), // < ItemMesh::kMaxRanks (main)
+            static_cast<std::uint32_t>(index)};
+    };
     const auto onMap = [](const Road &r) { return r.weight >= 1 && r.drawn; }; // not footways
     {
         // Reserved exactly, as the item and feature tables below: growth by doubling would
@@ -129,34 +138,33 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     }
     for (std::size_t i = 0; i < g.landmarks.size(); ++i)
         jobs.push_back(
-            {Job::Kind::Landmark, i, 0, data.buildings[g.landmarks[i].building].centroidM});
+            makeJob(Job::Kind::Landmark, i, 0, data.buildings[g.landmarks[i].building].centroidM));
     for (std::size_t k = g.cellLoas.size(); k-- > 0;)
         for (std::size_t c = 0; c < g.cellLoas[k].cells.size(); ++c)
             if (const Cell &cell = g.cellLoas[k].cells[c]; cell.block) {
                 const auto &b = cell.blockBoxM;
                 jobs.push_back(
-                    {Job::Kind::Block, c, k, {0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])}});
+                    makeJob(Job::Kind::Block, c, k, {0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])}));
             }
     for (const std::size_t i :
          spatialOrder(data.buildings, data.boundsM, [](const Building &b) { return b.centroidM; }))
-        jobs.push_back({Job::Kind::Building, i, 0, data.buildings[i].centroidM});
+        jobs.push_back(makeJob(Job::Kind::Building, i, 0, data.buildings[i].centroidM));
     const auto roadMiddle = [](const Road &r) {
         return r.line.empty() ? glm::dvec2(0.0) : 0.5 * (r.line.front() + r.line.back());
     };
     for (const std::size_t ri : spatialOrder(data.roads, data.boundsM, roadMiddle)) {
         const Road &r = data.roads[ri];
         if (!onMap(r)) continue; // footways, service roads
-        jobs.push_back({Job::Kind::Road, ri, 0, roadMiddle(r)});
+        jobs.push_back(makeJob(Job::Kind::Road, ri, 0, roadMiddle(r)));
     }
     for (const std::size_t ai : spatialOrder(
              data.areas, data.boundsM, [](const Area &x) { return boxCentre(bounds(x.polygon)); }))
-        jobs.push_back({Job::Kind::Area, ai, 0, boxCentre(bounds(data.areas[ai].polygon))});
+        jobs.push_back(makeJob(Job::Kind::Area, ai, 0, boxCentre(bounds(data.areas[ai].polygon))));
 
     std::vector<std::pair<std::array<double, 4>, const Polygon *>> waters;
     for (const Area &a : data.areas)
         if (a.cls == AreaClass::Water) waters.emplace_back(bounds(a.polygon), &a.polygon);
 
-    const ShardGrid shards(data, split.size());
     // The pieces go to rank 0 (it writes the features and plans the tiles); to every other
     // rank only how many features each job makes, by which they all number them alike.
     const auto featuresOf = [&](std::size_t j, const std::vector<Piece> &made) {
@@ -169,8 +177,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         return n;
     };
     auto [pieces, featureCounts] = mapOwnedToWriter<std::vector<Piece>, std::uint32_t>(
-        split, jobs.size(), [&](std::size_t j) { return shards.ownerOfPoint(jobs[j].at); },
-        resolveThreads(s.threads),
+        split, jobs.size(), [&](std::size_t j) { return jobs[j].maker; }, resolveThreads(s.threads),
         [&](std::size_t j) -> std::vector<Piece> {
             const Job &job = jobs[j];
             ItemMesh mesh;
@@ -212,7 +219,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         featuresOf);
 
     for (std::size_t j = 0; j < jobs.size(); ++j)
-        if (const int maker = shards.ownerOfPoint(jobs[j].at); maker != split.rank())
+        if (const int maker = jobs[j].maker; maker != split.rank())
             for (Piece &p : pieces[j]) {
                 p.mesh.remote.rank = std::int16_t(maker); // < ItemMesh::kMaxRanks (main)
                 if (p.casingIfAny()) p.casing().remote.rank = std::int16_t(maker);
@@ -233,7 +240,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     std::vector<std::uint8_t> keeps(jobs.size(), 1);
     if (split.rank() != 0)
         for (std::size_t j = 0; j < jobs.size(); ++j)
-            keeps[j] = shards.ownerOfPoint(jobs[j].at) == split.rank();
+            keeps[j] = jobs[j].maker == split.rank();
     std::size_t itemCount = 0, featureCount = 0;
     const auto drawsSomething = [](const ItemMesh *m) {
         return m && (m->hasIndices() || m->hasPrisms());
