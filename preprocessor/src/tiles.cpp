@@ -226,16 +226,16 @@ SpanPlan planSpan(const std::vector<const ItemMesh *> &items, const std::array<d
                 for (const Tile &t : plan.tiles)
                     w[r].pod(t);
             for (std::size_t k = 0; k < leaves.size(); ++k) {
-                wire::Writer &to = w[std::size_t(plan.tiles[k].encoder)];
-                if (plan.tiles[k].encoder != 0) to.pod(std::uint64_t(k));
-                if (plan.tiles[k].encoder != 0) to.pod(std::uint64_t(leaves[k].items.size()));
-                for (auto i : leaves[k].items) {
-                    if (plan.tiles[k].encoder != 0)
-                        to.pod(Member{Member::kBorrowed, items[i]->featureId, maker(i)});
-                    else
+                if (plan.tiles[k].encoder == 0) { // its members here
+                    for (auto i : leaves[k].items)
                         plan.members[k].push_back(
                             {maker(i) == 0 ? i : Member::kBorrowed, items[i]->featureId, maker(i)});
+                    continue;
                 }
+                wire::Writer &to = w[std::size_t(plan.tiles[k].encoder)];
+                to.pod(std::uint64_t(k)), to.pod(std::uint64_t(leaves[k].items.size()));
+                for (auto i : leaves[k].items)
+                    to.pod(Member{Member::kBorrowed, items[i]->featureId, maker(i)});
             }
             for (std::size_t r = 1; r < w.size(); ++r)
                 w[r].pod(std::uint64_t(std::numeric_limits<std::uint64_t>::max())); // tiles end
@@ -300,6 +300,12 @@ SpanPlan planSpan(const std::vector<const ItemMesh *> &items, const std::array<d
         plan.sends.emplace_back(i, encoder);
     }
     if (!rd.ok()) fail();
+    // Each of this rank's items is in one tile: encoded here, or sent.
+    std::size_t planned = plan.sends.size();
+    for (const auto &tileMembers : plan.members)
+        for (const Member &m : tileMembers)
+            planned += m.local != Member::kBorrowed ? 1 : 0;
+    if (planned != items.size()) fail();
     return plan;
 }
 
