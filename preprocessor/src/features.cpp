@@ -176,7 +176,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                                                    : 0;
         return n;
     };
-    auto [pieces, featureCounts] = mapOwnedToWriter<std::vector<Piece>, std::uint32_t>(
+    auto made = mapOwnedToWriter<std::vector<Piece>, std::uint32_t>(
         split, jobs.size(), [&](std::size_t j) { return jobs[j].maker; }, resolveThreads(s.threads),
         [&](std::size_t j) -> std::vector<Piece> {
             const Job &job = jobs[j];
@@ -217,6 +217,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             return {};
         },
         featuresOf);
+    std::vector<std::vector<Piece>> &pieces = made.first; // (lambdas capture no bindings)
+    const std::vector<std::uint32_t> &featureCounts = made.second;
 
     for (std::size_t j = 0; j < jobs.size(); ++j)
         if (const int maker = jobs[j].maker; maker != split.rank())
