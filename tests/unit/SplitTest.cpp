@@ -170,7 +170,9 @@ TEST(SplitTest, StraddlingCityPackIsByteIdenticalOnAnyRankCount) {
     // loamap-pack-mpi makes them): the shared maps too.
     const std::vector<std::pair<int, std::vector<int>>> runs{
         {2, {}}, {3, {}}, {2, {0, 0}}, {3, {0, 0, 1}}};
-    for (const auto &[ranks, groups] : runs) {
+    for (const auto &run : runs) {
+        const int ranks = run.first; // named: clang 14 does not capture bindings in lambdas
+        const std::vector<int> &groups = run.second;
         const auto all = onRanks<std::vector<std::uint8_t>>(
             ranks,
             [&](const Split &split) {
