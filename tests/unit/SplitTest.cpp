@@ -106,6 +106,35 @@ TEST(SplitTest, TheWriterHoldsEveryResultAndEveryRankEverySummary) {
     }
 }
 
+namespace {
+// A result whose bytes do not decode when it is 7 (a transport fault, as mapOwned sees one).
+struct Fragile {
+    std::uint32_t v = 0;
+};
+void write(wire::Writer &w, const Fragile &f) { w.pod(f.v); }
+bool read(wire::Reader &r, Fragile &f) { return r.pod(f.v) && f.v != 7; }
+} // namespace
+
+// Rank 0 says which rank sent results that do not decode; the others, which receive only the
+// summaries, complete.
+TEST(SplitTest, AResultThatDoesNotDecodeOnTheWriterIsAnError) {
+    const auto owner = [](std::size_t i) { return int(i % 3); };
+    const auto errors = onRanks<std::string>(3, [&](const Split &split) {
+        try {
+            mapOwnedToWriter<Fragile, std::uint8_t>(
+                split, 12, owner, 1, [](std::size_t i) { return Fragile{std::uint32_t(i)}; },
+                [](std::size_t, const Fragile &) { return std::uint8_t(1); });
+        } catch (const std::runtime_error &e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    });
+    EXPECT_NE(errors[0].find("rank 1 sent results that do not decode"), std::string::npos)
+        << errors[0];
+    EXPECT_EQ(errors[1], "");
+    EXPECT_EQ(errors[2], "");
+}
+
 TEST(SplitTest, StraddlingCityGivesTheSameCellsLandmarksAndHierarchyOnAnyRankCount) {
     const SourceData data = straddlingCity();
     const Generalization one = generalize(data, settings());

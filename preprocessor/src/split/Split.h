@@ -155,6 +155,17 @@ struct SplitLoad {
 
 namespace detail {
 
+using Clock = std::chrono::steady_clock;
+/** A map's times for the load report (Split::addTimes): computing until `computed`, then the
+ *  exchange until now, of it decoding since `gathered`. */
+inline void addMapTimes(const Split &split, Clock::time_point start, Clock::time_point computed,
+                        Clock::time_point gathered) {
+    const auto end = Clock::now();
+    split.addTimes(std::chrono::duration<double>(computed - start).count(),
+                   std::chrono::duration<double>(end - computed).count(),
+                   std::chrono::duration<double>(end - gathered).count());
+}
+
 /** The exchange of a map: this rank's results (the indices `mine`) go to every rank, and the
  *  others' arrive in `out`. `madeBy(i, r)` says whether rank r may have made item i; each
  *  item must arrive once, from such a rank, and every item must be made somewhere. */
@@ -207,10 +218,7 @@ void exchangeResults(const Split &split, std::vector<T> &out, const std::vector<
     if (made != n)
         throw std::runtime_error("a map's exchange holds " + std::to_string(made) + " of " +
                                  std::to_string(n) + " results");
-    const auto end = std::chrono::steady_clock::now();
-    split.addTimes(std::chrono::duration<double>(computed - start).count(),
-                   std::chrono::duration<double>(end - computed).count(),
-                   std::chrono::duration<double>(end - gathered).count());
+    addMapTimes(split, start, computed, gathered);
 }
 
 } // namespace detail
@@ -240,6 +248,30 @@ std::vector<T> mapOwned(const Split &split, std::size_t n, Owner &&owner, int th
         split, out, mine, [&](std::size_t i, int r) { return owner(i) == r; }, start, load);
     return out;
 }
+
+namespace detail {
+
+/** Reads the (index, value) records rank `r` sent, to the end of its bytes: each index below
+ *  seen.size(), not seen yet, and owned by r (`owner`); `readValue(reader, index)` reads the
+ *  value. Returns how many; throws std::runtime_error when they do not decode. */
+template <typename Owner, typename ReadValue>
+std::size_t readIndexed(const std::vector<std::uint8_t> &bytes, int r, std::vector<bool> &seen,
+                        Owner &&owner, ReadValue &&readValue) {
+    wire::Reader rd(bytes);
+    std::size_t count = 0;
+    while (rd.ok() && !rd.done()) {
+        std::uint64_t i = seen.size();
+        if (!rd.pod(i) || i >= seen.size() || seen[i] || owner(std::size_t(i)) != r ||
+            !readValue(rd, std::size_t(i)))
+            throw std::runtime_error("rank " + std::to_string(r) +
+                                     " sent results that do not decode");
+        seen[i] = true;
+        ++count;
+    }
+    return count;
+}
+
+} // namespace detail
 
 /**
  * mapOwned for results that only rank 0 needs whole (it writes the pack): each rank's results
@@ -278,20 +310,11 @@ std::pair<std::vector<T>, std::vector<S>> mapOwnedToWriter(const Split &split, s
     for (std::size_t i : mine)
         seen[i] = true;
     std::size_t made = mine.size();
-    const auto bad = [](std::size_t r) {
-        throw std::runtime_error("rank " + std::to_string(r) + " sent results that do not decode");
-    };
     for (std::size_t r = 0; r < all.size(); ++r) {
         if (int(r) == split.rank()) continue;
-        wire::Reader rd(all[r]);
-        while (rd.ok() && !rd.done()) {
-            std::uint64_t i = n;
-            if (!rd.pod(i) || i >= n || seen[i] || owner(std::size_t(i)) != int(r) ||
-                !rd.pod(sums[i]))
-                bad(r);
-            seen[i] = true;
-            ++made;
-        }
+        made +=
+            detail::readIndexed(all[r], int(r), seen, owner,
+                                [&](wire::Reader &rd, std::size_t i) { return rd.pod(sums[i]); });
         std::vector<std::uint8_t>().swap(all[r]);
     }
     if (made != n)
@@ -314,25 +337,16 @@ std::pair<std::vector<T>, std::vector<S>> mapOwnedToWriter(const Split &split, s
         for (std::size_t i : mine)
             arrived[i] = true;
         for (std::size_t r = 1; r < incoming.size(); ++r) {
-            wire::Reader rd(incoming[r]);
-            while (rd.ok() && !rd.done()) {
-                std::uint64_t i = n;
-                if (!rd.pod(i) || i >= n || arrived[i] || owner(std::size_t(i)) != int(r) ||
-                    !read(rd, out[i]))
-                    bad(r);
-                arrived[i] = true;
-                ++got;
-            }
+            got += detail::readIndexed(
+                incoming[r], int(r), arrived, owner,
+                [&](wire::Reader &rd, std::size_t i) { return read(rd, out[i]); });
             std::vector<std::uint8_t>().swap(incoming[r]);
         }
         if (got != n)
             throw std::runtime_error("rank 0 received " + std::to_string(got) + " of " +
                                      std::to_string(n) + " results");
     }
-    const auto end = std::chrono::steady_clock::now();
-    split.addTimes(std::chrono::duration<double>(computed - start).count(),
-                   std::chrono::duration<double>(end - computed).count(),
-                   std::chrono::duration<double>(end - gathered).count());
+    detail::addMapTimes(split, start, computed, gathered);
     return res;
 }
 
