@@ -11,6 +11,7 @@
 #include <atomic>
 #include <barrier>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -91,6 +92,20 @@ std::vector<T> onRanks(int ranks, const std::function<T(const Split &)> &fn,
     for (std::thread &t : threads)
         t.join();
     return out;
+}
+
+// Runs fn(split) on `ranks` threads; returns each rank's std::runtime_error message, empty
+// where it completed: the collective must complete on every rank, whichever rank fails.
+inline std::vector<std::string> errorsOnRanks(int ranks,
+                                              const std::function<void(const Split &)> &fn) {
+    return onRanks<std::string>(ranks, [&](const Split &split) {
+        try {
+            fn(split);
+        } catch (const std::runtime_error &e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    });
 }
 
 inline Polygon rect(double x0, double y0, double x1, double y1) {

@@ -125,18 +125,13 @@ TEST(SplitTest, AFootprintThatDoesNotArriveIsAnError) {
         needs[0].push_back(i);
     // Rank 0 has lost its own footprints too (every building away): rank 1 misses them and
     // says which; the collective itself completes on every rank.
-    const auto errors = onRanks<std::string>(2, [&](const Split &split) {
+    const auto errors = errorsOnRanks(2, [&](const Split &split) {
         SourceData d = city;
         keepOwnShards(d, split);
         if (split.rank() == 0)
             for (Building &b : d.buildings)
                 b.away = true;
-        try {
-            lendFootprints(d, needs, {1}, split);
-        } catch (const std::runtime_error &e) {
-            return std::string(e.what());
-        }
-        return std::string();
+        lendFootprints(d, needs, {1}, split);
     });
     EXPECT_EQ(errors[0], "");
     EXPECT_NE(errors[1].find("did not arrive"), std::string::npos) << errors[1];
@@ -159,16 +154,11 @@ TEST(SplitTest, TileBytesGoToTheWriterOnly) {
         EXPECT_TRUE(held[1][k].empty() && held[2][k].empty()) << "tile " << k;
     }
     // A tile that arrives empty is an error on rank 0; the collective completes everywhere.
-    const auto errors = onRanks<std::string>(3, [&](const Split &split) {
+    const auto errors = errorsOnRanks(3, [&](const Split &split) {
         std::vector<std::vector<std::uint8_t>> blobs(encoder.size());
         for (std::size_t k = 0; k < encoder.size(); ++k)
             if (encoder[k] == split.rank() && k != 4) blobs[k] = blobOf(k);
-        try {
-            gatherTilesToWriter(blobs, encoder, split);
-        } catch (const std::runtime_error &e) {
-            return std::string(e.what());
-        }
-        return std::string();
+        gatherTilesToWriter(blobs, encoder, split);
     });
     EXPECT_NE(errors[0].find("rank 2 sent tile bytes that do not decode"), std::string::npos)
         << errors[0];

@@ -119,15 +119,10 @@ bool read(wire::Reader &r, Fragile &f) { return r.pod(f.v) && f.v != 7; }
 // summaries, complete.
 TEST(SplitTest, AResultThatDoesNotDecodeOnTheWriterIsAnError) {
     const auto owner = [](std::size_t i) { return int(i % 3); };
-    const auto errors = onRanks<std::string>(3, [&](const Split &split) {
-        try {
-            mapOwnedToWriter<Fragile, std::uint8_t>(
-                split, 12, owner, 1, [](std::size_t i) { return Fragile{std::uint32_t(i)}; },
-                [](std::size_t, const Fragile &) { return std::uint8_t(1); });
-        } catch (const std::runtime_error &e) {
-            return std::string(e.what());
-        }
-        return std::string();
+    const auto errors = errorsOnRanks(3, [&](const Split &split) {
+        mapOwnedToWriter<Fragile, std::uint8_t>(
+            split, 12, owner, 1, [](std::size_t i) { return Fragile{std::uint32_t(i)}; },
+            [](std::size_t, const Fragile &) { return std::uint8_t(1); });
     });
     EXPECT_NE(errors[0].find("rank 1 sent results that do not decode"), std::string::npos)
         << errors[0];
