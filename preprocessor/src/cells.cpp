@@ -14,6 +14,7 @@
 #include "clip.h"
 #include "model.h"
 #include "split/Split.h"
+#include "split/ToWriter.h"
 
 #include <loamap/Parallel.h>
 
@@ -334,12 +335,9 @@ std::vector<std::optional<std::uint32_t>> assignBuildingsToCells(const SourceDat
                                                                  const std::vector<Polygon> &cells,
                                                                  int threads, const Split &split) {
     const CellLocator locator(cells);
-    const ShardGrid shards(data, split.size());
-    return mapOwned<std::optional<std::uint32_t>>(
-        split, data.buildings.size(),
-        [&](std::size_t i) { return shards.ownerOfPoint(data.buildings[i].centroidM); },
-        data.buildings.size() < 256 ? 1 : threads,
-        [&](std::size_t i) { return locator.locate(data.buildings[i].footprint()); });
+    return mapHeldBuildings<std::optional<std::uint32_t>>(
+        data, split, data.buildings.size() < 256 ? 1 : threads,
+        [&](std::size_t slot) { return locator.locate(data.buildings[slot].footprint()); });
 }
 
 } // namespace loamap::prep

@@ -10,9 +10,11 @@
 #include "scene.h"
 #include "split/SceneWire.h"
 #include "split/Split.h"
+#include "split/ToWriter.h"
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace loamap::prep {
 
@@ -128,7 +130,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     {
         // Reserved exactly, as the item and feature tables below: growth by doubling would
         // leave up to half unused at the peak, on every rank.
-        std::size_t n = g.landmarks.size() + data.buildings.size() + data.areas.size();
+        std::size_t n = g.landmarks.size() + data.buildingCount() + data.areas.size();
         for (const LoaLevel &loa : g.cellLoas)
             for (const Cell &cell : loa.cells)
                 n += cell.block ? 1 : 0;
@@ -137,8 +139,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         jobs.reserve(n);
     }
     for (std::size_t i = 0; i < g.landmarks.size(); ++i)
-        jobs.push_back(
-            makeJob(Job::Kind::Landmark, i, 0, data.buildings[g.landmarks[i].building].centroidM));
+        jobs.push_back(makeJob(Job::Kind::Landmark, i, 0, g.landmarks[i].record.centroidM));
     for (std::size_t k = g.cellLoas.size(); k-- > 0;)
         for (std::size_t c = 0; c < g.cellLoas[k].cells.size(); ++c)
             if (const Cell &cell = g.cellLoas[k].cells[c]; cell.block) {
@@ -146,9 +147,28 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 jobs.push_back(
                     makeJob(Job::Kind::Block, c, k, {0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])}));
             }
-    for (const std::size_t i :
-         spatialOrder(data.buildings, data.boundsM, [](const Building &b) { return b.centroidM; }))
-        jobs.push_back(makeJob(Job::Kind::Building, i, 0, data.buildings[i].centroidM));
+    {
+        // Their order reads every building's centroid: the writer's, sent to every rank.
+        std::vector<Job> buildingJobs;
+        if (split.rank() == 0) {
+            buildingJobs.reserve(data.buildings.size());
+            for (const std::size_t i : spatialOrder(data.buildings, data.boundsM,
+                                                    [](const Building &b) { return b.centroidM; }))
+                buildingJobs.push_back(
+                    makeJob(Job::Kind::Building, i, 0, data.buildings[i].centroidM));
+        }
+        if (split.size() > 1) {
+            const auto bytes = fromRank0(split, [&](wire::Writer &w) { w.pods(buildingJobs); });
+            wire::Reader rd(bytes);
+            if (!rd.pods(buildingJobs) || !rd.done() || buildingJobs.size() != data.buildingCount())
+                throw std::runtime_error("rank 0 sent building jobs that do not decode");
+            for (const Job &job : buildingJobs)
+                if (job.kind != Job::Kind::Building || job.index >= data.buildingCount() ||
+                    job.maker < 0 || job.maker >= split.size())
+                    throw std::runtime_error("rank 0 sent building jobs that do not decode");
+        }
+        jobs.insert(jobs.end(), buildingJobs.begin(), buildingJobs.end());
+    }
     const auto roadMiddle = [](const Road &r) {
         return r.line.empty() ? glm::dvec2(0.0) : 0.5 * (r.line.front() + r.line.back());
     };
@@ -184,10 +204,9 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             switch (job.kind) {
             case Job::Kind::Landmark:
             case Job::Kind::Building: {
-                const Building &b =
-                    data.buildings[job.kind == Job::Kind::Landmark ? g.landmarks[job.index].building
-                                                                   : job.index];
-                if (job.kind == Job::Kind::Building && g.landmarkOf[job.index] >= 0) return {};
+                const Building &b = data.building(
+                    job.kind == Job::Kind::Landmark ? g.landmarks[job.index].building : job.index);
+                if (job.kind == Job::Kind::Building && g.landmarkOf(job.index) >= 0) return {};
                 if (keepsModelMesh(b, job.kind == Job::Kind::Landmark, s)) {
                     mesh.geo().positions = b.mesh()->positions;
                     mesh.geo().normals = b.mesh()->normals;
@@ -230,9 +249,11 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     // Ids, references and counts, in job order. Blocks come from the buildings' source (when
     // they all share one).
     std::uint8_t blockSource = pack::kFeatureSourceOsm;
-    if (!data.buildings.empty() &&
-        std::all_of(data.buildings.begin(), data.buildings.end(),
-                    [&](const Building &b) { return b.source == data.buildings[0].source; }))
+    if (data.held) {
+        if (data.held->commonSource >= 0) blockSource = std::uint8_t(data.held->commonSource);
+    } else if (!data.buildings.empty() &&
+               std::all_of(data.buildings.begin(), data.buildings.end(),
+                           [&](const Building &b) { return b.source == data.buildings[0].source; }))
         blockSource = data.buildings[0].source;
     // The feature and item tables are the pack's: rank 0 writes the one and plans the tiles
     // from the other, so it keeps all of both (another rank's items as summaries); another rank
@@ -250,7 +271,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     for (std::size_t j = 0; j < jobs.size(); ++j) {
         const std::size_t before = featureCount;
         if (jobs[j].kind == Job::Kind::Block || jobs[j].kind == Job::Kind::Landmark ||
-            (jobs[j].kind == Job::Kind::Building && g.landmarkOf[jobs[j].index] < 0))
+            (jobs[j].kind == Job::Kind::Building && g.landmarkOf(jobs[j].index) < 0))
             ++featureCount;
         const std::size_t itemsBefore = itemCount;
         for (const Piece &p : pieces[j]) {
@@ -285,7 +306,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         case Job::Kind::Landmark: {
             // One feature each, stored once for LOA0 and every LOA until its d_end.
             const LandmarkInfo &l = g.landmarks[job.index];
-            const Building &b = data.buildings[l.building];
+            const Building &b = l.record;
             pack::Feature f =
                 makeFeature(nextId++, pack::FeatureKind::Landmark, 0, footprintBox(b));
             f.flags = pack::kFeatureFlagLandmark;
@@ -333,8 +354,13 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         case Job::Kind::Building: {
             // LOA0: every (non-landmark) building from its own footprint.
             sc.loaItemCounts[0]++;
-            if (g.landmarkOf[job.index] >= 0) break;
-            const Building &b = data.buildings[job.index];
+            if (g.landmarkOf(job.index) >= 0) break;
+            if (!keeps[j]) { // another rank's: one feature
+                ++nextId;
+                break;
+            }
+            const std::size_t slot = *data.slotOf(job.index); // this rank made it
+            const Building &b = data.buildings[slot];
             pack::Feature f =
                 makeFeature(nextId++, pack::FeatureKind::Building, 0, footprintBox(b));
             f.baseM = float(b.baseM);
@@ -342,8 +368,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             f.osmId = b.osmId;
             f.name = b.name();
             setSource(f, b, false, s);
-            if (g.buildingCell[job.index] && !g.cellLoas.empty())
-                f.generalizesTo = blockFeature[0][*g.buildingCell[job.index]];
+            if (g.buildingCell[slot] && !g.cellLoas.empty())
+                f.generalizesTo = blockFeature[0][*g.buildingCell[slot]];
             addFeature(f);
             emitFirst(f.id, 0, 0);
             break;

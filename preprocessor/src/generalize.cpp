@@ -14,6 +14,8 @@
 #include <array>
 #include <cmath>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 namespace loamap::prep {
@@ -70,6 +72,68 @@ bool read(wire::Reader &r, LandmarkShape &l) {
     return wire::read(r, l.footprint) && r.pod(l.radiusM) && r.str(l.name);
 }
 
+// A part of a cell (a dense cell, or a group of a sparse cell's buildings) as the writer
+// sends it: what mapShared deals by.
+struct PartHead {
+    std::uint64_t cell = 0;
+    std::uint64_t whole = 0; // (no padding: the bytes travel as they are)
+    double cost = 0.0;
+};
+
+// The writer's `values` on every rank (others pass none); `what` names them in the error.
+template <typename T>
+std::vector<T> shareFromWriter(std::vector<T> values, const Split &split, const char *what) {
+    if (split.size() <= 1) return values;
+    const auto bytes = fromRank0(split, [&](wire::Writer &w) { w.pods(values); });
+    wire::Reader rd(bytes);
+    if (!rd.pods(values) || !rd.done())
+        throw std::runtime_error(std::string("rank 0 sent ") + what + " that do not decode");
+    return values;
+}
+
+// Each cell's sums, from the writer (which sums the members) to every rank.
+void shareCellStatistics(LoaLevel &loa, const Split &split) {
+    if (split.size() <= 1) return;
+    std::vector<std::array<double, 3>> sums;
+    if (split.rank() == 0)
+        for (const Cell &c : loa.cells)
+            sums.push_back({c.sumHA, c.sumA, c.sumH2A});
+    sums = shareFromWriter(std::move(sums), split, "cell statistics");
+    if (sums.size() != loa.cells.size())
+        throw std::runtime_error("rank 0 sent the statistics of " + std::to_string(sums.size()) +
+                                 " cells, not " + std::to_string(loa.cells.size()));
+    for (std::size_t c = 0; c < sums.size(); ++c)
+        loa.cells[c].sumHA = sums[c][0], loa.cells[c].sumA = sums[c][1],
+        loa.cells[c].sumH2A = sums[c][2];
+}
+
+// The scale and the landmarks (with their records), from the writer to every rank.
+void shareScaleAndLandmarks(Generalization &g, const Split &split) {
+    if (split.size() <= 1) return;
+    const auto bytes = fromRank0(split, [&](wire::Writer &w) {
+        w.pods(g.scale.edgesM), w.pods(g.scale.typicalSizeM);
+        w.pod(std::uint64_t(g.landmarks.size()));
+        for (const LandmarkInfo &l : g.landmarks) {
+            w.pod(std::uint64_t(l.building)), w.pod(l.weight), w.pod(l.radiusM);
+            wire::writeRecord(w, l.record);
+        }
+    });
+    if (split.rank() == 0) return;
+    wire::Reader rd(bytes);
+    std::uint64_t n = 0;
+    bool ok =
+        rd.pods(g.scale.edgesM) && rd.pods(g.scale.typicalSizeM) && rd.pod(n) && n <= bytes.size();
+    g.landmarks.assign(ok ? n : 0, {});
+    for (LandmarkInfo &l : g.landmarks) {
+        std::uint64_t building = 0;
+        ok = ok && rd.pod(building) && rd.pod(l.weight) && rd.pod(l.radiusM) &&
+             wire::readRecord(rd, l.record);
+        l.building = std::size_t(building);
+    }
+    if (!ok || !rd.done())
+        throw std::runtime_error("rank 0 sent the LOA scale and landmarks that do not decode");
+}
+
 // The box of `shapes` (x0, y0, x1, y1); inverted when there are none.
 std::array<double, 4> unionBox(const std::vector<Polygon> &shapes) {
     std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
@@ -108,20 +172,25 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     // Each LOA's cells map to the coarser LOA's cell they overlap most (bottom-up), and each
     // building to its cell at every LOA: the LOA ranges come from these cells.
     std::vector<std::vector<std::optional<std::uint32_t>>> parentOf(thresholds.size());
-    std::vector<std::vector<std::optional<std::uint32_t>>> cellOf(thresholds.size());
-    cellOf[0] = g.buildingCell;
-    for (std::size_t k = 1; k < thresholds.size(); ++k) {
+    for (std::size_t k = 1; k < thresholds.size(); ++k)
         parentOf[k] = assignToCells(cells[k - 1], cells[k], threads, split);
-        cellOf[k].resize(data.buildings.size());
-        for (std::size_t b = 0; b < data.buildings.size(); ++b)
-            if (cellOf[k - 1][b]) cellOf[k][b] = parentOf[k][*cellOf[k - 1][b]];
+    // What reads every building's record runs where they all are (one process, or rank 0 of
+    // a split: keepOwnShards), and its results go to every rank: the scale, the landmarks,
+    // each cell's statistics and a sparse LOA1 cell's groups.
+    const bool writer = split.rank() == 0;
+    if (writer) {
+        std::vector<std::vector<std::optional<std::uint32_t>>> cellOf(thresholds.size());
+        cellOf[0] = g.buildingCell;
+        for (std::size_t k = 1; k < thresholds.size(); ++k) {
+            cellOf[k].resize(data.buildings.size());
+            for (std::size_t b = 0; b < data.buildings.size(); ++b)
+                if (cellOf[k - 1][b]) cellOf[k][b] = parentOf[k][*cellOf[k - 1][b]];
+        }
+        g.scale = loaScaleFromData(data, cells, cellOf, s);
+        g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
     }
-    g.scale = loaScaleFromData(data, cells, cellOf, s);
-    // Only the scale reads the coarser LOAs' cell of each building (8 bytes per building and
-    // LOA, on every rank): the members below come through the parent relation.
-    std::vector<std::vector<std::optional<std::uint32_t>>>().swap(cellOf);
+    shareScaleAndLandmarks(g, split);
 
-    g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
     // The landmarks' footprints are cut out of the blocks on every rank, and their radii set
     // d_start: the ranks that hold them send them (after keepOwnShards, no other does).
     std::vector<Polygon> landmarkFootprints(g.landmarks.size());
@@ -129,13 +198,10 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         const ShardGrid shards(data, split.size());
         auto shapes = mapOwned<LandmarkShape>(
             split, g.landmarks.size(),
+            [&](std::size_t i) { return shards.ownerOfPoint(g.landmarks[i].record.centroidM); }, 1,
             [&](std::size_t i) {
-                return shards.ownerOfPoint(data.buildings[g.landmarks[i].building].centroidM);
-            },
-            1,
-            [&](std::size_t i) {
-                const Building &b = data.buildings[g.landmarks[i].building];
-                return LandmarkShape{b.footprint(), g.landmarks[i].radiusM, b.name()};
+                const Building &b = data.building(g.landmarks[i].building);
+                return LandmarkShape{b.footprint(), landmarkRadiusM(b), b.name()};
             });
         for (std::size_t i = 0; i < shapes.size(); ++i) {
             g.landmarks[i].radiusM = shapes[i].radiusM;
@@ -144,20 +210,20 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         }
     }
     std::string hierarchyWarning;
-    buildLandmarkHierarchy(data, g.landmarks, s, &hierarchyWarning);
+    buildLandmarkHierarchy(g.landmarks, s, &hierarchyWarning);
     if (!hierarchyWarning.empty()) g.warnings.push_back(std::move(hierarchyWarning));
     for (LandmarkInfo &l : g.landmarks)
         l.lastLoa = landmarkLastLoa(l, g.scale);
-    g.landmarkOf.assign(data.buildings.size(), -1);
-    for (std::size_t i = 0; i < g.landmarks.size(); ++i)
-        g.landmarkOf[g.landmarks[i].building] = std::int32_t(i);
 
-    // Members per cell, LOA1 from the buildings, higher LOAs through the parent relation.
+    // Members per cell, LOA1 from the buildings, higher LOAs through the parent relation
+    // (where every record is: the writer).
     std::vector<std::vector<std::vector<std::uint32_t>>> members(thresholds.size());
     std::vector<std::vector<std::vector<std::uint32_t>>> children(thresholds.size());
     members[0].resize(cells[0].size());
-    for (std::uint32_t i = 0; i < data.buildings.size(); ++i)
-        if (g.buildingCell[i] && g.landmarkOf[i] < 0) members[0][*g.buildingCell[i]].push_back(i);
+    if (writer)
+        for (std::uint32_t i = 0; i < data.buildings.size(); ++i)
+            if (g.buildingCell[i] && g.landmarkOf(i) < 0)
+                members[0][*g.buildingCell[i]].push_back(i);
 
     g.cellLoas.resize(thresholds.size());
     for (std::size_t k = 0; k < thresholds.size(); ++k) {
@@ -174,6 +240,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
                 if (!parentOf[k][c]) continue;
                 children[k][*parentOf[k][c]].push_back(static_cast<std::uint32_t>(c));
                 g.cellLoas[k - 1].cells[c].parent = *parentOf[k][c];
+                if (!writer) continue;
                 auto &dst = members[k][*parentOf[k][c]];
                 dst.insert(dst.end(), members[k - 1][c].begin(), members[k - 1][c].end());
             }
@@ -213,22 +280,31 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         };
         std::vector<Part> parts;
         std::vector<double> cost; // the parts are dealt costliest first
-        for (std::size_t c = 0; c < cells[k].size(); ++c) {
-            Cell &cell = loa.cells[c];
-            cell.cellAreaM2 = area(cells[k][c]);
-            for (std::uint32_t bi : members[k][c]) {
-                const Building &b = data.buildings[bi];
-                cell.sumHA += b.heightM * b.areaM2;
-                cell.sumA += b.areaM2;
-                cell.sumH2A += b.heightM * b.heightM * b.areaM2;
+        for (std::size_t c = 0; c < cells[k].size(); ++c)
+            loa.cells[c].cellAreaM2 = area(cells[k][c]);
+        if (writer) // in member order (bytes: the sums are the one process's)
+            for (std::size_t c = 0; c < cells[k].size(); ++c) {
+                Cell &cell = loa.cells[c];
+                for (std::uint32_t bi : members[k][c]) {
+                    const Building &b = data.buildings[bi];
+                    cell.sumHA += b.heightM * b.areaM2;
+                    cell.sumA += b.areaM2;
+                    cell.sumH2A += b.heightM * b.heightM * b.areaM2;
+                }
             }
+        shareCellStatistics(loa, split);
+        // LOA1's sparse cells group their footprints by their boxes, which the writer alone
+        // holds: on a split it makes those parts, and the others get what mapShared deals by.
+        // Coarser LOAs group their children's blocks, which every rank holds.
+        const bool planned = k == 0 && split.size() > 1;
+        for (std::size_t c = 0; c < cells[k].size() && (writer || !planned); ++c) {
+            const Cell &cell = loa.cells[c];
             if (cell.sumA <= 0.0) continue; // nothing built: no block (never filled)
             if (cell.sumA / cell.cellAreaM2 >= s.builtUpThreshold) {
                 parts.push_back({c, true, {}, {}});
                 cost.push_back(double(cells[k][c].outer.size()));
                 continue;
             }
-            cell.sparse = true;
             // What it closes and their boxes (before simplification: they hold the simplified
             // rings, so the groups can only be coarser than needed, never too fine) and sizes.
             // LOA1 closes footprints, which a rank of a split may not hold: their summaries.
@@ -262,25 +338,44 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
                 cost.push_back(closed * std::log2(2.0 + closed)); // offsets sweep: n log n
             }
         }
+        if (planned) {
+            std::vector<PartHead> heads;
+            if (writer)
+                for (std::size_t j = 0; j < parts.size(); ++j)
+                    heads.push_back({parts[j].cell, std::uint64_t(parts[j].whole), cost[j]});
+            heads = shareFromWriter(heads, split, "the parts of LOA1's blocks");
+            if (!writer)
+                for (const PartHead &h : heads) {
+                    if (h.cell >= cells[k].size())
+                        throw std::runtime_error("rank 0 sent a part of a cell that is not");
+                    parts.push_back({std::size_t(h.cell), h.whole != 0, {}, {}});
+                    cost.push_back(h.cost);
+                }
+        }
+        for (Cell &cell : loa.cells)
+            cell.sparse = cell.sumA > 0.0 && cell.sumA / cell.cellAreaM2 < s.builtUpThreshold;
         // LOA1 on a split: the ranks of the node each part is dealt to (as mapShared deals
         // it) get the footprints they lack from the ranks that hold them (lendFootprints).
-        // Coarser LOAs close blocks every rank holds.
-        std::unordered_map<std::uint32_t, Polygon> lent;
+        Lent lent;
         if (k == 0) {
             std::vector<int> group;
             if (split.size() > 1) {
                 group = dealLargestFirst(cost, split.groups());
                 std::vector<std::vector<std::uint32_t>> needs(parts.size());
-                for (std::size_t j = 0; j < parts.size(); ++j)
-                    needs[j] = parts[j].buildings;
+                for (std::size_t j = 0; j < parts.size() && writer; ++j)
+                    needs[j] = std::move(parts[j].buildings);
                 lent = lendFootprints(data, needs, group, split);
+                for (std::size_t j = 0; j < parts.size(); ++j)
+                    parts[j].buildings = std::move(lent.needs[j]);
             }
             for (std::size_t j = 0; j < parts.size(); ++j)
                 if (group.empty() || group[j] == split.groupOf(split.rank()))
-                    for (std::uint32_t bi : parts[j].buildings)
-                        parts[j].closes.push_back(data.buildings[bi].away
-                                                      ? &lent.at(bi)
-                                                      : &data.buildings[bi].footprint());
+                    for (std::uint32_t bi : parts[j].buildings) {
+                        const auto slot = data.slotOf(bi);
+                        parts[j].closes.push_back(!slot || data.buildings[*slot].away
+                                                      ? &lent.footprints.at(bi)
+                                                      : &data.buildings[*slot].footprint());
+                    }
         }
         const auto shapePart = [&](std::size_t j) {
             const Part &part = parts[j];

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace loamap::prep {
 
@@ -89,6 +91,21 @@ void Building::setFootprint(Polygon footprint) {
     mBoxM = {float(d[0]), float(d[1]), float(d[2]), float(d[3])};
     mVertices = std::uint32_t(footprint.outer.size());
     mDetail.make().footprint = std::move(footprint);
+}
+
+std::optional<std::size_t> SourceData::slotOf(std::size_t index) const {
+    if (!held) return index < buildings.size() ? std::optional<std::size_t>(index) : std::nullopt;
+    const auto &ids = held->indices;
+    const auto it = std::lower_bound(ids.begin(), ids.end(), index);
+    if (it == ids.end() || *it != index) return std::nullopt;
+    return std::size_t(it - ids.begin());
+}
+
+const Building &SourceData::building(std::size_t index) const {
+    const auto slot = slotOf(index);
+    if (!slot)
+        throw std::out_of_range("building " + std::to_string(index) + " is not held by this rank");
+    return buildings[*slot];
 }
 
 void Building::setMesh(std::shared_ptr<const ModelMesh> mesh) {

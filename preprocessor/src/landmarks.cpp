@@ -17,11 +17,26 @@ double Cell::sigma() const {
     return std::sqrt(std::max(0.0, sumH2A / sumA - m * m));
 }
 
+std::int32_t Generalization::landmarkOf(std::size_t index) const {
+    const auto it =
+        std::lower_bound(landmarks.begin(), landmarks.end(), index,
+                         [](const LandmarkInfo &l, std::size_t i) { return l.building < i; });
+    return it != landmarks.end() && it->building == index ? std::int32_t(it - landmarks.begin())
+                                                          : -1;
+}
+
 double visibilityEndM(int weightClass) {
     static constexpr double kEnds[] = {2000.0, 5000.0, 10000.0, 30000.0, 100000.0};
     if (weightClass < 0) weightClass = 0;
     if (weightClass >= 5) return std::numeric_limits<double>::infinity();
     return kEnds[weightClass];
+}
+
+double landmarkRadiusM(const Building &b) {
+    double r = 0.0;
+    for (const auto &v : b.footprint().outer)
+        r = std::max(r, glm::length(v - b.centroidM));
+    return r;
 }
 
 std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vector<Polygon> &cells,
@@ -52,19 +67,17 @@ std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vec
         if (!geometric && !b.taggedLandmark && !extra.count(b.osmId)) continue;
         LandmarkInfo l;
         l.building = i;
+        l.record = b.record();
         // Salience: height times footprint extent, tags double it per class.
         l.weight = b.heightM * std::sqrt(b.areaM2) * (1.0 + b.tagClass);
-        double r = 0.0;
-        for (const auto &v : b.footprint().outer)
-            r = std::max(r, glm::length(v - b.centroidM));
-        l.radiusM = r;
+        l.radiusM = landmarkRadiusM(b);
         out.push_back(l);
     }
     return out;
 }
 
-void buildLandmarkHierarchy(const SourceData &data, std::vector<LandmarkInfo> &lms,
-                            const Settings &s, std::string *warning) {
+void buildLandmarkHierarchy(std::vector<LandmarkInfo> &lms, const Settings &s,
+                            std::string *warning) {
     // Level 0 holds all; each round, every member votes for the most salient of itself and
     // its Delaunay neighbours; voted members form the next level. Stop when a round does not
     // shrink the set (or one is left).
@@ -75,7 +88,7 @@ void buildLandmarkHierarchy(const SourceData &data, std::vector<LandmarkInfo> &l
     while (current.size() > 1) {
         std::vector<glm::dvec2> pts;
         for (auto i : current)
-            pts.push_back(data.buildings[lms[i].building].centroidM);
+            pts.push_back(lms[i].record.centroidM);
         const auto voters =
             cgal::delaunayNeighbours(pts, "landmark hierarchy level " + std::to_string(level + 1));
         if (!voters) {
@@ -106,7 +119,7 @@ void buildLandmarkHierarchy(const SourceData &data, std::vector<LandmarkInfo> &l
     }
     const double tanHalf = std::tan(glm::radians(s.fovYDeg) * 0.5);
     for (LandmarkInfo &l : lms) {
-        const Building &b = data.buildings[l.building];
+        const Building &b = l.record;
         int base = b.tagClass; // 0 neighbourhood, 1 district, 2 city
         if (b.heightM >= 100.0) base = std::max(base, 2);
         l.weightClass = std::min(5, base + int(l.level));

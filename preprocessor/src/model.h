@@ -3,6 +3,8 @@
 // structs, one .cpp per stage). Math is glm::dvec2 in local ENU metres.
 #pragma once
 
+#include "building.h"
+
 #include <loamap/Result.h>
 #include <loamap/pack/Manifest.h>
 
@@ -20,129 +22,6 @@
 #include <vector>
 
 namespace loamap::prep {
-
-using Ring = std::vector<glm::dvec2>; ///< closed implicitly (last != first)
-
-/** Outer ring counter-clockwise, holes clockwise. */
-struct Polygon {
-    Ring outer;
-    std::vector<Ring> holes;
-};
-
-double signedArea(const Ring &ring);
-double area(const Polygon &polygon);
-/** Area-weighted centroid of the outer ring minus holes. */
-glm::dvec2 centroid(const Polygon &polygon);
-std::array<double, 4> bounds(const Polygon &polygon);
-/** Whether two boxes (x0, y0, x1, y1) meet (touching counts). */
-inline bool boxesMeet(const std::array<double, 4> &a, const std::array<double, 4> &b) {
-    return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
-}
-/** Whether `p` lies inside the outer ring and in no hole (even-odd crossings). */
-bool contains(const Polygon &polygon, glm::dvec2 p);
-/** Douglas–Peucker: the vertices of `line` that keep it within `toleranceM`; ends kept. */
-std::vector<glm::dvec2> simplifyLine(const std::vector<glm::dvec2> &line, double toleranceM);
-/** The same for a closed ring (split at its two mutually farthest-apart vertices). */
-Ring simplifyRing(const Ring &ring, double toleranceM);
-
-/** The surfaces of a building from a 3D city model (CityJSON LoD2 roofs and parts),
- *  triangulated: local ENU metres, z above the building's ground, flat normals per surface,
- *  counter-clockwise seen from outside. Shared: copies of a Building share one mesh. */
-struct ModelMesh {
-    std::vector<glm::vec3> positions, normals;
-    std::vector<std::uint32_t> indices;
-};
-
-/** A value on the heap, or none, that copies with its owner (a Building's detail, an item's
- *  geometry). */
-template <class T> class HeapValue {
-  public:
-    HeapValue() = default;
-    HeapValue(const HeapValue &o) : mValue(o.mValue ? std::make_unique<T>(*o.mValue) : nullptr) {}
-    HeapValue(HeapValue &&) noexcept = default;
-    HeapValue &operator=(const HeapValue &o) {
-        if (this != &o) mValue = o.mValue ? std::make_unique<T>(*o.mValue) : nullptr;
-        return *this;
-    }
-    HeapValue &operator=(HeapValue &&) noexcept = default;
-    ~HeapValue() = default;
-    const T *get() const { return mValue.get(); }
-    T &make() {
-        if (!mValue) mValue = std::make_unique<T>();
-        return *mValue;
-    }
-    void reset() { mValue.reset(); }
-
-  private:
-    std::unique_ptr<T> mValue;
-};
-
-/** A building. Its record (heights, area, centroid, tags, the footprint's box and vertex
- *  count) is on every rank of a split; its footprint, model mesh and name are its detail,
- *  which only the rank that owns its shard keeps (keepOwnShards, split/Split.h; rank 0 also
- *  keeps the names, since it writes every feature). 80 bytes without the detail. */
-struct Building {
-    std::int64_t osmId = 0; ///< way id, or -relation id
-    double heightM = 0.0;   ///< top above ground
-    double baseM = 0.0;     ///< bottom above ground (min_height)
-    double areaM2 = 0.0;
-    glm::dvec2 centroidM{0.0};
-    std::uint8_t source = pack::kFeatureSourceOsm; ///< pack::kFeatureSource*
-    std::uint8_t lodTenths = 0; ///< the 3D model's LoD x 10 (22: LoD2.2); 0 from OSM
-    // Bits, so that the record is 80 bytes, not 88 (every rank holds every building's).
-    std::uint8_t tagClass : 2 = 0; ///< 0 none, 1 local tag, 2 city-wide (attraction, wikidata)
-    bool heightDefaulted : 1 = false;
-    bool taggedLandmark : 1 =
-        false; ///< place of worship, tower, castle, historic, attraction, wikidata
-    /** Dropped on this rank of a split (keepOwnShards): another rank owns the building's
-     *  shard and holds its footprint and mesh. */
-    bool away : 1 = false;
-
-    /** The footprint; empty where away. */
-    const Polygon &footprint() const { return mDetail.get() ? mDetail.get()->footprint : kNone; }
-    /** Sets the footprint, and with it the box and vertex count every rank keeps. */
-    void setFootprint(Polygon footprint);
-    /** The box of the footprint (x0, y0, x1, y1) in float, held here or not. Float is within
-     *  3 cm of the footprint 1,000 km from the origin, inside the 0.1 m slack of
-     *  clip::closingGroups. */
-    std::array<float, 4> boxM() const { return mBoxM; }
-    /** The vertices of the footprint's outer ring, held here or not. */
-    std::uint32_t footprintVertices() const { return mVertices; }
-    /** The model's own geometry; null: footprint only, or away. */
-    const std::shared_ptr<const ModelMesh> &mesh() const {
-        return mDetail.get() ? mDetail.get()->mesh : kNoMesh;
-    }
-    void setMesh(std::shared_ptr<const ModelMesh> mesh);
-    /** Whether the building has a model mesh, held here or not. */
-    bool hasModelMesh() const { return mHasMesh; }
-    /** The name; empty where not kept. */
-    const std::string &name() const { return mDetail.get() ? mDetail.get()->name : kNoName; }
-    void setName(std::string name);
-    /** Drops the footprint and mesh, and the name unless `keepName` (keepOwnShards). */
-    void goAway(bool keepName);
-
-  private:
-    struct Detail {
-        Polygon footprint;
-        std::shared_ptr<const ModelMesh> mesh;
-        std::string name;
-    };
-    static const Polygon kNone;
-    static const std::shared_ptr<const ModelMesh> kNoMesh;
-    static const std::string kNoName;
-    bool mHasMesh = false;
-    std::array<float, 4> mBoxM{};
-    std::uint32_t mVertices = 0;
-    HeapValue<Detail> mDetail;
-};
-static_assert(sizeof(void *) != 8 || sizeof(Building) == 80, "a building's record is 80 bytes");
-
-/** The box of a building's footprint (Building::boxM). */
-inline std::array<float, 4> footprintBox(const Building &b) { return b.boxM(); }
-/** The vertices of the footprint's outer ring, held here or not. */
-inline std::size_t footprintVertices(const Building &b) { return b.footprintVertices(); }
-/** Whether the building has a model mesh, held here or not. */
-inline bool hasModelMesh(const Building &b) { return b.hasModelMesh(); }
 
 /** Infrastructure weight (thesis Table 3.1); barriers (rail, water, coast) get kMaxWeight. */
 inline constexpr int kMaxWeight = 6;
@@ -197,11 +76,35 @@ struct ReadStats {
 /** What every input reader produces (OSM today; CityJSON next), in the pack's local frame:
  *  the neutral input of the pipeline. A new format is one reader file plus one row in
  *  io/Readers.cpp. */
+class ShardGrid; // split/Split.h
+
 struct SourceData {
     double originLatDeg = 0.0;
     double originLonDeg = 0.0;
     std::array<double, 4> boundsM{}; ///< x0, y0, x1, y1
+    /** Every building; on a rank of a split other than 0, after keepOwnShards, only those of
+     *  its own shards (`held`). A building's index is its place among all: use building(),
+     *  slotOf() and buildingCount() where a rank may hold a part. */
     std::vector<Building> buildings;
+    /** Set by keepOwnShards where `buildings` holds a part: each held building's index among
+     *  all (ascending), how many there are, and the source they all share (-1: mixed). */
+    struct Held {
+        std::vector<std::uint32_t> indices;
+        std::size_t total = 0;
+        int commonSource = -1;
+    };
+    std::optional<Held> held;
+    /** The shards of a split (ShardGrid(data, ranks)), fixed by keepOwnShards from every
+     *  building, so that a rank holding a part places them alike. */
+    std::shared_ptr<const ShardGrid> shards;
+
+    std::size_t buildingCount() const { return held ? held->total : buildings.size(); }
+    /** The place in `buildings` of building `index`; none where this rank does not hold it. */
+    std::optional<std::size_t> slotOf(std::size_t index) const;
+    /** Building `index`; throws std::out_of_range where this rank does not hold it. */
+    const Building &building(std::size_t index) const;
+    /** The index among all of the building in place `slot`. */
+    std::size_t indexOf(std::size_t slot) const { return held ? held->indices[slot] : slot; }
     std::vector<Road> roads;
     std::vector<Area> areas;
     std::vector<Place> places;
@@ -292,7 +195,10 @@ struct LoaLevel {
 };
 
 struct LandmarkInfo {
-    std::size_t building = 0; ///< index into SourceData::buildings
+    std::size_t building = 0; ///< the building's index (SourceData::building)
+    /** Its record, without the footprint, mesh and name: every rank holds each landmark's,
+     *  whether or not it holds the building. */
+    Building record;
     std::uint32_t level = 0;
     double weight = 0.0;
     int weightClass = 0;
@@ -376,7 +282,8 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
                                                         const std::vector<Polygon> &cells,
                                                         int threads, const Split &split);
 /** Each building's cell (as assignToCells of its footprint), found on the rank that owns the
- *  building's shard: after keepOwnShards the only one holding the footprint. */
+ *  building's shard (after keepOwnShards the only one holding the footprint), indexed like
+ *  SourceData::buildings: rank 0 gets every building's (mapHeldBuildings). */
 std::vector<std::optional<std::uint32_t>> assignBuildingsToCells(const SourceData &data,
                                                                  const std::vector<Polygon> &cells,
                                                                  int threads, const Split &split);
@@ -385,16 +292,21 @@ std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygo
                                                         const std::vector<Polygon> &cells,
                                                         int threads = 1);
 
-/** Local landmarks (height outliers within their LOA1 cell) plus tagged ones. */
+/** Local landmarks (height outliers within their LOA1 cell) plus tagged ones, in building
+ *  order. Reads every building's record (a split: rank 0 only). */
 std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vector<Polygon> &cells,
                                           const std::vector<std::optional<std::uint32_t>> &cellOf,
                                           const Settings &settings);
 
-/** Delaunay voting hierarchy; fills level, weight class and visibility interval. */
-/** A CGAL failure stops the hierarchy at the level reached (every landmark keeps a valid
- *  level and interval) and writes a message to `warning` when given. */
-void buildLandmarkHierarchy(const SourceData &data, std::vector<LandmarkInfo> &landmarks,
-                            const Settings &settings, std::string *warning = nullptr);
+/** Delaunay voting hierarchy over the landmarks' records; fills level, weight class and
+ *  visibility interval. A CGAL failure stops the hierarchy at the level reached (every
+ *  landmark keeps a valid level and interval) and writes a message to `warning` when given. */
+void buildLandmarkHierarchy(std::vector<LandmarkInfo> &landmarks, const Settings &settings,
+                            std::string *warning = nullptr);
+
+/** A landmark's radius: its footprint's farthest vertex from the centroid (0 where this rank
+ *  does not hold the footprint). */
+double landmarkRadiusM(const Building &building);
 
 /** d_end per weight class (thesis Table 4.1): 2, 5, 10, 30, 100 km, infinity. */
 double visibilityEndM(int weightClass);
@@ -418,9 +330,12 @@ struct Generalization {
     LoaScale scale;
     /** cellLoas[k] is LOA k+1 (LOA0 is the buildings themselves). The last is the whole area. */
     std::vector<LoaLevel> cellLoas;
-    std::vector<std::optional<std::uint32_t>> buildingCell; ///< LOA1 cell per building
-    std::vector<LandmarkInfo> landmarks;
-    std::vector<std::int32_t> landmarkOf; ///< per building: index into landmarks or -1
+    /** The LOA1 cell of each building this rank holds, in the order of SourceData::buildings
+     *  (rank 0 and one process: every building's). */
+    std::vector<std::optional<std::uint32_t>> buildingCell;
+    std::vector<LandmarkInfo> landmarks; ///< in building order
+    /** The landmark that building `index` is, or -1. */
+    std::int32_t landmarkOf(std::size_t index) const;
     std::vector<std::string> warnings; ///< what was worked around (CGAL failures), for the report
 };
 

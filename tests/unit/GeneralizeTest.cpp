@@ -187,8 +187,9 @@ TEST(GeneralizeTest, LandmarkHierarchyVotingHandExample) {
                    building(5, 150, 150, 10, 90)};
     std::vector<LandmarkInfo> lms(5);
     for (std::size_t i = 0; i < 5; ++i)
-        lms[i].building = i, lms[i].weight = d.buildings[i].heightM;
-    buildLandmarkHierarchy(d, lms, Settings{});
+        lms[i].building = i, lms[i].record = d.buildings[i].record(),
+        lms[i].weight = d.buildings[i].heightM;
+    buildLandmarkHierarchy(lms, Settings{});
     for (std::size_t i = 0; i < 4; ++i)
         EXPECT_EQ(lms[i].level, 0u) << i;
     EXPECT_EQ(lms[4].level, 1u);

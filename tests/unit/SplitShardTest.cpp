@@ -21,8 +21,18 @@ namespace {
 struct Kept {
     SourceData data;
     std::size_t kept = 0;
-    std::unordered_map<std::uint32_t, Polygon> lent;
+    Lent lent;
 };
+
+// How many of `needs` rank `r` does not hold the footprint of.
+std::size_t lacking(const Kept &k, const std::vector<std::uint32_t> &needs) {
+    std::size_t n = 0;
+    for (const std::uint32_t i : needs) {
+        const auto slot = k.data.slotOf(i);
+        n += !slot || k.data.buildings[*slot].away ? 1 : 0;
+    }
+    return n;
+}
 
 } // namespace
 
@@ -42,7 +52,10 @@ TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
         Kept k;
         k.data = city;
         k.kept = keepOwnShards(k.data, split);
-        k.lent = lendFootprints(k.data, needs, group, split);
+        // Only rank 0 holds every record: the needs are read there alone.
+        k.lent = lendFootprints(
+            k.data, split.rank() == 0 ? needs : std::vector<std::vector<std::uint32_t>>{}, group,
+            split);
         return k;
     });
     std::size_t total = 0;
@@ -50,46 +63,66 @@ TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
         total += k.kept;
     EXPECT_EQ(total, n);
     const ShardGrid shards(city, 3);
+    // Rank 0 keeps every record, and every name (it writes every feature); another rank keeps
+    // its own shards' buildings only, whole, with their indices among all.
+    ASSERT_FALSE(ranks[0].data.held);
+    ASSERT_EQ(ranks[0].data.buildings.size(), n);
+    for (int r = 1; r < 3; ++r) {
+        const SourceData &d = ranks[std::size_t(r)].data;
+        ASSERT_TRUE(d.held) << "rank " << r;
+        EXPECT_EQ(d.buildingCount(), n);
+        EXPECT_EQ(d.buildings.size(), ranks[std::size_t(r)].kept);
+        EXPECT_TRUE(std::is_sorted(d.held->indices.begin(), d.held->indices.end()));
+        EXPECT_EQ(d.held->commonSource, int(city.buildings[0].source));
+        EXPECT_TRUE(d.shards) << "the shards of every building, for the rank that holds a part";
+    }
     std::size_t named = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const Building &original = city.buildings[i];
         int holders = 0;
         for (int r = 0; r < 3; ++r) {
-            const Building &b = ranks[std::size_t(r)].data.buildings[i];
-            // What every rank keeps is the same whoever holds the footprint.
+            const SourceData &d = ranks[std::size_t(r)].data;
+            const auto slot = d.slotOf(i);
+            if (!slot) {
+                EXPECT_NE(r, 0);
+                continue;
+            }
+            const Building &b = d.buildings[*slot];
+            EXPECT_EQ(d.indexOf(*slot), i);
+            // What rank 0 keeps is the same whoever holds the footprint.
             EXPECT_EQ(footprintBox(b), footprintBox(original));
             EXPECT_EQ(footprintVertices(b), original.footprint().outer.size());
             EXPECT_EQ(b.heightM, original.heightM);
             EXPECT_EQ(b.osmId, original.osmId);
             EXPECT_EQ(hasModelMesh(b), hasModelMesh(original));
+            EXPECT_EQ(b.name(), original.name()) << "rank " << r;
             if (b.away) {
+                EXPECT_EQ(r, 0);
                 EXPECT_TRUE(b.footprint().outer.empty());
-                // The name stays with the writer only (rank 0 writes every feature).
-                EXPECT_EQ(b.name(), r == 0 ? original.name() : "") << "rank " << r;
                 continue;
             }
             ++holders;
             EXPECT_EQ(shards.ownerOfPoint(b.centroidM), r) << "building " << i;
             EXPECT_EQ(b.footprint().outer, original.footprint().outer);
-            EXPECT_EQ(b.name(), original.name());
         }
         EXPECT_EQ(holders, 1) << "building " << i;
         named += original.name().empty() ? 0 : 1;
     }
     EXPECT_GT(named, 5u) << "the city's towers are named";
-    // What every rank keeps of a building it does not hold: the record, not the detail.
     EXPECT_LE(sizeof(Building), 88u);
+    // Each rank learns the needs of its group's items only.
+    EXPECT_EQ(ranks[1].lent.needs,
+              (std::vector<std::vector<std::uint32_t>>{needs[0], {}, needs[2]}));
+    EXPECT_EQ(ranks[2].lent.needs, (std::vector<std::vector<std::uint32_t>>{{}, needs[1], {}}));
+    EXPECT_EQ(ranks[0].lent.needs, (std::vector<std::vector<std::uint32_t>>(3)));
     // Rank 1 closes everything: it receives exactly the footprints it lacks, as they were.
-    EXPECT_EQ(ranks[1].lent.size(), n - ranks[1].kept);
-    for (const auto &[i, p] : ranks[1].lent) {
-        EXPECT_TRUE(ranks[1].data.buildings[i].away);
+    EXPECT_EQ(ranks[1].lent.footprints.size(), n - ranks[1].kept);
+    for (const auto &[i, p] : ranks[1].lent.footprints) {
+        EXPECT_FALSE(ranks[1].data.slotOf(i));
         EXPECT_EQ(p.outer, city.buildings[i].footprint().outer);
     }
-    std::size_t lacking = 0;
-    for (std::uint32_t i = 0; i < 10; ++i)
-        lacking += ranks[2].data.buildings[i].away ? 1 : 0;
-    EXPECT_EQ(ranks[2].lent.size(), lacking);
-    EXPECT_TRUE(ranks[0].lent.empty()) << "rank 0 closes nothing";
+    EXPECT_EQ(ranks[2].lent.footprints.size(), lacking(ranks[2], needs[1]));
+    EXPECT_TRUE(ranks[0].lent.footprints.empty()) << "rank 0 closes nothing";
 }
 
 TEST(SplitTest, FootprintsAreLentToEveryRankOfTheNodeThatClosesThem) {
@@ -109,11 +142,11 @@ TEST(SplitTest, FootprintsAreLentToEveryRankOfTheNodeThatClosesThem) {
                                      },
                                      {0, 0, 1});
     for (int r = 0; r < 3; ++r) {
-        std::size_t lacking = 0;
-        for (const std::uint32_t i : needs[r < 2 ? 0 : 1])
-            lacking += ranks[std::size_t(r)].data.buildings[i].away ? 1 : 0;
-        EXPECT_EQ(ranks[std::size_t(r)].lent.size(), lacking) << "rank " << r;
-        for (const auto &[i, p] : ranks[std::size_t(r)].lent)
+        const Kept &k = ranks[std::size_t(r)];
+        EXPECT_EQ(k.lent.footprints.size(), lacking(k, needs[r < 2 ? 0 : 1])) << "rank " << r;
+        EXPECT_EQ(k.lent.needs[r < 2 ? 0 : 1], needs[r < 2 ? 0 : 1]) << "rank " << r;
+        EXPECT_TRUE(k.lent.needs[r < 2 ? 1 : 0].empty()) << "rank " << r;
+        for (const auto &[i, p] : k.lent.footprints)
             EXPECT_EQ(p.outer, city.buildings[i].footprint().outer);
     }
 }

@@ -9,6 +9,7 @@
 #include "SplitHarness.h"
 #include "model.h"
 #include "pipeline.h"
+#include "split/ToWriter.h"
 #include "text/Shaper.h"
 #include "tiles.h"
 
@@ -141,14 +142,30 @@ TEST(SplitTest, StraddlingCityGivesTheSameCellsLandmarksAndHierarchyOnAnyRankCou
     EXPECT_TRUE(someLevel) << "the Delaunay vote should raise some towers";
     for (int ranks : {2, 3}) {
         // Each rank with its own shards' footprints only, as in loamap-pack-mpi.
-        const auto all = onRanks<Generalization>(ranks, [&](const Split &split) {
+        struct Ran {
+            Generalization g;
+            std::optional<SourceData::Held> held;
+        };
+        const auto all = onRanks<Ran>(ranks, [&](const Split &split) {
             SourceData mine = data;
             keepOwnShards(mine, split);
-            return generalize(mine, settings(), split);
+            Ran ran{generalize(mine, settings(), split), mine.held};
+            return ran;
         });
         for (int r = 0; r < ranks; ++r) {
             SCOPED_TRACE("rank " + std::to_string(r) + " of " + std::to_string(ranks));
-            const Generalization &g = all[std::size_t(r)];
+            const Generalization &g = all[std::size_t(r)].g;
+            // Rank 0 holds every building; another rank its own only, and their cells.
+            const auto &held = all[std::size_t(r)].held;
+            ASSERT_EQ(held.has_value(), r != 0);
+            if (r == 0)
+                EXPECT_EQ(g.buildingCell, one.buildingCell);
+            else {
+                ASSERT_EQ(g.buildingCell.size(), held->indices.size());
+                EXPECT_LT(held->indices.size(), data.buildings.size() * 2 / 3);
+                for (std::size_t k = 0; k < held->indices.size(); ++k)
+                    EXPECT_EQ(g.buildingCell[k], one.buildingCell[held->indices[k]]);
+            }
             ASSERT_EQ(g.cellLoas.size(), one.cellLoas.size());
             for (std::size_t k = 0; k < g.cellLoas.size(); ++k) {
                 ASSERT_EQ(g.cellLoas[k].cells.size(), one.cellLoas[k].cells.size());
@@ -161,7 +178,6 @@ TEST(SplitTest, StraddlingCityGivesTheSameCellsLandmarksAndHierarchyOnAnyRankCou
                     EXPECT_EQ(a.sparse, b.sparse);
                 }
             }
-            EXPECT_EQ(g.buildingCell, one.buildingCell);
             ASSERT_EQ(g.landmarks.size(), one.landmarks.size());
             for (std::size_t i = 0; i < g.landmarks.size(); ++i) {
                 EXPECT_EQ(g.landmarks[i].building, one.landmarks[i].building);
@@ -170,6 +186,17 @@ TEST(SplitTest, StraddlingCityGivesTheSameCellsLandmarksAndHierarchyOnAnyRankCou
                 EXPECT_EQ(g.landmarks[i].dEndM, one.landmarks[i].dEndM);
                 EXPECT_EQ(g.landmarks[i].radiusM, one.landmarks[i].radiusM);
                 EXPECT_EQ(g.landmarks[i].dStartM, one.landmarks[i].dStartM);
+                EXPECT_EQ(g.landmarks[i].name, one.landmarks[i].name);
+                // Every rank holds each landmark's record, whoever holds the building.
+                const Building &a = g.landmarks[i].record,
+                               &b = data.buildings[one.landmarks[i].building];
+                EXPECT_EQ(a.osmId, b.osmId);
+                EXPECT_EQ(a.centroidM, b.centroidM);
+                EXPECT_EQ(a.heightM, b.heightM);
+                EXPECT_EQ(a.baseM, b.baseM);
+                EXPECT_EQ(footprintBox(a), footprintBox(b));
+                EXPECT_EQ(int(a.tagClass), int(b.tagClass));
+                EXPECT_TRUE(a.footprint().outer.empty());
             }
             EXPECT_EQ(g.scale.edgesM, one.scale.edgesM);
         }

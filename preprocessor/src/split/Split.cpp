@@ -60,8 +60,12 @@ const Split &Split::local() {
 }
 
 ShardGrid::ShardGrid(const SourceData &data, int ranks)
-    : mExtent(buildingExtent(data)), mLevel(levelFor(std::max(ranks, 1))),
-      mRanks(std::max(ranks, 1)) {
+    : mLevel(levelFor(std::max(ranks, 1))), mRanks(std::max(ranks, 1)) {
+    if (data.shards && data.shards->mRanks == mRanks) { // fixed from every building
+        *this = *data.shards;
+        return;
+    }
+    mExtent = buildingExtent(data);
     std::vector<double> weight(std::size_t(1) << (2 * mLevel), 0.0);
     if (mRanks > 1)
         for (const Building &b : data.buildings)
@@ -105,78 +109,134 @@ std::uint32_t ShardGrid::shardOf(glm::dvec2 p) const {
 
 std::size_t keepOwnShards(SourceData &data, const Split &split) {
     if (split.size() <= 1) return data.buildings.size();
-    const ShardGrid shards(data, split.size());
+    if (data.held) return data.buildings.size(); // done already
+    auto shards = std::make_shared<const ShardGrid>(data, split.size());
+    data.shards = shards;
+    const int me = split.rank();
     std::size_t kept = 0;
-    for (Building &b : data.buildings) {
-        if (b.away || shards.ownerOfPoint(b.centroidM) == split.rank()) {
-            kept += b.away ? 0 : 1;
-            continue;
+    if (me == 0) { // it writes every feature: every record, and every name
+        for (Building &b : data.buildings) {
+            if (b.away || shards->ownerOfPoint(b.centroidM) == 0) {
+                kept += b.away ? 0 : 1;
+                continue;
+            }
+            b.goAway(true);
         }
-        b.goAway(split.rank() == 0); // rank 0 writes every feature, with its name
+        split.addHeld(data.buildings.size(), kept, 0);
+        return kept;
     }
-    split.addHeld(data.buildings.size(), kept, 0);
-    return kept;
+    SourceData::Held held;
+    held.total = data.buildings.size();
+    if (!data.buildings.empty()) {
+        held.commonSource = data.buildings[0].source;
+        for (const Building &b : data.buildings)
+            if (b.source != data.buildings[0].source) held.commonSource = -1;
+    }
+    for (std::size_t i = 0; i < data.buildings.size(); ++i)
+        if (!data.buildings[i].away && shards->ownerOfPoint(data.buildings[i].centroidM) == me)
+            held.indices.push_back(std::uint32_t(i));
+    std::vector<Building> own;
+    own.reserve(held.indices.size()); // exact: the part this rank holds
+    for (const std::uint32_t i : held.indices)
+        own.push_back(std::move(data.buildings[i]));
+    data.buildings = std::move(own);
+    data.held = std::move(held);
+    split.addHeld(data.held->total, data.buildings.size(), 0);
+    return data.buildings.size();
 }
 
-std::unordered_map<std::uint32_t, Polygon>
-lendFootprints(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &needs,
-               const std::vector<int> &group, const Split &split) {
-    std::unordered_map<std::uint32_t, Polygon> lent;
-    if (split.size() <= 1) return lent;
-    const ShardGrid shards(data, split.size());
+Lent lendFootprints(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &needs,
+                    const std::vector<int> &group, const Split &split) {
+    Lent out;
+    out.needs.resize(group.size());
+    if (split.size() <= 1) {
+        out.needs = needs;
+        return out;
+    }
     const int me = split.rank();
     std::vector<std::vector<int>> ranksOf(std::size_t(split.groups()));
     for (int r = 0; r < split.size(); ++r)
         ranksOf[std::size_t(split.groupOf(r))].push_back(r);
-    std::vector<std::vector<std::uint32_t>> send(std::size_t(split.size()));
-    std::vector<std::uint32_t> want;
-    for (std::size_t j = 0; j < needs.size() && j < group.size(); ++j) {
-        if (group[j] < 0 || group[j] >= split.groups()) continue;
-        for (const std::uint32_t bi : needs[j]) {
-            const Building &b = data.buildings[bi];
-            const bool mine = !b.away && shards.ownerOfPoint(b.centroidM) == me;
+    // Rank 0 (every building's record) tells each rank the needs of its group's items and
+    // which of its footprints go to which rank.
+    std::vector<std::vector<std::uint8_t>> plan(std::size_t(split.size()));
+    if (me == 0) {
+        const ShardGrid shards(data, split.size());
+        std::vector<wire::Writer> items(plan.size());
+        // (receiving rank << 32 | building), sorted: one footprint once per rank.
+        std::vector<std::vector<std::uint64_t>> lend(plan.size());
+        for (std::size_t j = 0; j < needs.size() && j < group.size(); ++j) {
+            if (group[j] < 0 || group[j] >= split.groups()) continue;
             for (const int r : ranksOf[std::size_t(group[j])])
-                if (r == me && b.away)
-                    want.push_back(bi);
-                else if (r != me && mine)
-                    send[std::size_t(r)].push_back(bi);
+                items[std::size_t(r)].pod(std::uint64_t(j)), items[std::size_t(r)].pods(needs[j]);
+            for (const std::uint32_t bi : needs[j]) {
+                const int owner = shards.ownerOfPoint(data.building(bi).centroidM);
+                for (const int r : ranksOf[std::size_t(group[j])])
+                    if (r != owner) lend[std::size_t(owner)].push_back(std::uint64_t(r) << 32 | bi);
+            }
         }
+        for (std::size_t r = 0; r < plan.size(); ++r) {
+            std::sort(lend[r].begin(), lend[r].end());
+            lend[r].erase(std::unique(lend[r].begin(), lend[r].end()), lend[r].end());
+            wire::Writer w;
+            w.pods(items[r].bytes()), w.pods(lend[r]);
+            plan[r] = std::move(w.bytes());
+        }
+    }
+    const auto planned = split.allToAll(std::move(plan));
+    wire::Reader rd(planned[0]);
+    std::vector<std::uint8_t> itemBytes;
+    std::vector<std::uint64_t> lend;
+    if (!rd.pods(itemBytes) || !rd.pods(lend) || !rd.done())
+        throw std::runtime_error("rank 0 sent a plan of footprints that does not decode");
+    std::vector<std::uint32_t> want;
+    for (wire::Reader ri(itemBytes); ri.ok() && !ri.done();) {
+        std::uint64_t j = group.size();
+        std::vector<std::uint32_t> list;
+        if (!ri.pod(j) || j >= group.size() || !ri.pods(list) || group[j] != split.groupOf(me))
+            throw std::runtime_error("rank 0 sent a plan of footprints that does not decode");
+        for (const std::uint32_t bi : list) {
+            const auto slot = data.slotOf(bi);
+            if (!slot || data.buildings[*slot].away) want.push_back(bi);
+        }
+        out.needs[j] = std::move(list);
+    }
+    // The owners send.
+    std::vector<wire::Writer> send(std::size_t(split.size()));
+    for (const std::uint64_t pair : lend) {
+        const auto to = std::int64_t(pair >> 32);
+        const auto bi = std::uint32_t(pair & 0xFFFFFFFFu);
+        const auto slot = data.slotOf(bi);
+        if (to < 0 || to >= split.size() || to == me)
+            throw std::runtime_error("rank 0 sent a plan of footprints that does not decode");
+        if (!slot || data.buildings[*slot].away) continue; // not here: the receiver says so
+        send[std::size_t(to)].pod(bi);
+        wire::write(send[std::size_t(to)], data.buildings[*slot].footprint());
     }
     std::vector<std::vector<std::uint8_t>> bytes(send.size());
-    for (std::size_t r = 0; r < send.size(); ++r) {
-        std::sort(send[r].begin(), send[r].end());
-        send[r].erase(std::unique(send[r].begin(), send[r].end()), send[r].end());
-        wire::Writer w;
-        w.pod(std::uint64_t(send[r].size()));
-        for (const std::uint32_t bi : send[r]) {
-            w.pod(bi);
-            wire::write(w, data.buildings[bi].footprint());
-        }
-        bytes[r] = std::move(w.bytes());
-    }
+    for (std::size_t r = 0; r < send.size(); ++r)
+        bytes[r] = std::move(send[r].bytes());
+    std::sort(want.begin(), want.end());
+    want.erase(std::unique(want.begin(), want.end()), want.end());
     const auto got = split.allToAll(std::move(bytes));
     for (std::size_t r = 0; r < got.size(); ++r) {
-        if (int(r) == me) continue;
-        wire::Reader rd(got[r]);
-        std::uint64_t count = 0;
-        rd.pod(count);
-        for (std::uint64_t k = 0; k < count && rd.ok(); ++k) {
+        wire::Reader rf(got[r]);
+        while (rf.ok() && !rf.done()) {
             std::uint32_t bi = 0;
             Polygon p;
-            if (!rd.pod(bi) || bi >= data.buildings.size() || !wire::read(rd, p)) break;
-            if (data.buildings[bi].away) lent[bi] = std::move(p);
+            if (!rf.pod(bi) || !wire::read(rf, p) ||
+                !std::binary_search(want.begin(), want.end(), bi) || out.footprints.count(bi))
+                throw std::runtime_error("rank " + std::to_string(r) +
+                                         " sent footprints that do not decode");
+            out.footprints[bi] = std::move(p);
         }
-        if (!rd.ok() || !rd.done())
-            throw std::runtime_error("rank " + std::to_string(r) +
-                                     " sent footprints that do not decode");
     }
     for (const std::uint32_t bi : want)
-        if (!lent.count(bi))
-            throw std::runtime_error("the footprint of building " +
-                                     std::to_string(data.buildings[bi].osmId) +
+        if (!out.footprints.count(bi))
+            throw std::runtime_error("the footprint of building " + std::to_string(bi) +
                                      " did not arrive from the rank owning its shard");
-    split.addHeld(0, 0, lent.size());
-    return lent;
+    split.addHeld(0, 0, out.footprints.size());
+    return out;
 }
 
 std::vector<int> dealLargestFirst(const std::vector<double> &costs, int ranks) {

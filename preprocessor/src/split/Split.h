@@ -123,25 +123,44 @@ class ShardGrid {
 };
 
 /**
- * Input sharding: every rank reads the whole input, then keeps the footprints and model meshes
- * of the buildings whose shard it owns (ShardGrid of `data` and the rank count, by centroid)
- * and drops the others' detail (Building::away: footprint, mesh, and the name except on rank 0,
- * which writes every feature), keeping the record every rank still needs of them. The
- * owner is the rank that assigns the building to its cell and meshes it; the few footprints
- * others need travel (landmarks to every rank, a sparse cell's to the rank closing it). Nothing
- * to do in one process. Returns how many footprints this rank kept.
+ * Input sharding: every rank reads the whole input, then keeps only the buildings whose shard
+ * it owns (ShardGrid of `data` and the rank count, by centroid, fixed in SourceData::shards).
+ * Rank 0, which writes every feature and so computes what needs every building (the cell
+ * statistics, the landmark test, the LOA scale, the sparse cells' groups, the job order),
+ * keeps every building's record and name, without the others' footprints and meshes
+ * (Building::away). Another rank keeps its own buildings only (SourceData::held): the owner is
+ * the rank that assigns a building to its cell and meshes it; the few footprints others need
+ * travel (landmarks to every rank, a sparse cell's to the rank closing it). Nothing to do in
+ * one process. Returns how many footprints this rank kept.
  */
 std::size_t keepOwnShards(SourceData &data, const Split &split);
 
+/** What lendFootprints gives each rank. */
+struct Lent {
+    /** The needs of each item this rank's group makes (the others' empty). */
+    std::vector<std::vector<std::uint32_t>> needs;
+    /** The footprints of those this rank does not hold, by building index. */
+    std::unordered_map<std::uint32_t, Polygon> footprints;
+};
+
 /** Footprints to the ranks that close them: item j (a part of a sparse cell) needs the
- *  footprints of the buildings `needs[j]` and is made by a rank of group `group[j]` (whichever
- *  takes it from the group's counter: mapShared). The owner of each building's shard sends its
- *  footprint to every other rank of the groups that need it (one allToAll). Returns those this
- *  rank needs and does not hold (Building::away), by building. Collective; throws
- *  std::runtime_error when one does not arrive. */
-std::unordered_map<std::uint32_t, Polygon>
-lendFootprints(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &needs,
-               const std::vector<int> &group, const Split &split);
+ *  footprints of the buildings `needs[j]` (read on rank 0 only, which alone holds every
+ *  record) and is made by a rank of group `group[j]` (whichever takes it from the group's
+ *  counter: mapShared). Rank 0 sends each rank its group's needs and which of its footprints
+ *  go where; the owner of each building's shard sends its footprint to every other rank of the
+ *  groups that need it. Collective; throws std::runtime_error when one does not arrive. */
+Lent lendFootprints(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &needs,
+                    const std::vector<int> &group, const Split &split);
+
+/** What rank 0 writes (`write(w)`, called on rank 0 only), on every rank. Collective. */
+template <typename Write> std::vector<std::uint8_t> fromRank0(const Split &split, Write &&write) {
+    if (split.size() <= 1) return {};
+    wire::Writer w;
+    if (split.rank() == 0) write(w);
+    auto all =
+        split.allGather(split.rank() == 0 ? std::move(w.bytes()) : std::vector<std::uint8_t>{});
+    return std::move(all[0]);
+}
 
 /** Owners for items of uneven, estimated cost that need no locality: largest first to the
  *  least loaded rank (ties: the earlier item, the lower rank). A pure function of the costs and
@@ -247,107 +266,6 @@ std::vector<T> mapOwned(const Split &split, std::size_t n, Owner &&owner, int th
     detail::exchangeResults(
         split, out, mine, [&](std::size_t i, int r) { return owner(i) == r; }, start, load);
     return out;
-}
-
-namespace detail {
-
-/** Reads the (index, value) records rank `r` sent, to the end of its bytes: each index below
- *  seen.size(), not seen yet, and owned by r (`owner`); `readValue(reader, index)` reads the
- *  value. Returns how many; throws std::runtime_error when they do not decode. */
-template <typename Owner, typename ReadValue>
-std::size_t readIndexed(const std::vector<std::uint8_t> &bytes, int r, std::vector<bool> &seen,
-                        Owner &&owner, ReadValue &&readValue) {
-    wire::Reader rd(bytes);
-    std::size_t count = 0;
-    while (rd.ok() && !rd.done()) {
-        std::uint64_t i = seen.size();
-        if (!rd.pod(i) || i >= seen.size() || seen[i] || owner(std::size_t(i)) != r ||
-            !readValue(rd, std::size_t(i)))
-            throw std::runtime_error("rank " + std::to_string(r) +
-                                     " sent results that do not decode");
-        seen[i] = true;
-        ++count;
-    }
-    return count;
-}
-
-} // namespace detail
-
-/**
- * mapOwned for results that only rank 0 needs whole (it writes the pack): each rank's results
- * travel to rank 0 alone, and of every result only `summarize(i, result)`, a small trivially
- * copyable S, travels to every rank. Returns the results (all n on rank 0; elsewhere this
- * rank's own, the others default) and every item's summary on every rank. In one process:
- * mapOwned, summarized. Throws std::runtime_error as mapOwned does.
- */
-template <typename T, typename S, typename Owner, typename Fn, typename Summarize>
-std::pair<std::vector<T>, std::vector<S>> mapOwnedToWriter(const Split &split, std::size_t n,
-                                                           Owner &&owner, int threads, Fn &&fn,
-                                                           Summarize &&summarize) {
-    std::pair<std::vector<T>, std::vector<S>> res{std::vector<T>(n), std::vector<S>(n)};
-    std::vector<T> &out = res.first;
-    std::vector<S> &sums = res.second;
-    if (split.size() <= 1) {
-        parallelFor(n, threads,
-                    [&](std::size_t i) { out[i] = fn(i), sums[i] = summarize(i, out[i]); });
-        return res;
-    }
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<std::size_t> mine;
-    for (std::size_t i = 0; i < n; ++i)
-        if (owner(i) == split.rank()) mine.push_back(i);
-    parallelFor(mine.size(), threads, [&](std::size_t k) {
-        out[mine[k]] = fn(mine[k]), sums[mine[k]] = summarize(mine[k], out[mine[k]]);
-    });
-    const auto computed = std::chrono::steady_clock::now();
-    using wire::read, wire::write; // and, by argument-dependent lookup, those beside T
-    // The summaries to every rank.
-    wire::Writer ws;
-    for (std::size_t i : mine)
-        ws.pod(std::uint64_t(i)), ws.pod(sums[i]);
-    auto all = split.allGather(std::move(ws.bytes()));
-    std::vector<bool> seen(n, false);
-    for (std::size_t i : mine)
-        seen[i] = true;
-    std::size_t made = mine.size();
-    for (std::size_t r = 0; r < all.size(); ++r) {
-        if (int(r) == split.rank()) continue;
-        made +=
-            detail::readIndexed(all[r], int(r), seen, owner,
-                                [&](wire::Reader &rd, std::size_t i) { return rd.pod(sums[i]); });
-        std::vector<std::uint8_t>().swap(all[r]);
-    }
-    if (made != n)
-        throw std::runtime_error("a map's exchange holds " + std::to_string(made) + " of " +
-                                 std::to_string(n) + " results");
-    // The results to rank 0.
-    std::vector<std::vector<std::uint8_t>> perRank(std::size_t(split.size()));
-    if (split.rank() != 0) {
-        wire::Writer w;
-        for (std::size_t i : mine)
-            w.pod(std::uint64_t(i)), write(w, out[i]);
-        w.bytes().shrink_to_fit(); // exact, as in exchangeResults
-        perRank[0] = std::move(w.bytes());
-    }
-    auto incoming = split.allToAll(std::move(perRank));
-    const auto gathered = std::chrono::steady_clock::now();
-    if (split.rank() == 0) {
-        std::vector<bool> arrived(n, false);
-        std::size_t got = mine.size();
-        for (std::size_t i : mine)
-            arrived[i] = true;
-        for (std::size_t r = 1; r < incoming.size(); ++r) {
-            got += detail::readIndexed(
-                incoming[r], int(r), arrived, owner,
-                [&](wire::Reader &rd, std::size_t i) { return read(rd, out[i]); });
-            std::vector<std::uint8_t>().swap(incoming[r]);
-        }
-        if (got != n)
-            throw std::runtime_error("rank 0 received " + std::to_string(got) + " of " +
-                                     std::to_string(n) + " results");
-    }
-    detail::addMapTimes(split, start, computed, gathered);
-    return res;
 }
 
 /**

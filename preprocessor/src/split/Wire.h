@@ -104,6 +104,27 @@ inline bool read(Reader &r, std::vector<Polygon> &ps) {
         if (!read(r, p)) return false;
     return true;
 }
+/** A building's record (Building::record: no footprint, mesh or name). */
+inline void writeRecord(Writer &w, const Building &b) {
+    w.pod(b.osmId), w.pod(b.heightM), w.pod(b.baseM), w.pod(b.areaM2), w.pod(b.centroidM);
+    w.pod(b.source), w.pod(b.lodTenths);
+    w.pod(std::uint8_t(b.tagClass | (b.heightDefaulted << 2) | (b.taggedLandmark << 3) |
+                       (b.away << 4) | (b.hasModelMesh() << 5)));
+    w.pod(b.boxM()), w.pod(b.footprintVertices());
+}
+inline bool readRecord(Reader &r, Building &b) {
+    std::uint8_t bits = 0;
+    std::array<float, 4> box{};
+    std::uint32_t vertices = 0;
+    if (!r.pod(b.osmId) || !r.pod(b.heightM) || !r.pod(b.baseM) || !r.pod(b.areaM2) ||
+        !r.pod(b.centroidM) || !r.pod(b.source) || !r.pod(b.lodTenths) || !r.pod(bits) ||
+        !r.pod(box) || !r.pod(vertices))
+        return false;
+    b.tagClass = bits & 3, b.heightDefaulted = (bits >> 2) & 1;
+    b.taggedLandmark = (bits >> 3) & 1, b.away = (bits >> 4) & 1;
+    b.setHeldElsewhere(box, vertices, (bits >> 5) & 1);
+    return true;
+}
 /** A stage's error, as it travels inside a result (a data error, not a transport fault). */
 inline void write(Writer &w, const Error &e) { w.pod(e.code), w.str(e.message), w.str(e.path); }
 inline bool read(Reader &r, Error &e) { return r.pod(e.code) && r.str(e.message) && r.str(e.path); }
