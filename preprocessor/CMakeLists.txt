@@ -28,6 +28,7 @@ add_library(loamap_preprocessor STATIC
     src/codec/MeshEncoders.cpp
     src/codec/MeshoptEncoder.cpp
     src/codec/PrismEncoder.cpp
+    src/buildingfeatures.cpp
     src/features.cpp
     src/linework.cpp
     src/generalize.cpp

@@ -33,7 +33,7 @@ pack::Feature makeFeature(std::uint32_t id, pack::FeatureKind kind, std::size_t 
 // One source object whose geometry is one job. Every rank lists every job (the ids follow
 // their order): 8 bytes each, not 40 with the point its maker was found from.
 struct Job {
-    enum class Kind : std::uint8_t { Landmark, Block, Building, Road, Area } kind;
+    enum class Kind : std::uint8_t { Landmark, Block, Road, Area } kind;
     std::uint8_t level = 0;  ///< blocks: the cell LOA (LOA k + 1)
     std::int16_t maker = 0;  ///< the rank owning the shard of the job's point (ItemMesh::kMaxRanks)
     std::uint32_t index = 0; ///< into landmarks, buildings, roads or areas; the cell for blocks
@@ -70,21 +70,6 @@ std::vector<Piece> one(ItemMesh &&mesh) {
     return trimmed(std::move(pieces));
 }
 
-// A building from a 3D city model drawn as its own mesh (--model-geometry) instead of its
-// extruded footprint.
-bool keepsModelMesh(const Building &b, bool landmark, const Settings &s) {
-    using G = Settings::ModelGeometry;
-    return hasModelMesh(b) &&
-           (s.modelGeometry == G::All || (landmark && s.modelGeometry == G::Landmarks));
-}
-
-// Where a building's feature comes from (the FSRC section).
-void setSource(pack::Feature &f, const Building &b, bool landmark, const Settings &s) {
-    f.source = b.source;
-    f.lodTenths = b.lodTenths;
-    f.modelMesh = keepsModelMesh(b, landmark, s);
-}
-
 void place(ItemMesh &m, std::uint32_t id, std::size_t first, std::size_t last) {
     m.featureId = id;
     m.firstLoa = static_cast<std::uint8_t>(first);
@@ -117,7 +102,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     sc.loaItemCounts.assign(loaCount, 0);
 
     // The jobs in id order: landmarks, blocks top-down (a child refers to its parent's
-    // feature), buildings, roads and areas in spatial order.
+    // feature), then (numbered after the blocks, from the buildings' own map below) the
+    // buildings, then roads and areas in spatial order.
     std::vector<Job> jobs;
     const ShardGrid shards(data, split.size());
     const auto makeJob = [&](Job::Kind kind, std::size_t index, std::size_t level, glm::dvec2 at) {
@@ -130,7 +116,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     {
         // Reserved exactly, as the item and feature tables below: growth by doubling would
         // leave up to half unused at the peak, on every rank.
-        std::size_t n = g.landmarks.size() + data.buildingCount() + data.areas.size();
+        std::size_t n = g.landmarks.size() + data.areas.size();
         for (const LoaLevel &loa : g.cellLoas)
             for (const Cell &cell : loa.cells)
                 n += cell.block ? 1 : 0;
@@ -147,28 +133,6 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 jobs.push_back(
                     makeJob(Job::Kind::Block, c, k, {0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])}));
             }
-    {
-        // Their order reads every building's centroid: the writer's, sent to every rank.
-        std::vector<Job> buildingJobs;
-        if (split.rank() == 0) {
-            buildingJobs.reserve(data.buildings.size());
-            for (const std::size_t i : spatialOrder(data.buildings, data.boundsM,
-                                                    [](const Building &b) { return b.centroidM; }))
-                buildingJobs.push_back(
-                    makeJob(Job::Kind::Building, i, 0, data.buildings[i].centroidM));
-        }
-        if (split.size() > 1) {
-            const auto bytes = fromRank0(split, [&](wire::Writer &w) { w.pods(buildingJobs); });
-            wire::Reader rd(bytes);
-            if (!rd.pods(buildingJobs) || !rd.done() || buildingJobs.size() != data.buildingCount())
-                throw std::runtime_error("rank 0 sent building jobs that do not decode");
-            for (const Job &job : buildingJobs)
-                if (job.kind != Job::Kind::Building || job.index >= data.buildingCount() ||
-                    job.maker < 0 || job.maker >= split.size())
-                    throw std::runtime_error("rank 0 sent building jobs that do not decode");
-        }
-        jobs.insert(jobs.end(), buildingJobs.begin(), buildingJobs.end());
-    }
     const auto roadMiddle = [](const Road &r) {
         return r.line.empty() ? glm::dvec2(0.0) : 0.5 * (r.line.front() + r.line.back());
     };
@@ -203,21 +167,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             ItemMesh mesh;
             switch (job.kind) {
             case Job::Kind::Landmark:
-            case Job::Kind::Building: {
-                const Building &b = data.building(
-                    job.kind == Job::Kind::Landmark ? g.landmarks[job.index].building : job.index);
-                if (job.kind == Job::Kind::Building && g.landmarkOf(job.index) >= 0) return {};
-                if (keepsModelMesh(b, job.kind == Job::Kind::Landmark, s)) {
-                    mesh.geo().positions = b.mesh()->positions;
-                    mesh.geo().normals = b.mesh()->normals;
-                    mesh.geo().indices = b.mesh()->indices;
-                    for (glm::vec3 &p : mesh.geo().positions)
-                        p.z += float(b.baseM);
-                } else {
-                    extrude(mesh, b.footprint(), float(b.baseM), float(b.heightM), b.baseM > 0.0);
-                }
-                return one(std::move(mesh));
-            }
+                return one(buildingMesh(data.building(g.landmarks[job.index].building), true, s));
             case Job::Kind::Block: {
                 // Each block's outline simplified to its LOA's tolerance.
                 const Cell &cell = g.cellLoas[job.level].cells[job.index];
@@ -238,6 +188,16 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         featuresOf);
     std::vector<std::vector<Piece>> &pieces = made.first; // (lambdas capture no bindings)
     const std::vector<std::uint32_t> &featureCounts = made.second;
+    // The buildings' pieces, made where they are held: by slot (rank 0: every building's).
+    auto buildingPieces = mapHeldBuildings<std::vector<Piece>>(
+        data, split, resolveThreads(s.threads), [&](std::size_t slot) -> std::vector<Piece> {
+            if (g.landmarkOf(data.indexOf(slot)) >= 0) return {}; // drawn as its landmark
+            return one(buildingMesh(data.buildings[slot], false, s));
+        });
+    for (std::size_t i = 0; i < buildingPieces.size() && split.size() > 1; ++i)
+        if (data.buildings[i].away)            // rank 0: another rank's
+            for (Piece &p : buildingPieces[i]) // < ItemMesh::kMaxRanks (main)
+                p.mesh.remote.rank = std::int16_t(shards.ownerOfPoint(data.buildings[i].centroidM));
 
     for (std::size_t j = 0; j < jobs.size(); ++j)
         if (const int maker = jobs[j].maker; maker != split.rank())
@@ -270,9 +230,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     };
     for (std::size_t j = 0; j < jobs.size(); ++j) {
         const std::size_t before = featureCount;
-        if (jobs[j].kind == Job::Kind::Block || jobs[j].kind == Job::Kind::Landmark ||
-            (jobs[j].kind == Job::Kind::Building && g.landmarkOf(jobs[j].index) < 0))
-            ++featureCount;
+        if (jobs[j].kind == Job::Kind::Block || jobs[j].kind == Job::Kind::Landmark) ++featureCount;
         const std::size_t itemsBefore = itemCount;
         for (const Piece &p : pieces[j]) {
             itemCount += drawsSomething(&p.mesh) + drawsSomething(p.casingIfAny());
@@ -281,6 +239,9 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         }
         if (!keeps[j]) featureCount = before, itemCount = itemsBefore;
     }
+    for (const std::vector<Piece> &made1 : buildingPieces)
+        for (const Piece &p : made1)
+            itemCount += drawsSomething(&p.mesh), ++featureCount;
     sc.items.reserve(itemCount);
     sc.features.reserve(featureCount + 2); // + the terrain's two (pipeline.cpp)
     std::uint32_t nextId = 1;
@@ -300,8 +261,40 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     std::vector<std::vector<std::uint32_t>> blockFeature(g.cellLoas.size());
     for (std::size_t k = 0; k < g.cellLoas.size(); ++k)
         blockFeature[k].assign(g.cellLoas[k].cells.size(), 0);
+    // LOA0: every (non-landmark) building from its own footprint, after the blocks.
+    const auto numberBuildings = [&]() {
+        sc.loaItemCounts[0] += data.buildingCount();
+        const std::vector<std::uint32_t> ids = buildingIds(data, g, nextId, split);
+        nextId += static_cast<std::uint32_t>(data.buildingCount() - g.landmarks.size());
+        std::vector<std::size_t> slots; // in id order
+        for (std::size_t slot = 0; slot < ids.size(); ++slot)
+            if (ids[slot] != 0) slots.push_back(slot);
+        std::sort(slots.begin(), slots.end(),
+                  [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+        for (const std::size_t slot : slots) {
+            const Building &b = data.buildings[slot];
+            pack::Feature f =
+                makeFeature(ids[slot], pack::FeatureKind::Building, 0, footprintBox(b));
+            f.baseM = float(b.baseM);
+            f.heightM = float(b.heightM);
+            f.osmId = b.osmId;
+            f.name = b.name();
+            setSource(f, b, false, s);
+            if (g.buildingCell[slot] && !g.cellLoas.empty())
+                f.generalizesTo = blockFeature[0][*g.buildingCell[slot]];
+            sc.features.push_back(f);
+            if (buildingPieces[slot].empty()) continue;
+            ItemMesh &m = buildingPieces[slot][0].mesh;
+            place(m, f.id, 0, 0);
+            if (m.hasIndices() || m.hasPrisms()) sc.items.push_back(std::move(m));
+            std::vector<Piece>().swap(buildingPieces[slot]);
+        }
+    };
+    bool buildingsNumbered = false;
     for (; j < jobs.size(); ++j) {
         const Job &job = jobs[j];
+        if (!buildingsNumbered && job.kind != Job::Kind::Landmark && job.kind != Job::Kind::Block)
+            numberBuildings(), buildingsNumbered = true;
         switch (job.kind) {
         case Job::Kind::Landmark: {
             // One feature each, stored once for LOA0 and every LOA until its d_end.
@@ -349,29 +342,6 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             addFeature(f);
             emitFirst(f.id, k + 1, k + 1);
             sc.loaItemCounts[k + 1]++;
-            break;
-        }
-        case Job::Kind::Building: {
-            // LOA0: every (non-landmark) building from its own footprint.
-            sc.loaItemCounts[0]++;
-            if (g.landmarkOf(job.index) >= 0) break;
-            if (!keeps[j]) { // another rank's: one feature
-                ++nextId;
-                break;
-            }
-            const std::size_t slot = *data.slotOf(job.index); // this rank made it
-            const Building &b = data.buildings[slot];
-            pack::Feature f =
-                makeFeature(nextId++, pack::FeatureKind::Building, 0, footprintBox(b));
-            f.baseM = float(b.baseM);
-            f.heightM = float(b.heightM);
-            f.osmId = b.osmId;
-            f.name = b.name();
-            setSource(f, b, false, s);
-            if (g.buildingCell[slot] && !g.cellLoas.empty())
-                f.generalizesTo = blockFeature[0][*g.buildingCell[slot]];
-            addFeature(f);
-            emitFirst(f.id, 0, 0);
             break;
         }
         case Job::Kind::Road: {
@@ -432,6 +402,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         }
         std::vector<Piece>().swap(pieces[j]); // its meshes moved to the items: free the shells
     }
+    if (!buildingsNumbered) numberBuildings();
     sc.nextFeatureId = nextId; // ids rise in job order
 
     std::sort(sc.features.begin(), sc.features.end(),

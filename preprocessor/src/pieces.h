@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The geometry of one feature before it has an id (features.cpp), and the versions of roads and
-// areas per LOA that make it (linework.cpp).
+// The geometry of one feature before it has an id (features.cpp), the versions of roads and
+// areas per LOA that make it (linework.cpp), and the buildings' (buildingfeatures.cpp).
 #pragma once
 
 #include "scene.h"
@@ -53,5 +53,18 @@ std::vector<Piece>
 areaPieces(const Area &a, const Generalization &g, const SourceData &data, const Settings &s,
            std::size_t loaCount,
            const std::vector<std::pair<std::array<double, 4>, const Polygon *>> &waters);
+
+/** Whether a building from a 3D city model is drawn as its own mesh (--model-geometry)
+ *  instead of its extruded footprint. */
+bool keepsModelMesh(const Building &b, bool landmark, const Settings &s);
+/** Where a building's feature comes from (the FSRC section). */
+void setSource(pack::Feature &f, const Building &b, bool landmark, const Settings &s);
+/** A building's (or landmark's) mesh: its model's surfaces, or its extruded footprint. */
+ItemMesh buildingMesh(const Building &b, bool landmark, const Settings &s);
+/** The feature id of each building this rank holds (by slot; 0 for a landmark's, drawn as
+ *  the landmark): from `first` on in spatial order, which reads every building's centroid, so
+ *  rank 0 numbers them and sends each other rank its own buildings' ids. Collective. */
+std::vector<std::uint32_t> buildingIds(const SourceData &data, const Generalization &g,
+                                       std::uint32_t first, const Split &split);
 
 } // namespace loamap::prep

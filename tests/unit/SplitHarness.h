@@ -5,6 +5,7 @@
 #pragma once
 
 #include "model.h"
+#include "scene.h"
 #include "split/Split.h"
 
 #include <algorithm>
@@ -185,6 +186,15 @@ inline Settings settings() {
     s.threads = 1; // the ranks are the threads here
     s.labels = false;
     return s;
+}
+
+/** A rank's scene as loamap-pack-mpi makes it: its own shards' buildings only, generalized
+ *  and meshed on `split`. Collective. */
+inline Scene sceneOnRank(const SourceData &data, const Settings &s, const Split &split) {
+    SourceData mine = data;
+    keepOwnShards(mine, split);
+    const Generalization g = generalize(mine, s, split);
+    return buildScene(mine, g, s, split);
 }
 
 inline bool samePolygons(const std::vector<Polygon> &a, const std::vector<Polygon> &b) {

@@ -260,7 +260,7 @@ TEST(SplitTest, TheItemTableIsWholeOnRankZeroOnly) {
         std::vector<std::uint32_t> loaItemCounts, landmarkFeatures, featureIds;
     };
     const auto ranks = onRanks<Held>(3, [&](const Split &split) {
-        Scene mine = buildScene(data, g, s, split);
+        Scene mine = sceneOnRank(data, s, split);
         Held h;
         for (ItemMesh &m : mine.items) {
             if (!m.isRemote()) m.boundsM[5] += 1000.0f * float(split.rank() + 1); // "draped"

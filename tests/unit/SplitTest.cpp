@@ -318,7 +318,7 @@ TEST(SplitTest, TilingReleasesEachItemsGeometryOnceEncodedOrSent) {
     };
     for (const int ranks : {1, 2, 3}) {
         const auto runs = onRanks<Run>(ranks, [&](const Split &split) -> Run {
-            Scene mine = buildScene(data, g, s, split); // rank 0: the others' as summaries
+            Scene mine = sceneOnRank(data, s, split); // rank 0: the others' as summaries
             std::vector<ItemMesh *> items;
             for (ItemMesh &m : mine.items)
                 items.push_back(&m);
