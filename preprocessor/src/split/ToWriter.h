@@ -29,6 +29,41 @@ std::size_t readIndexed(const std::vector<std::uint8_t> &bytes, int r, std::vect
     return count;
 }
 
+/** This rank's results out[i], i in `mine`, to rank 0 (as (key(i), value) records), and on
+ *  rank 0 every other rank's into out, each checked against `owner` (readIndexed); all n
+ *  must arrive. Then the map's times. Collective. */
+template <typename T, typename Key, typename Owner>
+void resultsToWriter(const Split &split, std::vector<T> &out, const std::vector<std::size_t> &mine,
+                     Key &&key, Owner &&owner, Clock::time_point start,
+                     Clock::time_point computed) {
+    using wire::read, wire::write; // and, by argument-dependent lookup, those beside T
+    std::vector<std::vector<std::uint8_t>> perRank(std::size_t(split.size()));
+    if (split.rank() != 0) {
+        wire::Writer w;
+        for (std::size_t i : mine)
+            w.pod(std::uint64_t(key(i))), write(w, out[i]);
+        w.bytes().shrink_to_fit(); // exact, as in exchangeResults
+        perRank[0] = std::move(w.bytes());
+    }
+    auto incoming = split.allToAll(std::move(perRank));
+    const auto gathered = Clock::now();
+    if (split.rank() == 0) {
+        std::vector<bool> arrived(out.size(), false);
+        std::size_t got = mine.size();
+        for (std::size_t i : mine)
+            arrived[i] = true;
+        for (std::size_t r = 1; r < incoming.size(); ++r) {
+            got += readIndexed(incoming[r], int(r), arrived, owner,
+                               [&](wire::Reader &rd, std::size_t i) { return read(rd, out[i]); });
+            std::vector<std::uint8_t>().swap(incoming[r]);
+        }
+        if (got != out.size())
+            throw std::runtime_error("rank 0 received " + std::to_string(got) + " of " +
+                                     std::to_string(out.size()) + " results");
+    }
+    addMapTimes(split, start, computed, gathered);
+}
+
 } // namespace detail
 
 /**
@@ -58,7 +93,6 @@ std::pair<std::vector<T>, std::vector<S>> mapOwnedToWriter(const Split &split, s
         out[mine[k]] = fn(mine[k]), sums[mine[k]] = summarize(mine[k], out[mine[k]]);
     });
     const auto computed = std::chrono::steady_clock::now();
-    using wire::read, wire::write; // and, by argument-dependent lookup, those beside T
     // The summaries to every rank.
     wire::Writer ws;
     for (std::size_t i : mine)
@@ -79,32 +113,8 @@ std::pair<std::vector<T>, std::vector<S>> mapOwnedToWriter(const Split &split, s
         throw std::runtime_error("a map's exchange holds " + std::to_string(made) + " of " +
                                  std::to_string(n) + " results");
     // The results to rank 0.
-    std::vector<std::vector<std::uint8_t>> perRank(std::size_t(split.size()));
-    if (split.rank() != 0) {
-        wire::Writer w;
-        for (std::size_t i : mine)
-            w.pod(std::uint64_t(i)), write(w, out[i]);
-        w.bytes().shrink_to_fit(); // exact, as in exchangeResults
-        perRank[0] = std::move(w.bytes());
-    }
-    auto incoming = split.allToAll(std::move(perRank));
-    const auto gathered = std::chrono::steady_clock::now();
-    if (split.rank() == 0) {
-        std::vector<bool> arrived(n, false);
-        std::size_t got = mine.size();
-        for (std::size_t i : mine)
-            arrived[i] = true;
-        for (std::size_t r = 1; r < incoming.size(); ++r) {
-            got += detail::readIndexed(
-                incoming[r], int(r), arrived, owner,
-                [&](wire::Reader &rd, std::size_t i) { return read(rd, out[i]); });
-            std::vector<std::uint8_t>().swap(incoming[r]);
-        }
-        if (got != n)
-            throw std::runtime_error("rank 0 received " + std::to_string(got) + " of " +
-                                     std::to_string(n) + " results");
-    }
-    detail::addMapTimes(split, start, computed, gathered);
+    detail::resultsToWriter(
+        split, out, mine, [](std::size_t i) { return i; }, owner, start, computed);
     return res;
 }
 
@@ -126,38 +136,13 @@ std::vector<T> mapHeldBuildings(const SourceData &data, const Split &split, int 
     parallelFor(mine.size(), threads, [&](std::size_t k) { out[mine[k]] = fn(mine[k]); });
     if (split.size() <= 1) return out;
     const auto computed = detail::Clock::now();
-    using wire::read, wire::write; // and, by argument-dependent lookup, those beside T
-    std::vector<std::vector<std::uint8_t>> perRank(std::size_t(split.size()));
-    if (split.rank() != 0) {
-        wire::Writer w;
-        for (std::size_t i : mine)
-            w.pod(std::uint64_t(data.indexOf(i))), write(w, out[i]);
-        w.bytes().shrink_to_fit();
-        perRank[0] = std::move(w.bytes());
-    }
-    auto incoming = split.allToAll(std::move(perRank));
-    const auto gathered = detail::Clock::now();
-    if (split.rank() == 0) {
-        const ShardGrid shards(data, split.size());
-        std::vector<bool> seen(n, false);
-        for (std::size_t i : mine)
-            seen[i] = true;
-        std::size_t got = mine.size();
-        for (std::size_t r = 1; r < incoming.size(); ++r) {
-            got += detail::readIndexed(
-                incoming[r], int(r), seen,
-                [&](std::size_t i) {
-                    return data.buildings[i].away ? shards.ownerOfPoint(data.buildings[i].centroidM)
-                                                  : 0;
-                },
-                [&](wire::Reader &rd, std::size_t i) { return read(rd, out[i]); });
-            std::vector<std::uint8_t>().swap(incoming[r]);
-        }
-        if (got != n)
-            throw std::runtime_error("rank 0 received " + std::to_string(got) + " of " +
-                                     std::to_string(n) + " buildings' results");
-    }
-    detail::addMapTimes(split, start, computed, gathered);
+    const ShardGrid shards(data, split.size());
+    detail::resultsToWriter(
+        split, out, mine, [&](std::size_t i) { return data.indexOf(i); },
+        [&](std::size_t i) { // rank 0, which holds every record
+            return data.buildings[i].away ? shards.ownerOfPoint(data.buildings[i].centroidM) : 0;
+        },
+        start, computed);
     return out;
 }
 
