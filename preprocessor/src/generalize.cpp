@@ -108,7 +108,7 @@ void shareCellStatistics(LoaLevel &loa, const Split &split) {
 }
 
 // The scale and the landmarks (with their records), from the writer to every rank.
-void shareScaleAndLandmarks(Generalization &g, const Split &split) {
+void shareScaleAndLandmarks(Generalization &g, const SourceData &data, const Split &split) {
     if (split.size() <= 1) return;
     const auto bytes = fromRank0(split, [&](wire::Writer &w) {
         w.pods(g.scale.edgesM), w.pods(g.scale.typicalSizeM);
@@ -124,11 +124,15 @@ void shareScaleAndLandmarks(Generalization &g, const Split &split) {
     bool ok =
         rd.pods(g.scale.edgesM) && rd.pods(g.scale.typicalSizeM) && rd.pod(n) && n <= bytes.size();
     g.landmarks.assign(ok ? n : 0, {});
-    for (LandmarkInfo &l : g.landmarks) {
+    for (std::size_t i = 0; i < g.landmarks.size(); ++i) {
+        LandmarkInfo &l = g.landmarks[i];
         std::uint64_t building = 0;
         ok = ok && rd.pod(building) && rd.pod(l.weight) && rd.pod(l.radiusM) &&
              wire::readRecord(rd, l.record);
         l.building = std::size_t(building);
+        // In building order (Generalization::landmarkOf searches them), each a building.
+        ok = ok && l.building < data.buildingCount() &&
+             (i == 0 || l.building > g.landmarks[i - 1].building);
     }
     if (!ok || !rd.done())
         throw std::runtime_error("rank 0 sent the LOA scale and landmarks that do not decode");
@@ -189,7 +193,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         g.scale = loaScaleFromData(data, cells, cellOf, s);
         g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
     }
-    shareScaleAndLandmarks(g, split);
+    shareScaleAndLandmarks(g, data, split);
 
     // The landmarks' footprints are cut out of the blocks on every rank, and their radii set
     // d_start: the ranks that hold them send them (after keepOwnShards, no other does).
@@ -216,14 +220,15 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         l.lastLoa = landmarkLastLoa(l, g.scale);
 
     // Members per cell, LOA1 from the buildings, higher LOAs through the parent relation
-    // (where every record is: the writer).
+    // (where every record is: the writer; the other ranks' lists stay empty).
     std::vector<std::vector<std::vector<std::uint32_t>>> members(thresholds.size());
     std::vector<std::vector<std::vector<std::uint32_t>>> children(thresholds.size());
-    members[0].resize(cells[0].size());
-    if (writer)
+    if (writer) {
+        members[0].resize(cells[0].size());
         for (std::uint32_t i = 0; i < data.buildings.size(); ++i)
             if (g.buildingCell[i] && g.landmarkOf(i) < 0)
                 members[0][*g.buildingCell[i]].push_back(i);
+    }
 
     g.cellLoas.resize(thresholds.size());
     for (std::size_t k = 0; k < thresholds.size(); ++k) {
@@ -234,7 +239,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         loa.cells.resize(cells[k].size());
         if (k > 0) {
             // Bottom-up: children of LOA k-1 map to the LOA k cell they overlap most.
-            members[k].resize(cells[k].size());
+            if (writer) members[k].resize(cells[k].size());
             children[k].resize(cells[k].size());
             for (std::size_t c = 0; c < parentOf[k].size(); ++c) {
                 if (!parentOf[k][c]) continue;
@@ -244,8 +249,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
                 auto &dst = members[k][*parentOf[k][c]];
                 dst.insert(dst.end(), members[k - 1][c].begin(), members[k - 1][c].end());
             }
-            // Each LOA's members are every building again (4 bytes each, on every rank): one
-            // LOA's at a time.
+            // Each LOA's members are every building again (4 bytes each): one LOA's at a time.
             std::vector<std::vector<std::uint32_t>>().swap(members[k - 1]);
             std::vector<std::optional<std::uint32_t>>().swap(parentOf[k]);
         }
@@ -259,8 +263,8 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         for (const Polygon &p : cutouts)
             cutoutBounds.push_back(bounds(p));
 
-        // Every cell's statistics (cheap: on every rank), then its block. A dense cell's block
-        // is the cell. Beyond the thesis, a sparse cell's is the closing of its buildings
+        // Every cell's statistics (summed where every record is), then its block. A dense cell's
+        // block is the cell. Beyond the thesis, a sparse cell's is the closing of its buildings
         // (bridging gaps up to 2r, r growing with the LOA), clipped to the cell. LOA1 closes the
         // footprints; higher LOAs close their children's blocks, which already hold the smaller
         // closings: far fewer polygons, same result up to the children's cell boundaries. The
