@@ -3,6 +3,7 @@
 // close a sparse cell's part arrive from their owners.
 #include "SplitHarness.h"
 #include "split/Split.h"
+#include "split/ToWriter.h"
 #include "terrain.h"
 #include "tiles.h"
 
@@ -149,6 +150,56 @@ TEST(SplitTest, FootprintsAreLentToEveryRankOfTheNodeThatClosesThem) {
         for (const auto &[i, p] : k.lent.footprints)
             EXPECT_EQ(p.outer, city.buildings[i].footprint().outer);
     }
+}
+
+// A map over the buildings each rank holds: rank 0 ends with every building's result, in index
+// order; another rank with its own, in its order; a rank whose results do not come is an error
+// on rank 0, and the map completes everywhere.
+TEST(SplitTest, HeldBuildingsResultsAreWholeOnRankZeroOnly) {
+    const SourceData city = straddlingCity();
+    struct Ran {
+        std::vector<std::optional<std::uint32_t>> ids; ///< each building's osm id
+        std::vector<std::uint32_t> indices;            ///< rank 0: none (it holds every building)
+    };
+    const auto ranks = onRanks<Ran>(3, [&](const Split &split) {
+        SourceData d = city;
+        keepOwnShards(d, split);
+        Ran ran;
+        ran.ids =
+            mapHeldBuildings<std::optional<std::uint32_t>>(d, split, 2, [&](std::size_t slot) {
+                return std::optional<std::uint32_t>(d.buildings[slot].osmId);
+            });
+        if (d.held) ran.indices = d.held->indices;
+        return ran;
+    });
+    std::vector<std::optional<std::uint32_t>> all;
+    for (const Building &b : city.buildings)
+        all.push_back(std::uint32_t(b.osmId));
+    EXPECT_EQ(ranks[0].ids, all);
+    EXPECT_TRUE(ranks[0].indices.empty());
+    std::size_t held = 0;
+    for (int r = 1; r < 3; ++r) {
+        const Ran &ran = ranks[std::size_t(r)];
+        ASSERT_EQ(ran.ids.size(), ran.indices.size()) << "rank " << r;
+        held += ran.ids.size();
+        for (std::size_t k = 0; k < ran.ids.size(); ++k)
+            EXPECT_EQ(ran.ids[k], all[ran.indices[k]]) << "rank " << r;
+    }
+    EXPECT_LT(held, all.size()) << "rank 0 holds its own share too";
+    // Rank 2 has lost its buildings' footprints (every one away): rank 0 says it misses them.
+    const auto errors = errorsOnRanks(3, [&](const Split &split) {
+        SourceData d = city;
+        keepOwnShards(d, split);
+        if (split.rank() == 2)
+            for (Building &b : d.buildings)
+                b.away = true;
+        mapHeldBuildings<std::optional<std::uint32_t>>(d, split, 1, [&](std::size_t slot) {
+            return std::optional<std::uint32_t>(d.buildings[slot].osmId);
+        });
+    });
+    EXPECT_NE(errors[0].find("rank 0 received"), std::string::npos) << errors[0];
+    EXPECT_EQ(errors[1], "");
+    EXPECT_EQ(errors[2], "");
 }
 
 TEST(SplitTest, AFootprintThatDoesNotArriveIsAnError) {
