@@ -35,6 +35,16 @@ std::size_t lacking(const Kept &k, const std::vector<std::uint32_t> &needs) {
     return n;
 }
 
+// `city` as `split`'s rank keeps it, with every footprint lost (Building::away) on rank `lost`.
+SourceData keptLosing(const SourceData &city, const Split &split, int lost) {
+    SourceData d = city;
+    keepOwnShards(d, split);
+    if (split.rank() == lost)
+        for (Building &b : d.buildings)
+            b.away = true;
+    return d;
+}
+
 } // namespace
 
 TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
@@ -188,11 +198,7 @@ TEST(SplitTest, HeldBuildingsResultsAreWholeOnRankZeroOnly) {
     EXPECT_LT(held, all.size()) << "rank 0 holds its own share too";
     // Rank 2 has lost its buildings' footprints (every one away): rank 0 says it misses them.
     const auto errors = errorsOnRanks(3, [&](const Split &split) {
-        SourceData d = city;
-        keepOwnShards(d, split);
-        if (split.rank() == 2)
-            for (Building &b : d.buildings)
-                b.away = true;
+        const SourceData d = keptLosing(city, split, 2);
         mapHeldBuildings<std::optional<std::uint32_t>>(d, split, 1, [&](std::size_t slot) {
             return std::optional<std::uint32_t>(d.buildings[slot].osmId);
         });
@@ -210,12 +216,7 @@ TEST(SplitTest, AFootprintThatDoesNotArriveIsAnError) {
     // Rank 0 has lost its own footprints too (every building away): rank 1 misses them and
     // says which; the collective itself completes on every rank.
     const auto errors = errorsOnRanks(2, [&](const Split &split) {
-        SourceData d = city;
-        keepOwnShards(d, split);
-        if (split.rank() == 0)
-            for (Building &b : d.buildings)
-                b.away = true;
-        lendFootprints(d, needs, {1}, split);
+        lendFootprints(keptLosing(city, split, 0), needs, {1}, split);
     });
     EXPECT_EQ(errors[0], "");
     EXPECT_NE(errors[1].find("did not arrive"), std::string::npos) << errors[1];
