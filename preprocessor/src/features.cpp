@@ -31,12 +31,13 @@ pack::Feature makeFeature(std::uint32_t id, pack::FeatureKind kind, std::size_t 
 }
 
 // One source object whose geometry is one job. Every rank lists every job (the ids follow
-// their order): 8 bytes each, not 40 with the point its maker was found from.
+// their order): 8 bytes each, not 40 with the point its maker was found from. The buildings
+// are not jobs: they are meshed where they are held and numbered by rank 0 (buildingIds).
 struct Job {
     enum class Kind : std::uint8_t { Landmark, Block, Road, Area } kind;
     std::uint8_t level = 0;  ///< blocks: the cell LOA (LOA k + 1)
     std::int16_t maker = 0;  ///< the rank owning the shard of the job's point (ItemMesh::kMaxRanks)
-    std::uint32_t index = 0; ///< into landmarks, buildings, roads or areas; the cell for blocks
+    std::uint32_t index = 0; ///< into landmarks, roads or areas; the cell for blocks
 };
 static_assert(sizeof(Job) == 8, "a job is 8 bytes");
 
