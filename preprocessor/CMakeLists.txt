@@ -45,6 +45,7 @@ add_library(loamap_preprocessor STATIC
     src/network.cpp
     src/pipeline.cpp
     src/scene.cpp
+    src/split/Lines.cpp
     src/split/Split.cpp
     src/terrain.cpp
     src/thresholdcells.cpp

@@ -103,6 +103,7 @@ add_executable(loamap_prep_tests
     unit/RealCityTest.cpp
     unit/RoadNetworkTest.cpp
     unit/RouteTest.cpp
+    unit/SplitLinesTest.cpp
     unit/SplitShardTest.cpp
     unit/SplitTest.cpp
     unit/TerrainPackTest.cpp
@@ -306,6 +307,14 @@ if(LOAMAP_HAVE_MPI)
                     -DMODE=match)
     loamap_mpi_test(monaco_osrm_windows 2 "${osm}/monaco.osm.pbf|--cell-window-vertices|2000"
                     -DMODE=match)
+    # Every rank a group of its own (as one rank per node): the ranks keep their own lines and
+    # borrow those their windows reach (split/Lines.cpp), on both kinds of input.
+    loamap_mpi_test(monaco_own_lines 3 "${osm}/monaco-latest.osm.pbf|--cell-window-vertices|500"
+                    -DMODE=match -DOWN_LINES=1)
+    loamap_mpi_test(monaco_osrm_own_lines 2 "${osm}/monaco.osm.pbf|--cell-window-vertices|2000"
+                    -DMODE=match -DOWN_LINES=1)
+    loamap_mpi_test(helsinki_own_lines 3 "${osm}/Helsinki.osm.pbf|--cell-window-vertices|1000"
+                    -DMODE=match -DOWN_LINES=1)
     loamap_mpi_test(monaco_terrain 3
                     "${osm}/monaco-latest.osm.pbf|--dem|${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt"
                     -DMODE=match)

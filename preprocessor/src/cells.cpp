@@ -20,6 +20,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace loamap::prep {
 
@@ -112,6 +114,19 @@ Polygon extentBox(const SourceData &data) {
     return box;
 }
 
+// Over the whole extent every line of the threshold is read: a rank of a split holds them
+// all (SourceData::linesKept, or lent: thresholdcells.cpp); one it lacks is a bug.
+void requireHeld(const SourceData &data, int minWeight) {
+    for (std::size_t i = 0; i < data.roads.size(); ++i)
+        if (data.roads[i].away && data.roads[i].weight >= minWeight)
+            throw std::logic_error("the cells of road weight >= " + std::to_string(minWeight) +
+                                   " read road " + std::to_string(i) + ", not held on this rank");
+    for (std::size_t i = 0; i < data.areas.size(); ++i)
+        if (data.areas[i].away)
+            throw std::logic_error("the cells of road weight >= " + std::to_string(minWeight) +
+                                   " read area " + std::to_string(i) + ", not held on this rank");
+}
+
 } // namespace
 
 std::vector<Polygon> cellPiecesBeforeOpening(const SourceData &data, int minWeight,
@@ -120,6 +135,7 @@ std::vector<Polygon> cellPiecesBeforeOpening(const SourceData &data, int minWeig
     if (minWeight > kMaxWeight) return {box}; // the whole area
     std::vector<std::vector<glm::dvec2>> lines;
     std::vector<double> widths;
+    requireHeld(data, minWeight);
     for (const Road &r : data.roads) {
         if (r.weight < minWeight) continue;
         lines.push_back(r.line);
@@ -143,6 +159,7 @@ std::vector<Polygon> cellPiecesBeforeOpening(const SourceData &data, int minWeig
 
 Result<std::vector<Polygon>> cellFaces(const SourceData &data, int minWeight) {
     if (minWeight > kMaxWeight) return std::vector<Polygon>{extentBox(data)};
+    requireHeld(data, minWeight);
     std::vector<std::vector<glm::dvec2>> linework;
     for (const Road &r : data.roads)
         if (r.weight >= minWeight) linework.push_back(r.line);

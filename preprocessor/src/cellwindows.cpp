@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 namespace loamap::prep {
 
@@ -114,14 +116,16 @@ int cellWindowLevel(const SourceData &data, int minWeight, const Settings &s) {
     if (!s.cellsFromArrangement || s.cellWindowVertices == 0 || minWeight > kMaxWeight) return 0;
     double vertices = 0.0;
     for (const Road &r : data.roads)
-        if (r.weight >= minWeight) vertices += double(r.line.size());
+        if (r.weight >= minWeight) vertices += double(summaryOf(r).vertices);
     auto add = [&](const Polygon &p) {
         vertices += double(p.outer.size());
         for (const Ring &h : p.holes)
             vertices += double(h.size());
     };
-    for (const Area &a : data.areas)
-        add(a.polygon);
+    for (const Area &a : data.areas) {
+        const LineSummary sum = summaryOf(a);
+        vertices += double(sum.vertices) + double(sum.holeVertices);
+    }
     if (minWeight <= 1)
         for (const Polygon &p : data.barriers)
             add(p);
@@ -187,34 +191,57 @@ WindowLinework windowLinework(const SourceData &data, int minWeight, const Setti
     WindowLinework lw;
     std::vector<std::array<double, 4>> roadBox, openBox;
     constexpr double kSlackM = 1.0; // beyond the buffers' reach: arcs, rounding
-    for (const Road &r : data.roads) {
-        if (r.weight < minWeight || r.line.empty()) continue;
+    for (std::size_t i = 0; i < data.roads.size(); ++i) {
+        const Road &r = data.roads[i];
+        const LineSummary sum = summaryOf(r);
+        if (r.weight < minWeight || sum.vertices == 0) continue;
         const double hw =
             s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)];
-        std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
-        for (const glm::dvec2 &v : r.line)
-            box = {std::min(box[0], v.x), std::min(box[1], v.y), std::max(box[2], v.x),
-                   std::max(box[3], v.y)};
-        lw.roads.push_back(&r.line);
+        lw.roads.push_back(r.away ? nullptr : &r.line);
+        lw.roadIndex.push_back(std::uint32_t(i));
+        lw.roadVertices.push_back(sum.vertices);
         lw.halfWidthM.push_back(hw);
-        roadBox.push_back(grown(box, hw + kSlackM));
+        roadBox.push_back(grown(sum.boxM, hw + kSlackM));
     }
-    auto addOpen = [&](const Polygon &p) {
-        if (p.outer.empty()) return;
-        lw.open.push_back(&p);
-        openBox.push_back(grown(bounds(p), s.areaBufferM + kSlackM));
+    auto addOpen = [&](const Polygon *p, std::size_t index, const LineSummary &sum) {
+        if (sum.vertices == 0) return;
+        lw.open.push_back(p);
+        lw.openIndex.push_back(std::uint32_t(index));
+        lw.openVertices.push_back(sum.vertices);
+        openBox.push_back(grown(sum.boxM, s.areaBufferM + kSlackM));
     };
-    for (const Area &a : data.areas)
-        addOpen(a.polygon);
+    for (std::size_t i = 0; i < data.areas.size(); ++i) {
+        const Area &a = data.areas[i];
+        addOpen(a.away ? nullptr : &a.polygon, i, summaryOf(a));
+    }
     if (minWeight <= 1)
-        for (const Polygon &p : data.barriers)
-            addOpen(p);
+        for (std::size_t i = 0; i < data.barriers.size(); ++i) {
+            LineSummary sum;
+            sum.boxM = bounds(data.barriers[i]);
+            sum.vertices = std::uint32_t(data.barriers[i].outer.size());
+            addOpen(&data.barriers[i], data.areas.size() + i, sum);
+        }
     lw.roadBoxes = BoxIndex(std::move(roadBox), grid);
     lw.openBoxes = BoxIndex(std::move(openBox), grid);
     return lw;
 }
 
 namespace {
+
+// A line a window reaches: held, or lent to the group computing the window (a null one is a
+// bug in the lending, never a data error).
+const std::vector<glm::dvec2> &heldRoad(const WindowLinework &lw, std::size_t k) {
+    if (!lw.roads[k])
+        throw std::logic_error("road " + std::to_string(lw.roadIndex[k]) +
+                               " reaches a window of this rank's group but was not lent to it");
+    return *lw.roads[k];
+}
+const Polygon &heldOpen(const WindowLinework &lw, std::size_t k) {
+    if (!lw.open[k])
+        throw std::logic_error("area " + std::to_string(lw.openIndex[k]) +
+                               " reaches a window of this rank's group but was not lent to it");
+    return *lw.open[k];
+}
 
 Polygon boxPolygon(const std::array<double, 4> &b) {
     Polygon p;
@@ -239,9 +266,9 @@ std::vector<Polygon> differenceIn(const WindowLinework &lw, const Settings &s,
     std::vector<double> widths;
     std::vector<Polygon> open;
     for (const std::uint32_t k : near(lw.roadBoxes))
-        lines.push_back(*lw.roads[k]), widths.push_back(lw.halfWidthM[k]);
+        lines.push_back(heldRoad(lw, k)), widths.push_back(lw.halfWidthM[k]);
     for (const std::uint32_t k : near(lw.openBoxes))
-        open.push_back(*lw.open[k]);
+        open.push_back(heldOpen(lw, k));
     std::vector<Polygon> cut = clip::bufferLines(lines, widths);
     if (!open.empty()) {
         std::vector<Polygon> offset = clip::offset(open, s.areaBufferM);
@@ -262,9 +289,9 @@ WindowCells cellsOfWindow(const WindowLinework &lw, const Settings &s, const Cel
     const std::array<double, 4> w = win.window(round, t);
     std::vector<std::vector<glm::dvec2>> linework;
     for (const std::uint32_t k : lw.roadBoxes.meeting(w))
-        linework.push_back(*lw.roads[k]);
+        linework.push_back(heldRoad(lw, k));
     for (const std::uint32_t k : lw.openBoxes.meeting(w)) {
-        std::vector<glm::dvec2> ring = lw.open[k]->outer;
+        std::vector<glm::dvec2> ring = heldOpen(lw, k).outer;
         ring.push_back(ring.front());
         linework.push_back(std::move(ring));
     }
@@ -341,9 +368,9 @@ WindowCost::WindowCost(const WindowLinework &lw, const CellWindows &win) : mWin(
         mSum[std::size_t(t / mN + 1) * (mN + 1) + t % mN + 1] += v;
     };
     for (std::size_t k = 0; k < lw.roads.size(); ++k)
-        add(lw.roadBoxes.box(k), double(lw.roads[k]->size()));
+        add(lw.roadBoxes.box(k), double(lw.roadVertices[k]));
     for (std::size_t k = 0; k < lw.open.size(); ++k)
-        add(lw.openBoxes.box(k), double(lw.open[k]->outer.size()));
+        add(lw.openBoxes.box(k), double(lw.openVertices[k]));
     for (std::uint32_t j = 1; j <= mN; ++j)
         for (std::uint32_t i = 1; i <= mN; ++i)
             mSum[j * (mN + 1) + i] += mSum[(j - 1) * (mN + 1) + i] + mSum[j * (mN + 1) + i - 1] -

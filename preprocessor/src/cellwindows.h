@@ -111,12 +111,19 @@ class BoxIndex {
 };
 
 /** One threshold's linework, each line with the box its buffer reaches (built once: a window
- *  takes the lines whose box meets it, through the indices). Points into `data`. */
+ *  takes the lines whose box meets it, through the indices). Points into `data`; on a rank of
+ *  a split that does not hold a line (Road::away, Area::away) the pointer is null until the
+ *  line is lent to it (lendLines, split/Split.h) for the windows its group computes. */
 struct WindowLinework {
     std::vector<const std::vector<glm::dvec2> *> roads;
+    std::vector<std::uint32_t> roadIndex; ///< into SourceData::roads
+    std::vector<std::uint32_t> roadVertices;
     std::vector<double> halfWidthM;
     BoxIndex roadBoxes;                ///< each road's box, over the grid's finest tiles
     std::vector<const Polygon *> open; ///< areas, and barriers at the finest threshold
+    /** Into SourceData::areas, then (from areas.size() on) into SourceData::barriers. */
+    std::vector<std::uint32_t> openIndex;
+    std::vector<std::uint32_t> openVertices; ///< of the outer ring
     BoxIndex openBoxes;
 };
 /** The linework of weight >= minWeight, indexed on `grid` (which it must not outlive). */

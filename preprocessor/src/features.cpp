@@ -134,21 +134,22 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 jobs.push_back(
                     makeJob(Job::Kind::Block, c, k, {0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])}));
             }
-    const auto roadMiddle = [](const Road &r) {
-        return r.line.empty() ? glm::dvec2(0.0) : 0.5 * (r.line.front() + r.line.back());
-    };
-    for (const std::size_t ri : spatialOrder(data.roads, data.boundsM, roadMiddle)) {
+    // A road's middle, an area's box centre (LineSummary::pointM: where a rank holds part of
+    // the lines, its own are those it makes).
+    const auto pointOf = [](const auto &x) { return summaryOf(x).pointM; };
+    for (const std::size_t ri : spatialOrder(data.roads, data.boundsM, pointOf)) {
         const Road &r = data.roads[ri];
         if (!onMap(r)) continue; // footways, service roads
-        jobs.push_back(makeJob(Job::Kind::Road, ri, 0, roadMiddle(r)));
+        jobs.push_back(makeJob(Job::Kind::Road, ri, 0, pointOf(r)));
     }
-    for (const std::size_t ai : spatialOrder(
-             data.areas, data.boundsM, [](const Area &x) { return boxCentre(bounds(x.polygon)); }))
-        jobs.push_back(makeJob(Job::Kind::Area, ai, 0, boxCentre(bounds(data.areas[ai].polygon))));
+    for (const std::size_t ai : spatialOrder(data.areas, data.boundsM, pointOf))
+        jobs.push_back(makeJob(Job::Kind::Area, ai, 0, pointOf(data.areas[ai])));
 
+    // Cut out of the woods this rank makes (it holds the waters that meet them).
     std::vector<std::pair<std::array<double, 4>, const Polygon *>> waters;
     for (const Area &a : data.areas)
-        if (a.cls == AreaClass::Water) waters.emplace_back(bounds(a.polygon), &a.polygon);
+        if (a.cls == AreaClass::Water && !a.away)
+            waters.emplace_back(bounds(a.polygon), &a.polygon);
 
     // The pieces go to rank 0 (it writes the features and plans the tiles); to every other
     // rank only how many features each job makes, by which they all number them alike.

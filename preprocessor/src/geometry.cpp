@@ -187,4 +187,28 @@ Ring simplifyRing(const Ring &ring, double tol) {
     return out;
 }
 
+LineSummary summaryOf(const Road &r) {
+    if (r.away) return *r.away;
+    LineSummary s;
+    const double inf = std::numeric_limits<double>::infinity();
+    s.boxM = {inf, inf, -inf, -inf};
+    for (const glm::dvec2 &v : r.line)
+        s.boxM = {std::min(s.boxM[0], v.x), std::min(s.boxM[1], v.y), std::max(s.boxM[2], v.x),
+                  std::max(s.boxM[3], v.y)};
+    if (!r.line.empty()) s.pointM = 0.5 * (r.line.front() + r.line.back());
+    s.vertices = std::uint32_t(r.line.size());
+    return s;
+}
+
+LineSummary summaryOf(const Area &a) {
+    if (a.away) return *a.away;
+    LineSummary s;
+    s.boxM = bounds(a.polygon);
+    s.pointM = {0.5 * (s.boxM[0] + s.boxM[2]), 0.5 * (s.boxM[1] + s.boxM[3])};
+    s.vertices = std::uint32_t(a.polygon.outer.size());
+    for (const Ring &h : a.polygon.holes)
+        s.holeVertices += std::uint32_t(h.size());
+    return s;
+}
+
 } // namespace loamap::prep

@@ -26,6 +26,15 @@ namespace loamap::prep {
 /** Infrastructure weight (thesis Table 3.1); barriers (rail, water, coast) get kMaxWeight. */
 inline constexpr int kMaxWeight = 6;
 
+/** What every rank of a split knows of a road or area whose geometry it does not hold
+ *  (keepOwnLinework, split/Split.h): what the stages read of it besides the geometry. */
+struct LineSummary {
+    std::array<double, 4> boxM{};   ///< of its vertices (an area's outer ring), as bounds()
+    glm::dvec2 pointM{0.0};         ///< where it is owned: a road's middle, an area's box centre
+    std::uint32_t vertices = 0;     ///< a road's; an area's outer ring's
+    std::uint32_t holeVertices = 0; ///< an area's holes'
+};
+
 struct Road {
     std::int64_t osmId = 0;
     std::vector<glm::dvec2> line;
@@ -35,6 +44,8 @@ struct Road {
     bool drawn = true;      ///< false: a cell barrier only (a coastline whose sea is drawn)
     std::string ref;        ///< OSM ref (road number)
     std::int8_t oneway = 0; ///< 1 along the line only, -1 against it, 0 both ways
+    /** Set where this rank of a split does not hold the line (nor the name and ref). */
+    std::optional<LineSummary> away{};
 };
 
 inline constexpr std::uint8_t kCoastlineStyle = 8;
@@ -50,7 +61,13 @@ struct Area {
     std::string name;
     std::uint8_t source = pack::kFeatureSourceOsm;
     std::uint8_t roadStyle = 1; ///< AreaClass::Road: the road style class (1 minor .. 6 rail)
+    /** Set where this rank of a split does not hold the polygon (nor the name). */
+    std::optional<LineSummary> away{};
 };
+
+/** A road's or area's summary: `away`, or made from the geometry where it is held. */
+LineSummary summaryOf(const Road &road);
+LineSummary summaryOf(const Area &area);
 
 /** A named place (OSM node with `place=*` and `name`), for place labels. */
 struct Place {
@@ -97,6 +114,13 @@ struct SourceData {
     /** The shards of a split (ShardGrid(data, ranks)), fixed by keepOwnShards from every
      *  building, so that a rank holding a part places them alike. */
     std::shared_ptr<const ShardGrid> shards;
+    /** Set on every rank by keepOwnLinework where ranks other than 0 keep only some lines:
+     *  what every rank keeps (the others travel: lendLines). */
+    struct LinesKept {
+        int fromWeight = kMaxWeight + 1; ///< the roads of at least this weight, and coastlines
+        bool areas = false;              ///< every area
+    };
+    std::optional<LinesKept> linesKept;
 
     std::size_t buildingCount() const { return held ? held->total : buildings.size(); }
     /** The place in `buildings` of building `index`; none where this rank does not hold it. */

@@ -84,6 +84,8 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
             for (Road &r : data.roads)
                 if (r.styleClass == kCoastlineStyle) r.drawn = false;
     }
+    // Where the ranks take the cell windows in several groups, each keeps its shards' lines.
+    keepOwnLinework(data, s, split);
     Generalization g;
     {
         const std::string stage = "cells, aggregation and landmarks";

@@ -61,16 +61,99 @@ std::vector<double> cellStepCosts(const SourceData &data, const std::vector<int>
     std::vector<double> cost(2 * thresholds.size(), 0.0);
     double areaVertices = 0.0;
     for (const Area &a : data.areas)
-        areaVertices += double(a.polygon.outer.size());
+        areaVertices += double(summaryOf(a).vertices);
     for (std::size_t k = 0; k < thresholds.size(); ++k) {
         if (thresholds[k] > kMaxWeight || finest[k] > 0) continue;
         double roadVertices = 0.0;
         for (const Road &r : data.roads)
-            if (r.weight >= thresholds[k]) roadVertices += double(r.line.size());
+            if (r.weight >= thresholds[k]) roadVertices += double(summaryOf(r).vertices);
         cost[2 * k] = roadVertices + 0.3 * areaVertices;
         cost[2 * k + 1] = 0.37 * roadVertices + 0.7 * areaVertices;
     }
     return cost;
+}
+
+// Where ranks hold part of the lines (keepOwnLinework): the lines that the windows `jobs` dealt
+// to each group reach, lent to its ranks, and the thresholds' pointers set to them until the
+// returned lines are dropped (unlend).
+struct WindowJob {
+    std::size_t k;
+    std::uint32_t tile;
+};
+LentLines lendToWindows(const SourceData &data, std::vector<WindowLinework> &lw,
+                        const std::vector<std::unique_ptr<CellWindows>> &grids, int round,
+                        const std::vector<WindowJob> &jobs, const std::vector<double> &cost,
+                        const Split &split) {
+    if (split.size() <= 1 || !data.linesKept) return {};
+    const std::vector<int> group = dealLargestFirst(cost, split.groups()); // as mapShared does
+    std::vector<std::vector<std::uint32_t>> roadsOf(std::size_t(split.groups())),
+        areasOf(roadsOf.size());
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        const WindowLinework &l = lw[jobs[j].k];
+        const auto w = grids[jobs[j].k]->window(round, jobs[j].tile);
+        // Every line the window reaches, held here or not: the lists are every rank's alike.
+        for (const std::uint32_t i : l.roadBoxes.meeting(w))
+            roadsOf[std::size_t(group[j])].push_back(l.roadIndex[i]);
+        for (const std::uint32_t i : l.openBoxes.meeting(w))
+            if (l.openIndex[i] < data.areas.size()) // not a barrier: every rank holds those
+                areasOf[std::size_t(group[j])].push_back(l.openIndex[i]);
+    }
+    LentLines lent = lendLines(data, roadsOf, areasOf, split);
+    for (WindowLinework &l : lw) {
+        for (const auto &[ri, line] : lent.roads)
+            if (auto at = std::lower_bound(l.roadIndex.begin(), l.roadIndex.end(), ri);
+                at != l.roadIndex.end() && *at == ri)
+                l.roads[std::size_t(at - l.roadIndex.begin())] = &line;
+        for (const auto &[ai, polygon] : lent.areas)
+            if (auto at = std::lower_bound(l.openIndex.begin(), l.openIndex.end(), ai);
+                at != l.openIndex.end() && *at == ai)
+                l.open[std::size_t(at - l.openIndex.begin())] = &polygon;
+    }
+    return lent;
+}
+
+// The pointers to lent lines back to null, before the lines go.
+void unlend(std::vector<WindowLinework> &lw, const SourceData &data) {
+    for (WindowLinework &l : lw) {
+        for (std::size_t i = 0; i < l.roads.size(); ++i)
+            if (data.roads[l.roadIndex[i]].away) l.roads[i] = nullptr;
+        for (std::size_t i = 0; i < l.open.size(); ++i)
+            if (l.openIndex[i] < data.areas.size() && data.areas[l.openIndex[i]].away)
+                l.open[i] = nullptr;
+    }
+}
+
+// A threshold's linework over the whole extent for the ranks of `group` (the step that redoes
+// a threshold whose window failed): lent to them, and on them a copy of what cells.cpp reads
+// of it (elsewhere nothing). Collective.
+SourceData wholeLinework(const SourceData &data, int minWeight, int group, const Split &split) {
+    std::vector<std::vector<std::uint32_t>> roadsOf(std::size_t(split.groups())),
+        areasOf(roadsOf.size());
+    for (std::size_t i = 0; i < data.roads.size(); ++i)
+        if (data.roads[i].weight >= minWeight)
+            roadsOf[std::size_t(group)].push_back(std::uint32_t(i));
+    for (std::size_t i = 0; i < data.areas.size(); ++i)
+        areasOf[std::size_t(group)].push_back(std::uint32_t(i));
+    LentLines lent = lendLines(data, roadsOf, areasOf, split);
+    SourceData whole;
+    if (split.groupOf(split.rank()) != group) return whole;
+    whole.boundsM = data.boundsM;
+    for (std::size_t i = 0; i < data.roads.size(); ++i) {
+        const Road &r = data.roads[i];
+        if (r.weight < minWeight) continue;
+        Road copy;
+        copy.weight = r.weight, copy.styleClass = r.styleClass;
+        copy.line = r.away ? std::move(lent.roads.at(std::uint32_t(i))) : r.line;
+        whole.roads.push_back(std::move(copy));
+    }
+    for (std::size_t i = 0; i < data.areas.size(); ++i) {
+        Area copy;
+        copy.polygon =
+            data.areas[i].away ? std::move(lent.areas.at(std::uint32_t(i))) : data.areas[i].polygon;
+        whole.areas.push_back(std::move(copy));
+    }
+    if (minWeight <= 1) whole.barriers = data.barriers;
+    return whole;
 }
 
 // The pieces (before the opening) of the thresholds with windows, round by round: one map
@@ -101,10 +184,7 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
         stats[k].computedPerRound.assign(std::size_t(kRounds), 0);
         rounds = std::max(rounds, kRounds);
     }
-    struct Job {
-        std::size_t k;
-        std::uint32_t tile;
-    };
+    using Job = WindowJob;
     for (int r = 0; r < rounds; ++r) {
         std::vector<Job> jobs;
         std::vector<double> cost;
@@ -119,13 +199,18 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
         }
         if (jobs.empty()) continue; // the same on every rank: the jobs follow from the answers
         static const std::vector<glm::dvec2> none;
-        auto answers = mapShared<WindowCells>(split, cost, threads, [&](std::size_t j) {
-            const Job &job = jobs[j];
-            const auto &reached = requests[job.k][r];
-            const auto at = reached.find(job.tile);
-            return cellsOfWindow(lw[job.k], s, *grids[job.k], r, job.tile, computed[job.k],
-                                 at == reached.end() ? none : at->second, thresholds[job.k]);
-        });
+        std::vector<WindowCells> answers;
+        {
+            const LentLines lent = lendToWindows(data, lw, grids, r, jobs, cost, split);
+            answers = mapShared<WindowCells>(split, cost, threads, [&](std::size_t j) {
+                const Job &job = jobs[j];
+                const auto &reached = requests[job.k][r];
+                const auto at = reached.find(job.tile);
+                return cellsOfWindow(lw[job.k], s, *grids[job.k], r, job.tile, computed[job.k],
+                                     at == reached.end() ? none : at->second, thresholds[job.k]);
+            });
+            unlend(lw, data);
+        }
         for (std::size_t j = 0; j < jobs.size(); ++j) {
             const Job &job = jobs[j];
             if (!answers[j].error.empty() && failed[job.k].empty())
@@ -208,8 +293,17 @@ std::vector<std::vector<Polygon>> cellsWithStats(const SourceData &data,
         if (!failed[k].empty()) redo.push_back(k);
     if (!redo.empty()) {
         std::vector<double> cost(redo.size(), 1.0);
+        // Where ranks hold part of the lines, each redo's group gets its threshold's every line.
+        std::vector<SourceData> whole(redo.size());
+        if (split.size() > 1 && data.linesKept) {
+            const std::vector<int> group = dealLargestFirst(cost, split.groups());
+            for (std::size_t j = 0; j < redo.size(); ++j)
+                whole[j] = wholeLinework(data, thresholds[redo[j]], group[j], split);
+        }
         auto again = mapShared<CellStep>(split, cost, threads, [&](std::size_t j) {
-            return CellStep{cellPiecesBeforeOpening(data, thresholds[redo[j]], s)};
+            const bool lent = split.size() > 1 && data.linesKept;
+            return CellStep{
+                cellPiecesBeforeOpening(lent ? whole[j] : data, thresholds[redo[j]], s)};
         });
         for (std::size_t j = 0; j < redo.size(); ++j)
             pieces[redo[j]] = std::move(*again[j].polygons);

@@ -2,8 +2,11 @@
 # loamap-pack-mpi end to end (issue 16), run by ctest:
 #   cmake -DMPIEXEC=mpirun -DNP=2 -DPACK=loamap-pack -DPACK_MPI=loamap-pack-mpi
 #         -DARGS="in.osm.pbf|--dem|x.hgt" -DOUT=dir -DMODE=match|fail [-DREGEX=...]
-#         [-DFAIL_RANK=r] -P MpiPack.cmake
+#         [-DFAIL_RANK=r] [-DOWN_LINES=1] -P MpiPack.cmake
 # match: the pack of NP ranks is byte-identical to loamap-pack's on the same input and options.
+#        OWN_LINES: no node shares a counter (LOAMAP_SPLIT_NODE_COUNTER=0), so every rank but 0
+#        keeps its own shards' lines and borrows what its windows reach; each must keep fewer
+#        than all, and borrow some.
 # fail:  the run exits non-zero, prints REGEX, and leaves no pack and no temporary file.
 # Root-safe: OpenMPI refuses root unless told (CI runs as root); shared-memory transport
 # without single-copy (containers forbid the ptrace it needs); more ranks than cores allowed.
@@ -11,6 +14,9 @@ set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
 set(ENV{OMPI_MCA_btl_vader_single_copy_mechanism} none)
 set(ENV{OMPI_MCA_rmaps_base_oversubscribe} 1)
+if(OWN_LINES)
+    set(ENV{LOAMAP_SPLIT_NODE_COUNTER} 0)
+endif()
 if(DEFINED FAIL_RANK)
     set(ENV{LOAMAP_MPI_FAIL_RANK} ${FAIL_RANK})
 endif()
@@ -36,6 +42,23 @@ if(MODE STREQUAL "fail")
 endif()
 if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${PACK_MPI} on ${NP} ranks failed (${rc})")
+endif()
+if(OWN_LINES)
+    string(REGEX MATCH "lines held per rank \\(kept \\+ most lent at once, of ([0-9]+)\\):([0-9 +]*)"
+           held "${err}")
+    if(NOT held)
+        message(FATAL_ERROR "no line of lines held per rank")
+    endif()
+    set(total ${CMAKE_MATCH_1})
+    string(REGEX MATCHALL "[0-9]+ \\+ [0-9]+" per_rank "${CMAKE_MATCH_2}")
+    list(REMOVE_AT per_rank 0) # rank 0 keeps every line
+    foreach(entry ${per_rank})
+        string(REGEX MATCH "([0-9]+) \\+ ([0-9]+)" parts "${entry}")
+        if(NOT CMAKE_MATCH_1 LESS total OR CMAKE_MATCH_2 EQUAL 0)
+            message(FATAL_ERROR "a rank other than 0 kept ${CMAKE_MATCH_1} of ${total} lines and "
+                                "borrowed ${CMAKE_MATCH_2}: expected fewer than all, and some")
+        endif()
+    endforeach()
 endif()
 set(one_pack ${OUT}/one.loapack)
 execute_process(COMMAND ${PACK} ${args} -o ${one_pack} --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)

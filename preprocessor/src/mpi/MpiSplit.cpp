@@ -66,12 +66,22 @@ MpiSplit::MpiSplit(int *argc, char ***argv) {
     mGroupOf.resize(std::size_t(mSize));
     for (int r = 0; r < mSize; ++r)
         mGroupOf[std::size_t(r)] = r;
+    // LOAMAP_SPLIT_NODE_COUNTER=0 on any rank: no node shares a counter, every rank is a group
+    // of its own (a static deal; each rank keeps its own lines: keepOwnLinework), as on a
+    // cluster of one rank per node.
+    const char *counter = std::getenv("LOAMAP_SPLIT_NODE_COUNTER");
+    int noCounter = counter && *counter == '0', anyNoCounter = 0;
+    MPI_Allreduce(&noCounter, &anyNoCounter, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
     auto node = std::make_unique<Node>();
     if (MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, mRank, MPI_INFO_NULL,
                             &node->comm) != MPI_SUCCESS)
         return;
     MPI_Comm_size(node->comm, &mNodeRanks);
     MPI_Comm_rank(node->comm, &node->rank);
+    if (anyNoCounter) {
+        MPI_Comm_free(&node->comm);
+        return;
+    }
     // The node's counter: 8 bytes in node rank 0's part of a shared window. Whether every rank
     // made its window is agreed on, so the ranks share work all together or not at all.
     void *base = nullptr;

@@ -80,6 +80,8 @@ int main(int argc, char **argv) {
     const std::vector<double> exchange = split->gatherValue(split->times().exchangeS);
     const std::vector<double> own = split->gatherValue(double(split->held().own));
     const std::vector<double> lent = split->gatherValue(double(split->held().lent));
+    const std::vector<double> linesKept = split->gatherValue(double(split->heldLines().kept));
+    const std::vector<double> linesLent = split->gatherValue(double(split->heldLines().lentAtOnce));
     if (split->rank() == 0) {
         std::fprintf(stderr, "  %d ranks, %d threads each; peak RSS per rank (MiB):", split->size(),
                      cmd->settings.threads);
@@ -92,6 +94,14 @@ int main(int argc, char **argv) {
         for (std::size_t r = 0; r < own.size(); ++r)
             std::fprintf(stderr, " %.0f + %.0f", own[r], lent[r]);
         std::fputc('\n', stderr);
+        // Line sharding: the roads and areas each rank keeps, and the most lent to it at once.
+        if (split->heldLines().lines > 0) {
+            std::fprintf(stderr, "  lines held per rank (kept + most lent at once, of %llu):",
+                         static_cast<unsigned long long>(split->heldLines().lines));
+            for (std::size_t r = 0; r < linesKept.size(); ++r)
+                std::fprintf(stderr, " %.0f + %.0f", linesKept[r], linesLent[r]);
+            std::fputc('\n', stderr);
+        }
         // Load balance: each rank's time on its own items, and in exchanges (mostly waiting for
         // the slowest rank).
         for (int r = 0; r < split->size(); ++r)

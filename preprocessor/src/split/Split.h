@@ -83,9 +83,22 @@ class Split {
     void addHeld(std::uint64_t buildings, std::uint64_t own, std::uint64_t lent) const {
         mHeld.buildings += buildings, mHeld.own += own, mHeld.lent += lent;
     }
+    /** The same for the roads' and areas' lines (keepOwnLinework, lendLines): how many there
+     *  are, how many this rank keeps, and the most lent to it for one map. */
+    struct HeldLines {
+        std::uint64_t lines = 0, kept = 0, lentAtOnce = 0;
+    };
+    HeldLines heldLines() const { return mHeldLines; }
+    void setHeldLines(std::uint64_t lines, std::uint64_t kept) const {
+        mHeldLines.lines = lines, mHeldLines.kept = kept;
+    }
+    void addLentLines(std::uint64_t lent) const {
+        mHeldLines.lentAtOnce = std::max(mHeldLines.lentAtOnce, lent);
+    }
 
   private:
     mutable Held mHeld;
+    mutable HeldLines mHeldLines;
     mutable Times mTimes; // touched only by the thread that calls the collectives
     mutable std::vector<Times> mCalls;
     mutable std::atomic<std::uint64_t> mLocalCounter{0};
@@ -151,6 +164,39 @@ struct Lent {
  *  groups that need it. Collective; throws std::runtime_error when one does not arrive. */
 Lent lendFootprints(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &needs,
                     const std::vector<int> &group, const Split &split);
+
+/**
+ * Line sharding, after keepOwnShards and the sea: where the ranks of a split take the cell
+ * windows in several groups (Split::groups(), the nodes of loamap-pack-mpi), a rank other than
+ * 0 keeps the geometry (and names) of the roads and areas whose job it makes (by the shard of
+ * LineSummary::pointM, as buildScene deals them), of the waters meeting its own woods (cut out
+ * of them), and of what every rank keeps (SourceData::linesKept): the coastlines (the sea is
+ * cut from them first), and the linework of the thresholds computed over the whole extent
+ * (within Settings::cellWindowVertices by definition: the roads of the lowest such weight
+ * and up, and every area). The others keep their summary only (Road::away, Area::away): the
+ * windows' lines travel to the groups computing them (lendLines). Rank 0, which writes the
+ * road network, the labels and every feature, keeps every line. Where one group takes every
+ * window (the ranks of one node share its counter) every rank would need every line: nothing
+ * is dropped. Sets SourceData::linesKept on every rank where lines are dropped; nothing to do
+ * in one process. Returns how many roads and areas this rank holds.
+ */
+std::size_t keepOwnLinework(SourceData &data, const Settings &settings, const Split &split);
+
+/** The lines lent to this rank for one map: the geometry of those its group's items reach and
+ *  it does not hold, by road or area index. */
+struct LentLines {
+    std::unordered_map<std::uint32_t, std::vector<glm::dvec2>> roads;
+    std::unordered_map<std::uint32_t, Polygon> areas;
+};
+
+/** Lines to the groups whose items reach them: the items of group g reach the roads
+ *  `roadsOf[g]` and the areas `areasOf[g]` (indices; every rank passes the same lists, as it
+ *  deals the items alike). The owner of each line (the rank owning the shard of its point,
+ *  which holds it) sends it to every other rank of the group, unless every rank keeps it
+ *  (SourceData::linesKept). Collective where lines were dropped (nothing to do otherwise);
+ *  throws std::runtime_error when one does not arrive. */
+LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &roadsOf,
+                    const std::vector<std::vector<std::uint32_t>> &areasOf, const Split &split);
 
 /** What rank 0 writes (`write(w)`, called on rank 0 only), on every rank. Collective. */
 template <typename Write> std::vector<std::uint8_t> fromRank0(const Split &split, Write &&write) {

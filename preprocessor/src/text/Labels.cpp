@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
+#include <utility>
 
 namespace loamap::prep {
 
@@ -67,69 +69,94 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
         l.advancePx = t.advancePx;
         out.labels.push_back(std::move(l));
     };
-    // Streets: the drawn highways of one text, chained; the class is the highest of them.
-    std::map<std::string, std::pair<int, std::vector<std::vector<glm::dvec2>>>> streets;
-    for (const Road &r : data.roads) {
-        if (r.styleClass > 5 || !r.drawn || r.line.size() < 2) continue;
-        const std::string &text = r.name.empty() ? r.ref : r.name;
-        if (text.empty()) continue;
-        auto &e = streets[text];
-        e.first = std::max(e.first, r.weight);
-        e.second.push_back(r.line);
-    }
-    for (auto &[text, e] : streets)
-        for (const auto &line : chain(std::move(e.second))) {
-            pack::Label l;
-            l.kind = pack::LabelKind::Road;
-            l.rank = std::uint8_t(std::clamp(e.first, 0, 5));
-            for (const glm::dvec2 &p : line)
-                l.pointsM.push_back({float(p.x), float(p.y), groundAt(terrain, p)});
-            add(std::move(l), text);
+    // Rank 0 shapes every label: it alone holds every road's name and line where the ranks
+    // hold part of them (keepOwnLinework), and writes the labels. The others rasterize a share
+    // of its glyphs: the same glyph list on every rank.
+    if (split.rank() == 0) {
+        // Streets: the drawn highways of one text, chained; the class is the highest of them.
+        std::map<std::string, std::pair<int, std::vector<std::vector<glm::dvec2>>>> streets;
+        for (const Road &r : data.roads) {
+            if (r.styleClass > 5 || !r.drawn || r.line.size() < 2) continue;
+            const std::string &text = r.name.empty() ? r.ref : r.name;
+            if (text.empty()) continue;
+            auto &e = streets[text];
+            e.first = std::max(e.first, r.weight);
+            e.second.push_back(r.line);
         }
-    for (const pack::Landmark &lm : landmarks) {
-        if (lm.name.empty()) continue;
-        pack::Label l;
-        l.kind = pack::LabelKind::Landmark;
-        l.rank = std::uint8_t(std::min<std::uint32_t>(lm.level, 255));
-        l.featureId = lm.featureId;
-        const glm::dvec2 c(lm.centroidM[0], lm.centroidM[1]);
-        l.pointsM.push_back({float(c.x), float(c.y), groundAt(terrain, c) + lm.heightM});
-        add(std::move(l), lm.name);
-    }
-    for (const Place &p : data.places) {
-        pack::Label l;
-        l.kind = pack::LabelKind::Place;
-        l.rank = p.rank;
-        l.pointsM.push_back({float(p.pointM.x), float(p.pointM.y), groundAt(terrain, p.pointM)});
-        add(std::move(l), p.name);
-    }
-    // Water: one label per name, at the centroid of its largest polygon.
-    std::map<std::string, std::pair<double, glm::dvec2>> waters;
-    for (const Area &a : data.areas) {
-        if (a.cls != AreaClass::Water || a.name.empty()) continue;
-        const double area = std::abs(signedArea(a.polygon.outer));
-        auto [it, added] = waters.try_emplace(a.name, area, centroid(a.polygon));
-        if (!added && area > it->second.first) it->second = {area, centroid(a.polygon)};
-    }
-    for (const auto &[name, w] : waters) {
-        pack::Label l;
-        l.kind = pack::LabelKind::Water;
-        l.pointsM.push_back({float(w.second.x), float(w.second.y), groundAt(terrain, w.second)});
-        add(std::move(l), name);
-    }
-    // The template of altitude labels on index contours (the runtime composes "120 m" from
-    // it): one glyph per character, so positions map back to characters.
-    {
-        const std::string digits = "-0123456789 m";
-        ShapedText t = shaper->shape(digits);
-        if (t.glyphs.size() == digits.size()) {
+        for (auto &[text, e] : streets)
+            for (const auto &line : chain(std::move(e.second))) {
+                pack::Label l;
+                l.kind = pack::LabelKind::Road;
+                l.rank = std::uint8_t(std::clamp(e.first, 0, 5));
+                for (const glm::dvec2 &p : line)
+                    l.pointsM.push_back({float(p.x), float(p.y), groundAt(terrain, p)});
+                add(std::move(l), text);
+            }
+        for (const pack::Landmark &lm : landmarks) {
+            if (lm.name.empty()) continue;
             pack::Label l;
-            l.kind = pack::LabelKind::Contour;
-            l.text = t.text;
-            l.glyphs = std::move(t.glyphs);
-            l.advancePx = t.advancePx;
-            l.pointsM = {{0.0f, 0.0f, 0.0f}};
-            out.labels.push_back(std::move(l));
+            l.kind = pack::LabelKind::Landmark;
+            l.rank = std::uint8_t(std::min<std::uint32_t>(lm.level, 255));
+            l.featureId = lm.featureId;
+            const glm::dvec2 c(lm.centroidM[0], lm.centroidM[1]);
+            l.pointsM.push_back({float(c.x), float(c.y), groundAt(terrain, c) + lm.heightM});
+            add(std::move(l), lm.name);
+        }
+        for (const Place &p : data.places) {
+            pack::Label l;
+            l.kind = pack::LabelKind::Place;
+            l.rank = p.rank;
+            l.pointsM.push_back(
+                {float(p.pointM.x), float(p.pointM.y), groundAt(terrain, p.pointM)});
+            add(std::move(l), p.name);
+        }
+        // Water: one label per name, at the centroid of its largest polygon.
+        std::map<std::string, std::pair<double, glm::dvec2>> waters;
+        for (const Area &a : data.areas) {
+            if (a.cls != AreaClass::Water || a.name.empty()) continue;
+            const double area = std::abs(signedArea(a.polygon.outer));
+            auto [it, added] = waters.try_emplace(a.name, area, centroid(a.polygon));
+            if (!added && area > it->second.first) it->second = {area, centroid(a.polygon)};
+        }
+        for (const auto &[name, w] : waters) {
+            pack::Label l;
+            l.kind = pack::LabelKind::Water;
+            l.pointsM.push_back(
+                {float(w.second.x), float(w.second.y), groundAt(terrain, w.second)});
+            add(std::move(l), name);
+        }
+        // The template of altitude labels on index contours (the runtime composes "120 m" from
+        // it): one glyph per character, so positions map back to characters.
+        {
+            const std::string digits = "-0123456789 m";
+            ShapedText t = shaper->shape(digits);
+            if (t.glyphs.size() == digits.size()) {
+                pack::Label l;
+                l.kind = pack::LabelKind::Contour;
+                l.text = t.text;
+                l.glyphs = std::move(t.glyphs);
+                l.advancePx = t.advancePx;
+                l.pointsM = {{0.0f, 0.0f, 0.0f}};
+                out.labels.push_back(std::move(l));
+            }
+        }
+    }
+    if (split.size() > 1) {
+        const auto bytes = fromRank0(split, [&](wire::Writer &w) {
+            for (const auto &[font, id] : shaper->glyphList())
+                w.pod(std::int32_t(font)), w.pod(std::uint32_t(id));
+        });
+        if (split.rank() != 0) {
+            std::vector<std::pair<int, unsigned>> glyphs;
+            wire::Reader rd(bytes);
+            while (rd.ok() && !rd.done()) {
+                std::int32_t font = 0;
+                std::uint32_t id = 0;
+                if (!rd.pod(font) || !rd.pod(id) || font < 0 || font > 1)
+                    throw std::runtime_error("rank 0 sent a glyph list that does not decode");
+                glyphs.emplace_back(int(font), unsigned(id));
+            }
+            shaper->useGlyphs(glyphs);
         }
     }
     out.atlas = shaper->atlas(split, resolveThreads(s.threads));

@@ -320,4 +320,12 @@ pack::GlyphAtlas Shaper::atlas() const { return atlas(Split::local(), 1); }
 
 const ShapeStats &Shaper::stats() const noexcept { return mImpl->stats; }
 
+std::vector<std::pair<int, unsigned>> Shaper::glyphList() const { return mImpl->glyphs; }
+
+void Shaper::useGlyphs(const std::vector<std::pair<int, unsigned>> &glyphs) {
+    mImpl->glyphIndex.clear(), mImpl->glyphs.clear();
+    for (const auto &[font, id] : glyphs)
+        mImpl->glyph(font, id);
+}
+
 } // namespace loamap::prep

@@ -12,6 +12,8 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace loamap::prep {
 
@@ -47,6 +49,10 @@ class Shaper {
      *  `split` and `threads`: every rank gets the same atlas) and packed. */
     pack::GlyphAtlas atlas(const Split &split, int threads) const;
     pack::GlyphAtlas atlas() const; ///< in one thread
+    /** The glyphs shaped so far, (font, glyph id) in atlas order; and the same set as if this
+     *  shaper had shaped them (on a rank that rasterizes a share of another's atlas). */
+    std::vector<std::pair<int, unsigned>> glyphList() const;
+    void useGlyphs(const std::vector<std::pair<int, unsigned>> &glyphs);
 
     const ShapeStats &stats() const noexcept;
 

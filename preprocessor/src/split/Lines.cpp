@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+// Line sharding (issue 16): which roads and areas a rank of a split holds, and the lines lent
+// to the groups whose cell windows reach them (split/Split.h).
+#include "cellwindows.h"
+#include "split/Split.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace loamap::prep {
+
+namespace {
+
+std::size_t heldLines(const SourceData &data) {
+    std::size_t n = 0;
+    for (const Road &r : data.roads)
+        n += r.away ? 0 : 1;
+    for (const Area &a : data.areas)
+        n += a.away ? 0 : 1;
+    return n;
+}
+
+bool keptEverywhere(const SourceData::LinesKept &kept, const Road &r) {
+    return r.styleClass == kCoastlineStyle || r.weight >= kept.fromWeight;
+}
+
+void dropLine(Road &r, const LineSummary &summary) {
+    r.away = summary;
+    std::vector<glm::dvec2>().swap(r.line);
+    std::string().swap(r.name);
+    std::string().swap(r.ref);
+}
+
+void dropLine(Area &a, const LineSummary &summary) {
+    a.away = summary;
+    a.polygon = Polygon{};
+    std::string().swap(a.name);
+}
+
+// The sorted, unique copy of `list`, checked against `size`.
+std::vector<std::uint32_t> sortedIndices(std::vector<std::uint32_t> list, std::size_t size,
+                                         const char *what) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    if (!list.empty() && list.back() >= size)
+        throw std::logic_error(std::string("lendLines: ") + what + " index out of range");
+    return list;
+}
+
+} // namespace
+
+std::size_t keepOwnLinework(SourceData &data, const Settings &s, const Split &split) {
+    const std::size_t lines = data.roads.size() + data.areas.size();
+    if (split.size() <= 1 || split.groups() <= 1 || data.linesKept) {
+        const std::size_t held = heldLines(data);
+        if (split.size() > 1) split.setHeldLines(lines, held);
+        return held;
+    }
+    // What every rank keeps: the linework of the thresholds over the whole extent. A threshold
+    // holds fewer lines the higher its weight, so those are the roads of the lowest weight
+    // whose linework is one window, and up, with every area (in every threshold's linework).
+    SourceData::LinesKept kept;
+    for (int w = 1; w <= kMaxWeight; ++w)
+        if (cellWindowLevel(data, w, s) == 0) {
+            kept.fromWeight = w, kept.areas = true;
+            break;
+        }
+    data.linesKept = kept;
+    const int me = split.rank();
+    if (me == 0) { // it writes the road network, the labels and every feature
+        split.setHeldLines(lines, lines);
+        return lines;
+    }
+    const ShardGrid shards(data, split.size());
+    for (Road &r : data.roads) {
+        if (keptEverywhere(kept, r)) continue;
+        const LineSummary sum = summaryOf(r);
+        if (shards.ownerOfPoint(sum.pointM) != me) dropLine(r, sum);
+    }
+    if (!kept.areas) {
+        std::vector<LineSummary> sums(data.areas.size());
+        std::vector<std::uint8_t> own(data.areas.size(), 0);
+        std::vector<std::array<double, 4>> woods; // this rank's: water is cut out of them
+        for (std::size_t i = 0; i < data.areas.size(); ++i) {
+            sums[i] = summaryOf(data.areas[i]);
+            own[i] = shards.ownerOfPoint(sums[i].pointM) == me;
+            if (own[i] && data.areas[i].cls == AreaClass::Wood) woods.push_back(sums[i].boxM);
+        }
+        const CellWindows grid(data.boundsM, 6);
+        const BoxIndex woodBoxes(std::move(woods), grid);
+        for (std::size_t i = 0; i < data.areas.size(); ++i) {
+            Area &a = data.areas[i];
+            if (own[i] || (a.cls == AreaClass::Water && !woodBoxes.meeting(sums[i].boxM).empty()))
+                continue;
+            dropLine(a, sums[i]);
+        }
+    }
+    const std::size_t held = heldLines(data);
+    split.setHeldLines(lines, held);
+    return held;
+}
+
+LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &roadsOf,
+                    const std::vector<std::vector<std::uint32_t>> &areasOf, const Split &split) {
+    LentLines out;
+    if (split.size() <= 1 || !data.linesKept) return out;
+    const SourceData::LinesKept &kept = *data.linesKept;
+    const ShardGrid shards(data, split.size());
+    const int me = split.rank(), groups = split.groups();
+    if (int(roadsOf.size()) != groups || int(areasOf.size()) != groups)
+        throw std::logic_error("lendLines: one list of roads and of areas per group");
+    std::vector<std::vector<int>> ranksOf(static_cast<std::size_t>(groups));
+    for (int r = 0; r < split.size(); ++r)
+        ranksOf[std::size_t(split.groupOf(r))].push_back(r);
+    // The owners send: each line to every other rank of each group that needs it.
+    std::vector<wire::Writer> roadsTo(std::size_t(split.size())), areasTo(roadsTo.size());
+    for (int g = 0; g < groups; ++g) {
+        for (const std::uint32_t ri :
+             sortedIndices(roadsOf[std::size_t(g)], data.roads.size(), "road")) {
+            const Road &r = data.roads[ri];
+            if (r.away || keptEverywhere(kept, r) || shards.ownerOfPoint(summaryOf(r).pointM) != me)
+                continue;
+            for (const int to : ranksOf[std::size_t(g)])
+                if (to != me)
+                    roadsTo[std::size_t(to)].pod(ri), roadsTo[std::size_t(to)].pods(r.line);
+        }
+        if (kept.areas) continue;
+        for (const std::uint32_t ai :
+             sortedIndices(areasOf[std::size_t(g)], data.areas.size(), "area")) {
+            const Area &a = data.areas[ai];
+            if (a.away || shards.ownerOfPoint(summaryOf(a).pointM) != me) continue;
+            for (const int to : ranksOf[std::size_t(g)])
+                if (to != me)
+                    areasTo[std::size_t(to)].pod(ai),
+                        wire::write(areasTo[std::size_t(to)], a.polygon);
+        }
+    }
+    std::vector<std::vector<std::uint8_t>> bytes(roadsTo.size());
+    for (std::size_t r = 0; r < bytes.size(); ++r) {
+        wire::Writer w;
+        w.pods(roadsTo[r].bytes()), w.pods(areasTo[r].bytes());
+        bytes[r] = std::move(w.bytes());
+    }
+    const std::size_t mine = std::size_t(split.groupOf(me));
+    const std::vector<std::uint32_t> wantRoads =
+        sortedIndices(roadsOf[mine], data.roads.size(), "road");
+    const std::vector<std::uint32_t> wantAreas =
+        sortedIndices(areasOf[mine], data.areas.size(), "area");
+    const auto got = split.allToAll(std::move(bytes));
+    for (std::size_t from = 0; from < got.size(); ++from) {
+        const auto bad = [&]() {
+            return std::runtime_error("rank " + std::to_string(from) +
+                                      " sent lines that do not decode");
+        };
+        wire::Reader rd(got[from]);
+        std::vector<std::uint8_t> roadBytes, areaBytes;
+        if (!rd.pods(roadBytes) || !rd.pods(areaBytes) || !rd.done()) throw bad();
+        // Each line once, from its owner, one this rank's group needs; kept where not held.
+        const auto expected = [&](const std::vector<std::uint32_t> &want, std::uint32_t i,
+                                  glm::dvec2 point) {
+            return std::binary_search(want.begin(), want.end(), i) &&
+                   shards.ownerOfPoint(point) == int(from);
+        };
+        for (wire::Reader rr(roadBytes); !rr.done();) {
+            std::uint32_t ri = 0;
+            std::vector<glm::dvec2> line;
+            if (!rr.pod(ri) || !rr.pods(line) || ri >= data.roads.size() ||
+                !expected(wantRoads, ri, summaryOf(data.roads[ri]).pointM) || out.roads.count(ri))
+                throw bad();
+            if (data.roads[ri].away) out.roads.emplace(ri, std::move(line));
+        }
+        for (wire::Reader ra(areaBytes); !ra.done();) {
+            std::uint32_t ai = 0;
+            Polygon polygon;
+            if (!ra.pod(ai) || !wire::read(ra, polygon) || ai >= data.areas.size() ||
+                !expected(wantAreas, ai, summaryOf(data.areas[ai]).pointM) || out.areas.count(ai))
+                throw bad();
+            if (data.areas[ai].away) out.areas.emplace(ai, std::move(polygon));
+        }
+    }
+    for (const std::uint32_t ri : wantRoads)
+        if (data.roads[ri].away && !out.roads.count(ri))
+            throw std::runtime_error("the line of road " + std::to_string(ri) +
+                                     " did not arrive from the rank owning its shard");
+    for (const std::uint32_t ai : wantAreas)
+        if (data.areas[ai].away && !out.areas.count(ai))
+            throw std::runtime_error("the outline of area " + std::to_string(ai) +
+                                     " did not arrive from the rank owning its shard");
+    split.addLentLines(out.roads.size() + out.areas.size());
+    return out;
+}
+
+} // namespace loamap::prep
