@@ -82,6 +82,8 @@ int main(int argc, char **argv) {
     const std::vector<double> lent = split->gatherValue(double(split->held().lent));
     const std::vector<double> linesKept = split->gatherValue(double(split->heldLines().kept));
     const std::vector<double> linesLent = split->gatherValue(double(split->heldLines().lentAtOnce));
+    const std::vector<double> keptVertices =
+        split->gatherValue(double(split->heldLines().keptVertices));
     if (split->rank() == 0) {
         std::fprintf(stderr, "  %d ranks, %d threads each; peak RSS per rank (MiB):", split->size(),
                      cmd->settings.threads);
@@ -100,6 +102,10 @@ int main(int argc, char **argv) {
                          static_cast<unsigned long long>(split->heldLines().lines));
             for (std::size_t r = 0; r < linesKept.size(); ++r)
                 std::fprintf(stderr, " %.0f + %.0f", linesKept[r], linesLent[r]);
+            std::fprintf(stderr, "\n  their vertices kept per rank (of %llu):",
+                         static_cast<unsigned long long>(split->heldLines().vertices));
+            for (const double v : keptVertices)
+                std::fprintf(stderr, " %.0f", v);
             std::fputc('\n', stderr);
         }
         // Load balance: each rank's time on its own items, and in exchanges (mostly waiting for

@@ -12,13 +12,30 @@ namespace loamap::prep {
 
 namespace {
 
-std::size_t heldLines(const SourceData &data) {
-    std::size_t n = 0;
-    for (const Road &r : data.roads)
-        n += r.away ? 0 : 1;
-    for (const Area &a : data.areas)
-        n += a.away ? 0 : 1;
-    return n;
+// How many lines this rank holds, and their vertices and those of all lines, for the report.
+struct Count {
+    std::size_t held = 0, vertices = 0, heldVertices = 0;
+};
+Count heldLines(const SourceData &data) {
+    Count c;
+    for (const Road &r : data.roads) {
+        const std::size_t v = summaryOf(r).vertices;
+        c.held += r.away ? 0 : 1, c.vertices += v, c.heldVertices += r.away ? 0 : v;
+    }
+    for (const Area &a : data.areas) {
+        const LineSummary sum = summaryOf(a);
+        const std::size_t v = std::size_t(sum.vertices) + sum.holeVertices;
+        c.held += a.away ? 0 : 1, c.vertices += v, c.heldVertices += a.away ? 0 : v;
+    }
+    return c;
+}
+
+std::size_t report(const SourceData &data, const Split &split) {
+    const Count c = heldLines(data);
+    if (split.size() > 1)
+        split.setHeldLines(data.roads.size() + data.areas.size(), c.held, c.vertices,
+                           c.heldVertices);
+    return c.held;
 }
 
 bool keptEverywhere(const SourceData::LinesKept &kept, const Road &r) {
@@ -51,12 +68,7 @@ std::vector<std::uint32_t> sortedIndices(std::vector<std::uint32_t> list, std::s
 } // namespace
 
 std::size_t keepOwnLinework(SourceData &data, const Settings &s, const Split &split) {
-    const std::size_t lines = data.roads.size() + data.areas.size();
-    if (split.size() <= 1 || split.groups() <= 1 || data.linesKept) {
-        const std::size_t held = heldLines(data);
-        if (split.size() > 1) split.setHeldLines(lines, held);
-        return held;
-    }
+    if (split.size() <= 1 || split.groups() <= 1 || data.linesKept) return report(data, split);
     // What every rank keeps: the linework of the thresholds over the whole extent. A threshold
     // holds fewer lines the higher its weight, so those are the roads of the lowest weight
     // whose linework is one window, and up, with every area (in every threshold's linework).
@@ -68,10 +80,7 @@ std::size_t keepOwnLinework(SourceData &data, const Settings &s, const Split &sp
         }
     data.linesKept = kept;
     const int me = split.rank();
-    if (me == 0) { // it writes the road network, the labels and every feature
-        split.setHeldLines(lines, lines);
-        return lines;
-    }
+    if (me == 0) return report(data, split); // it writes the road network, the labels
     const ShardGrid shards(data, split.size());
     for (Road &r : data.roads) {
         if (keptEverywhere(kept, r)) continue;
@@ -96,9 +105,7 @@ std::size_t keepOwnLinework(SourceData &data, const Settings &s, const Split &sp
             dropLine(a, sums[i]);
         }
     }
-    const std::size_t held = heldLines(data);
-    split.setHeldLines(lines, held);
-    return held;
+    return report(data, split);
 }
 
 LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &roadsOf,

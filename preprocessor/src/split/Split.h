@@ -87,10 +87,13 @@ class Split {
      *  are, how many this rank keeps, and the most lent to it for one map. */
     struct HeldLines {
         std::uint64_t lines = 0, kept = 0, lentAtOnce = 0;
+        std::uint64_t vertices = 0, keptVertices = 0; ///< of the lines and rings
     };
     HeldLines heldLines() const { return mHeldLines; }
-    void setHeldLines(std::uint64_t lines, std::uint64_t kept) const {
+    void setHeldLines(std::uint64_t lines, std::uint64_t kept, std::uint64_t vertices,
+                      std::uint64_t keptVertices) const {
         mHeldLines.lines = lines, mHeldLines.kept = kept;
+        mHeldLines.vertices = vertices, mHeldLines.keptVertices = keptVertices;
     }
     void addLentLines(std::uint64_t lent) const {
         mHeldLines.lentAtOnce = std::max(mHeldLines.lentAtOnce, lent);
