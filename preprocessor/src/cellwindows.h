@@ -176,6 +176,14 @@ std::vector<std::vector<Polygon>> thresholdCells(const SourceData &data,
                                                  int threads, std::vector<std::string> *warnings,
                                                  std::vector<WindowStats> *stats = nullptr);
 
+/** A threshold's whole linework for the ranks of `group` of a split whose ranks hold part of
+ *  the lines (keepOwnLinework): what the cells over the whole extent read of it, the lines
+ *  this rank does not hold lent to it (lendLines), as a SourceData of its roads, areas and
+ *  barriers; on the other groups' ranks, nothing. For the threshold whose window CGAL could
+ *  not build, redone over the whole extent. Collective. */
+SourceData lendThresholdLinework(const SourceData &data, int minWeight, int group,
+                                 const Split &split);
+
 /** thresholdCells of one threshold in one process, with the windows' statistics. */
 std::vector<Polygon> windowedCells(const SourceData &data, int minWeight, const Settings &settings,
                                    WindowStats *stats = nullptr);

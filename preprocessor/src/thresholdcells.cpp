@@ -123,10 +123,10 @@ void unlend(std::vector<WindowLinework> &lw, const SourceData &data) {
     }
 }
 
-// A threshold's linework over the whole extent for the ranks of `group` (the step that redoes
-// a threshold whose window failed): lent to them, and on them a copy of what cells.cpp reads
-// of it (elsewhere nothing). Collective.
-SourceData wholeLinework(const SourceData &data, int minWeight, int group, const Split &split) {
+} // namespace
+
+SourceData lendThresholdLinework(const SourceData &data, int minWeight, int group,
+                                 const Split &split) {
     std::vector<std::vector<std::uint32_t>> roadsOf(std::size_t(split.groups())),
         areasOf(roadsOf.size());
     for (std::size_t i = 0; i < data.roads.size(); ++i)
@@ -155,6 +155,8 @@ SourceData wholeLinework(const SourceData &data, int minWeight, int group, const
     if (minWeight <= 1) whole.barriers = data.barriers;
     return whole;
 }
+
+namespace {
 
 // The pieces (before the opening) of the thresholds with windows, round by round: one map
 // per round over the windows computed in it (every threshold's together), whose answers say
@@ -298,7 +300,7 @@ std::vector<std::vector<Polygon>> cellsWithStats(const SourceData &data,
         if (split.size() > 1 && data.linesKept) {
             const std::vector<int> group = dealLargestFirst(cost, split.groups());
             for (std::size_t j = 0; j < redo.size(); ++j)
-                whole[j] = wholeLinework(data, thresholds[redo[j]], group[j], split);
+                whole[j] = lendThresholdLinework(data, thresholds[redo[j]], group[j], split);
         }
         auto again = mapShared<CellStep>(split, cost, threads, [&](std::size_t j) {
             const bool lent = split.size() > 1 && data.linesKept;

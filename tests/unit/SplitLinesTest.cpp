@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -179,4 +180,42 @@ TEST(SplitTest, ALineThatDoesNotArriveIsAnError) {
     EXPECT_EQ(errors[1], "");
     EXPECT_NE(errors[2].find("did not arrive from the rank owning its shard"), std::string::npos)
         << errors[2];
+}
+
+TEST(SplitTest, AThresholdRedoneOverTheWholeExtentGetsEveryLineLentToItsGroup) {
+    // The redo of a threshold whose window CGAL could not build: its group's ranks get every
+    // line of it, and their cells over the whole extent are the one process's.
+    const SourceData city = cityWithWood();
+    const Settings s = windowed(city);
+    for (const int w : {1, 4}) {
+        const std::vector<Polygon> one = cellPiecesBeforeOpening(city, w, s);
+        ASSERT_FALSE(one.empty());
+        const auto ranks = onRanks<std::vector<Polygon>>(3, [&](const Split &split) {
+            SourceData d = city;
+            keepOwnShards(d, split);
+            keepOwnLinework(d, s, split);
+            const SourceData whole = lendThresholdLinework(d, w, 2, split);
+            if (split.rank() != 2) return std::vector<Polygon>{};
+            if (std::none_of(d.roads.begin(), d.roads.end(),
+                             [&](const Road &r) { return r.away && r.weight >= w; }))
+                throw std::runtime_error("rank 2 holds every road: nothing was lent");
+            return cellPiecesBeforeOpening(whole, w, s);
+        });
+        EXPECT_TRUE(ranks[0].empty());
+        EXPECT_TRUE(ranks[1].empty());
+        EXPECT_TRUE(samePolygons(ranks[2], one)) << "weight " << w;
+        // Without the lent lines the rank cannot cut them: an error, never other cells.
+        const auto errors = onRanks<std::string>(3, [&](const Split &split) {
+            SourceData d = city;
+            keepOwnShards(d, split);
+            keepOwnLinework(d, s, split);
+            try {
+                if (split.rank() == 2) cellPiecesBeforeOpening(d, w, s);
+            } catch (const std::logic_error &e) {
+                return std::string(e.what());
+            }
+            return std::string();
+        });
+        EXPECT_NE(errors[2].find("not held on this rank"), std::string::npos) << errors[2];
+    }
 }
