@@ -307,10 +307,11 @@ if(LOAMAP_HAVE_MPI)
                     -DMODE=match)
     loamap_mpi_test(monaco_osrm_windows 2 "${osm}/monaco.osm.pbf|--cell-window-vertices|2000"
                     -DMODE=match)
-    # Every rank a group of its own (as one rank per node): the ranks keep their own lines and
-    # borrow those their windows reach (split/Lines.cpp), on both kinds of input.
+    # Each rank but 0 keeps its own lines and borrows those its windows reach
+    # (split/Lines.cpp): the ranks of one node sharing a counter, and every rank a group of its
+    # own (as one rank per node).
     loamap_mpi_test(monaco_own_lines 3 "${osm}/monaco-latest.osm.pbf|--cell-window-vertices|500"
-                    -DMODE=match -DOWN_LINES=1)
+                    -DMODE=match -DOWN_LINES=1 -DNODE_COUNTER=0)
     loamap_mpi_test(monaco_osrm_own_lines 2 "${osm}/monaco.osm.pbf|--cell-window-vertices|2000"
                     -DMODE=match -DOWN_LINES=1)
     loamap_mpi_test(helsinki_own_lines 3 "${osm}/Helsinki.osm.pbf|--cell-window-vertices|1000"

@@ -187,6 +187,8 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
         rounds = std::max(rounds, kRounds);
     }
     using Job = WindowJob;
+    // Each window is dealt to a rank, not to a node: a rank holds only its windows' lines.
+    const RanksAsGroups ranks(split);
     for (int r = 0; r < rounds; ++r) {
         std::vector<Job> jobs;
         std::vector<double> cost;
@@ -203,8 +205,8 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
         static const std::vector<glm::dvec2> none;
         std::vector<WindowCells> answers;
         {
-            const LentLines lent = lendToWindows(data, lw, grids, r, jobs, cost, split);
-            answers = mapShared<WindowCells>(split, cost, threads, [&](std::size_t j) {
+            const LentLines lent = lendToWindows(data, lw, grids, r, jobs, cost, ranks);
+            answers = mapShared<WindowCells>(ranks, cost, threads, [&](std::size_t j) {
                 const Job &job = jobs[j];
                 const auto &reached = requests[job.k][r];
                 const auto at = reached.find(job.tile);
@@ -297,12 +299,13 @@ std::vector<std::vector<Polygon>> cellsWithStats(const SourceData &data,
         std::vector<double> cost(redo.size(), 1.0);
         // Where ranks hold part of the lines, each redo's group gets its threshold's every line.
         std::vector<SourceData> whole(redo.size());
+        const RanksAsGroups ranks(split); // each redo's lines to one rank
         if (split.size() > 1 && data.linesKept) {
-            const std::vector<int> group = dealLargestFirst(cost, split.groups());
+            const std::vector<int> group = dealLargestFirst(cost, ranks.groups());
             for (std::size_t j = 0; j < redo.size(); ++j)
-                whole[j] = lendThresholdLinework(data, thresholds[redo[j]], group[j], split);
+                whole[j] = lendThresholdLinework(data, thresholds[redo[j]], group[j], ranks);
         }
-        auto again = mapShared<CellStep>(split, cost, threads, [&](std::size_t j) {
+        auto again = mapShared<CellStep>(ranks, cost, threads, [&](std::size_t j) {
             const bool lent = split.size() > 1 && data.linesKept;
             return CellStep{
                 cellPiecesBeforeOpening(lent ? whole[j] : data, thresholds[redo[j]], s)};

@@ -2,11 +2,12 @@
 # loamap-pack-mpi end to end (issue 16), run by ctest:
 #   cmake -DMPIEXEC=mpirun -DNP=2 -DPACK=loamap-pack -DPACK_MPI=loamap-pack-mpi
 #         -DARGS="in.osm.pbf|--dem|x.hgt" -DOUT=dir -DMODE=match|fail [-DREGEX=...]
-#         [-DFAIL_RANK=r] [-DOWN_LINES=1] -P MpiPack.cmake
+#         [-DFAIL_RANK=r] [-DOWN_LINES=1] [-DNODE_COUNTER=0] -P MpiPack.cmake
 # match: the pack of NP ranks is byte-identical to loamap-pack's on the same input and options.
-#        OWN_LINES: no node shares a counter (LOAMAP_SPLIT_NODE_COUNTER=0), so every rank but 0
-#        keeps its own shards' lines and borrows what its windows reach; each must keep fewer
-#        than all, and borrow some.
+#        OWN_LINES: every rank but 0 keeps its own shards' lines and borrows what its windows
+#        reach; each must keep fewer than all, and borrow some.
+#        NODE_COUNTER=0: no node shares a counter (LOAMAP_SPLIT_NODE_COUNTER=0): every rank is a
+#        group of its own, as with one rank per node.
 # fail:  the run exits non-zero, prints REGEX, and leaves no pack and no temporary file.
 # Root-safe: OpenMPI refuses root unless told (CI runs as root); shared-memory transport
 # without single-copy (containers forbid the ptrace it needs); more ranks than cores allowed.
@@ -14,8 +15,8 @@ set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
 set(ENV{OMPI_MCA_btl_vader_single_copy_mechanism} none)
 set(ENV{OMPI_MCA_rmaps_base_oversubscribe} 1)
-if(OWN_LINES)
-    set(ENV{LOAMAP_SPLIT_NODE_COUNTER} 0)
+if(DEFINED NODE_COUNTER)
+    set(ENV{LOAMAP_SPLIT_NODE_COUNTER} ${NODE_COUNTER})
 endif()
 if(DEFINED FAIL_RANK)
     set(ENV{LOAMAP_MPI_FAIL_RANK} ${FAIL_RANK})

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Line sharding (issue 16): where the ranks take the cell windows in several groups, a rank
-// other than 0 keeps the roads and areas of its own shards, and the lines its group's windows
-// reach travel to it for that map (keepOwnLinework, lendLines). The cells and the pack stay
-// the one process's.
+// Line sharding (issue 16): a rank other than 0 keeps the roads and areas of its own shards,
+// and the lines its cell windows reach travel to it for that round (keepOwnLinework, lendLines;
+// the windows go to the ranks, not to the nodes). The cells and the pack stay the one
+// process's.
 #include "SplitHarness.h"
 #include "cellwindows.h"
 #include "model.h"
@@ -80,8 +80,10 @@ TEST(SplitTest, EachRankKeepsItsOwnLinesAndBorrowsWhatItsWindowsReach) {
         ASSERT_GT(cellWindowLevel(city, w, s), 0) << "weight " << w << " is not in windows";
     const auto local = thresholdCells(city, thresholds, s, Split::local(), 1, nullptr);
     const std::size_t lines = city.roads.size() + city.areas.size();
-    // Every rank a group of its own, and a node of two beside a node of one.
-    for (const std::vector<int> &groups : {std::vector<int>{}, std::vector<int>{0, 0, 1}}) {
+    // Every rank a group of its own, a node of two beside a node of one, and one node of three:
+    // the windows go to the ranks whatever the groups (RanksAsGroups).
+    for (const std::vector<int> &groups :
+         {std::vector<int>{}, std::vector<int>{0, 0, 1}, std::vector<int>{0, 0, 0}}) {
         const auto ranks = onRanks<Held>(
             3, [&](const Split &split) { return heldOn(city, s, thresholds, split); }, groups);
         for (std::size_t r = 0; r < ranks.size(); ++r) {
@@ -119,11 +121,6 @@ TEST(SplitTest, EachRankKeepsItsOwnLinesAndBorrowsWhatItsWindowsReach) {
         for (int r = 1; r < 3; ++r)
             EXPECT_GT(std::count(ranks[0].roadOwner.begin(), ranks[0].roadOwner.end(), r), 3);
     }
-    // One node whose ranks share every window: each rank would need every line, and keeps it.
-    const auto node = onRanks<Held>(
-        3, [&](const Split &split) { return heldOn(city, s, thresholds, split); }, {0, 0, 0});
-    for (const Held &h : node)
-        EXPECT_EQ(h.lines.kept, lines);
 }
 
 TEST(SplitTest, PacksWithLinesLentAreByteIdenticalAndLabelsComeFromRankZero) {
@@ -143,11 +140,15 @@ TEST(SplitTest, PacksWithLinesLentAreByteIdenticalAndLabelsComeFromRankZero) {
     };
     const std::vector<std::uint8_t> one = packBytes(Split::local(), "lines-one.loapack");
     ASSERT_GT(one.size(), 1000u);
-    for (const std::vector<int> &groups : {std::vector<int>{}, std::vector<int>{0, 0, 1}}) {
+    for (const std::vector<int> &groups :
+         {std::vector<int>{}, std::vector<int>{0, 0, 1}, std::vector<int>{0, 0, 0}}) {
         const auto all = onRanks<std::vector<std::uint8_t>>(
             3,
             [&](const Split &split) {
-                return packBytes(split, "lines-g" + std::to_string(groups.size()) + ".loapack");
+                std::string name = "lines-g";
+                for (const int g : groups)
+                    name += std::to_string(g);
+                return packBytes(split, name + ".loapack");
             },
             groups);
         EXPECT_TRUE(all[0] == one)

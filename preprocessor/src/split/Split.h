@@ -108,6 +108,38 @@ class Split {
 };
 
 /**
+ * `base` with every rank a group of its own, for the maps whose items read lines a rank
+ * borrows (the cell windows, split/Lines.cpp): mapShared deals their items to the ranks by cost
+ * and a rank's threads take its own from a counter of its own, so a rank needs the lines of
+ * its own windows only, where a node's counter would let any rank of the node take any window.
+ * Exchanges go through `base`; the times and the lines lent are added to it when this goes.
+ */
+class RanksAsGroups final : public Split {
+  public:
+    explicit RanksAsGroups(const Split &base) : mBase(base) {}
+    ~RanksAsGroups() override {
+        for (const Times &t : callTimes())
+            mBase.addTimes(t.computeS, t.exchangeS, t.decodeS);
+        mBase.addLentLines(heldLines().lentAtOnce);
+    }
+    RanksAsGroups(const RanksAsGroups &) = delete;
+    RanksAsGroups &operator=(const RanksAsGroups &) = delete;
+    int rank() const override { return mBase.rank(); }
+    int size() const override { return mBase.size(); }
+    std::vector<std::vector<std::uint8_t>>
+    allGather(std::vector<std::uint8_t> mine) const override {
+        return mBase.allGather(std::move(mine));
+    }
+    std::vector<std::vector<std::uint8_t>>
+    allToAll(std::vector<std::vector<std::uint8_t>> perRank) const override {
+        return mBase.allToAll(std::move(perRank));
+    }
+
+  private:
+    const Split &mBase;
+};
+
+/**
  * Shards: the quadtree tiles of one level over the building extent (the box of the building
  * centroids; the data's bounds without buildings). A point outside the extent belongs to the
  * nearest edge tile. Tiles are numbered in Morton order, and each rank owns one run of them in
@@ -169,19 +201,17 @@ Lent lendFootprints(const SourceData &data, const std::vector<std::vector<std::u
                     const std::vector<int> &group, const Split &split);
 
 /**
- * Line sharding, after keepOwnShards and the sea: where the ranks of a split take the cell
- * windows in several groups (Split::groups(), the nodes of loamap-pack-mpi), a rank other than
- * 0 keeps the geometry (and names) of the roads and areas whose job it makes (by the shard of
- * LineSummary::pointM, as buildScene deals them), of the waters meeting its own woods (cut out
- * of them), and of what every rank keeps (SourceData::linesKept): the coastlines (the sea is
- * cut from them first), and the linework of the thresholds computed over the whole extent
- * (within Settings::cellWindowVertices by definition: the roads of the lowest such weight
- * and up, and every area). The others keep their summary only (Road::away, Area::away): the
- * windows' lines travel to the groups computing them (lendLines). Rank 0, which writes the
- * road network, the labels and every feature, keeps every line. Where one group takes every
- * window (the ranks of one node share its counter) every rank would need every line: nothing
- * is dropped. Sets SourceData::linesKept on every rank where lines are dropped; nothing to do
- * in one process. Returns how many roads and areas this rank holds.
+ * Line sharding, after keepOwnShards and the sea: a rank other than 0 keeps the geometry (and
+ * names) of the roads and areas whose job it makes (by the shard of LineSummary::pointM, as
+ * buildScene deals them), of the waters meeting its own woods (cut out of them), and of what
+ * every rank keeps (SourceData::linesKept): the coastlines (the sea is cut from them first),
+ * and the linework of the thresholds computed over the whole extent (within
+ * Settings::cellWindowVertices by definition: the roads of the lowest such weight and up, and
+ * every area). The others keep their summary only (Road::away, Area::away): the cell windows
+ * are dealt to the ranks, not to the nodes (RanksAsGroups), and their lines travel to the rank
+ * computing them (lendLines). Rank 0, which writes the road network, the labels and every
+ * feature, keeps every line. Sets SourceData::linesKept on every rank; nothing to do in one
+ * process. Returns how many roads and areas this rank holds.
  */
 std::size_t keepOwnLinework(SourceData &data, const Settings &settings, const Split &split);
 
