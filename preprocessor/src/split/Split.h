@@ -118,6 +118,7 @@ class RanksAsGroups final : public Split {
   public:
     explicit RanksAsGroups(const Split &base) : mBase(base) {}
     ~RanksAsGroups() override {
+        if (mBase.size() <= 1) return; // one process: nothing to add (Split::local() is shared)
         for (const Times &t : callTimes())
             mBase.addTimes(t.computeS, t.exchangeS, t.decodeS);
         mBase.addLentLines(heldLines().lentAtOnce);
