@@ -84,7 +84,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
             for (Road &r : data.roads)
                 if (r.styleClass == kCoastlineStyle) r.drawn = false;
     }
-    // Where the ranks take the cell windows in several groups, each keeps its shards' lines.
+    // A rank other than 0 keeps its own lines; windows borrow the rest (split/Lines.cpp).
     keepOwnLinework(data, s, split);
     Generalization g;
     {
