@@ -240,6 +240,13 @@ set_tests_properties(bench_route_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED mo
 
 # The soak: a random camera walk with small budgets and mode switches (tools/test.sh runs a
 # longer one; `loamap-soak PACK --frames 10000` is the full soak).
+# K x K copies of an OSM extract, for the line-sharding bench (tools/bench-mpi-lines.sh).
+add_executable(loamap-tile-osm bench/TileOsm.cpp)
+target_link_libraries(loamap-tile-osm PRIVATE ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT ${LZ4_LIBRARY}
+                                              Threads::Threads)
+loamap_apply_policy(loamap-tile-osm)
+set_source_files_properties(bench/TileOsm.cpp PROPERTIES COMPILE_OPTIONS "-Wno-stringop-overread")
+
 add_executable(loamap-soak bench/Soak.cpp)
 target_link_libraries(loamap-soak PRIVATE loamap_tools_common PkgConfig::GLESV2)
 loamap_apply_policy(loamap-soak)
@@ -316,6 +323,9 @@ if(LOAMAP_HAVE_MPI)
                     -DMODE=match -DOWN_LINES=1)
     loamap_mpi_test(helsinki_own_lines 3 "${osm}/Helsinki.osm.pbf|--cell-window-vertices|1000"
                     -DMODE=match -DOWN_LINES=1)
+    # LOAMAP_SPLIT_LINES=0: every rank keeps every line, the windows from the node's counter.
+    loamap_mpi_test(monaco_all_lines 2 "${osm}/monaco-latest.osm.pbf|--cell-window-vertices|500"
+                    -DMODE=match -DSPLIT_LINES=0)
     loamap_mpi_test(monaco_terrain 3
                     "${osm}/monaco-latest.osm.pbf|--dem|${CMAKE_CURRENT_SOURCE_DIR}/data/dem/N43E007.hgt"
                     -DMODE=match)

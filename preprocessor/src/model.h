@@ -172,11 +172,15 @@ struct Settings {
     std::string demPath; ///< --dem: terrain from this DEM (empty: none)
     double terrainSpacingM = 30.0;
     int quantizationBits = 14;
-    std::string codec = "draco";   ///< mesh codec of terrain (and of city tiles without prisms)
-    bool prisms = true;            ///< city tiles as LOAMAP_prisms (false: meshes, --city-geometry)
-    double prismQuantumM = 0.05;   ///< LOAMAP_prisms plan quantum
-    double prismQuantumZM = 0.01;  ///< LOAMAP_prisms height quantum
-    int threads = 0;               ///< worker threads (--threads); 0: the hardware's
+    std::string codec = "draco";  ///< mesh codec of terrain (and of city tiles without prisms)
+    bool prisms = true;           ///< city tiles as LOAMAP_prisms (false: meshes, --city-geometry)
+    double prismQuantumM = 0.05;  ///< LOAMAP_prisms plan quantum
+    double prismQuantumZM = 0.01; ///< LOAMAP_prisms height quantum
+    int threads = 0;              ///< worker threads (--threads); 0: the hardware's
+    /** loamap-pack-mpi: a rank other than 0 keeps its own lines and the cell windows go to the
+     *  ranks (keepOwnLinework); false (LOAMAP_SPLIT_LINES=0): every rank keeps every line and
+     *  the windows are taken from the node's counter, faster where memory allows. */
+    bool splitLines = true;
     bool labels = true;            ///< label candidates and their glyphs (--labels off)
     std::string labelFont;         ///< --font; empty: DejaVu Sans Bold
     std::string labelFallbackFont; ///< --fallback-font; empty: GNU FreeSans

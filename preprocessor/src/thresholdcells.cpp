@@ -187,8 +187,10 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
         rounds = std::max(rounds, kRounds);
     }
     using Job = WindowJob;
-    // Each window is dealt to a rank, not to a node: a rank holds only its windows' lines.
-    const RanksAsGroups ranks(split);
+    // Where ranks hold part of the lines, each window is dealt to a rank, not to a node: a rank
+    // borrows only its own windows' lines.
+    const RanksAsGroups perRank(split);
+    const Split &ranks = data.linesKept ? static_cast<const Split &>(perRank) : split;
     for (int r = 0; r < rounds; ++r) {
         std::vector<Job> jobs;
         std::vector<double> cost;
@@ -299,7 +301,8 @@ std::vector<std::vector<Polygon>> cellsWithStats(const SourceData &data,
         std::vector<double> cost(redo.size(), 1.0);
         // Where ranks hold part of the lines, each redo's group gets its threshold's every line.
         std::vector<SourceData> whole(redo.size());
-        const RanksAsGroups ranks(split); // each redo's lines to one rank
+        const RanksAsGroups perRank(split); // each redo's lines to one rank
+        const Split &ranks = data.linesKept ? static_cast<const Split &>(perRank) : split;
         if (split.size() > 1 && data.linesKept) {
             const std::vector<int> group = dealLargestFirst(cost, ranks.groups());
             for (std::size_t j = 0; j < redo.size(); ++j)

@@ -2,12 +2,13 @@
 # loamap-pack-mpi end to end (issue 16), run by ctest:
 #   cmake -DMPIEXEC=mpirun -DNP=2 -DPACK=loamap-pack -DPACK_MPI=loamap-pack-mpi
 #         -DARGS="in.osm.pbf|--dem|x.hgt" -DOUT=dir -DMODE=match|fail [-DREGEX=...]
-#         [-DFAIL_RANK=r] [-DOWN_LINES=1] [-DNODE_COUNTER=0] -P MpiPack.cmake
+#         [-DFAIL_RANK=r] [-DOWN_LINES=1] [-DNODE_COUNTER=0] [-DSPLIT_LINES=0] -P MpiPack.cmake
 # match: the pack of NP ranks is byte-identical to loamap-pack's on the same input and options.
 #        OWN_LINES: every rank but 0 keeps its own shards' lines and borrows what its windows
 #        reach; each must keep fewer than all, and borrow some.
 #        NODE_COUNTER=0: no node shares a counter (LOAMAP_SPLIT_NODE_COUNTER=0): every rank is a
 #        group of its own, as with one rank per node.
+#        SPLIT_LINES=0: every rank keeps every line (LOAMAP_SPLIT_LINES=0); none may borrow one.
 # fail:  the run exits non-zero, prints REGEX, and leaves no pack and no temporary file.
 # Root-safe: OpenMPI refuses root unless told (CI runs as root); shared-memory transport
 # without single-copy (containers forbid the ptrace it needs); more ranks than cores allowed.
@@ -15,6 +16,9 @@ set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
 set(ENV{OMPI_MCA_btl_vader_single_copy_mechanism} none)
 set(ENV{OMPI_MCA_rmaps_base_oversubscribe} 1)
+if(DEFINED SPLIT_LINES)
+    set(ENV{LOAMAP_SPLIT_LINES} ${SPLIT_LINES})
+endif()
 if(DEFINED NODE_COUNTER)
     set(ENV{LOAMAP_SPLIT_NODE_COUNTER} ${NODE_COUNTER})
 endif()
@@ -60,6 +64,15 @@ if(OWN_LINES)
                                 "borrowed ${CMAKE_MATCH_2}: expected fewer than all, and some")
         endif()
     endforeach()
+endif()
+if(DEFINED SPLIT_LINES AND NOT SPLIT_LINES)
+    if(NOT "${err}" MATCHES "lines held per rank \\(kept \\+ most lent at once, of ([0-9]+)\\):")
+        message(FATAL_ERROR "no line of lines held per rank")
+    endif()
+    string(REPEAT " ${CMAKE_MATCH_1} \\+ 0" ${NP} all_kept)
+    if(NOT "${err}" MATCHES "of ${CMAKE_MATCH_1}\\):${all_kept}\n")
+        message(FATAL_ERROR "LOAMAP_SPLIT_LINES=0: a rank did not keep every line")
+    endif()
 endif()
 set(one_pack ${OUT}/one.loapack)
 execute_process(COMMAND ${PACK} ${args} -o ${one_pack} --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)

@@ -64,6 +64,10 @@ int main(int argc, char **argv) {
         if (split->rank() == 0) std::fputs(cmd->usage.c_str(), stdout);
         return 0;
     }
+    // LOAMAP_SPLIT_LINES=0 (on any rank): every rank keeps every line (Settings::splitLines).
+    const char *lines = std::getenv("LOAMAP_SPLIT_LINES");
+    for (const double v : split->gatherValue(lines && *lines == '0' ? 0.0 : 1.0))
+        if (v == 0.0) cmd->settings.splitLines = false;
     // --threads 0: the node's cores shared by the ranks on it.
     if (cmd->settings.threads == 0)
         cmd->settings.threads = std::max(1, int(std::max(1u, std::thread::hardware_concurrency())) /

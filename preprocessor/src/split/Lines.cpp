@@ -68,7 +68,7 @@ std::vector<std::uint32_t> sortedIndices(std::vector<std::uint32_t> list, std::s
 } // namespace
 
 std::size_t keepOwnLinework(SourceData &data, const Settings &s, const Split &split) {
-    if (split.size() <= 1 || data.linesKept) return report(data, split);
+    if (split.size() <= 1 || data.linesKept || !s.splitLines) return report(data, split);
     // What every rank keeps: the linework of the thresholds over the whole extent. A threshold
     // holds fewer lines the higher its weight, so those are the roads of the lowest weight
     // whose linework is one window, and up, with every area (in every threshold's linework).

@@ -127,6 +127,9 @@ class RanksAsGroups final : public Split {
     RanksAsGroups &operator=(const RanksAsGroups &) = delete;
     int rank() const override { return mBase.rank(); }
     int size() const override { return mBase.size(); }
+    /** The last rank first: the costliest item goes to the last rank, rank 0 (which holds the
+     *  writer's tables on top of its share) gets its pick last. */
+    int groupOf(int r) const override { return size() - 1 - r; }
     std::vector<std::vector<std::uint8_t>>
     allGather(std::vector<std::uint8_t> mine) const override {
         return mBase.allGather(std::move(mine));
