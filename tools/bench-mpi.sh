@@ -104,5 +104,5 @@ awk -v n="$buildings" -v w1="${wall[1]}" -v w2="${wall[2]}" -v r1="$rss1" -v r2=
     printf "(the unsplit 15 %% caps the speed-up near %.1fx); memory per rank %.0f GiB on 1, %.0f on 8, %.0f on 64 ranks\n",
            1 / serial, (floor + (a - floor + b) * c / n) / 1024, (floor + (a - floor + b / 8) * c / n) / 1024,
            (floor + (a - floor + b / 64) * c / n) / 1024;
-    printf "(the replicated part is the floor: a summary of every road and area (beyond the cell-window budget each line stays with its owner), every level'"'"'s cells and blocks; rank 0, the largest, also holds every road and area whole, every building'"'"'s 80-byte record, a summary of every item, the whole feature table and the tiles it writes).\n";
+    printf "(the replicated part is the floor: a summary of every road and area (beyond the cell-window budget each line stays with its owner), every level'"'"'s cells and blocks; rank 0 also holds every road and area whole, every building'"'"'s 80-byte record, a summary of every item, the whole feature table and the tiles it writes, and owns fewer shards by as much: none from about 9 ranks on here).\n";
 }'

@@ -9,6 +9,7 @@
 #include "SplitHarness.h"
 #include "model.h"
 #include "pipeline.h"
+#include "scene.h"
 #include "split/ToWriter.h"
 #include "text/Shaper.h"
 #include "tiles.h"
@@ -20,6 +21,7 @@
 #include <algorithm>
 #include <atomic>
 #include <barrier>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -42,21 +44,52 @@ TEST(SplitTest, ShardsAreAPureFunctionOfTheTile) {
     // Without buildings every tile weighs alike: three equal runs in Morton order.
     for (std::uint32_t s = 0; s < 1024; ++s)
         EXPECT_EQ(grid.ownerOf(s), int((s + 0.5) / 1024.0 * 3.0));
-    // With them, runs of equal building counts, to within the fullest tile.
+    // With them, rank 0's run holds rank0ShareOf the buildings and the others equal parts of
+    // the rest, to within the fullest tile.
     const SourceData city = straddlingCity();
     const ShardGrid byCount(city, 3);
+    const double share0 = rank0ShareOf(city, 3);
+    EXPECT_DOUBLE_EQ(byCount.rank0Share(), share0);
     std::vector<std::size_t> perTile(1024, 0), perRank(3, 0);
     for (const Building &b : city.buildings)
         perTile[byCount.shardOf(b.centroidM)]++,
             perRank[std::size_t(byCount.ownerOfPoint(b.centroidM))]++;
     const std::size_t fullest = *std::max_element(perTile.begin(), perTile.end());
-    for (std::size_t r = 0; r < 3; ++r)
-        EXPECT_NEAR(double(perRank[r]), city.buildings.size() / 3.0, double(fullest)) << r;
+    const double n = double(city.buildings.size());
+    EXPECT_NEAR(double(perRank[0]), share0 * n, double(fullest));
+    for (std::size_t r = 1; r < 3; ++r)
+        EXPECT_NEAR(double(perRank[r]), (1.0 - share0) / 2.0 * n, double(fullest)) << r;
     for (std::uint32_t s = 1; s < 1024; ++s)
         EXPECT_LE(byCount.ownerOf(s - 1), byCount.ownerOf(s)) << "one run each";
     // More ranks: a finer level, so each still gets blocks.
     EXPECT_EQ(ShardGrid(straddlingCity(), 8).level(), 5);
     EXPECT_GT(ShardGrid(straddlingCity(), 64).level(), 5);
+}
+
+TEST(SplitTest, RankZeroOwnsLessByTheWritersTables) {
+    // Rectangles: 4 footprint vertices a building, so the writer's tables per building are
+    // T = 232 bytes (record 80, feature 96, item 56) against S = 4 x 256 bytes held by the owner.
+    const SourceData city = straddlingCity();
+    const double t = double(sizeof(Building) + sizeof(pack::Feature) + sizeof(ItemMesh));
+    const double s = 4.0 * kOwnerBytesPerFootprintVertex;
+    EXPECT_DOUBLE_EQ(rank0ShareOf(city, 1), 1.0);
+    for (const int ranks : {2, 3, 4}) {
+        const double s0 = rank0ShareOf(city, ranks);
+        EXPECT_GT(s0, 0.0) << ranks;
+        EXPECT_LT(s0, 1.0 / ranks) << ranks;
+        // Rank 0's tables and share hold as much as another rank's share.
+        EXPECT_NEAR(t + s0 * s, (1.0 - s0) * s / (ranks - 1), 1e-9 * s) << ranks;
+    }
+    EXPECT_GT(rank0ShareOf(city, 2), rank0ShareOf(city, 3)); // less with every rank
+    // From (N - 1) T >= S on, none: rank 0 only gathers and writes.
+    const int none = int(std::ceil(s / t)) + 1;
+    EXPECT_EQ(rank0ShareOf(city, none), 0.0);
+    const ShardGrid shards(city, none);
+    for (const Building &b : city.buildings)
+        ASSERT_NE(shards.ownerOfPoint(b.centroidM), 0);
+    // Without footprints (nothing an owner holds to weigh): a fair share.
+    SourceData bare;
+    EXPECT_DOUBLE_EQ(rank0ShareOf(bare, 4), 0.25);
 }
 
 TEST(SplitTest, EveryRankHoldsEveryResult) {
@@ -218,9 +251,11 @@ TEST(SplitTest, StraddlingCityPackIsByteIdenticalOnAnyRankCount) {
     const std::vector<std::uint8_t> one = packBytes(Split::local(), "one.loapack");
     ASSERT_GT(one.size(), 1000u);
     // Every rank a group of its own, and ranks that share work (a node of two, as
-    // loamap-pack-mpi makes them): the shared maps too.
+    // loamap-pack-mpi makes them): the shared maps too. On 6 ranks rank 0 owns no shard
+    // (rank0ShareOf): it gathers, takes shared work and writes.
+    ASSERT_EQ(rank0ShareOf(straddlingCity(), 6), 0.0);
     const std::vector<std::pair<int, std::vector<int>>> runs{
-        {2, {}}, {3, {}}, {2, {0, 0}}, {3, {0, 0, 1}}};
+        {2, {}}, {3, {}}, {2, {0, 0}}, {3, {0, 0, 1}}, {6, {0, 0, 0, 1, 1, 1}}};
     for (const auto &run : runs) {
         const int ranks = run.first; // named: clang 14 does not capture bindings in lambdas
         const std::vector<int> &groups = run.second;

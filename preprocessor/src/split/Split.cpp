@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "split/Split.h"
 
+#include "scene.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -59,12 +61,27 @@ const Split &Split::local() {
     return one;
 }
 
+double rank0ShareOf(const SourceData &data, int ranks) {
+    if (ranks <= 1) return 1.0;
+    // Bytes rank 0 holds for every building, beside its shards (the writer's tables), and
+    // bytes an owner holds for its own buildings, by footprint vertex (see the header).
+    constexpr double kTablesPerBuilding =
+        sizeof(Building) + sizeof(pack::Feature) + sizeof(ItemMesh);
+    double tables = 0.0, owned = 0.0;
+    for (const Building &b : data.buildings)
+        tables += kTablesPerBuilding,
+            owned += kOwnerBytesPerFootprintVertex * b.footprintVertices();
+    if (!(owned > 0.0)) return 1.0 / ranks;
+    return std::clamp((owned - (ranks - 1) * tables) / (ranks * owned), 0.0, 1.0 / ranks);
+}
+
 ShardGrid::ShardGrid(const SourceData &data, int ranks)
     : mLevel(levelFor(std::max(ranks, 1))), mRanks(std::max(ranks, 1)) {
     if (data.shards && data.shards->mRanks == mRanks) { // fixed from every building
         *this = *data.shards;
         return;
     }
+    mRank0Share = rank0ShareOf(data, mRanks);
     mExtent = buildingExtent(data);
     std::vector<double> weight(std::size_t(1) << (2 * mLevel), 0.0);
     if (mRanks > 1)
@@ -73,8 +90,9 @@ ShardGrid::ShardGrid(const SourceData &data, int ranks)
     deal(weight);
 }
 
-ShardGrid::ShardGrid(const std::array<double, 4> &extentM, int level, int ranks)
-    : mExtent(extentM), mLevel(std::clamp(level, 0, 15)), mRanks(std::max(ranks, 1)) {
+ShardGrid::ShardGrid(const std::array<double, 4> &extentM, int level, int ranks, double rank0Share)
+    : mExtent(extentM), mLevel(std::clamp(level, 0, 15)), mRanks(std::max(ranks, 1)),
+      mRank0Share(rank0Share < 0.0 ? 1.0 / mRanks : rank0Share) {
     deal({});
 }
 
@@ -88,10 +106,13 @@ void ShardGrid::deal(const std::vector<double> &weight) {
     const bool even = !(total > 0.0) || weight.size() != n;
     if (even) total = double(n);
     // Tile s goes to the rank whose share of the total holds the middle of its weight.
+    const double share0 = std::clamp(mRank0Share, 0.0, 1.0 / mRanks);
+    const double other = (1.0 - share0) / (mRanks - 1);
     double before = 0.0;
     for (std::size_t s = 0; s < n; ++s) {
         const double w = even ? 1.0 : weight[s];
-        mOwner[s] = std::min(mRanks - 1, int((before + 0.5 * w) / total * mRanks));
+        const double m = (before + 0.5 * w) / total;
+        mOwner[s] = m < share0 ? 0 : std::min(mRanks - 1, 1 + int((m - share0) / other));
         before += w;
     }
 }

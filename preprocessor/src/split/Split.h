@@ -143,21 +143,39 @@ class RanksAsGroups final : public Split {
     const Split &mBase;
 };
 
+/** What an owner holds per footprint vertex of its own buildings at its peak: the footprint,
+ *  its prisms and meshes until their tile is encoded, its share of the features. Measured:
+ *  moving 11.6k buildings of the 23k extract (7.3 vertices each on average) from one of two
+ *  ranks to the other moved that rank's peak RSS by about 20 MiB. */
+inline constexpr double kOwnerBytesPerFootprintVertex = 256.0;
+
+/** Rank 0's share of the buildings (1/N: a fair share). Rank 0 holds, beside its shards, the
+ *  writer's tables: every building's record, feature and item entry (sizeof each, per
+ *  building). An owner holds kOwnerBytesPerFootprintVertex per vertex of its own footprints.
+ *  The share leaves rank 0 with as much to hold as another rank, by these counts: with T the
+ *  tables and S what the owners hold in all, T + s0 S = (1 - s0) S / (N - 1), so
+ *  s0 = (S - (N - 1) T) / (N S), within [0, 1/N]. On the 23k extract (T / S about 0.13) it is
+ *  0.87 of a fair share on 2 ranks, 0.48 on 5 and none from 9 ranks on. */
+double rank0ShareOf(const SourceData &data, int ranks);
+
 /**
  * Shards: the quadtree tiles of one level over the building extent (the box of the building
  * centroids; the data's bounds without buildings). A point outside the extent belongs to the
  * nearest edge tile. Tiles are numbered in Morton order, and each rank owns one run of them in
- * that order, the runs holding as many buildings each as the tiles allow (ownerOf): the owner
- * is a pure function of the tile id and of each tile's building count, which every rank counts
- * from the same input. A rank's shards are thus one compact region (a Z-order curve's run), and
- * its share of the buildings, which it meshes and holds the footprints of, is 1/N.
+ * that order, the runs holding as many buildings each as the tiles allow (ownerOf): rank 0's
+ * run holds rank0ShareOf the buildings, each other rank's an equal part of the rest. The owner
+ * is a pure function of the tile id and of each tile's building count and footprint vertices,
+ * which every rank counts from the same input. A rank's shards are thus one compact region (a
+ * Z-order curve's run), and its share of the buildings, which it meshes and holds the
+ * footprints of, is about 1/N (rank 0's less, as it holds the writer's tables).
  */
 class ShardGrid {
   public:
     /** The level grows with the rank count so every rank gets at least 8 blocks: level 5
      *  (1,024 tiles) up to 8 ranks. */
     ShardGrid(const SourceData &data, int ranks);
-    ShardGrid(const std::array<double, 4> &extentM, int level, int ranks);
+    /** Tiles alike (no buildings), rank 0's run `rank0Share` of them (< 0: 1/N). */
+    ShardGrid(const std::array<double, 4> &extentM, int level, int ranks, double rank0Share = -1.0);
     int level() const { return mLevel; }
     std::uint32_t shardOf(glm::dvec2 pointM) const;
     int ownerOf(std::uint32_t shard) const {
@@ -165,12 +183,15 @@ class ShardGrid {
     }
     int ownerOfPoint(glm::dvec2 pointM) const { return ownerOf(shardOf(pointM)); }
     const std::array<double, 4> &extentM() const { return mExtent; }
+    /** Rank 0's part of the buildings (of the tiles, without buildings). */
+    double rank0Share() const { return mRank0Share; }
 
   private:
     /** The runs: `weight` per tile (building counts; none: every tile alike). */
     void deal(const std::vector<double> &weight);
     std::array<double, 4> mExtent{};
     int mLevel = 5, mRanks = 1;
+    double mRank0Share = 1.0;
     std::vector<int> mOwner; ///< per tile
 };
 
