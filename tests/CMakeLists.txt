@@ -334,6 +334,11 @@ if(LOAMAP_HAVE_MPI)
                     -DMODE=match)
     loamap_mpi_test(helsinki_mesh 2 "${osm}/Helsinki.osm.pbf|--city-geometry|mesh|--threads|1"
                     -DMODE=match)
+    # Delft's CityJSON (160 buildings) on 3 ranks; the 23k extract on 10, where rank 0 owns no
+    # shard (rank0ShareOf) and only gathers, takes shared work and writes.
+    loamap_mpi_test(delft 3 "${CMAKE_CURRENT_SOURCE_DIR}/data/cityjson/delft.json" -DMODE=match)
+    loamap_mpi_test(monaco_osrm 10 "${osm}/monaco.osm.pbf|--threads|1" -DMODE=match
+                    -DRANK0_OWNS_NONE=1)
     loamap_mpi_test(rejects_non_osm 2 "${CMAKE_CURRENT_SOURCE_DIR}/data/shaders/broken.frag"
                     -DMODE=fail "-DREGEX=broken.frag: cannot read as OSM")
     loamap_mpi_test(lost_rank 3 "${osm}/monaco-latest.osm.pbf" -DMODE=fail -DFAIL_RANK=1

@@ -2,13 +2,16 @@
 # loamap-pack-mpi end to end (issue 16), run by ctest:
 #   cmake -DMPIEXEC=mpirun -DNP=2 -DPACK=loamap-pack -DPACK_MPI=loamap-pack-mpi
 #         -DARGS="in.osm.pbf|--dem|x.hgt" -DOUT=dir -DMODE=match|fail [-DREGEX=...]
-#         [-DFAIL_RANK=r] [-DOWN_LINES=1] [-DNODE_COUNTER=0] [-DSPLIT_LINES=0] -P MpiPack.cmake
+#         [-DFAIL_RANK=r] [-DOWN_LINES=1] [-DNODE_COUNTER=0] [-DSPLIT_LINES=0]
+#         [-DRANK0_OWNS_NONE=1] -P MpiPack.cmake
 # match: the pack of NP ranks is byte-identical to loamap-pack's on the same input and options.
 #        OWN_LINES: every rank but 0 keeps its own shards' lines and borrows what its windows
 #        reach; each must keep fewer than all, and borrow some.
 #        NODE_COUNTER=0: no node shares a counter (LOAMAP_SPLIT_NODE_COUNTER=0): every rank is a
 #        group of its own, as with one rank per node.
 #        SPLIT_LINES=0: every rank keeps every line (LOAMAP_SPLIT_LINES=0); none may borrow one.
+#        RANK0_OWNS_NONE: rank 0 owns no shard (rank0ShareOf: enough ranks that its tables
+#        outweigh a share); every other rank owns some.
 # fail:  the run exits non-zero, prints REGEX, and leaves no pack and no temporary file.
 # Root-safe: OpenMPI refuses root unless told (CI runs as root); shared-memory transport
 # without single-copy (containers forbid the ptrace it needs); more ranks than cores allowed.
@@ -73,6 +76,31 @@ if(DEFINED SPLIT_LINES AND NOT SPLIT_LINES)
     if(NOT "${err}" MATCHES "of ${CMAKE_MATCH_1}\\):${all_kept}\n")
         message(FATAL_ERROR "LOAMAP_SPLIT_LINES=0: a rank did not keep every line")
     endif()
+endif()
+if(RANK0_OWNS_NONE)
+    string(REGEX MATCH "footprints held per rank \\(own \\+ lent, of [0-9]+\\):([0-9 +]*)" held
+           "${err}")
+    if(NOT held)
+        message(FATAL_ERROR "no line of footprints held per rank")
+    endif()
+    string(REGEX MATCHALL "[0-9]+ \\+ [0-9]+" per_rank "${CMAKE_MATCH_1}")
+    list(LENGTH per_rank ranks)
+    if(NOT ranks EQUAL NP)
+        message(FATAL_ERROR "footprints held: ${ranks} ranks listed, expected ${NP}")
+    endif()
+    foreach(entry ${per_rank})
+        string(REGEX MATCH "([0-9]+) \\+" parts "${entry}")
+        list(APPEND owned ${CMAKE_MATCH_1})
+    endforeach()
+    list(POP_FRONT owned owned0)
+    if(NOT owned0 EQUAL 0)
+        message(FATAL_ERROR "rank 0 owns ${owned0} buildings: expected none on ${NP} ranks")
+    endif()
+    foreach(n ${owned})
+        if(n EQUAL 0)
+            message(FATAL_ERROR "a rank other than 0 owns no building: ${per_rank}")
+        endif()
+    endforeach()
 endif()
 set(one_pack ${OUT}/one.loapack)
 execute_process(COMMAND ${PACK} ${args} -o ${one_pack} --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
