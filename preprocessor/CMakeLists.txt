@@ -43,6 +43,7 @@ add_library(loamap_preprocessor STATIC
     src/io/Readers.cpp
     src/landmarks.cpp
     src/network.cpp
+    src/peaks.cpp
     src/pipeline.cpp
     src/scene.cpp
     src/split/Lines.cpp
@@ -72,7 +73,8 @@ add_executable(loamap-pack src/main.cpp)
 target_link_libraries(loamap-pack PRIVATE loamap_pack_cli)
 loamap_apply_policy(loamap-pack)
 # GCC 12 reports a false stringop-overread inside libosmium's inlined builder code.
-set_source_files_properties(src/io/OsmReader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-stringop-overread")
+set_source_files_properties(src/io/OsmReader.cpp PROPERTIES COMPILE_OPTIONS
+                            "$<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overread>")
 
 # loamap-pack-mpi (issue 16): the same pipeline on the ranks of an MPI job. Built when OpenMPI
 # is installed (tools/install-deps.sh) and not in sanitizer or fuzz builds: OpenMPI's own

@@ -103,6 +103,7 @@ add_executable(loamap_prep_tests
     unit/RealCityTest.cpp
     unit/RoadNetworkTest.cpp
     unit/RouteTest.cpp
+    unit/PeaksTest.cpp
     unit/SplitLinesTest.cpp
     unit/SplitShardTest.cpp
     unit/SplitTest.cpp
@@ -245,7 +246,8 @@ add_executable(loamap-tile-osm bench/TileOsm.cpp)
 target_link_libraries(loamap-tile-osm PRIVATE ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT ${LZ4_LIBRARY}
                                               Threads::Threads)
 loamap_apply_policy(loamap-tile-osm)
-set_source_files_properties(bench/TileOsm.cpp PROPERTIES COMPILE_OPTIONS "-Wno-stringop-overread")
+set_source_files_properties(bench/TileOsm.cpp PROPERTIES COMPILE_OPTIONS
+                            "$<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overread>")
 
 add_executable(loamap-soak bench/Soak.cpp)
 target_link_libraries(loamap-soak PRIVATE loamap_tools_common PkgConfig::GLESV2)

@@ -4,6 +4,7 @@
 #include "abstraction.h"
 #include "io/LocalFrame.h"
 #include "io/Readers.h"
+#include "peaks.h"
 #include "split/Split.h"
 #include "terrain.h"
 #include "text/Labels.h"
@@ -27,14 +28,16 @@ class Timer {
         if (p) p(mName, 0.0);
     }
     ~Timer() {
-        mOut.push_back(
-            {mName,
-             std::chrono::duration<double>(std::chrono::steady_clock::now() - mStart).count()});
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - mStart).count();
+        mOut.push_back({mName, seconds, mPeak.close()});
+        peaks::addStage(mName, mOut.back().peakMiB);
     }
 
   private:
     std::vector<StageTime> &mOut;
     std::string mName;
+    peaks::Scope mPeak;
     std::chrono::steady_clock::time_point mStart = std::chrono::steady_clock::now();
 };
 

@@ -311,8 +311,11 @@ Result<int> runPack(const PackCommand &cmd, const prep::Split &split, const char
                      r.failedPolygons);
     for (const auto &w : r.warnings)
         std::fprintf(stderr, "  warning: %s\n", w.c_str());
-    for (const auto &st : r.stages)
-        std::fprintf(stderr, "  %-34s %7.2f s\n", st.name.c_str(), st.seconds);
+    for (const auto &st : r.stages) {
+        std::fprintf(stderr, "  %-34s %7.2f s", st.name.c_str(), st.seconds);
+        if (st.peakMiB > 0.0) std::fprintf(stderr, ", peak RSS %.0f MiB", st.peakMiB);
+        std::fputc('\n', stderr);
+    }
     if (!cmd.reportPath.empty()) {
         const std::string json = r.toJson();
         auto w = writeFileAtomically(

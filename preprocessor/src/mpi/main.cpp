@@ -6,8 +6,10 @@
 // loamap-pack's.
 #include "cli/PackCommand.h"
 #include "mpi/MpiSplit.h"
+#include "peaks.h"
 #include "scene.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -39,6 +41,7 @@ constexpr const char *kTool = "loamap-pack-mpi";
 }
 
 double peakRssMiB() {
+    if (prep::peaks::enabled()) return prep::peaks::runMiB(); // the marks reset ru_maxrss
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     return double(u.ru_maxrss) / 1024.0; // kilobytes on Linux
@@ -125,10 +128,29 @@ int main(int argc, char **argv) {
             const std::vector<double> t = split->gatherValue(calls[c].computeS);
             const std::vector<double> x = split->gatherValue(calls[c].exchangeS);
             const std::vector<double> d = split->gatherValue(calls[c].decodeS);
+            const std::vector<double> p = split->gatherValue(calls[c].peakMiB);
             if (split->rank() != 0) continue;
             std::fprintf(stderr, "  map %zu: compute / exchange (of it decoding) per rank (s):", c);
-            for (std::size_t r = 0; r < t.size(); ++r)
+            for (std::size_t r = 0; r < t.size(); ++r) {
                 std::fprintf(stderr, " %.3f / %.3f (%.3f)", t[r], x[r], d[r]);
+                if (p[r] > 0.0) std::fprintf(stderr, " %.0f MiB", p[r]);
+            }
+            std::fputc('\n', stderr);
+        }
+    }
+    // LOAMAP_STAGE_PEAKS=1: each stage's peak RSS per rank and, with the trace, each map's.
+    if (prep::peaks::enabled()) {
+        const std::vector<prep::peaks::Stage> stages = prep::peaks::stages();
+        const std::vector<double> count = split->gatherValue(double(stages.size()));
+        const std::size_t n = std::size_t(*std::max_element(count.begin(), count.end()));
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::vector<double> peak =
+                split->gatherValue(i < stages.size() ? stages[i].peakMiB : -1.0);
+            if (split->rank() != 0) continue;
+            std::fprintf(stderr, "  peak RSS per rank in %s (MiB):",
+                         i < stages.size() ? stages[i].name.c_str() : "?");
+            for (const double v : peak)
+                v < 0.0 ? (void)std::fputs(" -", stderr) : (void)std::fprintf(stderr, " %.0f", v);
             std::fputc('\n', stderr);
         }
     }

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "model.h"
+#include "peaks.h"
 #include "split/Wire.h"
 
 #include <loamap/Parallel.h>
@@ -64,14 +65,17 @@ class Split {
     struct Times {
         double computeS = 0.0, exchangeS = 0.0;
         double decodeS = 0.0; ///< of exchangeS: reading the other ranks' results
+        /** The peak RSS since the previous map ended (LOAMAP_STAGE_PEAKS=1; peaks.h), MiB. */
+        double peakMiB = 0.0;
     };
     Times times() const { return mTimes; }
     /** Each mapOwned call's times, in call order (the same order on every rank): where the
      *  load is uneven (loamap-pack-mpi with LOAMAP_SPLIT_TRACE=1). */
     const std::vector<Times> &callTimes() const { return mCalls; }
-    void addTimes(double computeS, double exchangeS, double decodeS = 0.0) const {
+    void addTimes(double computeS, double exchangeS, double decodeS = 0.0,
+                  double peakMiB = peaks::mark()) const {
         mTimes.computeS += computeS, mTimes.exchangeS += exchangeS, mTimes.decodeS += decodeS;
-        mCalls.push_back({computeS, exchangeS, decodeS});
+        mCalls.push_back({computeS, exchangeS, decodeS, peakMiB});
     }
 
     /** What this rank held of the buildings' footprints: its own (keepOwnShards) and those
@@ -120,7 +124,7 @@ class RanksAsGroups final : public Split {
     ~RanksAsGroups() override {
         if (mBase.size() <= 1) return; // one process: nothing to add (Split::local() is shared)
         for (const Times &t : callTimes())
-            mBase.addTimes(t.computeS, t.exchangeS, t.decodeS);
+            mBase.addTimes(t.computeS, t.exchangeS, t.decodeS, t.peakMiB);
         mBase.addLentLines(heldLines().lentAtOnce);
     }
     RanksAsGroups(const RanksAsGroups &) = delete;

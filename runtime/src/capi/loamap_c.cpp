@@ -14,6 +14,31 @@
 
 using namespace loamap_capi;
 
+// Helpers with C++ linkage: they take and return C++ types.
+namespace {
+loamap::GeneralizationLens lensOf(const loamap_lens &l) {
+    loamap::GeneralizationLens g;
+    g.shape = l.shape == LOAMAP_LENS_POLYGON    ? loamap::LensShape::Polygon
+              : l.shape == LOAMAP_LENS_POLYLINE ? loamap::LensShape::Polyline
+                                                : loamap::LensShape::Circle;
+    g.anchor = l.follow_look_at ? loamap::LensAnchor::LookAt : loamap::LensAnchor::World;
+    g.centreM = {l.centre_x, l.centre_y};
+    g.radiusM = l.radius_m;
+    for (size_t i = 0; l.points_xy && i < l.point_count; ++i)
+        g.pointsM.emplace_back(l.points_xy[2 * i], l.points_xy[2 * i + 1]);
+    g.offsetM = {l.offset_x, l.offset_y};
+    g.loa = l.loa;
+    g.priority = l.priority;
+    g.softM = l.soft_m;
+    return g;
+}
+bool knownShape(const loamap_lens &l) {
+    return (l.shape == LOAMAP_LENS_CIRCLE || l.shape == LOAMAP_LENS_POLYGON ||
+            l.shape == LOAMAP_LENS_POLYLINE) &&
+           (l.points_xy || l.point_count == 0);
+}
+} // namespace
+
 extern "C" {
 
 const char *loamap_last_error(void) { return tLastError.c_str(); }
@@ -233,30 +258,6 @@ loamap_status loamap_set_corridor(loamap_renderer *r, int enabled, double halfWi
         if (halfWidthM > 0.0) o.route.corridorHalfWidthM = halfWidthM;
     });
 }
-
-namespace {
-loamap::GeneralizationLens lensOf(const loamap_lens &l) {
-    loamap::GeneralizationLens g;
-    g.shape = l.shape == LOAMAP_LENS_POLYGON    ? loamap::LensShape::Polygon
-              : l.shape == LOAMAP_LENS_POLYLINE ? loamap::LensShape::Polyline
-                                                : loamap::LensShape::Circle;
-    g.anchor = l.follow_look_at ? loamap::LensAnchor::LookAt : loamap::LensAnchor::World;
-    g.centreM = {l.centre_x, l.centre_y};
-    g.radiusM = l.radius_m;
-    for (size_t i = 0; l.points_xy && i < l.point_count; ++i)
-        g.pointsM.emplace_back(l.points_xy[2 * i], l.points_xy[2 * i + 1]);
-    g.offsetM = {l.offset_x, l.offset_y};
-    g.loa = l.loa;
-    g.priority = l.priority;
-    g.softM = l.soft_m;
-    return g;
-}
-bool knownShape(const loamap_lens &l) {
-    return (l.shape == LOAMAP_LENS_CIRCLE || l.shape == LOAMAP_LENS_POLYGON ||
-            l.shape == LOAMAP_LENS_POLYLINE) &&
-           (l.points_xy || l.point_count == 0);
-}
-} // namespace
 
 loamap_status loamap_add_lens(loamap_renderer *r, const loamap_lens *lens, uint32_t *id) {
     if (!r || !lens || !id) return invalid("NULL argument");

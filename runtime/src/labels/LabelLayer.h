@@ -14,7 +14,7 @@ namespace loamap {
 class LabelLayer {
   public:
     explicit LabelLayer(const pack::Manifest &manifest)
-        : mManifest(manifest), mPlacer(manifest), mPass(manifest.glyphs) {}
+        : mPlacer(manifest), mPass(manifest.glyphs) {}
     /** Places and draws this frame's labels into `stats`. */
     void draw(const gl::Program &program, const Camera &camera, const Bend &bend, int width,
               int height, const LabelOptions &options, std::optional<double> timeS,
@@ -26,7 +26,6 @@ class LabelLayer {
     void setRoute(std::span<const glm::dvec2> routeM) { mPlacer.setRoute(routeM); }
 
   private:
-    const pack::Manifest &mManifest;
     LabelPlacer mPlacer;
     LabelPass mPass;
     LabelFrame mFrame;

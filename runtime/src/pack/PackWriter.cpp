@@ -146,7 +146,7 @@ serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
     // Each field lands at its Format.h offset (checked in debug builds).
     const auto at = [&w](std::size_t field) {
         assert(w.size() == field);
-        (void)field;
+        (void)w, (void)field; // used by the assert only
     };
     at(kHeaderVersionOffset);
     w.put<std::uint32_t>(kFormatVersion);
