@@ -89,6 +89,7 @@ endforeach()
 # Preprocessor and pack-format tests (no GL).
 add_executable(loamap_prep_tests
     fuzz/PackReaderFuzz.cpp
+    unit/ClipTest.cpp
     unit/CityJsonTest.cpp
     unit/CoastTest.cpp
     unit/CellWindowsTest.cpp

@@ -192,11 +192,56 @@ std::vector<std::vector<std::size_t>> closingGroups(const std::vector<std::array
 
 namespace {
 
-// Sutherland–Hodgman clip of one ring against an axis-aligned box. For a concave ring the
-// result may hold zero-width bridges along the box edges; they add no area under the
-// non-zero fill rule, so the Boolean op that follows is still exact.
-Ring clipRingToBox(const Ring &ring, const std::array<double, 4> &box) {
-    Ring cur = ring, next;
+// Whether p is inside the first `sides` sides of the box, as the clip below tests them.
+bool insideSides(glm::dvec2 p, const std::array<double, 4> &box, int sides) {
+    return (sides < 1 || p.x >= box[0]) && (sides < 2 || p.y >= box[1]) &&
+           (sides < 3 || p.x <= box[2]);
+}
+
+// The ring with the middle of every run that the clip below cannot see dropped, so that a box
+// over a few of a coarse cell's thousands of vertices costs a scan, not four passes over all.
+// A run (a chunk of consecutive vertices) strictly beyond side s of the box, with its first
+// and last vertex inside the sides before s, gives the same output without its middle: the
+// passes before s keep those two vertices and put only points beyond s between them (each a
+// point between two beyond it, off the side by far more than rounding, `margin`); pass s drops
+// every one of them and makes its crossings from the edges into the first and out of the last
+// vertex, which are the same edges either way; the later passes get the same input.
+} // namespace
+
+Ring detail::withoutFarRuns(const Ring &ring, const std::array<double, 4> &box) {
+    constexpr std::size_t kRun = 32;
+    const std::size_t n = ring.size();
+    if (n < 4 * kRun) return ring;
+    const double margin =
+        1e-9 *
+        (1.0 + std::max({std::abs(box[0]), std::abs(box[1]), std::abs(box[2]), std::abs(box[3])}));
+    Ring out;
+    out.reserve(n / 4);
+    for (std::size_t c = 0; c < n; c += kRun) {
+        const std::size_t e = std::min(n, c + kRun);
+        double lx = ring[c].x, ly = ring[c].y, hx = lx, hy = ly;
+        for (std::size_t i = c + 1; i < e; ++i)
+            lx = std::min(lx, ring[i].x), hx = std::max(hx, ring[i].x),
+            ly = std::min(ly, ring[i].y), hy = std::max(hy, ring[i].y);
+        const int side = hx < box[0] - margin   ? 0
+                         : hy < box[1] - margin ? 1
+                         : lx > box[2] + margin ? 2
+                         : ly > box[3] + margin ? 3
+                                                : -1;
+        if (side >= 0 && e - c >= 3 && insideSides(ring[c], box, side) &&
+            insideSides(ring[e - 1], box, side)) {
+            out.push_back(ring[c]);
+            out.push_back(ring[e - 1]);
+        } else {
+            out.insert(out.end(), ring.begin() + std::ptrdiff_t(c),
+                       ring.begin() + std::ptrdiff_t(e));
+        }
+    }
+    return out;
+}
+
+Ring detail::clipRingToBoxEveryVertex(Ring cur, const std::array<double, 4> &box) {
+    Ring next;
     for (int side = 0; side < 4 && !cur.empty(); ++side) {
         auto inside = [&](glm::dvec2 p) {
             switch (side) {
@@ -226,6 +271,12 @@ Ring clipRingToBox(const Ring &ring, const std::array<double, 4> &box) {
         std::swap(cur, next);
     }
     return cur.size() >= 3 ? cur : Ring{};
+}
+
+namespace {
+
+Ring clipRingToBox(const Ring &ring, const std::array<double, 4> &box) {
+    return detail::clipRingToBoxEveryVertex(detail::withoutFarRuns(ring, box), box);
 }
 
 } // namespace

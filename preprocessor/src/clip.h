@@ -44,8 +44,16 @@ std::vector<std::vector<std::size_t>> closingGroups(const std::vector<std::array
                                                     double r);
 /** `p` cut to `box` (Sutherland–Hodgman; a concave ring may keep zero-width bridges on the
  *  box's edges, which add no area): its intersection with anything inside the box is p's, at
- *  the cost of the vertices near it. Empty outer ring: p misses the box. */
+ *  the cost of the vertices near it. Empty outer ring: p misses the box. Runs of vertices far
+ *  beyond one side are skipped without changing a bit of the result (a scan of their boxes,
+ *  not four passes over them: detail::clipRingToBoxEveryVertex is the same clip over all). */
 Polygon cutToBox(const Polygon &p, const std::array<double, 4> &box);
+namespace detail {
+/** The clip of cutToBox over every vertex of one ring (for tests: the same bits). */
+Ring clipRingToBoxEveryVertex(Ring ring, const std::array<double, 4> &box);
+/** The ring cutToBox clips: the middles of the runs beyond one side of `box` dropped. */
+Ring withoutFarRuns(const Ring &ring, const std::array<double, 4> &box);
+} // namespace detail
 /** Area of a ∩ b without building the full result structure. */
 double intersectionArea(const Polygon &a, const Polygon &b);
 
