@@ -164,12 +164,16 @@ class WindowCost {
 /** What thresholdCells did with one threshold's windows, for tests and the report. */
 struct WindowStats {
     std::vector<std::uint32_t> computedPerRound; ///< windows computed in round 0..3 x finest
+    /** A threshold within the budget: the windows' round its two steps filled (the first whose
+     *  largest window is more than a worker's share of it); -1: a map of their own. */
+    int stepsInRound = -1;
 };
 
 /** The cells of every threshold (computeCells of each), the work shared out on `split`: the
  *  thresholds within the budget as two jobs each (the buffer difference and the faces), the
- *  others window by window, level by level; then every piece opened on its own. Warnings (an
- *  arrangement CGAL could not build: cells from the difference) go to `warnings`. */
+ *  others window by window, level by level (the two jobs then fill the workers of the first
+ *  round whose windows cannot: WindowStats::stepsInRound); then every piece opened on its own.
+ * Warnings (an arrangement CGAL could not build: cells from the difference) go to `warnings`. */
 std::vector<std::vector<Polygon>> thresholdCells(const SourceData &data,
                                                  const std::vector<int> &thresholds,
                                                  const Settings &settings, const Split &split,

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -50,6 +51,27 @@ bool read(wire::Reader &r, CellStep &t) {
     t.polygons = tl::unexpected(std::move(e));
     return true;
 }
+
+// A job of a windows' round: a window, or one of the steps over the whole extent that fill a
+// round whose windows cannot keep every worker busy (StepFill).
+struct RoundAnswer {
+    WindowCells window;
+    CellStep step;
+};
+void write(wire::Writer &w, const RoundAnswer &a) { write(w, a.window), write(w, a.step); }
+bool read(wire::Reader &r, RoundAnswer &a) { return read(r, a.window) && read(r, a.step); }
+
+// The steps over the whole extent (the thresholds within the window budget), which need no
+// window's answer: they wait for the first round of windows whose largest job is more than a
+// worker's share of the round (the last rounds are a few windows, the extent's one each), and
+// fill the workers that would wait; those that found no such round run after the windows.
+struct StepFill {
+    std::vector<std::size_t> pending; // step indices
+    std::vector<double> cost;         // per step
+    std::function<CellStep(std::size_t)> run;
+    std::vector<CellStep> done; // per step
+    int round = -1;             // where they ran
+};
 
 // The estimated cost of each step over the whole extent, in road-line vertices: the
 // difference costs those of the roads it buffers and 0.3 per area vertex (the area offsets),
@@ -164,7 +186,8 @@ namespace {
 void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
                     const std::vector<int> &finest, const Settings &s, const Split &split,
                     int threads, std::vector<std::vector<Polygon>> &pieces,
-                    std::vector<std::string> &failed, std::vector<WindowStats> &stats) {
+                    std::vector<std::string> &failed, std::vector<WindowStats> &stats,
+                    StepFill &fill) {
     const std::size_t n = thresholds.size();
     std::vector<std::unique_ptr<CellWindows>> grids(n);
     std::vector<WindowLinework> lw(n);
@@ -204,27 +227,48 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
                 }
         }
         if (jobs.empty()) continue; // the same on every rank: the jobs follow from the answers
+        // The steps fill a round whose largest window is more than a worker's share of it.
+        std::vector<std::size_t> filled;
+        double total = 0.0, largest = 0.0;
+        for (const double c : cost)
+            total += c, largest = std::max(largest, c);
+        if (!fill.pending.empty() && largest * double(split.size() * threads) > total) {
+            filled.swap(fill.pending);
+            fill.round = r;
+            for (const std::size_t t : filled)
+                cost.push_back(fill.cost[t]);
+        }
         static const std::vector<glm::dvec2> none;
-        std::vector<WindowCells> answers;
+        std::vector<RoundAnswer> answers;
         {
+            // The windows come first in `cost`, as lendToWindows deals them.
             const LentLines lent = lendToWindows(data, lw, grids, r, jobs, cost, ranks);
-            answers = mapShared<WindowCells>(ranks, cost, threads, [&](std::size_t j) {
+            answers = mapShared<RoundAnswer>(ranks, cost, threads, [&](std::size_t j) {
+                RoundAnswer a;
+                if (j >= jobs.size()) {
+                    a.step = fill.run(filled[j - jobs.size()]);
+                    return a;
+                }
                 const Job &job = jobs[j];
                 const auto &reached = requests[job.k][r];
                 const auto at = reached.find(job.tile);
-                return cellsOfWindow(lw[job.k], s, *grids[job.k], r, job.tile, computed[job.k],
-                                     at == reached.end() ? none : at->second, thresholds[job.k]);
+                a.window =
+                    cellsOfWindow(lw[job.k], s, *grids[job.k], r, job.tile, computed[job.k],
+                                  at == reached.end() ? none : at->second, thresholds[job.k]);
+                return a;
             });
             unlend(lw, data);
         }
+        for (std::size_t j = 0; j < filled.size(); ++j)
+            fill.done[filled[j]] = std::move(answers[jobs.size() + j].step);
         for (std::size_t j = 0; j < jobs.size(); ++j) {
             const Job &job = jobs[j];
-            if (!answers[j].error.empty() && failed[job.k].empty())
-                failed[job.k] = answers[j].error;
-            for (Polygon &p : answers[j].pieces)
+            WindowCells &answer = answers[j].window;
+            if (!answer.error.empty() && failed[job.k].empty()) failed[job.k] = answer.error;
+            for (Polygon &p : answer.pieces)
                 pieces[job.k].push_back(std::move(p));
             if (r + 1 >= grids[job.k]->rounds()) continue;
-            for (const glm::dvec2 &q : answers[j].next) {
+            for (const glm::dvec2 &q : answer.next) {
                 const std::uint32_t t = grids[job.k]->tileOf(r + 1, q);
                 computed[job.k][r + 1][t] = 1;
                 requests[job.k][r + 1][t].push_back(q);
@@ -274,24 +318,46 @@ std::vector<std::vector<Polygon>> cellsWithStats(const SourceData &data,
     std::vector<int> finest(n);
     for (std::size_t k = 0; k < n; ++k)
         finest[k] = cellWindowLevel(data, thresholds[k], s);
-    // The thresholds in one window: their two steps concurrently.
-    auto steps = mapShared<CellStep>(split, cellStepCosts(data, thresholds, finest), threads,
-                                     [&](std::size_t j) {
-                                         CellStep t;
-                                         const int w = thresholds[j / 2];
-                                         if (finest[j / 2] > 0) return t; // in windows
-                                         if (j % 2 == 0)
-                                             t.polygons = cellPiecesBeforeOpening(data, w, s);
-                                         else if (s.cellsFromArrangement && w <= kMaxWeight)
-                                             t.polygons = cellFaces(data, w);
-                                         return t;
-                                     });
+    // The thresholds in one window: their two steps concurrently, in a map of their own or, with
+    // thresholds in windows, in the windows' rounds (StepFill).
+    StepFill fill;
+    fill.cost = cellStepCosts(data, thresholds, finest);
+    fill.run = [&](std::size_t j) {
+        CellStep t;
+        const int w = thresholds[j / 2];
+        if (finest[j / 2] > 0) return t; // in windows
+        if (j % 2 == 0)
+            t.polygons = cellPiecesBeforeOpening(data, w, s);
+        else if (s.cellsFromArrangement && w <= kMaxWeight)
+            t.polygons = cellFaces(data, w);
+        return t;
+    };
+    fill.done.resize(2 * n);
+    const bool windowed = std::any_of(finest.begin(), finest.end(), [](int f) { return f > 0; });
+    for (std::size_t j = 0; j < 2 * n; ++j)
+        if (!windowed || finest[j / 2] == 0) fill.pending.push_back(j);
+    auto runPending = [&] {
+        std::vector<double> cost;
+        for (const std::size_t j : fill.pending)
+            cost.push_back(fill.cost[j]);
+        auto done = mapShared<CellStep>(split, cost, threads,
+                                        [&](std::size_t i) { return fill.run(fill.pending[i]); });
+        for (std::size_t i = 0; i < fill.pending.size(); ++i)
+            fill.done[fill.pending[i]] = std::move(done[i]);
+        fill.pending.clear();
+    };
+    if (!windowed) runPending();
     std::vector<std::vector<Polygon>> pieces(n);
-    for (std::size_t k = 0; k < n; ++k)
-        if (finest[k] == 0) pieces[k] = std::move(*steps[2 * k].polygons);
     std::vector<std::string> failed(n);
     stats.assign(n, {});
-    windowedPieces(data, thresholds, finest, s, split, threads, pieces, failed, stats);
+    windowedPieces(data, thresholds, finest, s, split, threads, pieces, failed, stats, fill);
+    if (!fill.pending.empty()) runPending(); // no round to fill
+    std::vector<CellStep> &steps = fill.done;
+    for (std::size_t k = 0; k < n; ++k)
+        if (finest[k] == 0) {
+            pieces[k] = std::move(*steps[2 * k].polygons);
+            stats[k].stepsInRound = fill.round;
+        }
     // A window whose arrangement failed: that threshold's cells from the difference over the
     // whole extent, as when the whole extent's arrangement fails.
     std::vector<std::size_t> redo;

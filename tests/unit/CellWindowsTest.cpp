@@ -262,3 +262,37 @@ TEST(SplitTest, WindowedCellsAreTheSameOnEveryRankCount) {
             EXPECT_TRUE(samePolygons(r[k], local[k])) << "threshold " << thresholds[k];
     }
 }
+
+// The thresholds within the budget fill the round of few windows at the top (the steps need no
+// window's answer): on 2 ranks and on 2 threads their steps run in a round, on 1 thread in a
+// map of their own; the cells are the same polygon for polygon.
+TEST(SplitTest, StepsOverTheWholeExtentFillARoundOfFewWindows) {
+    const SourceData d = straddlingCity();
+    Settings s;
+    s.threads = 1;
+    s.cellWindowVertices = std::uint32_t(finestVertices(d) / 2);
+    const std::vector<int> thresholds{1, 4, 5, kMaxWeight + 1};
+    ASSERT_GT(cellWindowLevel(d, 1, s), 0);
+    for (const int w : {4, 5})
+        ASSERT_EQ(cellWindowLevel(d, w, s), 0) << "weight " << w;
+    std::vector<WindowStats> one, two;
+    const auto local = thresholdCells(d, thresholds, s, Split::local(), 1, nullptr, &one);
+    EXPECT_EQ(one[1].stepsInRound, -1) << "one worker: nothing to fill";
+    const auto threads = thresholdCells(d, thresholds, s, Split::local(), 2, nullptr, &two);
+    EXPECT_GT(two[1].stepsInRound, 0) << "two threads: the top round of windows is filled";
+    EXPECT_EQ(two[2].stepsInRound, two[1].stepsInRound);
+    const auto ranks =
+        onRanks<std::pair<std::vector<std::vector<Polygon>>, int>>(2, [&](const Split &split) {
+            std::vector<WindowStats> st;
+            auto cells = thresholdCells(d, thresholds, s, split, 1, nullptr, &st);
+            return std::make_pair(std::move(cells), st[1].stepsInRound);
+        });
+    for (const auto &r : ranks) {
+        EXPECT_GT(r.second, 0);
+        ASSERT_EQ(r.first.size(), local.size());
+        for (std::size_t k = 0; k < local.size(); ++k) {
+            EXPECT_TRUE(samePolygons(r.first[k], local[k])) << "threshold " << thresholds[k];
+            EXPECT_TRUE(samePolygons(threads[k], local[k])) << "threshold " << thresholds[k];
+        }
+    }
+}
