@@ -212,8 +212,11 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
     using Job = WindowJob;
     // Where ranks hold part of the lines, each window is dealt to a rank, not to a node: a rank
     // borrows only its own windows' lines.
+    // A round of few windows (its largest more than a worker's share: the top rounds, the
+    // extent's window one per threshold) goes to the node's counter instead, its lines lent to
+    // every rank of the node: they are what one of its arrangements is built from anyway, and
+    // the static deal by estimate left a rank waiting for the largest.
     const RanksAsGroups perRank(split);
-    const Split &ranks = data.linesKept ? static_cast<const Split &>(perRank) : split;
     for (int r = 0; r < rounds; ++r) {
         std::vector<Job> jobs;
         std::vector<double> cost;
@@ -232,12 +235,14 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
         double total = 0.0, largest = 0.0;
         for (const double c : cost)
             total += c, largest = std::max(largest, c);
-        if (!fill.pending.empty() && largest * double(split.size() * threads) > total) {
+        const bool few = largest * double(split.size() * threads) > total;
+        if (few && !fill.pending.empty()) {
             filled.swap(fill.pending);
             fill.round = r;
             for (const std::size_t t : filled)
                 cost.push_back(fill.cost[t]);
         }
+        const Split &ranks = data.linesKept && !few ? static_cast<const Split &>(perRank) : split;
         static const std::vector<glm::dvec2> none;
         std::vector<RoundAnswer> answers;
         {
