@@ -212,8 +212,8 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
     using Job = WindowJob;
     // Where ranks hold part of the lines, each window is dealt to a rank, not to a node: a rank
     // borrows only its own windows' lines.
-    // A round of few windows (its largest more than a worker's share: the top rounds, the
-    // extent's window one per threshold) goes to the node's counter instead, its lines lent to
+    // A round of few windows (its largest more than a worker's share: the top rounds), and the
+    // round of the extent's windows, go to the node's counter instead, its lines lent to
     // every rank of the node: they are what one of its arrangements is built from anyway, and
     // the static deal by estimate left a rank waiting for the largest.
     const RanksAsGroups perRank(split);
@@ -236,13 +236,19 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
         for (const double c : cost)
             total += c, largest = std::max(largest, c);
         const bool few = largest * double(split.size() * threads) > total;
+        // The extent's windows (each threshold's last round) reach every line of their
+        // threshold, the finest's all of them, which the rank taking that window holds anyway.
+        const bool extents = std::all_of(jobs.begin(), jobs.end(), [&](const Job &job) {
+            return r + 1 == grids[job.k]->rounds();
+        });
         if (few && !fill.pending.empty()) {
             filled.swap(fill.pending);
             fill.round = r;
             for (const std::size_t t : filled)
                 cost.push_back(fill.cost[t]);
         }
-        const Split &ranks = data.linesKept && !few ? static_cast<const Split &>(perRank) : split;
+        const Split &ranks =
+            data.linesKept && !few && !extents ? static_cast<const Split &>(perRank) : split;
         static const std::vector<glm::dvec2> none;
         std::vector<RoundAnswer> answers;
         {
