@@ -213,7 +213,7 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
     // Where ranks hold part of the lines, each window is dealt to a rank, not to a node: a rank
     // borrows only its own windows' lines.
     // A round of few windows (its largest more than a worker's share: the top rounds), and the
-    // round of the extent's windows, go to the node's counter instead, its lines lent to
+    // round of the extent's windows, go to the node's counter instead, their lines lent to
     // every rank of the node: they are what one of its arrangements is built from anyway, and
     // the static deal by estimate left a rank waiting for the largest.
     const RanksAsGroups perRank(split);
