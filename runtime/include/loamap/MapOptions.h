@@ -108,8 +108,10 @@ struct RouteOverlayOptions {
 struct ViewOptions {
     ViewMode mode = ViewMode::Perspective;
     std::optional<double> focusDistanceM; ///< s0 (>= 0); unset: ground distance to the look-at
-    std::optional<double> bendRadiusM;    ///< R (> 1 m); unset: half the camera distance
-    std::optional<double> bendAngleDeg;   ///< α (0..180); unset: 60, faded by pitch
+    std::optional<double> bendRadiusM;    ///< R (> 1 m); unset: the preset (bendFor)
+    /** α (0..180); unset: the preset (bendFor): bird's-eye pitch − 0.2 × fov, pedestrian 60°
+     *  faded out from pitch 30° to 90°. */
+    std::optional<double> bendAngleDeg;
     /** Seconds a change of `mode` takes to animate (>= 0; 0: immediate). */
     double transitionSeconds = 0.4;
 };

@@ -46,9 +46,11 @@ glm::dvec3 bendPoint(const Bend &bend, glm::dvec3 pointEnu);
 glm::dvec3 bendNormal(const Bend &bend, glm::dvec3 pointEnu, glm::dvec3 normalEnu);
 
 /** Preset parameters for a camera and mode: o = the camera's ground point, s0 = the ground
- *  distance to the look-at point (the focus), α = 60° faded out as the view approaches
- *  straight down (a map view needs no bend); R = half the camera distance for bird's-eye, and
- *  for pedestrian the R that puts the end of the arc on the view's top edge. */
+ *  distance to the look-at point (the focus, at least 10 m). Bird's-eye: α = pitch − 0.2 ×
+ *  the vertical field of view (never below 0), so the horizon sits a fifth of the view below
+ *  the top edge, and R = half the camera distance (at least 50 m). Pedestrian: α = 60° at
+ *  pitch ≤ 30°, faded linearly to 0 at pitch 90° (a map view needs no bend), and the R that
+ *  puts the end of the arc on the view's top edge. Perspective: α = 0. */
 Bend bendFor(const Camera &camera, ViewMode mode);
 
 /** Linear blend of two bends' scalar parameters (for animated mode switches). */

@@ -93,7 +93,8 @@ typedef enum loamap_view {
     LOAMAP_VIEW_PEDESTRIAN = 2
 } loamap_view;
 /** Non-linear view mode; a change animates over `transition_s` seconds (0: immediate).
- *  bend_angle_deg <= 0 keeps the preset (60 degrees, faded out by pitch). */
+ *  bend_angle_deg <= 0 keeps the preset: bird's-eye bends by the pitch less a fifth of the
+ *  vertical field of view, pedestrian by 60 degrees faded out from pitch 30 to 90. */
 /** `mode`: a loamap_view (an int, like loamap_set_transition's). */
 loamap_status loamap_set_view(loamap_renderer *r, int mode, double bend_angle_deg,
                               double transition_s);
