@@ -6,7 +6,7 @@
 #      tools/sanitizers/lsan.supp);
 #   3. TSan build of the threaded parts (tile decode workers, step tessellation, parallelFor in
 #      the preprocessor stages) and their tests;
-#   4. bounded libFuzzer runs of every reader: pack + tiles, OSM, DEM (clang);
+#   4. bounded libFuzzer runs of every reader: pack + tiles, OSM, DEM, CityJSON (clang);
 #   5. the short soak of the runtime.
 # Prints the seconds each part took; exits non-zero on any failure.
 #   BUILD_DIR=...           Release build folder (default: build; the others get -asan, -tsan, -fuzz)
@@ -52,8 +52,8 @@ if [[ "${LOAMAP_SANITIZE:-1}" == "1" ]]; then
     cmake --build "$build-asan" -j "$jobs"
     # A failed test runs once more: LeakSanitizer's tracer itself sometimes crashes at exit
     # ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error") while Mesa's
-    # llvmpipe threads wind down, after the test passed (2 of 94 GL tests once, at 46e9ec9 on
-    # a loaded machine). A real leak or error fails both runs.
+    # llvmpipe threads wind down, after the test passed (seen on a loaded machine). A real leak
+    # or error fails both runs.
     (cd "$build-asan" && ctest --output-on-failure -j "$jobs" --repeat until-pass:2)
     unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
     part_done "asan+ubsan build + tests"
