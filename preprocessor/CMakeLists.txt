@@ -2,6 +2,7 @@
 # CGAL lives only here, in an OBJECT library, so its slow templates compile once.
 add_library(loamap_prep_cgal OBJECT src/cgal/Cgal.cpp)
 target_link_libraries(loamap_prep_cgal PRIVATE CGAL::CGAL glm::glm loamap_format)
+target_include_directories(loamap_prep_cgal PRIVATE src)
 loamap_apply_policy(loamap_prep_cgal)
 if(LOAMAP_SANITIZE_ADDRESS OR LOAMAP_FUZZ)
     # CGAL's arrangement iterators static_cast halfedge/face handles before UBSan's vptr check
@@ -18,41 +19,41 @@ pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
 
 add_library(loamap_preprocessor STATIC
-    src/abstraction.cpp
-    src/cells.cpp
-    src/cellwindows.cpp
-    src/clip.cpp
-    src/coast.cpp
-    src/codec/DracoEncoder.cpp
-    src/codec/GlbWriter.cpp
-    src/codec/MeshEncoders.cpp
-    src/codec/MeshoptEncoder.cpp
-    src/codec/PrismEncoder.cpp
-    src/buildingfeatures.cpp
-    src/features.cpp
-    src/linework.cpp
-    src/generalize.cpp
-    src/geometry.cpp
-    src/io/LocalFrame.cpp
+    src/cells/cells.cpp
+    src/cells/thresholds.cpp
+    src/cells/windows.cpp
+    src/diag/RssPeaks.cpp
+    src/features/buildings.cpp
+    src/features/linework.cpp
+    src/features/mesh.cpp
+    src/features/roadnetwork.cpp
+    src/features/scene.cpp
+    src/features/sea.cpp
+    src/generalize/generalize.cpp
+    src/generalize/loascale.cpp
+    src/geom/clip.cpp
+    src/geom/polygon.cpp
     src/io/CityJsonGeometry.cpp
     src/io/CityJsonReader.cpp
-    src/io/SurfaceMesh.cpp
     src/io/DemReader.cpp
+    src/io/LocalFrame.cpp
     src/io/OsmReader.cpp
     src/io/OsmTags.cpp
     src/io/Readers.cpp
-    src/landmarks.cpp
-    src/network.cpp
-    src/peaks.cpp
-    src/pipeline.cpp
-    src/scene.cpp
+    src/io/SurfaceMesh.cpp
+    src/landmarks/landmarks.cpp
+    src/pipeline/pipeline.cpp
     src/split/Lines.cpp
     src/split/Split.cpp
-    src/terrain.cpp
-    src/thresholdcells.cpp
+    src/terrain/terrain.cpp
     src/text/Labels.cpp
     src/text/Shaper.cpp
-    src/tiles.cpp
+    src/tiles/codec/DracoEncoder.cpp
+    src/tiles/codec/GlbWriter.cpp
+    src/tiles/codec/MeshEncoders.cpp
+    src/tiles/codec/MeshoptEncoder.cpp
+    src/tiles/codec/PrismEncoder.cpp
+    src/tiles/tiles.cpp
     $<TARGET_OBJECTS:loamap_prep_cgal>
 )
 add_library(loamap::preprocessor ALIAS loamap_preprocessor)

@@ -4,7 +4,7 @@
 // the city's. Never asserts.
 #include "CellWindowBench.h"
 
-#include "cellwindows.h"
+#include "cells/windows.h"
 
 #include <chrono>
 #include <cstdio>

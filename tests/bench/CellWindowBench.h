@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "model.h"
+#include "model/model.h"
 
 #include <cstdint>
 

@@ -9,7 +9,7 @@
 #include "common/Main.h"
 #include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/pack/PackWriter.h>
 

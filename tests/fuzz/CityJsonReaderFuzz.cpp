@@ -3,7 +3,7 @@
 // parse, transform, CRS through GDAL/OGR, surfaces, unions), then the whole pipeline on small
 // results. Seeds: tests/data/fuzz/cityjson/.
 #include "io/CityJsonReader.h"
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <cstddef>
 #include <cstdint>

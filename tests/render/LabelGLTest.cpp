@@ -5,8 +5,8 @@
 #include "RenderHarness.h"
 #include "TestPacks.h"
 #include "labels/LabelPlacer.h"
-#include "model.h"
-#include "pipeline.h"
+#include "model/model.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/Isocontours.h>
 #include <loamap/MapRenderer.h>

@@ -3,7 +3,7 @@
 // small synthetic packs with known answers.
 #include "RenderHarness.h"
 #include "TestPacks.h"
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/MapRenderer.h>
 #include <loamap/pack/PackWriter.h>

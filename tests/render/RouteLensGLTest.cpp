@@ -5,7 +5,7 @@
 #include "RenderHarness.h"
 #include "TestPacks.h"
 #include "lens/LensStack.h"
-#include "model.h"
+#include "model/model.h"
 
 #include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>

@@ -2,7 +2,7 @@
 // Packs for GL tests: the real sample city and small synthetic ones, built in memory.
 #pragma once
 
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/pack/PackReader.h>
 

@@ -2,10 +2,9 @@
 // Cells in windows (issue 16, cellwindows.h): every face emitted by one window, and the cells
 // the same as over the whole extent, on the bundled cities and on synthetic ones with faces
 // larger than their windows; the same on any number of ranks.
-#include "cellwindows.h"
-
 #include "SplitHarness.h"
-#include "model.h"
+#include "cells/windows.h"
+#include "model/model.h"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 // json (height = highest - lowest vertex of a building and its parts).
 #include "io/CityJsonReader.h"
 #include "io/Readers.h"
-#include "model.h"
-#include "pipeline.h"
+#include "model/model.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>

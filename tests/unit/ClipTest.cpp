@@ -2,9 +2,9 @@
 // clip::cutToBox skips the runs of a ring far beyond one side of the box: the same bits as the
 // clip over every vertex, on the bundled cities' coarse cells and on rings made to cross the
 // box's sides back and forth.
-#include "clip.h"
+#include "geom/clip.h"
 
-#include "model.h"
+#include "model/model.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The sea from coastlines (issue 12): synthetic coasts with known water sides, and the real
 // sample's coast.
-#include "model.h"
+#include "model/model.h"
 
 #include <gtest/gtest.h>
 

@@ -2,10 +2,10 @@
 // Pack format v4's compact geometry (issue 11): ear clipping, LOAMAP_prisms round trips, each
 // item stored once, areas clipped to the extent, coarser LOAs holding fewer triangles, on
 // synthetic shapes and on both bundled cities (© OpenStreetMap contributors, ODbL).
-#include "codec/MeshEncoders.h"
 #include "codec/TileCodec.h"
 #include "io/Readers.h"
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
+#include "tiles/codec/MeshEncoders.h"
 
 #include <loamap/pack/EarClip.h>
 #include <loamap/pack/PackReader.h>

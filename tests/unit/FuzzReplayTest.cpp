@@ -4,7 +4,7 @@
 // where clang's libFuzzer is not used.
 #include "codec/GlbContainer.h"
 #include "codec/TileCodec.h"
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/pack/Deflate.h>
 #include <loamap/pack/PackWriter.h>

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Synthetic cities with known answers for the preprocessor stages.
 #include "cgal/Cgal.h"
-#include "clip.h"
 #include "codec/TileCodec.h"
-#include "model.h"
-#include "pipeline.h"
+#include "geom/clip.h"
+#include "model/model.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>

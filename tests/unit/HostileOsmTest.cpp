@@ -3,7 +3,7 @@
 // error naming the file; never a crash, a hang, a pack failed by one feature, or a pack with
 // non-finite or implausible numbers.
 #include "io/Readers.h"
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Labels offline (issue 14): shaping with HarfBuzz, FriBidi and FreeType's SDF glyphs; hostile
 // names; the LABL and GLYP sections; street names on the bundled cities.
-#include "model.h"
+#include "model/model.h"
 #include "pack/LabelColumns.h"
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 #include "text/Labels.h"
 #include "text/Shaper.h"
 

@@ -3,9 +3,9 @@
 // put back they are the triangles extrude, flat and fuzzyWood made, bit for bit; the codecs
 // and the wire give the same bytes with them left out; an item whose triangles are not its
 // prisms' keeps them.
-#include "codec/MeshEncoders.h"
-#include "scene.h"
+#include "features/scene.h"
 #include "split/SceneWire.h"
+#include "tiles/codec/MeshEncoders.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // LOAMAP_STAGE_PEAKS (peaks.h): a stage's peak RSS is what it touched, not what came before.
-#include "peaks.h"
+#include "diag/RssPeaks.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // The real sample cities (tests/data/osm, © OpenStreetMap contributors, ODbL).
 #include "codec/TileCodec.h"
 #include "io/Readers.h"
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The road network in the pack (issue 13): the ROAD section round-trips, rejects corrupt
 // bytes at every length, and carries the sample city's highways with their junctions.
-#include "model.h"
+#include "model/model.h"
 #include "pack/RoadColumns.h"
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>

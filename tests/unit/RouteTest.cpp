@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Routes on the pack's road network (issue 13): Dijkstra against a brute-force search on a
 // synthetic one-way grid, the clear errors, and a real street grid.
-#include "model.h"
-#include "pipeline.h"
+#include "model/model.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/Route.h>
 #include <loamap/pack/PackReader.h>

@@ -4,8 +4,8 @@
 // straddle shard boundaries.
 #pragma once
 
-#include "model.h"
-#include "scene.h"
+#include "features/scene.h"
+#include "model/model.h"
 #include "split/Split.h"
 
 #include <algorithm>

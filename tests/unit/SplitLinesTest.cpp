@@ -4,9 +4,9 @@
 // the windows go to the ranks, not to the nodes). The cells and the pack stay the one
 // process's.
 #include "SplitHarness.h"
-#include "cellwindows.h"
-#include "model.h"
-#include "pipeline.h"
+#include "cells/windows.h"
+#include "model/model.h"
+#include "pipeline/pipeline.h"
 #include "split/Split.h"
 
 #include <loamap/pack/PackWriter.h>

@@ -4,8 +4,8 @@
 #include "SplitHarness.h"
 #include "split/Split.h"
 #include "split/ToWriter.h"
-#include "terrain.h"
-#include "tiles.h"
+#include "terrain/terrain.h"
+#include "tiles/tiles.h"
 
 #include <gtest/gtest.h>
 

@@ -7,12 +7,12 @@
 #include "split/Split.h"
 
 #include "SplitHarness.h"
-#include "model.h"
-#include "pipeline.h"
-#include "scene.h"
+#include "features/scene.h"
+#include "model/model.h"
+#include "pipeline/pipeline.h"
 #include "split/ToWriter.h"
 #include "text/Shaper.h"
-#include "tiles.h"
+#include "tiles/tiles.h"
 
 #include <loamap/pack/PackWriter.h>
 

@@ -3,7 +3,7 @@
 // here in the other formats.
 #include "codec/TileCodec.h"
 #include "io/DemReader.h"
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>

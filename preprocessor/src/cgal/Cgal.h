@@ -3,7 +3,7 @@
 // stay inside src/cgal/*.cpp (an OBJECT library).
 #pragma once
 
-#include "../model.h"
+#include "model/model.h"
 
 #include <loamap/Result.h>
 

@@ -2,7 +2,7 @@
 // The command line of loamap-pack and loamap-pack-mpi: one set of options, one summary.
 #pragma once
 
-#include "pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <string>
 

@@ -10,7 +10,7 @@
 // `parents`) are one building: the union of the parts' footprints, lowest ground, highest top.
 #include "io/CityJsonReader.h"
 
-#include "clip.h"
+#include "geom/clip.h"
 #include "io/CityJsonGeometry.h"
 #include "io/LocalFrame.h"
 #include "io/SurfaceMesh.h"

@@ -3,7 +3,7 @@
 // barriers, land use, plant cover and water as areas, in the pack's local frame.
 #pragma once
 
-#include "../model.h"
+#include "model/model.h"
 
 #include <cstdint>
 #include <span>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "../model.h"
 #include "LocalFrame.h"
+#include "model/model.h"
 
 #include <loamap/Result.h>
 

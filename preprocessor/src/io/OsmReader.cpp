@@ -2,9 +2,9 @@
 // OSM input (libosmium): buildings and non-building areas through the multipolygon
 // assembler, infrastructure lines from ways. Missing node references (hard clips such as
 // the Helsinki extract) are skipped and counted, never fatal.
-#include "../model.h"
 #include "LocalFrame.h"
 #include "OsmTags.h"
+#include "model/model.h"
 
 #include <osmium/area/assembler.hpp>
 #include <osmium/area/multipolygon_manager.hpp>

@@ -3,7 +3,7 @@
 // area classes, landmark tags, and height values with units.
 #pragma once
 
-#include "../model.h"
+#include "model/model.h"
 
 #include <osmium/osm/tag.hpp>
 

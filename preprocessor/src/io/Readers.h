@@ -3,7 +3,7 @@
 // first bytes), not by extension. A new format is one reader file plus one row in Readers.cpp.
 #pragma once
 
-#include "../model.h"
+#include "model/model.h"
 
 #include <cstdint>
 #include <span>

@@ -5,7 +5,7 @@
 // building turned outward by the sign of its volume.
 #pragma once
 
-#include "model.h"
+#include "model/model.h"
 
 #include <cstdint>
 #include <span>

@@ -5,9 +5,9 @@
 // their owner rank and shared (split/Split.h); rank 0 writes the pack, byte-identical to
 // loamap-pack's.
 #include "cli/PackCommand.h"
+#include "diag/RssPeaks.h"
+#include "features/scene.h"
 #include "mpi/MpiSplit.h"
-#include "peaks.h"
-#include "scene.h"
 
 #include <algorithm>
 #include <chrono>

@@ -3,7 +3,7 @@
 // summary every other rank keeps (ItemMesh::Remote).
 #pragma once
 
-#include "scene.h"
+#include "features/scene.h"
 #include "split/Wire.h"
 
 namespace loamap::prep::wire {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "split/Split.h"
 
-#include "scene.h"
+#include "features/scene.h"
 
 #include <algorithm>
 #include <cmath>

@@ -14,8 +14,8 @@
 // not by tolerance.
 #pragma once
 
-#include "model.h"
-#include "peaks.h"
+#include "diag/RssPeaks.h"
+#include "model/model.h"
 #include "split/Wire.h"
 
 #include <loamap/Parallel.h>

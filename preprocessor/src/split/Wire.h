@@ -4,7 +4,7 @@
 // a write/read pair here or beside the stage; read fails (returns false) on a short buffer.
 #pragma once
 
-#include "model.h"
+#include "model/model.h"
 
 #include <cstdint>
 #include <cstring>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "Labels.h"
 
-#include "../io/DemReader.h"
-#include "../split/Split.h"
+#include "io/DemReader.h"
+#include "split/Split.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 // end to end), landmark names, place names and water names, each shaped with its glyphs.
 #pragma once
 
-#include "../model.h"
 #include "Shaper.h"
+#include "model/model.h"
 
 #include <loamap/pack/Manifest.h>
 

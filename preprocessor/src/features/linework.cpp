@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: MIT
+// The versions of roads and areas per LOA (pieces.h): ribbons and flat or fuzzy areas,
+// simplified to each LOA's tolerance, a new version only where it saves vertices.
+#include "features/pieces.h"
+#include "generalize/loascale.h"
+#include "geom/clip.h"
+#include "split/SceneWire.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace loamap::prep {
+
+std::array<float, 4> unionBounds(const std::vector<Polygon> &shapes) {
+    const float inf = std::numeric_limits<float>::infinity();
+    std::array<float, 4> u{inf, inf, -inf, -inf};
+    for (const Polygon &p : shapes) {
+        auto b = bounds(p);
+        u[0] = std::min(u[0], float(b[0])), u[1] = std::min(u[1], float(b[1]));
+        u[2] = std::max(u[2], float(b[2])), u[3] = std::max(u[3], float(b[3]));
+    }
+    return u;
+}
+
+void write(wire::Writer &w, const std::vector<Piece> &pieces) {
+    w.pod(std::uint64_t(pieces.size()));
+    for (const Piece &p : pieces) {
+        w.pod(p.boundsM), w.pod(p.first), w.pod(p.last), w.pod(p.flags);
+        w.pod(std::uint8_t(p.fuzzy));
+        // The geometry stays with its maker, which encodes or sends it at the tile stage.
+        wire::writeSummary(w, p.mesh);
+        w.pod(std::uint8_t(p.casingIfAny() != nullptr));
+        if (p.casingIfAny()) wire::writeSummary(w, *p.casingIfAny());
+    }
+}
+bool read(wire::Reader &r, std::vector<Piece> &pieces) {
+    std::uint64_t n = 0;
+    if (!r.pod(n) || n > (1u << 20)) return false;
+    pieces.resize(n);
+    for (Piece &p : pieces) {
+        std::uint8_t fuzzy = 0, casing = 0;
+        if (!r.pod(p.boundsM) || !r.pod(p.first) || !r.pod(p.last) || !r.pod(p.flags) ||
+            !r.pod(fuzzy) || !wire::readSummary(r, p.mesh, 0) || !r.pod(casing) ||
+            (casing && !wire::readSummary(r, p.casing(), 0)))
+            return false;
+        p.fuzzy = fuzzy != 0;
+    }
+    return true;
+}
+
+namespace {
+
+// A version's piece before its geometry: bounds, version flags, LOA span.
+Piece pieceOf(const std::vector<Version> &versions, const Version &v) {
+    Piece p;
+    p.boundsM = unionBounds(v.shape);
+    p.flags = versionFlags(versions, v);
+    p.first = std::uint8_t(v.first), p.last = std::uint8_t(v.last);
+    p.fuzzy = v.fuzzy;
+    return p;
+}
+
+} // namespace
+
+// Roads: ribbons slightly above the ground, on the LOAs whose cells they bound; centre line
+// simplified and joins rounded to each LOA's tolerance, a new version only where that saves
+// vertices.
+std::vector<Piece> roadPieces(const Road &r, const Generalization &g, const SourceData &data,
+                              const Settings &s, std::size_t loaCount) {
+    const double w = s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)];
+    std::size_t last = 0;
+    for (std::size_t loa = 1; loa < loaCount; ++loa)
+        if (r.weight >= g.cellLoas[loa - 1].minWeight) last = loa;
+    std::vector<Version> versions;
+    for (std::size_t k = 0; k <= last; ++k) {
+        const double tol = toleranceOf(g.scale, k, s);
+        auto fill =
+            clipToExtent(clip::bufferLines({simplifyLine(r.line, tol)}, {w}, tol), data.boundsM);
+        if (fill.empty()) break;
+        addVersion(versions, k, std::move(fill));
+    }
+    // Higher classes draw a little higher, so junctions show the major road on top. The steps
+    // are wide enough for a 24-bit depth buffer at city distances (0.06 m resolution at 1 km
+    // with the camera's near plane at distance/1000).
+    const float z = 0.35f + 0.06f * float(r.styleClass);
+    std::vector<Piece> out;
+    for (const Version &v : versions) {
+        Piece p = pieceOf(versions, v);
+        for (const Polygon &poly : v.shape)
+            flat(p.mesh, poly, z);
+        for (PrismPart &part : p.mesh.geo().prisms)
+            part.outlined = true;
+        finishBounds(p.mesh);
+        for (int a = 0; a < 2; ++a) // the derived casing reaches 1 m further
+            p.mesh.boundsM[a] -= pack::kPrismOutlineWidthM,
+                p.mesh.boundsM[a + 3] += pack::kPrismOutlineWidthM;
+        // Outline (casing): a ribbon 1 m wider each side, just below the fill, darker: its own
+        // feature (style class 16 + class) so the shader colours it without vertex data.
+        const double tol = toleranceOf(g.scale, v.first, s);
+        for (const Polygon &poly : clipToExtent(
+                 clip::bufferLines({simplifyLine(r.line, tol)}, {w + 1.0}, tol), data.boundsM))
+            flat(p.casing(), poly, z - pack::kPrismOutlineDropM);
+        finishBounds(p.casing());
+        out.push_back(std::move(p));
+    }
+    return out;
+}
+
+// Open areas: flat water and green, woods as fuzzy volumes while they read as such; clipped to
+// the extent, simplified per LOA, small ones leave the coarser LOAs. Water (lakes, rivers, the
+// sea) is cut out of woods (thesis 3.8.2): no tree stands in it.
+std::vector<Piece>
+areaPieces(const Area &a, const Generalization &g, const SourceData &data, const Settings &s,
+           std::size_t loaCount,
+           const std::vector<std::pair<std::array<double, 4>, const Polygon *>> &waters) {
+    std::vector<Polygon> clipped = clipToExtent({a.polygon}, data.boundsM);
+    if (a.cls == AreaClass::Wood) {
+        std::vector<Polygon> cut;
+        for (const Polygon &p : clipped) {
+            const auto b = bounds(p);
+            for (const auto &[wb, w] : waters)
+                if (wb[0] < b[2] && wb[2] > b[0] && wb[1] < b[3] && wb[3] > b[1]) cut.push_back(*w);
+        }
+        if (!cut.empty()) clipped = clip::difference(clipped, cut);
+    }
+    // A road surface is drawn on the LOAs whose cells it bounds (weight 1), as roads are.
+    std::size_t last = loaCount - 1;
+    if (a.cls == AreaClass::Road)
+        for (last = 0; last + 1 < loaCount && g.cellLoas[last].minWeight <= 1;)
+            ++last;
+    std::vector<Version> versions;
+    for (std::size_t k = 0; k <= last && !clipped.empty(); ++k) {
+        const double tol = toleranceOf(g.scale, k, s), px = pixelSizeM(loaRange(g.scale, k)[0], s);
+        std::vector<Polygon> shape = k == 0 ? clipped : clip::simplify(clipped, tol);
+        if (k > 0)
+            std::erase_if(shape, [&](const Polygon &p) { return area(p) < kMinAreaPx2 * px * px; });
+        if (shape.empty()) break;
+        const bool fuzzy = a.cls == AreaClass::Wood && kWoodHeightM >= kFuzzyMinPx * px;
+        addVersion(versions, k, std::move(shape), fuzzy);
+    }
+    std::vector<Piece> out;
+    for (const Version &v : versions) {
+        Piece p = pieceOf(versions, v);
+        for (const Polygon &poly : v.shape)
+            if (v.fuzzy)
+                fuzzyWood(p.mesh, poly);
+            else
+                flat(p.mesh, poly,
+                     a.cls == AreaClass::Water  ? 0.05f
+                     : a.cls == AreaClass::Road ? 0.35f + 0.06f * float(a.roadStyle)
+                                                : 0.1f);
+        finishBounds(p.mesh);
+        out.push_back(std::move(p));
+    }
+    return out;
+}
+} // namespace loamap::prep

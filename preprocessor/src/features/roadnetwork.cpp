@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+// The road network of the pack (issue 13): every highway's centreline, cut to the extent,
+// through nodes shared where ways share an OSM node (their projected coordinates are equal),
+// with class, name, ref, one-way and the LOAs that draw it.
+#include "generalize/loascale.h"
+#include "io/DemReader.h"
+#include "model/model.h"
+
+#include <loamap/pack/Format.h>
+
+#include <map>
+
+namespace loamap::prep {
+
+namespace {
+
+bool inside(const std::array<double, 4> &b, glm::dvec2 p) {
+    return p.x >= b[0] && p.y >= b[1] && p.x <= b[2] && p.y <= b[3];
+}
+
+} // namespace
+
+pack::RoadNetwork buildRoadNetwork(const SourceData &data,
+                                   const std::vector<pack::Feature> &features,
+                                   const TerrainGrid *terrain) {
+    std::map<std::int64_t, std::pair<int, int>> loas; // OSM way -> first, last LOA drawn
+    for (const pack::Feature &f : features)
+        if (f.kind == pack::FeatureKind::Road && f.styleClass < pack::kRoadOutlineStyle &&
+            f.osmId != 0) {
+            auto [it, added] = loas.try_emplace(f.osmId, f.loa, f.lastLoa);
+            if (!added)
+                it->second = {std::min<int>(it->second.first, f.loa),
+                              std::max<int>(it->second.second, f.lastLoa)};
+        }
+    pack::RoadNetwork net;
+    std::map<std::pair<std::int64_t, std::int64_t>, std::uint32_t> nodeAt; // 10 cm grid
+    auto node = [&](glm::dvec2 p) {
+        const std::pair key{std::llround(p.x / pack::kRoadQuantumM),
+                            std::llround(p.y / pack::kRoadQuantumM)};
+        auto [it, added] = nodeAt.try_emplace(key, std::uint32_t(net.nodesM.size()));
+        if (added)
+            net.nodesM.push_back({float(double(key.first) * pack::kRoadQuantumM),
+                                  float(double(key.second) * pack::kRoadQuantumM)});
+        return it->second;
+    };
+    const auto order = spatialOrder(data.roads, data.boundsM, [](const Road &r) {
+        return r.line.empty() ? glm::dvec2(0.0) : 0.5 * (r.line.front() + r.line.back());
+    });
+    for (const std::size_t ri : order) {
+        const Road &r = data.roads[ri];
+        if (r.styleClass > 5 || r.line.size() < 2) continue; // highways only
+        pack::NetworkRoad base;
+        base.osmId = r.osmId;
+        base.roadClass = std::uint8_t(std::clamp<int>(r.weight, 0, 5));
+        base.flags = r.oneway > 0   ? pack::kRoadFlagOnewayForward
+                     : r.oneway < 0 ? pack::kRoadFlagOnewayBackward
+                                    : 0;
+        if (auto it = loas.find(r.osmId); it != loas.end())
+            base.firstLoa = std::uint8_t(it->second.first),
+            base.lastLoa = std::uint8_t(it->second.second);
+        base.name = r.name.substr(0, pack::kMaxRoadText);
+        base.ref = r.ref.substr(0, pack::kMaxRoadText);
+        // The runs of the way inside the extent, each a road of its own.
+        pack::NetworkRoad run = base;
+        auto flush = [&] {
+            if (run.nodes.size() >= 2) net.roads.push_back(run);
+            run.nodes.clear();
+        };
+        for (const glm::dvec2 &p : r.line) {
+            if (!inside(data.boundsM, p)) {
+                flush();
+                continue;
+            }
+            const std::uint32_t n = node(p);
+            if (run.nodes.empty() || run.nodes.back() != n) run.nodes.push_back(n);
+        }
+        flush();
+    }
+    if (terrain)
+        for (const auto &p : net.nodesM)
+            net.nodeHeightsM.push_back(float(terrain->sample(p[0], p[1])));
+    return net;
+}
+
+} // namespace loamap::prep

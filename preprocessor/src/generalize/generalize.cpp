@@ -1,0 +1,438 @@
+// SPDX-License-Identifier: MIT
+// LOAs (thesis 3.6–3.8): cells per road-weight threshold, buildings mapped bottom-up with
+// aggregated statistics N = sum h a, D = sum a, and the sparse-cell rule.
+#include "cells/windows.h"
+#include "features/pieces.h"
+#include "generalize/loascale.h"
+#include "geom/clip.h"
+#include "model/model.h"
+#include "split/Split.h"
+
+#include <loamap/Parallel.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace loamap::prep {
+
+namespace {
+
+std::vector<int> weightThresholds(const SourceData &data) {
+    std::set<int> w;
+    for (const Road &r : data.roads)
+        if (r.weight >= 1) w.insert(r.weight);
+    if (!data.barriers.empty()) w.insert(1); // road surfaces bound the finest cells
+    std::vector<int> out(w.begin(), w.end());
+    out.push_back(kMaxWeight + 1); // the whole area
+    return out;
+}
+
+// Each ring simplified to `tol`; an outline that would collapse is kept as it is (a small
+// child must not vanish from its parent's closing), a collapsing hole is dropped.
+std::vector<Polygon> simplifiedOrKept(const std::vector<Polygon> &shapes, double tol) {
+    std::vector<Polygon> out;
+    out.reserve(shapes.size());
+    for (const Polygon &p : shapes) {
+        Polygon q;
+        q.outer = simplifyRing(p.outer, tol);
+        if (q.outer.size() < 3 ||
+            std::abs(signedArea(q.outer)) < 0.5 * std::abs(signedArea(p.outer)))
+            q.outer = p.outer;
+        for (const Ring &h : p.holes) {
+            Ring sh = simplifyRing(h, tol);
+            if (sh.size() >= 3) q.holes.push_back(std::move(sh));
+        }
+        out.push_back(std::move(q));
+    }
+    return out;
+}
+
+// The block of one part of a cell (mapShared below), as it travels.
+struct PartShape {
+    std::vector<Polygon> shape;
+};
+void write(wire::Writer &w, const PartShape &p) { wire::write(w, p.shape); }
+bool read(wire::Reader &r, PartShape &p) { return wire::read(r, p.shape); }
+
+// A landmark's footprint, radius and name, from the rank that holds it to every rank.
+struct LandmarkShape {
+    Polygon footprint;
+    double radiusM = 0.0;
+    std::string name;
+};
+void write(wire::Writer &w, const LandmarkShape &l) {
+    wire::write(w, l.footprint), w.pod(l.radiusM), w.str(l.name);
+}
+bool read(wire::Reader &r, LandmarkShape &l) {
+    return wire::read(r, l.footprint) && r.pod(l.radiusM) && r.str(l.name);
+}
+
+// A part of a cell (a dense cell, or a group of a sparse cell's buildings) as the writer
+// sends it: what mapShared deals by.
+struct PartHead {
+    std::uint64_t cell = 0;
+    std::uint64_t whole = 0; // (no padding: the bytes travel as they are)
+    double cost = 0.0;
+};
+
+// The writer's `values` on every rank (others pass none); `what` names them in the error.
+template <typename T>
+std::vector<T> shareFromWriter(std::vector<T> values, const Split &split, const char *what) {
+    if (split.size() <= 1) return values;
+    const auto bytes = fromRank0(split, [&](wire::Writer &w) { w.pods(values); });
+    wire::Reader rd(bytes);
+    if (!rd.pods(values) || !rd.done())
+        throw std::runtime_error(std::string("rank 0 sent ") + what + " that do not decode");
+    return values;
+}
+
+// Each cell's sums, from the writer (which sums the members) to every rank.
+void shareCellStatistics(LoaLevel &loa, const Split &split) {
+    if (split.size() <= 1) return;
+    std::vector<std::array<double, 3>> sums;
+    if (split.rank() == 0)
+        for (const Cell &c : loa.cells)
+            sums.push_back({c.sumHA, c.sumA, c.sumH2A});
+    sums = shareFromWriter(std::move(sums), split, "cell statistics");
+    if (sums.size() != loa.cells.size())
+        throw std::runtime_error("rank 0 sent the statistics of " + std::to_string(sums.size()) +
+                                 " cells, not " + std::to_string(loa.cells.size()));
+    for (std::size_t c = 0; c < sums.size(); ++c)
+        loa.cells[c].sumHA = sums[c][0], loa.cells[c].sumA = sums[c][1],
+        loa.cells[c].sumH2A = sums[c][2];
+}
+
+// The scale and the landmarks (with their records), from the writer to every rank.
+void shareScaleAndLandmarks(Generalization &g, const SourceData &data, const Split &split) {
+    if (split.size() <= 1) return;
+    const auto bytes = fromRank0(split, [&](wire::Writer &w) {
+        w.pods(g.scale.edgesM), w.pods(g.scale.typicalSizeM);
+        w.pod(std::uint64_t(g.landmarks.size()));
+        for (const LandmarkInfo &l : g.landmarks) {
+            w.pod(std::uint64_t(l.building)), w.pod(l.weight), w.pod(l.radiusM);
+            wire::writeRecord(w, l.record);
+        }
+    });
+    if (split.rank() == 0) return;
+    wire::Reader rd(bytes);
+    std::uint64_t n = 0;
+    bool ok =
+        rd.pods(g.scale.edgesM) && rd.pods(g.scale.typicalSizeM) && rd.pod(n) && n <= bytes.size();
+    g.landmarks.assign(ok ? n : 0, {});
+    for (std::size_t i = 0; i < g.landmarks.size(); ++i) {
+        LandmarkInfo &l = g.landmarks[i];
+        std::uint64_t building = 0;
+        ok = ok && rd.pod(building) && rd.pod(l.weight) && rd.pod(l.radiusM) &&
+             wire::readRecord(rd, l.record);
+        l.building = std::size_t(building);
+        // In building order (Generalization::landmarkOf searches them), each a building.
+        ok = ok && l.building < data.buildingCount() &&
+             (i == 0 || l.building > g.landmarks[i - 1].building);
+    }
+    if (!ok || !rd.done())
+        throw std::runtime_error("rank 0 sent the LOA scale and landmarks that do not decode");
+}
+
+// The box of `shapes` (x0, y0, x1, y1); inverted when there are none.
+std::array<double, 4> unionBox(const std::vector<Polygon> &shapes) {
+    std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
+    for (const Polygon &p : shapes) {
+        const auto b = bounds(p);
+        box = {std::min(box[0], b[0]), std::min(box[1], b[1]), std::max(box[2], b[2]),
+               std::max(box[3], b[3])};
+    }
+    return box;
+}
+
+} // namespace
+
+Generalization generalize(const SourceData &data, const Settings &s,
+                          const std::function<void(double)> &onProgress) {
+    return generalize(data, s, Split::local(), onProgress);
+}
+
+Generalization generalize(const SourceData &data, const Settings &s, const Split &split,
+                          const std::function<void(double)> &onProgress) {
+    auto report = [&](double f) {
+        if (onProgress) onProgress(f);
+    };
+    Generalization g;
+    const std::vector<int> thresholds = weightThresholds(data);
+
+    const int threads = resolveThreads(s.threads);
+
+    // Cells of each LOA are independent: computed together (cellwindows.h).
+    std::vector<WindowStats> windows;
+    const std::vector<std::vector<Polygon>> cells =
+        thresholdCells(data, thresholds, s, split, threads, &g.warnings, &windows);
+    report(0.3); // cells take about a third of this stage on the sample cities
+
+    g.buildingCell = assignBuildingsToCells(data, cells[0], threads, split);
+    // Each LOA's cells map to the coarser LOA's cell they overlap most (bottom-up), and each
+    // building to its cell at every LOA: the LOA ranges come from these cells.
+    std::vector<std::vector<std::optional<std::uint32_t>>> parentOf(thresholds.size());
+    for (std::size_t k = 1; k < thresholds.size(); ++k)
+        parentOf[k] = assignToCells(cells[k - 1], cells[k], threads, split);
+    // What reads every building's record runs where they all are (one process, or rank 0 of
+    // a split: keepOwnShards), and its results go to every rank: the scale, the landmarks,
+    // each cell's statistics and a sparse LOA1 cell's groups.
+    const bool writer = split.rank() == 0;
+    if (writer) {
+        std::vector<std::vector<std::optional<std::uint32_t>>> cellOf(thresholds.size());
+        cellOf[0] = g.buildingCell;
+        for (std::size_t k = 1; k < thresholds.size(); ++k) {
+            cellOf[k].resize(data.buildings.size());
+            for (std::size_t b = 0; b < data.buildings.size(); ++b)
+                if (cellOf[k - 1][b]) cellOf[k][b] = parentOf[k][*cellOf[k - 1][b]];
+        }
+        g.scale = loaScaleFromData(data, cells, cellOf, s);
+        g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
+    }
+    shareScaleAndLandmarks(g, data, split);
+
+    // The landmarks' footprints are cut out of the blocks on every rank, and their radii set
+    // d_start: the ranks that hold them send them (after keepOwnShards, no other does).
+    std::vector<Polygon> landmarkFootprints(g.landmarks.size());
+    {
+        const ShardGrid shards(data, split.size());
+        auto shapes = mapOwned<LandmarkShape>(
+            split, g.landmarks.size(),
+            [&](std::size_t i) { return shards.ownerOfPoint(g.landmarks[i].record.centroidM); }, 1,
+            [&](std::size_t i) {
+                const Building &b = data.building(g.landmarks[i].building);
+                return LandmarkShape{b.footprint(), landmarkRadiusM(b), b.name()};
+            });
+        for (std::size_t i = 0; i < shapes.size(); ++i) {
+            g.landmarks[i].radiusM = shapes[i].radiusM;
+            g.landmarks[i].name = std::move(shapes[i].name);
+            landmarkFootprints[i] = std::move(shapes[i].footprint);
+        }
+    }
+    std::string hierarchyWarning;
+    buildLandmarkHierarchy(g.landmarks, s, &hierarchyWarning);
+    if (!hierarchyWarning.empty()) g.warnings.push_back(std::move(hierarchyWarning));
+    for (LandmarkInfo &l : g.landmarks)
+        l.lastLoa = landmarkLastLoa(l, g.scale);
+
+    // Members per cell, LOA1 from the buildings, higher LOAs through the parent relation
+    // (where every record is: the writer; the other ranks' lists stay empty).
+    std::vector<std::vector<std::vector<std::uint32_t>>> members(thresholds.size());
+    std::vector<std::vector<std::vector<std::uint32_t>>> children(thresholds.size());
+    if (writer) {
+        members[0].resize(cells[0].size());
+        for (std::uint32_t i = 0; i < data.buildings.size(); ++i)
+            if (g.buildingCell[i] && g.landmarkOf(i) < 0)
+                members[0][*g.buildingCell[i]].push_back(i);
+    }
+
+    g.cellLoas.resize(thresholds.size());
+    for (std::size_t k = 0; k < thresholds.size(); ++k) {
+        LoaLevel &loa = g.cellLoas[k];
+        loa.minWeight = thresholds[k];
+        for (std::uint32_t c : windows[k].computedPerRound)
+            loa.cellWindows += c;
+        loa.cells.resize(cells[k].size());
+        if (k > 0) {
+            // Bottom-up: children of LOA k-1 map to the LOA k cell they overlap most.
+            if (writer) members[k].resize(cells[k].size());
+            children[k].resize(cells[k].size());
+            for (std::size_t c = 0; c < parentOf[k].size(); ++c) {
+                if (!parentOf[k][c]) continue;
+                children[k][*parentOf[k][c]].push_back(static_cast<std::uint32_t>(c));
+                g.cellLoas[k - 1].cells[c].parent = *parentOf[k][c];
+                if (!writer) continue;
+                auto &dst = members[k][*parentOf[k][c]];
+                dst.insert(dst.end(), members[k - 1][c].begin(), members[k - 1][c].end());
+            }
+            // Each LOA's members are every building again (4 bytes each): one LOA's at a time.
+            std::vector<std::vector<std::uint32_t>>().swap(members[k - 1]);
+            std::vector<std::optional<std::uint32_t>>().swap(parentOf[k]);
+        }
+        // Landmarks shown at this LOA (thesis: level i goes with LOA i+1; here every LOA up to
+        // the landmark's d_end) are cut out of the blocks with a small buffer.
+        std::vector<Polygon> cutouts;
+        for (std::size_t i = 0; i < g.landmarks.size(); ++i)
+            if (g.landmarks[i].lastLoa >= k + 1) cutouts.push_back(landmarkFootprints[i]);
+        cutouts = clip::offset(cutouts, s.landmarkBufferM);
+        std::vector<std::array<double, 4>> cutoutBounds;
+        for (const Polygon &p : cutouts)
+            cutoutBounds.push_back(bounds(p));
+
+        // Every cell's statistics (summed where every record is), then its block. A dense cell's
+        // block is the cell. Beyond the thesis, a sparse cell's is the closing of its buildings
+        // (bridging gaps up to 2r, r growing with the LOA), clipped to the cell. LOA1 closes the
+        // footprints; higher LOAs close their children's blocks, which already hold the smaller
+        // closings: far fewer polygons, same result up to the children's cell boundaries. The
+        // children are first simplified to half this LOA's pixel (the block is simplified to one
+        // pixel afterwards): their finer vertices only multiply the intersections of the offsets.
+        const double tol = toleranceOf(g.scale, k + 1, s);
+        const double r = s.closingRadiusM * double(k + 1);
+        // The parts to shape: a dense cell is one, a sparse cell one per group of the shapes it
+        // closes whose closings cannot meet (clip::closingGroups). Clipper's offsets cost
+        // superlinearly in the polygons of one call, so the groups are cheaper in total, and
+        // they are what a sparse cell of thousands of footprints needs to be shared out.
+        struct Part {
+            std::size_t cell;
+            bool whole = false;                   ///< a dense cell: the block is the cell
+            std::vector<const Polygon *> closes;  ///< what to close (LOA1: where made)
+            std::vector<std::uint32_t> buildings; ///< LOA1: the footprints closed
+        };
+        std::vector<Part> parts;
+        std::vector<double> cost; // the parts are dealt costliest first
+        for (std::size_t c = 0; c < cells[k].size(); ++c)
+            loa.cells[c].cellAreaM2 = area(cells[k][c]);
+        if (writer) // in member order (bytes: the sums are the one process's)
+            for (std::size_t c = 0; c < cells[k].size(); ++c) {
+                Cell &cell = loa.cells[c];
+                for (std::uint32_t bi : members[k][c]) {
+                    const Building &b = data.buildings[bi];
+                    cell.sumHA += b.heightM * b.areaM2;
+                    cell.sumA += b.areaM2;
+                    cell.sumH2A += b.heightM * b.heightM * b.areaM2;
+                }
+            }
+        shareCellStatistics(loa, split);
+        // LOA1's sparse cells group their footprints by their boxes, which the writer alone
+        // holds: on a split it makes those parts, and the others get what mapShared deals by.
+        // Coarser LOAs group their children's blocks, which every rank holds.
+        const bool planned = k == 0 && split.size() > 1;
+        for (std::size_t c = 0; c < cells[k].size() && (writer || !planned); ++c) {
+            const Cell &cell = loa.cells[c];
+            if (cell.sumA <= 0.0) continue; // nothing built: no block (never filled)
+            if (cell.sumA / cell.cellAreaM2 >= s.builtUpThreshold) {
+                parts.push_back({c, true, {}, {}});
+                cost.push_back(double(cells[k][c].outer.size()));
+                continue;
+            }
+            // What it closes and their boxes (before simplification: they hold the simplified
+            // rings, so the groups can only be coarser than needed, never too fine) and sizes.
+            // LOA1 closes footprints, which a rank of a split may not hold: their summaries.
+            std::vector<const Polygon *> shapes;
+            std::vector<std::array<double, 4>> boxes;
+            std::vector<double> vertices;
+            if (k == 0)
+                for (std::uint32_t bi : members[0][c]) {
+                    const auto b = footprintBox(data.buildings[bi]);
+                    boxes.push_back({b[0], b[1], b[2], b[3]});
+                    vertices.push_back(double(footprintVertices(data.buildings[bi])));
+                }
+            else
+                for (std::uint32_t child : children[k][c])
+                    for (const Polygon &p : g.cellLoas[k - 1].cells[child].shape) {
+                        shapes.push_back(&p);
+                        boxes.push_back(bounds(p));
+                        vertices.push_back(double(p.outer.size()));
+                    }
+            for (const std::vector<std::size_t> &group : clip::closingGroups(boxes, r)) {
+                Part part{c, false, {}, {}};
+                double closed = 0.0;
+                for (const std::size_t i : group) {
+                    if (k == 0)
+                        part.buildings.push_back(members[0][c][i]);
+                    else
+                        part.closes.push_back(shapes[i]);
+                    closed += vertices[i];
+                }
+                parts.push_back(std::move(part));
+                cost.push_back(closed * std::log2(2.0 + closed)); // offsets sweep: n log n
+            }
+        }
+        if (planned) {
+            std::vector<PartHead> heads;
+            if (writer)
+                for (std::size_t j = 0; j < parts.size(); ++j)
+                    heads.push_back({parts[j].cell, std::uint64_t(parts[j].whole), cost[j]});
+            heads = shareFromWriter(heads, split, "the parts of LOA1's blocks");
+            if (!writer)
+                for (const PartHead &h : heads) {
+                    if (h.cell >= cells[k].size())
+                        throw std::runtime_error("rank 0 sent a part of a cell that is not");
+                    parts.push_back({std::size_t(h.cell), h.whole != 0, {}, {}});
+                    cost.push_back(h.cost);
+                }
+        }
+        for (Cell &cell : loa.cells)
+            cell.sparse = cell.sumA > 0.0 && cell.sumA / cell.cellAreaM2 < s.builtUpThreshold;
+        // LOA1 on a split: the ranks of the node each part is dealt to (as mapShared deals
+        // it) get the footprints they lack from the ranks that hold them (lendFootprints).
+        Lent lent;
+        if (k == 0) {
+            std::vector<int> group;
+            if (split.size() > 1) {
+                group = dealLargestFirst(cost, split.groups());
+                std::vector<std::vector<std::uint32_t>> needs(parts.size());
+                for (std::size_t j = 0; j < parts.size() && writer; ++j)
+                    needs[j] = std::move(parts[j].buildings);
+                lent = lendFootprints(data, needs, group, split);
+                for (std::size_t j = 0; j < parts.size(); ++j)
+                    parts[j].buildings = std::move(lent.needs[j]);
+            }
+            for (std::size_t j = 0; j < parts.size(); ++j)
+                if (group.empty() || group[j] == split.groupOf(split.rank()))
+                    for (std::uint32_t bi : parts[j].buildings) {
+                        const auto slot = data.slotOf(bi);
+                        parts[j].closes.push_back(!slot || data.buildings[*slot].away
+                                                      ? &lent.footprints.at(bi)
+                                                      : &data.buildings[*slot].footprint());
+                    }
+        }
+        const auto shapePart = [&](std::size_t j) {
+            const Part &part = parts[j];
+            std::vector<Polygon> shape = {cells[k][part.cell]};
+            if (!part.whole) {
+                std::vector<Polygon> closes;
+                for (const Polygon *p : part.closes)
+                    closes.push_back(*p);
+                if (k > 0) closes = simplifiedOrKept(closes, 0.5 * tol);
+                const std::vector<Polygon> closed = clip::closing(closes, r);
+                // The cell only near this group (a metre beyond it): a coarse cell carries
+                // thousands of vertices, and each group would pay for all of them.
+                auto box = unionBox(closed);
+                box = {box[0] - 1.0, box[1] - 1.0, box[2] + 1.0, box[3] + 1.0};
+                const Polygon near = clip::cutToBox(cells[k][part.cell], box);
+                shape = near.outer.empty() ? std::vector<Polygon>{}
+                                           : clip::intersection(closed, {near});
+            }
+            // Only the cutouts that reach this block: each part would otherwise pay for every
+            // landmark of the city (O(parts x landmarks)).
+            std::vector<Polygon> near;
+            const std::array<double, 4> box = unionBox(shape);
+            for (std::size_t i = 0; i < cutouts.size(); ++i) {
+                const auto &b = cutoutBounds[i];
+                if (boxesMeet(b, box)) near.push_back(cutouts[i]);
+            }
+            if (!near.empty()) shape = clip::difference(shape, near);
+            return PartShape{std::move(shape)};
+        };
+        auto shaped = mapShared<PartShape>(split, cost, threads, shapePart);
+        // A cell's block: its parts' blocks in part order (disjoint: no union needed).
+        for (std::size_t j = 0; j < parts.size(); ++j)
+            for (Polygon &p : shaped[j].shape)
+                loa.cells[parts[j].cell].shape.push_back(std::move(p));
+        for (Cell &cell : loa.cells)
+            if ((cell.block = !cell.shape.empty())) cell.blockBoxM = unionBounds(cell.shape);
+        double vBuildings = 0.0, vBefore = 0.0, vAfter = 0.0;
+        for (const Cell &cell : loa.cells) {
+            if (cell.sumA <= 0.0) continue;
+            double shapeArea = 0.0;
+            for (const Polygon &p : cell.shape)
+                shapeArea += area(p);
+            vBuildings += cell.sumHA;
+            vBefore += cell.mean() * cell.cellAreaM2;
+            vAfter += cell.mean() * shapeArea;
+        }
+        report(0.3 + 0.7 * double(k + 1) / double(thresholds.size()));
+        if (vBuildings > 0) {
+            loa.volumeErrorBefore = std::abs(vBefore - vBuildings) / vBuildings;
+            loa.volumeErrorAfter = std::abs(vAfter - vBuildings) / vBuildings;
+        }
+    }
+    return g;
+}
+
+} // namespace loamap::prep

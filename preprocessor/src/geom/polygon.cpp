@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: MIT
+#include "model/model.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace loamap::prep {
+
+double signedArea(const Ring &r) {
+    double a = 0.0;
+    for (std::size_t i = 0, n = r.size(); i < n; ++i) {
+        const glm::dvec2 &p = r[i];
+        const glm::dvec2 &q = r[(i + 1) % n];
+        a += p.x * q.y - q.x * p.y;
+    }
+    return 0.5 * a;
+}
+
+double area(const Polygon &p) {
+    double a = std::abs(signedArea(p.outer));
+    for (const Ring &h : p.holes)
+        a -= std::abs(signedArea(h));
+    return a;
+}
+
+namespace {
+// Sum of area-weighted centroids (times 6A) of one ring, with its signed area.
+void ringMoments(const Ring &r, double &a, glm::dvec2 &m) {
+    for (std::size_t i = 0, n = r.size(); i < n; ++i) {
+        const glm::dvec2 &p = r[i];
+        const glm::dvec2 &q = r[(i + 1) % n];
+        const double c = p.x * q.y - q.x * p.y;
+        a += 0.5 * c;
+        m += (p + q) * c;
+    }
+}
+} // namespace
+
+glm::dvec2 centroid(const Polygon &p) {
+    double a = 0.0;
+    glm::dvec2 m(0.0);
+    // Holes are clockwise, so their moments subtract on their own.
+    ringMoments(p.outer, a, m);
+    for (const Ring &h : p.holes)
+        ringMoments(h, a, m);
+    if (std::abs(a) < 1e-12) {
+        glm::dvec2 s(0.0);
+        for (const auto &v : p.outer)
+            s += v;
+        return p.outer.empty() ? s : s / double(p.outer.size());
+    }
+    return m / (6.0 * a);
+}
+
+namespace {
+bool inRing(const Ring &r, glm::dvec2 p) {
+    bool in = false;
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++)
+        if ((r[i].y > p.y) != (r[j].y > p.y) &&
+            p.x < (r[j].x - r[i].x) * (p.y - r[i].y) / (r[j].y - r[i].y) + r[i].x)
+            in = !in;
+    return in;
+}
+} // namespace
+
+bool contains(const Polygon &poly, glm::dvec2 p) {
+    if (poly.outer.size() < 3 || !inRing(poly.outer, p)) return false;
+    for (const Ring &h : poly.holes)
+        if (h.size() >= 3 && inRing(h, p)) return false;
+    return true;
+}
+
+std::array<double, 4> bounds(const Polygon &p) {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::array<double, 4> b{inf, inf, -inf, -inf};
+    for (const auto &v : p.outer) {
+        b[0] = std::min(b[0], v.x), b[1] = std::min(b[1], v.y);
+        b[2] = std::max(b[2], v.x), b[3] = std::max(b[3], v.y);
+    }
+    return b;
+}
+
+const Polygon Building::kNone;
+const std::shared_ptr<const ModelMesh> Building::kNoMesh;
+const std::string Building::kNoName;
+
+void Building::setFootprint(Polygon footprint) {
+    const auto d = bounds(footprint);
+    mBoxM = {float(d[0]), float(d[1]), float(d[2]), float(d[3])};
+    mVertices = std::uint32_t(footprint.outer.size());
+    mDetail.make().footprint = std::move(footprint);
+}
+
+std::optional<std::size_t> SourceData::slotOf(std::size_t index) const {
+    if (!held) return index < buildings.size() ? std::optional<std::size_t>(index) : std::nullopt;
+    const auto &ids = held->indices;
+    const auto it = std::lower_bound(ids.begin(), ids.end(), index);
+    if (it == ids.end() || *it != index) return std::nullopt;
+    return std::size_t(it - ids.begin());
+}
+
+const Building &SourceData::building(std::size_t index) const {
+    const auto slot = slotOf(index);
+    if (!slot)
+        throw std::out_of_range("building " + std::to_string(index) + " is not held by this rank");
+    return buildings[*slot];
+}
+
+void Building::setMesh(std::shared_ptr<const ModelMesh> mesh) {
+    mHasMesh = mesh != nullptr;
+    mDetail.make().mesh = std::move(mesh);
+}
+
+void Building::setName(std::string name) {
+    if (!name.empty() || mDetail.get()) mDetail.make().name = std::move(name);
+}
+
+void Building::goAway(bool keepName) {
+    away = true;
+    if (!keepName || name().empty()) {
+        mDetail.reset();
+        return;
+    }
+    mDetail.make().footprint = Polygon{}; // frees both rings
+    mDetail.make().mesh.reset();
+}
+
+namespace {
+
+double segmentDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+    const glm::dvec2 ab = b - a;
+    const double len2 = glm::dot(ab, ab);
+    const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (a + t * ab));
+}
+
+// Marks the vertices of [first, last] that Douglas–Peucker keeps (iterative: long lines).
+void douglasPeucker(const std::vector<glm::dvec2> &pts, std::size_t first, std::size_t last,
+                    double tol, std::vector<bool> &keep) {
+    std::vector<std::pair<std::size_t, std::size_t>> stack{{first, last}};
+    while (!stack.empty()) {
+        const auto [a, b] = stack.back();
+        stack.pop_back();
+        double worst = -1.0;
+        std::size_t at = a;
+        for (std::size_t i = a + 1; i < b; ++i)
+            if (const double d = segmentDistance(pts[i], pts[a], pts[b]); d > worst)
+                worst = d, at = i;
+        if (worst > tol) {
+            keep[at] = true;
+            stack.push_back({a, at});
+            stack.push_back({at, b});
+        }
+    }
+}
+
+} // namespace
+
+std::vector<glm::dvec2> simplifyLine(const std::vector<glm::dvec2> &line, double tol) {
+    if (line.size() <= 2 || tol <= 0.0) return line;
+    std::vector<bool> keep(line.size(), false);
+    keep.front() = keep.back() = true;
+    douglasPeucker(line, 0, line.size() - 1, tol, keep);
+    std::vector<glm::dvec2> out;
+    for (std::size_t i = 0; i < line.size(); ++i)
+        if (keep[i]) out.push_back(line[i]);
+    return out;
+}
+
+Ring simplifyRing(const Ring &ring, double tol) {
+    if (ring.size() <= 3 || tol <= 0.0) return ring;
+    // Split at vertex 0 and the vertex farthest from it: two open lines.
+    std::size_t far = 0;
+    for (std::size_t i = 1; i < ring.size(); ++i)
+        if (glm::distance(ring[i], ring[0]) > glm::distance(ring[far], ring[0])) far = i;
+    std::vector<glm::dvec2> closed(ring.begin(), ring.end());
+    closed.push_back(ring[0]);
+    std::vector<bool> keep(closed.size(), false);
+    keep[0] = keep[far] = keep.back() = true;
+    douglasPeucker(closed, 0, far, tol, keep);
+    douglasPeucker(closed, far, closed.size() - 1, tol, keep);
+    Ring out;
+    for (std::size_t i = 0; i + 1 < closed.size(); ++i)
+        if (keep[i]) out.push_back(closed[i]);
+    return out;
+}
+
+LineSummary summaryOf(const Road &r) {
+    if (r.away) return *r.away;
+    LineSummary s;
+    const double inf = std::numeric_limits<double>::infinity();
+    s.boxM = {inf, inf, -inf, -inf};
+    for (const glm::dvec2 &v : r.line)
+        s.boxM = {std::min(s.boxM[0], v.x), std::min(s.boxM[1], v.y), std::max(s.boxM[2], v.x),
+                  std::max(s.boxM[3], v.y)};
+    if (!r.line.empty()) s.pointM = 0.5 * (r.line.front() + r.line.back());
+    s.vertices = std::uint32_t(r.line.size());
+    return s;
+}
+
+LineSummary summaryOf(const Area &a) {
+    if (a.away) return *a.away;
+    LineSummary s;
+    s.boxM = bounds(a.polygon);
+    s.pointM = {0.5 * (s.boxM[0] + s.boxM[2]), 0.5 * (s.boxM[1] + s.boxM[3])};
+    s.vertices = std::uint32_t(a.polygon.outer.size());
+    for (const Ring &h : a.polygon.holes)
+        s.holeVertices += std::uint32_t(h.size());
+    return s;
+}
+
+} // namespace loamap::prep

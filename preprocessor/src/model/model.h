@@ -1,0 +1,378 @@
+// SPDX-License-Identifier: MIT
+// Plain data and the stage functions of loamap-pack (gltfpack's pattern: one header of
+// structs, one .cpp per stage). Math is glm::dvec2 in local ENU metres.
+#pragma once
+
+#include "model/building.h"
+
+#include <loamap/Result.h>
+#include <loamap/pack/Manifest.h>
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace loamap::prep {
+
+/** Infrastructure weight (thesis Table 3.1); barriers (rail, water, coast) get kMaxWeight. */
+inline constexpr int kMaxWeight = 6;
+
+/** What every rank of a split knows of a road or area whose geometry it does not hold
+ *  (keepOwnLinework, split/Split.h): what the stages read of it besides the geometry. */
+struct LineSummary {
+    std::array<double, 4> boxM{};   ///< of its vertices (an area's outer ring), as bounds()
+    glm::dvec2 pointM{0.0};         ///< where it is owned: a road's middle, an area's box centre
+    std::uint32_t vertices = 0;     ///< a road's; an area's outer ring's
+    std::uint32_t holeVertices = 0; ///< an area's holes'
+};
+
+struct Road {
+    std::int64_t osmId = 0;
+    std::vector<glm::dvec2> line;
+    int weight = 0;
+    std::uint8_t styleClass = 0; ///< 0..5 highway weight, 6 rail, 7 waterway, 8 coastline
+    std::string name;
+    bool drawn = true;      ///< false: a cell barrier only (a coastline whose sea is drawn)
+    std::string ref;        ///< OSM ref (road number)
+    std::int8_t oneway = 0; ///< 1 along the line only, -1 against it, 0 both ways
+    /** Set where this rank of a split does not hold the line (nor the name and ref). */
+    std::optional<LineSummary> away{};
+};
+
+inline constexpr std::uint8_t kCoastlineStyle = 8;
+
+/** Road: a road surface of a 3D city model (CityJSON), drawn flat as a road of
+ *  Area::roadStyle on the LOAs whose cells it bounds. */
+enum class AreaClass : std::uint8_t { Water = 0, Green = 1, Wood = 2, Road = 3 };
+
+struct Area {
+    std::int64_t osmId = 0;
+    Polygon polygon;
+    AreaClass cls = AreaClass::Green;
+    std::string name;
+    std::uint8_t source = pack::kFeatureSourceOsm;
+    std::uint8_t roadStyle = 1; ///< AreaClass::Road: the road style class (1 minor .. 6 rail)
+    /** Set where this rank of a split does not hold the polygon (nor the name). */
+    std::optional<LineSummary> away{};
+};
+
+/** A road's or area's summary: `away`, or made from the geometry where it is held. */
+LineSummary summaryOf(const Road &road);
+LineSummary summaryOf(const Area &area);
+
+/** A named place (OSM node with `place=*` and `name`), for place labels. */
+struct Place {
+    std::int64_t osmId = 0;
+    glm::dvec2 pointM{0.0};
+    std::string name;
+    std::uint8_t rank =
+        0; ///< 5 city, 4 town, 3 suburb/village, 2 quarter, 1 neighbourhood, 0 other
+};
+
+/** The rank of an OSM `place` value (Place::rank). */
+std::uint8_t placeRank(std::string_view value);
+
+struct ReadStats {
+    std::uint64_t buildingsRead = 0;
+    std::uint64_t buildingsDefaultedHeight = 0;
+    std::map<std::string, std::uint64_t> skipped;  ///< reason -> count
+    std::map<std::string, std::uint64_t> repaired; ///< tag values replaced -> count (kept features)
+    std::uint64_t roads = 0;
+    std::uint64_t areas = 0;
+};
+
+/** What every input reader produces (OSM today; CityJSON next), in the pack's local frame:
+ *  the neutral input of the pipeline. A new format is one reader file plus one row in
+ *  io/Readers.cpp. */
+class ShardGrid; // split/Split.h
+
+struct SourceData {
+    double originLatDeg = 0.0;
+    double originLonDeg = 0.0;
+    std::array<double, 4> boundsM{}; ///< x0, y0, x1, y1
+    /** Every building; on a rank of a split other than 0, after keepOwnShards, only those of
+     *  its own shards (`held`). A building's index is its place among all: use building(),
+     *  slotOf() and buildingCount() where a rank may hold a part. */
+    std::vector<Building> buildings;
+    /** Set by keepOwnShards where `buildings` holds a part: each held building's index among
+     *  all (ascending), how many there are, and the source they all share (-1: mixed). */
+    struct Held {
+        std::vector<std::uint32_t> indices;
+        std::size_t total = 0;
+        int commonSource = -1;
+    };
+    std::optional<Held> held;
+    /** The shards of a split (ShardGrid(data, ranks)), fixed by keepOwnShards from every
+     *  building, so that a rank holding a part places them alike. */
+    std::shared_ptr<const ShardGrid> shards;
+    /** Set on every rank by keepOwnLinework where ranks other than 0 keep only some lines:
+     *  what every rank keeps (the others travel: lendLines). */
+    struct LinesKept {
+        int fromWeight = kMaxWeight + 1; ///< the roads of at least this weight, and coastlines
+        bool areas = false;              ///< every area
+    };
+    std::optional<LinesKept> linesKept;
+
+    std::size_t buildingCount() const { return held ? held->total : buildings.size(); }
+    /** The place in `buildings` of building `index`; none where this rank does not hold it. */
+    std::optional<std::size_t> slotOf(std::size_t index) const;
+    /** Building `index`; throws std::out_of_range where this rank does not hold it. */
+    const Building &building(std::size_t index) const;
+    /** The index among all of the building in place `slot`. */
+    std::size_t indexOf(std::size_t slot) const { return held ? held->indices[slot] : slot; }
+    std::vector<Road> roads;
+    std::vector<Area> areas;
+    std::vector<Place> places;
+    /** Surfaces that bound cells at the finest road weight (1) but are not drawn: the road and
+     *  square surfaces of a 3D city model, which has no centrelines (CityJSON). */
+    std::vector<Polygon> barriers;
+    ReadStats stats;
+};
+
+struct Settings {
+    std::optional<std::array<double, 4>> bboxDeg; ///< lon0, lat0, lon1, lat1
+    double defaultHeightM = 9.0;
+    /** Heights above this are vandalism or typos (the tallest building on Earth is 828 m): the
+     *  tag is ignored and the height defaulted, counted in the report. */
+    double maxHeightM = 1000.0;
+    double levelHeightM = 3.0;
+    /** Buffer half-width per road weight 0..5, then rail, waterway, coastline. */
+    std::array<double, 9> halfWidthM{2.0, 4.0, 5.0, 6.0, 8.0, 12.0, 4.0, 5.0, 1.0};
+    double areaBufferM = 1.0;         ///< "slightly buffered" non-building areas
+    double openingRadiusM = 3.0;      ///< removes slivers thinner than 2r
+    bool cellsFromArrangement = true; ///< CGAL Arrangement_2 faces (false: one Clipper pass)
+    /** --cell-window-vertices: a threshold whose linework holds more vertices is computed in
+     *  windows of about this many (cellwindows.h); 0: always over the whole extent. */
+    std::uint32_t cellWindowVertices = 100000;
+    double builtUpThreshold = 0.15;
+    double closingRadiusM = 8.0;
+    double landmarkK = 1.5;
+    double landmarkBufferM = 2.0;
+    double legiblePx = 48.0; ///< a landmark's d_start: where it would shrink below this
+    /** An LOA hands over to the next where its typical element shrinks below this on the
+     *  reference view: half a landmark's legible size, since plain buildings and blocks are
+     *  not enlarged and stay readable smaller (loaScaleFromData). */
+    double loaLegiblePx = 24.0;
+    double viewHeightPx = 1080.0;
+    double fovYDeg = 45.0;
+    std::vector<std::int64_t> extraLandmarkIds; ///< from --landmarks-file
+    /** --loa-ranges: the distances (m) at which LOA 1, 2, ... take over; empty: derived from
+     *  the data. Increasing; a shorter list goes on by x2.2. */
+    std::vector<double> loaEdgesM;
+    std::uint32_t maxTileTriangles = 60000;
+    std::string demPath; ///< --dem: terrain from this DEM (empty: none)
+    double terrainSpacingM = 30.0;
+    int quantizationBits = 14;
+    std::string codec = "draco";  ///< mesh codec of terrain (and of city tiles without prisms)
+    bool prisms = true;           ///< city tiles as LOAMAP_prisms (false: meshes, --city-geometry)
+    double prismQuantumM = 0.05;  ///< LOAMAP_prisms plan quantum
+    double prismQuantumZM = 0.01; ///< LOAMAP_prisms height quantum
+    int threads = 0;              ///< worker threads (--threads); 0: the hardware's
+    /** loamap-pack-mpi: a rank other than 0 keeps its own lines and the cell windows go to the
+     *  ranks (keepOwnLinework); false (LOAMAP_SPLIT_LINES=0): every rank keeps every line and
+     *  the windows are taken from the node's counter, faster where memory allows. */
+    bool splitLines = true;
+    bool labels = true;            ///< label candidates and their glyphs (--labels off)
+    std::string labelFont;         ///< --font; empty: DejaVu Sans Bold
+    std::string labelFallbackFont; ///< --fallback-font; empty: GNU FreeSans
+    std::string crs; ///< --crs EPSG:<code>: the CRS of a CityJSON file without (or over) its own
+    std::string lod; ///< --lod: the CityJSON LoD to read ("1", "2", "2.2"); empty: the highest
+    std::string osmLinework; ///< --osm FILE: roads and areas for a 3D model without them
+    /** --model-geometry: which buildings of a 3D city model keep their own mesh (the rest are
+     *  extruded footprints; blocks stay blocks). */
+    enum class ModelGeometry : std::uint8_t {
+        None,
+        Landmarks,
+        All
+    } modelGeometry = ModelGeometry::Landmarks;
+};
+
+/** A generalized cell: its footprint(s), the buildings it aggregates and their statistics. */
+struct Cell {
+    std::vector<Polygon> shape; ///< the block geometry (cell, or closing of buildings)
+    /** Whether there is a block, and its box (x0, y0, x1, y1): kept when the shape is released
+     *  once the block is meshed (releaseBlockShapes). */
+    bool block = false;
+    std::array<float, 4> blockBoxM{};
+    double cellAreaM2 = 0.0;
+    double sumHA = 0.0;                 ///< N = sum h_i a_i
+    double sumA = 0.0;                  ///< D = sum a_i
+    double sumH2A = 0.0;                ///< sum h_i^2 a_i, for the variance
+    bool sparse = false;                ///< replaced by the closing of its buildings
+    std::uint32_t parent = 0xFFFFFFFFu; ///< index of the cell it generalizes to (next LOA)
+    std::uint32_t featureId = 0;
+    double mean() const { return sumA > 0 ? sumHA / sumA : 0.0; }
+    double sigma() const;
+};
+
+struct LoaLevel {
+    int minWeight = 0; ///< roads of at least this weight bound the cells
+    std::vector<Cell> cells;
+    double volumeErrorBefore = 0.0; ///< |V_block - V_buildings| / V_buildings, whole-cell blocks
+    double volumeErrorAfter = 0.0;  ///< ... with the sparse-cell rule
+    std::uint32_t cellWindows = 0;  ///< windows its cells were computed in (0: the extent)
+};
+
+struct LandmarkInfo {
+    std::size_t building = 0; ///< the building's index (SourceData::building)
+    /** Its record, without the footprint, mesh and name: every rank holds each landmark's,
+     *  whether or not it holds the building. */
+    Building record;
+    std::uint32_t level = 0;
+    double weight = 0.0;
+    int weightClass = 0;
+    double radiusM = 0.0;
+    double dStartM = 0.0;
+    double dEndM = 0.0;
+    std::string name; ///< the building's (from the rank that holds it: Building::name)
+    /** The last LOA whose tiles hold it: at least level + 1, and far enough that the landmark
+     *  is drawn over its whole [d_start, d_end] and end blend (landmarkLastLoa()). */
+    std::uint32_t lastLoa = 0;
+};
+
+// ---- stages ------------------------------------------------------------------------------
+
+/** Reads buildings, roads and areas from an OSM PBF/XML file (libosmium). */
+/** Reads an OSM file; `format` is libosmium's ("pbf", "xml", or "" to go by the file name). */
+Result<SourceData> readOsm(const std::string &path, const Settings &settings,
+                           const std::string &format = "");
+/** The same reader over bytes in memory (`format` "pbf" or "xml"; `name` for messages): the
+ *  code path loamap-pack uses, for the fuzz target. */
+Result<SourceData> readOsmBuffer(std::span<const std::uint8_t> bytes, const std::string &format,
+                                 const Settings &settings, const std::string &name);
+
+/** The sea: the faces of the extent cut by the coastlines (styleClass 8) that lie on their
+ *  water side (right of the way). Open ends inside the extent (an extract's cut) are joined
+ *  to its nearest edge. Empty without coastlines or when they split nothing. */
+struct SeaStats {
+    double longestJoinM = 0.0;      ///< the longest join of an open coastline end to the edge
+    std::size_t undecidedFaces = 0; ///< faces with as many water as land votes (kept as land)
+};
+std::vector<Polygon> seaFromCoastline(const SourceData &data, SeaStats *stats = nullptr);
+
+/** The pack's road network: the highways (style class 0..5) cut to the extent, junctions
+ *  where ways share a node, each with the LOAs that draw its features (`features`), and the
+ *  ground under each node when there is `terrain`. */
+struct TerrainGrid;
+pack::RoadNetwork buildRoadNetwork(const SourceData &data,
+                                   const std::vector<pack::Feature> &features,
+                                   const TerrainGrid *terrain = nullptr);
+
+/** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
+std::optional<double> parseHeightM(const std::string &text);
+
+/** Cells bounded by the roads of weight >= minWeight (bbox minus buffered lines and areas,
+ *  each piece in a face of the arrangement, then morphological opening): over the whole
+ *  extent, or in windows beyond Settings::cellWindowVertices (cellwindows.h). A CGAL failure in
+ *  the arrangement keeps the (equal) buffer-difference cells and writes a message to `warning`
+ *  when given. */
+std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &settings,
+                                  std::string *warning = nullptr);
+/** computeCells over the whole extent in its three steps, so they can run apart: the buffer
+ *  difference before the opening, which works on one piece at a time (clip::opening; the whole
+ *  area above kMaxWeight, never opened); the faces of the CGAL arrangement of the linework (an
+ *  error when CGAL fails); the opened pieces that lie in a face (all of them when `faces` is
+ *  null, and with a message in `warning` when it holds an error), ordered by centroid. */
+std::vector<Polygon> cellPiecesBeforeOpening(const SourceData &data, int minWeight,
+                                             const Settings &settings);
+Result<std::vector<Polygon>> cellFaces(const SourceData &data, int minWeight);
+std::vector<Polygon> cellsInFaces(std::vector<Polygon> pieces,
+                                  const Result<std::vector<Polygon>> *faces,
+                                  std::string *warning = nullptr);
+
+/** Which of `cells` an item overlaps most: built once over the cells (a grid of their boxes,
+ *  banded point tests), then asked concurrently. `cells` must outlive it. */
+class CellLocator {
+  public:
+    explicit CellLocator(const std::vector<Polygon> &cells);
+    ~CellLocator();
+    /** Index of the cell that overlaps `item` most; nullopt when none does. */
+    std::optional<std::uint32_t> locate(const Polygon &item) const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> mImpl;
+};
+
+class Split;
+/** CellLocator::locate for every item, on `threads` threads, the items shared out among the
+ *  ranks by their vertices (mapShared, split/Split.h). */
+std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
+                                                        const std::vector<Polygon> &cells,
+                                                        int threads, const Split &split);
+/** Each building's cell (as assignToCells of its footprint), found on the rank that owns the
+ *  building's shard (after keepOwnShards the only one holding the footprint), indexed like
+ *  SourceData::buildings: rank 0 gets every building's (mapHeldBuildings). */
+std::vector<std::optional<std::uint32_t>> assignBuildingsToCells(const SourceData &data,
+                                                                 const std::vector<Polygon> &cells,
+                                                                 int threads, const Split &split);
+/** The same in one process. */
+std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
+                                                        const std::vector<Polygon> &cells,
+                                                        int threads = 1);
+
+/** Local landmarks (height outliers within their LOA1 cell) plus tagged ones, in building
+ *  order. Reads every building's record (a split: rank 0 only). */
+std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vector<Polygon> &cells,
+                                          const std::vector<std::optional<std::uint32_t>> &cellOf,
+                                          const Settings &settings);
+
+/** Delaunay voting hierarchy over the landmarks' records; fills level, weight class and
+ *  visibility interval. A CGAL failure stops the hierarchy at the level reached (every
+ *  landmark keeps a valid level and interval) and writes a message to `warning` when given. */
+void buildLandmarkHierarchy(std::vector<LandmarkInfo> &landmarks, const Settings &settings,
+                            std::string *warning = nullptr);
+
+/** A landmark's radius: its footprint's farthest vertex from the centroid (0 where this rank
+ *  does not hold the footprint). */
+double landmarkRadiusM(const Building &building);
+
+/** d_end per weight class (thesis Table 4.1): 2, 5, 10, 30, 100 km, infinity. */
+double visibilityEndM(int weightClass);
+
+} // namespace loamap::prep
+
+namespace loamap::prep {
+
+/** The result of cell-based generalization over all LOAs. */
+/** Where each LOA starts: edgesM[k] is the camera distance at which LOA k takes over (0 for
+ *  LOA0). Derived from the data (loaScaleFromData) unless --loa-ranges sets it. */
+struct LoaScale {
+    std::vector<double> edgesM;
+    /** The typical size (m) each LOA's ranges came from: median building, then per cell LOA
+     *  the building-area-weighted median cell (0 for the fixed table). */
+    std::vector<double> typicalSizeM;
+    std::size_t count() const { return edgesM.size(); }
+};
+
+struct Generalization {
+    LoaScale scale;
+    /** cellLoas[k] is LOA k+1 (LOA0 is the buildings themselves). The last is the whole area. */
+    std::vector<LoaLevel> cellLoas;
+    /** The LOA1 cell of each building this rank holds, in the order of SourceData::buildings
+     *  (rank 0 and one process: every building's). */
+    std::vector<std::optional<std::uint32_t>> buildingCell;
+    std::vector<LandmarkInfo> landmarks; ///< in building order
+    /** The landmark that building `index` is, or -1. */
+    std::int32_t landmarkOf(std::size_t index) const;
+    std::vector<std::string> warnings; ///< what was worked around (CGAL failures), for the report
+};
+
+/** Runs cells, aggregation, the sparse-cell rule and landmarks for every LOA. */
+Generalization generalize(const SourceData &data, const Settings &settings,
+                          const std::function<void(double)> &onProgress = {});
+/** The same, its maps shared by the ranks of `split` (split/Split.h): the result is the one
+ *  process's on every rank. */
+Generalization generalize(const SourceData &data, const Settings &settings, const Split &split,
+                          const std::function<void(double)> &onProgress = {});
+
+} // namespace loamap::prep
