@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Scale-out benchmark (issue 16): loamap-pack-mpi on 1 and 2 ranks, one thread each, on the
-# 23k-building Monaco extract; wall time (median of REPEAT runs, mpirun included), the ratio
-# of 2 ranks to 1, peak RSS per rank, buildings per second per rank, and a projection to a
-# country. Checks that every pack is byte-identical to loamap-pack's. Asserts nothing else.
+# Scale-out benchmark: loamap-pack-mpi on 1 and 2 ranks, one thread each, on the 23k-building
+# Monaco extract; wall time (median of REPEAT runs, mpirun included), the ratio of 2 ranks to
+# 1, peak RSS per rank, buildings per second per rank, and a projection to a country. Checks
+# that every pack is byte-identical to loamap-pack's. Asserts nothing else. Prints Markdown and
+# writes it into the bench-mpi section of docs/benchmarks.md (tools/bench/write-section.sh).
 #
 #   tools/bench-mpi.sh [OSM.pbf] [REPEAT]   (default: tests/data/osm/monaco.osm.pbf, 5)
 set -euo pipefail
@@ -72,6 +73,7 @@ for np in 1 2 3 4; do
 done
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 
+body="$out/bench-mpi.md"
 awk -v n="$buildings" -v w1="${wall[1]}" -v w2="${wall[2]}" -v r1="$rss1" -v r2="$rss2" \
     -v r3="$rss3" -v r4="$rss4" -v peaks="$peaks" -v floor="$floor" \
     -v s1="${start[1]}" -v s2="${start[2]}" \
@@ -81,10 +83,10 @@ awk -v n="$buildings" -v w1="${wall[1]}" -v w2="${wall[2]}" -v r1="$rss1" -v r2=
     printf "|---|---|---|---|---|---|\n";
     printf "| %s | %d | %.2f s | %.2f s | %.2f | %.0f / %.0f |\n",
            input, n, w1, w2, w2 / w1, bps1, bps2;
-    printf "\nMedian of %d runs each, --threads 1, mpirun included; %d cores (%s).\n", rep, cores, cpu;
-    printf "mpirun with MPI_Init and MPI_Finalize alone: %.2f s on 1 rank, %.2f s on 2 (in both times; without it the ratio is %.2f).\n",
+    printf "\n- Median of %d runs each, --threads 1, mpirun included; %d cores (%s).\n", rep, cores, cpu;
+    printf "- mpirun with MPI_Init and MPI_Finalize alone: %.2f s on 1 rank, %.2f s on 2 (in both times; without it the ratio is %.2f).\n",
            s1, s2, (w2 - s2) / (w1 - s1);
-    printf "Peak RSS per rank (MiB): 1 rank%s; 2 ranks%s; 3 ranks%s; 4 ranks%s; a process on a 160-building city%s.\n",
+    printf "- Peak RSS per rank (MiB): 1 rank%s; 2 ranks%s; 3 ranks%s; 4 ranks%s; a process on a 160-building city%s.\n",
            r1, r2, r3, r4, floor;
     # Least squares of the largest rank peak against 1/N: peak = a + b / N.
     k = split(peaks, pts, " "); sx = sy = sxx = sxy = 0;
@@ -92,17 +94,18 @@ awk -v n="$buildings" -v w1="${wall[1]}" -v w2="${wall[2]}" -v r1="$rss1" -v r2=
         sx += x; sy += y; sxx += x * x; sxy += x * y; }
     b = (k * sxy - sx * sy) / (k * sxx - sx * sx); a = (sy - b * sx) / k;
     rep_kib = (a - floor) * 1024 / n; split_kib = b * 1024 / n;
-    printf "Fit: peak = %.0f + %.0f / N MiB: %.0f MiB the process itself, %.1f KiB per building held by every rank, %.1f KiB per building shared out.\n",
+    printf "- Fit: peak = %.0f + %.0f / N MiB: %.0f MiB the process itself, %.1f KiB per building held by every rank, %.1f KiB per building shared out.\n",
            a, b, floor, rep_kib, split_kib;
     # A country: 10 million buildings (about the Netherlands in OSM). Time: the rate of one rank,
     # then the Amdahl law with the share of the time of one process that is not split (15 %
-    # from the profile in docs/scale-out.md), as if the stages scaled like here.
+    # from the profile in docs/benchmarks.md), as if the stages scaled like here.
     c = 10e6; t1 = c / bps1 / 3600; serial = 0.15;
-    printf "Projection to %.0f M buildings: %.1f h on 1 rank; %.1f h on 2, %.1f h on 8, %.1f h on 64 ranks\n",
+    printf "- Projection to %.0f M buildings: %.1f h on 1 rank; %.1f h on 2, %.1f h on 8, %.1f h on 64 ranks\n",
            c / 1e6, t1, t1 * (serial + (1 - serial) / 2), t1 * (serial + (1 - serial) / 8),
            t1 * (serial + (1 - serial) / 64);
-    printf "(the unsplit 15 %% caps the speed-up near %.1fx); memory per rank %.0f GiB on 1, %.0f on 8, %.0f on 64 ranks\n",
+    printf "  (the unsplit 15 %% caps the speed-up near %.1fx); memory per rank %.0f GiB on 1, %.0f on 8, %.0f on 64 ranks\n",
            1 / serial, (floor + (a - floor + b) * c / n) / 1024, (floor + (a - floor + b / 8) * c / n) / 1024,
            (floor + (a - floor + b / 64) * c / n) / 1024;
-    printf "(the replicated part is the floor: a summary of every road and area (beyond the cell-window budget each line stays with its owner), every level'"'"'s cells and blocks; rank 0 also holds every road and area whole, every building'"'"'s 80-byte record, a summary of every item, the whole feature table and the tiles it writes, and owns fewer shards by as much: none from about 9 ranks on here).\n";
-}'
+    printf "  (the replicated part is the floor: a summary of every road and area (beyond the cell-window budget each line stays with its owner), every level'"'"'s cells and blocks; rank 0 also holds every road and area whole, every building'"'"'s 80-byte record, a summary of every item, the whole feature table and the tiles it writes, and owns fewer shards by as much: none from about 9 ranks on here).\n";
+}' | tee "$body"
+bash "$root/tools/bench/write-section.sh" bench-mpi "$body"
