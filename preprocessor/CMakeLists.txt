@@ -29,9 +29,11 @@ add_library(loamap_preprocessor STATIC
     src/features/roadnetwork.cpp
     src/features/scene.cpp
     src/features/sea.cpp
+    src/features/versions.cpp
     src/generalize/generalize.cpp
     src/generalize/loascale.cpp
     src/geom/clip.cpp
+    src/geom/order.cpp
     src/geom/polygon.cpp
     src/io/CityJsonGeometry.cpp
     src/io/CityJsonReader.cpp
@@ -42,6 +44,8 @@ add_library(loamap_preprocessor STATIC
     src/io/Readers.cpp
     src/io/SurfaceMesh.cpp
     src/landmarks/landmarks.cpp
+    src/model/building.cpp
+    src/model/model.cpp
     src/pipeline/pipeline.cpp
     src/split/Lines.cpp
     src/split/Split.cpp

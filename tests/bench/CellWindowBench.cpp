@@ -5,6 +5,7 @@
 #include "CellWindowBench.h"
 
 #include "cells/windows.h"
+#include "features/sea.h"
 
 #include <chrono>
 #include <cstdio>

@@ -6,9 +6,12 @@
 #include "CellWindowBench.h"
 #include "FrameBench.h"
 #include "LabelBench.h"
+#include "cells/cells.h"
 #include "common/Main.h"
 #include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
+#include "generalize/generalize.h"
+#include "io/OsmReader.h"
 #include "pipeline/pipeline.h"
 
 #include <loamap/pack/PackWriter.h>

@@ -3,6 +3,7 @@
 // (libosmium PBF/XML, the multipolygon assembler, tag parsing, the local frame). The first
 // byte picks the format (even: PBF, odd: XML); inputs that read give a pack when they are
 // small, so geometry and tiling see the fuzzed shapes too.
+#include "io/OsmReader.h"
 #include "pipeline/pipeline.h"
 
 #include <cstddef>

@@ -3,6 +3,7 @@
 // a small town shows its structure, not one slab.
 #include "RenderHarness.h"
 #include "TestPacks.h"
+#include "io/OsmReader.h"
 #include "pipeline/pipeline.h"
 
 #include <loamap/MapRenderer.h>

@@ -4,6 +4,7 @@
 // over a slow pan (no blinking), and anchors through the bend and the landmark frame.
 #include "RenderHarness.h"
 #include "TestPacks.h"
+#include "io/OsmReader.h"
 #include "labels/LabelPlacer.h"
 #include "model/model.h"
 #include "pipeline/pipeline.h"

@@ -4,6 +4,7 @@
 // boundary), the camera lens and focus-relative LOA distances.
 #include "RenderHarness.h"
 #include "TestPacks.h"
+#include "io/OsmReader.h"
 #include "lens/LensStack.h"
 #include "model/model.h"
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "TestPacks.h"
 
+#include "io/OsmReader.h"
 #include "io/SurfaceMesh.h"
 
 #include <loamap/pack/PackWriter.h>

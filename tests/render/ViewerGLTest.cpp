@@ -5,6 +5,7 @@
 #include "Script.h"
 #include "ScriptRunner.h"
 #include "Viewer.h"
+#include "io/OsmReader.h"
 #include "pipeline/pipeline.h"
 #include "render/RenderHarness.h"
 #include "render/TestPacks.h"

@@ -3,7 +3,9 @@
 // the same as over the whole extent, on the bundled cities and on synthetic ones with faces
 // larger than their windows; the same on any number of ranks.
 #include "SplitHarness.h"
+#include "cells/cells.h"
 #include "cells/windows.h"
+#include "io/OsmReader.h"
 #include "model/model.h"
 
 #include <gtest/gtest.h>

@@ -4,6 +4,8 @@
 // box's sides back and forth.
 #include "geom/clip.h"
 
+#include "cells/cells.h"
+#include "io/OsmReader.h"
 #include "model/model.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The sea from coastlines (issue 12): synthetic coasts with known water sides, and the real
 // sample's coast.
+#include "features/sea.h"
+#include "io/OsmReader.h"
 #include "model/model.h"
 
 #include <gtest/gtest.h>

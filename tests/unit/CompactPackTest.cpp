@@ -3,6 +3,7 @@
 // item stored once, areas clipped to the extent, coarser LOAs holding fewer triangles, on
 // synthetic shapes and on both bundled cities (© OpenStreetMap contributors, ODbL).
 #include "codec/TileCodec.h"
+#include "io/OsmReader.h"
 #include "io/Readers.h"
 #include "pipeline/pipeline.h"
 #include "tiles/codec/MeshEncoders.h"

@@ -1,8 +1,14 @@
 // SPDX-License-Identifier: MIT
 // Synthetic cities with known answers for the preprocessor stages.
+#include "generalize/generalize.h"
+
+#include "cells/cells.h"
 #include "cgal/Cgal.h"
 #include "codec/TileCodec.h"
 #include "geom/clip.h"
+#include "io/OsmReader.h"
+#include "io/OsmTags.h"
+#include "landmarks/landmarks.h"
 #include "model/model.h"
 #include "pipeline/pipeline.h"
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The real sample cities (tests/data/osm, © OpenStreetMap contributors, ODbL).
 #include "codec/TileCodec.h"
+#include "io/OsmReader.h"
 #include "io/Readers.h"
 #include "pipeline/pipeline.h"
 

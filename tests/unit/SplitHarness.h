@@ -5,6 +5,7 @@
 #pragma once
 
 #include "features/scene.h"
+#include "generalize/generalize.h"
 #include "model/model.h"
 #include "split/Split.h"
 

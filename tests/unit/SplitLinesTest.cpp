@@ -4,6 +4,7 @@
 // the windows go to the ranks, not to the nodes). The cells and the pack stay the one
 // process's.
 #include "SplitHarness.h"
+#include "cells/cells.h"
 #include "cells/windows.h"
 #include "model/model.h"
 #include "pipeline/pipeline.h"

@@ -2,6 +2,7 @@
 // Input sharding (issue 16): each rank keeps its own shards' footprints, and those it needs to
 // close a sparse cell's part arrive from their owners.
 #include "SplitHarness.h"
+#include "generalize/generalize.h"
 #include "split/Split.h"
 #include "split/ToWriter.h"
 #include "terrain/terrain.h"

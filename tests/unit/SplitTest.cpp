@@ -8,6 +8,7 @@
 
 #include "SplitHarness.h"
 #include "features/scene.h"
+#include "generalize/generalize.h"
 #include "model/model.h"
 #include "pipeline/pipeline.h"
 #include "split/ToWriter.h"

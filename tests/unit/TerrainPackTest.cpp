@@ -3,6 +3,7 @@
 // here in the other formats.
 #include "codec/TileCodec.h"
 #include "io/DemReader.h"
+#include "io/OsmReader.h"
 #include "pipeline/pipeline.h"
 
 #include <loamap/pack/PackReader.h>

@@ -8,6 +8,8 @@
 // minus the buffers (Clipper, integer centimetres) is cleaned by the opening. The union of
 // those pieces equals (box − ⊕lines − ⊕areas): Settings::cellsFromArrangement = false computes
 // that directly, skipping the exact arrangement (a test checks both agree).
+#include "cells/cells.h"
+
 #include "cells/windows.h"
 #include "cgal/Cgal.h"
 #include "generalize/loascale.h"

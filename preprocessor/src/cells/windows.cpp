@@ -2,6 +2,7 @@
 // The windows of a threshold's cells and what one window computes (see cellwindows.h).
 #include "cells/windows.h"
 
+#include "cells/cells.h"
 #include "cgal/Cgal.h"
 #include "geom/clip.h"
 

@@ -45,9 +45,6 @@ namespace loamap::prep {
 
 class Split;
 
-/** A point inside `poly`: its centroid when inside, else the centre of one of its triangles. */
-glm::dvec2 interiorPoint(const Polygon &poly);
-
 /** The windows of a threshold, in rounds. Round 0 is the finest level L: 2^L x 2^L tiles over
  *  the extent. Round 1 is level L-1, rounds 2 and 3 its grid shifted by a third and two thirds
  *  of a tile (diagonally; one more tile per side, the edge ones cut), rounds 4..6 level L-2 the

@@ -3,6 +3,7 @@
 // from, and their ids, which follow one spatial order over every building.
 #include "features/pieces.h"
 #include "generalize/loascale.h"
+#include "geom/order.h"
 #include "split/Split.h"
 
 #include <stdexcept>

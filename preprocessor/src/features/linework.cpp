@@ -2,6 +2,7 @@
 // The versions of roads and areas per LOA (pieces.h): ribbons and flat or fuzzy areas,
 // simplified to each LOA's tolerance, a new version only where it saves vertices.
 #include "features/pieces.h"
+#include "features/versions.h"
 #include "generalize/loascale.h"
 #include "geom/clip.h"
 #include "split/SceneWire.h"
@@ -10,17 +11,6 @@
 #include <limits>
 
 namespace loamap::prep {
-
-std::array<float, 4> unionBounds(const std::vector<Polygon> &shapes) {
-    const float inf = std::numeric_limits<float>::infinity();
-    std::array<float, 4> u{inf, inf, -inf, -inf};
-    for (const Polygon &p : shapes) {
-        auto b = bounds(p);
-        u[0] = std::min(u[0], float(b[0])), u[1] = std::min(u[1], float(b[1]));
-        u[2] = std::max(u[2], float(b[2])), u[3] = std::max(u[3], float(b[3]));
-    }
-    return u;
-}
 
 void write(wire::Writer &w, const std::vector<Piece> &pieces) {
     w.pod(std::uint64_t(pieces.size()));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
+#include "features/mesh.h"
+
 #include "cgal/Cgal.h"
-#include "features/scene.h"
 #include "generalize/loascale.h"
 #include "geom/clip.h"
 #include "split/SceneWire.h"

@@ -36,9 +36,6 @@ static_assert(sizeof(void *) != 8 || sizeof(Piece) == 88, "a travelling piece is
 void write(wire::Writer &w, const std::vector<Piece> &pieces);
 bool read(wire::Reader &r, std::vector<Piece> &pieces);
 
-/** The bounding box of `shapes` (x0, y0, x1, y1). */
-std::array<float, 4> unionBounds(const std::vector<Polygon> &shapes);
-
 /** Roads: ribbons slightly above the ground, on the LOAs whose cells they bound; centre line
  *  simplified and joins rounded to each LOA's tolerance, a new version only where that saves
  *  vertices. */

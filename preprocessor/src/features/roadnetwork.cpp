@@ -2,7 +2,10 @@
 // The road network of the pack (issue 13): every highway's centreline, cut to the extent,
 // through nodes shared where ways share an OSM node (their projected coordinates are equal),
 // with class, name, ref, one-way and the LOAs that draw it.
+#include "features/roadnetwork.h"
+
 #include "generalize/loascale.h"
+#include "geom/order.h"
 #include "io/DemReader.h"
 #include "model/model.h"
 

@@ -9,6 +9,7 @@
 #include "features/pieces.h"
 #include "generalize/loascale.h"
 #include "geom/clip.h"
+#include "geom/order.h"
 #include "split/SceneWire.h"
 #include "split/Split.h"
 #include "split/ToWriter.h"

@@ -5,6 +5,8 @@
 // outnumber the points just left of them. Votes rather than one test: an extract cuts
 // coastlines at arbitrary places, and a chain that ends inside the extent leaves a face with
 // both sides; the majority still names it.
+#include "features/sea.h"
+
 #include "geom/clip.h"
 #include "model/model.h"
 

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 // LOAs (thesis 3.6–3.8): cells per road-weight threshold, buildings mapped bottom-up with
 // aggregated statistics N = sum h a, D = sum a, and the sparse-cell rule.
+#include "generalize/generalize.h"
+
+#include "cells/cells.h"
 #include "cells/windows.h"
 #include "features/pieces.h"
 #include "generalize/loascale.h"
 #include "geom/clip.h"
+#include "landmarks/landmarks.h"
 #include "model/model.h"
 #include "split/Split.h"
 

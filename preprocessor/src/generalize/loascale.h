@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Per-LOA abstraction of roads and areas (issue 11): the pixel tolerance of each LOA, the
-// versions a road or area keeps across LOAs (stored once per span), clipping to the pack's
-// extent, and the spatial order features are numbered in.
+// The LOA scale: where each LOA takes over (from the data or a fixed table), the pixel
+// tolerance of each LOA and how long a landmark is stored.
 #pragma once
 
 #include "model/model.h"
@@ -41,52 +40,8 @@ double toleranceOf(const LoaScale &scale, std::size_t loa, const Settings &setti
  *  the last LOA for an endless interval. */
 std::uint32_t landmarkLastLoa(const LandmarkInfo &landmark, const LoaScale &scale);
 
-/** A coarser LOA gets its own stored version of a road or area only when its simplification
- *  keeps fewer than this share of the current version's vertices; otherwise it shares it. */
-inline constexpr double kNewVersionShare = 0.7;
-/** Areas smaller than this many pixels (a square of 4 x 4) at an LOA's d_start leave it. */
-inline constexpr double kMinAreaPx2 = 16.0;
-/** Woods are fuzzy volumes while their 10 m stand is at least this tall on screen at the
- *  LOA's d_start; flat beyond. */
-inline constexpr double kFuzzyMinPx = 8.0;
-inline constexpr float kWoodHeightM = 10.0f;
-
-/** The geometry of a road or area shared by the LOAs first..last. */
-struct Version {
-    std::size_t first = 0, last = 0;
-    std::vector<Polygon> shape;
-    bool fuzzy = false;
-};
-
-/** Appends the version of LOA k, or extends the previous one when k is not much simpler. */
-void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<Polygon> shape,
-                bool fuzzy = false);
-/** pack::kFeatureFlagFinerVersion / CoarserVersion of `v` within `all`. */
-std::uint8_t versionFlags(const std::vector<Version> &all, const Version &v);
-
-/** `shapes` clipped to the box x0, y0, x1, y1 (cheap when they lie inside). */
-std::vector<Polygon> clipToExtent(std::vector<Polygon> shapes, const std::array<double, 4> &box);
-
-/** Morton (Z-order) key of a point in the box: features numbered in this order are near their
- *  id neighbours, so the pack's id, bounds and vertex deltas stay small. */
-std::uint64_t mortonKey(glm::dvec2 p, const std::array<double, 4> &box);
-
-/** Indices of `items` in Morton order of `centre(item)`. */
-template <typename T, typename Centre>
-std::vector<std::size_t> spatialOrder(const std::vector<T> &items, const std::array<double, 4> &box,
-                                      Centre centre) {
-    std::vector<std::pair<std::uint64_t, std::size_t>> keyed(items.size());
-    for (std::size_t i = 0; i < items.size(); ++i)
-        keyed[i] = {mortonKey(centre(items[i]), box), i};
-    std::sort(keyed.begin(), keyed.end());
-    std::vector<std::size_t> order(items.size());
-    for (std::size_t i = 0; i < keyed.size(); ++i)
-        order[i] = keyed[i].second;
-    return order;
-}
-
-inline glm::dvec2 boxCentre(const std::array<double, 4> &b) {
-    return {0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])};
-}
+/** Size of one pixel (m) at distance `d` on the reference view (settings' height, field of
+ *  view): the tolerance an LOA's geometry is simplified to. */
+double pixelSizeM(double distanceM, const Settings &settings);
 
 } // namespace loamap::prep

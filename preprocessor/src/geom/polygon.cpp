@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "model/model.h"
+#include "geom/polygon.h"
 
 #include <algorithm>
 #include <limits>
@@ -82,51 +82,6 @@ std::array<double, 4> bounds(const Polygon &p) {
     return b;
 }
 
-const Polygon Building::kNone;
-const std::shared_ptr<const ModelMesh> Building::kNoMesh;
-const std::string Building::kNoName;
-
-void Building::setFootprint(Polygon footprint) {
-    const auto d = bounds(footprint);
-    mBoxM = {float(d[0]), float(d[1]), float(d[2]), float(d[3])};
-    mVertices = std::uint32_t(footprint.outer.size());
-    mDetail.make().footprint = std::move(footprint);
-}
-
-std::optional<std::size_t> SourceData::slotOf(std::size_t index) const {
-    if (!held) return index < buildings.size() ? std::optional<std::size_t>(index) : std::nullopt;
-    const auto &ids = held->indices;
-    const auto it = std::lower_bound(ids.begin(), ids.end(), index);
-    if (it == ids.end() || *it != index) return std::nullopt;
-    return std::size_t(it - ids.begin());
-}
-
-const Building &SourceData::building(std::size_t index) const {
-    const auto slot = slotOf(index);
-    if (!slot)
-        throw std::out_of_range("building " + std::to_string(index) + " is not held by this rank");
-    return buildings[*slot];
-}
-
-void Building::setMesh(std::shared_ptr<const ModelMesh> mesh) {
-    mHasMesh = mesh != nullptr;
-    mDetail.make().mesh = std::move(mesh);
-}
-
-void Building::setName(std::string name) {
-    if (!name.empty() || mDetail.get()) mDetail.make().name = std::move(name);
-}
-
-void Building::goAway(bool keepName) {
-    away = true;
-    if (!keepName || name().empty()) {
-        mDetail.reset();
-        return;
-    }
-    mDetail.make().footprint = Polygon{}; // frees both rings
-    mDetail.make().mesh.reset();
-}
-
 namespace {
 
 double segmentDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
@@ -187,28 +142,15 @@ Ring simplifyRing(const Ring &ring, double tol) {
     return out;
 }
 
-LineSummary summaryOf(const Road &r) {
-    if (r.away) return *r.away;
-    LineSummary s;
-    const double inf = std::numeric_limits<double>::infinity();
-    s.boxM = {inf, inf, -inf, -inf};
-    for (const glm::dvec2 &v : r.line)
-        s.boxM = {std::min(s.boxM[0], v.x), std::min(s.boxM[1], v.y), std::max(s.boxM[2], v.x),
-                  std::max(s.boxM[3], v.y)};
-    if (!r.line.empty()) s.pointM = 0.5 * (r.line.front() + r.line.back());
-    s.vertices = std::uint32_t(r.line.size());
-    return s;
-}
-
-LineSummary summaryOf(const Area &a) {
-    if (a.away) return *a.away;
-    LineSummary s;
-    s.boxM = bounds(a.polygon);
-    s.pointM = {0.5 * (s.boxM[0] + s.boxM[2]), 0.5 * (s.boxM[1] + s.boxM[3])};
-    s.vertices = std::uint32_t(a.polygon.outer.size());
-    for (const Ring &h : a.polygon.holes)
-        s.holeVertices += std::uint32_t(h.size());
-    return s;
+std::array<float, 4> unionBounds(const std::vector<Polygon> &shapes) {
+    const float inf = std::numeric_limits<float>::infinity();
+    std::array<float, 4> u{inf, inf, -inf, -inf};
+    for (const Polygon &p : shapes) {
+        auto b = bounds(p);
+        u[0] = std::min(u[0], float(b[0])), u[1] = std::min(u[1], float(b[1]));
+        u[2] = std::max(u[2], float(b[2])), u[3] = std::max(u[3], float(b[3]));
+    }
+    return u;
 }
 
 } // namespace loamap::prep

@@ -2,8 +2,11 @@
 // OSM input (libosmium): buildings and non-building areas through the multipolygon
 // assembler, infrastructure lines from ways. Missing node references (hard clips such as
 // the Helsinki extract) are skipped and counted, never fatal.
+#include "io/OsmReader.h"
+
 #include "LocalFrame.h"
 #include "OsmTags.h"
+#include "io/OsmTags.h"
 #include "model/model.h"
 
 #include <osmium/area/assembler.hpp>

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: MIT
+#include "io/OsmTags.h"
+
 #include "OsmTags.h"
 
 #include <algorithm>

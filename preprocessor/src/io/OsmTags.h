@@ -21,5 +21,10 @@ std::pair<int, int> roadClassOf(const osmium::TagList &t);
 int onewayOf(const osmium::TagList &t);
 /** 2: attraction / wikidata, 1: worship, historic, tower, museum..., 0: none. */
 int landmarkTagClass(const osmium::TagList &t);
+/** The rank of an OSM `place` value (Place::rank). */
+std::uint8_t placeRank(std::string_view value);
+
+/** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
+std::optional<double> parseHeightM(const std::string &text);
 
 } // namespace loamap::prep

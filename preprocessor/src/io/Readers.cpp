@@ -3,6 +3,7 @@
 
 #include "io/CityJsonReader.h"
 #include "io/LocalFrame.h"
+#include "io/OsmReader.h"
 
 #include <algorithm>
 #include <array>

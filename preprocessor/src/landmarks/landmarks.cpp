@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Landmarks (thesis 4.2–4.3): local height outliers within their cell plus tagged buildings,
 // and a spatially balanced hierarchy by Delaunay-neighbour voting.
+#include "landmarks/landmarks.h"
+
 #include "cgal/Cgal.h"
 #include "model/model.h"
 
@@ -10,20 +12,6 @@
 #include <set>
 
 namespace loamap::prep {
-
-double Cell::sigma() const {
-    if (sumA <= 0) return 0.0;
-    const double m = mean();
-    return std::sqrt(std::max(0.0, sumH2A / sumA - m * m));
-}
-
-std::int32_t Generalization::landmarkOf(std::size_t index) const {
-    const auto it =
-        std::lower_bound(landmarks.begin(), landmarks.end(), index,
-                         [](const LandmarkInfo &l, std::size_t i) { return l.building < i; });
-    return it != landmarks.end() && it->building == index ? std::int32_t(it - landmarks.begin())
-                                                          : -1;
-}
 
 double visibilityEndM(int weightClass) {
     static constexpr double kEnds[] = {2000.0, 5000.0, 10000.0, 30000.0, 100000.0};

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// A building as the readers make it and the stages read it (model.h), and the plane
-// geometry it is made of: glm::dvec2 in local ENU metres.
+// A building as the readers make it and the stages read it (model.h): its record, and the
+// detail (footprint, model mesh, name) a rank of a split may not hold.
 #pragma once
+
+#include "geom/polygon.h"
 
 #include <loamap/pack/Manifest.h>
 
@@ -14,30 +16,6 @@
 #include <vector>
 
 namespace loamap::prep {
-
-using Ring = std::vector<glm::dvec2>; ///< closed implicitly (last != first)
-
-/** Outer ring counter-clockwise, holes clockwise. */
-struct Polygon {
-    Ring outer;
-    std::vector<Ring> holes;
-};
-
-double signedArea(const Ring &ring);
-double area(const Polygon &polygon);
-/** Area-weighted centroid of the outer ring minus holes. */
-glm::dvec2 centroid(const Polygon &polygon);
-std::array<double, 4> bounds(const Polygon &polygon);
-/** Whether two boxes (x0, y0, x1, y1) meet (touching counts). */
-inline bool boxesMeet(const std::array<double, 4> &a, const std::array<double, 4> &b) {
-    return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
-}
-/** Whether `p` lies inside the outer ring and in no hole (even-odd crossings). */
-bool contains(const Polygon &polygon, glm::dvec2 p);
-/** Douglas–Peucker: the vertices of `line` that keep it within `toleranceM`; ends kept. */
-std::vector<glm::dvec2> simplifyLine(const std::vector<glm::dvec2> &line, double toleranceM);
-/** The same for a closed ring (split at its two mutually farthest-apart vertices). */
-Ring simplifyRing(const Ring &ring, double toleranceM);
 
 /** The surfaces of a building from a 3D city model (CityJSON LoD2 roofs and parts),
  *  triangulated: local ENU metres, z above the building's ground, flat normals per surface,

@@ -78,9 +78,6 @@ struct Place {
         0; ///< 5 city, 4 town, 3 suburb/village, 2 quarter, 1 neighbourhood, 0 other
 };
 
-/** The rank of an OSM `place` value (Place::rank). */
-std::uint8_t placeRank(std::string_view value);
-
 struct ReadStats {
     std::uint64_t buildingsRead = 0;
     std::uint64_t buildingsDefaultedHeight = 0;
@@ -241,104 +238,6 @@ struct LandmarkInfo {
 
 // ---- stages ------------------------------------------------------------------------------
 
-/** Reads buildings, roads and areas from an OSM PBF/XML file (libosmium). */
-/** Reads an OSM file; `format` is libosmium's ("pbf", "xml", or "" to go by the file name). */
-Result<SourceData> readOsm(const std::string &path, const Settings &settings,
-                           const std::string &format = "");
-/** The same reader over bytes in memory (`format` "pbf" or "xml"; `name` for messages): the
- *  code path loamap-pack uses, for the fuzz target. */
-Result<SourceData> readOsmBuffer(std::span<const std::uint8_t> bytes, const std::string &format,
-                                 const Settings &settings, const std::string &name);
-
-/** The sea: the faces of the extent cut by the coastlines (styleClass 8) that lie on their
- *  water side (right of the way). Open ends inside the extent (an extract's cut) are joined
- *  to its nearest edge. Empty without coastlines or when they split nothing. */
-struct SeaStats {
-    double longestJoinM = 0.0;      ///< the longest join of an open coastline end to the edge
-    std::size_t undecidedFaces = 0; ///< faces with as many water as land votes (kept as land)
-};
-std::vector<Polygon> seaFromCoastline(const SourceData &data, SeaStats *stats = nullptr);
-
-/** The pack's road network: the highways (style class 0..5) cut to the extent, junctions
- *  where ways share a node, each with the LOAs that draw its features (`features`), and the
- *  ground under each node when there is `terrain`. */
-struct TerrainGrid;
-pack::RoadNetwork buildRoadNetwork(const SourceData &data,
-                                   const std::vector<pack::Feature> &features,
-                                   const TerrainGrid *terrain = nullptr);
-
-/** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
-std::optional<double> parseHeightM(const std::string &text);
-
-/** Cells bounded by the roads of weight >= minWeight (bbox minus buffered lines and areas,
- *  each piece in a face of the arrangement, then morphological opening): over the whole
- *  extent, or in windows beyond Settings::cellWindowVertices (cellwindows.h). A CGAL failure in
- *  the arrangement keeps the (equal) buffer-difference cells and writes a message to `warning`
- *  when given. */
-std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &settings,
-                                  std::string *warning = nullptr);
-/** computeCells over the whole extent in its three steps, so they can run apart: the buffer
- *  difference before the opening, which works on one piece at a time (clip::opening; the whole
- *  area above kMaxWeight, never opened); the faces of the CGAL arrangement of the linework (an
- *  error when CGAL fails); the opened pieces that lie in a face (all of them when `faces` is
- *  null, and with a message in `warning` when it holds an error), ordered by centroid. */
-std::vector<Polygon> cellPiecesBeforeOpening(const SourceData &data, int minWeight,
-                                             const Settings &settings);
-Result<std::vector<Polygon>> cellFaces(const SourceData &data, int minWeight);
-std::vector<Polygon> cellsInFaces(std::vector<Polygon> pieces,
-                                  const Result<std::vector<Polygon>> *faces,
-                                  std::string *warning = nullptr);
-
-/** Which of `cells` an item overlaps most: built once over the cells (a grid of their boxes,
- *  banded point tests), then asked concurrently. `cells` must outlive it. */
-class CellLocator {
-  public:
-    explicit CellLocator(const std::vector<Polygon> &cells);
-    ~CellLocator();
-    /** Index of the cell that overlaps `item` most; nullopt when none does. */
-    std::optional<std::uint32_t> locate(const Polygon &item) const;
-
-  private:
-    struct Impl;
-    std::unique_ptr<Impl> mImpl;
-};
-
-class Split;
-/** CellLocator::locate for every item, on `threads` threads, the items shared out among the
- *  ranks by their vertices (mapShared, split/Split.h). */
-std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
-                                                        const std::vector<Polygon> &cells,
-                                                        int threads, const Split &split);
-/** Each building's cell (as assignToCells of its footprint), found on the rank that owns the
- *  building's shard (after keepOwnShards the only one holding the footprint), indexed like
- *  SourceData::buildings: rank 0 gets every building's (mapHeldBuildings). */
-std::vector<std::optional<std::uint32_t>> assignBuildingsToCells(const SourceData &data,
-                                                                 const std::vector<Polygon> &cells,
-                                                                 int threads, const Split &split);
-/** The same in one process. */
-std::vector<std::optional<std::uint32_t>> assignToCells(const std::vector<Polygon> &items,
-                                                        const std::vector<Polygon> &cells,
-                                                        int threads = 1);
-
-/** Local landmarks (height outliers within their LOA1 cell) plus tagged ones, in building
- *  order. Reads every building's record (a split: rank 0 only). */
-std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vector<Polygon> &cells,
-                                          const std::vector<std::optional<std::uint32_t>> &cellOf,
-                                          const Settings &settings);
-
-/** Delaunay voting hierarchy over the landmarks' records; fills level, weight class and
- *  visibility interval. A CGAL failure stops the hierarchy at the level reached (every
- *  landmark keeps a valid level and interval) and writes a message to `warning` when given. */
-void buildLandmarkHierarchy(std::vector<LandmarkInfo> &landmarks, const Settings &settings,
-                            std::string *warning = nullptr);
-
-/** A landmark's radius: its footprint's farthest vertex from the centroid (0 where this rank
- *  does not hold the footprint). */
-double landmarkRadiusM(const Building &building);
-
-/** d_end per weight class (thesis Table 4.1): 2, 5, 10, 30, 100 km, infinity. */
-double visibilityEndM(int weightClass);
-
 } // namespace loamap::prep
 
 namespace loamap::prep {
@@ -366,13 +265,5 @@ struct Generalization {
     std::int32_t landmarkOf(std::size_t index) const;
     std::vector<std::string> warnings; ///< what was worked around (CGAL failures), for the report
 };
-
-/** Runs cells, aggregation, the sparse-cell rule and landmarks for every LOA. */
-Generalization generalize(const SourceData &data, const Settings &settings,
-                          const std::function<void(double)> &onProgress = {});
-/** The same, its maps shared by the ranks of `split` (split/Split.h): the result is the one
- *  process's on every rank. */
-Generalization generalize(const SourceData &data, const Settings &settings, const Split &split,
-                          const std::function<void(double)> &onProgress = {});
 
 } // namespace loamap::prep

@@ -2,6 +2,9 @@
 #include "pipeline/pipeline.h"
 
 #include "diag/RssPeaks.h"
+#include "features/roadnetwork.h"
+#include "features/sea.h"
+#include "generalize/generalize.h"
 #include "generalize/loascale.h"
 #include "io/LocalFrame.h"
 #include "io/Readers.h"

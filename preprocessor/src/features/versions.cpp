@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#include "features/versions.h"
+
+#include "geom/clip.h"
+
+#include <algorithm>
+
+namespace loamap::prep {
+
+namespace {
+
+std::size_t vertexCount(const std::vector<Polygon> &ps) {
+    std::size_t n = 0;
+    for (const Polygon &p : ps) {
+        n += p.outer.size();
+        for (const Ring &h : p.holes)
+            n += h.size();
+    }
+    return n;
+}
+
+bool inside(const std::array<double, 4> &b, const std::array<double, 4> &box) {
+    return b[0] >= box[0] && b[1] >= box[1] && b[2] <= box[2] && b[3] <= box[3];
+}
+
+} // namespace
+
+std::vector<Polygon> clipToExtent(std::vector<Polygon> shapes, const std::array<double, 4> &box) {
+    bool all = true;
+    for (const Polygon &p : shapes)
+        all = all && inside(bounds(p), box);
+    if (all) return shapes;
+    const Polygon rect{{{box[0], box[1]}, {box[2], box[1]}, {box[2], box[3]}, {box[0], box[3]}},
+                       {}};
+    return clip::intersection(shapes, {rect});
+}
+
+void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<Polygon> shape,
+                bool fuzzy) {
+    if (!versions.empty() && versions.back().last + 1 == k && versions.back().fuzzy == fuzzy &&
+        double(vertexCount(shape)) >
+            kNewVersionShare * double(vertexCount(versions.back().shape))) {
+        versions.back().last = k;
+        return;
+    }
+    versions.push_back({k, k, std::move(shape), fuzzy});
+}
+
+std::uint8_t versionFlags(const std::vector<Version> &all, const Version &v) {
+    return std::uint8_t((&v != &all.front() ? pack::kFeatureFlagFinerVersion : 0) |
+                        (&v != &all.back() ? pack::kFeatureFlagCoarserVersion : 0));
+}
+
+} // namespace loamap::prep
