@@ -189,6 +189,18 @@ set_tests_properties(pack_rejects_bad_landmark_list PROPERTIES LABELS unit PASS_
 add_test(NAME render_monaco_loa1 COMMAND loamap-render ${sample_pack} --loa 1 --pitch 60 --width 320 --height 240
                                          -o ${CMAKE_BINARY_DIR}/test-output/monaco_loa1.png)
 set_tests_properties(render_monaco_loa1 PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
+# Every option is spelled once (the table in cli/PackCommand.cpp): docs/cli.md is generated from
+# it, and --help and the page list the same options.
+add_test(NAME cli_doc_matches_options
+         COMMAND ${CMAKE_COMMAND} -DPACK=$<TARGET_FILE:loamap-pack> -DDOC=${CMAKE_SOURCE_DIR}/docs/cli.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CliDoc.cmake)
+set_tests_properties(cli_doc_matches_options PROPERTIES LABELS unit)
+add_test(NAME pack_rejects_unknown_codec
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCMD=$<TARGET_FILE:loamap-pack>|${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf|--codec|lzma|-o|${CMAKE_BINARY_DIR}/test-output/never3.loapack"
+                 "-DREGEX=--codec: unknown tile codec 'lzma' .known: draco, meshopt."
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
+set_tests_properties(pack_rejects_unknown_codec PROPERTIES LABELS unit)
 add_test(NAME pack_rejects_non_osm COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/shaders/broken.frag
                                            -o ${CMAKE_BINARY_DIR}/test-output/never.loapack)
 set_tests_properties(pack_rejects_non_osm PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "broken.frag: cannot read as OSM")

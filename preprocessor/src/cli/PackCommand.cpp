@@ -2,60 +2,132 @@
 #include "cli/PackCommand.h"
 
 #include "common/Args.h"
+#include "tiles/codec/MeshEncoders.h"
 
 #include <loamap/FileIo.h>
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <unistd.h>
 
 namespace loamap::prep {
 
 namespace {
 
-constexpr const char *kUsageTail =
-    " [INPUT.osm.pbf | INPUT.city.json] [--dem DEM] -o OUT.loapack [options]\n"
-    "  --dem FILE                   terrain from a DEM (GeoTIFF, SRTM .hgt, ESRI ASCII, any CRS)\n"
-    "  --terrain-spacing M          terrain grid spacing in metres (30)\n"
-    "  --bbox LON0,LAT0,LON1,LAT1   clip to a geographic box\n"
-    "  --k K                        landmark threshold |h - mean| > K sigma (1.5)\n"
-    "  --opening-radius M           morphological opening radius (3)\n"
-    "  --built-up-threshold R       sparse-cell rule threshold (0.15)\n"
-    "  --closing-radius M           closing radius for sparse cells (8, grows per LOA)\n"
-    "  --default-height M           height when a building has no tags (9)\n"
-    "  --landmarks-file FILE        extra landmark OSM ids, one per line (w123 / r45 / 123)\n"
-    "  --legible-px PX              d_start: projected height on a 1080 px, 45 deg view (48);\n"
-    "  --loa-legible-px PX          an LOA hands over where its typical building or cell\n"
-    "                               shrinks below this on that view (24)\n"
-    "  --loa-ranges D1,D2,...       distances (m) at which LOA 1, 2, ... take over (default:\n"
-    "                               from the data; a shorter list goes on by x2.2)\n"
-    "  --max-tile-triangles N       quadtree split threshold (60000)\n"
-    "  --quantization BITS          Draco position bits (14)\n"
-    "  --codec draco                mesh codec of terrain tiles (and of city tiles with\n"
-    "                               --city-geometry mesh)\n"
-    "  --city-geometry prisms|mesh  city tiles as 2.5D prisms extruded on load (default) or as\n"
-    "                               meshes in the mesh codec\n"
-    "  --half-widths W0,...,W8      buffer half-widths (m) per road weight 0..5, rail,\n"
-    "                               waterway, coastline (2,4,5,6,8,12,4,5,1)\n"
-    "  --cell-window-vertices N     cells of a road class with more linework vertices are\n"
-    "                               computed in windows of about N (100000; 0: never)\n"
-    "  --threads N                  worker threads (default: the hardware's; the pack is\n"
-    "                               byte-identical for every N)\n"
-    "  --labels on|off              label candidates and their glyph atlas (on): street,\n"
-    "                               landmark, place and water names, shaped offline\n"
-    "  --font FILE                  label font (DejaVu Sans Bold); --fallback-font FILE for\n"
-    "                               the characters it lacks (GNU FreeSans)\n"
-    "  --crs EPSG:CODE              CityJSON: the CRS when the file names none (or another)\n"
-    "  --lod L                      CityJSON: the LoD to read (1, 2, 2.2; default: the highest)\n"
-    "  --osm FILE.osm.pbf           CityJSON: roads, areas and places from OSM (the model has "
-    "none)\n"
-    "  --model-geometry none|landmarks|all\n"
-    "                               CityJSON: the buildings that keep their own mesh (roofs,\n"
-    "                               parts) instead of an extruded footprint (landmarks)\n"
-    "  --report FILE.json           write the summary as JSON\n";
+// Every option of loamap-pack and loamap-pack-mpi, spelled once: the parser's names, --help and
+// docs/cli.md (--help-markdown) all come from this table (a ctest compares docs/cli.md with it).
+struct OptionSpec {
+    const char *name;  ///< without the leading "--"
+    const char *value; ///< the value's placeholder; null for a flag
+    const char *help;  ///< one sentence; the default in parentheses
+};
 
-std::string usage(const char *tool) { return std::string("usage: ") + tool + kUsageTail; }
+constexpr OptionSpec kOptions[] = {
+    {"output", "OUT.loapack", "the pack to write, atomically (also -o)"},
+    {"dem", "FILE", "terrain from a DEM (GeoTIFF, SRTM .hgt, ESRI ASCII, any CRS)"},
+    {"terrain-spacing", "M", "terrain grid spacing in metres (30)"},
+    {"bbox", "LON0,LAT0,LON1,LAT1", "clip to a geographic box"},
+    {"k", "K", "landmark threshold |h - mean| > K sigma (1.5)"},
+    {"opening-radius", "M", "morphological opening radius (3)"},
+    {"built-up-threshold", "R", "sparse-cell rule threshold (0.15)"},
+    {"closing-radius", "M", "closing radius for sparse cells (8, grows per LOA)"},
+    {"default-height", "M", "height when a building has no tags (9)"},
+    {"landmarks-file", "FILE", "extra landmark OSM ids, one per line (w123 / r45 / 123)"},
+    {"legible-px", "PX", "d_start: projected height on a 1080 px, 45 deg view (48)"},
+    {"loa-legible-px", "PX",
+     "an LOA hands over where its typical building or cell shrinks below this on that view (24)"},
+    {"loa-ranges", "D1,D2,...",
+     "distances (m) at which LOA 1, 2, ... take over (default: from the data; a shorter list "
+     "goes on by x2.2)"},
+    {"max-tile-triangles", "N", "quadtree split threshold (60000)"},
+    {"quantization", "BITS", "mesh codec position bits, 8..24 (14)"},
+    {"codec", "draco|meshopt",
+     "mesh codec of terrain tiles, and of city tiles with --city-geometry mesh (draco)"},
+    {"city-geometry", "prisms|mesh",
+     "city tiles as 2.5D prisms extruded on load (prisms) or as meshes in the mesh codec"},
+    {"half-widths", "W0,...,W8",
+     "buffer half-widths (m) per road weight 0..5, rail, waterway, coastline "
+     "(2,4,5,6,8,12,4,5,1)"},
+    {"cell-window-vertices", "N",
+     "cells of a road class with more linework vertices are computed in windows of about N "
+     "(100000; 0: never)"},
+    {"threads", "N", "worker threads (0: the hardware's; the pack is byte-identical for every N)"},
+    {"labels", "on|off",
+     "label candidates and their glyph atlas: street, landmark, place and water names, shaped "
+     "offline (on)"},
+    {"font", "FILE", "label font (DejaVu Sans Bold)"},
+    {"fallback-font", "FILE", "label font for the characters the first lacks (GNU FreeSans)"},
+    {"crs", "EPSG:CODE", "CityJSON: the CRS when the file names none (or another)"},
+    {"lod", "L", "CityJSON: the LoD to read (1, 2, 2.2; default: the highest)"},
+    {"osm", "FILE.osm.pbf", "CityJSON: roads, areas and places from OSM (the model has none)"},
+    {"model-geometry", "none|landmarks|all",
+     "CityJSON: the buildings that keep their own mesh (roofs, parts) instead of an extruded "
+     "footprint (landmarks)"},
+    {"report", "FILE.json", "write the summary as JSON"},
+    {"quiet", nullptr, "no progress lines and no summary"},
+    {"help", nullptr, "print the options and exit"},
+    {"help-markdown", nullptr, "print the options as the Markdown page docs/cli.md and exit"},
+};
+
+constexpr const char *kSynopsis =
+    " [INPUT.osm.pbf | INPUT.city.json] [--dem DEM] -o OUT.loapack [options]";
+
+// "--name VALUE" of an option.
+std::string spelled(const OptionSpec &o) {
+    return std::string("--") + o.name + (o.value ? std::string(" ") + o.value : std::string());
+}
+
+std::string usage(const char *tool) {
+    constexpr std::size_t kColumn = 31, kWidth = 96;
+    std::string out = std::string("usage: ") + tool + kSynopsis + "\n";
+    for (const OptionSpec &o : kOptions) {
+        std::string line = "  " + spelled(o);
+        // The help wraps at kWidth, continued under its own column.
+        std::string words = o.help;
+        if (line.size() + 1 > kColumn) {
+            out += line + "\n";
+            line.clear();
+        }
+        line.resize(kColumn, ' ');
+        std::size_t at = 0;
+        while (at < words.size()) {
+            std::size_t end = words.find(' ', at);
+            if (end == std::string::npos) end = words.size();
+            const std::string word = words.substr(at, end - at);
+            if (line.size() > kColumn && line.size() + 1 + word.size() > kWidth) {
+                out += line + "\n";
+                line.assign(kColumn, ' ');
+            }
+            if (line.size() > kColumn) line += ' ';
+            line += word;
+            at = end + 1;
+        }
+        out += line + "\n";
+    }
+    return out;
+}
+
+std::string markdown(const char *tool) {
+    std::string out = std::string("# ") + tool +
+                      " command line\n\n"
+                      "This page is generated from the option table of loamap-pack "
+                      "(`tools/gen-cli-doc.sh`, which runs `loamap-pack --help-markdown`); a test "
+                      "fails when it and the program disagree. `loamap-pack-mpi` takes the same "
+                      "options.\n\n```\n" +
+                      tool + kSynopsis + "\n```\n\n| option | what it does |\n|---|---|\n";
+    for (const OptionSpec &o : kOptions) {
+        std::string help = o.help;
+        for (std::size_t at = 0; (at = help.find('|', at)) != std::string::npos; at += 2)
+            help.replace(at, 1, "\\|");
+        std::string name = spelled(o);
+        for (std::size_t at = 0; (at = name.find('|', at)) != std::string::npos; at += 2)
+            name.replace(at, 1, "\\|");
+        out += "| `" + name + "` | " + help + " |\n";
+    }
+    return out;
+}
 
 Result<std::vector<std::int64_t>> readIdList(const std::string &path) {
     std::ifstream in(path);
@@ -83,41 +155,15 @@ Result<std::vector<std::int64_t>> readIdList(const std::string &path) {
 } // namespace
 
 Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
-    auto args = tools::Args::parse(argc, argv,
-                                   {"output",
-                                    "bbox",
-                                    "k",
-                                    "opening-radius",
-                                    "built-up-threshold",
-                                    "closing-radius",
-                                    "default-height",
-                                    "landmarks-file",
-                                    "legible-px",
-                                    "max-tile-triangles",
-                                    "quantization",
-                                    "report",
-                                    "half-widths",
-                                    "dem",
-                                    "terrain-spacing",
-                                    "threads",
-                                    "cell-window-vertices",
-                                    "codec",
-                                    "city-geometry",
-                                    "loa-ranges",
-                                    "loa-legible-px",
-                                    "labels",
-                                    "font",
-                                    "fallback-font",
-                                    "crs",
-                                    "lod",
-                                    "osm",
-                                    "model-geometry"},
-                                   {"help", "quiet"});
+    std::set<std::string> valued, flags;
+    for (const OptionSpec &o : kOptions)
+        (o.value ? valued : flags).insert(o.name);
+    auto args = tools::Args::parse(argc, argv, valued, flags);
     if (!args) return tl::unexpected(args.error());
-    if (args->has("help")) {
+    if (args->has("help") || args->has("help-markdown")) {
         PackCommand help;
         help.help = true;
-        help.usage = usage(tool);
+        help.usage = args->has("help-markdown") ? markdown(tool) : usage(tool);
         return help;
     }
     if (args->positionals().size() > 1 || (args->positionals().empty() && !args->has("dem")))
@@ -163,7 +209,11 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
     s.cellWindowVertices = std::uint32_t(*windowVertices);
     s.maxTileTriangles = std::uint32_t(*tris);
     s.quantizationBits = *bits;
-    if (auto c = args->get("codec")) s.codec = *c;
+    if (auto c = args->get("codec")) {
+        if (auto known = meshEncoder(*c); !known)
+            return fail(ErrorCode::InvalidArgument, "--codec: " + known.error().message);
+        s.codec = *c;
+    }
     if (auto l = args->get("labels")) {
         if (*l != "on" && *l != "off")
             return fail(ErrorCode::InvalidArgument, "--labels must be on or off");

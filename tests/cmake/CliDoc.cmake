@@ -1,0 +1,25 @@
+# SPDX-License-Identifier: MIT
+# cmake -DPACK=loamap-pack -DDOC=docs/cli.md -P CliDoc.cmake
+# Passes when docs/cli.md is what loamap-pack's option table makes of it (--help-markdown), and
+# every option --help prints is on that page and the other way round.
+execute_process(COMMAND ${PACK} --help-markdown RESULT_VARIABLE rc OUTPUT_VARIABLE page)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${PACK} --help-markdown exited with ${rc}")
+endif()
+file(READ ${DOC} doc)
+if(NOT page STREQUAL doc)
+    message(FATAL_ERROR "${DOC} differs from `loamap-pack --help-markdown`: run tools/gen-cli-doc.sh")
+endif()
+execute_process(COMMAND ${PACK} --help RESULT_VARIABLE rc OUTPUT_VARIABLE help)
+string(REGEX MATCHALL "\n  --[a-z-]+" in_help "${help}")
+string(REGEX MATCHALL "\\| `--[a-z-]+" in_doc "${doc}")
+list(TRANSFORM in_help REPLACE "\n  " "")
+list(TRANSFORM in_doc REPLACE "\\| `" "")
+list(LENGTH in_help n)
+if(n LESS 10)
+    message(FATAL_ERROR "--help lists only ${n} options")
+endif()
+if(NOT in_help STREQUAL in_doc)
+    message(FATAL_ERROR "--help lists ${in_help}\n${DOC} lists ${in_doc}")
+endif()
+message("${n} options, the same in --help and ${DOC}")
