@@ -27,5 +27,22 @@ for f in "${files[@]}"; do
         status=1
     fi
 done
-if ((status == 0)); then echo "check-style: ${#files[@]} files formatted, none over 450 lines"; fi
+# Every source folder of the runtime and the preprocessor is a room docs/architecture.md names
+# (as `folder/...`); only preprocessor/src/main.cpp stands outside a folder.
+for f in "${files[@]}"; do
+    case "$f" in runtime/src/* | preprocessor/src/*) ;; *) continue ;; esac
+    [[ -f "$f" ]] || continue
+    rel="${f#runtime/src/}"
+    rel="${rel#preprocessor/src/}"
+    dir="$(dirname "$rel")"
+    if [[ "$dir" == "." ]]; then
+        [[ "$f" == preprocessor/src/main.cpp ]] && continue
+        echo "check-style: $f stands in no folder (each concept has its room)" >&2
+        status=1
+    elif ! grep -qF "\`$dir/" docs/architecture.md; then
+        echo "check-style: $f is in $dir/, a folder docs/architecture.md does not name" >&2
+        status=1
+    fi
+done
+if ((status == 0)); then echo "check-style: ${#files[@]} files formatted, none over 450 lines, every source in a room"; fi
 exit "$status"
