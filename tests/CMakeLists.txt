@@ -6,6 +6,7 @@ add_executable(loamap_unit_tests
     unit/ArgsTest.cpp
     unit/CameraControllerTest.cpp
     unit/CameraTest.cpp
+    unit/CheckTest.cpp
     unit/FeatureRangesTest.cpp
     unit/IsocontourTest.cpp
     unit/LandmarksTest.cpp

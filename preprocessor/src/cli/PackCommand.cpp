@@ -109,6 +109,13 @@ std::string usage(const char *tool) {
     return out;
 }
 
+// A table cell's text: "|" escaped.
+std::string escapeBars(std::string text) {
+    for (std::size_t at = 0; (at = text.find('|', at)) != std::string::npos; at += 2)
+        text.replace(at, 1, "\\|");
+    return text;
+}
+
 std::string markdown(const char *tool) {
     std::string out = std::string("# ") + tool +
                       " command line\n\n"
@@ -118,13 +125,7 @@ std::string markdown(const char *tool) {
                       "options.\n\n```\n" +
                       tool + kSynopsis + "\n```\n\n| option | what it does |\n|---|---|\n";
     for (const OptionSpec &o : kOptions) {
-        std::string help = o.help;
-        for (std::size_t at = 0; (at = help.find('|', at)) != std::string::npos; at += 2)
-            help.replace(at, 1, "\\|");
-        std::string name = spelled(o);
-        for (std::size_t at = 0; (at = name.find('|', at)) != std::string::npos; at += 2)
-            name.replace(at, 1, "\\|");
-        out += "| `" + name + "` | " + help + " |\n";
+        out += "| `" + escapeBars(spelled(o)) + "` | " + escapeBars(o.help) + " |\n";
     }
     return out;
 }

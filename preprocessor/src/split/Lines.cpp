@@ -4,6 +4,8 @@
 #include "cells/windows.h"
 #include "split/Split.h"
 
+#include <loamap/Check.h>
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -60,8 +62,7 @@ std::vector<std::uint32_t> sortedIndices(std::vector<std::uint32_t> list, std::s
                                          const char *what) {
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
-    if (!list.empty() && list.back() >= size)
-        throw std::logic_error(std::string("lendLines: ") + what + " index out of range");
+    LOAMAP_CHECK(list.empty() || list.back() < size, what);
     return list;
 }
 
@@ -115,16 +116,16 @@ LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::u
     const SourceData::LinesKept &kept = *data.linesKept;
     const ShardGrid shards(data, split.size());
     const int me = split.rank(), groups = split.groups();
-    if (int(roadsOf.size()) != groups || int(areasOf.size()) != groups)
-        throw std::logic_error("lendLines: one list of roads and of areas per group");
+    LOAMAP_CHECK(int(roadsOf.size()) == groups && int(areasOf.size()) == groups,
+                 "lendLines: one list of roads and of areas per group");
     std::vector<std::vector<int>> ranksOf(static_cast<std::size_t>(groups));
     for (int r = 0; r < split.size(); ++r)
         ranksOf[std::size_t(split.groupOf(r))].push_back(r);
     // The owners send: each line to every other rank of each group that needs it.
     std::vector<wire::Writer> roadsTo(std::size_t(split.size())), areasTo(roadsTo.size());
     for (int g = 0; g < groups; ++g) {
-        for (const std::uint32_t ri :
-             sortedIndices(roadsOf[std::size_t(g)], data.roads.size(), "road")) {
+        for (const std::uint32_t ri : sortedIndices(roadsOf[std::size_t(g)], data.roads.size(),
+                                                    "lendLines: road index out of range")) {
             const Road &r = data.roads[ri];
             if (r.away || keptEverywhere(kept, r) || shards.ownerOfPoint(summaryOf(r).pointM) != me)
                 continue;
@@ -133,8 +134,8 @@ LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::u
                     roadsTo[std::size_t(to)].pod(ri), roadsTo[std::size_t(to)].pods(r.line);
         }
         if (kept.areas) continue;
-        for (const std::uint32_t ai :
-             sortedIndices(areasOf[std::size_t(g)], data.areas.size(), "area")) {
+        for (const std::uint32_t ai : sortedIndices(areasOf[std::size_t(g)], data.areas.size(),
+                                                    "lendLines: area index out of range")) {
             const Area &a = data.areas[ai];
             if (a.away || shards.ownerOfPoint(summaryOf(a).pointM) != me) continue;
             for (const int to : ranksOf[std::size_t(g)])
@@ -151,9 +152,9 @@ LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::u
     }
     const std::size_t mine = std::size_t(split.groupOf(me));
     const std::vector<std::uint32_t> wantRoads =
-        sortedIndices(roadsOf[mine], data.roads.size(), "road");
+        sortedIndices(roadsOf[mine], data.roads.size(), "lendLines: road index out of range");
     const std::vector<std::uint32_t> wantAreas =
-        sortedIndices(areasOf[mine], data.areas.size(), "area");
+        sortedIndices(areasOf[mine], data.areas.size(), "lendLines: area index out of range");
     const auto got = split.allToAll(std::move(bytes));
     for (std::size_t from = 0; from < got.size(); ++from) {
         const auto bad = [&]() {

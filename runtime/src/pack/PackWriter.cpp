@@ -4,11 +4,11 @@
 #include "LabelColumns.h"
 #include "RoadColumns.h"
 
+#include <loamap/Check.h>
 #include <loamap/FileIo.h>
 #include <loamap/pack/Deflate.h>
 #include <loamap/pack/PackWriter.h>
 
-#include <cassert>
 
 namespace loamap::pack {
 
@@ -145,7 +145,7 @@ serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
     w.putBytes(kMagic, sizeof kMagic);
     // Each field lands at its Format.h offset (checked in debug builds).
     const auto at = [&w](std::size_t field) {
-        assert(w.size() == field);
+        LOAMAP_ASSERT(w.size() == field, "a pack header field off its Format.h offset");
         (void)w, (void)field; // used by the assert only
     };
     at(kHeaderVersionOffset);
