@@ -324,7 +324,7 @@ if(LOAMAP_HAVE_MPI)
     endforeach()
     # 23k buildings (the osrm extract): most cells, blocks and tiles cross rank boundaries.
     loamap_mpi_test(monaco_osrm 2 "${osm}/monaco.osm.pbf" -DMODE=match)
-    # Cells in windows (cellwindows.h): a small budget puts the finest thresholds in 4^3 and 4^2
+    # Cells in windows (cells/windows.h): a small budget puts the finest thresholds in 4^3 and 4^2
     # windows, computed on every rank, and faces go on through every round.
     loamap_mpi_test(monaco_windows 3 "${osm}/monaco-latest.osm.pbf|--cell-window-vertices|500"
                     -DMODE=match)

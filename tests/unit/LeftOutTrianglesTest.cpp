@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// An item's triangles left out where its prisms make them again (scene.h, leaveOutTriangles):
-// put back they are the triangles extrude, flat and fuzzyWood made, bit for bit; the codecs
-// and the wire give the same bytes with them left out; an item whose triangles are not its
-// prisms' keeps them.
+// An item's triangles left out where its prisms make them again (features/mesh.h,
+// leaveOutTriangles): put back they are the triangles extrude, flat and fuzzyWood made, bit for
+// bit; the codecs and the wire give the same bytes with them left out; an item whose triangles are
+// not its prisms' keeps them.
 #include "features/scene.h"
 #include "split/SceneWire.h"
 #include "tiles/codec/MeshEncoders.h"

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// LOAMAP_STAGE_PEAKS (peaks.h): a stage's peak RSS is what it touched, not what came before.
+// LOAMAP_STAGE_PEAKS (diag/RssPeaks.h): a stage's peak RSS is what it touched, not what came
+// before.
 #include "diag/RssPeaks.h"
 
 #include <gtest/gtest.h>

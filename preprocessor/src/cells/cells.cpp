@@ -117,7 +117,7 @@ Polygon extentBox(const SourceData &data) {
 }
 
 // Over the whole extent every line of the threshold is read: a rank of a split holds them
-// all (SourceData::linesKept, or lent: thresholdcells.cpp); one it lacks is a bug.
+// all (SourceData::linesKept, or lent: cells/thresholds.cpp); one it lacks is a bug.
 void requireHeld(const SourceData &data, int minWeight) {
     for (std::size_t i = 0; i < data.roads.size(); ++i)
         if (data.roads[i].away && data.roads[i].weight >= minWeight)

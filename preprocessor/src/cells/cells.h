@@ -14,7 +14,7 @@ namespace loamap::prep {
 
 /** Cells bounded by the roads of weight >= minWeight (bbox minus buffered lines and areas,
  *  each piece in a face of the arrangement, then morphological opening): over the whole
- *  extent, or in windows beyond Settings::cellWindowVertices (cellwindows.h). A CGAL failure in
+ *  extent, or in windows beyond Settings::cellWindowVertices (cells/windows.h). A CGAL failure in
  *  the arrangement keeps the (equal) buffer-difference cells and writes a message to `warning`
  *  when given. */
 std::vector<Polygon> computeCells(const SourceData &data, int minWeight, const Settings &settings,

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Every threshold's cells on a split (see cellwindows.h): the thresholds in one window as
+// Every threshold's cells on a split (see cells/windows.h): the thresholds in one window as
 // before, the others window by window, then every piece opened.
 #include "cells/cells.h"
 #include "cells/windows.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The windows of a threshold's cells and what one window computes (see cellwindows.h).
+// The windows of a threshold's cells and what one window computes (see cells/windows.h).
 #include "cells/windows.h"
 
 #include "cells/cells.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// LOA0's buildings as features (features.cpp): where each one's geometry and source come
+// LOA0's buildings as features (features/scene.cpp): where each one's geometry and source come
 // from, and their ids, which follow one spatial order over every building.
 #include "features/pieces.h"
 #include "generalize/loascale.h"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The geometry of one feature before it has an id (features.cpp), the versions of roads and
-// areas per LOA that make it (linework.cpp), and the buildings' (buildingfeatures.cpp).
+// The geometry of one feature before it has an id (features/scene.cpp), the versions of roads and
+// areas per LOA that make it (features/linework.cpp), and the buildings' (features/buildings.cpp).
 #pragma once
 
 #include "features/scene.h"

@@ -247,7 +247,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         for (const Piece &p : made1)
             itemCount += drawsSomething(&p.mesh), ++featureCount;
     sc.items.reserve(itemCount);
-    sc.features.reserve(featureCount + 2); // + the terrain's two (pipeline.cpp)
+    sc.features.reserve(featureCount + 2); // + the terrain's two (pipeline/pipeline.cpp)
     std::uint32_t nextId = 1;
     std::size_t j = 0; // the job being numbered
     auto addFeature = [&](const pack::Feature &f) {

@@ -170,7 +170,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
 
     const int threads = resolveThreads(s.threads);
 
-    // Cells of each LOA are independent: computed together (cellwindows.h).
+    // Cells of each LOA are independent: computed together (cells/windows.h).
     std::vector<WindowStats> windows;
     const std::vector<std::vector<Polygon>> cells =
         thresholdCells(data, thresholds, s, split, threads, &g.warnings, &windows);

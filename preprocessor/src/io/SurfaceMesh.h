@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The surfaces of a 3D city model's building (planar polygons with holes, as vertex indices)
-// as one triangle mesh (model.h ModelMesh): each surface triangulated in the plane it lies in
-// (CGAL's constrained Delaunay, through the CGAL door), flat-shaded, every part of the
-// building turned outward by the sign of its volume.
+// as one triangle mesh (model/building.h ModelMesh): each surface triangulated in the plane it lies
+// in (CGAL's constrained Delaunay, through the CGAL door), flat-shaded, every part of the building
+// turned outward by the sign of its volume.
 #pragma once
 
 #include "model/model.h"

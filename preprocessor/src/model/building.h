@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// A building as the readers make it and the stages read it (model.h): its record, and the
+// A building as the readers make it and the stages read it (model/model.h): its record, and the
 // detail (footprint, model mesh, name) a rank of a split may not hold.
 #pragma once
 

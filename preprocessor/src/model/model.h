@@ -148,7 +148,7 @@ struct Settings {
     double openingRadiusM = 3.0;      ///< removes slivers thinner than 2r
     bool cellsFromArrangement = true; ///< CGAL Arrangement_2 faces (false: one Clipper pass)
     /** --cell-window-vertices: a threshold whose linework holds more vertices is computed in
-     *  windows of about this many (cellwindows.h); 0: always over the whole extent. */
+     *  windows of about this many (cells/windows.h); 0: always over the whole extent. */
     std::uint32_t cellWindowVertices = 100000;
     double builtUpThreshold = 0.15;
     double closingRadiusM = 8.0;

@@ -15,7 +15,8 @@ namespace loamap::prep {
 struct StageTime {
     std::string name;
     double seconds = 0.0;
-    double peakMiB = 0.0; ///< the stage's peak RSS where measured (LOAMAP_STAGE_PEAKS=1: peaks.h)
+    double peakMiB =
+        0.0; ///< the stage's peak RSS where measured (LOAMAP_STAGE_PEAKS=1: diag/RssPeaks.h)
 };
 
 /** Everything loamap-pack reports (stderr summary and --report JSON). */

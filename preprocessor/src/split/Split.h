@@ -65,7 +65,8 @@ class Split {
     struct Times {
         double computeS = 0.0, exchangeS = 0.0;
         double decodeS = 0.0; ///< of exchangeS: reading the other ranks' results
-        /** The peak RSS since the previous map ended (LOAMAP_STAGE_PEAKS=1; peaks.h), MiB. */
+        /** The peak RSS since the previous map ended (LOAMAP_STAGE_PEAKS=1; diag/RssPeaks.h), MiB.
+         */
         double peakMiB = 0.0;
     };
     Times times() const { return mTimes; }

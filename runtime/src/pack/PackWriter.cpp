@@ -9,7 +9,6 @@
 #include <loamap/pack/Deflate.h>
 #include <loamap/pack/PackWriter.h>
 
-
 namespace loamap::pack {
 
 namespace {
