@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 # The style gate, first step of tools/test.sh (so of CI): every C/C++ file in the tree is
 # formatted as .clang-format says (clang-format-14), and no runtime or preprocessor source
-# file is longer than 450 lines (one technique per file). Exits non-zero on any finding.
+# file is longer than 450 lines (one technique per file), and each of them is in a folder
+# docs/architecture.md names (one room per concept). Exits non-zero on any finding.
 # Fix formatting with: clang-format-14 -i $(git ls-files '*.cpp' '*.h' '*.c' | grep -v '^shaders_es/')
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
