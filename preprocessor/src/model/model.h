@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Plain data and the stage functions of loamap-pack (gltfpack's pattern: one header of
-// structs, one .cpp per stage). Math is glm::dvec2 in local ENU metres.
+// The plain data every stage of loamap-pack reads and writes (gltfpack's pattern); the
+// stages are declared in their rooms' headers. Math is glm::dvec2 in local ENU metres.
 #pragma once
 
 #include "model/building.h"
@@ -236,13 +236,6 @@ struct LandmarkInfo {
     std::uint32_t lastLoa = 0;
 };
 
-// ---- stages ------------------------------------------------------------------------------
-
-} // namespace loamap::prep
-
-namespace loamap::prep {
-
-/** The result of cell-based generalization over all LOAs. */
 /** Where each LOA starts: edgesM[k] is the camera distance at which LOA k takes over (0 for
  *  LOA0). Derived from the data (loaScaleFromData) unless --loa-ranges sets it. */
 struct LoaScale {
@@ -253,6 +246,7 @@ struct LoaScale {
     std::size_t count() const { return edgesM.size(); }
 };
 
+/** The result of cell-based generalization over all LOAs. */
 struct Generalization {
     LoaScale scale;
     /** cellLoas[k] is LOA k+1 (LOA0 is the buildings themselves). The last is the whole area. */
