@@ -48,6 +48,7 @@ add_library(loamap_preprocessor STATIC
     src/model/model.cpp
     src/pipeline/pipeline.cpp
     src/split/Lines.cpp
+    src/split/RecordHolder.cpp
     src/split/Split.cpp
     src/terrain/terrain.cpp
     src/text/Labels.cpp

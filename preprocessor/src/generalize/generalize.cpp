@@ -10,6 +10,7 @@
 #include "geom/clip.h"
 #include "landmarks/landmarks.h"
 #include "model/model.h"
+#include "split/RecordHolder.h"
 #include "split/Split.h"
 
 #include <loamap/Parallel.h>
@@ -18,9 +19,7 @@
 #include <array>
 #include <cmath>
 #include <set>
-#include <stdexcept>
 #include <string>
-#include <unordered_map>
 
 namespace loamap::prep {
 
@@ -54,92 +53,6 @@ std::vector<Polygon> simplifiedOrKept(const std::vector<Polygon> &shapes, double
         out.push_back(std::move(q));
     }
     return out;
-}
-
-// The block of one part of a cell (mapShared below), as it travels.
-struct PartShape {
-    std::vector<Polygon> shape;
-};
-void write(wire::Writer &w, const PartShape &p) { wire::write(w, p.shape); }
-bool read(wire::Reader &r, PartShape &p) { return wire::read(r, p.shape); }
-
-// A landmark's footprint, radius and name, from the rank that holds it to every rank.
-struct LandmarkShape {
-    Polygon footprint;
-    double radiusM = 0.0;
-    std::string name;
-};
-void write(wire::Writer &w, const LandmarkShape &l) {
-    wire::write(w, l.footprint), w.pod(l.radiusM), w.str(l.name);
-}
-bool read(wire::Reader &r, LandmarkShape &l) {
-    return wire::read(r, l.footprint) && r.pod(l.radiusM) && r.str(l.name);
-}
-
-// A part of a cell (a dense cell, or a group of a sparse cell's buildings) as the writer
-// sends it: what mapShared deals by.
-struct PartHead {
-    std::uint64_t cell = 0;
-    std::uint64_t whole = 0; // (no padding: the bytes travel as they are)
-    double cost = 0.0;
-};
-
-// The writer's `values` on every rank (others pass none); `what` names them in the error.
-template <typename T>
-std::vector<T> shareFromWriter(std::vector<T> values, const Split &split, const char *what) {
-    if (split.size() <= 1) return values;
-    const auto bytes = fromRank0(split, [&](wire::Writer &w) { w.pods(values); });
-    wire::Reader rd(bytes);
-    if (!rd.pods(values) || !rd.done())
-        throw std::runtime_error(std::string("rank 0 sent ") + what + " that do not decode");
-    return values;
-}
-
-// Each cell's sums, from the writer (which sums the members) to every rank.
-void shareCellStatistics(LoaLevel &loa, const Split &split) {
-    if (split.size() <= 1) return;
-    std::vector<std::array<double, 3>> sums;
-    if (split.rank() == 0)
-        for (const Cell &c : loa.cells)
-            sums.push_back({c.sumHA, c.sumA, c.sumH2A});
-    sums = shareFromWriter(std::move(sums), split, "cell statistics");
-    if (sums.size() != loa.cells.size())
-        throw std::runtime_error("rank 0 sent the statistics of " + std::to_string(sums.size()) +
-                                 " cells, not " + std::to_string(loa.cells.size()));
-    for (std::size_t c = 0; c < sums.size(); ++c)
-        loa.cells[c].sumHA = sums[c][0], loa.cells[c].sumA = sums[c][1],
-        loa.cells[c].sumH2A = sums[c][2];
-}
-
-// The scale and the landmarks (with their records), from the writer to every rank.
-void shareScaleAndLandmarks(Generalization &g, const SourceData &data, const Split &split) {
-    if (split.size() <= 1) return;
-    const auto bytes = fromRank0(split, [&](wire::Writer &w) {
-        w.pods(g.scale.edgesM), w.pods(g.scale.typicalSizeM);
-        w.pod(std::uint64_t(g.landmarks.size()));
-        for (const LandmarkInfo &l : g.landmarks) {
-            w.pod(std::uint64_t(l.building)), w.pod(l.weight), w.pod(l.radiusM);
-            wire::writeRecord(w, l.record);
-        }
-    });
-    if (split.rank() == 0) return;
-    wire::Reader rd(bytes);
-    std::uint64_t n = 0;
-    bool ok =
-        rd.pods(g.scale.edgesM) && rd.pods(g.scale.typicalSizeM) && rd.pod(n) && n <= bytes.size();
-    g.landmarks.assign(ok ? n : 0, {});
-    for (std::size_t i = 0; i < g.landmarks.size(); ++i) {
-        LandmarkInfo &l = g.landmarks[i];
-        std::uint64_t building = 0;
-        ok = ok && rd.pod(building) && rd.pod(l.weight) && rd.pod(l.radiusM) &&
-             wire::readRecord(rd, l.record);
-        l.building = std::size_t(building);
-        // In building order (Generalization::landmarkOf searches them), each a building.
-        ok = ok && l.building < data.buildingCount() &&
-             (i == 0 || l.building > g.landmarks[i - 1].building);
-    }
-    if (!ok || !rd.done())
-        throw std::runtime_error("rank 0 sent the LOA scale and landmarks that do not decode");
 }
 
 // The box of `shapes` (x0, y0, x1, y1); inverted when there are none.
@@ -182,11 +95,10 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     std::vector<std::vector<std::optional<std::uint32_t>>> parentOf(thresholds.size());
     for (std::size_t k = 1; k < thresholds.size(); ++k)
         parentOf[k] = assignToCells(cells[k - 1], cells[k], threads, split);
-    // What reads every building's record runs where they all are (one process, or rank 0 of
-    // a split: keepOwnShards), and its results go to every rank: the scale, the landmarks,
-    // each cell's statistics and a sparse LOA1 cell's groups.
-    const bool writer = split.rank() == 0;
-    if (writer) {
+    // What reads every building's record runs where they all are (split/RecordHolder.h), and
+    // its results go to every process: the scale, the landmarks, each cell's statistics and a
+    // sparse LOA1 cell's groups.
+    if (holdsEveryRecord(split)) {
         std::vector<std::vector<std::optional<std::uint32_t>>> cellOf(thresholds.size());
         cellOf[0] = g.buildingCell;
         for (std::size_t k = 1; k < thresholds.size(); ++k) {
@@ -200,10 +112,10 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
     shareScaleAndLandmarks(g, data, split);
 
     // The landmarks' footprints are cut out of the blocks on every rank, and their radii set
-    // d_start: the ranks that hold them send them (after keepOwnShards, no other does).
+    // d_start: the owners of their shards compute them.
     std::vector<Polygon> landmarkFootprints(g.landmarks.size());
     {
-        const ShardGrid shards(data, split.size());
+        const ShardGrid shards = shardsOf(data, split);
         auto shapes = mapOwned<LandmarkShape>(
             split, g.landmarks.size(),
             [&](std::size_t i) { return shards.ownerOfPoint(g.landmarks[i].record.centroidM); }, 1,
@@ -224,15 +136,14 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         l.lastLoa = landmarkLastLoa(l, g.scale);
 
     // Members per cell, LOA1 from the buildings, higher LOAs through the parent relation
-    // (where every record is: the writer; the other ranks' lists stay empty).
+    // (where every record is; elsewhere the lists stay empty).
     std::vector<std::vector<std::vector<std::uint32_t>>> members(thresholds.size());
     std::vector<std::vector<std::vector<std::uint32_t>>> children(thresholds.size());
-    if (writer) {
-        members[0].resize(cells[0].size());
+    members[0].resize(cells[0].size());
+    if (holdsEveryRecord(split))
         for (std::uint32_t i = 0; i < data.buildings.size(); ++i)
             if (g.buildingCell[i] && g.landmarkOf(i) < 0)
                 members[0][*g.buildingCell[i]].push_back(i);
-    }
 
     g.cellLoas.resize(thresholds.size());
     for (std::size_t k = 0; k < thresholds.size(); ++k) {
@@ -243,13 +154,12 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         loa.cells.resize(cells[k].size());
         if (k > 0) {
             // Bottom-up: children of LOA k-1 map to the LOA k cell they overlap most.
-            if (writer) members[k].resize(cells[k].size());
+            members[k].resize(cells[k].size());
             children[k].resize(cells[k].size());
             for (std::size_t c = 0; c < parentOf[k].size(); ++c) {
                 if (!parentOf[k][c]) continue;
                 children[k][*parentOf[k][c]].push_back(static_cast<std::uint32_t>(c));
                 g.cellLoas[k - 1].cells[c].parent = *parentOf[k][c];
-                if (!writer) continue;
                 auto &dst = members[k][*parentOf[k][c]];
                 dst.insert(dst.end(), members[k - 1][c].begin(), members[k - 1][c].end());
             }
@@ -290,22 +200,21 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         std::vector<double> cost; // the parts are dealt costliest first
         for (std::size_t c = 0; c < cells[k].size(); ++c)
             loa.cells[c].cellAreaM2 = area(cells[k][c]);
-        if (writer) // in member order (bytes: the sums are the one process's)
-            for (std::size_t c = 0; c < cells[k].size(); ++c) {
-                Cell &cell = loa.cells[c];
-                for (std::uint32_t bi : members[k][c]) {
-                    const Building &b = data.buildings[bi];
-                    cell.sumHA += b.heightM * b.areaM2;
-                    cell.sumA += b.areaM2;
-                    cell.sumH2A += b.heightM * b.heightM * b.areaM2;
-                }
+        for (std::size_t c = 0; c < cells[k].size(); ++c) { // in member order (bytes)
+            Cell &cell = loa.cells[c];
+            for (std::uint32_t bi : members[k][c]) {
+                const Building &b = data.buildings[bi];
+                cell.sumHA += b.heightM * b.areaM2;
+                cell.sumA += b.areaM2;
+                cell.sumH2A += b.heightM * b.heightM * b.areaM2;
             }
+        }
         shareCellStatistics(loa, split);
-        // LOA1's sparse cells group their footprints by their boxes, which the writer alone
-        // holds: on a split it makes those parts, and the others get what mapShared deals by.
-        // Coarser LOAs group their children's blocks, which every rank holds.
-        const bool planned = k == 0 && split.size() > 1;
-        for (std::size_t c = 0; c < cells[k].size() && (writer || !planned); ++c) {
+        // LOA1's sparse cells group their footprints by their boxes, which the record holder
+        // plans, and the others get what mapShared deals by. Coarser LOAs group their
+        // children's blocks, which every process holds.
+        const bool planned = k == 0;
+        for (std::size_t c = 0; c < cells[k].size() && (!planned || holdsEveryRecord(split)); ++c) {
             const Cell &cell = loa.cells[c];
             if (cell.sumA <= 0.0) continue; // nothing built: no block (never filled)
             if (cell.sumA / cell.cellAreaM2 >= s.builtUpThreshold) {
@@ -348,42 +257,26 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         }
         if (planned) {
             std::vector<PartHead> heads;
-            if (writer)
-                for (std::size_t j = 0; j < parts.size(); ++j)
-                    heads.push_back({parts[j].cell, std::uint64_t(parts[j].whole), cost[j]});
-            heads = shareFromWriter(heads, split, "the parts of LOA1's blocks");
-            if (!writer)
-                for (const PartHead &h : heads) {
-                    if (h.cell >= cells[k].size())
-                        throw std::runtime_error("rank 0 sent a part of a cell that is not");
-                    parts.push_back({std::size_t(h.cell), h.whole != 0, {}, {}});
-                    cost.push_back(h.cost);
-                }
+            for (std::size_t j = 0; j < parts.size(); ++j)
+                heads.push_back({parts[j].cell, std::uint64_t(parts[j].whole), cost[j]});
+            heads = partsFromRecordHolder(std::move(heads), cells[k].size(), split);
+            for (std::size_t j = parts.size(); j < heads.size(); ++j) { // planned elsewhere
+                parts.push_back({std::size_t(heads[j].cell), heads[j].whole != 0, {}, {}});
+                cost.push_back(heads[j].cost);
+            }
         }
         for (Cell &cell : loa.cells)
             cell.sparse = cell.sumA > 0.0 && cell.sumA / cell.cellAreaM2 < s.builtUpThreshold;
-        // LOA1 on a split: the ranks of the node each part is dealt to (as mapShared deals
-        // it) get the footprints they lack from the ranks that hold them (lendFootprints).
-        Lent lent;
+        // LOA1: the footprints each part closes, where it is made (lent where not held).
+        PartFootprints footprints;
         if (k == 0) {
-            std::vector<int> group;
-            if (split.size() > 1) {
-                group = dealLargestFirst(cost, split.groups());
-                std::vector<std::vector<std::uint32_t>> needs(parts.size());
-                for (std::size_t j = 0; j < parts.size() && writer; ++j)
-                    needs[j] = std::move(parts[j].buildings);
-                lent = lendFootprints(data, needs, group, split);
-                for (std::size_t j = 0; j < parts.size(); ++j)
-                    parts[j].buildings = std::move(lent.needs[j]);
-            }
+            std::vector<std::vector<std::uint32_t>> closes(parts.size());
             for (std::size_t j = 0; j < parts.size(); ++j)
-                if (group.empty() || group[j] == split.groupOf(split.rank()))
-                    for (std::uint32_t bi : parts[j].buildings) {
-                        const auto slot = data.slotOf(bi);
-                        parts[j].closes.push_back(!slot || data.buildings[*slot].away
-                                                      ? &lent.footprints.at(bi)
-                                                      : &data.buildings[*slot].footprint());
-                    }
+                closes[j] = std::move(parts[j].buildings);
+            footprints = footprintsOfParts(data, std::move(closes), cost, split);
+            for (std::size_t j = 0; j < parts.size(); ++j)
+                for (std::uint32_t bi : footprints.closes[j])
+                    parts[j].closes.push_back(&footprints.footprint(data, bi));
         }
         const auto shapePart = [&](std::size_t j) {
             const Part &part = parts[j];
