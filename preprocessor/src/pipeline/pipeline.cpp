@@ -17,7 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <sstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace loamap::prep {
@@ -300,72 +300,48 @@ Result<PackReport> buildPack(const std::string &input, const std::string &output
     return built->report;
 }
 
-namespace {
-template <typename T> std::string jsonArray(const std::vector<T> &v) {
-    std::ostringstream o;
-    o << "[";
-    for (std::size_t i = 0; i < v.size(); ++i)
-        o << (i ? ", " : "") << v[i];
-    o << "]";
-    return o.str();
-}
-std::string jsonString(const std::string &s) {
-    std::string o = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\')
-            o += '\\', o += c;
-        else if (static_cast<unsigned char>(c) < 0x20)
-            o += ' ';
-        else
-            o += c;
-    }
-    return o + "\"";
-}
-} // namespace
-
 std::string PackReport::toJson() const {
-    std::ostringstream o;
-    o << "{\n  \"buildings_read\": " << read.buildingsRead << ",\n  \"buildings\": " << buildings
-      << ",\n  \"defaulted_heights\": " << read.buildingsDefaultedHeight << ",\n  \"skipped\": {";
-    bool first = true;
-    for (const auto &[why, n] : read.skipped)
-        o << (first ? "" : ", ") << jsonString(why) << ": " << n, first = false;
-    o << "},\n  \"repaired\": {";
-    first = true;
-    for (const auto &[why, n] : read.repaired)
-        o << (first ? "" : ", ") << jsonString(why) << ": " << n, first = false;
-    o << "},\n  \"max_height_m\": " << maxHeightM << ",\n  \"roads\": " << read.roads
-      << ",\n  \"areas\": " << read.areas << ",\n  \"items_per_loa\": " << jsonArray(itemsPerLoa)
-      << ",\n  \"cells_per_loa\": " << jsonArray(cellsPerLoa)
-      << ",\n  \"loa_edges_m\": " << jsonArray(loaEdgesM)
-      << ",\n  \"loa_typical_size_m\": " << jsonArray(loaTypicalSizeM)
-      << ",\n  \"buildings_per_cell\": " << jsonArray(buildingsPerCell)
-      << ",\n  \"volume_error_before\": " << jsonArray(volumeErrorBefore)
-      << ",\n  \"volume_error_after\": " << jsonArray(volumeErrorAfter)
-      << ",\n  \"cell_windows_per_loa\": " << jsonArray(cellWindowsPerLoa)
-      << ",\n  \"landmarks_per_level\": " << jsonArray(landmarksPerLevel) << ",\n  \"per_loa\": [";
-    for (std::size_t k = 0; k < perLoa.size(); ++k)
-        o << (k ? ", " : "") << "{\"items\": " << perLoa[k].items
-          << ", \"triangles\": " << perLoa[k].triangles << ", \"bytes\": " << perLoa[k].bytes
-          << ", \"stored_bytes\": " << perLoa[k].storedBytes << "}";
-    o << "]"
-      << ",\n  \"tiles\": " << tiles << ",\n  \"tile_bytes\": " << bytes
-      << ",\n  \"terrain_tiles\": " << terrainTiles << ",\n  \"sea_polygons\": " << seaPolygons
-      << ",\n  \"terrain_voids_filled\": " << terrainVoidsFilled
-      << ",\n  \"labels\": {\"road\": " << labelsPerKind[0]
-      << ", \"landmark\": " << labelsPerKind[1] << ", \"place\": " << labelsPerKind[2]
-      << ", \"water\": " << labelsPerKind[3] << ", \"atlas_glyphs\": " << atlasGlyphs
-      << ", \"cut\": " << labelsCut << ", \"cleaned\": " << labelsCleaned
-      << ", \"fallback_glyphs\": " << fallbackGlyphs << ", \"missing_glyphs\": " << missingGlyphs
-      << "}"
-      << ",\n  \"failed_polygons\": " << failedPolygons << ",\n  \"warnings\": [";
-    for (std::size_t i = 0; i < warnings.size(); ++i)
-        o << (i ? ", " : "") << jsonString(warnings[i]);
-    o << "],\n  \"stages_s\": {";
-    for (std::size_t i = 0; i < stages.size(); ++i)
-        o << (i ? ", " : "") << jsonString(stages[i].name) << ": " << stages[i].seconds;
-    o << "}\n}\n";
-    return o.str();
+    nlohmann::ordered_json o;
+    o["buildings_read"] = read.buildingsRead;
+    o["buildings"] = buildings;
+    o["defaulted_heights"] = read.buildingsDefaultedHeight;
+    o["skipped"] = read.skipped;
+    o["repaired"] = read.repaired;
+    o["max_height_m"] = maxHeightM;
+    o["roads"] = read.roads;
+    o["areas"] = read.areas;
+    o["items_per_loa"] = itemsPerLoa;
+    o["cells_per_loa"] = cellsPerLoa;
+    o["loa_edges_m"] = loaEdgesM;
+    o["loa_typical_size_m"] = loaTypicalSizeM;
+    o["buildings_per_cell"] = buildingsPerCell;
+    o["volume_error_before"] = volumeErrorBefore;
+    o["volume_error_after"] = volumeErrorAfter;
+    o["cell_windows_per_loa"] = cellWindowsPerLoa;
+    o["landmarks_per_level"] = landmarksPerLevel;
+    o["per_loa"] = nlohmann::ordered_json::array();
+    for (const auto &l : perLoa)
+        o["per_loa"].push_back({{"items", l.items},
+                                {"triangles", l.triangles},
+                                {"bytes", l.bytes},
+                                {"stored_bytes", l.storedBytes}});
+    o["tiles"] = tiles;
+    o["tile_bytes"] = bytes;
+    o["terrain_tiles"] = terrainTiles;
+    o["sea_polygons"] = seaPolygons;
+    o["terrain_voids_filled"] = terrainVoidsFilled;
+    o["labels"] = {{"road", labelsPerKind[0]},       {"landmark", labelsPerKind[1]},
+                   {"place", labelsPerKind[2]},      {"water", labelsPerKind[3]},
+                   {"atlas_glyphs", atlasGlyphs},    {"cut", labelsCut},
+                   {"cleaned", labelsCleaned},       {"fallback_glyphs", fallbackGlyphs},
+                   {"missing_glyphs", missingGlyphs}};
+    o["failed_polygons"] = failedPolygons;
+    o["warnings"] = warnings;
+    o["stages_s"] = nlohmann::ordered_json::object();
+    for (const auto &st : stages)
+        o["stages_s"][st.name] = st.seconds;
+    // Names and warnings come from the input: bytes that are not UTF-8 are replaced, not fatal.
+    return o.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 } // namespace loamap::prep
