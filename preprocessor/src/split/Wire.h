@@ -6,6 +6,8 @@
 
 #include "model/model.h"
 
+#include <loamap/pack/Bytes.h>
+
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -16,63 +18,62 @@
 
 namespace loamap::prep::wire {
 
+/** Writes through the pack's byte writer (loamap/pack/Bytes.h): a vector's and a string's
+ *  length first, as a 64-bit count. */
 class Writer {
   public:
-    std::vector<std::uint8_t> &bytes() { return mBytes; }
-    template <typename T> void pod(const T &value) {
-        static_assert(std::is_trivially_copyable_v<T>);
-        const std::size_t at = mBytes.size();
-        mBytes.resize(at + sizeof(T));
-        std::memcpy(mBytes.data() + at, &value, sizeof(T));
-    }
+    std::vector<std::uint8_t> &bytes() { return mBytes.bytes(); }
+    template <typename T> void pod(const T &value) { mBytes.put(value); }
     template <typename T> void pods(const std::vector<T> &values) {
         static_assert(std::is_trivially_copyable_v<T>);
         pod(std::uint64_t(values.size()));
-        const std::size_t at = mBytes.size(), n = values.size() * sizeof(T);
-        mBytes.resize(at + n);
-        if (n) std::memcpy(mBytes.data() + at, values.data(), n);
+        mBytes.putBytes(values.data(), values.size() * sizeof(T));
     }
     void str(const std::string &s) {
         pod(std::uint64_t(s.size()));
-        mBytes.insert(mBytes.end(), s.begin(), s.end());
+        mBytes.putBytes(s.data(), s.size());
     }
 
   private:
-    std::vector<std::uint8_t> mBytes;
+    pack::ByteWriter mBytes;
 };
 
+/** Reads through the pack's bounds-checked cursor: each read returns false on a short buffer,
+ *  and every read after the first that failed. */
 class Reader {
   public:
-    explicit Reader(std::span<const std::uint8_t> bytes) : mBytes(bytes) {}
-    bool ok() const { return mOk; }
-    bool done() const { return mPos == mBytes.size(); }
+    explicit Reader(std::span<const std::uint8_t> bytes) : mCursor(bytes) {}
+    bool ok() const { return mCursor.ok(); }
+    bool done() const { return mCursor.ok() && mCursor.remaining() == 0; }
     template <typename T> bool pod(T &value) {
         static_assert(std::is_trivially_copyable_v<T>);
-        if (!mOk || mBytes.size() - mPos < sizeof(T)) return mOk = false;
-        std::memcpy(&value, mBytes.data() + mPos, sizeof(T));
-        mPos += sizeof(T);
-        return true;
+        const T got = mCursor.get<T>();
+        if (mCursor.ok()) value = got;
+        return mCursor.ok();
     }
     template <typename T> bool pods(std::vector<T> &values) {
+        static_assert(std::is_trivially_copyable_v<T>);
         std::uint64_t n = 0;
-        if (!pod(n) || n > (mBytes.size() - mPos) / sizeof(T)) return mOk = false;
-        values.resize(n);
-        if (n) std::memcpy(values.data(), mBytes.data() + mPos, n * sizeof(T));
-        mPos += n * sizeof(T);
+        if (!pod(n) || n > mCursor.remaining() / sizeof(T)) return fail();
+        const auto bytes = mCursor.take(std::size_t(n) * sizeof(T));
+        values.resize(std::size_t(n));
+        if (n) std::memcpy(values.data(), bytes.data(), bytes.size());
         return true;
     }
     bool str(std::string &s) {
         std::uint64_t n = 0;
-        if (!pod(n) || n > mBytes.size() - mPos) return mOk = false;
-        s.assign(reinterpret_cast<const char *>(mBytes.data() + mPos), n);
-        mPos += n;
+        if (!pod(n) || n > mCursor.remaining()) return fail();
+        const auto bytes = mCursor.take(std::size_t(n));
+        s.assign(reinterpret_cast<const char *>(bytes.data()), bytes.size());
         return true;
     }
 
   private:
-    std::span<const std::uint8_t> mBytes;
-    std::size_t mPos = 0;
-    bool mOk = true;
+    bool fail() {
+        mCursor.take(mCursor.remaining() + 1); // every later read fails too
+        return false;
+    }
+    pack::ByteCursor mCursor;
 };
 
 // ---- the geometry every stage shares -----------------------------------------------------

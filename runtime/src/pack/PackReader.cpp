@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-#include "Bytes.h"
 #include "FeatureColumns.h"
 #include "LabelColumns.h"
 #include "RoadColumns.h"
 
+#include <loamap/pack/Bytes.h>
 #include <loamap/pack/Deflate.h>
 #include <loamap/pack/PackReader.h>
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include "Bytes.h"
 #include "FeatureColumns.h"
 #include "LabelColumns.h"
 #include "RoadColumns.h"
 
 #include <loamap/Check.h>
 #include <loamap/FileIo.h>
+#include <loamap/pack/Bytes.h>
 #include <loamap/pack/Deflate.h>
 #include <loamap/pack/PackWriter.h>
 

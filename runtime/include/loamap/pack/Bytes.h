@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
-// Little-endian byte writer and bounds-checked reader for the pack format.
+// Little-endian byte writer and bounds-checked reader: the pack format's, and the bytes the
+// preprocessor's ranks exchange (split/Wire.h).
 #pragma once
 
 #include <cstdint>
 #include <cstring>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace loamap::pack {
@@ -24,8 +26,10 @@ class ByteWriter {
         std::memcpy(mBytes.data() + at, &value, sizeof(T));
     }
     void putBytes(const void *data, std::size_t n) {
-        const auto *p = static_cast<const std::uint8_t *>(data);
-        mBytes.insert(mBytes.end(), p, p + n);
+        if (n == 0) return;
+        const std::size_t at = mBytes.size();
+        mBytes.resize(at + n);
+        std::memcpy(mBytes.data() + at, data, n);
     }
     template <typename T> void patch(std::size_t at, T value) {
         std::memcpy(mBytes.data() + at, &value, sizeof(T));
