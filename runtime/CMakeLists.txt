@@ -30,12 +30,11 @@ add_library(loamap_runtime
     src/capi/loamap_frame.cpp
     src/capi/loamap_version.cpp
     src/codec/DracoDecoder.cpp
-    src/control/CameraController.cpp
-    src/control/RendererProbe.cpp
     src/codec/GlbContainer.cpp
     src/codec/MeshCodecs.cpp
     src/codec/MeshoptDecoder.cpp
     src/codec/PrismDecoder.cpp
+    src/control/CameraController.cpp
     src/gl/Draw.cpp
     src/gl/Feedback.cpp
     src/gl/GlCheck.cpp
@@ -54,17 +53,14 @@ add_library(loamap_runtime
     src/loa/FeatureStatePass.cpp
     src/loa/LoaSelection.cpp
     src/loa/SnapAnimation.cpp
-    src/render/Camera.cpp
-    src/render/Culling.cpp
     src/render/FrameUniforms.cpp
     src/render/GroundPass.cpp
     src/render/IdPass.cpp
-    src/render/MapPrograms.cpp
     src/render/MapGround.cpp
+    src/render/MapPrograms.cpp
     src/render/MapRenderer.cpp
-    src/render/NonLinearView.cpp
     src/render/OptionsCheck.cpp
-    src/render/ViewAnimation.cpp
+    src/render/RendererProbe.cpp
     src/route/RouteGeometry.cpp
     src/route/RouteOverlay.cpp
     src/route/RoutePass.cpp
@@ -74,10 +70,14 @@ add_library(loamap_runtime
     src/scene/TileCache.cpp
     src/terrain/DrapeTexture.cpp
     src/terrain/LensMask.cpp
-    src/terrain/SteppedTiles.cpp
     src/terrain/StepTessellator.cpp
+    src/terrain/SteppedTiles.cpp
     src/terrain/TerrainLod.cpp
     src/terrain/TerrainPass.cpp
+    src/view/Camera.cpp
+    src/view/Culling.cpp
+    src/view/NonLinearView.cpp
+    src/view/ViewAnimation.cpp
 )
 add_library(loamap::runtime ALIAS loamap_runtime)
 target_include_directories(loamap_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

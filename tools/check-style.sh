@@ -3,7 +3,8 @@
 # The style gate, first step of tools/test.sh (so of CI): every C/C++ file in the tree is
 # formatted as .clang-format says (clang-format-14), and no runtime or preprocessor source
 # file is longer than 450 lines (one technique per file), and each of them is in a folder
-# docs/architecture.md names (one room per concept). Exits non-zero on any finding.
+# docs/architecture.md names (one room per concept), and no runtime room includes one listed
+# after it in that page's room order. Exits non-zero on any finding.
 # Fix formatting with: clang-format-14 -i $(git ls-files '*.cpp' '*.h' '*.c' | grep -v '^shaders_es/')
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -45,5 +46,37 @@ for f in "${files[@]}"; do
         status=1
     fi
 done
-if ((status == 0)); then echo "check-style: ${#files[@]} files formatted, none over 450 lines, every source in a room"; fi
+# The runtime's rooms include downwards only: a file in runtime/src/<room>/ may include
+# "<other>/..." of its own room and of rooms listed before it in docs/architecture.md's
+# "Room order" (lowest first), never of one listed after it; every room is in that list.
+mapfile -t rooms < <(awk '/^### Room order/ { on = 1; next } on && /^#/ { exit }
+    on && match($0, /^[0-9]+\. `[a-z_]+\/`/) { s = substr($0, RSTART, RLENGTH); sub(/^[0-9]+\. `/, "", s);
+    sub(/\/`$/, "", s); print s }' docs/architecture.md)
+declare -A rank=()
+for i in "${!rooms[@]}"; do rank[${rooms[$i]}]=$i; done
+if ((${#rooms[@]} == 0)); then
+    echo "check-style: docs/architecture.md has no \"### Room order\" list" >&2
+    status=1
+fi
+for f in "${files[@]}"; do
+    case "$f" in runtime/src/*/*) ;; *) continue ;; esac
+    [[ -f "$f" ]] || continue
+    room="${f#runtime/src/}"
+    room="${room%%/*}"
+    if [[ -z "${rank[$room]+x}" ]]; then
+        echo "check-style: $f is in $room/, a room the room order in docs/architecture.md does not list" >&2
+        status=1
+        continue
+    fi
+    while IFS= read -r line; do
+        inc="${line#*\"}"
+        other="${inc%%/*}"
+        [[ "$other" == "$room" || -z "${rank[$other]+x}" ]] && continue
+        if ((rank[$other] > rank[$room])); then
+            echo "check-style: $f includes \"${inc%\"*}\": $other/ comes after $room/ in the room order" >&2
+            status=1
+        fi
+    done < <(grep -E '^#include "[a-z_]+/' "$f" || true)
+done
+if ((status == 0)); then echo "check-style: ${#files[@]} files formatted, none over 450 lines, every source in a room, rooms include downwards"; fi
 exit "$status"

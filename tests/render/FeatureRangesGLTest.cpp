@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Per-feature draw ranges (loa/FeatureRanges.h) change the work, never the picture: the real
+// Per-feature draw ranges (scene/FeatureRanges.h) change the work, never the picture: the real
 // sample pack (Monaco, © OpenStreetMap contributors) rendered with them and with whole tiles
 // (the vertex stage culling every feature of the other pass) gives the same pixels in blend
 // zones, snapped, in the vertical transition, with landmarks and in the bird's-eye view.

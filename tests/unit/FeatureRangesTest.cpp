@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Per-feature draw ranges: runs of one feature's triangles, the CPU twin of the vertex stage's
 // alpha, and the split into the opaque and translucent passes' ranges.
-#include "loa/FeatureRanges.h"
+#include "scene/FeatureRanges.h"
 
 #include "loa/LoaSelection.h"
 #include "loa/SnapAnimation.h"
@@ -34,7 +34,7 @@ TEST(FeatureRangesTest, RunsFollowTheFeatureOfEachTriangle) {
     for (std::size_t t = 10; t < 30; ++t)
         tri[t] = 7;
     const auto idx = indicesOf(tri);
-    const auto runs = loa::featureRuns(idx, [&](std::uint32_t v) { return tri[v / 3]; });
+    const auto runs = featureRuns(idx, [&](std::uint32_t v) { return tri[v / 3]; });
     ASSERT_EQ(runs.size(), 3u);
     EXPECT_EQ(runs[0].feature, 5u);
     EXPECT_EQ(runs[0].range.first, 0u);
@@ -49,13 +49,13 @@ TEST(FeatureRangesTest, RunsFollowTheFeatureOfEachTriangle) {
     for (std::size_t t = 0; t < mixed.size(); ++t)
         mixed[t] = std::uint32_t(t % 2);
     const auto idx2 = indicesOf(mixed);
-    EXPECT_TRUE(loa::featureRuns(idx2, [&](std::uint32_t v) { return mixed[v / 3]; }).empty());
+    EXPECT_TRUE(featureRuns(idx2, [&](std::uint32_t v) { return mixed[v / 3]; }).empty());
 }
 
 TEST(FeatureRangesTest, AlphaTwinsTheVertexStage) {
     const std::vector<loa::Range> r = {
         {0, 0, 400, 600}, {400, 600, 1000, 1400}, {1000, 1400, kInf, kInf}};
-    const loa::FeatureSpan building{pack::FeatureKind::Building, 0, 0, 0};
+    const FeatureSpan building{pack::FeatureKind::Building, 0, 0, 0};
     EXPECT_EQ(loa::featureAlpha(r, building, 300, 0.0f, TransitionMode::Alpha), 1.0f);
     EXPECT_FLOAT_EQ(loa::featureAlpha(r, building, 500, 0.0f, TransitionMode::Alpha), 0.5f);
     EXPECT_EQ(loa::featureAlpha(r, building, 500, 0.0f, TransitionMode::Vertical), 1.0f);
@@ -69,24 +69,22 @@ TEST(FeatureRangesTest, AlphaTwinsTheVertexStage) {
     EXPECT_FLOAT_EQ(loa::featureAlpha(r, building, 500, 0.5f, TransitionMode::Alpha), 0.75f);
     EXPECT_FLOAT_EQ(loa::featureAlpha(r, building, 550, 0.5f, TransitionMode::Alpha), 0.125f);
     // A road stored once for LOA0..1: opaque across the inner transition, fading with LOA1.
-    const loa::FeatureSpan road{pack::FeatureKind::Road, 0, 1, 0};
+    const FeatureSpan road{pack::FeatureKind::Road, 0, 1, 0};
     EXPECT_EQ(loa::featureAlpha(r, road, 500, 0.0f, TransitionMode::Alpha), 1.0f);
     EXPECT_FLOAT_EQ(loa::featureAlpha(r, road, 1200, 0.0f, TransitionMode::Alpha), 0.5f);
     // A coarser version exists: this one stops where LOA2 dominates, with no fade.
-    const loa::FeatureSpan finerRoad{pack::FeatureKind::Road, 0, 1,
-                                     pack::kFeatureFlagCoarserVersion};
+    const FeatureSpan finerRoad{pack::FeatureKind::Road, 0, 1, pack::kFeatureFlagCoarserVersion};
     EXPECT_EQ(loa::featureAlpha(r, finerRoad, 1150, 0.0f, TransitionMode::Alpha), 1.0f);
     EXPECT_EQ(loa::featureAlpha(r, finerRoad, 1250, 0.0f, TransitionMode::Alpha), 0.0f);
 }
 
 TEST(FeatureRangesTest, PassesGetTheirFeaturesAndNeighboursMerge) {
     // Runs of features 1..4 back to back; 1 and 2 opaque, 3 fading, 4 hidden.
-    const std::vector<loa::FeatureRun> runs = {
-        {1, {0, 6}}, {2, {6, 3}}, {3, {9, 12}}, {4, {21, 3}}};
+    const std::vector<FeatureRun> runs = {{1, {0, 6}}, {2, {6, 3}}, {3, {9, 12}}, {4, {21, 3}}};
     const std::map<std::uint32_t, float> alpha = {{1, 1.0f}, {2, 1.0f}, {3, 0.4f}, {4, 0.0f}};
     auto alphaOf = [&](std::uint32_t f) { return alpha.at(f); };
-    loa::PassRanges p;
-    loa::passRanges(runs, alphaOf, false, p);
+    PassRanges p;
+    passRanges(runs, alphaOf, false, p);
     ASSERT_EQ(p.opaque.size(), 1u); // 1 and 2 merged
     EXPECT_EQ(p.opaque[0].first, 0u);
     EXPECT_EQ(p.opaque[0].count, 9u);
@@ -96,11 +94,11 @@ TEST(FeatureRangesTest, PassesGetTheirFeaturesAndNeighboursMerge) {
     // Near the shader's 0.999 threshold a feature goes to both passes; with a translucent style
     // colour every shown feature may blend.
     const std::map<std::uint32_t, float> edge = {{1, 0.999f}, {2, 1.0f}, {3, 0.4f}, {4, 0.0f}};
-    loa::passRanges(
+    passRanges(
         runs, [&](std::uint32_t f) { return edge.at(f); }, false, p);
     EXPECT_EQ(p.opaque.size(), 1u);
     EXPECT_EQ(p.translucent.size(), 2u);
-    loa::passRanges(runs, alphaOf, true, p);
+    passRanges(runs, alphaOf, true, p);
     ASSERT_EQ(p.translucent.size(), 1u);
     EXPECT_EQ(p.translucent[0].count, 21u);
 }

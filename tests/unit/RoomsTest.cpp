@@ -3,12 +3,12 @@
 // animation, landmark frame, terrain LOD and the lens mask.
 #include "landmarks/LandmarkFrame.h"
 #include "loa/LoaSelection.h"
-#include "render/Culling.h"
 #include "render/GroundPass.h"
-#include "render/ViewAnimation.h"
 #include "terrain/DrapeTexture.h"
 #include "terrain/LensMask.h"
 #include "terrain/TerrainLod.h"
+#include "view/Culling.h"
+#include "view/ViewAnimation.h"
 
 #include <loamap/Camera.h>
 

@@ -7,6 +7,8 @@
 // length, water. Collisions in a screen grid; fades in and out. Pure (no GL).
 #pragma once
 
+#include "terrain/TerrainPass.h"
+
 #include <loamap/Landmarks.h>
 #include <loamap/MapOptions.h>
 #include <loamap/pack/Manifest.h>
@@ -30,13 +32,6 @@ struct PlacedGlyph {
     float scale = 1.0f;
     std::uint16_t glyph = 0;
     float opacity = 1.0f;
-};
-
-/** A point on an index contour of the stepped terrain, to be labelled with its altitude. */
-struct ContourLabelAnchor {
-    std::uint32_t id = 0; ///< stable across frames (tile and anchor)
-    glm::vec3 pointEnu{0.0f};
-    float valueM = 0.0f;
 };
 
 struct PlacedLabel {

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "gl/UniformBlocks.h"
-#include "render/Culling.h"
+#include "view/Culling.h"
 
 #include <loamap/Landmarks.h>
 #include <loamap/MapOptions.h>

@@ -8,7 +8,6 @@
 #include "gl/Objects.h"
 #include "gl/UniformBlocks.h"
 #include "lens/LensField.h"
-#include "loa/LoaSelection.h"
 
 #include <loamap/Lenses.h>
 #include <loamap/Result.h>
@@ -18,6 +17,12 @@
 #include <vector>
 
 namespace loamap {
+
+/** Where a generalization lens shows `loa` (xy bounds x0, y0, x1, y1, world frame). */
+struct LensRegion {
+    std::array<double, 4> boundsM;
+    std::uint32_t loa;
+};
 
 class LensStack {
   public:
@@ -56,7 +61,7 @@ class LensStack {
 
     /** Where each lens may change what is drawn (world frame: shape bounds grown by its soft
      *  edge and twice the margin: a building follows its block's disc), with its LOA. */
-    using Region = loa::LensRegion;
+    using Region = LensRegion;
     std::vector<Region> regions(glm::dvec2 lookAtM) const;
 
   private:

@@ -70,7 +70,7 @@ float LensWeights::pointWeight(std::size_t i, glm::vec2 p, bool &ambiguous) cons
 }
 
 float LensWeights::alpha(std::uint32_t id, float alphaDist, std::uint32_t dom, bool &ambiguous) {
-    const loa::FeatureSpan &f = mFeatures.span(id);
+    const FeatureSpan &f = mFeatures.span(id);
     const bool block = blockLike(f.kind);
     float taken = 0.0f, shown = 0.0f;
     for (std::size_t i = 0; i < mLenses.size(); ++i) {

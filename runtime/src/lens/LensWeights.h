@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The CPU twin of the per-feature lens weights in chunks/loa_transition.glsl (lensFeatureAlpha)
 // for one frame, so each city pass still draws only the ranges of the features it shows when
-// lenses are on (loa/FeatureRanges.h). A feature whose decision lies within the slack of a
+// lenses are on (scene/FeatureRanges.h). A feature whose decision lies within the slack of a
 // lens edge (half floats and texture filtering differ from doubles by that much) is reported
 // as ambiguous and drawn in both passes; the vertex stage decides it exactly. Pure (no GL).
 #pragma once

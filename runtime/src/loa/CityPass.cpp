@@ -19,7 +19,7 @@ void drawWhole(const CityDraw &v, FrameStats &st) {
 // A tile and, when its features are weighed, the ranges of the pass drawing it.
 struct RangedDraw {
     const CityDraw *tile;
-    const std::vector<loa::IndexRange> *ranges; // null: the whole tile
+    const std::vector<IndexRange> *ranges; // null: the whole tile
 };
 
 void drawRanged(const std::vector<RangedDraw> &draws, FrameStats &st) {
@@ -31,7 +31,7 @@ void drawRanged(const std::vector<RangedDraw> &draws, FrameStats &st) {
         if (d.ranges->empty()) continue;
         gl::drawTriangleRanges(d.tile->gpu->vao, *d.ranges);
         st.drawCalls += std::uint32_t(d.ranges->size());
-        for (const loa::IndexRange &r : *d.ranges)
+        for (const IndexRange &r : *d.ranges)
             st.triangles += r.count / 3;
     }
 }
@@ -81,7 +81,7 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
         const glm::vec2 c = w.features->centre(id);
         const float d =
             float(glm::distance(w.eyeEnu, glm::dvec3(c.x, c.y, w.features->ground(id))));
-        const loa::FeatureSpan &span = w.features->span(id);
+        const FeatureSpan &span = w.features->span(id);
         if (!w.lensWeights || w.lensWeights->empty())
             return loa::featureAlpha(ranges, span, d, w.snap, o.transition);
         // As the shaders: the lenses weigh the contribution, the vertical transition then
@@ -94,13 +94,13 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
         if (o.transition == TransitionMode::Vertical && block) a = a > 0.0f ? 1.0f : 0.0f;
         return ambiguous ? 0.999f : a; // near a lens edge: both passes, the shader decides
     };
-    std::vector<loa::PassRanges> passes(tiles.size());
+    std::vector<PassRanges> passes(tiles.size());
     std::vector<RangedDraw> opaque, blending;
     for (std::size_t i = 0; i < tiles.size(); ++i) {
         const bool lensed = loa::tileMeetsRegions(m.tiles[tiles[i].tile].boundsM, w.lenses);
         const bool ranged = w.features && o.featureRanges && !tiles[i].gpu->runs.empty() &&
                             (!lensed || w.lensWeights);
-        if (ranged) loa::passRanges(tiles[i].gpu->runs, alphaOf, translucentColours, passes[i]);
+        if (ranged) passRanges(tiles[i].gpu->runs, alphaOf, translucentColours, passes[i]);
         opaque.push_back({&tiles[i], ranged ? &passes[i].opaque : nullptr});
         blending.push_back({&tiles[i], ranged ? &passes[i].translucent : nullptr});
     }

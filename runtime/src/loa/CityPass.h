@@ -34,14 +34,14 @@ struct CityInputs {
 };
 
 /** How the city's features are weighed this frame, so that each pass draws only the index
- *  ranges of the features it shows (loa/FeatureRanges.h). */
+ *  ranges of the features it shows (scene/FeatureRanges.h). */
 struct CityWeights {
     const FeatureTable *features = nullptr; ///< null: whole tiles, the vertex stage culls
     glm::dvec3 eyeEnu{0.0}; ///< where LOA distances are measured from (eye or focus)
     float snap = 0.0f;      ///< 0 cross-fade .. 1 only the dominant LOA
     /** Lens regions: tiles meeting one take part in the translucent pass, and are drawn
      *  whole in both passes unless `lensWeights` weighs the lenses per feature on the CPU. */
-    std::span<const loa::LensRegion> lenses;
+    std::span<const LensRegion> lenses;
     LensWeights *lensWeights = nullptr; ///< lenses cut per feature: the CPU twin
 };
 

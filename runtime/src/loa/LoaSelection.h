@@ -4,7 +4,9 @@
 // and which of them take part in the translucent blend. Pure (no GL).
 #pragma once
 
-#include "render/Culling.h"
+#include "lens/LensStack.h"
+#include "scene/FeatureTable.h"
+#include "view/Culling.h"
 
 #include <loamap/MapOptions.h>
 #include <loamap/pack/Manifest.h>
@@ -30,12 +32,6 @@ float spanContribution(std::span<const Range> ranges, std::uint32_t first, std::
 /** The LOA with the largest contribution at d, ties to the finer one (twin of dominantLoa()). */
 std::uint32_t dominantLoa(std::span<const Range> ranges, float distanceM);
 
-/** What the vertex stage weighs a feature by. */
-struct FeatureSpan {
-    pack::FeatureKind kind = pack::FeatureKind::Block;
-    std::uint8_t loa = 0, lastLoa = 0, flags = 0;
-};
-
 /** The alpha loaTransition() in loa_transition.glsl gives a feature at ground distance d:
  *  its LOA's contribution (buildings, blocks) or its span's, eased by `snap` (0..1) towards 1
  *  for the dominant LOA and 0 for the others; 0 or 1 in the vertical transition, 0 beyond a
@@ -57,12 +53,6 @@ TileDistance tileDistance(const glm::dvec3 &eyeEnu, const std::array<float, 6> &
 struct CityTile {
     std::uint32_t tile;
     double nearM, farM;
-};
-
-/** Where a generalization lens shows `loa` (xy bounds x0, y0, x1, y1, world frame). */
-struct LensRegion {
-    std::array<double, 4> boundsM;
-    std::uint32_t loa;
 };
 
 /** True when the tile's xy bounds meet one of `regions` (any LOA). */

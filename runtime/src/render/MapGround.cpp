@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // MapRenderer::groundHeight: the CPU twin of the ground the last frame drew, for gestures
-// (control/RendererProbe) and apps that place things on the map.
+// (render/RendererProbe) and apps that place things on the map.
 #include "render/MapRendererImpl.h"
 
 namespace loamap {

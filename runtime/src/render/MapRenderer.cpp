@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The facade: owns one object per technique and runs them in frame order. Each technique
 // lives in its own file (docs/architecture.md); nothing here calls GL directly.
-#include "control/RendererProbe.h"
 #include "render/MapRendererImpl.h"
+#include "render/RendererProbe.h"
 
 #include <chrono>
 #include <thread>

@@ -14,13 +14,11 @@
 #include "loa/FeatureStatePass.h"
 #include "loa/LoaSelection.h"
 #include "loa/SnapAnimation.h"
-#include "render/Culling.h"
 #include "render/FrameUniforms.h"
 #include "render/GroundPass.h"
 #include "render/IdPass.h"
 #include "render/MapPrograms.h"
 #include "render/OptionsCheck.h"
-#include "render/ViewAnimation.h"
 #include "route/RouteGeometry.h"
 #include "route/RouteOverlay.h"
 #include "scene/FeatureTable.h"
@@ -28,6 +26,8 @@
 #include "terrain/DrapeTexture.h"
 #include "terrain/TerrainLod.h"
 #include "terrain/TerrainPass.h"
+#include "view/Culling.h"
+#include "view/ViewAnimation.h"
 
 #include <loamap/CameraController.h>
 #include <loamap/MapRenderer.h>
@@ -73,7 +73,7 @@ struct MapRenderer::Impl {
     bool dirty = true;
     bool lastSettled = false;
     std::vector<LandmarkState> lastActive;
-    std::unique_ptr<ViewProbe> probe;       // made on first use (control/RendererProbe)
+    std::unique_ptr<ViewProbe> probe;       // made on first use (render/RendererProbe)
     std::vector<std::uint32_t> lastTerrain; // terrain tiles of the last frame (groundHeight)
     mutable std::unique_ptr<NetworkGround> networkGround; // without terrain: the nodes' heights
 
@@ -99,7 +99,7 @@ struct MapRenderer::Impl {
     struct Frame {
         float snap = 0.0f;                      // 0 cross-fade .. 1 only the dominant LOA
         Bend bend;                              // the bend every pass of this frame uses
-        std::vector<loa::LensRegion> lenses;    // where lenses change what is drawn
+        std::vector<LensRegion> lenses;         // where lenses change what is drawn
         std::optional<LensWeights> lensWeights; // per-feature cuts: the CPU twin
         std::vector<CityDraw> city;
         std::vector<TerrainPass::Tile> terrain;

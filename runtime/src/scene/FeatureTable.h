@@ -4,7 +4,6 @@
 #pragma once
 
 #include "gl/Objects.h"
-#include "loa/LoaSelection.h"
 
 #include <loamap/pack/Manifest.h>
 
@@ -24,6 +23,12 @@ struct FeatureTexels {
 };
 FeatureTexels featureTexels(const pack::Manifest &manifest);
 
+/** What the vertex stage weighs a feature by. */
+struct FeatureSpan {
+    pack::FeatureKind kind = pack::FeatureKind::Block;
+    std::uint8_t loa = 0, lastLoa = 0, flags = 0;
+};
+
 class FeatureTable {
   public:
     explicit FeatureTable(const pack::Manifest &manifest);
@@ -34,7 +39,7 @@ class FeatureTable {
     std::uint8_t kind(std::uint32_t id) const { return mKind[id]; }
     const std::array<float, 4> &bounds(std::uint32_t id) const { return mBounds[id]; }
     /** Kind, LOA span and flags: what the vertex stage weighs the feature by. */
-    const loa::FeatureSpan &span(std::uint32_t id) const { return mSpan[id]; }
+    const FeatureSpan &span(std::uint32_t id) const { return mSpan[id]; }
     /** Ground height under the feature (m; 0 without terrain). */
     float ground(std::uint32_t id) const { return mGround[id]; }
     /** The feature it generalizes to (its block), or kNoParent. */
@@ -65,7 +70,7 @@ class FeatureTable {
     std::vector<glm::vec2> mCentre;
     std::vector<std::uint8_t> mKind;
     std::vector<std::array<float, 4>> mBounds;
-    std::vector<loa::FeatureSpan> mSpan;
+    std::vector<FeatureSpan> mSpan;
     std::vector<float> mGround;
     std::vector<std::uint32_t> mParent;
     float mGridX0 = 0, mGridY0 = 0, mGridCell = 50.0f;

@@ -37,7 +37,7 @@ Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index) {
     }
     t.indices = std::move(mesh->indices);
     if (pack.manifest().tiles[index].loa != pack::kTerrainLoa)
-        t.runs = loa::featureRuns(t.indices, [&](std::uint32_t v) {
+        t.runs = featureRuns(t.indices, [&](std::uint32_t v) {
             return v < t.vertices.size() ? t.vertices[v].featureId : 0xFFFFFFFFu;
         });
     return t;

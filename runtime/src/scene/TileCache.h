@@ -4,7 +4,7 @@
 #pragma once
 
 #include "gl/Objects.h"
-#include "loa/FeatureRanges.h"
+#include "scene/FeatureRanges.h"
 
 #include <loamap/Result.h>
 #include <loamap/pack/PackReader.h>
@@ -33,10 +33,10 @@ static_assert(sizeof(TileVertex) == 20);
 struct DecodedTile {
     std::vector<TileVertex> vertices;
     std::vector<std::uint32_t> indices;
-    std::vector<loa::FeatureRun> runs; ///< empty: draw the tile whole
+    std::vector<FeatureRun> runs; ///< empty: draw the tile whole
     std::size_t bytes() const {
         return vertices.size() * sizeof(TileVertex) + indices.size() * 4 +
-               runs.size() * sizeof(loa::FeatureRun);
+               runs.size() * sizeof(FeatureRun);
     }
 };
 
@@ -45,7 +45,7 @@ struct GpuTile {
     gl::Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
     gl::VertexArray vao;
     GLsizei indexCount = 0;
-    std::vector<loa::FeatureRun> runs; ///< per-feature index ranges (empty: draw it whole)
+    std::vector<FeatureRun> runs; ///< per-feature index ranges (empty: draw it whole)
     std::size_t bytes = 0;
     // Terrain tiles keep their mesh on the CPU for the step tessellation.
     std::vector<glm::vec3> cpuPositions;

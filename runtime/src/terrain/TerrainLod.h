@@ -4,7 +4,7 @@
 // Residency is asked through a callback, so the selection is pure and testable without GL.
 #pragma once
 
-#include "render/Culling.h"
+#include "view/Culling.h"
 
 #include <loamap/pack/Manifest.h>
 

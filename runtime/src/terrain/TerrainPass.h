@@ -4,7 +4,6 @@
 #pragma once
 
 #include "gl/Objects.h"
-#include "labels/LabelPlacer.h"
 #include "terrain/DrapeTexture.h"
 #include "terrain/LensMask.h"
 #include "terrain/SteppedTiles.h"
@@ -15,6 +14,13 @@
 #include <vector>
 
 namespace loamap {
+
+/** A point on an index contour of the stepped terrain, to be labelled with its altitude. */
+struct ContourLabelAnchor {
+    std::uint32_t id = 0; ///< stable across frames (tile and anchor)
+    glm::vec3 pointEnu{0.0f};
+    float valueM = 0.0f;
+};
 
 /** The isovalues the options ask for over the pack's terrain range. */
 Isovalues isovaluesFor(const pack::TerrainInfo &terrain, const TerrainOptions &options);

@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-namespace loamap::loa {
+namespace loamap {
 
 /** Indices [first, first + count) of an index buffer. */
 struct IndexRange {
@@ -75,4 +75,4 @@ void passRanges(std::span<const FeatureRun> runs, AlphaOf alphaOf, bool transluc
     }
 }
 
-} // namespace loamap::loa
+} // namespace loamap

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "control/RendererProbe.h"
+#include "render/RendererProbe.h"
 
-#include "render/ViewAnimation.h"
+#include "view/ViewAnimation.h"
 
 #include <algorithm>
 #include <cmath>
