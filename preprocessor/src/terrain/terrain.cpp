@@ -3,6 +3,8 @@
 
 #include "split/Split.h"
 
+#include <loamap/pack/EdgeSplit.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -197,34 +199,10 @@ void splitLongEdges(ItemMesh &m, double maxM) {
             mids.emplace(k, i);
             return i;
         };
-        std::vector<std::uint32_t> next;
-        bool split = false;
-        for (std::size_t t = 0; t + 2 < m.geo().indices.size(); t += 3) {
-            const std::uint32_t c[3] = {m.geo().indices[t], m.geo().indices[t + 1],
-                                        m.geo().indices[t + 2]};
-            const bool l[3] = {isLong(c[0], c[1]), isLong(c[1], c[2]), isLong(c[2], c[0])};
-            const int n = int(l[0]) + int(l[1]) + int(l[2]);
-            split = split || n > 0;
-            if (n == 0) {
-                next.insert(next.end(), c, c + 3);
-            } else if (n == 3) {
-                const std::uint32_t ab = mid(c[0], c[1]), bc = mid(c[1], c[2]),
-                                    ca = mid(c[2], c[0]);
-                next.insert(next.end(), {c[0], ab, ca, ab, c[1], bc, ca, bc, c[2], ab, bc, ca});
-            } else {
-                const int r = n == 1 ? (l[0] ? 0 : l[1] ? 1 : 2) : (!l[2] ? 0 : !l[0] ? 1 : 2);
-                const std::uint32_t a = c[r], b = c[(r + 1) % 3], d = c[(r + 2) % 3];
-                const std::uint32_t ab = mid(a, b);
-                if (n == 1) {
-                    next.insert(next.end(), {a, ab, d, ab, b, d});
-                } else {
-                    const std::uint32_t bc = mid(b, d);
-                    next.insert(next.end(), {ab, b, bc, a, ab, bc, a, bc, d});
-                }
-            }
-        }
-        m.geo().indices.swap(next);
-        if (!split) break;
+        const auto alongABc = [](std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t) {
+            return false;
+        };
+        if (!pack::splitLongEdgesOnce(m.geo().indices, isLong, mid, alongABc)) break;
     }
 }
 

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <loamap/pack/EdgeSplit.h>
 #include <loamap/pack/Prisms.h>
 #include <loamap/pack/WoodCanopy.h>
 
@@ -56,50 +57,17 @@ struct Refiner {
         return glm::dot(d, d) > spacing * spacing;
     }
 
-    // One pass; false when no edge was long.
+    // One pass; false when no edge was long. Two long edges leave a quad: cut along its
+    // shorter diagonal.
     bool pass(std::vector<std::uint32_t> &tris) {
         mids.clear();
-        std::vector<std::uint32_t> next;
-        next.reserve(tris.size() * 2);
-        bool split = false;
-        for (std::size_t t = 0; t + 2 < tris.size(); t += 3) {
-            std::uint32_t c[3] = {tris[t], tris[t + 1], tris[t + 2]};
-            bool l[3] = {longEdge(c[0], c[1]), longEdge(c[1], c[2]), longEdge(c[2], c[0])};
-            const int n = int(l[0]) + int(l[1]) + int(l[2]);
-            split = split || n > 0;
-            if (n == 0) {
-                next.insert(next.end(), c, c + 3);
-                continue;
-            }
-            if (n == 3) {
-                const std::uint32_t ab = midpoint(c[0], c[1]), bc = midpoint(c[1], c[2]),
-                                    ca = midpoint(c[2], c[0]);
-                next.insert(next.end(), {c[0], ab, ca, ab, c[1], bc, ca, bc, c[2], ab, bc, ca});
-                continue;
-            }
-            // Rotate so that edge (a, b) is split, and for two splits also (b, c).
-            int r = 0;
-            if (n == 1)
-                r = l[0] ? 0 : l[1] ? 1 : 2;
-            else
-                r = !l[2] ? 0 : !l[0] ? 1 : 2;
-            const std::uint32_t a = c[r], b = c[(r + 1) % 3], d = c[(r + 2) % 3];
-            const std::uint32_t ab = midpoint(a, b);
-            if (n == 1) {
-                next.insert(next.end(), {a, ab, d, ab, b, d});
-            } else {
-                const std::uint32_t bc = midpoint(b, d);
-                next.insert(next.end(), {ab, b, bc});
-                // The quad a, ab, bc, d: cut along its shorter diagonal.
+        return splitLongEdgesOnce(
+            tris, [&](std::uint32_t a, std::uint32_t b) { return longEdge(a, b); },
+            [&](std::uint32_t a, std::uint32_t b) { return midpoint(a, b); },
+            [&](std::uint32_t a, std::uint32_t ab, std::uint32_t bc, std::uint32_t d) {
                 const glm::vec2 d1 = pts[a] - pts[bc], d2 = pts[ab] - pts[d];
-                if (glm::dot(d1, d1) <= glm::dot(d2, d2))
-                    next.insert(next.end(), {a, ab, bc, a, bc, d});
-                else
-                    next.insert(next.end(), {a, ab, d, ab, bc, d});
-            }
-        }
-        tris.swap(next);
-        return split;
+                return glm::dot(d1, d1) > glm::dot(d2, d2);
+            });
     }
 };
 
