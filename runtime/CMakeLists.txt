@@ -93,10 +93,28 @@ loamap_apply_policy(loamap_runtime)
 set_source_files_properties(src/capi/loamap_version.cpp PROPERTIES
     COMPILE_DEFINITIONS LOAMAP_VERSION_STRING="${PROJECT_VERSION}")
 
-# loamap_testing: what the in-tree tools and tests need beyond the app API (the minimal mesh
-# renderer, synthetic scenes, and the runtime's internal headers such as codec/TileCodec.h).
-# Not part of the phone runtime, never installed.
-add_library(loamap_testing STATIC testing/src/Mesh.cpp testing/src/MeshRenderer.cpp testing/src/TestScenes.cpp)
-target_include_directories(loamap_testing PUBLIC testing/include src)
-target_link_libraries(loamap_testing PUBLIC loamap_runtime PRIVATE loamap_shaders PkgConfig::GLESV2)
+# loamap_internal_headers: the runtime's own headers (runtime/src) for tests that check a room
+# from inside. Only tests link it; tools, examples and the preprocessor see runtime/include and
+# loamap_testing's headers, nothing of runtime/src.
+add_library(loamap_internal_headers INTERFACE)
+target_include_directories(loamap_internal_headers INTERFACE src)
+target_link_libraries(loamap_internal_headers INTERFACE loamap_runtime loamap_shaders PkgConfig::GLESV2
+                                                        nlohmann_json::nlohmann_json)
+
+# loamap_testing: what the in-tree tools and tests need beyond the app API (docs/architecture.md,
+# "Doors"): the minimal mesh renderer, synthetic scenes, the renderer inspector, the tools' GL
+# helpers (pixel overlay, frame end) and tile decoding. Its headers are testing/include only; it
+# reads runtime/src privately. Not part of the phone runtime, never installed.
+add_library(loamap_testing STATIC
+    testing/src/GlFrame.cpp
+    testing/src/Mesh.cpp
+    testing/src/MeshRenderer.cpp
+    testing/src/PixelOverlay.cpp
+    testing/src/RendererInspector.cpp
+    testing/src/TestScenes.cpp
+    testing/src/Tiles.cpp
+)
+target_include_directories(loamap_testing PUBLIC testing/include PRIVATE src)
+target_link_libraries(loamap_testing PUBLIC loamap_runtime
+                                     PRIVATE loamap_shaders PkgConfig::GLESV2 nlohmann_json::nlohmann_json)
 loamap_apply_policy(loamap_testing)

@@ -17,11 +17,10 @@ add_executable(loamap_unit_tests
     unit/RoomsTest.cpp
     unit/ShaderInterfaceTest.cpp
 )
-target_include_directories(loamap_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime/src
-                                                     ${CMAKE_SOURCE_DIR}/shaders_es)
+target_include_directories(loamap_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/shaders_es)
 target_compile_definitions(loamap_unit_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               LOAMAP_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders_es")
-target_link_libraries(loamap_unit_tests PRIVATE loamap_runtime loamap_tools_common
+target_link_libraries(loamap_unit_tests PRIVATE loamap_runtime loamap_internal_headers loamap_tools_common
                                                 PkgConfig::GLESV2 GTest::gtest_main)
 loamap_apply_policy(loamap_unit_tests)
 gtest_discover_tests(loamap_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
@@ -48,14 +47,13 @@ add_executable(loamap_gl_tests
     render/RenderHarness.cpp
     render/TestPacks.cpp
 )
-target_include_directories(loamap_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                                                   ${CMAKE_SOURCE_DIR}/runtime/src)
+target_include_directories(loamap_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(loamap_gl_tests PRIVATE
     LOAMAP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
     LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     LOAMAP_SAMPLE_PACK="${CMAKE_BINARY_DIR}/test-output/monaco.loapack")
-target_link_libraries(loamap_gl_tests PRIVATE loamap_runtime loamap_tools_common loamap_view_core loamap_shaders loamap_preprocessor
+target_link_libraries(loamap_gl_tests PRIVATE loamap_runtime loamap_internal_headers loamap_tools_common loamap_view_core loamap_shaders loamap_preprocessor
                                               PkgConfig::GLESV2 GTest::gtest_main)
 loamap_apply_policy(loamap_gl_tests)
 gtest_discover_tests(loamap_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
@@ -114,8 +112,8 @@ add_executable(loamap_prep_tests
 target_compile_definitions(loamap_prep_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                      LOAMAP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-target_link_libraries(loamap_prep_tests PRIVATE loamap_preprocessor loamap_testing GTest::gtest_main)
-target_include_directories(loamap_prep_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime/src)
+target_link_libraries(loamap_prep_tests PRIVATE loamap_preprocessor loamap_testing loamap_internal_headers
+                                                GTest::gtest_main)
 loamap_apply_policy(loamap_prep_tests)
 gtest_discover_tests(loamap_prep_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 
@@ -233,7 +231,8 @@ set_tests_properties(render_rejects_far_route_end PROPERTIES LABELS gl FIXTURES_
 add_executable(loamap-bench bench/PackBench.cpp bench/FrameBench.cpp bench/LabelBench.cpp
                             bench/CellWindowBench.cpp)
 target_include_directories(loamap-bench PRIVATE bench)
-target_link_libraries(loamap-bench PRIVATE loamap_preprocessor loamap_tools_common PkgConfig::GLESV2 benchmark::benchmark)
+target_link_libraries(loamap-bench PRIVATE loamap_preprocessor loamap_tools_common loamap_internal_headers
+                                           PkgConfig::GLESV2 benchmark::benchmark)
 loamap_apply_policy(loamap-bench)
 add_test(NAME bench_smoke COMMAND loamap-bench --pack-only ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/Helsinki.osm.pbf
                                   --benchmark_filter=pack/read_osm)
@@ -284,7 +283,7 @@ if(LOAMAP_FUZZ)
     add_executable(loamap_pack_fuzz fuzz/PackReaderFuzz.cpp)
     target_compile_options(loamap_pack_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(loamap_pack_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(loamap_pack_fuzz PRIVATE loamap_testing)
+    target_link_libraries(loamap_pack_fuzz PRIVATE loamap_testing loamap_internal_headers)
     loamap_apply_policy(loamap_pack_fuzz)
     # The preprocessor's readers: OSM (libosmium, then the whole pipeline on small inputs),
     # DEM (GDAL in-memory files) and CityJSON (then the pipeline on small inputs).

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# Shared helpers for the tools and tests: PNG IO, argument parsing, the headless path.
+# Shared helpers for the tools and tests: PNG IO, argument parsing, the headless path. Tools see
+# runtime/include and loamap_testing's headers only (docs/architecture.md, "Doors").
 add_library(loamap_tools_args STATIC common/Args.cpp)
 target_include_directories(loamap_tools_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loamap_tools_args PUBLIC loamap_format)
@@ -26,9 +27,9 @@ loamap_apply_policy(loamap-inspect)
 # The kiosk viewer (issue 15): SDL2 window or headless scripts, over the runtime's controller.
 add_library(loamap_view_core STATIC loamap-view/Script.cpp loamap-view/ScriptRunner.cpp loamap-view/Viewer.cpp loamap-view/Hud.cpp)
 target_include_directories(loamap_view_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loamap-view)
-target_link_libraries(loamap_view_core PUBLIC loamap_runtime loamap_tools_common PRIVATE loamap_shaders nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::GLESV2)
+target_link_libraries(loamap_view_core PUBLIC loamap_runtime loamap_tools_common PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB)
 loamap_apply_policy(loamap_view_core)
 
 add_executable(loamap-view loamap-view/main.cpp loamap-view/Window.cpp)
-target_link_libraries(loamap-view PRIVATE loamap_shaders loamap_view_core loamap_tools_common loamap_platform_sdl PkgConfig::GLESV2 PkgConfig::SDL2)
+target_link_libraries(loamap-view PRIVATE loamap_view_core loamap_tools_common loamap_platform_sdl PkgConfig::SDL2)
 loamap_apply_policy(loamap-view)

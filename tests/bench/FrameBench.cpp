@@ -10,6 +10,7 @@
 
 #include <loamap/Isocontours.h>
 #include <loamap/MapRenderer.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <GLES3/gl3.h>
 
@@ -18,6 +19,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <sys/resource.h>
+
+using loamap::testing::inspect;
 
 namespace loamap::bench {
 
@@ -52,7 +55,7 @@ Result<int> runRouteBench(const tools::Args &args, std::shared_ptr<const pack::P
             maps[k]->setCamera(view.camera.orbit(360.0 * std::max(i, 0) / frames));
             headless->context.bindTarget();
             if (i < 0) { // warm: every tile either needs, uploaded
-                maps[k]->renderComplete(view.width, view.height);
+                inspect(*maps[k]).renderComplete(view.width, view.height);
                 continue;
             }
             const auto f0 = Clock::now();
@@ -100,7 +103,7 @@ Result<int> runLabelBench(std::shared_ptr<const pack::PackReader> pack, const to
             maps[k]->setCamera(view.camera.orbit(360.0 * std::max(i, 0) / frames));
             headless->context.bindTarget();
             if (i < 0) {
-                maps[k]->renderComplete(view.width, view.height);
+                inspect(*maps[k]).renderComplete(view.width, view.height);
                 continue;
             }
             const auto f0 = Clock::now();
@@ -189,7 +192,7 @@ Result<int> runFrameBench(const tools::Args &args) {
     if (!map) return tl::unexpected(map.error());
     (*map)->setCamera(view->camera);
     headless->context.bindTarget();
-    const FrameStats first = (*map)->renderComplete(view->width, view->height);
+    const FrameStats first = inspect(**map).renderComplete(view->width, view->height);
     glFinish();
     const double firstFrameMs = ms(Clock::now() - t0);
 

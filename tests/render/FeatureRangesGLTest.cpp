@@ -7,6 +7,7 @@
 #include "TestPacks.h"
 
 #include <loamap/MapRenderer.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include <string>
 
 using namespace loamap;
+using loamap::testing::inspect;
 
 class FeatureRangesGLTest : public test::GlTest {};
 
@@ -54,7 +56,7 @@ TEST_F(FeatureRangesGLTest, RangesDrawTheSamePixelsAsWholeTiles) {
         ASSERT_TRUE((*map)->setOptions(o));
         (*map)->update(c.camera, 0.0); // a fixed clock: no animation moves between the frames
         h->context.bindTarget();
-        EXPECT_TRUE((*map)->renderComplete(W, H).complete);
+        EXPECT_TRUE(inspect(**map).renderComplete(W, H).complete);
         for (int i = 0; i < 40; ++i) // landmark offsets settle (they move a step per frame)
             (*map)->render(W, H);
         FrameStats ranged, whole;

@@ -7,6 +7,7 @@
 #include "pipeline/pipeline.h"
 
 #include <loamap/MapRenderer.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include <set>
 
 using namespace loamap;
+using loamap::testing::inspect;
 
 class FramingGLTest : public test::GlTest {};
 
@@ -25,7 +27,7 @@ std::size_t structureAtDefaultCamera(const std::shared_ptr<const pack::PackReade
     auto map = MapRenderer::create(pack);
     EXPECT_TRUE(map);
     if (!map) return 0;
-    const auto ids = (*map)->renderIds(w, h);
+    const auto ids = inspect(**map).renderIds(w, h);
     const pack::Manifest &m = pack->manifest();
     std::set<std::uint32_t> seen;
     for (int y = 0; y < h; ++y)

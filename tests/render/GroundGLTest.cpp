@@ -5,12 +5,14 @@
 #include "TestPacks.h"
 
 #include <loamap/MapRenderer.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 using namespace loamap;
+using loamap::testing::inspect;
 
 class GroundGLTest : public test::GlTest {};
 
@@ -46,7 +48,7 @@ TEST_F(GroundGLTest, TheCityStandsOnGroundNotOnTheClearColour) {
         // From above the old town: blocks with gaps, roads, landmarks with squeeze zones.
         (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 600.0, 90.0, 0.0));
         h->context.bindTarget();
-        ASSERT_TRUE((*map)->renderComplete(W, H).complete);
+        ASSERT_TRUE(inspect(**map).renderComplete(W, H).complete);
         const auto rgba = h->context.readRgba();
         const int clear = countColour(rgba, rgb8(o.style.clearColor));
         const int paper = countColour(rgba, rgb8(o.style.kindColours[8]));

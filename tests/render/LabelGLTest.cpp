@@ -12,6 +12,7 @@
 #include <loamap/Isocontours.h>
 #include <loamap/MapRenderer.h>
 #include <loamap/pack/PackWriter.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
@@ -20,6 +21,8 @@
 #include <set>
 
 using namespace loamap;
+using loamap::testing::DrawnLabel;
+using loamap::testing::inspect;
 
 class LabelGLTest : public test::GlTest {};
 
@@ -42,9 +45,9 @@ void checkCity(const std::shared_ptr<const pack::PackReader> &pack,
         ASSERT_TRUE(map);
         (*map)->setCamera(cam);
         h->context.bindTarget();
-        (*map)->renderComplete(W, H);
+        inspect(**map).renderComplete(W, H);
         px[on] = h->context.readRgba();
-        if (on) drawn = (*map)->drawnLabels();
+        if (on) drawn = inspect(**map).drawnLabels();
     }
     int roads = 0;
     ASSERT_GE(drawn.size(), 8u);
@@ -173,11 +176,11 @@ TEST_F(LabelGLTest, ASlowPanFadesLabelsWithoutBlinking) {
         (*map)->update(Camera::lookAt(glm::dvec3(-300.0 + 8.0 * i, -100.0, 0.0), 900.0, 40.0, 20.0),
                        t);
         if (i == 0)
-            (*map)->renderComplete(W, H);
+            inspect(**map).renderComplete(W, H);
         else
             (*map)->render(W, H);
         std::map<std::uint32_t, float> now;
-        for (const DrawnLabel &l : (*map)->drawnLabels())
+        for (const DrawnLabel &l : inspect(**map).drawnLabels())
             now[l.label] = l.opacity;
         for (auto &[text, v] : opacity)
             v.push_back(now.count(text) ? now[text] : 0.0f);
@@ -208,10 +211,10 @@ TEST_F(LabelGLTest, LandmarkLabelsFollowTheBendAndTheLandmarkFrame) {
         ASSERT_TRUE(map);
         const Camera cam = Camera::lookAt(glm::dvec3(0.0), 1500.0, 35.0, 20.0);
         (*map)->setCamera(cam);
-        (*map)->renderComplete(W, H);
+        inspect(**map).renderComplete(W, H);
         const pack::Manifest &m = (*map)->manifest();
         std::map<std::string, glm::dvec2> expected;
-        for (const LandmarkState &st : (*map)->activeLandmarks())
+        for (const LandmarkState &st : inspect(**map).activeLandmarks())
             for (const pack::Label &l : m.labels)
                 if (l.kind == pack::LabelKind::Landmark && l.featureId == st.featureId) {
                     const auto f =
@@ -221,11 +224,11 @@ TEST_F(LabelGLTest, LandmarkLabelsFollowTheBendAndTheLandmarkFrame) {
                     const glm::dvec3 top(
                         st.centreEnu.x + st.offsetM.x, st.centreEnu.y + st.offsetM.y,
                         double(l.pointsM[0][2]) - f->heightM + f->heightM * st.scale);
-                    expected[l.text] =
-                        glm::dvec2(cam.projectToPixel(bendPoint((*map)->currentBend(), top), W, H));
+                    expected[l.text] = glm::dvec2(
+                        cam.projectToPixel(bendPoint(inspect(**map).currentBend(), top), W, H));
                 }
         int checked = 0;
-        for (const DrawnLabel &l : (*map)->drawnLabels()) {
+        for (const DrawnLabel &l : inspect(**map).drawnLabels()) {
             auto it = expected.find(l.text);
             if (l.kind != pack::LabelKind::Landmark || it == expected.end()) continue;
             ++checked;
@@ -294,11 +297,11 @@ TEST_F(LabelGLTest, IndexContoursOfSteppedTerrainCarryTheirAltitudes) {
     ASSERT_TRUE(map);
     const Camera cam = Camera::lookAt(glm::dvec3(0.0, 0.0, 700.0), 9000.0, 50.0, 20.0);
     (*map)->setCamera(cam);
-    (*map)->renderComplete(W, H);
+    inspect(**map).renderComplete(W, H);
     const pack::TerrainInfo &t = (*map)->manifest().terrain;
     const Isovalues iso = isovaluesForLevels(t.minM, t.maxM, 20);
     int contours = 0;
-    for (const DrawnLabel &l : (*map)->drawnLabels()) {
+    for (const DrawnLabel &l : inspect(**map).drawnLabels()) {
         if (l.kind != pack::LabelKind::Contour) continue;
         ++contours;
         // "<value> m" with an index isovalue: base + k * 5 steps.

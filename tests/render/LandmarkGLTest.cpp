@@ -4,6 +4,7 @@
 #include "TestPacks.h"
 
 #include <loamap/MapRenderer.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include <map>
 
 using namespace loamap;
+using loamap::testing::inspect;
 
 class LandmarkGLTest : public test::GlTest {};
 using test::idAt;
@@ -78,7 +80,7 @@ TEST_F(LandmarkGLTest, TallestRealLandmarkKeepsItsSizeOverItsWholeInterval) {
         (*map)->setCamera(Camera::lookAt(at, dist, 20.0, heading));
         for (int i = 0; i < 30; ++i) // the displacement settles
             (*map)->render(W, H);
-        return rowsWith((*map)->renderIds(W, H), W, H, tallest->featureId);
+        return rowsWith(inspect(**map).renderIds(W, H), W, H, tallest->featureId);
     };
     SCOPED_TRACE("landmark " + std::to_string(tallest->featureId) + ", " +
                  std::to_string(tallest->heightM) + " m, d " + std::to_string(d1) + " / " +
@@ -128,9 +130,9 @@ TEST_F(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrink
     std::vector<int> landmarkRows, ordinaryRows;
     for (double dist : distances) {
         (*map)->setCamera(Camera::lookAt(glm::dvec3(500.0, 500.0, 20.0), dist, 0.0, 0.0));
-        landmarkRows.push_back(rowsOf((*map)->renderIds(W, H), W, H, W / 2, lm.featureId));
+        landmarkRows.push_back(rowsOf(inspect(**map).renderIds(W, H), W, H, W / 2, lm.featureId));
         (*map)->setCamera(Camera::lookAt(glm::dvec3(1500.0, 500.0, 20.0), dist, 0.0, 0.0));
-        ordinaryRows.push_back(rowsOf((*map)->renderIds(W, H), W, H, W / 2, ordinaryId));
+        ordinaryRows.push_back(rowsOf(inspect(**map).renderIds(W, H), W, H, W / 2, ordinaryId));
     }
     for (std::size_t i = 0; i < distances.size(); ++i) {
         SCOPED_TRACE(distances[i]);
@@ -180,9 +182,9 @@ TEST_F(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
         ASSERT_TRUE(map);
         const Camera cam = Camera::lookAt(glm::dvec3(200.0, 200.0, 0.0), 400.0, 90.0, 0.0);
         (*map)->setCamera(cam);
-        const auto ids = (*map)->renderIds(W, H);
-        ASSERT_EQ((*map)->activeLandmarks().size(), 1u);
-        const LandmarkState &l = (*map)->activeLandmarks()[0];
+        const auto ids = inspect(**map).renderIds(W, H);
+        ASSERT_EQ(inspect(**map).activeLandmarks().size(), 1u);
+        const LandmarkState &l = inspect(**map).activeLandmarks()[0];
         EXPECT_GT(l.scale, 1.5f);
         // The scaled roof (40 s m up, half-width 10 s m about the displaced centre), shrunk by
         // 5 % so edge pixels whose coverage is a matter of rasterisation stay out.
@@ -219,7 +221,7 @@ TEST_F(LandmarkGLTest, FlyingTheCameraMovesOffsetsBoundedPerFrame) {
         h->context.bindTarget();
         (*map)->render(W, H);
         std::map<std::uint32_t, LandmarkState> now;
-        for (const LandmarkState &l : (*map)->activeLandmarks()) {
+        for (const LandmarkState &l : inspect(**map).activeLandmarks()) {
             now[l.featureId] = l;
             displaced += glm::length(l.offsetM) > 0.01f ? 1 : 0;
             auto it = previous.find(l.featureId);
@@ -256,11 +258,11 @@ TEST_F(LandmarkGLTest, PickingDoesNotAdvanceTheLandmarkFrame) {
             h->context.bindTarget();
             (*m)->render(W, H);
         }
-        const auto afterRender = (*picked)->activeLandmarks();
+        const auto afterRender = inspect(**picked).activeLandmarks();
         for (int i = 0; i < 3; ++i)
             (*picked)->pick(W / 2 + i, H / 2, W, H);
-        const auto &a = (*picked)->activeLandmarks();
-        const auto &b = (*plain)->activeLandmarks();
+        const auto &a = inspect(**picked).activeLandmarks();
+        const auto &b = inspect(**plain).activeLandmarks();
         ASSERT_EQ(a.size(), b.size()) << "frame " << frame;
         ASSERT_EQ(a.size(), afterRender.size());
         for (std::size_t k = 0; k < a.size(); ++k) {

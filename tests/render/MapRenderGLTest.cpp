@@ -7,6 +7,7 @@
 
 #include <loamap/MapRenderer.h>
 #include <loamap/pack/PackWriter.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,8 @@
 #include <thread>
 
 using namespace loamap;
+using loamap::testing::inspect;
+using loamap::testing::RendererInspector;
 
 class MapRenderGLTest : public test::GlTest {};
 using test::idAt;
@@ -62,11 +65,11 @@ std::vector<std::array<float, 4>> fixedRanges(std::size_t count) {
 
 TEST_F(MapRenderGLTest, ContributionMatchesTheRangeDefinition) {
     const std::array<float, 4> r{100, 200, 400, 600};
-    EXPECT_EQ(MapRenderer::contribution(r, 50), 0.0f);
-    EXPECT_FLOAT_EQ(MapRenderer::contribution(r, 150), 0.5f);
-    EXPECT_EQ(MapRenderer::contribution(r, 300), 1.0f);
-    EXPECT_FLOAT_EQ(MapRenderer::contribution(r, 550), 0.25f);
-    EXPECT_EQ(MapRenderer::contribution(r, 700), 0.0f);
+    EXPECT_EQ(RendererInspector::contribution(r, 50), 0.0f);
+    EXPECT_FLOAT_EQ(RendererInspector::contribution(r, 150), 0.5f);
+    EXPECT_EQ(RendererInspector::contribution(r, 300), 1.0f);
+    EXPECT_FLOAT_EQ(RendererInspector::contribution(r, 550), 0.25f);
+    EXPECT_EQ(RendererInspector::contribution(r, 700), 0.0f);
 }
 
 TEST_F(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
@@ -78,12 +81,12 @@ TEST_F(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
     ASSERT_TRUE(map) << map.error().describe();
     const auto &m = (*map)->manifest();
     for (std::uint32_t loa : {0u, 1u, 2u}) {
-        const auto r = (*map)->loaRange(loa);
+        const auto r = inspect(**map).loaRange(loa);
         // LOA0: the middle of its full range; coarser LOAs (whose ranges come from the data and
         // reach far): just past their full start, where the city still fills the centre.
         const double d = loa == 0 ? 0.5 * (r[1] + r[2]) : r[1] + 0.1 * (r[2] - r[1]);
         (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), d, 60.0, 0.0));
-        const auto ids = (*map)->renderIds(W, H);
+        const auto ids = inspect(**map).renderIds(W, H);
         // Buildings and blocks near the image centre (objects at about distance d).
         std::map<int, int> votes;
         for (int y = H * 2 / 5; y < H * 3 / 5; ++y)
@@ -117,7 +120,7 @@ TEST_F(MapRenderGLTest, VerticalMovementPutsTheBlockTopAtThePredictedRow) {
         ASSERT_TRUE(map);
         const Camera cam = Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), D, 30.0, 0.0);
         (*map)->setCamera(cam);
-        const auto ids = (*map)->renderIds(W, H);
+        const auto ids = inspect(**map).renderIds(W, H);
         int top = -1;
         for (int y = 0; y < H && top < 0; ++y)
             if (idAt(ids, W, W / 2, y) != 0) top = y;
@@ -141,7 +144,7 @@ TEST_F(MapRenderGLTest, AlphaBlendingMixesTwoLoasInTheOverlap) {
         EXPECT_TRUE(map);
         (*map)->setCamera(cam);
         h->context.bindTarget();
-        (*map)->renderComplete(W, H);
+        inspect(**map).renderComplete(W, H);
         return h->context.readRgba();
     };
     const auto onlyBlock = renderWith({{kInf, kInf, kInf, kInf}, {0, 0, kInf, kInf}});
@@ -220,7 +223,7 @@ TEST_F(MapRenderGLTest, BadTileIsReportedAndSkippedWhileTheRestRenders) {
     (*map)->setTileErrorCallback(
         [&](std::uint32_t, const Error &e) { errors.push_back(e.describe()); });
     (*map)->setCamera(Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), 300.0, 60.0, 0.0));
-    const auto ids = (*map)->renderIds(W, H);
+    const auto ids = inspect(**map).renderIds(W, H);
     ASSERT_EQ(errors.size(), 1u);
     EXPECT_NE(errors[0].find("checksum"), std::string::npos) << errors[0];
     EXPECT_NE(idAt(ids, W, W / 2, H / 2), 0u) << "the good LOA0 tile must still render";
@@ -253,7 +256,7 @@ TEST_F(MapRenderGLTest, SamplePackMidViewMatchesGolden) {
     ASSERT_TRUE(map);
     (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 700.0, 45.0, 20.0));
     h->context.bindTarget();
-    const FrameStats st = (*map)->renderComplete(W, H);
+    const FrameStats st = inspect(**map).renderComplete(W, H);
     EXPECT_TRUE(st.complete);
     EXPECT_GT(st.drawCalls, 0u);
     tools::Image img{W, H, h->context.readRgba()};
@@ -275,7 +278,7 @@ TEST_F(MapRenderGLTest, ColourByHeightTintsBlocks) {
         EXPECT_TRUE(map);
         (*map)->setCamera(Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), 500.0, 90.0, 0.0));
         h->context.bindTarget();
-        (*map)->renderComplete(W, H);
+        inspect(**map).renderComplete(W, H);
         const auto px = h->context.readRgba();
         const std::size_t i = (std::size_t(H / 2) * W + W / 2) * 4;
         return glm::ivec3(px[i], px[i + 1], px[i + 2]);
@@ -307,7 +310,7 @@ TEST_F(MapRenderGLTest, DecodeThreadsChangeRestartsTheDecoders) {
         ASSERT_TRUE((*map)->setOptions(o));
         EXPECT_EQ((*map)->options().streaming.decodeThreads, threads);
         h->context.bindTarget();
-        const FrameStats st = (*map)->renderComplete(W, H);
+        const FrameStats st = inspect(**map).renderComplete(W, H);
         EXPECT_TRUE(st.complete);
         EXPECT_GT(st.triangles, 1000u);
         images.push_back(h->context.readRgba());
@@ -360,10 +363,10 @@ TEST_F(MapRenderGLTest, VerticalTransitionFadesSharedFeaturesInsteadOfPopping) {
     for (double d = 0.97 * zone[2]; d < 1.03 * zone[3]; d *= 1.01) {
         (*map)->setCamera(Camera::lookAt(c, d, 90.0, 0.0));
         ASSERT_TRUE((*map)->setOptions(shown));
-        const auto ids = (*map)->renderIds(W, H);
+        const auto ids = inspect(**map).renderIds(W, H);
         ASSERT_TRUE((*map)->setOptions(o));
         h->context.bindTarget();
-        (*map)->renderComplete(W, H);
+        inspect(**map).renderComplete(W, H);
         const auto px = h->context.readRgba();
         double sum = 0.0;
         int n = 0;

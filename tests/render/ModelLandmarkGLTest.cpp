@@ -6,6 +6,7 @@
 #include "TestPacks.h"
 
 #include <loamap/MapRenderer.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 #include <cmath>
 
 using namespace loamap;
+using loamap::testing::inspect;
 
 class ModelLandmarkGLTest : public test::GlTest {};
 using test::idAt;
@@ -78,7 +80,7 @@ TEST_F(ModelLandmarkGLTest, GabledLandmarkShowsItsGableNotTheBoxOfItsFootprint) 
         auto map = MapRenderer::create(p, o);
         EXPECT_TRUE(map);
         (*map)->setCamera(Camera::lookAt(glm::dvec3(500.0, 500.0, 16.0), 80.0, 0.0, 0.0));
-        return rowWidths((*map)->renderIds(W, H), W, H, id);
+        return rowWidths(inspect(**map).renderIds(W, H), W, H, id);
     };
     const std::vector<int> gable = silhouette(modelPack), box = silhouette(boxPack);
     ASSERT_GT(gable.size(), 150u) << "the landmark is on screen";
@@ -120,7 +122,7 @@ TEST_F(ModelLandmarkGLTest, MeshLandmarkKeepsItsProjectedHeightOverItsInterval) 
     std::vector<int> rows;
     for (double dist : distances) {
         (*map)->setCamera(Camera::lookAt(glm::dvec3(500.0, 500.0, 20.0), dist, 0.0, 0.0));
-        rows.push_back(columnRows((*map)->renderIds(W, H), W, H, W / 2, lm.featureId));
+        rows.push_back(columnRows(inspect(**map).renderIds(W, H), W, H, W / 2, lm.featureId));
     }
     for (std::size_t i = 0; i < distances.size(); ++i) {
         SCOPED_TRACE(distances[i]);

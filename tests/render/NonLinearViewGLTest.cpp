@@ -13,6 +13,7 @@
 #include <loamap/MapRenderer.h>
 #include <loamap/shaders/bend_probe.h>
 #include <loamap/shaders/loa_probe.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
@@ -22,6 +23,7 @@
 #include <set>
 
 using namespace loamap;
+using loamap::testing::inspect;
 
 class NonLinearViewGLTest : public test::GlTest {};
 using test::idAt;
@@ -148,15 +150,15 @@ TEST_F(NonLinearViewGLTest, BirdsEyeShowsTheFarTowerWhereTheMathSaysAndPicksIt) 
     ASSERT_TRUE(map);
     const Camera cam = Camera::lookAt(glm::dvec3(0.0, 0.0, 0.0), 500.0, 50.0, 0.0);
     (*map)->setCamera(cam);
-    const auto ids = (*map)->renderIds(W, H);
+    const auto ids = inspect(**map).renderIds(W, H);
     const Extent e = extentOf(ids, W, H, towerId);
     ASSERT_GT(e.pixels, 20) << "the bent far tower must be visible";
     // Prediction: the tower's top corners, enhanced as the renderer did, then bent.
-    const Bend b = (*map)->currentBend();
+    const Bend b = inspect(**map).currentBend();
     ASSERT_TRUE(b.active());
     float s = 1.0f;
     glm::vec2 off(0.0f), c0(0.0f, 1000.0f);
-    for (const auto &l : (*map)->activeLandmarks())
+    for (const auto &l : inspect(**map).activeLandmarks())
         if (l.featureId == towerId) s = l.scale, off = l.offsetM, c0 = l.centreEnu;
     double top = 1e9;
     for (double dx : {-10.0, 10.0})
@@ -182,12 +184,12 @@ TEST_F(NonLinearViewGLTest, BentGeometryIsNotCulledAndPerspectiveDoesNotShowIt) 
     auto persp = MapRenderer::create(pack, baseOptions(ViewMode::Perspective));
     ASSERT_TRUE(persp);
     (*persp)->setCamera(cam);
-    EXPECT_EQ(extentOf((*persp)->renderIds(W, H), W, H, towerId).pixels, 0)
+    EXPECT_EQ(extentOf(inspect(**persp).renderIds(W, H), W, H, towerId).pixels, 0)
         << "above the top edge in perspective";
     auto bird = MapRenderer::create(pack, baseOptions(ViewMode::BirdsEye));
     ASSERT_TRUE(bird);
     (*bird)->setCamera(cam);
-    EXPECT_GT(extentOf((*bird)->renderIds(W, H), W, H, towerId).pixels, 50)
+    EXPECT_GT(extentOf(inspect(**bird).renderIds(W, H), W, H, towerId).pixels, 50)
         << "bent into view, so not culled";
 }
 
@@ -205,7 +207,7 @@ TEST_F(NonLinearViewGLTest, PedestrianShowsTheFarAreaFromAbove) {
         auto map = MapRenderer::create(pack, o);
         ASSERT_TRUE(map);
         (*map)->setCamera(cam);
-        const Extent e = extentOf((*map)->renderIds(W, H), W, H, waterId);
+        const Extent e = extentOf(inspect(**map).renderIds(W, H), W, H, waterId);
         ASSERT_GT(e.pixels, 10);
         ratio[i++] = double(e.height()) / e.width();
     }
@@ -224,11 +226,11 @@ TEST_F(NonLinearViewGLTest, SwitchingModesAnimates) {
     auto map = MapRenderer::create(viewPack(), o);
     ASSERT_TRUE(map);
     (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 500.0, 30.0, 0.0));
-    EXPECT_FALSE((*map)->currentBend().active());
+    EXPECT_FALSE(inspect(**map).currentBend().active());
     o.view.mode = ViewMode::BirdsEye;
     ASSERT_TRUE((*map)->setOptions(o));
     const double target = bendFor((*map)->camera(), ViewMode::BirdsEye).angleRad;
-    const double now = (*map)->currentBend().angleRad;
+    const double now = inspect(**map).currentBend().angleRad;
     EXPECT_LT(now, 0.05 * target) << "a mode switch must not jump";
 }
 
@@ -324,7 +326,7 @@ ViewCensus censusOf(ViewMode mode, const Camera &cam, int w, int h) {
     auto map = MapRenderer::create(test::monaco(), o);
     EXPECT_TRUE(map);
     (*map)->setCamera(cam);
-    return census(test::monaco()->manifest(), (*map)->renderIds(w, h), w, h);
+    return census(test::monaco()->manifest(), inspect(**map).renderIds(w, h), w, h);
 }
 
 } // namespace
@@ -368,8 +370,8 @@ TEST_F(NonLinearViewGLTest, BentViewsHaveASkyAndFogPerspectiveKeepsItsBackground
         EXPECT_TRUE(map);
         (*map)->setCamera(cam);
         h->context.bindTarget();
-        (*map)->renderComplete(W, H);
-        return std::make_pair(h->context.readRgba(), (*map)->renderIds(W, H));
+        inspect(**map).renderComplete(W, H);
+        return std::make_pair(h->context.readRgba(), inspect(**map).renderIds(W, H));
     };
     const MapStyle style;
     auto isClear = [&](const std::uint8_t *p) {

@@ -11,6 +11,7 @@
 #include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>
 #include <loamap/Route.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
@@ -20,6 +21,7 @@
 #include <set>
 
 using namespace loamap;
+using loamap::testing::inspect;
 
 class RouteLensGLTest : public test::GlTest {};
 
@@ -71,7 +73,7 @@ double boundsDistance(const std::array<float, 4> &b, const std::vector<glm::dvec
 }
 
 std::set<std::uint32_t> visibleIds(MapRenderer &map) {
-    const auto ids = map.renderIds(W, H);
+    const auto ids = inspect(map).renderIds(W, H);
     std::set<std::uint32_t> out;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x)
@@ -208,12 +210,12 @@ TEST_F(RouteLensGLTest, TheRouteShowsHalfStrengthWhereBuildingsHideIt) {
     ASSERT_TRUE(map);
     (*map)->setCamera(cam);
     h->context.bindTarget();
-    (*map)->renderComplete(W, H);
+    inspect(**map).renderComplete(W, H);
     const auto before = h->context.readRgba();
-    const auto ids = (*map)->renderIds(W, H);
+    const auto ids = inspect(**map).renderIds(W, H);
     ASSERT_TRUE((*map)->setRoute(route));
     h->context.bindTarget();
-    (*map)->renderComplete(W, H);
+    inspect(**map).renderComplete(W, H);
     const auto after = h->context.readRgba();
     const glm::dvec3 c = glm::dvec3(o.route.colour) * 255.0;
     const auto features = byId(m);
@@ -277,7 +279,7 @@ TEST_F(RouteLensGLTest, ACircularLensCutPerFragmentFollowsTheCircleWithinAPixel)
             EXPECT_TRUE((*map)->addLens(l));
         }
         (*map)->setCamera(cam);
-        return (*map)->renderIds(W, H);
+        return inspect(**map).renderIds(W, H);
     };
     const auto inner = render(0, false), outer = render(1, false), lensed = render(1, true);
     const double pxM = 2.0 * 13700.0 * std::tan(glm::radians(2.5)) / H;
@@ -429,7 +431,8 @@ TEST_F(RouteLensGLTest, TheCameraLensFollowsTheLookAtAndFocusDistancesKeepDetail
         auto mm = MapRenderer::create(pack, o);
         ASSERT_TRUE(mm);
         (*mm)->setCamera(low);
-        EXPECT_EQ((*mm)->loaReference(), ref == LodReference::Eye ? low.eyeEnu : low.targetEnu);
+        EXPECT_EQ(inspect(**mm).loaReference(),
+                  ref == LodReference::Eye ? low.eyeEnu : low.targetEnu);
         near[int(ref)] = buildingsNear(visibleIds(**mm), p0, 150.0);
     }
     EXPECT_EQ(near[0], 0);

@@ -6,12 +6,14 @@
 #include "TestPacks.h"
 
 #include <loamap/MapRenderer.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
 using namespace loamap;
+using loamap::testing::inspect;
 
 class SnapGLTest : public test::GlTest {};
 
@@ -43,7 +45,7 @@ TEST_F(SnapGLTest, StillCameraEasesToTheDominantLoa) {
     ASSERT_TRUE(fade);
     (*fade)->setCamera(cam);
     h->context.bindTarget();
-    ASSERT_TRUE((*fade)->renderComplete(W, H).complete);
+    ASSERT_TRUE(inspect(**fade).renderComplete(W, H).complete);
     const auto crossFade = frame(**fade);
     EXPECT_EQ(frame(**fade), crossFade) << "without update() nothing animates";
     MapOptions so = o;

@@ -9,10 +9,12 @@
 #include <loamap/Isocontours.h>
 #include <loamap/MapRenderer.h>
 #include <loamap/pack/PackWriter.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
 using namespace loamap;
+using loamap::testing::inspect;
 
 class TerrainGLTest : public test::GlTest {};
 
@@ -54,7 +56,7 @@ std::vector<std::uint8_t> renderTerrain(tools::Headless *h, const MapOptions &o,
     EXPECT_TRUE(map);
     (*map)->setCamera(cam);
     h->context.bindTarget();
-    (*map)->renderComplete(w, height);
+    inspect(**map).renderComplete(w, height);
     return h->context.readRgba();
 }
 
@@ -79,7 +81,7 @@ TEST_F(TerrainGLTest, SteppedTopViewHasNoHolesAtAnyLevelCount) {
         auto map = MapRenderer::create(montserrat(), stepped(levels, TerrainStyle::Tinted));
         ASSERT_TRUE(map);
         (*map)->setCamera(top);
-        const auto ids = (*map)->renderIds(W, H);
+        const auto ids = inspect(**map).renderIds(W, H);
         // Pixels whose centre is inside the terrain's projected rectangle (1 px margin).
         const glm::dvec3 a = top.projectToPixel(glm::dvec3(b[0], b[1], 0.0), W, H);
         const glm::dvec3 c = top.projectToPixel(glm::dvec3(b[2], b[3], 0.0), W, H);
@@ -143,7 +145,7 @@ TEST_F(TerrainGLTest, GoldenPerStyle) {
         ASSERT_TRUE(map);
         (*map)->setCamera(cam);
         h->context.bindTarget();
-        const FrameStats st = (*map)->renderComplete(W, H);
+        const FrameStats st = inspect(**map).renderComplete(W, H);
         EXPECT_GT(st.terrainTriangles, 0u);
         tools::Image img{W, H, h->context.readRgba()};
         // Walls a pixel wide at grazing angles flip between SIMD paths of llvmpipe.
@@ -222,7 +224,7 @@ TEST_F(TerrainGLTest, LoaDistancesAreMeasuredToTheGroundNotToSeaLevel) {
     auto map = MapRenderer::create(pack, o);
     ASSERT_TRUE(map);
     (*map)->setCamera(Camera::lookAt(at, 300.0, 90.0, 0.0));
-    const auto ids = (*map)->renderIds(W, H);
+    const auto ids = inspect(**map).renderIds(W, H);
     EXPECT_EQ(test::idAt(ids, W, W / 2, H / 2), high->id) << "the building (LOA0), not its block";
     // In the LOA0/1 blend zone on that hill the per-feature draw ranges, weighed on the CPU
     // with the same ground distances, draw exactly what whole tiles draw.
@@ -231,7 +233,7 @@ TEST_F(TerrainGLTest, LoaDistancesAreMeasuredToTheGroundNotToSeaLevel) {
         o.loa.featureRanges = ranges;
         EXPECT_TRUE((*map)->setOptions(o));
         h->context.bindTarget();
-        (*map)->renderComplete(W, H);
+        inspect(**map).renderComplete(W, H);
         return h->context.readRgba();
     };
     EXPECT_EQ(colour(true), colour(false));
@@ -296,7 +298,7 @@ TEST_F(TerrainGLTest, RoadsLieOnTheSteppedSurfaceThatIsDrawn) {
         EXPECT_TRUE(map);
         (*map)->setCamera(cam);
         h->context.bindTarget();
-        (*map)->renderComplete(W, H);
+        inspect(**map).renderComplete(W, H);
         const auto px = h->context.readRgba();
         std::vector<double> row(W, std::nan(""));
         for (int x = 0; x < W; ++x) {

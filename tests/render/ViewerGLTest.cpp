@@ -12,12 +12,15 @@
 
 #include <loamap/MapRenderer.h>
 #include <loamap/Names.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+using loamap::testing::inspect;
 
 namespace loamap {
 namespace {
@@ -72,7 +75,7 @@ class ViewerGLTest : public test::GlTest {
 
     std::vector<std::uint8_t> ids(view::Viewer &v) {
         target(W, H)->context.bindTarget();
-        return v.map().renderIds(W, H);
+        return inspect(v.map()).renderIds(W, H);
     }
 
     // A pixel near `want` in the middle of a feature: its 9 x 9 neighbourhood has one id.

@@ -23,7 +23,7 @@ void put32(std::vector<std::uint8_t> &out, std::uint32_t v) {
 
 } // namespace
 
-std::vector<std::uint8_t> plainGlb(const TileMesh &m) {
+std::vector<std::uint8_t> plainGlb(const testing::DecodedTile &m) {
     using nlohmann::json;
     std::vector<float> ids(m.featureIds.begin(), m.featureIds.end());
     std::vector<std::uint8_t> bin;

@@ -5,12 +5,11 @@
 #include "common/Main.h"
 
 #include "PlainGlb.h"
-#include "codec/GlbContainer.h"
-#include "codec/TileCodec.h"
 #include "common/Args.h"
 
 #include <loamap/Names.h>
 #include <loamap/pack/PackReader.h>
+#include <loamap/testing/Tiles.h>
 
 #include <cmath>
 #include <cstdio>
@@ -138,15 +137,6 @@ void printLabels(const pack::Manifest &m) {
     std::printf("\n]\n");
 }
 
-// True for tiles in loamap's own LOAMAP_prisms codec (extracted as plain glTF).
-bool isPrismTile(std::span<const std::uint8_t> blob) {
-    auto glb = parseGlb(blob);
-    if (!glb) return false;
-    const auto exts = glb->primitive->find("extensions");
-    return exts != glb->primitive->end() && exts->is_object() &&
-           exts->contains(pack::kCodecPrismExtension);
-}
-
 Result<int> run(int argc, char **argv) {
     auto args = tools::Args::parse(argc, argv, {"extract"},
                                    {"json", "features", "labels", "verify", "help"});
@@ -177,7 +167,7 @@ Result<int> run(int argc, char **argv) {
                 continue;
             }
             if (args->has("verify")) {
-                auto tile = decodeTile(*blob);
+                auto tile = testing::decodeTile(*blob);
                 if (!tile) {
                     std::fprintf(stderr, "loamap-inspect: tile %zu: %s\n", i,
                                  tile.error().message.c_str());
@@ -197,8 +187,8 @@ Result<int> run(int argc, char **argv) {
                     std::snprintf(name, sizeof name, "loa%u-%u_L%u_%u_%u.glb", t.loa, t.lastLoa,
                                   t.level, t.x, t.y);
                 std::vector<std::uint8_t> plain;
-                if (isPrismTile(*blob)) {
-                    auto tile = decodeTile(*blob);
+                if (testing::isPrismTile(*blob)) {
+                    auto tile = testing::decodeTile(*blob);
                     if (!tile) {
                         std::fprintf(stderr, "loamap-inspect: tile %zu: %s\n", i,
                                      tile.error().message.c_str());

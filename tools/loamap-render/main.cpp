@@ -12,6 +12,7 @@
 #include <loamap/MapRenderer.h>
 #include <loamap/Names.h>
 #include <loamap/Route.h>
+#include <loamap/testing/RendererInspector.h>
 #include <loamap/testing/TestScenes.h>
 
 #include <algorithm>
@@ -21,6 +22,8 @@
 #include <sstream>
 
 using namespace loamap;
+using loamap::testing::DrawnLabel;
+using loamap::testing::inspect;
 
 namespace {
 
@@ -231,7 +234,7 @@ Result<int> run(int argc, char **argv) {
                     return tl::unexpected(ok.error());
                 (*m)->setCamera(cameras.front());
                 headless->context.bindTarget();
-                (*m)->renderComplete(W, H);
+                inspect(**m).renderComplete(W, H);
                 const auto px = headless->context.readRgba();
                 for (int y = 0; y < H; ++y)
                     std::copy_n(px.data() + std::size_t(y) * W * 4, std::size_t(W) * 4,
@@ -251,7 +254,7 @@ Result<int> run(int argc, char **argv) {
         if (map) {
             map->setCamera(cameras[i]);
             headless->context.bindTarget();
-            map->renderComplete(view->width, view->height);
+            inspect(*map).renderComplete(view->width, view->height);
             image = {view->width, view->height, headless->context.readRgba()};
         } else {
             image = headless->renderFrame(cameras[i]);
@@ -264,13 +267,14 @@ Result<int> run(int argc, char **argv) {
     }
     if (auto path = args->get("labels-json")) {
         if (!map) return fail(ErrorCode::InvalidArgument, "--labels-json needs a pack");
-        if (auto w = writeLabelsJson(*path, map->drawnLabels()); !w)
+        if (auto w = writeLabelsJson(*path, inspect(*map).drawnLabels()); !w)
             return tl::unexpected(w.error());
     }
     if (auto ids = args->get("ids")) {
         if (!map) return fail(ErrorCode::InvalidArgument, "--ids needs a pack");
         map->setCamera(cameras.front());
-        tools::Image image{view->width, view->height, map->renderIds(view->width, view->height)};
+        tools::Image image{view->width, view->height,
+                           inspect(*map).renderIds(view->width, view->height)};
         if (auto w = tools::writePng(*ids, image); !w) return tl::unexpected(w.error());
     }
     if (badTiles > 0)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "Hud.h"
 
-#include "gl/Draw.h"
+#include <loamap/testing/PixelOverlay.h>
 
 #include <glm/glm.hpp>
 
@@ -22,39 +22,13 @@
 
 namespace loamap::view {
 
-namespace {
-
-constexpr const char *kVertex = R"(#version 300 es
-layout(location = 0) in vec2 a_px;
-uniform vec2 u_viewport;
-void main() {
-    gl_Position = vec4(a_px / u_viewport * vec2(2.0, -2.0) + vec2(-1.0, 1.0), 0.0, 1.0);
-}
-)";
-
-constexpr const char *kFragment = R"(#version 300 es
-precision mediump float;
-uniform vec4 u_colour;
-out vec4 o_colour;
-void main() { o_colour = u_colour; }
-)";
-
-} // namespace
-
-struct Hud::Gl {
-    explicit Gl(gl::Program p) : program(std::move(p)) {}
-    gl::Program program;
-    gl::VertexArray vao;
-    gl::Buffer vertices{GL_ARRAY_BUFFER};
-};
-
-Hud::Hud(std::unique_ptr<Gl> g) : mGl(std::move(g)) {}
+Hud::Hud(std::unique_ptr<testing::PixelOverlay> overlay) : mOverlay(std::move(overlay)) {}
 Hud::~Hud() = default;
 
 Result<std::unique_ptr<Hud>> Hud::create() {
-    auto program = gl::Program::build("hud", kVertex, kFragment);
-    if (!program) return tl::unexpected(program.error());
-    return std::unique_ptr<Hud>(new Hud(std::make_unique<Gl>(std::move(*program))));
+    auto overlay = testing::PixelOverlay::create();
+    if (!overlay) return tl::unexpected(overlay.error());
+    return std::unique_ptr<Hud>(new Hud(std::move(*overlay)));
 }
 
 void Hud::draw(const std::string &text, int width, int height, float scale) {
@@ -77,7 +51,9 @@ void Hud::draw(const std::string &text, int width, int height, float scale) {
     const float margin = 6.0f * scale;
     const float w = float(stb_easy_font_width(mutableText.data())) * scale + 2.0f * margin;
     const float h = float(stb_easy_font_height(mutableText.data())) * scale + 2.0f * margin;
-    std::vector<float> tris{0, 0, w, 0, w, h, 0, 0, w, h, 0, h}; // the panel first
+    const testing::PixelOverlay::Run panel{{0, 0, w, 0, w, h, 0, 0, w, h, 0, h},
+                                           glm::vec4(0.05f, 0.07f, 0.1f, 0.72f)};
+    testing::PixelOverlay::Run glyphs{{}, glm::vec4(1.0f)};
     for (int q = 0; q < n; ++q) {
         float v[4][2];
         for (int k = 0; k < 4; ++k) {
@@ -87,22 +63,10 @@ void Hud::draw(const std::string &text, int width, int height, float scale) {
             v[k][1] = margin + xyz[1] * scale;
         }
         for (int k : {0, 1, 2, 0, 2, 3})
-            tris.insert(tris.end(), {v[k][0], v[k][1]});
+            glyphs.xyPx.insert(glyphs.xyPx.end(), {v[k][0], v[k][1]});
     }
-    gl::setViewport({0, 0, width, height});
-    gl::setPassState(gl::PassState::Overlay2D);
-    Gl &g = *mGl;
-    g.program.use();
-    g.program.set("u_viewport", glm::vec2(float(width), float(height)));
-    g.vertices.setData(tris.data(), tris.size() * sizeof(float), GL_STREAM_DRAW);
-    g.vao.bind();
-    g.vao.attribute(g.vertices, 0, 2, GL_FLOAT, false, 0, 0);
-    gl::VertexArray::unbind();
-    g.program.set("u_colour", glm::vec4(0.05f, 0.07f, 0.1f, 0.72f));
-    gl::drawArrays(g.vao, 0, 6);
-    g.program.set("u_colour", glm::vec4(1.0f));
-    gl::drawArrays(g.vao, 6, GLsizei(tris.size() / 2 - 6));
-    gl::setPassState(gl::PassState::Opaque);
+    const testing::PixelOverlay::Run runs[] = {panel, glyphs};
+    mOverlay->draw(runs, width, height);
 }
 
 } // namespace loamap::view

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 // The viewer's heads-up text (--hud): a few lines in the top-left corner on a dark panel,
-// drawn with stb_easy_font's quads (Debian libstb-dev) by one small GLES 3.0 program, through
-// the runtime's gl/ objects like every other draw. A tool
-// feature only: map labels come shaped from the pack, never through this.
+// drawn with stb_easy_font's quads (Debian libstb-dev) through loamap_testing's PixelOverlay
+// (the runtime's gl/ objects, like every other draw). A tool feature only: map labels come
+// shaped from the pack, never through this.
 #pragma once
 
 #include <loamap/Result.h>
+#include <loamap/testing/PixelOverlay.h>
 
 #include <memory>
 #include <string>
@@ -23,9 +24,8 @@ class Hud {
     void draw(const std::string &text, int width, int height, float scale);
 
   private:
-    struct Gl; ///< the program and buffers (runtime/src/gl objects)
-    explicit Hud(std::unique_ptr<Gl> gl);
-    std::unique_ptr<Gl> mGl;
+    explicit Hud(std::unique_ptr<testing::PixelOverlay> overlay);
+    std::unique_ptr<testing::PixelOverlay> mOverlay;
 };
 
 } // namespace loamap::view

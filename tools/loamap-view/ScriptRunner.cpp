@@ -4,10 +4,13 @@
 #include "common/Png.h"
 
 #include <loamap/FileIo.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+
+using loamap::testing::inspect;
 
 namespace loamap::view {
 
@@ -40,10 +43,10 @@ Result<void> writeShot(Viewer &v, platform::EglContext &ctx, const std::string &
                        const std::string &name) {
     const int w = v.width(), h = v.height();
     ctx.bindTarget();
-    v.map().renderComplete(w, h);
+    inspect(v.map()).renderComplete(w, h);
     v.drawHud();
     const tools::Image colour{w, h, ctx.readRgba()};
-    const tools::Image ids{w, h, v.map().renderIds(w, h)};
+    const tools::Image ids{w, h, inspect(v.map()).renderIds(w, h)};
     const std::string base = (std::filesystem::path(dir) / name).string();
     if (auto ok = tools::writePng(base + ".png", colour); !ok) return ok;
     if (auto ok = tools::writePng(base + "-ids.png", ids); !ok) return ok;

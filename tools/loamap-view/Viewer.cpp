@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "Viewer.h"
 
-#include "gl/Draw.h"
-
 #include <loamap/Names.h>
+#include <loamap/testing/GlFrame.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <algorithm>
 #include <cctype>
@@ -11,6 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+
+using loamap::testing::inspect;
+using loamap::testing::RendererInspector;
 
 namespace loamap::view {
 
@@ -224,7 +227,7 @@ FrameStats Viewer::render(bool finish) {
     const auto t0 = std::chrono::steady_clock::now();
     FrameStats st = mMap->render(mWidth, mHeight);
     drawHud();
-    if (finish) gl::finish();
+    if (finish) testing::finishGl();
     mFrameMs.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     return st;
@@ -247,7 +250,8 @@ std::vector<std::uint32_t> Viewer::currentLoas() const {
     std::vector<std::uint32_t> out;
     const float d = float(mController.view().distanceM);
     for (std::uint32_t i = 0; i < mMap->manifest().loas.size(); ++i)
-        if (MapRenderer::contribution(mMap->loaRange(i), d) > 0.01f) out.push_back(i);
+        if (RendererInspector::contribution(inspect(*mMap).loaRange(i), d) > 0.01f)
+            out.push_back(i);
     return out;
 }
 
@@ -259,7 +263,7 @@ std::string Viewer::hudText() const {
     }
     char line[256];
     std::snprintf(line, sizeof line, "%.0f fps  LOA %s  landmarks %zu  %s  %.0f m", fps(),
-                  loas.c_str(), mMap->activeLandmarks().size(),
+                  loas.c_str(), inspect(*mMap).activeLandmarks().size(),
                   std::string(nameOf(mMap->options().view.mode)).c_str(),
                   mController.view().distanceM);
     std::string text = line;
@@ -285,7 +289,7 @@ std::string Viewer::stateJson() const {
         {"frames", framesRendered()},
         {"clock_s", mClockS},
         {"loas", currentLoas()},
-        {"active_landmarks", mMap->activeLandmarks().size()},
+        {"active_landmarks", inspect(*mMap).activeLandmarks().size()},
         {"landmarks_enabled", mMap->options().landmarks.enabled},
         {"terrain", std::string(nameOf(mMap->options().terrain.mode))},
         {"levels", mMap->options().terrain.levels},

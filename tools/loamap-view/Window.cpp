@@ -3,13 +3,17 @@
 
 #include "ScriptRunner.h"
 #include "common/Png.h"
-#include "gl/Draw.h"
+
+#include <loamap/testing/GlFrame.h>
+#include <loamap/testing/RendererInspector.h>
 
 #include <SDL.h>
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <filesystem>
+
+using loamap::testing::inspect;
 
 namespace loamap::view {
 
@@ -154,11 +158,11 @@ Result<std::deque<SDL_Event>> eventsOf(const ScriptCommand &c, const Viewer &v, 
 
 Result<void> windowShot(Viewer &v, const std::string &dir, const std::string &name) {
     const int w = v.width(), h = v.height();
-    gl::bindFramebuffer(0);
-    v.map().renderComplete(w, h);
+    testing::bindWindowFramebuffer();
+    inspect(v.map()).renderComplete(w, h);
     v.drawHud();
-    const tools::Image colour{w, h, gl::readBoundTopDown(w, h)};
-    const tools::Image ids{w, h, v.map().renderIds(w, h)};
+    const tools::Image colour{w, h, testing::readBoundTopDown(w, h)};
+    const tools::Image ids{w, h, inspect(v.map()).renderIds(w, h)};
     const std::string base = (std::filesystem::path(dir) / name).string();
     if (auto ok = tools::writePng(base + ".png", colour); !ok) return ok;
     if (auto ok = tools::writePng(base + "-ids.png", ids); !ok) return ok;
@@ -232,7 +236,7 @@ Result<int> runWindow(Viewer &v, platform::SdlWindow &window,
             handle(v, e, in, ratio);
         }
         if (v.advance(dt)) {
-            gl::bindFramebuffer(0);
+            testing::bindWindowFramebuffer();
             v.render(script != nullptr);
             window.swap();
         }

@@ -20,6 +20,10 @@
 
 namespace loamap {
 
+namespace testing {
+class RendererInspector;
+}
+
 struct FrameStats {
     std::uint32_t drawCalls = 0;
     std::uint64_t triangles = 0;
@@ -43,25 +47,14 @@ struct FrameStats {
     bool settled = false;
 };
 
-/** A label drawn in the last frame (issue 14): window pixels, y down. */
-struct DrawnLabel {
-    std::uint32_t label = 0; ///< index in the manifest's labels
-    std::string text;
-    pack::LabelKind kind = pack::LabelKind::Road;
-    std::array<float, 4> bboxPx{};
-    std::vector<std::array<float, 4>> glyphsPx; ///< one box per drawn glyph
-    /** Each glyph's baseline angle from +x in degrees (y down; upright: within ±90). */
-    std::vector<float> glyphAnglesDeg;
-    float opacity = 1.0f;
-};
-
 /**
  * Renders a pack multi-scale into the framebuffer that is bound when render() is called.
  * The application owns the GL ES 3 context and the framebuffer.
  *
  * A thin facade over one room per technique (docs/architecture.md): LOA selection and the city
  * pass (loa/), landmark frame and deformation texture (landmarks/), terrain LOD, stepped tiles,
- * lens and pass (terrain/), culling, view animation and the id pass (render/).
+ * lens and pass (terrain/), culling and the view animation (view/), the id pass (render/).
+ * Tests and tools read more of it through loamap::testing::RendererInspector (loamap_testing).
  *
  * Frame loop: update(camera, timeS) sets the camera and the clock that animations read; each
  * render() advances the per-frame state (landmark selection and displacement) once and draws.
@@ -112,28 +105,12 @@ class MapRenderer {
      *  frame (their triangles), else the road network's node heights, else 0. */
     double groundHeight(glm::dvec2 pointM) const;
 
-    /** Renders frames until every needed tile is drawn (headless snapshots), at most
-     *  `maxFrames`; returns the last frame's stats. */
-    FrameStats renderComplete(int width, int height, int maxFrames = 2000);
-
     /** Feature id under pixel (x right, y down from the top), 0 = nothing. Renders the id pass
      *  for the current camera into an internal framebuffer. Changes no animation state: the
      *  landmarks keep the selection and displacement of the last rendered frame. */
     std::uint32_t pick(int x, int y, int width, int height);
 
-    /** The whole id buffer, RGBA8 rows top-down, RGB = 24-bit id (R high byte). Draws the
-     *  id pass with every needed tile (like renderComplete). */
-    std::vector<std::uint8_t> renderIds(int width, int height);
-
-    /** The range in use for LOA `loa` (override or pack). */
-    std::array<float, 4> loaRange(std::uint32_t loa) const;
-    /** contribution(d) for a range: the CPU twin of loaContribution() in the shader. */
-    static float contribution(const std::array<float, 4> &range, float distanceM);
-
     const pack::Manifest &manifest() const noexcept;
-
-    /** The landmarks enhanced in the last frame (scale, displacement), most important first. */
-    const std::vector<LandmarkState> &activeLandmarks() const noexcept;
 
     /** Draws `pointsM` (local metres, the pack's frame) as the route overlay, on the ground
      *  the road network gives, and (RouteOverlayOptions::corridor) adds its corridor lens
@@ -155,18 +132,8 @@ class MapRenderer {
     bool removeLens(LensId id);
     std::size_t lensCount() const noexcept;
 
-    /** Where LOA distances are measured from this frame: the eye, or (LodReference::Focus)
-     *  the focus point or look-at. */
-    glm::dvec3 loaReference() const;
-
-    /** The labels drawn in the last rendered frame. */
-    std::vector<DrawnLabel> drawnLabels() const;
-
-    /** The bend in effect for the current camera (mid-animation when switching modes); the
-     *  same one the shaders use. bendPoint(currentBend(), p) is where p is drawn. */
-    Bend currentBend() const;
-
   private:
+    friend class testing::RendererInspector; // what tests and tools read (loamap_testing)
     struct Impl;
     explicit MapRenderer(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> mImpl;

@@ -26,17 +26,6 @@ void LabelLayer::draw(const gl::Program &program, const Camera &camera, const Be
     }
 }
 
-std::vector<DrawnLabel> LabelLayer::drawn() const {
-    std::vector<DrawnLabel> out;
-    for (const PlacedLabel &p : mFrame.labels) {
-        DrawnLabel d{p.label, p.text, p.kind, p.bboxPx, p.glyphBoxesPx, {}, p.opacity};
-        for (float a : p.glyphAnglesRad)
-            d.glyphAnglesDeg.push_back(a * 57.29577951308232f);
-        out.push_back(std::move(d));
-    }
-    return out;
-}
-
 bool LabelLayer::settled() const {
     return std::all_of(mFrame.labels.begin(), mFrame.labels.end(),
                        [](const PlacedLabel &p) { return p.opacity >= 0.999f; });

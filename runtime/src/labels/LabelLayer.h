@@ -20,7 +20,8 @@ class LabelLayer {
               int height, const LabelOptions &options, std::optional<double> timeS,
               std::span<const LandmarkState> landmarks,
               std::span<const ContourLabelAnchor> contours, FrameStats &stats);
-    std::vector<DrawnLabel> drawn() const;
+    /** The labels placed in the last frame (fading ones included). */
+    const LabelFrame &frame() const noexcept { return mFrame; }
     /** No label of the last frame is fading in or out. */
     bool settled() const;
     void setRoute(std::span<const glm::dvec2> routeM) { mPlacer.setRoute(routeM); }

@@ -4,9 +4,6 @@
 #include "render/MapRendererImpl.h"
 #include "render/RendererProbe.h"
 
-#include <chrono>
-#include <thread>
-
 namespace loamap {
 
 namespace {
@@ -15,10 +12,6 @@ bool sameCamera(const Camera &a, const Camera &b) {
            a.fovYDeg == b.fovYDeg && a.nearM == b.nearM && a.farM == b.farM;
 }
 } // namespace
-
-float MapRenderer::contribution(const std::array<float, 4> &r, float d) {
-    return loa::contribution(r, d);
-}
 
 MapRenderer::MapRenderer(std::unique_ptr<Impl> impl) : mImpl(std::move(impl)) {}
 MapRenderer::~MapRenderer() = default;
@@ -130,7 +123,6 @@ bool MapRenderer::removeLens(LensId id) {
     return mImpl->lenses->remove(id);
 }
 std::size_t MapRenderer::lensCount() const noexcept { return mImpl->lenses->size(); }
-glm::dvec3 MapRenderer::loaReference() const { return mImpl->reference(); }
 
 const MapOptions &MapRenderer::options() const noexcept { return mImpl->options; }
 void MapRenderer::setCamera(const Camera &camera) {
@@ -146,14 +138,6 @@ void MapRenderer::setTileErrorCallback(TileErrorCallback cb) {
     mImpl->cache->setErrorCallback(std::move(cb));
 }
 const pack::Manifest &MapRenderer::manifest() const noexcept { return mImpl->pack->manifest(); }
-const std::vector<LandmarkState> &MapRenderer::activeLandmarks() const noexcept {
-    return mImpl->landmarks.active();
-}
-Bend MapRenderer::currentBend() const { return mImpl->bend(); }
-std::vector<DrawnLabel> MapRenderer::drawnLabels() const { return mImpl->labels->drawn(); }
-std::array<float, 4> MapRenderer::loaRange(std::uint32_t loa) const {
-    return loa::rangeOf(mImpl->pack->manifest(), mImpl->options.loa, loa);
-}
 
 FrameStats MapRenderer::render(int width, int height) {
     Impl &d = *mImpl;
@@ -167,31 +151,14 @@ FrameStats MapRenderer::render(int width, int height) {
 bool MapRenderer::needsFrame() const noexcept { return mImpl->dirty || !mImpl->lastSettled; }
 
 ViewProbe &MapRenderer::viewProbe() {
-    if (!mImpl->probe) mImpl->probe = makeRendererProbe(*this);
+    if (!mImpl->probe) mImpl->probe = makeRendererProbe(*this, mImpl->landmarks);
     return *mImpl->probe;
-}
-
-FrameStats MapRenderer::renderComplete(int width, int height, int maxFrames) {
-    FrameStats st;
-    const GLuint fbo = gl::boundFramebuffer();
-    for (int i = 0; i < maxFrames; ++i) {
-        gl::bindFramebuffer(fbo);
-        st = render(width, height);
-        if (st.complete && !mImpl->cache->busy()) break;
-        if (!st.complete) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    return st;
 }
 
 std::uint32_t MapRenderer::pick(int x, int y, int width, int height) {
     if (x < 0 || y < 0 || x >= width || y >= height) return 0;
     mImpl->renderIdPass(width, height);
     return mImpl->idPass.idAt(x, y);
-}
-
-std::vector<std::uint8_t> MapRenderer::renderIds(int width, int height) {
-    mImpl->renderIdPass(width, height);
-    return mImpl->idPass.readAll();
 }
 
 } // namespace loamap

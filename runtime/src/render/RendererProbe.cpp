@@ -33,7 +33,8 @@ std::optional<double> rayBoxHeight(const Camera &c, glm::dvec2 px, glm::ivec2 vp
 
 class RendererProbe final : public ViewProbe {
   public:
-    explicit RendererProbe(MapRenderer &map) : mMap(&map) {}
+    RendererProbe(MapRenderer &map, const LandmarkFrame &landmarks)
+        : mMap(&map), mLandmarks(&landmarks) {}
 
     glm::dvec3 toScreen(const Camera &c, glm::dvec3 p, glm::ivec2 vp) const override {
         return c.projectToPixel(bendPoint(targetBend(c, mMap->options().view), p), vp.x, vp.y);
@@ -89,7 +90,7 @@ class RendererProbe final : public ViewProbe {
             return std::nullopt;
         const auto &b = it->boundsM;
         glm::dvec3 lo(b[0], b[1], it->baseM), hi(b[2], b[3], it->baseM + it->heightM);
-        for (const LandmarkState &l : mMap->activeLandmarks())
+        for (const LandmarkState &l : mLandmarks->active())
             if (l.featureId == id) {
                 const glm::dvec3 c(0.5 * (lo + hi).x + l.offsetM.x, 0.5 * (lo + hi).y + l.offsetM.y,
                                    lo.z);
@@ -102,12 +103,13 @@ class RendererProbe final : public ViewProbe {
     }
 
     MapRenderer *mMap;
+    const LandmarkFrame *mLandmarks;
 };
 
 } // namespace
 
-std::unique_ptr<ViewProbe> makeRendererProbe(MapRenderer &map) {
-    return std::make_unique<RendererProbe>(map);
+std::unique_ptr<ViewProbe> makeRendererProbe(MapRenderer &map, const LandmarkFrame &landmarks) {
+    return std::make_unique<RendererProbe>(map, landmarks);
 }
 
 } // namespace loamap

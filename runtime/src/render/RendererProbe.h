@@ -4,6 +4,8 @@
 // the ground the road network's node heights give.
 #pragma once
 
+#include "landmarks/LandmarkFrame.h"
+
 #include <loamap/CameraController.h>
 #include <loamap/MapRenderer.h>
 
@@ -11,7 +13,8 @@
 
 namespace loamap {
 
-/** A probe over `map` (kept by reference; it must outlive the probe). */
-std::unique_ptr<ViewProbe> makeRendererProbe(MapRenderer &map);
+/** A probe over `map` and its landmark frame (`landmarks`: the enhanced landmarks move and
+ *  scale the boxes under a pixel); both are kept by reference and must outlive the probe. */
+std::unique_ptr<ViewProbe> makeRendererProbe(MapRenderer &map, const LandmarkFrame &landmarks);
 
 } // namespace loamap

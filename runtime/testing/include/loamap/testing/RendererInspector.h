@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// What tests and the in-tree tools read from a MapRenderer beyond the app API: frames rendered
+// until every tile is drawn, the whole id buffer, the LOA ranges and the contribution function,
+// the enhanced landmarks, the labels drawn, the bend in effect, the LOA distance reference.
+// A friend of MapRenderer reading its Impl (MapLibre's render tests read metrics the same way);
+// part of loamap_testing, never installed.
+#pragma once
+
+#include <loamap/Landmarks.h>
+#include <loamap/MapRenderer.h>
+#include <loamap/NonLinearView.h>
+#include <loamap/pack/Manifest.h>
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace loamap::testing {
+
+/** A label drawn in the last frame: window pixels, y down. */
+struct DrawnLabel {
+    std::uint32_t label = 0; ///< index in the manifest's labels
+    std::string text;
+    pack::LabelKind kind = pack::LabelKind::Road;
+    std::array<float, 4> bboxPx{};
+    std::vector<std::array<float, 4>> glyphsPx; ///< one box per drawn glyph
+    /** Each glyph's baseline angle from +x in degrees (y down; upright: within ±90). */
+    std::vector<float> glyphAnglesDeg;
+    float opacity = 1.0f;
+};
+
+/**
+ * Reads a renderer's state for tests and tools: `inspect(map).renderIds(w, h)`.
+ * Thread rules: those of MapRenderer (the thread whose GL context is current). Keeps `map` by
+ * reference.
+ */
+class RendererInspector {
+  public:
+    explicit RendererInspector(MapRenderer &map) : mMap(map) {}
+
+    /** Renders frames until every needed tile is drawn and no decode is pending (headless
+     *  snapshots), at most `maxFrames`; returns the last frame's stats. */
+    FrameStats renderComplete(int width, int height, int maxFrames = 2000);
+
+    /** The whole id buffer, RGBA8 rows top-down, RGB = 24-bit id (R high byte). Draws the
+     *  id pass with every needed tile (like renderComplete). Changes no animation state. */
+    std::vector<std::uint8_t> renderIds(int width, int height);
+
+    /** The range in use for LOA `loa` (override or pack). */
+    std::array<float, 4> loaRange(std::uint32_t loa) const;
+    /** contribution(d) for a range: the CPU twin of loaContribution() in the shader. */
+    static float contribution(const std::array<float, 4> &range, float distanceM);
+
+    /** The landmarks enhanced in the last frame (scale, displacement), most important first. */
+    const std::vector<LandmarkState> &activeLandmarks() const noexcept;
+
+    /** The labels drawn in the last rendered frame. */
+    std::vector<DrawnLabel> drawnLabels() const;
+
+    /** The bend in effect for the current camera (mid-animation when switching modes); the
+     *  same one the shaders use. bendPoint(currentBend(), p) is where p is drawn. */
+    Bend currentBend() const;
+
+    /** Where LOA distances are measured from this frame: the eye, or (LodReference::Focus)
+     *  the focus point or look-at. */
+    glm::dvec3 loaReference() const;
+
+  private:
+    MapRenderer &mMap;
+};
+
+/** `RendererInspector(map)`: reads as `inspect(map).renderComplete(w, h)`. */
+inline RendererInspector inspect(MapRenderer &map) { return RendererInspector(map); }
+
+} // namespace loamap::testing

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+#include "gl/Draw.h"
+
+#include <loamap/testing/GlFrame.h>
+
+namespace loamap::testing {
+
+void bindWindowFramebuffer() { gl::bindFramebuffer(0); }
+
+void finishGl() { gl::finish(); }
+
+std::vector<std::uint8_t> readBoundTopDown(int width, int height) {
+    return gl::readBoundTopDown(width, height);
+}
+
+} // namespace loamap::testing

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+#include "loa/LoaSelection.h"
+#include "render/MapRendererImpl.h"
+
+#include <loamap/testing/RendererInspector.h>
+
+#include <chrono>
+#include <thread>
+
+namespace loamap::testing {
+
+FrameStats RendererInspector::renderComplete(int width, int height, int maxFrames) {
+    FrameStats st;
+    const GLuint fbo = gl::boundFramebuffer();
+    for (int i = 0; i < maxFrames; ++i) {
+        gl::bindFramebuffer(fbo);
+        st = mMap.render(width, height);
+        if (st.complete && !mMap.mImpl->cache->busy()) break;
+        if (!st.complete) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return st;
+}
+
+std::vector<std::uint8_t> RendererInspector::renderIds(int width, int height) {
+    mMap.mImpl->renderIdPass(width, height);
+    return mMap.mImpl->idPass.readAll();
+}
+
+std::array<float, 4> RendererInspector::loaRange(std::uint32_t loa) const {
+    return loa::rangeOf(mMap.mImpl->pack->manifest(), mMap.mImpl->options.loa, loa);
+}
+
+float RendererInspector::contribution(const std::array<float, 4> &range, float distanceM) {
+    return loa::contribution(range, distanceM);
+}
+
+const std::vector<LandmarkState> &RendererInspector::activeLandmarks() const noexcept {
+    return mMap.mImpl->landmarks.active();
+}
+
+std::vector<DrawnLabel> RendererInspector::drawnLabels() const {
+    std::vector<DrawnLabel> out;
+    for (const PlacedLabel &p : mMap.mImpl->labels->frame().labels) {
+        DrawnLabel d{p.label, p.text, p.kind, p.bboxPx, p.glyphBoxesPx, {}, p.opacity};
+        for (float a : p.glyphAnglesRad)
+            d.glyphAnglesDeg.push_back(a * 57.29577951308232f);
+        out.push_back(std::move(d));
+    }
+    return out;
+}
+
+Bend RendererInspector::currentBend() const { return mMap.mImpl->bend(); }
+
+glm::dvec3 RendererInspector::loaReference() const { return mMap.mImpl->reference(); }
+
+} // namespace loamap::testing
