@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "geom/polygon.h"
 
+#include <loamap/Planar.h>
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -54,21 +56,10 @@ glm::dvec2 centroid(const Polygon &p) {
     return m / (6.0 * a);
 }
 
-namespace {
-bool inRing(const Ring &r, glm::dvec2 p) {
-    bool in = false;
-    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++)
-        if ((r[i].y > p.y) != (r[j].y > p.y) &&
-            p.x < (r[j].x - r[i].x) * (p.y - r[i].y) / (r[j].y - r[i].y) + r[i].x)
-            in = !in;
-    return in;
-}
-} // namespace
-
 bool contains(const Polygon &poly, glm::dvec2 p) {
-    if (poly.outer.size() < 3 || !inRing(poly.outer, p)) return false;
+    if (poly.outer.size() < 3 || !planar::insideRing(poly.outer, p)) return false;
     for (const Ring &h : poly.holes)
-        if (h.size() >= 3 && inRing(h, p)) return false;
+        if (h.size() >= 3 && planar::insideRing(h, p)) return false;
     return true;
 }
 
@@ -84,13 +75,6 @@ std::array<double, 4> bounds(const Polygon &p) {
 
 namespace {
 
-double segmentDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-    const glm::dvec2 ab = b - a;
-    const double len2 = glm::dot(ab, ab);
-    const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    return glm::length(p - (a + t * ab));
-}
-
 // Marks the vertices of [first, last] that Douglas–Peucker keeps (iterative: long lines).
 void douglasPeucker(const std::vector<glm::dvec2> &pts, std::size_t first, std::size_t last,
                     double tol, std::vector<bool> &keep) {
@@ -101,7 +85,7 @@ void douglasPeucker(const std::vector<glm::dvec2> &pts, std::size_t first, std::
         double worst = -1.0;
         std::size_t at = a;
         for (std::size_t i = a + 1; i < b; ++i)
-            if (const double d = segmentDistance(pts[i], pts[a], pts[b]); d > worst)
+            if (const double d = planar::segmentDistance(pts[i], pts[a], pts[b]); d > worst)
                 worst = d, at = i;
         if (worst > tol) {
             keep[at] = true;

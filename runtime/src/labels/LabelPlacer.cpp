@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "LabelPlacer.h"
 
+#include <loamap/Planar.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -115,13 +117,8 @@ void LabelPlacer::setRoute(std::span<const glm::dvec2> route) {
     mOnRoute.assign(mManifest.labels.size(), false);
     if (route.size() < 2) return;
     auto near = [&](glm::dvec2 p) {
-        for (std::size_t i = 0; i + 1 < route.size(); ++i) {
-            const glm::dvec2 d = route[i + 1] - route[i];
-            const double len2 = glm::dot(d, d);
-            const double t =
-                len2 > 0 ? std::clamp(glm::dot(p - route[i], d) / len2, 0.0, 1.0) : 0.0;
-            if (glm::distance(p, route[i] + t * d) <= kNearM) return true;
-        }
+        for (std::size_t i = 0; i + 1 < route.size(); ++i)
+            if (planar::segmentDistance(p, route[i], route[i + 1]) <= kNearM) return true;
         return false;
     };
     for (std::size_t i = 0; i < mManifest.labels.size(); ++i) {

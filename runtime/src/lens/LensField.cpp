@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "LensField.h"
 
+#include <loamap/Planar.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,27 +10,7 @@
 
 namespace loamap {
 
-namespace {
-
-double segmentDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-    const glm::dvec2 d = b - a;
-    const double len2 = glm::dot(d, d);
-    const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
-    return glm::distance(p, a + t * d);
-}
-
-// Even-odd test against the ring (closed implicitly).
-bool insideRing(const std::vector<glm::dvec2> &ring, glm::dvec2 p) {
-    bool in = false;
-    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-        const glm::dvec2 a = ring[i], b = ring[j];
-        if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y))
-            in = !in;
-    }
-    return in;
-}
-
-} // namespace
+namespace {} // namespace
 
 double shapeDistance(const GeneralizationLens &l, glm::dvec2 p) {
     if (l.shape == LensShape::Circle) return glm::distance(p, l.centreM) - l.radiusM;
@@ -37,9 +19,9 @@ double shapeDistance(const GeneralizationLens &l, glm::dvec2 p) {
     const bool ring = l.shape == LensShape::Polygon;
     const std::size_t segments = ring ? pts.size() : pts.size() - 1;
     for (std::size_t i = 0; i < segments; ++i)
-        d = std::min(d, segmentDistance(p, pts[i], pts[(i + 1) % pts.size()]));
+        d = std::min(d, planar::segmentDistance(p, pts[i], pts[(i + 1) % pts.size()]));
     if (!ring) return d - l.radiusM;
-    return insideRing(pts, p) ? -d : d;
+    return planar::insideRing(pts, p) ? -d : d;
 }
 
 std::array<double, 4> shapeBounds(const GeneralizationLens &l) {

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <loamap/Planar.h>
 #include <loamap/Route.h>
 
 #include <algorithm>
@@ -49,12 +50,8 @@ std::vector<Snap> candidates(const pack::RoadNetwork &n, glm::dvec2 p, TravelMod
         Snap s;
         for (std::size_t i = 0; i + 1 < road.nodes.size(); ++i) {
             const glm::dvec2 a = at(n, road.nodes[i]), b = at(n, road.nodes[i + 1]);
-            const glm::dvec2 d = b - a;
-            const double len2 = glm::dot(d, d);
-            const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
-            const glm::dvec2 q = a + t * d;
-            const double dist = glm::distance(p, q);
-            if (dist < s.distanceM) s = {r, i, t, q, dist};
+            const planar::SegmentPoint q = planar::nearestOnSegment(p, a, b);
+            if (q.distance < s.distanceM) s = {r, i, q.t, q.point, q.distance};
         }
         *nearestM = std::min(*nearestM, s.distanceM);
         if (s.distanceM <= maxM) best.push_back(s);
