@@ -13,7 +13,7 @@ if(LOAMAP_SANITIZE_ADDRESS OR LOAMAP_FUZZ)
 endif()
 
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
-# Label text (issue 14): shaped and rasterized here, never in the runtime.
+# Label text: shaped and rasterized here, never in the runtime.
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
@@ -82,7 +82,7 @@ loamap_apply_policy(loamap-pack)
 set_source_files_properties(src/io/OsmReader.cpp PROPERTIES COMPILE_OPTIONS
                             "$<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overread>")
 
-# loamap-pack-mpi (issue 16): the same pipeline on the ranks of an MPI job. Built when OpenMPI
+# loamap-pack-mpi: the same pipeline on the ranks of an MPI job. Built when OpenMPI
 # is installed (tools/install-deps.sh) and not in sanitizer or fuzz builds: OpenMPI's own
 # allocations and threads are not clean under ASan/TSan; the split logic those builds check
 # runs in-process (tests/unit/SplitTest.cpp).

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Every road-weight threshold's cells (thesis 3.3–3.5), and the windows a threshold with many
-// roads is computed in (issue 16).
+// roads is computed in.
 //
 // A threshold's cells are the pieces of (extent − buffered roads − buffered areas), each in one
 // face of the arrangement of the linework. Computed over the whole extent, the finest

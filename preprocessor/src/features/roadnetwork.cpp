@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The road network of the pack (issue 13): every highway's centreline, cut to the extent,
+// The road network of the pack: every highway's centreline, cut to the extent,
 // through nodes shared where ways share an OSM node (their projected coordinates are equal),
 // with class, name, ref, one-way and the LOAs that draw it.
 #include "features/roadnetwork.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The sea from OSM coastlines (issue 12). A coastline way has the land on its left and the
+// The sea from OSM coastlines. A coastline way has the land on its left and the
 // water on its right. The extent minus a thin buffer of every coastline falls into faces;
 // each face is water when the points just right of the coastline segments beside it
 // outnumber the points just left of them. Votes rather than one test: an extract cuts

@@ -19,7 +19,7 @@ std::array<float, 4> loaRange(const LoaScale &scale, std::size_t k);
 /** The fixed table of earlier packs: LOA k takes over at 600 m x 2.2^(k-1). */
 LoaScale fixedLoaScale(std::size_t loaCount);
 
-/** LOA ranges from the data (issue 12; the thesis: "set automatically"). LOA k hands over to
+/** LOA ranges from the data (the thesis: "set automatically"). LOA k hands over to
  *  LOA k+1 at the distance where its typical element shrinks to `loaLegiblePx` on the reference
  *  view (viewHeightPx, fovYDeg): for LOA0 the median building footprint (square root of its
  *  area), for a cell LOA the cell a typical square metre of building lies in (the
@@ -36,7 +36,7 @@ double toleranceOf(const LoaScale &scale, std::size_t loa, const Settings &setti
 
 /** The last LOA a landmark is stored for: its level + 1, or the first LOA fully shown beyond
  *  d_end plus the widest end blend the runtime allows (half the interval), so the landmark
- *  stays drawn, and scaled, over its whole interval whatever LOA is current (issue 12);
+ *  stays drawn, and scaled, over its whole interval whatever LOA is current;
  *  the last LOA for an endless interval. */
 std::uint32_t landmarkLastLoa(const LandmarkInfo &landmark, const LoaScale &scale);
 

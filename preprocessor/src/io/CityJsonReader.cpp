@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// CityJSON 1.1 / 2.0 (issue 18): buildings from their LoD1/LoD2 geometry, roads and squares as
+// CityJSON 1.1 / 2.0: buildings from their LoD1/LoD2 geometry, roads and squares as
 // cell barriers, land use, plant cover and water as areas. Vertices are integers scaled and
 // translated by `transform`, in the CRS of metadata.referenceSystem (or --crs), reprojected to
 // WGS84 by GDAL/OGR (PROJ) and then into the pack's local frame like OSM.

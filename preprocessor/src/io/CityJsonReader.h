@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// CityJSON 1.1 / 2.0 input (issue 18): buildings from their LoD1/LoD2 geometry, roads as cell
+// CityJSON 1.1 / 2.0 input: buildings from their LoD1/LoD2 geometry, roads as cell
 // barriers, land use, plant cover and water as areas, in the pack's local frame.
 #pragma once
 

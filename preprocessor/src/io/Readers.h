@@ -30,7 +30,7 @@ Result<SourceData> readSource(const std::string &path, const Settings &settings)
 
 /** Adds the roads, open areas and places of the OSM file `path` to `data`, moved from the OSM
  *  reader's frame into `data`'s (through WGS84) and kept where they reach `data`'s bounds: the
- *  linework a 3D city model lacks (`--osm`; issue 18). OSM buildings are not added. */
+ *  linework a 3D city model lacks (`--osm`). OSM buildings are not added. */
 Result<void> addOsmLinework(SourceData &data, const std::string &path, const Settings &settings);
 
 } // namespace loamap::prep

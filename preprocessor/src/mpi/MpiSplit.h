@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The ranks of MPI_COMM_WORLD as a Split (issue 16). The only file that includes <mpi.h>.
+// The ranks of MPI_COMM_WORLD as a Split. The only file that includes <mpi.h>.
 #pragma once
 
 #include "split/Split.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// loamap-pack-mpi (issue 16): loamap-pack's options and output on the ranks of an MPI job,
+// loamap-pack-mpi: loamap-pack's options and output on the ranks of an MPI job,
 //   mpirun -np N loamap-pack-mpi city.osm.pbf -o city.loapack
 // Every rank reads the input and runs the same pipeline; each map stage's items are computed by
 // their owner rank and shared (split/Split.h); rank 0 writes the pack, byte-identical to

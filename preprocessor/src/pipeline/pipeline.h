@@ -43,7 +43,7 @@ struct PackReport {
     std::vector<double> loaEdgesM;       ///< where each LOA takes over (LoaScale)
     std::vector<double> loaTypicalSizeM; ///< the typical element each edge came from
     std::uint32_t seaPolygons = 0;       ///< sea faces made from coastlines (water areas)
-    /** Labels (issue 14): candidates by kind (road, landmark, place, water), glyphs in the
+    /** Labels: candidates by kind (road, landmark, place, water), glyphs in the
      *  atlas, strings cut or cleaned, glyphs from the fallback font, glyphs in no font. */
     std::array<std::uint32_t, 4> labelsPerKind{};
     std::uint32_t atlasGlyphs = 0;

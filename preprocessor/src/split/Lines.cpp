@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Line sharding (issue 16): which roads and areas a rank of a split holds, and the lines lent
+// Line sharding: which roads and areas a rank of a split holds, and the lines lent
 // to the groups whose cell windows reach them (split/Split.h).
 #include "cells/windows.h"
 #include "split/Split.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Where a pack's work runs (issue 16): one process, or the ranks of an MPI job
+// Where a pack's work runs: one process, or the ranks of an MPI job
 // (loamap-pack-mpi, mpi/MpiSplit.cpp). The pipeline is written once against this interface.
 //
 // Every stage that is a map over independent items (cells of a road-weight threshold, the

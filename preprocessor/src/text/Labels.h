@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Label candidates (issue 14): street names along their streets (ways of one name chained
+// Label candidates: street names along their streets (ways of one name chained
 // end to end), landmark names, place names and water names, each shaped with its glyphs.
 #pragma once
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Label text, shaped offline (issue 14): UTF-8 cleaned (control characters dropped, cut at
+// Label text, shaped offline: UTF-8 cleaned (control characters dropped, cut at
 // kMaxLabelCodepoints), put in visual order (FriBidi: right-to-left runs reversed, Arabic
 // joined), shaped (HarfBuzz) with a primary font and, for characters it lacks, a fallback;
 // each glyph used is rasterized once as a signed distance field (FreeType's SDF renderer) into
