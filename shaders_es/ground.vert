@@ -1,6 +1,6 @@
 #version 300 es
 #include "interface.h"
-// The ground under the city (issue 12): a flat grid over the pack's extent, bent with the
+// The ground under the city: a flat grid over the pack's extent, bent with the
 // scene, drawn first without depth so that everything else lies on it.
 precision highp float;
 precision highp int;

@@ -1,6 +1,6 @@
 #version 300 es
 #include "interface.h"
-// Labels (issue 14): glyph quads placed on the CPU in window pixels (y down), each corner with
+// Labels: glyph quads placed on the CPU in window pixels (y down), each corner with
 // its atlas coordinate and the label's opacity.
 precision highp float;
 

@@ -1,6 +1,6 @@
 #version 300 es
 #include "interface.h"
-// The route overlay (issue 13): a ribbon along the route, on the ground it follows, as wide as
+// The route overlay: a ribbon along the route, on the ground it follows, as wide as
 // u_widthPx on screen where the camera is (never narrower than u_minWidthM), bent with the
 // scene. Each route point is two vertices, one on each side; joins are mitred.
 precision highp float;

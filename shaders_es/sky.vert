@@ -1,6 +1,6 @@
 #version 300 es
 #include "interface.h"
-// The sky of the bent views (issue 12): one full-screen triangle behind everything. Each
+// The sky of the bent views: one full-screen triangle behind everything. Each
 // corner carries its homogeneous world point on the far plane, which is linear in screen
 // space, so every fragment gets its exact view ray.
 precision highp float;

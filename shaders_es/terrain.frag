@@ -46,7 +46,7 @@ void main() {
         if (mod(k, float(u_indexEvery)) < 0.5) colour *= 0.55; // index contours stand out
     }
     if (u_drape == 1) {
-        // The map lies on the surface that is drawn: treads and risers alike (issue 12).
+        // The map lies on the surface that is drawn: treads and risers alike.
         vec2 uv = (v_groundXY - u_drapeBoundsM.xy) / (u_drapeBoundsM.zw - u_drapeBoundsM.xy);
         if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
             vec4 d = texture(u_drapeTex, uv);

@@ -158,7 +158,7 @@ foreach(n 1 8)
     set_tests_properties(pack_identical_with_${n}_threads PROPERTIES LABELS "unit;threads"
                          FIXTURES_REQUIRED "monaco_pack;monaco_threads_${n}")
 endforeach()
-# CityJSON (issue 18): LoD1 Delft with roads and land use, LoD2 Zürich with building parts.
+# CityJSON: LoD1 Delft with roads and land use, LoD2 Zürich with building parts.
 loamap_pack_tests(delft ${CMAKE_CURRENT_SOURCE_DIR}/data/cityjson/delft.json)
 loamap_pack_tests(zurich ${CMAKE_CURRENT_SOURCE_DIR}/data/cityjson/zurich_subset_lod2.json)
 # Every building as its own LoD2 mesh, in Draco tiles: the validator sees the model's meshes.
@@ -203,7 +203,7 @@ set_tests_properties(pack_rejects_unknown_codec PROPERTIES LABELS unit)
 add_test(NAME pack_rejects_non_osm COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/shaders/broken.frag
                                            -o ${CMAKE_BINARY_DIR}/test-output/never.loapack)
 set_tests_properties(pack_rejects_non_osm PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "broken.frag: cannot read as OSM")
-# Routes and lenses end to end (issue 13): a route across the sample with its corridor and a
+# Routes and lenses end to end: a route across the sample with its corridor and a
 # camera lens renders; a malformed GeoJSON and a far route end are errors naming the problem.
 add_test(NAME render_monaco_route
          COMMAND loamap-render ${sample_pack} --route-from 43.7330,7.4190 --route-to 43.7440,7.4290
@@ -304,7 +304,7 @@ if(LOAMAP_FUZZ)
 endif()
 include(tools.cmake)
 
-# loamap-pack-mpi (issue 16): 2 and 3 ranks give loamap-pack's bytes on the bundled cities (with
+# loamap-pack-mpi: 2 and 3 ranks give loamap-pack's bytes on the bundled cities (with
 # terrain, and with mesh tiles); bad input and a lost rank fail without leaving a pack.
 if(LOAMAP_HAVE_MPI)
     set(mpi_script -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DPACK=$<TARGET_FILE:loamap-pack>

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# The command-line tools of issues 14 and 15: loamap-view (a scripted headless session, bad
+# The command-line tools: loamap-view (a scripted headless session, bad
 # input, the install as an app sees it) and loamap-inspect --labels.
 # add_failure_test(NAME REGEX ARGS...): the command (loamap-view ARGS) must fail with REGEX.
 function(add_view_failure_test name regex)
@@ -54,7 +54,7 @@ if(NOT LOAMAP_SANITIZE AND NOT LOAMAP_FUZZ)
                          RUN_SERIAL TRUE)
 endif()
 
-# loamap-inspect --labels (issue 14): the label candidates of the sample pack, street names first.
+# loamap-inspect --labels: the label candidates of the sample pack, street names first.
 add_test(NAME inspect_labels_monaco COMMAND loamap-inspect ${sample_pack} --labels)
 set_tests_properties(inspect_labels_monaco PROPERTIES LABELS unit FIXTURES_REQUIRED monaco_pack
     PASS_REGULAR_EXPRESSION "\"text\": \"[^\"]+\", \"kind\": \"road\", \"rank\": [0-9]+, \"feature\": null, \"glyphs\": [1-9][0-9]*, \"points\": [2-9]")

@@ -1,4 +1,4 @@
-// Generalization lenses (thesis 3.9.2, issue 13): regions where a lens' LOA replaces the one
+// Generalization lenses (thesis 3.9.2): regions where a lens' LOA replaces the one
 // the distance picks. Include-only chunk, in the vertex stage (per feature) and the fragment
 // stages (LensCut::Fragment). Needs interface.h.
 // The lenses live in LensBlock (std140, binding LOAMAP_UBO_LENS; mirror: gl::LensBlock in

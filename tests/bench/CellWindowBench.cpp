@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// loamap-bench --cell-windows K INPUT.osm.pbf [--cell-window-vertices N] [--threads T]
-// (issue 16): what computing the cells in windows costs and saves on a road network K^2 times
+// loamap-bench --cell-windows K INPUT.osm.pbf [--cell-window-vertices N] [--threads T]:
+// what computing the cells in windows costs and saves on a road network K^2 times
 // the city's. Never asserts.
 #include "CellWindowBench.h"
 

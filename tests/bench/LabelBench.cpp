@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // loamap-bench --label-placement N: the label placer's CPU time per frame with N road-label
-// candidates on screen (issue 14's target: <= 2 ms for 500 on this machine). The bundled
+// candidates on screen (the target: <= 2 ms for 500 on this machine). The bundled
 // cities give at most ~100 candidates in a frame, so the candidates are synthetic: N street
 // centrelines (random gentle polylines, 6-20 glyphs of text) spread over 3 x 2 km, seen at
 // 1920 x 1080 from 2.2 km while the camera pans, with fades on a 60 Hz clock.

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # cmake -DBUILD=<loamap build> -DSOURCE=<repo> -DWORK=<scratch> -DPACK=<pack> -P InstallAndEmbed.cmake
-# The install (issue 15) as an app sees it: `cmake --install` into a fresh prefix, the C
+# The install as an app sees it: `cmake --install` into a fresh prefix, the C
 # example built against it with find_package and run headless (SDL's offscreen driver), a C++
 # program linked against the static library, pkg-config's flags, and the shared library's
 # exports limited to loamap_*.

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# loamap-pack-mpi end to end (issue 16), run by ctest:
+# loamap-pack-mpi end to end, run by ctest:
 #   cmake -DMPIEXEC=mpirun -DNP=2 -DPACK=loamap-pack -DPACK_MPI=loamap-pack-mpi
 #         -DARGS="in.osm.pbf|--dem|x.hgt" -DOUT=dir -DMODE=match|fail [-DREGEX=...]
 #         [-DFAIL_RANK=r] [-DOWN_LINES=1] [-DNODE_COUNTER=0] [-DSPLIT_LINES=0]

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// libFuzzer target for the CityJSON reader (issue 18): bytes -> readCityJsonBuffer (JSON
+// libFuzzer target for the CityJSON reader: bytes -> readCityJsonBuffer (JSON
 // parse, transform, CRS through GDAL/OGR, surfaces, unions), then the whole pipeline on small
 // results. Seeds: tests/data/fuzz/cityjson/.
 #include "io/CityJsonReader.h"

@@ -148,7 +148,7 @@ TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
     loamap_renderer_destroy(r);
 }
 
-// The frame loop (issue 15): render on demand, gestures, the view, limits; and a pack opened
+// The frame loop: render on demand, gestures, the view, limits; and a pack opened
 // from a range of a larger file (the Android APK path).
 TEST(CApiGLTest, FrameLoopRendersOnDemandAndGesturesMoveTheView) {
     constexpr int W = 160, H = 120;

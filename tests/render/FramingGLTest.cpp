@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// LOA ranges from the data and the default camera (issue 12): a newcomer's first picture of
+// LOA ranges from the data and the default camera: a newcomer's first picture of
 // a small town shows its structure, not one slab.
 #include "RenderHarness.h"
 #include "TestPacks.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The map stands on ground (issue 12): no clear colour shows through gaps between blocks or
+// The map stands on ground: no clear colour shows through gaps between blocks or
 // the squeeze zones around landmarks, and the sea from the coastline is water.
 #include "RenderHarness.h"
 #include "TestPacks.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Labels on the map (issue 14): on the bundled cities (OSM names, no overlaps, in the frame,
+// Labels on the map: on the bundled cities (OSM names, no overlaps, in the frame,
 // upright, really drawn), a synthetic curved road (glyphs on the curve and its tangent), fades
 // over a slow pan (no blinking), and anchors through the bend and the landmark frame.
 #include "RenderHarness.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// A 3D city model's landmark keeps its own mesh (issue 18): a gabled landmark's silhouette is
+// A 3D city model's landmark keeps its own mesh: a gabled landmark's silhouette is
 // its gable, not the box of its extruded footprint, and the runtime scales the mesh over its
 // interval exactly as it scales an extruded landmark.
 #include "RenderHarness.h"

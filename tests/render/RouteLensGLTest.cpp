@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Navigation focus (issue 13) on the real sample city: the route overlay that abstraction
+// Navigation focus on the real sample city: the route overlay that abstraction
 // cannot hide, the corridor lens along it, circular lenses (priority, soft edge, the drawn
 // boundary), the camera lens and focus-relative LOA distances.
 #include "RenderHarness.h"

@@ -239,7 +239,7 @@ TEST_F(TerrainGLTest, LoaDistancesAreMeasuredToTheGroundNotToSeaLevel) {
     EXPECT_EQ(colour(true), colour(false));
 }
 
-// Stepped terrain and the city (issue 12): roads lie on the surface that is drawn. A straight
+// Stepped terrain and the city: roads lie on the surface that is drawn. A straight
 // 24 m road across Montserrat (y = 0), seen from 1 km straight above a point 250 m south of it:
 // a point's row depends on its height, so each column's road centre tells which surface the
 // road lies on: draped as geometry it follows the smooth surface through (and over) the treads;

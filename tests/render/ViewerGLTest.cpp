@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// loamap-view's scripted sessions (issue 15), headless on the real cities: a drag keeps the
+// loamap-view's scripted sessions, headless on the real cities: a drag keeps the
 // feature under the finger, a wheel zoom the one under the cursor; keys switch views; an idle
 // kiosk tours and a touch stops it; a fling decays; an idle minute draws no frame.
 #include "Script.h"

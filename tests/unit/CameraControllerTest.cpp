@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The camera controller (issue 15) without GL: pans hold the ground point under the finger
+// The camera controller without GL: pans hold the ground point under the finger
 // (flat, bent, raised), zooms hold the point under the cursor, flings decay, flights ease,
 // tours loop and stop on input, limits hold.
 #include <loamap/CameraController.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Cells in windows (issue 16, cells/windows.h): every face emitted by one window, and the cells
+// Cells in windows (cells/windows.h): every face emitted by one window, and the cells
 // the same as over the whole extent, on the bundled cities and on synthetic ones with faces
 // larger than their windows; the same on any number of ranks.
 #include "SplitHarness.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// CityJSON input (issue 18): the bundled Delft (LoD1, EPSG:7415, roads and land use) and Zürich
+// CityJSON input: the bundled Delft (LoD1, EPSG:7415, roads and land use) and Zürich
 // (LoD2, EPSG:2056, building parts) files, reprojection against known coordinates, and bad
 // documents. The expected counts and height ranges were computed from the files with python3
 // json (height = highest - lowest vertex of a building and its parts).

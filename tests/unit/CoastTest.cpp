@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The sea from coastlines (issue 12): synthetic coasts with known water sides, and the real
+// The sea from coastlines: synthetic coasts with known water sides, and the real
 // sample's coast.
 #include "features/sea.h"
 #include "io/OsmReader.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Pack format v4's compact geometry (issue 11): ear clipping, LOAMAP_prisms round trips, each
+// Pack format v4's compact geometry: ear clipping, LOAMAP_prisms round trips, each
 // item stored once, areas clipped to the extent, coarser LOAs holding fewer triangles, on
 // synthetic shapes and on both bundled cities (© OpenStreetMap contributors, ODbL).
 #include "codec/TileCodec.h"
@@ -293,7 +293,7 @@ TEST(CompactPackTest, WoodsTurnFlatOnFarLoas) {
     EXPECT_GT(flattened, 0);
 }
 
-// Issue 12, thesis 3.8.2: a wood is decoded as a canopy over inserted interior points with
+// Thesis 3.8.2: a wood is decoded as a canopy over inserted interior points with
 // perturbed heights and an outline with inserted, outward-jittered points; deterministic, no
 // cracks (its canopy covers the footprint once) and no folded triangles.
 TEST(CompactPackTest, WoodsGetAJitteredOutlineAndABumpyCanopy) {

@@ -312,7 +312,7 @@ TEST(CgalDoorTest, NonFiniteInputIsAnErrorNamingTheFeature) {
               (std::vector<std::uint32_t>{0, 2})); // a chain: each sees its neighbours
 }
 
-// Issue 12: LOA ranges from the data. LOA0 hands over where the median building (20 m) shrinks
+// LOA ranges from the data. LOA0 hands over where the median building (20 m) shrinks
 // to legiblePx on the reference view, LOA1 where its typical cell (85..95 m) does; each LOA
 // lasts at least a factor 1.5; --loa-ranges wins.
 TEST(GeneralizeTest, LoaRangesComeFromTheTypicalBuildingAndCell) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Labels offline (issue 14): shaping with HarfBuzz, FriBidi and FreeType's SDF glyphs; hostile
+// Labels offline: shaping with HarfBuzz, FriBidi and FreeType's SDF glyphs; hostile
 // names; the LABL and GLYP sections; street names on the bundled cities.
 #include "io/OsmReader.h"
 #include "model/model.h"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Pure parts of issue 13: lens distance fields, the route on the ground and its turns, GeoJSON
-// routes, and task-adaptive landmarks.
+// The pure parts of navigation focus: lens distance fields, the route on the ground and its
+// turns, GeoJSON routes, and task-adaptive landmarks.
 #include "landmarks/LandmarkTable.h"
 #include "lens/LensField.h"
 #include "route/RouteGeometry.h"

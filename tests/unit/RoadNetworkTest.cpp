@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The road network in the pack (issue 13): the ROAD section round-trips, rejects corrupt
+// The road network in the pack: the ROAD section round-trips, rejects corrupt
 // bytes at every length, and carries the sample city's highways with their junctions.
 #include "io/OsmReader.h"
 #include "model/model.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Routes on the pack's road network (issue 13): Dijkstra against a brute-force search on a
+// Routes on the pack's road network: Dijkstra against a brute-force search on a
 // synthetic one-way grid, the clear errors, and a real street grid.
 #include "io/OsmReader.h"
 #include "model/model.h"

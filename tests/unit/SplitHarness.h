@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The work split of issue 16 in one process, for the SplitTest cases: N "ranks" as threads that
+// The work split in one process, for the SplitTest cases: N "ranks" as threads that
 // exchange through memory (ThreadSplit), and a synthetic city whose blocks, landmarks and roads
 // straddle shard boundaries.
 #pragma once

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Line sharding (issue 16): a rank other than 0 keeps the roads and areas of its own shards,
+// Line sharding: a rank other than 0 keeps the roads and areas of its own shards,
 // and the lines its cell windows reach travel to it for that round (keepOwnLinework, lendLines;
 // the windows go to the ranks, not to the nodes). The cells and the pack stay the one
 // process's.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Input sharding (issue 16): each rank keeps its own shards' footprints, and those it needs to
+// Input sharding: each rank keeps its own shards' footprints, and those it needs to
 // close a sparse cell's part arrive from their owners.
 #include "SplitHarness.h"
 #include "generalize/generalize.h"

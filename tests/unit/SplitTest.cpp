@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The work split of issue 16 in one process: N "ranks" as threads that exchange through
+// The work split in one process: N "ranks" as threads that exchange through
 // memory (ThreadSplit), so the sanitizer builds check what loamap-pack-mpi relies on. A
 // synthetic city whose blocks, landmarks and roads straddle shard boundaries gives the same
 // cells, landmarks, hierarchy and pack bytes on 1, 2 and 3 ranks. (The MPI transport itself is

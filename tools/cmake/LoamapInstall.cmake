@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# What `cmake --install` puts in a prefix (issue 15), for apps that link loamap like any other
+# What `cmake --install` puts in a prefix, for apps that link loamap like any other
 # library: the public headers; libloamap.so (the C API only: versioned soname, nothing but
 # loamap_* exported); the static libloamap.a with the whole C++ API; a CMake package
 # (find_package(loamap) -> loamap::runtime, the shared C API, and loamap::runtime_static) and

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The route and lens options shared by loamap-render and loamap-bench (issue 13).
+// The route and lens options shared by loamap-render and loamap-bench.
 #pragma once
 
 #include "Args.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// loamap-view's scripts (issue 15): one command a line, '#' starts a comment. Parsed up front,
+// loamap-view's scripts: one command a line, '#' starts a comment. Parsed up front,
 // so a bad line fails before anything runs, naming the file and the line.
 #pragma once
 

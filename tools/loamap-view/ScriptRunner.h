@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Runs a parsed script on a Viewer with a headless context (issue 15): a simulated 60 Hz
+// Runs a parsed script on a Viewer with a headless context: a simulated 60 Hz
 // clock, so sessions are deterministic whatever the machine's speed. Shared by
 // `loamap-view --headless` and the tests.
 #pragma once

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// loamap-view's core (issue 15), shared by the window and the headless script runner: input in
+// loamap-view's core, shared by the window and the headless script runner: input in
 // window pixels goes to the runtime's CameraController, keys change the options, a simulated or
 // real clock drives update(), and frames are drawn only when the map needs one.
 #pragma once

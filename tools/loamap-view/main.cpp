@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// loamap-view: the interactive kiosk viewer (issue 15). A window through SDL2 with GLES 3 on
+// loamap-view: the interactive kiosk viewer. A window through SDL2 with GLES 3 on
 // EGL, or --headless with a script, for CI and bug reports: the same Viewer either way.
 #include "common/Main.h"
 

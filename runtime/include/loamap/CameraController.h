@@ -63,7 +63,7 @@ struct TourOptions {
 };
 
 /**
- * Gestures and camera animation for apps and the kiosk viewer (issue 15). Pure: no GL, no
+ * Gestures and camera animation for apps and the kiosk viewer. Pure: no GL, no
  * wall clock; update(dt) advances its clock, so tests and scripts are deterministic.
  *
  * Pan keeps the surface point under the finger under it (through the probe: bend, terrain,

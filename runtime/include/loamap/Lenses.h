@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Generalization lenses (thesis 3.9.2, issue 13): regions where a chosen LOA replaces the one
+// Generalization lenses (thesis 3.9.2): regions where a chosen LOA replaces the one
 // the camera distance picks, e.g. full detail along a route or around a car in an otherwise
 // abstract city. Pure data; MapRenderer::addLens() draws them.
 #pragma once

@@ -203,7 +203,7 @@ struct MapStyle {
     }
 };
 
-/** Names on the map (issue 14): shaped offline, placed every frame in screen space. */
+/** Names on the map: shaped offline, placed every frame in screen space. */
 struct LabelOptions {
     bool enabled = true;
     float sizePx = 14.0f;          ///< glyph em size on screen (CSS pixels; >= 12 legible)

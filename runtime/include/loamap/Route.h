@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Routes on the pack's road network (issue 13): the shortest path between two points, each
+// Routes on the pack's road network: the shortest path between two points, each
 // snapped to the nearest road, by length (Dijkstra, Boost.Graph), one-way streets respected
 // for cars and ignored on foot; routes from GeoJSON (an external router's geometry).
 #pragma once

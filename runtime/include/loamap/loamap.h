@@ -103,7 +103,7 @@ loamap_status loamap_set_landmarks(loamap_renderer *r, int enabled, int max_land
 loamap_status loamap_set_snap(loamap_renderer *r, int snap);
 loamap_status loamap_set_memory_budget(loamap_renderer *r, size_t gpu_bytes, size_t cpu_bytes);
 
-/* Navigation focus (issue 13). Local metres are the pack's ENU frame (x east, y north), as
+/* Navigation focus. Local metres are the pack's ENU frame (x east, y north), as
  * in loamap-inspect --json. */
 
 /** Draws a route given as `count` (>= 2) latitude/longitude pairs (degrees, WGS84:
@@ -166,7 +166,7 @@ loamap_status loamap_set_landmark(loamap_renderer *r, uint32_t index, int enable
                                   double d_start_m, double d_end_m);
 loamap_status loamap_set_route_boost(loamap_renderer *r, double route_boost_m);
 
-/** Labels (issue 14): on (1) or off (0); glyph size in CSS pixels (<= 0 keeps it, 14 by
+/** Labels: on (1) or off (0); glyph size in CSS pixels (<= 0 keeps it, 14 by
  *  default) and the framebuffer's device pixel ratio (<= 0 keeps it). */
 loamap_status loamap_set_labels(loamap_renderer *r, int enabled, double size_px,
                                 double device_pixel_ratio);
@@ -176,7 +176,7 @@ loamap_status loamap_set_labels(loamap_renderer *r, int enabled, double size_px,
 loamap_status loamap_set_label_style(loamap_renderer *r, const float *fill_rgba,
                                      const float *halo_rgba, double halo_px);
 
-/* ---- Frame loop and gestures (issue 15) ------------------------------------------------
+/* ---- Frame loop and gestures ------------------------------------------------
  * Pixels are the framebuffer's (x right, y down from the top left), the same as loamap_render's
  * width and height; on a high-density screen multiply the toolkit's points by pixel_ratio. */
 

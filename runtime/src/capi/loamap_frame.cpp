@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The C API's frame loop and gestures (issue 15): a CameraController per renderer, the app's
+// The C API's frame loop and gestures: a CameraController per renderer, the app's
 // clock advanced by loamap_update, render on demand through MapRenderer::needsFrame.
 #include "capi/CApi.h"
 

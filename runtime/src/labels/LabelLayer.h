@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The renderer's labels (issue 14): placement after the deformation chain (the bend for roads
+// The renderer's labels: placement after the deformation chain (the bend for roads
 // and points, the landmark frame for landmark names) and the SDF pass, last in the frame.
 #pragma once
 

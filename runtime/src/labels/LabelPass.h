@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Draws placed labels (issue 14): the glyph atlas uploaded once, the frame's glyph quads in
+// Draws placed labels: the glyph atlas uploaded once, the frame's glyph quads in
 // one dynamic buffer, one draw for fill and halo, over the whole scene without depth.
 #pragma once
 

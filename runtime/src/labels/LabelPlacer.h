@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Label placement (issue 14), every frame in screen space after the deformation chain: road
+// Label placement, every frame in screen space after the deformation chain: road
 // names along their projected centrelines (centred by arc length, each glyph on the tangent,
 // flipped upright, rejected where the path turns too much under a glyph, repeated along long
 // roads), landmark names above the scaled and displaced landmark, place and water names at

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Task-adaptive landmarks (thesis 4.1, issue 13): the table the frame selects from is the
+// Task-adaptive landmarks (thesis 4.1): the table the frame selects from is the
 // pack's with the task's say on each landmark (weight, interval, off) and, with a route, the
 // landmarks at its decision points ranked above all others. Pure (no GL).
 #pragma once

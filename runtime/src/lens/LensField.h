@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Lens shapes as signed distances (issue 13): exact on the CPU (shapeDistance) and as the
+// Lens shapes as signed distances: exact on the CPU (shapeDistance) and as the
 // field the shaders read (chunks/lens.glsl): kLensFieldTexels² distances over a rectangle
 // around the shape, bilinearly filtered. Distances are smooth across texels (unlike an
 // inside/outside mask), so the drawn edge follows the shape without a staircase. Pure (no GL).

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The renderer's generalization lenses (issue 13): ids, priority order, the field texture
+// The renderer's generalization lenses: ids, priority order, the field texture
 // (one slot of kLensFieldTexels rows per polygon or polyline lens, re-rasterized only when its
 // shape changes: moving a lens or changing its LOA, priority or anchor is a uniform update),
 // the LensBlock of each frame, and the regions whose tiles the lenses need.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The per-feature LOA state (issue 13): what the LOA choice and the generalization lenses
+// The per-feature LOA state: what the LOA choice and the generalization lenses
 // decide for each feature (alpha, growth, lens membership) is the same at all its vertices,
 // so one fragment per feature computes it each frame (feature_state.frag) into an RGBA16UI
 // texture that the city programs read per vertex (chunks/feature_state.glsl). Lenses then

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Snap at rest (thesis 3.9.3, issue 12): while the camera moves, LOAs cross-fade; once it has
+// Snap at rest (thesis 3.9.3): while the camera moves, LOAs cross-fade; once it has
 // stayed still (eye moving less than a fraction of the viewing distance per frame) for a
 // while, the view eases to the dominant LOA alone, and eases back when the camera moves
 // again. Driven by the app's clock only (time passed in), so it is testable and headless

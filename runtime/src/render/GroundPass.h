@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The ground under the city (issue 12): without it the clear colour shows through every gap
+// The ground under the city: without it the clear colour shows through every gap
 // between blocks and every squeeze zone cut around a landmark. A flat grid over the pack's
 // extent, fine enough to follow the non-linear bend, drawn after the sky and before
 // everything else, without depth: whatever the city draws lies on it. A pack with terrain

@@ -68,7 +68,7 @@ struct MapRenderer::Impl {
     // The clock: update()'s time once an app drives it, else a monotonic clock.
     std::optional<double> appTimeS;
     std::chrono::steady_clock::time_point created = std::chrono::steady_clock::now();
-    // Render on demand (issue 15): something changed since the last frame, or that frame was
+    // Render on demand: something changed since the last frame, or that frame was
     // not yet at rest (tiles loading, an animation or fade running).
     bool dirty = true;
     bool lastSettled = false;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The scene as the camera controller sees it through a MapRenderer (issue 15): points are drawn
+// The scene as the camera controller sees it through a MapRenderer: points are drawn
 // through the view mode's bend, and the surface under a pixel is the picked feature's box or
 // the ground the road network's node heights give.
 #pragma once

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// What the route overlay and the task-adaptive landmarks need from a route (issue 13): the
+// What the route overlay and the task-adaptive landmarks need from a route: the
 // line densified and lifted onto the ground, its turns, and routes from GeoJSON. Pure (no GL).
 #pragma once
 

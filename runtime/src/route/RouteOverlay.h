@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// A route set on the renderer (issue 13): its points and turns, the ribbon that draws it and
+// A route set on the renderer: its points and turns, the ribbon that draws it and
 // the corridor and destination lenses it adds to the lens stack.
 #pragma once
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The route overlay that abstraction cannot hide (thesis 3.8.3, issue 13): a ribbon drawn
+// The route overlay that abstraction cannot hide (thesis 3.8.3): a ribbon drawn
 // after the city, in full colour where it is in front (depth <=) and at `hiddenAlpha` where a
 // building or block stands before it (depth >), so the route reads through every LOA, view
 // and terrain. The frame and bend blocks are bound by the caller.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Per-feature draws (issue 11): a city tile's triangles come in runs of one feature (the
+// Per-feature draws: a city tile's triangles come in runs of one feature (the
 // decoders emit a feature's triangles together), so each pass can draw only the index ranges
 // of the features it shows — the opaque pass those fully shown, the translucent pass those
 // fading — instead of the whole tile with every other feature culled vertex by vertex. The

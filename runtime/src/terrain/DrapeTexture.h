@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Roads and areas on stepped terrain (issue 12): draped vertex by vertex on the smooth surface
+// Roads and areas on stepped terrain: draped vertex by vertex on the smooth surface
 // they cut through the treads and float over the risers. In stepped mode they are drawn from
 // above into this texture instead, over the region of the city tiles in view, and the terrain
 // shader paints it on the surface it draws (treads and risers, at every gamma).

@@ -79,9 +79,9 @@ Bend bendFor(const Camera &camera, ViewMode mode) {
     if (mode == ViewMode::BirdsEye) {
         // Bird's-eye is for a camera looking down (thesis Fig. 4.14): the ground bends away by
         // a little less than the pitch, so a horizon appears a fifth of the view below the top
-        // edge with the far city standing side-on on it — its silhouette against the sky —
-        // while the ground never turns its back to the camera (the old 60 deg bend did at
-        // pitch 45 and faded out towards a top view, which got no horizon at all).
+        // edge with the far city standing side-on on it, its silhouette against the sky. Staying
+        // below the pitch, the bend never turns the ground's back to the camera; growing with
+        // it, the bend gives even a view straight down a horizon.
         b.angleRad = glm::radians(std::max(0.0, pitch - kBirdsEyeHorizonShare * camera.fovYDeg));
         b.radiusM = std::max(50.0, 0.5 * camera.distanceM());
         return b;

@@ -203,7 +203,7 @@ inline constexpr std::uint32_t kSectionStrings = fourcc("STRS");
 inline constexpr std::uint32_t kSectionTerrain = fourcc("TERR");
 inline constexpr std::size_t kTerrainRecordSize = 32;
 
-/** Road network (optional; issue 13): the centrelines of the OSM highways, with junctions as
+/** Road network (optional): the centrelines of the OSM highways, with junctions as
  *  shared nodes. Count = roads; payload varints (LEB128, z = zigzag): v node count; u8 1 when
  *  node heights follow (else 0); per node z dx, z dy from the previous node (kRoadQuantumM;
  *  node 0 from (0, 0)); with heights, per node z dz (kRoadQuantumM, the ground under it, from
@@ -221,7 +221,7 @@ inline constexpr std::uint32_t kMaxRoads = 1u << 22;
 inline constexpr std::uint32_t kMaxRoadNodes = 1u << 26;
 inline constexpr std::uint32_t kMaxRoadText = 1024; ///< bytes of a name or ref
 
-/** Labels (optional; issue 14): text shaped offline. Count = labels; payload varints: per
+/** Labels (optional): text shaped offline. Count = labels; payload varints: per
  *  label u8 kind (LabelKind), u8 rank, v feature id + 1 (0: none), v text length + UTF-8
  *  (<= kMaxLabelText), v glyph count (<= kMaxLabelGlyphs), per glyph v atlas glyph, z x, z y
  *  (1/16 px at the atlas' emPx, x from the previous glyph's), v advance (1/16 px), v point

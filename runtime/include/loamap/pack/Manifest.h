@@ -101,7 +101,7 @@ struct RoadSummary {
 };
 RoadSummary summarizeRoads(const RoadNetwork &network);
 
-/** Label kinds (issue 14). */
+/** Label kinds. */
 enum class LabelKind : std::uint8_t {
     Road = 0,
     Landmark = 1,
