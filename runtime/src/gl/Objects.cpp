@@ -72,6 +72,23 @@ void VertexArray::attributeInt(const Buffer &buffer, GLuint location, GLint comp
     LOAMAP_GL_CHECK("glVertexAttribIPointer");
 }
 
+void Mesh::upload(const void *vertexData, std::size_t vertexBytes, GLsizei stride,
+                  std::span<const VertexAttribute> layout,
+                  std::span<const std::uint32_t> triangleIndices, GLenum usage) {
+    vao.bind();
+    vertices.setData(vertexData, vertexBytes, usage);
+    for (const VertexAttribute &a : layout) {
+        if (a.read == VertexRead::Integer)
+            vao.attributeInt(vertices, a.location, a.components, a.type, stride, a.offset);
+        else
+            vao.attribute(vertices, a.location, a.components, a.type,
+                          a.read == VertexRead::Normalized, stride, a.offset);
+    }
+    indices.setData(triangleIndices.data(), triangleIndices.size_bytes(), usage);
+    VertexArray::unbind();
+    indexCount = GLsizei(triangleIndices.size());
+}
+
 Texture::Texture() : Handle(genOne(glGenTextures), true) {}
 
 void Texture::bind(GLuint unit) const {

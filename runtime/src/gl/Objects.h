@@ -10,6 +10,8 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -166,13 +168,42 @@ class Program : public Handle<ProgramDeleter> {
     mutable std::unordered_map<std::string, GLint> mUniforms;
 };
 
-/** A vertex array with its vertex and 32-bit index buffers: the small meshes a pass owns
- *  (the ground grid, the route ribbon). */
-struct IndexedMesh {
+/** How a vertex shader reads an attribute: as floats, as integers scaled to [-1, 1] or [0, 1],
+ *  or as integers (glVertexAttribIPointer). */
+enum class VertexRead { Float, Normalized, Integer };
+
+/** One attribute of an interleaved vertex: its location, its `components` of `type` at `offset`
+ *  bytes into the vertex, and how the shader reads them. */
+struct VertexAttribute {
+    GLuint location;
+    GLint components;
+    GLenum type;
+    std::size_t offset;
+    VertexRead read = VertexRead::Float;
+};
+
+/** A vertex array with its vertex and 32-bit index buffers: every indexed mesh on the GPU (city
+ *  and terrain tiles, stepped terrain, the ground grid, the route ribbon, the label quads, the
+ *  test renderer's meshes). */
+struct Mesh {
     Buffer vertices{GL_ARRAY_BUFFER};
     Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
     VertexArray vao;
     GLsizei indexCount = 0;
+
+    /** Replaces both buffers: `vertexBytes` bytes of interleaved vertices `stride` bytes apart,
+     *  read through `layout`, and `triangleIndices`. Leaves no vertex array bound. */
+    void upload(const void *vertexData, std::size_t vertexBytes, GLsizei stride,
+                std::span<const VertexAttribute> layout,
+                std::span<const std::uint32_t> triangleIndices, GLenum usage = GL_STATIC_DRAW);
+    template <typename Vertex>
+    void upload(const std::vector<Vertex> &vertexData, std::span<const VertexAttribute> layout,
+                std::span<const std::uint32_t> triangleIndices, GLenum usage = GL_STATIC_DRAW) {
+        upload(vertexData.data(), vertexData.size() * sizeof(Vertex), GLsizei(sizeof(Vertex)),
+               layout, triangleIndices, usage);
+    }
+    /** Bytes in the two buffers. */
+    std::size_t bytes() const noexcept { return vertices.size() + indices.size(); }
 };
 
 } // namespace loamap::gl

@@ -47,18 +47,11 @@ std::uint64_t LabelPass::draw(const gl::Program &program, std::span<const Placed
     if (mAtlas.empty() || glyphs.empty()) return 0;
     const GlyphQuads q = glyphQuads(glyphs, mAtlas);
     if (q.indices.empty()) return 0;
-    mMesh.vao.bind();
-    mMesh.vertices.setData(q.vertices.data(), q.vertices.size() * sizeof(float), GL_STREAM_DRAW);
-    const GLsizei stride = 5 * sizeof(float);
-    mMesh.vao.attribute(mMesh.vertices, gl::kAttrPosition, 2, GL_FLOAT, false, stride, 0);
-    mMesh.vao.attribute(mMesh.vertices, gl::kAttrNormal, 2, GL_FLOAT, false, stride,
-                        2 * sizeof(float));
-    mMesh.vao.attribute(mMesh.vertices, gl::kAttrColor, 1, GL_FLOAT, false, stride,
-                        4 * sizeof(float));
-    mMesh.indices.setData(q.indices.data(), q.indices.size() * sizeof(std::uint32_t),
-                          GL_STREAM_DRAW);
-    gl::VertexArray::unbind();
-    mMesh.indexCount = GLsizei(q.indices.size());
+    constexpr gl::VertexAttribute layout[] = {{gl::kAttrPosition, 2, GL_FLOAT, 0},
+                                              {gl::kAttrNormal, 2, GL_FLOAT, 2 * sizeof(float)},
+                                              {gl::kAttrColor, 1, GL_FLOAT, 4 * sizeof(float)}};
+    mMesh.upload(q.vertices.data(), q.vertices.size() * sizeof(float), 5 * sizeof(float), layout,
+                 q.indices, GL_STREAM_DRAW);
     program.use();
     program.set("u_viewportPx", glm::vec2(float(width), float(height)));
     program.set("u_fill", o.fill);

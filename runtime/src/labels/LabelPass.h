@@ -29,7 +29,7 @@ class LabelPass {
   private:
     const pack::GlyphAtlas &mAtlas;
     gl::Texture mTexture{gl::NoCreate};
-    gl::IndexedMesh mMesh;
+    gl::Mesh mMesh;
 };
 
 } // namespace loamap

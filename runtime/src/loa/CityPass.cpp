@@ -11,9 +11,9 @@ namespace loamap {
 namespace {
 
 void drawWhole(const CityDraw &v, FrameStats &st) {
-    gl::drawTriangles(v.gpu->vao, v.gpu->indexCount);
+    gl::drawTriangles(v.gpu->mesh.vao, v.gpu->mesh.indexCount);
     st.drawCalls++;
-    st.triangles += std::uint64_t(v.gpu->indexCount / 3);
+    st.triangles += std::uint64_t(v.gpu->mesh.indexCount / 3);
 }
 
 // A tile and, when its features are weighed, the ranges of the pass drawing it.
@@ -29,7 +29,7 @@ void drawRanged(const std::vector<RangedDraw> &draws, FrameStats &st) {
             continue;
         }
         if (d.ranges->empty()) continue;
-        gl::drawTriangleRanges(d.tile->gpu->vao, *d.ranges);
+        gl::drawTriangleRanges(d.tile->gpu->mesh.vao, *d.ranges);
         st.drawCalls += std::uint32_t(d.ranges->size());
         for (const IndexRange &r : *d.ranges)
             st.triangles += r.count / 3;

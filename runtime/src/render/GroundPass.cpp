@@ -31,13 +31,8 @@ GroundGrid groundGrid(const std::array<double, 4> &b, int cells) {
 
 GroundPass::GroundPass(const std::array<double, 4> &boundsM) {
     const GroundGrid g = groundGrid(boundsM, groundCells(boundsM));
-    mMesh.vao.bind();
-    mMesh.vertices.setData(g.positions.data(), g.positions.size() * sizeof(glm::vec3));
-    mMesh.vao.attribute(mMesh.vertices, gl::kAttrPosition, 3, GL_FLOAT, false, sizeof(glm::vec3),
-                        0);
-    mMesh.indices.setData(g.indices.data(), g.indices.size() * sizeof(std::uint32_t));
-    gl::VertexArray::unbind();
-    mMesh.indexCount = GLsizei(g.indices.size());
+    constexpr gl::VertexAttribute layout[] = {{gl::kAttrPosition, 3, GL_FLOAT, 0}};
+    mMesh.upload(g.positions, layout, g.indices);
 }
 
 std::uint64_t GroundPass::draw(const gl::Program &program, const glm::vec4 &colour) const {

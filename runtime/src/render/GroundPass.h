@@ -33,7 +33,7 @@ class GroundPass {
     std::uint64_t draw(const gl::Program &program, const glm::vec4 &colour) const;
 
   private:
-    gl::IndexedMesh mMesh;
+    gl::Mesh mMesh;
 };
 
 } // namespace loamap

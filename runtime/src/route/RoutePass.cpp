@@ -27,19 +27,12 @@ RouteRibbon routeRibbon(std::span<const glm::dvec3> p) {
 void RoutePass::set(std::span<const glm::dvec3> pointsEnu) {
     const RouteRibbon r = routeRibbon(pointsEnu);
     using V = RouteRibbon::Vertex;
-    mMesh.vao.bind();
-    mMesh.vertices.setData(r.vertices.data(), r.vertices.size() * sizeof(V));
-    mMesh.vao.attribute(mMesh.vertices, gl::kAttrPosition, 3, GL_FLOAT, false, sizeof(V),
-                        offsetof(V, point));
-    mMesh.vao.attribute(mMesh.vertices, gl::kAttrNormal, 3, GL_FLOAT, false, sizeof(V),
-                        offsetof(V, previous));
-    mMesh.vao.attribute(mMesh.vertices, gl::kAttrColor, 3, GL_FLOAT, false, sizeof(V),
-                        offsetof(V, next));
-    mMesh.vao.attribute(mMesh.vertices, gl::kAttrStepNormal, 1, GL_FLOAT, false, sizeof(V),
-                        offsetof(V, side));
-    mMesh.indices.setData(r.indices.data(), r.indices.size() * sizeof(std::uint32_t));
-    gl::VertexArray::unbind();
-    mMesh.indexCount = GLsizei(r.indices.size());
+    constexpr gl::VertexAttribute layout[] = {
+        {gl::kAttrPosition, 3, GL_FLOAT, offsetof(V, point)},
+        {gl::kAttrNormal, 3, GL_FLOAT, offsetof(V, previous)},
+        {gl::kAttrColor, 3, GL_FLOAT, offsetof(V, next)},
+        {gl::kAttrStepNormal, 1, GL_FLOAT, offsetof(V, side)}};
+    mMesh.upload(r.vertices, layout, r.indices);
 }
 
 void RoutePass::clear() { mMesh.indexCount = 0; }

@@ -39,7 +39,7 @@ class RoutePass {
                        const RouteOverlayOptions &options) const;
 
   private:
-    gl::IndexedMesh mMesh;
+    gl::Mesh mMesh;
 };
 
 } // namespace loamap

@@ -184,20 +184,12 @@ void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
             continue;
         }
         auto gpu = std::make_unique<GpuTile>();
-        gpu->vao.bind();
-        gpu->vertices.setData(result->vertices.data(),
-                              result->vertices.size() * sizeof(TileVertex));
-        constexpr auto stride = static_cast<GLsizei>(sizeof(TileVertex));
-        gpu->vao.attribute(gpu->vertices, gl::kAttrPosition, 3, GL_FLOAT, false, stride,
-                           offsetof(TileVertex, position));
-        gpu->vao.attribute(gpu->vertices, gl::kAttrNormal, 3, GL_BYTE, true, stride,
-                           offsetof(TileVertex, normal));
-        gpu->vao.attributeInt(gpu->vertices, gl::kAttrFeature, 1, GL_UNSIGNED_INT, stride,
-                              offsetof(TileVertex, featureId));
-        gpu->indices.setData(result->indices.data(),
-                             result->indices.size() * sizeof(std::uint32_t));
-        gl::VertexArray::unbind();
-        gpu->indexCount = static_cast<GLsizei>(result->indices.size());
+        constexpr gl::VertexAttribute layout[] = {
+            {gl::kAttrPosition, 3, GL_FLOAT, offsetof(TileVertex, position)},
+            {gl::kAttrNormal, 3, GL_BYTE, offsetof(TileVertex, normal), gl::VertexRead::Normalized},
+            {gl::kAttrFeature, 1, GL_UNSIGNED_INT, offsetof(TileVertex, featureId),
+             gl::VertexRead::Integer}};
+        gpu->mesh.upload(result->vertices, layout, result->indices);
         gpu->runs = std::move(result->runs);
         if (mPack->manifest().tiles[tile].loa == pack::kTerrainLoa) {
             for (const TileVertex &v : result->vertices) {

@@ -41,10 +41,7 @@ struct DecodedTile {
 };
 
 struct GpuTile {
-    gl::Buffer vertices{GL_ARRAY_BUFFER};
-    gl::Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
-    gl::VertexArray vao;
-    GLsizei indexCount = 0;
+    gl::Mesh mesh;
     std::vector<FeatureRun> runs; ///< per-feature index ranges (empty: draw it whole)
     std::size_t bytes = 0;
     // Terrain tiles keep their mesh on the CPU for the step tessellation.

@@ -45,22 +45,14 @@ const SteppedTiles::Mesh &SteppedTiles::meshFor(std::uint32_t tile, const GpuTil
                  feature};
     }
     auto out = std::make_unique<Mesh>();
-    out->vao.bind();
-    out->vertices.setData(vs.data(), vs.size() * sizeof(StepGpuVertex));
-    constexpr auto stride = GLsizei(sizeof(StepGpuVertex));
-    out->vao.attribute(out->vertices, gl::kAttrPosition, 3, GL_FLOAT, false, stride,
-                       offsetof(StepGpuVertex, pos));
-    out->vao.attribute(out->vertices, gl::kAttrQuantized, 1, GL_FLOAT, false, stride,
-                       offsetof(StepGpuVertex, quantized));
-    out->vao.attribute(out->vertices, gl::kAttrNormal, 3, GL_FLOAT, false, stride,
-                       offsetof(StepGpuVertex, normal));
-    out->vao.attribute(out->vertices, gl::kAttrStepNormal, 3, GL_FLOAT, false, stride,
-                       offsetof(StepGpuVertex, stepNormal));
-    out->vao.attributeInt(out->vertices, gl::kAttrFeature, 1, GL_UNSIGNED_INT, stride,
-                          offsetof(StepGpuVertex, feature));
-    out->indices.setData(m.indices.data(), m.indices.size() * sizeof(std::uint32_t));
-    gl::VertexArray::unbind();
-    out->indexCount = GLsizei(m.indices.size());
+    constexpr gl::VertexAttribute layout[] = {
+        {gl::kAttrPosition, 3, GL_FLOAT, offsetof(StepGpuVertex, pos)},
+        {gl::kAttrQuantized, 1, GL_FLOAT, offsetof(StepGpuVertex, quantized)},
+        {gl::kAttrNormal, 3, GL_FLOAT, offsetof(StepGpuVertex, normal)},
+        {gl::kAttrStepNormal, 3, GL_FLOAT, offsetof(StepGpuVertex, stepNormal)},
+        {gl::kAttrFeature, 1, GL_UNSIGNED_INT, offsetof(StepGpuVertex, feature),
+         gl::VertexRead::Integer}};
+    out->mesh.upload(vs, layout, m.indices);
     out->baseM = iso.baseM;
     out->stepM = iso.stepM;
     out->indexEvery = indexEvery;

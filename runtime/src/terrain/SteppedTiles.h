@@ -17,10 +17,7 @@ namespace loamap {
 class SteppedTiles {
   public:
     struct Mesh {
-        gl::Buffer vertices{GL_ARRAY_BUFFER};
-        gl::Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
-        gl::VertexArray vao;
-        GLsizei indexCount = 0;
+        gl::Mesh mesh;
         double baseM = 0.0, stepM = 0.0;
         int indexEvery = 0;
         const GpuTile *source = nullptr;

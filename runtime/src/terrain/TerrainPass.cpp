@@ -43,20 +43,20 @@ void TerrainPass::draw(const gl::Program &p, const std::vector<Tile> &tiles,
     gl::setPassState(
         gl::PassState::TwoSided); // skirts and walls are seen from both sides at grazing angles
     for (const Tile &t : tiles) {
-        GLsizei count = t.gpu->indexCount;
+        GLsizei count = t.gpu->mesh.indexCount;
         if (isStepped) {
             const SteppedTiles::Mesh &s =
                 mStepped.meshFor(t.index, *t.gpu, iso, o.indexEvery, st.tessellationMs);
-            count = s.indexCount;
+            count = s.mesh.indexCount;
             for (std::size_t k = 0; k < s.anchors.size() && k < 4096; ++k)
                 mAnchors.push_back({(t.index << 12) | std::uint32_t(k), s.anchors[k].pointEnu,
                                     s.anchors[k].valueM});
-            gl::drawTriangles(s.vao, count);
+            gl::drawTriangles(s.mesh.vao, count);
         } else {
-            t.gpu->vao.bind();
+            t.gpu->mesh.vao.bind();
             gl::constantAttribute(gl::kAttrQuantized, 0.0f);
             gl::constantAttribute(gl::kAttrStepNormal, 0.0f, 0.0f, 1.0f);
-            gl::drawTriangles(t.gpu->vao, count);
+            gl::drawTriangles(t.gpu->mesh.vao, count);
         }
         st.drawCalls++;
         st.terrainTiles++;

@@ -17,11 +17,8 @@ namespace loamap {
 
 namespace {
 
-struct GpuMesh {
-    gl::Buffer vertices{GL_ARRAY_BUFFER};
-    gl::Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
-    gl::VertexArray vao;
-    GLsizei indexCount = 0;
+struct PlacedMesh {
+    gl::Mesh mesh;
     glm::dvec3 originEnu{0.0};
 };
 
@@ -30,7 +27,7 @@ struct GpuMesh {
 struct Renderer::Impl {
     gl::Program mesh{gl::NoCreate};
     gl::UniformBlocks blocks;
-    std::vector<GpuMesh> meshes;
+    std::vector<PlacedMesh> meshes;
     LightSettings light;
     RenderStats stats;
 };
@@ -49,20 +46,13 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
 }
 
 std::uint32_t Renderer::addMesh(const MeshData &mesh, glm::dvec3 originEnu) {
-    GpuMesh &g = mImpl->meshes.emplace_back();
+    PlacedMesh &g = mImpl->meshes.emplace_back();
     g.originEnu = originEnu;
-    g.indexCount = static_cast<GLsizei>(mesh.indices.size());
-    g.vao.bind();
-    g.vertices.setData(mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex));
-    constexpr auto stride = static_cast<GLsizei>(sizeof(Vertex));
-    g.vao.attribute(g.vertices, gl::kAttrPosition, 3, GL_FLOAT, false, stride,
-                    offsetof(Vertex, position));
-    g.vao.attribute(g.vertices, gl::kAttrNormal, 3, GL_FLOAT, false, stride,
-                    offsetof(Vertex, normal));
-    g.vao.attribute(g.vertices, gl::kAttrColor, 4, GL_UNSIGNED_BYTE, true, stride,
-                    offsetof(Vertex, color));
-    g.indices.setData(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t));
-    gl::VertexArray::unbind();
+    constexpr gl::VertexAttribute layout[] = {
+        {gl::kAttrPosition, 3, GL_FLOAT, offsetof(Vertex, position)},
+        {gl::kAttrNormal, 3, GL_FLOAT, offsetof(Vertex, normal)},
+        {gl::kAttrColor, 4, GL_UNSIGNED_BYTE, offsetof(Vertex, color), gl::VertexRead::Normalized}};
+    g.mesh.upload(mesh.vertices, layout, mesh.indices);
     return static_cast<std::uint32_t>(mImpl->meshes.size() - 1);
 }
 
@@ -81,12 +71,12 @@ void Renderer::render(const Camera &camera, int width, int height) {
     style.ambient = d.light.ambient;
     d.blocks.setFrame(frameBlock(camera, static_cast<double>(width) / height, style, Bend{}));
     d.blocks.bind();
-    for (const GpuMesh &m : d.meshes) {
+    for (const PlacedMesh &m : d.meshes) {
         d.mesh.set("u_model", glm::mat4(glm::translate(glm::dmat4(1.0), m.originEnu)));
-        gl::drawTriangles(m.vao, m.indexCount);
+        gl::drawTriangles(m.mesh.vao, m.mesh.indexCount);
         d.stats.drawCalls++;
-        d.stats.triangles += static_cast<std::uint64_t>(m.indexCount / 3);
-        d.stats.gpuBytes += m.vertices.size() + m.indices.size();
+        d.stats.triangles += static_cast<std::uint64_t>(m.mesh.indexCount / 3);
+        d.stats.gpuBytes += m.mesh.bytes();
     }
     LOAMAP_GL_CHECK("Renderer::render");
 }
