@@ -22,8 +22,8 @@ foreach(f include/loamap/loamap.h include/loamap/MapRenderer.h lib/libloamap.a
     endif()
 endforeach()
 # Internals of the tree are not installed, and no installed header names one.
-foreach(f pack/EarClip.h pack/EdgeSplit.h pack/WoodCanopy.h pack/Prisms.h pack/Varint.h pack/Bytes.h pack/Deflate.h Parallel.h
-          Planar.h Names.h FileIo.h Check.h)
+foreach(f pack/EarClip.h pack/EdgeSplit.h pack/WoodCanopy.h pack/Prisms.h pack/Varint.h pack/Bytes.h pack/Deflate.h
+          pack/Glb.h Parallel.h Planar.h TileMesh.h Names.h FileIo.h Check.h)
     if(EXISTS ${prefix}/include/loamap/${f})
         message(FATAL_ERROR "installed, but not for apps: include/loamap/${f}")
     endif()

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "PlainGlb.h"
 
+#include <loamap/pack/Glb.h>
+
 #include <algorithm>
-#include <cstring>
+#include <array>
 #include <nlohmann/json.hpp>
-#include <string>
 
 namespace loamap::tools {
 
@@ -15,15 +16,9 @@ template <typename T> void append(std::vector<std::uint8_t> &out, const std::vec
     out.insert(out.end(), p, p + v.size() * sizeof(T));
 }
 
-void put32(std::vector<std::uint8_t> &out, std::uint32_t v) {
-    std::uint8_t b[4];
-    std::memcpy(b, &v, 4);
-    out.insert(out.end(), b, b + 4);
-}
-
 } // namespace
 
-std::vector<std::uint8_t> plainGlb(const testing::DecodedTile &m) {
+std::vector<std::uint8_t> plainGlb(const TileMesh &m) {
     using nlohmann::json;
     std::vector<float> ids(m.featureIds.begin(), m.featureIds.end());
     std::vector<std::uint8_t> bin;
@@ -70,22 +65,7 @@ std::vector<std::uint8_t> plainGlb(const testing::DecodedTile &m) {
            {"type", "SCALAR"}}}},
         {"bufferViews", views},
         {"buffers", {{{"byteLength", bin.size()}}}}};
-    std::string text = doc.dump();
-    while (text.size() % 4)
-        text += ' ';
-    while (bin.size() % 4)
-        bin.push_back(0);
-    std::vector<std::uint8_t> out;
-    put32(out, 0x46546C67); // "glTF"
-    put32(out, 2);
-    put32(out, std::uint32_t(12 + 8 + text.size() + 8 + bin.size()));
-    put32(out, std::uint32_t(text.size()));
-    put32(out, 0x4E4F534A); // JSON
-    out.insert(out.end(), text.begin(), text.end());
-    put32(out, std::uint32_t(bin.size()));
-    put32(out, 0x004E4942); // BIN
-    out.insert(out.end(), bin.begin(), bin.end());
-    return out;
+    return pack::writeGlb(doc.dump(), bin);
 }
 
 } // namespace loamap::tools

@@ -3,7 +3,7 @@
 // `loamap-inspect --extract` writes for LOAMAP_prisms tiles, so any glTF tool reads them.
 #pragma once
 
-#include <loamap/testing/Tiles.h>
+#include <loamap/TileMesh.h>
 
 #include <cstdint>
 #include <vector>
@@ -12,6 +12,6 @@ namespace loamap::tools {
 
 /** POSITION, NORMAL, _FEATURE_ID_0 (float) and 32-bit indices; ENU z-up turned to glTF y-up
  *  by the node matrix, as the packed tiles do. */
-std::vector<std::uint8_t> plainGlb(const testing::DecodedTile &mesh);
+std::vector<std::uint8_t> plainGlb(const TileMesh &mesh);
 
 } // namespace loamap::tools

@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "GlbContainer.h"
 
+#include <loamap/pack/Glb.h>
+
 #include <cstring>
 
 namespace loamap {
 
 namespace {
-
-constexpr std::uint32_t kGlbMagic = 0x46546C67; // "glTF"
-constexpr std::uint32_t kChunkJson = 0x4E4F534A;
-constexpr std::uint32_t kChunkBin = 0x004E4942;
 
 std::uint32_t u32(const std::uint8_t *p) {
     std::uint32_t v;
@@ -28,7 +26,8 @@ long long intMember(const nlohmann::json &obj, const char *key) {
 }
 
 Result<GlbPrimitive> parseGlb(std::span<const std::uint8_t> glb) {
-    if (glb.size() < 20 || u32(glb.data()) != kGlbMagic || u32(glb.data() + 4) != 2)
+    if (glb.size() < 20 || u32(glb.data()) != pack::kGlbMagic ||
+        u32(glb.data() + 4) != pack::kGlbVersion)
         return fail(ErrorCode::BadFormat, "tile is not a glTF 2.0 binary");
     if (u32(glb.data() + 8) != glb.size())
         return fail(ErrorCode::BadFormat, "tile glTF length does not match its size");
@@ -41,9 +40,9 @@ Result<GlbPrimitive> parseGlb(std::span<const std::uint8_t> glb) {
         at += 8;
         if (length > glb.size() - at)
             return fail(ErrorCode::BadFormat, "tile glTF chunk runs past the end");
-        if (type == kChunkJson && json.empty())
+        if (type == pack::kGlbChunkJson && json.empty())
             json = glb.subspan(at, length);
-        else if (type == kChunkBin && out.binary.empty())
+        else if (type == pack::kGlbChunkBin && out.binary.empty())
             out.binary = glb.subspan(at, length);
         at += length;
     }

@@ -3,22 +3,12 @@
 #pragma once
 
 #include <loamap/Result.h>
-
-#include <glm/glm.hpp>
+#include <loamap/TileMesh.h>
 
 #include <cstdint>
 #include <span>
-#include <vector>
 
 namespace loamap {
-
-/** A decoded city or terrain tile: indexed triangles with a feature id per vertex. */
-struct TileMesh {
-    std::vector<glm::vec3> positions; ///< local ENU metres (z up)
-    std::vector<glm::vec3> normals;
-    std::vector<std::uint32_t> featureIds;
-    std::vector<std::uint32_t> indices;
-};
 
 /**
  * Decodes a tile blob: a glTF 2.0 binary (codec/GlbContainer) whose single primitive is

@@ -7,12 +7,7 @@
 
 namespace loamap::testing {
 
-Result<DecodedTile> decodeTile(std::span<const std::uint8_t> glb) {
-    auto mesh = loamap::decodeTile(glb);
-    if (!mesh) return tl::unexpected(mesh.error());
-    return DecodedTile{std::move(mesh->positions), std::move(mesh->normals),
-                       std::move(mesh->featureIds), std::move(mesh->indices)};
-}
+Result<TileMesh> decodeTile(std::span<const std::uint8_t> glb) { return loamap::decodeTile(glb); }
 
 bool isPrismTile(std::span<const std::uint8_t> blob) {
     auto glb = parseGlb(blob);

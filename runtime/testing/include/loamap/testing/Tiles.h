@@ -4,26 +4,16 @@
 #pragma once
 
 #include <loamap/Result.h>
-
-#include <glm/glm.hpp>
+#include <loamap/TileMesh.h>
 
 #include <cstdint>
 #include <span>
-#include <vector>
 
 namespace loamap::testing {
 
-/** Indexed triangles with a feature id per vertex, local ENU metres (z up). */
-struct DecodedTile {
-    std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;
-    std::vector<std::uint32_t> featureIds;
-    std::vector<std::uint32_t> indices;
-};
-
 /** Decodes a tile blob (a glTF 2.0 binary around one compressed mesh) as the runtime does;
  *  BadFormat for malformed bytes. */
-Result<DecodedTile> decodeTile(std::span<const std::uint8_t> glb);
+Result<TileMesh> decodeTile(std::span<const std::uint8_t> glb);
 
 /** True for a tile in loamap's own LOAMAP_prisms codec (its primitive names the extension). */
 bool isPrismTile(std::span<const std::uint8_t> glb);
