@@ -3,6 +3,7 @@
 
 #include "GlCheck.h"
 
+#include <optional>
 #include <vector>
 
 namespace loamap::gl {
@@ -170,6 +171,22 @@ std::string infoLog(GLuint object, bool isProgram) {
     return log.data();
 }
 
+// Empty when the shader compiled (the program linked); else the driver's log, the object deleted.
+std::optional<std::string> failureLog(GLuint object, bool isProgram) {
+    GLint ok = GL_FALSE;
+    if (isProgram)
+        glGetProgramiv(object, GL_LINK_STATUS, &ok);
+    else
+        glGetShaderiv(object, GL_COMPILE_STATUS, &ok);
+    if (ok == GL_TRUE) return std::nullopt;
+    std::string log = infoLog(object, isProgram);
+    if (isProgram)
+        glDeleteProgram(object);
+    else
+        glDeleteShader(object);
+    return log;
+}
+
 Result<GLuint> compile(std::string_view program, GLenum stage, std::string_view source) {
     GLuint shader = glCreateShader(stage);
     if (shader == 0) return fail(ErrorCode::Environment, "glCreateShader failed (no GL context?)");
@@ -177,16 +194,11 @@ Result<GLuint> compile(std::string_view program, GLenum stage, std::string_view 
     GLint length = static_cast<GLint>(source.size());
     glShaderSource(shader, 1, &text, &length);
     glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
-        std::string log = infoLog(shader, false);
-        glDeleteShader(shader);
+    if (auto log = failureLog(shader, false))
         return fail(ErrorCode::Shader,
                     std::string("shader program '") + std::string(program) +
                         "': " + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                        " stage failed to compile:\n" + log);
-    }
+                        " stage failed to compile:\n" + *log);
     return shader;
 }
 
@@ -211,14 +223,9 @@ Result<Program> Program::build(std::string_view name, std::string_view vertexSou
     glLinkProgram(id);
     glDeleteShader(*vs);
     glDeleteShader(*fs);
-    GLint ok = GL_FALSE;
-    glGetProgramiv(id, GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE) {
-        std::string log = infoLog(id, true);
-        glDeleteProgram(id);
+    if (auto log = failureLog(id, true))
         return fail(ErrorCode::Shader,
-                    "shader program '" + std::string(name) + "' failed to link:\n" + log);
-    }
+                    "shader program '" + std::string(name) + "' failed to link:\n" + *log);
     return Program(id, std::string(name));
 }
 
