@@ -9,15 +9,11 @@
 #
 #   tools/bench-cell-windows.sh [OSM.pbf] [K] [THREADS]   (default: monaco.osm.pbf, 6, 1)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$root"
-build="$(realpath -m "${BUILD_DIR:-build}")"
+source "$(dirname "${BASH_SOURCE[0]}")/bench/common.sh"
 input="${1:-tests/data/osm/monaco.osm.pbf}"
 copies="${2:-6}"
 threads="${3:-1}"
 cmake --build "$build" --target loamap-bench >/dev/null
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
 body="$tmp/bench-cell-windows.md"
 {
     echo "Finest cells of $copies x $copies copies of \`$input\`'s roads, areas and sea, $threads thread(s), one process per row."

@@ -10,17 +10,13 @@
 #
 #   tools/bench-mpi-lines.sh [OSM.pbf] [K] [RANKS]   (default: monaco.osm.pbf, 2, 2)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$root"
-build="$(realpath -m "${BUILD_DIR:-build}")"
+source "$(dirname "${BASH_SOURCE[0]}")/bench/common.sh"
 input="${1:-tests/data/osm/monaco.osm.pbf}"
 copies="${2:-2}"
 ranks="${3:-2}"
 cmake --build "$build" --target loamap-tile-osm loamap-pack-mpi >/dev/null
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
 "$build/tests/loamap-tile-osm" "$input" "$copies" "$tmp/city.osm.pbf"
 binaries=("$build/preprocessor/loamap-pack-mpi")
 [[ -n "${PACK_MPI:-}" ]] && binaries+=("$(realpath "$PACK_MPI")")

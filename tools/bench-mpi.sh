@@ -8,9 +8,7 @@
 #
 #   tools/bench-mpi.sh [OSM.pbf] [REPEAT]   (default: tests/data/osm/monaco.osm.pbf, 5)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$root"
-build="$(realpath -m "${BUILD_DIR:-build}")"
+source "$(dirname "${BASH_SOURCE[0]}")/bench/common.sh"
 out="$(realpath -m "${OUT_DIR:-$build/bench-mpi}")"
 input="${1:-tests/data/osm/monaco.osm.pbf}"
 repeat="${2:-5}"

@@ -10,9 +10,7 @@
 #   tools/bench-packs.sh [OSM.pbf ...]   (default: the bundled sample and the 23k-building
 #                                         tests/data/osm/monaco.osm.pbf)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$root"
-build="$(realpath -m "${BUILD_DIR:-build}")"
+source "$(dirname "${BASH_SOURCE[0]}")/bench/common.sh"
 out="$(realpath -m "${OUT_DIR:-$build/bench-packs}")"
 mkdir -p "$out"
 
