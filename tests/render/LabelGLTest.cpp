@@ -44,9 +44,7 @@ void checkCity(const std::shared_ptr<const pack::PackReader> &pack,
         auto map = MapRenderer::create(pack, o);
         ASSERT_TRUE(map);
         (*map)->setCamera(cam);
-        h->context.bindTarget();
-        inspect(**map).renderComplete(W, H);
-        px[on] = h->context.readRgba();
+        px[on] = test::renderRgba(*h, **map, W, H);
         if (on) drawn = inspect(**map).drawnLabels();
     }
     int roads = 0;

@@ -143,9 +143,7 @@ TEST_F(MapRenderGLTest, AlphaBlendingMixesTwoLoasInTheOverlap) {
         auto map = MapRenderer::create(pack, o);
         EXPECT_TRUE(map);
         (*map)->setCamera(cam);
-        h->context.bindTarget();
-        inspect(**map).renderComplete(W, H);
-        return h->context.readRgba();
+        return test::renderRgba(*h, **map, W, H);
     };
     const auto onlyBlock = renderWith({{kInf, kInf, kInf, kInf}, {0, 0, kInf, kInf}});
     const auto nothing = renderWith({{kInf, kInf, kInf, kInf}, {kInf, kInf, kInf, kInf}});
@@ -277,9 +275,7 @@ TEST_F(MapRenderGLTest, ColourByHeightTintsBlocks) {
         auto map = MapRenderer::create(pack, o);
         EXPECT_TRUE(map);
         (*map)->setCamera(Camera::lookAt(glm::dvec3(100.0, 100.0, 0.0), 500.0, 90.0, 0.0));
-        h->context.bindTarget();
-        inspect(**map).renderComplete(W, H);
-        const auto px = h->context.readRgba();
+        const auto px = test::renderRgba(*h, **map, W, H);
         const std::size_t i = (std::size_t(H / 2) * W + W / 2) * 4;
         return glm::ivec3(px[i], px[i + 1], px[i + 2]);
     };
@@ -365,9 +361,7 @@ TEST_F(MapRenderGLTest, VerticalTransitionFadesSharedFeaturesInsteadOfPopping) {
         ASSERT_TRUE((*map)->setOptions(shown));
         const auto ids = inspect(**map).renderIds(W, H);
         ASSERT_TRUE((*map)->setOptions(o));
-        h->context.bindTarget();
-        inspect(**map).renderComplete(W, H);
-        const auto px = h->context.readRgba();
+        const auto px = test::renderRgba(*h, **map, W, H);
         double sum = 0.0;
         int n = 0;
         for (int y = 0; y < H; ++y)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "RenderHarness.h"
 
+#include <loamap/testing/RendererInspector.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -46,6 +48,13 @@ fs::path outputDir() {
 }
 
 } // namespace
+
+std::vector<std::uint8_t> renderRgba(tools::Headless &headless, MapRenderer &map, int width,
+                                     int height) {
+    headless.context.bindTarget();
+    loamap::testing::inspect(map).renderComplete(width, height);
+    return headless.context.readRgba();
+}
 
 void saveOutput(const std::string &name, const tools::Image &image) {
     (void)tools::writePng((outputDir() / (name + ".png")).string(), image);

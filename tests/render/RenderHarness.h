@@ -4,9 +4,13 @@
 
 #include "common/Headless.h"
 
+#include <loamap/MapRenderer.h>
+
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace loamap::test {
 
@@ -42,6 +46,11 @@ struct GoldenTolerance {
  */
 ::testing::AssertionResult matchesGolden(const std::string &name, const tools::Image &actual,
                                          GoldenTolerance tolerance);
+
+/** Binds `headless`'s target, renders `map`'s complete frame into it (the inspector's
+ *  renderComplete) and reads it back (RGBA, as EglContext::readRgba gives it). */
+std::vector<std::uint8_t> renderRgba(tools::Headless &headless, MapRenderer &map, int width,
+                                     int height);
 
 /** Writes `image` to <build>/test-output/<name>.png (for looking at, not compared). */
 void saveOutput(const std::string &name, const tools::Image &image);

@@ -209,14 +209,10 @@ TEST_F(RouteLensGLTest, TheRouteShowsHalfStrengthWhereBuildingsHideIt) {
     auto map = MapRenderer::create(pack, o);
     ASSERT_TRUE(map);
     (*map)->setCamera(cam);
-    h->context.bindTarget();
-    inspect(**map).renderComplete(W, H);
-    const auto before = h->context.readRgba();
+    const auto before = test::renderRgba(*h, **map, W, H);
     const auto ids = inspect(**map).renderIds(W, H);
     ASSERT_TRUE((*map)->setRoute(route));
-    h->context.bindTarget();
-    inspect(**map).renderComplete(W, H);
-    const auto after = h->context.readRgba();
+    const auto after = test::renderRgba(*h, **map, W, H);
     const glm::dvec3 c = glm::dvec3(o.route.colour) * 255.0;
     const auto features = byId(m);
     int hidden = 0, hiddenHalf = 0, shown = 0, shownFull = 0;

@@ -55,9 +55,7 @@ std::vector<std::uint8_t> renderTerrain(tools::Headless *h, const MapOptions &o,
     auto map = MapRenderer::create(montserrat(), surface);
     EXPECT_TRUE(map);
     (*map)->setCamera(cam);
-    h->context.bindTarget();
-    inspect(**map).renderComplete(w, height);
-    return h->context.readRgba();
+    return test::renderRgba(*h, **map, w, height);
 }
 
 MapOptions stepped(int levels, TerrainStyle style) {
@@ -232,9 +230,7 @@ TEST_F(TerrainGLTest, LoaDistancesAreMeasuredToTheGroundNotToSeaLevel) {
     auto colour = [&](bool ranges) {
         o.loa.featureRanges = ranges;
         EXPECT_TRUE((*map)->setOptions(o));
-        h->context.bindTarget();
-        inspect(**map).renderComplete(W, H);
-        return h->context.readRgba();
+        return test::renderRgba(*h, **map, W, H);
     };
     EXPECT_EQ(colour(true), colour(false));
 }
@@ -297,9 +293,7 @@ TEST_F(TerrainGLTest, RoadsLieOnTheSteppedSurfaceThatIsDrawn) {
         auto map = MapRenderer::create(pack, o);
         EXPECT_TRUE(map);
         (*map)->setCamera(cam);
-        h->context.bindTarget();
-        inspect(**map).renderComplete(W, H);
-        const auto px = h->context.readRgba();
+        const auto px = test::renderRgba(*h, **map, W, H);
         std::vector<double> row(W, std::nan(""));
         for (int x = 0; x < W; ++x) {
             double sum = 0.0;

@@ -54,6 +54,14 @@ class ViewerGLTest : public test::GlTest {
         return v;
     }
 
+    // The bundled sample seen from 900 m at pitch 50, without labels (the gestures are checked
+    // on the feature ids under them).
+    std::unique_ptr<view::Viewer> unlabelledMonaco() {
+        MapOptions o;
+        o.labels.enabled = false;
+        return viewer(test::monaco(), {{0.0, 0.0, 0.0}, 900.0, 50.0, 0.0}, o);
+    }
+
     // Runs script text on `v` (asserting it parses and runs).
     void run(view::Viewer &v, const std::string &text, const std::string &dump = "") {
         auto script = view::parseScript(text, "test.script");
@@ -159,9 +167,7 @@ TEST_F(ViewerGLTest, OnTerrainTheGroundPointUnderTheFingerStaysUnderIt) {
 }
 
 TEST_F(ViewerGLTest, AWheelZoomKeepsTheFeatureUnderTheCursor) {
-    MapOptions o;
-    o.labels.enabled = false;
-    auto v = viewer(test::monaco(), {{0.0, 0.0, 0.0}, 900.0, 50.0, 0.0}, o);
+    auto v = unlabelledMonaco();
     ASSERT_TRUE(v);
     run(*v, "wait 400");
     const auto before = ids(*v);
@@ -255,9 +261,7 @@ TEST_F(ViewerGLTest, AfterHomeAfterSecondsIdleTheKioskFliesHome) {
 }
 
 TEST_F(ViewerGLTest, AFlingDecaysAndAnIdleMinuteDrawsNoFrame) {
-    MapOptions o;
-    o.labels.enabled = false;
-    auto v = viewer(test::monaco(), {{0.0, 0.0, 0.0}, 900.0, 50.0, 0.0}, o);
+    auto v = unlabelledMonaco();
     ASSERT_TRUE(v);
     run(*v, "wait 500\ndrag 300 200 150 200 4");
     ASSERT_TRUE(v->controller().flinging());
