@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "PackFixtures.h"
 #include "pack/FeatureColumns.h"
 
 #include <loamap/pack/PackReader.h>
@@ -18,11 +19,7 @@ using namespace loamap::pack;
 namespace {
 
 Manifest tinyManifest() {
-    Manifest m;
-    m.origin = {43.7, 7.4, 0.0, {-10, -20, 30, 40}};
-    m.loas = {{0, 2, {0, 0, 225, 300}, 0, 1}, {1, 1, {225, 300, 570, 660}, 1, 1}};
-    m.tiles.resize(2);
-    m.tiles[1].loa = m.tiles[1].lastLoa = 1;
+    Manifest m = test::twoLoaManifest({-10, -20, 30, 40}, 2, 1);
     Feature a;
     a.id = 1;
     a.kind = FeatureKind::Landmark;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The road network in the pack: the ROAD section round-trips, rejects corrupt
 // bytes at every length, and carries the sample city's highways with their junctions.
+#include "PackFixtures.h"
 #include "io/OsmReader.h"
 #include "model/model.h"
 #include "pack/RoadColumns.h"
@@ -21,11 +22,7 @@ namespace {
 // Two LOAs, one tile each, and a cross: a main road west-east through a junction, a one-way
 // side road north from it, a footway nowhere drawn.
 Manifest crossroads() {
-    Manifest m;
-    m.origin = {43.7, 7.4, 0.0, {-100, -100, 100, 100}};
-    m.loas = {{0, 0, {0, 0, 225, 300}, 0, 1}, {1, 0, {225, 300, 570, 660}, 1, 1}};
-    m.tiles.resize(2);
-    m.tiles[1].loa = m.tiles[1].lastLoa = 1;
+    Manifest m = test::twoLoaManifest({-100, -100, 100, 100}, 0, 0);
     m.roads.nodesM = {{-90, 0}, {0, 0}, {90, 0.5f}, {0, 90}, {20, -50}};
     NetworkRoad main;
     main.osmId = 1000, main.roadClass = 4, main.firstLoa = 0, main.lastLoa = 1;

@@ -7,12 +7,17 @@
 #include "features/scene.h"
 #include "generalize/generalize.h"
 #include "model/model.h"
+#include "pipeline/pipeline.h"
 #include "split/Split.h"
+
+#include <loamap/pack/PackWriter.h>
 
 #include <algorithm>
 #include <atomic>
 #include <barrier>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -108,6 +113,18 @@ inline std::vector<std::string> errorsOnRanks(int ranks,
         }
         return std::string();
     });
+}
+
+// The pack `split` builds from `data` with `s`, as rank 0 writes it to `path` and reads it back:
+// empty when the build or the write fails, {1} on the other ranks (only rank 0 writes).
+inline std::vector<std::uint8_t> packBytesOnRank(const SourceData &data, const Settings &s,
+                                                 const Split &split, const std::string &path) {
+    auto built = buildPackFromData(data, s, {}, split);
+    if (!built) return {};
+    if (split.rank() != 0) return {1};
+    if (!pack::writePack(path, built->manifest, built->blobs)) return {};
+    std::ifstream in(path, std::ios::binary);
+    return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
 }
 
 inline Polygon rect(double x0, double y0, double x1, double y1) {

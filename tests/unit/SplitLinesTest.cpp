@@ -130,14 +130,8 @@ TEST(SplitTest, PacksWithLinesLentAreByteIdenticalAndLabelsComeFromRankZero) {
     const SourceData city = cityWithWood();
     Settings s = windowed(city);
     s.labels = true; // shaped on rank 0, its glyphs rasterized shared out
-    auto packBytes = [&](const Split &split, const std::string &name) -> std::vector<std::uint8_t> {
-        auto built = buildPackFromData(city, s, {}, split);
-        if (!built) return {};
-        if (split.rank() != 0) return {1};
-        const std::string path = (dir / name).string();
-        if (!pack::writePack(path, built->manifest, built->blobs)) return {};
-        std::ifstream in(path, std::ios::binary);
-        return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
+    auto packBytes = [&](const Split &split, const std::string &name) {
+        return packBytesOnRank(city, s, split, (dir / name).string());
     };
     const std::vector<std::uint8_t> one = packBytes(Split::local(), "lines-one.loapack");
     ASSERT_GT(one.size(), 1000u);

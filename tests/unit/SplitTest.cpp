@@ -240,14 +240,9 @@ TEST(SplitTest, StraddlingCityGivesTheSameCellsLandmarksAndHierarchyOnAnyRankCou
 TEST(SplitTest, StraddlingCityPackIsByteIdenticalOnAnyRankCount) {
     const std::filesystem::path dir = std::filesystem::path(LOAMAP_TEST_OUTPUT_DIR) / "split";
     std::filesystem::create_directories(dir);
-    auto packBytes = [&](const Split &split, const std::string &name) -> std::vector<std::uint8_t> {
-        auto built = buildPackFromData(straddlingCity(), settings(), {}, split);
-        if (!built) return {};
-        if (split.rank() != 0) return {1}; // only rank 0 writes
-        const std::string path = (dir / name).string();
-        if (!pack::writePack(path, built->manifest, built->blobs)) return {};
-        std::ifstream in(path, std::ios::binary);
-        return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
+    const SourceData city = straddlingCity();
+    auto packBytes = [&](const Split &split, const std::string &name) {
+        return packBytesOnRank(city, settings(), split, (dir / name).string());
     };
     const std::vector<std::uint8_t> one = packBytes(Split::local(), "one.loapack");
     ASSERT_GT(one.size(), 1000u);

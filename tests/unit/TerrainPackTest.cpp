@@ -13,12 +13,21 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 using namespace loamap;
 using namespace loamap::prep;
 
 namespace {
 std::string dem(const char *name) { return std::string(LOAMAP_TEST_DATA_DIR) + "/dem/" + name; }
+
+// Writes `text` to `name` in the test output folder; returns its path.
+std::string writeOutput(const char *name, const std::string &text) {
+    std::filesystem::create_directories(LOAMAP_TEST_OUTPUT_DIR);
+    const std::string path = std::string(LOAMAP_TEST_OUTPUT_DIR) + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+}
 } // namespace
 
 TEST(TerrainPackTest, SrtmTileResamplesIntoTheLocalFrame) {
@@ -34,18 +43,15 @@ TEST(TerrainPackTest, SrtmTileResamplesIntoTheLocalFrame) {
 
 TEST(TerrainPackTest, VoidsAreFilledNotPits) {
     // An ESRI ASCII grid with voids (nodata -32768) and a GeoTIFF-free path through GDAL.
-    const std::string path = std::string(LOAMAP_TEST_OUTPUT_DIR) + "/voids.asc";
-    std::filesystem::create_directories(LOAMAP_TEST_OUTPUT_DIR);
-    {
-        std::ofstream out(path);
-        out << "ncols 20\nnrows 20\nxllcorner 7.40\nyllcorner 43.72\ncellsize 0.001\nNODATA_value "
-               "-32768\n";
-        for (int j = 0; j < 20; ++j) {
-            for (int i = 0; i < 20; ++i)
-                out << ((i > 6 && i < 11 && j > 5 && j < 12) ? -32768 : 100 + i * 5) << ' ';
-            out << '\n';
-        }
+    std::ostringstream grid;
+    grid << "ncols 20\nnrows 20\nxllcorner 7.40\nyllcorner 43.72\ncellsize 0.001\nNODATA_value "
+            "-32768\n";
+    for (int j = 0; j < 20; ++j) {
+        for (int i = 0; i < 20; ++i)
+            grid << ((i > 6 && i < 11 && j > 5 && j < 12) ? -32768 : 100 + i * 5) << ' ';
+        grid << '\n';
     }
+    const std::string path = writeOutput("voids.asc", grid.str());
     const LocalFrame frame(43.73, 7.41);
     auto g = readDem(path, frame, {-700, -900, 700, 900}, 20.0);
     ASSERT_TRUE(g) << g.error().describe();
@@ -101,13 +107,10 @@ TEST(TerrainPackTest, MonacoWithTerrainSitsOnTheGround) {
 // Regression for the DEM fuzz target's finding: a grid whose pixel size is 0 made every pixel
 // coordinate NaN, which reached an int conversion (undefined behaviour). Now a clear error.
 TEST(TerrainPackTest, DegenerateGeotransformIsRefused) {
-    const std::string path = std::string(LOAMAP_TEST_OUTPUT_DIR) + "/zero-cell.asc";
-    std::filesystem::create_directories(LOAMAP_TEST_OUTPUT_DIR);
-    {
-        std::ofstream out(path);
-        out << "ncols 3\nnrows 3\nxllcorner 7.40\nyllcorner 43.72\ncellsize 0\n1 2 3\n4 5 6\n7 8 "
-               "9\n";
-    }
+    const std::string path =
+        writeOutput("zero-cell.asc",
+                    "ncols 3\nnrows 3\nxllcorner 7.40\nyllcorner 43.72\ncellsize 0\n1 2 3\n4 5 "
+                    "6\n7 8 9\n");
     auto g = readDem(path, LocalFrame(43.72, 7.40), {-100, -100, 100, 100}, 20.0);
     ASSERT_FALSE(g);
     EXPECT_NE(g.error().describe().find("zero-cell.asc"), std::string::npos);
