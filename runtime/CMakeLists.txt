@@ -64,6 +64,7 @@ add_library(loamap_runtime
     src/route/RouteGeometry.cpp
     src/route/RouteOverlay.cpp
     src/route/RoutePass.cpp
+    src/route/Maneuvers.cpp
     src/route/Router.cpp
     src/scene/FeatureTable.cpp
     src/scene/Geodesy.cpp

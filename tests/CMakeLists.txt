@@ -102,6 +102,7 @@ add_executable(loamap_prep_tests
     unit/PackFormatTest.cpp
     unit/RealCityTest.cpp
     unit/RoadNetworkTest.cpp
+    unit/ManeuverTest.cpp
     unit/RouteTest.cpp
     unit/PeaksTest.cpp
     unit/SplitLinesTest.cpp

@@ -13,7 +13,7 @@ add_library(loamap_tools_common STATIC
     common/Png.cpp
 )
 target_include_directories(loamap_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(loamap_tools_common PUBLIC loamap_tools_args loamap_testing loamap_platform PRIVATE PkgConfig::STB)
+target_link_libraries(loamap_tools_common PUBLIC loamap_tools_args loamap_testing loamap_platform PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
 loamap_apply_policy(loamap_tools_common)
 
 add_executable(loamap-render loamap-render/main.cpp)

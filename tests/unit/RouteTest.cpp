@@ -96,11 +96,16 @@ TEST(RouteTest, ShortestPathEqualsBruteForceAndRespectsOneway) {
                 const glm::dvec2 from = pos(n, a), to = pos(n, b);
                 auto r = shortestRoute(n, from, to, o);
                 if (std::isinf(d[a * v + b])) {
-                    EXPECT_FALSE(r) << a << " -> " << b;
+                    // No path from here: none at all, or one from a road of the connected
+                    // network near the ends (moved there: snapM).
+                    if (r) {
+                        EXPECT_GT(r->snapM[0] + r->snapM[1], 1.0) << a << " -> " << b;
+                    }
                     ++unreachable;
                     continue;
                 }
                 ASSERT_TRUE(r) << a << " -> " << b << ": " << r.error().message;
+                EXPECT_LT(r->snapM[0] + r->snapM[1], 1e-3);
                 EXPECT_NEAR(r->lengthM, d[a * v + b], 1e-6) << a << " -> " << b;
                 double along = 0.0;
                 for (std::size_t i = 1; i < r->pointsM.size(); ++i)
@@ -148,14 +153,14 @@ TEST(RouteTest, BadEndsAreClearErrors) {
               std::string::npos)
         << far.error().message;
     EXPECT_FALSE(shortestRoute(RoadNetwork{}, {0, 0}, {1, 1}));
-    // Two separate streets: no path, never a straight line.
+    // Two separate streets farther apart than an end may move: no path, never a straight line.
     RoadNetwork split;
-    split.nodesM = {{0, 0}, {100, 0}, {0, 50}, {100, 50}};
+    split.nodesM = {{0, 0}, {100, 0}, {0, 1000}, {100, 1000}};
     NetworkRoad a, b;
     a.roadClass = b.roadClass = 1;
     a.nodes = {0, 1}, b.nodes = {2, 3};
     split.roads = {a, b};
-    auto none = shortestRoute(split, {10, 0}, {10, 50});
+    auto none = shortestRoute(split, {10, 0}, {10, 1000});
     ASSERT_FALSE(none);
     EXPECT_NE(none.error().message.find("no path"), std::string::npos);
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace loamap::tools {
@@ -26,14 +27,27 @@ std::set<std::string> withRouteFlags(std::set<std::string> f) {
 namespace {
 
 Result<void> writeRouteJson(const std::string &path, const Route &route) {
-    std::string json = "{\"length_m\": " + std::to_string(route.lengthM) + ", \"points_m\": [";
-    for (std::size_t i = 0; i < route.pointsM.size(); ++i) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%s[%.2f, %.2f]", i ? ", " : "", route.pointsM[i].x,
-                      route.pointsM[i].y);
-        json += buf;
+    nlohmann::ordered_json j;
+    j["length_m"] = route.lengthM;
+    auto &points = j["points_m"] = nlohmann::ordered_json::array();
+    for (const glm::dvec2 &p : route.pointsM)
+        points.push_back({std::round(p.x * 100.0) / 100.0, std::round(p.y * 100.0) / 100.0});
+    j["snap_m"] = {route.snapM[0], route.snapM[1]};
+    auto &maneuvers = j["maneuvers"] = nlohmann::ordered_json::array();
+    for (const Maneuver &m : route.maneuvers) {
+        nlohmann::ordered_json e;
+        e["type"] = maneuverTypeName(m.type);
+        e["modifier"] = maneuverModifierName(m.modifier);
+        e["street"] = m.street;
+        e["distance_m"] = std::round(m.distanceM * 10.0) / 10.0;
+        e["point_m"] = {std::round(m.pointM.x * 100.0) / 100.0,
+                        std::round(m.pointM.y * 100.0) / 100.0};
+        e["turn_deg"] = std::round(m.turnDeg);
+        if (m.type == ManeuverType::Roundabout) e["exit"] = m.exit;
+        maneuvers.push_back(std::move(e));
     }
-    json += "]}\n";
+    const std::string json =
+        j.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
     return writeFileAtomically(
         path, std::span(reinterpret_cast<const std::uint8_t *>(json.data()), json.size()));
 }
@@ -57,6 +71,7 @@ Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::PackRea
         if (!pts) return tl::unexpected(pts.error());
         route.pointsM = std::move(*pts);
         route.lengthM = polylineLength(route.pointsM);
+        route.maneuvers = routeManeuvers(pack.manifest().roads, route.pointsM);
     } else if (between) {
         if (!args.has("route-from") || !args.has("route-to"))
             return fail(ErrorCode::InvalidArgument, "--route-from and --route-to go together");

@@ -58,6 +58,7 @@ pack::RoadNetwork buildRoadNetwork(const SourceData &data,
         base.flags = r.oneway > 0   ? pack::kRoadFlagOnewayForward
                      : r.oneway < 0 ? pack::kRoadFlagOnewayBackward
                                     : 0;
+        if (r.roundabout) base.flags |= pack::kRoadFlagRoundabout;
         if (auto it = loas.find(r.osmId); it != loas.end())
             base.firstLoa = std::uint8_t(it->second.first),
             base.lastLoa = std::uint8_t(it->second.second);

@@ -80,6 +80,7 @@ class Collector : public osmium::handler::Handler {
                 if (const char *name = w.tags().get_value_by_key("name")) r.name = name;
                 if (const char *ref = w.tags().get_value_by_key("ref")) r.ref = ref;
                 r.oneway = std::int8_t(onewayOf(w.tags()));
+                r.roundabout = isRoundabout(w.tags());
                 r.weight = weight;
                 r.styleClass = static_cast<std::uint8_t>(style);
                 roads.emplace_back(std::move(r), run);

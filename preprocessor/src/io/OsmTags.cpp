@@ -100,9 +100,13 @@ int onewayOf(const osmium::TagList &t) {
         if (v == "-1" || v == "reverse") return -1;
         return 0; // no, false, 0, alternating, reversible...: both ways as far as we know
     }
-    if (hasTag(t, "junction", "roundabout") || hasTag(t, "junction", "circular")) return 1;
+    if (isRoundabout(t)) return 1;
     if (hasTag(t, "highway", "motorway") || hasTag(t, "highway", "motorway_link")) return 1;
     return 0;
+}
+
+bool isRoundabout(const osmium::TagList &t) {
+    return hasTag(t, "junction", "roundabout") || hasTag(t, "junction", "circular");
 }
 
 int landmarkTagClass(const osmium::TagList &t) {

@@ -19,6 +19,8 @@ std::pair<int, int> roadClassOf(const osmium::TagList &t);
 /** Driving direction of a highway: 1 along the way only, -1 against it, 0 both. `oneway`
  *  wins; without it roundabouts and motorways are one-way along the way. */
 int onewayOf(const osmium::TagList &t);
+/** Whether a highway is part of a roundabout (`junction=roundabout` or `circular`). */
+bool isRoundabout(const osmium::TagList &t);
 /** 2: attraction / wikidata, 1: worship, historic, tower, museum..., 0: none. */
 int landmarkTagClass(const osmium::TagList &t);
 /** The rank of an OSM `place` value (Place::rank). */

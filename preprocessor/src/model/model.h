@@ -41,9 +41,10 @@ struct Road {
     int weight = 0;
     std::uint8_t styleClass = 0; ///< 0..5 highway weight, 6 rail, 7 waterway, 8 coastline
     std::string name;
-    bool drawn = true;      ///< false: a cell barrier only (a coastline whose sea is drawn)
-    std::string ref;        ///< OSM ref (road number)
-    std::int8_t oneway = 0; ///< 1 along the line only, -1 against it, 0 both ways
+    bool drawn = true;       ///< false: a cell barrier only (a coastline whose sea is drawn)
+    std::string ref;         ///< OSM ref (road number)
+    std::int8_t oneway = 0;  ///< 1 along the line only, -1 against it, 0 both ways
+    bool roundabout = false; ///< part of a roundabout (OSM junction=roundabout)
     /** Set where this rank of a split does not hold the line (nor the name and ref). */
     std::optional<LineSummary> away{};
 };

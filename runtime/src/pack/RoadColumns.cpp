@@ -146,7 +146,7 @@ Result<RoadNetwork> decodeRoadNetwork(std::span<const std::uint8_t> payload, std
         road.firstLoa = r.u8();
         road.lastLoa = r.u8();
         if (road.roadClass > 5) return bad("road class above 5");
-        if (road.flags > 3) return bad("unknown road flags");
+        if (road.flags & ~kRoadFlagsKnown) return bad("unknown road flags");
         if (!readText(r, road.name) || !readText(r, road.ref)) return bad("name or ref is invalid");
         const std::uint64_t points = r.v();
         if (r.failed() || points < 2 || points > r.remaining())

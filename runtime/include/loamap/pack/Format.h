@@ -209,13 +209,15 @@ inline constexpr std::size_t kTerrainRecordSize = 32;
  *  node 0 from (0, 0)); with heights, per node z dz (kRoadQuantumM, the ground under it, from
  *  the previous node's; node 0 from 0); then per road:
  *  z OSM way id delta (from the previous road's), u8 class (highway weight 0..5), u8 flags
- *  (kRoadFlagOneway*), u8 first LOA, u8 last LOA (first 0xFF: not drawn), v name length +
- *  UTF-8 bytes, v ref length + bytes, v point count (>= 2), then the node indices: the first
- *  as v, each next as z delta from the one before. */
+ *  (kRoadFlagOneway*, kRoadFlagRoundabout), u8 first LOA, u8 last LOA (first 0xFF: not
+ *  drawn), v name length + UTF-8 bytes, v ref length + bytes, v point count (>= 2), then the
+ *  node indices: the first as v, each next as z delta from the one before. */
 inline constexpr std::uint32_t kSectionRoads = fourcc("ROAD");
 inline constexpr double kRoadQuantumM = 0.1;
 inline constexpr std::uint8_t kRoadFlagOnewayForward = 1;  ///< drive along the points only
 inline constexpr std::uint8_t kRoadFlagOnewayBackward = 2; ///< drive against them only
+inline constexpr std::uint8_t kRoadFlagRoundabout = 4;     ///< part of a roundabout
+inline constexpr std::uint8_t kRoadFlagsKnown = 7;         ///< the bits a reader accepts
 inline constexpr std::uint8_t kRoadNotDrawn = 0xFF;
 inline constexpr std::uint32_t kMaxRoads = 1u << 22;
 inline constexpr std::uint32_t kMaxRoadNodes = 1u << 26;

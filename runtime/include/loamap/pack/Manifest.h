@@ -78,7 +78,7 @@ struct Landmark {
 struct NetworkRoad {
     std::int64_t osmId = 0;
     std::uint8_t roadClass = 0; ///< highway weight 0 (paths, service) .. 5 (motorway)
-    std::uint8_t flags = 0;     ///< kRoadFlagOneway*
+    std::uint8_t flags = 0;     ///< kRoadFlagOneway*, kRoadFlagRoundabout
     std::uint8_t firstLoa = kRoadNotDrawn, lastLoa = 0; ///< the LOAs that draw it
     std::string name, ref;
     std::vector<std::uint32_t> nodes; ///< indices into RoadNetwork::nodesM, along the way
