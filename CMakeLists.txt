@@ -21,7 +21,6 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(draco REQUIRED)
 find_package(meshoptimizer REQUIRED) # EXT_meshopt_compression: the second tile codec
-find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tl-expected REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)

@@ -66,7 +66,7 @@ target_include_directories(loamap_preprocessor PUBLIC src ${OSMIUM_INCLUDE_DIR})
 target_link_libraries(loamap_preprocessor
     PUBLIC loamap_format glm::glm
     PRIVATE CGAL::CGAL PkgConfig::GEOGRAPHICLIB PkgConfig::POLYCLIPPING PkgConfig::FREETYPE PkgConfig::HARFBUZZ PkgConfig::FRIBIDI GDAL::GDAL draco::draco meshoptimizer::meshoptimizer
-            nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
+            nlohmann_json::nlohmann_json
             ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT ${LZ4_LIBRARY} Threads::Threads)
 loamap_apply_policy(loamap_preprocessor)
 

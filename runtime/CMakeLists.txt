@@ -23,8 +23,8 @@ target_link_libraries(loamap_format PUBLIC tl::expected glm::glm PRIVATE ZLIB::Z
 set_target_properties(loamap_format PROPERTIES POSITION_INDEPENDENT_CODE ON)
 loamap_apply_policy(loamap_format)
 
-# loamap_runtime: what apps embed. GLES3, GLM, Draco (decoder) and nlohmann-json (header only,
-# the JSON parser tinygltf is built on; we parse tile glTF ourselves, see TileDecoder.cpp).
+# loamap_runtime: what apps embed. GLES3, GLM, Draco (decoder) and nlohmann-json (header only;
+# tile glTF is parsed field by field, codec/GlbContainer.cpp).
 add_library(loamap_runtime
     src/capi/loamap_c.cpp
     src/capi/loamap_frame.cpp

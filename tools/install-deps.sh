@@ -11,7 +11,7 @@ packages=(
     libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libgbm1
     libglm-dev
     # Mesh compression and glTF.
-    libdraco-dev libmeshoptimizer-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+    libdraco-dev libmeshoptimizer-dev nlohmann-json3-dev libstb-dev
     # Geodesy, geometry, OSM and DEM input (preprocessor only).
     libgeographiclib-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
     libosmium2-dev libprotozero-dev zlib1g-dev libbz2-dev libexpat1-dev liblz4-dev

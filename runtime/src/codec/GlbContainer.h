@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The glTF 2.0 binary container of a tile, parsed without knowing the mesh codec: the JSON,
-// the binary chunk and the one mesh primitive. We parse it ourselves with nlohmann::json (the
-// header-only parser tinygltf itself uses): tinygltf's loader crashed on fuzzed JSON (found by
-// tests/fuzz), and a tile needs only a handful of fields.
+// the binary chunk and the one mesh primitive, read with nlohmann::json and checked field by
+// field (a glTF loader's generality is not needed for a handful of fields, and the fuzzer
+// found tinygltf's loader crashing on malformed JSON).
 #pragma once
 
 #include <loamap/Result.h>

@@ -1,100 +1,62 @@
 // SPDX-License-Identifier: MIT
-// The glTF 2.0 container of a tile (tinygltf writes it), whatever the mesh codec.
+// The glTF 2.0 container of a tile, whatever the mesh codec: the document (nlohmann-json, keys
+// in sorted order) in the GLB that pack/Glb.h writes.
 #include "tiles/codec/MeshEncoders.h"
 
 #include <loamap/pack/Format.h>
+#include <loamap/pack/Glb.h>
 
-#include <tiny_gltf.h>
-
-#include <sstream>
+#include <nlohmann/json.hpp>
 
 namespace loamap::prep {
 
-namespace {
-
-Result<std::vector<std::uint8_t>> serialize(tinygltf::Model &model) {
-    std::ostringstream out;
-    tinygltf::TinyGLTF writer;
-    if (!writer.WriteGltfSceneToStream(&model, out, false, true))
-        return fail(ErrorCode::Internal, "tinygltf could not write the tile");
-    const std::string s = out.str();
-    return std::vector<std::uint8_t>(s.begin(), s.end());
-}
-
-} // namespace
-
 Result<std::vector<std::uint8_t>> writeTileGlb(const EncodedMesh &mesh) {
     if (mesh.completeGlb) return mesh.bytes;
-    tinygltf::Model model;
-    model.asset.version = "2.0";
-    model.asset.generator = "loamap-pack";
-    tinygltf::Buffer buffer;
-    buffer.data = mesh.bytes;
-    while (buffer.data.size() % 4)
-        buffer.data.push_back(0);
-    model.buffers.push_back(buffer);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = 0;
-    view.byteLength = mesh.bytes.size();
-    model.bufferViews.push_back(view);
+    using nlohmann::json;
+    std::vector<std::uint8_t> bin = mesh.bytes;
+    while (bin.size() % 4)
+        bin.push_back(0);
+    json doc = json::object();
+    doc["asset"] = {{"generator", "loamap-pack"}, {"version", "2.0"}};
+    doc["buffers"] = json::array({json{{"byteLength", bin.size()}}});
+    doc["bufferViews"] = json::array({json{{"buffer", 0}, {"byteLength", mesh.bytes.size()}}});
+    doc["extensionsUsed"] = json::array({mesh.extension});
+    doc["extensionsRequired"] = json::array({mesh.extension});
+    json ext = {{"bufferView", 0}};
+    json primitive = {{"mode", 4}}; // triangles
     if (mesh.extension == pack::kCodecPrismExtension) {
         // Rings and heights, not triangles: no accessors (loamap-inspect --extract writes the
-        // extruded triangles as plain glTF).
-        tinygltf::Primitive prim;
-        prim.mode = TINYGLTF_MODE_TRIANGLES;
-        prim.extensions[mesh.extension] =
-            tinygltf::Value(tinygltf::Value::Object{{"bufferView", tinygltf::Value(0)}});
-        tinygltf::Mesh gm;
-        gm.primitives.push_back(prim);
-        model.meshes.push_back(gm);
-        model.extensionsUsed = {mesh.extension};
-        model.extensionsRequired = {mesh.extension};
-        return serialize(model);
+        // extruded triangles as plain glTF). An empty attribute map is written as null.
+        primitive["attributes"] = nullptr;
+    } else {
+        // The data lives in the compressed stream: the accessors have no buffer view.
+        const auto accessor = [](std::size_t count, const char *type) {
+            return json{{"componentType", 5126}, {"count", count}, {"type", type}};
+        };
+        json position = accessor(mesh.points, "VEC3");
+        position["min"] = std::vector<double>(mesh.minM.begin(), mesh.minM.end());
+        position["max"] = std::vector<double>(mesh.maxM.begin(), mesh.maxM.end());
+        json indices = accessor(std::size_t(mesh.triangles) * 3, "SCALAR");
+        indices["componentType"] = 5125; // unsigned int
+        doc["accessors"] = json::array(
+            {position, accessor(mesh.points, "VEC3"), accessor(mesh.points, "SCALAR"), indices});
+        primitive["attributes"] = {{pack::kAttrPositionName, 0},
+                                   {pack::kAttrNormalName, 1},
+                                   {pack::kAttrFeatureIdName, 2}};
+        primitive["indices"] = 3;
+        json ids = json::object();
+        for (const auto &[name, id] : mesh.attributeIds)
+            ids[name] = id;
+        ext["attributes"] = ids;
+        // ENU is z-up; glTF is y-up: (x, y, z) -> (x, z, -y), column-major (as doubles: "1.0").
+        const std::vector<double> matrix = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1};
+        doc["nodes"] = json::array({json{{"matrix", matrix}, {"mesh", 0}}});
+        doc["scene"] = 0;
+        doc["scenes"] = json::array({json{{"nodes", {0}}}});
     }
-    auto accessor = [&](int type, int componentType, std::size_t count) {
-        tinygltf::Accessor a;
-        a.bufferView = -1; // data lives in the compressed stream
-        a.type = type;
-        a.componentType = componentType;
-        a.count = count;
-        model.accessors.push_back(a);
-        return int(model.accessors.size() - 1);
-    };
-    const int aPos = accessor(TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, mesh.points);
-    model.accessors[std::size_t(aPos)].minValues = {mesh.minM[0], mesh.minM[1], mesh.minM[2]};
-    model.accessors[std::size_t(aPos)].maxValues = {mesh.maxM[0], mesh.maxM[1], mesh.maxM[2]};
-    const int aNrm = accessor(TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, mesh.points);
-    const int aFid = accessor(TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_FLOAT, mesh.points);
-    const int aIdx = accessor(TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                              std::size_t(mesh.triangles) * 3);
-    tinygltf::Primitive prim;
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    prim.indices = aIdx;
-    prim.attributes = {{pack::kAttrPositionName, aPos},
-                       {pack::kAttrNormalName, aNrm},
-                       {pack::kAttrFeatureIdName, aFid}};
-    tinygltf::Value::Object ids;
-    for (const auto &[name, id] : mesh.attributeIds)
-        ids[name] = tinygltf::Value(id);
-    tinygltf::Value::Object ext{{"bufferView", tinygltf::Value(0)},
-                                {"attributes", tinygltf::Value(ids)}};
-    prim.extensions[mesh.extension] = tinygltf::Value(ext);
-    tinygltf::Mesh gm;
-    gm.primitives.push_back(prim);
-    model.meshes.push_back(gm);
-    tinygltf::Node node;
-    node.mesh = 0;
-    // ENU is z-up; glTF is y-up: (x, y, z) -> (x, z, -y), column-major.
-    node.matrix = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1};
-    model.nodes.push_back(node);
-    tinygltf::Scene scene;
-    scene.nodes = {0};
-    model.scenes.push_back(scene);
-    model.defaultScene = 0;
-    model.extensionsUsed = {mesh.extension};
-    model.extensionsRequired = {mesh.extension};
-    return serialize(model);
+    primitive["extensions"] = {{mesh.extension, ext}};
+    doc["meshes"] = json::array({json{{"primitives", json::array({primitive})}}});
+    return pack::writeGlb(doc.dump(), bin);
 }
 
 } // namespace loamap::prep

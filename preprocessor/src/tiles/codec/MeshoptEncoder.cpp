@@ -7,24 +7,14 @@
 #include "tiles/codec/MeshEncoders.h"
 
 #include <loamap/pack/Format.h>
+#include <loamap/pack/Glb.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <meshoptimizer.h>
 #include <nlohmann/json.hpp>
 
 namespace loamap::prep {
-
-namespace {
-
-void put32(std::vector<std::uint8_t> &out, std::uint32_t v) {
-    std::uint8_t b[4];
-    std::memcpy(b, &v, 4);
-    out.insert(out.end(), b, b + 4);
-}
-
-} // namespace
 
 Result<EncodedMesh> encodeMeshopt(const TileGeometry &g, int /*quantizationBits*/) {
     const std::size_t n = g.positions.size();
@@ -140,20 +130,9 @@ Result<EncodedMesh> encodeMeshopt(const TileGeometry &g, int /*quantizationBits*
          {{{"byteLength", bin.size()}},
           {{"byteLength", plainOffset},
            {"extensions", {{pack::kCodecMeshoptExtension, {{"fallback", true}}}}}}}}};
-    std::string text = doc.dump();
-    while (text.size() % 4)
-        text += ' ';
     EncodedMesh out;
     out.extension = pack::kCodecMeshoptExtension;
-    put32(out.bytes, 0x46546C67); // "glTF"
-    put32(out.bytes, 2);
-    put32(out.bytes, std::uint32_t(12 + 8 + text.size() + 8 + bin.size()));
-    put32(out.bytes, std::uint32_t(text.size()));
-    put32(out.bytes, 0x4E4F534A); // JSON
-    out.bytes.insert(out.bytes.end(), text.begin(), text.end());
-    put32(out.bytes, std::uint32_t(bin.size()));
-    put32(out.bytes, 0x004E4942); // BIN
-    out.bytes.insert(out.bytes.end(), bin.begin(), bin.end());
+    out.bytes = pack::writeGlb(doc.dump(), bin);
     out.completeGlb = true;
     out.points = std::uint32_t(used);
     out.triangles = std::uint32_t(indices.size() / 3);

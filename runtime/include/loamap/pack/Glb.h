@@ -22,7 +22,7 @@ inline constexpr std::uint32_t kGlbChunkBin = 0x004E4942;  ///< "BIN\0"
 /**
  * The GLB around the glTF document `json` and the binary buffer `bin`, little-endian: the JSON
  * chunk padded with spaces, then, when `bin` is not empty, the BIN chunk padded with zeros (the
- * layout tinygltf writes, so a tile's bytes do not depend on which of the two wrote it).
+ * common layout, tinygltf's among others).
  */
 inline std::vector<std::uint8_t> writeGlb(std::string_view json,
                                           std::span<const std::uint8_t> bin) {
