@@ -2,6 +2,7 @@
 # loamap_format: the pack format and Result, std + zlib only (no GL, no Draco). Shared by the
 # runtime and the preprocessor so the format is defined once (Filament's filabridge).
 add_library(loamap_format
+    src/pack/Args.cpp
     src/pack/Check.cpp
     src/pack/Crc32.cpp
     src/pack/Deflate.cpp

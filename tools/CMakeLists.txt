@@ -1,10 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Shared helpers for the tools and tests: PNG IO, argument parsing, the headless path. Tools see
 # runtime/include and loamap_testing's headers only (docs/architecture.md, "Doors").
-add_library(loamap_tools_args STATIC common/Args.cpp)
-target_include_directories(loamap_tools_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(loamap_tools_args PUBLIC loamap_format)
-loamap_apply_policy(loamap_tools_args)
 
 add_library(loamap_tools_common STATIC
     common/Headless.cpp
@@ -13,7 +9,7 @@ add_library(loamap_tools_common STATIC
     common/Png.cpp
 )
 target_include_directories(loamap_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(loamap_tools_common PUBLIC loamap_tools_args loamap_testing loamap_platform PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
+target_link_libraries(loamap_tools_common PUBLIC loamap_format loamap_testing loamap_platform PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
 loamap_apply_policy(loamap_tools_common)
 
 add_executable(loamap-render loamap-render/main.cpp)
@@ -21,7 +17,7 @@ target_link_libraries(loamap-render PRIVATE loamap_tools_common)
 loamap_apply_policy(loamap-render)
 
 add_executable(loamap-inspect loamap-inspect/main.cpp loamap-inspect/PlainGlb.cpp)
-target_link_libraries(loamap-inspect PRIVATE loamap_tools_args loamap_testing nlohmann_json::nlohmann_json)
+target_link_libraries(loamap-inspect PRIVATE loamap_format loamap_testing nlohmann_json::nlohmann_json)
 loamap_apply_policy(loamap-inspect)
 
 # The kiosk viewer: SDL2 window or headless scripts, over the runtime's controller.

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // loamap-pack: OSM and/or a DEM -> .loapack, in one process. The single place that prints and
 // sets the exit code (cli/PackCommand.cpp holds the options, shared with loamap-pack-mpi).
-#include "common/Main.h"
-
 #include "cli/PackCommand.h"
+
+#include <loamap/Args.h>
 
 #include <cstdio>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "common/Args.h"
+#include <loamap/Args.h>
 
 namespace loamap::bench {
 

@@ -7,13 +7,13 @@
 #include "FrameBench.h"
 #include "LabelBench.h"
 #include "cells/cells.h"
-#include "common/Main.h"
 #include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
 #include "generalize/generalize.h"
 #include "io/OsmReader.h"
 #include "pipeline/pipeline.h"
 
+#include <loamap/Args.h>
 #include <loamap/pack/PackWriter.h>
 
 #include <benchmark/benchmark.h>

@@ -7,10 +7,9 @@
 // was exceeded, a GL error was raised, or RSS grew after the first 500 frames (or a third of
 // the run, when shorter) by more than 10 % plus the two budgets (memory the budgets bound is
 // not a leak). A check, not a timing: no clock is asserted.
-#include "common/Args.h"
 #include "common/Headless.h"
-#include "common/Main.h"
 
+#include <loamap/Args.h>
 #include <loamap/MapRenderer.h>
 
 #include <GLES3/gl3.h>

@@ -23,7 +23,7 @@ foreach(f include/loamap/loamap.h include/loamap/MapRenderer.h lib/libloamap.a
 endforeach()
 # Internals of the tree are not installed, and no installed header names one.
 foreach(f pack/EarClip.h pack/EdgeSplit.h pack/WoodCanopy.h pack/Prisms.h pack/Varint.h pack/Bytes.h pack/Deflate.h
-          pack/Glb.h Parallel.h Planar.h TileMesh.h Names.h FileIo.h Check.h)
+          pack/Glb.h Parallel.h Planar.h TileMesh.h Names.h FileIo.h Check.h Args.h)
     if(EXISTS ${prefix}/include/loamap/${f})
         message(FATAL_ERROR "installed, but not for apps: include/loamap/${f}")
     endif()

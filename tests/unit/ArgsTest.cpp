@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "common/Args.h"
+#include <loamap/Args.h>
 
 #include <gtest/gtest.h>
 

@@ -36,7 +36,8 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/runtime/include/loamap
         PATTERN "Prisms.h" EXCLUDE PATTERN "Glb.h" EXCLUDE PATTERN "TileMesh.h" EXCLUDE
         PATTERN "Varint.h" EXCLUDE PATTERN "Bytes.h" EXCLUDE PATTERN "Deflate.h" EXCLUDE
         PATTERN "Parallel.h" EXCLUDE PATTERN "Planar.h" EXCLUDE
-        PATTERN "Names.h" EXCLUDE PATTERN "FileIo.h" EXCLUDE PATTERN "Check.h" EXCLUDE)
+        PATTERN "Names.h" EXCLUDE PATTERN "FileIo.h" EXCLUDE PATTERN "Check.h" EXCLUDE
+        PATTERN "Args.h" EXCLUDE)
 install(TARGETS loamap_shared EXPORT loamapTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_COMPONENT Development)
 install(TARGETS loamap_runtime loamap_format EXPORT loamapTargets

@@ -2,8 +2,7 @@
 // The route and lens options shared by loamap-render and loamap-bench.
 #pragma once
 
-#include "Args.h"
-
+#include <loamap/Args.h>
 #include <loamap/MapRenderer.h>
 #include <loamap/Route.h>
 #include <loamap/pack/PackReader.h>

@@ -2,8 +2,7 @@
 // The view options shared by loamap-render and loamap-bench.
 #pragma once
 
-#include "Args.h"
-
+#include <loamap/Args.h>
 #include <loamap/Camera.h>
 #include <loamap/MapRenderer.h>
 #include <loamap/pack/Manifest.h>

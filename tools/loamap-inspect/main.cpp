@@ -2,11 +2,9 @@
 // loamap-inspect PACK [--json] [--features] [--labels] [--verify] [--extract DIR]: manifest
 // summary, machine-readable manifest and feature list (docs/pack-format.md), full checksum + decode
 // verification, .glb extraction (LOAMAP_prisms tiles extruded into plain glTF).
-#include "common/Main.h"
-
 #include "PlainGlb.h"
-#include "common/Args.h"
 
+#include <loamap/Args.h>
 #include <loamap/Names.h>
 #include <loamap/pack/PackReader.h>
 #include <loamap/testing/Tiles.h>

@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: MIT
 // loamap-render: headless snapshots through the same path as the render tests.
-#include "common/Main.h"
-
-#include "common/Args.h"
 #include "common/Headless.h"
 #include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
 
+#include <loamap/Args.h>
 #include <loamap/FileIo.h>
 #include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>

@@ -1,17 +1,15 @@
 // SPDX-License-Identifier: MIT
 // loamap-view: the interactive kiosk viewer. A window through SDL2 with GLES 3 on
 // EGL, or --headless with a script, for CI and bug reports: the same Viewer either way.
-#include "common/Main.h"
-
 #include "Script.h"
 #include "ScriptRunner.h"
 #include "Viewer.h"
 #include "Window.h"
-#include "common/Args.h"
 #include "common/Headless.h"
 #include "common/Png.h"
 #include "common/ViewArgs.h"
 
+#include <loamap/Args.h>
 #include <loamap/FileIo.h>
 #include <loamap/platform/SdlWindow.h>
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "cli/PackCommand.h"
 
-#include "common/Args.h"
 #include "tiles/codec/MeshEncoders.h"
 
+#include <loamap/Args.h>
 #include <loamap/FileIo.h>
 
 #include <chrono>

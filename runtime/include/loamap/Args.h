@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
-// A small command-line parser for the tools: `--name value`, `--flag`, positionals.
+// A small command-line parser for the executables (the tools and loamap-pack): `--name value`,
+// `--flag`, positionals; and how they report an error. In the tree only (not installed).
 #pragma once
 
 #include <loamap/Result.h>
 
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -33,5 +35,17 @@ class Args {
     std::map<std::string, std::string> mValues;
     std::vector<std::string> mPositionals;
 };
+
+/** Runs `run(argc, argv)`; prints "<name>: error: <file>: <message>" and returns 1 on error,
+ *  else the exit code `run` returned: the one place the executables print errors and set their
+ *  exit code (STYLE.md section 4). */
+template <typename F> int runTool(const char *name, F &&run, int argc, char **argv) {
+    Result<int> r = run(argc, argv);
+    if (!r) {
+        std::fprintf(stderr, "%s: error: %s\n", name, r.error().describe().c_str());
+        return 1;
+    }
+    return *r;
+}
 
 } // namespace loamap::tools

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "Args.h"
+#include <loamap/Args.h>
 
 #include <cerrno>
 #include <cmath>
