@@ -48,7 +48,10 @@ add_library(loamap_preprocessor STATIC
     src/model/model.cpp
     src/pipeline/pipeline.cpp
     src/split/Lines.cpp
+    src/split/Holding.cpp
     src/split/RecordHolder.cpp
+    src/split/TileSpans.cpp
+    src/split/WindowLines.cpp
     src/split/Split.cpp
     src/terrain/terrain.cpp
     src/text/Labels.cpp

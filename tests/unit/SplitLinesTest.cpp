@@ -9,6 +9,7 @@
 #include "model/model.h"
 #include "pipeline/pipeline.h"
 #include "split/Split.h"
+#include "split/WindowLines.h"
 
 #include <loamap/pack/PackWriter.h>
 
@@ -61,11 +62,13 @@ Held heldOn(const SourceData &city, const Settings &s, const std::vector<int> &t
     keepOwnShards(d, split);
     keepOwnLinework(d, s, split);
     Held h;
-    const ShardGrid shards(d, split.size());
-    for (const Road &r : d.roads)
-        h.roads.push_back(!r.away), h.roadOwner.push_back(shards.ownerOfPoint(summaryOf(r).pointM));
-    for (const Area &a : d.areas)
-        h.areas.push_back(!a.away), h.areaOwner.push_back(shards.ownerOfPoint(summaryOf(a).pointM));
+    const ShardGrid shards = shardsOf(d, split);
+    for (std::size_t i = 0; i < d.roads.size(); ++i)
+        h.roads.push_back(roadHeld(split, i)),
+            h.roadOwner.push_back(shards.ownerOfPoint(roadSummary(d, split, i).pointM));
+    for (std::size_t i = 0; i < d.areas.size(); ++i)
+        h.areas.push_back(areaHeld(split, i)),
+            h.areaOwner.push_back(shards.ownerOfPoint(areaSummary(d, split, i).pointM));
     h.cells = thresholdCells(d, thresholds, s, split, 1, nullptr);
     h.lines = split.heldLines();
     return h;
@@ -161,13 +164,15 @@ TEST(SplitTest, ALineThatDoesNotArriveIsAnError) {
         SourceData d = city;
         keepOwnShards(d, split);
         keepOwnLinework(d, s, split);
-        const ShardGrid shards(d, split.size());
+        const ShardGrid shards = shardsOf(d, split);
         std::uint32_t lost = 0;
-        while (lost < d.roads.size() && shards.ownerOfPoint(summaryOf(d.roads[lost]).pointM) != 1)
+        while (lost < d.roads.size() &&
+               shards.ownerOfPoint(roadSummary(d, split, lost).pointM) != 1)
             ++lost;
         if (lost == d.roads.size()) throw std::runtime_error("no road of rank 1");
         if (split.rank() == 1)
-            d.roads[lost].away = summaryOf(d.roads[lost]), d.roads[lost].line = {};
+            split.holding().roadsAway.emplace(lost, summaryOf(d.roads[lost])),
+                d.roads[lost].line = {};
         std::vector<std::vector<std::uint32_t>> roadsOf(3), areasOf(3);
         roadsOf[2] = {lost};
         lendLines(d, roadsOf, areasOf, split);
@@ -192,9 +197,10 @@ TEST(SplitTest, AThresholdRedoneOverTheWholeExtentGetsEveryLineLentToItsGroup) {
             keepOwnLinework(d, s, split);
             const SourceData whole = lendThresholdLinework(d, w, 2, split);
             if (split.rank() != 2) return std::vector<Polygon>{};
-            if (std::none_of(d.roads.begin(), d.roads.end(),
-                             [&](const Road &r) { return r.away && r.weight >= w; }))
-                throw std::runtime_error("rank 2 holds every road: nothing was lent");
+            bool lent = false;
+            for (std::size_t i = 0; i < d.roads.size(); ++i)
+                lent = lent || (!roadHeld(split, i) && d.roads[i].weight >= w);
+            if (!lent) throw std::runtime_error("rank 2 holds every road: nothing was lent");
             return cellPiecesBeforeOpening(whole, w, s);
         });
         EXPECT_TRUE(ranks[0].empty());

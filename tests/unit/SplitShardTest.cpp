@@ -4,6 +4,7 @@
 #include "SplitHarness.h"
 #include "generalize/generalize.h"
 #include "split/Split.h"
+#include "split/TileSpans.h"
 #include "split/ToWriter.h"
 #include "terrain/terrain.h"
 #include "tiles/tiles.h"
@@ -22,6 +23,7 @@ namespace {
 
 struct Kept {
     SourceData data;
+    Holding held; ///< what the rank's split held of `data`
     std::size_t kept = 0;
     Lent lent;
 };
@@ -30,7 +32,7 @@ struct Kept {
 std::size_t lacking(const Kept &k, const std::vector<std::uint32_t> &needs) {
     std::size_t n = 0;
     for (const std::uint32_t i : needs) {
-        const auto slot = k.data.slotOf(i);
+        const auto slot = slotOf(k.data, k.held, i);
         n += !slot || k.data.buildings[*slot].away ? 1 : 0;
     }
     return n;
@@ -68,6 +70,7 @@ TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
         k.lent = lendFootprints(
             k.data, split.rank() == 0 ? needs : std::vector<std::vector<std::uint32_t>>{}, group,
             split);
+        k.held = holdingOf(split);
         return k;
     });
     std::size_t total = 0;
@@ -77,16 +80,17 @@ TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
     const ShardGrid shards(city, 3);
     // Rank 0 keeps every record, and every name (it writes every feature); another rank keeps
     // its own shards' buildings only, whole, with their indices among all.
-    ASSERT_FALSE(ranks[0].data.held);
+    ASSERT_FALSE(ranks[0].held.buildings);
     ASSERT_EQ(ranks[0].data.buildings.size(), n);
     for (int r = 1; r < 3; ++r) {
         const SourceData &d = ranks[std::size_t(r)].data;
-        ASSERT_TRUE(d.held) << "rank " << r;
-        EXPECT_EQ(d.buildingCount(), n);
+        const Holding &h = ranks[std::size_t(r)].held;
+        ASSERT_TRUE(h.buildings) << "rank " << r;
+        EXPECT_EQ(buildingCount(d, h), n);
         EXPECT_EQ(d.buildings.size(), ranks[std::size_t(r)].kept);
-        EXPECT_TRUE(std::is_sorted(d.held->indices.begin(), d.held->indices.end()));
-        EXPECT_EQ(d.held->commonSource, int(city.buildings[0].source));
-        EXPECT_TRUE(d.shards) << "the shards of every building, for the rank that holds a part";
+        EXPECT_TRUE(std::is_sorted(h.buildings->indices.begin(), h.buildings->indices.end()));
+        EXPECT_EQ(h.buildings->commonSource, int(city.buildings[0].source));
+        EXPECT_TRUE(h.shards) << "the shards of every building, for the rank that holds a part";
     }
     std::size_t named = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -94,13 +98,14 @@ TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
         int holders = 0;
         for (int r = 0; r < 3; ++r) {
             const SourceData &d = ranks[std::size_t(r)].data;
-            const auto slot = d.slotOf(i);
+            const Holding &h = ranks[std::size_t(r)].held;
+            const auto slot = slotOf(d, h, i);
             if (!slot) {
                 EXPECT_NE(r, 0);
                 continue;
             }
             const Building &b = d.buildings[*slot];
-            EXPECT_EQ(d.indexOf(*slot), i);
+            EXPECT_EQ(indexOf(h, *slot), i);
             // What rank 0 keeps is the same whoever holds the footprint.
             EXPECT_EQ(footprintBox(b), footprintBox(original));
             EXPECT_EQ(footprintVertices(b), original.footprint().outer.size());
@@ -130,7 +135,7 @@ TEST(SplitTest, EachFootprintIsKeptByOneRankAndLentWhereItIsClosed) {
     // Rank 1 closes everything: it receives exactly the footprints it lacks, as they were.
     EXPECT_EQ(ranks[1].lent.footprints.size(), n - ranks[1].kept);
     for (const auto &[i, p] : ranks[1].lent.footprints) {
-        EXPECT_FALSE(ranks[1].data.slotOf(i));
+        EXPECT_FALSE(slotOf(ranks[1].data, ranks[1].held, i));
         EXPECT_EQ(p.outer, city.buildings[i].footprint().outer);
     }
     EXPECT_EQ(ranks[2].lent.footprints.size(), lacking(ranks[2], needs[1]));
@@ -150,6 +155,7 @@ TEST(SplitTest, FootprintsAreLentToEveryRankOfTheNodeThatClosesThem) {
                                          k.data = city;
                                          k.kept = keepOwnShards(k.data, split);
                                          k.lent = lendFootprints(k.data, needs, {0, 1}, split);
+                                         k.held = holdingOf(split);
                                          return k;
                                      },
                                      {0, 0, 1});
@@ -180,7 +186,7 @@ TEST(SplitTest, HeldBuildingsResultsAreWholeOnRankZeroOnly) {
             mapHeldBuildings<std::optional<std::uint32_t>>(d, split, 2, [&](std::size_t slot) {
                 return std::optional<std::uint32_t>(d.buildings[slot].osmId);
             });
-        if (d.held) ran.indices = d.held->indices;
+        if (const auto &held = holdingOf(split).buildings) ran.indices = held->indices;
         return ran;
     });
     std::vector<std::optional<std::uint32_t>> all;

@@ -178,12 +178,12 @@ TEST(SplitTest, StraddlingCityGivesTheSameCellsLandmarksAndHierarchyOnAnyRankCou
         // Each rank with its own shards' footprints only, as in loamap-pack-mpi.
         struct Ran {
             Generalization g;
-            std::optional<SourceData::Held> held;
+            std::optional<Holding::Buildings> held;
         };
         const auto all = onRanks<Ran>(ranks, [&](const Split &split) {
             SourceData mine = data;
             keepOwnShards(mine, split);
-            Ran ran{generalize(mine, settings(), split), mine.held};
+            Ran ran{generalize(mine, settings(), split), holdingOf(split).buildings};
             return ran;
         });
         for (int r = 0; r < ranks; ++r) {

@@ -117,14 +117,15 @@ Polygon extentBox(const SourceData &data) {
 }
 
 // Over the whole extent every line of the threshold is read: a rank of a split holds them
-// all (SourceData::linesKept, or lent: cells/thresholds.cpp); one it lacks is a bug.
+// all (Holding::linesKept, or lent: cells/thresholds.cpp); one it lacks (its geometry dropped,
+// split/Lines.cpp) is a bug.
 void requireHeld(const SourceData &data, int minWeight) {
     for (std::size_t i = 0; i < data.roads.size(); ++i)
-        if (data.roads[i].away && data.roads[i].weight >= minWeight)
+        if (data.roads[i].line.empty() && data.roads[i].weight >= minWeight)
             throw std::logic_error("the cells of road weight >= " + std::to_string(minWeight) +
                                    " read road " + std::to_string(i) + ", not held on this rank");
     for (std::size_t i = 0; i < data.areas.size(); ++i)
-        if (data.areas[i].away)
+        if (data.areas[i].polygon.outer.empty())
             throw std::logic_error("the cells of road weight >= " + std::to_string(minWeight) +
                                    " read area " + std::to_string(i) + ", not held on this rank");
 }

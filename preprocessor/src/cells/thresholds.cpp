@@ -5,6 +5,7 @@
 #include "cells/windows.h"
 #include "geom/clip.h"
 #include "split/Split.h"
+#include "split/WindowLines.h"
 
 #include <loamap/Parallel.h>
 
@@ -80,106 +81,22 @@ struct StepFill {
 // area rings). Fitted on the 23k-building Monaco extract, where they predict each job within
 // 0.05 s of 0.05–0.28 s. Thresholds in windows cost nothing here.
 std::vector<double> cellStepCosts(const SourceData &data, const std::vector<int> &thresholds,
-                                  const std::vector<int> &finest) {
+                                  const std::vector<int> &finest, const Split &split) {
     std::vector<double> cost(2 * thresholds.size(), 0.0);
     double areaVertices = 0.0;
-    for (const Area &a : data.areas)
-        areaVertices += double(summaryOf(a).vertices);
+    for (std::size_t i = 0; i < data.areas.size(); ++i)
+        areaVertices += double(areaSummary(data, split, i).vertices);
     for (std::size_t k = 0; k < thresholds.size(); ++k) {
         if (thresholds[k] > kMaxWeight || finest[k] > 0) continue;
         double roadVertices = 0.0;
-        for (const Road &r : data.roads)
-            if (r.weight >= thresholds[k]) roadVertices += double(summaryOf(r).vertices);
+        for (std::size_t i = 0; i < data.roads.size(); ++i)
+            if (data.roads[i].weight >= thresholds[k])
+                roadVertices += double(roadSummary(data, split, i).vertices);
         cost[2 * k] = roadVertices + 0.3 * areaVertices;
         cost[2 * k + 1] = 0.37 * roadVertices + 0.7 * areaVertices;
     }
     return cost;
 }
-
-// Where ranks hold part of the lines (keepOwnLinework): the lines that the windows `jobs` dealt
-// to each group reach, lent to its ranks, and the thresholds' pointers set to them until the
-// returned lines are dropped (unlend).
-struct WindowJob {
-    std::size_t k;
-    std::uint32_t tile;
-};
-LentLines lendToWindows(const SourceData &data, std::vector<WindowLinework> &lw,
-                        const std::vector<std::unique_ptr<CellWindows>> &grids, int round,
-                        const std::vector<WindowJob> &jobs, const std::vector<double> &cost,
-                        const Split &split) {
-    if (split.size() <= 1 || !data.linesKept) return {};
-    const std::vector<int> group = dealLargestFirst(cost, split.groups()); // as mapShared does
-    std::vector<std::vector<std::uint32_t>> roadsOf(std::size_t(split.groups())),
-        areasOf(roadsOf.size());
-    for (std::size_t j = 0; j < jobs.size(); ++j) {
-        const WindowLinework &l = lw[jobs[j].k];
-        const auto w = grids[jobs[j].k]->window(round, jobs[j].tile);
-        // Every line the window reaches, held here or not: the lists are every rank's alike.
-        for (const std::uint32_t i : l.roadBoxes.meeting(w))
-            roadsOf[std::size_t(group[j])].push_back(l.roadIndex[i]);
-        for (const std::uint32_t i : l.openBoxes.meeting(w))
-            if (l.openIndex[i] < data.areas.size()) // not a barrier: every rank holds those
-                areasOf[std::size_t(group[j])].push_back(l.openIndex[i]);
-    }
-    LentLines lent = lendLines(data, roadsOf, areasOf, split);
-    for (WindowLinework &l : lw) {
-        for (const auto &[ri, line] : lent.roads)
-            if (auto at = std::lower_bound(l.roadIndex.begin(), l.roadIndex.end(), ri);
-                at != l.roadIndex.end() && *at == ri)
-                l.roads[std::size_t(at - l.roadIndex.begin())] = &line;
-        for (const auto &[ai, polygon] : lent.areas)
-            if (auto at = std::lower_bound(l.openIndex.begin(), l.openIndex.end(), ai);
-                at != l.openIndex.end() && *at == ai)
-                l.open[std::size_t(at - l.openIndex.begin())] = &polygon;
-    }
-    return lent;
-}
-
-// The pointers to lent lines back to null, before the lines go.
-void unlend(std::vector<WindowLinework> &lw, const SourceData &data) {
-    for (WindowLinework &l : lw) {
-        for (std::size_t i = 0; i < l.roads.size(); ++i)
-            if (data.roads[l.roadIndex[i]].away) l.roads[i] = nullptr;
-        for (std::size_t i = 0; i < l.open.size(); ++i)
-            if (l.openIndex[i] < data.areas.size() && data.areas[l.openIndex[i]].away)
-                l.open[i] = nullptr;
-    }
-}
-
-} // namespace
-
-SourceData lendThresholdLinework(const SourceData &data, int minWeight, int group,
-                                 const Split &split) {
-    std::vector<std::vector<std::uint32_t>> roadsOf(std::size_t(split.groups())),
-        areasOf(roadsOf.size());
-    for (std::size_t i = 0; i < data.roads.size(); ++i)
-        if (data.roads[i].weight >= minWeight)
-            roadsOf[std::size_t(group)].push_back(std::uint32_t(i));
-    for (std::size_t i = 0; i < data.areas.size(); ++i)
-        areasOf[std::size_t(group)].push_back(std::uint32_t(i));
-    LentLines lent = lendLines(data, roadsOf, areasOf, split);
-    SourceData whole;
-    if (split.groupOf(split.rank()) != group) return whole;
-    whole.boundsM = data.boundsM;
-    for (std::size_t i = 0; i < data.roads.size(); ++i) {
-        const Road &r = data.roads[i];
-        if (r.weight < minWeight) continue;
-        Road copy;
-        copy.weight = r.weight, copy.styleClass = r.styleClass;
-        copy.line = r.away ? std::move(lent.roads.at(std::uint32_t(i))) : r.line;
-        whole.roads.push_back(std::move(copy));
-    }
-    for (std::size_t i = 0; i < data.areas.size(); ++i) {
-        Area copy;
-        copy.polygon =
-            data.areas[i].away ? std::move(lent.areas.at(std::uint32_t(i))) : data.areas[i].polygon;
-        whole.areas.push_back(std::move(copy));
-    }
-    if (minWeight <= 1) whole.barriers = data.barriers;
-    return whole;
-}
-
-namespace {
 
 // The pieces (before the opening) of the thresholds with windows, round by round: one map
 // per round over the windows computed in it (every threshold's together), whose answers say
@@ -200,7 +117,7 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
     for (std::size_t k = 0; k < n; ++k) {
         if (finest[k] == 0) continue;
         grids[k] = std::make_unique<CellWindows>(data.boundsM, finest[k]);
-        lw[k] = windowLinework(data, thresholds[k], s, *grids[k]);
+        lw[k] = windowLinework(data, thresholds[k], s, *grids[k], split);
         counts[k] = std::make_unique<WindowCost>(lw[k], *grids[k]);
         const int kRounds = grids[k]->rounds();
         computed[k].resize(std::size_t(kRounds));
@@ -236,7 +153,7 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
         double total = 0.0, largest = 0.0;
         for (const double c : cost)
             total += c, largest = std::max(largest, c);
-        const bool few = largest * double(split.size() * threads) > total;
+        const bool few = largest * double(workersOf(split, threads)) > total;
         // The extent's windows (each threshold's last round) reach every line of their
         // threshold, the finest's all of them, which the rank taking that window holds anyway.
         const bool extents = std::all_of(jobs.begin(), jobs.end(), [&](const Job &job) {
@@ -249,7 +166,7 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
                 cost.push_back(fill.cost[t]);
         }
         const Split &ranks =
-            data.linesKept && !few && !extents ? static_cast<const Split &>(perRank) : split;
+            linesTravel(split) && !few && !extents ? static_cast<const Split &>(perRank) : split;
         static const std::vector<glm::dvec2> none;
         std::vector<RoundAnswer> answers;
         {
@@ -269,7 +186,7 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
                                   at == reached.end() ? none : at->second, thresholds[job.k]);
                 return a;
             });
-            unlend(lw, data);
+            unlend(lw, data, split);
         }
         for (std::size_t j = 0; j < filled.size(); ++j)
             fill.done[filled[j]] = std::move(answers[jobs.size() + j].step);
@@ -329,11 +246,11 @@ std::vector<std::vector<Polygon>> cellsWithStats(const SourceData &data,
     const std::size_t n = thresholds.size();
     std::vector<int> finest(n);
     for (std::size_t k = 0; k < n; ++k)
-        finest[k] = cellWindowLevel(data, thresholds[k], s);
+        finest[k] = cellWindowLevel(data, thresholds[k], s, split);
     // The thresholds in one window: their two steps concurrently, in a map of their own or, with
     // thresholds in windows, in the windows' rounds (StepFill).
     StepFill fill;
-    fill.cost = cellStepCosts(data, thresholds, finest);
+    fill.cost = cellStepCosts(data, thresholds, finest, split);
     fill.run = [&](std::size_t j) {
         CellStep t;
         const int w = thresholds[j / 2];
@@ -380,16 +297,16 @@ std::vector<std::vector<Polygon>> cellsWithStats(const SourceData &data,
         // Where ranks hold part of the lines, each redo's group gets its threshold's every line.
         std::vector<SourceData> whole(redo.size());
         const RanksAsGroups perRank(split); // each redo's lines to one rank
-        const Split &ranks = data.linesKept ? static_cast<const Split &>(perRank) : split;
-        if (split.size() > 1 && data.linesKept) {
+        const bool linesLent = linesTravel(split);
+        const Split &ranks = linesLent ? static_cast<const Split &>(perRank) : split;
+        if (linesLent) {
             const std::vector<int> group = dealLargestFirst(cost, ranks.groups());
             for (std::size_t j = 0; j < redo.size(); ++j)
                 whole[j] = lendThresholdLinework(data, thresholds[redo[j]], group[j], ranks);
         }
         auto again = mapShared<CellStep>(ranks, cost, threads, [&](std::size_t j) {
-            const bool lent = split.size() > 1 && data.linesKept;
             return CellStep{
-                cellPiecesBeforeOpening(lent ? whole[j] : data, thresholds[redo[j]], s)};
+                cellPiecesBeforeOpening(linesLent ? whole[j] : data, thresholds[redo[j]], s)};
         });
         for (std::size_t j = 0; j < redo.size(); ++j)
             pieces[redo[j]] = std::move(*again[j].polygons);

@@ -113,18 +113,19 @@ bool CellWindows::emits(int round, std::uint32_t t, const std::array<double, 4> 
     return firstHolding(round) == std::int64_t(t);
 }
 
-int cellWindowLevel(const SourceData &data, int minWeight, const Settings &s) {
+int cellWindowLevel(const SourceData &data, int minWeight, const Settings &s, const Split &split) {
     if (!s.cellsFromArrangement || s.cellWindowVertices == 0 || minWeight > kMaxWeight) return 0;
     double vertices = 0.0;
-    for (const Road &r : data.roads)
-        if (r.weight >= minWeight) vertices += double(summaryOf(r).vertices);
+    for (std::size_t i = 0; i < data.roads.size(); ++i)
+        if (data.roads[i].weight >= minWeight)
+            vertices += double(roadSummary(data, split, i).vertices);
     auto add = [&](const Polygon &p) {
         vertices += double(p.outer.size());
         for (const Ring &h : p.holes)
             vertices += double(h.size());
     };
-    for (const Area &a : data.areas) {
-        const LineSummary sum = summaryOf(a);
+    for (std::size_t i = 0; i < data.areas.size(); ++i) {
+        const LineSummary sum = areaSummary(data, split, i);
         vertices += double(sum.vertices) + double(sum.holeVertices);
     }
     if (minWeight <= 1)
@@ -188,17 +189,18 @@ std::vector<std::uint32_t> BoxIndex::meeting(const std::array<double, 4> &q) con
 }
 
 WindowLinework windowLinework(const SourceData &data, int minWeight, const Settings &s,
-                              const CellWindows &grid) {
+                              const CellWindows &grid, const Split &split) {
     WindowLinework lw;
     std::vector<std::array<double, 4>> roadBox, openBox;
     constexpr double kSlackM = 1.0; // beyond the buffers' reach: arcs, rounding
     for (std::size_t i = 0; i < data.roads.size(); ++i) {
         const Road &r = data.roads[i];
-        const LineSummary sum = summaryOf(r);
-        if (r.weight < minWeight || sum.vertices == 0) continue;
+        if (r.weight < minWeight) continue;
+        const LineSummary sum = roadSummary(data, split, i);
+        if (sum.vertices == 0) continue;
         const double hw =
             s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)];
-        lw.roads.push_back(r.away ? nullptr : &r.line);
+        lw.roads.push_back(roadHeld(split, i) ? &r.line : nullptr);
         lw.roadIndex.push_back(std::uint32_t(i));
         lw.roadVertices.push_back(sum.vertices);
         lw.halfWidthM.push_back(hw);
@@ -212,8 +214,8 @@ WindowLinework windowLinework(const SourceData &data, int minWeight, const Setti
         openBox.push_back(grown(sum.boxM, s.areaBufferM + kSlackM));
     };
     for (std::size_t i = 0; i < data.areas.size(); ++i) {
-        const Area &a = data.areas[i];
-        addOpen(a.away ? nullptr : &a.polygon, i, summaryOf(a));
+        addOpen(areaHeld(split, i) ? &data.areas[i].polygon : nullptr, i,
+                areaSummary(data, split, i));
     }
     if (minWeight <= 1)
         for (std::size_t i = 0; i < data.barriers.size(); ++i) {

@@ -35,6 +35,7 @@
 #pragma once
 
 #include "model/model.h"
+#include "split/Split.h"
 
 #include <array>
 #include <cstdint>
@@ -86,7 +87,8 @@ class CellWindows {
  *  the linework (road, area and barrier vertices) per tile is within
  *  Settings::cellWindowVertices, at most 8; 0 (one window, the extent) when that is 0, without
  *  the arrangement (Settings::cellsFromArrangement), and above kMaxWeight. */
-int cellWindowLevel(const SourceData &data, int minWeight, const Settings &settings);
+int cellWindowLevel(const SourceData &data, int minWeight, const Settings &settings,
+                    const Split &split = Split::local());
 
 /** Boxes bucketed by the finest tiles of a CellWindows grid they meet (compressed rows), so a
  *  window finds the boxes that meet it among those of the tiles it covers, not among all: a
@@ -109,8 +111,8 @@ class BoxIndex {
 
 /** One threshold's linework, each line with the box its buffer reaches (built once: a window
  *  takes the lines whose box meets it, through the indices). Points into `data`; on a rank of
- *  a split that does not hold a line (Road::away, Area::away) the pointer is null until the
- *  line is lent to it (lendLines, split/Split.h) for the windows its group computes. */
+ *  a split that does not hold a line (roadHeld, areaHeld: split/Holding.h) the pointer is null
+ * until the line is lent to it (lendLines, split/Split.h) for the windows its group computes. */
 struct WindowLinework {
     std::vector<const std::vector<glm::dvec2> *> roads;
     std::vector<std::uint32_t> roadIndex; ///< into SourceData::roads
@@ -125,7 +127,7 @@ struct WindowLinework {
 };
 /** The linework of weight >= minWeight, indexed on `grid` (which it must not outlive). */
 WindowLinework windowLinework(const SourceData &data, int minWeight, const Settings &settings,
-                              const CellWindows &grid);
+                              const CellWindows &grid, const Split &split);
 
 /** A window's answer: the pieces (before the opening) of the faces it emits, the points whose
  *  next round's windows must be computed (a point inside a piece of each face that goes on
@@ -176,14 +178,6 @@ std::vector<std::vector<Polygon>> thresholdCells(const SourceData &data,
                                                  const Settings &settings, const Split &split,
                                                  int threads, std::vector<std::string> *warnings,
                                                  std::vector<WindowStats> *stats = nullptr);
-
-/** A threshold's whole linework for the ranks of `group` of a split whose ranks hold part of
- *  the lines (keepOwnLinework): what the cells over the whole extent read of it, the lines
- *  this rank does not hold lent to it (lendLines), as a SourceData of its roads, areas and
- *  barriers; on the other groups' ranks, nothing. For the threshold whose window CGAL could
- *  not build, redone over the whole extent. Collective. */
-SourceData lendThresholdLinework(const SourceData &data, int minWeight, int group,
-                                 const Split &split);
 
 /** thresholdCells of one threshold in one process, with the windows' statistics. */
 std::vector<Polygon> windowedCells(const SourceData &data, int minWeight, const Settings &settings,

@@ -46,7 +46,7 @@ std::vector<std::uint32_t> buildingIds(const SourceData &data, const Generalizat
                                                 [](const Building &b) { return b.centroidM; }))
             if (g.landmarkOf(i) < 0) ids[i] = next++;
         if (split.size() <= 1) return ids;
-        const ShardGrid shards(data, split.size());
+        const ShardGrid shards = shardsOf(data, split);
         std::vector<std::vector<std::uint32_t>> of(perRank.size());
         for (std::size_t i = 0; i < data.buildings.size(); ++i)
             if (data.buildings[i].away) // in index order: the order of the owner's slots
@@ -61,9 +61,10 @@ std::vector<std::uint32_t> buildingIds(const SourceData &data, const Generalizat
     if (split.rank() == 0) return ids;
     wire::Reader rd(got[0]);
     bool ok = rd.pods(ids) && rd.done() && ids.size() == data.buildings.size();
-    const std::uint64_t end = std::uint64_t(first) + data.buildingCount() - g.landmarks.size();
+    const std::uint64_t end =
+        std::uint64_t(first) + buildingCount(data, split) - g.landmarks.size();
     for (std::size_t slot = 0; ok && slot < ids.size(); ++slot)
-        ok = (ids[slot] == 0) == (g.landmarkOf(data.indexOf(slot)) >= 0) &&
+        ok = (ids[slot] == 0) == (g.landmarkOf(indexOf(split, slot)) >= 0) &&
              (ids[slot] == 0 || (ids[slot] >= first && ids[slot] < end));
     if (!ok) throw std::runtime_error("rank 0 sent building ids that do not decode");
     return ids;

@@ -86,7 +86,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
 }
 
 void releaseBlockShapes(Generalization &g, const SourceData &data, const Split &split, bool all) {
-    const ShardGrid shards(data, split.size());
+    const ShardGrid shards = shardsOf(data, split);
     for (LoaLevel &loa : g.cellLoas)
         for (Cell &cell : loa.cells) {
             const auto &b = cell.blockBoxM; // the point that owns the block's job (buildScene)
@@ -108,7 +108,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     // feature), then (numbered after the blocks, from the buildings' own map below) the
     // buildings, then roads and areas in spatial order.
     std::vector<Job> jobs;
-    const ShardGrid shards(data, split.size());
+    const ShardGrid shards = shardsOf(data, split);
     const auto makeJob = [&](Job::Kind kind, std::size_t index, std::size_t level, glm::dvec2 at) {
         return Job{
             kind, static_cast<std::uint8_t>(level),
@@ -138,20 +138,24 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             }
     // A road's middle, an area's box centre (LineSummary::pointM: where a rank holds part of
     // the lines, its own are those it makes).
-    const auto pointOf = [](const auto &x) { return summaryOf(x).pointM; };
-    for (const std::size_t ri : spatialOrder(data.roads, data.boundsM, pointOf)) {
-        const Road &r = data.roads[ri];
-        if (!onMap(r)) continue; // footways, service roads
-        jobs.push_back(makeJob(Job::Kind::Road, ri, 0, pointOf(r)));
+    std::vector<glm::dvec2> roadPoints(data.roads.size()), areaPoints(data.areas.size());
+    for (std::size_t i = 0; i < roadPoints.size(); ++i)
+        roadPoints[i] = roadSummary(data, split, i).pointM;
+    for (std::size_t i = 0; i < areaPoints.size(); ++i)
+        areaPoints[i] = areaSummary(data, split, i).pointM;
+    const auto itself = [](glm::dvec2 p) { return p; };
+    for (const std::size_t ri : spatialOrder(roadPoints, data.boundsM, itself)) {
+        if (!onMap(data.roads[ri])) continue; // footways, service roads
+        jobs.push_back(makeJob(Job::Kind::Road, ri, 0, roadPoints[ri]));
     }
-    for (const std::size_t ai : spatialOrder(data.areas, data.boundsM, pointOf))
-        jobs.push_back(makeJob(Job::Kind::Area, ai, 0, pointOf(data.areas[ai])));
+    for (const std::size_t ai : spatialOrder(areaPoints, data.boundsM, itself))
+        jobs.push_back(makeJob(Job::Kind::Area, ai, 0, areaPoints[ai]));
 
     // Cut out of the woods this rank makes (it holds the waters that meet them).
     std::vector<std::pair<std::array<double, 4>, const Polygon *>> waters;
-    for (const Area &a : data.areas)
-        if (a.cls == AreaClass::Water && !a.away)
-            waters.emplace_back(bounds(a.polygon), &a.polygon);
+    for (std::size_t i = 0; i < data.areas.size(); ++i)
+        if (data.areas[i].cls == AreaClass::Water && areaHeld(split, i))
+            waters.emplace_back(bounds(data.areas[i].polygon), &data.areas[i].polygon);
 
     // The pieces go to rank 0 (it writes the features and plans the tiles); to every other
     // rank only how many features each job makes, by which they all number them alike.
@@ -171,7 +175,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             ItemMesh mesh;
             switch (job.kind) {
             case Job::Kind::Landmark:
-                return one(buildingMesh(data.building(g.landmarks[job.index].building), true, s));
+                return one(buildingMesh(buildingAt(data, split, g.landmarks[job.index].building),
+                                        true, s));
             case Job::Kind::Block: {
                 // Each block's outline simplified to its LOA's tolerance.
                 const Cell &cell = g.cellLoas[job.level].cells[job.index];
@@ -195,7 +200,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     // The buildings' pieces, made where they are held: by slot (rank 0: every building's).
     auto buildingPieces = mapHeldBuildings<std::vector<Piece>>(
         data, split, resolveThreads(s.threads), [&](std::size_t slot) -> std::vector<Piece> {
-            if (g.landmarkOf(data.indexOf(slot)) >= 0) return {}; // drawn as its landmark
+            if (g.landmarkOf(indexOf(split, slot)) >= 0) return {}; // drawn as its landmark
             return one(buildingMesh(data.buildings[slot], false, s));
         });
     for (std::size_t i = 0; i < buildingPieces.size() && split.size() > 1; ++i)
@@ -213,8 +218,8 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     // Ids, references and counts, in job order. Blocks come from the buildings' source (when
     // they all share one).
     std::uint8_t blockSource = pack::kFeatureSourceOsm;
-    if (data.held) {
-        if (data.held->commonSource >= 0) blockSource = std::uint8_t(data.held->commonSource);
+    if (const auto &held = holdingOf(split).buildings) {
+        if (held->commonSource >= 0) blockSource = std::uint8_t(held->commonSource);
     } else if (!data.buildings.empty() &&
                std::all_of(data.buildings.begin(), data.buildings.end(),
                            [&](const Building &b) { return b.source == data.buildings[0].source; }))
@@ -267,9 +272,9 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         blockFeature[k].assign(g.cellLoas[k].cells.size(), 0);
     // LOA0: every (non-landmark) building from its own footprint, after the blocks.
     const auto numberBuildings = [&]() {
-        sc.loaItemCounts[0] += data.buildingCount();
+        sc.loaItemCounts[0] += buildingCount(data, split);
         const std::vector<std::uint32_t> ids = buildingIds(data, g, nextId, split);
-        nextId += static_cast<std::uint32_t>(data.buildingCount() - g.landmarks.size());
+        nextId += static_cast<std::uint32_t>(buildingCount(data, split) - g.landmarks.size());
         std::vector<std::size_t> slots; // in id order
         for (std::size_t slot = 0; slot < ids.size(); ++slot)
             if (ids[slot] != 0) slots.push_back(slot);

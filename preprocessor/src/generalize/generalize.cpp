@@ -120,7 +120,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
             split, g.landmarks.size(),
             [&](std::size_t i) { return shards.ownerOfPoint(g.landmarks[i].record.centroidM); }, 1,
             [&](std::size_t i) {
-                const Building &b = data.building(g.landmarks[i].building);
+                const Building &b = buildingAt(data, split, g.landmarks[i].building);
                 return LandmarkShape{b.footprint(), landmarkRadiusM(b), b.name()};
             });
         for (std::size_t i = 0; i < shapes.size(); ++i) {
@@ -276,7 +276,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
             footprints = footprintsOfParts(data, std::move(closes), cost, split);
             for (std::size_t j = 0; j < parts.size(); ++j)
                 for (std::uint32_t bi : footprints.closes[j])
-                    parts[j].closes.push_back(&footprints.footprint(data, bi));
+                    parts[j].closes.push_back(&footprints.footprint(data, split, bi));
         }
         const auto shapePart = [&](std::size_t j) {
             const Part &part = parts[j];

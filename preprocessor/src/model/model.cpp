@@ -1,30 +1,12 @@
 // SPDX-License-Identifier: MIT
-// The data model's members: the buildings a rank holds, a cell's statistics, a building's landmark,
-// a line's summary.
+// The data model's members: a cell's statistics, a building's landmark, a line's summary.
 #include "model/model.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
-#include <string>
 
 namespace loamap::prep {
-
-std::optional<std::size_t> SourceData::slotOf(std::size_t index) const {
-    if (!held) return index < buildings.size() ? std::optional<std::size_t>(index) : std::nullopt;
-    const auto &ids = held->indices;
-    const auto it = std::lower_bound(ids.begin(), ids.end(), index);
-    if (it == ids.end() || *it != index) return std::nullopt;
-    return std::size_t(it - ids.begin());
-}
-
-const Building &SourceData::building(std::size_t index) const {
-    const auto slot = slotOf(index);
-    if (!slot)
-        throw std::out_of_range("building " + std::to_string(index) + " is not held by this rank");
-    return buildings[*slot];
-}
 
 double Cell::sigma() const {
     if (sumA <= 0) return 0.0;
@@ -41,7 +23,6 @@ std::int32_t Generalization::landmarkOf(std::size_t index) const {
 }
 
 LineSummary summaryOf(const Road &r) {
-    if (r.away) return *r.away;
     LineSummary s;
     const double inf = std::numeric_limits<double>::infinity();
     s.boxM = {inf, inf, -inf, -inf};
@@ -54,7 +35,6 @@ LineSummary summaryOf(const Road &r) {
 }
 
 LineSummary summaryOf(const Area &a) {
-    if (a.away) return *a.away;
     LineSummary s;
     s.boxM = bounds(a.polygon);
     s.pointM = {0.5 * (s.boxM[0] + s.boxM[2]), 0.5 * (s.boxM[1] + s.boxM[3])};

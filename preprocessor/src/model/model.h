@@ -26,8 +26,8 @@ namespace loamap::prep {
 /** Infrastructure weight (thesis Table 3.1); barriers (rail, water, coast) get kMaxWeight. */
 inline constexpr int kMaxWeight = 6;
 
-/** What every rank of a split knows of a road or area whose geometry it does not hold
- *  (keepOwnLinework, split/Split.h): what the stages read of it besides the geometry. */
+/** What the stages read of a road or area besides its geometry (summaryOf); all a process of a
+ *  split knows of one whose geometry it does not hold (split/Holding.h). */
 struct LineSummary {
     std::array<double, 4> boxM{};   ///< of its vertices (an area's outer ring), as bounds()
     glm::dvec2 pointM{0.0};         ///< where it is owned: a road's middle, an area's box centre
@@ -45,8 +45,6 @@ struct Road {
     std::string ref;         ///< OSM ref (road number)
     std::int8_t oneway = 0;  ///< 1 along the line only, -1 against it, 0 both ways
     bool roundabout = false; ///< part of a roundabout (OSM junction=roundabout)
-    /** Set where this rank of a split does not hold the line (nor the name and ref). */
-    std::optional<LineSummary> away{};
 };
 
 inline constexpr std::uint8_t kCoastlineStyle = 8;
@@ -62,11 +60,9 @@ struct Area {
     std::string name;
     std::uint8_t source = pack::kFeatureSourceOsm;
     std::uint8_t roadStyle = 1; ///< AreaClass::Road: the road style class (1 minor .. 6 rail)
-    /** Set where this rank of a split does not hold the polygon (nor the name). */
-    std::optional<LineSummary> away{};
 };
 
-/** A road's or area's summary: `away`, or made from the geometry where it is held. */
+/** A road's or area's summary, made from its geometry. */
 LineSummary summaryOf(const Road &road);
 LineSummary summaryOf(const Area &area);
 
@@ -91,42 +87,12 @@ struct ReadStats {
 /** What every input reader produces (OSM today; CityJSON next), in the pack's local frame:
  *  the neutral input of the pipeline. A new format is one reader file plus one row in
  *  io/Readers.cpp. */
-class ShardGrid; // split/Split.h
-
 struct SourceData {
     double originLatDeg = 0.0;
     double originLonDeg = 0.0;
     std::array<double, 4> boundsM{}; ///< x0, y0, x1, y1
-    /** Every building; on a rank of a split other than 0, after keepOwnShards, only those of
-     *  its own shards (`held`). A building's index is its place among all: use building(),
-     *  slotOf() and buildingCount() where a rank may hold a part. */
+    /** Every building; on a process of a split, the part it holds (split/Holding.h). */
     std::vector<Building> buildings;
-    /** Set by keepOwnShards where `buildings` holds a part: each held building's index among
-     *  all (ascending), how many there are, and the source they all share (-1: mixed). */
-    struct Held {
-        std::vector<std::uint32_t> indices;
-        std::size_t total = 0;
-        int commonSource = -1;
-    };
-    std::optional<Held> held;
-    /** The shards of a split (ShardGrid(data, ranks)), fixed by keepOwnShards from every
-     *  building, so that a rank holding a part places them alike. */
-    std::shared_ptr<const ShardGrid> shards;
-    /** Set on every rank by keepOwnLinework where ranks other than 0 keep only some lines:
-     *  what every rank keeps (the others travel: lendLines). */
-    struct LinesKept {
-        int fromWeight = kMaxWeight + 1; ///< the roads of at least this weight, and coastlines
-        bool areas = false;              ///< every area
-    };
-    std::optional<LinesKept> linesKept;
-
-    std::size_t buildingCount() const { return held ? held->total : buildings.size(); }
-    /** The place in `buildings` of building `index`; none where this rank does not hold it. */
-    std::optional<std::size_t> slotOf(std::size_t index) const;
-    /** Building `index`; throws std::out_of_range where this rank does not hold it. */
-    const Building &building(std::size_t index) const;
-    /** The index among all of the building in place `slot`. */
-    std::size_t indexOf(std::size_t slot) const { return held ? held->indices[slot] : slot; }
     std::vector<Road> roads;
     std::vector<Area> areas;
     std::vector<Place> places;

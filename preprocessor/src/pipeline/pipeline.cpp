@@ -221,7 +221,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
         for (const Cell &c : l.cells)
             blocks += c.block ? 1 : 0;
         rep.cellsPerLoa.push_back(blocks);
-        rep.buildingsPerCell.push_back(blocks ? double(data.buildingCount()) / blocks : 0.0);
+        rep.buildingsPerCell.push_back(blocks ? double(buildingCount(data, split)) / blocks : 0.0);
         rep.volumeErrorBefore.push_back(l.volumeErrorBefore);
         rep.volumeErrorAfter.push_back(l.volumeErrorAfter);
         rep.cellWindowsPerLoa.push_back(l.cellWindows);

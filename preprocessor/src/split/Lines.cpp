@@ -18,41 +18,43 @@ namespace {
 struct Count {
     std::size_t held = 0, vertices = 0, heldVertices = 0;
 };
-Count heldLines(const SourceData &data) {
+Count heldLines(const SourceData &data, const Split &split) {
     Count c;
-    for (const Road &r : data.roads) {
-        const std::size_t v = summaryOf(r).vertices;
-        c.held += r.away ? 0 : 1, c.vertices += v, c.heldVertices += r.away ? 0 : v;
+    for (std::size_t i = 0; i < data.roads.size(); ++i) {
+        const std::size_t v = roadSummary(data, split, i).vertices;
+        const bool held = roadHeld(split, i);
+        c.held += held ? 1 : 0, c.vertices += v, c.heldVertices += held ? v : 0;
     }
-    for (const Area &a : data.areas) {
-        const LineSummary sum = summaryOf(a);
+    for (std::size_t i = 0; i < data.areas.size(); ++i) {
+        const LineSummary sum = areaSummary(data, split, i);
         const std::size_t v = std::size_t(sum.vertices) + sum.holeVertices;
-        c.held += a.away ? 0 : 1, c.vertices += v, c.heldVertices += a.away ? 0 : v;
+        const bool held = areaHeld(split, i);
+        c.held += held ? 1 : 0, c.vertices += v, c.heldVertices += held ? v : 0;
     }
     return c;
 }
 
 std::size_t report(const SourceData &data, const Split &split) {
-    const Count c = heldLines(data);
+    const Count c = heldLines(data, split);
     if (split.size() > 1)
         split.setHeldLines(data.roads.size() + data.areas.size(), c.held, c.vertices,
                            c.heldVertices);
     return c.held;
 }
 
-bool keptEverywhere(const SourceData::LinesKept &kept, const Road &r) {
+bool keptEverywhere(const Holding::LinesKept &kept, const Road &r) {
     return r.styleClass == kCoastlineStyle || r.weight >= kept.fromWeight;
 }
 
-void dropLine(Road &r, const LineSummary &summary) {
-    r.away = summary;
+void dropLine(Road &r, std::size_t i, const LineSummary &summary, Holding &holding) {
+    holding.roadsAway.emplace(std::uint32_t(i), summary);
     std::vector<glm::dvec2>().swap(r.line);
     std::string().swap(r.name);
     std::string().swap(r.ref);
 }
 
-void dropLine(Area &a, const LineSummary &summary) {
-    a.away = summary;
+void dropLine(Area &a, std::size_t i, const LineSummary &summary, Holding &holding) {
+    holding.areasAway.emplace(std::uint32_t(i), summary);
     a.polygon = Polygon{};
     std::string().swap(a.name);
 }
@@ -69,24 +71,26 @@ std::vector<std::uint32_t> sortedIndices(std::vector<std::uint32_t> list, std::s
 } // namespace
 
 std::size_t keepOwnLinework(SourceData &data, const Settings &s, const Split &split) {
-    if (split.size() <= 1 || data.linesKept || !s.splitLines) return report(data, split);
+    Holding &holding = split.holding();
+    if (split.size() <= 1 || holding.linesKept || !s.splitLines) return report(data, split);
     // What every rank keeps: the linework of the thresholds over the whole extent. A threshold
     // holds fewer lines the higher its weight, so those are the roads of the lowest weight
     // whose linework is one window, and up, with every area (in every threshold's linework).
-    SourceData::LinesKept kept;
+    Holding::LinesKept kept;
     for (int w = 1; w <= kMaxWeight; ++w)
-        if (cellWindowLevel(data, w, s) == 0) {
+        if (cellWindowLevel(data, w, s, split) == 0) {
             kept.fromWeight = w, kept.areas = true;
             break;
         }
-    data.linesKept = kept;
+    holding.linesKept = kept;
     const int me = split.rank();
     if (me == 0) return report(data, split); // it writes the road network, the labels
-    const ShardGrid shards(data, split.size());
-    for (Road &r : data.roads) {
+    const ShardGrid shards = shardsOf(data, split);
+    for (std::size_t i = 0; i < data.roads.size(); ++i) {
+        Road &r = data.roads[i];
         if (keptEverywhere(kept, r)) continue;
         const LineSummary sum = summaryOf(r);
-        if (shards.ownerOfPoint(sum.pointM) != me) dropLine(r, sum);
+        if (shards.ownerOfPoint(sum.pointM) != me) dropLine(r, i, sum, holding);
     }
     if (!kept.areas) {
         std::vector<LineSummary> sums(data.areas.size());
@@ -103,7 +107,7 @@ std::size_t keepOwnLinework(SourceData &data, const Settings &s, const Split &sp
             Area &a = data.areas[i];
             if (own[i] || (a.cls == AreaClass::Water && !woodBoxes.meeting(sums[i].boxM).empty()))
                 continue;
-            dropLine(a, sums[i]);
+            dropLine(a, i, sums[i], holding);
         }
     }
     return report(data, split);
@@ -112,9 +116,10 @@ std::size_t keepOwnLinework(SourceData &data, const Settings &s, const Split &sp
 LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &roadsOf,
                     const std::vector<std::vector<std::uint32_t>> &areasOf, const Split &split) {
     LentLines out;
-    if (split.size() <= 1 || !data.linesKept) return out;
-    const SourceData::LinesKept &kept = *data.linesKept;
-    const ShardGrid shards(data, split.size());
+    const Holding &holding = holdingOf(split);
+    if (split.size() <= 1 || !holding.linesKept) return out;
+    const Holding::LinesKept &kept = *holding.linesKept;
+    const ShardGrid shards = shardsOf(data, split);
     const int me = split.rank(), groups = split.groups();
     LOAMAP_CHECK(int(roadsOf.size()) == groups && int(areasOf.size()) == groups,
                  "lendLines: one list of roads and of areas per group");
@@ -127,7 +132,8 @@ LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::u
         for (const std::uint32_t ri : sortedIndices(roadsOf[std::size_t(g)], data.roads.size(),
                                                     "lendLines: road index out of range")) {
             const Road &r = data.roads[ri];
-            if (r.away || keptEverywhere(kept, r) || shards.ownerOfPoint(summaryOf(r).pointM) != me)
+            if (!roadHeld(split, ri) || keptEverywhere(kept, r) ||
+                shards.ownerOfPoint(summaryOf(r).pointM) != me)
                 continue;
             for (const int to : ranksOf[std::size_t(g)])
                 if (to != me)
@@ -137,7 +143,7 @@ LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::u
         for (const std::uint32_t ai : sortedIndices(areasOf[std::size_t(g)], data.areas.size(),
                                                     "lendLines: area index out of range")) {
             const Area &a = data.areas[ai];
-            if (a.away || shards.ownerOfPoint(summaryOf(a).pointM) != me) continue;
+            if (!areaHeld(split, ai) || shards.ownerOfPoint(summaryOf(a).pointM) != me) continue;
             for (const int to : ranksOf[std::size_t(g)])
                 if (to != me)
                     areasTo[std::size_t(to)].pod(ai),
@@ -174,25 +180,27 @@ LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::u
             std::uint32_t ri = 0;
             std::vector<glm::dvec2> line;
             if (!rr.pod(ri) || !rr.pods(line) || ri >= data.roads.size() ||
-                !expected(wantRoads, ri, summaryOf(data.roads[ri]).pointM) || out.roads.count(ri))
+                !expected(wantRoads, ri, roadSummary(data, split, ri).pointM) ||
+                out.roads.count(ri))
                 throw bad();
-            if (data.roads[ri].away) out.roads.emplace(ri, std::move(line));
+            if (!roadHeld(split, ri)) out.roads.emplace(ri, std::move(line));
         }
         for (wire::Reader ra(areaBytes); !ra.done();) {
             std::uint32_t ai = 0;
             Polygon polygon;
             if (!ra.pod(ai) || !wire::read(ra, polygon) || ai >= data.areas.size() ||
-                !expected(wantAreas, ai, summaryOf(data.areas[ai]).pointM) || out.areas.count(ai))
+                !expected(wantAreas, ai, areaSummary(data, split, ai).pointM) ||
+                out.areas.count(ai))
                 throw bad();
-            if (data.areas[ai].away) out.areas.emplace(ai, std::move(polygon));
+            if (!areaHeld(split, ai)) out.areas.emplace(ai, std::move(polygon));
         }
     }
     for (const std::uint32_t ri : wantRoads)
-        if (data.roads[ri].away && !out.roads.count(ri))
+        if (!roadHeld(split, ri) && !out.roads.count(ri))
             throw std::runtime_error("the line of road " + std::to_string(ri) +
                                      " did not arrive from the rank owning its shard");
     for (const std::uint32_t ai : wantAreas)
-        if (data.areas[ai].away && !out.areas.count(ai))
+        if (!areaHeld(split, ai) && !out.areas.count(ai))
             throw std::runtime_error("the outline of area " + std::to_string(ai) +
                                      " did not arrive from the rank owning its shard");
     split.addLentLines(out.roads.size() + out.areas.size());

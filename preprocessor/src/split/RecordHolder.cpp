@@ -46,15 +46,11 @@ void shareScaleAndLandmarks(Generalization &g, const SourceData &data, const Spl
              wire::readRecord(rd, l.record);
         l.building = std::size_t(building);
         // In building order (Generalization::landmarkOf searches them), each a building.
-        ok = ok && l.building < data.buildingCount() &&
+        ok = ok && l.building < buildingCount(data, split) &&
              (i == 0 || l.building > g.landmarks[i - 1].building);
     }
     if (!ok || !rd.done())
         throw std::runtime_error("rank 0 sent the LOA scale and landmarks that do not decode");
-}
-
-ShardGrid shardsOf(const SourceData &data, const Split &split) {
-    return ShardGrid(data, split.size());
 }
 
 void write(wire::Writer &w, const LandmarkShape &l) {
@@ -75,8 +71,9 @@ std::vector<PartHead> partsFromRecordHolder(std::vector<PartHead> heads, std::si
     return heads;
 }
 
-const Polygon &PartFootprints::footprint(const SourceData &data, std::uint32_t index) const {
-    const auto slot = data.slotOf(index);
+const Polygon &PartFootprints::footprint(const SourceData &data, const Split &split,
+                                         std::uint32_t index) const {
+    const auto slot = slotOf(data, split, index);
     return !slot || data.buildings[*slot].away ? lent.at(index) : data.buildings[*slot].footprint();
 }
 

@@ -41,9 +41,6 @@ void shareCellStatistics(LoaLevel &loa, const Split &split);
  *  process; checked against `data` (each landmark a building, in building order). Collective. */
 void shareScaleAndLandmarks(Generalization &g, const SourceData &data, const Split &split);
 
-/** The shards of `data` for this split: who owns the item at a point (mapOwned). */
-ShardGrid shardsOf(const SourceData &data, const Split &split);
-
 /** A landmark's footprint, radius and name, from the process that holds it to every one. */
 struct LandmarkShape {
     Polygon footprint;
@@ -78,7 +75,7 @@ struct PartFootprints {
     /** Per part, the buildings it closes where this process makes it (elsewhere none). */
     std::vector<std::vector<std::uint32_t>> closes;
     /** Building `index`'s footprint: held here, or lent for the parts made here. */
-    const Polygon &footprint(const SourceData &data, std::uint32_t index) const;
+    const Polygon &footprint(const SourceData &data, const Split &split, std::uint32_t index) const;
 
     std::unordered_map<std::uint32_t, Polygon> lent;
 };

@@ -77,10 +77,6 @@ double rank0ShareOf(const SourceData &data, int ranks) {
 
 ShardGrid::ShardGrid(const SourceData &data, int ranks)
     : mLevel(levelFor(std::max(ranks, 1))), mRanks(std::max(ranks, 1)) {
-    if (data.shards && data.shards->mRanks == mRanks) { // fixed from every building
-        *this = *data.shards;
-        return;
-    }
     mRank0Share = rank0ShareOf(data, mRanks);
     mExtent = buildingExtent(data);
     std::vector<double> weight(std::size_t(1) << (2 * mLevel), 0.0);
@@ -130,9 +126,10 @@ std::uint32_t ShardGrid::shardOf(glm::dvec2 p) const {
 
 std::size_t keepOwnShards(SourceData &data, const Split &split) {
     if (split.size() <= 1) return data.buildings.size();
-    if (data.held) return data.buildings.size(); // done already
+    Holding &holding = split.holding();
+    if (holding.shards) return data.buildings.size(); // done already
     auto shards = std::make_shared<const ShardGrid>(data, split.size());
-    data.shards = shards;
+    holding.shards = shards;
     const int me = split.rank();
     std::size_t kept = 0;
     if (me == 0) { // it writes every feature: every record, and every name
@@ -146,7 +143,7 @@ std::size_t keepOwnShards(SourceData &data, const Split &split) {
         split.addHeld(data.buildings.size(), kept, 0);
         return kept;
     }
-    SourceData::Held held;
+    Holding::Buildings held;
     held.total = data.buildings.size();
     if (!data.buildings.empty()) {
         held.commonSource = data.buildings[0].source;
@@ -161,8 +158,8 @@ std::size_t keepOwnShards(SourceData &data, const Split &split) {
     for (const std::uint32_t i : held.indices)
         own.push_back(std::move(data.buildings[i]));
     data.buildings = std::move(own);
-    data.held = std::move(held);
-    split.addHeld(data.held->total, data.buildings.size(), 0);
+    split.addHeld(held.total, data.buildings.size(), 0);
+    holding.buildings = std::move(held);
     return data.buildings.size();
 }
 
@@ -182,7 +179,7 @@ Lent lendFootprints(const SourceData &data, const std::vector<std::vector<std::u
     // which of its footprints go to which rank.
     std::vector<std::vector<std::uint8_t>> plan(std::size_t(split.size()));
     if (me == 0) {
-        const ShardGrid shards(data, split.size());
+        const ShardGrid shards = shardsOf(data, split);
         std::vector<wire::Writer> items(plan.size());
         // (receiving rank << 32 | building), sorted: one footprint once per rank.
         std::vector<std::vector<std::uint64_t>> lend(plan.size());
@@ -191,7 +188,7 @@ Lent lendFootprints(const SourceData &data, const std::vector<std::vector<std::u
             for (const int r : ranksOf[std::size_t(group[j])])
                 items[std::size_t(r)].pod(std::uint64_t(j)), items[std::size_t(r)].pods(needs[j]);
             for (const std::uint32_t bi : needs[j]) {
-                const int owner = shards.ownerOfPoint(data.building(bi).centroidM);
+                const int owner = shards.ownerOfPoint(buildingAt(data, split, bi).centroidM);
                 for (const int r : ranksOf[std::size_t(group[j])])
                     if (r != owner) lend[std::size_t(owner)].push_back(std::uint64_t(r) << 32 | bi);
             }
@@ -217,7 +214,7 @@ Lent lendFootprints(const SourceData &data, const std::vector<std::vector<std::u
         if (!ri.pod(j) || j >= group.size() || !ri.pods(list) || group[j] != split.groupOf(me))
             throw std::runtime_error("rank 0 sent a plan of footprints that does not decode");
         for (const std::uint32_t bi : list) {
-            const auto slot = data.slotOf(bi);
+            const auto slot = slotOf(data, split, bi);
             if (!slot || data.buildings[*slot].away) want.push_back(bi);
         }
         out.needs[j] = std::move(list);
@@ -227,7 +224,7 @@ Lent lendFootprints(const SourceData &data, const std::vector<std::vector<std::u
     for (const std::uint64_t pair : lend) {
         const auto to = std::int64_t(pair >> 32);
         const auto bi = std::uint32_t(pair & 0xFFFFFFFFu);
-        const auto slot = data.slotOf(bi);
+        const auto slot = slotOf(data, split, bi);
         if (to < 0 || to >= split.size() || to == me)
             throw std::runtime_error("rank 0 sent a plan of footprints that does not decode");
         if (!slot || data.buildings[*slot].away) continue; // not here: the receiver says so

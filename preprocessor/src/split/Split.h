@@ -16,6 +16,7 @@
 
 #include "diag/RssPeaks.h"
 #include "model/model.h"
+#include "split/Holding.h"
 #include "split/Wire.h"
 
 #include <loamap/Parallel.h>
@@ -104,7 +105,12 @@ class Split {
         mHeldLines.lentAtOnce = std::max(mHeldLines.lentAtOnce, lent);
     }
 
+    /** What this process holds of the input (split/Holding.h): empty until keepOwnShards and
+     *  keepOwnLinework thin it, and always on one process. */
+    virtual Holding &holding() const { return mHolding; }
+
   private:
+    mutable Holding mHolding;
     mutable Held mHeld;
     mutable HeldLines mHeldLines;
     mutable Times mTimes; // touched only by the thread that calls the collectives
@@ -135,6 +141,7 @@ class RanksAsGroups final : public Split {
     /** The last rank first: the costliest item goes to the last rank, rank 0 (which holds the
      *  writer's tables on top of its share) gets its pick last. */
     int groupOf(int r) const override { return size() - 1 - r; }
+    Holding &holding() const override { return mBase.holding(); }
     std::vector<std::vector<std::uint8_t>>
     allGather(std::vector<std::uint8_t> mine) const override {
         return mBase.allGather(std::move(mine));
@@ -202,11 +209,11 @@ class ShardGrid {
 
 /**
  * Input sharding: every rank reads the whole input, then keeps only the buildings whose shard
- * it owns (ShardGrid of `data` and the rank count, by centroid, fixed in SourceData::shards).
+ * it owns (ShardGrid of `data` and the rank count, by centroid, fixed in Holding::shards).
  * Rank 0, which writes every feature and so computes what needs every building (the cell
  * statistics, the landmark test, the LOA scale, the sparse cells' groups, the job order),
  * keeps every building's record and name, without the others' footprints and meshes
- * (Building::away). Another rank keeps its own buildings only (SourceData::held): the owner is
+ * (Building::away). Another rank keeps its own buildings only (Holding::buildings): the owner is
  * the rank that assigns a building to its cell and meshes it; the few footprints others need
  * travel (landmarks to every rank, a sparse cell's to the rank closing it). Nothing to do in
  * one process. Returns how many footprints this rank kept.
@@ -234,13 +241,13 @@ Lent lendFootprints(const SourceData &data, const std::vector<std::vector<std::u
  * Line sharding, after keepOwnShards and the sea: a rank other than 0 keeps the geometry (and
  * names) of the roads and areas whose job it makes (by the shard of LineSummary::pointM, as
  * buildScene deals them), of the waters meeting its own woods (cut out of them), and of what
- * every rank keeps (SourceData::linesKept): the coastlines (the sea is cut from them first),
+ * every rank keeps (Holding::linesKept): the coastlines (the sea is cut from them first),
  * and the linework of the thresholds computed over the whole extent (within
  * Settings::cellWindowVertices by definition: the roads of the lowest such weight and up, and
- * every area). The others keep their summary only (Road::away, Area::away): the cell windows
+ * every area). The others keep their summary only (Holding::roadsAway, areasAway): the cell windows
  * are dealt to the ranks, not to the nodes (RanksAsGroups), and their lines travel to the rank
  * computing them (lendLines). Rank 0, which writes the road network, the labels and every
- * feature, keeps every line. Sets SourceData::linesKept on every rank; nothing to do in one
+ * feature, keeps every line. Sets Holding::linesKept on every rank; nothing to do in one
  * process. Returns how many roads and areas this rank holds.
  */
 std::size_t keepOwnLinework(SourceData &data, const Settings &settings, const Split &split);
@@ -256,10 +263,13 @@ struct LentLines {
  *  `roadsOf[g]` and the areas `areasOf[g]` (indices; every rank passes the same lists, as it
  *  deals the items alike). The owner of each line (the rank owning the shard of its point,
  *  which holds it) sends it to every other rank of the group, unless every rank keeps it
- *  (SourceData::linesKept). Collective where lines were dropped (nothing to do otherwise);
+ *  (Holding::linesKept). Collective where lines were dropped (nothing to do otherwise);
  *  throws std::runtime_error when one does not arrive. */
 LentLines lendLines(const SourceData &data, const std::vector<std::vector<std::uint32_t>> &roadsOf,
                     const std::vector<std::vector<std::uint32_t>> &areasOf, const Split &split);
+
+/** The workers of a map over every rank: the ranks times their threads. */
+inline int workersOf(const Split &split, int threads) { return split.size() * threads; }
 
 /** What rank 0 writes (`write(w)`, called on rank 0 only), on every rank. Collective. */
 template <typename Write> std::vector<std::uint8_t> fromRank0(const Split &split, Write &&write) {

@@ -136,9 +136,9 @@ std::vector<T> mapHeldBuildings(const SourceData &data, const Split &split, int 
     parallelFor(mine.size(), threads, [&](std::size_t k) { out[mine[k]] = fn(mine[k]); });
     if (split.size() <= 1) return out;
     const auto computed = detail::Clock::now();
-    const ShardGrid shards(data, split.size());
+    const ShardGrid shards = shardsOf(data, split);
     detail::resultsToWriter(
-        split, out, mine, [&](std::size_t i) { return data.indexOf(i); },
+        split, out, mine, [&](std::size_t i) { return indexOf(split, i); },
         [&](std::size_t i) { // rank 0, which holds every record
             return data.buildings[i].away ? shards.ownerOfPoint(data.buildings[i].centroidM) : 0;
         },

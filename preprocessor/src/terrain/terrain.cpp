@@ -2,6 +2,7 @@
 #include "terrain/terrain.h"
 
 #include "split/Split.h"
+#include "split/TileSpans.h"
 
 #include <loamap/pack/EdgeSplit.h>
 
@@ -165,7 +166,7 @@ Result<std::uint32_t> tileTerrain(const TerrainGrid &g, std::uint32_t terrainId,
         });
     for (const TerrainTile &t : made)
         if (!t.ok) return tl::unexpected(t.error); // on every rank alike
-    if (split.size() > 1) gatherTilesToWriter(blobs, maker, split);
+    gatherTilesToWriter(blobs, maker, split);
     for (std::size_t k = 0; k < jobs.size(); ++k) {
         out.entries.push_back(made[k].entry);
         out.blobs.push_back(std::move(blobs[k]));

@@ -36,11 +36,4 @@ Result<void> tileSpan(const std::vector<ItemMesh *> &items, std::uint32_t firstL
                       const Settings &settings, TileSet &out, double planQuantumM,
                       const Split &split);
 
-/** The tiles' bytes from the ranks that encoded them (tile k by rank `encoder[k]`, which holds
- *  blobs[k]) to rank 0, which writes the pack; the other ranks are left without them: on every
- *  rank they would be the whole pack again. Collective; on rank 0 throws std::runtime_error
- *  when a tile does not arrive, or arrives empty or from another rank. */
-void gatherTilesToWriter(std::vector<std::vector<std::uint8_t>> &blobs,
-                         const std::vector<int> &encoder, const Split &split);
-
 } // namespace loamap::prep
