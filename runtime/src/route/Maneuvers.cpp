@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <unordered_map>
@@ -252,41 +253,17 @@ std::vector<Maneuver> routeManeuvers(const pack::RoadNetwork &n,
 }
 
 const char *maneuverTypeName(ManeuverType t) {
-    switch (t) {
-    case ManeuverType::Depart:
-        return "depart";
-    case ManeuverType::Turn:
-        return "turn";
-    case ManeuverType::Roundabout:
-        return "roundabout";
-    case ManeuverType::Arrive:
-        return "arrive";
-    }
-    return "turn";
+    static constexpr const char *kNames[] = {"depart", "turn", "roundabout", "arrive"};
+    const auto i = std::size_t(t);
+    return i < std::size(kNames) ? kNames[i] : "turn";
 }
 
 const char *maneuverModifierName(ManeuverModifier m) {
-    switch (m) {
-    case ManeuverModifier::None:
-        return "";
-    case ManeuverModifier::Straight:
-        return "straight";
-    case ManeuverModifier::SlightLeft:
-        return "slight left";
-    case ManeuverModifier::Left:
-        return "left";
-    case ManeuverModifier::SharpLeft:
-        return "sharp left";
-    case ManeuverModifier::SlightRight:
-        return "slight right";
-    case ManeuverModifier::Right:
-        return "right";
-    case ManeuverModifier::SharpRight:
-        return "sharp right";
-    case ManeuverModifier::UTurn:
-        return "uturn";
-    }
-    return "";
+    static constexpr const char *kNames[] = {"",      "straight",    "slight left",
+                                             "left",  "sharp left",  "slight right",
+                                             "right", "sharp right", "uturn"};
+    const auto i = std::size_t(m);
+    return i < std::size(kNames) ? kNames[i] : "";
 }
 
 } // namespace loamap
