@@ -201,6 +201,12 @@ add_test(NAME pack_rejects_unknown_codec
                  "-DREGEX=--codec: unknown tile codec 'lzma' .known: draco, meshopt."
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
 set_tests_properties(pack_rejects_unknown_codec PROPERTIES LABELS unit)
+add_test(NAME pack_quiet_prints_nothing
+         COMMAND ${CMAKE_COMMAND} -DPACK=$<TARGET_FILE:loamap-pack>
+                 -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
+                 -DOUT=${CMAKE_BINARY_DIR}/test-output/quiet
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/QuietPack.cmake)
+set_tests_properties(pack_quiet_prints_nothing PROPERTIES LABELS unit)
 add_test(NAME pack_rejects_non_osm COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/shaders/broken.frag
                                            -o ${CMAKE_BINARY_DIR}/test-output/never.loapack)
 set_tests_properties(pack_rejects_non_osm PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "broken.frag: cannot read as OSM")

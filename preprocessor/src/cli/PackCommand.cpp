@@ -288,34 +288,12 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
     return cmd;
 }
 
-Result<int> runPack(const PackCommand &cmd, const prep::Split &split, const char *tool) {
-    const prep::Settings &s = cmd.settings;
-    const std::string &input = cmd.input;
-    const std::string *output = &cmd.output;
-    // One voice: rank 0 prints progress and the summary; every rank holds the same report.
-    const bool quiet = cmd.quiet || split.rank() != 0;
-    const auto start = std::chrono::steady_clock::now();
-    // Stage lines with elapsed time; on a terminal, long stages also draw a bar in place.
-    const bool tty = isatty(fileno(stderr)) != 0;
-    auto progress = [&](const std::string &stage, double fraction) {
-        if (quiet) return;
-        const double t =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (fraction <= 0.0) {
-            std::fprintf(stderr, "%s[%6.2f s] %s ...\n", tty ? "\r\033[K" : "", t, stage.c_str());
-        } else if (tty) {
-            const int filled = static_cast<int>(fraction * 30.0 + 0.5);
-            std::fprintf(stderr, "\r  [%-30s] %3.0f %%",
-                         std::string(std::size_t(filled), '#').c_str(), fraction * 100.0);
-            if (fraction >= 1.0) std::fputc('\n', stderr);
-        }
-    };
-    auto report = prep::buildPack(input, *output, s, progress, split);
-    if (!report) return tl::unexpected(report.error());
-    const prep::PackReport &r = *report;
-    if (split.rank() != 0) return 0;
-    std::fprintf(stderr, "%s: %s -> %s\n", tool, (input.empty() ? s.demPath : input).c_str(),
-                 output->c_str());
+namespace {
+
+// What the pack holds, LOA by LOA, and where the time went (not with --quiet).
+void printSummary(const char *tool, const std::string &input, const std::string &output,
+                  const prep::PackReport &r) {
+    std::fprintf(stderr, "%s: %s -> %s\n", tool, input.c_str(), output.c_str());
     std::fprintf(stderr, "  buildings read %llu (footprints %zu), defaulted heights %llu\n",
                  (unsigned long long)r.read.buildingsRead, r.buildings,
                  (unsigned long long)r.read.buildingsDefaultedHeight);
@@ -360,13 +338,44 @@ Result<int> runPack(const PackCommand &cmd, const prep::Split &split, const char
     if (r.failedPolygons)
         std::fprintf(stderr, "  faces CGAL could not triangulate: %u (walls kept)\n",
                      r.failedPolygons);
-    for (const auto &w : r.warnings)
-        std::fprintf(stderr, "  warning: %s\n", w.c_str());
     for (const auto &st : r.stages) {
         std::fprintf(stderr, "  %-34s %7.2f s", st.name.c_str(), st.seconds);
         if (st.peakMiB > 0.0) std::fprintf(stderr, ", peak RSS %.0f MiB", st.peakMiB);
         std::fputc('\n', stderr);
     }
+}
+
+} // namespace
+
+Result<int> runPack(const PackCommand &cmd, const prep::Split &split, const char *tool) {
+    const prep::Settings &s = cmd.settings;
+    const std::string &input = cmd.input;
+    const std::string *output = &cmd.output;
+    // One voice: rank 0 prints progress and the summary; every rank holds the same report.
+    const bool quiet = cmd.quiet || split.rank() != 0;
+    const auto start = std::chrono::steady_clock::now();
+    // Stage lines with elapsed time; on a terminal, long stages also draw a bar in place.
+    const bool tty = isatty(fileno(stderr)) != 0;
+    auto progress = [&](const std::string &stage, double fraction) {
+        if (quiet) return;
+        const double t =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (fraction <= 0.0) {
+            std::fprintf(stderr, "%s[%6.2f s] %s ...\n", tty ? "\r\033[K" : "", t, stage.c_str());
+        } else if (tty) {
+            const int filled = static_cast<int>(fraction * 30.0 + 0.5);
+            std::fprintf(stderr, "\r  [%-30s] %3.0f %%",
+                         std::string(std::size_t(filled), '#').c_str(), fraction * 100.0);
+            if (fraction >= 1.0) std::fputc('\n', stderr);
+        }
+    };
+    auto report = prep::buildPack(input, *output, s, progress, split);
+    if (!report) return tl::unexpected(report.error());
+    const prep::PackReport &r = *report;
+    if (split.rank() != 0) return 0;
+    if (!cmd.quiet) printSummary(tool, input.empty() ? s.demPath : input, *output, r);
+    for (const auto &w : r.warnings) // warnings even when quiet
+        std::fprintf(stderr, "%s: warning: %s\n", tool, w.c_str());
     if (!cmd.reportPath.empty()) {
         const std::string json = r.toJson();
         auto w = writeFileAtomically(
