@@ -67,6 +67,8 @@ add_library(loamap_runtime
     src/route/RoutePass.cpp
     src/route/Maneuvers.cpp
     src/route/Router.cpp
+    src/nav/LocationTrack.cpp
+    src/nav/RouteTrack.cpp
     src/scene/FeatureTable.cpp
     src/scene/Geodesy.cpp
     src/scene/TileCache.cpp

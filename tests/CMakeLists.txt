@@ -12,6 +12,7 @@ add_executable(loamap_unit_tests
     unit/LandmarksTest.cpp
     unit/LensRouteTest.cpp
     unit/MeshTest.cpp
+    unit/NavigationTest.cpp
     unit/NonLinearViewTest.cpp
     unit/ParallelTest.cpp
     unit/RoomsTest.cpp

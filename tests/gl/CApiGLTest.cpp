@@ -243,3 +243,54 @@ TEST(CApiGLTest, APackOpensFromARangeOfALargerFile) {
     EXPECT_EQ(loamap_pack_open_fd(-1, 0, 10, nullptr, &pack), LOAMAP_ERROR_INVALID_ARGUMENT);
     ::close(fd);
 }
+
+TEST(CApiGLTest, ALocationFollowsTheRouteWithItsManeuvers) {
+    constexpr int W = 64, H = 48;
+    ASSERT_NE(loamap::test::sharedHeadless(W, H), nullptr);
+    loamap_pack *pack = nullptr;
+    ASSERT_EQ(loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack), LOAMAP_OK) << loamap_last_error();
+    loamap_renderer *r = nullptr;
+    ASSERT_EQ(loamap_renderer_create(pack, &r), LOAMAP_OK) << loamap_last_error();
+    loamap_pack_destroy(pack);
+    int valid = 1;
+    ASSERT_EQ(loamap_get_location(r, &valid, nullptr, nullptr, nullptr, nullptr), LOAMAP_OK);
+    EXPECT_EQ(valid, 0) << "no fix yet";
+    ASSERT_EQ(loamap_route_between(r, 43.7330, 7.4190, 43.7440, 7.4290, 0, nullptr), LOAMAP_OK)
+        << loamap_last_error();
+    const size_t n = loamap_maneuver_count(r);
+    ASSERT_GE(n, 3u) << "depart, some turns, arrive";
+    loamap_maneuver first{}, last{};
+    ASSERT_EQ(loamap_get_maneuver(r, 0, &first), LOAMAP_OK);
+    ASSERT_EQ(loamap_get_maneuver(r, n - 1, &last), LOAMAP_OK);
+    EXPECT_STREQ(first.type, "depart");
+    EXPECT_STREQ(last.type, "arrive");
+    EXPECT_EQ(loamap_get_maneuver(r, n, &last), LOAMAP_ERROR_INVALID_ARGUMENT);
+    // A fix at the start of the route, then one at its second maneuver: progress moves on.
+    const loamap_renderer *cr = r;
+    loamap_maneuver second{};
+    ASSERT_EQ(loamap_get_maneuver(cr, 1, &second), LOAMAP_OK);
+    ASSERT_EQ(loamap_set_location(r, 43.7330, 7.4190, NAN, 0.0, 5.0, NAN), LOAMAP_OK)
+        << loamap_last_error();
+    loamap_progress p{};
+    ASSERT_EQ(loamap_route_progress(r, &p), LOAMAP_OK);
+    EXPECT_EQ(p.valid, 1);
+    EXPECT_EQ(p.off_route, 0);
+    EXPECT_LT(p.travelled_m, 50.0);
+    EXPECT_EQ(p.next_maneuver, 1);
+    EXPECT_NEAR(p.to_next_m, second.distance_m - p.travelled_m, 30.0);
+    double x = 0.0, y = 0.0;
+    int stale = 1;
+    ASSERT_EQ(loamap_get_location(r, &valid, &x, &y, nullptr, &stale), LOAMAP_OK);
+    EXPECT_EQ(valid, 1);
+    EXPECT_EQ(stale, 0);
+    // Out of range is refused; a fix far outside the pack is accepted and leaves the route.
+    EXPECT_EQ(loamap_set_location(r, 91.0, 7.4, NAN, 0.0, 5.0, NAN), LOAMAP_ERROR_INVALID_ARGUMENT);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(loamap_set_location(r, 43.80, 7.50, NAN, 0.0, 5.0, NAN), LOAMAP_OK);
+    ASSERT_EQ(loamap_route_progress(r, &p), LOAMAP_OK);
+    EXPECT_EQ(p.off_route, 1);
+    EXPECT_EQ(loamap_clear_location(r), LOAMAP_OK);
+    ASSERT_EQ(loamap_get_location(r, &valid, nullptr, nullptr, nullptr, nullptr), LOAMAP_OK);
+    EXPECT_EQ(valid, 0);
+    loamap_renderer_destroy(r);
+}

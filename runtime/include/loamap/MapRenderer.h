@@ -6,8 +6,10 @@
 #include <loamap/Landmarks.h>
 #include <loamap/Lenses.h>
 #include <loamap/MapOptions.h>
+#include <loamap/Navigation.h>
 #include <loamap/NonLinearView.h>
 #include <loamap/Result.h>
+#include <loamap/Route.h>
 #include <loamap/pack/PackReader.h>
 
 #include <array>
@@ -122,6 +124,19 @@ class MapRenderer {
     void clearRoute();
     /** The route set, as given (empty: none). */
     const std::vector<glm::dvec2> &route() const noexcept;
+    /** The route's maneuvers (routeManeuvers on the pack's road network; empty: no route). */
+    const std::vector<Maneuver> &maneuvers() const noexcept;
+
+    /** The user's position (Navigation.h): a fix as from a phone's GPS, about once a second.
+     *  Between fixes the shown position moves on by speed and heading, eased towards each new
+     *  fix; a fix outside the pack's bounds is accepted. Each fix is also matched to the route
+     *  (routeProgress). InvalidArgument for a latitude or longitude out of range. */
+    Result<void> setLocation(const Location &fix);
+    void clearLocation();
+    /** Where the user is shown now (the clock of update()). */
+    ShownLocation location() const;
+    /** The progress along the route set, from the fixes since it was set. */
+    RouteProgress routeProgress() const;
 
     /** Generalization lenses (Lenses.h): at most kMaxLenses, the route's included. Moving
      *  a lens (offsetM, anchor) or changing its LOA, priority or edge is cheap; a new shape

@@ -120,6 +120,49 @@ loamap_status loamap_set_route_enu(loamap_renderer *r, const double *xy, size_t 
 loamap_status loamap_route_between(loamap_renderer *r, double from_lat, double from_lon,
                                    double to_lat, double to_lon, int walk, double *length_m);
 loamap_status loamap_clear_route(loamap_renderer *r);
+/** A maneuver of the route set (depart, turns, roundabouts, arrive): `type` "depart", "turn",
+ *  "roundabout" or "arrive"; `modifier` "", "straight", "slight left", "left", "sharp left",
+ *  "slight right", "right", "sharp right" or "uturn"; `street` the road taken (may be ""); the
+ *  strings stay valid until the route changes. `distance_m` from the previous maneuver; x, y
+ *  local metres; `exit` the roundabout's exit (1 = first). */
+typedef struct loamap_maneuver {
+    const char *type;
+    const char *modifier;
+    const char *street;
+    double distance_m;
+    double x_m, y_m;
+    double turn_deg; /* left positive */
+    uint32_t exit;
+} loamap_maneuver;
+/** How many maneuvers the route set has (0: no route). */
+size_t loamap_maneuver_count(const loamap_renderer *r);
+/** Maneuver `index` (< loamap_maneuver_count). */
+loamap_status loamap_get_maneuver(const loamap_renderer *r, size_t index, loamap_maneuver *out);
+
+/** A position fix, as from a phone's GPS about once a second: degrees WGS84, heading clockwise
+ *  from north (NaN: unknown), speed, horizontal accuracy, and its time on the clock
+ *  loamap_update advances (NaN: now). Between fixes the position is predicted from speed and
+ *  heading and eased towards each new fix; a fix older than 5 s shows as stale. A fix outside
+ *  the pack is accepted. Each fix is matched to the route (loamap_route_progress). */
+loamap_status loamap_set_location(loamap_renderer *r, double lat_deg, double lon_deg,
+                                  double heading_deg, double speed_mps, double accuracy_m,
+                                  double time_s);
+loamap_status loamap_clear_location(loamap_renderer *r);
+/** Where the user is shown now: *valid 0 when no fix was given; local metres, heading (NaN:
+ *  unknown), *stale 1 when the last fix is older than 5 s. Any pointer but r may be NULL. */
+loamap_status loamap_get_location(const loamap_renderer *r, int *valid, double *x_m, double *y_m,
+                                  double *heading_deg, int *stale);
+/** The progress along the route set, from the fixes matched to it. */
+typedef struct loamap_progress {
+    int valid;          /* a route and a fix */
+    double travelled_m; /* along the route */
+    double remaining_m;
+    int next_maneuver; /* index (loamap_get_maneuver), -1: none left */
+    double to_next_m;
+    int off_route; /* the last 3 fixes lay beyond max(25 m, twice their accuracy) */
+} loamap_progress;
+loamap_status loamap_route_progress(const loamap_renderer *r, loamap_progress *out);
+
 /** The route corridor: on (1) or off (0), its half-width in metres (<= 0 keeps it). */
 loamap_status loamap_set_corridor(loamap_renderer *r, int enabled, double half_width_m);
 

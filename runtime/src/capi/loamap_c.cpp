@@ -244,6 +244,66 @@ loamap_status loamap_route_between(loamap_renderer *r, double fromLat, double fr
     });
 }
 
+size_t loamap_maneuver_count(const loamap_renderer *r) {
+    return r ? r->map->maneuvers().size() : 0;
+}
+
+loamap_status loamap_get_maneuver(const loamap_renderer *r, size_t index, loamap_maneuver *out) {
+    if (!r || !out) return invalid("renderer or out is NULL");
+    const auto &all = r->map->maneuvers();
+    if (index >= all.size()) return invalid("maneuver index out of range");
+    const loamap::Maneuver &m = all[index];
+    *out = {loamap::maneuverTypeName(m.type),
+            loamap::maneuverModifierName(m.modifier),
+            m.street.c_str(),
+            m.distanceM,
+            m.pointM.x,
+            m.pointM.y,
+            m.turnDeg,
+            m.exit};
+    return LOAMAP_OK;
+}
+
+loamap_status loamap_set_location(loamap_renderer *r, double latDeg, double lonDeg,
+                                  double headingDeg, double speedMps, double accuracyM,
+                                  double timeS) {
+    if (!r) return invalid("renderer is NULL");
+    return guarded([&] {
+        loamap::Location fix;
+        fix.latDeg = latDeg, fix.lonDeg = lonDeg, fix.headingDeg = headingDeg;
+        fix.speedMps = speedMps, fix.accuracyM = accuracyM;
+        fix.timeS = std::isfinite(timeS) ? timeS : r->clockS;
+        if (auto ok = r->map->setLocation(fix); !ok) return failWith(ok.error());
+        return LOAMAP_OK;
+    });
+}
+
+loamap_status loamap_clear_location(loamap_renderer *r) {
+    if (!r) return invalid("renderer is NULL");
+    r->map->clearLocation();
+    return LOAMAP_OK;
+}
+
+loamap_status loamap_get_location(const loamap_renderer *r, int *valid, double *xM, double *yM,
+                                  double *headingDeg, int *stale) {
+    if (!r) return invalid("renderer is NULL");
+    const loamap::ShownLocation s = r->map->location();
+    if (valid) *valid = s.valid ? 1 : 0;
+    if (xM) *xM = s.positionM.x;
+    if (yM) *yM = s.positionM.y;
+    if (headingDeg) *headingDeg = s.headingDeg;
+    if (stale) *stale = s.stale ? 1 : 0;
+    return LOAMAP_OK;
+}
+
+loamap_status loamap_route_progress(const loamap_renderer *r, loamap_progress *out) {
+    if (!r || !out) return invalid("renderer or out is NULL");
+    const loamap::RouteProgress p = r->map->routeProgress();
+    *out = {p.valid ? 1 : 0, p.travelledM, p.remainingM,
+            p.nextManeuver,  p.toNextM,    p.offRoute ? 1 : 0};
+    return LOAMAP_OK;
+}
+
 loamap_status loamap_clear_route(loamap_renderer *r) {
     if (!r) return invalid("renderer is NULL");
     return guarded([&] {

@@ -4,6 +4,10 @@
 #include "render/MapRendererImpl.h"
 #include "render/RendererProbe.h"
 
+#include <loamap/Geodesy.h>
+
+#include <cmath>
+
 namespace loamap {
 
 namespace {
@@ -97,6 +101,7 @@ Result<void> MapRenderer::setRoute(const std::vector<glm::dvec2> &pointsM) {
     d.dirty = true;
     d.refreshLandmarks();
     d.labels->setRoute(d.route.points());
+    if (ok) d.routeTrack.setRoute(d.route.points(), routeManeuvers(m.roads, d.route.points()));
     return ok;
 }
 
@@ -105,7 +110,36 @@ void MapRenderer::clearRoute() {
     mImpl->route.clear(*mImpl->lenses);
     mImpl->refreshLandmarks();
     mImpl->labels->setRoute({});
+    mImpl->routeTrack.clear();
 }
+
+const std::vector<Maneuver> &MapRenderer::maneuvers() const noexcept {
+    return mImpl->routeTrack.maneuvers();
+}
+
+Result<void> MapRenderer::setLocation(const Location &fix) {
+    if (!(std::abs(fix.latDeg) <= 90.0) || !(std::abs(fix.lonDeg) <= 180.0))
+        return fail(ErrorCode::InvalidArgument,
+                    "location: latitude -90..90 and longitude -180..180 degrees");
+    Impl &d = *mImpl;
+    const pack::Origin &o = d.pack->manifest().origin;
+    const glm::dvec2 p(
+        geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, fix.latDeg, fix.lonDeg, o.heightM));
+    d.locationTrack.fix(p, fix);
+    d.routeTrack.fix(p, fix.accuracyM);
+    d.dirty = true;
+    return {};
+}
+
+void MapRenderer::clearLocation() {
+    mImpl->locationTrack.clear();
+    mImpl->routeTrack.restart();
+    mImpl->dirty = true;
+}
+
+ShownLocation MapRenderer::location() const { return mImpl->locationTrack.at(mImpl->now()); }
+
+RouteProgress MapRenderer::routeProgress() const { return mImpl->routeTrack.progress(); }
 
 const std::vector<glm::dvec2> &MapRenderer::route() const noexcept { return mImpl->route.points(); }
 

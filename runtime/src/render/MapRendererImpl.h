@@ -14,6 +14,8 @@
 #include "loa/FeatureStatePass.h"
 #include "loa/LoaSelection.h"
 #include "loa/SnapAnimation.h"
+#include "nav/LocationTrack.h"
+#include "nav/RouteTrack.h"
 #include "render/FrameUniforms.h"
 #include "render/GroundPass.h"
 #include "render/IdPass.h"
@@ -62,8 +64,10 @@ struct MapRenderer::Impl {
     std::unique_ptr<FeatureStatePass> featureState;
     std::unique_ptr<LabelLayer> labels;
     RouteOverlay route;
-    LandmarkTable table;    // what the frame selects landmarks from (task-adaptive)
-    gl::VertexArray skyVao; // no attributes: the sky triangle comes from gl_VertexID
+    RouteTrack routeTrack;       // the fixes matched to the route, its maneuvers
+    LocationTrack locationTrack; // the shown position between fixes
+    LandmarkTable table;         // what the frame selects landmarks from (task-adaptive)
+    gl::VertexArray skyVao;      // no attributes: the sky triangle comes from gl_VertexID
     std::uint64_t frame = 0;
     // The clock: update()'s time once an app drives it, else a monotonic clock.
     std::optional<double> appTimeS;
