@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The C API end to end (the header is also compiled as C by capi_c_check.c).
+#include "capi/CApi.h"
 #include "render/RenderHarness.h"
 
+#include <loamap/Geodesy.h>
 #include <loamap/loamap.h>
 
 #include <gtest/gtest.h>
@@ -292,5 +294,102 @@ TEST(CApiGLTest, ALocationFollowsTheRouteWithItsManeuvers) {
     EXPECT_EQ(loamap_clear_location(r), LOAMAP_OK);
     ASSERT_EQ(loamap_get_location(r, &valid, nullptr, nullptr, nullptr, nullptr), LOAMAP_OK);
     EXPECT_EQ(valid, 0);
+    loamap_renderer_destroy(r);
+}
+
+TEST(CApiGLTest, ADriveReplayedCourseUpKeepsThePuckAtItsPointAndFacesTheRoute) {
+    // A car route across the sample; fixes at 1 Hz along it at 10 m/s with ±5 m noise, replayed
+    // at 30 frames a second with the follow camera course up.
+    constexpr int W = 320, H = 240;
+    ASSERT_NE(loamap::test::sharedHeadless(W, H), nullptr);
+    loamap_pack *pack = nullptr;
+    ASSERT_EQ(loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack), LOAMAP_OK) << loamap_last_error();
+    loamap_renderer *r = nullptr;
+    ASSERT_EQ(loamap_renderer_create(pack, &r), LOAMAP_OK) << loamap_last_error();
+    loamap_pack_destroy(pack);
+    ASSERT_EQ(loamap_resize(r, W, H, 1.0), LOAMAP_OK);
+    ASSERT_EQ(loamap_route_between(r, 43.7330, 7.4190, 43.7440, 7.4290, 0, nullptr), LOAMAP_OK)
+        << loamap_last_error();
+    ASSERT_EQ(loamap_set_follow(r, LOAMAP_FOLLOW_COURSE_UP, 300.0, 50.0, 0.7), LOAMAP_OK);
+    const std::vector<glm::dvec2> route = r->map->route();
+    std::vector<double> along(route.size(), 0.0);
+    for (std::size_t i = 1; i < route.size(); ++i)
+        along[i] = along[i - 1] + glm::distance(route[i - 1], route[i]);
+    const auto at = [&](double d) {
+        std::size_t i = 1;
+        while (i + 1 < route.size() && along[i] < d)
+            ++i;
+        const double len = along[i] - along[i - 1];
+        return len > 0 ? route[i - 1] + (route[i] - route[i - 1]) * ((d - along[i - 1]) / len)
+                       : route[i];
+    };
+    std::vector<double> turnsAt; // the route's maneuvers, along it
+    for (const loamap::Maneuver &m : r->map->maneuvers())
+        turnsAt.push_back(along[m.point]);
+    const auto &o = r->origin;
+    // Local metres back to degrees: Newton on geodeticToEnu from the plain scale.
+    const auto latLonOf = [&](glm::dvec2 p) {
+        glm::dvec2 ll(o.latDeg, o.lonDeg);
+        for (int k = 0; k < 4; ++k) {
+            const glm::dvec3 e =
+                loamap::geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, ll.x, ll.y, o.heightM);
+            ll += glm::dvec2((p.y - e.y) / 111320.0,
+                             (p.x - e.x) / (111320.0 * std::cos(glm::radians(ll.x))));
+        }
+        return ll;
+    };
+    std::uint64_t seed = 3;
+    const auto noise = [&] {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return (double((seed >> 11) % 10001) / 10000.0 * 2.0 - 1.0) * 5.0;
+    };
+    double worstPx = 0.0, worstHeading = 0.0;
+    int checkedHeadings = 0;
+    const double speed = 10.0, total = along.back();
+    for (int frame = 0; frame < int(total / speed * 30.0); ++frame) {
+        const double t = frame / 30.0;
+        if (frame % 30 == 0) {
+            const glm::dvec2 p = at(speed * t) + glm::dvec2(noise(), noise());
+            const glm::dvec2 ll = latLonOf(p);
+            ASSERT_EQ(loamap_set_location(r, ll.x, ll.y, NAN, speed, 5.0, NAN), LOAMAP_OK)
+                << loamap_last_error();
+        }
+        loamap_update(r, 1.0 / 30.0);
+        if (t < 1.0) continue;
+        const loamap::ShownLocation s = r->map->location();
+        ASSERT_TRUE(s.valid);
+        const loamap::Camera cam = r->controller.camera();
+        const glm::dvec3 px = r->map->viewProbe().toScreen(
+            cam, glm::dvec3(s.positionM, r->map->groundHeight(s.positionM)), {W, H});
+        worstPx = std::max(worstPx, glm::distance(glm::dvec2(px), glm::dvec2(0.5 * W, 0.7 * H)));
+        // On straight parts (the route's bearing the same within 5 deg from 40 m back to 40 m
+        // on, no maneuver there), the camera faces the route.
+        const loamap::RouteProgress p = r->map->routeProgress();
+        const auto bearing = [&](double d) {
+            const glm::dvec2 v = at(d + 10.0) - at(d);
+            return glm::degrees(std::atan2(v.x, v.y));
+        };
+        bool straight = t > 3.0;
+        for (double d = p.travelledM - 40.0; d <= p.travelledM + 40.0; d += 10.0)
+            straight = straight &&
+                       std::abs(std::remainder(bearing(d) - bearing(p.travelledM), 360.0)) < 5.0;
+        for (const double m : turnsAt)
+            straight = straight && std::abs(m - p.travelledM) > 60.0;
+        if (!straight) continue;
+        const double off =
+            std::abs(std::remainder(r->controller.view().headingDeg - p.bearingDeg, 360.0));
+        worstHeading = std::max(worstHeading, off);
+        ++checkedHeadings;
+    }
+    EXPECT_LE(worstPx, 12.0) << "the puck stays at its screen point";
+    EXPECT_GT(checkedHeadings, 30);
+    EXPECT_LE(worstHeading, 10.0) << "course up faces the route on straight parts";
+    // A gesture leaves follow mode; the camera then stays.
+    ASSERT_EQ(loamap_pan_begin(r, 100, 100), LOAMAP_OK);
+    ASSERT_EQ(loamap_pan_end(r), LOAMAP_OK);
+    EXPECT_FALSE(r->controller.following());
+    EXPECT_EQ(loamap_recenter(r), LOAMAP_OK);
+    EXPECT_TRUE(r->controller.following());
+    EXPECT_EQ(loamap_set_follow(r, 7, 0, 0, 0), LOAMAP_ERROR_INVALID_ARGUMENT);
     loamap_renderer_destroy(r);
 }

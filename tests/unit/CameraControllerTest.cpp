@@ -199,5 +199,66 @@ TEST(CameraControllerTest, ATourLoopsItsStopsAndInputStopsIt) {
     EXPECT_FALSE(c.update(1.0 / 60.0));
 }
 
+TEST(CameraControllerTest, FollowKeepsThePositionAtItsScreenPointCourseUp) {
+    CameraController c;
+    c.setViewport(800, 600);
+    FollowOptions o;
+    o.mode = FollowMode::CourseUp;
+    c.setFollow(o);
+    EXPECT_FALSE(c.following()) << "no position yet";
+    const ViewProbe flat;
+    const glm::dvec2 want(0.5 * 800, 0.7 * 600);
+    double worstPx = 0.0;
+    for (int frame = 0; frame < 60 * 10; ++frame) { // east at 14 m/s for 10 s
+        const double t = frame / 60.0;
+        const glm::dvec3 p(14.0 * t, 0.0, 0.0);
+        c.setFollowTarget(p, 90.0, 14.0);
+        EXPECT_TRUE(c.update(1.0 / 60.0));
+        const glm::dvec3 px = flat.toScreen(c.camera(), p, {800, 600});
+        if (t > 1.0) worstPx = std::max(worstPx, glm::distance(glm::dvec2(px), want));
+    }
+    EXPECT_LE(worstPx, 12.0);
+    EXPECT_NEAR(c.view().headingDeg, 90.0, 1.0) << "course up: facing east";
+    EXPECT_NEAR(c.view().distanceM, o.distanceM * (1.0 + 14.0 / kFollowZoomSpeedMps), 5.0)
+        << "zoomed out with speed";
+    // Ahead of the position is higher on screen (further up the view).
+    const glm::dvec3 ahead = flat.toScreen(c.camera(), {14.0 * 10 + 100.0, 0.0, 0.0}, {800, 600});
+    EXPECT_LT(ahead.y, want.y);
+    // A gesture leaves follow mode; recenter returns to it.
+    c.rotate(30.0);
+    EXPECT_FALSE(c.following());
+    const double turned = c.view().headingDeg;
+    c.setFollowTarget({14.0 * 10, 0.0, 0.0}, 90.0, 14.0);
+    c.update(1.0);
+    EXPECT_NEAR(c.view().headingDeg, turned, 1e-9) << "not following after the gesture";
+    c.recenter();
+    EXPECT_TRUE(c.following());
+    for (int k = 0; k < 120; ++k)
+        c.update(1.0 / 60.0);
+    EXPECT_NEAR(c.view().headingDeg, 90.0, 2.0);
+}
+
+TEST(CameraControllerTest, FollowNorthUpAndAtRest) {
+    CameraController c;
+    c.setViewport(640, 480);
+    c.rotate(120.0);
+    FollowOptions o;
+    o.mode = FollowMode::NorthUp;
+    o.distanceM = 300.0;
+    c.setFollow(o);
+    c.setFollowTarget({50.0, 80.0, 0.0}, 45.0, 0.0);
+    for (int k = 0; k < 60 * 5; ++k)
+        c.update(1.0 / 60.0);
+    EXPECT_NEAR(std::remainder(c.view().headingDeg, 360.0), 0.0, 0.5);
+    EXPECT_NEAR(c.view().distanceM, 300.0, 1.0);
+    const glm::dvec3 px = ViewProbe().toScreen(c.camera(), {50.0, 80.0, 0.0}, {640, 480});
+    EXPECT_NEAR(px.x, 320.0, 1.0);
+    EXPECT_NEAR(px.y, 0.7 * 480, 1.0);
+    o.mode = FollowMode::Off;
+    c.setFollow(o);
+    EXPECT_FALSE(c.following());
+    EXPECT_FALSE(c.moving());
+}
+
 } // namespace
 } // namespace loamap

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -55,6 +56,24 @@ std::optional<glm::dvec3> rayOnPlane(const Camera &camera, glm::dvec2 px, glm::i
  *  the plain ray's hit (so it sees through the probe's bend); none if it does not converge. */
 std::optional<glm::dvec3> solveOnPlane(const ViewProbe &probe, const Camera &camera, glm::dvec2 px,
                                        glm::ivec2 viewport, double zM);
+
+/** Following the user's position: off, north up, or course up (the camera faces the way the
+ *  user moves). */
+enum class FollowMode : std::uint8_t { Off, NorthUp, CourseUp };
+
+struct FollowOptions {
+    FollowMode mode = FollowMode::Off;
+    /** The camera's distance at rest; it zooms out with speed, to see further ahead:
+     *  distanceM * min(1 + speed / kFollowZoomSpeedMps, kFollowMaxZoom). */
+    double distanceM = 400.0;
+    double pitchDeg = 50.0;
+    /** Where the position is drawn, as fractions of the viewport (x right, y down). */
+    glm::dvec2 screenPoint{0.5, 0.7};
+};
+inline constexpr double kFollowZoomSpeedMps = 15.0;
+inline constexpr double kFollowMaxZoom = 2.5;
+/** The camera's heading, distance and pitch ease to their targets with this time constant. */
+inline constexpr double kFollowEaseS = 0.6;
 
 struct TourOptions {
     double legSeconds = 5.0;   ///< flight from one stop to the next
@@ -107,12 +126,25 @@ class CameraController {
     bool touring() const noexcept { return !mTour.empty(); }
     bool flying() const noexcept { return mFlight.has_value(); }
     bool flinging() const noexcept { return glm::length(mFlingVelocity) > 0.0; }
-    /** Stops fling, flight and tour. */
+    /** Stops fling, flight and tour, and suspends following (recenter resumes it). */
     void stop();
+
+    /** Follows the position set with setFollowTarget (mode Off: no longer). Any gesture, flight
+     *  or setView suspends following; recenter() resumes it. */
+    void setFollow(const FollowOptions &options);
+    const FollowOptions &followOptions() const noexcept { return mFollowOptions; }
+    /** The position to follow (local metres), its heading (degrees clockwise from north; NaN:
+     *  unknown, the camera keeps its own) and speed. Call it each frame before update(). */
+    void setFollowTarget(glm::dvec3 positionM, double headingDeg, double speedMps);
+    void recenter();
+    /** Following now: a mode other than Off, a target, and no gesture since. */
+    bool following() const noexcept {
+        return mFollowOptions.mode != FollowMode::Off && mFollowing && mFollowTarget.has_value();
+    }
 
     /** Advances the clock and the animations; true while the camera still moves. */
     bool update(double dtS);
-    bool moving() const noexcept { return flying() || flinging() || touring(); }
+    bool moving() const noexcept { return flying() || flinging() || touring() || following(); }
     double timeS() const noexcept { return mTimeS; }
 
     double flingDecayS = 0.35;
@@ -138,6 +170,14 @@ class CameraController {
     std::vector<std::pair<double, glm::dvec2>> mPanTrail; // recent (time, look-at)
     glm::dvec2 mFlingVelocity{0.0};
     std::optional<Flight> mFlight;
+    FollowOptions mFollowOptions;
+    bool mFollowing = false;
+    struct FollowTarget {
+        glm::dvec3 positionM{0.0};
+        double headingDeg = 0.0, speedMps = 0.0;
+    };
+    std::optional<FollowTarget> mFollowTarget;
+    void advanceFollow(double dtS);
     std::vector<OrbitView> mTour;
     TourOptions mTourOptions;
     std::size_t mTourStop = 0;

@@ -33,6 +33,7 @@ struct ShownLocation {
     glm::dvec2 positionM{0.0}; ///< local metres (may lie outside the pack's bounds)
     double headingDeg = std::numeric_limits<double>::quiet_NaN(); ///< NaN: unknown
     double accuracyM = 0.0;
+    double speedMps = 0.0;
     bool stale = false; ///< the last fix is older than kLocationStaleS
 };
 inline constexpr double kLocationEaseMps = 20.0;
@@ -49,6 +50,8 @@ struct RouteProgress {
     bool offRoute = false;
     std::uint32_t fixesOff = 0; ///< consecutive fixes beyond the tolerance
     glm::dvec2 matchedM{0.0};   ///< the route point of the last matched fix
+    /** The route's direction there, over the next 30 m (degrees clockwise from north). */
+    double bearingDeg = 0.0;
 };
 inline constexpr double kRouteToleranceM = 25.0;
 inline constexpr std::uint32_t kOffRouteFixes = 3;

@@ -152,6 +152,19 @@ loamap_status loamap_clear_location(loamap_renderer *r);
  *  unknown), *stale 1 when the last fix is older than 5 s. Any pointer but r may be NULL. */
 loamap_status loamap_get_location(const loamap_renderer *r, int *valid, double *x_m, double *y_m,
                                   double *heading_deg, int *stale);
+typedef enum loamap_follow_mode {
+    LOAMAP_FOLLOW_OFF = 0,
+    LOAMAP_FOLLOW_NORTH_UP = 1,
+    LOAMAP_FOLLOW_COURSE_UP = 2 /* the camera faces the way the user moves (or the route's) */
+} loamap_follow_mode;
+/** The camera follows the location (loamap_update moves it): the position drawn at the
+ *  viewport's horizontal centre and `offset_y` down it (0..1; <= 0 keeps it, default 0.7),
+ *  `distance_m` away at rest (<= 0 keeps it, default 400), zooming out with speed (up to 2.5x
+ *  at 22.5 m/s), at `pitch_deg` (<= 0 keeps it, default 50). Any gesture leaves follow mode;
+ *  loamap_recenter returns to it. */
+loamap_status loamap_set_follow(loamap_renderer *r, int mode, double distance_m, double pitch_deg,
+                                double offset_y);
+loamap_status loamap_recenter(loamap_renderer *r);
 /** The progress along the route set, from the fixes matched to it. */
 typedef struct loamap_progress {
     int valid;          /* a route and a fix */

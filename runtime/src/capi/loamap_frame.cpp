@@ -45,6 +45,18 @@ int loamap_update(loamap_renderer *r, double dt_s) {
     if (!r || !std::isfinite(dt_s) || dt_s < 0.0) return 0;
     try {
         r->clockS += dt_s;
+        r->map->update(r->map->camera(), r->clockS); // the clock the location is shown at
+        if (r->controller.followOptions().mode != loamap::FollowMode::Off) {
+            const loamap::ShownLocation s = r->map->location();
+            const loamap::RouteProgress p = r->map->routeProgress();
+            // Course up: the route's way on where the position is matched to it, else the
+            // position's own heading.
+            const double heading = p.valid && !p.offRoute ? p.bearingDeg : s.headingDeg;
+            if (s.valid)
+                r->controller.setFollowTarget(
+                    glm::dvec3(s.positionM, r->map->groundHeight(s.positionM)), heading,
+                    s.speedMps);
+        }
         const bool moving = r->controller.moving();
         r->controller.update(dt_s);
         if (moving) r->map->setCamera(r->controller.camera());
@@ -57,6 +69,28 @@ int loamap_update(loamap_renderer *r, double dt_s) {
 
 int loamap_needs_frame(const loamap_renderer *r) {
     return r && (r->controller.moving() || r->map->needsFrame()) ? 1 : 0;
+}
+
+loamap_status loamap_set_follow(loamap_renderer *r, int mode, double distance_m, double pitch_deg,
+                                double offset_y) {
+    if (!r) return invalid("renderer is NULL");
+    if (mode < LOAMAP_FOLLOW_OFF || mode > LOAMAP_FOLLOW_COURSE_UP)
+        return invalid("follow: mode is LOAMAP_FOLLOW_OFF, _NORTH_UP or _COURSE_UP");
+    loamap::FollowOptions o = r->controller.followOptions();
+    o.mode = mode == LOAMAP_FOLLOW_NORTH_UP    ? loamap::FollowMode::NorthUp
+             : mode == LOAMAP_FOLLOW_COURSE_UP ? loamap::FollowMode::CourseUp
+                                               : loamap::FollowMode::Off;
+    if (distance_m > 0.0 && std::isfinite(distance_m)) o.distanceM = distance_m;
+    if (pitch_deg > 0.0 && pitch_deg <= 90.0) o.pitchDeg = pitch_deg;
+    if (offset_y > 0.0 && offset_y < 1.0) o.screenPoint.y = offset_y;
+    r->controller.setFollow(o);
+    return LOAMAP_OK;
+}
+
+loamap_status loamap_recenter(loamap_renderer *r) {
+    if (!r) return invalid("renderer is NULL");
+    r->controller.recenter();
+    return LOAMAP_OK;
 }
 
 loamap_status loamap_render_frame(loamap_renderer *r, int *complete) {

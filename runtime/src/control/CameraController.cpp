@@ -126,6 +126,41 @@ void CameraController::stop() {
     mFlingVelocity = glm::dvec2(0.0);
     mFlight.reset();
     mTour.clear();
+    mFollowing = false;
+}
+
+void CameraController::setFollow(const FollowOptions &options) {
+    mFollowOptions = options;
+    mFollowing = options.mode != FollowMode::Off;
+    if (mFollowing) mFlingVelocity = glm::dvec2(0.0), mFlight.reset(), mTour.clear();
+}
+
+void CameraController::setFollowTarget(glm::dvec3 positionM, double headingDeg, double speedMps) {
+    mFollowTarget = FollowTarget{positionM, headingDeg, std::isfinite(speedMps) ? speedMps : 0.0};
+}
+
+void CameraController::recenter() { setFollow(mFollowOptions); }
+
+void CameraController::advanceFollow(double dtS) {
+    const FollowOptions &o = mFollowOptions;
+    const FollowTarget &t = *mFollowTarget;
+    const double k = 1.0 - std::exp(-dtS / kFollowEaseS);
+    double heading = mView.headingDeg;
+    if (o.mode == FollowMode::NorthUp)
+        heading = 0.0;
+    else if (std::isfinite(t.headingDeg))
+        heading = t.headingDeg;
+    const double turn = std::fmod(heading - mView.headingDeg + 540.0, 360.0) - 180.0;
+    mView.headingDeg += turn * k;
+    const double zoom =
+        std::min(1.0 + std::max(t.speedMps, 0.0) / kFollowZoomSpeedMps, kFollowMaxZoom);
+    mView.distanceM =
+        std::exp(glm::mix(std::log(mView.distanceM), std::log(o.distanceM * zoom), k));
+    mView.pitchDeg = glm::mix(mView.pitchDeg, o.pitchDeg, k);
+    mView = clamped(mView);
+    // The position where it belongs on screen (through the probe: bend and terrain).
+    holdUnder(t.positionM,
+              glm::dvec2(o.screenPoint.x * mViewport.x, o.screenPoint.y * mViewport.y));
 }
 
 void CameraController::holdUnder(glm::dvec3 anchor, glm::dvec2 px) {
@@ -253,6 +288,8 @@ bool CameraController::update(double dtS) {
             mFlingVelocity = glm::dvec2(0.0);
     } else if (touring()) {
         advanceTour(dtS);
+    } else if (following()) {
+        advanceFollow(dtS);
     }
     return moving();
 }

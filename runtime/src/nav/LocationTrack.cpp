@@ -56,6 +56,7 @@ ShownLocation LocationTrack::at(double timeS) const {
     s.valid = true;
     s.headingDeg = f.headingDeg;
     s.accuracyM = f.accuracyM;
+    s.speedMps = f.speedMps;
     s.stale = timeS - f.timeS > kLocationStaleS;
     const double dt = std::max(0.0, timeS - f.timeS);
     // The offset decays exponentially, but never faster than kLocationEaseMps.

@@ -4,6 +4,7 @@
 #include <loamap/Planar.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace loamap {
@@ -70,10 +71,25 @@ void RouteTrack::fix(glm::dvec2 p, double accuracyM) {
     mProgress.matchedM = bestPoint;
 }
 
+glm::dvec2 RouteTrack::pointAt(double along) const {
+    if (along <= 0.0) return mPoints.front();
+    if (along >= mAlong.back()) return mPoints.back();
+    const std::size_t i =
+        std::size_t(std::upper_bound(mAlong.begin(), mAlong.end(), along) - mAlong.begin());
+    const double len = mAlong[i] - mAlong[i - 1];
+    return len > 0.0
+               ? mPoints[i - 1] + (mPoints[i] - mPoints[i - 1]) * ((along - mAlong[i - 1]) / len)
+               : mPoints[i];
+}
+
 RouteProgress RouteTrack::progress() const {
     RouteProgress p = mProgress;
     if (!p.valid || mAlong.empty()) return p;
     p.remainingM = std::max(0.0, mAlong.back() - p.travelledM);
+    const glm::dvec2 d = pointAt(p.travelledM + 30.0) - pointAt(p.travelledM);
+    if (glm::dot(d, d) > 0.0)
+        p.bearingDeg =
+            std::fmod(std::atan2(d.x, d.y) * 180.0 / 3.14159265358979323846 + 360.0, 360.0);
     p.nextManeuver = -1;
     for (std::size_t k = 0; k < mManeuverAt.size(); ++k)
         if (mManeuvers[k].type != ManeuverType::Depart && mManeuverAt[k] > p.travelledM + 1.0) {

@@ -25,6 +25,7 @@ class RouteTrack {
     const std::vector<double> &along() const noexcept { return mAlong; }
 
   private:
+    glm::dvec2 pointAt(double along) const; ///< on the route, clamped to its ends
     std::vector<glm::dvec2> mPoints;
     std::vector<double> mAlong; ///< distance of each point from the start
     std::vector<Maneuver> mManeuvers;
