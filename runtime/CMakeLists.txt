@@ -69,6 +69,7 @@ add_library(loamap_runtime
     src/route/Router.cpp
     src/nav/LocationTrack.cpp
     src/nav/RouteTrack.cpp
+    src/nav/PuckPass.cpp
     src/scene/FeatureTable.cpp
     src/scene/Geodesy.cpp
     src/scene/TileCache.cpp

@@ -37,6 +37,7 @@ add_executable(loamap_gl_tests
     render/FramingGLTest.cpp
     render/GroundGLTest.cpp
     render/MapRenderGLTest.cpp
+    render/PuckGLTest.cpp
     render/RouteLensGLTest.cpp
     render/LandmarkGLTest.cpp
     render/ModelLandmarkGLTest.cpp

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -15,7 +16,7 @@ namespace loamap::tools {
 
 std::set<std::string> withRouteOptions(std::set<std::string> v) {
     v.insert({"route", "route-from", "route-to", "route-json", "detail-lens", "camera-lens",
-              "lens-soft"});
+              "lens-soft", "location", "follow"});
     return v;
 }
 
@@ -106,6 +107,21 @@ Result<void> applyRouteAndLenses(const Args &args, const std::optional<Route> &r
                                  MapRenderer &map) {
     if (route)
         if (auto ok = map.setRoute(route->pointsM); !ok) return ok;
+    if (args.has("location")) {
+        const auto text = *args.get("location");
+        const auto commas = std::count(text.begin(), text.end(), ',');
+        if (commas < 1 || commas > 3)
+            return fail(ErrorCode::InvalidArgument, "--location is LAT,LON[,HEADING[,ACCURACY]]");
+        auto v = args.numbers("location", std::size_t(commas + 1));
+        if (!v) return tl::unexpected(v.error());
+        Location fix;
+        fix.latDeg = (*v)[0], fix.lonDeg = (*v)[1];
+        if (v->size() > 2) fix.headingDeg = (*v)[2];
+        if (v->size() > 3) fix.accuracyM = (*v)[3];
+        fix.timeS = std::numeric_limits<double>::quiet_NaN(); // now
+        if (auto ok = map.setLocation(fix); !ok)
+            return fail(ErrorCode::InvalidArgument, "--location: " + ok.error().message);
+    }
     auto soft = args.number("lens-soft", 0.0);
     if (!soft) return tl::unexpected(soft.error());
     if (args.has("detail-lens")) {
@@ -137,6 +153,34 @@ Result<void> applyRouteAndLenses(const Args &args, const std::optional<Route> &r
             return fail(ErrorCode::InvalidArgument, "--camera-lens: " + id.error().message);
     }
     return {};
+}
+
+Result<Camera> followCamera(const Args &args, MapRenderer &map, const Camera &camera, int width,
+                            int height) {
+    const auto mode = args.get("follow");
+    if (!mode || *mode == "off") return camera;
+    FollowOptions o;
+    if (*mode == "north-up")
+        o.mode = FollowMode::NorthUp;
+    else if (*mode == "course-up")
+        o.mode = FollowMode::CourseUp;
+    else
+        return fail(ErrorCode::InvalidArgument, "--follow is off, north-up or course-up");
+    const ShownLocation s = map.location();
+    if (!s.valid) return fail(ErrorCode::InvalidArgument, "--follow needs --location");
+    CameraController c(OrbitView::of(camera));
+    c.setProbe(&map.viewProbe());
+    c.setViewport(width, height);
+    o.distanceM = OrbitView::of(camera).distanceM;
+    o.pitchDeg = OrbitView::of(camera).pitchDeg;
+    c.setFollow(o);
+    const RouteProgress p = map.routeProgress();
+    const double heading = p.valid && !p.offRoute ? p.bearingDeg : s.headingDeg;
+    for (int frame = 0; frame < 90; ++frame) {
+        c.setFollowTarget(glm::dvec3(s.positionM, map.groundHeight(s.positionM)), heading, 0.0);
+        c.update(1.0 / 30.0);
+    }
+    return c.camera();
 }
 
 } // namespace loamap::tools

@@ -15,7 +15,8 @@
 namespace loamap::tools {
 
 /** Adds --route FILE --route-from LAT,LON --route-to LAT,LON --route-json FILE
- *  --detail-lens X,Y,R[,LOA] --camera-lens R --lens-soft M. */
+ *  --detail-lens X,Y,R[,LOA] --camera-lens R --lens-soft M --location LAT,LON[,HEADING[,ACC]]
+ *  --follow off|north-up|course-up. */
 std::set<std::string> withRouteOptions(std::set<std::string> valued);
 /** Adds --walk. */
 std::set<std::string> withRouteFlags(std::set<std::string> flags);
@@ -25,8 +26,13 @@ std::set<std::string> withRouteFlags(std::set<std::string> flags);
  *  {"length_m", "points_m"} in the pack's ENU metres. Errors name the problem. */
 Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::PackReader &pack);
 
-/** Sets the route and adds the lenses the arguments ask for on `map`. */
+/** Sets the route, the location and the lenses the arguments ask for on `map`. */
 Result<void> applyRouteAndLenses(const Args &args, const std::optional<Route> &route,
                                  MapRenderer &map);
+
+/** With --follow north-up|course-up and a --location: the camera the follow camera settles to
+ *  from `camera` (3 s of 30 frames a second, through the map's view probe); else `camera`. */
+Result<Camera> followCamera(const Args &args, MapRenderer &map, const Camera &camera, int width,
+                            int height);
 
 } // namespace loamap::tools

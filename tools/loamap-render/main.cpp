@@ -39,6 +39,7 @@ constexpr const char *kUsage =
     "         [--ids ids.png]\n"
     "         [--route FILE.geojson | --route-from LAT,LON --route-to LAT,LON [--walk]]\n"
     "         [--route-json FILE] [--corridor on|off] [--corridor-m M]\n"
+    "         [--location LAT,LON[,HEADING[,ACCURACY]]] [--follow off|north-up|course-up]\n"
     "         [--detail-lens X,Y,R[,LOA]] [--camera-lens R] [--lens-soft M]\n"
     "         [--lens-cut feature|fragment] [--lod-reference eye|focus]\n"
     "         [--labels on|off] [--label-size PX] [--pixel-ratio R] [--labels-json FILE]\n"
@@ -176,7 +177,8 @@ Result<int> run(int argc, char **argv) {
         pack = std::make_shared<const pack::PackReader>(std::move(*r));
     }
     std::optional<Route> route;
-    for (const char *name : {"route", "route-from", "route-to", "detail-lens", "camera-lens"})
+    for (const char *name :
+         {"route", "route-from", "route-to", "detail-lens", "camera-lens", "location", "follow"})
         if (args->has(name) && !pack)
             return fail(ErrorCode::InvalidArgument, std::string("--") + name + " needs a pack");
     if (pack) {
@@ -208,6 +210,10 @@ Result<int> run(int argc, char **argv) {
         map = std::move(*m);
         if (auto ok = tools::applyRouteAndLenses(*args, route, *map); !ok)
             return tl::unexpected(ok.error());
+        auto followed =
+            tools::followCamera(*args, *map, cameras.front(), view->width, view->height);
+        if (!followed) return tl::unexpected(followed.error());
+        if (args->has("follow")) cameras = {*followed};
         map->setTileErrorCallback([&](std::uint32_t, const Error &e) {
             std::fprintf(stderr, "loamap-render: skipping bad tile: %s\n", e.describe().c_str());
             ++badTiles;

@@ -107,7 +107,8 @@ class MapRenderer {
      *  frame (their triangles), else the road network's node heights, else 0. */
     double groundHeight(glm::dvec2 pointM) const;
 
-    /** Feature id under pixel (x right, y down from the top), 0 = nothing. Renders the id pass
+    /** Feature id under pixel (x right, y down from the top), 0 = nothing; kPickLocation where
+     *  the user's position is drawn (within half its size of its point). Renders the id pass
      *  for the current camera into an internal framebuffer. Changes no animation state: the
      *  landmarks keep the selection and displacement of the last rendered frame. */
     std::uint32_t pick(int x, int y, int width, int height);

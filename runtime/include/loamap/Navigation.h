@@ -18,7 +18,7 @@ struct Location {
     double headingDeg = std::numeric_limits<double>::quiet_NaN();
     double speedMps = 0.0;
     double accuracyM = 10.0; ///< horizontal accuracy (radius), metres
-    double timeS = 0.0;      ///< when it was taken, on the clock update() is given
+    double timeS = 0.0;      ///< when it was taken, on the clock update() is given (NaN: now)
 };
 
 /** Fixes older than this show the position as stale (a grey puck). */
@@ -37,6 +37,10 @@ struct ShownLocation {
     bool stale = false; ///< the last fix is older than kLocationStaleS
 };
 inline constexpr double kLocationEaseMps = 20.0;
+
+/** What MapRenderer::pick (and loamap_pick) returns at the user's position: no feature has
+ *  this id (feature ids count from 1 and stay below 2^31). */
+inline constexpr std::uint32_t kPickLocation = 0xFFFFFFFEu;
 
 /** The user's progress along the route set, from the fixes matched to it. */
 struct RouteProgress {

@@ -276,7 +276,8 @@ loamap_status loamap_set_camera_limits(loamap_renderer *r, double min_distance_m
  *  needed tile was drawn; keep calling render while it is 0 (tiles stream in). */
 loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete);
 /** Feature id under pixel (x, y) (y down from the top), 0 for nothing; ids match
- *  `loamap-inspect --json`. */
+ *  `loamap-inspect --json`. LOAMAP_PICK_LOCATION where the user's position is drawn. */
+#define LOAMAP_PICK_LOCATION 0xFFFFFFFEu
 loamap_status loamap_pick(loamap_renderer *r, int x, int y, int width, int height, uint32_t *id);
 
 #ifdef __cplusplus

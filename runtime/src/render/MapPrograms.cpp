@@ -8,6 +8,7 @@
 #include <loamap/shaders/label.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
+#include <loamap/shaders/puck.h>
 #include <loamap/shaders/route.h>
 #include <loamap/shaders/sky.h>
 #include <loamap/shaders/terrain.h>
@@ -31,6 +32,7 @@ Result<MapPrograms> MapPrograms::build() {
         {shaders::sky::kName, shaders::sky::kVertex, shaders::sky::kFragment, &out.sky},
         {shaders::ground::kName, shaders::ground::kVertex, shaders::ground::kFragment, &out.ground},
         {shaders::route::kName, shaders::route::kVertex, shaders::route::kFragment, &out.route},
+        {shaders::puck::kName, shaders::puck::kVertex, shaders::puck::kFragment, &out.puck},
         {shaders::feature_state::kName, shaders::feature_state::kVertex,
          shaders::feature_state::kFragment, &out.featureState},
         {shaders::label::kName, shaders::label::kVertex, shaders::label::kFragment, &out.label},

@@ -13,6 +13,7 @@ struct MapPrograms {
     gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate};
     gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
     gl::Program sky{gl::NoCreate}, ground{gl::NoCreate}, route{gl::NoCreate};
+    gl::Program puck{gl::NoCreate};
     gl::Program featureState{gl::NoCreate}, label{gl::NoCreate};
 
     /** Compiles and links them all; a Shader error names the program and carries the log. */

@@ -122,10 +122,12 @@ Result<void> MapRenderer::setLocation(const Location &fix) {
         return fail(ErrorCode::InvalidArgument,
                     "location: latitude -90..90 and longitude -180..180 degrees");
     Impl &d = *mImpl;
+    Location f = fix;
+    if (!std::isfinite(f.timeS)) f.timeS = d.now();
     const pack::Origin &o = d.pack->manifest().origin;
     const glm::dvec2 p(
         geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, fix.latDeg, fix.lonDeg, o.heightM));
-    d.locationTrack.fix(p, fix);
+    d.locationTrack.fix(p, f);
     d.routeTrack.fix(p, fix.accuracyM);
     d.dirty = true;
     return {};
@@ -175,6 +177,8 @@ const pack::Manifest &MapRenderer::manifest() const noexcept { return mImpl->pac
 
 FrameStats MapRenderer::render(int width, int height) {
     Impl &d = *mImpl;
+    d.shownLocation = d.locationTrack.at(d.now());
+    if (d.shownLocation.valid) d.shownGroundZ = groundHeight(d.shownLocation.positionM);
     FrameStats st = d.renderColour(width, height);
     st.settled = d.settled(st);
     d.lastSettled = st.settled;
@@ -191,6 +195,13 @@ ViewProbe &MapRenderer::viewProbe() {
 
 std::uint32_t MapRenderer::pick(int x, int y, int width, int height) {
     if (x < 0 || y < 0 || x >= width || y >= height) return 0;
+    if (const ShownLocation s = location(); s.valid) {
+        const glm::dvec3 at = viewProbe().toScreen(
+            camera(), glm::dvec3(s.positionM, groundHeight(s.positionM)), {width, height});
+        const double reach = 0.5 * kPuckSizePx * options().labels.devicePixelRatio;
+        if (at.z <= 1.0 && glm::distance(glm::dvec2(at), glm::dvec2(x + 0.5, y + 0.5)) <= reach)
+            return kPickLocation;
+    }
     mImpl->renderIdPass(width, height);
     return mImpl->idPass.idAt(x, y);
 }

@@ -15,6 +15,7 @@
 #include "loa/LoaSelection.h"
 #include "loa/SnapAnimation.h"
 #include "nav/LocationTrack.h"
+#include "nav/PuckPass.h"
 #include "nav/RouteTrack.h"
 #include "render/FrameUniforms.h"
 #include "render/GroundPass.h"
@@ -66,8 +67,11 @@ struct MapRenderer::Impl {
     RouteOverlay route;
     RouteTrack routeTrack;       // the fixes matched to the route, its maneuvers
     LocationTrack locationTrack; // the shown position between fixes
-    LandmarkTable table;         // what the frame selects landmarks from (task-adaptive)
-    gl::VertexArray skyVao;      // no attributes: the sky triangle comes from gl_VertexID
+    PuckPass puck;
+    ShownLocation shownLocation; // this frame's (MapRenderer::render), on the ground at:
+    double shownGroundZ = 0.0;
+    LandmarkTable table;    // what the frame selects landmarks from (task-adaptive)
+    gl::VertexArray skyVao; // no attributes: the sky triangle comes from gl_VertexID
     std::uint64_t frame = 0;
     // The clock: update()'s time once an app drives it, else a monotonic clock.
     std::optional<double> appTimeS;
@@ -266,6 +270,11 @@ struct MapRenderer::Impl {
         if (!route.pass().empty()) {
             f.stats.triangles += route.pass().draw(programs.route, camera, height, options.route);
             f.stats.drawCalls += 2;
+        }
+        if (shownLocation.valid) {
+            f.stats.triangles += puck.draw(programs.puck, camera, height, shownLocation,
+                                           shownGroundZ, options.labels.devicePixelRatio);
+            f.stats.drawCalls += shownLocation.accuracyM > 0.0 ? 3 : 2;
         }
         labels->draw(programs.label, camera, f.bend, width, height, options.labels, appTimeS,
                      landmarks.active(), terrainPass.contourAnchors(),

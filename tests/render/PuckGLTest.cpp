@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// The user's position on the map: the puck is drawn at the position's screen point in its
+// colour, grey once the fix is stale, and nothing is drawn without a fix.
+#include "RenderHarness.h"
+#include "TestPacks.h"
+
+#include <loamap/MapRenderer.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace loamap;
+
+namespace {
+
+constexpr int W = 240, H = 180;
+
+struct Rgb {
+    int r, g, b;
+};
+Rgb at(const std::vector<std::uint8_t> &px, glm::dvec2 p) {
+    // Read-back rows run bottom up (GL's); screen y runs down.
+    const int x = int(std::lround(p.x)), y = H - 1 - int(std::lround(p.y));
+    const std::size_t i = (std::size_t(y) * W + std::size_t(x)) * 4;
+    return {px[i], px[i + 1], px[i + 2]};
+}
+
+} // namespace
+
+TEST(PuckGLTest, ThePositionIsDrawnWhereItIsAndGreyWhenStale) {
+    tools::Headless *h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    const auto pack = test::monaco();
+    auto made = MapRenderer::create(pack, {});
+    ASSERT_TRUE(made) << made.error().message;
+    MapRenderer &map = **made;
+    const pack::Origin &o = pack->manifest().origin;
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 250.0, 60.0, 0.0);
+    map.update(cam, 100.0);
+    const auto before = test::renderRgba(*h, map, W, H);
+    Location fix;
+    fix.latDeg = o.latDeg, fix.lonDeg = o.lonDeg; // the pack's origin: local (0, 0)
+    fix.headingDeg = 90.0, fix.accuracyM = 0.0, fix.timeS = 100.0;
+    ASSERT_TRUE(map.setLocation(fix));
+    const ShownLocation shown = map.location();
+    ASSERT_TRUE(shown.valid);
+    EXPECT_LT(glm::length(shown.positionM), 0.01);
+    const auto after = test::renderRgba(*h, map, W, H);
+    const glm::dvec3 s = map.viewProbe().toScreen(
+        cam, glm::dvec3(shown.positionM, map.groundHeight(shown.positionM)), {W, H});
+    ASSERT_GT(s.x, 10.0);
+    ASSERT_LT(s.x, W - 10.0);
+    ASSERT_GT(s.y, 10.0);
+    ASSERT_LT(s.y, H - 10.0);
+    // At the arrow's centre the puck's blue; a few pixels off it the city unchanged.
+    const Rgb c = at(after, glm::dvec2(s));
+    EXPECT_GT(c.b - c.r, 80) << c.r << " " << c.g << " " << c.b;
+    const Rgb b0 = at(before, glm::dvec2(s));
+    EXPECT_GT(std::abs(c.b - b0.b) + std::abs(c.r - b0.r), 60) << "the puck changed the pixel";
+    const Rgb far = at(after, glm::dvec2(s) + glm::dvec2(40.0, 0.0));
+    const Rgb far0 = at(before, glm::dvec2(s) + glm::dvec2(40.0, 0.0));
+    EXPECT_LE(std::abs(far.r - far0.r) + std::abs(far.g - far0.g) + std::abs(far.b - far0.b), 6);
+    test::saveOutput("puck", {W, H, after});
+    EXPECT_EQ(map.pick(int(s.x), int(s.y), W, H), kPickLocation);
+    EXPECT_NE(map.pick(int(s.x) + 40, int(s.y), W, H), kPickLocation);
+    // A fix older than kLocationStaleS: grey.
+    map.update(cam, 100.0 + kLocationStaleS + 1.0);
+    EXPECT_TRUE(map.location().stale);
+    const auto stale = test::renderRgba(*h, map, W, H);
+    const Rgb g = at(stale, glm::dvec2(s));
+    EXPECT_LT(std::abs(g.b - g.r), 40) << g.r << " " << g.g << " " << g.b;
+    EXPECT_GT(std::abs(g.b - c.b) + std::abs(g.r - c.r), 60);
+    // No fix: nothing drawn.
+    map.clearLocation();
+    const auto cleared = test::renderRgba(*h, map, W, H);
+    const Rgb n = at(cleared, glm::dvec2(s));
+    EXPECT_LE(std::abs(n.r - b0.r) + std::abs(n.g - b0.g) + std::abs(n.b - b0.b), 6);
+}
