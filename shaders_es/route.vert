@@ -11,6 +11,7 @@ layout(location = LOAMAP_ATTR_POSITION) in vec3 a_position; // the route point (
 layout(location = LOAMAP_ATTR_NORMAL) in vec3 a_previous;   // the point before (itself at the start)
 layout(location = LOAMAP_ATTR_COLOR) in vec3 a_next;        // the point after (itself at the end)
 layout(location = LOAMAP_ATTR_STEP_NORMAL) in float a_side; // -1 left, +1 right
+layout(location = LOAMAP_ATTR_FEATURE) in float a_along;    // metres along the route
 
 uniform float u_widthPx;
 uniform float u_minWidthM;
@@ -20,6 +21,7 @@ uniform float u_metresPerPxAt1M; // 2 tan(fov / 2) / viewport height: a pixel's 
 #include "chunks/projection.glsl"
 
 out vec3 v_positionEnu;
+out float v_along;
 
 vec2 leftNormal(vec2 d) {
     float l = length(d);
@@ -36,6 +38,7 @@ void main() {
     float widthM = max(u_widthPx * u_metresPerPxAt1M * distance(u_eyeEnu, a_position), u_minWidthM);
     vec3 p = a_position + vec3(-a_side * n * (0.5 * widthM / along), u_liftM);
     v_positionEnu = p;
+    v_along = a_along;
     vec3 up = vec3(0.0, 0.0, 1.0);
     gl_Position = u_viewProj * vec4(nonLinearProject(p, up), 1.0);
 }

@@ -78,3 +78,38 @@ TEST(PuckGLTest, ThePositionIsDrawnWhereItIsAndGreyWhenStale) {
     const Rgb n = at(cleared, glm::dvec2(s));
     EXPECT_LE(std::abs(n.r - b0.r) + std::abs(n.g - b0.g) + std::abs(n.b - b0.b), 6);
 }
+
+TEST(PuckGLTest, TheTravelledPartOfTheRouteIsDimmed) {
+    tools::Headless *h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    const auto pack = test::monaco();
+    MapOptions o;
+    o.route.corridor = false;
+    o.labels.enabled = false;
+    auto made = MapRenderer::create(pack, o);
+    ASSERT_TRUE(made) << made.error().message;
+    MapRenderer &map = **made;
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 500.0, 89.0, 0.0);
+    map.update(cam, 10.0);
+    ASSERT_TRUE(map.setRoute({{-200.0, 0.0}, {200.0, 0.0}}));
+    const auto whole = test::renderRgba(*h, map, W, H);
+    const pack::Origin &po = pack->manifest().origin;
+    Location fix;
+    fix.latDeg = po.latDeg, fix.lonDeg = po.lonDeg, fix.timeS = 10.0; // local (0, 0): halfway
+    ASSERT_TRUE(map.setLocation(fix));
+    EXPECT_NEAR(map.routeProgress().travelledM, 200.0, 1.0);
+    const auto half = test::renderRgba(*h, map, W, H);
+    test::saveOutput("route-travelled", {W, H, half});
+    const auto screen = [&](double x) {
+        return glm::dvec2(
+            map.viewProbe().toScreen(cam, {x, 0.0, map.groundHeight({x, 0.0})}, {W, H}));
+    };
+    const Rgb behindBefore = at(whole, screen(-120.0)), behindAfter = at(half, screen(-120.0));
+    const Rgb aheadBefore = at(whole, screen(120.0)), aheadAfter = at(half, screen(120.0));
+    EXPECT_LE(std::abs(aheadAfter.b - aheadBefore.b) + std::abs(aheadAfter.r - aheadBefore.r), 6)
+        << "ahead: the route as it was";
+    EXPECT_GT(std::abs(behindAfter.b - behindBefore.b) + std::abs(behindAfter.r - behindBefore.r),
+              40)
+        << "behind: dimmed";
+    EXPECT_LT(behindAfter.b - behindAfter.r, behindBefore.b - behindBefore.r) << "greyer";
+}

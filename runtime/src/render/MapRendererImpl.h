@@ -268,7 +268,9 @@ struct MapRenderer::Impl {
                   f.lensWeights ? &*f.lensWeights : nullptr},
                  f.stats);
         if (!route.pass().empty()) {
-            f.stats.triangles += route.pass().draw(programs.route, camera, height, options.route);
+            const RouteProgress progress = routeTrack.progress();
+            f.stats.triangles += route.pass().draw(programs.route, camera, height, options.route,
+                                                   progress.valid ? progress.travelledM : -1.0);
             f.stats.drawCalls += 2;
         }
         if (shownLocation.valid) {

@@ -11,11 +11,13 @@ namespace loamap {
 RouteRibbon routeRibbon(std::span<const glm::dvec3> p) {
     RouteRibbon r;
     if (p.size() < 2) return r;
+    double along = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const glm::vec3 here(p[i]), before(p[i > 0 ? i - 1 : i]),
             after(p[i + 1 < p.size() ? i + 1 : i]);
-        r.vertices.push_back({here, before, after, -1.0f});
-        r.vertices.push_back({here, before, after, +1.0f});
+        if (i > 0) along += glm::distance(glm::dvec2(p[i - 1]), glm::dvec2(p[i]));
+        r.vertices.push_back({here, before, after, -1.0f, float(along)});
+        r.vertices.push_back({here, before, after, +1.0f, float(along)});
     }
     for (std::uint32_t i = 0; i + 1 < p.size(); ++i) {
         const std::uint32_t a = 2 * i, b = 2 * i + 1, c = 2 * i + 2, d = 2 * i + 3;
@@ -27,18 +29,18 @@ RouteRibbon routeRibbon(std::span<const glm::dvec3> p) {
 void RoutePass::set(std::span<const glm::dvec3> pointsEnu) {
     const RouteRibbon r = routeRibbon(pointsEnu);
     using V = RouteRibbon::Vertex;
-    constexpr gl::VertexAttribute layout[] = {
-        {gl::kAttrPosition, 3, GL_FLOAT, offsetof(V, point)},
-        {gl::kAttrNormal, 3, GL_FLOAT, offsetof(V, previous)},
-        {gl::kAttrColor, 3, GL_FLOAT, offsetof(V, next)},
-        {gl::kAttrStepNormal, 1, GL_FLOAT, offsetof(V, side)}};
+    constexpr gl::VertexAttribute layout[] = {{gl::kAttrPosition, 3, GL_FLOAT, offsetof(V, point)},
+                                              {gl::kAttrNormal, 3, GL_FLOAT, offsetof(V, previous)},
+                                              {gl::kAttrColor, 3, GL_FLOAT, offsetof(V, next)},
+                                              {gl::kAttrStepNormal, 1, GL_FLOAT, offsetof(V, side)},
+                                              {gl::kAttrFeature, 1, GL_FLOAT, offsetof(V, along)}};
     mMesh.upload(r.vertices, layout, r.indices);
 }
 
 void RoutePass::clear() { mMesh.indexCount = 0; }
 
 std::uint64_t RoutePass::draw(const gl::Program &program, const Camera &camera, int height,
-                              const RouteOverlayOptions &o) const {
+                              const RouteOverlayOptions &o, double travelledM) const {
     if (mMesh.indexCount == 0) return 0;
     program.use();
     program.set("u_colour", o.colour);
@@ -47,6 +49,7 @@ std::uint64_t RoutePass::draw(const gl::Program &program, const Camera &camera, 
     program.set("u_metresPerPxAt1M",
                 float(2.0 * std::tan(glm::radians(camera.fovYDeg) * 0.5) / std::max(height, 1)));
     program.set("u_liftM", o.liftM);
+    program.set("u_travelledM", float(travelledM));
     program.set("u_alpha", 1.0f);
     gl::setPassState(gl::PassState::OverlayInFront);
     gl::drawTriangles(mMesh.vao, mMesh.indexCount);

@@ -2,7 +2,8 @@
 // The route overlay that abstraction cannot hide (thesis 3.8.3): a ribbon drawn
 // after the city, in full colour where it is in front (depth <=) and at `hiddenAlpha` where a
 // building or block stands before it (depth >), so the route reads through every LOA, view
-// and terrain. The frame and bend blocks are bound by the caller.
+// and terrain. The part already travelled is dimmed. The frame and bend blocks are bound by the
+// caller.
 #pragma once
 
 #include "gl/Objects.h"
@@ -22,6 +23,7 @@ struct RouteRibbon {
     struct Vertex {
         glm::vec3 point, previous, next;
         float side;
+        float along; ///< metres along the route (in plan) to this point
     };
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;
@@ -34,9 +36,10 @@ class RoutePass {
     void set(std::span<const glm::dvec3> pointsEnu);
     void clear();
     bool empty() const noexcept { return mMesh.indexCount == 0; }
-    /** Both draws; returns the triangles drawn. */
+    /** Both draws, the first `travelledM` metres dimmed (the part behind the user; < 0:
+     *  none); returns the triangles drawn. */
     std::uint64_t draw(const gl::Program &program, const Camera &camera, int viewportHeight,
-                       const RouteOverlayOptions &options) const;
+                       const RouteOverlayOptions &options, double travelledM = -1.0) const;
 
   private:
     gl::Mesh mMesh;
