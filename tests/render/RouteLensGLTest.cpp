@@ -433,6 +433,32 @@ TEST_F(RouteLensGLTest, TheCameraLensFollowsTheLookAtAndFocusDistancesKeepDetail
     }
     EXPECT_EQ(near[0], 0);
     EXPECT_GT(near[1], 10);
+    // A lens anchored to the user's position follows the fixes, not the camera.
+    auto loc = MapRenderer::create(pack);
+    ASSERT_TRUE(loc);
+    GeneralizationLens here;
+    here.anchor = LensAnchor::Location;
+    here.radiusM = 150.0;
+    ASSERT_TRUE((*loc)->addLens(here));
+    (*loc)->update(Camera::lookAt(glm::dvec3(p0, 0.0), 2500.0, 90.0, 0.0), 1.0);
+    const pack::Origin &o = m.origin;
+    for (const glm::dvec2 p : {p1, p0}) {
+        glm::dvec2 ll(o.latDeg, o.lonDeg); // local metres to degrees: Newton on geodeticToEnu
+        for (int k = 0; k < 4; ++k) {
+            const glm::dvec3 e =
+                geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, ll.x, ll.y, o.heightM);
+            ll += glm::dvec2((p.y - e.y) / 111320.0,
+                             (p.x - e.x) / (111320.0 * std::cos(glm::radians(ll.x))));
+        }
+        Location fix;
+        fix.latDeg = ll.x, fix.lonDeg = ll.y, fix.accuracyM = 0.0, fix.timeS = 1.0;
+        (*loc)->clearLocation();
+        ASSERT_TRUE((*loc)->setLocation(fix));
+        const auto ids = visibleIds(**loc);
+        const glm::dvec2 other = p == p0 ? p1 : p0;
+        EXPECT_EQ(buildingsNear(ids, p, 100.0), p == p0 ? all0 : all1) << "detail at the user";
+        EXPECT_EQ(buildingsNear(ids, other, 100.0), 0) << "blocks elsewhere";
+    }
 }
 
 TEST_F(RouteLensGLTest, BadRoutesAndLensesAreClearErrors) {

@@ -21,6 +21,10 @@ enum class LensShape {
 enum class LensAnchor {
     World,  ///< at `centreM` / `pointsM` (local metres), moved by `offsetM`
     LookAt, ///< follows the camera's look-at point: the shape's coordinates are relative to it
+    /** Follows the user's position (MapRenderer::setLocation): the shape's coordinates are
+     *  relative to it, `offsetM` turned with the heading (x to the right, y ahead), so a lens
+     *  can keep full detail around and ahead of the user. At the look-at until a fix arrives. */
+    Location,
 };
 
 /** How lens edges cut the map (LoaOptions::lensCut, for every lens). */

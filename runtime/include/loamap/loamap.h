@@ -188,7 +188,8 @@ typedef enum loamap_lens_shape {
 /** A generalization lens: where `loa` replaces the LOA the distance picks. */
 typedef struct loamap_lens {
     int shape;                 /* a loamap_lens_shape (an int: hosts may pass anything) */
-    int follow_look_at;        /* 1: the shape is relative to the camera's look-at point */
+    int follow_look_at;        /* 1: the shape is relative to the camera's look-at point; 2: to the
+                                  user's position, offset_x to its right and offset_y ahead */
     double centre_x, centre_y; /* circle centre (local metres) */
     double radius_m;           /* circle radius / polyline half-width */
     const double *points_xy;   /* polygon / polyline: point_count x, y pairs (copied) */

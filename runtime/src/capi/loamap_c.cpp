@@ -21,7 +21,9 @@ loamap::GeneralizationLens lensOf(const loamap_lens &l) {
     g.shape = l.shape == LOAMAP_LENS_POLYGON    ? loamap::LensShape::Polygon
               : l.shape == LOAMAP_LENS_POLYLINE ? loamap::LensShape::Polyline
                                                 : loamap::LensShape::Circle;
-    g.anchor = l.follow_look_at ? loamap::LensAnchor::LookAt : loamap::LensAnchor::World;
+    g.anchor = l.follow_look_at == 2   ? loamap::LensAnchor::Location
+               : l.follow_look_at != 0 ? loamap::LensAnchor::LookAt
+                                       : loamap::LensAnchor::World;
     g.centreM = {l.centre_x, l.centre_y};
     g.radiusM = l.radius_m;
     for (size_t i = 0; l.points_xy && i < l.point_count; ++i)

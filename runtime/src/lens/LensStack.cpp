@@ -84,6 +84,13 @@ const GeneralizationLens *LensStack::find(LensId id) const {
 }
 
 glm::dvec2 LensStack::translation(const GeneralizationLens &l, glm::dvec2 lookAtM) const {
+    if (l.anchor == LensAnchor::Location) {
+        if (!mLocationM) return l.offsetM + lookAtM;
+        if (!std::isfinite(mHeadingDeg)) return l.offsetM + *mLocationM;
+        const double h = glm::radians(mHeadingDeg);
+        const glm::dvec2 ahead(std::sin(h), std::cos(h)), right(std::cos(h), -std::sin(h));
+        return *mLocationM + right * l.offsetM.x + ahead * l.offsetM.y;
+    }
     return l.offsetM + (l.anchor == LensAnchor::LookAt ? lookAtM : glm::dvec2(0.0));
 }
 

@@ -14,6 +14,7 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <vector>
 
 namespace loamap {
@@ -64,6 +65,13 @@ class LensStack {
     using Region = LensRegion;
     std::vector<Region> regions(glm::dvec2 lookAtM) const;
 
+    /** Where LensAnchor::Location lenses are this frame: the shown position and its heading
+     *  (degrees clockwise from north; NaN: unknown, the offset is not turned); none: at the
+     *  look-at. */
+    void setLocation(std::optional<glm::dvec2> positionM, double headingDeg) {
+        mLocationM = positionM, mHeadingDeg = headingDeg;
+    }
+
   private:
     struct Entry {
         GeneralizationLens lens;
@@ -74,6 +82,8 @@ class LensStack {
     Result<void> place(Entry &entry, const GeneralizationLens &lens, const Entry *old);
     glm::dvec2 translation(const GeneralizationLens &lens, glm::dvec2 lookAtM) const;
 
+    std::optional<glm::dvec2> mLocationM;
+    double mHeadingDeg = 0.0;
     std::size_t mLoaCount;
     double mMarginM;
     std::map<LensId, Entry> mLenses;

@@ -127,6 +127,9 @@ struct MapRenderer::Impl {
         const pack::Manifest &m = pack->manifest();
         const glm::dvec3 ref = reference();
         const glm::dvec2 lookAt(camera.targetEnu);
+        const ShownLocation here = locationTrack.at(now());
+        lenses->setLocation(here.valid ? std::optional<glm::dvec2>(here.positionM) : std::nullopt,
+                            here.headingDeg);
         f.lenses = lenses->regions(lookAt);
         if (options.loa.lensCut == LensCut::Feature && lenses->size() > 0)
             f.lensWeights.emplace(lenses->placed(lookAt), *features);
