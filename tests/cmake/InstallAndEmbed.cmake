@@ -74,6 +74,20 @@ if(size LESS 10000)
     message(FATAL_ERROR "the example's picture is only ${size} bytes")
 endif()
 
+# The follow-the-trace example: a route, a replayed drive, the follow camera, the maneuvers.
+run(${CMAKE_COMMAND} -S ${SOURCE}/examples/follow -B ${WORK}/follow -DCMAKE_PREFIX_PATH=${prefix})
+run(${CMAKE_COMMAND} --build ${WORK}/follow)
+run(${WORK}/follow/loamap-follow ${PACK} 43.7330,7.4190 43.7440,7.4290 --out ${WORK}/follow.png)
+message("${out}")
+if(NOT out MATCHES "in +[0-9]+ m: (turn|roundabout)" OR NOT out MATCHES "in +[0-9]+ m: arrive"
+   OR NOT out MATCHES "arrived: ")
+    message(FATAL_ERROR "loamap-follow announced no maneuvers:\n${out}")
+endif()
+file(SIZE ${WORK}/follow.png size)
+if(size LESS 10000)
+    message(FATAL_ERROR "the follow example's picture is only ${size} bytes")
+endif()
+
 # The static library with the C++ API.
 file(WRITE ${WORK}/static/CMakeLists.txt "cmake_minimum_required(VERSION 3.25)
 project(static_check LANGUAGES CXX)

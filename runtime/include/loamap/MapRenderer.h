@@ -133,6 +133,8 @@ class MapRenderer {
      *  fix; a fix outside the pack's bounds is accepted. Each fix is also matched to the route
      *  (routeProgress). InvalidArgument for a latitude or longitude out of range. */
     Result<void> setLocation(const Location &fix);
+    /** The same at `positionM` (local metres; the fix's latitude and longitude are not read). */
+    Result<void> setLocationEnu(glm::dvec2 positionM, const Location &fix);
     void clearLocation();
     /** Where the user is shown now (the clock of update()). */
     ShownLocation location() const;

@@ -147,7 +147,15 @@ loamap_status loamap_get_maneuver(const loamap_renderer *r, size_t index, loamap
 loamap_status loamap_set_location(loamap_renderer *r, double lat_deg, double lon_deg,
                                   double heading_deg, double speed_mps, double accuracy_m,
                                   double time_s);
+/** The same at local metres (x east, y north of the pack's origin). */
+loamap_status loamap_set_location_enu(loamap_renderer *r, double x_m, double y_m,
+                                      double heading_deg, double speed_mps, double accuracy_m,
+                                      double time_s);
 loamap_status loamap_clear_location(loamap_renderer *r);
+/** The route set, in local metres: *count receives its point count; up to `capacity` points
+ *  are written to xy (xy[2i], xy[2i+1]; xy may be NULL with capacity 0). */
+loamap_status loamap_get_route(const loamap_renderer *r, double *xy, size_t capacity,
+                               size_t *count);
 /** Where the user is shown now: *valid 0 when no fix was given; local metres, heading (NaN:
  *  unknown), *stale 1 when the last fix is older than 5 s. Any pointer but r may be NULL. */
 loamap_status loamap_get_location(const loamap_renderer *r, int *valid, double *x_m, double *y_m,

@@ -280,6 +280,28 @@ loamap_status loamap_set_location(loamap_renderer *r, double latDeg, double lonD
     });
 }
 
+loamap_status loamap_set_location_enu(loamap_renderer *r, double xM, double yM, double headingDeg,
+                                      double speedMps, double accuracyM, double timeS) {
+    if (!r) return invalid("renderer is NULL");
+    return guarded([&] {
+        loamap::Location fix;
+        fix.headingDeg = headingDeg, fix.speedMps = speedMps, fix.accuracyM = accuracyM;
+        fix.timeS = std::isfinite(timeS) ? timeS : r->clockS;
+        if (auto ok = r->map->setLocationEnu({xM, yM}, fix); !ok) return failWith(ok.error());
+        return LOAMAP_OK;
+    });
+}
+
+loamap_status loamap_get_route(const loamap_renderer *r, double *xy, size_t capacity,
+                               size_t *count) {
+    if (!r || (!xy && capacity > 0)) return invalid("NULL argument");
+    const auto &pts = r->map->route();
+    if (count) *count = pts.size();
+    for (size_t i = 0; i < pts.size() && i < capacity; ++i)
+        xy[2 * i] = pts[i].x, xy[2 * i + 1] = pts[i].y;
+    return LOAMAP_OK;
+}
+
 loamap_status loamap_clear_location(loamap_renderer *r) {
     if (!r) return invalid("renderer is NULL");
     r->map->clearLocation();

@@ -121,14 +121,20 @@ Result<void> MapRenderer::setLocation(const Location &fix) {
     if (!(std::abs(fix.latDeg) <= 90.0) || !(std::abs(fix.lonDeg) <= 180.0))
         return fail(ErrorCode::InvalidArgument,
                     "location: latitude -90..90 and longitude -180..180 degrees");
+    const pack::Origin &o = mImpl->pack->manifest().origin;
+    return setLocationEnu(
+        glm::dvec2(geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, fix.latDeg, fix.lonDeg, o.heightM)),
+        fix);
+}
+
+Result<void> MapRenderer::setLocationEnu(glm::dvec2 p, const Location &fix) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        return fail(ErrorCode::InvalidArgument, "location: the position must be finite");
     Impl &d = *mImpl;
     Location f = fix;
     if (!std::isfinite(f.timeS)) f.timeS = d.now();
-    const pack::Origin &o = d.pack->manifest().origin;
-    const glm::dvec2 p(
-        geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, fix.latDeg, fix.lonDeg, o.heightM));
     d.locationTrack.fix(p, f);
-    d.routeTrack.fix(p, fix.accuracyM);
+    d.routeTrack.fix(p, f.accuracyM);
     d.dirty = true;
     return {};
 }
