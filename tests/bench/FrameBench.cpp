@@ -33,7 +33,9 @@ double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(
 
 // With a route: the same orbit drawn by two renderers, one with the route, its corridor and
 // destination lenses (and any lenses asked for), one without, frames interleaved so both
-// see the same machine state; prints both medians and their ratio.
+// see the same machine state; prints both medians and their ratio. With --location as well:
+// the route with the user's position (the puck, the dimmed part travelled) against the same
+// route without it.
 Result<int> runRouteBench(const tools::Args &args, std::shared_ptr<const pack::PackReader> pack,
                           const tools::View &view, int frames, const Route &route) {
     auto made = tools::Headless::forProcess(view.width, view.height);
@@ -47,7 +49,10 @@ Result<int> runRouteBench(const tools::Args &args, std::shared_ptr<const pack::P
         if (k == 0)
             if (auto ok = tools::applyRouteAndLenses(args, route, *maps[k]); !ok)
                 return tl::unexpected(ok.error());
+        if (k == 1 && args.has("location"))
+            if (auto ok = maps[k]->setRoute(route.pointsM); !ok) return tl::unexpected(ok.error());
     }
+    const char *what = args.has("location") ? "location" : "route";
     std::vector<double> times[2];
     FrameStats last[2];
     for (int i = -1; i < frames; ++i)
@@ -70,13 +75,13 @@ Result<int> runRouteBench(const tools::Args &args, std::shared_ptr<const pack::P
     }
     std::printf("{\"pack\": \"%s\", \"width\": %d, \"height\": %d, \"frames\": %d, "
                 "\"renderer\": \"%s\",\n \"route_length_m\": %.0f, \"route_points\": %zu, "
-                "\"lenses\": %zu,\n \"frame_ms_median_route\": %.3f, "
-                "\"frame_ms_median_no_route\": %.3f, \"route_frame_ratio\": %.3f,\n"
-                " \"triangles_route\": %llu, \"triangles_no_route\": %llu}\n",
+                "\"lenses\": %zu,\n \"frame_ms_median_%s\": %.3f, "
+                "\"frame_ms_median_no_%s\": %.3f, \"%s_frame_ratio\": %.3f,\n"
+                " \"triangles_%s\": %llu, \"triangles_no_%s\": %llu}\n",
                 pack->path().c_str(), view.width, view.height, frames,
                 headless->context.rendererString().c_str(), route.lengthM, route.pointsM.size(),
-                maps[0]->lensCount(), median[0], median[1], median[0] / median[1],
-                static_cast<unsigned long long>(last[0].triangles),
+                maps[0]->lensCount(), what, median[0], what, median[1], what, median[0] / median[1],
+                what, static_cast<unsigned long long>(last[0].triangles), what,
                 static_cast<unsigned long long>(last[1].triangles));
     return 0;
 }
