@@ -21,7 +21,8 @@ target_link_libraries(loamap-inspect PRIVATE loamap_format loamap_testing nlohma
 loamap_apply_policy(loamap-inspect)
 
 # The kiosk viewer: SDL2 window or headless scripts, over the runtime's controller.
-add_library(loamap_view_core STATIC loamap-view/Script.cpp loamap-view/ScriptRunner.cpp loamap-view/Viewer.cpp loamap-view/Hud.cpp)
+add_library(loamap_view_core STATIC loamap-view/Script.cpp loamap-view/ScriptRunner.cpp loamap-view/Viewer.cpp loamap-view/Hud.cpp
+    loamap-view/Trace.cpp)
 target_include_directories(loamap_view_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loamap-view)
 target_link_libraries(loamap_view_core PUBLIC loamap_runtime loamap_tools_common PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB)
 loamap_apply_policy(loamap_view_core)

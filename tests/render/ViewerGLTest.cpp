@@ -4,14 +4,17 @@
 // kiosk tours and a touch stops it; a fling decays; an idle minute draws no frame.
 #include "Script.h"
 #include "ScriptRunner.h"
+#include "Trace.h"
 #include "Viewer.h"
 #include "io/OsmReader.h"
 #include "pipeline/pipeline.h"
 #include "render/RenderHarness.h"
 #include "render/TestPacks.h"
 
+#include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>
 #include <loamap/Names.h>
+#include <loamap/Route.h>
 #include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
@@ -303,6 +306,97 @@ TEST(ViewerScriptTest, BadLinesNameTheFileAndLine) {
         EXPECT_NE(r.error().describe().find(where), std::string::npos)
             << text << " -> " << r.error().describe();
     }
+}
+
+TEST_F(ViewerGLTest, AGpxDriveReplayedCourseUpKeepsThePuckAtItsPointInTheShots) {
+    // A GPX written from a car route across the sample: a point a second at 10 m/s, +-5 m.
+    auto v = unlabelledMonaco();
+    ASSERT_TRUE(v);
+    MapRenderer &map = v->map();
+    const pack::Origin &o = map.manifest().origin;
+    auto route = shortestRoute(
+        map.manifest().roads,
+        glm::dvec2(geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, 43.7330, 7.4190, o.heightM)),
+        glm::dvec2(geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, 43.7440, 7.4290, o.heightM)));
+    ASSERT_TRUE(route) << route.error().message;
+    ASSERT_TRUE(map.setRoute(route->pointsM));
+    std::ostringstream gpx;
+    gpx << "<?xml version=\"1.0\"?>\n<gpx version=\"1.1\" creator=\"test\"><trk><trkseg>\n";
+    std::uint64_t seed = 5;
+    auto noise = [&] {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return (double((seed >> 11) % 10001) / 10000.0 * 2.0 - 1.0) * 5.0;
+    };
+    const auto &pts = route->pointsM;
+    auto pointAt = [&](double d) { // on the route, d metres from its start
+        for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+            const double len = glm::distance(pts[k], pts[k + 1]);
+            if (d <= len) return len > 0 ? pts[k] + (pts[k + 1] - pts[k]) * (d / len) : pts[k];
+            d -= len;
+        }
+        return pts.back();
+    };
+    for (int t = 0; t < 40; ++t) { // 40 s of the drive
+        const glm::dvec2 p = pointAt(10.0 * t) + glm::dvec2(noise(), noise());
+        glm::dvec2 ll(o.latDeg, o.lonDeg); // local metres to degrees: Newton on geodeticToEnu
+        for (int k = 0; k < 4; ++k) {
+            const glm::dvec3 e =
+                geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, ll.x, ll.y, o.heightM);
+            ll += glm::dvec2((p.y - e.y) / 111320.0,
+                             (p.x - e.x) / (111320.0 * std::cos(glm::radians(ll.x))));
+        }
+        char line[200];
+        std::snprintf(
+            line, sizeof line,
+            "<trkpt lat=\"%.7f\" lon=\"%.7f\"><time>2026-12-24T10:00:%02dZ</time></trkpt>\n", ll.x,
+            ll.y, t);
+        gpx << line;
+    }
+    gpx << "</trkseg></trk></gpx>\n";
+    auto fixes = view::parseGpx(gpx.str(), "drive.gpx");
+    ASSERT_TRUE(fixes) << fixes.error().describe();
+    ASSERT_EQ(fixes->size(), 40u);
+    EXPECT_NEAR((*fixes)[5].speedMps, 10.0, 3.0);
+    v->setTrace(std::move(*fixes), 1.0);
+    v->setFollow(FollowMode::CourseUp);
+    double worst = 0.0;
+    int shots = 0;
+    for (int frame = 0; frame < 30 * 30; ++frame) { // 30 s at 30 frames a second
+        v->advance(1.0 / 30.0);
+        if (frame < 45 || frame % 30 != 0) continue; // after the first 1.5 s, a shot a second
+        const nlohmann::json j = nlohmann::json::parse(v->stateJson());
+        ASSERT_FALSE(j["puck_px"].is_null()) << "frame " << frame;
+        worst = std::max(worst, std::hypot(j["puck_px"][0].get<double>() - 0.5 * W,
+                                           j["puck_px"][1].get<double>() - 0.7 * H));
+        EXPECT_EQ(j["follow"], "course-up");
+        ASSERT_FALSE(j["route_progress"].is_null());
+        ++shots;
+    }
+    EXPECT_GT(shots, 20);
+    EXPECT_LE(worst, 12.0) << "the puck stays at its screen point";
+    const nlohmann::json end = nlohmann::json::parse(v->stateJson());
+    EXPECT_NEAR(end["route_progress"]["travelled_m"].get<double>(), 290.0, 40.0);
+}
+
+TEST_F(ViewerGLTest, BadGpxTracesAreClearErrors) {
+    EXPECT_FALSE(view::parseGpx("<kml/>", "x.gpx"));
+    const auto none = view::parseGpx("<gpx></gpx>", "x.gpx");
+    ASSERT_FALSE(none);
+    EXPECT_NE(none.error().message.find("no track points"), std::string::npos);
+    const auto notime =
+        view::parseGpx("<gpx><trkpt lat=\"43.7\" lon=\"7.4\"></trkpt></gpx>", "x.gpx");
+    ASSERT_FALSE(notime);
+    EXPECT_NE(notime.error().message.find("time"), std::string::npos);
+    const auto far = view::parseGpx(
+        "<gpx><trkpt lat=\"93\" lon=\"7.4\"><time>2026-12-24T10:00:00Z</time></trkpt></gpx>",
+        "x.gpx");
+    ASSERT_FALSE(far);
+    EXPECT_EQ(far.error().path, "x.gpx");
+    const auto back = view::parseGpx(
+        "<gpx><trkpt lat=\"43.7\" lon=\"7.4\"><time>2026-12-24T10:00:05Z</time></trkpt>"
+        "<trkpt lat=\"43.7\" lon=\"7.4\"><time>2026-12-24T10:00:01Z</time></trkpt></gpx>",
+        "x.gpx");
+    ASSERT_FALSE(back);
 }
 
 } // namespace

@@ -21,7 +21,7 @@ struct Grammar {
     bool word;                  // one word argument instead of numbers
 };
 
-constexpr std::array<Grammar, 10> kGrammar{{
+constexpr std::array<Grammar, 12> kGrammar{{
     {"size", Op::Size, 2, 2, false},
     {"drag", Op::Drag, 4, 5, false},
     {"wheel", Op::Wheel, 3, 3, false},
@@ -32,6 +32,8 @@ constexpr std::array<Grammar, 10> kGrammar{{
     {"click", Op::Click, 2, 2, false},
     {"wait", Op::Wait, 1, 1, false},
     {"shot", Op::Shot, 0, 0, true},
+    {"location", Op::Location, 2, 4, false},
+    {"follow", Op::Follow, 0, 0, true},
 }};
 
 std::optional<double> number(const std::string &s) {
@@ -54,6 +56,14 @@ std::string problem(const ScriptCommand &c) {
         return n[2] > 0.0 ? "" : "pinch: FACTOR must be > 0";
     case Op::Wait:
         return n[0] >= 0.0 && n[0] <= 3.6e6 ? "" : "wait: MS 0..3600000";
+    case Op::Location:
+        return std::abs(n[0]) <= 90.0 && std::abs(n[1]) <= 180.0 && (n.size() < 4 || n[3] >= 0.0)
+                   ? ""
+                   : "location: LAT -90..90, LON -180..180, ACCURACY >= 0";
+    case Op::Follow:
+        return c.word == "off" || c.word == "north-up" || c.word == "course-up"
+                   ? ""
+                   : "follow: off, north-up or course-up";
     case Op::Shot:
         return c.word.find_first_of("/\\") == std::string::npos && c.word != "." && c.word != ".."
                    ? ""

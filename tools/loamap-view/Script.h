@@ -12,7 +12,20 @@
 namespace loamap::view {
 
 struct ScriptCommand {
-    enum class Op { Size, Drag, Wheel, Pinch, Rotate, Tilt, Key, Click, Wait, Shot };
+    enum class Op {
+        Size,
+        Drag,
+        Wheel,
+        Pinch,
+        Rotate,
+        Tilt,
+        Key,
+        Click,
+        Wait,
+        Shot,
+        Location,
+        Follow
+    };
     Op op = Op::Wait;
     std::vector<double> numbers; ///< the command's numeric arguments, in order
     std::string word;            ///< key name or shot name
@@ -21,7 +34,8 @@ struct ScriptCommand {
 
 /** The commands and their arguments:
  *    size W H | drag X0 Y0 X1 Y1 [STEPS] | wheel X Y CLICKS | pinch X Y FACTOR |
- *    rotate X Y DEG | tilt X Y DEG | key NAME | click X Y | wait MS | shot NAME
+ *    rotate X Y DEG | tilt X Y DEG | key NAME | click X Y | wait MS | shot NAME |
+ *    location LAT LON [HEADING [ACCURACY]] | follow off|north-up|course-up
  *  `file` names the source in errors ("FILE:LINE: ..."). */
 Result<std::vector<ScriptCommand>> parseScript(std::string_view text, const std::string &file);
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 using loamap::testing::inspect;
 
@@ -98,6 +99,16 @@ Result<void> runScript(Viewer &v, platform::EglContext &ctx,
         case Op::Key:
             if (!v.key(c.word))
                 return fail(ErrorCode::InvalidArgument, "unknown key '" + c.word + "'", where);
+            break;
+        case Op::Location:
+            if (auto ok = v.setLocation(
+                    n[0], n[1], n.size() > 2 ? n[2] : std::numeric_limits<double>::quiet_NaN(),
+                    n.size() > 3 ? n[3] : 10.0);
+                !ok)
+                return fail(ErrorCode::InvalidArgument, ok.error().message, where);
+            break;
+        case Op::Follow:
+            v.setFollow(followModeOf(c.word));
             break;
         case Op::Click:
             v.pointerDown({n[0], n[1]});

@@ -203,9 +203,57 @@ std::vector<OrbitView> Viewer::tourStops() const {
     return stops;
 }
 
+FollowMode followModeOf(const std::string &name) {
+    return name == "north-up"    ? FollowMode::NorthUp
+           : name == "course-up" ? FollowMode::CourseUp
+                                 : FollowMode::Off;
+}
+
+void Viewer::setTrace(std::vector<TraceFix> fixes, double speed) {
+    mTrace = std::move(fixes);
+    mTraceNext = 0;
+    mTraceStartS = mClockS;
+    mTraceSpeed = speed > 0.0 ? speed : 1.0;
+}
+
+Result<void> Viewer::setLocation(double latDeg, double lonDeg, double headingDeg,
+                                 double accuracyM) {
+    Location fix;
+    fix.latDeg = latDeg, fix.lonDeg = lonDeg, fix.headingDeg = headingDeg;
+    fix.accuracyM = accuracyM, fix.timeS = mClockS;
+    return mMap->setLocation(fix);
+}
+
+void Viewer::setFollow(FollowMode mode) {
+    FollowOptions o = mController.followOptions();
+    o.mode = mode;
+    if (mode != FollowMode::Off && mController.followOptions().mode == FollowMode::Off)
+        o.distanceM = mController.view().distanceM, o.pitchDeg = mController.view().pitchDeg;
+    mController.setFollow(o);
+}
+
 bool Viewer::advance(double dtS) {
     if (dtS > 0.0) {
         mClockS += dtS;
+        // The trace's fixes that are due, then the follow camera's target.
+        for (; mTraceNext < mTrace.size() &&
+               mTrace[mTraceNext].timeS / mTraceSpeed <= mClockS - mTraceStartS;
+             ++mTraceNext) {
+            const TraceFix &t = mTrace[mTraceNext];
+            Location fix;
+            fix.latDeg = t.latDeg, fix.lonDeg = t.lonDeg, fix.headingDeg = t.headingDeg;
+            fix.speedMps = t.speedMps * mTraceSpeed, fix.accuracyM = 5.0, fix.timeS = mClockS;
+            (void)mMap->setLocation(fix); // the trace was checked when read
+        }
+        if (mController.followOptions().mode != FollowMode::Off) {
+            mMap->update(mController.camera(), mClockS);
+            const ShownLocation s = mMap->location();
+            const RouteProgress p = mMap->routeProgress();
+            if (s.valid)
+                mController.setFollowTarget(
+                    glm::dvec3(s.positionM, mMap->groundHeight(s.positionM)),
+                    p.valid && !p.offRoute ? p.bearingDeg : s.headingDeg, s.speedMps);
+        }
         const bool idle = !mDown;
         if (idle) mIdleS += dtS;
         if (idle && mOptions.homeAfterS > 0.0 && mIdleS >= mOptions.homeAfterS && !mHomed &&
@@ -267,6 +315,17 @@ std::string Viewer::hudText() const {
                   std::string(nameOf(mMap->options().view.mode)).c_str(),
                   mController.view().distanceM);
     std::string text = line;
+    if (const RouteProgress p = mMap->routeProgress(); p.valid && p.nextManeuver >= 0) {
+        const Maneuver &m = mMap->maneuvers()[std::size_t(p.nextManeuver)];
+        char next[512];
+        std::snprintf(next, sizeof next, "\nin %.0f m: %s%s%s%s%s", p.toNextM,
+                      maneuverTypeName(m.type), m.modifier == ManeuverModifier::None ? "" : " ",
+                      maneuverModifierName(m.modifier),
+                      m.street.empty() || m.type == ManeuverType::Arrive ? "" : " onto ",
+                      m.type == ManeuverType::Arrive ? "" : m.street.c_str());
+        text.append(next);
+        if (p.offRoute) text.append("  (off the route)");
+    }
     if (mPick && mPick->id != 0) {
         char pick[512];
         std::snprintf(pick, sizeof pick, "\n%s  %s  osm %lld",
@@ -297,7 +356,26 @@ std::string Viewer::stateJson() const {
         {"touring", mController.touring()},
         {"flinging", mController.flinging()},
         {"pick", nullptr},
+        {"follow",
+         std::string(mController.followOptions().mode == FollowMode::Off       ? "off"
+                     : mController.followOptions().mode == FollowMode::NorthUp ? "north-up"
+                                                                               : "course-up")},
+        {"puck_px", nullptr},
+        {"route_progress", nullptr},
     };
+    if (const ShownLocation s = mMap->location(); s.valid) {
+        const glm::dvec3 px = mMap->viewProbe().toScreen(
+            mController.camera(), glm::dvec3(s.positionM, mMap->groundHeight(s.positionM)),
+            {mWidth, mHeight});
+        if (px.z <= 1.0 && px.x >= 0 && px.y >= 0 && px.x < mWidth && px.y < mHeight)
+            j["puck_px"] = {px.x, px.y};
+    }
+    if (const RouteProgress p = mMap->routeProgress(); p.valid)
+        j["route_progress"] = {{"travelled_m", p.travelledM},
+                               {"remaining_m", p.remainingM},
+                               {"next_maneuver", p.nextManeuver},
+                               {"to_next_m", p.toNextM},
+                               {"off_route", p.offRoute}};
     if (mPick)
         j["pick"] = {{"id", mPick->id},
                      {"name", mPick->name},

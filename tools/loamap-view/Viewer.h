@@ -5,6 +5,7 @@
 #pragma once
 
 #include "Hud.h"
+#include "Trace.h"
 
 #include <loamap/CameraController.h>
 #include <loamap/MapRenderer.h>
@@ -31,6 +32,9 @@ struct PickResult {
     std::int64_t osmId = 0;
 };
 
+/** off, north-up or course-up (anything else: Off). */
+FollowMode followModeOf(const std::string &name);
+
 class Viewer {
   public:
     /** `map` draws into the framebuffer bound at render(); `home` is the view `H` returns to. */
@@ -55,8 +59,15 @@ class Viewer {
     /** Picks at `px` and keeps the result for the HUD and the shot JSON. */
     const PickResult &click(glm::dvec2 px);
 
+    /** Replays `fixes` as the user's position, `speed` times faster than recorded, from now. */
+    void setTrace(std::vector<TraceFix> fixes, double speed);
+    /** A fix now (degrees; heading NaN: unknown). */
+    Result<void> setLocation(double latDeg, double lonDeg, double headingDeg, double accuracyM);
+    /** The follow camera (CameraController::setFollow); Off leaves it. */
+    void setFollow(FollowMode mode);
+
     /** Advances the viewer's clock by `dtS`: gestures' animations, kiosk timers, the map's
-     *  animations. True when a frame should be drawn. */
+     *  animations, the trace. True when a frame should be drawn. */
     bool advance(double dtS);
     /** Draws one frame (and the HUD) into the bound framebuffer; records its time, up to the
      *  GPU's end of the frame when `finish` (headless: no swap to wait for). */
@@ -98,6 +109,9 @@ class Viewer {
     bool mRight = false, mDragged = false;
     std::optional<PickResult> mPick;
     std::vector<double> mFrameMs;
+    std::vector<TraceFix> mTrace;
+    std::size_t mTraceNext = 0;
+    double mTraceStartS = 0.0, mTraceSpeed = 1.0;
 };
 
 } // namespace loamap::view

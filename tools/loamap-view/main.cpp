@@ -30,7 +30,8 @@ namespace {
 constexpr const char *kUsage =
     "usage: loamap-view PACK.loapack [--headless --script FILE [--dump DIR] [--stats FILE]]\n"
     "         [--kiosk] [--fullscreen] [--hud] [--idle-tour S] [--home-after S]\n"
-    "         [--tour-leg S] [--tour-dwell S] [view options of loamap-render: --width W\n"
+    "         [--tour-leg S] [--tour-dwell S] [--trace FILE.gpx [--trace-speed X]]\n"
+    "         [--follow off|north-up|course-up] [view options of loamap-render: --width W\n"
     "         --height H --look-at X,Y --distance M --pitch DEG --heading DEG --view MODE\n"
     "         --terrain smooth|stepped ...]\n"
     "  mouse: drag pans, wheel zooms about the cursor, right-drag rotates and tilts, a click\n"
@@ -40,9 +41,12 @@ constexpr const char *kUsage =
     "  --kiosk      full screen, no cursor; --idle-tour S: a landmark tour after S s without\n"
     "               input (any input stops it); --home-after S: back home after S s idle\n"
     "  --headless   no display: an EGL pbuffer/surfaceless context; --script runs one command\n"
-    "               a line (size, drag, wheel, pinch, rotate, tilt, key, click, wait, shot) on a\n"
+    "               a line (size, drag, wheel, pinch, rotate, tilt, key, click, wait, shot,\n"
+    "               location, follow) on a\n"
     "               simulated 60 Hz clock; every `shot NAME` writes DIR/NAME.png, NAME-ids.png\n"
-    "               and NAME.json; --stats FILE: frame count, frame-time median and p95\n";
+    "               and NAME.json; --stats FILE: frame count, frame-time median and p95\n"
+    "  --trace      replays a GPX 1.1 track (trkpt with time) as the user's position, in real\n"
+    "               time or --trace-speed X times faster; --follow: the follow camera\n";
 
 Result<int> runHeadless(view::Viewer &v, platform::EglContext &ctx, const tools::Args &args) {
     const auto scriptPath = args.get("script");
@@ -72,8 +76,8 @@ Result<int> runHeadless(view::Viewer &v, platform::EglContext &ctx, const tools:
 Result<int> run(int argc, char **argv) {
     auto args = tools::Args::parse(
         argc, argv,
-        tools::withViewOptions(
-            {"script", "dump", "stats", "idle-tour", "home-after", "tour-leg", "tour-dwell"}),
+        tools::withViewOptions({"script", "dump", "stats", "idle-tour", "home-after", "tour-leg",
+                                "tour-dwell", "trace", "trace-speed", "follow"}),
         tools::withViewFlags({"headless", "kiosk", "fullscreen", "hud", "help"}));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help") || args->positionals().size() != 1) {
@@ -130,6 +134,20 @@ Result<int> run(int argc, char **argv) {
                      e.describe().c_str());
     });
     view::Viewer viewer(std::move(*map), OrbitView::of(view->camera), vo);
+    if (const auto trace = args->get("trace")) { // a GPS trace replayed as the user's position
+        auto fixes = view::loadGpx(*trace);
+        if (!fixes) return failShown(fixes.error());
+        auto speed = args->number("trace-speed", 1.0);
+        if (!speed) return tl::unexpected(speed.error());
+        if (!(*speed > 0.0 && *speed <= 1000.0))
+            return fail(ErrorCode::InvalidArgument, "--trace-speed must be in (0, 1000]");
+        viewer.setTrace(std::move(*fixes), *speed);
+    }
+    if (const auto follow = args->get("follow")) {
+        if (*follow != "off" && *follow != "north-up" && *follow != "course-up")
+            return fail(ErrorCode::InvalidArgument, "--follow is off, north-up or course-up");
+        viewer.setFollow(view::followModeOf(*follow));
+    }
     if (headless) {
         viewer.resize(view->width, view->height, 1.0);
         return runHeadless(viewer, *ctx, *args);
