@@ -97,6 +97,45 @@ for g in landmarks none; do
         --landmarks off --width 640 --height 480 -o "$out/zurich_landmark_$g.png"
 done
 
+# 12. Navigation: a drive and a walk across the city, each replayed from a GPX that this script
+#     writes from the route with GPS-like noise (a point a second, +-5 m), course up in the
+#     viewer (each shot: the puck, the route travelled dimmed, the next maneuver in the HUD).
+for mode in drive walk; do
+    walk=""; speed=12
+    [[ $mode == walk ]] && walk="--walk" && speed=1.4
+    "$render" "$pack" $route $walk --route-json "$out/monaco_${mode}_route.json" --width 64 --height 48 \
+        -o "$out/monaco_${mode}_route.png" >/dev/null 2>&1
+    python3 - "$out/monaco_${mode}_route.json" "$("$build"/tools/loamap-inspect "$pack" --json)" "$speed" \
+        >"$out/monaco_$mode.gpx" <<'PY'
+import json, math, random, sys
+route = json.load(open(sys.argv[1]))["points_m"]
+origin = json.loads(sys.argv[2])["origin"]
+speed = float(sys.argv[3])
+random.seed(7)
+def at(d):  # the point d metres along the route
+    for (x0, y0), (x1, y1) in zip(route, route[1:]):
+        l = math.hypot(x1 - x0, y1 - y0)
+        if d <= l:
+            t = d / l if l > 0 else 0.0
+            return x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+        d -= l
+    return route[-1]
+length = sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(route, route[1:]))
+print('<?xml version="1.0"?>\n<gpx version="1.1" creator="loamap demo"><trk><trkseg>')
+for t in range(int(length / speed) + 1):
+    x, y = at(speed * t)
+    x += random.uniform(-5, 5); y += random.uniform(-5, 5)
+    lat = origin["lat"] + y / 111320.0
+    lon = origin["lon"] + x / (111320.0 * math.cos(math.radians(origin["lat"])))
+    print(f'<trkpt lat="{lat:.7f}" lon="{lon:.7f}"><time>2026-01-01T{t // 3600:02d}:{t // 60 % 60:02d}:{t % 60:02d}Z</time></trkpt>')
+print('</trkseg></trk></gpx>')
+PY
+    printf 'size 640 480\nfollow course-up\nwait 2000\nshot %s_1\nwait 4000\nshot %s_2\nwait 4000\nshot %s_3\n' \
+        $mode $mode $mode >"$out/monaco_$mode.script"
+    "$build"/tools/loamap-view "$pack" --headless --hud $route $walk --trace "$out/monaco_$mode.gpx" \
+        --trace-speed 6 --distance 400 --pitch 55 --script "$out/monaco_$mode.script" \
+        --dump "$out/viewer_$mode" >/dev/null
+done
 echo
 echo "demo: the pack, its report and the pictures are in $out:"
 ls -1 "$out"

@@ -7,6 +7,7 @@
 #include "Window.h"
 #include "common/Headless.h"
 #include "common/Png.h"
+#include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
 
 #include <loamap/Args.h>
@@ -31,7 +32,9 @@ constexpr const char *kUsage =
     "usage: loamap-view PACK.loapack [--headless --script FILE [--dump DIR] [--stats FILE]]\n"
     "         [--kiosk] [--fullscreen] [--hud] [--idle-tour S] [--home-after S]\n"
     "         [--tour-leg S] [--tour-dwell S] [--trace FILE.gpx [--trace-speed X]]\n"
-    "         [--follow off|north-up|course-up] [view options of loamap-render: --width W\n"
+    "         [--follow off|north-up|course-up] [route options of loamap-render: --route FILE\n"
+    "         | --route-from LAT,LON --route-to LAT,LON [--walk], --location ...]\n"
+    "         [view options of loamap-render: --width W\n"
     "         --height H --look-at X,Y --distance M --pitch DEG --heading DEG --view MODE\n"
     "         --terrain smooth|stepped ...]\n"
     "  mouse: drag pans, wheel zooms about the cursor, right-drag rotates and tilts, a click\n"
@@ -74,11 +77,12 @@ Result<int> runHeadless(view::Viewer &v, platform::EglContext &ctx, const tools:
 }
 
 Result<int> run(int argc, char **argv) {
-    auto args = tools::Args::parse(
-        argc, argv,
-        tools::withViewOptions({"script", "dump", "stats", "idle-tour", "home-after", "tour-leg",
-                                "tour-dwell", "trace", "trace-speed", "follow"}),
-        tools::withViewFlags({"headless", "kiosk", "fullscreen", "hud", "help"}));
+    auto args = tools::Args::parse(argc, argv,
+                                   tools::withRouteOptions(tools::withViewOptions(
+                                       {"script", "dump", "stats", "idle-tour", "home-after",
+                                        "tour-leg", "tour-dwell", "trace", "trace-speed"})),
+                                   tools::withRouteFlags(tools::withViewFlags(
+                                       {"headless", "kiosk", "fullscreen", "hud", "help"})));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help") || args->positionals().size() != 1) {
         std::fputs(kUsage, args->has("help") ? stdout : stderr);
@@ -133,6 +137,10 @@ Result<int> run(int argc, char **argv) {
         std::fprintf(stderr, "loamap-view: warning: tile %u skipped: %s\n", tile,
                      e.describe().c_str());
     });
+    auto route = tools::routeFromArgs(*args, *packPtr); // --route or --route-from/--route-to
+    if (!route) return failShown(route.error());
+    if (auto ok = tools::applyRouteAndLenses(*args, *route, **map); !ok)
+        return failShown(ok.error());
     view::Viewer viewer(std::move(*map), OrbitView::of(view->camera), vo);
     if (const auto trace = args->get("trace")) { // a GPS trace replayed as the user's position
         auto fixes = view::loadGpx(*trace);
