@@ -10,31 +10,17 @@
  *                                                              second of the drive, the last
  *                                                              written to FILE.png
  */
+#include "sdl_gles.h"
+
 #include <loamap/loamap.h>
 
-#include <GLES3/gl3.h>
-
-#include <SDL.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb/stb_image_write.h>
-
 static int fail(const char *what, const char *why) {
-    fprintf(stderr, "loamap-follow: error: %s: %s\n", what, why);
-    return 1;
-}
-
-static int savePng(const char *path, int w, int h) {
-    unsigned char *px = malloc((size_t)w * h * 4);
-    if (!px) return 0;
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    int ok = stbi_write_png(path, w, h, 4, px + (size_t)(h - 1) * w * 4, -w * 4);
-    free(px);
-    return ok;
+    return exampleFail("loamap-follow", what, why);
 }
 
 /* The point `d` metres along the polyline xy (n points), and the direction there. */
@@ -62,16 +48,9 @@ int main(int argc, char **argv) {
         return 2;
     }
     const char *out = argc == 6 ? argv[5] : NULL;
-    SDL_SetHint(SDL_HINT_OPENGL_ES_DRIVER, "1");
-    if (SDL_Init(SDL_INIT_VIDEO) != 0) return fail("cannot open a display", SDL_GetError());
-    SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_ES);
-    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
-    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 0);
-    SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
-    SDL_Window *window = SDL_CreateWindow("loamap-follow", SDL_WINDOWPOS_CENTERED,
-                                          SDL_WINDOWPOS_CENTERED, 480, 640, SDL_WINDOW_OPENGL);
-    SDL_GLContext gl = window ? SDL_GL_CreateContext(window) : NULL;
-    if (!gl) return fail("no GL ES 3 window", SDL_GetError());
+    SDL_GLContext gl = NULL;
+    SDL_Window *window = openGlesWindow("loamap-follow", 480, 640, 0, &gl);
+    if (!window) return fail("no GL ES 3 window", SDL_GetError());
 
     loamap_pack *pack = NULL;
     loamap_renderer *map = NULL;

@@ -18,6 +18,24 @@
 
 extern "C" int loamap_c_header_check(void);
 
+namespace {
+
+// A renderer over the sample pack (the pack handle released: the renderer keeps it); null
+// after a failure it reports.
+loamap_renderer *sampleRenderer() {
+    loamap_pack *pack = nullptr;
+    if (loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack) != LOAMAP_OK) {
+        ADD_FAILURE() << loamap_last_error();
+        return nullptr;
+    }
+    loamap_renderer *r = nullptr;
+    if (loamap_renderer_create(pack, &r) != LOAMAP_OK) ADD_FAILURE() << loamap_last_error();
+    loamap_pack_destroy(pack);
+    return r;
+}
+
+} // namespace
+
 TEST(CApiGLTest, HeaderCompilesAsC) { EXPECT_EQ(loamap_c_header_check(), 0); }
 
 TEST(CApiGLTest, OpenRenderPickDestroy) {
@@ -79,11 +97,8 @@ TEST(CApiGLTest, OpenRenderPickDestroy) {
 TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
     constexpr int W = 128, H = 96;
     ASSERT_NE(loamap::test::sharedHeadless(W, H), nullptr);
-    loamap_pack *pack = nullptr;
-    ASSERT_EQ(loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack), LOAMAP_OK) << loamap_last_error();
-    loamap_renderer *r = nullptr;
-    ASSERT_EQ(loamap_renderer_create(pack, &r), LOAMAP_OK) << loamap_last_error();
-    loamap_pack_destroy(pack);
+    loamap_renderer *r = sampleRenderer();
+    ASSERT_NE(r, nullptr);
     // The built-in router, by car, across the city; then errors leave the route unchanged.
     double length = 0.0;
     ASSERT_EQ(loamap_route_between(r, 43.7330, 7.4190, 43.7440, 7.4290, 0, &length), LOAMAP_OK)
@@ -249,11 +264,8 @@ TEST(CApiGLTest, APackOpensFromARangeOfALargerFile) {
 TEST(CApiGLTest, ALocationFollowsTheRouteWithItsManeuvers) {
     constexpr int W = 64, H = 48;
     ASSERT_NE(loamap::test::sharedHeadless(W, H), nullptr);
-    loamap_pack *pack = nullptr;
-    ASSERT_EQ(loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack), LOAMAP_OK) << loamap_last_error();
-    loamap_renderer *r = nullptr;
-    ASSERT_EQ(loamap_renderer_create(pack, &r), LOAMAP_OK) << loamap_last_error();
-    loamap_pack_destroy(pack);
+    loamap_renderer *r = sampleRenderer();
+    ASSERT_NE(r, nullptr);
     int valid = 1;
     ASSERT_EQ(loamap_get_location(r, &valid, nullptr, nullptr, nullptr, nullptr), LOAMAP_OK);
     EXPECT_EQ(valid, 0) << "no fix yet";
@@ -302,11 +314,8 @@ TEST(CApiGLTest, ADriveReplayedCourseUpKeepsThePuckAtItsPointAndFacesTheRoute) {
     // at 30 frames a second with the follow camera course up.
     constexpr int W = 320, H = 240;
     ASSERT_NE(loamap::test::sharedHeadless(W, H), nullptr);
-    loamap_pack *pack = nullptr;
-    ASSERT_EQ(loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack), LOAMAP_OK) << loamap_last_error();
-    loamap_renderer *r = nullptr;
-    ASSERT_EQ(loamap_renderer_create(pack, &r), LOAMAP_OK) << loamap_last_error();
-    loamap_pack_destroy(pack);
+    loamap_renderer *r = sampleRenderer();
+    ASSERT_NE(r, nullptr);
     ASSERT_EQ(loamap_resize(r, W, H, 1.0), LOAMAP_OK);
     ASSERT_EQ(loamap_route_between(r, 43.7330, 7.4190, 43.7440, 7.4290, 0, nullptr), LOAMAP_OK)
         << loamap_last_error();
@@ -327,17 +336,7 @@ TEST(CApiGLTest, ADriveReplayedCourseUpKeepsThePuckAtItsPointAndFacesTheRoute) {
     for (const loamap::Maneuver &m : r->map->maneuvers())
         turnsAt.push_back(along[m.point]);
     const auto &o = r->origin;
-    // Local metres back to degrees: Newton on geodeticToEnu from the plain scale.
-    const auto latLonOf = [&](glm::dvec2 p) {
-        glm::dvec2 ll(o.latDeg, o.lonDeg);
-        for (int k = 0; k < 4; ++k) {
-            const glm::dvec3 e =
-                loamap::geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, ll.x, ll.y, o.heightM);
-            ll += glm::dvec2((p.y - e.y) / 111320.0,
-                             (p.x - e.x) / (111320.0 * std::cos(glm::radians(ll.x))));
-        }
-        return ll;
-    };
+    const auto latLonOf = [&](glm::dvec2 p) { return loamap::test::latLonOf(o, p); };
     std::uint64_t seed = 3;
     const auto noise = [&] {
         seed = seed * 6364136223846793005ull + 1442695040888963407ull;

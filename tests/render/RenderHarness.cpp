@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "RenderHarness.h"
 
+#include <loamap/Geodesy.h>
 #include <loamap/testing/RendererInspector.h>
 
 #include <cstdlib>
@@ -118,6 +119,16 @@ void saveOutput(const std::string &name, const tools::Image &image) {
                << worst << "); see " << actualPath << " and " << diffPath;
     }
     return ::testing::AssertionSuccess();
+}
+
+glm::dvec2 latLonOf(const pack::Origin &o, glm::dvec2 p) {
+    glm::dvec2 ll(o.latDeg, o.lonDeg);
+    for (int k = 0; k < 4; ++k) {
+        const glm::dvec3 e = geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, ll.x, ll.y, o.heightM);
+        ll += glm::dvec2((p.y - e.y) / 111320.0,
+                         (p.x - e.x) / (111320.0 * std::cos(glm::radians(ll.x))));
+    }
+    return ll;
 }
 
 } // namespace loamap::test

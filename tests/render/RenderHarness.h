@@ -52,6 +52,10 @@ struct GoldenTolerance {
 std::vector<std::uint8_t> renderRgba(tools::Headless &headless, MapRenderer &map, int width,
                                      int height);
 
+/** Local metres of `origin`'s frame back to degrees (latitude, longitude): Newton on
+ *  geodeticToEnu from the plain scale, to well under a millimetre within a city. */
+glm::dvec2 latLonOf(const pack::Origin &origin, glm::dvec2 enuM);
+
 /** Writes `image` to <build>/test-output/<name>.png (for looking at, not compared). */
 void saveOutput(const std::string &name, const tools::Image &image);
 

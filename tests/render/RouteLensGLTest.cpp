@@ -443,13 +443,7 @@ TEST_F(RouteLensGLTest, TheCameraLensFollowsTheLookAtAndFocusDistancesKeepDetail
     (*loc)->update(Camera::lookAt(glm::dvec3(p0, 0.0), 2500.0, 90.0, 0.0), 1.0);
     const pack::Origin &o = m.origin;
     for (const glm::dvec2 p : {p1, p0}) {
-        glm::dvec2 ll(o.latDeg, o.lonDeg); // local metres to degrees: Newton on geodeticToEnu
-        for (int k = 0; k < 4; ++k) {
-            const glm::dvec3 e =
-                geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, ll.x, ll.y, o.heightM);
-            ll += glm::dvec2((p.y - e.y) / 111320.0,
-                             (p.x - e.x) / (111320.0 * std::cos(glm::radians(ll.x))));
-        }
+        const glm::dvec2 ll = test::latLonOf(o, p);
         Location fix;
         fix.latDeg = ll.x, fix.lonDeg = ll.y, fix.accuracyM = 0.0, fix.timeS = 1.0;
         (*loc)->clearLocation();

@@ -338,13 +338,7 @@ TEST_F(ViewerGLTest, AGpxDriveReplayedCourseUpKeepsThePuckAtItsPointInTheShots) 
     };
     for (int t = 0; t < 40; ++t) { // 40 s of the drive
         const glm::dvec2 p = pointAt(10.0 * t) + glm::dvec2(noise(), noise());
-        glm::dvec2 ll(o.latDeg, o.lonDeg); // local metres to degrees: Newton on geodeticToEnu
-        for (int k = 0; k < 4; ++k) {
-            const glm::dvec3 e =
-                geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, ll.x, ll.y, o.heightM);
-            ll += glm::dvec2((p.y - e.y) / 111320.0,
-                             (p.x - e.x) / (111320.0 * std::cos(glm::radians(ll.x))));
-        }
+        const glm::dvec2 ll = test::latLonOf(o, p);
         char line[200];
         std::snprintf(
             line, sizeof line,

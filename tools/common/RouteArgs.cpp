@@ -62,13 +62,9 @@ Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::PackRea
                     "--route and --route-from/--route-to exclude each other");
     Route route;
     if (auto file = args.get("route")) {
-        std::ifstream in(*file, std::ios::binary);
-        if (!in) return fail(ErrorCode::Io, "cannot open the route file", *file);
-        std::ostringstream text;
-        text << in.rdbuf();
-        if (text.str().size() > (std::size_t(64) << 20))
-            return fail(ErrorCode::InvalidArgument, "route file is larger than 64 MB", *file);
-        auto pts = routeFromGeoJson(text.str(), pack.manifest().origin, *file);
+        auto text = readTextFile(*file, "the route file");
+        if (!text) return tl::unexpected(text.error());
+        auto pts = routeFromGeoJson(*text, pack.manifest().origin, *file);
         if (!pts) return tl::unexpected(pts.error());
         route.pointsM = std::move(*pts);
         route.lengthM = polylineLength(route.pointsM);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "Script.h"
 
+#include <loamap/FileIo.h>
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -125,12 +127,9 @@ Result<std::vector<ScriptCommand>> parseScript(std::string_view text, const std:
 }
 
 Result<std::vector<ScriptCommand>> loadScript(const std::string &path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return fail(ErrorCode::Io, "cannot open the script", path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) return fail(ErrorCode::Io, "cannot read the script", path);
-    return parseScript(text.str(), path);
+    auto text = readTextFile(path, "the script");
+    if (!text) return tl::unexpected(text.error());
+    return parseScript(*text, path);
 }
 
 } // namespace loamap::view

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "Trace.h"
 
+#include <loamap/FileIo.h>
+
 #include <charconv>
 #include <cmath>
 #include <ctime>
@@ -95,13 +97,9 @@ Result<std::vector<TraceFix>> parseGpx(std::string_view text, const std::string 
 }
 
 Result<std::vector<TraceFix>> loadGpx(const std::string &path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return fail(ErrorCode::Io, "cannot open the trace", path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (s.str().size() > (std::size_t(256) << 20))
-        return fail(ErrorCode::InvalidArgument, "trace larger than 256 MB", path);
-    return parseGpx(s.str(), path);
+    auto text = readTextFile(path, "the trace", std::size_t(256) << 20);
+    if (!text) return tl::unexpected(text.error());
+    return parseGpx(*text, path);
 }
 
 } // namespace loamap::view

@@ -15,4 +15,9 @@ namespace loamap {
  */
 Result<void> writeFileAtomically(const std::string &path, std::span<const std::uint8_t> bytes);
 
+/** The whole of a text file of at most `maxBytes`; errors name the file and say what it is
+ *  (`what`: "the script", "the trace", ...). */
+Result<std::string> readTextFile(const std::string &path, const char *what,
+                                 std::size_t maxBytes = std::size_t(64) << 20);
+
 } // namespace loamap

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 namespace loamap {
 
@@ -28,6 +29,22 @@ Result<void> writeFileAtomically(const std::string &path, std::span<const std::u
         return fail(ErrorCode::Io, "cannot rename " + tmp + ": " + ec.message(), path);
     }
     return {};
+}
+
+Result<std::string> readTextFile(const std::string &path, const char *what, std::size_t maxBytes) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return fail(ErrorCode::Io, std::string("cannot open ") + what, path);
+    std::string text;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        text.append(buf, std::size_t(in.gcount()));
+        if (text.size() > maxBytes)
+            return fail(ErrorCode::InvalidArgument,
+                        std::string(what) + " is larger than " + std::to_string(maxBytes >> 20) +
+                            " MB",
+                        path);
+    }
+    return text;
 }
 
 } // namespace loamap
