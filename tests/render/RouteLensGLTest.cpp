@@ -453,6 +453,18 @@ TEST_F(RouteLensGLTest, TheCameraLensFollowsTheLookAtAndFocusDistancesKeepDetail
         EXPECT_EQ(buildingsNear(ids, p, 100.0), p == p0 ? all0 : all1) << "detail at the user";
         EXPECT_EQ(buildingsNear(ids, other, 100.0), 0) << "blocks elsewhere";
     }
+    // Focus-relative distances are measured from the user's position where there is one.
+    MapOptions focus;
+    focus.loa.reference = LodReference::Focus;
+    auto f = MapRenderer::create(pack, focus);
+    ASSERT_TRUE(f);
+    (*f)->update(low, 1.0);
+    EXPECT_EQ(inspect(**f).loaReference(), low.targetEnu);
+    Location user;
+    const glm::dvec2 ll1 = test::latLonOf(o, p1);
+    user.latDeg = ll1.x, user.lonDeg = ll1.y, user.timeS = 1.0;
+    ASSERT_TRUE((*f)->setLocation(user));
+    EXPECT_LT(glm::distance(glm::dvec2(inspect(**f).loaReference()), p1), 0.01);
 }
 
 TEST_F(RouteLensGLTest, BadRoutesAndLensesAreClearErrors) {

@@ -28,8 +28,10 @@ enum class TerrainMode { Smooth, Stepped };
 enum class TerrainStyle { Shaded = 0, Hypsometric = 1, Tinted = 2, Tanaka = 3 };
 /** Where LOA distances are measured from (thesis 3.9.3: "relative to a given focus center"). */
 enum class LodReference {
-    Eye,   ///< the camera
-    Focus, ///< LoaOptions::focusEnu, else the camera's look-at: detail stays around the focus
+    Eye, ///< the camera
+    /** LoaOptions::focusEnu, else the user's position (MapRenderer::setLocation), else the
+     *  camera's look-at: detail stays around the focus. */
+    Focus,
 };
 /** Where γ (smooth 0 .. stepped 1) comes from. Values = LOAMAP_GAMMA_*. */
 enum class GammaMode { Global = 0, Distance = 1, Lens = 2 };

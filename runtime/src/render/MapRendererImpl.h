@@ -96,7 +96,11 @@ struct MapRenderer::Impl {
 
     glm::dvec3 reference() const {
         if (options.loa.reference == LodReference::Eye) return camera.eyeEnu;
-        return options.loa.focusEnu ? *options.loa.focusEnu : camera.targetEnu;
+        if (options.loa.focusEnu) return *options.loa.focusEnu;
+        // The user's position where there is one: detail follows the user.
+        if (const ShownLocation s = locationTrack.at(now()); s.valid)
+            return glm::dvec3(s.positionM, camera.targetEnu.z);
+        return camera.targetEnu;
     }
 
     void refreshLandmarks() {
