@@ -121,6 +121,28 @@ TEST(ManeuverTest, AGridRouteTurnsWhereItTurnsAndNotAtCrossings) {
     EXPECT_EQ(r[2].modifier, ManeuverModifier::Right);
 }
 
+TEST(ManeuverTest, ARouteFromElsewhereWithPointsBetweenTheNodesGetsTheSameManeuvers) {
+    // An external router's geometry: the lattice route densified (points that are no nodes,
+    // half a metre off the centrelines), its junctions within a metre of the nodes.
+    std::vector<std::vector<std::uint32_t>> id;
+    Builder b = lattice(id);
+    const auto nodes = b.path(
+        {id[0][0], id[1][0], id[2][0], id[3][0], id[3][1], id[3][2], id[3][3], id[2][3], id[1][3]});
+    std::vector<glm::dvec2> p;
+    for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
+        for (int k = 0; k < 4; ++k)
+            p.push_back(nodes[i] + (nodes[i + 1] - nodes[i]) * (k / 4.0) +
+                        glm::dvec2(k == 0 ? 0.7 : 0.5, k == 0 ? -0.7 : 0.5));
+    p.push_back(nodes.back());
+    const auto m = routeManeuvers(b.n, p);
+    ASSERT_EQ(types(m), (std::vector<ManeuverType>{ManeuverType::Depart, ManeuverType::Turn,
+                                                   ManeuverType::Turn, ManeuverType::Arrive}));
+    EXPECT_EQ(m[0].street, "Row 0");
+    EXPECT_EQ(m[1].street, "Column 3");
+    EXPECT_EQ(m[1].modifier, ManeuverModifier::Left);
+    EXPECT_EQ(m[2].street, "Row 3");
+}
+
 TEST(ManeuverTest, ModifiersFollowTheAngle) {
     const std::vector<std::pair<int, ManeuverModifier>> cases = {
         {40, ManeuverModifier::SlightLeft}, {90, ManeuverModifier::Left},

@@ -97,17 +97,44 @@ struct Network {
             for (const Arm &arm : arms[*na])
                 if (arm.neighbour == *nb) return arm.road;
         const glm::dvec2 mid = 0.5 * (a + b);
+        if (segmentCells.empty()) indexSegments();
         std::optional<std::uint32_t> best;
         double bestD = kRoadMatchM;
-        for (std::uint32_t r = 0; r < n.roads.size(); ++r) {
+        const auto it = segmentCells.find(cellKey(std::int64_t(std::floor(mid.x / kSegmentCellM)),
+                                                  std::int64_t(std::floor(mid.y / kSegmentCellM))));
+        if (it == segmentCells.end()) return best;
+        for (const auto &[r, i] : it->second) {
             const auto &nodes = n.roads[r].nodes;
-            for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
-                if (const double d =
-                        planar::segmentDistance(mid, nodeAt(n, nodes[i]), nodeAt(n, nodes[i + 1]));
-                    d < bestD)
-                    best = r, bestD = d;
+            if (const double d =
+                    planar::segmentDistance(mid, nodeAt(n, nodes[i]), nodeAt(n, nodes[i + 1]));
+                d < bestD || (d == bestD && best && r < *best))
+                best = r, bestD = d;
         }
         return best;
+    }
+
+  private:
+    // Road segments by cell, each in every cell its box grown by kRoadMatchM meets: made on the
+    // first route point that is no node (a route from GeoJSON).
+    static constexpr double kSegmentCellM = 64.0;
+    mutable std::unordered_map<std::uint64_t, std::vector<std::pair<std::uint32_t, std::uint32_t>>>
+        segmentCells;
+    void indexSegments() const {
+        for (std::uint32_t r = 0; r < n.roads.size(); ++r) {
+            const auto &nodes = n.roads[r].nodes;
+            for (std::uint32_t i = 0; i + 1 < nodes.size(); ++i) {
+                const glm::dvec2 a = nodeAt(n, nodes[i]), b = nodeAt(n, nodes[i + 1]);
+                const auto lo = [&](double v) {
+                    return std::int64_t(std::floor((v - kRoadMatchM) / kSegmentCellM));
+                };
+                const auto hi = [&](double v) {
+                    return std::int64_t(std::floor((v + kRoadMatchM) / kSegmentCellM));
+                };
+                for (std::int64_t x = lo(std::min(a.x, b.x)); x <= hi(std::max(a.x, b.x)); ++x)
+                    for (std::int64_t y = lo(std::min(a.y, b.y)); y <= hi(std::max(a.y, b.y)); ++y)
+                        segmentCells[cellKey(x, y)].emplace_back(r, i);
+            }
+        }
     }
 };
 
