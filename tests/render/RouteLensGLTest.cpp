@@ -533,3 +533,52 @@ TEST_F(RouteLensGLTest, MovingALensIsAUniformUpdate) {
     EXPECT_FLOAT_EQ(stack.block({1000.0, 0.0}, false).place[0][0], 1120.0f);
     EXPECT_EQ(stack.uploads(), 2u);
 }
+
+TEST_F(RouteLensGLTest, AFieldOnARouteOfTwentyKilometresFollowsTheViewAndHoldsTheCorridor) {
+    // A 20 km route zig-zagging across 14 km: over its whole bounds a texel would be 55 m, more
+    // than the corridor's 40 m half-width. About the look-at the field keeps 10 m texels.
+    target(W, H);
+    LensStack stack(3, 100.0);
+    GeneralizationLens corridor;
+    corridor.shape = LensShape::Polyline;
+    for (int k = 0; k <= 20; ++k)
+        corridor.pointsM.push_back({700.0 * k, k % 2 ? 600.0 : 0.0});
+    corridor.radiusM = 40.0;
+    ASSERT_TRUE(stack.add(corridor));
+    // The worst error of the shaders' distance against the exact one, 200 m about `at`, on
+    // points within 100 m of the route.
+    const auto worstNear = [&](glm::dvec2 at) {
+        const LensStack::Placed p = stack.placed(at).front();
+        double worst = 0.0;
+        for (double dx = -200.0; dx <= 200.0; dx += 7.0)
+            for (double dy = -200.0; dy <= 200.0; dy += 7.0) {
+                const glm::dvec2 q = at + glm::dvec2(dx, dy);
+                const double exact = shapeDistance(corridor, q);
+                if (std::abs(exact) < 60.0)
+                    worst = std::max(worst, std::abs(p.distance(q) - exact));
+            }
+        return worst;
+    };
+    const glm::dvec2 a(3500.0 + 350.0, 300.0), b(11200.0 + 350.0, 300.0); // on the route
+    EXPECT_GT(worstNear(a), 10.0) << "the whole-bounds field is too coarse";
+    stack.followView(a);
+    EXPECT_LT(worstNear(a), 3.0) << "about the look-at the corridor holds";
+    const std::size_t before = stack.uploads();
+    stack.fields();
+    EXPECT_EQ(stack.uploads(), before + 1);
+    stack.followView(a + glm::dvec2(100.0, 0.0)); // within a quarter window: kept
+    stack.fields();
+    EXPECT_EQ(stack.uploads(), before + 1);
+    stack.followView(b); // 7.7 km on: the window follows
+    EXPECT_LT(worstNear(b), 3.0);
+    stack.fields();
+    EXPECT_EQ(stack.uploads(), before + 2);
+    // A short route keeps its one field over its bounds.
+    GeneralizationLens shortRoute = corridor;
+    shortRoute.pointsM = {{0.0, 0.0}, {900.0, 400.0}};
+    LensStack small(3, 100.0);
+    ASSERT_TRUE(small.add(shortRoute));
+    small.followView({450.0, 200.0});
+    small.fields();
+    EXPECT_EQ(small.uploads(), 1u);
+}

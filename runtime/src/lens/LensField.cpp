@@ -51,6 +51,35 @@ LensField lensField(const GeneralizationLens &l, double marginM) {
     return f;
 }
 
+LensField polylineFieldIn(const GeneralizationLens &l, const std::array<double, 4> &rect,
+                          double marginM) {
+    LensField f;
+    f.rectM = rect;
+    constexpr int n = kLensFieldTexels;
+    f.distancesM.assign(std::size_t(n) * n, float(1e4));
+    // The segments within reach of the rectangle: beyond it the shaders add the distance to it.
+    const double reach = l.radiusM + std::max(marginM, 0.0) + 1.0;
+    std::vector<std::pair<glm::dvec2, glm::dvec2>> near;
+    const auto &pts = l.pointsM;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        const glm::dvec2 a = pts[i], b = pts[i + 1];
+        if (std::max(a.x, b.x) < rect[0] - reach || std::min(a.x, b.x) > rect[2] + reach ||
+            std::max(a.y, b.y) < rect[1] - reach || std::min(a.y, b.y) > rect[3] + reach)
+            continue;
+        near.emplace_back(a, b);
+    }
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const glm::dvec2 p(rect[0] + (rect[2] - rect[0]) * (i + 0.5) / n,
+                               rect[1] + (rect[3] - rect[1]) * (j + 0.5) / n);
+            double d = 1e4;
+            for (const auto &[a, b] : near)
+                d = std::min(d, planar::segmentDistance(p, a, b));
+            f.distancesM[std::size_t(j) * n + std::size_t(i)] = float(d - l.radiusM);
+        }
+    return f;
+}
+
 double fieldDistance(const LensField &f, glm::dvec2 p) {
     constexpr int n = kLensFieldTexels;
     const glm::dvec2 c(std::clamp(p.x, f.rectM[0], f.rectM[2]),

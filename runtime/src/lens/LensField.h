@@ -32,6 +32,12 @@ struct LensField {
  *  radius and soft edge a decision reads. */
 LensField lensField(const GeneralizationLens &lens, double marginM);
 
+/** A polyline lens' field over `rectM` only (shape frame), from the segments that come near
+ *  it: for a polyline too long for kLensFieldTexels texels over its whole bounds to resolve
+ *  its half-width, the field follows the view (LensStack::followView). */
+LensField polylineFieldIn(const GeneralizationLens &lens, const std::array<double, 4> &rectM,
+                          double marginM);
+
 /** What the shaders read at `p` (shape frame): the bilinear field inside the rectangle, plus
  *  the distance to it outside (the twin of lensDistance() in chunks/lens.glsl). */
 double fieldDistance(const LensField &field, glm::dvec2 p);

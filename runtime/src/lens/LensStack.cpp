@@ -42,6 +42,7 @@ Result<void> LensStack::place(Entry &e, const GeneralizationLens &lens, const En
     }
     if (old && old->slot >= 0 && sameShape(old->lens, lens)) {
         e.field = old->field, e.dirty = old->dirty;
+        e.windowed = old->windowed, e.windowCentreM = old->windowCentreM;
         return {};
     }
     if (e.slot < 0) {
@@ -52,7 +53,31 @@ Result<void> LensStack::place(Entry &e, const GeneralizationLens &lens, const En
     }
     e.field = lensField(lens, mMarginM + lens.softM);
     e.dirty = true;
+    // A long polyline: the whole-bounds field stays until followView draws a window.
+    const auto &r = e.field.rectM;
+    e.windowed =
+        lens.shape == LensShape::Polyline && std::max(r[2] - r[0], r[3] - r[1]) / kLensFieldTexels >
+                                                 lens.radiusM / kWindowTexelsPerRadius;
+    e.windowCentreM.reset();
     return {};
+}
+
+void LensStack::followView(glm::dvec2 lookAtM) {
+    for (auto &[id, e] : mLenses) {
+        if (!e.windowed) continue;
+        const glm::dvec2 at = lookAtM - translation(e.lens, lookAtM); // in the shape's frame
+        const double side = kLensFieldTexels * e.lens.radiusM / kWindowTexelsPerRadius;
+        if (e.windowCentreM && glm::distance(*e.windowCentreM, at) < 0.25 * side) continue;
+        const double m = mMarginM + e.lens.softM + 1.0;
+        const auto b = shapeBounds(e.lens);
+        const std::array<double, 4> rect = {
+            std::max(at.x - 0.5 * side, b[0] - m), std::max(at.y - 0.5 * side, b[1] - m),
+            std::min(at.x + 0.5 * side, b[2] + m), std::min(at.y + 0.5 * side, b[3] + m)};
+        if (rect[2] <= rect[0] || rect[3] <= rect[1]) continue; // the view is away from it
+        e.field = polylineFieldIn(e.lens, rect, mMarginM + e.lens.softM);
+        e.windowCentreM = at;
+        e.dirty = true;
+    }
 }
 
 Result<LensId> LensStack::add(const GeneralizationLens &lens) {

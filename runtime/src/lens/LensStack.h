@@ -65,6 +65,13 @@ class LensStack {
     using Region = LensRegion;
     std::vector<Region> regions(glm::dvec2 lookAtM) const;
 
+    /** Polyline lenses too long for one field over their bounds to resolve their half-width
+     *  (a route of many kilometres) get a field over a window about the look-at instead, of
+     *  kWindowTexelsPerRadius texels per half-width, redrawn when the look-at has moved a
+     *  quarter of the window away: call it every frame (a moved window uploads its field). */
+    void followView(glm::dvec2 lookAtM);
+    static constexpr double kWindowTexelsPerRadius = 4.0;
+
     /** Where LensAnchor::Location lenses are this frame: the shown position and its heading
      *  (degrees clockwise from north; NaN: unknown, the offset is not turned); none: at the
      *  look-at. */
@@ -78,6 +85,8 @@ class LensStack {
         LensField field; // polygons and polylines
         int slot = -1;
         bool dirty = false;
+        bool windowed = false;                   ///< followView draws its field
+        std::optional<glm::dvec2> windowCentreM; ///< shape frame
     };
     Result<void> place(Entry &entry, const GeneralizationLens &lens, const Entry *old);
     glm::dvec2 translation(const GeneralizationLens &lens, glm::dvec2 lookAtM) const;

@@ -134,6 +134,7 @@ struct MapRenderer::Impl {
         const ShownLocation here = locationTrack.at(now());
         lenses->setLocation(here.valid ? std::optional<glm::dvec2>(here.positionM) : std::nullopt,
                             here.headingDeg);
+        lenses->followView(lookAt);
         f.lenses = lenses->regions(lookAt);
         if (options.loa.lensCut == LensCut::Feature && lenses->size() > 0)
             f.lensWeights.emplace(lenses->placed(lookAt), *features);
