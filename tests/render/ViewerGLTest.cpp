@@ -20,7 +20,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 using loamap::testing::inspect;
@@ -319,6 +321,9 @@ TEST_F(ViewerGLTest, AGpxDriveReplayedCourseUpKeepsThePuckAtItsPointInTheShots) 
         glm::dvec2(geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, 43.7330, 7.4190, o.heightM)),
         glm::dvec2(geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, 43.7440, 7.4290, o.heightM)));
     ASSERT_TRUE(route) << route.error().message;
+    MapOptions noCorridor = map.options(); // the detail about the user is the follow lens'
+    noCorridor.route.corridor = false;
+    ASSERT_TRUE(map.setOptions(noCorridor));
     ASSERT_TRUE(map.setRoute(route->pointsM));
     std::ostringstream gpx;
     gpx << "<?xml version=\"1.0\"?>\n<gpx version=\"1.1\" creator=\"test\"><trk><trkseg>\n";
@@ -352,7 +357,8 @@ TEST_F(ViewerGLTest, AGpxDriveReplayedCourseUpKeepsThePuckAtItsPointInTheShots) 
     ASSERT_EQ(fixes->size(), 40u);
     EXPECT_NEAR((*fixes)[5].speedMps, 10.0, 3.0);
     v->setTrace(std::move(*fixes), 1.0);
-    v->setFollow(FollowMode::CourseUp);
+    v->pinch({0.5 * W, 0.5 * H}, 0.4);  // out to 2.25 km: blocks about the user
+    v->setFollow(FollowMode::CourseUp); // from there: 3.75 km at 10 m/s
     double worst = 0.0;
     int shots = 0;
     for (int frame = 0; frame < 30 * 30; ++frame) { // 30 s at 30 frames a second
@@ -370,6 +376,28 @@ TEST_F(ViewerGLTest, AGpxDriveReplayedCourseUpKeepsThePuckAtItsPointInTheShots) 
     EXPECT_LE(worst, 12.0) << "the puck stays at its screen point";
     const nlohmann::json end = nlohmann::json::parse(v->stateJson());
     EXPECT_NEAR(end["route_progress"]["travelled_m"].get<double>(), 290.0, 40.0);
+    // Seen from 3.75 km, the lens at the user keeps LOA0's buildings about the position while
+    // blocks remain beyond it.
+    std::map<std::uint32_t, const pack::Feature *> features;
+    for (const pack::Feature &f : map.manifest().features)
+        features[f.id] = &f;
+    const glm::dvec2 user = map.location().positionM;
+    const auto buf = ids(*v);
+    std::set<std::uint32_t> near, blocksBeyond;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const auto it = features.find(test::idAt(buf, W, x, y));
+            if (it == features.end()) continue;
+            const auto &b = it->second->boundsM;
+            const double d =
+                glm::distance(glm::dvec2(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])), user);
+            if (it->second->kind == pack::FeatureKind::Building && d < 100.0)
+                near.insert(it->first);
+            if (it->second->kind == pack::FeatureKind::Block && d > 400.0)
+                blocksBeyond.insert(it->first);
+        }
+    EXPECT_GE(near.size(), 5u) << "LOA0 buildings within 100 m of the puck";
+    EXPECT_GE(blocksBeyond.size(), 3u) << "blocks beyond the lens";
 }
 
 TEST_F(ViewerGLTest, BadGpxTracesAreClearErrors) {

@@ -225,6 +225,14 @@ Result<void> Viewer::setLocation(double latDeg, double lonDeg, double headingDeg
 }
 
 void Viewer::setFollow(FollowMode mode) {
+    if (mode != FollowMode::Off && !mDetailLens) { // full detail around and ahead of the user
+        GeneralizationLens here;
+        here.anchor = LensAnchor::Location;
+        here.radiusM = kFollowLensRadiusM;
+        here.offsetM = {0.0, 0.3 * kFollowLensRadiusM};
+        here.priority = 500;
+        if (auto id = mMap->addLens(here)) mDetailLens = *id;
+    }
     FollowOptions o = mController.followOptions();
     o.mode = mode;
     if (mode != FollowMode::Off && mController.followOptions().mode == FollowMode::Off)

@@ -63,8 +63,11 @@ class Viewer {
     void setTrace(std::vector<TraceFix> fixes, double speed);
     /** A fix now (degrees; heading NaN: unknown). */
     Result<void> setLocation(double latDeg, double lonDeg, double headingDeg, double accuracyM);
-    /** The follow camera (CameraController::setFollow); Off leaves it. */
+    /** The follow camera (CameraController::setFollow); Off leaves it. Following adds a lens
+     *  at the user (LensAnchor::Location, kFollowLensRadiusM round, a third of that ahead) that
+     *  keeps LOA0 about the position. */
     void setFollow(FollowMode mode);
+    static constexpr double kFollowLensRadiusM = 150.0;
 
     /** Advances the viewer's clock by `dtS`: gestures' animations, kiosk timers, the map's
      *  animations, the trace. True when a frame should be drawn. */
@@ -109,6 +112,7 @@ class Viewer {
     bool mRight = false, mDragged = false;
     std::optional<PickResult> mPick;
     std::vector<double> mFrameMs;
+    std::optional<LensId> mDetailLens;
     std::vector<TraceFix> mTrace;
     std::size_t mTraceNext = 0;
     double mTraceStartS = 0.0, mTraceSpeed = 1.0;
