@@ -113,3 +113,27 @@ TEST(PuckGLTest, TheTravelledPartOfTheRouteIsDimmed) {
         << "behind: dimmed";
     EXPECT_LT(behindAfter.b - behindAfter.r, behindBefore.b - behindBefore.r) << "greyer";
 }
+
+TEST(PuckGLTest, APositionOutsideThePackIsShownAtItsEdgePointingThere) {
+    tools::Headless *h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    const auto pack = test::monaco();
+    auto made = MapRenderer::create(pack, {});
+    ASSERT_TRUE(made) << made.error().message;
+    MapRenderer &map = **made;
+    const pack::Origin &o = pack->manifest().origin;
+    const glm::dvec2 edge(0.0, o.boundsM[3]);
+    const Camera cam = Camera::lookAt(glm::dvec3(edge, 0.0), 400.0, 89.0, 0.0);
+    map.update(cam, 10.0);
+    const glm::dvec2 far = edge + glm::dvec2(0.0, 5000.0); // 5 km north of the pack
+    const glm::dvec2 ll = test::latLonOf(o, far);
+    Location fix;
+    fix.latDeg = ll.x, fix.lonDeg = ll.y, fix.timeS = 10.0;
+    ASSERT_TRUE(map.setLocation(fix)) << "accepted, never an error";
+    EXPECT_GT(map.location().positionM.y, o.boundsM[3] + 4000.0) << "the true position is kept";
+    const auto px = test::renderRgba(*h, map, W, H);
+    const glm::dvec3 s = map.viewProbe().toScreen(cam, {edge, map.groundHeight(edge)}, {W, H});
+    const Rgb c = at(px, glm::dvec2(s));
+    EXPECT_GT(c.b - c.r, 80) << "drawn at the edge";
+    EXPECT_EQ(map.pick(int(s.x), int(s.y), W, H), kPickLocation);
+}

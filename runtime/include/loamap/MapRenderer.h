@@ -130,7 +130,8 @@ class MapRenderer {
 
     /** The user's position (Navigation.h): a fix as from a phone's GPS, about once a second.
      *  Between fixes the shown position moves on by speed and heading, eased towards each new
-     *  fix; a fix outside the pack's bounds is accepted. Each fix is also matched to the route
+     *  fix; a fix outside the pack's bounds is accepted (drawn at their edge, the arrow pointing
+     *  the way to it). Each fix is also matched to the route
      *  (routeProgress). InvalidArgument for a latitude or longitude out of range. */
     Result<void> setLocation(const Location &fix);
     /** The same at `positionM` (local metres; the fix's latitude and longitude are not read). */

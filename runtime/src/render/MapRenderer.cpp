@@ -183,7 +183,7 @@ const pack::Manifest &MapRenderer::manifest() const noexcept { return mImpl->pac
 
 FrameStats MapRenderer::render(int width, int height) {
     Impl &d = *mImpl;
-    d.shownLocation = d.locationTrack.at(d.now());
+    d.shownLocation = d.drawnLocation();
     if (d.shownLocation.valid) d.shownGroundZ = groundHeight(d.shownLocation.positionM);
     FrameStats st = d.renderColour(width, height);
     st.settled = d.settled(st);
@@ -201,7 +201,7 @@ ViewProbe &MapRenderer::viewProbe() {
 
 std::uint32_t MapRenderer::pick(int x, int y, int width, int height) {
     if (x < 0 || y < 0 || x >= width || y >= height) return 0;
-    if (const ShownLocation s = location(); s.valid) {
+    if (const ShownLocation s = mImpl->drawnLocation(); s.valid) {
         const glm::dvec3 at = viewProbe().toScreen(
             camera(), glm::dvec3(s.positionM, groundHeight(s.positionM)), {width, height});
         const double reach = 0.5 * kPuckSizePx * options().labels.devicePixelRatio;

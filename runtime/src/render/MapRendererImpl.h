@@ -94,6 +94,21 @@ struct MapRenderer::Impl {
                                     options.view.transitionSeconds);
     }
 
+    // The position as drawn: outside the pack's bounds, at their edge, the arrow pointing the way
+    // to it (the map has nothing to show out there).
+    ShownLocation drawnLocation() const {
+        ShownLocation s = locationTrack.at(now());
+        if (!s.valid) return s;
+        const auto &b = pack->manifest().origin.boundsM;
+        const glm::dvec2 c(std::clamp(s.positionM.x, b[0], b[2]),
+                           std::clamp(s.positionM.y, b[1], b[3]));
+        if (c == s.positionM) return s;
+        const glm::dvec2 d = s.positionM - c;
+        s.headingDeg = std::fmod(glm::degrees(std::atan2(d.x, d.y)) + 360.0, 360.0);
+        s.positionM = c, s.accuracyM = 0.0;
+        return s;
+    }
+
     glm::dvec3 reference() const {
         if (options.loa.reference == LodReference::Eye) return camera.eyeEnu;
         if (options.loa.focusEnu) return *options.loa.focusEnu;
