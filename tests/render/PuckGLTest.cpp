@@ -27,16 +27,25 @@ Rgb at(const std::vector<std::uint8_t> &px, glm::dvec2 p) {
     return {px[i], px[i + 1], px[i + 2]};
 }
 
+// The sample pack on a renderer with the default options (null after a reported failure).
+std::unique_ptr<MapRenderer> sampleMap() {
+    auto made = MapRenderer::create(test::monaco(), {});
+    if (!made) {
+        ADD_FAILURE() << made.error().message;
+        return nullptr;
+    }
+    return std::move(*made);
+}
+
 } // namespace
 
 TEST(PuckGLTest, ThePositionIsDrawnWhereItIsAndGreyWhenStale) {
     tools::Headless *h = test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
-    const auto pack = test::monaco();
-    auto made = MapRenderer::create(pack, {});
-    ASSERT_TRUE(made) << made.error().message;
-    MapRenderer &map = **made;
-    const pack::Origin &o = pack->manifest().origin;
+    const auto made = sampleMap();
+    ASSERT_TRUE(made);
+    MapRenderer &map = *made;
+    const pack::Origin &o = map.manifest().origin;
     const Camera cam = Camera::lookAt(glm::dvec3(0.0), 250.0, 60.0, 0.0);
     map.update(cam, 100.0);
     const auto before = test::renderRgba(*h, map, W, H);
@@ -117,11 +126,10 @@ TEST(PuckGLTest, TheTravelledPartOfTheRouteIsDimmed) {
 TEST(PuckGLTest, APositionOutsideThePackIsShownAtItsEdgePointingThere) {
     tools::Headless *h = test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
-    const auto pack = test::monaco();
-    auto made = MapRenderer::create(pack, {});
-    ASSERT_TRUE(made) << made.error().message;
-    MapRenderer &map = **made;
-    const pack::Origin &o = pack->manifest().origin;
+    const auto made = sampleMap();
+    ASSERT_TRUE(made);
+    MapRenderer &map = *made;
+    const pack::Origin &o = map.manifest().origin;
     const glm::dvec2 edge(0.0, o.boundsM[3]);
     const Camera cam = Camera::lookAt(glm::dvec3(edge, 0.0), 400.0, 89.0, 0.0);
     map.update(cam, 10.0);
