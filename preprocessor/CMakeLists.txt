@@ -39,6 +39,7 @@ add_library(loamap_preprocessor STATIC
     src/io/CityJsonReader.cpp
     src/io/DemReader.cpp
     src/io/LocalFrame.cpp
+    src/io/OsmPois.cpp
     src/io/OsmReader.cpp
     src/io/OsmTags.cpp
     src/io/Readers.cpp
@@ -54,6 +55,7 @@ add_library(loamap_preprocessor STATIC
     src/split/WindowLines.cpp
     src/split/Split.cpp
     src/terrain/terrain.cpp
+    src/text/Icons.cpp
     src/text/Labels.cpp
     src/text/Shaper.cpp
     src/tiles/codec/DracoEncoder.cpp

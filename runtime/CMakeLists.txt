@@ -9,6 +9,7 @@ add_library(loamap_format
     src/pack/EarClip.cpp
     src/pack/FeatureColumns.cpp
     src/pack/FileIo.cpp
+    src/pack/ContentColumns.cpp
     src/pack/LabelColumns.cpp
     src/pack/PackReader.cpp
     src/pack/PackWriter.cpp
@@ -28,6 +29,7 @@ loamap_apply_policy(loamap_format)
 # tile glTF is parsed field by field, codec/GlbContainer.cpp).
 add_library(loamap_runtime
     src/capi/loamap_c.cpp
+    src/capi/loamap_content.cpp
     src/capi/loamap_frame.cpp
     src/capi/loamap_version.cpp
     src/codec/DracoDecoder.cpp
@@ -43,6 +45,8 @@ add_library(loamap_runtime
     src/labels/LabelLayer.cpp
     src/labels/LabelPass.cpp
     src/labels/LabelPlacer.cpp
+    src/labels/MarkerPass.cpp
+    src/labels/PointLayouts.cpp
     src/landmarks/DeformationTexture.cpp
     src/landmarks/LandmarkFrame.cpp
     src/landmarks/LandmarkTable.cpp
@@ -59,6 +63,7 @@ add_library(loamap_runtime
     src/render/IdPass.cpp
     src/render/MapGround.cpp
     src/render/MapPrograms.cpp
+    src/render/MapContent.cpp
     src/render/MapRenderer.cpp
     src/render/OptionsCheck.cpp
     src/render/RendererProbe.cpp

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// loamap-inspect PACK [--json] [--features] [--labels] [--verify] [--extract DIR]: manifest
-// summary, machine-readable manifest and feature list (docs/pack-format.md), full checksum + decode
-// verification, .glb extraction (LOAMAP_prisms tiles extruded into plain glTF).
+// loamap-inspect PACK [--json] [--features] [--labels] [--pois] [--verify] [--extract DIR]:
+// manifest summary, machine-readable manifest and feature list (docs/pack-format.md), full checksum
+// + decode verification, .glb extraction (LOAMAP_prisms tiles extruded into plain glTF).
 #include "PlainGlb.h"
 
 #include <loamap/Args.h>
@@ -72,7 +72,10 @@ void printJson(const pack::Manifest &m) {
     std::printf("\n  ],\n  \"roads\": {\"count\": %zu, \"named\": %zu, \"junctions\": %zu, "
                 "\"nodes\": %zu, \"length_m\": %s},",
                 rs.roads, rs.named, rs.junctions, m.roads.nodesM.size(), num(rs.lengthM).c_str());
-    std::printf("\n  \"terrain\": ");
+    std::printf("\n  \"pois\": %zu,\n  \"attribution\": [", m.pois.size());
+    for (std::size_t i = 0; i < m.attribution.size(); ++i)
+        std::printf("%s%s", i ? ", " : "", str(m.attribution[i]).c_str());
+    std::printf("],\n  \"terrain\": ");
     if (!m.terrain.present)
         std::printf("null\n}\n");
     else {
@@ -135,13 +138,32 @@ void printLabels(const pack::Manifest &m) {
     std::printf("\n]\n");
 }
 
+// One object per point of interest: its id (index in the POI table, as the runtime reports it),
+// the OSM element, category, name, point and rank.
+void printPois(const pack::Manifest &m) {
+    static constexpr const char *kTypes[] = {"node", "way", "relation"};
+    std::printf("[");
+    for (std::size_t i = 0; i < m.pois.size(); ++i) {
+        const pack::Poi &p = m.pois[i];
+        const pack::Label &l = m.labels[p.label];
+        const auto pt = l.pointsM.front();
+        std::printf("%s\n  {\"id\": %zu, \"osm_id\": %lld, \"osm_type\": \"%s\", \"category\": "
+                    "\"%s\", \"name\": %s, \"point_m\": [%s, %s, %s], \"rank\": %u}",
+                    i ? "," : "", i, static_cast<long long>(p.osmId),
+                    kTypes[std::size_t(p.osmType)],
+                    std::string(pack::poiCategoryName(p.category)).c_str(), str(l.text).c_str(),
+                    num(pt[0]).c_str(), num(pt[1]).c_str(), num(pt[2]).c_str(), l.rank);
+    }
+    std::printf("\n]\n");
+}
+
 Result<int> run(int argc, char **argv) {
     auto args = tools::Args::parse(argc, argv, {"extract"},
-                                   {"json", "features", "labels", "verify", "help"});
+                                   {"json", "features", "labels", "pois", "verify", "help"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help") || args->positionals().size() != 1) {
-        std::fputs("usage: loamap-inspect PACK [--json] [--features] [--labels] [--verify] "
-                   "[--extract DIR]\n",
+        std::fputs("usage: loamap-inspect PACK [--json] [--features] [--labels] [--pois] "
+                   "[--verify] [--extract DIR]\n",
                    args->has("help") ? stdout : stderr);
         return args->has("help") ? 0 : 2;
     }
@@ -207,6 +229,8 @@ Result<int> run(int argc, char **argv) {
         printFeatures(m);
     } else if (args->has("labels")) {
         printLabels(m);
+    } else if (args->has("pois")) {
+        printPois(m);
     } else if (args->has("json")) {
         printJson(m);
     } else {
@@ -221,6 +245,9 @@ Result<int> run(int argc, char **argv) {
         const pack::RoadSummary rs = pack::summarizeRoads(m.roads);
         std::printf("  road network: %zu roads (%zu named), %zu junctions, %.1f km\n", rs.roads,
                     rs.named, rs.junctions, rs.lengthM / 1000.0);
+        std::printf("  %zu points of interest, %zu labels\n", m.pois.size(), m.labels.size());
+        for (const std::string &n : m.attribution)
+            std::printf("  attribution: %s\n", n.c_str());
     }
     if (args->has("verify")) {
         std::fprintf(stderr, "loamap-inspect: verified %zu tiles, %d problem(s)\n", m.tiles.size(),

@@ -127,7 +127,7 @@ Result<void> writeLabelsJson(const std::string &path, const std::vector<DrawnLab
             if (std::uint8_t(c) >= 0x20) text += c;
         }
         json += std::string(i ? ",\n " : "\n ") + "{\"text\": \"" + text + "\", \"kind\": \"" +
-                std::string(nameOf(l.kind)) + "\", \"opacity\": " + std::to_string(l.opacity) +
+                l.kindName + "\", \"opacity\": " + std::to_string(l.opacity) +
                 ", \"bbox_px\": " + box(l.bboxPx) + ", \"glyphs_px\": [";
         for (std::size_t g = 0; g < l.glyphsPx.size(); ++g)
             json += (g ? ", " : "") + box(l.glyphsPx[g]);
@@ -137,7 +137,13 @@ Result<void> writeLabelsJson(const std::string &path, const std::vector<DrawnLab
             std::snprintf(a, sizeof a, "%s%.1f", g ? ", " : "", l.glyphAnglesDeg[g]);
             json += a;
         }
-        json += "]}";
+        json += "]";
+        if (l.poi != 0xFFFFFFFFu)
+            json += ", \"poi\": " + std::to_string(l.poi) + ", \"category\": \"" + l.category +
+                    "\", \"icon_px\": " + box(l.iconPx);
+        if (l.marker != 0xFFFFFFFFu)
+            json += ", \"marker\": " + std::to_string(l.marker) + ", \"icon_px\": " + box(l.iconPx);
+        json += "}";
     }
     json += "\n]\n";
     return writeFileAtomically(

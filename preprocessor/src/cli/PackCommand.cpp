@@ -55,10 +55,13 @@ constexpr OptionSpec kOptions[] = {
      "(100000; 0: never)"},
     {"threads", "N", "worker threads (0: the hardware's; the pack is byte-identical for every N)"},
     {"labels", "on|off",
-     "label candidates and their glyph atlas: street, landmark, place and water names, shaped "
-     "offline (on)"},
+     "label candidates and their glyph atlas: street, landmark, place, water and POI names, "
+     "shaped offline, and the POIs' icons (on)"},
     {"font", "FILE", "label font (DejaVu Sans Bold)"},
     {"fallback-font", "FILE", "label font for the characters the first lacks (GNU FreeSans)"},
+    {"icon-font", "FILE", "POI icon font (Font Awesome 4, fonts-font-awesome)"},
+    {"attribution", "TEXT",
+     "a notice added to the pack's attribution, after the input's (\"; \" separates several)"},
     {"crs", "EPSG:CODE", "CityJSON: the CRS when the file names none (or another)"},
     {"lod", "L", "CityJSON: the LoD to read (1, 2, 2.2; default: the highest)"},
     {"osm", "FILE.osm.pbf", "CityJSON: roads, areas and places from OSM (the model has none)"},
@@ -232,6 +235,19 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
     }
     if (auto f = args->get("font")) s.labelFont = *f;
     if (auto f = args->get("fallback-font")) s.labelFallbackFont = *f;
+    if (auto f = args->get("icon-font")) s.iconFont = *f;
+    if (auto a = args->get("attribution")) {
+        for (std::size_t at = 0; at <= a->size();) {
+            const std::size_t end = std::min(a->find("; ", at), a->size());
+            if (end > at) s.attribution.push_back(a->substr(at, end - at));
+            at = end + 2;
+        }
+        for (const std::string &n : s.attribution)
+            if (n.size() > pack::kMaxAttributionText)
+                return fail(ErrorCode::InvalidArgument,
+                            "--attribution: a notice is longer than " +
+                                std::to_string(pack::kMaxAttributionText) + " bytes");
+    }
     if (auto g = args->get("city-geometry")) {
         if (*g != "prisms" && *g != "mesh")
             return fail(ErrorCode::InvalidArgument, "--city-geometry must be prisms or mesh");

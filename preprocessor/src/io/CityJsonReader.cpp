@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cpl_error.h>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -34,6 +35,21 @@ using cityjson::lodTenths;
 using cityjson::Surfaces;
 using cityjson::surfacesOf;
 using nlohmann::json;
+
+// The 3D model's notice: its metadata's title and licence where it states them, else the file.
+std::string modelNotice(const json &doc, const std::string &name) {
+    auto text = [&](const char *key) -> std::string {
+        if (!doc.contains("metadata") || !doc["metadata"].is_object()) return "";
+        const json &m = doc["metadata"];
+        return m.contains(key) && m[key].is_string() ? m[key].get<std::string>() : "";
+    };
+    std::string title = text("title");
+    if (title.empty()) title = std::filesystem::path(name).filename().string();
+    std::string notice = "3D model: " + title;
+    for (const char *key : {"license", "licence"})
+        if (const std::string l = text(key); !l.empty()) return notice + " (" + l + ")";
+    return notice.substr(0, 500);
+}
 
 // "https://www.opengis.net/def/crs/EPSG/0/7415", "urn:ogc:def:crs:EPSG::2056", "EPSG:2056":
 // the digits after the last of "EPSG/0/", "EPSG::" or "EPSG:". (No std::regex: GCC 12 warns
@@ -393,6 +409,7 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
     out.boundsM = {std::floor(b0 - kMarginM), std::floor(b1 - kMarginM), std::ceil(b2 + kMarginM),
                    std::ceil(b3 + kMarginM)};
     out.stats.areas = out.areas.size();
+    out.attribution.push_back(modelNotice(doc, name));
     return out;
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -113,6 +114,12 @@ Result<TerrainGrid> readDem(const std::string &path, const LocalFrame &frame,
     if (!d) return tl::unexpected(d.error());
     TerrainGrid g;
     g.spacingM = spacingM;
+    const std::string driver = d->ds->GetDriver() ? d->ds->GetDriver()->GetDescription() : "";
+    const char *copyright = d->ds->GetMetadataItem("TIFFTAG_COPYRIGHT");
+    g.attribution = driver == "SRTMHGT" ? "Elevation: SRTM (NASA/USGS, public domain)"
+                    : copyright && *copyright
+                        ? std::string("Elevation: ") + copyright
+                        : "Elevation: " + std::filesystem::path(path).filename().string();
     g.x0 = b[0];
     g.y0 = b[1];
     g.nx = std::max(2, int(std::ceil((b[2] - b[0]) / spacingM)) + 1);

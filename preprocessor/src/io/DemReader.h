@@ -19,6 +19,9 @@ struct TerrainGrid {
     std::vector<float> heightsM; ///< row-major, row 0 south
     float minM = 0.0f, maxM = 0.0f;
     std::size_t voidsFilled = 0;
+    /** The DEM's notice: SRTM tiles name NASA/USGS; other rasters their copyright metadata, else
+     *  the file. */
+    std::string attribution;
 
     float at(int i, int j) const { return heightsM[std::size_t(j) * nx + i]; }
     /** Bilinear height at a local point (clamped to the grid). */

@@ -5,9 +5,11 @@
 #include "io/OsmReader.h"
 
 #include "LocalFrame.h"
-#include "OsmTags.h"
+#include "io/OsmPois.h"
 #include "io/OsmTags.h"
 #include "model/model.h"
+
+#include <loamap/Planar.h>
 
 #include <osmium/area/assembler.hpp>
 #include <osmium/area/multipolygon_manager.hpp>
@@ -48,11 +50,38 @@ class Collector : public osmium::handler::Handler {
     std::vector<RawBuilding> buildings;
     std::vector<std::pair<Road, std::vector<glm::dvec2>>> roads; // lon/lat line
     std::vector<std::pair<Area, std::vector<GeoPolygon>>> areas;
-    std::vector<std::pair<Place, glm::dvec2>> places; // lon/lat
+    std::vector<std::pair<Place, glm::dvec2>> places;            // lon/lat
+    std::vector<std::pair<PoiSource, glm::dvec2>> pois;          // lon/lat
+    std::vector<std::pair<Building, glm::dvec2>> pointLandmarks; // radius in areaM2; lon/lat
     ReadStats stats;
     std::uint64_t buildingCandidates = 0;
 
+    // A named POI (a node, or a closed way at the mean of its nodes).
+    void poi(const osmium::OSMObject &o, pack::OsmType type, glm::dvec2 lonLat) {
+        const char *name = o.tags().get_value_by_key("name");
+        if (!name || !*name) return;
+        const auto tagging = poiOf(o.tags());
+        if (!tagging) return;
+        PoiSource p;
+        p.osmId = o.id(), p.osmType = type, p.name = name;
+        p.category = tagging->category, p.rank = tagging->rank;
+        pois.emplace_back(std::move(p), lonLat);
+    }
+
     void node(const osmium::Node &n) {
+        if (n.location().valid() && !n.tags().empty()) {
+            const glm::dvec2 ll(n.location().lon(), n.location().lat());
+            poi(n, pack::OsmType::Node, ll);
+            if (const auto h = pointLandmarkHeightM(n.tags())) {
+                Building b;
+                b.heightM = *h;
+                b.areaM2 = std::clamp(0.25 * *h, 2.0, 6.0); // the prism's radius
+                b.taggedLandmark = true;
+                b.tagClass = std::uint8_t(std::max(1, landmarkTagClass(n.tags())));
+                b.setName(n.tags().get_value_by_key("name"));
+                pointLandmarks.emplace_back(std::move(b), ll);
+            }
+        }
         const char *place = n.tags().get_value_by_key("place");
         const char *name = place ? n.tags().get_value_by_key("name") : nullptr;
         if (!name || !*name || !n.location().valid()) return;
@@ -66,6 +95,19 @@ class Collector : public osmium::handler::Handler {
     void way(const osmium::Way &w) {
         const auto &tags = w.tags();
         if (isBuilding(tags) && w.is_closed()) ++buildingCandidates;
+        if (w.is_closed() && w.nodes().size() >= 4 && tags.has_key("name")) {
+            // Small areas only: a POI marks a place, not a district.
+            glm::dvec2 lo(1e9), hi(-1e9), sum(0.0);
+            std::size_t n = 0;
+            for (const auto &nr : w.nodes())
+                if (nr.location().valid()) {
+                    const glm::dvec2 ll(nr.location().lon(), nr.location().lat());
+                    lo = glm::min(lo, ll), hi = glm::max(hi, ll), sum += ll, ++n;
+                }
+            constexpr double kMaxSpanDeg = 0.005; // about 500 m
+            if (n >= 3 && hi.x - lo.x < kMaxSpanDeg && hi.y - lo.y < kMaxSpanDeg)
+                poi(w, pack::OsmType::Way, sum / double(n - 1)); // the closing node once
+        }
         const std::pair<int, int> roadClass =
             roadClassOf(tags); // no structured binding: clang 14 cannot capture one
         const int weight = roadClass.first, style = roadClass.second;
@@ -217,6 +259,32 @@ bool insideBbox(const std::array<double, 4> &b, glm::dvec2 lonLat) {
     return lonLat.x >= b[0] && lonLat.x <= b[2] && lonLat.y >= b[1] && lonLat.y <= b[3];
 }
 
+// Named monuments and towers mapped as nodes become small octagonal prisms, tagged
+// landmarks like buildings (thesis 3.9.1), unless a building already stands there.
+void addPointLandmarks(const std::vector<std::pair<Building, glm::dvec2>> &points,
+                       const LocalFrame &frame, const Settings &settings, SourceData &out) {
+    for (const auto &[proto, ll] : points) {
+        if (settings.bboxDeg && !insideBbox(*settings.bboxDeg, ll)) continue;
+        const glm::dvec2 c = frame.toLocal(ll.x, ll.y);
+        const bool covered = std::any_of(out.buildings.begin(), out.buildings.end(), [&](auto &b) {
+            return glm::distance(b.centroidM, c) < 200.0 &&
+                   planar::insideRing(b.footprint().outer, c);
+        });
+        if (covered) continue;
+        Building b = proto;
+        const double r = proto.areaM2;
+        Polygon p;
+        for (int k = 0; k < 8; ++k) {
+            const double a = (k + 0.5) * 3.14159265358979 / 4.0;
+            p.outer.push_back(c + r * glm::dvec2(std::cos(a), std::sin(a)));
+        }
+        b.setFootprint(std::move(p));
+        b.areaM2 = area(b.footprint());
+        b.centroidM = c;
+        out.buildings.push_back(std::move(b));
+    }
+}
+
 } // namespace
 
 namespace {
@@ -356,6 +424,17 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
             if (x.polygon.outer.size() >= 3) out.areas.push_back(std::move(x));
         }
     }
+    for (auto &[p, ll] : collector.pois) {
+        if (settings.bboxDeg && !insideBbox(*settings.bboxDeg, ll)) continue;
+        PoiSource x = p;
+        x.pointM = frame.toLocal(ll.x, ll.y);
+        out.pois.push_back(std::move(x));
+    }
+    std::sort(out.pois.begin(), out.pois.end(), [](const PoiSource &a, const PoiSource &b) {
+        return std::pair(a.osmType, a.osmId) < std::pair(b.osmType, b.osmId);
+    });
+    addPointLandmarks(collector.pointLandmarks, frame, settings, out);
+    out.attribution.push_back("\u00A9 OpenStreetMap contributors (ODbL)");
     for (auto &[pl, ll] : collector.places) {
         if (settings.bboxDeg && !insideBbox(*settings.bboxDeg, ll)) continue;
         Place x = pl;

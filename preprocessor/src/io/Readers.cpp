@@ -146,6 +146,12 @@ Result<void> addOsmLinework(SourceData &data, const std::string &path, const Set
         p.pointM = move(p.pointM);
         if (inside(p.pointM)) data.places.push_back(std::move(p));
     }
+    for (PoiSource p : osm->pois) {
+        p.pointM = move(p.pointM);
+        if (inside(p.pointM)) data.pois.push_back(std::move(p));
+    }
+    data.attribution.insert(data.attribution.end(), osm->attribution.begin(),
+                            osm->attribution.end());
     data.stats.roads += roads;
     data.stats.areas += areas;
     data.stats.repaired["roads from --osm (in the model's frame)"] += roads;

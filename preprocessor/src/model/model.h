@@ -75,6 +75,16 @@ struct Place {
         0; ///< 5 city, 4 town, 3 suburb/village, 2 quarter, 1 neighbourhood, 0 other
 };
 
+/** A named point of interest (OSM node, or a small closed way at its centre). */
+struct PoiSource {
+    std::int64_t osmId = 0;
+    pack::OsmType osmType = pack::OsmType::Node;
+    pack::PoiCategory category = pack::PoiCategory::Shop;
+    std::uint8_t rank = 0;
+    glm::dvec2 pointM{0.0};
+    std::string name;
+};
+
 struct ReadStats {
     std::uint64_t buildingsRead = 0;
     std::uint64_t buildingsDefaultedHeight = 0;
@@ -96,6 +106,9 @@ struct SourceData {
     std::vector<Road> roads;
     std::vector<Area> areas;
     std::vector<Place> places;
+    std::vector<PoiSource> pois; ///< sorted by (type, OSM id)
+    /** The sources' notices to show with the map (OSM's licence, the 3D model's, the DEM's). */
+    std::vector<std::string> attribution;
     /** Surfaces that bound cells at the finest road weight (1) but are not drawn: the road and
      *  square surfaces of a 3D city model, which has no centrelines (CityJSON). */
     std::vector<Polygon> barriers;
@@ -145,9 +158,11 @@ struct Settings {
      *  ranks (keepOwnLinework); false (LOAMAP_SPLIT_LINES=0): every rank keeps every line and
      *  the windows are taken from the node's counter, faster where memory allows. */
     bool splitLines = true;
-    bool labels = true;            ///< label candidates and their glyphs (--labels off)
-    std::string labelFont;         ///< --font; empty: DejaVu Sans Bold
-    std::string labelFallbackFont; ///< --fallback-font; empty: GNU FreeSans
+    bool labels = true;                   ///< label candidates and their glyphs (--labels off)
+    std::string labelFont;                ///< --font; empty: DejaVu Sans Bold
+    std::string labelFallbackFont;        ///< --fallback-font; empty: GNU FreeSans
+    std::string iconFont;                 ///< --icon-font; empty: Font Awesome 4
+    std::vector<std::string> attribution; ///< --attribution: notices added to the input's
     std::string crs; ///< --crs EPSG:<code>: the CRS of a CityJSON file without (or over) its own
     std::string lod; ///< --lod: the CityJSON LoD to read ("1", "2", "2.2"); empty: the highest
     std::string osmLinework; ///< --osm FILE: roads and areas for a 3D model without them

@@ -10,6 +10,7 @@
 #include "io/Readers.h"
 #include "split/Split.h"
 #include "terrain/terrain.h"
+#include "text/Icons.h"
 #include "text/Labels.h"
 
 #include <loamap/pack/PackWriter.h>
@@ -203,7 +204,17 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
         rep.missingGlyphs = std::uint32_t(labels->stats.missingGlyphs);
         out.manifest.labels = std::move(labels->labels);
         out.manifest.glyphs = std::move(labels->atlas);
+        out.manifest.pois = std::move(labels->pois);
+        rep.pois = std::uint32_t(out.manifest.pois.size());
     }
+    // The notices the map must show: the inputs' (OSM, the 3D model), the DEM's, the icon
+    // font's where icons are drawn, then --attribution's.
+    out.manifest.attribution = data.attribution;
+    if (terrain && !terrain->attribution.empty())
+        out.manifest.attribution.push_back(terrain->attribution);
+    if (!out.manifest.pois.empty()) out.manifest.attribution.push_back(kIconFontNotice);
+    for (const std::string &n : s.attribution)
+        out.manifest.attribution.push_back(n);
     out.manifest.landmarks = std::move(scene.landmarks);
     out.blobs = std::move(tiles.blobs);
 
@@ -330,10 +341,15 @@ std::string PackReport::toJson() const {
     o["terrain_tiles"] = terrainTiles;
     o["sea_polygons"] = seaPolygons;
     o["terrain_voids_filled"] = terrainVoidsFilled;
-    o["labels"] = {{"road", labelsPerKind[0]},       {"landmark", labelsPerKind[1]},
-                   {"place", labelsPerKind[2]},      {"water", labelsPerKind[3]},
-                   {"atlas_glyphs", atlasGlyphs},    {"cut", labelsCut},
-                   {"cleaned", labelsCleaned},       {"fallback_glyphs", fallbackGlyphs},
+    o["labels"] = {{"road", labelsPerKind[0]},
+                   {"landmark", labelsPerKind[1]},
+                   {"place", labelsPerKind[2]},
+                   {"water", labelsPerKind[3]},
+                   {"poi", labelsPerKind[5]},
+                   {"atlas_glyphs", atlasGlyphs},
+                   {"cut", labelsCut},
+                   {"cleaned", labelsCleaned},
+                   {"fallback_glyphs", fallbackGlyphs},
                    {"missing_glyphs", missingGlyphs}};
     o["failed_polygons"] = failedPolygons;
     o["warnings"] = warnings;

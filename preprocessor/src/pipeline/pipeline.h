@@ -45,7 +45,8 @@ struct PackReport {
     std::uint32_t seaPolygons = 0;       ///< sea faces made from coastlines (water areas)
     /** Labels: candidates by kind (road, landmark, place, water), glyphs in the
      *  atlas, strings cut or cleaned, glyphs from the fallback font, glyphs in no font. */
-    std::array<std::uint32_t, 4> labelsPerKind{};
+    std::array<std::uint32_t, pack::kLabelKindCount> labelsPerKind{};
+    std::uint32_t pois = 0;
     std::uint32_t atlasGlyphs = 0;
     std::uint32_t labelsCut = 0, labelsCleaned = 0, fallbackGlyphs = 0, missingGlyphs = 0;
     double maxHeightM = 0.0;           ///< the plausibility bound heights were checked against

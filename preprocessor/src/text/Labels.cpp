@@ -3,6 +3,7 @@
 
 #include "io/DemReader.h"
 #include "split/Split.h"
+#include "text/Icons.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,6 +61,10 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
         Shaper::open(s.labelFont.empty() ? defaultLabelFont() : s.labelFont,
                      s.labelFallbackFont.empty() ? defaultFallbackFont() : s.labelFallbackFont);
     if (!shaper) return tl::unexpected(shaper.error());
+    if (!data.pois.empty())
+        if (auto icons = shaper->addIconFont(s.iconFont.empty() ? defaultIconFont() : s.iconFont);
+            !icons)
+            return tl::unexpected(icons.error());
     LabelSet out;
     auto add = [&](pack::Label l, const std::string &text) {
         ShapedText t = shaper->shape(text);
@@ -110,6 +115,26 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
                 {float(p.pointM.x), float(p.pointM.y), groundAt(terrain, p.pointM)});
             add(std::move(l), p.name);
         }
+        std::map<pack::PoiCategory, std::optional<std::uint16_t>> icons;
+        for (const PoiSource &p : data.pois) {
+            auto [icon, fresh] = icons.try_emplace(p.category);
+            if (fresh) {
+                const IconCharacter c = iconOf(p.category);
+                const ShapedText t = shaper->shapeGlyph(c.codepoint, c.iconFont);
+                if (!t.glyphs.empty()) icon->second = t.glyphs.front().glyph;
+            }
+            if (!icon->second) continue;
+            pack::Label l;
+            l.kind = pack::LabelKind::Poi;
+            l.rank = p.rank;
+            l.pointsM.push_back(
+                {float(p.pointM.x), float(p.pointM.y), groundAt(terrain, p.pointM)});
+            const std::size_t before = out.labels.size();
+            add(std::move(l), p.name);
+            if (out.labels.size() == before) continue;
+            out.pois.push_back(
+                {std::uint32_t(before), p.osmId, p.osmType, p.category, *icon->second});
+        }
         // Water: one label per name, at the centroid of its largest polygon.
         std::map<std::string, std::pair<double, glm::dvec2>> waters;
         for (const Area &a : data.areas) {
@@ -141,6 +166,23 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
             }
         }
     }
+    // The characters text laid out at run time may use: ASCII and Latin-1, each alone.
+    if (split.rank() == 0) {
+        pack::Label l;
+        l.kind = pack::LabelKind::Charset;
+        float pen = 0.0f;
+        for (std::uint32_t cp = 0x20; cp <= 0xFF; ++cp) {
+            if (cp > 0x7E && cp < 0xA0) continue;
+            ShapedText t = shaper->shapeGlyph(cp, false);
+            if (t.glyphs.empty()) continue;
+            l.text += t.text;
+            l.glyphs.push_back({t.glyphs.front().glyph, pen, 0.0f});
+            pen += t.advancePx;
+        }
+        l.advancePx = pen;
+        l.pointsM = {{0.0f, 0.0f, 0.0f}};
+        if (!l.glyphs.empty()) out.labels.push_back(std::move(l));
+    }
     if (split.size() > 1) {
         const auto bytes = fromRank0(split, [&](wire::Writer &w) {
             for (const auto &[font, id] : shaper->glyphList())
@@ -152,7 +194,7 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
             while (rd.ok() && !rd.done()) {
                 std::int32_t font = 0;
                 std::uint32_t id = 0;
-                if (!rd.pod(font) || !rd.pod(id) || font < 0 || font > 1)
+                if (!rd.pod(font) || !rd.pod(id) || font < 0 || font > 2)
                     throw std::runtime_error("rank 0 sent a glyph list that does not decode");
                 glyphs.emplace_back(int(font), unsigned(id));
             }

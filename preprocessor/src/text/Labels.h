@@ -14,14 +14,17 @@ struct TerrainGrid;
 
 struct LabelSet {
     std::vector<pack::Label> labels;
+    std::vector<pack::Poi> pois; ///< over their Poi labels
     pack::GlyphAtlas atlas;
     ShapeStats stats;
 };
 
 /** Road centrelines take the way's `name`, else its `ref`; ways of one text that share an end
  *  are chained. Landmarks carry their feature id; water names sit at the largest polygon of
- *  each name. Heights from `terrain` when given. The glyphs are rasterized shared out over
- *  `split` (Shaper::atlas). Errors: a font that cannot be opened. */
+ *  each name. POIs get their name and their category's icon (text/Icons.h); a charset label
+ *  holds the characters the runtime lays out itself (markers, attribution). Heights from `terrain`
+ * when given. The glyphs are rasterized shared out over `split` (Shaper::atlas). Errors: a font
+ * (label or icon) that cannot be opened. */
 Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Landmark> &landmarks,
                              const Settings &settings, const TerrainGrid *terrain,
                              const Split &split);

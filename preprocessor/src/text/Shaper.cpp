@@ -38,7 +38,7 @@ bool read(wire::Reader &r, Bitmap &b) {
 // thread at a time, so each thread that rasterizes takes a set of its own.
 struct FontSet {
     FT_Library library = nullptr;
-    FT_Face faces[2] = {nullptr, nullptr};
+    FT_Face faces[3] = {nullptr, nullptr, nullptr}; ///< primary, fallback, icons
     FontSet() = default;
     FontSet(const FontSet &) = delete;
     FontSet &operator=(const FontSet &) = delete;
@@ -48,11 +48,12 @@ struct FontSet {
         if (library) FT_Done_FreeType(library);
     }
     // Empty where a font was given but does not open (Shaper::open reports why).
-    bool open(const std::string (&paths)[2], float emPx, float spreadPx) {
-        if (FT_Init_FreeType(&library) != 0) return false;
+    bool open(const std::string (&paths)[3], float emPx, float spreadPx) {
+        if (!library && FT_Init_FreeType(&library) != 0) return false;
         FT_Int spread = FT_Int(spreadPx);
         FT_Property_Set(library, "sdf", "spread", &spread);
-        for (int f = 0; f < 2; ++f) {
+        for (int f = 0; f < 3; ++f) {
+            if (faces[f]) continue;
             if (paths[f].empty()) continue;
             if (FT_New_Face(library, paths[f].c_str(), 0, &faces[f]) != 0) return false;
             FT_Set_Pixel_Sizes(faces[f], 0, FT_UInt(std::lround(emPx)));
@@ -134,7 +135,7 @@ std::string encode(const std::vector<std::uint32_t> &cps) {
 struct Shaper::Impl {
     FontSet fontSet; ///< the faces HarfBuzz shapes with
     hb_font_t *fonts[2] = {nullptr, nullptr};
-    std::string paths[2];
+    std::string paths[3];
     float emPx = 32.0f, spreadPx = 6.0f;
     std::map<std::pair<int, unsigned>, std::uint16_t> glyphIndex; // (font, glyph) -> atlas
     std::vector<std::pair<int, unsigned>> glyphs; ///< in atlas order, rasterized by atlas()
@@ -159,6 +160,9 @@ Shaper &Shaper::operator=(Shaper &&) noexcept = default;
 
 std::string defaultLabelFont() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"; }
 std::string defaultFallbackFont() { return "/usr/share/fonts/truetype/freefont/FreeSans.ttf"; }
+std::string defaultIconFont() {
+    return "/usr/share/fonts/truetype/font-awesome/fontawesome-webfont.ttf";
+}
 
 Result<Shaper> Shaper::open(const std::string &primary, const std::string &fallback, float emPx,
                             float spreadPx) {
@@ -181,6 +185,34 @@ Result<Shaper> Shaper::open(const std::string &primary, const std::string &fallb
         if (impl->fontSet.faces[f])
             impl->fonts[f] = hb_ft_font_create_referenced(impl->fontSet.faces[f]);
     return Shaper(std::move(impl));
+}
+
+Result<void> Shaper::addIconFont(const std::string &path) {
+    Impl &d = *mImpl;
+    if (!std::filesystem::exists(path))
+        return fail(ErrorCode::Io,
+                    "icon font not found (install fonts-font-awesome, or pass "
+                    "--icon-font)",
+                    path);
+    d.paths[2] = path;
+    if (!d.fontSet.open(d.paths, d.emPx, d.spreadPx) || !d.fontSet.faces[2]) {
+        d.paths[2].clear();
+        return fail(ErrorCode::BadFormat, "cannot read as a font", path);
+    }
+    return {};
+}
+
+ShapedText Shaper::shapeGlyph(std::uint32_t codepoint, bool icon) {
+    Impl &d = *mImpl;
+    ShapedText out;
+    const int font = icon ? 2 : 0;
+    FT_Face face = d.fontSet.faces[font];
+    const FT_UInt id = face ? FT_Get_Char_Index(face, codepoint) : 0;
+    if (id == 0 || FT_Load_Glyph(face, id, FT_LOAD_DEFAULT) != 0) return out;
+    out.text = encode({codepoint});
+    out.glyphs.push_back({d.glyph(font, id), 0.0f, 0.0f});
+    out.advancePx = float(face->glyph->advance.x / 64.0);
+    return out;
 }
 
 ShapedText Shaper::shape(std::string_view utf8) {
@@ -273,7 +305,8 @@ pack::GlyphAtlas Shaper::atlas(const Split &split, int threads) const {
                     own = std::make_unique<FontSet>();
                     if (!own->open(d.paths, d.emPx, d.spreadPx)) // they opened for the shaping
                         throw std::runtime_error("cannot open the label fonts again (" +
-                                                 d.paths[0] + ", " + d.paths[1] + ")");
+                                                 d.paths[0] + ", " + d.paths[1] + ", " +
+                                                 d.paths[2] + ")");
                 }
             }
             const FontSet &set = own ? *own : d.fontSet;

@@ -45,6 +45,11 @@ class Shaper {
     Shaper &operator=(Shaper &&) noexcept;
 
     ShapedText shape(std::string_view utf8);
+    /** Adds the font icons come from (e.g. Font Awesome); errors name the file. */
+    Result<void> addIconFont(const std::string &path);
+    /** One character as one glyph, unshaped: of the icon font (`icon`) or the primary font.
+     *  Empty when the font lacks it. */
+    ShapedText shapeGlyph(std::uint32_t codepoint, bool icon);
     /** The atlas of every glyph shaped so far, each rasterized now (the work shared out over
      *  `split` and `threads`: every rank gets the same atlas) and packed. */
     pack::GlyphAtlas atlas(const Split &split, int threads) const;
@@ -62,8 +67,10 @@ class Shaper {
     std::unique_ptr<Impl> mImpl;
 };
 
-/** The fonts installed by tools/install-deps.sh: DejaVu Sans Bold, then GNU FreeSans. */
+/** The fonts installed by tools/install-deps.sh: DejaVu Sans Bold, then GNU FreeSans; icons
+ *  from Font Awesome 4 (fonts-font-awesome, SIL OFL 1.1). */
 std::string defaultLabelFont();
 std::string defaultFallbackFont();
+std::string defaultIconFont();
 
 } // namespace loamap::prep

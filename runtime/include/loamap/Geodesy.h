@@ -13,4 +13,9 @@ namespace loamap {
 glm::dvec3 geodeticToEnu(double originLatDeg, double originLonDeg, double originHeightM,
                          double latDeg, double lonDeg, double heightM);
 
+/** The inverse: local ENU metres about the origin to latitude, longitude (degrees) and height
+ *  (metres above the ellipsoid). */
+glm::dvec3 enuToGeodetic(double originLatDeg, double originLonDeg, double originHeightM,
+                         const glm::dvec3 &enuM);
+
 } // namespace loamap

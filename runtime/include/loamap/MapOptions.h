@@ -218,6 +218,27 @@ struct LabelOptions {
     float maxTurnDeg = 45.0f; ///< a road label's summed turn within a glyph's window
     float gridPx = 25.0f;     ///< the collision grid's cell
     float paddingPx = 2.0f;   ///< kept free around every glyph
+    /** Points of interest: icon + name (the pack's POIs). */
+    bool pois = true;
+    float iconSizePx = 18.0f; ///< POI icon size (CSS px)
+    glm::vec4 poiFill{0.25f, 0.25f, 0.30f, 1.0f};
+    glm::vec4 poiHalo{1.0f, 1.0f, 1.0f, 0.92f};
+    /** POI icons by group: food and drink, shops, health, transport, sights and culture,
+     *  leisure, services (loamap::poiIconGroup). */
+    std::array<glm::vec4, 7> iconColours{{{0.85f, 0.45f, 0.10f, 1.0f},
+                                          {0.55f, 0.30f, 0.70f, 1.0f},
+                                          {0.80f, 0.15f, 0.20f, 1.0f},
+                                          {0.15f, 0.40f, 0.80f, 1.0f},
+                                          {0.55f, 0.35f, 0.20f, 1.0f},
+                                          {0.20f, 0.55f, 0.25f, 1.0f},
+                                          {0.35f, 0.40f, 0.45f, 1.0f}}};
+    /** A POI shows while the area it serves (a radius of 15 m x 2^(rank / 48)) spans at least
+     *  this many CSS px on screen: minor POIs leave first as the camera rises. */
+    float poiServedPx = 40.0f;
+    /** At most one POI per square of this side (CSS px): the stated density cap. */
+    float poiCellPx = 100.0f;
+    /** The pack's attribution (its sources' notices) in the bottom-right corner. */
+    bool attribution = true;
 };
 
 struct MapOptions {

@@ -5,6 +5,7 @@
 #include <loamap/CameraController.h>
 #include <loamap/Landmarks.h>
 #include <loamap/Lenses.h>
+#include <loamap/MapContent.h>
 #include <loamap/MapOptions.h>
 #include <loamap/Navigation.h>
 #include <loamap/NonLinearView.h>
@@ -112,6 +113,28 @@ class MapRenderer {
      *  for the current camera into an internal framebuffer. Changes no animation state: the
      *  landmarks keep the selection and displacement of the last rendered frame. */
     std::uint32_t pick(int x, int y, int width, int height);
+
+    /** What is under pixel (x, y): a marker, a POI, the user's position (as drawn in the last
+     *  frame), else pick()'s feature. */
+    Hit hit(int x, int y, int width, int height);
+    /** The features drawn in the window rectangle [x0, x1) x [y0, y1) (pixels, y down), from
+     *  the id pass for the current camera, in ascending id order. */
+    std::vector<std::uint32_t> queryRect(int x0, int y0, int x1, int y1, int width, int height);
+    /** The pack's record of feature `id`; nothing for an unknown id. */
+    std::optional<FeatureInfo> featureInfo(std::uint32_t id) const;
+    /** POI `index` of the pack (loamap-inspect --pois); nothing when out of range. */
+    std::optional<PoiInfo> poiInfo(std::uint32_t index) const;
+    /** The notices the pack's sources ask to be shown (drawn in the corner unless
+     *  LabelOptions::attribution is off). */
+    const std::vector<std::string> &attribution() const noexcept;
+
+    /** Adds or replaces (same id) a marker. InvalidArgument names the problem: an id above
+     *  kMaxMarkerId, an image of the wrong size or over kMaxMarkerSidePx, an anchor outside
+     *  0..1, a position not finite or farther than 1 km outside the pack, too many markers. */
+    Result<void> setMarker(const Marker &marker);
+    /** False when there is no such marker. */
+    bool removeMarker(std::uint32_t id);
+    const std::vector<Marker> &markers() const noexcept;
 
     const pack::Manifest &manifest() const noexcept;
 

@@ -54,11 +54,10 @@ template <> struct NameTable<LensCut> {
 
 template <> struct NameTable<pack::LabelKind> {
     static constexpr std::pair<pack::LabelKind, std::string_view> kNames[] = {
-        {pack::LabelKind::Road, "road"},
-        {pack::LabelKind::Landmark, "landmark"},
-        {pack::LabelKind::Place, "place"},
-        {pack::LabelKind::Water, "water"},
-        {pack::LabelKind::Contour, "contour"}};
+        {pack::LabelKind::Road, "road"},       {pack::LabelKind::Landmark, "landmark"},
+        {pack::LabelKind::Place, "place"},     {pack::LabelKind::Water, "water"},
+        {pack::LabelKind::Contour, "contour"}, {pack::LabelKind::Poi, "poi"},
+        {pack::LabelKind::Charset, "charset"}};
 };
 
 /** A feature's kind as loamap-inspect and loamap-view print it ("building", "road", ...). */

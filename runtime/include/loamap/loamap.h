@@ -293,4 +293,7 @@ loamap_status loamap_pick(loamap_renderer *r, int x, int y, int width, int heigh
 }
 #endif
 
+/* Map content: markers, picks that say what they hit, feature and POI records, attribution. */
+#include "loamap_content.h"
+
 #endif

@@ -21,6 +21,9 @@ struct loamap_renderer {
     loamap::CameraController controller;
     double clockS = 0.0;
     int width = 0, height = 0;
+    // What loamap_feature_info, loamap_poi_info and loamap_attribution hand out (loamap_content).
+    std::string infoKind, infoName, infoSource, poiCategory, poiName, poiType;
+    mutable std::string attribution; // joined on first use
 };
 
 namespace loamap_capi {

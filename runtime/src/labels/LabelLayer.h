@@ -5,6 +5,7 @@
 
 #include "labels/LabelPass.h"
 #include "labels/LabelPlacer.h"
+#include "labels/MarkerPass.h"
 
 #include <loamap/Camera.h>
 #include <loamap/MapRenderer.h>
@@ -15,11 +16,14 @@ class LabelLayer {
   public:
     explicit LabelLayer(const pack::Manifest &manifest)
         : mPlacer(manifest), mPass(manifest.glyphs) {}
-    /** Places and draws this frame's labels into `stats`. */
-    void draw(const gl::Program &program, const Camera &camera, const Bend &bend, int width,
-              int height, const LabelOptions &options, std::optional<double> timeS,
-              std::span<const LandmarkState> landmarks,
-              std::span<const ContourLabelAnchor> contours, FrameStats &stats);
+    /** Places and draws this frame's labels, POIs, markers and attribution into `stats`. */
+    void draw(const gl::Program &program, const gl::Program &markerProgram, const Camera &camera,
+              const Bend &bend, int width, int height, const LabelOptions &options,
+              std::optional<double> timeS, std::span<const LandmarkState> landmarks,
+              std::span<const ContourLabelAnchor> contours, const LabelExtras &extras,
+              FrameStats &stats);
+    /** The markers' images changed (GL: the image atlas is rebuilt). */
+    void setMarkers(std::span<const Marker> markers) { mMarkers.setMarkers(markers); }
     /** The labels placed in the last frame (fading ones included). */
     const LabelFrame &frame() const noexcept { return mFrame; }
     /** No label of the last frame is fading in or out. */
@@ -29,6 +33,7 @@ class LabelLayer {
   private:
     LabelPlacer mPlacer;
     LabelPass mPass;
+    MarkerPass mMarkers;
     LabelFrame mFrame;
 };
 

@@ -11,12 +11,17 @@
 
 namespace loamap {
 
-/** The quads of `glyphs`: 4 vertices (x, y px, u, v, opacity) each, 6 indices. */
+/** The quads of `glyphs`: 4 vertices each (x, y px, u, v, opacity, screen px per SDF unit,
+ *  then the fill and halo RGBA8 as the bits of two floats), 6 indices. */
 struct GlyphQuads {
     std::vector<float> vertices;
     std::vector<std::uint32_t> indices;
 };
-GlyphQuads glyphQuads(std::span<const PlacedGlyph> glyphs, const pack::GlyphAtlas &atlas);
+inline constexpr std::size_t kGlyphVertexFloats = 8;
+GlyphQuads glyphQuads(std::span<const PlacedGlyph> glyphs, const pack::GlyphAtlas &atlas,
+                      const LabelOptions &options);
+/** A glyph style's fill and halo (PlacedGlyph::style) as RGBA8, red in the low byte. */
+std::array<std::uint32_t, 2> glyphColours(std::uint8_t style, const LabelOptions &options);
 
 class LabelPass {
   public:

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "LabelPlacer.h"
 
+#include "labels/LabelGeometry.h"
+
 #include <loamap/Planar.h>
 
 #include <algorithm>
@@ -9,107 +11,69 @@
 
 namespace loamap {
 
-namespace {
-
-constexpr float kPi = 3.14159265358979f;
-
-// Occupied boxes in a screen grid.
-class CollisionGrid {
-  public:
-    CollisionGrid(int width, int height, float cellPx)
-        : mCell(std::max(cellPx, 4.0f)), mW(int(std::ceil(float(width) / mCell)) + 1),
-          mH(int(std::ceil(float(height) / mCell)) + 1), mCells(std::size_t(mW) * mH) {}
-    bool free(const std::array<float, 4> &b) const {
-        bool ok = true;
-        visit(b, [&](const std::vector<std::array<float, 4>> &cell) {
-            for (const auto &o : cell)
-                ok = ok && (b[2] <= o[0] || b[0] >= o[2] || b[3] <= o[1] || b[1] >= o[3]);
-        });
-        return ok;
-    }
-    void insert(const std::array<float, 4> &b) {
-        visit(b, [&](std::vector<std::array<float, 4>> &cell) { cell.push_back(b); });
-    }
-
-  private:
-    template <typename Fn> void visit(const std::array<float, 4> &b, Fn &&fn) const {
-        const_cast<CollisionGrid *>(this)->visitMut(b, fn);
-    }
-    template <typename Fn> void visitMut(const std::array<float, 4> &b, Fn &&fn) {
-        const int x0 = std::clamp(int(b[0] / mCell), 0, mW - 1),
-                  x1 = std::clamp(int(b[2] / mCell), 0, mW - 1);
-        const int y0 = std::clamp(int(b[1] / mCell), 0, mH - 1),
-                  y1 = std::clamp(int(b[3] / mCell), 0, mH - 1);
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x)
-                fn(mCells[std::size_t(y) * mW + x]);
-    }
-    float mCell;
-    int mW, mH;
-    std::vector<std::vector<std::array<float, 4>>> mCells;
-};
-
-// A screen polyline with cumulative arc lengths.
-struct Path {
-    std::vector<glm::vec2> p;
-    std::vector<float> s;
-    float length() const { return s.empty() ? 0.0f : s.back(); }
-    // Point and unit tangent at arc length a (clamped).
-    void at(float a, glm::vec2 &point, glm::vec2 &tangent) const {
-        std::size_t i = std::size_t(std::upper_bound(s.begin(), s.end(), a) - s.begin());
-        i = std::clamp<std::size_t>(i, 1, p.size() - 1);
-        const float seg = std::max(s[i] - s[i - 1], 1e-6f);
-        const float t = std::clamp((a - s[i - 1]) / seg, 0.0f, 1.0f);
-        point = glm::mix(p[i - 1], p[i], t);
-        tangent = (p[i] - p[i - 1]) / seg;
-    }
-    // Summed absolute turn (radians) of the vertices within [a0, a1].
-    float turn(float a0, float a1) const {
-        float sum = 0.0f;
-        for (std::size_t i = 1; i + 1 < p.size(); ++i) {
-            if (s[i] < a0 || s[i] > a1) continue;
-            const glm::vec2 u = p[i] - p[i - 1], v = p[i + 1] - p[i];
-            if (glm::length(u) < 1e-4f || glm::length(v) < 1e-4f) continue;
-            sum += std::abs(std::atan2(u.x * v.y - u.y * v.x, glm::dot(u, v)));
-        }
-        return sum;
-    }
-};
-
+using namespace labels;
 using Layout = LabelLayout;
 
-void addGlyph(Layout &out, const pack::GlyphInfo &g, glm::vec2 centre, float angle, float scale,
-              std::uint16_t index, float pad) {
-    out.glyphs.push_back({centre, angle, scale, index, 1.0f});
-    // The rotated glyph rectangle's bounds.
-    const float hw = 0.5f * g.width * scale, hh = 0.5f * g.height * scale;
-    const float c = std::abs(std::cos(angle)), s = std::abs(std::sin(angle));
-    const float ex = hw * c + hh * s + pad, ey = hw * s + hh * c + pad;
-    const std::array<float, 4> b{centre.x - ex, centre.y - ey, centre.x + ex, centre.y + ey};
-    if (g.width > 0 && g.height > 0) {
-        out.boxes.push_back(b);
-        out.tight.push_back({b[0] + pad, b[1] + pad, b[2] - pad, b[3] - pad});
-        out.tightAngles.push_back(angle);
-    }
-    out.bbox = {std::min(out.bbox[0], b[0]), std::min(out.bbox[1], b[1]),
-                std::max(out.bbox[2], b[2]), std::max(out.bbox[3], b[3])};
-}
+namespace {
 
-// The glyph's bitmap centre relative to its pen position, in atlas pixels (x right, y up).
-glm::vec2 bitmapCentre(const pack::GlyphInfo &g) {
-    return {float(g.left) + 0.5f * g.width, float(g.top) - 0.5f * g.height};
+// UTF-8 to codepoints (invalid bytes skipped: the pack's text was cleaned offline).
+std::vector<std::uint32_t> codepoints(const std::string &s) {
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < s.size();) {
+        const auto c = std::uint8_t(s[i]);
+        const int n = c < 0x80         ? 1
+                      : (c >> 5) == 6  ? 2
+                      : (c >> 4) == 14 ? 3
+                      : (c >> 3) == 30 ? 4
+                                       : 0;
+        if (n == 0 || i + std::size_t(n) > s.size()) {
+            ++i;
+            continue;
+        }
+        std::uint32_t cp = n == 1 ? c : c & (0x7F >> n);
+        for (int k = 1; k < n; ++k)
+            cp = cp << 6 | (std::uint8_t(s[i + std::size_t(k)]) & 0x3F);
+        out.push_back(cp);
+        i += std::size_t(n);
+    }
+    return out;
 }
 
 } // namespace
 
 LabelPlacer::LabelPlacer(const pack::Manifest &m) : mManifest(m) {
+    mPoiOfLabel.assign(m.labels.size(), kNoIndex);
+    for (std::uint32_t i = 0; i < m.pois.size(); ++i)
+        mPoiOfLabel[m.pois[i].label] = i;
     for (const pack::Label &l : m.labels) {
+        if (l.kind == pack::LabelKind::Charset) {
+            const std::vector<std::uint32_t> cps = codepoints(l.text);
+            if (cps.size() != l.glyphs.size()) continue;
+            for (std::size_t i = 0; i < cps.size(); ++i) {
+                const float next = i + 1 < cps.size() ? l.glyphs[i + 1].xPx : l.advancePx;
+                mCharset[cps[i]] = {l.glyphs[i].glyph, next - l.glyphs[i].xPx};
+            }
+        }
         if (l.kind != pack::LabelKind::Contour || l.glyphs.size() != l.text.size()) continue;
         for (std::size_t i = 0; i < l.glyphs.size(); ++i) {
             const float next = i + 1 < l.glyphs.size() ? l.glyphs[i + 1].xPx : l.advancePx;
             mDigits[l.text[i]] = {l.glyphs[i].glyph, next - l.glyphs[i].xPx};
         }
     }
+}
+
+pack::Label LabelPlacer::charsetLabel(const std::string &utf8) const {
+    pack::Label l;
+    l.text = utf8;
+    float pen = 0.0f;
+    for (std::uint32_t cp : codepoints(utf8)) {
+        auto it = mCharset.find(cp);
+        if (it == mCharset.end()) continue;
+        l.glyphs.push_back({it->second.first, pen, 0.0f});
+        pen += it->second.second;
+    }
+    l.advancePx = pen;
+    return l;
 }
 
 void LabelPlacer::setRoute(std::span<const glm::dvec2> route) {
@@ -134,19 +98,25 @@ void LabelPlacer::setRoute(std::span<const glm::dvec2> route) {
 LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
                               const LabelOptions &o, std::optional<double> timeS,
                               std::span<const LandmarkState> landmarks,
-                              std::span<const ContourLabelAnchor> contours) {
+                              std::span<const ContourLabelAnchor> contours,
+                              const LabelExtras &extras) {
     const auto t0 = std::chrono::steady_clock::now();
     LabelFrame frame;
     const auto &labels = mManifest.labels;
     const pack::GlyphAtlas &atlas = mManifest.glyphs;
-    if (!o.enabled || labels.empty() || atlas.empty() || width <= 0 || height <= 0) {
+    if (width <= 0 || height <= 0) return frame;
+    if (!o.enabled || labels.empty() || atlas.empty()) {
+        // No labels: the attribution and the markers still show.
         mOpacity.clear();
+        CollisionGrid grid(width, height, o.gridPx * std::max(o.devicePixelRatio, 0.1f));
+        placeFixed(frame, grid, project, width, height, o, extras);
         return frame;
     }
     const float dpr = std::max(o.devicePixelRatio, 0.1f);
     const float scale = o.sizePx * dpr / std::max(atlas.emPx, 1.0f);
     const float pad = o.paddingPx * dpr, repeat = std::max(o.repeatPx * dpr, 50.0f);
     const float maxTurn = o.maxTurnDeg * kPi / 180.0f;
+    const float iconScale = o.iconSizePx * dpr / std::max(atlas.emPx, 1.0f);
     std::unordered_map<std::uint32_t, const LandmarkState *> enhanced;
     for (const LandmarkState &l : landmarks)
         enhanced[l.featureId] = &l;
@@ -180,7 +150,9 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
     std::vector<const pack::Label *> slots;
     std::vector<std::uint32_t> ids;
     for (std::uint32_t i = 0; i < labels.size(); ++i)
-        if (labels[i].kind != pack::LabelKind::Contour)
+        if (labels[i].kind != pack::LabelKind::Contour &&
+            labels[i].kind != pack::LabelKind::Charset &&
+            (o.pois || labels[i].kind != pack::LabelKind::Poi))
             slots.push_back(&labels[i]), ids.push_back(i);
     for (std::size_t k = 0; k < dynamic.size(); ++k)
         slots.push_back(&dynamic[k]), ids.push_back(dynamicIds[k]);
@@ -266,6 +238,21 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
         glm::dvec2 px;
         if (!project(anchor, px)) continue;
         Layout out;
+        if (l.kind == pack::LabelKind::Poi) {
+            const std::uint32_t poi = mPoiOfLabel[ids[li]];
+            if (poi == kNoIndex) continue;
+            // Thinned with distance: shown while the area it serves spans poiServedPx.
+            glm::dvec2 edge;
+            const double r = poiServedRadiusM(l.rank);
+            if (!project(anchor + glm::dvec3(r, 0.0, 0.0), edge) ||
+                glm::distance(edge, px) < o.poiServedPx * dpr)
+                continue;
+            layoutPoi(out, l, mManifest.pois[poi], atlas, glm::vec2(px), scale, iconScale, pad);
+            out.poi = poi;
+            stamp(out, li);
+            if (inFrame(out.bbox)) layouts[li].push_back(std::move(out));
+            continue;
+        }
         const float lift = l.kind == pack::LabelKind::Landmark ? 0.9f * atlas.emPx * scale : 0.0f;
         const glm::vec2 origin(float(px.x) - 0.5f * l.advancePx * scale,
                                float(px.y) - lift + 0.33f * atlas.emPx * scale);
@@ -291,14 +278,17 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
             return 0;
         case pack::LabelKind::Place:
             return 1;
-        case pack::LabelKind::Road:
+        case pack::LabelKind::Poi:
             return 2;
-        case pack::LabelKind::Water:
+        case pack::LabelKind::Road:
             return 3;
-        case pack::LabelKind::Contour:
+        case pack::LabelKind::Water:
             return 4;
+        case pack::LabelKind::Contour:
+        case pack::LabelKind::Charset:
+            return 5;
         }
-        return 5;
+        return 6;
     };
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
         const bool sa = mOpacity.count(ids[a]) > 0, sb = mOpacity.count(ids[b]) > 0;
@@ -329,6 +319,16 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
         return !inFrame(ahead);
     };
     CollisionGrid grid(width, height, o.gridPx * dpr);
+    placeFixed(frame, grid, project, width, height, o, extras);
+    // The POI density cap: one per poiCellPx square.
+    const float poiCell = std::max(o.poiCellPx * dpr, 1.0f);
+    std::unordered_map<std::int64_t, bool> poiCells;
+    auto cellOf = [&](const Layout &lay) {
+        const float cx = 0.5f * (lay.icon[0] + lay.icon[2]),
+                    cy = 0.5f * (lay.icon[1] + lay.icon[3]);
+        return std::int64_t(std::floor(cx / poiCell)) * 65536 +
+               std::int64_t(std::floor(cy / poiCell));
+    };
     // What is drawn, in priority order: (id, layouts).
     std::vector<std::pair<std::uint32_t, std::vector<const Layout *>>> drawn;
     std::unordered_map<std::uint32_t, float> next;
@@ -350,6 +350,7 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
             for (const auto &b : lay.boxes)
                 ok = ok && grid.free(b);
             if (!ok || crowded(lay)) continue;
+            if (lay.poi != kNoIndex && !poiCells.emplace(cellOf(lay), true).second) continue;
             for (const auto &b : lay.boxes)
                 grid.insert(b);
             lays.push_back(&lay);
@@ -392,6 +393,7 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
             }
             pl.glyphBoxesPx = lay->tight;
             pl.glyphAnglesRad = lay->tightAngles;
+            pl.poi = lay->poi, pl.iconPx = lay->icon;
             frame.labels.push_back(std::move(pl));
         }
     }

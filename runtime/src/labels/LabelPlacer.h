@@ -4,7 +4,10 @@
 // flipped upright, rejected where the path turns too much under a glyph, repeated along long
 // roads), landmark names above the scaled and displaced landmark, place and water names at
 // their points. Priorities: labels already shown, then landmarks, places, roads by class and
-// length, water. Collisions in a screen grid; fades in and out. Pure (no GL).
+// length, water. Points of interest: an icon with the name beside it, thinned by rank with
+// distance and by a density cap; the app's markers: an image with an optional text, placed
+// first. The pack's attribution sits in the bottom-right corner. Collisions in one screen
+// grid; fades in and out. Pure (no GL).
 #pragma once
 
 #include "terrain/TerrainPass.h"
@@ -24,6 +27,17 @@
 
 namespace loamap {
 
+namespace labels {
+class CollisionGrid;
+}
+
+/** A glyph's colours: label text, POI names, the attribution, POI icons of group g
+ *  (kGlyphIcon + g: LabelOptions::iconColours). */
+inline constexpr std::uint8_t kGlyphText = 0, kGlyphPoiText = 1, kGlyphAttribution = 2,
+                              kGlyphIcon = 3;
+/** The colour group of a POI category's icon (LabelOptions::iconColours). */
+int poiIconGroup(pack::PoiCategory category);
+
 /** A glyph to draw: its centre (window pixels, y down), rotation (radians, clockwise on
  *  screen from +x), scale (screen px per atlas px) and opacity. */
 struct PlacedGlyph {
@@ -31,6 +45,28 @@ struct PlacedGlyph {
     float angleRad = 0.0f;
     float scale = 1.0f;
     std::uint16_t glyph = 0;
+    float opacity = 1.0f;
+    std::uint8_t style = kGlyphText; ///< its colours (LabelPass)
+};
+
+inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
+
+/** An app's marker as the placer sees it: its point drawn (ENU, on the ground), its image's
+ *  size in CSS pixels and anchor (0..1 of the image: the pixel that sits on the point). */
+struct MarkerCandidate {
+    std::uint32_t id = 0;
+    glm::dvec3 pointEnu{0.0};
+    int widthPx = 0, heightPx = 0;
+    glm::vec2 anchor{0.5f, 1.0f};
+    std::string text;
+    int priority = 0;
+    bool alwaysOnTop = false; ///< drawn whatever it overlaps (else hidden by higher markers)
+};
+
+/** A marker image to draw: the marker, its rectangle (window px, y down) and opacity. */
+struct PlacedImage {
+    std::uint32_t marker = 0;
+    std::array<float, 4> rectPx{};
     float opacity = 1.0f;
 };
 
@@ -43,7 +79,12 @@ struct PlacedLabel {
     std::vector<std::array<float, 4>> glyphBoxesPx;
     std::vector<float> glyphAnglesRad; ///< each glyph's baseline from +x (y down); |a| <= 90°
     float opacity = 1.0f;
+    std::uint32_t poi = kNoIndex;    ///< index in the manifest's POIs
+    std::uint32_t marker = kNoIndex; ///< the marker's id (markers: label = kMarkerSlot | id)
+    std::array<float, 4> iconPx{};   ///< POIs: the icon's box; markers: the image
 };
+/** Slot ids of markers in PlacedLabel::label (they fade like labels). */
+inline constexpr std::uint32_t kMarkerSlot = 0x40000000u;
 
 /** One placement of a label: its glyphs, their padded boxes (what collides) and their own. */
 struct LabelLayout {
@@ -54,13 +95,23 @@ struct LabelLayout {
     std::vector<std::array<float, 4>> boxes, tight; ///< of the glyphs with a bitmap
     std::vector<float> tightAngles;                 ///< their angles
     std::array<float, 4> bbox{1e30f, 1e30f, -1e30f, -1e30f};
+    std::uint32_t poi = kNoIndex, marker = kNoIndex;
+    std::array<float, 4> icon{}; ///< the POI's icon or the marker's image
 };
 
 struct LabelFrame {
     std::vector<PlacedGlyph> glyphs;
+    std::vector<PlacedImage> images; ///< marker images, below the glyphs
     std::vector<PlacedLabel> labels;
-    std::size_t candidates = 0; ///< labels with a position on screen this frame
+    std::size_t candidates = 0;           ///< labels with a position on screen this frame
+    std::array<float, 4> attributionPx{}; ///< the attribution's box (empty: none drawn)
     double placementMs = 0.0;
+};
+
+/** What a frame places beside the pack's labels. */
+struct LabelExtras {
+    std::span<const MarkerCandidate> markers;
+    bool attribution = true; ///< the pack's attribution in the bottom-right corner
 };
 
 /** World point (drawn position, ENU) to window pixels (y down); false behind the camera. */
@@ -74,7 +125,8 @@ class LabelPlacer {
      *  labels show at once and dropped ones vanish. `landmarks`: this frame's enhanced ones. */
     LabelFrame place(const ProjectFn &project, int width, int height, const LabelOptions &options,
                      std::optional<double> timeS, std::span<const LandmarkState> landmarks,
-                     std::span<const ContourLabelAnchor> contours = {});
+                     std::span<const ContourLabelAnchor> contours = {},
+                     const LabelExtras &extras = {});
 
     /** Road labels along `routeM` (local metres) rank first (after the labels shown); empty
      *  clears them. A road label is on the route when half its points lie within 25 m of it. */
@@ -90,6 +142,15 @@ class LabelPlacer {
     std::vector<bool> mOnRoute;                                    // by label
     // The pack's digit template (a LabelKind::Contour label): glyph and advance by character.
     std::unordered_map<char, std::pair<std::uint16_t, float>> mDigits;
+    // The pack's charset (a LabelKind::Charset label): glyph and advance by codepoint.
+    std::unordered_map<std::uint32_t, std::pair<std::uint16_t, float>> mCharset;
+    std::vector<std::uint32_t> mPoiOfLabel; // by label: its POI, or kNoIndex
+    /** `utf8` laid out from the charset (characters it lacks left out) as a label. */
+    pack::Label charsetLabel(const std::string &utf8) const;
+    /** What goes into the grid before any label: the attribution, then the markers by
+     *  priority (PointLayouts.cpp). */
+    void placeFixed(LabelFrame &frame, labels::CollisionGrid &grid, const ProjectFn &project,
+                    int width, int height, const LabelOptions &o, const LabelExtras &extras) const;
 };
 
 } // namespace loamap

@@ -74,7 +74,7 @@ Result<std::vector<Label>> decodeLabels(std::span<const std::uint8_t> payload, s
     std::vector<Label> out(count);
     for (Label &l : out) {
         const std::uint8_t kind = r.u8();
-        if (kind > std::uint8_t(LabelKind::Contour)) return bad("unknown label kind");
+        if (kind >= kLabelKindCount) return bad("unknown label kind");
         l.kind = LabelKind(kind);
         l.rank = r.u8();
         const std::uint64_t f = r.v();

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "ContentColumns.h"
 #include "FeatureColumns.h"
 #include "LabelColumns.h"
 #include "RoadColumns.h"
@@ -200,7 +201,9 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionTerrain, kTerrainRecordSize},
         {kSectionRoads, 0},
         {kSectionLabels, 0},
-        {kSectionGlyphs, 0}};
+        {kSectionGlyphs, 0},
+        {kSectionPois, 0},
+        {kSectionAttribution, 0}};
     const std::map<std::uint32_t, std::uint32_t> maxCounts = {
         {kSectionOrigin, 1},
         {kSectionLoas, kMaxLoas},
@@ -212,7 +215,9 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionTerrain, 1},
         {kSectionRoads, kMaxRoads},
         {kSectionLabels, kMaxLabels},
-        {kSectionGlyphs, kMaxAtlasGlyphs}};
+        {kSectionGlyphs, kMaxAtlasGlyphs},
+        {kSectionPois, kMaxPois},
+        {kSectionAttribution, kMaxAttributionStrings}};
     std::map<std::uint32_t, SectionView> sections;
     ByteCursor c(manifestBytes);
     while (c.remaining() > 0) {
@@ -389,6 +394,17 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
                 (m.features.empty() || l.featureId > m.features.back().id))
                 return bad(ErrorCode::BadFormat, "labels: a label's feature is not in the pack");
         m.labels = std::move(*labels);
+    }
+    if (auto it = sections.find(kSectionPois); it != sections.end()) {
+        auto pois =
+            decodePois(it->second.payload, it->second.count, m.labels, m.glyphs.glyphs.size());
+        if (!pois) return bad(pois.error().code, pois.error().message);
+        m.pois = std::move(*pois);
+    }
+    if (auto it = sections.find(kSectionAttribution); it != sections.end()) {
+        auto notices = decodeAttribution(it->second.payload, it->second.count);
+        if (!notices) return bad(notices.error().code, notices.error().message);
+        m.attribution = std::move(*notices);
     }
     return PackReader(std::move(storage), std::move(m), std::move(path));
 }

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "ContentColumns.h"
 #include "FeatureColumns.h"
 #include "LabelColumns.h"
 #include "RoadColumns.h"
@@ -105,7 +106,17 @@ std::vector<std::uint8_t> serializeManifest(const Manifest &m) {
             const auto bytes = encodeLabels(m.labels);
             w.putBytes(bytes.data(), bytes.size());
         });
+        if (!m.pois.empty())
+            section(w, kSectionPois, m.pois.size(), [&] {
+                const auto bytes = encodePois(m.pois);
+                w.putBytes(bytes.data(), bytes.size());
+            });
     }
+    if (!m.attribution.empty())
+        section(w, kSectionAttribution, m.attribution.size(), [&] {
+            const auto bytes = encodeAttribution(m.attribution);
+            w.putBytes(bytes.data(), bytes.size());
+        });
     section(w, kSectionTerrain, m.terrain.present ? 1 : 0, [&] {
         if (!m.terrain.present) return;
         w.put<float>(m.terrain.minM);
@@ -126,9 +137,11 @@ serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
     if (m.loas.size() > kMaxLoas || m.tiles.size() > kMaxTiles ||
         m.features.size() > kMaxFeatures || m.landmarks.size() > kMaxLandmarkRecords ||
         m.roads.roads.size() > kMaxRoads || m.roads.nodesM.size() > kMaxRoadNodes ||
-        m.labels.size() > kMaxLabels || m.glyphs.glyphs.size() > kMaxAtlasGlyphs)
+        m.labels.size() > kMaxLabels || m.glyphs.glyphs.size() > kMaxAtlasGlyphs ||
+        m.pois.size() > kMaxPois || m.attribution.size() > kMaxAttributionStrings)
         return fail(ErrorCode::InvalidArgument,
-                    "pack exceeds a format limit (LOAs, tiles, features, landmarks or roads)");
+                    "pack exceeds a format limit (LOAs, tiles, features, landmarks, roads, labels, "
+                    "POIs or attribution)");
     std::uint64_t offset = 0;
     for (std::size_t i = 0; i < blobs.size(); ++i) {
         m.tiles[i].offset = offset;

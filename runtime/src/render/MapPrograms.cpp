@@ -8,6 +8,7 @@
 #include <loamap/shaders/label.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
+#include <loamap/shaders/marker.h>
 #include <loamap/shaders/puck.h>
 #include <loamap/shaders/route.h>
 #include <loamap/shaders/sky.h>
@@ -36,6 +37,7 @@ Result<MapPrograms> MapPrograms::build() {
         {shaders::feature_state::kName, shaders::feature_state::kVertex,
          shaders::feature_state::kFragment, &out.featureState},
         {shaders::label::kName, shaders::label::kVertex, shaders::label::kFragment, &out.label},
+        {shaders::marker::kName, shaders::marker::kVertex, shaders::marker::kFragment, &out.marker},
     };
     for (const auto &row : table) {
         Result<gl::Program> built = gl::Program::build(row.name, row.vertex, row.fragment);

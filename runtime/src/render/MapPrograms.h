@@ -14,7 +14,7 @@ struct MapPrograms {
     gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
     gl::Program sky{gl::NoCreate}, ground{gl::NoCreate}, route{gl::NoCreate};
     gl::Program puck{gl::NoCreate};
-    gl::Program featureState{gl::NoCreate}, label{gl::NoCreate};
+    gl::Program featureState{gl::NoCreate}, label{gl::NoCreate}, marker{gl::NoCreate};
 
     /** Compiles and links them all; a Shader error names the program and carries the log. */
     static Result<MapPrograms> build();

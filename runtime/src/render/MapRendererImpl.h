@@ -68,6 +68,8 @@ struct MapRenderer::Impl {
     RouteTrack routeTrack;       // the fixes matched to the route, its maneuvers
     LocationTrack locationTrack; // the shown position between fixes
     PuckPass puck;
+    std::vector<Marker> markers;                   // the app's, by id
+    std::vector<MarkerCandidate> markerCandidates; // this frame's, on the ground drawn
     ShownLocation shownLocation; // this frame's (MapRenderer::render), on the ground at:
     double shownGroundZ = 0.0;
     LandmarkTable table;    // what the frame selects landmarks from (task-adaptive)
@@ -301,9 +303,9 @@ struct MapRenderer::Impl {
                                            shownGroundZ, options.labels.devicePixelRatio);
             f.stats.drawCalls += shownLocation.accuracyM > 0.0 ? 3 : 2;
         }
-        labels->draw(programs.label, camera, f.bend, width, height, options.labels, appTimeS,
-                     landmarks.active(), terrainPass.contourAnchors(),
-                     f.stats); // last, in screen space
+        labels->draw(programs.label, programs.marker, camera, f.bend, width, height, options.labels,
+                     appTimeS, landmarks.active(), terrainPass.contourAnchors(),
+                     {markerCandidates, true}, f.stats); // last, in screen space
         LOAMAP_GL_CHECK("MapRenderer::render");
         return f.stats;
     }

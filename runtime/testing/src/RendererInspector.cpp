@@ -2,6 +2,7 @@
 #include "loa/LoaSelection.h"
 #include "render/MapRendererImpl.h"
 
+#include <loamap/Names.h>
 #include <loamap/testing/RendererInspector.h>
 
 #include <chrono>
@@ -41,12 +42,22 @@ const std::vector<LandmarkState> &RendererInspector::activeLandmarks() const noe
 std::vector<DrawnLabel> RendererInspector::drawnLabels() const {
     std::vector<DrawnLabel> out;
     for (const PlacedLabel &p : mMap.mImpl->labels->frame().labels) {
-        DrawnLabel d{p.label, p.text, p.kind, p.bboxPx, p.glyphBoxesPx, {}, p.opacity};
+        DrawnLabel d{};
+        d.label = p.label, d.text = p.text, d.kind = p.kind, d.bboxPx = p.bboxPx;
+        d.glyphsPx = p.glyphBoxesPx, d.opacity = p.opacity;
         for (float a : p.glyphAnglesRad)
             d.glyphAnglesDeg.push_back(a * 57.29577951308232f);
+        d.kindName = p.marker != kNoIndex ? "marker" : std::string(nameOf(p.kind));
+        d.poi = p.poi, d.marker = p.marker, d.iconPx = p.iconPx;
+        if (p.poi != kNoIndex)
+            d.category = std::string(pack::poiCategoryName(mMap.manifest().pois[p.poi].category));
         out.push_back(std::move(d));
     }
     return out;
+}
+
+std::array<float, 4> RendererInspector::attributionPx() const {
+    return mMap.mImpl->labels->frame().attributionPx;
 }
 
 Bend RendererInspector::currentBend() const { return mMap.mImpl->bend(); }

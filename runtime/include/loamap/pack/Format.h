@@ -14,8 +14,9 @@ namespace loamap::pack {
 
 inline constexpr char kMagic[8] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', '\0'};
 /** 2: FEAT.lastLoa; 3: road outline style classes; 4: tiles span LOAs (each thing stored
- *  once), LOAMAP_prisms city tiles, KHR_draco / EXT_meshopt mesh tiles. */
-inline constexpr std::uint32_t kFormatVersion = 4;
+ *  once), LOAMAP_prisms city tiles, KHR_draco / EXT_meshopt mesh tiles; 5: POI and charset
+ *  labels, the POIS and ATTR sections. */
+inline constexpr std::uint32_t kFormatVersion = 5;
 
 /** Builds a little-endian FourCC, e.g. fourcc("LOAS"). */
 constexpr std::uint32_t fourcc(const char (&s)[5]) {
@@ -241,6 +242,18 @@ inline constexpr std::uint32_t kMaxLabelGlyphs = 256;
 inline constexpr std::uint32_t kMaxLabelPoints = 1u << 16;
 inline constexpr std::uint32_t kMaxAtlasSide = 4096;
 inline constexpr std::uint32_t kMaxAtlasGlyphs = 1u << 16;
+
+/** Points of interest (optional; Pois.h), count = POIs; payload varints per POI, in label
+ *  order: v label index delta (from the previous POI's; the first from 0; the label, of kind
+ *  Poi, holds the name, point and rank), z OSM id delta (from the previous POI's), u8 OSM type
+ *  (0 node, 1 way, 2 relation), u8 category (< kPoiCategoryCount), v icon glyph (atlas). */
+inline constexpr std::uint32_t kSectionPois = fourcc("POIS");
+inline constexpr std::uint32_t kMaxPois = 1u << 20;
+/** Attribution (optional): the sources' notices to show with the map, count = strings;
+ *  payload per string v length (1..kMaxAttributionText) + UTF-8 bytes. */
+inline constexpr std::uint32_t kSectionAttribution = fourcc("ATTR");
+inline constexpr std::uint32_t kMaxAttributionText = 512;
+inline constexpr std::uint32_t kMaxAttributionStrings = 64;
 
 // ---- Limits (a reader rejects anything larger before allocating) ------------------------
 inline constexpr std::uint32_t kMaxLoas = 16;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <loamap/pack/Format.h>
+#include <loamap/pack/Pois.h>
 
 #include <algorithm>
 #include <array>
@@ -110,7 +111,13 @@ enum class LabelKind : std::uint8_t {
     /** In a pack: the template of altitude labels ("-0123456789 m" shaped, one glyph per
      *  character); at run time: an altitude on an index contour. */
     Contour = 4,
+    /** A point of interest's name (Manifest::pois says which POI). */
+    Poi = 5,
+    /** The character set text laid out at run time uses (markers, attribution): each
+     *  character shaped alone, one glyph per codepoint of `text`, in order. */
+    Charset = 6,
 };
+inline constexpr std::uint8_t kLabelKindCount = 7;
 
 /** One glyph of a shaped label: its atlas glyph and its pen position (atlas pixels at
  *  GlyphAtlas::emPx, x along the baseline from the label's start, y up). */
@@ -161,9 +168,11 @@ struct Manifest {
     std::vector<Feature> features; ///< sorted by id
     std::vector<Landmark> landmarks;
     TerrainInfo terrain;
-    RoadNetwork roads;         ///< empty in packs without the ROAD section
-    std::vector<Label> labels; ///< empty in packs without the LABL section
-    GlyphAtlas glyphs;         ///< the glyphs the labels use (GLYP)
+    RoadNetwork roads;                    ///< empty in packs without the ROAD section
+    std::vector<Label> labels;            ///< empty in packs without the LABL section
+    GlyphAtlas glyphs;                    ///< the glyphs the labels use (GLYP)
+    std::vector<Poi> pois;                ///< in label order (POIS)
+    std::vector<std::string> attribution; ///< the sources' notices (ATTR)
 };
 
 /** The feature with `id` (features are sorted by id), or null. */

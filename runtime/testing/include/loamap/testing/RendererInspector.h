@@ -30,6 +30,11 @@ struct DrawnLabel {
     /** Each glyph's baseline angle from +x in degrees (y down; upright: within ±90). */
     std::vector<float> glyphAnglesDeg;
     float opacity = 1.0f;
+    /** "road", "landmark", "place", "water", "contour", "poi" or "marker". */
+    std::string kindName;
+    std::string category; ///< POIs: their category (pack::poiCategoryName)
+    std::uint32_t poi = 0xFFFFFFFFu, marker = 0xFFFFFFFFu; ///< POI index, marker id
+    std::array<float, 4> iconPx{}; ///< POIs: the icon's box; markers: the image
 };
 
 /**
@@ -59,6 +64,8 @@ class RendererInspector {
 
     /** The labels drawn in the last rendered frame. */
     std::vector<DrawnLabel> drawnLabels() const;
+    /** The attribution's box in the last frame (x0, y0, x1, y1 px; all 0: none drawn). */
+    std::array<float, 4> attributionPx() const;
 
     /** The bend in effect for the current camera (mid-animation when switching modes); the
      *  same one the shaders use. bendPoint(currentBend(), p) is where p is drawn. */
