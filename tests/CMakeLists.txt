@@ -102,6 +102,7 @@ add_executable(loamap_prep_tests
     unit/HostileOsmTest.cpp
     unit/LabelTextTest.cpp
     unit/PackFormatTest.cpp
+    unit/PoiTest.cpp
     unit/RealCityTest.cpp
     unit/RoadNetworkTest.cpp
     unit/ManeuverTest.cpp

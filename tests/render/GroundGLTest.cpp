@@ -43,6 +43,7 @@ TEST_F(GroundGLTest, TheCityStandsOnGroundNotOnTheClearColour) {
     for (const bool ground : {true, false}) {
         MapOptions o;
         o.style.ground = ground;
+        o.labels.attribution = false; // its anti-aliased edges may match the clear colour
         auto map = MapRenderer::create(test::monaco(), o);
         ASSERT_TRUE(map);
         // From above the old town: blocks with gaps, roads, landmarks with squeeze zones.

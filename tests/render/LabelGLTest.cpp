@@ -41,6 +41,8 @@ void checkCity(const std::shared_ptr<const pack::PackReader> &pack,
     for (int on = 0; on < 2; ++on) {
         MapOptions o;
         o.labels.enabled = on == 1;
+        o.labels.pois = false;        // street and landmark names (ContentGLTest: with POIs and
+        o.labels.attribution = false; // the attribution in the corner)
         auto map = MapRenderer::create(pack, o);
         ASSERT_TRUE(map);
         (*map)->setCamera(cam);

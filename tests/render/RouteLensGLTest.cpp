@@ -206,6 +206,8 @@ TEST_F(RouteLensGLTest, TheRouteShowsHalfStrengthWhereBuildingsHideIt) {
     MapOptions o;
     o.route.corridor = false; // the same city with and without the ribbon
     o.loa.snap = true;        // opaque: a fading block would be in the id pass but not in depth
+    // Only the ribbon differs: no labels, POIs or attribution over it (the route re-ranks them).
+    o.labels.enabled = false, o.labels.attribution = false;
     auto map = MapRenderer::create(pack, o);
     ASSERT_TRUE(map);
     (*map)->setCamera(cam);

@@ -9,18 +9,18 @@
 namespace loamap::tools {
 
 std::set<std::string> withViewOptions(std::set<std::string> v) {
-    v.insert({"width",         "height",         "look-at",       "distance",   "pitch",
-              "heading",       "transition",     "loa",           "landmarks",  "d-start",
-              "max-landmarks", "breathing",      "clip-blocks",   "view",       "bend-angle",
-              "bend-radius",   "focus-distance", "terrain",       "levels",     "step-m",
-              "gamma",         "terrain-style",  "gamma-mode",    "lens",       "index-every",
-              "terrain-error", "drape",          "lod-reference", "lens-cut",   "corridor-m",
-              "corridor",      "labels",         "label-size",    "pixel-ratio"});
+    v.insert({"width",         "height",         "look-at",       "distance",    "pitch",
+              "heading",       "transition",     "loa",           "landmarks",   "d-start",
+              "max-landmarks", "breathing",      "clip-blocks",   "view",        "bend-angle",
+              "bend-radius",   "focus-distance", "terrain",       "levels",      "step-m",
+              "gamma",         "terrain-style",  "gamma-mode",    "lens",        "index-every",
+              "terrain-error", "drape",          "lod-reference", "lens-cut",    "corridor-m",
+              "corridor",      "labels",         "label-size",    "pixel-ratio", "pois"});
     return v;
 }
 
 std::set<std::string> withViewFlags(std::set<std::string> f) {
-    f.insert({"snap", "colour-by-height"});
+    f.insert({"snap", "colour-by-height", "no-attribution"});
     return f;
 }
 
@@ -99,6 +99,8 @@ Result<View> parseView(const Args &args, const pack::Manifest *m) {
     if (auto r = parseOnOff(args, "corridor", o.route.corridor); !r)
         return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "labels", o.labels.enabled); !r) return tl::unexpected(r.error());
+    if (auto r = parseOnOff(args, "pois", o.labels.pois); !r) return tl::unexpected(r.error());
+    if (args.has("no-attribution")) o.labels.attribution = false;
     for (auto [name, field] :
          {std::pair{"label-size", &o.labels.sizePx}, {"pixel-ratio", &o.labels.devicePixelRatio}}) {
         auto x = args.number(name, double(*field));

@@ -266,36 +266,38 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
         if (inFrame(out.bbox)) layouts[li].push_back(std::move(out));
     }
 
-    // Priority order: shown last frame, the route's streets, then kind (landmark, place, road,
-    // water, altitude), rank, length.
+    // Priority order: shown last frame, the route's streets, then kind (landmark, place,
+    // prominent POI, road, POI, water, altitude), rank, length.
     std::vector<std::uint32_t> order;
     for (std::uint32_t i = 0; i < slots.size(); ++i)
         if (!layouts[i].empty()) order.push_back(i);
     frame.candidates = order.size();
-    auto kindRank = [](pack::LabelKind k) {
-        switch (k) {
+    // Prominent POIs (rank >= 128: stations, hospitals, sights) before street names, the
+    // others after them.
+    auto kindRank = [](const pack::Label &l) {
+        switch (l.kind) {
         case pack::LabelKind::Landmark:
             return 0;
         case pack::LabelKind::Place:
             return 1;
         case pack::LabelKind::Poi:
-            return 2;
+            return l.rank >= 128 ? 2 : 4;
         case pack::LabelKind::Road:
             return 3;
         case pack::LabelKind::Water:
-            return 4;
+            return 5;
         case pack::LabelKind::Contour:
         case pack::LabelKind::Charset:
-            return 5;
+            return 6;
         }
-        return 6;
+        return 7;
     };
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
         const bool sa = mOpacity.count(ids[a]) > 0, sb = mOpacity.count(ids[b]) > 0;
         if (sa != sb) return sa;
         if (onRoute(ids[a]) != onRoute(ids[b])) return onRoute(ids[a]); // the route's streets
         const pack::Label &x = *slots[a], &y = *slots[b];
-        if (kindRank(x.kind) != kindRank(y.kind)) return kindRank(x.kind) < kindRank(y.kind);
+        if (kindRank(x) != kindRank(y)) return kindRank(x) < kindRank(y);
         if (x.rank != y.rank) return x.rank > y.rank;
         return x.advancePx > y.advancePx;
     });

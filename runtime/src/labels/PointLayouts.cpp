@@ -110,24 +110,32 @@ void LabelPlacer::placeFixed(LabelFrame &frame, labels::CollisionGrid &grid,
             grid.insert(b);
         frame.glyphs.insert(frame.glyphs.end(), lay.glyphs.begin(), lay.glyphs.end());
     };
-    // The attribution: one line per notice, right-aligned from the bottom-right corner, at
-    // 0.8 of the label size, as MapLibre's attribution control sits.
-    if (o.attribution && extras.attribution && !mManifest.attribution.empty()) {
-        const float s = 0.8f * o.sizePx * dpr / em;
-        float baseline = float(height) - 4.0f * dpr - 0.25f * em * s;
-        std::array<float, 4> box{1e30f, 1e30f, -1e30f, -1e30f};
-        for (auto it = mManifest.attribution.rbegin(); it != mManifest.attribution.rend(); ++it) {
-            const pack::Label l = charsetLabel(*it);
-            LabelLayout lay;
-            labels::addRun(lay, l.glyphs, atlas,
-                           {float(width) - 6.0f * dpr - l.advancePx * s, baseline}, s, pad,
-                           kGlyphAttribution);
-            emit(lay);
-            box = {std::min(box[0], lay.bbox[0]), std::min(box[1], lay.bbox[1]),
-                   std::max(box[2], lay.bbox[2]), std::max(box[3], lay.bbox[3])};
-            baseline -= 1.2f * em * s;
+    // The attribution: the notices on one line, " · " between them, right-aligned in the
+    // bottom-right corner as MapLibre's attribution control sits, at 0.8 of the label size,
+    // smaller (down to 0.55) where the viewport is narrow; notices that still do not fit are
+    // left off from the end (the first, the map data's licence, always stays).
+    const auto &notices = mManifest.attribution;
+    if (o.attribution && extras.attribution && !notices.empty()) {
+        const float room = float(width) - 12.0f * dpr;
+        const float full = 0.8f * o.sizePx * dpr / em, least = 0.55f * o.sizePx * dpr / em;
+        pack::Label line;
+        float s = full;
+        for (std::size_t n = notices.size(); n >= 1; --n) {
+            std::string text = notices[0];
+            for (std::size_t k = 1; k < n; ++k)
+                text += " \u00B7 " + notices[k];
+            line = charsetLabel(text);
+            s = std::min(full, room / std::max(line.advancePx, 1.0f));
+            if (s >= least) break;
         }
-        if (box[0] < box[2]) frame.attributionPx = box;
+        s = std::max(s, least);
+        LabelLayout lay;
+        labels::addRun(lay, line.glyphs, atlas,
+                       {float(width) - 6.0f * dpr - line.advancePx * s,
+                        float(height) - 4.0f * dpr - 0.25f * em * s},
+                       s, pad, kGlyphAttribution);
+        emit(lay);
+        if (!lay.glyphs.empty()) frame.attributionPx = lay.bbox;
     }
     // Markers, the highest priority first: always-on-top ones whatever they overlap, the
     // others where nothing placed before them is.
