@@ -113,9 +113,9 @@ TEST(PoiTest, NamedMonumentNodesBecomePointLandmarks) {
  <node id="13" lat="43.7336" lon="7.4236"><tag k="amenity" v="pharmacy"/></node>
  <way id="100"><nd ref="1"/><nd ref="2"/><nd ref="3"/><nd ref="4"/><nd ref="1"/><tag k="building" v="yes"/></way>
 </osm>)";
-    auto data = prep::readOsmBuffer(std::span(reinterpret_cast<const std::uint8_t *>(osm.data()),
-                                              osm.size()),
-                                    "xml", {}, "monument.osm");
+    auto data = prep::readOsmBuffer(
+        std::span(reinterpret_cast<const std::uint8_t *>(osm.data()), osm.size()), "xml", {},
+        "monument.osm");
     ASSERT_TRUE(data) << data.error().describe();
     std::size_t named = 0;
     for (const prep::Building &b : data->buildings)

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "io/OsmPois.h"
 
+#include "io/LocalFrame.h"
 #include "io/OsmTags.h"
+
+#include <loamap/Planar.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 
 namespace loamap::prep {
@@ -121,6 +125,21 @@ std::optional<PoiTagging> poiOf(const osmium::TagList &tags) {
     return std::nullopt;
 }
 
+std::optional<glm::dvec2> smallAreaCentre(const osmium::Way &w) {
+    if (!w.is_closed() || w.nodes().size() < 4) return std::nullopt;
+    glm::dvec2 lo(1e9), hi(-1e9), sum(0.0);
+    std::size_t n = 0;
+    for (const auto &nr : w.nodes())
+        if (nr.location().valid()) {
+            const glm::dvec2 ll(nr.location().lon(), nr.location().lat());
+            lo = glm::min(lo, ll), hi = glm::max(hi, ll), sum += ll, ++n;
+        }
+    // Small areas only: a POI marks a place, not a district.
+    constexpr double kMaxSpanDeg = 0.005; // about 500 m
+    if (n < 3 || hi.x - lo.x >= kMaxSpanDeg || hi.y - lo.y >= kMaxSpanDeg) return std::nullopt;
+    return sum / double(n - 1); // the closing node once
+}
+
 std::optional<double> pointLandmarkHeightM(const osmium::TagList &tags) {
     if (!tags.get_value_by_key("name")) return std::nullopt;
     double fallback = 0.0;
@@ -135,6 +154,34 @@ std::optional<double> pointLandmarkHeightM(const osmium::TagList &tags) {
     if (const char *h = tags.get_value_by_key("height"))
         if (auto v = parseHeightM(h); v && *v > 1.0 && *v < 400.0) return *v;
     return fallback;
+}
+
+// Named monuments and towers mapped as nodes become small octagonal prisms, tagged
+// landmarks like buildings (thesis 3.9.1), unless a building already stands there.
+void addPointLandmarks(const std::vector<std::pair<Building, glm::dvec2>> &points,
+                       const LocalFrame &frame, const Settings &settings, SourceData &out) {
+    for (const auto &[proto, ll] : points) {
+        if (const auto &b = settings.bboxDeg;
+            b && !(ll.x >= (*b)[0] && ll.x <= (*b)[2] && ll.y >= (*b)[1] && ll.y <= (*b)[3]))
+            continue;
+        const glm::dvec2 c = frame.toLocal(ll.x, ll.y);
+        const bool covered = std::any_of(out.buildings.begin(), out.buildings.end(), [&](auto &b) {
+            return glm::distance(b.centroidM, c) < 200.0 &&
+                   planar::insideRing(b.footprint().outer, c);
+        });
+        if (covered) continue;
+        Building b = proto;
+        const double r = proto.areaM2;
+        Polygon p;
+        for (int k = 0; k < 8; ++k) {
+            const double a = (k + 0.5) * 3.14159265358979 / 4.0;
+            p.outer.push_back(c + r * glm::dvec2(std::cos(a), std::sin(a)));
+        }
+        b.setFootprint(std::move(p));
+        b.areaM2 = area(b.footprint());
+        b.centroidM = c;
+        out.buildings.push_back(std::move(b));
+    }
 }
 
 } // namespace loamap::prep

@@ -9,8 +9,6 @@
 #include "io/OsmTags.h"
 #include "model/model.h"
 
-#include <loamap/Planar.h>
-
 #include <osmium/area/assembler.hpp>
 #include <osmium/area/multipolygon_manager.hpp>
 #include <osmium/handler.hpp>
@@ -95,19 +93,8 @@ class Collector : public osmium::handler::Handler {
     void way(const osmium::Way &w) {
         const auto &tags = w.tags();
         if (isBuilding(tags) && w.is_closed()) ++buildingCandidates;
-        if (w.is_closed() && w.nodes().size() >= 4 && tags.has_key("name")) {
-            // Small areas only: a POI marks a place, not a district.
-            glm::dvec2 lo(1e9), hi(-1e9), sum(0.0);
-            std::size_t n = 0;
-            for (const auto &nr : w.nodes())
-                if (nr.location().valid()) {
-                    const glm::dvec2 ll(nr.location().lon(), nr.location().lat());
-                    lo = glm::min(lo, ll), hi = glm::max(hi, ll), sum += ll, ++n;
-                }
-            constexpr double kMaxSpanDeg = 0.005; // about 500 m
-            if (n >= 3 && hi.x - lo.x < kMaxSpanDeg && hi.y - lo.y < kMaxSpanDeg)
-                poi(w, pack::OsmType::Way, sum / double(n - 1)); // the closing node once
-        }
+        if (tags.has_key("name"))
+            if (const auto c = smallAreaCentre(w)) poi(w, pack::OsmType::Way, *c);
         const std::pair<int, int> roadClass =
             roadClassOf(tags); // no structured binding: clang 14 cannot capture one
         const int weight = roadClass.first, style = roadClass.second;
@@ -257,32 +244,6 @@ Polygon toLocalPolygon(const LocalFrame &f, const GeoPolygon &g) {
 
 bool insideBbox(const std::array<double, 4> &b, glm::dvec2 lonLat) {
     return lonLat.x >= b[0] && lonLat.x <= b[2] && lonLat.y >= b[1] && lonLat.y <= b[3];
-}
-
-// Named monuments and towers mapped as nodes become small octagonal prisms, tagged
-// landmarks like buildings (thesis 3.9.1), unless a building already stands there.
-void addPointLandmarks(const std::vector<std::pair<Building, glm::dvec2>> &points,
-                       const LocalFrame &frame, const Settings &settings, SourceData &out) {
-    for (const auto &[proto, ll] : points) {
-        if (settings.bboxDeg && !insideBbox(*settings.bboxDeg, ll)) continue;
-        const glm::dvec2 c = frame.toLocal(ll.x, ll.y);
-        const bool covered = std::any_of(out.buildings.begin(), out.buildings.end(), [&](auto &b) {
-            return glm::distance(b.centroidM, c) < 200.0 &&
-                   planar::insideRing(b.footprint().outer, c);
-        });
-        if (covered) continue;
-        Building b = proto;
-        const double r = proto.areaM2;
-        Polygon p;
-        for (int k = 0; k < 8; ++k) {
-            const double a = (k + 0.5) * 3.14159265358979 / 4.0;
-            p.outer.push_back(c + r * glm::dvec2(std::cos(a), std::sin(a)));
-        }
-        b.setFootprint(std::move(p));
-        b.areaM2 = area(b.footprint());
-        b.centroidM = c;
-        out.buildings.push_back(std::move(b));
-    }
 }
 
 } // namespace
