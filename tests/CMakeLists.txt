@@ -41,6 +41,7 @@ add_executable(loamap_gl_tests
     render/RouteLensGLTest.cpp
     render/LandmarkGLTest.cpp
     render/ModelLandmarkGLTest.cpp
+    render/ContentGLTest.cpp
     render/LabelGLTest.cpp
     render/NonLinearViewGLTest.cpp
     render/SnapGLTest.cpp

@@ -43,7 +43,8 @@ TEST(PoiTest, PoiAndAttributionSectionsRoundTripAndRejectCorruption) {
         f[i] ^= 0x5A;
         (void)pack::decodePois(f, 2, labels, 6);
     }
-    const std::vector<std::string> notices = {"\u00A9 OpenStreetMap contributors (ODbL)", "x"};
+    const std::vector<pack::Notice> notices = {{"\u00A9 OpenStreetMap contributors (ODbL)", true},
+                                               {"x", false}};
     const auto ab = pack::encodeAttribution(notices);
     auto a = pack::decodeAttribution(ab, 2);
     ASSERT_TRUE(a);
@@ -77,9 +78,11 @@ TEST(PoiTest, BundledCitiesHavePoisOfManyCategoriesWithIconsAndAttribution) {
         EXPECT_GE(m.pois.size(), 50u) << city;
         EXPECT_GE(categories.size(), 10u) << city;
         ASSERT_GE(m.attribution.size(), 3u);
-        EXPECT_EQ(m.attribution.front(), "\u00A9 OpenStreetMap contributors (ODbL)");
-        EXPECT_NE(m.attribution[1].find("Font Awesome"), std::string::npos);
-        EXPECT_EQ(m.attribution.back(), "Styled by the test");
+        EXPECT_EQ(m.attribution.front().text, "\u00A9 OpenStreetMap contributors (ODbL)");
+        EXPECT_EQ(m.attribution[1].text, "Styled by the test");
+        EXPECT_NE(m.attribution.back().text.find("Font Awesome"), std::string::npos);
+        EXPECT_FALSE(m.attribution.back().onMap);
+        EXPECT_TRUE(m.attribution.front().onMap);
         // The charset the runtime lays out marker texts and the attribution with.
         std::size_t charsets = 0;
         for (const pack::Label &l : m.labels)

@@ -74,7 +74,8 @@ void printJson(const pack::Manifest &m) {
                 rs.roads, rs.named, rs.junctions, m.roads.nodesM.size(), num(rs.lengthM).c_str());
     std::printf("\n  \"pois\": %zu,\n  \"attribution\": [", m.pois.size());
     for (std::size_t i = 0; i < m.attribution.size(); ++i)
-        std::printf("%s%s", i ? ", " : "", str(m.attribution[i]).c_str());
+        std::printf("%s{\"text\": %s, \"on_map\": %s}", i ? ", " : "",
+                    str(m.attribution[i].text).c_str(), m.attribution[i].onMap ? "true" : "false");
     std::printf("],\n  \"terrain\": ");
     if (!m.terrain.present)
         std::printf("null\n}\n");
@@ -114,7 +115,9 @@ void printFeatures(const pack::Manifest &m) {
                     num(0.5 * (b[0] + b[2])).c_str(), num(0.5 * (b[1] + b[3])).c_str(),
                     num(b[0]).c_str(), num(b[1]).c_str(), num(b[2]).c_str(), num(b[3]).c_str(),
                     num(f.heightM).c_str(), str(f.name).c_str(),
-                    f.source == pack::kFeatureSourceCityJson ? "cityjson" : "osm",
+                    f.source == pack::kFeatureSourceCityJson  ? "cityjson"
+                    : f.source == pack::kFeatureSourceOsmNode ? "osm_node"
+                                                              : "osm",
                     f.lodTenths ? str(lodName(f.lodTenths)).c_str() : "null",
                     f.modelMesh ? "model" : "extruded");
     }
@@ -246,8 +249,9 @@ Result<int> run(int argc, char **argv) {
         std::printf("  road network: %zu roads (%zu named), %zu junctions, %.1f km\n", rs.roads,
                     rs.named, rs.junctions, rs.lengthM / 1000.0);
         std::printf("  %zu points of interest, %zu labels\n", m.pois.size(), m.labels.size());
-        for (const std::string &n : m.attribution)
-            std::printf("  attribution: %s\n", n.c_str());
+        for (const pack::Notice &n : m.attribution)
+            std::printf("  attribution: %s%s\n", n.text.c_str(),
+                        n.onMap ? "" : " (not on the map)");
     }
     if (args->has("verify")) {
         std::fprintf(stderr, "loamap-inspect: verified %zu tiles, %d problem(s)\n", m.tiles.size(),

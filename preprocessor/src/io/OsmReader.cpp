@@ -72,6 +72,8 @@ class Collector : public osmium::handler::Handler {
             poi(n, pack::OsmType::Node, ll);
             if (const auto h = pointLandmarkHeightM(n.tags())) {
                 Building b;
+                b.osmId = n.id();
+                b.source = pack::kFeatureSourceOsmNode;
                 b.heightM = *h;
                 b.areaM2 = std::clamp(0.25 * *h, 2.0, 6.0); // the prism's radius
                 b.taggedLandmark = true;

@@ -209,12 +209,14 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     }
     // The notices the map must show: the inputs' (OSM, the 3D model), the DEM's, the icon
     // font's where icons are drawn, then --attribution's.
-    out.manifest.attribution = data.attribution;
+    for (const std::string &n : data.attribution)
+        out.manifest.attribution.push_back({n, true});
     if (terrain && !terrain->attribution.empty())
-        out.manifest.attribution.push_back(terrain->attribution);
-    if (!out.manifest.pois.empty()) out.manifest.attribution.push_back(kIconFontNotice);
+        out.manifest.attribution.push_back({terrain->attribution, true});
     for (const std::string &n : s.attribution)
-        out.manifest.attribution.push_back(n);
+        out.manifest.attribution.push_back({n, true});
+    // The icon font's licence (SIL OFL) asks for no credit on the map: listed, not drawn.
+    if (!out.manifest.pois.empty()) out.manifest.attribution.push_back({kIconFontNotice, false});
     out.manifest.landmarks = std::move(scene.landmarks);
     out.blobs = std::move(tiles.blobs);
 

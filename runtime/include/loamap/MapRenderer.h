@@ -126,7 +126,7 @@ class MapRenderer {
     std::optional<PoiInfo> poiInfo(std::uint32_t index) const;
     /** The notices the pack's sources ask to be shown (drawn in the corner unless
      *  LabelOptions::attribution is off). */
-    const std::vector<std::string> &attribution() const noexcept;
+    const std::vector<pack::Notice> &attribution() const noexcept;
 
     /** Adds or replaces (same id) a marker. InvalidArgument names the problem: an id above
      *  kMaxMarkerId, an image of the wrong size or over kMaxMarkerSidePx, an anchor outside

@@ -63,7 +63,7 @@ typedef struct loamap_feature_record {
     const char *kind;      /* "building", "block", "landmark", "road", "water", "green", ... */
     const char *name;      /* "" when none */
     int64_t osm_id;        /* ways positive, relations negative, 0 none */
-    const char *source_id; /* "osm:way/123", "osm:relation/4", "cityjson" or "" */
+    const char *source_id; /* "osm:way/1", "osm:relation/4", "osm:node/5", "cityjson" or "" */
     double height_m, base_m;
     uint32_t loa, last_loa;
     int landmark_level;      /* -1: not a landmark */

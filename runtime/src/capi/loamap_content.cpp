@@ -139,8 +139,8 @@ loamap_status loamap_set_pois(loamap_renderer *r, int enabled) {
 const char *loamap_attribution(const loamap_renderer *r) {
     if (!r) return "";
     if (r->attribution.empty()) {
-        for (const std::string &n : r->map->attribution())
-            r->attribution += (r->attribution.empty() ? "" : "\n") + n;
+        for (const loamap::pack::Notice &n : r->map->attribution())
+            r->attribution += (r->attribution.empty() ? "" : "\n") + n.text;
     }
     return r->attribution.c_str();
 }

@@ -114,7 +114,9 @@ void LabelPlacer::placeFixed(LabelFrame &frame, labels::CollisionGrid &grid,
     // bottom-right corner as MapLibre's attribution control sits, at 0.8 of the label size,
     // smaller (down to 0.55) where the viewport is narrow; notices that still do not fit are
     // left off from the end (the first, the map data's licence, always stays).
-    const auto &notices = mManifest.attribution;
+    std::vector<std::string> notices;
+    for (const pack::Notice &n : mManifest.attribution)
+        if (n.onMap) notices.push_back(n.text);
     if (o.attribution && extras.attribution && !notices.empty()) {
         const float room = float(width) - 12.0f * dpr;
         const float full = 0.8f * o.sizePx * dpr / em, least = 0.55f * o.sizePx * dpr / em;

@@ -19,10 +19,12 @@ std::vector<std::uint8_t> encodePois(const std::vector<Poi> &pois) {
     return std::move(w.bytes());
 }
 
-std::vector<std::uint8_t> encodeAttribution(const std::vector<std::string> &notices) {
+std::vector<std::uint8_t> encodeAttribution(const std::vector<Notice> &notices) {
     VarintWriter w;
-    for (const std::string &s : notices) {
+    for (const Notice &notice : notices) {
+        const std::string &s = notice.text;
         const std::size_t n = std::min<std::size_t>(s.size(), kMaxAttributionText);
+        w.u8(notice.onMap ? kNoticeOnMap : 0);
         w.v(n);
         for (std::size_t i = 0; i < n; ++i)
             w.u8(std::uint8_t(s[i]));
@@ -66,16 +68,20 @@ Result<std::vector<Poi>> decodePois(std::span<const std::uint8_t> payload, std::
     return out;
 }
 
-Result<std::vector<std::string>> decodeAttribution(std::span<const std::uint8_t> payload,
-                                                   std::uint32_t count) {
-    auto bad = [](const std::string &what) -> Result<std::vector<std::string>> {
+Result<std::vector<Notice>> decodeAttribution(std::span<const std::uint8_t> payload,
+                                              std::uint32_t count) {
+    auto bad = [](const std::string &what) -> Result<std::vector<Notice>> {
         return fail(ErrorCode::BadFormat, "attribution: " + what);
     };
     VarintReader r(payload);
-    if (count > kMaxAttributionStrings || count > r.remaining() / 2)
+    if (count > kMaxAttributionStrings || count > r.remaining() / 3)
         return bad("notice count is invalid");
-    std::vector<std::string> out(count);
-    for (std::string &s : out) {
+    std::vector<Notice> out(count);
+    for (Notice &notice : out) {
+        const std::uint8_t flags = r.u8();
+        if (flags & ~kNoticeOnMap) return bad("unknown notice flags");
+        notice.onMap = (flags & kNoticeOnMap) != 0;
+        std::string &s = notice.text;
         const std::uint64_t n = r.v();
         if (r.failed() || n == 0 || n > kMaxAttributionText || n > r.remaining())
             return bad("a notice's length is invalid");

@@ -13,13 +13,13 @@
 namespace loamap::pack {
 
 std::vector<std::uint8_t> encodePois(const std::vector<Poi> &pois);
-std::vector<std::uint8_t> encodeAttribution(const std::vector<std::string> &notices);
+std::vector<std::uint8_t> encodeAttribution(const std::vector<Notice> &notices);
 
 /** Decodes `count` POIs: labels ascending, each a Poi label of `labels`, icon glyphs below
  *  `glyphCount`, categories known. */
 Result<std::vector<Poi>> decodePois(std::span<const std::uint8_t> payload, std::uint32_t count,
                                     const std::vector<Label> &labels, std::size_t glyphCount);
-Result<std::vector<std::string>> decodeAttribution(std::span<const std::uint8_t> payload,
-                                                   std::uint32_t count);
+Result<std::vector<Notice>> decodeAttribution(std::span<const std::uint8_t> payload,
+                                              std::uint32_t count);
 
 } // namespace loamap::pack

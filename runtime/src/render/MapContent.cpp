@@ -65,7 +65,7 @@ bool MapRenderer::removeMarker(std::uint32_t id) {
 
 const std::vector<Marker> &MapRenderer::markers() const noexcept { return mImpl->markers; }
 
-const std::vector<std::string> &MapRenderer::attribution() const noexcept {
+const std::vector<pack::Notice> &MapRenderer::attribution() const noexcept {
     return mImpl->pack->manifest().attribution;
 }
 
@@ -116,6 +116,8 @@ std::optional<FeatureInfo> MapRenderer::featureInfo(std::uint32_t id) const {
     out.name = f->name, out.osmId = f->osmId;
     if (f->source == pack::kFeatureSourceCityJson)
         out.sourceId = "cityjson";
+    else if (f->source == pack::kFeatureSourceOsmNode)
+        out.sourceId = "osm:node/" + std::to_string(f->osmId);
     else if (f->osmId != 0)
         out.sourceId =
             (f->osmId > 0 ? "osm:way/" : "osm:relation/") + std::to_string(std::llabs(f->osmId));

@@ -186,7 +186,10 @@ inline constexpr std::uint32_t kNoLandmark = 0xFFFFFFFFu;
 inline constexpr std::uint32_t kSectionFeatureSources = fourcc("FSRC");
 inline constexpr std::uint8_t kFeatureSourceOsm = 0;
 inline constexpr std::uint8_t kFeatureSourceCityJson = 1;
-inline constexpr std::uint8_t kFeatureSourceCount = 2;
+/** An OSM node (a monument or tower mapped as a point, drawn as a small prism): the FEAT OSM id
+ *  is the node's. */
+inline constexpr std::uint8_t kFeatureSourceOsmNode = 2;
+inline constexpr std::uint8_t kFeatureSourceCount = 3;
 
 /** Landmark table. Per record:
  *  0 u32 feature id, 4 u32 hierarchy level, 8 i64 OSM id (ways positive, relations
@@ -249,11 +252,13 @@ inline constexpr std::uint32_t kMaxAtlasGlyphs = 1u << 16;
  *  (0 node, 1 way, 2 relation), u8 category (< kPoiCategoryCount), v icon glyph (atlas). */
 inline constexpr std::uint32_t kSectionPois = fourcc("POIS");
 inline constexpr std::uint32_t kMaxPois = 1u << 20;
-/** Attribution (optional): the sources' notices to show with the map, count = strings;
- *  payload per string v length (1..kMaxAttributionText) + UTF-8 bytes. */
+/** Attribution (optional): the sources' notices to show with the map, count = notices;
+ *  payload per notice u8 flags (kNoticeOnMap: drawn in the map's corner; else credited only),
+ *  v length (1..kMaxAttributionText) + UTF-8 bytes. */
 inline constexpr std::uint32_t kSectionAttribution = fourcc("ATTR");
 inline constexpr std::uint32_t kMaxAttributionText = 512;
 inline constexpr std::uint32_t kMaxAttributionStrings = 64;
+inline constexpr std::uint8_t kNoticeOnMap = 1;
 
 // ---- Limits (a reader rejects anything larger before allocating) ------------------------
 inline constexpr std::uint32_t kMaxLoas = 16;

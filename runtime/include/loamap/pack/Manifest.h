@@ -168,11 +168,11 @@ struct Manifest {
     std::vector<Feature> features; ///< sorted by id
     std::vector<Landmark> landmarks;
     TerrainInfo terrain;
-    RoadNetwork roads;                    ///< empty in packs without the ROAD section
-    std::vector<Label> labels;            ///< empty in packs without the LABL section
-    GlyphAtlas glyphs;                    ///< the glyphs the labels use (GLYP)
-    std::vector<Poi> pois;                ///< in label order (POIS)
-    std::vector<std::string> attribution; ///< the sources' notices (ATTR)
+    RoadNetwork roads;               ///< empty in packs without the ROAD section
+    std::vector<Label> labels;       ///< empty in packs without the LABL section
+    GlyphAtlas glyphs;               ///< the glyphs the labels use (GLYP)
+    std::vector<Poi> pois;           ///< in label order (POIS)
+    std::vector<Notice> attribution; ///< the sources' notices (ATTR)
 };
 
 /** The feature with `id` (features are sorted by id), or null. */

@@ -73,6 +73,15 @@ inline std::string_view poiCategoryName(PoiCategory c) {
     return i < kNames.size() ? kNames[i] : std::string_view("unknown");
 }
 
+/** A notice the pack's sources ask for: the map data's licence, the DEM's, the 3D model's,
+ *  the app's; `onMap`: drawn in the map's corner (false: credited in loamap_attribution only, as
+ *  the icon font's licence asks). */
+struct Notice {
+    std::string text;
+    bool onMap = true;
+    bool operator==(const Notice &) const = default;
+};
+
 /** Which OSM element a POI comes from. */
 enum class OsmType : std::uint8_t { Node = 0, Way = 1, Relation = 2 };
 
