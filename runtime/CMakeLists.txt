@@ -60,8 +60,11 @@ add_library(loamap_runtime
     src/render/MapGround.cpp
     src/render/MapPrograms.cpp
     src/render/MapRenderer.cpp
+    src/render/OptionKeys.cpp
+    src/render/OptionValues.cpp
     src/render/OptionsCheck.cpp
     src/render/RendererProbe.cpp
+    src/render/StyleJson.cpp
     src/route/RouteGeometry.cpp
     src/route/RouteOverlay.cpp
     src/route/RoutePass.cpp

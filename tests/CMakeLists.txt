@@ -17,6 +17,7 @@ add_executable(loamap_unit_tests
     unit/ParallelTest.cpp
     unit/RoomsTest.cpp
     unit/ShaderInterfaceTest.cpp
+    unit/StyleJsonTest.cpp
 )
 target_include_directories(loamap_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/shaders_es)
 target_compile_definitions(loamap_unit_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -171,6 +171,10 @@ struct MapStyle {
                                                   {120, 170, 220},
                                                   {140, 185, 225}}});
     float outlineShade = 0.62f; ///< road outline (casing) colour = road colour * this
+    /** Every road of the network is drawn at least this wide on screen (pixels; 0: only as
+     *  wide as it is): far away a road's own width shrinks below a pixel and it would break
+     *  up (thesis 3.8.3: roads are enlarged to stay legible). */
+    float roadMinWidthPx = 1.5f;
     /** Shade buildings and blocks by height (heightLow at 0 m .. heightHigh at heightTopM). */
     bool colourByHeight = false;
     glm::vec3 heightLow{0.93f, 0.89f, 0.80f};
@@ -218,6 +222,10 @@ struct LabelOptions {
     float maxTurnDeg = 45.0f; ///< a road label's summed turn within a glyph's window
     float gridPx = 25.0f;     ///< the collision grid's cell
     float paddingPx = 2.0f;   ///< kept free around every glyph
+    /** Point-of-interest icons: their size on screen (CSS px) and colours. */
+    float iconSizePx = 18.0f;
+    glm::vec4 poiFill{0.85f, 0.33f, 0.22f, 1.0f};
+    glm::vec4 poiHalo{1.0f, 1.0f, 1.0f, 0.92f};
 };
 
 struct MapOptions {

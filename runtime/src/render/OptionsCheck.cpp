@@ -39,10 +39,11 @@ Result<void> validateOptions(const MapOptions &o, std::size_t n, std::size_t lan
         !(lb.devicePixelRatio >= 0.25f && lb.devicePixelRatio <= 8.0f) ||
         !(lb.haloPx >= 0.0f && lb.haloPx <= 16.0f) || !(lb.fadeSeconds >= 0.0f) ||
         !(lb.repeatPx >= 50.0f) || !(lb.maxTurnDeg > 0.0f && lb.maxTurnDeg <= 180.0f) ||
-        !(lb.gridPx >= 4.0f) || !(lb.paddingPx >= 0.0f))
+        !(lb.gridPx >= 4.0f) || !(lb.paddingPx >= 0.0f) ||
+        !(lb.iconSizePx >= 4.0f && lb.iconSizePx <= 128.0f))
         return invalid("label options: size 4..128 px, pixel ratio 0.25..8, halo 0..16 px, "
                        "fade >= 0 s, repeat >= 50 px, turn 0..180 deg, grid >= 4 px, "
-                       "padding >= 0 px");
+                       "padding >= 0 px, icon size 4..128 px");
     const StreamingOptions &s = o.streaming;
     if (s.decodeThreads < 1 || s.decodeThreads > 64 || s.maxUploadsPerFrame < 1)
         return invalid("streaming options: decode threads 1..64, uploads per frame >= 1");
@@ -87,8 +88,12 @@ Result<void> validateOptions(const MapOptions &o, std::size_t n, std::size_t lan
                            ": finite weight, d_start > 0, d_end > d_start");
     }
     if (!(o.style.ambient >= 0.0f && o.style.ambient <= 1.0f) || !(o.style.heightTopM > 0.0f) ||
-        !(glm::length(o.style.towardsLightEnu) > 0.0f))
-        return invalid("style: ambient 0..1, height ramp top > 0 m, a non-zero light direction");
+        !(glm::length(o.style.towardsLightEnu) > 0.0f) ||
+        !(o.style.roadMinWidthPx >= 0.0f && o.style.roadMinWidthPx <= 16.0f) ||
+        !(o.style.fogDistanceFactor >= 0.0f) ||
+        !(o.style.outlineShade >= 0.0f && o.style.outlineShade <= 4.0f))
+        return invalid("style: ambient 0..1, height ramp top > 0 m, a non-zero light direction, "
+                       "road minimum width 0..16 px, fog distance >= 0, outline shade 0..4");
     return {};
 }
 

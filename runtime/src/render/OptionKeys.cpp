@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+// The one key table of the options document (loamap/StyleJson.h): the parser, the writer,
+// docs/style.md (loamap-render --style-doc) and the C API's tests read it. A key names its
+// field; the field's type decides how the value is read and written (render/StyleJson.cpp).
+#include "render/OptionKeys.h"
+
+namespace loamap::keys {
+
+namespace {
+
+// The field of a key, as a function of the options (the table stays one line per key).
+#define LOAMAP_KEY(field) [](MapOptions &o) -> Field { return field; }
+
+// clang-format off
+const Entry kEntries[] = {
+    {"style.kinds.building", LOAMAP_KEY(Rgba{&o.style.kindColours[0]}), "Colour of buildings.", "\"#102030\"", true},
+    {"style.kinds.block", LOAMAP_KEY(Rgba{&o.style.kindColours[1]}), "Colour of blocks generalized from the street network.", "\"#102030\"", true},
+    {"style.kinds.landmark", LOAMAP_KEY(Rgba{&o.style.kindColours[2]}), "Colour of landmarks (enhanced buildings).", "\"#102030\"", true},
+    {"style.kinds.road", LOAMAP_KEY(Rgba{&o.style.kindColours[3]}), "Colour of roads without a class colour (the road classes below colour the network's roads).", "\"#102030\"", true},
+    {"style.kinds.water", LOAMAP_KEY(Rgba{&o.style.kindColours[4]}), "Colour of water: lakes, rivers, the sea.", "\"#102030\"", true},
+    {"style.kinds.green", LOAMAP_KEY(Rgba{&o.style.kindColours[5]}), "Colour of parks, grass and other green areas.", "\"#102030\"", true},
+    {"style.kinds.wood", LOAMAP_KEY(Rgba{&o.style.kindColours[6]}), "Colour of woods.", "\"#102030\"", true},
+    {"style.kinds.terrain", LOAMAP_KEY(Rgba{&o.style.kindColours[7]}), "Colour of terrain features.", "\"#102030\"", true},
+    {"style.kinds.ground", LOAMAP_KEY(Rgba{&o.style.kindColours[8]}), "Colour of the ground under a pack without terrain (`style.ground`).", "\"#102030\"", true},
+    {"style.roads.minor", LOAMAP_KEY(Rgba{&o.style.roadColours[0]}), "Colour of paths, service and other minor roads (road weight 0).", "[0.2, 0.3, 0.4, 1]", true},
+    {"style.roads.residential", LOAMAP_KEY(Rgba{&o.style.roadColours[1]}), "Colour of residential, unclassified and living streets.", "[0.2, 0.3, 0.4, 1]", true},
+    {"style.roads.tertiary", LOAMAP_KEY(Rgba{&o.style.roadColours[2]}), "Colour of tertiary roads.", "[0.2, 0.3, 0.4, 1]", true},
+    {"style.roads.secondary", LOAMAP_KEY(Rgba{&o.style.roadColours[3]}), "Colour of secondary roads.", "[0.2, 0.3, 0.4, 1]", true},
+    {"style.roads.primary", LOAMAP_KEY(Rgba{&o.style.roadColours[4]}), "Colour of primary roads.", "[0.2, 0.3, 0.4, 1]", true},
+    {"style.roads.motorway", LOAMAP_KEY(Rgba{&o.style.roadColours[5]}), "Colour of motorways and trunk roads.", "[0.2, 0.3, 0.4, 1]", true},
+    {"style.roads.rail", LOAMAP_KEY(Rgba{&o.style.roadColours[6]}), "Colour of railways.", "[0.2, 0.3, 0.4, 1]", true},
+    {"style.roads.waterway", LOAMAP_KEY(Rgba{&o.style.roadColours[7]}), "Colour of rivers and canals as lines.", "[0.2, 0.3, 0.4, 1]", true},
+    {"style.roads.coastline", LOAMAP_KEY(Rgba{&o.style.roadColours[8]}), "Colour of the coastline as a line.", "[0.2, 0.3, 0.4, 1]", true},
+    {"style.road_outline_shade", LOAMAP_KEY(&o.style.outlineShade), "A road's outline (casing) is its colour times this (above 1: lighter than the road).", "0.5", true},
+    {"style.road_min_width_px", LOAMAP_KEY(&o.style.roadMinWidthPx), "Every road of the pack's network is drawn at least this wide on screen (pixels, 0..16; 0: only as wide as it is), so far roads stay unbroken lines.", "2.5", true},
+    {"style.colour_by_height", LOAMAP_KEY(&o.style.colourByHeight), "Shade buildings and blocks by height, from `height_low` to `height_high`.", "true", true},
+    {"style.height_low", LOAMAP_KEY(Rgb{&o.style.heightLow}), "Colour at 0 m when colouring by height.", "\"#405060\"", true},
+    {"style.height_high", LOAMAP_KEY(Rgb{&o.style.heightHigh}), "Colour at `height_top_m` and above.", "\"#a0b0c0\"", true},
+    {"style.height_top_m", LOAMAP_KEY(&o.style.heightTopM), "Height (m, > 0) that gets `height_high`.", "120", true},
+    {"style.terrain_ramp", LOAMAP_KEY(Ramp{&o.style.terrainRamp}), "Terrain colours from low to high: six colours.", "[\"#000000\", \"#202020\", \"#404040\", \"#606060\", \"#808080\", \"#a0a0a0\"]", true},
+    {"style.light_enu", LOAMAP_KEY(Direction{&o.style.towardsLightEnu}), "Direction towards the light, east-north-up (normalised on use; not zero).", "[0.5, 0.2, 0.8]", true},
+    {"style.ambient", LOAMAP_KEY(&o.style.ambient), "Ambient light, 0..1.", "0.25", true},
+    {"style.clear_colour", LOAMAP_KEY(Rgba{&o.style.clearColor}), "Colour the framebuffer is cleared to (outside the pack, above the horizon of the perspective view).", "\"#000000\"", true},
+    {"style.sky_horizon", LOAMAP_KEY(Rgba{&o.style.skyHorizon}), "Sky of the bent views at their horizon, and the colour of the distance fog.", "\"#334455\"", true},
+    {"style.sky_zenith", LOAMAP_KEY(Rgba{&o.style.skyZenith}), "Sky of the bent views at the zenith.", "\"#112233\"", true},
+    {"style.fog_distance", LOAMAP_KEY(&o.style.fogDistanceFactor), "Fog of the bent views: none within this many camera distances, 63 % at twice it (0: no fog).", "3", true},
+    {"style.ground", LOAMAP_KEY(&o.style.ground), "Draw the ground (`style.kinds.ground`) under a pack without terrain.", "false", true},
+    {"terrain.style", LOAMAP_KEY(&o.terrain.style), "How terrain is coloured.", "\"tanaka\"", true},
+    {"labels.size_px", LOAMAP_KEY(&o.labels.sizePx), "Glyph em size on screen (CSS px, 4..128).", "18", true},
+    {"labels.fill", LOAMAP_KEY(Rgba{&o.labels.fill}), "Label text colour.", "\"#ffffff\"", true},
+    {"labels.halo", LOAMAP_KEY(Rgba{&o.labels.halo}), "Label halo (outline) colour.", "\"#000000cc\"", true},
+    {"labels.halo_px", LOAMAP_KEY(&o.labels.haloPx), "Halo width (CSS px, 0..16).", "3", true},
+    {"labels.icon_size_px", LOAMAP_KEY(&o.labels.iconSizePx), "Size of point-of-interest icons on screen (CSS px, 4..128).", "24", true},
+    {"labels.poi_fill", LOAMAP_KEY(Rgba{&o.labels.poiFill}), "Point-of-interest icon colour.", "\"#00ff00\"", true},
+    {"labels.poi_halo", LOAMAP_KEY(Rgba{&o.labels.poiHalo}), "Point-of-interest icon halo colour.", "\"#000000\"", true},
+    {"route.colour", LOAMAP_KEY(Rgba{&o.route.colour}), "Colour of the route ribbon.", "\"#ff0000\"", true},
+    {"route.width_px", LOAMAP_KEY(&o.route.widthPx), "Route ribbon width on screen (px, 0..256).", "9", true},
+    {"loa.transition", LOAMAP_KEY(&o.loa.transition), "How LOAs hand over inside their overlap (thesis 3.9.3).", "\"vertical\"", false},
+    {"loa.snap", LOAMAP_KEY(&o.loa.snap), "Show only the dominant LOA, at once (no blending).", "true", false},
+    {"loa.snap_at_rest", LOAMAP_KEY(&o.loa.snapAtRest), "Ease to the dominant LOA when the camera rests (on the app's clock).", "false", false},
+    {"loa.rest_speed_fraction", LOAMAP_KEY(&o.loa.restSpeedFraction), "The camera rests when its eye moves less than this times its distance per frame.", "0.01", false},
+    {"loa.rest_seconds", LOAMAP_KEY(&o.loa.restSeconds), "... for this long (s) before the snap starts.", "1", false},
+    {"loa.snap_seconds", LOAMAP_KEY(&o.loa.snapSeconds), "Length of the ease to the dominant LOA (s; back: half of it).", "1", false},
+    {"loa.range_overrides", LOAMAP_KEY(&o.loa.rangeOverrides), "Per-LOA validity ranges [d_start, d_full_start, d_full_end, d_end] (m, ordered) replacing the pack's: one per LOA, or [] for the pack's.", "", false},
+    {"loa.feature_ranges", LOAMAP_KEY(&o.loa.featureRanges), "Each pass draws only the index ranges of the features it shows (false: whole tiles).", "false", false},
+    {"loa.reference", LOAMAP_KEY(&o.loa.reference), "Where LOA distances are measured from.", "\"focus\"", false},
+    {"loa.focus_enu", LOAMAP_KEY(&o.loa.focusEnu), "The focus point (local m) for `reference` focus; null: the user's position, else the look-at.", "[10, 20, 0]", false},
+    {"loa.lens_cut", LOAMAP_KEY(&o.loa.lensCut), "How lens edges cut: whole features or fragment by fragment.", "\"fragment\"", false},
+    {"landmarks.enabled", LOAMAP_KEY(&o.landmarks.enabled), "Landmark enhancement (thesis ch. 4).", "false", false},
+    {"landmarks.max_landmarks", LOAMAP_KEY(&o.landmarks.maxLandmarks), "MaxLM: the most important landmarks in view (0..64).", "8", false},
+    {"landmarks.d_start_override_m", LOAMAP_KEY(&o.landmarks.dStartOverrideM), "Replaces every landmark's d_start (m, > 0); null keeps the pack's.", "300", false},
+    {"landmarks.epsilon_fraction", LOAMAP_KEY(&o.landmarks.epsilonFraction), "Blend half-width as a fraction of d_end - d_start (0..0.5).", "0.2", false},
+    {"landmarks.zeta", LOAMAP_KEY(&o.landmarks.zeta), "Distortion zone radius, zeta * s * r (> 1).", "3", false},
+    {"landmarks.clip_blocks", LOAMAP_KEY(&o.landmarks.clipBlocks), "Clip generalized blocks inside the zones (false: squeeze them).", "false", false},
+    {"landmarks.breathing", LOAMAP_KEY(&o.landmarks.breathing), "0..1: above 0 landmarks still grow a little when approached.", "0.5", false},
+    {"landmarks.max_scale", LOAMAP_KEY(Cap{&o.landmarks.maxScale}), "Cap on the scale s (>= 1); null: none (d_end bounds s).", "4", false},
+    {"landmarks.max_offset_step", LOAMAP_KEY(&o.landmarks.maxOffsetStep), "Largest change of a landmark's offset per frame, as a fraction of s * r.", "0.2", false},
+    {"landmarks.overrides", LOAMAP_KEY(&o.landmarks.overrides), "Per-landmark say: [{\"landmark\": index, \"enabled\": bool, \"weight\": w, \"d_start_m\": m, \"d_end_m\": m}] (all but `landmark` optional; later entries win).", "[{\"landmark\": 0, \"enabled\": false, \"weight\": 2, \"d_start_m\": 100, \"d_end_m\": 900}]", false},
+    {"landmarks.route_turn_boost_m", LOAMAP_KEY(&o.landmarks.routeTurnBoostM), "With a route: landmarks this close (m) to its turns and ends rank first (0: off).", "300", false},
+    {"route.min_width_m", LOAMAP_KEY(&o.route.minWidthM), "The route ribbon is never narrower than this on the ground (m, >= 0).", "10", false},
+    {"route.hidden_alpha", LOAMAP_KEY(&o.route.hiddenAlpha), "Route opacity where buildings stand in front of it (0..1).", "0.25", false},
+    {"route.lift_m", LOAMAP_KEY(&o.route.liftM), "Height of the ribbon above the ground it follows (m).", "2", false},
+    {"route.corridor", LOAMAP_KEY(&o.route.corridor), "The corridor and destination lenses along a route.", "false", false},
+    {"route.corridor_half_width_m", LOAMAP_KEY(&o.route.corridorHalfWidthM), "Half-width of the corridor (m, > 0).", "60", false},
+    {"route.destination_radius_m", LOAMAP_KEY(&o.route.destinationRadiusM), "Radius of the destination lens (m, > 0).", "120", false},
+    {"route.corridor_loa", LOAMAP_KEY(&o.route.corridorLoa), "The LOA the corridor shows (an LOA of the pack).", "1", false},
+    {"route.corridor_soft_m", LOAMAP_KEY(&o.route.corridorSoftM), "Soft edge of the corridor (m, >= 0).", "20", false},
+    {"route.corridor_priority", LOAMAP_KEY(&o.route.corridorPriority), "Priority of the corridor among the lenses.", "10", false},
+    {"view.mode", LOAMAP_KEY(&o.view.mode), "The view: perspective or one of the bent views (thesis 4.5.3).", "\"birdseye\"", false},
+    {"view.focus_distance_m", LOAMAP_KEY(&o.view.focusDistanceM), "s0 (m, >= 0); null: the ground distance to the look-at.", "200", false},
+    {"view.bend_radius_m", LOAMAP_KEY(&o.view.bendRadiusM), "Bend radius R (m, > 1); null: the preset.", "800", false},
+    {"view.bend_angle_deg", LOAMAP_KEY(&o.view.bendAngleDeg), "Bend angle (0..180 deg); null: the preset.", "45", false},
+    {"view.transition_seconds", LOAMAP_KEY(&o.view.transitionSeconds), "Seconds a change of `mode` takes to animate (>= 0).", "1", false},
+    {"terrain.mode", LOAMAP_KEY(&o.terrain.mode), "Terrain geometry (thesis ch. 5).", "\"stepped\"", false},
+    {"terrain.levels", LOAMAP_KEY(&o.terrain.levels), "Isovalues: this many levels (1..10000) over the terrain's range ...", "20", false},
+    {"terrain.step_m", LOAMAP_KEY(&o.terrain.stepM), "... or one every this many metres (> 0.01; wins when set); null: levels.", "25", false},
+    {"terrain.iso_base_m", LOAMAP_KEY(&o.terrain.isoBaseM), "Base height of the isovalues (m); null: the terrain minimum.", "5", false},
+    {"terrain.index_every", LOAMAP_KEY(&o.terrain.indexEvery), "Every k-th isoline is an index contour (0: none).", "4", false},
+    {"terrain.gamma_mode", LOAMAP_KEY(&o.terrain.gammaMode), "Where gamma (smooth 0 .. stepped 1) comes from.", "\"distance\"", false},
+    {"terrain.gamma", LOAMAP_KEY(&o.terrain.gamma), "Global gamma, 0..1.", "0.5", false},
+    {"terrain.gamma_near_m", LOAMAP_KEY(&o.terrain.gammaNearM), "Distance mode: smooth nearer than this (m).", "400", false},
+    {"terrain.gamma_far_m", LOAMAP_KEY(&o.terrain.gammaFarM), "Distance mode: stepped beyond this (m, > near).", "4000", false},
+    {"terrain.lens_centre_enu", LOAMAP_KEY(&o.terrain.lensCentreEnu), "Lens mode: the lens centre (local m).", "[100, -50]", false},
+    {"terrain.lens_radius_m", LOAMAP_KEY(&o.terrain.lensRadiusM), "Lens mode: stepped within this radius (m, >= 0).", "300", false},
+    {"terrain.lens_softness_m", LOAMAP_KEY(&o.terrain.lensSoftnessM), "Width of the lens's soft edge (m, >= 0).", "100", false},
+    {"terrain.pixel_error", LOAMAP_KEY(&o.terrain.pixelError), "Terrain LOD: refine while a cell covers more pixels than this (> 0.1).", "5", false},
+    {"terrain.drape", LOAMAP_KEY(&o.terrain.drape), "Stepped terrain: roads and areas painted on the steps.", "false", false},
+    {"streaming.gpu_budget_bytes", LOAMAP_KEY(&o.streaming.gpuBudgetBytes), "Vertex and index bytes of resident tiles.", "67108864", false},
+    {"streaming.cpu_budget_bytes", LOAMAP_KEY(&o.streaming.cpuBudgetBytes), "Bytes of decoded tiles waiting for upload.", "33554432", false},
+    {"streaming.decode_threads", LOAMAP_KEY(&o.streaming.decodeThreads), "Tile decode workers (1..64; a change reloads the tiles).", "2", false},
+    {"streaming.max_uploads_per_frame", LOAMAP_KEY(&o.streaming.maxUploadsPerFrame), "Tiles uploaded per frame at most (>= 1).", "4", false},
+    {"labels.enabled", LOAMAP_KEY(&o.labels.enabled), "Names on the map.", "false", false},
+    {"labels.device_pixel_ratio", LOAMAP_KEY(&o.labels.devicePixelRatio), "Pixels per CSS pixel of the framebuffer (0.25..8).", "2", false},
+    {"labels.fade_seconds", LOAMAP_KEY(&o.labels.fadeSeconds), "Labels fade in and out over this long (s, >= 0; on the app's clock).", "0.5", false},
+    {"labels.repeat_px", LOAMAP_KEY(&o.labels.repeatPx), "A long road's name repeats every this many CSS px (>= 50).", "400", false},
+    {"labels.max_turn_deg", LOAMAP_KEY(&o.labels.maxTurnDeg), "Largest summed turn of a road label within a glyph's window (0..180 deg).", "30", false},
+    {"labels.grid_px", LOAMAP_KEY(&o.labels.gridPx), "Cell of the label collision grid (CSS px, >= 4).", "40", false},
+    {"labels.padding_px", LOAMAP_KEY(&o.labels.paddingPx), "Kept free around every glyph (CSS px, >= 0).", "4", false},
+};
+// clang-format on
+
+#undef LOAMAP_KEY
+
+} // namespace
+
+std::span<const Entry> entries() { return kEntries; }
+
+} // namespace loamap::keys
