@@ -29,6 +29,7 @@ loamap_apply_policy(loamap_format)
 add_library(loamap_runtime
     src/capi/loamap_c.cpp
     src/capi/loamap_frame.cpp
+    src/capi/loamap_options.cpp
     src/capi/loamap_version.cpp
     src/codec/DracoDecoder.cpp
     src/codec/GlbContainer.cpp

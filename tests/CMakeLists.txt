@@ -30,6 +30,7 @@ gtest_discover_tests(loamap_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS
 # GL and render tests: need an EGL context (Mesa llvmpipe through EGL surfaceless in CI).
 add_executable(loamap_gl_tests
     gl/CApiGLTest.cpp
+    gl/CApiOptionsGLTest.cpp
     gl/EglContextGLTest.cpp
     gl/ShaderProgramsGLTest.cpp
     gl/capi_c_check.c

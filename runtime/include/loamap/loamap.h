@@ -293,4 +293,6 @@ loamap_status loamap_pick(loamap_renderer *r, int x, int y, int width, int heigh
 }
 #endif
 
+#include "loamap_options.h" /* every option as JSON, style documents */
+
 #endif
