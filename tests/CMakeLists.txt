@@ -199,6 +199,10 @@ add_test(NAME cli_doc_matches_options
          COMMAND ${CMAKE_COMMAND} -DPACK=$<TARGET_FILE:loamap-pack> -DDOC=${CMAKE_SOURCE_DIR}/docs/cli.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CliDoc.cmake)
 set_tests_properties(cli_doc_matches_options PROPERTIES LABELS unit)
+add_test(NAME style_doc_matches_keys
+         COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:loamap-render> -DDOC=${CMAKE_SOURCE_DIR}/docs/style.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/StyleDoc.cmake)
+set_tests_properties(style_doc_matches_keys PROPERTIES LABELS unit)
 add_test(NAME pack_rejects_unknown_codec
          COMMAND ${CMAKE_COMMAND}
                  "-DCMD=$<TARGET_FILE:loamap-pack>|${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf|--codec|lzma|-o|${CMAKE_BINARY_DIR}/test-output/never3.loapack"

@@ -7,6 +7,7 @@ add_library(loamap_tools_common STATIC
     common/ViewArgs.cpp
     common/RouteArgs.cpp
     common/Png.cpp
+    common/StyleDoc.cpp
 )
 target_include_directories(loamap_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loamap_tools_common PUBLIC loamap_format loamap_testing loamap_platform PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)

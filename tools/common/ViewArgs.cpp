@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "ViewArgs.h"
 
+#include <loamap/FileIo.h>
 #include <loamap/Names.h>
+#include <loamap/StyleJson.h>
 
 #include <algorithm>
 #include <limits>
@@ -9,13 +11,13 @@
 namespace loamap::tools {
 
 std::set<std::string> withViewOptions(std::set<std::string> v) {
-    v.insert({"width",         "height",         "look-at",       "distance",   "pitch",
-              "heading",       "transition",     "loa",           "landmarks",  "d-start",
-              "max-landmarks", "breathing",      "clip-blocks",   "view",       "bend-angle",
-              "bend-radius",   "focus-distance", "terrain",       "levels",     "step-m",
-              "gamma",         "terrain-style",  "gamma-mode",    "lens",       "index-every",
-              "terrain-error", "drape",          "lod-reference", "lens-cut",   "corridor-m",
-              "corridor",      "labels",         "label-size",    "pixel-ratio"});
+    v.insert({"width",         "height",         "look-at",       "distance",    "pitch",
+              "heading",       "transition",     "loa",           "landmarks",   "d-start",
+              "max-landmarks", "breathing",      "clip-blocks",   "view",        "bend-angle",
+              "bend-radius",   "focus-distance", "terrain",       "levels",      "step-m",
+              "gamma",         "terrain-style",  "gamma-mode",    "lens",        "index-every",
+              "terrain-error", "drape",          "lod-reference", "lens-cut",    "corridor-m",
+              "corridor",      "labels",         "label-size",    "pixel-ratio", "style"});
     return v;
 }
 
@@ -48,6 +50,15 @@ Result<void> parseOnOff(const Args &args, const char *name, bool &out) {
 }
 
 } // namespace
+
+Result<void> applyStyleFile(const std::string &nameOrPath, MapOptions &options) {
+    if (auto builtin = builtinStyle(nameOrPath)) return applyStyleJson(*builtin, options);
+    auto text = readTextFile(nameOrPath, "style");
+    if (!text) return tl::unexpected(text.error());
+    auto ok = applyStyleJson(*text, options);
+    if (!ok) return fail(ErrorCode::InvalidArgument, "--style: " + ok.error().message, nameOrPath);
+    return {};
+}
 
 Result<View> parseView(const Args &args, const pack::Manifest *m) {
     View v;
@@ -82,6 +93,9 @@ Result<View> parseView(const Args &args, const pack::Manifest *m) {
     // Values are parsed here and validated in one place, MapRenderer::setOptions (the tool
     // reports its message); only the syntax of each value is checked here.
     MapOptions &o = v.options;
+    if (auto style = args.get("style")) { // first: the view options below refine it
+        if (auto r = applyStyleFile(*style, o); !r) return tl::unexpected(r.error());
+    }
     if (auto r = parseEnum(args, "transition", o.loa.transition); !r)
         return tl::unexpected(r.error());
     if (auto r = parseEnum(args, "view", o.view.mode); !r) return tl::unexpected(r.error());
@@ -113,7 +127,7 @@ Result<View> parseView(const Args &args, const pack::Manifest *m) {
     if (auto r = parseOnOff(args, "clip-blocks", o.landmarks.clipBlocks); !r)
         return tl::unexpected(r.error());
     o.loa.snap = args.has("snap");
-    o.style.colourByHeight = args.has("colour-by-height");
+    if (args.has("colour-by-height")) o.style.colourByHeight = true;
     for (auto [name, field] : {std::pair{"bend-angle", &o.view.bendAngleDeg},
                                {"bend-radius", &o.view.bendRadiusM},
                                {"focus-distance", &o.view.focusDistanceM},

@@ -22,7 +22,12 @@ std::set<std::string> withViewOptions(std::set<std::string> valued);
 /** Adds --snap. */
 std::set<std::string> withViewFlags(std::set<std::string> flags);
 
-/** Reads the view options; `manifest` (may be null) gives the default framing and LOA count. */
+/** Applies the style --style names: a built-in one ("day", "night") or a style document file
+ *  (docs/style.md). */
+Result<void> applyStyleFile(const std::string &nameOrPath, MapOptions &options);
+
+/** Reads the view options (--style first, the others over it); `manifest` (may be null) gives the
+ * default framing and LOA count. */
 Result<View> parseView(const Args &args, const pack::Manifest *manifest);
 
 } // namespace loamap::tools

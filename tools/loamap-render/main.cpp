@@ -2,6 +2,7 @@
 // loamap-render: headless snapshots through the same path as the render tests.
 #include "common/Headless.h"
 #include "common/RouteArgs.h"
+#include "common/StyleDoc.h"
 #include "common/ViewArgs.h"
 
 #include <loamap/Args.h>
@@ -43,7 +44,7 @@ constexpr const char *kUsage =
     "         [--detail-lens X,Y,R[,LOA]] [--camera-lens R] [--lens-soft M]\n"
     "         [--lens-cut feature|fragment] [--lod-reference eye|focus]\n"
     "         [--labels on|off] [--label-size PX] [--pixel-ratio R] [--labels-json FILE]\n"
-    "         [--path FILE|orbit] [--frames N]\n"
+    "         [--path FILE|orbit] [--frames N] [--style FILE|day|night] [--style-doc]\n"
     "  X,Y are local metres (x east, y north) as in loamap-inspect --json; --distance is metres\n"
     "  from the camera to the look-at point; --pitch 0 = horizontal, 90 = straight down;\n"
     "  --heading 0 = north, clockwise. Defaults frame the whole pack.\n"
@@ -58,6 +59,9 @@ constexpr const char *kUsage =
     "  --detail-lens X,Y,R[,LOA]  LOA (0) within R m of X,Y; --camera-lens R: LOA0 within R m\n"
     "              of the look-at point; --lens-soft M: their soft edge\n"
     "  --lod-reference focus  LOA distances from the look-at point instead of the eye\n"
+    "  --style S   the look: a style document (docs/style.md) or a built-in style, day or\n"
+    "              night; the other options apply over it\n"
+    "  --style-doc print docs/style.md (every option key) and exit\n"
     "  --path F    fly-through: F holds one 'X Y DISTANCE PITCH HEADING' per line ('orbit':\n"
     "              --frames views around the look-at point; 'landmark': flying out from the\n"
     "              tallest landmark with a finite interval, d_start / 2 to 1.2 d_end, at the\n"
@@ -153,13 +157,18 @@ std::string numbered(const std::string &output, int i) {
 }
 
 Result<int> run(int argc, char **argv) {
-    auto args = tools::Args::parse(argc, argv,
-                                   tools::withRouteOptions(tools::withViewOptions(
-                                       {"output", "ids", "path", "frames", "labels-json"})),
-                                   tools::withRouteFlags(tools::withViewFlags({"help", "sheet"})));
+    auto args = tools::Args::parse(
+        argc, argv,
+        tools::withRouteOptions(
+            tools::withViewOptions({"output", "ids", "path", "frames", "labels-json"})),
+        tools::withRouteFlags(tools::withViewFlags({"help", "sheet", "style-doc"})));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
+        return 0;
+    }
+    if (args->has("style-doc")) { // docs/style.md
+        std::fputs(tools::styleMarkdown().c_str(), stdout);
         return 0;
     }
     if (args->positionals().size() != 1)

@@ -36,7 +36,7 @@ constexpr const char *kUsage =
     "         | --route-from LAT,LON --route-to LAT,LON [--walk], --location ...]\n"
     "         [view options of loamap-render: --width W\n"
     "         --height H --look-at X,Y --distance M --pitch DEG --heading DEG --view MODE\n"
-    "         --terrain smooth|stepped ...]\n"
+    "         --terrain smooth|stepped --style FILE|day|night ...]\n"
     "  mouse: drag pans, wheel zooms about the cursor, right-drag rotates and tilts, a click\n"
     "  picks; touch: one finger pans, pinch zooms, two fingers turn, two fingers up/down tilt.\n"
     "  keys: 1 2 3 perspective/bird's-eye/pedestrian, L landmarks, T smooth/stepped terrain,\n"

@@ -16,7 +16,7 @@ const Entry kEntries[] = {
     {"style.kinds.building", LOAMAP_KEY(Rgba{&o.style.kindColours[0]}), "Colour of buildings.", "\"#102030\"", true},
     {"style.kinds.block", LOAMAP_KEY(Rgba{&o.style.kindColours[1]}), "Colour of blocks generalized from the street network.", "\"#102030\"", true},
     {"style.kinds.landmark", LOAMAP_KEY(Rgba{&o.style.kindColours[2]}), "Colour of landmarks (enhanced buildings).", "\"#102030\"", true},
-    {"style.kinds.road", LOAMAP_KEY(Rgba{&o.style.kindColours[3]}), "Colour of roads without a class colour (the road classes below colour the network's roads).", "\"#102030\"", true},
+    {"style.kinds.road", LOAMAP_KEY(Rgba{&o.style.kindColours[3]}), "Colour of the road kind (road features take the colour of their class, `style.roads`).", "\"#102030\"", true},
     {"style.kinds.water", LOAMAP_KEY(Rgba{&o.style.kindColours[4]}), "Colour of water: lakes, rivers, the sea.", "\"#102030\"", true},
     {"style.kinds.green", LOAMAP_KEY(Rgba{&o.style.kindColours[5]}), "Colour of parks, grass and other green areas.", "\"#102030\"", true},
     {"style.kinds.wood", LOAMAP_KEY(Rgba{&o.style.kindColours[6]}), "Colour of woods.", "\"#102030\"", true},
