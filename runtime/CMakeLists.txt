@@ -68,6 +68,7 @@ add_library(loamap_runtime
     src/render/StyleJson.cpp
     src/route/RouteGeometry.cpp
     src/route/RouteOverlay.cpp
+    src/route/RoadLinesPass.cpp
     src/route/RoutePass.cpp
     src/route/Maneuvers.cpp
     src/route/Router.cpp

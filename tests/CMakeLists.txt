@@ -46,6 +46,7 @@ add_executable(loamap_gl_tests
     render/LabelGLTest.cpp
     render/NonLinearViewGLTest.cpp
     render/SnapGLTest.cpp
+    render/StyleGLTest.cpp
     render/TerrainGLTest.cpp
     render/ViewerGLTest.cpp
     render/RenderHarness.cpp

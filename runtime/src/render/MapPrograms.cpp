@@ -9,6 +9,7 @@
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
 #include <loamap/shaders/puck.h>
+#include <loamap/shaders/road_lines.h>
 #include <loamap/shaders/route.h>
 #include <loamap/shaders/sky.h>
 #include <loamap/shaders/terrain.h>
@@ -32,6 +33,8 @@ Result<MapPrograms> MapPrograms::build() {
         {shaders::sky::kName, shaders::sky::kVertex, shaders::sky::kFragment, &out.sky},
         {shaders::ground::kName, shaders::ground::kVertex, shaders::ground::kFragment, &out.ground},
         {shaders::route::kName, shaders::route::kVertex, shaders::route::kFragment, &out.route},
+        {shaders::road_lines::kName, shaders::road_lines::kVertex, shaders::road_lines::kFragment,
+         &out.roadLines},
         {shaders::puck::kName, shaders::puck::kVertex, shaders::puck::kFragment, &out.puck},
         {shaders::feature_state::kName, shaders::feature_state::kVertex,
          shaders::feature_state::kFragment, &out.featureState},

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The programs the map draws with (city and terrain, colour and id; sky, ground, route), built
+// The programs the map draws with (city and terrain, colour and id; sky, ground, route, the roads'
+// minimum width), built
 // from the embedded shaders and attached to the shared uniform blocks.
 #pragma once
 
@@ -13,6 +14,7 @@ struct MapPrograms {
     gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate};
     gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
     gl::Program sky{gl::NoCreate}, ground{gl::NoCreate}, route{gl::NoCreate};
+    gl::Program roadLines{gl::NoCreate};
     gl::Program puck{gl::NoCreate};
     gl::Program featureState{gl::NoCreate}, label{gl::NoCreate};
 

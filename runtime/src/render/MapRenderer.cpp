@@ -53,6 +53,7 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
     impl->lenses = std::make_unique<LensStack>(m.loas.size(), margin);
     impl->featureState = std::make_unique<FeatureStatePass>(impl->features->idCount());
     impl->labels = std::make_unique<LabelLayer>(m);
+    impl->roadLines.set(m.roads);
     impl->options = options; // the initial view mode does not animate
     impl->refreshLandmarks();
     impl->cache->setBudgets(options.streaming.gpuBudgetBytes, options.streaming.cpuBudgetBytes);

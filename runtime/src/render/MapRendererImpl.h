@@ -22,6 +22,7 @@
 #include "render/IdPass.h"
 #include "render/MapPrograms.h"
 #include "render/OptionsCheck.h"
+#include "route/RoadLinesPass.h"
 #include "route/RouteGeometry.h"
 #include "route/RouteOverlay.h"
 #include "scene/FeatureTable.h"
@@ -65,6 +66,7 @@ struct MapRenderer::Impl {
     std::unique_ptr<FeatureStatePass> featureState;
     std::unique_ptr<LabelLayer> labels;
     RouteOverlay route;
+    RoadLinesPass roadLines;     // the roads' minimum width on screen
     RouteTrack routeTrack;       // the fixes matched to the route, its maneuvers
     LocationTrack locationTrack; // the shown position between fixes
     PuckPass puck;
@@ -290,6 +292,11 @@ struct MapRenderer::Impl {
                  {features.get(), reference(), f.snap, f.lenses,
                   f.lensWeights ? &*f.lensWeights : nullptr},
                  f.stats);
+        // Roads at their minimum width; on stepped terrain they are painted on the steps.
+        if (!roadLines.empty() && options.style.roadMinWidthPx > 0.0f && !draping) {
+            f.stats.triangles += roadLines.draw(programs.roadLines, camera, height, options.style);
+            f.stats.drawCalls++;
+        }
         if (!route.pass().empty()) {
             const RouteProgress progress = routeTrack.progress();
             f.stats.triangles += route.pass().draw(programs.route, camera, height, options.route,

@@ -26,15 +26,22 @@ RouteRibbon routeRibbon(std::span<const glm::dvec3> p) {
     return r;
 }
 
-void RoutePass::set(std::span<const glm::dvec3> pointsEnu) {
-    const RouteRibbon r = routeRibbon(pointsEnu);
+void uploadRibbon(gl::Mesh &mesh, const RouteRibbon &r) {
     using V = RouteRibbon::Vertex;
     constexpr gl::VertexAttribute layout[] = {{gl::kAttrPosition, 3, GL_FLOAT, offsetof(V, point)},
                                               {gl::kAttrNormal, 3, GL_FLOAT, offsetof(V, previous)},
                                               {gl::kAttrColor, 3, GL_FLOAT, offsetof(V, next)},
                                               {gl::kAttrStepNormal, 1, GL_FLOAT, offsetof(V, side)},
                                               {gl::kAttrFeature, 1, GL_FLOAT, offsetof(V, along)}};
-    mMesh.upload(r.vertices, layout, r.indices);
+    mesh.upload(r.vertices, layout, r.indices);
+}
+
+float metresPerPxAt1M(const Camera &camera, int height) {
+    return float(2.0 * std::tan(glm::radians(camera.fovYDeg) * 0.5) / std::max(height, 1));
+}
+
+void RoutePass::set(std::span<const glm::dvec3> pointsEnu) {
+    uploadRibbon(mMesh, routeRibbon(pointsEnu));
 }
 
 void RoutePass::clear() { mMesh.indexCount = 0; }
@@ -46,8 +53,7 @@ std::uint64_t RoutePass::draw(const gl::Program &program, const Camera &camera, 
     program.set("u_colour", o.colour);
     program.set("u_widthPx", o.widthPx);
     program.set("u_minWidthM", o.minWidthM);
-    program.set("u_metresPerPxAt1M",
-                float(2.0 * std::tan(glm::radians(camera.fovYDeg) * 0.5) / std::max(height, 1)));
+    program.set("u_metresPerPxAt1M", metresPerPxAt1M(camera, height));
     program.set("u_liftM", o.liftM);
     program.set("u_travelledM", float(travelledM));
     program.set("u_alpha", 1.0f);

@@ -29,6 +29,11 @@ struct RouteRibbon {
     std::vector<std::uint32_t> indices;
 };
 RouteRibbon routeRibbon(std::span<const glm::dvec3> pointsEnu);
+/** Uploads `ribbon` with the attributes chunks/ribbon.glsl's programs read (`along` as
+ *  LOAMAP_ATTR_FEATURE). */
+void uploadRibbon(gl::Mesh &mesh, const RouteRibbon &ribbon);
+/** The size of a pixel 1 m from the eye (m): the ribbon programs' u_metresPerPxAt1M. */
+float metresPerPxAt1M(const Camera &camera, int viewportHeight);
 
 class RoutePass {
   public:
