@@ -15,7 +15,8 @@ function(run)
 endfunction()
 
 run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
-foreach(f include/loamap/loamap.h include/loamap/MapRenderer.h lib/libloamap.a
+foreach(f include/loamap/loamap.h include/loamap/loamap_options.h include/loamap/MapRenderer.h
+          include/loamap/StyleJson.h lib/libloamap.a
           lib/cmake/loamap/loamapConfig.cmake lib/pkgconfig/loamap.pc)
     if(NOT EXISTS ${prefix}/${f})
         message(FATAL_ERROR "not installed: ${f}")
@@ -55,6 +56,11 @@ endforeach()
 if(count LESS 40)
     message(FATAL_ERROR "libloamap.so exports only ${count} symbols")
 endif()
+foreach(fn loamap_set_options_json loamap_get_options_json loamap_set_style_json)
+    if(NOT out MATCHES " ${fn}@@LOAMAP_0")
+        message(FATAL_ERROR "libloamap.so does not export ${fn} (loamap_options.h)")
+    endif()
+endforeach()
 
 # pkg-config.
 set(ENV{PKG_CONFIG_PATH} ${prefix}/lib/pkgconfig)
