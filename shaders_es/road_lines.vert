@@ -2,7 +2,7 @@
 #include "interface.h"
 // Roads at their minimum width on screen (MapStyle::roadMinWidthPx): the network's centrelines
 // as a ribbon (chunks/ribbon.glsl) u_widthPx wide, under the road's own surface where that is
-// wider, faded as the LOAs that draw the road fade (chunks/loa_transition.glsl), bent with the
+// wider (and faded out where that is twice the minimum), faded as the LOAs that draw the road fade (chunks/loa_transition.glsl), bent with the
 // scene. Lifted a little more with distance, where the depth buffer resolves less.
 precision highp float;
 precision highp int;
@@ -18,6 +18,7 @@ uniform float u_widthPx;
 uniform float u_liftM;                             // at the eye; grows by u_liftPerM per metre
 uniform float u_liftPerM;
 uniform vec4 u_roadColor[LOAMAP_ROAD_CLASS_COUNT]; // MapStyle: by road style class
+uniform float u_roadWidthM[LOAMAP_ROAD_CLASS_COUNT]; // a road's usual width with its casing
 
 #include "chunks/feature.glsl"
 #include "chunks/loa_transition.glsl"
@@ -35,6 +36,11 @@ void main() {
     int dom = dominantLoa(d);
     float shown = dom >= first && dom <= last ? 1.0 : 0.0;
     float alpha = mix(spanContribution(first, last, d), shown, u_snap);
+    // Only where the road's own surface is narrower than twice the minimum: wider, it covers
+    // the ribbon while opaque and would show it through while it fades out.
+    float ownPx = u_roadWidthM[clamp(cls, 0, LOAMAP_ROAD_CLASS_COUNT - 1)] /
+                  (u_metresPerPxAt1M * max(distance(u_eyeEnu, a_position), 1e-3));
+    alpha *= 1.0 - smoothstep(u_widthPx, 2.0 * u_widthPx, ownPx);
     vec4 colour = u_roadColor[clamp(cls, 0, LOAMAP_ROAD_CLASS_COUNT - 1)];
     v_colour = vec4(colour.rgb, colour.a * alpha);
     if (alpha <= 0.0) {

@@ -253,6 +253,9 @@ void Program::set(const char *name, const glm::vec4 &v) const {
 void Program::set(const char *name, const glm::mat4 &m) const {
     glUniformMatrix4fv(uniform(name), 1, GL_FALSE, &m[0][0]);
 }
+void Program::setFloatArray(const char *name, const float *values, int count) const {
+    glUniform1fv(uniform(name), count, values);
+}
 void Program::setVec3Array(const char *name, const float *values, int count) const {
     glUniform3fv(uniform(name), count, values);
 }

@@ -145,7 +145,9 @@ class Program : public Handle<ProgramDeleter> {
     void set(const char *name, const glm::vec3 &value) const;
     void set(const char *name, const glm::vec4 &value) const;
     void set(const char *name, const glm::mat4 &value) const;
-    /** Arrays: `count` vec3 / vec4 from `values` (3 * count or 4 * count floats). */
+    /** Arrays: `count` floats, vec3 or vec4 from `values` (count, 3 * count or 4 * count
+     *  floats). */
+    void setFloatArray(const char *name, const float *values, int count) const;
     void setVec3Array(const char *name, const float *values, int count) const;
     void setVec4Array(const char *name, const float *values, int count) const;
     /** Binds `texture` to `unit` and points sampler `name` at it. */

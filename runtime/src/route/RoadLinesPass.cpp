@@ -11,6 +11,16 @@
 
 namespace loamap {
 
+namespace {
+
+// A road's width with its casing (m) by style class, as loamap-pack makes it by default
+// (twice Settings::halfWidthM, plus pack::kPrismOutlineWidthM each side): the ribbon fades out
+// where that is twice the minimum on screen. A pack made with other --half-widths only moves
+// where the ribbon fades; it stays under the road's surface.
+constexpr float kRoadWidthM[9] = {6.0f, 10.0f, 12.0f, 14.0f, 18.0f, 26.0f, 10.0f, 12.0f, 4.0f};
+
+} // namespace
+
 void RoadLinesPass::set(const pack::RoadNetwork &network) {
     // Minor classes first: where ribbons cross, the major road's is drawn over the minor's.
     std::vector<std::size_t> order(network.roads.size());
@@ -54,6 +64,7 @@ std::uint64_t RoadLinesPass::draw(const gl::Program &program, const Camera &came
     // a 24-bit depth buffer's step there with the near plane at distance / 1000.
     program.set("u_liftM", 0.3f);
     program.set("u_liftPerM", 1e-4f);
+    program.setFloatArray("u_roadWidthM", kRoadWidthM, int(std::size(kRoadWidthM)));
     program.setVec4Array("u_roadColor", &style.roadColours[0].x, int(style.roadColours.size()));
     gl::setPassState(gl::PassState::OverlayInFront);
     gl::drawTriangles(mMesh.vao, mMesh.indexCount);
