@@ -194,6 +194,15 @@ set_tests_properties(pack_rejects_bad_landmark_list PROPERTIES LABELS unit PASS_
 add_test(NAME render_monaco_loa1 COMMAND loamap-render ${sample_pack} --loa 1 --pitch 60 --width 320 --height 240
                                          -o ${CMAKE_BINARY_DIR}/test-output/monaco_loa1.png)
 set_tests_properties(render_monaco_loa1 PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
+add_test(NAME render_monaco_night COMMAND loamap-render ${sample_pack} --style night --pitch 50 --width 320 --height 240
+                                          -o ${CMAKE_BINARY_DIR}/test-output/monaco_night.png)
+set_tests_properties(render_monaco_night PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
+add_test(NAME render_rejects_bad_style
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCMD=$<TARGET_FILE:loamap-render>|box|-o|${CMAKE_BINARY_DIR}/test-output/never-styled.png|--style|${CMAKE_CURRENT_SOURCE_DIR}/data/style/typo.json"
+                 "-DREGEX=typo.json: --style: style: unknown key 'watr' in 'style.kinds' .did you mean 'water'.."
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
+set_tests_properties(render_rejects_bad_style PROPERTIES LABELS unit)
 # Every option is spelled once (the table in cli/PackCommand.cpp): docs/cli.md is generated from
 # it, and --help and the page list the same options.
 add_test(NAME cli_doc_matches_options

@@ -30,7 +30,7 @@ loamap_renderer *sampleRenderer(std::uint32_t *loaCount) {
 
 json optionsOf(const loamap_renderer *r) {
     size_t needed = 0;
-    EXPECT_EQ(loamap_get_options_json(r, nullptr, 0, &needed), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_get_options_json(r, nullptr, 0, &needed), LOAMAP_OK); // the size only
     std::string buf(needed, '\0');
     EXPECT_EQ(loamap_get_options_json(r, buf.data(), buf.size(), &needed), LOAMAP_OK);
     return json::parse(buf.c_str());

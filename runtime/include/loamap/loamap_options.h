@@ -10,6 +10,8 @@
 #ifndef LOAMAP_OPTIONS_H
 #define LOAMAP_OPTIONS_H
 
+#include "loamap.h" /* the status codes and the renderer handle */
+
 #include <stddef.h>
 
 #ifdef __cplusplus
@@ -25,8 +27,8 @@ loamap_status loamap_set_options_json(loamap_renderer *r, const char *json, char
                                       size_t err_len);
 /** Every option of the renderer as one JSON document (NUL-terminated): *needed (may be NULL)
  *  receives its size in bytes with the NUL. It is written to `buf` when `capacity` >= that;
- *  otherwise nothing is written and the call returns LOAMAP_ERROR_INVALID_ARGUMENT (buf may
- *  be NULL with capacity 0 to ask for the size). */
+ *  a smaller `capacity` writes nothing and returns LOAMAP_ERROR_INVALID_ARGUMENT. buf may be
+ *  NULL with capacity 0 to ask for the size only (LOAMAP_OK). */
 loamap_status loamap_get_options_json(const loamap_renderer *r, char *buf, size_t capacity,
                                       size_t *needed);
 /** Applies a style document (docs/style.md: the style keys only), or a built-in style by name:

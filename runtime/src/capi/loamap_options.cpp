@@ -53,6 +53,7 @@ loamap_status loamap_get_options_json(const loamap_renderer *r, char *buf, size_
     return guarded([&] {
         const std::string doc = loamap::optionsJson(r->map->options());
         if (needed) *needed = doc.size() + 1;
+        if (!buf) return LOAMAP_OK; // the size only
         if (capacity < doc.size() + 1)
             return invalid(
                 ("the options need " + std::to_string(doc.size() + 1) + " bytes").c_str());
