@@ -31,6 +31,7 @@ add_library(loamap_runtime
     src/capi/loamap_c.cpp
     src/capi/loamap_content.cpp
     src/capi/loamap_frame.cpp
+    src/capi/loamap_options.cpp
     src/capi/loamap_version.cpp
     src/codec/DracoDecoder.cpp
     src/codec/GlbContainer.cpp
@@ -65,10 +66,14 @@ add_library(loamap_runtime
     src/render/MapPrograms.cpp
     src/render/MapContent.cpp
     src/render/MapRenderer.cpp
+    src/render/OptionKeys.cpp
+    src/render/OptionValues.cpp
     src/render/OptionsCheck.cpp
     src/render/RendererProbe.cpp
+    src/render/StyleJson.cpp
     src/route/RouteGeometry.cpp
     src/route/RouteOverlay.cpp
+    src/route/RoadLinesPass.cpp
     src/route/RoutePass.cpp
     src/route/Maneuvers.cpp
     src/route/Router.cpp

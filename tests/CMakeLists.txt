@@ -17,6 +17,7 @@ add_executable(loamap_unit_tests
     unit/ParallelTest.cpp
     unit/RoomsTest.cpp
     unit/ShaderInterfaceTest.cpp
+    unit/StyleJsonTest.cpp
 )
 target_include_directories(loamap_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/shaders_es)
 target_compile_definitions(loamap_unit_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -29,6 +30,7 @@ gtest_discover_tests(loamap_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS
 # GL and render tests: need an EGL context (Mesa llvmpipe through EGL surfaceless in CI).
 add_executable(loamap_gl_tests
     gl/CApiGLTest.cpp
+    gl/CApiOptionsGLTest.cpp
     gl/EglContextGLTest.cpp
     gl/ShaderProgramsGLTest.cpp
     gl/capi_c_check.c
@@ -45,6 +47,7 @@ add_executable(loamap_gl_tests
     render/LabelGLTest.cpp
     render/NonLinearViewGLTest.cpp
     render/SnapGLTest.cpp
+    render/StyleGLTest.cpp
     render/TerrainGLTest.cpp
     render/ViewerGLTest.cpp
     render/RenderHarness.cpp
@@ -193,12 +196,25 @@ set_tests_properties(pack_rejects_bad_landmark_list PROPERTIES LABELS unit PASS_
 add_test(NAME render_monaco_loa1 COMMAND loamap-render ${sample_pack} --loa 1 --pitch 60 --width 320 --height 240
                                          -o ${CMAKE_BINARY_DIR}/test-output/monaco_loa1.png)
 set_tests_properties(render_monaco_loa1 PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
+add_test(NAME render_monaco_night COMMAND loamap-render ${sample_pack} --style night --pitch 50 --width 320 --height 240
+                                          -o ${CMAKE_BINARY_DIR}/test-output/monaco_night.png)
+set_tests_properties(render_monaco_night PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
+add_test(NAME render_rejects_bad_style
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCMD=$<TARGET_FILE:loamap-render>|box|-o|${CMAKE_BINARY_DIR}/test-output/never-styled.png|--style|${CMAKE_CURRENT_SOURCE_DIR}/data/style/typo.json"
+                 "-DREGEX=typo.json: --style: style: unknown key 'watr' in 'style.kinds' .did you mean 'water'.."
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
+set_tests_properties(render_rejects_bad_style PROPERTIES LABELS unit)
 # Every option is spelled once (the table in cli/PackCommand.cpp): docs/cli.md is generated from
 # it, and --help and the page list the same options.
 add_test(NAME cli_doc_matches_options
          COMMAND ${CMAKE_COMMAND} -DPACK=$<TARGET_FILE:loamap-pack> -DDOC=${CMAKE_SOURCE_DIR}/docs/cli.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CliDoc.cmake)
 set_tests_properties(cli_doc_matches_options PROPERTIES LABELS unit)
+add_test(NAME style_doc_matches_keys
+         COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:loamap-render> -DDOC=${CMAKE_SOURCE_DIR}/docs/style.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/StyleDoc.cmake)
+set_tests_properties(style_doc_matches_keys PROPERTIES LABELS unit)
 add_test(NAME pack_rejects_unknown_codec
          COMMAND ${CMAKE_COMMAND}
                  "-DCMD=$<TARGET_FILE:loamap-pack>|${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf|--codec|lzma|-o|${CMAKE_BINARY_DIR}/test-output/never3.loapack"

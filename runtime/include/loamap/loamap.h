@@ -295,5 +295,6 @@ loamap_status loamap_pick(loamap_renderer *r, int x, int y, int width, int heigh
 
 /* Map content: markers, picks that say what they hit, feature and POI records, attribution. */
 #include "loamap_content.h"
+#include "loamap_options.h" /* every option as JSON, style documents */
 
 #endif
