@@ -29,6 +29,7 @@ gtest_discover_tests(loamap_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS
 
 # GL and render tests: need an EGL context (Mesa llvmpipe through EGL surfaceless in CI).
 add_executable(loamap_gl_tests
+    gl/CApiContentGLTest.cpp
     gl/CApiGLTest.cpp
     gl/CApiOptionsGLTest.cpp
     gl/EglContextGLTest.cpp
