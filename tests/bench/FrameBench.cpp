@@ -3,6 +3,7 @@
 // object. Reports, never asserts.
 #include "FrameBench.h"
 
+#include "ContentBench.h"
 #include "codec/TileCodec.h"
 #include "common/Headless.h"
 #include "common/RouteArgs.h"
@@ -154,6 +155,12 @@ Result<int> runFrameBench(const tools::Args &args) {
     if (*route) return runRouteBench(args, pack, *view, int(*frames), **route);
     if (args.get("labels") == std::optional<std::string>("on"))
         return runLabelBench(pack, *view, int(*frames));
+    if (args.get("content") == std::optional<std::string>("on")) {
+        auto markers = args.integer("markers", 24);
+        if (!markers || *markers < 0 || *markers > 4096)
+            return fail(ErrorCode::InvalidArgument, "--markers must be 0..4096");
+        return runContentBench(pack, *view, int(*frames), *markers);
+    }
 
     // Decode throughput, single thread, every tile (what a worker does per tile).
     const auto d0 = Clock::now();
@@ -246,6 +253,6 @@ Result<int> runFrameBench(const tools::Args &args) {
 
 namespace loamap::bench {
 std::set<std::string> frameBenchOptions() {
-    return tools::withRouteOptions(tools::withViewOptions({"frames"}));
+    return tools::withRouteOptions(tools::withViewOptions({"frames", "content", "markers"}));
 }
 } // namespace loamap::bench

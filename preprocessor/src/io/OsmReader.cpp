@@ -391,6 +391,9 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
         if (settings.bboxDeg && !insideBbox(*settings.bboxDeg, ll)) continue;
         PoiSource x = p;
         x.pointM = frame.toLocal(ll.x, ll.y);
+        const auto &b = out.boundsM; // the map's extent: nothing is drawn beyond it
+        if (x.pointM.x < b[0] || x.pointM.x > b[2] || x.pointM.y < b[1] || x.pointM.y > b[3])
+            continue;
         out.pois.push_back(std::move(x));
     }
     std::sort(out.pois.begin(), out.pois.end(), [](const PoiSource &a, const PoiSource &b) {
