@@ -17,8 +17,10 @@ packages=(
     libosmium2-dev libprotozero-dev zlib1g-dev libbz2-dev libexpat1-dev liblz4-dev
     libgdal-dev
     # Label text, shaped and rasterized offline (preprocessor only): HarfBuzz, FriBidi,
-    # FreeType (its SDF renderer) and two fonts (DejaVu Sans, GNU FreeSans as the fallback).
+    # FreeType (its SDF renderer), two fonts (DejaVu Sans, GNU FreeSans as the fallback) and
+    # the POI icons (Font Awesome 4, SIL OFL).
     libharfbuzz-dev libfribidi-dev libfreetype-dev fonts-dejavu-core fonts-freefont-ttf
+    fonts-font-awesome
     # The kiosk viewer (tools/loamap-view) and the embedding example: SDL2 windows and input.
     libsdl2-dev
     # loamap-pack-mpi (scale-out over MPI ranks): OpenMPI's mpirun and headers.

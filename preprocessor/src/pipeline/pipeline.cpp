@@ -190,7 +190,8 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
         out.manifest.roads = buildRoadNetwork(data, scene.features, terrain);
     }
     out.manifest.features = std::move(scene.features);
-    if (s.labels) {
+    // With --labels off the charset is still made: the attribution is drawn from it.
+    {
         Timer t(rep.stages, progress, "labels (shaping, glyph atlas)");
         auto labels = buildLabels(data, scene.landmarks, s, terrain, split);
         if (!labels) return tl::unexpected(labels.error());

@@ -61,7 +61,7 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
         Shaper::open(s.labelFont.empty() ? defaultLabelFont() : s.labelFont,
                      s.labelFallbackFont.empty() ? defaultFallbackFont() : s.labelFallbackFont);
     if (!shaper) return tl::unexpected(shaper.error());
-    if (!data.pois.empty())
+    if (s.labels && !data.pois.empty())
         if (auto icons = shaper->addIconFont(s.iconFont.empty() ? defaultIconFont() : s.iconFont);
             !icons)
             return tl::unexpected(icons.error());
@@ -77,7 +77,7 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
     // Rank 0 shapes every label: it alone holds every road's name and line where the ranks
     // hold part of them (keepOwnLinework), and writes the labels. The others rasterize a share
     // of its glyphs: the same glyph list on every rank.
-    if (split.rank() == 0) {
+    if (split.rank() == 0 && s.labels) {
         // Streets: the drawn highways of one text, chained; the class is the highest of them.
         std::map<std::string, std::pair<int, std::vector<std::vector<glm::dvec2>>>> streets;
         for (const Road &r : data.roads) {

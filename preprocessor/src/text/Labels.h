@@ -22,7 +22,8 @@ struct LabelSet {
 /** Road centrelines take the way's `name`, else its `ref`; ways of one text that share an end
  *  are chained. Landmarks carry their feature id; water names sit at the largest polygon of
  *  each name. POIs get their name and their category's icon (text/Icons.h); a charset label
- *  holds the characters the runtime lays out itself (markers, attribution). Heights from `terrain`
+ *  holds the characters the runtime lays out itself (markers, attribution); with
+ *  Settings::labels off it is the only label. Heights from `terrain`
  * when given. The glyphs are rasterized shared out over `split` (Shaper::atlas). Errors: a font
  * (label or icon) that cannot be opened. */
 Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Landmark> &landmarks,
