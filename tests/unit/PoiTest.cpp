@@ -102,7 +102,8 @@ TEST(PoiTest, BundledCitiesHavePoisOfManyCategoriesWithIconsAndAttribution) {
 }
 
 // A named monument mapped as a node (no building) becomes a landmark of its own: a small
-// prism with its name; one inside a building adds nothing.
+// prism with its name; one inside a building adds nothing. (Everything lies within the extent
+// the building gives: POIs and point landmarks beyond the map's extent are left out.)
 TEST(PoiTest, NamedMonumentNodesBecomePointLandmarks) {
     const std::string osm = R"(<?xml version="1.0"?>
 <osm version="0.6">
@@ -111,9 +112,9 @@ TEST(PoiTest, NamedMonumentNodesBecomePointLandmarks) {
  <node id="3" lat="43.7310" lon="7.4210"/>
  <node id="4" lat="43.7310" lon="7.4200"/>
  <node id="10" lat="43.7305" lon="7.4205"><tag k="historic" v="monument"/><tag k="name" v="Inside"/></node>
- <node id="11" lat="43.7330" lon="7.4230"><tag k="historic" v="monument"/><tag k="name" v="Column"/><tag k="height" v="20"/></node>
- <node id="12" lat="43.7335" lon="7.4235"><tag k="amenity" v="pharmacy"/><tag k="name" v="Pharmacie"/><tag k="wikidata" v="Q1"/></node>
- <node id="13" lat="43.7336" lon="7.4236"><tag k="amenity" v="pharmacy"/></node>
+ <node id="11" lat="43.73115" lon="7.4205"><tag k="historic" v="monument"/><tag k="name" v="Column"/><tag k="height" v="20"/></node>
+ <node id="12" lat="43.73118" lon="7.4201"><tag k="amenity" v="pharmacy"/><tag k="name" v="Pharmacie"/><tag k="wikidata" v="Q1"/></node>
+ <node id="13" lat="43.73118" lon="7.4202"><tag k="amenity" v="pharmacy"/></node>
  <way id="100"><nd ref="1"/><nd ref="2"/><nd ref="3"/><nd ref="4"/><nd ref="1"/><tag k="building" v="yes"/></way>
 </osm>)";
     auto data = prep::readOsmBuffer(

@@ -165,6 +165,8 @@ void addPointLandmarks(const std::vector<std::pair<Building, glm::dvec2>> &point
             b && !(ll.x >= (*b)[0] && ll.x <= (*b)[2] && ll.y >= (*b)[1] && ll.y <= (*b)[3]))
             continue;
         const glm::dvec2 c = frame.toLocal(ll.x, ll.y);
+        const auto &e = out.boundsM; // the map's extent: nothing is drawn beyond it
+        if (c.x < e[0] || c.x > e[2] || c.y < e[1] || c.y > e[3]) continue;
         const bool covered = std::any_of(out.buildings.begin(), out.buildings.end(), [&](auto &b) {
             return glm::distance(b.centroidM, c) < 200.0 &&
                    planar::insideRing(b.footprint().outer, c);

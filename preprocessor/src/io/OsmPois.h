@@ -37,8 +37,8 @@ std::optional<double> pointLandmarkHeightM(const osmium::TagList &tags);
 class LocalFrame;
 
 /** Adds each point landmark (a Building prototype whose areaM2 holds the prism's radius, at
- *  lon/lat) to `out` as an octagonal footprint, unless it lies outside the bbox or inside a
- *  building already read. */
+ *  lon/lat) to `out` as an octagonal footprint, unless it lies outside the bbox or the map's
+ *  extent (`out.boundsM`) or inside a building already read. */
 void addPointLandmarks(const std::vector<std::pair<Building, glm::dvec2>> &points,
                        const LocalFrame &frame, const Settings &settings, SourceData &out);
 
