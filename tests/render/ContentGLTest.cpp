@@ -170,11 +170,16 @@ TEST_F(ContentGLTest, PoiIconsAreDrawnAndPickAsThePoi) {
 
 TEST_F(ContentGLTest, AMarkerAtAStreetCornerSitsThereInEveryViewAndPicksAsTheMarker) {
     tools::Headless *h = target(W, H);
-    for (City &city : cities()) {
-        const glm::dvec2 corner = streetCorner(city.pack->manifest());
+    // The bundled cities, and the sample on its DEM: the marker stands on the terrain drawn.
+    std::vector<std::pair<std::string, std::shared_ptr<const pack::PackReader>>> packs;
+    for (City &city : cities())
+        packs.emplace_back(city.name, city.pack);
+    packs.emplace_back("monaco on N43E007", test::monacoWithTerrain());
+    for (auto &city : packs) {
+        const glm::dvec2 corner = streetCorner(city.second->manifest());
         MapOptions o;
         o.view.transitionSeconds = 0.0;
-        auto map = MapRenderer::create(city.pack, o);
+        auto map = MapRenderer::create(city.second, o);
         ASSERT_TRUE(map);
         Marker m;
         m.id = 7, m.positionM = corner, m.width = 24, m.height = 32, m.text = "Meet here";
@@ -194,18 +199,21 @@ TEST_F(ContentGLTest, AMarkerAtAStreetCornerSitsThereInEveryViewAndPicksAsTheMar
             const DrawnLabel *marker = nullptr;
             for (const DrawnLabel &l : drawn)
                 if (l.marker == 7) marker = &l;
-            ASSERT_NE(marker, nullptr) << city.name << " view " << int(mode);
+            ASSERT_NE(marker, nullptr) << city.first << " view " << int(mode);
             const glm::dvec3 at = (*map)->viewProbe().toScreen(
                 cam, glm::dvec3(corner, (*map)->groundHeight(corner)), {W, H});
             // The anchor (the image's bottom centre) on the corner, within 2 px.
-            EXPECT_NEAR(0.5 * (marker->iconPx[0] + marker->iconPx[2]), at.x, 2.0) << city.name;
-            EXPECT_NEAR(marker->iconPx[3], at.y, 2.0) << city.name;
+            EXPECT_NEAR(0.5 * (marker->iconPx[0] + marker->iconPx[2]), at.x, 2.0) << city.first;
+            EXPECT_NEAR(marker->iconPx[3], at.y, 2.0) << city.first;
             EXPECT_EQ(marker->text, "Meet here");
             const int cx = int(0.5f * (marker->iconPx[0] + marker->iconPx[2]));
             const int cy = int(0.5f * (marker->iconPx[1] + marker->iconPx[3]));
             const std::size_t k = (std::size_t(cy) * W + cx) * 4;
             EXPECT_GT(rgba[k], 200);
             EXPECT_LT(rgba[k + 1], 60);
+            if (city.second->manifest().terrain.present) { // on the terrain, not at z = 0
+                EXPECT_GT((*map)->groundHeight(corner), 1.0) << city.first;
+            }
             const Hit hit = (*map)->hit(cx, cy, W, H);
             EXPECT_EQ(hit.kind, HitKind::Marker);
             EXPECT_EQ(hit.id, 7u);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Labels on the map: on the bundled cities (OSM names, no overlaps, in the frame,
 // upright, really drawn), a synthetic curved road (glyphs on the curve and its tangent), fades
-// over a slow pan (no blinking), and anchors through the bend and the landmark frame.
+// over a slow pan (no blinking), anchors through the bend and the landmark frame, and the POI
+// rules (thinning by the area served, the density cap, ranks around street names).
 #include "RenderHarness.h"
 #include "TestPacks.h"
 #include "io/OsmReader.h"
@@ -314,4 +315,101 @@ TEST_F(LabelGLTest, IndexContoursOfSteppedTerrainCarryTheirAltitudes) {
             EXPECT_TRUE(g[0] >= 0 && g[1] >= 0 && g[2] <= W && g[3] <= H);
     }
     EXPECT_GE(contours, 3);
+}
+
+namespace {
+
+// A synthetic pack of POIs: one text glyph (16 x 20 at scale 1), one icon glyph (28 x 28), POIs
+// at `points` (metres) with `ranks`, each named "xx".
+pack::Manifest poiPack(const std::vector<glm::dvec2> &points, const std::vector<int> &ranks) {
+    pack::Manifest m;
+    m.glyphs.width = 64, m.glyphs.height = 64, m.glyphs.emPx = 32, m.glyphs.spreadPx = 6;
+    m.glyphs.glyphs = {{0, 0, 16, 20, 0, 21}, {16, 0, 28, 28, 0, 28}};
+    m.glyphs.pixels.assign(64 * 64, 255);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        pack::Label l;
+        l.kind = pack::LabelKind::Poi, l.rank = std::uint8_t(ranks[i]), l.text = "xx";
+        l.glyphs = {{0, 0.0f, 0.0f}, {0, 18.0f, 0.0f}};
+        l.advancePx = 36;
+        l.pointsM = {{float(points[i].x), float(points[i].y), 0.0f}};
+        m.pois.push_back({std::uint32_t(m.labels.size()), std::int64_t(i + 1), pack::OsmType::Node,
+                          pack::PoiCategory::Cafe, 1});
+        m.labels.push_back(std::move(l));
+    }
+    return m;
+}
+
+} // namespace
+
+// The thinning rule exactly: a POI of rank r shows while 15 m x 2^(r / 48) spans poiServedPx
+// on screen. The POIs stand 4 km apart, each drawn at its own 150 px cell, and the metres
+// around each scale to pixels by the view's scale, so nothing else hides them.
+TEST(LabelPlacerTest, PoisShowWhileTheAreaTheyServeSpansTheStatedPixels) {
+    std::vector<glm::dvec2> points;
+    std::vector<int> ranks;
+    for (int r = 0; r < 256; r += 15)
+        points.emplace_back(4000.0 * (r / 15 % 8), 4000.0 * (r / 15 / 8)), ranks.push_back(r);
+    const pack::Manifest m = poiPack(points, ranks);
+    for (const double metresPerPx : {0.5, 2.0, 8.0}) {
+        LabelPlacer placer(m);
+        LabelOptions o;
+        o.sizePx = 16.0f, o.attribution = false;
+        const ProjectFn project = [&](const glm::dvec3 &p, glm::dvec2 &px) {
+            const glm::dvec2 cell = glm::round(glm::dvec2(p) / 4000.0);
+            px = 150.0 * cell + 40.0 + (glm::dvec2(p) - 4000.0 * cell) / metresPerPx;
+            return true;
+        };
+        const LabelFrame f = placer.place(project, 8 * 150, 3 * 150, o, std::nullopt, {});
+        std::set<int> shown;
+        for (const PlacedLabel &l : f.labels)
+            if (l.poi != kNoIndex) shown.insert(ranks[l.poi]);
+        for (int r : ranks) {
+            const bool wanted = 15.0 * std::exp2(r / 48.0) / metresPerPx >= o.poiServedPx;
+            EXPECT_EQ(shown.count(r) == 1, wanted) << "rank " << r << " at " << metresPerPx;
+        }
+    }
+}
+
+// The density cap: POIs 30 px apart keep at most one per poiCellPx square, the higher rank
+// first; a prominent POI (rank >= 128) ranks above a street name, a minor one below it.
+TEST(LabelPlacerTest, PoisKeepTheDensityCapAndRankAroundStreetNames) {
+    std::vector<glm::dvec2> points;
+    std::vector<int> ranks;
+    for (int i = 0; i < 100; ++i)
+        points.emplace_back(20.0 + 30.0 * (i % 10), 20.0 + 30.0 * (i / 10)), ranks.push_back(200);
+    LabelOptions o;
+    o.sizePx = 16.0f, o.iconSizePx = 8.0f, o.paddingPx = 0.0f, o.attribution = false;
+    o.poiServedPx = 0.0f;
+    const ProjectFn identity = [](const glm::dvec3 &p, glm::dvec2 &px) {
+        px = glm::dvec2(p.x, p.y);
+        return true;
+    };
+    {
+        const pack::Manifest m = poiPack(points, ranks);
+        LabelPlacer placer(m);
+        const LabelFrame f = placer.place(identity, 400, 400, o, std::nullopt, {});
+        std::set<std::pair<int, int>> cells;
+        for (const PlacedLabel &l : f.labels) {
+            const float cx = 0.5f * (l.iconPx[0] + l.iconPx[2]),
+                        cy = 0.5f * (l.iconPx[1] + l.iconPx[3]);
+            EXPECT_TRUE(cells.insert({int(cx / o.poiCellPx), int(cy / o.poiCellPx)}).second);
+        }
+        EXPECT_GE(f.labels.size(), 4u);
+    }
+    // A street label through the POI at (200, 200): a prominent POI wins the spot, a minor one
+    // gives it up.
+    for (const int rank : {200, 20}) {
+        pack::Manifest m = poiPack({{200.0, 200.0}}, {rank});
+        pack::Label road;
+        road.kind = pack::LabelKind::Road, road.rank = 5, road.text = "xxxxxx";
+        for (int i = 0; i < 6; ++i)
+            road.glyphs.push_back({0, float(18 * i), 0.0f});
+        road.advancePx = 108;
+        road.pointsM = {{100.0f, 200.0f, 0.0f}, {300.0f, 200.0f, 0.0f}};
+        m.labels.push_back(road);
+        LabelPlacer placer(m);
+        const LabelFrame f = placer.place(identity, 400, 400, o, std::nullopt, {});
+        ASSERT_EQ(f.labels.size(), 1u) << "rank " << rank;
+        EXPECT_EQ(f.labels[0].kind, rank >= 128 ? pack::LabelKind::Poi : pack::LabelKind::Road);
+    }
 }
