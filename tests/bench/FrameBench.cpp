@@ -3,6 +3,7 @@
 // object. Reports, never asserts.
 #include "FrameBench.h"
 
+#include "ColdBench.h"
 #include "ContentBench.h"
 #include "codec/TileCodec.h"
 #include "common/Headless.h"
@@ -143,6 +144,16 @@ Result<int> runLabelBench(std::shared_ptr<const pack::PackReader> pack, const to
 Result<int> runFrameBench(const tools::Args &args) {
     if (args.positionals().size() != 1)
         return fail(ErrorCode::InvalidArgument, "expected one pack");
+    if (args.has("cold")) {
+        auto runs = args.integer("cold", 5);
+        if (!runs || *runs < 1 || *runs > 1000)
+            return fail(ErrorCode::InvalidArgument, "--cold must be 1..1000 runs");
+        auto reader = pack::PackReader::open(args.positionals()[0]);
+        if (!reader) return tl::unexpected(reader.error());
+        auto view = tools::parseView(args, &reader->manifest());
+        if (!view) return tl::unexpected(view.error());
+        return runColdBench(args.positionals()[0], *view, *runs);
+    }
     auto reader = pack::PackReader::open(args.positionals()[0]);
     if (!reader) return tl::unexpected(reader.error());
     auto pack = std::make_shared<const pack::PackReader>(std::move(*reader));
@@ -253,6 +264,7 @@ Result<int> runFrameBench(const tools::Args &args) {
 
 namespace loamap::bench {
 std::set<std::string> frameBenchOptions() {
-    return tools::withRouteOptions(tools::withViewOptions({"frames", "content", "markers"}));
+    return tools::withRouteOptions(
+        tools::withViewOptions({"frames", "content", "markers", "cold"}));
 }
 } // namespace loamap::bench
