@@ -162,13 +162,17 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
     auto inFrame = [&](const std::array<float, 4> &b) {
         return b[0] >= 0.0f && b[1] >= 0.0f && b[2] <= float(width) && b[3] <= float(height);
     };
+    // The text is copied only where it is needed before output (altitudes crowd by value);
+    // drawn layouts take theirs from the slot below.
     auto stamp = [&](Layout &out, std::size_t li) {
-        out.id = ids[li], out.kind = slots[li]->kind, out.text = slots[li]->text;
+        out.id = ids[li], out.kind = slots[li]->kind;
+        if (out.kind == pack::LabelKind::Contour) out.text = slots[li]->text;
     };
+    Path path; // one for every road label: its memory is reused
     for (std::size_t li = 0; li < slots.size(); ++li) {
         const pack::Label &l = *slots[li];
         if (l.kind == pack::LabelKind::Road) {
-            Path path;
+            path.p.clear();
             for (const auto &q : l.pointsM) {
                 glm::dvec2 px;
                 if (!project(glm::dvec3(q[0], q[1], q[2]), px)) {
@@ -179,6 +183,11 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
                 path.p.emplace_back(px);
             }
             if (path.p.size() < 2) continue;
+            // A path wholly off the frame places nothing: skip its layout.
+            glm::vec2 lo(1e30f), hi(-1e30f);
+            for (const glm::vec2 &q : path.p)
+                lo = glm::min(lo, q), hi = glm::max(hi, q);
+            if (hi.x < 0.0f || hi.y < 0.0f || lo.x > float(width) || lo.y > float(height)) continue;
             path.s.assign(1, 0.0f);
             for (std::size_t i = 1; i < path.p.size(); ++i)
                 path.s.push_back(path.s.back() + glm::distance(path.p[i], path.p[i - 1]));
@@ -193,6 +202,8 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
                 path.at(a0, pa, t), path.at(a1, pb, t);
                 const bool flip = pb.x < pa.x;
                 Layout out;
+                out.glyphs.reserve(l.glyphs.size()), out.boxes.reserve(l.glyphs.size());
+                out.tight.reserve(l.glyphs.size()), out.tightAngles.reserve(l.glyphs.size());
                 bool ok = true;
                 for (const pack::LabelGlyph &g : l.glyphs) {
                     const pack::GlyphInfo &gi = atlas.glyphs[g.glyph];
@@ -320,7 +331,8 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
             ahead[c] += (lay.bbox[c] - it->second[c]) * k;
         return !inFrame(ahead);
     };
-    CollisionGrid grid(width, height, o.gridPx * dpr);
+    CollisionGrid &grid = mGrid;
+    grid.reset(width, height, o.gridPx * dpr);
     placeFixed(frame, grid, project, width, height, o, extras);
     // The POI density cap: one per poiCellPx square.
     const float poiCell = std::max(o.poiCellPx * dpr, 1.0f);
@@ -383,10 +395,13 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
     for (const auto &[id, lays] : drawn) {
         const float op = mOpacity[id];
         if (op <= 0.0f) continue;
-        last[id] = *lays.front();
+        const auto sl = slotOf.find(id);
+        const std::string &text = sl != slotOf.end() ? slots[sl->second]->text : lays.front()->text;
+        Layout &kept = last[id] = *lays.front();
+        kept.text = text; // a label fading out off its geometry keeps it
         for (const Layout *lay : lays) {
             PlacedLabel pl;
-            pl.label = id, pl.kind = lay->kind, pl.text = lay->text;
+            pl.label = id, pl.kind = lay->kind, pl.text = text;
             pl.bboxPx = lay->bbox, pl.opacity = op;
             for (const PlacedGlyph &g : lay->glyphs) {
                 PlacedGlyph d = g;

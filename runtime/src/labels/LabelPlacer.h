@@ -10,6 +10,7 @@
 // grid; fades in and out. Pure (no GL).
 #pragma once
 
+#include "labels/CollisionGrid.h"
 #include "terrain/TerrainPass.h"
 
 #include <loamap/Landmarks.h>
@@ -26,10 +27,6 @@
 #include <vector>
 
 namespace loamap {
-
-namespace labels {
-class CollisionGrid;
-}
 
 /** A glyph's colours: label text, POI names, the attribution, POI icons of group g
  *  (kGlyphIcon + g: LabelOptions::iconColours). */
@@ -145,6 +142,7 @@ class LabelPlacer {
     // The pack's charset (a LabelKind::Charset label): glyph and advance by codepoint.
     std::unordered_map<std::uint32_t, std::pair<std::uint16_t, float>> mCharset;
     std::vector<std::uint32_t> mPoiOfLabel; // by label: its POI, or kNoIndex
+    labels::CollisionGrid mGrid;            // reused every frame
     /** `utf8` laid out from the charset (characters it lacks left out) as a label. */
     pack::Label charsetLabel(const std::string &utf8) const;
     /** What goes into the grid before any label: the attribution, then the markers by
