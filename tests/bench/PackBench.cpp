@@ -5,6 +5,7 @@
 // Never asserts.
 #include "CellWindowBench.h"
 #include "FrameBench.h"
+#include "IsoTableBench.h"
 #include "LabelBench.h"
 #include "cells/cells.h"
 #include "common/RouteArgs.h"
@@ -249,6 +250,8 @@ int main(int argc, char **argv) {
             threads = std::max(1, std::atoi(argv[++i]));
         else if (std::strcmp(argv[i], "--open-sea") == 0)
             coast = false;
+        else if (std::strcmp(argv[i], "--iso-table") == 0)
+            return bench::runIsoTableBench(i + 1 < argc ? std::max(2, std::atoi(argv[i + 1])) : 30);
         else if (std::strcmp(argv[i], "--label-placement") == 0 && i + 1 < argc)
             return bench::runLabelPlacementBench(std::max(1, std::atoi(argv[i + 1])));
         else if (std::strcmp(argv[i], "--grid-city") == 0 && i + 1 < argc) {
@@ -288,6 +291,7 @@ int main(int argc, char **argv) {
             "            (frame time with the route and its corridor against without, one run)\n"
             "       loamap-bench PACK.loapack --labels on   (labels on against off, one run)\n"
             "       loamap-bench --label-placement N   (placement CPU time, N candidates)\n"
+            "       loamap-bench --iso-table [FRAMES]   (thesis Table 5.2: stepped terrain fps)\n"
             "       loamap-bench --cell-windows K INPUT.osm.pbf [--cell-window-vertices N]\n"
             "            [--threads T]   (finest cells of K x K copies of the roads, one run)\n");
         return 2;
