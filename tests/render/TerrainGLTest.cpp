@@ -335,3 +335,38 @@ TEST_F(TerrainGLTest, RoadsLieOnTheSteppedSurfaceThatIsDrawn) {
         EXPECT_GT(share(cut, smooth, steps), 0.5); // where the treads do not hide it
     }
 }
+
+// The drape texture of stepped terrain is drawn again only when what it shows may change: a
+// frame with the same camera, tiles and options reuses it (the same picture), a moved camera
+// or a new option draws it anew.
+TEST_F(TerrainGLTest, TheDrapeIsReusedWhileNothingItShowsChanges) {
+    constexpr int W = 320, H = 240;
+    tools::Headless *h = target(W, H);
+    MapOptions o;
+    o.terrain.mode = TerrainMode::Stepped;
+    o.labels.enabled = false;
+    o.landmarks.enabled = false; // nothing easing in: the view settles at once
+    auto map = MapRenderer::create(test::monacoWithTerrain(), o);
+    ASSERT_TRUE(map);
+    (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 1500.0, 40.0, 20.0));
+    (void)test::renderRgba(*h, **map, W, H);
+    int frames = 0;
+    for (; frames < 200 && !(*map)->render(W, H).settled; ++frames) { // the landmarks come to rest
+    }
+    EXPECT_LT(frames, 200) << "the view never settled";
+    const auto first = test::renderRgba(*h, **map, W, H);
+    const std::uint64_t drawn = inspect(**map).drapeRenders();
+    EXPECT_GE(drawn, 1u);
+    const auto again = test::renderRgba(*h, **map, W, H);
+    EXPECT_EQ(inspect(**map).drapeRenders(), drawn) << "a still frame drew the drape again";
+    EXPECT_EQ(again, first);
+    (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 1500.0, 40.0, 25.0));
+    (void)test::renderRgba(*h, **map, W, H);
+    EXPECT_GT(inspect(**map).drapeRenders(), drawn);
+    const std::uint64_t moved = inspect(**map).drapeRenders();
+    o.style.kindColours[4] = glm::vec4(1.0f, 0.0f, 1.0f, 1.0f); // water in magenta
+    ASSERT_TRUE((*map)->setOptions(o));
+    const auto magenta = test::renderRgba(*h, **map, W, H);
+    EXPECT_GT(inspect(**map).drapeRenders(), moved);
+    EXPECT_NE(magenta, first);
+}

@@ -86,7 +86,7 @@ Result<void> MapRenderer::setOptions(const MapOptions &o) {
                               o.route.corridorSoftM != d.options.route.corridorSoftM ||
                               o.route.corridorPriority != d.options.route.corridorPriority;
     d.options = o;
-    d.dirty = true;
+    d.dirty = true, ++d.inputsVersion;
     d.cache->setBudgets(o.streaming.gpuBudgetBytes, o.streaming.cpuBudgetBytes);
     d.refreshLandmarks();
     if (routeChanged) return d.route.refreshLenses(o.route, *d.lenses);
@@ -99,7 +99,7 @@ Result<void> MapRenderer::setRoute(const std::vector<glm::dvec2> &pointsM) {
     if (const std::string why = routeProblem(pointsM, m.origin); !why.empty())
         return fail(ErrorCode::InvalidArgument, why);
     auto ok = d.route.set(pointsM, m.roads, d.options.route, *d.lenses);
-    d.dirty = true;
+    d.dirty = true, ++d.inputsVersion;
     d.refreshLandmarks();
     d.labels->setRoute(d.route.points());
     if (ok) d.routeTrack.setRoute(d.route.points(), routeManeuvers(m.roads, d.route.points()));
@@ -107,7 +107,7 @@ Result<void> MapRenderer::setRoute(const std::vector<glm::dvec2> &pointsM) {
 }
 
 void MapRenderer::clearRoute() {
-    mImpl->dirty = true;
+    mImpl->dirty = true, ++mImpl->inputsVersion;
     mImpl->route.clear(*mImpl->lenses);
     mImpl->refreshLandmarks();
     mImpl->labels->setRoute({});
@@ -136,14 +136,14 @@ Result<void> MapRenderer::setLocationEnu(glm::dvec2 p, const Location &fix) {
     if (!std::isfinite(f.timeS)) f.timeS = d.now();
     d.locationTrack.fix(p, f);
     d.routeTrack.fix(p, f.accuracyM);
-    d.dirty = true;
+    d.dirty = true, ++d.inputsVersion;
     return {};
 }
 
 void MapRenderer::clearLocation() {
     mImpl->locationTrack.clear();
     mImpl->routeTrack.restart();
-    mImpl->dirty = true;
+    mImpl->dirty = true, ++mImpl->inputsVersion;
 }
 
 ShownLocation MapRenderer::location() const { return mImpl->locationTrack.at(mImpl->now()); }
@@ -153,15 +153,15 @@ RouteProgress MapRenderer::routeProgress() const { return mImpl->routeTrack.prog
 const std::vector<glm::dvec2> &MapRenderer::route() const noexcept { return mImpl->route.points(); }
 
 Result<LensId> MapRenderer::addLens(const GeneralizationLens &lens) {
-    mImpl->dirty = true;
+    mImpl->dirty = true, ++mImpl->inputsVersion;
     return mImpl->lenses->add(lens);
 }
 Result<void> MapRenderer::updateLens(LensId id, const GeneralizationLens &lens) {
-    mImpl->dirty = true;
+    mImpl->dirty = true, ++mImpl->inputsVersion;
     return mImpl->lenses->update(id, lens);
 }
 bool MapRenderer::removeLens(LensId id) {
-    mImpl->dirty = true;
+    mImpl->dirty = true, ++mImpl->inputsVersion;
     mImpl->route.forgetLens(id);
     return mImpl->lenses->remove(id);
 }

@@ -84,6 +84,20 @@ struct MapRenderer::Impl {
     // not yet at rest (tiles loading, an animation or fade running).
     bool dirty = true;
     bool lastSettled = false;
+    std::uint64_t inputsVersion = 0; // bumped by every change but the camera's (the drape cache)
+    // What the drape texture was last drawn from: a frame with the same draws it no more.
+    struct DrapeKey {
+        std::array<double, 4> region{};
+        glm::dvec3 eye{0.0}, target{0.0}, reference{0.0};
+        glm::dvec2 location{0.0};
+        float snap = 0.0f;
+        std::uint64_t version = 0;
+        std::vector<std::uint32_t> tiles;
+        std::vector<float> landmarks; // id, scale, offset of each enhanced landmark
+        bool operator==(const DrapeKey &) const = default;
+    };
+    std::optional<DrapeKey> drapeKey;
+    std::uint64_t drapeRenders = 0;
     std::vector<LandmarkState> lastActive;
     std::unique_ptr<ViewProbe> probe;       // made on first use (render/RendererProbe)
     std::vector<std::uint32_t> lastTerrain; // terrain tiles of the last frame (groundHeight)
@@ -252,6 +266,25 @@ struct MapRenderer::Impl {
                       std::min(region[2], u[2]), std::min(region[3], u[3])};
         }
         if (!(region[2] > region[0] && region[3] > region[1])) return;
+        DrapeKey key{region,
+                     camera.eyeEnu,
+                     camera.targetEnu,
+                     reference(),
+                     shownLocation.valid ? shownLocation.positionM : glm::dvec2(0.0),
+                     f.snap,
+                     inputsVersion,
+                     {},
+                     {}};
+        for (const CityDraw &c : f.city)
+            key.tiles.push_back(c.tile);
+        // Landmarks at the resolution settled() compares them with (1e-4 of scale, 1 mm).
+        for (const LandmarkState &l : landmarks.active())
+            key.landmarks.insert(key.landmarks.end(),
+                                 {float(l.featureId), std::round(l.scale * 1e4f),
+                                  std::round(l.offsetM.x * 1e3f), std::round(l.offsetM.y * 1e3f)});
+        if (drapeKey && *drapeKey == key) return; // the texture holds this frame's drape
+        drapeKey = std::move(key);
+        ++drapeRenders;
         gl::FrameBlock fb = frameBlock(camera, 1.0, options.style, Bend{});
         const glm::mat4 vp(
             drapeViewProjection(region, m.terrain.minM - 50.0, m.terrain.maxM + 100.0));

@@ -56,6 +56,8 @@ std::vector<DrawnLabel> RendererInspector::drawnLabels() const {
     return out;
 }
 
+std::uint64_t RendererInspector::drapeRenders() const { return mMap.mImpl->drapeRenders; }
+
 std::array<float, 4> RendererInspector::attributionPx() const {
     return mMap.mImpl->labels->frame().attributionPx;
 }

@@ -64,6 +64,9 @@ class RendererInspector {
 
     /** The labels drawn in the last rendered frame. */
     std::vector<DrawnLabel> drawnLabels() const;
+    /** How many times the drape texture (stepped terrain) was drawn: frames whose draws did
+     *  not change reuse it. */
+    std::uint64_t drapeRenders() const;
     /** The attribution's box in the last frame (x0, y0, x1, y1 px; all 0: none drawn). */
     std::array<float, 4> attributionPx() const;
 
