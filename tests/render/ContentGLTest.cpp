@@ -96,17 +96,20 @@ TEST_F(ContentGLTest, PoisOfManyCategoriesAreDrawnThinnedAndNeverOverlap) {
                 (*map)->setCamera(Camera::lookAt(at, d, 55.0, 30.0 * i));
                 ASSERT_TRUE(inspect(**map).renderComplete(W, H).complete);
                 const std::vector<DrawnLabel> drawn = inspect(**map).drawnLabels();
-                std::set<std::pair<int, int>> cells;
+                std::vector<glm::vec2> centres;
                 std::size_t pois = 0;
                 for (std::size_t a = 0; a < drawn.size(); ++a) {
                     const DrawnLabel &l = drawn[a];
                     if (l.kindName == "poi") {
                         ++pois;
                         if (d < 1000.0) categories.insert(l.category);
-                        // The density cap: one POI per 100 x 100 px square.
-                        const int cx = int(std::floor(0.5 * (l.iconPx[0] + l.iconPx[2]) / 100.0));
-                        const int cy = int(std::floor(0.5 * (l.iconPx[1] + l.iconPx[3]) / 100.0));
-                        EXPECT_TRUE(cells.insert({cx, cy}).second) << city.name << " " << l.text;
+                        // The density cap: POI icons 100 px apart at least.
+                        const glm::vec2 c(0.5f * (l.iconPx[0] + l.iconPx[2]),
+                                          0.5f * (l.iconPx[1] + l.iconPx[3]));
+                        for (const glm::vec2 &o : centres)
+                            EXPECT_GE(glm::distance(c, o), 100.0f - 1e-3f)
+                                << city.name << " " << l.text;
+                        centres.push_back(c);
                         EXPECT_GT(l.iconPx[2] - l.iconPx[0], 8.0f);
                         const auto poi = (*map)->poiInfo(l.poi);
                         ASSERT_TRUE(poi);

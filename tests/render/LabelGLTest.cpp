@@ -370,8 +370,8 @@ TEST(LabelPlacerTest, PoisShowWhileTheAreaTheyServeSpansTheStatedPixels) {
     }
 }
 
-// The density cap: POIs 30 px apart keep at most one per poiCellPx square, the higher rank
-// first; a prominent POI (rank >= 128) ranks above a street name, a minor one below it.
+// The density cap: of POIs 30 px apart, those drawn keep poiSpacingPx apart; a prominent POI (rank
+// >= 128) ranks above a street name, a minor one below it.
 TEST(LabelPlacerTest, PoisKeepTheDensityCapAndRankAroundStreetNames) {
     std::vector<glm::dvec2> points;
     std::vector<int> ranks;
@@ -388,11 +388,13 @@ TEST(LabelPlacerTest, PoisKeepTheDensityCapAndRankAroundStreetNames) {
         const pack::Manifest m = poiPack(points, ranks);
         LabelPlacer placer(m);
         const LabelFrame f = placer.place(identity, 400, 400, o, std::nullopt, {});
-        std::set<std::pair<int, int>> cells;
+        std::vector<glm::vec2> centres;
         for (const PlacedLabel &l : f.labels) {
-            const float cx = 0.5f * (l.iconPx[0] + l.iconPx[2]),
-                        cy = 0.5f * (l.iconPx[1] + l.iconPx[3]);
-            EXPECT_TRUE(cells.insert({int(cx / o.poiCellPx), int(cy / o.poiCellPx)}).second);
+            const glm::vec2 c(0.5f * (l.iconPx[0] + l.iconPx[2]),
+                              0.5f * (l.iconPx[1] + l.iconPx[3]));
+            for (const glm::vec2 &other : centres)
+                EXPECT_GE(glm::distance(c, other), o.poiSpacingPx - 1e-3f);
+            centres.push_back(c);
         }
         EXPECT_GE(f.labels.size(), 4u);
     }

@@ -88,8 +88,10 @@ TEST(PoiTest, BundledCitiesHavePoisOfManyCategoriesWithIconsAndAttribution) {
         for (const pack::Label &l : m.labels)
             if (l.kind == pack::LabelKind::Charset) {
                 ++charsets;
-                EXPECT_GE(l.glyphs.size(), 180u);
+                EXPECT_GE(l.glyphs.size(), 95u); // ASCII and the attribution's characters
                 EXPECT_NE(l.text.find("\u00A9"), std::string::npos);
+                EXPECT_NE(l.text.find("\u00B7"), std::string::npos);
+                EXPECT_NE(l.text.find("~"), std::string::npos);
             }
         EXPECT_EQ(charsets, 1u);
         auto bytes = pack::serializePack(m, built->blobs);

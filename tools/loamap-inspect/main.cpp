@@ -76,7 +76,17 @@ void printJson(const pack::Manifest &m) {
     for (std::size_t i = 0; i < m.attribution.size(); ++i)
         std::printf("%s{\"text\": %s, \"on_map\": %s}", i ? ", " : "",
                     str(m.attribution[i].text).c_str(), m.attribution[i].onMap ? "true" : "false");
-    std::printf("],\n  \"terrain\": ");
+    // What each section costs: inflated bytes (the manifest is stored deflated as a whole).
+    std::printf("],\n  \"bytes\": {\"manifest_stored\": %llu, \"tiles\": %llu, \"sections\": {",
+                static_cast<unsigned long long>(m.costs.manifestStored),
+                static_cast<unsigned long long>(m.costs.tileBlobs));
+    for (std::size_t i = 0; i < m.costs.sections.size(); ++i) {
+        const auto [id, bytes] = m.costs.sections[i];
+        const char name[5] = {char(id & 0xFF), char(id >> 8 & 0xFF), char(id >> 16 & 0xFF),
+                              char(id >> 24 & 0xFF), 0};
+        std::printf("%s\"%s\": %llu", i ? ", " : "", name, static_cast<unsigned long long>(bytes));
+    }
+    std::printf("}},\n  \"terrain\": ");
     if (!m.terrain.present)
         std::printf("null\n}\n");
     else {

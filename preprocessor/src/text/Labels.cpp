@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -52,6 +53,29 @@ std::vector<std::vector<glm::dvec2>> chain(std::vector<std::vector<glm::dvec2>> 
 }
 
 float groundAt(const TerrainGrid *t, glm::dvec2 p) { return t ? t->sample(p.x, p.y) : 0.0f; }
+
+// UTF-8 to codepoints (invalid bytes skipped).
+std::vector<std::uint32_t> codepointsOf(const std::string &s) {
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < s.size();) {
+        const auto c = std::uint8_t(s[i]);
+        const std::size_t n = c < 0x80         ? 1
+                              : (c >> 5) == 6  ? 2
+                              : (c >> 4) == 14 ? 3
+                              : (c >> 3) == 30 ? 4
+                                               : 0;
+        if (n == 0 || i + n > s.size()) {
+            ++i;
+            continue;
+        }
+        std::uint32_t cp = n == 1 ? c : c & (0x7Fu >> n);
+        for (std::size_t k = 1; k < n; ++k)
+            cp = cp << 6 | (std::uint8_t(s[i + k]) & 0x3Fu);
+        out.push_back(cp);
+        i += n;
+    }
+    return out;
+}
 
 } // namespace
 
@@ -166,13 +190,29 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
             }
         }
     }
-    // The characters text laid out at run time may use: ASCII and Latin-1, each alone.
+    // The characters text laid out at run time may use, each shaped alone: ASCII (not with
+    // --labels off), the characters of the attribution, and the Latin-1 letters the names
+    // already brought into the atlas (free). The rest of Latin-1 would add a glyph each to
+    // every pack.
     if (split.rank() == 0) {
+        std::set<std::uint32_t> wanted;
+        for (std::uint32_t cp = 0x20; cp <= 0x7E && s.labels;
+             ++cp) // --labels off: no markers' texts
+            wanted.insert(cp);
+        std::vector<std::string> notices = data.attribution;
+        notices.insert(notices.end(), s.attribution.begin(), s.attribution.end());
+        if (terrain) notices.push_back(terrain->attribution);
+        notices.push_back("\u00A9\u00B7"); // the attribution line's own
+        for (const std::string &n : notices)
+            for (std::uint32_t cp : codepointsOf(n))
+                wanted.insert(cp);
+        for (std::uint32_t cp = 0xA0; cp <= 0xFF; ++cp)
+            if (shaper->inAtlas(cp)) wanted.insert(cp);
         pack::Label l;
         l.kind = pack::LabelKind::Charset;
         float pen = 0.0f;
-        for (std::uint32_t cp = 0x20; cp <= 0xFF; ++cp) {
-            if (cp > 0x7E && cp < 0xA0) continue;
+        for (std::uint32_t cp : wanted) {
+            if (l.glyphs.size() >= pack::kMaxLabelGlyphs) break;
             ShapedText t = shaper->shapeGlyph(cp, false);
             if (t.glyphs.empty()) continue;
             l.text += t.text;

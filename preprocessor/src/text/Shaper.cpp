@@ -136,7 +136,7 @@ struct Shaper::Impl {
     FontSet fontSet; ///< the faces HarfBuzz shapes with
     hb_font_t *fonts[2] = {nullptr, nullptr};
     std::string paths[3];
-    float emPx = 32.0f, spreadPx = 6.0f;
+    float emPx = 24.0f, spreadPx = 5.0f;
     std::map<std::pair<int, unsigned>, std::uint16_t> glyphIndex; // (font, glyph) -> atlas
     std::vector<std::pair<int, unsigned>> glyphs; ///< in atlas order, rasterized by atlas()
     ShapeStats stats;
@@ -200,6 +200,13 @@ Result<void> Shaper::addIconFont(const std::string &path) {
         return fail(ErrorCode::BadFormat, "cannot read as a font", path);
     }
     return {};
+}
+
+bool Shaper::inAtlas(std::uint32_t codepoint) const {
+    const Impl &d = *mImpl;
+    FT_Face face = d.fontSet.faces[0];
+    const FT_UInt id = face ? FT_Get_Char_Index(face, codepoint) : 0;
+    return id != 0 && d.glyphIndex.count({0, id}) > 0;
 }
 
 ShapedText Shaper::shapeGlyph(std::uint32_t codepoint, bool icon) {

@@ -39,7 +39,7 @@ class Shaper {
   public:
     /** Opens the fonts (fallback may be empty); errors name the font file. */
     static Result<Shaper> open(const std::string &primaryFont, const std::string &fallbackFont,
-                               float emPx = 32.0f, float spreadPx = 6.0f);
+                               float emPx = 24.0f, float spreadPx = 5.0f);
     ~Shaper();
     Shaper(Shaper &&) noexcept;
     Shaper &operator=(Shaper &&) noexcept;
@@ -50,6 +50,9 @@ class Shaper {
     /** One character as one glyph, unshaped: of the icon font (`icon`) or the primary font.
      *  Empty when the font lacks it. */
     ShapedText shapeGlyph(std::uint32_t codepoint, bool icon);
+    /** Whether the primary font's glyph of `codepoint` is already in the atlas (costs nothing
+     *  more to reference). */
+    bool inAtlas(std::uint32_t codepoint) const;
     /** The atlas of every glyph shaped so far, each rasterized now (the work shared out over
      *  `split` and `threads`: every rank gets the same atlas) and packed. */
     pack::GlyphAtlas atlas(const Split &split, int threads) const;

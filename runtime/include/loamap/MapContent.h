@@ -14,7 +14,8 @@ namespace loamap {
 
 /** An app's pin: an RGBA image (premultiplied alpha, row 0 at the top) drawn at a point,
  *  upright on screen through the view's bend and on the ground drawn there, with an optional
- *  text below it from the pack's charset (ASCII and Latin-1; other characters are left out). */
+ *  text below it from the pack's charset (ASCII, the attribution's characters and the
+ *  Latin-1 letters the names use; others are left out). */
 struct Marker {
     std::uint32_t id = 0;      ///< the app's (below 2^30)
     glm::dvec2 positionM{0.0}; ///< local metres

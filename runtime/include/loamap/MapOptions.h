@@ -239,8 +239,9 @@ struct LabelOptions {
     /** A POI shows while the area it serves (a radius of 15 m x 2^(rank / 48)) spans at least
      *  this many CSS px on screen: minor POIs leave first as the camera rises. */
     float poiServedPx = 40.0f;
-    /** At most one POI per square of this side (CSS px): the stated density cap. */
-    float poiCellPx = 100.0f;
+    /** Drawn POI icons keep at least this far apart (CSS px, centre to centre): the density
+     *  cap, at most 2 / sqrt(3) (1.16) POIs per square of this side. */
+    float poiSpacingPx = 100.0f;
     /** The pack's attribution (its sources' notices) in the bottom-right corner. */
     bool attribution = true;
 };

@@ -21,7 +21,8 @@ extern "C" {
  *  pixels (premultiplied alpha, row 0 at the top, copied; at most 256 a side), drawn as CSS
  *  pixels (times the pixel ratio) with its point (anchor_x, anchor_y in 0..1 of the image, 0.5,
  *  1 for a pin's tip) on the position, upright through the view's bend and on the ground drawn
- *  there. `text` (may be NULL) is drawn below it from the pack's charset (ASCII and Latin-1).
+ *  there. `text` (may be NULL) is drawn below it from the pack's charset (ASCII and the
+ *  Latin-1 letters the pack's names use).
  *  Markers are placed before every label, the highest `priority` first; labels and POIs keep
  *  clear of them. `id` below 2^30. INVALID_ARGUMENT names the problem. */
 loamap_status loamap_add_marker(loamap_renderer *r, uint32_t id, double lat_deg, double lon_deg,

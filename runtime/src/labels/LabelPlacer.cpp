@@ -334,14 +334,18 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
     CollisionGrid &grid = mGrid;
     grid.reset(width, height, o.gridPx * dpr);
     placeFixed(frame, grid, project, width, height, o, extras);
-    // The POI density cap: one per poiCellPx square.
-    const float poiCell = std::max(o.poiCellPx * dpr, 1.0f);
-    std::unordered_map<std::int64_t, bool> poiCells;
-    auto cellOf = [&](const Layout &lay) {
+    // The POI density cap: drawn POI icons keep poiSpacingPx apart. A distance, not screen
+    // cells: a slow pan moves no POI across a cell's edge into a rival's, so none blinks.
+    const float poiSpacing = std::max(o.poiSpacingPx * dpr, 1.0f);
+    CollisionGrid poiGrid(width, height, poiSpacing);
+    auto poiRoom = [&](const Layout &lay) {
         const float cx = 0.5f * (lay.icon[0] + lay.icon[2]),
                     cy = 0.5f * (lay.icon[1] + lay.icon[3]);
-        return std::int64_t(std::floor(cx / poiCell)) * 65536 +
-               std::int64_t(std::floor(cy / poiCell));
+        const float r = 0.5f * poiSpacing;
+        const std::array<float, 4> disc{cx - r, cy - r, cx + r, cy + r};
+        if (!poiGrid.free(disc)) return false;
+        poiGrid.insert(disc);
+        return true;
     };
     // What is drawn, in priority order: (id, layouts).
     std::vector<std::pair<std::uint32_t, std::vector<const Layout *>>> drawn;
@@ -364,7 +368,7 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
             for (const auto &b : lay.boxes)
                 ok = ok && grid.free(b);
             if (!ok || crowded(lay)) continue;
-            if (lay.poi != kNoIndex && !poiCells.emplace(cellOf(lay), true).second) continue;
+            if (lay.poi != kNoIndex && !poiRoom(lay)) continue;
             for (const auto &b : lay.boxes)
                 grid.insert(b);
             lays.push_back(&lay);

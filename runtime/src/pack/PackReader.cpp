@@ -219,6 +219,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionPois, kMaxPois},
         {kSectionAttribution, kMaxAttributionStrings}};
     std::map<std::uint32_t, SectionView> sections;
+    std::vector<std::pair<std::uint32_t, std::uint64_t>> sectionCosts;
     ByteCursor c(manifestBytes);
     while (c.remaining() > 0) {
         if (c.remaining() < kSectionHeaderSize)
@@ -239,6 +240,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         if (rs->second != 0 && static_cast<std::uint64_t>(count) * rs->second != size)
             return bad(ErrorCode::BadFormat,
                        "section " + sectionName(id) + " size does not match its record count");
+        sectionCosts.emplace_back(id, size);
         if (!sections.emplace(id, SectionView{count, payload}).second)
             return bad(ErrorCode::BadFormat, "section " + sectionName(id) + " appears twice");
     }
@@ -406,6 +408,10 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         if (!notices) return bad(notices.error().code, notices.error().message);
         m.attribution = std::move(*notices);
     }
+    m.costs.sections = std::move(sectionCosts);
+    m.costs.manifestStored = storedManifest.size();
+    for (const TileEntry &t : m.tiles)
+        m.costs.tileBlobs += t.size;
     return PackReader(std::move(storage), std::move(m), std::move(path));
 }
 

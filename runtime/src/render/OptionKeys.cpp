@@ -125,7 +125,7 @@ const Entry kEntries[] = {
     {"labels.grid_px", LOAMAP_KEY(&o.labels.gridPx), "Cell of the label collision grid (CSS px, >= 4).", "40", false},
     {"labels.padding_px", LOAMAP_KEY(&o.labels.paddingPx), "Kept free around every glyph (CSS px, >= 0).", "4", false},
     {"labels.poi_served_px", LOAMAP_KEY(&o.labels.poiServedPx), "A POI shows while the area it serves (15 m x 2^(rank / 48) in radius) spans this many CSS px on screen (>= 0): minor POIs leave first as the camera rises.", "60", false},
-    {"labels.poi_cell_px", LOAMAP_KEY(&o.labels.poiCellPx), "At most one POI per square of this side (CSS px, >= 1): the density cap.", "150", false},
+    {"labels.poi_spacing_px", LOAMAP_KEY(&o.labels.poiSpacingPx), "Drawn POI icons keep at least this far apart (CSS px, >= 1): the density cap, at most 1.16 POIs per square of this side.", "150", false},
     {"labels.attribution", LOAMAP_KEY(&o.labels.attribution), "The pack's attribution in the bottom-right corner (an app that turns it off shows `loamap_attribution` itself).", "false", false},
 };
 // clang-format on

@@ -41,10 +41,10 @@ Result<void> validateOptions(const MapOptions &o, std::size_t n, std::size_t lan
         !(lb.repeatPx >= 50.0f) || !(lb.maxTurnDeg > 0.0f && lb.maxTurnDeg <= 180.0f) ||
         !(lb.gridPx >= 4.0f) || !(lb.paddingPx >= 0.0f) ||
         !(lb.iconSizePx >= 4.0f && lb.iconSizePx <= 128.0f) || !(lb.poiServedPx >= 0.0f) ||
-        !(lb.poiCellPx >= 1.0f))
+        !(lb.poiSpacingPx >= 1.0f))
         return invalid("label options: size 4..128 px, pixel ratio 0.25..8, halo 0..16 px, "
                        "fade >= 0 s, repeat >= 50 px, turn 0..180 deg, grid >= 4 px, "
-                       "padding >= 0 px, icon size 4..128 px, POI served >= 0 px, POI cell "
+                       "padding >= 0 px, icon size 4..128 px, POI served >= 0 px, POI spacing "
                        ">= 1 px");
     const StreamingOptions &s = o.streaming;
     if (s.decodeThreads < 1 || s.decodeThreads > 64 || s.maxUploadsPerFrame < 1)

@@ -173,6 +173,12 @@ struct Manifest {
     GlyphAtlas glyphs;               ///< the glyphs the labels use (GLYP)
     std::vector<Poi> pois;           ///< in label order (POIS)
     std::vector<Notice> attribution; ///< the sources' notices (ATTR)
+    /** What the pack's bytes are spent on, as read (not written): each section's FourCC and
+     *  inflated payload size, the stored (deflated) manifest and the tile blobs. */
+    struct Costs {
+        std::vector<std::pair<std::uint32_t, std::uint64_t>> sections;
+        std::uint64_t manifestStored = 0, tileBlobs = 0;
+    } costs;
 };
 
 /** The feature with `id` (features are sorted by id), or null. */
