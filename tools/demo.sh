@@ -76,12 +76,18 @@ route="--route-from 43.7330,7.4190 --route-to 43.7440,7.4290"
     -o "$out/monaco_focus_distance.png"
 "$render" "$out/monaco_terrain.loapack" $route --look-at -300,-200 --distance 1500 --pitch 35 --heading 20 \
     --terrain stepped --levels 12 -o "$out/monaco_terrain_route.png"
-# 9. Names on the map: street names along their streets, landmark, place and water names, in
-#    the three views (and the labels drawn as JSON).
+# 9. Names on the map: street names along their streets, landmark, place, water and POI names,
+#    in the three views (and the labels drawn as JSON).
 for v in perspective birdseye pedestrian; do
     "$render" "$pack" --look-at 0,0 --distance 900 --pitch 40 --heading 20 --view $v --width 1280 --height 960 \
         --labels on --labels-json "$out/monaco_labels_$v.json" -o "$out/monaco_labels_$v.png"
 done
+#    Points of interest with their icons, an app's marker, the night style; the attribution
+#    sits in the corner of every picture.
+"$render" "$pack" --look-at 0,0 --distance 800 --pitch 50 --heading 20 --width 1280 --height 960 \
+    --marker 43.7384,7.4246 --marker-text "Meet here" -o "$out/monaco_content.png"
+"$render" "$pack" --look-at 0,0 --distance 900 --pitch 45 --heading 20 --width 1280 --height 960 \
+    --style night -o "$out/monaco_night.png"
 # 10. The kiosk viewer, scripted and headless: pan, zoom, turn, the three views, home, a pick
 #     (each shot: NAME.png with the HUD, NAME-ids.png, NAME.json with the view and the pick).
 #     On a machine with a display, `build/tools/loamap-view demo-output/monaco.loapack --hud`

@@ -16,7 +16,7 @@ namespace loamap::tools {
 
 std::set<std::string> withRouteOptions(std::set<std::string> v) {
     v.insert({"route", "route-from", "route-to", "route-json", "detail-lens", "camera-lens",
-              "lens-soft", "location", "follow"});
+              "lens-soft", "location", "follow", "marker", "marker-text"});
     return v;
 }
 
@@ -117,6 +117,32 @@ Result<void> applyRouteAndLenses(const Args &args, const std::optional<Route> &r
         fix.timeS = std::numeric_limits<double>::quiet_NaN(); // now
         if (auto ok = map.setLocation(fix); !ok)
             return fail(ErrorCode::InvalidArgument, "--location: " + ok.error().message);
+    }
+    if (args.has("marker")) {
+        auto v = args.numbers("marker", 2);
+        if (!v) return tl::unexpected(v.error());
+        const pack::Origin &o = map.manifest().origin;
+        Marker m;
+        m.id = 1;
+        m.positionM =
+            glm::dvec2(geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, (*v)[0], (*v)[1], o.heightM));
+        m.width = 24, m.height = 32, m.priority = 100;
+        m.text = args.get("marker-text").value_or("");
+        // A red pin: a disc with a white dot above a point at the bottom centre (premultiplied).
+        for (int y = 0; y < m.height; ++y)
+            for (int x = 0; x < m.width; ++x) {
+                const double dx = x + 0.5 - 12.0, dy = y + 0.5 - 11.0, r = std::hypot(dx, dy);
+                const bool tip = y >= 16 && std::abs(dx) <= 0.6 * (32.0 - y);
+                const double a = std::clamp(11.0 - r, 0.0, 1.0);
+                const double cover = tip ? 1.0 : a, white = std::clamp(4.5 - r, 0.0, 1.0);
+                const double red = cover * (1.0 - white);
+                m.rgba.insert(m.rgba.end(), {std::uint8_t(std::lround(255 * (0.85 * red + white))),
+                                             std::uint8_t(std::lround(255 * (0.15 * red + white))),
+                                             std::uint8_t(std::lround(255 * (0.15 * red + white))),
+                                             std::uint8_t(std::lround(255 * cover))});
+            }
+        if (auto ok = map.setMarker(m); !ok)
+            return fail(ErrorCode::InvalidArgument, "--marker: " + ok.error().message);
     }
     auto soft = args.number("lens-soft", 0.0);
     if (!soft) return tl::unexpected(soft.error());

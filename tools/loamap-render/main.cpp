@@ -44,7 +44,7 @@ constexpr const char *kUsage =
     "         [--detail-lens X,Y,R[,LOA]] [--camera-lens R] [--lens-soft M]\n"
     "         [--lens-cut feature|fragment] [--lod-reference eye|focus]\n"
     "         [--labels on|off] [--label-size PX] [--pixel-ratio R] [--labels-json FILE]\n"
-    "         [--pois on|off] [--no-attribution]\n"
+    "         [--pois on|off] [--no-attribution] [--marker LAT,LON [--marker-text T]]\n"
     "         [--path FILE|orbit] [--frames N] [--style FILE|day|night] [--style-doc]\n"
     "  X,Y are local metres (x east, y north) as in loamap-inspect --json; --distance is metres\n"
     "  from the camera to the look-at point; --pitch 0 = horizontal, 90 = straight down;\n"
@@ -60,6 +60,7 @@ constexpr const char *kUsage =
     "  --detail-lens X,Y,R[,LOA]  LOA (0) within R m of X,Y; --camera-lens R: LOA0 within R m\n"
     "              of the look-at point; --lens-soft M: their soft edge\n"
     "  --lod-reference focus  LOA distances from the look-at point instead of the eye\n"
+    "  --marker LAT,LON  a red pin there (an app's marker), --marker-text under it\n"
     "  --pois off  no points of interest; --no-attribution: the sources' notices are not drawn\n"
     "              in the corner (a picture shown to anyone must carry them)\n"
     "  --style S   the look: a style document (docs/style.md) or a built-in style, day or\n"
@@ -195,8 +196,8 @@ Result<int> run(int argc, char **argv) {
         pack = std::make_shared<const pack::PackReader>(std::move(*r));
     }
     std::optional<Route> route;
-    for (const char *name :
-         {"route", "route-from", "route-to", "detail-lens", "camera-lens", "location", "follow"})
+    for (const char *name : {"route", "route-from", "route-to", "detail-lens", "camera-lens",
+                             "location", "follow", "marker"})
         if (args->has(name) && !pack)
             return fail(ErrorCode::InvalidArgument, std::string("--") + name + " needs a pack");
     if (pack) {
