@@ -92,6 +92,7 @@ struct MapRenderer::Impl {
         glm::dvec2 location{0.0};
         float snap = 0.0f;
         std::uint64_t version = 0;
+        int size = 0;
         std::vector<std::uint32_t> tiles;
         std::vector<float> landmarks; // id, scale, offset of each enhanced landmark
         bool operator==(const DrapeKey &) const = default;
@@ -251,7 +252,7 @@ struct MapRenderer::Impl {
 
     // Stepped terrain: the draped kinds of the city tiles in view, from straight above, into
     // the drape texture (same LOA weights, no bend, no fog), for the terrain shader to paint.
-    void renderDrape(Frame &f) {
+    void renderDrape(Frame &f, int width, int height) {
         const pack::Manifest &m = pack->manifest();
         const auto &tb = m.terrain.boundsM;
         std::array<double, 4> region{tb[0], tb[1], tb[2], tb[3]};
@@ -265,7 +266,35 @@ struct MapRenderer::Impl {
             region = {std::max(region[0], u[0]), std::max(region[1], u[1]),
                       std::min(region[2], u[2]), std::min(region[3], u[3])};
         }
+        // Fitted to the ground in view (unbent views: a bend shows more than the plain frustum):
+        // the screen's edges cast onto the lowest and highest terrain, 5 % around.
+        if (!f.bend.active()) {
+            std::array<double, 4> seen{1e300, 1e300, -1e300, -1e300};
+            bool all = true;
+            for (int k = 0; k < 16 && all; ++k) {
+                const double t = (k % 4) / 3.0;
+                const glm::dvec2 px = k < 4    ? glm::dvec2(t * width, 0.0)
+                                      : k < 8  ? glm::dvec2(t * width, double(height))
+                                      : k < 12 ? glm::dvec2(0.0, t * height)
+                                               : glm::dvec2(double(width), t * height);
+                for (const double z : {double(m.terrain.minM), double(m.terrain.maxM)}) {
+                    const auto hit = rayOnPlane(camera, px, {width, height}, z);
+                    if (!hit) {
+                        all = false; // above the horizon: the whole region may show
+                        break;
+                    }
+                    seen = {std::min(seen[0], hit->x), std::min(seen[1], hit->y),
+                            std::max(seen[2], hit->x), std::max(seen[3], hit->y)};
+                }
+            }
+            if (all) {
+                const double mx = 0.05 * (seen[2] - seen[0]), my = 0.05 * (seen[3] - seen[1]);
+                region = {std::max(region[0], seen[0] - mx), std::max(region[1], seen[1] - my),
+                          std::min(region[2], seen[2] + mx), std::min(region[3], seen[3] + my)};
+            }
+        }
         if (!(region[2] > region[0] && region[3] > region[1])) return;
+        const int size = DrapeTexture::sizeFor(width, height);
         DrapeKey key{region,
                      camera.eyeEnu,
                      camera.targetEnu,
@@ -273,6 +302,7 @@ struct MapRenderer::Impl {
                      shownLocation.valid ? shownLocation.positionM : glm::dvec2(0.0),
                      f.snap,
                      inputsVersion,
+                     size,
                      {},
                      {}};
         for (const CityDraw &c : f.city)
@@ -293,7 +323,7 @@ struct MapRenderer::Impl {
         blocks.setBend(bendBlock(Bend{}));
         blocks.bind();
         FrameStats ignored;
-        drape.render(region, [&] {
+        drape.render(region, size, [&] {
             drawCity(programs.city, f.city, m, options.loa, cityInputs(drapedKinds()),
                      {features.get(), reference(), f.snap, f.lenses,
                       f.lensWeights ? &*f.lensWeights : nullptr},
@@ -308,7 +338,7 @@ struct MapRenderer::Impl {
                              options.terrain.mode == TerrainMode::Stepped && !f.terrain.empty() &&
                              !f.city.empty(); // terrain alone: nothing to drape
         if (draping) {
-            renderDrape(f);
+            renderDrape(f, width, height);
             blocks.setFrame(frameBlock(camera, double(width) / height, options.style, f.bend));
             blocks.bind();
         }

@@ -22,17 +22,23 @@ std::uint32_t drapedKinds();
 class DrapeTexture {
   public:
     /** Renders `draw` (with the frame block already set to drapeViewProjection) into the
-     *  texture covering `regionM`; restores the framebuffer that was bound. */
-    void render(const std::array<double, 4> &regionM, const std::function<void()> &draw);
+     *  texture, `sizePx` texels a side (reallocated when it changes), covering `regionM`;
+     *  restores the framebuffer that was bound. */
+    void render(const std::array<double, 4> &regionM, int sizePx,
+                const std::function<void()> &draw);
     const gl::Texture &texture() const { return mColour; }
     const std::array<double, 4> &regionM() const { return mRegion; }
-    static constexpr int kSize = 2048; ///< texels per side
+    static constexpr int kMaxSize = 2048; ///< texels per side at most
+    /** The texels a side for a viewport: a texel per pixel of it (sqrt(w h), up to a multiple
+     *  of 64), 512 .. kMaxSize. */
+    static int sizeFor(int width, int height);
 
   private:
     gl::Framebuffer mFbo{gl::NoCreate};
     gl::Texture mColour{gl::NoCreate};
     gl::Renderbuffer mDepth{gl::NoCreate};
     std::array<double, 4> mRegion{};
+    int mSize = 0;
 };
 
 } // namespace loamap
