@@ -257,7 +257,7 @@ set_tests_properties(render_rejects_far_route_end PROPERTIES LABELS gl FIXTURES_
 
 # Benchmarks (Google Benchmark): report, never assert. Not run by ctest except a smoke run.
 add_executable(loamap-bench bench/PackBench.cpp bench/FrameBench.cpp bench/LabelBench.cpp
-                            bench/ContentBench.cpp bench/ColdBench.cpp bench/IsoTableBench.cpp
+                            bench/ContentBench.cpp bench/ColdBench.cpp bench/IsoTableBench.cpp bench/AbBench.cpp
                             bench/CellWindowBench.cpp)
 target_include_directories(loamap-bench PRIVATE bench)
 target_compile_definitions(loamap-bench PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -276,6 +276,10 @@ set_tests_properties(bench_labels_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED m
 add_test(NAME bench_content_smoke COMMAND loamap-bench ${sample_pack} --frames 4 --width 160 --height 120 --content on)
 set_tests_properties(bench_content_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
                                                     PASS_REGULAR_EXPRESSION "\"content_frame_ratio\": [0-9.]+")
+add_test(NAME bench_ab_smoke COMMAND loamap-bench ${sample_pack} --frames 4 --width 160 --height 120
+                                     --ab "{\"landmarks\": {\"enabled\": false}}")
+set_tests_properties(bench_ab_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                                               PASS_REGULAR_EXPRESSION "\"b_over_a\": [0-9.]+")
 add_test(NAME bench_cold_smoke COMMAND loamap-bench ${sample_pack} --cold 1 --width 160 --height 120)
 set_tests_properties(bench_cold_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
                                                  PASS_REGULAR_EXPRESSION "\"first_picture_ms_median\": [0-9.]+")

@@ -3,6 +3,7 @@
 // object. Reports, never asserts.
 #include "FrameBench.h"
 
+#include "AbBench.h"
 #include "ColdBench.h"
 #include "ContentBench.h"
 #include "codec/TileCodec.h"
@@ -166,6 +167,7 @@ Result<int> runFrameBench(const tools::Args &args) {
     if (*route) return runRouteBench(args, pack, *view, int(*frames), **route);
     if (args.get("labels") == std::optional<std::string>("on"))
         return runLabelBench(pack, *view, int(*frames));
+    if (auto json = args.get("ab")) return runAbBench(pack, *view, int(*frames), *json);
     if (args.get("content") == std::optional<std::string>("on")) {
         auto markers = args.integer("markers", 24);
         if (!markers || *markers < 0 || *markers > 4096)
@@ -265,6 +267,6 @@ Result<int> runFrameBench(const tools::Args &args) {
 namespace loamap::bench {
 std::set<std::string> frameBenchOptions() {
     return tools::withRouteOptions(
-        tools::withViewOptions({"frames", "content", "markers", "cold"}));
+        tools::withViewOptions({"frames", "content", "markers", "cold", "ab"}));
 }
 } // namespace loamap::bench
