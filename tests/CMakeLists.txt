@@ -258,7 +258,7 @@ set_tests_properties(render_rejects_far_route_end PROPERTIES LABELS gl FIXTURES_
 # Benchmarks (Google Benchmark): report, never assert. Not run by ctest except a smoke run.
 add_executable(loamap-bench bench/PackBench.cpp bench/FrameBench.cpp bench/LabelBench.cpp
                             bench/ContentBench.cpp bench/ColdBench.cpp bench/IsoTableBench.cpp bench/AbBench.cpp
-                            bench/CellWindowBench.cpp)
+                            bench/ArchipelagoBench.cpp bench/CellWindowBench.cpp)
 target_include_directories(loamap-bench PRIVATE bench)
 target_compile_definitions(loamap-bench PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(loamap-bench PRIVATE loamap_preprocessor loamap_tools_common loamap_internal_headers

@@ -3,6 +3,7 @@
 // on a real OSM file with Google Benchmark and reports buildings per second;
 // --sparse-copies N compares pack time per building with N copies spread over hundreds of km.
 // Never asserts.
+#include "ArchipelagoBench.h"
 #include "CellWindowBench.h"
 #include "FrameBench.h"
 #include "IsoTableBench.h"
@@ -234,7 +235,7 @@ int main(int argc, char **argv) {
     std::vector<char *> rest = {argv[0]};
     std::string input;
     bool packOnly = false;
-    int copies = 0, windowCopies = 0, threads = 1;
+    int copies = 0, windowCopies = 0, threads = 1, islands = 0;
     std::uint32_t windowVertices = Settings{}.cellWindowVertices;
     bool coast = true;
     for (int i = 1; i < argc; ++i) {
@@ -242,6 +243,8 @@ int main(int argc, char **argv) {
             packOnly = true;
         else if (std::strcmp(argv[i], "--sparse-copies") == 0 && i + 1 < argc)
             copies = std::max(1, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--archipelago") == 0 && i + 1 < argc)
+            islands = std::max(1, std::atoi(argv[++i]));
         else if (std::strcmp(argv[i], "--cell-windows") == 0 && i + 1 < argc)
             windowCopies = std::max(1, std::atoi(argv[++i]));
         else if (std::strcmp(argv[i], "--cell-window-vertices") == 0 && i + 1 < argc)
@@ -284,6 +287,8 @@ int main(int argc, char **argv) {
             stderr,
             "usage: loamap-bench --pack-only INPUT.osm.pbf [--benchmark_format=json ...]\n"
             "       loamap-bench --pack-only INPUT.osm.pbf --sparse-copies N [--open-sea]\n"
+            "       loamap-bench --pack-only INPUT.osm.pbf --archipelago N   (N islands, 1..1000 "
+            "km)\n"
             "       loamap-bench --grid-city OUT.loapack   (dense synthetic street grid)\n"
             "       loamap-bench PACK.loapack [--frames N] [view options of loamap-render]\n"
             "       loamap-bench PACK.loapack --route FILE | --route-from LAT,LON --route-to "
@@ -302,6 +307,7 @@ int main(int argc, char **argv) {
         return 1;
     }
     if (copies > 0) return sparseBench(*data, copies, coast);
+    if (islands > 0) return bench::runArchipelagoBench(*data, islands);
     if (windowCopies > 0)
         return bench::runCellWindowBench(*data, windowCopies, windowVertices, threads);
     auto in = std::make_unique<Input>();
