@@ -7,6 +7,8 @@
 #ifndef LOAMAP_CONTENT_H
 #define LOAMAP_CONTENT_H
 
+#include "loamap.h" /* the status codes and the renderer handle */
+
 #include <stddef.h>
 #include <stdint.h>
 
