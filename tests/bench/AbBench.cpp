@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "AbBench.h"
 
-#include "common/Headless.h"
+#include "Interleaved.h"
 
 #include <loamap/MapRenderer.h>
 #include <loamap/StyleJson.h>
@@ -17,7 +17,6 @@ namespace loamap::bench {
 
 Result<int> runAbBench(std::shared_ptr<const pack::PackReader> pack, const tools::View &view,
                        int frames, const std::string &json) {
-    using Clock = std::chrono::steady_clock;
     MapOptions b = view.options;
     if (auto ok = applyOptionsJson(json, b); !ok)
         return fail(ErrorCode::InvalidArgument, "--ab: " + ok.error().message);
@@ -30,26 +29,8 @@ Result<int> runAbBench(std::shared_ptr<const pack::PackReader> pack, const tools
         if (!map) return tl::unexpected(map.error());
         maps[k] = std::move(*map);
     }
-    std::vector<double> times[2];
-    for (int i = -1; i < frames; ++i)
-        for (int k = 0; k < 2; ++k) {
-            maps[k]->setCamera(view.camera.orbit(360.0 * std::max(i, 0) / frames));
-            headless->context.bindTarget();
-            if (i < 0) {
-                testing::inspect(*maps[k]).renderComplete(view.width, view.height);
-                continue;
-            }
-            const auto t0 = Clock::now();
-            maps[k]->render(view.width, view.height);
-            glFinish();
-            times[k].push_back(
-                std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-        }
-    auto median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        return v[v.size() / 2];
-    };
-    const double a = median(times[0]), bm = median(times[1]);
+    const InterleavedRun run = interleave(*headless, {maps[0].get(), maps[1].get()}, view, frames);
+    const double a = medianOf(run.ms[0]), bm = medianOf(run.ms[1]);
     std::printf("{\"pack\": \"%s\", \"width\": %d, \"height\": %d, \"frames\": %d, "
                 "\"renderer\": \"%s\",\n \"frame_ms_median_a\": %.3f, \"frame_ms_median_b\": %.3f, "
                 "\"b_over_a\": %.3f}\n",

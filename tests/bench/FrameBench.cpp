@@ -6,6 +6,7 @@
 #include "AbBench.h"
 #include "ColdBench.h"
 #include "ContentBench.h"
+#include "Interleaved.h"
 #include "codec/TileCodec.h"
 #include "common/Headless.h"
 #include "common/RouteArgs.h"
@@ -104,33 +105,13 @@ Result<int> runLabelBench(std::shared_ptr<const pack::PackReader> pack, const to
         if (!m) return tl::unexpected(m.error());
         maps[k] = std::move(*m);
     }
-    std::vector<double> times[2], placement;
+    const InterleavedRun run = interleave(*headless, {maps[0].get(), maps[1].get()}, view, frames);
+    std::vector<double> placement;
     std::vector<std::uint32_t> candidates, drawn;
-    for (int i = -1; i < frames; ++i)
-        for (int k = 0; k < 2; ++k) {
-            maps[k]->setCamera(view.camera.orbit(360.0 * std::max(i, 0) / frames));
-            headless->context.bindTarget();
-            if (i < 0) {
-                inspect(*maps[k]).renderComplete(view.width, view.height);
-                continue;
-            }
-            const auto f0 = Clock::now();
-            const FrameStats st = maps[k]->render(view.width, view.height);
-            glFinish();
-            times[k].push_back(ms(Clock::now() - f0));
-            if (k == 0)
-                placement.push_back(st.labelPlacementMs), candidates.push_back(st.labelCandidates),
-                    drawn.push_back(st.labelsDrawn);
-        }
-    auto median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        return v[v.size() / 2];
-    };
-    auto medianU = [](std::vector<std::uint32_t> v) {
-        std::sort(v.begin(), v.end());
-        return v[v.size() / 2];
-    };
-    const double on = median(times[0]), off = median(times[1]);
+    for (const FrameStats &st : run.stats[0])
+        placement.push_back(st.labelPlacementMs), candidates.push_back(st.labelCandidates),
+            drawn.push_back(st.labelsDrawn);
+    const double on = medianOf(run.ms[0]), off = medianOf(run.ms[1]);
     std::printf("{\"pack\": \"%s\", \"width\": %d, \"height\": %d, \"frames\": %d, "
                 "\"renderer\": \"%s\",\n \"labels_in_pack\": %zu, \"label_candidates\": %u, "
                 "\"labels_drawn\": %u,\n \"frame_ms_median_labels\": %.3f, "
@@ -138,7 +119,7 @@ Result<int> runLabelBench(std::shared_ptr<const pack::PackReader> pack, const to
                 " \"label_placement_ms_median\": %.3f}\n",
                 pack->path().c_str(), view.width, view.height, frames,
                 headless->context.rendererString().c_str(), pack->manifest().labels.size(),
-                medianU(candidates), medianU(drawn), on, off, on / off, median(placement));
+                medianOf(candidates), medianOf(drawn), on, off, on / off, medianOf(placement));
     return 0;
 }
 

@@ -2,6 +2,7 @@
 // The C API's map content: a marker added at a street corner by latitude and longitude is
 // drawn there in every view and picks as the marker; feature and POI records; the
 // attribution; rectangle queries; refusals.
+#include "CApiSample.h"
 #include "capi/CApi.h"
 #include "render/RenderHarness.h"
 
@@ -21,18 +22,6 @@ namespace {
 
 constexpr int W = 640, H = 480;
 
-loamap_renderer *sampleRenderer() {
-    loamap_pack *pack = nullptr;
-    if (loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack) != LOAMAP_OK) {
-        ADD_FAILURE() << loamap_last_error();
-        return nullptr;
-    }
-    loamap_renderer *r = nullptr;
-    if (loamap_renderer_create(pack, &r) != LOAMAP_OK) ADD_FAILURE() << loamap_last_error();
-    loamap_pack_destroy(pack);
-    return r;
-}
-
 void renderComplete(loamap_renderer *r) {
     int complete = 0;
     for (int i = 0; i < 5000 && !complete; ++i) {
@@ -47,7 +36,7 @@ void renderComplete(loamap_renderer *r) {
 TEST(CApiContentGLTest, AMarkerAtAStreetCornerIsDrawnThereInEveryViewAndPicksAsTheMarker) {
     loamap::tools::Headless *h = loamap::test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
-    loamap_renderer *r = sampleRenderer();
+    loamap_renderer *r = loamap::test::sampleRenderer();
     ASSERT_NE(r, nullptr);
     ASSERT_EQ(loamap_resize(r, W, H, 1.0), LOAMAP_OK);
     // A junction of the road network (a node on three roads) near the origin.
@@ -121,7 +110,7 @@ TEST(CApiContentGLTest, AMarkerAtAStreetCornerIsDrawnThereInEveryViewAndPicksAsT
 TEST(CApiContentGLTest, RecordsAttributionAndRectangleQueries) {
     loamap::tools::Headless *h = loamap::test::sharedHeadless(W, H);
     ASSERT_NE(h, nullptr);
-    loamap_renderer *r = sampleRenderer();
+    loamap_renderer *r = loamap::test::sampleRenderer();
     ASSERT_NE(r, nullptr);
     const loamap::pack::Manifest &m = r->map->manifest();
     // The tallest named landmark: its name and OSM id.

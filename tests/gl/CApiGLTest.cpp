@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The C API end to end (the header is also compiled as C by capi_c_check.c).
+#include "CApiSample.h"
 #include "capi/CApi.h"
 #include "render/RenderHarness.h"
 
@@ -17,24 +18,6 @@
 #include <unistd.h>
 
 extern "C" int loamap_c_header_check(void);
-
-namespace {
-
-// A renderer over the sample pack (the pack handle released: the renderer keeps it); null
-// after a failure it reports.
-loamap_renderer *sampleRenderer() {
-    loamap_pack *pack = nullptr;
-    if (loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack) != LOAMAP_OK) {
-        ADD_FAILURE() << loamap_last_error();
-        return nullptr;
-    }
-    loamap_renderer *r = nullptr;
-    if (loamap_renderer_create(pack, &r) != LOAMAP_OK) ADD_FAILURE() << loamap_last_error();
-    loamap_pack_destroy(pack);
-    return r;
-}
-
-} // namespace
 
 TEST(CApiGLTest, HeaderCompilesAsC) { EXPECT_EQ(loamap_c_header_check(), 0); }
 
@@ -97,7 +80,7 @@ TEST(CApiGLTest, OpenRenderPickDestroy) {
 TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
     constexpr int W = 128, H = 96;
     ASSERT_NE(loamap::test::sharedHeadless(W, H), nullptr);
-    loamap_renderer *r = sampleRenderer();
+    loamap_renderer *r = loamap::test::sampleRenderer();
     ASSERT_NE(r, nullptr);
     // The built-in router, by car, across the city; then errors leave the route unchanged.
     double length = 0.0;
@@ -264,7 +247,7 @@ TEST(CApiGLTest, APackOpensFromARangeOfALargerFile) {
 TEST(CApiGLTest, ALocationFollowsTheRouteWithItsManeuvers) {
     constexpr int W = 64, H = 48;
     ASSERT_NE(loamap::test::sharedHeadless(W, H), nullptr);
-    loamap_renderer *r = sampleRenderer();
+    loamap_renderer *r = loamap::test::sampleRenderer();
     ASSERT_NE(r, nullptr);
     int valid = 1;
     ASSERT_EQ(loamap_get_location(r, &valid, nullptr, nullptr, nullptr, nullptr), LOAMAP_OK);
@@ -314,7 +297,7 @@ TEST(CApiGLTest, ADriveReplayedCourseUpKeepsThePuckAtItsPointAndFacesTheRoute) {
     // at 30 frames a second with the follow camera course up.
     constexpr int W = 320, H = 240;
     ASSERT_NE(loamap::test::sharedHeadless(W, H), nullptr);
-    loamap_renderer *r = sampleRenderer();
+    loamap_renderer *r = loamap::test::sampleRenderer();
     ASSERT_NE(r, nullptr);
     ASSERT_EQ(loamap_resize(r, W, H, 1.0), LOAMAP_OK);
     ASSERT_EQ(loamap_route_between(r, 43.7330, 7.4190, 43.7440, 7.4290, 0, nullptr), LOAMAP_OK)
