@@ -12,8 +12,6 @@ namespace loamap::bench {
 
 using namespace prep;
 
-namespace {
-
 void shiftPolygon(Polygon &polygon, glm::dvec2 offset) {
     for (auto &p : polygon.outer)
         p += offset;
@@ -21,8 +19,6 @@ void shiftPolygon(Polygon &polygon, glm::dvec2 offset) {
         for (auto &p : h)
             p += offset;
 }
-
-} // namespace
 
 SourceData archipelago(const SourceData &city, int islands, double extentKm) {
     const auto &b = city.boundsM;

@@ -5,6 +5,9 @@
 
 namespace loamap::bench {
 
+/** Moves every ring of `polygon` by `offset`. */
+void shiftPolygon(prep::Polygon &polygon, glm::dvec2 offset);
+
 /** The city cut into about `islands` pieces (a grid over its extent), each piece set on an
  *  island of its own (a coastline ring 150 m around it) at a deterministic place in an area of
  *  `extentKm` x extentKm / 3: clusters of buildings far apart, as an archipelago extract. */

@@ -92,14 +92,6 @@ void BM_WholePack(benchmark::State &state) {
     setBuildings(state);
 }
 
-void shift(Polygon &polygon, glm::dvec2 offset) {
-    for (auto &p : polygon.outer)
-        p += offset;
-    for (auto &h : polygon.holes)
-        for (auto &p : h)
-            p += offset;
-}
-
 // A sparse extent built from real data: `copies` copies of the city, 50..200 km apart along a
 // line (deterministic spacing), each inside a coastline ring 2 km outside its extent. The
 // cost of packing should follow the buildings, not the empty sea between them.
@@ -113,7 +105,7 @@ SourceData sparseCopies(const SourceData &city, int copies, bool coast) {
         const glm::dvec2 off(x, 0.3 * x);
         for (Building bd : city.buildings) {
             Polygon footprint = bd.footprint();
-            shift(footprint, off);
+            bench::shiftPolygon(footprint, off);
             bd.setFootprint(std::move(footprint));
             bd.centroidM += off;
             bd.osmId += std::int64_t(k) << 40;
@@ -125,7 +117,7 @@ SourceData sparseCopies(const SourceData &city, int copies, bool coast) {
             out.roads.push_back(std::move(r));
         }
         for (Area a : city.areas) {
-            shift(a.polygon, off);
+            bench::shiftPolygon(a.polygon, off);
             out.areas.push_back(std::move(a));
         }
         Road ring;
