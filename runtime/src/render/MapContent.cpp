@@ -47,6 +47,7 @@ Result<void> MapRenderer::setMarker(const Marker &m) {
     } else {
         *it = m;
     }
+    ++d.markersVersion;
     d.labels->setMarkers(d.markers);
     d.dirty = true;
     return {};
@@ -58,6 +59,7 @@ bool MapRenderer::removeMarker(std::uint32_t id) {
                            [&](const Marker &x) { return x.id == id; });
     if (it == d.markers.end()) return false;
     d.markers.erase(it);
+    ++d.markersVersion;
     d.labels->setMarkers(d.markers);
     d.dirty = true;
     return true;

@@ -186,11 +186,14 @@ FrameStats MapRenderer::render(int width, int height) {
     Impl &d = *mImpl;
     d.shownLocation = d.drawnLocation();
     if (d.shownLocation.valid) d.shownGroundZ = groundHeight(d.shownLocation.positionM);
-    d.markerCandidates.clear();
-    for (const Marker &m : d.markers)
-        d.markerCandidates.push_back({m.id, glm::dvec3(m.positionM, groundHeight(m.positionM)),
-                                      m.width, m.height, m.anchor, m.text, m.priority,
-                                      m.alwaysOnTop});
+    if (d.markerGroundVersion != d.markersVersion || d.markerGroundTiles != d.lastTerrain) {
+        d.markerGroundVersion = d.markersVersion, d.markerGroundTiles = d.lastTerrain;
+        d.markerCandidates.clear();
+        for (const Marker &m : d.markers)
+            d.markerCandidates.push_back({m.id, glm::dvec3(m.positionM, groundHeight(m.positionM)),
+                                          m.width, m.height, m.anchor, m.text, m.priority,
+                                          m.alwaysOnTop});
+    }
     FrameStats st = d.renderColour(width, height);
     st.settled = d.settled(st);
     d.lastSettled = st.settled;

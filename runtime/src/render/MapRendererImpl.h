@@ -72,6 +72,10 @@ struct MapRenderer::Impl {
     PuckPass puck;
     std::vector<Marker> markers;                   // the app's, by id
     std::vector<MarkerCandidate> markerCandidates; // this frame's, on the ground drawn
+    // What the candidates' ground was found on: the terrain tiles of that frame and the
+    // markers' version (setMarker, removeMarker); the same again reuses them.
+    std::vector<std::uint32_t> markerGroundTiles;
+    std::uint64_t markersVersion = 0, markerGroundVersion = ~0ull;
     ShownLocation shownLocation; // this frame's (MapRenderer::render), on the ground at:
     double shownGroundZ = 0.0;
     LandmarkTable table;    // what the frame selects landmarks from (task-adaptive)
