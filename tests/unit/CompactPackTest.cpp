@@ -148,11 +148,51 @@ TEST(CompactPackTest, RoadCasingIsDerivedFromItsFill) {
     EXPECT_FLOAT_EQ(casingZ, 0.25f);
 }
 
+// A road inside the extent is stored as its centre line and widened on load
+// (pack::roadRibbon): quads, a round join on the outer side of each turn, round caps, every
+// triangle counter-clockwise; the casing 1 m wider, 0.25 m lower, feature id + 1. An L of two
+// 20 m legs, 3 m half width: 2 w (20 + 20) + pi w^2 (the caps) + pi w^2 / 4 (the join), less
+// what the chords cut off (at most the arcs' length times the 5 cm tolerance).
+TEST(CompactPackTest, RoadLinesAreWidenedOnLoad) {
+    ItemMesh road, cut;
+    road.featureId = 20, cut.featureId = 30;
+    ribbon(road, CutLine{{{0, 0}, {20, 0}, {20, 20}}}, 3.0f, 0.05f, 0.5f, true);
+    ribbon(cut, CutLine{{{0, 50}, {20, 50}}, true, true}, 3.0f, 0.05f, 0.5f, false);
+    const TileMesh m = roundTrip({&road, &cut});
+    std::map<std::uint32_t, double> area;
+    std::map<std::uint32_t, float> z;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+        const std::uint32_t id = m.featureIds[m.indices[t]];
+        const double a = triangleArea(m, t, true);
+        EXPECT_GT(a, 0.0) << "triangle " << t / 3 << " of feature " << id;
+        area[id] += a;
+        z[id] = m.positions[m.indices[t]].z;
+    }
+    const double pi = 3.14159265358979;
+    auto expected = [&](double w) { return 2.0 * w * 40.0 + 1.25 * pi * w * w; };
+    EXPECT_NEAR(area[20], expected(3.0), 0.05 * 1.25 * 2.0 * pi * 3.0);
+    EXPECT_LT(area[20], expected(3.0));
+    EXPECT_NEAR(area[21], expected(4.0), 0.05 * 1.25 * 2.0 * pi * 4.0);
+    EXPECT_FLOAT_EQ(z[20], 0.5f);
+    EXPECT_FLOAT_EQ(z[21], 0.25f);
+    EXPECT_NEAR(area[30], 2.0 * 3.0 * 20.0, 1e-3); // both ends cut: no caps, no casing
+    EXPECT_EQ(area.count(31), 0u);
+    // The preprocessor's own triangles (for the mesh codecs) are as many as the decoder's.
+    std::map<std::uint32_t, std::size_t> triangles;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3)
+        ++triangles[m.featureIds[m.indices[t]]];
+    EXPECT_EQ(triangles[20], road.geo().indices.size() / 3);
+    EXPECT_EQ(triangles[30], cut.geo().indices.size() / 3);
+}
+
 TEST(CompactPackTest, CorruptPrismStreamsAreRejected) {
     ItemMesh a;
     a.featureId = 7;
     extrude(a, Polygon{{{0, 0}, {10, 0}, {10, 10}, {5, 4}, {0, 10}}, {}}, 0.0f, 10.0f);
-    auto enc = encodePrisms({&a}, 0.05, 0.01);
+    ItemMesh road;
+    road.featureId = 9;
+    ribbon(road, CutLine{{{0, 20}, {30, 20}, {30, 40}}}, 4.0f, 0.05f, 0.5f, true);
+    auto enc = encodePrisms({&a, &road}, 0.05, 0.01);
     ASSERT_TRUE(enc);
     auto glb = *writeTileGlb(*enc);
     // Cut anywhere: an error, never a crash.

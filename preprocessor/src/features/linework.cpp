@@ -52,15 +52,26 @@ Piece pieceOf(const std::vector<Version> &versions, const Version &v) {
 
 } // namespace
 
-// Roads: ribbons slightly above the ground, on the LOAs whose cells they bound; centre line
-// simplified and joins rounded to each LOA's tolerance, a new version only where that saves
-// vertices.
-std::vector<Piece> roadPieces(const Road &r, const Generalization &g, const SourceData &data,
-                              const Settings &s, std::size_t loaCount) {
-    const double w = s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)];
-    std::size_t last = 0;
-    for (std::size_t loa = 1; loa < loaCount; ++loa)
-        if (r.weight >= g.cellLoas[loa - 1].minWeight) last = loa;
+namespace {
+
+// Higher classes draw a little higher, so junctions show the major road on top. The steps are
+// wide enough for a 24-bit depth buffer at city distances (0.06 m resolution at 1 km with the
+// camera's near plane at distance/1000).
+float roadHeight(const Road &r) { return 0.35f + 0.06f * float(r.styleClass); }
+
+// The bounds of the fill, and the fill's reaching as far as the casing it derives.
+void finishFill(Piece &p) {
+    finishBounds(p.mesh);
+    p.boundsM = {p.mesh.boundsM[0], p.mesh.boundsM[1], p.mesh.boundsM[3], p.mesh.boundsM[4]};
+    for (int a = 0; a < 2; ++a)
+        p.mesh.boundsM[a] -= pack::kPrismOutlineWidthM,
+            p.mesh.boundsM[a + 3] += pack::kPrismOutlineWidthM;
+}
+
+// A road near the pack's edge: its ribbon as an outline clipped to the extent.
+std::vector<Piece> clippedRoadPieces(const Road &r, const Generalization &g,
+                                     const SourceData &data, const Settings &s, double w,
+                                     std::size_t last) {
     std::vector<Version> versions;
     for (std::size_t k = 0; k <= last; ++k) {
         const double tol = toleranceOf(g.scale, k, s);
@@ -69,27 +80,63 @@ std::vector<Piece> roadPieces(const Road &r, const Generalization &g, const Sour
         if (fill.empty()) break;
         addVersion(versions, k, std::move(fill));
     }
-    // Higher classes draw a little higher, so junctions show the major road on top. The steps
-    // are wide enough for a 24-bit depth buffer at city distances (0.06 m resolution at 1 km
-    // with the camera's near plane at distance/1000).
-    const float z = 0.35f + 0.06f * float(r.styleClass);
     std::vector<Piece> out;
     for (const Version &v : versions) {
         Piece p = pieceOf(versions, v);
         for (const Polygon &poly : v.shape)
-            flat(p.mesh, poly, z);
+            flat(p.mesh, poly, roadHeight(r));
         for (PrismPart &part : p.mesh.geo().prisms)
             part.outlined = true;
-        finishBounds(p.mesh);
-        for (int a = 0; a < 2; ++a) // the derived casing reaches 1 m further
-            p.mesh.boundsM[a] -= pack::kPrismOutlineWidthM,
-                p.mesh.boundsM[a + 3] += pack::kPrismOutlineWidthM;
-        // Outline (casing): a ribbon 1 m wider each side, just below the fill, darker: its own
-        // feature (style class 16 + class) so the shader colours it without vertex data.
+        finishFill(p);
         const double tol = toleranceOf(g.scale, v.first, s);
         for (const Polygon &poly : clipToExtent(
                  clip::bufferLines({simplifyLine(r.line, tol)}, {w + 1.0}, tol), data.boundsM))
-            flat(p.casing(), poly, z - pack::kPrismOutlineDropM);
+            flat(p.casing(), poly, roadHeight(r) - pack::kPrismOutlineDropM);
+        finishBounds(p.casing());
+        out.push_back(std::move(p));
+    }
+    return out;
+}
+
+} // namespace
+
+// Roads: centre lines slightly above the ground, widened by the decoder (pack::roadRibbon), on
+// the LOAs whose cells they bound; simplified and joins rounded to each LOA's tolerance, a new
+// version only where that saves points. A road whose casing would reach past the pack's extent
+// is stored as its ribbon's outline clipped to the extent instead.
+std::vector<Piece> roadPieces(const Road &r, const Generalization &g, const SourceData &data,
+                              const Settings &s, std::size_t loaCount) {
+    const double w = s.halfWidthM[std::min<std::size_t>(r.styleClass, s.halfWidthM.size() - 1)];
+    std::size_t last = 0;
+    for (std::size_t loa = 1; loa < loaCount; ++loa)
+        if (r.weight >= g.cellLoas[loa - 1].minWeight) last = loa;
+    const double reach = w + pack::kPrismOutlineWidthM + 0.1;
+    const auto &box = data.boundsM;
+    for (const glm::dvec2 &p : r.line)
+        if (p.x - reach < box[0] || p.y - reach < box[1] || p.x + reach > box[2] ||
+            p.y + reach > box[3])
+            return clippedRoadPieces(r, g, data, s, w, last);
+    std::vector<Version> versions;
+    for (std::size_t k = 0; k <= last; ++k) {
+        CutLine line{simplifyLine(r.line, toleranceOf(g.scale, k, s))};
+        if (std::all_of(line.points.begin(), line.points.end(),
+                        [&](glm::dvec2 p) { return p == line.points.front(); }))
+            break;
+        addVersion(versions, k, std::vector<CutLine>{std::move(line)});
+    }
+    const float z = roadHeight(r);
+    std::vector<Piece> out;
+    for (const Version &v : versions) {
+        Piece p = pieceOf(versions, v);
+        const auto tol = float(toleranceOf(g.scale, v.first, s));
+        for (const CutLine &line : v.lines)
+            ribbon(p.mesh, line, float(w), tol, z, true);
+        finishFill(p);
+        // Outline (casing): a ribbon 1 m wider each side, just below the fill, darker: its own
+        // feature (style class 16 + class) so the shader colours it without vertex data.
+        for (const CutLine &line : v.lines)
+            ribbon(p.casing(), line, float(w) + pack::kPrismOutlineWidthM, tol,
+                   z - pack::kPrismOutlineDropM, false);
         finishBounds(p.casing());
         out.push_back(std::move(p));
     }

@@ -8,6 +8,7 @@
 #include "split/Split.h"
 
 #include <loamap/pack/Prisms.h>
+#include <loamap/pack/RoadRibbon.h>
 
 #include <algorithm>
 #include <cmath>
@@ -78,6 +79,20 @@ void fuzzyRoof(ItemMesh &m, std::size_t first) {
     }
 }
 
+void addRibbon(ItemMesh &m, const PrismPart &part) {
+    std::vector<glm::vec2> line;
+    for (const glm::dvec2 &p : part.line.points)
+        line.emplace_back(float(p.x), float(p.y));
+    pack::RibbonMesh r;
+    pack::roadRibbon(line, part.halfWidthM, part.toleranceM, !part.line.cutStart,
+                     !part.line.cutEnd, r);
+    const auto base = static_cast<std::uint32_t>(m.geo().positions.size());
+    for (glm::vec2 p : r.points)
+        m.geo().positions.emplace_back(p, part.topM), m.geo().normals.emplace_back(0, 0, 1);
+    for (std::uint32_t k : r.indices)
+        m.geo().indices.push_back(base + k);
+}
+
 void addCap(ItemMesh &m, const std::vector<std::array<glm::dvec2, 3>> &cap, float z, bool up) {
     for (const auto &t : cap) {
         const glm::vec3 a(float(t[0].x), float(t[0].y), z), b(float(t[1].x), float(t[1].y), z),
@@ -92,16 +107,30 @@ void addCap(ItemMesh &m, const std::vector<std::array<glm::dvec2, 3>> &cap, floa
 } // namespace
 
 void flat(ItemMesh &m, const Polygon &polygon, float z) {
-    PrismPart part{polygon, z, z, pack::kPrismCap, capOf(m, polygon)};
+    PrismPart part;
+    part.polygon = polygon, part.baseM = part.topM = z, part.flags = pack::kPrismCap;
+    part.cap = capOf(m, polygon);
     addCap(m, part.cap, z, true);
     m.geo().prisms.push_back(std::move(part));
 }
 
+void ribbon(ItemMesh &m, const CutLine &line, float halfWidthM, float toleranceM, float z,
+            bool outlined) {
+    PrismPart part;
+    part.line = line;
+    part.baseM = part.topM = z;
+    part.halfWidthM = halfWidthM, part.toleranceM = toleranceM;
+    part.outlined = outlined;
+    addRibbon(m, part);
+    m.geo().prisms.push_back(std::move(part));
+}
+
 void extrude(ItemMesh &m, const Polygon &polygon, float baseM, float topM, bool withBottom) {
-    PrismPart part{
-        polygon, baseM, topM,
-        std::uint8_t(pack::kPrismCap | pack::kPrismWalls | (withBottom ? pack::kPrismBottom : 0)),
-        capOf(m, polygon)};
+    PrismPart part;
+    part.polygon = polygon, part.baseM = baseM, part.topM = topM;
+    part.flags =
+        std::uint8_t(pack::kPrismCap | pack::kPrismWalls | (withBottom ? pack::kPrismBottom : 0));
+    part.cap = capOf(m, polygon);
     addCap(m, part.cap, topM, true);
     if (withBottom) addCap(m, part.cap, baseM, false);
     walls(m, polygon.outer, baseM, topM);
@@ -123,6 +152,7 @@ namespace {
 
 // The triangles extrude, flat or fuzzyWood made of `part`, in their order.
 void trianglesOf(ItemMesh &m, const PrismPart &part) {
+    if (part.isLine()) return addRibbon(m, part);
     const std::size_t first = m.geo().positions.size();
     if (part.flags & pack::kPrismCap) addCap(m, part.cap, part.topM, true);
     if (part.flags & pack::kPrismBottom) addCap(m, part.cap, part.baseM, false);

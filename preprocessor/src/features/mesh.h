@@ -21,6 +21,11 @@ struct PrismPart {
     std::uint8_t flags = 0;
     std::vector<std::array<glm::dvec2, 3>> cap; ///< CGAL's triangles of the polygon
     bool outlined = false; ///< the decoder derives the casing (feature id + 1) from this part
+    /** A road: its centre line instead of a polygon (the surface is pack::roadRibbon of it at
+     *  topM), with the ribbon's half width and arc tolerance. */
+    CutLine line;
+    float halfWidthM = 0.0f, toleranceM = 0.0f;
+    bool isLine() const { return !line.points.empty(); }
 };
 
 /** An item's geometry (ItemMesh::geo): triangles with positions in local ENU metres (float: a
@@ -116,6 +121,11 @@ void extrude(ItemMesh &mesh, const Polygon &polygon, float baseM, float topM,
              bool withBottom = false);
 /** A flat polygon at height `z`, facing up. */
 void flat(ItemMesh &mesh, const Polygon &polygon, float z);
+/** A road's surface at height `z`: `line` widened by `halfWidthM` (pack::roadRibbon, round
+ *  joins within `toleranceM`, round caps at the line's own ends), facing up; `outlined`: the
+ *  prism decoder adds the casing. */
+void ribbon(ItemMesh &mesh, const CutLine &line, float halfWidthM, float toleranceM, float z,
+            bool outlined);
 /** A wood as a fuzzy volume: extruded to 10 m, roof vertices raised to 8..12 m by
  *  pack::prismNoise of their position (what the runtime's decoder does too). */
 void fuzzyWood(ItemMesh &mesh, const Polygon &polygon);

@@ -43,7 +43,22 @@ void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<Polyg
         versions.back().last = k;
         return;
     }
-    versions.push_back({k, k, std::move(shape), fuzzy});
+    versions.push_back({k, k, std::move(shape), {}, fuzzy});
+}
+
+void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<CutLine> lines) {
+    auto points = [](const std::vector<CutLine> &ls) {
+        std::size_t n = 0;
+        for (const CutLine &l : ls)
+            n += l.points.size();
+        return n;
+    };
+    if (!versions.empty() && versions.back().last + 1 == k &&
+        double(points(lines)) > kNewVersionShare * double(points(versions.back().lines))) {
+        versions.back().last = k;
+        return;
+    }
+    versions.push_back({k, k, {}, std::move(lines), false});
 }
 
 std::uint8_t versionFlags(const std::vector<Version> &all, const Version &v) {

@@ -25,12 +25,15 @@ inline constexpr float kWoodHeightM = 10.0f;
 struct Version {
     std::size_t first = 0, last = 0;
     std::vector<Polygon> shape;
+    std::vector<CutLine> lines; ///< a road's centre lines (its shape is empty)
     bool fuzzy = false;
 };
 
 /** Appends the version of LOA k, or extends the previous one when k is not much simpler. */
 void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<Polygon> shape,
                 bool fuzzy = false);
+/** The same for a road's centre lines. */
+void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<CutLine> lines);
 /** pack::kFeatureFlagFinerVersion / CoarserVersion of `v` within `all`. */
 std::uint8_t versionFlags(const std::vector<Version> &all, const Version &v);
 

@@ -34,6 +34,12 @@ std::vector<glm::dvec2> simplifyLine(const std::vector<glm::dvec2> &line, double
 /** The same for a closed ring (split at its two mutually farthest-apart vertices). */
 Ring simplifyRing(const Ring &ring, double toleranceM);
 
+/** A polyline, and whether each of its ends is a cut (by a box) rather than its own. */
+struct CutLine {
+    std::vector<glm::dvec2> points;
+    bool cutStart = false, cutEnd = false;
+};
+
 /** The bounding box of `shapes` (x0, y0, x1, y1). */
 std::array<float, 4> unionBounds(const std::vector<Polygon> &shapes);
 

@@ -15,6 +15,8 @@ inline void write(Writer &w, const ItemMesh &m) {
         write(w, p.polygon);
         w.pod(p.baseM), w.pod(p.topM), w.pod(p.flags), w.pod(std::uint8_t(p.outlined));
         w.pods(p.cap);
+        w.pods(p.line.points), w.pod(std::uint8_t(p.line.cutStart | p.line.cutEnd << 1));
+        w.pod(p.halfWidthM), w.pod(p.toleranceM);
     }
     w.pods(m.geo().positions), w.pods(m.geo().normals), w.pods(m.geo().indices);
     w.pod(std::uint8_t(m.geo().trianglesLeftOut)), w.pod(m.geo().leftOutTriangles);
@@ -28,11 +30,13 @@ inline bool read(Reader &r, ItemMesh &m) {
         return false;
     m.geo().prisms.resize(parts);
     for (PrismPart &p : m.geo().prisms) {
-        std::uint8_t outlined = 0;
+        std::uint8_t outlined = 0, cuts = 0;
         if (!read(r, p.polygon) || !r.pod(p.baseM) || !r.pod(p.topM) || !r.pod(p.flags) ||
-            !r.pod(outlined) || !r.pods(p.cap))
+            !r.pod(outlined) || !r.pods(p.cap) || !r.pods(p.line.points) || !r.pod(cuts) ||
+            !r.pod(p.halfWidthM) || !r.pod(p.toleranceM))
             return false;
         p.outlined = outlined != 0;
+        p.line.cutStart = cuts & 1, p.line.cutEnd = (cuts & 2) != 0;
     }
     std::uint8_t leftOut = 0;
     const bool ok = r.pods(m.geo().positions) && r.pods(m.geo().normals) &&

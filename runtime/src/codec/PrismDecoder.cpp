@@ -6,6 +6,7 @@
 #include <loamap/pack/EarClip.h>
 #include <loamap/pack/Format.h>
 #include <loamap/pack/Prisms.h>
+#include <loamap/pack/RoadRibbon.h>
 #include <loamap/pack/Varint.h>
 #include <loamap/pack/WoodCanopy.h>
 
@@ -44,7 +45,7 @@ class Extruder {
             auto r = kind == pack::kPrismTypePrism      ? prism(type, false)
                      : kind == pack::kPrismTypeOutlined ? prism(type, true)
                      : kind == pack::kPrismTypeMesh     ? mesh()
-                                                        : bad("unknown prism item type");
+                                                        : road(type);
             if (!r) return r;
             if (mIn.failed() || mXs.failed() || mYs.failed())
                 return bad("prism tile ends inside an item");
@@ -198,6 +199,41 @@ class Extruder {
                 at += n;
             }
         }
+        return {};
+    }
+
+    // A road's centre line, widened here (pack::roadRibbon), with its casing when outlined.
+    Result<void> road(std::uint8_t flags) {
+        const double z = double(mIn.z()) * mQz;
+        const double halfWidth = double(mIn.v()) * mQz, tolerance = double(mIn.v()) * mQz;
+        const std::uint64_t n = mIn.v();
+        if (mIn.failed() || !(halfWidth > 0.0) || halfWidth > pack::kRoadMaxHalfWidthM ||
+            std::abs(z) > 1e5)
+            return bad("prism road width or height is invalid");
+        if (n < 2 || n > mXs.remaining() || n > mYs.remaining())
+            return bad("prism road point count is invalid");
+        std::vector<glm::vec2> line(n);
+        for (glm::vec2 &p : line) {
+            if (!step(mXs, mX) || !step(mYs, mY)) return bad("prism road point out of range");
+            p = glm::vec2(float(double(mX) * mQxy), float(double(mY) * mQxy));
+        }
+        const bool start = flags & pack::kRoadRoundStart, end = flags & pack::kRoadRoundEnd;
+        auto add = [&](float w, float height, std::uint32_t id) {
+            pack::RibbonMesh r;
+            pack::roadRibbon(line, w, float(tolerance), start, end, r);
+            const auto first = std::uint32_t(mOut.positions.size());
+            for (glm::vec2 p : r.points) {
+                mOut.positions.emplace_back(p, height);
+                mOut.normals.emplace_back(0.0f, 0.0f, 1.0f);
+                mOut.featureIds.push_back(id);
+            }
+            for (std::uint32_t k : r.indices)
+                mOut.indices.push_back(first + k);
+        };
+        if (flags & pack::kRoadOutlined)
+            add(float(halfWidth) + pack::kPrismOutlineWidthM, float(z) - pack::kPrismOutlineDropM,
+                std::min(mId + 1, pack::kMaxFeatures - 1));
+        add(float(halfWidth), float(z), mId);
         return {};
     }
 

@@ -6,6 +6,7 @@
 
 #include <loamap/pack/Deflate.h>
 #include <loamap/pack/EarClip.h>
+#include <loamap/pack/RoadRibbon.h>
 #include <loamap/pack/Format.h>
 #include <loamap/pack/Varint.h>
 #include <loamap/pack/WoodCanopy.h>
@@ -159,6 +160,41 @@ struct Stream {
         return wood;
     }
 
+    // A road's centre line; the decoder widens it (and adds the casing when outlined).
+    void road(std::uint32_t featureId, const PrismPart &part) {
+        std::vector<std::array<std::int64_t, 2>> q;
+        for (const glm::dvec2 &p : part.line.points) {
+            const std::array<std::int64_t, 2> c{std::llround(p.x / qxy), std::llround(p.y / qxy)};
+            if (q.empty() || c != q.back()) q.push_back(c);
+        }
+        if (q.size() < 2) return; // shorter than the quantum: no surface
+        const bool start = !part.line.cutStart, end = !part.line.cutEnd;
+        begin(featureId, std::uint8_t(pack::kPrismTypeRoad | (start ? pack::kRoadRoundStart : 0) |
+                                      (end ? pack::kRoadRoundEnd : 0) |
+                                      (part.outlined ? pack::kRoadOutlined : 0)));
+        const std::int64_t width = std::max<std::int64_t>(1, std::llround(part.halfWidthM / qz));
+        const std::int64_t tol = std::max<std::int64_t>(1, std::llround(part.toleranceM / qz));
+        w.z(std::llround(part.topM / qz));
+        w.v(std::uint64_t(width)), w.v(std::uint64_t(tol)), w.v(q.size());
+        for (const auto &c : q) {
+            wx.z(c[0] - x), wy.z(c[1] - y);
+            x = c[0], y = c[1];
+        }
+        // Counted as the decoder makes them, from the numbers it reads.
+        const double sxy = double(std::llround(qxy * 1e6)) * 1e-6;
+        const double sz = double(std::llround(qz * 1e6)) * 1e-6;
+        std::vector<glm::vec2> line;
+        for (const auto &c : q)
+            line.emplace_back(float(double(c[0]) * sxy), float(double(c[1]) * sxy));
+        pack::RibbonMesh r;
+        if (part.outlined)
+            pack::roadRibbon(line, float(double(width) * sz) + pack::kPrismOutlineWidthM,
+                             float(double(tol) * sz), start, end, r);
+        pack::roadRibbon(line, float(double(width) * sz), float(double(tol) * sz), start, end, r);
+        triangles += std::uint32_t(r.indices.size() / 3);
+        points += std::uint32_t(r.points.size());
+    }
+
     void mesh(const ItemMesh &m) {
         begin(m.featureId, pack::kPrismTypeMesh);
         w.v(m.geo().positions.size());
@@ -194,7 +230,7 @@ Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, dou
         std::vector<std::optional<Quantized>> parts;
         bool ok = !m->geo().prisms.empty();
         for (const PrismPart &p : m->geo().prisms) {
-            parts.push_back(quantize(p, quantumXyM));
+            parts.push_back(p.isLine() ? Quantized{} : quantize(p, quantumXyM));
             ok = ok && parts.back().has_value();
         }
         if (!ok) {
@@ -203,7 +239,10 @@ Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, dou
             continue;
         }
         for (std::size_t i = 0; i < parts.size(); ++i)
-            s.prism(m->featureId, m->geo().prisms[i], *parts[i]);
+            if (m->geo().prisms[i].isLine())
+                s.road(m->featureId, m->geo().prisms[i]);
+            else
+                s.prism(m->featureId, m->geo().prisms[i], *parts[i]);
     }
     pack::VarintWriter head;
     head.v(std::uint64_t(std::llround(quantumXyM * 1e6)));

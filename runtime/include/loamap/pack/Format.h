@@ -16,7 +16,7 @@ inline constexpr char kMagic[8] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', '\0'};
 /** 2: FEAT.lastLoa; 3: road outline style classes; 4: tiles span LOAs (each thing stored
  *  once), LOAMAP_prisms city tiles, KHR_draco / EXT_meshopt mesh tiles; 5: POI and charset
  *  labels, the POIS and ATTR sections. */
-inline constexpr std::uint32_t kFormatVersion = 5;
+inline constexpr std::uint32_t kFormatVersion = 6;
 
 /** Builds a little-endian FourCC, e.g. fourcc("LOAS"). */
 constexpr std::uint32_t fourcc(const char (&s)[5]) {
@@ -116,6 +116,11 @@ inline constexpr char kCodecPrismExtension[] = "LOAMAP_prisms";
 //     of pack::woodCanopy (WoodCanopy.h) over the rings and that cap, heights base + (top -
 //     base) * (0.8 + 0.4 * prismNoise(x, y)); the tile's triangle count includes them.
 //   Outlined prism (type & 3 == 2): a prism, then its derived outline (kPrismTypeOutlined).
+//   Road line (type & 3 == 3, kPrismTypeRoad; flags kRoadRound*, kRoadOutlined): z height,
+//     v half width, v arc tolerance (both in the z quantum), v point count (>= 2), the points
+//     as z dx, z dy. Decoded: pack::roadRibbon (RoadRibbon.h) of the line at the height,
+//     normal +z; with kRoadOutlined also its casing, the ribbon kPrismOutlineWidthM wider,
+//     kPrismOutlineDropM below, feature id + 1.
 //   Mesh (type & 3 == 1, draped or otherwise non-prism items): v vertex count, per vertex
 //     z dx, z dy, z dz from the previous vertex and i8[3] normal * 127, v triangle count,
 //     3 z index deltas (from the previous index) per triangle.
@@ -126,6 +131,12 @@ inline constexpr std::uint8_t kPrismTypeMesh = 1;
  *  by kPrismOutlineWidthM (mitred; a turn sharper than ~140° is not mitred), kPrismOutlineDropM
  * below the cap, with the cap's triangulation and feature id + 1. */
 inline constexpr std::uint8_t kPrismTypeOutlined = 2;
+/** A road's centre line, widened by the decoder (pack::roadRibbon): bits 2..4 below. */
+inline constexpr std::uint8_t kPrismTypeRoad = 3;
+inline constexpr std::uint8_t kRoadRoundStart = 1u << 2; ///< else cut (at the pack's extent)
+inline constexpr std::uint8_t kRoadRoundEnd = 1u << 3;
+inline constexpr std::uint8_t kRoadOutlined = 1u << 4; ///< the decoder adds the casing
+inline constexpr float kRoadMaxHalfWidthM = 500.0f;
 inline constexpr float kPrismOutlineWidthM = 1.0f;
 inline constexpr float kPrismOutlineDropM = 0.25f;
 inline constexpr std::uint8_t kPrismCap = 1u << 2;
