@@ -58,8 +58,13 @@ std::vector<std::uint8_t> encodeGlyphAtlas(const GlyphAtlas &a) {
         w.v(g.x), w.v(g.y), w.v(g.width), w.v(g.height);
         w.z(g.left), w.z(g.top);
     }
-    for (std::uint8_t px : a.pixels)
-        w.u8(px);
+    // Six bits a pixel (a 64th of the spread is far below what a label's edge shows), as the
+    // change from the pixel to the left: a distance field is smooth, so these deflate well.
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        const std::uint32_t q = atlasLevel(a.pixels[i]);
+        const std::uint32_t left = i % a.width == 0 ? 0 : atlasLevel(a.pixels[i - 1]);
+        w.u8(std::uint8_t((q - left) & (kAtlasLevels - 1)));
+    }
     return std::move(w.bytes());
 }
 
@@ -149,8 +154,11 @@ Result<GlyphAtlas> decodeGlyphAtlas(std::span<const std::uint8_t> payload, std::
     }
     if (r.remaining() != w * h) return bad("pixels missing or trailing");
     a.pixels.resize(std::size_t(w * h));
-    for (std::uint8_t &px : a.pixels)
-        px = r.u8();
+    std::uint32_t q = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        q = ((i % w == 0 ? 0 : q) + r.u8()) & (kAtlasLevels - 1);
+        a.pixels[i] = atlasValue(q);
+    }
     return a;
 }
 

@@ -247,8 +247,17 @@ inline constexpr std::uint32_t kMaxRoadText = 1024; ///< bytes of a name or ref
 inline constexpr std::uint32_t kSectionLabels = fourcc("LABL");
 /** The glyph atlas the labels use (0 or 1 section, count = glyphs): varints v width,
  *  v height (<= kMaxAtlasSide), v emPx * 16, v spreadPx * 16, per glyph v x, v y, v width,
- *  v height, z left, z top; then width * height bytes (R8, row 0 at the top). */
+ *  v height, z left, z top; then width * height bytes, row 0 at the top: each pixel's level
+ *  (atlasLevel, 6 bits) minus the level of the pixel to its left (0 at a row's start), mod
+ *  kAtlasLevels; the reader's R8 texel is atlasValue(level). */
 inline constexpr std::uint32_t kSectionGlyphs = fourcc("GLYP");
+inline constexpr std::uint32_t kAtlasLevels = 64;
+constexpr std::uint32_t atlasLevel(std::uint8_t px) {
+    return (std::uint32_t(px) * (kAtlasLevels - 1) + 127) / 255;
+}
+constexpr std::uint8_t atlasValue(std::uint32_t level) {
+    return std::uint8_t((level * 255 + (kAtlasLevels - 1) / 2) / (kAtlasLevels - 1));
+}
 inline constexpr std::uint32_t kNoLabelFeature = 0xFFFFFFFFu;
 inline constexpr std::uint32_t kMaxLabels = 1u << 20;
 inline constexpr std::uint32_t kMaxLabelText = 1024;
