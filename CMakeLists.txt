@@ -32,6 +32,7 @@ find_package(Boost 1.74 REQUIRED) # Boost.Graph (header-only): routes in the run
 find_package(CGAL REQUIRED)
 find_package(GDAL REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(LibLZMA REQUIRED) # the pack's compressed streams (runtime)
 find_package(BZip2 REQUIRED)
 find_package(EXPAT REQUIRED)
 find_path(OSMIUM_INCLUDE_DIR osmium/version.hpp REQUIRED)

@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: MIT
-# loamap_format: the pack format and Result, std + zlib only (no GL, no Draco). Shared by the
+# loamap_format: the pack format and Result, std + liblzma only (no GL, no Draco). Shared by the
 # runtime and the preprocessor so the format is defined once (Filament's filabridge).
 add_library(loamap_format
     src/pack/Args.cpp
     src/pack/Check.cpp
     src/pack/Crc32.cpp
-    src/pack/Deflate.cpp
+    src/pack/Compress.cpp
     src/pack/EarClip.cpp
     src/pack/FeatureColumns.cpp
     src/pack/FileIo.cpp
@@ -21,7 +21,7 @@ add_library(loamap_format
 add_library(loamap::format ALIAS loamap_format)
 target_include_directories(loamap_format PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                 $<INSTALL_INTERFACE:include>)
-target_link_libraries(loamap_format PUBLIC tl::expected glm::glm PRIVATE ZLIB::ZLIB)
+target_link_libraries(loamap_format PUBLIC tl::expected glm::glm PRIVATE LibLZMA::LibLZMA)
 # Position-independent: the shared libloamap.so is linked from these archives.
 set_target_properties(loamap_format PROPERTIES POSITION_INDEPENDENT_CODE ON)
 loamap_apply_policy(loamap_format)

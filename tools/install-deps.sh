@@ -10,8 +10,8 @@ packages=(
     # GL: EGL + GLES3 headers and Mesa's llvmpipe (surfaceless EGL for CI).
     libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libgbm1
     libglm-dev
-    # Mesh compression and glTF.
-    libdraco-dev libmeshoptimizer-dev nlohmann-json3-dev libstb-dev
+    # Mesh compression and glTF; the pack's LZMA2 streams (liblzma).
+    libdraco-dev libmeshoptimizer-dev nlohmann-json3-dev libstb-dev liblzma-dev
     # Geodesy, geometry, OSM and DEM input (preprocessor only).
     libgeographiclib-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
     libosmium2-dev libprotozero-dev zlib1g-dev libbz2-dev libexpat1-dev liblz4-dev

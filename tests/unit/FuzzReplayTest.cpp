@@ -6,7 +6,7 @@
 #include "codec/TileCodec.h"
 #include "pipeline/pipeline.h"
 
-#include <loamap/pack/Deflate.h>
+#include <loamap/pack/Compress.h>
 #include <loamap/pack/PackWriter.h>
 
 #include <gtest/gtest.h>
@@ -71,7 +71,7 @@ TEST(FuzzReplayTest, MutatedPacksAndTilesNeverCrash) {
     ASSERT_TRUE(view);
     std::uint32_t plainSize = 0;
     std::memcpy(&plainSize, view->data() + 4, 4);
-    const auto stream = *pack::inflateBytes(view->subspan(8), plainSize);
+    const auto stream = *pack::decompressBytes(view->subspan(8), plainSize);
     ASSERT_TRUE(decodePrismStream(stream));
     std::ofstream(seeds + "/prisms.bin", std::ios::binary)
         .write(reinterpret_cast<const char *>(stream.data()), long(stream.size()));

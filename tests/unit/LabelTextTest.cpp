@@ -87,7 +87,10 @@ TEST(LabelTextTest, LabelAndGlyphSectionsRoundTripAndRejectCorruption) {
     pack::GlyphAtlas a;
     a.width = 8, a.height = 4, a.emPx = 32, a.spreadPx = 6;
     a.glyphs = {{0, 0, 4, 4, 1, 3}, {4, 0, 4, 4, -1, 2}};
-    a.pixels.assign(32, 7);
+    a.pixels.assign(32, pack::atlasValue(7));
+    for (std::uint32_t q = 0; q < pack::kAtlasLevels; ++q) // levels survive a round trip
+        ASSERT_EQ(pack::atlasLevel(pack::atlasValue(q)), q);
+    a.pixels[5] = pack::atlasValue(63), a.pixels[6] = 0, a.pixels[17] = pack::atlasValue(30);
     pack::Label l;
     l.kind = pack::LabelKind::Road, l.rank = 3, l.text = "Rue";
     l.glyphs = {{0, 0.0f, 0.0f}, {1, 9.5f, -1.0f}, {0, 20.0f, 0.0f}};

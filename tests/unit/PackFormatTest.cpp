@@ -94,7 +94,7 @@ TEST(PackFormatTest, GoldenHeaderBytes) {
     std::uint32_t flags = 0, inflated = 0;
     std::memcpy(&flags, p.data() + kHeaderFlagsOffset, 4);
     std::memcpy(&inflated, p.data() + kHeaderInflatedOffset, 4);
-    EXPECT_EQ(flags, kHeaderFlagManifestDeflated);
+    EXPECT_EQ(flags, kHeaderFlagManifestCompressed);
     // ORIG, LOAS (2 x 32), TILE (2 x 72), FEAT (37 bytes of varint columns for two features),
     // LMRK, STRS (feature names first), TERR.
     EXPECT_EQ(inflated,

@@ -37,9 +37,8 @@ pack::RoadNetwork buildRoadNetwork(const SourceData &data,
         }
     pack::RoadNetwork net;
     std::map<std::pair<std::int64_t, std::int64_t>, std::uint32_t> nodeAt; // 10 cm grid
-    auto node = [&](glm::dvec2 p) {
-        const std::pair key{std::llround(p.x / pack::kRoadQuantumM),
-                            std::llround(p.y / pack::kRoadQuantumM)};
+    using Key = std::pair<std::int64_t, std::int64_t>;
+    auto node = [&](const Key &key) {
         auto [it, added] = nodeAt.try_emplace(key, std::uint32_t(net.nodesM.size()));
         if (added)
             net.nodesM.push_back({float(double(key.first) * pack::kRoadQuantumM),
@@ -64,19 +63,26 @@ pack::RoadNetwork buildRoadNetwork(const SourceData &data,
             base.lastLoa = std::uint8_t(it->second.second);
         base.name = r.name.substr(0, pack::kMaxRoadText);
         base.ref = r.ref.substr(0, pack::kMaxRoadText);
-        // The runs of the way inside the extent, each a road of its own.
-        pack::NetworkRoad run = base;
+        // The runs of the way inside the extent, each a road of its own; a node only for the
+        // runs kept (the pack numbers nodes in the order roads first name them).
+        std::vector<Key> keys;
         auto flush = [&] {
-            if (run.nodes.size() >= 2) net.roads.push_back(run);
-            run.nodes.clear();
+            if (keys.size() >= 2) {
+                pack::NetworkRoad run = base;
+                for (const Key &k : keys)
+                    run.nodes.push_back(node(k));
+                net.roads.push_back(std::move(run));
+            }
+            keys.clear();
         };
         for (const glm::dvec2 &p : r.line) {
             if (!inside(data.boundsM, p)) {
                 flush();
                 continue;
             }
-            const std::uint32_t n = node(p);
-            if (run.nodes.empty() || run.nodes.back() != n) run.nodes.push_back(n);
+            const Key k{std::llround(p.x / pack::kRoadQuantumM),
+                        std::llround(p.y / pack::kRoadQuantumM)};
+            if (keys.empty() || keys.back() != k) keys.push_back(k);
         }
         flush();
     }

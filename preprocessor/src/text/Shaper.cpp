@@ -3,6 +3,8 @@
 
 #include "split/Split.h"
 
+#include <loamap/pack/Format.h>
+
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include FT_MODULE_H
@@ -74,8 +76,8 @@ Bitmap rasterize(FT_Face face, unsigned id) {
         b.pixels.resize(std::size_t(b.width) * std::size_t(b.height));
         for (int y = 0; y < b.height; ++y)
             for (int x = 0; x < b.width; ++x)
-                b.pixels[std::size_t(y * b.width + x)] =
-                    bm.buffer[std::ptrdiff_t(y) * bm.pitch + x];
+                b.pixels[std::size_t(y * b.width + x)] = // at the pack's six bits (GLYP)
+                    pack::atlasValue(pack::atlasLevel(bm.buffer[std::ptrdiff_t(y) * bm.pitch + x]));
     }
     return b;
 }

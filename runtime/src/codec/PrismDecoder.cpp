@@ -2,7 +2,7 @@
 // LOAMAP_prisms (layout in Format.h): rings and heights, extruded here, in the decode workers.
 #include "MeshCodecs.h"
 
-#include <loamap/pack/Deflate.h>
+#include <loamap/pack/Compress.h>
 #include <loamap/pack/EarClip.h>
 #include <loamap/pack/Format.h>
 #include <loamap/pack/Prisms.h>
@@ -287,7 +287,7 @@ Result<TileMesh> decodePrisms(const GlbPrimitive &glb, const nlohmann::json &ext
     if (magic != pack::kPrismMagic) return fail(ErrorCode::BadFormat, "prism stream bad magic");
     if (size > pack::kMaxPrismInflatedBytes)
         return fail(ErrorCode::BadFormat, "prism stream is implausibly large");
-    auto plain = pack::inflateBytes(bytes->subspan(8), size);
+    auto plain = pack::decompressBytes(bytes->subspan(8), size);
     if (!plain) return fail(ErrorCode::BadFormat, "prism stream: " + plain.error().message);
     return decodePrismStream(*plain);
 }

@@ -33,8 +33,16 @@ std::vector<std::uint8_t> encodeFeatureColumns(const std::vector<Feature> &fs,
         w.u8(f.flags);
     for (const Feature &f : fs)
         w.u8(f.styleClass);
-    for (const Feature &f : fs)
-        w.v(f.generalizesTo ? zigzag(std::int64_t(f.generalizesTo) - std::int64_t(f.id)) + 1 : 0);
+    // Neighbours in id order mostly generalize to the same block: each target from the last.
+    std::int64_t prevTarget = 0;
+    for (const Feature &f : fs) {
+        if (!f.generalizesTo) {
+            w.v(0);
+            continue;
+        }
+        w.v(zigzag(std::int64_t(f.generalizesTo) - prevTarget) + 1);
+        prevTarget = f.generalizesTo;
+    }
     for (const Feature &f : fs)
         w.v(f.landmarkIndex == kNoLandmark ? 0 : std::uint64_t(f.landmarkIndex) + 1);
     // Bounds widened to the quantum grid (they still contain the feature).
@@ -92,15 +100,17 @@ Result<std::vector<Feature>> decodeFeatureColumns(std::span<const std::uint8_t> 
         f.flags = r.u8();
     for (Feature &f : fs)
         f.styleClass = r.u8();
+    std::int64_t prevTarget = 0;
     for (Feature &f : fs) {
         const std::uint64_t g = r.v();
         const std::int64_t delta = g ? unzigzag(g - 1) : 0;
         if (delta <= -std::int64_t(kMaxFeatures) || delta >= std::int64_t(kMaxFeatures))
             return fail(ErrorCode::BadFormat, "generalizes-to id out of range");
-        const std::int64_t target = g ? std::int64_t(f.id) + delta : 0;
-        if (target < 0 || target >= std::int64_t(kMaxFeatures))
+        const std::int64_t target = g ? prevTarget + delta : 0;
+        if (target < 0 || target >= std::int64_t(kMaxFeatures) || (g && target == 0))
             return fail(ErrorCode::BadFormat, "generalizes-to id out of range");
         f.generalizesTo = std::uint32_t(target);
+        if (g) prevTarget = target;
     }
     for (Feature &f : fs) {
         const std::uint64_t l = r.v();

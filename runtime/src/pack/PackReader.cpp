@@ -5,7 +5,7 @@
 #include "RoadColumns.h"
 
 #include <loamap/pack/Bytes.h>
-#include <loamap/pack/Deflate.h>
+#include <loamap/pack/Compress.h>
 #include <loamap/pack/PackReader.h>
 
 #include <algorithm>
@@ -175,18 +175,18 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
     const auto storedManifest = file.subspan(manifestOffset, manifestSize);
     if (crc32(storedManifest.data(), storedManifest.size()) != manifestCrc)
         return bad(ErrorCode::Checksum, "manifest checksum mismatch");
-    if (flags & ~kHeaderFlagManifestDeflated)
+    if (flags & ~kHeaderFlagManifestCompressed)
         return bad(ErrorCode::BadFormat, "unknown header flags");
     std::vector<std::uint8_t> inflated;
-    if (flags & kHeaderFlagManifestDeflated) {
+    if (flags & kHeaderFlagManifestCompressed) {
         if (inflatedSize > kMaxManifestBytes)
             return bad(ErrorCode::BadFormat, "inflated manifest size above the format limit");
-        auto z = inflateBytes(storedManifest, inflatedSize);
+        auto z = decompressBytes(storedManifest, inflatedSize);
         if (!z) return bad(ErrorCode::BadFormat, "manifest: " + z.error().message);
         inflated = std::move(*z);
     }
     const std::span<const std::uint8_t> manifestBytes =
-        (flags & kHeaderFlagManifestDeflated) ? std::span<const std::uint8_t>(inflated)
+        (flags & kHeaderFlagManifestCompressed) ? std::span<const std::uint8_t>(inflated)
                                               : storedManifest;
 
     // Sections.

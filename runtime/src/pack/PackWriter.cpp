@@ -7,7 +7,7 @@
 #include <loamap/Check.h>
 #include <loamap/FileIo.h>
 #include <loamap/pack/Bytes.h>
-#include <loamap/pack/Deflate.h>
+#include <loamap/pack/Compress.h>
 #include <loamap/pack/PackWriter.h>
 
 namespace loamap::pack {
@@ -150,7 +150,7 @@ serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
         offset += blobs[i].size();
     }
     const std::vector<std::uint8_t> plain = serializeManifest(m);
-    const std::vector<std::uint8_t> manifest = deflateBytes(plain);
+    const std::vector<std::uint8_t> manifest = compressBytes(plain);
     if (manifest.empty() || plain.size() > kMaxManifestBytes)
         return fail(ErrorCode::InvalidArgument, "manifest too large to compress");
     ByteWriter w;
@@ -175,7 +175,7 @@ serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
     at(kHeaderManifestCrcOffset);
     w.put<std::uint32_t>(crc32(manifest.data(), manifest.size()));
     at(kHeaderFlagsOffset);
-    w.put<std::uint32_t>(kHeaderFlagManifestDeflated);
+    w.put<std::uint32_t>(kHeaderFlagManifestCompressed);
     at(kHeaderBlobOffset);
     w.put<std::uint64_t>(blobsOffset);
     at(kHeaderCrcOffset);

@@ -61,19 +61,21 @@ std::vector<std::uint8_t> encodeRoadNetwork(const RoadNetwork &n) {
     w.v(n.nodesM.size());
     const bool heights = !n.nodeHeightsM.empty() && n.nodeHeightsM.size() == n.nodesM.size();
     w.u8(heights ? 1 : 0);
-    std::int64_t x = 0, y = 0;
-    for (const auto &p : n.nodesM) {
-        const std::int64_t qx = quantize(p[0]), qy = quantize(p[1]);
+    // Nodes are numbered in the order the roads first name them: a point is either the next
+    // new node, stored where it is, or one named before, referred to by how far back it is.
+    constexpr std::uint32_t kUnnamed = 0xFFFFFFFFu;
+    std::vector<std::uint32_t> number(n.nodesM.size(), kUnnamed);
+    std::uint32_t named = 0;
+    std::int64_t x = 0, y = 0, z = 0, osm = 0;
+    auto put = [&](std::size_t k) {
+        const std::int64_t qx = quantize(n.nodesM[k][0]), qy = quantize(n.nodesM[k][1]);
         w.z(qx - x), w.z(qy - y);
         x = qx, y = qy;
-    }
-    std::int64_t z = 0;
-    for (std::size_t i = 0; heights && i < n.nodeHeightsM.size(); ++i) {
-        const std::int64_t qz = quantize(n.nodeHeightsM[i]);
+        if (!heights) return;
+        const std::int64_t qz = quantize(n.nodeHeightsM[k]);
         w.z(qz - z);
         z = qz;
-    }
-    std::int64_t osm = 0;
+    };
     for (const NetworkRoad &r : n.roads) {
         w.z(r.osmId - osm);
         osm = r.osmId;
@@ -84,15 +86,19 @@ std::vector<std::uint8_t> encodeRoadNetwork(const RoadNetwork &n) {
         text(w, r.name);
         text(w, r.ref);
         w.v(r.nodes.size());
-        std::int64_t previous = 0;
-        for (std::size_t i = 0; i < r.nodes.size(); ++i) {
-            if (i == 0)
-                w.v(r.nodes[0]);
-            else
-                w.z(std::int64_t(r.nodes[i]) - previous);
-            previous = r.nodes[i];
+        for (std::uint32_t k : r.nodes) {
+            if (number[k] != kUnnamed) {
+                w.v(named - number[k]);
+                x = quantize(n.nodesM[k][0]), y = quantize(n.nodesM[k][1]);
+                continue;
+            }
+            number[k] = named++;
+            w.v(0);
+            put(k);
         }
     }
+    for (std::size_t k = 0; k < n.nodesM.size(); ++k) // nodes no road names, last
+        if (number[k] == kUnnamed) put(k);
     return std::move(w.bytes());
 }
 
@@ -109,29 +115,27 @@ Result<RoadNetwork> decodeRoadNetwork(std::span<const std::uint8_t> payload, std
     if (count > kMaxRoads || count > r.remaining() / 7) return bad("road count is invalid");
     const std::uint8_t heights = r.u8();
     if (heights > 1) return bad("unknown node height flag");
-    out.nodesM.resize(std::size_t(nodes));
-    std::int64_t x = 0, y = 0;
-    for (auto &p : out.nodesM) {
+    out.nodesM.reserve(std::size_t(nodes));
+    if (heights) out.nodeHeightsM.reserve(std::size_t(nodes));
+    std::int64_t x = 0, y = 0, z = 0;
+    std::vector<std::array<std::int64_t, 2>> at; // each node in quanta
+    at.reserve(std::size_t(nodes));
+    auto take = [&]() -> bool {
         const std::int64_t dx = r.z(), dy = r.z();
-        if (!within(dx, 2 * kMaxCoordinate) || !within(dy, 2 * kMaxCoordinate))
-            return bad("node out of range");
+        if (!within(dx, 2 * kMaxCoordinate) || !within(dy, 2 * kMaxCoordinate)) return false;
         x += dx, y += dy;
-        if (!within(x, kMaxCoordinate) || !within(y, kMaxCoordinate))
-            return bad("node out of range");
-        p = {float(double(x) * kRoadQuantumM), float(double(y) * kRoadQuantumM)};
-    }
-    if (heights) {
+        if (!within(x, kMaxCoordinate) || !within(y, kMaxCoordinate)) return false;
+        at.push_back({x, y});
+        out.nodesM.push_back({float(double(x) * kRoadQuantumM), float(double(y) * kRoadQuantumM)});
+        if (!heights) return !r.failed();
         constexpr std::int64_t kMaxHeight = 200000; // quanta: 20 km
-        out.nodeHeightsM.resize(std::size_t(nodes));
-        std::int64_t z = 0;
-        for (float &h : out.nodeHeightsM) {
-            const std::int64_t dz = r.z();
-            if (!within(dz, 2 * kMaxHeight)) return bad("node height out of range");
-            z += dz;
-            if (!within(z, kMaxHeight)) return bad("node height out of range");
-            h = float(double(z) * kRoadQuantumM);
-        }
-    }
+        const std::int64_t dz = r.z();
+        if (!within(dz, 2 * kMaxHeight)) return false;
+        z += dz;
+        if (!within(z, kMaxHeight)) return false;
+        out.nodeHeightsM.push_back(float(double(z) * kRoadQuantumM));
+        return !r.failed();
+    };
     out.roads.resize(count);
     std::int64_t osm = 0;
     for (NetworkRoad &road : out.roads) {
@@ -152,22 +156,21 @@ Result<RoadNetwork> decodeRoadNetwork(std::span<const std::uint8_t> payload, std
         if (r.failed() || points < 2 || points > r.remaining())
             return bad("point count is invalid");
         road.nodes.resize(std::size_t(points));
-        std::int64_t index = 0;
-        for (std::size_t i = 0; i < road.nodes.size(); ++i) {
-            std::int64_t v = 0;
-            if (i == 0) {
-                const std::uint64_t first = r.v();
-                v = first < nodes ? std::int64_t(first) : -1;
+        for (std::uint32_t &k : road.nodes) {
+            const std::uint64_t back = r.v();
+            if (r.failed() || back > at.size()) return bad("node index out of range");
+            if (back == 0) {
+                if (at.size() >= nodes) return bad("more nodes than the section counts");
+                if (!take()) return bad("node out of range");
+                k = std::uint32_t(at.size() - 1);
             } else {
-                const std::int64_t step = r.z();
-                v = within(step, std::int64_t(nodes) + 1) ? index + step : -1;
+                k = std::uint32_t(at.size() - back);
+                x = at[k][0], y = at[k][1];
             }
-            if (r.failed() || v < 0 || std::uint64_t(v) >= nodes)
-                return bad("node index out of range");
-            index = v;
-            road.nodes[i] = std::uint32_t(v);
         }
     }
+    while (at.size() < nodes)
+        if (!take()) return bad("node out of range");
     if (r.failed()) return bad("section ends inside a road");
     if (r.remaining() != 0) return bad("trailing bytes");
     return out;

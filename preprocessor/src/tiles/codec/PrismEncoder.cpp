@@ -4,7 +4,7 @@
 // terrain) or whose triangulation does not map back to their quantized rings go as meshes.
 #include "tiles/codec/MeshEncoders.h"
 
-#include <loamap/pack/Deflate.h>
+#include <loamap/pack/Compress.h>
 #include <loamap/pack/EarClip.h>
 #include <loamap/pack/RoadRibbon.h>
 #include <loamap/pack/Format.h>
@@ -255,7 +255,7 @@ Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, dou
         plain.insert(plain.end(), col->bytes().begin(), col->bytes().end());
     if (plain.size() > pack::kMaxPrismInflatedBytes)
         return fail(ErrorCode::InvalidArgument, "tile too large for LOAMAP_prisms");
-    const std::vector<std::uint8_t> z = pack::deflateBytes(plain);
+    const std::vector<std::uint8_t> z = pack::compressBytes(plain);
     EncodedMesh out;
     out.extension = pack::kCodecPrismExtension;
     const std::uint32_t head32[2] = {pack::kPrismMagic, std::uint32_t(plain.size())};

@@ -32,10 +32,10 @@ constexpr std::uint32_t fourcc(const char (&s)[5]) {
 // 24  u64    manifest offset
 // 32  u64    manifest size
 // 40  u32    CRC-32 of the manifest bytes
-// 44  u32    flags (kHeaderFlagManifestDeflated)
+// 44  u32    flags (kHeaderFlagManifestCompressed)
 // 48  u64    blob area offset (tile offsets are relative to it)
 // 56  u32    CRC-32 of header bytes 0..55
-// 60  u32    inflated manifest size (with kHeaderFlagManifestDeflated; else 0)
+// 60  u32    decompressed manifest size (with kHeaderFlagManifestCompressed; else 0)
 inline constexpr std::size_t kHeaderSize = 64;
 inline constexpr std::size_t kHeaderVersionOffset = 8;
 inline constexpr std::size_t kHeaderSizeOffset = 12;
@@ -47,9 +47,9 @@ inline constexpr std::size_t kHeaderFlagsOffset = 44;
 inline constexpr std::size_t kHeaderBlobOffset = 48;
 inline constexpr std::size_t kHeaderCrcOffset = 56; ///< CRC of bytes [0, kHeaderCrcOffset)
 inline constexpr std::size_t kHeaderInflatedOffset = 60;
-/** The manifest bytes are a zlib stream (its CRC is over the stored bytes); inflated they are
- *  the sections below. */
-inline constexpr std::uint32_t kHeaderFlagManifestDeflated = 1;
+/** The manifest bytes are a raw LZMA2 stream (Compress.h; its CRC is over the stored bytes);
+ *  decompressed they are the sections below. */
+inline constexpr std::uint32_t kHeaderFlagManifestCompressed = 1;
 
 // ---- Manifest: a sequence of sections ---------------------------------------------------
 // Each section: u32 FourCC id, u32 record count, u64 payload byte size, then the payload.
@@ -98,8 +98,8 @@ inline constexpr char kCodecPrismExtension[] = "LOAMAP_prisms";
 
 // ---- LOAMAP_prisms: rings and heights instead of triangles -------------------------------
 // The primitive's extension object is {"bufferView": i}; the view holds u32 magic "LPRM",
-// u32 inflated size, then a zlib stream. Inflated, all integers are LEB128 varints ("v";
-// "z": zigzag-signed), coordinates integers in units of the quanta:
+// u32 decompressed size, then a raw LZMA2 stream (Compress.h). Decompressed, all integers are
+// LEB128 varints ("v"; "z": zigzag-signed), coordinates integers in units of the quanta:
 //   v quantum xy (micrometres), v quantum z (micrometres), v item count, v byte size of the
 //   structure column, v byte size of the x column; then three columns: structure, x deltas,
 //   y deltas (every "z dx" below goes to the x column, every "z dy" to the y column, all else
@@ -170,14 +170,16 @@ inline constexpr std::uint8_t kFeatureKindCount = 9;
  *  u8 kind, u8 loa, u8 last LOA whose tiles hold the feature (== loa for blocks and
  *  buildings; roads, areas and landmarks span several LOAs and are stored once, in a tile of
  *  that span), u8 flags (kFeatureFlag*), u8 style class (road class, area class),
- *  v generalizes-to (0 = none, else zigzag(target - id) + 1), v landmark index + 1 (0 = none),
+ *  v generalizes-to (0 = none, else zigzag(target - the previous feature's target) + 1, the
+ *  first from 0), v landmark index + 1 (0 = none),
  *  footprint bounds on the kFeatureBoundsQuantumM grid: z x0, z y0 (deltas from the previous
  *  feature's), v width, v height; z base height, z height (top above the base plane),
  *  z height spread sigma, all in kFeatureHeightQuantumM; z OSM id delta (ways positive,
  *  relations negative, 0 none); v name length (UTF-8, the names in feature order at the start
  *  of the string section). */
 inline constexpr std::uint32_t kSectionFeatures = fourcc("FEAT");
-inline constexpr double kFeatureBoundsQuantumM = 0.05;
+/** Bounds are widened outward to a quarter metre, below OSM's positional accuracy. */
+inline constexpr double kFeatureBoundsQuantumM = 0.25;
 inline constexpr double kFeatureHeightQuantumM = 0.01;
 inline constexpr std::uint8_t kFeatureFlagLandmark = 1;
 /** A finer version of the same source object is stored for the LOAs before `loa`. */
@@ -219,14 +221,15 @@ inline constexpr std::uint32_t kSectionTerrain = fourcc("TERR");
 inline constexpr std::size_t kTerrainRecordSize = 32;
 
 /** Road network (optional): the centrelines of the OSM highways, with junctions as
- *  shared nodes. Count = roads; payload varints (LEB128, z = zigzag): v node count; u8 1 when
- *  node heights follow (else 0); per node z dx, z dy from the previous node (kRoadQuantumM;
- *  node 0 from (0, 0)); with heights, per node z dz (kRoadQuantumM, the ground under it, from
- *  the previous node's; node 0 from 0); then per road:
- *  z OSM way id delta (from the previous road's), u8 class (highway weight 0..5), u8 flags
+ *  shared nodes, numbered in the order the roads first name them. Count = roads; payload
+ *  varints (LEB128, z = zigzag): v node count; u8 1 when node heights follow (else 0); then per
+ *  road: z OSM way id delta (from the previous road's), u8 class (highway weight 0..5), u8 flags
  *  (kRoadFlagOneway*, kRoadFlagRoundabout), u8 first LOA, u8 last LOA (first 0xFF: not
- *  drawn), v name length + UTF-8 bytes, v ref length + bytes, v point count (>= 2), then the
- *  node indices: the first as v, each next as z delta from the one before. */
+ *  drawn), v name length + UTF-8 bytes, v ref length + bytes, v point count (>= 2), then per
+ *  point v back: 0 for the next new node, followed by z dx, z dy (kRoadQuantumM, from the
+ *  previous point, across roads; the first from (0, 0)) and with heights z dz (the ground under
+ *  it, from the previous new node's; the first from 0); else the node `back` places before the
+ *  next new one. Nodes no road names follow the roads, each as a new node. */
 inline constexpr std::uint32_t kSectionRoads = fourcc("ROAD");
 inline constexpr double kRoadQuantumM = 0.1;
 inline constexpr std::uint8_t kRoadFlagOnewayForward = 1;  ///< drive along the points only
