@@ -410,6 +410,7 @@ Result<SourceData> readCityJsonBuffer(std::span<const std::uint8_t> bytes, const
                    std::ceil(b3 + kMarginM)};
     out.stats.areas = out.areas.size();
     out.attribution.push_back(modelNotice(doc, name));
+    out.positionAccuracyM = kModelPositionAccuracyM;
     return out;
 }
 

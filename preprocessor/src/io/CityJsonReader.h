@@ -11,6 +11,10 @@
 
 namespace loamap::prep {
 
+/** A 3D city model's positional accuracy (SourceData::positionAccuracyM): surveyed or
+ *  photogrammetric LoD1/LoD2 models place walls to a few decimetres. */
+inline constexpr double kModelPositionAccuracyM = 0.25;
+
 /** Reads a CityJSON document from `bytes` (`name` for messages). Settings::crs overrides
  *  metadata.referenceSystem (a file without one is an error naming --crs); Settings::lod picks
  *  the LoD (default: the highest each object has). Broken objects are skipped and counted in

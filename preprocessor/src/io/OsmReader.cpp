@@ -401,6 +401,7 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
     });
     addPointLandmarks(collector.pointLandmarks, frame, settings, out);
     out.attribution.push_back("\u00A9 OpenStreetMap contributors (ODbL)");
+    out.positionAccuracyM = kOsmPositionAccuracyM;
     for (auto &[pl, ll] : collector.places) {
         if (settings.bboxDeg && !insideBbox(*settings.bboxDeg, ll)) continue;
         Place x = pl;

@@ -10,6 +10,10 @@
 
 namespace loamap::prep {
 
+/** OSM's positional accuracy (SourceData::positionAccuracyM): footprints and lines traced from
+ *  aerial imagery, which places them to about a metre. */
+inline constexpr double kOsmPositionAccuracyM = 1.0;
+
 /** Reads buildings, roads and areas from an OSM PBF/XML file (libosmium); `format` is libosmium's
  * ("pbf", "xml", or "" to go by the file name). */
 Result<SourceData> readOsm(const std::string &path, const Settings &settings,

@@ -112,6 +112,10 @@ struct SourceData {
     /** Surfaces that bound cells at the finest road weight (1) but are not drawn: the road and
      *  square surfaces of a 3D city model, which has no centrelines (CityJSON). */
     std::vector<Polygon> barriers;
+    /** How closely the source places what it maps (m, 0: unknown): the finest plan quantum
+     *  the pack needs is a fifth of it (OSM, traced from aerial imagery: 1 m; a surveyed 3D
+     *  city model: 0.25 m). */
+    double positionAccuracyM = 0.0;
     ReadStats stats;
 };
 
@@ -151,7 +155,7 @@ struct Settings {
     int quantizationBits = 14;
     std::string codec = "draco";  ///< mesh codec of terrain (and of city tiles without prisms)
     bool prisms = true;           ///< city tiles as LOAMAP_prisms (false: meshes, --city-geometry)
-    double prismQuantumM = 0.05;  ///< LOAMAP_prisms plan quantum
+    double prismQuantumM = 0.05;  ///< LOAMAP_prisms plan quantum, at least
     double prismQuantumZM = 0.01; ///< LOAMAP_prisms height quantum
     int threads = 0;              ///< worker threads (--threads); 0: the hardware's
     /** loamap-pack-mpi: a rank other than 0 keeps its own lines and the cell windows go to the

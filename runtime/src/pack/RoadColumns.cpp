@@ -87,6 +87,10 @@ std::vector<std::uint8_t> encodeRoadNetwork(const RoadNetwork &n) {
         text(w, r.ref);
         w.v(r.nodes.size());
         for (std::uint32_t k : r.nodes) {
+            if (k >= number.size()) { // no such node: a reference the reader refuses
+                w.v(std::uint64_t(named) + 1);
+                continue;
+            }
             if (number[k] != kUnnamed) {
                 w.v(named - number[k]);
                 x = quantize(n.nodesM[k][0]), y = quantize(n.nodesM[k][1]);
