@@ -69,9 +69,8 @@ void finishFill(Piece &p) {
 }
 
 // A road near the pack's edge: its ribbon as an outline clipped to the extent.
-std::vector<Piece> clippedRoadPieces(const Road &r, const Generalization &g,
-                                     const SourceData &data, const Settings &s, double w,
-                                     std::size_t last) {
+std::vector<Piece> clippedRoadPieces(const Road &r, const Generalization &g, const SourceData &data,
+                                     const Settings &s, double w, std::size_t last) {
     std::vector<Version> versions;
     for (std::size_t k = 0; k <= last; ++k) {
         const double tol = toleranceOf(g.scale, k, s);

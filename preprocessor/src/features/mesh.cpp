@@ -84,8 +84,8 @@ void addRibbon(ItemMesh &m, const PrismPart &part) {
     for (const glm::dvec2 &p : part.line.points)
         line.emplace_back(float(p.x), float(p.y));
     pack::RibbonMesh r;
-    pack::roadRibbon(line, part.halfWidthM, part.toleranceM, !part.line.cutStart,
-                     !part.line.cutEnd, r);
+    pack::roadRibbon(line, part.halfWidthM, part.toleranceM, !part.line.cutStart, !part.line.cutEnd,
+                     r);
     const auto base = static_cast<std::uint32_t>(m.geo().positions.size());
     for (glm::vec2 p : r.points)
         m.geo().positions.emplace_back(p, part.topM), m.geo().normals.emplace_back(0, 0, 1);

@@ -139,7 +139,7 @@ class Extruder {
         std::vector<std::uint32_t> cap;
         if (flags & pack::kPrismEars) {
             // Checked by the writer; a forged ring that does not clip gets no cap.
-            cap = pack::earClip(std::span(ints).first(counts[0]));
+            cap = pack::earClipPolygon(ints, counts);
         } else if (flags & pack::kPrismFan) {
             for (std::uint32_t i = 1; i + 1 < counts[0]; ++i)
                 cap.insert(cap.end(), {0u, i, i + 1});
@@ -212,6 +212,11 @@ class Extruder {
             return bad("prism road width or height is invalid");
         if (n < 2 || n > mXs.remaining() || n > mYs.remaining())
             return bad("prism road point count is invalid");
+        // At most a quad and a finest join per point, two ribbons: bounded before they are made.
+        if ((n + 2) * 2 * 70 >
+            pack::kMaxTileVertices -
+                std::min<std::size_t>(mOut.positions.size(), pack::kMaxTileVertices))
+            return bad("prism tile decodes to too many vertices");
         std::vector<glm::vec2> line(n);
         for (glm::vec2 &p : line) {
             if (!step(mXs, mX) || !step(mYs, mY)) return bad("prism road point out of range");

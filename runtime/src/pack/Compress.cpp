@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <loamap/pack/Compress.h>
 
-#include <lzma.h>
-
 #include <algorithm>
+#include <lzma.h>
 
 namespace loamap::pack {
 
@@ -25,8 +24,7 @@ std::vector<std::uint8_t> compressBytes(std::span<const std::uint8_t> bytes) {
     if (lzma_lzma_preset(&options, 6)) return {};
     options.pb = 0; // varint columns have no 2- or 4-byte alignment to model
     options.dict_size = lzmaDictionaryBytes(bytes.size());
-    const lzma_filter filters[2] = {{LZMA_FILTER_LZMA2, &options},
-                                    {LZMA_VLI_UNKNOWN, nullptr}};
+    const lzma_filter filters[2] = {{LZMA_FILTER_LZMA2, &options}, {LZMA_VLI_UNKNOWN, nullptr}};
     std::vector<std::uint8_t> out(lzma_stream_buffer_bound(bytes.size()));
     std::size_t at = 0;
     if (lzma_raw_buffer_encode(filters, nullptr, bytes.data(), bytes.size(), out.data(), &at,
@@ -40,12 +38,11 @@ Result<std::vector<std::uint8_t>> decompressBytes(std::span<const std::uint8_t> 
                                                   std::size_t expectedSize) {
     lzma_options_lzma options{};
     options.dict_size = lzmaDictionaryBytes(expectedSize);
-    const lzma_filter filters[2] = {{LZMA_FILTER_LZMA2, &options},
-                                    {LZMA_VLI_UNKNOWN, nullptr}};
+    const lzma_filter filters[2] = {{LZMA_FILTER_LZMA2, &options}, {LZMA_VLI_UNKNOWN, nullptr}};
     std::vector<std::uint8_t> out(expectedSize);
     std::size_t in = 0, made = 0;
-    const lzma_ret rc = lzma_raw_buffer_decode(filters, nullptr, stream.data(), &in,
-                                               stream.size(), out.data(), &made, out.size());
+    const lzma_ret rc = lzma_raw_buffer_decode(filters, nullptr, stream.data(), &in, stream.size(),
+                                               out.data(), &made, out.size());
     if (rc == LZMA_OK && in == stream.size() && made == expectedSize) return out;
     if (rc == LZMA_MEM_ERROR) return fail(ErrorCode::Internal, "LZMA decoder out of memory");
     return fail(ErrorCode::BadFormat, rc == LZMA_OK || rc == LZMA_BUF_ERROR

@@ -187,7 +187,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
     }
     const std::span<const std::uint8_t> manifestBytes =
         (flags & kHeaderFlagManifestCompressed) ? std::span<const std::uint8_t>(inflated)
-                                              : storedManifest;
+                                                : storedManifest;
 
     // Sections.
     const std::map<std::uint32_t, std::size_t> recordSizes = {

@@ -6,8 +6,8 @@
 
 #include <loamap/pack/Compress.h>
 #include <loamap/pack/EarClip.h>
-#include <loamap/pack/RoadRibbon.h>
 #include <loamap/pack/Format.h>
+#include <loamap/pack/RoadRibbon.h>
 #include <loamap/pack/Varint.h>
 #include <loamap/pack/WoodCanopy.h>
 
@@ -62,10 +62,16 @@ std::optional<Quantized> quantize(const PrismPart &part, double q) {
         out.fan = true;
         return out;
     }
-    if (out.rings.size() == 1) {
-        // The decoder can clip this ring itself: checked here, exactly, before it is trusted.
-        std::vector<std::uint32_t> ears = pack::earClip(out.rings[0]);
-        if (!ears.empty() && pack::coversRing(out.rings[0], ears)) {
+    {
+        // The decoder can clip this polygon itself: checked here, exactly, before it is trusted.
+        std::vector<pack::IntPoint> points;
+        std::vector<std::uint32_t> counts;
+        for (const auto &r : out.rings) {
+            points.insert(points.end(), r.begin(), r.end());
+            counts.push_back(std::uint32_t(r.size()));
+        }
+        std::vector<std::uint32_t> ears = pack::earClipPolygon(points, counts);
+        if (!ears.empty() && pack::coversPolygon(points, counts, ears)) {
             out.cap = std::move(ears);
             out.ears = true;
             return out;

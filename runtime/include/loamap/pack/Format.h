@@ -109,11 +109,11 @@ inline constexpr char kCodecPrismExtension[] = "LOAMAP_prisms";
 //     v ring count (first outer, counter-clockwise; then holes, clockwise), per ring v vertex
 //     count; vertices as z dx, z dy from the previous vertex (across rings and items, from
 //     (0, 0)); unless kPrismFan: v cap triangle count, 3 v indices per triangle into the
-//     item's vertices in ring order (none with kPrismEars either: earClip of the one ring,
-//     EarClip.h, on the integer coordinates). Decoded: the cap at the top (normal +z), with
-//     kPrismBottom the reversed cap at the base (-z), with kPrismWalls a quad per ring edge
-//     (outward normal). With kPrismFuzzy and kPrismCap (a wood) instead: the canopy and walls
-//     of pack::woodCanopy (WoodCanopy.h) over the rings and that cap, heights base + (top -
+//     item's vertices in ring order (none with kPrismEars either: earClipPolygon of the
+//     rings, holes bridged, EarClip.h, on the integer coordinates). Decoded: the cap at the top
+//     (normal +z), with kPrismBottom the reversed cap at the base (-z), with kPrismWalls a quad per
+//     ring edge (outward normal). With kPrismFuzzy and kPrismCap (a wood) instead: the canopy and
+//     walls of pack::woodCanopy (WoodCanopy.h) over the rings and that cap, heights base + (top -
 //     base) * (0.8 + 0.4 * prismNoise(x, y)); the tile's triangle count includes them.
 //   Outlined prism (type & 3 == 2): a prism, then its derived outline (kPrismTypeOutlined).
 //   Road line (type & 3 == 3, kPrismTypeRoad; flags kRoadRound*, kRoadOutlined): z height,
@@ -144,7 +144,7 @@ inline constexpr std::uint8_t kPrismBottom = 1u << 3;
 inline constexpr std::uint8_t kPrismWalls = 1u << 4;
 inline constexpr std::uint8_t kPrismFuzzy = 1u << 5;
 inline constexpr std::uint8_t kPrismFan = 1u << 6; ///< cap = fan from vertex 0 (convex ring)
-/** Cap = pack::earClip of the single ring (EarClip.h; the writer checked it covers the ring). */
+/** Cap = pack::earClipPolygon of the rings (EarClip.h; the writer checked it covers them). */
 inline constexpr std::uint8_t kPrismEars = 1u << 7;
 inline constexpr std::uint64_t kMaxPrismInflatedBytes = 1ull << 28;
 inline constexpr std::uint32_t kMaxTileVertices = 1u << 26;
