@@ -101,17 +101,17 @@ TEST(LabelTextTest, LabelAndGlyphSectionsRoundTripAndRejectCorruption) {
     auto atlas = pack::decodeGlyphAtlas(gb, 2);
     ASSERT_TRUE(atlas) << atlas.error().message;
     EXPECT_EQ(atlas->pixels, a.pixels);
-    auto labels = pack::decodeLabels(lb, 1, 2);
+    auto labels = pack::decodeLabels(lb, 1, 2, {});
     ASSERT_TRUE(labels) << labels.error().message;
     ASSERT_EQ(labels->size(), 1u);
     EXPECT_EQ((*labels)[0].text, "Rue");
     EXPECT_NEAR((*labels)[0].glyphs[1].xPx, 9.5f, 1e-3);
     EXPECT_NEAR((*labels)[0].pointsM[1][0], 110.3f, 0.05);
     EXPECT_NEAR((*labels)[0].advancePx, 30.25f, 0.07);
-    EXPECT_FALSE(pack::decodeLabels(lb, 1, 1)); // glyph 1 of an atlas with one glyph
-    EXPECT_FALSE(pack::decodeLabels(lb, 2, 2));
+    EXPECT_FALSE(pack::decodeLabels(lb, 1, 1, {})); // glyph 1 of an atlas with one glyph
+    EXPECT_FALSE(pack::decodeLabels(lb, 2, 2, {}));
     for (std::size_t n = 0; n < lb.size(); ++n)
-        EXPECT_FALSE(pack::decodeLabels(std::span(lb).first(n), 1, 2)) << n;
+        EXPECT_FALSE(pack::decodeLabels(std::span(lb).first(n), 1, 2, {})) << n;
     for (std::size_t n = 0; n < gb.size(); ++n)
         EXPECT_FALSE(pack::decodeGlyphAtlas(std::span(gb).first(n), 2)) << n;
     a.glyphs[1].x = 6; // runs off the atlas
@@ -120,8 +120,36 @@ TEST(LabelTextTest, LabelAndGlyphSectionsRoundTripAndRejectCorruption) {
     for (std::size_t i = 0; i < lb.size(); ++i) {
         auto f = lb;
         f[i] ^= 0x5A;
-        (void)pack::decodeLabels(f, 1, 2);
+        (void)pack::decodeLabels(f, 1, 2, {});
     }
+}
+
+// A street stored as the network's roads it is made of: its points come back from the roads'
+// nodes (the second walked backwards, their shared node once), with the nodes' heights; a road
+// that is not in the network, or a network too small, rejects the section.
+TEST(LabelTextTest, StreetsMadeOfTheNetworksRoadsGetTheirPointsFromThem) {
+    pack::RoadNetwork net;
+    net.nodesM = {{0, 0}, {10, 0}, {20, 5}, {30, 5}};
+    net.nodeHeightsM = {1, 2, 3, 4};
+    net.roads.resize(2);
+    net.roads[0].nodes = {0, 1}, net.roads[1].nodes = {3, 2, 1};
+    pack::Label l;
+    l.kind = pack::LabelKind::Road, l.text = "Rue";
+    l.glyphs = {{0, 0.0f, 0.0f}};
+    l.roadRuns = {0, 1 | pack::kLabelRoadReversed};
+    const auto lb = pack::encodeLabels({l});
+    auto labels = pack::decodeLabels(lb, 1, 1, net);
+    ASSERT_TRUE(labels) << labels.error().message;
+    const std::vector<std::array<float, 3>> expected = {
+        {0, 0, 1}, {10, 0, 2}, {20, 5, 3}, {30, 5, 4}};
+    EXPECT_EQ((*labels)[0].pointsM, expected);
+    EXPECT_EQ((*labels)[0].roadRuns, l.roadRuns);
+    EXPECT_EQ(pack::encodeLabels(*labels), lb); // and they write back to the same bytes
+    net.roads.pop_back();
+    EXPECT_FALSE(pack::decodeLabels(lb, 1, 1, net));
+    EXPECT_FALSE(pack::decodeLabels(lb, 1, 1, {}));
+    for (std::size_t n = 0; n < lb.size(); ++n)
+        EXPECT_FALSE(pack::decodeLabels(std::span(lb).first(n), 1, 1, net)) << n;
 }
 
 TEST(LabelTextTest, StreetLabelsCarryTheOsmNamesOfTheirWaysOnBothCities) {

@@ -194,7 +194,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     // With --labels off the charset is still made: the attribution is drawn from it.
     {
         Timer t(rep.stages, progress, "labels (shaping, glyph atlas)");
-        auto labels = buildLabels(data, scene.landmarks, s, terrain, split);
+        auto labels = buildLabels(data, scene.landmarks, out.manifest.roads, s, terrain, split);
         if (!labels) return tl::unexpected(labels.error());
         for (const pack::Label &l : labels->labels)
             if (std::size_t(l.kind) < rep.labelsPerKind.size())

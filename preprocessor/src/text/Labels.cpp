@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -16,38 +17,63 @@ namespace loamap::prep {
 
 namespace {
 
-constexpr double kJoinM = 0.5; // ends closer than this are one junction
-
-// Chains lines end to end (reversing where needed) into as few polylines as possible.
-std::vector<std::vector<glm::dvec2>> chain(std::vector<std::vector<glm::dvec2>> lines) {
-    std::vector<std::vector<glm::dvec2>> out;
-    std::vector<bool> used(lines.size(), false);
-    auto near = [](glm::dvec2 a, glm::dvec2 b) { return glm::distance(a, b) < kJoinM; };
-    for (std::size_t s = 0; s < lines.size(); ++s) {
+// Chains roads of the network end to end (walking some backwards) into as few runs as
+// possible: junctions are shared nodes. Each run as roads (kLabelRoadReversed where walked
+// backwards).
+std::vector<std::vector<std::uint32_t>> chain(const pack::RoadNetwork &net,
+                                              const std::vector<std::uint32_t> &roads) {
+    std::vector<std::vector<std::uint32_t>> out;
+    std::vector<bool> used(roads.size(), false);
+    auto first = [&](std::uint32_t run) {
+        const auto &n = net.roads[run & ~pack::kLabelRoadReversed].nodes;
+        return (run & pack::kLabelRoadReversed) ? n.back() : n.front();
+    };
+    auto last = [&](std::uint32_t run) {
+        const auto &n = net.roads[run & ~pack::kLabelRoadReversed].nodes;
+        return (run & pack::kLabelRoadReversed) ? n.front() : n.back();
+    };
+    for (std::size_t s = 0; s < roads.size(); ++s) {
         if (used[s]) continue;
         used[s] = true;
-        std::vector<glm::dvec2> c = lines[s];
+        std::deque<std::uint32_t> c{roads[s]};
         for (bool grew = true; grew;) {
             grew = false;
-            for (std::size_t k = 0; k < lines.size(); ++k) {
+            for (std::size_t k = 0; k < roads.size(); ++k) {
                 if (used[k]) continue;
-                std::vector<glm::dvec2> &l = lines[k];
-                if (near(c.back(), l.front())) {
-                    c.insert(c.end(), l.begin() + 1, l.end());
-                } else if (near(c.back(), l.back())) {
-                    c.insert(c.end(), l.rbegin() + 1, l.rend());
-                } else if (near(c.front(), l.back())) {
-                    c.insert(c.begin(), l.begin(), l.end() - 1);
-                } else if (near(c.front(), l.front())) {
-                    c.insert(c.begin(), l.rbegin(), l.rend() - 1);
-                } else {
+                const std::uint32_t fwd = roads[k], back = roads[k] | pack::kLabelRoadReversed;
+                if (last(c.back()) == first(fwd))
+                    c.push_back(fwd);
+                else if (last(c.back()) == first(back))
+                    c.push_back(back);
+                else if (first(c.front()) == last(fwd))
+                    c.push_front(fwd);
+                else if (first(c.front()) == last(back))
+                    c.push_front(back);
+                else
                     continue;
-                }
                 used[k] = true;
                 grew = true;
             }
         }
-        out.push_back(std::move(c));
+        out.emplace_back(c.begin(), c.end());
+    }
+    return out;
+}
+
+// The points a street's runs make, as the pack's reader makes them (LabelColumns).
+std::vector<std::array<float, 3>> pointsOf(const pack::RoadNetwork &net,
+                                           const std::vector<std::uint32_t> &runs) {
+    std::vector<std::array<float, 3>> out;
+    for (std::uint32_t run : runs) {
+        const auto &nodes = net.roads[run & ~pack::kLabelRoadReversed].nodes;
+        const bool back = run & pack::kLabelRoadReversed;
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            const std::uint32_t k = nodes[back ? nodes.size() - 1 - i : i];
+            const std::array<float, 3> p{
+                net.nodesM[k][0], net.nodesM[k][1],
+                net.nodeHeightsM.size() == net.nodesM.size() ? net.nodeHeightsM[k] : 0.0f};
+            if (out.empty() || out.back() != p) out.push_back(p);
+        }
     }
     return out;
 }
@@ -80,7 +106,8 @@ std::vector<std::uint32_t> codepointsOf(const std::string &s) {
 } // namespace
 
 Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Landmark> &landmarks,
-                             const Settings &s, const TerrainGrid *terrain, const Split &split) {
+                             const pack::RoadNetwork &network, const Settings &s,
+                             const TerrainGrid *terrain, const Split &split) {
     auto shaper =
         Shaper::open(s.labelFont.empty() ? defaultLabelFont() : s.labelFont,
                      s.labelFallbackFont.empty() ? defaultFallbackFont() : s.labelFallbackFont);
@@ -102,23 +129,26 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
     // hold part of them (keepOwnLinework), and writes the labels. The others rasterize a share
     // of its glyphs: the same glyph list on every rank.
     if (split.rank() == 0 && s.labels) {
-        // Streets: the drawn highways of one text, chained; the class is the highest of them.
-        std::map<std::string, std::pair<int, std::vector<std::vector<glm::dvec2>>>> streets;
-        for (const Road &r : data.roads) {
-            if (r.styleClass > 5 || !r.drawn || r.line.size() < 2) continue;
+        // Streets: the roads of the network of one text, chained (footways too, which the
+        // city does not draw: a named one is a street to a pedestrian); the class is the
+        // highest of them. Stored as those roads (the pack makes the points from them).
+        std::map<std::string, std::pair<int, std::vector<std::uint32_t>>> streets;
+        for (std::size_t i = 0; i < network.roads.size(); ++i) {
+            const pack::NetworkRoad &r = network.roads[i];
             const std::string &text = r.name.empty() ? r.ref : r.name;
             if (text.empty()) continue;
             auto &e = streets[text];
-            e.first = std::max(e.first, r.weight);
-            e.second.push_back(r.line);
+            e.first = std::max<int>(e.first, r.roadClass);
+            e.second.push_back(std::uint32_t(i));
         }
         for (auto &[text, e] : streets)
-            for (const auto &line : chain(std::move(e.second))) {
+            for (auto &runs : chain(network, e.second)) {
                 pack::Label l;
                 l.kind = pack::LabelKind::Road;
                 l.rank = std::uint8_t(std::clamp(e.first, 0, 5));
-                for (const glm::dvec2 &p : line)
-                    l.pointsM.push_back({float(p.x), float(p.y), groundAt(terrain, p)});
+                l.pointsM = pointsOf(network, runs);
+                if (l.pointsM.size() < 2) continue;
+                l.roadRuns = std::move(runs);
                 add(std::move(l), text);
             }
         for (const pack::Landmark &lm : landmarks) {

@@ -19,15 +19,15 @@ struct LabelSet {
     ShapeStats stats;
 };
 
-/** Road centrelines take the way's `name`, else its `ref`; ways of one text that share an end
- *  are chained. Landmarks carry their feature id; water names sit at the largest polygon of
- *  each name. POIs get their name and their category's icon (text/Icons.h); a charset label
- *  holds the characters the runtime lays out itself (markers, attribution); with
- *  Settings::labels off it is the only label. Heights from `terrain`
- * when given. The glyphs are rasterized shared out over `split` (Shaper::atlas). Errors: a font
- * (label or icon) that cannot be opened. */
+/** Streets: the roads of `network` (built first, on rank 0), by their `name`, else their
+ *  `ref`; roads of one text that share an end node are chained, and stored as those roads.
+ * Landmarks carry their feature id; water names sit at the largest polygon of each name. POIs get
+ * their name and their category's icon (text/Icons.h); a charset label holds the characters the
+ * runtime lays out itself (markers, attribution); with Settings::labels off it is the only label.
+ * Heights from `terrain` when given. The glyphs are rasterized shared out over `split`
+ * (Shaper::atlas). Errors: a font (label or icon) that cannot be opened. */
 Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Landmark> &landmarks,
-                             const Settings &settings, const TerrainGrid *terrain,
-                             const Split &split);
+                             const pack::RoadNetwork &network, const Settings &settings,
+                             const TerrainGrid *terrain, const Split &split);
 
 } // namespace loamap::prep

@@ -37,6 +37,17 @@ std::vector<std::uint8_t> encodeLabels(const std::vector<Label> &labels) {
             w.z(q(g.yPx, 1.0 / kSub));
         }
         w.v(std::uint64_t(std::max<std::int64_t>(0, q(l.advancePx, 1.0 / kSub))));
+        if (!l.roadRuns.empty()) { // the network's roads: no points of its own
+            w.v(0);
+            w.v(l.roadRuns.size());
+            std::int64_t road = 0;
+            for (std::uint32_t run : l.roadRuns) {
+                const std::int64_t k = run & ~kLabelRoadReversed;
+                w.v(zigzag(k - road) << 1 | ((run & kLabelRoadReversed) ? 1 : 0));
+                road = k;
+            }
+            continue;
+        }
         w.v(l.pointsM.size());
         std::int64_t p[3] = {0, 0, 0};
         for (const auto &pt : l.pointsM)
@@ -68,8 +79,35 @@ std::vector<std::uint8_t> encodeGlyphAtlas(const GlyphAtlas &a) {
     return std::move(w.bytes());
 }
 
+namespace {
+
+// A street's points from the network's roads it names, each taken from `budget`; false when
+// they name a road that is not there or make too many points.
+bool pointsFromRoads(Label &l, const RoadNetwork &network, std::uint64_t &budget) {
+    for (std::uint32_t run : l.roadRuns) {
+        const std::uint32_t k = run & ~kLabelRoadReversed;
+        if (k >= network.roads.size()) return false;
+        const std::vector<std::uint32_t> &nodes = network.roads[k].nodes;
+        const bool back = run & kLabelRoadReversed;
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            const std::uint32_t node = nodes[back ? nodes.size() - 1 - i : i];
+            if (node >= network.nodesM.size()) return false;
+            const std::array<float, 3> p{network.nodesM[node][0], network.nodesM[node][1],
+                                         network.nodeHeightsM.size() == network.nodesM.size()
+                                             ? network.nodeHeightsM[node]
+                                             : 0.0f};
+            if (l.pointsM.empty() || l.pointsM.back() != p) l.pointsM.push_back(p);
+            if (l.pointsM.size() > kMaxLabelPoints || budget == 0) return false;
+            --budget;
+        }
+    }
+    return l.pointsM.size() >= 2;
+}
+
+} // namespace
+
 Result<std::vector<Label>> decodeLabels(std::span<const std::uint8_t> payload, std::uint32_t count,
-                                        std::size_t glyphCount) {
+                                        std::size_t glyphCount, const RoadNetwork &network) {
     auto bad = [](const std::string &what) -> Result<std::vector<Label>> {
         return fail(ErrorCode::BadFormat, "labels: " + what);
     };
@@ -77,6 +115,10 @@ Result<std::vector<Label>> decodeLabels(std::span<const std::uint8_t> payload, s
     // Each label takes eight bytes at least.
     if (count > kMaxLabels || count > r.remaining() / 8) return bad("label count is invalid");
     std::vector<Label> out(count);
+    // The streets' points: each road of the network once in a label, twice at most.
+    std::uint64_t budget = 1u << 16;
+    for (const NetworkRoad &road : network.roads)
+        budget += 2 * road.nodes.size();
     for (Label &l : out) {
         const std::uint8_t kind = r.u8();
         if (kind >= kLabelKindCount) return bad("unknown label kind");
@@ -110,6 +152,24 @@ Result<std::vector<Label>> decodeLabels(std::span<const std::uint8_t> payload, s
         if (advance > (1u << 24)) return bad("advance out of range");
         l.advancePx = float(double(advance) / kSub);
         const std::uint64_t points = r.v();
+        if (points == 0 && !r.failed()) { // a street made of the network's roads
+            const std::uint64_t runs = r.v();
+            if (r.failed() || runs < 1 || runs > r.remaining() || runs > network.roads.size())
+                return bad("road run count is invalid");
+            std::int64_t road = 0;
+            for (std::uint64_t i = 0; i < runs; ++i) {
+                const std::uint64_t v = r.v();
+                const std::int64_t d = unzigzag(v >> 1);
+                if (!within(d, std::int64_t(kMaxRoads) + 1)) return bad("road run out of range");
+                road += d;
+                if (road < 0 || std::uint64_t(road) >= network.roads.size())
+                    return bad("road run out of range");
+                l.roadRuns.push_back(std::uint32_t(road) | ((v & 1) ? kLabelRoadReversed : 0));
+            }
+            if (r.failed()) return bad("section ends inside a label");
+            if (!pointsFromRoads(l, network, budget)) return bad("road runs make no centreline");
+            continue;
+        }
         if (r.failed() || points < 1 || points > kMaxLabelPoints || points > r.remaining() / 3)
             return bad("point count is invalid");
         l.pointsM.resize(std::size_t(points));

@@ -389,7 +389,8 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         m.glyphs = std::move(*atlas);
     }
     if (auto it = sections.find(kSectionLabels); it != sections.end()) {
-        auto labels = decodeLabels(it->second.payload, it->second.count, m.glyphs.glyphs.size());
+        auto labels =
+            decodeLabels(it->second.payload, it->second.count, m.glyphs.glyphs.size(), m.roads);
         if (!labels) return bad(labels.error().code, labels.error().message);
         for (const Label &l : *labels)
             if (l.featureId != kNoLabelFeature &&

@@ -246,7 +246,10 @@ inline constexpr std::uint32_t kMaxRoadText = 1024; ///< bytes of a name or ref
  *  (<= kMaxLabelText), v glyph count (<= kMaxLabelGlyphs), per glyph v atlas glyph, z x, z y
  *  (1/16 px at the atlas' emPx, x from the previous glyph's), v advance (1/16 px), v point
  *  count (1..kMaxLabelPoints), points z dx, z dy, z dz (kRoadQuantumM, from the previous
- *  point; the first from 0). */
+ *  point; the first from 0); or, for a street made of the network's roads (ROAD), v 0, v run
+ *  count, per run v (zigzag(road index - the previous run's, the first from 0) << 1 | 1 when
+ *  walked against the road's points): the points are the roads' nodes in that order (a node
+ *  shared by two runs once), z the node height (0 without). */
 inline constexpr std::uint32_t kSectionLabels = fourcc("LABL");
 /** The glyph atlas the labels use (0 or 1 section, count = glyphs): varints v width,
  *  v height (<= kMaxAtlasSide), v emPx * 16, v spreadPx * 16, per glyph v x, v y, v width,

@@ -136,7 +136,12 @@ struct Label {
     float advancePx = 0.0f; ///< the run's length at emPx
     /** Road labels: the centreline (local metres, z the ground); others: one point. */
     std::vector<std::array<float, 3>> pointsM;
+    /** A street's centreline as the roads of the network that make it, in order (index into
+     *  RoadNetwork::roads, kLabelRoadReversed set where walked against its points); pointsM
+     *  is made from them. Empty: pointsM is stored itself. */
+    std::vector<std::uint32_t> roadRuns;
 };
+inline constexpr std::uint32_t kLabelRoadReversed = 1u << 31;
 
 struct GlyphInfo {
     std::uint16_t x = 0, y = 0, width = 0, height = 0; ///< rectangle in the atlas
