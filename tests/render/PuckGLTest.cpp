@@ -44,6 +44,11 @@ TEST(PuckGLTest, ThePositionIsDrawnWhereItIsAndGreyWhenStale) {
     ASSERT_NE(h, nullptr);
     const auto made = sampleMap();
     ASSERT_TRUE(made);
+    // The puck alone: a street's name placed, faded or moved between the frames compared would
+    // change the pixels under it too.
+    MapOptions noLabels = made->options();
+    noLabels.labels.enabled = false;
+    ASSERT_TRUE(made->setOptions(noLabels));
     MapRenderer &map = *made;
     const pack::Origin &o = map.manifest().origin;
     const Camera cam = Camera::lookAt(glm::dvec3(0.0), 250.0, 60.0, 0.0);

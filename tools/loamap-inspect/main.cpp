@@ -6,6 +6,8 @@
 
 #include <loamap/Args.h>
 #include <loamap/Names.h>
+#include <loamap/pack/Compress.h>
+#include <loamap/pack/Format.h>
 #include <loamap/pack/PackReader.h>
 #include <loamap/testing/Tiles.h>
 
@@ -13,6 +15,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <string>
 
 using namespace loamap;
@@ -41,7 +45,47 @@ std::string str(const std::string &s) {
     return o + "\"";
 }
 
-void printJson(const pack::Manifest &m) {
+// Each manifest section's payload compressed on its own (the manifest is compressed as a
+// whole, so this is what a section would cost alone): FourCC -> bytes. Empty when the file
+// cannot be read again (it was read and checked once already).
+std::map<std::uint32_t, std::size_t> sectionsAlone(const std::string &path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<std::uint8_t> file((std::istreambuf_iterator<char>(in)),
+                                         std::istreambuf_iterator<char>());
+    auto get = [&](std::size_t at, std::size_t n) {
+        std::uint64_t v = 0;
+        for (std::size_t k = 0; k < n && at + k < file.size(); ++k)
+            v |= std::uint64_t(file[at + k]) << (8 * k);
+        return v;
+    };
+    if (file.size() < pack::kHeaderSize) return {};
+    const std::uint64_t at = get(pack::kHeaderManifestOffset, 8),
+                        size = get(pack::kHeaderManifestSizeOffset, 8);
+    if (at > file.size() || size > file.size() - at) return {};
+    std::vector<std::uint8_t> plain(file.begin() + std::ptrdiff_t(at),
+                                    file.begin() + std::ptrdiff_t(at + size));
+    if (get(pack::kHeaderFlagsOffset, 4) & pack::kHeaderFlagManifestCompressed) {
+        auto d = pack::decompressBytes(plain, std::size_t(get(pack::kHeaderInflatedOffset, 4)));
+        if (!d) return {};
+        plain = std::move(*d);
+    }
+    std::map<std::uint32_t, std::size_t> out;
+    for (std::size_t p = 0; p + pack::kSectionHeaderSize <= plain.size();) {
+        std::uint64_t id = 0, n = 0;
+        for (int k = 0; k < 4; ++k)
+            id |= std::uint64_t(plain[p + std::size_t(k)]) << (8 * k);
+        for (int k = 0; k < 8; ++k)
+            n |= std::uint64_t(plain[p + 8 + std::size_t(k)]) << (8 * k);
+        p += pack::kSectionHeaderSize;
+        if (n > plain.size() - p) break;
+        out[std::uint32_t(id)] =
+            pack::compressBytes(std::span(plain).subspan(p, std::size_t(n))).size();
+        p += std::size_t(n);
+    }
+    return out;
+}
+
+void printJson(const pack::Manifest &m, const std::string &path) {
     std::printf("{\n  \"format_version\": %u,\n", pack::kFormatVersion);
     std::printf("  \"origin\": {\"lat\": %.9f, \"lon\": %.9f, \"height_m\": %s},\n",
                 m.origin.latDeg, m.origin.lonDeg, num(m.origin.heightM).c_str());
@@ -76,16 +120,23 @@ void printJson(const pack::Manifest &m) {
     for (std::size_t i = 0; i < m.attribution.size(); ++i)
         std::printf("%s{\"text\": %s, \"on_map\": %s}", i ? ", " : "",
                     str(m.attribution[i].text).c_str(), m.attribution[i].onMap ? "true" : "false");
-    // What each section costs: inflated bytes (the manifest is stored deflated as a whole).
+    // What each section costs: its decompressed bytes, and those compressed alone (the
+    // manifest is stored compressed as a whole).
     std::printf("],\n  \"bytes\": {\"manifest_stored\": %llu, \"tiles\": %llu, \"sections\": {",
                 static_cast<unsigned long long>(m.costs.manifestStored),
                 static_cast<unsigned long long>(m.costs.tileBlobs));
-    for (std::size_t i = 0; i < m.costs.sections.size(); ++i) {
-        const auto [id, bytes] = m.costs.sections[i];
-        const char name[5] = {char(id & 0xFF), char(id >> 8 & 0xFF), char(id >> 16 & 0xFF),
-                              char(id >> 24 & 0xFF), 0};
-        std::printf("%s\"%s\": %llu", i ? ", " : "", name, static_cast<unsigned long long>(bytes));
-    }
+    auto name = [](std::uint32_t id) {
+        return std::string{char(id & 0xFF), char(id >> 8 & 0xFF), char(id >> 16 & 0xFF),
+                           char(id >> 24 & 0xFF)};
+    };
+    for (std::size_t i = 0; i < m.costs.sections.size(); ++i)
+        std::printf("%s\"%s\": %llu", i ? ", " : "", name(m.costs.sections[i].first).c_str(),
+                    static_cast<unsigned long long>(m.costs.sections[i].second));
+    std::printf("}, \"sections_compressed_alone\": {");
+    const auto alone = sectionsAlone(path);
+    for (auto it = alone.begin(); it != alone.end(); ++it)
+        std::printf("%s\"%s\": %zu", it == alone.begin() ? "" : ", ", name(it->first).c_str(),
+                    it->second);
     std::printf("}},\n  \"terrain\": ");
     if (!m.terrain.present)
         std::printf("null\n}\n");
@@ -245,7 +296,7 @@ Result<int> run(int argc, char **argv) {
     } else if (args->has("pois")) {
         printPois(m);
     } else if (args->has("json")) {
-        printJson(m);
+        printJson(m, args->positionals()[0]);
     } else {
         std::printf("%s: loamap pack v%u, origin %.6f, %.6f\n", reader->path().c_str(),
                     pack::kFormatVersion, m.origin.latDeg, m.origin.lonDeg);
