@@ -52,6 +52,23 @@ report() {
     done
 
     echo
+    echo "What each loamap pack spends its bytes on (\`loamap-inspect --json\`: the tile blobs, the stored manifest, and each manifest section compressed alone):"
+    echo
+    echo "| input | tiles | manifest | FEAT | ROAD | LABL | GLYP | STRS | POIS | LMRK | the rest |"
+    echo "|---|---|---|---|---|---|---|---|---|---|---|"
+    for in in "${inputs[@]}"; do
+        name=$(basename "$in" .osm.pbf)
+        "$build/tools/loamap-inspect" "$out/$name.loapack" --json | python3 -c '
+import json, sys
+b = json.load(sys.stdin)["bytes"]; a = b["sections_compressed_alone"]
+named = ["FEAT", "ROAD", "LABL", "GLYP", "STRS", "POIS", "LMRK"]
+rest = sum(v for k, v in a.items() if k not in named)
+tiles, manifest = b["tiles"], b["manifest_stored"]
+print(f"| {sys.argv[1]} | {tiles} B | {manifest} B | " +
+      " | ".join(f"{a.get(k, 0)} B" for k in named) + f" | {rest} B |")' "$name"
+    done
+
+    echo
     echo "Decode and first frame (loamap-bench, 1024x768, one run each):"
     echo
     for in in "${inputs[@]}"; do
