@@ -156,6 +156,10 @@ set(sample_pack ${CMAKE_BINARY_DIR}/test-output/monaco.loapack)
 loamap_pack_tests(monaco ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf
                   --report ${CMAKE_BINARY_DIR}/test-output/monaco-report.json)
 loamap_pack_tests(helsinki ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/Helsinki.osm.pbf --half-widths 2,4,5,6,8,12,4,5,1)
+# The road network: one JSON object per road, with the keys docs/tools.md names.
+add_test(NAME inspect_roads_monaco COMMAND loamap-inspect ${sample_pack} --roads)
+set_tests_properties(inspect_roads_monaco PROPERTIES LABELS unit FIXTURES_REQUIRED monaco_pack
+    PASS_REGULAR_EXPRESSION "\"id\": [0-9]+, \"osm_id\": -?[0-9]+, \"class\": [0-5], \"name\": \"[^\"]+\", \"loas\": \\[[0-9]+, [0-9]+\\], \"points_m\": \\[\\[[-0-9.e]+, [-0-9.e]+\\], \\[")
 # The pack is byte-identical for any thread count (the sample pack uses the hardware's).
 foreach(n 1 8)
     add_test(NAME pack_monaco_threads_${n}

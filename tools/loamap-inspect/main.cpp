@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// loamap-inspect PACK [--json] [--features] [--labels] [--pois] [--verify] [--extract DIR]:
+// loamap-inspect PACK [--json] [--features] [--labels] [--pois] [--roads] [--verify]
+// [--extract DIR]:
 // manifest summary, machine-readable manifest and feature list (docs/pack-format.md), full checksum
 // + decode verification, .glb extraction (LOAMAP_prisms tiles extruded into plain glTF).
 #include "PlainGlb.h"
@@ -221,13 +222,35 @@ void printPois(const pack::Manifest &m) {
     std::printf("\n]\n");
 }
 
+// The road network, one object per road: its index, class (highway weight 0..5), name (else
+// ref), the LOAs that draw it (null: none) and its points (pack metres).
+void printRoads(const pack::Manifest &m) {
+    std::printf("[");
+    for (std::size_t i = 0; i < m.roads.roads.size(); ++i) {
+        const pack::NetworkRoad &r = m.roads.roads[i];
+        char loas[32] = "null";
+        if (r.firstLoa != pack::kRoadNotDrawn)
+            std::snprintf(loas, sizeof loas, "[%u, %u]", r.firstLoa, r.lastLoa);
+        std::printf("%s\n  {\"id\": %zu, \"osm_id\": %lld, \"class\": %u, \"name\": %s, "
+                    "\"loas\": %s, \"points_m\": [",
+                    i ? "," : "", i, static_cast<long long>(r.osmId), r.roadClass,
+                    str(r.name.empty() ? r.ref : r.name).c_str(), loas);
+        for (std::size_t k = 0; k < r.nodes.size(); ++k) {
+            const auto &p = m.roads.nodesM[r.nodes[k]];
+            std::printf("%s[%s, %s]", k ? ", " : "", num(p[0]).c_str(), num(p[1]).c_str());
+        }
+        std::printf("]}");
+    }
+    std::printf("\n]\n");
+}
+
 Result<int> run(int argc, char **argv) {
-    auto args = tools::Args::parse(argc, argv, {"extract"},
-                                   {"json", "features", "labels", "pois", "verify", "help"});
+    auto args = tools::Args::parse(
+        argc, argv, {"extract"}, {"json", "features", "labels", "pois", "roads", "verify", "help"});
     if (!args) return tl::unexpected(args.error());
     if (args->has("help") || args->positionals().size() != 1) {
         std::fputs("usage: loamap-inspect PACK [--json] [--features] [--labels] [--pois] "
-                   "[--verify] [--extract DIR]\n",
+                   "[--roads] [--verify] [--extract DIR]\n",
                    args->has("help") ? stdout : stderr);
         return args->has("help") ? 0 : 2;
     }
@@ -295,6 +318,8 @@ Result<int> run(int argc, char **argv) {
         printLabels(m);
     } else if (args->has("pois")) {
         printPois(m);
+    } else if (args->has("roads")) {
+        printRoads(m);
     } else if (args->has("json")) {
         printJson(m, args->positionals()[0]);
     } else {
