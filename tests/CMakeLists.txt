@@ -41,6 +41,7 @@ add_executable(loamap_gl_tests
     render/GroundGLTest.cpp
     render/MapRenderGLTest.cpp
     render/PuckGLTest.cpp
+    render/GroundGLTest.cpp
     render/RouteLensGLTest.cpp
     render/LandmarkGLTest.cpp
     render/ModelLandmarkGLTest.cpp

@@ -1,82 +1,82 @@
 // SPDX-License-Identifier: MIT
-// The map stands on ground: no clear colour shows through gaps between blocks or
-// the squeeze zones around landmarks, and the sea from the coastline is water.
+// The world has no edge: beyond the pack's box the land or water at each stretch of its edge
+// goes on (the pack's EDGE samples), fading into the clear colour, on the sample (© OpenStreetMap
+// contributors, ODbL), whose box ends in the sea on the east and on land in the west.
 #include "RenderHarness.h"
 #include "TestPacks.h"
 
 #include <loamap/MapRenderer.h>
-#include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 using namespace loamap;
-using loamap::testing::inspect;
-
-class GroundGLTest : public test::GlTest {};
 
 namespace {
 
-glm::u8vec3 rgb8(const glm::vec4 &c) { return glm::u8vec3(glm::round(glm::vec3(c) * 255.0f)); }
+constexpr int W = 320, H = 240;
 
-// Pixels within 2 levels per channel of `c`.
-int countColour(const std::vector<std::uint8_t> &rgba, glm::u8vec3 c) {
-    int n = 0;
-    for (std::size_t i = 0; i + 3 < rgba.size(); i += 4)
-        n += std::abs(rgba[i] - c.r) <= 2 && std::abs(rgba[i + 1] - c.g) <= 2 &&
-             std::abs(rgba[i + 2] - c.b) <= 2;
-    return n;
-}
-
-const pack::Feature *featureById(const pack::Manifest &m, std::uint32_t id) {
-    for (const pack::Feature &f : m.features)
-        if (f.id == id) return &f;
-    return nullptr;
+glm::vec3 at(const std::vector<std::uint8_t> &px, glm::dvec3 s) {
+    // readRgba gives the rows top down, as screen y runs.
+    const int x = int(std::lround(s.x)), y = int(std::lround(s.y));
+    const std::size_t i = (std::size_t(y) * W + std::size_t(x)) * 4;
+    return glm::vec3(px[i], px[i + 1], px[i + 2]) / 255.0f;
 }
 
 } // namespace
 
-TEST_F(GroundGLTest, TheCityStandsOnGroundNotOnTheClearColour) {
-    constexpr int W = 320, H = 240;
-    tools::Headless *h = target(W, H);
-    for (const bool ground : {true, false}) {
-        MapOptions o;
-        o.style.ground = ground;
-        o.labels.attribution = false; // its anti-aliased edges may match the clear colour
-        auto map = MapRenderer::create(test::monaco(), o);
-        ASSERT_TRUE(map);
-        // From above the old town: blocks with gaps, roads, landmarks with squeeze zones.
-        (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), 600.0, 90.0, 0.0));
-        h->context.bindTarget();
-        ASSERT_TRUE(inspect(**map).renderComplete(W, H).complete);
-        const auto rgba = h->context.readRgba();
-        const int clear = countColour(rgba, rgb8(o.style.clearColor));
-        const int paper = countColour(rgba, rgb8(o.style.kindColours[8]));
-        if (ground) {
-            EXPECT_EQ(clear, 0) << "the clear colour shows inside the pack's extent";
-            EXPECT_GT(paper, W * H / 100) << "the ground shows between the blocks";
-        } else {
-            EXPECT_GT(clear, W * H / 100); // the control: without ground the gaps are clear
-        }
-    }
-}
-
-TEST_F(GroundGLTest, TheOpenSeaBeyondTheCoastIsWater) {
-    constexpr int W = 160, H = 120;
-    target(W, H);
-    auto map = MapRenderer::create(test::monaco());
-    ASSERT_TRUE(map);
-    const auto &m = (*map)->manifest();
+TEST(GroundGLTest, BeyondTheExtentTheEdgesLandAndWaterGoOnAndFade) {
+    tools::Headless *h = test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    auto made = MapRenderer::create(test::monaco(), {});
+    ASSERT_TRUE(made) << made.error().message;
+    MapRenderer &map = **made;
+    const pack::Manifest &m = map.manifest();
+    ASSERT_EQ(m.edgeWater.size(), 128u);
+    // The samples: water somewhere on the east side (samples 32..63), land on the west (96..127).
+    int eastWater = 0, westWater = 0;
+    for (int k = 32; k < 64; ++k)
+        eastWater += m.edgeWater[std::size_t(k)];
+    for (int k = 96; k < 128; ++k)
+        westWater += m.edgeWater[std::size_t(k)];
+    EXPECT_GT(eastWater, 8);
+    EXPECT_LT(westWater, 8);
+    MapOptions o = map.options();
+    o.labels.enabled = false;
+    ASSERT_TRUE(map.setOptions(o));
     const auto &b = m.origin.boundsM;
-    // South-east corner of the extent: open sea, 1 km off the harbour; north-west: France.
-    (*map)->setCamera(
-        Camera::lookAt(glm::dvec3(b[2] - 150.0, b[1] + 150.0, 0.0), 200.0, 90.0, 0.0));
-    const pack::Feature *sea = featureById(m, (*map)->pick(W / 2, H / 2, W, H));
-    ASSERT_NE(sea, nullptr) << "nothing drawn at sea";
-    EXPECT_EQ(sea->kind, pack::FeatureKind::Water);
-    (*map)->setCamera(
-        Camera::lookAt(glm::dvec3(b[0] + 150.0, b[3] - 150.0, 0.0), 200.0, 90.0, 0.0));
-    const pack::Feature *land = featureById(m, (*map)->pick(W / 2, H / 2, W, H));
-    EXPECT_TRUE(land == nullptr || land->kind != pack::FeatureKind::Water);
+    const double side = std::max(b[2] - b[0], b[3] - b[1]);
+    const glm::dvec3 centre(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0);
+    const Camera cam = Camera::lookAt(centre, 2.5 * side, 89.0, 0.0); // from straight above
+    map.update(cam, 0.0);
+    const auto px = test::renderRgba(*h, map, W, H);
+    test::saveOutput("ground_beyond", {W, H, px});
+    const glm::vec4 ground = o.style.kindColours[std::size_t(pack::FeatureKind::Ground)];
+    const glm::vec4 clear = o.style.clearColor;
+    auto screen = [&](double x, double y) {
+        return map.viewProbe().toScreen(cam, glm::dvec3(x, y, 0.0), {W, H});
+    };
+    // Find an east-side sample that is water and one on the west that is land; look a little
+    // beyond the box there.
+    for (int k = 32; k < 64; ++k)
+        if (m.edgeWater[std::size_t(k)]) {
+            const double y = b[1] + (b[3] - b[1]) * (double(k - 32) + 0.5) / 32.0;
+            const glm::vec3 c = at(px, screen(b[2] + 0.03 * side, y));
+            EXPECT_GT(c.b - c.r, 0.15f) << "beyond the east edge, sample " << k << ": water";
+            break;
+        }
+    for (int k = 96; k < 128; ++k)
+        if (!m.edgeWater[std::size_t(k)]) {
+            const double y = b[3] - (b[3] - b[1]) * (double(k - 96) + 0.5) / 32.0;
+            const glm::vec3 c = at(px, screen(b[0] - 0.03 * side, y));
+            EXPECT_LT(glm::length(c - glm::vec3(ground)), 0.3f * glm::length(c - glm::vec3(clear)))
+                << "beyond the west edge: land, not yet faded";
+            break;
+        }
+    // Far beyond the box (past the fade, half the extent): the clear colour, no edge.
+    const glm::dvec3 far = screen(b[0] - 0.6 * side, centre.y);
+    ASSERT_GT(far.x, 0.0);
+    EXPECT_LT(glm::length(at(px, far) - glm::vec3(clear)), 0.02f);
+    EXPECT_GT(glm::length(glm::vec3(ground) - glm::vec3(clear)), 0.05f); // the two tell apart
 }

@@ -103,3 +103,23 @@ TEST(CoastTest, TheSampleCitysSeaIsEastOfItsCoast) {
     EXPECT_EQ(stats.undecidedFaces, 0u);
     EXPECT_LT(stats.longestJoinM, 0.05 * std::min(b[2] - b[0], b[3] - b[1]));
 }
+
+// What lies at the edge: a water area over the east half of a 100 m box. The 128 samples run
+// counter-clockwise from (x0, y0), 32 a side: the bottom side wet from its middle on, the east
+// side all wet, the top side wet up to its middle, the west side dry.
+TEST(CoastTest, TheEdgeSamplesSayWhereWaterMeetsTheBox) {
+    SourceData d;
+    d.boundsM = {0, 0, 100, 100};
+    d.areas.push_back({0, Polygon{{{50, -10}, {110, -10}, {110, 110}, {50, 110}}, {}},
+                       AreaClass::Water, ""});
+    d.areas.push_back({0, Polygon{{{-10, -10}, {50, -10}, {50, 110}, {-10, 110}}, {}},
+                       AreaClass::Green, ""}); // not water
+    const std::vector<std::uint8_t> e = edgeWater(d, 128);
+    ASSERT_EQ(e.size(), 128u);
+    for (int k = 0; k < 32; ++k) {
+        EXPECT_EQ(e[std::size_t(k)], k >= 16 ? 1 : 0) << "bottom " << k;
+        EXPECT_EQ(e[std::size_t(32 + k)], 1) << "east " << k;
+        EXPECT_EQ(e[std::size_t(64 + k)], k < 16 ? 1 : 0) << "top " << k;
+        EXPECT_EQ(e[std::size_t(96 + k)], 0) << "west " << k;
+    }
+}

@@ -304,3 +304,16 @@ TEST(PackFormatTest, FeatureSourcesRoundTripAndAreChecked) {
     EXPECT_FALSE(decode({1, 1, 0, 0, 9}, 1)) << "trailing bytes";
     EXPECT_FALSE(decode({1, 1, 0, 0}, 5)) << "count above the bytes";
 }
+
+TEST(PackFormatTest, EdgeSamplesRoundTripAndAreChecked) {
+    Manifest m = tinyManifest();
+    m.edgeWater.assign(8, 0);
+    m.edgeWater[3] = 1;
+    auto r = PackReader::fromBytes(*serializePack(m, tinyBlobs()));
+    ASSERT_TRUE(r) << r.error().describe();
+    EXPECT_EQ(r->manifest().edgeWater, m.edgeWater);
+    m.edgeWater.assign(6, 0); // not a quarter per side
+    EXPECT_FALSE(PackReader::fromBytes(*serializePack(m, tinyBlobs())));
+    m.edgeWater.assign(8, 2); // neither land nor water
+    EXPECT_FALSE(PackReader::fromBytes(*serializePack(m, tinyBlobs())));
+}

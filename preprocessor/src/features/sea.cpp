@@ -114,4 +114,28 @@ std::vector<Polygon> seaFromCoastline(const SourceData &data, SeaStats *stats) {
     return sea;
 }
 
+std::vector<std::uint8_t> edgeWater(const SourceData &data, std::size_t samples) {
+    const auto &b = data.boundsM;
+    const std::size_t perSide = std::max<std::size_t>(1, samples / 4);
+    std::vector<std::pair<std::array<double, 4>, const Polygon *>> waters;
+    for (const Area &a : data.areas)
+        if (a.cls == AreaClass::Water) waters.emplace_back(bounds(a.polygon), &a.polygon);
+    std::vector<std::uint8_t> out;
+    const double inX = (b[2] - b[0]) * 1e-3, inY = (b[3] - b[1]) * 1e-3;
+    for (int side = 0; side < 4; ++side)
+        for (std::size_t k = 0; k < perSide; ++k) {
+            const double t = (double(k) + 0.5) / double(perSide);
+            const glm::dvec2 p = side == 0   ? glm::dvec2(b[0] + (b[2] - b[0]) * t, b[1] + inY)
+                                 : side == 1 ? glm::dvec2(b[2] - inX, b[1] + (b[3] - b[1]) * t)
+                                 : side == 2 ? glm::dvec2(b[2] - (b[2] - b[0]) * t, b[3] - inY)
+                                             : glm::dvec2(b[0] + inX, b[3] - (b[3] - b[1]) * t);
+            bool wet = false;
+            for (const auto &[box, poly] : waters)
+                if (!wet && p.x >= box[0] && p.x <= box[2] && p.y >= box[1] && p.y <= box[3])
+                    wet = contains(*poly, p);
+            out.push_back(wet ? 1 : 0);
+        }
+    return out;
+}
+
 } // namespace loamap::prep

@@ -91,6 +91,8 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
             for (Road &r : data.roads)
                 if (r.styleClass == kCoastlineStyle) r.drawn = false;
     }
+    // Before a rank keeps only its own lines: every rank sees every water area here.
+    std::vector<std::uint8_t> edge = edgeWater(data);
     // A rank other than 0 keeps its own lines; windows borrow the rest (split/Lines.cpp).
     keepOwnLinework(data, s, split);
     Generalization g;
@@ -186,6 +188,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     out.manifest.origin.lonDeg = data.originLonDeg;
     out.manifest.origin.boundsM = data.boundsM;
     out.manifest.tiles = std::move(tiles.entries);
+    out.manifest.edgeWater = std::move(edge);
     if (split.rank() == 0) { // it writes the pack, and holds the whole feature table
         Timer t(rep.stages, progress, "road network");
         out.manifest.roads = buildRoadNetwork(data, scene.features, terrain);

@@ -203,7 +203,8 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionLabels, 0},
         {kSectionGlyphs, 0},
         {kSectionPois, 0},
-        {kSectionAttribution, 0}};
+        {kSectionAttribution, 0},
+        {kSectionEdge, 1}};
     const std::map<std::uint32_t, std::uint32_t> maxCounts = {
         {kSectionOrigin, 1},
         {kSectionLoas, kMaxLoas},
@@ -217,7 +218,8 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         {kSectionLabels, kMaxLabels},
         {kSectionGlyphs, kMaxAtlasGlyphs},
         {kSectionPois, kMaxPois},
-        {kSectionAttribution, kMaxAttributionStrings}};
+        {kSectionAttribution, kMaxAttributionStrings},
+        {kSectionEdge, kMaxEdgeSamples}};
     std::map<std::uint32_t, SectionView> sections;
     std::vector<std::pair<std::uint32_t, std::uint64_t>> sectionCosts;
     ByteCursor c(manifestBytes);
@@ -408,6 +410,14 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         auto notices = decodeAttribution(it->second.payload, it->second.count);
         if (!notices) return bad(notices.error().code, notices.error().message);
         m.attribution = std::move(*notices);
+    }
+    if (auto it = sections.find(kSectionEdge); it != sections.end()) {
+        const auto &e = it->second;
+        if (e.count < 4 || e.count % 4 != 0)
+            return bad(ErrorCode::BadFormat, "edge: sample count is not a multiple of 4");
+        m.edgeWater.assign(e.payload.begin(), e.payload.end());
+        for (std::uint8_t v : m.edgeWater)
+            if (v > 1) return bad(ErrorCode::BadFormat, "edge: a sample is neither land nor water");
     }
     m.costs.sections = std::move(sectionCosts);
     m.costs.manifestStored = storedManifest.size();

@@ -117,6 +117,9 @@ std::vector<std::uint8_t> serializeManifest(const Manifest &m) {
             const auto bytes = encodeAttribution(m.attribution);
             w.putBytes(bytes.data(), bytes.size());
         });
+    if (!m.edgeWater.empty())
+        section(w, kSectionEdge, m.edgeWater.size(),
+                [&] { w.putBytes(m.edgeWater.data(), m.edgeWater.size()); });
     section(w, kSectionTerrain, m.terrain.present ? 1 : 0, [&] {
         if (!m.terrain.present) return;
         w.put<float>(m.terrain.minM);

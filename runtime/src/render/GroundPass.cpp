@@ -29,16 +29,72 @@ GroundGrid groundGrid(const std::array<double, 4> &b, int cells) {
     return g;
 }
 
-GroundPass::GroundPass(const std::array<double, 4> &boundsM) {
-    const GroundGrid g = groundGrid(boundsM, groundCells(boundsM));
+GroundGrid groundBeyond(const std::array<double, 4> &b, int rings, int segments) {
+    GroundGrid g;
+    const double side = std::max(b[2] - b[0], b[3] - b[1]);
+    if (!(side > 0.0) || rings < 1 || segments < 1) return g;
+    // Ring k lies `gap(k)` beyond the box: 0 at k = 0, growing by a constant factor.
+    const double first = side / 50.0, growth = std::pow(200.0 * 50.0, 1.0 / double(rings - 1));
+    auto gap = [&](int k) { return k == 0 ? 0.0 : first * std::pow(growth, double(k - 1)); };
+    const int perRing = 4 * segments;
+    for (int k = 0; k <= rings; ++k) {
+        const double e = gap(k);
+        const double x0 = b[0] - e, y0 = b[1] - e, x1 = b[2] + e, y1 = b[3] + e;
+        for (int s = 0; s < perRing; ++s) { // counter-clockwise from (x0, y0)
+            const int side4 = s / segments;
+            const double t = double(s % segments) / segments;
+            const double x = side4 == 0   ? x0 + (x1 - x0) * t
+                             : side4 == 1 ? x1
+                             : side4 == 2 ? x1 - (x1 - x0) * t
+                                          : x0;
+            const double y = side4 == 0   ? y0
+                             : side4 == 1 ? y0 + (y1 - y0) * t
+                             : side4 == 2 ? y1
+                                          : y1 - (y1 - y0) * t;
+            g.positions.emplace_back(float(x), float(y), 0.0f);
+        }
+    }
+    for (int k = 0; k < rings; ++k)
+        for (int s = 0; s < perRing; ++s) {
+            const auto in0 = std::uint32_t(k * perRing + s),
+                       in1 = std::uint32_t(k * perRing + (s + 1) % perRing);
+            const auto out0 = in0 + std::uint32_t(perRing), out1 = in1 + std::uint32_t(perRing);
+            g.indices.insert(g.indices.end(), {in0, out0, out1, in0, out1, in1});
+        }
+    return g;
+}
+
+GroundPass::GroundPass(const std::array<double, 4> &boundsM,
+                       const std::vector<std::uint8_t> &edgeWater)
+    : mBounds(boundsM) {
+    // The pack's samples, resampled to the shader's (both counter-clockwise from (x0, y0)).
+    for (int i = 0; i < kEdgeSamples && !edgeWater.empty(); ++i) {
+        const auto k = std::size_t((double(i) + 0.5) / kEdgeSamples * double(edgeWater.size()));
+        mEdge[std::size_t(i / 4)][i % 4] =
+            edgeWater[std::min(k, edgeWater.size() - 1)] ? 1.0f : 0.0f;
+    }
+    GroundGrid g = groundGrid(boundsM, groundCells(boundsM));
+    const GroundGrid beyond = groundBeyond(boundsM);
+    const auto base = std::uint32_t(g.positions.size());
+    g.positions.insert(g.positions.end(), beyond.positions.begin(), beyond.positions.end());
+    for (std::uint32_t k : beyond.indices)
+        g.indices.push_back(base + k);
     constexpr gl::VertexAttribute layout[] = {{gl::kAttrPosition, 3, GL_FLOAT, 0}};
     mMesh.upload(g.positions, layout, g.indices);
 }
 
-std::uint64_t GroundPass::draw(const gl::Program &program, const glm::vec4 &colour) const {
+std::uint64_t GroundPass::draw(const gl::Program &program, const glm::vec4 &colour,
+                               const glm::vec4 &water, const glm::vec4 &horizon) const {
     if (mMesh.indexCount == 0) return 0;
     program.use();
     program.set("u_colour", colour);
+    program.set("u_water", water);
+    program.setVec4Array("u_edge", &mEdge[0].x, int(mEdge.size()));
+    program.set("u_horizon", horizon);
+    program.set("u_extent", glm::vec4(float(mBounds[0]), float(mBounds[1]), float(mBounds[2]),
+                                      float(mBounds[3])));
+    // Beyond the box the land fades out over half the extent's longer side.
+    program.set("u_fadeM", float(0.5 * std::max(mBounds[2] - mBounds[0], mBounds[3] - mBounds[1])));
     gl::setPassState(gl::PassState::Background);
     gl::drawTriangles(mMesh.vao, mMesh.indexCount);
     gl::setPassState(gl::PassState::Opaque);

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The ground under the city: without it the clear colour shows through every gap
 // between blocks and every squeeze zone cut around a landmark. A flat grid over the pack's
-// extent, fine enough to follow the non-linear bend, drawn after the sky and before
-// everything else, without depth: whatever the city draws lies on it. A pack with terrain
-// needs none (the terrain is the ground).
+// extent, fine enough to follow the non-linear bend, and beyond it land or water to the horizon
+// (what the pack says lies at each stretch of its edge) fading into the clear colour (the city
+// does not float on a slab),
+// drawn after the sky and before everything else, without depth: whatever the city draws lies
+// on it. A pack with terrain needs none (the terrain is the ground).
 #pragma once
 
 #include "gl/Objects.h"
@@ -25,15 +27,28 @@ GroundGrid groundGrid(const std::array<double, 4> &boundsM, int cells);
 /** Grid cells per side for an extent: about 20 m each, between 8 and 128. */
 int groundCells(const std::array<double, 4> &boundsM);
 
+/** The land beyond the extent, to the horizon: `rings` rings around the box, each side cut in
+ *  `segments`, the gaps growing geometrically from a fiftieth of the extent's longer side to
+ *  about 200 of them (fine enough near the box to follow the bend, coarse far away). */
+GroundGrid groundBeyond(const std::array<double, 4> &boundsM, int rings = 24, int segments = 8);
+
 class GroundPass {
   public:
-    explicit GroundPass(const std::array<double, 4> &boundsM);
-    /** Draws the grid with `program` (ground.vert/frag) in `colour`; frame and bend blocks
-     *  are bound by the caller. Returns the triangles drawn. */
-    std::uint64_t draw(const gl::Program &program, const glm::vec4 &colour) const;
+    /** `edgeWater`: the pack's EDGE samples (empty: land all round). */
+    GroundPass(const std::array<double, 4> &boundsM, const std::vector<std::uint8_t> &edgeWater);
+    /** Draws the grid with `program` (ground.vert/frag) in `colour` over the extent, fading
+     *  beyond it into `horizon` (so the map never shows the edge of its world); frame and bend
+     *  blocks are bound by the caller. Returns the triangles drawn. */
+    std::uint64_t draw(const gl::Program &program, const glm::vec4 &colour, const glm::vec4 &water,
+                       const glm::vec4 &horizon) const;
+
+    /** Samples of the edge the shader reads (u_edge: kEdgeSamples, four to a vec4). */
+    static constexpr int kEdgeSamples = 128;
 
   private:
     gl::Mesh mMesh;
+    std::array<double, 4> mBounds;
+    std::array<glm::vec4, kEdgeSamples / 4> mEdge{};
 };
 
 } // namespace loamap

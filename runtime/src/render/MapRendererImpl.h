@@ -350,7 +350,9 @@ struct MapRenderer::Impl {
         drawSky(f.bend, width, height);
         if (ground && options.style.ground) {
             const std::uint64_t n = ground->draw(
-                programs.ground, options.style.kindColours[std::size_t(pack::FeatureKind::Ground)]);
+                programs.ground, options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
+                options.style.kindColours[std::size_t(pack::FeatureKind::Water)],
+                options.style.clearColor);
             f.stats.drawCalls++;
             f.stats.triangles += n;
         }

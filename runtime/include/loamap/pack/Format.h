@@ -283,6 +283,12 @@ inline constexpr std::uint32_t kMaxPois = 1u << 20;
  *  v length (1..kMaxAttributionText) + UTF-8 bytes. */
 inline constexpr std::uint32_t kSectionAttribution = fourcc("ATTR");
 inline constexpr std::uint32_t kMaxAttributionText = 512;
+/** What lies at the pack's edge (optional): count = samples (4..kMaxEdgeSamples, a multiple of
+ *  4), counter-clockwise around the box from (x0, y0), a quarter of them per side, each at the
+ *  middle of its share of the side; a byte each, 1 where water lies at the edge, else 0. The
+ *  runtime draws land or water beyond the extent from it. */
+inline constexpr std::uint32_t kSectionEdge = fourcc("EDGE");
+inline constexpr std::uint32_t kMaxEdgeSamples = 1024;
 inline constexpr std::uint32_t kMaxAttributionStrings = 64;
 inline constexpr std::uint8_t kNoticeOnMap = 1;
 
