@@ -110,8 +110,8 @@ TEST(CoastTest, TheSampleCitysSeaIsEastOfItsCoast) {
 TEST(CoastTest, TheEdgeSamplesSayWhereWaterMeetsTheBox) {
     SourceData d;
     d.boundsM = {0, 0, 100, 100};
-    d.areas.push_back({0, Polygon{{{50, -10}, {110, -10}, {110, 110}, {50, 110}}, {}},
-                       AreaClass::Water, ""});
+    d.areas.push_back(
+        {0, Polygon{{{50, -10}, {110, -10}, {110, 110}, {50, 110}}, {}}, AreaClass::Water, ""});
     d.areas.push_back({0, Polygon{{{-10, -10}, {50, -10}, {50, 110}, {-10, 110}}, {}},
                        AreaClass::Green, ""}); // not water
     const std::vector<std::uint8_t> e = edgeWater(d, 128);

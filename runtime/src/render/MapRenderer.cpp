@@ -42,7 +42,8 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
     impl->features->upload(m);
     impl->deform = std::make_unique<DeformationTexture>(impl->features->idCount());
     impl->terrainLod = std::make_unique<TerrainLod>(m);
-    if (impl->terrainLod->empty()) impl->ground = std::make_unique<GroundPass>(m.origin.boundsM, m.edgeWater);
+    if (impl->terrainLod->empty())
+        impl->ground = std::make_unique<GroundPass>(m.origin.boundsM, m.edgeWater);
     impl->cache = std::make_unique<TileCache>(impl->pack, options.streaming.decodeThreads);
     // A lens decision reads a block's footprint disc: fields reach that far beyond a shape.
     double margin = 0.0;

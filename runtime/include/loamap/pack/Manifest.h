@@ -173,11 +173,11 @@ struct Manifest {
     std::vector<Feature> features; ///< sorted by id
     std::vector<Landmark> landmarks;
     TerrainInfo terrain;
-    RoadNetwork roads;               ///< empty in packs without the ROAD section
-    std::vector<Label> labels;       ///< empty in packs without the LABL section
-    GlyphAtlas glyphs;               ///< the glyphs the labels use (GLYP)
-    std::vector<Poi> pois;           ///< in label order (POIS)
-    std::vector<Notice> attribution; ///< the sources' notices (ATTR)
+    RoadNetwork roads;                   ///< empty in packs without the ROAD section
+    std::vector<Label> labels;           ///< empty in packs without the LABL section
+    GlyphAtlas glyphs;                   ///< the glyphs the labels use (GLYP)
+    std::vector<Poi> pois;               ///< in label order (POIS)
+    std::vector<Notice> attribution;     ///< the sources' notices (ATTR)
     std::vector<std::uint8_t> edgeWater; ///< 1 where water lies at the box's edge (EDGE)
     /** What the pack's bytes are spent on, as read (not written): each section's FourCC and
      *  inflated payload size, the stored (deflated) manifest and the tile blobs. */
