@@ -101,6 +101,7 @@ add_executable(loamap_prep_tests
     unit/CoastTest.cpp
     unit/CellWindowsTest.cpp
     unit/CompactPackTest.cpp
+    unit/EarClipTest.cpp
     unit/LeftOutTrianglesTest.cpp
     unit/FuzzReplayTest.cpp
     unit/GeneralizeTest.cpp
