@@ -17,6 +17,7 @@ add_library(loamap_format
     src/pack/RoadColumns.cpp
     src/pack/WoodCanopy.cpp
     src/pack/RoadRibbon.cpp
+    src/pack/Streets.cpp
 )
 add_library(loamap::format ALIAS loamap_format)
 target_include_directories(loamap_format PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

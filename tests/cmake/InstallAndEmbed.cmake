@@ -23,7 +23,8 @@ foreach(f include/loamap/loamap.h include/loamap/loamap_options.h include/loamap
     endif()
 endforeach()
 # Internals of the tree are not installed, and no installed header names one.
-foreach(f pack/EarClip.h pack/EdgeSplit.h pack/WoodCanopy.h pack/Prisms.h pack/Varint.h pack/Bytes.h pack/Deflate.h
+foreach(f pack/EarClip.h pack/EdgeSplit.h pack/WoodCanopy.h pack/Prisms.h pack/Varint.h pack/Bytes.h pack/Compress.h
+          pack/RoadRibbon.h pack/Streets.h
           pack/Glb.h Parallel.h Planar.h TileMesh.h Names.h FileIo.h Check.h Args.h)
     if(EXISTS ${prefix}/include/loamap/${f})
         message(FATAL_ERROR "installed, but not for apps: include/loamap/${f}")

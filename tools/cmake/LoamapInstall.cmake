@@ -26,15 +26,16 @@ loamap_apply_policy(loamap_shared)
 add_library(loamap::runtime_shared ALIAS loamap_shared)
 
 # The headers an app needs. Those shared by the pack writer and reader (ear clipping, edge
-# splitting, wood canopies, prisms, varints, the byte cursor, deflate, the GLB container, the
-# decoded tile mesh), the threads of the stages, plane geometry, the enum names of the tools,
+# splitting, wood canopies, road ribbons, street points, prisms, varints, the byte cursor, the
+# compressed streams, the GLB container, the decoded tile mesh), the threads of the stages, plane geometry, the enum names of the tools,
 # file helpers and the contract macros stay in the tree: no installed header includes them
 # (InstallAndEmbed checks both).
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/runtime/include/loamap
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
         PATTERN "EarClip.h" EXCLUDE PATTERN "EdgeSplit.h" EXCLUDE PATTERN "WoodCanopy.h" EXCLUDE
         PATTERN "Prisms.h" EXCLUDE PATTERN "Glb.h" EXCLUDE PATTERN "TileMesh.h" EXCLUDE
-        PATTERN "Varint.h" EXCLUDE PATTERN "Bytes.h" EXCLUDE PATTERN "Deflate.h" EXCLUDE
+        PATTERN "Varint.h" EXCLUDE PATTERN "Bytes.h" EXCLUDE PATTERN "Compress.h" EXCLUDE
+        PATTERN "RoadRibbon.h" EXCLUDE PATTERN "Streets.h" EXCLUDE
         PATTERN "Parallel.h" EXCLUDE PATTERN "Planar.h" EXCLUDE
         PATTERN "Names.h" EXCLUDE PATTERN "FileIo.h" EXCLUDE PATTERN "Check.h" EXCLUDE
         PATTERN "Args.h" EXCLUDE)

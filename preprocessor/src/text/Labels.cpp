@@ -5,6 +5,8 @@
 #include "split/Split.h"
 #include "text/Icons.h"
 
+#include <loamap/pack/Streets.h>
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -56,24 +58,6 @@ std::vector<std::vector<std::uint32_t>> chain(const pack::RoadNetwork &net,
             }
         }
         out.emplace_back(c.begin(), c.end());
-    }
-    return out;
-}
-
-// The points a street's runs make, as the pack's reader makes them (LabelColumns).
-std::vector<std::array<float, 3>> pointsOf(const pack::RoadNetwork &net,
-                                           const std::vector<std::uint32_t> &runs) {
-    std::vector<std::array<float, 3>> out;
-    for (std::uint32_t run : runs) {
-        const auto &nodes = net.roads[run & ~pack::kLabelRoadReversed].nodes;
-        const bool back = run & pack::kLabelRoadReversed;
-        for (std::size_t i = 0; i < nodes.size(); ++i) {
-            const std::uint32_t k = nodes[back ? nodes.size() - 1 - i : i];
-            const std::array<float, 3> p{
-                net.nodesM[k][0], net.nodesM[k][1],
-                net.nodeHeightsM.size() == net.nodesM.size() ? net.nodeHeightsM[k] : 0.0f};
-            if (out.empty() || out.back() != p) out.push_back(p);
-        }
     }
     return out;
 }
@@ -146,8 +130,9 @@ Result<LabelSet> buildLabels(const SourceData &data, const std::vector<pack::Lan
                 pack::Label l;
                 l.kind = pack::LabelKind::Road;
                 l.rank = std::uint8_t(std::clamp(e.first, 0, 5));
-                l.pointsM = pointsOf(network, runs);
-                if (l.pointsM.size() < 2) continue;
+                std::uint64_t any = ~std::uint64_t(0);
+                if (!pack::streetPoints(network, runs, l.pointsM, any) || l.pointsM.size() < 2)
+                    continue; // the points the pack's reader makes of the runs
                 l.roadRuns = std::move(runs);
                 add(std::move(l), text);
             }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "LabelColumns.h"
 
+#include <loamap/pack/Streets.h>
 #include <loamap/pack/Varint.h>
 
 #include <cmath>
@@ -79,33 +80,6 @@ std::vector<std::uint8_t> encodeGlyphAtlas(const GlyphAtlas &a) {
     return std::move(w.bytes());
 }
 
-namespace {
-
-// A street's points from the network's roads it names, each taken from `budget`; false when
-// they name a road that is not there or make too many points.
-bool pointsFromRoads(Label &l, const RoadNetwork &network, std::uint64_t &budget) {
-    for (std::uint32_t run : l.roadRuns) {
-        const std::uint32_t k = run & ~kLabelRoadReversed;
-        if (k >= network.roads.size()) return false;
-        const std::vector<std::uint32_t> &nodes = network.roads[k].nodes;
-        const bool back = run & kLabelRoadReversed;
-        for (std::size_t i = 0; i < nodes.size(); ++i) {
-            const std::uint32_t node = nodes[back ? nodes.size() - 1 - i : i];
-            if (node >= network.nodesM.size()) return false;
-            const std::array<float, 3> p{network.nodesM[node][0], network.nodesM[node][1],
-                                         network.nodeHeightsM.size() == network.nodesM.size()
-                                             ? network.nodeHeightsM[node]
-                                             : 0.0f};
-            if (l.pointsM.empty() || l.pointsM.back() != p) l.pointsM.push_back(p);
-            if (l.pointsM.size() > kMaxLabelPoints || budget == 0) return false;
-            --budget;
-        }
-    }
-    return l.pointsM.size() >= 2;
-}
-
-} // namespace
-
 Result<std::vector<Label>> decodeLabels(std::span<const std::uint8_t> payload, std::uint32_t count,
                                         std::size_t glyphCount, const RoadNetwork &network) {
     auto bad = [](const std::string &what) -> Result<std::vector<Label>> {
@@ -167,7 +141,8 @@ Result<std::vector<Label>> decodeLabels(std::span<const std::uint8_t> payload, s
                 l.roadRuns.push_back(std::uint32_t(road) | ((v & 1) ? kLabelRoadReversed : 0));
             }
             if (r.failed()) return bad("section ends inside a label");
-            if (!pointsFromRoads(l, network, budget)) return bad("road runs make no centreline");
+            if (!streetPoints(network, l.roadRuns, l.pointsM, budget) || l.pointsM.size() < 2)
+                return bad("road runs make no centreline");
             continue;
         }
         if (r.failed() || points < 1 || points > kMaxLabelPoints || points > r.remaining() / 3)
