@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // libFuzzer target for everything the runtime reads from the network: the pack container
 // (header, deflated manifest, sections, feature columns) and tile blobs (glTF + Draco or
-// LOAMAP_prisms). The input is tried as a whole pack, as a bare tile and as an inflated prism
+// LOAMAP_prisms). The input is tried as a whole pack, as a bare tile and as a decompressed prism
 // stream, so tile decoding is reached without the CRC and zlib gates.
 #include "codec/TileCodec.h"
 

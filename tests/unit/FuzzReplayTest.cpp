@@ -64,7 +64,7 @@ TEST(FuzzReplayTest, MutatedPacksAndTilesNeverCrash) {
         .write(reinterpret_cast<const char *>(pack.data()), long(pack.size()));
     std::ofstream(seeds + "/tile.glb", std::ios::binary)
         .write(reinterpret_cast<const char *>(tile.data()), long(tile.size()));
-    // The inflated LOAMAP_prisms stream of the tile: mutations reach the varint layer.
+    // The decompressed LOAMAP_prisms stream of the tile: mutations reach the varint layer.
     auto glb = parseGlb(tile);
     ASSERT_TRUE(glb);
     auto view = bufferViewBytes(*glb, 0);

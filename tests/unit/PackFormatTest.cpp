@@ -93,7 +93,7 @@ TEST(PackFormatTest, GoldenHeaderBytes) {
     // (the manifest is deflated; the header keeps its inflated size).
     std::uint32_t flags = 0, inflated = 0;
     std::memcpy(&flags, p.data() + kHeaderFlagsOffset, 4);
-    std::memcpy(&inflated, p.data() + kHeaderInflatedOffset, 4);
+    std::memcpy(&inflated, p.data() + kHeaderPlainSizeOffset, 4);
     EXPECT_EQ(flags, kHeaderFlagManifestCompressed);
     // ORIG, LOAS (2 x 32), TILE (2 x 72), FEAT (37 bytes of varint columns for two features),
     // LMRK, STRS (feature names first), TERR.

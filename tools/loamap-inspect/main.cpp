@@ -66,7 +66,7 @@ std::map<std::uint32_t, std::size_t> sectionsAlone(const std::string &path) {
     std::vector<std::uint8_t> plain(file.begin() + std::ptrdiff_t(at),
                                     file.begin() + std::ptrdiff_t(at + size));
     if (get(pack::kHeaderFlagsOffset, 4) & pack::kHeaderFlagManifestCompressed) {
-        auto d = pack::decompressBytes(plain, std::size_t(get(pack::kHeaderInflatedOffset, 4)));
+        auto d = pack::decompressBytes(plain, std::size_t(get(pack::kHeaderPlainSizeOffset, 4)));
         if (!d) return {};
         plain = std::move(*d);
     }

@@ -290,7 +290,7 @@ Result<TileMesh> decodePrisms(const GlbPrimitive &glb, const nlohmann::json &ext
     std::memcpy(&magic, bytes->data(), 4);
     std::memcpy(&size, bytes->data() + 4, 4);
     if (magic != pack::kPrismMagic) return fail(ErrorCode::BadFormat, "prism stream bad magic");
-    if (size > pack::kMaxPrismInflatedBytes)
+    if (size > pack::kMaxPrismPlainBytes)
         return fail(ErrorCode::BadFormat, "prism stream is implausibly large");
     auto plain = pack::decompressBytes(bytes->subspan(8), size);
     if (!plain) return fail(ErrorCode::BadFormat, "prism stream: " + plain.error().message);

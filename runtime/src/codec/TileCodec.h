@@ -20,7 +20,7 @@ namespace loamap {
  */
 Result<TileMesh> decodeTile(std::span<const std::uint8_t> glb);
 
-/** The inflated LOAMAP_prisms stream alone (Format.h), for tests and the fuzz target. */
-Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> inflated);
+/** The decompressed LOAMAP_prisms stream alone (Format.h), for tests and the fuzz target. */
+Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> plain);
 
 } // namespace loamap

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The POIS and ATTR sections (layouts in Format.h): points of interest over their name labels,
-// and the sources' attribution notices, as varints in the deflated manifest.
+// and the sources' attribution notices, as varints in the compressed manifest.
 #pragma once
 
 #include <loamap/Result.h>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The FEAT section of format v4 (layout in Format.h): the feature table as columns of varints,
-// which the deflated manifest then compresses well (ids, kinds and LOAs repeat; bounds and
+// The FEAT section (layout in Format.h): the feature table as columns of varints,
+// which compress well in the manifest (ids, kinds and LOAs repeat; bounds and
 // OSM ids are small deltas in the writer's spatial order).
 #pragma once
 

@@ -71,7 +71,7 @@ std::vector<std::uint8_t> encodeGlyphAtlas(const GlyphAtlas &a) {
         w.z(g.left), w.z(g.top);
     }
     // Six bits a pixel (a 64th of the spread is far below what a label's edge shows), as the
-    // change from the pixel to the left: a distance field is smooth, so these deflate well.
+    // change from the pixel to the left: a distance field is smooth, so these compress well.
     for (std::size_t i = 0; i < a.pixels.size(); ++i) {
         const std::uint32_t q = atlasLevel(a.pixels[i]);
         const std::uint32_t left = i % a.width == 0 ? 0 : atlasLevel(a.pixels[i - 1]);

@@ -153,7 +153,7 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
     const auto flags = h.get<std::uint32_t>();
     const auto blobsOffset = h.get<std::uint64_t>();
     const auto headerCrc = h.get<std::uint32_t>();
-    const auto inflatedSize = h.get<std::uint32_t>();
+    const auto plainSize = h.get<std::uint32_t>();
     if (version != kFormatVersion)
         return bad(ErrorCode::Version,
                    "pack format v" + std::to_string(version) + ", this build reads v" +
@@ -177,17 +177,17 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
         return bad(ErrorCode::Checksum, "manifest checksum mismatch");
     if (flags & ~kHeaderFlagManifestCompressed)
         return bad(ErrorCode::BadFormat, "unknown header flags");
-    std::vector<std::uint8_t> inflated;
+    std::vector<std::uint8_t> plain;
     if (flags & kHeaderFlagManifestCompressed) {
-        if (inflatedSize > kMaxManifestBytes)
-            return bad(ErrorCode::BadFormat, "inflated manifest size above the format limit");
-        auto z = decompressBytes(storedManifest, inflatedSize);
+        if (plainSize > kMaxManifestBytes)
+            return bad(ErrorCode::BadFormat, "decompressed manifest size above the format limit");
+        auto z = decompressBytes(storedManifest, plainSize);
         if (!z) return bad(ErrorCode::BadFormat, "manifest: " + z.error().message);
-        inflated = std::move(*z);
+        plain = std::move(*z);
     }
-    const std::span<const std::uint8_t> manifestBytes =
-        (flags & kHeaderFlagManifestCompressed) ? std::span<const std::uint8_t>(inflated)
-                                                : storedManifest;
+    const std::span<const std::uint8_t> manifestBytes = (flags & kHeaderFlagManifestCompressed)
+                                                            ? std::span<const std::uint8_t>(plain)
+                                                            : storedManifest;
 
     // Sections.
     const std::map<std::uint32_t, std::size_t> recordSizes = {

@@ -183,7 +183,7 @@ serializePack(Manifest m, const std::vector<std::vector<std::uint8_t>> &blobs) {
     w.put<std::uint64_t>(blobsOffset);
     at(kHeaderCrcOffset);
     w.put<std::uint32_t>(crc32(w.bytes().data(), w.size()));
-    at(kHeaderInflatedOffset);
+    at(kHeaderPlainSizeOffset);
     w.put<std::uint32_t>(static_cast<std::uint32_t>(plain.size()));
     w.putBytes(manifest.data(), manifest.size());
     for (const auto &b : blobs)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The ROAD section (layout in Format.h): the road network as varints, which the deflated
-// manifest compresses well (consecutive nodes are close, node indices mostly step by one).
+// The ROAD section (layout in Format.h): the road network as varints, which compress well in
+// the manifest (a road's points are close, a junction is a short reference back).
 #pragma once
 
 #include <loamap/Result.h>

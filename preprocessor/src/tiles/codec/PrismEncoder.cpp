@@ -259,7 +259,7 @@ Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, dou
     std::vector<std::uint8_t> plain = std::move(head.bytes());
     for (auto *col : {&s.w, &s.wx, &s.wy})
         plain.insert(plain.end(), col->bytes().begin(), col->bytes().end());
-    if (plain.size() > pack::kMaxPrismInflatedBytes)
+    if (plain.size() > pack::kMaxPrismPlainBytes)
         return fail(ErrorCode::InvalidArgument, "tile too large for LOAMAP_prisms");
     const std::vector<std::uint8_t> z = pack::compressBytes(plain);
     EncodedMesh out;

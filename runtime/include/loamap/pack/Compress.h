@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The compressed streams inside a pack (the manifest, LOAMAP_prisms tiles): raw LZMA2
-// (liblzma), whose literal and match coding takes a quarter off what zlib leaves of the
-// varint columns. The writer's compression and the reader's bounded decompression.
+// (liblzma), whose literal and match coding leaves about a sixth less of the varint columns
+// than zlib. The writer's compression and the reader's bounded decompression.
 #pragma once
 
 #include <loamap/Result.h>

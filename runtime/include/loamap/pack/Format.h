@@ -46,7 +46,7 @@ inline constexpr std::size_t kHeaderManifestCrcOffset = 40;
 inline constexpr std::size_t kHeaderFlagsOffset = 44;
 inline constexpr std::size_t kHeaderBlobOffset = 48;
 inline constexpr std::size_t kHeaderCrcOffset = 56; ///< CRC of bytes [0, kHeaderCrcOffset)
-inline constexpr std::size_t kHeaderInflatedOffset = 60;
+inline constexpr std::size_t kHeaderPlainSizeOffset = 60;
 /** The manifest bytes are a raw LZMA2 stream (Compress.h; its CRC is over the stored bytes);
  *  decompressed they are the sections below. */
 inline constexpr std::uint32_t kHeaderFlagManifestCompressed = 1;
@@ -146,7 +146,7 @@ inline constexpr std::uint8_t kPrismFuzzy = 1u << 5;
 inline constexpr std::uint8_t kPrismFan = 1u << 6; ///< cap = fan from vertex 0 (convex ring)
 /** Cap = pack::earClipPolygon of the rings (EarClip.h; the writer checked it covers them). */
 inline constexpr std::uint8_t kPrismEars = 1u << 7;
-inline constexpr std::uint64_t kMaxPrismInflatedBytes = 1ull << 28;
+inline constexpr std::uint64_t kMaxPrismPlainBytes = 1ull << 28;
 inline constexpr std::uint32_t kMaxTileVertices = 1u << 26;
 
 /** What a feature is (styling and picking). */

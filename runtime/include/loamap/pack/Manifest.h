@@ -180,7 +180,7 @@ struct Manifest {
     std::vector<Notice> attribution;     ///< the sources' notices (ATTR)
     std::vector<std::uint8_t> edgeWater; ///< 1 where water lies at the box's edge (EDGE)
     /** What the pack's bytes are spent on, as read (not written): each section's FourCC and
-     *  inflated payload size, the stored (deflated) manifest and the tile blobs. */
+     *  decompressed payload size, the stored (compressed) manifest and the tile blobs. */
     struct Costs {
         std::vector<std::pair<std::uint32_t, std::uint64_t>> sections;
         std::uint64_t manifestStored = 0, tileBlobs = 0;
