@@ -293,6 +293,16 @@ add_test(NAME render_monaco_labels
          COMMAND loamap-render ${sample_pack} --distance 900 --pitch 40 --width 320 --height 240 --labels on
                  --labels-json ${CMAKE_BINARY_DIR}/test-output/labels.json -o ${CMAKE_BINARY_DIR}/test-output/monaco_labels.png)
 set_tests_properties(render_monaco_labels PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
+add_test(NAME render_monaco_landmarks
+         COMMAND loamap-render ${sample_pack} --distance 1500 --pitch 45 --width 320 --height 240
+                 --landmarks-json ${CMAKE_BINARY_DIR}/test-output/landmarks.json
+                 -o ${CMAKE_BINARY_DIR}/test-output/monaco_landmarks.png)
+set_tests_properties(render_monaco_landmarks PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack
+                                                        FIXTURES_SETUP monaco_landmarks_json)
+add_test(NAME landmarks_json_monaco
+         COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_BINARY_DIR}/test-output/landmarks.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/LandmarksJson.cmake)
+set_tests_properties(landmarks_json_monaco PROPERTIES LABELS unit FIXTURES_REQUIRED monaco_landmarks_json)
 add_test(NAME bench_route_smoke COMMAND loamap-bench ${sample_pack} --frames 4 --width 160 --height 120
                                         --route-from 43.7330,7.4190 --route-to 43.7440,7.4290)
 set_tests_properties(bench_route_smoke PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack

@@ -13,11 +13,13 @@
 #include <loamap/Route.h>
 #include <loamap/testing/RendererInspector.h>
 #include <loamap/testing/TestScenes.h>
+#include <loamap/testing/Tiles.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 using namespace loamap;
@@ -44,6 +46,7 @@ constexpr const char *kUsage =
     "         [--detail-lens X,Y,R[,LOA]] [--camera-lens R] [--lens-soft M]\n"
     "         [--lens-cut feature|fragment] [--lod-reference eye|focus]\n"
     "         [--labels on|off] [--label-size PX] [--pixel-ratio R] [--labels-json FILE]\n"
+    "         [--landmarks-json FILE]\n"
     "         [--pois on|off] [--no-attribution] [--marker LAT,LON [--marker-text T]]\n"
     "         [--path FILE|orbit] [--frames N] [--style FILE|day|night] [--style-doc]\n"
     "  X,Y are local metres (x east, y north) as in loamap-inspect --json; --distance is metres\n"
@@ -120,6 +123,85 @@ Result<std::vector<Camera>> cameraPath(const std::string &spec, const Camera &ba
 
 // The labels of the last frame: [{"text", "kind", "opacity", "bbox_px", "glyphs_px",
 // "angles_deg"}, ...], pixels, y down; angles of each glyph's baseline from +x.
+// A landmark's footprint: the outline of the faces of feature `id` that look up, in the LOA0
+// tiles whose box holds `near` (the longest ring where there are several).
+std::vector<glm::vec2> footprintOf(const pack::PackReader &pack, std::uint32_t id, glm::vec2 near) {
+    const pack::Manifest &m = pack.manifest();
+    for (std::size_t i = 0; i < m.tiles.size(); ++i) {
+        const pack::TileEntry &t = m.tiles[i];
+        if (t.loa != 0 || near.x < t.boundsM[0] || near.y < t.boundsM[1] || near.x > t.boundsM[3] ||
+            near.y > t.boundsM[4])
+            continue;
+        auto blob = pack.tileBlob(i);
+        auto mesh =
+            blob ? testing::decodeTile(*blob) : Result<TileMesh>(fail(ErrorCode::BadFormat, ""));
+        if (!mesh) continue;
+        // Directed edges of the upward faces; an edge met both ways is inside: the rest is the
+        // outline (keys on a millimetre grid, the same point in every triangle).
+        auto key = [](glm::vec3 p) {
+            return std::pair{std::llround(p.x * 1000.0), std::llround(p.y * 1000.0)};
+        };
+        std::map<std::pair<std::pair<long long, long long>, std::pair<long long, long long>>, int>
+            edges;
+        std::map<std::pair<long long, long long>, glm::vec2> at;
+        for (std::size_t k = 0; k + 2 < mesh->indices.size(); k += 3) {
+            const std::uint32_t a = mesh->indices[k];
+            if (mesh->featureIds[a] != id || mesh->normals[a].z < 0.5f) continue;
+            for (int e = 0; e < 3; ++e) {
+                const glm::vec3 p = mesh->positions[mesh->indices[k + std::size_t(e)]];
+                const glm::vec3 q = mesh->positions[mesh->indices[k + std::size_t((e + 1) % 3)]];
+                at[key(p)] = glm::vec2(p);
+                if (key(p) == key(q)) continue;
+                if (auto back = edges.find({key(q), key(p)}); back != edges.end()) {
+                    if (--back->second == 0) edges.erase(back);
+                } else {
+                    ++edges[{key(p), key(q)}];
+                }
+            }
+        }
+        std::map<std::pair<long long, long long>, std::pair<long long, long long>> next;
+        for (const auto &[e, n] : edges)
+            next[e.first] = e.second;
+        std::vector<glm::vec2> best;
+        while (!next.empty()) {
+            std::vector<glm::vec2> ring;
+            auto k = next.begin()->first;
+            for (auto it = next.find(k); it != next.end(); it = next.find(k)) {
+                ring.push_back(at[k]);
+                k = it->second;
+                next.erase(it);
+            }
+            if (ring.size() > best.size()) best = std::move(ring);
+        }
+        if (best.size() >= 3) return best;
+    }
+    return {};
+}
+
+// Every landmark drawn in the last frame: its feature id, scale, displacement and footprint
+// after both (scaled about its centroid, then moved; pack metres), as the shader draws it.
+Result<void> writeLandmarksJson(const std::string &path, const pack::PackReader &pack,
+                                const std::vector<LandmarkState> &landmarks) {
+    std::string json = "[";
+    char buf[96];
+    for (std::size_t i = 0; i < landmarks.size(); ++i) {
+        const LandmarkState &l = landmarks[i];
+        std::snprintf(buf, sizeof buf, "{\"id\": %u, \"scale\": %.4f, \"offset_m\": [%.2f, %.2f], ",
+                      l.featureId, l.scale, l.offsetM.x, l.offsetM.y);
+        json += std::string(i ? ",\n " : "\n ") + buf + "\"footprint_m\": [";
+        const auto ring = footprintOf(pack, l.featureId, l.centreEnu);
+        for (std::size_t k = 0; k < ring.size(); ++k) {
+            const glm::vec2 p = l.centreEnu + l.offsetM + l.scale * (ring[k] - l.centreEnu);
+            std::snprintf(buf, sizeof buf, "%s[%.2f, %.2f]", k ? ", " : "", p.x, p.y);
+            json += buf;
+        }
+        json += "]}";
+    }
+    json += "\n]\n";
+    return writeFileAtomically(
+        path, std::span(reinterpret_cast<const std::uint8_t *>(json.data()), json.size()));
+}
+
 Result<void> writeLabelsJson(const std::string &path, const std::vector<DrawnLabel> &labels) {
     std::string json = "[";
     auto box = [](const std::array<float, 4> &b) {
@@ -169,8 +251,8 @@ std::string numbered(const std::string &output, int i) {
 Result<int> run(int argc, char **argv) {
     auto args = tools::Args::parse(
         argc, argv,
-        tools::withRouteOptions(
-            tools::withViewOptions({"output", "ids", "path", "frames", "labels-json"})),
+        tools::withRouteOptions(tools::withViewOptions(
+            {"output", "ids", "path", "frames", "labels-json", "landmarks-json"})),
         tools::withRouteFlags(tools::withViewFlags({"help", "sheet", "style-doc"})));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
@@ -291,6 +373,11 @@ Result<int> run(int argc, char **argv) {
     if (auto path = args->get("labels-json")) {
         if (!map) return fail(ErrorCode::InvalidArgument, "--labels-json needs a pack");
         if (auto w = writeLabelsJson(*path, inspect(*map).drawnLabels()); !w)
+            return tl::unexpected(w.error());
+    }
+    if (auto path = args->get("landmarks-json")) {
+        if (!map) return fail(ErrorCode::InvalidArgument, "--landmarks-json needs a pack");
+        if (auto w = writeLandmarksJson(*path, *pack, inspect(*map).activeLandmarks()); !w)
             return tl::unexpected(w.error());
     }
     if (auto ids = args->get("ids")) {

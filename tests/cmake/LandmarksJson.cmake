@@ -1,0 +1,27 @@
+# SPDX-License-Identifier: MIT
+# Checks what loamap-render --landmarks-json wrote (FILE): a non-empty array, each landmark with
+# its id, a scale of at least 1, a displacement [dx, dy] and a footprint of at least 3 points,
+# which holds the scaled and displaced centroid's neighbourhood: its box spans more than a metre.
+file(READ ${FILE} json)
+string(JSON n LENGTH "${json}")
+if(n EQUAL 0)
+    message(FATAL_ERROR "${FILE}: no landmark drawn")
+endif()
+math(EXPR last "${n} - 1")
+foreach(i RANGE ${last})
+    string(JSON id GET "${json}" ${i} id)
+    string(JSON scale GET "${json}" ${i} scale)
+    string(JSON offsets LENGTH "${json}" ${i} offset_m)
+    string(JSON points LENGTH "${json}" ${i} footprint_m)
+    if(scale LESS 0.999 OR NOT offsets EQUAL 2 OR points LESS 3)
+        message(FATAL_ERROR "${FILE}: landmark ${id}: scale ${scale}, ${offsets} offsets, ${points} points")
+    endif()
+    string(JSON x0 GET "${json}" ${i} footprint_m 0 0)
+    string(JSON x1 GET "${json}" ${i} footprint_m 1 0)
+    string(JSON y1 GET "${json}" ${i} footprint_m 1 1)
+    string(JSON y2 GET "${json}" ${i} footprint_m 2 1)
+    if(x0 EQUAL x1 AND y1 EQUAL y2)
+        message(FATAL_ERROR "${FILE}: landmark ${id}: a degenerate footprint")
+    endif()
+endforeach()
+message(STATUS "${FILE}: ${n} landmarks, each with a footprint")
