@@ -93,8 +93,8 @@ std::uint64_t GroundPass::draw(const gl::Program &program, const glm::vec4 &colo
     program.set("u_horizon", horizon);
     program.set("u_extent", glm::vec4(float(mBounds[0]), float(mBounds[1]), float(mBounds[2]),
                                       float(mBounds[3])));
-    // Beyond the box the land fades out over half the extent's longer side.
-    program.set("u_fadeM", float(0.5 * std::max(mBounds[2] - mBounds[0], mBounds[3] - mBounds[1])));
+    // Beyond the box the land fades out over a sixth of the extent's longer side.
+    program.set("u_fadeM", float(std::max(mBounds[2] - mBounds[0], mBounds[3] - mBounds[1]) / 6.0));
     gl::setPassState(gl::PassState::Background);
     gl::drawTriangles(mMesh.vao, mMesh.indexCount);
     gl::setPassState(gl::PassState::Opaque);
