@@ -21,8 +21,8 @@ struct Rgb {
     int r, g, b;
 };
 Rgb at(const std::vector<std::uint8_t> &px, glm::dvec2 p) {
-    // Read-back rows run bottom up (GL's); screen y runs down.
-    const int x = int(std::lround(p.x)), y = H - 1 - int(std::lround(p.y));
+    // readRgba gives the rows top down, as screen y runs.
+    const int x = int(std::lround(p.x)), y = int(std::lround(p.y));
     const std::size_t i = (std::size_t(y) * W + std::size_t(x)) * 4;
     return {px[i], px[i + 1], px[i + 2]};
 }
