@@ -6,7 +6,7 @@ precision mediump float;
 
 uniform vec4 u_colour;        // MapStyle: the ground kind's colour
 uniform vec4 u_water;         // MapStyle: the water kind's colour
-uniform vec4 u_horizon;       // what the land beyond the extent fades into (the clear colour)
+uniform vec4 u_horizon;       // what the land beyond the extent fades into: the clear colour
 uniform highp vec4 u_extent;  // the pack's box x0, y0, x1, y1 (ENU m)
 uniform highp float u_fadeM;  // how far beyond the box the land fades out
 // The pack's EDGE: 128 samples counter-clockwise around the box from (x0, y0), a quarter per
@@ -52,6 +52,8 @@ void main() {
     vec3 c = u_colour.rgb;
     // Water lit as the pack's water is (flat, facing up); the land is paper, unlit.
     if (d > 0.0) c = mix(c, loamapLight(vec3(0.0, 0.0, 1.0), u_water.rgb), edgeWater(p));
-    c = mix(c, u_horizon.rgb, smoothstep(0.0, u_fadeM, d));
+    // Into the clear colour, or in the bent views the fog (their sky's horizon).
+    vec3 away = u_fog.a > 0.0 ? u_fog.rgb : u_horizon.rgb;
+    c = mix(c, away, smoothstep(0.0, u_fadeM, d));
     o_color = vec4(loamapFog(c, v_positionEnu), 1.0);
 }

@@ -29,12 +29,18 @@ GroundGrid groundGrid(const std::array<double, 4> &b, int cells) {
     return g;
 }
 
+double groundFadeM(const std::array<double, 4> &b) {
+    return std::max(b[2] - b[0], b[3] - b[1]) / 6.0;
+}
+
 GroundGrid groundBeyond(const std::array<double, 4> &b, int rings, int segments) {
     GroundGrid g;
     const double side = std::max(b[2] - b[0], b[3] - b[1]);
     if (!(side > 0.0) || rings < 1 || segments < 1) return g;
-    // Ring k lies `gap(k)` beyond the box: 0 at k = 0, growing by a constant factor.
-    const double first = side / 50.0, growth = std::pow(200.0 * 50.0, 1.0 / double(rings - 1));
+    // Ring k lies `gap(k)` beyond the box: 0 at k = 0, then from a fiftieth of the side to
+    // twice the fade by a constant factor.
+    const double first = side / 50.0;
+    const double growth = std::pow(2.0 * groundFadeM(b) / first, 1.0 / std::max(1, rings - 1));
     auto gap = [&](int k) { return k == 0 ? 0.0 : first * std::pow(growth, double(k - 1)); };
     const int perRing = 4 * segments;
     for (int k = 0; k <= rings; ++k) {
@@ -93,8 +99,7 @@ std::uint64_t GroundPass::draw(const gl::Program &program, const glm::vec4 &colo
     program.set("u_horizon", horizon);
     program.set("u_extent", glm::vec4(float(mBounds[0]), float(mBounds[1]), float(mBounds[2]),
                                       float(mBounds[3])));
-    // Beyond the box the land fades out over a sixth of the extent's longer side.
-    program.set("u_fadeM", float(std::max(mBounds[2] - mBounds[0], mBounds[3] - mBounds[1]) / 6.0));
+    program.set("u_fadeM", float(groundFadeM(mBounds)));
     gl::setPassState(gl::PassState::Background);
     gl::drawTriangles(mMesh.vao, mMesh.indexCount);
     gl::setPassState(gl::PassState::Opaque);

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The ground under the city: without it the clear colour shows through every gap
 // between blocks and every squeeze zone cut around a landmark. A flat grid over the pack's
-// extent, fine enough to follow the non-linear bend, and beyond it land or water to the horizon
-// (what the pack says lies at each stretch of its edge) fading into the clear colour (the city
-// does not float on a slab),
+// extent, fine enough to follow the non-linear bend, and beyond it land or water (what the pack
+// says lies at each stretch of its edge) fading into the clear colour, or the fog of the bent
+// views (the city does not float on a slab),
 // drawn after the sky and before everything else, without depth: whatever the city draws lies
 // on it. A pack with terrain needs none (the terrain is the ground).
 #pragma once
@@ -27,10 +27,14 @@ GroundGrid groundGrid(const std::array<double, 4> &boundsM, int cells);
 /** Grid cells per side for an extent: about 20 m each, between 8 and 128. */
 int groundCells(const std::array<double, 4> &boundsM);
 
-/** The land beyond the extent, to the horizon: `rings` rings around the box, each side cut in
- *  `segments`, the gaps growing geometrically from a fiftieth of the extent's longer side to
- *  about 200 of them (fine enough near the box to follow the bend, coarse far away). */
-GroundGrid groundBeyond(const std::array<double, 4> &boundsM, int rings = 24, int segments = 8);
+/** How far beyond the box the land fades out: a sixth of the extent's longer side. */
+double groundFadeM(const std::array<double, 4> &boundsM);
+
+/** The land beyond the extent, as far as it fades: `rings` rings around the box, each side cut
+ *  in `segments`, the gaps growing geometrically from a fiftieth of the extent's longer side to
+ *  twice the fade (fine near the box to follow the bend; past them the ground would be the
+ *  colour it fades into, so nothing is drawn there). */
+GroundGrid groundBeyond(const std::array<double, 4> &boundsM, int rings = 8, int segments = 8);
 
 class GroundPass {
   public:
