@@ -84,7 +84,7 @@ TEST(PackFormatTest, GoldenHeaderBytes) {
     const auto p = tinyPack();
     ASSERT_GE(p.size(), kHeaderSize);
     const std::uint8_t expected[16] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', 0,
-                                       6,   0,   0,   0,   64,  0,   0,   0};
+                                       7,   0,   0,   0,   64,  0,   0,   0};
     EXPECT_EQ(std::memcmp(p.data(), expected, 16), 0);
     std::uint64_t fileSize = 0;
     std::memcpy(&fileSize, p.data() + 16, 8);

@@ -4,6 +4,7 @@
 #include "PackFixtures.h"
 #include "io/OsmReader.h"
 #include "model/model.h"
+#include "features/roadnetwork.h"
 #include "pack/RoadColumns.h"
 #include "pipeline/pipeline.h"
 
@@ -171,4 +172,39 @@ TEST(RoadNetworkTest, TheSampleCitysHighwaysWithTheirJunctions) {
     EXPECT_GT(onewayRoads, 0u);
     EXPECT_GT(drawn, s.roads / 4); // footways and service roads are in the network, not drawn
     EXPECT_LT(drawn, s.roads);
+}
+
+// Ways meet only where they share a point; the half-metre grid the pack stores nodes on does
+// not join two ways that pass 20 cm apart, and two points of one way that it puts in one place
+// become one node (the way keeps its ends and its junctions).
+TEST(RoadNetworkTest, TheCoarseGridJoinsNoWaysAndDropsNoJunction) {
+    prep::SourceData data;
+    data.boundsM = {-100, -100, 100, 100};
+    prep::Road a; // west-east, a point 20 cm after the junction, then on east
+    a.osmId = 1, a.styleClass = 3, a.weight = 3;
+    a.line = {{-50, 0}, {0, 0}, {0.2, 0}, {50, 0}};
+    prep::Road b; // north from the junction
+    b.osmId = 2, b.styleClass = 3, b.weight = 3;
+    b.line = {{0, 0}, {0, 50}};
+    prep::Road c; // passes 20 cm south of a's last point without meeting it
+    c.osmId = 3, c.styleClass = 3, c.weight = 3;
+    c.line = {{50, -0.2}, {50, -50}};
+    data.roads = {a, b, c};
+    const RoadNetwork n = prep::buildRoadNetwork(data, {});
+    ASSERT_EQ(n.roads.size(), 3u);
+    auto roadOf = [&](std::int64_t osm) {
+        for (const NetworkRoad &r : n.roads)
+            if (r.osmId == osm) return r;
+        return NetworkRoad{};
+    };
+    const NetworkRoad ra = roadOf(1), rb = roadOf(2), rc = roadOf(3);
+    ASSERT_EQ(ra.nodes.size(), 3u); // (0, 0) and (0.2, 0) are one node on the grid
+    ASSERT_EQ(rb.nodes.size(), 2u);
+    ASSERT_EQ(rc.nodes.size(), 2u);
+    EXPECT_EQ(ra.nodes[1], rb.nodes[0]); // the junction stays
+    EXPECT_NE(ra.nodes[2], rc.nodes[0]); // c does not join a, though both lie at (50, 0)
+    EXPECT_EQ(n.nodesM[ra.nodes[2]], n.nodesM[rc.nodes[0]]);
+    for (const NetworkRoad &r : n.roads)
+        for (std::size_t i = 1; i < r.nodes.size(); ++i)
+            EXPECT_NE(n.nodesM[r.nodes[i - 1]], n.nodesM[r.nodes[i]]) << "a zero-length edge";
 }

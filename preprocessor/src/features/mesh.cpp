@@ -206,6 +206,14 @@ const ItemMesh &withTriangles(const ItemMesh &m, ItemMesh &scratch) {
     return scratch;
 }
 
+ItemMesh partTriangles(const ItemMesh &m, const PrismPart &part) {
+    ItemMesh out;
+    trianglesOf(out, part);
+    out.featureId = m.featureId, out.firstLoa = m.firstLoa, out.lastLoa = m.lastLoa;
+    out.casingOf = m.casingOf, out.boundsM = m.boundsM;
+    return out;
+}
+
 void shareItemSummaries(Scene &sc, const Split &split) {
     if (split.size() <= 1) return;
     // Rank 0 alone holds the other ranks' items (it plans the tiles): the summaries go there,

@@ -116,6 +116,10 @@ struct Scene {
  *  triangles (not its prisms: what the mesh codecs and the bounds read). */
 const ItemMesh &withTriangles(const ItemMesh &m, ItemMesh &scratch);
 
+/** The triangles of one prism part of `m`, as withTriangles makes them, with `m`'s ids and
+ *  bounds: for a codec that stores the other parts as prisms. */
+ItemMesh partTriangles(const ItemMesh &m, const PrismPart &part);
+
 /** Extrudes `polygon` between `baseM` and `topM`: walls facing out and a flat roof. */
 void extrude(ItemMesh &mesh, const Polygon &polygon, float baseM, float topM,
              bool withBottom = false);

@@ -12,6 +12,7 @@
 #include <loamap/pack/Format.h>
 
 #include <map>
+#include <numeric>
 
 namespace loamap::prep {
 
@@ -19,6 +20,44 @@ namespace {
 
 bool inside(const std::array<double, 4> &b, glm::dvec2 p) {
     return p.x >= b[0] && p.y >= b[1] && p.x <= b[2] && p.y <= b[3];
+}
+
+// Two nodes one after the other on a road that the pack's grid puts in one place become one
+// (contracting an edge keeps every connection), renumbered in the order roads first name
+// them; a road left with fewer than two nodes goes.
+void contractCoincident(pack::RoadNetwork &net) {
+    std::vector<std::uint32_t> root(net.nodesM.size());
+    std::iota(root.begin(), root.end(), 0u);
+    auto find = [&](std::uint32_t a) {
+        while (root[a] != a)
+            a = root[a] = root[root[a]];
+        return a;
+    };
+    bool any = false;
+    for (const pack::NetworkRoad &r : net.roads)
+        for (std::size_t i = 1; i < r.nodes.size(); ++i)
+            if (net.nodesM[r.nodes[i - 1]] == net.nodesM[r.nodes[i]]) {
+                const std::uint32_t a = find(r.nodes[i - 1]), b = find(r.nodes[i]);
+                if (a != b) root[std::max(a, b)] = std::min(a, b), any = true;
+            }
+    if (!any) return;
+    constexpr std::uint32_t kNone = ~0u;
+    std::vector<std::uint32_t> number(net.nodesM.size(), kNone);
+    std::vector<std::array<float, 2>> nodes;
+    std::vector<pack::NetworkRoad> roads;
+    for (pack::NetworkRoad &r : net.roads) {
+        std::vector<std::uint32_t> kept;
+        for (std::uint32_t n : r.nodes) {
+            std::uint32_t &k = number[find(n)];
+            if (k == kNone) k = std::uint32_t(nodes.size()), nodes.push_back(net.nodesM[n]);
+            if (kept.empty() || kept.back() != k) kept.push_back(k);
+        }
+        if (kept.size() < 2) continue;
+        r.nodes = std::move(kept);
+        roads.push_back(std::move(r));
+    }
+    net.nodesM = std::move(nodes);
+    net.roads = std::move(roads);
 }
 
 } // namespace
@@ -36,13 +75,18 @@ pack::RoadNetwork buildRoadNetwork(const SourceData &data,
                               std::max<int>(it->second.second, f.lastLoa)};
         }
     pack::RoadNetwork net;
-    std::map<std::pair<std::int64_t, std::int64_t>, std::uint32_t> nodeAt; // 10 cm grid
+    // Ways meet where their points coincide to kNodeKeyM; the node lies where the pack stores
+    // it, on the coarser kRoadQuantumM grid (two nodes may share a place there and stay two).
+    constexpr double kNodeKeyM = 0.1;
+    std::map<std::pair<std::int64_t, std::int64_t>, std::uint32_t> nodeAt;
     using Key = std::pair<std::int64_t, std::int64_t>;
+    auto stored = [](std::int64_t k) {
+        return float(double(std::llround(double(k) * kNodeKeyM / pack::kRoadQuantumM)) *
+                     pack::kRoadQuantumM);
+    };
     auto node = [&](const Key &key) {
         auto [it, added] = nodeAt.try_emplace(key, std::uint32_t(net.nodesM.size()));
-        if (added)
-            net.nodesM.push_back({float(double(key.first) * pack::kRoadQuantumM),
-                                  float(double(key.second) * pack::kRoadQuantumM)});
+        if (added) net.nodesM.push_back({stored(key.first), stored(key.second)});
         return it->second;
     };
     const auto order = spatialOrder(data.roads, data.boundsM, [](const Road &r) {
@@ -80,12 +124,12 @@ pack::RoadNetwork buildRoadNetwork(const SourceData &data,
                 flush();
                 continue;
             }
-            const Key k{std::llround(p.x / pack::kRoadQuantumM),
-                        std::llround(p.y / pack::kRoadQuantumM)};
+            const Key k{std::llround(p.x / kNodeKeyM), std::llround(p.y / kNodeKeyM)};
             if (keys.empty() || keys.back() != k) keys.push_back(k);
         }
         flush();
     }
+    contractCoincident(net);
     if (terrain)
         for (const auto &p : net.nodesM)
             net.nodeHeightsM.push_back(float(terrain->sample(p[0], p[1])));

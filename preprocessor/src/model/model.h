@@ -94,7 +94,12 @@ struct ReadStats {
     std::uint64_t areas = 0;
 };
 
-/** What every input reader produces (OSM today; CityJSON next), in the pack's local frame:
+/** The plan quantum, as a share of the source's positional error (taken as a standard
+ *  deviation per axis), that adds 1 % to it: rounding to a grid of step q adds a uniform error
+ *  of variance q^2 / 12, and sqrt(1 + q^2 / 12) <= 1.01 holds for q <= 0.49. */
+inline constexpr double kQuantumPerAccuracy = 0.49;
+
+/** What every input reader produces (OSM, CityJSON), in the pack's local frame:
  *  the neutral input of the pipeline. A new format is one reader file plus one row in
  *  io/Readers.cpp. */
 struct SourceData {
@@ -112,9 +117,9 @@ struct SourceData {
     /** Surfaces that bound cells at the finest road weight (1) but are not drawn: the road and
      *  square surfaces of a 3D city model, which has no centrelines (CityJSON). */
     std::vector<Polygon> barriers;
-    /** How closely the source places what it maps (m, 0: unknown): the finest plan quantum
-     *  the pack needs is a fifth of it (OSM, traced from aerial imagery: 1 m; a surveyed 3D
-     *  city model: 0.25 m). */
+    /** How closely the source places what it maps (m, 0: unknown; OSM, traced from aerial
+     *  imagery: 1 m; a surveyed 3D city model: 0.25 m): the finest plan quantum the pack
+     *  needs is kQuantumPerAccuracy of it. */
     double positionAccuracyM = 0.0;
     ReadStats stats;
 };

@@ -132,9 +132,10 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
             for (const auto &[span, items] : spans) {
                 if (span.first != loa) continue;
                 // Plan quantum: a quarter of the first LOA's pixel tolerance, and no finer than
-                // a fifth of the source's accuracy (LOA0: 20 cm for OSM footprints).
-                const double quantum = std::max({s.prismQuantumM, 0.2 * data.positionAccuracyM,
-                                                 0.25 * toleranceOf(scene.scale, span.first, s)});
+                // what adds 1 % to the source's positional error (LOA0: 49 cm for OSM).
+                const double quantum =
+                    std::max({s.prismQuantumM, kQuantumPerAccuracy * data.positionAccuracyM,
+                              0.25 * toleranceOf(scene.scale, span.first, s)});
                 if (auto r = tileSpan(items, span.first, span.second, data.boundsM, s, tiles,
                                       std::round(quantum * 1e6) / 1e6, split);
                     !r)

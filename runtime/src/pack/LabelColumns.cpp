@@ -53,7 +53,7 @@ std::vector<std::uint8_t> encodeLabels(const std::vector<Label> &labels) {
         std::int64_t p[3] = {0, 0, 0};
         for (const auto &pt : l.pointsM)
             for (int k = 0; k < 3; ++k) {
-                const std::int64_t v = q(pt[std::size_t(k)], kRoadQuantumM);
+                const std::int64_t v = q(pt[std::size_t(k)], kLabelQuantumM);
                 w.z(v - p[k]);
                 p[k] = v;
             }
@@ -155,7 +155,7 @@ Result<std::vector<Label>> decodeLabels(std::span<const std::uint8_t> payload, s
                 if (!within(d, 2 * kMaxCoordinate)) return bad("point out of range");
                 p[k] += d;
                 if (!within(p[k], kMaxCoordinate)) return bad("point out of range");
-                pt[std::size_t(k)] = float(double(p[k]) * kRoadQuantumM);
+                pt[std::size_t(k)] = float(double(p[k]) * kLabelQuantumM);
             }
         if (r.failed()) return bad("section ends inside a label");
     }

@@ -12,6 +12,7 @@ namespace {
 constexpr std::int64_t kMaxCoordinate = std::int64_t(1) << 40; // in quanta: far beyond a city
 
 std::int64_t quantize(float m) { return std::llround(double(m) / kRoadQuantumM); }
+std::int64_t quantizeHeight(float m) { return std::llround(double(m) / kRoadHeightQuantumM); }
 
 bool within(std::int64_t v, std::int64_t limit) { return v > -limit && v < limit; }
 
@@ -72,7 +73,7 @@ std::vector<std::uint8_t> encodeRoadNetwork(const RoadNetwork &n) {
         w.z(qx - x), w.z(qy - y);
         x = qx, y = qy;
         if (!heights) return;
-        const std::int64_t qz = quantize(n.nodeHeightsM[k]);
+        const std::int64_t qz = quantizeHeight(n.nodeHeightsM[k]);
         w.z(qz - z);
         z = qz;
     };
@@ -132,12 +133,12 @@ Result<RoadNetwork> decodeRoadNetwork(std::span<const std::uint8_t> payload, std
         at.push_back({x, y});
         out.nodesM.push_back({float(double(x) * kRoadQuantumM), float(double(y) * kRoadQuantumM)});
         if (!heights) return !r.failed();
-        constexpr std::int64_t kMaxHeight = 200000; // quanta: 20 km
+        constexpr std::int64_t kMaxHeight = 200000; // decimetres: 20 km
         const std::int64_t dz = r.z();
         if (!within(dz, 2 * kMaxHeight)) return false;
         z += dz;
         if (!within(z, kMaxHeight)) return false;
-        out.nodeHeightsM.push_back(float(double(z) * kRoadQuantumM));
+        out.nodeHeightsM.push_back(float(double(z) * kRoadHeightQuantumM));
         return !r.failed();
     };
     out.roads.resize(count);

@@ -239,16 +239,23 @@ Result<EncodedMesh> encodePrisms(const std::vector<const ItemMesh *> &items, dou
             parts.push_back(p.isLine() ? Quantized{} : quantize(p, quantumXyM));
             ok = ok && parts.back().has_value();
         }
-        if (!ok) {
+        // Triangles that are the prisms' own: a part that does not quantize goes as its own
+        // mesh, the rest as prisms. Otherwise the whole item is a mesh.
+        const bool partwise = m->geo().trianglesLeftOut && !m->geo().prisms.empty();
+        if (!ok && !partwise) {
             ItemMesh scratch;
             if (m->hasIndices()) s.mesh(withTriangles(*m, scratch));
             continue;
         }
-        for (std::size_t i = 0; i < parts.size(); ++i)
-            if (m->geo().prisms[i].isLine())
-                s.road(m->featureId, m->geo().prisms[i]);
-            else
-                s.prism(m->featureId, m->geo().prisms[i], *parts[i]);
+        for (std::size_t i = 0; i < parts.size(); ++i) {
+            const PrismPart &part = m->geo().prisms[i];
+            if (part.isLine())
+                s.road(m->featureId, part);
+            else if (parts[i])
+                s.prism(m->featureId, part, *parts[i]);
+            else if (const ItemMesh one = partTriangles(*m, part); one.hasIndices())
+                s.mesh(one);
+        }
     }
     pack::VarintWriter head;
     head.v(std::uint64_t(std::llround(quantumXyM * 1e6)));

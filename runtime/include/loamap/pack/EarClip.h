@@ -17,7 +17,7 @@ namespace loamap::pack {
 using IntPoint = std::array<std::int64_t, 2>;
 
 /** Polygons above this many vertices are not ear-clipped (O(n^2)): their caps are stored. */
-inline constexpr std::size_t kMaxEarClipVertices = 1024;
+inline constexpr std::size_t kMaxEarClipVertices = 4096;
 
 /** Triangles (index triples into `ring`, counter-clockwise) of a counter-clockwise ring;
  *  a collinear vertex goes with a zero-area triangle. Empty when the ring is too large or

@@ -15,8 +15,9 @@ namespace loamap::pack {
 inline constexpr char kMagic[8] = {'L', 'O', 'A', 'P', 'A', 'C', 'K', '\0'};
 /** 2: FEAT.lastLoa; 3: road outline style classes; 4: tiles span LOAs (each thing stored
  *  once), LOAMAP_prisms city tiles, KHR_draco / EXT_meshopt mesh tiles; 5: POI and charset
- *  labels, the POIS and ATTR sections. */
-inline constexpr std::uint32_t kFormatVersion = 6;
+ *  labels, the POIS and ATTR sections; 6: LZMA2 streams, road centre lines in LOAMAP_prisms, the
+ *  EDGE section; 7: road nodes on a half-metre grid, feature bounds on a half-metre grid. */
+inline constexpr std::uint32_t kFormatVersion = 7;
 
 /** Builds a little-endian FourCC, e.g. fourcc("LOAS"). */
 constexpr std::uint32_t fourcc(const char (&s)[5]) {
@@ -178,8 +179,8 @@ inline constexpr std::uint8_t kFeatureKindCount = 9;
  *  relations negative, 0 none); v name length (UTF-8, the names in feature order at the start
  *  of the string section). */
 inline constexpr std::uint32_t kSectionFeatures = fourcc("FEAT");
-/** Bounds are widened outward to a quarter metre, below OSM's positional accuracy. */
-inline constexpr double kFeatureBoundsQuantumM = 0.25;
+/** Bounds are widened outward to half a metre, half OSM's positional accuracy. */
+inline constexpr double kFeatureBoundsQuantumM = 0.5;
 inline constexpr double kFeatureHeightQuantumM = 0.01;
 inline constexpr std::uint8_t kFeatureFlagLandmark = 1;
 /** A finer version of the same source object is stored for the LOAs before `loa`. */
@@ -227,11 +228,15 @@ inline constexpr std::size_t kTerrainRecordSize = 32;
  *  (kRoadFlagOneway*, kRoadFlagRoundabout), u8 first LOA, u8 last LOA (first 0xFF: not
  *  drawn), v name length + UTF-8 bytes, v ref length + bytes, v point count (>= 2), then per
  *  point v back: 0 for the next new node, followed by z dx, z dy (kRoadQuantumM, from the
- *  previous point, across roads; the first from (0, 0)) and with heights z dz (the ground under
+ *  previous point, across roads; the first from (0, 0)) and with heights z dz
+ *  (kRoadHeightQuantumM; the ground under
  *  it, from the previous new node's; the first from 0); else the node `back` places before the
  *  next new one. Nodes no road names follow the roads, each as a new node. */
 inline constexpr std::uint32_t kSectionRoads = fourcc("ROAD");
-inline constexpr double kRoadQuantumM = 0.1;
+/** Road nodes lie on a half-metre grid (half OSM's positional accuracy); their heights on
+ *  a decimetre grid. */
+inline constexpr double kRoadQuantumM = 0.5;
+inline constexpr double kRoadHeightQuantumM = 0.1;
 inline constexpr std::uint8_t kRoadFlagOnewayForward = 1;  ///< drive along the points only
 inline constexpr std::uint8_t kRoadFlagOnewayBackward = 2; ///< drive against them only
 inline constexpr std::uint8_t kRoadFlagRoundabout = 4;     ///< part of a roundabout
@@ -245,12 +250,13 @@ inline constexpr std::uint32_t kMaxRoadText = 1024; ///< bytes of a name or ref
  *  label u8 kind (LabelKind), u8 rank, v feature id + 1 (0: none), v text length + UTF-8
  *  (<= kMaxLabelText), v glyph count (<= kMaxLabelGlyphs), per glyph v atlas glyph, z x, z y
  *  (1/16 px at the atlas' emPx, x from the previous glyph's), v advance (1/16 px), v point
- *  count (1..kMaxLabelPoints), points z dx, z dy, z dz (kRoadQuantumM, from the previous
+ *  count (1..kMaxLabelPoints), points z dx, z dy, z dz (kLabelQuantumM, from the previous
  *  point; the first from 0); or, for a street made of the network's roads (ROAD), v 0, v run
  *  count, per run v (zigzag(road index - the previous run's, the first from 0) << 1 | 1 when
  *  walked against the road's points): the points are the roads' nodes in that order (a node
  *  shared by two runs once), z the node height (0 without). */
 inline constexpr std::uint32_t kSectionLabels = fourcc("LABL");
+inline constexpr double kLabelQuantumM = 0.1;
 /** The glyph atlas the labels use (0 or 1 section, count = glyphs): varints v width,
  *  v height (<= kMaxAtlasSide), v emPx * 16, v spreadPx * 16, per glyph v x, v y, v width,
  *  v height, z left, z top; then width * height bytes, row 0 at the top: each pixel's level
