@@ -101,6 +101,8 @@ add_executable(loamap_prep_tests
     unit/CoastTest.cpp
     unit/CellWindowsTest.cpp
     unit/CompactPackTest.cpp
+    unit/LoaReachTest.cpp
+    unit/SkylineTest.cpp
     unit/EarClipTest.cpp
     unit/LeftOutTrianglesTest.cpp
     unit/FuzzReplayTest.cpp

@@ -34,7 +34,7 @@ TEST(CApiGLTest, OpenRenderPickDestroy) {
     uint32_t loas = 0;
     double lat = 0, lon = 0;
     ASSERT_EQ(loamap_pack_info(pack, &loas, &lat, &lon), LOAMAP_OK);
-    EXPECT_GE(loas, 4u);
+    EXPECT_GE(loas, 3u); // buildings, blocks and districts: the LOAs a camera sees
     EXPECT_NEAR(lat, 43.74, 0.05);
     loamap_renderer *r = nullptr;
     ASSERT_EQ(loamap_renderer_create(pack, &r), LOAMAP_OK) << loamap_last_error();
@@ -232,7 +232,7 @@ TEST(CApiGLTest, APackOpensFromARangeOfALargerFile) {
         << loamap_last_error();
     uint32_t loas = 0;
     ASSERT_EQ(loamap_pack_info(pack, &loas, nullptr, nullptr), LOAMAP_OK);
-    EXPECT_GE(loas, 4u);
+    EXPECT_GE(loas, 3u); // buildings, blocks and districts: the LOAs a camera sees
     loamap_pack_destroy(pack);
     EXPECT_NE(loamap_pack_open_fd(fd, 5000, int64_t(packBytes.size()), "apk-like", &pack),
               LOAMAP_OK); // one byte off: not a pack

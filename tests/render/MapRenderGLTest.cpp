@@ -80,11 +80,16 @@ TEST_F(MapRenderGLTest, ExpectedLoaAtNearMidAndFarDistances) {
     auto map = MapRenderer::create(monaco(), o);
     ASSERT_TRUE(map) << map.error().describe();
     const auto &m = (*map)->manifest();
+    ASSERT_GE(m.loas.size(), 3u);
     for (std::uint32_t loa : {0u, 1u, 2u}) {
         const auto r = inspect(**map).loaRange(loa);
         // LOA0: the middle of its full range; coarser LOAs (whose ranges come from the data and
-        // reach far): just past their full start, where the city still fills the centre.
-        const double d = loa == 0 ? 0.5 * (r[1] + r[2]) : r[1] + 0.1 * (r[2] - r[1]);
+        // reach far): just past their full start, where the city still fills the centre (the
+        // last LOA's range has no end).
+        const bool last = loa + 1 == m.loas.size();
+        const double d = loa == 0 ? 0.5 * (r[1] + r[2])
+                         : last   ? 1.1 * r[1]
+                                  : r[1] + 0.1 * (r[2] - r[1]);
         (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), d, 60.0, 0.0));
         const auto ids = inspect(**map).renderIds(W, H);
         // Buildings and blocks near the image centre (objects at about distance d).

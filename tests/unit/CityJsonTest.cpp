@@ -31,6 +31,7 @@ Settings settings() {
     Settings s;
     s.threads = 1;
     s.labels = false;
+    s.allLoas = true; // the cells' hierarchy on small models: also the LOAs beyond the reach
     return s;
 }
 

@@ -217,10 +217,12 @@ TEST(CompactPackTest, EveryItemIsStoredOnceAndLoasGetCheaper) {
                 EXPECT_EQ(f.lastLoa, m.tiles[t].lastLoa) << file << " feature " << id;
             }
         }
-        // Triangles drawn per LOA: the coarsest <= 5 % of LOA0, LOA2 and up <= half of it.
+        // Triangles drawn per LOA: fewer at each coarser LOA, LOA2 and up <= half of LOA0.
         const auto &per = c.pack.report.perLoa;
         ASSERT_EQ(per.size(), m.loas.size());
-        EXPECT_LE(per.back().triangles, per[0].triangles / 20) << file;
+        ASSERT_GE(per.size(), 2u);
+        for (std::size_t k = 1; k < per.size(); ++k)
+            EXPECT_LT(per[k].triangles, per[k - 1].triangles) << file << " LOA" << k;
         for (std::size_t k = 2; k < per.size(); ++k)
             EXPECT_LE(per[k].triangles, per[0].triangles / 2) << file << " LOA" << k;
         // Versions of one road chain without gaps or overlaps, flagged at their joins.

@@ -75,6 +75,7 @@ SourceData grid() {
 Settings settings() {
     Settings s;
     s.builtUpThreshold = 0.0; // whole-cell blocks unless a test turns the rule on
+    s.allLoas = true;         // the hierarchy's mechanics: also the LOAs beyond the reach
     return s;
 }
 

@@ -49,7 +49,7 @@ void checkCity(const City &c) {
     auto reader = pack::PackReader::fromBytes(c.bytes);
     ASSERT_TRUE(reader) << reader.error().describe();
     const pack::Manifest &m = reader->manifest();
-    ASSERT_GE(m.loas.size(), 4u);
+    ASSERT_GE(m.loas.size(), 2u); // those a camera sees (LoaReachTest)
     // Every LOA non-empty and coarser than the one below.
     for (std::size_t k = 0; k < m.loas.size(); ++k) {
         EXPECT_GT(m.loas[k].itemCount, 0u) << "LOA" << k;
@@ -173,7 +173,7 @@ TEST(RealCityTest, BboxClipsToTheBox) {
     EXPECT_LT(d->boundsM[3] - d->boundsM[1], 1200.0);
     auto b = buildPackFromData(*d, s, {});
     ASSERT_TRUE(b);
-    EXPECT_GE(b->manifest.loas.size(), 3u);
+    EXPECT_GE(b->manifest.loas.size(), 2u); // buildings and blocks, at least
 }
 
 TEST(RealCityTest, ExtraLandmarkIdsAreHonoured) {

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The road network in the pack: the ROAD section round-trips, rejects corrupt
 // bytes at every length, and carries the sample city's highways with their junctions.
+#include "features/roadnetwork.h"
+
 #include "PackFixtures.h"
 #include "io/OsmReader.h"
 #include "model/model.h"
-#include "features/roadnetwork.h"
 #include "pack/RoadColumns.h"
 #include "pipeline/pipeline.h"
 

@@ -167,7 +167,9 @@ TEST(SplitTest, AResultThatDoesNotDecodeOnTheWriterIsAnError) {
 
 TEST(SplitTest, StraddlingCityGivesTheSameCellsLandmarksAndHierarchyOnAnyRankCount) {
     const SourceData data = straddlingCity();
-    const Generalization one = generalize(data, settings());
+    Settings every = settings();
+    every.allLoas = true; // the whole hierarchy, also the LOAs beyond the reach
+    const Generalization one = generalize(data, every);
     ASSERT_GE(one.cellLoas.size(), 3u);
     ASSERT_GE(one.landmarks.size(), 10u);
     bool someLevel = false;
@@ -183,7 +185,7 @@ TEST(SplitTest, StraddlingCityGivesTheSameCellsLandmarksAndHierarchyOnAnyRankCou
         const auto all = onRanks<Ran>(ranks, [&](const Split &split) {
             SourceData mine = data;
             keepOwnShards(mine, split);
-            Ran ran{generalize(mine, settings(), split), holdingOf(split).buildings};
+            Ran ran{generalize(mine, every, split), holdingOf(split).buildings};
             return ran;
         });
         for (int r = 0; r < ranks; ++r) {

@@ -2,6 +2,7 @@
 #include "Viewer.h"
 
 #include <loamap/Names.h>
+#include <loamap/pack/Format.h>
 #include <loamap/testing/GlFrame.h>
 #include <loamap/testing/RendererInspector.h>
 
@@ -40,7 +41,7 @@ Viewer::Viewer(std::unique_ptr<MapRenderer> map, const OrbitView &home,
     const double extent = std::max({b[2] - b[0], b[3] - b[1], 100.0});
     CameraLimits limits;
     limits.minDistanceM = 20.0;
-    limits.maxDistanceM = std::max(4.0 * extent, home.distanceM);
+    limits.maxDistanceM = std::max(pack::kReachExtents * extent, home.distanceM);
     limits.minPitchDeg = 5.0;
     limits.lookAtBoundsM = std::array<double, 4>{b[0], b[1], b[2], b[3]};
     mController = CameraController(home, limits);

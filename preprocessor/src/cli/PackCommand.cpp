@@ -41,6 +41,9 @@ constexpr OptionSpec kOptions[] = {
     {"loa-ranges", "D1,D2,...",
      "distances (m) at which LOA 1, 2, ... take over (default: from the data; a shorter list "
      "goes on by x2.2)"},
+    {"all-loas", nullptr,
+     "store every LOA the cells make, also those that take over beyond 4 of the extent's "
+     "longer sides, where no camera of the viewer goes (default: only those a camera sees)"},
     {"max-tile-triangles", "N", "quadtree split threshold (60000)"},
     {"quantization", "BITS", "mesh codec position bits, 8..24 (14)"},
     {"codec", "draco|meshopt",
@@ -261,6 +264,7 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
                         "--bbox must be LON0,LAT0,LON1,LAT1 with LON0<LON1, LAT0<LAT1");
         s.bboxDeg = std::array<double, 4>{(*b)[0], (*b)[1], (*b)[2], (*b)[3]};
     }
+    s.allLoas = args->has("all-loas");
     if (auto r = args->get("loa-ranges")) {
         double previous = 0.0;
         for (std::size_t at = 0; at <= r->size();) {

@@ -79,7 +79,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         if (onProgress) onProgress(f);
     };
     Generalization g;
-    const std::vector<int> thresholds = weightThresholds(data);
+    std::vector<int> thresholds = weightThresholds(data);
 
     const int threads = resolveThreads(s.threads);
 
@@ -110,6 +110,14 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
         g.landmarks = detectLandmarks(data, cells[0], g.buildingCell, s);
     }
     shareScaleAndLandmarks(g, data, split);
+    // Only the LOAs a user can see are stored (the same count on every rank: from the shared
+    // scale). A fixed table (--loa-ranges, no buildings) and --all-loas keep them all.
+    if (s.loaEdgesM.empty() && !s.allLoas) {
+        const std::size_t keep = reachableLoaCount(g.scale, data.boundsM);
+        thresholds.resize(keep - 1);
+        g.scale.edgesM.resize(keep);
+        g.scale.typicalSizeM.resize(keep);
+    }
 
     // The landmarks' footprints are cut out of the blocks on every rank, and their radii set
     // d_start: the owners of their shards compute them.

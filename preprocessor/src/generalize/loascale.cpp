@@ -83,6 +83,22 @@ LoaScale loaScaleFromData(const SourceData &data, const std::vector<std::vector<
     return out;
 }
 
+std::size_t reachableLoaCount(const LoaScale &scale, const std::array<double, 4> &b) {
+    const std::size_t count = scale.count();
+    if (std::find(scale.typicalSizeM.begin(), scale.typicalSizeM.end(), 0.0) !=
+        scale.typicalSizeM.end())
+        return count; // the fixed table: no sizes to judge by
+    const double reach = kReachExtents * std::max(b[2] - b[0], b[3] - b[1]);
+    std::size_t kept = std::min<std::size_t>(count, 2);
+    while (kept < count) {
+        const bool grows = scale.typicalSizeM[kept] >= kMinLoaGrowth * scale.typicalSizeM[kept - 1];
+        const bool seen = scale.edgesM[kept] * 1.2 <= reach;
+        if (!grows || !seen) break;
+        ++kept;
+    }
+    return kept;
+}
+
 std::uint32_t landmarkLastLoa(const LandmarkInfo &l, const LoaScale &scale) {
     const std::size_t count = scale.count();
     const auto last = std::uint32_t(count == 0 ? 0 : count - 1);

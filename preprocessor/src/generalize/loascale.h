@@ -5,6 +5,8 @@
 
 #include "model/model.h"
 
+#include <loamap/pack/Format.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <optional>
@@ -29,6 +31,18 @@ LoaScale fixedLoaScale(std::size_t loaCount);
 LoaScale loaScaleFromData(const SourceData &data, const std::vector<std::vector<Polygon>> &cells,
                           const std::vector<std::vector<std::optional<std::uint32_t>>> &cellOf,
                           const Settings &settings);
+
+using pack::kReachExtents; // how far out a camera goes over a pack, in extents
+/** A coarser LOA is worth storing when its typical element is at least this much larger than
+ *  the finer LOA's: less and the two look alike. */
+inline constexpr double kMinLoaGrowth = 1.25;
+
+/** How many LOAs of `scale` a user can see over a pack with `boundsM`: LOA0 and LOA1, then each
+ *  next LOA while its typical element grows by kMinLoaGrowth and it takes over within the
+ *  reach (it is fully shown before kReachExtents extents, with a fifth to spare, so it is the
+ *  dominant LOA at some distance a camera goes). The LOAs beyond are not stored. A fixed
+ *  table (no typical sizes) keeps them all. */
+std::size_t reachableLoaCount(const LoaScale &scale, const std::array<double, 4> &boundsM);
 
 /** An LOA's geometry tolerance: one pixel at its d_start, never finer than Clipper's 5 cm
  *  arcs. */

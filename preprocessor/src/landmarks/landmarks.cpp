@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
-// Landmarks (thesis 4.2–4.3): local height outliers within their cell plus tagged buildings,
-// and a spatially balanced hierarchy by Delaunay-neighbour voting.
+// Landmarks (thesis 4.2–4.3): local height outliers within their cell, the skyline's peaks
+// around them, tagged buildings, and a spatially balanced hierarchy by Delaunay-neighbour
+// voting.
 #include "landmarks/landmarks.h"
 
 #include "cgal/Cgal.h"
+#include "geom/polygon.h"
 #include "model/model.h"
 
 #include <algorithm>
@@ -27,6 +29,75 @@ double landmarkRadiusM(const Building &b) {
     return r;
 }
 
+double prominenceRadiusM(const SourceData &data, const std::vector<Polygon> &cells,
+                         const std::vector<std::optional<std::uint32_t>> &cellOf) {
+    // The typical cell a building stands in (median over the buildings of its cell's side).
+    std::vector<double> cellSide(cells.size(), -1.0), sides;
+    for (std::size_t i = 0; i < data.buildings.size() && i < cellOf.size(); ++i) {
+        if (!cellOf[i] || *cellOf[i] >= cells.size()) continue;
+        double &c = cellSide[*cellOf[i]];
+        if (c < 0.0) c = std::sqrt(std::max(0.0, area(cells[*cellOf[i]])));
+        sides.push_back(c);
+    }
+    if (sides.empty()) return 0.0;
+    std::nth_element(sides.begin(), sides.begin() + std::ptrdiff_t(sides.size() / 2), sides.end());
+    return kProminenceCells * sides[sides.size() / 2];
+}
+
+std::vector<bool> skylinePeaks(const std::vector<Building> &buildings, double radiusM) {
+    std::vector<bool> peak(buildings.size(), false);
+    if (!(radiusM > 0.0) || buildings.empty()) return peak;
+    // Radius-sized bins over the buildings, sorted by bin: only the bins that hold one exist
+    // (a sparse extent costs what its buildings cost).
+    std::vector<std::pair<std::uint64_t, std::size_t>> bins; // bin key, building
+    auto binOf = [&](glm::dvec2 p) {
+        return std::array<std::int64_t, 2>{std::int64_t(std::floor(p.x / radiusM)),
+                                           std::int64_t(std::floor(p.y / radiusM))};
+    };
+    auto key = [](std::int64_t x, std::int64_t y) {
+        return std::uint64_t(std::uint32_t(std::int32_t(x))) << 32 | std::uint32_t(std::int32_t(y));
+    };
+    std::vector<std::size_t> measured; // the candidates; all buildings are the surroundings
+    for (std::size_t i = 0; i < buildings.size(); ++i) {
+        if (!buildings[i].heightDefaulted && buildings[i].heightM > 0.0) measured.push_back(i);
+        const auto c = binOf(buildings[i].centroidM);
+        bins.emplace_back(key(c[0], c[1]), i);
+    }
+    std::sort(bins.begin(), bins.end());
+    // The city's typical height, as drawn: a peak is at least kSkylineFloor times it.
+    std::vector<double> heights;
+    for (const Building &b : buildings)
+        heights.push_back(b.heightM);
+    std::nth_element(heights.begin(), heights.begin() + std::ptrdiff_t(heights.size() / 2),
+                     heights.end());
+    const double floorM = kSkylineFloor * heights[heights.size() / 2];
+    for (std::size_t i : measured) {
+        const Building &b = buildings[i];
+        if (b.heightM < floorM) continue;
+        const auto c = binOf(b.centroidM);
+        bool tallest = true;
+        double runnerUp = 0.0;
+        for (std::int64_t y = c[1] - 1; tallest && y <= c[1] + 1; ++y)
+            for (std::int64_t x = c[0] - 1; tallest && x <= c[0] + 1; ++x) {
+                const std::uint64_t k = key(x, y);
+                auto at =
+                    std::lower_bound(bins.begin(), bins.end(), std::make_pair(k, std::size_t(0)));
+                for (; at != bins.end() && at->first == k; ++at) {
+                    const std::size_t j = at->second;
+                    const Building &o = buildings[j];
+                    if (j == i || glm::distance(o.centroidM, b.centroidM) > radiusM) continue;
+                    if (o.heightM >= b.heightM) {
+                        tallest = false;
+                        break;
+                    }
+                    runnerUp = std::max(runnerUp, o.heightM);
+                }
+            }
+        peak[i] = tallest && b.heightM >= kSkylineStep * runnerUp;
+    }
+    return peak;
+}
+
 std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vector<Polygon> &cells,
                                           const std::vector<std::optional<std::uint32_t>> &cellOf,
                                           const Settings &s) {
@@ -41,6 +112,8 @@ std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vec
         c.sumH2A += b.heightM * b.heightM * b.areaM2;
     }
     const std::set<std::int64_t> extra(s.extraLandmarkIds.begin(), s.extraLandmarkIds.end());
+    const std::vector<bool> peaks =
+        skylinePeaks(data.buildings, prominenceRadiusM(data, cells, cellOf));
     std::vector<LandmarkInfo> out;
     for (std::size_t i = 0; i < data.buildings.size(); ++i) {
         const Building &b = data.buildings[i];
@@ -52,7 +125,7 @@ std::vector<LandmarkInfo> detectLandmarks(const SourceData &data, const std::vec
             geometric = c.sigma() > 0.0 && b.heightM > c.mean() &&
                         std::abs(b.heightM - c.mean()) > s.landmarkK * c.sigma();
         }
-        if (!geometric && !b.taggedLandmark && !extra.count(b.osmId)) continue;
+        if (!geometric && !peaks[i] && !b.taggedLandmark && !extra.count(b.osmId)) continue;
         LandmarkInfo l;
         l.building = i;
         l.record = b.record();

@@ -154,6 +154,8 @@ struct Settings {
     /** --loa-ranges: the distances (m) at which LOA 1, 2, ... take over; empty: derived from
      *  the data. Increasing; a shorter list goes on by x2.2. */
     std::vector<double> loaEdgesM;
+    /** --all-loas: keep the LOAs no camera within kReachExtents sees (generalize/loascale.h). */
+    bool allLoas = false;
     std::uint32_t maxTileTriangles = 60000;
     std::string demPath; ///< --dem: terrain from this DEM (empty: none)
     double terrainSpacingM = 30.0;

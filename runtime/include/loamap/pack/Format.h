@@ -68,6 +68,9 @@ inline constexpr std::size_t kOriginRecordSize = 56;
  *  0 u32 index, 4 u32 item count, 8 f32[4] range d_start, d_fullStart, d_fullEnd, d_end (m),
  *  24 u32 first tile index, 28 u32 tile count. */
 inline constexpr std::uint32_t kSectionLoas = fourcc("LOAS");
+/** The farthest camera a viewer allows over a pack, in its extent's longer sides (loamap-view
+ *  zooms out this far): loamap-pack stores only the LOAs that take over before it. */
+inline constexpr double kReachExtents = 4.0;
 inline constexpr std::size_t kLoaRecordSize = 32;
 
 /** Tile index. Per record:
