@@ -79,6 +79,7 @@ add_library(loamap_runtime
     src/route/RoutePass.cpp
     src/route/Maneuvers.cpp
     src/route/Router.cpp
+    src/route/Choremes.cpp
     src/nav/LocationTrack.cpp
     src/nav/RouteTrack.cpp
     src/nav/PuckPass.cpp

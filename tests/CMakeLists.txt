@@ -116,6 +116,7 @@ add_executable(loamap_prep_tests
     unit/RoadNetworkTest.cpp
     unit/ManeuverTest.cpp
     unit/RouteTest.cpp
+    unit/ChoremeTest.cpp
     unit/PeaksTest.cpp
     unit/SplitLinesTest.cpp
     unit/SplitShardTest.cpp

@@ -16,6 +16,7 @@
 #include <string>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 extern "C" int loamap_c_header_check(void);
 
@@ -88,6 +89,22 @@ TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
         << loamap_last_error();
     EXPECT_GT(length, 1500.0);
     EXPECT_LT(length, 3000.0);
+    // Its choreme, switched on from C: the route's ends, corners joined by arcs.
+    EXPECT_EQ(loamap_set_choremes(r, 1), LOAMAP_OK);
+    std::size_t routeCount = 0, count = 0;
+    ASSERT_EQ(loamap_get_route(r, nullptr, 0, &routeCount), LOAMAP_OK);
+    ASSERT_EQ(loamap_get_choreme(r, nullptr, 0, &count), LOAMAP_OK);
+    ASSERT_GE(count, 2u);
+    std::vector<double> route(2 * routeCount), choreme(2 * count);
+    ASSERT_EQ(loamap_get_route(r, route.data(), routeCount, &routeCount), LOAMAP_OK);
+    ASSERT_EQ(loamap_get_choreme(r, choreme.data(), count, &count), LOAMAP_OK);
+    for (int k : {0, 1}) {
+        EXPECT_NEAR(choreme[std::size_t(k)], route[std::size_t(k)], 1e-6);
+        EXPECT_NEAR(choreme[2 * count - 2 + std::size_t(k)],
+                    route[2 * routeCount - 2 + std::size_t(k)], 1e-6);
+    }
+    EXPECT_EQ(loamap_get_choreme(r, nullptr, 3, &count), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_render(r, W, H, nullptr), LOAMAP_OK) << loamap_last_error();
     EXPECT_EQ(loamap_route_between(r, 43.70, 7.30, 43.7440, 7.4290, 0, nullptr),
               LOAMAP_ERROR_INVALID_ARGUMENT);
     EXPECT_NE(std::string(loamap_last_error()).find("from the nearest usable road"),

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "RouteArgs.h"
 
+#include <loamap/Choremes.h>
 #include <loamap/FileIo.h>
 #include <loamap/Geodesy.h>
 
@@ -27,7 +28,7 @@ std::set<std::string> withRouteFlags(std::set<std::string> f) {
 
 namespace {
 
-Result<void> writeRouteJson(const std::string &path, const Route &route) {
+Result<void> writeRouteJson(const std::string &path, const Route &route, bool choremes) {
     nlohmann::ordered_json j;
     j["length_m"] = route.lengthM;
     auto &points = j["points_m"] = nlohmann::ordered_json::array();
@@ -46,6 +47,22 @@ Result<void> writeRouteJson(const std::string &path, const Route &route) {
         e["turn_deg"] = std::round(m.turnDeg);
         if (m.type == ManeuverType::Roundabout) e["exit"] = m.exit;
         maneuvers.push_back(std::move(e));
+    }
+    if (choremes) { // the schematic the map draws far out (Choremes.h)
+        const ChoremeRoute c = choremeRoute(route.pointsM, route.maneuvers);
+        auto rounded = [](const std::vector<glm::dvec2> &pts) {
+            auto out = nlohmann::ordered_json::array();
+            for (const glm::dvec2 &p : pts)
+                out.push_back({std::round(p.x * 100.0) / 100.0, std::round(p.y * 100.0) / 100.0});
+            return out;
+        };
+        j["choreme_points_m"] = rounded(c.pointsM);
+        j["choreme_corners_m"] = rounded(c.cornersM);
+        j["choreme_corner_points"] = c.routePoints;
+        j["choreme_leg_deg"] = c.legDirectionDeg;
+        j["choreme_leg_m"] = c.legLengthM;
+        j["choreme_street_m"] = c.streetLengthM;
+        j["choreme_worst_length_error"] = c.worstLengthError;
     }
     const std::string json =
         j.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
@@ -95,7 +112,8 @@ Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::PackRea
         return std::optional<Route>{};
     }
     if (auto path = args.get("route-json"))
-        if (auto w = writeRouteJson(*path, route); !w) return tl::unexpected(w.error());
+        if (auto w = writeRouteJson(*path, route, args.get("choremes").value_or("off") == "on"); !w)
+            return tl::unexpected(w.error());
     return std::optional<Route>(std::move(route));
 }
 

@@ -18,7 +18,7 @@ std::set<std::string> withViewOptions(std::set<std::string> v) {
               "gamma",         "terrain-style",  "gamma-mode",    "lens",        "index-every",
               "terrain-error", "drape",          "lod-reference", "lens-cut",    "corridor-m",
               "corridor",      "labels",         "label-size",    "pixel-ratio", "pois",
-              "style"});
+              "style",         "choremes"});
     return v;
 }
 
@@ -112,6 +112,8 @@ Result<View> parseView(const Args &args, const pack::Manifest *m) {
         return tl::unexpected(r.error());
     if (auto r = parseEnum(args, "lens-cut", o.loa.lensCut); !r) return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "corridor", o.route.corridor); !r)
+        return tl::unexpected(r.error());
+    if (auto r = parseOnOff(args, "choremes", o.route.choremes); !r)
         return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "labels", o.labels.enabled); !r) return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "pois", o.labels.pois); !r) return tl::unexpected(r.error());

@@ -104,6 +104,9 @@ struct RouteOverlayOptions {
     std::uint32_t corridorLoa = 0;
     double corridorSoftM = 0.0;
     int corridorPriority = 1000; ///< above other lenses
+    /** Wayfinding choremes (Choremes.h): from where the blocks take over (LOA1's full start)
+     *  to twice as far, the route fades into its schematic, drawn alone beyond. */
+    bool choremes = false;
 };
 
 /** Non-linear views (thesis 4.5.3). */

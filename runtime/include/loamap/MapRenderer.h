@@ -3,6 +3,7 @@
 
 #include <loamap/Camera.h>
 #include <loamap/CameraController.h>
+#include <loamap/Choremes.h>
 #include <loamap/Landmarks.h>
 #include <loamap/Lenses.h>
 #include <loamap/MapContent.h>
@@ -148,6 +149,9 @@ class MapRenderer {
     void clearRoute();
     /** The route set, as given (empty: none). */
     const std::vector<glm::dvec2> &route() const noexcept;
+    /** The route as a wayfinding choreme (choremeRoute of the route and its maneuvers; drawn
+     *  far from the city with RouteOverlayOptions::choremes). */
+    const ChoremeRoute &choreme() const noexcept;
     /** The route's maneuvers (routeManeuvers on the pack's road network; empty: no route). */
     const std::vector<Maneuver> &maneuvers() const noexcept;
 

@@ -186,6 +186,14 @@ loamap_status loamap_route_progress(const loamap_renderer *r, loamap_progress *o
 
 /** The route corridor: on (1) or off (0), its half-width in metres (<= 0 keeps it). */
 loamap_status loamap_set_corridor(loamap_renderer *r, int enabled, double half_width_m);
+/** Wayfinding choremes: on (1), the route fades into its schematic (legs at multiples of 45
+ *  degrees between its turns, rounded corners) from where the blocks take over to twice as
+ *  far; off (0, the default): the route as it is at every distance. */
+loamap_status loamap_set_choremes(loamap_renderer *r, int enabled);
+/** The route's choreme, in local metres, as loamap_get_route gives the route: *count receives
+ *  its point count (0: no route), up to `capacity` points go to xy. */
+loamap_status loamap_get_choreme(const loamap_renderer *r, double *xy, size_t capacity,
+                                 size_t *count);
 
 typedef enum loamap_lens_shape {
     LOAMAP_LENS_CIRCLE = 0,  /* centre, radius */

@@ -336,13 +336,6 @@ loamap_status loamap_clear_route(loamap_renderer *r) {
     });
 }
 
-loamap_status loamap_set_corridor(loamap_renderer *r, int enabled, double halfWidthM) {
-    return withOptions(r, [&](loamap::MapOptions &o) {
-        o.route.corridor = enabled != 0;
-        if (halfWidthM > 0.0) o.route.corridorHalfWidthM = halfWidthM;
-    });
-}
-
 loamap_status loamap_add_lens(loamap_renderer *r, const loamap_lens *lens, uint32_t *id) {
     if (!r || !lens || !id) return invalid("NULL argument");
     if (!knownShape(*lens)) return invalid("lens: unknown shape or NULL points");

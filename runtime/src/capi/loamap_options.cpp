@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// loamap_options.h: the renderer's options as JSON documents (loamap/StyleJson.h), checked by
-// MapRenderer::setOptions like every other setter.
+// loamap_options.h: the renderer's options as JSON documents (loamap/StyleJson.h), and the
+// route overlay's switches (corridor, choremes), checked by MapRenderer::setOptions like every
+// other setter.
 #include "capi/CApi.h"
 
 #include <loamap/StyleJson.h>
@@ -76,6 +77,27 @@ loamap_status loamap_set_style_json(loamap_renderer *r, const char *jsonOrName, 
                     "style: '" + std::string(t) + "' is neither a JSON document nor day or night"));
             return loamap::applyStyleJson(*builtin, o);
         });
+}
+
+loamap_status loamap_set_corridor(loamap_renderer *r, int enabled, double halfWidthM) {
+    return withOptions(r, [&](loamap::MapOptions &o) {
+        o.route.corridor = enabled != 0;
+        if (halfWidthM > 0.0) o.route.corridorHalfWidthM = halfWidthM;
+    });
+}
+
+loamap_status loamap_set_choremes(loamap_renderer *r, int enabled) {
+    return withOptions(r, [&](loamap::MapOptions &o) { o.route.choremes = enabled != 0; });
+}
+
+loamap_status loamap_get_choreme(const loamap_renderer *r, double *xy, size_t capacity,
+                                 size_t *count) {
+    if (!r || (!xy && capacity > 0)) return invalid("NULL argument");
+    const auto &pts = r->map->choreme().pointsM;
+    if (count) *count = pts.size();
+    for (size_t i = 0; i < pts.size() && i < capacity; ++i)
+        xy[2 * i] = pts[i].x, xy[2 * i + 1] = pts[i].y;
+    return LOAMAP_OK;
 }
 
 } // extern "C"

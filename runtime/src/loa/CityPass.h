@@ -31,6 +31,8 @@ struct CityInputs {
     std::uint32_t kindMask = ~0u;              ///< bit k: draw features of kind k
     const gl::Texture *lensFields = nullptr;   ///< the lenses' distance fields (lens/LensStack.h)
     const gl::Texture *featureState = nullptr; ///< this frame's LOA state (FeatureStatePass)
+    /** Blocks are clipped in enlarged landmarks' zones: their floors are drawn there. */
+    bool blockFloors = false;
 };
 
 /** How the city's features are weighed this frame, so that each pass draws only the index

@@ -152,6 +152,7 @@ ShownLocation MapRenderer::location() const { return mImpl->locationTrack.at(mIm
 RouteProgress MapRenderer::routeProgress() const { return mImpl->routeTrack.progress(); }
 
 const std::vector<glm::dvec2> &MapRenderer::route() const noexcept { return mImpl->route.points(); }
+const ChoremeRoute &MapRenderer::choreme() const noexcept { return mImpl->route.choreme(); }
 
 Result<LensId> MapRenderer::addLens(const GeneralizationLens &lens) {
     mImpl->dirty = true, ++mImpl->inputsVersion;

@@ -141,6 +141,16 @@ struct MapRenderer::Impl {
         return camera.targetEnu;
     }
 
+    /** The route's share drawn as its choreme: 0 up to LOA1's full start (camera to look-at),
+     *  1 from twice as far, smooth between; 0 without choremes or a coarser LOA. */
+    float choremeWeight() const {
+        const auto &loas = pack->manifest().loas;
+        if (!options.route.choremes || loas.size() < 2) return 0.0f;
+        const double start = std::max(1.0, double(loas[1].rangeM[1]));
+        const double t = std::clamp((camera.distanceM() - start) / start, 0.0, 1.0);
+        return float(t * t * (3.0 - 2.0 * t));
+    }
+
     void refreshLandmarks() {
         table = taskLandmarks(pack->manifest().landmarks, landmarkGround, options.landmarks,
                               route.turns());
@@ -250,8 +260,14 @@ struct MapRenderer::Impl {
 
     const gl::Texture *lensFields = nullptr; // this frame's, from prepare()
     CityInputs cityInputs(std::uint32_t kinds = ~0u) const {
-        return {&features->texture(), &deform->texture(),      &options.style, kinds,
-                lensFields,           &featureState->texture()};
+        CityInputs in{&features->texture(), &deform->texture(),      &options.style, kinds,
+                      lensFields,           &featureState->texture()};
+        const auto &a = landmarks.active();
+        in.blockFloors = options.landmarks.enabled && options.landmarks.clipBlocks &&
+                         std::any_of(a.begin(), a.end(), [](const LandmarkState &l) {
+                             return l.scale > 1.0001f; // as landmarkClips: zones of enlarged ones
+                         });
+        return in;
     }
 
     // Stepped terrain: the draped kinds of the city tiles in view, from straight above, into
@@ -370,9 +386,18 @@ struct MapRenderer::Impl {
         }
         if (!route.pass().empty()) {
             const RouteProgress progress = routeTrack.progress();
-            f.stats.triangles += route.pass().draw(programs.route, camera, height, options.route,
-                                                   progress.valid ? progress.travelledM : -1.0);
-            f.stats.drawCalls += 2;
+            const float schematic = choremeWeight();
+            if (schematic < 1.0f) {
+                f.stats.triangles += route.pass().draw(
+                    programs.route, camera, height, options.route,
+                    progress.valid ? progress.travelledM : -1.0, 1.0f - schematic);
+                f.stats.drawCalls += 2;
+            }
+            if (schematic > 0.0f && !route.choremePass().empty()) {
+                f.stats.triangles += route.choremePass().draw(programs.route, camera, height,
+                                                              options.route, -1.0, schematic);
+                f.stats.drawCalls += 2;
+            }
         }
         if (shownLocation.valid) {
             f.stats.triangles += puck.draw(programs.puck, camera, height, shownLocation,

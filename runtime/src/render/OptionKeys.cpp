@@ -89,6 +89,7 @@ const Entry kEntries[] = {
     {"route.hidden_alpha", LOAMAP_KEY(&o.route.hiddenAlpha), "Route opacity where buildings stand in front of it (0..1).", "0.25", false},
     {"route.lift_m", LOAMAP_KEY(&o.route.liftM), "Height of the ribbon above the ground it follows (m).", "2", false},
     {"route.corridor", LOAMAP_KEY(&o.route.corridor), "The corridor and destination lenses along a route.", "false", false},
+    {"route.choremes", LOAMAP_KEY(&o.route.choremes), "Far from the city (blocks and coarser), the route as a schematic: legs at multiples of 45 degrees between its turns.", "true", false},
     {"route.corridor_half_width_m", LOAMAP_KEY(&o.route.corridorHalfWidthM), "Half-width of the corridor (m, > 0).", "60", false},
     {"route.destination_radius_m", LOAMAP_KEY(&o.route.destinationRadiusM), "Radius of the destination lens (m, > 0).", "120", false},
     {"route.corridor_loa", LOAMAP_KEY(&o.route.corridorLoa), "The LOA the corridor shows (an LOA of the pack).", "1", false},

@@ -12,6 +12,8 @@ Result<void> RouteOverlay::set(const std::vector<glm::dvec2> &pointsM,
     mTurns = routeTurns(pointsM);
     // A point every 20 m follows the ground and the bend between the route's own points.
     mPass.set(routeOnGround(pointsM, network, 20.0));
+    mChoreme = choremeRoute(pointsM, routeManeuvers(network, pointsM));
+    mChoremePass.set(routeOnGround(mChoreme.pointsM, network, 20.0));
     if (auto ok = refreshLenses(o, lenses); !ok) {
         clear(lenses);
         return ok;
@@ -23,6 +25,8 @@ void RouteOverlay::clear(LensStack &lenses) {
     mPoints.clear();
     mTurns.clear();
     mPass.clear();
+    mChoreme = {};
+    mChoremePass.clear();
     (void)refreshLenses({}, lenses); // no points: only removes the lenses
 }
 

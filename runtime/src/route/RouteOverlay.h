@@ -6,6 +6,7 @@
 #include "lens/LensStack.h"
 #include "route/RoutePass.h"
 
+#include <loamap/Choremes.h>
 #include <loamap/MapOptions.h>
 #include <loamap/pack/Manifest.h>
 
@@ -27,10 +28,14 @@ class RouteOverlay {
     const std::vector<glm::dvec2> &points() const noexcept { return mPoints; }
     const std::vector<glm::dvec2> &turns() const noexcept { return mTurns; }
     const RoutePass &pass() const noexcept { return mPass; }
+    /** The route as a wayfinding choreme, and its ribbon. */
+    const ChoremeRoute &choreme() const noexcept { return mChoreme; }
+    const RoutePass &choremePass() const noexcept { return mChoremePass; }
 
   private:
     std::vector<glm::dvec2> mPoints, mTurns;
-    RoutePass mPass;
+    RoutePass mPass, mChoremePass;
+    ChoremeRoute mChoreme;
     LensId mCorridor = 0, mDestination = 0; // 0: none
 };
 

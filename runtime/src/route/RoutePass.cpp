@@ -47,7 +47,8 @@ void RoutePass::set(std::span<const glm::dvec3> pointsEnu) {
 void RoutePass::clear() { mMesh.indexCount = 0; }
 
 std::uint64_t RoutePass::draw(const gl::Program &program, const Camera &camera, int height,
-                              const RouteOverlayOptions &o, double travelledM) const {
+                              const RouteOverlayOptions &o, double travelledM,
+                              float opacity) const {
     if (mMesh.indexCount == 0) return 0;
     program.use();
     program.set("u_colour", o.colour);
@@ -56,10 +57,10 @@ std::uint64_t RoutePass::draw(const gl::Program &program, const Camera &camera, 
     program.set("u_metresPerPxAt1M", metresPerPxAt1M(camera, height));
     program.set("u_liftM", o.liftM);
     program.set("u_travelledM", float(travelledM));
-    program.set("u_alpha", 1.0f);
+    program.set("u_alpha", opacity);
     gl::setPassState(gl::PassState::OverlayInFront);
     gl::drawTriangles(mMesh.vao, mMesh.indexCount);
-    program.set("u_alpha", o.hiddenAlpha);
+    program.set("u_alpha", o.hiddenAlpha * opacity);
     gl::setPassState(gl::PassState::OverlayBehind);
     gl::drawTriangles(mMesh.vao, mMesh.indexCount);
     gl::setPassState(gl::PassState::Opaque);

@@ -42,9 +42,10 @@ class RoutePass {
     void clear();
     bool empty() const noexcept { return mMesh.indexCount == 0; }
     /** Both draws, the first `travelledM` metres dimmed (the part behind the user; < 0:
-     *  none); returns the triangles drawn. */
+     *  none), at `opacity` (a cross-fade); returns the triangles drawn. */
     std::uint64_t draw(const gl::Program &program, const Camera &camera, int viewportHeight,
-                       const RouteOverlayOptions &options, double travelledM = -1.0) const;
+                       const RouteOverlayOptions &options, double travelledM = -1.0,
+                       float opacity = 1.0f) const;
 
   private:
     gl::Mesh mMesh;
