@@ -6,6 +6,7 @@ precision mediump float;
 #include "chunks/lens.glsl"
 
 uniform mediump int u_blendPass; // LOAMAP_PASS_*
+uniform mediump int u_blockFloor; // 1: a block's floor (shows where a zone clips the block)
 
 in vec3 v_normalEnu;
 in highp vec3 v_positionEnu;
@@ -26,6 +27,8 @@ void main() {
     if (u_blendPass == LOAMAP_PASS_OPAQUE && !opaque ||
         u_blendPass == LOAMAP_PASS_TRANSLUCENT && opaque)
         discard;
-    if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
+    bool clipped =
+        v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy);
+    if (clipped && u_blockFloor == 0) discard; // the floor stays (under the roof: hidden)
     o_color = vec4(loamapFog(loamapLight(v_normalEnu, colour.rgb), v_positionEnu), colour.a);
 }

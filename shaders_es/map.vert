@@ -20,6 +20,8 @@ uniform float u_heightTopM;   // height that gets u_heightHigh
 uniform mediump int u_blendPass; // LOAMAP_PASS_*: the other pass's features are culled here
 uniform int u_kindMask;          // bit k: features of kind k are drawn (stepped terrain: the
                                  // draped kinds go into the drape texture, the rest stand)
+uniform mediump int u_blockFloor; // 1: only blocks a zone may clip, flattened onto the ground
+uniform vec4 u_blockFloorColor;  // ... in this colour
 
 #include "chunks/feature.glsl"
 #include "chunks/loa_transition.glsl"
@@ -63,6 +65,15 @@ void main() {
     }
     v_kind = f.kind;
     vec3 enhanced = landmarkEnhance(s.positionEnu, f, a_featureId, v_clipCandidate);
+    if (u_blockFloor == 1) {
+        if (f.kind != LOAMAP_KIND_BLOCK || v_clipCandidate < 0.5) {
+            gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+            return;
+        }
+        enhanced.z = f.groundM + 0.05; // walls fold to nothing, the roof to the footprint
+        normalEnu = vec3(0.0, 0.0, 1.0);
+        v_color = vec4(u_blockFloorColor.rgb, 1.0);
+    }
     v_positionEnu = enhanced;
     vec3 p = nonLinearProject(enhanced, normalEnu);
     v_normalEnu = normalEnu;

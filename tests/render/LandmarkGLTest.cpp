@@ -279,3 +279,68 @@ TEST_F(LandmarkGLTest, PickingDoesNotAdvanceTheLandmarkFrame) {
     }
     EXPECT_GT(moved, 0u) << "the landmarks should repel each other, or this test cannot fail";
 }
+
+// An enlarged landmark clips the blocks in its zone and stands on their floor, not on a hole:
+// inside the zone, around its roof, the ground shows the block's colour a shade darker
+// (kBlockFloorShade, lit the same), where it would otherwise show the bare ground.
+TEST_F(LandmarkGLTest, AClippedBlockShowsItsFloorAroundTheLandmark) {
+    prep::SourceData d;
+    d.boundsM = {0, 0, 400, 400};
+    prep::Building tower = test::rectBuilding(1, 190, 190, 210, 210, 40);
+    tower.taggedLandmark = true;
+    tower.tagClass = 1;
+    d.buildings.push_back(tower);
+    std::int64_t id = 2;
+    for (double x = 60; x < 340; x += 14)
+        for (double y = 60; y < 340; y += 14)
+            if (std::hypot(x + 5 - 200, y + 5 - 200) > 22)
+                d.buildings.push_back(test::rectBuilding(id++, x, y, x + 10, y + 10, 10));
+    prep::Settings s;
+    s.landmarkK = 100.0; // only the tagged tower is a landmark
+    auto pack = test::packFrom(d, s);
+    ASSERT_EQ(pack->manifest().landmarks.size(), 1u);
+    constexpr int W = 300, H = 300;
+    tools::Headless *h = target(W, H);
+    MapOptions o;
+    o.loa.rangeOverrides = {{0, 0, 0, 0}, {0, 0, kInf, kInf}}; // the blocks only
+    o.landmarks.dStartOverrideM = 200.0f;
+    auto map = MapRenderer::create(pack, o);
+    ASSERT_TRUE(map);
+    const Camera cam = Camera::lookAt(glm::dvec3(200.0, 200.0, 0.0), 400.0, 90.0, 0.0);
+    (*map)->setCamera(cam);
+    const auto ids = inspect(**map).renderIds(W, H); // loads the tiles
+    h->context.bindTarget();
+    for (int i = 0; i < 3; ++i)
+        (*map)->render(W, H);
+    const std::vector<std::uint8_t> rgba = h->context.readRgba(); // rows top down
+    ASSERT_EQ(inspect(**map).activeLandmarks().size(), 1u);
+    const LandmarkState &l = inspect(**map).activeLandmarks()[0];
+    ASSERT_GT(l.scale, 1.5f);
+    const glm::dvec2 c(l.centreEnu + l.offsetM);
+    const double roof = l.radiusM * l.scale, zone = o.landmarks.zeta * l.scale * l.radiusM;
+    auto pixel = [&](glm::dvec2 p, double z) {
+        const glm::dvec3 q = cam.projectToPixel(glm::dvec3(p, z), W, H);
+        return glm::ivec2(int(q.x), int(q.y));
+    };
+    auto colourAt = [&](glm::ivec2 q) {
+        const std::size_t i = (std::size_t(q.y) * W + std::size_t(q.x)) * 4;
+        return glm::vec3(rgba[i], rgba[i + 1], rgba[i + 2]);
+    };
+    // The block's roof far from the zone, and the floor in the ring between roof and zone edge.
+    const glm::ivec2 blockAt = pixel(glm::dvec2(330, 330), 10.0);
+    ASSERT_NE(idAt(ids, W, blockAt.x, blockAt.y), 0u) << "a block far from the zone";
+    const glm::vec3 block = colourAt(blockAt);
+    int ring = 0, floors = 0;
+    for (int a = 0; a < 36; ++a) {
+        const double t = a * 10.0 * 3.14159265358979 / 180.0;
+        const glm::ivec2 q =
+            pixel(c + 0.5 * (roof + zone) * glm::dvec2(std::cos(t), std::sin(t)), 0.0);
+        if (idAt(ids, W, q.x, q.y) != 0u) continue; // the tower itself, where it leans over
+        ++ring;
+        const glm::vec3 got = colourAt(q), want = block * 0.88f;
+        floors += std::abs(got.r - want.r) <= 8 && std::abs(got.g - want.g) <= 8 &&
+                  std::abs(got.b - want.b) <= 8;
+    }
+    EXPECT_GE(ring, 24);
+    EXPECT_EQ(floors, ring) << "the ring around the landmark shows the bare ground";
+}

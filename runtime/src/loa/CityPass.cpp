@@ -36,6 +36,9 @@ void drawRanged(const std::vector<RangedDraw> &draws, FrameStats &st) {
     }
 }
 
+// A block's floor is its colour a little darker, as a ground in its shade.
+constexpr float kBlockFloorShade = 0.88f;
+
 bool hasTranslucentColours(const MapStyle &s) {
     bool any = false;
     for (const glm::vec4 &c : s.kindColours)
@@ -106,8 +109,24 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
     }
     // Pass 1: everything at full contribution, opaque, front to back (early depth reject).
     p.set("u_blendPass", LOAMAP_PASS_OPAQUE);
+    p.set("u_blockFloor", 0);
     gl::setPassState(gl::PassState::Opaque);
     drawRanged(opaque, st);
+    // Where a zone clips a block, its floor: the blocks a zone may clip, flattened onto the
+    // ground after the roofs, which hide it (early depth rejection) except where the zones
+    // cut them (a landmark stands in its street, not on a hole). Tiles with blocks only.
+    if (in.blockFloors) {
+        std::vector<RangedDraw> floors;
+        for (const RangedDraw &d : opaque)
+            if (d.tile->lastLoa >= 1) floors.push_back(d);
+        p.set("u_blockFloor", 1);
+        p.set("u_blockFloorColor",
+              glm::vec4(glm::vec3(in.style->kindColours[std::size_t(pack::FeatureKind::Block)]) *
+                            kBlockFloorShade,
+                        1.0f));
+        drawRanged(floors, st);
+        p.set("u_blockFloor", 0);
+    }
     // Pass 2: translucent fragments of LOAs in transition, back to front, no depth writes, so
     // fading items blend over the opaque scene. Only tiles whose distance interval meets a
     // blend zone of their LOA take part, and of those only the fading features' ranges. In
@@ -133,6 +152,7 @@ void drawCityIds(const gl::Program &p, const std::vector<CityDraw> &tiles, const
                  FrameStats &st) {
     setCityUniforms(p, in);
     p.set("u_blendPass", LOAMAP_PASS_ALL);
+    p.set("u_blockFloor", 0);
     for (const CityDraw &v : tiles)
         drawWhole(v, st);
 }
