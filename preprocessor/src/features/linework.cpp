@@ -7,6 +7,8 @@
 #include "geom/clip.h"
 #include "split/SceneWire.h"
 
+#include <loamap/pack/RoadRibbon.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -115,13 +117,24 @@ std::vector<Piece> roadPieces(const Road &r, const Generalization &g, const Sour
         if (p.x - reach < box[0] || p.y - reach < box[1] || p.x + reach > box[2] ||
             p.y + reach > box[3])
             return clippedRoadPieces(r, g, data, s, w, last);
+    // What a version costs to draw: its ribbon's triangles at that LOA's tolerance.
+    const auto triangles = [&](const std::vector<CutLine> &lines, std::size_t k) {
+        pack::RibbonMesh mesh;
+        std::vector<glm::vec2> pts;
+        for (const CutLine &l : lines) {
+            pts.assign(l.points.begin(), l.points.end());
+            pack::roadRibbon(pts, float(w), float(toleranceOf(g.scale, k, s)), !l.cutStart,
+                             !l.cutEnd, mesh);
+        }
+        return double(mesh.indices.size() / 3);
+    };
     std::vector<Version> versions;
     for (std::size_t k = 0; k <= last; ++k) {
         CutLine line{simplifyLine(r.line, toleranceOf(g.scale, k, s))};
         if (std::all_of(line.points.begin(), line.points.end(),
                         [&](glm::dvec2 p) { return p == line.points.front(); }))
             break;
-        addVersion(versions, k, std::vector<CutLine>{std::move(line)});
+        addVersion(versions, k, std::vector<CutLine>{std::move(line)}, triangles);
     }
     const float z = roadHeight(r);
     std::vector<Piece> out;

@@ -46,15 +46,10 @@ void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<Polyg
     versions.push_back({k, k, std::move(shape), {}, fuzzy});
 }
 
-void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<CutLine> lines) {
-    auto points = [](const std::vector<CutLine> &ls) {
-        std::size_t n = 0;
-        for (const CutLine &l : ls)
-            n += l.points.size();
-        return n;
-    };
+void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<CutLine> lines,
+                const std::function<double(const std::vector<CutLine> &, std::size_t)> &cost) {
     if (!versions.empty() && versions.back().last + 1 == k &&
-        double(points(lines)) > kNewVersionShare * double(points(versions.back().lines))) {
+        cost(lines, k) > kNewVersionShare * cost(versions.back().lines, versions.back().first)) {
         versions.back().last = k;
         return;
     }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace loamap::prep {
@@ -32,8 +33,11 @@ struct Version {
 /** Appends the version of LOA k, or extends the previous one when k is not much simpler. */
 void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<Polygon> shape,
                 bool fuzzy = false);
-/** The same for a road's centre lines. */
-void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<CutLine> lines);
+/** The same for a road's centre lines, by what they cost to draw: `cost(lines, k)`, the
+ *  triangles of their ribbons at LOA k's tolerance (the round joins get coarser as the
+ *  tolerance grows, even where the line keeps its points). */
+void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<CutLine> lines,
+                const std::function<double(const std::vector<CutLine> &, std::size_t)> &cost);
 /** pack::kFeatureFlagFinerVersion / CoarserVersion of `v` within `all`. */
 std::uint8_t versionFlags(const std::vector<Version> &all, const Version &v);
 

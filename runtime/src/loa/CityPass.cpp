@@ -115,10 +115,25 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
     // Where a zone clips a block, its floor: the blocks a zone may clip, flattened onto the
     // ground after the roofs, which hide it (early depth rejection) except where the zones
     // cut them (a landmark stands in its street, not on a hole). Tiles with blocks only.
-    if (in.blockFloors) {
+    if (!in.floorBlocks.empty()) {
+        std::vector<std::vector<IndexRange>> floorRanges(opaque.size());
         std::vector<RangedDraw> floors;
-        for (const RangedDraw &d : opaque)
-            if (d.tile->lastLoa >= 1) floors.push_back(d);
+        for (std::size_t i = 0; i < opaque.size(); ++i) {
+            const CityDraw &t = *opaque[i].tile;
+            if (t.lastLoa < 1) continue; // buildings only
+            for (const FeatureRun &r : t.gpu->runs) {
+                if (!std::binary_search(in.floorBlocks.begin(), in.floorBlocks.end(), r.feature))
+                    continue;
+                auto &v = floorRanges[i];
+                if (!v.empty() && v.back().first + v.back().count == r.range.first)
+                    v.back().count += r.range.count;
+                else
+                    v.push_back(r.range);
+            }
+            // A tile without runs is drawn whole; one whose runs hold no such block not at all.
+            if (t.gpu->runs.empty() || !floorRanges[i].empty())
+                floors.push_back({&t, t.gpu->runs.empty() ? nullptr : &floorRanges[i]});
+        }
         p.set("u_blockFloor", 1);
         p.set("u_blockFloorColor",
               glm::vec4(glm::vec3(in.style->kindColours[std::size_t(pack::FeatureKind::Block)]) *

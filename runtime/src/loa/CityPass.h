@@ -25,14 +25,14 @@ struct CityDraw {
 
 /** The textures and style every city program reads. */
 struct CityInputs {
-    const gl::Texture *features;
-    const gl::Texture *deform;
-    const MapStyle *style;
+    const gl::Texture *features = nullptr;
+    const gl::Texture *deform = nullptr;
+    const MapStyle *style = nullptr;
     std::uint32_t kindMask = ~0u;              ///< bit k: draw features of kind k
     const gl::Texture *lensFields = nullptr;   ///< the lenses' distance fields (lens/LensStack.h)
     const gl::Texture *featureState = nullptr; ///< this frame's LOA state (FeatureStatePass)
-    /** Blocks are clipped in enlarged landmarks' zones: their floors are drawn there. */
-    bool blockFloors = false;
+    /** The blocks enlarged landmarks' zones clip (ascending ids): their floors are drawn. */
+    std::vector<std::uint32_t> floorBlocks;
 };
 
 /** How the city's features are weighed this frame, so that each pass draws only the index

@@ -141,16 +141,6 @@ struct MapRenderer::Impl {
         return camera.targetEnu;
     }
 
-    /** The route's share drawn as its choreme: 0 up to LOA1's full start (camera to look-at),
-     *  1 from twice as far, smooth between; 0 without choremes or a coarser LOA. */
-    float choremeWeight() const {
-        const auto &loas = pack->manifest().loas;
-        if (!options.route.choremes || loas.size() < 2) return 0.0f;
-        const double start = std::max(1.0, double(loas[1].rangeM[1]));
-        const double t = std::clamp((camera.distanceM() - start) / start, 0.0, 1.0);
-        return float(t * t * (3.0 - 2.0 * t));
-    }
-
     void refreshLandmarks() {
         table = taskLandmarks(pack->manifest().landmarks, landmarkGround, options.landmarks,
                               route.turns());
@@ -260,13 +250,18 @@ struct MapRenderer::Impl {
 
     const gl::Texture *lensFields = nullptr; // this frame's, from prepare()
     CityInputs cityInputs(std::uint32_t kinds = ~0u) const {
-        CityInputs in{&features->texture(), &deform->texture(),      &options.style, kinds,
-                      lensFields,           &featureState->texture()};
+        CityInputs in;
+        in.features = &features->texture(), in.deform = &deform->texture();
+        in.style = &options.style, in.kindMask = kinds;
+        in.lensFields = lensFields, in.featureState = &featureState->texture();
         const auto &a = landmarks.active();
-        in.blockFloors = options.landmarks.enabled && options.landmarks.clipBlocks &&
-                         std::any_of(a.begin(), a.end(), [](const LandmarkState &l) {
-                             return l.scale > 1.0001f; // as landmarkClips: zones of enlarged ones
-                         });
+        const bool zones = std::any_of(a.begin(), a.end(), [](const LandmarkState &l) {
+            return l.scale > 1.0001f; // as landmarkClips: only enlarged landmarks clip
+        });
+        if (options.landmarks.enabled && options.landmarks.clipBlocks && zones)
+            for (std::uint32_t id : deform->touched())
+                if (deform->texel(id)[3] > 0.5f) in.floorBlocks.push_back(id); // clip candidate
+        std::sort(in.floorBlocks.begin(), in.floorBlocks.end());
         return in;
     }
 
@@ -386,7 +381,8 @@ struct MapRenderer::Impl {
         }
         if (!route.pass().empty()) {
             const RouteProgress progress = routeTrack.progress();
-            const float schematic = choremeWeight();
+            const float schematic =
+                choremeWeight(pack->manifest().loas, options.route, camera.distanceM());
             if (schematic < 1.0f) {
                 f.stats.triangles += route.pass().draw(
                     programs.route, camera, height, options.route,

@@ -3,7 +3,17 @@
 
 #include "route/RouteGeometry.h"
 
+#include <algorithm>
+
 namespace loamap {
+
+float choremeWeight(const std::vector<pack::LoaInfo> &loas, const RouteOverlayOptions &o,
+                    double distanceM) {
+    if (!o.choremes || loas.size() < 2) return 0.0f;
+    const double start = std::max(1.0, double(loas[1].rangeM[1]));
+    const double t = std::clamp((distanceM - start) / start, 0.0, 1.0);
+    return float(t * t * (3.0 - 2.0 * t));
+}
 
 Result<void> RouteOverlay::set(const std::vector<glm::dvec2> &pointsM,
                                const pack::RoadNetwork &network, const RouteOverlayOptions &o,

@@ -14,6 +14,11 @@
 
 namespace loamap {
 
+/** The route's share drawn as its choreme at a camera `distanceM` from its look-at: 0 up to
+ *  LOA1's full start, 1 from twice as far, smooth between; 0 without choremes or LOA1. */
+float choremeWeight(const std::vector<pack::LoaInfo> &loas, const RouteOverlayOptions &options,
+                    double distanceM);
+
 class RouteOverlay {
   public:
     /** Replaces the route (points already checked) and its lenses. */
