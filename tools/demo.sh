@@ -68,6 +68,10 @@ route="--route-from 43.7330,7.4190 --route-to 43.7440,7.4290"
     --width 1280 --height 960 -o "$out/monaco_route_far.png"
 "$render" "$pack" $route --corridor off --distance 3500 --pitch 55 --heading 20 --width 1280 --height 960 \
     -o "$out/monaco_route_far_no_corridor.png"
+#    The same route as a wayfinding choreme (legs at multiples of 45 degrees between its turns),
+#    which it becomes from where the blocks take over; its corners and legs in the JSON.
+"$render" "$pack" $route --choremes on --route-json "$out/monaco_route_choreme.json" --distance 3500 \
+    --pitch 55 --heading 20 --width 1280 --height 960 -o "$out/monaco_route_choreme.png"
 "$render" "$pack" --route examples/monaco-route.geojson --look-at -200,-150 --distance 1200 --pitch 35 \
     --heading 20 --view birdseye -o "$out/monaco_route_birdseye.png"
 "$render" "$pack" --look-at -200,-150 --distance 1800 --pitch 40 --heading 20 --camera-lens 250 --lens-soft 60 \
