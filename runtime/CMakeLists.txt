@@ -53,6 +53,7 @@ add_library(loamap_runtime
     src/landmarks/DeformationTexture.cpp
     src/landmarks/LandmarkFrame.cpp
     src/landmarks/LandmarkTable.cpp
+    src/landmarks/LandmarkCages.cpp
     src/landmarks/Landmarks.cpp
     src/lens/LensField.cpp
     src/lens/LensStack.cpp

@@ -44,6 +44,7 @@ add_executable(loamap_gl_tests
     render/GroundGLTest.cpp
     render/RouteLensGLTest.cpp
     render/LandmarkGLTest.cpp
+    render/LandmarkCageGLTest.cpp
     render/ModelLandmarkGLTest.cpp
     render/ContentGLTest.cpp
     render/LabelGLTest.cpp

@@ -44,6 +44,7 @@ TEST_F(FeatureRangesGLTest, RangesDrawTheSamePixelsAsWholeTiles) {
     for (const Case &c : cases) {
         SCOPED_TRACE(c.name);
         MapOptions o;
+        o.landmarks.cages = false; // caged landmarks settle slower (LandmarkCageGLTest)
         if (c.set) c.set(o);
         auto renderWith = [&](bool ranges, FrameStats *stats) {
             o.loa.featureRanges = ranges;

@@ -74,6 +74,7 @@ TEST_F(LandmarkGLTest, TallestRealLandmarkKeepsItsSizeOverItsWholeInterval) {
     auto rowsAt = [&](bool enhance, double dist) {
         MapOptions o;
         o.landmarks.enabled = enhance;
+        o.landmarks.cages = false; // the thesis' scale law alone (a cage may hold it smaller)
         auto map = MapRenderer::create(pack, o);
         EXPECT_TRUE(map);
         const glm::dvec3 at(tallest->centroidM[0], tallest->centroidM[1], 0.0);

@@ -77,6 +77,9 @@ struct LandmarkOptions {
     float epsilonFraction = 0.1f;
     float zeta = 2.0f;      ///< distortion zone radius zeta * s * r (> 1)
     bool clipBlocks = true; ///< clip generalized blocks inside zones (else squeeze them)
+    /** Keep each enlarged landmark off the roads of the LOA shown where it stands and off the
+     *  route's streets: pushed into its cell, else scaled less (landmarks/LandmarkCages.h). */
+    bool cages = true;
     float breathing = 0.0f; ///< 0..1: > 0 lets landmarks still grow a little when approached
     /** Cap on s (>= 1). None by default: d_end bounds s as in the thesis (s <= d_end / d_start),
      *  and an endless top landmark keeps its projected size at any distance. A finite cap

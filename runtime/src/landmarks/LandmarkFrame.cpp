@@ -7,6 +7,8 @@
 namespace loamap {
 
 namespace {
+constexpr float kSettleShare = 0.005f;
+
 glm::vec2 offsetIn(const std::unordered_map<std::uint32_t, glm::vec2> &offsets, std::uint32_t id) {
     auto it = offsets.find(id);
     return it != offsets.end() ? it->second : glm::vec2(0.0f);
@@ -15,7 +17,8 @@ glm::vec2 offsetIn(const std::unordered_map<std::uint32_t, glm::vec2> &offsets, 
 
 void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const LandmarkOptions &o,
                              const glm::dvec3 &eyeEnu, const Frustum &frustum, bool advance,
-                             std::span<const float> groundM) {
+                             std::span<const float> groundM,
+                             const std::function<void(std::vector<LandmarkState> &)> &confine) {
     std::vector<std::pair<float, LandmarkState>> candidates;
     if (o.enabled) {
         for (std::size_t i = 0; i < landmarks.size(); ++i) {
@@ -56,7 +59,16 @@ void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const
     mActive.clear();
     for (std::size_t i = 0; i < keep; ++i)
         mActive.push_back(candidates[i].second);
-    if (!advance) return;
+    if (!advance) {
+        if (!confine) return;
+        // The shown frame's scales (the cages cap them from the landmark's place alone) and its
+        // offsets as they were.
+        const std::vector<LandmarkState> shown = mActive;
+        confine(mActive);
+        for (std::size_t k = 0; k < mActive.size(); ++k)
+            mActive[k].offsetM = shown[k].offsetM;
+        return;
+    }
     DisplacementSettings ds;
     ds.zeta = o.zeta;
     float minStep = 1e30f;
@@ -64,6 +76,23 @@ void LandmarkFrame::evaluate(const std::vector<pack::Landmark> &landmarks, const
         minStep = std::min(minStep, o.maxOffsetStep * l.scale * l.radiusM);
     ds.maxStepM = mActive.empty() ? 0.0f : std::max(minStep, 0.01f);
     resolveDisplacement(mActive, ds);
+    if (confine) { // inside their cages, from where the repulsion put them
+        confine(mActive);
+        // The repulsion and the cage meet in a limit they approach, or circle, a step a frame:
+        // closer than kSettleShare of its enlarged radius the landmark stays put, so the map
+        // comes to rest.
+        // And like the repulsion, the cage moves a landmark at most maxOffsetStep s r a frame.
+        for (LandmarkState &l : mActive) {
+            const auto it = mLastOffsets.find(l.featureId);
+            if (it == mLastOffsets.end()) continue;
+            const glm::vec2 step = l.offsetM - it->second;
+            const float len = glm::length(step), most = o.maxOffsetStep * l.scale * l.radiusM;
+            if (len < std::max(0.01f, kSettleShare * l.scale * l.radiusM))
+                l.offsetM = it->second;
+            else if (most > 0.0f && len > most)
+                l.offsetM = it->second + step * (most / len);
+        }
+    }
     mMeasuredFrom = mLastOffsets;
     mLastOffsets.clear();
     for (const auto &l : mActive)

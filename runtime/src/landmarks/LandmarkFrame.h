@@ -12,6 +12,7 @@
 #include <loamap/pack/Manifest.h>
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -26,7 +27,8 @@ class LandmarkFrame {
      *  the ground height under each landmark (empty: 0), which distances are measured to. */
     void evaluate(const std::vector<pack::Landmark> &landmarks, const LandmarkOptions &options,
                   const glm::dvec3 &eyeEnu, const Frustum &frustum, bool advance,
-                  std::span<const float> groundM = {});
+                  std::span<const float> groundM = {},
+                  const std::function<void(std::vector<LandmarkState> &)> &confine = {});
 
     /** The landmarks enhanced this frame (s > 1), most important first. */
     const std::vector<LandmarkState> &active() const noexcept { return mActive; }

@@ -41,6 +41,7 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
             l.featureId < impl->features->idCount() ? impl->features->ground(l.featureId) : 0.0f);
     impl->features->upload(m);
     impl->deform = std::make_unique<DeformationTexture>(impl->features->idCount());
+    impl->cages = std::make_unique<LandmarkCages>(impl->pack->manifest().roads);
     impl->terrainLod = std::make_unique<TerrainLod>(m);
     if (impl->terrainLod->empty())
         impl->ground = std::make_unique<GroundPass>(m.origin.boundsM, m.edgeWater);
@@ -103,6 +104,7 @@ Result<void> MapRenderer::setRoute(const std::vector<glm::dvec2> &pointsM) {
     d.dirty = true, ++d.inputsVersion;
     d.refreshLandmarks();
     d.labels->setRoute(d.route.points());
+    d.cages->setRoute(d.route.points());
     if (ok) d.routeTrack.setRoute(d.route.points(), routeManeuvers(m.roads, d.route.points()));
     return ok;
 }
@@ -112,6 +114,7 @@ void MapRenderer::clearRoute() {
     mImpl->route.clear(*mImpl->lenses);
     mImpl->refreshLandmarks();
     mImpl->labels->setRoute({});
+    mImpl->cages->setRoute({});
     mImpl->routeTrack.clear();
 }
 

@@ -7,6 +7,7 @@
 #include "gl/GlCheck.h"
 #include "labels/LabelLayer.h"
 #include "landmarks/DeformationTexture.h"
+#include "landmarks/LandmarkCages.h"
 #include "landmarks/LandmarkFrame.h"
 #include "landmarks/LandmarkTable.h"
 #include "lens/LensStack.h"
@@ -35,7 +36,6 @@
 
 #include <loamap/CameraController.h>
 #include <loamap/MapRenderer.h>
-#include <loamap/Route.h>
 
 #include <chrono>
 #include <memory>
@@ -52,6 +52,7 @@ struct MapRenderer::Impl {
     std::unique_ptr<TileCache> cache;
     std::unique_ptr<FeatureTable> features;
     std::unique_ptr<DeformationTexture> deform;
+    std::unique_ptr<LandmarkCages> cages;
     std::unique_ptr<TerrainLod> terrainLod;
     LandmarkFrame landmarks;
     loa::SnapAnimation snapAnimation;
@@ -141,6 +142,15 @@ struct MapRenderer::Impl {
         return camera.targetEnu;
     }
 
+    std::function<void(std::vector<LandmarkState> &)> confineLandmarks() const {
+        std::vector<loa::Range> r; // the cages of the LOA dominant where a landmark stands
+        for (std::uint32_t k = 0; k < pack->manifest().loas.size() && options.landmarks.cages; ++k)
+            r.push_back(loa::rangeOf(pack->manifest(), options.loa, k));
+        if (r.empty()) return {};
+        return cages->confiner(camera.eyeEnu, camera.targetEnu.z,
+                               [r](float d) { return loa::dominantLoa(r, d); });
+    }
+
     void refreshLandmarks() {
         table = taskLandmarks(pack->manifest().landmarks, landmarkGround, options.landmarks,
                               route.turns());
@@ -179,7 +189,7 @@ struct MapRenderer::Impl {
         lensFields = &lenses->fields();
         blocks.setLenses(lenses->block(lookAt, options.loa.lensCut == LensCut::Fragment));
         landmarks.evaluate(table.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
-                           table.groundM);
+                           table.groundM, confineLandmarks());
         deform->compute(landmarks.active(), *features, options.landmarks);
         deform->upload();
         blocks.setFrame(frameBlock(camera, aspect, options.style, bd));
@@ -254,11 +264,10 @@ struct MapRenderer::Impl {
         in.features = &features->texture(), in.deform = &deform->texture();
         in.style = &options.style, in.kindMask = kinds;
         in.lensFields = lensFields, in.featureState = &featureState->texture();
-        const auto &a = landmarks.active();
-        const bool zones = std::any_of(a.begin(), a.end(), [](const LandmarkState &l) {
-            return l.scale > 1.0001f; // as landmarkClips: only enlarged landmarks clip
-        });
-        if (options.landmarks.enabled && options.landmarks.clipBlocks && zones)
+        const auto &a = landmarks.active(); // only enlarged ones clip (landmarkClips)
+        const auto big = [](const LandmarkState &l) { return l.scale > 1.0001f; };
+        if (options.landmarks.enabled && options.landmarks.clipBlocks &&
+            std::any_of(a.begin(), a.end(), big))
             for (std::uint32_t id : deform->touched())
                 if (deform->texel(id)[3] > 0.5f) in.floorBlocks.push_back(id); // clip candidate
         std::sort(in.floorBlocks.begin(), in.floorBlocks.end());

@@ -80,6 +80,7 @@ const Entry kEntries[] = {
     {"landmarks.epsilon_fraction", LOAMAP_KEY(&o.landmarks.epsilonFraction), "Blend half-width as a fraction of d_end - d_start (0..0.5).", "0.2", false},
     {"landmarks.zeta", LOAMAP_KEY(&o.landmarks.zeta), "Distortion zone radius, zeta * s * r (> 1).", "3", false},
     {"landmarks.clip_blocks", LOAMAP_KEY(&o.landmarks.clipBlocks), "Clip generalized blocks inside the zones (false: squeeze them).", "false", false},
+    {"landmarks.cages", LOAMAP_KEY(&o.landmarks.cages), "Keep enlarged landmarks off the roads of the LOA shown and off the route's streets (pushed into their cell, else enlarged less).", "false", false},
     {"landmarks.breathing", LOAMAP_KEY(&o.landmarks.breathing), "0..1: above 0 landmarks still grow a little when approached.", "0.5", false},
     {"landmarks.max_scale", LOAMAP_KEY(Cap{&o.landmarks.maxScale}), "Cap on the scale s (>= 1); null: none (d_end bounds s).", "4", false},
     {"landmarks.max_offset_step", LOAMAP_KEY(&o.landmarks.maxOffsetStep), "Largest change of a landmark's offset per frame, as a fraction of s * r.", "0.2", false},
