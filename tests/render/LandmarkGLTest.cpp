@@ -21,6 +21,17 @@ using test::kInf;
 
 namespace {
 
+// A 400 m square with a tagged 20 m, 40 m tall tower (id 1) in the middle: a landmark.
+prep::SourceData towerInTheMiddle() {
+    prep::SourceData d;
+    d.boundsM = {0, 0, 400, 400};
+    prep::Building tower = test::rectBuilding(1, 190, 190, 210, 210, 40);
+    tower.taggedLandmark = true;
+    tower.tagClass = 1;
+    d.buildings.push_back(tower);
+    return d;
+}
+
 // Rows in column x showing `id`.
 int rowsOf(const std::vector<std::uint8_t> &ids, int w, int h, int x, std::uint32_t id) {
     int n = 0;
@@ -149,12 +160,7 @@ TEST_F(LandmarkGLTest, ProjectedHeightStaysConstantWhileAnOrdinaryBuildingShrink
 TEST_F(LandmarkGLTest, NoNeighbourCoversTheScaledFootprintAfterSqueeze) {
     // A 20 m landmark among eight thin, very tall neighbours 18 m from its centre: scaled up
     // without the squeeze, its footprint would reach under them and they would cover it.
-    prep::SourceData d;
-    d.boundsM = {0, 0, 400, 400};
-    prep::Building tower = test::rectBuilding(1, 190, 190, 210, 210, 40);
-    tower.taggedLandmark = true;
-    tower.tagClass = 1;
-    d.buildings.push_back(tower);
+    prep::SourceData d = towerInTheMiddle();
     std::int64_t id = 2;
     for (auto [dx, dy] : {std::pair{18.0, 0.0},
                           {-18.0, 0.0},
@@ -285,12 +291,7 @@ TEST_F(LandmarkGLTest, PickingDoesNotAdvanceTheLandmarkFrame) {
 // inside the zone, around its roof, the ground shows the block's colour a shade darker
 // (kBlockFloorShade, lit the same), where it would otherwise show the bare ground.
 TEST_F(LandmarkGLTest, AClippedBlockShowsItsFloorAroundTheLandmark) {
-    prep::SourceData d;
-    d.boundsM = {0, 0, 400, 400};
-    prep::Building tower = test::rectBuilding(1, 190, 190, 210, 210, 40);
-    tower.taggedLandmark = true;
-    tower.tagClass = 1;
-    d.buildings.push_back(tower);
+    prep::SourceData d = towerInTheMiddle();
     std::int64_t id = 2;
     for (double x = 60; x < 340; x += 14)
         for (double y = 60; y < 340; y += 14)
