@@ -75,3 +75,23 @@ TEST(EarClipTest, BridgesHolesAndClipsThePolygon) {
     EXPECT_FALSE(
         pack::coversPolygon(yard, yardCounts, std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
 }
+
+// A large block outline (a comb of 3,000 vertices: every other vertex reflex) is clipped within
+// the budget; beyond kMaxEarClipVertices the decoder does not try (the caps are stored).
+TEST(EarClipTest, LargeRingsAreClippedUpToTheLimit) {
+    using pack::IntPoint;
+    auto comb = [](int teeth) {
+        std::vector<IntPoint> r;
+        for (int i = 0; i < teeth; ++i) // along the bottom, teeth pointing down
+            r.push_back({std::int64_t(10 * i), i % 2 ? 0 : -30});
+        r.push_back({std::int64_t(10 * teeth), 100});
+        r.push_back({0, 100});
+        return r;
+    };
+    const std::vector<IntPoint> big = comb(2998);
+    ASSERT_EQ(big.size(), 3000u);
+    const auto t = pack::earClip(big);
+    ASSERT_FALSE(t.empty());
+    EXPECT_TRUE(pack::coversRing(big, t));
+    EXPECT_TRUE(pack::earClip(comb(int(pack::kMaxEarClipVertices))).empty());
+}

@@ -105,7 +105,11 @@ std::vector<std::uint32_t> clip(std::span<const IntPoint> ring, std::uint64_t bu
     return out;
 }
 
-std::uint64_t budgetOf(std::size_t n) { return 16 * std::uint64_t(n) * n + 4096; }
+// Quadratic up to 1,024 vertices, then linear: a forged pack of large polygons costs the
+// decoder at most about 16k vertex tests a vertex (a real 3,000-vertex block needs a tenth).
+std::uint64_t budgetOf(std::size_t n) {
+    return 16 * std::uint64_t(n) * std::min<std::uint64_t>(n, 1024) + 4096;
+}
 
 } // namespace
 
