@@ -132,6 +132,7 @@ add_library(loamap_testing STATIC
     testing/src/RendererInspector.cpp
     testing/src/TestScenes.cpp
     testing/src/Tiles.cpp
+    testing/src/Quality.cpp
 )
 target_include_directories(loamap_testing PUBLIC testing/include PRIVATE src)
 target_link_libraries(loamap_testing PUBLIC loamap_runtime

@@ -104,6 +104,7 @@ add_executable(loamap_prep_tests
     unit/CompactPackTest.cpp
     unit/LoaReachTest.cpp
     unit/SkylineTest.cpp
+    unit/QualityTest.cpp
     unit/EarClipTest.cpp
     unit/LeftOutTrianglesTest.cpp
     unit/FuzzReplayTest.cpp

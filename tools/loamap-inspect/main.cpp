@@ -10,6 +10,7 @@
 #include <loamap/pack/Compress.h>
 #include <loamap/pack/Format.h>
 #include <loamap/pack/PackReader.h>
+#include <loamap/testing/Quality.h>
 #include <loamap/testing/Tiles.h>
 
 #include <cmath>
@@ -86,7 +87,8 @@ std::map<std::uint32_t, std::size_t> sectionsAlone(const std::string &path) {
     return out;
 }
 
-void printJson(const pack::Manifest &m, const std::string &path) {
+void printJson(const pack::Manifest &m, const std::string &path,
+               const std::vector<testing::LoaQuality> &quality) {
     std::printf("{\n  \"format_version\": %u,\n", pack::kFormatVersion);
     std::printf("  \"origin\": {\"lat\": %.9f, \"lon\": %.9f, \"height_m\": %s},\n",
                 m.origin.latDeg, m.origin.lonDeg, num(m.origin.heightM).c_str());
@@ -138,7 +140,15 @@ void printJson(const pack::Manifest &m, const std::string &path) {
     for (auto it = alone.begin(); it != alone.end(); ++it)
         std::printf("%s\"%s\": %zu", it == alone.begin() ? "" : ", ", name(it->first).c_str(),
                     it->second);
-    std::printf("}},\n  \"terrain\": ");
+    std::printf("}},\n  \"quality\": [");
+    for (std::size_t k = 0; k < quality.size(); ++k) {
+        const testing::LoaQuality &q = quality[k];
+        std::printf("%s\n    {\"loa\": %u, \"blocks\": %u, \"volume_error\": %s, "
+                    "\"hausdorff_mean_m\": %s, \"hausdorff_p95_m\": %s}",
+                    k ? "," : "", q.loa, q.blocks, num(float(q.volumeError)).c_str(),
+                    num(float(q.hausdorffMeanM)).c_str(), num(float(q.hausdorffP95M)).c_str());
+    }
+    std::printf("],\n  \"terrain\": ");
     if (!m.terrain.present)
         std::printf("null\n}\n");
     else {
@@ -321,7 +331,9 @@ Result<int> run(int argc, char **argv) {
     } else if (args->has("roads")) {
         printRoads(m);
     } else if (args->has("json")) {
-        printJson(m, args->positionals()[0]);
+        auto quality = testing::measureQuality(*reader);
+        if (!quality) return tl::unexpected(quality.error());
+        printJson(m, args->positionals()[0], *quality);
     } else {
         std::printf("%s: loamap pack v%u, origin %.6f, %.6f\n", reader->path().c_str(),
                     pack::kFormatVersion, m.origin.latDeg, m.origin.lonDeg);
