@@ -65,15 +65,17 @@ void LandmarkCages::setRoute(std::span<const glm::dvec2> p) {
 
 template <typename F> void LandmarkCages::near(glm::vec2 p, float reachM, F &&f) const {
     // A cell holds the segments that come within their half width of it, so each is seen in
-    // the cells the reach covers; one found twice is harmless (minima, sums of pushes aside).
-    std::vector<std::uint32_t> seen;
+    // the cells the reach covers; a segment in several cells is visited once (its stamp).
+    if (mStamps.size() < mSegments.size()) mStamps.resize(mSegments.size(), 0);
+    if (++mStamp == 0) std::fill(mStamps.begin(), mStamps.end(), 0), mStamp = 1;
+    const std::uint32_t stamp = mStamp;
     for (std::int64_t y = cellOf(p.y - reachM); y <= cellOf(p.y + reachM); ++y)
         for (std::int64_t x = cellOf(p.x - reachM); x <= cellOf(p.x + reachM); ++x) {
             const auto it = mGrid.find(key(x, y));
             if (it == mGrid.end()) continue;
             for (std::uint32_t id : it->second)
-                if (std::find(seen.begin(), seen.end(), id) == seen.end()) {
-                    seen.push_back(id);
+                if (mStamps[id] != stamp) {
+                    mStamps[id] = stamp;
                     f(mSegments[id]);
                 }
         }

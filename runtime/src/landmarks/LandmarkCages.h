@@ -65,6 +65,9 @@ class LandmarkCages {
     std::vector<Segment> mSegments;
     std::size_t mRoadSegments = 0; // the network's; the route's follow
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> mGrid;
+    // Which segments a query has visited (the render thread's scratch; a wrap re-zeroes).
+    mutable std::vector<std::uint32_t> mStamps;
+    mutable std::uint32_t mStamp = 0;
 };
 
 } // namespace loamap
