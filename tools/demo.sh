@@ -19,7 +19,9 @@ pack="$out/monaco.loapack"
 
 render="$build/tools/loamap-render"
 loas=$("$build/tools/loamap-inspect" "$pack" --json | grep -c '"index"')
-# 1. One overview per level of abstraction (LOA0 = the buildings themselves).
+# 1. One overview per level of abstraction (LOA0 = the buildings themselves); none left over
+#    from a pack that had more.
+rm -f "$out"/monaco_loa[0-9]*.png
 for ((k = 0; k < loas; k++)); do
     "$render" "$pack" --loa "$k" --width 1280 --height 960 --pitch 55 --heading 20 -o "$out/monaco_loa$k.png"
 done
