@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 struct loamap_pack {
     std::shared_ptr<const loamap::pack::PackReader> reader;
@@ -100,6 +101,17 @@ static_assert(int(LOAMAP_TRANSITION_ALPHA) == int(loamap::TransitionMode::Alpha)
 inline void applyCamera(loamap_renderer *r, const loamap::Camera &camera) {
     r->controller.setView(loamap::OrbitView::of(camera));
     r->map->setCamera(camera);
+}
+
+/** Copies up to `capacity` points of a polyline to xy (x, y pairs) and its length to *count
+ *  (may be NULL): the loamap_get_route / loamap_get_choreme contract. */
+inline loamap_status copyPoints(const std::vector<glm::dvec2> &pts, double *xy, size_t capacity,
+                                size_t *count) {
+    if (!xy && capacity > 0) return invalid("NULL argument");
+    if (count) *count = pts.size();
+    for (size_t i = 0; i < pts.size() && i < capacity; ++i)
+        xy[2 * i] = pts[i].x, xy[2 * i + 1] = pts[i].y;
+    return LOAMAP_OK;
 }
 
 } // namespace loamap_capi

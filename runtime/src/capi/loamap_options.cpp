@@ -92,12 +92,8 @@ loamap_status loamap_set_choremes(loamap_renderer *r, int enabled) {
 
 loamap_status loamap_get_choreme(const loamap_renderer *r, double *xy, size_t capacity,
                                  size_t *count) {
-    if (!r || (!xy && capacity > 0)) return invalid("NULL argument");
-    const auto &pts = r->map->choreme().pointsM;
-    if (count) *count = pts.size();
-    for (size_t i = 0; i < pts.size() && i < capacity; ++i)
-        xy[2 * i] = pts[i].x, xy[2 * i + 1] = pts[i].y;
-    return LOAMAP_OK;
+    if (!r) return invalid("NULL argument");
+    return copyPoints(r->map->choreme().pointsM, xy, capacity, count);
 }
 
 } // extern "C"
