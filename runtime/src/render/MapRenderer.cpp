@@ -100,12 +100,13 @@ Result<void> MapRenderer::setRoute(const std::vector<glm::dvec2> &pointsM) {
     const pack::Manifest &m = d.pack->manifest();
     if (const std::string why = routeProblem(pointsM, m.origin); !why.empty())
         return fail(ErrorCode::InvalidArgument, why);
-    auto ok = d.route.set(pointsM, m.roads, d.options.route, *d.lenses);
+    const std::vector<Maneuver> maneuvers = routeManeuvers(m.roads, pointsM);
+    auto ok = d.route.set(pointsM, maneuvers, m.roads, d.options.route, *d.lenses);
     d.dirty = true, ++d.inputsVersion;
     d.refreshLandmarks();
     d.labels->setRoute(d.route.points());
     d.cages->setRoute(d.route.points());
-    if (ok) d.routeTrack.setRoute(d.route.points(), routeManeuvers(m.roads, d.route.points()));
+    if (ok) d.routeTrack.setRoute(d.route.points(), maneuvers);
     return ok;
 }
 

@@ -16,13 +16,14 @@ float choremeWeight(const std::vector<pack::LoaInfo> &loas, const RouteOverlayOp
 }
 
 Result<void> RouteOverlay::set(const std::vector<glm::dvec2> &pointsM,
+                               std::span<const Maneuver> maneuvers,
                                const pack::RoadNetwork &network, const RouteOverlayOptions &o,
                                LensStack &lenses) {
     mPoints = pointsM;
     mTurns = routeTurns(pointsM);
     // A point every 20 m follows the ground and the bend between the route's own points.
     mPass.set(routeOnGround(pointsM, network, 20.0));
-    mChoreme = choremeRoute(pointsM, routeManeuvers(network, pointsM));
+    mChoreme = choremeRoute(pointsM, maneuvers);
     mChoremePass.set(routeOnGround(mChoreme.pointsM, network, 20.0));
     if (auto ok = refreshLenses(o, lenses); !ok) {
         clear(lenses);

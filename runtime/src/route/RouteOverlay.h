@@ -10,6 +10,7 @@
 #include <loamap/MapOptions.h>
 #include <loamap/pack/Manifest.h>
 
+#include <span>
 #include <vector>
 
 namespace loamap {
@@ -21,9 +22,10 @@ float choremeWeight(const std::vector<pack::LoaInfo> &loas, const RouteOverlayOp
 
 class RouteOverlay {
   public:
-    /** Replaces the route (points already checked) and its lenses. */
-    Result<void> set(const std::vector<glm::dvec2> &pointsM, const pack::RoadNetwork &network,
-                     const RouteOverlayOptions &options, LensStack &lenses);
+    /** Replaces the route (points already checked, with their maneuvers) and its lenses. */
+    Result<void> set(const std::vector<glm::dvec2> &pointsM, std::span<const Maneuver> maneuvers,
+                     const pack::RoadNetwork &network, const RouteOverlayOptions &options,
+                     LensStack &lenses);
     void clear(LensStack &lenses);
     /** Re-makes the corridor and destination lenses for new options. */
     Result<void> refreshLenses(const RouteOverlayOptions &options, LensStack &lenses);
