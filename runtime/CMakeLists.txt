@@ -65,7 +65,9 @@ add_library(loamap_runtime
     src/render/FrameUniforms.cpp
     src/render/GroundPass.cpp
     src/render/IdPass.cpp
+    src/render/MapDrape.cpp
     src/render/MapGround.cpp
+    src/render/MapShadows.cpp
     src/render/MapPrograms.cpp
     src/render/MapContent.cpp
     src/render/MapRenderer.cpp
@@ -87,6 +89,7 @@ add_library(loamap_runtime
     src/scene/FeatureTable.cpp
     src/scene/Geodesy.cpp
     src/scene/TileCache.cpp
+    src/shadow/ShadowMap.cpp
     src/terrain/DrapeTexture.cpp
     src/terrain/LensMask.cpp
     src/terrain/StepTessellator.cpp

@@ -3,6 +3,7 @@ precision mediump float;
 #include "interface.h"
 #include "chunks/frame_block.glsl"
 #include "chunks/lighting.glsl"
+#include "chunks/shadow.glsl"
 
 uniform vec4 u_colour;        // MapStyle: the ground kind's colour
 uniform vec4 u_water;         // MapStyle: the water kind's colour
@@ -49,7 +50,7 @@ void main() {
     highp vec2 p = v_positionEnu.xy;
     highp vec2 outside = max(max(u_extent.xy - p, p - u_extent.zw), vec2(0.0));
     highp float d = length(outside);
-    vec3 c = u_colour.rgb;
+    vec3 c = loamapPaperShadow(u_colour.rgb, loamapSunlight(v_positionEnu, vec3(0.0, 0.0, 1.0)));
     // Water lit as the pack's water is (flat, facing up); the land is paper, unlit.
     if (d > 0.0) c = mix(c, loamapLight(vec3(0.0, 0.0, 1.0), u_water.rgb), edgeWater(p));
     // Into the clear colour, or in the bent views the fog (their sky's horizon).

@@ -28,6 +28,7 @@
 #define LOAMAP_TEX_DRAPE 3
 #define LOAMAP_TEX_LENS_FIELDS 4
 #define LOAMAP_TEX_FEATURE_STATE 5
+#define LOAMAP_TEX_SHADOW 6 /* the sun's depth map (render/ShadowMap.h), always a depth texture */
 
 /* Limits. */
 #define LOAMAP_MAX_LOAS 16      /* pack::kMaxLoas */

@@ -2,6 +2,7 @@
 precision mediump float;
 #include "interface.h"
 #include "chunks/lighting.glsl"
+#include "chunks/shadow.glsl"
 #include "chunks/landmark_block.glsl"
 #include "chunks/lens.glsl"
 
@@ -15,6 +16,7 @@ flat in highp uint v_featureId;
 flat in int v_kind;
 flat in float v_clipCandidate;
 flat in highp vec3 v_lens;
+in float v_aboveGroundM;
 out vec4 o_color;
 
 void main() {
@@ -30,5 +32,7 @@ void main() {
     bool clipped =
         v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy);
     if (clipped && u_blockFloor == 0) discard; // the floor stays (under the roof: hidden)
-    o_color = vec4(loamapFog(loamapLight(v_normalEnu, colour.rgb), v_positionEnu), colour.a);
+    float sun = loamapSunlight(v_positionEnu, v_normalEnu);
+    vec3 lit = loamapLightSun(v_normalEnu, colour.rgb, sun) * loamapContact(v_aboveGroundM, v_normalEnu);
+    o_color = vec4(loamapFog(lit, v_positionEnu), colour.a);
 }

@@ -35,6 +35,7 @@ flat out vec4 v_color;
 flat out uint v_featureId;
 flat out int v_kind;
 flat out float v_clipCandidate;
+out float v_aboveGroundM; // contact shade (chunks/shadow.glsl)
 flat out vec3 v_lens; // per fragment lenses: colour alpha, distance alpha, lens membership (-1: none)
 
 void main() {
@@ -75,6 +76,7 @@ void main() {
         v_color = vec4(u_blockFloorColor.rgb, 1.0);
     }
     v_positionEnu = enhanced;
+    v_aboveGroundM = enhanced.z - f.groundM;
     vec3 p = nonLinearProject(enhanced, normalEnu);
     v_normalEnu = normalEnu;
     gl_Position = u_viewProj * vec4(p, 1.0);

@@ -2,6 +2,7 @@
 precision highp float;
 #include "interface.h"
 #include "chunks/lighting.glsl"
+#include "chunks/shadow.glsl"
 
 uniform int u_terrainStyle;   // LOAMAP_TERRAIN_*
 uniform vec3 u_ramp[LOAMAP_TERRAIN_RAMP_SIZE];       // colour ramp, low to high
@@ -14,6 +15,7 @@ uniform vec4 u_drapeBoundsM;  // x0, y0, x1, y1 it covers
 
 in vec3 v_normalEnu;
 in float v_heightM;
+in float v_shownM;
 in float v_levelM;
 flat in float v_flatLevelM;
 flat in highp uint v_featureId;
@@ -29,17 +31,19 @@ vec3 ramp(float h) {
 
 void main() {
     vec3 n = normalize(v_normalEnu);
+    float sun = loamapSunlight(vec3(v_groundXY, v_shownM), n);
     vec3 colour;
     if (u_terrainStyle == LOAMAP_TERRAIN_SHADED) {
-        colour = loamapLight(n, vec3(0.86));
+        colour = loamapLightSun(n, vec3(0.86), sun);
     } else if (u_terrainStyle == LOAMAP_TERRAIN_HYPSOMETRIC) {
-        colour = loamapLight(n, ramp(v_heightM));
+        colour = loamapLightSun(n, ramp(v_heightM), sun);
     } else if (u_terrainStyle == LOAMAP_TERRAIN_TINTED) {
-        colour = loamapLight(n, ramp(v_flatLevelM)) * (v_wall > 0.5 ? 0.8 : 1.0);
+        colour = loamapLightSun(n, ramp(v_flatLevelM), sun) * (v_wall > 0.5 ? 0.8 : 1.0);
     } else {
         // Tanaka: treads mid grey; walls lit when facing the north-west light, black otherwise.
         float facing = dot(normalize(n.xy + vec2(1e-6)), normalize(vec2(-1.0, 1.0)));
         colour = v_wall > 0.5 ? vec3(mix(0.08, 0.97, step(0.0, facing))) : vec3(0.62);
+        colour = loamapPaperShadow(colour, sun);
     }
     if (u_indexEvery > 0 && v_wall > 0.5) {
         float k = floor((v_flatLevelM - u_isoBaseStepM.x) / u_isoBaseStepM.y + 0.5);
@@ -50,7 +54,8 @@ void main() {
         vec2 uv = (v_groundXY - u_drapeBoundsM.xy) / (u_drapeBoundsM.zw - u_drapeBoundsM.xy);
         if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
             vec4 d = texture(u_drapeTex, uv);
-            colour = colour * (1.0 - d.a) + d.rgb * (v_wall > 0.5 ? 0.8 : 1.0); // premultiplied
+            colour = colour * (1.0 - d.a) +
+                     loamapPaperShadow(d.rgb, sun) * (v_wall > 0.5 ? 0.8 : 1.0); // premultiplied
         }
     }
     o_color = vec4(colour, 1.0);

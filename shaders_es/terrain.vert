@@ -24,6 +24,7 @@ uniform vec4 u_lensBoundsM;  // x0, y0, x1, y1 of the lens texture on the ground
 out vec3 v_normalEnu;
 out vec2 v_groundXY; // unbent plan position: where the drape texture is sampled
 out float v_heightM;
+out float v_shownM; // the height drawn (the sun's depth map is looked up there)
 out float v_levelM;
 flat out float v_flatLevelM; // tread level, or a wall's top (provoking = last vertex)
 flat out uint v_featureId;
@@ -45,6 +46,7 @@ void main() {
     vec3 p = vec3(a_position.xy, mix(a_position.z, zq, gamma));
     vec3 n = u_stepped == 1 ? normalize(mix(a_normal, a_stepNormal, gamma)) : a_normal;
     v_heightM = a_position.z;
+    v_shownM = p.z;
     v_levelM = zq;
     v_flatLevelM = zq;
     v_wall = u_stepped == 1 ? 1.0 - step(0.5, a_stepNormal.z) : 0.0;

@@ -51,6 +51,7 @@ add_executable(loamap_gl_tests
     render/NonLinearViewGLTest.cpp
     render/SnapGLTest.cpp
     render/StyleGLTest.cpp
+    render/ShadowGLTest.cpp
     render/TerrainGLTest.cpp
     render/ViewerGLTest.cpp
     render/RenderHarness.cpp

@@ -9,6 +9,10 @@ layout(std140) uniform FrameBlock {
     highp vec3 u_lightDirEnu; // unit vector towards the light, ENU
     highp float u_ambient;    // ambient term in [0, 1]
     highp vec4 u_fog;         // rgb: fog colour (the sky's horizon), a: distance (m, 0 = none)
+    highp mat4 u_shadowMatrix; // ENU -> the sun's depth map (uv, depth in [0, 1])
+    highp vec4 u_shadow;       // x: sun shadow strength (0: no map), y: contact strength,
+                               // z: normal offset of a lookup (m)
+    highp vec4 u_shadowDisc;   // xy: centre, z: radius (m) the map covers
 };
 
 // Distance fog of the bent views: clear up to D = u_fog.a, then the far city fades into the

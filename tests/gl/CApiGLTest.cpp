@@ -104,6 +104,12 @@ TEST(CApiGLTest, RoutesLensesAndTaskLandmarks) {
                     route[2 * routeCount - 2 + std::size_t(k)], 1e-6);
     }
     EXPECT_EQ(loamap_get_choreme(r, nullptr, 3, &count), LOAMAP_ERROR_INVALID_ARGUMENT);
+    // Depth cues from C: the sun's shadows on, a mode out of range refused.
+    EXPECT_EQ(loamap_set_depth_cues(r, LOAMAP_DEPTH_CUES_SHADOWS), LOAMAP_OK);
+    EXPECT_EQ(loamap_set_depth_cues(r, 3), LOAMAP_ERROR_INVALID_ARGUMENT);
+    std::vector<char> json(1 << 16);
+    ASSERT_EQ(loamap_get_options_json(r, json.data(), json.size(), nullptr), LOAMAP_OK);
+    EXPECT_NE(std::string(json.data()).find("\"depth_cues\": \"shadows\""), std::string::npos);
     EXPECT_EQ(loamap_render(r, W, H, nullptr), LOAMAP_OK) << loamap_last_error();
     EXPECT_EQ(loamap_route_between(r, 43.70, 7.30, 43.7440, 7.4290, 0, nullptr),
               LOAMAP_ERROR_INVALID_ARGUMENT);

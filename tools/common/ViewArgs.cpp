@@ -18,7 +18,7 @@ std::set<std::string> withViewOptions(std::set<std::string> v) {
               "gamma",         "terrain-style",  "gamma-mode",    "lens",        "index-every",
               "terrain-error", "drape",          "lod-reference", "lens-cut",    "corridor-m",
               "corridor",      "labels",         "label-size",    "pixel-ratio", "pois",
-              "style",         "choremes",       "cages"});
+              "style",         "choremes",       "cages",         "depth-cues"});
     return v;
 }
 
@@ -116,6 +116,8 @@ Result<View> parseView(const Args &args, const pack::Manifest *m) {
     if (auto r = parseOnOff(args, "choremes", o.route.choremes); !r)
         return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "cages", o.landmarks.cages); !r) return tl::unexpected(r.error());
+    if (auto r = parseEnum(args, "depth-cues", o.style.depthCues); !r)
+        return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "labels", o.labels.enabled); !r) return tl::unexpected(r.error());
     if (auto r = parseOnOff(args, "pois", o.labels.pois); !r) return tl::unexpected(r.error());
     if (args.has("no-attribution")) o.labels.attribution = false;

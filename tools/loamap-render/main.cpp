@@ -34,6 +34,7 @@ constexpr const char *kUsage =
     "         [--transition alpha|vertical] [--snap] [--colour-by-height] [--loa N]\n"
     "         [--landmarks on|off] [--d-start M] [--max-landmarks N] [--breathing B]\n"
     "         [--clip-blocks on|off] [--cages on|off] [--view perspective|birdseye|pedestrian]\n"
+    "         [--depth-cues off|contact|shadows] (sun shadows and the contact shade)\n"
     "         [--drape on|off] (stepped terrain: roads and areas on the steps)\n"
     "         [--bend-angle DEG] [--bend-radius M] [--focus-distance M]\n"
     "         [--terrain smooth|stepped] [--levels N | --step-m H] [--gamma G]\n"

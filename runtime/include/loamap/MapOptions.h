@@ -153,6 +153,16 @@ struct StreamingOptions {
     int maxUploadsPerFrame = 8; ///< >= 1
 };
 
+/** Depth cues (thesis 3.9.3). */
+enum class DepthCues {
+    Off,
+    /** The low-end fallback: walls darken towards the ground they stand on (no extra pass). */
+    Contact,
+    /** Sun shadows from a depth map fitted to the view (blocks, buildings, landmarks and
+     *  terrain cast and receive), and the contact shade. */
+    Shadows,
+};
+
 /** Colours and light: the palette is data, read by the passes (thesis-like tourist map). */
 struct MapStyle {
     /** By pack::FeatureKind: building, block, landmark, road, water, green, wood, terrain,
@@ -193,8 +203,11 @@ struct MapStyle {
                                           {0.78f, 0.62f, 0.42f},
                                           {0.66f, 0.56f, 0.50f},
                                           {0.95f, 0.95f, 0.95f}}};
-    glm::vec3 towardsLightEnu{-0.4f, -0.6f, 0.7f}; ///< normalised on use
+    glm::vec3 towardsLightEnu{-0.4f, -0.6f, 0.7f}; ///< normalised on use; also the sun's
     float ambient = 0.4f;
+    DepthCues depthCues = DepthCues::Off;
+    float shadowStrength = 0.6f;  ///< share of the direct light a sun shadow takes (0..1)
+    float contactStrength = 0.3f; ///< how much darker a wall is at its foot (0..1)
     glm::vec4 clearColor{0.92f, 0.94f, 0.96f, 1.0f};
     /** The sky of the bent views (above their horizon): horizon to zenith, and the colour the
      *  far city fades into: no fog within D = fogDistanceFactor camera distances, 63 % at 2 D

@@ -52,6 +52,11 @@ template <> struct NameTable<LensCut> {
         {LensCut::Feature, "feature"}, {LensCut::Fragment, "fragment"}};
 };
 
+template <> struct NameTable<DepthCues> {
+    static constexpr std::pair<DepthCues, std::string_view> kNames[] = {
+        {DepthCues::Off, "off"}, {DepthCues::Contact, "contact"}, {DepthCues::Shadows, "shadows"}};
+};
+
 template <> struct NameTable<pack::LabelKind> {
     static constexpr std::pair<pack::LabelKind, std::string_view> kNames[] = {
         {pack::LabelKind::Road, "road"},       {pack::LabelKind::Landmark, "landmark"},

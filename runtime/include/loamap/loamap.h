@@ -195,6 +195,16 @@ loamap_status loamap_set_choremes(loamap_renderer *r, int enabled);
 loamap_status loamap_get_choreme(const loamap_renderer *r, double *xy, size_t capacity,
                                  size_t *count);
 
+/** Depth cues (loamap_depth_cues): none (the default), the contact shade alone (walls darker at
+ *  their foot; no extra pass, for low-end GPUs), or sun shadows from a depth map fitted to
+ *  the view with the contact shade (blocks, landmarks and terrain cast and receive). */
+typedef enum loamap_depth_cues {
+    LOAMAP_DEPTH_CUES_OFF = 0,
+    LOAMAP_DEPTH_CUES_CONTACT = 1,
+    LOAMAP_DEPTH_CUES_SHADOWS = 2
+} loamap_depth_cues;
+loamap_status loamap_set_depth_cues(loamap_renderer *r, int cues);
+
 typedef enum loamap_lens_shape {
     LOAMAP_LENS_CIRCLE = 0,  /* centre, radius */
     LOAMAP_LENS_POLYGON = 1, /* points (a ring) */

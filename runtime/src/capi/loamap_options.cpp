@@ -90,6 +90,13 @@ loamap_status loamap_set_choremes(loamap_renderer *r, int enabled) {
     return withOptions(r, [&](loamap::MapOptions &o) { o.route.choremes = enabled != 0; });
 }
 
+loamap_status loamap_set_depth_cues(loamap_renderer *r, int cues) {
+    if (cues < LOAMAP_DEPTH_CUES_OFF || cues > LOAMAP_DEPTH_CUES_SHADOWS)
+        return invalid("depth cues: LOAMAP_DEPTH_CUES_OFF, _CONTACT or _SHADOWS");
+    return withOptions(r,
+                       [&](loamap::MapOptions &o) { o.style.depthCues = loamap::DepthCues(cues); });
+}
+
 loamap_status loamap_get_choreme(const loamap_renderer *r, double *xy, size_t capacity,
                                  size_t *count) {
     if (!r) return invalid("NULL argument");

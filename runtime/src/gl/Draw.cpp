@@ -40,6 +40,17 @@ void drawFullScreenTriangle(const VertexArray &vao) {
 }
 
 void setPassState(PassState state) {
+    if (state == PassState::ShadowCaster) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(2.0f, 4.0f);
+        return;
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
     if (state == PassState::Overlay2D) {
         glDisable(GL_DEPTH_TEST);
         glDepthMask(GL_FALSE);

@@ -47,6 +47,9 @@ enum class PassState {
     OverlayInFront,
     OverlayBehind,
     Overlay2D, ///< screen-space overlays (labels): blended, no depth test or writes, two-sided
+    /** Shadow casters: depth test and writes, two-sided, the depth pushed back by the
+     *  surface's slope (no self-shadowing stripes). */
+    ShadowCaster,
 };
 void setPassState(PassState state);
 

@@ -116,6 +116,12 @@ void Texture::setWrap(GLenum wrapS, GLenum wrapT) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrapT));
 }
 
+void Texture::setDepthCompare() {
+    bind(0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+}
+
 void Texture::subImageRows(GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
                            const void *pixels) {
     bind(0);
@@ -144,6 +150,13 @@ void Framebuffer::attach(GLenum attachment, const Renderbuffer &rb) {
 void Framebuffer::attach(GLenum attachment, const Texture &tex) {
     bind();
     glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, tex.id(), 0);
+}
+
+void Framebuffer::depthOnly() {
+    bind();
+    const GLenum none = GL_NONE;
+    glDrawBuffers(1, &none);
+    glReadBuffer(GL_NONE);
 }
 
 Result<void> Framebuffer::checkComplete() const {

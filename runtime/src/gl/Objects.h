@@ -94,6 +94,10 @@ class Texture : public Handle<TextureDeleter> {
                  const void *pixels);
     void setFilter(GLenum minFilter, GLenum magFilter);
     void setWrap(GLenum wrapS, GLenum wrapT);
+    /** A depth texture read through a sampler2DShadow: the lookup compares its reference
+     *  with the texel (passes where it is <=); with GL_LINEAR filtering the GPU blends the
+     *  four nearest comparisons. */
+    void setDepthCompare();
     /** Replaces rows [y, y + height) of level 0 (full width) from `pixels`. */
     void subImageRows(GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
                       const void *pixels);
@@ -117,6 +121,8 @@ class Framebuffer : public Handle<FramebufferDeleter> {
     void bind(GLenum target = GL_FRAMEBUFFER) const;
     void attach(GLenum attachment, const Renderbuffer &rb);
     void attach(GLenum attachment, const Texture &tex);
+    /** No colour buffer is drawn or read: a depth-only target. */
+    void depthOnly();
     /** Ok, or an Environment error naming the incomplete status. */
     Result<void> checkComplete() const;
 

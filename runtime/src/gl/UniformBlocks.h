@@ -14,16 +14,20 @@ namespace loamap::gl {
 
 /** FrameBlock: camera and light, uploaded once per frame. */
 struct alignas(16) FrameBlock {
-    float viewProj[16];   // offset 0:  mat4 u_viewProj (column-major)
-    float eyeEnu[3];      // offset 64: vec3 u_eyeEnu
-    float pad0;           // offset 76
-    float lightDirEnu[3]; // offset 80: vec3 u_lightDirEnu (unit, towards the light)
-    float ambient;        // offset 92: float u_ambient
-    float fog[4];         // offset 96: vec4 u_fog (rgb colour, a: distance in m, 0 = none)
+    float viewProj[16];     // offset 0:   mat4 u_viewProj (column-major)
+    float eyeEnu[3];        // offset 64:  vec3 u_eyeEnu
+    float pad0;             // offset 76
+    float lightDirEnu[3];   // offset 80:  vec3 u_lightDirEnu (unit, towards the light)
+    float ambient;          // offset 92:  float u_ambient
+    float fog[4];           // offset 96:  vec4 u_fog (rgb colour, a: distance in m, 0 = none)
+    float shadowMatrix[16]; // offset 112: mat4 u_shadowMatrix (ENU -> shadow map uvz)
+    float shadow[4];        // offset 176: vec4 u_shadow (map strength, contact, offset m, 0)
+    float shadowDisc[4];    // offset 192: vec4 u_shadowDisc (centre x, y, radius m, 0)
 };
 static_assert(offsetof(FrameBlock, eyeEnu) == 64 && offsetof(FrameBlock, lightDirEnu) == 80 &&
               offsetof(FrameBlock, ambient) == 92 && offsetof(FrameBlock, fog) == 96 &&
-              sizeof(FrameBlock) == 112);
+              offsetof(FrameBlock, shadowMatrix) == 112 && offsetof(FrameBlock, shadow) == 176 &&
+              offsetof(FrameBlock, shadowDisc) == 192 && sizeof(FrameBlock) == 208);
 
 /** LoaBlock: LOA validity ranges and the transition mode. */
 struct alignas(16) LoaBlock {

@@ -69,17 +69,14 @@ void setCityUniforms(const gl::Program &p, const CityInputs &in) {
     if (in.featureState) p.setTexture("u_featureState", *in.featureState, LOAMAP_TEX_FEATURE_STATE);
 }
 
-void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Manifest &m,
-              const LoaOptions &o, const CityInputs &in, const CityWeights &w, FrameStats &st) {
-    setCityUniforms(p, in);
-    std::sort(tiles.begin(), tiles.end(),
-              [](const CityDraw &a, const CityDraw &b) { return a.nearM < b.nearM; });
-    // Each feature's alpha as the vertex stage will weigh it, and the ranges of each pass.
+namespace {
+
+// Each feature's alpha as the vertex stage will weigh it (CityWeights::features set).
+auto alphaWeigher(const pack::Manifest &m, const LoaOptions &o, const CityWeights &w) {
     std::vector<loa::Range> ranges;
     for (std::uint32_t k = 0; k < m.loas.size() && k < LOAMAP_MAX_LOAS; ++k)
         ranges.push_back(loa::rangeOf(m, o, k));
-    const bool translucentColours = hasTranslucentColours(*in.style);
-    auto alphaOf = [&](std::uint32_t id) {
+    return [ranges = std::move(ranges), &o, &w](std::uint32_t id) {
         if (id >= w.features->idCount()) return 1.0f; // unknown: both passes, the shader decides
         const glm::vec2 c = w.features->centre(id);
         const float d =
@@ -97,6 +94,18 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
         if (o.transition == TransitionMode::Vertical && block) a = a > 0.0f ? 1.0f : 0.0f;
         return ambiguous ? 0.999f : a; // near a lens edge: both passes, the shader decides
     };
+}
+
+} // namespace
+
+void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Manifest &m,
+              const LoaOptions &o, const CityInputs &in, const CityWeights &w, FrameStats &st) {
+    setCityUniforms(p, in);
+    std::sort(tiles.begin(), tiles.end(),
+              [](const CityDraw &a, const CityDraw &b) { return a.nearM < b.nearM; });
+    // Each feature's alpha as the vertex stage will weigh it, and the ranges of each pass.
+    const bool translucentColours = hasTranslucentColours(*in.style);
+    const auto alphaOf = alphaWeigher(m, o, w);
     std::vector<PassRanges> passes(tiles.size());
     std::vector<RangedDraw> opaque, blending;
     for (std::size_t i = 0; i < tiles.size(); ++i) {
@@ -161,6 +170,31 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
         drawRanged(blending, st);
         gl::setPassState(gl::PassState::Opaque);
     }
+}
+
+void drawCityCasters(const gl::Program &p, const std::vector<CityDraw> &tiles,
+                     const pack::Manifest &m, const LoaOptions &o, const CityInputs &in,
+                     const CityWeights &w, FrameStats &st) {
+    setCityUniforms(p, in);
+    p.set("u_blendPass", LOAMAP_PASS_ALL);
+    p.set("u_blockFloor", 0);
+    // A feature casts where the id pass shows it: half its contribution or more.
+    const auto alphaOf = alphaWeigher(m, o, w);
+    const auto casts = [&](std::uint32_t id) {
+        const bool kind = id >= w.features->idCount() ||
+                          (in.kindMask >> unsigned(w.features->span(id).kind) & 1u) != 0;
+        return kind && alphaOf(id) >= 0.5f ? 1.0f : 0.0f;
+    };
+    std::vector<PassRanges> passes(tiles.size());
+    std::vector<RangedDraw> draws;
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+        const bool lensed = loa::tileMeetsRegions(m.tiles[tiles[i].tile].boundsM, w.lenses);
+        const bool ranged = w.features && o.featureRanges && !tiles[i].gpu->runs.empty() &&
+                            (!lensed || w.lensWeights);
+        if (ranged) passRanges(tiles[i].gpu->runs, casts, false, passes[i]);
+        draws.push_back({&tiles[i], ranged ? &passes[i].opaque : nullptr});
+    }
+    drawRanged(draws, st);
 }
 
 void drawCityIds(const gl::Program &p, const std::vector<CityDraw> &tiles, const CityInputs &in,

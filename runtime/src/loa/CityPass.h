@@ -55,6 +55,12 @@ void drawCity(const gl::Program &program, std::vector<CityDraw> tiles,
               const pack::Manifest &manifest, const LoaOptions &options, const CityInputs &inputs,
               const CityWeights &weights, FrameStats &stats);
 
+/** Into the sun's depth map (the caller binds its target and depth state): the features of
+ *  `inputs.kindMask` at half their contribution or more, as the id pass shows them. */
+void drawCityCasters(const gl::Program &program, const std::vector<CityDraw> &tiles,
+                     const pack::Manifest &manifest, const LoaOptions &options,
+                     const CityInputs &inputs, const CityWeights &weights, FrameStats &stats);
+
 /** The id pass: every tile once, opaque (map_ids discards fragments below half alpha). */
 void drawCityIds(const gl::Program &program, const std::vector<CityDraw> &tiles,
                  const CityInputs &inputs, FrameStats &stats);

@@ -20,6 +20,8 @@ gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &s
     for (int i = 0; i < 3; ++i)
         b.fog[i] = style.skyHorizon[i];
     b.fog[3] = bend.active() ? float(style.fogDistanceFactor * camera.distanceM()) : 0.0f;
+    // The sun's map (shadow[0], the matrix, the disc) is the renderer's to add once drawn.
+    b.shadow[1] = style.depthCues != DepthCues::Off ? style.contactStrength : 0.0f;
     return b;
 }
 

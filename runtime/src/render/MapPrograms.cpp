@@ -2,12 +2,14 @@
 #include "MapPrograms.h"
 
 #include "gl/Draw.h"
+#include "gl/Interface.h"
 
 #include <loamap/shaders/feature_state.h>
 #include <loamap/shaders/ground.h>
 #include <loamap/shaders/label.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
+#include <loamap/shaders/map_shadow.h>
 #include <loamap/shaders/marker.h>
 #include <loamap/shaders/puck.h>
 #include <loamap/shaders/road_lines.h>
@@ -15,6 +17,7 @@
 #include <loamap/shaders/sky.h>
 #include <loamap/shaders/terrain.h>
 #include <loamap/shaders/terrain_ids.h>
+#include <loamap/shaders/terrain_shadow.h>
 
 namespace loamap {
 
@@ -41,12 +44,21 @@ Result<MapPrograms> MapPrograms::build() {
          shaders::feature_state::kFragment, &out.featureState},
         {shaders::label::kName, shaders::label::kVertex, shaders::label::kFragment, &out.label},
         {shaders::marker::kName, shaders::marker::kVertex, shaders::marker::kFragment, &out.marker},
+        {shaders::map_shadow::kName, shaders::map_shadow::kVertex, shaders::map_shadow::kFragment,
+         &out.cityShadow},
+        {shaders::terrain_shadow::kName, shaders::terrain_shadow::kVertex,
+         shaders::terrain_shadow::kFragment, &out.terrainShadow},
     };
     for (const auto &row : table) {
         Result<gl::Program> built = gl::Program::build(row.name, row.vertex, row.fragment);
         if (!built) return tl::unexpected(built.error());
         if (auto ok = gl::UniformBlocks::attach(*built); !ok) return tl::unexpected(ok.error());
         row.program->swap(*built);
+    }
+    // The receivers of the sun's shadows read its depth map on a unit of their own.
+    for (const gl::Program *p : {&out.city, &out.terrain, &out.ground}) {
+        p->use();
+        p->set("u_shadowMap", LOAMAP_TEX_SHADOW);
     }
     return out;
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The programs the map draws with (city and terrain, colour and id; sky, ground, route, the roads'
-// minimum width), built
+// The programs the map draws with (city and terrain, colour, id and the sun's depth; sky, ground,
+// route, the roads' minimum width), built
 // from the embedded shaders and attached to the shared uniform blocks.
 #pragma once
 
@@ -17,6 +17,7 @@ struct MapPrograms {
     gl::Program roadLines{gl::NoCreate};
     gl::Program puck{gl::NoCreate};
     gl::Program featureState{gl::NoCreate}, label{gl::NoCreate}, marker{gl::NoCreate};
+    gl::Program cityShadow{gl::NoCreate}, terrainShadow{gl::NoCreate}; ///< the sun's depth map
 
     /** Compiles and links them all; a Shader error names the program and carries the log. */
     static Result<MapPrograms> build();

@@ -40,6 +40,9 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
         impl->landmarkGround.push_back(
             l.featureId < impl->features->idCount() ? impl->features->ground(l.featureId) : 0.0f);
     impl->features->upload(m);
+    for (const pack::Feature &f : m.features)
+        impl->cityTopM = std::max(impl->cityTopM, f.baseM + f.heightM);
+    impl->shadowMap = std::make_unique<ShadowMap>();
     impl->deform = std::make_unique<DeformationTexture>(impl->features->idCount());
     impl->cages = std::make_unique<LandmarkCages>(impl->pack->manifest().roads);
     impl->terrainLod = std::make_unique<TerrainLod>(m);

@@ -31,7 +31,7 @@ using Field =
                  Direction, Ramp, Cap, std::optional<float> *, std::optional<double> *,
                  std::optional<glm::dvec3> *, glm::dvec2 *, std::vector<std::array<float, 4>> *,
                  std::vector<LandmarkOverride> *, TransitionMode *, ViewMode *, TerrainMode *,
-                 TerrainStyle *, GammaMode *, LodReference *, LensCut *>;
+                 TerrainStyle *, GammaMode *, LodReference *, LensCut *, DepthCues *>;
 
 struct Entry {
     std::string_view key;

@@ -93,9 +93,12 @@ Result<void> validateOptions(const MapOptions &o, std::size_t n, std::size_t lan
         !(glm::length(o.style.towardsLightEnu) > 0.0f) ||
         !(o.style.roadMinWidthPx >= 0.0f && o.style.roadMinWidthPx <= 16.0f) ||
         !(o.style.fogDistanceFactor >= 0.0f) ||
-        !(o.style.outlineShade >= 0.0f && o.style.outlineShade <= 4.0f))
+        !(o.style.outlineShade >= 0.0f && o.style.outlineShade <= 4.0f) ||
+        !(o.style.shadowStrength >= 0.0f && o.style.shadowStrength <= 1.0f) ||
+        !(o.style.contactStrength >= 0.0f && o.style.contactStrength <= 1.0f))
         return invalid("style: ambient 0..1, height ramp top > 0 m, a non-zero light direction, "
-                       "road minimum width 0..16 px, fog distance >= 0, outline shade 0..4");
+                       "road minimum width 0..16 px, fog distance >= 0, outline shade 0..4, "
+                       "shadow and contact strength 0..1");
     return {};
 }
 

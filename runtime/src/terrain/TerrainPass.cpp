@@ -15,7 +15,8 @@ Isovalues isovaluesFor(const pack::TerrainInfo &t, const TerrainOptions &o) {
 
 void TerrainPass::draw(const gl::Program &p, const std::vector<Tile> &tiles,
                        const pack::TerrainInfo &terr, const TerrainOptions &o,
-                       const MapStyle &style, FrameStats &st, const DrapeTexture *drape) {
+                       const MapStyle &style, FrameStats &st, const DrapeTexture *drape,
+                       gl::PassState state) {
     mAnchors.clear();
     if (tiles.empty()) return;
     const bool isStepped = o.mode == TerrainMode::Stepped;
@@ -40,8 +41,7 @@ void TerrainPass::draw(const gl::Program &p, const std::vector<Tile> &tiles,
         p.setTexture("u_drapeTex", drape->texture(), LOAMAP_TEX_DRAPE);
         p.set("u_drapeBoundsM", glm::vec4(float(r[0]), float(r[1]), float(r[2]), float(r[3])));
     }
-    gl::setPassState(
-        gl::PassState::TwoSided); // skirts and walls are seen from both sides at grazing angles
+    gl::setPassState(state); // skirts and walls are seen from both sides at grazing angles
     for (const Tile &t : tiles) {
         GLsizei count = t.gpu->mesh.indexCount;
         if (isStepped) {

@@ -3,6 +3,7 @@
 // uniforms from TerrainOptions and MapStyle. The frame and bend blocks are bound by the caller.
 #pragma once
 
+#include "gl/Draw.h"
 #include "gl/Objects.h"
 #include "terrain/DrapeTexture.h"
 #include "terrain/LensMask.h"
@@ -31,11 +32,13 @@ class TerrainPass {
         std::uint32_t index;
         const GpuTile *gpu;
     };
-    /** Draws `tiles` with `program` (colour or id), adding to `stats`; `drape`, when given,
-     *  is painted on the surface. */
+    /** Draws `tiles` with `program` (colour, id or the sun's depth), adding to `stats`;
+     *  `drape`, when given, is painted on the surface. `state`: two-sided, or the shadow
+     *  casters' state. */
     void draw(const gl::Program &program, const std::vector<Tile> &tiles,
               const pack::TerrainInfo &terrain, const TerrainOptions &options,
-              const MapStyle &style, FrameStats &stats, const DrapeTexture *drape = nullptr);
+              const MapStyle &style, FrameStats &stats, const DrapeTexture *drape = nullptr,
+              gl::PassState state = gl::PassState::TwoSided);
     void releaseMeshes() { mStepped.clear(); }
     /** The altitude label anchors of the stepped tiles drawn last (ids: tile and anchor). */
     const std::vector<ContourLabelAnchor> &contourAnchors() const noexcept { return mAnchors; }

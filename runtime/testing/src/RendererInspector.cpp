@@ -57,6 +57,7 @@ std::vector<DrawnLabel> RendererInspector::drawnLabels() const {
 }
 
 std::uint64_t RendererInspector::drapeRenders() const { return mMap.mImpl->drapeRenders; }
+std::uint64_t RendererInspector::shadowRenders() const { return mMap.mImpl->shadowRenders; }
 
 std::array<float, 4> RendererInspector::attributionPx() const {
     return mMap.mImpl->labels->frame().attributionPx;

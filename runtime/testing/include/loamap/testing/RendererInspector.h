@@ -67,6 +67,9 @@ class RendererInspector {
     /** How many times the drape texture (stepped terrain) was drawn: frames whose draws did
      *  not change reuse it. */
     std::uint64_t drapeRenders() const;
+    /** How many times the sun's depth map was drawn (style.depth_cues shadows): frames whose
+     *  draws did not change reuse it. */
+    std::uint64_t shadowRenders() const;
     /** The attribution's box in the last frame (x0, y0, x1, y1 px; all 0: none drawn). */
     std::array<float, 4> attributionPx() const;
 
