@@ -77,7 +77,7 @@ loamap_apply_policy(loamap_preprocessor)
 
 # The command line both loamap-pack and loamap-pack-mpi parse and print.
 add_library(loamap_pack_cli STATIC src/cli/PackCommand.cpp)
-target_link_libraries(loamap_pack_cli PUBLIC loamap_preprocessor)
+target_link_libraries(loamap_pack_cli PUBLIC loamap_preprocessor PRIVATE loamap_codec)
 loamap_apply_policy(loamap_pack_cli)
 
 add_executable(loamap-pack src/main.cpp)

@@ -27,7 +27,25 @@ target_link_libraries(loamap_format PUBLIC tl::expected glm::glm PRIVATE LibLZMA
 set_target_properties(loamap_format PROPERTIES POSITION_INDEPENDENT_CODE ON)
 loamap_apply_policy(loamap_format)
 
-# loamap_runtime: what apps embed. GLES3, GLM, Draco (decoder) and nlohmann-json (header only;
+# loamap_codec: the tile codecs (Draco, meshopt and LOAMAP_prisms decoders; no GL) and what the
+# decoded tiles say of a pack (its quality per LOA, loamap/pack/Quality.h). The runtime links it,
+# and so does loamap-pack for its report.
+add_library(loamap_codec STATIC
+    src/codec/DracoDecoder.cpp
+    src/codec/GlbContainer.cpp
+    src/codec/MeshCodecs.cpp
+    src/codec/MeshoptDecoder.cpp
+    src/codec/PackQuality.cpp
+    src/codec/PrismDecoder.cpp
+)
+target_include_directories(loamap_codec PRIVATE src)
+target_link_libraries(loamap_codec
+    PUBLIC loamap_format glm::glm
+    PRIVATE draco::draco meshoptimizer::meshoptimizer $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+set_target_properties(loamap_codec PROPERTIES POSITION_INDEPENDENT_CODE ON)
+loamap_apply_policy(loamap_codec)
+
+# loamap_runtime: what apps embed. GLES3, GLM, the tile codecs (loamap_codec) and nlohmann-json (header only;
 # tile glTF is parsed field by field, codec/GlbContainer.cpp).
 add_library(loamap_runtime
     src/capi/loamap_c.cpp
@@ -35,11 +53,6 @@ add_library(loamap_runtime
     src/capi/loamap_frame.cpp
     src/capi/loamap_options.cpp
     src/capi/loamap_version.cpp
-    src/codec/DracoDecoder.cpp
-    src/codec/GlbContainer.cpp
-    src/codec/MeshCodecs.cpp
-    src/codec/MeshoptDecoder.cpp
-    src/codec/PrismDecoder.cpp
     src/control/CameraController.cpp
     src/gl/Draw.cpp
     src/gl/Feedback.cpp
@@ -108,7 +121,7 @@ target_include_directories(loamap_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRE
 # Header-only and generated inputs are build-only: an installed static library needs none.
 target_link_libraries(loamap_runtime
     PUBLIC loamap_format glm::glm
-    PRIVATE $<BUILD_INTERFACE:loamap_shaders> PkgConfig::GLESV2 draco::draco meshoptimizer::meshoptimizer
+    PRIVATE loamap_codec $<BUILD_INTERFACE:loamap_shaders> PkgConfig::GLESV2
             $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads $<BUILD_INTERFACE:Boost::headers>)
 set_target_properties(loamap_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON OUTPUT_NAME loamap)
 loamap_apply_policy(loamap_runtime)
@@ -120,7 +133,7 @@ set_source_files_properties(src/capi/loamap_version.cpp PROPERTIES
 # loamap_testing's headers, nothing of runtime/src.
 add_library(loamap_internal_headers INTERFACE)
 target_include_directories(loamap_internal_headers INTERFACE src)
-target_link_libraries(loamap_internal_headers INTERFACE loamap_runtime loamap_shaders PkgConfig::GLESV2
+target_link_libraries(loamap_internal_headers INTERFACE loamap_runtime loamap_codec loamap_shaders PkgConfig::GLESV2
                                                         nlohmann_json::nlohmann_json)
 
 # loamap_testing: what the in-tree tools and tests need beyond the app API (docs/architecture.md,
@@ -135,9 +148,8 @@ add_library(loamap_testing STATIC
     testing/src/RendererInspector.cpp
     testing/src/TestScenes.cpp
     testing/src/Tiles.cpp
-    testing/src/Quality.cpp
 )
 target_include_directories(loamap_testing PUBLIC testing/include PRIVATE src)
-target_link_libraries(loamap_testing PUBLIC loamap_runtime
+target_link_libraries(loamap_testing PUBLIC loamap_runtime loamap_codec
                                      PRIVATE loamap_shaders PkgConfig::GLESV2 nlohmann_json::nlohmann_json)
 loamap_apply_policy(loamap_testing)

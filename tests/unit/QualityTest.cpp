@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The pack's quality per LOA (loamap/testing/Quality.h): the Hausdorff distance on known shapes,
+// The pack's quality per LOA (loamap/pack/Quality.h): the Hausdorff distance on known shapes,
 // and on the bundled sample (© OpenStreetMap contributors, ODbL) the volume error the packer
 // reports and positional errors that grow with the LOA.
 #include "io/OsmReader.h"
@@ -7,12 +7,12 @@
 
 #include <loamap/pack/PackReader.h>
 #include <loamap/pack/PackWriter.h>
-#include <loamap/testing/Quality.h>
+#include <loamap/pack/Quality.h>
 
 #include <gtest/gtest.h>
 
 using namespace loamap;
-namespace lq = loamap::testing;
+namespace lq = loamap::pack;
 using lq::Triangle2;
 
 namespace {

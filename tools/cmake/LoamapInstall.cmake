@@ -27,7 +27,7 @@ add_library(loamap::runtime_shared ALIAS loamap_shared)
 
 # The headers an app needs. Those shared by the pack writer and reader (ear clipping, edge
 # splitting, wood canopies, road ribbons, street points, prisms, varints, the byte cursor, the
-# compressed streams, the GLB container, the decoded tile mesh), the threads of the stages, plane geometry, the enum names of the tools,
+# compressed streams, the GLB container, the decoded tile mesh, a pack's quality), the threads of the stages, plane geometry, the enum names of the tools,
 # file helpers and the contract macros stay in the tree: no installed header includes them
 # (InstallAndEmbed checks both).
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/runtime/include/loamap
@@ -38,10 +38,10 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/runtime/include/loamap
         PATTERN "RoadRibbon.h" EXCLUDE PATTERN "Streets.h" EXCLUDE
         PATTERN "Parallel.h" EXCLUDE PATTERN "Planar.h" EXCLUDE
         PATTERN "Names.h" EXCLUDE PATTERN "FileIo.h" EXCLUDE PATTERN "Check.h" EXCLUDE
-        PATTERN "Args.h" EXCLUDE)
+        PATTERN "Args.h" EXCLUDE PATTERN "Quality.h" EXCLUDE)
 install(TARGETS loamap_shared EXPORT loamapTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_COMPONENT Development)
-install(TARGETS loamap_runtime loamap_format EXPORT loamapTargets
+install(TARGETS loamap_runtime loamap_codec loamap_format EXPORT loamapTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT loamapTargets NAMESPACE loamap::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/loamap)

@@ -10,7 +10,7 @@
 #include <loamap/pack/Compress.h>
 #include <loamap/pack/Format.h>
 #include <loamap/pack/PackReader.h>
-#include <loamap/testing/Quality.h>
+#include <loamap/pack/Quality.h>
 #include <loamap/testing/Tiles.h>
 
 #include <cmath>
@@ -88,7 +88,7 @@ std::map<std::uint32_t, std::size_t> sectionsAlone(const std::string &path) {
 }
 
 void printJson(const pack::Manifest &m, const std::string &path,
-               const std::vector<testing::LoaQuality> &quality) {
+               const std::vector<pack::LoaQuality> &quality) {
     std::printf("{\n  \"format_version\": %u,\n", pack::kFormatVersion);
     std::printf("  \"origin\": {\"lat\": %.9f, \"lon\": %.9f, \"height_m\": %s},\n",
                 m.origin.latDeg, m.origin.lonDeg, num(m.origin.heightM).c_str());
@@ -142,7 +142,7 @@ void printJson(const pack::Manifest &m, const std::string &path,
                     it->second);
     std::printf("}},\n  \"quality\": [");
     for (std::size_t k = 0; k < quality.size(); ++k) {
-        const testing::LoaQuality &q = quality[k];
+        const pack::LoaQuality &q = quality[k];
         std::printf("%s\n    {\"loa\": %u, \"blocks\": %u, \"volume_error\": %s, "
                     "\"hausdorff_mean_m\": %s, \"hausdorff_p95_m\": %s}",
                     k ? "," : "", q.loa, q.blocks, num(float(q.volumeError)).c_str(),
@@ -331,7 +331,7 @@ Result<int> run(int argc, char **argv) {
     } else if (args->has("roads")) {
         printRoads(m);
     } else if (args->has("json")) {
-        auto quality = testing::measureQuality(*reader);
+        auto quality = pack::measureQuality(*reader);
         if (!quality) return tl::unexpected(quality.error());
         printJson(m, args->positionals()[0], *quality);
     } else {

@@ -5,6 +5,8 @@
 
 #include <loamap/Args.h>
 #include <loamap/FileIo.h>
+#include <loamap/pack/PackReader.h>
+#include <loamap/pack/Quality.h>
 
 #include <chrono>
 #include <cstdio>
@@ -337,6 +339,11 @@ void printSummary(const char *tool, const std::string &input, const std::string 
             r.buildingsPerCell[k - 1], r.volumeErrorBefore[k - 1], r.volumeErrorAfter[k - 1],
             windows ? (", cells in " + std::to_string(windows) + " windows").c_str() : "");
     }
+    for (const pack::LoaQuality &q : r.quality)
+        std::fprintf(stderr,
+                     "  LOA%u accuracy: %u blocks, Hausdorff to their buildings %.1f m mean, "
+                     "%.1f m p95; volume error %.3f\n",
+                     q.loa, q.blocks, q.hausdorffMeanM, q.hausdorffP95M, q.volumeError);
     for (std::size_t l = 0; l < r.landmarksPerLevel.size(); ++l)
         std::fprintf(stderr, "  landmarks at level >= %zu: %u\n", l, r.landmarksPerLevel[l]);
     for (std::size_t k = 0; k < r.perLoa.size(); ++k)
@@ -391,8 +398,15 @@ Result<int> runPack(const PackCommand &cmd, const prep::Split &split, const char
     };
     auto report = prep::buildPack(input, *output, s, progress, split);
     if (!report) return tl::unexpected(report.error());
-    const prep::PackReport &r = *report;
+    prep::PackReport &r = *report;
     if (split.rank() != 0) return 0;
+    if (!cmd.reportPath.empty()) { // the positional accuracy, from the pack as written
+        auto written = pack::PackReader::open(*output);
+        if (!written) return tl::unexpected(written.error());
+        auto quality = pack::measureQuality(*written);
+        if (!quality) return tl::unexpected(quality.error());
+        r.quality = std::move(*quality);
+    }
     if (!cmd.quiet) printSummary(tool, input.empty() ? s.demPath : input, *output, r);
     for (const auto &w : r.warnings) // warnings even when quiet
         std::fprintf(stderr, "%s: warning: %s\n", tool, w.c_str());

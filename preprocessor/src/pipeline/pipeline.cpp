@@ -336,6 +336,15 @@ std::string PackReport::toJson() const {
     o["buildings_per_cell"] = buildingsPerCell;
     o["volume_error_before"] = volumeErrorBefore;
     o["volume_error_after"] = volumeErrorAfter;
+    if (!quality.empty()) {
+        o["quality"] = nlohmann::ordered_json::array();
+        for (const pack::LoaQuality &q : quality)
+            o["quality"].push_back({{"loa", q.loa},
+                                    {"blocks", q.blocks},
+                                    {"volume_error", q.volumeError},
+                                    {"hausdorff_mean_m", q.hausdorffMeanM},
+                                    {"hausdorff_p95_m", q.hausdorffP95M}});
+    }
     o["cell_windows_per_loa"] = cellWindowsPerLoa;
     o["landmarks_per_level"] = landmarksPerLevel;
     o["per_loa"] = nlohmann::ordered_json::array();

@@ -6,6 +6,8 @@
 #include "split/Split.h"
 #include "tiles/tiles.h"
 
+#include <loamap/pack/Quality.h>
+
 #include <array>
 #include <functional>
 #include <string>
@@ -26,6 +28,9 @@ struct PackReport {
     std::vector<std::uint32_t> itemsPerLoa; ///< LOA0..
     std::vector<double> buildingsPerCell;   ///< mean, per cell LOA
     std::vector<double> volumeErrorBefore, volumeErrorAfter;
+    /** Per block LOA, measured from the written pack (loamap-pack --report only): the volume
+     *  error and the blocks' Hausdorff distances to their buildings (loamap/pack/Quality.h). */
+    std::vector<pack::LoaQuality> quality;
     std::vector<std::uint32_t> cellWindowsPerLoa; ///< per cell LOA; 0: over the whole extent
     std::vector<std::uint32_t> landmarksPerLevel;
     /** What a view at each LOA draws: items, triangles, tile bytes (shared tiles counted in

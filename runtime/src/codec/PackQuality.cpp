@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
-#include <loamap/testing/Quality.h>
-#include <loamap/testing/Tiles.h>
+#include "codec/TileCodec.h"
+
+#include <loamap/pack/Quality.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 
-namespace loamap::testing {
+namespace loamap::pack {
 
 namespace {
 
@@ -191,4 +192,4 @@ Result<std::vector<LoaQuality>> measureQuality(const pack::PackReader &pack) {
     return out;
 }
 
-} // namespace loamap::testing
+} // namespace loamap::pack

@@ -2,7 +2,8 @@
 // How closely a pack's blocks stand for their buildings, per LOA, measured from the pack itself
 // (so the same for any thread or rank count that made it): the volume error and the positional
 // accuracy, the Hausdorff distance between each block and the union of the buildings it
-// generalizes. loamap-inspect --json prints it. Part of loamap_testing.
+// generalizes. loamap-inspect --json and loamap-pack --report print it. Part of loamap_codec
+// (it decodes the tiles), not of the app API.
 #pragma once
 
 #include <loamap/Result.h>
@@ -15,7 +16,7 @@
 #include <span>
 #include <vector>
 
-namespace loamap::testing {
+namespace loamap::pack {
 
 using Triangle2 = std::array<glm::vec2, 3>;
 
@@ -35,6 +36,6 @@ struct LoaQuality {
 /** Per block LOA (1..): its blocks' roofs (faces turned up) against the roofs of the buildings
  *  whose generalizes-to chain reaches them (landmarks, cut out of the blocks, left out), from
  *  the decoded tiles and the feature table; volumes are roof area times height. */
-Result<std::vector<LoaQuality>> measureQuality(const pack::PackReader &pack);
+Result<std::vector<LoaQuality>> measureQuality(const PackReader &pack);
 
-} // namespace loamap::testing
+} // namespace loamap::pack
