@@ -35,7 +35,7 @@ void main() {
     float d = distance(a_position, u_loaReference.xyz);
     int dom = dominantLoa(d);
     float shown = dom >= first && dom <= last ? 1.0 : 0.0;
-    float alpha = mix(spanContribution(first, last, d), shown, u_snap);
+    float alpha = mix(spanContribution(first, last, d), shown, max(u_snap, bentSnap(a_position.xy)));
     // Only where the road's own surface is narrower than twice the minimum: wider, it covers
     // the ribbon while opaque and would show it through while it fades out.
     float ownPx = u_roadWidthM[clamp(cls, 0, LOAMAP_ROAD_CLASS_COUNT - 1)] /

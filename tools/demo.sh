@@ -94,6 +94,14 @@ done
     --marker 43.7384,7.4246 --marker-text "Meet here" -o "$out/monaco_content.png"
 "$render" "$pack" --look-at 0,0 --distance 900 --pitch 45 --heading 20 --width 1280 --height 960 \
     --style night -o "$out/monaco_night.png"
+#    Depth cues: the sun's shadows (and the contact shade), the contact shade alone (the
+#    low-end fallback) and none, in the city and on the hills of the terrain pack.
+for c in shadows contact off; do
+    "$render" "$pack" --look-at 150,250 --distance 600 --pitch 45 --heading 20 --width 1280 --height 960 \
+        --depth-cues $c -o "$out/monaco_depth_cues_$c.png"
+done
+"$render" "$out/monaco_terrain.loapack" --look-at -300,-200 --distance 2500 --pitch 40 --heading 20 \
+    --depth-cues shadows -o "$out/monaco_terrain_shadows.png"
 # 10. The kiosk viewer, scripted and headless: pan, zoom, turn, the three views, home, a pick
 #     (each shot: NAME.png with the HUD, NAME-ids.png, NAME.json with the view and the pick).
 #     On a machine with a display, `build/tools/loamap-view demo-output/monaco.loapack --hud`

@@ -14,6 +14,7 @@ layout(std140) uniform LoaBlock {
     highp vec4 u_loaReference; // xyz: where LOA distances are measured from
 };
 #include "chunks/lens.glsl"
+#include "chunks/bend_block.glsl"
 // Everything the LOA choice decides about a feature is the same for all its vertices, so it is
 // computed once per feature and frame (feature_state.frag, into the feature-state texture)
 // and the vertex stage only reads it (chunks/feature_state.glsl).
@@ -162,6 +163,7 @@ LoaState featureLoaState(Feature f, vec3 referenceEnu) {
     s.contribution = 0.0;
     float d = distance(referenceEnu, vec3(f.centreEnu, f.groundM)); // to its ground, not height 0
     int dom = dominantLoa(d);
+    float snap = max(u_snap, bentSnap(f.centreEnu)); // the bent far city: one LOA
     if (f.kind != LOAMAP_KIND_BUILDING && f.kind != LOAMAP_KIND_BLOCK) {
         // Flat or shared features fade (no vertical growth), except towards a neighbouring
         // version of themselves: that swap happens where the dominant LOA changes.
@@ -171,12 +173,12 @@ LoaState featureLoaState(Feature f, vec3 referenceEnu) {
         float fading = (dom < f.loa && finer || dom > f.lastLoa && coarser)
                            ? 0.0
                            : spanContribution(finer ? 0 : f.loa, coarser ? u_loaCount - 1 : f.lastLoa, d);
-        s.alpha = mix(fading, snapped, u_snap);
+        s.alpha = mix(fading, snapped, snap);
         applyLenses(s, f, dom, false);
         return s;
     }
     float c = loaContribution(u_loaRange[f.loa], d);
-    s.alpha = mix(c, dom == f.loa ? 1.0 : 0.0, u_snap); // the snap eases to the dominant LOA
+    s.alpha = mix(c, dom == f.loa ? 1.0 : 0.0, snap); // the snap eases to the dominant LOA
     applyLenses(s, f, dom, true);
     s.contribution = s.lensMember < 0 ? s.alpha : s.alphaDist;
     // The vertical transition shows a building or block whole (it grows or sinks instead).

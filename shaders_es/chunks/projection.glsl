@@ -1,13 +1,7 @@
 // Deformation 3 of 3: non-linear projection (thesis 4.5.3): the ground bends along a curve
 // C(d) of ground distance d ahead of the origin. The GLSL twin of
 // runtime/src/render/NonLinearView.cpp (tested to agree to 1e-4 m). Include-only chunk.
-// The curve lives in BendBlock (std140, binding LOAMAP_UBO_BEND; mirror: gl::BendBlock).
-layout(std140) uniform BendBlock {
-    highp int u_bendEnabled;
-    highp vec3 u_bendOrigin;  // o, on the ground
-    highp vec3 u_bendForward; // f̂, flattened camera forward
-    highp vec4 u_bendParams;  // s0, R, alpha (>= 0), sigma (-1 bird's-eye, +1 pedestrian)
-};
+#include "chunks/bend_block.glsl"
 
 // Curve point (xy) and normal (zw) at ground distance d; theta out.
 vec4 bendCurve(float d, out float theta) {

@@ -7,6 +7,7 @@
 #include "gl/Feedback.h"
 #include "gl/Interface.h"
 #include "gl/Objects.h"
+#include "io/OsmReader.h"
 #include "loa/LoaSelection.h"
 #include "render/FrameUniforms.h"
 
@@ -64,6 +65,7 @@ std::shared_ptr<const pack::PackReader> viewPack() {
     water.cls = prep::AreaClass::Water;
     water.polygon.outer = {{310, 950}, {390, 950}, {390, 1030}, {310, 1030}};
     d.boundsM[2] = 500;
+    d.boundsM[3] = 1100; // the square and the tower are the far end of the data
     d.areas.push_back(water);
     prep::Settings s;
     s.maxTileTriangles = 1;
@@ -212,8 +214,8 @@ TEST_F(NonLinearViewGLTest, PedestrianShowsTheFarAreaFromAbove) {
         ratio[i++] = double(e.height()) / e.width();
     }
     // A square seen from above has height/width ~1 on screen. In perspective it lies ~500 m
-    // ahead of an eye 43 m up: ~0.08. Pedestrian tilts it towards the camera near the end of
-    // the arc (45-60 degrees): ~0.65 predicted.
+    // ahead of an eye 43 m up: ~0.08. Pedestrian's arc spans the data ahead (to y = 1100) and
+    // tilts the square, near its far end, towards the camera (about 50 degrees): ~0.6.
     EXPECT_LT(ratio[0], 0.2);
     EXPECT_GT(ratio[1], 0.5);
     EXPECT_GT(ratio[1], 5.0 * ratio[0]);
@@ -350,11 +352,146 @@ TEST_F(NonLinearViewGLTest, BirdsEyeFromAboveShowsTheFarCitysSilhouette) {
     EXPECT_TRUE(bird.topCity) << "no building silhouette in the top rows";
 }
 
+namespace {
+
+// An old town of irregular streets: a 70 m grid of junctions each moved up to 22 m, streets
+// between neighbours, and in every block four houses of 8-14 m about its centre, 2 x 2 km.
+prep::SourceData irregularTown() {
+    prep::SourceData d;
+    d.boundsM = {0, 0, 2000, 2000};
+    constexpr int n = 28;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> jitter(-22.0, 22.0), size(9.0, 15.0), h(8.0, 14.0);
+    std::vector<glm::dvec2> node(std::size_t(n * n));
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            node[std::size_t(i * n + j)] =
+                glm::dvec2(55.0 + 70.0 * i + jitter(rng), 55.0 + 70.0 * j + jitter(rng));
+    const auto at = [&](int i, int j) { return node[std::size_t(i * n + j)]; };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (const auto &[di, dj] : {std::pair{1, 0}, {0, 1}}) {
+                if (i + di >= n || j + dj >= n) continue;
+                prep::Road r;
+                r.line = {at(i, j), at(i + di, j + dj)};
+                r.weight = (i % 6 == 0 && di == 0) || (j % 6 == 0 && dj == 0) ? 2 : 1;
+                r.styleClass = std::uint8_t(r.weight);
+                d.roads.push_back(r);
+            }
+    std::int64_t id = 1;
+    for (int i = 0; i + 1 < n; ++i)
+        for (int j = 0; j + 1 < n; ++j) {
+            const glm::dvec2 c = 0.25 * (at(i, j) + at(i + 1, j) + at(i, j + 1) + at(i + 1, j + 1));
+            for (const auto &[dx, dy] : {std::pair{-1, -1}, {1, -1}, {-1, 1}, {1, 1}}) {
+                const double w = size(rng), l = size(rng);
+                const glm::dvec2 q = c + glm::dvec2(dx * 10.0, dy * 10.0);
+                d.buildings.push_back(test::rectBuilding(id++, q.x - 0.5 * w, q.y - 0.5 * l,
+                                                         q.x + 0.5 * w, q.y + 0.5 * l, h(rng)));
+            }
+        }
+    return d;
+}
+
+} // namespace
+
+// Pedestrian from a low camera (pitch 8, 300 m) shows the far city from above: from the
+// centre of the sample, of Helsinki (© OpenStreetMap contributors, ODbL) and of an irregular
+// synthetic old town, looking four ways, never fewer distinct features than perspective and
+// at least 1.2x as many on the mean (towards the sea there is less to show). The bend comes
+// from the data's box and the camera (bendFor): its arc spans the data ahead.
 TEST_F(NonLinearViewGLTest, PedestrianFromALowCameraShowsTheFarCityFromAbove) {
-    // A 3D perspective below, the far city bent up into a top view above.
-    target(320, 240);
-    showsMoreThanPerspective(ViewMode::Pedestrian,
-                             Camera::lookAt(glm::dvec3(0.0), 300.0, 8.0, 20.0));
+    constexpr int W = 320, H = 240;
+    target(W, H);
+    auto helsinki = prep::readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/Helsinki.osm.pbf", {});
+    ASSERT_TRUE(helsinki);
+    const std::pair<const char *, std::shared_ptr<const pack::PackReader>> cities[] = {
+        {"sample", test::monaco()},
+        {"Helsinki", test::packFrom(std::move(*helsinki))},
+        {"irregular town", test::packFrom(irregularTown())}};
+    for (const auto &[name, pack] : cities) {
+        ASSERT_TRUE(pack) << name;
+        const auto &b = pack->manifest().origin.boundsM;
+        const glm::dvec3 centre(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0);
+        double ratio = 0.0;
+        for (const double heading : {20.0, 110.0, 200.0, 290.0}) {
+            SCOPED_TRACE(std::string(name) + ", heading " + std::to_string(int(heading)));
+            const Camera cam = Camera::lookAt(centre, 300.0, 8.0, heading);
+            const auto count = [&](ViewMode mode) {
+                MapOptions o;
+                o.view.mode = mode;
+                o.view.transitionSeconds = 0.0;
+                auto map = MapRenderer::create(pack, o);
+                EXPECT_TRUE(map);
+                (*map)->setCamera(cam);
+                return census(pack->manifest(), inspect(**map).renderIds(W, H), W, H).features;
+            };
+            const std::size_t flat = count(ViewMode::Perspective),
+                              bent = count(ViewMode::Pedestrian);
+            EXPECT_GE(bent, flat) << "never fewer";
+            ratio += double(bent) / double(flat) / 4.0;
+        }
+        EXPECT_GE(ratio, 1.2) << name << ": the mean over the four headings";
+    }
+}
+
+// No ghost town: the far city a bend lifts into view shows one LOA (bentSnap), so in a frame
+// that is not snapped (any single loamap-render picture) the buildings and blocks of the
+// bent-up top of the screen are those of the snapped frame, not half-transparent buildings
+// over their blocks (without bentSnap over half of their pixels differ).
+TEST_F(NonLinearViewGLTest, TheBentFarCityShowsOneLoaNotACrossFade) {
+    constexpr int W = 320, H = 240;
+    tools::Headless *h = target(W, H);
+    const Camera cam = Camera::lookAt(glm::dvec3(0.0), 300.0, 8.0, 20.0);
+    const Bend bend = bendFor(cam, ViewMode::Pedestrian, test::monaco()->manifest().origin.boundsM);
+    const float arc = float(bend.radiusM * bend.angleRad), s0 = float(bend.s0M);
+    std::vector<std::uint8_t> px[2], ids;
+    for (int k = 0; k < 2; ++k) {
+        MapOptions o;
+        o.view.mode = ViewMode::Pedestrian;
+        o.view.transitionSeconds = 0.0;
+        o.labels.enabled = false;
+        o.landmarks.enabled = false;
+        o.loa.snap = k == 1;
+        o.style.kindColours[0] = glm::vec4(0.9f, 0.1f, 0.1f, 1.0f); // buildings red,
+        o.style.kindColours[1] = glm::vec4(0.1f, 0.1f, 0.9f, 1.0f); // blocks blue
+        // The buildings fade into the blocks over the second half of the arc.
+        const float a = s0 + 0.55f * arc, b = s0 + 0.85f * arc;
+        o.loa.rangeOverrides = {{0, 0, a, b}, {a, b, kInf, kInf}};
+        for (std::size_t l = 2; l < test::monaco()->manifest().loas.size(); ++l)
+            o.loa.rangeOverrides.push_back({kInf, kInf, kInf, kInf});
+        auto map = MapRenderer::create(test::monaco(), o);
+        ASSERT_TRUE(map);
+        (*map)->setCamera(cam);
+        px[k] = test::renderRgba(*h, **map, W, H);
+        if (k == 1) ids = inspect(**map).renderIds(W, H);
+    }
+    // The screen row where the ground has turned half of the arc (the bent ground snaps fully
+    // from a quarter on; what stands on the ground before it reaches up to here).
+    const glm::dvec3 half =
+        bend.originEnu + (bend.s0M + 0.5 * bend.radiusM * bend.angleRad) * bend.forwardEnu;
+    const int row = int(cam.projectToPixel(bendPoint(bend, half), W, H).y);
+    ASSERT_GT(row, H / 8) << "the bent part fills the top of the view";
+    // Buildings and blocks (a long road or area fades by its centre, which may lie before the
+    // bend).
+    const pack::Manifest &m = test::monaco()->manifest();
+    const auto standing = [&](int x, int y) {
+        const pack::Feature *f = pack::findFeature(m, idAt(ids, W, x, y));
+        return f && (f->kind == pack::FeatureKind::Building || f->kind == pack::FeatureKind::Block);
+    };
+    int differ = 0, n = 0;
+    for (int y = 0; y < row - 2; ++y)
+        for (int x = 0; x < W; ++x) {
+            if (!standing(x, y)) continue;
+            ++n;
+            const std::size_t i = (std::size_t(y) * W + std::size_t(x)) * 4;
+            int most = 0;
+            for (int c = 0; c < 3; ++c)
+                most = std::max(most, std::abs(int(px[0][i + std::size_t(c)]) -
+                                               int(px[1][i + std::size_t(c)])));
+            differ += most > 8;
+        }
+    ASSERT_GT(n, 300);
+    EXPECT_LT(differ, n / 100) << differ << " of " << n << " pixels of the bent part differ";
 }
 
 TEST_F(NonLinearViewGLTest, BentViewsHaveASkyAndFogPerspectiveKeepsItsBackground) {

@@ -9,6 +9,9 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
+#include <optional>
+
 namespace loamap {
 
 enum class ViewMode {
@@ -50,8 +53,13 @@ glm::dvec3 bendNormal(const Bend &bend, glm::dvec3 pointEnu, glm::dvec3 normalEn
  *  the vertical field of view (never below 0), so the horizon sits a fifth of the view below
  *  the top edge, and R = half the camera distance (at least 50 m). Pedestrian: α = 60° at
  *  pitch ≤ 30°, faded linearly to 0 at pitch 90° (a map view needs no bend), and the R that
- *  puts the end of the arc on the view's top edge. Perspective: α = 0. */
-Bend bendFor(const Camera &camera, ViewMode mode);
+ *  puts the end of the arc on the view's top edge. Perspective: α = 0.
+ *  With `dataBoundsM` (the map's box, x0, y0, x1, y1), pedestrian fits the data instead: the
+ *  arc spans the data ahead of the focus (to its farthest corner along the view, within the
+ *  far plane) and ends on the top edge, which gives α (at most 90°, the same pitch fade) and
+ *  R = that length / α; where the data ends short of the top edge, the preset applies. */
+Bend bendFor(const Camera &camera, ViewMode mode,
+             const std::optional<std::array<double, 4>> &dataBoundsM = std::nullopt);
 
 /** Linear blend of two bends' scalar parameters (for animated mode switches). */
 Bend mixBends(const Bend &a, const Bend &b, double t);

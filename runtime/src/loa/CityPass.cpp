@@ -82,12 +82,13 @@ auto alphaWeigher(const pack::Manifest &m, const LoaOptions &o, const CityWeight
         const float d =
             float(glm::distance(w.eyeEnu, glm::dvec3(c.x, c.y, w.features->ground(id))));
         const FeatureSpan &span = w.features->span(id);
+        const float snap = std::max(w.snap, loa::bentSnap(w.bend, glm::dvec2(c)));
         if (!w.lensWeights || w.lensWeights->empty())
-            return loa::featureAlpha(ranges, span, d, w.snap, o.transition);
+            return loa::featureAlpha(ranges, span, d, snap, o.transition);
         // As the shaders: the lenses weigh the contribution, the vertical transition then
         // shows a building or block whole or not at all.
         bool ambiguous = false;
-        float a = loa::featureAlpha(ranges, span, d, w.snap, TransitionMode::Alpha);
+        float a = loa::featureAlpha(ranges, span, d, snap, TransitionMode::Alpha);
         a = w.lensWeights->alpha(id, a, loa::dominantLoa(ranges, d), ambiguous);
         const bool block =
             span.kind == pack::FeatureKind::Building || span.kind == pack::FeatureKind::Block;

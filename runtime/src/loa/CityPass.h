@@ -45,6 +45,7 @@ struct CityWeights {
      *  whole in both passes unless `lensWeights` weighs the lenses per feature on the CPU. */
     std::span<const LensRegion> lenses;
     LensWeights *lensWeights = nullptr; ///< lenses cut per feature: the CPU twin
+    Bend bend{}; ///< the frame's bend: its far ground snaps to one LOA (loa::bentSnap)
 };
 
 /** Sets the per-program uniforms of a city program (style, textures). */

@@ -56,6 +56,12 @@ float featureAlpha(std::span<const Range> ranges, const FeatureSpan &f, float d,
     return c;
 }
 
+float bentSnap(const Bend &b, glm::dvec2 p) {
+    if (!b.active() || b.angleRad <= 0.0) return 0.0f;
+    const double d = glm::dot(p - glm::dvec2(b.originEnu), glm::dvec2(b.forwardEnu));
+    return float(std::clamp((d - b.s0M) / std::max(0.25 * b.radiusM * b.angleRad, 1.0), 0.0, 1.0));
+}
+
 Range rangeOf(const pack::Manifest &m, const LoaOptions &o, std::uint32_t loa) {
     if (!o.rangeOverrides.empty() && loa < o.rangeOverrides.size()) return o.rangeOverrides[loa];
     return m.loas[loa].rangeM;

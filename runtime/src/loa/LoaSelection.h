@@ -9,6 +9,7 @@
 #include "view/Culling.h"
 
 #include <loamap/MapOptions.h>
+#include <loamap/NonLinearView.h>
 #include <loamap/pack/Manifest.h>
 
 #include <array>
@@ -38,6 +39,11 @@ std::uint32_t dominantLoa(std::span<const Range> ranges, float distanceM);
  *  neighbouring version of itself. */
 float featureAlpha(std::span<const Range> ranges, const FeatureSpan &feature, float distanceM,
                    float snap, TransitionMode transition);
+
+/** The snap of the bent ground at `groundEnu` (twin of bentSnap() in chunks/bend_block.glsl):
+ *  0 up to the focus distance, 1 from a quarter of the arc on, so the far city a bend lifts
+ *  into view shows one LOA, not two cross-fading. 0 without a bend. */
+float bentSnap(const Bend &bend, glm::dvec2 groundEnu);
 
 /** The range in use for `loa`: the override when `options` has them, else the pack's. */
 Range rangeOf(const pack::Manifest &manifest, const LoaOptions &options, std::uint32_t loa);

@@ -19,7 +19,12 @@ gl::FrameBlock frameBlock(const Camera &camera, double aspect, const MapStyle &s
     b.ambient = style.ambient;
     for (int i = 0; i < 3; ++i)
         b.fog[i] = style.skyHorizon[i];
-    b.fog[3] = bend.active() ? float(style.fogDistanceFactor * camera.distanceM()) : 0.0f;
+    // The pedestrian bend lifts the far ground into view up to the end of its arc: the fog
+    // starts no nearer, so the city it lifts stays legible.
+    double fog = style.fogDistanceFactor * camera.distanceM();
+    if (bend.active() && bend.sigma > 0.0 && style.fogDistanceFactor > 0.0)
+        fog = std::max(fog, bend.s0M + bend.radiusM * bend.angleRad);
+    b.fog[3] = bend.active() ? float(fog) : 0.0f;
     // The sun's map (shadow[0], the matrix, the disc) is the renderer's to add once drawn.
     b.shadow[1] = style.depthCues != DepthCues::Off ? style.contactStrength : 0.0f;
     return b;

@@ -85,7 +85,7 @@ void MapRenderer::Impl::renderDrape(Frame &f, int width, int height) {
     drape.render(region, size, [&] {
         drawCity(programs.city, f.city, m, options.loa, cityInputs(drapedKinds()),
                  {features.get(), reference(), f.snap, f.lenses,
-                  f.lensWeights ? &*f.lensWeights : nullptr},
+                  f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
                  ignored);
     });
     blocks.setBend(bendBlock(f.bend)); // the caller restores the frame block

@@ -120,8 +120,9 @@ struct MapRenderer::Impl {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - created).count();
     }
     Bend bend() const {
-        return viewAnimation.bendAt(targetBend(camera, options.view), now(),
-                                    options.view.transitionSeconds);
+        return viewAnimation.bendAt(
+            targetBend(camera, options.view, pack->manifest().origin.boundsM), now(),
+            options.view.transitionSeconds);
     }
 
     // The position as drawn: outside the pack's bounds, at their edge, the arrow pointing the way
@@ -316,7 +317,7 @@ struct MapRenderer::Impl {
         drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa,
                  cityInputs(draping ? ~drapedKinds() : ~0u),
                  {features.get(), reference(), f.snap, f.lenses,
-                  f.lensWeights ? &*f.lensWeights : nullptr},
+                  f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
                  f.stats);
         // Roads at their minimum width; on stepped terrain they are painted on the steps.
         if (!roadLines.empty() && options.style.roadMinWidthPx > 0.0f && !draping) {

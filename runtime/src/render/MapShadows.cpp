@@ -61,7 +61,7 @@ void MapRenderer::Impl::renderShadows(Frame &f, int width, int height) {
         gl::setPassState(gl::PassState::ShadowCaster);
         drawCityCasters(programs.cityShadow, f.city, m, options.loa, cityInputs(kCasterKinds),
                         {features.get(), reference(), f.snap, f.lenses,
-                         f.lensWeights ? &*f.lensWeights : nullptr},
+                         f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
                         f.stats);
     });
     blocks.setBend(bendBlock(f.bend)); // bindViewFrame restores the frame block

@@ -37,7 +37,9 @@ class RendererProbe final : public ViewProbe {
         : mMap(&map), mLandmarks(&landmarks) {}
 
     glm::dvec3 toScreen(const Camera &c, glm::dvec3 p, glm::ivec2 vp) const override {
-        return c.projectToPixel(bendPoint(targetBend(c, mMap->options().view), p), vp.x, vp.y);
+        return c.projectToPixel(
+            bendPoint(targetBend(c, mMap->options().view, mMap->manifest().origin.boundsM), p),
+            vp.x, vp.y);
     }
 
     std::optional<glm::dvec3> surfaceAt(const Camera &c, glm::dvec2 px,

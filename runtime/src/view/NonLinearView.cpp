@@ -57,7 +57,8 @@ namespace {
 constexpr double kBirdsEyeHorizonShare = 0.2;
 } // namespace
 
-Bend bendFor(const Camera &camera, ViewMode mode) {
+Bend bendFor(const Camera &camera, ViewMode mode,
+             const std::optional<std::array<double, 4>> &dataBoundsM) {
     Bend b;
     const glm::dvec3 f = camera.forward();
     glm::dvec2 flat(f.x, f.y);
@@ -88,13 +89,44 @@ Bend bendFor(const Camera &camera, ViewMode mode) {
     }
     // Pedestrian is for a low camera: the bend fades out as the view approaches straight
     // down (pitch 90), where a map needs none.
-    b.angleRad = glm::radians(60.0) * std::clamp((90.0 - pitch) / 60.0, 0.0, 1.0);
-    // Pedestrian: choose R so that the end of the arc (tilted by α towards the camera) lands on
-    // the top edge of the view: then the bent-up far area fills the upper screen, seen nearly
-    // from above, instead of rising out of the picture. Elevation of the arc end from the eye
-    // (height h above o): tan e = (R(1 - cos α) - h) / (s0 + R sin α) = tan(fov/2 - pitch).
+    const double fade = std::clamp((90.0 - pitch) / 60.0, 0.0, 1.0);
+    // The end of the arc (tilted by α towards the camera) lands on the top edge of the view:
+    // then the bent-up far area fills the upper screen, seen nearly from above, instead of
+    // rising out of the picture. Elevation of the arc end from the eye (height h above o):
+    // tan e = (R(1 - cos α) - h) / (s0 + R sin α) = tan(fov/2 - pitch).
     const double h = std::max(1.0, camera.eyeEnu.z);
     const double t = std::tan(glm::radians(0.5 * camera.fovYDeg - pitch));
+    const auto aboveTopEdge = [&](double alpha, double radius) { // > 0: the end is above it
+        return radius * (1.0 - std::cos(alpha)) - h - t * (b.s0M + radius * std::sin(alpha));
+    };
+    // With the data's box: the arc spans the data ahead of the focus (its farthest corner
+    // along the view, within the camera's far plane), so the whole city ahead shows from
+    // above. R = that length / α; α is the angle whose arc then ends on the top edge (the
+    // end rises with α at a fixed length), at most 90° (the ground facing the camera).
+    if (dataBoundsM) {
+        const auto &d = *dataBoundsM;
+        double reach = 0.0;
+        for (const glm::dvec2 c : {glm::dvec2(d[0], d[1]), glm::dvec2(d[2], d[1]),
+                                   glm::dvec2(d[0], d[3]), glm::dvec2(d[2], d[3])})
+            reach = std::max(reach, glm::dot(c - glm::dvec2(b.originEnu), flat));
+        const double length = std::min(reach, camera.farM) - b.s0M;
+        if (length > 0.25 * b.s0M &&
+            aboveTopEdge(glm::radians(90.0), length / glm::radians(90.0)) > 0.0) {
+            double lo = 1e-3, hi = glm::radians(90.0);
+            if (aboveTopEdge(lo, length / lo) < 0.0) {
+                for (int i = 0; i < 50; ++i) {
+                    const double mid = 0.5 * (lo + hi);
+                    (aboveTopEdge(mid, length / mid) > 0.0 ? hi : lo) = mid;
+                }
+                b.angleRad = fade * hi;
+                b.radiusM = std::max(50.0, length / hi);
+                return b;
+            }
+        }
+    }
+    // Without it (or when the data ends short of the top edge): α = 60° and the R that ends
+    // the arc on the top edge.
+    b.angleRad = glm::radians(60.0) * fade;
     const double denom = (1.0 - std::cos(b.angleRad)) - t * std::sin(b.angleRad);
     b.radiusM = denom > 0.05 ? (h + t * b.s0M) / denom : 2.0 * b.s0M;
     b.radiusM = std::clamp(b.radiusM, 50.0, 20.0 * b.s0M);

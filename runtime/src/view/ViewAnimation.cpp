@@ -5,8 +5,9 @@
 
 namespace loamap {
 
-Bend targetBend(const Camera &camera, const ViewOptions &v) {
-    Bend b = bendFor(camera, v.mode);
+Bend targetBend(const Camera &camera, const ViewOptions &v,
+                const std::optional<std::array<double, 4>> &dataBoundsM) {
+    Bend b = bendFor(camera, v.mode, dataBoundsM);
     if (v.mode != ViewMode::Perspective) {
         if (v.focusDistanceM) b.s0M = *v.focusDistanceM;
         if (v.bendRadiusM) b.radiusM = *v.bendRadiusM;

@@ -10,8 +10,10 @@
 
 namespace loamap {
 
-/** The bend a view mode asks for from `camera`, with the options' overrides applied. */
-Bend targetBend(const Camera &camera, const ViewOptions &view);
+/** The bend a view mode asks for from `camera` over the data's box (bendFor), with the
+ *  options' overrides applied. */
+Bend targetBend(const Camera &camera, const ViewOptions &view,
+                const std::optional<std::array<double, 4>> &dataBoundsM = std::nullopt);
 
 class ViewAnimation {
   public:
