@@ -1,4 +1,5 @@
 #version 300 es
-// Terrain into the sun's depth map (render/ShadowMap.h): depth only.
+// Into the sun's depth map (render/ShadowMap.h): depth only, no discard (the terrain, and the
+// city's casters no lens or landmark zone cuts per pixel).
 precision mediump float;
 void main() {}

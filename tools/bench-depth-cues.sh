@@ -30,8 +30,8 @@ for p in monaco monaco-23k; do
                 --height "$h" --distance "$d" --pitch 45 --depth-cues "$c" \
                 --ab '{"style": {"depth_cues": "off"}}' 2>/dev/null)"
             echo "$out"
-            row="$row $(python3 -c 'import json,sys; s=json.loads(sys.argv[1]); print(f"{s[\"frame_ms_median_a\"]:.1f} ms: {s[\"frame_ms_median_a\"] / s[\"frame_ms_median_b\"]:.2f}x")' "$out") |"
-            off="$(python3 -c 'import json,sys; print(f"{json.loads(sys.argv[1])[\"frame_ms_median_b\"]:.1f} ms")' "$out")"
+            row="$row $(python3 -c 'import json,sys; s=json.loads(sys.argv[1]); a,b=s["frame_ms_median_a"],s["frame_ms_median_b"]; print("%.1f ms: %.2fx" % (a, a / b))' "$out") |"
+            off="$(python3 -c 'import json,sys; print("%.1f ms" % json.loads(sys.argv[1])["frame_ms_median_b"])' "$out")"
             renderer="$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["renderer"])' "$out")"
         done
         echo "$row $off (last run) |" >>"$tmp/bench-depth-cues.md"

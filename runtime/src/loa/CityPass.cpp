@@ -173,12 +173,10 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
     }
 }
 
-void drawCityCasters(const gl::Program &p, const std::vector<CityDraw> &tiles,
-                     const pack::Manifest &m, const LoaOptions &o, const CityInputs &in,
-                     const CityWeights &w, FrameStats &st) {
-    setCityUniforms(p, in);
-    p.set("u_blendPass", LOAMAP_PASS_ALL);
-    p.set("u_blockFloor", 0);
+void drawCityCasters(const gl::Program &plain, const gl::Program &cut,
+                     const std::vector<CityDraw> &tiles, const pack::Manifest &m,
+                     const LoaOptions &o, const CityInputs &in, const CityWeights &w,
+                     FrameStats &st) {
     // A feature casts where the id pass shows it: half its contribution or more.
     const auto alphaOf = alphaWeigher(m, o, w);
     const auto casts = [&](std::uint32_t id) {
@@ -186,16 +184,57 @@ void drawCityCasters(const gl::Program &p, const std::vector<CityDraw> &tiles,
                           (in.kindMask >> unsigned(w.features->span(id).kind) & 1u) != 0;
         return kind && alphaOf(id) >= 0.5f ? 1.0f : 0.0f;
     };
-    std::vector<PassRanges> passes(tiles.size());
-    std::vector<RangedDraw> draws;
+    const auto candidate = [&](std::uint32_t id) { // a block a landmark's zone may clip
+        return std::binary_search(in.floorBlocks.begin(), in.floorBlocks.end(), id);
+    };
+    const auto clips = [&](const CityDraw &t) {
+        if (in.floorBlocks.empty()) return false;
+        if (t.gpu->runs.empty()) return true;
+        for (const FeatureRun &r : t.gpu->runs)
+            if (candidate(r.feature)) return true;
+        return false;
+    };
+    // Per tile: the ranges of its casters for the plain program and for the cutting one.
+    std::vector<PassRanges> plainRanges(tiles.size()), cutRanges(tiles.size());
+    // By program (fragments cut per pixel or not) and by whether the CPU chose the casters.
+    std::vector<RangedDraw> draws[2][2];
     for (std::size_t i = 0; i < tiles.size(); ++i) {
-        const bool lensed = loa::tileMeetsRegions(m.tiles[tiles[i].tile].boundsM, w.lenses);
-        const bool ranged = w.features && o.featureRanges && !tiles[i].gpu->runs.empty() &&
-                            (!lensed || w.lensWeights);
-        if (ranged) passRanges(tiles[i].gpu->runs, casts, false, passes[i]);
-        draws.push_back({&tiles[i], ranged ? &passes[i].opaque : nullptr});
+        const CityDraw &t = tiles[i];
+        const bool lensed = loa::tileMeetsRegions(m.tiles[t.tile].boundsM, w.lenses);
+        const bool ranged =
+            w.features && o.featureRanges && !t.gpu->runs.empty() && (!lensed || w.lensWeights);
+        const bool lensCut = lensed && o.lensCut == LensCut::Fragment;
+        if (!ranged) {
+            const bool perPixel = lensCut || clips(t);
+            draws[perPixel][0].push_back({&t, nullptr});
+            continue;
+        }
+        if (lensCut || !clips(t)) {
+            passRanges(t.gpu->runs, casts, false, (lensCut ? cutRanges : plainRanges)[i]);
+            draws[lensCut][1].push_back({&t, &(lensCut ? cutRanges : plainRanges)[i].opaque});
+            continue;
+        }
+        // Only the blocks a zone may clip take the cutting program.
+        passRanges(
+            t.gpu->runs, [&](std::uint32_t id) { return candidate(id) ? 0.0f : casts(id); }, false,
+            plainRanges[i]);
+        passRanges(
+            t.gpu->runs, [&](std::uint32_t id) { return candidate(id) ? casts(id) : 0.0f; }, false,
+            cutRanges[i]);
+        draws[0][1].push_back({&t, &plainRanges[i].opaque});
+        draws[1][1].push_back({&t, &cutRanges[i].opaque});
     }
-    drawRanged(draws, st);
+    // A fragment stage that may discard costs a software rasterizer its early depth test:
+    // only tiles a lens or a landmark's zone may cut per pixel take that program.
+    for (const int perPixel : {0, 1}) {
+        const gl::Program &p = perPixel ? cut : plain;
+        if (draws[perPixel][0].empty() && draws[perPixel][1].empty()) continue;
+        setCityUniforms(p, in);
+        for (const int ranged : {1, 0}) {
+            p.set("u_checkKinds", ranged ? 0 : 1); // a whole tile's kinds are checked per vertex
+            drawRanged(draws[perPixel][ranged], st);
+        }
+    }
 }
 
 void drawCityIds(const gl::Program &p, const std::vector<CityDraw> &tiles, const CityInputs &in,

@@ -57,10 +57,13 @@ void drawCity(const gl::Program &program, std::vector<CityDraw> tiles,
               const CityWeights &weights, FrameStats &stats);
 
 /** Into the sun's depth map (the caller binds its target and depth state): the features of
- *  `inputs.kindMask` at half their contribution or more, as the id pass shows them. */
-void drawCityCasters(const gl::Program &program, const std::vector<CityDraw> &tiles,
-                     const pack::Manifest &manifest, const LoaOptions &options,
-                     const CityInputs &inputs, const CityWeights &weights, FrameStats &stats);
+ *  `inputs.kindMask` at half their contribution or more, as the id pass shows them; `cut`
+ *  (whose fragment stage applies per-pixel lenses and landmark zones) for the tiles that need
+ *  it, `plain` (depth only) for the rest. */
+void drawCityCasters(const gl::Program &plain, const gl::Program &cut,
+                     const std::vector<CityDraw> &tiles, const pack::Manifest &manifest,
+                     const LoaOptions &options, const CityInputs &inputs,
+                     const CityWeights &weights, FrameStats &stats);
 
 /** The id pass: every tile once, opaque (map_ids discards fragments below half alpha). */
 void drawCityIds(const gl::Program &program, const std::vector<CityDraw> &tiles,

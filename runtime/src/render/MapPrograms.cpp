@@ -10,6 +10,7 @@
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
 #include <loamap/shaders/map_shadow.h>
+#include <loamap/shaders/map_shadow_plain.h>
 #include <loamap/shaders/marker.h>
 #include <loamap/shaders/puck.h>
 #include <loamap/shaders/road_lines.h>
@@ -46,6 +47,8 @@ Result<MapPrograms> MapPrograms::build() {
         {shaders::marker::kName, shaders::marker::kVertex, shaders::marker::kFragment, &out.marker},
         {shaders::map_shadow::kName, shaders::map_shadow::kVertex, shaders::map_shadow::kFragment,
          &out.cityShadow},
+        {shaders::map_shadow_plain::kName, shaders::map_shadow_plain::kVertex,
+         shaders::map_shadow_plain::kFragment, &out.cityShadowPlain},
         {shaders::terrain_shadow::kName, shaders::terrain_shadow::kVertex,
          shaders::terrain_shadow::kFragment, &out.terrainShadow},
     };

@@ -17,7 +17,9 @@ struct MapPrograms {
     gl::Program roadLines{gl::NoCreate};
     gl::Program puck{gl::NoCreate};
     gl::Program featureState{gl::NoCreate}, label{gl::NoCreate}, marker{gl::NoCreate};
-    gl::Program cityShadow{gl::NoCreate}, terrainShadow{gl::NoCreate}; ///< the sun's depth map
+    /** The sun's depth map: city casters cut per pixel, or depth only; terrain. */
+    gl::Program cityShadow{gl::NoCreate}, cityShadowPlain{gl::NoCreate},
+        terrainShadow{gl::NoCreate};
 
     /** Compiles and links them all; a Shader error names the program and carries the log. */
     static Result<MapPrograms> build();

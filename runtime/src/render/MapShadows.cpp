@@ -59,7 +59,8 @@ void MapRenderer::Impl::renderShadows(Frame &f, int width, int height) {
             terrainPass.draw(programs.terrainShadow, f.terrain, m.terrain, options.terrain,
                              options.style, f.stats, nullptr, gl::PassState::ShadowCaster);
         gl::setPassState(gl::PassState::ShadowCaster);
-        drawCityCasters(programs.cityShadow, f.city, m, options.loa, cityInputs(kCasterKinds),
+        drawCityCasters(programs.cityShadowPlain, programs.cityShadow, f.city, m, options.loa,
+                        cityInputs(kCasterKinds),
                         {features.get(), reference(), f.snap, f.lenses,
                          f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
                         f.stats);
