@@ -14,6 +14,10 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/tools/cmake")
 include(LoamapPolicy)
+if(EMSCRIPTEN) # the runtime for the browser alone (tools/build-web.sh)
+    include(LoamapWeb)
+    return()
+endif()
 
 # All dependencies are found here, once (cesium-native style).
 find_package(PkgConfig REQUIRED)

@@ -128,6 +128,10 @@ loamap_apply_policy(loamap_runtime)
 set_source_files_properties(src/capi/loamap_version.cpp PROPERTIES
     COMPILE_DEFINITIONS LOAMAP_VERSION_STRING="${PROJECT_VERSION}")
 
+if(EMSCRIPTEN) # the browser build: the runtime alone (tools/cmake/LoamapWeb.cmake)
+    return()
+endif()
+
 # loamap_internal_headers: the runtime's own headers (runtime/src) for tests that check a room
 # from inside. Only tests link it; tools, examples and the preprocessor see runtime/include and
 # loamap_testing's headers, nothing of runtime/src.

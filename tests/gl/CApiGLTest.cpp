@@ -199,6 +199,17 @@ TEST(CApiGLTest, FrameLoopRendersOnDemandAndGesturesMoveTheView) {
     EXPECT_GT(frames, 0);
     EXPECT_EQ(loamap_update(r, 1.0 / 60.0), 0) << "the map never came to rest";
     EXPECT_EQ(loamap_needs_frame(r), 0);
+    // The ground under the viewport's centre is the look-at; above the horizon is the sky.
+    double gx = 1e9, gy = 1e9;
+    ASSERT_EQ(loamap_ground_at(r, W / 2.0, H / 2.0, &gx, &gy, nullptr), LOAMAP_OK)
+        << loamap_last_error();
+    EXPECT_NEAR(gx, 0.0, 20.0);
+    EXPECT_NEAR(gy, 0.0, 20.0);
+    ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 800, 5, 0), LOAMAP_OK);
+    EXPECT_EQ(loamap_ground_at(r, W / 2.0, 0.0, &gx, &gy, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
+    ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 800, 50, 0), LOAMAP_OK);
+    for (int i = 0; i < 600 && loamap_update(r, 1.0 / 60.0); ++i)
+        ASSERT_EQ(loamap_render_frame(r, nullptr), LOAMAP_OK);
     // A pan moves the look-at and asks for frames again.
     double x0 = 0, y0 = 0, d0 = 0;
     ASSERT_EQ(loamap_get_view(r, &x0, &y0, &d0, nullptr, nullptr), LOAMAP_OK);

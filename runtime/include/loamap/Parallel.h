@@ -14,8 +14,13 @@
 
 namespace loamap {
 
-/** The thread count to use when a caller asks for `requested` (<= 0: the hardware's). */
+/** The thread count to use when a caller asks for `requested` (<= 0: the hardware's; 1 in a
+ *  browser page, which has no threads without cross-origin isolation). */
 inline int resolveThreads(int requested) {
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    (void)requested;
+    return 1;
+#endif
     if (requested > 0) return requested;
     return int(std::max(1u, std::thread::hardware_concurrency()));
 }
@@ -28,6 +33,9 @@ inline int resolveThreads(int requested) {
  * first exception is rethrown here after every thread has stopped.
  */
 template <typename Fn> void parallelFor(std::size_t n, int threads, Fn &&fn) {
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    threads = 1; // no threads in a browser page
+#endif
     const std::size_t workers = std::min<std::size_t>(std::size_t(std::max(threads, 1)), n);
     if (workers <= 1) {
         for (std::size_t i = 0; i < n; ++i)

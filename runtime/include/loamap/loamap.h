@@ -285,6 +285,11 @@ loamap_status loamap_pan_end(loamap_renderer *r);
 loamap_status loamap_zoom_at(loamap_renderer *r, double x_px, double y_px, double factor);
 /** Turns (heading, clockwise) and tilts (pitch) about the look-at point. */
 loamap_status loamap_rotate(loamap_renderer *r, double delta_heading_deg);
+/** The point of the drawn map under pixel (x, y) of the loamap_resize viewport (y down), in
+ *  local metres, through the view's bend (z_m may be NULL). INVALID_ARGUMENT where the pixel
+ *  shows the sky. */
+loamap_status loamap_ground_at(loamap_renderer *r, double x_px, double y_px, double *x_m,
+                               double *y_m, double *z_m);
 loamap_status loamap_tilt(loamap_renderer *r, double delta_pitch_deg);
 /** Eases to a look-at view over `seconds` (a long flight rises on the way). */
 loamap_status loamap_fly_to(loamap_renderer *r, double x_m, double y_m, double distance_m,

@@ -119,6 +119,21 @@ loamap_status loamap_zoom_at(loamap_renderer *r, double x, double y, double fact
     return gesture(r, [&](loamap::CameraController &c) { c.zoomAt({x, y}, factor); });
 }
 
+loamap_status loamap_ground_at(loamap_renderer *r, double x, double y, double *x_m, double *y_m,
+                               double *z_m) {
+    if (!r || !x_m || !y_m) return invalid("NULL argument");
+    if (!finite({x, y})) return invalid("ground: coordinates must be finite");
+    if (r->width <= 0 || r->height <= 0) return invalid("ground: call loamap_resize first");
+    return guarded([&] {
+        const auto p =
+            r->map->viewProbe().surfaceAt(r->map->camera(), {x, y}, {r->width, r->height});
+        if (!p) return invalid("ground: no ground under that pixel (the sky)");
+        *x_m = p->x, *y_m = p->y;
+        if (z_m) *z_m = p->z;
+        return LOAMAP_OK;
+    });
+}
+
 loamap_status loamap_rotate(loamap_renderer *r, double delta_heading_deg) {
     if (!finite({delta_heading_deg})) return invalid("rotate: angle must be finite");
     return gesture(r, [&](loamap::CameraController &c) { c.rotate(delta_heading_deg); });

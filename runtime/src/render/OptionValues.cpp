@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace loamap::keys {
@@ -200,13 +202,16 @@ struct Reader {
 // ---- writing ----------------------------------------------------------------------------
 
 // The shortest decimal that reads back as `f`: 0.62f is written 0.62, not 0.6200000047.
+// The fewest significant digits that read back as the same float (at most 9 always do);
+// printf and strtof, which every C library has (floating-point to_chars is not in all).
 double tidy(float f) {
     if (!std::isfinite(f)) return double(f);
     char buf[32];
-    const auto end = std::to_chars(buf, buf + sizeof buf, f).ptr;
-    double d = 0.0;
-    std::from_chars(buf, end, d);
-    return d;
+    for (int digits = 1; digits <= 9; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, double(f));
+        if (std::strtof(buf, nullptr) == f) break;
+    }
+    return std::strtod(buf, nullptr);
 }
 
 ordered_json floats(const float *v, int n) {

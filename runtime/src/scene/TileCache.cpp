@@ -51,7 +51,10 @@ TileCache::TileCache(std::shared_ptr<const pack::PackReader> pack, int threads)
     mState.assign(n, State::Absent);
     mLastUsed.assign(n, 0);
     mGpu.resize(n);
-    for (int i = 0; i < std::max(1, threads); ++i)
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    threads = 0; // a browser page without cross-origin isolation has no threads
+#endif
+    for (int i = 0; i < threads; ++i)
         mThreads.emplace_back([this] { worker(); });
 }
 
@@ -82,23 +85,40 @@ void TileCache::worker() {
             mQueue.pop_front();
             ++mRunning;
         }
-        Result<DecodedTile> result = decode(*mPack, tile);
-        std::lock_guard lock(mMutex);
-        --mRunning;
-        ++mDecoded;
-        const std::size_t bytes = result ? result->bytes() : 0;
-        if (bytes > mCpuBudget || bytes > mGpuBudget) {
-            result = fail(ErrorCode::Unsupported,
-                          "tile " + std::to_string(tile) + " (" + std::to_string(bytes) +
-                              " bytes) exceeds the memory budget",
-                          mPack->path());
-        } else if (mDoneBytes + bytes > mCpuBudget) {
-            mDropped.push_back(tile); // no room now: decoded again when asked for again
-            continue;
-        } else {
-            mDoneBytes += bytes;
+        finish(tile, decode(*mPack, tile));
+    }
+}
+
+void TileCache::finish(std::uint32_t tile, Result<DecodedTile> result) {
+    std::lock_guard lock(mMutex);
+    --mRunning;
+    ++mDecoded;
+    const std::size_t bytes = result ? result->bytes() : 0;
+    if (bytes > mCpuBudget || bytes > mGpuBudget) {
+        result = fail(ErrorCode::Unsupported,
+                      "tile " + std::to_string(tile) + " (" + std::to_string(bytes) +
+                          " bytes) exceeds the memory budget",
+                      mPack->path());
+    } else if (mDoneBytes + bytes > mCpuBudget) {
+        mDropped.push_back(tile); // no room now: decoded again when asked for again
+        return;
+    } else {
+        mDoneBytes += bytes;
+    }
+    mDone.emplace_back(tile, std::move(result));
+}
+
+void TileCache::decodeHere(int maxTiles) {
+    for (int i = 0; i < maxTiles; ++i) {
+        std::uint32_t tile = 0;
+        {
+            std::lock_guard lock(mMutex);
+            if (mQueue.empty()) return;
+            tile = mQueue.front();
+            mQueue.pop_front();
+            ++mRunning;
         }
-        mDone.emplace_back(tile, std::move(result));
+        finish(tile, decode(*mPack, tile));
     }
 }
 
@@ -154,6 +174,7 @@ void TileCache::evictFor(std::size_t bytes, std::uint64_t frame) {
 }
 
 void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
+    if (mThreads.empty()) decodeHere(std::max(1, maxUploads)); // no workers: on this thread
     std::vector<std::pair<std::uint32_t, Result<DecodedTile>>> done;
     {
         std::lock_guard lock(mMutex);

@@ -88,6 +88,10 @@ class TileCache {
   private:
     enum class State : std::uint8_t { Absent, Queued, Resident, Failed };
     void worker();
+    /** A decode's result into the done list (within the CPU budget), under the lock. */
+    void finish(std::uint32_t tile, Result<DecodedTile> result);
+    /** Without workers: decodes up to `maxTiles` queued tiles on the calling thread. */
+    void decodeHere(int maxTiles);
     void evictFor(std::size_t bytes, std::uint64_t frame);
 
     std::shared_ptr<const pack::PackReader> mPack;
