@@ -7,7 +7,9 @@
 #   3. TSan build of the threaded parts (tile decode workers, step tessellation, parallelFor in
 #      the preprocessor stages) and their tests;
 #   4. bounded libFuzzer runs of every reader: pack + tiles, OSM, DEM, CityJSON (clang);
-#   5. the short soak of the runtime.
+#   5. the short soak of the runtime;
+#   6. the browser: the WebAssembly build in Debian's Chromium against the native pictures
+#      (tools/test-web.sh; LOAMAP_WEB=0 skips it).
 # Prints the seconds each part took; exits non-zero on any failure.
 #   BUILD_DIR=...           Release build folder (default: build; the others get -asan, -tsan, -fuzz)
 #   LOAMAP_SANITIZE=0       skip parts 2 and 3 (default 1)
@@ -101,6 +103,12 @@ fi
 # 5. Short soak: random camera walk with small budgets, mode switches, GL error checks.
 "$build"/tests/loamap-soak "$build"/test-output/monaco.loapack --frames 1000 --gpu-mib 16 --cpu-mib 8
 part_done "soak (1000 frames)"
+
+# 6. The browser: tools/build-web.sh (reused once built), the page in Chromium.
+if [[ "${LOAMAP_WEB:-1}" == "1" ]]; then
+    BUILD_DIR="$build" bash tools/test-web.sh
+    part_done "web build + browser test"
+fi
 
 echo "tools/test.sh: parts: ${timings[*]}"
 echo "tools/test.sh: all tests passed in $(($(date +%s) - start)) s"
