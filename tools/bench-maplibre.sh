@@ -10,6 +10,8 @@
 # Neither draws labels. Writes the bench-maplibre section of docs/benchmarks.md. Numbers, never
 # asserts. Installs chromium, nodejs, npm and tilemaker where they are missing (Debian).
 #   BUILD_DIR=build  FRAMES=60  DISTANCES="1150 3300"  ROUNDS=2
+#   SIDE=web: loamap's side is its web page (examples/web, tools/build-web.sh) in the same
+#   browser instead of loamap-bench, and the section is bench-web (tools/bench-web.sh).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/bench/common.sh"
 frames="${FRAMES:-60}"
@@ -32,7 +34,8 @@ fi
 cp "$work"/node_modules/maplibre-gl/dist/*.mjs "$work"/node_modules/maplibre-gl/dist/*.css \
     "$www/maplibre/"
 cp "$root/tools/bench/maplibre/page.html" "$www/index.html"
-cp "$root/tools/bench/maplibre/run.mjs" "$work/run.mjs"
+cp "$root/tools/bench/maplibre/run.mjs" "$root/tools/bench/maplibre/run-loamap.mjs" "$work/"
+side="${SIDE:-native}"
 # The peer's tiles: tilemaker with its own OpenMapTiles example, unpacked for a static server.
 input="$root/tests/data/osm/monaco.osm.pbf"
 examples=/usr/share/doc/tilemaker/examples
@@ -53,6 +56,12 @@ for z, x, y, data in db.execute("select zoom_level, tile_column, tile_row, tile_
 PY
 pack="$work/monaco.loapack"
 "$build/preprocessor/loamap-pack" "$input" -o "$pack" --quiet
+if [[ "$side" == web ]]; then # the page, its module and the pack beside MapLibre's
+    bash "$root/tools/build-web.sh" >&2
+    mkdir -p "$www/loamap"
+    cp "$root"/build-web/site/{index.html,loamap-web.js,loamap.js,loamap.wasm} "$www/loamap/"
+    cp "$pack" "$www/loamap/monaco.loapack"
+fi
 # The look-at in the pack's local metres (a tangent plane at its origin: metres off at most).
 read -r x y < <("$build/tools/loamap-inspect" "$pack" --json | python3 -c "
 import json, math, sys
@@ -78,7 +87,12 @@ done
     echo "heading $heading, $width x $height, vertical field of view $fov degrees, one orbit of"
     echo "$frames frames each, $rounds alternating rounds (median of the rounds' medians). MapLibre GL"
     echo "JS 6.22 in Chromium draws tilemaker's tiles (every building extruded, roads, water, land"
-    echo "use; no labels); loamap-bench draws the pack (no labels)."
+    if [[ "$side" == web ]]; then
+        echo "use; no labels); loamap's web page (WebAssembly, WebGL 2) draws the pack in the same"
+        echo "browser (no labels)."
+    else
+        echo "use; no labels); loamap-bench draws the pack (no labels)."
+    fi
     echo
     echo "| distance | MapLibre zoom | MapLibre ms | loamap ms | loamap / MapLibre |"
     echo "|---|---|---|---|---|"
@@ -94,11 +108,19 @@ for d in $distances; do
         echo "maplibre $d m: $out" >&2
         ml+=("$(python3 -c "import json, sys; print(json.loads(sys.argv[1])['median_ms'])" "$out")")
         renderer=$(python3 -c "import json, sys; print(json.loads(sys.argv[1])['renderer'])" "$out")
-        out=$("$build/tests/loamap-bench" "$pack" --frames "$frames" --look-at "$x,$y" \
-            --distance "$d" --pitch "$pitch" --heading "$heading" --width "$width" \
-            --height "$height" --labels off --pois off)
-        echo "loamap $d m: $(echo "$out" | tr -d '\n' | cut -c1-200)" >&2
-        lm+=("$(echo "$out" | python3 -c "import json, sys; print(json.load(sys.stdin)['frame_ms_median'])")")
+        if [[ "$side" == web ]]; then
+            out=$(node "$work/run-loamap.mjs" \
+                "http://127.0.0.1:$port/loamap/index.html?pack=monaco.loapack&labels=off&width=$width&height=$height" \
+                "$frames" "$width" "$height" "$x,$y" "$d" "$pitch" "$heading" "$work/loamap-web-$d.png")
+            echo "loamap (web) $d m: $out" >&2
+            lm+=("$(python3 -c "import json, sys; print(json.loads(sys.argv[1])['median_ms'])" "$out")")
+        else
+            out=$("$build/tests/loamap-bench" "$pack" --frames "$frames" --look-at "$x,$y" \
+                --distance "$d" --pitch "$pitch" --heading "$heading" --width "$width" \
+                --height "$height" --labels off --pois off)
+            echo "loamap $d m: $(echo "$out" | tr -d '\n' | cut -c1-200)" >&2
+            lm+=("$(echo "$out" | python3 -c "import json, sys; print(json.load(sys.stdin)['frame_ms_median'])")")
+        fi
     done
     python3 - "$d" "$zoom" "${ml[*]}" "${lm[*]}" >>"$tmp/bench-maplibre.md" <<'PY'
 import statistics, sys
@@ -109,5 +131,20 @@ PY
 done
 echo >>"$tmp/bench-maplibre.md"
 echo "MapLibre drew with: $renderer." >>"$tmp/bench-maplibre.md"
+section=bench-maplibre
+if [[ "$side" == web ]]; then
+    section=bench-web
+    {
+        echo
+        echo "Download sizes (bytes; gzip -9):"
+        echo
+        echo "| file | raw | gzip |"
+        echo "|---|---|---|"
+        for f in "$www"/loamap/loamap.wasm "$www"/loamap/loamap.js "$www"/loamap/loamap-web.js \
+            "$work"/node_modules/maplibre-gl/dist/maplibre-gl{,-shared,-worker}.mjs; do
+            echo "| \`$(basename "$f")\` | $(stat -c %s "$f") | $(gzip -9 -c "$f" | wc -c) |"
+        done
+    } >>"$tmp/bench-maplibre.md"
+fi
 cat "$tmp/bench-maplibre.md"
-bash "$root/tools/bench/write-section.sh" bench-maplibre "$tmp/bench-maplibre.md"
+bash "$root/tools/bench/write-section.sh" "$section" "$tmp/bench-maplibre.md"

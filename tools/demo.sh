@@ -156,6 +156,17 @@ PY
         --trace-speed 6 --distance 400 --pitch 55 --script "$out/monaco_$mode.script" \
         --dump "$out/viewer_$mode" >/dev/null
 done
+# 13. The browser: the same runtime as WebAssembly (tools/build-web.sh) in Chromium, each camera
+#     beside its native picture (web_NAME_native.png, web_NAME_browser.png; docs/web.md).
+if command -v chromium >/dev/null 2>&1; then
+    BUILD_DIR="$build" bash tools/test-web.sh >"$out/web_test.jsonl"
+    for n in perspective birdseye stepped; do
+        cp "build-web/native/$n.png" "$out/web_${n}_native.png"
+        cp "$build/test-output/web/$n-web.png" "$out/web_${n}_browser.png"
+    done
+else
+    echo "demo: Chromium is not installed, so no browser pictures (tools/test-web.sh installs it)"
+fi
 echo
 echo "demo: the pack, its report and the pictures are in $out:"
 ls -1 "$out"

@@ -46,6 +46,7 @@ export class LoamapView {
             update: c('loamap_update', 'number', ['number', 'number']),
             needsFrame: c('loamap_needs_frame', 'number', ['number']),
             renderFrame: c('loamap_render_frame', 'number', ['number', 'number']),
+            render: c('loamap_render', 'number', ['number', 'number', 'number', 'number']),
             panBegin: c('loamap_pan_begin', 'number', ['number', 'number', 'number']),
             panMove: c('loamap_pan_move', 'number', ['number', 'number', 'number']),
             panEnd: c('loamap_pan_end', 'number', ['number']),
@@ -143,6 +144,38 @@ export class LoamapView {
             frame_ms_p95: at(0.95),
             gl_renderer: this.gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : this.gl.RENDERER),
         };
+    }
+
+    /** Draws frames until every tile they need is drawn. */
+    async untilComplete() {
+        for (let k = 0; k < 2000; ++k) {
+            this.check(this.api.render(this.renderer, this.canvas.width, this.canvas.height, this.scratch), 'render');
+            if (this.m.getValue(this.scratch, 'i32') !== 0) return;
+            await new Promise((r) => setTimeout(r, 0));
+        }
+    }
+
+    /** Frame times (ms) of an orbit about `lookAt` (the heading turns once over `frames`), each
+     *  frame drawn and waited for with a one-pixel read-back, as loamap-bench waits for glFinish
+     *  and the MapLibre benchmark page for its canvas. Stops the page's own frame loop. */
+    async orbit(frames, lookAt, distance, pitch, heading) {
+        cancelAnimationFrame(this.raf);
+        const gl = this.gl, pixel = new Uint8Array(4);
+        const at = (h) => this.check(this.api.lookAt(this.renderer, lookAt[0], lookAt[1], distance, pitch, h), 'camera');
+        for (let i = 0; i < 8; ++i) { // every tile of the orbit, loaded
+            at(heading + 45 * i);
+            await this.untilComplete();
+        }
+        const times = [];
+        for (let i = -1; i < frames; ++i) {
+            at(heading + (360 * Math.max(i, 0)) / frames);
+            const t0 = performance.now();
+            this.check(this.api.render(this.renderer, this.canvas.width, this.canvas.height, this.scratch), 'render');
+            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+            if (i >= 0) times.push(performance.now() - t0);
+            await new Promise((r) => setTimeout(r, 0));
+        }
+        return { times, renderer: this.stats().gl_renderer };
     }
 
     /** The feature id under canvas pixel (x, y) (0: none). */
