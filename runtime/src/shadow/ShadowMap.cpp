@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 namespace loamap {
 
@@ -74,7 +73,7 @@ ShadowMap::ShadowMap() {
 }
 
 int ShadowMap::sizeFor(int width, int height) {
-    const double texels = (std::getenv("SMF") ? std::atof(std::getenv("SMF")) : 1.5) * std::sqrt(double(std::max(width, 1)) * double(std::max(height, 1)));
+    const double texels = 1.5 * std::sqrt(double(std::max(width, 1)) * double(std::max(height, 1)));
     return std::clamp(int(std::ceil(texels / 64.0)) * 64, 512, kMaxSize);
 }
 
