@@ -15,11 +15,15 @@ web="$(realpath -m "${WEB_BUILD_DIR:-build-web}")"
 export DEBIAN_FRONTEND=noninteractive
 SUDO=""
 if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
-for p in chromium nodejs; do
-    if [[ "$p" == nodejs ]] && command -v node >/dev/null && command -v npm >/dev/null; then continue; fi
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
-        $SUDO apt-get install -y -qq --no-install-recommends "$p" npm >/dev/null
-done
+# Chromium from Debian; Node.js and npm only when the machine has no node of its own (some
+# images ship one, and Debian's npm would not sit beside it).
+need=()
+command -v chromium >/dev/null 2>&1 || need+=(chromium)
+command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || need+=(nodejs npm)
+if ((${#need[@]})); then
+    echo "test-web: installing ${need[*]}" >&2
+    $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
+fi
 WEB_BUILD_DIR="$web" SAMPLE_PACK="${SAMPLE_PACK:-$build/test-output/monaco.loapack}" bash tools/build-web.sh
 cmake --build "$build" --target loamap-render loamap-pack >/dev/null
 if [[ ! -d "$web/node_modules/puppeteer-core" ]]; then
