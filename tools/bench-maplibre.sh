@@ -34,7 +34,7 @@ fi
 cp "$work"/node_modules/maplibre-gl/dist/*.mjs "$work"/node_modules/maplibre-gl/dist/*.css \
     "$www/maplibre/"
 cp "$root/tools/bench/maplibre/page.html" "$www/index.html"
-cp "$root/tools/bench/maplibre/run.mjs" "$root/tools/bench/maplibre/run-loamap.mjs" "$work/"
+cp "$root/tools/bench/maplibre/run.mjs" "$work/"
 side="${SIDE:-native}"
 # The peer's tiles: tilemaker with its own OpenMapTiles example, unpacked for a static server.
 input="$root/tests/data/osm/monaco.osm.pbf"
@@ -109,9 +109,9 @@ for d in $distances; do
         ml+=("$(python3 -c "import json, sys; print(json.loads(sys.argv[1])['median_ms'])" "$out")")
         renderer=$(python3 -c "import json, sys; print(json.loads(sys.argv[1])['renderer'])" "$out")
         if [[ "$side" == web ]]; then
-            out=$(node "$work/run-loamap.mjs" \
+            out=$(node "$work/run.mjs" \
                 "http://127.0.0.1:$port/loamap/index.html?pack=monaco.loapack&labels=off&width=$width&height=$height" \
-                "$frames" "$width" "$height" "$x,$y" "$d" "$pitch" "$heading" "$work/loamap-web-$d.png")
+                "$frames" "$width" "$height" "$work/loamap-web-$d.png" "$x,$y" "$d" "$pitch" "$heading")
             echo "loamap (web) $d m: $out" >&2
             lm+=("$(python3 -c "import json, sys; print(json.loads(sys.argv[1])['median_ms'])" "$out")")
         else

@@ -9,7 +9,6 @@
 #include "shadow/ShadowMap.h"
 
 #include <loamap/MapRenderer.h>
-#include <loamap/pack/PackWriter.h>
 #include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
@@ -57,25 +56,6 @@ Compared compare(const std::vector<std::uint8_t> &off, const std::vector<std::ui
             c.brighter += d > by;
         }
     return c;
-}
-
-// Montserrat (SRTM3 N41E001), 8 x 6 km at 60 m: hills, no city.
-std::shared_ptr<const pack::PackReader> montserrat() {
-    prep::SourceData d;
-    d.originLatDeg = 41.60;
-    d.originLonDeg = 1.82;
-    d.boundsM = {-4000, -3000, 4000, 3000};
-    prep::Settings s;
-    s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
-    s.terrainSpacingM = 60.0;
-    auto built = prep::buildPackWithTerrain(d, s, {});
-    EXPECT_TRUE(built) << built.error().describe();
-    if (!built) return nullptr;
-    auto bytes = pack::serializePack(built->manifest, built->blobs);
-    EXPECT_TRUE(bytes);
-    if (!bytes) return nullptr;
-    return std::make_shared<const pack::PackReader>(
-        *pack::PackReader::fromBytes(*bytes, "montserrat"));
 }
 
 MapOptions quiet(DepthCues cues) {
@@ -173,7 +153,7 @@ TEST_F(ShadowGLTest, ALoneTowersShadowLiesAwayFromTheSunAsLongAsItsHeightMakesIt
 // slopes that face the sun (their own light would be full); the steep sides turned away are
 // dark without any map. The terrain only darkens.
 TEST_F(ShadowGLTest, HillsCastOnHillsUnderALowSun) {
-    auto pack = montserrat();
+    auto pack = test::montserratWith({}, "montserrat");
     ASSERT_TRUE(pack);
     tools::Headless *h = target(W, H);
     std::vector<std::uint8_t> px[2];

@@ -20,30 +20,9 @@ class TerrainGLTest : public test::GlTest {};
 
 namespace {
 
-// Montserrat (SRTM3 N41E001), 8 x 6 km at 60 m, with `buildings` on it (null on failure).
-std::shared_ptr<const pack::PackReader> montserratWith(std::vector<prep::Building> buildings,
-                                                       const std::string &name) {
-    prep::SourceData d;
-    d.originLatDeg = 41.60;
-    d.originLonDeg = 1.82;
-    d.boundsM = {-4000, -3000, 4000, 3000};
-    d.buildings = std::move(buildings);
-    prep::Settings s;
-    s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
-    s.terrainSpacingM = 60.0;
-    s.loaEdgesM = {600.0}; // the fixed table (then x2.2) the distances below were chosen for
-    auto built = prep::buildPackWithTerrain(d, s, {});
-    EXPECT_TRUE(built) << built.error().describe();
-    if (!built) return nullptr;
-    auto bytes = pack::serializePack(built->manifest, built->blobs);
-    EXPECT_TRUE(bytes);
-    if (!bytes) return nullptr;
-    return std::make_shared<const pack::PackReader>(*pack::PackReader::fromBytes(*bytes, name));
-}
-
 // Montserrat alone: hilly, no city.
 const std::shared_ptr<const pack::PackReader> &montserrat() {
-    static std::shared_ptr<const pack::PackReader> p = montserratWith({}, "montserrat");
+    static std::shared_ptr<const pack::PackReader> p = test::montserratWith({}, "montserrat");
     return p;
 }
 
@@ -205,7 +184,7 @@ TEST_F(TerrainGLTest, LoaDistancesAreMeasuredToTheGroundNotToSeaLevel) {
     for (double x = -3500; x <= 3500; x += 1000)
         for (double y = -2500; y <= 2500; y += 1000, ++osm)
             buildings.push_back(test::rectBuilding(osm, x - 15, y - 15, x + 15, y + 15, 20));
-    auto pack = montserratWith(std::move(buildings), "montserrat-buildings");
+    auto pack = test::montserratWith(std::move(buildings), "montserrat-buildings");
     ASSERT_TRUE(pack);
     const pack::Manifest &m = pack->manifest();
     const pack::Feature *high = nullptr;

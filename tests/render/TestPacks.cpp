@@ -33,6 +33,26 @@ const std::shared_ptr<const pack::PackReader> &monaco() {
     return p;
 }
 
+std::shared_ptr<const pack::PackReader> montserratWith(std::vector<prep::Building> buildings,
+                                                       const std::string &name) {
+    prep::SourceData d;
+    d.originLatDeg = 41.60;
+    d.originLonDeg = 1.82;
+    d.boundsM = {-4000, -3000, 4000, 3000};
+    d.buildings = std::move(buildings);
+    prep::Settings s;
+    s.demPath = std::string(LOAMAP_TEST_DATA_DIR) + "/dem/N41E001.hgt";
+    s.terrainSpacingM = 60.0;
+    s.loaEdgesM = {600.0}; // the fixed table (then x2.2) the distances below were chosen for
+    auto built = prep::buildPackWithTerrain(d, s, {});
+    EXPECT_TRUE(built) << built.error().describe();
+    if (!built) return nullptr;
+    auto bytes = pack::serializePack(built->manifest, built->blobs);
+    EXPECT_TRUE(bytes);
+    if (!bytes) return nullptr;
+    return std::make_shared<const pack::PackReader>(*pack::PackReader::fromBytes(*bytes, name));
+}
+
 std::shared_ptr<const pack::PackReader> monacoWithTerrain() {
     static std::shared_ptr<const pack::PackReader> p = [] {
         auto d =

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace loamap::test {
@@ -22,6 +23,10 @@ std::shared_ptr<const pack::PackReader> monacoWith(std::uint32_t maxTileTriangle
 const std::shared_ptr<const pack::PackReader> &monaco();
 /** Monaco with its DEM (tests/data/dem/N43E007.hgt), built once per process. */
 std::shared_ptr<const pack::PackReader> monacoWithTerrain();
+/** Montserrat (SRTM3 N41E001): 8 x 6 km of hills at 60 m, with `buildings` on it; LOA edges
+ *  from a fixed 600 m table (null on failure). */
+std::shared_ptr<const pack::PackReader> montserratWith(std::vector<prep::Building> buildings,
+                                                       const std::string &name);
 /** A rectangular building with its derived fields filled. */
 prep::Building rectBuilding(std::int64_t osmId, double x0, double y0, double x1, double y1,
                             double heightM);
