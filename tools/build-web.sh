@@ -28,6 +28,7 @@ for p in emscripten dpkg-dev; do
 done
 if ((${#missing[@]})); then
     echo "build-web: installing ${missing[*]}" >&2
+    $SUDO apt-get update -qq
     $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 # Debian's emcc runs its JavaScript tools with the node on PATH; that one may not be Debian's

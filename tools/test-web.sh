@@ -22,6 +22,7 @@ command -v chromium >/dev/null 2>&1 || need+=(chromium)
 command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || need+=(nodejs npm)
 if ((${#need[@]})); then
     echo "test-web: installing ${need[*]}" >&2
+    $SUDO apt-get update -qq
     $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
 fi
 WEB_BUILD_DIR="$web" SAMPLE_PACK="${SAMPLE_PACK:-$build/test-output/monaco.loapack}" bash tools/build-web.sh
