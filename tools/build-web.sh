@@ -98,7 +98,7 @@ fi
 echo "build-web: loamap" >&2
 emcmake cmake -S . -B "$out/runtime" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DLOAMAP_WEB_DEPS="$deps" >/dev/null
-ninja -C "$out/runtime" loamap_web
+ninja -C "$out/runtime" loamap_web >&2
 cp "$out/runtime/platform/loamap.js" "$out/runtime/platform/loamap.wasm" "$out/"
 
 # The page: examples/web, the module and the sample pack, for any static file server.
