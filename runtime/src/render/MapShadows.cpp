@@ -26,14 +26,13 @@ void MapRenderer::Impl::renderShadows(Frame &f, int width, int height) {
     const auto &b = m.origin.boundsM;
     // The casters' heights: the ground, the highest roof and the enlarged landmarks' tops.
     double bottom = 0.0, top = cityTopM;
-    if (!terrainLod->empty())
-        bottom = std::min(bottom, double(m.terrain.minM)),
+    if (!terrainLod->empty()) {
+        bottom = std::min(bottom, double(m.terrain.minM));
         top = std::max(top, double(m.terrain.maxM));
+    }
     for (const LandmarkState &l : landmarks.active())
-        if (l.featureId < m.features.size()) {
-            const pack::Feature &ft = m.features[l.featureId];
-            top = std::max(top, double(ft.baseM) + double(ft.heightM) * double(l.scale));
-        }
+        if (const pack::Feature *ft = pack::findFeature(m, l.featureId))
+            top = std::max(top, double(ft->baseM) + double(ft->heightM) * double(l.scale));
     top = std::ceil((top + 1.0) / 50.0) * 50.0; // in steps: a changing landmark keeps the map
     bottom = std::floor((bottom - 1.0) / 50.0) * 50.0;
     const double cap = 0.5 * std::hypot(b[2] - b[0], b[3] - b[1]);
