@@ -83,6 +83,7 @@ add_library(loamap_runtime
     src/render/MapShadows.cpp
     src/render/MapPrograms.cpp
     src/render/MapContent.cpp
+    src/render/MapContext.cpp
     src/render/MapRenderer.cpp
     src/render/OptionKeys.cpp
     src/render/OptionValues.cpp

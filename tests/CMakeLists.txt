@@ -36,6 +36,7 @@ add_executable(loamap_gl_tests
     gl/ShaderProgramsGLTest.cpp
     gl/capi_c_check.c
     render/BoxRenderGLTest.cpp
+    render/ContextLossGLTest.cpp
     render/FeatureRangesGLTest.cpp
     render/FramingGLTest.cpp
     render/GroundGLTest.cpp

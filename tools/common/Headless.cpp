@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "Headless.h"
 
+#include <loamap/testing/GlFrame.h>
+
 namespace loamap::tools {
 
 namespace {
@@ -25,6 +27,15 @@ Result<Headless> Headless::create(int width, int height) {
     auto renderer = Renderer::create();
     if (!renderer) return tl::unexpected(renderer.error());
     return Headless{std::move(*context), std::move(*renderer)};
+}
+
+Result<void> Headless::replaceContext() {
+    testing::withContextGone([&] { renderer.reset(); });
+    if (auto ok = context.replaceContext(); !ok) return ok;
+    auto made = Renderer::create();
+    if (!made) return tl::unexpected(made.error());
+    renderer = std::move(*made);
+    return {};
 }
 
 Image Headless::renderFrame(const Camera &camera) {

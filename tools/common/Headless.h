@@ -24,6 +24,10 @@ struct Headless {
      *  teardown leaves blocks that LeakSanitizer cannot attribute (the ASan part of CI). */
     static Result<Headless *> forProcess(int width, int height);
 
+    /** A new GL context in place of this one (EglContext::replaceContext), with a new
+     *  Renderer; the old one's objects are forgotten without GL. */
+    Result<void> replaceContext();
+
     /** Renders one frame with `camera` into the offscreen target and reads it back. */
     Image renderFrame(const Camera &camera);
 };

@@ -85,6 +85,7 @@ struct EglContext::Impl {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
     EGLSurface surface = EGL_NO_SURFACE;
+    EGLConfig config = nullptr;
     EglPlatform platform = EglPlatform::Surfaceless;
     int major = 0;
     int minor = 0;
@@ -210,6 +211,7 @@ Result<std::unique_ptr<EglContext::Impl>> tryPlatform(EglPlatform platform) {
 
     const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0,
                                      EGL_NONE};
+    impl->config = config;
     impl->context = eglCreateContext(impl->display, config, EGL_NO_CONTEXT, contextAttribs);
     if (impl->context == EGL_NO_CONTEXT)
         return fail(ErrorCode::Environment,
@@ -287,6 +289,23 @@ Result<void> EglContext::makeCurrent() {
     if (!eglMakeCurrent(mImpl->display, mImpl->surface, mImpl->surface, mImpl->context))
         return fail(ErrorCode::Environment,
                     "eglMakeCurrent failed: " + eglErrorName(eglGetError()));
+    return {};
+}
+
+Result<void> EglContext::replaceContext() {
+    Impl &d = *mImpl;
+    const int width = d.width, height = d.height;
+    d.fbo = d.color = d.depth = 0; // the old context's names: gone with it
+    d.width = d.height = 0;
+    eglMakeCurrent(d.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(d.display, d.context);
+    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
+    d.context = eglCreateContext(d.display, d.config, EGL_NO_CONTEXT, attribs);
+    if (d.context == EGL_NO_CONTEXT)
+        return fail(ErrorCode::Environment,
+                    "eglCreateContext(ES 3.0) failed: " + eglErrorName(eglGetError()));
+    if (auto ok = makeCurrent(); !ok) return ok;
+    if (width > 0 && height > 0) return resizeTarget(width, height);
     return {};
 }
 

@@ -69,7 +69,10 @@ struct FrameStats {
  * view frustum and the LOA ranges. A tile that fails validation is reported through the
  * callback and skipped; the rest keeps rendering.
  *
- * Thread rules: every method must be called on the thread whose GL context is current.
+ * Thread rules: every method must be called on the thread whose GL context is current (the
+ * render thread); one renderer is never used from two threads at once. The decode workers are
+ * the renderer's own and touch no GL. Between contextLost() and contextRestored() no method calls
+ * GL, so they may run while no context is current.
  */
 class MapRenderer {
   public:
@@ -94,6 +97,22 @@ class MapRenderer {
     /** Requests what the view needs, uploads what has been decoded, and draws one frame into
      *  the bound framebuffer's `width` x `height` viewport. */
     FrameStats render(int width, int height);
+
+    /** The app's GL context is gone (Android's onPause with the surface destroyed, WebGL's
+     *  webglcontextlost): forgets every GL object without calling GL. The rest stays: camera,
+     *  options, route, lenses, content, navigation, label fades. Until contextRestored(),
+     *  render() draws nothing (not complete), pick() and queryRect() find nothing. */
+    void contextLost();
+    /** A new context is current: makes the GL objects again (programs, tables; tiles decode
+     *  again as frames ask for them). The next complete frame is the one the lost context
+     *  would have drawn. Fails (Shader) like create(); then the renderer stays lost. */
+    Result<void> contextRestored();
+    bool isContextLost() const noexcept;
+    /** Memory pressure (Android's onTrimMemory): keeps at most `keep` (0..1) of the bytes the
+     *  tile caches (GPU and decoded CPU) hold now, least recently used dropped first; also
+     *  drops the stepped-terrain meshes, and at 0 the drape and the sun's map. Frames stay
+     *  correct and refill what they need. Render thread (it frees GL objects). */
+    void trimMemory(double keep);
 
     /** Render on demand: true when the camera, the options, the route or a lens changed since
      *  the last render(), or that frame was not settled (tiles loading, a view switch, snap,

@@ -13,6 +13,14 @@
  *    several renderers (one per context) may share it. Destroy it after its renderers.
  *  - loamap_last_error() is per thread. The renderer's own worker threads decode tiles and
  *    never call into the app: the C API has no callbacks.
+ *  - Between loamap_context_lost and loamap_context_restored no call makes GL calls, so they may
+ *    run on that thread while no context is current; loamap_context_restored runs with the new
+ *    context current on it.
+ *
+ * An app's life (docs/embedding.md): when the OS takes the GL context (Android: onPause with the
+ * surface destroyed, or EGL_CONTEXT_LOST; WebGL: webglcontextlost) call loamap_context_lost; once
+ * a new context is current (onSurfaceCreated, webglcontextrestored) loamap_context_restored. On
+ * memory pressure (onTrimMemory) loamap_trim_memory.
  *
  * Frame loop (docs/embedding.md): on input, call the gesture functions; then once per display
  * refresh call loamap_update(r, dt) and, only when it returns 1, loamap_render_frame(r). An idle
@@ -307,6 +315,22 @@ loamap_status loamap_set_camera_limits(loamap_renderer *r, double min_distance_m
 /** Draws one frame into the bound framebuffer. *complete (may be NULL) is 1 when every
  *  needed tile was drawn; keep calling render while it is 0 (tiles stream in). */
 loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete);
+/** The GL context is gone: forgets every GL object without calling GL (the camera, route,
+ *  markers, lenses, options and navigation stay). Until loamap_context_restored, loamap_render
+ *  fails (LOAMAP_ERROR_ENVIRONMENT), loamap_update and loamap_needs_frame return 0 and picks
+ *  find nothing. */
+loamap_status loamap_context_lost(loamap_renderer *r);
+/** A new context is current: makes the GL objects again; tiles decode again as frames need
+ *  them, and the next complete frame is the one the lost context would have drawn. */
+loamap_status loamap_context_restored(loamap_renderer *r);
+/** Memory pressure: the tile caches (GPU and CPU) keep half (LIGHT), a quarter (MODERATE) or
+ *  none (COMPLETE, which also drops the drape and the sun's map) of what they hold; the stepped
+ *  terrain meshes go at every level. Frames stay correct and refill what they need. */
+#define LOAMAP_TRIM_LIGHT 1
+#define LOAMAP_TRIM_MODERATE 2
+#define LOAMAP_TRIM_COMPLETE 3
+loamap_status loamap_trim_memory(loamap_renderer *r, int level);
+
 /** Feature id under pixel (x, y) (y down from the top), 0 for nothing; ids match
  *  `loamap-inspect --json`. LOAMAP_PICK_LOCATION where the user's position is drawn. */
 #define LOAMAP_PICK_LOCATION 0xFFFFFFFEu

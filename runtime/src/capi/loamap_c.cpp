@@ -416,6 +416,11 @@ loamap_status loamap_set_label_style(loamap_renderer *r, const float *fill, cons
 loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete) {
     if (!r) return invalid("renderer is NULL");
     if (width <= 0 || height <= 0) return invalid("viewport size must be positive");
+    if (r->map->isContextLost())
+        return failWith({loamap::ErrorCode::Environment,
+                         "the GL context is lost: call loamap_context_restored with a new one "
+                         "current",
+                         ""});
     return guarded([&] {
         const loamap::FrameStats st = r->map->render(width, height);
         if (complete) *complete = st.complete ? 1 : 0;
@@ -428,6 +433,32 @@ loamap_status loamap_pick(loamap_renderer *r, int x, int y, int width, int heigh
     if (width <= 0 || height <= 0) return invalid("viewport size must be positive");
     return guarded([&] {
         *id = r->map->pick(x, y, width, height);
+        return LOAMAP_OK;
+    });
+}
+
+loamap_status loamap_context_lost(loamap_renderer *r) {
+    if (!r) return invalid("renderer is NULL");
+    return guarded([&] {
+        r->map->contextLost();
+        return LOAMAP_OK;
+    });
+}
+
+loamap_status loamap_context_restored(loamap_renderer *r) {
+    if (!r) return invalid("renderer is NULL");
+    return guarded([&] {
+        auto ok = r->map->contextRestored();
+        return ok ? LOAMAP_OK : failWith(ok.error());
+    });
+}
+
+loamap_status loamap_trim_memory(loamap_renderer *r, int level) {
+    if (!r) return invalid("renderer is NULL");
+    if (level < LOAMAP_TRIM_LIGHT || level > LOAMAP_TRIM_COMPLETE)
+        return invalid("trim: level is LOAMAP_TRIM_LIGHT, _MODERATE or _COMPLETE");
+    return guarded([&] {
+        r->map->trimMemory(level == LOAMAP_TRIM_LIGHT ? 0.5 : level == LOAMAP_TRIM_MODERATE ? 0.25 : 0.0);
         return LOAMAP_OK;
     });
 }

@@ -43,6 +43,7 @@ loamap_status loamap_resize(loamap_renderer *r, int width, int height, double pi
 
 int loamap_update(loamap_renderer *r, double dt_s) {
     if (!r || !std::isfinite(dt_s) || dt_s < 0.0) return 0;
+    if (r->map->isContextLost()) return 0; // nothing can be drawn until it is restored
     try {
         r->clockS += dt_s;
         r->map->update(r->map->camera(), r->clockS); // the clock the location is shown at
@@ -68,7 +69,8 @@ int loamap_update(loamap_renderer *r, double dt_s) {
 }
 
 int loamap_needs_frame(const loamap_renderer *r) {
-    return r && (r->controller.moving() || r->map->needsFrame()) ? 1 : 0;
+    return r && !r->map->isContextLost() && (r->controller.moving() || r->map->needsFrame()) ? 1
+                                                                                          : 0;
 }
 
 loamap_status loamap_set_follow(loamap_renderer *r, int mode, double distance_m, double pitch_deg,

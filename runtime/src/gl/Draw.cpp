@@ -9,6 +9,7 @@
 namespace loamap::gl {
 
 void drawTriangles(const VertexArray &vao, GLsizei indexCount) {
+    if (indexCount == 0) return;
     vao.bind();
     glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);

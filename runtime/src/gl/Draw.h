@@ -79,6 +79,10 @@ std::vector<std::uint8_t> readPixels(const Framebuffer &fbo, int x, int y, int w
 class UniformBlocks {
   public:
     UniformBlocks();
+    /** No buffers: for a context that is lost (assign a made one once it is back). */
+    explicit UniformBlocks(NoCreateT) noexcept
+        : mBuffers{Buffer(NoCreate), Buffer(NoCreate), Buffer(NoCreate), Buffer(NoCreate),
+                   Buffer(NoCreate)} {}
     void setFrame(const FrameBlock &block) { upload(0, &block, sizeof block); }
     void setLoa(const LoaBlock &block) { upload(1, &block, sizeof block); }
     void setBend(const BendBlock &block) { upload(2, &block, sizeof block); }

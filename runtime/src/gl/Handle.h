@@ -13,6 +13,23 @@ struct NoCreateT {
 };
 inline constexpr NoCreateT NoCreate{};
 
+namespace detail {
+inline thread_local int contextLostDepth = 0;
+} // namespace detail
+
+/**
+ * While one lives on this thread, a GL object that dies forgets its name without calling GL:
+ * the context that made it is gone (Android's onPause, WebGL's webglcontextlost), and so are its
+ * objects. The renderer drops its GL state inside one when the app reports the loss.
+ */
+class ContextLostScope {
+  public:
+    ContextLostScope() noexcept { ++detail::contextLostDepth; }
+    ~ContextLostScope() { --detail::contextLostDepth; }
+    ContextLostScope(const ContextLostScope &) = delete;
+    ContextLostScope &operator=(const ContextLostScope &) = delete;
+};
+
 /**
  * Move-only owner of one GL object name. `Deleter::destroy(GLuint)` frees it. An object made
  * with `wrap()` does not own its name and never deletes it (an app's framebuffer, say).
@@ -47,7 +64,7 @@ template <typename Deleter> class Handle {
   protected:
     Handle(GLuint id, bool owned) noexcept : mId(id), mOwned(owned) {}
     void reset() noexcept {
-        if (mId != 0 && mOwned) Deleter::destroy(mId);
+        if (mId != 0 && mOwned && detail::contextLostDepth == 0) Deleter::destroy(mId);
         mId = 0;
         mOwned = false;
     }

@@ -76,6 +76,11 @@ void VertexArray::attributeInt(const Buffer &buffer, GLuint location, GLint comp
 void Mesh::upload(const void *vertexData, std::size_t vertexBytes, GLsizei stride,
                   std::span<const VertexAttribute> layout,
                   std::span<const std::uint32_t> triangleIndices, GLenum usage) {
+    if (!vao) {
+        vao = VertexArray();
+        vertices = Buffer(GL_ARRAY_BUFFER);
+        indices = Buffer(GL_ELEMENT_ARRAY_BUFFER);
+    }
     vao.bind();
     vertices.setData(vertexData, vertexBytes, usage);
     for (const VertexAttribute &a : layout) {

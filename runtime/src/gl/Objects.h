@@ -194,9 +194,11 @@ struct VertexAttribute {
  *  and terrain tiles, stepped terrain, the ground grid, the route ribbon, the label quads, the
  *  test renderer's meshes). */
 struct Mesh {
-    Buffer vertices{GL_ARRAY_BUFFER};
-    Buffer indices{GL_ELEMENT_ARRAY_BUFFER};
-    VertexArray vao;
+    // Made by the first upload: an empty mesh calls no GL (it may be made, moved and dropped
+    // while the context is lost).
+    Buffer vertices{NoCreate};
+    Buffer indices{NoCreate};
+    VertexArray vao{NoCreate};
     GLsizei indexCount = 0;
 
     /** Replaces both buffers: `vertexBytes` bytes of interleaved vertices `stride` bytes apart,

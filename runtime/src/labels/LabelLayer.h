@@ -24,6 +24,8 @@ class LabelLayer {
               FrameStats &stats);
     /** The markers' images changed (GL: the image atlas is rebuilt). */
     void setMarkers(std::span<const Marker> markers) { mMarkers.setMarkers(markers); }
+    /** Forgets the GL objects (inside a gl::ContextLostScope); the markers must be set again. */
+    void forgetGl() { mPass.forgetGl(), mMarkers.forgetGl(); }
     /** The labels placed in the last frame (fading ones included). */
     const LabelFrame &frame() const noexcept { return mFrame; }
     /** No label of the last frame is fading in or out. */

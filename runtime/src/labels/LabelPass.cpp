@@ -66,21 +66,21 @@ GlyphQuads glyphQuads(std::span<const PlacedGlyph> glyphs, const pack::GlyphAtla
     return q;
 }
 
-LabelPass::LabelPass(const pack::GlyphAtlas &atlas) : mAtlas(atlas) {
-    if (atlas.empty()) return;
-    mTexture = gl::Texture();
-    gl::Texture::setTightUnpacking();
-    mTexture.image2D(GL_R8, GLsizei(atlas.width), GLsizei(atlas.height), GL_RED, GL_UNSIGNED_BYTE,
-                     atlas.pixels.data());
-    mTexture.setFilter(GL_LINEAR, GL_LINEAR);
-    mTexture.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
-}
+LabelPass::LabelPass(const pack::GlyphAtlas &atlas) : mAtlas(atlas) {}
 
 std::uint64_t LabelPass::draw(const gl::Program &program, std::span<const PlacedGlyph> glyphs,
                               int width, int height, const LabelOptions &o) {
     if (mAtlas.empty() || glyphs.empty()) return 0;
     const GlyphQuads q = glyphQuads(glyphs, mAtlas, o);
     if (q.indices.empty()) return 0;
+    if (!mTexture) { // first use, or the context was lost
+        mTexture = gl::Texture();
+        gl::Texture::setTightUnpacking();
+        mTexture.image2D(GL_R8, GLsizei(mAtlas.width), GLsizei(mAtlas.height), GL_RED,
+                         GL_UNSIGNED_BYTE, mAtlas.pixels.data());
+        mTexture.setFilter(GL_LINEAR, GL_LINEAR);
+        mTexture.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    }
     constexpr std::size_t f = sizeof(float);
     constexpr gl::VertexAttribute layout[] = {
         {gl::kAttrPosition, 2, GL_FLOAT, 0},

@@ -25,8 +25,11 @@ std::array<std::uint32_t, 2> glyphColours(std::uint8_t style, const LabelOptions
 
 class LabelPass {
   public:
-    /** Uploads the atlas (needs a current GL context); an empty atlas draws nothing. */
+    /** Keeps the atlas; the first draw uploads it (no GL here). An empty atlas draws
+     *  nothing. */
     explicit LabelPass(const pack::GlyphAtlas &atlas);
+    /** Forgets the GL objects (inside a gl::ContextLostScope); the next draw makes them. */
+    void forgetGl() { mTexture = gl::Texture(gl::NoCreate), mMesh = gl::Mesh{}; }
     /** Returns the triangles drawn. */
     std::uint64_t draw(const gl::Program &program, std::span<const PlacedGlyph> glyphs, int width,
                        int height, const LabelOptions &options);

@@ -48,16 +48,16 @@ void MarkerPass::setMarkers(std::span<const Marker> markers) {
         for (const Marker *user : *order[i])
             mUv[user->id] = uv;
     }
-    if (order.empty()) {
-        mTexture = gl::Texture(gl::NoCreate);
-        return;
-    }
-    mTexture = gl::Texture();
-    gl::Texture::setTightUnpacking();
-    mTexture.image2D(GL_RGBA8, kWidth, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-    mTexture.setFilter(GL_LINEAR, GL_LINEAR);
-    mTexture.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    mPixels = order.empty() ? std::vector<std::uint8_t>() : std::move(pixels);
     mWidth = kWidth, mHeight = height;
+    mUploaded = false;
+}
+
+void MarkerPass::forgetGl() {
+    mTexture = gl::Texture(gl::NoCreate);
+    mMesh = gl::Mesh{};
+    mUv.clear(); // no pixels kept: nothing is drawn until setMarkers
+    mPixels = {}, mUploaded = true;
 }
 
 std::uint64_t MarkerPass::draw(const gl::Program &program, std::span<const PlacedImage> images,
@@ -78,6 +78,14 @@ std::uint64_t MarkerPass::draw(const gl::Program &program, std::span<const Place
         indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
     }
     if (indices.empty()) return 0;
+    if (!mUploaded) { // the atlas of the last setMarkers (the CPU copy is not kept)
+        mTexture = gl::Texture();
+        gl::Texture::setTightUnpacking();
+        mTexture.image2D(GL_RGBA8, mWidth, mHeight, GL_RGBA, GL_UNSIGNED_BYTE, mPixels.data());
+        mTexture.setFilter(GL_LINEAR, GL_LINEAR);
+        mTexture.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+        mPixels = {}, mUploaded = true;
+    }
     constexpr gl::VertexAttribute layout[] = {{gl::kAttrPosition, 2, GL_FLOAT, 0},
                                               {gl::kAttrNormal, 2, GL_FLOAT, 2 * sizeof(float)},
                                               {gl::kAttrColor, 1, GL_FLOAT, 4 * sizeof(float)}};

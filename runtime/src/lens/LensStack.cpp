@@ -20,15 +20,7 @@ bool sameShape(const GeneralizationLens &a, const GeneralizationLens &b) {
 } // namespace
 
 LensStack::LensStack(std::size_t loaCount, double marginM)
-    : mLoaCount(loaCount), mMarginM(std::max(marginM, 0.0)) {
-    const std::vector<float> zeros(std::size_t(kLensFieldTexels) * kLensFieldTexels * kMaxLenses,
-                                   1e4f);
-    gl::Texture::setTightUnpacking();
-    mTexture.image2D(GL_R16F, kLensFieldTexels, kLensFieldTexels * GLsizei(kMaxLenses), GL_RED,
-                     GL_FLOAT, zeros.data());
-    mTexture.setFilter(GL_LINEAR, GL_LINEAR); // R16F is filterable in ES 3.0
-    mTexture.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
-}
+    : mLoaCount(loaCount), mMarginM(std::max(marginM, 0.0)) {}
 
 Result<void> LensStack::place(Entry &e, const GeneralizationLens &lens, const Entry *old) {
     if (const std::string why = lensProblem(lens, mLoaCount); !why.empty())
@@ -167,6 +159,18 @@ gl::LensBlock LensStack::block(glm::dvec2 lookAtM, bool perFragment) const {
 }
 
 const gl::Texture &LensStack::fields() {
+    if (!mTexture) { // first use, or the context was lost: every field again
+        const std::vector<float> far(
+            std::size_t(kLensFieldTexels) * kLensFieldTexels * kMaxLenses, 1e4f);
+        mTexture = gl::Texture();
+        gl::Texture::setTightUnpacking();
+        mTexture.image2D(GL_R16F, kLensFieldTexels, kLensFieldTexels * GLsizei(kMaxLenses), GL_RED,
+                         GL_FLOAT, far.data());
+        mTexture.setFilter(GL_LINEAR, GL_LINEAR); // R16F is filterable in ES 3.0
+        mTexture.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+        for (auto &[id, e] : mLenses)
+            e.dirty = e.slot >= 0;
+    }
     for (auto &[id, e] : mLenses) {
         if (!e.dirty || e.slot < 0) continue;
         gl::Texture::setTightUnpacking();

@@ -57,6 +57,8 @@ class LensStack {
     gl::LensBlock block(glm::dvec2 lookAtM, bool perFragment) const;
     /** The field texture, with every changed field uploaded (render thread). */
     const gl::Texture &fields();
+    /** Forgets the texture (inside a gl::ContextLostScope); fields() makes it again. */
+    void forgetGl() { mTexture = gl::Texture(gl::NoCreate); }
     /** Fields uploaded so far (a moved lens uploads none). */
     std::size_t uploads() const noexcept { return mUploads; }
 
@@ -97,7 +99,7 @@ class LensStack {
     double mMarginM;
     std::map<LensId, Entry> mLenses;
     LensId mNext = 1;
-    gl::Texture mTexture;
+    gl::Texture mTexture{gl::NoCreate}; // made by fields()
     std::size_t mUploads = 0;
 };
 

@@ -96,7 +96,7 @@ std::vector<std::uint32_t> MapRenderer::queryRect(int x0, int y0, int x1, int y1
                                                   int height) {
     x0 = std::clamp(x0, 0, width), x1 = std::clamp(x1, 0, width);
     y0 = std::clamp(y0, 0, height), y1 = std::clamp(y1, 0, height);
-    if (x0 >= x1 || y0 >= y1) return {};
+    if (x0 >= x1 || y0 >= y1 || mImpl->contextLost) return {};
     mImpl->renderIdPass(width, height);
     const std::vector<std::uint8_t> rgba = mImpl->idPass.readAll();
     std::set<std::uint32_t> ids;

@@ -31,23 +31,15 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
         return tl::unexpected(ok.error());
     auto impl = std::make_unique<Impl>();
     impl->pack = std::move(pack);
-    auto programs = MapPrograms::build();
-    if (!programs) return tl::unexpected(programs.error());
-    impl->programs = std::move(*programs);
     const pack::Manifest &m = impl->pack->manifest();
     impl->features = std::make_unique<FeatureTable>(m);
     for (const pack::Landmark &l : m.landmarks)
         impl->landmarkGround.push_back(
             l.featureId < impl->features->idCount() ? impl->features->ground(l.featureId) : 0.0f);
-    impl->features->upload(m);
     for (const pack::Feature &f : m.features)
         impl->cityTopM = std::max(impl->cityTopM, f.baseM + f.heightM);
-    impl->shadowMap = std::make_unique<ShadowMap>();
-    impl->deform = std::make_unique<DeformationTexture>(impl->features->idCount());
     impl->cages = std::make_unique<LandmarkCages>(impl->pack->manifest().roads);
     impl->terrainLod = std::make_unique<TerrainLod>(m);
-    if (impl->terrainLod->empty())
-        impl->ground = std::make_unique<GroundPass>(m.origin.boundsM, m.edgeWater);
     impl->cache = std::make_unique<TileCache>(impl->pack, options.streaming.decodeThreads);
     // A lens decision reads a block's footprint disc: fields reach that far beyond a shape.
     double margin = 0.0;
@@ -56,9 +48,8 @@ MapRenderer::create(std::shared_ptr<const pack::PackReader> pack, const MapOptio
             margin = std::max(margin, 0.5 * std::hypot(double(f.boundsM[2] - f.boundsM[0]),
                                                        double(f.boundsM[3] - f.boundsM[1])));
     impl->lenses = std::make_unique<LensStack>(m.loas.size(), margin);
-    impl->featureState = std::make_unique<FeatureStatePass>(impl->features->idCount());
     impl->labels = std::make_unique<LabelLayer>(m);
-    impl->roadLines.set(m.roads);
+    if (auto built = impl->buildGl(); !built) return tl::unexpected(built.error());
     impl->options = options; // the initial view mode does not animate
     impl->refreshLandmarks();
     impl->cache->setBudgets(options.streaming.gpuBudgetBytes, options.streaming.cpuBudgetBytes);
@@ -78,6 +69,8 @@ Result<void> MapRenderer::setOptions(const MapOptions &o) {
     if (o.view.mode != d.options.view.mode)
         d.viewAnimation.start(d.bend(), d.now()); // animate from what is shown
     if (o.streaming.decodeThreads != d.options.streaming.decodeThreads) {
+        std::optional<gl::ContextLostScope> gone; // the old tiles' names, without GL when lost
+        if (d.contextLost) gone.emplace();
         // New decoders: the stepped meshes point at tiles of the old cache.
         d.terrainPass.releaseMeshes();
         auto callback = d.cache->errorCallback();
@@ -193,6 +186,7 @@ const pack::Manifest &MapRenderer::manifest() const noexcept { return mImpl->pac
 
 FrameStats MapRenderer::render(int width, int height) {
     Impl &d = *mImpl;
+    if (d.contextLost) return {}; // not complete, not settled: the app draws again once back
     d.shownLocation = d.drawnLocation();
     if (d.shownLocation.valid) d.shownGroundZ = groundHeight(d.shownLocation.positionM);
     if (d.markerGroundVersion != d.markersVersion || d.markerGroundTiles != d.lastTerrain) {
@@ -210,7 +204,9 @@ FrameStats MapRenderer::render(int width, int height) {
     return st;
 }
 
-bool MapRenderer::needsFrame() const noexcept { return mImpl->dirty || !mImpl->lastSettled; }
+bool MapRenderer::needsFrame() const noexcept {
+    return !mImpl->contextLost && (mImpl->dirty || !mImpl->lastSettled);
+}
 
 ViewProbe &MapRenderer::viewProbe() {
     if (!mImpl->probe) mImpl->probe = makeRendererProbe(*this, mImpl->landmarks);
@@ -218,7 +214,7 @@ ViewProbe &MapRenderer::viewProbe() {
 }
 
 std::uint32_t MapRenderer::pick(int x, int y, int width, int height) {
-    if (x < 0 || y < 0 || x >= width || y >= height) return 0;
+    if (x < 0 || y < 0 || x >= width || y >= height || mImpl->contextLost) return 0;
     if (const ShownLocation s = mImpl->drawnLocation(); s.valid) {
         const glm::dvec3 at = viewProbe().toScreen(
             camera(), glm::dvec3(s.positionM, groundHeight(s.positionM)), {width, height});

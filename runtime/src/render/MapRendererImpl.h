@@ -49,7 +49,7 @@ struct MapRenderer::Impl {
     MapOptions options;
     Camera camera;
     MapPrograms programs;
-    gl::UniformBlocks blocks;
+    gl::UniformBlocks blocks{gl::NoCreate}; // made by buildGl
     std::unique_ptr<TileCache> cache;
     std::unique_ptr<FeatureTable> features;
     std::unique_ptr<DeformationTexture> deform;
@@ -81,7 +81,7 @@ struct MapRenderer::Impl {
     ShownLocation shownLocation; // this frame's (MapRenderer::render), on the ground at:
     double shownGroundZ = 0.0;
     LandmarkTable table;    // what the frame selects landmarks from (task-adaptive)
-    gl::VertexArray skyVao; // no attributes: the sky triangle comes from gl_VertexID
+    gl::VertexArray skyVao{gl::NoCreate}; // no attributes: the sky from gl_VertexID
     std::uint64_t frame = 0;
     // The clock: update()'s time once an app drives it, else a monotonic clock.
     std::optional<double> appTimeS;
@@ -114,6 +114,20 @@ struct MapRenderer::Impl {
     std::unique_ptr<ViewProbe> probe;       // made on first use (render/RendererProbe)
     std::vector<std::uint32_t> lastTerrain; // terrain tiles of the last frame (groundHeight)
     mutable std::unique_ptr<NetworkGround> networkGround; // without terrain: the nodes' heights
+
+    // The app's GL context is gone (MapRenderer::contextLost) until it says it is back: no GL
+    // is called, render and pick draw nothing.
+    bool contextLost = false;
+    // The GL objects that follow from the pack and the app's content alone: programs, uniform
+    // blocks, feature tables, ground, road lines, the markers' atlas. create() makes them, and
+    // contextRestored again (render/MapContext.cpp). Everything else is made when first drawn.
+    Result<void> buildGl();
+    // Forgets every GL object without calling GL (the context that owned them is gone); the
+    // CPU state (camera, route, lenses, content, label fades, landmark motion) stays.
+    void forgetGl();
+    // Drops cached tiles down to `keep` (0..1) of the bytes held now; at 0 also the stepped
+    // meshes, the drape and the sun's map. The next frames refill what they need.
+    void trimMemory(double keep);
 
     double now() const {
         if (appTimeS) return *appTimeS;

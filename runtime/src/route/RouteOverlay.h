@@ -38,6 +38,8 @@ class RouteOverlay {
     /** The route as a wayfinding choreme, and its ribbon. */
     const ChoremeRoute &choreme() const noexcept { return mChoreme; }
     const RoutePass &choremePass() const noexcept { return mChoremePass; }
+    /** Forgets the GL objects (inside a gl::ContextLostScope); the next draws upload again. */
+    void forgetGl() { mPass.forgetGl(), mChoremePass.forgetGl(); }
 
   private:
     std::vector<glm::dvec2> mPoints, mTurns;

@@ -41,15 +41,17 @@ float metresPerPxAt1M(const Camera &camera, int height) {
 }
 
 void RoutePass::set(std::span<const glm::dvec3> pointsEnu) {
-    uploadRibbon(mMesh, routeRibbon(pointsEnu));
+    mRibbon = routeRibbon(pointsEnu);
+    mUploaded = false;
 }
 
-void RoutePass::clear() { mMesh.indexCount = 0; }
+void RoutePass::clear() { mRibbon = {}, mUploaded = false; }
 
 std::uint64_t RoutePass::draw(const gl::Program &program, const Camera &camera, int height,
                               const RouteOverlayOptions &o, double travelledM,
                               float opacity) const {
-    if (mMesh.indexCount == 0) return 0;
+    if (empty()) return 0;
+    if (!mUploaded) uploadRibbon(mMesh, mRibbon), mUploaded = true;
     program.use();
     program.set("u_colour", o.colour);
     program.set("u_widthPx", o.widthPx);

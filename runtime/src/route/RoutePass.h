@@ -37,10 +37,13 @@ float metresPerPxAt1M(const Camera &camera, int viewportHeight);
 
 class RoutePass {
   public:
-    /** Uploads the ribbon of `pointsEnu` (ground points, lifted by the options when drawn). */
+    /** Keeps the ribbon of `pointsEnu` (ground points, lifted by the options when drawn); the
+     *  next draw uploads it (no GL here). */
     void set(std::span<const glm::dvec3> pointsEnu);
     void clear();
-    bool empty() const noexcept { return mMesh.indexCount == 0; }
+    bool empty() const noexcept { return mRibbon.indices.empty(); }
+    /** Forgets the GL objects (inside a gl::ContextLostScope); the next draw uploads again. */
+    void forgetGl() { mMesh = gl::Mesh{}, mUploaded = false; }
     /** Both draws, the first `travelledM` metres dimmed (the part behind the user; < 0:
      *  none), at `opacity` (a cross-fade); returns the triangles drawn. */
     std::uint64_t draw(const gl::Program &program, const Camera &camera, int viewportHeight,
@@ -48,7 +51,9 @@ class RoutePass {
                        float opacity = 1.0f) const;
 
   private:
-    gl::Mesh mMesh;
+    RouteRibbon mRibbon; // kept: a lost context gets it again
+    mutable gl::Mesh mMesh;
+    mutable bool mUploaded = false;
 };
 
 } // namespace loamap

@@ -62,6 +62,8 @@ class FeatureTable {
     /** The feature texture (render thread). */
     const gl::Texture &texture() const noexcept { return mTexture; }
     void upload(const pack::Manifest &manifest);
+    /** Forgets the texture (inside a gl::ContextLostScope); upload makes it again. */
+    void forgetGl() { mTexture = gl::Texture(gl::NoCreate); }
 
   private:
     int cellX(float x) const;

@@ -156,21 +156,43 @@ std::uint64_t TileCache::decodedCount() const {
     return mDecoded;
 }
 
+bool TileCache::evictOldest(std::uint64_t frame) {
+    std::uint32_t victim = 0;
+    std::uint64_t oldest = frame;
+    for (std::uint32_t i = 0; i < mState.size(); ++i)
+        if (mState[i] == State::Resident && mLastUsed[i] < oldest)
+            oldest = mLastUsed[i], victim = i + 1;
+    if (victim == 0) return false;
+    --victim;
+    mGpuBytes -= mGpu[victim]->bytes;
+    mGpu[victim].reset(); // GL names freed here, on the render thread
+    mState[victim] = State::Absent;
+    ++mEvicted;
+    return true;
+}
+
 void TileCache::evictFor(std::size_t bytes, std::uint64_t frame) {
-    while (mGpuBytes + bytes > mGpuBudget) {
-        // Least recently used resident tile that this frame does not need.
-        std::uint32_t victim = 0;
-        std::uint64_t oldest = frame;
-        for (std::uint32_t i = 0; i < mState.size(); ++i)
-            if (mState[i] == State::Resident && mLastUsed[i] < oldest)
-                oldest = mLastUsed[i], victim = i + 1;
-        if (victim == 0) return;
-        --victim;
-        mGpuBytes -= mGpu[victim]->bytes;
-        mGpu[victim].reset(); // GL names freed here, on the render thread
-        mState[victim] = State::Absent;
-        ++mEvicted;
+    // Least recently used resident tiles that this frame does not need.
+    while (mGpuBytes + bytes > mGpuBudget && evictOldest(frame)) {
     }
+}
+
+void TileCache::trim(std::size_t gpuBytes, std::size_t cpuBytes) {
+    while (mGpuBytes > gpuBytes && evictOldest(~0ull)) {
+    }
+    std::lock_guard lock(mMutex);
+    while (mDoneBytes > cpuBytes && !mDone.empty()) {
+        auto &[tile, result] = mDone.back();
+        if (result) mDoneBytes -= result->bytes();
+        mState[tile] = State::Absent; // asked for again, decoded again
+        mDone.pop_back();
+    }
+}
+
+void TileCache::forgetGpu() {
+    for (std::uint32_t i = 0; i < mState.size(); ++i)
+        if (mState[i] == State::Resident) mGpu[i].reset(), mState[i] = State::Absent;
+    mGpuBytes = 0;
 }
 
 void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {

@@ -74,6 +74,13 @@ class TileCache {
     /** Uploads up to `maxUploads` decoded tiles (evicting LRU tiles not used in `frame`). */
     void uploadPending(std::uint64_t frame, int maxUploads);
 
+    /** Forgets every GPU tile (inside a gl::ContextLostScope): resident tiles are absent again
+     *  and decode once more when asked for; decodes on the way keep going. Render thread. */
+    void forgetGpu();
+    /** Keeps at most `gpuBytes` of GPU tiles (least recently used go first) and `cpuBytes` of
+     *  decoded tiles waiting for upload (the rest decode again when asked for). Render thread. */
+    void trim(std::size_t gpuBytes, std::size_t cpuBytes);
+
     std::size_t gpuBytes() const { return mGpuBytes; }
     std::size_t cpuBytes() const;
     std::uint32_t failedCount() const { return mFailed; }
@@ -93,6 +100,8 @@ class TileCache {
     /** Without workers: decodes up to `maxTiles` queued tiles on the calling thread. */
     void decodeHere(int maxTiles);
     void evictFor(std::size_t bytes, std::uint64_t frame);
+    /** Evicts the least recently used resident tile last used before `frame`; false if none. */
+    bool evictOldest(std::uint64_t frame);
 
     std::shared_ptr<const pack::PackReader> mPack;
     std::vector<State> mState;

@@ -13,4 +13,9 @@ std::vector<std::uint8_t> readBoundTopDown(int width, int height) {
     return gl::readBoundTopDown(width, height);
 }
 
+void withContextGone(const std::function<void()> &drop) {
+    const gl::ContextLostScope gone;
+    drop();
+}
+
 } // namespace loamap::testing

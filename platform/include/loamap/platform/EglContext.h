@@ -63,6 +63,11 @@ class EglContext {
     /** Makes the context current on this thread again. */
     Result<void> makeCurrent();
 
+    /** Destroys the GL context and makes a new one current on the same display, as an OS does
+     *  to an app it sends to the background: every GL object of the old one is gone. The
+     *  offscreen target is made again at its size. */
+    Result<void> replaceContext();
+
     /** (Re)creates the offscreen target at `width` x `height` pixels and binds it. */
     Result<void> resizeTarget(int width, int height);
     /** Binds the offscreen target as GL_FRAMEBUFFER and sets the viewport to its size. */

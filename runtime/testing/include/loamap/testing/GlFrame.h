@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace loamap::testing {
@@ -17,5 +18,10 @@ void finishGl();
 
 /** The bound framebuffer's `width` x `height` RGBA8 pixels, rows top-down. */
 std::vector<std::uint8_t> readBoundTopDown(int width, int height);
+
+/** Runs `drop` with every GL object that dies in it forgetting its name without calling GL:
+ *  the objects of a context that is gone (a tool replacing its context, the context-loss
+ *  soak). */
+void withContextGone(const std::function<void()> &drop);
 
 } // namespace loamap::testing
