@@ -31,6 +31,7 @@ gtest_discover_tests(loamap_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS
 add_executable(loamap_gl_tests
     gl/CApiContentGLTest.cpp
     gl/CApiGLTest.cpp
+    gl/CApiLifeGLTest.cpp
     gl/CApiOptionsGLTest.cpp
     gl/EglContextGLTest.cpp
     gl/ShaderProgramsGLTest.cpp
@@ -330,13 +331,20 @@ target_link_libraries(loamap-soak PRIVATE loamap_tools_common PkgConfig::GLESV2)
 loamap_apply_policy(loamap-soak)
 add_test(NAME soak_short COMMAND loamap-soak ${sample_pack} --frames 150 --gpu-mib 16 --cpu-mib 8)
 set_tests_properties(soak_short PROPERTIES LABELS "gl;threads" FIXTURES_REQUIRED monaco_pack)
+# An app's life: 2,100 frames, the GL context replaced every 300 (the settled frame after each
+# restore byte-identical to the one before) and the caches trimmed every 200; RSS flat. About
+# 70 s on 2 cores.
+add_test(NAME soak_context_loss COMMAND loamap-soak ${sample_pack} --frames 2100 --frame-ms 4
+         --width 160 --height 120 --context-loss-every 300 --trim-every 200)
+set_tests_properties(soak_context_loss PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
 
 # The threaded parts, as their own entries so the TSan build (tools/test.sh) runs just these:
-# parallelFor, the step tessellation's thread independence, the decode workers, the packer's
+# parallelFor, the step tessellation's thread independence, the decode workers (and the C API's
+# thread rules with context loss and trims), the packer's
 # stages at several thread counts, the work split with ranks as threads (SplitTest).
 add_test(NAME threads_unit COMMAND loamap_unit_tests --gtest_filter=ParallelTest.*:IsocontourTest.OutputDoesNotDependOnThreadCount)
 add_test(NAME threads_gl COMMAND loamap_gl_tests
-         --gtest_filter=MapRenderGLTest.MemoryBudgetIsNeverExceeded:MapRenderGLTest.DecodeThreadsChangeRestartsTheDecoders)
+         --gtest_filter=MapRenderGLTest.MemoryBudgetIsNeverExceeded:MapRenderGLTest.DecodeThreadsChangeRestartsTheDecoders:CApiLifeGLTest.ThreadRulesAsDocumented)
 add_test(NAME threads_prep COMMAND loamap_prep_tests --gtest_filter=RealCityTest.PackIsByteIdenticalForIdenticalInput:RealCityTest.MonacoPacksAndRoundTrips:GeneralizeTest.ArrangementFaces*:SplitTest.*)
 set_tests_properties(threads_unit threads_prep PROPERTIES LABELS threads)
 set_tests_properties(threads_gl PROPERTIES LABELS "gl;threads" FIXTURES_REQUIRED monaco_pack)

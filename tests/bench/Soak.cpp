@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
 // loamap-soak PACK [--frames N] [--gpu-mib M] [--cpu-mib M] [--seed S] [--width W --height H]
-// [--frame-ms MS]:
+// [--frame-ms MS] [--context-loss-every N] [--trim-every N]:
 // a long random camera walk over a pack with small memory budgets; view, terrain and
 // transition modes switch every few hundred frames. Prints one JSON object (peak and final
 // RSS, tiles evicted and re-decoded, the largest budget use) and exits non-zero when a budget
 // was exceeded, a GL error was raised, or RSS grew after the first 500 frames (or a third of
 // the run, when shorter) by more than 10 % plus the two budgets (memory the budgets bound is
 // not a leak). A check, not a timing: no clock is asserted.
+// --context-loss-every N: every N frames the walk stops, the map settles, the GL context is
+// replaced by a new one (MapRenderer::contextLost, contextRestored) and the settled frame after
+// it must be byte-identical to the one before. --trim-every N: every N frames the caches are
+// trimmed (to a half, a quarter, nothing, in turn); the frames after refill.
 #include "common/Headless.h"
 
 #include <loamap/Args.h>
@@ -35,19 +39,27 @@ double rssMiB() {
 }
 
 Result<int> run(int argc, char **argv) {
-    auto args = tools::Args::parse(
-        argc, argv, {"frames", "gpu-mib", "cpu-mib", "seed", "width", "height", "frame-ms"}, {});
+    auto args = tools::Args::parse(argc, argv,
+                                   {"frames", "gpu-mib", "cpu-mib", "seed", "width", "height",
+                                    "frame-ms", "context-loss-every", "trim-every"},
+                                   {});
     if (!args) return tl::unexpected(args.error());
     if (args->positionals().size() != 1)
         return fail(ErrorCode::InvalidArgument, "usage: loamap-soak PACK [options]");
     const auto frames = args->integer("frames", 10000), gpuMiB = args->integer("gpu-mib", 16),
                cpuMiB = args->integer("cpu-mib", 8), seed = args->integer("seed", 1),
                width = args->integer("width", 320), height = args->integer("height", 240),
-               frameMs = args->integer("frame-ms", 16);
-    for (const auto *r : {&frames, &gpuMiB, &cpuMiB, &seed, &width, &height, &frameMs})
+               frameMs = args->integer("frame-ms", 16),
+               lossEvery = args->integer("context-loss-every", 0),
+               trimEvery = args->integer("trim-every", 0);
+    for (const auto *r :
+         {&frames, &gpuMiB, &cpuMiB, &seed, &width, &height, &frameMs, &lossEvery, &trimEvery})
         if (!*r) return tl::unexpected(r->error());
     if (*frames < 10 || *gpuMiB < 1 || *cpuMiB < 1 || *width < 16 || *height < 16)
         return fail(ErrorCode::InvalidArgument, "--frames >= 10, budgets >= 1 MiB, size >= 16");
+    if (*lossEvery < 0 || *trimEvery < 0)
+        return fail(ErrorCode::InvalidArgument,
+                    "--context-loss-every, --trim-every: 0 (never) or more");
     auto reader = pack::PackReader::open(args->positionals()[0]);
     if (!reader) return tl::unexpected(reader.error());
     auto pack = std::make_shared<const pack::PackReader>(std::move(*reader));
@@ -75,6 +87,18 @@ Result<int> run(int argc, char **argv) {
     double rssWarm = 0.0, rssPeak = 0.0;
     std::size_t maxGpu = 0, maxCpu = 0, overBudget = 0, glErrors = 0;
     FrameStats last;
+    int losses = 0, lossesIdentical = 0, trims = 0;
+    double clockS = 0.0; // app time: 30 frames a second, settling frames included
+    // Frames with the camera still until one is settled; its pixels (empty if none in 2000).
+    auto settle = [&](const Camera &cam) {
+        for (int i = 0; i < 2000; ++i) {
+            (*map)->update(cam, clockS += 1.0 / 30.0);
+            headless->context.bindTarget();
+            if ((*map)->render(*width, *height).settled) return headless->context.readRgba();
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        return std::vector<std::uint8_t>();
+    };
     // Frames are paced to at least --frame-ms (a 60 Hz display by default), so the decode
     // workers see the frame rate an app gives them; without it an empty frame takes 0.2 ms and
     // the walk runs ahead of every decode.
@@ -95,7 +119,21 @@ Result<int> run(int argc, char **argv) {
             next.loa.transition = (f / 600) % 2 ? TransitionMode::Vertical : TransitionMode::Alpha;
             if (auto s = (*map)->setOptions(next); !s) return tl::unexpected(s.error());
         }
-        (*map)->update(Camera::lookAt(glm::dvec3(target, 0.0), distance, pitch, heading), f / 30.0);
+        const Camera cam = Camera::lookAt(glm::dvec3(target, 0.0), distance, pitch, heading);
+        if (*lossEvery > 0 && f % *lossEvery == *lossEvery - 1) {
+            const std::vector<std::uint8_t> before = settle(cam);
+            (*map)->contextLost();
+            if (auto ok = headless->replaceContext(); !ok) return tl::unexpected(ok.error());
+            if (auto ok = (*map)->contextRestored(); !ok) return tl::unexpected(ok.error());
+            ++losses;
+            const std::vector<std::uint8_t> after = settle(cam);
+            lossesIdentical += !before.empty() && before == after;
+        }
+        if (*trimEvery > 0 && f % *trimEvery == *trimEvery - 1) {
+            (*map)->trimMemory(std::array{0.5, 0.25, 0.0}[std::size_t(trims % 3)]);
+            ++trims;
+        }
+        (*map)->update(cam, clockS += 1.0 / 30.0);
         headless->context.bindTarget();
         last = (*map)->render(*width, *height);
         for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
@@ -129,15 +167,18 @@ Result<int> run(int argc, char **argv) {
         "%zu,\n"
         " \"first_complete_frame\": %d, \"tiles_evicted\": %llu, \"tiles_decoded\": %llu, "
         "\"rss_after_warmup_mib\": %.1f, "
-        "\"rss_peak_mib\": %.1f, \"rss_end_mib\": %.1f, \"rss_growth\": %.3f}\n",
+        "\"rss_peak_mib\": %.1f, \"rss_end_mib\": %.1f, \"rss_growth\": %.3f,\n"
+        " \"context_losses\": %d, \"restored_identical\": %d, \"trims\": %d}\n",
         *frames, *gpuMiB, *cpuMiB, double(maxGpu) / (1 << 20), double(maxCpu) / (1 << 20),
         overBudget, glErrors, bad, firstComplete, (unsigned long long)last.tilesEvicted,
         (unsigned long long)last.tilesDecoded, rssWarm, rssPeak, rssEnd,
-        rssWarm > 0 ? rssEnd / rssWarm - 1.0 : 0.0);
-    if (overBudget || glErrors || bad || !rssOk) {
+        rssWarm > 0 ? rssEnd / rssWarm - 1.0 : 0.0, losses, lossesIdentical, trims);
+    const bool restoresOk = lossesIdentical == losses;
+    if (overBudget || glErrors || bad || !rssOk || !restoresOk) {
         std::fprintf(
-            stderr, "loamap-soak: FAILED (%s%s%s%s)\n", overBudget ? "budget exceeded " : "",
+            stderr, "loamap-soak: FAILED (%s%s%s%s%s)\n", overBudget ? "budget exceeded " : "",
             glErrors ? "GL errors " : "", bad ? "bad tiles " : "",
+            restoresOk ? "" : "a restored frame differs ",
             rssOk ? "" : (warm < 0 ? "no complete frame" : "RSS grew beyond 10 % + the budgets"));
         return 1;
     }

@@ -156,8 +156,8 @@ TEST_F(ContextLossGLTest, TrimmedCachesRefillToTheSameFrame) {
     ASSERT_TRUE(made);
     MapRenderer &map = **made;
     const auto &b = map.manifest().origin.boundsM;
-    map.setCamera(Camera::lookAt(glm::dvec3(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0),
-                                 1200.0, 45.0, 0.0));
+    map.setCamera(Camera::lookAt(glm::dvec3(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0), 1200.0,
+                                 45.0, 0.0));
     const std::vector<std::uint8_t> before = settled(*h, map);
     ASSERT_FALSE(before.empty());
     h->context.bindTarget();

@@ -437,30 +437,4 @@ loamap_status loamap_pick(loamap_renderer *r, int x, int y, int width, int heigh
     });
 }
 
-loamap_status loamap_context_lost(loamap_renderer *r) {
-    if (!r) return invalid("renderer is NULL");
-    return guarded([&] {
-        r->map->contextLost();
-        return LOAMAP_OK;
-    });
-}
-
-loamap_status loamap_context_restored(loamap_renderer *r) {
-    if (!r) return invalid("renderer is NULL");
-    return guarded([&] {
-        auto ok = r->map->contextRestored();
-        return ok ? LOAMAP_OK : failWith(ok.error());
-    });
-}
-
-loamap_status loamap_trim_memory(loamap_renderer *r, int level) {
-    if (!r) return invalid("renderer is NULL");
-    if (level < LOAMAP_TRIM_LIGHT || level > LOAMAP_TRIM_COMPLETE)
-        return invalid("trim: level is LOAMAP_TRIM_LIGHT, _MODERATE or _COMPLETE");
-    return guarded([&] {
-        r->map->trimMemory(level == LOAMAP_TRIM_LIGHT ? 0.5 : level == LOAMAP_TRIM_MODERATE ? 0.25 : 0.0);
-        return LOAMAP_OK;
-    });
-}
-
 } // extern "C"

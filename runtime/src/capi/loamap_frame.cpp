@@ -70,7 +70,7 @@ int loamap_update(loamap_renderer *r, double dt_s) {
 
 int loamap_needs_frame(const loamap_renderer *r) {
     return r && !r->map->isContextLost() && (r->controller.moving() || r->map->needsFrame()) ? 1
-                                                                                          : 0;
+                                                                                             : 0;
 }
 
 loamap_status loamap_set_follow(loamap_renderer *r, int mode, double distance_m, double pitch_deg,
@@ -191,6 +191,34 @@ loamap_status loamap_set_camera_limits(loamap_renderer *r, double min_distance_m
         l.maxPitchDeg = max_pitch_deg;
         r->controller.setLimits(l);
         r->map->setCamera(r->controller.camera());
+        return LOAMAP_OK;
+    });
+}
+
+loamap_status loamap_context_lost(loamap_renderer *r) {
+    if (!r) return invalid("renderer is NULL");
+    return guarded([&] {
+        r->map->contextLost();
+        return LOAMAP_OK;
+    });
+}
+
+loamap_status loamap_context_restored(loamap_renderer *r) {
+    if (!r) return invalid("renderer is NULL");
+    return guarded([&] {
+        auto ok = r->map->contextRestored();
+        return ok ? LOAMAP_OK : failWith(ok.error());
+    });
+}
+
+loamap_status loamap_trim_memory(loamap_renderer *r, int level) {
+    if (!r) return invalid("renderer is NULL");
+    if (level < LOAMAP_TRIM_LIGHT || level > LOAMAP_TRIM_COMPLETE)
+        return invalid("trim: level is LOAMAP_TRIM_LIGHT, _MODERATE or _COMPLETE");
+    return guarded([&] {
+        r->map->trimMemory(level == LOAMAP_TRIM_LIGHT      ? 0.5
+                           : level == LOAMAP_TRIM_MODERATE ? 0.25
+                                                           : 0.0);
         return LOAMAP_OK;
     });
 }

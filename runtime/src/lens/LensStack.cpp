@@ -160,8 +160,8 @@ gl::LensBlock LensStack::block(glm::dvec2 lookAtM, bool perFragment) const {
 
 const gl::Texture &LensStack::fields() {
     if (!mTexture) { // first use, or the context was lost: every field again
-        const std::vector<float> far(
-            std::size_t(kLensFieldTexels) * kLensFieldTexels * kMaxLenses, 1e4f);
+        const std::vector<float> far(std::size_t(kLensFieldTexels) * kLensFieldTexels * kMaxLenses,
+                                     1e4f);
         mTexture = gl::Texture();
         gl::Texture::setTightUnpacking();
         mTexture.image2D(GL_R16F, kLensFieldTexels, kLensFieldTexels * GLsizei(kMaxLenses), GL_RED,

@@ -80,7 +80,7 @@ struct MapRenderer::Impl {
     std::uint64_t markersVersion = 0, markerGroundVersion = ~0ull;
     ShownLocation shownLocation; // this frame's (MapRenderer::render), on the ground at:
     double shownGroundZ = 0.0;
-    LandmarkTable table;    // what the frame selects landmarks from (task-adaptive)
+    LandmarkTable table;                  // what the frame selects landmarks from (task-adaptive)
     gl::VertexArray skyVao{gl::NoCreate}; // no attributes: the sky from gl_VertexID
     std::uint64_t frame = 0;
     // The clock: update()'s time once an app drives it, else a monotonic clock.
