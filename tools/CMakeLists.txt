@@ -8,9 +8,11 @@ add_library(loamap_tools_common STATIC
     common/RouteArgs.cpp
     common/Png.cpp
     common/StyleDoc.cpp
+    common/HttpSource.cpp
 )
 target_include_directories(loamap_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(loamap_tools_common PUBLIC loamap_format loamap_testing loamap_platform PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
+find_package(CURL REQUIRED) # packs over HTTP (common/HttpSource): the tools only, never the runtime
+target_link_libraries(loamap_tools_common PUBLIC loamap_format loamap_testing loamap_platform PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json CURL::libcurl)
 loamap_apply_policy(loamap_tools_common)
 
 add_executable(loamap-render loamap-render/main.cpp)

@@ -31,6 +31,9 @@ packages=(
     clang libclang-rt-14-dev
     # The style gate (tools/check-style.sh, first step of tools/test.sh).
     clang-format-14
+    # Packs over HTTP in the tools (libcurl: range requests) and a real server for the
+    # streaming tests (nginx, started by the test on 127.0.0.1 only).
+    libcurl4-openssl-dev nginx-light
 )
 # Node.js runs the Khronos glTF validator (npm package gltf-validator) in tests. Some images
 # ship a Node.js of their own (with npm inside); only fall back to Debian's when none is there.

@@ -60,6 +60,9 @@ export class LoamapView {
             routeBetween: c('loamap_route_between', 'number', ['number', 'number', 'number', 'number', 'number', 'number', 'number']),
             clearRoute: c('loamap_clear_route', 'number', ['number']),
             flyTo: c('loamap_fly_to', 'number', ['number', 'number', 'number', 'number', 'number', 'number', 'number']),
+            contextLost: c('loamap_context_lost', 'number', ['number']),
+            contextRestored: c('loamap_context_restored', 'number', ['number']),
+            trimMemory: c('loamap_trim_memory', 'number', ['number', 'number']),
         };
         const rc = this.api.context('#' + this.canvas.id);
         if (rc !== OK) throw new Error(`loamap: no WebGL 2 context on #${this.canvas.id} (${rc})`);
@@ -86,6 +89,15 @@ export class LoamapView {
             this.check(this.api.lookAt(this.renderer, x, y, o.distance || 1000, o.pitch ?? 45,
                                        o.heading ?? 0), 'set the camera');
         }
+        // The browser may take the context (a GPU reset, too many contexts): the renderer forgets
+        // its GL objects and, once the context is back, makes them again; frames pause between.
+        this.canvas.addEventListener('webglcontextlost', (e) => {
+            e.preventDefault(); // asks for the context back
+            this.check(this.api.contextLost(this.renderer), 'forget the lost context');
+        });
+        this.canvas.addEventListener('webglcontextrestored', () => {
+            this.check(this.api.contextRestored(this.renderer), 'restore the context');
+        });
         this.attachGestures();
         this.last = performance.now();
         this.idleSince = this.last;
@@ -144,6 +156,15 @@ export class LoamapView {
             frame_ms_p95: at(0.95),
             gl_renderer: this.gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : this.gl.RENDERER),
         };
+    }
+
+    /** Draws frames until one is settled: every tile drawn, nothing moving. */
+    async untilSettled() {
+        for (let k = 0; k < 2000; ++k) {
+            this.check(this.api.render(this.renderer, this.canvas.width, this.canvas.height, this.scratch), 'render');
+            if (this.m.getValue(this.scratch, 'i32') !== 0 && !this.api.needsFrame(this.renderer)) return;
+            await new Promise((r) => setTimeout(r, 0));
+        }
     }
 
     /** Draws frames until every tile they need is drawn. */

@@ -9,6 +9,7 @@
 #include "Interleaved.h"
 #include "codec/TileCodec.h"
 #include "common/Headless.h"
+#include "common/HttpSource.h"
 #include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
 
@@ -136,9 +137,9 @@ Result<int> runFrameBench(const tools::Args &args) {
         if (!view) return tl::unexpected(view.error());
         return runColdBench(args.positionals()[0], *view, *runs);
     }
-    auto reader = pack::PackReader::open(args.positionals()[0]);
+    auto reader = tools::openPack(args.positionals()[0]); // a file, or a URL over HTTP
     if (!reader) return tl::unexpected(reader.error());
-    auto pack = std::make_shared<const pack::PackReader>(std::move(*reader));
+    std::shared_ptr<const pack::PackReader> pack = std::move(*reader);
     auto view = tools::parseView(args, &pack->manifest());
     if (!view) return tl::unexpected(view.error());
     auto frames = args.integer("frames", 120);

@@ -12,6 +12,7 @@
 // it must be byte-identical to the one before. --trim-every N: every N frames the caches are
 // trimmed (to a half, a quarter, nothing, in turn); the frames after refill.
 #include "common/Headless.h"
+#include "common/HttpSource.h"
 
 #include <loamap/Args.h>
 #include <loamap/MapRenderer.h>
@@ -60,9 +61,9 @@ Result<int> run(int argc, char **argv) {
     if (*lossEvery < 0 || *trimEvery < 0)
         return fail(ErrorCode::InvalidArgument,
                     "--context-loss-every, --trim-every: 0 (never) or more");
-    auto reader = pack::PackReader::open(args->positionals()[0]);
+    auto reader = tools::openPack(args->positionals()[0]); // a file, or a URL over HTTP
     if (!reader) return tl::unexpected(reader.error());
-    auto pack = std::make_shared<const pack::PackReader>(std::move(*reader));
+    std::shared_ptr<const pack::PackReader> pack = std::move(*reader);
     auto made = tools::Headless::forProcess(*width, *height);
     if (!made) return tl::unexpected(made.error());
     tools::Headless *headless = *made;

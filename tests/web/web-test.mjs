@@ -106,6 +106,36 @@ try {
         const ids = readPng(path.join(nativeDir, `${c.name}-ids.png`));
         const i = (c.click[1] * ids.width + c.click[0]) * 4;
         const nativeId = (ids.rgba[i] << 16) | (ids.rgba[i + 1] << 8) | ids.rgba[i + 2];
+        // The context taken away and given back (WEBGL_lose_context): the settled frame after the
+        // restore is the one before, pixel for pixel.
+        const restored = await page.evaluate(async () => {
+            const v = window.loamapView, ext = v.gl.getExtension('WEBGL_lose_context');
+            if (!ext) return 'no WEBGL_lose_context';
+            const event = (name) => new Promise((r) => v.canvas.addEventListener(name, r, { once: true }));
+            const within = (p, what) => Promise.race([p, new Promise((r) => setTimeout(() => r('no ' + what), 10000))]);
+            const lost = event('webglcontextlost');
+            ext.loseContext();
+            if (typeof (await within(lost, 'webglcontextlost')) === 'string') return 'no webglcontextlost';
+            // Restoring is allowed once the lost event's dispatch (where the page asked for the
+            // context back) has ended: a task later.
+            await new Promise((r) => setTimeout(r, 0));
+            const back = event('webglcontextrestored');
+            ext.restoreContext();
+            if (typeof (await within(back, 'webglcontextrestored')) === 'string') return 'no webglcontextrestored';
+            await v.untilSettled();
+            return v.canvas.toDataURL('image/png');
+        });
+        let restoredDiffer = -1;
+        if (restored.startsWith('data:')) {
+            const again = path.join(outDir, `${c.name}-web-restored.png`);
+            fs.writeFileSync(again, Buffer.from(restored.split(',')[1], 'base64'));
+            const r = readPng(again).rgba;
+            restoredDiffer = 0;
+            for (let k = 0; k < r.length; k += 4)
+                restoredDiffer += r[k] !== web.rgba[k] || r[k + 1] !== web.rgba[k + 1] || r[k + 2] !== web.rgba[k + 2];
+        } else {
+            errors.push('context loss: ' + restored);
+        }
         // A scripted session of gestures: drag, wheel, right drag; then no error may have come.
         const box = { x: c.width / 2, y: c.height / 2 };
         await page.mouse.move(box.x, box.y);
@@ -118,10 +148,11 @@ try {
         await page.mouse.up({ button: 'right' });
         await new Promise((r) => setTimeout(r, 500));
         const ok = errors.length === 0 && d.mean <= kMeanTolerance && d.share <= kShareTolerance &&
-                   webId === nativeId && nativeId !== 0;
+                   webId === nativeId && nativeId !== 0 && restoredDiffer === 0;
         failed ||= !ok;
         console.log(JSON.stringify({ case: c.name, ok, mean_abs_diff: +d.mean.toFixed(3), share_differing: +d.share.toFixed(4),
-                                     pick_web: webId, pick_native: nativeId, errors, stats }));
+                                     pick_web: webId, pick_native: nativeId, restored_differing_pixels: restoredDiffer,
+                                     errors, stats }));
         await page.close();
     }
 } finally {

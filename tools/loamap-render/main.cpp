@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // loamap-render: headless snapshots through the same path as the render tests.
 #include "common/Headless.h"
+#include "common/HttpSource.h"
 #include "common/RouteArgs.h"
 #include "common/StyleDoc.h"
 #include "common/ViewArgs.h"
@@ -29,7 +30,7 @@ using loamap::testing::inspect;
 namespace {
 
 constexpr const char *kUsage =
-    "usage: loamap-render (PACK.loapack | box) -o out.png [--width W] [--height H]\n"
+    "usage: loamap-render (PACK.loapack | URL | box) -o out.png [--width W] [--height H]\n"
     "         [--look-at X,Y] [--distance M] [--pitch DEG] [--heading DEG]\n"
     "         [--transition alpha|vertical] [--snap] [--colour-by-height] [--loa N]\n"
     "         [--landmarks on|off] [--d-start M] [--max-landmarks N] [--breathing B]\n"
@@ -50,9 +51,14 @@ constexpr const char *kUsage =
     "         [--landmarks-json FILE]\n"
     "         [--pois on|off] [--no-attribution] [--marker LAT,LON [--marker-text T]]\n"
     "         [--path FILE|orbit] [--frames N] [--style FILE|day|night] [--style-doc]\n"
+    "         [--settled]\n"
     "  X,Y are local metres (x east, y north) as in loamap-inspect --json; --distance is metres\n"
     "  from the camera to the look-at point; --pitch 0 = horizontal, 90 = straight down;\n"
     "  --heading 0 = north, clockwise. Defaults frame the whole pack.\n"
+    "  URL         http://.../x.loapack: streamed, the manifest first, then the tiles the\n"
+    "              view needs by HTTP range requests (LOAMAP_HTTP_CACHE, _ATTEMPTS, _TIMEOUT_S)\n"
+    "  --settled   draw until the map is at rest (landmarks and labels still), not only\n"
+    "              complete: the same picture however the tiles arrive\n"
     "  --loa N     draw only LOA N at every distance (0 = the buildings)\n"
     "  --ids F     also write the id buffer: RGB = 24-bit feature id (R high byte), 0 = nothing\n"
     "  --sheet     one picture: perspective | bird's-eye | pedestrian (columns), landmark\n"
@@ -256,7 +262,7 @@ Result<int> run(int argc, char **argv) {
         argc, argv,
         tools::withRouteOptions(tools::withViewOptions(
             {"output", "ids", "path", "frames", "labels-json", "landmarks-json"})),
-        tools::withRouteFlags(tools::withViewFlags({"help", "sheet", "style-doc"})));
+        tools::withRouteFlags(tools::withViewFlags({"help", "sheet", "style-doc", "settled"})));
     if (!args) return tl::unexpected(args.error());
     if (args->has("help")) {
         std::fputs(kUsage, stdout);
@@ -276,9 +282,9 @@ Result<int> run(int argc, char **argv) {
     MeshData builtin;
     std::shared_ptr<const pack::PackReader> pack;
     if (!scenes::builtinScene(input, builtin)) {
-        auto r = pack::PackReader::open(input);
+        auto r = tools::openPack(input); // a file, or a URL streamed over HTTP
         if (!r) return tl::unexpected(r.error());
-        pack = std::make_shared<const pack::PackReader>(std::move(*r));
+        pack = std::move(*r);
     }
     std::optional<Route> route;
     for (const char *name : {"route", "route-from", "route-to", "detail-lens", "camera-lens",
@@ -362,7 +368,10 @@ Result<int> run(int argc, char **argv) {
         if (map) {
             map->setCamera(cameras[i]);
             headless->context.bindTarget();
-            inspect(*map).renderComplete(view->width, view->height);
+            if (args->has("settled"))
+                inspect(*map).renderSettled(view->width, view->height);
+            else
+                inspect(*map).renderComplete(view->width, view->height);
             image = {view->width, view->height, headless->context.readRgba()};
         } else {
             image = headless->renderFrame(cameras[i]);

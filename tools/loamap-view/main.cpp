@@ -6,6 +6,7 @@
 #include "Viewer.h"
 #include "Window.h"
 #include "common/Headless.h"
+#include "common/HttpSource.h"
 #include "common/Png.h"
 #include "common/RouteArgs.h"
 #include "common/ViewArgs.h"
@@ -126,9 +127,9 @@ Result<int> run(int argc, char **argv) {
         if (window) platform::SdlWindow::showError("loamap-view", e.describe());
         return tl::unexpected(e);
     };
-    auto reader = pack::PackReader::open(packPath);
+    auto reader = tools::openPack(packPath); // a file, or a URL streamed over HTTP
     if (!reader) return failShown(reader.error());
-    auto packPtr = std::make_shared<const pack::PackReader>(std::move(*reader));
+    std::shared_ptr<const pack::PackReader> packPtr = std::move(*reader);
     auto view = tools::parseView(*args, &packPtr->manifest()); // framing from the pack
     if (!view) return failShown(view.error());
     auto map = MapRenderer::create(packPtr, view->options);

@@ -9,8 +9,10 @@
 #include <loamap/pack/PackReader.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <future>
 #include <fcntl.h>
 #include <map>
 #include <sys/mman.h>
@@ -25,7 +27,12 @@ struct PackReader::Storage {
     std::size_t mappedSize = 0;
     std::size_t offset = 0; // where the pack starts in the mapping
     std::size_t length = 0;
+    // A streamed pack: `owned` holds the header and the manifest, the rest is read through
+    // `source`; `declared` is the file size its header gives.
+    std::shared_ptr<ByteSource> source;
+    std::uint64_t declared = 0;
 
+    std::uint64_t size() const { return source ? declared : bytes().size(); }
     std::span<const std::uint8_t> bytes() const {
         if (mapped) return {static_cast<const std::uint8_t *>(mapped) + offset, length};
         return {owned.data(), owned.size()};
@@ -162,14 +169,16 @@ Result<PackReader> PackReader::parse(std::unique_ptr<Storage> storage, std::stri
     if (headerSize != kHeaderSize) return bad(ErrorCode::BadFormat, "unexpected header size");
     if (crc32(file.data(), kHeaderCrcOffset) != headerCrc)
         return bad(ErrorCode::Checksum, "header checksum mismatch");
-    if (fileSize > file.size())
-        return bad(ErrorCode::Truncated, "file is " + std::to_string(file.size()) +
+    if (fileSize > storage->size())
+        return bad(ErrorCode::Truncated, "file is " + std::to_string(storage->size()) +
                                              " bytes, header says " + std::to_string(fileSize));
-    if (fileSize < file.size())
+    if (fileSize < storage->size())
         return bad(ErrorCode::BadFormat, "trailing bytes after the declared end");
     if (manifestOffset < kHeaderSize || manifestOffset > fileSize ||
         manifestSize > fileSize - manifestOffset || manifestSize > kMaxManifestBytes)
         return bad(ErrorCode::BadFormat, "manifest range lies outside the file");
+    if (manifestOffset + manifestSize > file.size()) // a streamed pack read too little
+        return bad(ErrorCode::Truncated, "the manifest was not read whole");
     if (blobsOffset < manifestOffset + manifestSize || blobsOffset > fileSize)
         return bad(ErrorCode::BadFormat, "blob area offset lies outside the file");
     const auto storedManifest = file.subspan(manifestOffset, manifestSize);
@@ -430,6 +439,9 @@ Result<std::span<const std::uint8_t>> PackReader::tileBlob(std::size_t index) co
     if (index >= mManifest.tiles.size())
         return fail(ErrorCode::InvalidArgument,
                     "tile index " + std::to_string(index) + " out of range", mPath);
+    if (mStorage->source)
+        return fail(ErrorCode::Unsupported, "a streamed pack's tiles come through fetchTile",
+                    mPath);
     const TileEntry &t = mManifest.tiles[index];
     const auto file = mStorage->bytes();
     std::uint64_t blobsOffset = 0;
@@ -443,6 +455,90 @@ Result<std::span<const std::uint8_t>> PackReader::tileBlob(std::size_t index) co
                         ") checksum mismatch",
                     mPath);
     return blob;
+}
+
+bool PackReader::streamed() const noexcept { return mStorage->source != nullptr; }
+
+void PackReader::fetchTile(std::size_t index, TileDone done) const {
+    if (!mStorage->source || index >= mManifest.tiles.size()) {
+        auto blob = tileBlob(index);
+        if (!blob) return done(tl::unexpected(blob.error()));
+        return done(std::vector<std::uint8_t>(blob->begin(), blob->end()));
+    }
+    const TileEntry &t = mManifest.tiles[index];
+    std::uint64_t blobsOffset = 0;
+    std::memcpy(&blobsOffset, mStorage->bytes().data() + kHeaderBlobOffset, sizeof blobsOffset);
+    const std::uint64_t offset = blobsOffset + t.offset, size = t.size;
+    const std::uint32_t crc = t.crc32;
+    std::shared_ptr<ByteSource> source = mStorage->source;
+    std::string what = "tile " + std::to_string(index) + " (LOA " + std::to_string(t.loa) + ")";
+    source->read(offset, size,
+                 [source, offset, size, crc, what = std::move(what), path = mPath,
+                  done = std::move(done)](ByteSource::Bytes bytes) {
+                     if (!bytes) {
+                         Error e = bytes.error();
+                         e.message = what + ": " + e.message;
+                         if (e.path.empty()) e.path = path;
+                         return done(tl::unexpected(std::move(e)));
+                     }
+                     if (bytes->size() != size || crc32(bytes->data(), bytes->size()) != crc) {
+                         source->discard(offset, size);
+                         return done(fail(ErrorCode::Checksum,
+                                          what + (bytes->size() != size ? " came short"
+                                                                        : " checksum mismatch"),
+                                          path));
+                     }
+                     done(std::move(bytes));
+                 });
+}
+
+namespace {
+
+// One read through `source`, waited for at most `timeoutS` (a late answer is dropped).
+ByteSource::Bytes readNow(ByteSource &source, std::uint64_t offset, std::uint64_t length,
+                          double timeoutS) {
+    auto answer = std::make_shared<std::promise<ByteSource::Bytes>>();
+    std::future<ByteSource::Bytes> got = answer->get_future();
+    source.read(offset, length, [answer](ByteSource::Bytes b) { answer->set_value(std::move(b)); });
+    if (got.wait_for(std::chrono::duration<double>(std::max(timeoutS, 0.0))) !=
+        std::future_status::ready)
+        return fail(ErrorCode::Io,
+                    "no answer within " + std::to_string(int(std::ceil(timeoutS))) + " s",
+                    source.name());
+    ByteSource::Bytes b = got.get();
+    if (b && b->size() != length)
+        return fail(ErrorCode::Truncated,
+                    "read " + std::to_string(b->size()) + " of " + std::to_string(length) +
+                        " bytes at " + std::to_string(offset),
+                    source.name());
+    return b;
+}
+
+} // namespace
+
+Result<PackReader> PackReader::openSource(std::shared_ptr<ByteSource> source, double timeoutS) {
+    if (!source) return fail(ErrorCode::InvalidArgument, "no byte source");
+    const std::string name = source->name();
+    auto header = readNow(*source, 0, kHeaderSize, timeoutS);
+    if (!header) return tl::unexpected(header.error());
+    if (std::memcmp(header->data(), kMagic, sizeof kMagic) != 0)
+        return fail(ErrorCode::BadFormat, "not a loamap pack (bad magic)", name);
+    std::uint64_t fileSize = 0, manifestOffset = 0, manifestSize = 0;
+    std::memcpy(&fileSize, header->data() + 16, 8);
+    std::memcpy(&manifestOffset, header->data() + 24, 8);
+    std::memcpy(&manifestSize, header->data() + 32, 8);
+    // The header's own checks come in parse(); here only what bounds the next read.
+    if (manifestOffset < kHeaderSize || manifestSize > kMaxManifestBytes ||
+        manifestOffset > kHeaderSize + kMaxManifestBytes || manifestOffset + manifestSize > fileSize)
+        return fail(ErrorCode::BadFormat, "manifest range lies outside the file", name);
+    auto rest = readNow(*source, kHeaderSize, manifestOffset + manifestSize - kHeaderSize, timeoutS);
+    if (!rest) return tl::unexpected(rest.error());
+    auto storage = std::make_unique<Storage>();
+    storage->owned = std::move(*header);
+    storage->owned.insert(storage->owned.end(), rest->begin(), rest->end());
+    storage->source = std::move(source);
+    storage->declared = fileSize;
+    return parse(std::move(storage), name);
 }
 
 } // namespace loamap::pack

@@ -16,8 +16,11 @@ std::int8_t packNormal(float v) {
     return static_cast<std::int8_t>(std::lround(std::clamp(v, -1.0f, 1.0f) * 127.0f));
 }
 
-Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index) {
-    auto blob = pack.tileBlob(index);
+// `bytes`: a streamed tile's, checked by fetchTile; empty: the pack's own, from memory.
+Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index,
+                           const std::vector<std::uint8_t> &bytes) {
+    auto blob = pack.streamed() ? Result<std::span<const std::uint8_t>>(bytes)
+                                : pack.tileBlob(index);
     if (!blob) return tl::unexpected(blob.error());
     auto mesh = decodeTile(*blob);
     if (!mesh) {
@@ -60,8 +63,10 @@ TileCache::TileCache(std::shared_ptr<const pack::PackReader> pack, int threads)
 
 TileCache::~TileCache() {
     {
-        std::lock_guard lock(mMutex);
+        std::unique_lock lock(mMutex);
         mStop = true;
+        // A fetch's answer comes once, in bounded time (ByteSource): wait for those out.
+        mWake.wait(lock, [this] { return mFetching == 0; });
     }
     mWake.notify_all();
     for (auto &t : mThreads)
@@ -77,15 +82,17 @@ void TileCache::setBudgets(std::size_t gpuBytes, std::size_t cpuBytes) {
 void TileCache::worker() {
     for (;;) {
         std::uint32_t tile = 0;
+        std::vector<std::uint8_t> bytes;
         {
             std::unique_lock lock(mMutex);
             mWake.wait(lock, [this] { return mStop || !mQueue.empty(); });
             if (mStop) return;
-            tile = mQueue.front();
+            tile = mQueue.front().tile;
+            bytes = std::move(mQueue.front().bytes);
             mQueue.pop_front();
             ++mRunning;
         }
-        finish(tile, decode(*mPack, tile));
+        finish(tile, decode(*mPack, tile, bytes));
     }
 }
 
@@ -111,14 +118,16 @@ void TileCache::finish(std::uint32_t tile, Result<DecodedTile> result) {
 void TileCache::decodeHere(int maxTiles) {
     for (int i = 0; i < maxTiles; ++i) {
         std::uint32_t tile = 0;
+        std::vector<std::uint8_t> bytes;
         {
             std::lock_guard lock(mMutex);
             if (mQueue.empty()) return;
-            tile = mQueue.front();
+            tile = mQueue.front().tile;
+            bytes = std::move(mQueue.front().bytes);
             mQueue.pop_front();
             ++mRunning;
         }
-        finish(tile, decode(*mPack, tile));
+        finish(tile, decode(*mPack, tile, bytes));
     }
 }
 
@@ -131,7 +140,10 @@ const GpuTile *TileCache::request(std::uint32_t tile, std::uint64_t frame) {
         mState[tile] = State::Queued;
         {
             std::lock_guard lock(mMutex);
-            mQueue.push_back(tile);
+            if (mPack->streamed())
+                mWanted.push_back(tile); // fetched first (fetchMore)
+            else
+                mQueue.push_back({tile, {}});
         }
         mWake.notify_one();
         return nullptr;
@@ -148,7 +160,38 @@ std::size_t TileCache::cpuBytes() const {
 
 bool TileCache::busy() const {
     std::lock_guard lock(mMutex);
-    return !mQueue.empty() || mRunning > 0 || !mDone.empty();
+    return !mQueue.empty() || mRunning > 0 || !mDone.empty() || !mWanted.empty() || mFetching > 0;
+}
+
+void TileCache::fetchMore() {
+    std::vector<std::uint32_t> start;
+    {
+        std::lock_guard lock(mMutex);
+        while (!mWanted.empty() && mFetching < kMaxFetches) {
+            start.push_back(mWanted.front());
+            mWanted.pop_front();
+            ++mFetching;
+        }
+    }
+    for (const std::uint32_t tile : start)
+        mPack->fetchTile(tile, [this, tile](Result<std::vector<std::uint8_t>> bytes) {
+            {
+                std::lock_guard lock(mMutex);
+                --mFetching;
+                if (!mStop) {
+                    if (bytes) {
+                        mQueue.push_back({tile, std::move(*bytes)});
+                    } else if (bytes.error().code == ErrorCode::Checksum &&
+                               mRefetches[tile] < kMaxRefetches) {
+                        ++mRefetches[tile]; // the source dropped its copy: fetch anew
+                        mWanted.push_back(tile);
+                    } else {
+                        mDone.emplace_back(tile, tl::unexpected(bytes.error()));
+                    }
+                }
+            }
+            mWake.notify_all();
+        });
 }
 
 std::uint64_t TileCache::decodedCount() const {
@@ -196,6 +239,7 @@ void TileCache::forgetGpu() {
 }
 
 void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
+    if (mPack->streamed()) fetchMore();
     if (mThreads.empty()) decodeHere(std::max(1, maxUploads)); // no workers: on this thread
     std::vector<std::pair<std::uint32_t, Result<DecodedTile>>> done;
     {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Tile residency: decode on worker threads, upload on the render thread, LRU eviction within a
-// GPU budget, a CPU budget for decoded tiles waiting for upload.
+// GPU budget, a CPU budget for decoded tiles waiting for upload. A streamed pack's tiles are
+// fetched through its ByteSource first (a few at a time), their checksums checked.
 #pragma once
 
 #include "gl/Objects.h"
@@ -17,6 +18,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 namespace loamap {
@@ -100,6 +102,8 @@ class TileCache {
     /** Without workers: decodes up to `maxTiles` queued tiles on the calling thread. */
     void decodeHere(int maxTiles);
     void evictFor(std::size_t bytes, std::uint64_t frame);
+    /** Streamed packs: starts fetches of wanted tiles (render thread). */
+    void fetchMore();
     /** Evicts the least recently used resident tile last used before `frame`; false if none. */
     bool evictOldest(std::uint64_t frame);
 
@@ -118,7 +122,16 @@ class TileCache {
     std::size_t mCpuBudget = 128u << 20;
     mutable std::mutex mMutex;
     std::condition_variable mWake;
-    std::deque<std::uint32_t> mQueue;
+    struct Job {
+        std::uint32_t tile;
+        std::vector<std::uint8_t> bytes; ///< a streamed tile's, checked; else empty
+    };
+    std::deque<Job> mQueue;
+    // Streamed packs: tiles to fetch, fetches out (at most kMaxFetches), checksum retries.
+    static constexpr int kMaxFetches = 8, kMaxRefetches = 2;
+    std::deque<std::uint32_t> mWanted;
+    int mFetching = 0;
+    std::unordered_map<std::uint32_t, int> mRefetches;
     std::vector<std::pair<std::uint32_t, Result<DecodedTile>>> mDone;
     std::vector<std::uint32_t> mDropped;
     std::size_t mDoneBytes = 0;

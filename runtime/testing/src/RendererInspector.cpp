@@ -22,6 +22,18 @@ FrameStats RendererInspector::renderComplete(int width, int height, int maxFrame
     return st;
 }
 
+FrameStats RendererInspector::renderSettled(int width, int height, int maxFrames) {
+    FrameStats st;
+    const GLuint fbo = gl::boundFramebuffer();
+    for (int i = 0; i < maxFrames; ++i) {
+        gl::bindFramebuffer(fbo);
+        st = mMap.render(width, height);
+        if (st.settled) break;
+        if (!st.complete) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return st;
+}
+
 std::vector<std::uint8_t> RendererInspector::renderIds(int width, int height) {
     mMap.mImpl->renderIdPass(width, height);
     return mMap.mImpl->idPass.readAll();

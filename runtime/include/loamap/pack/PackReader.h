@@ -2,9 +2,11 @@
 #pragma once
 
 #include <loamap/Result.h>
+#include <loamap/pack/ByteSource.h>
 #include <loamap/pack/Manifest.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -27,6 +29,11 @@ class PackReader {
      *  (AAsset_openFileDescriptor64). `name` is used in messages. */
     static Result<PackReader> openFd(int fd, std::uint64_t offset, std::uint64_t length,
                                      std::string name);
+    /** Opens a pack streamed through `source`: the header and the manifest are read now
+     *  (waiting at most `timeoutS` for each), tiles later through fetchTile as frames need
+     *  them. Errors name the source. */
+    static Result<PackReader> openSource(std::shared_ptr<ByteSource> source,
+                                         double timeoutS = 30.0);
     /** Parses a pack held in memory (copied). `name` is used in messages. */
     static Result<PackReader> fromBytes(std::vector<std::uint8_t> bytes,
                                         std::string name = "<memory>");
@@ -43,6 +50,14 @@ class PackReader {
      * reader. Checksum errors name the tile.
      */
     Result<std::span<const std::uint8_t>> tileBlob(std::size_t index) const;
+
+    /** Whether the tiles come through a ByteSource (openSource): only fetchTile reads them. */
+    bool streamed() const noexcept;
+    using TileDone = std::function<void(Result<std::vector<std::uint8_t>>)>;
+    /** The bytes of tile `index` after checking their size and CRC-32, to `done` (called once,
+     *  on any thread): from the source of a streamed pack (a checksum failure discards the
+     *  source's copy), else at once from memory. */
+    void fetchTile(std::size_t index, TileDone done) const;
 
   private:
     struct Storage;

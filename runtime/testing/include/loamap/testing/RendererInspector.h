@@ -49,6 +49,9 @@ class RendererInspector {
     /** Renders frames until every needed tile is drawn and no decode is pending (headless
      *  snapshots), at most `maxFrames`; returns the last frame's stats. */
     FrameStats renderComplete(int width, int height, int maxFrames = 2000);
+    /** Renders frames until one is settled (every tile drawn, landmarks, labels and snaps at
+     *  rest): the same picture however the tiles arrived. At most `maxFrames`. */
+    FrameStats renderSettled(int width, int height, int maxFrames = 4000);
 
     /** The whole id buffer, RGBA8 rows top-down, RGB = 24-bit id (R high byte). Draws the
      *  id pass with every needed tile (like renderComplete). Changes no animation state. */
