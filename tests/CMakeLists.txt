@@ -331,6 +331,17 @@ target_link_libraries(loamap-soak PRIVATE loamap_tools_common PkgConfig::GLESV2)
 loamap_apply_policy(loamap-soak)
 add_test(NAME soak_short COMMAND loamap-soak ${sample_pack} --frames 150 --gpu-mib 16 --cpu-mib 8)
 set_tests_properties(soak_short PROPERTIES LABELS "gl;threads" FIXTURES_REQUIRED monaco_pack)
+# Streaming over HTTP: nginx from Debian serving the sample on 127.0.0.1, the fault proxy in
+# front of it (every way of failing at 10 % of requests, in turn), a dead server, a corrupted
+# disk cache; each streamed picture byte-identical to the local file's. About 60 s.
+add_executable(loamap-fault-proxy http/FaultProxy.cpp)
+target_link_libraries(loamap-fault-proxy PRIVATE loamap_format)
+loamap_apply_policy(loamap-fault-proxy)
+add_test(NAME streaming_http COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/http/streaming-test.sh
+         $<TARGET_FILE:loamap-render> $<TARGET_FILE:loamap-fault-proxy> ${sample_pack}
+         ${CMAKE_BINARY_DIR}/test-output/http)
+set_tests_properties(streaming_http PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
+
 # An app's life: 2,100 frames, the GL context replaced every 300 (the settled frame after each
 # restore byte-identical to the one before) and the caches trimmed every 200; RSS flat. About
 # 70 s on 2 cores.

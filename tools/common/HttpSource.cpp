@@ -3,14 +3,13 @@
 
 #include <loamap/FileIo.h>
 
-#include <curl/curl.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <curl/curl.h>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -40,8 +39,8 @@ struct Reply {
 std::size_t onHeader(char *data, std::size_t size, std::size_t count, void *user) {
     const std::string line(data, size * count);
     auto *reply = static_cast<Reply *>(user);
-    if (line.size() > 14 && (line.compare(0, 14, "Content-Range:") == 0 ||
-                             line.compare(0, 14, "content-range:") == 0))
+    if (line.size() > 14 &&
+        (line.compare(0, 14, "Content-Range:") == 0 || line.compare(0, 14, "content-range:") == 0))
         reply->contentRange = line.substr(14);
     return size * count;
 }
@@ -242,7 +241,9 @@ HttpOptions HttpOptions::fromEnvironment() {
     return o;
 }
 
-bool isUrl(const std::string &s) { return s.rfind("http://", 0) == 0 || s.rfind("https://", 0) == 0; }
+bool isUrl(const std::string &s) {
+    return s.rfind("http://", 0) == 0 || s.rfind("https://", 0) == 0;
+}
 
 std::shared_ptr<pack::ByteSource> httpSource(const std::string &url, const HttpOptions &options) {
     return std::make_shared<HttpSource>(url, options);

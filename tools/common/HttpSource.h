@@ -13,11 +13,11 @@
 namespace loamap::tools {
 
 struct HttpOptions {
-    int attempts = 6;            ///< per read; every error after the last is final
-    double attemptTimeoutS = 5;  ///< one request: connect, answer and body
-    double backoffS = 0.05;      ///< before the 2nd attempt, doubling up to 2 s
-    int connections = 4;         ///< reads at once
-    std::string cacheDir;        ///< empty: no disk cache
+    int attempts = 6;           ///< per read; every error after the last is final
+    double attemptTimeoutS = 5; ///< one request: connect, answer and body
+    double backoffS = 0.05;     ///< before the 2nd attempt, doubling up to 2 s
+    int connections = 4;        ///< reads at once
+    std::string cacheDir;       ///< empty: no disk cache
     /** From the environment: LOAMAP_HTTP_ATTEMPTS, LOAMAP_HTTP_TIMEOUT_S, LOAMAP_HTTP_CACHE
      *  (a folder; "off" for none; default $XDG_CACHE_HOME/loamap or ~/.cache/loamap). */
     static HttpOptions fromEnvironment();

@@ -12,8 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <future>
 #include <fcntl.h>
+#include <future>
 #include <map>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -483,10 +483,10 @@ void PackReader::fetchTile(std::size_t index, TileDone done) const {
                      }
                      if (bytes->size() != size || crc32(bytes->data(), bytes->size()) != crc) {
                          source->discard(offset, size);
-                         return done(fail(ErrorCode::Checksum,
-                                          what + (bytes->size() != size ? " came short"
-                                                                        : " checksum mismatch"),
-                                          path));
+                         return done(fail(
+                             ErrorCode::Checksum,
+                             what + (bytes->size() != size ? " came short" : " checksum mismatch"),
+                             path));
                      }
                      done(std::move(bytes));
                  });
@@ -519,26 +519,41 @@ ByteSource::Bytes readNow(ByteSource &source, std::uint64_t offset, std::uint64_
 Result<PackReader> PackReader::openSource(std::shared_ptr<ByteSource> source, double timeoutS) {
     if (!source) return fail(ErrorCode::InvalidArgument, "no byte source");
     const std::string name = source->name();
-    auto header = readNow(*source, 0, kHeaderSize, timeoutS);
-    if (!header) return tl::unexpected(header.error());
-    if (std::memcmp(header->data(), kMagic, sizeof kMagic) != 0)
-        return fail(ErrorCode::BadFormat, "not a loamap pack (bad magic)", name);
-    std::uint64_t fileSize = 0, manifestOffset = 0, manifestSize = 0;
-    std::memcpy(&fileSize, header->data() + 16, 8);
-    std::memcpy(&manifestOffset, header->data() + 24, 8);
-    std::memcpy(&manifestSize, header->data() + 32, 8);
-    // The header's own checks come in parse(); here only what bounds the next read.
-    if (manifestOffset < kHeaderSize || manifestSize > kMaxManifestBytes ||
-        manifestOffset > kHeaderSize + kMaxManifestBytes || manifestOffset + manifestSize > fileSize)
-        return fail(ErrorCode::BadFormat, "manifest range lies outside the file", name);
-    auto rest = readNow(*source, kHeaderSize, manifestOffset + manifestSize - kHeaderSize, timeoutS);
-    if (!rest) return tl::unexpected(rest.error());
-    auto storage = std::make_unique<Storage>();
-    storage->owned = std::move(*header);
-    storage->owned.insert(storage->owned.end(), rest->begin(), rest->end());
-    storage->source = std::move(source);
-    storage->declared = fileSize;
-    return parse(std::move(storage), name);
+    // Bytes that fail their checksum are dropped by the source and read again, twice at most.
+    for (int attempt = 0;; ++attempt) {
+        auto header = readNow(*source, 0, kHeaderSize, timeoutS);
+        if (!header) return tl::unexpected(header.error());
+        if (std::memcmp(header->data(), kMagic, sizeof kMagic) != 0)
+            return fail(ErrorCode::BadFormat, "not a loamap pack (bad magic)", name);
+        std::uint64_t fileSize = 0, manifestOffset = 0, manifestSize = 0;
+        std::memcpy(&fileSize, header->data() + 16, 8);
+        std::memcpy(&manifestOffset, header->data() + 24, 8);
+        std::memcpy(&manifestSize, header->data() + 32, 8);
+        const bool headerOk =
+            crc32(header->data(), kHeaderCrcOffset) ==
+            ByteCursor(std::span(*header).subspan(kHeaderCrcOffset, 4)).get<std::uint32_t>();
+        // The header's other checks come in parse(); here only what bounds the next read.
+        if (headerOk && (manifestOffset < kHeaderSize || manifestSize > kMaxManifestBytes ||
+                         manifestOffset > kHeaderSize + kMaxManifestBytes ||
+                         manifestOffset + manifestSize > fileSize))
+            return fail(ErrorCode::BadFormat, "manifest range lies outside the file", name);
+        Result<PackReader> parsed = fail(ErrorCode::Checksum, "header checksum mismatch", name);
+        if (headerOk) {
+            const std::uint64_t restSize = manifestOffset + manifestSize - kHeaderSize;
+            auto rest = readNow(*source, kHeaderSize, restSize, timeoutS);
+            if (!rest) return tl::unexpected(rest.error());
+            auto storage = std::make_unique<Storage>();
+            storage->owned = std::move(*header);
+            storage->owned.insert(storage->owned.end(), rest->begin(), rest->end());
+            storage->source = source;
+            storage->declared = fileSize;
+            parsed = parse(std::move(storage), name);
+            if (!parsed && parsed.error().code == ErrorCode::Checksum)
+                source->discard(kHeaderSize, restSize);
+        }
+        if (parsed || parsed.error().code != ErrorCode::Checksum || attempt == 2) return parsed;
+        source->discard(0, kHeaderSize);
+    }
 }
 
 } // namespace loamap::pack

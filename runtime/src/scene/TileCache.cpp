@@ -19,8 +19,8 @@ std::int8_t packNormal(float v) {
 // `bytes`: a streamed tile's, checked by fetchTile; empty: the pack's own, from memory.
 Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index,
                            const std::vector<std::uint8_t> &bytes) {
-    auto blob = pack.streamed() ? Result<std::span<const std::uint8_t>>(bytes)
-                                : pack.tileBlob(index);
+    auto blob =
+        pack.streamed() ? Result<std::span<const std::uint8_t>>(bytes) : pack.tileBlob(index);
     if (!blob) return tl::unexpected(blob.error());
     auto mesh = decodeTile(*blob);
     if (!mesh) {

@@ -32,9 +32,7 @@ class ByteSource {
     virtual void read(std::uint64_t offset, std::uint64_t length, Done done) = 0;
     /** The bytes a read of this range gave failed their checksum: any copy the source keeps
      *  of them (a disk cache) is dropped, so that the next read fetches them anew. */
-    virtual void discard(std::uint64_t offset, std::uint64_t length) {
-        (void)offset, (void)length;
-    }
+    virtual void discard(std::uint64_t offset, std::uint64_t length) { (void)offset, (void)length; }
 };
 
 } // namespace loamap::pack
