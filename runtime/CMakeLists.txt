@@ -12,6 +12,7 @@ add_library(loamap_format
     src/pack/ContentColumns.cpp
     src/pack/LabelColumns.cpp
     src/pack/PackReader.cpp
+    src/pack/PackSource.cpp
     src/pack/PackWriter.cpp
     src/pack/Result.cpp
     src/pack/RoadColumns.cpp

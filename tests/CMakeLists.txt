@@ -52,6 +52,7 @@ add_executable(loamap_gl_tests
     render/LabelGLTest.cpp
     render/NonLinearViewGLTest.cpp
     render/SnapGLTest.cpp
+    render/StreamGLTest.cpp
     render/StyleGLTest.cpp
     render/ShadowGLTest.cpp
     render/TerrainGLTest.cpp

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // loamap-soak PACK [--frames N] [--gpu-mib M] [--cpu-mib M] [--seed S] [--width W --height H]
-// [--frame-ms MS] [--context-loss-every N] [--trim-every N]:
+// [--frame-ms MS] [--context-loss-every N] [--trim-every N], or --http URL for PACK:
 // a long random camera walk over a pack with small memory budgets; view, terrain and
 // transition modes switch every few hundred frames. Prints one JSON object (peak and final
 // RSS, tiles evicted and re-decoded, the largest budget use) and exits non-zero when a budget
@@ -10,7 +10,8 @@
 // --context-loss-every N: every N frames the walk stops, the map settles, the GL context is
 // replaced by a new one (MapRenderer::contextLost, contextRestored) and the settled frame after
 // it must be byte-identical to the one before. --trim-every N: every N frames the caches are
-// trimmed (to a half, a quarter, nothing, in turn); the frames after refill.
+// trimmed (to a half, a quarter, nothing, in turn); the frames after refill. --http URL (or a URL
+// as PACK): the pack streamed over HTTP range requests (tools/common/HttpSource.h).
 #include "common/Headless.h"
 #include "common/HttpSource.h"
 
@@ -42,11 +43,13 @@ double rssMiB() {
 Result<int> run(int argc, char **argv) {
     auto args = tools::Args::parse(argc, argv,
                                    {"frames", "gpu-mib", "cpu-mib", "seed", "width", "height",
-                                    "frame-ms", "context-loss-every", "trim-every"},
+                                    "frame-ms", "context-loss-every", "trim-every", "http"},
                                    {});
     if (!args) return tl::unexpected(args.error());
-    if (args->positionals().size() != 1)
-        return fail(ErrorCode::InvalidArgument, "usage: loamap-soak PACK [options]");
+    if (args->positionals().size() != (args->has("http") ? 0u : 1u))
+        return fail(ErrorCode::InvalidArgument, "usage: loamap-soak (PACK | --http URL) [options]");
+    const std::string input = args->get("http").value_or(
+        args->positionals().empty() ? std::string() : args->positionals()[0]);
     const auto frames = args->integer("frames", 10000), gpuMiB = args->integer("gpu-mib", 16),
                cpuMiB = args->integer("cpu-mib", 8), seed = args->integer("seed", 1),
                width = args->integer("width", 320), height = args->integer("height", 240),
@@ -61,7 +64,7 @@ Result<int> run(int argc, char **argv) {
     if (*lossEvery < 0 || *trimEvery < 0)
         return fail(ErrorCode::InvalidArgument,
                     "--context-loss-every, --trim-every: 0 (never) or more");
-    auto reader = tools::openPack(args->positionals()[0]); // a file, or a URL over HTTP
+    auto reader = tools::openPack(input); // a file, or a URL streamed over HTTP
     if (!reader) return tl::unexpected(reader.error());
     std::shared_ptr<const pack::PackReader> pack = std::move(*reader);
     auto made = tools::Headless::forProcess(*width, *height);
