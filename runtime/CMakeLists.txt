@@ -85,6 +85,7 @@ add_library(loamap_runtime
     src/render/MapPrograms.cpp
     src/render/MapContent.cpp
     src/render/MapContext.cpp
+    src/render/MapPacks.cpp
     src/render/MapRenderer.cpp
     src/render/OptionKeys.cpp
     src/render/OptionValues.cpp

@@ -2,6 +2,7 @@
 #include "ViewArgs.h"
 
 #include <loamap/FileIo.h>
+#include <loamap/Geodesy.h>
 #include <loamap/Names.h>
 #include <loamap/StyleJson.h>
 
@@ -18,7 +19,7 @@ std::set<std::string> withViewOptions(std::set<std::string> v) {
               "gamma",         "terrain-style",  "gamma-mode",    "lens",        "index-every",
               "terrain-error", "drape",          "lod-reference", "lens-cut",    "corridor-m",
               "corridor",      "labels",         "label-size",    "pixel-ratio", "pois",
-              "style",         "choremes",       "cages",         "depth-cues"});
+              "style",         "choremes",       "cages",         "depth-cues",  "center"});
     return v;
 }
 
@@ -82,6 +83,18 @@ Result<View> parseView(const Args &args, const pack::Manifest *m) {
         auto xy = args.numbers("look-at", 2);
         if (!xy) return tl::unexpected(xy.error());
         target = glm::dvec3((*xy)[0], (*xy)[1], 0.0);
+    }
+    if (args.has("center")) { // geodetic: the same point for any set of packs
+        if (args.has("look-at"))
+            return fail(ErrorCode::InvalidArgument, "--center and --look-at: one of them");
+        auto ll = args.numbers("center", 2);
+        if (!ll) return tl::unexpected(ll.error());
+        if (!(std::abs((*ll)[0]) <= 90.0) || !(std::abs((*ll)[1]) <= 180.0))
+            return fail(ErrorCode::InvalidArgument, "--center LAT,LON: -90..90, -180..180 degrees");
+        if (!m) return fail(ErrorCode::InvalidArgument, "--center needs a pack");
+        const glm::dvec3 p = geodeticToEnu(m->origin.latDeg, m->origin.lonDeg, m->origin.heightM,
+                                           (*ll)[0], (*ll)[1], m->origin.heightM);
+        target = glm::dvec3(p.x, p.y, 0.0);
     }
     auto distance = args.number("distance", frameDistance);
     auto pitch = args.number("pitch", m ? 50.0 : 35.0);

@@ -30,8 +30,9 @@ using loamap::testing::inspect;
 namespace {
 
 constexpr const char *kUsage =
-    "usage: loamap-render (PACK.loapack | URL | box) -o out.png [--width W] [--height H]\n"
-    "         [--look-at X,Y] [--distance M] [--pitch DEG] [--heading DEG]\n"
+    "usage: loamap-render (PACK.loapack | URL | box) [PACK ...] -o out.png [--width W]\n"
+    "         [--height H] [--look-at X,Y | --center LAT,LON] [--distance M] [--pitch DEG]\n"
+    "         [--heading DEG]\n"
     "         [--transition alpha|vertical] [--snap] [--colour-by-height] [--loa N]\n"
     "         [--landmarks on|off] [--d-start M] [--max-landmarks N] [--breathing B]\n"
     "         [--clip-blocks on|off] [--cages on|off] [--view perspective|birdseye|pedestrian]\n"
@@ -55,6 +56,9 @@ constexpr const char *kUsage =
     "  X,Y are local metres (x east, y north) as in loamap-inspect --json; --distance is metres\n"
     "  from the camera to the look-at point; --pitch 0 = horizontal, 90 = straight down;\n"
     "  --heading 0 = north, clockwise. Defaults frame the whole pack.\n"
+    "  PACK ...    more packs shown with the first in one frame (neighbouring regions made\n"
+    "              with loamap-pack --bbox); X,Y and routes are in the first one's frame\n"
+    "  --center LAT,LON  the look-at point in degrees: the same for any set of packs\n"
     "  URL         http://.../x.loapack: streamed, the manifest first, then the tiles the\n"
     "              view needs by HTTP range requests (LOAMAP_HTTP_CACHE, _ATTEMPTS, _TIMEOUT_S)\n"
     "  --settled   draw until the map is at rest (landmarks and labels still), not only\n"
@@ -272,9 +276,9 @@ Result<int> run(int argc, char **argv) {
         std::fputs(tools::styleMarkdown().c_str(), stdout);
         return 0;
     }
-    if (args->positionals().size() != 1)
+    if (args->positionals().empty())
         return fail(ErrorCode::InvalidArgument,
-                    "expected one pack or built-in scene\n" + std::string(kUsage));
+                    "expected a pack (or several) or a built-in scene\n" + std::string(kUsage));
     auto output = args->get("output");
     if (!output || output->empty()) return fail(ErrorCode::InvalidArgument, "missing -o out.png");
     const std::string &input = args->positionals()[0];
@@ -285,6 +289,14 @@ Result<int> run(int argc, char **argv) {
         auto r = tools::openPack(input); // a file, or a URL streamed over HTTP
         if (!r) return tl::unexpected(r.error());
         pack = std::move(*r);
+    }
+    // More packs: shown with the first in one frame (neighbouring regions).
+    std::vector<std::shared_ptr<const pack::PackReader>> more;
+    for (std::size_t i = 1; i < args->positionals().size(); ++i) {
+        if (!pack) return fail(ErrorCode::InvalidArgument, "a built-in scene takes no packs");
+        auto r = tools::openPack(args->positionals()[i]);
+        if (!r) return tl::unexpected(r.error());
+        more.push_back(std::move(*r));
     }
     std::optional<Route> route;
     for (const char *name : {"route", "route-from", "route-to", "detail-lens", "camera-lens",
@@ -318,6 +330,8 @@ Result<int> run(int argc, char **argv) {
         auto m = MapRenderer::create(pack, view->options);
         if (!m) return tl::unexpected(m.error());
         map = std::move(*m);
+        for (auto &p : more)
+            if (auto added = map->addPack(p); !added) return tl::unexpected(added.error());
         if (auto ok = tools::applyRouteAndLenses(*args, route, *map); !ok)
             return tl::unexpected(ok.error());
         auto followed =

@@ -30,7 +30,8 @@ using namespace loamap;
 namespace {
 
 constexpr const char *kUsage =
-    "usage: loamap-view PACK.loapack [--headless --script FILE [--dump DIR] [--stats FILE]]\n"
+    "usage: loamap-view PACK.loapack [PACK ...] [--headless --script FILE [--dump DIR] [--stats "
+    "FILE]]\n"
     "         [--kiosk] [--fullscreen] [--hud] [--idle-tour S] [--home-after S]\n"
     "         [--tour-leg S] [--tour-dwell S] [--trace FILE.gpx [--trace-speed X]]\n"
     "         [--follow off|north-up|course-up] [route options of loamap-render: --route FILE\n"
@@ -85,7 +86,7 @@ Result<int> run(int argc, char **argv) {
                                    tools::withRouteFlags(tools::withViewFlags(
                                        {"headless", "kiosk", "fullscreen", "hud", "help"})));
     if (!args) return tl::unexpected(args.error());
-    if (args->has("help") || args->positionals().size() != 1) {
+    if (args->has("help") || args->positionals().empty()) {
         std::fputs(kUsage, args->has("help") ? stdout : stderr);
         return args->has("help") ? 0 : 2;
     }
@@ -134,6 +135,11 @@ Result<int> run(int argc, char **argv) {
     if (!view) return failShown(view.error());
     auto map = MapRenderer::create(packPtr, view->options);
     if (!map) return failShown(map.error());
+    for (std::size_t i = 1; i < args->positionals().size(); ++i) { // neighbouring regions
+        auto more = tools::openPack(args->positionals()[i]);
+        if (!more) return failShown(more.error());
+        if (auto added = (*map)->addPack(*more); !added) return failShown(added.error());
+    }
     (*map)->setTileErrorCallback([&](std::uint32_t tile, const Error &e) {
         std::fprintf(stderr, "loamap-view: warning: tile %u skipped: %s\n", tile,
                      e.describe().c_str());

@@ -23,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <numeric>
 
 namespace loamap::prep {
 
@@ -347,10 +348,12 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
             collector.buildingCandidates - assembled;
     for (auto &rb : collector.buildings) {
         if (settings.bboxDeg) {
-            bool any = false;
-            for (const auto &ll : rb.parts.front().outer.lonLat)
-                any = any || insideBbox(*settings.bboxDeg, ll);
-            if (!any) {
+            // In the half-open box holding its vertex mean: adjacent boxes share none, lose none.
+            const auto &ring = rb.parts.front().outer.lonLat;
+            const auto &bb = *settings.bboxDeg;
+            const glm::dvec2 c = std::accumulate(ring.begin(), ring.end(), glm::dvec2(0.0)) /
+                                 double(std::max<std::size_t>(ring.size(), 1));
+            if (ring.empty() || !(c.x >= bb[0] && c.x < bb[2] && c.y >= bb[1] && c.y < bb[3])) {
                 out.stats.skipped["buildings outside the bbox"]++;
                 continue;
             }

@@ -114,6 +114,18 @@ class MapRenderer {
      *  correct and refill what they need. Render thread (it frees GL objects). */
     void trimMemory(double keep);
 
+    /** Shows `pack` with this renderer's in the same frame (a neighbouring region, say): its
+     *  own renderer drawn from this camera carried into its local frame, sharing the depth
+     *  buffer; this renderer's pack stays the frame of reference (camera, route, lenses,
+     *  markers, picks). Returns an id for removePack. The options set later apply to every
+     *  pack. */
+    Result<std::uint32_t> addPack(std::shared_ptr<const pack::PackReader> pack);
+    /** False for an id addPack did not give (or given and removed). */
+    bool removePack(std::uint32_t id);
+    /** The packs shown: this renderer's first, then those added, in order. */
+    std::size_t packCount() const noexcept;
+    std::vector<std::shared_ptr<const pack::PackReader>> packs() const;
+
     /** Render on demand: true when the camera, the options, the route or a lens changed since
      *  the last render(), or that frame was not settled (tiles loading, a view switch, snap,
      *  label fade or landmark displacement in progress). An idle map needs no frames. */

@@ -315,6 +315,15 @@ loamap_status loamap_set_camera_limits(loamap_renderer *r, double min_distance_m
 /** Draws one frame into the bound framebuffer. *complete (may be NULL) is 1 when every
  *  needed tile was drawn; keep calling render while it is 0 (tiles stream in). */
 loamap_status loamap_render(loamap_renderer *r, int width, int height, int *complete);
+/** Shows `pack` with the renderer's own in the same frame (a neighbouring region, made with
+ *  `loamap-pack --bbox` on the next box of the same input): drawn from the same camera in its
+ *  own local frame. The renderer's first pack stays the frame of reference (camera in local
+ *  metres, routes, markers, lenses, picks). *id (may be NULL) is for loamap_remove_pack; the
+ *  renderer keeps the pack, its handle may be destroyed. */
+loamap_status loamap_add_pack(loamap_renderer *r, const loamap_pack *pack, uint32_t *id);
+/** Stops showing a pack loamap_add_pack added (LOAMAP_ERROR_INVALID_ARGUMENT for another id). */
+loamap_status loamap_remove_pack(loamap_renderer *r, uint32_t id);
+
 /** The GL context is gone: forgets every GL object without calling GL (the camera, route,
  *  markers, lenses, options and navigation stay). Until loamap_context_restored, loamap_render
  *  fails (LOAMAP_ERROR_ENVIRONMENT), loamap_update and loamap_needs_frame return 0 and picks

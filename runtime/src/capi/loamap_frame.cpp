@@ -195,6 +195,23 @@ loamap_status loamap_set_camera_limits(loamap_renderer *r, double min_distance_m
     });
 }
 
+loamap_status loamap_add_pack(loamap_renderer *r, const loamap_pack *pack, uint32_t *id) {
+    if (!r || !pack) return invalid("NULL argument");
+    return guarded([&] {
+        auto added = r->map->addPack(pack->reader);
+        if (!added) return failWith(added.error());
+        if (id) *id = *added;
+        return LOAMAP_OK;
+    });
+}
+
+loamap_status loamap_remove_pack(loamap_renderer *r, uint32_t id) {
+    if (!r) return invalid("renderer is NULL");
+    return guarded([&] {
+        return r->map->removePack(id) ? LOAMAP_OK : invalid("no pack was added with this id");
+    });
+}
+
 loamap_status loamap_context_lost(loamap_renderer *r) {
     if (!r) return invalid("renderer is NULL");
     return guarded([&] {

@@ -23,6 +23,12 @@ void beginOpaqueFrame(int width, int height, const float c[4]) {
     glClearColor(c[0], c[1], c[2], c[3]);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    continueOpaqueFrame(width, height);
+}
+
+void continueOpaqueFrame(int width, int height) {
+    glViewport(0, 0, width, height);
+    glDepthMask(GL_TRUE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glEnable(GL_CULL_FACE);

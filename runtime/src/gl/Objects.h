@@ -41,6 +41,9 @@ struct ProgramDeleter {
 /** Sets the viewport, clears colour (to `clear`) and depth, and sets the opaque-pass state:
  *  depth test LEQUAL with writes, back faces culled, no blending. */
 void beginOpaqueFrame(int width, int height, const float clear[4]);
+/** The opaque-pass state of beginOpaqueFrame and its viewport, without clearing: a frame that
+ *  another draw began. */
+void continueOpaqueFrame(int width, int height);
 template <typename Vec4> void beginOpaqueFrame(int width, int height, const Vec4 &clear) {
     const float c[4] = {clear[0], clear[1], clear[2], clear[3]};
     beginOpaqueFrame(width, height, c);

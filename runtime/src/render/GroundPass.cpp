@@ -81,6 +81,7 @@ GroundPass::GroundPass(const std::array<double, 4> &boundsM,
     }
     GroundGrid g = groundGrid(boundsM, groundCells(boundsM));
     const GroundGrid beyond = groundBeyond(boundsM);
+    mInside = GLsizei(g.indices.size());
     const auto base = std::uint32_t(g.positions.size());
     g.positions.insert(g.positions.end(), beyond.positions.begin(), beyond.positions.end());
     for (std::uint32_t k : beyond.indices)
@@ -90,7 +91,7 @@ GroundPass::GroundPass(const std::array<double, 4> &boundsM,
 }
 
 std::uint64_t GroundPass::draw(const gl::Program &program, const glm::vec4 &colour,
-                               const glm::vec4 &water, const glm::vec4 &horizon) const {
+                               const glm::vec4 &water, const glm::vec4 &horizon, Part part) const {
     if (mMesh.indexCount == 0) return 0;
     program.use();
     program.set("u_colour", colour);
@@ -101,9 +102,13 @@ std::uint64_t GroundPass::draw(const gl::Program &program, const glm::vec4 &colo
                                       float(mBounds[3])));
     program.set("u_fadeM", float(groundFadeM(mBounds)));
     gl::setPassState(gl::PassState::Background);
-    gl::drawTriangles(mMesh.vao, mMesh.indexCount);
+    const GLsizei first = part == Part::Beyond ? mInside : 0;
+    const GLsizei count = (part == Part::Inside ? mInside : mMesh.indexCount) - first;
+    mMesh.vao.bind();
+    gl::drawBoundRange(count, std::size_t(first));
+    gl::unbindVertexArray();
     gl::setPassState(gl::PassState::Opaque);
-    return std::uint64_t(mMesh.indexCount / 3);
+    return std::uint64_t(count / 3);
 }
 
 } // namespace loamap

@@ -43,14 +43,18 @@ class GroundPass {
     /** Draws the grid with `program` (ground.vert/frag) in `colour` over the extent, fading
      *  beyond it into `horizon` (so the map never shows the edge of its world); frame and bend
      *  blocks are bound by the caller. Returns the triangles drawn. */
+    /** The grid over the extent, the land beyond it, or both. Several packs in one frame draw
+     *  every pack's land beyond first, then every grid over it. */
+    enum class Part { All, Inside, Beyond };
     std::uint64_t draw(const gl::Program &program, const glm::vec4 &colour, const glm::vec4 &water,
-                       const glm::vec4 &horizon) const;
+                       const glm::vec4 &horizon, Part part = Part::All) const;
 
     /** Samples of the edge the shader reads (u_edge: kEdgeSamples, four to a vec4). */
     static constexpr int kEdgeSamples = 128;
 
   private:
     gl::Mesh mMesh;
+    GLsizei mInside = 0; // the indices of the grid over the extent (the rest: beyond it)
     std::array<double, 4> mBounds;
     std::array<glm::vec4, kEdgeSamples / 4> mEdge{};
 };

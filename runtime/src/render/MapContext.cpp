@@ -64,6 +64,7 @@ void MapRenderer::Impl::trimMemory(double keep) {
 
 void MapRenderer::contextLost() {
     if (mImpl->contextLost) return;
+    mImpl->forEachLayer([](MapRenderer &l) { l.contextLost(); });
     mImpl->forgetGl();
     mImpl->contextLost = true;
 }
@@ -71,6 +72,8 @@ void MapRenderer::contextLost() {
 Result<void> MapRenderer::contextRestored() {
     if (!mImpl->contextLost) return {};
     if (auto built = mImpl->buildGl(); !built) return built;
+    for (Impl::Layer &l : mImpl->layers)
+        if (auto ok = l.map->contextRestored(); !ok) return ok;
     mImpl->contextLost = false;
     mImpl->dirty = true;
     return {};
@@ -79,6 +82,7 @@ Result<void> MapRenderer::contextRestored() {
 bool MapRenderer::isContextLost() const noexcept { return mImpl->contextLost; }
 
 void MapRenderer::trimMemory(double keep) {
+    mImpl->forEachLayer([&](MapRenderer &l) { l.trimMemory(keep); });
     if (mImpl->contextLost) {
         const gl::ContextLostScope gone; // nothing on the GPU to free: the CPU caches only
         mImpl->trimMemory(keep);

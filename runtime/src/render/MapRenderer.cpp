@@ -85,6 +85,8 @@ Result<void> MapRenderer::setOptions(const MapOptions &o) {
                               o.route.corridorPriority != d.options.route.corridorPriority;
     d.options = o;
     d.dirty = true, ++d.inputsVersion;
+    for (Impl::Layer &l : d.layers)
+        if (auto ok = l.map->setOptions(Impl::layerOptions(o)); !ok) return ok;
     d.cache->setBudgets(o.streaming.gpuBudgetBytes, o.streaming.cpuBudgetBytes);
     d.refreshLandmarks();
     if (routeChanged) return d.route.refreshLenses(o.route, *d.lenses);
@@ -180,6 +182,7 @@ void MapRenderer::update(const Camera &camera, double timeS) {
     mImpl->appTimeS = timeS;
 }
 void MapRenderer::setTileErrorCallback(TileErrorCallback cb) {
+    mImpl->forEachLayer([&](MapRenderer &l) { l.setTileErrorCallback(cb); });
     mImpl->cache->setErrorCallback(std::move(cb));
 }
 const pack::Manifest &MapRenderer::manifest() const noexcept { return mImpl->pack->manifest(); }
@@ -197,8 +200,9 @@ FrameStats MapRenderer::render(int width, int height) {
                                           m.width, m.height, m.anchor, m.text, m.priority,
                                           m.alwaysOnTop});
     }
-    FrameStats st = d.renderColour(width, height);
-    st.settled = d.settled(st);
+    FrameStats st =
+        d.layers.empty() ? d.renderColour(width, height) : d.renderLayers(width, height);
+    st.settled = d.settled(st) && (d.layers.empty() || d.layersSettled);
     d.lastSettled = st.settled;
     d.dirty = false;
     return st;

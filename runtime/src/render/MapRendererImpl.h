@@ -309,23 +309,48 @@ struct MapRenderer::Impl {
     PassKey passKey(const Frame &f, const std::array<double, 4> &region, int size) const;
 
     FrameStats renderColour(int width, int height) {
+        Frame f = renderScene(width, height, true, true);
+        renderOverlay(f, width, height);
+        LOAMAP_GL_CHECK("MapRenderer::render");
+        return f.stats;
+    }
+
+    // The frame's 3D part: the passes it needs first (drape, sun's map), then sky, ground,
+    // terrain, city and roads. `first`: this pack begins the frame (clears it, draws the sky);
+    // `beyond`: the land beyond the pack's extent too (not when other packs share the frame).
+    Frame renderScene(int width, int height, bool first, bool beyond) {
+        Frame f = beginScene(width, height, first);
+        drawGround(f, beyond ? GroundPass::Part::All : GroundPass::Part::Inside);
+        drawSceneBody(f, height);
+        return f;
+    }
+    // The passes before the frame's (drape, sun's map), the view's blocks bound; the frame
+    // begun (`first`: cleared, the sky drawn) or continued.
+    Frame beginScene(int width, int height, bool first) {
         Frame f = prepare(width, height, true);
-        const bool draping = options.terrain.drape &&
-                             options.terrain.mode == TerrainMode::Stepped && !f.terrain.empty() &&
-                             !f.city.empty(); // terrain alone: nothing to drape
+        draping = options.terrain.drape && options.terrain.mode == TerrainMode::Stepped &&
+                  !f.terrain.empty() && !f.city.empty(); // terrain alone: nothing to drape
         if (draping) renderDrape(f, width, height);
         renderShadows(f, width, height);
         bindViewFrame(f, width, height);
-        gl::beginOpaqueFrame(width, height, options.style.clearColor);
-        drawSky(f.bend, width, height);
-        if (ground && options.style.ground) {
-            const std::uint64_t n = ground->draw(
-                programs.ground, options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
-                options.style.kindColours[std::size_t(pack::FeatureKind::Water)],
-                options.style.clearColor);
-            f.stats.drawCalls++;
-            f.stats.triangles += n;
+        if (first) {
+            gl::beginOpaqueFrame(width, height, options.style.clearColor);
+            drawSky(f.bend, width, height);
+        } else {
+            gl::continueOpaqueFrame(width, height);
         }
+        return f;
+    }
+    // The flat ground of a pack without terrain (painted first: no depth).
+    void drawGround(Frame &f, GroundPass::Part part) {
+        if (!ground || !options.style.ground) return;
+        f.stats.triangles += ground->draw(
+            programs.ground, options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
+            options.style.kindColours[std::size_t(pack::FeatureKind::Water)],
+            options.style.clearColor, part);
+        f.stats.drawCalls++;
+    }
+    void drawSceneBody(Frame &f, int height) {
         terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                          options.style, f.stats, draping ? &drape : nullptr);
         drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa,
@@ -338,6 +363,11 @@ struct MapRenderer::Impl {
             f.stats.triangles += roadLines.draw(programs.roadLines, camera, height, options.style);
             f.stats.drawCalls++;
         }
+    }
+
+    // What is drawn over the scene (every pack's scene, when several share the frame): the
+    // route, the user's position, labels and markers.
+    void renderOverlay(Frame &f, int width, int height) {
         if (!route.pass().empty()) {
             const RouteProgress progress = routeTrack.progress();
             const float schematic =
@@ -362,8 +392,26 @@ struct MapRenderer::Impl {
         labels->draw(programs.label, programs.marker, camera, f.bend, width, height, options.labels,
                      appTimeS, landmarks.active(), terrainPass.contourAnchors(),
                      {markerCandidates, true}, f.stats); // last, in screen space
-        LOAMAP_GL_CHECK("MapRenderer::render");
-        return f.stats;
+    }
+    bool draping = false; // this frame's: stepped terrain painted from the drape texture
+
+    // Other packs shown with this one (render/MapPacks.cpp): each drawn by a renderer of its
+    // own from this camera carried into its local frame.
+    struct Layer {
+        std::uint32_t id = 0;
+        std::unique_ptr<MapRenderer> map;
+    };
+    std::vector<Layer> layers;
+    std::uint32_t nextLayerId = 1;
+    // This pack's local metres to a layer's (through the geodetic position: exact, whatever
+    // the distance between their origins).
+    glm::dvec3 toLayer(const pack::Manifest &layer, glm::dvec3 p) const;
+    FrameStats renderLayers(int width, int height);
+    bool layersSettled = true; // every other pack's last frame was settled
+    void forEachLayer(const std::function<void(MapRenderer &)> &f);
+    static MapOptions layerOptions(MapOptions o) {
+        o.labels.attribution = false; // the frame's corner is the first pack's
+        return o;
     }
 
     // Whether the frame just drawn is the last one needed while nothing changes: every tile
