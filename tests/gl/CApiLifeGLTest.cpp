@@ -11,7 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
 #include <future>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -25,7 +27,10 @@ bool drawUntilRest(loamap::tools::Headless &h, loamap_renderer *r) {
     h.context.bindTarget();
     for (int i = 0; i < 3000; ++i) {
         if (!loamap_update(r, 1.0 / 60.0)) return true;
-        if (loamap_render_frame(r, nullptr) != LOAMAP_OK) return false;
+        if (loamap_render_frame(r, nullptr) != LOAMAP_OK) {
+            ADD_FAILURE() << loamap_last_error();
+            return false;
+        }
         std::this_thread::sleep_for(std::chrono::milliseconds(1)); // tiles decode on a worker
     }
     return false;
@@ -117,4 +122,105 @@ TEST(CApiLifeGLTest, ThreadRulesAsDocumented) {
     }
     loamap_renderer_destroy(r);
     loamap_pack_destroy(pack);
+}
+
+// Several packs through the C API: a second pack shown with the first (here the sample again,
+// at its own place: the same picture drawn twice over itself), removed by its id.
+TEST(CApiLifeGLTest, PacksAreAddedAndRemovedById) {
+    loamap::tools::Headless *h = loamap::test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    loamap_renderer *r = loamap::test::sampleRenderer();
+    ASSERT_NE(r, nullptr);
+    loamap_pack *pack = nullptr;
+    ASSERT_EQ(loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack), LOAMAP_OK);
+    ASSERT_EQ(loamap_resize(r, W, H, 1.0), LOAMAP_OK);
+    ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 900, 45, 20), LOAMAP_OK);
+    ASSERT_TRUE(drawUntilRest(*h, r));
+    const std::vector<std::uint8_t> alone = h->context.readRgba();
+    EXPECT_EQ(loamap_add_pack(nullptr, pack, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_add_pack(r, nullptr, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
+    std::uint32_t id = 0;
+    ASSERT_EQ(loamap_add_pack(r, pack, &id), LOAMAP_OK) << loamap_last_error();
+    loamap_pack_destroy(pack); // the renderer keeps it
+    EXPECT_NE(id, 0u);
+    EXPECT_EQ(loamap_needs_frame(r), 1);
+    ASSERT_TRUE(drawUntilRest(*h, r));
+    // The same city over itself: every surface drawn twice at the same depth (LEQUAL), so the
+    // picture is the one pack's but for where the labels of the two are both placed.
+    const std::vector<std::uint8_t> twice = h->context.readRgba();
+    int differing = 0;
+    for (std::size_t i = 0; i < alone.size(); i += 4)
+        differing += alone[i] != twice[i] || alone[i + 1] != twice[i + 1];
+    EXPECT_LT(differing, int(alone.size() / 4 / 10));
+    EXPECT_EQ(loamap_remove_pack(r, id + 1), LOAMAP_ERROR_INVALID_ARGUMENT);
+    ASSERT_EQ(loamap_remove_pack(r, id), LOAMAP_OK);
+    EXPECT_EQ(loamap_remove_pack(r, id), LOAMAP_ERROR_INVALID_ARGUMENT);
+    ASSERT_TRUE(drawUntilRest(*h, r));
+    EXPECT_EQ(h->context.readRgba(), alone);
+    loamap_renderer_destroy(r);
+}
+
+namespace {
+
+// An app's I/O for loamap_pack_open_stream: the sample's bytes, each read answered on a thread
+// of its own (as a network callback would be); `failEvery` > 0 fails every n-th read.
+struct AppIo {
+    std::vector<std::uint8_t> bytes;
+    std::mutex mutex;
+    std::vector<std::thread> threads;
+    int reads = 0, failEvery = 0;
+    ~AppIo() {
+        for (std::thread &t : threads)
+            t.join();
+    }
+    static void read(void *user, uint64_t offset, uint64_t length, loamap_read *req) {
+        auto *io = static_cast<AppIo *>(user);
+        std::lock_guard lock(io->mutex);
+        const bool fails = io->failEvery > 0 && ++io->reads % io->failEvery == 0;
+        io->threads.emplace_back([io, offset, length, req, fails] {
+            if (fails || offset + length > io->bytes.size())
+                return loamap_read_done(req, LOAMAP_ERROR_IO, nullptr, 0, "HTTP 503 from the app");
+            loamap_read_done(req, LOAMAP_OK, io->bytes.data() + offset, std::size_t(length),
+                             nullptr);
+        });
+    }
+};
+
+} // namespace
+
+TEST(CApiLifeGLTest, APackStreamedThroughTheAppsReadsDrawsAsTheFile) {
+    loamap::tools::Headless *h = loamap::test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    AppIo io;
+    std::ifstream in(LOAMAP_SAMPLE_PACK, std::ios::binary);
+    io.bytes.assign(std::istreambuf_iterator<char>(in), {});
+    loamap_pack *pack = nullptr;
+    EXPECT_EQ(loamap_pack_open_stream(nullptr, &io, "x", 5.0, &pack),
+              LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_pack_open_stream(AppIo::read, &io, "x", 0.0, &pack),
+              LOAMAP_ERROR_INVALID_ARGUMENT);
+    ASSERT_EQ(loamap_pack_open_stream(AppIo::read, &io, "app://sample", 5.0, &pack), LOAMAP_OK)
+        << loamap_last_error();
+    loamap_renderer *streamed = nullptr;
+    ASSERT_EQ(loamap_renderer_create(pack, &streamed), LOAMAP_OK);
+    loamap_pack_destroy(pack);
+    loamap_renderer *local = loamap::test::sampleRenderer();
+    ASSERT_NE(local, nullptr);
+    for (loamap_renderer *r : {local, streamed}) {
+        ASSERT_EQ(loamap_resize(r, W, H, 1.0), LOAMAP_OK);
+        ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 900, 45, 20), LOAMAP_OK);
+    }
+    ASSERT_TRUE(drawUntilRest(*h, local));
+    const std::vector<std::uint8_t> want = h->context.readRgba();
+    ASSERT_TRUE(drawUntilRest(*h, streamed));
+    EXPECT_EQ(h->context.readRgba(), want);
+    loamap_renderer_destroy(local);
+    loamap_renderer_destroy(streamed);
+    // A failing read while opening is a clear error naming the app's source.
+    AppIo failing;
+    failing.bytes = io.bytes, failing.failEvery = 1;
+    EXPECT_EQ(loamap_pack_open_stream(AppIo::read, &failing, "app://down", 5.0, &pack),
+              LOAMAP_ERROR_IO);
+    EXPECT_NE(std::string(loamap_last_error()).find("HTTP 503 from the app"), std::string::npos)
+        << loamap_last_error();
 }

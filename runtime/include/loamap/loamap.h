@@ -63,6 +63,22 @@ const char *loamap_last_error(void);
 /** The library's version, "MAJOR.MINOR.PATCH". */
 const char *loamap_version(void);
 
+/** A pack streamed through the app's own I/O (HTTP, an asset store): the runtime asks for byte
+ *  ranges and checks every one it uses (the manifest's and each tile's CRC-32); it has no
+ *  network code of its own. The app answers each read once, now or later, on any thread,
+ *  through loamap_read_done. */
+typedef struct loamap_read loamap_read;
+typedef void (*loamap_read_fn)(void *user, uint64_t offset, uint64_t length, loamap_read *read);
+/** Answers a read: LOAMAP_OK with exactly the `size` == length bytes asked for (copied), or a
+ *  failure status and a message (may be NULL), final for this read: retries are the app's. */
+void loamap_read_done(loamap_read *read, loamap_status status, const uint8_t *bytes, size_t size,
+                      const char *message);
+/** Opens a pack through `read`: the header and the manifest now (waiting at most `timeout_s`
+ *  for each), the tiles when frames need them. `user` goes to every read and must outlive the
+ *  pack and its renderers; `name` (may be NULL) is used in messages. */
+loamap_status loamap_pack_open_stream(loamap_read_fn read, void *user, const char *name,
+                                      double timeout_s, loamap_pack **out);
+
 /** Opens and validates a pack. *out receives the handle (NULL on failure). */
 loamap_status loamap_pack_open(const char *path, loamap_pack **out);
 /** Maps `length` bytes at `offset` of the open file `fd` as a pack: Android keeps the pack
