@@ -1,5 +1,6 @@
 #version 300 es
-// Id pass for picking: RGB = the 24-bit feature id (R the high byte), A = 1. Translucent
+// Id pass for picking: RGB = the 24-bit feature id (R the high byte), A = (255 - the pack's
+// place among the frame's packs) / 255 (the first pack: 1; nothing drawn: 0). Translucent
 // fragments below half contribution are skipped, so the id buffer shows the dominant LOA.
 precision highp float;
 precision highp int;
@@ -14,6 +15,7 @@ flat in uint v_featureId;
 flat in int v_kind;
 flat in float v_clipCandidate;
 flat in vec3 v_lens;
+uniform int u_idPack; // the pack's place among the frame's packs (0: the first)
 out vec4 o_id;
 
 void main() {
@@ -23,5 +25,6 @@ void main() {
     if (alpha < 0.5) discard;
     if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
     uint id = v_featureId;
-    o_id = vec4(float((id >> 16) & 255u), float((id >> 8) & 255u), float(id & 255u), 255.0) / 255.0;
+    o_id = vec4(float((id >> 16) & 255u), float((id >> 8) & 255u), float(id & 255u),
+                float(255 - u_idPack)) / 255.0;
 }

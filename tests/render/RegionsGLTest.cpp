@@ -100,6 +100,23 @@ TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
         test::saveOutput("regions_whole_" + std::to_string(int(distance)), {W, H, a});
         test::saveOutput("regions_two_" + std::to_string(int(distance)), {W, H, b});
     }
+    // Picks name the pack drawn under the pixel: across the frame both packs' buildings are hit,
+    // and each hit's record is the building of that OSM id in that pack.
+    std::set<std::uint32_t> packsHit;
+    for (int y = H / 4; y < H; y += H / 8)
+        for (int x = W / 8; x < W; x += W / 8) {
+            const Hit hit = (*two)->hit(x, y, W, H);
+            if (hit.kind != HitKind::Feature) continue;
+            packsHit.insert(hit.pack);
+            const auto info = (*two)->featureInfo(hit.id, hit.pack);
+            ASSERT_TRUE(info) << "pack " << hit.pack << " id " << hit.id;
+            if (info->kind == "building") {
+                EXPECT_TRUE((hit.pack == 0 ? w : e).count(info->osmId)) << info->osmId;
+            }
+        }
+    EXPECT_EQ(packsHit, (std::set<std::uint32_t>{0, 1}));
+    EXPECT_FALSE((*two)->featureInfo(1, 2));
+
     // Without the east pack the frame loses what stands east of the cut.
     const std::vector<std::uint8_t> both2 = h->context.readRgba();
     ASSERT_TRUE((*two)->removePack(1));

@@ -38,6 +38,8 @@ enum class HitKind : std::uint8_t { None = 0, Feature = 1, Marker = 2, Poi = 3, 
 struct Hit {
     HitKind kind = HitKind::None;
     std::uint32_t id = 0; ///< feature id, marker id or POI index (loamap-inspect --pois)
+    /** A feature's pack: its place in MapRenderer::packs() (0: the renderer's first). */
+    std::uint32_t pack = 0;
 };
 
 /** What the pack says of a feature. */

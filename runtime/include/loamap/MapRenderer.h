@@ -143,17 +143,19 @@ class MapRenderer {
     /** Feature id under pixel (x right, y down from the top), 0 = nothing; kPickLocation where
      *  the user's position is drawn (within half its size of its point). Renders the id pass
      *  for the current camera into an internal framebuffer. Changes no animation state: the
-     *  landmarks keep the selection and displacement of the last rendered frame. */
+     *  landmarks keep the selection and displacement of the last rendered frame. With several
+     *  packs, the id is of the pack drawn there (hit() says which). */
     std::uint32_t pick(int x, int y, int width, int height);
 
     /** What is under pixel (x, y): a marker, a POI, the user's position (as drawn in the last
      *  frame), else pick()'s feature. */
     Hit hit(int x, int y, int width, int height);
     /** The features drawn in the window rectangle [x0, x1) x [y0, y1) (pixels, y down), from
-     *  the id pass for the current camera, in ascending id order. */
+     *  the id pass for the current camera, in ascending id order (the first pack's). */
     std::vector<std::uint32_t> queryRect(int x0, int y0, int x1, int y1, int width, int height);
-    /** The pack's record of feature `id`; nothing for an unknown id. */
-    std::optional<FeatureInfo> featureInfo(std::uint32_t id) const;
+    /** The record of feature `id` of pack `pack` (its place in packs(), as Hit::pack gives it);
+     *  nothing for an unknown id or pack. */
+    std::optional<FeatureInfo> featureInfo(std::uint32_t id, std::uint32_t pack = 0) const;
     /** POI `index` of the pack (loamap-inspect --pois); nothing when out of range. */
     std::optional<PoiInfo> poiInfo(std::uint32_t index) const;
     /** The notices the pack's sources ask to be shown (drawn in the corner unless

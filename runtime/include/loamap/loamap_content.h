@@ -47,6 +47,7 @@ typedef enum loamap_hit_kind {
 typedef struct loamap_hit {
     int kind; /* a loamap_hit_kind */
     uint32_t id;
+    uint32_t pack; /* a feature's pack: 0 the renderer's first, then as loamap_add_pack added */
 } loamap_hit;
 /** What is drawn under pixel (x, y) (y down), topmost first: a marker, a POI's icon or name (as
  *  the last frame drew them), the user's position, else the feature of the id pass (as

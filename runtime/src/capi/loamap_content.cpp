@@ -70,7 +70,7 @@ loamap_status loamap_pick_hit(loamap_renderer *r, int x, int y, int width, int h
     if (width <= 0 || height <= 0) return invalid("viewport size must be positive");
     return guarded([&] {
         const loamap::Hit h = r->map->hit(x, y, width, height);
-        out->kind = int(h.kind), out->id = h.id;
+        out->kind = int(h.kind), out->id = h.id, out->pack = h.pack;
         return LOAMAP_OK;
     });
 }

@@ -30,6 +30,12 @@ std::uint32_t IdPass::idAt(int x, int y) const {
     return decodeId(px.data());
 }
 
+std::pair<std::uint32_t, std::uint32_t> IdPass::packIdAt(int x, int y) const {
+    const std::vector<std::uint8_t> px = gl::readPixels(mFbo, x, mHeight - 1 - y, 1, 1);
+    const std::uint32_t id = decodeId(px.data());
+    return {id ? decodePack(px.data()) : 0u, id};
+}
+
 std::vector<std::uint8_t> IdPass::readAll() const {
     const std::vector<std::uint8_t> px = gl::readPixels(mFbo, 0, 0, mWidth, mHeight);
     const std::size_t row = std::size_t(mWidth) * 4;

@@ -18,6 +18,8 @@ class IdPass {
     void end(GLuint previous);
     /** Id at pixel (x right, y down from the top) of the last pass. */
     std::uint32_t idAt(int x, int y) const;
+    /** The pack (its place among the frame's, 0 the first) and id there. */
+    std::pair<std::uint32_t, std::uint32_t> packIdAt(int x, int y) const;
     /** The whole buffer, RGBA8 rows top-down. */
     std::vector<std::uint8_t> readAll() const;
 
@@ -29,6 +31,8 @@ class IdPass {
 };
 
 /** Decodes an id-buffer pixel. */
+/** Which of the frame's packs drew the pixel (0: the first), from the id target's alpha. */
+inline std::uint32_t decodePack(const std::uint8_t *rgba) { return 255u - rgba[3]; }
 inline std::uint32_t decodeId(const std::uint8_t *rgba) {
     return (std::uint32_t(rgba[0]) << 16) | (std::uint32_t(rgba[1]) << 8) | rgba[2];
 }

@@ -89,7 +89,7 @@ Hit MapRenderer::hit(int x, int y, int width, int height) {
     const std::uint32_t id = pick(x, y, width, height);
     if (id == kPickLocation) return {HitKind::Location, 0};
     if (id == 0) return {};
-    return {HitKind::Feature, id};
+    return {HitKind::Feature, id, mImpl->pickedPack};
 }
 
 std::vector<std::uint32_t> MapRenderer::queryRect(int x0, int y0, int x1, int y1, int width,
@@ -102,13 +102,17 @@ std::vector<std::uint32_t> MapRenderer::queryRect(int x0, int y0, int x1, int y1
     std::set<std::uint32_t> ids;
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x)
-            if (const std::uint32_t id =
-                    decodeId(rgba.data() + (std::size_t(y) * std::size_t(width) + x) * 4))
-                ids.insert(id);
+            if (const std::uint8_t *px =
+                    rgba.data() + (std::size_t(y) * std::size_t(width) + x) * 4;
+                decodePack(px) == 0)
+                if (const std::uint32_t id = decodeId(px)) ids.insert(id);
     return {ids.begin(), ids.end()};
 }
 
-std::optional<FeatureInfo> MapRenderer::featureInfo(std::uint32_t id) const {
+std::optional<FeatureInfo> MapRenderer::featureInfo(std::uint32_t id, std::uint32_t pack) const {
+    if (pack > 0)
+        return pack <= mImpl->layers.size() ? mImpl->layers[pack - 1].map->featureInfo(id)
+                                            : std::nullopt;
     const pack::Manifest &m = mImpl->pack->manifest();
     const pack::Feature *f = pack::findFeature(m, id);
     if (!f) return std::nullopt;

@@ -18,19 +18,36 @@ glm::dvec3 MapRenderer::Impl::toLayer(const pack::Manifest &layer, glm::dvec3 p)
     return geodeticToEnu(b.latDeg, b.lonDeg, b.heightM, g.x, g.y, g.z);
 }
 
+void MapRenderer::Impl::carryCamera(Impl &d) const {
+    const pack::Manifest &m = d.pack->manifest();
+    Camera c = camera;
+    c.eyeEnu = toLayer(m, camera.eyeEnu);
+    c.targetEnu = toLayer(m, camera.targetEnu);
+    c.upEnu = glm::normalize(toLayer(m, camera.eyeEnu + camera.upEnu) - c.eyeEnu);
+    d.camera = c;
+    d.appTimeS = appTimeS;
+}
+
+bool MapRenderer::Impl::drawLayerIds(int width, int height) {
+    bool complete = true;
+    for (std::size_t k = 0; k < layers.size(); ++k) {
+        Impl &d = *layers[k].map->mImpl;
+        carryCamera(d);
+        Frame f = d.prepare(width, height, false);
+        gl::continueOpaqueFrame(width, height);
+        d.drawIds(f, int(k + 1));
+        complete = complete && f.stats.complete;
+    }
+    return complete;
+}
+
 FrameStats MapRenderer::Impl::renderLayers(int width, int height) {
     // Every pack's passes first (each binds its own targets), then the land beyond every
     // extent, every grid over it, every scene (one depth buffer), every overlay.
     std::vector<Impl *> all{this};
     for (Layer &l : layers) {
         Impl &d = *l.map->mImpl;
-        const pack::Manifest &m = d.pack->manifest();
-        Camera c = camera;
-        c.eyeEnu = toLayer(m, camera.eyeEnu);
-        c.targetEnu = toLayer(m, camera.targetEnu);
-        c.upEnu = glm::normalize(toLayer(m, camera.eyeEnu + camera.upEnu) - c.eyeEnu);
-        d.camera = c;
-        d.appTimeS = appTimeS;
+        carryCamera(d);
         all.push_back(&d);
     }
     std::vector<Frame> frames;

@@ -218,6 +218,7 @@ ViewProbe &MapRenderer::viewProbe() {
 }
 
 std::uint32_t MapRenderer::pick(int x, int y, int width, int height) {
+    mImpl->pickedPack = 0;
     if (x < 0 || y < 0 || x >= width || y >= height || mImpl->contextLost) return 0;
     if (const ShownLocation s = mImpl->drawnLocation(); s.valid) {
         const glm::dvec3 at = viewProbe().toScreen(
@@ -227,7 +228,9 @@ std::uint32_t MapRenderer::pick(int x, int y, int width, int height) {
             return kPickLocation;
     }
     mImpl->renderIdPass(width, height);
-    return mImpl->idPass.idAt(x, y);
+    const auto [pack, id] = mImpl->idPass.packIdAt(x, y);
+    mImpl->pickedPack = pack;
+    return id;
 }
 
 } // namespace loamap

@@ -407,7 +407,8 @@ struct MapRenderer::Impl {
     // the distance between their origins).
     glm::dvec3 toLayer(const pack::Manifest &layer, glm::dvec3 p) const;
     FrameStats renderLayers(int width, int height);
-    bool layersSettled = true; // every other pack's last frame was settled
+    bool layersSettled = true;    // every other pack's last frame was settled
+    std::uint32_t pickedPack = 0; // whose feature the last pick found (its place in packs())
     void forEachLayer(const std::function<void(MapRenderer &)> &f);
     static MapOptions layerOptions(MapOptions o) {
         o.labels.attribution = false; // the frame's corner is the first pack's
@@ -430,19 +431,34 @@ struct MapRenderer::Impl {
                !viewAnimation.running(now(), options.view.transitionSeconds);
     }
 
-    // Draws the id pass into the internal target, waiting for every needed tile.
+    // Draws the id pass into the internal target, waiting for every needed tile; with other
+    // packs, theirs into the same target (render/MapPacks.cpp), each marked by its place.
     void renderIdPass(int width, int height) {
         for (int i = 0; i < 2000; ++i) {
             Frame f = prepare(width, height, false);
             const GLuint previous = idPass.begin(width, height);
-            terrainPass.draw(programs.terrainIds, f.terrain, pack->manifest().terrain,
-                             options.terrain, options.style, f.stats);
-            drawCityIds(programs.cityIds, f.city, cityInputs(), f.stats);
+            drawIds(f, 0);
+            const bool complete = drawLayerIds(width, height) && f.stats.complete;
             idPass.end(previous);
-            if (f.stats.complete) break;
+            if (complete) break;
             std::this_thread::sleep_for(std::chrono::milliseconds(1)); // workers decode
         }
     }
+    // This pack's ids into the bound id target, as the frame's pack `place`.
+    void drawIds(Frame &f, int place) {
+        for (const gl::Program *p : {&programs.terrainIds, &programs.cityIds}) {
+            p->use();
+            p->set("u_idPack", place);
+        }
+        terrainPass.draw(programs.terrainIds, f.terrain, pack->manifest().terrain, options.terrain,
+                         options.style, f.stats);
+        drawCityIds(programs.cityIds, f.city, cityInputs(), f.stats);
+    }
+    // The other packs' ids over this one's, from the camera carried into each; whether every
+    // tile they need was drawn.
+    bool drawLayerIds(int width, int height);
+    // The camera carried into a layer's frame.
+    void carryCamera(Impl &layer) const;
 };
 
 } // namespace loamap
