@@ -87,6 +87,7 @@ add_library(loamap_runtime
     src/render/MapContent.cpp
     src/render/MapContext.cpp
     src/render/MapPacks.cpp
+    src/render/MapFrame.cpp
     src/render/MapRenderer.cpp
     src/render/OptionKeys.cpp
     src/render/OptionValues.cpp

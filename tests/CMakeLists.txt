@@ -210,6 +210,10 @@ add_test(NAME pack_rejects_bad_landmark_list
          COMMAND loamap-pack ${CMAKE_CURRENT_SOURCE_DIR}/data/osm/monaco-latest.osm.pbf -o ${CMAKE_BINARY_DIR}/test-output/never2.loapack
                  --landmarks-file ${CMAKE_BINARY_DIR}/test-output/bad-ids.txt)
 set_tests_properties(pack_rejects_bad_landmark_list PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "bad-ids.txt: line 2: not an OSM id")
+add_test(NAME render_center_and_packs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CenterMatchesLookAt.sh $<TARGET_FILE:loamap-render>
+                 $<TARGET_FILE:loamap-inspect> ${sample_pack} ${CMAKE_BINARY_DIR}/test-output/center)
+set_tests_properties(render_center_and_packs PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
 add_test(NAME render_monaco_loa1 COMMAND loamap-render ${sample_pack} --loa 1 --pitch 60 --width 320 --height 240
                                          -o ${CMAKE_BINARY_DIR}/test-output/monaco_loa1.png)
 set_tests_properties(render_monaco_loa1 PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)

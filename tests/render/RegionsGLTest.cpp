@@ -9,6 +9,7 @@
 
 #include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>
+#include <loamap/Route.h>
 #include <loamap/testing/RendererInspector.h>
 
 #include <gtest/gtest.h>
@@ -116,6 +117,38 @@ TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
         }
     EXPECT_EQ(packsHit, (std::set<std::uint32_t>{0, 1}));
     EXPECT_FALSE((*two)->featureInfo(1, 2));
+
+    // Routes cross the cut: the joined network routes from the west pack to the east pack as
+    // the whole city's network does (the same roads, up to the node grid), and the route draws.
+    const pack::RoadNetwork &net = (*two)->roadNetwork();
+    EXPECT_GT(net.roads.size(), west->manifest().roads.roads.size());
+    const auto toWhole = [&](const pack::Manifest &m, glm::dvec2 p) {
+        const glm::dvec3 g =
+            enuToGeodetic(m.origin.latDeg, m.origin.lonDeg, m.origin.heightM, glm::dvec3(p, 0.0));
+        const glm::dvec3 q = geodeticToEnu(o.latDeg, o.lonDeg, o.heightM, g.x, g.y, g.z);
+        return glm::dvec2(q);
+    };
+    const auto fromWhole = [&](glm::dvec2 p) { // the whole pack's metres to the west pack's
+        const glm::dvec3 g = enuToGeodetic(o.latDeg, o.lonDeg, o.heightM, glm::dvec3(p, 0.0));
+        const auto &w0 = west->manifest().origin;
+        return glm::dvec2(geodeticToEnu(w0.latDeg, w0.lonDeg, w0.heightM, g.x, g.y, g.z));
+    };
+    int crossing = 0;
+    for (const auto &[a, b] : {std::pair{glm::dvec2(-600.0, -300.0), glm::dvec2(500.0, 400.0)},
+                               std::pair{glm::dvec2(-400.0, 600.0), glm::dvec2(300.0, -500.0)}}) {
+        const auto whole1 = shortestRoute(whole->manifest().roads, a, b);
+        const auto split1 = shortestRoute(net, fromWhole(a), fromWhole(b));
+        ASSERT_TRUE(whole1) << whole1.error().describe();
+        ASSERT_TRUE(split1) << split1.error().describe();
+        EXPECT_NEAR(split1->lengthM, whole1->lengthM, 0.03 * whole1->lengthM);
+        bool west0 = false, east0 = false; // the route visits both sides of the cut
+        for (const glm::dvec2 &p : split1->pointsM)
+            (toWhole(west->manifest(), p).x < 0.0 ? west0 : east0) = true;
+        crossing += west0 && east0;
+        EXPECT_TRUE((*two)->setRoute(split1->pointsM));
+    }
+    EXPECT_EQ(crossing, 2);
+    (*two)->clearRoute();
 
     // Without the east pack the frame loses what stands east of the cut.
     const std::vector<std::uint8_t> both2 = h->context.readRgba();

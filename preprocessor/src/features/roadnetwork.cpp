@@ -13,6 +13,7 @@
 
 #include <map>
 #include <numeric>
+#include <optional>
 
 namespace loamap::prep {
 
@@ -64,7 +65,7 @@ void contractCoincident(pack::RoadNetwork &net) {
 
 pack::RoadNetwork buildRoadNetwork(const SourceData &data,
                                    const std::vector<pack::Feature> &features,
-                                   const TerrainGrid *terrain) {
+                                   const TerrainGrid *terrain, bool crossings) {
     std::map<std::int64_t, std::pair<int, int>> loas; // OSM way -> first, last LOA drawn
     for (const pack::Feature &f : features)
         if (f.kind == pack::FeatureKind::Road && f.styleClass < pack::kRoadOutlineStyle &&
@@ -119,12 +120,20 @@ pack::RoadNetwork buildRoadNetwork(const SourceData &data,
             }
             keys.clear();
         };
+        const auto keyOf = [](glm::dvec2 p) {
+            return Key{std::llround(p.x / kNodeKeyM), std::llround(p.y / kNodeKeyM)};
+        };
+        std::optional<Key> before; // the node before, beyond the extent
         for (const glm::dvec2 &p : r.line) {
             if (!inside(data.boundsM, p)) {
+                if (crossings && !keys.empty()) keys.push_back(keyOf(p)); // across the cut
                 flush();
+                before = keyOf(p);
                 continue;
             }
-            const Key k{std::llround(p.x / kNodeKeyM), std::llround(p.y / kNodeKeyM)};
+            if (crossings && keys.empty() && before) keys.push_back(*before);
+            before.reset();
+            const Key k = keyOf(p);
             if (keys.empty() || keys.back() != k) keys.push_back(k);
         }
         flush();

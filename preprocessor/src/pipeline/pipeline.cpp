@@ -192,7 +192,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     out.manifest.edgeWater = std::move(edge);
     if (split.rank() == 0) { // it writes the pack, and holds the whole feature table
         Timer t(rep.stages, progress, "road network");
-        out.manifest.roads = buildRoadNetwork(data, scene.features, terrain);
+        out.manifest.roads = buildRoadNetwork(data, scene.features, terrain, s.bboxDeg.has_value());
     }
     out.manifest.features = std::move(scene.features);
     // With --labels off the charset is still made: the attribution is drawn from it.

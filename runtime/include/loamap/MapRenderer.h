@@ -122,6 +122,11 @@ class MapRenderer {
     Result<std::uint32_t> addPack(std::shared_ptr<const pack::PackReader> pack);
     /** False for an id addPack did not give (or given and removed). */
     bool removePack(std::uint32_t id);
+    /** The road network routes run on: the first pack's, joined with every added pack's in its
+     *  frame (their nodes carried into it, those within 1 m of a node there merged: the packs
+     *  share the segments across a --bbox cut). shortestRoute on it crosses from pack to pack;
+     *  setRoute draws and tracks a route on it. */
+    const pack::RoadNetwork &roadNetwork() const;
     /** The packs shown: this renderer's first, then those added, in order. */
     std::size_t packCount() const noexcept;
     std::vector<std::shared_ptr<const pack::PackReader>> packs() const;

@@ -237,7 +237,7 @@ loamap_status loamap_route_between(loamap_renderer *r, double fromLat, double fr
         };
         loamap::RouteOptions ro;
         ro.mode = walk ? loamap::TravelMode::Walk : loamap::TravelMode::Car;
-        auto route = loamap::shortestRoute(r->map->manifest().roads, enu(fromLat, fromLon),
+        auto route = loamap::shortestRoute(r->map->roadNetwork(), enu(fromLat, fromLon),
                                            enu(toLat, toLon), ro);
         if (!route) return failWith(route.error());
         if (auto ok = r->map->setRoute(route->pointsM); !ok) return failWith(ok.error());

@@ -10,6 +10,9 @@
 #include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>
 
+#include <cmath>
+#include <unordered_map>
+
 namespace loamap {
 
 glm::dvec3 MapRenderer::Impl::toLayer(const pack::Manifest &layer, glm::dvec3 p) const {
@@ -97,6 +100,7 @@ Result<std::uint32_t> MapRenderer::addPack(std::shared_ptr<const pack::PackReade
     l.map = std::move(*made);
     if (auto &cb = mImpl->cache->errorCallback()) l.map->setTileErrorCallback(cb);
     mImpl->layers.push_back(std::move(l));
+    mImpl->joined.reset();
     mImpl->dirty = true, ++mImpl->inputsVersion;
     return mImpl->layers.back().id;
 }
@@ -111,9 +115,79 @@ bool MapRenderer::removePack(std::uint32_t id) {
         if (mImpl->contextLost) gone.emplace();
         ls.erase(it);
     }
+    mImpl->joined.reset();
     mImpl->dirty = true, ++mImpl->inputsVersion;
     return true;
 }
+
+const pack::RoadNetwork &MapRenderer::Impl::network() const {
+    if (layers.empty()) return pack->manifest().roads;
+    if (joined) return *joined;
+    // Nodes within this distance of one another are one (the packer keeps the segments across a
+    // cut in both packs; their nodes meet here up to the 50 cm grid and the frames' floats).
+    constexpr double kMergeM = 1.0;
+    auto net = std::make_unique<pack::RoadNetwork>(pack->manifest().roads);
+    std::unordered_map<std::int64_t, std::vector<std::uint32_t>> grid;
+    const auto cell = [](double v) { return std::int64_t(std::floor(v / kMergeM)); };
+    const auto key = [](std::int64_t x, std::int64_t y) { return x * 73856093 ^ y * 19349663; };
+    for (std::uint32_t i = 0; i < net->nodesM.size(); ++i)
+        grid[key(cell(net->nodesM[i][0]), cell(net->nodesM[i][1]))].push_back(i);
+    const bool heights = !net->nodeHeightsM.empty();
+    for (const Layer &l : layers) {
+        const pack::Manifest &m = l.map->mImpl->pack->manifest();
+        const pack::RoadNetwork &n = m.roads;
+        std::vector<std::uint32_t> number(n.nodesM.size());
+        for (std::size_t i = 0; i < n.nodesM.size(); ++i) {
+            const double h = i < n.nodeHeightsM.size() ? n.nodeHeightsM[i] : 0.0;
+            const glm::dvec3 p = fromLayer(m, glm::dvec3(n.nodesM[i][0], n.nodesM[i][1], h));
+            std::optional<std::uint32_t> same;
+            for (std::int64_t dy = -1; dy <= 1 && !same; ++dy)
+                for (std::int64_t dx = -1; dx <= 1 && !same; ++dx)
+                    if (auto it = grid.find(key(cell(p.x) + dx, cell(p.y) + dy)); it != grid.end())
+                        for (const std::uint32_t k : it->second)
+                            if (std::hypot(net->nodesM[k][0] - p.x, net->nodesM[k][1] - p.y) <=
+                                kMergeM)
+                                same = k;
+            if (!same) {
+                same = std::uint32_t(net->nodesM.size());
+                net->nodesM.push_back({float(p.x), float(p.y)});
+                if (heights) net->nodeHeightsM.push_back(float(p.z));
+                grid[key(cell(p.x), cell(p.y))].push_back(*same);
+            }
+            number[i] = *same;
+        }
+        for (pack::NetworkRoad r : n.roads) {
+            for (std::uint32_t &k : r.nodes)
+                k = k < number.size() ? number[k] : 0;
+            net->roads.push_back(std::move(r));
+        }
+    }
+    joined = std::move(net);
+    return *joined;
+}
+
+glm::dvec3 MapRenderer::Impl::fromLayer(const pack::Manifest &layer, glm::dvec3 p) const {
+    const pack::Origin &a = pack->manifest().origin, &b = layer.origin;
+    const glm::dvec3 g = enuToGeodetic(b.latDeg, b.lonDeg, b.heightM, p);
+    return geodeticToEnu(a.latDeg, a.lonDeg, a.heightM, g.x, g.y, g.z);
+}
+
+std::array<double, 4> MapRenderer::Impl::unionBounds() const {
+    std::array<double, 4> u = pack->manifest().origin.boundsM;
+    for (const Layer &l : layers) {
+        const pack::Manifest &m = l.map->mImpl->pack->manifest();
+        const auto &b = m.origin.boundsM;
+        for (const glm::dvec2 c : {glm::dvec2(b[0], b[1]), glm::dvec2(b[2], b[1]),
+                                   glm::dvec2(b[0], b[3]), glm::dvec2(b[2], b[3])}) {
+            const glm::dvec3 p = fromLayer(m, glm::dvec3(c, 0.0));
+            u = {std::min(u[0], p.x), std::min(u[1], p.y), std::max(u[2], p.x),
+                 std::max(u[3], p.y)};
+        }
+    }
+    return u;
+}
+
+const pack::RoadNetwork &MapRenderer::roadNetwork() const { return mImpl->network(); }
 
 std::size_t MapRenderer::packCount() const noexcept { return 1 + mImpl->layers.size(); }
 

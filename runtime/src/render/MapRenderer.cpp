@@ -95,11 +95,13 @@ Result<void> MapRenderer::setOptions(const MapOptions &o) {
 
 Result<void> MapRenderer::setRoute(const std::vector<glm::dvec2> &pointsM) {
     Impl &d = *mImpl;
-    const pack::Manifest &m = d.pack->manifest();
-    if (const std::string why = routeProblem(pointsM, m.origin); !why.empty())
+    pack::Origin extent = d.pack->manifest().origin; // every pack's, with several
+    extent.boundsM = d.unionBounds();
+    if (const std::string why = routeProblem(pointsM, extent); !why.empty())
         return fail(ErrorCode::InvalidArgument, why);
-    const std::vector<Maneuver> maneuvers = routeManeuvers(m.roads, pointsM);
-    auto ok = d.route.set(pointsM, maneuvers, m.roads, d.options.route, *d.lenses);
+    const pack::RoadNetwork &roads = d.network();
+    const std::vector<Maneuver> maneuvers = routeManeuvers(roads, pointsM);
+    auto ok = d.route.set(pointsM, maneuvers, roads, d.options.route, *d.lenses);
     d.dirty = true, ++d.inputsVersion;
     d.refreshLandmarks();
     d.labels->setRoute(d.route.points());

@@ -308,91 +308,22 @@ struct MapRenderer::Impl {
     // The key of a cached pass drawn from this frame's draws over `region` at `size` texels.
     PassKey passKey(const Frame &f, const std::array<double, 4> &region, int size) const;
 
-    FrameStats renderColour(int width, int height) {
-        Frame f = renderScene(width, height, true, true);
-        renderOverlay(f, width, height);
-        LOAMAP_GL_CHECK("MapRenderer::render");
-        return f.stats;
-    }
-
+    // One frame of this pack alone: its scene, then its overlay (render/MapFrame.cpp).
+    FrameStats renderColour(int width, int height);
     // The frame's 3D part: the passes it needs first (drape, sun's map), then sky, ground,
     // terrain, city and roads. `first`: this pack begins the frame (clears it, draws the sky);
     // `beyond`: the land beyond the pack's extent too (not when other packs share the frame).
-    Frame renderScene(int width, int height, bool first, bool beyond) {
-        Frame f = beginScene(width, height, first);
-        drawGround(f, beyond ? GroundPass::Part::All : GroundPass::Part::Inside);
-        drawSceneBody(f, height);
-        return f;
-    }
+    Frame renderScene(int width, int height, bool first, bool beyond);
     // The passes before the frame's (drape, sun's map), the view's blocks bound; the frame
     // begun (`first`: cleared, the sky drawn) or continued.
-    Frame beginScene(int width, int height, bool first) {
-        Frame f = prepare(width, height, true);
-        draping = options.terrain.drape && options.terrain.mode == TerrainMode::Stepped &&
-                  !f.terrain.empty() && !f.city.empty(); // terrain alone: nothing to drape
-        if (draping) renderDrape(f, width, height);
-        renderShadows(f, width, height);
-        bindViewFrame(f, width, height);
-        if (first) {
-            gl::beginOpaqueFrame(width, height, options.style.clearColor);
-            drawSky(f.bend, width, height);
-        } else {
-            gl::continueOpaqueFrame(width, height);
-        }
-        return f;
-    }
+    Frame beginScene(int width, int height, bool first);
     // The flat ground of a pack without terrain (painted first: no depth).
-    void drawGround(Frame &f, GroundPass::Part part) {
-        if (!ground || !options.style.ground) return;
-        f.stats.triangles += ground->draw(
-            programs.ground, options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
-            options.style.kindColours[std::size_t(pack::FeatureKind::Water)],
-            options.style.clearColor, part);
-        f.stats.drawCalls++;
-    }
-    void drawSceneBody(Frame &f, int height) {
-        terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
-                         options.style, f.stats, draping ? &drape : nullptr);
-        drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa,
-                 cityInputs(draping ? ~drapedKinds() : ~0u),
-                 {features.get(), reference(), f.snap, f.lenses,
-                  f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
-                 f.stats);
-        // Roads at their minimum width; on stepped terrain they are painted on the steps.
-        if (!roadLines.empty() && options.style.roadMinWidthPx > 0.0f && !draping) {
-            f.stats.triangles += roadLines.draw(programs.roadLines, camera, height, options.style);
-            f.stats.drawCalls++;
-        }
-    }
-
+    void drawGround(Frame &f, GroundPass::Part part);
+    // Terrain, city and the roads at their minimum width.
+    void drawSceneBody(Frame &f, int height);
     // What is drawn over the scene (every pack's scene, when several share the frame): the
     // route, the user's position, labels and markers.
-    void renderOverlay(Frame &f, int width, int height) {
-        if (!route.pass().empty()) {
-            const RouteProgress progress = routeTrack.progress();
-            const float schematic =
-                choremeWeight(pack->manifest().loas, options.route, camera.distanceM());
-            if (schematic < 1.0f) {
-                f.stats.triangles += route.pass().draw(
-                    programs.route, camera, height, options.route,
-                    progress.valid ? progress.travelledM : -1.0, 1.0f - schematic);
-                f.stats.drawCalls += 2;
-            }
-            if (schematic > 0.0f && !route.choremePass().empty()) {
-                f.stats.triangles += route.choremePass().draw(programs.route, camera, height,
-                                                              options.route, -1.0, schematic);
-                f.stats.drawCalls += 2;
-            }
-        }
-        if (shownLocation.valid) {
-            f.stats.triangles += puck.draw(programs.puck, camera, height, shownLocation,
-                                           shownGroundZ, options.labels.devicePixelRatio);
-            f.stats.drawCalls += shownLocation.accuracyM > 0.0 ? 3 : 2;
-        }
-        labels->draw(programs.label, programs.marker, camera, f.bend, width, height, options.labels,
-                     appTimeS, landmarks.active(), terrainPass.contourAnchors(),
-                     {markerCandidates, true}, f.stats); // last, in screen space
-    }
+    void renderOverlay(Frame &f, int width, int height);
     bool draping = false; // this frame's: stepped terrain painted from the drape texture
 
     // Other packs shown with this one (render/MapPacks.cpp): each drawn by a renderer of its
@@ -459,6 +390,14 @@ struct MapRenderer::Impl {
     bool drawLayerIds(int width, int height);
     // The camera carried into a layer's frame.
     void carryCamera(Impl &layer) const;
+    // A layer's local metres to this pack's.
+    glm::dvec3 fromLayer(const pack::Manifest &layer, glm::dvec3 p) const;
+    // Every pack's road network joined in this pack's frame (the first pack's alone without
+    // layers), made on first use after the packs change.
+    const pack::RoadNetwork &network() const;
+    mutable std::unique_ptr<pack::RoadNetwork> joined;
+    // The box (this pack's metres) holding every pack's extent.
+    std::array<double, 4> unionBounds() const;
 };
 
 } // namespace loamap

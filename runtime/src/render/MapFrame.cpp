@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// One pack's frame in its parts: the passes before it, the ground, the scene, the overlay. A
+// pack alone runs them in turn (renderColour); several packs interleave them (MapPacks.cpp).
+#include "render/MapRendererImpl.h"
+
+namespace loamap {
+
+FrameStats MapRenderer::Impl::renderColour(int width, int height) {
+    Frame f = renderScene(width, height, true, true);
+    renderOverlay(f, width, height);
+    LOAMAP_GL_CHECK("MapRenderer::render");
+    return f.stats;
+}
+
+MapRenderer::Impl::Frame MapRenderer::Impl::renderScene(int width, int height, bool first,
+                                                        bool beyond) {
+    Frame f = beginScene(width, height, first);
+    drawGround(f, beyond ? GroundPass::Part::All : GroundPass::Part::Inside);
+    drawSceneBody(f, height);
+    return f;
+}
+
+MapRenderer::Impl::Frame MapRenderer::Impl::beginScene(int width, int height, bool first) {
+    Frame f = prepare(width, height, true);
+    draping = options.terrain.drape && options.terrain.mode == TerrainMode::Stepped &&
+              !f.terrain.empty() && !f.city.empty(); // terrain alone: nothing to drape
+    if (draping) renderDrape(f, width, height);
+    renderShadows(f, width, height);
+    bindViewFrame(f, width, height);
+    if (first) {
+        gl::beginOpaqueFrame(width, height, options.style.clearColor);
+        drawSky(f.bend, width, height);
+    } else {
+        gl::continueOpaqueFrame(width, height);
+    }
+    return f;
+}
+
+void MapRenderer::Impl::drawGround(Frame &f, GroundPass::Part part) {
+    if (!ground || !options.style.ground) return;
+    f.stats.triangles += ground->draw(
+        programs.ground, options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
+        options.style.kindColours[std::size_t(pack::FeatureKind::Water)], options.style.clearColor,
+        part);
+    f.stats.drawCalls++;
+}
+
+void MapRenderer::Impl::drawSceneBody(Frame &f, int height) {
+    terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
+                     options.style, f.stats, draping ? &drape : nullptr);
+    drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa,
+             cityInputs(draping ? ~drapedKinds() : ~0u),
+             {features.get(), reference(), f.snap, f.lenses,
+              f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
+             f.stats);
+    // Roads at their minimum width; on stepped terrain they are painted on the steps.
+    if (!roadLines.empty() && options.style.roadMinWidthPx > 0.0f && !draping) {
+        f.stats.triangles += roadLines.draw(programs.roadLines, camera, height, options.style);
+        f.stats.drawCalls++;
+    }
+}
+
+void MapRenderer::Impl::renderOverlay(Frame &f, int width, int height) {
+    if (!route.pass().empty()) {
+        const RouteProgress progress = routeTrack.progress();
+        const float schematic =
+            choremeWeight(pack->manifest().loas, options.route, camera.distanceM());
+        if (schematic < 1.0f) {
+            f.stats.triangles +=
+                route.pass().draw(programs.route, camera, height, options.route,
+                                  progress.valid ? progress.travelledM : -1.0, 1.0f - schematic);
+            f.stats.drawCalls += 2;
+        }
+        if (schematic > 0.0f && !route.choremePass().empty()) {
+            f.stats.triangles += route.choremePass().draw(programs.route, camera, height,
+                                                          options.route, -1.0, schematic);
+            f.stats.drawCalls += 2;
+        }
+    }
+    if (shownLocation.valid) {
+        f.stats.triangles += puck.draw(programs.puck, camera, height, shownLocation, shownGroundZ,
+                                       options.labels.devicePixelRatio);
+        f.stats.drawCalls += shownLocation.accuracyM > 0.0 ? 3 : 2;
+    }
+    labels->draw(programs.label, programs.marker, camera, f.bend, width, height, options.labels,
+                 appTimeS, landmarks.active(), terrainPass.contourAnchors(),
+                 {markerCandidates, true}, f.stats); // last, in screen space
+}
+
+} // namespace loamap
