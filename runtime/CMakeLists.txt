@@ -88,6 +88,7 @@ add_library(loamap_runtime
     src/render/MapContext.cpp
     src/render/MapPacks.cpp
     src/render/MapFrame.cpp
+    src/store/PackStore.cpp
     src/render/MapRenderer.cpp
     src/render/OptionKeys.cpp
     src/render/OptionValues.cpp

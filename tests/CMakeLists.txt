@@ -44,6 +44,7 @@ add_executable(loamap_gl_tests
     render/MapRenderGLTest.cpp
     render/PuckGLTest.cpp
     render/GroundGLTest.cpp
+    render/PackStoreGLTest.cpp
     render/RegionsGLTest.cpp
     render/RouteLensGLTest.cpp
     render/LandmarkGLTest.cpp

@@ -122,6 +122,9 @@ class MapRenderer {
     Result<std::uint32_t> addPack(std::shared_ptr<const pack::PackReader> pack);
     /** False for an id addPack did not give (or given and removed). */
     bool removePack(std::uint32_t id);
+    /** Shows `pack` in place of the one added as `id` (a newer pack of the same region), from
+     *  the next frame on: no frame shows a mix of the two. The id stays. */
+    Result<void> replacePack(std::uint32_t id, std::shared_ptr<const pack::PackReader> pack);
     /** The road network routes run on: the first pack's, joined with every added pack's in its
      *  frame (their nodes carried into it, those within 1 m of a node there merged: the packs
      *  share the segments across a --bbox cut). shortestRoute on it crosses from pack to pack;

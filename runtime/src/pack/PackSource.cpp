@@ -10,9 +10,52 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <fcntl.h>
 #include <future>
+#include <unistd.h>
 
 namespace loamap::pack {
+
+namespace {
+
+class FileSource final : public ByteSource {
+  public:
+    FileSource(int fd, std::string path) : mFd(fd), mPath(std::move(path)) {}
+    ~FileSource() override { ::close(mFd); }
+    std::string name() const override { return mPath; }
+    void read(std::uint64_t offset, std::uint64_t length, Done done) override {
+        if (length > (std::uint64_t(1) << 31))
+            return done(fail(ErrorCode::InvalidArgument,
+                             "read of " + std::to_string(length) + " bytes at once", mPath));
+        std::vector<std::uint8_t> b(static_cast<std::size_t>(length));
+        std::size_t got = 0;
+        while (got < b.size()) {
+            const ssize_t n = ::pread(mFd, b.data() + got, b.size() - got, off_t(offset + got));
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) break;
+            got += std::size_t(n);
+        }
+        if (got != b.size())
+            return done(fail(ErrorCode::Truncated,
+                             "read " + std::to_string(got) + " of " + std::to_string(length) +
+                                 " bytes at " + std::to_string(offset),
+                             mPath));
+        done(std::move(b));
+    }
+
+  private:
+    int mFd;
+    std::string mPath;
+};
+
+} // namespace
+
+Result<std::shared_ptr<ByteSource>> fileSource(const std::string &path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return fail(ErrorCode::Io, std::string("cannot open: ") + std::strerror(errno), path);
+    return std::shared_ptr<ByteSource>(std::make_shared<FileSource>(fd, path));
+}
 
 bool PackReader::streamed() const noexcept { return mStorage->source != nullptr; }
 

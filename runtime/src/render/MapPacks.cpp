@@ -105,6 +105,25 @@ Result<std::uint32_t> MapRenderer::addPack(std::shared_ptr<const pack::PackReade
     return mImpl->layers.back().id;
 }
 
+Result<void> MapRenderer::replacePack(std::uint32_t id,
+                                      std::shared_ptr<const pack::PackReader> pack) {
+    auto &ls = mImpl->layers;
+    const auto it =
+        std::find_if(ls.begin(), ls.end(), [&](const Impl::Layer &l) { return l.id == id; });
+    if (it == ls.end()) return fail(ErrorCode::InvalidArgument, "no pack was added with this id");
+    if (!pack) return fail(ErrorCode::InvalidArgument, "no pack");
+    if (mImpl->contextLost)
+        return fail(ErrorCode::Environment,
+                    "the GL context is lost: replace packs once it is back");
+    auto made = MapRenderer::create(std::move(pack), Impl::layerOptions(mImpl->options));
+    if (!made) return tl::unexpected(made.error());
+    if (auto &cb = mImpl->cache->errorCallback()) (*made)->setTileErrorCallback(cb);
+    it->map = std::move(*made); // between frames: no frame shows a mix of the two
+    mImpl->joined.reset();
+    mImpl->dirty = true, ++mImpl->inputsVersion;
+    return {};
+}
+
 bool MapRenderer::removePack(std::uint32_t id) {
     auto &ls = mImpl->layers;
     const auto it =

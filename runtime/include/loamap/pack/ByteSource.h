@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,10 @@ class ByteSource {
      *  of them (a disk cache) is dropped, so that the next read fetches them anew. */
     virtual void discard(std::uint64_t offset, std::uint64_t length) { (void)offset, (void)length; }
 };
+
+/** A file read with pread, each read answered at once: a pack that may be replaced or rewritten
+ *  under a running renderer (PackStore) is read this way, never memory-mapped. A file cut short
+ *  gives a read error, never a SIGBUS; changed bytes fail their CRC. Errors name the file. */
+Result<std::shared_ptr<ByteSource>> fileSource(const std::string &path);
 
 } // namespace loamap::pack
