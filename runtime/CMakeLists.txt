@@ -54,6 +54,7 @@ add_library(loamap_runtime
     src/capi/loamap_frame.cpp
     src/capi/loamap_options.cpp
     src/capi/loamap_stream.cpp
+    src/capi/loamap_store.cpp
     src/capi/loamap_version.cpp
     src/control/CameraController.cpp
     src/gl/Draw.cpp

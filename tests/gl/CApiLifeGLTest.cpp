@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <future>
 #include <mutex>
@@ -223,4 +224,32 @@ TEST(CApiLifeGLTest, APackStreamedThroughTheAppsReadsDrawsAsTheFile) {
               LOAMAP_ERROR_IO);
     EXPECT_NE(std::string(loamap_last_error()).find("HTTP 503 from the app"), std::string::npos)
         << loamap_last_error();
+}
+
+TEST(CApiLifeGLTest, AStoreShowsItsRegionsOnARenderer) {
+    loamap::tools::Headless *h = loamap::test::sharedHeadless(W, H);
+    ASSERT_NE(h, nullptr);
+    const std::string folder = std::string(LOAMAP_TEST_OUTPUT_DIR) + "/capi-store";
+    std::filesystem::remove_all(folder);
+    loamap_store *store = nullptr;
+    EXPECT_EQ(loamap_store_open(nullptr, 0, 0, &store), LOAMAP_ERROR_INVALID_ARGUMENT);
+    ASSERT_EQ(loamap_store_open(folder.c_str(), 0, 0, &store), LOAMAP_OK) << loamap_last_error();
+    std::ifstream in(LOAMAP_SAMPLE_PACK, std::ios::binary);
+    const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
+    const std::vector<std::uint8_t> junk(64, 7);
+    EXPECT_NE(loamap_store_install(store, "junk", junk.data(), junk.size()), LOAMAP_OK);
+    EXPECT_NE(std::string(loamap_last_error()).find("junk"), std::string::npos);
+    ASSERT_EQ(loamap_store_install(store, "copy", bytes.data(), bytes.size()), LOAMAP_OK)
+        << loamap_last_error();
+    loamap_renderer *r = loamap::test::sampleRenderer(); // the same city, from the build folder
+    ASSERT_NE(r, nullptr);
+    ASSERT_EQ(loamap_resize(r, W, H, 1.0), LOAMAP_OK);
+    int changed = -1;
+    ASSERT_EQ(loamap_store_sync(store, r, &changed), LOAMAP_OK) << loamap_last_error();
+    EXPECT_EQ(changed, 1); // the copy is within reach: shown
+    ASSERT_EQ(loamap_store_sync(store, r, &changed), LOAMAP_OK);
+    EXPECT_EQ(changed, 0);
+    EXPECT_TRUE(drawUntilRest(*h, r));
+    loamap_renderer_destroy(r);
+    loamap_store_destroy(store);
 }

@@ -340,6 +340,23 @@ loamap_status loamap_add_pack(loamap_renderer *r, const loamap_pack *pack, uint3
 /** Stops showing a pack loamap_add_pack added (LOAMAP_ERROR_INVALID_ARGUMENT for another id). */
 loamap_status loamap_remove_pack(loamap_renderer *r, uint32_t id);
 
+/** A folder of region packs (REGION.loapack), loamap::PackStore: shown on a renderer as its
+ *  camera needs them, replaced between frames, within a disk budget (docs/embedding.md). 0 for
+ *  `disk_budget_bytes` or `reach_m` takes the defaults (4 GiB, 10 km). */
+typedef struct loamap_store loamap_store;
+loamap_status loamap_store_open(const char *folder, uint64_t disk_budget_bytes, double reach_m,
+                                loamap_store **out);
+void loamap_store_destroy(loamap_store *s);
+/** Checks that `bytes` are a pack and puts them in the folder as `region` (a rename over the
+ *  old file), removing the regions shown least recently to stay within the budget. Any thread,
+ *  one install at a time. */
+loamap_status loamap_store_install(loamap_store *s, const char *region, const uint8_t *bytes,
+                                   size_t size);
+/** Between frames, on the renderer's thread: shows the regions within reach of its look-at,
+ *  swaps in those installed since, drops those out of reach. *changed (may be NULL): 1 when the
+ *  packs shown changed. Destroy the store after its renderers. */
+loamap_status loamap_store_sync(loamap_store *s, loamap_renderer *r, int *changed);
+
 /** The GL context is gone: forgets every GL object without calling GL (the camera, route,
  *  markers, lenses, options and navigation stay). Until loamap_context_restored, loamap_render
  *  fails (LOAMAP_ERROR_ENVIRONMENT), loamap_update and loamap_needs_frame return 0 and picks
