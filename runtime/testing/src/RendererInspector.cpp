@@ -10,28 +10,34 @@
 
 namespace loamap::testing {
 
-FrameStats RendererInspector::renderComplete(int width, int height, int maxFrames) {
+namespace {
+
+// Frames into the framebuffer bound now until `done(stats)`, at most `maxFrames`; the decode
+// workers get a millisecond after each incomplete frame.
+template <typename Done>
+FrameStats renderUntil(MapRenderer &map, int width, int height, int maxFrames, Done done) {
     FrameStats st;
     const GLuint fbo = gl::boundFramebuffer();
     for (int i = 0; i < maxFrames; ++i) {
         gl::bindFramebuffer(fbo);
-        st = mMap.render(width, height);
-        if (st.complete && !mMap.mImpl->cache->busy()) break;
+        st = map.render(width, height);
+        if (done(st)) break;
         if (!st.complete) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     return st;
 }
 
+} // namespace
+
+FrameStats RendererInspector::renderComplete(int width, int height, int maxFrames) {
+    return renderUntil(mMap, width, height, maxFrames, [&](const FrameStats &st) {
+        return st.complete && !mMap.mImpl->cache->busy();
+    });
+}
+
 FrameStats RendererInspector::renderSettled(int width, int height, int maxFrames) {
-    FrameStats st;
-    const GLuint fbo = gl::boundFramebuffer();
-    for (int i = 0; i < maxFrames; ++i) {
-        gl::bindFramebuffer(fbo);
-        st = mMap.render(width, height);
-        if (st.settled) break;
-        if (!st.complete) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    return st;
+    return renderUntil(mMap, width, height, maxFrames,
+                       [](const FrameStats &st) { return st.settled; });
 }
 
 std::vector<std::uint8_t> RendererInspector::renderIds(int width, int height) {
