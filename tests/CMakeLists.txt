@@ -351,19 +351,54 @@ set_tests_properties(streaming_http PROPERTIES LABELS gl FIXTURES_REQUIRED monac
 
 # An app's life: 2,100 frames, the GL context replaced every 300 (the settled frame after each
 # restore byte-identical to the one before) and the caches trimmed every 200; RSS flat. About
-# 70 s on 2 cores.
-add_test(NAME soak_context_loss COMMAND loamap-soak ${sample_pack} --frames 2100 --frame-ms 4
-         --width 160 --height 120 --context-loss-every 300 --trim-every 200)
+# 70 s on 2 cores. Under a sanitizer (LeakSanitizer checks the leaks) 900 frames: 3 losses.
+set(soak_life_frames 2100)
+if(LOAMAP_SANITIZE)
+    set(soak_life_frames 900)
+endif()
+add_test(NAME soak_context_loss COMMAND loamap-soak ${sample_pack} --frames ${soak_life_frames}
+         --frame-ms 4 --width 160 --height 120 --context-loss-every 300 --trim-every 200)
 set_tests_properties(soak_context_loss PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
 
 # The threaded parts, as their own entries so the TSan build (tools/test.sh) runs just these:
 # parallelFor, the step tessellation's thread independence, the decode workers (and the C API's
 # thread rules with context loss and trims), the packer's
 # stages at several thread counts, the work split with ranks as threads (SplitTest).
-add_test(NAME threads_unit COMMAND loamap_unit_tests --gtest_filter=ParallelTest.*:IsocontourTest.OutputDoesNotDependOnThreadCount)
-add_test(NAME threads_gl COMMAND loamap_gl_tests
+# The TSan build compiles just their sources into loamap_threads_tests (the other tests' sources
+# are most of a sanitizer build's compile time); the other builds run them from the usual tests.
+set(threads_unit_bin loamap_unit_tests)
+set(threads_gl_bin loamap_gl_tests)
+set(threads_prep_bin loamap_prep_tests)
+if(LOAMAP_SANITIZE STREQUAL "thread")
+    add_executable(loamap_threads_tests
+        unit/ParallelTest.cpp
+        unit/IsocontourTest.cpp
+        render/MapRenderGLTest.cpp
+        gl/CApiLifeGLTest.cpp
+        unit/RealCityTest.cpp
+        unit/GeneralizeTest.cpp
+        unit/SplitTest.cpp
+        render/RenderHarness.cpp
+        render/TestPacks.cpp
+    )
+    target_include_directories(loamap_threads_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(loamap_threads_tests PRIVATE
+        LOAMAP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+        LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+        LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+        LOAMAP_SAMPLE_PACK="${CMAKE_BINARY_DIR}/test-output/monaco.loapack")
+    target_link_libraries(loamap_threads_tests PRIVATE loamap_runtime loamap_internal_headers
+        loamap_tools_common loamap_view_core loamap_shaders loamap_preprocessor loamap_testing
+        PkgConfig::GLESV2 GTest::gtest_main)
+    loamap_apply_policy(loamap_threads_tests)
+    set(threads_unit_bin loamap_threads_tests)
+    set(threads_gl_bin loamap_threads_tests)
+    set(threads_prep_bin loamap_threads_tests)
+endif()
+add_test(NAME threads_unit COMMAND ${threads_unit_bin} --gtest_filter=ParallelTest.*:IsocontourTest.OutputDoesNotDependOnThreadCount)
+add_test(NAME threads_gl COMMAND ${threads_gl_bin}
          --gtest_filter=MapRenderGLTest.MemoryBudgetIsNeverExceeded:MapRenderGLTest.DecodeThreadsChangeRestartsTheDecoders:CApiLifeGLTest.ThreadRulesAsDocumented)
-add_test(NAME threads_prep COMMAND loamap_prep_tests --gtest_filter=RealCityTest.PackIsByteIdenticalForIdenticalInput:RealCityTest.MonacoPacksAndRoundTrips:GeneralizeTest.ArrangementFaces*:SplitTest.*)
+add_test(NAME threads_prep COMMAND ${threads_prep_bin} --gtest_filter=RealCityTest.PackIsByteIdenticalForIdenticalInput:RealCityTest.MonacoPacksAndRoundTrips:GeneralizeTest.ArrangementFaces*:SplitTest.*)
 set_tests_properties(threads_unit threads_prep PROPERTIES LABELS threads)
 set_tests_properties(threads_gl PROPERTIES LABELS "gl;threads" FIXTURES_REQUIRED monaco_pack)
 

@@ -63,7 +63,7 @@ if [[ "${LOAMAP_SANITIZE:-1}" == "1" ]]; then
     # 3. TSan over the threaded parts only (GL tests run Mesa's own uninstrumented threads).
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tools/sanitizers/tsan.supp"
     configure_build "$build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOAMAP_SANITIZE=thread
-    cmake --build "$build-tsan" -j "$jobs" --target loamap_unit_tests loamap_prep_tests loamap_gl_tests loamap-pack loamap-soak
+    cmake --build "$build-tsan" -j "$jobs" --target loamap_threads_tests loamap-pack loamap-soak
     (cd "$build-tsan" && ctest --output-on-failure -j "$jobs" -L threads)
     unset TSAN_OPTIONS
     part_done "tsan build + threaded tests"

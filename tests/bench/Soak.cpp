@@ -15,6 +15,15 @@
 #include "common/Headless.h"
 #include "common/HttpSource.h"
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+// Under AddressSanitizer freed memory waits in a quarantine of hundreds of MiB, under
+// ThreadSanitizer the shadow grows with every address touched: RSS grows without a leak.
+// LeakSanitizer checks the leaks there instead; the RSS growth is still printed.
+constexpr bool kRssMeasuresLeaks = false;
+#else
+constexpr bool kRssMeasuresLeaks = true;
+#endif
+
 #include <loamap/Args.h>
 #include <loamap/MapRenderer.h>
 
@@ -164,7 +173,7 @@ Result<int> run(int argc, char **argv) {
     // GPU budget (llvmpipe's GPU memory is host memory) plus the CPU budget: not a leak. A
     // leak of 50 KB a frame still exceeds that within this run.
     const double allowed = rssWarm * 1.10 + double(*gpuMiB + *cpuMiB);
-    const bool rssOk = warm >= 0 && rssEnd <= allowed;
+    const bool rssOk = warm >= 0 && (rssEnd <= allowed || !kRssMeasuresLeaks);
     std::printf(
         "{\"frames\": %d, \"gpu_budget_mib\": %d, \"cpu_budget_mib\": %d, \"max_gpu_mib\": %.2f, "
         "\"max_cpu_mib\": %.2f, \"frames_over_budget\": %zu, \"gl_errors\": %zu, \"bad_tiles\": "

@@ -49,6 +49,30 @@ double shareDiffering(const std::vector<std::uint8_t> &a, const std::vector<std:
     return double(n) / double(a.size() / 4);
 }
 
+// The sample cut at its origin's longitude: the west and the east pack, made once.
+struct Halves {
+    std::shared_ptr<const pack::PackReader> west, east;
+};
+const Halves &halves() {
+    static const Halves h = [] {
+        const pack::Origin &o = test::monaco()->manifest().origin;
+        return Halves{monacoIn({o.lonDeg - 1.0, o.latDeg - 1.0, o.lonDeg, o.latDeg + 1.0}),
+                      monacoIn({o.lonDeg, o.latDeg - 1.0, o.lonDeg + 1.0, o.latDeg + 1.0})};
+    }();
+    return h;
+}
+
+// A point of the whole pack's frame in another pack's.
+glm::dvec2 carried(const pack::Manifest &from, const pack::Manifest &to, glm::dvec2 p) {
+    const pack::Origin &a = from.origin, &b = to.origin;
+    const glm::dvec3 g = enuToGeodetic(a.latDeg, a.lonDeg, a.heightM, glm::dvec3(p, 0.0));
+    return glm::dvec2(geodeticToEnu(b.latDeg, b.lonDeg, b.heightM, g.x, g.y, g.z));
+}
+
+bool overlap(const std::array<float, 4> &a, const std::array<float, 4> &b) {
+    return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+}
+
 Camera at(const pack::Manifest &m, double latDeg, double lonDeg, double distanceM) {
     const glm::dvec3 p = geodeticToEnu(m.origin.latDeg, m.origin.lonDeg, m.origin.heightM, latDeg,
                                        lonDeg, m.origin.heightM);
@@ -62,8 +86,7 @@ TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
     const auto &whole = test::monaco();
     const pack::Origin &o = whole->manifest().origin;
     const double cut = o.lonDeg; // the middle of the city's buildings
-    const auto west = monacoIn({o.lonDeg - 1.0, o.latDeg - 1.0, cut, o.latDeg + 1.0});
-    const auto east = monacoIn({cut, o.latDeg - 1.0, o.lonDeg + 1.0, o.latDeg + 1.0});
+    const auto &[west, east] = halves();
     ASSERT_TRUE(west && east);
 
     // The rule: a building belongs to the box holding its centre; none twice, none lost.
@@ -158,4 +181,114 @@ TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
     h->context.bindTarget();
     loamap::testing::inspect(**two).renderSettled(W, H);
     EXPECT_GT(shareDiffering(both2, h->context.readRgba()), 0.05);
+}
+
+// What the first pack holds for the whole frame reaches the other pack too: labels are placed
+// once across both (none overlap at the cut, one corner lists the notices), a lens shows its
+// LOA in the east pack as in the whole city, the user's position and the ground are found east
+// of the cut, and a pick there names the east pack's feature with its footprint in the first
+// pack's frame.
+TEST_F(RegionsGLTest, LabelsLensesAndTheUserAcrossTheCut) {
+    tools::Headless *h = target(W, H);
+    const auto &whole = test::monaco();
+    const pack::Origin &o = whole->manifest().origin;
+    const auto &[west, east] = halves();
+    ASSERT_TRUE(west && east);
+    const pack::Manifest &wm = west->manifest();
+    MapOptions opts;
+    opts.landmarks.enabled = false;
+    auto one = MapRenderer::create(whole, opts);
+    auto two = MapRenderer::create(west, opts);
+    ASSERT_TRUE(one && two);
+    ASSERT_TRUE((*two)->addPack(east));
+    const Camera near = at(wm, o.latDeg, o.lonDeg, 700.0);
+    (*two)->setCamera(near);
+    h->context.bindTarget();
+    loamap::testing::inspect(**two).renderSettled(W, H);
+
+    // Labels: both packs place some, no glyph of one lies on a glyph of the other.
+    const auto labels = loamap::testing::inspect(**two).drawnLabels();
+    std::array<int, 2> placed{};
+    for (const auto &l : labels)
+        ++placed[l.pack];
+    EXPECT_GT(placed[0], 0);
+    EXPECT_GT(placed[1], 0);
+    int clashes = 0;
+    for (const auto &a : labels)
+        for (const auto &b : labels)
+            if (a.pack == 0 && b.pack == 1)
+                for (const auto &ga : a.glyphsPx)
+                    for (const auto &gb : b.glyphsPx)
+                        clashes += overlap(ga, gb);
+    EXPECT_EQ(clashes, 0) << "glyphs of the two packs on one another";
+    EXPECT_GT(loamap::testing::inspect(**two).attributionPx()[2], 0.0f);
+    EXPECT_EQ((*two)->attribution(), whole->manifest().attribution); // one source: listed once
+
+    // A lens east of the cut (full detail, LOA 0) changes the east pack's picture as it changes
+    // the whole city's.
+    MapOptions far = opts;
+    far.labels.enabled = false;
+    ASSERT_TRUE((*one)->setOptions(far) && (*two)->setOptions(far));
+    const glm::dvec2 eastPoint(250.0, 0.0); // whole pack's metres: east of the cut
+    (*one)->setCamera(at(whole->manifest(), o.latDeg, o.lonDeg, 1500.0));
+    (*two)->setCamera(at(wm, o.latDeg, o.lonDeg, 1500.0));
+    std::vector<std::uint8_t> plain[2], lensed[2];
+    for (int pass = 0; pass < 2; ++pass)
+        for (int k = 0; k < 2; ++k) {
+            MapRenderer &m = k == 0 ? **one : **two;
+            if (pass == 1) {
+                GeneralizationLens lens;
+                lens.centreM = k == 0 ? eastPoint : carried(whole->manifest(), wm, eastPoint);
+                lens.radiusM = 200.0, lens.loa = 0;
+                ASSERT_TRUE(m.addLens(lens));
+            }
+            h->context.bindTarget();
+            loamap::testing::inspect(m).renderSettled(W, H);
+            (pass == 0 ? plain : lensed)[k] = h->context.readRgba();
+        }
+    const double changedWhole = shareDiffering(plain[0], lensed[0]),
+                 changedTwo = shareDiffering(plain[1], lensed[1]);
+    EXPECT_GT(changedWhole, 0.005);
+    EXPECT_GT(changedTwo, 0.5 * changedWhole) << "the lens reaches the east pack";
+    EXPECT_LT(shareDiffering(lensed[0], lensed[1]), 0.04);
+    test::saveOutput("regions_lens_two", {W, H, lensed[1]});
+
+    // The user east of the cut: drawn there (not held at the west pack's edge), hit there, on
+    // the east pack's ground.
+    Location fix;
+    const glm::dvec3 g = enuToGeodetic(o.latDeg, o.lonDeg, o.heightM, glm::dvec3(eastPoint, 0.0));
+    fix.latDeg = g.x, fix.lonDeg = g.y, fix.headingDeg = 90.0;
+    ASSERT_TRUE((*two)->setLocation(fix));
+    const glm::dvec2 userM = carried(whole->manifest(), wm, eastPoint);
+    EXPECT_GT(userM.x, wm.origin.boundsM[2]) << "the point is beyond the west pack";
+    EXPECT_NEAR((*two)->groundHeight(userM),
+                (*one)->groundHeight(eastPoint) +
+                    (whole->manifest().origin.heightM - wm.origin.heightM),
+                1.0);
+    h->context.bindTarget();
+    loamap::testing::inspect(**two).renderSettled(W, H);
+    const glm::dvec3 px =
+        (*two)->camera().projectToPixel(glm::dvec3(userM, (*two)->groundHeight(userM)), W, H);
+    EXPECT_EQ((*two)->hit(int(px.x), int(px.y), W, H).kind, HitKind::Location);
+    (*two)->clearLocation();
+
+    // A pick east of the cut: the east pack's building, its footprint around the picked point.
+    int found = 0;
+    for (int y = H / 4; y < H && !found; y += 6)
+        for (int x = W / 2; x < W && !found; x += 6) {
+            const Hit hit = (*two)->hit(x, y, W, H);
+            if (hit.kind != HitKind::Feature || hit.pack != 1) continue;
+            const auto info = (*two)->featureInfo(hit.id, 1);
+            ASSERT_TRUE(info);
+            if (info->kind != "building") continue;
+            const auto &b = info->boundsM;
+            const glm::dvec3 centre(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0);
+            const glm::dvec3 q =
+                enuToGeodetic(wm.origin.latDeg, wm.origin.lonDeg, wm.origin.heightM, centre);
+            EXPECT_NEAR(q.x, info->latDeg, 1e-5);
+            EXPECT_NEAR(q.y, info->lonDeg, 1e-5);
+            EXPECT_FALSE((*two)->queryRect(x - 2, y - 2, x + 3, y + 3, W, H, 1).empty());
+            ++found;
+        }
+    EXPECT_EQ(found, 1);
 }

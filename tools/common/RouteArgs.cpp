@@ -73,6 +73,15 @@ Result<void> writeRouteJson(const std::string &path, const Route &route, bool ch
 } // namespace
 
 Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::PackReader &pack) {
+    return routeFromArgs(args, pack.manifest().origin, pack.manifest().roads);
+}
+
+Result<std::optional<Route>> routeFromArgs(const Args &args, const MapRenderer &map) {
+    return routeFromArgs(args, map.manifest().origin, map.roadNetwork());
+}
+
+Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::Origin &o,
+                                           const pack::RoadNetwork &network) {
     const bool between = args.has("route-from") || args.has("route-to");
     if (args.has("route") && between)
         return fail(ErrorCode::InvalidArgument,
@@ -81,15 +90,14 @@ Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::PackRea
     if (auto file = args.get("route")) {
         auto text = readTextFile(*file, "the route file");
         if (!text) return tl::unexpected(text.error());
-        auto pts = routeFromGeoJson(*text, pack.manifest().origin, *file);
+        auto pts = routeFromGeoJson(*text, o, *file);
         if (!pts) return tl::unexpected(pts.error());
         route.pointsM = std::move(*pts);
         route.lengthM = polylineLength(route.pointsM);
-        route.maneuvers = routeManeuvers(pack.manifest().roads, route.pointsM);
+        route.maneuvers = routeManeuvers(network, route.pointsM);
     } else if (between) {
         if (!args.has("route-from") || !args.has("route-to"))
             return fail(ErrorCode::InvalidArgument, "--route-from and --route-to go together");
-        const pack::Origin &o = pack.manifest().origin;
         glm::dvec2 ends[2];
         for (int e = 0; e < 2; ++e) {
             auto ll = args.numbers(e == 0 ? "route-from" : "route-to", 2);
@@ -101,7 +109,7 @@ Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::PackRea
         }
         RouteOptions ro;
         ro.mode = args.has("walk") ? TravelMode::Walk : TravelMode::Car;
-        auto r = shortestRoute(pack.manifest().roads, ends[0], ends[1], ro);
+        auto r = shortestRoute(network, ends[0], ends[1], ro);
         if (!r) return tl::unexpected(r.error());
         route = std::move(*r);
         std::fprintf(stderr, "route: %.0f m, %zu points (%s)\n", route.lengthM,

@@ -25,6 +25,12 @@ std::set<std::string> withRouteFlags(std::set<std::string> flags);
  *  path on the pack's network (--route-from/--route-to, --walk), written to --route-json as
  *  {"length_m", "points_m"} in the pack's ENU metres. Errors name the problem. */
 Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::PackReader &pack);
+/** The same on the map's network (MapRenderer::roadNetwork: every pack's, joined), in the
+ *  first pack's frame: a route from one region to its neighbour. */
+Result<std::optional<Route>> routeFromArgs(const Args &args, const MapRenderer &map);
+/** The same in the frame of `origin` on `network`. */
+Result<std::optional<Route>> routeFromArgs(const Args &args, const pack::Origin &origin,
+                                           const pack::RoadNetwork &network);
 
 /** Sets the route, the location and the lenses the arguments ask for on `map`. */
 Result<void> applyRouteAndLenses(const Args &args, const std::optional<Route> &route,

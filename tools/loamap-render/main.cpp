@@ -303,11 +303,6 @@ Result<int> run(int argc, char **argv) {
                              "location", "follow", "marker"})
         if (args->has(name) && !pack)
             return fail(ErrorCode::InvalidArgument, std::string("--") + name + " needs a pack");
-    if (pack) {
-        auto r = tools::routeFromArgs(*args, *pack);
-        if (!r) return tl::unexpected(r.error());
-        route = std::move(*r);
-    }
     auto view = tools::parseView(*args, pack ? &pack->manifest() : nullptr);
     if (!view) return tl::unexpected(view.error());
 
@@ -332,6 +327,9 @@ Result<int> run(int argc, char **argv) {
         map = std::move(*m);
         for (auto &p : more)
             if (auto added = map->addPack(p); !added) return tl::unexpected(added.error());
+        auto r = tools::routeFromArgs(*args, *map); // on every pack's roads, joined
+        if (!r) return tl::unexpected(r.error());
+        route = std::move(*r);
         if (auto ok = tools::applyRouteAndLenses(*args, route, *map); !ok)
             return tl::unexpected(ok.error());
         auto followed =

@@ -144,7 +144,7 @@ Result<int> run(int argc, char **argv) {
         std::fprintf(stderr, "loamap-view: warning: tile %u skipped: %s\n", tile,
                      e.describe().c_str());
     });
-    auto route = tools::routeFromArgs(*args, *packPtr); // --route or --route-from/--route-to
+    auto route = tools::routeFromArgs(*args, **map); // on every pack's roads, joined
     if (!route) return failShown(route.error());
     if (auto ok = tools::applyRouteAndLenses(*args, *route, **map); !ok)
         return failShown(ok.error());

@@ -38,7 +38,8 @@ enum class HitKind : std::uint8_t { None = 0, Feature = 1, Marker = 2, Poi = 3, 
 struct Hit {
     HitKind kind = HitKind::None;
     std::uint32_t id = 0; ///< feature id, marker id or POI index (loamap-inspect --pois)
-    /** A feature's pack: its place in MapRenderer::packs() (0: the renderer's first). */
+    /** A feature's or POI's pack: its place in MapRenderer::packs() (0: the renderer's
+     *  first). */
     std::uint32_t pack = 0;
 };
 
@@ -53,7 +54,9 @@ struct FeatureInfo {
     std::uint32_t loa = 0, lastLoa = 0;
     int landmarkLevel = -1;            ///< its level in the landmark hierarchy; -1: not a landmark
     double latDeg = 0.0, lonDeg = 0.0; ///< its footprint's centre
-    std::array<double, 4> boundsM{};   ///< footprint x0, y0, x1, y1 (local metres)
+    /** Footprint x0, y0, x1, y1 (local metres of the renderer's first pack; another pack's
+     *  footprint is carried into that frame: the box around it). */
+    std::array<double, 4> boundsM{};
 };
 
 /** A drawn point of interest (MapRenderer::poiInfo). */

@@ -158,16 +158,19 @@ class MapRenderer {
     /** What is under pixel (x, y): a marker, a POI, the user's position (as drawn in the last
      *  frame), else pick()'s feature. */
     Hit hit(int x, int y, int width, int height);
-    /** The features drawn in the window rectangle [x0, x1) x [y0, y1) (pixels, y down), from
-     *  the id pass for the current camera, in ascending id order (the first pack's). */
-    std::vector<std::uint32_t> queryRect(int x0, int y0, int x1, int y1, int width, int height);
+    /** The features of pack `pack` (its place in packs()) drawn in the window rectangle
+     *  [x0, x1) x [y0, y1) (pixels, y down), from the id pass for the current camera, in
+     *  ascending id order. */
+    std::vector<std::uint32_t> queryRect(int x0, int y0, int x1, int y1, int width, int height,
+                                         std::uint32_t pack = 0);
     /** The record of feature `id` of pack `pack` (its place in packs(), as Hit::pack gives it);
      *  nothing for an unknown id or pack. */
     std::optional<FeatureInfo> featureInfo(std::uint32_t id, std::uint32_t pack = 0) const;
-    /** POI `index` of the pack (loamap-inspect --pois); nothing when out of range. */
-    std::optional<PoiInfo> poiInfo(std::uint32_t index) const;
-    /** The notices the pack's sources ask to be shown (drawn in the corner unless
-     *  LabelOptions::attribution is off). */
+    /** POI `index` of pack `pack` (loamap-inspect --pois; Hit::pack); nothing when out of
+     *  range. Another pack's point is given in the first pack's frame. */
+    std::optional<PoiInfo> poiInfo(std::uint32_t index, std::uint32_t pack = 0) const;
+    /** The notices the packs' sources ask to be shown, every pack's once (drawn in the corner
+     *  unless LabelOptions::attribution is off). */
     const std::vector<pack::Notice> &attribution() const noexcept;
 
     /** Adds or replaces (same id) a marker. InvalidArgument names the problem: an id above

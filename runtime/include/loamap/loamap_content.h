@@ -59,6 +59,10 @@ loamap_status loamap_pick_hit(loamap_renderer *r, int x, int y, int width, int h
  *  0). Returns how many there are (more than `max` when they did not all fit); 0 on an error. */
 size_t loamap_query_rect(loamap_renderer *r, int x0, int y0, int x1, int y1, uint32_t *ids,
                          size_t max);
+/** The same for the features of pack `pack` (0 the renderer's first, then as loamap_add_pack
+ *  added: loamap_hit.pack). */
+size_t loamap_query_rect_in(loamap_renderer *r, uint32_t pack, int x0, int y0, int x1, int y1,
+                            uint32_t *ids, size_t max);
 
 /* ---- What the pack knows --------------------------------------------------------------- */
 /** A feature's record. The strings stay valid until the next loamap_feature_info on `r`. */
@@ -72,10 +76,14 @@ typedef struct loamap_feature_record {
     uint32_t loa, last_loa;
     int landmark_level;      /* -1: not a landmark */
     double lat_deg, lon_deg; /* the footprint's centre */
-    double bounds_m[4];      /* footprint x0, y0, x1, y1 (local metres) */
+    double bounds_m[4];      /* footprint x0, y0, x1, y1 (local metres of the first pack) */
 } loamap_feature_record;
 /** INVALID_ARGUMENT for an id the pack does not have. */
 loamap_status loamap_feature_info(loamap_renderer *r, uint32_t id, loamap_feature_record *out);
+/** The record of feature `id` of pack `pack` (loamap_hit.pack); another pack's footprint is
+ *  carried into the first pack's frame. */
+loamap_status loamap_feature_info_in(loamap_renderer *r, uint32_t pack, uint32_t id,
+                                     loamap_feature_record *out);
 
 /** A point of interest (loamap-inspect --pois). Strings valid until the next call on `r`. */
 typedef struct loamap_poi_record {
@@ -90,13 +98,17 @@ typedef struct loamap_poi_record {
 } loamap_poi_record;
 size_t loamap_poi_count(const loamap_renderer *r);
 loamap_status loamap_poi_info(loamap_renderer *r, uint32_t index, loamap_poi_record *out);
+/** POI `index` of pack `pack` (loamap_hit.pack), its point in the first pack's frame. */
+loamap_status loamap_poi_info_in(loamap_renderer *r, uint32_t pack, uint32_t index,
+                                 loamap_poi_record *out);
 /** POIs drawn (1) or not (0). */
 loamap_status loamap_set_pois(loamap_renderer *r, int enabled);
 
-/** The pack's attribution: its sources' notices ("(c) OpenStreetMap contributors (ODbL)", the
- *  DEM's, the 3D model's, the icon font's), one per line; valid as long as `r`. The renderer
- *  draws them in the bottom-right corner unless loamap_set_attribution(r, 0): an app that does
- *  so must show them itself. */
+/** The packs' attribution: their sources' notices, each pack's once ("(c) OpenStreetMap
+ *  contributors (ODbL)", the DEM's, the 3D model's, the icon font's), one per line; valid until
+ *  the packs shown change (loamap_add_pack, loamap_remove_pack, a store's sync) or `r` is
+ *  destroyed. The renderer draws them in the bottom-right corner unless
+ *  loamap_set_attribution(r, 0): an app that does so must show them itself. */
 const char *loamap_attribution(const loamap_renderer *r);
 loamap_status loamap_set_attribution(loamap_renderer *r, int drawn);
 

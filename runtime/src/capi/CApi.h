@@ -24,7 +24,7 @@ struct loamap_renderer {
     int width = 0, height = 0;
     // What loamap_feature_info, loamap_poi_info and loamap_attribution hand out (loamap_content).
     std::string infoKind, infoName, infoSource, poiCategory, poiName, poiType;
-    mutable std::string attribution; // joined on first use
+    mutable std::string attribution; // joined again when the packs shown change
 };
 
 namespace loamap_capi {

@@ -77,12 +77,17 @@ loamap_status loamap_pick_hit(loamap_renderer *r, int x, int y, int width, int h
 
 size_t loamap_query_rect(loamap_renderer *r, int x0, int y0, int x1, int y1, uint32_t *ids,
                          size_t max) {
+    return loamap_query_rect_in(r, 0, x0, y0, x1, y1, ids, max);
+}
+
+size_t loamap_query_rect_in(loamap_renderer *r, uint32_t pack, int x0, int y0, int x1, int y1,
+                            uint32_t *ids, size_t max) {
     if (!r || (!ids && max > 0)) return (void)invalid("NULL argument"), 0;
     if (r->width <= 0 || r->height <= 0)
         return (void)invalid("no viewport: call loamap_resize first"), 0;
     size_t count = 0;
     guarded([&] {
-        const auto found = r->map->queryRect(x0, y0, x1, y1, r->width, r->height);
+        const auto found = r->map->queryRect(x0, y0, x1, y1, r->width, r->height, pack);
         for (std::size_t i = 0; i < found.size() && i < max; ++i)
             ids[i] = found[i];
         count = found.size();
@@ -92,9 +97,14 @@ size_t loamap_query_rect(loamap_renderer *r, int x0, int y0, int x1, int y1, uin
 }
 
 loamap_status loamap_feature_info(loamap_renderer *r, uint32_t id, loamap_feature_record *out) {
+    return loamap_feature_info_in(r, 0, id, out);
+}
+
+loamap_status loamap_feature_info_in(loamap_renderer *r, uint32_t pack, uint32_t id,
+                                     loamap_feature_record *out) {
     if (!r || !out) return invalid("NULL argument");
     return guarded([&] {
-        const auto f = r->map->featureInfo(id);
+        const auto f = r->map->featureInfo(id, pack);
         if (!f) return invalid("no feature with this id in the pack");
         r->infoKind = f->kind, r->infoName = f->name, r->infoSource = f->sourceId;
         out->id = f->id;
@@ -115,9 +125,14 @@ loamap_status loamap_feature_info(loamap_renderer *r, uint32_t id, loamap_featur
 size_t loamap_poi_count(const loamap_renderer *r) { return r ? r->map->manifest().pois.size() : 0; }
 
 loamap_status loamap_poi_info(loamap_renderer *r, uint32_t index, loamap_poi_record *out) {
+    return loamap_poi_info_in(r, 0, index, out);
+}
+
+loamap_status loamap_poi_info_in(loamap_renderer *r, uint32_t pack, uint32_t index,
+                                 loamap_poi_record *out) {
     if (!r || !out) return invalid("NULL argument");
     return guarded([&] {
-        const auto p = r->map->poiInfo(index);
+        const auto p = r->map->poiInfo(index, pack);
         if (!p) return invalid("POI index out of range");
         r->poiCategory = p->category, r->poiName = p->name, r->poiType = p->osmType;
         out->index = p->index;
@@ -138,10 +153,10 @@ loamap_status loamap_set_pois(loamap_renderer *r, int enabled) {
 
 const char *loamap_attribution(const loamap_renderer *r) {
     if (!r) return "";
-    if (r->attribution.empty()) {
-        for (const loamap::pack::Notice &n : r->map->attribution())
-            r->attribution += (r->attribution.empty() ? "" : "\n") + n.text;
-    }
+    std::string text; // every pack's, so it changes when the packs shown change
+    for (const loamap::pack::Notice &n : r->map->attribution())
+        text += (text.empty() ? "" : "\n") + n.text;
+    if (text != r->attribution) r->attribution = std::move(text);
     return r->attribution.c_str();
 }
 

@@ -334,6 +334,8 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
     CollisionGrid &grid = mGrid;
     grid.reset(width, height, o.gridPx * dpr);
     placeFixed(frame, grid, project, width, height, o, extras);
+    for (const auto &b : extras.taken)
+        grid.insert(b);
     // The POI density cap: drawn POI icons keep poiSpacingPx apart. A distance, not screen
     // cells: a slow pan moves no POI across a cell's edge into a rival's, so none blinks.
     const float poiSpacing = std::max(o.poiSpacingPx * dpr, 1.0f);
@@ -371,6 +373,7 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
             if (lay.poi != kNoIndex && !poiRoom(lay)) continue;
             for (const auto &b : lay.boxes)
                 grid.insert(b);
+            frame.takenPx.insert(frame.takenPx.end(), lay.boxes.begin(), lay.boxes.end());
             lays.push_back(&lay);
         }
         if (lays.empty()) continue;

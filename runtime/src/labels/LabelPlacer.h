@@ -102,6 +102,8 @@ struct LabelFrame {
     std::vector<PlacedLabel> labels;
     std::size_t candidates = 0;           ///< labels with a position on screen this frame
     std::array<float, 4> attributionPx{}; ///< the attribution's box (empty: none drawn)
+    /** Every box this frame's placement holds (what another pack's labels keep clear of). */
+    std::vector<std::array<float, 4>> takenPx;
     double placementMs = 0.0;
 };
 
@@ -109,6 +111,10 @@ struct LabelFrame {
 struct LabelExtras {
     std::span<const MarkerCandidate> markers;
     bool attribution = true; ///< the pack's attribution in the bottom-right corner
+    /** The corner's notices (several packs: every pack's); empty: the pack's own. */
+    std::span<const pack::Notice> notices;
+    /** Screen boxes other packs' labels hold this frame: nothing is placed over them. */
+    std::span<const std::array<float, 4>> taken;
 };
 
 /** World point (drawn position, ENU) to window pixels (y down); false behind the camera. */

@@ -108,6 +108,7 @@ void LabelPlacer::placeFixed(LabelFrame &frame, labels::CollisionGrid &grid,
     auto emit = [&](const LabelLayout &lay) {
         for (const auto &b : lay.boxes)
             grid.insert(b);
+        frame.takenPx.insert(frame.takenPx.end(), lay.boxes.begin(), lay.boxes.end());
         frame.glyphs.insert(frame.glyphs.end(), lay.glyphs.begin(), lay.glyphs.end());
     };
     // The attribution: the notices on one line, " · " between them, right-aligned in the
@@ -115,7 +116,9 @@ void LabelPlacer::placeFixed(LabelFrame &frame, labels::CollisionGrid &grid,
     // smaller (down to 0.55) where the viewport is narrow; notices that still do not fit are
     // left off from the end (the first, the map data's licence, always stays).
     std::vector<std::string> notices;
-    for (const pack::Notice &n : mManifest.attribution)
+    for (const pack::Notice &n : extras.notices.empty()
+                                     ? std::span<const pack::Notice>(mManifest.attribution)
+                                     : extras.notices)
         if (n.onMap) notices.push_back(n.text);
     if (o.attribution && extras.attribution && !notices.empty()) {
         const float room = float(width) - 12.0f * dpr;

@@ -79,6 +79,7 @@ Result<LensId> LensStack::add(const GeneralizationLens &lens) {
     Entry e;
     if (auto ok = place(e, lens, nullptr); !ok) return tl::unexpected(ok.error());
     const LensId id = mNext++;
+    e.stamp = ++mStamp;
     mLenses.emplace(id, std::move(e));
     return id;
 }
@@ -89,8 +90,34 @@ Result<void> LensStack::update(LensId id, const GeneralizationLens &lens) {
         return fail(ErrorCode::InvalidArgument, "no lens " + std::to_string(id));
     Entry e;
     if (auto ok = place(e, lens, &it->second); !ok) return ok;
+    e.stamp = ++mStamp;
     it->second = std::move(e);
     return {};
+}
+
+void LensStack::mirror(const LensStack &source, const std::function<glm::dvec2(glm::dvec2)> &at) {
+    for (auto it = mLenses.begin(); it != mLenses.end();)
+        it = source.mLenses.count(it->first) ? std::next(it) : mLenses.erase(it);
+    if (mLoaCount == 0) return;
+    const glm::dvec2 o = at(glm::dvec2(0.0));
+    const auto along = [&](glm::dvec2 v) { return at(v) - o; }; // a vector: turned, not moved
+    for (const auto &[id, s] : source.mLenses) {
+        const auto mine = mLenses.find(id);
+        if (mine != mLenses.end() && mine->second.stamp == s.stamp) continue;
+        GeneralizationLens l = s.lens;
+        // World shapes are places; shapes anchored at the look-at or the user are offsets.
+        const bool world = l.anchor == LensAnchor::World;
+        const auto carry = [&](glm::dvec2 p) { return world ? at(p) : along(p); };
+        l.centreM = carry(l.centreM);
+        for (glm::dvec2 &p : l.pointsM)
+            p = carry(p);
+        l.offsetM = along(l.offsetM);
+        l.loa = std::min<std::uint32_t>(l.loa, std::uint32_t(mLoaCount - 1));
+        Entry e;
+        if (!place(e, l, mine != mLenses.end() ? &mine->second : nullptr)) continue;
+        e.stamp = s.stamp;
+        mLenses.insert_or_assign(id, std::move(e));
+    }
 }
 
 bool LensStack::remove(LensId id) { return mLenses.erase(id) > 0; }

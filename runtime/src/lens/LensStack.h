@@ -13,6 +13,7 @@
 #include <loamap/Result.h>
 
 #include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <vector>
@@ -74,6 +75,13 @@ class LensStack {
     void followView(glm::dvec2 lookAtM);
     static constexpr double kWindowTexelsPerRadius = 4.0;
 
+    /** Makes this stack hold `source`'s lenses under the same ids, their shapes carried into
+     *  this stack's frame by `at` (a point of the source's local metres to this one's): another
+     *  pack shown in the same frame shows the same lenses. Only lenses changed since the last
+     *  call are carried (a moved lens is cheap here too); an LOA this pack lacks becomes its
+     *  last. */
+    void mirror(const LensStack &source, const std::function<glm::dvec2(glm::dvec2)> &at);
+
     /** Where LensAnchor::Location lenses are this frame: the shown position and its heading
      *  (degrees clockwise from north; NaN: unknown, the offset is not turned); none: at the
      *  look-at. */
@@ -89,6 +97,7 @@ class LensStack {
         bool dirty = false;
         bool windowed = false;                   ///< followView draws its field
         std::optional<glm::dvec2> windowCentreM; ///< shape frame
+        std::uint64_t stamp = 0;                 ///< changed by add/update (mirror: the source's)
     };
     Result<void> place(Entry &entry, const GeneralizationLens &lens, const Entry *old);
     glm::dvec2 translation(const GeneralizationLens &lens, glm::dvec2 lookAtM) const;
@@ -99,6 +108,7 @@ class LensStack {
     double mMarginM;
     std::map<LensId, Entry> mLenses;
     LensId mNext = 1;
+    std::uint64_t mStamp = 0;
     gl::Texture mTexture{gl::NoCreate}; // made by fields()
     std::size_t mUploads = 0;
 };

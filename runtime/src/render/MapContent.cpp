@@ -68,7 +68,7 @@ bool MapRenderer::removeMarker(std::uint32_t id) {
 const std::vector<Marker> &MapRenderer::markers() const noexcept { return mImpl->markers; }
 
 const std::vector<pack::Notice> &MapRenderer::attribution() const noexcept {
-    return mImpl->pack->manifest().attribution;
+    return mImpl->layers.empty() ? mImpl->pack->manifest().attribution : mImpl->notices;
 }
 
 Hit MapRenderer::hit(int x, int y, int width, int height) {
@@ -79,12 +79,15 @@ Hit MapRenderer::hit(int x, int y, int width, int height) {
     const LabelFrame &f = mImpl->labels->frame();
     for (const PlacedLabel &l : f.labels)
         if (l.marker != kNoIndex && inside(l.iconPx, px, py)) return {HitKind::Marker, l.marker};
-    for (const PlacedLabel &l : f.labels) {
-        if (l.poi == kNoIndex) continue;
-        bool on = inside(l.iconPx, px, py);
-        for (const auto &g : l.glyphBoxesPx)
-            on = on || inside(g, px, py);
-        if (on) return {HitKind::Poi, l.poi};
+    for (std::uint32_t k = 0; k <= mImpl->layers.size(); ++k) { // every pack's POIs
+        const LabelFrame &lf = k == 0 ? f : mImpl->layers[k - 1].map->mImpl->labels->frame();
+        for (const PlacedLabel &l : lf.labels) {
+            if (l.poi == kNoIndex) continue;
+            bool on = inside(l.iconPx, px, py);
+            for (const auto &g : l.glyphBoxesPx)
+                on = on || inside(g, px, py);
+            if (on) return {HitKind::Poi, l.poi, k};
+        }
     }
     const std::uint32_t id = pick(x, y, width, height);
     if (id == kPickLocation) return {HitKind::Location, 0};
@@ -93,7 +96,7 @@ Hit MapRenderer::hit(int x, int y, int width, int height) {
 }
 
 std::vector<std::uint32_t> MapRenderer::queryRect(int x0, int y0, int x1, int y1, int width,
-                                                  int height) {
+                                                  int height, std::uint32_t pack) {
     x0 = std::clamp(x0, 0, width), x1 = std::clamp(x1, 0, width);
     y0 = std::clamp(y0, 0, height), y1 = std::clamp(y1, 0, height);
     if (x0 >= x1 || y0 >= y1 || mImpl->contextLost) return {};
@@ -104,15 +107,19 @@ std::vector<std::uint32_t> MapRenderer::queryRect(int x0, int y0, int x1, int y1
         for (int x = x0; x < x1; ++x)
             if (const std::uint8_t *px =
                     rgba.data() + (std::size_t(y) * std::size_t(width) + x) * 4;
-                decodePack(px) == 0)
+                decodePack(px) == pack)
                 if (const std::uint32_t id = decodeId(px)) ids.insert(id);
     return {ids.begin(), ids.end()};
 }
 
 std::optional<FeatureInfo> MapRenderer::featureInfo(std::uint32_t id, std::uint32_t pack) const {
-    if (pack > 0)
-        return pack <= mImpl->layers.size() ? mImpl->layers[pack - 1].map->featureInfo(id)
-                                            : std::nullopt;
+    if (pack > 0) { // another pack's, its footprint carried into this pack's frame
+        if (pack > mImpl->layers.size()) return std::nullopt;
+        const MapRenderer &l = *mImpl->layers[pack - 1].map;
+        std::optional<FeatureInfo> f = l.featureInfo(id);
+        if (f) f->boundsM = mImpl->boundsFromLayer(l.manifest(), f->boundsM);
+        return f;
+    }
     const pack::Manifest &m = mImpl->pack->manifest();
     const pack::Feature *f = pack::findFeature(m, id);
     if (!f) return std::nullopt;
@@ -144,7 +151,14 @@ std::optional<FeatureInfo> MapRenderer::featureInfo(std::uint32_t id, std::uint3
     return out;
 }
 
-std::optional<PoiInfo> MapRenderer::poiInfo(std::uint32_t index) const {
+std::optional<PoiInfo> MapRenderer::poiInfo(std::uint32_t index, std::uint32_t pack) const {
+    if (pack > 0) { // another pack's, its point carried into this pack's frame
+        if (pack > mImpl->layers.size()) return std::nullopt;
+        const MapRenderer &l = *mImpl->layers[pack - 1].map;
+        std::optional<PoiInfo> p = l.poiInfo(index);
+        if (p) p->pointM = mImpl->fromLayer(l.manifest(), p->pointM);
+        return p;
+    }
     const pack::Manifest &m = mImpl->pack->manifest();
     if (index >= m.pois.size()) return std::nullopt;
     static constexpr const char *kTypes[] = {"node", "way", "relation"};

@@ -60,7 +60,8 @@ void MapRenderer::Impl::drawSceneBody(Frame &f, int height) {
     }
 }
 
-void MapRenderer::Impl::renderOverlay(Frame &f, int width, int height) {
+void MapRenderer::Impl::renderOverlay(Frame &f, int width, int height,
+                                      std::span<const std::array<float, 4>> taken) {
     if (!route.pass().empty()) {
         const RouteProgress progress = routeTrack.progress();
         const float schematic =
@@ -82,9 +83,11 @@ void MapRenderer::Impl::renderOverlay(Frame &f, int width, int height) {
                                        options.labels.devicePixelRatio);
         f.stats.drawCalls += shownLocation.accuracyM > 0.0 ? 3 : 2;
     }
-    labels->draw(programs.label, programs.marker, camera, f.bend, width, height, options.labels,
-                 appTimeS, landmarks.active(), terrainPass.contourAnchors(),
-                 {markerCandidates, true}, f.stats); // last, in screen space
+    labels->draw(
+        programs.label, programs.marker, camera, f.bend, width, height, options.labels, appTimeS,
+        landmarks.active(), terrainPass.contourAnchors(),
+        {markerCandidates, true, layers.empty() ? std::span<const pack::Notice>() : notices, taken},
+        f.stats); // last, in screen space
 }
 
 } // namespace loamap

@@ -24,6 +24,18 @@ std::optional<double> heightInTriangle(glm::dvec2 p, glm::vec3 a, glm::vec3 b, g
 double MapRenderer::groundHeight(glm::dvec2 p) const {
     const Impl &d = *mImpl;
     const pack::Manifest &m = d.pack->manifest();
+    // Beyond this pack's extent, the ground of the other pack shown there (in its frame, the
+    // height carried back into this one's).
+    const auto inside = [](const std::array<double, 4> &b, glm::dvec2 q) {
+        return q.x >= b[0] && q.y >= b[1] && q.x <= b[2] && q.y <= b[3];
+    };
+    if (!d.layers.empty() && !inside(m.origin.boundsM, p))
+        for (const Impl::Layer &l : d.layers) {
+            const pack::Manifest &lm = l.map->manifest();
+            const glm::dvec2 q(d.toLayer(lm, glm::dvec3(p, 0.0)));
+            if (inside(lm.origin.boundsM, q))
+                return d.fromLayer(lm, glm::dvec3(q, l.map->groundHeight(q))).z;
+        }
     for (std::uint32_t t : d.lastTerrain) {
         const auto &b = m.tiles[t].boundsM;
         if (p.x < b[0] || p.y < b[1] || p.x > b[3] || p.y > b[4]) continue;

@@ -29,6 +29,12 @@ void MapRenderer::Impl::carryCamera(Impl &d) const {
     c.upEnu = glm::normalize(toLayer(m, camera.eyeEnu + camera.upEnu) - c.eyeEnu);
     d.camera = c;
     d.appTimeS = appTimeS;
+    // The same lenses and user position, in the layer's frame.
+    const auto at = [&](glm::dvec2 p) { return glm::dvec2(toLayer(m, glm::dvec3(p, 0.0))); };
+    d.lenses->mirror(*lenses, at);
+    ShownLocation s = locationTrack.at(now());
+    if (s.valid) s.positionM = at(s.positionM);
+    d.carriedLocation = s;
 }
 
 bool MapRenderer::Impl::drawLayerIds(int width, int height) {
@@ -66,9 +72,14 @@ FrameStats MapRenderer::Impl::renderLayers(int width, int height) {
         all[i]->bindViewFrame(frames[i], width, height);
         all[i]->drawSceneBody(frames[i], height);
     }
+    // One placement across the packs: each pack's labels keep clear of those placed before
+    // (the first pack's markers and corner first), so none overlap at a cut.
+    std::vector<std::array<float, 4>> taken;
     for (std::size_t i = 0; i < all.size(); ++i) {
         all[i]->bindViewFrame(frames[i], width, height);
-        all[i]->renderOverlay(frames[i], width, height);
+        all[i]->renderOverlay(frames[i], width, height, taken);
+        const std::vector<std::array<float, 4>> &held = all[i]->labels->frame().takenPx;
+        taken.insert(taken.end(), held.begin(), held.end());
     }
     FrameStats st = frames[0].stats;
     layersSettled = true;
@@ -93,7 +104,8 @@ Result<std::uint32_t> MapRenderer::addPack(std::shared_ptr<const pack::PackReade
     if (!pack) return fail(ErrorCode::InvalidArgument, "no pack");
     if (mImpl->contextLost)
         return fail(ErrorCode::Environment, "the GL context is lost: add packs once it is back");
-    auto made = MapRenderer::create(std::move(pack), Impl::layerOptions(mImpl->options));
+    const MapOptions o = mImpl->layerOptions(mImpl->options, pack->manifest());
+    auto made = MapRenderer::create(std::move(pack), o);
     if (!made) return tl::unexpected(made.error());
     Impl::Layer l;
     l.id = mImpl->nextLayerId++;
@@ -101,6 +113,8 @@ Result<std::uint32_t> MapRenderer::addPack(std::shared_ptr<const pack::PackReade
     if (auto &cb = mImpl->cache->errorCallback()) l.map->setTileErrorCallback(cb);
     mImpl->layers.push_back(std::move(l));
     mImpl->joined.reset();
+    mImpl->refreshNotices();
+    mImpl->carryRoute();
     mImpl->dirty = true, ++mImpl->inputsVersion;
     return mImpl->layers.back().id;
 }
@@ -115,11 +129,14 @@ Result<void> MapRenderer::replacePack(std::uint32_t id,
     if (mImpl->contextLost)
         return fail(ErrorCode::Environment,
                     "the GL context is lost: replace packs once it is back");
-    auto made = MapRenderer::create(std::move(pack), Impl::layerOptions(mImpl->options));
+    const MapOptions o = mImpl->layerOptions(mImpl->options, pack->manifest());
+    auto made = MapRenderer::create(std::move(pack), o);
     if (!made) return tl::unexpected(made.error());
     if (auto &cb = mImpl->cache->errorCallback()) (*made)->setTileErrorCallback(cb);
     it->map = std::move(*made); // between frames: no frame shows a mix of the two
     mImpl->joined.reset();
+    mImpl->refreshNotices();
+    mImpl->carryRoute();
     mImpl->dirty = true, ++mImpl->inputsVersion;
     return {};
 }
@@ -135,6 +152,7 @@ bool MapRenderer::removePack(std::uint32_t id) {
         ls.erase(it);
     }
     mImpl->joined.reset();
+    mImpl->refreshNotices();
     mImpl->dirty = true, ++mImpl->inputsVersion;
     return true;
 }
@@ -191,19 +209,53 @@ glm::dvec3 MapRenderer::Impl::fromLayer(const pack::Manifest &layer, glm::dvec3 
     return geodeticToEnu(a.latDeg, a.lonDeg, a.heightM, g.x, g.y, g.z);
 }
 
+std::vector<std::uint32_t> MapRenderer::Impl::groundTiles() const {
+    std::vector<std::uint32_t> all = lastTerrain;
+    for (const Layer &l : layers) {
+        all.push_back(0xFFFFFFFFu); // between packs
+        const std::vector<std::uint32_t> &t = l.map->mImpl->lastTerrain;
+        all.insert(all.end(), t.begin(), t.end());
+    }
+    return all;
+}
+
+std::array<double, 4> MapRenderer::Impl::boundsFromLayer(const pack::Manifest &layer,
+                                                         const std::array<double, 4> &b) const {
+    std::array<double, 4> u{1e300, 1e300, -1e300, -1e300};
+    for (const glm::dvec2 c : {glm::dvec2(b[0], b[1]), glm::dvec2(b[2], b[1]),
+                               glm::dvec2(b[0], b[3]), glm::dvec2(b[2], b[3])}) {
+        const glm::dvec3 p = fromLayer(layer, glm::dvec3(c, 0.0));
+        u = {std::min(u[0], p.x), std::min(u[1], p.y), std::max(u[2], p.x), std::max(u[3], p.y)};
+    }
+    return u;
+}
+
 std::array<double, 4> MapRenderer::Impl::unionBounds() const {
     std::array<double, 4> u = pack->manifest().origin.boundsM;
     for (const Layer &l : layers) {
         const pack::Manifest &m = l.map->mImpl->pack->manifest();
-        const auto &b = m.origin.boundsM;
-        for (const glm::dvec2 c : {glm::dvec2(b[0], b[1]), glm::dvec2(b[2], b[1]),
-                                   glm::dvec2(b[0], b[3]), glm::dvec2(b[2], b[3])}) {
-            const glm::dvec3 p = fromLayer(m, glm::dvec3(c, 0.0));
-            u = {std::min(u[0], p.x), std::min(u[1], p.y), std::max(u[2], p.x),
-                 std::max(u[3], p.y)};
-        }
+        const std::array<double, 4> b = boundsFromLayer(m, m.origin.boundsM);
+        u = {std::min(u[0], b[0]), std::min(u[1], b[1]), std::max(u[2], b[2]),
+             std::max(u[3], b[3])};
     }
     return u;
+}
+
+void MapRenderer::Impl::carryRoute() {
+    for (Layer &l : layers) {
+        const pack::Manifest &m = l.map->manifest();
+        std::vector<glm::dvec2> points;
+        for (const glm::dvec2 p : route.points())
+            points.emplace_back(toLayer(m, glm::dvec3(p, 0.0)));
+        l.map->mImpl->labels->setRoute(points); // its road names on the route rank first
+    }
+}
+
+void MapRenderer::Impl::refreshNotices() {
+    notices = pack->manifest().attribution;
+    for (const Layer &l : layers)
+        for (const pack::Notice &n : l.map->manifest().attribution)
+            if (std::find(notices.begin(), notices.end(), n) == notices.end()) notices.push_back(n);
 }
 
 const pack::RoadNetwork &MapRenderer::roadNetwork() const { return mImpl->network(); }

@@ -86,7 +86,7 @@ Result<void> MapRenderer::setOptions(const MapOptions &o) {
     d.options = o;
     d.dirty = true, ++d.inputsVersion;
     for (Impl::Layer &l : d.layers)
-        if (auto ok = l.map->setOptions(Impl::layerOptions(o)); !ok) return ok;
+        if (auto ok = l.map->setOptions(d.layerOptions(o, l.map->manifest())); !ok) return ok;
     d.cache->setBudgets(o.streaming.gpuBudgetBytes, o.streaming.cpuBudgetBytes);
     d.refreshLandmarks();
     if (routeChanged) return d.route.refreshLenses(o.route, *d.lenses);
@@ -105,6 +105,7 @@ Result<void> MapRenderer::setRoute(const std::vector<glm::dvec2> &pointsM) {
     d.dirty = true, ++d.inputsVersion;
     d.refreshLandmarks();
     d.labels->setRoute(d.route.points());
+    d.carryRoute();
     d.cages->setRoute(d.route.points());
     if (ok) d.routeTrack.setRoute(d.route.points(), maneuvers);
     return ok;
@@ -115,6 +116,7 @@ void MapRenderer::clearRoute() {
     mImpl->route.clear(*mImpl->lenses);
     mImpl->refreshLandmarks();
     mImpl->labels->setRoute({});
+    mImpl->carryRoute();
     mImpl->cages->setRoute({});
     mImpl->routeTrack.clear();
 }
@@ -194,8 +196,9 @@ FrameStats MapRenderer::render(int width, int height) {
     if (d.contextLost) return {}; // not complete, not settled: the app draws again once back
     d.shownLocation = d.drawnLocation();
     if (d.shownLocation.valid) d.shownGroundZ = groundHeight(d.shownLocation.positionM);
-    if (d.markerGroundVersion != d.markersVersion || d.markerGroundTiles != d.lastTerrain) {
-        d.markerGroundVersion = d.markersVersion, d.markerGroundTiles = d.lastTerrain;
+    if (std::vector<std::uint32_t> tiles = d.groundTiles();
+        d.markerGroundVersion != d.markersVersion || d.markerGroundTiles != tiles) {
+        d.markerGroundVersion = d.markersVersion, d.markerGroundTiles = std::move(tiles);
         d.markerCandidates.clear();
         for (const Marker &m : d.markers)
             d.markerCandidates.push_back({m.id, glm::dvec3(m.positionM, groundHeight(m.positionM)),

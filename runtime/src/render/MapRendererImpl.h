@@ -71,6 +71,12 @@ struct MapRenderer::Impl {
     RoadLinesPass roadLines;     // the roads' minimum width on screen
     RouteTrack routeTrack;       // the fixes matched to the route, its maneuvers
     LocationTrack locationTrack; // the shown position between fixes
+    // Another pack's renderer (a layer): the first pack's user position, carried into this
+    // pack's frame each frame (carryCamera); the track above stays empty.
+    std::optional<ShownLocation> carriedLocation;
+    ShownLocation here() const {
+        return carriedLocation ? *carriedLocation : locationTrack.at(now());
+    }
     PuckPass puck;
     std::vector<Marker> markers;                   // the app's, by id
     std::vector<MarkerCandidate> markerCandidates; // this frame's, on the ground drawn
@@ -144,7 +150,7 @@ struct MapRenderer::Impl {
     ShownLocation drawnLocation() const {
         ShownLocation s = locationTrack.at(now());
         if (!s.valid) return s;
-        const auto &b = pack->manifest().origin.boundsM;
+        const auto b = layers.empty() ? pack->manifest().origin.boundsM : unionBounds();
         const glm::dvec2 c(std::clamp(s.positionM.x, b[0], b[2]),
                            std::clamp(s.positionM.y, b[1], b[3]));
         if (c == s.positionM) return s;
@@ -158,7 +164,7 @@ struct MapRenderer::Impl {
         if (options.loa.reference == LodReference::Eye) return camera.eyeEnu;
         if (options.loa.focusEnu) return *options.loa.focusEnu;
         // The user's position where there is one: detail follows the user.
-        if (const ShownLocation s = locationTrack.at(now()); s.valid)
+        if (const ShownLocation s = here(); s.valid)
             return glm::dvec3(s.positionM, camera.targetEnu.z);
         return camera.targetEnu;
     }
@@ -200,9 +206,9 @@ struct MapRenderer::Impl {
         const pack::Manifest &m = pack->manifest();
         const glm::dvec3 ref = reference();
         const glm::dvec2 lookAt(camera.targetEnu);
-        const ShownLocation here = locationTrack.at(now());
-        lenses->setLocation(here.valid ? std::optional<glm::dvec2>(here.positionM) : std::nullopt,
-                            here.headingDeg);
+        const ShownLocation at = here();
+        lenses->setLocation(at.valid ? std::optional<glm::dvec2>(at.positionM) : std::nullopt,
+                            at.headingDeg);
         lenses->followView(lookAt);
         f.lenses = lenses->regions(lookAt);
         if (options.loa.lensCut == LensCut::Feature && lenses->size() > 0)
@@ -323,7 +329,9 @@ struct MapRenderer::Impl {
     void drawSceneBody(Frame &f, int height);
     // What is drawn over the scene (every pack's scene, when several share the frame): the
     // route, the user's position, labels and markers.
-    void renderOverlay(Frame &f, int width, int height);
+    // `taken`: the screen boxes the labels of packs drawn before hold.
+    void renderOverlay(Frame &f, int width, int height,
+                       std::span<const std::array<float, 4>> taken = {});
     bool draping = false; // this frame's: stepped terrain painted from the drape texture
 
     // Other packs shown with this one (render/MapPacks.cpp): each drawn by a renderer of its
@@ -341,8 +349,11 @@ struct MapRenderer::Impl {
     bool layersSettled = true;    // every other pack's last frame was settled
     std::uint32_t pickedPack = 0; // whose feature the last pick found (its place in packs())
     void forEachLayer(const std::function<void(MapRenderer &)> &f);
-    static MapOptions layerOptions(MapOptions o) {
-        o.labels.attribution = false; // the frame's corner is the first pack's
+    // The options of a layer of pack `m`: the frame's corner is the first pack's (it lists
+    // every pack's notices), a focus point carried into the layer's frame.
+    MapOptions layerOptions(MapOptions o, const pack::Manifest &m) const {
+        o.labels.attribution = false;
+        if (o.loa.focusEnu) o.loa.focusEnu = toLayer(m, *o.loa.focusEnu);
         return o;
     }
 
@@ -396,6 +407,16 @@ struct MapRenderer::Impl {
     // layers), made on first use after the packs change.
     const pack::RoadNetwork &network() const;
     mutable std::unique_ptr<pack::RoadNetwork> joined;
+    // A layer's box (x0, y0, x1, y1) in this pack's frame: the box around its corners.
+    std::array<double, 4> boundsFromLayer(const pack::Manifest &layer,
+                                          const std::array<double, 4> &b) const;
+    // Every pack's notices, each once (attribution(), the corner): made when the packs change.
+    std::vector<pack::Notice> notices;
+    void refreshNotices();
+    // The route's points, carried into each layer's label placer.
+    void carryRoute();
+    // The terrain tiles of the last frame, every pack's (groundHeight follows them).
+    std::vector<std::uint32_t> groundTiles() const;
     // The box (this pack's metres) holding every pack's extent.
     std::array<double, 4> unionBounds() const;
 };

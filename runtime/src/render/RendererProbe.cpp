@@ -46,10 +46,11 @@ class RendererProbe final : public ViewProbe {
                                         glm::ivec2 vp) const override {
         const Camera saved = mMap->camera();
         mMap->setCamera(c);
-        const std::uint32_t id = mMap->pick(int(px.x), int(px.y), vp.x, vp.y);
+        const Hit under = mMap->hit(int(px.x), int(px.y), vp.x, vp.y);
         mMap->setCamera(saved);
         double z = groundUnder(c, px, vp);
-        if (const auto box = boxOf(id)) {
+        if (const auto box =
+                under.kind == HitKind::Feature ? boxOf(under.id, under.pack) : std::nullopt) {
             const auto hit = rayBoxHeight(c, px, vp, box->first, box->second);
             z = hit ? *hit : 0.5 * (box->first.z + box->second.z);
         }
@@ -60,9 +61,12 @@ class RendererProbe final : public ViewProbe {
     // The height where the ray through the pixel meets the ground: marched down from the
     // highest ground the pack has, then bisected (the unbent ray; solveOnPlane bends it).
     double groundUnder(const Camera &c, glm::dvec2 px, glm::ivec2 vp) const {
-        const pack::TerrainInfo &t = mMap->manifest().terrain;
-        const bool terrain = t.maxM > t.minM;
-        const double top = terrain ? t.maxM + 1.0 : 0.0, bottom = terrain ? t.minM - 1.0 : 0.0;
+        double lowM = 1e300, highM = -1e300; // every pack's terrain
+        for (const auto &p : mMap->packs())
+            if (const pack::TerrainInfo &t = p->manifest().terrain; t.maxM > t.minM)
+                lowM = std::min(lowM, double(t.minM)), highM = std::max(highM, double(t.maxM));
+        const bool terrain = highM > lowM;
+        const double top = terrain ? highM + 1.0 : 0.0, bottom = terrain ? lowM - 1.0 : 0.0;
         if (!terrain)
             return mMap->groundHeight(glm::dvec2(rayOnPlane(c, px, vp, 0.0).value_or(c.targetEnu)));
         const auto a = rayOnPlane(c, px, vp, top), b = rayOnPlane(c, px, vp, bottom);
@@ -84,7 +88,17 @@ class RendererProbe final : public ViewProbe {
     }
 
     // The drawn box of a building, block or landmark (scaled and moved when enhanced).
-    std::optional<std::pair<glm::dvec3, glm::dvec3>> boxOf(std::uint32_t id) const {
+    std::optional<std::pair<glm::dvec3, glm::dvec3>> boxOf(std::uint32_t id,
+                                                           std::uint32_t pack) const {
+        if (pack > 0) { // another pack's: its record, carried into this frame
+            const std::optional<FeatureInfo> f = mMap->featureInfo(id, pack);
+            if (!f || !(f->heightM > 0.0) ||
+                (f->kind != "building" && f->kind != "block" && f->kind != "landmark"))
+                return std::nullopt;
+            const auto &b = f->boundsM;
+            return std::pair{glm::dvec3(b[0], b[1], f->baseM),
+                             glm::dvec3(b[2], b[3], f->baseM + f->heightM)};
+        }
         const pack::Feature *it = pack::findFeature(mMap->manifest(), id);
         if (id == 0 || !it || !(it->heightM > 0.0f)) return std::nullopt;
         using K = pack::FeatureKind;

@@ -71,6 +71,11 @@ std::vector<DrawnLabel> RendererInspector::drawnLabels() const {
             d.category = std::string(pack::poiCategoryName(mMap.manifest().pois[p.poi].category));
         out.push_back(std::move(d));
     }
+    for (std::uint32_t k = 0; k < mMap.mImpl->layers.size(); ++k)
+        for (DrawnLabel &d : RendererInspector(*mMap.mImpl->layers[k].map).drawnLabels()) {
+            d.pack = k + 1;
+            out.push_back(std::move(d));
+        }
     return out;
 }
 

@@ -35,6 +35,7 @@ struct DrawnLabel {
     std::string category; ///< POIs: their category (pack::poiCategoryName)
     std::uint32_t poi = 0xFFFFFFFFu, marker = 0xFFFFFFFFu; ///< POI index, marker id
     std::array<float, 4> iconPx{}; ///< POIs: the icon's box; markers: the image
+    std::uint32_t pack = 0;        ///< whose label: its place in MapRenderer::packs()
 };
 
 /**
@@ -65,7 +66,7 @@ class RendererInspector {
     /** The landmarks enhanced in the last frame (scale, displacement), most important first. */
     const std::vector<LandmarkState> &activeLandmarks() const noexcept;
 
-    /** The labels drawn in the last rendered frame. */
+    /** The labels drawn in the last rendered frame, every pack's (the first pack's first). */
     std::vector<DrawnLabel> drawnLabels() const;
     /** How many times the drape texture (stepped terrain) was drawn: frames whose draws did
      *  not change reuse it. */
