@@ -124,6 +124,36 @@ TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
         test::saveOutput("regions_whole_" + std::to_string(int(distance)), {W, H, a});
         test::saveOutput("regions_two_" + std::to_string(int(distance)), {W, H, b});
     }
+    // Along the cut the two packs' surfaces overlap (kCutOverlapM): no hairline of the
+    // background between them. Looking north, low, over the harbour and the park at the cut, at
+    // 800 x 600 (the gap of surfaces that only meet is under a pixel): no pixel on the cut's
+    // column stands out from the pixels 3 px either side of it while those two agree (what a
+    // one-pixel seam does; the few edges of blocks and buildings that cross it do not).
+    {
+        constexpr int BW = 800, BH = 600;
+        tools::Headless *big = target(BW, BH);
+        const pack::Origin &wo = west->manifest().origin;
+        const glm::dvec3 c =
+            geodeticToEnu(wo.latDeg, wo.lonDeg, wo.heightM, o.latDeg - 0.0044, cut, wo.heightM);
+        (*two)->setCamera(Camera::lookAt(glm::dvec3(c.x, c.y, 0.0), 600.0, 20.0, 0.0));
+        big->context.bindTarget();
+        loamap::testing::inspect(**two).renderSettled(BW, BH);
+        const std::vector<std::uint8_t> img = big->context.readRgba();
+        test::saveOutput("regions_cut_low", {BW, BH, img});
+        const auto px = [&](int x, int y) { return &img[(std::size_t(y) * BW + x) * 4]; };
+        const auto apart = [](const std::uint8_t *p, const std::uint8_t *q) {
+            return std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]);
+        };
+        const int x0 = int((*two)->camera().projectToPixel(glm::dvec3(c.x, c.y, 0.0), BW, BH).x);
+        int seam = 0;
+        for (int y = 0; y < BH; ++y)
+            for (int x = x0 - 1; x <= x0 + 1; ++x)
+                seam +=
+                    apart(px(x - 3, y), px(x + 3, y)) < 12 && apart(px(x, y), px(x - 3, y)) > 36;
+        EXPECT_LT(seam, BH / 20) << "a seam along the cut (" << seam << " of " << BH << " rows)";
+        h = target(W, H);
+    }
+
     // Picks name the pack drawn under the pixel: across the frame both packs' buildings are hit,
     // and each hit's record is the building of that OSM id in that pack.
     std::set<std::uint32_t> packsHit;

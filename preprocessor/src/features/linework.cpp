@@ -76,8 +76,7 @@ std::vector<Piece> clippedRoadPieces(const Road &r, const Generalization &g, con
     std::vector<Version> versions;
     for (std::size_t k = 0; k <= last; ++k) {
         const double tol = toleranceOf(g.scale, k, s);
-        auto fill =
-            clipToExtent(clip::bufferLines({simplifyLine(r.line, tol)}, {w}, tol), data.boundsM);
+        auto fill = clipToSurface(clip::bufferLines({simplifyLine(r.line, tol)}, {w}, tol), data);
         if (fill.empty()) break;
         addVersion(versions, k, std::move(fill));
     }
@@ -90,8 +89,8 @@ std::vector<Piece> clippedRoadPieces(const Road &r, const Generalization &g, con
             part.outlined = true;
         finishFill(p);
         const double tol = toleranceOf(g.scale, v.first, s);
-        for (const Polygon &poly : clipToExtent(
-                 clip::bufferLines({simplifyLine(r.line, tol)}, {w + 1.0}, tol), data.boundsM))
+        for (const Polygon &poly :
+             clipToSurface(clip::bufferLines({simplifyLine(r.line, tol)}, {w + 1.0}, tol), data))
             flat(p.casing(), poly, roadHeight(r) - pack::kPrismOutlineDropM);
         finishBounds(p.casing());
         out.push_back(std::move(p));
@@ -162,7 +161,7 @@ std::vector<Piece>
 areaPieces(const Area &a, const Generalization &g, const SourceData &data, const Settings &s,
            std::size_t loaCount,
            const std::vector<std::pair<std::array<double, 4>, const Polygon *>> &waters) {
-    std::vector<Polygon> clipped = clipToExtent({a.polygon}, data.boundsM);
+    std::vector<Polygon> clipped = clipToSurface({a.polygon}, data);
     if (a.cls == AreaClass::Wood) {
         std::vector<Polygon> cut;
         for (const Polygon &p : clipped) {

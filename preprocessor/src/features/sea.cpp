@@ -73,9 +73,18 @@ std::vector<Polygon> seaFromCoastline(const SourceData &data, SeaStats *stats) {
             segments += r.line.size() - 1;
         }
     if (coast.empty()) return {};
-    const auto &b = data.boundsM;
+    // A cut's sea covers its ring (the joins reach the box around it); else the extent.
+    const std::vector<glm::dvec2> &ring = data.cutRingM;
+    std::array<double, 4> b = data.boundsM;
+    if (ring.size() == 4)
+        for (const glm::dvec2 &c : ring)
+            b = {std::min(b[0], c.x), std::min(b[1], c.y), std::max(b[2], c.x),
+                 std::max(b[3], c.y)};
     Polygon box;
-    box.outer = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
+    box.outer =
+        ring.size() == 4
+            ? ring
+            : std::vector<glm::dvec2>{{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
     std::vector<std::vector<glm::dvec2>> cuts = coast;
     double longestJoinM = 0.0;
     for (auto &j : joinOpenEnds(coast, b, &longestJoinM))

@@ -35,6 +35,22 @@ std::vector<Polygon> clipToExtent(std::vector<Polygon> shapes, const std::array<
     return clip::intersection(shapes, {rect});
 }
 
+std::vector<Polygon> clipToSurface(std::vector<Polygon> shapes, const SourceData &data) {
+    const std::vector<glm::dvec2> &r = data.cutRingM;
+    if (r.size() != 4) return clipToExtent(std::move(shapes), data.boundsM);
+    // Inside the box within the ring (SW, SE, NE, NW): nothing to cut.
+    const std::array<double, 4> inner = {std::max(r[0].x, r[3].x), std::max(r[0].y, r[1].y),
+                                         std::min(r[1].x, r[2].x), std::min(r[2].y, r[3].y)};
+    bool all = true;
+    for (const Polygon &p : shapes)
+        all = all && inside(bounds(p), inner);
+    if (all) return shapes;
+    const double m = kCutOverlapM; // and within the extent's box, as far past it
+    return clipToExtent(
+        clip::intersection(shapes, {Polygon{r, {}}}),
+        {data.boundsM[0] - m, data.boundsM[1] - m, data.boundsM[2] + m, data.boundsM[3] + m});
+}
+
 void addVersion(std::vector<Version> &versions, std::size_t k, std::vector<Polygon> shape,
                 bool fuzzy) {
     if (!versions.empty() && versions.back().last + 1 == k && versions.back().fuzzy == fuzzy &&

@@ -3,6 +3,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <memory>
 
 namespace loamap::prep {
@@ -16,6 +17,9 @@ class LocalFrame {
     /** East/north metres of a lon/lat on the ellipsoid at the origin's height. */
     glm::dvec2 toLocal(double lonDeg, double latDeg) const;
     glm::dvec3 toLocal(double lonDeg, double latDeg, double heightM) const;
+    /** The local box (x0, y0, x1, y1) around the corners of the lon/lat box (west, south, east,
+     *  north degrees): meridians converge, so its edges are not those of the corners' two. */
+    std::array<double, 4> boxAround(const std::array<double, 4> &boxDeg) const;
     /** lon, lat, height of a local point. */
     glm::dvec3 toGeodetic(glm::dvec3 enu) const;
 

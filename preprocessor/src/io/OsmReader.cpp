@@ -334,10 +334,9 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
     out.boundsM = {std::floor(sw.x - kMarginM), std::floor(sw.y - kMarginM),
                    std::ceil(ne.x + kMarginM), std::ceil(ne.y + kMarginM)};
     if (settings.bboxDeg) {
-        const auto &bb = *settings.bboxDeg;
-        const glm::dvec2 c0 = frame.toLocal(bb[0], bb[1]), c1 = frame.toLocal(bb[2], bb[3]);
-        out.boundsM = {std::max(out.boundsM[0], c0.x), std::max(out.boundsM[1], c0.y),
-                       std::min(out.boundsM[2], c1.x), std::min(out.boundsM[3], c1.y)};
+        const std::array<double, 4> c = frame.boxAround(*settings.bboxDeg); // all its corners
+        out.boundsM = {std::max(out.boundsM[0], c[0]), std::max(out.boundsM[1], c[1]),
+                       std::min(out.boundsM[2], c[2]), std::min(out.boundsM[3], c[3])};
     }
     out.stats = collector.stats;
     if (unwrapped) out.stats.repaired["extent across the antimeridian (longitudes unwrapped)"]++;

@@ -106,6 +106,11 @@ struct SourceData {
     double originLatDeg = 0.0;
     double originLonDeg = 0.0;
     std::array<double, 4> boundsM{}; ///< x0, y0, x1, y1
+    /** With `--bbox`: the box's corners in the local frame (SW, SE, NE, NW), the box grown by
+     *  kCutOverlapM (features/versions.h). Flat surfaces are clipped to it, so the edges two
+     *  neighbouring packs share are one meridian or parallel (an axis-aligned box in each
+     *  pack's frame is not: meridians converge). Empty: the extent is `boundsM`. */
+    std::vector<glm::dvec2> cutRingM;
     /** Every building; on a process of a split, the part it holds (split/Holding.h). */
     std::vector<Building> buildings;
     std::vector<Road> roads;

@@ -4,6 +4,7 @@
 #include "diag/RssPeaks.h"
 #include "features/roadnetwork.h"
 #include "features/sea.h"
+#include "features/versions.h"
 #include "generalize/generalize.h"
 #include "generalize/loascale.h"
 #include "io/LocalFrame.h"
@@ -72,6 +73,15 @@ void spansOfRank0(Spans &spans, const Split &split) {
 
 namespace {
 
+// The --bbox box grown by kCutOverlapM, its corners (SW, SE, NE, NW) in the local frame.
+std::vector<glm::dvec2> cutRing(const SourceData &data, const std::array<double, 4> &bb) {
+    const LocalFrame frame(data.originLatDeg, data.originLonDeg);
+    const double dLat = kCutOverlapM / 111132.0,
+                 dLon = kCutOverlapM / (111320.0 * std::cos(glm::radians(data.originLatDeg)));
+    const double w = bb[0] - dLon, s = bb[1] - dLat, e = bb[2] + dLon, n = bb[3] + dLat;
+    return {frame.toLocal(w, s), frame.toLocal(e, s), frame.toLocal(e, n), frame.toLocal(w, n)};
+}
+
 Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progress &progress,
                                 const TerrainGrid *terrain, const Split &split) {
     BuiltPack out;
@@ -81,6 +91,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     rep.maxHeightM = s.maxHeightM;
     // Each rank of a split keeps its shards' footprints only (split/Split.h).
     keepOwnShards(data, split);
+    if (s.bboxDeg) data.cutRingM = cutRing(data, *s.bboxDeg);
     {
         Timer t(rep.stages, progress, "sea from coastlines");
         std::vector<Polygon> sea = seaFromCoastline(data);
