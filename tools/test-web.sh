@@ -50,7 +50,7 @@ add birdseye monaco.loapack birdseye smooth 0,0 900 70 20
 add stepped monaco_terrain.loapack perspective stepped -300,-200 2500 40 20
 echo "$cases" >"$native/cases.json"
 port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
-python3 -m http.server "$port" --bind 127.0.0.1 -d "$site" >/dev/null 2>&1 &
+python3 tests/web/range-server.py "$port" "$site" >/dev/null 2>&1 & # ranges: the page streams
 server=$!
 trap 'kill $server 2>/dev/null || true' EXIT
 for _ in $(seq 50); do curl -sf "http://127.0.0.1:$port/index.html" >/dev/null && break; sleep 0.1; done

@@ -10,6 +10,83 @@
 import createLoamap from './loamap.js';
 
 const OK = 0;
+const ERROR_IO = 6; // LOAMAP_ERROR_IO
+
+// A pack read by HTTP range requests (loamap_web_pack_open_stream): the header and manifest are
+// fetched first, so the runtime's reads of them are answered at once (a page cannot wait);
+// each tile the frames want is fetched when wanted, at most a few at once (the runtime's
+// TileCache asks for 8), its bytes checked by the runtime against the manifest's size and CRC.
+class PackStream {
+    /** The stream, or null when the server sends no ranges (the page then fetches the whole
+     *  pack). */
+    static async open(url) {
+        const head = await PackStream.range(url, 0, 64);
+        if (!head) return null;
+        const v = new DataView(head.buffer, head.byteOffset, 64);
+        const end = Number(v.getBigUint64(24, true)) + Number(v.getBigUint64(32, true));
+        if (!(end > 64 && end < 256 * 1024 * 1024)) return null; // not a pack: the open says why
+        const rest = await PackStream.range(url, 64, end - 64);
+        if (!rest) return null;
+        const prefix = new Uint8Array(end);
+        prefix.set(head, 0);
+        prefix.set(rest, 64);
+        return new PackStream(url, prefix);
+    }
+
+    /** `length` bytes at `offset`, or null when the server answered without that range. */
+    static async range(url, offset, length) {
+        const r = await fetch(url, { headers: { Range: `bytes=${offset}-${offset + length - 1}` } });
+        if (r.status !== 206) {
+            r.body?.cancel();
+            return null;
+        }
+        const bytes = new Uint8Array(await r.arrayBuffer());
+        return bytes.length === length ? bytes : null;
+    }
+
+    constructor(url, prefix) {
+        this.url = url;
+        this.prefix = prefix;
+        this.pending = new Set(); // reads not answered yet (answered before the renderer goes)
+        this.fetched = 0;
+    }
+
+    /** The runtime's read (Module.loamapRead): answered now from the prefix, else when the
+     *  range's fetch ends. */
+    read(m, offset, length, read) {
+        if (offset + length <= this.prefix.length)
+            return this.answer(m, read, this.prefix.subarray(offset, offset + length));
+        this.pending.add(read);
+        ++this.fetched;
+        PackStream.range(this.url, offset, length).then(
+            (bytes) => this.answer(m, read, bytes, bytes ? '' : 'the server sent no such range'),
+            (e) => this.answer(m, read, null, String(e)));
+    }
+
+    answer(m, read, bytes, why = '') {
+        if (this.closed) return;
+        this.pending.delete(read);
+        if (!bytes) {
+            const message = `${this.url}: ${why}`, size = 4 * message.length + 1;
+            const text = m._malloc(size);
+            m.stringToUTF8(message, text, size);
+            m._loamap_read_done(read, ERROR_IO, 0, 0, text);
+            m._free(text);
+            return;
+        }
+        const at = m._malloc(Math.max(bytes.length, 1));
+        m.HEAPU8.set(bytes, at);
+        m._loamap_read_done(read, OK, at, bytes.length, 0);
+        m._free(at);
+    }
+
+    /** Answers every read still out (the renderer waits for them when destroyed). */
+    close(m) {
+        for (const read of this.pending) m._loamap_read_done(read, ERROR_IO, 0, 0, 0);
+        this.pending.clear();
+        this.closed = true;
+    }
+}
 
 export class LoamapView {
     /** Fetches `options.pack` (a URL), opens it and starts drawing into `canvas`. */
@@ -36,6 +113,7 @@ export class LoamapView {
             context: c('loamap_web_context', 'number', ['string']),
             lastError: c('loamap_last_error', 'string', []),
             packOpen: c('loamap_pack_open', 'number', ['string', 'number']),
+            packOpenStream: c('loamap_web_pack_open_stream', 'number', ['number', 'string', 'number']),
             packInfo: c('loamap_pack_info', 'number', ['number', 'number', 'number', 'number']),
             create: c('loamap_renderer_create', 'number', ['number', 'number']),
             destroy: c('loamap_renderer_destroy', null, ['number']),
@@ -68,12 +146,20 @@ export class LoamapView {
         if (rc !== OK) throw new Error(`loamap: no WebGL 2 context on #${this.canvas.id} (${rc})`);
         this.gl = this.canvas.getContext('webgl2'); // the context Emscripten made (for queries)
 
-        const response = await fetch(this.options.pack);
-        if (!response.ok) throw new Error(`loamap: ${this.options.pack}: HTTP ${response.status}`);
-        m.FS.writeFile('/map.loapack', new Uint8Array(await response.arrayBuffer()));
         const out = m._malloc(64);
         this.scratch = out;
-        this.check(this.api.packOpen('/map.loapack', out), 'open the pack');
+        // Tiles by HTTP range where the server sends ranges (stream: false fetches the whole
+        // pack); otherwise the whole pack into the in-memory file system.
+        this.stream = this.options.stream === false ? null : await PackStream.open(this.options.pack);
+        if (this.stream) {
+            m.loamapRead = (id, offset, length, read) => this.stream.read(m, offset, length, read);
+            this.check(this.api.packOpenStream(1, this.options.pack, out), 'open the pack');
+        } else {
+            const response = await fetch(this.options.pack);
+            if (!response.ok) throw new Error(`loamap: ${this.options.pack}: HTTP ${response.status}`);
+            m.FS.writeFile('/map.loapack', new Uint8Array(await response.arrayBuffer()));
+            this.check(this.api.packOpen('/map.loapack', out), 'open the pack');
+        }
         this.pack = m.getValue(out, 'i32');
         // The pack's origin: local metres <-> degrees for routes (loamap_pack_info).
         this.check(this.api.packInfo(this.pack, out + 16, out + 24, out + 32), 'read the pack');
@@ -155,12 +241,15 @@ export class LoamapView {
             frame_ms_median: at(0.5),
             frame_ms_p95: at(0.95),
             gl_renderer: this.gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : this.gl.RENDERER),
+            streamed: this.stream !== null,
+            ranges_fetched: this.stream ? this.stream.fetched : 0,
         };
     }
 
     /** Draws frames until one is settled: every tile drawn, nothing moving. */
     async untilSettled() {
         for (let k = 0; k < 2000; ++k) {
+            if (this.stream) await new Promise((r) => setTimeout(r, 1)); // the fetches answer
             this.check(this.api.render(this.renderer, this.canvas.width, this.canvas.height, this.scratch), 'render');
             if (this.m.getValue(this.scratch, 'i32') !== 0 && !this.api.needsFrame(this.renderer)) return;
             await new Promise((r) => setTimeout(r, 0));
@@ -170,6 +259,7 @@ export class LoamapView {
     /** Draws frames until every tile they need is drawn. */
     async untilComplete() {
         for (let k = 0; k < 2000; ++k) {
+            if (this.stream) await new Promise((r) => setTimeout(r, 1)); // the fetches answer
             this.check(this.api.render(this.renderer, this.canvas.width, this.canvas.height, this.scratch), 'render');
             if (this.m.getValue(this.scratch, 'i32') !== 0) return;
             await new Promise((r) => setTimeout(r, 0));
@@ -328,6 +418,7 @@ export class LoamapView {
     destroy() {
         cancelAnimationFrame(this.raf);
         for (const [type, fn] of this.listeners) this.canvas.removeEventListener(type, fn);
+        if (this.stream) this.stream.close(this.m);
         this.api.destroy(this.renderer);
         this.api.packDestroy(this.pack);
         this.m._free(this.scratch);

@@ -89,12 +89,16 @@ try {
         page.on('console', (m) => { if (m.type() === 'error') errors.push('console error: ' + m.text()); });
         const q = new URLSearchParams({ pack: c.pack, width: c.width, height: c.height, look_at: c.lookAt.join(','),
                                         distance: c.distance, pitch: c.pitch, heading: c.heading, view: c.view,
-                                        labels: 'off', terrain: c.terrain || 'smooth', debug: '1' });
+                                        labels: 'off', terrain: c.terrain || 'smooth', debug: '1',
+                                        stream: c.name === 'birdseye' ? 'off' : 'on' });
         await page.goto(`${site}/index.html?${q}`, { waitUntil: 'load' });
         await page.waitForFunction('window.loamapReady === true || document.getElementById("info").textContent',
                                    { timeout: 60000 });
         const stats = await page.evaluate(() => window.loamapStats || null);
         if (!stats) errors.push('not ready: ' + (await page.evaluate(() => document.getElementById('info').textContent)));
+        // Streamed: the tiles came by HTTP range (the server answers ranges); else the whole pack.
+        else if (stats.streamed !== (q.get('stream') === 'on') || (stats.streamed && !(stats.ranges_fetched > 0)))
+            errors.push(`stream=${q.get('stream')} but streamed ${stats.streamed}, ${stats.ranges_fetched} ranges`);
         // The canvas as drawn (preserveDrawingBuffer), top row first.
         const dataUrl = await page.evaluate(() => document.getElementById('map').toDataURL('image/png'));
         const shot = path.join(outDir, `${c.name}-web.png`);
