@@ -35,6 +35,12 @@ void MapRenderer::Impl::carryCamera(Impl &d) const {
     ShownLocation s = locationTrack.at(now());
     if (s.valid) s.positionM = at(s.positionM);
     d.carriedLocation = s;
+    Bend b = bend(); // the same bend (it depends on the extent: the first pack's is the frame's)
+    const glm::dvec3 o = toLayer(m, b.originEnu);
+    const glm::dvec3 ahead = toLayer(m, b.originEnu + b.forwardEnu) - o;
+    b.originEnu = glm::dvec3(o.x, o.y, 0.0);
+    b.forwardEnu = glm::normalize(glm::dvec3(ahead.x, ahead.y, 0.0));
+    d.carriedBend = b;
 }
 
 bool MapRenderer::Impl::drawLayerIds(int width, int height) {

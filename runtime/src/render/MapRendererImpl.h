@@ -139,10 +139,15 @@ struct MapRenderer::Impl {
         if (appTimeS) return *appTimeS;
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - created).count();
     }
+    // Another pack's renderer (a layer): the first pack's bend carried into this pack's frame
+    // each frame (carryCamera): one bend for the frame, not one per pack's extent.
+    std::optional<Bend> carriedBend;
     Bend bend() const {
+        if (carriedBend) return *carriedBend;
         return viewAnimation.bendAt(
-            targetBend(camera, options.view, pack->manifest().origin.boundsM), now(),
-            options.view.transitionSeconds);
+            targetBend(camera, options.view,
+                       layers.empty() ? pack->manifest().origin.boundsM : unionBounds()),
+            now(), options.view.transitionSeconds);
     }
 
     // The position as drawn: outside the pack's bounds, at their edge, the arrow pointing the way

@@ -86,7 +86,11 @@ std::array<float, 4> RendererInspector::attributionPx() const {
     return mMap.mImpl->labels->frame().attributionPx;
 }
 
-Bend RendererInspector::currentBend() const { return mMap.mImpl->bend(); }
+Bend RendererInspector::currentBend(std::uint32_t pack) const {
+    const auto &layers = mMap.mImpl->layers;
+    if (pack > 0 && pack <= layers.size()) return layers[pack - 1].map->mImpl->bend();
+    return mMap.mImpl->bend();
+}
 
 glm::dvec3 RendererInspector::loaReference() const { return mMap.mImpl->reference(); }
 

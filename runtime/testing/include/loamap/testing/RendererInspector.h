@@ -78,8 +78,10 @@ class RendererInspector {
     std::array<float, 4> attributionPx() const;
 
     /** The bend in effect for the current camera (mid-animation when switching modes); the
-     *  same one the shaders use. bendPoint(currentBend(), p) is where p is drawn. */
-    Bend currentBend() const;
+     *  same one the shaders use. bendPoint(currentBend(), p) is where p is drawn. With several
+     *  packs, `pack` (its place in packs()): the bend that pack's renderer drew the last frame
+     *  with, in its own frame. */
+    Bend currentBend(std::uint32_t pack = 0) const;
 
     /** Where LOA distances are measured from this frame: the eye, or (LodReference::Focus)
      *  the focus point or look-at. */
