@@ -149,6 +149,13 @@ TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
                     bendPoint(insp.currentBend(1), glm::dvec3(carried(wm, em, far), 0.0));
                 const glm::dvec3 back(carried(em, wm, glm::dvec2(inEast)), inEast.z);
                 EXPECT_LT(glm::distance(drawn, back), 0.5) << far.x << "," << far.y;
+                // The gestures' probe projects as the frame draws.
+                const Camera &cam = (*two)->camera();
+                const glm::dvec3 probe =
+                    (*two)->viewProbe().toScreen(cam, glm::dvec3(far, 0.0), {W, H});
+                EXPECT_LT(
+                    glm::distance(glm::dvec2(probe), glm::dvec2(cam.projectToPixel(drawn, W, H))),
+                    0.5);
             }
             ASSERT_TRUE((*one)->setOptions(opts) && (*two)->setOptions(opts));
         }

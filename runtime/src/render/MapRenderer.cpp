@@ -218,7 +218,10 @@ bool MapRenderer::needsFrame() const noexcept {
 }
 
 ViewProbe &MapRenderer::viewProbe() {
-    if (!mImpl->probe) mImpl->probe = makeRendererProbe(*this, mImpl->landmarks);
+    if (!mImpl->probe)
+        mImpl->probe = makeRendererProbe(*this, mImpl->landmarks, [d = mImpl.get()] {
+            return d->layers.empty() ? d->pack->manifest().origin.boundsM : d->unionBounds();
+        });
     return *mImpl->probe;
 }
 

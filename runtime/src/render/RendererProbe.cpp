@@ -33,13 +33,13 @@ std::optional<double> rayBoxHeight(const Camera &c, glm::dvec2 px, glm::ivec2 vp
 
 class RendererProbe final : public ViewProbe {
   public:
-    RendererProbe(MapRenderer &map, const LandmarkFrame &landmarks)
-        : mMap(&map), mLandmarks(&landmarks) {}
+    RendererProbe(MapRenderer &map, const LandmarkFrame &landmarks,
+                  std::function<std::array<double, 4>()> dataBounds)
+        : mMap(&map), mLandmarks(&landmarks), mDataBounds(std::move(dataBounds)) {}
 
     glm::dvec3 toScreen(const Camera &c, glm::dvec3 p, glm::ivec2 vp) const override {
-        return c.projectToPixel(
-            bendPoint(targetBend(c, mMap->options().view, mMap->manifest().origin.boundsM), p),
-            vp.x, vp.y);
+        return c.projectToPixel(bendPoint(targetBend(c, mMap->options().view, mDataBounds()), p),
+                                vp.x, vp.y);
     }
 
     std::optional<glm::dvec3> surfaceAt(const Camera &c, glm::dvec2 px,
@@ -120,12 +120,14 @@ class RendererProbe final : public ViewProbe {
 
     MapRenderer *mMap;
     const LandmarkFrame *mLandmarks;
+    std::function<std::array<double, 4>()> mDataBounds;
 };
 
 } // namespace
 
-std::unique_ptr<ViewProbe> makeRendererProbe(MapRenderer &map, const LandmarkFrame &landmarks) {
-    return std::make_unique<RendererProbe>(map, landmarks);
+std::unique_ptr<ViewProbe> makeRendererProbe(MapRenderer &map, const LandmarkFrame &landmarks,
+                                             std::function<std::array<double, 4>()> dataBounds) {
+    return std::make_unique<RendererProbe>(map, landmarks, std::move(dataBounds));
 }
 
 } // namespace loamap
