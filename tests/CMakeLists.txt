@@ -62,15 +62,20 @@ add_executable(loamap_gl_tests
     render/RenderHarness.cpp
     render/TestPacks.cpp
 )
-target_include_directories(loamap_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(loamap_gl_tests PRIVATE
-    LOAMAP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-    LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
-    LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    LOAMAP_SAMPLE_PACK="${CMAKE_BINARY_DIR}/test-output/monaco.loapack")
-target_link_libraries(loamap_gl_tests PRIVATE loamap_runtime loamap_internal_headers loamap_tools_common loamap_view_core loamap_shaders loamap_preprocessor
-                                              PkgConfig::GLESV2 GTest::gtest_main)
-loamap_apply_policy(loamap_gl_tests)
+# What a test binary with GL tests needs: the harness's paths and every library.
+function(loamap_gl_test_setup target)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${target} PRIVATE
+        LOAMAP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+        LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+        LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+        LOAMAP_SAMPLE_PACK="${CMAKE_BINARY_DIR}/test-output/monaco.loapack")
+    target_link_libraries(${target} PRIVATE loamap_runtime loamap_internal_headers
+        loamap_tools_common loamap_view_core loamap_shaders loamap_preprocessor loamap_testing
+        PkgConfig::GLESV2 GTest::gtest_main)
+    loamap_apply_policy(${target})
+endfunction()
+loamap_gl_test_setup(loamap_gl_tests)
 gtest_discover_tests(loamap_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl FIXTURES_REQUIRED monaco_pack)
 
 # A deliberately broken shader must fail the shader pipeline with glslangValidator's message.
@@ -381,16 +386,7 @@ if(LOAMAP_SANITIZE STREQUAL "thread")
         render/RenderHarness.cpp
         render/TestPacks.cpp
     )
-    target_include_directories(loamap_threads_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(loamap_threads_tests PRIVATE
-        LOAMAP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-        LOAMAP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
-        LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-        LOAMAP_SAMPLE_PACK="${CMAKE_BINARY_DIR}/test-output/monaco.loapack")
-    target_link_libraries(loamap_threads_tests PRIVATE loamap_runtime loamap_internal_headers
-        loamap_tools_common loamap_view_core loamap_shaders loamap_preprocessor loamap_testing
-        PkgConfig::GLESV2 GTest::gtest_main)
-    loamap_apply_policy(loamap_threads_tests)
+    loamap_gl_test_setup(loamap_threads_tests)
     set(threads_unit_bin loamap_threads_tests)
     set(threads_gl_bin loamap_threads_tests)
     set(threads_prep_bin loamap_threads_tests)
