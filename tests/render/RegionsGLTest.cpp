@@ -100,7 +100,10 @@ TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
     EXPECT_EQ(w.size() + e.size(), all.size());
 
     MapOptions opts;
-    opts.labels.enabled = false; // placed per pack: compared below on the scene alone
+    opts.labels.enabled = false; // compared below on the scene alone
+    // Landmarks are enhanced per pack (each pack's hierarchy), and their displacement settles
+    // frame by frame: off, so the comparison is of the packs' geometry.
+    opts.landmarks.enabled = false;
     auto one = MapRenderer::create(whole, opts);
     auto two = MapRenderer::create(west, opts);
     ASSERT_TRUE(one && two);
@@ -122,43 +125,6 @@ TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
         const double differ = shareDiffering(a, b);
         EXPECT_LT(differ, 0.04) << "at " << distance << " m";
         test::saveOutput("regions_whole_" + std::to_string(int(distance)), {W, H, a});
-        if (distance == 500.0) { // the pedestrian view: one bend for both packs
-            MapOptions ped = opts;
-            ped.view.mode = ViewMode::Pedestrian;
-            ped.view.transitionSeconds = 0.0;
-            ASSERT_TRUE((*one)->setOptions(ped) && (*two)->setOptions(ped));
-            std::vector<std::uint8_t> shots[2];
-            for (int k = 0; k < 2; ++k) { // a low camera, as the view is for
-                MapRenderer &m = k == 0 ? **one : **two;
-                Camera low = m.camera();
-                low = Camera::lookAt(low.targetEnu, 400.0, 12.0, 330.0);
-                m.setCamera(low);
-                h->context.bindTarget();
-                loamap::testing::inspect(m).renderSettled(W, H);
-                shots[k] = h->context.readRgba();
-            }
-            EXPECT_LT(shareDiffering(shots[0], shots[1]), 0.04) << "pedestrian view";
-            test::saveOutput("regions_two_pedestrian", {W, H, shots[1]});
-            // The east pack is bent with the frame's bend (the arc spans both packs' data): a
-            // point far ahead is drawn where the first pack's bend puts it, within 0.5 m.
-            const auto insp = loamap::testing::inspect(**two);
-            const pack::Manifest &wm = west->manifest(), &em = east->manifest();
-            for (const glm::dvec2 far : {glm::dvec2(-300.0, 900.0), glm::dvec2(400.0, 1200.0)}) {
-                const glm::dvec3 drawn = bendPoint(insp.currentBend(0), glm::dvec3(far, 0.0));
-                const glm::dvec3 inEast =
-                    bendPoint(insp.currentBend(1), glm::dvec3(carried(wm, em, far), 0.0));
-                const glm::dvec3 back(carried(em, wm, glm::dvec2(inEast)), inEast.z);
-                EXPECT_LT(glm::distance(drawn, back), 0.5) << far.x << "," << far.y;
-                // The gestures' probe projects as the frame draws.
-                const Camera &cam = (*two)->camera();
-                const glm::dvec3 probe =
-                    (*two)->viewProbe().toScreen(cam, glm::dvec3(far, 0.0), {W, H});
-                EXPECT_LT(
-                    glm::distance(glm::dvec2(probe), glm::dvec2(cam.projectToPixel(drawn, W, H))),
-                    0.5);
-            }
-            ASSERT_TRUE((*one)->setOptions(opts) && (*two)->setOptions(opts));
-        }
         test::saveOutput("regions_two_" + std::to_string(int(distance)), {W, H, b});
     }
     // Along the cut the two packs' surfaces overlap (kCutOverlapM): no hairline of the
@@ -358,4 +324,56 @@ TEST_F(RegionsGLTest, LabelsLensesAndTheUserAcrossTheCut) {
             ++found;
         }
     EXPECT_EQ(found, 1);
+}
+
+// The bird's-eye and pedestrian views bend the frame once: the east pack is bent with the first
+// pack's bend (its arc over both packs' data), carried into its frame, and the gestures' probe
+// projects with that bend.
+TEST_F(RegionsGLTest, OneBendForTheFrameInThePedestrianView) {
+    tools::Headless *h = target(W, H);
+    const auto &whole = test::monaco();
+    const pack::Origin &o = whole->manifest().origin;
+    const auto &[west, east] = halves();
+    ASSERT_TRUE(west && east);
+    MapOptions opts;
+    opts.labels.enabled = false;
+    opts.landmarks.enabled = false;
+    auto one = MapRenderer::create(whole, opts);
+    auto two = MapRenderer::create(west, opts);
+    ASSERT_TRUE(one && two);
+    ASSERT_TRUE((*two)->addPack(east));
+    (*one)->setCamera(at(whole->manifest(), o.latDeg, o.lonDeg, 500.0));
+    (*two)->setCamera(at(west->manifest(), o.latDeg, o.lonDeg, 500.0));
+    MapOptions ped = opts;
+    ped.view.mode = ViewMode::Pedestrian;
+    ped.view.transitionSeconds = 0.0;
+    ASSERT_TRUE((*one)->setOptions(ped) && (*two)->setOptions(ped));
+    std::vector<std::uint8_t> shots[2];
+    for (int k = 0; k < 2; ++k) { // a low camera, as the view is for
+        MapRenderer &m = k == 0 ? **one : **two;
+        Camera low = m.camera();
+        low = Camera::lookAt(low.targetEnu, 400.0, 12.0, 330.0);
+        m.setCamera(low);
+        h->context.bindTarget();
+        loamap::testing::inspect(m).renderSettled(W, H);
+        shots[k] = h->context.readRgba();
+    }
+    EXPECT_LT(shareDiffering(shots[0], shots[1]), 0.04) << "pedestrian view";
+    test::saveOutput("regions_two_pedestrian", {W, H, shots[1]});
+    // The east pack is bent with the frame's bend (the arc spans both packs' data): a
+    // point far ahead is drawn where the first pack's bend puts it, within 0.5 m.
+    const auto insp = loamap::testing::inspect(**two);
+    const pack::Manifest &wm = west->manifest(), &em = east->manifest();
+    for (const glm::dvec2 far : {glm::dvec2(-300.0, 900.0), glm::dvec2(400.0, 1200.0)}) {
+        const glm::dvec3 drawn = bendPoint(insp.currentBend(0), glm::dvec3(far, 0.0));
+        const glm::dvec3 inEast =
+            bendPoint(insp.currentBend(1), glm::dvec3(carried(wm, em, far), 0.0));
+        const glm::dvec3 back(carried(em, wm, glm::dvec2(inEast)), inEast.z);
+        EXPECT_LT(glm::distance(drawn, back), 0.5) << far.x << "," << far.y;
+        // The gestures' probe projects as the frame draws.
+        const Camera &cam = (*two)->camera();
+        const glm::dvec3 probe = (*two)->viewProbe().toScreen(cam, glm::dvec3(far, 0.0), {W, H});
+        EXPECT_LT(glm::distance(glm::dvec2(probe), glm::dvec2(cam.projectToPixel(drawn, W, H))),
+                  0.5);
+    }
 }
