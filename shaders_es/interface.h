@@ -33,7 +33,8 @@
 /* Limits. */
 #define LOAMAP_MAX_LOAS 16      /* pack::kMaxLoas */
 #define LOAMAP_MAX_LANDMARKS 64 /* landmarks enhanced at once (MaxLM upper bound) */
-#define LOAMAP_FEATURE_TEX_WIDTH 2048
+#define LOAMAP_FEATURE_TEX_WIDTH 2048 /* 1 << LOAMAP_FEATURE_TEX_SHIFT: a texel's row by a shift */
+#define LOAMAP_FEATURE_TEX_SHIFT 11
 #define LOAMAP_MAX_LENSES 8          /* loamap::kMaxLenses */
 #define LOAMAP_LENS_FIELD_TEXELS 256 /* a lens field's side (lens/LensField.h) */
 

@@ -30,8 +30,7 @@ void main() {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled
         return;
     }
-    int width = textureSize(u_deform, 0).x;
-    vec4 d = texelFetch(u_deform, ivec2(int(a_featureId) % width, int(a_featureId) / width), 0);
+    vec4 d = texelFetch(u_deform, featureTexelAt(int(a_featureId)), 0);
     v_clipCandidate = d.w;
     v_color = vec4(1.0, 1.0, 1.0, s.alpha);
     v_lens = vec3(1.0, s.alphaDist, float(s.lensMember));

@@ -2,6 +2,7 @@
 # The shader manifest: program name -> vertex and fragment sources (paths relative to here).
 loamap_shader_program(NAME mesh VERT mesh.vert FRAG mesh.frag)
 loamap_shader_program(NAME map VERT map.vert FRAG map.frag)
+loamap_shader_program(NAME map_plain VERT map.vert FRAG map_plain.frag)
 loamap_shader_program(NAME map_ids VERT map.vert FRAG map_ids.frag)
 loamap_shader_program(NAME bend_probe VERT bend_probe.vert FRAG bend_probe.frag)
 loamap_shader_program(NAME terrain VERT terrain.vert FRAG terrain.frag)

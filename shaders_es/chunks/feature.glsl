@@ -23,9 +23,14 @@ struct Feature {
     int parentLoa;
 };
 
+// Texel i of a feature-indexed texture (rows of LOAMAP_FEATURE_TEX_WIDTH texels): shifts, not
+// divisions, which a software vertex stage pays dearly for.
+ivec2 featureTexelAt(int i) {
+    return ivec2(i & (LOAMAP_FEATURE_TEX_WIDTH - 1), i >> LOAMAP_FEATURE_TEX_SHIFT);
+}
+
 vec4 featureTexel(int texel) {
-    int width = textureSize(u_features, 0).x;
-    return texelFetch(u_features, ivec2(texel % width, texel / width), 0);
+    return texelFetch(u_features, featureTexelAt(texel), 0);
 }
 
 Feature loadFeature(uint id) {

@@ -8,7 +8,7 @@ uniform highp usampler2D u_featureState;
 
 LoaState loadFeatureState(uint id) {
     int i = int(id);
-    uvec4 t = texelFetch(u_featureState, ivec2(i % LOAMAP_FEATURE_TEX_WIDTH, i / LOAMAP_FEATURE_TEX_WIDTH), 0);
+    uvec4 t = texelFetch(u_featureState, featureTexelAt(i), 0);
     LoaState s;
     s.positionEnu = vec3(0.0);
     s.alpha = float(t.r) / 65535.0;

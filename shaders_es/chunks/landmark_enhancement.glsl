@@ -11,8 +11,7 @@
 uniform highp sampler2D u_deform;
 
 vec3 landmarkEnhance(vec3 positionEnu, Feature f, uint featureId, out float clipCandidate) {
-    int width = textureSize(u_deform, 0).x;
-    vec4 d = texelFetch(u_deform, ivec2(int(featureId) % width, int(featureId) / width), 0);
+    vec4 d = texelFetch(u_deform, featureTexelAt(int(featureId)), 0);
     clipCandidate = d.w;
     if (d.z == 1.0 && d.x == 0.0 && d.y == 0.0) return positionEnu;
     return vec3(f.centreEnu + d.xy + (positionEnu.xy - f.centreEnu) * d.z, f.groundM + (positionEnu.z - f.groundM) * d.z);

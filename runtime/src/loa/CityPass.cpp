@@ -5,6 +5,8 @@
 #include "gl/Interface.h"
 
 #include <algorithm>
+#include <deque>
+#include <span>
 
 namespace loamap {
 
@@ -99,37 +101,108 @@ auto alphaWeigher(const pack::Manifest &m, const LoaOptions &o, const CityWeight
 
 } // namespace
 
-void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Manifest &m,
+namespace {
+
+// A tile's share for one program: the plain one, or the one that cuts per pixel (lenses cut per
+// fragment, landmark zones clip blocks). `ranges` null: the whole tile.
+struct SplitDraw {
+    const CityDraw *tile;
+    int cut; // 0 plain, 1 cutting
+    const PassRanges *ranges;
+};
+
+// A fragment stage that may discard costs a software rasterizer its early depth test: only the
+// tiles a lens cuts per pixel, and within the others only the blocks a landmark's zone may clip,
+// take the cutting program. `store` holds the ranges (a deque: references to them stay valid).
+template <class AlphaOf>
+std::vector<SplitDraw> splitByCut(const std::vector<CityDraw> &tiles, const pack::Manifest &m,
+                                  const LoaOptions &o, const CityInputs &in, const CityWeights &w,
+                                  const AlphaOf &alphaOf, bool translucentColours,
+                                  std::deque<PassRanges> &store) {
+    const auto candidate = [&](std::uint32_t id) { // a block a landmark's zone may clip
+        return std::binary_search(in.floorBlocks.begin(), in.floorBlocks.end(), id);
+    };
+    const auto clips = [&](const CityDraw &t) {
+        if (in.floorBlocks.empty()) return false;
+        if (t.gpu->runs.empty()) return true;
+        for (const FeatureRun &r : t.gpu->runs)
+            if (candidate(r.feature)) return true;
+        return false;
+    };
+    store.clear();
+    std::vector<SplitDraw> out;
+    const auto weigh = [&](const CityDraw &t, std::span<const FeatureRun> runs, int cut,
+                           const auto &alpha) {
+        passRanges(runs, alpha, translucentColours, store.emplace_back());
+        out.push_back({&t, cut, &store.back()});
+    };
+    for (const CityDraw &t : tiles) {
+        const bool lensed = loa::tileMeetsRegions(m.tiles[t.tile].boundsM, w.lenses);
+        const bool ranged =
+            w.features && o.featureRanges && !t.gpu->runs.empty() && (!lensed || w.lensWeights);
+        const bool lensCut = lensed && o.lensCut == LensCut::Fragment;
+        if (!ranged) {
+            out.push_back({&t, lensCut || clips(t) ? 1 : 0, nullptr});
+            continue;
+        }
+        if (lensCut || !clips(t)) {
+            weigh(t, t.gpu->runs, lensCut ? 1 : 0, alphaOf);
+            continue;
+        }
+        // Runs in their order, grouped by program: the tile draws in the order it would whole.
+        const std::span<const FeatureRun> runs = t.gpu->runs;
+        for (std::size_t i = 0; i < runs.size();) {
+            const bool cut = candidate(runs[i].feature);
+            std::size_t j = i + 1;
+            while (j < runs.size() && candidate(runs[j].feature) == cut)
+                ++j;
+            weigh(t, runs.subspan(i, j - i), cut ? 1 : 0, alphaOf);
+            i = j;
+        }
+    }
+    return out;
+}
+
+// Draws `draws` in order, switching programs as they change; `translucent` picks the ranges.
+void drawSplit(const CityPrograms &p, const std::vector<SplitDraw> &draws, bool translucent,
+               FrameStats &st) {
+    int current = -1;
+    for (const SplitDraw &d : draws) {
+        const std::vector<IndexRange> *ranges =
+            d.ranges ? (translucent ? &d.ranges->translucent : &d.ranges->opaque) : nullptr;
+        if (ranges && ranges->empty()) continue;
+        if (d.cut != current) (d.cut ? p.cut : p.plain).use();
+        current = d.cut;
+        drawRanged({{d.tile, ranges}}, st);
+    }
+}
+
+} // namespace
+
+void drawCity(const CityPrograms &p, std::vector<CityDraw> tiles, const pack::Manifest &m,
               const LoaOptions &o, const CityInputs &in, const CityWeights &w, FrameStats &st) {
-    setCityUniforms(p, in);
+    for (const gl::Program *q : {&p.plain, &p.cut}) {
+        setCityUniforms(*q, in);
+        q->set("u_blendPass", LOAMAP_PASS_OPAQUE);
+        q->set("u_blockFloor", 0);
+    }
     std::sort(tiles.begin(), tiles.end(),
               [](const CityDraw &a, const CityDraw &b) { return a.nearM < b.nearM; });
     // Each feature's alpha as the vertex stage will weigh it, and the ranges of each pass.
-    const bool translucentColours = hasTranslucentColours(*in.style);
-    const auto alphaOf = alphaWeigher(m, o, w);
-    std::vector<PassRanges> passes(tiles.size());
-    std::vector<RangedDraw> opaque, blending;
-    for (std::size_t i = 0; i < tiles.size(); ++i) {
-        const bool lensed = loa::tileMeetsRegions(m.tiles[tiles[i].tile].boundsM, w.lenses);
-        const bool ranged = w.features && o.featureRanges && !tiles[i].gpu->runs.empty() &&
-                            (!lensed || w.lensWeights);
-        if (ranged) passRanges(tiles[i].gpu->runs, alphaOf, translucentColours, passes[i]);
-        opaque.push_back({&tiles[i], ranged ? &passes[i].opaque : nullptr});
-        blending.push_back({&tiles[i], ranged ? &passes[i].translucent : nullptr});
-    }
+    std::deque<PassRanges> store;
+    std::vector<SplitDraw> draws = splitByCut(tiles, m, o, in, w, alphaWeigher(m, o, w),
+                                              hasTranslucentColours(*in.style), store);
     // Pass 1: everything at full contribution, opaque, front to back (early depth reject).
-    p.set("u_blendPass", LOAMAP_PASS_OPAQUE);
-    p.set("u_blockFloor", 0);
     gl::setPassState(gl::PassState::Opaque);
-    drawRanged(opaque, st);
+    drawSplit(p, draws, false, st);
     // Where a zone clips a block, its floor: the blocks a zone may clip, flattened onto the
     // ground after the roofs, which hide it (early depth rejection) except where the zones
     // cut them (a landmark stands in its street, not on a hole). Tiles with blocks only.
     if (!in.floorBlocks.empty()) {
-        std::vector<std::vector<IndexRange>> floorRanges(opaque.size());
+        std::vector<std::vector<IndexRange>> floorRanges(tiles.size());
         std::vector<RangedDraw> floors;
-        for (std::size_t i = 0; i < opaque.size(); ++i) {
-            const CityDraw &t = *opaque[i].tile;
+        for (std::size_t i = 0; i < tiles.size(); ++i) {
+            const CityDraw &t = tiles[i];
             if (t.lastLoa < 1) continue; // buildings only
             for (const FeatureRun &r : t.gpu->runs) {
                 if (!std::binary_search(in.floorBlocks.begin(), in.floorBlocks.end(), r.feature))
@@ -144,13 +217,15 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
             if (t.gpu->runs.empty() || !floorRanges[i].empty())
                 floors.push_back({&t, t.gpu->runs.empty() ? nullptr : &floorRanges[i]});
         }
-        p.set("u_blockFloor", 1);
-        p.set("u_blockFloorColor",
-              glm::vec4(glm::vec3(in.style->kindColours[std::size_t(pack::FeatureKind::Block)]) *
-                            kBlockFloorShade,
-                        1.0f));
+        p.cut.use();
+        p.cut.set("u_blockFloor", 1);
+        p.cut.set(
+            "u_blockFloorColor",
+            glm::vec4(glm::vec3(in.style->kindColours[std::size_t(pack::FeatureKind::Block)]) *
+                          kBlockFloorShade,
+                      1.0f));
         drawRanged(floors, st);
-        p.set("u_blockFloor", 0);
+        p.cut.set("u_blockFloor", 0);
     }
     // Pass 2: translucent fragments of LOAs in transition, back to front, no depth writes, so
     // fading items blend over the opaque scene. Only tiles whose distance interval meets a
@@ -158,17 +233,20 @@ void drawCity(const gl::Program &p, std::vector<CityDraw> tiles, const pack::Man
     // the vertical transition buildings and blocks grow and sink (alpha 0 or 1), but shared
     // features (roads, areas, landmarks) still fade here rather than pop.
     if (w.snap < 1.0f) {
-        std::erase_if(blending, [&](const RangedDraw &d) {
+        std::erase_if(draws, [&](const SplitDraw &d) {
             return !loa::spanMeetsBlendZone(m, o, d.tile->loa, d.tile->lastLoa, d.tile->nearM,
                                             d.tile->farM) &&
                    !loa::tileMeetsRegions(m.tiles[d.tile->tile].boundsM, w.lenses);
         });
-        std::sort(blending.begin(), blending.end(), [](const RangedDraw &a, const RangedDraw &b) {
+        std::stable_sort(draws.begin(), draws.end(), [](const SplitDraw &a, const SplitDraw &b) {
             return a.tile->farM > b.tile->farM;
         });
-        p.set("u_blendPass", LOAMAP_PASS_TRANSLUCENT);
+        for (const gl::Program *q : {&p.plain, &p.cut}) {
+            q->use();
+            q->set("u_blendPass", LOAMAP_PASS_TRANSLUCENT);
+        }
         gl::setPassState(gl::PassState::Translucent);
-        drawRanged(blending, st);
+        drawSplit(p, draws, true, st);
         gl::setPassState(gl::PassState::Opaque);
     }
 }
@@ -184,48 +262,12 @@ void drawCityCasters(const gl::Program &plain, const gl::Program &cut,
                           (in.kindMask >> unsigned(w.features->span(id).kind) & 1u) != 0;
         return kind && alphaOf(id) >= 0.5f ? 1.0f : 0.0f;
     };
-    const auto candidate = [&](std::uint32_t id) { // a block a landmark's zone may clip
-        return std::binary_search(in.floorBlocks.begin(), in.floorBlocks.end(), id);
-    };
-    const auto clips = [&](const CityDraw &t) {
-        if (in.floorBlocks.empty()) return false;
-        if (t.gpu->runs.empty()) return true;
-        for (const FeatureRun &r : t.gpu->runs)
-            if (candidate(r.feature)) return true;
-        return false;
-    };
-    // Per tile: the ranges of its casters for the plain program and for the cutting one.
-    std::vector<PassRanges> plainRanges(tiles.size()), cutRanges(tiles.size());
+    std::deque<PassRanges> store;
+    const std::vector<SplitDraw> split = splitByCut(tiles, m, o, in, w, casts, false, store);
     // By program (fragments cut per pixel or not) and by whether the CPU chose the casters.
     std::vector<RangedDraw> draws[2][2];
-    for (std::size_t i = 0; i < tiles.size(); ++i) {
-        const CityDraw &t = tiles[i];
-        const bool lensed = loa::tileMeetsRegions(m.tiles[t.tile].boundsM, w.lenses);
-        const bool ranged =
-            w.features && o.featureRanges && !t.gpu->runs.empty() && (!lensed || w.lensWeights);
-        const bool lensCut = lensed && o.lensCut == LensCut::Fragment;
-        if (!ranged) {
-            const bool perPixel = lensCut || clips(t);
-            draws[perPixel][0].push_back({&t, nullptr});
-            continue;
-        }
-        if (lensCut || !clips(t)) {
-            passRanges(t.gpu->runs, casts, false, (lensCut ? cutRanges : plainRanges)[i]);
-            draws[lensCut][1].push_back({&t, &(lensCut ? cutRanges : plainRanges)[i].opaque});
-            continue;
-        }
-        // Only the blocks a zone may clip take the cutting program.
-        passRanges(
-            t.gpu->runs, [&](std::uint32_t id) { return candidate(id) ? 0.0f : casts(id); }, false,
-            plainRanges[i]);
-        passRanges(
-            t.gpu->runs, [&](std::uint32_t id) { return candidate(id) ? casts(id) : 0.0f; }, false,
-            cutRanges[i]);
-        draws[0][1].push_back({&t, &plainRanges[i].opaque});
-        draws[1][1].push_back({&t, &cutRanges[i].opaque});
-    }
-    // A fragment stage that may discard costs a software rasterizer its early depth test:
-    // only tiles a lens or a landmark's zone may cut per pixel take that program.
+    for (const SplitDraw &d : split)
+        draws[d.cut][d.ranges ? 1 : 0].push_back({d.tile, d.ranges ? &d.ranges->opaque : nullptr});
     for (const int perPixel : {0, 1}) {
         const gl::Program &p = perPixel ? cut : plain;
         if (draws[perPixel][0].empty() && draws[perPixel][1].empty()) continue;

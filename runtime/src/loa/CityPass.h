@@ -51,8 +51,14 @@ struct CityWeights {
 /** Sets the per-program uniforms of a city program (style, textures). */
 void setCityUniforms(const gl::Program &program, const CityInputs &inputs);
 
+/** The city's colour programs: `cut` applies lenses cut per fragment and landmark zones per
+ *  pixel (it may discard); `plain` draws the rest with early depth rejection intact. */
+struct CityPrograms {
+    const gl::Program &plain, &cut;
+};
+
 /** Opaque pass then (alpha transition, not snapped) the translucent pass, into `stats`. */
-void drawCity(const gl::Program &program, std::vector<CityDraw> tiles,
+void drawCity(const CityPrograms &programs, std::vector<CityDraw> tiles,
               const pack::Manifest &manifest, const LoaOptions &options, const CityInputs &inputs,
               const CityWeights &weights, FrameStats &stats);
 

@@ -48,7 +48,7 @@ void MapRenderer::Impl::drawGround(Frame &f, GroundPass::Part part) {
 void MapRenderer::Impl::drawSceneBody(Frame &f, int height) {
     terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                      options.style, f.stats, draping ? &drape : nullptr);
-    drawCity(programs.city, std::move(f.city), pack->manifest(), options.loa,
+    drawCity({programs.cityPlain, programs.city}, std::move(f.city), pack->manifest(), options.loa,
              cityInputs(draping ? ~drapedKinds() : ~0u),
              {features.get(), reference(), f.snap, f.lenses,
               f.lensWeights ? &*f.lensWeights : nullptr, f.bend},

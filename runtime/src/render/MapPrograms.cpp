@@ -9,6 +9,7 @@
 #include <loamap/shaders/label.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
+#include <loamap/shaders/map_plain.h>
 #include <loamap/shaders/map_shadow.h>
 #include <loamap/shaders/map_shadow_plain.h>
 #include <loamap/shaders/marker.h>
@@ -29,6 +30,8 @@ Result<MapPrograms> MapPrograms::build() {
         gl::Program *program;
     } table[] = {
         {shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment, &out.city},
+        {shaders::map_plain::kName, shaders::map_plain::kVertex, shaders::map_plain::kFragment,
+         &out.cityPlain},
         {shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment,
          &out.cityIds},
         {shaders::terrain::kName, shaders::terrain::kVertex, shaders::terrain::kFragment,
@@ -59,7 +62,7 @@ Result<MapPrograms> MapPrograms::build() {
         row.program->swap(*built);
     }
     // The receivers of the sun's shadows read its depth map on a unit of their own.
-    for (const gl::Program *p : {&out.city, &out.terrain, &out.ground}) {
+    for (const gl::Program *p : {&out.city, &out.cityPlain, &out.terrain, &out.ground}) {
         p->use();
         p->set("u_shadowMap", LOAMAP_TEX_SHADOW);
     }

@@ -11,7 +11,8 @@
 namespace loamap {
 
 struct MapPrograms {
-    gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate};
+    /** The city's colour: cut per pixel (lenses, landmark zones) or plain (no discard). */
+    gl::Program city{gl::NoCreate}, cityPlain{gl::NoCreate}, cityIds{gl::NoCreate};
     gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
     gl::Program sky{gl::NoCreate}, ground{gl::NoCreate}, route{gl::NoCreate};
     gl::Program roadLines{gl::NoCreate};
