@@ -90,25 +90,34 @@ GroundPass::GroundPass(const std::array<double, 4> &boundsM,
     mMesh.upload(g.positions, layout, g.indices);
 }
 
-std::uint64_t GroundPass::draw(const gl::Program &program, const glm::vec4 &colour,
+std::uint64_t GroundPass::draw(const Programs &programs, const glm::vec4 &colour,
                                const glm::vec4 &water, const glm::vec4 &horizon, Part part) const {
     if (mMesh.indexCount == 0) return 0;
-    program.use();
-    program.set("u_colour", colour);
-    program.set("u_water", water);
-    program.setVec4Array("u_edge", &mEdge[0].x, int(mEdge.size()));
-    program.set("u_horizon", horizon);
-    program.set("u_extent", glm::vec4(float(mBounds[0]), float(mBounds[1]), float(mBounds[2]),
-                                      float(mBounds[3])));
-    program.set("u_fadeM", float(groundFadeM(mBounds)));
     gl::setPassState(gl::PassState::Background);
-    const GLsizei first = part == Part::Beyond ? mInside : 0;
-    const GLsizei count = (part == Part::Inside ? mInside : mMesh.indexCount) - first;
     mMesh.vao.bind();
-    gl::drawBoundRange(count, std::size_t(first));
+    GLsizei drawn = 0;
+    if (part != Part::Beyond) { // the grid over the extent: the paper
+        programs.inside.use();
+        programs.inside.set("u_colour", colour);
+        gl::drawBoundRange(mInside, 0);
+        drawn += mInside;
+    }
+    if (part != Part::Inside && mMesh.indexCount > mInside) { // the beyond: land or water fading
+        const gl::Program &p = programs.beyond;
+        p.use();
+        p.set("u_colour", colour);
+        p.set("u_water", water);
+        p.setVec4Array("u_edge", &mEdge[0].x, int(mEdge.size()));
+        p.set("u_horizon", horizon);
+        p.set("u_extent", glm::vec4(float(mBounds[0]), float(mBounds[1]), float(mBounds[2]),
+                                    float(mBounds[3])));
+        p.set("u_fadeM", float(groundFadeM(mBounds)));
+        gl::drawBoundRange(mMesh.indexCount - mInside, std::size_t(mInside));
+        drawn += mMesh.indexCount - mInside;
+    }
     gl::unbindVertexArray();
     gl::setPassState(gl::PassState::Opaque);
-    return std::uint64_t(count / 3);
+    return std::uint64_t(drawn / 3);
 }
 
 } // namespace loamap

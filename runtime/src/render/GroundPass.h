@@ -40,13 +40,17 @@ class GroundPass {
   public:
     /** `edgeWater`: the pack's EDGE samples (empty: land all round). */
     GroundPass(const std::array<double, 4> &boundsM, const std::vector<std::uint8_t> &edgeWater);
-    /** Draws the grid with `program` (ground.vert/frag) in `colour` over the extent, fading
-     *  beyond it into `horizon` (so the map never shows the edge of its world); frame and bend
-     *  blocks are bound by the caller. Returns the triangles drawn. */
     /** The grid over the extent, the land beyond it, or both. Several packs in one frame draw
      *  every pack's land beyond first, then every grid over it. */
     enum class Part { All, Inside, Beyond };
-    std::uint64_t draw(const gl::Program &program, const glm::vec4 &colour, const glm::vec4 &water,
+    /** The programs (ground.vert with ground_inside*.frag over the extent, ground.frag beyond). */
+    struct Programs {
+        const gl::Program &inside, &beyond;
+    };
+    /** Draws the grid in `colour` over the extent, fading beyond it into `horizon` (so the map
+     *  never shows the edge of its world); frame and bend blocks are bound by the caller.
+     *  Returns the triangles drawn. */
+    std::uint64_t draw(const Programs &programs, const glm::vec4 &colour, const glm::vec4 &water,
                        const glm::vec4 &horizon, Part part = Part::All) const;
 
     /** Samples of the edge the shader reads (u_edge: kEdgeSamples, four to a vec4). */

@@ -83,8 +83,8 @@ void MapRenderer::Impl::renderDrape(Frame &f, int width, int height) {
     blocks.bind();
     FrameStats ignored;
     drape.render(region, size, [&] {
-        drawCity({programs.cityPlain, programs.city}, f.city, m, options.loa,
-                 cityInputs(drapedKinds()),
+        drawCity({programs.cityPlainFor(options.style.depthCues), programs.city}, f.city, m,
+                 options.loa, cityInputs(drapedKinds()),
                  {features.get(), reference(), f.snap, f.lenses,
                   f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
                  ignored);

@@ -6,10 +6,13 @@
 
 #include <loamap/shaders/feature_state.h>
 #include <loamap/shaders/ground.h>
+#include <loamap/shaders/ground_inside.h>
+#include <loamap/shaders/ground_inside_cues.h>
 #include <loamap/shaders/label.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
 #include <loamap/shaders/map_plain.h>
+#include <loamap/shaders/map_plain_cues.h>
 #include <loamap/shaders/map_shadow.h>
 #include <loamap/shaders/map_shadow_plain.h>
 #include <loamap/shaders/marker.h>
@@ -32,6 +35,8 @@ Result<MapPrograms> MapPrograms::build() {
         {shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment, &out.city},
         {shaders::map_plain::kName, shaders::map_plain::kVertex, shaders::map_plain::kFragment,
          &out.cityPlain},
+        {shaders::map_plain_cues::kName, shaders::map_plain_cues::kVertex,
+         shaders::map_plain_cues::kFragment, &out.cityPlainCues},
         {shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment,
          &out.cityIds},
         {shaders::terrain::kName, shaders::terrain::kVertex, shaders::terrain::kFragment,
@@ -40,6 +45,10 @@ Result<MapPrograms> MapPrograms::build() {
          shaders::terrain_ids::kFragment, &out.terrainIds},
         {shaders::sky::kName, shaders::sky::kVertex, shaders::sky::kFragment, &out.sky},
         {shaders::ground::kName, shaders::ground::kVertex, shaders::ground::kFragment, &out.ground},
+        {shaders::ground_inside::kName, shaders::ground_inside::kVertex,
+         shaders::ground_inside::kFragment, &out.groundInside},
+        {shaders::ground_inside_cues::kName, shaders::ground_inside_cues::kVertex,
+         shaders::ground_inside_cues::kFragment, &out.groundInsideCues},
         {shaders::route::kName, shaders::route::kVertex, shaders::route::kFragment, &out.route},
         {shaders::road_lines::kName, shaders::road_lines::kVertex, shaders::road_lines::kFragment,
          &out.roadLines},
@@ -62,7 +71,8 @@ Result<MapPrograms> MapPrograms::build() {
         row.program->swap(*built);
     }
     // The receivers of the sun's shadows read its depth map on a unit of their own.
-    for (const gl::Program *p : {&out.city, &out.cityPlain, &out.terrain, &out.ground}) {
+    for (const gl::Program *p :
+         {&out.city, &out.cityPlainCues, &out.terrain, &out.ground, &out.groundInsideCues}) {
         p->use();
         p->set("u_shadowMap", LOAMAP_TEX_SHADOW);
     }
