@@ -1,5 +1,5 @@
 #version 300 es
 // The city's colour where nothing cuts per pixel: no discard, so early depth rejection holds;
-// no depth cues (chunks/city_colour.glsl).
+// built with and without the depth cues and the fog (chunks/city_colour.glsl, MapPrograms).
 precision mediump float;
 #include "chunks/city_colour.glsl"

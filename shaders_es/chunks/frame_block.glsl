@@ -17,7 +17,11 @@ layout(std140) uniform FrameBlock {
 
 // Distance fog of the bent views: clear up to D = u_fog.a, then the far city fades into the
 // horizon's colour (63 % at 2 D).
+// WITHOUT_FOG: a program for frames without fog (render/MapPrograms.h) has no code for it.
 vec3 loamapFog(vec3 colour, highp vec3 positionEnu) {
+#ifdef WITHOUT_FOG
+    return colour;
+#endif
     if (u_fog.a <= 0.0) return colour;
     highp float x = max(distance(positionEnu, u_eyeEnu) / u_fog.a - 1.0, 0.0);
     return mix(colour, u_fog.rgb, 1.0 - exp(-x * x));

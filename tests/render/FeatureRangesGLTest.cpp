@@ -2,7 +2,10 @@
 // Per-feature draw ranges (scene/FeatureRanges.h) change the work, never the picture: the real
 // sample pack (Monaco, © OpenStreetMap contributors) rendered with them and with whole tiles
 // (the vertex stage culling every feature of the other pass) gives the same pixels in blend
-// zones, snapped, in the vertical transition, with landmarks and in the bird's-eye view.
+// zones, snapped, in the vertical transition, with landmarks and in the bird's-eye view. The
+// same pixels within the last bit: a whole tile a landmark's zone may clip is drawn by the
+// colour program that cuts per pixel, its ranges only for those blocks (the rest by the plain
+// one), and the two programs may round a colour's last bit apart.
 #include "RenderHarness.h"
 #include "TestPacks.h"
 
@@ -11,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <functional>
 #include <string>
 
@@ -67,7 +71,11 @@ TEST_F(FeatureRangesGLTest, RangesDrawTheSamePixelsAsWholeTiles) {
         ASSERT_EQ(a, again) << "frames of one view differ: the comparison would mean nothing";
         int differing = 0;
         for (std::size_t i = 0; i < a.size(); i += 4)
-            differing += a[i] != b[i] || a[i + 1] != b[i + 1] || a[i + 2] != b[i + 2];
+            for (std::size_t k = 0; k < 3; ++k)
+                if (std::abs(int(a[i + k]) - int(b[i + k])) > 1) {
+                    ++differing;
+                    break;
+                }
         EXPECT_EQ(differing, 0);
         EXPECT_LT(ranged.triangles, whole.triangles) << "the ranges skip nothing";
         if (differing) {

@@ -83,7 +83,8 @@ void MapRenderer::Impl::renderDrape(Frame &f, int width, int height) {
     blocks.bind();
     FrameStats ignored;
     drape.render(region, size, [&] {
-        drawCity({programs.cityPlainFor(options.style.depthCues), programs.city}, f.city, m,
+        // no fog: the drape is drawn without a bend
+        drawCity({programs.cityPlain(options.style.depthCues, false), programs.city}, f.city, m,
                  options.loa, cityInputs(drapedKinds()),
                  {features.get(), reference(), f.snap, f.lenses,
                   f.lensWeights ? &*f.lensWeights : nullptr, f.bend},

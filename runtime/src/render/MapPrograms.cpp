@@ -7,12 +7,10 @@
 #include <loamap/shaders/feature_state.h>
 #include <loamap/shaders/ground.h>
 #include <loamap/shaders/ground_inside.h>
-#include <loamap/shaders/ground_inside_cues.h>
 #include <loamap/shaders/label.h>
 #include <loamap/shaders/map.h>
 #include <loamap/shaders/map_ids.h>
 #include <loamap/shaders/map_plain.h>
-#include <loamap/shaders/map_plain_cues.h>
 #include <loamap/shaders/map_shadow.h>
 #include <loamap/shaders/map_shadow_plain.h>
 #include <loamap/shaders/marker.h>
@@ -26,6 +24,41 @@
 
 namespace loamap {
 
+namespace {
+
+Result<void> link(gl::Program &into, std::string_view name, std::string_view vertex,
+                  std::string_view fragment) {
+    Result<gl::Program> built = gl::Program::build(name, vertex, fragment);
+    if (!built) return tl::unexpected(built.error());
+    if (auto ok = gl::UniformBlocks::attach(*built); !ok) return tl::unexpected(ok.error());
+    into.swap(*built);
+    return {};
+}
+
+// `source` with `defines` after its #version line.
+std::string withDefines(std::string_view source, std::string_view defines) {
+    const std::size_t line = source.find('\n') + 1;
+    return std::string(source.substr(0, line)) + std::string(defines) +
+           std::string(source.substr(line));
+}
+
+Result<void> linkVariants(CueVariants &into, std::string_view name, std::string_view vertex,
+                          std::string_view fragment) {
+    const struct {
+        gl::Program *program;
+        const char *defines;
+    } variants[] = {{&into.plain, "#define WITHOUT_FOG 1\n"},
+                    {&into.fog, ""},
+                    {&into.cues, "#define DEPTH_CUES 1\n#define WITHOUT_FOG 1\n"},
+                    {&into.cuesFog, "#define DEPTH_CUES 1\n"}};
+    for (const auto &v : variants)
+        if (auto ok = link(*v.program, name, vertex, withDefines(fragment, v.defines)); !ok)
+            return ok;
+    return {};
+}
+
+} // namespace
+
 Result<MapPrograms> MapPrograms::build() {
     MapPrograms out;
     const struct {
@@ -33,10 +66,6 @@ Result<MapPrograms> MapPrograms::build() {
         gl::Program *program;
     } table[] = {
         {shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment, &out.city},
-        {shaders::map_plain::kName, shaders::map_plain::kVertex, shaders::map_plain::kFragment,
-         &out.cityPlain},
-        {shaders::map_plain_cues::kName, shaders::map_plain_cues::kVertex,
-         shaders::map_plain_cues::kFragment, &out.cityPlainCues},
         {shaders::map_ids::kName, shaders::map_ids::kVertex, shaders::map_ids::kFragment,
          &out.cityIds},
         {shaders::terrain::kName, shaders::terrain::kVertex, shaders::terrain::kFragment,
@@ -45,10 +74,6 @@ Result<MapPrograms> MapPrograms::build() {
          shaders::terrain_ids::kFragment, &out.terrainIds},
         {shaders::sky::kName, shaders::sky::kVertex, shaders::sky::kFragment, &out.sky},
         {shaders::ground::kName, shaders::ground::kVertex, shaders::ground::kFragment, &out.ground},
-        {shaders::ground_inside::kName, shaders::ground_inside::kVertex,
-         shaders::ground_inside::kFragment, &out.groundInside},
-        {shaders::ground_inside_cues::kName, shaders::ground_inside_cues::kVertex,
-         shaders::ground_inside_cues::kFragment, &out.groundInsideCues},
         {shaders::route::kName, shaders::route::kVertex, shaders::route::kFragment, &out.route},
         {shaders::road_lines::kName, shaders::road_lines::kVertex, shaders::road_lines::kFragment,
          &out.roadLines},
@@ -64,15 +89,21 @@ Result<MapPrograms> MapPrograms::build() {
         {shaders::terrain_shadow::kName, shaders::terrain_shadow::kVertex,
          shaders::terrain_shadow::kFragment, &out.terrainShadow},
     };
-    for (const auto &row : table) {
-        Result<gl::Program> built = gl::Program::build(row.name, row.vertex, row.fragment);
-        if (!built) return tl::unexpected(built.error());
-        if (auto ok = gl::UniformBlocks::attach(*built); !ok) return tl::unexpected(ok.error());
-        row.program->swap(*built);
-    }
+    for (const auto &row : table)
+        if (auto ok = link(*row.program, row.name, row.vertex, row.fragment); !ok)
+            return tl::unexpected(ok.error());
+    if (auto ok = linkVariants(out.cityPlain, shaders::map_plain::kName,
+                               shaders::map_plain::kVertex, shaders::map_plain::kFragment);
+        !ok)
+        return tl::unexpected(ok.error());
+    if (auto ok = linkVariants(out.groundInside, shaders::ground_inside::kName,
+                               shaders::ground_inside::kVertex, shaders::ground_inside::kFragment);
+        !ok)
+        return tl::unexpected(ok.error());
     // The receivers of the sun's shadows read its depth map on a unit of their own.
     for (const gl::Program *p :
-         {&out.city, &out.cityPlainCues, &out.terrain, &out.ground, &out.groundInsideCues}) {
+         {&out.city, &out.cityPlain.cues, &out.cityPlain.cuesFog, &out.terrain, &out.ground,
+          &out.groundInside.cues, &out.groundInside.cuesFog}) {
         p->use();
         p->set("u_shadowMap", LOAMAP_TEX_SHADOW);
     }
