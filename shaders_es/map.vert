@@ -1,7 +1,9 @@
 #version 300 es
 #include "interface.h"
 // Pack tiles: the vertex stage is the deformation chain LOA transition -> landmark
-// enhancement -> non-linear projection, each in its own chunk with its own uniforms.
+// enhancement -> non-linear projection, each in its own chunk with its own uniforms. The plain
+// colour program is built in variants without the parts a frame does not use (WITHOUT_*,
+// render/MapPrograms.h): a software vertex stage runs both sides of every branch.
 precision highp float;
 precision highp int;
 #include "chunks/frame_block.glsl"
@@ -52,8 +54,10 @@ void main() {
         colour = u_roadColor[clamp(cls, 0, LOAMAP_ROAD_CLASS_COUNT - 1)];
         if (outline) colour.rgb *= u_outlineShade;
     }
+#ifndef WITHOUT_HEIGHT_COLOURS
     if (u_colourByHeight == 1 && (f.kind == LOAMAP_KIND_BUILDING || f.kind == LOAMAP_KIND_BLOCK))
         colour.rgb = mix(u_heightLow, u_heightHigh, clamp(f.heightM / u_heightTopM, 0.0, 1.0));
+#endif
     v_color = vec4(colour.rgb, colour.a * s.alpha);
     v_lens = vec3(colour.a, s.alphaDist, float(s.lensMember));
     bool opaque = v_color.a >= 0.999;
@@ -66,6 +70,7 @@ void main() {
     }
     v_kind = f.kind;
     vec3 enhanced = landmarkEnhance(s.positionEnu, f, a_featureId, v_clipCandidate);
+#ifndef WITHOUT_BLOCK_FLOOR
     if (u_blockFloor == 1) {
         if (f.kind != LOAMAP_KIND_BLOCK || v_clipCandidate < 0.5) {
             gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
@@ -75,6 +80,7 @@ void main() {
         normalEnu = vec3(0.0, 0.0, 1.0);
         v_color = vec4(u_blockFloorColor.rgb, 1.0);
     }
+#endif
     v_positionEnu = enhanced;
     v_aboveGroundM = enhanced.z - f.groundM;
     vec3 p = nonLinearProject(enhanced, normalEnu);

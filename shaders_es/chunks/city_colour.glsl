@@ -1,8 +1,9 @@
-// The city's colour fragment stage (map.frag, map_plain.frag): lit, shaded by the depth cues and
-// fogged (the depth cues with CUT_PER_PIXEL or DEPTH_CUES). With CUT_PER_PIXEL it also cuts per pixel: lenses (LensCut::Fragment), the pass a
-// lensed fragment belongs to, and blocks inside a landmark's zone. A fragment stage that may
-// discard costs a software rasterizer its early depth test, so the tiles nothing cuts per pixel
-// take the plain program. Include-only chunk.
+// The city's colour fragment stage (map.frag, map_plain.frag): lit, shaded by the depth cues
+// and fogged (WITHOUT_DEPTH_CUES and WITHOUT_FOG leave them out). With CUT_PER_PIXEL it also
+// cuts per pixel: lenses (LensCut::Fragment), the pass a lensed fragment belongs to, and blocks
+// inside a landmark's zone. A fragment stage that may discard costs a software rasterizer its
+// early depth test, so the tiles nothing cuts per pixel take the plain program. Include-only
+// chunk.
 #include "interface.h"
 #include "chunks/lighting.glsl"
 #include "chunks/shadow.glsl"
@@ -38,7 +39,7 @@ void main() {
         v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy);
     if (clipped && u_blockFloor == 0) discard; // the floor stays (under the roof: hidden)
 #endif
-#if defined(CUT_PER_PIXEL) || defined(DEPTH_CUES)
+#if defined(CUT_PER_PIXEL) || !defined(WITHOUT_DEPTH_CUES)
     float sun = loamapSunlight(v_positionEnu, v_normalEnu);
     vec3 lit = loamapLightSun(v_normalEnu, colour.rgb, sun) * loamapContact(v_aboveGroundM, v_normalEnu);
 #else // a software rasterizer runs both sides of a branch: no cues, no code for them

@@ -1,5 +1,5 @@
 // The ground's fragment stage (ground.frag beyond the extent, ground_inside*.frag over it):
-// the map's paper, shaded by the sun's shadows with DEPTH_CUES, fogged. Beyond the extent
+// the map's paper, shaded by the sun's shadows (unless WITHOUT_DEPTH_CUES), fogged. Beyond the extent
 // (BEYOND_EXTENT) the land or water at the edge goes on, fading into the horizon. A software
 // rasterizer runs every branch, so the grid over the extent, most of the screen, skips the
 // edge's code. Include-only chunk.
@@ -50,7 +50,7 @@ float edgeWater(highp vec2 p) {
 
 void main() {
     // Unlit: the ground is the map's paper; what stands on it is shaded.
-#if defined(BEYOND_EXTENT) || defined(DEPTH_CUES)
+#if defined(BEYOND_EXTENT) || !defined(WITHOUT_DEPTH_CUES)
     vec3 c = loamapPaperShadow(u_colour.rgb, loamapSunlight(v_positionEnu, vec3(0.0, 0.0, 1.0)));
 #else
     vec3 c = loamapPaperShadow(u_colour.rgb, 1.0);

@@ -189,7 +189,11 @@ LoaState featureLoaState(Feature f, vec3 referenceEnu) {
 
 // The vertical transition's growth (thesis 3.9.3), per vertex: appearing items grow from the
 // ground, disappearing ones shrink to the height of the item they generalize to.
+// WITHOUT_GROWTH: a program for the alpha transition (render/MapPrograms.h) has no code for it.
 vec3 loaPosition(vec3 positionEnu, Feature f, LoaState s, vec3 referenceEnu) {
+#ifdef WITHOUT_GROWTH
+    return positionEnu;
+#else
     if (u_transition != LOAMAP_LOA_TRANSITION_VERTICAL || s.lensMember >= 0 ||
         f.kind != LOAMAP_KIND_BUILDING && f.kind != LOAMAP_KIND_BLOCK)
         return positionEnu;
@@ -201,4 +205,5 @@ vec3 loaPosition(vec3 positionEnu, Feature f, LoaState s, vec3 referenceEnu) {
     else if (d > r.z && f.heightM > 0.0)                      // disappearing: shrink to
         ratio = mix(f.parentHeightM, f.heightM, c) / f.heightM; // the generalized item
     return vec3(positionEnu.xy, f.groundM + (positionEnu.z - f.groundM) * ratio);
+#endif
 }

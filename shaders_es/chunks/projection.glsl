@@ -19,7 +19,11 @@ vec4 bendCurve(float d, out float theta) {
     return vec4(c, -sigma * sin(alpha), cos(alpha));
 }
 
+// WITHOUT_BEND: a program for frames without a bend (render/MapPrograms.h) has no code for it.
 vec3 nonLinearProject(vec3 positionEnu, inout vec3 normalEnu) {
+#ifdef WITHOUT_BEND
+    return positionEnu;
+#else
     if (u_bendEnabled == 0) return positionEnu;
     vec3 rel = positionEnu - u_bendOrigin;
     vec3 right = cross(u_bendForward, vec3(0.0, 0.0, 1.0));
@@ -35,4 +39,5 @@ vec3 nonLinearProject(vec3 positionEnu, inout vec3 normalEnu) {
     float c = cos(a), s = sin(a);
     normalEnu = nr * right + (c * nf - s * nu) * u_bendForward + vec3(0.0, 0.0, s * nf + c * nu);
     return u_bendOrigin + l * right + fx * u_bendForward + vec3(0.0, 0.0, uz);
+#endif
 }

@@ -83,8 +83,7 @@ void MapRenderer::Impl::renderDrape(Frame &f, int width, int height) {
     blocks.bind();
     FrameStats ignored;
     drape.render(region, size, [&] {
-        // no fog: the drape is drawn without a bend
-        drawCity({programs.cityPlain(options.style.depthCues, false), programs.city}, f.city, m,
+        drawCity({programs.cityPlain(leftOut(options, false)), programs.city}, f.city, m,
                  options.loa, cityInputs(drapedKinds()),
                  {features.get(), reference(), f.snap, f.lenses,
                   f.lensWeights ? &*f.lensWeights : nullptr, f.bend},

@@ -38,18 +38,18 @@ MapRenderer::Impl::Frame MapRenderer::Impl::beginScene(int width, int height, bo
 
 void MapRenderer::Impl::drawGround(Frame &f, GroundPass::Part part) {
     if (!ground || !options.style.ground) return;
-    f.stats.triangles += ground->draw(
-        {programs.groundInside(options.style.depthCues, f.bend.active()), programs.ground},
-        options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
-        options.style.kindColours[std::size_t(pack::FeatureKind::Water)], options.style.clearColor,
-        part);
+    f.stats.triangles +=
+        ground->draw({programs.groundInside(leftOut(options, f.bend.active())), programs.ground},
+                     options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
+                     options.style.kindColours[std::size_t(pack::FeatureKind::Water)],
+                     options.style.clearColor, part);
     f.stats.drawCalls++;
 }
 
 void MapRenderer::Impl::drawSceneBody(Frame &f, int height) {
     terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                      options.style, f.stats, draping ? &drape : nullptr);
-    drawCity({programs.cityPlain(options.style.depthCues, f.bend.active()), programs.city},
+    drawCity({programs.cityPlain(leftOut(options, f.bend.active())), programs.city},
              std::move(f.city), pack->manifest(), options.loa,
              cityInputs(draping ? ~drapedKinds() : ~0u),
              {features.get(), reference(), f.snap, f.lenses,

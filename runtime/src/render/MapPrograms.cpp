@@ -42,22 +42,38 @@ std::string withDefines(std::string_view source, std::string_view defines) {
            std::string(source.substr(line));
 }
 
-Result<void> linkVariants(CueVariants &into, std::string_view name, std::string_view vertex,
-                          std::string_view fragment) {
-    const struct {
-        gl::Program *program;
-        const char *defines;
-    } variants[] = {{&into.plain, "#define WITHOUT_FOG 1\n"},
-                    {&into.fog, ""},
-                    {&into.cues, "#define DEPTH_CUES 1\n#define WITHOUT_FOG 1\n"},
-                    {&into.cuesFog, "#define DEPTH_CUES 1\n"}};
-    for (const auto &v : variants)
-        if (auto ok = link(*v.program, name, vertex, withDefines(fragment, v.defines)); !ok)
-            return ok;
-    return {};
+} // namespace
+
+unsigned leftOut(const MapOptions &o, bool bent) {
+    return (bent ? 0u : kWithoutBend) |
+           (o.style.depthCues == DepthCues::Off ? kWithoutDepthCues : 0u) |
+           (o.loa.transition == TransitionMode::Vertical ? 0u : kWithoutGrowth) |
+           (o.style.colourByHeight ? 0u : kWithoutHeightColours);
 }
 
-} // namespace
+const gl::Program &ProgramVariants::get(unsigned bits, const gl::Program &general) const {
+    auto [at, added] = mBuilt.try_emplace(bits);
+    if (added) {
+        std::string defines(mDefines);
+        if (bits & kWithoutBend) defines += "#define WITHOUT_BEND 1\n#define WITHOUT_FOG 1\n";
+        if (bits & kWithoutDepthCues) defines += "#define WITHOUT_DEPTH_CUES 1\n";
+        if (bits & kWithoutGrowth) defines += "#define WITHOUT_GROWTH 1\n";
+        if (bits & kWithoutHeightColours) defines += "#define WITHOUT_HEIGHT_COLOURS 1\n";
+        gl::Program p{gl::NoCreate};
+        if (link(p, mName, withDefines(mVertex, defines), withDefines(mFragment, defines))) {
+            p.use();
+            p.set("u_shadowMap", LOAMAP_TEX_SHADOW); // (inactive without the cues)
+            at->second.emplace(std::move(p));
+        }
+    }
+    return at->second ? *at->second : general;
+}
+
+MapPrograms::MapPrograms()
+    : mCityPlain(shaders::map_plain::kName, shaders::map_plain::kVertex,
+                 shaders::map_plain::kFragment, "#define WITHOUT_BLOCK_FLOOR 1\n"),
+      mGroundInside(shaders::ground_inside::kName, shaders::ground_inside::kVertex,
+                    shaders::ground_inside::kFragment) {}
 
 Result<MapPrograms> MapPrograms::build() {
     MapPrograms out;
@@ -92,18 +108,8 @@ Result<MapPrograms> MapPrograms::build() {
     for (const auto &row : table)
         if (auto ok = link(*row.program, row.name, row.vertex, row.fragment); !ok)
             return tl::unexpected(ok.error());
-    if (auto ok = linkVariants(out.cityPlain, shaders::map_plain::kName,
-                               shaders::map_plain::kVertex, shaders::map_plain::kFragment);
-        !ok)
-        return tl::unexpected(ok.error());
-    if (auto ok = linkVariants(out.groundInside, shaders::ground_inside::kName,
-                               shaders::ground_inside::kVertex, shaders::ground_inside::kFragment);
-        !ok)
-        return tl::unexpected(ok.error());
     // The receivers of the sun's shadows read its depth map on a unit of their own.
-    for (const gl::Program *p :
-         {&out.city, &out.cityPlain.cues, &out.cityPlain.cuesFog, &out.terrain, &out.ground,
-          &out.groundInside.cues, &out.groundInside.cuesFog}) {
+    for (const gl::Program *p : {&out.city, &out.terrain, &out.ground}) {
         p->use();
         p->set("u_shadowMap", LOAMAP_TEX_SHADOW);
     }

@@ -9,28 +9,53 @@
 #include <loamap/MapOptions.h>
 #include <loamap/Result.h>
 
+#include <map>
+#include <optional>
+#include <string_view>
+
 namespace loamap {
 
-/** One fragment stage built with and without the depth cues (DEPTH_CUES) and the fog of the
- *  bent views (WITHOUT_FOG): a software rasterizer runs both sides of every branch, so a frame
- *  without them should carry no code for them. */
-struct CueVariants {
-    gl::Program plain{gl::NoCreate}, fog{gl::NoCreate}, cues{gl::NoCreate}, cuesFog{gl::NoCreate};
-    const gl::Program &operator()(DepthCues c, bool fogged) const {
-        return c == DepthCues::Off ? (fogged ? fog : plain) : (fogged ? cuesFog : cues);
-    }
+/** What a frame leaves out of a program built in variants: a software rasterizer runs both
+ *  sides of every branch, so a frame without a bend, depth cues, the vertical transition's growth
+ *  or colours by height should carry no code for them. */
+enum ProgramWithout : unsigned {
+    kWithoutBend = 1u,          ///< no bend, so no fog either (WITHOUT_BEND, WITHOUT_FOG)
+    kWithoutDepthCues = 2u,     ///< WITHOUT_DEPTH_CUES
+    kWithoutGrowth = 4u,        ///< the alpha transition (WITHOUT_GROWTH)
+    kWithoutHeightColours = 8u, ///< WITHOUT_HEIGHT_COLOURS
+};
+
+/** What a frame with `options` leaves out, `bent` or not. */
+unsigned leftOut(const MapOptions &options, bool bent);
+
+/** A program whose variants are built on first use, each with the defines of its bits (and the
+ *  set's own) after the #version line of both stages. */
+class ProgramVariants {
+  public:
+    ProgramVariants(std::string_view name, std::string_view vertex, std::string_view fragment,
+                    std::string_view defines = {})
+        : mName(name), mVertex(vertex), mFragment(fragment), mDefines(defines) {}
+    /** The variant without `bits`; `general` (which has everything) if it fails to build. */
+    const gl::Program &get(unsigned bits, const gl::Program &general) const;
+
+  private:
+    std::string_view mName, mVertex, mFragment, mDefines;
+    mutable std::map<unsigned, std::optional<gl::Program>> mBuilt; // nullopt: failed to build
 };
 
 struct MapPrograms {
     /** The city's colour cut per pixel (lenses, landmark zones), and its ids. */
     gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate};
-    /** The city's colour where nothing cuts per pixel (no discard). */
-    CueVariants cityPlain;
+    /** The city's colour where nothing cuts per pixel (no discard), without `bits`. */
+    const gl::Program &cityPlain(unsigned bits) const { return mCityPlain.get(bits, city); }
     gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
     gl::Program sky{gl::NoCreate}, route{gl::NoCreate};
-    /** The ground beyond the extent, and over it. */
+    /** The ground beyond the extent, and over it without `bits` (the ground has no growth and
+     *  no colours by height). */
     gl::Program ground{gl::NoCreate};
-    CueVariants groundInside;
+    const gl::Program &groundInside(unsigned bits) const {
+        return mGroundInside.get(bits & (kWithoutBend | kWithoutDepthCues), ground);
+    }
     gl::Program roadLines{gl::NoCreate};
     gl::Program puck{gl::NoCreate};
     gl::Program featureState{gl::NoCreate}, label{gl::NoCreate}, marker{gl::NoCreate};
@@ -40,6 +65,10 @@ struct MapPrograms {
 
     /** Compiles and links them all; a Shader error names the program and carries the log. */
     static Result<MapPrograms> build();
+    MapPrograms();
+
+  private:
+    ProgramVariants mCityPlain, mGroundInside;
 };
 
 } // namespace loamap
