@@ -1,5 +1,5 @@
 // The city's colour fragment stage (map.frag, map_plain.frag): lit, shaded by the depth cues
-// and fogged (WITHOUT_DEPTH_CUES and WITHOUT_FOG leave them out). With CUT_PER_PIXEL it also
+// and fogged (WITHOUT_DEPTH_CUES and WITHOUT_FOG leave them out; WITHOUT_LENSES the lenses). With CUT_PER_PIXEL it also
 // cuts per pixel: lenses (LensCut::Fragment), the pass a lensed fragment belongs to, and blocks
 // inside a landmark's zone. A fragment stage that may discard costs a software rasterizer its
 // early depth test, so the tiles nothing cuts per pixel take the plain program. Include-only
@@ -27,6 +27,7 @@ out vec4 o_color;
 void main() {
     vec4 colour = v_color;
 #ifdef CUT_PER_PIXEL
+#ifndef WITHOUT_LENSES // else no feature is weighed per fragment: the vertex stage chose its pass
     if (v_lens.z >= 0.0) { // lenses cut per fragment
         colour.a = v_lens.x * lensFragmentAlpha(v_lens.y, int(v_lens.z + 0.5), v_positionEnu.xy);
         if (colour.a <= 0.0) discard;
@@ -35,6 +36,7 @@ void main() {
     if (u_blendPass == LOAMAP_PASS_OPAQUE && !opaque ||
         u_blendPass == LOAMAP_PASS_TRANSLUCENT && opaque)
         discard;
+#endif
     bool clipped =
         v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy);
     if (clipped && u_blockFloor == 0) discard; // the floor stays (under the roof: hidden)

@@ -83,8 +83,9 @@ void MapRenderer::Impl::renderDrape(Frame &f, int width, int height) {
     blocks.bind();
     FrameStats ignored;
     drape.render(region, size, [&] {
-        drawCity({programs.cityPlain(leftOut(options, false)), programs.city}, f.city, m,
-                 options.loa, cityInputs(drapedKinds()),
+        const unsigned without = leftOut(options, false, lenses->size() > 0);
+        drawCity({programs.cityPlain(without), programs.cityCut(without)}, f.city, m, options.loa,
+                 cityInputs(drapedKinds()),
                  {features.get(), reference(), f.snap, f.lenses,
                   f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
                  ignored);

@@ -38,20 +38,20 @@ MapRenderer::Impl::Frame MapRenderer::Impl::beginScene(int width, int height, bo
 
 void MapRenderer::Impl::drawGround(Frame &f, GroundPass::Part part) {
     if (!ground || !options.style.ground) return;
-    f.stats.triangles +=
-        ground->draw({programs.groundInside(leftOut(options, f.bend.active())), programs.ground},
-                     options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
-                     options.style.kindColours[std::size_t(pack::FeatureKind::Water)],
-                     options.style.clearColor, part);
+    f.stats.triangles += ground->draw(
+        {programs.groundInside(leftOut(options, f.bend.active(), false)), programs.ground},
+        options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
+        options.style.kindColours[std::size_t(pack::FeatureKind::Water)], options.style.clearColor,
+        part);
     f.stats.drawCalls++;
 }
 
 void MapRenderer::Impl::drawSceneBody(Frame &f, int height) {
     terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                      options.style, f.stats, draping ? &drape : nullptr);
-    drawCity({programs.cityPlain(leftOut(options, f.bend.active())), programs.city},
-             std::move(f.city), pack->manifest(), options.loa,
-             cityInputs(draping ? ~drapedKinds() : ~0u),
+    const unsigned without = leftOut(options, f.bend.active(), lenses->size() > 0);
+    drawCity({programs.cityPlain(without), programs.cityCut(without)}, std::move(f.city),
+             pack->manifest(), options.loa, cityInputs(draping ? ~drapedKinds() : ~0u),
              {features.get(), reference(), f.snap, f.lenses,
               f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
              f.stats);

@@ -44,8 +44,9 @@ std::string withDefines(std::string_view source, std::string_view defines) {
 
 } // namespace
 
-unsigned leftOut(const MapOptions &o, bool bent) {
+unsigned leftOut(const MapOptions &o, bool bent, bool lensed) {
     return (bent ? 0u : kWithoutBend) |
+           (lensed && o.loa.lensCut == LensCut::Fragment ? 0u : kWithoutLenses) |
            (o.style.depthCues == DepthCues::Off ? kWithoutDepthCues : 0u) |
            (o.loa.transition == TransitionMode::Vertical ? 0u : kWithoutGrowth) |
            (o.style.colourByHeight ? 0u : kWithoutHeightColours);
@@ -59,6 +60,7 @@ const gl::Program &ProgramVariants::get(unsigned bits, const gl::Program &genera
         if (bits & kWithoutDepthCues) defines += "#define WITHOUT_DEPTH_CUES 1\n";
         if (bits & kWithoutGrowth) defines += "#define WITHOUT_GROWTH 1\n";
         if (bits & kWithoutHeightColours) defines += "#define WITHOUT_HEIGHT_COLOURS 1\n";
+        if (bits & kWithoutLenses) defines += "#define WITHOUT_LENSES 1\n";
         gl::Program p{gl::NoCreate};
         if (link(p, mName, withDefines(mVertex, defines), withDefines(mFragment, defines))) {
             p.use();
@@ -72,6 +74,7 @@ const gl::Program &ProgramVariants::get(unsigned bits, const gl::Program &genera
 MapPrograms::MapPrograms()
     : mCityPlain(shaders::map_plain::kName, shaders::map_plain::kVertex,
                  shaders::map_plain::kFragment, "#define WITHOUT_BLOCK_FLOOR 1\n"),
+      mCityCut(shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment),
       mGroundInside(shaders::ground_inside::kName, shaders::ground_inside::kVertex,
                     shaders::ground_inside::kFragment) {}
 

@@ -23,10 +23,11 @@ enum ProgramWithout : unsigned {
     kWithoutDepthCues = 2u,     ///< WITHOUT_DEPTH_CUES
     kWithoutGrowth = 4u,        ///< the alpha transition (WITHOUT_GROWTH)
     kWithoutHeightColours = 8u, ///< WITHOUT_HEIGHT_COLOURS
+    kWithoutLenses = 16u,       ///< no lens cuts per fragment (WITHOUT_LENSES)
 };
 
-/** What a frame with `options` leaves out, `bent` or not. */
-unsigned leftOut(const MapOptions &options, bool bent);
+/** What a frame with `options` leaves out, `bent` or not, with lenses or none. */
+unsigned leftOut(const MapOptions &options, bool bent, bool lensed);
 
 /** A program whose variants are built on first use, each with the defines of its bits (and the
  *  set's own) after the #version line of both stages. */
@@ -44,10 +45,14 @@ class ProgramVariants {
 };
 
 struct MapPrograms {
-    /** The city's colour cut per pixel (lenses, landmark zones), and its ids. */
+    /** The city's colour cut per pixel (lenses, landmark zones) with everything, and its ids. */
     gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate};
+    /** The city's colour cut per pixel without `bits`. */
+    const gl::Program &cityCut(unsigned bits) const { return mCityCut.get(bits, city); }
     /** The city's colour where nothing cuts per pixel (no discard), without `bits`. */
-    const gl::Program &cityPlain(unsigned bits) const { return mCityPlain.get(bits, city); }
+    const gl::Program &cityPlain(unsigned bits) const {
+        return mCityPlain.get(bits & ~kWithoutLenses, city);
+    }
     gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
     gl::Program sky{gl::NoCreate}, route{gl::NoCreate};
     /** The ground beyond the extent, and over it without `bits` (the ground has no growth and
@@ -68,7 +73,7 @@ struct MapPrograms {
     MapPrograms();
 
   private:
-    ProgramVariants mCityPlain, mGroundInside;
+    ProgramVariants mCityPlain, mCityCut, mGroundInside;
 };
 
 } // namespace loamap
