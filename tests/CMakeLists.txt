@@ -46,6 +46,7 @@ add_executable(loamap_gl_tests
     render/GroundGLTest.cpp
     render/PackStoreGLTest.cpp
     render/RegionsGLTest.cpp
+    render/RegionLandmarksGLTest.cpp
     render/RouteLensGLTest.cpp
     render/LandmarkGLTest.cpp
     render/LandmarkCageGLTest.cpp

@@ -3,9 +3,9 @@
 // `loamap-pack --bbox` cuts an input) and shown together matches the pack of the whole city
 // from the same geodetic camera, no building is in both halves, and none is lost. Real data:
 // the sample (© OpenStreetMap contributors, ODbL).
+#include "RegionPacks.h"
 #include "RenderHarness.h"
 #include "TestPacks.h"
-#include "io/OsmReader.h"
 
 #include <loamap/Geodesy.h>
 #include <loamap/MapRenderer.h>
@@ -17,20 +17,15 @@
 #include <set>
 
 using namespace loamap;
+using loamap::test::at;
+using loamap::test::carried;
+using loamap::test::halves;
 
 namespace {
 
 constexpr int W = 320, H = 240;
 
 class RegionsGLTest : public test::GlTest {};
-
-std::shared_ptr<const pack::PackReader> monacoIn(std::array<double, 4> bbox) {
-    prep::Settings s;
-    s.bboxDeg = bbox;
-    auto d = prep::readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/monaco-latest.osm.pbf", s);
-    EXPECT_TRUE(d) << d.error().describe();
-    return d ? test::packFrom(std::move(*d), s) : nullptr;
-}
 
 std::set<std::int64_t> buildingOsmIds(const pack::Manifest &m) {
     std::set<std::int64_t> ids;
@@ -49,34 +44,8 @@ double shareDiffering(const std::vector<std::uint8_t> &a, const std::vector<std:
     return double(n) / double(a.size() / 4);
 }
 
-// The sample cut at its origin's longitude: the west and the east pack, made once.
-struct Halves {
-    std::shared_ptr<const pack::PackReader> west, east;
-};
-const Halves &halves() {
-    static const Halves h = [] {
-        const pack::Origin &o = test::monaco()->manifest().origin;
-        return Halves{monacoIn({o.lonDeg - 1.0, o.latDeg - 1.0, o.lonDeg, o.latDeg + 1.0}),
-                      monacoIn({o.lonDeg, o.latDeg - 1.0, o.lonDeg + 1.0, o.latDeg + 1.0})};
-    }();
-    return h;
-}
-
-// A point of the whole pack's frame in another pack's.
-glm::dvec2 carried(const pack::Manifest &from, const pack::Manifest &to, glm::dvec2 p) {
-    const pack::Origin &a = from.origin, &b = to.origin;
-    const glm::dvec3 g = enuToGeodetic(a.latDeg, a.lonDeg, a.heightM, glm::dvec3(p, 0.0));
-    return glm::dvec2(geodeticToEnu(b.latDeg, b.lonDeg, b.heightM, g.x, g.y, g.z));
-}
-
 bool overlap(const std::array<float, 4> &a, const std::array<float, 4> &b) {
     return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
-}
-
-Camera at(const pack::Manifest &m, double latDeg, double lonDeg, double distanceM) {
-    const glm::dvec3 p = geodeticToEnu(m.origin.latDeg, m.origin.lonDeg, m.origin.heightM, latDeg,
-                                       lonDeg, m.origin.heightM);
-    return Camera::lookAt(glm::dvec3(p.x, p.y, 0.0), distanceM, 50.0, 20.0);
 }
 
 } // namespace

@@ -30,6 +30,10 @@ class LandmarkFrame {
                   std::span<const float> groundM = {},
                   const std::function<void(std::vector<LandmarkState> &)> &confine = {});
 
+    /** Takes `active` as this frame's landmarks as they are (another pack's: chosen with the
+     *  first pack's, render/MapPacks.cpp). */
+    void assign(std::vector<LandmarkState> active) { mActive = std::move(active); }
+
     /** The landmarks enhanced this frame (s > 1), most important first. */
     const std::vector<LandmarkState> &active() const noexcept { return mActive; }
 

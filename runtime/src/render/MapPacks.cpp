@@ -21,6 +21,76 @@ glm::dvec3 MapRenderer::Impl::toLayer(const pack::Manifest &layer, glm::dvec3 p)
     return geodeticToEnu(b.latDeg, b.lonDeg, b.heightM, g.x, g.y, g.z);
 }
 
+namespace {
+
+// Feature ids are 24-bit: a joint table tells packs apart by the bits above.
+constexpr unsigned kPackShift = 24;
+
+} // namespace
+
+void MapRenderer::Impl::evaluateLandmarks(const Frustum &frustum, bool advance) {
+    if (carriedLandmarks) { // a layer: the first pack chose (render order: it prepares first)
+        landmarks.assign(*carriedLandmarks);
+        return;
+    }
+    // The cages know this pack's cells only: they confine its own landmarks.
+    auto confine = confineLandmarks();
+    if (layers.empty()) {
+        landmarks.evaluate(table.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
+                           table.groundM, confine);
+        return;
+    }
+    // One table of every pack's landmarks in this pack's frame: MaxLM counts them all, and the
+    // repulsion keeps enlarged landmarks on both sides of a cut apart.
+    LandmarkTable joint = table;
+    joint.groundM.resize(joint.landmarks.size(), 0.0f);
+    for (std::size_t k = 0; k < layers.size(); ++k) {
+        const Impl &d = *layers[k].map->mImpl;
+        for (std::size_t i = 0; i < d.table.landmarks.size(); ++i) {
+            pack::Landmark l = d.table.landmarks[i];
+            const glm::dvec3 c =
+                fromLayer(d.pack->manifest(), glm::dvec3(l.centroidM[0], l.centroidM[1], 0.0));
+            l.centroidM = {float(c.x), float(c.y)};
+            l.featureId += std::uint32_t(k + 1) << kPackShift;
+            joint.landmarks.push_back(l);
+            joint.groundM.push_back(i < d.table.groundM.size() ? d.table.groundM[i] : 0.0f);
+        }
+    }
+    const auto ownOnly = [&](std::vector<LandmarkState> &all) {
+        if (!confine) return;
+        std::vector<LandmarkState> own;
+        for (const LandmarkState &l : all)
+            if (l.featureId >> kPackShift == 0) own.push_back(l);
+        confine(own);
+        std::size_t at = 0;
+        for (LandmarkState &l : all)
+            if (l.featureId >> kPackShift == 0) l = own[at++];
+    };
+    landmarks.evaluate(joint.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
+                       joint.groundM, ownOnly);
+    // Each pack its own, carried into its frame; this pack keeps its own.
+    std::vector<LandmarkState> mine;
+    for (Layer &l : layers)
+        l.map->mImpl->carriedLandmarks.emplace();
+    for (const LandmarkState &a : landmarks.active()) {
+        const std::uint32_t k = a.featureId >> kPackShift;
+        if (k == 0 || k > layers.size()) {
+            mine.push_back(a);
+            continue;
+        }
+        Impl &d = *layers[k - 1].map->mImpl;
+        LandmarkState b = a;
+        b.featureId &= (1u << kPackShift) - 1u;
+        const glm::dvec3 c = toLayer(d.pack->manifest(), glm::dvec3(a.centreEnu, 0.0));
+        const glm::dvec3 moved =
+            toLayer(d.pack->manifest(), glm::dvec3(a.centreEnu + a.offsetM, 0.0));
+        b.centreEnu = glm::vec2(c);
+        b.offsetM = glm::vec2(moved - c);
+        d.carriedLandmarks->push_back(b);
+    }
+    landmarks.assign(std::move(mine));
+}
+
 void MapRenderer::Impl::carryCamera(Impl &d) const {
     const pack::Manifest &m = d.pack->manifest();
     Camera c = camera;

@@ -142,6 +142,10 @@ struct MapRenderer::Impl {
     // Another pack's renderer (a layer): the first pack's bend carried into this pack's frame
     // each frame (carryCamera): one bend for the frame, not one per pack's extent.
     std::optional<Bend> carriedBend;
+    // A layer: its landmarks as the first pack chose them with every pack's (in this frame).
+    std::optional<std::vector<LandmarkState>> carriedLandmarks;
+    // Selects, scales and displaces the landmarks, every pack's at once (render/MapPacks.cpp).
+    void evaluateLandmarks(const Frustum &frustum, bool advance);
     Bend bend() const {
         if (carriedBend) return *carriedBend;
         return viewAnimation.bendAt(
@@ -220,8 +224,7 @@ struct MapRenderer::Impl {
             f.lensWeights.emplace(lenses->placed(lookAt), *features);
         lensFields = &lenses->fields();
         blocks.setLenses(lenses->block(lookAt, options.loa.lensCut == LensCut::Fragment));
-        landmarks.evaluate(table.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
-                           table.groundM, confineLandmarks());
+        evaluateLandmarks(frustum, advance);
         deform->compute(landmarks.active(), *features, options.landmarks);
         deform->upload();
         blocks.setFrame(frameBlock(camera, aspect, options.style, bd));

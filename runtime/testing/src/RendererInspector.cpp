@@ -53,7 +53,10 @@ float RendererInspector::contribution(const std::array<float, 4> &range, float d
     return loa::contribution(range, distanceM);
 }
 
-const std::vector<LandmarkState> &RendererInspector::activeLandmarks() const noexcept {
+const std::vector<LandmarkState> &
+RendererInspector::activeLandmarks(std::uint32_t pack) const noexcept {
+    const auto &layers = mMap.mImpl->layers;
+    if (pack > 0 && pack <= layers.size()) return layers[pack - 1].map->mImpl->landmarks.active();
     return mMap.mImpl->landmarks.active();
 }
 

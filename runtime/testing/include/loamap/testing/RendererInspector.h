@@ -63,8 +63,9 @@ class RendererInspector {
     /** contribution(d) for a range: the CPU twin of loaContribution() in the shader. */
     static float contribution(const std::array<float, 4> &range, float distanceM);
 
-    /** The landmarks enhanced in the last frame (scale, displacement), most important first. */
-    const std::vector<LandmarkState> &activeLandmarks() const noexcept;
+    /** The landmarks enhanced in the last frame (scale, displacement), most important first.
+     *  With several packs, `pack` (its place in packs()): that pack's, in its own frame. */
+    const std::vector<LandmarkState> &activeLandmarks(std::uint32_t pack = 0) const noexcept;
 
     /** The labels drawn in the last rendered frame, every pack's (the first pack's first). */
     std::vector<DrawnLabel> drawnLabels() const;
