@@ -136,6 +136,9 @@ TEST(CApiLifeGLTest, PacksAreAddedAndRemovedById) {
     ASSERT_EQ(loamap_pack_open(LOAMAP_SAMPLE_PACK, &pack), LOAMAP_OK);
     ASSERT_EQ(loamap_resize(r, W, H, 1.0), LOAMAP_OK);
     ASSERT_EQ(loamap_set_camera_look_at(r, 0, 0, 900, 45, 20), LOAMAP_OK);
+    // The city over itself: each enlarged landmark would push its twin aside (one table of
+    // every pack's landmarks) and stay there once the twin has gone, as after a camera move.
+    ASSERT_EQ(loamap_set_landmarks(r, 0, 0), LOAMAP_OK);
     ASSERT_TRUE(drawUntilRest(*h, r));
     const std::vector<std::uint8_t> alone = h->context.readRgba();
     EXPECT_EQ(loamap_add_pack(nullptr, pack, nullptr), LOAMAP_ERROR_INVALID_ARGUMENT);
@@ -145,6 +148,9 @@ TEST(CApiLifeGLTest, PacksAreAddedAndRemovedById) {
     loamap_pack_destroy(pack); // the renderer keeps it
     EXPECT_NE(id, 0u);
     EXPECT_EQ(loamap_needs_frame(r), 1);
+    EXPECT_EQ(loamap_poi_count_in(r, 1), loamap_poi_count(r)); // the second pack's: the same city
+    EXPECT_GT(loamap_poi_count_in(r, 1), 0u);
+    EXPECT_EQ(loamap_poi_count_in(r, 2), 0u);
     ASSERT_TRUE(drawUntilRest(*h, r));
     // The same city over itself: every surface drawn twice at the same depth (LEQUAL), so the
     // picture is the one pack's but for where the labels of the two are both placed.
@@ -156,6 +162,7 @@ TEST(CApiLifeGLTest, PacksAreAddedAndRemovedById) {
     EXPECT_EQ(loamap_remove_pack(r, id + 1), LOAMAP_ERROR_INVALID_ARGUMENT);
     ASSERT_EQ(loamap_remove_pack(r, id), LOAMAP_OK);
     EXPECT_EQ(loamap_remove_pack(r, id), LOAMAP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(loamap_poi_count_in(r, 1), 0u);
     ASSERT_TRUE(drawUntilRest(*h, r));
     EXPECT_EQ(h->context.readRgba(), alone);
     loamap_renderer_destroy(r);

@@ -96,7 +96,10 @@ typedef struct loamap_poi_record {
     double x_m, y_m, z_m; /* local metres, z the ground */
     double lat_deg, lon_deg;
 } loamap_poi_record;
+/** The first pack's POIs (loamap_poi_info); loamap_poi_count_in: pack `pack`'s (0 when there
+ *  is no such pack). */
 size_t loamap_poi_count(const loamap_renderer *r);
+size_t loamap_poi_count_in(const loamap_renderer *r, uint32_t pack);
 loamap_status loamap_poi_info(loamap_renderer *r, uint32_t index, loamap_poi_record *out);
 /** POI `index` of pack `pack` (loamap_hit.pack), its point in the first pack's frame. */
 loamap_status loamap_poi_info_in(loamap_renderer *r, uint32_t pack, uint32_t index,

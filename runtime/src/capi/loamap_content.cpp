@@ -122,7 +122,17 @@ loamap_status loamap_feature_info_in(loamap_renderer *r, uint32_t pack, uint32_t
     });
 }
 
-size_t loamap_poi_count(const loamap_renderer *r) { return r ? r->map->manifest().pois.size() : 0; }
+size_t loamap_poi_count(const loamap_renderer *r) { return loamap_poi_count_in(r, 0); }
+
+size_t loamap_poi_count_in(const loamap_renderer *r, uint32_t pack) {
+    if (!r) return 0;
+    try {
+        const auto packs = r->map->packs();
+        return pack < packs.size() ? packs[pack]->manifest().pois.size() : 0;
+    } catch (...) { // (allocation failure): none told
+        return 0;
+    }
+}
 
 loamap_status loamap_poi_info(loamap_renderer *r, uint32_t index, loamap_poi_record *out) {
     return loamap_poi_info_in(r, 0, index, out);

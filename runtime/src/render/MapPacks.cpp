@@ -51,7 +51,7 @@ void MapRenderer::Impl::evaluateLandmarks(const Frustum &frustum, bool advance) 
             const glm::dvec3 c =
                 fromLayer(d.pack->manifest(), glm::dvec3(l.centroidM[0], l.centroidM[1], 0.0));
             l.centroidM = {float(c.x), float(c.y)};
-            l.featureId += std::uint32_t(k + 1) << kPackShift;
+            l.featureId += layers[k].slot << kPackShift; // stable while the layer lives
             joint.landmarks.push_back(l);
             joint.groundM.push_back(i < d.table.groundM.size() ? d.table.groundM[i] : 0.0f);
         }
@@ -73,12 +73,14 @@ void MapRenderer::Impl::evaluateLandmarks(const Frustum &frustum, bool advance) 
     for (Layer &l : layers)
         l.map->mImpl->carriedLandmarks.emplace();
     for (const LandmarkState &a : landmarks.active()) {
-        const std::uint32_t k = a.featureId >> kPackShift;
-        if (k == 0 || k > layers.size()) {
+        const std::uint32_t slot = a.featureId >> kPackShift;
+        const auto layer = std::find_if(layers.begin(), layers.end(),
+                                        [&](const Layer &l) { return l.slot == slot; });
+        if (slot == 0 || layer == layers.end()) {
             mine.push_back(a);
             continue;
         }
-        Impl &d = *layers[k - 1].map->mImpl;
+        Impl &d = *layer->map->mImpl;
         LandmarkState b = a;
         b.featureId &= (1u << kPackShift) - 1u;
         const glm::dvec3 c = toLayer(d.pack->manifest(), glm::dvec3(a.centreEnu, 0.0));
@@ -185,6 +187,11 @@ Result<std::uint32_t> MapRenderer::addPack(std::shared_ptr<const pack::PackReade
     if (!made) return tl::unexpected(made.error());
     Impl::Layer l;
     l.id = mImpl->nextLayerId++;
+    for (l.slot = 1; l.slot < 256; ++l.slot) // the smallest free: a joint landmark table's tag
+        if (std::none_of(mImpl->layers.begin(), mImpl->layers.end(),
+                         [&](const Impl::Layer &x) { return x.slot == l.slot; }))
+            break;
+    if (l.slot == 256) return fail(ErrorCode::InvalidArgument, "a map shows at most 256 packs");
     l.map = std::move(*made);
     if (auto &cb = mImpl->cache->errorCallback()) l.map->setTileErrorCallback(cb);
     mImpl->layers.push_back(std::move(l));

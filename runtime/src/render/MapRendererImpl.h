@@ -346,6 +346,7 @@ struct MapRenderer::Impl {
     // own from this camera carried into its local frame.
     struct Layer {
         std::uint32_t id = 0;
+        std::uint32_t slot = 0; // 1..255, unique among the layers: its landmarks' tag
         std::unique_ptr<MapRenderer> map;
     };
     std::vector<Layer> layers;
