@@ -86,12 +86,19 @@ GroundPass::GroundPass(const std::array<double, 4> &boundsM,
     g.positions.insert(g.positions.end(), beyond.positions.begin(), beyond.positions.end());
     for (std::uint32_t k : beyond.indices)
         g.indices.push_back(base + k);
+    const GroundGrid quad = groundGrid(boundsM, 1);
+    mQuad = GLsizei(g.indices.size());
+    const auto quadBase = std::uint32_t(g.positions.size());
+    g.positions.insert(g.positions.end(), quad.positions.begin(), quad.positions.end());
+    for (std::uint32_t k : quad.indices)
+        g.indices.push_back(quadBase + k);
     constexpr gl::VertexAttribute layout[] = {{gl::kAttrPosition, 3, GL_FLOAT, 0}};
     mMesh.upload(g.positions, layout, g.indices);
 }
 
 std::uint64_t GroundPass::draw(const Programs &programs, const glm::vec4 &colour,
-                               const glm::vec4 &water, const glm::vec4 &horizon, Part part) const {
+                               const glm::vec4 &water, const glm::vec4 &horizon, Part part,
+                               bool bent) const {
     if (mMesh.indexCount == 0) return 0;
     gl::setPassState(gl::PassState::Background);
     mMesh.vao.bind();
@@ -99,10 +106,11 @@ std::uint64_t GroundPass::draw(const Programs &programs, const glm::vec4 &colour
     if (part != Part::Beyond) { // the grid over the extent: the paper
         programs.inside.use();
         programs.inside.set("u_colour", colour);
-        gl::drawBoundRange(mInside, 0);
-        drawn += mInside;
+        const GLsizei first = bent ? 0 : mQuad, count = bent ? mInside : 6;
+        gl::drawBoundRange(count, std::size_t(first));
+        drawn += count;
     }
-    if (part != Part::Inside && mMesh.indexCount > mInside) { // the beyond: land or water fading
+    if (part != Part::Inside && mQuad > mInside) { // the beyond: land or water fading
         const gl::Program &p = programs.beyond;
         p.use();
         p.set("u_colour", colour);
@@ -112,8 +120,8 @@ std::uint64_t GroundPass::draw(const Programs &programs, const glm::vec4 &colour
         p.set("u_extent", glm::vec4(float(mBounds[0]), float(mBounds[1]), float(mBounds[2]),
                                     float(mBounds[3])));
         p.set("u_fadeM", float(groundFadeM(mBounds)));
-        gl::drawBoundRange(mMesh.indexCount - mInside, std::size_t(mInside));
-        drawn += mMesh.indexCount - mInside;
+        gl::drawBoundRange(mQuad - mInside, std::size_t(mInside));
+        drawn += mQuad - mInside;
     }
     gl::unbindVertexArray();
     gl::setPassState(gl::PassState::Opaque);

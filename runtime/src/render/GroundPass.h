@@ -49,16 +49,18 @@ class GroundPass {
     };
     /** Draws the grid in `colour` over the extent, fading beyond it into `horizon` (so the map
      *  never shows the edge of its world); frame and bend blocks are bound by the caller.
-     *  Returns the triangles drawn. */
+     *  Not `bent`, the extent is one quad (the grid only follows the bend). Returns the
+     *  triangles drawn. */
     std::uint64_t draw(const Programs &programs, const glm::vec4 &colour, const glm::vec4 &water,
-                       const glm::vec4 &horizon, Part part = Part::All) const;
+                       const glm::vec4 &horizon, Part part = Part::All, bool bent = true) const;
 
     /** Samples of the edge the shader reads (u_edge: kEdgeSamples, four to a vec4). */
     static constexpr int kEdgeSamples = 128;
 
   private:
     gl::Mesh mMesh;
-    GLsizei mInside = 0; // the indices of the grid over the extent (the rest: beyond it)
+    GLsizei mInside = 0; // the indices of the grid over the extent (then beyond it, the quad)
+    GLsizei mQuad = 0;   // where the extent's quad starts (its last 6 indices)
     std::array<double, 4> mBounds;
     std::array<glm::vec4, kEdgeSamples / 4> mEdge{};
 };

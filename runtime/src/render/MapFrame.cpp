@@ -42,7 +42,7 @@ void MapRenderer::Impl::drawGround(Frame &f, GroundPass::Part part) {
         {programs.groundInside(leftOut(options, f.bend.active(), false)), programs.ground},
         options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
         options.style.kindColours[std::size_t(pack::FeatureKind::Water)], options.style.clearColor,
-        part);
+        part, f.bend.active());
     f.stats.drawCalls++;
 }
 
