@@ -31,9 +31,9 @@
 #define LOAMAP_TEX_SHADOW 6 /* the sun's depth map (render/ShadowMap.h), always a depth texture */
 
 /* Limits. */
-#define LOAMAP_MAX_LOAS 16      /* pack::kMaxLoas */
-#define LOAMAP_MAX_LANDMARKS 64 /* landmarks enhanced at once (MaxLM upper bound) */
-#define LOAMAP_FEATURE_TEX_WIDTH 2048 /* 1 << LOAMAP_FEATURE_TEX_SHIFT: a texel's row by a shift */
+#define LOAMAP_MAX_LOAS 16            /* pack::kMaxLoas */
+#define LOAMAP_MAX_LANDMARKS 64       /* landmarks enhanced at once (MaxLM upper bound) */
+#define LOAMAP_FEATURE_TEX_WIDTH 2048 /* 1 << LOAMAP_FEATURE_TEX_SHIFT */
 #define LOAMAP_FEATURE_TEX_SHIFT 11
 #define LOAMAP_MAX_LENSES 8          /* loamap::kMaxLenses */
 #define LOAMAP_LENS_FIELD_TEXELS 256 /* a lens field's side (lens/LensField.h) */

@@ -7,6 +7,9 @@
 
 #include <interface.h>
 
+// The shaders find a feature's texel row by a shift (chunks/feature.glsl: featureTexelAt).
+static_assert(LOAMAP_FEATURE_TEX_WIDTH == 1 << LOAMAP_FEATURE_TEX_SHIFT);
+
 namespace loamap::gl {
 
 enum : GLuint {
