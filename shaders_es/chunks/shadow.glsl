@@ -10,7 +10,12 @@ uniform highp sampler2DShadow u_shadowMap;
 
 // 1 in full sun .. 1 - strength in shadow. The map covers a disc about the look-at; its outer
 // sixth fades to full sun, so the covered region has no edge.
+// WITHOUT_SHADOWS: a program for frames without the sun's shadows (render/MapPrograms.h) has no
+// code for them.
 float loamapSunlight(highp vec3 positionEnu, vec3 normalEnu) {
+#ifdef WITHOUT_SHADOWS
+    return 1.0;
+#endif
     if (u_shadow.x <= 0.0) return 1.0;
     highp float r = length(positionEnu.xy - u_shadowDisc.xy);
     float inside = 1.0 - smoothstep(0.83 * u_shadowDisc.z, u_shadowDisc.z, r);

@@ -48,6 +48,7 @@ unsigned leftOut(const MapOptions &o, bool bent, bool lensed) {
     return (bent ? 0u : kWithoutBend) |
            (lensed && o.loa.lensCut == LensCut::Fragment ? 0u : kWithoutLenses) |
            (o.style.depthCues == DepthCues::Off ? kWithoutDepthCues : 0u) |
+           (o.style.depthCues == DepthCues::Shadows ? 0u : kWithoutShadows) |
            (o.loa.transition == TransitionMode::Vertical ? 0u : kWithoutGrowth) |
            (o.style.colourByHeight ? 0u : kWithoutHeightColours);
 }
@@ -61,6 +62,7 @@ const gl::Program &ProgramVariants::get(unsigned bits, const gl::Program &genera
         if (bits & kWithoutGrowth) defines += "#define WITHOUT_GROWTH 1\n";
         if (bits & kWithoutHeightColours) defines += "#define WITHOUT_HEIGHT_COLOURS 1\n";
         if (bits & kWithoutLenses) defines += "#define WITHOUT_LENSES 1\n";
+        if (bits & kWithoutShadows) defines += "#define WITHOUT_SHADOWS 1\n";
         gl::Program p{gl::NoCreate};
         if (link(p, mName, withDefines(mVertex, defines), withDefines(mFragment, defines))) {
             p.use();

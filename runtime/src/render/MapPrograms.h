@@ -24,6 +24,7 @@ enum ProgramWithout : unsigned {
     kWithoutGrowth = 4u,        ///< the alpha transition (WITHOUT_GROWTH)
     kWithoutHeightColours = 8u, ///< WITHOUT_HEIGHT_COLOURS
     kWithoutLenses = 16u,       ///< no lens cuts per fragment (WITHOUT_LENSES)
+    kWithoutShadows = 32u,      ///< no sun shadows (contact cues, or none: WITHOUT_SHADOWS)
 };
 
 /** What a frame with `options` leaves out, `bent` or not, with lenses or none. */
@@ -59,7 +60,8 @@ struct MapPrograms {
      *  no colours by height). */
     gl::Program ground{gl::NoCreate};
     const gl::Program &groundInside(unsigned bits) const {
-        return mGroundInside.get(bits & (kWithoutBend | kWithoutDepthCues), ground);
+        return mGroundInside.get(bits & (kWithoutBend | kWithoutDepthCues | kWithoutShadows),
+                                 ground);
     }
     gl::Program roadLines{gl::NoCreate};
     gl::Program puck{gl::NoCreate};
