@@ -217,15 +217,19 @@ void drawCity(const CityPrograms &p, std::vector<CityDraw> tiles, const pack::Ma
             if (t.gpu->runs.empty() || !floorRanges[i].empty())
                 floors.push_back({&t, t.gpu->runs.empty() ? nullptr : &floorRanges[i]});
         }
-        p.cut.use();
-        p.cut.set("u_blockFloor", 1);
-        p.cut.set(
+        // Without a discard (no lens cuts per fragment) the roofs hide the floors early.
+        const gl::Program &floor = p.floor ? *p.floor : p.cut;
+        if (p.floor) setCityUniforms(floor, in);
+        floor.use();
+        floor.set("u_blendPass", LOAMAP_PASS_OPAQUE);
+        floor.set("u_blockFloor", 1);
+        floor.set(
             "u_blockFloorColor",
             glm::vec4(glm::vec3(in.style->kindColours[std::size_t(pack::FeatureKind::Block)]) *
                           kBlockFloorShade,
                       1.0f));
         drawRanged(floors, st);
-        p.cut.set("u_blockFloor", 0);
+        floor.set("u_blockFloor", 0);
     }
     // Pass 2: translucent fragments of LOAs in transition, back to front, no depth writes, so
     // fading items blend over the opaque scene. Only tiles whose distance interval meets a

@@ -55,6 +55,8 @@ void setCityUniforms(const gl::Program &program, const CityInputs &inputs);
  *  pixel (it may discard); `plain` draws the rest with early depth rejection intact. */
 struct CityPrograms {
     const gl::Program &plain, &cut;
+    /** The blocks' floors where a zone clips them (null: `cut`): plain, with the floors. */
+    const gl::Program *floor = nullptr;
 };
 
 /** Opaque pass then (alpha transition, not snapped) the translucent pass, into `stats`. */

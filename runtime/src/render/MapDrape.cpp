@@ -84,8 +84,9 @@ void MapRenderer::Impl::renderDrape(Frame &f, int width, int height) {
     FrameStats ignored;
     drape.render(region, size, [&] {
         const unsigned without = leftOut(options, false, lenses->size() > 0);
-        drawCity({programs.cityPlain(without), programs.cityCut(without)}, f.city, m, options.loa,
-                 cityInputs(drapedKinds()),
+        drawCity({programs.cityPlain(without), programs.cityCut(without),
+                  without & kWithoutLenses ? &programs.cityFloor(without) : nullptr},
+                 f.city, m, options.loa, cityInputs(drapedKinds()),
                  {features.get(), reference(), f.snap, f.lenses,
                   f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
                  ignored);

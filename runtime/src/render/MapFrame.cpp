@@ -50,8 +50,10 @@ void MapRenderer::Impl::drawSceneBody(Frame &f, int height) {
     terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                      options.style, f.stats, draping ? &drape : nullptr);
     const unsigned without = leftOut(options, f.bend.active(), lenses->size() > 0);
-    drawCity({programs.cityPlain(without), programs.cityCut(without)}, std::move(f.city),
-             pack->manifest(), options.loa, cityInputs(draping ? ~drapedKinds() : ~0u),
+    drawCity({programs.cityPlain(without), programs.cityCut(without),
+              without & kWithoutLenses ? &programs.cityFloor(without) : nullptr},
+             std::move(f.city), pack->manifest(), options.loa,
+             cityInputs(draping ? ~drapedKinds() : ~0u),
              {features.get(), reference(), f.snap, f.lenses,
               f.lensWeights ? &*f.lensWeights : nullptr, f.bend},
              f.stats);

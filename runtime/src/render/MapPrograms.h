@@ -48,6 +48,11 @@ class ProgramVariants {
 struct MapPrograms {
     /** The city's colour cut per pixel (lenses, landmark zones) with everything, and its ids. */
     gl::Program city{gl::NoCreate}, cityIds{gl::NoCreate};
+    /** The blocks' floors (where a landmark's zone clips a block) without a discard, without
+     *  `bits` (kWithoutLenses: no lens cuts them per fragment). */
+    const gl::Program &cityFloor(unsigned bits) const {
+        return mCityFloor.get(bits & ~kWithoutLenses, city);
+    }
     /** The city's colour cut per pixel without `bits`. */
     const gl::Program &cityCut(unsigned bits) const { return mCityCut.get(bits, city); }
     /** The city's colour where nothing cuts per pixel (no discard), without `bits`. */
@@ -75,7 +80,7 @@ struct MapPrograms {
     MapPrograms();
 
   private:
-    ProgramVariants mCityPlain, mCityCut, mGroundInside;
+    ProgramVariants mCityPlain, mCityFloor, mCityCut, mGroundInside;
 };
 
 } // namespace loamap
