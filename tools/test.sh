@@ -47,15 +47,21 @@ part_done "release build + tests"
 if [[ "${LOAMAP_SANITIZE:-1}" == "1" ]]; then
     # 2. ASan + UBSan, every test. Leaks are checked; tools/sanitizers/lsan.supp lists the
     # third-party leaks (Mesa, EGL) that are not ours, each with its reason.
-    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0"
+    # intercept_tls_get_addr=0: LLVM 14's __tls_get_addr interceptor takes a dynamic TLS block
+    # whose start lies sizeof(Glibc_2_19_tls_header) past a page boundary for a glibc 2.19
+    # block and reads the two words before it as the block's bounds. Since glibc 2.25 there is
+    # no such header; when one of Mesa's blocks lands on that offset by chance, LeakSanitizer's
+    # tracer scans a wild range at exit and dies ("Tracer caught signal 11"), for every run of
+    # that binary with that allocation pattern (google/sanitizers#1322). Without the
+    # interceptor the dynamic TLS of dlopen'd libraries (Mesa's) is not scanned; nothing of
+    # ours lives there.
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0:intercept_tls_get_addr=0"
     export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     configure_build "$build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOAMAP_SANITIZE=address
     cmake --build "$build-asan" -j "$jobs"
-    # A failed test runs once more: LeakSanitizer's tracer itself sometimes crashes at exit
-    # ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error") while Mesa's
-    # llvmpipe threads wind down, after the test passed (seen on a loaded machine). A real leak
-    # or error fails both runs.
+    # A failed test runs once more (a GL test on a loaded machine); a real leak or error fails
+    # both runs.
     (cd "$build-asan" && ctest --output-on-failure -j "$jobs" --repeat until-pass:2)
     unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
     part_done "asan+ubsan build + tests"
