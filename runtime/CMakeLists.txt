@@ -62,6 +62,7 @@ add_library(loamap_runtime
     src/gl/GlCheck.cpp
     src/gl/Objects.cpp
     src/labels/LabelLayer.cpp
+    src/labels/LabelOrder.cpp
     src/labels/LabelPass.cpp
     src/labels/LabelPlacer.cpp
     src/labels/MarkerPass.cpp

@@ -241,9 +241,11 @@ TEST_F(LabelGLTest, LandmarkLabelsFollowTheBendAndTheLandmarkFrame) {
     }
 }
 
-TEST(LabelPlacerTest, TheRoutesStreetsRankFirst) {
-    // Two streets crossing where their labels would meet: the major one wins, unless the route
-    // follows the minor one.
+namespace {
+
+// Two streets crossing where their labels would meet (screen pixels as metres): a major one
+// (rank 5) along x, a minor one (rank 1) along y.
+pack::Manifest crossingStreets() {
     pack::Manifest m;
     m.glyphs.width = 64, m.glyphs.height = 64, m.glyphs.emPx = 32, m.glyphs.spreadPx = 6;
     m.glyphs.glyphs = {{0, 0, 16, 20, 0, 20}};
@@ -257,14 +259,23 @@ TEST(LabelPlacerTest, TheRoutesStreetsRankFirst) {
         return l;
     };
     m.labels = {street(5, {200, 300}, {400, 300}), street(1, {300, 200}, {300, 400})};
+    return m;
+}
+
+const ProjectFn asPixels = [](const glm::dvec3 &p, glm::dvec2 &px) {
+    px = glm::dvec2(p.x, p.y);
+    return true;
+};
+
+} // namespace
+
+TEST(LabelPlacerTest, TheRoutesStreetsRankFirst) {
+    // The major street wins, unless the route follows the minor one.
+    const pack::Manifest m = crossingStreets();
     LabelPlacer placer(m);
     LabelOptions o;
     o.sizePx = 32.0f;
-    const ProjectFn identity = [](const glm::dvec3 &p, glm::dvec2 &px) {
-        px = glm::dvec2(p.x, p.y);
-        return true;
-    };
-    LabelFrame f = placer.place(identity, 800, 600, o, std::nullopt, {});
+    LabelFrame f = placer.place(asPixels, 800, 600, o, std::nullopt, {});
     ASSERT_EQ(f.labels.size(), 1u);
     EXPECT_EQ(f.labels[0].label, 0u);
     const std::vector<glm::dvec2> route = {{300, 150}, {300, 450}};
@@ -272,9 +283,48 @@ TEST(LabelPlacerTest, TheRoutesStreetsRankFirst) {
     routed.setRoute(route);
     EXPECT_TRUE(routed.onRoute(1));
     EXPECT_FALSE(routed.onRoute(0));
-    f = routed.place(identity, 800, 600, o, std::nullopt, {});
+    f = routed.place(asPixels, 800, 600, o, std::nullopt, {});
     ASSERT_EQ(f.labels.size(), 1u);
     EXPECT_EQ(f.labels[0].label, 1u);
+}
+
+TEST(LabelPlacerTest, SeveralPacksPlaceTheirLabelsInOnePriorityOrder) {
+    // The crossing streets in two packs, the minor one in the first: placed together, the
+    // second pack's major street wins, as in one pack holding both, and each pack's frame
+    // holds its own labels only. Placed pack after pack, the first pack's minor street would
+    // keep the major one off the screen.
+    pack::Manifest first = crossingStreets(), second = first;
+    first.labels = {second.labels[1]};
+    second.labels = {second.labels[0]};
+    LabelOptions o;
+    o.sizePx = 32.0f;
+    LabelPlacer a(first), b(second);
+    for (int frame = 0; frame < 2; ++frame) { // the second frame: what was shown keeps its place
+        a.gather(asPixels, 800, 600, o, std::nullopt, {});
+        b.gather(asPixels, 800, 600, o, std::nullopt, {});
+        LabelPlacer *const both[] = {&a, &b};
+        LabelPlacer::placeTogether(both, asPixels, {});
+        const LabelFrame fa = a.finish(), fb = b.finish();
+        EXPECT_TRUE(fa.labels.empty()) << frame;
+        ASSERT_EQ(fb.labels.size(), 1u) << frame;
+        EXPECT_EQ(fb.labels[0].label, 0u);
+        EXPECT_EQ(fa.candidates, 1u);
+        EXPECT_EQ(fb.candidates, 1u);
+    }
+    // Alone, the first pack shows its street.
+    LabelPlacer alone(first);
+    EXPECT_EQ(alone.place(asPixels, 800, 600, o, std::nullopt, {}).labels.size(), 1u);
+    // A street shown in the last frame keeps its place against a higher-ranked one that
+    // arrives: the second pack's street, newly gathered beside the first pack's shown one,
+    // waits (no label blinks when a pack is added).
+    LabelPlacer c(first), d(second);
+    c.place(asPixels, 800, 600, o, std::nullopt, {});
+    c.gather(asPixels, 800, 600, o, std::nullopt, {});
+    d.gather(asPixels, 800, 600, o, std::nullopt, {});
+    LabelPlacer *const both[] = {&c, &d};
+    LabelPlacer::placeTogether(both, asPixels, {});
+    EXPECT_EQ(c.finish().labels.size(), 1u);
+    EXPECT_TRUE(d.finish().labels.empty());
 }
 
 TEST_F(LabelGLTest, IndexContoursOfSteppedTerrainCarryTheirAltitudes) {

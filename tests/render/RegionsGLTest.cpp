@@ -295,6 +295,43 @@ TEST_F(RegionsGLTest, LabelsLensesAndTheUserAcrossTheCut) {
     EXPECT_EQ(found, 1);
 }
 
+// Both packs' labels are placed in one priority order: the place names the whole city shows
+// show across the cut too (placed pack after pack, the west pack's street and fountain names
+// kept "Monte-Carlo", east of the cut, off the screen at 1,500 m), and as many labels show.
+TEST_F(RegionsGLTest, LabelsOfBothPacksRankAsTheWholeCitysDo) {
+    constexpr int LW = 800, LH = 600;
+    tools::Headless *h = target(LW, LH);
+    const auto &whole = test::monaco();
+    const pack::Origin &o = whole->manifest().origin;
+    const auto &[west, east] = halves();
+    ASSERT_TRUE(west && east);
+    MapOptions opts;
+    opts.landmarks.enabled = false; // each pack's own hierarchy: their names differ by design
+    auto one = MapRenderer::create(whole, opts);
+    auto two = MapRenderer::create(west, opts);
+    ASSERT_TRUE(one && two);
+    ASSERT_TRUE((*two)->addPack(east));
+    int places = 0;
+    for (double d : {700.0, 1500.0, 3000.0}) {
+        std::multiset<std::string> shown[2];
+        std::size_t count[2]{};
+        for (int k = 0; k < 2; ++k) {
+            MapRenderer &m = k == 0 ? **one : **two;
+            m.setCamera(at(k == 0 ? whole->manifest() : west->manifest(), o.latDeg, o.lonDeg, d));
+            h->context.bindTarget();
+            loamap::testing::inspect(m).renderSettled(LW, LH);
+            const auto drawn = loamap::testing::inspect(m).drawnLabels();
+            count[k] = drawn.size();
+            for (const auto &l : drawn)
+                if (l.kind == pack::LabelKind::Place) shown[k].insert(l.text);
+        }
+        EXPECT_EQ(shown[0], shown[1]) << d << " m";
+        EXPECT_NEAR(double(count[1]), double(count[0]), 0.1 * double(count[0])) << d << " m";
+        places += int(shown[0].size());
+    }
+    EXPECT_GT(places, 0);
+}
+
 // The bird's-eye and pedestrian views bend the frame once: the east pack is bent with the first
 // pack's bend (its arc over both packs' data), carried into its frame, and the gestures' probe
 // projects with that bend.

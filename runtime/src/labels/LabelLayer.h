@@ -16,12 +16,17 @@ class LabelLayer {
   public:
     explicit LabelLayer(const pack::Manifest &manifest)
         : mPlacer(manifest), mPass(manifest.glyphs) {}
-    /** Places and draws this frame's labels, POIs, markers and attribution into `stats`. */
-    void draw(const gl::Program &program, const gl::Program &markerProgram, const Camera &camera,
-              const Bend &bend, int width, int height, const LabelOptions &options,
-              std::optional<double> timeS, std::span<const LandmarkState> landmarks,
-              std::span<const ContourLabelAnchor> contours, const LabelExtras &extras,
-              FrameStats &stats);
+    /** This frame's candidates seen from `camera` through `bend` (LabelPlacer::gather). */
+    void gather(const Camera &camera, const Bend &bend, int width, int height,
+                const LabelOptions &options, std::optional<double> timeS,
+                std::span<const LandmarkState> landmarks,
+                std::span<const ContourLabelAnchor> contours);
+    /** Places the gathered labels of every layer in one placement, the first layer's
+     *  attribution and markers first (`extras`). */
+    static void placeTogether(std::span<LabelLayer *const> layers, const LabelExtras &extras);
+    /** Draws what was placed: markers, then labels, POIs and the attribution, into `stats`. */
+    void draw(const gl::Program &program, const gl::Program &markerProgram, int width, int height,
+              const LabelOptions &options, FrameStats &stats);
     /** The markers' images changed (GL: the image atlas is rebuilt). */
     void setMarkers(std::span<const Marker> markers) { mMarkers.setMarkers(markers); }
     /** Forgets the GL objects (inside a gl::ContextLostScope); the markers must be set again. */
@@ -33,6 +38,11 @@ class LabelLayer {
     void setRoute(std::span<const glm::dvec2> routeM) { mPlacer.setRoute(routeM); }
 
   private:
+    // This frame's projection, from gather to placeTogether (markers are projected there).
+    glm::dmat4 mViewProjection{1.0};
+    Bend mBend;
+    int mWidth = 0, mHeight = 0;
+    bool project(const glm::dvec3 &pointEnu, glm::dvec2 &pixel) const;
     LabelPlacer mPlacer;
     LabelPass mPass;
     MarkerPass mMarkers;

@@ -95,22 +95,25 @@ void LabelPlacer::setRoute(std::span<const glm::dvec2> route) {
     }
 }
 
-LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
-                              const LabelOptions &o, std::optional<double> timeS,
-                              std::span<const LandmarkState> landmarks,
-                              std::span<const ContourLabelAnchor> contours,
-                              const LabelExtras &extras) {
-    const auto t0 = std::chrono::steady_clock::now();
-    LabelFrame frame;
+void LabelPlacer::gather(const ProjectFn &project, int width, int height, const LabelOptions &o,
+                         std::optional<double> timeS, std::span<const LandmarkState> landmarks,
+                         std::span<const ContourLabelAnchor> contours) {
+    Pending &pd = mPending;
+    pd.frame = {};
+    pd.start = std::chrono::steady_clock::now();
+    pd.options = &o, pd.width = width, pd.height = height, pd.timeS = timeS;
+    pd.slots.clear(), pd.dynamic.clear(), pd.ids.clear(), pd.priorities.clear(), pd.layouts.clear();
+    pd.slotOf.clear(), pd.seen.clear(), pd.drawn.clear(), pd.next.clear();
+    // Fades on the app's clock; without one, placed labels show at once.
+    pd.dt = timeS && mLastTimeS ? float(std::max(0.0, *timeS - *mLastTimeS)) : 0.0f;
+    mLastTimeS = timeS;
+    pd.step = !timeS ? 1.0f : o.fadeSeconds > 0.0f ? pd.dt / o.fadeSeconds : 1.0f;
     const auto &labels = mManifest.labels;
     const pack::GlyphAtlas &atlas = mManifest.glyphs;
-    if (width <= 0 || height <= 0) return frame;
+    if (width <= 0 || height <= 0) return;
     if (!o.enabled || labels.empty() || atlas.empty()) {
-        // No labels: the attribution and the markers still show.
-        mOpacity.clear();
-        CollisionGrid grid(width, height, o.gridPx * std::max(o.devicePixelRatio, 0.1f));
-        placeFixed(frame, grid, project, width, height, o, extras);
-        return frame;
+        mOpacity.clear(); // no labels: the attribution and the markers still show
+        return;
     }
     const float dpr = std::max(o.devicePixelRatio, 0.1f);
     const float scale = o.sizePx * dpr / std::max(atlas.emPx, 1.0f);
@@ -122,7 +125,7 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
         enhanced[l.featureId] = &l;
 
     // Altitude labels on index contours, from the pack's digit template ("-0123456789 m").
-    std::vector<pack::Label> dynamic;
+    std::vector<pack::Label> &dynamic = pd.dynamic;
     std::vector<std::uint32_t> dynamicIds;
     for (const ContourLabelAnchor &c : contours) {
         pack::Label l;
@@ -147,8 +150,8 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
     }
     // Slots: the pack's labels (not the template), then this frame's altitude labels; ids are
     // what fades remember them by.
-    std::vector<const pack::Label *> slots;
-    std::vector<std::uint32_t> ids;
+    std::vector<const pack::Label *> &slots = pd.slots;
+    std::vector<std::uint32_t> &ids = pd.ids;
     for (std::uint32_t i = 0; i < labels.size(); ++i)
         if (labels[i].kind != pack::LabelKind::Contour &&
             labels[i].kind != pack::LabelKind::Charset &&
@@ -158,10 +161,8 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
         slots.push_back(&dynamic[k]), ids.push_back(dynamicIds[k]);
 
     // Every candidate's layouts this frame (a long road has several), by slot.
-    std::vector<std::vector<Layout>> layouts(slots.size());
-    auto inFrame = [&](const std::array<float, 4> &b) {
-        return b[0] >= 0.0f && b[1] >= 0.0f && b[2] <= float(width) && b[3] <= float(height);
-    };
+    std::vector<std::vector<Layout>> &layouts = pd.layouts;
+    layouts.resize(slots.size());
     // The text is copied only where it is needed before output (altitudes crowd by value);
     // drawn layouts take theirs from the slot below.
     auto stamp = [&](Layout &out, std::size_t li) {
@@ -277,155 +278,14 @@ LabelFrame LabelPlacer::place(const ProjectFn &project, int width, int height,
         if (inFrame(out.bbox)) layouts[li].push_back(std::move(out));
     }
 
-    // Priority order: shown last frame, the route's streets, then kind (landmark, place,
-    // prominent POI, road, POI, water, altitude), rank, length.
-    std::vector<std::uint32_t> order;
-    for (std::uint32_t i = 0; i < slots.size(); ++i)
-        if (!layouts[i].empty()) order.push_back(i);
-    frame.candidates = order.size();
-    // Prominent POIs (rank >= 128: stations, hospitals, sights) before street names, the
-    // others after them.
-    auto kindRank = [](const pack::Label &l) {
-        switch (l.kind) {
-        case pack::LabelKind::Landmark:
-            return 0;
-        case pack::LabelKind::Place:
-            return 1;
-        case pack::LabelKind::Poi:
-            return l.rank >= 128 ? 2 : 4;
-        case pack::LabelKind::Road:
-            return 3;
-        case pack::LabelKind::Water:
-            return 5;
-        case pack::LabelKind::Contour:
-        case pack::LabelKind::Charset:
-            return 6;
-        }
-        return 7;
-    };
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        const bool sa = mOpacity.count(ids[a]) > 0, sb = mOpacity.count(ids[b]) > 0;
-        if (sa != sb) return sa;
-        if (onRoute(ids[a]) != onRoute(ids[b])) return onRoute(ids[a]); // the route's streets
-        const pack::Label &x = *slots[a], &y = *slots[b];
-        if (kindRank(x) != kindRank(y)) return kindRank(x) < kindRank(y);
-        if (x.rank != y.rank) return x.rank > y.rank;
-        return x.advancePx > y.advancePx;
-    });
-    // Fades on the app's clock; without one, placed labels show at once.
-    const float dt = timeS && mLastTimeS ? float(std::max(0.0, *timeS - *mLastTimeS)) : 0.0f;
-    mLastTimeS = timeS;
-    const float step = !timeS ? 1.0f : o.fadeSeconds > 0.0f ? dt / o.fadeSeconds : 1.0f;
-    // A label moving towards the frame's edge starts fading out a fade's travel before it
-    // would cross it, so it is gone, not cut, when it gets there.
-    std::unordered_map<std::uint32_t, std::array<float, 4>> seen;
-    std::unordered_map<std::uint32_t, std::uint32_t> slotOf;
-    for (std::uint32_t i : order)
-        seen[ids[i]] = layouts[i].front().bbox, slotOf[ids[i]] = i;
-    auto leaving = [&](std::uint32_t i, const Layout &lay) {
-        auto it = mSeen.find(ids[i]);
-        if (!timeS || dt <= 0.0f || it == mSeen.end() || &lay != &layouts[i].front()) return false;
-        const float k = o.fadeSeconds / dt;
-        std::array<float, 4> ahead = lay.bbox;
-        for (std::size_t c = 0; c < 4; ++c)
-            ahead[c] += (lay.bbox[c] - it->second[c]) * k;
-        return !inFrame(ahead);
-    };
-    CollisionGrid &grid = mGrid;
-    grid.reset(width, height, o.gridPx * dpr);
-    placeFixed(frame, grid, project, width, height, o, extras);
-    for (const auto &b : extras.taken)
-        grid.insert(b);
-    // The POI density cap: drawn POI icons keep poiSpacingPx apart. A distance, not screen
-    // cells: a slow pan moves no POI across a cell's edge into a rival's, so none blinks.
-    const float poiSpacing = std::max(o.poiSpacingPx * dpr, 1.0f);
-    CollisionGrid poiGrid(width, height, poiSpacing);
-    auto poiRoom = [&](const Layout &lay) {
-        const float cx = 0.5f * (lay.icon[0] + lay.icon[2]),
-                    cy = 0.5f * (lay.icon[1] + lay.icon[3]);
-        const float r = 0.5f * poiSpacing;
-        const std::array<float, 4> disc{cx - r, cy - r, cx + r, cy + r};
-        if (!poiGrid.free(disc)) return false;
-        poiGrid.insert(disc);
-        return true;
-    };
-    // What is drawn, in priority order: (id, layouts).
-    std::vector<std::pair<std::uint32_t, std::vector<const Layout *>>> drawn;
-    std::unordered_map<std::uint32_t, float> next;
-    // Altitudes repeat along a contour: one of a value per repeat distance on screen.
-    std::unordered_map<std::string, std::vector<glm::vec2>> altitudes;
-    auto crowded = [&](const Layout &lay) {
-        if (lay.kind != pack::LabelKind::Contour) return false;
-        const glm::vec2 c(0.5f * (lay.bbox[0] + lay.bbox[2]), 0.5f * (lay.bbox[1] + lay.bbox[3]));
-        for (const glm::vec2 &o2 : altitudes[lay.text])
-            if (glm::distance(c, o2) < repeat) return true;
-        altitudes[lay.text].push_back(c);
-        return false;
-    };
-    for (std::uint32_t i : order) {
-        std::vector<const Layout *> lays;
-        for (const Layout &lay : layouts[i]) {
-            if (leaving(i, lay)) continue;
-            bool ok = true;
-            for (const auto &b : lay.boxes)
-                ok = ok && grid.free(b);
-            if (!ok || crowded(lay)) continue;
-            if (lay.poi != kNoIndex && !poiRoom(lay)) continue;
-            for (const auto &b : lay.boxes)
-                grid.insert(b);
-            frame.takenPx.insert(frame.takenPx.end(), lay.boxes.begin(), lay.boxes.end());
-            lays.push_back(&lay);
-        }
-        if (lays.empty()) continue;
-        auto it = mOpacity.find(ids[i]);
-        next[ids[i]] = std::min(1.0f, (it != mOpacity.end() ? it->second : 0.0f) + step);
-        drawn.emplace_back(ids[i], std::move(lays));
+    // Where each candidate stands in the priority order; where it was (fades at the edge).
+    pd.priorities.resize(slots.size());
+    for (std::uint32_t i = 0; i < slots.size(); ++i) {
+        if (layouts[i].empty()) continue;
+        pd.priorities[i] = priority(i);
+        pd.seen[ids[i]] = layouts[i].front().bbox, pd.slotOf[ids[i]] = i;
     }
-    // Fading out: drawn where they are now (or, off their geometry this frame, where they were
-    // last), over whatever is there, until transparent; never outside the frame.
-    std::unordered_map<std::uint32_t, Layout> stale;
-    for (const auto &[id, op] : mOpacity) {
-        if (next.count(id) || !timeS) continue;
-        const float v = op - step;
-        if (v <= 0.0f) continue;
-        const Layout *lay = nullptr;
-        if (auto sl = slotOf.find(id); sl != slotOf.end())
-            lay = &layouts[sl->second].front();
-        else if (auto it = mLast.find(id); it != mLast.end())
-            lay = &(stale[id] = it->second);
-        if (!lay || !inFrame(lay->bbox)) continue;
-        next[id] = v;
-        drawn.push_back({id, {lay}});
-    }
-    mOpacity = std::move(next);
-    std::unordered_map<std::uint32_t, Layout> last;
-    for (const auto &[id, lays] : drawn) {
-        const float op = mOpacity[id];
-        if (op <= 0.0f) continue;
-        const auto sl = slotOf.find(id);
-        const std::string &text = sl != slotOf.end() ? slots[sl->second]->text : lays.front()->text;
-        Layout &kept = last[id] = *lays.front();
-        kept.text = text; // a label fading out off its geometry keeps it
-        for (const Layout *lay : lays) {
-            PlacedLabel pl;
-            pl.label = id, pl.kind = lay->kind, pl.text = text;
-            pl.bboxPx = lay->bbox, pl.opacity = op;
-            for (const PlacedGlyph &g : lay->glyphs) {
-                PlacedGlyph d = g;
-                d.opacity = op;
-                frame.glyphs.push_back(d);
-            }
-            pl.glyphBoxesPx = lay->tight;
-            pl.glyphAnglesRad = lay->tightAngles;
-            pl.poi = lay->poi, pl.iconPx = lay->icon;
-            frame.labels.push_back(std::move(pl));
-        }
-    }
-    mLast = std::move(last);
-    mSeen = std::move(seen);
-    frame.placementMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return frame;
+    pd.frame.candidates = pd.slotOf.size();
 }
 
 } // namespace loamap

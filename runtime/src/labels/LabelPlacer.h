@@ -20,6 +20,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <chrono>
 #include <functional>
 #include <span>
 #include <string>
@@ -102,8 +103,6 @@ struct LabelFrame {
     std::vector<PlacedLabel> labels;
     std::size_t candidates = 0;           ///< labels with a position on screen this frame
     std::array<float, 4> attributionPx{}; ///< the attribution's box (empty: none drawn)
-    /** Every box this frame's placement holds (what another pack's labels keep clear of). */
-    std::vector<std::array<float, 4>> takenPx;
     double placementMs = 0.0;
 };
 
@@ -113,8 +112,6 @@ struct LabelExtras {
     bool attribution = true; ///< the pack's attribution in the bottom-right corner
     /** The corner's notices (several packs: every pack's); empty: the pack's own. */
     std::span<const pack::Notice> notices;
-    /** Screen boxes other packs' labels hold this frame: nothing is placed over them. */
-    std::span<const std::array<float, 4>> taken;
 };
 
 /** World point (drawn position, ENU) to window pixels (y down); false behind the camera. */
@@ -131,12 +128,58 @@ class LabelPlacer {
                      std::span<const ContourLabelAnchor> contours = {},
                      const LabelExtras &extras = {});
 
+    /** place() in its three steps, so that several packs share one placement: each placer
+     *  lays out its candidates through its own projection (gather), placeTogether places
+     *  them all in one priority order in one grid (the first placer's attribution and
+     *  markers first, through `firstProject`), and each placer's frame comes from finish.
+     *  The options, size and clock are the same for every placer of one frame. */
+    void gather(const ProjectFn &project, int width, int height, const LabelOptions &options,
+                std::optional<double> timeS, std::span<const LandmarkState> landmarks,
+                std::span<const ContourLabelAnchor> contours = {});
+    static void placeTogether(std::span<LabelPlacer *const> placers, const ProjectFn &firstProject,
+                              const LabelExtras &extras);
+    LabelFrame finish();
+
     /** Road labels along `routeM` (local metres) rank first (after the labels shown); empty
      *  clears them. A road label is on the route when half its points lie within 25 m of it. */
     void setRoute(std::span<const glm::dvec2> routeM);
     bool onRoute(std::uint32_t label) const { return label < mOnRoute.size() && mOnRoute[label]; }
 
   private:
+    // Where one label stands in the priority order (LabelOrder.cpp).
+    struct Priority {
+        bool shown = false, route = false; // shown last frame; a street of the route
+        int kind = 0, rank = 0;
+        float advancePx = 0.0f;
+    };
+    // One frame's candidates, from gather to finish (slots may point into `dynamic`).
+    struct Pending {
+        LabelFrame frame;
+        std::chrono::steady_clock::time_point start;
+        const LabelOptions *options = nullptr;
+        int width = 0, height = 0;
+        std::optional<double> timeS;
+        float dt = 0.0f, step = 1.0f;     // seconds since the last frame; a fade's share of them
+        std::vector<pack::Label> dynamic; // this frame's altitude labels
+        std::vector<const pack::Label *> slots;
+        std::vector<std::uint32_t> ids;                // by slot: what fades remember a label by
+        std::vector<Priority> priorities;              // by slot
+        std::vector<std::vector<LabelLayout>> layouts; // by slot: this frame's placements
+        std::unordered_map<std::uint32_t, std::uint32_t> slotOf;      // by id
+        std::unordered_map<std::uint32_t, std::array<float, 4>> seen; // by id: the first bbox
+        // What is drawn, in priority order: (id, layouts); next frame's opacities.
+        std::vector<std::pair<std::uint32_t, std::vector<const LabelLayout *>>> drawn;
+        std::unordered_map<std::uint32_t, float> next;
+    } mPending;
+    bool inFrame(const std::array<float, 4> &b) const {
+        return b[0] >= 0.0f && b[1] >= 0.0f && b[2] <= float(mPending.width) &&
+               b[3] <= float(mPending.height);
+    }
+    /** A label moving towards the frame's edge starts fading out a fade's travel before it
+     *  would cross it, so it is gone, not cut, when it gets there. */
+    bool leaving(std::uint32_t slot, const LabelLayout &layout) const;
+    Priority priority(std::uint32_t slot) const;
+
     const pack::Manifest &mManifest;
     std::unordered_map<std::uint32_t, float> mOpacity; // labels shown or fading
     std::optional<double> mLastTimeS;

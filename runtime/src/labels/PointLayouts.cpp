@@ -108,7 +108,6 @@ void LabelPlacer::placeFixed(LabelFrame &frame, labels::CollisionGrid &grid,
     auto emit = [&](const LabelLayout &lay) {
         for (const auto &b : lay.boxes)
             grid.insert(b);
-        frame.takenPx.insert(frame.takenPx.end(), lay.boxes.begin(), lay.boxes.end());
         frame.glyphs.insert(frame.glyphs.end(), lay.glyphs.begin(), lay.glyphs.end());
     };
     // The attribution: the notices on one line, " · " between them, right-aligned in the

@@ -7,6 +7,9 @@ namespace loamap {
 
 FrameStats MapRenderer::Impl::renderColour(int width, int height) {
     Frame f = renderScene(width, height, true, true);
+    gatherLabels(f, width, height);
+    LabelLayer *const one = labels.get();
+    LabelLayer::placeTogether({&one, 1}, labelExtras());
     renderOverlay(f, width, height);
     LOAMAP_GL_CHECK("MapRenderer::render");
     return f.stats;
@@ -64,8 +67,16 @@ void MapRenderer::Impl::drawSceneBody(Frame &f, int height) {
     }
 }
 
-void MapRenderer::Impl::renderOverlay(Frame &f, int width, int height,
-                                      std::span<const std::array<float, 4>> taken) {
+void MapRenderer::Impl::gatherLabels(const Frame &f, int width, int height) {
+    labels->gather(camera, f.bend, width, height, options.labels, appTimeS, landmarks.active(),
+                   terrainPass.contourAnchors());
+}
+
+LabelExtras MapRenderer::Impl::labelExtras() const {
+    return {markerCandidates, true, layers.empty() ? std::span<const pack::Notice>() : notices};
+}
+
+void MapRenderer::Impl::renderOverlay(Frame &f, int width, int height) {
     if (!route.pass().empty()) {
         const RouteProgress progress = routeTrack.progress();
         const float schematic =
@@ -87,11 +98,8 @@ void MapRenderer::Impl::renderOverlay(Frame &f, int width, int height,
                                        options.labels.devicePixelRatio);
         f.stats.drawCalls += shownLocation.accuracyM > 0.0 ? 3 : 2;
     }
-    labels->draw(
-        programs.label, programs.marker, camera, f.bend, width, height, options.labels, appTimeS,
-        landmarks.active(), terrainPass.contourAnchors(),
-        {markerCandidates, true, layers.empty() ? std::span<const pack::Notice>() : notices, taken},
-        f.stats); // last, in screen space
+    labels->draw(programs.label, programs.marker, width, height, options.labels,
+                 f.stats); // last, in screen space
 }
 
 } // namespace loamap

@@ -150,14 +150,18 @@ FrameStats MapRenderer::Impl::renderLayers(int width, int height) {
         all[i]->bindViewFrame(frames[i], width, height);
         all[i]->drawSceneBody(frames[i], height);
     }
-    // One placement across the packs: each pack's labels keep clear of those placed before
-    // (the first pack's markers and corner first), so none overlap at a cut.
-    std::vector<std::array<float, 4>> taken;
+    // One placement across the packs (the first pack's markers and corner first, then every
+    // pack's labels in one priority order), so none overlap at a cut and a pack's minor
+    // labels never keep another's major ones off the screen.
+    std::vector<LabelLayer *> placing;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        all[i]->gatherLabels(frames[i], width, height);
+        placing.push_back(all[i]->labels.get());
+    }
+    LabelLayer::placeTogether(placing, labelExtras());
     for (std::size_t i = 0; i < all.size(); ++i) {
         all[i]->bindViewFrame(frames[i], width, height);
-        all[i]->renderOverlay(frames[i], width, height, taken);
-        const std::vector<std::array<float, 4>> &held = all[i]->labels->frame().takenPx;
-        taken.insert(taken.end(), held.begin(), held.end());
+        all[i]->renderOverlay(frames[i], width, height);
     }
     FrameStats st = frames[0].stats;
     layersSettled = true;

@@ -335,11 +335,13 @@ struct MapRenderer::Impl {
     void drawGround(Frame &f, GroundPass::Part part);
     // Terrain, city and the roads at their minimum width.
     void drawSceneBody(Frame &f, int height);
+    // This frame's label candidates, seen through its bend; what the placement puts first
+    // (the markers, the corner with every pack's notices).
+    void gatherLabels(const Frame &f, int width, int height);
+    LabelExtras labelExtras() const;
     // What is drawn over the scene (every pack's scene, when several share the frame): the
-    // route, the user's position, labels and markers.
-    // `taken`: the screen boxes the labels of packs drawn before hold.
-    void renderOverlay(Frame &f, int width, int height,
-                       std::span<const std::array<float, 4>> taken = {});
+    // route, the user's position, and the labels and markers placed.
+    void renderOverlay(Frame &f, int width, int height);
     bool draping = false; // this frame's: stepped terrain painted from the drape texture
 
     // Other packs shown with this one (render/MapPacks.cpp): each drawn by a renderer of its
