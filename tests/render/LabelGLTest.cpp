@@ -327,6 +327,35 @@ TEST(LabelPlacerTest, SeveralPacksPlaceTheirLabelsInOnePriorityOrder) {
     EXPECT_TRUE(d.finish().labels.empty());
 }
 
+TEST(LabelPlacerTest, AStreetAcrossACutIsNamedOncePerRepeatDistance) {
+    // One street cut in two at x = 400, a label in each pack: placed together, the second
+    // pack's name, 210 px from the first's, gives way (the repeat distance is 250 px); 260 px
+    // apart both show. One pack holding both halves as two labels names each.
+    pack::Manifest first = crossingStreets(), second = first;
+    auto half = [&](float x0, float x1) {
+        pack::Label l = first.labels[0];
+        l.pointsM = {{x0, 300, 0}, {x1, 300, 0}};
+        return l;
+    };
+    LabelOptions o;
+    o.sizePx = 32.0f;
+    for (const float gap : {20.0f, 120.0f}) {
+        first.labels = {half(200, 400 - 0.5f * gap)};
+        second.labels = {half(400 + 0.5f * gap, 600)};
+        LabelPlacer a(first), b(second);
+        a.gather(asPixels, 800, 600, o, std::nullopt, {});
+        b.gather(asPixels, 800, 600, o, std::nullopt, {});
+        LabelPlacer *const both[] = {&a, &b};
+        LabelPlacer::placeTogether(both, asPixels, {});
+        EXPECT_EQ(a.finish().labels.size(), 1u);
+        EXPECT_EQ(b.finish().labels.size(), gap > 100.0f ? 1u : 0u) << gap;
+        pack::Manifest one = first;
+        one.labels.push_back(second.labels[0]);
+        LabelPlacer c(one);
+        EXPECT_EQ(c.place(asPixels, 800, 600, o, std::nullopt, {}).labels.size(), 2u) << gap;
+    }
+}
+
 TEST_F(LabelGLTest, IndexContoursOfSteppedTerrainCarryTheirAltitudes) {
     // Montserrat's DEM alone: stepped terrain with index contours every 5th level.
     prep::Settings s;

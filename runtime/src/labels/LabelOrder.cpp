@@ -4,6 +4,7 @@
 #include "LabelPlacer.h"
 
 #include <algorithm>
+#include <string_view>
 
 namespace loamap {
 
@@ -119,6 +120,17 @@ void LabelPlacer::placeTogether(std::span<LabelPlacer *const> placers,
         altitudes[lay.text].push_back(c);
         return false;
     };
+    // A road crossing a cut is one label in each pack: a pack's name of it keeps the repeat
+    // distance from another pack's, as the copies of one label keep it along the road.
+    std::unordered_map<std::string_view, std::vector<std::pair<std::uint32_t, glm::vec2>>> roads;
+    auto named = [&](std::uint32_t k, const pack::Label &l, const Layout &lay) {
+        if (placers.size() < 2 || l.kind != pack::LabelKind::Road) return false;
+        const glm::vec2 c(0.5f * (lay.bbox[0] + lay.bbox[2]), 0.5f * (lay.bbox[1] + lay.bbox[3]));
+        for (const auto &[other, where] : roads[l.text])
+            if (other != k && glm::distance(c, where) < repeat) return true;
+        roads[l.text].emplace_back(k, c);
+        return false;
+    };
     for (const auto &[k, i] : order) {
         LabelPlacer &pl = *placers[k];
         Pending &pd = pl.mPending;
@@ -128,7 +140,7 @@ void LabelPlacer::placeTogether(std::span<LabelPlacer *const> placers,
             bool ok = true;
             for (const auto &b : lay.boxes)
                 ok = ok && grid.free(b);
-            if (!ok || crowded(lay)) continue;
+            if (!ok || crowded(lay) || named(k, *pd.slots[i], lay)) continue;
             if (lay.poi != kNoIndex && !poiRoom(lay)) continue;
             for (const auto &b : lay.boxes)
                 grid.insert(b);
