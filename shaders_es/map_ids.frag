@@ -23,7 +23,7 @@ void main() {
     if (v_lens.z >= 0.0) // lenses cut per fragment
         alpha = v_lens.x * lensFragmentAlpha(v_lens.y, int(v_lens.z + 0.5), v_positionEnu.xy);
     if (alpha < 0.5) discard;
-    if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
+    if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy, v_clipCandidate)) discard;
     uint id = v_featureId;
     o_id = vec4(float((id >> 16) & 255u), float((id >> 8) & 255u), float(id & 255u),
                 float(255 - u_idPack)) / 255.0;

@@ -18,5 +18,5 @@ void main() {
     if (v_lens.z >= 0.0) // lenses cut per fragment
         alpha = v_lens.x * lensFragmentAlpha(v_lens.y, int(v_lens.z + 0.5), v_positionEnu.xy);
     if (alpha < 0.5) discard;
-    if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy)) discard;
+    if (v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy, v_clipCandidate)) discard;
 }

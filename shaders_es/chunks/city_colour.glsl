@@ -38,7 +38,8 @@ void main() {
         discard;
 #endif
     bool clipped =
-        v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 && landmarkClips(v_positionEnu.xy);
+        v_kind == LOAMAP_KIND_BLOCK && v_clipCandidate > 0.5 &&
+        landmarkClips(v_positionEnu.xy, v_clipCandidate);
     if (clipped && u_blockFloor == 0) discard; // the floor stays (under the roof: hidden)
 #endif
 #if defined(CUT_PER_PIXEL) || !defined(WITHOUT_DEPTH_CUES)

@@ -9,10 +9,15 @@ layout(std140) uniform LandmarkBlock {
 };
 
 // Generalized blocks are clipped inside distortion zones instead of displaced (thesis 4.5.2).
-bool landmarkClips(highp vec2 xyEnu) {
+// `candidate`: the block's deformation texel w, 1 + the one zone that may clip it (one test a
+// fragment) or LOAMAP_ANY_ZONE (every zone).
+bool landmarkClips(highp vec2 xyEnu, float candidate) {
     if (u_lmCount.y == 0) return false;
-    for (int k = 0; k < LOAMAP_MAX_LANDMARKS; ++k) {
-        if (k >= u_lmCount.x) break;
+    int one = int(candidate + 0.5) - 1;
+    if (one < 0) return false;
+    bool single = one < LOAMAP_MAX_LANDMARKS;
+    int first = single ? one : 0, end = single ? one + 1 : min(u_lmCount.x, LOAMAP_MAX_LANDMARKS);
+    for (int k = first; k < end; ++k) {
         highp vec4 c = u_lmCentre[k];
         if (c.w > 1.0001 && distance(xyEnu, c.xy) < u_lmParams.x * c.w * c.z) return true;
     }

@@ -7,7 +7,8 @@
 // (translation, scale) per affected feature each frame (runtime/src/landmarks/Landmarks.cpp,
 // the single definition) into u_deform, so a vertex costs one texel fetch however many
 // landmarks are active.
-//   texel id: translation x, y (m), uniform scale, 1 when a block may be clipped by a zone
+//   texel id: translation x, y (m), uniform scale, and for a block a zone may clip: 1 + that
+//   zone, or LOAMAP_ANY_ZONE where several may (0: none)
 uniform highp sampler2D u_deform;
 
 vec3 landmarkEnhance(vec3 positionEnu, Feature f, uint featureId, out float clipCandidate) {

@@ -1,4 +1,8 @@
 // SPDX-License-Identifier: MIT
+#include "gl/Interface.h"
+#include "landmarks/DeformationTexture.h"
+#include "scene/FeatureTable.h"
+
 #include <loamap/Landmarks.h>
 
 #include <gtest/gtest.h>
@@ -104,4 +108,36 @@ TEST(LandmarksTest, SqueezeMapsTheZoneOntoItselfContinuously) {
     EXPECT_NEAR(25.0f + mid.translationM.x, s * r + (25.0f - r) * s / (zeta * s - 1.0f), 1e-4f);
     EXPECT_NEAR(mid.scale, 25.0f / 40.0f, 1e-6f);
     EXPECT_FALSE(landmarkSqueeze({5.0f, 0.0f}, r, 1.0f, zeta).inside); // s = 1: no zone
+}
+
+TEST(LandmarksTest, ABlockKnowsTheOneZoneThatMayClipIt) {
+    // Two enlarged landmarks 200 m apart, zones of 2 * 2 * 10 = 40 m: a block meeting only the
+    // second zone names it (1 + its index: one test a fragment), a block spanning both says
+    // "any" (found by its footprint: its centre is 100 m from either landmark), a block beyond
+    // both none, and a building in a zone is squeezed, never flagged.
+    pack::Manifest m;
+    m.origin.boundsM = {-500, -500, 500, 500};
+    auto feature = [&](std::uint32_t id, pack::FeatureKind kind, std::array<float, 4> b) {
+        pack::Feature f;
+        f.id = id, f.kind = kind, f.boundsM = b, f.heightM = 10.0f;
+        m.features.push_back(f);
+    };
+    feature(1, pack::FeatureKind::Block, {220, -10, 260, 10});  // the second zone only
+    feature(2, pack::FeatureKind::Block, {-30, -10, 230, 10});  // both
+    feature(3, pack::FeatureKind::Block, {300, 300, 320, 320}); // neither
+    feature(4, pack::FeatureKind::Building, {195, -5, 205, 5}); // inside the second zone
+    const FeatureTable features(m);
+    LandmarkOptions o;
+    o.zeta = 2.0f;
+    std::vector<LandmarkState> active(2);
+    active[0].centreEnu = {0.0f, 0.0f}, active[1].centreEnu = {200.0f, 0.0f};
+    for (LandmarkState &l : active)
+        l.radiusM = 10.0f, l.scale = 2.0f, l.featureId = 99; // a landmark outside the table
+    DeformationTexture t(features.idCount());
+    t.compute(active, features, o);
+    EXPECT_EQ(t.texel(1)[3], 2.0f);
+    EXPECT_EQ(t.texel(2)[3], float(LOAMAP_ANY_ZONE));
+    EXPECT_EQ(t.texel(3)[3], 0.0f);
+    EXPECT_EQ(t.texel(4)[3], 0.0f);
+    EXPECT_LT(t.texel(4)[2], 1.0f); // squeezed
 }

@@ -9,6 +9,7 @@
 
 // The shaders find a feature's texel row by a shift (chunks/feature.glsl: featureTexelAt).
 static_assert(LOAMAP_FEATURE_TEX_WIDTH == 1 << LOAMAP_FEATURE_TEX_SHIFT);
+static_assert(LOAMAP_ANY_ZONE == LOAMAP_MAX_LANDMARKS + 1);
 
 namespace loamap::gl {
 

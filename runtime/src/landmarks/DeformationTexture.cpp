@@ -33,20 +33,26 @@ void DeformationTexture::compute(const std::vector<LandmarkState> &active,
         glm::vec2 sum{0.0f};
         float scale = 1.0f;
         int hits = 0;
-        bool clip = false;
+        int zone = -1; // the zone that may clip it; kSeveral: more than one
     };
+    constexpr int kSeveral = LOAMAP_ANY_ZONE - 1;
     std::unordered_map<std::uint32_t, Acc> acc;
-    for (const LandmarkState &l : active) {
+    for (int k = 0; k < int(active.size()); ++k) {
+        const LandmarkState &l = active[std::size_t(k)];
         const glm::vec2 c = l.centreEnu + l.offsetM;
         const float zone = o.zeta * l.scale * l.radiusM;
-        features.forEachNear(c, zone, [&](std::uint32_t id) {
-            if (features.kind(id) == std::uint8_t(pack::FeatureKind::Block) && o.clipBlocks) {
+        if (o.clipBlocks)
+            features.forEachBlockMeeting(c, zone, [&](std::uint32_t id) {
                 // A block whose bounds meet the zone may lose fragments to it.
                 const auto &b = features.bounds(id);
                 const glm::vec2 q(std::clamp(c.x, b[0], b[2]), std::clamp(c.y, b[1], b[3]));
-                if (glm::distance(q, c) < zone) acc[id].clip = true;
-                return;
-            }
+                if (glm::distance(q, c) >= zone) return;
+                int &z = acc[id].zone;
+                z = z < 0 || z == k ? k : kSeveral;
+            });
+        features.forEachNear(c, zone, [&](std::uint32_t id) {
+            if (features.kind(id) == std::uint8_t(pack::FeatureKind::Block) && o.clipBlocks)
+                return; // clipped, above
             const Squeeze sq = landmarkSqueeze(features.centre(id) - c, l.radiusM, l.scale, o.zeta);
             if (!sq.inside) return;
             Acc &a = acc[id];
@@ -61,7 +67,7 @@ void DeformationTexture::compute(const std::vector<LandmarkState> &active,
             const glm::vec2 tr = a.sum / float(a.hits);
             t[0] = tr.x, t[1] = tr.y, t[2] = a.scale;
         }
-        t[3] = a.clip ? 1.0f : 0.0f;
+        t[3] = a.zone < 0 ? 0.0f : float(std::min(a.zone, kSeveral) + 1);
         mTouched.push_back(id);
         mark(id);
     }
