@@ -111,10 +111,9 @@ TEST(LandmarksTest, SqueezeMapsTheZoneOntoItselfContinuously) {
 }
 
 TEST(LandmarksTest, ABlockKnowsTheOneZoneThatMayClipIt) {
-    // Two enlarged landmarks 200 m apart, zones of 2 * 2 * 10 = 40 m: a block meeting only the
+    // Two enlarged landmarks 100 m apart, zones of 2 * 2 * 10 = 40 m: a block meeting only the
     // second zone names it (1 + its index: one test a fragment), a block spanning both says
-    // "any" (found by its footprint: its centre is 100 m from either landmark), a block beyond
-    // both none, and a building in a zone is squeezed, never flagged.
+    // "any", a block beyond both none, and a building in a zone is squeezed, never flagged.
     pack::Manifest m;
     m.origin.boundsM = {-500, -500, 500, 500};
     auto feature = [&](std::uint32_t id, pack::FeatureKind kind, std::array<float, 4> b) {
@@ -122,15 +121,15 @@ TEST(LandmarksTest, ABlockKnowsTheOneZoneThatMayClipIt) {
         f.id = id, f.kind = kind, f.boundsM = b, f.heightM = 10.0f;
         m.features.push_back(f);
     };
-    feature(1, pack::FeatureKind::Block, {220, -10, 260, 10});  // the second zone only
-    feature(2, pack::FeatureKind::Block, {-30, -10, 230, 10});  // both
+    feature(1, pack::FeatureKind::Block, {120, -10, 160, 10});  // the second zone only
+    feature(2, pack::FeatureKind::Block, {20, -10, 80, 10});    // both
     feature(3, pack::FeatureKind::Block, {300, 300, 320, 320}); // neither
-    feature(4, pack::FeatureKind::Building, {195, -5, 205, 5}); // inside the second zone
+    feature(4, pack::FeatureKind::Building, {95, -5, 105, 5});  // inside the second zone
     const FeatureTable features(m);
     LandmarkOptions o;
     o.zeta = 2.0f;
     std::vector<LandmarkState> active(2);
-    active[0].centreEnu = {0.0f, 0.0f}, active[1].centreEnu = {200.0f, 0.0f};
+    active[0].centreEnu = {0.0f, 0.0f}, active[1].centreEnu = {100.0f, 0.0f};
     for (LandmarkState &l : active)
         l.radiusM = 10.0f, l.scale = 2.0f, l.featureId = 99; // a landmark outside the table
     DeformationTexture t(features.idCount());

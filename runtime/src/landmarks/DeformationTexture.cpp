@@ -41,18 +41,16 @@ void DeformationTexture::compute(const std::vector<LandmarkState> &active,
         const LandmarkState &l = active[std::size_t(k)];
         const glm::vec2 c = l.centreEnu + l.offsetM;
         const float zone = o.zeta * l.scale * l.radiusM;
-        if (o.clipBlocks)
-            features.forEachBlockMeeting(c, zone, [&](std::uint32_t id) {
+        features.forEachNear(c, zone, [&](std::uint32_t id) {
+            if (features.kind(id) == std::uint8_t(pack::FeatureKind::Block) && o.clipBlocks) {
                 // A block whose bounds meet the zone may lose fragments to it.
                 const auto &b = features.bounds(id);
                 const glm::vec2 q(std::clamp(c.x, b[0], b[2]), std::clamp(c.y, b[1], b[3]));
                 if (glm::distance(q, c) >= zone) return;
                 int &z = acc[id].zone;
                 z = z < 0 || z == k ? k : kSeveral;
-            });
-        features.forEachNear(c, zone, [&](std::uint32_t id) {
-            if (features.kind(id) == std::uint8_t(pack::FeatureKind::Block) && o.clipBlocks)
-                return; // clipped, above
+                return;
+            }
             const Squeeze sq = landmarkSqueeze(features.centre(id) - c, l.radiusM, l.scale, o.zeta);
             if (!sq.inside) return;
             Acc &a = acc[id];

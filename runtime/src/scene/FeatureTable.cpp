@@ -57,7 +57,6 @@ FeatureTable::FeatureTable(const pack::Manifest &m) {
     mGridW = std::max(1, int(float(b[2] - b[0]) / mGridCell) + 1);
     mGridH = std::max(1, int(float(b[3] - b[1]) / mGridCell) + 1);
     mGrid.assign(std::size_t(mGridW) * std::size_t(mGridH), {});
-    mBlockCover.assign(mGrid.size(), {});
     for (const pack::Feature &f : fs) {
         mCentre[f.id] =
             glm::vec2(0.5f * (f.boundsM[0] + f.boundsM[2]), 0.5f * (f.boundsM[1] + f.boundsM[3]));
@@ -71,11 +70,6 @@ FeatureTable::FeatureTable(const pack::Manifest &m) {
         if (f.kind != pack::FeatureKind::Building && f.kind != pack::FeatureKind::Wood &&
             f.kind != pack::FeatureKind::Block)
             continue;
-        if (f.kind == pack::FeatureKind::Block)
-            for (int gy = cellY(f.boundsM[1]); gy <= cellY(f.boundsM[3]); ++gy)
-                for (int gx = cellX(f.boundsM[0]); gx <= cellX(f.boundsM[2]); ++gx)
-                    mBlockCover[std::size_t(gy) * std::size_t(mGridW) + std::size_t(gx)].push_back(
-                        f.id);
         const int gx = std::clamp(cellX(mCentre[f.id].x), 0, mGridW - 1);
         const int gy = std::clamp(cellY(mCentre[f.id].y), 0, mGridH - 1);
         mGrid[std::size_t(gy) * std::size_t(mGridW) + std::size_t(gx)].push_back(f.id);

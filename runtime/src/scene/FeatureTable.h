@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Per-feature data (thesis Table 4.2) on the CPU and as the feature texture the shaders read
-// (chunks/feature.glsl), plus grids for the landmark zone queries: over the centres of the
-// objects a zone squeezes, and over the footprints of the blocks a zone clips.
+// (chunks/feature.glsl), plus a grid over feature centres for the landmark zone queries.
 #pragma once
 
 #include "gl/Objects.h"
@@ -10,7 +9,6 @@
 
 #include <glm/glm.hpp>
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -60,21 +58,6 @@ class FeatureTable {
                      mGrid[std::size_t(gy) * std::size_t(mGridW) + std::size_t(gx)])
                     fn(id);
     }
-    /** Calls fn(id) once for every block whose footprint's grid cells meet the square of
-     *  half-side `radiusM` around `c` (a large block far from its centre included). */
-    template <typename Fn> void forEachBlockMeeting(glm::vec2 c, float radiusM, Fn &&fn) const {
-        std::vector<std::uint32_t> ids;
-        for (int gy = cellY(c.y - radiusM); gy <= cellY(c.y + radiusM); ++gy)
-            for (int gx = cellX(c.x - radiusM); gx <= cellX(c.x + radiusM); ++gx) {
-                const auto &cell =
-                    mBlockCover[std::size_t(gy) * std::size_t(mGridW) + std::size_t(gx)];
-                ids.insert(ids.end(), cell.begin(), cell.end());
-            }
-        std::sort(ids.begin(), ids.end());
-        ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-        for (std::uint32_t id : ids)
-            fn(id);
-    }
 
     /** The feature texture (render thread). */
     const gl::Texture &texture() const noexcept { return mTexture; }
@@ -94,8 +77,7 @@ class FeatureTable {
     std::vector<std::uint32_t> mParent;
     float mGridX0 = 0, mGridY0 = 0, mGridCell = 50.0f;
     int mGridW = 1, mGridH = 1;
-    std::vector<std::vector<std::uint32_t>> mGrid;       // by centre: what a zone squeezes
-    std::vector<std::vector<std::uint32_t>> mBlockCover; // blocks, in every cell they cover
+    std::vector<std::vector<std::uint32_t>> mGrid;
     gl::Texture mTexture{gl::NoCreate};
 };
 
