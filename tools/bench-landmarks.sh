@@ -4,7 +4,7 @@
 # (A) and off (B), frames interleaved, on the dense synthetic grid (--grid-city: 4,608
 # buildings, 60 towers), the sample and the 23k-building Monaco pack; writes the on / off ratios
 # into the bench-landmarks section of docs/benchmarks.md. Numbers, never asserts.
-#   BUILD_DIR=build  FRAMES=30
+#   BUILD_DIR=build  FRAMES=60
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/bench/common.sh"
 cmake --build "$build" --target loamap-bench loamap-pack >/dev/null
@@ -13,12 +13,12 @@ cmake --build "$build" --target loamap-bench loamap-pack >/dev/null
 "$build"/preprocessor/loamap-pack tests/data/osm/monaco.osm.pbf -o "$tmp/monaco-osrm.loapack" --quiet
 {
     echo "\`loamap-bench PACK --ab '{\"landmarks\": {\"enabled\": false}}'\`, an orbit at 700 m, pitch 45,"
-    echo "1024 x 768, ${FRAMES:-30} frames, enhancement on against off, interleaved:"
+    echo "1024 x 768, ${FRAMES:-60} frames, enhancement on against off, interleaved:"
     echo
 } >"$tmp/bench-landmarks.md"
 renderer=""
 for p in grid monaco monaco-osrm; do
-    out="$("$build"/tests/loamap-bench "$tmp/$p.loapack" --frames "${FRAMES:-30}" --width 1024 --height 768 \
+    out="$("$build"/tests/loamap-bench "$tmp/$p.loapack" --frames "${FRAMES:-60}" --width 1024 --height 768 \
         --distance 700 --pitch 45 --ab '{"landmarks": {"enabled": false}}' 2>/dev/null)"
     echo "$out"
     python3 - "$out" "$p" >>"$tmp/bench-landmarks.md" <<'PY'
