@@ -29,6 +29,7 @@ endif()
 
 add_library(loamap_platform
     src/egl/EglContext.cpp
+    src/heap/SoftwareHeap.cpp
 )
 add_library(loamap::platform ALIAS loamap_platform)
 target_include_directories(loamap_platform PUBLIC include)
@@ -38,5 +39,5 @@ loamap_apply_policy(loamap_platform)
 # A window for kiosks (SDL2, GLES 3 on EGL): its own target, so headless users need no SDL.
 add_library(loamap_platform_sdl src/sdl/SdlWindow.cpp)
 target_include_directories(loamap_platform_sdl PUBLIC include)
-target_link_libraries(loamap_platform_sdl PUBLIC loamap_format PRIVATE PkgConfig::SDL2)
+target_link_libraries(loamap_platform_sdl PUBLIC loamap_format PRIVATE loamap_platform PkgConfig::SDL2)
 loamap_apply_policy(loamap_platform_sdl)

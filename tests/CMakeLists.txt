@@ -17,12 +17,13 @@ add_executable(loamap_unit_tests
     unit/ParallelTest.cpp
     unit/RoomsTest.cpp
     unit/ShaderInterfaceTest.cpp
+    unit/SoftwareHeapTest.cpp
     unit/StyleJsonTest.cpp
 )
 target_include_directories(loamap_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/shaders_es)
 target_compile_definitions(loamap_unit_tests PRIVATE LOAMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               LOAMAP_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders_es")
-target_link_libraries(loamap_unit_tests PRIVATE loamap_runtime loamap_internal_headers loamap_tools_common
+target_link_libraries(loamap_unit_tests PRIVATE loamap_runtime loamap_internal_headers loamap_tools_common loamap_platform
                                                 PkgConfig::GLESV2 GTest::gtest_main)
 loamap_apply_policy(loamap_unit_tests)
 gtest_discover_tests(loamap_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)

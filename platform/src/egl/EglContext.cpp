@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <loamap/platform/EglContext.h>
+#include <loamap/platform/SoftwareHeap.h>
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -233,6 +234,7 @@ Result<std::unique_ptr<EglContext::Impl>> tryPlatform(EglPlatform platform) {
     const char *renderer = reinterpret_cast<const char *>(glGetString(GL_RENDERER));
     impl->version = version ? version : "";
     impl->renderer = renderer ? renderer : "";
+    keepHeapForSoftwareGl(impl->renderer);
     if (std::sscanf(impl->version.c_str(), "OpenGL ES %d.%d", &impl->major, &impl->minor) != 2 ||
         impl->major < 3)
         return fail(ErrorCode::Environment,

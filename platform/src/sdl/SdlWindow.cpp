@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <loamap/platform/SdlWindow.h>
+#include <loamap/platform/SoftwareHeap.h>
 
 #include <SDL.h>
 
@@ -40,6 +41,11 @@ Result<std::unique_ptr<SdlWindow>> SdlWindow::create(const SdlWindowOptions &o) 
     if (!w->mSdl->context)
         return fail(ErrorCode::Environment,
                     std::string("no OpenGL ES 3.0 context on EGL: ") + SDL_GetError());
+    // GL_RENDERER through SDL's loader: a kiosk on llvmpipe keeps its heap (SoftwareHeap.h).
+    using GetString = const unsigned char *(*)(unsigned);
+    if (auto getString = reinterpret_cast<GetString>(SDL_GL_GetProcAddress("glGetString")))
+        if (const unsigned char *r = getString(0x1F01 /* GL_RENDERER */))
+            keepHeapForSoftwareGl(reinterpret_cast<const char *>(r));
     SDL_GL_SetSwapInterval(o.vsync ? 1 : 0);
     if (o.hideCursor) SDL_ShowCursor(SDL_DISABLE);
     w->mFullscreen = o.fullscreen;
