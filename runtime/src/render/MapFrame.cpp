@@ -19,7 +19,7 @@ MapRenderer::Impl::Frame MapRenderer::Impl::renderScene(int width, int height, b
                                                         bool beyond) {
     Frame f = beginScene(width, height, first);
     drawGround(f, beyond ? GroundPass::Part::All : GroundPass::Part::Inside);
-    drawSceneBody(f, height);
+    drawSceneBody(f, width, height);
     return f;
 }
 
@@ -49,7 +49,7 @@ void MapRenderer::Impl::drawGround(Frame &f, GroundPass::Part part) {
     f.stats.drawCalls++;
 }
 
-void MapRenderer::Impl::drawSceneBody(Frame &f, int height) {
+void MapRenderer::Impl::drawSceneBody(Frame &f, int width, int height) {
     terrainPass.draw(programs.terrain, f.terrain, pack->manifest().terrain, options.terrain,
                      options.style, f.stats, draping ? &drape : nullptr);
     const unsigned without = leftOut(options, f.bend.active(), lenses->size() > 0);
@@ -62,7 +62,8 @@ void MapRenderer::Impl::drawSceneBody(Frame &f, int height) {
              f.stats);
     // Roads at their minimum width; on stepped terrain they are painted on the steps.
     if (!roadLines.empty() && options.style.roadMinWidthPx > 0.0f && !draping) {
-        f.stats.triangles += roadLines.draw(programs.roadLines, camera, height, options.style);
+        f.stats.triangles +=
+            roadLines.draw(programs.roadLines, camera, f.bend, width, height, options.style);
         f.stats.drawCalls++;
     }
 }

@@ -148,7 +148,7 @@ FrameStats MapRenderer::Impl::renderLayers(int width, int height) {
         }
     for (std::size_t i = 0; i < all.size(); ++i) {
         all[i]->bindViewFrame(frames[i], width, height);
-        all[i]->drawSceneBody(frames[i], height);
+        all[i]->drawSceneBody(frames[i], width, height);
     }
     // One placement across the packs (the first pack's markers and corner first, then every
     // pack's labels in one priority order), so none overlap at a cut and a pack's minor

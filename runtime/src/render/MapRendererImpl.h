@@ -334,7 +334,7 @@ struct MapRenderer::Impl {
     // The flat ground of a pack without terrain (painted first: no depth).
     void drawGround(Frame &f, GroundPass::Part part);
     // Terrain, city and the roads at their minimum width.
-    void drawSceneBody(Frame &f, int height);
+    void drawSceneBody(Frame &f, int width, int height);
     // This frame's label candidates, seen through its bend; what the placement puts first
     // (the markers, the corner with every pack's notices).
     void gatherLabels(const Frame &f, int width, int height);

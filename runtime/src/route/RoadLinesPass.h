@@ -6,7 +6,9 @@
 // it shrinks below a pixel, the ribbon keeps it an unbroken line. Each road fades with the
 // LOAs that draw it (NetworkRoad::firstLoa..lastLoa), as its surface does. Not in the id
 // pass: picking finds the road's own surface. The frame, LOA and bend blocks are bound by the
-// caller.
+// caller. The ribbons are stored in runs of one class and one grid square; a frame draws the
+// runs in its frustum (through the bend) that reach beyond where every road of their class
+// is at least twice the minimum wide on screen (nearer, the shader fades them all out).
 #pragma once
 
 #include "gl/Objects.h"
@@ -14,6 +16,9 @@
 #include <loamap/Camera.h>
 #include <loamap/MapOptions.h>
 #include <loamap/pack/Manifest.h>
+
+#include <array>
+#include <vector>
 
 namespace loamap {
 
@@ -23,11 +28,17 @@ class RoadLinesPass {
     void set(const pack::RoadNetwork &network);
     bool empty() const noexcept { return mMesh.indexCount == 0; }
     /** Draws them `style.roadMinWidthPx` wide; returns the triangles drawn. */
-    std::uint64_t draw(const gl::Program &program, const Camera &camera, int viewportHeight,
-                       const MapStyle &style) const;
+    std::uint64_t draw(const gl::Program &program, const Camera &camera, const Bend &bend,
+                       int viewportWidth, int viewportHeight, const MapStyle &style) const;
 
   private:
+    struct Run {
+        std::uint32_t first = 0, count = 0; // indices
+        int roadClass = 0;
+        std::array<float, 6> box{}; // its roads' nodes: min x, y, z, max x, y, z (m)
+    };
     gl::Mesh mMesh;
+    std::vector<Run> mRuns; // by class (minor first), then by grid square
 };
 
 } // namespace loamap
