@@ -3,7 +3,8 @@
 // contributors, ODbL): at the distances where landmarks are enlarged, no enlarged landmark
 // (its circle of scale x r about its displaced centre, which holds its footprint) reaches onto
 // a road of the LOA shown where it stands, nor onto the route's streets; without the cages
-// some do.
+// some do. The same across the sample's two halves shown together.
+#include "RegionPacks.h"
 #include "RenderHarness.h"
 #include "TestPacks.h"
 #include "io/OsmReader.h"
@@ -56,6 +57,48 @@ struct Count {
     int enlarged = 0, onRoads = 0, onRoute = 0;
 };
 
+// The enlarged landmarks of `map` (every pack's, in the first pack's frame `m`) from around
+// `c`, and those of them on a road of `net` of the LOA shown where they stand or on `route`.
+Count count(MapRenderer &map, const pack::Manifest &m, const pack::RoadNetwork &net, glm::dvec2 c,
+            double side, const std::vector<glm::dvec2> &route) {
+    Count n;
+    const std::vector<std::shared_ptr<const pack::PackReader>> packs = map.packs();
+    for (double share : {0.4, 0.8, 1.6})
+        for (double heading : {20.0}) {
+            const Camera cam = Camera::lookAt(glm::dvec3(c, 0.0), share * side, 50.0, heading);
+            map.setCamera(cam);
+            for (int i = 0; i < 30; ++i) // the displacement settles (a step a frame)
+                map.render(160, 120);
+            for (std::uint32_t pk = 0; pk < packs.size(); ++pk)
+                for (const LandmarkState &l : inspect(map).activeLandmarks(pk)) {
+                    if (l.scale <= 1.0001f) continue;
+                    ++n.enlarged;
+                    const glm::vec2 p = glm::vec2(test::carried(
+                        packs[pk]->manifest(), m, glm::dvec2(l.centreEnu + l.offsetM)));
+                    const glm::vec2 at =
+                        glm::vec2(test::carried(packs[pk]->manifest(), m, glm::dvec2(l.centreEnu)));
+                    const float radius = l.scale * l.radiusM - kSlackM;
+                    const std::uint32_t k =
+                        dominant(m, float(glm::distance(cam.eyeEnu, glm::dvec3(at, 0.0))));
+                    bool road = false, onRoute = false;
+                    for (const pack::NetworkRoad &r : net.roads) {
+                        if (r.firstLoa == pack::kRoadNotDrawn || k < r.firstLoa || k > r.lastLoa)
+                            continue;
+                        for (std::size_t i = 1; i < r.nodes.size() && !road; ++i) {
+                            const auto &u = net.nodesM[r.nodes[i - 1]], &v = net.nodesM[r.nodes[i]];
+                            road = segmentDistance(p, {u[0], u[1]}, {v[0], v[1]}) <
+                                   radius + kHalfWidthM[std::min<int>(r.roadClass, 5)];
+                        }
+                    }
+                    for (std::size_t i = 1; i < route.size() && !onRoute; ++i)
+                        onRoute = segmentDistance(p, glm::vec2(route[i - 1]), glm::vec2(route[i])) <
+                                  radius + kRouteHalfWidthM;
+                    n.onRoads += road, n.onRoute += onRoute;
+                }
+        }
+    return n;
+}
+
 Count check(const std::shared_ptr<const pack::PackReader> &pack, bool cages) {
     const pack::Manifest &m = pack->manifest();
     const auto &b = m.origin.boundsM;
@@ -79,40 +122,7 @@ Count check(const std::shared_ptr<const pack::PackReader> &pack, bool cages) {
     if (route) {
         EXPECT_TRUE((*map)->setRoute(route->pointsM));
     }
-    Count n;
-    for (double share : {0.4, 0.8, 1.6})
-        for (double heading : {20.0}) {
-            const Camera cam = Camera::lookAt(glm::dvec3(c, 0.0), share * side, 50.0, heading);
-            (*map)->setCamera(cam);
-            for (int i = 0; i < 30; ++i) // the displacement settles (a step a frame)
-                (*map)->render(160, 120);
-            for (const LandmarkState &l : inspect(**map).activeLandmarks()) {
-                if (l.scale <= 1.0001f) continue;
-                ++n.enlarged;
-                const glm::vec2 p = l.centreEnu + l.offsetM;
-                const float radius = l.scale * l.radiusM - kSlackM;
-                const std::uint32_t k =
-                    dominant(m, float(glm::distance(cam.eyeEnu, glm::dvec3(l.centreEnu, 0.0))));
-                bool road = false, onRoute = false;
-                for (const pack::NetworkRoad &r : m.roads.roads) {
-                    if (r.firstLoa == pack::kRoadNotDrawn || k < r.firstLoa || k > r.lastLoa)
-                        continue;
-                    for (std::size_t i = 1; i < r.nodes.size() && !road; ++i) {
-                        const auto &u = m.roads.nodesM[r.nodes[i - 1]],
-                                   &v = m.roads.nodesM[r.nodes[i]];
-                        road = segmentDistance(p, {u[0], u[1]}, {v[0], v[1]}) <
-                               radius + kHalfWidthM[std::min<int>(r.roadClass, 5)];
-                    }
-                }
-                if (route)
-                    for (std::size_t i = 1; i < route->pointsM.size() && !onRoute; ++i)
-                        onRoute = segmentDistance(p, glm::vec2(route->pointsM[i - 1]),
-                                                  glm::vec2(route->pointsM[i])) <
-                                  radius + kRouteHalfWidthM;
-                n.onRoads += road, n.onRoute += onRoute;
-            }
-        }
-    return n;
+    return count(**map, m, m.roads, c, side, route ? route->pointsM : std::vector<glm::dvec2>{});
 }
 
 } // namespace
@@ -136,4 +146,33 @@ TEST_F(LandmarkCageGLTest, EnlargedLandmarksStayOffTheShownRoadsAndTheRoute) {
                     name.c_str(), on.enlarged, off.enlarged, off.onRoads, off.onRoute);
     }
     EXPECT_GT(uncaged, 0) << "without cages some enlarged landmark reaches onto a road";
+}
+
+// Several packs: the cages are made of every pack's roads (their networks joined in the first
+// pack's frame), so the east half's enlarged landmarks keep off the roads too, the roads of the
+// west half across the cut included; without the cages some reach onto one.
+TEST_F(LandmarkCageGLTest, AcrossPacksEveryPacksLandmarksStayOffEveryPacksRoads) {
+    target(160, 120);
+    const auto &[west, east] = test::halves();
+    ASSERT_TRUE(west && east);
+    const pack::Manifest &m = west->manifest();
+    const auto &whole = test::monaco()->manifest().origin.boundsM;
+    const glm::dvec2 c =
+        test::carried(test::monaco()->manifest(), m,
+                      glm::dvec2(0.5 * (whole[0] + whole[2]), 0.5 * (whole[1] + whole[3])));
+    const double side = std::max(whole[2] - whole[0], whole[3] - whole[1]);
+    Count n[2];
+    for (const bool cages : {true, false}) {
+        MapOptions o;
+        o.landmarks.cages = cages;
+        auto map = MapRenderer::create(west, o);
+        ASSERT_TRUE(map);
+        ASSERT_TRUE((*map)->addPack(east));
+        n[cages] = count(**map, m, (*map)->roadNetwork(), c, side, {});
+    }
+    EXPECT_GT(n[1].enlarged, 0);
+    EXPECT_EQ(n[1].onRoads, 0) << "of " << n[1].enlarged << " enlarged";
+    EXPECT_GT(n[0].onRoads, 0) << "without cages some enlarged landmark reaches onto a road";
+    std::printf("two packs: caged %d enlarged, uncaged %d enlarged, %d on roads\n", n[1].enlarged,
+                n[0].enlarged, n[0].onRoads);
 }

@@ -33,7 +33,7 @@ void MapRenderer::Impl::evaluateLandmarks(const Frustum &frustum, bool advance) 
         landmarks.assign(*carriedLandmarks);
         return;
     }
-    // The cages know this pack's cells only: they confine its own landmarks.
+    // The cages know every pack's roads (refreshCages): they confine every pack's landmarks.
     auto confine = confineLandmarks();
     if (layers.empty()) {
         landmarks.evaluate(table.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
@@ -56,18 +56,8 @@ void MapRenderer::Impl::evaluateLandmarks(const Frustum &frustum, bool advance) 
             joint.groundM.push_back(i < d.table.groundM.size() ? d.table.groundM[i] : 0.0f);
         }
     }
-    const auto ownOnly = [&](std::vector<LandmarkState> &all) {
-        if (!confine) return;
-        std::vector<LandmarkState> own;
-        for (const LandmarkState &l : all)
-            if (l.featureId >> kPackShift == 0) own.push_back(l);
-        confine(own);
-        std::size_t at = 0;
-        for (LandmarkState &l : all)
-            if (l.featureId >> kPackShift == 0) l = own[at++];
-    };
     landmarks.evaluate(joint.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
-                       joint.groundM, ownOnly);
+                       joint.groundM, confine);
     // Each pack its own, carried into its frame; this pack keeps its own.
     std::vector<LandmarkState> mine;
     for (Layer &l : layers)
@@ -200,6 +190,7 @@ Result<std::uint32_t> MapRenderer::addPack(std::shared_ptr<const pack::PackReade
     if (auto &cb = mImpl->cache->errorCallback()) l.map->setTileErrorCallback(cb);
     mImpl->layers.push_back(std::move(l));
     mImpl->joined.reset();
+    mImpl->refreshCages();
     mImpl->refreshNotices();
     mImpl->carryRoute();
     mImpl->dirty = true, ++mImpl->inputsVersion;
@@ -222,6 +213,7 @@ Result<void> MapRenderer::replacePack(std::uint32_t id,
     if (auto &cb = mImpl->cache->errorCallback()) (*made)->setTileErrorCallback(cb);
     it->map = std::move(*made); // between frames: no frame shows a mix of the two
     mImpl->joined.reset();
+    mImpl->refreshCages();
     mImpl->refreshNotices();
     mImpl->carryRoute();
     mImpl->dirty = true, ++mImpl->inputsVersion;
@@ -239,6 +231,7 @@ bool MapRenderer::removePack(std::uint32_t id) {
         ls.erase(it);
     }
     mImpl->joined.reset();
+    mImpl->refreshCages();
     mImpl->refreshNotices();
     mImpl->dirty = true, ++mImpl->inputsVersion;
     return true;

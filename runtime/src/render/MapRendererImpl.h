@@ -418,6 +418,11 @@ struct MapRenderer::Impl {
     // layers), made on first use after the packs change.
     const pack::RoadNetwork &network() const;
     mutable std::unique_ptr<pack::RoadNetwork> joined;
+    // The landmarks' cages over network() and the route, after the packs change.
+    void refreshCages() {
+        cages = std::make_unique<LandmarkCages>(network());
+        cages->setRoute(route.points());
+    }
     // A layer's box (x0, y0, x1, y1) in this pack's frame: the box around its corners.
     std::array<double, 4> boundsFromLayer(const pack::Manifest &layer,
                                           const std::array<double, 4> &b) const;
