@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <vector>
 
 using namespace loamap;
@@ -90,4 +91,50 @@ TEST_F(RegionLandmarksGLTest, OneTableOfEveryPacksLandmarks) {
         EXPECT_LE(worstOverlap(b, true), std::max(worstOverlap(a, false), 0.0) + 1.0);
     }
     EXPECT_GT(crossing, 0) << "no view enhanced landmarks on both sides of the cut";
+}
+
+// A landmark's zone reaches across the cut: the other pack's blocks in it are clipped and its
+// buildings squeezed as the landmark's own pack's are (every pack holds every pack's zones).
+TEST_F(RegionLandmarksGLTest, AZoneAcrossTheCutClipsAndSqueezesTheOtherPack) {
+    tools::Headless *h = target(W, H);
+    const auto &[west, east] = test::halves();
+    ASSERT_TRUE(west && east);
+    MapOptions opts;
+    opts.labels.enabled = false;
+    opts.landmarks.cages = false;
+    opts.landmarks.maxLandmarks = 6;
+    opts.landmarks.dStartOverrideM = 300.0f; // those near the cut enlarge
+    auto two = MapRenderer::create(west, opts);
+    ASSERT_TRUE(two);
+    ASSERT_TRUE((*two)->addPack(east));
+    const auto packs = (*two)->packs();
+    (*two)->setCamera(Camera::lookAt(glm::dvec3(0.0), 1200.0, 85.0, 0.0)); // the cut is x = 0
+    h->context.bindTarget();
+    loamap::testing::inspect(**two).renderSettled(W, H);
+    int blocks = 0, buildings = 0, missed = 0;
+    for (std::uint32_t k = 0; k < 2; ++k) {
+        const pack::Manifest &mine = packs[k]->manifest(), &theirs = packs[1 - k]->manifest();
+        for (const LandmarkState &l : loamap::testing::inspect(**two).activeLandmarks(1 - k)) {
+            if (l.scale <= 1.0001f) continue;
+            const glm::vec2 c(test::carried(theirs, mine, glm::dvec2(l.centreEnu + l.offsetM)));
+            const float zone = opts.landmarks.zeta * l.scale * l.radiusM;
+            for (const pack::Feature &f : mine.features) {
+                const glm::vec2 centre(0.5f * (f.boundsM[0] + f.boundsM[2]),
+                                       0.5f * (f.boundsM[1] + f.boundsM[3]));
+                if (glm::distance(centre, c) > 0.9f * zone) continue; // well inside the zone
+                const std::array<float, 4> d = loamap::testing::inspect(**two).deformation(f.id, k);
+                if (f.kind == pack::FeatureKind::Block) {
+                    ++blocks;
+                    missed += d[3] < 0.5f;
+                } else if (f.kind == pack::FeatureKind::Building) {
+                    ++buildings;
+                    missed += d[2] >= 1.0f;
+                }
+            }
+        }
+    }
+    EXPECT_GT(blocks + buildings, 0) << "no zone reaches across the cut: the test cannot fail";
+    EXPECT_EQ(missed, 0) << "of " << blocks << " blocks and " << buildings << " buildings";
+    std::printf("across the cut: %d blocks and %d buildings in the other pack's zones\n", blocks,
+                buildings);
 }

@@ -29,8 +29,14 @@ constexpr unsigned kPackShift = 24;
 } // namespace
 
 void MapRenderer::Impl::evaluateLandmarks(const Frustum &frustum, bool advance) {
+    const auto keepOwn = [&] {
+        ownLandmarks.clear();
+        for (const LandmarkState &l : landmarks.active())
+            if (l.featureId >> kPackShift == 0) ownLandmarks.push_back(l);
+    };
     if (carriedLandmarks) { // a layer: the first pack chose (render order: it prepares first)
         landmarks.assign(*carriedLandmarks);
+        keepOwn();
         return;
     }
     // The cages know every pack's roads (refreshCages): they confine every pack's landmarks.
@@ -38,6 +44,7 @@ void MapRenderer::Impl::evaluateLandmarks(const Frustum &frustum, bool advance) 
     if (layers.empty()) {
         landmarks.evaluate(table.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
                            table.groundM, confine);
+        keepOwn();
         return;
     }
     // One table of every pack's landmarks in this pack's frame: MaxLM counts them all, and the
@@ -58,29 +65,27 @@ void MapRenderer::Impl::evaluateLandmarks(const Frustum &frustum, bool advance) 
     }
     landmarks.evaluate(joint.landmarks, options.landmarks, camera.eyeEnu, frustum, advance,
                        joint.groundM, confine);
-    // Each pack its own, carried into its frame; this pack keeps its own.
-    std::vector<LandmarkState> mine;
-    for (Layer &l : layers)
-        l.map->mImpl->carriedLandmarks.emplace();
-    for (const LandmarkState &a : landmarks.active()) {
-        const std::uint32_t slot = a.featureId >> kPackShift;
-        const auto layer = std::find_if(layers.begin(), layers.end(),
-                                        [&](const Layer &l) { return l.slot == slot; });
-        if (slot == 0 || layer == layers.end()) {
-            mine.push_back(a);
-            continue;
+    // Every pack all of them, carried into its frame: its own untagged, the first pack's
+    // tagged with the pack's slot (which no other landmark of its list carries), the others
+    // keep theirs. This pack keeps the joint list as it is (its own are untagged).
+    keepOwn();
+    for (Layer &l : layers) {
+        Impl &d = *l.map->mImpl;
+        std::vector<LandmarkState> all;
+        for (const LandmarkState &a : landmarks.active()) {
+            LandmarkState b = a;
+            const std::uint32_t slot = a.featureId >> kPackShift;
+            if (slot == l.slot) b.featureId &= (1u << kPackShift) - 1u;
+            if (slot == 0) b.featureId |= l.slot << kPackShift;
+            const glm::dvec3 c = toLayer(d.pack->manifest(), glm::dvec3(a.centreEnu, 0.0));
+            const glm::dvec3 moved =
+                toLayer(d.pack->manifest(), glm::dvec3(a.centreEnu + a.offsetM, 0.0));
+            b.centreEnu = glm::vec2(c);
+            b.offsetM = glm::vec2(moved - c);
+            all.push_back(b);
         }
-        Impl &d = *layer->map->mImpl;
-        LandmarkState b = a;
-        b.featureId &= (1u << kPackShift) - 1u;
-        const glm::dvec3 c = toLayer(d.pack->manifest(), glm::dvec3(a.centreEnu, 0.0));
-        const glm::dvec3 moved =
-            toLayer(d.pack->manifest(), glm::dvec3(a.centreEnu + a.offsetM, 0.0));
-        b.centreEnu = glm::vec2(c);
-        b.offsetM = glm::vec2(moved - c);
-        d.carriedLandmarks->push_back(b);
+        d.carriedLandmarks = std::move(all);
     }
-    landmarks.assign(std::move(mine));
 }
 
 void MapRenderer::Impl::carryCamera(Impl &d) const {

@@ -142,8 +142,12 @@ struct MapRenderer::Impl {
     // Another pack's renderer (a layer): the first pack's bend carried into this pack's frame
     // each frame (carryCamera): one bend for the frame, not one per pack's extent.
     std::optional<Bend> carriedBend;
-    // A layer: its landmarks as the first pack chose them with every pack's (in this frame).
+    // A layer: every pack's landmarks as the first pack chose them, in this frame (its own
+    // untagged, the others' ids above 24 bits: their zones clip and squeeze its blocks and
+    // buildings too, and no id of its features matches them).
     std::optional<std::vector<LandmarkState>> carriedLandmarks;
+    // This pack's own of landmarks.active() (its features' ids).
+    std::vector<LandmarkState> ownLandmarks;
     // Selects, scales and displaces the landmarks, every pack's at once (render/MapPacks.cpp).
     void evaluateLandmarks(const Frustum &frustum, bool advance);
     Bend bend() const {
@@ -241,7 +245,7 @@ struct MapRenderer::Impl {
         blocks.setLandmarks(landmarks.block(options.landmarks));
         blocks.bind();
         featureState->update(programs.featureState, features->texture(), *lensFields);
-        f.stats.activeLandmarks = std::uint32_t(landmarks.active().size());
+        f.stats.activeLandmarks = std::uint32_t(ownLandmarks.size());
         for (const loa::CityTile &t :
              loa::cityTilesInView(m, options.loa, ref, frustum, bd, f.lenses)) {
             if (cache->hasFailed(t.tile)) continue;

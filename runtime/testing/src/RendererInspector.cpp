@@ -49,6 +49,15 @@ std::array<float, 4> RendererInspector::loaRange(std::uint32_t loa) const {
     return loa::rangeOf(mMap.mImpl->pack->manifest(), mMap.mImpl->options.loa, loa);
 }
 
+std::array<float, 4> RendererInspector::deformation(std::uint32_t id, std::uint32_t pack) const {
+    const auto &layers = mMap.mImpl->layers;
+    const MapRenderer::Impl &d =
+        pack > 0 && pack <= layers.size() ? *layers[pack - 1].map->mImpl : *mMap.mImpl;
+    if (!d.deform || id >= d.features->idCount()) return {0.0f, 0.0f, 1.0f, 0.0f};
+    const float *t = d.deform->texel(id);
+    return {t[0], t[1], t[2], t[3]};
+}
+
 float RendererInspector::contribution(const std::array<float, 4> &range, float distanceM) {
     return loa::contribution(range, distanceM);
 }
@@ -56,8 +65,8 @@ float RendererInspector::contribution(const std::array<float, 4> &range, float d
 const std::vector<LandmarkState> &
 RendererInspector::activeLandmarks(std::uint32_t pack) const noexcept {
     const auto &layers = mMap.mImpl->layers;
-    if (pack > 0 && pack <= layers.size()) return layers[pack - 1].map->mImpl->landmarks.active();
-    return mMap.mImpl->landmarks.active();
+    if (pack > 0 && pack <= layers.size()) return layers[pack - 1].map->mImpl->ownLandmarks;
+    return mMap.mImpl->ownLandmarks;
 }
 
 std::vector<DrawnLabel> RendererInspector::drawnLabels() const {

@@ -66,6 +66,9 @@ class RendererInspector {
     /** The landmarks enhanced in the last frame (scale, displacement), most important first.
      *  With several packs, `pack` (its place in packs()): that pack's, in its own frame. */
     const std::vector<LandmarkState> &activeLandmarks(std::uint32_t pack = 0) const noexcept;
+    /** A feature's deformation this frame (landmarks/DeformationTexture.h): translation x, y
+     *  (m), scale, and for a block the zone that may clip it (0: none); of pack `pack`. */
+    std::array<float, 4> deformation(std::uint32_t featureId, std::uint32_t pack = 0) const;
 
     /** The labels drawn in the last rendered frame, every pack's (the first pack's first). */
     std::vector<DrawnLabel> drawnLabels() const;
