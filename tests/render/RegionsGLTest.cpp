@@ -67,6 +67,22 @@ TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
     EXPECT_GT(w.size(), 100u);
     EXPECT_GT(e.size(), 100u);
     EXPECT_EQ(w.size() + e.size(), all.size());
+    // Each box's extent is the whole input's within the box: both reach the whole city's
+    // north and south edges (the east half's buildings stop short of the south one) and meet
+    // at the cut.
+    const auto &wb = west->manifest().origin.boundsM, &eb = east->manifest().origin.boundsM,
+               &ab = whole->manifest().origin.boundsM;
+    for (const auto &[m, b] : {std::pair{&west->manifest(), wb}, std::pair{&east->manifest(), eb}})
+        for (const double y : {b[1], b[3]}) {
+            const glm::dvec2 q =
+                test::carried(*m, whole->manifest(), glm::dvec2(0.5 * (b[0] + b[2]), y));
+            EXPECT_NEAR(q.y, y == b[1] ? ab[1] : ab[3], 3.0)
+                << (m == &west->manifest() ? "west" : "east");
+        }
+    EXPECT_NEAR(test::carried(west->manifest(), whole->manifest(), glm::dvec2(wb[0], 0.0)).x, ab[0],
+                3.0);
+    EXPECT_NEAR(test::carried(east->manifest(), whole->manifest(), glm::dvec2(eb[2], 0.0)).x, ab[2],
+                3.0);
 
     MapOptions opts;
     opts.labels.enabled = false; // compared below on the scene alone
