@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 namespace loamap::prep {
 
@@ -26,6 +27,19 @@ class LocalFrame {
   private:
     struct Impl;
     std::unique_ptr<Impl> mImpl;
+};
+
+/** The lon/lat extent of some points: of those inside a box (every one without a box), and
+ *  of every one (what a cut of the input takes its extent from). */
+struct LonLatExtent {
+    glm::dvec2 lo{1e9}, hi{-1e9}, allLo{1e9}, allHi{-1e9};
+    void grow(glm::dvec2 lonLat, const std::optional<std::array<double, 4>> &boxDeg) {
+        allLo = glm::min(allLo, lonLat), allHi = glm::max(allHi, lonLat);
+        if (boxDeg && !(lonLat.x >= (*boxDeg)[0] && lonLat.x <= (*boxDeg)[2] &&
+                        lonLat.y >= (*boxDeg)[1] && lonLat.y <= (*boxDeg)[3]))
+            return;
+        lo = glm::min(lo, lonLat), hi = glm::max(hi, lonLat);
+    }
 };
 
 } // namespace loamap::prep

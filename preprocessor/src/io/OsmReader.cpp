@@ -283,27 +283,18 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
 
     // Origin: centre of the building extent (else the roads'): real extracts carry far-away
     // boundary relations (Monaco's maritime border) that would pull a bbox centre out to sea.
-    // With --bbox, the whole input's extent too (`all`): a box's pack covers what the whole
-    // input's would within the box, so neighbouring boxes' extents meet along their cut and
-    // share their outer edges (one half's buildings may stop short of the other's).
-    double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
-    double allLo[2] = {1e9, 1e9}, allHi[2] = {-1e9, -1e9};
-    auto grow = [&](glm::dvec2 ll) {
-        allLo[0] = std::min(allLo[0], ll.x), allLo[1] = std::min(allLo[1], ll.y);
-        allHi[0] = std::max(allHi[0], ll.x), allHi[1] = std::max(allHi[1], ll.y);
-        if (settings.bboxDeg && !insideBbox(*settings.bboxDeg, ll)) return;
-        lo[0] = std::min(lo[0], ll.x), lo[1] = std::min(lo[1], ll.y);
-        hi[0] = std::max(hi[0], ll.x), hi[1] = std::max(hi[1], ll.y);
-    };
+    // With --bbox, the whole input's too (neighbouring boxes' extents meet at the cut).
+    LonLatExtent ext;
+    glm::dvec2 &lo = ext.lo, &hi = ext.hi;
     for (const auto &rb : collector.buildings)
         for (const auto &p : rb.parts)
             for (const auto &ll : p.outer.lonLat)
-                grow(ll);
+                ext.grow(ll, settings.bboxDeg);
     if (lo[0] > hi[0]) {
-        allLo[0] = allLo[1] = 1e9, allHi[0] = allHi[1] = -1e9; // the roads', like the origin
+        ext = {}; // the roads', like the origin
         for (const auto &[r, line] : collector.roads)
             for (const auto &ll : line)
-                grow(ll);
+                ext.grow(ll, settings.bboxDeg);
     }
     if (lo[0] > hi[0])
         return fail(ErrorCode::BadFormat, "no buildings or roads found (inside the bbox)", path);
@@ -338,8 +329,8 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
     if (out.originLonDeg >= 180.0) out.originLonDeg -= 360.0;
     const LocalFrame frame(out.originLatDeg, out.originLonDeg);
     const bool whole = settings.bboxDeg && !unwrapped;
-    const glm::dvec2 sw = whole ? frame.toLocal(allLo[0], allLo[1]) : frame.toLocal(lo[0], lo[1]),
-                     ne = whole ? frame.toLocal(allHi[0], allHi[1]) : frame.toLocal(hi[0], hi[1]);
+    const glm::dvec2 from = whole ? ext.allLo : lo, to = whole ? ext.allHi : hi;
+    const glm::dvec2 sw = frame.toLocal(from.x, from.y), ne = frame.toLocal(to.x, to.y);
     constexpr double kMarginM = 30.0; // room for the outermost roads' buffers
     out.boundsM = {std::floor(sw.x - kMarginM), std::floor(sw.y - kMarginM),
                    std::ceil(ne.x + kMarginM), std::ceil(ne.y + kMarginM)};
