@@ -31,11 +31,11 @@
 #define LOAMAP_TEX_SHADOW 6 /* the sun's depth map (render/ShadowMap.h), always a depth texture */
 
 /* Limits. */
-#define LOAMAP_MAX_LOAS 16            /* pack::kMaxLoas */
-#define LOAMAP_MAX_LANDMARKS 64       /* landmarks enhanced at once (MaxLM upper bound) */
+#define LOAMAP_MAX_LOAS 16      /* pack::kMaxLoas */
+#define LOAMAP_MAX_LANDMARKS 64 /* landmarks enhanced at once (MaxLM upper bound) */
 /* A block's clip candidacy in its deformation texel (w): 0 none, 1 + k the one zone k that may
    clip it, LOAMAP_ANY_ZONE several (chunks/landmark_block.glsl). */
-#define LOAMAP_ANY_ZONE 65 /* LOAMAP_MAX_LANDMARKS + 1 */
+#define LOAMAP_ANY_ZONE 65            /* LOAMAP_MAX_LANDMARKS + 1 */
 #define LOAMAP_FEATURE_TEX_WIDTH 2048 /* 1 << LOAMAP_FEATURE_TEX_SHIFT */
 #define LOAMAP_FEATURE_TEX_SHIFT 11
 #define LOAMAP_MAX_LENSES 8          /* loamap::kMaxLenses */
