@@ -397,6 +397,13 @@ add_test(NAME threads_unit COMMAND ${threads_unit_bin} --gtest_filter=ParallelTe
 add_test(NAME threads_gl COMMAND ${threads_gl_bin}
          --gtest_filter=MapRenderGLTest.MemoryBudgetIsNeverExceeded:MapRenderGLTest.DecodeThreadsChangeRestartsTheDecoders:CApiLifeGLTest.ThreadRulesAsDocumented)
 add_test(NAME threads_prep COMMAND ${threads_prep_bin} --gtest_filter=RealCityTest.PackIsByteIdenticalForIdenticalInput:RealCityTest.MonacoPacksAndRoundTrips:GeneralizeTest.ArrangementFaces*:SplitTest.*)
+if(LOAMAP_SANITIZE STREQUAL "thread")
+    # ThreadSanitizer's deadlock detector follows at most 64 locks held by one thread, and Mesa's
+    # EGL holds more while it replaces a context after the earlier tests' renderers: its CHECK
+    # aborts the run. Races are still reported; lock orders are checked by the other tests.
+    set_tests_properties(threads_gl PROPERTIES ENVIRONMENT
+        "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:detect_deadlocks=0:suppressions=${CMAKE_SOURCE_DIR}/tools/sanitizers/tsan.supp")
+endif()
 set_tests_properties(threads_unit threads_prep PROPERTIES LABELS threads)
 set_tests_properties(threads_gl PROPERTIES LABELS "gl;threads" FIXTURES_REQUIRED monaco_pack)
 
