@@ -4,6 +4,7 @@
 // contributors, ODbL), whose box ends in the sea on the east and on land in the west.
 #include "RenderHarness.h"
 #include "TestPacks.h"
+#include "render/GroundPass.h"
 
 #include <loamap/MapRenderer.h>
 
@@ -79,4 +80,34 @@ TEST(GroundGLTest, BeyondTheExtentTheEdgesLandAndWaterGoOnAndFade) {
     ASSERT_GT(far.x, 0.0);
     EXPECT_LT(glm::length(at(px, far) - glm::vec3(clear)), 0.02f);
     EXPECT_GT(glm::length(glm::vec3(ground) - glm::vec3(clear)), 0.05f); // the two tell apart
+}
+
+// Several packs: the edge of the box around them takes each stretch from the pack whose box
+// lies there (or nearest it), at that box's nearest edge point. A west box with land all round
+// beside an east box that is water on its north side only, and a gap north-west of them both.
+TEST(GroundGLTest, TheJoinedEdgeTakesEachStretchFromThePackNearIt) {
+    std::vector<std::uint8_t> land(64, 0), east(64, 0);
+    for (int k = 32; k < 48; ++k) // the north side: the third quarter, east to west
+        east[std::size_t(k)] = 1;
+    const std::vector<PackEdge> packs{{{-100.0, -100.0, 0.0, 50.0}, &land},
+                                      {{0.0, -100.0, 100.0, 100.0}, &east}};
+    const std::vector<std::uint8_t> e = joinedEdge({-100.0, -100.0, 100.0, 100.0}, packs, 128);
+    ASSERT_EQ(e.size(), 128u);
+    for (int i = 0; i < 32; ++i)
+        EXPECT_EQ(e[std::size_t(i)], 0) << "south " << i;
+    for (int i = 32; i < 64; ++i)
+        EXPECT_EQ(e[std::size_t(i)], 0) << "east " << i;
+    // The north side runs east to west: the east box's water, then over the gap the nearest
+    // box's edge there (the east box's west side, then the west box's north side): land.
+    for (int i = 64; i < 80; ++i)
+        EXPECT_EQ(e[std::size_t(i)], 1) << "north, east box " << i;
+    for (int i = 80; i < 96; ++i)
+        EXPECT_EQ(e[std::size_t(i)], 0) << "north, the gap " << i;
+    for (int i = 96; i < 128; ++i)
+        EXPECT_EQ(e[std::size_t(i)], 0) << "west " << i;
+    // Without samples a pack is land all round; without packs the edge is land.
+    const std::vector<std::uint8_t> none;
+    EXPECT_EQ(joinedEdge({0.0, 0.0, 1.0, 1.0}, {{{0.0, 0.0, 1.0, 1.0}, &none}}, 8),
+              std::vector<std::uint8_t>(8, 0));
+    EXPECT_EQ(joinedEdge({0.0, 0.0, 1.0, 1.0}, {}, 4), std::vector<std::uint8_t>(4, 0));
 }

@@ -399,3 +399,51 @@ TEST_F(RegionsGLTest, OneBendForTheFrameInThePedestrianView) {
                   0.5);
     }
 }
+
+// Low over the city the land beyond the extents fills the band below the horizon. The two
+// packs draw it as the whole city's pack does, fading from the box around both extents: each
+// pack's own, fading from its own box, stepped where they crossed beyond the cut.
+TEST_F(RegionsGLTest, TheLandBeyondFadesAsTheWholeCitysAcrossTheCut) {
+    constexpr int BW = 640, BH = 480;
+    tools::Headless *h = target(BW, BH);
+    const auto &whole = test::monaco();
+    const pack::Origin &o = whole->manifest().origin;
+    const auto &[west, east] = halves();
+    ASSERT_TRUE(west && east);
+    MapOptions opts;
+    opts.labels.enabled = false;
+    opts.landmarks.enabled = false;
+    auto one = MapRenderer::create(whole, opts);
+    auto two = MapRenderer::create(west, opts);
+    ASSERT_TRUE(one && two);
+    ASSERT_TRUE((*two)->addPack(east));
+    for (const double heading : {0.0, 180.0}) {
+        std::vector<std::uint8_t> shots[2];
+        for (int k = 0; k < 2; ++k) {
+            MapRenderer &m = k == 0 ? **one : **two;
+            const Camera c =
+                at(k == 0 ? whole->manifest() : west->manifest(), o.latDeg, o.lonDeg, 1500.0);
+            m.setCamera(Camera::lookAt(c.targetEnu, 1500.0, 12.0, heading));
+            h->context.bindTarget();
+            loamap::testing::inspect(m).renderSettled(BW, BH);
+            shots[k] = h->context.readRgba();
+        }
+        // The top 40 % of the frame: the sky, the land beyond and the city's far edge. The
+        // fade is a few levels per pixel row, a step of it 10 or more summed over the channels.
+        // Each pack's own rings differ on 0.9-1.1 % of the band (3.3 % with the sea a box
+        // reaching beyond the input put on the land); the joined ring on 0.03-0.2 %.
+        int differ = 0;
+        const std::size_t band = std::size_t(BW) * std::size_t(BH) * 2 / 5;
+        for (std::size_t i = 0; i < band; ++i) {
+            const std::size_t p = 4 * i; // rows top-down
+            differ += std::abs(shots[0][p] - shots[1][p]) +
+                          std::abs(shots[0][p + 1] - shots[1][p + 1]) +
+                          std::abs(shots[0][p + 2] - shots[1][p + 2]) >
+                      9;
+        }
+        EXPECT_LT(double(differ) / double(band), 0.005) << "heading " << heading;
+        test::saveOutput("regions_two_beyond_" + std::to_string(int(heading)), {BW, BH, shots[1]});
+        test::saveOutput("regions_whole_beyond_" + std::to_string(int(heading)),
+                         {BW, BH, shots[0]});
+    }
+}

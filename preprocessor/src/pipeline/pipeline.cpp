@@ -73,12 +73,23 @@ void spansOfRank0(Spans &spans, const Split &split) {
 
 namespace {
 
-// The --bbox box grown by kCutOverlapM, its corners (SW, SE, NE, NW) in the local frame.
+// The --bbox box within the input's extent, grown by kCutOverlapM: its corners (SW, SE, NE,
+// NW) in the local frame. Where the box reaches beyond the input, the ring's side is the
+// extent's (as a pack without a box has it), so the coast's open ends meet it there; the sides
+// that cut the input stay on the box's meridian and parallel, shared with the neighbour.
 std::vector<glm::dvec2> cutRing(const SourceData &data, const std::array<double, 4> &bb) {
     const LocalFrame frame(data.originLatDeg, data.originLonDeg);
+    const auto &b = data.boundsM; // the extent within the box
+    glm::dvec2 lo(1e9), hi(-1e9);
+    for (const glm::dvec2 c : {glm::dvec2(b[0], b[1]), glm::dvec2(b[2], b[1]),
+                               glm::dvec2(b[2], b[3]), glm::dvec2(b[0], b[3])}) {
+        const glm::dvec2 g(frame.toGeodetic(glm::dvec3(c, 0.0)));
+        lo = glm::min(lo, g), hi = glm::max(hi, g);
+    }
     const double dLat = kCutOverlapM / 111132.0,
                  dLon = kCutOverlapM / (111320.0 * std::cos(glm::radians(data.originLatDeg)));
-    const double w = bb[0] - dLon, s = bb[1] - dLat, e = bb[2] + dLon, n = bb[3] + dLat;
+    const double w = std::max(bb[0], lo.x) - dLon, s = std::max(bb[1], lo.y) - dLat,
+                 e = std::min(bb[2], hi.x) + dLon, n = std::min(bb[3], hi.y) + dLat;
     return {frame.toLocal(w, s), frame.toLocal(e, s), frame.toLocal(e, n), frame.toLocal(w, n)};
 }
 

@@ -70,6 +70,43 @@ GroundGrid groundBeyond(const std::array<double, 4> &b, int rings, int segments)
     return g;
 }
 
+std::vector<std::uint8_t> joinedEdge(const std::array<double, 4> &u,
+                                     const std::vector<PackEdge> &packs, int samples) {
+    std::vector<std::uint8_t> out(std::size_t(std::max(samples, 0)), 0);
+    for (int i = 0; i < samples; ++i) {
+        // The sample's point on the joined box, a quarter of the samples per side.
+        const double t = 4.0 * (double(i) + 0.5) / samples, f = t - std::floor(t);
+        const int side = std::min(3, int(t));
+        const glm::dvec2 p = side == 0   ? glm::dvec2(u[0] + (u[2] - u[0]) * f, u[1])
+                             : side == 1 ? glm::dvec2(u[2], u[1] + (u[3] - u[1]) * f)
+                             : side == 2 ? glm::dvec2(u[2] - (u[2] - u[0]) * f, u[3])
+                                         : glm::dvec2(u[0], u[3] - (u[3] - u[1]) * f);
+        const PackEdge *best = nullptr;
+        double bestD = 1e300;
+        for (const PackEdge &e : packs) {
+            const auto &b = e.boundsM;
+            const double dx = std::max({b[0] - p.x, p.x - b[2], 0.0}),
+                         dy = std::max({b[1] - p.y, p.y - b[3], 0.0});
+            if (dx * dx + dy * dy < bestD) bestD = dx * dx + dy * dy, best = &e;
+        }
+        if (!best || !best->water || best->water->empty()) continue;
+        // Where that box's edge is nearest p: the side p lies furthest beyond (or nearest to,
+        // from within), and how far along it, counter-clockwise from (x0, y0).
+        const auto &b = best->boundsM;
+        const glm::dvec2 q(std::clamp(p.x, b[0], b[2]), std::clamp(p.y, b[1], b[3]));
+        const double sx = std::max(b[2] - b[0], 1e-3), sy = std::max(b[3] - b[1], 1e-3);
+        const double beyond[4] = {b[1] - p.y, p.x - b[2], p.y - b[3], b[0] - p.x};
+        const int s = int(std::max_element(beyond, beyond + 4) - beyond);
+        const double along = s == 0   ? (q.x - b[0]) / sx
+                             : s == 1 ? 1.0 + (q.y - b[1]) / sy
+                             : s == 2 ? 2.0 + (b[2] - q.x) / sx
+                                      : 3.0 + (b[3] - q.y) / sy;
+        const std::size_t n = best->water->size();
+        out[std::size_t(i)] = (*best->water)[std::min(n - 1, std::size_t(along / 4.0 * double(n)))];
+    }
+    return out;
+}
+
 GroundPass::GroundPass(const std::array<double, 4> &boundsM,
                        const std::vector<std::uint8_t> &edgeWater)
     : mBounds(boundsM) {

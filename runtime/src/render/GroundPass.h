@@ -65,4 +65,18 @@ class GroundPass {
     std::array<glm::vec4, kEdgeSamples / 4> mEdge{};
 };
 
+/** One pack's box and its EDGE samples (empty: land all round), in the frame of a joined box. */
+struct PackEdge {
+    std::array<double, 4> boundsM;
+    const std::vector<std::uint8_t> *water = nullptr;
+};
+
+/** The EDGE samples of the box `joined` around several packs' boxes: at each of `samples`
+ *  points counter-clockwise around it from (x0, y0), a quarter per side, the sample of the
+ *  pack whose box lies nearest the point (the first of equals), taken where that box's edge
+ *  is nearest it, as the beyond's shader takes it. */
+std::vector<std::uint8_t> joinedEdge(const std::array<double, 4> &joined,
+                                     const std::vector<PackEdge> &packs,
+                                     int samples = GroundPass::kEdgeSamples);
+
 } // namespace loamap

@@ -36,7 +36,7 @@ void MapRenderer::Impl::forgetGl() {
     blocks = gl::UniformBlocks(gl::NoCreate);
     skyVao = gl::VertexArray(gl::NoCreate);
     features->forgetGl();
-    shadowMap.reset(), deform.reset(), ground.reset(), featureState.reset();
+    shadowMap.reset(), deform.reset(), ground.reset(), joinedGround.reset(), featureState.reset();
     lenses->forgetGl();
     labels->forgetGl();
     route.forgetGl();

@@ -39,9 +39,10 @@ MapRenderer::Impl::Frame MapRenderer::Impl::beginScene(int width, int height, bo
     return f;
 }
 
-void MapRenderer::Impl::drawGround(Frame &f, GroundPass::Part part) {
-    if (!ground || !options.style.ground) return;
-    f.stats.triangles += ground->draw(
+void MapRenderer::Impl::drawGround(Frame &f, GroundPass::Part part, const GroundPass *pass) {
+    if (!pass) pass = ground.get();
+    if (!pass || !options.style.ground) return;
+    f.stats.triangles += pass->draw(
         {programs.groundInside(leftOut(options, f.bend.active(), false)), programs.ground},
         options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
         options.style.kindColours[std::size_t(pack::FeatureKind::Water)], options.style.clearColor,

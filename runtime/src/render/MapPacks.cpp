@@ -136,11 +136,22 @@ FrameStats MapRenderer::Impl::renderLayers(int width, int height) {
     for (std::size_t i = 0; i < all.size(); ++i)
         frames.push_back(all[i]->beginScene(width, height, i == 0));
     gl::continueOpaqueFrame(width, height);
-    for (const GroundPass::Part part : {GroundPass::Part::Beyond, GroundPass::Part::Inside})
-        for (std::size_t i = 0; i < all.size(); ++i) {
-            all[i]->bindViewFrame(frames[i], width, height);
-            all[i]->drawGround(frames[i], part);
-        }
+    // The land beyond as the whole region's pack draws it: one ring about the box around
+    // every extent, fading from that box (each pack's own rings, fading from its own box,
+    // would cross beyond the cut). Each pack's own only where the boxes leave gaps in it.
+    const GroundPass *beyond = joinedBeyond();
+    for (std::size_t i = 0; i < all.size() && !(beyond && joinedCovered); ++i) {
+        all[i]->bindViewFrame(frames[i], width, height);
+        all[i]->drawGround(frames[i], GroundPass::Part::Beyond);
+    }
+    if (beyond) {
+        bindViewFrame(frames[0], width, height);
+        drawGround(frames[0], GroundPass::Part::Beyond, beyond);
+    }
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        all[i]->bindViewFrame(frames[i], width, height);
+        all[i]->drawGround(frames[i], GroundPass::Part::Inside);
+    }
     for (std::size_t i = 0; i < all.size(); ++i) {
         all[i]->bindViewFrame(frames[i], width, height);
         all[i]->drawSceneBody(frames[i], width, height);
@@ -194,7 +205,7 @@ Result<std::uint32_t> MapRenderer::addPack(std::shared_ptr<const pack::PackReade
     l.map = std::move(*made);
     if (auto &cb = mImpl->cache->errorCallback()) l.map->setTileErrorCallback(cb);
     mImpl->layers.push_back(std::move(l));
-    mImpl->joined.reset();
+    mImpl->joined.reset(), mImpl->joinedGround.reset();
     mImpl->refreshCages();
     mImpl->refreshNotices();
     mImpl->carryRoute();
@@ -217,7 +228,7 @@ Result<void> MapRenderer::replacePack(std::uint32_t id,
     if (!made) return tl::unexpected(made.error());
     if (auto &cb = mImpl->cache->errorCallback()) (*made)->setTileErrorCallback(cb);
     it->map = std::move(*made); // between frames: no frame shows a mix of the two
-    mImpl->joined.reset();
+    mImpl->joined.reset(), mImpl->joinedGround.reset();
     mImpl->refreshCages();
     mImpl->refreshNotices();
     mImpl->carryRoute();
@@ -234,6 +245,7 @@ bool MapRenderer::removePack(std::uint32_t id) {
         std::optional<gl::ContextLostScope> gone; // its GL objects, without GL when lost
         if (mImpl->contextLost) gone.emplace();
         ls.erase(it);
+        mImpl->joinedGround.reset();
     }
     mImpl->joined.reset();
     mImpl->refreshCages();
@@ -313,6 +325,30 @@ std::array<double, 4> MapRenderer::Impl::boundsFromLayer(const pack::Manifest &l
         u = {std::min(u[0], p.x), std::min(u[1], p.y), std::max(u[2], p.x), std::max(u[3], p.y)};
     }
     return u;
+}
+
+const GroundPass *MapRenderer::Impl::joinedBeyond() {
+    if (!ground) return nullptr;
+    if (joinedGround) return joinedGround.get();
+    const std::array<double, 4> u = unionBounds();
+    std::vector<PackEdge> edges{{pack->manifest().origin.boundsM, &pack->manifest().edgeWater}};
+    for (const Layer &l : layers) {
+        const pack::Manifest &m = l.map->manifest();
+        edges.push_back({boundsFromLayer(m, m.origin.boundsM), &m.edgeWater});
+    }
+    // Whether the boxes fill the joined one: every cell centre of a 16 x 16 grid over it lies
+    // in one of them.
+    joinedCovered = true;
+    for (int k = 0; k < 256 && joinedCovered; ++k) {
+        const double x = u[0] + (u[2] - u[0]) * ((k % 16) + 0.5) / 16.0,
+                     y = u[1] + (u[3] - u[1]) * ((k / 16) + 0.5) / 16.0;
+        joinedCovered = std::any_of(edges.begin(), edges.end(), [&](const PackEdge &e) {
+            const auto &b = e.boundsM;
+            return x >= b[0] && x <= b[2] && y >= b[1] && y <= b[3];
+        });
+    }
+    joinedGround = std::make_unique<GroundPass>(u, joinedEdge(u, edges));
+    return joinedGround.get();
 }
 
 std::array<double, 4> MapRenderer::Impl::unionBounds() const {

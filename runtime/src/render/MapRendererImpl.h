@@ -62,6 +62,10 @@ struct MapRenderer::Impl {
     TerrainPass terrainPass;
     DrapeTexture drape;                 // stepped terrain: roads and areas from above
     std::unique_ptr<GroundPass> ground; // packs without terrain
+    // Several packs: the land beyond them all, one ring about the box around their extents
+    // (joinedBeyond() makes it after the packs change), and whether their boxes fill that box.
+    std::unique_ptr<GroundPass> joinedGround;
+    bool joinedCovered = false;
     ViewAnimation viewAnimation;
     IdPass idPass;
     std::unique_ptr<LensStack> lenses;
@@ -336,7 +340,9 @@ struct MapRenderer::Impl {
     // begun (`first`: cleared, the sky drawn) or continued.
     Frame beginScene(int width, int height, bool first);
     // The flat ground of a pack without terrain (painted first: no depth).
-    void drawGround(Frame &f, GroundPass::Part part);
+    void drawGround(Frame &f, GroundPass::Part part, const GroundPass *pass = nullptr);
+    // The land beyond every pack's extent (nullptr where the first pack has terrain).
+    const GroundPass *joinedBeyond();
     // Terrain, city and the roads at their minimum width.
     void drawSceneBody(Frame &f, int width, int height);
     // This frame's label candidates, seen through its bend; what the placement puts first
