@@ -38,6 +38,7 @@ add_library(loamap_codec STATIC
     src/codec/MeshoptDecoder.cpp
     src/codec/PackQuality.cpp
     src/codec/PrismDecoder.cpp
+    src/codec/RingSimplify.cpp
 )
 target_include_directories(loamap_codec PRIVATE src)
 target_link_libraries(loamap_codec

@@ -39,6 +39,7 @@ add_executable(loamap_gl_tests
     gl/capi_c_check.c
     render/BoxRenderGLTest.cpp
     render/ContextLossGLTest.cpp
+    render/FarVersionsGLTest.cpp
     render/FeatureRangesGLTest.cpp
     render/FramingGLTest.cpp
     render/GroundGLTest.cpp

@@ -54,6 +54,10 @@ struct LoaOptions {
     /** Each pass draws only the index ranges of the features it shows (weighed on the CPU as
      *  the vertex stage will); false draws whole tiles and lets the vertex stage cull. */
     bool featureRanges = true;
+    /** A tile far away draws its coarser version (its rings and road lines simplified within
+     *  a pixel where the tile comes nearest the eye, outlines narrower than that left out;
+     *  LOAMAP_prisms tiles shown beyond LOA0) instead of itself; false: always itself. */
+    bool farVersions = true;
     LodReference reference = LodReference::Eye;
     std::optional<glm::dvec3> focusEnu; ///< Focus: e.g. the car's GPS position (local metres)
     /** How lens edges cut (Lenses.h): whole features (default) or fragment by fragment. */

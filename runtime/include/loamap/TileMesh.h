@@ -16,6 +16,18 @@ struct TileMesh {
     std::vector<glm::vec3> normals;
     std::vector<std::uint32_t> featureIds;
     std::vector<std::uint32_t> indices;
+    /** Coarser versions of the tile for far views, after the tile's own indices, each coarser
+     *  than the one before: indices [first, first + count), its rings and lines simplified
+     *  within `toleranceM` (decodeTile with TileDecode::farVersions; empty otherwise). */
+    struct Version {
+        float toleranceM = 0.0f;
+        std::uint32_t first = 0, count = 0;
+    };
+    std::vector<Version> versions;
+    /** How many of `indices` are the tile's own (the rest: its versions). */
+    std::size_t ownIndexCount() const {
+        return versions.empty() ? indices.size() : versions.front().first;
+    }
 };
 
 } // namespace loamap

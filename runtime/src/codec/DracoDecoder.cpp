@@ -32,7 +32,8 @@ bool readAttribute(const draco::Mesh &mesh, long long uniqueId,
 
 } // namespace
 
-Result<TileMesh> decodeDraco(const GlbPrimitive &glb, const nlohmann::json &ext) {
+Result<TileMesh> decodeDraco(const GlbPrimitive &glb, const nlohmann::json &ext,
+                             const TileDecode &) { // meshes: no far versions
     auto dracoBytes = bufferViewBytes(glb, intMember(ext, "bufferView"));
     if (!dracoBytes) return fail(ErrorCode::BadFormat, "Draco " + dracoBytes.error().message);
     auto attrs = ext.find("attributes");

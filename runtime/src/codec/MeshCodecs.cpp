@@ -18,14 +18,14 @@ constexpr std::array<MeshDecoder, 2> kDecoders{{
 
 std::span<const MeshDecoder> meshDecoders() { return kDecoders; }
 
-Result<TileMesh> decodeTile(std::span<const std::uint8_t> bytes) {
+Result<TileMesh> decodeTile(std::span<const std::uint8_t> bytes, const TileDecode &how) {
     auto glb = parseGlb(bytes);
     if (!glb) return tl::unexpected(glb.error());
     const auto exts = glb->primitive->find("extensions");
     if (exts != glb->primitive->end() && exts->is_object())
         for (const MeshDecoder &d : kDecoders)
             if (auto e = exts->find(d.extension); e != exts->end() && e->is_object())
-                return d.decode(*glb, *e);
+                return d.decode(*glb, *e, how);
     if (auto used = glb->document.find("extensionsUsed");
         used != glb->document.end() && used->is_array())
         for (const auto &name : *used)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // LOAMAP_prisms (layout in Format.h): rings and heights, extruded here, in the decode workers.
 #include "MeshCodecs.h"
+#include "RingSimplify.h"
 
 #include <loamap/pack/Compress.h>
 #include <loamap/pack/EarClip.h>
@@ -21,9 +22,11 @@ constexpr std::int64_t kMaxCoordinate = std::int64_t(1) << 40; // in quanta: far
 
 class Extruder {
   public:
+    /** `simplify`: 0, or the tolerance (in quanta) the rings and lines are simplified within,
+     *  for a far version of the tile. */
     Extruder(pack::VarintReader &meta, pack::VarintReader &xs, pack::VarintReader &ys,
-             TileMesh &out)
-        : mIn(meta), mXs(xs), mYs(ys), mOut(out) {}
+             TileMesh &out, double simplify = 0.0)
+        : mIn(meta), mXs(xs), mYs(ys), mOut(out), mSimplify(simplify) {}
 
     Result<void> run(double qxy, double qz, std::uint64_t items) {
         if (!(qxy > 0.0) || !(qz > 0.0) || qxy > 1000.0 || qz > 1000.0)
@@ -153,7 +156,12 @@ class Extruder {
                 k = std::uint32_t(idx);
             }
         }
-        if (outlined) outline(v, counts, cap, top - pack::kPrismOutlineDropM);
+        if (mSimplify > 0.0 && !coarsen(ints, counts, v, cap))
+            return {}; // within the tolerance of nothing: not in the far version
+        // A far version is drawn where its tolerance is under a pixel: an outline narrower
+        // than that would be under a pixel too.
+        if (outlined && pack::kPrismOutlineWidthM > mSimplify * mQxy)
+            outline(v, counts, cap, top - pack::kPrismOutlineDropM);
         if (fuzzy && (flags & pack::kPrismCap)) { // a wood: canopy and walls (3.8.2)
             pack::WoodMesh wood;
             pack::woodCanopy(v, counts, cap, base, top, wood);
@@ -202,6 +210,32 @@ class Extruder {
         return {};
     }
 
+    // A far version's polygon: each ring simplified within the tolerance (a hole within it of
+    // nothing left out) and the cap clipped again. False when the outer ring is left with
+    // nothing; the polygon as it was where the simplified one does not clip (it crosses itself).
+    bool coarsen(std::vector<pack::IntPoint> &ints, std::vector<std::uint32_t> &counts,
+                 std::vector<glm::vec2> &v, std::vector<std::uint32_t> &cap) const {
+        std::vector<pack::IntPoint> out;
+        std::vector<std::uint32_t> outCounts;
+        std::size_t at = 0;
+        for (std::size_t r = 0; r < counts.size(); at += counts[r++]) {
+            const std::vector<pack::IntPoint> ring =
+                simplifyRing(std::span(ints).subspan(at, counts[r]), mSimplify);
+            if (ring.empty() && r == 0) return false;
+            if (ring.empty()) continue;
+            out.insert(out.end(), ring.begin(), ring.end());
+            outCounts.push_back(std::uint32_t(ring.size()));
+        }
+        if (out.size() == ints.size()) return true;
+        std::vector<std::uint32_t> outCap = pack::earClipPolygon(out, outCounts);
+        if (outCap.empty()) return true;
+        ints = std::move(out), counts = std::move(outCounts), cap = std::move(outCap);
+        v.resize(ints.size());
+        for (std::size_t k = 0; k < ints.size(); ++k)
+            v[k] = glm::vec2(float(double(ints[k][0]) * mQxy), float(double(ints[k][1]) * mQxy));
+        return true;
+    }
+
     // A road's centre line, widened here (pack::roadRibbon), with its casing when outlined.
     Result<void> road(std::uint8_t flags) {
         const double z = double(mIn.z()) * mQz;
@@ -223,9 +257,11 @@ class Extruder {
             p = glm::vec2(float(double(mX) * mQxy), float(double(mY) * mQxy));
         }
         const bool start = flags & pack::kRoadRoundStart, end = flags & pack::kRoadRoundEnd;
+        const float far = float(mSimplify * mQxy); // a far version: the line and joins coarser
+        if (far > 0.0f) line = simplifyLine(line, far);
         auto add = [&](float w, float height, std::uint32_t id) {
             pack::RibbonMesh r;
-            pack::roadRibbon(line, w, float(tolerance), start, end, r);
+            pack::roadRibbon(line, w, std::max(float(tolerance), far), start, end, r);
             const auto first = std::uint32_t(mOut.positions.size());
             for (glm::vec2 p : r.points) {
                 mOut.positions.emplace_back(p, height);
@@ -235,7 +271,7 @@ class Extruder {
             for (std::uint32_t k : r.indices)
                 mOut.indices.push_back(first + k);
         };
-        if (flags & pack::kRoadOutlined)
+        if ((flags & pack::kRoadOutlined) && pack::kPrismOutlineWidthM > far) // as prisms' above
             add(float(halfWidth) + pack::kPrismOutlineWidthM, float(z) - pack::kPrismOutlineDropM,
                 std::min(mId + 1, pack::kMaxFeatures - 1));
         add(float(halfWidth), float(z), mId);
@@ -275,6 +311,7 @@ class Extruder {
 
     pack::VarintReader &mIn, &mXs, &mYs; // structure, x deltas, y deltas
     TileMesh &mOut;
+    double mSimplify = 0.0;
     double mQxy = 1.0, mQz = 1.0;
     std::int64_t mX = 0, mY = 0, mZ = 0;
     std::uint32_t mId = 0;
@@ -282,7 +319,8 @@ class Extruder {
 
 } // namespace
 
-Result<TileMesh> decodePrisms(const GlbPrimitive &glb, const nlohmann::json &ext) {
+Result<TileMesh> decodePrisms(const GlbPrimitive &glb, const nlohmann::json &ext,
+                              const TileDecode &how) {
     auto bytes = bufferViewBytes(glb, intMember(ext, "bufferView"));
     if (!bytes) return fail(ErrorCode::BadFormat, "prisms " + bytes.error().message);
     std::uint32_t magic = 0, size = 0;
@@ -294,10 +332,10 @@ Result<TileMesh> decodePrisms(const GlbPrimitive &glb, const nlohmann::json &ext
         return fail(ErrorCode::BadFormat, "prism stream is implausibly large");
     auto plain = pack::decompressBytes(bytes->subspan(8), size);
     if (!plain) return fail(ErrorCode::BadFormat, "prism stream: " + plain.error().message);
-    return decodePrismStream(*plain);
+    return decodePrismStream(*plain, how);
 }
 
-Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> plain) {
+Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> plain, const TileDecode &how) {
     pack::VarintReader head(plain);
     const double qxy = double(head.v()) * 1e-6, qz = double(head.v()) * 1e-6;
     const std::uint64_t items = head.v(), metaBytes = head.v(), xBytes = head.v();
@@ -310,6 +348,27 @@ Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> plain) {
     TileMesh out;
     if (auto r = Extruder(meta, xs, ys, out).run(qxy, qz, items); !r)
         return tl::unexpected(r.error());
+    if (!how.farVersions) return out;
+    // The far versions, from the same (now checked) bytes: each appended where it saves a
+    // fifth of the triangles of the version before.
+    std::size_t last = out.indices.size();
+    for (const double quanta : {4.0, 16.0}) {
+        pack::VarintReader m2(plain.subspan(at, metaBytes));
+        pack::VarintReader x2(plain.subspan(at + metaBytes, xBytes));
+        pack::VarintReader y2(plain.subspan(at + metaBytes + xBytes));
+        TileMesh far;
+        if (!Extruder(m2, x2, y2, far, quanta).run(qxy, qz, items)) break;
+        if (double(far.indices.size()) > 0.8 * double(last)) continue;
+        const auto base = std::uint32_t(out.positions.size());
+        const auto first = std::uint32_t(out.indices.size());
+        out.positions.insert(out.positions.end(), far.positions.begin(), far.positions.end());
+        out.normals.insert(out.normals.end(), far.normals.begin(), far.normals.end());
+        out.featureIds.insert(out.featureIds.end(), far.featureIds.begin(), far.featureIds.end());
+        for (std::uint32_t k : far.indices)
+            out.indices.push_back(base + k);
+        out.versions.push_back({float(quanta * qxy), first, std::uint32_t(far.indices.size())});
+        last = far.indices.size();
+    }
     return out;
 }
 

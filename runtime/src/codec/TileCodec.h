@@ -18,9 +18,15 @@ namespace loamap {
  * BadFormat error, never a crash.
  * Thread rules: safe to call concurrently (no GL).
  */
-Result<TileMesh> decodeTile(std::span<const std::uint8_t> glb);
+struct TileDecode {
+    /** Also the coarser versions far views draw (TileMesh::versions): LOAMAP_prisms tiles only,
+     *  at 4 and 16 times the tile's plan quantum (its finest detail), each kept where it has
+     *  at most 80 % of the triangles of the version before. */
+    bool farVersions = false;
+};
+Result<TileMesh> decodeTile(std::span<const std::uint8_t> glb, const TileDecode &how = {});
 
 /** The decompressed LOAMAP_prisms stream alone (Format.h), for tests and the fuzz target. */
-Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> plain);
+Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> plain, const TileDecode &how = {});
 
 } // namespace loamap

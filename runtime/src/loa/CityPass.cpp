@@ -13,9 +13,12 @@ namespace loamap {
 namespace {
 
 void drawWhole(const CityDraw &v, FrameStats &st) {
-    gl::drawTriangles(v.gpu->mesh.vao, v.gpu->mesh.indexCount);
+    const IndexRange &r = v.version->range;
+    v.gpu->mesh.vao.bind();
+    gl::drawBoundRange(GLsizei(r.count), std::size_t(r.first));
+    gl::unbindVertexArray();
     st.drawCalls++;
-    st.triangles += std::uint64_t(v.gpu->mesh.indexCount / 3);
+    st.triangles += std::uint64_t(r.count / 3);
 }
 
 // A tile and, when its features are weighed, the ranges of the pass drawing it.
@@ -124,8 +127,8 @@ std::vector<SplitDraw> splitByCut(const std::vector<CityDraw> &tiles, const pack
     };
     const auto clips = [&](const CityDraw &t) {
         if (in.floorBlocks.empty()) return false;
-        if (t.gpu->runs.empty()) return true;
-        for (const FeatureRun &r : t.gpu->runs)
+        if (t.version->runs.empty()) return true;
+        for (const FeatureRun &r : t.version->runs)
             if (candidate(r.feature)) return true;
         return false;
     };
@@ -139,18 +142,18 @@ std::vector<SplitDraw> splitByCut(const std::vector<CityDraw> &tiles, const pack
     for (const CityDraw &t : tiles) {
         const bool lensed = loa::tileMeetsRegions(m.tiles[t.tile].boundsM, w.lenses);
         const bool ranged =
-            w.features && o.featureRanges && !t.gpu->runs.empty() && (!lensed || w.lensWeights);
+            w.features && o.featureRanges && !t.version->runs.empty() && (!lensed || w.lensWeights);
         const bool lensCut = lensed && o.lensCut == LensCut::Fragment;
         if (!ranged) {
             out.push_back({&t, lensCut || clips(t) ? 1 : 0, nullptr});
             continue;
         }
         if (lensCut || !clips(t)) {
-            weigh(t, t.gpu->runs, lensCut ? 1 : 0, alphaOf);
+            weigh(t, t.version->runs, lensCut ? 1 : 0, alphaOf);
             continue;
         }
         // Runs in their order, grouped by program: the tile draws in the order it would whole.
-        const std::span<const FeatureRun> runs = t.gpu->runs;
+        const std::span<const FeatureRun> runs = t.version->runs;
         for (std::size_t i = 0; i < runs.size();) {
             const bool cut = candidate(runs[i].feature);
             std::size_t j = i + 1;
@@ -204,7 +207,7 @@ void drawCity(const CityPrograms &p, std::vector<CityDraw> tiles, const pack::Ma
         for (std::size_t i = 0; i < tiles.size(); ++i) {
             const CityDraw &t = tiles[i];
             if (t.lastLoa < 1) continue; // buildings only
-            for (const FeatureRun &r : t.gpu->runs) {
+            for (const FeatureRun &r : t.version->runs) {
                 if (!std::binary_search(in.floorBlocks.begin(), in.floorBlocks.end(), r.feature))
                     continue;
                 auto &v = floorRanges[i];
@@ -214,8 +217,8 @@ void drawCity(const CityPrograms &p, std::vector<CityDraw> tiles, const pack::Ma
                     v.push_back(r.range);
             }
             // A tile without runs is drawn whole; one whose runs hold no such block not at all.
-            if (t.gpu->runs.empty() || !floorRanges[i].empty())
-                floors.push_back({&t, t.gpu->runs.empty() ? nullptr : &floorRanges[i]});
+            if (t.version->runs.empty() || !floorRanges[i].empty())
+                floors.push_back({&t, t.version->runs.empty() ? nullptr : &floorRanges[i]});
         }
         // Without a discard (no lens cuts per fragment) the roofs hide the floors early.
         const gl::Program &floor = p.floor ? *p.floor : p.cut;

@@ -21,6 +21,7 @@ struct CityDraw {
     std::uint32_t loa, lastLoa; ///< the tile's LOA span
     double nearM, farM;
     const GpuTile *gpu;
+    const TileVersion *version; ///< of gpu: what this frame draws of it
 };
 
 /** The textures and style every city program reads. */

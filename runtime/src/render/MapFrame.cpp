@@ -39,6 +39,25 @@ MapRenderer::Impl::Frame MapRenderer::Impl::beginScene(int width, int height, bo
     return f;
 }
 
+void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height) {
+    const pack::Manifest &m = pack->manifest();
+    // A tile draws the coarsest of its versions that strays at most a pixel where it comes
+    // nearest the eye.
+    const double pixelPerM = 2.0 * std::tan(glm::radians(camera.fovYDeg) / 2.0) / height;
+    for (const loa::CityTile &t :
+         loa::cityTilesInView(m, options.loa, reference(), frustum, f.bend, f.lenses)) {
+        if (cache->hasFailed(t.tile)) continue;
+        ++f.stats.tilesNeeded;
+        const GpuTile *g = cache->request(t.tile, frame);
+        if (!g) continue;
+        const auto &b = m.tiles[t.tile].boundsM;
+        const glm::dvec3 lo(b[0], b[1], b[2]), hi(b[3], b[4], b[5]);
+        const double eyeM = glm::distance(camera.eyeEnu, glm::clamp(camera.eyeEnu, lo, hi));
+        f.city.push_back({t.tile, m.tiles[t.tile].loa, m.tiles[t.tile].lastLoa, t.nearM, t.farM, g,
+                          &g->version(options.loa.farVersions ? eyeM * pixelPerM : 0.0)});
+    }
+}
+
 void MapRenderer::Impl::drawGround(Frame &f, GroundPass::Part part, const GroundPass *pass) {
     if (!pass) pass = ground.get();
     if (!pass || !options.style.ground) return;

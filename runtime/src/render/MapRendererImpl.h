@@ -250,14 +250,7 @@ struct MapRenderer::Impl {
         blocks.bind();
         featureState->update(programs.featureState, features->texture(), *lensFields);
         f.stats.activeLandmarks = std::uint32_t(ownLandmarks.size());
-        for (const loa::CityTile &t :
-             loa::cityTilesInView(m, options.loa, ref, frustum, bd, f.lenses)) {
-            if (cache->hasFailed(t.tile)) continue;
-            ++f.stats.tilesNeeded;
-            if (const GpuTile *g = cache->request(t.tile, frame))
-                f.city.push_back(
-                    {t.tile, m.tiles[t.tile].loa, m.tiles[t.tile].lastLoa, t.nearM, t.farM, g});
-        }
+        gatherCity(f, frustum, height);
         if (!terrainLod->empty()) {
             const TerrainLod::View view{
                 camera.eyeEnu, camera.fovYDeg, height, options.terrain.pixelError, &frustum, &bd};
@@ -339,6 +332,8 @@ struct MapRenderer::Impl {
     // The passes before the frame's (drape, sun's map), the view's blocks bound; the frame
     // begun (`first`: cleared, the sky drawn) or continued.
     Frame beginScene(int width, int height, bool first);
+    // The city tiles in view into f.city, each with the version it draws (render/MapFrame.cpp).
+    void gatherCity(Frame &f, const Frustum &frustum, int height);
     // The flat ground of a pack without terrain (painted first: no depth).
     void drawGround(Frame &f, GroundPass::Part part, const GroundPass *pass = nullptr);
     // The land beyond every pack's extent (nullptr where the first pack has terrain).

@@ -22,7 +22,10 @@ Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index,
     auto blob =
         pack.streamed() ? Result<std::span<const std::uint8_t>>(bytes) : pack.tileBlob(index);
     if (!blob) return tl::unexpected(blob.error());
-    auto mesh = decodeTile(*blob);
+    const pack::TileEntry &entry = pack.manifest().tiles[index];
+    const bool city = entry.loa != pack::kTerrainLoa;
+    // Tiles shown beyond LOA0's range get the coarser versions far views draw.
+    auto mesh = decodeTile(*blob, {.farVersions = city && entry.lastLoa >= 1});
     if (!mesh) {
         Error e = mesh.error();
         e.message = "tile " + std::to_string(index) + ": " + e.message;
@@ -38,11 +41,19 @@ Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index,
         v.normal[3] = 0;
         v.featureId = mesh->featureIds[i];
     }
+    t.versions.push_back({0.0f, {0, std::uint32_t(mesh->ownIndexCount())}, {}});
     t.indices = std::move(mesh->indices);
-    if (pack.manifest().tiles[index].loa != pack::kTerrainLoa)
-        t.runs = featureRuns(t.indices, [&](std::uint32_t v) {
-            return v < t.vertices.size() ? t.vertices[v].featureId : 0xFFFFFFFFu;
-        });
+    for (const TileMesh::Version &v : mesh->versions)
+        t.versions.push_back({v.toleranceM, {v.first, v.count}, {}});
+    if (city)
+        for (TileVersion &v : t.versions) {
+            v.runs = featureRuns(
+                std::span(t.indices).subspan(v.range.first, v.range.count), [&](std::uint32_t k) {
+                    return k < t.vertices.size() ? t.vertices[k].featureId : 0xFFFFFFFFu;
+                });
+            for (FeatureRun &r : v.runs)
+                r.range.first += v.range.first;
+        }
     return t;
 }
 
@@ -277,7 +288,7 @@ void TileCache::uploadPending(std::uint64_t frame, int maxUploads) {
             {gl::kAttrFeature, 1, GL_UNSIGNED_INT, offsetof(TileVertex, featureId),
              gl::VertexRead::Integer}};
         gpu->mesh.upload(result->vertices, layout, result->indices);
-        gpu->runs = std::move(result->runs);
+        gpu->versions = std::move(result->versions);
         if (mPack->manifest().tiles[tile].loa == pack::kTerrainLoa) {
             for (const TileVertex &v : result->vertices) {
                 gpu->cpuPositions.emplace_back(v.position[0], v.position[1], v.position[2]);

@@ -31,20 +31,39 @@ struct TileVertex {
 };
 static_assert(sizeof(TileVertex) == 20);
 
+/** One version of a city tile in its index buffer: the tile itself, or a coarser one that far
+ *  views draw instead (TileMesh::versions). */
+struct TileVersion {
+    float toleranceM = 0.0f; ///< how far its outlines may stray from the tile's (0: the tile)
+    IndexRange range;
+    std::vector<FeatureRun> runs; ///< per-feature index ranges (empty: draw the range whole)
+};
+
 /** A tile decoded on a worker, ready to upload. */
 struct DecodedTile {
     std::vector<TileVertex> vertices;
     std::vector<std::uint32_t> indices;
-    std::vector<FeatureRun> runs; ///< empty: draw the tile whole
+    std::vector<TileVersion> versions; ///< [0] the tile, then coarser ones
     std::size_t bytes() const {
+        std::size_t runs = 0;
+        for (const TileVersion &v : versions)
+            runs += v.runs.size();
         return vertices.size() * sizeof(TileVertex) + indices.size() * 4 +
-               runs.size() * sizeof(FeatureRun);
+               runs * sizeof(FeatureRun);
     }
 };
 
 struct GpuTile {
     gl::Mesh mesh;
-    std::vector<FeatureRun> runs; ///< per-feature index ranges (empty: draw it whole)
+    /** [0] the tile (all its indices without far versions), then ever coarser versions. */
+    std::vector<TileVersion> versions;
+    /** The coarsest version that strays at most `maxErrorM` from the tile (the tile at least). */
+    const TileVersion &version(double maxErrorM) const {
+        std::size_t k = 0;
+        while (k + 1 < versions.size() && versions[k + 1].toleranceM <= maxErrorM)
+            ++k;
+        return versions[k];
+    }
     std::size_t bytes = 0;
     // Terrain tiles keep their mesh on the CPU for the step tessellation.
     std::vector<glm::vec3> cpuPositions;
