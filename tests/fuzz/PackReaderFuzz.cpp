@@ -16,10 +16,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         loamap::pack::PackReader::fromBytes(std::vector<std::uint8_t>(data, data + size), "fuzz");
     if (reader) {
         for (std::size_t t = 0; t < reader->manifest().tiles.size(); ++t)
-            if (auto blob = reader->tileBlob(t)) (void)loamap::decodeTile(*blob);
+            if (auto blob = reader->tileBlob(t))
+                (void)loamap::decodeTile(*blob, {.farVersions = true});
     }
     (void)loamap::decodeTile({data, size});
-    (void)loamap::decodePrismStream({data, size}); // the compact geometry behind the inflate
+    // The compact geometry behind the inflate, with the far versions made from it.
+    (void)loamap::decodePrismStream({data, size}, {.farVersions = true});
 
     return 0;
 }

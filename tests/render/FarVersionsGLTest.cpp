@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Far versions of a city tile (codec/PrismDecoder.cpp, scene/TileCache.h): the rings and road
-// lines of a LOAMAP_prisms tile simplified within 4 and 16 plan quanta, drawn instead of the tile
-// where that tolerance is under a pixel at the tile's nearest point. Real data: the sample
+// lines of a LOAMAP_prisms tile simplified within 2, 4 and 16 plan quanta, drawn instead of the
+// tile where that tolerance is under a pixel at the tile's nearest point. Real data: the sample
 // (Monaco, © OpenStreetMap contributors, ODbL); and the Douglas-Peucker steps on shapes whose
 // answer is known.
 #include "RenderHarness.h"
@@ -62,7 +62,7 @@ TEST(FarVersionsTest, ATileDrawsTheCoarsestVersionWithinTheError) {
 // Every tile of the sample shown beyond LOA0: its versions are each coarser than the last, each
 // feature of a version stays within the tolerance of its outline in the tile, none appears that
 // the tile lacks, a feature larger than a few tolerances is never lost, and the casings (under
-// a pixel wherever a version is drawn) are left out.
+// a pixel wherever a version is drawn, once the tolerance is wider than they are) are left out.
 TEST(FarVersionsTest, EachVersionIsCoarserAndStaysWithinItsTolerance) {
     const auto &pack = test::monaco();
     const pack::Manifest &m = pack->manifest();
@@ -125,9 +125,11 @@ TEST(FarVersionsTest, EachVersionIsCoarserAndStaysWithinItsTolerance) {
                     << "feature " << id;
                 const pack::Feature *f = pack::findFeature(m, id);
                 ASSERT_TRUE(f);
-                EXPECT_FALSE(f->kind == pack::FeatureKind::Road &&
-                             f->styleClass >= pack::kRoadOutlineStyle)
-                    << "casing " << id;
+                if (v.toleranceM > pack::kPrismOutlineWidthM) { // wider than a casing
+                    EXPECT_FALSE(f->kind == pack::FeatureKind::Road &&
+                                 f->styleClass >= pack::kRoadOutlineStyle)
+                        << "casing " << id;
+                }
             }
             // Nothing lost that is wider than a few tolerances: its area over its longer side
             // (a strip's width) more than 4 of them.
@@ -156,7 +158,7 @@ TEST_F(FarVersionsGLTest, FarViewsDrawFewerTrianglesAndTheSamePicture) {
     tools::Headless *h = target(W, H);
     auto map = MapRenderer::create(test::monaco());
     ASSERT_TRUE(map);
-    for (const double distance : {250.0, 3000.0}) {
+    for (const double distance : {150.0, 3000.0}) {
         SCOPED_TRACE(distance);
         std::vector<std::uint8_t> shots[2];
         FrameStats stats[2];

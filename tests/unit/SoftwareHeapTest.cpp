@@ -11,6 +11,7 @@
 #include <vector>
 
 #if defined(__GLIBC__)
+#include <malloc.h>
 #include <sys/resource.h>
 #endif
 
@@ -55,6 +56,9 @@ TEST(SoftwareHeapTest, OnGlibcTheNextFrameFaultsNoPageIn) {
     GTEST_SKIP() << "a sanitizer's allocator stands in for glibc's heap";
 #endif
     long trimmed = 0, kept = 0;
+    // glibc's default threshold (128 KiB), whatever an earlier test in this process set (one
+    // that made an EGL context on llvmpipe raised it).
+    ASSERT_EQ(mallopt(M_TRIM_THRESHOLD, 128 * 1024), 1);
     for (int i = 0; i < 3; ++i) // glibc's own threshold: the top of the heap handed back
         trimmed = faultsOfAFrame();
     ASSERT_TRUE(keepHeapForSoftwareGl("llvmpipe (LLVM 15.0.6, 256 bits)"));

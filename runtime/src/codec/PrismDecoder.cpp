@@ -20,13 +20,18 @@ namespace {
 
 constexpr std::int64_t kMaxCoordinate = std::int64_t(1) << 40; // in quanta: far beyond a city
 
+// One pass over the items: the tile's own mesh and, when asked, its far versions (`far`: each
+// with its tolerance in quanta, ascending), each item's rings and lines simplified within it.
+struct FarMesh {
+    double quanta = 0.0;
+    TileMesh mesh;
+};
+
 class Extruder {
   public:
-    /** `simplify`: 0, or the tolerance (in quanta) the rings and lines are simplified within,
-     *  for a far version of the tile. */
     Extruder(pack::VarintReader &meta, pack::VarintReader &xs, pack::VarintReader &ys,
-             TileMesh &out, double simplify = 0.0)
-        : mIn(meta), mXs(xs), mYs(ys), mOut(out), mSimplify(simplify) {}
+             TileMesh &out, std::vector<FarMesh> &far)
+        : mIn(meta), mXs(xs), mYs(ys), mOut(out), mFar(far) {}
 
     Result<void> run(double qxy, double qz, std::uint64_t items) {
         if (!(qxy > 0.0) || !(qz > 0.0) || qxy > 1000.0 || qz > 1000.0)
@@ -54,6 +59,9 @@ class Extruder {
                 return bad("prism tile ends inside an item");
             if (mOut.positions.size() > pack::kMaxTileVertices)
                 return bad("prism tile decodes to too many vertices");
+            for (const FarMesh &f : mFar) // never more than the tile's own, whatever the bytes
+                if (f.mesh.positions.size() > pack::kMaxTileVertices)
+                    return bad("prism tile decodes to too many vertices");
         }
         if (mIn.remaining() != 0 || mXs.remaining() != 0 || mYs.remaining() != 0)
             return bad("prism tile has trailing bytes");
@@ -72,24 +80,33 @@ class Extruder {
         return c > -kMaxCoordinate && c < kMaxCoordinate;
     }
 
-    std::uint32_t vertex(glm::vec3 p, glm::vec3 n) {
-        mOut.positions.push_back(p);
-        mOut.normals.push_back(n);
-        mOut.featureIds.push_back(mId);
-        return std::uint32_t(mOut.positions.size() - 1);
+    std::uint32_t vertex(TileMesh &out, glm::vec3 p, glm::vec3 n) const {
+        out.positions.push_back(p);
+        out.normals.push_back(n);
+        out.featureIds.push_back(mId);
+        return std::uint32_t(out.positions.size() - 1);
     }
+
+    // A polygon: its rings as consecutive runs of points (outer, then holes), in quanta and in
+    // metres, and its cap's triangles.
+    struct Polygon {
+        std::vector<pack::IntPoint> ints;
+        std::vector<std::uint32_t> counts;
+        std::vector<glm::vec2> v;
+        std::vector<std::uint32_t> cap;
+    };
 
     // The outline (casing) of a flat part, feature id + 1: each ring offset outward (right of
     // its edges: outside for counter-clockwise outers and clockwise holes), mitred.
-    void outline(const std::vector<glm::vec2> &v, const std::vector<std::uint32_t> &counts,
-                 const std::vector<std::uint32_t> &cap, float z) {
-        const auto first = std::uint32_t(mOut.positions.size());
+    void outline(TileMesh &out, const Polygon &g, float z) const {
+        const auto first = std::uint32_t(out.positions.size());
         auto right = [](glm::vec2 d) {
             const float len = std::sqrt(d.x * d.x + d.y * d.y);
             return len > 0.0f ? glm::vec2(d.y, -d.x) / len : glm::vec2(0.0f);
         };
+        const std::vector<glm::vec2> &v = g.v;
         std::size_t at = 0;
-        for (std::uint32_t n : counts) {
+        for (std::uint32_t n : g.counts) {
             for (std::uint32_t i = 0; i < n; ++i) {
                 // The nearest distinct neighbours (quantized rings may repeat a point).
                 const glm::vec2 p = v[at + i];
@@ -102,14 +119,15 @@ class Extruder {
                 const glm::vec2 m = n1 + n2;
                 const float along = glm::dot(m, n1);
                 const glm::vec2 miter = along > 0.25f ? m / along : n1; // at most ~2.8 widths
-                vertex(glm::vec3(p + pack::kPrismOutlineWidthM * miter, z), glm::vec3(0, 0, 1));
+                vertex(out, glm::vec3(p + pack::kPrismOutlineWidthM * miter, z),
+                       glm::vec3(0, 0, 1));
             }
             at += n;
         }
-        for (std::size_t k = first; k < mOut.featureIds.size(); ++k)
-            mOut.featureIds[k] = std::min(mId + 1, pack::kMaxFeatures - 1);
-        for (std::uint32_t k : cap)
-            mOut.indices.push_back(first + k);
+        for (std::size_t k = first; k < out.featureIds.size(); ++k)
+            out.featureIds[k] = std::min(mId + 1, pack::kMaxFeatures - 1);
+        for (std::uint32_t k : g.cap)
+            out.indices.push_back(first + k);
     }
 
     Result<void> prism(std::uint8_t flags, bool outlined) {
@@ -118,9 +136,10 @@ class Extruder {
         const std::uint64_t rings = mIn.v();
         if (mIn.failed() || rings == 0 || rings > mIn.remaining())
             return bad("prism item ring count is invalid");
-        std::vector<std::uint32_t> counts(rings);
+        Polygon g;
+        g.counts.resize(rings);
         std::uint64_t total = 0;
-        for (auto &c : counts) {
+        for (auto &c : g.counts) {
             const std::uint64_t n = mIn.v();
             if (n < 3 || n > mXs.remaining()) return bad("prism ring vertex count is invalid");
             c = std::uint32_t(n);
@@ -128,111 +147,119 @@ class Extruder {
         }
         if (total > mXs.remaining() || total > mYs.remaining()) // a byte per coordinate at least
             return bad("prism item claims more vertices than its bytes");
-        std::vector<glm::vec2> v(total);
-        std::vector<pack::IntPoint> ints(total);
+        g.v.resize(total);
+        g.ints.resize(total);
         for (std::size_t k = 0; k < total; ++k) {
             if (!step(mXs, mX) || !step(mYs, mY)) return bad("prism vertex out of range");
-            ints[k] = {mX, mY};
-            v[k] = glm::vec2(float(double(mX) * mQxy), float(double(mY) * mQxy));
+            g.ints[k] = {mX, mY};
+            g.v[k] = glm::vec2(float(double(mX) * mQxy), float(double(mY) * mQxy));
         }
-        const bool fuzzy = flags & pack::kPrismFuzzy;
-        auto topZ = [&](glm::vec2 p) {
-            return fuzzy ? base + (top - base) * (0.8f + 0.4f * pack::prismNoise(p.x, p.y)) : top;
-        };
-        std::vector<std::uint32_t> cap;
         if (flags & pack::kPrismEars) {
             // Checked by the writer; a forged ring that does not clip gets no cap.
-            cap = pack::earClipPolygon(ints, counts);
+            g.cap = pack::earClipPolygon(g.ints, g.counts);
         } else if (flags & pack::kPrismFan) {
-            for (std::uint32_t i = 1; i + 1 < counts[0]; ++i)
-                cap.insert(cap.end(), {0u, i, i + 1});
+            for (std::uint32_t i = 1; i + 1 < g.counts[0]; ++i)
+                g.cap.insert(g.cap.end(), {0u, i, i + 1});
         } else {
             const std::uint64_t t = mIn.v();
             if (t > mIn.remaining() / 3) return bad("prism cap claims more triangles than bytes");
-            cap.resize(t * 3);
-            for (auto &k : cap) {
+            g.cap.resize(t * 3);
+            for (auto &k : g.cap) {
                 const std::uint64_t idx = mIn.v();
                 if (idx >= total) return bad("prism cap index out of range");
                 k = std::uint32_t(idx);
             }
         }
-        if (mSimplify > 0.0 && !coarsen(ints, counts, v, cap))
-            return {}; // within the tolerance of nothing: not in the far version
-        // A far version is drawn where its tolerance is under a pixel: an outline narrower
-        // than that would be under a pixel too.
-        if (outlined && pack::kPrismOutlineWidthM > mSimplify * mQxy)
-            outline(v, counts, cap, top - pack::kPrismOutlineDropM);
+        extrude(mOut, flags, outlined, base, top, g);
+        for (FarMesh &f : mFar) {
+            Polygon c = g;
+            if (!coarsen(c, f.quanta)) break; // within the tolerance of nothing
+            // A far version is drawn where its tolerance is under a pixel: an outline
+            // narrower than that would be under a pixel too.
+            extrude(f.mesh, flags, outlined && pack::kPrismOutlineWidthM > f.quanta * mQxy, base,
+                    top, c);
+        }
+        return {};
+    }
+
+    // The polygon's surfaces into `out`: outline, wood canopy or cap, bottom, walls.
+    void extrude(TileMesh &out, std::uint8_t flags, bool outlined, float base, float top,
+                 const Polygon &g) const {
+        const bool fuzzy = flags & pack::kPrismFuzzy;
+        auto topZ = [&](glm::vec2 p) {
+            return fuzzy ? base + (top - base) * (0.8f + 0.4f * pack::prismNoise(p.x, p.y)) : top;
+        };
+        const std::vector<glm::vec2> &v = g.v;
+        if (outlined) outline(out, g, top - pack::kPrismOutlineDropM);
         if (fuzzy && (flags & pack::kPrismCap)) { // a wood: canopy and walls (3.8.2)
             pack::WoodMesh wood;
-            pack::woodCanopy(v, counts, cap, base, top, wood);
-            const auto first = std::uint32_t(mOut.positions.size());
-            mOut.positions.insert(mOut.positions.end(), wood.positions.begin(),
-                                  wood.positions.end());
-            mOut.normals.insert(mOut.normals.end(), wood.normals.begin(), wood.normals.end());
-            mOut.featureIds.resize(mOut.positions.size(), mId);
+            pack::woodCanopy(v, g.counts, g.cap, base, top, wood);
+            const auto first = std::uint32_t(out.positions.size());
+            out.positions.insert(out.positions.end(), wood.positions.begin(), wood.positions.end());
+            out.normals.insert(out.normals.end(), wood.normals.begin(), wood.normals.end());
+            out.featureIds.resize(out.positions.size(), mId);
             for (std::uint32_t k : wood.indices)
-                mOut.indices.push_back(first + k);
-            return {};
+                out.indices.push_back(first + k);
+            return;
         }
         if (flags & pack::kPrismCap) {
-            const auto first = std::uint32_t(mOut.positions.size());
+            const auto first = std::uint32_t(out.positions.size());
             for (glm::vec2 p : v)
-                vertex(glm::vec3(p, topZ(p)), glm::vec3(0, 0, 1));
-            for (std::uint32_t k : cap)
-                mOut.indices.push_back(first + k);
+                vertex(out, glm::vec3(p, topZ(p)), glm::vec3(0, 0, 1));
+            for (std::uint32_t k : g.cap)
+                out.indices.push_back(first + k);
         }
         if (flags & pack::kPrismBottom) {
-            const auto first = std::uint32_t(mOut.positions.size());
+            const auto first = std::uint32_t(out.positions.size());
             for (glm::vec2 p : v)
-                vertex(glm::vec3(p, base), glm::vec3(0, 0, -1));
-            for (std::size_t t = 0; t + 2 < cap.size(); t += 3)
-                mOut.indices.insert(mOut.indices.end(),
-                                    {first + cap[t], first + cap[t + 2], first + cap[t + 1]});
+                vertex(out, glm::vec3(p, base), glm::vec3(0, 0, -1));
+            for (std::size_t t = 0; t + 2 < g.cap.size(); t += 3)
+                out.indices.insert(out.indices.end(),
+                                   {first + g.cap[t], first + g.cap[t + 2], first + g.cap[t + 1]});
         }
         if (flags & pack::kPrismWalls) {
             std::size_t at = 0;
-            for (std::uint32_t n : counts) {
+            for (std::uint32_t n : g.counts) {
                 for (std::uint32_t i = 0; i < n; ++i) {
                     const glm::vec2 p = v[at + i], q = v[at + (i + 1) % n];
                     const glm::vec2 d = q - p;
                     const float len = std::sqrt(d.x * d.x + d.y * d.y);
                     if (len < 1e-6f) continue;
                     const glm::vec3 normal(d.y / len, -d.x / len, 0.0f);
-                    const std::uint32_t a = vertex(glm::vec3(p, base), normal);
-                    vertex(glm::vec3(q, base), normal);
-                    vertex(glm::vec3(q, topZ(q)), normal);
-                    vertex(glm::vec3(p, topZ(p)), normal);
-                    mOut.indices.insert(mOut.indices.end(), {a, a + 1, a + 2, a, a + 2, a + 3});
+                    const std::uint32_t a = vertex(out, glm::vec3(p, base), normal);
+                    vertex(out, glm::vec3(q, base), normal);
+                    vertex(out, glm::vec3(q, topZ(q)), normal);
+                    vertex(out, glm::vec3(p, topZ(p)), normal);
+                    out.indices.insert(out.indices.end(), {a, a + 1, a + 2, a, a + 2, a + 3});
                 }
                 at += n;
             }
         }
-        return {};
     }
 
-    // A far version's polygon: each ring simplified within the tolerance (a hole within it of
-    // nothing left out) and the cap clipped again. False when the outer ring is left with
-    // nothing; the polygon as it was where the simplified one does not clip (it crosses itself).
-    bool coarsen(std::vector<pack::IntPoint> &ints, std::vector<std::uint32_t> &counts,
-                 std::vector<glm::vec2> &v, std::vector<std::uint32_t> &cap) const {
-        std::vector<pack::IntPoint> out;
-        std::vector<std::uint32_t> outCounts;
+    // The polygon simplified within `quanta`: each ring Douglas-Peucker-simplified (a hole
+    // within it of nothing left out) and the cap clipped again. False when the outer ring is
+    // left with nothing; the polygon as it was where the simplified one does not clip (it
+    // crosses itself).
+    bool coarsen(Polygon &g, double quanta) const {
+        Polygon out;
         std::size_t at = 0;
-        for (std::size_t r = 0; r < counts.size(); at += counts[r++]) {
+        for (std::size_t r = 0; r < g.counts.size(); at += g.counts[r++]) {
             const std::vector<pack::IntPoint> ring =
-                simplifyRing(std::span(ints).subspan(at, counts[r]), mSimplify);
+                simplifyRing(std::span(g.ints).subspan(at, g.counts[r]), quanta);
             if (ring.empty() && r == 0) return false;
             if (ring.empty()) continue;
-            out.insert(out.end(), ring.begin(), ring.end());
-            outCounts.push_back(std::uint32_t(ring.size()));
+            out.ints.insert(out.ints.end(), ring.begin(), ring.end());
+            out.counts.push_back(std::uint32_t(ring.size()));
         }
-        if (out.size() == ints.size()) return true;
-        std::vector<std::uint32_t> outCap = pack::earClipPolygon(out, outCounts);
-        if (outCap.empty()) return true;
-        ints = std::move(out), counts = std::move(outCounts), cap = std::move(outCap);
-        v.resize(ints.size());
-        for (std::size_t k = 0; k < ints.size(); ++k)
-            v[k] = glm::vec2(float(double(ints[k][0]) * mQxy), float(double(ints[k][1]) * mQxy));
+        if (out.ints.size() == g.ints.size()) return true;
+        out.cap = pack::earClipPolygon(out.ints, out.counts);
+        if (out.cap.empty()) return true;
+        out.v.resize(out.ints.size());
+        for (std::size_t k = 0; k < out.ints.size(); ++k)
+            out.v[k] = glm::vec2(float(double(out.ints[k][0]) * mQxy),
+                                 float(double(out.ints[k][1]) * mQxy));
+        g = std::move(out);
         return true;
     }
 
@@ -256,28 +283,39 @@ class Extruder {
             if (!step(mXs, mX) || !step(mYs, mY)) return bad("prism road point out of range");
             p = glm::vec2(float(double(mX) * mQxy), float(double(mY) * mQxy));
         }
-        const bool start = flags & pack::kRoadRoundStart, end = flags & pack::kRoadRoundEnd;
-        const float far = float(mSimplify * mQxy); // a far version: the line and joins coarser
-        if (far > 0.0f) line = simplifyLine(line, far);
-        auto add = [&](float w, float height, std::uint32_t id) {
-            pack::RibbonMesh r;
-            pack::roadRibbon(line, w, std::max(float(tolerance), far), start, end, r);
-            const auto first = std::uint32_t(mOut.positions.size());
-            for (glm::vec2 p : r.points) {
-                mOut.positions.emplace_back(p, height);
-                mOut.normals.emplace_back(0.0f, 0.0f, 1.0f);
-                mOut.featureIds.push_back(id);
-            }
-            for (std::uint32_t k : r.indices)
-                mOut.indices.push_back(first + k);
-        };
-        if ((flags & pack::kRoadOutlined) && pack::kPrismOutlineWidthM > far) // as prisms' above
-            add(float(halfWidth) + pack::kPrismOutlineWidthM, float(z) - pack::kPrismOutlineDropM,
-                std::min(mId + 1, pack::kMaxFeatures - 1));
-        add(float(halfWidth), float(z), mId);
+        widen(mOut, line, flags, float(z), float(halfWidth), float(tolerance),
+              flags & pack::kRoadOutlined);
+        for (FarMesh &f : mFar) { // the line and its joins coarser; casings as outlines above
+            const float far = float(f.quanta * mQxy);
+            widen(f.mesh, simplifyLine(line, far), flags, float(z), float(halfWidth),
+                  std::max(float(tolerance), far),
+                  (flags & pack::kRoadOutlined) && pack::kPrismOutlineWidthM > far);
+        }
         return {};
     }
 
+    void widen(TileMesh &out, const std::vector<glm::vec2> &line, std::uint8_t flags, float z,
+               float halfWidth, float tolerance, bool casing) const {
+        const bool start = flags & pack::kRoadRoundStart, end = flags & pack::kRoadRoundEnd;
+        auto add = [&](float w, float height, std::uint32_t id) {
+            pack::RibbonMesh r;
+            pack::roadRibbon(line, w, tolerance, start, end, r);
+            const auto first = std::uint32_t(out.positions.size());
+            for (glm::vec2 p : r.points) {
+                out.positions.emplace_back(p, height);
+                out.normals.emplace_back(0.0f, 0.0f, 1.0f);
+                out.featureIds.push_back(id);
+            }
+            for (std::uint32_t k : r.indices)
+                out.indices.push_back(first + k);
+        };
+        if (casing)
+            add(halfWidth + pack::kPrismOutlineWidthM, z - pack::kPrismOutlineDropM,
+                std::min(mId + 1, pack::kMaxFeatures - 1));
+        add(halfWidth, z, mId);
+    }
+
+    // A mesh item as it is, in every version.
     Result<void> mesh() {
         const std::uint64_t n = mIn.v();
         if (n > mIn.remaining() / 4 || n > mXs.remaining() || n > mYs.remaining())
@@ -291,12 +329,14 @@ class Extruder {
                 normal[c] = float(std::int8_t(mIn.u8()));
             const float len = std::sqrt(glm::dot(normal, normal));
             normal = len > 0.0f ? normal / len : glm::vec3(0, 0, 1);
-            vertex(glm::vec3(float(double(mX) * mQxy), float(double(mY) * mQxy),
+            vertex(mOut,
+                   glm::vec3(float(double(mX) * mQxy), float(double(mY) * mQxy),
                              float(double(mZ) * mQz)),
                    normal);
         }
         const std::uint64_t t = mIn.v();
         if (t > mIn.remaining() / 3) return bad("prism mesh claims more triangles than bytes");
+        const auto firstIndex = mOut.indices.size();
         std::int64_t index = 0;
         for (std::uint64_t k = 0; k < t * 3; ++k) {
             const std::int64_t delta = mIn.z();
@@ -306,12 +346,23 @@ class Extruder {
             if (index < 0 || std::uint64_t(index) >= n) return bad("prism mesh index out of range");
             mOut.indices.push_back(first + std::uint32_t(index));
         }
+        for (FarMesh &f : mFar) {
+            TileMesh &o = f.mesh;
+            const auto at = std::uint32_t(o.positions.size());
+            o.positions.insert(o.positions.end(), mOut.positions.begin() + first,
+                               mOut.positions.end());
+            o.normals.insert(o.normals.end(), mOut.normals.begin() + first, mOut.normals.end());
+            o.featureIds.insert(o.featureIds.end(), mOut.featureIds.begin() + first,
+                                mOut.featureIds.end());
+            for (std::size_t k = firstIndex; k < mOut.indices.size(); ++k)
+                o.indices.push_back(mOut.indices[k] - first + at);
+        }
         return {};
     }
 
     pack::VarintReader &mIn, &mXs, &mYs; // structure, x deltas, y deltas
     TileMesh &mOut;
-    double mSimplify = 0.0;
+    std::vector<FarMesh> &mFar;
     double mQxy = 1.0, mQz = 1.0;
     std::int64_t mX = 0, mY = 0, mZ = 0;
     std::uint32_t mId = 0;
@@ -346,28 +397,33 @@ Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> plain, const Ti
     pack::VarintReader xs(plain.subspan(at + metaBytes, xBytes));
     pack::VarintReader ys(plain.subspan(at + metaBytes + xBytes));
     TileMesh out;
-    if (auto r = Extruder(meta, xs, ys, out).run(qxy, qz, items); !r)
+    std::vector<FarMesh> far;
+    if (how.farVersions)
+        for (const double quanta : {2.0, 4.0, 16.0})
+            far.push_back({quanta, {}});
+    if (auto r = Extruder(meta, xs, ys, out, far).run(qxy, qz, items); !r)
         return tl::unexpected(r.error());
-    if (!how.farVersions) return out;
-    // The far versions, from the same (now checked) bytes: each appended where it saves a
-    // fifth of the triangles of the version before.
+    // The far versions after the tile's own, each where it saves a fifth of the triangles of
+    // the version before.
+    std::size_t vertices = out.positions.size(), indices = out.indices.size();
+    for (const FarMesh &f : far)
+        vertices += f.mesh.positions.size(), indices += f.mesh.indices.size();
+    out.positions.reserve(vertices), out.normals.reserve(vertices);
+    out.featureIds.reserve(vertices), out.indices.reserve(indices);
     std::size_t last = out.indices.size();
-    for (const double quanta : {4.0, 16.0}) {
-        pack::VarintReader m2(plain.subspan(at, metaBytes));
-        pack::VarintReader x2(plain.subspan(at + metaBytes, xBytes));
-        pack::VarintReader y2(plain.subspan(at + metaBytes + xBytes));
-        TileMesh far;
-        if (!Extruder(m2, x2, y2, far, quanta).run(qxy, qz, items)) break;
-        if (double(far.indices.size()) > 0.8 * double(last)) continue;
+    for (FarMesh &f : far) {
+        if (double(f.mesh.indices.size()) > 0.8 * double(last)) continue;
         const auto base = std::uint32_t(out.positions.size());
         const auto first = std::uint32_t(out.indices.size());
-        out.positions.insert(out.positions.end(), far.positions.begin(), far.positions.end());
-        out.normals.insert(out.normals.end(), far.normals.begin(), far.normals.end());
-        out.featureIds.insert(out.featureIds.end(), far.featureIds.begin(), far.featureIds.end());
-        for (std::uint32_t k : far.indices)
+        out.positions.insert(out.positions.end(), f.mesh.positions.begin(), f.mesh.positions.end());
+        out.normals.insert(out.normals.end(), f.mesh.normals.begin(), f.mesh.normals.end());
+        out.featureIds.insert(out.featureIds.end(), f.mesh.featureIds.begin(),
+                              f.mesh.featureIds.end());
+        for (std::uint32_t k : f.mesh.indices)
             out.indices.push_back(base + k);
-        out.versions.push_back({float(quanta * qxy), first, std::uint32_t(far.indices.size())});
-        last = far.indices.size();
+        out.versions.push_back(
+            {float(f.quanta * qxy), first, std::uint32_t(f.mesh.indices.size())});
+        last = f.mesh.indices.size();
     }
     return out;
 }
