@@ -51,7 +51,7 @@ TEST(FarVersionsTest, DouglasPeuckerKeepsTheCornersOfANoisySquare) {
 
 TEST(FarVersionsTest, ATileDrawsTheCoarsestVersionWithinTheError) {
     GpuTile t;
-    t.versions = {{0.0f, {0, 300}, {}}, {2.0f, {300, 120}, {}}, {8.0f, {420, 30}, {}}};
+    t.versions = {{0.0f, {0, 300}, {}, {}}, {2.0f, {300, 120}, {}, {}}, {8.0f, {420, 30}, {}, {}}};
     EXPECT_EQ(&t.version(0.0), &t.versions[0]);
     EXPECT_EQ(&t.version(1.99), &t.versions[0]);
     EXPECT_EQ(&t.version(2.0), &t.versions[1]);
@@ -151,14 +151,16 @@ TEST(FarVersionsTest, EachVersionIsCoarserAndStaysWithinItsTolerance) {
 
 class FarVersionsGLTest : public test::GlTest {};
 
-// From far the versions halve the city's triangles and the picture is the tile's within a few
-// edge pixels; near, where a pixel is finer than any version's tolerance, nothing changes.
+// From far the versions cut the city's triangles and the picture is the tiles' own within a few
+// edge pixels; near, where a pixel is finer than any version's tolerance, the same picture.
 TEST_F(FarVersionsGLTest, FarViewsDrawFewerTrianglesAndTheSamePicture) {
     constexpr int W = 320, H = 240;
     tools::Headless *h = target(W, H);
     auto map = MapRenderer::create(test::monaco());
     ASSERT_TRUE(map);
     for (const double distance : {150.0, 3000.0}) {
+        // Near, straight down: every feature in view within a pixel of 0.7 m at most.
+        const double pitch = distance < 1000.0 ? 90.0 : 45.0;
         SCOPED_TRACE(distance);
         std::vector<std::uint8_t> shots[2];
         FrameStats stats[2];
@@ -168,7 +170,7 @@ TEST_F(FarVersionsGLTest, FarViewsDrawFewerTrianglesAndTheSamePicture) {
             o.landmarks.enabled = false; // their displacement settles frame by frame
             o.loa.farVersions = k == 0;
             ASSERT_TRUE((*map)->setOptions(o));
-            (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), distance, 45.0, 20.0));
+            (*map)->setCamera(Camera::lookAt(glm::dvec3(0.0), distance, pitch, 20.0));
             h->context.bindTarget();
             stats[k] = loamap::testing::inspect(**map).renderSettled(W, H);
             shots[k] = h->context.readRgba();
@@ -179,8 +181,7 @@ TEST_F(FarVersionsGLTest, FarViewsDrawFewerTrianglesAndTheSamePicture) {
                       std::abs(shots[0][i + 1] - shots[1][i + 1]) > 48 ||
                       std::abs(shots[0][i + 2] - shots[1][i + 2]) > 48;
         const double share = double(differ) / double(W * H);
-        if (distance < 1000.0) {
-            EXPECT_EQ(stats[0].triangles, stats[1].triangles);
+        if (distance < 1000.0) { // (features of the tiles out of view may be coarser)
             EXPECT_EQ(differ, 0);
         } else {
             EXPECT_LT(double(stats[0].triangles), 0.7 * double(stats[1].triangles));

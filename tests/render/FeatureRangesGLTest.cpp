@@ -49,6 +49,9 @@ TEST_F(FeatureRangesGLTest, RangesDrawTheSamePixelsAsWholeTiles) {
         SCOPED_TRACE(c.name);
         MapOptions o;
         o.landmarks.cages = false; // caged landmarks settle slower (LandmarkCageGLTest)
+        // Far versions are chosen feature by feature through the ranges, a whole tile's at its
+        // nearest point: the same versions both ways only without them (FarVersionsGLTest).
+        o.loa.farVersions = false;
         if (c.set) c.set(o);
         auto renderWith = [&](bool ranges, FrameStats *stats) {
             o.loa.featureRanges = ranges;

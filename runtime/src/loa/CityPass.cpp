@@ -13,7 +13,7 @@ namespace loamap {
 namespace {
 
 void drawWhole(const CityDraw &v, FrameStats &st) {
-    const IndexRange &r = v.version->range;
+    const IndexRange &r = v.whole;
     v.gpu->mesh.vao.bind();
     gl::drawBoundRange(GLsizei(r.count), std::size_t(r.first));
     gl::unbindVertexArray();
@@ -127,8 +127,8 @@ std::vector<SplitDraw> splitByCut(const std::vector<CityDraw> &tiles, const pack
     };
     const auto clips = [&](const CityDraw &t) {
         if (in.floorBlocks.empty()) return false;
-        if (t.version->runs.empty()) return true;
-        for (const FeatureRun &r : t.version->runs)
+        if (t.runs.empty()) return true;
+        for (const FeatureRun &r : t.runs)
             if (candidate(r.feature)) return true;
         return false;
     };
@@ -142,18 +142,18 @@ std::vector<SplitDraw> splitByCut(const std::vector<CityDraw> &tiles, const pack
     for (const CityDraw &t : tiles) {
         const bool lensed = loa::tileMeetsRegions(m.tiles[t.tile].boundsM, w.lenses);
         const bool ranged =
-            w.features && o.featureRanges && !t.version->runs.empty() && (!lensed || w.lensWeights);
+            w.features && o.featureRanges && !t.runs.empty() && (!lensed || w.lensWeights);
         const bool lensCut = lensed && o.lensCut == LensCut::Fragment;
         if (!ranged) {
             out.push_back({&t, lensCut || clips(t) ? 1 : 0, nullptr});
             continue;
         }
         if (lensCut || !clips(t)) {
-            weigh(t, t.version->runs, lensCut ? 1 : 0, alphaOf);
+            weigh(t, t.runs, lensCut ? 1 : 0, alphaOf);
             continue;
         }
         // Runs in their order, grouped by program: the tile draws in the order it would whole.
-        const std::span<const FeatureRun> runs = t.version->runs;
+        const std::span<const FeatureRun> runs = t.runs;
         for (std::size_t i = 0; i < runs.size();) {
             const bool cut = candidate(runs[i].feature);
             std::size_t j = i + 1;
@@ -207,7 +207,7 @@ void drawCity(const CityPrograms &p, std::vector<CityDraw> tiles, const pack::Ma
         for (std::size_t i = 0; i < tiles.size(); ++i) {
             const CityDraw &t = tiles[i];
             if (t.lastLoa < 1) continue; // buildings only
-            for (const FeatureRun &r : t.version->runs) {
+            for (const FeatureRun &r : t.runs) {
                 if (!std::binary_search(in.floorBlocks.begin(), in.floorBlocks.end(), r.feature))
                     continue;
                 auto &v = floorRanges[i];
@@ -217,8 +217,8 @@ void drawCity(const CityPrograms &p, std::vector<CityDraw> tiles, const pack::Ma
                     v.push_back(r.range);
             }
             // A tile without runs is drawn whole; one whose runs hold no such block not at all.
-            if (t.version->runs.empty() || !floorRanges[i].empty())
-                floors.push_back({&t, t.version->runs.empty() ? nullptr : &floorRanges[i]});
+            if (t.runs.empty() || !floorRanges[i].empty())
+                floors.push_back({&t, t.runs.empty() ? nullptr : &floorRanges[i]});
         }
         // Without a discard (no lens cuts per fragment) the roofs hide the floors early.
         const gl::Program &floor = p.floor ? *p.floor : p.cut;

@@ -12,6 +12,7 @@
 
 #include <loamap/MapRenderer.h>
 
+#include <span>
 #include <vector>
 
 namespace loamap {
@@ -21,7 +22,10 @@ struct CityDraw {
     std::uint32_t loa, lastLoa; ///< the tile's LOA span
     double nearM, farM;
     const GpuTile *gpu;
-    const TileVersion *version; ///< of gpu: what this frame draws of it
+    /** What this frame draws of it: its feature runs (each from the version chosen for that
+     *  feature), or, without runs, the index range drawn whole. */
+    std::span<const FeatureRun> runs;
+    IndexRange whole;
 };
 
 /** The textures and style every city program reads. */

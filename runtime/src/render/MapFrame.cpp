@@ -42,8 +42,14 @@ MapRenderer::Impl::Frame MapRenderer::Impl::beginScene(int width, int height, bo
 void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height) {
     const pack::Manifest &m = pack->manifest();
     // A tile draws the coarsest of its versions that strays at most a pixel where it comes
-    // nearest the eye.
-    const double pixelPerM = 2.0 * std::tan(glm::radians(camera.fovYDeg) / 2.0) / height;
+    // nearest the eye; with feature runs, each feature the coarsest within a pixel where that
+    // feature comes nearest, and each landmark its own.
+    const double pixelPerM =
+        options.loa.farVersions ? 2.0 * std::tan(glm::radians(camera.fovYDeg) / 2.0) / height : 0.0;
+    const glm::dvec3 eye = camera.eyeEnu;
+    const auto errorAt = [&](const glm::dvec3 &lo, const glm::dvec3 &hi) {
+        return glm::distance(eye, glm::clamp(eye, lo, hi)) * pixelPerM;
+    };
     for (const loa::CityTile &t :
          loa::cityTilesInView(m, options.loa, reference(), frustum, f.bend, f.lenses)) {
         if (cache->hasFailed(t.tile)) continue;
@@ -51,10 +57,39 @@ void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height)
         const GpuTile *g = cache->request(t.tile, frame);
         if (!g) continue;
         const auto &b = m.tiles[t.tile].boundsM;
-        const glm::dvec3 lo(b[0], b[1], b[2]), hi(b[3], b[4], b[5]);
-        const double eyeM = glm::distance(camera.eyeEnu, glm::clamp(camera.eyeEnu, lo, hi));
-        f.city.push_back({t.tile, m.tiles[t.tile].loa, m.tiles[t.tile].lastLoa, t.nearM, t.farM, g,
-                          &g->version(options.loa.farVersions ? eyeM * pixelPerM : 0.0)});
+        const TileVersion &v =
+            g->version(errorAt(glm::dvec3(b[0], b[1], b[2]), glm::dvec3(b[3], b[4], b[5])));
+        CityDraw d{t.tile, m.tiles[t.tile].loa, m.tiles[t.tile].lastLoa, t.nearM, t.farM, g, v.runs,
+                   v.range};
+        const std::vector<FeatureRun> &own = g->versions.front().runs;
+        std::size_t coarser = 1; // the versions chosen feature by feature
+        while (coarser < g->versions.size() && !g->versions[coarser].fromOwn.empty())
+            ++coarser;
+        if (pixelPerM > 0.0 && coarser > 1 && !own.empty()) {
+            std::vector<FeatureRun> &runs = f.cityRuns.emplace_back();
+            runs.reserve(own.size());
+            for (std::size_t i = 0; i < own.size(); ++i) {
+                const std::uint32_t id = own[i].feature;
+                std::size_t k = 0;
+                // Landmarks keep their own outline (enhanced, they are what the eye looks for).
+                if (id < features->idCount() &&
+                    features->kind(id) != std::uint8_t(pack::FeatureKind::Landmark)) {
+                    const auto &fb = features->bounds(id);
+                    const double e = errorAt(glm::dvec3(fb[0], fb[1], features->ground(id)),
+                                             glm::dvec3(fb[2], fb[3], features->top(id)));
+                    while (k + 1 < coarser && g->versions[k + 1].toleranceM <= e)
+                        ++k;
+                }
+                if (k == 0) {
+                    runs.push_back(own[i]);
+                } else if (const std::uint32_t r = g->versions[k].fromOwn[i];
+                           r != TileVersion::kNoRun) {
+                    runs.push_back(g->versions[k].runs[r]);
+                } // else within the tolerance of nothing there
+            }
+            d.runs = runs;
+        }
+        f.city.push_back(d);
     }
 }
 

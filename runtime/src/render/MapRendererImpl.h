@@ -206,6 +206,7 @@ struct MapRenderer::Impl {
         std::vector<LensRegion> lenses;         // where lenses change what is drawn
         std::optional<LensWeights> lensWeights; // per-feature cuts: the CPU twin
         std::vector<CityDraw> city;
+        std::vector<std::vector<FeatureRun>> cityRuns; // what city's runs point into
         std::vector<TerrainPass::Tile> terrain;
         FrameStats stats;
     };

@@ -49,6 +49,7 @@ FeatureTable::FeatureTable(const pack::Manifest &m) {
     mBounds.assign(maxId + 1, {0, 0, 0, 0});
     mSpan.assign(maxId + 1, {});
     mGround.assign(maxId + 1, 0.0f);
+    mTop.assign(maxId + 1, 0.0f);
     mParent.assign(maxId + 1, kNoParent);
     const auto &b = m.origin.boundsM;
     mGridX0 = float(b[0]), mGridY0 = float(b[1]);
@@ -64,6 +65,7 @@ FeatureTable::FeatureTable(const pack::Manifest &m) {
         mBounds[f.id] = f.boundsM;
         mSpan[f.id] = {f.kind, f.loa, f.lastLoa, f.flags};
         mGround[f.id] = f.baseM;
+        mTop[f.id] = f.baseM + f.heightM;
         if (f.generalizesTo && f.generalizesTo <= maxId && f.generalizesTo != f.id)
             mParent[f.id] = f.generalizesTo;
         // Only objects that the squeeze moves (buildings, woods, blocks) need the grid.

@@ -42,6 +42,8 @@ class FeatureTable {
     const FeatureSpan &span(std::uint32_t id) const { return mSpan[id]; }
     /** Ground height under the feature (m; 0 without terrain). */
     float ground(std::uint32_t id) const { return mGround[id]; }
+    /** Its top: the ground under it plus its height (m). */
+    float top(std::uint32_t id) const { return mTop[id]; }
     /** The feature it generalizes to (its block), or kNoParent. */
     static constexpr std::uint32_t kNoParent = ~0u;
     std::uint32_t parent(std::uint32_t id) const { return mParent[id]; }
@@ -73,7 +75,7 @@ class FeatureTable {
     std::vector<std::uint8_t> mKind;
     std::vector<std::array<float, 4>> mBounds;
     std::vector<FeatureSpan> mSpan;
-    std::vector<float> mGround;
+    std::vector<float> mGround, mTop;
     std::vector<std::uint32_t> mParent;
     float mGridX0 = 0, mGridY0 = 0, mGridCell = 50.0f;
     int mGridW = 1, mGridH = 1;

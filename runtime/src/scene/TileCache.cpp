@@ -41,10 +41,10 @@ Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index,
         v.normal[3] = 0;
         v.featureId = mesh->featureIds[i];
     }
-    t.versions.push_back({0.0f, {0, std::uint32_t(mesh->ownIndexCount())}, {}});
+    t.versions.push_back({0.0f, {0, std::uint32_t(mesh->ownIndexCount())}, {}, {}});
     t.indices = std::move(mesh->indices);
     for (const TileMesh::Version &v : mesh->versions)
-        t.versions.push_back({v.toleranceM, {v.first, v.count}, {}});
+        t.versions.push_back({v.toleranceM, {v.first, v.count}, {}, {}});
     if (city)
         for (TileVersion &v : t.versions) {
             v.runs = featureRuns(
@@ -54,6 +54,19 @@ Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index,
             for (FeatureRun &r : v.runs)
                 r.range.first += v.range.first;
         }
+    const std::vector<FeatureRun> &own = t.versions.front().runs;
+    for (std::size_t k = 1; k < t.versions.size() && !own.empty(); ++k) {
+        TileVersion &v = t.versions[k];
+        if (v.runs.empty()) continue; // drawn whole: no feature is chosen apart
+        std::unordered_map<std::uint32_t, std::uint32_t> at;
+        for (std::uint32_t i = 0; i < v.runs.size(); ++i)
+            at.try_emplace(v.runs[i].feature, i);
+        v.fromOwn.reserve(own.size());
+        for (const FeatureRun &r : own) {
+            const auto it = at.find(r.feature);
+            v.fromOwn.push_back(it == at.end() ? TileVersion::kNoRun : it->second);
+        }
+    }
     return t;
 }
 

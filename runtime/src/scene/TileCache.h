@@ -37,6 +37,10 @@ struct TileVersion {
     float toleranceM = 0.0f; ///< how far its outlines may stray from the tile's (0: the tile)
     IndexRange range;
     std::vector<FeatureRun> runs; ///< per-feature index ranges (empty: draw the range whole)
+    /** A coarser version: for each run of the tile's own version, the run of the same feature
+     *  here, or kNoRun where the feature is within the tolerance of nothing. */
+    std::vector<std::uint32_t> fromOwn;
+    static constexpr std::uint32_t kNoRun = ~0u;
 };
 
 /** A tile decoded on a worker, ready to upload. */
