@@ -171,13 +171,28 @@ class Extruder {
             }
         }
         extrude(mOut, flags, outlined, base, top, g);
+        // A wood's relief: its canopy's heights within a fifth of its height of the top, its
+        // outline jittered by at most a fifth of the canopy's spacing.
+        const bool wood = (flags & pack::kPrismFuzzy) && (flags & pack::kPrismCap);
+        float bumpM = 0.0f, jitterM = 0.0f;
+        if (wood) {
+            double area = 0.0;
+            for (std::uint32_t i = 0, n = g.counts[0]; i < n; ++i)
+                area +=
+                    double(g.v[i].x) * g.v[(i + 1) % n].y - double(g.v[(i + 1) % n].x) * g.v[i].y;
+            bumpM = 0.2f * (top - base), jitterM = pack::canopySpacingM(float(0.5 * area)) / 5.0f;
+        }
         for (FarMesh &f : mFar) {
+            const float t = float(f.quanta * mQxy);
+            // Where the relief is within the tolerance (the jitter within half of it, the ring
+            // simplified within the other half), a wood is a plain prism at its top.
+            const bool plain = wood && bumpM <= t && jitterM <= 0.5f * t;
             Polygon c = g;
-            if (!coarsen(c, f.quanta)) break; // within the tolerance of nothing
+            if (!coarsen(c, plain ? 0.5 * f.quanta : f.quanta)) break; // within it of nothing
             // A far version is drawn where its tolerance is under a pixel: an outline
             // narrower than that would be under a pixel too.
-            extrude(f.mesh, flags, outlined && pack::kPrismOutlineWidthM > f.quanta * mQxy, base,
-                    top, c);
+            extrude(f.mesh, plain ? std::uint8_t(flags & ~pack::kPrismFuzzy) : flags,
+                    outlined && pack::kPrismOutlineWidthM > t, base, top, c);
         }
         return {};
     }
