@@ -48,6 +48,24 @@ bool overlap(const std::array<float, 4> &a, const std::array<float, 4> &b) {
     return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
 }
 
+// The whole city's renderer and the halves' (the west pack with the east one added), labels
+// and landmarks off: the comparison is of the packs' geometry.
+struct WholeAndHalves {
+    std::unique_ptr<MapRenderer> one, two;
+};
+WholeAndHalves wholeAndHalves() {
+    const auto &[west, east] = halves();
+    MapOptions opts;
+    opts.labels.enabled = false;
+    opts.landmarks.enabled = false;
+    auto one = MapRenderer::create(test::monaco(), opts);
+    auto two = MapRenderer::create(west, opts);
+    EXPECT_TRUE(one && two);
+    if (!one || !two) return {};
+    EXPECT_TRUE((*two)->addPack(east));
+    return {std::move(*one), std::move(*two)};
+}
+
 } // namespace
 
 TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
@@ -357,22 +375,18 @@ TEST_F(RegionsGLTest, OneBendForTheFrameInThePedestrianView) {
     const pack::Origin &o = whole->manifest().origin;
     const auto &[west, east] = halves();
     ASSERT_TRUE(west && east);
-    MapOptions opts;
-    opts.labels.enabled = false;
-    opts.landmarks.enabled = false;
-    auto one = MapRenderer::create(whole, opts);
-    auto two = MapRenderer::create(west, opts);
+    auto [one, two] = wholeAndHalves();
     ASSERT_TRUE(one && two);
-    ASSERT_TRUE((*two)->addPack(east));
-    (*one)->setCamera(at(whole->manifest(), o.latDeg, o.lonDeg, 500.0));
-    (*two)->setCamera(at(west->manifest(), o.latDeg, o.lonDeg, 500.0));
+    MapOptions opts = one->options();
+    one->setCamera(at(whole->manifest(), o.latDeg, o.lonDeg, 500.0));
+    two->setCamera(at(west->manifest(), o.latDeg, o.lonDeg, 500.0));
     MapOptions ped = opts;
     ped.view.mode = ViewMode::Pedestrian;
     ped.view.transitionSeconds = 0.0;
-    ASSERT_TRUE((*one)->setOptions(ped) && (*two)->setOptions(ped));
+    ASSERT_TRUE(one->setOptions(ped) && two->setOptions(ped));
     std::vector<std::uint8_t> shots[2];
     for (int k = 0; k < 2; ++k) { // a low camera, as the view is for
-        MapRenderer &m = k == 0 ? **one : **two;
+        MapRenderer &m = k == 0 ? *one : *two;
         Camera low = m.camera();
         low = Camera::lookAt(low.targetEnu, 400.0, 12.0, 330.0);
         m.setCamera(low);
@@ -384,7 +398,7 @@ TEST_F(RegionsGLTest, OneBendForTheFrameInThePedestrianView) {
     test::saveOutput("regions_two_pedestrian", {W, H, shots[1]});
     // The east pack is bent with the frame's bend (the arc spans both packs' data): a
     // point far ahead is drawn where the first pack's bend puts it, within 0.5 m.
-    const auto insp = loamap::testing::inspect(**two);
+    const auto insp = loamap::testing::inspect(*two);
     const pack::Manifest &wm = west->manifest(), &em = east->manifest();
     for (const glm::dvec2 far : {glm::dvec2(-300.0, 900.0), glm::dvec2(400.0, 1200.0)}) {
         const glm::dvec3 drawn = bendPoint(insp.currentBend(0), glm::dvec3(far, 0.0));
@@ -393,8 +407,8 @@ TEST_F(RegionsGLTest, OneBendForTheFrameInThePedestrianView) {
         const glm::dvec3 back(carried(em, wm, glm::dvec2(inEast)), inEast.z);
         EXPECT_LT(glm::distance(drawn, back), 0.5) << far.x << "," << far.y;
         // The gestures' probe projects as the frame draws.
-        const Camera &cam = (*two)->camera();
-        const glm::dvec3 probe = (*two)->viewProbe().toScreen(cam, glm::dvec3(far, 0.0), {W, H});
+        const Camera &cam = two->camera();
+        const glm::dvec3 probe = two->viewProbe().toScreen(cam, glm::dvec3(far, 0.0), {W, H});
         EXPECT_LT(glm::distance(glm::dvec2(probe), glm::dvec2(cam.projectToPixel(drawn, W, H))),
                   0.5);
     }
@@ -410,17 +424,12 @@ TEST_F(RegionsGLTest, TheLandBeyondFadesAsTheWholeCitysAcrossTheCut) {
     const pack::Origin &o = whole->manifest().origin;
     const auto &[west, east] = halves();
     ASSERT_TRUE(west && east);
-    MapOptions opts;
-    opts.labels.enabled = false;
-    opts.landmarks.enabled = false;
-    auto one = MapRenderer::create(whole, opts);
-    auto two = MapRenderer::create(west, opts);
+    auto [one, two] = wholeAndHalves();
     ASSERT_TRUE(one && two);
-    ASSERT_TRUE((*two)->addPack(east));
     for (const double heading : {0.0, 180.0}) {
         std::vector<std::uint8_t> shots[2];
         for (int k = 0; k < 2; ++k) {
-            MapRenderer &m = k == 0 ? **one : **two;
+            MapRenderer &m = k == 0 ? *one : *two;
             const Camera c =
                 at(k == 0 ? whole->manifest() : west->manifest(), o.latDeg, o.lonDeg, 1500.0);
             m.setCamera(Camera::lookAt(c.targetEnu, 1500.0, 12.0, heading));
