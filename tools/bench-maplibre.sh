@@ -11,7 +11,8 @@
 # asserts. Installs chromium, nodejs, npm and tilemaker where they are missing (Debian).
 #   BUILD_DIR=build  FRAMES=60  DISTANCES="1150 3300"  ROUNDS=2
 #   SIDE=web: loamap's side is its web page (examples/web, tools/build-web.sh) in the same
-#   browser instead of loamap-bench, and the section is bench-web (tools/bench-web.sh).
+#   browser instead of loamap-bench, and the section is bench-web (tools/bench-web.sh);
+#   WEB_QUERY="&far_versions=off": more of the page's URL parameters (docs/web.md).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/bench/common.sh"
 frames="${FRAMES:-60}"
@@ -110,7 +111,7 @@ for d in $distances; do
         renderer=$(python3 -c "import json, sys; print(json.loads(sys.argv[1])['renderer'])" "$out")
         if [[ "$side" == web ]]; then
             out=$(node "$work/run.mjs" \
-                "http://127.0.0.1:$port/loamap/index.html?pack=monaco.loapack&labels=off&width=$width&height=$height" \
+                "http://127.0.0.1:$port/loamap/index.html?pack=monaco.loapack&labels=off&width=$width&height=$height${WEB_QUERY:-}" \
                 "$frames" "$width" "$height" "$work/loamap-web-$d.png" "$x,$y" "$d" "$pitch" "$heading")
             echo "loamap (web) $d m: $out" >&2
             lm+=("$(python3 -c "import json, sys; print(json.loads(sys.argv[1])['median_ms'])" "$out")")
