@@ -65,7 +65,13 @@ void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height)
         std::size_t coarser = 1; // the versions chosen feature by feature
         while (coarser < g->versions.size() && !g->versions[coarser].fromOwn.empty())
             ++coarser;
-        if (pixelPerM > 0.0 && coarser > 1 && !own.empty()) {
+        // A feature can take a coarser version only where the tile's farthest corner could.
+        double farthestM = 0.0;
+        for (int c = 0; c < 8; ++c)
+            farthestM = std::max(farthestM,
+                                 glm::distance(eye, glm::dvec3(b[c & 1 ? 3 : 0], b[c & 2 ? 4 : 1],
+                                                               b[c & 4 ? 5 : 2])));
+        if (coarser > 1 && !own.empty() && g->versions[1].toleranceM <= farthestM * pixelPerM) {
             std::vector<FeatureRun> &runs = f.cityRuns.emplace_back();
             runs.reserve(own.size());
             for (std::size_t i = 0; i < own.size(); ++i) {
