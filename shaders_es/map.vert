@@ -7,6 +7,7 @@
 precision highp float;
 precision highp int;
 #include "chunks/frame_block.glsl"
+#include "chunks/lighting.glsl"
 
 layout(location = LOAMAP_ATTR_POSITION) in vec3 a_position;
 layout(location = LOAMAP_ATTR_NORMAL) in vec3 a_normal;
@@ -31,9 +32,13 @@ uniform vec4 u_blockFloorColor;  // ... in this colour
 #include "chunks/landmark_enhancement.glsl"
 #include "chunks/projection.glsl"
 
+#ifdef LIGHT_PER_VERTEX
+out vec4 v_color; // lit
+#else
 out vec3 v_normalEnu;
-out vec3 v_positionEnu;
 flat out vec4 v_color;
+#endif
+out vec3 v_positionEnu;
 flat out uint v_featureId;
 flat out int v_kind;
 flat out float v_clipCandidate;
@@ -84,6 +89,10 @@ void main() {
     v_positionEnu = enhanced;
     v_aboveGroundM = enhanced.z - f.groundM;
     vec3 p = nonLinearProject(enhanced, normalEnu);
+#ifdef LIGHT_PER_VERTEX
+    v_color.rgb = loamapLight(normalEnu, v_color.rgb);
+#else
     v_normalEnu = normalEnu;
+#endif
     gl_Position = u_viewProj * vec4(p, 1.0);
 }

@@ -14,6 +14,9 @@ layout(std140) uniform BendBlock {
 // quarter of the arc, so the far city the bend lifts into view shows one LOA, not two
 // cross-fading (the C++ twin: loa::bentSnap).
 float bentSnap(highp vec2 groundEnu) {
+#ifdef WITHOUT_BEND
+    return 0.0;
+#endif
     if (u_bendEnabled == 0 || u_bendParams.z <= 0.0) return 0.0;
     highp float d = dot(groundEnu - u_bendOrigin.xy, u_bendForward.xy);
     return clamp((d - u_bendParams.x) / max(0.25 * u_bendParams.y * u_bendParams.z, 1.0), 0.0, 1.0);

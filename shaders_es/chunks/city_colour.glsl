@@ -17,9 +17,13 @@ flat in float v_clipCandidate;
 flat in highp vec3 v_lens;
 #endif
 
+#ifdef LIGHT_PER_VERTEX
+in vec4 v_color; // lit
+#else
 in vec3 v_normalEnu;
-in highp vec3 v_positionEnu;
 flat in vec4 v_color;
+#endif
+in highp vec3 v_positionEnu;
 flat in highp uint v_featureId;
 in float v_aboveGroundM;
 out vec4 o_color;
@@ -45,6 +49,8 @@ void main() {
 #if defined(CUT_PER_PIXEL) || !defined(WITHOUT_DEPTH_CUES)
     float sun = loamapSunlight(v_positionEnu, v_normalEnu);
     vec3 lit = loamapLightSun(v_normalEnu, colour.rgb, sun) * loamapContact(v_aboveGroundM, v_normalEnu);
+#elif defined(LIGHT_PER_VERTEX)
+    vec3 lit = colour.rgb;
 #else // a software rasterizer runs both sides of a branch: no cues, no code for them
     vec3 lit = loamapLight(v_normalEnu, colour.rgb);
 #endif

@@ -17,6 +17,10 @@ layout(std140) uniform LensBlock {
 };
 uniform highp sampler2D u_lensFields;
 
+// The loops over the lenses run to the count, not to LOAMAP_MAX_LENSES with a break: a software
+// rasterizer unrolls a constant loop and runs every iteration's code, masked.
+int lensCount() { return min(u_lensCount.x, LOAMAP_MAX_LENSES); }
+
 // Signed distance (m) from p (ENU) to lens i's shape. Beyond the field's rectangle the
 // distance to it is added: the rectangle's margin makes that exact where it matters.
 highp float lensDistance(int i, highp vec2 p) {
@@ -43,8 +47,7 @@ highp float lensWeight(int i, highp vec2 p, highp float radius) {
 // keeps the rest. Per fragment (LensCut::Fragment): the weights at the fragment's ground point.
 highp float lensFragmentAlpha(highp float alphaDist, int member, highp vec2 p) {
     highp float taken = 0.0, shown = 0.0;
-    for (int i = 0; i < LOAMAP_MAX_LENSES; ++i) {
-        if (i >= u_lensCount.x) break;
+    for (int i = 0; i < lensCount(); ++i) {
         highp float w = (1.0 - taken) * lensWeight(i, p, 0.0);
         if ((member & (1 << i)) != 0) shown += w;
         taken += w;

@@ -38,8 +38,7 @@ float loaContribution(vec4 r, float d) {
 int dominantLoa(float d) {
     int best = 0;
     float bestC = -1.0;
-    for (int i = 0; i < LOAMAP_MAX_LOAS; ++i) {
-        if (i >= u_loaCount) break;
+    for (int i = 0; i < min(u_loaCount, LOAMAP_MAX_LOAS); ++i) {
         float c = loaContribution(u_loaRange[i], d);
         if (c > bestC + 1e-6) {
             bestC = c;
@@ -54,8 +53,8 @@ int dominantLoa(float d) {
 // opaque wherever one of its LOAs is fully shown and fades with the first and the last.
 float spanContribution(int first, int last, float d) {
     float c = 0.0;
-    for (int i = 0; i < LOAMAP_MAX_LOAS; ++i)
-        if (i >= first && i <= last) c += loaContribution(u_loaRange[i], d);
+    for (int i = max(first, 0); i <= min(last, LOAMAP_MAX_LOAS - 1); ++i)
+        c += loaContribution(u_loaRange[i], d);
     return min(c, 1.0);
 }
 
@@ -98,8 +97,7 @@ float lensBoxWeight(int i, vec4 box) {
 // features any of their span).
 int lensMembership(Feature f, bool ownLoaOnly) {
     int member = 0;
-    for (int i = 0; i < LOAMAP_MAX_LENSES; ++i) {
-        if (i >= u_lensCount.x) break;
+    for (int i = 0; i < lensCount(); ++i) {
         int l = int(u_lensShape[i].y + 0.5);
         if (ownLoaOnly ? l == f.loa : l >= f.loa && l <= f.lastLoa) member |= 1 << i;
     }
@@ -113,8 +111,7 @@ int lensMembership(Feature f, bool ownLoaOnly) {
 // landmark by its own box.
 float lensFeatureAlpha(float alphaDist, Feature f, int dom, int member, bool blockLike) {
     float taken = 0.0, shown = 0.0;
-    for (int i = 0; i < LOAMAP_MAX_LENSES; ++i) {
-        if (i >= u_lensCount.x) break;
+    for (int i = 0; i < lensCount(); ++i) {
         int l = int(u_lensShape[i].y + 0.5);
         float w = blockLike ? lensBoxWeight(i, ancestorBox(f, max(dom, l)))
                   : f.kind == LOAMAP_KIND_LANDMARK ? lensBoxWeight(i, vec4(f.centreEnu, f.halfSizeM))
@@ -130,8 +127,7 @@ float lensFeatureAlpha(float alphaDist, Feature f, int dom, int member, bool blo
 // (its own disc touches the lens or its soft edge).
 int lensesTouching(Feature f) {
     int touching = 0;
-    for (int i = 0; i < LOAMAP_MAX_LENSES; ++i) {
-        if (i >= u_lensCount.x) break;
+    for (int i = 0; i < lensCount(); ++i) {
         if (lensWeight(i, f.centreEnu, f.radiusM) > 0.0) touching |= 1 << i;
     }
     return touching;
@@ -141,6 +137,9 @@ int lensesTouching(Feature f) {
 void applyLenses(inout LoaState s, Feature f, int dom, bool blockLike) {
     s.alphaDist = s.alpha;
     s.lensMember = -1;
+#ifdef WITHOUT_LENS_STATE // a frame without lenses (render/MapPrograms.h): no code for them
+    return;
+#endif
     if (u_lensCount.x == 0) return;
     int member = lensMembership(f, blockLike);
     if (u_lensCount.y == 1) { // per fragment: the fragment stage weighs, the vertex stage culls

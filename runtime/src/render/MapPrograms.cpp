@@ -63,6 +63,7 @@ const gl::Program &ProgramVariants::get(unsigned bits, const gl::Program &genera
         if (bits & kWithoutHeightColours) defines += "#define WITHOUT_HEIGHT_COLOURS 1\n";
         if (bits & kWithoutLenses) defines += "#define WITHOUT_LENSES 1\n";
         if (bits & kWithoutShadows) defines += "#define WITHOUT_SHADOWS 1\n";
+        if (bits & kWithoutLensState) defines += "#define WITHOUT_LENS_STATE 1\n";
         gl::Program p{gl::NoCreate};
         if (link(p, mName, withDefines(mVertex, defines), withDefines(mFragment, defines))) {
             p.use();
@@ -75,12 +76,15 @@ const gl::Program &ProgramVariants::get(unsigned bits, const gl::Program &genera
 
 MapPrograms::MapPrograms()
     : mCityPlain(shaders::map_plain::kName, shaders::map_plain::kVertex,
-                 shaders::map_plain::kFragment, "#define WITHOUT_BLOCK_FLOOR 1\n"),
+                 shaders::map_plain::kFragment,
+                 "#define PLAIN_COLOUR 1\n#define WITHOUT_BLOCK_FLOOR 1\n"),
       mCityFloor(shaders::map_plain::kName, shaders::map_plain::kVertex,
-                 shaders::map_plain::kFragment),
+                 shaders::map_plain::kFragment, "#define PLAIN_COLOUR 1\n"),
       mCityCut(shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment),
       mGroundInside(shaders::ground_inside::kName, shaders::ground_inside::kVertex,
-                    shaders::ground_inside::kFragment) {}
+                    shaders::ground_inside::kFragment),
+      mFeatureState(shaders::feature_state::kName, shaders::feature_state::kVertex,
+                    shaders::feature_state::kFragment) {}
 
 Result<MapPrograms> MapPrograms::build() {
     MapPrograms out;

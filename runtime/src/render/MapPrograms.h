@@ -25,6 +25,7 @@ enum ProgramWithout : unsigned {
     kWithoutHeightColours = 8u, ///< WITHOUT_HEIGHT_COLOURS
     kWithoutLenses = 16u,       ///< no lens cuts per fragment (WITHOUT_LENSES)
     kWithoutShadows = 32u,      ///< no sun shadows (contact cues, or none: WITHOUT_SHADOWS)
+    kWithoutLensState = 64u, ///< no lens at all: the feature state skips them (WITHOUT_LENS_STATE)
 };
 
 /** What a frame with `options` leaves out, `bent` or not, with lenses or none. */
@@ -71,6 +72,13 @@ struct MapPrograms {
     gl::Program roadLines{gl::NoCreate};
     gl::Program puck{gl::NoCreate};
     gl::Program featureState{gl::NoCreate}, label{gl::NoCreate}, marker{gl::NoCreate};
+    /** The per-feature LOA state without the bend's code in a frame without a bend, and
+     *  without the lenses' in a frame without lenses: unrolled, their loops would run every
+     *  iteration on a software rasterizer. */
+    const gl::Program &featureStateFor(bool bent, bool lensed) const {
+        return mFeatureState.get((bent ? 0u : kWithoutBend) | (lensed ? 0u : kWithoutLensState),
+                                 featureState);
+    }
     /** The sun's depth map: city casters cut per pixel, or depth only; terrain. */
     gl::Program cityShadow{gl::NoCreate}, cityShadowPlain{gl::NoCreate},
         terrainShadow{gl::NoCreate};
@@ -80,7 +88,7 @@ struct MapPrograms {
     MapPrograms();
 
   private:
-    ProgramVariants mCityPlain, mCityFloor, mCityCut, mGroundInside;
+    ProgramVariants mCityPlain, mCityFloor, mCityCut, mGroundInside, mFeatureState;
 };
 
 } // namespace loamap

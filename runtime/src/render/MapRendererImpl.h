@@ -249,7 +249,8 @@ struct MapRenderer::Impl {
         blocks.setBend(bendBlock(bd));
         blocks.setLandmarks(landmarks.block(options.landmarks));
         blocks.bind();
-        featureState->update(programs.featureState, features->texture(), *lensFields);
+        featureState->update(programs.featureStateFor(bd.active(), lenses->size() > 0),
+                             features->texture(), *lensFields);
         f.stats.activeLandmarks = std::uint32_t(ownLandmarks.size());
         gatherCity(f, frustum, height);
         if (!terrainLod->empty()) {
