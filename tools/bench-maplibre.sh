@@ -9,7 +9,7 @@
 # distance. Both wait for each frame to finish (glFinish; a one-pixel read back in the page).
 # Neither draws labels. Writes the bench-maplibre section of docs/benchmarks.md. Numbers, never
 # asserts. Installs chromium, nodejs, npm and tilemaker where they are missing (Debian).
-#   BUILD_DIR=build  FRAMES=60  DISTANCES="1150 3300"  ROUNDS=2
+#   BUILD_DIR=build  FRAMES=60  DISTANCES="500 1150 3300 8000"  ROUNDS=2
 #   SIDE=web: loamap's side is its web page (examples/web, tools/build-web.sh) in the same
 #   browser instead of loamap-bench, and the section is bench-web (tools/bench-web.sh);
 #   WEB_QUERY="&far_versions=off": more of the page's URL parameters (docs/web.md).
@@ -17,7 +17,7 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/bench/common.sh"
 frames="${FRAMES:-60}"
 rounds="${ROUNDS:-2}"
-distances="${DISTANCES:-1150 3300}"
+distances="${DISTANCES:-500 1150 3300 8000}"
 lat=43.7396 lon=7.4262 heading=20 pitch=45 fov=45 width=800 height=600 # Monte-Carlo
 for tool in chromium:chromium node:nodejs npm:npm tilemaker:tilemaker; do
     command -v "${tool%%:*}" >/dev/null 2>&1 && continue

@@ -46,13 +46,11 @@ void main() {
         landmarkClips(v_positionEnu.xy, v_clipCandidate);
     if (clipped && u_blockFloor == 0) discard; // the floor stays (under the roof: hidden)
 #endif
-#if defined(CUT_PER_PIXEL) || !defined(WITHOUT_DEPTH_CUES)
+#ifdef LIGHT_PER_VERTEX // no cues: lit in the vertex stage
+    vec3 lit = colour.rgb;
+#else
     float sun = loamapSunlight(v_positionEnu, v_normalEnu);
     vec3 lit = loamapLightSun(v_normalEnu, colour.rgb, sun) * loamapContact(v_aboveGroundM, v_normalEnu);
-#elif defined(LIGHT_PER_VERTEX)
-    vec3 lit = colour.rgb;
-#else // a software rasterizer runs both sides of a branch: no cues, no code for them
-    vec3 lit = loamapLight(v_normalEnu, colour.rgb);
 #endif
     o_color = vec4(loamapFog(lit, v_positionEnu), colour.a);
 }

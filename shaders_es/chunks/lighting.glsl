@@ -3,11 +3,11 @@
 #define LOAMAP_LIGHTING_GLSL
 #include "chunks/frame_block.glsl"
 
-// The city's plain colour program without depth cues lights each vertex, and the fragment stage
-// takes the colour as it comes: the city's faces are flat (every corner of one has its normal),
-// so the colour is the same, and a software rasterizer sets up and interpolates one input where
-// it took two (the colour and the normal).
-#if defined(PLAIN_COLOUR) && defined(WITHOUT_DEPTH_CUES)
+// The city's colour programs without depth cues light each vertex, and the fragment stage takes
+// the colour as it comes: the city's faces are flat (every corner of one has its normal), so
+// the colour is the same, and a software rasterizer sets up and interpolates one input where it
+// took two (the colour and the normal).
+#ifdef WITHOUT_DEPTH_CUES
 #define LIGHT_PER_VERTEX 1
 #endif
 

@@ -76,10 +76,9 @@ const gl::Program &ProgramVariants::get(unsigned bits, const gl::Program &genera
 
 MapPrograms::MapPrograms()
     : mCityPlain(shaders::map_plain::kName, shaders::map_plain::kVertex,
-                 shaders::map_plain::kFragment,
-                 "#define PLAIN_COLOUR 1\n#define WITHOUT_BLOCK_FLOOR 1\n"),
+                 shaders::map_plain::kFragment, "#define WITHOUT_BLOCK_FLOOR 1\n"),
       mCityFloor(shaders::map_plain::kName, shaders::map_plain::kVertex,
-                 shaders::map_plain::kFragment, "#define PLAIN_COLOUR 1\n"),
+                 shaders::map_plain::kFragment),
       mCityCut(shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment),
       mGroundInside(shaders::ground_inside::kName, shaders::ground_inside::kVertex,
                     shaders::ground_inside::kFragment),
