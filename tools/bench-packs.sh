@@ -3,12 +3,13 @@
 # Pack size and time against a peer: tilemaker 2.2.0 (Debian) with its own OpenMapTiles
 # example (config-openmaptiles.json + process-openmaptiles.lua, z0-14) on the same OSM files,
 # measured in one run; then loamap's own codecs side by side, the frame and decode numbers of
-# loamap-bench, and the sparse-extent pack time. tilemaker is installed here (a benchmark
+# loamap-bench, and the sparse-extent pack time. The default inputs include a sparse extent as
+# a file: four copies of the sample 50-200 km apart (loamap-tile-osm --sparse), read by both. tilemaker is installed here (a benchmark
 # peer), never by tools/install-deps.sh. Prints Markdown and writes it into the bench-packs
 # section of docs/benchmarks.md (tools/bench/write-section.sh); asserts nothing.
 #
-#   tools/bench-packs.sh [OSM.pbf ...]   (default: the bundled sample and the 23k-building
-#                                         tests/data/osm/monaco.osm.pbf)
+#   tools/bench-packs.sh [OSM.pbf ...]   (default: the bundled sample, the 23k-building
+#                                         tests/data/osm/monaco.osm.pbf and the sparse copies)
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/bench/common.sh"
 out="$(realpath -m "${OUT_DIR:-$build/bench-packs}")"
@@ -19,12 +20,16 @@ if ! command -v tilemaker >/dev/null 2>&1; then
     DEBIAN_FRONTEND=noninteractive apt-get install -y tilemaker >/dev/null
 fi
 examples=/usr/share/doc/tilemaker/examples
-cmake --build "$build" --target loamap-pack loamap-bench loamap-inspect >/dev/null
+cmake --build "$build" --target loamap-pack loamap-bench loamap-inspect loamap-tile-osm >/dev/null
 
 inputs=("$@")
 if ((${#inputs[@]} == 0)); then
     inputs=(tests/data/osm/monaco-latest.osm.pbf)
     [[ -f tests/data/osm/monaco.osm.pbf ]] && inputs+=(tests/data/osm/monaco.osm.pbf)
+    # Four copies, not more: tilemaker's memory grows with the extent (8.7 GB for these 4).
+    "$build/tests/loamap-tile-osm" tests/data/osm/monaco-latest.osm.pbf --sparse 4 \
+        "$out/monaco-latest-sparse4.osm.pbf"
+    inputs+=("$out/monaco-latest-sparse4.osm.pbf")
 fi
 
 # seconds and peak RSS (MB) of a command: "S MB"
@@ -37,7 +42,8 @@ report() {
         name=$(basename "$in" .osm.pbf)
         rm -f "$out/$name.mbtiles"
         (cd "$out" && cp "$examples"/config-openmaptiles.json "$examples"/process-openmaptiles.lua .)
-        tm=$(cd "$out" && timed tilemaker --input "$root/$in" --output "$name.mbtiles" \
+        src=$(realpath "$in")
+        tm=$(cd "$out" && timed tilemaker --input "$src" --output "$name.mbtiles" \
             --config config-openmaptiles.json --process process-openmaptiles.lua || echo "fail 0")
         lm=$(timed "$build/preprocessor/loamap-pack" "$in" -o "$out/$name.loapack" --quiet)
         "$build/preprocessor/loamap-pack" "$in" -o "$out/$name-draco.loapack" --quiet --city-geometry mesh --codec draco

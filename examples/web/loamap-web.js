@@ -110,7 +110,7 @@ export class LoamapView {
         this.m = m;
         const c = (name, ret, args) => m.cwrap(name, ret, args);
         this.api = {
-            context: c('loamap_web_context', 'number', ['string']),
+            context: c('loamap_web_context', 'number', ['string', 'number']),
             lastError: c('loamap_last_error', 'string', []),
             packOpen: c('loamap_pack_open', 'number', ['string', 'number']),
             packOpenStream: c('loamap_web_pack_open_stream', 'number', ['number', 'string', 'number']),
@@ -142,7 +142,7 @@ export class LoamapView {
             contextRestored: c('loamap_context_restored', 'number', ['number']),
             trimMemory: c('loamap_trim_memory', 'number', ['number', 'number']),
         };
-        const rc = this.api.context('#' + this.canvas.id);
+        const rc = this.api.context('#' + this.canvas.id, this.options.preserveDrawingBuffer ? 1 : 0);
         if (rc !== OK) throw new Error(`loamap: no WebGL 2 context on #${this.canvas.id} (${rc})`);
         this.gl = this.canvas.getContext('webgl2'); // the context Emscripten made (for queries)
 

@@ -2,16 +2,22 @@
 // K x K copies of an OSM extract side by side, for benchmarks that need a larger city than the
 // bundled ones (tools/bench-mpi-lines.sh): each copy shifted by the extract's box, its ids moved
 // by a multiple of 2^34 so no two copies share one. Nodes first, then ways, then relations.
+// With --sparse, N copies 50 to 200 km apart along a line (the spacing of loamap-bench
+// --sparse-copies): a sparse extent as a file, so that tilemaker and loamap-pack read the same
+// input (tools/bench-packs.sh).
 //
 //   loamap-tile-osm IN.osm.pbf K OUT.osm.pbf
+//   loamap-tile-osm IN.osm.pbf --sparse N OUT.osm.pbf
 #include <osmium/builder/attr.hpp>
 #include <osmium/io/any_input.hpp>
 #include <osmium/io/any_output.hpp>
 #include <osmium/memory/buffer.hpp>
 #include <osmium/osm.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <vector>
@@ -38,14 +44,34 @@ void shifted(osmium::OSMObject &o, int copy, double dLon, double dLat) {
 
 } // namespace
 
+// Copy `c`'s shift in metres: side by side in a K x K grid of the box (w x h metres), or
+// along a line 50, 100, 150 or 200 km after the copy before (the sparse layout).
+struct Layout {
+    bool sparse = false;
+    int k = 1;
+    double w = 0.0, h = 0.0;
+    int copies() const { return sparse ? k : k * k; }
+    std::pair<double, double> offsetM(int c) const {
+        if (!sparse) return {(c % k) * w, (c / k) * h};
+        double x = 0.0;
+        for (int i = 0; i < c; ++i)
+            x += 50000.0 + 150000.0 * double((i * 7) % 4) / 3.0;
+        return {x, 0.3 * x};
+    }
+};
+
 int main(int argc, char **argv) {
-    if (argc != 4) {
-        std::fprintf(stderr, "usage: loamap-tile-osm IN.osm.pbf K OUT.osm.pbf\n");
+    const bool sparse = argc == 5 && std::strcmp(argv[2], "--sparse") == 0;
+    if (argc != 4 && !sparse) {
+        std::fprintf(stderr, "usage: loamap-tile-osm IN.osm.pbf K OUT.osm.pbf\n"
+                             "       loamap-tile-osm IN.osm.pbf --sparse N OUT.osm.pbf\n");
         return 2;
     }
-    const int k = std::atoi(argv[2]);
-    if (k < 1 || k > 16) {
-        std::fprintf(stderr, "loamap-tile-osm: K must be 1..16, not %s\n", argv[2]);
+    const char *outPath = argv[sparse ? 4 : 3];
+    const int k = std::atoi(argv[sparse ? 3 : 2]);
+    if (k < 1 || k > (sparse ? 64 : 16)) {
+        std::fprintf(stderr, "loamap-tile-osm: %s must be 1..%d, not %s\n", sparse ? "N" : "K",
+                     sparse ? 64 : 16, argv[sparse ? 3 : 2]);
         return 2;
     }
     try {
@@ -61,17 +87,28 @@ int main(int argc, char **argv) {
         reader.close();
         if (!box.valid())
             throw std::runtime_error(std::string(argv[1]) + ": no node has a location");
-        const double w = box.top_right().lon() - box.bottom_left().lon();
-        const double h = box.top_right().lat() - box.bottom_left().lat();
+        // Degrees per metre at the box's middle latitude.
+        const double midLat = 0.5 * (box.top_right().lat() + box.bottom_left().lat());
+        const double lonPerM = 1.0 / (111320.0 * std::cos(midLat * M_PI / 180.0)),
+                     latPerM = 1.0 / 111132.0;
+        Layout layout{sparse, k, (box.top_right().lon() - box.bottom_left().lon()) / lonPerM,
+                      (box.top_right().lat() - box.bottom_left().lat()) / latPerM};
         osmium::Box all = box;
-        all.extend(osmium::Location(box.top_right().lon() + (k - 1) * w,
-                                    box.top_right().lat() + (k - 1) * h));
+        for (int c = 0; c < layout.copies(); ++c) {
+            const auto [dx, dy] = layout.offsetM(c);
+            all.extend(osmium::Location(box.top_right().lon() + dx * lonPerM,
+                                        box.top_right().lat() + dy * latPerM));
+        }
+        if (all.top_right().lat() > 85.0 || all.top_right().lon() > 180.0)
+            throw std::runtime_error(std::string(argv[1]) + ": the copies would reach beyond " +
+                                     "180 degrees east or 85 north");
         header.boxes().clear();
         header.add_box(all);
-        osmium::io::Writer writer{argv[3], header, osmium::io::overwrite::allow};
+        osmium::io::Writer writer{outPath, header, osmium::io::overwrite::allow};
         for (const auto type :
              {osmium::item_type::node, osmium::item_type::way, osmium::item_type::relation})
-            for (int c = 0; c < k * k; ++c) {
+            for (int c = 0; c < layout.copies(); ++c) {
+                const auto [dx, dy] = layout.offsetM(c);
                 osmium::memory::Buffer out{1 << 20, osmium::memory::Buffer::auto_grow::yes};
                 for (const osmium::memory::Buffer &b : in)
                     for (const osmium::OSMObject &o : b.select<osmium::OSMObject>()) {
@@ -79,7 +116,7 @@ int main(int argc, char **argv) {
                         const std::size_t at = out.committed();
                         out.add_item(o);
                         out.commit();
-                        shifted(out.get<osmium::OSMObject>(at), c, (c % k) * w, (c / k) * h);
+                        shifted(out.get<osmium::OSMObject>(at), c, dx * lonPerM, dy * latPerM);
                     }
                 writer(std::move(out));
             }

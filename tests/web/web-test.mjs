@@ -89,7 +89,7 @@ try {
         page.on('console', (m) => { if (m.type() === 'error') errors.push('console error: ' + m.text()); });
         const q = new URLSearchParams({ pack: c.pack, width: c.width, height: c.height, look_at: c.lookAt.join(','),
                                         distance: c.distance, pitch: c.pitch, heading: c.heading, view: c.view,
-                                        labels: 'off', terrain: c.terrain || 'smooth', debug: '1',
+                                        labels: 'off', terrain: c.terrain || 'smooth', debug: '1', preserve: '1',
                                         stream: c.name === 'birdseye' ? 'off' : 'on' });
         await page.goto(`${site}/index.html?${q}`, { waitUntil: 'load' });
         await page.waitForFunction('window.loamapReady === true || document.getElementById("info").textContent',

@@ -24,8 +24,10 @@ void readThroughPage(void *user, uint64_t offset, uint64_t length, loamap_read *
 extern "C" {
 
 /** Creates a WebGL 2 context on the canvas `selector` names ("#map") and makes it current;
- *  0 on success, else the (negative) EMSCRIPTEN_RESULT of the failing call. */
-EMSCRIPTEN_KEEPALIVE int loamap_web_context(const char *selector) {
+ *  0 on success, else the (negative) EMSCRIPTEN_RESULT of the failing call. `preserve`
+ *  keeps the drawing buffer after the frame is shown (a test reading the canvas with
+ *  toDataURL needs it); without it the browser may swap buffers instead of copying one. */
+EMSCRIPTEN_KEEPALIVE int loamap_web_context(const char *selector, int preserve) {
     EmscriptenWebGLContextAttributes a;
     emscripten_webgl_init_context_attributes(&a);
     a.majorVersion = 2;
@@ -34,7 +36,7 @@ EMSCRIPTEN_KEEPALIVE int loamap_web_context(const char *selector) {
     a.depth = true;
     a.stencil = false;
     a.antialias = false;            // the same pixels as the native EGL render
-    a.preserveDrawingBuffer = true; // a test may read the canvas after the frame
+    a.preserveDrawingBuffer = preserve != 0;
     a.powerPreference = EM_WEBGL_POWER_PREFERENCE_DEFAULT;
     gContext = emscripten_webgl_create_context(selector, &a);
     if (gContext <= 0) return int(gContext) < 0 ? int(gContext) : -1;
