@@ -35,7 +35,7 @@ EMSCRIPTEN_KEEPALIVE int loamap_web_context(const char *selector, int preserve) 
     a.alpha = false;
     a.depth = true;
     a.stencil = false;
-    a.antialias = false;            // the same pixels as the native EGL render
+    a.antialias = false; // the same pixels as the native EGL render
     a.preserveDrawingBuffer = preserve != 0;
     a.powerPreference = EM_WEBGL_POWER_PREFERENCE_DEFAULT;
     gContext = emscripten_webgl_create_context(selector, &a);
