@@ -123,8 +123,9 @@ TEST_F(RegionsGLTest, TwoNeighbouringPacksShowWhatTheWholeCityShows) {
         const FrameStats st = loamap::testing::inspect(**two).renderSettled(W, H);
         const std::vector<std::uint8_t> b = h->context.readRgba();
         EXPECT_TRUE(st.complete);
-        // Tolerance: the cells next to the cut are bounded by it in each half, so the blocks
-        // and roads there are generalized a little differently; the buildings are the same.
+        // Tolerance: each half derives its LOA ranges from what it reads (its box and the
+        // context beyond it), and a cell larger than that context is each half's own part; the
+        // buildings are the same.
         const double differ = shareDiffering(a, b);
         EXPECT_LT(differ, 0.04) << "at " << distance << " m";
         test::saveOutput("regions_whole_" + std::to_string(int(distance)), {W, H, a});

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The real sample cities (tests/data/osm, © OpenStreetMap contributors, ODbL).
 #include "codec/TileCodec.h"
+#include "io/LocalFrame.h"
 #include "io/OsmReader.h"
 #include "io/Readers.h"
 #include "pipeline/pipeline.h"
@@ -165,15 +166,108 @@ TEST(RealCityTest, BboxClipsToTheBox) {
     auto d = readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/monaco-latest.osm.pbf", s);
     ASSERT_TRUE(d) << d.error().describe();
     const City &all = city("monaco-latest.osm.pbf");
-    EXPECT_GT(d->buildings.size(), 50u);
-    EXPECT_LT(d->buildings.size(), all.data.buildings.size() / 2);
+    const std::size_t own = d->buildings.size() - d->contextBuildings;
+    EXPECT_GT(own, 50u);
+    EXPECT_LT(own, all.data.buildings.size() / 2);
     EXPECT_GT(d->stats.skipped.at("buildings outside the bbox"), 0u);
+    // Beyond the box, within --cut-context of it: read for the cells the cut splits only.
+    EXPECT_GT(d->contextBuildings, 0u);
+    std::size_t beyond = 0;
+    for (const Building &b : d->buildings)
+        if (b.context) {
+            ++beyond;
+            const auto &e = d->cellBoundsM;
+            EXPECT_TRUE(b.centroidM.x >= e[0] && b.centroidM.x <= e[2] && b.centroidM.y >= e[1] &&
+                        b.centroidM.y <= e[3]);
+        }
+    EXPECT_EQ(beyond, d->contextBuildings);
+    EXPECT_LE(d->stats.buildingsRead, std::uint64_t(own)); // a relation may have several parts
     // The pack area is the box (about 800 x 1100 m), not the extract.
     EXPECT_LT(d->boundsM[2] - d->boundsM[0], 900.0);
     EXPECT_LT(d->boundsM[3] - d->boundsM[1], 1200.0);
     auto b = buildPackFromData(*d, s, {});
     ASSERT_TRUE(b);
     EXPECT_GE(b->manifest.loas.size(), 2u); // buildings and blocks, at least
+}
+
+// The sample cut at its origin's longitude (--bbox): how many of the whole city's blocks across
+// the cut each half has as a feature of the same LOA, height and box (within 1.5 m, carried
+// through the geodetic frame), and how many of those it draws (has triangles of).
+struct CutBlocks {
+    std::size_t across = 0, inBoth = 0, drawnOnce = 0;
+};
+CutBlocks blocksAcrossTheCut(double contextM) {
+    const City &whole = city("monaco-latest.osm.pbf");
+    const pack::Origin &o = whole.pack.manifest.origin;
+    const LocalFrame wf(o.latDeg, o.lonDeg);
+    std::vector<BuiltPack> halves;
+    for (const auto &box :
+         {std::array<double, 4>{o.lonDeg - 1.0, o.latDeg - 1.0, o.lonDeg, o.latDeg + 1.0},
+          std::array<double, 4>{o.lonDeg, o.latDeg - 1.0, o.lonDeg + 1.0, o.latDeg + 1.0}}) {
+        Settings s;
+        s.bboxDeg = box, s.cutContextM = contextM;
+        auto d = readOsm(std::string(LOAMAP_TEST_DATA_DIR) + "/osm/monaco-latest.osm.pbf", s);
+        EXPECT_TRUE(d) << d.error().describe();
+        auto b = d ? buildPackFromData(*d, s, {}) : tl::unexpected(d.error());
+        EXPECT_TRUE(b) << b.error().describe();
+        if (!b) return {};
+        halves.push_back(std::move(*b));
+    }
+    // The ids each half draws: every tile's triangles' features.
+    std::vector<std::set<std::uint32_t>> drawn(2);
+    for (std::size_t h = 0; h < 2; ++h) {
+        const pack::Manifest &m = halves[h].manifest;
+        for (std::size_t t = 0; t < m.tiles.size(); ++t) {
+            auto mesh = decodeTile(halves[h].blobs[t]);
+            EXPECT_TRUE(mesh) << mesh.error().describe();
+            if (mesh)
+                for (const std::uint32_t i : mesh->indices)
+                    drawn[h].insert(mesh->featureIds[i]);
+        }
+    }
+    CutBlocks out;
+    for (const pack::Feature &f : whole.pack.manifest.features) {
+        if (f.kind != pack::FeatureKind::Block) continue;
+        const auto &b = f.boundsM;
+        const double west = wf.toGeodetic({b[0], 0.5 * (b[1] + b[3]), 0.0}).x,
+                     east = wf.toGeodetic({b[2], 0.5 * (b[1] + b[3]), 0.0}).x;
+        if (!(west < o.lonDeg && east > o.lonDeg)) continue;
+        ++out.across;
+        int has = 0, draws = 0;
+        for (std::size_t h = 0; h < 2; ++h) {
+            const pack::Origin &ho = halves[h].manifest.origin;
+            const LocalFrame hf(ho.latDeg, ho.lonDeg);
+            const auto carried = [&](double x, double y) {
+                const glm::dvec3 g = wf.toGeodetic({x, y, 0.0});
+                return hf.toLocal(g.x, g.y);
+            };
+            const glm::dvec2 lo = carried(b[0], b[1]), hi = carried(b[2], b[3]);
+            for (const pack::Feature &g : halves[h].manifest.features)
+                if (g.kind == pack::FeatureKind::Block && g.loa == f.loa &&
+                    std::abs(g.heightM - f.heightM) < 0.05f &&
+                    std::abs(g.boundsM[0] - lo.x) < 1.5 && std::abs(g.boundsM[1] - lo.y) < 1.5 &&
+                    std::abs(g.boundsM[2] - hi.x) < 1.5 && std::abs(g.boundsM[3] - hi.y) < 1.5) {
+                    ++has;
+                    draws += drawn[h].count(g.id) ? 1 : 0;
+                    break;
+                }
+        }
+        out.inBoth += has == 2;
+        out.drawnOnce += has == 2 && draws == 1;
+    }
+    return out;
+}
+
+// A cell the cut splits is made whole in both packs, from its buildings on both sides (read
+// within --cut-context of the box), so both hold the whole city's block, and the pack holding
+// its centre draws it. Cut at the box's edge instead, each half's block is its own part.
+TEST(RealCityTest, ABlockAcrossABboxCutIsTheWholeCitysDrawnByOnePack) {
+    const CutBlocks whole = blocksAcrossTheCut(Settings{}.cutContextM);
+    ASSERT_GT(whole.across, 10u);
+    EXPECT_GE(double(whole.inBoth), 0.75 * double(whole.across));
+    EXPECT_EQ(whole.drawnOnce, whole.inBoth);
+    const CutBlocks cut = blocksAcrossTheCut(0.0);
+    EXPECT_LT(double(cut.inBoth), 0.25 * double(cut.across));
 }
 
 TEST(RealCityTest, ExtraLandmarkIdsAreHonoured) {

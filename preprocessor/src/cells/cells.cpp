@@ -110,7 +110,7 @@ glm::dvec2 interiorPoint(const Polygon &poly) {
 namespace {
 
 Polygon extentBox(const SourceData &data) {
-    const auto &b = data.boundsM;
+    const auto &b = data.cellExtentM();
     Polygon box;
     box.outer = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
     return box;
@@ -177,7 +177,7 @@ Result<std::vector<Polygon>> cellFaces(const SourceData &data, int minWeight) {
             if (!ring.empty()) ring.push_back(ring.front());
             linework.push_back(std::move(ring));
         }
-    return cgal::arrangementFaces(linework, data.boundsM,
+    return cgal::arrangementFaces(linework, data.cellExtentM(),
                                   "cells of road weight >= " + std::to_string(minWeight));
 }
 

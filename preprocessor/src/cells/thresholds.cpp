@@ -116,7 +116,7 @@ void windowedPieces(const SourceData &data, const std::vector<int> &thresholds,
     int rounds = 0;
     for (std::size_t k = 0; k < n; ++k) {
         if (finest[k] == 0) continue;
-        grids[k] = std::make_unique<CellWindows>(data.boundsM, finest[k]);
+        grids[k] = std::make_unique<CellWindows>(data.cellExtentM(), finest[k]);
         lw[k] = windowLinework(data, thresholds[k], s, *grids[k], split);
         counts[k] = std::make_unique<WindowCost>(lw[k], *grids[k]);
         const int kRounds = grids[k]->rounds();

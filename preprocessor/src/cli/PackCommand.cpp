@@ -31,6 +31,9 @@ constexpr OptionSpec kOptions[] = {
     {"dem", "FILE", "terrain from a DEM (GeoTIFF, SRTM .hgt, ESRI ASCII, any CRS)"},
     {"terrain-spacing", "M", "terrain grid spacing in metres (30)"},
     {"bbox", "LON0,LAT0,LON1,LAT1", "clip to a geographic box"},
+    {"cut-context", "M",
+     "with --bbox: read this far beyond the box for the cells the cut splits (1000; 0: the "
+     "cut bounds the cells)"},
     {"k", "K", "landmark threshold |h - mean| > K sigma (1.5)"},
     {"opening-radius", "M", "morphological opening radius (3)"},
     {"built-up-threshold", "R", "sparse-cell rule threshold (0.15)"},
@@ -200,7 +203,8 @@ Result<PackCommand> parsePackCommand(int argc, char **argv, const char *tool) {
           num("closing-radius", s.closingRadiusM, 0.0, 500.0),
           num("default-height", s.defaultHeightM, 1.0, 1000.0),
           num("legible-px", s.legiblePx, 1.0, 10000.0),
-          num("loa-legible-px", s.loaLegiblePx, 1.0, 10000.0)})
+          num("loa-legible-px", s.loaLegiblePx, 1.0, 10000.0),
+          num("cut-context", s.cutContextM, 0.0, 100000.0)})
         if (!r) return tl::unexpected(r.error());
     auto tris = args->integer("max-tile-triangles", int(s.maxTileTriangles));
     auto bits = args->integer("quantization", s.quantizationBits);

@@ -44,7 +44,7 @@ std::vector<std::uint32_t> buildingIds(const SourceData &data, const Generalizat
         std::uint32_t next = first;
         for (const std::size_t i : spatialOrder(data.buildings, data.boundsM,
                                                 [](const Building &b) { return b.centroidM; }))
-            if (g.landmarkOf(i) < 0) ids[i] = next++;
+            if (g.landmarkOf(i) < 0 && !data.buildings[i].context) ids[i] = next++;
         if (split.size() <= 1) return ids;
         const ShardGrid shards = shardsOf(data, split);
         std::vector<std::vector<std::uint32_t>> of(perRank.size());
@@ -61,10 +61,11 @@ std::vector<std::uint32_t> buildingIds(const SourceData &data, const Generalizat
     if (split.rank() == 0) return ids;
     wire::Reader rd(got[0]);
     bool ok = rd.pods(ids) && rd.done() && ids.size() == data.buildings.size();
-    const std::uint64_t end =
-        std::uint64_t(first) + buildingCount(data, split) - g.landmarks.size();
+    const std::uint64_t end = std::uint64_t(first) + buildingCount(data, split) -
+                              g.landmarks.size() - data.contextBuildings;
     for (std::size_t slot = 0; ok && slot < ids.size(); ++slot)
-        ok = (ids[slot] == 0) == (g.landmarkOf(indexOf(split, slot)) >= 0) &&
+        ok = (ids[slot] == 0) ==
+                 (g.landmarkOf(indexOf(split, slot)) >= 0 || data.buildings[slot].context) &&
              (ids[slot] == 0 || (ids[slot] >= first && ids[slot] < end));
     if (!ok) throw std::runtime_error("rank 0 sent building ids that do not decode");
     return ids;

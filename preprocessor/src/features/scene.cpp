@@ -180,6 +180,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
             case Job::Kind::Block: {
                 // Each block's outline simplified to its LOA's tolerance.
                 const Cell &cell = g.cellLoas[job.level].cells[job.index];
+                if (cell.elsewhere) return one(std::move(mesh)); // a feature without geometry
                 std::vector<Polygon> shape =
                     clip::simplify(cell.shape, toleranceOf(g.scale, job.level + 1, s));
                 if (shape.empty()) shape = cell.shape;
@@ -201,6 +202,7 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
     auto buildingPieces = mapHeldBuildings<std::vector<Piece>>(
         data, split, resolveThreads(s.threads), [&](std::size_t slot) -> std::vector<Piece> {
             if (g.landmarkOf(indexOf(split, slot)) >= 0) return {}; // drawn as its landmark
+            if (data.buildings[slot].context) return {};            // the neighbour's
             return one(buildingMesh(data.buildings[slot], false, s));
         });
     for (std::size_t i = 0; i < buildingPieces.size() && split.size() > 1; ++i)
@@ -272,9 +274,10 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
         blockFeature[k].assign(g.cellLoas[k].cells.size(), 0);
     // LOA0: every (non-landmark) building from its own footprint, after the blocks.
     const auto numberBuildings = [&]() {
-        sc.loaItemCounts[0] += buildingCount(data, split);
+        const std::size_t own = buildingCount(data, split) - data.contextBuildings;
+        sc.loaItemCounts[0] += own;
         const std::vector<std::uint32_t> ids = buildingIds(data, g, nextId, split);
-        nextId += static_cast<std::uint32_t>(buildingCount(data, split) - g.landmarks.size());
+        nextId += static_cast<std::uint32_t>(own - g.landmarks.size());
         std::vector<std::size_t> slots; // in id order
         for (std::size_t slot = 0; slot < ids.size(); ++slot)
             if (ids[slot] != 0) slots.push_back(slot);
@@ -349,8 +352,10 @@ Scene buildScene(const SourceData &data, const Generalization &g, const Settings
                 f.generalizesTo = blockFeature[k + 1][cell.parent];
             blockFeature[k][job.index] = f.id;
             addFeature(f);
-            emitFirst(f.id, k + 1, k + 1);
-            sc.loaItemCounts[k + 1]++;
+            if (!cell.elsewhere) { // else the neighbouring pack draws it
+                emitFirst(f.id, k + 1, k + 1);
+                sc.loaItemCounts[k + 1]++;
+            }
             break;
         }
         case Job::Kind::Road: {

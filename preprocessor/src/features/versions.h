@@ -44,10 +44,6 @@ std::uint8_t versionFlags(const std::vector<Version> &all, const Version &v);
 /** `shapes` clipped to the box x0, y0, x1, y1 (cheap when they lie inside). */
 std::vector<Polygon> clipToExtent(std::vector<Polygon> shapes, const std::array<double, 4> &box);
 
-/** How far past a `--bbox` cut the flat surfaces reach (areas, the sea, road ribbons):
- *  neighbouring packs' surfaces overlap by twice this, so the background never shows as a
- *  hairline along the cut. Same colours at the same height: the overlap does not show. */
-inline constexpr double kCutOverlapM = 0.5;
 /** `shapes` clipped to what the pack's surfaces cover: SourceData::cutRingM when it is a cut,
  *  else the extent (clipToExtent). */
 std::vector<Polygon> clipToSurface(std::vector<Polygon> shapes, const SourceData &data);

@@ -66,6 +66,48 @@ std::array<double, 4> unionBox(const std::vector<Polygon> &shapes) {
     return box;
 }
 
+// With --bbox the cells the cut splits were made whole, from their buildings on both sides
+// (SourceData::cellBoundsM), as the whole input's pack makes them. A block belongs, as a
+// building does, to the pack whose box holds its centre (the centre of its box; the box's true
+// edges are the cut ring less its overlap, kCutOverlapM, its near axis-aligned sides moved in
+// by that along x or y): the pack beside it makes the same cell and draws it, so the two draw
+// it once, whole, with no wall along the cut. Here it stays a feature without geometry
+// (Cell::elsewhere), which this pack's buildings generalize to. A cell that reaches where the
+// reading stopped may be larger than either pack sees, and each pack's differs: each keeps its
+// block's part within its box. The landmarks beyond the cut were found with the rest (their
+// footprints are cut out of the blocks here too, and the hierarchy is the whole input's): the
+// neighbouring pack draws them.
+void keepWithinCut(Generalization &g, const SourceData &data,
+                   const std::vector<std::vector<Polygon>> &cells) {
+    if (data.cutRingM.size() != 4 || !(data.cellBoundsM[2] > data.cellBoundsM[0])) return;
+    std::erase_if(g.landmarks, [](const LandmarkInfo &l) { return l.record.context; });
+    const double m = kCutOverlapM;
+    Polygon box;
+    box.outer = {data.cutRingM[0] + glm::dvec2(m, m), data.cutRingM[1] + glm::dvec2(-m, m),
+                 data.cutRingM[2] + glm::dvec2(-m, -m), data.cutRingM[3] + glm::dvec2(m, -m)};
+    const auto &e = data.cellBoundsM;
+    const auto cutShort = [&](const Polygon &cell) {
+        const auto b = bounds(cell);
+        const std::uint8_t cut = data.cellBoundsCut;
+        return ((cut & 1) && b[0] <= e[0] + 1.0) || ((cut & 2) && b[1] <= e[1] + 1.0) ||
+               ((cut & 4) && b[2] >= e[2] - 1.0) || ((cut & 8) && b[3] >= e[3] - 1.0);
+    };
+    for (std::size_t k = 0; k < g.cellLoas.size(); ++k)
+        for (std::size_t c = 0; c < g.cellLoas[k].cells.size(); ++c) {
+            Cell &cell = g.cellLoas[k].cells[c];
+            if (!cell.block) continue;
+            const auto &b = cell.blockBoxM;
+            const bool here = contains(box, {0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])});
+            if (k < cells.size() && c < cells[k].size() && cutShort(cells[k][c])) {
+                cell.shape = clip::intersection(cell.shape, {box});
+                if ((cell.block = !cell.shape.empty())) cell.blockBoxM = unionBounds(cell.shape);
+            } else if (!here) {
+                cell.elsewhere = true;
+                cell.shape.clear();
+            }
+        }
+}
+
 } // namespace
 
 Generalization generalize(const SourceData &data, const Settings &s,
@@ -337,6 +379,7 @@ Generalization generalize(const SourceData &data, const Settings &s, const Split
             loa.volumeErrorAfter = std::abs(vAfter - vBuildings) / vBuildings;
         }
     }
+    keepWithinCut(g, data, cells);
     return g;
 }
 

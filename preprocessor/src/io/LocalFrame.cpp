@@ -4,6 +4,7 @@
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace loamap::prep {
@@ -37,6 +38,27 @@ glm::dvec3 LocalFrame::toLocal(double lonDeg, double latDeg, double heightM) con
     double x = 0, y = 0, z = 0;
     mImpl->lc.Forward(latDeg, lonDeg, heightM, x, y, z);
     return {x, y, z};
+}
+
+CutExtents cutExtents(const LocalFrame &frame, const std::array<double, 4> &inputM,
+                      const std::array<double, 4> &boxDeg, double contextM) {
+    const auto within = [&](const std::array<double, 4> &c) {
+        return std::array<double, 4>{std::max(inputM[0], c[0]), std::max(inputM[1], c[1]),
+                                     std::min(inputM[2], c[2]), std::min(inputM[3], c[3])};
+    };
+    CutExtents out;
+    out.boundsM = within(frame.boxAround(boxDeg));
+    if (!(contextM > 0.0)) return out;
+    const double lat = frame.toGeodetic(glm::dvec3(0.0)).y;
+    const double dLat = contextM / 111132.0,
+                 dLon = contextM / (111320.0 * std::max(0.01, std::cos(glm::radians(lat))));
+    out.contextDeg = std::array<double, 4>{boxDeg[0] - dLon, std::max(-90.0, boxDeg[1] - dLat),
+                                           boxDeg[2] + dLon, std::min(90.0, boxDeg[3] + dLat)};
+    const std::array<double, 4> g = frame.boxAround(*out.contextDeg);
+    out.cellBoundsM = within(g);
+    out.cellBoundsCut = std::uint8_t((g[0] > inputM[0]) | (g[1] > inputM[1]) << 1 |
+                                     (g[2] < inputM[2]) << 2 | (g[3] < inputM[3]) << 3);
+    return out;
 }
 
 glm::dvec3 LocalFrame::toGeodetic(glm::dvec3 enu) const {

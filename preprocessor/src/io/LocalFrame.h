@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -41,5 +42,17 @@ struct LonLatExtent {
         lo = glm::min(lo, lonLat), hi = glm::max(hi, lonLat);
     }
 };
+
+/** A `--bbox` cut in a frame: the pack's extent (the input's, `inputM`, within the box around
+ *  the box's corners) and, with `contextM` > 0, the box grown by that in degrees and the
+ *  extent the cells are made over (the input's within the grown box's corners), with bit i
+ *  set where side i (x0, y0, x1, y1) of it stops inside the input (SourceData::cellBoundsM). */
+struct CutExtents {
+    std::array<double, 4> boundsM{}, cellBoundsM{};
+    std::uint8_t cellBoundsCut = 0;
+    std::optional<std::array<double, 4>> contextDeg;
+};
+CutExtents cutExtents(const LocalFrame &frame, const std::array<double, 4> &inputM,
+                      const std::array<double, 4> &boxDeg, double contextM);
 
 } // namespace loamap::prep

@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 namespace loamap::prep {
 
@@ -155,7 +156,7 @@ class Collector : public osmium::handler::Handler {
         if (isBuilding(tags)) {
             RawBuilding rb;
             rb.b.osmId = osmId;
-            fillHeight(tags, rb.b);
+            buildingHeights(tags, mSettings, rb.b, stats.repaired);
             rb.b.tagClass = std::uint8_t(landmarkTagClass(tags)); // 0..2
             rb.b.taggedLandmark = rb.b.tagClass > 0;
             if (const char *name = tags.get_value_by_key("name")) rb.b.setName(name);
@@ -178,49 +179,6 @@ class Collector : public osmium::handler::Handler {
     }
 
   private:
-    // A plausible height (0 < h <= maxHeightM) or nothing; an implausible one is counted.
-    std::optional<double> plausible(std::optional<double> h, const char *what) {
-        if (h && *h > mSettings.maxHeightM) {
-            stats.repaired[std::string(what) + " above " +
-                           std::to_string(int(mSettings.maxHeightM)) + " m ignored"]++;
-            return std::nullopt;
-        }
-        return h;
-    }
-
-    void fillHeight(const osmium::TagList &t, Building &b) {
-        std::optional<double> h;
-        if (const char *v = t.get_value_by_key("height")) h = plausible(parseHeightM(v), "height");
-        if (!h) {
-            if (const char *v = t.get_value_by_key("building:levels")) {
-                if (auto levels = parseHeightM(v)) {
-                    h = *levels * mSettings.levelHeightM;
-                    if (const char *rh = t.get_value_by_key("roof:height"))
-                        if (auto r = parseHeightM(rh)) *h += *r;
-                    h = plausible(h, "building:levels");
-                }
-            }
-        }
-        std::optional<double> base;
-        if (const char *v = t.get_value_by_key("min_height")) {
-            base = plausible(parseHeightM(v), "min_height");
-        } else if (const char *v2 = t.get_value_by_key("building:min_level")) {
-            if (auto m = parseHeightM(v2))
-                base = plausible(*m * mSettings.levelHeightM, "building:min_level");
-        }
-        if (!h || *h <= 0.0) {
-            h = mSettings.defaultHeightM;
-            b.heightDefaulted = true;
-        }
-        if (base && *base >= *h) {
-            // A base at or above the top: a part floating on nothing; stand it on the ground.
-            stats.repaired["min_height at or above height ignored"]++;
-            base.reset();
-        }
-        b.baseM = base.value_or(0.0);
-        b.heightM = *h;
-    }
-
     const Settings &mSettings;
 };
 
@@ -334,10 +292,14 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
     constexpr double kMarginM = 30.0; // room for the outermost roads' buffers
     out.boundsM = {std::floor(sw.x - kMarginM), std::floor(sw.y - kMarginM),
                    std::ceil(ne.x + kMarginM), std::ceil(ne.y + kMarginM)};
+    // With a box, the buildings and roads within cutContextM of it are read too, for the cells
+    // the cut splits (SourceData::cellBoundsM; not across the antimeridian).
+    std::optional<std::array<double, 4>> context;
     if (settings.bboxDeg) {
-        const std::array<double, 4> c = frame.boxAround(*settings.bboxDeg); // all its corners
-        out.boundsM = {std::max(out.boundsM[0], c[0]), std::max(out.boundsM[1], c[1]),
-                       std::min(out.boundsM[2], c[2]), std::min(out.boundsM[3], c[3])};
+        const CutExtents cut = cutExtents(frame, out.boundsM, *settings.bboxDeg,
+                                          unwrapped ? 0.0 : settings.cutContextM);
+        out.boundsM = cut.boundsM, out.cellBoundsM = cut.cellBoundsM;
+        out.cellBoundsCut = cut.cellBoundsCut, context = cut.contextDeg;
     }
     out.stats = collector.stats;
     if (unwrapped) out.stats.repaired["extent across the antimeridian (longitudes unwrapped)"]++;
@@ -347,13 +309,15 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
         out.stats.skipped["buildings with missing nodes or invalid rings"] +=
             collector.buildingCandidates - assembled;
     for (auto &rb : collector.buildings) {
+        bool beyond = false; // the neighbour's, read for the cells the cut splits (context)
         if (settings.bboxDeg) {
             // In the half-open box holding its vertex mean: adjacent boxes share none, lose none.
             const auto &ring = rb.parts.front().outer.lonLat;
             const auto &bb = *settings.bboxDeg;
             const glm::dvec2 c = std::accumulate(ring.begin(), ring.end(), glm::dvec2(0.0)) /
                                  double(std::max<std::size_t>(ring.size(), 1));
-            if (ring.empty() || !(c.x >= bb[0] && c.x < bb[2] && c.y >= bb[1] && c.y < bb[3])) {
+            beyond = !(c.x >= bb[0] && c.x < bb[2] && c.y >= bb[1] && c.y < bb[3]);
+            if (ring.empty() || (beyond && !(context && insideBbox(*context, c)))) {
                 out.stats.skipped["buildings outside the bbox"]++;
                 continue;
             }
@@ -364,13 +328,16 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
             b.setFootprint(toLocalPolygon(frame, gp));
             b.areaM2 = area(b.footprint());
             if (b.footprint().outer.size() < 3 || b.areaM2 < 1.0) {
-                out.stats.skipped["building rings under 1 m2 or degenerate"]++;
+                if (!beyond) out.stats.skipped["building rings under 1 m2 or degenerate"]++;
                 continue;
             }
             b.centroidM = centroid(b.footprint());
             if (partIndex++ > 0) b.taggedLandmark = false, b.tagClass = 0; // tag once per relation
+            b.context = beyond;
+            out.contextBuildings += beyond ? 1 : 0;
             out.buildings.push_back(std::move(b));
         }
+        if (beyond) continue; // counted by the neighbour's pack
         out.stats.buildingsRead++;
         if (rb.b.heightDefaulted) out.stats.buildingsDefaultedHeight++;
     }
@@ -379,7 +346,7 @@ Result<SourceData> readOsmFile(const osmium::io::File &file, const std::string &
         bool any = !settings.bboxDeg;
         for (const auto &ll : line) {
             road.line.push_back(frame.toLocal(ll.x, ll.y));
-            any = any || insideBbox(*settings.bboxDeg, ll);
+            any = any || insideBbox(context ? *context : *settings.bboxDeg, ll);
         }
         if (any) out.roads.push_back(std::move(road));
     }

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "io/OsmTags.h"
 
-#include "OsmTags.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -130,6 +128,56 @@ std::uint8_t placeRank(std::string_view v) {
     if (v == "quarter" || v == "hamlet") return 2;
     if (v == "neighbourhood" || v == "locality" || v == "square") return 1;
     return 0;
+}
+
+namespace {
+
+// A plausible height (0 < h <= maxHeightM) or nothing; an implausible one is counted.
+std::optional<double> plausible(std::optional<double> h, const char *what, const Settings &s,
+                                std::map<std::string, std::uint64_t> &repaired) {
+    if (h && *h > s.maxHeightM) {
+        repaired[std::string(what) + " above " + std::to_string(int(s.maxHeightM)) +
+                 " m ignored"]++;
+        return std::nullopt;
+    }
+    return h;
+}
+
+} // namespace
+
+void buildingHeights(const osmium::TagList &t, const Settings &s, Building &b,
+                     std::map<std::string, std::uint64_t> &repaired) {
+    std::optional<double> h;
+    if (const char *v = t.get_value_by_key("height"))
+        h = plausible(parseHeightM(v), "height", s, repaired);
+    if (!h) {
+        if (const char *v = t.get_value_by_key("building:levels")) {
+            if (auto levels = parseHeightM(v)) {
+                h = *levels * s.levelHeightM;
+                if (const char *rh = t.get_value_by_key("roof:height"))
+                    if (auto r = parseHeightM(rh)) *h += *r;
+                h = plausible(h, "building:levels", s, repaired);
+            }
+        }
+    }
+    std::optional<double> base;
+    if (const char *v = t.get_value_by_key("min_height")) {
+        base = plausible(parseHeightM(v), "min_height", s, repaired);
+    } else if (const char *v2 = t.get_value_by_key("building:min_level")) {
+        if (auto m = parseHeightM(v2))
+            base = plausible(*m * s.levelHeightM, "building:min_level", s, repaired);
+    }
+    if (!h || *h <= 0.0) {
+        h = s.defaultHeightM;
+        b.heightDefaulted = true;
+    }
+    if (base && *base >= *h) {
+        // A base at or above the top: a part floating on nothing; stand it on the ground.
+        repaired["min_height at or above height ignored"]++;
+        base.reset();
+    }
+    b.baseM = base.value_or(0.0);
+    b.heightM = *h;
 }
 
 } // namespace loamap::prep

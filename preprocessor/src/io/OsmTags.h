@@ -7,6 +7,9 @@
 
 #include <osmium/osm/tag.hpp>
 
+#include <cstdint>
+#include <map>
+#include <string>
 #include <utility>
 
 namespace loamap::prep {
@@ -28,5 +31,10 @@ std::uint8_t placeRank(std::string_view value);
 
 /** Parses an OSM height value: "12", "12 m", "12.5m", "40'", "40 ft", "10'6\"". */
 std::optional<double> parseHeightM(const std::string &text);
+/** A building's top and base from `height`, `building:levels` (+ `roof:height`), `min_height`
+ *  and `building:min_level`: a value above Settings::maxHeightM is ignored and a base at or
+ *  above the top dropped, each counted in `repaired`; no height: Settings::defaultHeightM. */
+void buildingHeights(const osmium::TagList &t, const Settings &s, Building &b,
+                     std::map<std::string, std::uint64_t> &repaired);
 
 } // namespace loamap::prep

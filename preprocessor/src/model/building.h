@@ -69,6 +69,10 @@ struct Building {
     /** Dropped on this rank of a split (keepOwnShards): another rank owns the building's
      *  shard and holds its footprint and mesh. */
     bool away : 1 = false;
+    /** Beyond a `--bbox` cut, read for the cells the cut splits (SourceData::cellBoundsM): it
+     *  counts in its cell's block and statistics as in the whole input's pack, and is no
+     *  feature, item or landmark of this one (the neighbouring box's pack holds it). */
+    bool context : 1 = false;
 
     /** The footprint; empty where away. */
     const Polygon &footprint() const { return mDetail.get() ? mDetail.get()->footprint : kNone; }
@@ -100,7 +104,7 @@ struct Building {
         r.osmId = osmId, r.heightM = heightM, r.baseM = baseM, r.areaM2 = areaM2;
         r.centroidM = centroidM, r.source = source, r.lodTenths = lodTenths;
         r.tagClass = tagClass, r.heightDefaulted = heightDefaulted;
-        r.taggedLandmark = taggedLandmark, r.away = away;
+        r.taggedLandmark = taggedLandmark, r.away = away, r.context = context;
         r.setHeldElsewhere(mBoxM, mVertices, mHasMesh);
         return r;
     }

@@ -99,6 +99,12 @@ struct ReadStats {
  *  of variance q^2 / 12, and sqrt(1 + q^2 / 12) <= 1.01 holds for q <= 0.49. */
 inline constexpr double kQuantumPerAccuracy = 0.49;
 
+/** How far past a `--bbox` cut the flat surfaces reach (areas, the sea, road ribbons):
+ *  neighbouring packs' surfaces overlap by twice this, so the background never shows as a
+ *  hairline along the cut. Same colours at the same height: the overlap does not show. Blocks
+ *  stop at the cut itself: translucent while they fade, an overlap would show as a line. */
+inline constexpr double kCutOverlapM = 0.5;
+
 /** What every input reader produces (OSM, CityJSON), in the pack's local frame:
  *  the neutral input of the pipeline. A new format is one reader file plus one row in
  *  io/Readers.cpp. */
@@ -107,10 +113,24 @@ struct SourceData {
     double originLonDeg = 0.0;
     std::array<double, 4> boundsM{}; ///< x0, y0, x1, y1
     /** With `--bbox`: the box's corners in the local frame (SW, SE, NE, NW), the box grown by
-     *  kCutOverlapM (features/versions.h). Flat surfaces are clipped to it, so the edges two
+     *  kCutOverlapM. Flat surfaces are clipped to it, so the edges two
      *  neighbouring packs share are one meridian or parallel (an axis-aligned box in each
      *  pack's frame is not: meridians converge). Empty: the extent is `boundsM`. */
     std::vector<glm::dvec2> cutRingM;
+    /** With `--bbox`: where the cells are made, the extent grown by Settings::cutContextM
+     *  within the input's extent, so that a cell the cut splits is the whole input's cell, its
+     *  block made from its buildings on both sides (Building::context) and then clipped to
+     *  the cut. Zero-sized: the cells' extent is `boundsM`. */
+    std::array<double, 4> cellBoundsM{};
+    /** Bit i: side i of cellBoundsM (x0, y0, x1, y1) is where the reading stopped, inside the
+     *  input: a cell reaching it may be larger than this pack sees. */
+    std::uint8_t cellBoundsCut = 0;
+    /** How many of `buildings` are Building::context (counted before a split drops any). */
+    std::uint64_t contextBuildings = 0;
+    /** The extent the cells are made over (cellBoundsM where set, else boundsM). */
+    const std::array<double, 4> &cellExtentM() const {
+        return cellBoundsM[2] > cellBoundsM[0] ? cellBoundsM : boundsM;
+    }
     /** Every building; on a process of a split, the part it holds (split/Holding.h). */
     std::vector<Building> buildings;
     std::vector<Road> roads;
@@ -131,6 +151,11 @@ struct SourceData {
 
 struct Settings {
     std::optional<std::array<double, 4>> bboxDeg; ///< lon0, lat0, lon1, lat1
+    /** With `--bbox`: how far beyond the box the buildings and roads are read for the cells
+     *  the cut splits (SourceData::cellBoundsM). A city's cells, bounded by its roads, are a
+     *  few hundred metres across; a cell reaching further beyond the cut is made from what
+     *  lies within this. 0: the cut bounds the cells. */
+    double cutContextM = 1000.0;
     double defaultHeightM = 9.0;
     /** Heights above this are vandalism or typos (the tallest building on Earth is 828 m): the
      *  tag is ignored and the height defaulted, counted in the report. */
@@ -199,10 +224,14 @@ struct Cell {
     bool block = false;
     std::array<float, 4> blockBoxM{};
     double cellAreaM2 = 0.0;
-    double sumHA = 0.0;                 ///< N = sum h_i a_i
-    double sumA = 0.0;                  ///< D = sum a_i
-    double sumH2A = 0.0;                ///< sum h_i^2 a_i, for the variance
-    bool sparse = false;                ///< replaced by the closing of its buildings
+    double sumHA = 0.0;  ///< N = sum h_i a_i
+    double sumA = 0.0;   ///< D = sum a_i
+    double sumH2A = 0.0; ///< sum h_i^2 a_i, for the variance
+    bool sparse = false; ///< replaced by the closing of its buildings
+    /** With `--bbox`: the block is the neighbouring pack's (its centre lies beyond the cut).
+     *  This pack keeps its feature, without geometry, so that its buildings and finer blocks
+     *  still generalize to it (heights and LOAs for their transitions). */
+    bool elsewhere = false;
     std::uint32_t parent = 0xFFFFFFFFu; ///< index of the cell it generalizes to (next LOA)
     std::uint32_t featureId = 0;
     double mean() const { return sumA > 0 ? sumHA / sumA : 0.0; }

@@ -98,7 +98,7 @@ Result<BuiltPack> buildPackImpl(SourceData data, const Settings &s, const Progre
     BuiltPack out;
     PackReport &rep = out.report;
     rep.read = data.stats;
-    rep.buildings = data.buildings.size();
+    rep.buildings = data.buildings.size() - data.contextBuildings;
     rep.maxHeightM = s.maxHeightM;
     // Each rank of a split keeps its shards' footprints only (split/Split.h).
     keepOwnShards(data, split);

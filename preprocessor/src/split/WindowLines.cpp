@@ -59,7 +59,7 @@ SourceData lendThresholdLinework(const SourceData &data, int minWeight, int grou
     LentLines lent = lendLines(data, roadsOf, areasOf, split);
     SourceData whole;
     if (split.groupOf(split.rank()) != group) return whole;
-    whole.boundsM = data.boundsM;
+    whole.boundsM = data.boundsM, whole.cellBoundsM = data.cellBoundsM;
     for (std::size_t i = 0; i < data.roads.size(); ++i) {
         const Road &r = data.roads[i];
         if (r.weight < minWeight) continue;

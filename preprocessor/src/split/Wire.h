@@ -110,7 +110,7 @@ inline void writeRecord(Writer &w, const Building &b) {
     w.pod(b.osmId), w.pod(b.heightM), w.pod(b.baseM), w.pod(b.areaM2), w.pod(b.centroidM);
     w.pod(b.source), w.pod(b.lodTenths);
     w.pod(std::uint8_t(b.tagClass | (b.heightDefaulted << 2) | (b.taggedLandmark << 3) |
-                       (b.away << 4) | (b.hasModelMesh() << 5)));
+                       (b.away << 4) | (b.hasModelMesh() << 5) | (b.context << 6)));
     w.pod(b.boxM()), w.pod(b.footprintVertices());
 }
 inline bool readRecord(Reader &r, Building &b) {
@@ -122,7 +122,7 @@ inline bool readRecord(Reader &r, Building &b) {
         !r.pod(box) || !r.pod(vertices))
         return false;
     b.tagClass = bits & 3, b.heightDefaulted = (bits >> 2) & 1;
-    b.taggedLandmark = (bits >> 3) & 1, b.away = (bits >> 4) & 1;
+    b.taggedLandmark = (bits >> 3) & 1, b.away = (bits >> 4) & 1, b.context = (bits >> 6) & 1;
     b.setHeldElsewhere(box, vertices, (bits >> 5) & 1);
     return true;
 }
