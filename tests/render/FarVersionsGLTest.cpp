@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Far versions of a city tile (codec/PrismDecoder.cpp, scene/TileCache.h): the rings and road
 // lines of a LOAMAP_prisms tile simplified within 2, 4 and 16 plan quanta, drawn instead of the
-// tile where that tolerance is under a pixel at the tile's nearest point. Real data: the sample
+// tile where that tolerance is under a pixel at the tile's nearest point, and the network's lines
+// at the minimum width in versions simplified within 1 to 32 m, chosen alike. Real data: the sample
 // (Monaco, © OpenStreetMap contributors, ODbL); and the Douglas-Peucker steps on shapes whose
 // answer is known.
 #include "RenderHarness.h"
@@ -47,6 +48,17 @@ TEST(FarVersionsTest, DouglasPeuckerKeepsTheCornersOfANoisySquare) {
         line.emplace_back(10.0f, float(i));
     EXPECT_EQ(simplifyLine(line, 0.1f),
               (std::vector<glm::vec2>{{0.0f, 0.0f}, {10.0f, 0.0f}, {10.0f, 10.0f}}));
+    // In space a road over a hill keeps its crest, which a plan would drop; a straight slope
+    // keeps its ends alone.
+    std::vector<glm::dvec3> hill, slope;
+    for (int i = 0; i <= 20; ++i) {
+        hill.emplace_back(double(i) * 10.0, 0.0, 20.0 - std::abs(double(i) - 10.0) * 2.0);
+        slope.emplace_back(double(i) * 10.0, 0.0, double(i));
+    }
+    EXPECT_EQ(simplifyLine(hill, 1.0),
+              (std::vector<glm::dvec3>{{0.0, 0.0, 0.0}, {100.0, 0.0, 20.0}, {200.0, 0.0, 0.0}}));
+    EXPECT_EQ(simplifyLine(slope, 0.01).size(), 2u);
+    EXPECT_EQ(simplifyLine(hill, 21.0).size(), 2u) << "the crest within the tolerance";
 }
 
 TEST(FarVersionsTest, ATileDrawsTheCoarsestVersionWithinTheError) {
@@ -153,12 +165,13 @@ class FarVersionsGLTest : public test::GlTest {};
 
 // From far the versions cut the city's triangles and the picture is the tiles' own within a few
 // edge pixels; near, where a pixel is finer than any version's tolerance, the same picture.
+// The roads' lines at the minimum width take their versions as the tiles do.
 TEST_F(FarVersionsGLTest, FarViewsDrawFewerTrianglesAndTheSamePicture) {
     constexpr int W = 320, H = 240;
     tools::Headless *h = target(W, H);
     auto map = MapRenderer::create(test::monaco());
     ASSERT_TRUE(map);
-    for (const double distance : {150.0, 3000.0}) {
+    for (const double distance : {150.0, 3000.0, 8000.0}) {
         // Near, straight down: every feature in view within a pixel of 0.7 m at most.
         const double pitch = distance < 1000.0 ? 90.0 : 45.0;
         SCOPED_TRACE(distance);

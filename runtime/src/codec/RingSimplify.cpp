@@ -10,11 +10,11 @@ namespace loamap {
 namespace {
 
 // Squared distance of p from the segment a-b.
-double segmentDistance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-    const glm::dvec2 d = b - a;
+template <typename V> double segmentDistance2(V p, V a, V b) {
+    const V d = b - a;
     const double len2 = glm::dot(d, d);
     const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
-    const glm::dvec2 q = a + t * d - p;
+    const V q = a + t * d - p;
     return glm::dot(q, q);
 }
 
@@ -72,6 +72,19 @@ std::vector<glm::vec2> simplifyLine(std::span<const glm::vec2> line, float toler
         0, n - 1, double(tolerance) * double(tolerance),
         [&](std::size_t k) { return glm::dvec2(line[k]); }, keep);
     std::vector<glm::vec2> out;
+    for (std::size_t k = 0; k < n; ++k)
+        if (keep[k]) out.push_back(line[k]);
+    return out;
+}
+
+std::vector<glm::dvec3> simplifyLine(std::span<const glm::dvec3> line, double tolerance) {
+    const std::size_t n = line.size();
+    if (n < 3) return {line.begin(), line.end()};
+    std::vector<char> keep(n, 0);
+    keep[0] = keep[n - 1] = 1;
+    douglasPeucker(
+        0, n - 1, tolerance * tolerance, [&](std::size_t k) { return line[k]; }, keep);
+    std::vector<glm::dvec3> out;
     for (std::size_t k = 0; k < n; ++k)
         if (keep[k]) out.push_back(line[k]);
     return out;

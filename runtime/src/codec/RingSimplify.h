@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Douglas-Peucker simplification of a prism tile's rings and road lines, for the coarser
-// versions of a tile that far views draw (PrismDecoder.cpp). Pure.
+// versions of a tile that far views draw (PrismDecoder.cpp), and of the network's centrelines
+// (route/RoadLinesPass). Pure.
 #pragma once
 
 #include <loamap/pack/EarClip.h>
@@ -20,5 +21,8 @@ std::vector<pack::IntPoint> simplifyRing(std::span<const pack::IntPoint> ring, d
 /** The open line's points that Douglas-Peucker keeps within `tolerance`: both ends, and between
  *  two kept ones the furthest beyond the tolerance from their chord. */
 std::vector<glm::vec2> simplifyLine(std::span<const glm::vec2> line, float tolerance);
+
+/** The same in space (the distance from the chord in 3D), for lines with heights. */
+std::vector<glm::dvec3> simplifyLine(std::span<const glm::dvec3> line, double tolerance);
 
 } // namespace loamap

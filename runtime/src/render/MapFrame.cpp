@@ -123,8 +123,8 @@ void MapRenderer::Impl::drawSceneBody(Frame &f, int width, int height) {
              f.stats);
     // Roads at their minimum width; on stepped terrain they are painted on the steps.
     if (!roadLines.empty() && options.style.roadMinWidthPx > 0.0f && !draping) {
-        f.stats.triangles +=
-            roadLines.draw(programs.roadLines, camera, f.bend, width, height, options.style);
+        f.stats.triangles += roadLines.draw(programs.roadLines, camera, f.bend, width, height,
+                                            options.style, options.loa.farVersions);
         f.stats.drawCalls++;
     }
 }

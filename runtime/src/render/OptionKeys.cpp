@@ -74,7 +74,7 @@ const Entry kEntries[] = {
     {"loa.snap_seconds", LOAMAP_KEY(&o.loa.snapSeconds), "Length of the ease to the dominant LOA (s; back: half of it).", "1", false},
     {"loa.range_overrides", LOAMAP_KEY(&o.loa.rangeOverrides), "Per-LOA validity ranges [d_start, d_full_start, d_full_end, d_end] (m, ordered) replacing the pack's: one per LOA, or [] for the pack's.", "", false},
     {"loa.feature_ranges", LOAMAP_KEY(&o.loa.featureRanges), "Each pass draws only the index ranges of the features it shows (false: whole tiles).", "false", false},
-    {"loa.far_versions", LOAMAP_KEY(&o.loa.farVersions), "A far tile draws its coarser version (rings and road lines simplified within a pixel where it comes nearest; outlines narrower than that left out) instead of itself.", "false", false},
+    {"loa.far_versions", LOAMAP_KEY(&o.loa.farVersions), "A far tile draws its coarser version (rings and road lines simplified within a pixel where it comes nearest; outlines narrower than that left out) instead of itself; so do the network's lines at the minimum width (`style.road_min_width_px`).", "false", false},
     {"loa.reference", LOAMAP_KEY(&o.loa.reference), "Where LOA distances are measured from.", "\"focus\"", false},
     {"loa.focus_enu", LOAMAP_KEY(&o.loa.focusEnu), "The focus point (local m) for `reference` focus; null: the user's position, else the look-at.", "[10, 20, 0]", false},
     {"loa.lens_cut", LOAMAP_KEY(&o.loa.lensCut), "How lens edges cut: whole features or fragment by fragment.", "\"fragment\"", false},

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "RoadLinesPass.h"
 
+#include "codec/RingSimplify.h"
 #include "gl/Draw.h"
 #include "gl/Interface.h"
 #include "route/RoutePass.h"
@@ -48,59 +49,85 @@ void RoadLinesPass::set(const pack::RoadNetwork &network) {
     std::stable_sort(keys.begin(), keys.end(), [](const Key &a, const Key &b) {
         return std::tie(a.roadClass, a.cx, a.cy) < std::tie(b.roadClass, b.cx, b.cy);
     });
-    RouteRibbon all;
-    std::vector<glm::dvec3> points;
+    // Each road's points, and the runs in their order (a run: a range of `keys`).
+    std::vector<std::vector<glm::dvec3>> lines(keys.size());
     mRuns.clear();
+    std::vector<std::size_t> runStart;
     for (std::size_t k = 0; k < keys.size(); ++k) {
         const Key &key = keys[k];
-        const pack::NetworkRoad &road = network.roads[key.road];
         if (k == 0 || key.roadClass != keys[k - 1].roadClass || key.cx != keys[k - 1].cx ||
-            key.cy != keys[k - 1].cy)
-            mRuns.push_back({std::uint32_t(all.indices.size()),
-                             0,
-                             key.roadClass,
-                             {1e30f, 1e30f, 1e30f, -1e30f, -1e30f, -1e30f}});
+            key.cy != keys[k - 1].cy) {
+            mRuns.push_back({{}, key.roadClass, {1e30f, 1e30f, 1e30f, -1e30f, -1e30f, -1e30f}});
+            runStart.push_back(k);
+        }
         Run &run = mRuns.back();
-        points.clear();
-        for (const std::uint32_t n : road.nodes) {
+        for (const std::uint32_t n : network.roads[key.road].nodes) {
             if (n >= network.nodesM.size()) continue;
             const glm::dvec3 p(network.nodesM[n][0], network.nodesM[n][1],
                                n < network.nodeHeightsM.size() ? network.nodeHeightsM[n] : 0.0);
-            points.push_back(p);
+            lines[k].push_back(p);
             for (int c = 0; c < 3; ++c) {
                 run.box[std::size_t(c)] = std::min(run.box[std::size_t(c)], float(p[c]));
                 run.box[std::size_t(c) + 3] = std::max(run.box[std::size_t(c) + 3], float(p[c]));
             }
         }
-        RouteRibbon r = routeRibbon(points);
-        // The road's style class is its highway weight (0..5); both LOAs fit in 4 bits
-        // (LOAMAP_MAX_LOAS is 16): one exact float carries them to the vertex stage.
-        const float code = float(std::min<int>(road.roadClass, 15) + 16 * road.firstLoa +
-                                 256 * std::min<int>(road.lastLoa, LOAMAP_MAX_LOAS - 1));
-        const auto base = std::uint32_t(all.vertices.size());
-        for (RouteRibbon::Vertex &v : r.vertices) {
-            v.along = code;
-            all.vertices.push_back(v);
+    }
+    runStart.push_back(keys.size());
+    // The versions one after the other, each its runs in order.
+    RouteRibbon all;
+    mToleranceM.clear();
+    std::size_t last = 0; // the indices of the last version kept
+    for (const float tolerance : {0.0f, 1.0f, 2.0f, 4.0f, 8.0f, 16.0f, 32.0f}) {
+        RouteRibbon version;
+        std::vector<Span> spans(mRuns.size());
+        for (std::size_t r = 0; r < mRuns.size(); ++r) {
+            spans[r].first = std::uint32_t(all.indices.size() + version.indices.size());
+            for (std::size_t k = runStart[r]; k < runStart[r + 1]; ++k) {
+                const pack::NetworkRoad &road = network.roads[keys[k].road];
+                RouteRibbon one =
+                    routeRibbon(tolerance > 0.0f ? simplifyLine(lines[k], tolerance) : lines[k]);
+                // The road's style class is its highway weight (0..5); both LOAs fit in 4 bits
+                // (LOAMAP_MAX_LOAS is 16): one exact float carries them to the vertex stage.
+                const float code = float(std::min<int>(road.roadClass, 15) + 16 * road.firstLoa +
+                                         256 * std::min<int>(road.lastLoa, LOAMAP_MAX_LOAS - 1));
+                const auto base = std::uint32_t(all.vertices.size() + version.vertices.size());
+                for (RouteRibbon::Vertex &v : one.vertices) {
+                    v.along = code;
+                    version.vertices.push_back(v);
+                }
+                for (const std::uint32_t x : one.indices)
+                    version.indices.push_back(base + x);
+            }
+            spans[r].count =
+                std::uint32_t(all.indices.size() + version.indices.size()) - spans[r].first;
         }
-        for (const std::uint32_t x : r.indices)
-            all.indices.push_back(base + x);
-        run.count = std::uint32_t(all.indices.size()) - run.first;
+        if (tolerance > 0.0f && double(version.indices.size()) > 0.8 * double(last)) continue;
+        last = version.indices.size();
+        mToleranceM.push_back(tolerance);
+        for (std::size_t r = 0; r < mRuns.size(); ++r)
+            mRuns[r].versions.push_back(spans[r]);
+        all.vertices.insert(all.vertices.end(), version.vertices.begin(), version.vertices.end());
+        all.indices.insert(all.indices.end(), version.indices.begin(), version.indices.end());
     }
     uploadRibbon(mMesh, all);
 }
 
 std::uint64_t RoadLinesPass::draw(const gl::Program &program, const Camera &camera,
-                                  const Bend &bend, int width, int height,
-                                  const MapStyle &style) const {
+                                  const Bend &bend, int width, int height, const MapStyle &style,
+                                  bool farVersions) const {
     if (mMesh.indexCount == 0 || !(style.roadMinWidthPx > 0.0f)) return 0;
     const float perPx = metresPerPxAt1M(camera, height);
     // The runs a frame needs: in view, and reaching beyond where their class's surface is
     // twice the minimum wide (the shader's fade: nearer, every vertex of the run is culled).
     const Frustum frustum = frustumPlanes(camera.viewProjection(double(width) / height));
-    struct Span {
-        std::uint32_t first, count;
+    // Each run at the coarsest version within a pixel where it comes nearest the eye; the
+    // spans by class (minor first, as stored), then by version, so that neighbours merge.
+    struct Chosen {
+        int roadClass;
+        std::size_t version;
+        Span span;
     };
-    std::vector<Span> spans;
+    std::vector<Chosen> chosen;
     std::uint64_t triangles = 0;
     for (const Run &r : mRuns) {
         const float fadedWithinM =
@@ -113,11 +140,25 @@ std::uint64_t RoadLinesPass::draw(const gl::Program &program, const Camera &came
             farthest = std::max(farthest, glm::distance(corner, camera.eyeEnu));
         }
         if (farthest < fadedWithinM || !bentBoxInFrustum(frustum, r.box, bend)) continue;
-        if (!spans.empty() && spans.back().first + spans.back().count == r.first)
-            spans.back().count += r.count;
+        const glm::dvec3 lo(r.box[0], r.box[1], r.box[2]), hi(r.box[3], r.box[4], r.box[5]);
+        const double pixelM =
+            glm::distance(camera.eyeEnu, glm::clamp(camera.eyeEnu, lo, hi)) * double(perPx);
+        std::size_t v = 0;
+        while (farVersions && v + 1 < r.versions.size() && double(mToleranceM[v + 1]) <= pixelM)
+            ++v;
+        chosen.push_back({r.roadClass, v, r.versions[v]});
+        triangles += r.versions[v].count / 3;
+    }
+    std::stable_sort(chosen.begin(), chosen.end(), [](const Chosen &a, const Chosen &b) {
+        return std::tie(a.roadClass, a.version) < std::tie(b.roadClass, b.version);
+    });
+    std::vector<Span> spans;
+    for (const Chosen &c : chosen) {
+        if (c.span.count == 0) continue;
+        if (!spans.empty() && spans.back().first + spans.back().count == c.span.first)
+            spans.back().count += c.span.count;
         else
-            spans.push_back({r.first, r.count});
-        triangles += r.count / 3;
+            spans.push_back(c.span);
     }
     if (spans.empty()) return 0;
     program.use();

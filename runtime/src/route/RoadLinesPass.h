@@ -8,7 +8,10 @@
 // pass: picking finds the road's own surface. The frame, LOA and bend blocks are bound by the
 // caller. The ribbons are stored in runs of one class and one grid square; a frame draws the
 // runs in its frustum (through the bend) that reach beyond where every road of their class
-// is at least twice the minimum wide on screen (nearer, the shader fades them all out).
+// is at least twice the minimum wide on screen (nearer, the shader fades them all out). Each
+// run is stored in versions, its centrelines simplified within 0, 1, 2, 4 ... 32 m (each kept
+// where it saves a fifth of the triangles of the one before); a run draws the coarsest within
+// a pixel where it comes nearest the eye, as the tiles do.
 #pragma once
 
 #include "gl/Objects.h"
@@ -27,18 +30,27 @@ class RoadLinesPass {
     /** Uploads the ribbons of every drawn road of `network` (none: nothing to draw). */
     void set(const pack::RoadNetwork &network);
     bool empty() const noexcept { return mMesh.indexCount == 0; }
-    /** Draws them `style.roadMinWidthPx` wide; returns the triangles drawn. */
+    /** Draws them `style.roadMinWidthPx` wide, each run at its coarsest version within a pixel
+     *  (`farVersions` false: every run as it is); returns the triangles drawn. */
     std::uint64_t draw(const gl::Program &program, const Camera &camera, const Bend &bend,
-                       int viewportWidth, int viewportHeight, const MapStyle &style) const;
+                       int viewportWidth, int viewportHeight, const MapStyle &style,
+                       bool farVersions = true) const;
+
+    /** The versions' tolerances (m, ascending; the first 0: the network as it is). */
+    const std::vector<float> &tolerancesM() const noexcept { return mToleranceM; }
 
   private:
-    struct Run {
+    struct Span {
         std::uint32_t first = 0, count = 0; // indices
+    };
+    struct Run {
+        std::vector<Span> versions; // by tolerance
         int roadClass = 0;
         std::array<float, 6> box{}; // its roads' nodes: min x, y, z, max x, y, z (m)
     };
     gl::Mesh mMesh;
     std::vector<Run> mRuns; // by class (minor first), then by grid square
+    std::vector<float> mToleranceM;
 };
 
 } // namespace loamap
