@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Far versions of a city tile (codec/PrismDecoder.cpp, scene/TileCache.h): the rings and road
-// lines of a LOAMAP_prisms tile simplified within 2, 4 and 16 plan quanta, drawn instead of the
+// lines of a LOAMAP_prisms tile simplified within 2, 4, 8 and 16 plan quanta, drawn instead of the
 // tile where that tolerance is under a pixel at the tile's nearest point, and the network's lines
 // at the minimum width in versions simplified within 1 to 32 m, chosen alike. Real data: the sample
 // (Monaco, © OpenStreetMap contributors, ODbL); and the Douglas-Peucker steps on shapes whose

@@ -414,7 +414,7 @@ Result<TileMesh> decodePrismStream(std::span<const std::uint8_t> plain, const Ti
     TileMesh out;
     std::vector<FarMesh> far;
     if (how.farVersions)
-        for (const double quanta : {2.0, 4.0, 16.0})
+        for (const double quanta : {2.0, 4.0, 8.0, 16.0})
             far.push_back({quanta, {}});
     if (auto r = Extruder(meta, xs, ys, out, far).run(qxy, qz, items); !r)
         return tl::unexpected(r.error());

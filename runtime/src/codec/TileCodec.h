@@ -20,7 +20,7 @@ namespace loamap {
  */
 struct TileDecode {
     /** Also the coarser versions far views draw (TileMesh::versions): LOAMAP_prisms tiles only,
-     *  at 2, 4 and 16 times the tile's plan quantum (its finest detail), each kept where it has
+     *  at 2, 4, 8 and 16 times the tile's plan quantum (its finest detail), each kept where it has
      *  at most 80 % of the triangles of the version before. */
     bool farVersions = false;
 };
