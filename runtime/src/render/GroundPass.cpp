@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace loamap {
 
@@ -42,22 +43,26 @@ GroundGrid groundBeyond(const std::array<double, 4> &b, int rings, int segments)
     const double first = side / 50.0;
     const double growth = std::pow(2.0 * groundFadeM(b) / first, 1.0 / std::max(1, rings - 1));
     auto gap = [&](int k) { return k == 0 ? 0.0 : first * std::pow(growth, double(k - 1)); };
-    const int perRing = 4 * segments;
+    // Each ring counter-clockwise from its corner at (x0, y0): a side's points where it faces
+    // the box (the same points of the box's side on every ring), then the next corner.
+    const int perRing = 4 * (segments + 2);
     for (int k = 0; k <= rings; ++k) {
         const double e = gap(k);
         const double x0 = b[0] - e, y0 = b[1] - e, x1 = b[2] + e, y1 = b[3] + e;
-        for (int s = 0; s < perRing; ++s) { // counter-clockwise from (x0, y0)
-            const int side4 = s / segments;
-            const double t = double(s % segments) / segments;
-            const double x = side4 == 0   ? x0 + (x1 - x0) * t
-                             : side4 == 1 ? x1
-                             : side4 == 2 ? x1 - (x1 - x0) * t
-                                          : x0;
-            const double y = side4 == 0   ? y0
-                             : side4 == 1 ? y0 + (y1 - y0) * t
-                             : side4 == 2 ? y1
-                                          : y1 - (y1 - y0) * t;
-            g.positions.emplace_back(float(x), float(y), 0.0f);
+        for (int s4 = 0; s4 < 4; ++s4) {
+            const glm::dvec2 corner = s4 == 0   ? glm::dvec2(x0, y0)
+                                      : s4 == 1 ? glm::dvec2(x1, y0)
+                                      : s4 == 2 ? glm::dvec2(x1, y1)
+                                                : glm::dvec2(x0, y1);
+            g.positions.emplace_back(float(corner.x), float(corner.y), 0.0f);
+            for (int j = 0; j <= segments; ++j) {
+                const double t = double(j) / segments;
+                const glm::dvec2 p = s4 == 0   ? glm::dvec2(b[0] + (b[2] - b[0]) * t, y0)
+                                     : s4 == 1 ? glm::dvec2(x1, b[1] + (b[3] - b[1]) * t)
+                                     : s4 == 2 ? glm::dvec2(b[2] - (b[2] - b[0]) * t, y1)
+                                               : glm::dvec2(x0, b[3] - (b[3] - b[1]) * t);
+                g.positions.emplace_back(float(p.x), float(p.y), 0.0f);
+            }
         }
     }
     for (int k = 0; k < rings; ++k)
@@ -107,17 +112,42 @@ std::vector<std::uint8_t> joinedEdge(const std::array<double, 4> &u,
     return out;
 }
 
+namespace {
+
+// Water (1) or land (0) at the edge point nearest p (outside the box): the samples, counter-
+// clockwise around the box from (x0, y0), a quarter per side, mixed between the two nearest.
+float edgeWaterAt(glm::dvec2 p, const std::array<double, 4> &b,
+                  const std::array<float, GroundPass::kEdgeSamples> &edge) {
+    const glm::dvec2 q(std::clamp(p.x, b[0], b[2]), std::clamp(p.y, b[1], b[3]));
+    const double sx = std::max(b[2] - b[0], 1e-3), sy = std::max(b[3] - b[1], 1e-3);
+    const double beyond[4] = {b[1] - p.y, p.x - b[2], p.y - b[3], b[0] - p.x};
+    const int s = int(std::max_element(beyond, beyond + 4) - beyond);
+    const double along = s == 0   ? (q.x - b[0]) / sx
+                         : s == 1 ? 1.0 + (q.y - b[1]) / sy
+                         : s == 2 ? 2.0 + (b[2] - q.x) / sx
+                                  : 3.0 + (b[3] - q.y) / sy;
+    constexpr int n = GroundPass::kEdgeSamples;
+    const double i = along * (n / 4) - 0.5; // sample k's centre at (k + 0.5) / (n / 4)
+    const double k0 = std::floor(i);
+    const auto sample = [&](double k) { return edge[std::size_t((int(k) % n + n) % n)]; };
+    return float(glm::mix(double(sample(k0)), double(sample(k0 + 1.0)), i - k0));
+}
+
+} // namespace
+
 GroundPass::GroundPass(const std::array<double, 4> &boundsM,
                        const std::vector<std::uint8_t> &edgeWater)
     : mBounds(boundsM) {
-    // The pack's samples, resampled to the shader's (both counter-clockwise from (x0, y0)).
+    // The pack's samples, resampled (both counter-clockwise from (x0, y0)).
+    std::array<float, kEdgeSamples> edge{};
     for (int i = 0; i < kEdgeSamples && !edgeWater.empty(); ++i) {
         const auto k = std::size_t((double(i) + 0.5) / kEdgeSamples * double(edgeWater.size()));
-        mEdge[std::size_t(i / 4)][i % 4] =
-            edgeWater[std::min(k, edgeWater.size() - 1)] ? 1.0f : 0.0f;
+        edge[std::size_t(i)] = edgeWater[std::min(k, edgeWater.size() - 1)] ? 1.0f : 0.0f;
     }
     GroundGrid g = groundGrid(boundsM, groundCells(boundsM));
-    const GroundGrid beyond = groundBeyond(boundsM);
+    // Beyond: a segment per sample, each vertex with the water of the edge point nearest it
+    // (the fragment stage interpolates it, with no lookups of its own).
+    const GroundGrid beyond = groundBeyond(boundsM, 8, kEdgeSamples / 4);
     mInside = GLsizei(g.indices.size());
     const auto base = std::uint32_t(g.positions.size());
     g.positions.insert(g.positions.end(), beyond.positions.begin(), beyond.positions.end());
@@ -129,8 +159,22 @@ GroundPass::GroundPass(const std::array<double, 4> &boundsM,
     g.positions.insert(g.positions.end(), quad.positions.begin(), quad.positions.end());
     for (std::uint32_t k : quad.indices)
         g.indices.push_back(quadBase + k);
-    constexpr gl::VertexAttribute layout[] = {{gl::kAttrPosition, 3, GL_FLOAT, 0}};
-    mMesh.upload(g.positions, layout, g.indices);
+    struct Vertex {
+        glm::vec3 position;
+        float water;
+    };
+    std::vector<Vertex> vertices;
+    vertices.reserve(g.positions.size());
+    for (std::size_t i = 0; i < g.positions.size(); ++i) {
+        const bool outside = i >= base && i < quadBase;
+        vertices.push_back(
+            {g.positions[i],
+             outside ? edgeWaterAt(glm::dvec2(g.positions[i]), boundsM, edge) : 0.0f});
+    }
+    constexpr gl::VertexAttribute layout[] = {
+        {gl::kAttrPosition, 3, GL_FLOAT, offsetof(Vertex, position)},
+        {gl::kAttrColor, 1, GL_FLOAT, offsetof(Vertex, water)}};
+    mMesh.upload(vertices, layout, g.indices);
 }
 
 std::uint64_t GroundPass::draw(const Programs &programs, const glm::vec4 &colour,
@@ -152,7 +196,6 @@ std::uint64_t GroundPass::draw(const Programs &programs, const glm::vec4 &colour
         p.use();
         p.set("u_colour", colour);
         p.set("u_water", water);
-        p.setVec4Array("u_edge", &mEdge[0].x, int(mEdge.size()));
         p.set("u_horizon", horizon);
         p.set("u_extent", glm::vec4(float(mBounds[0]), float(mBounds[1]), float(mBounds[2]),
                                     float(mBounds[3])));

@@ -31,9 +31,11 @@ int groundCells(const std::array<double, 4> &boundsM);
 double groundFadeM(const std::array<double, 4> &boundsM);
 
 /** The land beyond the extent, as far as it fades: `rings` rings around the box, each side cut
- *  in `segments`, the gaps growing geometrically from a fiftieth of the extent's longer side to
- *  twice the fade (fine near the box to follow the bend; past them the ground would be the
- *  colour it fades into, so nothing is drawn there). */
+ *  in `segments` where it faces the box's side (at the same points on every ring, so a vertex
+ *  lies straight out from its point of the edge) and a vertex at each corner, the gaps growing
+ *  geometrically from a fiftieth of the extent's longer side to twice the fade (fine near the
+ *  box to follow the bend; past them the ground would be the colour it fades into, so nothing
+ *  is drawn there). */
 GroundGrid groundBeyond(const std::array<double, 4> &boundsM, int rings = 8, int segments = 8);
 
 class GroundPass {
@@ -54,7 +56,8 @@ class GroundPass {
     std::uint64_t draw(const Programs &programs, const glm::vec4 &colour, const glm::vec4 &water,
                        const glm::vec4 &horizon, Part part = Part::All, bool bent = true) const;
 
-    /** Samples of the edge the shader reads (u_edge: kEdgeSamples, four to a vec4). */
+    /** Samples of the edge: the pack's resampled to this many, a quarter per side; the land
+     *  beyond has a segment per sample, each vertex the water of the edge point nearest it. */
     static constexpr int kEdgeSamples = 128;
 
   private:
@@ -62,7 +65,6 @@ class GroundPass {
     GLsizei mInside = 0; // the indices of the grid over the extent (then beyond it, the quad)
     GLsizei mQuad = 0;   // where the extent's quad starts (its last 6 indices)
     std::array<double, 4> mBounds;
-    std::array<glm::vec4, kEdgeSamples / 4> mEdge{};
 };
 
 /** One pack's box and its EDGE samples (empty: land all round), in the frame of a joined box. */

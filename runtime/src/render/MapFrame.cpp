@@ -102,11 +102,12 @@ void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height)
 void MapRenderer::Impl::drawGround(Frame &f, GroundPass::Part part, const GroundPass *pass) {
     if (!pass) pass = ground.get();
     if (!pass || !options.style.ground) return;
-    f.stats.triangles += pass->draw(
-        {programs.groundInside(leftOut(options, f.bend.active(), false)), programs.ground},
-        options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
-        options.style.kindColours[std::size_t(pack::FeatureKind::Water)], options.style.clearColor,
-        part, f.bend.active());
+    const unsigned without = leftOut(options, f.bend.active(), false);
+    f.stats.triangles +=
+        pass->draw({programs.groundInside(without), programs.groundBeyond(without)},
+                   options.style.kindColours[std::size_t(pack::FeatureKind::Ground)],
+                   options.style.kindColours[std::size_t(pack::FeatureKind::Water)],
+                   options.style.clearColor, part, f.bend.active());
     f.stats.drawCalls++;
 }
 

@@ -82,6 +82,7 @@ MapPrograms::MapPrograms()
       mCityCut(shaders::map::kName, shaders::map::kVertex, shaders::map::kFragment),
       mGroundInside(shaders::ground_inside::kName, shaders::ground_inside::kVertex,
                     shaders::ground_inside::kFragment),
+      mGroundBeyond(shaders::ground::kName, shaders::ground::kVertex, shaders::ground::kFragment),
       mFeatureState(shaders::feature_state::kName, shaders::feature_state::kVertex,
                     shaders::feature_state::kFragment) {}
 

@@ -62,11 +62,15 @@ struct MapPrograms {
     }
     gl::Program terrain{gl::NoCreate}, terrainIds{gl::NoCreate};
     gl::Program sky{gl::NoCreate}, route{gl::NoCreate};
-    /** The ground beyond the extent, and over it without `bits` (the ground has no growth and
-     *  no colours by height). */
+    /** The ground beyond the extent, and over it, without `bits` (the ground has no growth
+     *  and no colours by height). */
     gl::Program ground{gl::NoCreate};
     const gl::Program &groundInside(unsigned bits) const {
         return mGroundInside.get(bits & (kWithoutBend | kWithoutDepthCues | kWithoutShadows),
+                                 ground);
+    }
+    const gl::Program &groundBeyond(unsigned bits) const {
+        return mGroundBeyond.get(bits & (kWithoutBend | kWithoutDepthCues | kWithoutShadows),
                                  ground);
     }
     gl::Program roadLines{gl::NoCreate};
@@ -88,7 +92,7 @@ struct MapPrograms {
     MapPrograms();
 
   private:
-    ProgramVariants mCityPlain, mCityFloor, mCityCut, mGroundInside, mFeatureState;
+    ProgramVariants mCityPlain, mCityFloor, mCityCut, mGroundInside, mGroundBeyond, mFeatureState;
 };
 
 } // namespace loamap
