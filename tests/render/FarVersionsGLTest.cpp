@@ -9,6 +9,7 @@
 #include "TestPacks.h"
 #include "codec/RingSimplify.h"
 #include "codec/TileCodec.h"
+#include "route/RoadLinesPass.h"
 #include "scene/TileCache.h"
 
 #include <loamap/MapRenderer.h>
@@ -63,7 +64,9 @@ TEST(FarVersionsTest, DouglasPeuckerKeepsTheCornersOfANoisySquare) {
 
 TEST(FarVersionsTest, ATileDrawsTheCoarsestVersionWithinTheError) {
     GpuTile t;
-    t.versions = {{0.0f, {0, 300}, {}, {}}, {2.0f, {300, 120}, {}, {}}, {8.0f, {420, 30}, {}, {}}};
+    t.versions = {{0.0f, {0, 300}, {}, {}, {}},
+                  {2.0f, {300, 120}, {}, {}, {}},
+                  {8.0f, {420, 30}, {}, {}, {}}};
     EXPECT_EQ(&t.version(0.0), &t.versions[0]);
     EXPECT_EQ(&t.version(1.99), &t.versions[0]);
     EXPECT_EQ(&t.version(2.0), &t.versions[1]);
@@ -202,4 +205,41 @@ TEST_F(FarVersionsGLTest, FarViewsDrawFewerTrianglesAndTheSamePicture) {
         }
         test::saveOutput("far_versions_" + std::to_string(int(distance)), {W, H, shots[0]});
     }
+}
+
+// A road surface far enough to be under the minimum width on screen is left to its line, which
+// covers it opaque: only surfaces and casings of the network's roads (a highway class, the
+// same OSM way, drawn in every LOA that holds the feature) name the width they fade out from.
+TEST_F(FarVersionsGLTest, RoadSurfacesUnderTheirLinesAreLeftToThem) {
+    ASSERT_NE(target(64, 64), nullptr);
+    const pack::Manifest &m = test::monaco()->manifest();
+    RoadLinesPass lines;
+    lines.set(m.roads);
+    std::uint32_t ids = 0;
+    for (const pack::Feature &f : m.features)
+        ids = std::max(ids, f.id + 1);
+    const std::vector<float> widths = lines.coveredWidths(m, ids);
+    ASSERT_EQ(widths.size(), ids);
+    std::set<std::int64_t> ways;
+    for (const pack::NetworkRoad &r : m.roads.roads)
+        if (r.firstLoa != pack::kRoadNotDrawn) ways.insert(r.osmId);
+    int covered = 0, roads = 0;
+    for (const pack::Feature &f : m.features) {
+        const int cls = f.styleClass % pack::kRoadOutlineStyle;
+        if (f.kind != pack::FeatureKind::Road) {
+            EXPECT_EQ(widths[f.id], 0.0f) << "feature " << f.id << " is not a road";
+            continue;
+        }
+        ++roads;
+        if (cls > 5 || !ways.count(f.osmId)) {
+            EXPECT_EQ(widths[f.id], 0.0f) << "road " << f.id << " has no line";
+            continue;
+        }
+        covered += widths[f.id] > 0.0f;
+        if (widths[f.id] > 0.0f) {
+            EXPECT_GE(widths[f.id], 4.0f);
+            EXPECT_LE(widths[f.id], 26.0f);
+        }
+    }
+    EXPECT_GT(covered, roads / 2) << "most of the sample's road features are the network's";
 }

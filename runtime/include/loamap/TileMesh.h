@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace loamap {
@@ -24,6 +25,9 @@ struct TileMesh {
         std::uint32_t first = 0, count = 0;
     };
     std::vector<Version> versions;
+    /** Each road line's feature (its surface, and its casing at id + 1) with its width on the
+     *  ground (m); LOAMAP_prisms tiles. */
+    std::vector<std::pair<std::uint32_t, float>> lineWidthsM;
     /** How many of `indices` are the tile's own (the rest: its versions). */
     std::size_t ownIndexCount() const {
         return versions.empty() ? indices.size() : versions.front().first;

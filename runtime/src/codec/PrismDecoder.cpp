@@ -323,6 +323,7 @@ class Extruder {
             }
             for (std::uint32_t k : r.indices)
                 out.indices.push_back(first + k);
+            out.lineWidthsM.emplace_back(id, 2.0f * w); // its own width on the ground
         };
         if (casing)
             add(halfWidth + pack::kPrismOutlineWidthM, z - pack::kPrismOutlineDropM,

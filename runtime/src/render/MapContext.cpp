@@ -24,6 +24,7 @@ Result<void> MapRenderer::Impl::buildGl() {
     featureState = std::make_unique<FeatureStatePass>(features->idCount());
     roadLines = RoadLinesPass{};
     roadLines.set(m.roads);
+    lineCoverM = roadLines.coveredWidths(m, features->idCount());
     labels->setMarkers(markers);
     return {};
 }

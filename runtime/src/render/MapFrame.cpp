@@ -3,6 +3,8 @@
 // pack alone runs them in turn (renderColour); several packs interleave them (MapPacks.cpp).
 #include "render/MapRendererImpl.h"
 
+#include <cstdlib>
+
 namespace loamap {
 
 FrameStats MapRenderer::Impl::renderColour(int width, int height) {
@@ -39,7 +41,7 @@ MapRenderer::Impl::Frame MapRenderer::Impl::beginScene(int width, int height, bo
     return f;
 }
 
-void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height) {
+void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height, bool colour) {
     const pack::Manifest &m = pack->manifest();
     // A tile draws the coarsest of its versions that strays at most a pixel where it comes
     // nearest the eye; with feature runs, each feature the coarsest within a pixel where that
@@ -49,6 +51,19 @@ void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height)
     const glm::dvec3 eye = camera.eyeEnu;
     const auto errorAt = [&](const glm::dvec3 &lo, const glm::dvec3 &hi) {
         return glm::distance(eye, glm::clamp(eye, lo, hi)) * pixelPerM;
+    };
+    // A road surface under the minimum width on screen, whose line covers it opaque, is left
+    // to the line in a colour frame (the id pass picks the surface): unless stepped terrain
+    // paints the roads, a lens may cut it or a landmark's zone moves it (the line stays put).
+    const float linePx = options.style.roadMinWidthPx;
+    const bool linesCover = colour && !roadLines.empty() && linePx > 0.0f &&
+                            !(options.terrain.drape &&
+                              options.terrain.mode == TerrainMode::Stepped && !terrainLod->empty());
+    const auto covered = [&](std::uint32_t id, float widthM, double e) {
+        if (!(widthM > 0.0f) || id >= lineCoverM.size() || !(lineCoverM[id] > 0.0f)) return false;
+        if (double(std::max(widthM, lineCoverM[id])) > double(linePx) * e) return false;
+        const float *d = deform->texel(id);
+        return d[0] == 0.0f && d[1] == 0.0f && d[2] == 1.0f;
     };
     for (const loa::CityTile &t :
          loa::cityTilesInView(m, options.loa, reference(), frustum, f.bend, f.lenses)) {
@@ -74,6 +89,8 @@ void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height)
         if (coarser > 1 && !own.empty() && g->versions[1].toleranceM <= farthestM * pixelPerM) {
             std::vector<FeatureRun> &runs = f.cityRuns.emplace_back();
             runs.reserve(own.size());
+            const std::vector<float> &widths = g->versions.front().lineWidthM;
+            const bool cover = linesCover && !widths.empty() && !loa::tileMeetsRegions(b, f.lenses);
             for (std::size_t i = 0; i < own.size(); ++i) {
                 const std::uint32_t id = own[i].feature;
                 std::size_t k = 0;
@@ -85,6 +102,16 @@ void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height)
                                              glm::dvec3(fb[2], fb[3], features->top(id)));
                     while (k + 1 < coarser && g->versions[k + 1].toleranceM <= e)
                         ++k;
+                    if (cover && covered(id, widths[i], e)) continue;
+                    static const bool hide = std::getenv("HIDEROADS");
+                    static const float W[9] = {6.0f,  10.0f, 12.0f, 14.0f, 18.0f,
+                                               26.0f, 10.0f, 12.0f, 4.0f};
+                    if (hide && features->kind(id) == std::uint8_t(pack::FeatureKind::Road)) {
+                        const pack::Feature *pf = pack::findFeature(m, id);
+                        int cls = pf ? pf->styleClass : 0;
+                        if (cls >= pack::kRoadOutlineStyle) cls -= pack::kRoadOutlineStyle;
+                        if (cls < 6 && W[cls] / e <= options.style.roadMinWidthPx) continue;
+                    }
                 }
                 if (k == 0) {
                     runs.push_back(own[i]);

@@ -72,9 +72,10 @@ struct MapRenderer::Impl {
     std::unique_ptr<FeatureStatePass> featureState;
     std::unique_ptr<LabelLayer> labels;
     RouteOverlay route;
-    RoadLinesPass roadLines;     // the roads' minimum width on screen
-    RouteTrack routeTrack;       // the fixes matched to the route, its maneuvers
-    LocationTrack locationTrack; // the shown position between fixes
+    RoadLinesPass roadLines;       // the roads' minimum width on screen
+    std::vector<float> lineCoverM; // by feature: RoadLinesPass::coveredWidths
+    RouteTrack routeTrack;         // the fixes matched to the route, its maneuvers
+    LocationTrack locationTrack;   // the shown position between fixes
     // Another pack's renderer (a layer): the first pack's user position, carried into this
     // pack's frame each frame (carryCamera); the track above stays empty.
     std::optional<ShownLocation> carriedLocation;
@@ -252,7 +253,7 @@ struct MapRenderer::Impl {
         featureState->update(programs.featureStateFor(bd.active(), lenses->size() > 0),
                              features->texture(), *lensFields);
         f.stats.activeLandmarks = std::uint32_t(ownLandmarks.size());
-        gatherCity(f, frustum, height);
+        gatherCity(f, frustum, height, advance);
         if (!terrainLod->empty()) {
             const TerrainLod::View view{
                 camera.eyeEnu, camera.fovYDeg, height, options.terrain.pixelError, &frustum, &bd};
@@ -334,8 +335,9 @@ struct MapRenderer::Impl {
     // The passes before the frame's (drape, sun's map), the view's blocks bound; the frame
     // begun (`first`: cleared, the sky drawn) or continued.
     Frame beginScene(int width, int height, bool first);
-    // The city tiles in view into f.city, each with the version it draws (render/MapFrame.cpp).
-    void gatherCity(Frame &f, const Frustum &frustum, int height);
+    // The city tiles in view into f.city, each with the version it draws (render/MapFrame.cpp);
+    // `colour`: for a colour frame (road surfaces the lines cover left out), not the id pass.
+    void gatherCity(Frame &f, const Frustum &frustum, int height, bool colour);
     // The flat ground of a pack without terrain (painted first: no depth).
     void drawGround(Frame &f, GroundPass::Part part, const GroundPass *pass = nullptr);
     // The land beyond every pack's extent (nullptr where the first pack has terrain).

@@ -46,6 +46,12 @@ void RoadLinesPass::set(const pack::RoadNetwork &network) {
         keys.push_back({road.roadClass, long(std::floor((n[0] - lo.x) / cell)),
                         long(std::floor((n[1] - lo.y) / cell)), i});
     }
+    mWays.clear();
+    for (const Key &k : keys) {
+        const pack::NetworkRoad &road = network.roads[k.road];
+        mWays.push_back({road.osmId, road.firstLoa, road.lastLoa});
+    }
+    std::sort(mWays.begin(), mWays.end());
     std::stable_sort(keys.begin(), keys.end(), [](const Key &a, const Key &b) {
         return std::tie(a.roadClass, a.cx, a.cy) < std::tie(b.roadClass, b.cx, b.cy);
     });
@@ -110,6 +116,23 @@ void RoadLinesPass::set(const pack::RoadNetwork &network) {
         all.indices.insert(all.indices.end(), version.indices.begin(), version.indices.end());
     }
     uploadRibbon(mMesh, all);
+}
+
+std::vector<float> RoadLinesPass::coveredWidths(const pack::Manifest &m,
+                                                std::uint32_t idCount) const {
+    std::vector<float> out(idCount, 0.0f);
+    if (mWays.empty()) return out;
+    for (const pack::Feature &f : m.features) {
+        if (f.kind != pack::FeatureKind::Road || f.id >= idCount || f.osmId == 0) continue;
+        const int cls = f.styleClass >= pack::kRoadOutlineStyle
+                            ? f.styleClass - pack::kRoadOutlineStyle
+                            : f.styleClass;
+        if (cls > 5) continue; // railways, waterways, the coastline: no line of the network
+        const auto [lo, hi] = std::equal_range(mWays.begin(), mWays.end(), Way{f.osmId, 0, 0});
+        for (auto w = lo; w != hi; ++w)
+            if (w->firstLoa <= f.loa && f.lastLoa <= w->lastLoa) out[f.id] = kRoadWidthM[cls];
+    }
+    return out;
 }
 
 std::uint64_t RoadLinesPass::draw(const gl::Program &program, const Camera &camera,

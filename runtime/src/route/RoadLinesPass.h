@@ -36,6 +36,14 @@ class RoadLinesPass {
                        int viewportWidth, int viewportHeight, const MapStyle &style,
                        bool farVersions = true) const;
 
+    /** For each feature id below `idCount`: where `m`'s feature is the surface or casing of a
+     *  road this pass draws as a line (a network road of that OSM way and a highway class, drawn
+     *  in every LOA that holds the feature), the
+     *  width it fades out from, its class's usual width with its casing (m); else 0. Where
+     *  both that and the surface itself are under the minimum on screen, the line, opaque,
+     *  covers the surface, and a frame need not draw it. */
+    std::vector<float> coveredWidths(const pack::Manifest &m, std::uint32_t idCount) const;
+
     /** The versions' tolerances (m, ascending; the first 0: the network as it is). */
     const std::vector<float> &tolerancesM() const noexcept { return mToleranceM; }
 
@@ -51,6 +59,12 @@ class RoadLinesPass {
     gl::Mesh mMesh;
     std::vector<Run> mRuns; // by class (minor first), then by grid square
     std::vector<float> mToleranceM;
+    struct Way {
+        std::int64_t osmId;
+        std::uint8_t firstLoa, lastLoa;
+        bool operator<(const Way &o) const { return osmId < o.osmId; }
+    };
+    std::vector<Way> mWays; // the ways drawn and their LOAs, by OSM id
 };
 
 } // namespace loamap

@@ -41,10 +41,10 @@ Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index,
         v.normal[3] = 0;
         v.featureId = mesh->featureIds[i];
     }
-    t.versions.push_back({0.0f, {0, std::uint32_t(mesh->ownIndexCount())}, {}, {}});
+    t.versions.push_back({0.0f, {0, std::uint32_t(mesh->ownIndexCount())}, {}, {}, {}});
     t.indices = std::move(mesh->indices);
     for (const TileMesh::Version &v : mesh->versions)
-        t.versions.push_back({v.toleranceM, {v.first, v.count}, {}, {}});
+        t.versions.push_back({v.toleranceM, {v.first, v.count}, {}, {}, {}});
     if (city)
         for (TileVersion &v : t.versions) {
             v.runs = featureRuns(
@@ -55,6 +55,17 @@ Result<DecodedTile> decode(const pack::PackReader &pack, std::uint32_t index,
                 r.range.first += v.range.first;
         }
     const std::vector<FeatureRun> &own = t.versions.front().runs;
+    if (!mesh->lineWidthsM.empty() && !own.empty()) {
+        std::unordered_map<std::uint32_t, float> widest;
+        for (const auto &[id, w] : mesh->lineWidthsM)
+            widest[id] = std::max(widest[id], w);
+        std::vector<float> &widths = t.versions.front().lineWidthM;
+        widths.reserve(own.size());
+        for (const FeatureRun &r : own) {
+            const auto it = widest.find(r.feature);
+            widths.push_back(it == widest.end() ? 0.0f : it->second);
+        }
+    }
     for (std::size_t k = 1; k < t.versions.size() && !own.empty(); ++k) {
         TileVersion &v = t.versions[k];
         if (v.runs.empty()) continue; // drawn whole: no feature is chosen apart

@@ -41,6 +41,9 @@ struct TileVersion {
      *  here, or kNoRun where the feature is within the tolerance of nothing. */
     std::vector<std::uint32_t> fromOwn;
     static constexpr std::uint32_t kNoRun = ~0u;
+    /** The tile's own version: for each run, the width on the ground of its feature's road
+     *  surface or casing (m; 0: not a road line), the widest where it has several. */
+    std::vector<float> lineWidthM;
 };
 
 /** A tile decoded on a worker, ready to upload. */
@@ -53,7 +56,8 @@ struct DecodedTile {
         for (const TileVersion &v : versions)
             runs += v.runs.size();
         return vertices.size() * sizeof(TileVertex) + indices.size() * 4 +
-               runs * sizeof(FeatureRun);
+               runs * sizeof(FeatureRun) +
+               (versions.empty() ? 0 : versions[0].lineWidthM.size() * 4);
     }
 };
 
