@@ -18,6 +18,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 using namespace loamap;
 using namespace loamap::prep;
@@ -357,6 +358,39 @@ TEST(CompactPackTest, WoodsGetAJitteredOutlineAndABumpyCanopy) {
     EXPECT_GT(zMax - zMin, 2.0f); // perturbed, not a flat roof
     EXPECT_GT(jitter, 0.1f);      // outline points moved out
     EXPECT_LE(jitter, 0.2f * spacing + 1e-3f);
+}
+
+// Without its relief (a far version where the bumps are within a pixel) a wood keeps the same
+// jittered outline and walls and covers the same footprint, with no inner points.
+TEST(CompactPackTest, AWoodWithoutItsReliefKeepsItsOutline) {
+    const std::vector<glm::vec2> v{{0, 0}, {200, 0}, {200, 120}, {0, 120}};
+    const std::vector<std::uint32_t> counts{4}, cap{0, 1, 2, 0, 2, 3};
+    pack::WoodMesh bumpy, flat;
+    pack::woodCanopy(v, counts, cap, 0.0f, 10.0f, bumpy);
+    pack::woodCanopy(v, counts, cap, 0.0f, 10.0f, flat, false);
+    const auto walls = [](const pack::WoodMesh &m) {
+        std::set<std::tuple<float, float, float>> out;
+        for (std::size_t i = 0; i < m.positions.size(); ++i)
+            if (std::abs(m.normals[i].z) < 1e-6f)
+                out.insert({m.positions[i].x, m.positions[i].y, m.positions[i].z});
+        return out;
+    };
+    EXPECT_EQ(walls(flat), walls(bumpy));
+    EXPECT_LT(flat.indices.size(), bumpy.indices.size() / 3);
+    double area = 0.0;
+    for (std::size_t t = 0; t < flat.indices.size(); t += 3) {
+        const glm::vec3 a = flat.positions[flat.indices[t]],
+                        b = flat.positions[flat.indices[t + 1]],
+                        c = flat.positions[flat.indices[t + 2]];
+        if (std::abs(flat.normals[flat.indices[t]].z) < 1e-6f) continue; // a wall
+        const float up = 0.5f * ((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+        EXPECT_GT(up, 0.0f) << "a canopy triangle is folded";
+        area += up;
+        for (const glm::vec3 &q : {a, b, c}) // every point on the outline, none inside
+            EXPECT_TRUE(q.x < 1 || q.x > 199 || q.y < 1 || q.y > 119) << q.x << "," << q.y;
+    }
+    EXPECT_GE(area, 200.0 * 120.0 - 1.0);
+    EXPECT_LE(area, 200.0 * 120.0 * 1.05);
 }
 
 // Water is cut out of woods (thesis 3.8.2): a river across a wood leaves no tree in it.

@@ -185,21 +185,23 @@ class Extruder {
         for (FarMesh &f : mFar) {
             const float t = float(f.quanta * mQxy);
             // Where the relief is within the tolerance (the jitter within half of it, the ring
-            // simplified within the other half), a wood is a plain prism at its top.
+            // simplified within the other half), a wood is a plain prism at its top; where
+            // only its bumps are, its jittered outline without the canopy's inner points.
             const bool plain = wood && bumpM <= t && jitterM <= 0.5f * t;
+            const bool relief = !(wood && bumpM <= t);
             Polygon c = g;
             if (!coarsen(c, plain ? 0.5 * f.quanta : f.quanta)) break; // within it of nothing
             // A far version is drawn where its tolerance is under a pixel: an outline
             // narrower than that would be under a pixel too.
             extrude(f.mesh, plain ? std::uint8_t(flags & ~pack::kPrismFuzzy) : flags,
-                    outlined && pack::kPrismOutlineWidthM > t, base, top, c);
+                    outlined && pack::kPrismOutlineWidthM > t, base, top, c, relief);
         }
         return {};
     }
 
     // The polygon's surfaces into `out`: outline, wood canopy or cap, bottom, walls.
     void extrude(TileMesh &out, std::uint8_t flags, bool outlined, float base, float top,
-                 const Polygon &g) const {
+                 const Polygon &g, bool relief = true) const {
         const bool fuzzy = flags & pack::kPrismFuzzy;
         auto topZ = [&](glm::vec2 p) {
             return fuzzy ? base + (top - base) * (0.8f + 0.4f * pack::prismNoise(p.x, p.y)) : top;
@@ -208,7 +210,7 @@ class Extruder {
         if (outlined) outline(out, g, top - pack::kPrismOutlineDropM);
         if (fuzzy && (flags & pack::kPrismCap)) { // a wood: canopy and walls (3.8.2)
             pack::WoodMesh wood;
-            pack::woodCanopy(v, g.counts, g.cap, base, top, wood);
+            pack::woodCanopy(v, g.counts, g.cap, base, top, wood, relief);
             const auto first = std::uint32_t(out.positions.size());
             out.positions.insert(out.positions.end(), wood.positions.begin(), wood.positions.end());
             out.normals.insert(out.normals.end(), wood.normals.begin(), wood.normals.end());

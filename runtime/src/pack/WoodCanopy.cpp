@@ -23,6 +23,7 @@ struct Refiner {
     std::map<Edge, std::pair<std::uint32_t, std::uint32_t>> boundary; // key -> directed edge
     std::map<Edge, std::uint32_t> mids;                               // this pass's midpoints
     float spacing = 5.0f;
+    bool relief = true; // false: only outline edges split
 
     std::uint32_t midpoint(std::uint32_t a, std::uint32_t b) {
         const Edge k = key(a, b);
@@ -53,6 +54,7 @@ struct Refiner {
     }
 
     bool longEdge(std::uint32_t a, std::uint32_t b) const {
+        if (!relief && !boundary.count(key(a, b))) return false;
         const glm::vec2 d = pts[a] - pts[b];
         return glm::dot(d, d) > spacing * spacing;
     }
@@ -78,9 +80,11 @@ float canopySpacingM(float outerAreaM2) {
 }
 
 void woodCanopy(const std::vector<glm::vec2> &v, const std::vector<std::uint32_t> &counts,
-                const std::vector<std::uint32_t> &cap, float base, float top, WoodMesh &out) {
+                const std::vector<std::uint32_t> &cap, float base, float top, WoodMesh &out,
+                bool relief) {
     Refiner r;
     r.pts = v;
+    r.relief = relief;
     float outerArea = 0.0f;
     if (!counts.empty())
         for (std::uint32_t i = 0; i < counts[0]; ++i) {

@@ -30,9 +30,12 @@ struct WoodMesh {
  * agree and the canopy has no cracks); the midpoint of an outline edge of at most two
  * spacings moves outward by up to a fifth of the shorter of that edge and the spacing (once
  * per point: its halves split no more). Heights: base + (top - base) *
- * (0.8 + 0.4 noise); normals from the bumps. Walls follow the jittered outline.
+ * (0.8 + 0.4 noise); normals from the bumps. Walls follow the jittered outline. `relief`
+ * false: only the outline's edges split (the same outline, no inner points), for a far
+ * version in which the bumps are within a pixel.
  */
 void woodCanopy(const std::vector<glm::vec2> &v, const std::vector<std::uint32_t> &counts,
-                const std::vector<std::uint32_t> &cap, float base, float top, WoodMesh &out);
+                const std::vector<std::uint32_t> &cap, float base, float top, WoodMesh &out,
+                bool relief = true);
 
 } // namespace loamap::pack
