@@ -63,31 +63,31 @@ std::vector<pack::IntPoint> simplifyRing(std::span<const pack::IntPoint> ring, d
     return out;
 }
 
-std::vector<glm::vec2> simplifyLine(std::span<const glm::vec2> line, float tolerance) {
+namespace {
+
+// The open line's points Douglas-Peucker keeps, `D` the vector its distances are measured in.
+template <typename D, typename V>
+std::vector<V> simplifyOpen(std::span<const V> line, double tolerance) {
     const std::size_t n = line.size();
     if (n < 3) return {line.begin(), line.end()};
     std::vector<char> keep(n, 0);
     keep[0] = keep[n - 1] = 1;
     douglasPeucker(
-        0, n - 1, double(tolerance) * double(tolerance),
-        [&](std::size_t k) { return glm::dvec2(line[k]); }, keep);
-    std::vector<glm::vec2> out;
+        0, n - 1, tolerance * tolerance, [&](std::size_t k) { return D(line[k]); }, keep);
+    std::vector<V> out;
     for (std::size_t k = 0; k < n; ++k)
         if (keep[k]) out.push_back(line[k]);
     return out;
 }
 
+} // namespace
+
+std::vector<glm::vec2> simplifyLine(std::span<const glm::vec2> line, float tolerance) {
+    return simplifyOpen<glm::dvec2>(line, double(tolerance));
+}
+
 std::vector<glm::dvec3> simplifyLine(std::span<const glm::dvec3> line, double tolerance) {
-    const std::size_t n = line.size();
-    if (n < 3) return {line.begin(), line.end()};
-    std::vector<char> keep(n, 0);
-    keep[0] = keep[n - 1] = 1;
-    douglasPeucker(
-        0, n - 1, tolerance * tolerance, [&](std::size_t k) { return line[k]; }, keep);
-    std::vector<glm::dvec3> out;
-    for (std::size_t k = 0; k < n; ++k)
-        if (keep[k]) out.push_back(line[k]);
-    return out;
+    return simplifyOpen<glm::dvec3>(line, tolerance);
 }
 
 } // namespace loamap

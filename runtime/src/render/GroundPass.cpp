@@ -75,6 +75,23 @@ GroundGrid groundBeyond(const std::array<double, 4> &b, int rings, int segments)
     return g;
 }
 
+namespace {
+
+// Where the box's edge is nearest p: the side p lies furthest beyond (or nearest to, from
+// within), and how far along it, counter-clockwise from (x0, y0): 0..4, a unit a side.
+double edgeAlong(glm::dvec2 p, const std::array<double, 4> &b) {
+    const glm::dvec2 q(std::clamp(p.x, b[0], b[2]), std::clamp(p.y, b[1], b[3]));
+    const double sx = std::max(b[2] - b[0], 1e-3), sy = std::max(b[3] - b[1], 1e-3);
+    const double beyond[4] = {b[1] - p.y, p.x - b[2], p.y - b[3], b[0] - p.x};
+    const int s = int(std::max_element(beyond, beyond + 4) - beyond);
+    return s == 0   ? (q.x - b[0]) / sx
+           : s == 1 ? 1.0 + (q.y - b[1]) / sy
+           : s == 2 ? 2.0 + (b[2] - q.x) / sx
+                    : 3.0 + (b[3] - q.y) / sy;
+}
+
+} // namespace
+
 std::vector<std::uint8_t> joinedEdge(const std::array<double, 4> &u,
                                      const std::vector<PackEdge> &packs, int samples) {
     std::vector<std::uint8_t> out(std::size_t(std::max(samples, 0)), 0);
@@ -95,17 +112,7 @@ std::vector<std::uint8_t> joinedEdge(const std::array<double, 4> &u,
             if (dx * dx + dy * dy < bestD) bestD = dx * dx + dy * dy, best = &e;
         }
         if (!best || !best->water || best->water->empty()) continue;
-        // Where that box's edge is nearest p: the side p lies furthest beyond (or nearest to,
-        // from within), and how far along it, counter-clockwise from (x0, y0).
-        const auto &b = best->boundsM;
-        const glm::dvec2 q(std::clamp(p.x, b[0], b[2]), std::clamp(p.y, b[1], b[3]));
-        const double sx = std::max(b[2] - b[0], 1e-3), sy = std::max(b[3] - b[1], 1e-3);
-        const double beyond[4] = {b[1] - p.y, p.x - b[2], p.y - b[3], b[0] - p.x};
-        const int s = int(std::max_element(beyond, beyond + 4) - beyond);
-        const double along = s == 0   ? (q.x - b[0]) / sx
-                             : s == 1 ? 1.0 + (q.y - b[1]) / sy
-                             : s == 2 ? 2.0 + (b[2] - q.x) / sx
-                                      : 3.0 + (b[3] - q.y) / sy;
+        const double along = edgeAlong(p, best->boundsM);
         const std::size_t n = best->water->size();
         out[std::size_t(i)] = (*best->water)[std::min(n - 1, std::size_t(along / 4.0 * double(n)))];
     }
@@ -118,14 +125,7 @@ namespace {
 // clockwise around the box from (x0, y0), a quarter per side, mixed between the two nearest.
 float edgeWaterAt(glm::dvec2 p, const std::array<double, 4> &b,
                   const std::array<float, GroundPass::kEdgeSamples> &edge) {
-    const glm::dvec2 q(std::clamp(p.x, b[0], b[2]), std::clamp(p.y, b[1], b[3]));
-    const double sx = std::max(b[2] - b[0], 1e-3), sy = std::max(b[3] - b[1], 1e-3);
-    const double beyond[4] = {b[1] - p.y, p.x - b[2], p.y - b[3], b[0] - p.x};
-    const int s = int(std::max_element(beyond, beyond + 4) - beyond);
-    const double along = s == 0   ? (q.x - b[0]) / sx
-                         : s == 1 ? 1.0 + (q.y - b[1]) / sy
-                         : s == 2 ? 2.0 + (b[2] - q.x) / sx
-                                  : 3.0 + (b[3] - q.y) / sy;
+    const double along = edgeAlong(p, b);
     constexpr int n = GroundPass::kEdgeSamples;
     const double i = along * (n / 4) - 0.5; // sample k's centre at (k + 0.5) / (n / 4)
     const double k0 = std::floor(i);
