@@ -3,8 +3,6 @@
 // pack alone runs them in turn (renderColour); several packs interleave them (MapPacks.cpp).
 #include "render/MapRendererImpl.h"
 
-#include <cstdlib>
-
 namespace loamap {
 
 FrameStats MapRenderer::Impl::renderColour(int width, int height) {
@@ -103,15 +101,6 @@ void MapRenderer::Impl::gatherCity(Frame &f, const Frustum &frustum, int height,
                     while (k + 1 < coarser && g->versions[k + 1].toleranceM <= e)
                         ++k;
                     if (cover && covered(id, widths[i], e)) continue;
-                    static const bool hide = std::getenv("HIDEROADS");
-                    static const float W[9] = {6.0f,  10.0f, 12.0f, 14.0f, 18.0f,
-                                               26.0f, 10.0f, 12.0f, 4.0f};
-                    if (hide && features->kind(id) == std::uint8_t(pack::FeatureKind::Road)) {
-                        const pack::Feature *pf = pack::findFeature(m, id);
-                        int cls = pf ? pf->styleClass : 0;
-                        if (cls >= pack::kRoadOutlineStyle) cls -= pack::kRoadOutlineStyle;
-                        if (cls < 6 && W[cls] / e <= options.style.roadMinWidthPx) continue;
-                    }
                 }
                 if (k == 0) {
                     runs.push_back(own[i]);
