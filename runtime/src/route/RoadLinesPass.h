@@ -37,15 +37,12 @@ class RoadLinesPass {
                        bool farVersions = true) const;
 
     /** For each feature id below `idCount`: where `m`'s feature is the surface or casing of a
-     *  road this pass draws as a line (a network road of that OSM way and a highway class, drawn
-     *  in every LOA that holds the feature), the
-     *  width it fades out from, its class's usual width with its casing (m); else 0. Where
-     *  both that and the surface itself are under the minimum on screen, the line, opaque,
-     *  covers the surface, and a frame need not draw it. */
+     *  road this pass draws as a line (a network road of that OSM way and a highway class,
+     *  drawn in every LOA that holds the feature), the width the line fades out from: its
+     *  class's usual width with its casing (m); else 0. Where both that and the surface itself
+     *  are under the minimum on screen, the line, opaque, covers the surface, and a frame need
+     *  not draw it. */
     std::vector<float> coveredWidths(const pack::Manifest &m, std::uint32_t idCount) const;
-
-    /** The versions' tolerances (m, ascending; the first 0: the network as it is). */
-    const std::vector<float> &tolerancesM() const noexcept { return mToleranceM; }
 
   private:
     struct Span {
